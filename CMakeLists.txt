@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.21)
+
+# The one version number lives in include/dipole/version.hpp.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/include/dipole/version.hpp" _dipole_version_hpp)
+foreach(_part MAJOR MINOR PATCH)
+  string(REGEX MATCH "#define DIPOLE_VERSION_${_part} ([0-9]+)" _ "${_dipole_version_hpp}")
+  set(_dipole_${_part} "${CMAKE_MATCH_1}")
+endforeach()
+
+project(dipole
+  VERSION ${_dipole_MAJOR}.${_dipole_MINOR}.${_dipole_PATCH}
+  DESCRIPTION "Earth's magnetic field along a satellite orbit, in the orbit frame"
+  LANGUAGES CXX)
+
+option(DIPOLE_BUILD_TESTS "Build the dipole tests" ${PROJECT_IS_TOP_LEVEL})
+option(DIPOLE_BUILD_APPS "Build the dipole command-line apps" ${PROJECT_IS_TOP_LEVEL})
+option(DIPOLE_INSTALL "Generate the dipole install and export rules" ${PROJECT_IS_TOP_LEVEL})
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# Unversioned on purpose: Eigen 5.x rejects a request for 3.4 (STYLE.md point 3).
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.4)
+  message(FATAL_ERROR "dipole needs Eigen 3.4 or newer; found ${Eigen3_VERSION}")
+endif()
+
+add_library(dipole INTERFACE)
+add_library(dipole::dipole ALIAS dipole)
+target_compile_features(dipole INTERFACE cxx_std_17)
+target_link_libraries(dipole INTERFACE Eigen3::Eigen)
+target_include_directories(dipole INTERFACE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+
+if(DIPOLE_INSTALL)
+  include(dipoleInstall)
+endif()
+
+if(DIPOLE_BUILD_APPS OR DIPOLE_BUILD_TESTS)
+  include(dipoleWarnings)
+endif()
+
+if(DIPOLE_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(DIPOLE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

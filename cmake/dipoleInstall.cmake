@@ -1,0 +1,23 @@
+# Install and export rules for the header-only dipole target (STYLE.md point 2).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(DIPOLE_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_DATAROOTDIR}/cmake/dipole"
+  CACHE STRING "Where dipoleConfig.cmake is installed")
+
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/dipole"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+install(TARGETS dipole EXPORT dipoleTargets)
+install(EXPORT dipoleTargets NAMESPACE dipole:: DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")
+
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/dipoleConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/dipoleConfig.cmake"
+  INSTALL_DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/dipoleConfigVersion.cmake"
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES "${PROJECT_BINARY_DIR}/dipoleConfig.cmake"
+  "${PROJECT_BINARY_DIR}/dipoleConfigVersion.cmake"
+  DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")
+
+# The build tree is a usable package too (as fmt does).
+export(EXPORT dipoleTargets NAMESPACE dipole:: FILE "${PROJECT_BINARY_DIR}/dipoleTargets.cmake")

@@ -1,0 +1,9 @@
+#pragma once
+// Umbrella header: the whole core library (no I/O).
+
+#include "dipole/constants.hpp"
+#include "dipole/direction.hpp"
+#include "dipole/orbit_field.hpp"
+#include "dipole/params.hpp"
+#include "dipole/scalar.hpp"
+#include "dipole/version.hpp"

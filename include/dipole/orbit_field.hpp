@@ -1,0 +1,94 @@
+#pragma once
+// The analytic tilted-dipole field in the orbit frame (the report's eqs. 1-3, corrected).
+
+#include <cmath>
+
+#include "dipole/constants.hpp"
+#include "dipole/params.hpp"
+#include "dipole/scalar.hpp"
+
+namespace dipole {
+
+/// The geomagnetic field of a tilted, Earth-fixed dipole seen from a satellite on a circular
+/// orbit, in orbit-frame components, as a closed-form function of time.
+///
+/// Orbit frame O (ERRATA.md, "Conventions"): x along the velocity, z toward nadir (-r_hat),
+/// y = z x x, the negative orbit normal. Built once from orbit_params (the time-invariant
+/// trigonometry is cached); field_O(t) is then cheap, noexcept and allocation-free.
+///
+/// With u = u0 + w0 t (argument of latitude), e = we t + delta (dipole phase) and
+/// A = cos(eps) sin(i) - sin(eps) cos(i) cos(e), in tesla:
+///
+///     H1 =  K [ cos(u) A - sin(u) sin(eps) sin(e) ]             report eq. (1)
+///     H2 = -K [ cos(eps) cos(i) + sin(eps) sin(i) cos(e) ]       eq. (2), corrected (ERRATA E1)
+///     H3 = 2K [ sin(u) A + cos(u) sin(eps) sin(e) ]              eq. (3), corrected (ERRATA E2)
+///
+/// K = Me / r0^3, w0 = sqrt(mu / r0^3). The phase delta = phi_p + theta0 + pi/2 - Omega is the
+/// angle by which the moment's azimuth, measured in the orbit's node frame, exceeds the report's
+/// beta0 = 90 deg: the moment is m_hat = (sin eps cos b, sin eps sin b, -cos eps) in a frame whose
+/// X axis points at the ascending node, with b = pi/2 + e. The report's phase (phi_p = -90 deg,
+/// Omega = theta0 = u0 = 0) gives delta = 0 exactly: t = 0 at the ascending node, on the magnetic
+/// equator.
+///
+/// Accuracy (ERRATA.md, "Accuracy"): in double, |dH| <= (1e-14 + 2e-15 (w0 + we)|t|) K against a
+/// 50-digit evaluation; the error grows with the phase because sin and cos of a large argument
+/// inherit the argument's rounding.
+template <class S>
+class orbit_field_model {
+  DIPOLE_REQUIRE_SCALAR(S);
+
+ public:
+  /// Precomputes the invariant terms. The parameters are assumed valid (see validate()).
+  explicit orbit_field_model(const orbit_params<S>& p) noexcept
+      : K_(p.field_scale_T()),
+        w0_(p.mean_motion_rad_s()),
+        we_(p.earth_rate_rad_s),
+        u0_(p.arg_lat0_rad),
+        delta_((p.pole_lon_rad + scalar_cast<S>(constants::pi / 2)) + (p.gmst0_rad - p.raan_rad)) {
+    using std::cos;
+    using std::sin;
+    const S ce = cos(p.tilt_rad), se = sin(p.tilt_rad);
+    const S ci = cos(p.inclination_rad), si = sin(p.inclination_rad);
+    K_ce_si_ = K_ * ce * si;
+    K_se_ci_ = K_ * se * ci;
+    K_se_ = K_ * se;
+    K_ce_ci_ = K_ * ce * ci;
+    K_se_si_ = K_ * se * si;
+  }
+
+  /// The field H(t) = (H1, H2, H3) in orbit-frame components [T], at t seconds after epoch.
+  Vector3<S> field_O(const S& t_s) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S u = u0_ + w0_ * t_s;
+    const S e = we_ * t_s + delta_;
+    const S cu = cos(u), su = sin(u), ce = cos(e), se = sin(e);
+    const S KA = K_ce_si_ - K_se_ci_ * ce;  // K * A
+    const S Kss = K_se_ * se;               // K sin(eps) sin(e)
+    return Vector3<S>(cu * KA - su * Kss, -(K_ce_ci_ + K_se_si_ * ce), S(2) * (su * KA + cu * Kss));
+  }
+
+  /// K = Me / r0^3 [T]. |H| lies in [K, 2K] (ERRATA C4).
+  const S& field_scale_T() const noexcept { return K_; }
+  /// w0 = sqrt(mu / r0^3) [rad/s].
+  const S& mean_motion_rad_s() const noexcept { return w0_; }
+  /// we [rad/s].
+  const S& earth_rate_rad_s() const noexcept { return we_; }
+  /// u0 [rad]: argument of latitude at t = 0.
+  const S& arg_lat0_rad() const noexcept { return u0_; }
+  /// delta [rad]: the dipole phase offset defined above (0 for the report's phase).
+  const S& dipole_phase_rad() const noexcept { return delta_; }
+
+ private:
+  S K_, w0_, we_, u0_, delta_;
+  S K_ce_si_, K_se_ci_, K_se_, K_ce_ci_, K_se_si_;
+};
+
+/// One-off evaluation: H(t) in orbit-frame components [T]. Builds the model each call; for many
+/// samples build an orbit_field_model once.
+template <class S>
+Vector3<S> field_O(const orbit_params<S>& p, const S& t_s) noexcept {
+  return orbit_field_model<S>(p).field_O(t_s);
+}
+
+}  // namespace dipole

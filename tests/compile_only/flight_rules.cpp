@@ -1,0 +1,19 @@
+// Every core header under flight-software rules: built with -fno-exceptions -fno-rtti and
+// EIGEN_NO_IO (STYLE.md point 10). The build fails if any of them pulls in <iostream>.
+#ifndef EIGEN_NO_IO
+#error "this TU must be built with EIGEN_NO_IO"
+#endif
+#include "dipole/dipole.hpp"
+
+#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
+#error "a core header included <iostream>"
+#endif
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+#error "this TU must be built with -fno-exceptions"
+#endif
+
+int main() {
+  const dipole::orbit_field_model<float> model(dipole::report_case<float>());
+  const dipole::Vector3<float> u = dipole::unit_vector(model.field_O(100.0f));
+  return dipole::validate(dipole::report_case<double>()).ok() && u.allFinite() ? 0 : 1;
+}
