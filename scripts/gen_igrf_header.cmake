@@ -172,3 +172,15 @@ ${_values}};
 
 }  // namespace dipole::igrf_data
 ")
+
+# With -DCHECK_AGAINST=<checked-in header>: fail if the freshly generated OUT differs from it.
+if(DEFINED CHECK_AGAINST)
+  file(READ "${OUT}" _fresh)
+  file(READ "${CHECK_AGAINST}" _checked_in)
+  if(NOT _fresh STREQUAL _checked_in)
+    message(FATAL_ERROR "${CHECK_AGAINST} is out of date with ${IN}; regenerate it with\n"
+      "  cmake -DIN=data/igrf14coeffs.txt -DOUT=include/dipole/igrf14_coefficients.hpp "
+      "-P scripts/gen_igrf_header.cmake")
+  endif()
+  message(STATUS "${CHECK_AGAINST} matches ${IN}")
+endif()

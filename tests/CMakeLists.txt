@@ -29,3 +29,43 @@ set_tests_properties(compile_fail_integer_scalar PROPERTIES
   PASS_REGULAR_EXPRESSION "the scalar type must be float, double, long double")
 add_executable(dipole_compile_fail_integer EXCLUDE_FROM_ALL compile_fail/integer_scalar.cpp)
 target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
+
+# --- IGRF-14: official values, time rule, poles, dipole limit, frames, GeographicLib ----------
+set(DIPOLE_IGRF_TABLE "${PROJECT_SOURCE_DIR}/data/igrf14coeffs.txt")
+dipole_add_catch_test(test_igrf_official test_igrf_official.cpp)
+dipole_add_catch_test(test_igrf_time test_igrf_time.cpp)
+target_compile_definitions(test_igrf_time PRIVATE DIPOLE_IGRF_TABLE="${DIPOLE_IGRF_TABLE}")
+dipole_add_catch_test(test_igrf_poles test_igrf_poles.cpp)
+dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
+dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
+dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
+# The allocation counter needs Eigen's assertions live (STYLE.md point 10).
+target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)
+
+# The checked-in generated header must match the release table it was made from.
+add_test(NAME igrf14_header_is_current
+  COMMAND "${CMAKE_COMMAND}" "-DIN=${DIPOLE_IGRF_TABLE}"
+          "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/igrf14_coefficients.hpp"
+          "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/igrf14_coefficients.hpp"
+          -P "${PROJECT_SOURCE_DIR}/scripts/gen_igrf_header.cmake")
+
+# Cross-check against GeographicLib's MagneticModel (Debian: libgeographiclib-dev).
+find_library(DIPOLE_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic)
+find_path(DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/MagneticModel.hpp)
+if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
+  dipole_add_catch_test(test_igrf_geographiclib test_igrf_geographiclib.cpp)
+  target_include_directories(test_igrf_geographiclib SYSTEM PRIVATE
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_igrf_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+else()
+  message(WARNING "GeographicLib not found (Debian: libgeographiclib-dev): "
+    "the IGRF cross-check test_igrf_geographiclib is not built")
+endif()
+
+# The dipole-field app, run as a tool.
+if(TARGET dipole-field)
+  dipole_add_catch_test(test_dipole_field_app test_dipole_field_app.cpp)
+  target_compile_definitions(test_dipole_field_app PRIVATE
+    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
+  add_dependencies(test_dipole_field_app dipole-field)
+endif()

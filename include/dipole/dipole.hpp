@@ -3,6 +3,10 @@
 
 #include "dipole/constants.hpp"
 #include "dipole/direction.hpp"
+#include "dipole/epoch_dipole.hpp"
+#include "dipole/geodetic.hpp"
+#include "dipole/igrf.hpp"
+#include "dipole/ned.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"

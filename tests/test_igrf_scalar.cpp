@@ -1,0 +1,103 @@
+// Every public IGRF, frame and geodetic template instantiated for float, double and long
+// double under the project's warnings (-Wconversion -Wdouble-promotion -Werror), noexcept
+// checked with std::declval, one of two TUs calling the API (a missing inline fails the link),
+// and the allocation-free claim checked by counting calls to operator new.
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "dipole/dipole.hpp"
+#include "support/catch.hpp"
+
+namespace dipole {
+#define DIPOLE_INSTANTIATE(S)                                                                      \
+  template class igrf_model<S>;                                                                    \
+  template struct igrf_model_result<S>;                                                            \
+  template igrf_model_result<S> make_igrf_model(const S&, int, const igrf_coefficient_set&)        \
+      noexcept;                                                                                    \
+  template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,      \
+                                         int) noexcept;                                            \
+  template struct epoch_dipole<S>;                                                                 \
+  template struct epoch_dipole_result<S>;                                                          \
+  template epoch_dipole_result<S> make_epoch_dipole(const S&, const igrf_coefficient_set&)         \
+      noexcept;                                                                                    \
+  template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;        \
+  template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                      \
+  template Matrix3<S> dcm_E_NED(const S&, const S&) noexcept;                                      \
+  template Vector3<S> position_E_from_spherical(const S&, const S&, const S&) noexcept;            \
+  template spherical_position<S> spherical_from_position_E(const Vector3<S>&) noexcept;            \
+  template geocentric_point<S> geocentric_from_geodetic_trig(const S&, const S&, const S&,         \
+                                                             const S&, const S&) noexcept;         \
+  template geocentric_point<S> geocentric_from_geodetic(const geodetic_position<S>&) noexcept;     \
+  template Vector3<S> position_E_from_geodetic(const geodetic_position<S>&) noexcept;              \
+  template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;              \
+  template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                      \
+  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;
+DIPOLE_INSTANTIATE(float)
+DIPOLE_INSTANTIATE(double)
+DIPOLE_INSTANTIATE(long double)
+#undef DIPOLE_INSTANTIATE
+}  // namespace dipole
+
+namespace {
+std::atomic<long> g_news{0};
+}  // namespace
+
+// Test-only global allocation counter. Built without NDEBUG (tests/CMakeLists.txt), so Eigen's
+// own checks are live too.
+void* operator new(std::size_t size) {
+  ++g_news;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace dipole;
+
+double igrf_from_other_tu(double year);  // test_igrf_scalar_b.cpp
+
+TEST_CASE("the IGRF API links from two TUs", "[igrf][scalar]") {
+  const auto m = make_igrf_model<double>(2010.0).model;
+  CHECK(igrf_from_other_tu(2010.0) == m.field(7e6, 1.0, 2.0).B_NED[2]);
+}
+
+TEMPLATE_TEST_CASE("IGRF calls are noexcept", "[igrf][scalar]", float, double) {
+  using S = TestType;
+  STATIC_REQUIRE(noexcept(make_igrf_model<S>(std::declval<const S&>(), 13, igrf14)));
+  STATIC_REQUIRE(noexcept(make_epoch_dipole<S>(std::declval<const S&>())));
+  STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field_E(
+      std::declval<const Vector3<S>&>())));
+  STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field(
+      std::declval<const S&>(), std::declval<const S&>(), std::declval<const S&>())));
+  STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field_geodetic(
+      std::declval<const geodetic_position<S>&>())));
+  STATIC_REQUIRE(noexcept(std::declval<const epoch_dipole<S>&>().field_E(
+      std::declval<const Vector3<S>&>())));
+  STATIC_REQUIRE(noexcept(dcm_NED_E<S>(std::declval<const S&>(), std::declval<const S&>())));
+  STATIC_REQUIRE(noexcept(geodetic_from_position_E<S>(std::declval<const Vector3<S>&>())));
+  STATIC_REQUIRE(noexcept(check_igrf_request(2000.0L, 13)));
+}
+
+TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][scalar][alloc]",
+                   float, double) {
+  using S = TestType;
+  const long before = g_news.load();
+  const auto built = make_igrf_model<S>(S(2024.5));
+  const auto ed = make_epoch_dipole<S>(S(2024.5));
+  Vector3<S> sum = Vector3<S>::Zero();
+  for (int k = 0; k < 100; ++k) {
+    const S c = S(0.03) * S(k);
+    sum += built.model.field(S(7e6), c, S(2) * c).B_NED;
+    sum += built.model.field_geodetic({c - S(1.5), c, S(4e5)}).B_E;
+    sum += ed.dipole.field_E(Vector3<S>(S(7e6), c, c));
+    sum += geodetic_from_position_E<S>(Vector3<S>(S(7e6), c, c)).height_m * Vector3<S>::Ones();
+  }
+  const long after = g_news.load();
+  CHECK(after == before);
+  CHECK(sum.allFinite());
+  // The counter counts: an allocation here would be seen.
+  void* probe = ::operator new(16);  // a direct call: cannot be elided like a new-expression
+  CHECK(g_news.load() == after + 1);
+  ::operator delete(probe);
+}
