@@ -15,6 +15,7 @@ project(dipole
 option(DIPOLE_BUILD_TESTS "Build the dipole tests" ${PROJECT_IS_TOP_LEVEL})
 option(DIPOLE_BUILD_APPS "Build the dipole command-line apps" ${PROJECT_IS_TOP_LEVEL})
 option(DIPOLE_INSTALL "Generate the dipole install and export rules" ${PROJECT_IS_TOP_LEVEL})
+option(DIPOLE_BUILD_BENCH "Build the dipole benchmarks (needs Google Benchmark)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -47,4 +48,8 @@ endif()
 if(DIPOLE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(DIPOLE_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -195,15 +196,18 @@ struct field_spec {
 
 class evaluator {
  public:
-  explicit evaluator(const options& opt) : opt_(opt) {}
+  explicit evaluator(const options& opt)
+      : opt_(opt),
+        series_(opt.model == model_kind::igrf
+                    ? std::make_unique<dipole::igrf_series<double>>(opt.max_degree)
+                    : nullptr) {}
 
   /// Builds (or reuses) the model for `year`; false if the library refuses it.
   bool prepare(double year) {
     if (has_model_ && year == year_) return true;
     if (opt_.model == model_kind::igrf) {
-      auto built = dipole::make_igrf_model<double>(year, opt_.max_degree);
-      if (!built.ok()) return false;
-      igrf_ = built.model;
+      // The year may change on every line: interpolate the pre-folded epochs (igrf_series).
+      if (!series_->model_at(year, igrf_).ok()) return false;
     } else {
       auto built = dipole::make_epoch_dipole<double>(year);
       if (!built.ok()) return false;
@@ -236,6 +240,7 @@ class evaluator {
 
  private:
   options opt_;
+  std::unique_ptr<const dipole::igrf_series<double>> series_;  // 250 KB: on the heap
   bool has_model_ = false;
   double year_ = 0;
   dipole::igrf_model<double> igrf_;

@@ -12,6 +12,7 @@
 namespace dipole {
 #define DIPOLE_INSTANTIATE(S)                                                                      \
   template class igrf_model<S>;                                                                    \
+  template class igrf_series<S>;                                                                   \
   template struct igrf_model_result<S>;                                                            \
   template igrf_model_result<S> make_igrf_model(const S&, int, const igrf_coefficient_set&)        \
       noexcept;                                                                                    \
@@ -77,13 +78,21 @@ TEMPLATE_TEST_CASE("IGRF calls are noexcept", "[igrf][scalar]", float, double) {
   STATIC_REQUIRE(noexcept(dcm_NED_E<S>(std::declval<const S&>(), std::declval<const S&>())));
   STATIC_REQUIRE(noexcept(geodetic_from_position_E<S>(std::declval<const Vector3<S>&>())));
   STATIC_REQUIRE(noexcept(check_igrf_request(2000.0L, 13)));
+  STATIC_REQUIRE(noexcept(std::declval<igrf_model<S>&>().rebuild(std::declval<const S&>())));
+  STATIC_REQUIRE(noexcept(std::declval<const igrf_series<S>&>().model_at(
+      std::declval<const S&>(), std::declval<igrf_model<S>&>())));
 }
 
 TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][scalar][alloc]",
                    float, double) {
   using S = TestType;
+  static const igrf_series<S> series;  // static storage: 250 KB, built before counting
+  igrf_model<S> from_series;
   const long before = g_news.load();
   const auto built = make_igrf_model<S>(S(2024.5));
+  igrf_model<S> rebuilt;
+  rebuilt.rebuild(S(1931.7), 10);
+  series.model_at(S(2001.3), from_series);
   const auto ed = make_epoch_dipole<S>(S(2024.5));
   Vector3<S> sum = Vector3<S>::Zero();
   for (int k = 0; k < 100; ++k) {
@@ -91,6 +100,7 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
     sum += built.model.field(S(7e6), c, S(2) * c).B_NED;
     sum += built.model.field_geodetic({c - S(1.5), c, S(4e5)}).B_E;
     sum += ed.dipole.field_E(Vector3<S>(S(7e6), c, c));
+    sum += rebuilt.field_E(Vector3<S>(S(7e6), c, c)) + from_series.field_E(Vector3<S>(c, S(7e6), c));
     sum += geodetic_from_position_E<S>(Vector3<S>(S(7e6), c, c)).height_m * Vector3<S>::Ones();
   }
   const long after = g_news.load();

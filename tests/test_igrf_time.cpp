@@ -2,6 +2,7 @@
 // slope on both sides of each epoch (the SV exactly from 2025.0 on), the validity range and its
 // warning. Expected coefficients come from the text of data/igrf14coeffs.txt, read by the test's
 // own parser (tests/support/igrf_table.hpp), not from the generated header.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -52,9 +53,10 @@ TEMPLATE_TEST_CASE("at each epoch every coefficient is the table's value", "[igr
     for (const auto& [key, row] : table) {
       INFO(row.kind << " " << row.n << " " << row.m);
       const long double v_T = row.values_nT[static_cast<std::size_t>((T - first_epoch) / 5)] * 1e-9L;
-      // The table's decimal value, times 1e-9, rounded once to S: within 1 ulp.
+      // The decimal value rounded to double, 1e-9 rounded to double, their product rounded
+      // (a float model rounds that once more, by less than its own u): 3 u = 1.5 eps.
       CHECK(std::abs(static_cast<long double>(coefficient_T(m, row)) - v_T) <=
-            static_cast<long double>(std::numeric_limits<S>::epsilon()) * std::abs(v_T));
+            1.5L * static_cast<long double>(std::numeric_limits<S>::epsilon()) * std::abs(v_T));
     }
   }
 }
@@ -115,8 +117,12 @@ TEST_CASE("between epochs the coefficients are the linear interpolation", "[igrf
         const auto k = static_cast<std::size_t>((T - first_epoch) / 5);
         const long double v =
             (row.values_nT[k] + w * (row.values_nT[k + 1] - row.values_nT[k])) * 1e-9L;
-        // One rounding to double of a value <= 3.2e-5 T.
-        CHECK(std::abs(static_cast<long double>(coefficient_T(m, row)) - v) <= 4e-21L);
+        // v0 + w (v1 - v0) in double from v0, v1 each within 3 u (see above), w within u, and
+        // three more roundings: < 11 u = 5.5 eps of the larger |v|; 6 eps.
+        const long double vmax =
+            std::max(std::abs(row.values_nT[k]), std::abs(row.values_nT[k + 1])) * 1e-9L;
+        CHECK(std::abs(static_cast<long double>(coefficient_T(m, row)) - v) <=
+              6.0L * static_cast<long double>(std::numeric_limits<double>::epsilon()) * vmax);
       }
     }
   }

@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf14_coefficients.hpp"
@@ -22,7 +23,7 @@
 namespace dipole {
 
 /// 1 nT in tesla. The library converts the table's nT to T in exactly one place,
-/// igrf_gauss_coefficient_T(); everything downstream is in tesla.
+/// igrf_table_T(); everything downstream is in tesla.
 inline constexpr long double tesla_per_nanotesla = 1e-9L;
 /// 1 T in nT, for apps that print nT.
 inline constexpr long double nanotesla_per_tesla = 1e9L;
@@ -146,20 +147,35 @@ struct igrf_time_point {
     weight = (decimal_year - (first + step * static_cast<long double>(k))) / step;
   }
 
-  /// The coefficient of one row at this time [nT].
-  long double value_nT(const igrf_coefficient_set& set, int row) const noexcept {
-    const long double* v = set.values_nT + row * (set.num_epochs + 1);
-    if (use_sv) return v[column] + v[set.num_epochs] * weight;
-    return v[column] + weight * (v[column + 1] - v[column]);
-  }
+  /// The coefficient of one row at this time [T], evaluated in W.
+  template <class W>
+  W value_T(const igrf_coefficient_set& set, int row) const noexcept;
 };
 
-/// The Schmidt semi-normalised Gauss coefficient of one table row at a time point, in tesla.
-/// This is the library's one nT -> T conversion.
+/// One entry of a set's table in tesla, evaluated in W: the value at epoch `column` [T], or for
+/// column == set.num_epochs the secular variation [T/yr]. This is the library's one nT -> T
+/// conversion.
+template <class W>
+W igrf_table_T(const igrf_coefficient_set& set, int row, int column) noexcept {
+  static_assert(std::is_floating_point_v<W>, "dipole: a floating-point type is needed");
+  return static_cast<W>(set.values_nT[row * (set.num_epochs + 1) + column]) *
+         static_cast<W>(tesla_per_nanotesla);
+}
+
+template <class W>
+W igrf_time_point::value_T(const igrf_coefficient_set& set, int row) const noexcept {
+  const W w = static_cast<W>(weight);
+  const W v0 = igrf_table_T<W>(set, row, column);
+  if (use_sv) return v0 + igrf_table_T<W>(set, row, set.num_epochs) * w;
+  return v0 + w * (igrf_table_T<W>(set, row, column + 1) - v0);
+}
+
+/// The Schmidt semi-normalised Gauss coefficient of one table row at a time point [T],
+/// evaluated in S.
 template <class S>
 S igrf_gauss_coefficient_T(const igrf_coefficient_set& set, const igrf_time_point& when,
                            int row) noexcept {
-  return scalar_cast<S>(when.value_nT(set, row) * tesla_per_nanotesla);
+  return when.value_T<S>(set, row);
 }
 
 namespace detail {
@@ -185,41 +201,104 @@ inline constexpr int igrf_storage_degree = 13;
 inline constexpr int igrf_num_coeffs = tri(igrf_storage_degree + 1, 0);      // n <= 13: 105
 inline constexpr int igrf_num_vw = tri(igrf_storage_degree + 2, 0);          // n <= 14: 120
 
-/// Constant factors of the synthesis, at compile time, per scalar type.
+/// Layout of the synthesis terms: one term per V_n'm'/W_n'm' (n' = 0..14, m' = 0..n'), in
+/// column-major order (m' outer, n' inner), each term igrf_term_size numbers: the column
+/// recursion factors k1, k2, then the weights of V and W in Bx, By, Bz.
+inline constexpr int igrf_term_size = 8;
+inline constexpr int igrf_k1 = 0, igrf_k2 = 1, igrf_xV = 2, igrf_xW = 3, igrf_yV = 4, igrf_yW = 5,
+                     igrf_zV = 6, igrf_zW = 7;
+/// Index of the first term of column m'.
+constexpr int igrf_column_start(int m) noexcept {
+  return (igrf_storage_degree + 2) * m - m * (m - 1) / 2;
+}
+/// Index of the term (n', m').
+constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n - m; }
+
+/// Constant factors of the synthesis, made at compile time for each scalar type.
 template <class S>
 struct igrf_factors {
+  /// The type a model is built in: double for float and double models (a float model is then
+  /// rounded once), long double for a long double model.
+  using wide = std::conditional_t<(sizeof(S) > sizeof(double)), S, double>;
+
   /// Schmidt factor: P_n^m (Schmidt) = s_nm P_nm (unnormalised, no Condon-Shortley phase),
   /// s_n0 = 1, s_nm = sqrt(2 (n - m)! / (n + m)!) (IGRF_NOTES.md; Winch et al. 2005).
-  static constexpr std::array<long double, igrf_num_coeffs> make_schmidt() noexcept {
-    std::array<long double, igrf_num_coeffs> s{};
-    for (int n = 0; n <= igrf_storage_degree; ++n) {
-      s[static_cast<std::size_t>(tri(n, 0))] = 1.0L;
-      for (int m = 1; m <= n; ++m) {
-        long double ratio = 2.0L;  // 2 (n - m)! / (n + m)!
-        for (int k = n - m + 1; k <= n + m; ++k) ratio /= static_cast<long double>(k);
-        s[static_cast<std::size_t>(tri(n, m))] = constexpr_sqrt(ratio);
+  static constexpr long double schmidt(int n, int m) noexcept {
+    if (m == 0) return 1.0L;
+    long double ratio = 2.0L;  // 2 (n - m)! / (n + m)!
+    for (int k = n - m + 1; k <= n + m; ++k) ratio /= static_cast<long double>(k);
+    return constexpr_sqrt(ratio);
+  }
+
+  /// Every term with its recursion factors and zero weights. Column recursion
+  /// V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m} (Montenbruck & Gill, Satellite Orbits, 2000,
+  /// section 3.2; z~ = z a / r^2, a~ = a^2 / r^2): k1 = (2n - 1)/(n - m), k2 = (n + m - 1)/(n - m);
+  /// on the subdiagonal n = m + 1 only k1 = 2m + 1 is used (V_{m-1,m} = 0); none on the diagonal.
+  static constexpr std::array<S, igrf_term_size * igrf_num_vw> make_prototype() noexcept {
+    std::array<S, igrf_term_size * igrf_num_vw> t{};
+    for (int m = 0; m <= igrf_storage_degree + 1; ++m) {
+      for (int n = m + 1; n <= igrf_storage_degree + 1; ++n) {
+        const auto i = static_cast<std::size_t>(igrf_term_size * igrf_term(n, m));
+        const long double d = static_cast<long double>(n - m);
+        t[i + igrf_k1] = scalar_cast<S>(static_cast<long double>(2 * n - 1) / d);
+        t[i + igrf_k2] = scalar_cast<S>(static_cast<long double>(n + m - 1) / d);
       }
     }
-    return s;
+    return t;
   }
-  /// Column recursion V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m} (Montenbruck & Gill, Satellite
-  /// Orbits, 2000, section 3.2), with z~ = z a / r^2 and a~ = a^2 / r^2: k1 = (2n - 1)/(n - m), k2 = (n + m - 1)/(n - m), for n >= m + 2;
-  /// k1 = 2m + 1 on the subdiagonal n = m + 1 (k2 unused there).
-  static constexpr std::array<S, igrf_num_vw> make_k(bool second) noexcept {
-    std::array<S, igrf_num_vw> k{};
-    for (int n = 1; n <= igrf_storage_degree + 1; ++n) {
-      for (int m = 0; m < n; ++m) {
-        const long double num = second ? static_cast<long double>(n + m - 1)
-                                       : static_cast<long double>(2 * n - 1);
-        k[static_cast<std::size_t>(tri(n, m))] =
-            scalar_cast<S>(num / static_cast<long double>(n - m));
+
+  /// Where one Gauss coefficient goes: M&G's acceleration formula with GM/R^2 -> 1 and
+  /// B = -grad V, for degree n and order m, C = s_nm g, S = s_nm h, V+- = V_{n+1,m+-1},
+  /// f = (n - m + 2)(n - m + 1):
+  ///   m = 0:  Bx += C V_{n+1,1},  By += C W_{n+1,1}
+  ///   m > 0:  Bx += C/2 V+ + S/2 W+ - f/2 (C V- + S W-),  By += C/2 W+ - S/2 V+ + f/2 (C W- - S V-)
+  ///   all m:  Bz += (n - m + 1) (C V_{n+1,m} + S W_{n+1,m})
+  /// so g_nm (or h_nm) adds `factor * value` to at most 5 weights, at `slot` (flat indices).
+  /// Unused entries have factor 0 (and add 0 to a real slot), so the build loop has no branch.
+  struct scatter {
+    int count = 0;
+    int slot[5] = {igrf_xV, igrf_xV, igrf_xV, igrf_xV, igrf_xV};
+    wide factor[5] = {0, 0, 0, 0, 0};
+
+    constexpr void add(int term, int weight, long double f) noexcept {
+      slot[count] = igrf_term_size * term + weight;
+      factor[count] = static_cast<wide>(f);
+      ++count;
+    }
+  };
+  static constexpr std::array<scatter, 2 * igrf_num_coeffs> make_scatter() noexcept {
+    std::array<scatter, 2 * igrf_num_coeffs> sc{};
+    for (int n = 1; n <= igrf_storage_degree; ++n) {
+      for (int m = 0; m <= n; ++m) {
+        const long double s = schmidt(n, m);
+        const long double half_f = 0.5L * static_cast<long double>((n - m + 2) * (n - m + 1));
+        const long double dz = static_cast<long double>(n - m + 1);
+        scatter& g = sc[static_cast<std::size_t>(2 * tri(n, m))];
+        scatter& h = sc[static_cast<std::size_t>(2 * tri(n, m) + 1)];
+        if (m == 0) {
+          g.add(igrf_term(n + 1, 1), igrf_xV, s);
+          g.add(igrf_term(n + 1, 1), igrf_yW, s);
+          g.add(igrf_term(n + 1, 0), igrf_zV, dz * s);
+          continue;  // h_n0 does not exist
+        }
+        g.add(igrf_term(n + 1, m + 1), igrf_xV, 0.5L * s);
+        g.add(igrf_term(n + 1, m + 1), igrf_yW, 0.5L * s);
+        g.add(igrf_term(n + 1, m - 1), igrf_xV, -half_f * s);
+        g.add(igrf_term(n + 1, m - 1), igrf_yW, half_f * s);
+        g.add(igrf_term(n + 1, m), igrf_zV, dz * s);
+        h.add(igrf_term(n + 1, m + 1), igrf_xW, 0.5L * s);
+        h.add(igrf_term(n + 1, m + 1), igrf_yV, -0.5L * s);
+        h.add(igrf_term(n + 1, m - 1), igrf_xW, -half_f * s);
+        h.add(igrf_term(n + 1, m - 1), igrf_yV, -half_f * s);
+        h.add(igrf_term(n + 1, m), igrf_zW, dz * s);
       }
     }
-    return k;
+    return sc;
   }
-  static constexpr std::array<long double, igrf_num_coeffs> schmidt = make_schmidt();
-  static constexpr std::array<S, igrf_num_vw> k1 = make_k(false);
-  static constexpr std::array<S, igrf_num_vw> k2 = make_k(true);
+
+  static constexpr std::array<S, igrf_term_size * igrf_num_vw> prototype = make_prototype();
+  /// scatter_of[2 tri(n, m)] for g_nm, [2 tri(n, m) + 1] for h_nm.
+  static constexpr std::array<scatter, 2 * igrf_num_coeffs> scatter_of = make_scatter();
 };
 
 }  // namespace detail
@@ -233,16 +312,20 @@ struct igrf_field {
 
 template <class S>
 struct igrf_model_result;
+template <class S, int Columns = igrf_data::igrf14_num_epochs + 1>
+class igrf_series;
 
 /// The IGRF main field at one decimal year, truncated at max_degree, ready to evaluate.
 ///
-/// Built by make_igrf_model() (or igrf_model::at()), which interpolates the coefficients to the
-/// year once and folds the Schmidt and gradient factors into them; each evaluation then costs
-/// one O(N^2) recursion, is noexcept and allocates nothing (fixed-size storage for degree 13).
+/// Built by make_igrf_model() (or igrf_model::at(), or rebuilt in place by rebuild()), which
+/// interpolates the coefficients to the year once and folds the Schmidt and gradient factors
+/// into them; each evaluation then costs one O(N^2) recursion, is noexcept and allocates
+/// nothing (fixed-size storage for degree 13).
 ///
 /// Synthesis: the Cartesian V_nm/W_nm recursion of Montenbruck & Gill (Satellite Orbits, 2000,
-/// section 3.2, the recursions for V_nm, W_nm and the acceleration), written there for gravity and applied to the magnetic
-/// potential with GM/R -> a and unnormalised coefficients C = s_nm g, S = s_nm h. It never
+/// section 3.2, the recursions for V_nm, W_nm and the acceleration), written there for gravity
+/// and applied to the magnetic potential with GM/R -> a and unnormalised coefficients
+/// C = s_nm g, S = s_nm h. It never
 /// divides by sin(colatitude), so the poles are ordinary points: B_E is exact there and B_NED is
 /// the limit along the given meridian. Degree 1 alone is exactly the dipole
 /// (a/r)^3 B0 [3 (m.r) r - m], m = (g11, h11, g10)/B0 (see dipole/epoch_dipole.hpp).
@@ -328,31 +411,44 @@ class igrf_model {
   /// The name of the coefficient set, e.g. "igrf14".
   const char* set_name() const noexcept { return set_name_; }
 
+  /// Rebuilds this model in place for `set` at decimal_year, truncated at max_degree, and
+  /// returns how it went (the same rules as make_igrf_model). Cheaper than building a new model
+  /// when the year changes often (e.g. one per input line); on failure the model returns NaN.
+  igrf_status rebuild(const S& decimal_year, int max_degree = 13,
+                      const igrf_coefficient_set& set = igrf14) noexcept {
+    igrf_status st = check_igrf_request(static_cast<long double>(decimal_year), max_degree, set);
+    if (st.ok() && set.max_degree > detail::igrf_storage_degree)
+      st.problem = igrf_problem::degree_out_of_range;
+    if (!st.ok()) {
+      clear();
+      status_ = st;
+      return st;
+    }
+    status_ = st;
+    max_degree_ = max_degree;
+    year_ = decimal_year;
+    a_ = scalar_cast<S>(set.reference_radius_m);
+    set_name_ = set.name;
+    using W = typename detail::igrf_factors<S>::wide;
+    const igrf_time_point when(set, static_cast<long double>(decimal_year));
+    fold(set, true, [&](int row) { return when.value_T<W>(set, row); });
+    return st;
+  }
+
  private:
   using coeffs = std::array<S, detail::igrf_num_coeffs>;
-
-  /// The constants of one V_n'm'/W_n'm' term of the synthesis (degree n' = n + 1 of the V/W
-  /// recursion): its recursion factors and its weights in each field component.
-  struct term {
-    S k1, k2;    // column recursion factors (see igrf_factors)
-    S xV, xW;    // Bx += xV V + xW W
-    S yV, yW;    // By += yV V + yW W
-    S zV, zW;    // Bz += zV V + zW W
-  };
-  /// Terms in column-major order (m' outer, n' = m'..14 inner); column m' starts here.
-  static constexpr int column_start(int m) noexcept {
-    return (detail::igrf_storage_degree + 2) * m - m * (m - 1) / 2;
-  }
+  using terms = std::array<S, detail::igrf_term_size * detail::igrf_num_vw>;
 
   void clear() noexcept {
     const S nan = std::numeric_limits<S>::quiet_NaN();
     g_.fill(nan);
     h_.fill(nan);
-    for (term& t : terms_) t = {nan, nan, nan, nan, nan, nan, nan, nan};
+    terms_.fill(nan);
     a_ = nan;
     year_ = nan;
     max_degree_ = 0;
     status_.problem = igrf_problem::year_not_finite;
+    set_name_ = "";
   }
 
   S coefficient(const coeffs& c, int n, int m) const noexcept {
@@ -361,71 +457,45 @@ class igrf_model {
     return c[static_cast<std::size_t>(detail::tri(n, m))];
   }
 
-  void build(const igrf_coefficient_set& set, const igrf_time_point& when) noexcept {
-    using detail::tri;
+  /// Sets g_, h_ and terms_ from the coefficients value_T(row) [T] (evaluated in the wide type
+  /// W): each coefficient, times its constant factors, is added to the weights of the terms it
+  /// multiplies (igrf_factors::scatter). Without recursion factors (k1 = k2 = 0) the terms are a
+  /// pure rate, for igrf_series's SV column.
+  template <class Value>
+  void fold(const igrf_coefficient_set& set, bool recursion_factors, Value&& value_T) noexcept {
     using F = detail::igrf_factors<S>;
-    // Interpolated and folded in long double, narrowed to S once.
-    std::array<long double, detail::igrf_num_coeffs> g_wide{}, h_wide{};
+    using W = typename F::wide;
+    g_.fill(S(0));
+    h_.fill(S(0));
+    if (recursion_factors) {
+      terms_ = F::prototype;
+    } else {
+      terms_.fill(S(0));
+    }
+    // The weights are sums of up to two products: accumulate in W, round to S once.
+    [[maybe_unused]] std::array<W, std::is_same_v<S, W> ? 1 : detail::igrf_term_size *
+                                                                  detail::igrf_num_vw> wide_acc{};
     for (int row = 0; row < set.num_rows; ++row) {
       const int n = set.degree[row];
-      const int m = set.order[row];
       if (n > max_degree_) continue;
-      const auto i = static_cast<std::size_t>(tri(n, m));
-      (set.kind[row] == 'g' ? g_wide : h_wide)[i] =
-          igrf_gauss_coefficient_T<long double>(set, when, row);
-    }
-    for (std::size_t i = 0; i < g_.size(); ++i) {
-      g_[i] = static_cast<S>(g_wide[i]);
-      h_[i] = static_cast<S>(h_wide[i]);
-    }
-    // M&G's acceleration formula with GM/R^2 -> 1 and B = -grad V, for degree n and order m,
-    // with the unnormalised C = s_nm g, S = s_nm h, V+- = V_{n+1,m+-1}, f = (n-m+2)(n-m+1):
-    //   m = 0:  Bx += C V_{n+1,1},  By += C W_{n+1,1}
-    //   m > 0:  Bx += C/2 V+ + S/2 W+ - f/2 (C V- + S W-),  By += C/2 W+ - S/2 V+ + f/2 (C W- - S V-)
-    //   all m:  Bz += (n - m + 1) (C V_{n+1,m} + S W_{n+1,m})
-    // Regrouped by the V/W term they multiply: V_n'm' (n' = n + 1) is V+ of order m' - 1,
-    // V- of order m' + 1 and V0 of order m', so each term gets one weight per component.
-    auto C = [&](int n, int m) { return F::schmidt[static_cast<std::size_t>(tri(n, m))] *
-                                        g_wide[static_cast<std::size_t>(tri(n, m))]; };
-    auto Sn = [&](int n, int m) { return F::schmidt[static_cast<std::size_t>(tri(n, m))] *
-                                         h_wide[static_cast<std::size_t>(tri(n, m))]; };
-    auto f = [](int n, int m) { return static_cast<long double>((n - m + 2) * (n - m + 1)); };
-    for (int mp = 0; mp <= detail::igrf_storage_degree + 1; ++mp) {
-      for (int np = mp; np <= detail::igrf_storage_degree + 1; ++np) {
-        term& t = terms_[static_cast<std::size_t>(column_start(mp) + np - mp)];
-        const auto iv = static_cast<std::size_t>(tri(np, mp));
-        t.k1 = np > mp ? F::k1[iv] : S(0);
-        t.k2 = np > mp + 1 ? F::k2[iv] : S(0);
-        long double xV = 0, xW = 0, yV = 0, yW = 0, zV = 0, zW = 0;
-        const int n = np - 1;
-        if (n >= 1 && n <= max_degree_) {
-          if (mp == 1) {  // V+ of order 0
-            xV += C(n, 0);
-            yW += C(n, 0);
-          } else if (mp >= 2) {  // V+ of order mp - 1
-            xV += 0.5L * C(n, mp - 1);
-            xW += 0.5L * Sn(n, mp - 1);
-            yV -= 0.5L * Sn(n, mp - 1);
-            yW += 0.5L * C(n, mp - 1);
-          }
-          if (mp + 1 <= n) {  // V- of order mp + 1
-            xV -= 0.5L * f(n, mp + 1) * C(n, mp + 1);
-            xW -= 0.5L * f(n, mp + 1) * Sn(n, mp + 1);
-            yV -= 0.5L * f(n, mp + 1) * Sn(n, mp + 1);
-            yW += 0.5L * f(n, mp + 1) * C(n, mp + 1);
-          }
-          if (mp <= n) {  // V0 of order mp
-            zV = static_cast<long double>(n - mp + 1) * C(n, mp);
-            zW = static_cast<long double>(n - mp + 1) * Sn(n, mp);
-          }
+      const int i = detail::tri(n, set.order[row]);
+      const bool is_g = set.kind[row] == 'g';
+      const W v = value_T(row);
+      (is_g ? g_ : h_)[static_cast<std::size_t>(i)] = static_cast<S>(v);
+      const auto& sc = F::scatter_of[static_cast<std::size_t>(2 * i + (is_g ? 0 : 1))];
+      auto& acc = [&]() -> auto& {
+        if constexpr (std::is_same_v<S, W>) {
+          return terms_;
+        } else {
+          return wide_acc;
         }
-        t.xV = static_cast<S>(xV);
-        t.xW = static_cast<S>(xW);
-        t.yV = static_cast<S>(yV);
-        t.yW = static_cast<S>(yW);
-        t.zV = static_cast<S>(zV);
-        t.zW = static_cast<S>(zW);
-      }
+      }();
+      for (int e = 0; e < 5; ++e)  // all 5: a fixed trip count the compiler unrolls
+        acc[static_cast<std::size_t>(sc.slot[e])] += sc.factor[e] * v;
+    }
+    if constexpr (!std::is_same_v<S, W>) {
+      for (std::size_t k = 0; k < terms_.size(); ++k)
+        if (k % detail::igrf_term_size >= detail::igrf_xV) terms_[k] = static_cast<S>(wide_acc[k]);
     }
   }
 
@@ -437,23 +507,24 @@ class igrf_model {
   /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2.
   Vector3<S> synthesise_E(const S& x, const S& y, const S& z) const noexcept {
     using std::sqrt;
+    namespace d = detail;
+    constexpr int T = d::igrf_term_size;
     const int top = max_degree_ + 1;  // the gradient of degree n uses degree n + 1
     const S inv_r2 = S(1) / (x * x + y * y + z * z);
     const S a_r2 = a_ * inv_r2;  // a / r^2
     const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a_ * a_r2;
     // Six accumulators, so the sums do not wait on each other.
     S bxV = S(0), bxW = S(0), byV = S(0), byW = S(0), bzV = S(0), bzW = S(0);
-    // Column 0: W_n0 = 0.
-    {
-      const term* t = terms_.data();
-      S V2 = sqrt(aa);  // V_00 = a / r
-      S V1 = t[1].k1 * za * V2;
+    {  // Column 0: W_n0 = 0. V_00 and V_10 carry no weight (there is no degree 0).
+      const S* t = terms_.data();
+      S V2 = sqrt(aa);            // V_00 = a / r
+      S V1 = t[T + d::igrf_k1] * za * V2;  // V_10
       for (int n = 2; n <= top; ++n) {
-        const term& tn = t[n];
-        const S V = tn.k1 * za * V1 - tn.k2 * aa * V2;
-        bxV += tn.xV * V;
-        byV += tn.yV * V;
-        bzV += tn.zV * V;
+        const S* tn = t + T * n;
+        const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
+        bxV += tn[d::igrf_xV] * V;
+        byV += tn[d::igrf_yV] * V;
+        bzV += tn[d::igrf_zV] * V;
         V2 = V1;
         V1 = V;
       }
@@ -464,33 +535,34 @@ class igrf_model {
       const S Vn = fd * (xa * Vd - ya * Wd);
       Wd = fd * (xa * Wd + ya * Vd);
       Vd = Vn;
-      const term* t = terms_.data() + column_start(m);
-      bxV += t[0].xV * Vd;
-      bxW += t[0].xW * Wd;
-      byV += t[0].yV * Vd;
-      byW += t[0].yW * Wd;
-      bzV += t[0].zV * Vd;
-      bzW += t[0].zW * Wd;
+      const S* t = terms_.data() + T * d::igrf_column_start(m);
+      bxV += t[d::igrf_xV] * Vd;
+      bxW += t[d::igrf_xW] * Wd;
+      byV += t[d::igrf_yV] * Vd;
+      byW += t[d::igrf_yW] * Wd;
+      bzV += t[d::igrf_zV] * Vd;
+      bzW += t[d::igrf_zW] * Wd;
       if (m == top) break;
+      const S* t1 = t + T;
       S V2 = Vd, W2 = Wd;
-      S V1 = t[1].k1 * za * Vd, W1 = t[1].k1 * za * Wd;
-      bxV += t[1].xV * V1;
-      bxW += t[1].xW * W1;
-      byV += t[1].yV * V1;
-      byW += t[1].yW * W1;
-      bzV += t[1].zV * V1;
-      bzW += t[1].zW * W1;
+      S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
+      bxV += t1[d::igrf_xV] * V1;
+      bxW += t1[d::igrf_xW] * W1;
+      byV += t1[d::igrf_yV] * V1;
+      byW += t1[d::igrf_yW] * W1;
+      bzV += t1[d::igrf_zV] * V1;
+      bzW += t1[d::igrf_zW] * W1;
       for (int j = 2; j <= top - m; ++j) {
-        const term& tn = t[j];
-        const S f1 = tn.k1 * za, f2 = tn.k2 * aa;
+        const S* tn = t + T * j;
+        const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
         const S V = f1 * V1 - f2 * V2;
         const S W = f1 * W1 - f2 * W2;
-        bxV += tn.xV * V;
-        bxW += tn.xW * W;
-        byV += tn.yV * V;
-        byW += tn.yW * W;
-        bzV += tn.zV * V;
-        bzW += tn.zW * W;
+        bxV += tn[d::igrf_xV] * V;
+        bxW += tn[d::igrf_xW] * W;
+        byV += tn[d::igrf_yV] * V;
+        byW += tn[d::igrf_yW] * W;
+        bzV += tn[d::igrf_zV] * V;
+        bzW += tn[d::igrf_zW] * W;
         V2 = V1;
         V1 = V;
         W2 = W1;
@@ -501,15 +573,15 @@ class igrf_model {
   }
 
   coeffs g_, h_;  // Schmidt semi-normalised coefficients at the year [T]
-  std::array<term, detail::igrf_num_vw> terms_;
+  terms terms_;   // recursion factors and folded weights, see igrf_factors
   S a_;
   S year_;
   int max_degree_;
   igrf_status status_;
   const char* set_name_ = "";
 
-  template <class T>
-  friend igrf_model_result<T> make_igrf_model(const T&, int, const igrf_coefficient_set&) noexcept;
+  template <class T, int C>
+  friend class igrf_series;
 };
 
 /// A model and how its build went. On failure (status.ok() false) the model returns NaN.
@@ -530,19 +602,7 @@ igrf_model_result<S> make_igrf_model(const S& decimal_year, int max_degree = 13,
                                      const igrf_coefficient_set& set = igrf14) noexcept {
   static_assert(std::is_floating_point_v<S>, "dipole: make_igrf_model needs a floating-point S");
   igrf_model_result<S> out;
-  out.status = check_igrf_request(static_cast<long double>(decimal_year), max_degree, set);
-  if (!out.status.ok() || set.max_degree > detail::igrf_storage_degree) {
-    if (out.status.ok()) out.status.problem = igrf_problem::degree_out_of_range;
-    out.model.status_ = out.status;
-    return out;
-  }
-  igrf_model<S>& m = out.model;
-  m.status_ = out.status;
-  m.max_degree_ = max_degree;
-  m.year_ = decimal_year;
-  m.a_ = scalar_cast<S>(set.reference_radius_m);
-  m.set_name_ = set.name;
-  m.build(set, igrf_time_point(set, static_cast<long double>(decimal_year)));
+  out.status = out.model.rebuild(decimal_year, max_degree, set);
   return out;
 }
 
@@ -551,5 +611,103 @@ igrf_model_result<S> igrf_model<S>::at(const S& decimal_year, int max_degree,
                                        const igrf_coefficient_set& set) noexcept {
   return make_igrf_model<S>(decimal_year, max_degree, set);
 }
+
+
+/// Every epoch of a coefficient set folded once, so that a model for any decimal year costs one
+/// linear interpolation of the folded weights (about 1000 multiply-adds, which vectorise)
+/// instead of the fold of every coefficient that rebuild() does: the tool for inputs whose
+/// year changes from one point to the next (dipole-field, GeographicLib's per-call time rule).
+///
+/// The fold is linear in the coefficients and the coefficients are linear in time between
+/// epochs, so interpolating the folded weights gives the same model as folding the
+/// interpolated coefficients, to rounding (tests/test_igrf_series.cpp). Fixed-size storage:
+/// Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double; build it once, and not
+/// on a small stack. Columns must be at least set.num_epochs + 1.
+template <class S, int Columns>
+class igrf_series {
+  static_assert(std::is_floating_point_v<S>, "dipole: igrf_series needs a floating-point S");
+
+ public:
+  /// Folds every epoch and the SV of `set`, truncated at max_degree. Check status(): it fails
+  /// for a degree outside [1, set.max_degree] or a set with more than Columns - 1 epochs.
+  explicit igrf_series(int max_degree = 13, const igrf_coefficient_set& set = igrf14) noexcept
+      : set_(&set), max_degree_(max_degree) {
+    status_ = check_igrf_request(static_cast<long double>(set.first_epoch_year), max_degree, set);
+    if (status_.ok() && (set.num_epochs + 1 > Columns || set.max_degree > detail::igrf_storage_degree))
+      status_.problem = igrf_problem::degree_out_of_range;
+    if (!status_.ok()) return;
+    using W = typename detail::igrf_factors<S>::wide;
+    igrf_model<S> scratch;
+    scratch.max_degree_ = max_degree;
+    for (int c = 0; c <= set.num_epochs; ++c) {
+      // Column num_epochs is the SV: a pure rate, with no recursion factors.
+      scratch.fold(set, c < set.num_epochs,
+                   [&](int row) { return igrf_table_T<W>(set, row, c); });
+      column& col = columns_[static_cast<std::size_t>(c)];
+      col.g = scratch.g_;
+      col.h = scratch.h_;
+      col.terms = scratch.terms_;
+    }
+  }
+
+  /// Sets `out` to the model at decimal_year (the rules of make_igrf_model) and returns how it
+  /// went; on failure `out` returns NaN.
+  igrf_status model_at(const S& decimal_year, igrf_model<S>& out) const noexcept {
+    igrf_status st = status_;
+    if (st.ok()) st = check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
+    if (!st.ok()) {
+      out.clear();
+      out.status_ = st;
+      return st;
+    }
+    const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
+    const S w = static_cast<S>(when.weight);
+    const column& a = columns_[static_cast<std::size_t>(when.column)];
+    if (when.use_sv) {  // g(t) = g_last + SV (t - T_last), folded
+      const column& sv = columns_[static_cast<std::size_t>(set_->num_epochs)];
+      lerp_rate(a.terms, sv.terms, w, out.terms_);
+      lerp_rate(a.g, sv.g, w, out.g_);
+      lerp_rate(a.h, sv.h, w, out.h_);
+    } else {  // g(t) = g_k + w (g_{k+1} - g_k), folded
+      const column& b = columns_[static_cast<std::size_t>(when.column + 1)];
+      lerp(a.terms, b.terms, w, out.terms_);
+      lerp(a.g, b.g, w, out.g_);
+      lerp(a.h, b.h, w, out.h_);
+    }
+    out.status_ = st;
+    out.max_degree_ = max_degree_;
+    out.year_ = decimal_year;
+    out.a_ = scalar_cast<S>(set_->reference_radius_m);
+    out.set_name_ = set_->name;
+    return st;
+  }
+
+  /// How the fold went.
+  const igrf_status& status() const noexcept { return status_; }
+  /// The degree every model of this series is truncated at.
+  int max_degree() const noexcept { return max_degree_; }
+
+ private:
+  struct column {
+    std::array<S, detail::igrf_num_coeffs> g, h;
+    std::array<S, detail::igrf_term_size * detail::igrf_num_vw> terms;
+  };
+
+  template <std::size_t N>
+  static void lerp(const std::array<S, N>& a, const std::array<S, N>& b, const S& w,
+                   std::array<S, N>& out) noexcept {
+    for (std::size_t k = 0; k < N; ++k) out[k] = a[k] + w * (b[k] - a[k]);
+  }
+  template <std::size_t N>
+  static void lerp_rate(const std::array<S, N>& a, const std::array<S, N>& rate, const S& dt,
+                        std::array<S, N>& out) noexcept {
+    for (std::size_t k = 0; k < N; ++k) out[k] = a[k] + rate[k] * dt;
+  }
+
+  const igrf_coefficient_set* set_;
+  int max_degree_;
+  igrf_status status_;
+  std::array<column, static_cast<std::size_t>(Columns)> columns_{};
+};
 
 }  // namespace dipole
