@@ -39,6 +39,7 @@ dipole_add_catch_test(test_igrf_poles test_igrf_poles.cpp)
 dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
 dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
+dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
 # The allocation counter needs Eigen's assertions live (STYLE.md point 10).
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)

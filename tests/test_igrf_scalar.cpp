@@ -33,7 +33,15 @@ namespace dipole {
   template Vector3<S> position_E_from_geodetic(const geodetic_position<S>&) noexcept;              \
   template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;              \
   template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                      \
-  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;
+  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;                                         \
+  template struct orbit_state_E<S>;                                                                \
+  template orbit_state_E<S> orbit_state_at(const orbit_params<S>&, const S&) noexcept;             \
+  template Vector3<S> igrf_field_O(const orbit_params<S>&, const igrf_model<S>&, const S&)         \
+      noexcept;                                                                                    \
+  template struct dipole_igrf_comparison<S>;                                                       \
+  template dipole_igrf_comparison<S> compare_dipole_igrf(const orbit_params<S>&,                   \
+                                                         const igrf_model<S>&, const S&, const S&, \
+                                                         long) noexcept;
 DIPOLE_INSTANTIATE(float)
 DIPOLE_INSTANTIATE(double)
 DIPOLE_INSTANTIATE(long double)

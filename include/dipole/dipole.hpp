@@ -6,6 +6,7 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/igrf_compare.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/params.hpp"
