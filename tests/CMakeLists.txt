@@ -29,3 +29,8 @@ set_tests_properties(compile_fail_integer_scalar PROPERTIES
   PASS_REGULAR_EXPRESSION "the scalar type must be float, double, long double")
 add_executable(dipole_compile_fail_integer EXCLUDE_FROM_ALL compile_fail/integer_scalar.cpp)
 target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
+
+# Issue "Any orbit, any frame": vector dipole, frame rotations, rates.
+dipole_add_catch_test(test_vector_dipole test_vector_dipole.cpp)
+dipole_add_catch_test(test_frames test_frames.cpp)
+dipole_add_catch_test(test_rates test_rates.cpp)

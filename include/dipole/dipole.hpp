@@ -3,7 +3,9 @@
 
 #include "dipole/constants.hpp"
 #include "dipole/direction.hpp"
+#include "dipole/frames.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"
+#include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"

@@ -68,6 +68,44 @@ class orbit_field_model {
     return Vector3<S>(cu * KA - su * Kss, -(K_ce_ci_ + K_se_si_ * ce), S(2) * (su * KA + cu * Kss));
   }
 
+  /// dH/dt [T/s]: the analytic time derivative of the orbit-frame components field_O(t), along
+  /// the circular orbit. This is the rate of the components in the rotating orbit frame, the
+  /// rate an orbit-fixed magnetometer would see: it contains the satellite's motion through the
+  /// field, the Earth's rotation of the dipole (we), and the frame's own rotation (w0). In terms
+  /// of the inertial field B_N(t) at the satellite and omega_ON_O = (0, -w0, 0):
+  ///     dH/dt = dcm_ON dB_N/dt - omega_ON_O x H               (tests/test_rates.cpp)
+  /// It is not dcm_ON dB_N/dt. Differentiating eqs. (1)-(3) with du/dt = w0, de/dt = we,
+  /// dA/dt = we sin(eps) cos(i) sin(e), s = sin(eps):
+  ///   dH1 =  K [-w0 sin(u) A + cos(u) dA - w0 cos(u) s sin(e) - we sin(u) s cos(e)]
+  ///   dH2 =  K we s sin(i) sin(e)
+  ///   dH3 = 2K [ w0 cos(u) A + sin(u) dA - w0 sin(u) s sin(e) + we cos(u) s cos(e)]
+  /// Each component is bounded: |dH1| <= K (w0 + |we|), |dH2| <= K |we|, |dH3| <= 2K (w0 + |we|)
+  /// (by C3, |cos(u) A - sin(u) sin(eps) sin(e)| <= 1). Accuracy: field_O's bound, in units of
+  /// K (w0 + |we|) instead of K.
+  Vector3<S> rate_O(const S& t_s) const noexcept {
+    Vector3<S> H, dH;
+    field_and_rate_O(t_s, H, dH);
+    return dH;
+  }
+
+  /// H_O = field_O(t) [T] and dH_O = rate_O(t) [T/s] in one call, sharing the trigonometry.
+  /// H_O is computed by the same operations as field_O, so it equals field_O(t) bit for bit.
+  void field_and_rate_O(const S& t_s, Vector3<S>& H_O, Vector3<S>& dH_O) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S u = u0_ + w0_ * t_s;
+    const S e = we_ * t_s + delta_;
+    const S cu = cos(u), su = sin(u), ce = cos(e), se = sin(e);
+    const S KA = K_ce_si_ - K_se_ci_ * ce;  // K * A
+    const S Kss = K_se_ * se;               // K sin(eps) sin(e)
+    H_O = Vector3<S>(cu * KA - su * Kss, -(K_ce_ci_ + K_se_si_ * ce), S(2) * (su * KA + cu * Kss));
+    const S dKA = we_ * (K_se_ci_ * se);  // d(K A)/dt
+    const S dKss = we_ * (K_se_ * ce);    // d(K sin(eps) sin(e))/dt
+    const S w0KA = w0_ * KA, w0Kss = w0_ * Kss;
+    dH_O = Vector3<S>((cu * dKA - su * w0KA) - (cu * w0Kss + su * dKss), we_ * (K_se_si_ * se),
+                      S(2) * ((cu * w0KA + su * dKA) + (cu * dKss - su * w0Kss)));
+  }
+
   /// K = Me / r0^3 [T]. |H| lies in [K, 2K] (ERRATA C4).
   const S& field_scale_T() const noexcept { return K_; }
   /// w0 = sqrt(mu / r0^3) [rad/s].
