@@ -24,6 +24,8 @@ if(Eigen3_VERSION VERSION_LESS 3.4)
   message(FATAL_ERROR "dipole needs Eigen 3.4 or newer; found ${Eigen3_VERSION}")
 endif()
 
+include(GNUInstallDirs)
+
 add_library(dipole INTERFACE)
 add_library(dipole::dipole ALIAS dipole)
 target_compile_features(dipole INTERFACE cxx_std_17)

@@ -29,3 +29,21 @@ set_tests_properties(compile_fail_integer_scalar PROPERTIES
   PASS_REGULAR_EXPRESSION "the scalar type must be float, double, long double")
 add_executable(dipole_compile_fail_integer EXCLUDE_FROM_ALL compile_fail/integer_scalar.cpp)
 target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
+
+# The apps, tested as tools.
+if(TARGET dipole-csv)
+  dipole_add_catch_test(test_cli test_cli.cpp)
+  target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+  add_dependencies(test_cli dipole-csv)
+endif()
+
+# Package consumers: find_package after cmake --install, and add_subdirectory.
+foreach(_mode find_package add_subdirectory)
+  add_test(NAME consumer_${_mode}
+    COMMAND "${CMAKE_COMMAND}" -DMODE=${_mode} "-DDIPOLE_BINARY_DIR=${PROJECT_BINARY_DIR}"
+            "-DDIPOLE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${_mode}"
+            "-DGENERATOR=${CMAKE_GENERATOR}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+  set_tests_properties(consumer_${_mode} PROPERTIES LABELS package)
+endforeach()

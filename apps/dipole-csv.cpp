@@ -1,0 +1,148 @@
+// dipole-csv: streams the orbit-frame dipole field as CSV, in constant memory.
+//
+// Exit status: 0 on success; 1 on an output error (a full disk, an unwritable path), with a
+// message; 2 on bad arguments, with a one-line message; 141 (128 + SIGPIPE), silently, when the
+// reader of standard output goes away (`dipole-csv | head`), as seq or cat do.
+
+#include <signal.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "csv_cli.hpp"
+#include "csv_writer.hpp"
+#include "dipole/dipole.hpp"
+#include "output_target.hpp"
+
+namespace {
+
+constexpr const char* usage_text =
+    R"(Usage: dipole-csv [options]
+Writes the geomagnetic field along a circular orbit, in the orbit frame (x along the velocity,
+y the negative orbit normal, z toward nadir), from the tilted-dipole model of the report
+(ERRATA.md). Defaults are the report's run: n = 20, 54000 samples, dt = 0.1 s.
+
+Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless).
+
+Orbit and dipole (each overrides the value --n implies):
+  --n N                 report case n, 0..200: i = 80 + 0.5 n deg, r0 = 6878.14 + 2 n km [20]
+  --inclination-deg X   orbit inclination, 0..180 degrees
+  --r0-km X             orbit radius, 6378.14 < X <= 1e7 km (not with --altitude-km)
+  --altitude-km X       orbit altitude above 6378.14 km, 0 < X <= 1e7 km
+  --tilt-deg X          dipole tilt from the spin axis, 0..180 degrees [11.7]
+  --moment X            dipole moment Me, 0 < X <= 1e25 Wb m [7.943e15]
+  --mu X                gravitational parameter, 0 < X <= 1e25 m^3/s^2 [3.98601e14]
+  --earth-rate X        Earth rotation rate, -1..1 rad/s [7.29e-5]
+Time:
+  --dt X                time step, 0 < X <= 1e6 s [0.1]
+  --samples N           number of rows, 1..1e10 [54000]
+  --t0 X                first time, |X| <= 1e9 s [0]; row k is at t0 + k dt
+Output:
+  -o, --output FILE     write FILE (atomically: a temporary renamed into place) [stdout]
+  --help                this text
+  --version             the version
+
+Examples:
+  dipole-csv -o field.csv
+  dipole-csv --n 0 --samples 10 --dt 60
+  dipole-csv --inclination-deg 51.6 --altitude-km 420 --samples 5400 --dt 1 | head
+
+Exit status: 0 ok; 1 output error; 2 bad arguments; 141 when the reader of stdout closes early.
+)";
+
+double monotonic_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Progress on stderr, only when it is a terminal and the run has taken over a second.
+class progress_meter {
+ public:
+  explicit progress_meter(std::int64_t total)
+      : total_(total), enabled_(isatty(STDERR_FILENO) == 1), start_(monotonic_seconds()) {}
+  void update(std::int64_t done) {
+    if (!enabled_) return;
+    const double now = monotonic_seconds();
+    if (now - start_ < 1.0 || now - last_ < 0.25) return;
+    last_ = now;
+    shown_ = true;
+    std::fprintf(stderr, "\rdipole-csv: %3d%% (%lld of %lld rows)",
+                 int(100.0 * double(done) / double(total_)), static_cast<long long>(done),
+                 static_cast<long long>(total_));
+  }
+  void finish() {
+    if (shown_) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  std::int64_t total_;
+  bool enabled_;
+  double start_;
+  double last_ = 0;
+  bool shown_ = false;
+};
+
+int report_output_error(dipole::app::output_target& out, int err) {
+  out.abandon();
+  if (err == EPIPE) return 128 + SIGPIPE;
+  std::fprintf(stderr, "dipole-csv: cannot write %s: %s\n", out.display_name().c_str(),
+               std::strerror(err));
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace dipole;
+  // EPIPE is handled where it happens: quiet, with the documented status.
+  ::signal(SIGPIPE, SIG_IGN);
+
+  app::csv_options opt;
+  const app::parse_outcome parsed = app::parse_csv_args(argc, argv, opt);
+  switch (parsed.status) {
+    case app::parse_status::help: std::fputs(usage_text, stdout); return 0;
+    case app::parse_status::version: std::printf("dipole-csv %s\n", version_string); return 0;
+    case app::parse_status::error:
+      std::fprintf(stderr, "dipole-csv: %s\n", parsed.message.c_str());
+      return 2;
+    case app::parse_status::run: break;
+  }
+  orbit_params<double> params;
+  std::string error;
+  if (!app::build_params(opt, params, error)) {
+    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+    return 2;
+  }
+
+  app::output_target out;
+  if (!out.open(opt.output, error)) {
+    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+    return 1;
+  }
+  app::csv_writer writer(out.fd());
+  writer.reserve(64);
+  writer.text("t_s,Hx_T,Hy_T,Hz_T,Hx0,Hy0,Hz0\n");
+
+  const orbit_field_model<double> model(params);
+  progress_meter progress(opt.samples);
+  for (std::int64_t k = 0; k < opt.samples; ++k) {
+    const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
+    const Vector3<double> H = model.field_O(t);
+    const Vector3<double> u = unit_vector(H);
+    const double row[7] = {t, H[0], H[1], H[2], u[0], u[1], u[2]};
+    if (!writer.row(row, 7)) return report_output_error(out, writer.error());
+    if ((k & 0xFFFF) == 0) progress.update(k);
+  }
+  progress.finish();
+  if (!writer.flush()) return report_output_error(out, writer.error());
+  if (!out.commit(error)) {
+    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+    return 1;
+  }
+  return 0;
+}

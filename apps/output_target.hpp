@@ -1,0 +1,139 @@
+#pragma once
+// Where the CSV goes: stdout, or a file replaced atomically. A regular (or new) file is
+// written to a temporary in the same directory and renamed into place only after the last row
+// is on disk, so an error or a signal never leaves a partial file and never touches an existing
+// one. Anything else (a device such as /dev/full, a FIFO) is written directly: it cannot be
+// replaced, and renaming over it would be wrong.
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+namespace dipole::app {
+
+namespace detail {
+// The temporary's path, for the signal handler: unlink(2) is async-signal-safe.
+inline char pending_temp_path[4096];
+inline volatile sig_atomic_t pending_temp_active = 0;
+
+extern "C" inline void remove_temp_and_reraise(int sig) {
+  if (pending_temp_active) ::unlink(pending_temp_path);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+}  // namespace detail
+
+class output_target {
+ public:
+  output_target() = default;
+  output_target(const output_target&) = delete;
+  output_target& operator=(const output_target&) = delete;
+  ~output_target() { abandon(); }
+
+  /// Opens stdout (path empty or "-") or prepares `path`. On failure returns false with a
+  /// one-line reason in `error`.
+  bool open(const std::string& path, std::string& error) {
+    if (path.empty() || path == "-") {
+      fd_ = STDOUT_FILENO;
+      return true;
+    }
+    final_path_ = path;
+    struct stat st {};
+    const bool exists = ::stat(path.c_str(), &st) == 0;
+    if (exists && S_ISDIR(st.st_mode)) {
+      error = "'" + path + "' is a directory";
+      return false;
+    }
+    if (exists && !S_ISREG(st.st_mode)) {  // a device or FIFO: write through
+      fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+      if (fd_ < 0) return fail(error, "cannot open");
+      owns_fd_ = true;
+      return true;
+    }
+    temp_path_ = path + ".tmp.XXXXXX";
+    if (temp_path_.size() >= sizeof detail::pending_temp_path) {
+      error = "output path is too long";
+      return false;
+    }
+    fd_ = ::mkstemp(temp_path_.data());
+    if (fd_ < 0) return fail(error, "cannot create a temporary file beside");
+    owns_fd_ = true;
+    // Keep the existing file's permissions; a new file gets 0666 less the umask, as a shell
+    // redirection would.
+    mode_t mode = 0;
+    if (exists) {
+      mode = st.st_mode & 07777;
+    } else {
+      const mode_t mask = ::umask(0);
+      ::umask(mask);
+      mode = 0666 & ~mask;
+    }
+    ::fchmod(fd_, mode);
+    std::memcpy(detail::pending_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
+    detail::pending_temp_active = 1;
+    struct sigaction sa {};
+    sa.sa_handler = detail::remove_temp_and_reraise;
+    sigemptyset(&sa.sa_mask);
+    ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGTERM, &sa, nullptr);
+    ::sigaction(SIGHUP, &sa, nullptr);
+    return true;
+  }
+
+  int fd() const noexcept { return fd_; }
+  const std::string& display_name() const noexcept {
+    static const std::string stdout_name = "standard output";
+    return final_path_.empty() ? stdout_name : final_path_;
+  }
+
+  /// After the last row: fsync, close and rename into place. False with a reason on failure,
+  /// in which case nothing is left behind.
+  bool commit(std::string& error) {
+    if (!owns_fd_) return true;
+    if (!temp_path_.empty() && ::fsync(fd_) != 0) return fail(error, "cannot sync");
+    const int fd = fd_;
+    fd_ = -1;
+    owns_fd_ = false;
+    if (::close(fd) != 0) return fail(error, "cannot close");
+    if (!temp_path_.empty()) {
+      if (::rename(temp_path_.c_str(), final_path_.c_str()) != 0)
+        return fail(error, "cannot rename the temporary file onto");
+      detail::pending_temp_active = 0;
+      temp_path_.clear();
+    }
+    return true;
+  }
+
+  /// Removes the temporary (if any) and closes; the destination is untouched.
+  void abandon() noexcept {
+    if (owns_fd_) ::close(fd_);
+    owns_fd_ = false;
+    fd_ = -1;
+    if (!temp_path_.empty()) {
+      ::unlink(temp_path_.c_str());
+      detail::pending_temp_active = 0;
+      temp_path_.clear();
+    }
+  }
+
+ private:
+  bool fail(std::string& error, const char* what) {
+    const int e = errno;
+    error = std::string(what) + " '" + final_path_ + "': " + std::strerror(e);
+    abandon();
+    return false;
+  }
+
+  int fd_ = -1;
+  bool owns_fd_ = false;
+  std::string final_path_;
+  std::string temp_path_;
+};
+
+}  // namespace dipole::app

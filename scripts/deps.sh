@@ -1,0 +1,35 @@
+# Sourced by scripts/run and scripts/test: installs the Debian/Ubuntu packages that are missing.
+# usage: ensure_packages pkg...
+
+ensure_packages() {
+  local missing=() pkg
+  if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
+    echo "This machine has no apt. Install these with your package manager, then run again:" >&2
+    echo "  $*" >&2
+    echo "(CMake >= 3.21, Ninja, a C++17 compiler, Eigen >= 3.4, Catch2 v2 or v3; see README.md)" >&2
+    exit 1
+  fi
+  for pkg in "$@"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" ||
+      missing+=("$pkg")
+  done
+  ((${#missing[@]})) || return 0
+  local sudo=()
+  if [[ $(id -u) -ne 0 ]]; then
+    command -v sudo >/dev/null 2>&1 || {
+      echo "Missing packages: ${missing[*]}; run as root or install sudo." >&2
+      exit 1
+    }
+    sudo=(sudo)
+  fi
+  echo "Installing missing packages: ${missing[*]}" >&2
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq >&2 &&
+    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      "${missing[@]}" >&2 || {
+    echo "apt-get could not install: ${missing[*]}" >&2
+    exit 1
+  }
+}
+
+# What building the library, its apps and its tests needs.
+DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)

@@ -1,0 +1,289 @@
+// dipole-csv tested as a tool: its output, its errors, and the faults it must survive.
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "dipole/dipole.hpp"
+#include "support/catch.hpp"
+#include "support/reference_csv.hpp"
+#include "support/run_process.hpp"
+
+#ifndef DIPOLE_CSV_PATH
+#error "DIPOLE_CSV_PATH must name the dipole-csv binary"
+#endif
+
+using dipole::test::process_result;
+using dipole::test::run_process;
+
+namespace {
+const std::string csv_app = DIPOLE_CSV_PATH;
+
+// A fresh empty directory per test, removed afterwards.
+struct temp_dir {
+  std::string path;
+  temp_dir() {
+    char tmpl[] = "/tmp/dipole-cli-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~temp_dir() { std::system(("rm -rf '" + path + "'").c_str()); }
+  std::string file(const std::string& name) const { return path + "/" + name; }
+  // Every entry of the directory, to prove nothing (not even a temporary) was left.
+  std::vector<std::string> entries() const {
+    const process_result r = run_process("/bin/ls", {"-A", path});
+    std::vector<std::string> out;
+    std::istringstream in(r.out);
+    for (std::string line; std::getline(in, line);) out.push_back(line);
+    return out;
+  }
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("the default run writes the report's 54000 rows under the exact header", "[cli]") {
+  const process_result r = run_process(csv_app, {});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  const auto lines = lines_of(r.out);
+  REQUIRE(lines.size() == 54001);
+  CHECK(lines[0] == "t_s,Hx_T,Hy_T,Hz_T,Hx0,Hy0,Hz0");
+  CHECK(r.out.back() == '\n');
+  // Every row is finite and unit norm to within 2 eps after the shortest-form round trip,
+  // which is exact, so the library's own 2 eps bound (tolerance.hpp) applies.
+  const dipole::orbit_field_model<double> model(dipole::report_case<double>());
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    const auto cells = dipole::test::split_csv_line(lines[k]);
+    REQUIRE(cells.size() == 7);
+    double v[7];
+    for (int c = 0; c < 7; ++c) v[c] = std::strtod(cells[std::size_t(c)].c_str(), nullptr);
+    const double t = double(k - 1) * 0.1;
+    REQUIRE(v[0] == t);  // t from k, not accumulated
+    const long double n = std::sqrt((long double)v[4] * v[4] + (long double)v[5] * v[5] +
+                                    (long double)v[6] * v[6]);
+    REQUIRE(std::abs(n - 1.0L) <= 2 * std::numeric_limits<double>::epsilon());
+    if (k % 4999 == 1) {  // a row equals the library's value, bit for bit
+      const Eigen::Vector3d H = model.field_O(t);
+      const Eigen::Vector3d u = dipole::unit_vector(H);
+      CHECK(v[1] == H[0]);
+      CHECK(v[2] == H[1]);
+      CHECK(v[3] == H[2]);
+      CHECK(v[4] == u[0]);
+      CHECK(v[5] == u[1]);
+      CHECK(v[6] == u[2]);
+    }
+  }
+}
+
+TEST_CASE("a file gets the same bytes as standard output, and flags override --n", "[cli]") {
+  temp_dir dir;
+  const process_result a = run_process(csv_app, {"--samples", "100", "-o", dir.file("a.csv")});
+  const process_result b = run_process(csv_app, {"--samples=100"});
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  CHECK(a.out.empty());
+  CHECK(slurp(dir.file("a.csv")) == b.out);
+  CHECK(dir.entries() == std::vector<std::string>{"a.csv"});
+
+  // --n 40 with --inclination-deg 90 and --r0-km 6918.14 is the n = 20 case again.
+  const process_result c = run_process(
+      csv_app, {"--n", "40", "--inclination-deg", "90", "--r0-km", "6918.14", "--samples", "100"});
+  REQUIRE(c.status == 0);
+  CHECK(c.out == b.out);
+  const process_result d = run_process(csv_app, {"--altitude-km", "540", "--samples", "100"});
+  CHECK(d.out == b.out);
+  const process_result e = run_process(csv_app, {"--n", "0", "--samples", "100"});
+  CHECK(e.out != b.out);
+}
+
+TEST_CASE("the known values come out of the app", "[cli]") {
+  // The reference rows of n = 0 and n = 40 at t = 0, through the command line.
+  for (const auto& row : dipole::test::read_reference_csv("seed_visible.csv")) {
+    if (row.number("t_s") != 0) continue;
+    const int n = row.text("case") == "n0_t0" ? 0 : row.text("case") == "n40_t0" ? 40 : 20;
+    const process_result r = run_process(csv_app, {"--n", std::to_string(n), "--samples", "1"});
+    REQUIRE(r.status == 0);
+    const auto cells = dipole::test::split_csv_line(lines_of(r.out).at(1));
+    const double K = row.number("K");
+    // ERRATA.md bound at t = 0: 1e-14 K per vector, so per component too.
+    CHECK(std::abs(std::strtod(cells[1].c_str(), nullptr) - row.number("H1")) <= 1e-14 * K);
+    CHECK(std::abs(std::strtod(cells[2].c_str(), nullptr) - row.number("H2")) <= 1e-14 * K);
+    CHECK(std::strtod(cells[3].c_str(), nullptr) == 0.0);
+  }
+}
+
+TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file", "[cli]") {
+  struct bad {
+    std::vector<std::string> args;
+    std::string must_mention;
+  };
+  const std::vector<bad> cases = {
+      {{"--dt", "abc"}, "--dt"},
+      {{"--dt", "0"}, "--dt"},
+      {{"--dt", "-0.1"}, "--dt"},
+      {{"--dt", "1e7"}, "--dt"},
+      {{"--dt", "nan"}, "--dt"},
+      {{"--dt", "inf"}, "--dt"},
+      {{"--dt", "0.1s"}, "--dt"},
+      {{"--dt", " 0.1"}, "--dt"},
+      {{"--dt", "+0.1"}, "--dt"},
+      {{"--dt", ""}, "--dt"},
+      {{"--dt", "1e999"}, "--dt"},
+      {{"--dt"}, "--dt"},
+      {{"--samples", "0"}, "--samples"},
+      {{"--samples", "-5"}, "--samples"},
+      {{"--samples", "1.5"}, "--samples"},
+      {{"--samples", "1e3"}, "--samples"},
+      {{"--samples", "99999999999999999999"}, "--samples"},
+      {{"--samples", "20000000000"}, "--samples"},
+      {{"--samples"}, "--samples"},
+      {{"--n", "-1"}, "--n"},
+      {{"--n", "201"}, "--n"},
+      {{"--n", "twenty"}, "--n"},
+      {{"--r0-km", "6378.14"}, "--r0-km"},
+      {{"--r0-km", "6000"}, "--r0-km"},
+      {{"--r0-km", "-7000"}, "--r0-km"},
+      {{"--altitude-km", "0"}, "--altitude-km"},
+      {{"--altitude-km", "-100"}, "--altitude-km"},
+      {{"--r0-km", "7000", "--altitude-km", "500"}, "--altitude-km"},
+      {{"--inclination-deg", "181"}, "--inclination-deg"},
+      {{"--inclination-deg", "-1"}, "--inclination-deg"},
+      {{"--tilt-deg", "200"}, "--tilt-deg"},
+      {{"--moment", "0"}, "--moment"},
+      {{"--moment", "-7.9e15"}, "--moment"},
+      {{"--mu", "0"}, "--mu"},
+      {{"--mu", "x"}, "--mu"},
+      {{"--earth-rate", "2"}, "--earth-rate"},
+      {{"--earth-rate", "NaN"}, "--earth-rate"},
+      {{"--t0", "2e9"}, "--t0"},
+      {{"--t0", "9e8", "--samples", "2000000000", "--dt", "1"}, "--t0"},
+      {{"--foo"}, "--foo"},
+      {{"--Dt", "0.1"}, "--Dt"},
+      {{"positional"}, "positional"},
+      {{"--dt", "0.1", "--dt", "0.2"}, "--dt"},
+      {{"--n=5", "--n", "6"}, "--n"},
+      {{"-o"}, "--output"},
+      {{"--output="}, "--output"},
+      {{"-x"}, "-x"},
+  };
+  REQUIRE(cases.size() >= 40);
+  for (const bad& c : cases) {
+    temp_dir dir;
+    std::vector<std::string> args = c.args;
+    const bool has_output = std::find(args.begin(), args.end(), "-o") != args.end() ||
+                            std::find(args.begin(), args.end(), "--output=") != args.end();
+    if (!has_output) {
+      args.push_back("-o");
+      args.push_back(dir.file("out.csv"));
+    }
+    std::string shown;
+    for (const auto& a : c.args) shown += " '" + a + "'";
+    INFO("dipole-csv" << shown);
+    const process_result r = run_process(csv_app, args, {}, dir.path);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    const auto err_lines = lines_of(r.err);
+    REQUIRE(err_lines.size() == 1);
+    CHECK(err_lines[0].rfind("dipole-csv: ", 0) == 0);
+    CHECK(err_lines[0].find(c.must_mention) != std::string::npos);
+    // A bad value states what is allowed; an unknown word points to --help.
+    const bool states_allowed = err_lines[0].find("; allowed: ") != std::string::npos ||
+                                err_lines[0].find("; see --help") != std::string::npos;
+    CHECK(states_allowed);
+    CHECK(dir.entries().empty());
+  }
+}
+
+TEST_CASE("--help and --version", "[cli]") {
+  const process_result h = run_process(csv_app, {"--help"});
+  CHECK(h.status == 0);
+  CHECK(h.err.empty());
+  for (const char* flag : {"--n", "--inclination-deg", "--r0-km", "--altitude-km", "--tilt-deg",
+                           "--moment", "--mu", "--earth-rate", "--dt", "--samples", "--t0",
+                           "--output", "Examples", "Exit status"})
+    CHECK(h.out.find(flag) != std::string::npos);
+  const process_result v = run_process(csv_app, {"--version"});
+  CHECK(v.status == 0);
+  CHECK(v.out == std::string("dipole-csv ") + dipole::version_string + "\n");
+}
+
+TEST_CASE("output faults are detected and leave no partial file", "[cli][faults]") {
+  SECTION("a full disk: message, exit 1") {
+    const process_result r = run_process(csv_app, {"-o", "/dev/full"});
+    CHECK(r.status == 1);
+    CHECK(r.err.find("No space left on device") != std::string::npos);
+    CHECK(lines_of(r.err).size() == 1);
+  }
+  SECTION("a directory that does not exist, and one that cannot be written") {
+    for (const char* path : {"/nonexistent-dir/f.csv", "/proc/dipole-test.csv"}) {
+      const process_result r = run_process(csv_app, {"-o", path});
+      CHECK(r.status == 1);
+      CHECK(r.err.find(path) != std::string::npos);
+      CHECK(lines_of(r.err).size() == 1);
+    }
+  }
+  SECTION("the output is a directory") {
+    temp_dir dir;
+    const process_result r = run_process(csv_app, {"-o", dir.path});
+    CHECK(r.status == 1);
+    CHECK(r.err.find("is a directory") != std::string::npos);
+  }
+  SECTION("a closed pipe ends quietly with status 141") {
+    const process_result r = run_process(csv_app, {}, {}, {}, 100);
+    CHECK(r.status == 128 + SIGPIPE);
+    CHECK(r.err.empty());
+  }
+  SECTION("an error keeps an existing file untouched") {
+    temp_dir dir;
+    const std::string path = dir.file("keep.csv");
+    { std::ofstream(path) << "precious\n"; }
+    const process_result r = run_process(csv_app, {"--dt", "0", "-o", path});
+    CHECK(r.status == 2);
+    CHECK(slurp(path) == "precious\n");
+  }
+  SECTION("SIGTERM and SIGINT during a long write leave nothing behind") {
+    for (int sig : {SIGTERM, SIGINT}) {
+      temp_dir dir;
+      const std::string path = dir.file("long.csv");
+      { std::ofstream(path) << "old\n"; }
+      const pid_t pid = fork();
+      if (pid == 0) {
+        execl(csv_app.c_str(), csv_app.c_str(), "--samples", "1000000000", "-o", path.c_str(),
+              static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      // Wait until the temporary exists and has grown, so the signal lands mid-write.
+      bool writing = false;
+      for (int k = 0; k < 500 && !writing; ++k) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        for (const auto& e : dir.entries())
+          if (e.rfind("long.csv.tmp.", 0) == 0) writing = true;
+      }
+      CHECK(writing);
+      kill(pid, sig);
+      int status = 0;
+      waitpid(pid, &status, 0);
+      CHECK(WIFSIGNALED(status));
+      CHECK(WTERMSIG(status) == sig);
+      CHECK(dir.entries() == std::vector<std::string>{"long.csv"});
+      CHECK(slurp(path) == "old\n");
+    }
+  }
+}
