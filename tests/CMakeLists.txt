@@ -47,3 +47,16 @@ foreach(_mode find_package add_subdirectory)
             -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
   set_tests_properties(consumer_${_mode} PROPERTIES LABELS package)
 endforeach()
+
+# No allocation on the hot path: built without NDEBUG so Eigen's malloc guard is live.
+dipole_add_catch_test(test_no_alloc test_no_alloc.cpp)
+target_compile_options(test_no_alloc PRIVATE -UNDEBUG)
+
+# The plot script draws its seven figures from a short run (gnuplot-nox from scripts/test).
+find_program(DIPOLE_GNUPLOT gnuplot)
+if(DIPOLE_GNUPLOT AND TARGET dipole-csv)
+  add_test(NAME plot_script
+    COMMAND bash -c "set -e; d=$(mktemp -d); \"$0\" --samples 2000 --dt 2.7 -o \"$d/f.csv\"; \"$1\" \"$d/f.csv\" \"$d/fig\"; n=$(ls \"$d/fig\" | grep -c -E '[.](png|svg)$'); rm -rf \"$d\"; test \"$n\" -eq 14"
+            "$<TARGET_FILE:dipole-csv>" "${PROJECT_SOURCE_DIR}/scripts/plot")
+  set_tests_properties(plot_script PROPERTIES LABELS tool)
+endif()
