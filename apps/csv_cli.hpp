@@ -48,8 +48,8 @@ struct real_flag {
   const char* unit;
   double lo, hi;
   bound lo_kind, hi_kind;
-  double* plain;                  // set when the flag has a default
-  std::optional<double>* opt;     // set when unset means "from --n"
+  double* plain;               // set when the flag has a default
+  std::optional<double>* opt;  // set when unset means "from --n"
 };
 
 struct int_flag {
@@ -64,8 +64,8 @@ inline std::string range_text(const real_flag& f) {
          (f.hi_kind == bound::open ? "< " : "<= ") + shortest(f.hi) + " (" + f.unit + ")";
 }
 inline std::string range_text(const int_flag& f) {
-  return "an integer " + std::to_string(f.lo) + " <= N <= " + std::to_string(f.hi) + " (" +
-         f.unit + ")";
+  return "an integer " + std::to_string(f.lo) + " <= N <= " + std::to_string(f.hi) + " (" + f.unit +
+         ")";
 }
 inline bool in_range(const real_flag& f, double v) {
   const bool lo_ok = f.lo_kind == bound::open ? v > f.lo : v >= f.lo;
@@ -94,8 +94,8 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       {"--earth-rate", "rad/s", -1, 1, bound::closed, bound::closed, nullptr,
        &opt.earth_rate_rad_s},
       {"--dt", "seconds", 0, 1e6, bound::open, bound::closed, &opt.dt_s, nullptr},
-      {"--t0", "seconds", -max_abs_time_s, max_abs_time_s, bound::closed, bound::closed,
-       &opt.t0_s, nullptr},
+      {"--t0", "seconds", -max_abs_time_s, max_abs_time_s, bound::closed, bound::closed, &opt.t0_s,
+       nullptr},
   };
   std::vector<int_flag> ints = {
       {"--n", "the report's student number", report_min_n, report_max_n, &opt.n},
@@ -118,7 +118,7 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
         value = arg.substr(eq + 1);
       }
     } else if (arg != "-o") {
-      return error("unexpected argument '" + std::string(arg) + "'; see --help");
+      return error("unexpected argument '" + printable(arg) + "'; see --help");
     }
     if (name == "-o") name = "--output";
 
@@ -129,10 +129,10 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
     for (const auto& f : ints)
       if (name == f.name) itf = &f;
     if (!rf && !itf && name != "--output")
-      return error("unknown option '" + std::string(name) + "'; see --help");
+      return error("unknown option '" + printable(name) + "'; see --help");
 
     const std::string flag(name);
-    const std::string allowed = rf ? detail::range_text(*rf)
+    const std::string allowed = rf    ? detail::range_text(*rf)
                                 : itf ? detail::range_text(*itf)
                                       : std::string("a file path, or - for standard output");
     for (const auto& s : seen)
@@ -142,7 +142,7 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       if (k + 1 >= argc || !argv[k + 1]) return error(flag + " needs a value; allowed: " + allowed);
       value = std::string_view(argv[++k]);
     }
-    const std::string shown(*value);
+    const std::string shown = printable(*value);
 
     if (rf) {
       double v = 0;
@@ -150,8 +150,10 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
         return error(flag + ": '" + shown + "' is not a finite number; allowed: " + allowed);
       if (!detail::in_range(*rf, v))
         return error(flag + ": " + shown + " is out of range; allowed: " + allowed);
-      if (rf->plain) *rf->plain = v;
-      else *rf->opt = v;
+      if (rf->plain)
+        *rf->plain = v;
+      else
+        *rf->opt = v;
     } else if (itf) {
       std::int64_t v = 0;
       if (!parse_integer(*value, v))

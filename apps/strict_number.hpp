@@ -31,6 +31,26 @@ inline bool parse_integer(std::string_view text, std::int64_t& out) noexcept {
   return true;
 }
 
+/// `text` for a one-line message: control and non-ASCII bytes escaped as \xNN, and at most
+/// 40 bytes shown, so that no input can break the message's single line.
+inline std::string printable(std::string_view text) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  const std::size_t shown = text.size() > 40 ? 40 : text.size();
+  for (std::size_t k = 0; k < shown; ++k) {
+    const auto c = static_cast<unsigned char>(text[k]);
+    if (c >= 0x20 && c < 0x7f) {
+      out.push_back(char(c));
+    } else {
+      out += "\\x";
+      out.push_back(hex[c >> 4]);
+      out.push_back(hex[c & 15]);
+    }
+  }
+  if (shown < text.size()) out += "...";
+  return out;
+}
+
 /// Shortest round-trip text of a double, for messages.
 inline std::string shortest(double v) {
   char buf[32];

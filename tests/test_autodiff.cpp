@@ -24,8 +24,7 @@ Eigen::Vector3d analytic_rate(const orbit_params<double>& p, double t) {
   const double cE = std::cos(we * t), sE = std::sin(we * t);
   const double A = c * si - s * ci * cE;
   const double dA = s * ci * sE * we;
-  return {K * (-w0 * su * A + cu * dA - w0 * cu * s * sE - su * s * cE * we),
-          K * s * si * sE * we,
+  return {K * (-w0 * su * A + cu * dA - w0 * cu * s * sE - su * s * cE * we), K * s * si * sE * we,
           2 * K * (w0 * cu * A + su * dA - w0 * su * s * sE + cu * s * cE * we)};
 }
 }  // namespace

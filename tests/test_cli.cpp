@@ -76,8 +76,8 @@ TEST_CASE("the default run writes the report's 54000 rows under the exact header
     for (int c = 0; c < 7; ++c) v[c] = std::strtod(cells[std::size_t(c)].c_str(), nullptr);
     const double t = double(k - 1) * 0.1;
     REQUIRE(v[0] == t);  // t from k, not accumulated
-    const long double n = std::sqrt((long double)v[4] * v[4] + (long double)v[5] * v[5] +
-                                    (long double)v[6] * v[6]);
+    const long double n =
+        std::sqrt((long double)v[4] * v[4] + (long double)v[5] * v[5] + (long double)v[6] * v[6]);
     REQUIRE(std::abs(n - 1.0L) <= 2 * std::numeric_limits<double>::epsilon());
     if (k % 4999 == 1) {  // a row equals the library's value, bit for bit
       const Eigen::Vector3d H = model.field_O(t);
@@ -182,6 +182,10 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"-o"}, "--output"},
       {{"--output="}, "--output"},
       {{"-x"}, "-x"},
+      // Regression (found by fuzz_csv_args): a control character in a word once split the
+      // message over two lines; it is now shown escaped.
+      {{"--dt", "0.1\n2"}, "0.1\\x0a2"},
+      {{"--fo\no"}, "--fo\\x0ao"},
   };
   REQUIRE(cases.size() >= 40);
   for (const bad& c : cases) {
@@ -215,9 +219,9 @@ TEST_CASE("--help and --version", "[cli]") {
   const process_result h = run_process(csv_app, {"--help"});
   CHECK(h.status == 0);
   CHECK(h.err.empty());
-  for (const char* flag : {"--n", "--inclination-deg", "--r0-km", "--altitude-km", "--tilt-deg",
-                           "--moment", "--mu", "--earth-rate", "--dt", "--samples", "--t0",
-                           "--output", "Examples", "Exit status"})
+  for (const char* flag :
+       {"--n", "--inclination-deg", "--r0-km", "--altitude-km", "--tilt-deg", "--moment", "--mu",
+        "--earth-rate", "--dt", "--samples", "--t0", "--output", "Examples", "Exit status"})
     CHECK(h.out.find(flag) != std::string::npos);
   const process_result v = run_process(csv_app, {"--version"});
   CHECK(v.status == 0);

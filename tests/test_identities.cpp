@@ -30,8 +30,8 @@ struct random_case {
 // |dH| allowed for one model at time t [T] (ERRATA.md accuracy bound, see tolerance.hpp).
 template <class S>
 S bound(const orbit_field_model<S>& m, S t) {
-  return test::field_bound_over_K<S>(std::abs(m.mean_motion_rad_s()) +
-                                         std::abs(m.earth_rate_rad_s()), t) *
+  return test::field_bound_over_K<S>(
+             std::abs(m.mean_motion_rad_s()) + std::abs(m.earth_rate_rad_s()), t) *
          m.field_scale_T();
 }
 constexpr int trials = 2000;

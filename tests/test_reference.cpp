@@ -12,9 +12,9 @@ using dipole::test::read_reference_csv;
 namespace {
 template <class S>
 orbit_params<S> params_from_row(const dipole::test::csv_row& row) {
-  orbit_params<S> p{S(row.number("Me")),  S(row.number("mu")),
-                    deg_to_rad<S>(std::stold(row.text("i_deg"))), S(row.number("r0_m")),
-                    S(row.number("we")),  deg_to_rad<S>(std::stold(row.text("eps_deg")))};
+  orbit_params<S> p{
+      S(row.number("Me")),   S(row.number("mu")), deg_to_rad<S>(std::stold(row.text("i_deg"))),
+      S(row.number("r0_m")), S(row.number("we")), deg_to_rad<S>(std::stold(row.text("eps_deg")))};
   return p;
 }
 }  // namespace
@@ -35,9 +35,9 @@ TEMPLATE_TEST_CASE("closed form matches the 50-digit reference, every row", "[re
     const Eigen::Vector3d u_ref(row.number("u1"), row.number("u2"), row.number("u3"));
     const double K_ref = row.number("K");
 
-    const double bound_H =
-        double(test::field_bound_over_K<S>(model.mean_motion_rad_s() + model.earth_rate_rad_s(), t)) *
-        K_ref;
+    const double bound_H = double(test::field_bound_over_K<S>(
+                               model.mean_motion_rad_s() + model.earth_rate_rad_s(), t)) *
+                           K_ref;
     CHECK((H.template cast<double>() - H_ref).norm() <= bound_H);
 
     const Vector3<S> u = unit_vector(H);

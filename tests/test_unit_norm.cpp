@@ -26,7 +26,8 @@ TEMPLATE_TEST_CASE("all 54000 default samples have unit norm within 2 eps", "[un
     const W n = std::sqrt(W(u[0]) * W(u[0]) + W(u[1]) * W(u[1]) + W(u[2]) * W(u[2]));
     worst = std::max(worst, std::abs(n - W(1)));
   }
-  INFO("worst |norm - 1| = " << double(worst) << " = " << double(worst / W(test::eps<S>)) << " eps");
+  INFO("worst |norm - 1| = " << double(worst) << " = " << double(worst / W(test::eps<S>))
+                             << " eps");
   CHECK(worst <= W(test::unit_norm_bound<S>));
 }
 

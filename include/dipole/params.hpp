@@ -2,6 +2,7 @@
 // Orbit and dipole parameters, the report's case from its student number n, and validation.
 
 #include <cmath>
+#include <type_traits>
 
 #include "dipole/constants.hpp"
 #include "dipole/scalar.hpp"
@@ -10,9 +11,10 @@ namespace dipole {
 
 /// Degrees to radians, rounded once: the product is formed in long double and then narrowed, so
 /// that e.g. 90 deg gives the correctly rounded pi/2 of float and double.
-template <class S>
-constexpr S deg_to_rad(long double deg) noexcept {
-  return scalar_cast<S>(deg * (constants::pi / 180.0L));
+template <class S, class Degrees>
+constexpr S deg_to_rad(Degrees deg) noexcept {
+  static_assert(std::is_arithmetic_v<Degrees>, "deg_to_rad takes a plain number of degrees");
+  return scalar_cast<S>(static_cast<long double>(deg) * (constants::pi / 180.0L));
 }
 
 /// Everything the tilted-dipole orbit-frame model needs. SI units throughout.
@@ -28,16 +30,26 @@ template <class S>
 struct orbit_params {
   DIPOLE_REQUIRE_SCALAR(S);
 
-  S moment_Wbm;        ///< dipole moment Me = mu0 m / 4 pi [Wb m = T m^3], > 0
-  S mu_m3_s2;          ///< gravitational parameter mu [m^3/s^2], > 0
-  S inclination_rad;   ///< orbit inclination i [rad], in [0, pi]
-  S radius_m;          ///< orbit radius r0 [m], above the Earth radius
-  S earth_rate_rad_s;  ///< Earth rotation rate we [rad/s], any sign
-  S tilt_rad;          ///< dipole tilt eps: colatitude of the boreal geomagnetic pole [rad], [0, pi]
-  S raan_rad = S(0);       ///< right ascension of the ascending node Omega [rad]
-  S arg_lat0_rad = S(0);   ///< argument of latitude at t = 0, u0 [rad]
-  S gmst0_rad = S(0);      ///< Earth rotation angle at t = 0, theta0 [rad]
-  S pole_lon_rad = deg_to_rad<S>(constants::report_pole_lon_deg);  ///< pole east longitude [rad]
+  /// dipole moment Me = mu0 m / 4 pi [Wb m = T m^3], > 0
+  S moment_Wbm;
+  /// gravitational parameter mu [m^3/s^2], > 0
+  S mu_m3_s2;
+  /// orbit inclination i [rad], in [0, pi]
+  S inclination_rad;
+  /// orbit radius r0 [m], above the Earth radius
+  S radius_m;
+  /// Earth rotation rate we [rad/s], any sign
+  S earth_rate_rad_s;
+  /// dipole tilt eps: colatitude of the boreal geomagnetic pole [rad], [0, pi]
+  S tilt_rad;
+  /// right ascension of the ascending node Omega [rad]
+  S raan_rad = S(0);
+  /// argument of latitude at t = 0, u0 [rad]
+  S arg_lat0_rad = S(0);
+  /// Earth rotation angle at t = 0, theta0 [rad]
+  S gmst0_rad = S(0);
+  /// pole east longitude [rad]
+  S pole_lon_rad = deg_to_rad<S>(constants::report_pole_lon_deg);
 
   /// Orbital rate w0 = sqrt(mu / r0^3) [rad/s] (report, section 1). Derived, never stored.
   S mean_motion_rad_s() const noexcept {
@@ -50,8 +62,10 @@ struct orbit_params {
   /// The same parameters in another scalar type (as Eigen's cast()).
   template <class T>
   orbit_params<T> cast() const {
-    return {T(moment_Wbm), T(mu_m3_s2),  T(inclination_rad), T(radius_m),  T(earth_rate_rad_s),
-            T(tilt_rad),   T(raan_rad), T(arg_lat0_rad),    T(gmst0_rad), T(pole_lon_rad)};
+    // clang-format off
+    return {T(moment_Wbm), T(mu_m3_s2), T(inclination_rad), T(radius_m), T(earth_rate_rad_s),
+            T(tilt_rad), T(raan_rad), T(arg_lat0_rad), T(gmst0_rad), T(pole_lon_rad)};
+    // clang-format on
   }
 };
 
@@ -97,11 +111,11 @@ enum class param_field : unsigned char {
 /// Why a parameter was rejected.
 enum class param_problem : unsigned char {
   none,
-  not_finite,             ///< NaN or infinite
-  not_positive,           ///< must be > 0
-  not_above_earth_radius, ///< r0 must exceed constants::report_earth_radius_m
-  out_of_range,           ///< an angle outside [0, pi]
-  not_representable       ///< derived K or w0 overflows or underflows the scalar type
+  not_finite,              ///< NaN or infinite
+  not_positive,            ///< must be > 0
+  not_above_earth_radius,  ///< r0 must exceed constants::report_earth_radius_m
+  out_of_range,            ///< an angle outside [0, pi]
+  not_representable        ///< derived K or w0 overflows or underflows the scalar type
 };
 
 /// The result of validate(): ok() or the first failing field and the reason.
@@ -151,9 +165,8 @@ template <class S>
 param_error validate(const orbit_params<S>& p) noexcept {
   using std::isfinite;
   const S pi = scalar_cast<S>(constants::pi);
-  const S values[] = {p.moment_Wbm,       p.mu_m3_s2, p.inclination_rad, p.radius_m,
-                      p.earth_rate_rad_s, p.tilt_rad, p.raan_rad,        p.arg_lat0_rad,
-                      p.gmst0_rad,        p.pole_lon_rad};
+  const S values[] = {p.moment_Wbm, p.mu_m3_s2, p.inclination_rad, p.radius_m,  p.earth_rate_rad_s,
+                      p.tilt_rad,   p.raan_rad, p.arg_lat0_rad,    p.gmst0_rad, p.pole_lon_rad};
   for (unsigned k = 0; k < sizeof(values) / sizeof(values[0]); ++k) {
     if (!isfinite(values[k])) return {static_cast<param_field>(k + 1), param_problem::not_finite};
   }

@@ -21,9 +21,9 @@ struct is_scalar<Eigen::AutoDiffScalar<D>> : std::true_type {};
 template <class S>
 inline constexpr bool is_scalar_v = is_scalar<S>::value;
 
-#define DIPOLE_REQUIRE_SCALAR(S)                                                                   \
-  static_assert(::dipole::is_scalar_v<S>,                                                          \
-                "dipole: the scalar type must be float, double, long double or "                  \
+#define DIPOLE_REQUIRE_SCALAR(S)                                                 \
+  static_assert(::dipole::is_scalar_v<S>,                                        \
+                "dipole: the scalar type must be float, double, long double or " \
                 "Eigen::AutoDiffScalar")
 
 /// A long double constant narrowed once to S. An AutoDiffScalar is built from double, its real

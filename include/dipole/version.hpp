@@ -7,8 +7,8 @@
 
 #define DIPOLE_STRINGIZE_IMPL(x) #x
 #define DIPOLE_STRINGIZE(x) DIPOLE_STRINGIZE_IMPL(x)
-#define DIPOLE_VERSION_STRING                                                                      \
-  DIPOLE_STRINGIZE(DIPOLE_VERSION_MAJOR)                                                           \
+#define DIPOLE_VERSION_STRING            \
+  DIPOLE_STRINGIZE(DIPOLE_VERSION_MAJOR) \
   "." DIPOLE_STRINGIZE(DIPOLE_VERSION_MINOR) "." DIPOLE_STRINGIZE(DIPOLE_VERSION_PATCH)
 
 namespace dipole {
