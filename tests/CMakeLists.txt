@@ -60,3 +60,13 @@ if(DIPOLE_GNUPLOT AND TARGET dipole-csv)
             "$<TARGET_FILE:dipole-csv>" "${PROJECT_SOURCE_DIR}/scripts/plot")
   set_tests_properties(plot_script PROPERTIES LABELS tool)
 endif()
+
+# Progress: shown on a terminal for a run of over a second (script(1) gives it a pty), and
+# never otherwise (every other CLI test checks that stderr stays empty).
+find_program(DIPOLE_SCRIPT_TOOL script)
+if(DIPOLE_SCRIPT_TOOL AND TARGET dipole-csv)
+  add_test(NAME cli_progress_on_terminal
+    COMMAND bash -c "d=$(mktemp -d); out=$(\"$0\" -qec \"'$1' --samples 8000000 -o '$d/f.csv'\" /dev/null); rm -rf \"$d\"; [[ $out == *'% ('*' rows)'* ]]"
+            "${DIPOLE_SCRIPT_TOOL}" "$<TARGET_FILE:dipole-csv>")
+  set_tests_properties(cli_progress_on_terminal PROPERTIES LABELS tool)
+endif()
