@@ -1,5 +1,6 @@
 add_executable(dipole-csv dipole-csv.cpp)
-target_link_libraries(dipole-csv PRIVATE dipole::dipole)
+find_package(Threads REQUIRED)
+target_link_libraries(dipole-csv PRIVATE dipole::dipole Threads::Threads)
 dipole_set_warnings(dipole-csv)
 if(DIPOLE_INSTALL)
   install(TARGETS dipole-csv RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

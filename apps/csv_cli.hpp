@@ -23,6 +23,7 @@ struct csv_options {
   double dt_s = double(constants::report_dt_s);
   std::int64_t samples = constants::report_samples;
   double t0_s = 0;
+  std::int64_t threads = 1;
   std::string output;  ///< empty: standard output
 };
 
@@ -100,6 +101,7 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
   std::vector<int_flag> ints = {
       {"--n", "the report's student number", report_min_n, report_max_n, &opt.n},
       {"--samples", "rows", 1, max_samples, &opt.samples},
+      {"--threads", "formatting threads", 1, 64, &opt.threads},
   };
   std::vector<std::string> seen;
   auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };

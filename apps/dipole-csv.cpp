@@ -17,6 +17,7 @@
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
 #include "output_target.hpp"
+#include "row_stream.hpp"
 
 namespace {
 
@@ -42,6 +43,7 @@ Time:
   --samples N           number of rows, 1..1e10 [54000]
   --t0 X                first time, |X| <= 1e9 s [0]; row k is at t0 + k dt
 Output:
+  --threads N           format on N threads, 1..64; the bytes are the same for any N [1]
   -o, --output FILE     write FILE (atomically: a temporary renamed into place) [stdout]
   --help                this text
   --version             the version
@@ -124,22 +126,26 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
-  app::csv_writer writer(out.fd());
-  writer.reserve(64);
-  writer.text("t_s,Hx_T,Hy_T,Hz_T,Hx0,Hy0,Hz0\n");
+  {
+    app::csv_writer header(out.fd(), 256);
+    header.text("t_s,Hx_T,Hy_T,Hz_T,Hx0,Hy0,Hz0\n");
+    if (!header.flush()) return report_output_error(out, header.error());
+  }
 
   const orbit_field_model<double> model(params);
-  progress_meter progress(opt.samples);
-  for (std::int64_t k = 0; k < opt.samples; ++k) {
+  auto fill = [&](std::int64_t k, double* row) {
     const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
     const Vector3<double> H = model.field_O(t);
     const Vector3<double> u = unit_vector(H);
-    const double row[7] = {t, H[0], H[1], H[2], u[0], u[1], u[2]};
-    if (!writer.row(row, 7)) return report_output_error(out, writer.error());
-    if ((k & 0xFFFF) == 0) progress.update(k);
-  }
+    row[0] = t;
+    row[1] = H[0], row[2] = H[1], row[3] = H[2];
+    row[4] = u[0], row[5] = u[1], row[6] = u[2];
+  };
+  progress_meter progress(opt.samples);
+  const int write_error = app::stream_rows(out.fd(), opt.samples, 7, int(opt.threads), fill,
+                                           [&](std::int64_t done) { progress.update(done); });
   progress.finish();
-  if (!writer.flush()) return report_output_error(out, writer.error());
+  if (write_error) return report_output_error(out, write_error);
   if (!out.commit(error)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;

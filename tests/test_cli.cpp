@@ -113,6 +113,21 @@ TEST_CASE("a file gets the same bytes as standard output, and flags override --n
   CHECK(e.out != b.out);
 }
 
+TEST_CASE("--threads formats in parallel and writes the same bytes", "[cli]") {
+  // 100003 rows: several 16384-row blocks and a short last one.
+  const process_result one = run_process(csv_app, {"--samples", "100003", "--threads", "1"});
+  REQUIRE(one.status == 0);
+  for (const char* n : {"2", "3", "7"}) {
+    const process_result many = run_process(csv_app, {"--samples", "100003", "--threads", n});
+    CHECK(many.status == 0);
+    CHECK(many.err.empty());
+    CHECK(many.out == one.out);
+  }
+  const process_result full = run_process(csv_app, {"--threads", "2", "-o", "/dev/full"});
+  CHECK(full.status == 1);
+  CHECK(lines_of(full.err).size() == 1);
+}
+
 TEST_CASE("the known values come out of the app", "[cli]") {
   // The reference rows of n = 0 and n = 40 at t = 0, through the command line.
   for (const auto& row : dipole::test::read_reference_csv("seed_visible.csv")) {
@@ -182,6 +197,8 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"-o"}, "--output"},
       {{"--output="}, "--output"},
       {{"-x"}, "-x"},
+      {{"--threads", "0"}, "--threads"},
+      {{"--threads", "65"}, "--threads"},
       // Regression (found by fuzz_csv_args): a control character in a word once split the
       // message over two lines; it is now shown escaped.
       {{"--dt", "0.1\n2"}, "0.1\\x0a2"},

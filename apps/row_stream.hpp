@@ -1,0 +1,74 @@
+#pragma once
+// Streams rows k = 0 .. N-1 of doubles as CSV to a file descriptor, on one thread or several.
+// With several, blocks of rows are formatted in parallel and written strictly in order, so the
+// bytes are identical to the one-thread path whatever the thread count.
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "csv_writer.hpp"
+
+namespace dipole::app {
+
+/// fill(k, values) writes the `columns` values of row k. progress(done) is called now and then
+/// from the thread that writes. Returns 0, or the errno of the first failed write.
+template <class Fill, class Progress>
+int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
+                const Progress& progress) {
+  constexpr std::int64_t block_rows = 16384;
+  const std::size_t row_bytes = columns * (csv_writer::max_number_chars + 1);
+  std::vector<double> scratch(columns);
+
+  if (threads <= 1 || rows <= block_rows) {
+    csv_writer out(fd);
+    for (std::int64_t k = 0; k < rows; ++k) {
+      fill(k, scratch.data());
+      if (!out.row(scratch.data(), columns)) return out.error();
+      if ((k & 0xFFFF) == 0) progress(k);
+    }
+    return out.flush() ? 0 : out.error();
+  }
+
+  const std::int64_t blocks = (rows + block_rows - 1) / block_rows;
+  std::mutex m;
+  std::condition_variable turn_changed;
+  std::int64_t next_block = 0;  // the block whose turn it is to be written
+  std::atomic<int> first_error{0};
+
+  auto worker = [&](int id) {
+    // Big enough for a whole block, so it never flushes on its own.
+    csv_writer buf(fd, std::size_t(block_rows) * row_bytes + 1);
+    std::vector<double> values(columns);
+    for (std::int64_t b = id; b < blocks; b += threads) {
+      if (first_error.load()) return;
+      const std::int64_t end = std::min(rows, (b + 1) * block_rows);
+      for (std::int64_t k = b * block_rows; k < end; ++k) {
+        fill(k, values.data());
+        buf.row(values.data(), columns);
+      }
+      std::unique_lock<std::mutex> lock(m);
+      turn_changed.wait(lock, [&] { return next_block == b || first_error.load(); });
+      if (first_error.load()) return;
+      lock.unlock();
+      const bool ok = buf.flush();  // only the block whose turn it is writes
+      lock.lock();
+      if (!ok) {
+        int expected = 0;
+        first_error.compare_exchange_strong(expected, buf.error());
+      }
+      ++next_block;
+      progress(end);
+      turn_changed.notify_all();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int id = 0; id < threads; ++id) pool.emplace_back(worker, id);
+  for (auto& t : pool) t.join();
+  return first_error.load();
+}
+
+}  // namespace dipole::app
