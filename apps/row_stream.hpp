@@ -66,6 +66,7 @@ int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, con
     }
   };
   std::vector<std::thread> pool;
+  pool.reserve(std::size_t(threads));
   for (int id = 0; id < threads; ++id) pool.emplace_back(worker, id);
   for (auto& t : pool) t.join();
   return first_error.load();

@@ -113,7 +113,7 @@ TEST_CASE("a file gets the same bytes as standard output, and flags override --n
   CHECK(e.out != b.out);
 }
 
-TEST_CASE("--threads formats in parallel and writes the same bytes", "[cli]") {
+TEST_CASE("parallel formatting (--threads) and writes the same bytes", "[cli]") {
   // 100003 rows: several 16384-row blocks and a short last one.
   const process_result one = run_process(csv_app, {"--samples", "100003", "--threads", "1"});
   REQUIRE(one.status == 0);
@@ -232,7 +232,7 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
   }
 }
 
-TEST_CASE("--help and --version", "[cli]") {
+TEST_CASE("help and version", "[cli]") {
   const process_result h = run_process(csv_app, {"--help"});
   CHECK(h.status == 0);
   CHECK(h.err.empty());
