@@ -71,7 +71,26 @@ if(DIPOLE_SCRIPT_TOOL AND TARGET dipole-csv)
   set_tests_properties(cli_progress_on_terminal PROPERTIES LABELS tool)
 endif()
 
-# Issue "Any orbit, any frame": vector dipole, frame rotations, rates.
+# --- Issue "Any orbit, any frame": vector dipole, frame rotations, rates, B-dot example. ---
 dipole_add_catch_test(test_vector_dipole test_vector_dipole.cpp)
 dipole_add_catch_test(test_frames test_frames.cpp)
 dipole_add_catch_test(test_rates test_rates.cpp)
+# No allocation in the vector dipole, frames and rates (as test_no_alloc, without NDEBUG).
+dipole_add_catch_test(test_no_alloc_vector test_no_alloc_vector.cpp)
+target_compile_options(test_no_alloc_vector PRIVATE -UNDEBUG)
+
+# The B-dot example, tested as a tool; and its plot script (when gnuplot is there).
+if(TARGET bdot_example)
+  foreach(_check header detumble magnetometer torque_free bad_args)
+    add_test(NAME bdot_example_${_check}
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bdot_example_test.sh"
+              "$<TARGET_FILE:bdot_example>" ${_check})
+    set_tests_properties(bdot_example_${_check} PROPERTIES LABELS tool)
+  endforeach()
+  if(DIPOLE_GNUPLOT)
+    add_test(NAME plot_bdot_script
+      COMMAND bash -c "set -e; d=$(mktemp -d); \"$0\" \"$1\" \"$d/b.png\" -- --orbits 0.5; s=$(stat -c %s \"$d/b.png\"); rm -rf \"$d\"; test \"$s\" -gt 10000"
+              "${PROJECT_SOURCE_DIR}/scripts/plot_bdot" "$<TARGET_FILE:bdot_example>")
+    set_tests_properties(plot_bdot_script PROPERTIES LABELS tool)
+  endif()
+endif()

@@ -118,17 +118,17 @@ S earth_rotation_angle_rad(const orbit_params<S>& p, const S& t_s) noexcept {
 template <class S>
 Matrix3<S> dcm_ON(const Vector3<S>& r_N, const Vector3<S>& v_N) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
-  const Matrix3<S> nan = Matrix3<S>::Constant(detail::quiet_nan<S>());
-  if (!(detail::all_finite_real(r_N) && detail::all_finite_real(v_N))) return nan;
+  const auto nan = [] { return Matrix3<S>(Matrix3<S>::Constant(detail::quiet_nan<S>())); };
+  if (!(detail::all_finite_real(r_N) && detail::all_finite_real(v_N))) return nan();
   Vector3<S> r_hat, v_hat, y;
-  if (!(detail::norm_and_unit(r_N, r_hat) > S(0))) return nan;
-  if (!(detail::norm_and_unit(v_N, v_hat) > S(0))) return nan;
+  if (!(detail::norm_and_unit(r_N, r_hat) > S(0))) return nan();
+  if (!(detail::norm_and_unit(v_N, v_hat) > S(0))) return nan();
   const Vector3<S> z = -r_hat;
   // |z x v_hat| = cos(flight-path angle). For v parallel to r the computed cross product is
   // rounding noise of a few eps, not zero, and its direction is meaningless: below 8 eps the
   // transverse part is taken as absent.
   const S sin_min = S(8) * S(Eigen::NumTraits<S>::epsilon());
-  if (!(detail::norm_and_unit(Vector3<S>(z.cross(v_hat)), y) > sin_min)) return nan;
+  if (!(detail::norm_and_unit(Vector3<S>(z.cross(v_hat)), y) > sin_min)) return nan();
   const Vector3<S> x = y.cross(z);
   Matrix3<S> R;
   R.row(0) = x.transpose();
