@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"
