@@ -1,4 +1,15 @@
+add_executable(dipole-csv dipole-csv.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(dipole-csv PRIVATE dipole::dipole Threads::Threads)
+dipole_set_warnings(dipole-csv)
+if(DIPOLE_INSTALL)
+  install(TARGETS dipole-csv RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
 
+# --- B-dot detumbling example (issue "Any orbit, any frame"); not installed. ---
+add_executable(bdot_example bdot_example.cpp)
+target_link_libraries(bdot_example PRIVATE dipole::dipole)
+dipole_set_warnings(bdot_example)
 
 # --- dipole-field: the field at given points (IGRF-14 or its epoch dipole) -----------------
 add_executable(dipole-field dipole-field.cpp)

@@ -1,0 +1,91 @@
+#pragma once
+// The dipole-csv command line: a table of flags, each parsed strictly and range-checked, and
+// the parameters they give. Separate from main() so tests and the fuzzer can drive it.
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dipole/dipole.hpp"
+#include "flag_parser.hpp"
+#include "strict_number.hpp"
+
+namespace dipole::app {
+
+/// Everything dipole-csv takes from its command line. Unset optionals take the value that
+/// --n implies (the report's case).
+struct csv_options {
+  std::int64_t n = constants::report_default_n;
+  std::optional<double> inclination_deg, r0_km, altitude_km, tilt_deg, moment_Wbm, mu_m3_s2,
+      earth_rate_rad_s;
+  double dt_s = double(constants::report_dt_s);
+  std::int64_t samples = constants::report_samples;
+  double t0_s = 0;
+  std::int64_t threads = 1;
+  std::string output;  ///< empty: standard output
+};
+
+/// Limits stated in --help and in every range message.
+inline constexpr std::int64_t max_samples = 10'000'000'000;  // 1e10 rows, ~700 GB of CSV
+inline constexpr double max_abs_time_s = 1e9;  // ~32 years; the phase error grows with |t|
+inline constexpr double earth_radius_km = double(constants::report_earth_radius_m / 1000.0L);
+inline constexpr double earth_radius_m = double(constants::report_earth_radius_m);
+
+/// Parses argv into `opt`. Every error is one line that names the flag and what is allowed.
+inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_options& opt) {
+  constexpr auto open = bound::open;
+  constexpr auto closed = bound::closed;
+  const std::vector<flag> flags = {
+      integer_flag("--n", "the report's student number", report_min_n, report_max_n, opt.n),
+      real_flag("--inclination-deg", "degrees", 0, closed, 180, closed, opt.inclination_deg),
+      real_flag("--r0-km", "km from the Earth's centre", earth_radius_km, open, 1e7, closed,
+                opt.r0_km),
+      real_flag("--altitude-km", "km above 6378.14 km", 0, open, 1e7, closed, opt.altitude_km),
+      real_flag("--tilt-deg", "degrees", 0, closed, 180, closed, opt.tilt_deg),
+      real_flag("--moment", "Wb m", 0, open, 1e25, closed, opt.moment_Wbm),
+      real_flag("--mu", "m^3/s^2", 0, open, 1e25, closed, opt.mu_m3_s2),
+      real_flag("--earth-rate", "rad/s", -1, closed, 1, closed, opt.earth_rate_rad_s),
+      real_flag("--dt", "seconds", 0, open, 1e6, closed, opt.dt_s),
+      integer_flag("--samples", "rows", 1, max_samples, opt.samples),
+      real_flag("--t0", "seconds", -max_abs_time_s, closed, max_abs_time_s, closed, opt.t0_s),
+      integer_flag("--threads", "formatting threads", 1, 64, opt.threads),
+      text_flag("--output", "a file path, or - for standard output", opt.output),
+  };
+  std::vector<std::string> given;
+  parse_outcome outcome = parse_flags(argc, argv, flags, {{"-o", "--output"}}, given);
+  if (outcome.status != parse_status::run) return outcome;
+  auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };
+  if (opt.r0_km && opt.altitude_km)
+    return error("--r0-km and --altitude-km both set the orbit radius; allowed: one of them");
+  const double t_end = opt.t0_s + double(opt.samples - 1) * opt.dt_s;
+  if (!(std::abs(t_end) <= max_abs_time_s))
+    return error("--t0, --dt, --samples: the last time t0 + (N-1) dt = " + shortest(t_end) +
+                 " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s");
+  return {};
+}
+
+/// The model parameters the options describe: the report's case n, overridden flag by flag.
+/// Returns false with a one-line reason if the combination is invalid.
+inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::string& error) {
+  p = report_case<double>(int(opt.n));
+  if (opt.inclination_deg) p.inclination_rad = deg_to_rad<double>(*opt.inclination_deg);
+  if (opt.r0_km) p.radius_m = *opt.r0_km * 1000.0;
+  // In metres, so that whole-metre altitudes give exact radii (6378140 + 540000).
+  if (opt.altitude_km) p.radius_m = earth_radius_m + *opt.altitude_km * 1000.0;
+  if (opt.tilt_deg) p.tilt_rad = deg_to_rad<double>(*opt.tilt_deg);
+  if (opt.moment_Wbm) p.moment_Wbm = *opt.moment_Wbm;
+  if (opt.mu_m3_s2) p.mu_m3_s2 = *opt.mu_m3_s2;
+  if (opt.earth_rate_rad_s) p.earth_rate_rad_s = *opt.earth_rate_rad_s;
+  const param_error e = validate(p);
+  if (e) {
+    error = std::string("the parameters are invalid: ") + to_string(e.field) + " " +
+            to_string(e.problem);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace dipole::app
