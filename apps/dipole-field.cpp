@@ -278,7 +278,8 @@ int main(int argc, char** argv) {
       return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
     }
     if (arg == "--version") {
-      std::printf("%s %s (coefficients: %s)\n", program, dipole::version_string, dipole::igrf14.name);
+      std::printf("%s %s (coefficients: %s)\n", program, dipole::version_string,
+                  dipole::igrf14.name);
       return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
     }
     if (arg == "--geodetic") {
@@ -337,9 +338,8 @@ int main(int argc, char** argv) {
     const int n = split_fields(line, fields, 4);
     if (n != 4) {
       bad(n < 0 ? std::string("empty field; expected 4 fields separated by a comma or blanks")
-                : "found " + std::to_string(n) +
-                      " fields; expected 4: decimal_year, " + specs[1].name +
-                      ", colatitude_deg, east_longitude_deg");
+                : "found " + std::to_string(n) + " fields; expected 4: decimal_year, " +
+                      specs[1].name + ", colatitude_deg, east_longitude_deg");
       return;
     }
     double v[4];
@@ -394,7 +394,8 @@ int main(int argc, char** argv) {
   out.flush();
 
   if (out.failed()) {
-    std::fprintf(stderr, "%s: error writing standard output: %s\n", program, std::strerror(out.error_number()));
+    std::fprintf(stderr, "%s: error writing standard output: %s\n", program,
+                 std::strerror(out.error_number()));
     return 1;
   }
   if (read_error) {

@@ -167,8 +167,8 @@ void geographiclib_FieldGeocentric_own_year(benchmark::State& state) {
     for (int k = 0; k < num_points; ++k) {
       const auto i = static_cast<std::size_t>(k);
       double B[6];
-      mag.FieldGeocentric(p.years[i], p.r_E_m[i][0], p.r_E_m[i][1], p.r_E_m[i][2], B[0], B[1],
-                          B[2], B[3], B[4], B[5]);
+      mag.FieldGeocentric(p.years[i], p.r_E_m[i][0], p.r_E_m[i][1], p.r_E_m[i][2], B[0], B[1], B[2],
+                          B[3], B[4], B[5]);
       benchmark::DoNotOptimize(B);
     }
   }

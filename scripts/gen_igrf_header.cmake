@@ -142,6 +142,8 @@ file(WRITE "${OUT}" "#pragma once
 // IAGA release table (IAGA Working Group V-MOD, doi:10.5281/zenodo.14012302; provenance in
 // data/PROVENANCE.md). Reference radius 6371.2 km. Use them through dipole/igrf.hpp.
 
+// The layout below is the generator's; clang-format leaves it alone.
+// clang-format off
 namespace dipole::igrf_data {
 
 /// Number of rows of the table: g and h for n = 1..13, m = 0..n (h only for m > 0).
@@ -171,6 +173,7 @@ inline constexpr long double igrf14_values_nT[igrf14_num_rows * igrf14_num_colum
 ${_values}};
 
 }  // namespace dipole::igrf_data
+// clang-format on
 ")
 
 # With -DCHECK_AGAINST=<checked-in header>: fail if the freshly generated OUT differs from it.

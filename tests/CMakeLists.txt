@@ -106,8 +106,9 @@ dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
-# The allocation counter needs Eigen's assertions live (STYLE.md point 10).
+# The allocation counter needs Eigen's malloc guard live (STYLE.md point 10), in both TUs.
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)
+target_compile_definitions(test_igrf_scalar PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
 # The checked-in generated header must match the release table it was made from.
 add_test(NAME igrf14_header_is_current

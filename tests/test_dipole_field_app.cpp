@@ -155,14 +155,15 @@ TEST_CASE("dipole-field --geodetic reproduces all 400 geodetic check values, bla
   }
 }
 
-TEST_CASE("dipole-field prints shortest round-trip numbers equal to the library's",
-          "[app][igrf]") {
+TEST_CASE("dipole-field prints shortest round-trip numbers equal to the library's", "[app][igrf]") {
   const run_result r = run({}, "2020.5 6871.2 33.3 -71.25\n");
   REQUIRE(r.status == 0);
   const auto v = numbers(lines_of(r.out).at(1));
   const auto m = dipole::make_igrf_model<double>(2020.5).model;
-  const Eigen::Vector3d B = m.field(6871200.0, dipole::deg_to_rad<double>(33.3L),
-                                    dipole::deg_to_rad<double>(-71.25L)).B_NED * 1e9;
+  const Eigen::Vector3d B =
+      m.field(6871200.0, dipole::deg_to_rad<double>(33.3L), dipole::deg_to_rad<double>(-71.25L))
+          .B_NED *
+      1e9;
   // Same operations on the same doubles, printed with a round-trip format: equal to rounding
   // of the nT scaling (1 ulp) and of the app's own rotation (short formula).
   for (int k = 0; k < 3; ++k)
@@ -191,22 +192,22 @@ TEST_CASE("dipole-field --model dipole equals --max-degree 1", "[app][dipole]") 
 TEST_CASE("dipole-field: bad lines are named on stderr, good lines written, exit 2",
           "[app][errors]") {
   const std::string input =
-      "2020,7000,45,10\n"        // 1 good
-      "2020,7000,45\n"           // 2 three fields
-      "2020,7000,abc,10\n"       // 3 not a number
-      "1899.9,7000,45,10\n"      // 4 year out of range
-      "2020,7000,180.5,10\n"     // 5 colatitude out of range
-      "2020,,45,10\n"            // 6 empty field
-      "2020,7000,nan,10\n"       // 7 not finite
-      "2020,1e999,45,10\n"       // 8 overflow
-      "2020x,7000,45,10\n"       // 9 trailing characters
-      "+2020,7000,45,10\n"       // 10 leading '+'
-      "2020,100,45,10\n"         // 11 radius below 3485 km
-      "\n"                       // 12 blank: skipped
-      "# comment\n"              // 13 comment: skipped
-      "2020,7000,45,10,5\n"      // 14 five fields
+      "2020,7000,45,10\n"          // 1 good
+      "2020,7000,45\n"             // 2 three fields
+      "2020,7000,abc,10\n"         // 3 not a number
+      "1899.9,7000,45,10\n"        // 4 year out of range
+      "2020,7000,180.5,10\n"       // 5 colatitude out of range
+      "2020,,45,10\n"              // 6 empty field
+      "2020,7000,nan,10\n"         // 7 not finite
+      "2020,1e999,45,10\n"         // 8 overflow
+      "2020x,7000,45,10\n"         // 9 trailing characters
+      "+2020,7000,45,10\n"         // 10 leading '+'
+      "2020,100,45,10\n"           // 11 radius below 3485 km
+      "\n"                         // 12 blank: skipped
+      "# comment\n"                // 13 comment: skipped
+      "2020,7000,45,10,5\n"        // 14 five fields
       "2020 , 7000 , 45 , 10\r\n"  // 15 good (blanks around commas, CRLF)
-      "2036,7000,45,10";         // 16 year out of range, no final newline
+      "2036,7000,45,10";           // 16 year out of range, no final newline
   const run_result r = run({}, input);
   CHECK(r.status == 2);
   const auto out = lines_of(r.out);
@@ -246,10 +247,13 @@ TEST_CASE("dipole-field: --help, --version and bad options", "[app][cli]") {
   CHECK(version.status == 0);
   CHECK(version.out.find(DIPOLE_VERSION_STRING) != std::string::npos);
   CHECK(version.out.find("igrf14") != std::string::npos);
-  for (const std::vector<std::string>& args :
-       {std::vector<std::string>{"--frobnicate"}, {"--model", "wmm"}, {"--model"},
-        {"--max-degree", "14"}, {"--max-degree", "0"}, {"--max-degree=x"},
-        {"--model=dipole", "--max-degree", "3"}}) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"--frobnicate"},
+                                               {"--model", "wmm"},
+                                               {"--model"},
+                                               {"--max-degree", "14"},
+                                               {"--max-degree", "0"},
+                                               {"--max-degree=x"},
+                                               {"--model=dipole", "--max-degree", "3"}}) {
     const run_result r = run(args, "2020,7000,45,10\n");
     INFO(args.at(0));
     CHECK(r.status == 2);
@@ -276,10 +280,10 @@ TEST_CASE("dipole-field: 20000 random points, poles included, all finite", "[app
   REQUIRE(lines.size() == std::size_t(n) + 1);
   for (std::size_t k = 1; k < lines.size(); ++k) {
     const auto v = numbers(lines[k]);
-    const bool ok = std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) &&
-                    v[3] > 10.0 && v[3] < 1e5 &&
-                    std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - v[3]) <=
-                        1e-12 * v[3];
+    const bool ok =
+        std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && v[3] > 10.0 &&
+        v[3] < 1e5 &&
+        std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - v[3]) <= 1e-12 * v[3];
     if (!ok) FAIL("line " << k << ": " << lines[k]);
   }
 }

@@ -39,8 +39,7 @@ TEMPLATE_TEST_CASE("igrf_field_O at degree 1 equals the vector dipole in the orb
     // Both see the same rounded angles and phases; each is a short formula of quantities
     // <= 2K, so their difference is rounding, bounded like the closed form's (ERRATA accuracy).
     const S w = p.mean_motion_rad_s() + p.earth_rate_rad_s;
-    CHECK((igrf_field_O(p, deg1, t) - ref).norm() <=
-          S(2) * test::field_bound_over_K<S>(w, t) * K);
+    CHECK((igrf_field_O(p, deg1, t) - ref).norm() <= S(2) * test::field_bound_over_K<S>(w, t) * K);
   }
 }
 
@@ -53,8 +52,8 @@ TEMPLATE_TEST_CASE("the epoch dipole's closed form and the degree-1 IGRF agree t
   CHECK(c.samples == 541);
   // |B| >= K, so relative errors are bounded by the absolute bound over K at t <= 5400 s
   // (twice: both sides err), and an angle by the relative vector error.
-  const S bound = S(2) * test::field_bound_over_K<S>(p.mean_motion_rad_s() + p.earth_rate_rad_s,
-                                                     S(5400));
+  const S bound =
+      S(2) * test::field_bound_over_K<S>(p.mean_motion_rad_s() + p.earth_rate_rad_s, S(5400));
   CHECK(c.max_vector_rel <= bound);
   CHECK(c.max_angle_rad <= bound);
   CHECK(c.max_magnitude_rel <= bound);

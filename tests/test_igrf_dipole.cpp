@@ -24,10 +24,8 @@ struct dipole_terms {
 // 1900.0 as printed; 1947.0 = 1945.0 + 0.4 (1950.0 - 1945.0) with 1945 (-30594, -2285, 5810) and
 // 1950 (-30554, -2250, 5815).
 const dipole_terms cases[] = {
-    {2025.0, -29350.0L, -1410.3L, 4545.5L},
-    {2027.5, -29318.5L, -1385.3L, 4491.75L},
-    {2012.5, -29469.015L, -1544.095L, 4870.125L},
-    {1900.0, -31543.0L, -2298.0L, 5922.0L},
+    {2025.0, -29350.0L, -1410.3L, 4545.5L},       {2027.5, -29318.5L, -1385.3L, 4491.75L},
+    {2012.5, -29469.015L, -1544.095L, 4870.125L}, {1900.0, -31543.0L, -2298.0L, 5922.0L},
     {1947.0, -30578.0L, -2271.0L, 5812.0L},
 };
 
@@ -69,8 +67,8 @@ TEMPLATE_TEST_CASE("degree 1 equals the vector dipole from g10, g11, h11", "[igr
   }
 }
 
-TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude",
-                   "[igrf][dipole]", float, double) {
+TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude", "[igrf][dipole]",
+                   float, double) {
   using S = TestType;
   const auto ed = make_epoch_dipole<S>(S(2025));
   REQUIRE(ed.ok());

@@ -61,7 +61,8 @@ TEMPLATE_TEST_CASE("spherical and Cartesian positions round-trip", "[frames]", f
   for (int k = 0; k < 1000; ++k) {
     const S r = S(6.4e6 + 3.6e7 * u(rng));
     const S colat = S(std::acos(2 * u(rng) - 1)), lon = S((2 * u(rng) - 1) * double(constants::pi));
-    const spherical_position<S> s = spherical_from_position_E(position_E_from_spherical(r, colat, lon));
+    const spherical_position<S> s =
+        spherical_from_position_E(position_E_from_spherical(r, colat, lon));
     // Sines, cosines and products (<= 4 u), then hypot and atan2 (<= 2 u each): 8 eps.
     CHECK(std::abs(s.radius_m - r) <= S(8) * eps * r);
     CHECK(std::abs(s.colat_rad - colat) <= S(8) * eps);
@@ -93,8 +94,7 @@ TEST_CASE("on the ellipsoid tan(lat_gc) = (1 - e^2) tan(lat_gd), and psi peaks n
   for (int k = -89; k <= 89; ++k) {
     const long double lat_gd = k * constants::pi / 180.0L;
     const long double lat_gc = std::atan((1.0L - e2) * std::tan(lat_gd));
-    const geocentric_point<double> g =
-        geocentric_from_geodetic<double>({double(lat_gd), 0.3, 0.0});
+    const geocentric_point<double> g = geocentric_from_geodetic<double>({double(lat_gd), 0.3, 0.0});
     const double psi = std::atan2(g.sin_psi, g.cos_psi);
     // psi = theta_gc - theta_gd = lat_gd - lat_gc; the conversion has ~10 roundings: 1e-15 rad.
     CHECK(std::abs(psi - double(lat_gd - lat_gc)) <= 1e-15);
@@ -168,12 +168,13 @@ TEMPLATE_TEST_CASE("the geodetic field is the geocentric field turned by psi", "
     if (k == 1) p.lat_rad = deg_to_rad<S>(-90.0L);
     const igrf_field<S> gd = m.field_geodetic(p);
     const geocentric_point<S> g = geocentric_from_geodetic(p);
-    const Vector3<S> B_gc = m.field(g.radius_m, std::atan2(g.sin_colat, g.cos_colat), p.lon_rad).B_NED;
+    const Vector3<S> B_gc =
+        m.field(g.radius_m, std::atan2(g.sin_colat, g.cos_colat), p.lon_rad).B_NED;
     const Vector3<S> B_gd = dcm_NEDgd_NEDgc_from_trig<S>(g.sin_psi, g.cos_psi) * B_gc;
     REQUIRE(gd.B_NED.allFinite());
     // Two syntheses at positions equal to ~8 u (field gradient ~3|B|/r -> 24 u = 12 eps) plus
     // the rotations (short formulas).
     CHECK((B_gd - gd.B_NED).norm() <=
-          (test::igrf_two_syntheses_rel<S> + test::short_formula_rel<S>) * gd.B_NED.norm());
+          (test::igrf_two_syntheses_rel<S> + test::short_formula_rel<S>)*gd.B_NED.norm());
   }
 }

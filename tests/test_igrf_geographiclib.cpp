@@ -110,8 +110,8 @@ TEST_CASE("geodetic: 12000 random points agree with GeographicLib within 1e-3 nT
     INFO("t " << t << " lat " << lat_deg << " lon " << lon_deg << " h " << h_m);
     CHECK(err <= test::igrf_independent_nT);
     // Plus the two implementations' geodetic conversions and frame rotations (short formulas).
-    CHECK(err <= (test::igrf_two_syntheses_rel<double> + test::short_formula_rel<double>) *
-                     B_gl_nT.norm());
+    CHECK(err <=
+          (test::igrf_two_syntheses_rel<double> + test::short_formula_rel<double>)*B_gl_nT.norm());
     worst_nT = std::max(worst_nT, err);
   }
   WARN("geodetic: worst difference " << worst_nT << " nT");

@@ -23,19 +23,21 @@ struct official_point {
 };
 
 official_point parse(const csv_row& row, const char* second_column) {
-  return {std::stold(row.text("decimal_year")), std::stold(row.text(second_column)),
-          std::stold(row.text("colatitude_deg")), std::stold(row.text("east_longitude_deg")),
-          Eigen::Vector3d(row.number("X_north_nT"), row.number("Y_east_nT"),
-                          row.number("Z_down_nT")),
-          row.number("F_nT")};
+  return {
+      std::stold(row.text("decimal_year")),
+      std::stold(row.text(second_column)),
+      std::stold(row.text("colatitude_deg")),
+      std::stold(row.text("east_longitude_deg")),
+      Eigen::Vector3d(row.number("X_north_nT"), row.number("Y_east_nT"), row.number("Z_down_nT")),
+      row.number("F_nT")};
 }
 
 template <class S>
 igrf_field<S> geocentric_field(const official_point& p) {
   const auto built = make_igrf_model<S>(static_cast<S>(p.year));
   REQUIRE(built.ok());
-  return built.model.field(static_cast<S>(p.radius_or_alt_km * 1000.0L),
-                           deg_to_rad<S>(p.colat_deg), deg_to_rad<S>(p.lon_deg));
+  return built.model.field(static_cast<S>(p.radius_or_alt_km * 1000.0L), deg_to_rad<S>(p.colat_deg),
+                           deg_to_rad<S>(p.lon_deg));
 }
 
 template <class S>
@@ -68,7 +70,7 @@ TEST_CASE("all 400 geocentric check values within 0.1 nT per component", "[igrf]
     if (p.year > 2030.0L) ++after_2030;
   }
   INFO("worst component error " << worst << " nT");
-  CHECK(worst > 0.0);   // the file is not our own output
+  CHECK(worst > 0.0);     // the file is not our own output
   CHECK(after_2030 > 0);  // the SV extrapolation to 2035 is covered
 }
 
@@ -127,8 +129,7 @@ TEMPLATE_TEST_CASE("float and double agree at the official points within the syn
         Bs = ms.field(second, colat, lon).B_NED;
         Bl = ml.field(second, colat, lon).B_NED;
       }
-      const long double bound =
-          static_cast<long double>(test::igrf_synthesis_rel<S>) * Bl.norm();
+      const long double bound = static_cast<long double>(test::igrf_synthesis_rel<S>) * Bl.norm();
       CHECK((Bs.template cast<long double>() - Bl).norm() <= bound);
     }
   }

@@ -27,8 +27,8 @@ TEMPLATE_TEST_CASE("at colatitude 0 and 180 deg the field is finite and is the m
           REQUIRE(f0.B_NED.allFinite());
           REQUIRE(f0.B_E.allFinite());
           const S F = f0.B_NED.norm();
-          CHECK(F > S(1e-7));   // at least 100 nT (nonzero)
-          CHECK(F < S(1e-4));   // at most 100000 nT: no blow-up
+          CHECK(F > S(1e-7));  // at least 100 nT (nonzero)
+          CHECK(F < S(1e-4));  // at most 100000 nT: no blow-up
           const Vector3<S> B1 = m.field(r, pole + step, lon).B_NED;
           const Vector3<S> B2 = m.field(r, pole + S(2) * step, lon).B_NED;
           // B is smooth along the meridian through the pole, so B(0) = 2 B(d) - B(2 d) + O(d^2);
@@ -38,7 +38,8 @@ TEMPLATE_TEST_CASE("at colatitude 0 and 180 deg the field is finite and is the m
           CHECK((f0.B_NED - (S(2) * B1 - B2)).norm() <= bound);
           // And the micro-degree point is close: the field turns with the frame by at most
           // ~15 d |B| (degree 13), plus rounding.
-          CHECK((f0.B_NED - B1).norm() <= S(15) * delta * F + S(2) * test::igrf_synthesis_rel<S> * F);
+          CHECK((f0.B_NED - B1).norm() <=
+                S(15) * delta * F + S(2) * test::igrf_synthesis_rel<S> * F);
         }
       }
     }

@@ -2,6 +2,13 @@
 // double under the project's warnings (-Wconversion -Wdouble-promotion -Werror), noexcept
 // checked with std::declval, one of two TUs calling the API (a missing inline fails the link),
 // and the allocation-free claim checked by counting calls to operator new.
+#ifdef NDEBUG
+#error "test_igrf_scalar must be built without NDEBUG, or Eigen's malloc guard is off"
+#endif
+#ifndef EIGEN_RUNTIME_NO_MALLOC
+#error "test_igrf_scalar must be built with EIGEN_RUNTIME_NO_MALLOC"
+#endif
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -10,38 +17,35 @@
 #include "support/catch.hpp"
 
 namespace dipole {
-#define DIPOLE_INSTANTIATE(S)                                                                      \
-  template class igrf_model<S>;                                                                    \
-  template class igrf_series<S>;                                                                   \
-  template struct igrf_model_result<S>;                                                            \
-  template igrf_model_result<S> make_igrf_model(const S&, int, const igrf_coefficient_set&)        \
-      noexcept;                                                                                    \
-  template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,      \
-                                         int) noexcept;                                            \
-  template struct epoch_dipole<S>;                                                                 \
-  template struct epoch_dipole_result<S>;                                                          \
-  template epoch_dipole_result<S> make_epoch_dipole(const S&, const igrf_coefficient_set&)         \
-      noexcept;                                                                                    \
-  template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;        \
-  template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                      \
-  template Matrix3<S> dcm_E_NED(const S&, const S&) noexcept;                                      \
-  template Vector3<S> position_E_from_spherical(const S&, const S&, const S&) noexcept;            \
-  template spherical_position<S> spherical_from_position_E(const Vector3<S>&) noexcept;            \
-  template geocentric_point<S> geocentric_from_geodetic_trig(const S&, const S&, const S&,         \
-                                                             const S&, const S&) noexcept;         \
-  template geocentric_point<S> geocentric_from_geodetic(const geodetic_position<S>&) noexcept;     \
-  template Vector3<S> position_E_from_geodetic(const geodetic_position<S>&) noexcept;              \
-  template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;              \
-  template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                      \
-  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;                                         \
-  template struct orbit_state_E<S>;                                                                \
-  template orbit_state_E<S> orbit_state_at(const orbit_params<S>&, const S&) noexcept;             \
-  template Vector3<S> igrf_field_O(const orbit_params<S>&, const igrf_model<S>&, const S&)         \
-      noexcept;                                                                                    \
-  template struct dipole_igrf_comparison<S>;                                                       \
-  template dipole_igrf_comparison<S> compare_dipole_igrf(const orbit_params<S>&,                   \
-                                                         const igrf_model<S>&, const S&, const S&, \
-                                                         long) noexcept;
+#define DIPOLE_INSTANTIATE(S)                                                                  \
+  template class igrf_model<S>;                                                                \
+  template class igrf_series<S>;                                                               \
+  template struct igrf_model_result<S>;                                                        \
+  template igrf_model_result<S> make_igrf_model(const S&, int,                                 \
+                                                const igrf_coefficient_set&) noexcept;         \
+  template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,  \
+                                         int) noexcept;                                        \
+  template struct epoch_dipole<S>;                                                             \
+  template struct epoch_dipole_result<S>;                                                      \
+  template epoch_dipole_result<S> make_epoch_dipole(const S&,                                  \
+                                                    const igrf_coefficient_set&) noexcept;     \
+  template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;    \
+  template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                  \
+  template Matrix3<S> dcm_E_NED(const S&, const S&) noexcept;                                  \
+  template Vector3<S> position_E_from_spherical(const S&, const S&, const S&) noexcept;        \
+  template spherical_position<S> spherical_from_position_E(const Vector3<S>&) noexcept;        \
+  template geocentric_point<S> geocentric_from_geodetic_trig(const S&, const S&, const S&,     \
+                                                             const S&, const S&) noexcept;     \
+  template geocentric_point<S> geocentric_from_geodetic(const geodetic_position<S>&) noexcept; \
+  template Vector3<S> position_E_from_geodetic(const geodetic_position<S>&) noexcept;          \
+  template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;          \
+  template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                  \
+  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;                                      \
+  template Vector3<S> igrf_field_O(const orbit_params<S>&, const igrf_model<S>&,               \
+                                   const S&) noexcept;                                         \
+  template struct dipole_igrf_comparison<S>;                                                   \
+  template dipole_igrf_comparison<S> compare_dipole_igrf(                                      \
+      const orbit_params<S>&, const igrf_model<S>&, const S&, const S&, long) noexcept;
 DIPOLE_INSTANTIATE(float)
 DIPOLE_INSTANTIATE(double)
 DIPOLE_INSTANTIATE(long double)
@@ -52,15 +56,40 @@ namespace {
 std::atomic<long> g_news{0};
 }  // namespace
 
-// Test-only global allocation counter. Built without NDEBUG (tests/CMakeLists.txt), so Eigen's
-// own checks are live too.
-void* operator new(std::size_t size) {
+// Test-only global allocation counter, in every replaceable form, so that no allocation escapes
+// the count and no pair mismatches under a sanitizer (as tests/test_no_alloc.cpp). Built
+// without NDEBUG and with EIGEN_RUNTIME_NO_MALLOC (tests/CMakeLists.txt), so Eigen's own malloc
+// guard is live too.
+void* operator new(std::size_t n) {
   ++g_news;
-  if (void* p = std::malloc(size ? size : 1)) return p;
+  if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
+void* operator new[](std::size_t n) { return operator new(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_news;
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t& tag) noexcept {
+  return operator new(n, tag);
+}
+void* operator new(std::size_t n, std::align_val_t a) {
+  ++g_news;
+  const std::size_t align = static_cast<std::size_t>(a);
+  if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
 void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace dipole;
 
@@ -75,14 +104,14 @@ TEMPLATE_TEST_CASE("IGRF calls are noexcept", "[igrf][scalar]", float, double) {
   using S = TestType;
   STATIC_REQUIRE(noexcept(make_igrf_model<S>(std::declval<const S&>(), 13, igrf14)));
   STATIC_REQUIRE(noexcept(make_epoch_dipole<S>(std::declval<const S&>())));
-  STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field_E(
-      std::declval<const Vector3<S>&>())));
+  STATIC_REQUIRE(
+      noexcept(std::declval<const igrf_model<S>&>().field_E(std::declval<const Vector3<S>&>())));
   STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field(
       std::declval<const S&>(), std::declval<const S&>(), std::declval<const S&>())));
   STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field_geodetic(
       std::declval<const geodetic_position<S>&>())));
-  STATIC_REQUIRE(noexcept(std::declval<const epoch_dipole<S>&>().field_E(
-      std::declval<const Vector3<S>&>())));
+  STATIC_REQUIRE(
+      noexcept(std::declval<const epoch_dipole<S>&>().field_E(std::declval<const Vector3<S>&>())));
   STATIC_REQUIRE(noexcept(dcm_NED_E<S>(std::declval<const S&>(), std::declval<const S&>())));
   STATIC_REQUIRE(noexcept(geodetic_from_position_E<S>(std::declval<const Vector3<S>&>())));
   STATIC_REQUIRE(noexcept(check_igrf_request(2000.0L, 13)));
@@ -97,6 +126,7 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
   static const igrf_series<S> series;  // static storage: 250 KB, built before counting
   igrf_model<S> from_series;
   const long before = g_news.load();
+  Eigen::internal::set_is_malloc_allowed(false);  // Eigen asserts on any allocation of its own
   const auto built = make_igrf_model<S>(S(2024.5));
   igrf_model<S> rebuilt;
   rebuilt.rebuild(S(1931.7), 10);
@@ -108,14 +138,16 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
     sum += built.model.field(S(7e6), c, S(2) * c).B_NED;
     sum += built.model.field_geodetic({c - S(1.5), c, S(4e5)}).B_E;
     sum += ed.dipole.field_E(Vector3<S>(S(7e6), c, c));
-    sum += rebuilt.field_E(Vector3<S>(S(7e6), c, c)) + from_series.field_E(Vector3<S>(c, S(7e6), c));
+    sum +=
+        rebuilt.field_E(Vector3<S>(S(7e6), c, c)) + from_series.field_E(Vector3<S>(c, S(7e6), c));
     sum += geodetic_from_position_E<S>(Vector3<S>(S(7e6), c, c)).height_m * Vector3<S>::Ones();
   }
+  Eigen::internal::set_is_malloc_allowed(true);
   const long after = g_news.load();
   CHECK(after == before);
   CHECK(sum.allFinite());
   // The counter counts: an allocation here would be seen.
-  void* probe = ::operator new(16);  // a direct call: cannot be elided like a new-expression
+  void* volatile probe = ::operator new(16);  // a direct call: not elidable like a new-expression
   CHECK(g_news.load() == after + 1);
   ::operator delete(probe);
 }

@@ -11,8 +11,8 @@
 
 using namespace dipole;
 
-TEMPLATE_TEST_CASE("the series model equals the rebuilt model at any year", "[igrf][series]",
-                   float, double) {
+TEMPLATE_TEST_CASE("the series model equals the rebuilt model at any year", "[igrf][series]", float,
+                   double) {
   using S = TestType;
   const auto series = std::make_unique<igrf_series<S>>();  // ~250 KB: not on the stack
   REQUIRE(series->status().ok());

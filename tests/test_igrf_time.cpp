@@ -52,7 +52,8 @@ TEMPLATE_TEST_CASE("at each epoch every coefficient is the table's value", "[igr
     const igrf_model<S> m = model_at<S>(static_cast<S>(T));
     for (const auto& [key, row] : table) {
       INFO(row.kind << " " << row.n << " " << row.m);
-      const long double v_T = row.values_nT[static_cast<std::size_t>((T - first_epoch) / 5)] * 1e-9L;
+      const long double v_T =
+          row.values_nT[static_cast<std::size_t>((T - first_epoch) / 5)] * 1e-9L;
       // The decimal value rounded to double, 1e-9 rounded to double, their product rounded
       // (a float model rounds that once more, by less than its own u): 3 u = 1.5 eps.
       CHECK(std::abs(static_cast<long double>(coefficient_T(m, row)) - v_T) <=
@@ -72,8 +73,7 @@ TEMPLATE_TEST_CASE("both sides of every epoch: continuous, with the right slope"
     INFO("epoch " << T);
     const igrf_model<S> at = model_at<S>(static_cast<S>(T));
     const igrf_model<S> after = model_at<S>(static_cast<S>(T) + delta);
-    const igrf_model<S> before =
-        T > first_epoch ? model_at<S>(static_cast<S>(T) - delta) : at;
+    const igrf_model<S> before = T > first_epoch ? model_at<S>(static_cast<S>(T) - delta) : at;
     for (const auto& [key, row] : table) {
       INFO(row.kind << " " << row.n << " " << row.m);
       const long double v = static_cast<long double>(coefficient_T(at, row));
@@ -81,8 +81,8 @@ TEMPLATE_TEST_CASE("both sides of every epoch: continuous, with the right slope"
       // over delta, errs by 2 ulp(|g|) / delta.
       const long double tol = 2.0L * static_cast<long double>(std::numeric_limits<S>::epsilon()) *
                               31543e-9L / static_cast<long double>(delta);
-      const long double s_after =
-          (static_cast<long double>(coefficient_T(after, row)) - v) / static_cast<long double>(delta);
+      const long double s_after = (static_cast<long double>(coefficient_T(after, row)) - v) /
+                                  static_cast<long double>(delta);
       CHECK(std::abs(s_after - slope_after(row, T) * 1e-9L) <= tol);
       if (T > first_epoch) {
         const long double s_before = (v - static_cast<long double>(coefficient_T(before, row))) /
@@ -141,8 +141,8 @@ TEST_CASE("degrees 11-13 are zero before 2000 and ramp in over 1995-2000", "[igr
   CHECK(m10.field_E(r) == m13.field_E(r));
 }
 
-TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail; after 2030 a warning",
-                   "[igrf][time]", float, double) {
+TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail; after 2030 a warning", "[igrf][time]",
+                   float, double) {
   using S = TestType;
   const S inf = std::numeric_limits<S>::infinity();
   struct expectation {

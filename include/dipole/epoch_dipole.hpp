@@ -20,20 +20,20 @@ namespace dipole {
 ///   tilt = colatitude of the boreal geomagnetic pole = arccos(-g10 / B0), evaluated as
 ///          atan2(sqrt(g11^2 + h11^2), -g10) for accuracy near 0
 ///   pole longitude = atan2(-h11, -g11)                   [rad, east]
-/// and the field B(r) = (a/r)^3 B0 [3 (m_hat . r_hat) r_hat - m_hat] = Me [3 (m_hat.r) r - r^2 m_hat] / r^5,
-/// which equals the degree-1 truncation of the model exactly. For 2025.0 (igrf14):
-/// B0 = 29733.4 nT, Me = 7.69e15 Wb m, tilt 9.21 deg, pole longitude -72.76 deg.
+/// and the field B(r) = (a/r)^3 B0 [3 (m_hat . r_hat) r_hat - m_hat] = Me [3 (m_hat.r) r - r^2
+/// m_hat] / r^5, which equals the degree-1 truncation of the model exactly. For 2025.0 (igrf14): B0
+/// = 29733.4 nT, Me = 7.69e15 Wb m, tilt 9.21 deg, pole longitude -72.76 deg.
 template <class S>
 struct epoch_dipole {
   static_assert(std::is_floating_point_v<S>, "dipole: epoch_dipole needs a floating-point S");
 
-  S decimal_year;       ///< the year it was built for
-  S reference_radius_m; ///< a [m]
-  Vector3<S> g1_E;      ///< (g11, h11, g10) [T]: B0 times the moment direction, E components
-  S B0_T;               ///< |g1| [T]: the equatorial dipole field at r = a
-  S moment_Wbm;         ///< Me = B0 a^3 [Wb m = T m^3]
-  S tilt_rad;           ///< colatitude of the boreal geomagnetic pole [rad], in [0, pi]
-  S pole_lon_rad;       ///< east longitude of the boreal geomagnetic pole [rad], in [-pi, pi]
+  S decimal_year;        ///< the year it was built for
+  S reference_radius_m;  ///< a [m]
+  Vector3<S> g1_E;       ///< (g11, h11, g10) [T]: B0 times the moment direction, E components
+  S B0_T;                ///< |g1| [T]: the equatorial dipole field at r = a
+  S moment_Wbm;          ///< Me = B0 a^3 [Wb m = T m^3]
+  S tilt_rad;            ///< colatitude of the boreal geomagnetic pole [rad], in [0, pi]
+  S pole_lon_rad;        ///< east longitude of the boreal geomagnetic pole [rad], in [-pi, pi]
 
   /// The unit moment direction in E components (points south: m_hat_E[2] < 0 for igrf14).
   Vector3<S> m_hat_E() const noexcept { return g1_E / B0_T; }

@@ -32,12 +32,12 @@ inline constexpr long double nanotesla_per_tesla = 1e9L;
 /// the last epoch, with the validity rules that come with it. Sets are versioned by name
 /// (STYLE.md point 5): a new IGRF generation is a new object, never a changed one.
 struct igrf_coefficient_set {
-  const char* name;              ///< e.g. "igrf14"
-  int max_degree;                ///< highest degree n in the table
-  int num_rows;                  ///< rows (g and h entries), in the order n = 1.., m = 0..n, g, h
-  int num_epochs;                ///< model epochs; each row has num_epochs values, then the SV
-  int first_epoch_year;          ///< first epoch [year]
-  int epoch_step_years;          ///< spacing of the epochs [years]
+  const char* name;                ///< e.g. "igrf14"
+  int max_degree;                  ///< highest degree n in the table
+  int num_rows;                    ///< rows (g and h entries), in the order n = 1.., m = 0..n, g, h
+  int num_epochs;                  ///< model epochs; each row has num_epochs values, then the SV
+  int first_epoch_year;            ///< first epoch [year]
+  int epoch_step_years;            ///< spacing of the epochs [years]
   long double reference_radius_m;  ///< a [m]
   long double valid_until_year;    ///< last accepted decimal year (extrapolation with the SV)
   long double warn_after_year;     ///< decimal years after this get a warning flag
@@ -57,20 +57,19 @@ struct igrf_coefficient_set {
 /// SV for 2025-2030 (degrees 1-8), degree 13 from 2000 (degrees 11-13 are zero before).
 /// a = 6371.2 km. Valid 1900.0 to 2035.0, with a warning after 2030.0, as the official program
 /// igrf14syn does (IGRF_NOTES.md, "Time").
-inline constexpr igrf_coefficient_set igrf14 = {
-    "igrf14",
-    igrf_data::igrf14_max_degree,
-    igrf_data::igrf14_num_rows,
-    igrf_data::igrf14_num_epochs,
-    igrf_data::igrf14_first_epoch_year,
-    igrf_data::igrf14_epoch_step_years,
-    6371200.0L,
-    2035.0L,
-    2030.0L,
-    igrf_data::igrf14_kind,
-    igrf_data::igrf14_degree,
-    igrf_data::igrf14_order,
-    igrf_data::igrf14_values_nT};
+inline constexpr igrf_coefficient_set igrf14 = {"igrf14",
+                                                igrf_data::igrf14_max_degree,
+                                                igrf_data::igrf14_num_rows,
+                                                igrf_data::igrf14_num_epochs,
+                                                igrf_data::igrf14_first_epoch_year,
+                                                igrf_data::igrf14_epoch_step_years,
+                                                6371200.0L,
+                                                2035.0L,
+                                                2030.0L,
+                                                igrf_data::igrf14_kind,
+                                                igrf_data::igrf14_degree,
+                                                igrf_data::igrf14_order,
+                                                igrf_data::igrf14_values_nT};
 
 /// Why a model could not be built.
 enum class igrf_problem : unsigned char {
@@ -124,9 +123,9 @@ inline igrf_status check_igrf_request(long double decimal_year, int max_degree,
 ///   t >= last epoch:                                   g(t) = g_last + SV (t - T_last)
 /// The year must have passed check_igrf_request().
 struct igrf_time_point {
-  int column = 0;                  ///< k: the epoch column at or before t
-  bool use_sv = false;             ///< t at or after the last epoch
-  long double weight = 0.0L;       ///< (t - T_k)/step, in [0, 1), or t - T_last [years] with SV
+  int column = 0;             ///< k: the epoch column at or before t
+  bool use_sv = false;        ///< t at or after the last epoch
+  long double weight = 0.0L;  ///< (t - T_k)/step, in [0, 1), or t - T_last [years] with SV
 
   igrf_time_point(const igrf_coefficient_set& set, long double decimal_year) noexcept {
     const long double first = static_cast<long double>(set.first_epoch_year);
@@ -198,8 +197,8 @@ constexpr long double constexpr_sqrt(long double x) noexcept {
 /// Highest degree the synthesis supports, and the size of its triangular arrays: the gradient
 /// of degree n needs the V/W terms of degree n + 1.
 inline constexpr int igrf_storage_degree = 13;
-inline constexpr int igrf_num_coeffs = tri(igrf_storage_degree + 1, 0);      // n <= 13: 105
-inline constexpr int igrf_num_vw = tri(igrf_storage_degree + 2, 0);          // n <= 14: 120
+inline constexpr int igrf_num_coeffs = tri(igrf_storage_degree + 1, 0);  // n <= 13: 105
+inline constexpr int igrf_num_vw = tri(igrf_storage_degree + 2, 0);      // n <= 14: 120
 
 /// Layout of the synthesis terms: one term per V_n'm'/W_n'm' (n' = 0..14, m' = 0..n'), in
 /// column-major order (m' outer, n' inner), each term igrf_term_size numbers: the column
@@ -238,7 +237,8 @@ struct igrf_factors {
     std::array<S, igrf_term_size * igrf_num_vw> t{};
     for (int m = 0; m <= igrf_storage_degree + 1; ++m) {
       for (int n = m + 1; n <= igrf_storage_degree + 1; ++n) {
-        const auto i = static_cast<std::size_t>(igrf_term_size * igrf_term(n, m));
+        const int at = igrf_term_size * igrf_term(n, m);
+        const auto i = static_cast<std::size_t>(at);
         const long double d = static_cast<long double>(n - m);
         t[i + igrf_k1] = scalar_cast<S>(static_cast<long double>(2 * n - 1) / d);
         t[i + igrf_k2] = scalar_cast<S>(static_cast<long double>(n + m - 1) / d);
@@ -251,8 +251,8 @@ struct igrf_factors {
   /// B = -grad V, for degree n and order m, C = s_nm g, S = s_nm h, V+- = V_{n+1,m+-1},
   /// f = (n - m + 2)(n - m + 1):
   ///   m = 0:  Bx += C V_{n+1,1},  By += C W_{n+1,1}
-  ///   m > 0:  Bx += C/2 V+ + S/2 W+ - f/2 (C V- + S W-),  By += C/2 W+ - S/2 V+ + f/2 (C W- - S V-)
-  ///   all m:  Bz += (n - m + 1) (C V_{n+1,m} + S W_{n+1,m})
+  ///   m > 0:  Bx += C/2 V+ + S/2 W+ - f/2 (C V- + S W-),  By += C/2 W+ - S/2 V+ + f/2 (C W- - S
+  ///   V-) all m:  Bz += (n - m + 1) (C V_{n+1,m} + S W_{n+1,m})
   /// so g_nm (or h_nm) adds `factor * value` to at most 5 weights, at `slot` (flat indices).
   /// Unused entries have factor 0 (and add 0 to a real slot), so the build loop has no branch.
   struct scatter {
@@ -273,8 +273,9 @@ struct igrf_factors {
         const long double s = schmidt(n, m);
         const long double half_f = 0.5L * static_cast<long double>((n - m + 2) * (n - m + 1));
         const long double dz = static_cast<long double>(n - m + 1);
-        scatter& g = sc[static_cast<std::size_t>(2 * tri(n, m))];
-        scatter& h = sc[static_cast<std::size_t>(2 * tri(n, m) + 1)];
+        const int ig = 2 * tri(n, m), ih = ig + 1;
+        scatter& g = sc[static_cast<std::size_t>(ig)];
+        scatter& h = sc[static_cast<std::size_t>(ih)];
         if (m == 0) {
           g.add(igrf_term(n + 1, 1), igrf_xV, s);
           g.add(igrf_term(n + 1, 1), igrf_yW, s);
@@ -296,7 +297,7 @@ struct igrf_factors {
     return sc;
   }
 
-  static constexpr std::array<S, igrf_term_size * igrf_num_vw> prototype = make_prototype();
+  static constexpr std::array<S, igrf_term_size* igrf_num_vw> prototype = make_prototype();
   /// scatter_of[2 tri(n, m)] for g_nm, [2 tri(n, m) + 1] for h_nm.
   static constexpr std::array<scatter, 2 * igrf_num_coeffs> scatter_of = make_scatter();
 };
@@ -473,8 +474,9 @@ class igrf_model {
       terms_.fill(S(0));
     }
     // The weights are sums of up to two products: accumulate in W, round to S once.
-    [[maybe_unused]] std::array<W, std::is_same_v<S, W> ? 1 : detail::igrf_term_size *
-                                                                  detail::igrf_num_vw> wide_acc{};
+    [[maybe_unused]] std::array<
+        W, std::is_same_v<S, W> ? 1 : detail::igrf_term_size * detail::igrf_num_vw>
+        wide_acc{};
     for (int row = 0; row < set.num_rows; ++row) {
       const int n = set.degree[row];
       if (n > max_degree_) continue;
@@ -482,14 +484,16 @@ class igrf_model {
       const bool is_g = set.kind[row] == 'g';
       const W v = value_T(row);
       (is_g ? g_ : h_)[static_cast<std::size_t>(i)] = static_cast<S>(v);
-      const auto& sc = F::scatter_of[static_cast<std::size_t>(2 * i + (is_g ? 0 : 1))];
+      const int which = 2 * i + (is_g ? 0 : 1);
+      const auto& sc = F::scatter_of[static_cast<std::size_t>(which)];
       auto& acc = [&]() -> auto& {
         if constexpr (std::is_same_v<S, W>) {
           return terms_;
         } else {
           return wide_acc;
         }
-      }();
+      }
+      ();
       for (int e = 0; e < 5; ++e)  // all 5: a fixed trip count the compiler unrolls
         acc[static_cast<std::size_t>(sc.slot[e])] += sc.factor[e] * v;
     }
@@ -502,8 +506,8 @@ class igrf_model {
   /// B [T] in E components at (x, y, z) [m]: the V/W recursions of M&G section 3.2, with the
   /// weighted sum taken as each term is made, so no V/W array is stored.
   ///   V_00 = a/r, W_00 = 0
-  ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),  W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~ V_{m-1,m-1})
-  ///   V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
+  ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),  W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~
+  ///   V_{m-1,m-1}) V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
   /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2.
   Vector3<S> synthesise_E(const S& x, const S& y, const S& z) const noexcept {
     using std::sqrt;
@@ -517,7 +521,7 @@ class igrf_model {
     S bxV = S(0), bxW = S(0), byV = S(0), byW = S(0), bzV = S(0), bzW = S(0);
     {  // Column 0: W_n0 = 0. V_00 and V_10 carry no weight (there is no degree 0).
       const S* t = terms_.data();
-      S V2 = sqrt(aa);            // V_00 = a / r
+      S V2 = sqrt(aa);                     // V_00 = a / r
       S V1 = t[T + d::igrf_k1] * za * V2;  // V_10
       for (int n = 2; n <= top; ++n) {
         const S* tn = t + T * n;
@@ -612,7 +616,6 @@ igrf_model_result<S> igrf_model<S>::at(const S& decimal_year, int max_degree,
   return make_igrf_model<S>(decimal_year, max_degree, set);
 }
 
-
 /// Every epoch of a coefficient set folded once, so that a model for any decimal year costs one
 /// linear interpolation of the folded weights (about 1000 multiply-adds, which vectorise)
 /// instead of the fold of every coefficient that rebuild() does: the tool for inputs whose
@@ -633,7 +636,8 @@ class igrf_series {
   explicit igrf_series(int max_degree = 13, const igrf_coefficient_set& set = igrf14) noexcept
       : set_(&set), max_degree_(max_degree) {
     status_ = check_igrf_request(static_cast<long double>(set.first_epoch_year), max_degree, set);
-    if (status_.ok() && (set.num_epochs + 1 > Columns || set.max_degree > detail::igrf_storage_degree))
+    if (status_.ok() &&
+        (set.num_epochs + 1 > Columns || set.max_degree > detail::igrf_storage_degree))
       status_.problem = igrf_problem::degree_out_of_range;
     if (!status_.ok()) return;
     using W = typename detail::igrf_factors<S>::wide;
@@ -641,8 +645,7 @@ class igrf_series {
     scratch.max_degree_ = max_degree;
     for (int c = 0; c <= set.num_epochs; ++c) {
       // Column num_epochs is the SV: a pure rate, with no recursion factors.
-      scratch.fold(set, c < set.num_epochs,
-                   [&](int row) { return igrf_table_T<W>(set, row, c); });
+      scratch.fold(set, c < set.num_epochs, [&](int row) { return igrf_table_T<W>(set, row, c); });
       column& col = columns_[static_cast<std::size_t>(c)];
       col.g = scratch.g_;
       col.h = scratch.h_;
@@ -654,7 +657,8 @@ class igrf_series {
   /// went; on failure `out` returns NaN.
   igrf_status model_at(const S& decimal_year, igrf_model<S>& out) const noexcept {
     igrf_status st = status_;
-    if (st.ok()) st = check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
+    if (st.ok())
+      st = check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
     if (!st.ok()) {
       out.clear();
       out.status_ = st;
@@ -669,7 +673,8 @@ class igrf_series {
       lerp_rate(a.g, sv.g, w, out.g_);
       lerp_rate(a.h, sv.h, w, out.h_);
     } else {  // g(t) = g_k + w (g_{k+1} - g_k), folded
-      const column& b = columns_[static_cast<std::size_t>(when.column + 1)];
+      const int next = when.column + 1;
+      const column& b = columns_[static_cast<std::size_t>(next)];
       lerp(a.terms, b.terms, w, out.terms_);
       lerp(a.g, b.g, w, out.g_);
       lerp(a.h, b.h, w, out.h_);

@@ -6,6 +6,8 @@
 // IAGA release table (IAGA Working Group V-MOD, doi:10.5281/zenodo.14012302; provenance in
 // data/PROVENANCE.md). Reference radius 6371.2 km. Use them through dipole/igrf.hpp.
 
+// The layout below is the generator's; clang-format leaves it alone.
+// clang-format off
 namespace dipole::igrf_data {
 
 /// Number of rows of the table: g and h for n = 1..13, m = 0..n (h only for m > 0).
@@ -731,3 +733,4 @@ inline constexpr long double igrf14_values_nT[igrf14_num_rows * igrf14_num_colum
 };
 
 }  // namespace dipole::igrf_data
+// clang-format on

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>  // cross()
 
+#include "dipole/frames.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/params.hpp"
@@ -15,57 +16,29 @@
 
 namespace dipole {
 
-/// Where the satellite of p is at t and how the orbit frame sits, in Earth-fixed components.
-template <class S>
-struct orbit_state_E {
-  Vector3<S> r_E_m;   ///< position [m], Earth-fixed components
-  Matrix3<S> dcm_OE;  ///< maps Earth-fixed components to orbit-frame components
-};
-
-/// The orbit of p at t_s seconds (ERRATA.md, "Conventions", generalised by orbit_params):
-/// argument of latitude u = u0 + w0 t; in the inertial frame N the position direction is
-/// R_z(Omega) R_x(i) (cos u, sin u, 0) and the velocity direction its derivative in u; the
-/// Earth has turned by theta = gmst0 + we t, so E components are R_z(-theta) times N ones.
-/// Orbit frame O: x along the velocity, z toward nadir (-r_hat), y = z x x.
-template <class S>
-orbit_state_E<S> orbit_state_at(const orbit_params<S>& p, const S& t_s) noexcept {
-  DIPOLE_REQUIRE_SCALAR(S);
-  using std::cos;
-  using std::sin;
-  const S u = p.arg_lat0_rad + p.mean_motion_rad_s() * t_s;
-  const S theta = p.gmst0_rad + p.earth_rate_rad_s * t_s;
-  const S cu = cos(u), su = sin(u), ci = cos(p.inclination_rad), si = sin(p.inclination_rad);
-  // R_z(Omega - theta) turns the node frame straight into E components.
-  const S node = p.raan_rad - theta;
-  const S cn = cos(node), sn = sin(node);
-  const Vector3<S> r_hat(cn * cu - sn * su * ci, sn * cu + cn * su * ci, su * si);
-  const Vector3<S> v_hat(-cn * su - sn * cu * ci, -sn * su + cn * cu * ci, cu * si);
-  orbit_state_E<S> s;
-  s.r_E_m = p.radius_m * r_hat;
-  const Vector3<S> z = -r_hat;
-  s.dcm_OE.row(0) = v_hat.transpose();
-  s.dcm_OE.row(1) = z.cross(v_hat).transpose();
-  s.dcm_OE.row(2) = z.transpose();
-  return s;
-}
-
 /// The IGRF field [T] of `model` at the satellite of p at t_s seconds, in orbit-frame
-/// components (the frame of orbit_field_model::field_O). Only the orbit of p is used (radius,
-/// inclination, RAAN, u0, mu, Earth rate and GMST0), not its dipole.
+/// components (the frame of orbit_field_model::field_O): the circular orbit's inertial state
+/// (circular_state_N), turned into the Earth-fixed frame by the Earth rotation angle
+/// theta = gmst0 + we t (dcm_EN), the field synthesised there, and brought back through N into
+/// O (dcm_NE, dcm_ON; dipole/frames.hpp). Only the orbit of p is used (radius, inclination,
+/// RAAN, u0, mu, Earth rate and GMST0), not its dipole.
 template <class S>
 Vector3<S> igrf_field_O(const orbit_params<S>& p, const igrf_model<S>& model,
                         const S& t_s) noexcept {
-  const orbit_state_E<S> s = orbit_state_at(p, t_s);
-  return s.dcm_OE * model.field_E(s.r_E_m);
+  const state_N<S> st = circular_state_N(p, t_s);
+  const S theta = earth_rotation_angle_rad(p, t_s);
+  const Vector3<S> r_E = dcm_EN(theta) * st.r_N;
+  const Vector3<S> B_N = dcm_NE(theta) * model.field_E(r_E);
+  return dcm_ON(st.r_N, st.v_N) * B_N;
 }
 
 /// Errors of the tilted-dipole closed form against the IGRF along an orbit.
 template <class S>
 struct dipole_igrf_comparison {
-  long samples = 0;          ///< number of samples compared
-  S rms_angle_rad = S(0);    ///< RMS angle between the two field vectors [rad]
-  S max_angle_rad = S(0);    ///< largest angle [rad]
-  S t_max_angle_s = S(0);    ///< when the largest angle occurs [s]
+  long samples = 0;            ///< number of samples compared
+  S rms_angle_rad = S(0);      ///< RMS angle between the two field vectors [rad]
+  S max_angle_rad = S(0);      ///< largest angle [rad]
+  S t_max_angle_s = S(0);      ///< when the largest angle occurs [s]
   S rms_magnitude_rel = S(0);  ///< RMS of (|B_dipole| - |B_igrf|) / |B_igrf|
   S max_magnitude_rel = S(0);  ///< largest |(|B_dipole| - |B_igrf|)| / |B_igrf|
   S rms_vector_rel = S(0);     ///< RMS of |B_dipole - B_igrf| / |B_igrf|
