@@ -331,10 +331,12 @@ class igrf_series;
 /// the limit along the given meridian. Degree 1 alone is exactly the dipole
 /// (a/r)^3 B0 [3 (m.r) r - m], m = (g11, h11, g10)/B0 (see dipole/epoch_dipole.hpp).
 ///
-/// Accuracy: in double, the official check values (igrf14syn, printed to 1e-5 nT, accurate to
-/// ~0.01 nT) are matched within 0.014 nT geocentric; GeographicLib's MagneticModel within
-/// ~1e-9 nT (tests/test_igrf_geographiclib.cpp). Valid for r well above 0; at r = 0 the field
-/// is infinite.
+/// Accuracy (tests/test_igrf_official.cpp, test_igrf_geographiclib.cpp): in double the official
+/// check values (igrf14syn output, good to ~0.01 nT) are matched within 0.014 nT geocentric and
+/// 0.08 nT geodetic, GeographicLib's MagneticModel within 1.0e-10 nT (2.5e-15 relative) at
+/// 24000 random points. Rounding is below 32 eps |B| in float and double (13.8 eps_float seen,
+/// i.e. < 0.07 nT at the surface in float). Valid for any r > 0 (the potential's own domain
+/// is outside the sources); at r = 0 the field is infinite.
 template <class S>
 class igrf_model {
   static_assert(std::is_floating_point_v<S>,

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Times dipole-field against GeographicLib's MagneticField tool (Debian geographiclib-tools) on
+# the same random points, as whole tools (start-up, parsing, model, formatting, output), with
+# hyperfine; prints each median and the median ratio. Both read the IGRF-14 table: dipole-field
+# from its compiled-in header, MagneticField from tests/data/geographiclib/.
+#
+# usage: bench/dipole_field_vs_magneticfield.sh [build-dir] [points]
+#        (defaults: build/release, 200000; needs hyperfine, MagneticField, python3, awk)
+#
+# Two inputs: "random years" (a new decimal year, 1900.0-2034.9, on every line, as the official
+# test files have) and "one year" (2025.0 everywhere, a snapshot). Points: geodetic latitude and
+# longitude uniform, height 0-1000 km (MagneticField reads geodetic input only, so dipole-field
+# runs with --geodetic). The outputs are checked to agree within 0.1 nT first.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$root/build/release}
+n=${2:-200000}
+tool="$build/apps/dipole-field"
+data="$root/tests/data/geographiclib"
+for need in hyperfine MagneticField python3 awk; do
+  command -v "$need" >/dev/null || { echo "needs $need" >&2; exit 1; }
+done
+[[ -x $tool ]] || { echo "no $tool: build the release preset first" >&2; exit 1; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# The same points for both tools, written in each tool's input format.
+make_inputs() {  # $1 = fixed year or "random"
+  awk -v n="$n" -v year="$1" -v mf="$tmp/mf.txt" -v df="$tmp/df.txt" 'BEGIN {
+    srand(20260101)
+    for (i = 0; i < n; i++) {
+      t = year == "random" ? sprintf("%.1f", 1900 + 134.9 * rand()) : year
+      lat = sprintf("%.6f", 90 - 180 * rand()); lon = sprintf("%.6f", -180 + 360 * rand())
+      h_dm = int(10000000 * rand())            # height in decimetres: exact in both formats
+      printf "%s %s %s %d.%d\n", t, lat, lon, h_dm / 10, h_dm % 10 > mf          # metres
+      printf "%s,%.4f,%.6f,%s\n", t, h_dm / 10000, 90 - lat, lon > df            # km
+    }
+  }'
+}
+
+check_agree() {
+  head -n 2000 "$tmp/mf.txt" >"$tmp/mf.head"
+  head -n 2000 "$tmp/df.txt" >"$tmp/df.head"
+  MagneticField -n igrf14 -d "$data" <"$tmp/mf.head" >"$tmp/mf.out"
+  "$tool" --geodetic <"$tmp/df.head" 2>/dev/null | tail -n +2 >"$tmp/df.out"
+  python3 - "$tmp/mf.out" "$tmp/df.out" <<'EOF'
+import sys
+worst = 0.0
+with open(sys.argv[1]) as mf, open(sys.argv[2]) as df:
+    for a, b in zip(mf, df):
+        n, e, d = (float(x) for x in a.split()[3:6])   # MagneticField: north, east, down [nT]
+        x, y, z = (float(v) for v in b.split(",")[:3])
+        worst = max(worst, abs(n - x), abs(e - y), abs(d - z))
+print(f"  outputs agree: worst component difference {worst:.3f} nT (MagneticField prints 0.1 nT)")
+if worst > 0.15:
+    sys.exit("  the two tools disagree")
+EOF
+}
+
+for kind in random 2025.0; do
+  make_inputs "$kind"
+  echo "== $n points, year: $kind"
+  check_agree
+  hyperfine --style basic --warmup 1 --runs 7 --export-json "$tmp/h.json" \
+    -n MagneticField "MagneticField -n igrf14 -d '$data' < '$tmp/mf.txt' > /dev/null" \
+    -n dipole-field "'$tool' --geodetic < '$tmp/df.txt' > /dev/null 2>&1" >/dev/null \
+    2>"$tmp/h.err" || { cat "$tmp/h.err" >&2; exit 1; }
+  grep -q outliers "$tmp/h.err" && echo "  (hyperfine saw statistical outliers: a busy machine)"
+  python3 - "$tmp/h.json" "$n" <<'EOF'
+import json, sys
+runs = {r["command"]: r for r in json.load(open(sys.argv[1]))["results"]}
+n = int(sys.argv[2])
+mf, df = runs["MagneticField"]["median"], runs["dipole-field"]["median"]
+print(f"  median MagneticField {mf:.3f} s ({mf / n * 1e6:.2f} us/point), "
+      f"dipole-field {df:.3f} s ({df / n * 1e6:.2f} us/point): ratio {mf / df:.1f}")
+EOF
+done
