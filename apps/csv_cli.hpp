@@ -24,6 +24,9 @@ struct csv_options {
   double dt_s = double(constants::report_dt_s);
   std::int64_t samples = constants::report_samples;
   double t0_s = 0;
+  std::optional<double> raan_deg, arg_lat_deg, gmst_deg, pole_lon_deg;
+  std::string frame = "orbit";
+  bool rate = false;
   std::int64_t threads = 1;
   std::string output;  ///< empty: standard output
 };
@@ -51,6 +54,12 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       real_flag("--dt", "seconds", 0, open, 1e6, closed, opt.dt_s),
       integer_flag("--samples", "rows", 1, max_samples, opt.samples),
       real_flag("--t0", "seconds", -max_abs_time_s, closed, max_abs_time_s, closed, opt.t0_s),
+      real_flag("--raan-deg", "degrees", -360, closed, 360, closed, opt.raan_deg),
+      real_flag("--arg-lat-deg", "degrees", -360, closed, 360, closed, opt.arg_lat_deg),
+      real_flag("--gmst-deg", "degrees", -360, closed, 360, closed, opt.gmst_deg),
+      real_flag("--pole-lon-deg", "degrees", -360, closed, 360, closed, opt.pole_lon_deg),
+      choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame),
+      switch_flag("--rate", opt.rate),
       integer_flag("--threads", "formatting threads", 1, 64, opt.threads),
       text_flag("--output", "a file path, or - for standard output", opt.output),
   };
@@ -79,6 +88,10 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   if (opt.moment_Wbm) p.moment_Wbm = *opt.moment_Wbm;
   if (opt.mu_m3_s2) p.mu_m3_s2 = *opt.mu_m3_s2;
   if (opt.earth_rate_rad_s) p.earth_rate_rad_s = *opt.earth_rate_rad_s;
+  if (opt.raan_deg) p.raan_rad = deg_to_rad<double>(*opt.raan_deg);
+  if (opt.arg_lat_deg) p.arg_lat0_rad = deg_to_rad<double>(*opt.arg_lat_deg);
+  if (opt.gmst_deg) p.gmst0_rad = deg_to_rad<double>(*opt.gmst_deg);
+  if (opt.pole_lon_deg) p.pole_lon_rad = deg_to_rad<double>(*opt.pole_lon_deg);
   const param_error e = validate(p);
   if (e) {
     error = std::string("the parameters are invalid: ") + to_string(e.field) + " " +

@@ -16,6 +16,7 @@
 #include "csv_cli.hpp"
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
+#include "field_rows.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
 
@@ -27,7 +28,8 @@ Writes the geomagnetic field along a circular orbit, in the orbit frame (x along
 y the negative orbit normal, z toward nadir), from the tilted-dipole model of the report
 (ERRATA.md). Defaults are the report's run: n = 20, 54000 samples, dt = 0.1 s.
 
-Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless).
+Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless);
+other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s ... (T/s).
 
 Orbit and dipole (each overrides the value --n implies):
   --n N                 report case n, 0..200: i = 80 + 0.5 n deg, r0 = 6878.14 + 2 n km [20]
@@ -38,6 +40,16 @@ Orbit and dipole (each overrides the value --n implies):
   --moment X            dipole moment Me, 0 < X <= 1e25 Wb m [7.943e15]
   --mu X                gravitational parameter, 0 < X <= 1e25 m^3/s^2 [3.98601e14]
   --earth-rate X        Earth rotation rate, -1..1 rad/s [7.29e-5]
+Geometry (the defaults are the report's phase):
+  --raan-deg X          right ascension of the ascending node, |X| <= 360 degrees [0]
+  --arg-lat-deg X       argument of latitude at t = 0, |X| <= 360 degrees [0]
+  --gmst-deg X          Earth rotation angle at t = 0, |X| <= 360 degrees [0]
+  --pole-lon-deg X      east longitude of the boreal geomagnetic pole, |X| <= 360 degrees [-90]
+Frame and rate:
+  --frame F             orbit, eci or ecef: the components of columns 2-7 [orbit]
+  --rate                append dH/dt of columns 2-4 in T/s: orbit: of the orbit-frame
+                        components; eci: as an inertial observer sees it; ecef: as an
+                        observer fixed to the Earth sees it
 Time:
   --dt X                time step, 0 < X <= 1e6 s [0.1]
   --samples N           number of rows, 1..1e10 [54000]
@@ -126,24 +138,19 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
+  const app::output_frame frame = app::frame_from_name(opt.frame);
   {
-    app::csv_writer header(out.fd(), 256);
-    header.text("t_s,Hx_T,Hy_T,Hz_T,Hx0,Hy0,Hz0\n");
+    app::csv_writer header(out.fd(), 512);
+    header.text(app::csv_header(frame, opt.rate));
     if (!header.flush()) return report_output_error(out, header.error());
   }
-
-  const orbit_field_model<double> model(params);
+  const app::dipole_rows rows(params, frame, opt.rate);
   auto fill = [&](std::int64_t k, double* row) {
-    const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
-    const Vector3<double> H = model.field_O(t);
-    const Vector3<double> u = unit_vector(H);
-    row[0] = t;
-    row[1] = H[0], row[2] = H[1], row[3] = H[2];
-    row[4] = u[0], row[5] = u[1], row[6] = u[2];
+    rows.fill(opt.t0_s + double(k) * opt.dt_s, row);  // t from k, never accumulated
   };
   progress_meter progress(opt.samples);
-  const int write_error = app::stream_rows(out.fd(), opt.samples, 7, int(opt.threads), fill,
-                                           [&](std::int64_t done) { progress.update(done); });
+  const int write_error = app::stream_rows(out.fd(), opt.samples, rows.columns(), int(opt.threads),
+                                           fill, [&](std::int64_t done) { progress.update(done); });
   progress.finish();
   if (write_error) return report_output_error(out, write_error);
   if (!out.commit(error)) {

@@ -34,6 +34,7 @@ target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 if(TARGET dipole-csv)
   dipole_add_catch_test(test_cli test_cli.cpp)
   target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+  target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/apps")
   add_dependencies(test_cli dipole-csv)
 endif()
 

@@ -11,10 +11,12 @@
 #include <thread>
 #include <vector>
 
+#include "csv_cli.hpp"
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
+#include "support/tolerance.hpp"
 
 #ifndef DIPOLE_CSV_PATH
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
@@ -198,6 +200,14 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"--output="}, "--output"},
       {{"-x"}, "-x"},
       {{"--threads", "0"}, "--threads"},
+      {{"--frame", "body"}, "--frame"},
+      {{"--frame"}, "--frame"},
+      {{"--rate=yes"}, "--rate"},
+      {{"--rate", "--rate"}, "--rate"},
+      {{"--raan-deg", "400"}, "--raan-deg"},
+      {{"--arg-lat-deg", "x"}, "--arg-lat-deg"},
+      {{"--gmst-deg", "-361"}, "--gmst-deg"},
+      {{"--pole-lon-deg", "inf"}, "--pole-lon-deg"},
       {{"--threads", "65"}, "--threads"},
       // Regression (found by fuzz_csv_args): a control character in a word once split the
       // message over two lines; it is now shown escaped.
@@ -306,5 +316,112 @@ TEST_CASE("output faults are detected and leave no partial file", "[cli][faults]
       CHECK(dir.entries() == std::vector<std::string>{"long.csv"});
       CHECK(slurp(path) == "old\n");
     }
+  }
+}
+
+namespace {
+std::vector<std::vector<double>> rows_of(const std::string& csv) {
+  std::vector<std::vector<double>> rows;
+  const auto lines = lines_of(csv);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<double> row;
+    for (const auto& cell : dipole::test::split_csv_line(lines[k]))
+      row.push_back(std::strtod(cell.c_str(), nullptr));
+    rows.push_back(row);
+  }
+  return rows;
+}
+std::string sha256_of(const std::string& bytes) {
+  const process_result r = run_process("/usr/bin/sha256sum", {"-"}, bytes);
+  return r.out.substr(0, 64);
+}
+}  // namespace
+
+TEST_CASE("the default run is byte-identical to the first dipole-csv", "[cli]") {
+  std::ifstream golden(std::string(DIPOLE_TEST_DATA_DIR) + "/dipole_csv_default.sha256");
+  std::string expected;
+  golden >> expected;
+  REQUIRE(expected.size() == 64);
+  CHECK(sha256_of(run_process(csv_app, {}).out) == expected);
+  // The new flags at their defaults change nothing either.
+  const process_result explicit_defaults =
+      run_process(csv_app, {"--raan-deg", "0", "--arg-lat-deg", "0", "--gmst-deg", "0",
+                            "--pole-lon-deg", "-90", "--frame", "orbit"});
+  CHECK(sha256_of(explicit_defaults.out) == expected);
+}
+
+TEST_CASE("frames: the headers name them and ECI/ECEF equal the vector dipole", "[cli][frames]") {
+  const std::vector<std::string> geometry = {
+      "--raan-deg",     "33",     "--arg-lat-deg",     "-71",  "--gmst-deg", "150",
+      "--pole-lon-deg", "-72.76", "--inclination-deg", "51.6", "--samples",  "600",
+      "--dt",           "10"};
+  dipole::app::csv_options opt;
+  {
+    std::vector<const char*> argv = {"dipole-csv"};
+    for (const auto& g : geometry) argv.push_back(g.c_str());
+    REQUIRE(dipole::app::parse_csv_args(int(argv.size()), argv.data(), opt).status ==
+            dipole::app::parse_status::run);
+  }
+  dipole::orbit_params<double> p;
+  std::string error;
+  REQUIRE(dipole::app::build_params(opt, p, error));
+  const auto dip = dipole::vector_dipole<double>::from_params(p);
+  const double K = p.field_scale_T();
+
+  for (const std::string frame : {"eci", "ecef"}) {
+    std::vector<std::string> args = geometry;
+    args.insert(args.end(), {"--frame", frame});
+    const process_result r = run_process(csv_app, args);
+    REQUIRE(r.status == 0);
+    const std::string tag = frame == "eci" ? "_ECI" : "_ECEF";
+    CHECK(lines_of(r.out)[0] == "t_s,Hx" + tag + "_T,Hy" + tag + "_T,Hz" + tag + "_T,Hx0" + tag +
+                                    ",Hy0" + tag + ",Hz0" + tag);
+    for (const auto& row : rows_of(r.out)) {
+      const double t = row[0];
+      const auto s = dipole::circular_state_N(p, t);
+      const double theta = dipole::earth_rotation_angle_rad(p, t);
+      const Eigen::Vector3d B =
+          frame == "eci" ? dip.field_N(s.r_N, theta) : dip.field_E(dipole::dcm_EN(theta) * s.r_N);
+      // Closed form rotated against the vector dipole: 64 eps K (tolerance.hpp), plus the
+      // rotation's 3 roundings of components <= 2K.
+      CHECK((Eigen::Vector3d(row[1], row[2], row[3]) - B).norm() <=
+            dipole::test::vector_vs_closed_form_over_K<double> * K +
+                6 * std::numeric_limits<double>::epsilon() * K);
+    }
+  }
+}
+
+TEST_CASE("rate columns are the time derivative of the field columns", "[cli][rates]") {
+  const std::vector<std::string> base = {"--raan-deg", "20", "--arg-lat-deg", "10",
+                                         "--gmst-deg", "75", "--samples",     "2000",
+                                         "--dt",       "1",  "--rate"};
+  const double w0 = dipole::report_case<double>().mean_motion_rad_s();
+  const double we = double(dipole::constants::report_earth_rate_rad_s);
+  const double K = dipole::report_case<double>().field_scale_T();
+  for (const std::string frame : {"orbit", "eci", "ecef"}) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), {"--frame", frame});
+    const process_result r = run_process(csv_app, args);
+    REQUIRE(r.status == 0);
+    const auto header = dipole::test::split_csv_line(lines_of(r.out)[0]);
+    REQUIRE(header.size() == 10);
+    CHECK(header[7].rfind("dHx", 0) == 0);
+    CHECK(header[9].find("_dt_T_s") != std::string::npos);
+    const auto rows = rows_of(r.out);
+    // Central difference with h = 1 s: truncation h^2/6 |B'''|. The field's components are
+    // sums of harmonics of frequency <= 2 w0 + |we| and amplitude <= 2K, three of them at most,
+    // so |B'''| <= 6K (2 w0 + |we|)^3; the values' own rounding (64 eps K) over 2h is 1e-19.
+    const double W = 2 * w0 + we;
+    const double bound = 6 * K * W * W * W / 6 + 1e-18;
+    double worst = 0;
+    for (std::size_t k = 1; k + 1 < rows.size(); ++k)
+      for (std::size_t c = 0; c < 3; ++c) {
+        const double fd = (rows[k + 1][1 + c] - rows[k - 1][1 + c]) / 2;
+        worst = std::max(worst, std::abs(fd - rows[k][7 + c]));
+      }
+    INFO(frame << ": worst |finite difference - rate| = " << worst << " T/s, bound " << bound);
+    CHECK(worst <= bound);
+    // Not vacuous: the rates are many orders of magnitude above the bound.
+    CHECK(std::abs(rows[500][7]) + std::abs(rows[500][9]) > 1e4 * bound);
   }
 }

@@ -1,66 +1,20 @@
 // The vector dipole, the frames and the rates allocate nothing: the pattern of
 // test_no_alloc.cpp (a counting global operator new, Eigen's malloc guard live without NDEBUG)
 // applied to the API of vector_dipole.hpp, frames.hpp and orbit_field_model::rate_O.
-#ifdef NDEBUG
-#error "test_no_alloc_vector must be built without NDEBUG, or Eigen's malloc guard is off"
-#endif
-#define EIGEN_RUNTIME_NO_MALLOC
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "support/counting_new.hpp"  // first: it sets up Eigen's malloc guard
 
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
 
-namespace {
-std::atomic<long> allocations{0};
-}
-
-// Every replaceable form (as in test_no_alloc.cpp), so that no allocation escapes the count
-// and no pair mismatches (a sanitizer runtime would otherwise pair its own nothrow new with
-// our delete).
-void* operator new(std::size_t n) {
-  ++allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++allocations;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& tag) noexcept {
-  return operator new(n, tag);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++allocations;
-  const std::size_t align = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+using dipole::test::allocation_count;
 
 TEMPLATE_TEST_CASE("the vector path, rates and gradients allocate nothing", "[alloc]", float,
                    double) {
   using S = TestType;
   using namespace dipole;
-  const long before_probe = allocations.load();
-  void* volatile probe = ::operator new(8);  // the counter works
-  ::operator delete(probe);
-  REQUIRE(allocations.load() == before_probe + 1);
+  REQUIRE(dipole::test::allocation_counter_works());
 
-  const long before = allocations.load();
+  const long before = allocation_count.load();
   Eigen::internal::set_is_malloc_allowed(false);
   const orbit_params<S> p = report_case<S>();
   const orbit_field_model<S> model(p);
@@ -80,6 +34,6 @@ TEMPLATE_TEST_CASE("the vector path, rates and gradients allocate nothing", "[al
            (dcm_NE(theta) * igrf.field_E(s.r_N))[2];
   }
   Eigen::internal::set_is_malloc_allowed(true);
-  CHECK(allocations.load() == before);
+  CHECK(allocation_count.load() == before);
   CHECK(std::isfinite(sum));
 }

@@ -26,14 +26,14 @@ inline constexpr bool is_scalar_v = is_scalar<S>::value;
                 "dipole: the scalar type must be float, double, long double or " \
                 "Eigen::AutoDiffScalar")
 
-/// A long double constant narrowed once to S. An AutoDiffScalar is built from double, its real
-/// type, so that no implicit long double -> double conversion hides in the call.
+/// A long double constant narrowed once to S. An AutoDiffScalar is built from its own real type
+/// (S::Real), so that no implicit narrowing hides in the call.
 template <class S>
 constexpr S scalar_cast(long double x) noexcept {
   if constexpr (std::is_floating_point_v<S>) {
     return static_cast<S>(x);
   } else {
-    return S(static_cast<double>(x));
+    return S(static_cast<typename S::Real>(x));
   }
 }
 

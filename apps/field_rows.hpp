@@ -1,0 +1,82 @@
+#pragma once
+// The rows dipole-csv writes: the field in the chosen frame along the circular orbit, its unit
+// vector, and optionally its time derivative, with the header that names them.
+
+#include <cstddef>
+#include <string>
+
+#include "dipole/dipole.hpp"
+
+namespace dipole::app {
+
+enum class output_frame { orbit, eci, ecef };
+
+inline output_frame frame_from_name(const std::string& name) {
+  return name == "eci"    ? output_frame::eci
+         : name == "ecef" ? output_frame::ecef
+                          : output_frame::orbit;
+}
+
+/// The header line. The orbit frame keeps the report's names (Hx_T ...); the others carry the
+/// frame in every name. Rates are d(column)/dt in T/s.
+inline std::string csv_header(output_frame frame, bool rate) {
+  const char* tag = frame == output_frame::eci    ? "_ECI"
+                    : frame == output_frame::ecef ? "_ECEF"
+                                                  : "";
+  std::string h = "t_s";
+  for (const char* c : {"x", "y", "z"}) h += std::string(",H") + c + tag + "_T";
+  for (const char* c : {"x", "y", "z"}) h += std::string(",H") + c + "0" + tag;
+  if (rate)
+    for (const char* c : {"x", "y", "z"}) h += std::string(",dH") + c + tag + "_dt_T_s";
+  return h + "\n";
+}
+
+/// The field and its rate, in the chosen frame, from the closed-form orbit-frame model:
+///  - orbit: H_O and dH_O/dt, the derivative of the orbit-frame components (rate_O);
+///  - eci:   B_N = dcm_NO H_O and dB_N/dt = dcm_NO (dH_O/dt + omega_ON_O x H_O), the rate an
+///           inertial observer sees;
+///  - ecef:  B_E = dcm_EN B_N and dB_E/dt = dcm_EN dB_N/dt - we z x B_E, the rate seen by an
+///           observer fixed to the Earth.
+class dipole_rows {
+ public:
+  dipole_rows(const orbit_params<double>& p, output_frame frame, bool rate)
+      : p_(p), model_(p), frame_(frame), rate_(rate) {}
+
+  std::size_t columns() const { return rate_ ? 10 : 7; }
+
+  void fill(double t, double* row) const noexcept {
+    Vector3<double> H, dH = Vector3<double>::Zero();
+    if (rate_) {
+      model_.field_and_rate_O(t, H, dH);
+    } else {
+      H = model_.field_O(t);
+    }
+    if (frame_ != output_frame::orbit) {
+      const state_N<double> s = circular_state_N(p_, t);
+      const Matrix3<double> dcm_NO = dcm_ON(s.r_N, s.v_N).transpose();
+      const Vector3<double> B_N = dcm_NO * H;
+      Vector3<double> dB_N = Vector3<double>::Zero();
+      if (rate_) dB_N = dcm_NO * (dH + omega_ON_O(s.r_N, s.v_N).cross(H));
+      if (frame_ == output_frame::eci) {
+        H = B_N, dH = dB_N;
+      } else {
+        const Matrix3<double> dcm = dcm_EN(earth_rotation_angle_rad(p_, t));
+        H = dcm * B_N;
+        if (rate_) dH = dcm * dB_N - p_.earth_rate_rad_s * Vector3<double>::UnitZ().cross(H);
+      }
+    }
+    const Vector3<double> u = unit_vector(H);
+    row[0] = t;
+    row[1] = H[0], row[2] = H[1], row[3] = H[2];
+    row[4] = u[0], row[5] = u[1], row[6] = u[2];
+    if (rate_) row[7] = dH[0], row[8] = dH[1], row[9] = dH[2];
+  }
+
+ private:
+  orbit_params<double> p_;
+  orbit_field_model<double> model_;
+  output_frame frame_;
+  bool rate_;
+};
+
+}  // namespace dipole::app
