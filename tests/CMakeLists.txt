@@ -29,3 +29,7 @@ set_tests_properties(compile_fail_integer_scalar PROPERTIES
   PASS_REGULAR_EXPRESSION "the scalar type must be float, double, long double")
 add_executable(dipole_compile_fail_integer EXCLUDE_FROM_ALL compile_fail/integer_scalar.cpp)
 target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
+
+# Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
+dipole_add_catch_test(test_batch test_batch.cpp)
+dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp)

@@ -1,6 +1,7 @@
 #pragma once
 // Umbrella header: the whole core library (no I/O).
 
+#include "dipole/batch.hpp"
 #include "dipole/constants.hpp"
 #include "dipole/direction.hpp"
 #include "dipole/orbit_field.hpp"
