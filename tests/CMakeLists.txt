@@ -30,6 +30,47 @@ set_tests_properties(compile_fail_integer_scalar PROPERTIES
 add_executable(dipole_compile_fail_integer EXCLUDE_FROM_ALL compile_fail/integer_scalar.cpp)
 target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 
+# The apps, tested as tools.
+if(TARGET dipole-csv)
+  dipole_add_catch_test(test_cli test_cli.cpp)
+  target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+  add_dependencies(test_cli dipole-csv)
+endif()
+
+# Package consumers: find_package after cmake --install, and add_subdirectory.
+foreach(_mode find_package add_subdirectory)
+  add_test(NAME consumer_${_mode}
+    COMMAND "${CMAKE_COMMAND}" -DMODE=${_mode} "-DDIPOLE_BINARY_DIR=${PROJECT_BINARY_DIR}"
+            "-DDIPOLE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+            "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${_mode}"
+            "-DGENERATOR=${CMAKE_GENERATOR}"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
+  set_tests_properties(consumer_${_mode} PROPERTIES LABELS package)
+endforeach()
+
+# No allocation on the hot path: built without NDEBUG so Eigen's malloc guard is live.
+dipole_add_catch_test(test_no_alloc test_no_alloc.cpp)
+target_compile_options(test_no_alloc PRIVATE -UNDEBUG)
+
+# The plot script draws its seven figures from a short run (gnuplot-nox from scripts/test).
+find_program(DIPOLE_GNUPLOT gnuplot)
+if(DIPOLE_GNUPLOT AND TARGET dipole-csv)
+  add_test(NAME plot_script
+    COMMAND bash -c "set -e; d=$(mktemp -d); \"$0\" --samples 2000 --dt 2.7 -o \"$d/f.csv\"; \"$1\" \"$d/f.csv\" \"$d/fig\"; n=$(ls \"$d/fig\" | grep -c -E '[.](png|svg)$'); rm -rf \"$d\"; test \"$n\" -eq 14"
+            "$<TARGET_FILE:dipole-csv>" "${PROJECT_SOURCE_DIR}/scripts/plot")
+  set_tests_properties(plot_script PROPERTIES LABELS tool)
+endif()
+
+# Progress: shown on a terminal for a run of over a second (script(1) gives it a pty), and
+# never otherwise (every other CLI test checks that stderr stays empty).
+find_program(DIPOLE_SCRIPT_TOOL script)
+if(DIPOLE_SCRIPT_TOOL AND TARGET dipole-csv)
+  add_test(NAME cli_progress_on_terminal
+    COMMAND bash -c "d=$(mktemp -d); out=$(\"$0\" -qec \"'$1' --samples 8000000 -o '$d/f.csv'\" /dev/null); rm -rf \"$d\"; [[ $out == *'% ('*' rows)'* ]]"
+            "${DIPOLE_SCRIPT_TOOL}" "$<TARGET_FILE:dipole-csv>")
+  set_tests_properties(cli_progress_on_terminal PROPERTIES LABELS tool)
+endif()
+
 # Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
 dipole_add_catch_test(test_batch test_batch.cpp)
 dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp)
