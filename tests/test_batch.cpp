@@ -70,8 +70,8 @@ Eigen::Vector3d ad_rate(const orbit_field_model<AD>& m, double t) {
 template <class S>
 double max_abs_diff(const Vector3<S>& a, S x, S y, S z) {
   using L = long double;
-  return double(std::max({std::abs(L(a[0]) - L(x)), std::abs(L(a[1]) - L(y)),
-                          std::abs(L(a[2]) - L(z))}));
+  return double(
+      std::max({std::abs(L(a[0]) - L(x)), std::abs(L(a[1]) - L(y)), std::abs(L(a[2]) - L(z))}));
 }
 
 // Compares one sample of a batch (H, and unit and rate if given) with the scalar paths.
@@ -104,12 +104,11 @@ struct checker {
       // float, the float scalar path's own error against it (its bound, ERRATA.md, in units
       // of K w as in test_autodiff.cpp) adds to the batch's bound against that path.
       const double w = Kw / K;
-      const double own = std::is_same_v<S, double>
-                             ? 0.0
-                             : double(test::field_bound_over_K<S>(S(w), t));
-      const double e_r = max_abs_diff(ad_rate(ad, double(t)), double(r[0]), double(r[1]),
-                                      double(r[2])) /
-                         (Kw * (rate_bound_over_Kw(b, k) + own));
+      const double own =
+          std::is_same_v<S, double> ? 0.0 : double(test::field_bound_over_K<S>(S(w), t));
+      const double e_r =
+          max_abs_diff(ad_rate(ad, double(t)), double(r[0]), double(r[1]), double(r[2])) /
+          (Kw * (rate_bound_over_Kw(b, k) + own));
       worst_r = std::max(worst_r, e_r);
     }
   }
@@ -164,8 +163,7 @@ orbit_params<S> random_params(std::mt19937_64& rng) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("batch equals the scalar path over the report's run", "[batch]", float,
-                   double) {
+TEMPLATE_TEST_CASE("batch equals the scalar path over the report's run", "[batch]", float, double) {
   using S = TestType;
   const orbit_params<S> p = report_case<S>();
   const S dt = scalar_cast<S>(constants::report_dt_s);
@@ -250,8 +248,8 @@ TEMPLATE_TEST_CASE("batch equals the scalar path for random orbits, phases and g
   }
 }
 
-TEMPLATE_TEST_CASE("batch results do not depend on how the run is cut or stored", "[batch]",
-                   float, double) {
+TEMPLATE_TEST_CASE("batch results do not depend on how the run is cut or stored", "[batch]", float,
+                   double) {
   using S = TestType;
   std::mt19937_64 rng(0xC07ULL);
   const orbit_params<S> p = random_params<S>(rng);
@@ -375,8 +373,8 @@ TEMPLATE_TEST_CASE("batch rate against finite differences of the field", "[batch
       // against AD plus the scalar path's own bound in units of K w (test_autodiff.cpp).
       const L trunc = h * h * h * h / 30 * 4 * K * w * w * w * w * w;
       const L round = L(1.5) / h * test::field_bound_over_K<L>(w, t + 2 * h) * K;
-      const L own = L(rate_bound_over_Kw(b, k) +
-                      double(test::field_bound_over_K<S>(S(w), S(t)))) * K * w;
+      const L own =
+          L(rate_bound_over_Kw(b, k) + double(test::field_bound_over_K<S>(S(w), S(t)))) * K * w;
       const L tol = trunc + round + own;
       CHECK(std::abs(fd[0] - L(out.r[0][i])) <= tol);
       CHECK(std::abs(fd[1] - L(out.r[1][i])) <= tol);

@@ -21,6 +21,9 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace dipole;
 
@@ -30,10 +33,15 @@ TEMPLATE_TEST_CASE("the batch calls do not allocate", "[batch][alloc]", float, d
   std::vector<S> col[10];
   for (auto& c : col) c.assign(n, S(0));
   Eigen::Matrix<S, 3, Eigen::Dynamic> H(3, Eigen::Index(n)), u(3, Eigen::Index(n));
-  field_columns<S> all{col[0].data(), col[1].data(), col[2].data(), col[3].data(),
-                       col[4].data(), col[5].data(), col[6].data(), col[7].data(),
-                       col[8].data(), col[9].data()};
+  field_columns<S> all{col[0].data(), col[1].data(), col[2].data(), col[3].data(), col[4].data(),
+                       col[5].data(), col[6].data(), col[7].data(), col[8].data(), col[9].data()};
   S sum = S(0);
+  // The counter works: a direct call (not elidable like a new-expression) is seen.
+  const std::size_t before_probe = allocations;
+  void* volatile probe = ::operator new(8);
+  ::operator delete(probe);
+  REQUIRE(allocations == before_probe + 1);
+
   const std::size_t before = allocations;
   Eigen::internal::set_is_malloc_allowed(false);
   {

@@ -34,10 +34,10 @@ namespace dipole {
 /// The optional outputs of orbit_field_batch::stream, besides H_O which is always filled.
 /// Combine with |, test with has().
 enum class batch_output : unsigned {
-  field = 0u,       ///< H_O only [T]
-  time = 1u << 0,   ///< also t_k [s]
-  unit = 1u << 1,   ///< also H_O / |H_O| [1] (the report's eq. 4)
-  rate = 1u << 2,   ///< also dH_O/dt [T/s]
+  field = 0u,      ///< H_O only [T]
+  time = 1u << 0,  ///< also t_k [s]
+  unit = 1u << 1,  ///< also H_O / |H_O| [1] (the report's eq. 4)
+  rate = 1u << 2,  ///< also dH_O/dt [T/s]
 };
 constexpr batch_output operator|(batch_output a, batch_output b) noexcept {
   return static_cast<batch_output>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
@@ -52,16 +52,16 @@ constexpr bool has(batch_output set, batch_output flag) noexcept {
 /// given or none. Arrays hold n elements each and must not overlap one another.
 template <class S>
 struct field_columns {
-  S* t_s = nullptr;                                           ///< t_k [s]
-  S* Hx_T = nullptr;                                          ///< H_O x component [T]
-  S* Hy_T = nullptr;                                          ///< H_O y component [T]
-  S* Hz_T = nullptr;                                          ///< H_O z component [T]
-  S* ux = nullptr;                                            ///< (H_O / |H_O|) x [1]
-  S* uy = nullptr;                                            ///< (H_O / |H_O|) y [1]
-  S* uz = nullptr;                                            ///< (H_O / |H_O|) z [1]
-  S* dHx_T_s = nullptr;                                       ///< dH_O/dt x [T/s]
-  S* dHy_T_s = nullptr;                                       ///< dH_O/dt y [T/s]
-  S* dHz_T_s = nullptr;                                       ///< dH_O/dt z [T/s]
+  S* t_s = nullptr;      ///< t_k [s]
+  S* Hx_T = nullptr;     ///< H_O x component [T]
+  S* Hy_T = nullptr;     ///< H_O y component [T]
+  S* Hz_T = nullptr;     ///< H_O z component [T]
+  S* ux = nullptr;       ///< (H_O / |H_O|) x [1]
+  S* uy = nullptr;       ///< (H_O / |H_O|) y [1]
+  S* uz = nullptr;       ///< (H_O / |H_O|) z [1]
+  S* dHx_T_s = nullptr;  ///< dH_O/dt x [T/s]
+  S* dHy_T_s = nullptr;  ///< dH_O/dt y [T/s]
+  S* dHz_T_s = nullptr;  ///< dH_O/dt z [T/s]
 };
 
 /// One block of consecutive samples, as orbit_field_batch::stream hands it to the sink. The
@@ -69,18 +69,18 @@ struct field_columns {
 /// the sink call. Optional columns not asked for are nullptr.
 template <class S>
 struct field_block {
-  std::int64_t k0;         ///< grid index of the block's first sample: element j is t_{k0 + j}
-  std::size_t size;        ///< number of samples, 1 ... block_size
-  const S* t_s;            ///< t_k [s], or nullptr without batch_output::time
-  const S* Hx_T;           ///< H_O x [T]
-  const S* Hy_T;           ///< H_O y [T]
-  const S* Hz_T;           ///< H_O z [T]
-  const S* ux;             ///< (H_O / |H_O|) x [1], or nullptr without batch_output::unit
-  const S* uy;             ///< (H_O / |H_O|) y [1]
-  const S* uz;             ///< (H_O / |H_O|) z [1]
-  const S* dHx_T_s;        ///< dH_O/dt x [T/s], or nullptr without batch_output::rate
-  const S* dHy_T_s;        ///< dH_O/dt y [T/s]
-  const S* dHz_T_s;        ///< dH_O/dt z [T/s]
+  std::int64_t k0;   ///< grid index of the block's first sample: element j is t_{k0 + j}
+  std::size_t size;  ///< number of samples, 1 ... block_size
+  const S* t_s;      ///< t_k [s], or nullptr without batch_output::time
+  const S* Hx_T;     ///< H_O x [T]
+  const S* Hy_T;     ///< H_O y [T]
+  const S* Hz_T;     ///< H_O z [T]
+  const S* ux;       ///< (H_O / |H_O|) x [1], or nullptr without batch_output::unit
+  const S* uy;       ///< (H_O / |H_O|) y [1]
+  const S* uz;       ///< (H_O / |H_O|) z [1]
+  const S* dHx_T_s;  ///< dH_O/dt x [T/s], or nullptr without batch_output::rate
+  const S* dHy_T_s;  ///< dH_O/dt y [T/s]
+  const S* dHz_T_s;  ///< dH_O/dt z [T/s]
 };
 
 /// The closed form of orbit_field_model, evaluated on the uniform grid t_k = t0 + S(k) dt
@@ -211,8 +211,12 @@ class orbit_field_batch {
                  want_r ? b.r[2].data() : nullptr};
     for_each_segment(k0, n, [&](std::int64_t a, int jb, int je, std::size_t) {
       segment(a, jb, je, d);
-      const field_block<S> view{a + jb, static_cast<std::size_t>(je - jb), d.t,
-                                d.hx, d.hy, d.hz, d.ux, d.uy, d.uz, d.rx, d.ry, d.rz};
+      const field_block<S> view{a + jb, static_cast<std::size_t>(je - jb),
+                                d.t,    d.hx,
+                                d.hy,   d.hz,
+                                d.ux,   d.uy,
+                                d.uz,   d.rx,
+                                d.ry,   d.rz};
       sink(view);
     });
   }
@@ -304,9 +308,10 @@ class orbit_field_batch {
   // of 2^8, so up to 2^(digits + 8)): then the sum is exact before its one rounding and equals
   // S(k), and the int-to-S conversion vectorises; else S(k) one by one.
   void times(std::int64_t a, int jb, int n, S* DIPOLE_RESTRICT t) const noexcept {
-    constexpr std::int64_t exact_limit = std::int64_t(1) << (std::numeric_limits<S>::digits + 8 < 62
-                                                                 ? std::numeric_limits<S>::digits + 8
-                                                                 : 62);
+    constexpr std::int64_t exact_limit = std::int64_t(1)
+                                         << (std::numeric_limits<S>::digits + 8 < 62
+                                                 ? std::numeric_limits<S>::digits + 8
+                                                 : 62);
     const S t0 = t0_, dt = dt_;
     if (a < exact_limit && a > -exact_limit) {
       const S sa = static_cast<S>(a);
