@@ -56,3 +56,8 @@ if(DIPOLE_BUILD_FUZZ)
   include(dipoleWarnings)
   add_subdirectory(tests/fuzz)
 endif()
+
+option(DIPOLE_BUILD_BENCH "Build the benchmark programs (Google Benchmark)" OFF)
+if(DIPOLE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+# The benchmark programs (Google Benchmark; Debian's libbenchmark-dev). Benchmarks are programs,
+# not timed tests: bench/run builds the `bench` preset, runs them with repetitions and prints
+# the medians as ratios against baselines measured in the same run.
+#
+# To add figures: add sources to dipole_bench (target_sources) and give each benchmark a label
+# "vs=<baseline benchmark name>[,<another>]" (state.SetLabel); bench/run prints one table row
+# per (benchmark, baseline) pair. Items are samples or rows: call state.SetItemsProcessed.
+find_package(benchmark REQUIRED)
+include(dipoleWarnings)
+
+add_executable(dipole_bench main.cpp bench_field.cpp bench_csv.cpp)
+target_link_libraries(dipole_bench PRIVATE dipole::dipole benchmark::benchmark)
+# The CSV benchmarks measure the app's own writer (apps/csv_writer.hpp, apps/row_stream.hpp).
+target_include_directories(dipole_bench PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+find_package(Threads REQUIRED)
+target_link_libraries(dipole_bench PRIVATE Threads::Threads)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _dipole_bench_config)
+target_compile_definitions(dipole_bench PRIVATE
+  DIPOLE_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_dipole_bench_config}}"
+  DIPOLE_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+dipole_set_warnings(dipole_bench)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/igrf.cmake OPTIONAL)

@@ -1,0 +1,119 @@
+// Figure 3: CSV rows per second of dipole-csv's writer (apps/row_stream.hpp over
+// apps/csv_writer.hpp, fed as the app feeds it) against the formatting limit: std::to_chars of
+// the same numbers into memory, with no field evaluation and no I/O.
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "csv_writer.hpp"
+#include "dipole/dipole.hpp"
+#include "row_stream.hpp"
+
+namespace {
+using namespace dipole;
+
+constexpr std::int64_t rows = constants::report_samples;
+constexpr std::size_t columns = 7;  // t_s, Hx_T, Hy_T, Hz_T, Hx0, Hy0, Hz0
+const double dt = double(constants::report_dt_s);
+
+// dipole-csv's row, as apps/dipole-csv.cpp computes it.
+struct app_fill {
+  orbit_field_model<double> model{report_case<double>()};
+  void operator()(std::int64_t k, double* row) const {
+    const double t = 0.0 + double(k) * dt;
+    const Vector3<double> H = model.field_O(t);
+    const Vector3<double> u = unit_vector(H);
+    row[0] = t;
+    row[1] = H[0], row[2] = H[1], row[3] = H[2];
+    row[4] = u[0], row[5] = u[1], row[6] = u[2];
+  }
+};
+
+struct dev_null {
+  int fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  dev_null() = default;
+  dev_null(const dev_null&) = delete;
+  dev_null& operator=(const dev_null&) = delete;
+  ~dev_null() { ::close(fd); }
+};
+
+void set_rows(benchmark::State& state) {
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * rows);
+}
+
+// The limit: the rows' numbers computed beforehand; each iteration only formats them, with
+// the writer's separators, into a buffer of the writer's size (1 MiB) that is reused when full.
+void csv_format_limit(benchmark::State& state) {
+  std::vector<double> values(std::size_t(rows) * columns);
+  const app_fill fill;
+  for (std::int64_t k = 0; k < rows; ++k) fill(k, values.data() + std::size_t(k) * columns);
+  std::vector<char> buf(std::size_t(1) << 20);
+  char* const begin = buf.data();
+  char* const end = begin + buf.size();
+  const std::size_t row_max = columns * (app::csv_writer::max_number_chars + 1);
+  for (auto _ : state) {
+    char* p = begin;
+    const double* v = values.data();
+    for (std::int64_t k = 0; k < rows; ++k, v += columns) {
+      if (std::size_t(end - p) < row_max) {
+        benchmark::DoNotOptimize(begin);
+        benchmark::ClobberMemory();
+        p = begin;
+      }
+      for (std::size_t c = 0; c < columns; ++c) {
+        if (c) *p++ = ',';
+        p = std::to_chars(p, end, v[c]).ptr;
+      }
+      *p++ = '\n';
+    }
+    benchmark::DoNotOptimize(p);
+    benchmark::ClobberMemory();
+  }
+  set_rows(state);
+  state.SetLabel("");
+}
+
+// The whole writer, one thread, as dipole-csv runs it: rows computed by the scalar model and
+// formatted, written to /dev/null in 1 MiB write(2) calls.
+void csv_writer_app(benchmark::State& state) {
+  const dev_null out;
+  const app_fill fill;
+  for (auto _ : state) {
+    const int err = app::stream_rows(out.fd, rows, columns, 1, fill, [](std::int64_t) {});
+    if (err) state.SkipWithError("write to /dev/null failed");
+  }
+  set_rows(state);
+  state.SetLabel("vs=csv/format_limit/54000");
+}
+
+// The same writer fed from orbit_field_batch blocks instead of one field_O call per row.
+void csv_writer_batch(benchmark::State& state) {
+  const dev_null out;
+  const orbit_params<double> p = report_case<double>();
+  for (auto _ : state) {
+    app::csv_writer w(out.fd);
+    const orbit_field_batch<double> b(p, 0.0, dt);
+    bool ok = true;
+    b.stream(0, std::size_t(rows), batch_output::time | batch_output::unit,
+             [&](const field_block<double>& blk) {
+               for (std::size_t j = 0; j < blk.size; ++j) {
+                 const double row[columns] = {blk.t_s[j], blk.Hx_T[j], blk.Hy_T[j], blk.Hz_T[j],
+                                              blk.ux[j],  blk.uy[j],   blk.uz[j]};
+                 ok = w.row(row, columns) && ok;
+               }
+             });
+    if (!(ok && w.flush())) state.SkipWithError("write to /dev/null failed");
+  }
+  set_rows(state);
+  state.SetLabel("vs=csv/format_limit/54000,csv/writer/54000");
+}
+}  // namespace
+
+BENCHMARK(csv_format_limit)->Name("csv/format_limit/54000")->Unit(benchmark::kMillisecond);
+BENCHMARK(csv_writer_app)->Name("csv/writer/54000")->Unit(benchmark::kMillisecond);
+BENCHMARK(csv_writer_batch)->Name("csv/writer_batch/54000")->Unit(benchmark::kMillisecond);
