@@ -92,20 +92,31 @@ struct field_block {
 /// Sample k = a + j (0 <= j < M) is then the anchor turned by the angle j w0 dt (and j we dt),
 /// by angle addition with a table (cos, sin)(j w0 dt), (cos, sin)(j we dt) built once here:
 ///     cos(u_a + j w0 dt) = cos(u_a) cos(j w0 dt) - sin(u_a) sin(j w0 dt),  likewise sin, e.
-/// Each sample is one rotation away from a direct sin/cos, so nothing accumulates, whatever M;
-/// the per-sample loop has no calls and no dependence between samples, and vectorises. M = 256
-/// makes the anchors' four sin/cos cost ~1/64 call per sample, and the table 4 M scalars
-/// (8 KiB in double) stays in L1 cache. Results do not depend on how a run is cut into calls.
+/// Each sample is one rotation away from a direct sin/cos, so nothing accumulates: the error
+/// does not grow with M (only the table's angle rounding, 2 u w0 M |dt| below, does, and it is
+/// dwarfed by the phase rounding both paths share). So M is chosen for speed: M = 256 makes the
+/// anchors' four sin/cos ~1/64 call per sample and keeps the table, 4 M scalars (8 KiB in
+/// double), in L1 cache. The per-sample loops have no calls and no dependence between samples;
+/// GCC vectorises them (checked with -fopt-info-vec). Results do not depend on how a run is cut
+/// into calls, nor on the output form (fill, stream, Eigen): the same numbers bit for bit.
+///
+/// Sample k's phase is anchor a's, as field_O rounds it, plus (k - a) w0 dt, the table's
+/// angle; field_O(t_k) instead rounds t_k and w0 t_k itself. The two differ by the phase
+/// rounding below, of the order of w0 ulp(t_k): they are equally accurate.
 ///
 /// Accuracy (tests/test_batch.cpp). Against orbit_field_model::field_O at the same t_k, per
 /// component, with u the unit roundoff (epsilon/2) and tau = |t0| + (|k| + M) |dt|:
 ///     |H_batch - H_scalar| <= K u [46 + 4 (|u0| + |delta|) + (16 tau + 4 M |dt|)(w0 + |we|)]
-/// i.e. (23 + ...) epsilon * K: both paths' phase rounding (u |u0| + 4 u w0 tau each) times
-/// |dH/du| <= 2K, the table's phase rounding (2 u w0 M dt), one-ulp sin/cos, the rotation's
-/// three roundings, and both paths' roundings of the products. This is the same form as
-/// field_O's own bound against exact values (ERRATA.md, "Accuracy"); the batch is as accurate
-/// as the scalar path. The rate obeys the same bound in units of K (w0 + |we|) instead of K,
-/// and the unit vector, 3/K times the field bound plus 3 epsilon.
+/// i.e. (23 + ...) epsilon K: both paths' phase rounding (u |u0| + 4 u w0 tau each, for t, w0 t
+/// and the sum) times |dH/du| <= 2K, the table's angle rounding (2 u w0 M |dt|), and 46 u from
+/// one-ulp sin/cos, the table's ulp, the rotation's three roundings (8.5 u per (cos, sin) pair,
+/// times |dH/du| + |dH/de| <= 4K) and 6 u of products per path. Observed: 14 epsilon K in double
+/// and 12 in float over the report's run (the bound there: 74); at most 0.4 of the bound over
+/// 1e7 samples and over random orbits. This is the form of field_O's own bound against exact
+/// values (ERRATA.md, "Accuracy"), and below it: the batch is as accurate as the scalar path.
+/// The rate dH/dt obeys the same bound with 33 for 23 (more products) in units of
+/// K (w0 + |we|) instead of K; the unit vector, 2.5 times the field bound (over K) plus
+/// 5 epsilon (|d(H/|H|)| <= 2 |dH| / |H|, |H| >= K, and both paths' normalisation).
 ///
 /// For float, double and long double (not AutoDiff: use orbit_field_model for derivatives).
 /// Requires |k| < 2^62. The object holds the table (4 M scalars); build it once per grid.
