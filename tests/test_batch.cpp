@@ -1,7 +1,7 @@
 // The batch path against the scalar one (STYLE.md point 9), for float and double: the same
 // samples within the bound stated in batch.hpp, over the report's run, over 1e7 samples and
-// over random orbits, phases and grids; its rate against automatic differentiation and finite
-// differences; its bookkeeping (times, blocks, chunking) exact.
+// over random orbits, phases and grids; its rate against orbit_field_model::rate_O, automatic
+// differentiation and finite differences; its bookkeeping (times, blocks, chunking) exact.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -89,7 +89,8 @@ struct checker {
     Kw = K * (std::abs(double(m.mean_motion_rad_s())) + std::abs(double(m.earth_rate_rad_s())));
   }
 
-  // r == nullptr skips the rate (long double: the AD reference is only double).
+  // r == nullptr skips the rate. The rate is compared with orbit_field_model::rate_O (the
+  // same type, the same formula: the batch's bound) and, for float and double, with AD.
   void sample(std::int64_t k, const S* H, const S* u, const S* r) {
     const S t = b.time_s(k);
     const Vector3<S> H_ref = b.model().field_O(t);
@@ -100,6 +101,11 @@ struct checker {
       worst_u = std::max(worst_u, e_u);
     }
     if (r) {
+      const double e_rO =
+          max_abs_diff(b.model().rate_O(t), r[0], r[1], r[2]) / (Kw * rate_bound_over_Kw(b, k));
+      worst_r = std::max(worst_r, e_rO);
+    }
+    if (r && !std::is_same_v<S, long double>) {
       // AD runs on the double model at the same t and the same S-valued parameters: for
       // float, the float scalar path's own error against it (its bound, ERRATA.md, in units
       // of K w as in test_autodiff.cpp) adds to the batch's bound against that path.
@@ -394,7 +400,7 @@ TEST_CASE("long double batch equals the long double scalar path", "[batch]") {
   for (std::size_t i = 0; i < n; ++i) {
     S H[3], u[3], r[3];
     out.get(i, H, u, r);
-    check.sample(std::int64_t(i), H, u, nullptr);
+    check.sample(std::int64_t(i), H, u, r);
   }
   check.require_within();
 }

@@ -304,7 +304,7 @@ class orbit_field_batch {
       hy[i] = -(K_ce_ci + K_se_si * ce);
       hz[i] = S(2) * (su * KA + cu * Kss);
       if constexpr (with_rate) {
-        // d/dt of eqs. (1)-(3) with du/dt = w0, de/dt = we; dA/dt = we sin(eps) cos(i) sin(e).
+        // d/dt of eqs. (1)-(3), orbit_field_model::field_and_rate_O's operations.
         const S dKA = we * (K_se_ci * se);  // d(K A)/dt
         const S dKss = we * (K_se * ce);    // d(K sin(eps) sin(e))/dt
         const S w0KA = w0 * KA, w0Kss = w0 * Kss;
