@@ -95,3 +95,7 @@ if(TARGET bdot_example)
     set_tests_properties(plot_bdot_script PROPERTIES LABELS tool)
   endif()
 endif()
+
+# Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
+dipole_add_catch_test(test_batch test_batch.cpp)
+dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp)
