@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
     s = rk4_step(field, t, s, m, opt.dt_s);
   }
   if (!csv.flush()) return output_error(out, csv.error());
-  if (!out.commit(error)) {
+  if (!out.commit(error, false)) {
     std::fprintf(stderr, "bdot_example: %s\n", error.c_str());
     return 1;
   }

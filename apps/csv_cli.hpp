@@ -28,6 +28,7 @@ struct csv_options {
   std::string frame = "orbit";
   bool rate = false;
   std::int64_t threads = 1;
+  bool sync = false;  ///< fsync the output file before renaming it into place
   std::string output;  ///< empty: standard output
 };
 
@@ -61,6 +62,7 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame),
       switch_flag("--rate", opt.rate),
       integer_flag("--threads", "formatting threads", 1, 64, opt.threads),
+      switch_flag("--sync", opt.sync),
       text_flag("--output", "a file path, or - for standard output", opt.output),
   };
   std::vector<std::string> given;

@@ -57,6 +57,7 @@ Time:
 Output:
   --threads N           format on N threads, 1..64; the bytes are the same for any N [1]
   -o, --output FILE     write FILE (atomically: a temporary renamed into place) [stdout]
+  --sync                fsync FILE before the rename, for durability across a power loss
   --help                this text
   --version             the version
 
@@ -153,7 +154,7 @@ int main(int argc, char** argv) {
                                            fill, [&](std::int64_t done) { progress.update(done); });
   progress.finish();
   if (write_error) return report_output_error(out, write_error);
-  if (!out.commit(error)) {
+  if (!out.commit(error, opt.sync)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }

@@ -92,11 +92,13 @@ class output_target {
     return final_path_.empty() ? stdout_name : final_path_;
   }
 
-  /// After the last row: fsync, close and rename into place. False with a reason on failure,
-  /// in which case nothing is left behind.
-  bool commit(std::string& error) {
+  /// After the last row: close and rename into place, after an fsync if `durable`. Without it
+  /// the replacement is still atomic for every reader and against every error or signal of
+  /// this process; the fsync adds durability across a power loss, for ~10-30 ms a file.
+  /// False with a reason on failure, in which case nothing is left behind.
+  bool commit(std::string& error, bool durable) {
     if (!owns_fd_) return true;
-    if (!temp_path_.empty() && ::fsync(fd_) != 0) return fail(error, "cannot sync");
+    if (durable && !temp_path_.empty() && ::fsync(fd_) != 0) return fail(error, "cannot sync");
     const int fd = fd_;
     fd_ = -1;
     owns_fd_ = false;

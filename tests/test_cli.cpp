@@ -103,6 +103,10 @@ TEST_CASE("a file gets the same bytes as standard output, and flags override --n
   CHECK(a.out.empty());
   CHECK(slurp(dir.file("a.csv")) == b.out);
   CHECK(dir.entries() == std::vector<std::string>{"a.csv"});
+  const process_result synced =
+      run_process(csv_app, {"--samples", "100", "--sync", "-o", dir.file("a.csv")});
+  CHECK(synced.status == 0);
+  CHECK(slurp(dir.file("a.csv")) == b.out);
 
   // --n 40 with --inclination-deg 90 and --r0-km 6918.14 is the n = 20 case again.
   const process_result c = run_process(
@@ -203,6 +207,7 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"--frame", "body"}, "--frame"},
       {{"--frame"}, "--frame"},
       {{"--rate=yes"}, "--rate"},
+      {{"--sync=1"}, "--sync"},
       {{"--rate", "--rate"}, "--rate"},
       {{"--raan-deg", "400"}, "--raan-deg"},
       {{"--arg-lat-deg", "x"}, "--arg-lat-deg"},
