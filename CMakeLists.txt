@@ -15,7 +15,6 @@ project(dipole
 option(DIPOLE_BUILD_TESTS "Build the dipole tests" ${PROJECT_IS_TOP_LEVEL})
 option(DIPOLE_BUILD_APPS "Build the dipole command-line apps" ${PROJECT_IS_TOP_LEVEL})
 option(DIPOLE_INSTALL "Generate the dipole install and export rules" ${PROJECT_IS_TOP_LEVEL})
-option(DIPOLE_BUILD_BENCH "Build the dipole benchmarks (needs Google Benchmark)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
@@ -52,12 +51,13 @@ if(DIPOLE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(DIPOLE_BUILD_BENCH)
-  add_subdirectory(bench)
-endif()
-
 option(DIPOLE_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(DIPOLE_BUILD_FUZZ)
   include(dipoleWarnings)
   add_subdirectory(tests/fuzz)
+endif()
+
+option(DIPOLE_BUILD_BENCH "Build the benchmark programs (Google Benchmark)" OFF)
+if(DIPOLE_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

@@ -1,12 +1,14 @@
 // ns per point of the IGRF-14 synthesis at degree 13, float and double, against GeographicLib's
 // MagneticModel::FieldGeocentric on the same points in the same run (the baseline).
 //
-//   cmake --preset release -DDIPOLE_BUILD_BENCH=ON && cmake --build --preset release -j2
-//   build/release/bench/bench_igrf --benchmark_enable_random_interleaving=true
+//   cmake --preset bench && cmake --build --preset bench -j2
+//   build/bench/bench/dipole_bench_igrf --benchmark_enable_random_interleaving=true
+// (bench/run runs it too, with the other dipole_bench* programs, and tabulates the "vs=" ratios.)
 //
 // Each benchmark evaluates the same 4096 Earth-fixed points (radius 6500-7500 km, uniform on the
-// sphere) per iteration and is repeated (9 times by default); the summary at the end gives the
-// median ns per point and the ratios to GeographicLib. Like for like: FieldGeocentric
+// sphere) per iteration and is repeated (9 times unless --benchmark_repetitions is given); the
+// summary at the end gives the median ns per point, real and CPU, and the ratios to
+// GeographicLib. Like for like: FieldGeocentric
 // interpolates in time on every call (two syntheses, one per epoch, and the rates), while our
 // model is built once per year. "build_and_field" builds our model at every point's own year
 // (make_igrf_model: the fold of every coefficient), "series_and_field" takes it from an
@@ -33,7 +35,19 @@ namespace {
 
 constexpr int num_points = 4096;
 constexpr double year = 2025.3;
-constexpr int repetitions = 9;
+
+constexpr const char* field_E_double = "igrf/field_E/double";
+constexpr const char* field_E_float = "igrf/field_E/float";
+constexpr const char* build_double = "igrf/make_model+field_E/double";
+constexpr const char* series_double = "igrf/series_model_at+field_E/double";
+// The baselines' labels are "vs=" + name: the name starts 3 characters in.
+constexpr const char* gl_same_year = "vs=igrf/geographiclib_FieldGeocentric/double";
+constexpr const char* gl_own_year = "vs=igrf/geographiclib_FieldGeocentric_own_year/double";
+
+std::map<std::string, std::string>& labels() {
+  static std::map<std::string, std::string> l;
+  return l;
+}
 
 struct point_set {
   std::vector<Eigen::Vector3d> r_E_m;
@@ -187,22 +201,20 @@ class summary_reporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(reports);
   }
   void print_summary() const {
-    std::printf("\nmedian of %d repetitions, ns per point (degree 13, %d points):\n", repetitions,
+    std::printf("\nmedians over the repetitions, ns per point (degree 13, %d points):\n",
                 num_points);
-    std::printf("  %-40s %10s %10s\n", "", "real", "cpu");
+    std::printf("  %-52s %10s %10s\n", "", "real", "cpu");
     for (const auto& [name, ns] : median_ns_)
-      std::printf("  %-40s %10.1f %10.1f\n", name.c_str(), ns.first, ns.second);
-    std::printf("ratios of the medians (real, cpu):\n");
-    auto ratio = [&](const char* base, const char* ours) {
-      const auto b = median_ns_.find(base), o = median_ns_.find(ours);
+      std::printf("  %-52s %10.1f %10.1f\n", name.c_str(), ns.first, ns.second);
+    std::printf("ratios of the medians, baseline / ours (real, cpu):\n");
+    for (const auto& [name, vs] : labels()) {
+      if (vs.size() < 4) continue;
+      const auto b = median_ns_.find(vs.substr(3)), o = median_ns_.find(name);
       if (b != median_ns_.end() && o != median_ns_.end())
-        std::printf("  %s / %s = %.2f, %.2f\n", base, ours, b->second.first / o->second.first,
-                    b->second.second / o->second.second);
-    };
-    ratio("geographiclib_FieldGeocentric", "igrf_field_E_double");
-    ratio("geographiclib_FieldGeocentric", "igrf_field_E_float");
-    ratio("geographiclib_FieldGeocentric_own_year", "igrf_build_and_field_E_double");
-    ratio("geographiclib_FieldGeocentric_own_year", "igrf_series_and_field_E_double");
+        std::printf("  %-52s %6.2f %6.2f  (vs %s)\n", name.c_str(),
+                    b->second.first / o->second.first, b->second.second / o->second.second,
+                    vs.substr(3).c_str());
+    }
   }
 
  private:
@@ -213,26 +225,42 @@ class summary_reporter : public benchmark::ConsoleReporter {
 
 int main(int argc, char** argv) {
   // Time is reported per iteration in ns; each iteration is num_points evaluations.
-  auto reg = [](const char* name, void (*fn)(benchmark::State&)) {
-    benchmark::RegisterBenchmark(name, fn)
-        ->Repetitions(repetitions)
-        ->ReportAggregatesOnly(true)
-        ->Unit(benchmark::kNanosecond);
+  // Names "igrf/<what>/<scalar>"; a label "vs=<baseline>" names the ratio bench/run prints.
+  auto reg = [](const char* name, void (*fn)(benchmark::State&), const char* vs) {
+    const std::string label = vs;
+    benchmark::RegisterBenchmark(name, [fn, label](benchmark::State& state) {
+      fn(state);
+      state.SetLabel(label);
+    })->Unit(benchmark::kNanosecond);
+    labels()[name] = vs;
   };
-  reg("igrf_field_E_double", igrf_field_E_double);
-  reg("igrf_field_E_float", igrf_field_E_float);
-  reg("igrf_field_spherical_double", igrf_field_spherical_double);
-  reg("igrf_build_and_field_E_double", igrf_build_and_field_E_double);
-  reg("igrf_series_and_field_E_double", igrf_series_and_field_E_double);
-  reg("epoch_dipole_field_E_double", epoch_dipole_field_E_double);
+  reg(field_E_double, igrf_field_E_double, gl_same_year);
+  reg(field_E_float, igrf_field_E_float, gl_same_year);
+  reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);
+  reg(build_double, igrf_build_and_field_E_double, gl_own_year);
+  reg(series_double, igrf_series_and_field_E_double, gl_own_year);
+  reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
-  reg("geographiclib_FieldGeocentric", geographiclib_FieldGeocentric);
-  reg("geographiclib_FieldGeocentric_own_year", geographiclib_FieldGeocentric_own_year);
+  reg(gl_same_year + 3, geographiclib_FieldGeocentric, "");
+  reg(gl_own_year + 3, geographiclib_FieldGeocentric_own_year, "");
 #else
   std::printf("GeographicLib not found at build time: no baseline in this run\n");
 #endif
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  // 9 repetitions, medians only, unless the caller (e.g. bench/run) says otherwise.
+  std::vector<char*> args(argv, argv + argc);
+  static char reps_flag[] = "--benchmark_repetitions=9";
+  static char aggregates_flag[] = "--benchmark_report_aggregates_only=true";
+  bool has_reps = false;
+  for (int k = 1; k < argc; ++k)
+    has_reps = has_reps || std::string(argv[k]).rfind("--benchmark_repetitions", 0) == 0;
+  if (!has_reps) {
+    args.push_back(reps_flag);
+    args.push_back(aggregates_flag);
+  }
+  args.push_back(nullptr);
+  int n_args = static_cast<int>(args.size()) - 1;
+  benchmark::Initialize(&n_args, args.data());
+  if (benchmark::ReportUnrecognizedArguments(n_args, args.data())) return 1;
   summary_reporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_summary();

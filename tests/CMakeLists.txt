@@ -34,6 +34,7 @@ target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 if(TARGET dipole-csv)
   dipole_add_catch_test(test_cli test_cli.cpp)
   target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+  target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/apps")
   add_dependencies(test_cli dipole-csv)
 endif()
 
@@ -94,6 +95,10 @@ if(TARGET bdot_example)
     set_tests_properties(plot_bdot_script PROPERTIES LABELS tool)
   endif()
 endif()
+
+# Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
+dipole_add_catch_test(test_batch test_batch.cpp)
+dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp)
 
 # --- IGRF-14: official values, time rule, poles, dipole limit, frames, GeographicLib ----------
 set(DIPOLE_IGRF_TABLE "${PROJECT_SOURCE_DIR}/data/igrf14coeffs.txt")

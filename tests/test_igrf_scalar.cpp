@@ -2,16 +2,7 @@
 // double under the project's warnings (-Wconversion -Wdouble-promotion -Werror), noexcept
 // checked with std::declval, one of two TUs calling the API (a missing inline fails the link),
 // and the allocation-free claim checked by counting calls to operator new.
-#ifdef NDEBUG
-#error "test_igrf_scalar must be built without NDEBUG, or Eigen's malloc guard is off"
-#endif
-#ifndef EIGEN_RUNTIME_NO_MALLOC
-#error "test_igrf_scalar must be built with EIGEN_RUNTIME_NO_MALLOC"
-#endif
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "support/counting_new.hpp"  // first: the counting operator new, Eigen's malloc guard
 
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
@@ -52,45 +43,6 @@ DIPOLE_INSTANTIATE(long double)
 #undef DIPOLE_INSTANTIATE
 }  // namespace dipole
 
-namespace {
-std::atomic<long> g_news{0};
-}  // namespace
-
-// Test-only global allocation counter, in every replaceable form, so that no allocation escapes
-// the count and no pair mismatches under a sanitizer (as tests/test_no_alloc.cpp). Built
-// without NDEBUG and with EIGEN_RUNTIME_NO_MALLOC (tests/CMakeLists.txt), so Eigen's own malloc
-// guard is live too.
-void* operator new(std::size_t n) {
-  ++g_news;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_news;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& tag) noexcept {
-  return operator new(n, tag);
-}
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_news;
-  const std::size_t align = static_cast<std::size_t>(a);
-  if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
 using namespace dipole;
 
 double igrf_from_other_tu(double year);  // test_igrf_scalar_b.cpp
@@ -125,7 +77,7 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
   using S = TestType;
   static const igrf_series<S> series;  // static storage: 250 KB, built before counting
   igrf_model<S> from_series;
-  const long before = g_news.load();
+  const long before = test::allocation_count.load();
   Eigen::internal::set_is_malloc_allowed(false);  // Eigen asserts on any allocation of its own
   const auto built = make_igrf_model<S>(S(2024.5));
   igrf_model<S> rebuilt;
@@ -142,12 +94,13 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
         rebuilt.field_E(Vector3<S>(S(7e6), c, c)) + from_series.field_E(Vector3<S>(c, S(7e6), c));
     sum += geodetic_from_position_E<S>(Vector3<S>(S(7e6), c, c)).height_m * Vector3<S>::Ones();
   }
+  const auto cmp =
+      compare_dipole_igrf(ed.dipole.apply_to(report_case<S>()), built.model, S(0), S(10), 50);
   Eigen::internal::set_is_malloc_allowed(true);
-  const long after = g_news.load();
+  const long after = test::allocation_count.load();
+  CHECK(cmp.samples == 50);
   CHECK(after == before);
   CHECK(sum.allFinite());
   // The counter counts: an allocation here would be seen.
-  void* volatile probe = ::operator new(16);  // a direct call: not elidable like a new-expression
-  CHECK(g_news.load() == after + 1);
-  ::operator delete(probe);
+  CHECK(test::allocation_counter_works());
 }
