@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dipole/dipole.hpp"
+#include "dipole/epoch_dipole.hpp"
 #include "flag_parser.hpp"
 #include "strict_number.hpp"
 
@@ -27,8 +28,13 @@ struct csv_options {
   std::optional<double> raan_deg, arg_lat_deg, gmst_deg, pole_lon_deg;
   std::string frame = "orbit";
   bool rate = false;
+  std::string model = "dipole";
+  std::optional<double> epoch_year;
+  std::int64_t max_degree = 13;
+  bool compare = false;
+  std::string compare_series;  ///< with --compare: a per-sample CSV of the errors
   std::int64_t threads = 1;
-  bool sync = false;  ///< fsync the output file before renaming it into place
+  bool sync = false;   ///< fsync the output file before renaming it into place
   std::string output;  ///< empty: standard output
 };
 
@@ -61,6 +67,11 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       real_flag("--pole-lon-deg", "degrees", -360, closed, 360, closed, opt.pole_lon_deg),
       choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame),
       switch_flag("--rate", opt.rate),
+      choice_flag("--model", {"dipole", "igrf"}, opt.model),
+      real_flag("--epoch", "decimal year", 1900, closed, 2035, closed, opt.epoch_year),
+      integer_flag("--max-degree", "IGRF-14 degree", 1, 13, opt.max_degree),
+      switch_flag("--compare", opt.compare),
+      text_flag("--compare-series", "a file path for the per-sample errors", opt.compare_series),
       integer_flag("--threads", "formatting threads", 1, 64, opt.threads),
       switch_flag("--sync", opt.sync),
       text_flag("--output", "a file path, or - for standard output", opt.output),
@@ -71,6 +82,14 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
   auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };
   if (opt.r0_km && opt.altitude_km)
     return error("--r0-km and --altitude-km both set the orbit radius; allowed: one of them");
+  if (was_given(given, "--max-degree") && opt.model != "igrf" && !opt.compare)
+    return error("--max-degree applies to the IGRF; allowed: with --model igrf or --compare");
+  if (opt.compare && (opt.model != "dipole" || opt.rate || opt.frame != "orbit"))
+    return error(
+        "--compare compares the dipole with the IGRF in the orbit frame; allowed: without "
+        "--model, --rate and --frame");
+  if (!opt.compare_series.empty() && !opt.compare)
+    return error("--compare-series goes with --compare; allowed: --compare --compare-series FILE");
   const double t_end = opt.t0_s + double(opt.samples - 1) * opt.dt_s;
   if (!(std::abs(t_end) <= max_abs_time_s))
     return error("--t0, --dt, --samples: the last time t0 + (N-1) dt = " + shortest(t_end) +
@@ -82,6 +101,16 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
 /// Returns false with a one-line reason if the combination is invalid.
 inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::string& error) {
   p = report_case<double>(int(opt.n));
+  // --epoch with the dipole model: IGRF-14's own dipole of that year replaces the report's
+  // 1970s moment, tilt and pole longitude; explicit flags below still override it.
+  if (opt.epoch_year && opt.model == "dipole" && !opt.compare) {
+    const epoch_dipole_result<double> d = make_epoch_dipole<double>(*opt.epoch_year);
+    if (!d.ok()) {
+      error = std::string("--epoch: ") + to_string(d.status.problem);
+      return false;
+    }
+    p = d.dipole.apply_to(p);
+  }
   if (opt.inclination_deg) p.inclination_rad = deg_to_rad<double>(*opt.inclination_deg);
   if (opt.r0_km) p.radius_m = *opt.r0_km * 1000.0;
   // In metres, so that whole-metre altitudes give exact radii (6378140 + 540000).

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <string>
 
+#include "compare_report.hpp"
 #include "csv_cli.hpp"
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
@@ -50,6 +51,16 @@ Frame and rate:
   --rate                append dH/dt of columns 2-4 in T/s: orbit: of the orbit-frame
                         components; eci: as an inertial observer sees it; ecef: as an
                         observer fixed to the Earth sees it
+Model:
+  --model M             dipole (the closed form) or igrf (IGRF-14 along the same orbit) [dipole]
+  --epoch YEAR          decimal year, 1900..2035 (a warning after 2030) [2025.0]: for igrf the
+                        model epoch; for dipole, IGRF-14's dipole of that year replaces the
+                        report's moment, tilt and pole longitude (explicit flags still win)
+  --max-degree N        truncate IGRF-14 at degree N, 1..13 [13]
+  --compare             instead of the CSV: a table of the direction and magnitude errors of
+                        the flags' dipole and of IGRF-14's own dipole against the IGRF, along
+                        the orbit and times given (default: the report's run, epoch 2025.0)
+  --compare-series FILE with --compare: also the per-sample errors as CSV
 Time:
   --dt X                time step, 0 < X <= 1e6 s [0.1]
   --samples N           number of rows, 1..1e10 [54000]
@@ -65,6 +76,8 @@ Examples:
   dipole-csv -o field.csv
   dipole-csv --n 0 --samples 10 --dt 60
   dipole-csv --inclination-deg 51.6 --altitude-km 420 --samples 5400 --dt 1 | head
+  dipole-csv --model igrf --epoch 2025.5 --frame ecef --rate -o igrf.csv
+  dipole-csv --compare
 
 Exit status: 0 ok; 1 output error; 2 bad arguments; 141 when the reader of stdout closes early.
 )";
@@ -110,6 +123,51 @@ int report_output_error(dipole::app::output_target& out, int err) {
   return 1;
 }
 
+// --compare: the flags' dipole and IGRF-14's own dipole of the epoch, against the IGRF.
+int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<double>& params,
+                const dipole::igrf_model<double>& igrf, dipole::app::output_target& out) {
+  using namespace dipole;
+  const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year());
+  app::compared_dipole rows[2] = {
+      {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg || opt.epoch_year ? "the flags' dipole"
+                                                                            : "the report's dipole",
+       params,
+       {}},
+      {"IGRF-14 dipole of the epoch", own.dipole.apply_to(params), {}}};
+  for (auto& r : rows)
+    r.errors = compare_dipole_igrf(r.params, igrf, opt.t0_s, opt.dt_s, long(opt.samples));
+  const std::string table =
+      app::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2);
+  app::csv_writer w(out.fd(), table.size() + 1);
+  w.text(table);
+  if (!w.flush()) return report_output_error(out, w.error());
+  std::string error;
+  if (!opt.compare_series.empty()) {
+    app::output_target series;
+    if (!series.open(opt.compare_series, error)) {
+      out.abandon();
+      std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+      return 1;
+    }
+    const int err =
+        app::write_compare_series(series.fd(), igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2);
+    if (err) {
+      out.abandon();
+      return report_output_error(series, err);
+    }
+    if (!series.commit(error, opt.sync)) {
+      out.abandon();
+      std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+      return 1;
+    }
+  }
+  if (!out.commit(error, opt.sync)) {
+    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+    return 1;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -134,24 +192,50 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // The IGRF model, when one is needed: built once, for the whole run.
+  const double epoch = opt.epoch_year.value_or(2025.0);
+  igrf_model<double> igrf;
+  if (opt.model == "igrf" || opt.compare) {
+    const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree));
+    if (!st.ok()) {
+      std::fprintf(stderr, "dipole-csv: --epoch: %s\n", to_string(st.problem));
+      return 2;
+    }
+  }
+  if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1).extrapolation_warning)
+    std::fprintf(stderr,
+                 "dipole-csv: warning: --epoch %s is after 2030: IGRF-14's secular variation "
+                 "is extrapolated beyond the five years it was made for\n",
+                 app::shortest(*opt.epoch_year).c_str());
+
   app::output_target out;
   if (!out.open(opt.output, error)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
+  if (opt.compare) return run_compare(opt, params, igrf, out);
+
   const app::output_frame frame = app::frame_from_name(opt.frame);
   {
     app::csv_writer header(out.fd(), 512);
     header.text(app::csv_header(frame, opt.rate));
     if (!header.flush()) return report_output_error(out, header.error());
   }
-  const app::dipole_rows rows(params, frame, opt.rate);
+  const app::dipole_rows dipole_rows(params, frame, opt.rate);
+  const app::igrf_rows igrf_rows(params, igrf, frame, opt.rate);
+  const bool use_igrf = opt.model == "igrf";
   auto fill = [&](std::int64_t k, double* row) {
-    rows.fill(opt.t0_s + double(k) * opt.dt_s, row);  // t from k, never accumulated
+    const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
+    if (use_igrf) {
+      igrf_rows.fill(t, row);
+    } else {
+      dipole_rows.fill(t, row);
+    }
   };
   progress_meter progress(opt.samples);
-  const int write_error = app::stream_rows(out.fd(), opt.samples, rows.columns(), int(opt.threads),
-                                           fill, [&](std::int64_t done) { progress.update(done); });
+  const int write_error =
+      app::stream_rows(out.fd(), opt.samples, dipole_rows.columns(), int(opt.threads), fill,
+                       [&](std::int64_t done) { progress.update(done); });
   progress.finish();
   if (write_error) return report_output_error(out, write_error);
   if (!out.commit(error, opt.sync)) {

@@ -359,7 +359,8 @@ int main(int argc, char** argv) {
     }
     if (v[0] > 2030.0) ++late_lines;
     const dipole::Vector3<double> B_nT =
-        eval.field_NED(v[1], v[2], v[3]) * static_cast<double>(dipole::nanotesla_per_tesla);
+        eval.field_NED(v[1], v[2], v[3]) *
+        static_cast<double>(dipole::constants::nanotesla_per_tesla);
     out.put_number(B_nT[0], ',');
     out.put_number(B_nT[1], ',');
     out.put_number(B_nT[2], ',');

@@ -79,4 +79,56 @@ class dipole_rows {
   bool rate_;
 };
 
+/// The same columns from the IGRF field along the same circular orbit: the satellite's inertial
+/// state (circular_state_N), turned into the Earth-fixed frame at theta = theta0 + we t, the
+/// field synthesised there (igrf_model::field_E) and rotated into the chosen frame. The model is
+/// built once for its epoch and used for the whole run (the secular variation, <= ~0.02 nT per
+/// hour, is below the model's own accuracy).
+///
+/// Rate: a central difference in time of the same components with h = 2^-9 s, so each frame
+/// gets the derivative it names (orbit-frame components, inertial, Earth-fixed observer). Error
+/// bound: truncation h^2/6 |d3B/dt3| with |d3B/dt3| <= |B| (14 w)^3 (degree-13 harmonics along
+/// an orbit turning at w = w0 + |we| relative to the Earth), about 4e-17 T/s in LEO, plus the
+/// synthesis' rounding 32 eps |B| / h, about 2e-16 T/s: below 1e-8 of the rate's size.
+class igrf_rows {
+ public:
+  static constexpr double rate_step_s = 1.0 / 512;
+
+  igrf_rows(const orbit_params<double>& p, const igrf_model<double>& model, output_frame frame,
+            bool rate)
+      : p_(p), model_(model), frame_(frame), rate_(rate) {}
+
+  std::size_t columns() const { return rate_ ? 10 : 7; }
+
+  void fill(double t, double* row) const noexcept {
+    const Vector3<double> B = field(t);
+    const Vector3<double> u = unit_vector(B);
+    row[0] = t;
+    row[1] = B[0], row[2] = B[1], row[3] = B[2];
+    row[4] = u[0], row[5] = u[1], row[6] = u[2];
+    if (rate_) {
+      const Vector3<double> dB =
+          (field(t + rate_step_s) - field(t - rate_step_s)) / (2 * rate_step_s);
+      row[7] = dB[0], row[8] = dB[1], row[9] = dB[2];
+    }
+  }
+
+  /// The field [T] in the chosen frame at t.
+  Vector3<double> field(double t) const noexcept {
+    const state_N<double> s = circular_state_N(p_, t);
+    const double theta = earth_rotation_angle_rad(p_, t);
+    Vector3<double> B_E = model_.field_E(dcm_EN(theta) * s.r_N);  // not const: returned
+    if (frame_ == output_frame::ecef) return B_E;
+    Vector3<double> B_N = dcm_NE(theta) * B_E;
+    if (frame_ == output_frame::eci) return B_N;
+    return dcm_ON(s.r_N, s.v_N) * B_N;
+  }
+
+ private:
+  orbit_params<double> p_;
+  const igrf_model<double>& model_;
+  output_frame frame_;
+  bool rate_;
+};
+
 }  // namespace dipole::app

@@ -208,6 +208,16 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"--frame"}, "--frame"},
       {{"--rate=yes"}, "--rate"},
       {{"--sync=1"}, "--sync"},
+      {{"--model", "wmm"}, "--model"},
+      {{"--epoch", "1899.9"}, "--epoch"},
+      {{"--epoch", "2035.1"}, "--epoch"},
+      {{"--epoch", "year"}, "--epoch"},
+      {{"--model", "igrf", "--max-degree", "0"}, "--max-degree"},
+      {{"--model", "igrf", "--max-degree", "14"}, "--max-degree"},
+      {{"--max-degree", "5"}, "--max-degree"},
+      {{"--compare", "--rate"}, "--compare"},
+      {{"--compare", "--model", "igrf"}, "--compare"},
+      {{"--compare-series", "x.csv"}, "--compare-series"},
       {{"--rate", "--rate"}, "--rate"},
       {{"--raan-deg", "400"}, "--raan-deg"},
       {{"--arg-lat-deg", "x"}, "--arg-lat-deg"},
@@ -429,4 +439,105 @@ TEST_CASE("rate columns are the time derivative of the field columns", "[cli][ra
     // Not vacuous: the rates are many orders of magnitude above the bound.
     CHECK(std::abs(rows[500][7]) + std::abs(rows[500][9]) > 1e4 * bound);
   }
+}
+
+TEST_CASE("IGRF along the orbit: degree 1 is the epoch dipole, in every frame", "[cli][igrf]") {
+  // IGRF-14 truncated at degree 1 is exactly the centred dipole of the epoch (IGRF_NOTES.md),
+  // which --epoch feeds to the closed form: the two paths share no code past the coefficients.
+  const std::vector<std::string> base = {
+      "--epoch",    "2017.3", "--inclination-deg", "63",  "--raan-deg", "40",
+      "--gmst-deg", "-20",    "--samples",         "700", "--dt",       "8",
+      "--rate"};
+  for (const std::string frame : {"orbit", "eci", "ecef"}) {
+    std::vector<std::string> a = base, b = base;
+    a.insert(a.end(), {"--frame", frame});
+    b.insert(b.end(), {"--frame", frame, "--model", "igrf", "--max-degree", "1"});
+    const process_result closed = run_process(csv_app, a);
+    const process_result igrf = run_process(csv_app, b);
+    REQUIRE(closed.status == 0);
+    REQUIRE(igrf.status == 0);
+    CHECK(lines_of(closed.out)[0] == lines_of(igrf.out)[0]);
+    const auto ra = rows_of(closed.out), rb = rows_of(igrf.out);
+    REQUIRE(ra.size() == rb.size());
+    const double K = std::abs(ra[0][1]) + std::abs(ra[0][2]) + std::abs(ra[0][3]);  // ~ |B|
+    const double w = 1.2e-3;  // w0 + we for this orbit, rounded up [rad/s]
+    double worst_field = 0, worst_rate = 0;
+    for (std::size_t k = 0; k < ra.size(); ++k) {
+      CHECK(ra[k][0] == rb[k][0]);
+      for (std::size_t c = 1; c <= 3; ++c)
+        worst_field = std::max(worst_field, std::abs(ra[k][c] - rb[k][c]));
+      for (std::size_t c = 7; c <= 9; ++c)
+        worst_rate = std::max(worst_rate, std::abs(ra[k][c] - rb[k][c]));
+    }
+    INFO(frame << ": worst field difference " << worst_field << " T, rate " << worst_rate);
+    // Two double paths of ~40 roundings each on components <= 2|B|: 128 eps |B|.
+    CHECK(worst_field <= 128 * std::numeric_limits<double>::epsilon() * K);
+    // The IGRF rate is a central difference (h = 2^-9 s): truncation h^2/6 |B| (2w)^3 for a
+    // dipole, and the difference of two fields' rounding over 2h: 128 eps |B| / 2h.
+    const double h = 1.0 / 512;
+    CHECK(worst_rate <= h * h / 6 * K * 8 * w * w * w +
+                            128 * std::numeric_limits<double>::epsilon() * K / (2 * h));
+  }
+}
+
+TEST_CASE("IGRF rows equal the library's igrf_field_O", "[cli][igrf]") {
+  const process_result r = run_process(
+      csv_app, {"--model", "igrf", "--epoch", "2003.7", "--samples", "50", "--dt", "97"});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  const auto model = dipole::make_igrf_model<double>(2003.7);
+  REQUIRE(model.ok());
+  const dipole::orbit_params<double> p = dipole::report_case<double>();
+  for (const auto& row : rows_of(r.out)) {
+    const Eigen::Vector3d B = dipole::igrf_field_O(p, model.model, row[0]);
+    CHECK(row[1] == B[0]);  // the same operations: bit for bit
+    CHECK(row[2] == B[1]);
+    CHECK(row[3] == B[2]);
+  }
+}
+
+TEST_CASE("compare: the dipole errors along the report's orbit", "[cli][igrf]") {
+  temp_dir dir;
+  const process_result r =
+      run_process(csv_app, {"--compare", "--compare-series", dir.file("series.csv")});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  const auto lines = lines_of(r.out);
+  REQUIRE(lines.size() == 7);  // title, orbit, blank, header, rule, two dipoles
+  CHECK(lines[0].find("degree 13, epoch 2025.00") != std::string::npos);
+  CHECK(lines[5].find("the report's dipole | 7.943e+15 | 11.70 | -90.00 |") != std::string::npos);
+  CHECK(lines[6].find("IGRF-14 dipole of the epoch") != std::string::npos);
+  const auto series = rows_of(slurp(dir.file("series.csv")));
+  REQUIRE(series.size() == 54000);
+  // Any centred dipole misses the real field by ~10 deg RMS along a polar orbit.
+  double sum2 = 0, worst = 0;
+  for (const auto& row : series) {
+    sum2 += row[1] * row[1];
+    worst = std::max(worst, row[1]);
+  }
+  const double rms = std::sqrt(sum2 / double(series.size()));
+  CHECK(rms > 5);
+  CHECK(rms < 20);
+  CHECK(worst > rms);
+  // The series and the table agree: the table's RMS direction error, printed to 2 decimals.
+  std::vector<std::string> cells;
+  std::istringstream row(lines[5]);
+  for (std::string cell; std::getline(row, cell, '|');) cells.push_back(cell);
+  REQUIRE(cells.size() >= 6);
+  CHECK(std::abs(std::strtod(cells[5].c_str(), nullptr) - rms) <= 0.005);
+
+  // Degree 1: the epoch's own dipole is the IGRF, so its errors vanish.
+  const process_result d1 = run_process(csv_app, {"--compare", "--max-degree", "1"});
+  REQUIRE(d1.status == 0);
+  CHECK(lines_of(d1.out)[6].find("| 0.00 | 0.00 | 0 | 0 | 0.0 | 0.0 |") != std::string::npos);
+}
+
+TEST_CASE("an epoch after 2030 warns and still runs", "[cli][igrf]") {
+  const process_result r = run_process(csv_app, {"--epoch", "2032.5", "--samples", "2"});
+  CHECK(r.status == 0);
+  CHECK(lines_of(r.out).size() == 3);
+  const auto err = lines_of(r.err);
+  REQUIRE(err.size() == 1);
+  CHECK(err[0].find("warning") != std::string::npos);
+  CHECK(err[0].find("2032.5") != std::string::npos);
 }

@@ -7,6 +7,12 @@ namespace dipole::constants {
 /// pi, to long double precision; narrowed by the caller to its scalar type.
 inline constexpr long double pi = 3.141592653589793238462643383279502884L;
 
+/// Tesla per nanotesla [T/nT]. Gauss coefficients come in nT and the API is in tesla: every
+/// nT -> T step uses this one constant (STYLE.md point 5).
+inline constexpr long double tesla_per_nanotesla = 1e-9L;
+/// Nanotesla per tesla [nT/T], for output in nT (dipole-field).
+inline constexpr long double nanotesla_per_tesla = 1e9L;
+
 // Stored as long double literals so that each scalar type gets the correctly rounded value.
 // --- The report's constants (seed report, section 1, and its MATLAB listing, lines 5-10) ---
 

@@ -15,18 +15,13 @@
 #include <limits>
 #include <type_traits>
 
+#include "dipole/constants.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf14_coefficients.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/scalar.hpp"
 
 namespace dipole {
-
-/// 1 nT in tesla. The library converts the table's nT to T in exactly one place,
-/// igrf_table_T(); everything downstream is in tesla.
-inline constexpr long double tesla_per_nanotesla = 1e-9L;
-/// 1 T in nT, for apps that print nT.
-inline constexpr long double nanotesla_per_tesla = 1e9L;
 
 /// A table of Gauss coefficients at equally spaced epochs, plus a secular variation (SV) after
 /// the last epoch, with the validity rules that come with it. Sets are versioned by name
@@ -158,7 +153,7 @@ template <class W>
 W igrf_table_T(const igrf_coefficient_set& set, int row, int column) noexcept {
   static_assert(std::is_floating_point_v<W>, "dipole: a floating-point type is needed");
   return static_cast<W>(set.values_nT[row * (set.num_epochs + 1) + column]) *
-         static_cast<W>(tesla_per_nanotesla);
+         static_cast<W>(constants::tesla_per_nanotesla);  // the table's one nT -> T step
 }
 
 template <class W>

@@ -39,6 +39,8 @@ struct dipole_igrf_comparison {
   S rms_angle_rad = S(0);      ///< RMS angle between the two field vectors [rad]
   S max_angle_rad = S(0);      ///< largest angle [rad]
   S t_max_angle_s = S(0);      ///< when the largest angle occurs [s]
+  S rms_magnitude_T = S(0);    ///< RMS of |B_dipole| - |B_igrf| [T]
+  S max_magnitude_T = S(0);    ///< largest ||B_dipole| - |B_igrf|| [T]
   S rms_magnitude_rel = S(0);  ///< RMS of (|B_dipole| - |B_igrf|) / |B_igrf|
   S max_magnitude_rel = S(0);  ///< largest |(|B_dipole| - |B_igrf|)| / |B_igrf|
   S rms_vector_rel = S(0);     ///< RMS of |B_dipole - B_igrf| / |B_igrf|
@@ -60,18 +62,21 @@ dipole_igrf_comparison<S> compare_dipole_igrf(const orbit_params<S>& p, const ig
   using W = std::conditional_t<(sizeof(S) > sizeof(double)), S, double>;
   const orbit_field_model<S> closed(p);
   dipole_igrf_comparison<S> c;
-  W sum_angle2 = 0, sum_mag2 = 0, sum_vec2 = 0;
-  W max_angle = 0, max_mag = 0, max_vec = 0, t_max = 0;
+  W sum_angle2 = 0, sum_mag2 = 0, sum_vec2 = 0, sum_magT2 = 0;
+  W max_angle = 0, max_mag = 0, max_vec = 0, t_max = 0, max_magT = 0;
   for (long k = 0; k < num_samples; ++k) {
     const S t = t0_s + static_cast<S>(k) * dt_s;
     const Vector3<S> B_d = closed.field_O(t);
     const Vector3<S> B_i = igrf_field_O(p, igrf, t);
     const W n_i = static_cast<W>(B_i.norm());
     const W angle = static_cast<W>(atan2(B_d.cross(B_i).norm(), B_d.dot(B_i)));
-    const W mag = (static_cast<W>(B_d.norm()) - n_i) / n_i;
+    const W magT = static_cast<W>(B_d.norm()) - n_i;
+    const W mag = magT / n_i;
     const W vec = static_cast<W>((B_d - B_i).norm()) / n_i;
     sum_angle2 += angle * angle;
     sum_mag2 += mag * mag;
+    sum_magT2 += magT * magT;
+    if (abs(magT) > max_magT) max_magT = abs(magT);
     sum_vec2 += vec * vec;
     if (angle > max_angle) {
       max_angle = angle;
@@ -86,6 +91,8 @@ dipole_igrf_comparison<S> compare_dipole_igrf(const orbit_params<S>& p, const ig
   c.rms_angle_rad = static_cast<S>(sqrt(sum_angle2 / n));
   c.max_angle_rad = static_cast<S>(max_angle);
   c.t_max_angle_s = static_cast<S>(t_max);
+  c.rms_magnitude_T = static_cast<S>(sqrt(sum_magT2 / n));
+  c.max_magnitude_T = static_cast<S>(max_magT);
   c.rms_magnitude_rel = static_cast<S>(sqrt(sum_mag2 / n));
   c.max_magnitude_rel = static_cast<S>(max_mag);
   c.rms_vector_rel = static_cast<S>(sqrt(sum_vec2 / n));

@@ -5,17 +5,12 @@
 
 #include <cmath>
 
+#include "dipole/constants.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"
 
 namespace dipole {
-
-namespace constants {
-/// Tesla per nanotesla [T/nT]. The IGRF Gauss coefficients are tabulated in nT; the library's
-/// API is in tesla, and this is the one place the conversion is made (STYLE.md point 5).
-inline constexpr long double tesla_per_nanotesla = 1e-9L;
-}  // namespace constants
 
 /// A centred magnetic dipole fixed in the Earth (the "moment type"): the moment Me [Wb m = T m^3]
 /// and its unit direction m_hat_E in Earth-fixed (ECEF) components. The moment points into the
