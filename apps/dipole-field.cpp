@@ -16,12 +16,15 @@
 #include <system_error>
 #include <vector>
 
+#include "csv_writer.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/params.hpp"
 #include "dipole/version.hpp"
+#include "flag_parser.hpp"
+#include "point_line.hpp"
 
 namespace {
 
@@ -76,120 +79,6 @@ struct options {
   model_kind model = model_kind::igrf;
   int max_degree = 13;
   bool max_degree_given = false;
-};
-
-// ---- output: one buffer, flushed with fwrite to an unbuffered stdout ----------------------
-
-class output {
- public:
-  output() { buf_.resize(1 << 16); }
-  bool failed() const { return failed_; }
-  int error_number() const { return errno_; }
-  void put(std::string_view s) {
-    if (size_ + s.size() > buf_.size()) flush();
-    if (s.size() > buf_.size()) {
-      write_out(s.data(), s.size());
-      return;
-    }
-    std::memcpy(buf_.data() + size_, s.data(), s.size());
-    size_ += s.size();
-  }
-  void put_number(double v, char sep) {
-    if (size_ + 40 > buf_.size()) flush();
-    char* p = buf_.data() + size_;
-    const auto res = std::to_chars(p, p + 32, v);
-    *res.ptr = sep;
-    size_ = static_cast<std::size_t>(res.ptr + 1 - buf_.data());
-  }
-  void flush() {
-    if (size_ > 0) write_out(buf_.data(), size_);
-    size_ = 0;
-  }
-
- private:
-  void write_out(const char* p, std::size_t n) {
-    if (failed_) return;
-    if (std::fwrite(p, 1, n, stdout) != n || std::fflush(stdout) != 0) {
-      failed_ = true;
-      errno_ = errno;
-    }
-  }
-  std::vector<char> buf_;
-  std::size_t size_ = 0;
-  bool failed_ = false;
-  int errno_ = 0;
-};
-
-// ---- strict parsing ----------------------------------------------------------------------
-
-/// `text` for a one-line message: control and non-ASCII bytes as \xNN, at most 40 bytes.
-std::string printable(std::string_view text) {
-  static const char hex[] = "0123456789abcdef";
-  std::string out;
-  const std::size_t shown = text.size() > 40 ? 40 : text.size();
-  for (std::size_t k = 0; k < shown; ++k) {
-    const auto c = static_cast<unsigned char>(text[k]);
-    if (c >= 0x20 && c < 0x7f) {
-      out.push_back(static_cast<char>(c));
-    } else {
-      out += "\\x";
-      out.push_back(hex[c >> 4]);
-      out.push_back(hex[c & 15]);
-    }
-  }
-  if (shown < text.size()) out += "...";
-  return out;
-}
-
-/// The whole token as a finite double (no leading '+', no blanks, no nan/inf).
-bool parse_finite(std::string_view text, double& out) {
-  if (text.empty()) return false;
-  double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
-
-bool parse_int(std::string_view text, int& out) {
-  if (text.empty()) return false;
-  int v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size()) return false;
-  out = v;
-  return true;
-}
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
-
-/// Splits a line into fields separated by one comma (blanks around it allowed) or by blanks.
-/// Returns the number of fields found (up to max), or -1 for an empty field (",," or a
-/// leading/trailing comma). Fields beyond `max` are counted, not stored.
-int split_fields(std::string_view line, std::string_view* fields, int max) {
-  std::size_t i = 0;
-  const std::size_t n = line.size();
-  int count = 0;
-  while (i < n && is_blank(line[i])) ++i;
-  if (i == n) return 0;
-  while (true) {
-    const std::size_t start = i;
-    while (i < n && !is_blank(line[i]) && line[i] != ',') ++i;
-    if (i == start) return -1;  // empty field
-    if (count < max) fields[count] = line.substr(start, i - start);
-    ++count;
-    while (i < n && is_blank(line[i])) ++i;
-    if (i == n) return count;
-    if (line[i] == ',') {
-      ++i;
-      while (i < n && is_blank(line[i])) ++i;
-      if (i == n) return -1;  // trailing comma
-    }
-  }
-}
-
-struct field_spec {
-  const char* name;
-  double lo, hi;
 };
 
 // ---- the evaluator -----------------------------------------------------------------------
@@ -255,71 +144,39 @@ int usage_error(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  using namespace dipole::app;
   options opt;
-  for (int k = 1; k < argc; ++k) {
-    const std::string_view arg = argv[k];
-    auto value_of = [&](std::string_view name, std::string_view& value) {
-      // "--name value" or "--name=value"
-      if (arg == name) {
-        if (k + 1 >= argc) return false;
-        value = argv[++k];
-        return true;
-      }
-      value = arg.substr(name.size() + 1);
-      return true;
-    };
-    auto matches = [&](std::string_view name) {
-      return arg == name || (arg.size() > name.size() && arg.substr(0, name.size()) == name &&
-                             arg[name.size()] == '=');
-    };
-    if (arg == "--help" || arg == "-h") {
-      std::fputs(usage_text, stdout);
-      std::fputs(help_text, stdout);
-      return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
-    }
-    if (arg == "--version") {
-      std::printf("%s %s (coefficients: %s)\n", program, dipole::version_string,
-                  dipole::igrf14.name);
-      return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
-    }
-    if (arg == "--geodetic") {
-      opt.geodetic = true;
-    } else if (matches("--model")) {
-      std::string_view v;
-      if (!value_of("--model", v)) return usage_error("--model needs a value: igrf or dipole");
-      if (v == "igrf") {
-        opt.model = model_kind::igrf;
-      } else if (v == "dipole") {
-        opt.model = model_kind::dipole;
-      } else {
-        return usage_error("--model '" + printable(v) + "': allowed are igrf and dipole");
-      }
-    } else if (matches("--max-degree")) {
-      std::string_view v;
-      int n = 0;
-      if (!value_of("--max-degree", v) || !parse_int(v, n) || n < 1 || n > 13)
-        return usage_error("--max-degree needs an integer in [1, 13]");
-      opt.max_degree = n;
-      opt.max_degree_given = true;
-    } else {
-      return usage_error("unknown argument '" + printable(arg) + "'");
-    }
+  std::string model = "igrf";
+  std::int64_t max_degree = 13;
+  const std::vector<flag> flags = {
+      switch_flag("--geodetic", opt.geodetic),
+      choice_flag("--model", {"igrf", "dipole"}, model),
+      integer_flag("--max-degree", "IGRF-14 degree", 1, 13, max_degree),
+  };
+  std::vector<std::string> given;
+  const parse_outcome parsed = parse_flags(argc, argv, flags, {}, given);
+  if (parsed.status == parse_status::help) {
+    std::fputs(usage_text, stdout);
+    std::fputs(help_text, stdout);
+    return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
   }
-  if (opt.max_degree_given && opt.model == model_kind::dipole)
+  if (parsed.status == parse_status::version) {
+    std::printf("%s %s (coefficients: %s)\n", program, dipole::version_string, dipole::igrf14.name);
+    return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
+  }
+  if (parsed.status == parse_status::error) return usage_error(parsed.message);
+  opt.model = model == "dipole" ? model_kind::dipole : model_kind::igrf;
+  opt.max_degree = int(max_degree);
+  if (was_given(given, "--max-degree") && opt.model == model_kind::dipole)
     return usage_error("--max-degree applies to --model igrf only");
 
-  // Our own buffer does the buffering; unbuffered stdout reports a failed write at once.
-  std::setvbuf(stdout, nullptr, _IONBF, 0);
-  output out;
-  out.put("X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
+  csv_writer out(STDOUT_FILENO, std::size_t(1) << 16);
+  out.reserve(64);
+  out.text("X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
+  bool write_failed = false;
 
-  const field_spec specs[4] = {
-      {"decimal_year", 1900.0, 2035.0},
-      opt.geodetic ? field_spec{"altitude_km", -2500.0, 100000.0}
-                   : field_spec{"radius_km", 3485.0, 100000.0},
-      {"colatitude_deg", 0.0, 180.0},
-      {"east_longitude_deg", -360.0, 360.0},
-  };
+  point_field_spec specs[4];
+  point_field_specs(opt.geodetic, specs);
 
   evaluator eval(opt);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
@@ -331,47 +188,30 @@ int main(int argc, char** argv) {
   };
   auto process_line = [&](std::string_view line) {
     ++line_no;
-    std::size_t first = 0;
-    while (first < line.size() && is_blank(line[first])) ++first;
-    if (first == line.size() || line[first] == '#') return;
-    std::string_view fields[4];
-    const int n = split_fields(line, fields, 4);
-    if (n != 4) {
-      bad(n < 0 ? std::string("empty field; expected 4 fields separated by a comma or blanks")
-                : "found " + std::to_string(n) + " fields; expected 4: decimal_year, " +
-                      specs[1].name + ", colatitude_deg, east_longitude_deg");
-      return;
-    }
     double v[4];
-    for (int k = 0; k < 4; ++k) {
-      const field_spec& s = specs[k];
-      if (!parse_finite(fields[k], v[k]) || !(v[k] >= s.lo && v[k] <= s.hi)) {
-        char range[96];
-        std::snprintf(range, sizeof range, "a finite number in [%g, %g]", s.lo, s.hi);
-        bad("field " + std::to_string(k + 1) + " (" + s.name + ") '" + printable(fields[k]) +
-            "': expected " + range);
-        return;
-      }
+    std::string why;
+    switch (parse_point_line(line, specs, v, why)) {
+      case line_kind::skip: return;
+      case line_kind::bad: bad(why); return;
+      case line_kind::point: break;
     }
     if (!eval.prepare(v[0])) {  // cannot happen after the range check; kept as a guard
-      bad("decimal_year '" + printable(fields[0]) + "': the model refuses it");
+      bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
     if (v[0] > 2030.0) ++late_lines;
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    out.put_number(B_nT[0], ',');
-    out.put_number(B_nT[1], ',');
-    out.put_number(B_nT[2], ',');
-    out.put_number(B_nT.norm(), '\n');
+    const double row[4] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
+    if (!out.row(row, 4)) write_failed = true;
   };
 
   // Read standard input in large blocks and cut it into lines.
   std::vector<char> in(1 << 16);
   std::string carry;  // a line split across blocks
   bool read_error = false;
-  while (!out.failed()) {
+  while (!write_failed) {
     const std::size_t got = std::fread(in.data(), 1, in.size(), stdin);
     if (got == 0) {
       read_error = std::ferror(stdin) != 0;
@@ -391,12 +231,12 @@ int main(int argc, char** argv) {
     }
     carry.append(in.data() + start, got - start);
   }
-  if (!carry.empty() && !out.failed()) process_line(carry);  // last line without a newline
-  out.flush();
+  if (!carry.empty() && !write_failed) process_line(carry);  // last line without a newline
+  if (!write_failed && !out.flush()) write_failed = true;
 
-  if (out.failed()) {
+  if (write_failed) {
     std::fprintf(stderr, "%s: error writing standard output: %s\n", program,
-                 std::strerror(out.error_number()));
+                 std::strerror(out.error()));
     return 1;
   }
   if (read_error) {
