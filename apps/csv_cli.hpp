@@ -33,9 +33,9 @@ struct csv_options {
   std::int64_t max_degree = 13;
   bool compare = false;
   std::string compare_series;  ///< with --compare: a per-sample CSV of the errors
-  std::int64_t threads = 1;
-  bool sync = false;   ///< fsync the output file before renaming it into place
-  std::string output;  ///< empty: standard output
+  std::int64_t threads = 0;    ///< 0: not given, use the machine's cores (at most 8)
+  bool sync = false;           ///< fsync the output file before renaming it into place
+  std::string output;          ///< empty: standard output
 };
 
 /// Limits stated in --help and in every range message.

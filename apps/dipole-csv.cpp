@@ -8,10 +8,12 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <thread>
 
 #include "compare_report.hpp"
 #include "csv_cli.hpp"
@@ -66,7 +68,8 @@ Time:
   --samples N           number of rows, 1..1e10 [54000]
   --t0 X                first time, |X| <= 1e9 s [0]; row k is at t0 + k dt
 Output:
-  --threads N           format on N threads, 1..64; the bytes are the same for any N [1]
+  --threads N           format on N threads, 1..64; the bytes are the same for any N
+                        [the number of cores, at most 8]
   -o, --output FILE     write FILE (atomically: a temporary renamed into place) [stdout]
   --sync                fsync FILE before the rename, for durability across a power loss
   --help                this text
@@ -232,10 +235,12 @@ int main(int argc, char** argv) {
       dipole_rows.fill(t, row);
     }
   };
+  const int threads = opt.threads > 0
+                          ? int(opt.threads)
+                          : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
   progress_meter progress(opt.samples);
-  const int write_error =
-      app::stream_rows(out.fd(), opt.samples, dipole_rows.columns(), int(opt.threads), fill,
-                       [&](std::int64_t done) { progress.update(done); });
+  const int write_error = app::stream_rows(out.fd(), opt.samples, dipole_rows.columns(), threads,
+                                           fill, [&](std::int64_t done) { progress.update(done); });
   progress.finish();
   if (write_error) return report_output_error(out, write_error);
   if (!out.commit(error, opt.sync)) {
