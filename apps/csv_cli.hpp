@@ -58,7 +58,8 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       real_flag("--moment", "Wb m", 0, open, 1e25, closed, opt.moment_Wbm),
       real_flag("--mu", "m^3/s^2", 0, open, 1e25, closed, opt.mu_m3_s2),
       real_flag("--earth-rate", "rad/s", -1, closed, 1, closed, opt.earth_rate_rad_s),
-      real_flag("--dt", "seconds", 0, open, 1e6, closed, opt.dt_s),
+      // 1 ns at least: a subnormal step would give every row the same time.
+      real_flag("--dt", "seconds", 1e-9, closed, 1e6, closed, opt.dt_s),
       integer_flag("--samples", "rows", 1, max_samples, opt.samples),
       real_flag("--t0", "seconds", -max_abs_time_s, closed, max_abs_time_s, closed, opt.t0_s),
       real_flag("--raan-deg", "degrees", -360, closed, 360, closed, opt.raan_deg),
@@ -125,8 +126,18 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   if (opt.pole_lon_deg) p.pole_lon_rad = deg_to_rad<double>(*opt.pole_lon_deg);
   const param_error e = validate(p);
   if (e) {
-    error = std::string("the parameters are invalid: ") + to_string(e.field) + " " +
-            to_string(e.problem);
+    // Name the flags that set the field (the flag ranges already exclude the rest).
+    const char* flags = "";
+    switch (e.field) {
+      case param_field::moment: flags = "--moment (or --epoch)"; break;
+      case param_field::mu: flags = "--mu"; break;
+      case param_field::radius: flags = "--r0-km, --altitude-km or --n"; break;
+      case param_field::inclination: flags = "--inclination-deg or --n"; break;
+      case param_field::tilt: flags = "--tilt-deg"; break;
+      default: flags = "the orbit and dipole flags"; break;
+    }
+    error = std::string(flags) + ": the model's " + to_string(e.field) + " " +
+            to_string(e.problem) + "; allowed: values for which K and w0 are normal doubles";
     return false;
   }
   return true;

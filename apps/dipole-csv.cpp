@@ -64,7 +64,7 @@ Model:
                         the orbit and times given (default: the report's run, epoch 2025.0)
   --compare-series FILE with --compare: also the per-sample errors as CSV
 Time:
-  --dt X                time step, 0 < X <= 1e6 s [0.1]
+  --dt X                time step, 1e-9 <= X <= 1e6 s [0.1]
   --samples N           number of rows, 1..1e10 [54000]
   --t0 X                first time, |X| <= 1e9 s [0]; row k is at t0 + k dt
 Output:

@@ -137,7 +137,10 @@ inline parse_outcome parse_flags(int argc, const char* const* argv, const std::v
       continue;
     }
     if (!value) {
-      if (k + 1 >= argc || !argv[k + 1])
+      // A following "--word" is the next flag, not this one's value ("--flag=--x" passes one).
+      const bool next_is_flag =
+          k + 1 < argc && argv[k + 1] && std::string_view(argv[k + 1]).substr(0, 2) == "--";
+      if (k + 1 >= argc || !argv[k + 1] || next_is_flag)
         return error(f->name + " needs a value; allowed: " + f->allowed);
       value = std::string_view(argv[++k]);
     }

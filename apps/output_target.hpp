@@ -18,14 +18,45 @@
 namespace dipole::app {
 
 namespace detail {
-// The temporary's path, for the signal handler: unlink(2) is async-signal-safe.
-inline char pending_temp_path[4096];
-inline volatile sig_atomic_t pending_temp_active = 0;
+// The temporaries' paths, for the signal handler (unlink(2) is async-signal-safe). A few
+// slots, since one run may write two files (--compare with --compare-series).
+constexpr int max_pending_temps = 4;
+struct pending_temp {
+  char path[4096];
+  volatile sig_atomic_t active;
+};
+inline pending_temp pending_temps[max_pending_temps];
 
-extern "C" inline void remove_temp_and_reraise(int sig) {
-  if (pending_temp_active) ::unlink(pending_temp_path);
+extern "C" inline void remove_temps_and_reraise(int sig) {
+  for (auto& t : pending_temps)
+    if (t.active) ::unlink(t.path);
   ::signal(sig, SIG_DFL);
   ::raise(sig);
+}
+
+// Blocks SIGINT, SIGTERM and SIGHUP for its lifetime, so that creating a temporary and
+// registering it for the handler happen as one step.
+class signal_block {
+ public:
+  signal_block() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+    ::sigprocmask(SIG_BLOCK, &set, &old_);
+  }
+  ~signal_block() { ::sigprocmask(SIG_SETMASK, &old_, nullptr); }
+  signal_block(const signal_block&) = delete;
+  signal_block& operator=(const signal_block&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
+inline void install_temp_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = remove_temps_and_reraise;
+  sigemptyset(&sa.sa_mask);
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
 }
 }  // namespace detail
 
@@ -57,13 +88,28 @@ class output_target {
       return true;
     }
     temp_path_ = path + ".tmp.XXXXXX";
-    if (temp_path_.size() >= sizeof detail::pending_temp_path) {
+    if (temp_path_.size() >= sizeof detail::pending_temps[0].path) {
       error = "output path is too long";
       return false;
     }
+    detail::install_temp_handlers();
+    const detail::signal_block blocked;  // create and register as one step
+    for (int k = 0; k < detail::max_pending_temps && slot_ < 0; ++k)
+      if (!detail::pending_temps[k].active) slot_ = k;
+    if (slot_ < 0) {
+      temp_path_.clear();
+      error = "too many output files at once";
+      return false;
+    }
     fd_ = ::mkstemp(temp_path_.data());
-    if (fd_ < 0) return fail(error, "cannot create a temporary file beside");
+    if (fd_ < 0) {
+      slot_ = -1;
+      temp_path_.clear();
+      return fail(error, "cannot create a temporary file beside");
+    }
     owns_fd_ = true;
+    std::memcpy(detail::pending_temps[slot_].path, temp_path_.c_str(), temp_path_.size() + 1);
+    detail::pending_temps[slot_].active = 1;
     // Keep the existing file's permissions; a new file gets 0666 less the umask, as a shell
     // redirection would.
     mode_t mode = 0;
@@ -75,14 +121,6 @@ class output_target {
       mode = 0666 & ~mask;
     }
     ::fchmod(fd_, mode);
-    std::memcpy(detail::pending_temp_path, temp_path_.c_str(), temp_path_.size() + 1);
-    detail::pending_temp_active = 1;
-    struct sigaction sa {};
-    sa.sa_handler = detail::remove_temp_and_reraise;
-    sigemptyset(&sa.sa_mask);
-    ::sigaction(SIGINT, &sa, nullptr);
-    ::sigaction(SIGTERM, &sa, nullptr);
-    ::sigaction(SIGHUP, &sa, nullptr);
     return true;
   }
 
@@ -106,7 +144,7 @@ class output_target {
     if (!temp_path_.empty()) {
       if (::rename(temp_path_.c_str(), final_path_.c_str()) != 0)
         return fail(error, "cannot rename the temporary file onto");
-      detail::pending_temp_active = 0;
+      release_slot();
       temp_path_.clear();
     }
     return true;
@@ -119,12 +157,16 @@ class output_target {
     fd_ = -1;
     if (!temp_path_.empty()) {
       ::unlink(temp_path_.c_str());
-      detail::pending_temp_active = 0;
+      release_slot();
       temp_path_.clear();
     }
   }
 
  private:
+  void release_slot() noexcept {
+    if (slot_ >= 0) detail::pending_temps[slot_].active = 0;
+    slot_ = -1;
+  }
   bool fail(std::string& error, const char* what) {
     const int e = errno;
     error = std::string(what) + " '" + final_path_ + "': " + std::strerror(e);
@@ -136,6 +178,7 @@ class output_target {
   bool owns_fd_ = false;
   std::string final_path_;
   std::string temp_path_;
+  int slot_ = -1;  ///< this target's entry in detail::pending_temps, or -1
 };
 
 }  // namespace dipole::app

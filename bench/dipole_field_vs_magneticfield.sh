@@ -17,6 +17,8 @@ build=${1:-$root/build/release}
 n=${2:-200000}
 tool="$build/apps/dipole-field"
 data="$root/tests/data/geographiclib"
+source "$root/scripts/deps.sh"
+ensure_packages geographiclib-tools hyperfine python3 gawk
 for need in hyperfine MagneticField python3 awk; do
   command -v "$need" >/dev/null || { echo "needs $need" >&2; exit 1; }
 done

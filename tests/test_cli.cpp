@@ -189,6 +189,8 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"--tilt-deg", "200"}, "--tilt-deg"},
       {{"--moment", "0"}, "--moment"},
       {{"--moment", "-7.9e15"}, "--moment"},
+      {{"--moment", "1e-300"}, "--moment"},
+      {{"--dt", "1e-320"}, "--dt"},
       {{"--mu", "0"}, "--mu"},
       {{"--mu", "x"}, "--mu"},
       {{"--earth-rate", "2"}, "--earth-rate"},
@@ -203,6 +205,9 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"-o"}, "--output"},
       {{"--output="}, "--output"},
       {{"-x"}, "-x"},
+      // Regression (found in review): a flag without its value once took the next flag.
+      {{"--dt", "--rate"}, "--dt needs a value"},
+      {{"--samples", "--dt", "1"}, "--samples needs a value"},
       {{"--threads", "0"}, "--threads"},
       {{"--frame", "body"}, "--frame"},
       {{"--frame"}, "--frame"},
@@ -235,10 +240,8 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
     std::vector<std::string> args = c.args;
     const bool has_output = std::find(args.begin(), args.end(), "-o") != args.end() ||
                             std::find(args.begin(), args.end(), "--output=") != args.end();
-    if (!has_output) {
-      args.push_back("-o");
-      args.push_back(dir.file("out.csv"));
-    }
+    if (!has_output)  // in front, so that a flag at the end really lacks its value
+      args.insert(args.begin(), {"-o", dir.file("out.csv")});
     std::string shown;
     for (const auto& a : c.args) shown += " '" + a + "'";
     INFO("dipole-csv" << shown);
@@ -303,6 +306,30 @@ TEST_CASE("output faults are detected and leave no partial file", "[cli][faults]
     const process_result r = run_process(csv_app, {"--dt", "0", "-o", path});
     CHECK(r.status == 2);
     CHECK(slurp(path) == "precious\n");
+  }
+  SECTION("a signal while --compare writes its second file removes both temporaries") {
+    // Regression (found in review): the second output once overwrote the first one's entry
+    // for the signal handler, which then left the table's temporary behind.
+    temp_dir dir;
+    const std::string table = dir.file("table.md"), series = dir.file("series.csv");
+    const pid_t pid = fork();
+    if (pid == 0) {
+      execl(csv_app.c_str(), csv_app.c_str(), "--compare", "-o", table.c_str(), "--compare-series",
+            series.c_str(), "--samples", "6000000", "--dt", "0.01", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    bool writing = false;  // the statistics come first: allow a slow (sanitized) build 60 s
+    for (int k = 0; k < 6000 && !writing; ++k) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      for (const auto& e : dir.entries())
+        if (e.rfind("series.csv.tmp.", 0) == 0) writing = true;
+    }
+    CHECK(writing);
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    CHECK(WIFSIGNALED(status));
+    CHECK(dir.entries().empty());
   }
   SECTION("SIGTERM and SIGINT during a long write leave nothing behind") {
     for (int sig : {SIGTERM, SIGINT}) {

@@ -111,6 +111,15 @@ TEST_CASE("validate catches a float radius whose r0^3 overflows", "[params]") {
   orbit_params<double> d = report_case<double>();
   d.radius_m = 1e13;
   CHECK(validate(d).ok());
+  // A moment so small that K underflows blames the moment, not the radius; likewise mu and w0.
+  d = report_case<double>();
+  d.moment_Wbm = 1e-300;
+  CHECK(validate(d).field == param_field::moment);
+  CHECK(validate(d).problem == param_problem::not_representable);
+  d = report_case<double>();
+  d.mu_m3_s2 = 1e-300;
+  d.radius_m = 1e10;
+  CHECK(validate(d).field == param_field::mu);
 }
 
 TEST_CASE("to_string names every field and problem", "[params]") {

@@ -154,7 +154,7 @@ constexpr const char* to_string(param_problem p) noexcept {
     case param_problem::not_above_earth_radius: return "must be above the Earth radius 6378140 m";
     case param_problem::out_of_range: return "must be in [0, pi] rad";
     case param_problem::not_representable:
-      return "gives K = Me/r0^3 or w0 = sqrt(mu/r0^3) outside the scalar type's normal range";
+      return "makes K = Me/r0^3 or w0 = sqrt(mu/r0^3) overflow or underflow the scalar type";
   }
   return "unknown";
 }
@@ -178,10 +178,14 @@ param_error validate(const orbit_params<S>& p) noexcept {
     return {param_field::radius, param_problem::not_above_earth_radius};
   if (!(p.tilt_rad >= S(0) && p.tilt_rad <= pi))
     return {param_field::tilt, param_problem::out_of_range};
-  const S K = p.field_scale_T();
-  const S w0 = p.mean_motion_rad_s();
-  if (!(std::isnormal(K) && std::isnormal(w0)))
-    return {param_field::radius, param_problem::not_representable};
+  // The derived scales must be normal numbers of S: blame r0 if r0^3 overflows, else the
+  // numerator that makes K or w0 overflow or underflow.
+  const S r3 = p.radius_m * p.radius_m * p.radius_m;
+  if (!std::isfinite(r3)) return {param_field::radius, param_problem::not_representable};
+  if (!std::isnormal(p.field_scale_T()))
+    return {param_field::moment, param_problem::not_representable};
+  if (!std::isnormal(p.mean_motion_rad_s()))
+    return {param_field::mu, param_problem::not_representable};
   return {};
 }
 

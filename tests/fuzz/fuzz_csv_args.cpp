@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   if (outcome.status != parse_status::run) return 0;
-  if (!(opt.dt_s > 0 && opt.dt_s <= 1e6)) std::abort();
+  if (!(opt.dt_s >= 1e-9 && opt.dt_s <= 1e6)) std::abort();
   if (opt.samples < 1 || opt.samples > dipole::app::max_samples) std::abort();
   if (opt.n < dipole::report_min_n || opt.n > dipole::report_max_n) std::abort();
   if (opt.r0_km && opt.altitude_km) std::abort();
