@@ -27,9 +27,10 @@ namespace {
 
 constexpr const char* usage_text =
     R"(Usage: dipole-csv [options]
-Writes the geomagnetic field along a circular orbit, in the orbit frame (x along the velocity,
-y the negative orbit normal, z toward nadir), from the tilted-dipole model of the report
-(ERRATA.md). Defaults are the report's run: n = 20, 54000 samples, dt = 0.1 s.
+Writes the geomagnetic field along a circular orbit, by default in the orbit frame (x along
+the velocity, y the negative orbit normal, z toward nadir), from the report's tilted-dipole
+model, corrected (docs/differences-from-report.md), or from IGRF-14. Defaults are the
+report's run: n = 20, 54000 samples, dt = 0.1 s.
 
 Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless);
 other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s ... (T/s).

@@ -136,8 +136,9 @@ class evaluator {
   dipole::epoch_dipole<double> dip_{};
 };
 
+// One line: the message names the option and what is allowed; --help has the rest.
 int usage_error(const std::string& message) {
-  std::fprintf(stderr, "%s: %s\n%s", program, message.c_str(), usage_text);
+  std::fprintf(stderr, "%s: %s (see --help)\n", program, message.c_str());
   return 2;
 }
 
@@ -168,7 +169,7 @@ int main(int argc, char** argv) {
   opt.model = model == "dipole" ? model_kind::dipole : model_kind::igrf;
   opt.max_degree = int(max_degree);
   if (was_given(given, "--max-degree") && opt.model == model_kind::dipole)
-    return usage_error("--max-degree applies to --model igrf only");
+    return usage_error("--max-degree applies to the IGRF; allowed: with --model igrf");
 
   csv_writer out(STDOUT_FILENO, std::size_t(1) << 16);
   out.reserve(64);
@@ -186,8 +187,14 @@ int main(int argc, char** argv) {
     if (bad_lines <= max_messages)
       std::fprintf(stderr, "%s: line %lld: %s\n", program, line_no, what.c_str());
   };
+  // Longer lines are reported, not held: memory stays bounded whatever the input.
+  constexpr std::size_t max_line_bytes = 4096;
   auto process_line = [&](std::string_view line) {
     ++line_no;
+    if (line.size() > max_line_bytes) {
+      bad("longer than " + std::to_string(max_line_bytes) + " bytes; allowed: a shorter line");
+      return;
+    }
     double v[4];
     std::string why;
     switch (parse_point_line(line, specs, v, why)) {
@@ -207,6 +214,11 @@ int main(int argc, char** argv) {
     if (!out.row(row, 4)) write_failed = true;
   };
 
+  // A line split across blocks is kept up to one byte past the limit: enough to report it.
+  auto append_capped = [&](std::string& dst, const char* p, std::size_t n) {
+    const std::size_t room = max_line_bytes + 1 > dst.size() ? max_line_bytes + 1 - dst.size() : 0;
+    dst.append(p, n < room ? n : room);
+  };
   // Read standard input in large blocks and cut it into lines.
   std::vector<char> in(1 << 16);
   std::string carry;  // a line split across blocks
@@ -223,13 +235,13 @@ int main(int argc, char** argv) {
       if (carry.empty()) {
         process_line(std::string_view(in.data() + start, k - start));
       } else {
-        carry.append(in.data() + start, k - start);
+        append_capped(carry, in.data() + start, k - start);
         process_line(carry);
         carry.clear();
       }
       start = k + 1;
     }
-    carry.append(in.data() + start, got - start);
+    append_capped(carry, in.data() + start, got - start);
   }
   if (!carry.empty() && !write_failed) process_line(carry);  // last line without a newline
   if (!write_failed && !out.flush()) write_failed = true;

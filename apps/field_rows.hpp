@@ -86,10 +86,11 @@ class dipole_rows {
 /// hour, is below the model's own accuracy).
 ///
 /// Rate: a central difference in time of the same components with h = 2^-9 s, so each frame
-/// gets the derivative it names (orbit-frame components, inertial, Earth-fixed observer). Error
-/// bound: truncation h^2/6 |d3B/dt3| with |d3B/dt3| <= |B| (14 w)^3 (degree-13 harmonics along
-/// an orbit turning at w = w0 + |we| relative to the Earth), about 4e-17 T/s in LEO, plus the
-/// synthesis' rounding 32 eps |B| / h, about 2e-16 T/s: below 1e-8 of the rate's size.
+/// gets the derivative it names (orbit-frame components, inertial, Earth-fixed observer). Error,
+/// relative to the rate's size |B| w (w = w0 + |we|): the truncation h^2/6 (14 w)^2 (degree-13
+/// harmonics), below 1e-10 in LEO; the synthesis' rounding 32 eps / (h w), about 3e-9; and the
+/// rounding of the phase w t in both evaluations, eps |t| / h = 1.2e-13 |t|/s, which dominates
+/// past |t| ~ 1e4 s (1e-7 at 1e6 s, 1e-4 at the largest |t| = 1e9 s the CLI allows).
 class igrf_rows {
  public:
   static constexpr double rate_step_s = 1.0 / 512;

@@ -4,9 +4,12 @@
 // bytes are identical to the one-thread path whatever the thread count.
 
 #include <atomic>
+#include <cerrno>
 #include <condition_variable>
 #include <cstdint>
+#include <memory>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -14,8 +17,8 @@
 
 namespace dipole::app {
 
-/// fill(k, values) writes the `columns` values of row k. progress(done) is called now and then
-/// from the thread that writes. Returns 0, or the errno of the first failed write.
+/// fill(k, values) writes the `columns` values of row k. progress(done) is called now and then,
+/// never from two threads at once. Returns 0, or the errno of the first failed write.
 template <class Fill, class Progress>
 int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
                 const Progress& progress) {
@@ -39,9 +42,20 @@ int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, con
   std::int64_t next_block = 0;  // the block whose turn it is to be written
   std::atomic<int> first_error{0};
 
+  // Every buffer is allocated before any thread starts (big enough for a whole block, so it
+  // never flushes on its own): an allocation failure cannot strand a started worker.
+  std::vector<std::unique_ptr<csv_writer>> buffers;
+  buffers.reserve(std::size_t(threads));
+  for (int id = 0; id < threads; ++id)
+    buffers.push_back(std::make_unique<csv_writer>(fd, std::size_t(block_rows) * row_bytes + 1));
+
+  auto fail = [&](int err) {  // call with the mutex held
+    int expected = 0;
+    first_error.compare_exchange_strong(expected, err);
+    turn_changed.notify_all();
+  };
   auto worker = [&](int id) {
-    // Big enough for a whole block, so it never flushes on its own.
-    csv_writer buf(fd, std::size_t(block_rows) * row_bytes + 1);
+    csv_writer& buf = *buffers[std::size_t(id)];
     std::vector<double> values(columns);
     for (std::int64_t b = id; b < blocks; b += threads) {
       if (first_error.load()) return;
@@ -56,18 +70,23 @@ int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, con
       lock.unlock();
       const bool ok = buf.flush();  // only the block whose turn it is writes
       lock.lock();
-      if (!ok) {
-        int expected = 0;
-        first_error.compare_exchange_strong(expected, buf.error());
-      }
+      if (!ok) fail(buf.error());
       ++next_block;
-      progress(end);
       turn_changed.notify_all();
+      progress(end);  // under the lock: the meter is not thread-safe, and it is cheap
     }
   };
   std::vector<std::thread> pool;
   pool.reserve(std::size_t(threads));
-  for (int id = 0; id < threads; ++id) pool.emplace_back(worker, id);
+  for (int id = 0; id < threads; ++id) {
+    try {
+      pool.emplace_back(worker, id);
+    } catch (const std::system_error& e) {  // no thread: the started ones must not wait for it
+      const std::lock_guard<std::mutex> lock(m);
+      fail(e.code().value() ? e.code().value() : EAGAIN);
+      break;
+    }
+  }
   for (auto& t : pool) t.join();
   return first_error.load();
 }

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -258,8 +259,21 @@ TEST_CASE("dipole-field: --help, --version and bad options", "[app][cli]") {
     INFO(args.at(0));
     CHECK(r.status == 2);
     CHECK(r.out.empty());
-    CHECK(r.err.find("usage:") != std::string::npos);
+    // One line, naming the option and what is allowed.
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(args.at(0).substr(0, args.at(0).find('='))) != std::string::npos);
+    CHECK((r.err.find("allowed") != std::string::npos ||
+           r.err.find("unknown option") != std::string::npos));
   }
+}
+
+TEST_CASE("dipole-field: an overlong line is reported, not held in memory", "[app]") {
+  // 1 MB without a newline between two good lines: reported as line 2, the others written.
+  const std::string input = "2020,7000,45,10\n" + std::string(1 << 20, '7') + "\n2020,7000,46,10\n";
+  const run_result r = run({}, input);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("line 2: longer than 4096 bytes") != std::string::npos);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 3);  // header and two points
 }
 
 TEST_CASE("dipole-field: 20000 random points, poles included, all finite", "[app][full]") {
@@ -283,7 +297,9 @@ TEST_CASE("dipole-field: 20000 random points, poles included, all finite", "[app
     const bool ok =
         std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && v[3] > 10.0 &&
         v[3] < 1e5 &&
-        std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - v[3]) <= 1e-12 * v[3];
+        // The printed numbers read back exactly; F and this sum differ only in rounding order.
+        std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - v[3]) <=
+            4 * std::numeric_limits<double>::epsilon() * v[3];
     if (!ok) FAIL("line " << k << ": " << lines[k]);
   }
 }

@@ -2,6 +2,7 @@
 // geodetic <-> geocentric (known points, the surface relation tan(lat_gc) = (1 - e^2) tan(lat_gd),
 // round trips) and the psi rotation into the geodetic frame, whose sign is pinned here.
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <Eigen/LU>  // determinant()
@@ -98,7 +99,10 @@ TEST_CASE("on the ellipsoid tan(lat_gc) = (1 - e^2) tan(lat_gd), and psi peaks n
     const double psi = std::atan2(g.sin_psi, g.cos_psi);
     // psi = theta_gc - theta_gd = lat_gd - lat_gc; the conversion has ~10 roundings: 1e-15 rad.
     CHECK(std::abs(psi - double(lat_gd - lat_gc)) <= 1e-15);
-    CHECK(std::abs(std::acos(g.cos_colat) - double(constants::pi / 2 - lat_gc)) <= 1e-7);
+    // acos amplifies cos_colat's few roundings (4 eps) by 1/sin(colat), plus its own 1 ulp.
+    const double colat_gc = double(constants::pi / 2 - lat_gc);
+    CHECK(std::abs(std::acos(g.cos_colat) - colat_gc) <=
+          (8.0 / std::sin(colat_gc) + 2.0) * std::numeric_limits<double>::epsilon());
     if (psi > psi_max) {
       psi_max = psi;
       lat_at_max = k;

@@ -99,9 +99,10 @@ TEST_CASE("the SV starts exactly at 2025.0, not before", "[igrf][time]") {
   const double g_2025 = model_at(2025.0).g_T(1, 0);
   const double slope_before = (g_2025 - model_at(2025.0 - d).g_T(1, 0)) / d;
   const double slope_after = (model_at(2025.0 + d).g_T(1, 0) - g_2025) / d;
-  // Each difference errs by 2 ulp(3e-5 T) / d = 1.4e-17 T/yr; the two slopes differ by 1.9 nT/yr.
-  CHECK(std::abs(slope_before - 10.682e-9) <= 1e-15);
-  CHECK(std::abs(slope_after - 12.6e-9) <= 1e-15);
+  // Each value rounds once or twice (<= 2 ulp(3e-5 T) = 6.8e-21 T) and the difference once more:
+  // 3 ulp / d = 1.04e-17 T/yr, rounded up to 2e-17. The two slopes differ by 1.9e-9 T/yr.
+  CHECK(std::abs(slope_before - 10.682e-9) <= 2e-17);
+  CHECK(std::abs(slope_after - 12.6e-9) <= 2e-17);
   CHECK(std::abs(model_at(2030.0).g_T(1, 0) - (-29350.0 + 5 * 12.6) * 1e-9) <= 1e-20);
   CHECK(std::abs(model_at(2034.5).g_T(1, 0) - (-29350.0 + 9.5 * 12.6) * 1e-9) <= 1e-20);
 }
