@@ -99,6 +99,7 @@ endif()
 # Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
 dipole_add_catch_test(test_batch test_batch.cpp)
 dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp)
+target_compile_options(test_batch_noalloc PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
 
 # --- IGRF-14: official values, time rule, poles, dipole limit, frames, GeographicLib ----------
 set(DIPOLE_IGRF_TABLE "${PROJECT_SOURCE_DIR}/data/igrf14coeffs.txt")

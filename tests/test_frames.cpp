@@ -11,6 +11,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/random_orbit.hpp"
 #include "support/tolerance.hpp"
 #include "support/vector_reference.hpp"
 
@@ -38,16 +39,7 @@ LD det_error(const Matrix3<S>& R) {
   return std::abs(det - 1);
 }
 
-struct rng_t {
-  std::mt19937_64 gen;
-  explicit rng_t(unsigned long long seed) : gen(seed) {}
-  double uni(double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); }
-  Eigen::Vector3d unit() {
-    std::normal_distribution<double> n(0, 1);
-    Eigen::Vector3d v(n(gen), n(gen), n(gen));
-    return v.normalized();
-  }
-};
+using dipole::test::rng_t;
 }  // namespace
 
 TEMPLATE_TEST_CASE("dcm_EN and dcm_NE are rotations about Z by the Earth angle", "[frames]", float,
@@ -256,19 +248,7 @@ TEMPLATE_TEST_CASE("the closed form equals dcm_ON * field_N for any Omega, u0, t
   const bool report_phase = GENERATE(true, false);
   S worst = 0;
   for (int trial = 0; trial < 20000; ++trial) {
-    orbit_params<S> p = report_case<S>();
-    p.moment_Wbm = S(rng.uni(1e15, 1e16));
-    p.mu_m3_s2 = S(rng.uni(1e14, 1e15));
-    p.inclination_rad = S(rng.uni(0, pi));
-    p.radius_m = S(rng.uni(6.4e6, 5e7));
-    p.earth_rate_rad_s = S(rng.uni(-1e-4, 1e-4));
-    p.tilt_rad = S(rng.uni(0, pi));
-    if (!report_phase) {
-      p.raan_rad = S(rng.uni(-pi, pi));
-      p.arg_lat0_rad = S(rng.uni(-pi, pi));
-      p.gmst0_rad = S(rng.uni(-pi, pi));
-      p.pole_lon_rad = S(rng.uni(-pi, pi));
-    }
+    const orbit_params<S> p = dipole::test::random_params<S>(rng, !report_phase);
     REQUIRE(validate(p).ok());
     const S t = S(rng.uni(-2e4, 2e4));
     const orbit_field_model<S> model(p);

@@ -11,6 +11,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/random_orbit.hpp"
 #include "support/tolerance.hpp"
 #include "support/tolerance_vector.hpp"
 
@@ -19,31 +20,9 @@ using namespace dipole;
 namespace {
 constexpr double pi = double(constants::pi);
 
-struct rng_t {
-  std::mt19937_64 gen;
-  explicit rng_t(unsigned long long seed) : gen(seed) {}
-  double uni(double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); }
-  Eigen::Vector3d unit() {
-    std::normal_distribution<double> n(0, 1);
-    return Eigen::Vector3d(n(gen), n(gen), n(gen)).normalized();
-  }
-};
+using dipole::test::rng_t;
 
-template <class S>
-orbit_params<S> random_params(rng_t& rng) {
-  orbit_params<S> p = report_case<S>();
-  p.moment_Wbm = S(rng.uni(1e15, 1e16));
-  p.mu_m3_s2 = S(rng.uni(1e14, 1e15));
-  p.inclination_rad = S(rng.uni(0, pi));
-  p.radius_m = S(rng.uni(6.4e6, 5e7));
-  p.earth_rate_rad_s = S(rng.uni(-1e-4, 1e-4));
-  p.tilt_rad = S(rng.uni(0, pi));
-  p.raan_rad = S(rng.uni(-pi, pi));
-  p.arg_lat0_rad = S(rng.uni(-pi, pi));
-  p.gmst0_rad = S(rng.uni(-pi, pi));
-  p.pole_lon_rad = S(rng.uni(-pi, pi));
-  return p;
-}
+using dipole::test::random_params;
 
 // The power of two nearest x (> 0): steps that are powers of two keep t +- h and r +- h exact
 // when t and r are multiples of h.

@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/random_orbit.hpp"
 #include "support/tolerance.hpp"
 #include "support/tolerance_vector.hpp"
 
@@ -49,15 +50,7 @@ constexpr double deg = pi / 180;
 constexpr double g10_2025_nT = -29350.0, g11_2025_nT = -1410.3, h11_2025_nT = 4545.5;
 constexpr double igrf_radius_m = 6371200.0;
 
-struct rng_t {
-  std::mt19937_64 gen;
-  explicit rng_t(unsigned long long seed) : gen(seed) {}
-  double uni(double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); }
-  Eigen::Vector3d unit() {
-    std::normal_distribution<double> n(0, 1);
-    return Eigen::Vector3d(n(gen), n(gen), n(gen)).normalized();
-  }
-};
+using dipole::test::rng_t;
 
 // The degree-1 spherical-harmonic field in ECEF [T], written from IGRF_NOTES.md "The model"
 // (not from the library): B_r = 2 (a/r)^3 [g10 cos th + (g11 cos ph + h11 sin ph) sin th],

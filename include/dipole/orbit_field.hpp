@@ -57,16 +57,7 @@ class orbit_field_model {
   }
 
   /// The field H(t) = (H1, H2, H3) in orbit-frame components [T], at t seconds after epoch.
-  Vector3<S> field_O(const S& t_s) const noexcept {
-    using std::cos;
-    using std::sin;
-    const S u = u0_ + w0_ * t_s;
-    const S e = we_ * t_s + delta_;
-    const S cu = cos(u), su = sin(u), ce = cos(e), se = sin(e);
-    const S KA = K_ce_si_ - K_se_ci_ * ce;  // K * A
-    const S Kss = K_se_ * se;               // K sin(eps) sin(e)
-    return Vector3<S>(cu * KA - su * Kss, -(K_ce_ci_ + K_se_si_ * ce), S(2) * (su * KA + cu * Kss));
-  }
+  Vector3<S> field_O(const S& t_s) const noexcept { return field_from(phase_at(t_s)); }
 
   /// dH/dt [T/s]: the analytic time derivative of the orbit-frame components field_O(t), along
   /// the circular orbit. This is the rate of the components in the rotating orbit frame, the
@@ -91,14 +82,9 @@ class orbit_field_model {
   /// H_O = field_O(t) [T] and dH_O = rate_O(t) [T/s] in one call, sharing the trigonometry.
   /// H_O is computed by the same operations as field_O, so it equals field_O(t) bit for bit.
   void field_and_rate_O(const S& t_s, Vector3<S>& H_O, Vector3<S>& dH_O) const noexcept {
-    using std::cos;
-    using std::sin;
-    const S u = u0_ + w0_ * t_s;
-    const S e = we_ * t_s + delta_;
-    const S cu = cos(u), su = sin(u), ce = cos(e), se = sin(e);
-    const S KA = K_ce_si_ - K_se_ci_ * ce;  // K * A
-    const S Kss = K_se_ * se;               // K sin(eps) sin(e)
-    H_O = Vector3<S>(cu * KA - su * Kss, -(K_ce_ci_ + K_se_si_ * ce), S(2) * (su * KA + cu * Kss));
+    const phase p = phase_at(t_s);
+    H_O = field_from(p);
+    const S &cu = p.cu, &su = p.su, &ce = p.ce, &se = p.se, &KA = p.KA, &Kss = p.Kss;
     const S dKA = we_ * (K_se_ci_ * se);  // d(K A)/dt
     const S dKss = we_ * (K_se_ * ce);    // d(K sin(eps) sin(e))/dt
     const S w0KA = w0_ * KA, w0Kss = w0_ * Kss;
@@ -118,6 +104,27 @@ class orbit_field_model {
   const S& dipole_phase_rad() const noexcept { return delta_; }
 
  private:
+  // The trigonometry at one time, shared by the field and its rate.
+  struct phase {
+    S cu, su, ce, se;  // cos and sin of u and of e
+    S KA, Kss;         // K A and K sin(eps) sin(e)
+  };
+  phase phase_at(const S& t_s) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S u = u0_ + w0_ * t_s;
+    const S e = we_ * t_s + delta_;
+    phase p{cos(u), sin(u), cos(e), sin(e), S(0), S(0)};
+    p.KA = K_ce_si_ - K_se_ci_ * p.ce;
+    p.Kss = K_se_ * p.se;
+    return p;
+  }
+  // Eqs. (1)-(3), corrected.
+  Vector3<S> field_from(const phase& p) const noexcept {
+    return Vector3<S>(p.cu * p.KA - p.su * p.Kss, -(K_ce_ci_ + K_se_si_ * p.ce),
+                      S(2) * (p.su * p.KA + p.cu * p.Kss));
+  }
+
   S K_, w0_, we_, u0_, delta_;
   S K_ce_si_, K_se_ci_, K_se_, K_ce_ci_, K_se_si_;
 };
