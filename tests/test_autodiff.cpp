@@ -52,3 +52,26 @@ TEST_CASE("AutoDiffScalar gives the analytic dH/dt", "[autodiff]") {
           test::field_bound_over_K<double>(w0 + std::abs(p.earth_rate_rad_s), t) * rate_scale);
   }
 }
+
+TEST_CASE("AutoDiffScalar<float> gives the analytic dH/dt", "[autodiff]") {
+  // The float path, differentiated by AutoDiff, against the double hand derivative at the same
+  // (float-rounded) parameters: the float field bound, scaled by the rate K (w0 + |we|).
+  using ADf = Eigen::AutoDiffScalar<Eigen::Matrix<float, 1, 1>>;
+  std::mt19937_64 rng(0xADF0ULL);
+  std::uniform_real_distribution<double> time(-2e4, 2e4), incl(0, 3.14159), rate(-1e-4, 1e-4);
+  for (int k = 0; k < 500; ++k) {
+    orbit_params<float> pf = report_case<float>();
+    pf.inclination_rad = float(incl(rng));
+    pf.earth_rate_rad_s = float(rate(rng));
+    const float t = float(time(rng));
+    const orbit_field_model<ADf> model(pf.cast<ADf>());
+    const Vector3<ADf> H = model.field_O(ADf(t, 1, 0));
+    const Eigen::Vector3d dH(double(H[0].derivatives()[0]), double(H[1].derivatives()[0]),
+                             double(H[2].derivatives()[0]));
+    const orbit_params<double> pd = pf.cast<double>();
+    const Eigen::Vector3d dH_ref = analytic_rate(pd, double(t));
+    const double w = pd.mean_motion_rad_s() + std::abs(pd.earth_rate_rad_s);
+    CHECK((dH - dH_ref).norm() <=
+          double(test::field_bound_over_K<float>(float(w), t)) * pd.field_scale_T() * w);
+  }
+}
