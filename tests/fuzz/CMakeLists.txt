@@ -1,14 +1,10 @@
 # libFuzzer targets (clang only): configure with the "fuzz" preset, run with scripts/fuzz.
-add_executable(fuzz_csv_args fuzz_csv_args.cpp)
-target_include_directories(fuzz_csv_args PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-target_link_libraries(fuzz_csv_args PRIVATE dipole::dipole)
-target_compile_options(fuzz_csv_args PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
-target_link_options(fuzz_csv_args PRIVATE -fsanitize=fuzzer,address,undefined)
-dipole_set_warnings(fuzz_csv_args)
-
-add_executable(fuzz_point_line fuzz_point_line.cpp)
-target_include_directories(fuzz_point_line PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-target_link_libraries(fuzz_point_line PRIVATE dipole::dipole)
-target_compile_options(fuzz_point_line PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
-target_link_options(fuzz_point_line PRIVATE -fsanitize=fuzzer,address,undefined)
-dipole_set_warnings(fuzz_point_line)
+# Each fuzz_<name>.cpp has its seed corpus in corpus/<name>/.
+foreach(_name csv_args point_line)
+  add_executable(fuzz_${_name} fuzz_${_name}.cpp)
+  target_include_directories(fuzz_${_name} PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+  target_link_libraries(fuzz_${_name} PRIVATE dipole::dipole)
+  target_compile_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
+  target_link_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  dipole_set_warnings(fuzz_${_name})
+endforeach()
