@@ -133,7 +133,7 @@ int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<
   using namespace dipole;
   const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year());
   app::compared_dipole rows[2] = {
-      {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg || opt.epoch_year ? "the flags' dipole"
+      {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg ? "the flags' dipole"
                                                                             : "the report's dipole",
        params,
        {}},
