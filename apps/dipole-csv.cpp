@@ -62,7 +62,8 @@ Model:
   --max-degree N        truncate IGRF-14 at degree N, 1..13 [13]
   --compare             instead of the CSV: a table of the direction and magnitude errors of
                         the flags' dipole and of IGRF-14's own dipole against the IGRF, along
-                        the orbit and times given (default: the report's run, epoch 2025.0)
+                        the orbit and times given (default: the report's run; --epoch sets
+                        the IGRF's epoch, 2025.0 by default)
   --compare-series FILE with --compare: also the per-sample errors as CSV
 Time:
   --dt X                time step, 1e-9 <= X <= 1e6 s [0.1]
