@@ -135,7 +135,7 @@ int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<
   const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year());
   app::compared_dipole rows[2] = {
       {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg ? "the flags' dipole"
-                                                                            : "the report's dipole",
+                                                          : "the report's dipole",
        params,
        {}},
       {"IGRF-14 dipole of the epoch", own.dipole.apply_to(params), {}}};
