@@ -135,15 +135,14 @@ class orbit_field_batch {
       : model_(p), t0_(t0_s), dt_(dt_s) {
     using std::cos;
     using std::sin;
-    // The same expressions as orbit_field_model's constructor, so the coefficients are equal.
+    // The model's own coefficients, so that both paths use the same values.
     const S K = model_.field_scale_T();
-    const S ce = cos(p.tilt_rad), se = sin(p.tilt_rad);
-    const S ci = cos(p.inclination_rad), si = sin(p.inclination_rad);
-    K_ce_si_ = K * ce * si;
-    K_se_ci_ = K * se * ci;
-    K_se_ = K * se;
-    K_ce_ci_ = K * ce * ci;
-    K_se_si_ = K * se * si;
+    const typename orbit_field_model<S>::invariants c = model_.invariants_T();
+    K_ce_si_ = c.K_ce_si;
+    K_se_ci_ = c.K_se_ci;
+    K_se_ = c.K_se;
+    K_ce_ci_ = c.K_ce_ci;
+    K_se_si_ = c.K_se_si;
     // 2^-floor(log2 K): scales H into [1, 4) exactly, so |H|^2 neither under- nor overflows.
     unit_scale_ = std::ldexp(S(1), -std::ilogb(K));
     const S du = model_.mean_motion_rad_s() * dt_;  // w0 dt: one rounding

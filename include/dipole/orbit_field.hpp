@@ -92,6 +92,16 @@ class orbit_field_model {
                       S(2) * ((cu * w0KA + su * dKA) + (cu * dKss - su * w0Kss)));
   }
 
+  /// The time-invariant products of eqs. (1)-(3) [T], for fast paths that must use exactly
+  /// these values (batch.hpp): K cos(eps) sin(i), K sin(eps) cos(i), K sin(eps),
+  /// K cos(eps) cos(i), K sin(eps) sin(i).
+  struct invariants {
+    S K_ce_si, K_se_ci, K_se, K_ce_ci, K_se_si;
+  };
+  invariants invariants_T() const noexcept {
+    return {K_ce_si_, K_se_ci_, K_se_, K_ce_ci_, K_se_si_};
+  }
+
   /// K = Me / r0^3 [T]. |H| lies in [K, 2K] (ERRATA C4).
   const S& field_scale_T() const noexcept { return K_; }
   /// w0 = sqrt(mu / r0^3) [rad/s].
