@@ -1,0 +1,215 @@
+#!/usr/bin/env python3
+"""Mutation testing: applies each mutant of tests/mutants.txt to a scratch copy of the tree,
+rebuilds, runs the tests, and reports whether some test fails (the mutant is killed).
+
+Run through scripts/mutate, which installs what is needed. A mutant is a small textual change:
+an exact text that must occur exactly once in its file, and its replacement. Each mutant names
+the ctest entries most likely to kill it (a regex); those are built and run first, and only if
+they all pass is the whole suite built and run, so the verdict is the whole suite's either way.
+
+Exit status: 0 when every mutant selected is killed; 1 when one survives, is stale (its text is
+no longer in the file, or occurs twice) or does not compile; 2 for bad usage.
+"""
+
+import argparse
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+
+class Mutant:
+    def __init__(self, name, line):
+        self.name = name
+        self.line = line  # where it starts in the list, for messages
+        self.file = None
+        self.hint = None
+        self.old = []
+        self.new = []
+
+    @property
+    def old_text(self):
+        return "\n".join(self.old)
+
+    @property
+    def new_text(self):
+        return "\n".join(self.new)
+
+
+def parse_mutants(path):
+    """The list format: '== name', then 'file: PATH', 'hint: REGEX', then the original lines
+    each prefixed '- ' and the replacement lines each prefixed '+ ' (a lone '-' or '+' is an
+    empty line). '#' starts a comment line outside a mutant's text."""
+    mutants = []
+    current = None
+    with open(path, encoding="utf-8") as f:
+        for number, raw in enumerate(f, 1):
+            line = raw.rstrip("\n")
+            where = f"{path}:{number}"
+            if line.startswith("== "):
+                current = Mutant(line[3:].strip(), where)
+                if any(m.name == current.name for m in mutants):
+                    sys.exit(f"mutate: {where}: the name '{current.name}' is used twice")
+                mutants.append(current)
+            elif line.startswith("#") or not line.strip():
+                continue
+            elif current is None:
+                sys.exit(f"mutate: {where}: text before the first '== name' line")
+            elif line.startswith("file: "):
+                current.file = line[6:].strip()
+            elif line.startswith("hint: "):
+                current.hint = line[6:].strip()
+            elif line == "-" or line.startswith("- "):
+                current.old.append(line[2:])
+            elif line == "+" or line.startswith("+ "):
+                current.new.append(line[2:])
+            else:
+                sys.exit(f"mutate: {where}: expected 'file:', 'hint:', '- ' or '+ ', got {line!r}")
+    for m in mutants:
+        if not m.file or not m.old or m.hint is None:
+            sys.exit(f"mutate: {m.line}: mutant '{m.name}' needs file:, hint: and '- ' lines")
+        if m.old_text == m.new_text:
+            sys.exit(f"mutate: {m.line}: mutant '{m.name}' changes nothing")
+    return mutants
+
+
+def run(cmd, cwd, log, env=None):
+    """Runs cmd, appending its output to log; returns the exit status."""
+    with open(log, "a", encoding="utf-8") as out:
+        out.write(f"\n$ {' '.join(cmd)}\n")
+        out.flush()
+        return subprocess.run(cmd, cwd=cwd, stdout=out, stderr=subprocess.STDOUT, env=env).returncode
+
+
+def tests_and_targets(build, regex):
+    """The ctest entries matching regex and the build targets (executables) they run."""
+    show = subprocess.run(["ctest", "--test-dir", build, "-R", regex, "--show-only=json-v1"],
+                          capture_output=True, text=True, check=True)
+    tests = json.loads(show.stdout).get("tests", [])
+    targets = set()
+    for t in tests:
+        # The test's program, and any program of the build it is handed (a script's tool).
+        for arg in t.get("command") or []:
+            if arg.startswith(build + os.sep) and os.path.isfile(arg) and os.access(arg, os.X_OK):
+                targets.add(os.path.relpath(arg, build))
+    return [t["name"] for t in tests], sorted(targets)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--list", default="tests/mutants.txt", help="the mutant list")
+    parser.add_argument("--only", action="append", default=[],
+                        help="run only mutants whose name matches this regex (repeatable)")
+    parser.add_argument("--jobs", type=int, default=2, help="build and ctest jobs [2]")
+    parser.add_argument("--keep", action="store_true", help="keep the scratch copy")
+    parser.add_argument("--check", action="store_true",
+                        help="only check that every mutant applies to the tree (no builds)")
+    args = parser.parse_args()
+
+    root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
+    mutants = parse_mutants(os.path.join(root, args.list))
+    if args.only:
+        mutants = [m for m in mutants if any(re.search(p, m.name) for p in args.only)]
+        if not mutants:
+            print(f"mutate: no mutant matches {args.only}", file=sys.stderr)
+            return 2
+
+    # Every mutant must apply to the tree as it is: a stale one would otherwise look killed.
+    stale = []
+    for m in mutants:
+        try:
+            with open(os.path.join(root, m.file), encoding="utf-8") as f:
+                count = f.read().count(m.old_text)
+        except OSError as e:
+            count = -1
+            print(f"mutate: {m.name}: {e}", file=sys.stderr)
+        if count != 1:
+            stale.append(m.name)
+            print(f"mutate: {m.name}: its text occurs {max(count, 0)} times in {m.file} "
+                  "(it must occur exactly once)", file=sys.stderr)
+    if stale:
+        return 1
+    if args.check:
+        print(f"mutate: all {len(mutants)} mutants apply")
+        return 0
+
+    scratch = tempfile.mkdtemp(prefix="dipole-mutate-")
+    src = os.path.join(scratch, "src")
+    build = os.path.join(scratch, "build")
+    log = os.path.join(scratch, "mutate.log")
+    ignore = shutil.ignore_patterns("build", ".git", "__pycache__", "field.csv")
+    shutil.copytree(root, src, ignore=ignore, symlinks=True)
+    # The tests find ../shared beside the tree's root: give the copy the same neighbour.
+    shared = os.path.join(os.path.dirname(root), "shared")
+    if os.path.isdir(shared):
+        os.symlink(shared, os.path.join(scratch, "shared"))
+    env = dict(os.environ, CTEST_OUTPUT_ON_FAILURE="0")
+    print(f"mutate: {len(mutants)} mutants; scratch copy {scratch}, log {log}", file=sys.stderr)
+
+    configure = ["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release"]
+    if run(configure, scratch, log, env) or run(["cmake", "--build", build, "-j", str(args.jobs)],
+                                                scratch, log, env):
+        print(f"mutate: the unmutated tree does not build; see {log}", file=sys.stderr)
+        return 1
+    if run(["ctest", "--test-dir", build, "-j", str(args.jobs)], scratch, log, env):
+        print(f"mutate: the unmutated tree fails its tests; see {log}", file=sys.stderr)
+        return 1
+
+    rows = []
+    for m in mutants:
+        path = os.path.join(src, m.file)
+        with open(path, encoding="utf-8") as f:
+            original = f.read()
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(original.replace(m.old_text, m.new_text, 1))
+        start = time.monotonic()
+        verdict, by = "survived", ""
+        try:
+            names, targets = tests_and_targets(build, m.hint) if m.hint else ([], [])
+            stages = []
+            if names:
+                stages.append((["cmake", "--build", build, "-j", str(args.jobs), "--target",
+                                *targets] if targets else None, m.hint))
+            stages.append((["cmake", "--build", build, "-j", str(args.jobs)], None))
+            for build_cmd, regex in stages:
+                if build_cmd and run(build_cmd, scratch, log, env):
+                    verdict, by = "no-compile", ""
+                    break
+                ctest = ["ctest", "--test-dir", build, "-j", str(args.jobs), "--no-tests=error"]
+                if regex:
+                    ctest += ["-R", regex]
+                if run(ctest, scratch, log, env):
+                    failed = os.path.join(build, "Testing", "Temporary", "LastTestsFailed.log")
+                    with open(failed, encoding="utf-8") as f:
+                        first = [ln.split(":", 1)[1].strip() for ln in f if ":" in ln]
+                    verdict = "killed"
+                    by = first[0] if first else "?"
+                    if len(first) > 1:
+                        by += f" (+{len(first) - 1})"
+                    break
+        finally:
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(original)
+        seconds = time.monotonic() - start
+        rows.append((m.name, m.file, verdict, by, seconds))
+        print(f"mutate: {m.name}: {verdict} {by} ({seconds:.0f} s)", file=sys.stderr)
+
+    print("| mutant | file | verdict | first failing test | s |")
+    print("|---|---|---|---|---|")
+    for name, file, verdict, by, seconds in rows:
+        print(f"| {name} | {file} | {verdict} | {by} | {seconds:.0f} |")
+    killed = sum(1 for r in rows if r[2] == "killed")
+    print(f"\n{killed} of {len(rows)} mutants killed")
+    if not args.keep:
+        shutil.rmtree(scratch, ignore_errors=True)
+    else:
+        print(f"mutate: kept {scratch}", file=sys.stderr)
+    return 0 if killed == len(rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
