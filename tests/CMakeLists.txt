@@ -143,3 +143,6 @@ if(TARGET dipole-field)
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_app dipole-field)
 endif()
+
+# ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
+dipole_add_catch_test(test_sgp4_verification test_sgp4_verification.cpp)
