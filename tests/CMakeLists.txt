@@ -147,3 +147,4 @@ endif()
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
 dipole_add_catch_test(test_sgp4_verification test_sgp4_verification.cpp)
 dipole_add_catch_test(test_sgp4_random test_sgp4_random.cpp)
+dipole_add_catch_test(test_tle test_tle.cpp)
