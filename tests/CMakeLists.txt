@@ -148,3 +148,21 @@ endif()
 dipole_add_catch_test(test_sgp4_verification test_sgp4_verification.cpp)
 dipole_add_catch_test(test_sgp4_random test_sgp4_random.cpp)
 dipole_add_catch_test(test_tle test_tle.cpp)
+# Errors, statelessness, no allocation (counting operator new: without NDEBUG), float's cost.
+dipole_add_catch_test(test_sgp4_properties test_sgp4_properties.cpp)
+target_compile_options(test_sgp4_properties PRIVATE -UNDEBUG)
+# Flight-software rules for tle.hpp and sgp4.hpp (no exceptions, RTTI or iostream).
+add_executable(test_flight_rules_sgp4 compile_only/flight_rules_sgp4.cpp)
+target_link_libraries(test_flight_rules_sgp4 PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_sgp4 PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_sgp4 PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_sgp4)
+add_test(NAME flight_rules_sgp4 COMMAND test_flight_rules_sgp4)
+# Must-not-compile: basic_sgp4<float> stops at its static_assert with the reason.
+add_test(NAME compile_fail_sgp4_float
+  COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target dipole_compile_fail_sgp4_float
+          --config $<CONFIG>)
+set_tests_properties(compile_fail_sgp4_float PROPERTIES
+  PASS_REGULAR_EXPRESSION "dipole::basic_sgp4 is double only")
+add_executable(dipole_compile_fail_sgp4_float EXCLUDE_FROM_ALL compile_fail/sgp4_float.cpp)
+target_link_libraries(dipole_compile_fail_sgp4_float PRIVATE dipole::dipole)

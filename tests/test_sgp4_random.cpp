@@ -23,8 +23,8 @@ constexpr double velocity_tolerance_km_s = 1e-11;
 
 dipole::sgp4_options options_of(const dipole::test::csv_row& row) {
   dipole::sgp4_options o;
-  o.gravity = row.text("gravity") == "wgs84" ? dipole::sgp4_gravity::wgs84
-                                             : dipole::sgp4_gravity::wgs72;
+  o.gravity =
+      row.text("gravity") == "wgs84" ? dipole::sgp4_gravity::wgs84 : dipole::sgp4_gravity::wgs72;
   o.mode = row.text("mode") == "a" ? dipole::sgp4_mode::afspc : dipole::sgp4_mode::improved;
   return o;
 }
@@ -37,8 +37,8 @@ TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO ele
   std::map<std::string, double> worst_r_km, worst_v_km_s;
   std::size_t deep = 0, lyddane = 0;
   for (const auto& row : rows) {
-    INFO(row.text("case") << " " << row.text("gravity") << " " << row.text("mode") << " t = "
-                          << row.text("t_min"));
+    INFO(row.text("case") << " " << row.text("gravity") << " " << row.text("mode")
+                          << " t = " << row.text("t_min"));
     dipole::tle elements;
     REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
     const dipole::sgp4 sat(elements, options_of(row));

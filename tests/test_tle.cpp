@@ -21,8 +21,10 @@ const std::string iss1 = "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -
 const std::string iss2 = "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
 
 // Vanguard 1, the first set of Vallado's verification file.
-const std::string vanguard1 = "1 00005U 58002B   00179.78495062  .00000023  00000-0  28098-4 0  4753";
-const std::string vanguard2 = "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667";
+const std::string vanguard1 =
+    "1 00005U 58002B   00179.78495062  .00000023  00000-0  28098-4 0  4753";
+const std::string vanguard2 =
+    "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667";
 
 // The checksum rule (digits summed, '-' as 1, modulo 10), written here independently of the
 // parser, to build valid test lines after an edit.
@@ -151,8 +153,8 @@ TEST_CASE("Alpha-5 catalogue numbers") {
   for (const auto& c : cases) {
     INFO(c.field);
     dipole::tle t;
-    REQUIRE(dipole::parse_tle(edited(vanguard1, 3, c.field), edited(vanguard2, 3, c.field), t)
-                .ok());
+    REQUIRE(
+        dipole::parse_tle(edited(vanguard1, 3, c.field), edited(vanguard2, 3, c.field), t).ok());
     CHECK(t.catalog_number == c.number);
   }
   for (const char* bad : {"I0000", "O0000", "a0000"}) {
@@ -182,10 +184,9 @@ TEST_CASE("Each kind of malformed line gives its own error, line and column") {
       {"lines swapped", iss2, iss1, P::line_number, 1, 1},
       {"line 2 numbered 3", iss1, edited(iss2, 1, '3'), P::line_number, 2, 1},
       {"catalogue numbers differ", iss1, edited(iss2, 7, '5'), P::catalog_mismatch, 2, 3},
-      {"blank required after the line number", edited(iss1, 2, '0'), iss2, P::expected_space,
-       1, 2},
-      {"blank required before the eccentricity", iss1, edited(iss2, 26, '0'), P::expected_space,
-       2, 26},
+      {"blank required after the line number", edited(iss1, 2, '0'), iss2, P::expected_space, 1, 2},
+      {"blank required before the eccentricity", iss1, edited(iss2, 26, '0'), P::expected_space, 2,
+       26},
       {"letter in the inclination", iss1, edited(iss2, 11, 'O'), P::letter_in_number, 2, 11},
       {"letter in the mean motion", iss1, edited(iss2, 60, 'l'), P::letter_in_number, 2, 60},
       {"letter in the catalogue digits", edited(iss1, 6, 'S'), iss2, P::letter_in_number, 1, 6},

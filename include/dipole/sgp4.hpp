@@ -15,8 +15,8 @@
 // Units inside follow the theory (Earth radii, minutes, radians); the API is SI: the epoch
 // offset in minutes is the theory's own time argument, position in metres, velocity in m/s.
 //
-// Double precision only: the element set's epoch and mean motion need more digits than float
-// has (docs/sgp4.md gives the measured cost); basic_sgp4<float> is refused at compile time.
+// Double precision only: float inputs alone cost tens of metres a day (docs/sgp4.md gives the
+// measured cost); basic_sgp4<float> is refused at compile time.
 
 #include <cmath>
 #include <type_traits>
@@ -93,8 +93,13 @@ struct sgp4_elements {
   double mean_motion_rad_s;  ///< Kozai mean motion [rad/s]
 
   static sgp4_elements from(const tle& t) noexcept {
-    return {t.epoch_days_since_1950(), t.bstar_per_earth_radius, t.inclination_rad, t.raan_rad,
-            t.eccentricity,           t.arg_perigee_rad,         t.mean_anomaly_rad,
+    return {t.epoch_days_since_1950(),
+            t.bstar_per_earth_radius,
+            t.inclination_rad,
+            t.raan_rad,
+            t.eccentricity,
+            t.arg_perigee_rad,
+            t.mean_anomaly_rad,
             t.mean_motion_rad_s};
   }
 };
@@ -170,9 +175,9 @@ inline double sgp4_afspc_sidereal_rad(double epoch_1950) noexcept {
 template <class S = double>
 class basic_sgp4 {
   static_assert(std::is_same_v<S, double>,
-                "dipole::basic_sgp4 is double only: a TLE's epoch (days since 1950) and mean "
-                "motion need more digits than float has; rounding them to float moves a LEO "
-                "satellite by kilometres within a day (docs/sgp4.md)");
+                "dipole::basic_sgp4 is double only: rounding a TLE's elements to float alone "
+                "moves a LEO satellite by ~20 m within a day, float seconds since epoch by "
+                "~12 m more, before any float arithmetic (docs/sgp4.md)");
 
  public:
   explicit basic_sgp4(const sgp4_elements& el, const sgp4_options& options = {}) noexcept {
@@ -273,9 +278,8 @@ void basic_sgp4<S>::init(const sgp4_elements& el, const sgp4_options& options) n
   const double rp = ao * (1.0 - ecc0_);  // perigee radius [Earth radii]
 
   // Sidereal angle at epoch, by mode.
-  gsto_ = options.mode == sgp4_mode::afspc
-              ? sgp4_afspc_sidereal_rad(el.epoch_days_since_1950)
-              : sgp4_gmst82_rad(el.epoch_days_since_1950 + 2433281.5);
+  gsto_ = options.mode == sgp4_mode::afspc ? sgp4_afspc_sidereal_rad(el.epoch_days_since_1950)
+                                           : sgp4_gmst82_rad(el.epoch_days_since_1950 + 2433281.5);
 
   // Atmospheric density parameters s and q0 of [HR80] §6 (s = 78 km above the surface,
   // q0 = 120 km), lowered for perigees below 156 km as [V06] prescribes.
@@ -323,8 +327,8 @@ void basic_sgp4<S>::init(const sgp4_elements& el, const sgp4_options& options) n
   argpdot_ = -0.5 * temp1 * con42 + 0.0625 * temp2 * (7.0 - 114.0 * cosio2 + 395.0 * cosio4) +
              temp3 * (3.0 - 36.0 * cosio2 + 49.0 * cosio4);
   const double xhdot1 = -temp1 * cosio;
-  nodedot_ = xhdot1 + (0.5 * temp2 * (4.0 - 19.0 * cosio2) + 2.0 * temp3 * (3.0 - 7.0 * cosio2)) *
-                          cosio;
+  nodedot_ =
+      xhdot1 + (0.5 * temp2 * (4.0 - 19.0 * cosio2) + 2.0 * temp3 * (3.0 - 7.0 * cosio2)) * cosio;
   const double xpidot = argpdot_ + nodedot_;
   omgcof_ = bstar_ * cc3 * cos(argp0_);
   xmcof_ = 0.0;
@@ -344,11 +348,11 @@ void basic_sgp4<S>::init(const sgp4_elements& el, const sgp4_options& options) n
   if (ds::two_pi / n0_ >= 225.0) {
     deep_space_ = true;
     simple_drag_ = true;
-    const ds::lunar_solar_setup c = ds::lunar_solar_coefficients(
-        el.epoch_days_since_1950, ecc0_, argp0_, incl0_, node0_, n0_);
+    const ds::lunar_solar_setup c =
+        ds::lunar_solar_coefficients(el.epoch_days_since_1950, ecc0_, argp0_, incl0_, node0_, n0_);
     lunar_solar_ = c.periodic;
-    const ds::deep_space_inputs in{gsto_,  ecc0_, incl0_,   node0_,  argp0_, m0_,
-                                   n0_,    mdot_, nodedot_, xpidot,  xke};
+    const ds::deep_space_inputs in{gsto_, ecc0_, incl0_,   node0_, argp0_, m0_,
+                                   n0_,   mdot_, nodedot_, xpidot, xke};
     deep_ = ds::deep_space_secular_terms(c, in);
   }
 
@@ -362,8 +366,8 @@ void basic_sgp4<S>::init(const sgp4_elements& el, const sgp4_options& options) n
     d4_ = 0.5 * temp * ao * tsi * (221.0 * ao + 31.0 * sfour) * cc1_;
     t3cof_ = d2_ + 2.0 * cc1sq;
     t4cof_ = 0.25 * (3.0 * d3_ + cc1_ * (12.0 * d2_ + 10.0 * cc1sq));
-    t5cof_ = 0.2 * (3.0 * d4_ + 12.0 * cc1_ * d3_ + 6.0 * d2_ * d2_ +
-                    15.0 * cc1sq * (2.0 * d2_ + cc1sq));
+    t5cof_ = 0.2 *
+             (3.0 * d4_ + 12.0 * cc1_ * d3_ + 6.0 * d2_ * d2_ + 15.0 * cc1sq * (2.0 * d2_ + cc1sq));
   }
 }
 

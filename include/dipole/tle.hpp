@@ -68,25 +68,25 @@ constexpr const char* to_string(tle_problem p) noexcept {
 /// One element set. Angles in radians, rates in SI, epoch as year and day of year (UTC).
 struct tle {
   char name[25] = {};  ///< satellite name from a three-line set (up to 24 characters), else empty
-  std::uint32_t catalog_number = 0;     ///< NORAD catalogue number, Alpha-5 decoded (0..339999)
-  char classification = ' ';            ///< 'U' unclassified, 'C', 'S', or ' '
+  std::uint32_t catalog_number = 0;       ///< NORAD catalogue number, Alpha-5 decoded (0..339999)
+  char classification = ' ';              ///< 'U' unclassified, 'C', 'S', or ' '
   char international_designator[9] = {};  ///< columns 10-17 of line 1, trailing blanks removed
-  int epoch_year = 0;                   ///< four-digit year: 57-99 -> 19xx, 00-56 -> 20xx
-  double epoch_day_of_year = 0;         ///< day of year with fraction, 1.0 = 1 January 0h UTC
-  double epoch_jd_day = 0;              ///< Julian date of 0h UTC of the epoch's day (ends in .5)
-  double epoch_day_fraction = 0;        ///< fraction of that day (columns 25-32 exactly)
-  double mean_motion_dot_rad_s2 = 0;    ///< first time derivative of mean motion [rad/s^2]
-  double mean_motion_ddot_rad_s3 = 0;   ///< second time derivative of mean motion [rad/s^3]
-  double bstar_per_earth_radius = 0;    ///< SGP4 drag term B* [1 / Earth radius]
-  int ephemeris_type = 0;               ///< column 63 of line 1 (0 or blank for SGP4 sets)
-  int element_set_number = 0;           ///< columns 65-68 of line 1
-  double inclination_rad = 0;           ///< mean inclination [rad]
-  double raan_rad = 0;                  ///< mean right ascension of the ascending node [rad]
-  double eccentricity = 0;              ///< mean eccentricity [1]
-  double arg_perigee_rad = 0;           ///< mean argument of perigee [rad]
-  double mean_anomaly_rad = 0;          ///< mean mean anomaly [rad]
-  double mean_motion_rad_s = 0;         ///< Kozai mean mean motion [rad/s]
-  std::uint32_t revolution_number = 0;  ///< revolution number at epoch (columns 64-68 of line 2)
+  int epoch_year = 0;                     ///< four-digit year: 57-99 -> 19xx, 00-56 -> 20xx
+  double epoch_day_of_year = 0;           ///< day of year with fraction, 1.0 = 1 January 0h UTC
+  double epoch_jd_day = 0;                ///< Julian date of 0h UTC of the epoch's day (ends in .5)
+  double epoch_day_fraction = 0;          ///< fraction of that day (columns 25-32 exactly)
+  double mean_motion_dot_rad_s2 = 0;      ///< first time derivative of mean motion [rad/s^2]
+  double mean_motion_ddot_rad_s3 = 0;     ///< second time derivative of mean motion [rad/s^3]
+  double bstar_per_earth_radius = 0;      ///< SGP4 drag term B* [1 / Earth radius]
+  int ephemeris_type = 0;                 ///< column 63 of line 1 (0 or blank for SGP4 sets)
+  int element_set_number = 0;             ///< columns 65-68 of line 1
+  double inclination_rad = 0;             ///< mean inclination [rad]
+  double raan_rad = 0;                    ///< mean right ascension of the ascending node [rad]
+  double eccentricity = 0;                ///< mean eccentricity [1]
+  double arg_perigee_rad = 0;             ///< mean argument of perigee [rad]
+  double mean_anomaly_rad = 0;            ///< mean mean anomaly [rad]
+  double mean_motion_rad_s = 0;           ///< Kozai mean mean motion [rad/s]
+  std::uint32_t revolution_number = 0;    ///< revolution number at epoch (columns 64-68 of line 2)
 
   /// The epoch as days since 1950 January 0.0 UTC (JD 2433281.5), the time SGP4's
   /// initialisation takes, computed as the reference implementations compute it: the Julian
@@ -227,8 +227,8 @@ class columns {
   constexpr tle_error implied_exponent(int first, double& out) const noexcept {
     const char sign = at(first);
     if (sign != ' ' && sign != '+' && sign != '-') {
-      return {is_letter(sign) ? tle_problem::letter_in_number : tle_problem::expected_sign,
-              number_, first};
+      return {is_letter(sign) ? tle_problem::letter_in_number : tle_problem::expected_sign, number_,
+              first};
     }
     std::uint64_t mantissa = 0;
     for (int c = first + 1; c <= first + 5; ++c) {
@@ -343,8 +343,8 @@ inline tle_error parse_line1(std::string_view line, tle& out) noexcept {
   // one per leap year passed (every fourth year is one within 1957..2056).
   const int years = out.epoch_year - 1950;
   const int leap_days = (out.epoch_year - 1 - 1948) / 4;  // leap years 1952 .. epoch_year - 1
-  out.epoch_jd_day = 2433281.5 + static_cast<double>(365 * years + leap_days) +
-                     static_cast<double>(day);
+  out.epoch_jd_day =
+      2433281.5 + static_cast<double>(365 * years + leap_days) + static_cast<double>(day);
   DIPOLE_TLE_TRY(col.space(33));
   // ndot/2 in rev/day^2 (columns 34-43), nddot/6 in rev/day^3 (45-52, implied point/exponent).
   double ndot_half_rev_day2 = 0;
@@ -363,8 +363,7 @@ inline tle_error parse_line1(std::string_view line, tle& out) noexcept {
   DIPOLE_TLE_TRY(col.unsigned_integer(65, 68, set_number, true));
   out.element_set_number = static_cast<int>(set_number);
   const double rev = 2.0 * pi;
-  out.mean_motion_dot_rad_s2 =
-      2.0 * ndot_half_rev_day2 * rev / (seconds_per_day * seconds_per_day);
+  out.mean_motion_dot_rad_s2 = 2.0 * ndot_half_rev_day2 * rev / (seconds_per_day * seconds_per_day);
   out.mean_motion_ddot_rad_s3 =
       6.0 * nddot_sixth_rev_day3 * rev / (seconds_per_day * seconds_per_day * seconds_per_day);
   return {};
@@ -447,8 +446,8 @@ inline tle_error parse_tle_text(std::string_view text, tle& out,
   std::size_t count = 0;
   while (!text.empty() && count < 3) {
     const std::size_t end = text.find('\n');
-    const std::string_view line =
-        detail::tle_parse::without_cr(text.substr(0, end == std::string_view::npos ? text.size() : end));
+    const std::string_view line = detail::tle_parse::without_cr(
+        text.substr(0, end == std::string_view::npos ? text.size() : end));
     text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
     if (line.find_first_not_of(' ') == std::string_view::npos) continue;
     lines[count++] = line;

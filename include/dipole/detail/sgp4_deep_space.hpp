@@ -23,8 +23,8 @@ struct lunar_solar_terms {
   // Solar (s*) and lunar (l*) periodic coefficients of e, i, M (l), omega (gh) and Omega (h).
   double se2 = 0, se3 = 0, si2 = 0, si3 = 0, sl2 = 0, sl3 = 0, sl4 = 0, sgh2 = 0, sgh3 = 0,
          sgh4 = 0, sh2 = 0, sh3 = 0;
-  double ee2 = 0, e3 = 0, xi2 = 0, xi3 = 0, xl2 = 0, xl3 = 0, xl4 = 0, xgh2 = 0, xgh3 = 0,
-         xgh4 = 0, xh2 = 0, xh3 = 0;
+  double ee2 = 0, e3 = 0, xi2 = 0, xi3 = 0, xl2 = 0, xl3 = 0, xl4 = 0, xgh2 = 0, xgh3 = 0, xgh4 = 0,
+         xh2 = 0, xh3 = 0;
   double zmol = 0;  ///< lunar mean anomaly at epoch [rad]
   double zmos = 0;  ///< solar mean anomaly at epoch [rad]
 };
@@ -111,8 +111,8 @@ inline lunar_solar_setup lunar_solar_coefficients(double epoch_1950, double ecc,
                        emsq * (-24.0 * (x2 * x7 + x1 * x8) - 6.0 * (x3 * x6 + x4 * x5));
     const double z13 = -6.0 * a3 * a6 + emsq * (-24.0 * x2 * x8 - 6.0 * x4 * x6);
     const double z21 = 6.0 * a2 * a5 + emsq * (24.0 * x1 * x5 - 6.0 * x3 * x7);
-    const double z22 = 6.0 * (a4 * a5 + a2 * a6) +
-                       emsq * (24.0 * (x2 * x5 + x1 * x6) - 6.0 * (x4 * x7 + x3 * x8));
+    const double z22 =
+        6.0 * (a4 * a5 + a2 * a6) + emsq * (24.0 * (x2 * x5 + x1 * x6) - 6.0 * (x4 * x7 + x3 * x8));
     const double z23 = 6.0 * a4 * a6 + emsq * (24.0 * x2 * x6 - 6.0 * x4 * x8);
     z1 = z1 + z1 + betasq * z31;
     z2 = z2 + z2 + betasq * z32;
@@ -180,7 +180,7 @@ struct mean_elements {
 /// afspc: the node is kept in [0, 2 pi) as the AFSPC code does in the Lyddane branch.
 inline void add_lunar_solar_periodics(const lunar_solar_terms& k, double t, bool afspc,
                                       mean_elements& el) noexcept {
-  constexpr double zns = 1.19459e-5, zes = 0.01675;  // solar mean motion [rad/min], ecc
+  constexpr double zns = 1.19459e-5, zes = 0.01675;    // solar mean motion [rad/min], ecc
   constexpr double znl = 1.5835218e-4, zel = 0.05490;  // lunar mean motion [rad/min], ecc
 
   // Solar terms, as functions of the Sun's true anomaly approximated to first order in e.
@@ -266,11 +266,11 @@ struct deep_space_secular {
 
 /// Everything deep_space_secular needs from the near-Earth initialisation.
 struct deep_space_inputs {
-  double gsto;       ///< Greenwich sidereal angle at epoch [rad]
+  double gsto;                                 ///< Greenwich sidereal angle at epoch [rad]
   double ecc, incl, node, argp, mean_anomaly;  ///< epoch mean elements
-  double n;          ///< un-Kozai'd mean motion [rad/min]
-  double mdot, nodedot, xpidot;  ///< near-Earth secular rates [rad/min]
-  double xke;        ///< sqrt(mu) in Earth radii^1.5 / min
+  double n;                                    ///< un-Kozai'd mean motion [rad/min]
+  double mdot, nodedot, xpidot;                ///< near-Earth secular rates [rad/min]
+  double xke;                                  ///< sqrt(mu) in Earth radii^1.5 / min
 };
 
 /// Earth's rotation rate [rad/min] used by the resonance terms.
@@ -371,10 +371,10 @@ inline deep_space_secular deep_space_secular_terms(const lunar_solar_setup& c,
                          0.33333333 * (-2.0 + 4.0 * cosim + 6.0 * cosisq));
     const double f523 = sinim * (4.92187512 * sini2 * (-2.0 - 4.0 * cosim + 10.0 * cosisq) +
                                  6.56250012 * (1.0 + 2.0 * cosim - 3.0 * cosisq));
-    const double f542 = 29.53125 * sinim *
-                        (2.0 - 8.0 * cosim + cosisq * (-12.0 + 8.0 * cosim + 10.0 * cosisq));
-    const double f543 = 29.53125 * sinim *
-                        (-2.0 - 8.0 * cosim + cosisq * (12.0 + 8.0 * cosim - 10.0 * cosisq));
+    const double f542 =
+        29.53125 * sinim * (2.0 - 8.0 * cosim + cosisq * (-12.0 + 8.0 * cosim + 10.0 * cosisq));
+    const double f543 =
+        29.53125 * sinim * (-2.0 - 8.0 * cosim + cosisq * (12.0 + 8.0 * cosim - 10.0 * cosisq));
     const double xno2 = nm * nm;
     const double ainv2 = aonv * aonv;
     double temp1 = 3.0 * xno2 * ainv2;
@@ -462,12 +462,12 @@ inline void apply_deep_space_secular(const deep_space_secular& k, double gsto, d
              k.d5220 * std::sin(xomi + xli - g52) + k.d5232 * std::sin(-xomi + xli - g52) +
              k.d5421 * std::sin(xomi + x2li - g54) + k.d5433 * std::sin(-xomi + x2li - g54);
       xldot = xni + k.xfact;
-      xnddt = k.d2201 * std::cos(x2omi + xli - g22) + k.d2211 * std::cos(xli - g22) +
-              k.d3210 * std::cos(xomi + xli - g32) + k.d3222 * std::cos(-xomi + xli - g32) +
-              k.d5220 * std::cos(xomi + xli - g52) + k.d5232 * std::cos(-xomi + xli - g52) +
-              2.0 * (k.d4410 * std::cos(x2omi + x2li - g44) + k.d4422 * std::cos(x2li - g44) +
-                     k.d5421 * std::cos(xomi + x2li - g54) +
-                     k.d5433 * std::cos(-xomi + x2li - g54));
+      xnddt =
+          k.d2201 * std::cos(x2omi + xli - g22) + k.d2211 * std::cos(xli - g22) +
+          k.d3210 * std::cos(xomi + xli - g32) + k.d3222 * std::cos(-xomi + xli - g32) +
+          k.d5220 * std::cos(xomi + xli - g52) + k.d5232 * std::cos(-xomi + xli - g52) +
+          2.0 * (k.d4410 * std::cos(x2omi + x2li - g44) + k.d4422 * std::cos(x2li - g44) +
+                 k.d5421 * std::cos(xomi + x2li - g54) + k.d5433 * std::cos(-xomi + x2li - g54));
       xnddt *= xldot;
     }
     if (std::fabs(t - atime) < step_min) {

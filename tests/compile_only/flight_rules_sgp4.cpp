@@ -1,0 +1,24 @@
+// tle.hpp and sgp4.hpp under flight-software rules: built with -fno-exceptions -fno-rtti and
+// EIGEN_NO_IO, and the build fails if either pulls in <iostream>.
+#ifndef EIGEN_NO_IO
+#error "this TU must be built with EIGEN_NO_IO"
+#endif
+#include "dipole/sgp4.hpp"
+#include "dipole/tle.hpp"
+
+#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
+#error "a core header included <iostream>"
+#endif
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+#error "this TU must be built with -fno-exceptions"
+#endif
+
+int main() {
+  dipole::tle t;
+  const dipole::tle_error e =
+      dipole::parse_tle("1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
+                        "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537", t);
+  if (!e.ok()) return 1;
+  const dipole::sgp4 sat(t);
+  return sat.propagate(90.0).ok() && sat.propagate(90.0).state.position_m.allFinite() ? 0 : 1;
+}

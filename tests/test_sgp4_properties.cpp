@@ -1,0 +1,134 @@
+// SGP4 beyond the reference files: errors in the epoch elements, independence of earlier calls,
+// no allocation, and what float would cost (the reason basic_sgp4 is double only).
+#include "support/counting_new.hpp"  // first: it sets up Eigen's malloc guard
+
+#include <cmath>
+#include <string>
+
+#include "dipole/sgp4.hpp"
+#include "dipole/tle.hpp"
+#include "support/catch.hpp"
+
+namespace {
+
+const char* const iss1 = "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927";
+const char* const iss2 = "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
+// MOLNIYA 1-36 (verification set): 12-h resonance, the integrated case.
+const char* const molniya1 =
+    "1 09880U 77021A   06176.56157475  .00000421  00000-0  10000-3 0  9814";
+const char* const molniya2 =
+    "2 09880  64.5968 349.3786 7069051 270.0229  16.3320  2.00813614112380";
+// MINOTAUR R/B (verification set): perigee 51 km below the surface at epoch.
+const char* const minotaur1 =
+    "1 28872U 05037B   05333.02012661  .25992681  00000-0  24476-3 0  1534";
+const char* const minotaur2 =
+    "2 28872  96.4736 157.9986 0303955 244.0492 110.6523 16.46015938 10708";
+
+dipole::tle parsed(const char* l1, const char* l2) {
+  dipole::tle t;
+  REQUIRE(dipole::parse_tle(l1, l2, t).ok());
+  return t;
+}
+
+double round_to_float(double x) { return static_cast<double>(static_cast<float>(x)); }
+
+}  // namespace
+
+TEST_CASE("Epoch elements outside the theory give codes 1 and 2 at every time") {
+  dipole::sgp4_elements el = dipole::sgp4_elements::from(parsed(iss1, iss2));
+  struct {
+    const char* what;
+    double ecc, n_rad_s;
+    dipole::sgp4_error_code code;
+  } cases[] = {{"e = 1", 1.0, el.mean_motion_rad_s, dipole::sgp4_error_code::mean_elements},
+               {"e < 0", -0.01, el.mean_motion_rad_s, dipole::sgp4_error_code::mean_elements},
+               {"n = 0", 0.001, 0.0, dipole::sgp4_error_code::mean_motion},
+               {"n < 0", 0.001, -1e-3, dipole::sgp4_error_code::mean_motion}};
+  for (const auto& c : cases) {
+    INFO(c.what);
+    el.eccentricity = c.ecc;
+    el.mean_motion_rad_s = c.n_rad_s;
+    const dipole::sgp4 sat(el);
+    CHECK(sat.initial_error().code == c.code);
+    for (double t : {0.0, 100.0, -100.0}) {
+      const dipole::sgp4_result r = sat.propagate(t);
+      CHECK(r.error.code == c.code);
+      CHECK(r.state.position_m.isZero());
+    }
+  }
+}
+
+TEST_CASE("Code 5 (sub-orbital epoch elements) is not raised: decay shows as code 6") {
+  const dipole::sgp4 sat(parsed(minotaur1, minotaur2));
+  CHECK(sat.initial_error().ok());
+  CHECK(sat.propagate(0.0).ok());  // tcppver.out lists this state
+  const dipole::sgp4_result later = sat.propagate(60.0);
+  CHECK(later.error.code == dipole::sgp4_error_code::decayed);
+  CHECK(later.error.value < 1.0);  // the radius in Earth radii
+  CHECK(std::string(dipole::to_string(later.error.code)).find("decayed") != std::string::npos);
+}
+
+TEST_CASE("propagate() depends on the time alone, not on earlier calls") {
+  const dipole::tle t = parsed(molniya1, molniya2);
+  const dipole::sgp4 fresh(t);
+  const dipole::sgp4 used(t);
+  REQUIRE(used.deep_space());
+  // Visit times out of order and across the epoch, as a cached integrator would resume them.
+  for (double visit : {2880.0, -1440.0, 300.0, 10000.0}) CHECK(used.propagate(visit).ok());
+  for (double tm : {5000.0, -700.0, 719.0, 721.0, 1440.0}) {
+    INFO("t = " << tm);
+    const dipole::sgp4_result a = fresh.propagate(tm);
+    const dipole::sgp4_result b = used.propagate(tm);
+    CHECK(a.state.position_m == b.state.position_m);  // bit for bit
+    CHECK(a.state.velocity_m_s == b.state.velocity_m_s);
+  }
+}
+
+TEST_CASE("Parsing and propagating allocate nothing") {
+  REQUIRE(dipole::test::allocation_counter_works());
+  const long before = dipole::test::allocation_count.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  double sum = 0;
+  const char* const sets[2][2] = {{iss1, iss2}, {molniya1, molniya2}};
+  for (const auto& lines : sets) {
+    dipole::tle t;
+    const bool ok = dipole::parse_tle(lines[0], lines[1], t).ok();
+    const dipole::sgp4 sat(t);
+    for (int k = -10; k <= 10; ++k) sum += sat.propagate(144.0 * k).state.position_m[0];
+    sum += ok ? 1.0 : 0.0;
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(dipole::test::allocation_count.load() == before);
+  CHECK(std::isfinite(sum));
+}
+
+TEST_CASE("float's cost, measured: rounding the elements and the time to float") {
+  // basic_sgp4<float> is refused at compile time (tests/compile_fail/sgp4_float.cpp). Even with
+  // exact arithmetic, float inputs alone move the satellite by metres within a day; the measured
+  // values here are those docs/sgp4.md quotes. The bounds are loose around them, and both sides
+  // could fail: the lower one if float were harmless, the upper one if it were catastrophic.
+  const dipole::sgp4_elements el = dipole::sgp4_elements::from(parsed(iss1, iss2));
+  dipole::sgp4_elements f = el;
+  f.epoch_days_since_1950 = round_to_float(el.epoch_days_since_1950);
+  f.bstar_per_earth_radius = round_to_float(el.bstar_per_earth_radius);
+  f.inclination_rad = round_to_float(el.inclination_rad);
+  f.raan_rad = round_to_float(el.raan_rad);
+  f.eccentricity = round_to_float(el.eccentricity);
+  f.arg_perigee_rad = round_to_float(el.arg_perigee_rad);
+  f.mean_anomaly_rad = round_to_float(el.mean_anomaly_rad);
+  f.mean_motion_rad_s = round_to_float(el.mean_motion_rad_s);
+  const dipole::sgp4 exact(el), rounded(f);
+  const double day = 1440.0;
+  const double elements_cost_m =
+      (rounded.propagate(day).state.position_m - exact.propagate(day).state.position_m).norm();
+  CHECK(elements_cost_m > 10.0);  // measured 18.6 m
+  CHECK(elements_cost_m < 100.0);
+  // The time since epoch as float seconds (ulp 7.8 ms near one day): the along-track error.
+  const double t_s = day * 60.0 + 0.123456789;
+  const double t_float_min = round_to_float(t_s) / 60.0;
+  const double time_cost_m =
+      (exact.propagate(t_float_min).state.position_m - exact.propagate(t_s / 60.0).state.position_m)
+          .norm();
+  CHECK(time_cost_m > 5.0);  // measured 11.9 m
+  CHECK(time_cost_m < 60.0);
+}
