@@ -123,6 +123,8 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
   REQUIRE(records.size() == cases.size());
 
   double worst_r_km = 0, worst_v_km_s = 0;
+  unsigned worst_r_catalog = 0, worst_v_catalog = 0;
+  double worst_r_t = 0, worst_v_t = 0;
   std::size_t compared = 0, deep = 0;
   const expected_line* previous_line = nullptr;
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -166,8 +168,16 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
       for (int j = 0; j < 3; ++j) {
         const double dr = std::fabs(r.state.position_m[j] / 1000.0 - e.r_km[j]);
         const double dv = std::fabs(r.state.velocity_m_s[j] / 1000.0 - e.v_km_s[j]);
-        worst_r_km = std::max(worst_r_km, dr);
-        worst_v_km_s = std::max(worst_v_km_s, dv);
+        if (dr > worst_r_km) {
+          worst_r_km = dr;
+          worst_r_catalog = rec.catalog;
+          worst_r_t = e.t_min;
+        }
+        if (dv > worst_v_km_s) {
+          worst_v_km_s = dv;
+          worst_v_catalog = rec.catalog;
+          worst_v_t = e.t_min;
+        }
         CHECK(dr < position_tolerance_km);
         CHECK(dv < velocity_tolerance_km_s);
       }
@@ -186,6 +196,7 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
   }
   CHECK(compared == 666);  // every data line of the file but 33334's placeholder
   CHECK(deep > 10);
-  WARN("worst |dr| = " << worst_r_km << " km, worst |dv| = " << worst_v_km_s << " km/s over "
-                       << compared << " states");
+  WARN("worst |dr| = " << worst_r_km << " km (" << worst_r_catalog << " at " << worst_r_t
+                       << " min), worst |dv| = " << worst_v_km_s << " km/s (" << worst_v_catalog
+                       << " at " << worst_v_t << " min) over " << compared << " states");
 }
