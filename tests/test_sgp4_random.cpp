@@ -1,5 +1,5 @@
 // SGP4/SDP4 against the reference port python-sgp4 on random element sets of every orbit class,
-// three configurations (WGS-72 improved, WGS-72 afspc, WGS-84 improved), -1440..+1440 min.
+// four configurations (WGS-72 improved and afspc, WGS-84, WGS-72 "old"), -1440..+1440 min.
 // The expected states were computed outside this project by tests/data/gen_sgp4_cases.py
 // (tests/data/PROVENANCE.md).
 
@@ -15,16 +15,18 @@
 
 namespace {
 
-// The same formulas in double, evaluated in another order and with another libm: measured worst
-// 2.7e-10 km and 1.8e-13 km/s (glibc, x86-64); 40x margin for a libm whose sin/cos differ by an
-// ulp, amplified by the resonance integration (the bound, 1e-6 km, is far looser).
+// The same formulas in double, evaluated in another order (python-sgp4 on the same glibc libm):
+// measured worst 3.2e-10 km and 1.8e-13 km/s (x86-64); 30x margin for a libm whose sin/cos differ
+// by an ulp, amplified by the resonance integration (the bound, 1e-6 km, is looser).
 constexpr double position_tolerance_km = 1e-8;
 constexpr double velocity_tolerance_km_s = 1e-11;
 
 dipole::sgp4_options options_of(const dipole::test::csv_row& row) {
   dipole::sgp4_options o;
-  o.gravity =
-      row.text("gravity") == "wgs84" ? dipole::sgp4_gravity::wgs84 : dipole::sgp4_gravity::wgs72;
+  const std::string& g = row.text("gravity");
+  o.gravity = g == "wgs84"      ? dipole::sgp4_gravity::wgs84
+              : g == "wgs72old" ? dipole::sgp4_gravity::wgs72_old
+                                : dipole::sgp4_gravity::wgs72;
   o.mode = row.text("mode") == "a" ? dipole::sgp4_mode::afspc : dipole::sgp4_mode::improved;
   return o;
 }
@@ -33,7 +35,7 @@ dipole::sgp4_options options_of(const dipole::test::csv_row& row) {
 
 TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO element sets") {
   const auto rows = dipole::test::read_reference_csv("sgp4_random_cases.csv");
-  REQUIRE(rows.size() == 1560);
+  REQUIRE(rows.size() == 2080);
   std::map<std::string, double> worst_r_km, worst_v_km_s;
   std::size_t deep = 0, lyddane = 0;
   for (const auto& row : rows) {

@@ -49,7 +49,7 @@ struct sgp4_options {
 /// The published SGP4 error codes ([V06], section on error handling).
 enum class sgp4_error_code : int {
   none = 0,
-  mean_elements = 1,           ///< mean eccentricity >= 1 or < -0.001 (or epoch e, n invalid)
+  mean_elements = 1,           ///< mean eccentricity >= 1 or < -0.001 (or epoch e not in [0, 1))
   mean_motion = 2,             ///< mean motion <= 0
   perturbed_eccentricity = 3,  ///< eccentricity after the lunar-solar periodics < 0 or > 1
   semi_latus_rectum = 4,       ///< semi-latus rectum < 0

@@ -8,19 +8,20 @@ Needs: apt-get install python3-sgp4 (2.15-0.1 was used). Fixed seed: the output 
 Orbit classes: low (LEO, near-Earth), medium (MEO, near-Earth below 225 min and deep space above),
 high (highly elliptical), Molniya (12-h resonance, e ~ 0.7), geosynchronous (24-h resonance,
 including inclinations below 0.2 rad, where the Lyddane form of the periodics applies).
-Each set is propagated at -1440 to +1440 min every 240 min under three configurations: WGS-72
-improved (the standard), WGS-72 'afspc' mode, WGS-84 improved.
+Each set is propagated at -1440 to +1440 min every 240 min under four configurations: WGS-72
+improved (the standard), WGS-72 'afspc' mode, WGS-84 improved, WGS-72 "old" improved.
 """
 
 import random
 import sys
 
-from sgp4.earth_gravity import wgs72, wgs84
+from sgp4.earth_gravity import wgs72, wgs72old, wgs84
 from sgp4.io import twoline2rv
 from sgp4.propagation import sgp4
 
 SEED = 20261216
-CONFIGS = [("wgs72", "i", wgs72), ("wgs72", "a", wgs72), ("wgs84", "i", wgs84)]
+CONFIGS = [("wgs72", "i", wgs72), ("wgs72", "a", wgs72), ("wgs84", "i", wgs84),
+           ("wgs72old", "i", wgs72old)]
 TIMES = [float(t) for t in range(-1440, 1441, 240)]
 
 
