@@ -21,3 +21,6 @@ target_compile_definitions(dipole_bench PRIVATE
 dipole_set_warnings(dipole_bench)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/igrf.cmake OPTIONAL)
+
+# SGP4/SDP4 propagation and initialisation (bench/bench_sgp4.cpp).
+target_sources(dipole_bench PRIVATE bench_sgp4.cpp)
