@@ -166,3 +166,4 @@ set_tests_properties(compile_fail_sgp4_float PROPERTIES
   PASS_REGULAR_EXPRESSION "dipole::basic_sgp4 is double only")
 add_executable(dipole_compile_fail_sgp4_float EXCLUDE_FROM_ALL compile_fail/sgp4_float.cpp)
 target_link_libraries(dipole_compile_fail_sgp4_float PRIVATE dipole::dipole)
+# ---- end of SGP4/SDP4 and TLE parsing ----
