@@ -143,3 +143,6 @@ if(TARGET dipole-field)
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_app dipole-field)
 endif()
+
+# --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
+dipole_add_catch_test(test_random test_random.cpp)
