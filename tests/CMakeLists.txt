@@ -146,3 +146,4 @@ endif()
 
 # --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
 dipole_add_catch_test(test_random test_random.cpp)
+dipole_add_catch_test(test_attitude test_attitude.cpp)
