@@ -147,3 +147,6 @@ endif()
 # --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
 dipole_add_catch_test(test_random test_random.cpp)
 dipole_add_catch_test(test_attitude test_attitude.cpp)
+dipole_add_catch_test(test_magnetometer test_magnetometer.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(test_magnetometer PRIVATE Threads::Threads)
