@@ -147,6 +147,16 @@ endif()
 # --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
 dipole_add_catch_test(test_random test_random.cpp)
 dipole_add_catch_test(test_attitude test_attitude.cpp)
-dipole_add_catch_test(test_magnetometer test_magnetometer.cpp)
+dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(test_magnetometer PRIVATE Threads::Threads)
+# No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).
+dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp)
+target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
+# The sensor headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_sensor compile_only/flight_rules_sensor.cpp)
+target_link_libraries(test_flight_rules_sensor PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_sensor PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_sensor PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_sensor)
+add_test(NAME flight_rules_sensor COMMAND test_flight_rules_sensor)

@@ -1,0 +1,55 @@
+// The attitude, random and magnetometer headers under flight-software rules: built with
+// -fno-exceptions -fno-rtti and EIGEN_NO_IO (STYLE.md point 10), no <iostream>, and the
+// per-sample calls noexcept (checked with std::declval arguments).
+#ifndef EIGEN_NO_IO
+#error "this TU must be built with EIGEN_NO_IO"
+#endif
+#include <utility>
+
+#include "dipole/attitude.hpp"
+#include "dipole/magnetometer.hpp"
+#include "dipole/random.hpp"
+
+#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
+#error "a core header included <iostream>"
+#endif
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+#error "this TU must be built with -fno-exceptions"
+#endif
+
+namespace {
+using dipole::Vector3;
+template <class S>
+void check_noexcept() {
+  static_assert(noexcept(dipole::standard_normal(1u, 0u, 2u, 3u)));
+  static_assert(noexcept(dipole::deterministic_exp(-1.0)));
+  static_assert(
+      noexcept(dipole::magnetometer<S>::make(std::declval<dipole::magnetometer_params<S>>())));
+  static_assert(noexcept(std::declval<const dipole::magnetometer<S>&>().measure_S(
+      std::declval<const Vector3<S>&>(), std::declval<const dipole::magnetometer_drift&>())));
+  static_assert(noexcept(std::declval<const dipole::magnetometer<S>&>().drift_at(5u)));
+  static_assert(noexcept(
+      std::declval<dipole::magnetometer_run<S>&>().next(std::declval<const Vector3<S>&>())));
+  static_assert(noexcept(dipole::attitude_series<S>::make(nullptr, 0)));
+  static_assert(noexcept(std::declval<const dipole::attitude_series<S>&>().at(S(0))));
+  static_assert(noexcept(std::declval<const dipole::attitude_source<S>&>().at(
+      S(0), std::declval<const Vector3<S>&>(), std::declval<const Vector3<S>&>())));
+  static_assert(noexcept(dipole::field_rate_B(std::declval<const dipole::attitude_sample<S>&>(),
+                                              std::declval<const Vector3<S>&>(),
+                                              std::declval<const Vector3<S>&>())));
+}
+}  // namespace
+
+int main() {
+  check_noexcept<float>();
+  check_noexcept<double>();
+  dipole::magnetometer_params<float> p;
+  p.noise_density_T_rtHz = 1e-9f;
+  p.lsb_T = 1e-8f;
+  const auto m = dipole::magnetometer<float>::make(p);
+  dipole::magnetometer_run<float> run(m.value, 10);
+  const Vector3<float> out = run.next(Vector3<float>(2e-5f, 0, -1e-5f));
+  const auto a = dipole::attitude_source<double>::orbit_aligned().at(
+      0.0, Vector3<double>(7e6, 0, 0), Vector3<double>(0, 7.5e3, 0));
+  return m.ok() && out.allFinite() && a.ok() ? 0 : 1;
+}
