@@ -160,3 +160,18 @@ target_compile_definitions(test_flight_rules_sensor PRIVATE EIGEN_NO_IO)
 target_compile_options(test_flight_rules_sensor PRIVATE -fno-exceptions -fno-rtti)
 dipole_set_warnings(test_flight_rules_sensor)
 add_test(NAME flight_rules_sensor COMMAND test_flight_rules_sensor)
+# The same bytes with and without FMA contraction (x86-64 with GCC or Clang).
+add_executable(test_sensor_bytes sensor_bytes.cpp)
+target_link_libraries(test_sensor_bytes PRIVATE dipole::dipole)
+dipole_set_warnings(test_sensor_bytes)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_sensor_bytes_fma sensor_bytes.cpp)
+  target_link_libraries(test_sensor_bytes_fma PRIVATE dipole::dipole)
+  target_compile_options(test_sensor_bytes_fma PRIVATE -mfma -ffp-contract=fast)
+  target_compile_definitions(test_sensor_bytes_fma PRIVATE DIPOLE_NEEDS_FMA)
+  dipole_set_warnings(test_sensor_bytes_fma)
+  add_test(NAME sensor_bytes_fma_contraction
+    COMMAND bash -c "want=$(\"$0\") || exit 1; got=$(\"$1\"); rc=$?; [ $rc -eq 77 ] && exit 77; echo \"$want $got\"; [ $rc -eq 0 ] && [ \"$want\" = \"$got\" ]"
+            "$<TARGET_FILE:test_sensor_bytes>" "$<TARGET_FILE:test_sensor_bytes_fma>")
+  set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
+endif()
