@@ -95,8 +95,9 @@ TEST_CASE("the mean follows M C_SB B_B + b", "[magnetometer]") {
   p.noise_density_T_rtHz = 1e-9;
   p.sample_rate_Hz = 10;
   const magnetometer<double> m = build(p);
-  // The mounting through the fma formula equals Eigen's toRotationMatrix (the convention) to a
-  // few roundings of unit-size terms: 4 eps per entry of C, M of norm ~1.
+  // The mounting through the fma formula equals Eigen's toRotationMatrix (the convention):
+  // each entry of either C is within ~3 roundings (u = eps/2) of exact, so they differ by
+  // <= 3 eps; times M (row sums of |M| <= 1.05) and the product's own 3 roundings: 8 eps.
   const dipole::Matrix3<double> A_eigen = p.matrix * mount.toRotationMatrix();
   CHECK((m.sensor_matrix() - A_eigen).cwiseAbs().maxCoeff() <= 8 * 2.2204460492503131e-16);
   const V B_B(2.1e-5, -1.3e-5, 3.7e-5);

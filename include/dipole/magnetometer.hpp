@@ -387,7 +387,7 @@ class magnetometer_run {
 
   /// m_S [T] of sample(), for the true field B_B [T]; then moves to the next sample.
   Vector3<S> next(const Vector3<S>& B_B) noexcept {
-    const Vector3<S> m = m_.measure_S(B_B, drift_);
+    Vector3<S> m = m_.measure_S(B_B, drift_);
     m_.advance(drift_);
     return m;
   }

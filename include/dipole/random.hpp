@@ -126,19 +126,22 @@ inline double cos_2pi_of_uniform53(std::uint64_t u) noexcept {
       0x1.921fb54442d18p+2,  -0x1.4abbce625be53p+5, 0x1.466bc6775aae2p+6,
       -0x1.32d2cce62bd86p+6, 0x1.50783487ee782p+5,  -0x1.e3074fde8871fp+3,
       0x1.e8f434d018d63p+1,  -0x1.6fadb9f155744p-1, 0x1.aaec32af93359p-4};
-  constexpr std::uint64_t turn = std::uint64_t{1} << 53;
-  std::uint64_t v = u <= turn / 2 ? u : turn - u;
+  // A whole turn is 2^53; its half, quarter and eighth are exact integers.
+  constexpr std::uint64_t turn = std::uint64_t{1} << 53, half = turn >> 1, quarter = turn >> 2,
+                          eighth = turn >> 3;
+  std::uint64_t v = u <= half ? u : turn - u;
   bool negate = false;
-  if (v > turn / 4) {
-    v = turn / 2 - v;
+  if (v > quarter) {
+    v = half - v;
     negate = true;
   }
   double c;
-  if (v <= turn / 8) {
+  if (v <= eighth) {
     const double x = std::ldexp(static_cast<double>(v), -53);
     c = horner(cos_c, x * x);
   } else {
-    const double x = std::ldexp(static_cast<double>(turn / 4 - v), -53);
+    const std::uint64_t rest = quarter - v;
+    const double x = std::ldexp(static_cast<double>(rest), -53);
     c = x * horner(sin_c, x * x);
   }
   return negate ? -c : c;
