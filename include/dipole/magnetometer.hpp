@@ -251,7 +251,9 @@ class magnetometer {
   S saturation_level_T() const noexcept { return top_; }
   std::uint64_t seed() const noexcept { return seed_; }
 
-  /// The white noise of sample k [T], sensor axes: sigma_n times the normals of (seed, k, axis).
+  /// The white noise of sample k [T], sensor axes: sigma_n times the normals of (seed, k, axis),
+  /// each product rounded (measure_S adds the same noise inside one fma, rounded once with the
+  /// sum).
   Vector3<double> white_noise_T(std::uint64_t k) const noexcept {
     Vector3<double> n = Vector3<double>::Zero();
     if (white_sigma_ > 0.0) {
