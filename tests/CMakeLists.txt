@@ -167,3 +167,35 @@ set_tests_properties(compile_fail_sgp4_float PROPERTIES
 add_executable(dipole_compile_fail_sgp4_float EXCLUDE_FROM_ALL compile_fail/sgp4_float.cpp)
 target_link_libraries(dipole_compile_fail_sgp4_float PRIVATE dipole::dipole)
 # ---- end of SGP4/SDP4 and TLE parsing ----
+
+# --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
+dipole_add_catch_test(test_random test_random.cpp)
+dipole_add_catch_test(test_attitude test_attitude.cpp)
+dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(test_magnetometer PRIVATE Threads::Threads)
+# No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).
+dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp)
+target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
+# The sensor headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_sensor compile_only/flight_rules_sensor.cpp)
+target_link_libraries(test_flight_rules_sensor PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_sensor PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_sensor PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_sensor)
+add_test(NAME flight_rules_sensor COMMAND test_flight_rules_sensor)
+# The same bytes with and without FMA contraction (x86-64 with GCC or Clang).
+add_executable(test_sensor_bytes sensor_bytes.cpp)
+target_link_libraries(test_sensor_bytes PRIVATE dipole::dipole)
+dipole_set_warnings(test_sensor_bytes)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_sensor_bytes_fma sensor_bytes.cpp)
+  target_link_libraries(test_sensor_bytes_fma PRIVATE dipole::dipole)
+  target_compile_options(test_sensor_bytes_fma PRIVATE -mfma -ffp-contract=fast)
+  target_compile_definitions(test_sensor_bytes_fma PRIVATE DIPOLE_NEEDS_FMA)
+  dipole_set_warnings(test_sensor_bytes_fma)
+  add_test(NAME sensor_bytes_fma_contraction
+    COMMAND bash -c "want=$(\"$0\") || exit 1; got=$(\"$1\"); rc=$?; [ $rc -eq 77 ] && exit 77; echo \"$want $got\"; [ $rc -eq 0 ] && [ \"$want\" = \"$got\" ]"
+            "$<TARGET_FILE:test_sensor_bytes>" "$<TARGET_FILE:test_sensor_bytes_fma>")
+  set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
+endif()
