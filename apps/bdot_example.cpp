@@ -41,30 +41,27 @@
 #include "dipole/dipole.hpp"
 #include "flag_parser.hpp"
 #include "output_target.hpp"
+#include "usage.hpp"
 
 namespace {
 
-constexpr const char* usage_text =
-    R"(Usage: bdot_example [options]
-B-dot detumbling of a rigid body (J = diag(0.030, 0.032, 0.008) kg m^2) on the report's orbit
+// What --help says around the flag table (bdot_flags()).
+dipole::app::app_info bdot_app_info() {
+  dipole::app::app_info info;
+  info.program = "bdot_example";
+  info.synopsis = "[options]";
+  info.about =
+      R"(B-dot detumbling of a rigid body (J = diag(0.030, 0.032, 0.008) kg m^2) on the report's orbit
 (n = 20), from w = (0.10, -0.08, 0.06) rad/s. Magnetorquer dipole m = -k dB_body/dt, saturated;
 the body-frame field and its rate come from the dipole library.
 
 Columns: t_s (s), wx_rad_s, wy_rad_s, wz_rad_s, w_norm_rad_s (body rate, rad/s),
 Bx_T, By_T, Bz_T (field in body axes, tesla).
-
-Options:
-  --orbits X        simulated time in orbital periods, 0 < X <= 100 [3]
-  --dt X            integration and control step, 0 < X <= 10 s [0.5]
-  --every N         write every N-th step, 1..1e6 [10]
-  --gain X          B-dot gain k, 0 <= X <= 1e9 A m^2 s/T [1e5]
-  --m-max X         magnetorquer saturation per axis, 0 < X <= 1e3 A m^2 [0.2]
-  --magnetometer    rate by backward difference of field samples (default: library's rate)
-  -o, --output FILE write FILE (atomically) [stdout]
-  --help, --version
-
-Exit status: 0 ok; 1 output error; 2 bad arguments.
 )";
+  info.epilogue = "Exit status: 0 ok; 1 output error; 2 bad arguments.\n";
+  info.version = std::string("bdot_example ") + dipole::version_string;
+  return info;
+}
 
 struct options {
   double orbits = 3;
@@ -75,6 +72,35 @@ struct options {
   bool magnetometer = false;
   std::string output;
 };
+
+// bdot_example's flags, storing into `opt`: the parser's table and the source of --help.
+std::vector<dipole::app::flag> bdot_flags(options& opt) {
+  namespace app = dipole::app;
+  constexpr auto open = app::bound::open;
+  constexpr auto closed = app::bound::closed;
+  return app::flag_table({app::section(
+      "Options",
+      {
+          app::real_flag("--orbits", "orbital periods", 0, open, 100, closed, opt.orbits)
+              .help("simulated time"),
+          app::real_flag("--dt", "seconds", 0, open, 10, closed, opt.dt_s)
+              .help("integration and control step"),
+          app::integer_flag("--every", "steps", 1, 1'000'000, opt.every)
+              .help("write every N-th step (and the last)"),
+          app::real_flag("--gain", "A m^2 s/T", 0, closed, 1e9, closed, opt.gain)
+              .help("B-dot gain k"),
+          app::real_flag("--m-max", "A m^2", 0, open, 1e3, closed, opt.m_max)
+              .help("magnetorquer saturation per axis"),
+          app::switch_flag("--magnetometer", opt.magnetometer)
+              .help("rate by backward difference of field samples (default: the library's "
+                    "rate)"),
+          app::text_flag("--output", "a file path, or - for standard output", opt.output)
+              .alias("-o")
+              .help("write FILE atomically (a temporary beside it, renamed into place after "
+                    "the last row)",
+                    "stdout"),
+      })});
+}
 
 using dipole::Matrix3;
 using dipole::Vector3;
@@ -174,30 +200,14 @@ int output_error(dipole::app::output_target& out, int err) {
 
 int main(int argc, char** argv) {
   namespace app = dipole::app;
+  const app::app_info info = bdot_app_info();
   options opt;
-  const std::vector<app::flag> flags = {
-      app::real_flag("--orbits", "orbital periods", 0, app::bound::open, 100, app::bound::closed,
-                     opt.orbits),
-      app::real_flag("--dt", "seconds", 0, app::bound::open, 10, app::bound::closed, opt.dt_s),
-      app::integer_flag("--every", "steps", 1, 1'000'000, opt.every),
-      app::real_flag("--gain", "A m^2 s/T", 0, app::bound::closed, 1e9, app::bound::closed,
-                     opt.gain),
-      app::real_flag("--m-max", "A m^2", 0, app::bound::open, 1e3, app::bound::closed, opt.m_max),
-      app::switch_flag("--magnetometer", opt.magnetometer),
-      app::text_flag("--output", "a file path, or - for standard output", opt.output),
-  };
-  std::vector<std::string> given;
-  const app::parse_outcome parsed =
-      app::parse_flags(argc, argv, flags, {{"-o", "--output"}}, given);
-  switch (parsed.status) {
-    case app::parse_status::help: std::fputs(usage_text, stdout); return 0;
-    case app::parse_status::version:
-      std::printf("bdot_example %s\n", dipole::version_string);
-      return 0;
-    case app::parse_status::error:
-      std::fprintf(stderr, "bdot_example: %s\n", parsed.message.c_str());
-      return 2;
-    case app::parse_status::run: break;
+  {
+    std::vector<std::string> given;
+    const app::parse_outcome parsed = app::parse_flags(argc, argv, bdot_flags(opt), given);
+    options defaults;  // --help shows the defaults, whatever came before it
+    const int status = app::finish_parse(parsed, info, bdot_flags(defaults));
+    if (status >= 0) return status;
   }
 
   const dipole::orbit_params<double> p = dipole::report_case<double>();

@@ -43,42 +43,119 @@ inline constexpr std::int64_t max_samples = 10'000'000'000;  // 1e10 rows, ~700 
 inline constexpr double max_abs_time_s = 1e9;  // ~32 years; the phase error grows with |t|
 inline constexpr double earth_radius_km = double(constants::report_earth_radius_m / 1000.0L);
 inline constexpr double earth_radius_m = double(constants::report_earth_radius_m);
+/// The IGRF epoch when --epoch is not given.
+inline constexpr double default_epoch_year = 2025.0;
+
+/// The report's value of a parameter, as --help shows it.
+inline std::string report_default(long double v) { return shortest(double(v)); }
+
+/// dipole-csv's flags, storing into `opt`: the parser's table and the source of --help.
+inline std::vector<flag> csv_flags(csv_options& opt) {
+  constexpr auto open = bound::open;
+  constexpr auto closed = bound::closed;
+  const std::string radius_km = shortest(earth_radius_km) + " km";
+  const std::string from_n = "from --n";
+  // The model's ranges come from its coefficient set, not from literals here.
+  const dipole::igrf_coefficient_set& igrf = dipole::igrf14;
+  return flag_table({
+      section(
+          "Orbit and dipole (each overrides the value --n implies)",
+          {
+              integer_flag("--n", "the report's student number", report_min_n, report_max_n, opt.n)
+                  .help("the report's case n: inclination 80 + 0.5 n deg, radius " +
+                        shortest(earth_radius_km + 500.0) + " + 2 n km"),
+              real_flag("--inclination-deg", "degrees", 0, closed, 180, closed, opt.inclination_deg)
+                  .help("orbit inclination", from_n),
+              real_flag("--r0-km", "km from the Earth's centre", earth_radius_km, open, 1e7, closed,
+                        opt.r0_km)
+                  .help("orbit radius (not with --altitude-km)", from_n),
+              real_flag("--altitude-km", "km above " + radius_km, 0, open, 1e7, closed,
+                        opt.altitude_km)
+                  .help("orbit altitude (not with --r0-km)", from_n),
+              real_flag("--tilt-deg", "degrees", 0, closed, 180, closed, opt.tilt_deg)
+                  .help("dipole tilt from the spin axis",
+                        report_default(constants::report_tilt_deg)),
+              real_flag("--moment", "Wb m", 0, open, 1e25, closed, opt.moment_Wbm)
+                  .help("dipole moment Me", report_default(constants::report_moment_Wbm)),
+              real_flag("--mu", "m^3/s^2", 0, open, 1e25, closed, opt.mu_m3_s2)
+                  .help("gravitational parameter", report_default(constants::report_mu_m3_s2)),
+              real_flag("--earth-rate", "rad/s", -1, closed, 1, closed, opt.earth_rate_rad_s)
+                  .help("Earth rotation rate", report_default(constants::report_earth_rate_rad_s)),
+          }),
+      section(
+          "Geometry (the defaults are the report's phase)",
+          {
+              real_flag("--raan-deg", "degrees", -360, closed, 360, closed, opt.raan_deg)
+                  .help("right ascension of the ascending node", "0"),
+              real_flag("--arg-lat-deg", "degrees", -360, closed, 360, closed, opt.arg_lat_deg)
+                  .help("argument of latitude at t = 0", "0"),
+              real_flag("--gmst-deg", "degrees", -360, closed, 360, closed, opt.gmst_deg)
+                  .help("Earth rotation angle at t = 0", "0"),
+              real_flag("--pole-lon-deg", "degrees", -360, closed, 360, closed, opt.pole_lon_deg)
+                  .help("east longitude of the boreal geomagnetic pole",
+                        report_default(constants::report_pole_lon_deg)),
+          }),
+      section("Frame and rate",
+              {
+                  choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame)
+                      .help("the components of columns 2-7"),
+                  switch_flag("--rate", opt.rate)
+                      .help("append dH/dt of columns 2-4 in T/s: orbit: of the orbit-frame "
+                            "components; eci: as an inertial observer sees it; ecef: as an "
+                            "observer fixed to the Earth sees it"),
+              }),
+      section("Model",
+              {
+                  choice_flag("--model", {"dipole", "igrf"}, opt.model)
+                      .help("the closed-form dipole, or IGRF-14 along the same orbit"),
+                  real_flag("--epoch", "decimal year", double(igrf.first_epoch_year), closed,
+                            double(igrf.valid_until_year), closed, opt.epoch_year)
+                      .value("YEAR")
+                      .help("for igrf the model epoch; for dipole, IGRF-14's dipole of that year "
+                            "replaces the report's moment, tilt and pole longitude (explicit flags "
+                            "still win); with --compare the IGRF's epoch. A warning after " +
+                                shortest(double(igrf.warn_after_year)),
+                            shortest(default_epoch_year)),
+                  integer_flag("--max-degree", "IGRF-14 degree", 1, igrf.max_degree, opt.max_degree)
+                      .help("truncate IGRF-14 at degree N"),
+                  switch_flag("--compare", opt.compare)
+                      .help("instead of the CSV: a table of the direction and magnitude errors of "
+                            "the flags' dipole and of IGRF-14's own dipole against the IGRF, along "
+                            "the orbit and times given"),
+                  text_flag("--compare-series", "a file path", opt.compare_series)
+                      .help("with --compare: also the per-sample errors as CSV"),
+              }),
+      section(
+          "Time",
+          {
+              // 1 ns at least: a subnormal step would give every row the same time.
+              real_flag("--dt", "seconds", 1e-9, closed, 1e6, closed, opt.dt_s).help("time step"),
+              integer_flag("--samples", "rows", 1, max_samples, opt.samples).help("number of rows"),
+              real_flag("--t0", "seconds", -max_abs_time_s, closed, max_abs_time_s, closed,
+                        opt.t0_s)
+                  .help("first time; row k is at t0 + k dt"),
+          }),
+      section("Output",
+              {
+                  integer_flag("--threads", "formatting threads", 1, 64, opt.threads)
+                      .help("format on N threads; the bytes are the same for any N",
+                            "the number of cores, at most 8"),
+                  text_flag("--output", "a file path, or - for standard output", opt.output)
+                      .alias("-o")
+                      .help("write FILE atomically (a temporary beside it, renamed into place "
+                            "after the last row)",
+                            "stdout"),
+                  switch_flag("--sync", opt.sync)
+                      .help("fsync FILE before the rename, for durability across a power loss"),
+              }),
+  });
+}
 
 /// Parses argv into `opt`. Every error is one line that names the flag and what is allowed.
 inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_options& opt) {
-  constexpr auto open = bound::open;
-  constexpr auto closed = bound::closed;
-  const std::vector<flag> flags = {
-      integer_flag("--n", "the report's student number", report_min_n, report_max_n, opt.n),
-      real_flag("--inclination-deg", "degrees", 0, closed, 180, closed, opt.inclination_deg),
-      real_flag("--r0-km", "km from the Earth's centre", earth_radius_km, open, 1e7, closed,
-                opt.r0_km),
-      real_flag("--altitude-km", "km above 6378.14 km", 0, open, 1e7, closed, opt.altitude_km),
-      real_flag("--tilt-deg", "degrees", 0, closed, 180, closed, opt.tilt_deg),
-      real_flag("--moment", "Wb m", 0, open, 1e25, closed, opt.moment_Wbm),
-      real_flag("--mu", "m^3/s^2", 0, open, 1e25, closed, opt.mu_m3_s2),
-      real_flag("--earth-rate", "rad/s", -1, closed, 1, closed, opt.earth_rate_rad_s),
-      // 1 ns at least: a subnormal step would give every row the same time.
-      real_flag("--dt", "seconds", 1e-9, closed, 1e6, closed, opt.dt_s),
-      integer_flag("--samples", "rows", 1, max_samples, opt.samples),
-      real_flag("--t0", "seconds", -max_abs_time_s, closed, max_abs_time_s, closed, opt.t0_s),
-      real_flag("--raan-deg", "degrees", -360, closed, 360, closed, opt.raan_deg),
-      real_flag("--arg-lat-deg", "degrees", -360, closed, 360, closed, opt.arg_lat_deg),
-      real_flag("--gmst-deg", "degrees", -360, closed, 360, closed, opt.gmst_deg),
-      real_flag("--pole-lon-deg", "degrees", -360, closed, 360, closed, opt.pole_lon_deg),
-      choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame),
-      switch_flag("--rate", opt.rate),
-      choice_flag("--model", {"dipole", "igrf"}, opt.model),
-      real_flag("--epoch", "decimal year", 1900, closed, 2035, closed, opt.epoch_year),
-      integer_flag("--max-degree", "IGRF-14 degree", 1, 13, opt.max_degree),
-      switch_flag("--compare", opt.compare),
-      text_flag("--compare-series", "a file path for the per-sample errors", opt.compare_series),
-      integer_flag("--threads", "formatting threads", 1, 64, opt.threads),
-      switch_flag("--sync", opt.sync),
-      text_flag("--output", "a file path, or - for standard output", opt.output),
-  };
+  const std::vector<flag> flags = csv_flags(opt);
   std::vector<std::string> given;
-  parse_outcome outcome = parse_flags(argc, argv, flags, {{"-o", "--output"}}, given);
+  parse_outcome outcome = parse_flags(argc, argv, flags, given);
   if (outcome.status != parse_status::run) return outcome;
   auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };
   if (opt.r0_km && opt.altitude_km)

@@ -22,62 +22,26 @@
 #include "field_rows.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
+#include "usage.hpp"
 
 namespace {
 
-constexpr const char* usage_text =
-    R"(Usage: dipole-csv [options]
-Writes the geomagnetic field along a circular orbit, by default in the orbit frame (x along
+// What --help says around the flag table (usage.hpp lists the flags from csv_flags()).
+dipole::app::app_info csv_app_info() {
+  dipole::app::app_info info;
+  info.program = "dipole-csv";
+  info.synopsis = "[options]";
+  info.about =
+      R"(Writes the geomagnetic field along a circular orbit, by default in the orbit frame (x along
 the velocity, y the negative orbit normal, z toward nadir), from the report's tilted-dipole
 model, corrected (docs/differences-from-report.md), or from IGRF-14. Defaults are the
 report's run: n = 20, 54000 samples, dt = 0.1 s.
 
 Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless);
 other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s ... (T/s).
-
-Orbit and dipole (each overrides the value --n implies):
-  --n N                 report case n, 0..200: i = 80 + 0.5 n deg, r0 = 6878.14 + 2 n km [20]
-  --inclination-deg X   orbit inclination, 0..180 degrees
-  --r0-km X             orbit radius, 6378.14 < X <= 1e7 km (not with --altitude-km)
-  --altitude-km X       orbit altitude above 6378.14 km, 0 < X <= 1e7 km
-  --tilt-deg X          dipole tilt from the spin axis, 0..180 degrees [11.7]
-  --moment X            dipole moment Me, 0 < X <= 1e25 Wb m [7.943e15]
-  --mu X                gravitational parameter, 0 < X <= 1e25 m^3/s^2 [3.98601e14]
-  --earth-rate X        Earth rotation rate, -1..1 rad/s [7.29e-5]
-Geometry (the defaults are the report's phase):
-  --raan-deg X          right ascension of the ascending node, |X| <= 360 degrees [0]
-  --arg-lat-deg X       argument of latitude at t = 0, |X| <= 360 degrees [0]
-  --gmst-deg X          Earth rotation angle at t = 0, |X| <= 360 degrees [0]
-  --pole-lon-deg X      east longitude of the boreal geomagnetic pole, |X| <= 360 degrees [-90]
-Frame and rate:
-  --frame F             orbit, eci or ecef: the components of columns 2-7 [orbit]
-  --rate                append dH/dt of columns 2-4 in T/s: orbit: of the orbit-frame
-                        components; eci: as an inertial observer sees it; ecef: as an
-                        observer fixed to the Earth sees it
-Model:
-  --model M             dipole (the closed form) or igrf (IGRF-14 along the same orbit) [dipole]
-  --epoch YEAR          decimal year, 1900..2035 (a warning after 2030) [2025.0]: for igrf the
-                        model epoch; for dipole, IGRF-14's dipole of that year replaces the
-                        report's moment, tilt and pole longitude (explicit flags still win)
-  --max-degree N        truncate IGRF-14 at degree N, 1..13 [13]
-  --compare             instead of the CSV: a table of the direction and magnitude errors of
-                        the flags' dipole and of IGRF-14's own dipole against the IGRF, along
-                        the orbit and times given (default: the report's run; --epoch sets
-                        the IGRF's epoch, 2025.0 by default)
-  --compare-series FILE with --compare: also the per-sample errors as CSV
-Time:
-  --dt X                time step, 1e-9 <= X <= 1e6 s [0.1]
-  --samples N           number of rows, 1..1e10 [54000]
-  --t0 X                first time, |X| <= 1e9 s [0]; row k is at t0 + k dt
-Output:
-  --threads N           format on N threads, 1..64; the bytes are the same for any N
-                        [the number of cores, at most 8]
-  -o, --output FILE     write FILE (atomically: a temporary renamed into place) [stdout]
-  --sync                fsync FILE before the rename, for durability across a power loss
-  --help                this text
-  --version             the version
-
-Examples:
+)";
+  info.epilogue =
+      R"(Examples:
   dipole-csv -o field.csv
   dipole-csv --n 0 --samples 10 --dt 60
   dipole-csv --inclination-deg 51.6 --altitude-km 420 --samples 5400 --dt 1 | head
@@ -86,6 +50,9 @@ Examples:
 
 Exit status: 0 ok; 1 output error; 2 bad arguments; 141 when the reader of stdout closes early.
 )";
+  info.version = std::string("dipole-csv ") + dipole::version_string;
+  return info;
+}
 
 double monotonic_seconds() {
   timespec ts{};
@@ -180,31 +147,25 @@ int main(int argc, char** argv) {
   // EPIPE is handled where it happens: quiet, with the documented status.
   ::signal(SIGPIPE, SIG_IGN);
 
+  const app::app_info info = csv_app_info();
   app::csv_options opt;
-  const app::parse_outcome parsed = app::parse_csv_args(argc, argv, opt);
-  switch (parsed.status) {
-    case app::parse_status::help: std::fputs(usage_text, stdout); return 0;
-    case app::parse_status::version: std::printf("dipole-csv %s\n", version_string); return 0;
-    case app::parse_status::error:
-      std::fprintf(stderr, "dipole-csv: %s\n", parsed.message.c_str());
-      return 2;
-    case app::parse_status::run: break;
+  {
+    const app::parse_outcome parsed = app::parse_csv_args(argc, argv, opt);
+    app::csv_options defaults;  // --help shows the defaults, whatever came before it
+    const int status = app::finish_parse(parsed, info, app::csv_flags(defaults));
+    if (status >= 0) return status;
   }
   orbit_params<double> params;
   std::string error;
-  if (!app::build_params(opt, params, error)) {
-    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
-    return 2;
-  }
+  if (!app::build_params(opt, params, error)) return app::usage_error(info, error);
 
   // The IGRF model, when one is needed: built once, for the whole run.
-  const double epoch = opt.epoch_year.value_or(2025.0);
+  const double epoch = opt.epoch_year.value_or(app::default_epoch_year);
   igrf_model<double> igrf;
   if (opt.model == "igrf" || opt.compare) {
     const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree));
     if (!st.ok()) {
-      std::fprintf(stderr, "dipole-csv: --epoch: %s\n", to_string(st.problem));
-      return 2;
+      return app::usage_error(info, std::string("--epoch: ") + to_string(st.problem));
     }
   }
   if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1).extrapolation_warning)

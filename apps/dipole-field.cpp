@@ -3,8 +3,9 @@
 //
 // Reads lines "decimal_year radius_km colatitude_deg east_longitude_deg" (comma- or
 // blank-separated) from standard input and writes one CSV line X_north_nT,Y_east_nT,Z_down_nT,F_nT
-// per input line. Thin: parse, call the library, write. No iostream; output through one buffer
-// and fwrite, numbers with std::to_chars (shortest round trip).
+// per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
+// call the library, write. No iostream; output through one buffer and write(2), numbers with
+// std::to_chars (shortest round trip).
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -22,156 +23,192 @@
 #include "dipole/igrf.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/params.hpp"
+#include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
 #include "flag_parser.hpp"
+#include "output_target.hpp"
 #include "point_line.hpp"
+#include "usage.hpp"
 
 namespace {
 
 constexpr const char* program = "dipole-field";
 
-constexpr const char* usage_text =
-    "usage: dipole-field [--geodetic] [--model igrf|dipole] [--max-degree N] < points\n"
-    "       dipole-field --help | --version\n";
-
-constexpr const char* help_text =
-    "\n"
-    "The geomagnetic field of IGRF-14 (or of its epoch dipole) at the points read from\n"
-    "standard input, one point per line:\n"
-    "\n"
-    "  decimal_year radius_km colatitude_deg east_longitude_deg\n"
-    "\n"
-    "Fields are separated by a comma or by blanks. Blank lines and lines starting with '#'\n"
-    "are skipped. Allowed values:\n"
-    "  decimal_year        [1900, 2035]; after 2030 the 2025-2030 secular variation is\n"
-    "                      extrapolated (a warning is printed at the end)\n"
-    "  radius_km           geocentric radius, [3485, 100000]\n"
-    "  colatitude_deg      geocentric colatitude, [0, 180]\n"
-    "  east_longitude_deg  [-360, 360]\n"
-    "\n"
-    "Output: the header X_north_nT,Y_east_nT,Z_down_nT,F_nT, then one line per point: the\n"
-    "field in the local north/east/down frame and its magnitude, in nT, each number the\n"
-    "shortest text that reads back to the same double. At a pole (colatitude 0 or 180) north\n"
-    "and east are the limits along the given meridian.\n"
-    "\n"
-    "Options:\n"
-    "  --geodetic        the second field is the altitude above the WGS84 ellipsoid in km,\n"
-    "                    [-2500, 100000], and the third the geodetic colatitude; the output\n"
-    "                    is in the geodetic north/east/down frame. WGS84: a = 6378137 m,\n"
-    "                    1/f = 298.257223563 (exact, not the official program's rounded a^2, b^2)\n"
-    "  --model igrf      the full IGRF-14 field (default)\n"
-    "  --model dipole    the epoch's centred dipole only (degree 1 of IGRF-14)\n"
-    "  --max-degree N    truncate IGRF-14 at degree N, 1..13 (default 13)\n"
-    "  --help            this text\n"
-    "  --version         the version\n"
-    "\n"
-    "Model: IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302), Schmidt semi-normalised,\n"
-    "reference radius 6371.2 km, linear in time between the 5-year epochs 1900-2025.\n"
-    "\n"
-    "Exit status: 0 success; 1 a read or write error (e.g. a full disk); 2 a bad option,\n"
-    "or at least one bad input line (reported on standard error with its line number; the\n"
-    "good lines are still written).\n";
+// What --help says around the flag table; the input fields' ranges come from point_line.hpp
+// and the model's years from its coefficient set, as the parser and the model use them.
+dipole::app::app_info field_app_info() {
+  using dipole::app::range_text;
+  dipole::app::point_field_spec geocentric[4];
+  dipole::app::point_field_specs(false, geocentric);
+  const dipole::igrf_coefficient_set& set = dipole::igrf14;
+  const std::string warn_year = dipole::app::shortest(double(set.warn_after_year));
+  dipole::app::app_info info;
+  info.program = "dipole-field";
+  info.synopsis = "[options] < points";
+  info.about =
+      "The geomagnetic field of IGRF-14 (or of its epoch dipole) at the points read from\n"
+      "standard input, one point per line:\n"
+      "\n"
+      "  decimal_year radius_km colatitude_deg east_longitude_deg\n"
+      "\n"
+      "Fields are separated by a comma or by blanks. Blank lines and lines starting with '#'\n"
+      "are skipped. Allowed values:\n"
+      "  decimal_year        " +
+      range_text(geocentric[0]) + "; after " + warn_year +
+      " the secular variation is extrapolated\n"
+      "                      (a warning is printed at the end)\n"
+      "  radius_km           geocentric radius, " +
+      range_text(geocentric[1]) +
+      "\n"
+      "  colatitude_deg      geocentric colatitude, " +
+      range_text(geocentric[2]) +
+      "\n"
+      "  east_longitude_deg  " +
+      range_text(geocentric[3]) +
+      "\n"
+      "\n"
+      "Output: the header X_north_nT,Y_east_nT,Z_down_nT,F_nT, then one line per point: the\n"
+      "field in the local north/east/down frame and its magnitude, in nT, each number the\n"
+      "shortest text that reads back to the same double. At a pole (colatitude 0 or 180) north\n"
+      "and east are the limits along the given meridian.\n";
+  info.epilogue =
+      "Model: IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302), Schmidt semi-normalised,\n"
+      "reference radius 6371.2 km, linear in time between the 5-year epochs " +
+      std::to_string(set.first_epoch_year) + "-" +
+      dipole::app::shortest(double(set.last_epoch_year())) +
+      ".\n"
+      "\n"
+      "Exit status: 0 success; 1 a read or write error (e.g. a full disk); 2 a bad option,\n"
+      "or at least one bad input line (reported on standard error with its line number; the\n"
+      "good lines are still written to standard output, but -o FILE is not written).\n";
+  info.version =
+      std::string("dipole-field ") + dipole::version_string + " (coefficients: " + set.name + ")";
+  return info;
+}
 
 enum class model_kind { igrf, dipole };
 
 struct options {
   bool geodetic = false;
-  model_kind model = model_kind::igrf;
-  int max_degree = 13;
-  bool max_degree_given = false;
+  std::string model = "igrf";
+  std::int64_t max_degree = dipole::igrf14.max_degree;
+  std::string output;  ///< empty: standard output
 };
+
+// dipole-field's flags, storing into `opt`: the parser's table and the source of --help.
+std::vector<dipole::app::flag> field_flags(options& opt) {
+  namespace app = dipole::app;
+  app::point_field_spec geodetic[4];
+  app::point_field_specs(true, geodetic);
+  return app::flag_table({app::section(
+      "Options",
+      {
+          app::switch_flag("--geodetic", opt.geodetic)
+              .help("the second field is the altitude above the WGS84 ellipsoid in km, " +
+                    app::range_text(geodetic[1]) +
+                    ", and the third the geodetic colatitude; the output is in the geodetic "
+                    "north/east/down frame. WGS84: a = 6378137 m, 1/f = 298.257223563 (exact, "
+                    "not the official program's rounded a^2, b^2)"),
+          app::choice_flag("--model", {"igrf", "dipole"}, opt.model)
+              .help("igrf: the full IGRF-14 field; dipole: the epoch's centred dipole only "
+                    "(degree 1 of IGRF-14)"),
+          app::integer_flag("--max-degree", "IGRF-14 degree", 1, dipole::igrf14.max_degree,
+                            opt.max_degree)
+              .help("truncate IGRF-14 at degree N (not with --model dipole)"),
+          app::text_flag("--output", "a file path, or - for standard output", opt.output)
+              .alias("-o")
+              .help("write FILE atomically (a temporary beside it, renamed into place after "
+                    "the last line); after a bad input line FILE is not written and an "
+                    "existing one is kept",
+                    "stdout"),
+      })});
+}
 
 // ---- the evaluator -----------------------------------------------------------------------
 
 class evaluator {
  public:
-  explicit evaluator(const options& opt)
-      : opt_(opt),
-        series_(opt.model == model_kind::igrf
-                    ? std::make_unique<dipole::igrf_series<double>>(opt.max_degree)
+  evaluator(model_kind model, int max_degree, bool geodetic)
+      : model_(model),
+        geodetic_(geodetic),
+        series_(model == model_kind::igrf
+                    ? std::make_unique<dipole::igrf_series<double>>(max_degree)
                     : nullptr) {}
 
   /// Builds (or reuses) the model for `year`; false if the library refuses it.
   bool prepare(double year) {
     if (has_model_ && year == year_) return true;
-    if (opt_.model == model_kind::igrf) {
+    if (model_ == model_kind::igrf) {
       // The year may change on every line: interpolate the pre-folded epochs (igrf_series).
       if (!series_->model_at(year, igrf_).ok()) return false;
     } else {
-      auto built = dipole::make_epoch_dipole<double>(year);
+      const auto built = dipole::make_epoch_dipole<double>(year);
       if (!built.ok()) return false;
-      dip_ = built.dipole;
+      dipole_ = dipole::vector_dipole<double>(built.dipole.moment_Wbm, built.dipole.m_hat_E());
     }
     year_ = year;
     has_model_ = true;
     return true;
   }
 
-  /// B [T] in the output NED frame (geocentric, or geodetic with --geodetic).
+  /// B [T] in the output NED frame (geocentric, or geodetic with --geodetic), through the
+  /// library's own entry points.
   dipole::Vector3<double> field_NED(double second_km, double colat_deg, double lon_deg) const {
     const double colat = dipole::deg_to_rad<double>(static_cast<long double>(colat_deg));
     const double lon = dipole::deg_to_rad<double>(static_cast<long double>(lon_deg));
+    const double r_or_h_m = second_km * 1000.0;
+    if (!geodetic_) {
+      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NED;
+      return dipole::dcm_NED_E<double>(colat, lon) *
+             dipole_.field_E(dipole::position_E_from_spherical<double>(r_or_h_m, colat, lon));
+    }
+    // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat),
+    // taken from the colatitude itself so that 90 - colat is never rounded.
     const double st = std::sin(colat), ct = std::cos(colat);
     const double sp = std::sin(lon), cp = std::cos(lon);
-    dipole::Vector3<double> r_E;
-    if (opt_.geodetic) {
-      // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat).
-      r_E = dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, second_km * 1000.0).r_E_m;
-    } else {
-      const double r = second_km * 1000.0;
-      r_E = dipole::Vector3<double>(r * st * cp, r * st * sp, r * ct);
-    }
-    const dipole::Vector3<double> B_E =
-        opt_.model == model_kind::igrf ? igrf_.field_E(r_E) : dip_.field_E(r_E);
-    // NED at the (geocentric or geodetic) colatitude given: dipole/ned.hpp.
-    return dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) * B_E;
+    if (model_ == model_kind::igrf)
+      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NED;
+    const dipole::geocentric_point<double> g =
+        dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
+    // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
+    return dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E_m);
   }
 
  private:
-  options opt_;
+  model_kind model_;
+  bool geodetic_;
   std::unique_ptr<const dipole::igrf_series<double>> series_;  // 250 KB: on the heap
   bool has_model_ = false;
   double year_ = 0;
   dipole::igrf_model<double> igrf_;
-  dipole::epoch_dipole<double> dip_{};
+  dipole::vector_dipole<double> dipole_{0.0, dipole::Vector3<double>::Zero()};
 };
-
-// One line: the message names the option and what is allowed; --help has the rest.
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "%s: %s (see --help)\n", program, message.c_str());
-  return 2;
-}
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace dipole::app;
+  const app_info info = field_app_info();
   options opt;
-  std::string model = "igrf";
-  std::int64_t max_degree = 13;
-  const std::vector<flag> flags = {
-      switch_flag("--geodetic", opt.geodetic),
-      choice_flag("--model", {"igrf", "dipole"}, model),
-      integer_flag("--max-degree", "IGRF-14 degree", 1, 13, max_degree),
-  };
   std::vector<std::string> given;
-  const parse_outcome parsed = parse_flags(argc, argv, flags, {}, given);
-  if (parsed.status == parse_status::help) {
-    std::fputs(usage_text, stdout);
-    std::fputs(help_text, stdout);
-    return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
+  {
+    const std::vector<flag> flags = field_flags(opt);
+    const parse_outcome parsed = parse_flags(argc, argv, flags, given);
+    options defaults;  // --help shows the defaults, whatever came before it
+    const int status = finish_parse(parsed, info, field_flags(defaults));
+    if (status >= 0) return status;
   }
-  if (parsed.status == parse_status::version) {
-    std::printf("%s %s (coefficients: %s)\n", program, dipole::version_string, dipole::igrf14.name);
-    return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
-  }
-  if (parsed.status == parse_status::error) return usage_error(parsed.message);
-  opt.model = model == "dipole" ? model_kind::dipole : model_kind::igrf;
-  opt.max_degree = int(max_degree);
-  if (was_given(given, "--max-degree") && opt.model == model_kind::dipole)
-    return usage_error("--max-degree applies to the IGRF; allowed: with --model igrf");
+  const model_kind model = opt.model == "dipole" ? model_kind::dipole : model_kind::igrf;
+  if (was_given(given, "--max-degree") && model == model_kind::dipole)
+    return usage_error(info, "--max-degree applies to the IGRF; allowed: with --model igrf");
 
-  csv_writer out(STDOUT_FILENO, std::size_t(1) << 16);
+  std::string error;
+  output_target target;
+  if (!target.open(opt.output, error)) {
+    std::fprintf(stderr, "%s: %s\n", program, error.c_str());
+    return 1;
+  }
+  csv_writer out(target.fd(), std::size_t(1) << 16);
   out.reserve(64);
   out.text("X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
   bool write_failed = false;
@@ -179,7 +216,7 @@ int main(int argc, char** argv) {
   point_field_spec specs[4];
   point_field_specs(opt.geodetic, specs);
 
-  evaluator eval(opt);
+  evaluator eval(model, int(opt.max_degree), opt.geodetic);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;
   auto bad = [&](const std::string& what) {
@@ -247,12 +284,14 @@ int main(int argc, char** argv) {
   if (!write_failed && !out.flush()) write_failed = true;
 
   if (write_failed) {
-    std::fprintf(stderr, "%s: error writing standard output: %s\n", program,
+    std::fprintf(stderr, "%s: error writing %s: %s\n", program, target.display_name().c_str(),
                  std::strerror(out.error()));
+    target.abandon();
     return 1;
   }
   if (read_error) {
     std::fprintf(stderr, "%s: error reading standard input\n", program);
+    target.abandon();
     return 1;
   }
   if (late_lines > 0)
@@ -264,7 +303,12 @@ int main(int argc, char** argv) {
     if (bad_lines > max_messages)
       std::fprintf(stderr, "%s: ... %lld bad lines in all\n", program, bad_lines);
     std::fprintf(stderr, "%s: %lld bad line(s) skipped\n", program, bad_lines);
+    target.abandon();  // a file is all good lines or nothing; standard output has them already
     return 2;
+  }
+  if (!target.commit(error, false)) {
+    std::fprintf(stderr, "%s: %s\n", program, error.c_str());
+    return 1;
   }
   return 0;
 }

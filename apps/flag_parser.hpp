@@ -1,7 +1,9 @@
 #pragma once
-// A strict command-line flag parser: a table of flags, each with the text of what it allows.
-// "--flag value" and "--flag=value"; every flag at most once; every error one line that names
-// the flag and what is allowed.
+// A strict command-line flag parser: a table of flags, each with the text of what it allows and
+// what --help says of it (usage.hpp generates the help from the same table, so the two cannot
+// disagree). "--flag value" and "--flag=value"; every flag at most once (a repeated flag is an
+// error, not "the last one wins": a second number is more likely a mistake than an intent);
+// every error one line that names the flag and what is allowed.
 
 #include <cstdint>
 #include <functional>
@@ -25,80 +27,151 @@ enum class bound { open, closed };
 
 /// One flag: its name, whether it takes a value, what it allows (for messages and --help), and
 /// how to store a value. store() returns an empty string or the reason the value is refused
-/// ("is not a finite number", "is out of range").
+/// ("is not a finite number", "is out of range"). The rest is for --help: the value's
+/// placeholder, a short alias, the heading it is listed under, what it means, and its default
+/// (filled in from the destination's initial value by the makers below, where it has one).
 struct flag {
   std::string name;
   bool takes_value = true;
   std::string allowed;
   std::function<std::string(std::string_view)> store;
+  std::string value_name;    ///< "X", "N", "FILE": the placeholder in --help
+  std::string short_name;    ///< e.g. "-o"; empty: none
+  std::string section;       ///< the --help heading it is listed under
+  std::string description;   ///< what it sets or does, for --help
+  std::string default_text;  ///< shown as [default] in --help; empty: none shown
+
+  /// What --help says of the flag; a non-empty `default_text` replaces the one taken from the
+  /// destination's initial value.
+  flag&& help(std::string what, std::string default_text_ = {}) && {
+    description = std::move(what);
+    if (!default_text_.empty()) default_text = std::move(default_text_);
+    return std::move(*this);
+  }
+  /// The placeholder of the value in --help ("YEAR" instead of "X").
+  flag&& value(std::string placeholder) && {
+    value_name = std::move(placeholder);
+    return std::move(*this);
+  }
+  /// A short alias ("-o") that the parser accepts and --help lists.
+  flag&& alias(std::string short_alias) && {
+    short_name = std::move(short_alias);
+    return std::move(*this);
+  }
 };
+
+/// A flag without its --help text yet.
+inline flag make_flag(std::string name, bool takes_value, std::string allowed,
+                      std::function<std::string(std::string_view)> store,
+                      std::string value_name = {}) {
+  flag f;
+  f.name = std::move(name);
+  f.takes_value = takes_value;
+  f.allowed = std::move(allowed);
+  f.store = std::move(store);
+  f.value_name = std::move(value_name);
+  return f;
+}
+
+/// `flags`, each listed in --help under the heading `title`.
+inline std::vector<flag> section(const std::string& title, std::vector<flag> flags) {
+  for (auto& f : flags) f.section = title;
+  return flags;
+}
+
+/// The sections of a table, in order, as one table.
+inline std::vector<flag> flag_table(std::vector<std::vector<flag>> sections) {
+  std::vector<flag> all;
+  for (auto& s : sections)
+    for (auto& f : s) all.push_back(std::move(f));
+  return all;
+}
+
+namespace detail {
+inline std::string default_of(double v) { return shortest(v); }
+inline std::string default_of(const std::optional<double>& v) {
+  return v ? shortest(*v) : std::string();
+}
+}  // namespace detail
 
 /// A real number in a range, stored into `dst` (a double or an optional<double>).
 template <class Dst>
-flag real_flag(std::string name, const char* unit, double lo, bound lo_kind, double hi,
+flag real_flag(std::string name, const std::string& unit, double lo, bound lo_kind, double hi,
                bound hi_kind, Dst& dst) {
   std::string allowed = shortest(lo) + (lo_kind == bound::open ? " < X " : " <= X ") +
                         (hi_kind == bound::open ? "< " : "<= ") + shortest(hi) + " (" + unit + ")";
-  return {std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
-            double v = 0;
-            if (!parse_finite_double(text, v)) return std::string("is not a finite number");
-            const bool lo_ok = lo_kind == bound::open ? v > lo : v >= lo;
-            const bool hi_ok = hi_kind == bound::open ? v < hi : v <= hi;
-            if (!(lo_ok && hi_ok)) return std::string("is out of range");
-            dst = v;
-            return std::string();
-          }};
+  flag f = make_flag(std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
+    double v = 0;
+    if (!parse_finite_double(text, v)) return std::string("is not a finite number");
+    const bool lo_ok = lo_kind == bound::open ? v > lo : v >= lo;
+    const bool hi_ok = hi_kind == bound::open ? v < hi : v <= hi;
+    if (!(lo_ok && hi_ok)) return std::string("is out of range");
+    dst = v;
+    return std::string();
+  });
+  f.value_name = "X";
+  f.default_text = detail::default_of(dst);
+  return f;
 }
 
 /// An integer in [lo, hi].
-inline flag integer_flag(std::string name, const char* unit, std::int64_t lo, std::int64_t hi,
-                         std::int64_t& dst) {
+inline flag integer_flag(std::string name, const std::string& unit, std::int64_t lo,
+                         std::int64_t hi, std::int64_t& dst) {
   std::string allowed =
       "an integer " + std::to_string(lo) + " <= N <= " + std::to_string(hi) + " (" + unit + ")";
-  return {std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
-            std::int64_t v = 0;
-            if (!parse_integer(text, v)) return std::string("is not an integer");
-            if (v < lo || v > hi) return std::string("is out of range");
-            dst = v;
-            return std::string();
-          }};
+  flag f = make_flag(std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
+    std::int64_t v = 0;
+    if (!parse_integer(text, v)) return std::string("is not an integer");
+    if (v < lo || v > hi) return std::string("is out of range");
+    dst = v;
+    return std::string();
+  });
+  f.value_name = "N";
+  f.default_text = std::to_string(dst);
+  return f;
 }
 
 /// One word of a fixed list.
 inline flag choice_flag(std::string name, std::vector<std::string> choices, std::string& dst) {
   std::string allowed = "one of";
   for (std::size_t k = 0; k < choices.size(); ++k) allowed += (k ? ", " : " ") + choices[k];
-  return {std::move(name), true, std::move(allowed), [choices, &dst](std::string_view text) {
-            for (const auto& c : choices)
-              if (text == c) {
-                dst = c;
-                return std::string();
-              }
-            return std::string("is not a known choice");
-          }};
+  flag f =
+      make_flag(std::move(name), true, std::move(allowed), [choices, &dst](std::string_view text) {
+        for (const auto& c : choices)
+          if (text == c) {
+            dst = c;
+            return std::string();
+          }
+        return std::string("is not a known choice");
+      });
+  f.value_name = "WORD";
+  f.default_text = dst;
+  return f;
 }
 
 /// Any non-empty text (a path).
 inline flag text_flag(std::string name, std::string allowed, std::string& dst) {
-  return {std::move(name), true, std::move(allowed), [&dst](std::string_view text) {
-            if (text.empty()) return std::string("is empty");
-            dst = std::string(text);
-            return std::string();
-          }};
+  flag f = make_flag(std::move(name), true, std::move(allowed), [&dst](std::string_view text) {
+    if (text.empty()) return std::string("is empty");
+    dst = std::string(text);
+    return std::string();
+  });
+  f.value_name = "FILE";
+  f.default_text = dst;
+  return f;
 }
 
 /// A switch without a value.
 inline flag switch_flag(std::string name, bool& dst) {
-  return {std::move(name), false, "no value", [&dst](std::string_view) {
-            dst = true;
-            return std::string();
-          }};
+  return make_flag(std::move(name), false, "no value", [&dst](std::string_view) {
+    dst = true;
+    return std::string();
+  });
 }
 
-/// Parses argv[1..] against `flags`. `aliases` maps short names ("-o") to flag names.
+/// Parses argv[1..] against `flags`; a flag's short_name ("-o") is an alias of its name.
 /// --help/-h and --version are recognised anywhere.
 inline parse_outcome parse_flags(int argc, const char* const* argv, const std::vector<flag>& flags,
-                                 const std::vector<std::pair<std::string, std::string>>& aliases,
                                  std::vector<std::string>& given) {
   auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };
   for (int k = 1; k < argc; ++k) {
@@ -109,9 +182,9 @@ inline parse_outcome parse_flags(int argc, const char* const* argv, const std::v
     std::string_view name = arg;
     std::optional<std::string_view> value;
     bool aliased = false;
-    for (const auto& [alias, target] : aliases)
-      if (arg == alias) {
-        name = target;
+    for (const auto& candidate : flags)
+      if (!candidate.short_name.empty() && arg == candidate.short_name) {
+        name = candidate.name;
         aliased = true;
       }
     if (!aliased) {

@@ -25,6 +25,13 @@ inline void point_field_specs(bool geodetic, point_field_spec (&specs)[4]) {
   specs[3] = {"east_longitude_deg", -360.0, 360.0};
 }
 
+/// The range of a field as messages and --help state it: "[lo, hi]".
+inline std::string range_text(const point_field_spec& s) {
+  char range[80];
+  std::snprintf(range, sizeof range, "[%g, %g]", s.lo, s.hi);
+  return range;
+}
+
 inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
 
 /// Splits a line into fields separated by one comma (blanks around it allowed) or by blanks.
@@ -72,10 +79,8 @@ inline line_kind parse_point_line(std::string_view line, const point_field_spec 
   for (int k = 0; k < 4; ++k) {
     const point_field_spec& s = specs[k];
     if (!parse_finite_double(fields[k], v[k]) || !(v[k] >= s.lo && v[k] <= s.hi)) {
-      char range[96];
-      std::snprintf(range, sizeof range, "a finite number in [%g, %g]", s.lo, s.hi);
       why = "field " + std::to_string(k + 1) + " (" + s.name + ") '" + printable(fields[k]) +
-            "': expected " + range;
+            "': expected a finite number in " + range_text(s);
       return line_kind::bad;
     }
   }

@@ -242,7 +242,7 @@ TEST_CASE("dipole-field: a write error is reported with exit code 1", "[app][err
 TEST_CASE("dipole-field: --help, --version and bad options", "[app][cli]") {
   const run_result help = run({"--help"}, "");
   CHECK(help.status == 0);
-  CHECK(help.out.find("usage: dipole-field") != std::string::npos);
+  CHECK(help.out.rfind("Usage: dipole-field [options] < points\n", 0) == 0);
   CHECK(help.out.find("X_north_nT,Y_east_nT,Z_down_nT,F_nT") != std::string::npos);
   const run_result version = run({"--version"}, "");
   CHECK(version.status == 0);
