@@ -1,6 +1,8 @@
 // dipole-csv tested as a tool: its output, its errors, and the faults it must survive.
+#include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -13,6 +15,7 @@
 
 #include "csv_cli.hpp"
 #include "dipole/dipole.hpp"
+#include "output_target.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
@@ -307,27 +310,67 @@ TEST_CASE("output faults are detected and leave no partial file", "[cli][faults]
     CHECK(r.status == 2);
     CHECK(slurp(path) == "precious\n");
   }
-  SECTION("a signal while --compare writes its second file removes both temporaries") {
-    // Regression (found in review): the second output once overwrote the first one's entry
-    // for the signal handler, which then left the table's temporary behind.
+  SECTION("a signal while --compare writes its second file removes the first's temporary") {
+    // No clock: the series goes to a FIFO, so the writer blocks in it until we read, and the
+    // signal lands while the table's temporary exists, however slow the build.
     temp_dir dir;
     const std::string table = dir.file("table.md"), series = dir.file("series.csv");
+    REQUIRE(mkfifo(series.c_str(), 0600) == 0);
     const pid_t pid = fork();
     if (pid == 0) {
+      // 20000 rows of ~96 bytes: 1.9 MB, more than a pipe holds (at most 1 MiB, pipe-max-size).
       execl(csv_app.c_str(), csv_app.c_str(), "--compare", "-o", table.c_str(), "--compare-series",
-            series.c_str(), "--samples", "6000000", "--dt", "0.01", static_cast<char*>(nullptr));
+            series.c_str(), "--samples", "20000", "--dt", "1", static_cast<char*>(nullptr));
       _exit(127);
     }
-    bool writing = false;  // the statistics come first: allow a slow (sanitized) build 60 s
-    for (int k = 0; k < 6000 && !writing; ++k) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      for (const auto& e : dir.entries())
-        if (e.rfind("series.csv.tmp.", 0) == 0) writing = true;
-    }
-    CHECK(writing);
+    // Opening the read end waits for the writer to open the FIFO, i.e. for the table to be in
+    // its temporary; one byte read means the series is being written.
+    const int fifo = open(series.c_str(), O_RDONLY);
+    REQUIRE(fifo >= 0);
+    char byte = 0;
+    CHECK(read(fifo, &byte, 1) == 1);
+    bool table_temp = false;
+    for (const auto& e : dir.entries())
+      if (e.rfind("table.md.tmp.", 0) == 0) table_temp = true;
+    CHECK(table_temp);
     kill(pid, SIGINT);
     int status = 0;
     waitpid(pid, &status, 0);
+    close(fifo);  // only now: a reader gone earlier would end the writer by EPIPE instead
+    CHECK(WIFSIGNALED(status));
+    CHECK(dir.entries() == std::vector<std::string>{"series.csv"});  // the FIFO alone
+  }
+  SECTION("a signal with two temporaries open removes both") {
+    // Regression (found in review): a second output once overwrote the first one's entry for
+    // the signal handler, which then left the first temporary behind. Two outputs in a child
+    // that says when both are open, then waits for the signal.
+    temp_dir dir;
+    int ready[2], hold[2];
+    REQUIRE(pipe(ready) == 0);
+    REQUIRE(pipe(hold) == 0);
+    const pid_t pid = fork();
+    if (pid == 0) {
+      close(ready[0]);
+      close(hold[1]);
+      dipole::app::output_target a, b;
+      std::string error;
+      if (!a.open(dir.file("a.csv"), error) || !b.open(dir.file("b.csv"), error)) _exit(3);
+      if (write(ready[1], "x", 1) != 1) _exit(4);
+      char c = 0;
+      while (read(hold[0], &c, 1) != 0) {
+      }  // until the signal (or the parent's end closing)
+      _exit(5);
+    }
+    close(ready[1]);
+    close(hold[0]);
+    char c = 0;
+    REQUIRE(read(ready[0], &c, 1) == 1);
+    CHECK(dir.entries().size() == 2);  // both temporaries exist
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    close(ready[0]);
+    close(hold[1]);
     CHECK(WIFSIGNALED(status));
     CHECK(dir.entries().empty());
   }
@@ -342,12 +385,16 @@ TEST_CASE("output faults are detected and leave no partial file", "[cli][faults]
               static_cast<char*>(nullptr));
         _exit(127);
       }
-      // Wait until the temporary exists and has grown, so the signal lands mid-write.
-      bool writing = false;
-      for (int k = 0; k < 500 && !writing; ++k) {
+      // Wait for the temporary to exist, with no deadline (ctest's timeout is the bound): the
+      // run writes 1e9 rows, so it is still writing when the signal lands, however fast.
+      bool writing = false, exited = false;
+      while (!writing && !exited) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
         for (const auto& e : dir.entries())
           if (e.rfind("long.csv.tmp.", 0) == 0) writing = true;
+        siginfo_t info{};  // has the child ended (left for waitpid below)?
+        exited =
+            waitid(P_PID, id_t(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid != 0;
       }
       CHECK(writing);
       kill(pid, sig);
