@@ -1,7 +1,8 @@
 // The dipole-field app, tested as a tool (STYLE.md point 13): the official check values through
 // the binary, the header, strict parsing with line-numbered messages and exit code 2, write
-// errors (/dev/full) with exit code 1, --help, --version and bad options.
+// errors (/dev/full) with exit code 1, --help, --version and bad options, and -o FILE.
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <algorithm>
@@ -301,5 +302,122 @@ TEST_CASE("dipole-field: 20000 random points, poles included, all finite", "[app
         std::abs(std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) - v[3]) <=
             4 * std::numeric_limits<double>::epsilon() * v[3];
     if (!ok) FAIL("line " << k << ": " << lines[k]);
+  }
+}
+
+namespace {
+// A fresh empty directory, removed afterwards.
+struct scratch_dir {
+  std::string path;
+  scratch_dir() {
+    char tmpl[] = "/tmp/dipole-field-out-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~scratch_dir() { std::system(("rm -rf '" + path + "'").c_str()); }
+  std::string file(const std::string& name) const { return path + "/" + name; }
+  std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    const std::string list = path + "/.list";
+    std::system(("ls -A '" + path + "' > '" + list + "'").c_str());
+    for (const auto& e : lines_of(read_file(list)))
+      if (e != ".list") out.push_back(e);
+    std::remove(list.c_str());
+    return out;
+  }
+};
+}  // namespace
+
+TEST_CASE("dipole-field -o FILE: the bytes of standard output, written atomically",
+          "[app][output]") {
+  std::string input;
+  for (int k = 0; k < 3000; ++k)  // 3000 lines: several 64 KB writes
+    input += "2020.5," + std::to_string(6400 + k) + ",45," + std::to_string(k % 360) + "\n";
+  const run_result to_stdout = run({"--geodetic"}, input);
+  REQUIRE(to_stdout.status == 0);
+  for (const char* form : {"-o", "--output"}) {
+    scratch_dir dir;
+    const std::string path = dir.file("field.csv");
+    const run_result to_file = run({"--geodetic", form, path}, input);
+    INFO(form);
+    CHECK(to_file.status == 0);
+    CHECK(to_file.out.empty());
+    CHECK(to_file.err.empty());
+    CHECK(read_file(path) == to_stdout.out);
+    CHECK(dir.entries() == std::vector<std::string>{"field.csv"});  // no temporary left
+  }
+  // "-" is standard output.
+  CHECK(run({"--geodetic", "-o", "-"}, input).out == to_stdout.out);
+}
+
+TEST_CASE("dipole-field -o FILE: bad input or a bad option leaves no file, an old one untouched",
+          "[app][output][errors]") {
+  scratch_dir dir;
+  const std::string fresh = dir.file("fresh.csv"), old = dir.file("old.csv");
+  { std::ofstream(old) << "precious\n"; }
+  const std::string input = "2020,7000,45,10\n2020,7000,190,10\n2021,7000,45,10\n";
+  for (const std::string& path : {fresh, old}) {
+    const run_result bad_line = run({"-o", path}, input);
+    CHECK(bad_line.status == 2);
+    CHECK(bad_line.err.find("line 2:") != std::string::npos);
+    const run_result bad_option = run({"-o", path, "--max-degree", "99"}, input);
+    CHECK(bad_option.status == 2);
+  }
+  CHECK(dir.entries() == std::vector<std::string>{"old.csv"});
+  CHECK(read_file(old) == "precious\n");
+}
+
+TEST_CASE("dipole-field -o /dev/full and unwritable paths: exit 1 with one line",
+          "[app][output][errors]") {
+  const run_result full = run({"-o", "/dev/full"}, "2020,7000,45,10\n");
+  CHECK(full.status == 1);
+  REQUIRE(lines_of(full.err).size() == 1);
+  CHECK(full.err.find("dipole-field: error writing /dev/full: No space left on device") !=
+        std::string::npos);
+  for (const char* path : {"/nonexistent-dir/f.csv", "/proc/dipole-field-test.csv"}) {
+    const run_result r = run({"-o", path}, "2020,7000,45,10\n");
+    INFO(path);
+    CHECK(r.status == 1);
+    REQUIRE(lines_of(r.err).size() == 1);
+    CHECK(r.err.find(path) != std::string::npos);
+  }
+}
+
+TEST_CASE("dipole-field -o FILE: SIGTERM or SIGINT while reading leaves nothing behind",
+          "[app][output][faults]") {
+  for (int sig : {SIGTERM, SIGINT}) {
+    scratch_dir dir;
+    const std::string path = dir.file("field.csv");
+    { std::ofstream(path) << "old\n"; }
+    int in[2];
+    REQUIRE(pipe(in) == 0);
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      dup2(in[0], 0);
+      close(in[0]);
+      close(in[1]);
+      execl(DIPOLE_FIELD_EXE, DIPOLE_FIELD_EXE, "-o", path.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    close(in[0]);
+    // Some lines, and the input kept open: the app waits for more, with its temporary open.
+    const std::string lines = "2020,7000,45,10\n2021,7000,46,11\n";
+    REQUIRE(write(in[1], lines.data(), lines.size()) == ssize_t(lines.size()));
+    // Wait for the temporary, with no deadline (ctest's timeout is the bound): the app cannot
+    // end before we close its input.
+    bool temp = false;
+    while (!temp) {
+      usleep(10000);
+      for (const auto& e : dir.entries())
+        if (e.rfind("field.csv.tmp.", 0) == 0) temp = true;
+    }
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    close(in[1]);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(dir.entries() == std::vector<std::string>{"field.csv"});
+    CHECK(read_file(path) == "old\n");
   }
 }

@@ -1,0 +1,253 @@
+// --help, --version and command-line errors of every app, through the one routine they share
+// (apps/usage.hpp): the help is the flag table's, -h is --help, a write error is never silent,
+// and the README shows what the apps print.
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "csv_cli.hpp"
+#include "support/catch.hpp"
+#include "support/run_process.hpp"
+
+#if !defined(DIPOLE_CSV_PATH) || !defined(DIPOLE_FIELD_EXE) || !defined(DIPOLE_BDOT_PATH) || \
+    !defined(DIPOLE_README_PATH)
+#error "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH and DIPOLE_README_PATH must be set"
+#endif
+
+using dipole::test::process_result;
+using dipole::test::run_process;
+
+namespace {
+
+struct app_under_test {
+  std::string name, path;
+  std::vector<std::string> repeated;     ///< a command line that repeats a flag
+  std::vector<std::string> before_help;  ///< a flag with a value other than its default
+};
+
+const std::vector<app_under_test>& apps() {
+  static const std::vector<app_under_test> all = {
+      {"dipole-csv", DIPOLE_CSV_PATH, {"--dt", "1", "--dt", "1"}, {"--dt", "5"}},
+      {"dipole-field", DIPOLE_FIELD_EXE, {"--geodetic", "--geodetic"}, {"--max-degree", "3"}},
+      {"bdot_example", DIPOLE_BDOT_PATH, {"--every=2", "--every", "2"}, {"--every", "3"}},
+  };
+  return all;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// Runs `program` with standard output on `stdout_fd` (the caller keeps its own copy, or not)
+// and standard input empty; returns the status (128 + signal if killed) and standard error.
+process_result run_to_fd(const std::string& program, const std::vector<std::string>& args,
+                         int stdout_fd) {
+  char err_path[] = "/tmp/dipole-help-err-XXXXXX";
+  const int err_fd = mkstemp(err_path);
+  REQUIRE(err_fd >= 0);
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    const int in = open("/dev/null", O_RDONLY);
+    if (in < 0) _exit(126);
+    dup2(in, 0);
+    dup2(stdout_fd, 1);
+    dup2(err_fd, 2);
+    signal(SIGPIPE, SIG_DFL);
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(program.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(program.c_str(), argv.data());
+    _exit(127);
+  }
+  int wstatus = 0;
+  waitpid(pid, &wstatus, 0);
+  close(err_fd);
+  process_result r;
+  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+  r.err = slurp(err_path);
+  std::remove(err_path);
+  return r;
+}
+
+// The text with every run of blanks and newlines made one space: what a wrapped line says.
+std::string collapsed(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    const bool blank = c == ' ' || c == '\n';
+    if (blank && !out.empty() && out.back() == ' ') continue;
+    out += blank ? ' ' : c;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("every app: --help and -h print the same generated text", "[cli][help]") {
+  for (const auto& app : apps()) {
+    INFO(app.name);
+    const process_result help = run_process(app.path, {"--help"});
+    CHECK(help.status == 0);
+    CHECK(help.err.empty());
+    CHECK(help.out.rfind("Usage: " + app.name + " [options]", 0) == 0);
+    CHECK(help.out.find("usage:") == std::string::npos);  // one spelling
+    CHECK(help.out.find("\n  -h, --help ") != std::string::npos);
+    CHECK(help.out.find("\n  --version ") != std::string::npos);
+    CHECK(collapsed(help.out).find("a repeated option is an error") != std::string::npos);
+    for (const auto& line : lines_of(help.out)) CHECK(line.size() <= 96);
+    const process_result h = run_process(app.path, {"-h"});
+    CHECK(h.status == 0);
+    CHECK(h.out == help.out);
+    // Flags before --help do not change the defaults it shows.
+    std::vector<std::string> args = app.before_help;
+    args.push_back("--help");
+    const process_result after = run_process(app.path, args);
+    CHECK(after.status == 0);
+    CHECK(after.out == help.out);
+  }
+}
+
+TEST_CASE("every app: --version prints one line with the library version", "[cli][help]") {
+  for (const auto& app : apps()) {
+    INFO(app.name);
+    const process_result v = run_process(app.path, {"--version"});
+    CHECK(v.status == 0);
+    CHECK(v.err.empty());
+    REQUIRE(lines_of(v.out).size() == 1);
+    CHECK(v.out.rfind(app.name + " " + dipole::version_string, 0) == 0);
+  }
+}
+
+TEST_CASE("every app: --help and --version to a full disk exit 1 with a message",
+          "[cli][help][faults]") {
+  const int full = open("/dev/full", O_WRONLY);
+  REQUIRE(full >= 0);
+  for (const auto& app : apps())
+    for (const char* flag : {"--help", "-h", "--version"}) {
+      INFO(app.name << " " << flag << " > /dev/full");
+      const process_result r = run_to_fd(app.path, {flag}, full);
+      CHECK(r.status == 1);
+      const auto err = lines_of(r.err);
+      REQUIRE(err.size() == 1);
+      CHECK(err[0].rfind(app.name + ": ", 0) == 0);
+      CHECK(err[0].find("No space left on device") != std::string::npos);
+    }
+  close(full);
+}
+
+TEST_CASE("every app: --help and --version to a closed pipe exit 141, quietly",
+          "[cli][help][faults]") {
+  for (const auto& app : apps())
+    for (const char* flag : {"--help", "--version"}) {
+      INFO(app.name << " " << flag << " | (closed)");
+      int p[2];
+      REQUIRE(pipe(p) == 0);
+      close(p[0]);  // the reader is gone before the first byte
+      const process_result r = run_to_fd(app.path, {flag}, p[1]);
+      close(p[1]);
+      CHECK(r.status == 128 + SIGPIPE);  // by SIGPIPE, or by EPIPE where the app ignores it
+      CHECK(r.err.empty());
+    }
+}
+
+TEST_CASE("every app: a repeated flag is an error, and a message points to --help once",
+          "[cli][help]") {
+  for (const auto& app : apps()) {
+    INFO(app.name);
+    const process_result twice = run_process(app.path, app.repeated);
+    CHECK(twice.status == 2);
+    CHECK(twice.out.empty());
+    REQUIRE(lines_of(twice.err).size() == 1);
+    CHECK(twice.err.find("is given twice; allowed: once") != std::string::npos);
+    const process_result unknown = run_process(app.path, {"--frobnicate"});
+    CHECK(unknown.status == 2);
+    REQUIRE(lines_of(unknown.err).size() == 1);
+    CHECK(unknown.err == app.name + ": unknown option '--frobnicate'; see --help\n");
+  }
+}
+
+TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser allows",
+          "[cli][help]") {
+  dipole::app::csv_options opt;
+  const std::vector<dipole::app::flag> flags = dipole::app::csv_flags(opt);
+  const std::string help = collapsed(run_process(DIPOLE_CSV_PATH, {"--help"}).out);
+  REQUIRE(flags.size() >= 25);
+  // "lo < X <= hi (unit)" or "an integer lo <= N <= hi (unit)", as the table states a range.
+  const std::regex range(R"(^(an integer )?(\S+) (<=?) [XN] (<=?) (\S+) \(.*\)$)");
+  int ranges = 0;
+  for (const auto& f : flags) {
+    INFO(f.name << ": " << f.allowed);
+    CHECK(!f.description.empty());
+    const std::string names = (f.short_name.empty() ? "" : f.short_name + ", ") + f.name +
+                              (f.takes_value ? " " + f.value_name : "");
+    CHECK(help.find(" " + names + " ") != std::string::npos);
+    if (f.takes_value) CHECK(help.find(f.allowed) != std::string::npos);
+    std::smatch m;
+    if (!std::regex_match(f.allowed, m, range)) continue;
+    ++ranges;
+    // The bounds the help states are the ones the parser applies: each end accepted if the
+    // help says "<=", refused if "<", and the next number outward refused.
+    const bool integer = m[1].matched;
+    const double lo = std::strtod(m[2].str().c_str(), nullptr);
+    const double hi = std::strtod(m[5].str().c_str(), nullptr);
+    auto text_of = [&](double v) {
+      return integer ? std::to_string(static_cast<long long>(v)) : dipole::app::shortest(v);
+    };
+    const double below = integer ? lo - 1 : std::nextafter(lo, -INFINITY);
+    const double above = integer ? hi + 1 : std::nextafter(hi, INFINITY);
+    CHECK(f.store(text_of(lo)).empty() == (m[3] == "<="));
+    CHECK(f.store(text_of(hi)).empty() == (m[4] == "<="));
+    CHECK(!f.store(text_of(below)).empty());
+    CHECK(!f.store(text_of(above)).empty());
+  }
+  CHECK(ranges >= 18);
+  // The model's ranges are the coefficient set's.
+  CHECK(help.find("--epoch YEAR") != std::string::npos);
+  CHECK(help.find(std::to_string(dipole::igrf14.first_epoch_year) +
+                  " <= X <= " + dipole::app::shortest(double(dipole::igrf14.valid_until_year))) !=
+        std::string::npos);
+  CHECK(help.find("1 <= N <= " + std::to_string(dipole::igrf14.max_degree) + " (IGRF-14 degree)") !=
+        std::string::npos);
+}
+
+TEST_CASE("the README's usage blocks are what the apps print", "[cli][help][docs]") {
+  // Each block follows a line "<!-- help: APP -->" and must appear verbatim in APP --help.
+  const std::string readme = slurp(DIPOLE_README_PATH);
+  REQUIRE(!readme.empty());
+  int blocks = 0;
+  for (const auto& app : apps()) {
+    const std::string help = run_process(app.path, {"--help"}).out;
+    const std::string marker = "<!-- help: " + app.name + " -->\n```\n";
+    for (std::size_t at = readme.find(marker); at != std::string::npos;
+         at = readme.find(marker, at + 1)) {
+      const std::size_t start = at + marker.size();
+      const std::size_t end = readme.find("```", start);
+      REQUIRE(end != std::string::npos);
+      const std::string block = readme.substr(start, end - start);
+      INFO(app.name << " README block:\n" << block);
+      CHECK(!block.empty());
+      CHECK(help.find(block) != std::string::npos);
+      ++blocks;
+    }
+  }
+  CHECK(blocks >= 3);  // one per app at least
+}
