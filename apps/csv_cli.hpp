@@ -62,8 +62,15 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
           "Orbit and dipole (each overrides the value --n implies)",
           {
               integer_flag("--n", "the report's student number", report_min_n, report_max_n, opt.n)
-                  .help("the report's case n: inclination 80 + 0.5 n deg, radius " +
-                        shortest(earth_radius_km + 500.0) + " + 2 n km"),
+                  .help("the report's case n: inclination " +
+                        report_default(constants::report_base_inclination_deg) + " + " +
+                        report_default(constants::report_inclination_per_n_deg) +
+                        " n deg, radius " +
+                        report_default(
+                            (constants::report_earth_radius_m + constants::report_base_altitude_m) /
+                            1000.0L) +
+                        " + " + report_default(constants::report_altitude_per_n_m / 1000.0L) +
+                        " n km"),
               real_flag("--inclination-deg", "degrees", 0, closed, 180, closed, opt.inclination_deg)
                   .help("orbit inclination", from_n),
               real_flag("--r0-km", "km from the Earth's centre", earth_radius_km, open, 1e7, closed,
