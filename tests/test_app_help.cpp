@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -192,7 +191,26 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
   const std::string help = collapsed(run_process(DIPOLE_CSV_PATH, {"--help"}).out);
   REQUIRE(flags.size() >= 25);
   // "lo < X <= hi (unit)" or "an integer lo <= N <= hi (unit)", as the table states a range.
-  const std::regex range(R"(^(an integer )?(\S+) (<=?) [XN] (<=?) (\S+) \(.*\)$)");
+  struct stated_range {
+    bool integer = false;
+    std::string lo, lo_rel, hi_rel, hi;
+  };
+  auto range_of = [](const std::string& allowed, stated_range& r) {
+    std::vector<std::string> w;
+    std::istringstream in(allowed);
+    for (std::string word; in >> word;) w.push_back(word);
+    r.integer = w.size() > 2 && w[0] == "an" && w[1] == "integer";
+    if (r.integer) w.erase(w.begin(), w.begin() + 2);
+    auto relation = [](const std::string& x) { return x == "<" || x == "<="; };
+    if (w.size() < 6 || !relation(w[1]) || !(w[2] == "X" || w[2] == "N") || !relation(w[3]) ||
+        w[5].front() != '(')
+      return false;
+    r.lo = w[0];
+    r.lo_rel = w[1];
+    r.hi_rel = w[3];
+    r.hi = w[4];
+    return true;
+  };
   int ranges = 0;
   for (const auto& f : flags) {
     INFO(f.name << ": " << f.allowed);
@@ -201,21 +219,21 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
                               (f.takes_value ? " " + f.value_name : "");
     CHECK(help.find(" " + names + " ") != std::string::npos);
     if (f.takes_value) CHECK(help.find(f.allowed) != std::string::npos);
-    std::smatch m;
-    if (!std::regex_match(f.allowed, m, range)) continue;
+    stated_range m;
+    if (!range_of(f.allowed, m)) continue;
     ++ranges;
     // The bounds the help states are the ones the parser applies: each end accepted if the
     // help says "<=", refused if "<", and the next number outward refused.
-    const bool integer = m[1].matched;
-    const double lo = std::strtod(m[2].str().c_str(), nullptr);
-    const double hi = std::strtod(m[5].str().c_str(), nullptr);
+    const bool integer = m.integer;
+    const double lo = std::strtod(m.lo.c_str(), nullptr);
+    const double hi = std::strtod(m.hi.c_str(), nullptr);
     auto text_of = [&](double v) {
       return integer ? std::to_string(static_cast<long long>(v)) : dipole::app::shortest(v);
     };
     const double below = integer ? lo - 1 : std::nextafter(lo, -INFINITY);
     const double above = integer ? hi + 1 : std::nextafter(hi, INFINITY);
-    CHECK(f.store(text_of(lo)).empty() == (m[3] == "<="));
-    CHECK(f.store(text_of(hi)).empty() == (m[4] == "<="));
+    CHECK(f.store(text_of(lo)).empty() == (m.lo_rel == "<="));
+    CHECK(f.store(text_of(hi)).empty() == (m.hi_rel == "<="));
     CHECK(!f.store(text_of(below)).empty());
     CHECK(!f.store(text_of(above)).empty());
   }
