@@ -198,4 +198,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
     COMMAND bash -c "want=$(\"$0\") || exit 1; got=$(\"$1\"); rc=$?; [ $rc -eq 77 ] && exit 77; echo \"$want $got\"; [ $rc -eq 0 ] && [ \"$want\" = \"$got\" ]"
             "$<TARGET_FILE:test_sensor_bytes>" "$<TARGET_FILE:test_sensor_bytes_fma>")
   set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
+
+# --help, --version and command-line errors of every app (apps/usage.hpp), and the README's
+# usage blocks against what the apps print.
+if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example)
+  dipole_add_catch_test(test_app_help test_app_help.cpp)
+  target_compile_definitions(test_app_help PRIVATE
+    DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
+    DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>"
+    DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+  target_include_directories(test_app_help PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+  add_dependencies(test_app_help dipole-csv dipole-field bdot_example)
 endif()
