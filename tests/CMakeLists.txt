@@ -143,3 +143,22 @@ if(TARGET dipole-field)
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_app dipole-field)
 endif()
+
+# --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
+dipole_add_catch_test(test_time test_time.cpp)
+# No allocation in the time and frame functions (Eigen's malloc guard needs NDEBUG off).
+dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp)
+target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
+# Against ERFA (Debian: liberfa-dev), a test-only oracle like GeographicLib.
+find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
+find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
+if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
+  foreach(_t test_time_erfa test_earth_orientation_erfa)
+    dipole_add_catch_test(${_t} ${_t}.cpp)
+    target_include_directories(${_t} SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
+    target_link_libraries(${_t} PRIVATE "${DIPOLE_ERFA_LIBRARY}")
+  endforeach()
+else()
+  message(WARNING "ERFA not found (Debian: liberfa-dev): the time and Earth-orientation "
+    "cross-checks test_time_erfa and test_earth_orientation_erfa are not built")
+endif()

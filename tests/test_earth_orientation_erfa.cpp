@@ -1,0 +1,176 @@
+// Earth orientation against ERFA (liberfa, the C edition of IAU SOFA): the Earth rotation angle
+// (eraEra00), GMST 1982 (eraGmst82), the IAU 2000B nutation (eraNut00b), the frame bias
+// (eraBp06), GCRF -> ITRF with polar motion (eraC2t06a, IAU 2006/2000A), TEME (from eraPnm80 and
+// eraEqeq94, IAU 1976/1980), and the rate of the rotation (central differences of eraC2t06a).
+#include <erfa.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "dipole/earth_orientation.hpp"
+#include "support/catch.hpp"
+#include "support/random_utc.hpp"
+
+using dipole::julian_date;
+using dipole::Matrix3;
+
+namespace {
+
+constexpr double mas = dipole::rad_per_arcsec * 1e-3;
+
+Matrix3<double> from_erfa(const double r[3][3]) {
+  Matrix3<double> m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m(i, j) = r[i][j];
+  return m;
+}
+
+// The angle of the rotation A B^T [rad]: ||A - B||_F = 2 sqrt(2) sin(theta / 2) for rotations.
+double rotation_angle(const Matrix3<double>& a, const Matrix3<double>& b) {
+  return 2.0 * std::asin((a - b).norm() / (2.0 * std::sqrt(2.0)));
+}
+
+double angle_difference(double a, double b) {
+  return std::fabs(std::remainder(a - b, dipole::two_pi));
+}
+
+// One instant: UTC from the random draw, and its TT and UT1 through ERFA (so that both sides
+// get the same times; the time chain is tested in test_time_erfa).
+struct instant {
+  julian_date tt, ut1;
+};
+instant erfa_instant(const dipole::utc_civil& t, double dut1) {
+  double u1 = 0, u2 = 0, a1 = 0, a2 = 0, t1 = 0, t2 = 0, b1 = 0, b2 = 0;
+  eraDtf2d("UTC", t.year, t.month, t.day, t.hour, t.minute, t.second, &u1, &u2);
+  eraUtctai(u1, u2, &a1, &a2);
+  eraTaitt(a1, a2, &t1, &t2);
+  eraUtcut1(u1, u2, dut1, &b1, &b2);
+  return {{t1, t2}, {b1, b2}};
+}
+
+}  // namespace
+
+TEST_CASE("ERA, GMST82, nutation, bias and GCRF->ITRF against ERFA at 20000 instants",
+          "[earth_orientation][erfa]") {
+  dipole::test::random_utc draw(20260103ULL);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> dut1_draw(-0.89, 0.89);
+  // Polar motion up to 0.6 arcsec, the range seen since 1900.
+  std::uniform_real_distribution<double> pole_draw(-0.6 * dipole::rad_per_arcsec,
+                                                   0.6 * dipole::rad_per_arcsec);
+  double worst_era = 0, worst_gmst = 0, worst_dpsi = 0, worst_deps = 0, worst_c2t = 0;
+  double worst_c2t_no_pm = 0, worst_teme = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const instant at = erfa_instant(draw.next(), dut1_draw(rng));
+    const dipole::polar_motion pm{pole_draw(rng), pole_draw(rng)};
+
+    worst_era = std::max(worst_era, angle_difference(dipole::earth_rotation_angle(at.ut1),
+                                                     eraEra00(at.ut1.jd1, at.ut1.jd2)));
+    worst_gmst = std::max(
+        worst_gmst, angle_difference(dipole::gmst82(at.ut1), eraGmst82(at.ut1.jd1, at.ut1.jd2)));
+
+    double dpsi = 0, deps = 0;
+    eraNut00b(at.tt.jd1, at.tt.jd2, &dpsi, &deps);
+    const dipole::nutation_angles n = dipole::nutation_iau2000b(at.tt);
+    worst_dpsi = std::max(worst_dpsi, std::fabs(n.dpsi - dpsi));
+    worst_deps = std::max(worst_deps, std::fabs(n.deps - deps));
+
+    double c2t[3][3];
+    eraC2t06a(at.tt.jd1, at.tt.jd2, at.ut1.jd1, at.ut1.jd2, pm.xp_rad, pm.yp_rad, c2t);
+    worst_c2t = std::max(worst_c2t,
+                         rotation_angle(dipole::gcrf_to_itrf(at.tt, at.ut1, pm), from_erfa(c2t)));
+    eraC2t06a(at.tt.jd1, at.tt.jd2, at.ut1.jd1, at.ut1.jd2, 0.0, 0.0, c2t);
+    worst_c2t_no_pm = std::max(worst_c2t_no_pm,
+                               rotation_angle(dipole::gcrf_to_itrf(at.tt, at.ut1), from_erfa(c2t)));
+
+    // TEME the classical way: R3(equation of equinoxes 1994) N80 P76 (no frame bias), against
+    // ours: R3(-GMST82) times our GCRF -> TIRS.
+    double pn80[3][3];
+    eraPnm80(at.tt.jd1, at.tt.jd2, pn80);
+    const Matrix3<double> teme_erfa =
+        dipole::detail::rot3(eraEqeq94(at.tt.jd1, at.tt.jd2)) * from_erfa(pn80);
+    worst_teme =
+        std::max(worst_teme, rotation_angle(dipole::gcrf_to_teme(at.tt, at.ut1), teme_erfa));
+  }
+  std::printf(
+      "earth orientation vs ERFA, worst over 20000 instants: ERA %.3g rad, GMST82 %.3g rad, "
+      "dpsi %.3g rad, deps %.3g rad, C2T %.4f mas (without polar motion %.4f mas), "
+      "TEME vs IAU 1976/1980 %.1f mas\n",
+      worst_era, worst_gmst, worst_dpsi, worst_deps, worst_c2t / mas, worst_c2t_no_pm / mas,
+      worst_teme / mas);
+  // 1e-12 rad: the issue's bound; both sides reduce the day fractions first, so what is left is
+  // a few ulp of 2 pi (~1e-15 rad) plus T-term rounding (~1e-14 rad).
+  CHECK(worst_era <= 1e-12);
+  CHECK(worst_gmst <= 1e-12);
+  // The same 77 terms and fundamental arguments: the sums agree to rounding, a few ulp of a
+  // ~1e-4 rad sum (ulp 1.4e-20 rad) over 77 terms; 1e-17 rad is far below one unit of the table
+  // (0.1 microarcsecond = 4.8e-13 rad), so any copying error in a coefficient would show.
+  CHECK(worst_dpsi <= 1e-17);
+  CHECK(worst_deps <= 1e-17);
+  // 2 mas: the issue's bound; 2000B leaves out the 2000A planetary and small luni-solar terms
+  // (~1 mas, McCarthy & Luzum 2003), and s is truncated at 0.5 microarcsecond.
+  CHECK(worst_c2t <= 2.0 * mas);
+  CHECK(worst_c2t_no_pm <= 2.0 * mas);
+  // TEME built from IAU 2006/2000B against IAU 1976/1980: the 1976 precession rate is off by
+  // ~0.3 arcsec/century (Lieske 1977 vs Capitaine 2003), i.e. <= 0.16 arcsec over 1972-2050,
+  // plus the 1980 nutation's ~0.05 arcsec errors and the 23 mas frame bias; a sign or axis error
+  // would show as degrees.
+  CHECK(worst_teme <= 0.25 * dipole::rad_per_arcsec);
+}
+
+TEST_CASE("EME2000 is the frame bias of eraBp06", "[earth_orientation][erfa]") {
+  double rb[3][3], rp[3][3], rbp[3][3];
+  eraBp06(dipole::jd_j2000, 0.0, rb, rp, rbp);
+  // The same four polynomials at t = 0: the matrices agree to rounding (a few 1e-17).
+  CHECK(rotation_angle(dipole::gcrf_to_eme2000(), from_erfa(rb)) <= 1e-15);
+  // And the bias is the known ~23 mas rotation (IERS Conventions (2010) section 5.4.4:
+  // xi0 = -16.617 mas, eta0 = -6.8192 mas, dalpha0 = -14.6 mas gives 23.3 mas).
+  const double bias = rotation_angle(dipole::gcrf_to_eme2000(), Matrix3<double>::Identity());
+  CHECK(bias > 22.0 * mas);
+  CHECK(bias < 24.0 * mas);
+  std::printf("GCRF -> EME2000 frame bias: %.4f mas\n", bias / mas);
+}
+
+TEST_CASE("Angular velocity: the GCRF->ITRF rate against central differences of eraC2t06a",
+          "[earth_orientation][erfa]") {
+  dipole::test::random_utc draw(20260104ULL);
+  const double h_days = 1.0 / 86400.0;  // 1 s
+  double worst = 0, worst_v = 0;
+  for (int k = 0; k < 200; ++k) {
+    const instant at = erfa_instant(draw.next(), 0.3);
+    const dipole::polar_motion pm{0.2 * dipole::rad_per_arcsec, 0.4 * dipole::rad_per_arcsec};
+    double plus[3][3], minus[3][3];
+    eraC2t06a(at.tt.jd1, at.tt.jd2 + h_days, at.ut1.jd1, at.ut1.jd2 + h_days, pm.xp_rad, pm.yp_rad,
+              plus);
+    eraC2t06a(at.tt.jd1, at.tt.jd2 - h_days, at.ut1.jd1, at.ut1.jd2 - h_days, pm.xp_rad, pm.yp_rad,
+              minus);
+    const Matrix3<double> rate_fd = (from_erfa(plus) - from_erfa(minus)) / 2.0;  // per second
+    const dipole::earth_frame<double> f = dipole::earth_frame_at(at.tt, at.ut1, pm);
+    worst = std::max(worst, (f.rate() - rate_fd).norm());
+    // A point fixed in the ITRF: its GCRF velocity back to ITRF is zero.
+    const dipole::Vector3<double> r_itrf(6378137.0, 1000e3, 3000e3);
+    const dipole::Vector3<double> r_gcrf = f.position_gcrf(r_itrf);
+    const dipole::Vector3<double> v_gcrf = f.velocity_gcrf(r_itrf, dipole::Vector3<double>::Zero());
+    worst_v = std::max(worst_v, f.velocity_itrf(r_gcrf, v_gcrf).norm());
+  }
+  std::printf("GCRF->ITRF rate vs central differences of eraC2t06a: worst %.3g /s\n", worst);
+  // The left-out precession-nutation rate is < 3e-11 rad/s (precession 50"/yr = 7.7e-12,
+  // nutation's largest rates ~6e-12 rad/s); the central difference over 1 s errs by
+  // omega^3 h^2 / 6 ~ 6e-14 plus rounding 1e-16 / 1 s. Bound: 5e-11 /s.
+  CHECK(worst <= 5e-11);
+  // Round trip of the velocity formulas: rounding of 7e6 m * 7e-5 /s products, ~1e-12 m/s.
+  CHECK(worst_v <= 1e-9);
+}
+
+TEST_CASE("Frames in float and long double follow the double ones", "[earth_orientation]") {
+  const julian_date tt{2460000.5, 0.25}, ut1{2460000.5, 0.2496};
+  const Matrix3<double> d = dipole::gcrf_to_itrf(tt, ut1);
+  const Matrix3<float> f = dipole::gcrf_to_itrf<float>(tt, ut1);
+  const Matrix3<long double> l = dipole::gcrf_to_itrf<long double>(tt, ut1);
+  // Entries rounded once to the narrower type: half an ulp of 1 in float (6e-8).
+  CHECK((f.cast<double>() - d).cwiseAbs().maxCoeff() <= 6e-8);
+  // long double gets the double values exactly (computed in double, widened).
+  CHECK((l.cast<double>() - d).cwiseAbs().maxCoeff() == 0.0);
+}

@@ -1,0 +1,269 @@
+// Time scales without an oracle: the decimal year against hand-worked values (leap and common
+// years, year boundaries, 29 February, a leap-second day), the leap second itself, the bad
+// inputs and their error values, and a user-supplied leap-second table.
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <string>
+
+#include "dipole/time.hpp"
+#include "support/catch.hpp"
+
+using dipole::julian_date;
+using dipole::time_field;
+using dipole::time_problem;
+using dipole::utc_civil;
+
+namespace {
+
+double decimal_year_of(const utc_civil& t) {
+  const auto y = dipole::decimal_year(t);
+  REQUIRE(y.ok());
+  return y.value;
+}
+
+// Seconds between two two-part dates, differencing the parts first (exact for jd1 on a day).
+double seconds_between(const julian_date& a, const julian_date& b) {
+  return ((a.jd1 - b.jd1) + (a.jd2 - b.jd2)) * 86400.0;
+}
+
+}  // namespace
+
+TEST_CASE("decimal year: hand-worked values at year boundaries, leap days and leap seconds",
+          "[time]") {
+  // A decimal year near 2000 is one division of a day count by 365 or 366 plus the year: the
+  // result is within 1 ulp of the year (2.3e-13 near 2024) of the exact value; allow 2 ulp.
+  const double tol = 2.0 * std::numeric_limits<double>::epsilon() * 2048.0;
+  struct hand_worked {
+    utc_civil t;
+    double expected;
+  };
+  const hand_worked cases[] = {
+      // Year starts: exactly the integer year.
+      {{2024, 1, 1, 0, 0, 0.0}, 2024.0},
+      {{2023, 1, 1, 0, 0, 0.0}, 2023.0},
+      {{2017, 1, 1, 0, 0, 0.0}, 2017.0},
+      // Noon of the last day: 364.5 / 365 in a common year, 365.5 / 366 in a leap year.
+      {{2023, 12, 31, 12, 0, 0.0}, 2023.0 + 364.5 / 365.0},
+      {{2024, 12, 31, 12, 0, 0.0}, 2024.0 + 365.5 / 366.0},
+      // 29 February 2024: 31 + 28 = 59 days have passed, of 366.
+      {{2024, 2, 29, 0, 0, 0.0}, 2024.0 + 59.0 / 366.0},
+      {{2024, 2, 29, 18, 0, 0.0}, 2024.0 + 59.75 / 366.0},
+      // 1 March: day 60 of 366 in 2024, day 59 of 365 in 2023 (the classic leap-day bug would
+      // put both at 59 / 365).
+      {{2024, 3, 1, 0, 0, 0.0}, 2024.0 + 60.0 / 366.0},
+      {{2023, 3, 1, 0, 0, 0.0}, 2023.0 + 59.0 / 365.0},
+      // Centuries: 2000 is a leap year (divisible by 400), 2100 is not.
+      {{2000, 3, 1, 0, 0, 0.0}, 2000.0 + 60.0 / 366.0},
+      {{2100, 3, 1, 0, 0, 0.0}, 2100.0 + 59.0 / 365.0},
+      // 2025.0, where IGRF-14 changes from interpolation to its secular variation.
+      {{2025, 1, 1, 0, 0, 0.0}, 2025.0},
+      {{2024, 12, 31, 23, 59, 59.0}, 2024.0 + (365.0 + 86399.0 / 86400.0) / 366.0},
+      // The leap second at the end of 2016 (a leap year): that day has 86401 s, so 23:59:60.5
+      // is 86400.5 / 86401 of it and stays inside 2016.
+      {{2016, 12, 31, 23, 59, 60.5}, 2016.0 + (365.0 + 86400.5 / 86401.0) / 366.0},
+      {{2016, 12, 31, 12, 0, 0.0}, 2016.0 + (365.0 + 43200.0 / 86401.0) / 366.0},
+  };
+  for (const hand_worked& c : cases) {
+    INFO(c.t.year << "-" << c.t.month << "-" << c.t.day << " " << c.t.hour << ":" << c.t.minute
+                  << ":" << c.t.second);
+    CHECK(std::fabs(decimal_year_of(c.t) - c.expected) <= tol);
+  }
+  // Monotone across the leap second and the year boundary.
+  CHECK(decimal_year_of({2016, 12, 31, 23, 59, 59.5}) <
+        decimal_year_of({2016, 12, 31, 23, 59, 60.0}));
+  CHECK(decimal_year_of({2016, 12, 31, 23, 59, 60.999}) < 2017.0);
+}
+
+TEST_CASE("the leap second of 2016-12-31: TAI runs on by exactly one second", "[time]") {
+  const auto jd_at = [](const utc_civil& t) {
+    const auto r = dipole::utc_to_julian_date(t);
+    REQUIRE(r.ok());
+    return r.value;
+  };
+  const auto tai_at = [&](const utc_civil& t) {
+    const auto r = dipole::utc_to_tai(jd_at(t));
+    REQUIRE(r.ok());
+    return r.value;
+  };
+  const julian_date before = tai_at({2016, 12, 31, 23, 59, 59.0});
+  const julian_date leap = tai_at({2016, 12, 31, 23, 59, 60.0});
+  const julian_date after = tai_at({2017, 1, 1, 0, 0, 0.0});
+  // Each step is one SI second; two-part arithmetic keeps it to ~1e-11 s (10 ulp of the day).
+  const double tol_s = 1e-10;
+  CHECK(std::fabs(seconds_between(leap, before) - 1.0) <= tol_s);
+  CHECK(std::fabs(seconds_between(after, leap) - 1.0) <= tol_s);
+  // TAI - UTC: 36 s during 2016-12-31, 37 s from 2017-01-01 (IERS Bulletin C 52).
+  CHECK(dipole::tai_minus_utc_on(dipole::mjd_from_date(2016, 12, 31),
+                                 dipole::default_leap_seconds()) == 36);
+  CHECK(dipole::tai_minus_utc_on(dipole::mjd_from_date(2017, 1, 1),
+                                 dipole::default_leap_seconds()) == 37);
+  CHECK(dipole::utc_day_length_s(dipole::mjd_from_date(2016, 12, 31),
+                                 dipole::default_leap_seconds()) == 86401.0);
+  CHECK(dipole::utc_day_length_s(dipole::mjd_from_date(2016, 12, 30),
+                                 dipole::default_leap_seconds()) == 86400.0);
+  // 2017-01-01 00:00:00 UTC is 00:00:37 TAI (and 00:01:09.184 TT).
+  const julian_date midnight = jd_at({2017, 1, 1, 0, 0, 0.0});
+  CHECK(std::fabs(seconds_between(after, midnight) - 37.0) <= tol_s);
+  CHECK(std::fabs(seconds_between(dipole::tai_to_tt(after), midnight) - 69.184) <= tol_s);
+
+  // Back from TAI: the leap second reads 23:59:60.
+  const auto utc = dipole::tai_to_utc(leap);
+  REQUIRE(utc.ok());
+  const auto civil = dipole::julian_date_to_utc(utc.value);
+  REQUIRE(civil.ok());
+  CHECK(civil.value.year == 2016);
+  CHECK(civil.value.month == 12);
+  CHECK(civil.value.day == 31);
+  CHECK(civil.value.hour == 23);
+  CHECK(civil.value.minute == 59);
+  // The second comes back through one product and one division by 86401: a few ulp of 86401 s.
+  CHECK(std::fabs(civil.value.second - 60.0) <= 1e-10);
+}
+
+TEST_CASE("civil -> Julian date -> civil round trip, and MJD", "[time]") {
+  const utc_civil t{2024, 2, 29, 13, 45, 12.345678};
+  const auto jd = dipole::utc_to_julian_date(t);
+  REQUIRE(jd.ok());
+  // MJD 60369 is 2024-02-29 (MJD 51544 = 2000-01-01, plus 8825 days: 24 years incl. 6 leap
+  // days = 8766, plus 31 + 28 days of 2024).
+  CHECK(jd.value.jd1 == 2400000.5 + 60369.0);
+  CHECK(std::fabs(jd.value.jd2 - (13.0 * 3600.0 + 45.0 * 60.0 + 12.345678) / 86400.0) <= 1e-16);
+  const auto back = dipole::julian_date_to_utc(jd.value);
+  REQUIRE(back.ok());
+  CHECK(back.value.year == 2024);
+  CHECK(back.value.month == 2);
+  CHECK(back.value.day == 29);
+  CHECK(back.value.hour == 13);
+  CHECK(back.value.minute == 45);
+  // One product by 86400 of a fraction with ulp 1.1e-16: ~1e-11 s.
+  CHECK(std::fabs(back.value.second - 12.345678) <= 1e-10);
+  // The same instant split differently (all of it in jd1 but half a day) gives the same date.
+  const auto other = dipole::julian_date_to_utc({jd.value.jd1 + jd.value.jd2 - 0.5, 0.5});
+  REQUIRE(other.ok());
+  CHECK(other.value.day == 29);
+  CHECK(other.value.hour == 13);
+}
+
+TEST_CASE("bad times give error values naming the field", "[time][errors]") {
+  const auto error_of = [](const utc_civil& t) { return dipole::utc_to_julian_date(t).error; };
+  struct bad {
+    utc_civil t;
+    time_field field;
+    time_problem problem;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bad cases[] = {
+      {{2024, 13, 1, 0, 0, 0.0}, time_field::month, time_problem::out_of_range},
+      {{2024, 0, 1, 0, 0, 0.0}, time_field::month, time_problem::out_of_range},
+      {{2023, 2, 29, 0, 0, 0.0}, time_field::day, time_problem::out_of_range},
+      {{2024, 4, 31, 0, 0, 0.0}, time_field::day, time_problem::out_of_range},
+      {{2024, 1, 1, 24, 0, 0.0}, time_field::hour, time_problem::out_of_range},
+      {{2024, 1, 1, 0, 60, 0.0}, time_field::minute, time_problem::out_of_range},
+      {{2024, 1, 1, 0, 0, -0.5}, time_field::second, time_problem::out_of_range},
+      {{2024, 1, 1, 0, 0, nan}, time_field::second, time_problem::not_finite},
+      // 23:59:60 where no leap second was, and in a minute other than the last.
+      {{2016, 12, 30, 23, 59, 60.0}, time_field::second, time_problem::not_a_leap_second},
+      {{2024, 12, 31, 23, 59, 60.0}, time_field::second, time_problem::not_a_leap_second},
+      {{2016, 12, 31, 23, 58, 60.0}, time_field::second, time_problem::not_a_leap_second},
+      {{2016, 12, 31, 23, 59, 61.0}, time_field::second, time_problem::out_of_range},
+      // Before UTC had whole-second steps.
+      {{1971, 12, 31, 23, 59, 59.0}, time_field::year, time_problem::before_1972},
+      {{1900, 1, 1, 0, 0, 0.0}, time_field::year, time_problem::before_1972},
+  };
+  for (const bad& c : cases) {
+    INFO(c.t.year << "-" << c.t.month << "-" << c.t.day << " " << c.t.hour << ":" << c.t.minute
+                  << ":" << c.t.second);
+    const dipole::time_error e = error_of(c.t);
+    CHECK_FALSE(e.ok());
+    CHECK(e.field == c.field);
+    CHECK(e.problem == c.problem);
+  }
+  // The leap seconds that were are accepted, on 30 June and 31 December.
+  CHECK(error_of({2016, 12, 31, 23, 59, 60.999}).ok());
+  CHECK(error_of({2015, 6, 30, 23, 59, 60.0}).ok());
+  CHECK(error_of({1972, 6, 30, 23, 59, 60.0}).ok());
+  CHECK(error_of({1972, 1, 1, 0, 0, 0.0}).ok());
+  // The decimal year refuses the same inputs.
+  CHECK(dipole::decimal_year(utc_civil{2024, 13, 1, 0, 0, 0.0}).error.field == time_field::month);
+
+  // Julian dates: NaN and pre-1972.
+  CHECK(dipole::utc_to_tai({nan, 0.0}).error.problem == time_problem::not_finite);
+  CHECK(dipole::utc_to_tai({2400000.5, 41316.0}).error.problem == time_problem::before_1972);
+  CHECK(dipole::utc_to_tai({2400000.5, 41317.0}).ok());  // MJD 41317 = 1972-01-01
+  CHECK(dipole::tai_to_utc({2400000.5, 41000.0}).error.problem == time_problem::before_1972);
+
+  // dUT1: |dUT1| < 0.9 s and finite.
+  const julian_date utc{2400000.5 + 60000.0, 0.25};
+  CHECK(dipole::utc_to_ut1(utc, 0.9).error.problem == time_problem::dut1_too_large);
+  CHECK(dipole::utc_to_ut1(utc, -0.9).error.problem == time_problem::dut1_too_large);
+  CHECK(dipole::utc_to_ut1(utc, nan).error.problem == time_problem::not_finite);
+  CHECK(dipole::utc_to_ut1(utc, 0.9).error.field == time_field::dut1);
+  const auto ut1 = dipole::utc_to_ut1(utc, 0.8999);
+  REQUIRE(ut1.ok());
+  // One division by 86400: ulp of the day fraction (5.6e-17 day = 5e-12 s).
+  CHECK(std::fabs(seconds_between(ut1.value, utc) - 0.8999) <= 1e-10);
+  // The names and sentences exist for every value used.
+  CHECK(std::string(dipole::to_string(time_field::dut1)) == "dut1");
+  CHECK(std::string(dipole::to_string(time_problem::dut1_too_large)).find("0.9") !=
+        std::string::npos);
+}
+
+TEST_CASE("a user-supplied leap-second table with a future leap second", "[time][table]") {
+  // The built-in entries, then a hypothetical leap second at the end of 2030-06-30.
+  static constexpr dipole::leap_second_entry entries[] = {
+      {1972, 1, 10}, {1972, 7, 11}, {1973, 1, 12}, {1974, 1, 13}, {1975, 1, 14}, {1976, 1, 15},
+      {1977, 1, 16}, {1978, 1, 17}, {1979, 1, 18}, {1980, 1, 19}, {1981, 7, 20}, {1982, 7, 21},
+      {1983, 7, 22}, {1985, 7, 23}, {1988, 1, 24}, {1990, 1, 25}, {1991, 1, 26}, {1992, 7, 27},
+      {1993, 7, 28}, {1994, 7, 29}, {1996, 1, 30}, {1997, 7, 31}, {1999, 1, 32}, {2006, 1, 33},
+      {2009, 1, 34}, {2012, 7, 35}, {2015, 7, 36}, {2017, 1, 37}, {2030, 7, 38}};
+  constexpr dipole::leap_second_table table{entries, std::size(entries)};
+  CHECK(dipole::validate(table).ok());
+  const utc_civil leap{2030, 6, 30, 23, 59, 60.25};
+  CHECK_FALSE(dipole::utc_to_julian_date(leap).ok());  // not a leap second in the built-in table
+  const auto jd = dipole::utc_to_julian_date(leap, table);
+  REQUIRE(jd.ok());
+  const auto tai = dipole::utc_to_tai(jd.value, table);
+  REQUIRE(tai.ok());
+  const auto next = dipole::utc_to_tai(
+      dipole::utc_to_julian_date(utc_civil{2030, 7, 1, 0, 0, 0.0}, table).value, table);
+  REQUIRE(next.ok());
+  // 23:59:60.25 is 0.75 s before the next midnight, where TAI - UTC becomes 38 s.
+  CHECK(std::fabs(seconds_between(next.value, tai.value) - 0.75) <= 1e-10);
+
+  // Bad tables are refused with their reason.
+  static constexpr dipole::leap_second_entry late_start[] = {{1973, 1, 12}};
+  CHECK(dipole::validate(dipole::leap_second_table{late_start, 1}).problem ==
+        time_problem::table_bad_start);
+  static constexpr dipole::leap_second_entry unordered[] = {
+      {1972, 1, 10}, {1972, 7, 11}, {1972, 3, 12}};
+  CHECK(dipole::validate(dipole::leap_second_table{unordered, 3}).problem ==
+        time_problem::table_not_ordered);
+  static constexpr dipole::leap_second_entry jump[] = {{1972, 1, 10}, {1972, 7, 12}};
+  CHECK(dipole::validate(dipole::leap_second_table{jump, 2}).problem ==
+        time_problem::table_bad_step);
+  CHECK(dipole::validate(dipole::leap_second_table{nullptr, 0}).problem ==
+        time_problem::table_not_ordered);
+  CHECK(dipole::validate(dipole::default_leap_seconds()).ok());
+}
+
+TEST_CASE("calendar: day counts and the MJD epoch", "[time]") {
+  CHECK(dipole::mjd_from_date(1858, 11, 17) == 0);  // the MJD epoch
+  CHECK(dipole::mjd_from_date(2000, 1, 1) == 51544);
+  CHECK(dipole::mjd_from_date(1972, 1, 1) == 41317);
+  CHECK(dipole::days_in_month(2024, 2) == 29);
+  CHECK(dipole::days_in_month(2023, 2) == 28);
+  CHECK(dipole::days_in_month(1900, 2) == 28);
+  CHECK(dipole::days_in_month(2000, 2) == 29);
+  CHECK(dipole::days_in_year(2024) == 366);
+  CHECK(dipole::days_in_year(2100) == 365);
+  // date_from_mjd inverts mjd_from_date over 1972-2100, day by day.
+  long mismatches = 0;
+  for (long mjd = 41317; mjd < 88069; ++mjd) {
+    const dipole::calendar_date d = dipole::date_from_mjd(mjd);
+    if (dipole::mjd_from_date(d.year, d.month, d.day) != mjd || d.day < 1 ||
+        d.day > dipole::days_in_month(d.year, d.month))
+      ++mismatches;
+  }
+  CHECK(mismatches == 0);
+}
