@@ -146,6 +146,7 @@ endif()
 
 # --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
 dipole_add_catch_test(test_time test_time.cpp)
+dipole_add_catch_test(test_frame_angles test_frame_angles.cpp)
 # No allocation in the time and frame functions (Eigen's malloc guard needs NDEBUG off).
 dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp)
 target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
@@ -162,3 +163,5 @@ else()
   message(WARNING "ERFA not found (Debian: liberfa-dev): the time and Earth-orientation "
     "cross-checks test_time_erfa and test_earth_orientation_erfa are not built")
 endif()
+# Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
+dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
