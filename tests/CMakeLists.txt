@@ -163,5 +163,12 @@ else()
   message(WARNING "ERFA not found (Debian: liberfa-dev): the time and Earth-orientation "
     "cross-checks test_time_erfa and test_earth_orientation_erfa are not built")
 endif()
+# The same headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_time compile_only/flight_rules_time.cpp)
+target_link_libraries(test_flight_rules_time PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_time PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_time PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_time)
+add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
 dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)

@@ -226,8 +226,7 @@ inline double cio_locator(const julian_date& tt, double x, double y) noexcept {
   double by_power[4] = {0.0, 0.0, 0.0, 0.0};  // periodic sums multiplying t^0 .. t^3
   for (const detail::cio_locator_term& term : detail::cio_locator_terms) {
     const double arg = detail::combine(a, term.l, term.lp, term.f, term.d, term.om);
-    by_power[static_cast<unsigned>(term.power)] +=
-        term.sin_uas * std::sin(arg) + term.cos_uas * std::cos(arg);
+    by_power[term.power] += term.sin_uas * std::sin(arg) + term.cos_uas * std::cos(arg);
   }
   double coefficients[6];
   for (unsigned k = 0; k < 6; ++k)

@@ -15,7 +15,8 @@ inline constexpr double cio_locator_polynomial_uas[6] = {94.00,     3808.65, -12
 /// One periodic term: multipliers of (l, l', F, D, Omega), the power of t it multiplies, and the
 /// sine and cosine amplitudes [microarcsecond].
 struct cio_locator_term {
-  signed char l, lp, f, d, om, power;
+  signed char l, lp, f, d, om;
+  unsigned char power;
   double sin_uas, cos_uas;
 };
 

@@ -1,0 +1,29 @@
+// The time, Earth-orientation and interpolation headers under flight-software rules: built with
+// -fno-exceptions -fno-rtti and EIGEN_NO_IO (STYLE.md point 10); the build fails if any of them
+// pulls in <iostream>.
+#ifndef EIGEN_NO_IO
+#error "this TU must be built with EIGEN_NO_IO"
+#endif
+#include "dipole/earth_orientation.hpp"
+#include "dipole/time.hpp"
+#include "dipole/trajectory_interpolation.hpp"
+
+#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
+#error "a core header included <iostream>"
+#endif
+#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
+#error "this TU must be built with -fno-exceptions"
+#endif
+
+int main() {
+  const auto utc = dipole::utc_to_julian_date(dipole::utc_civil{2016, 12, 31, 23, 59, 60.5});
+  const auto tt = dipole::utc_to_tt(utc.value);
+  const auto ut1 = dipole::utc_to_ut1(utc.value, 0.1);
+  const dipole::earth_frame<float> f = dipole::earth_frame_at<float>(tt.value, ut1.value);
+  const double times[] = {0.0, 60.0};
+  const dipole::Vector3<float> r[] = {{7e6f, 0.0f, 0.0f}, {7e6f, 4.6e5f, 0.0f}};
+  const dipole::Vector3<float> v[] = {{0.0f, 7.5e3f, 0.0f}, {-5e2f, 7.5e3f, 0.0f}};
+  const auto s = dipole::interpolate_hermite(dipole::trajectory_view<float>{times, r, v, 2}, 30.0);
+  const bool ok = utc.ok() && tt.ok() && ut1.ok() && s.ok() && f.gcrf_to_itrf.allFinite();
+  return ok ? 0 : 1;
+}
