@@ -192,6 +192,22 @@ TEST_CASE("bad times give error values naming the field", "[time][errors]") {
   CHECK(dipole::utc_to_tai({2400000.5, 41316.0}).error.problem == time_problem::before_1972);
   CHECK(dipole::utc_to_tai({2400000.5, 41317.0}).ok());  // MJD 41317 = 1972-01-01
   CHECK(dipole::tai_to_utc({2400000.5, 41000.0}).error.problem == time_problem::before_1972);
+  // 1972-01-01 00:00:05 TAI is still 1971 in UTC; 00:00:10 TAI is UTC's first second.
+  CHECK(dipole::tai_to_utc({2400000.5 + 41317.0, 5.0 / 86400.0}).error.problem ==
+        time_problem::before_1972);
+  const auto first_utc = dipole::tai_to_utc({2400000.5 + 41317.0, 10.0 / 86400.0});
+  REQUIRE(first_utc.ok());
+  CHECK(first_utc.value.jd1 == 2400000.5 + 41317.0);
+  CHECK(std::fabs(first_utc.value.jd2) <= 1e-16);  // one rounding of 10 s / 86400
+  // TAI dates split with a second part beyond one day give the same UTC as the normal split.
+  const auto split_late = dipole::tai_to_utc({2400000.5 + 60000.0, 1.5});
+  const auto split_normal = dipole::tai_to_utc({2400000.5 + 60001.0, 0.5});
+  REQUIRE(split_late.ok());
+  REQUIRE(split_normal.ok());
+  CHECK(split_late.value.jd1 == split_normal.value.jd1);
+  CHECK(split_late.value.jd2 == split_normal.value.jd2);
+  // 12:00:00 TAI is 11:59:23 UTC on 2023-02-26 (TAI - UTC = 37 s).
+  CHECK(std::fabs(split_normal.value.jd2 * 86400.0 - (43200.0 - 37.0)) <= 1e-10);
 
   // dUT1: |dUT1| < 0.9 s and finite.
   const julian_date utc{2400000.5 + 60000.0, 0.25};
@@ -218,6 +234,7 @@ TEST_CASE("a user-supplied leap-second table with a future leap second", "[time]
       {1993, 7, 28}, {1994, 7, 29}, {1996, 1, 30}, {1997, 7, 31}, {1999, 1, 32}, {2006, 1, 33},
       {2009, 1, 34}, {2012, 7, 35}, {2015, 7, 36}, {2017, 1, 37}, {2030, 7, 38}};
   constexpr dipole::leap_second_table table{entries, std::size(entries)};
+  static_assert(dipole::validate(table).ok(), "the table validates at compile time");
   CHECK(dipole::validate(table).ok());
   const utc_civil leap{2030, 6, 30, 23, 59, 60.25};
   CHECK_FALSE(dipole::utc_to_julian_date(leap).ok());  // not a leap second in the built-in table

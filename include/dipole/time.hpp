@@ -374,22 +374,26 @@ inline time_result<julian_date> tai_to_utc(
     return {{}, {time_field::julian_date, time_problem::out_of_range, tai.jd1 + tai.jd2}};
   const double whole_a = std::floor(a);
   const double whole_b = std::floor(tai.jd2);
-  const long tai_day = static_cast<long>(whole_a) + static_cast<long>(whole_b);
-  const double tai_fraction = (a - whole_a) + (tai.jd2 - whole_b);  // in [0, 2)
-  // TAI runs ahead of UTC by at most a minute: the UTC day is the TAI day or the one before.
-  for (long mjd = tai_day; mjd >= tai_day - 1; --mjd) {
-    if (mjd < first_table_mjd(table))
-      return {{}, {time_field::julian_date, time_problem::before_1972, tai.jd1 + tai.jd2}};
-    const double seconds = (static_cast<double>(tai_day - mjd) + tai_fraction) * seconds_per_day -
-                           static_cast<double>(tai_minus_utc_on(mjd, table));
-    const double length = utc_day_length_s(mjd, table);
-    if (seconds >= 0.0 && (seconds < length || mjd == tai_day)) {
-      // A UTC day past its end (rounding at the last ulp) moves to the next day's start.
-      if (seconds >= length) return {{2400000.5 + static_cast<double>(mjd + 1), 0.0}, {}};
-      return {{2400000.5 + static_cast<double>(mjd), seconds / length}, {}};
-    }
+  long tai_day = static_cast<long>(whole_a) + static_cast<long>(whole_b);
+  double tai_fraction = (a - whole_a) + (tai.jd2 - whole_b);  // in [0, 2)
+  if (tai_fraction >= 1.0) {
+    tai_fraction -= 1.0;
+    ++tai_day;
   }
-  return {{}, {time_field::julian_date, time_problem::before_1972, tai.jd1 + tai.jd2}};
+  // TAI runs ahead of UTC by 10 to 37 s: the UTC day is the TAI day if TAI is at least TAI-UTC
+  // past its midnight, else the day before (and then the seconds fall short of that day's
+  // length by construction).
+  const double same_day_s =
+      tai_day < first_table_mjd(table)
+          ? -1.0
+          : tai_fraction * seconds_per_day - static_cast<double>(tai_minus_utc_on(tai_day, table));
+  const long mjd = same_day_s >= 0.0 ? tai_day : tai_day - 1;
+  if (mjd < first_table_mjd(table))
+    return {{}, {time_field::julian_date, time_problem::before_1972, tai.jd1 + tai.jd2}};
+  const double seconds = same_day_s >= 0.0 ? same_day_s
+                                           : (1.0 + tai_fraction) * seconds_per_day -
+                                                 static_cast<double>(tai_minus_utc_on(mjd, table));
+  return {{2400000.5 + static_cast<double>(mjd), seconds / utc_day_length_s(mjd, table)}, {}};
 }
 
 /// TT from TAI: TT = TAI + 32.184 s.
