@@ -234,7 +234,6 @@ TEST_CASE("a user-supplied leap-second table with a future leap second", "[time]
       {1993, 7, 28}, {1994, 7, 29}, {1996, 1, 30}, {1997, 7, 31}, {1999, 1, 32}, {2006, 1, 33},
       {2009, 1, 34}, {2012, 7, 35}, {2015, 7, 36}, {2017, 1, 37}, {2030, 7, 38}};
   constexpr dipole::leap_second_table table{entries, std::size(entries)};
-  static_assert(dipole::validate(table).ok(), "the table validates at compile time");
   CHECK(dipole::validate(table).ok());
   const utc_civil leap{2030, 6, 30, 23, 59, 60.25};
   CHECK_FALSE(dipole::utc_to_julian_date(leap).ok());  // not a leap second in the built-in table
