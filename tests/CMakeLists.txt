@@ -147,6 +147,9 @@ endif()
 # --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
 dipole_add_catch_test(test_time test_time.cpp)
 dipole_add_catch_test(test_frame_angles test_frame_angles.cpp)
+dipole_add_catch_test(test_nutation_table test_nutation_table.cpp)
+target_compile_definitions(test_nutation_table PRIVATE
+  DIPOLE_NUTATION_TABLE="${PROJECT_SOURCE_DIR}/data/iau2000b_nutation_77.txt")
 # No allocation in the time and frame functions (Eigen's malloc guard needs NDEBUG off).
 dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp)
 target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)

@@ -120,6 +120,26 @@ TEST_CASE("ERA, GMST82, nutation, bias and GCRF->ITRF against ERFA at 20000 inst
   CHECK(worst_teme <= 0.25 * dipole::rad_per_arcsec);
 }
 
+TEST_CASE("TEME -> ITRF is ERFA's polar motion times R3(eraGmst82)", "[earth_orientation][erfa]") {
+  // The classical route built from ERFA's pieces: eraPom00(xp, yp, eraSp00) R3(GMST82). This
+  // checks our rotation conventions and the polar-motion matrix on their own.
+  dipole::test::random_utc draw(20260105ULL);
+  double worst = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const instant at = erfa_instant(draw.next(), -0.2);
+    const dipole::polar_motion pm{0.3 * dipole::rad_per_arcsec, -0.5 * dipole::rad_per_arcsec};
+    double w[3][3], r[3][3];
+    eraPom00(pm.xp_rad, pm.yp_rad, eraSp00(at.tt.jd1, at.tt.jd2), w);
+    eraIr(r);
+    eraRz(eraGmst82(at.ut1.jd1, at.ut1.jd2), r);
+    const Matrix3<double> expected = from_erfa(w) * from_erfa(r);
+    worst = std::max(worst, rotation_angle(dipole::teme_to_itrf(at.tt, at.ut1, pm), expected));
+  }
+  std::printf("TEME->ITRF vs eraPom00 * R3(eraGmst82): worst %.3g rad\n", worst);
+  // Same angles to 1e-13 rad (the GMST82 match above), products of three rotations: 1e-12 rad.
+  CHECK(worst <= 1e-12);
+}
+
 TEST_CASE("EME2000 is the frame bias of eraBp06", "[earth_orientation][erfa]") {
   double rb[3][3], rp[3][3], rbp[3][3];
   eraBp06(dipole::jd_j2000, 0.0, rb, rp, rbp);
