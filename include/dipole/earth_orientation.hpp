@@ -7,9 +7,9 @@
 //
 // Matrices map coordinates: r_ITRF = gcrf_to_itrf(...) * r_GCRF. Angles are computed in double
 // from two-part Julian dates (julian_date, dipole/time.hpp) and the matrices are returned in
-// the scalar S. Accuracy against the full IAU 2006/2000A model (ERFA eraC2t06a): within ~1 mas
-// over 1980-2050, the cost of the 77-term 2000B nutation (tests/test_earth_orientation_erfa.cpp
-// measures it).
+// the scalar S. Accuracy against the full IAU 2006/2000A model (ERFA eraC2t06a): 1.01 mas at
+// worst over 1972-2050, the cost of the 77-term 2000B nutation
+// (tests/test_earth_orientation_erfa.cpp measures it).
 
 #include <cmath>
 #include <cstddef>
@@ -35,7 +35,8 @@ inline constexpr double earth_rotation_rate_rad_s =
 
 /// Polar motion: the CIP's coordinates in the ITRF [rad] (IERS Bulletin A/B give them in
 /// arcseconds). Zero by default: the polar-motion rotation is then the s' rotation only (< 2e-10
-/// rad) and the error about 0.5 arcsec at most (~15 m on the ground).
+/// rad), and the Earth-fixed axes are off by the pole's offset, up to ~0.6 arcsec (~20 m on the
+/// ground).
 struct polar_motion {
   double xp_rad = 0.0;
   double yp_rad = 0.0;
@@ -283,8 +284,8 @@ Matrix3<S> teme_to_itrf(const julian_date& tt, const julian_date& ut1,
 }
 
 /// GCRF -> TEME, through the Earth-fixed frame: R3(-GMST82) R3(ERA) Q^T. TEME's pole is the IAU
-/// 2006/2000B CIP here, not the IAU 1980 one (they differ by tens of mas; SGP4 itself is good
-/// to ~1 km, i.e. ~30 arcsec at LEO radius).
+/// 2006/2000B CIP here, not the IAU 1980 one (measured: at most 83 mas apart over 1972-2050;
+/// SGP4 itself is good to ~1 km, i.e. ~30 arcsec at LEO radius).
 template <class S = double>
 Matrix3<S> gcrf_to_teme(const julian_date& tt, const julian_date& ut1) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
