@@ -28,7 +28,8 @@ TEST_CASE("UTC, TAI, TT and UT1 against ERFA at 20000 instants 1972-2050", "[tim
   // under 70 s; a few such roundings stay below 1e-10 s.
   const double tol_s = 1e-9;
   dipole::test::random_utc draw(20260102ULL);
-  double worst_jd = 0, worst_tai = 0, worst_tt = 0, worst_ut1 = 0, worst_back = 0;
+  double worst_jd = 0, worst_tai = 0, worst_tt = 0, worst_ut1 = 0, worst_back = 0, worst_civil = 0;
+  long civil_mismatches = 0;
   long leap_minutes = 0;
   for (int k = 0; k < 20000; ++k) {
     const dipole::utc_civil t = draw.next();
@@ -42,6 +43,19 @@ TEST_CASE("UTC, TAI, TT and UT1 against ERFA at 20000 instants 1972-2050", "[tim
     REQUIRE(status >= 0);  // ERFA accepts it (status 1 = "dubious year" after its table)
     REQUIRE(jd.ok());
     worst_jd = std::max(worst_jd, std::fabs(seconds_between(jd.value, e1, e2)));
+    // And back to civil time: the same fields, the second to the same tolerance.
+    const auto civil = dipole::julian_date_to_utc(jd.value);
+    REQUIRE(civil.ok());
+    const bool same_fields = civil.value.year == t.year && civil.value.month == t.month &&
+                             civil.value.day == t.day && civil.value.hour == t.hour &&
+                             civil.value.minute == t.minute;
+    // A second just below a whole minute may round up to 60.0 within the same minute: compare
+    // the seconds of the day.
+    const double day_s = 3600.0 * t.hour + 60.0 * t.minute + t.second;
+    const double back_s =
+        3600.0 * civil.value.hour + 60.0 * civil.value.minute + civil.value.second;
+    worst_civil = std::max(worst_civil, std::fabs(back_s - day_s));
+    if (!same_fields && std::fabs(back_s - day_s) > tol_s) ++civil_mismatches;
 
     double a1 = 0, a2 = 0;
     REQUIRE(eraUtctai(e1, e2, &a1, &a2) >= 0);
@@ -72,14 +86,16 @@ TEST_CASE("UTC, TAI, TT and UT1 against ERFA at 20000 instants 1972-2050", "[tim
   }
   std::printf(
       "time vs ERFA, worst over 20000 instants (%ld in leap seconds): jd %.3g s, tai %.3g s, "
-      "tt %.3g s, ut1 %.3g s, tai->utc %.3g s\n",
-      leap_minutes, worst_jd, worst_tai, worst_tt, worst_ut1, worst_back);
+      "tt %.3g s, ut1 %.3g s, tai->utc %.3g s, jd->civil %.3g s\n",
+      leap_minutes, worst_jd, worst_tai, worst_tt, worst_ut1, worst_back, worst_civil);
   CHECK(leap_minutes > 50);  // the leap-second seconds themselves were exercised
   CHECK(worst_jd <= tol_s);
   CHECK(worst_tai <= tol_s);
   CHECK(worst_tt <= tol_s);
   CHECK(worst_ut1 <= tol_s);
   CHECK(worst_back <= tol_s);
+  CHECK(worst_civil <= tol_s);
+  CHECK(civil_mismatches == 0);
 }
 
 TEST_CASE("TAI - UTC of every table day against eraDat", "[time][erfa]") {
