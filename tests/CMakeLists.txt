@@ -210,3 +210,36 @@ if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example)
   target_include_directories(test_app_help PRIVATE "${PROJECT_SOURCE_DIR}/apps")
   add_dependencies(test_app_help dipole-csv dipole-field bdot_example)
 endif()
+
+# --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
+dipole_add_catch_test(test_time test_time.cpp)
+dipole_add_catch_test(test_frame_angles test_frame_angles.cpp)
+dipole_add_catch_test(test_nutation_table test_nutation_table.cpp)
+target_compile_definitions(test_nutation_table PRIVATE
+  DIPOLE_NUTATION_TABLE="${PROJECT_SOURCE_DIR}/data/iau2000b_nutation_77.txt")
+# No allocation in the time and frame functions (Eigen's malloc guard needs NDEBUG off).
+dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp)
+target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
+# Against ERFA (Debian: liberfa-dev), a test-only oracle like GeographicLib.
+find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
+find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
+if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
+  foreach(_t test_time_erfa test_earth_orientation_erfa)
+    dipole_add_catch_test(${_t} ${_t}.cpp)
+    target_include_directories(${_t} SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
+    target_link_libraries(${_t} PRIVATE "${DIPOLE_ERFA_LIBRARY}")
+  endforeach()
+else()
+  message(WARNING "ERFA not found (Debian: liberfa-dev): the time and Earth-orientation "
+    "cross-checks test_time_erfa and test_earth_orientation_erfa are not built")
+endif()
+# The same headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_time compile_only/flight_rules_time.cpp)
+target_link_libraries(test_flight_rules_time PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_time PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_time PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_time)
+add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
+# Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
+dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
+# --- end of time scales, Earth orientation and trajectory interpolation ---
