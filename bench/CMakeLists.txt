@@ -24,3 +24,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/igrf.cmake OPTIONAL)
 
 # SGP4/SDP4 propagation and initialisation (bench/bench_sgp4.cpp).
 target_sources(dipole_bench PRIVATE bench_sgp4.cpp)
+
+# Raw magnetometer samples for bench/mag_vs_basilisk.sh (a data source, not a benchmark).
+add_executable(dipole_mag_samples mag_samples.cpp)
+set_target_properties(dipole_mag_samples PROPERTIES OUTPUT_NAME dipole-mag-samples)
+target_link_libraries(dipole_mag_samples PRIVATE dipole::dipole)
+target_include_directories(dipole_mag_samples PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+dipole_set_warnings(dipole_mag_samples)
