@@ -4,7 +4,7 @@
 //
 // usage: dipole-mag-samples --samples N --out FILE [--noise-density T_PER_RTHZ] [--rate-Hz F]
 //          [--bias-T X,Y,Z] [--drift SIGMA_T,TAU_S] [--lsb-T L] [--range-T R]
-//          [--field-T X,Y,Z] [--seed S] [--first-sample K]
+//          [--scale S] [--field-T X,Y,Z] [--seed S] [--first-sample K]
 // Bad input: one line naming the flag and what is allowed, exit 2, no file written.
 #include <cerrno>
 #include <cstdint>
@@ -83,6 +83,9 @@ std::string parse(int argc, char** argv, options& o) {
     } else if (flag == "--range-T") {
       if (!parse_finite_double(v, d) || !(d > 0)) return bad + "allowed: range > 0 (T)";
       o.params.range_T = d;
+    } else if (flag == "--scale") {
+      if (!parse_finite_double(v, d)) return bad + "allowed: a finite number (M = scale I)";
+      o.params.matrix = d * dipole::Matrix3<double>::Identity();
     } else if (flag == "--bias-T") {
       if (!parse_list(v, 3, xyz)) return bad + "allowed: three finite numbers X,Y,Z (T)";
       o.params.bias_T = {xyz[0], xyz[1], xyz[2]};
