@@ -24,3 +24,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/igrf.cmake OPTIONAL)
 
 # SGP4/SDP4 propagation and initialisation (bench/bench_sgp4.cpp).
 target_sources(dipole_bench PRIVATE bench_sgp4.cpp)
+
+# Our SGP4 states at the benchmark's times, which bench/sgp4_vs_wheel.py checks against the
+# `sgp4` wheel before it times both (not a benchmark program: bench/run runs it through that
+# script).
+add_executable(sgp4_states sgp4_states.cpp)
+target_link_libraries(sgp4_states PRIVATE dipole::dipole)
+dipole_set_warnings(sgp4_states)

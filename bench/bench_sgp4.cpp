@@ -9,22 +9,14 @@
 
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
+#include "sgp4_cases.hpp"
 
 namespace {
 
-struct tle_lines {
-  const char* line1;
-  const char* line2;
-};
-
-constexpr tle_lines iss = {"1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
-                           "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537"};
-constexpr tle_lines molniya = {
-    "1 09880U 77021A   06176.56157475  .00000421  00000-0  10000-3 0  9814",
-    "2 09880  64.5968 349.3786 7069051 270.0229  16.3320  2.00813614112380"};
-constexpr tle_lines italsat = {
-    "1 24208U 96044A   06177.04061740 -.00000094  00000-0  10000-3 0  1600",
-    "2 24208   3.8536  80.0121 0026640 311.0977  48.3000  1.00778054 36119"};
+using dipole::bench::iss;
+using dipole::bench::italsat;
+using dipole::bench::molniya;
+using dipole::bench::tle_lines;
 
 dipole::tle parsed(const tle_lines& l) {
   dipole::tle t;
@@ -32,16 +24,17 @@ dipole::tle parsed(const tle_lines& l) {
   return t;
 }
 
-// One propagation per item, at 256 times cycling over [0, 1440) min. `vs` labels the baseline
-// bench/run takes the ratio against (empty: none).
+// One propagation per item, at the 256 times of sgp4_cases.hpp, cycling over [0, 1440) min. `vs`
+// labels the baseline bench/run takes the ratio against (empty: none).
 void propagate(benchmark::State& state, const tle_lines& lines, const char* vs) {
   const dipole::sgp4 sat(parsed(lines));
+  int k = 0;
   double t = 0.0;
   for (auto _ : state) {
     const dipole::sgp4_result r = sat.propagate(t);
     benchmark::DoNotOptimize(r);
-    t += 1440.0 / 256.0;
-    if (t >= 1440.0) t = 0.0;
+    if (++k == dipole::bench::num_times) k = 0;
+    t = dipole::bench::minutes_at(k);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
   if (*vs != '\0') state.SetLabel(vs);
