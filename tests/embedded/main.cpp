@@ -1,0 +1,293 @@
+// The embedded proof: the library's headers, unchanged, on a Cortex-M4F (single-precision FPU)
+// without an OS, run under QEMU (-M mps2-an386) by scripts/embedded. In float: the orbit-frame
+// dipole and its unit vector over samples of the report's run, IGRF-14 at one epoch at degree
+// 13 and 6 (full table, and the two-column "flight" set); SGP4 in double (software double on
+// this FPU). Each result is printed through semihosting as one line of the exact bit patterns:
+//   <tag> <index...> <hex word>...
+// (32-bit words for float, 64-bit for double), which tests/embedded/compare.cpp checks against
+// the host's double results. And per part the deepest stack use (a painted stack).
+//
+// Built with DIPOLE_EMBEDDED_PARTS (a bit mask: 1 dipole, 2 IGRF full table, 4 SGP4, 8 IGRF
+// flight set) to measure each part's size alone; with DIPOLE_EMBEDDED_COUNT each evaluation
+// runs once between calls of count_mark(), whose address scripts/embedded finds in QEMU's
+// instruction trace to count the instructions between them.
+#include <cstdint>
+#include <cstring>
+
+#include "cases.hpp"
+#include "semihosting.hpp"
+
+#ifndef DIPOLE_EMBEDDED_PARTS
+#define DIPOLE_EMBEDDED_PARTS 15
+#endif
+#define PART_DIPOLE ((DIPOLE_EMBEDDED_PARTS & 1) != 0)
+#define PART_IGRF ((DIPOLE_EMBEDDED_PARTS & 2) != 0)
+#define PART_SGP4 ((DIPOLE_EMBEDDED_PARTS & 4) != 0)
+#define PART_IGRF_FLIGHT ((DIPOLE_EMBEDDED_PARTS & 8) != 0)
+
+#if PART_DIPOLE
+#include "dipole/direction.hpp"
+#include "dipole/orbit_field.hpp"
+#include "dipole/params.hpp"
+#endif
+#if PART_IGRF || PART_IGRF_FLIGHT
+#include "dipole/igrf.hpp"
+#endif
+#if PART_IGRF_FLIGHT
+#include "flight_igrf.hpp"
+#endif
+#if PART_SGP4
+#include "dipole/sgp4.hpp"
+#include "dipole/tle.hpp"
+#endif
+
+extern "C" std::uint32_t __stack_limit[], __stack_top[];
+
+namespace {
+
+namespace c = embedded_cases;
+
+// --- Output: one line per result, the exact bits in hex. ---
+
+class line {
+ public:
+  explicit line(const char* tag) noexcept { append(tag); }
+  line& word(const char* w) noexcept {
+    put(' ');
+    append(w);
+    return *this;
+  }
+  line& index(int i) noexcept {
+    char digits[12];
+    int n = 0;
+    unsigned u = i < 0 ? 0u - static_cast<unsigned>(i) : static_cast<unsigned>(i);
+    do {
+      digits[n++] = static_cast<char>('0' + u % 10u);
+      u /= 10u;
+    } while (u != 0u);
+    append(" ");
+    if (i < 0) append("-");
+    while (n > 0) put(digits[--n]);
+    return *this;
+  }
+  line& value(float x) noexcept {
+    std::uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return hex(bits, 8);
+  }
+  line& value(double x) noexcept {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return hex(bits, 16);
+  }
+  void print() noexcept {
+    put('\n');
+    buf_[len_] = '\0';
+    embedded::write0(buf_);
+  }
+
+ private:
+  line& hex(std::uint64_t bits, int digits) noexcept {
+    put(' ');
+    for (int k = digits - 1; k >= 0; --k) put("0123456789abcdef"[(bits >> (4 * k)) & 0xFu]);
+    return *this;
+  }
+  void append(const char* s) noexcept {
+    while (*s != '\0') put(*s++);
+  }
+  void put(char ch) noexcept {
+    if (len_ + 1 < sizeof buf_) buf_[len_++] = ch;
+  }
+  char buf_[160];
+  std::size_t len_ = 0;
+};
+
+// An input the compiler cannot see through, so every case is computed on the target (GCC
+// would otherwise fold constant calls of sinf and friends on the build machine).
+template <class T>
+T opaque(T x) noexcept {
+  volatile T v = x;
+  return v;
+}
+
+// --- Stack: paint below the current stack pointer, run a part, find the deepest word touched.
+
+constexpr std::uint32_t paint = 0xC0FFEE11u;
+
+__attribute__((noinline)) void paint_stack() noexcept {
+  if (DIPOLE_EMBEDDED_COUNT) return;  // the instruction count is not about painting
+  std::uint32_t* sp;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  for (std::uint32_t* p = __stack_limit; p < sp - 16; ++p) *p = paint;
+}
+
+__attribute__((noinline)) std::uint32_t stack_used_bytes() noexcept {
+  const std::uint32_t* p = __stack_limit;
+  while (*p == paint) ++p;
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) -
+                                    reinterpret_cast<std::uintptr_t>(p));
+}
+
+// The deepest stack use [bytes, from the top of the stack] of what ran since paint_stack().
+void report_stack(const char* part) noexcept {
+  line("stack").word(part).index(static_cast<int>(stack_used_bytes())).print();
+}
+
+#if DIPOLE_EMBEDDED_COUNT
+// scripts/embedded counts the instructions executed between consecutive calls.
+extern "C" __attribute__((noinline, used)) void count_mark() { asm volatile("" ::: "memory"); }
+volatile float sink_f;
+volatile double sink_d;
+#endif
+
+#if PART_DIPOLE
+// The orbit-frame dipole of the report's case (n = 20) and its unit vector, in float.
+__attribute__((noinline)) void run_dipole() noexcept {
+  const dipole::orbit_field_model<float> model(dipole::report_case<float>());
+#if DIPOLE_EMBEDDED_COUNT
+  const float t = opaque(c::dipole_time_s(123));
+  count_mark();
+  const dipole::Vector3<float> H = model.field_O(t);
+  count_mark();
+  const dipole::Vector3<float> u = dipole::unit_vector(H);
+  count_mark();
+  sink_f = H[0] + u[0];
+#else
+  for (int k = 0; k < c::dipole_samples; ++k) {
+    const dipole::Vector3<float> H = model.field_O(opaque(c::dipole_time_s(k)));
+    const dipole::Vector3<float> u = dipole::unit_vector(H);
+    line("dipole")
+        .index(k)
+        .value(H[0])
+        .value(H[1])
+        .value(H[2])
+        .value(u[0])
+        .value(u[1])
+        .value(u[2])
+        .print();
+  }
+#endif
+}
+#endif
+
+#if PART_IGRF || PART_IGRF_FLIGHT
+// IGRF-14 in float at one epoch, at each degree of the cases, at every point, Earth-fixed
+// components [T]. The model (4.7 KB) is a function-local static, in .bss: a namespace-scope
+// igrf_model would need a static initialiser (its default constructor, which fills NaN, is not
+// constexpr), which startup.cpp refuses.
+__attribute__((noinline)) bool run_igrf(const dipole::igrf_coefficient_set& set,
+                                        const char* tag) noexcept {
+  static dipole::igrf_model<float> igrf;
+  for (int d : c::igrf_degrees) {
+#if DIPOLE_EMBEDDED_COUNT
+    const float year = opaque(c::igrf_year);
+    count_mark();
+    const dipole::igrf_status st = igrf.rebuild(year, d, set);
+    count_mark();
+    const c::point& q = c::igrf_points[6];
+    const dipole::Vector3<float> B =
+        igrf.field_E(dipole::Vector3<float>(opaque(q.x), opaque(q.y), opaque(q.z)));
+    count_mark();
+    sink_f = B[0];
+    if (!st.ok()) {
+      line("FAIL").word(tag).word("rebuild").index(d).print();
+      return false;
+    }
+#else
+    const dipole::igrf_status st = igrf.rebuild(opaque(c::igrf_year), d, set);
+    if (!st.ok()) {
+      line("FAIL").word(tag).word("rebuild").index(d).print();
+      return false;
+    }
+    for (int k = 0; k < c::num_igrf_points; ++k) {
+      const c::point& q = c::igrf_points[k];
+      const dipole::Vector3<float> B =
+          igrf.field_E(dipole::Vector3<float>(opaque(q.x), opaque(q.y), opaque(q.z)));
+      line(tag).index(d).index(k).value(B[0]).value(B[1]).value(B[2]).print();
+    }
+#endif
+  }
+  return true;
+}
+#endif
+
+#if PART_SGP4
+// SGP4/SDP4 in double: parse, initialise, propagate; TEME position [m] and velocity [m/s].
+__attribute__((noinline)) bool run_sgp4() noexcept {
+  for (int s = 0; s < c::num_sgp4_sets; ++s) {
+#if DIPOLE_EMBEDDED_COUNT
+    count_mark();
+#endif
+    dipole::tle t;
+    const dipole::tle_error e =
+        dipole::parse_tle(opaque(c::sgp4_sets[s].line1), opaque(c::sgp4_sets[s].line2), t);
+    const dipole::sgp4 sat(t);
+#if DIPOLE_EMBEDDED_COUNT
+    count_mark();
+    const dipole::sgp4_result r = sat.propagate(opaque(c::sgp4_minutes[5]));
+    count_mark();
+    sink_d = r.state.position_m[0];
+    if (!e.ok()) return false;
+#else
+    if (!e.ok()) {
+      line("FAIL").word("tle").index(s).print();
+      return false;
+    }
+    for (int k = 0; k < c::num_sgp4_minutes; ++k) {
+      const dipole::sgp4_result r = sat.propagate(opaque(c::sgp4_minutes[k]));
+      if (!r.ok()) {
+        line("FAIL").word("sgp4").index(s).index(k).print();
+        return false;
+      }
+      const auto& p = r.state.position_m;
+      const auto& v = r.state.velocity_m_s;
+      line("sgp4")
+          .index(s)
+          .index(k)
+          .value(p[0])
+          .value(p[1])
+          .value(p[2])
+          .value(v[0])
+          .value(v[1])
+          .value(v[2])
+          .print();
+    }
+#endif
+  }
+  return true;
+}
+#endif
+
+}  // namespace
+
+extern "C" int embedded_main() {
+  bool ok = true;
+#if DIPOLE_EMBEDDED_COUNT
+  count_mark();  // two marks in a row: the cost of a mark itself
+  count_mark();
+#endif
+  paint_stack();
+  report_stack("none");
+#if PART_DIPOLE
+  paint_stack();
+  run_dipole();
+  report_stack("dipole");
+#endif
+#if PART_IGRF
+  paint_stack();
+  ok = run_igrf(dipole::igrf14, "igrf") && ok;
+  report_stack("igrf");
+#endif
+#if PART_IGRF_FLIGHT
+  paint_stack();
+  ok = run_igrf(embedded_cases::igrf14_flight, "igrf_flight") && ok;
+  report_stack("igrf_flight");
+#endif
+#if PART_SGP4
+  paint_stack();
+  ok = run_sgp4() && ok;
+  report_stack("sgp4");
+#endif
+  line(ok ? "done" : "FAIL").print();
+  return ok ? 0 : 1;
+}
