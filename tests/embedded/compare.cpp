@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   worst flight{"IGRF flight set against full table, bits differing"};
   worst sgp4_r{"SGP4 position, |dr_i| / (64 eps |r|)"};
   worst sgp4_v{"SGP4 velocity, |dv_i| / (64 eps |v|)"};
-  int seen_done = 0, lines = 0;
+  int seen_done = 0, lines = 0, sgp4_components = 0, sgp4_identical = 0;
   std::string full_igrf[2][c::num_igrf_points];
 
   std::string text;
@@ -137,7 +137,7 @@ int main(int argc, char** argv) {
       const std::string bits = h[0] + h[1] + h[2];
       if (tag == "igrf") {
         full_igrf[which][k] = bits;
-      } else {
+      } else if (!full_igrf[which][k].empty()) {  // an image with both sets
         // Same time rule, same fold, same numbers: the same bits (bound 0).
         flight.add(full_igrf[which][k] == bits ? 0.0 : 1.0, 0.0);
       }
@@ -150,6 +150,8 @@ int main(int argc, char** argv) {
       const dipole::Vector3<double>& p = r.state.position_m;
       const dipole::Vector3<double>& v = r.state.velocity_m_s;
       for (int i = 0; i < 3; ++i) {
+        sgp4_components += 2;
+        sgp4_identical += (as_double(h[i]) == p[i]) + (as_double(h[3 + i]) == v[i]);
         sgp4_r.add(std::abs(as_double(h[i]) - p[i]), sgp4_target_rel * p.norm());
         sgp4_v.add(std::abs(as_double(h[3 + i]) - v[i]), sgp4_target_rel * v.norm());
       }
@@ -169,6 +171,9 @@ int main(int argc, char** argv) {
                 w->count, w->error, w->bound, w->bound > 0 ? w->ratio : w->error,
                 w->failures ? "  FAIL" : "");
   }
+  if (sgp4_components > 0)
+    std::printf("%s  SGP4 components bit-identical to the host: %d of %d\n", label, sgp4_identical,
+                sgp4_components);
   if (seen_done != 1) {
     std::fprintf(stderr, "embedded_compare: %s: the program did not finish ('done' missing)\n",
                  label);
