@@ -155,6 +155,11 @@ int main(int argc, char** argv) {
         sgp4_r.add(std::abs(as_double(h[i]) - p[i]), sgp4_target_rel * p.norm());
         sgp4_v.add(std::abs(as_double(h[3 + i]) - v[i]), sgp4_target_rel * v.norm());
       }
+    } else if (tag == "probe") {
+      // Facts about the target's C library, reported, not judged (docs/embedded.md).
+      std::string what, verdict;
+      ls >> what >> verdict;
+      std::printf("%s  libm probe: %s %s\n", label, what.c_str(), verdict.c_str());
     } else if (tag == "done") {
       ++seen_done;
     } else if (tag == "FAIL" || tag == "FAULT:") {

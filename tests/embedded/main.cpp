@@ -11,6 +11,7 @@
 // flight set) to measure each part's size alone; with DIPOLE_EMBEDDED_COUNT each evaluation
 // runs once between calls of count_mark(), whose address scripts/embedded finds in QEMU's
 // instruction trace to count the instructions between them.
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -258,6 +259,20 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
 }
 #endif
 
+#if DIPOLE_EMBEDDED_PARTS == 15 && !DIPOLE_EMBEDDED_COUNT
+// What the C library's fma does (C99 7.12.13.1: x y + z rounded once). 1 - 2^-60 rounds to 1,
+// so a fused fma gives -2^-60 and a*b + c gives 0. random.hpp relies on a fused std::fma in
+// double for its platform-independent bytes; the float one is the FPU's VFMA.F32.
+void probe_fma() noexcept {
+  const double a = opaque(1.0 + 0x1p-30), b = opaque(1.0 - 0x1p-30), cc = opaque(-1.0);
+  const double r = std::fma(a, b, cc);
+  line("probe").word("fma_double").word(r == -0x1p-60 ? "fused" : "not_fused").print();
+  const float af = opaque(1.0f + 0x1p-12f), bf = opaque(1.0f - 0x1p-12f), cf = opaque(-1.0f);
+  const float rf = std::fma(af, bf, cf);
+  line("probe").word("fma_float").word(rf == -0x1p-24f ? "fused" : "not_fused").print();
+}
+#endif
+
 }  // namespace
 
 extern "C" int embedded_main() {
@@ -287,6 +302,9 @@ extern "C" int embedded_main() {
   paint_stack();
   ok = run_sgp4() && ok;
   report_stack("sgp4");
+#endif
+#if DIPOLE_EMBEDDED_PARTS == 15 && !DIPOLE_EMBEDDED_COUNT
+  probe_fma();
 #endif
   line(ok ? "done" : "FAIL").print();
   return ok ? 0 : 1;
