@@ -167,3 +167,80 @@ set_tests_properties(compile_fail_sgp4_float PROPERTIES
 add_executable(dipole_compile_fail_sgp4_float EXCLUDE_FROM_ALL compile_fail/sgp4_float.cpp)
 target_link_libraries(dipole_compile_fail_sgp4_float PRIVATE dipole::dipole)
 # ---- end of SGP4/SDP4 and TLE parsing ----
+
+# --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
+dipole_add_catch_test(test_random test_random.cpp)
+dipole_add_catch_test(test_attitude test_attitude.cpp)
+dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp)
+find_package(Threads REQUIRED)
+target_link_libraries(test_magnetometer PRIVATE Threads::Threads)
+# No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).
+dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp)
+target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
+# The sensor headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_sensor compile_only/flight_rules_sensor.cpp)
+target_link_libraries(test_flight_rules_sensor PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_sensor PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_sensor PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_sensor)
+add_test(NAME flight_rules_sensor COMMAND test_flight_rules_sensor)
+# The same bytes with and without FMA contraction (x86-64 with GCC or Clang).
+add_executable(test_sensor_bytes sensor_bytes.cpp)
+target_link_libraries(test_sensor_bytes PRIVATE dipole::dipole)
+dipole_set_warnings(test_sensor_bytes)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(test_sensor_bytes_fma sensor_bytes.cpp)
+  target_link_libraries(test_sensor_bytes_fma PRIVATE dipole::dipole)
+  target_compile_options(test_sensor_bytes_fma PRIVATE -mfma -ffp-contract=fast)
+  target_compile_definitions(test_sensor_bytes_fma PRIVATE DIPOLE_NEEDS_FMA)
+  dipole_set_warnings(test_sensor_bytes_fma)
+  add_test(NAME sensor_bytes_fma_contraction
+    COMMAND bash -c "want=$(\"$0\") || exit 1; got=$(\"$1\"); rc=$?; [ $rc -eq 77 ] && exit 77; echo \"$want $got\"; [ $rc -eq 0 ] && [ \"$want\" = \"$got\" ]"
+            "$<TARGET_FILE:test_sensor_bytes>" "$<TARGET_FILE:test_sensor_bytes_fma>")
+  set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# --help, --version and command-line errors of every app (apps/usage.hpp), and the README's
+# usage blocks against what the apps print.
+if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example)
+  dipole_add_catch_test(test_app_help test_app_help.cpp)
+  target_compile_definitions(test_app_help PRIVATE
+    DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
+    DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>"
+    DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+  target_include_directories(test_app_help PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+  add_dependencies(test_app_help dipole-csv dipole-field bdot_example)
+endif()
+
+# --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
+dipole_add_catch_test(test_time test_time.cpp)
+dipole_add_catch_test(test_frame_angles test_frame_angles.cpp)
+dipole_add_catch_test(test_nutation_table test_nutation_table.cpp)
+target_compile_definitions(test_nutation_table PRIVATE
+  DIPOLE_NUTATION_TABLE="${PROJECT_SOURCE_DIR}/data/iau2000b_nutation_77.txt")
+# No allocation in the time and frame functions (Eigen's malloc guard needs NDEBUG off).
+dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp)
+target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
+# Against ERFA (Debian: liberfa-dev), a test-only oracle like GeographicLib.
+find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
+find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
+if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
+  foreach(_t test_time_erfa test_earth_orientation_erfa)
+    dipole_add_catch_test(${_t} ${_t}.cpp)
+    target_include_directories(${_t} SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
+    target_link_libraries(${_t} PRIVATE "${DIPOLE_ERFA_LIBRARY}")
+  endforeach()
+else()
+  message(WARNING "ERFA not found (Debian: liberfa-dev): the time and Earth-orientation "
+    "cross-checks test_time_erfa and test_earth_orientation_erfa are not built")
+endif()
+# The same headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_time compile_only/flight_rules_time.cpp)
+target_link_libraries(test_flight_rules_time PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_time PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_time PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_time)
+add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
+# Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
+dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
+# --- end of time scales, Earth orientation and trajectory interpolation ---
