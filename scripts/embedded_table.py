@@ -12,6 +12,7 @@ PARTS = [("none", "start-up, output, stack paint (the baseline)"),
          ("igrf", "IGRF-14, full table (float model)"),
          ("igrf_flight", "IGRF-14, flight set: 2025 + SV (float model)"),
          ("sgp4", "TLE parsing + SGP4/SDP4 (double)"),
+         ("magnetometer", "magnetometer with noise and drift (float; noise in double)"),
          ("all", "all of the above")]
 FLASH = {".vectors", ".text", ".ARM.extab", ".ARM.exidx", ".init_array", ".data"}
 RAM = {".data", ".bss"}
@@ -27,7 +28,8 @@ INTERVALS = ["overhead", None, "dipole field_O (1 sample)", "unit_vector",
              None, "IGRF flight rebuild, degree 13", "IGRF flight field_E, degree 13",
              None, "IGRF flight rebuild, degree 6", "IGRF flight field_E, degree 6",
              None, "TLE parse + SGP4 init, ISS", "SGP4 propagate, ISS (1440 min)",
-             None, "TLE parse + SDP4 init, Molniya", "SDP4 propagate, Molniya (1440 min)"]
+             None, "TLE parse + SDP4 init, Molniya", "SDP4 propagate, Molniya (1440 min)",
+             None, "magnetometer measure_S + advance, noisy (float)"]
 
 
 def sections(img):
@@ -95,7 +97,8 @@ def static_stack(build, target):
 
     roots = {}
     for n in frames:
-        for part, fn in (("dipole", "run_dipole"), ("igrf", "run_igrf"), ("sgp4", "run_sgp4")):
+        for part, fn in (("dipole", "run_dipole"), ("igrf", "run_igrf"), ("sgp4", "run_sgp4"),
+                         ("magnetometer", "run_magnetometer")):
             if fn in n:
                 roots[part] = depth(n)
     return roots
@@ -160,7 +163,7 @@ def main():
     print()
     print("| part | measured -Os | static -Os | measured -O2 | static -O2 |")
     print("|---|---:|---:|---:|---:|")
-    for p in ("none", "dipole", "igrf", "igrf_flight", "sgp4"):
+    for p in ("none", "dipole", "igrf", "igrf_flight", "sgp4", "magnetometer"):
         key = "igrf" if p == "igrf_flight" else p
         cells = []
         for lv in LEVELS:

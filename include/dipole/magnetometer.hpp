@@ -258,7 +258,8 @@ class magnetometer {
     Vector3<double> n = Vector3<double>::Zero();
     if (white_sigma_ > 0.0) {
       for (std::uint32_t axis = 0; axis < 3; ++axis)
-        n[axis] = white_sigma_ * standard_normal(seed_, white_stream, k, axis);
+        n[static_cast<Eigen::Index>(axis)] =
+            white_sigma_ * standard_normal(seed_, white_stream, k, axis);
     }
     return n;
   }
@@ -362,7 +363,7 @@ class magnetometer {
     Vector3<double> z = Vector3<double>::Zero();
     if (white_sigma_ > 0.0) {
       for (std::uint32_t axis = 0; axis < 3; ++axis)
-        z[axis] = standard_normal(seed_, white_stream, k, axis);
+        z[static_cast<Eigen::Index>(axis)] = standard_normal(seed_, white_stream, k, axis);
     }
     return z;
   }

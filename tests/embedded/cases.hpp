@@ -3,6 +3,7 @@
 // SGP4 in double on the Cortex-M4F) and the host's check (compare.cpp, the same cases in
 // double). Every input is exact in float, so both sides start from the same numbers and only
 // the arithmetic differs.
+#include <type_traits>
 
 namespace embedded_cases {
 
@@ -51,5 +52,47 @@ inline constexpr tle_lines sgp4_sets[] = {
 inline constexpr double sgp4_minutes[] = {-1440.0, 0.0, 90.0, 360.0, 720.0, 1440.0, 2880.0};
 inline constexpr int num_sgp4_sets = 2;
 inline constexpr int num_sgp4_minutes = sizeof(sgp4_minutes) / sizeof(sgp4_minutes[0]);
+
+}  // namespace embedded_cases
+
+namespace embedded_cases {
+
+/// The magnetometer (dipole/magnetometer.hpp) in float: a sensor with mounting, scale and
+/// misalignment, bias, 13-bit-like quantisation (15 nT LSB) and saturation at +-80 uT; once
+/// without noise ("ideal": no double arithmetic after the build) and once with white noise and
+/// a Gauss-Markov drift (the noise comes from random.hpp's double normals). 64 samples at
+/// 10 Hz of a field turning in body axes.
+inline constexpr int magnetometer_samples = 64;
+struct field_sample {
+  float x, y, z;
+};
+constexpr field_sample magnetometer_field_T(int k) noexcept {
+  // Exact in float: multiples of 2^-30 T (~0.93 nT) of modest size.
+  const float u = 0x1p-30f;
+  return {u * static_cast<float>(20000 - 311 * k), u * static_cast<float>(-15000 + 577 * k),
+          u * static_cast<float>(37000 - 97 * k)};
+}
+
+/// The sensor's parameters, for float and double alike (every value exact in float).
+template <class Params>
+Params magnetometer_case(bool noisy) noexcept {
+  using S = typename std::decay_t<decltype(Params{}.mount_qw)>;
+  Params p;
+  p.matrix << S(1.0078125), S(0.0009765625), S(-0.001953125), S(0.00048828125), S(0.994140625),
+      S(0.0029296875), S(-0.0009765625), S(0.001953125), S(1.00390625);
+  p.mount_qw = S(0.6);  // a 106-degree turn about x: |q| = 1 within float's rounding
+  p.mount_qx = S(0.8);
+  p.bias_T << S(0x1p-24), S(-0x1p-25), S(0x1p-26);  // 60, -30, 15 nT
+  p.sample_rate_Hz = S(10);
+  p.lsb_T = S(0x1p-26);  // ~15 nT
+  p.range_T = S(80e-6);
+  if (noisy) {
+    p.noise_density_T_rtHz = S(0x1p-27);  // ~7.5 nT/sqrt(Hz)
+    p.drift_sigma_T = S(0x1p-25);         // ~30 nT
+    p.drift_tau_s = S(600);
+  }
+  p.seed = 20261216u;
+  return p;
+}
 
 }  // namespace embedded_cases

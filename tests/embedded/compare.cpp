@@ -4,6 +4,7 @@
 // against the ulp budget below. Prints one summary line per kind (worst error / bound) and
 // exits 1 on any mismatch, 2 on unreadable input.
 //   usage: embedded_compare TARGET_OUTPUT [LABEL]
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include "cases.hpp"
 #include "dipole/direction.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/magnetometer.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/params.hpp"
 #include "dipole/sgp4.hpp"
@@ -92,10 +94,29 @@ int main(int argc, char** argv) {
     sats[s] = dipole::sgp4(tl);
   }
 
+  // The magnetometer on the host, float as on the target, and its outputs sample by sample.
+  dipole::Vector3<float> mag_host[2][c::magnetometer_samples];
+  for (int noisy = 0; noisy < 2; ++noisy) {
+    const auto built = dipole::magnetometer<float>::make(
+        c::magnetometer_case<dipole::magnetometer_params<float>>(noisy != 0));
+    if (!built.ok()) return 2;
+    dipole::magnetometer_drift drift = built.value.drift_start();
+    for (int k = 0; k < c::magnetometer_samples; ++k) {
+      const c::field_sample f = c::magnetometer_field_T(k);
+      mag_host[noisy][k] = built.value.measure_S(dipole::Vector3<float>(f.x, f.y, f.z), drift);
+      built.value.advance(drift);
+    }
+  }
+  // Reported, not judged: random.hpp's normals and the noisy sensor built on them depend on a
+  // fused double fma, which newlib does not have (docs/embedded.md).
+  int normals = 0, normals_identical = 0, noisy_components = 0, noisy_identical = 0;
+  double normals_worst = 0, noisy_worst_lsb = 0;
+
   worst field{"dipole field_O, |dH_i| / (field_bound_over_K<float> K)"};
   worst unit{"dipole unit_vector, |du| / unit_vector_bound<float>"};
   worst igrf{"IGRF-14 field_E deg 13 and 6, |dB| / (igrf_synthesis_rel<float> |B|)"};
   worst flight{"IGRF flight set against full table, bits differing"};
+  worst mag_ideal{"magnetometer<float> without noise, components differing in bits"};
   worst sgp4_r{"SGP4 position, |dr_i| / (64 eps |r|)"};
   worst sgp4_v{"SGP4 velocity, |dv_i| / (64 eps |v|)"};
   int seen_done = 0, lines = 0, sgp4_components = 0, sgp4_identical = 0;
@@ -155,6 +176,33 @@ int main(int argc, char** argv) {
         sgp4_r.add(std::abs(as_double(h[i]) - p[i]), sgp4_target_rel * p.norm());
         sgp4_v.add(std::abs(as_double(h[3 + i]) - v[i]), sgp4_target_rel * v.norm());
       }
+    } else if (tag == "mag_ideal" || tag == "mag_noisy") {
+      int k;
+      std::string h[3];
+      ls >> k >> h[0] >> h[1] >> h[2];
+      const int noisy = tag == "mag_noisy" ? 1 : 0;
+      for (int i = 0; i < 3; ++i) {
+        const float target = as_float(h[i]), host = mag_host[noisy][k][i];
+        if (!noisy) {
+          // random.hpp's promise: the same bytes on every IEEE-754 platform (bound 0).
+          mag_ideal.add(std::memcmp(&target, &host, sizeof target) == 0 ? 0.0 : 1.0, 0.0);
+        } else {
+          ++noisy_components;
+          noisy_identical += std::memcmp(&target, &host, sizeof target) == 0;
+          noisy_worst_lsb =
+              std::max(noisy_worst_lsb, std::abs(double(target) - double(host)) / 0x1p-26);
+        }
+      }
+    } else if (tag == "normal") {
+      int k;
+      std::string h;
+      ls >> k >> h;
+      const double target = as_double(h);
+      const double host = dipole::standard_normal(20261216u, 0, static_cast<std::uint64_t>(k), 0);
+      ++normals;
+      normals_identical += target == host;
+      normals_worst =
+          std::max(normals_worst, std::abs(target - host) / (t::eps<double> * std::abs(host)));
     } else if (tag == "probe") {
       // Facts about the target's C library, reported, not judged (docs/embedded.md).
       std::string what, verdict;
@@ -169,7 +217,7 @@ int main(int argc, char** argv) {
   }
   int failures = 0;
   std::printf("%s: %d lines\n", label, lines);
-  for (const worst* w : {&field, &unit, &igrf, &flight, &sgp4_r, &sgp4_v}) {
+  for (const worst* w : {&field, &unit, &igrf, &flight, &mag_ideal, &sgp4_r, &sgp4_v}) {
     if (w->count == 0) continue;
     failures += w->failures;
     std::printf("%s  %-72s n=%-5d worst %.3g (bound %.3g; ratio %.3g)%s\n", label, w->what,
@@ -179,6 +227,16 @@ int main(int argc, char** argv) {
   if (sgp4_components > 0)
     std::printf("%s  SGP4 components bit-identical to the host: %d of %d\n", label, sgp4_identical,
                 sgp4_components);
+  if (normals > 0)
+    std::printf(
+        "%s  (reported) random.hpp standard_normal bit-identical: %d of %d, worst %.3g eps "
+        "relative\n",
+        label, normals_identical, normals, normals_worst);
+  if (noisy_components > 0)
+    std::printf(
+        "%s  (reported) magnetometer<float> with noise bit-identical: %d of %d, worst %.3g "
+        "LSB\n",
+        label, noisy_identical, noisy_components, noisy_worst_lsb);
   if (seen_done != 1) {
     std::fprintf(stderr, "embedded_compare: %s: the program did not finish ('done' missing)\n",
                  label);

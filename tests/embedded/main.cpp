@@ -8,9 +8,9 @@
 // the host's double results. And per part the deepest stack use (a painted stack).
 //
 // Built with DIPOLE_EMBEDDED_PARTS (a bit mask: 1 dipole, 2 IGRF full table, 4 SGP4, 8 IGRF
-// flight set) to measure each part's size alone; with DIPOLE_EMBEDDED_COUNT each evaluation
-// runs once between calls of count_mark(), whose address scripts/embedded finds in QEMU's
-// instruction trace to count the instructions between them.
+// flight set, 16 magnetometer) to measure each part's size alone; with DIPOLE_EMBEDDED_COUNT each
+// evaluation runs once between calls of count_mark(), whose address scripts/embedded finds in
+// QEMU's instruction trace to count the instructions between them.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -19,12 +19,13 @@
 #include "semihosting.hpp"
 
 #ifndef DIPOLE_EMBEDDED_PARTS
-#define DIPOLE_EMBEDDED_PARTS 15
+#define DIPOLE_EMBEDDED_PARTS 31
 #endif
 #define PART_DIPOLE ((DIPOLE_EMBEDDED_PARTS & 1) != 0)
 #define PART_IGRF ((DIPOLE_EMBEDDED_PARTS & 2) != 0)
 #define PART_SGP4 ((DIPOLE_EMBEDDED_PARTS & 4) != 0)
 #define PART_IGRF_FLIGHT ((DIPOLE_EMBEDDED_PARTS & 8) != 0)
+#define PART_MAGNETOMETER ((DIPOLE_EMBEDDED_PARTS & 16) != 0)
 
 #if PART_DIPOLE
 #include "dipole/direction.hpp"
@@ -36,6 +37,9 @@
 #endif
 #if PART_IGRF_FLIGHT
 #include "flight_igrf.hpp"
+#endif
+#if PART_MAGNETOMETER
+#include "dipole/magnetometer.hpp"
 #endif
 #if PART_SGP4
 #include "dipole/sgp4.hpp"
@@ -259,7 +263,7 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
 }
 #endif
 
-#if DIPOLE_EMBEDDED_PARTS == 15 && !DIPOLE_EMBEDDED_COUNT
+#if DIPOLE_EMBEDDED_PARTS == 31 && !DIPOLE_EMBEDDED_COUNT
 // What the C library's fma does (C99 7.12.13.1: x y + z rounded once). 1 - 2^-60 rounds to 1,
 // so a fused fma gives -2^-60 and a*b + c gives 0. random.hpp relies on a fused std::fma in
 // double for its platform-independent bytes; the float one is the FPU's VFMA.F32.
@@ -270,6 +274,46 @@ void probe_fma() noexcept {
   const float af = opaque(1.0f + 0x1p-12f), bf = opaque(1.0f - 0x1p-12f), cf = opaque(-1.0f);
   const float rf = std::fma(af, bf, cf);
   line("probe").word("fma_float").word(rf == -0x1p-24f ? "fused" : "not_fused").print();
+}
+#endif
+
+#if PART_MAGNETOMETER
+// The float magnetometer, ideal and noisy, over the samples of the cases; and the first
+// standard normals of its white-noise stream (random.hpp, double), whose bytes random.hpp
+// promises to be the same on every IEEE-754 platform.
+__attribute__((noinline)) bool run_magnetometer() noexcept {
+  for (int noisy = 0; noisy < 2; ++noisy) {
+    const auto built = dipole::magnetometer<float>::make(
+        c::magnetometer_case<dipole::magnetometer_params<float>>(noisy != 0));
+    if (!built.ok()) {
+      line("FAIL").word("magnetometer").index(noisy).print();
+      return false;
+    }
+    const dipole::magnetometer<float>& sensor = built.value;
+    dipole::magnetometer_drift drift = sensor.drift_start();
+    for (int k = 0; k < c::magnetometer_samples; ++k) {
+      const c::field_sample f = c::magnetometer_field_T(k);
+#if DIPOLE_EMBEDDED_COUNT
+      if (noisy == 1 && k == 1) count_mark();
+#endif
+      const dipole::Vector3<float> m =
+          sensor.measure_S(dipole::Vector3<float>(opaque(f.x), opaque(f.y), opaque(f.z)), drift);
+      sensor.advance(drift);
+#if DIPOLE_EMBEDDED_COUNT
+      if (noisy == 1 && k == 1) count_mark();
+      sink_f = m[0];
+#else
+      line(noisy ? "mag_noisy" : "mag_ideal").index(k).value(m[0]).value(m[1]).value(m[2]).print();
+#endif
+    }
+  }
+#if !DIPOLE_EMBEDDED_COUNT
+  for (int k = 0; k < c::magnetometer_samples; ++k) {
+    const double z = dipole::standard_normal(20261216u, 0, static_cast<std::uint64_t>(k), 0);
+    line("normal").index(k).value(z).print();
+  }
+#endif
+  return true;
 }
 #endif
 
@@ -303,7 +347,12 @@ extern "C" int embedded_main() {
   ok = run_sgp4() && ok;
   report_stack("sgp4");
 #endif
-#if DIPOLE_EMBEDDED_PARTS == 15 && !DIPOLE_EMBEDDED_COUNT
+#if PART_MAGNETOMETER
+  paint_stack();
+  ok = run_magnetometer() && ok;
+  report_stack("magnetometer");
+#endif
+#if DIPOLE_EMBEDDED_PARTS == 31 && !DIPOLE_EMBEDDED_COUNT
   probe_fma();
 #endif
   line(ok ? "done" : "FAIL").print();
