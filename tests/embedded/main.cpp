@@ -1,8 +1,9 @@
 // The embedded proof: the library's headers, unchanged, on a Cortex-M4F (single-precision FPU)
 // without an OS, run under QEMU (-M mps2-an386) by scripts/embedded. In float: the orbit-frame
 // dipole and its unit vector over samples of the report's run, IGRF-14 at one epoch at degree
-// 13 and 6 (full table, and the two-column "flight" set); SGP4 in double (software double on
-// this FPU). Each result is printed through semihosting as one line of the exact bit patterns:
+// 13 and 6 (full table, and the two-column "flight" set), the magnetometer model; SGP4 in
+// double (software double on this FPU). Each result is printed through semihosting as one line of
+// the exact bit patterns:
 //   <tag> <index...> <hex word>...
 // (32-bit words for float, 64-bit for double), which tests/embedded/compare.cpp checks against
 // the host's double results. And per part the deepest stack use (a painted stack).
