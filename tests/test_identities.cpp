@@ -109,60 +109,90 @@ TEMPLATE_TEST_CASE("C5: H1, H2 even and H3 odd in t", "[identity]", float, doubl
   }
 }
 
-TEMPLATE_TEST_CASE("C6-C9: the special geometries", "[identity]", float, double) {
+// C6-C9 each in its own test case, each on every draw: a SECTION inside the draw loop would run
+// its leaf once per test-case run, i.e. at one parameter set instead of all of them.
+namespace {
+// One draw of C6-C9's inputs: the parameters, a time, and w0 t (w0 does not depend on the
+// special values C6-C9 set: it is sqrt(mu / r0^3)).
+template <class S>
+struct special_draw {
+  orbit_params<S> p;
+  S t, w0, u, i, eps;
+  explicit special_draw(random_case<S>& rc)
+      : p(rc.params()), t(rc.time()), w0(p.mean_motion_rad_s()), u(w0 * t),
+        i(p.inclination_rad), eps(p.tilt_rad) {}
+};
+}  // namespace
+
+TEMPLATE_TEST_CASE("C6: we = 0 is the aligned dipole at inclination i - eps", "[identity]", float,
+                   double) {
+  using S = TestType;
+  random_case<S> rc;
+  for (int k = 0; k < trials; ++k) {
+    special_draw<S> d(rc);
+    d.p.earth_rate_rad_s = S(0);
+    const orbit_field_model<S> m(d.p);
+    const S K = m.field_scale_T();
+    const Vector3<S> expect(K * std::cos(d.u) * std::sin(d.i - d.eps), -K * std::cos(d.i - d.eps),
+                            S(2) * K * std::sin(d.u) * std::sin(d.i - d.eps));
+    CHECK((m.field_O(d.t) - expect).norm() <= bound(m, d.t));
+  }
+}
+
+TEMPLATE_TEST_CASE("C7: eps = 0 is the aligned dipole", "[identity]", float, double) {
+  using S = TestType;
+  random_case<S> rc;
+  for (int k = 0; k < trials; ++k) {
+    special_draw<S> d(rc);
+    d.p.tilt_rad = S(0);
+    const orbit_field_model<S> m(d.p);
+    const S K = m.field_scale_T();
+    const Vector3<S> expect(K * std::cos(d.u) * std::sin(d.i), -K * std::cos(d.i),
+                            S(2) * K * std::sin(d.u) * std::sin(d.i));
+    CHECK((m.field_O(d.t) - expect).norm() <= bound(m, d.t));
+  }
+}
+
+TEMPLATE_TEST_CASE("C8: i = 0 and i = 180 deg turn with (w0 -+ we) t", "[identity]", float,
+                   double) {
   using S = TestType;
   random_case<S> rc;
   const S pi = scalar_cast<S>(constants::pi);
   for (int k = 0; k < trials; ++k) {
-    orbit_params<S> p = rc.params();
-    const S t = rc.time();
-    const S w0 = p.mean_motion_rad_s();
-    const S u = w0 * t;
-    const S i = p.inclination_rad, eps = p.tilt_rad;
+    special_draw<S> d(rc);
+    const S we = d.p.earth_rate_rad_s;
+    d.p.inclination_rad = S(0);
+    const orbit_field_model<S> m0(d.p);
+    const S K = m0.field_scale_T();
+    const S s = (d.w0 - we) * d.t;
+    const Vector3<S> e0(-K * std::sin(d.eps) * std::cos(s), -K * std::cos(d.eps),
+                        -S(2) * K * std::sin(d.eps) * std::sin(s));
+    CHECK((m0.field_O(d.t) - e0).norm() <= bound(m0, d.t));
+    d.p.inclination_rad = pi;
+    const orbit_field_model<S> m180(d.p);
+    const S s2 = (d.w0 + we) * d.t;
+    const Vector3<S> e180(K * std::sin(d.eps) * std::cos(s2), K * std::cos(d.eps),
+                          S(2) * K * std::sin(d.eps) * std::sin(s2));
+    CHECK((m180.field_O(d.t) - e180).norm() <= bound(m180, d.t));
+  }
+}
 
-    SECTION("C6: we = 0 is the aligned dipole at inclination i - eps") {
-      p.earth_rate_rad_s = S(0);
-      const orbit_field_model<S> m(p);
-      const S K = m.field_scale_T();
-      const Vector3<S> expect(K * std::cos(u) * std::sin(i - eps), -K * std::cos(i - eps),
-                              S(2) * K * std::sin(u) * std::sin(i - eps));
-      CHECK((m.field_O(t) - expect).norm() <= bound(m, t));
-    }
-    SECTION("C7: eps = 0 is the aligned dipole") {
-      p.tilt_rad = S(0);
-      const orbit_field_model<S> m(p);
-      const S K = m.field_scale_T();
-      const Vector3<S> expect(K * std::cos(u) * std::sin(i), -K * std::cos(i),
-                              S(2) * K * std::sin(u) * std::sin(i));
-      CHECK((m.field_O(t) - expect).norm() <= bound(m, t));
-    }
-    SECTION("C8: i = 0 and i = 180 deg turn with (w0 -+ we) t") {
-      const S we = p.earth_rate_rad_s;
-      p.inclination_rad = S(0);
-      const orbit_field_model<S> m0(p);
-      const S K = m0.field_scale_T();
-      const S s = (w0 - we) * t;
-      const Vector3<S> e0(-K * std::sin(eps) * std::cos(s), -K * std::cos(eps),
-                          -S(2) * K * std::sin(eps) * std::sin(s));
-      CHECK((m0.field_O(t) - e0).norm() <= bound(m0, t));
-      p.inclination_rad = pi;
-      const orbit_field_model<S> m180(p);
-      const S s2 = (w0 + we) * t;
-      const Vector3<S> e180(K * std::sin(eps) * std::cos(s2), K * std::cos(eps),
-                            S(2) * K * std::sin(eps) * std::sin(s2));
-      CHECK((m180.field_O(t) - e180).norm() <= bound(m180, t));
-    }
-    SECTION("C9: i = 90 deg") {
-      p.inclination_rad = pi / 2;
-      const orbit_field_model<S> m(p);
-      const S K = m.field_scale_T();
-      const S e = p.earth_rate_rad_s * t;
-      const Vector3<S> expect(
-          K * (std::cos(u) * std::cos(eps) - std::sin(u) * std::sin(eps) * std::sin(e)),
-          -K * std::sin(eps) * std::cos(e),
-          S(2) * K * (std::sin(u) * std::cos(eps) + std::cos(u) * std::sin(eps) * std::sin(e)));
-      CHECK((m.field_O(t) - expect).norm() <= bound(m, t));
-    }
+TEMPLATE_TEST_CASE("C9: i = 90 deg", "[identity]", float, double) {
+  using S = TestType;
+  random_case<S> rc;
+  const S pi = scalar_cast<S>(constants::pi);
+  for (int k = 0; k < trials; ++k) {
+    special_draw<S> d(rc);
+    d.p.inclination_rad = pi / 2;
+    const orbit_field_model<S> m(d.p);
+    const S K = m.field_scale_T();
+    const S e = d.p.earth_rate_rad_s * d.t;
+    const Vector3<S> expect(
+        K * (std::cos(d.u) * std::cos(d.eps) - std::sin(d.u) * std::sin(d.eps) * std::sin(e)),
+        -K * std::sin(d.eps) * std::cos(e),
+        S(2) * K *
+            (std::sin(d.u) * std::cos(d.eps) + std::cos(d.u) * std::sin(d.eps) * std::sin(e)));
+    CHECK((m.field_O(d.t) - expect).norm() <= bound(m, d.t));
   }
 }
 
