@@ -33,5 +33,7 @@ ensure_packages() {
 
 # What building the library, its apps and its tests needs.
 DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
-# What the whole test suite needs beyond that.
-DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev)
+# What the whole test suite needs beyond that: gnuplot (the plot-script tests), GeographicLib
+# (the IGRF cross-checks), script(1) from bsdutils (the progress-on-a-terminal test). A missing
+# one fails the configure of scripts/test (DIPOLE_REQUIRE_ALL_TESTS).
+DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev bsdutils)

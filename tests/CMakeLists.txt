@@ -61,6 +61,8 @@ if(DIPOLE_GNUPLOT AND TARGET dipole-csv)
             "$<TARGET_FILE:dipole-csv>" "${PROJECT_SOURCE_DIR}/scripts/plot")
   set_tests_properties(plot_script PROPERTIES LABELS tool)
 endif()
+dipole_require_test_tool(gnuplot DIPOLE_GNUPLOT
+  "gnuplot not found (Debian: gnuplot-nox): plot_script and plot_bdot_script are not registered")
 
 # Progress: shown on a terminal for a run of over a second (script(1) gives it a pty), and
 # never otherwise (every other CLI test checks that stderr stays empty).
@@ -71,6 +73,8 @@ if(DIPOLE_SCRIPT_TOOL AND TARGET dipole-csv)
             "${DIPOLE_SCRIPT_TOOL}" "$<TARGET_FILE:dipole-csv>")
   set_tests_properties(cli_progress_on_terminal PROPERTIES LABELS tool)
 endif()
+dipole_require_test_tool(script DIPOLE_SCRIPT_TOOL
+  "script(1) not found (Debian: bsdutils): the progress-on-a-terminal test is not registered")
 
 # --- Issue "Any orbit, any frame": vector dipole, frame rotations, rates, B-dot example. ---
 dipole_add_catch_test(test_vector_dipole test_vector_dipole.cpp)
@@ -131,10 +135,12 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
   target_include_directories(test_igrf_geographiclib SYSTEM PRIVATE
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_igrf_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  set(_dipole_have_geographiclib TRUE)
 else()
-  message(WARNING "GeographicLib not found (Debian: libgeographiclib-dev): "
-    "the IGRF cross-check test_igrf_geographiclib is not built")
+  set(_dipole_have_geographiclib FALSE)
 endif()
+dipole_require_test_tool(GeographicLib _dipole_have_geographiclib
+  "GeographicLib not found (Debian: libgeographiclib-dev): test_igrf_geographiclib is not built")
 
 # The dipole-field app, run as a tool.
 if(TARGET dipole-field)
@@ -143,3 +149,6 @@ if(TARGET dipole-field)
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_app dipole-field)
 endif()
+
+# Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
+dipole_catch_discovery_check()

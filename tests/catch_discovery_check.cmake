@@ -1,0 +1,108 @@
+# Run as the ctest `catch_discovery_matches_test_cases` (cmake/dipoleCatch2.cmake): for every
+# Catch2 test executable, the ctest entries registered for it ("<exe>:<name>") must be exactly
+# the test cases the executable lists, one entry per case. A name that catch_discover_tests
+# splits (a ';') or mangles shows up here as a missing and an unexpected entry.
+#
+# -DMANIFEST=file   lines "<target>=<executable path>"
+# -DCTEST=path      the ctest to ask for the registered entries (ctest -N)
+# -DBUILD_DIR=dir   the build tree
+# -DCATCH2_MAJOR=2|3
+cmake_minimum_required(VERSION 3.21)
+
+if(CATCH2_MAJOR EQUAL 3)
+  set(list_args --list-tests --verbosity quiet)  # v3: names only, one per line
+else()
+  set(list_args --list-test-names-only)
+endif()
+
+# ';' is CMake's list separator: protect it before any text becomes a list, so that a name with
+# a ';' stays one element here (and so differs from the pieces ctest registered).
+set(semi "<semicolon>")
+function(lines_of text out)
+  string(REPLACE ";" "${semi}" text "${text}")
+  string(REPLACE "\r" "" text "${text}")
+  string(REPLACE "\n" ";" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+execute_process(COMMAND "${CTEST}" -N WORKING_DIRECTORY "${BUILD_DIR}"
+  OUTPUT_VARIABLE ctest_out RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ctest -N failed (${rc}):\n${ctest_out}")
+endif()
+lines_of("${ctest_out}" ctest_lines)
+set(registered "")
+foreach(line IN LISTS ctest_lines)
+  if(line MATCHES "^ *Test +#[0-9]+: (.*)$")
+    list(APPEND registered "${CMAKE_MATCH_1}")
+  endif()
+endforeach()
+
+file(STRINGS "${MANIFEST}" manifest)
+set(failures 0)
+set(total_cases 0)
+set(total_entries 0)
+foreach(entry IN LISTS manifest)
+  string(FIND "${entry}" "=" eq)
+  string(SUBSTRING "${entry}" 0 ${eq} target)
+  math(EXPR from "${eq} + 1")
+  string(SUBSTRING "${entry}" ${from} -1 exe)
+  execute_process(COMMAND "${exe}" ${list_args} OUTPUT_VARIABLE listed RESULT_VARIABLE rc)
+  if(rc LESS 0 OR NOT rc MATCHES "^[0-9]+$")
+    message(SEND_ERROR "${target}: listing its test cases failed (${rc})")
+    math(EXPR failures "${failures} + 1")
+    continue()
+  endif()
+  lines_of("${listed}" listed_lines)
+  set(cases "")
+  foreach(name IN LISTS listed_lines)
+    if(name STREQUAL "" OR name MATCHES "^[0-9]+ (matching )?test cases?")
+      continue()  # v2 ends the bare listing with nothing else; skip any summary line
+    endif()
+    # Names catch_discover_tests or Catch2's test spec cannot carry through intact.
+    if(name MATCHES "${semi}")
+      message(SEND_ERROR "${target}: test case name with ';' (ctest splits it): ${name}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+    if(name MATCHES "^[\"#~]" OR name MATCHES "^exclude:" OR name MATCHES "\\\\"
+       OR name MATCHES "^\\*" OR name MATCHES "\\*$" OR name MATCHES "^ " OR name MATCHES " $")
+      message(SEND_ERROR "${target}: test case name a test spec misreads "
+        "(leading \" # ~ * exclude: or space, trailing * or space, or a backslash): ${name}")
+      math(EXPR failures "${failures} + 1")
+    endif()
+    list(APPEND cases "${target}:${name}")
+  endforeach()
+  set(entries "")
+  foreach(name IN LISTS registered)
+    string(FIND "${name}" "${target}:" at)
+    if(at EQUAL 0)
+      list(APPEND entries "${name}")
+    endif()
+  endforeach()
+  list(LENGTH cases n_cases)
+  list(LENGTH entries n_entries)
+  math(EXPR total_cases "${total_cases} + ${n_cases}")
+  math(EXPR total_entries "${total_entries} + ${n_entries}")
+  if(n_cases EQUAL 0)
+    message(SEND_ERROR "${target}: lists no test case")
+    math(EXPR failures "${failures} + 1")
+  endif()
+  set(missing ${cases})
+  list(REMOVE_ITEM missing ${entries})
+  set(extra ${entries})
+  list(REMOVE_ITEM extra ${cases})
+  if(NOT n_cases EQUAL n_entries OR missing OR extra)
+    list(JOIN missing "\n    " missing_text)
+    list(JOIN extra "\n    " extra_text)
+    message(SEND_ERROR "${target}: ${n_cases} Catch2 test cases but ${n_entries} ctest entries\n"
+      "  cases without their entry:\n    ${missing_text}\n"
+      "  entries that are no test case:\n    ${extra_text}")
+    math(EXPR failures "${failures} + 1")
+  endif()
+endforeach()
+list(LENGTH manifest n_exes)
+message(STATUS "${n_exes} Catch2 executables: ${total_cases} test cases, "
+  "${total_entries} ctest entries")
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} discovery problem(s)")
+endif()
