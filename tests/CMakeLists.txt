@@ -36,6 +36,13 @@ if(TARGET dipole-csv)
   target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
   target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/apps")
   add_dependencies(test_cli dipole-csv)
+  # Every flag's effect, the --compare report's every column, and the 50-digit references at
+  # general phases through the flags, each against values computed in the test (no apps/ code).
+  foreach(_t test_cli_flags test_compare_columns test_general_reference)
+    dipole_add_catch_test(${_t} ${_t}.cpp)
+    target_compile_definitions(${_t} PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+    add_dependencies(${_t} dipole-csv)
+  endforeach()
 endif()
 
 # Package consumers: find_package after cmake --install, and add_subdirectory.

@@ -119,8 +119,12 @@ struct special_draw {
   orbit_params<S> p;
   S t, w0, u, i, eps;
   explicit special_draw(random_case<S>& rc)
-      : p(rc.params()), t(rc.time()), w0(p.mean_motion_rad_s()), u(w0 * t),
-        i(p.inclination_rad), eps(p.tilt_rad) {}
+      : p(rc.params()),
+        t(rc.time()),
+        w0(p.mean_motion_rad_s()),
+        u(w0 * t),
+        i(p.inclination_rad),
+        eps(p.tilt_rad) {}
 };
 }  // namespace
 

@@ -33,7 +33,9 @@ struct csv_row {
   }
 };
 
-inline std::vector<std::string> split_csv_line(const std::string& line) {
+/// The cells of one line; a trailing '\r' (a file with CRLF line ends) is not part of the last.
+inline std::vector<std::string> split_csv_line(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   std::vector<std::string> out;
   std::stringstream ss(line);
   std::string cell;
