@@ -64,10 +64,10 @@ foreach(entry IN LISTS manifest)
       message(SEND_ERROR "${target}: test case name with ';' (ctest splits it): ${name}")
       math(EXPR failures "${failures} + 1")
     endif()
-    if(name MATCHES "^[\"#~]" OR name MATCHES "^exclude:" OR name MATCHES "\\\\"
+    if(name MATCHES "^[-\"#~]" OR name MATCHES "^exclude:" OR name MATCHES "\\\\"
        OR name MATCHES "^\\*" OR name MATCHES "\\*$" OR name MATCHES "^ " OR name MATCHES " $")
       message(SEND_ERROR "${target}: test case name a test spec misreads "
-        "(leading \" # ~ * exclude: or space, trailing * or space, or a backslash): ${name}")
+        "(leading - \" # ~ * exclude: or space, trailing * or space, or a backslash): ${name}")
       math(EXPR failures "${failures} + 1")
     endif()
     list(APPEND cases "${target}:${name}")

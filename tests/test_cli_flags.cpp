@@ -169,80 +169,83 @@ TEST_CASE("no flag: the report's run, written out by hand", "[cli][flags]") {
   check_dipole_rows(out, report_run(), 0, 3617, 25);
 }
 
-TEST_CASE("--n sets i = 80 + 0.5 n deg and r0 = 6878.14 + 2 n km", "[cli][flags]") {
+TEST_CASE("dipole-csv --n sets i = 80 + 0.5 n deg and r0 = 6878.14 + 2 n km", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.inclination_rad = rad(80 + 0.5 * 7);
   p.radius_m = (6878.14 + 2 * 7) * 1e3;
   check_dipole_flag({"--n", "7"}, p);
 }
 
-TEST_CASE("--inclination-deg is the inclination in degrees", "[cli][flags]") {
+TEST_CASE("dipole-csv --inclination-deg is the inclination in degrees", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.inclination_rad = rad(51.6);
   check_dipole_flag({"--inclination-deg", "51.6"}, p);
 }
 
-TEST_CASE("--r0-km is the orbit radius in km", "[cli][flags]") {
+TEST_CASE("dipole-csv --r0-km is the orbit radius in km", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.radius_m = 7200.5e3;
   check_dipole_flag({"--r0-km", "7200.5"}, p);
 }
 
-TEST_CASE("--altitude-km is the height above 6378.14 km", "[cli][flags]") {
+TEST_CASE("dipole-csv --altitude-km is the height above 6378.14 km", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.radius_m = (6378.14 + 780) * 1e3;
   check_dipole_flag({"--altitude-km", "780"}, p);
 }
 
-TEST_CASE("--tilt-deg is the dipole's tilt in degrees", "[cli][flags]") {
+TEST_CASE("dipole-csv --tilt-deg is the dipole's tilt in degrees", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.tilt_rad = rad(23.4);
   check_dipole_flag({"--tilt-deg", "23.4"}, p);
 }
 
-TEST_CASE("--moment is Me in Wb m", "[cli][flags]") {
+TEST_CASE("dipole-csv --moment is Me in Wb m", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.moment_Wbm = 6.1e15;
   check_dipole_flag({"--moment", "6.1e15"}, p);
 }
 
-TEST_CASE("--mu is the gravitational parameter in m^3/s^2", "[cli][flags]") {
+TEST_CASE("dipole-csv --mu is the gravitational parameter in m^3/s^2", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.mu_m3_s2 = 3.2e14;
   check_dipole_flag({"--mu", "3.2e14"}, p);
 }
 
-TEST_CASE("--earth-rate is the Earth's rotation rate in rad/s", "[cli][flags]") {
+TEST_CASE("dipole-csv --earth-rate is the Earth's rotation rate in rad/s", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.earth_rate_rad_s = -1.3e-4;
   check_dipole_flag({"--earth-rate", "-1.3e-4"}, p);
 }
 
-TEST_CASE("--raan-deg is the ascending node's right ascension in degrees", "[cli][flags]") {
+TEST_CASE("dipole-csv --raan-deg is the ascending node's right ascension in degrees",
+          "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.raan_rad = rad(47);
   check_dipole_flag({"--raan-deg", "47"}, p);
 }
 
-TEST_CASE("--arg-lat-deg is the argument of latitude at t = 0 in degrees", "[cli][flags]") {
+TEST_CASE("dipole-csv --arg-lat-deg is the argument of latitude at t = 0 in degrees",
+          "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.arg_lat0_rad = rad(-33);
   check_dipole_flag({"--arg-lat-deg", "-33"}, p);
 }
 
-TEST_CASE("--gmst-deg is the Earth rotation angle at t = 0 in degrees", "[cli][flags]") {
+TEST_CASE("dipole-csv --gmst-deg is the Earth rotation angle at t = 0 in degrees", "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.gmst0_rad = rad(118);
   check_dipole_flag({"--gmst-deg", "118"}, p);
 }
 
-TEST_CASE("--pole-lon-deg is the boreal pole's east longitude in degrees", "[cli][flags]") {
+TEST_CASE("dipole-csv --pole-lon-deg is the boreal pole's east longitude in degrees",
+          "[cli][flags]") {
   orbit_params<double> p = report_run();
   p.pole_lon_rad = rad(61);
   check_dipole_flag({"--pole-lon-deg", "61"}, p);
 }
 
-TEST_CASE("--raan-deg and --gmst-deg together, each in its place", "[cli][flags]") {
+TEST_CASE("dipole-csv --raan-deg and --gmst-deg together, each in its place", "[cli][flags]") {
   // The phase is delta = phi_p + theta0 + 90 deg - Omega: a swap of the two flags changes it.
   orbit_params<double> p = report_run();
   p.raan_rad = rad(-20);
@@ -250,7 +253,8 @@ TEST_CASE("--raan-deg and --gmst-deg together, each in its place", "[cli][flags]
   check_dipole_flag({"--raan-deg", "-20", "--gmst-deg", "75"}, p);
 }
 
-TEST_CASE("--t0, --dt and --samples: row k is at t0 + k dt, samples rows", "[cli][flags]") {
+TEST_CASE("dipole-csv --t0, --dt and --samples: row k is at t0 + k dt, samples rows",
+          "[cli][flags]") {
   const orbit_params<double> p = report_run();
   const csv_output out = run_csv({"--t0", "12345.5", "--dt", "3.25", "--samples", "17"});
   check_dipole_rows(out, p, 12345.5, 3.25, 17);
@@ -258,7 +262,7 @@ TEST_CASE("--t0, --dt and --samples: row k is at t0 + k dt, samples rows", "[cli
   check_dipole_rows(neg, p, -7000, 501, 30);
 }
 
-TEST_CASE("--frame eci and ecef: the components in that frame", "[cli][flags][frames]") {
+TEST_CASE("dipole-csv --frame eci and ecef: the components in that frame", "[cli][flags][frames]") {
   orbit_params<double> p = report_run();
   p.raan_rad = rad(33);
   p.arg_lat0_rad = rad(-71);
@@ -293,7 +297,8 @@ Vector3d expected_rate(const orbit_params<double>& p, double t, frame f) {
 }
 }  // namespace
 
-TEST_CASE("--rate: the time derivative of the frame's components", "[cli][flags][rates]") {
+TEST_CASE("dipole-csv --rate: the time derivative of the frame's components",
+          "[cli][flags][rates]") {
   orbit_params<double> p = report_run();
   p.raan_rad = rad(20);
   p.arg_lat0_rad = rad(10);
@@ -357,7 +362,7 @@ void check_igrf_rows(const csv_output& out, const orbit_params<double>& p, doubl
 }
 }  // namespace
 
-TEST_CASE("--model igrf with --epoch and --max-degree: that model along the orbit",
+TEST_CASE("dipole-csv --model igrf with --epoch and --max-degree: that model along the orbit",
           "[cli][flags][igrf]") {
   orbit_params<double> p = report_run();
   p.inclination_rad = rad(63);
@@ -384,7 +389,8 @@ TEST_CASE("--model igrf with --epoch and --max-degree: that model along the orbi
   CHECK(std::abs(b.rows[3][1] - c.rows[3][1]) > 1e-8);
 }
 
-TEST_CASE("--epoch with the dipole model: IGRF-14's dipole of that year", "[cli][flags][igrf]") {
+TEST_CASE("dipole-csv --epoch with the dipole model: IGRF-14's dipole of that year",
+          "[cli][flags][igrf]") {
   // The centred dipole of the epoch from its degree-1 Gauss coefficients, derived here:
   // B0 = sqrt(g10^2 + g11^2 + h11^2) is the equatorial field at r = a, so Me = B0 a^3 (K = Me /
   // r^3 is the closed form's equatorial field); the boreal pole, where the moment's opposite
@@ -410,7 +416,7 @@ std::string slurp(const std::string& path) {
 }
 }  // namespace
 
-TEST_CASE("-o, --output, --sync and --threads write the same bytes as standard output",
+TEST_CASE("dipole-csv -o, --output, --sync and --threads write the same bytes as standard output",
           "[cli][flags]") {
   // These flags must not change a byte (what --sync adds, an fsync, and what --threads adds,
   // parallel formatting, cannot be seen in the output: see test_cli.cpp for the faults).

@@ -104,7 +104,7 @@ struct errors {
 };
 }  // namespace
 
-TEST_CASE("--compare at degree 10: every column of the table and of the series",
+TEST_CASE("dipole-csv --compare at degree 10: every column of the table and of the series",
           "[cli][compare][igrf]") {
   char tmpl[] = "/tmp/dipole-compare-XXXXXX";
   const std::string dir = mkdtemp(tmpl);
