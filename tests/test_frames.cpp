@@ -238,7 +238,7 @@ TEMPLATE_TEST_CASE("omega_ON_O is the rotation rate of dcm_ON for Keplerian stat
     CHECK(std::abs(double(w[1]) + rate) <= 4 * double(test::eps<S>) * rate);
   }
   INFO("worst |d(dcm_ON)/dt + [w x] dcm_ON| / (eps rates) = " << worst);
-  CHECK(worst > 0);
+  CHECK(worst <= 8);  // the per-point bound above, reported with the measured worst
 }
 
 TEMPLATE_TEST_CASE("the closed form equals dcm_ON * field_N for any Omega, u0, theta0, phi_p",

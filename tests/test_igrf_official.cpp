@@ -70,7 +70,18 @@ TEST_CASE("all 400 geocentric check values within 0.1 nT per component", "[igrf]
     if (p.year > 2030.0L) ++after_2030;
   }
   INFO("worst component error " << worst << " nT");
-  CHECK(worst > 0.0);     // the file is not our own output
+  // The file is not our own output: its values are printed as the official program prints
+  // them, to 5 decimals (ours are shortest round-trip), and they differ from ours at the level
+  // of an independent synthesis (0.014 nT measured, PROVENANCE.md), far above the 5e-6 nT
+  // its printing alone would leave if it were our output rounded.
+  for (const auto& row : rows)
+    for (const char* c : {"X_north_nT", "Y_east_nT", "Z_down_nT", "F_nT"}) {
+      const std::string& v = row.text(c);
+      INFO(c << " = " << v);
+      CHECK(v.size() > 6);
+      CHECK(v.find('.') == v.size() - 6);
+    }
+  CHECK(worst > 1e-3);
   CHECK(after_2030 > 0);  // the SV extrapolation to 2035 is covered
 }
 

@@ -1,6 +1,6 @@
 // The second TU calling the IGRF API (see test_igrf_scalar.cpp).
 #include "dipole/dipole.hpp"
 
-double igrf_from_other_tu(double year) {
-  return dipole::make_igrf_model<double>(year).model.field(7e6, 1.0, 2.0).B_NED[2];
+Eigen::Vector3d igrf_from_other_tu(double year, double r_m, double colat_rad, double lon_rad) {
+  return dipole::make_igrf_model<double>(year).model.field(r_m, colat_rad, lon_rad).B_NED;
 }

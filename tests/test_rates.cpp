@@ -54,8 +54,8 @@ Vector3<S> rate_O_by_product_rule(const orbit_params<S>& p, S t) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("field_and_rate_O equals field_O and rate_O bit for bit", "[rates]", float,
-                   double) {
+TEMPLATE_TEST_CASE("field_and_rate_O's H equals field_O bit for bit; the rate at t = 0 by hand",
+                   "[rates]", float, double) {
   using S = TestType;
   rng_t rng(0xB17ULL);
   for (int k = 0; k < 2000; ++k) {
@@ -64,9 +64,10 @@ TEMPLATE_TEST_CASE("field_and_rate_O equals field_O and rate_O bit for bit", "[r
     const S t = S(rng.uni(-2e4, 2e4));
     Vector3<S> H, dH;
     m.field_and_rate_O(t, H, dH);
-    // Same operations in the same order (the orbit_field.hpp contract).
+    // Same operations in the same order as field_O, a separate code path (the orbit_field.hpp
+    // contract). (rate_O is field_and_rate_O's dH, so comparing those would assert nothing: the
+    // rate is checked against finite differences, AutoDiff and the product rule below.)
     REQUIRE(H == m.field_O(t));
-    REQUIRE(dH == m.rate_O(t));
   }
   // The report's case at t = 0: dH2/dt = K we sin(eps) sin(i) sin(e) = 0 (e = 0), and
   // dH3/dt = 2K [w0 A + we sin(eps)] with A = sin(i - eps) (ERRATA C1): checked to 8 eps.
@@ -84,7 +85,7 @@ TEMPLATE_TEST_CASE("rate_O equals the central finite difference of field_O", "[r
                    double) {
   using S = TestType;
   rng_t rng(0xFD0ULL);
-  S worst = 0;
+  S worst = 0, widest = 0;
   for (int k = 0; k < 5000; ++k) {
     const orbit_params<S> p = random_params<S>(rng);
     const orbit_field_model<S> m(p);
@@ -105,12 +106,15 @@ TEMPLATE_TEST_CASE("rate_O equals the central finite difference of field_O", "[r
     const S round = test::field_bound_over_K<S>(W, std::abs(t) + h) * K / h;
     const S err = (fd - dH).cwiseAbs().maxCoeff();
     worst = std::max(worst, err / (trunc + round));
+    widest = std::max(widest, (trunc + round) / (K * W));
     CHECK(err <= trunc + round);
   }
   INFO("worst error / (truncation + rounding bound) = " << worst);
+  INFO("widest bound / (K W) = " << widest);
   // The bound is not vacuous: a wrong term in dH/dt is of order K W, while the bound is
-  // ~eps^(2/3) (46 + 9 W t) K W: 2e-8 K W in double, 1e-2 K W in float at the largest t.
-  CHECK(worst > S(0));
+  // ~eps^(2/3) (46 + 9 W t) K W: at most 2e-8 K W in double, 1.5e-2 K W in float (1.2e-2 at
+  // the largest t of these draws).
+  CHECK(widest <= (sizeof(S) == sizeof(double) ? S(2e-8) : S(1.5e-2)));
 }
 
 TEST_CASE("rate_O equals the AutoDiff derivative of field_O (double)", "[rates][autodiff]") {

@@ -39,8 +39,13 @@ TEMPLATE_TEST_CASE("the scalar types agree with each other", "[scalar]", float, 
   }
 }
 
-TEST_CASE("the API links from two TUs", "[scalar]") {
-  CHECK(field_from_other_tu(12.5) == field_O(report_case<double>(), 12.5)[2]);
+TEST_CASE("the API called from a second TU gives the report's H1 at t = 0", "[scalar]") {
+  // Two TUs calling the API (a missing inline fails the link); the value is checked against
+  // C1, H1(0) = K sin(i - eps) = K cos(11.7 deg) with K = Me / r0^3 of the report's case,
+  // written out here: the closed form's bound at t = 0, 45 eps K (tolerance.hpp).
+  const double r0 = 6918140.0, K = 7.943e15 / (r0 * r0 * r0);
+  const double expect = K * std::cos(11.7 * 3.14159265358979323846 / 180);
+  CHECK(std::abs(field_from_other_tu(0.0) - expect) <= test::field_bound_over_K<double>(0, 0) * K);
 }
 
 TEST_CASE("the calls that are noexcept say so", "[scalar]") {

@@ -2,5 +2,5 @@
 #include "dipole/dipole.hpp"
 
 double field_from_other_tu(double t) {
-  return dipole::field_O(dipole::report_case<double>(), t)[2];
+  return dipole::field_O(dipole::report_case<double>(), t)[0];
 }
