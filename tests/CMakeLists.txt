@@ -93,6 +93,10 @@ target_compile_options(test_no_alloc_vector PRIVATE -UNDEBUG)
 
 # The B-dot example, tested as a tool; and its plot script (when gnuplot is there).
 if(TARGET bdot_example)
+  # Every flag's effect, against values derived by hand (tests/test_bdot_flags.cpp).
+  dipole_add_catch_test(test_bdot_flags test_bdot_flags.cpp)
+  target_compile_definitions(test_bdot_flags PRIVATE DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>")
+  add_dependencies(test_bdot_flags bdot_example)
   foreach(_check header detumble magnetometer torque_free bad_args)
     add_test(NAME bdot_example_${_check}
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bdot_example_test.sh"
@@ -155,6 +159,10 @@ if(TARGET dipole-field)
   target_compile_definitions(test_dipole_field_app PRIVATE
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_app dipole-field)
+  dipole_add_catch_test(test_dipole_field_flags test_dipole_field_flags.cpp)
+  target_compile_definitions(test_dipole_field_flags PRIVATE
+    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
+  add_dependencies(test_dipole_field_flags dipole-field)
 endif()
 
 # Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
