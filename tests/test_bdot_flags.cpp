@@ -103,8 +103,9 @@ TEST_CASE("bdot_example --gain: unsaturated, the energy loss is proportional to 
 
 TEST_CASE("bdot_example --m-max: saturated, the energy loss is proportional to the saturation",
           "[bdot][flags]") {
-  // At the default gain |k dB/dt| ~ 0.5 A m^2 is far above these limits, so every axis is at
-  // +-m_max and the torque, hence the loss, scales with m_max (1% as above).
+  // At the default gain |k dB/dt| ~ 0.5 A m^2 is far above these limits, so the command is
+  // always scaled down to a largest axis of m_max: the torque, hence the loss, scales with
+  // m_max (1% as above).
   const bdot_run a = run_bdot({"--orbits", "0.05", "--m-max", "1e-4"});
   const bdot_run b = run_bdot({"--orbits", "0.05", "--m-max", "2e-4"});
   INFO("energy loss: m-max 1e-4 " << energy_loss(a) << " J, 2e-4 " << energy_loss(b) << " J");
