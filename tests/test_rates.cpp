@@ -54,7 +54,7 @@ Vector3<S> rate_O_by_product_rule(const orbit_params<S>& p, S t) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("field_and_rate_O's H equals field_O bit for bit; the rate at t = 0 by hand",
+TEMPLATE_TEST_CASE("field_and_rate_O's H equals field_O bit for bit, and the rate at t = 0 by hand",
                    "[rates]", float, double) {
   using S = TestType;
   rng_t rng(0xB17ULL);
