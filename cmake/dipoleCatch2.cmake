@@ -69,6 +69,11 @@ function(dipole_catch_discovery_check)
             "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DCATCH2_MAJOR=${DIPOLE_CATCH2_MAJOR}"
             -P "${PROJECT_SOURCE_DIR}/tests/catch_discovery_check.cmake")
   set_tests_properties(catch_discovery_matches_test_cases PROPERTIES LABELS gate)
+  # And the strict arguments work with this Catch2: a spec that matches nothing fails.
+  list(GET _targets 0 _first)
+  add_test(NAME catch_unmatched_spec_fails
+    COMMAND ${_first} "no test case has this name" ${DIPOLE_CATCH_STRICT_ARGS})
+  set_tests_properties(catch_unmatched_spec_fails PROPERTIES WILL_FAIL TRUE LABELS gate)
 endfunction()
 
 # dipole_require_test_tool(what found hint): a test that cannot be registered because a tool or
