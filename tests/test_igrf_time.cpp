@@ -142,8 +142,8 @@ TEST_CASE("degrees 11-13 are zero before 2000 and ramp in over 1995-2000", "[igr
   CHECK(m10.field_E(r) == m13.field_E(r));
 }
 
-TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail, and after 2030 a warning", "[igrf][time]",
-                   float, double) {
+TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail, and after 2030 a warning",
+                   "[igrf][time]", float, double) {
   using S = TestType;
   const S inf = std::numeric_limits<S>::infinity();
   struct expectation {
