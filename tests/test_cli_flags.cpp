@@ -7,6 +7,7 @@
 // another, or left in degrees fails its test case.
 #include <unistd.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
