@@ -7,7 +7,6 @@
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
-#include "support/reference_csv.hpp"
 
 namespace dipole {
 #define DIPOLE_INSTANTIATE(S)                                                                  \
@@ -47,27 +46,17 @@ DIPOLE_INSTANTIATE(long double)
 
 using namespace dipole;
 
-// test_igrf_scalar_b.cpp
-Eigen::Vector3d igrf_from_other_tu(double year, double r_m, double colat_rad, double lon_rad);
+// test_igrf_scalar_b.cpp: the worst component error there against the official check values.
+double igrf_worst_official_error_nT_from_other_tu();
 
 TEST_CASE("the IGRF API called from a second TU gives the official check values",
           "[igrf][scalar]") {
-  // Two TUs calling the API (a missing inline fails the link); the values are checked against
-  // the official igrf14syn check values, within their 0.1 nT (tests/support/igrf_tolerance.hpp).
-  const auto rows = test::read_reference_csv("igrf14_geocentric_visible.csv");
-  REQUIRE(rows.size() == 400);
-  const double deg = 3.14159265358979323846 / 180;
-  for (const auto& row : rows) {
-    INFO("year " << row.text("decimal_year") << " r " << row.text("radius_km"));
-    const Eigen::Vector3d B =
-        igrf_from_other_tu(row.number("decimal_year"), row.number("radius_km") * 1e3,
-                           row.number("colatitude_deg") * deg,
-                           row.number("east_longitude_deg") * deg) *
-        1e9;
-    CHECK(std::abs(B[0] - row.number("X_north_nT")) <= test::igrf_official_nT);
-    CHECK(std::abs(B[1] - row.number("Y_east_nT")) <= test::igrf_official_nT);
-    CHECK(std::abs(B[2] - row.number("Z_down_nT")) <= test::igrf_official_nT);
-  }
+  // Two TUs calling the API (a missing inline fails the link); the second one evaluates all
+  // 400 official igrf14syn check values (read there: this TU replaces operator new), within
+  // their 0.1 nT (tests/support/igrf_tolerance.hpp).
+  const double worst = igrf_worst_official_error_nT_from_other_tu();
+  INFO("worst component error " << worst << " nT");
+  CHECK(worst <= test::igrf_official_nT);
 }
 
 TEMPLATE_TEST_CASE("IGRF calls are noexcept", "[igrf][scalar]", float, double) {
