@@ -42,7 +42,7 @@ struct circular_orbit {
 
 }  // namespace
 
-TEST_CASE("Lagrange of degree n reproduces polynomials of degree n; Hermite reproduces cubics",
+TEST_CASE("Lagrange of degree n reproduces polynomials of degree n, and Hermite reproduces cubics",
           "[interpolation]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> coefficient(-1.0, 1.0), jitter(0.0, 0.6);
