@@ -20,9 +20,10 @@ namespace dipole {
 ///   tilt = colatitude of the boreal geomagnetic pole = arccos(-g10 / B0), evaluated as
 ///          atan2(sqrt(g11^2 + h11^2), -g10) for accuracy near 0
 ///   pole longitude = atan2(-h11, -g11)                   [rad, east]
-/// and the field B(r) = (a/r)^3 B0 [3 (m_hat . r_hat) r_hat - m_hat] = Me [3 (m_hat.r) r - r^2
-/// m_hat] / r^5, which equals the degree-1 truncation of the model exactly. For 2025.0 (igrf14): B0
-/// = 29733.4 nT, Me = 7.69e15 Wb m, tilt 9.21 deg, pole longitude -72.76 deg.
+/// and the field
+///   B(r) = (a/r)^3 B0 [3 (m_hat . r_hat) r_hat - m_hat] = Me [3 (m_hat . r) r - r^2 m_hat] / r^5,
+/// which equals the degree-1 truncation of the model exactly. For 2025.0 (igrf14):
+/// B0 = 29733.4 nT, Me = 7.69e15 Wb m, tilt 9.21 deg, pole longitude -72.76 deg.
 template <class S>
 struct epoch_dipole {
   static_assert(std::is_floating_point_v<S>, "dipole: epoch_dipole needs a floating-point S");

@@ -51,8 +51,8 @@ struct geocentric_point {
 /// The geocentric point of geodetic latitude phi (given by its sin and cos), east longitude
 /// lambda (by its sin and cos) and height h_m [m] above the WGS84 ellipsoid:
 ///   N = a / sqrt(1 - e^2 sin^2 phi)                       (prime-vertical radius of curvature)
-///   x = (N + h) cos phi cos lambda,  y = (N + h) cos phi sin lambda,  z = (N (1 - e^2) + h) sin
-///   phi
+///   x = (N + h) cos phi cos lambda,  y = (N + h) cos phi sin lambda,
+///   z = (N (1 - e^2) + h) sin phi
 /// (the direct transformation, as recalled in the introduction of Vermeille 2002, cited below;
 /// checked by the round trip through geodetic_from_position_E). psi from the geocentric
 /// direction (rho, z) / r and the normal (cos phi, sin phi):

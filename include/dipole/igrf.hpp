@@ -246,8 +246,9 @@ struct igrf_factors {
   /// B = -grad V, for degree n and order m, C = s_nm g, S = s_nm h, V+- = V_{n+1,m+-1},
   /// f = (n - m + 2)(n - m + 1):
   ///   m = 0:  Bx += C V_{n+1,1},  By += C W_{n+1,1}
-  ///   m > 0:  Bx += C/2 V+ + S/2 W+ - f/2 (C V- + S W-),  By += C/2 W+ - S/2 V+ + f/2 (C W- - S
-  ///   V-) all m:  Bz += (n - m + 1) (C V_{n+1,m} + S W_{n+1,m})
+  ///   m > 0:  Bx += C/2 V+ + S/2 W+ - f/2 (C V- + S W-),
+  ///           By += C/2 W+ - S/2 V+ + f/2 (C W- - S V-)
+  ///   all m:  Bz += (n - m + 1) (C V_{n+1,m} + S W_{n+1,m})
   /// so g_nm (or h_nm) adds `factor * value` to at most 5 weights, at `slot` (flat indices).
   /// Unused entries have factor 0 (and add 0 to a real slot), so the build loop has no branch.
   struct scatter {
@@ -503,8 +504,9 @@ class igrf_model {
   /// B [T] in E components at (x, y, z) [m]: the V/W recursions of M&G section 3.2, with the
   /// weighted sum taken as each term is made, so no V/W array is stored.
   ///   V_00 = a/r, W_00 = 0
-  ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),  W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~
-  ///   V_{m-1,m-1}) V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
+  ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),
+  ///   W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~ V_{m-1,m-1})
+  ///   V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
   /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2.
   Vector3<S> synthesise_E(const S& x, const S& y, const S& z) const noexcept {
     using std::sqrt;
