@@ -12,7 +12,7 @@
 //  - Field in the body: B_B = dcm_BO H_O, dcm_BO = dcm_BN dcm_ON^T.
 //  - Magnetometer rate (default, "analytic"): the library's rate plus the body's rotation,
 //        dB_B/dt = dcm_BO dH_O/dt - w_BO x B_B,   w_BO = w - dcm_BO omega_ON_O,
-//    i.e. the rate of the body-frame components. With --magnetometer the rate is instead the
+//    i.e. the rate of the body-frame components (dipole::rate_in_turning_frame). With --magnetometer the rate is instead the
 //    backward difference of two successive field samples, (B_B(t_k) - B_B(t_k-1)) / dt, as a
 //    real magnetometer would give it (no command on the first step).
 //  - Control: m = -k dB_B/dt [A m^2], k = --gain [A m^2 s/T]; if any axis exceeds the
@@ -234,7 +234,7 @@ int main(int argc, char** argv) {
       dB_dt = k == 0 ? V3::Zero() : V3((B - B_prev) / opt.dt_s);
     } else {
       const V3 w_BO = s.w - dcm_BO * omega_ON_O;  // body rate relative to the orbit frame
-      dB_dt = dcm_BO * dH_O - w_BO.cross(B);
+      dB_dt = dipole::rate_in_turning_frame(dcm_BO, w_BO, B, dH_O);
     }
     B_prev = B;
     const V3 m = bdot_command(dB_dt, opt.gain, opt.m_max);

@@ -8,6 +8,7 @@
 
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
+#include "dipole/igrf_compare.hpp"
 #include "strict_number.hpp"
 
 namespace dipole::app {
@@ -56,36 +57,46 @@ inline std::string compare_table(const orbit_params<double>& orbit, const igrf_m
   return s;
 }
 
-/// The per-sample errors of each dipole: t_s, then per dipole its angle to the IGRF field [deg]
-/// and |B_dipole| - |B_igrf| [nT], then |B_igrf| [nT]. Returns 0 or a write errno.
-inline int write_compare_series(int fd, const igrf_model<double>& igrf, double t0, double dt,
-                                std::int64_t samples, const compared_dipole* rows,
-                                std::size_t count) {
+/// Compares every dipole of rows[0 .. count) with the IGRF along their common orbit (that of
+/// rows[0].params) in one pass: the IGRF field is computed once per sample and each dipole's
+/// errors once (dipole_igrf_accumulator), into rows[k].errors and, if series_fd >= 0, into the
+/// per-sample CSV: t_s, then per dipole its angle to the IGRF field [deg] and
+/// |B_dipole| - |B_igrf| [nT], then |B_igrf| [nT]. Returns 0 or a write errno.
+inline int compare_dipoles(const igrf_model<double>& igrf, double t0, double dt,
+                           std::int64_t samples, compared_dipole* rows, std::size_t count,
+                           int series_fd) {
   const double deg = 180 / double(constants::pi);
   const double nT = double(constants::nanotesla_per_tesla);
-  csv_writer out(fd);
-  std::string header = "t_s";
-  for (std::size_t k = 0; k < count; ++k)
-    header += ",angle_" + std::to_string(k + 1) + "_deg,dF_" + std::to_string(k + 1) + "_nT";
-  header += ",F_igrf_nT\n";
-  out.reserve(header.size());
-  out.text(header);
+  const bool series = series_fd >= 0;
+  csv_writer out(series_fd, series ? std::size_t(1) << 20 : 1);  // unused without a series
+  if (series) {
+    std::string header = "t_s";
+    for (std::size_t k = 0; k < count; ++k)
+      header += ",angle_" + std::to_string(k + 1) + "_deg,dF_" + std::to_string(k + 1) + "_nT";
+    header += ",F_igrf_nT\n";
+    out.reserve(header.size());
+    out.text(header);
+  }
   std::vector<orbit_field_model<double>> models;
+  std::vector<dipole_igrf_accumulator<double>> stats(count);
   for (std::size_t k = 0; k < count; ++k) models.emplace_back(rows[k].params);
   std::vector<double> values(2 * count + 2);
   for (std::int64_t i = 0; i < samples; ++i) {
     const double t = t0 + double(i) * dt;
-    const Vector3<double> B_i = igrf_field_O(rows[0].params, igrf, t);
+    const Vector3<double> B_i = model_field_O(rows[0].params, igrf, t);
     values[0] = t;
+    double F_igrf_T = 0;
     for (std::size_t k = 0; k < count; ++k) {
-      const Vector3<double> B_d = models[k].field_O(t);
-      values[1 + 2 * k] = std::atan2(B_d.cross(B_i).norm(), B_d.dot(B_i)) * deg;
-      values[2 + 2 * k] = (B_d.norm() - B_i.norm()) * nT;
+      const dipole_igrf_sample<double> e = stats[k].add(t, models[k].field_O(t), B_i);
+      values[1 + 2 * k] = e.angle_rad * deg;
+      values[2 + 2 * k] = e.magnitude_T * nT;
+      F_igrf_T = e.igrf_norm_T;
     }
-    values[values.size() - 1] = B_i.norm() * nT;
-    if (!out.row(values.data(), values.size())) return out.error();
+    values[values.size() - 1] = F_igrf_T * nT;
+    if (series && !out.row(values.data(), values.size())) return out.error();
   }
-  return out.flush() ? 0 : out.error();
+  for (std::size_t k = 0; k < count; ++k) rows[k].errors = stats[k].result();
+  return !series || out.flush() ? 0 : out.error();
 }
 
 }  // namespace dipole::app

@@ -30,7 +30,7 @@ struct csv_options {
   bool rate = false;
   std::string model = "dipole";
   std::optional<double> epoch_year;
-  std::int64_t max_degree = 13;
+  std::int64_t max_degree = igrf14.max_degree;
   bool compare = false;
   std::string compare_series;  ///< with --compare: a per-sample CSV of the errors
   std::int64_t threads = 0;    ///< 0: not given, use the machine's cores (at most 8)
@@ -69,8 +69,10 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
       choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame),
       switch_flag("--rate", opt.rate),
       choice_flag("--model", {"dipole", "igrf"}, opt.model),
-      real_flag("--epoch", "decimal year", 1900, closed, 2035, closed, opt.epoch_year),
-      integer_flag("--max-degree", "IGRF-14 degree", 1, 13, opt.max_degree),
+      real_flag("--epoch", "decimal year", allowed_years(igrf14).first_year, closed,
+                allowed_years(igrf14).last_year, closed, opt.epoch_year),
+      integer_flag("--max-degree", "IGRF-14 degree", allowed_degrees(igrf14).min_degree,
+                   allowed_degrees(igrf14).max_degree, opt.max_degree),
       switch_flag("--compare", opt.compare),
       text_flag("--compare-series", "a file path for the per-sample errors", opt.compare_series),
       integer_flag("--threads", "formatting threads", 1, 64, opt.threads),
@@ -107,7 +109,7 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   if (opt.epoch_year && opt.model == "dipole" && !opt.compare) {
     const epoch_dipole_result<double> d = make_epoch_dipole<double>(*opt.epoch_year);
     if (!d.ok()) {
-      error = std::string("--epoch: ") + to_string(d.status.problem);
+      error = std::string("--epoch: ") + to_string(d.status().problem);
       return false;
     }
     p = d.dipole.apply_to(p);
@@ -125,7 +127,7 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   if (opt.gmst_deg) p.gmst0_rad = deg_to_rad<double>(*opt.gmst_deg);
   if (opt.pole_lon_deg) p.pole_lon_rad = deg_to_rad<double>(*opt.pole_lon_deg);
   const param_error e = validate(p);
-  if (e) {
+  if (!e.ok()) {
     // Name the flags that set the field (the flag ranges already exclude the rest).
     const char* flags = "";
     switch (e.field) {

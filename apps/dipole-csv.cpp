@@ -139,32 +139,32 @@ int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<
        params,
        {}},
       {"IGRF-14 dipole of the epoch", own.dipole.apply_to(params), {}}};
-  for (auto& r : rows)
-    r.errors = compare_dipole_igrf(r.params, igrf, opt.t0_s, opt.dt_s, long(opt.samples));
+  std::string error;
+  // One pass computes the statistics and, with --compare-series, the per-sample file.
+  app::output_target series;
+  if (!opt.compare_series.empty() && !series.open(opt.compare_series, error)) {
+    out.abandon();
+    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+    return 1;
+  }
+  const int series_fd = opt.compare_series.empty() ? -1 : series.fd();
+  const int err = app::compare_dipoles(igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, series_fd);
+  if (err) {
+    out.abandon();
+    return report_output_error(series, err);
+  }
   const std::string table =
       app::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2);
   app::csv_writer w(out.fd(), table.size() + 1);
   w.text(table);
-  if (!w.flush()) return report_output_error(out, w.error());
-  std::string error;
-  if (!opt.compare_series.empty()) {
-    app::output_target series;
-    if (!series.open(opt.compare_series, error)) {
-      out.abandon();
-      std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
-      return 1;
-    }
-    const int err =
-        app::write_compare_series(series.fd(), igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2);
-    if (err) {
-      out.abandon();
-      return report_output_error(series, err);
-    }
-    if (!series.commit(error, opt.sync)) {
-      out.abandon();
-      std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
-      return 1;
-    }
+  if (!w.flush()) {
+    if (series_fd >= 0) series.abandon();
+    return report_output_error(out, w.error());
+  }
+  if (series_fd >= 0 && !series.commit(error, opt.sync)) {
+    out.abandon();
+    std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
+    return 1;
   }
   if (!out.commit(error, opt.sync)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
@@ -198,20 +198,26 @@ int main(int argc, char** argv) {
   }
 
   // The IGRF model, when one is needed: built once, for the whole run.
-  const double epoch = opt.epoch_year.value_or(2025.0);
+  const igrf_coefficient_set& set = igrf14;
+  const double epoch = opt.epoch_year.value_or(set.default_epoch_year);
   igrf_model<double> igrf;
   if (opt.model == "igrf" || opt.compare) {
-    const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree));
+    const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree), set);
     if (!st.ok()) {
-      std::fprintf(stderr, "dipole-csv: --epoch: %s\n", to_string(st.problem));
+      const igrf_year_range years = allowed_years(set);
+      std::fprintf(stderr, "dipole-csv: --epoch %s: %s; allowed: [%s, %s] for %s\n",
+                   app::shortest(epoch).c_str(), to_string(st.problem),
+                   app::shortest(years.first_year).c_str(),
+                   app::shortest(years.last_year).c_str(), set.display_name);
       return 2;
     }
   }
-  if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1).extrapolation_warning)
+  if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1, set).extrapolation_warning)
     std::fprintf(stderr,
-                 "dipole-csv: warning: --epoch %s is after 2030: IGRF-14's secular variation "
-                 "is extrapolated beyond the five years it was made for\n",
-                 app::shortest(*opt.epoch_year).c_str());
+                 "dipole-csv: warning: --epoch %s is after %s: %s's secular variation "
+                 "is extrapolated beyond the span it was made for\n",
+                 app::shortest(*opt.epoch_year).c_str(),
+                 app::shortest(set.warn_after_year).c_str(), set.display_name);
 
   app::output_target out;
   if (!out.open(opt.output, error)) {

@@ -20,6 +20,7 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/vector_dipole.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/params.hpp"
 #include "dipole/version.hpp"
@@ -77,7 +78,7 @@ enum class model_kind { igrf, dipole };
 struct options {
   bool geodetic = false;
   model_kind model = model_kind::igrf;
-  int max_degree = 13;
+  int max_degree = dipole::igrf14.max_degree;
   bool max_degree_given = false;
 };
 
@@ -100,7 +101,7 @@ class evaluator {
     } else {
       auto built = dipole::make_epoch_dipole<double>(year);
       if (!built.ok()) return false;
-      dip_ = built.dipole;
+      dip_ = built.dipole.vector();  // the library's one vector dipole
     }
     year_ = year;
     has_model_ = true;
@@ -116,7 +117,7 @@ class evaluator {
     dipole::Vector3<double> r_E;
     if (opt_.geodetic) {
       // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat).
-      r_E = dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, second_km * 1000.0).r_E_m;
+      r_E = dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, second_km * 1000.0).r_E;
     } else {
       const double r = second_km * 1000.0;
       r_E = dipole::Vector3<double>(r * st * cp, r * st * sp, r * ct);
@@ -133,7 +134,7 @@ class evaluator {
   bool has_model_ = false;
   double year_ = 0;
   dipole::igrf_model<double> igrf_;
-  dipole::epoch_dipole<double> dip_{};
+  dipole::vector_dipole<double> dip_{0.0, dipole::Vector3<double>::Zero()};
 };
 
 // One line: the message names the option and what is allowed; --help has the rest.
@@ -148,11 +149,12 @@ int main(int argc, char** argv) {
   using namespace dipole::app;
   options opt;
   std::string model = "igrf";
-  std::int64_t max_degree = 13;
+  std::int64_t max_degree = dipole::igrf14.max_degree;
   const std::vector<flag> flags = {
       switch_flag("--geodetic", opt.geodetic),
       choice_flag("--model", {"igrf", "dipole"}, model),
-      integer_flag("--max-degree", "IGRF-14 degree", 1, 13, max_degree),
+      integer_flag("--max-degree", "IGRF-14 degree", dipole::allowed_degrees(dipole::igrf14).min_degree,
+                   dipole::allowed_degrees(dipole::igrf14).max_degree, max_degree),
   };
   std::vector<std::string> given;
   const parse_outcome parsed = parse_flags(argc, argv, flags, {}, given);
@@ -206,7 +208,7 @@ int main(int argc, char** argv) {
       bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
-    if (v[0] > 2030.0) ++late_lines;
+    if (v[0] > dipole::igrf14.warn_after_year) ++late_lines;
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
@@ -257,9 +259,10 @@ int main(int argc, char** argv) {
   }
   if (late_lines > 0)
     std::fprintf(stderr,
-                 "%s: warning: %lld line(s) after 2030.0: the 2025-2030 secular variation is "
-                 "extrapolated beyond its span\n",
-                 program, late_lines);
+                 "%s: warning: %lld line(s) after %s: %s's secular variation is extrapolated "
+                 "beyond its span\n",
+                 program, late_lines, shortest(dipole::igrf14.warn_after_year).c_str(),
+                 dipole::igrf14.display_name);
   if (bad_lines > 0) {
     if (bad_lines > max_messages)
       std::fprintf(stderr, "%s: ... %lld bad lines in all\n", program, bad_lines);

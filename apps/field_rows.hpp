@@ -34,9 +34,9 @@ inline std::string csv_header(output_frame frame, bool rate) {
 /// The field and its rate, in the chosen frame, from the closed-form orbit-frame model:
 ///  - orbit: H_O and dH_O/dt, the derivative of the orbit-frame components (rate_O);
 ///  - eci:   B_N = dcm_NO H_O and dB_N/dt = dcm_NO (dH_O/dt + omega_ON_O x H_O), the rate an
-///           inertial observer sees;
+///           inertial observer sees (rate_N_from_O, dipole/frames.hpp);
 ///  - ecef:  B_E = dcm_EN B_N and dB_E/dt = dcm_EN dB_N/dt - we z x B_E, the rate seen by an
-///           observer fixed to the Earth.
+///           observer fixed to the Earth (rate_E_from_N).
 class dipole_rows {
  public:
   dipole_rows(const orbit_params<double>& p, output_frame frame, bool rate)
@@ -56,13 +56,13 @@ class dipole_rows {
       const Matrix3<double> dcm_NO = dcm_ON(s.r_N, s.v_N).transpose();
       const Vector3<double> B_N = dcm_NO * H;
       Vector3<double> dB_N = Vector3<double>::Zero();
-      if (rate_) dB_N = dcm_NO * (dH + omega_ON_O(s.r_N, s.v_N).cross(H));
+      if (rate_) dB_N = rate_N_from_O(dcm_NO, omega_ON_O(s.r_N, s.v_N), H, dH);
       if (frame_ == output_frame::eci) {
         H = B_N, dH = dB_N;
       } else {
         const Matrix3<double> dcm = dcm_EN(earth_rotation_angle_rad(p_, t));
         H = dcm * B_N;
-        if (rate_) dH = dcm * dB_N - p_.earth_rate_rad_s * Vector3<double>::UnitZ().cross(H);
+        if (rate_) dH = rate_E_from_N(dcm, p_.earth_rate_rad_s, H, dB_N);
       }
     }
     const Vector3<double> u = unit_vector(H);

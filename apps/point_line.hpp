@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "dipole/igrf_coefficients.hpp"
 #include "strict_number.hpp"
 
 namespace dipole::app {
@@ -16,9 +17,10 @@ struct point_field_spec {
   double lo, hi;
 };
 
-/// The four fields' names and ranges; the second depends on --geodetic.
-inline void point_field_specs(bool geodetic, point_field_spec (&specs)[4]) {
-  specs[0] = {"decimal_year", 1900.0, 2035.0};
+/// The four fields' names and ranges; the second depends on --geodetic, the years on the set.
+inline void point_field_specs(bool geodetic, point_field_spec (&specs)[4],
+                              const igrf_coefficient_set& set = igrf14) {
+  specs[0] = {"decimal_year", allowed_years(set).first_year, allowed_years(set).last_year};
   specs[1] = geodetic ? point_field_spec{"altitude_km", -2500.0, 100000.0}
                       : point_field_spec{"radius_km", 3485.0, 100000.0};
   specs[2] = {"colatitude_deg", 0.0, 180.0};

@@ -113,7 +113,7 @@ void igrf_field_spherical_double(benchmark::State& state) {
   for (auto _ : state) {
     for (int k = 0; k < num_points; ++k) {
       const auto i = static_cast<std::size_t>(k);
-      dipole::igrf_field<double> f = model.field(p.radius_m[i], p.colat_rad[i], p.lon_rad[i]);
+      dipole::geocentric_ned_field<double> f = model.field(p.radius_m[i], p.colat_rad[i], p.lon_rad[i]);
       benchmark::DoNotOptimize(f);
     }
   }

@@ -1,6 +1,7 @@
-# Turns the IAGA release table data/igrf14coeffs.txt into include/dipole/igrf14_coefficients.hpp.
+# Turns the IAGA release table data/igrf14coeffs.txt into
+# include/dipole/detail/igrf14_coefficients.hpp.
 #
-#   cmake -DIN=data/igrf14coeffs.txt -DOUT=include/dipole/igrf14_coefficients.hpp \
+#   cmake -DIN=data/igrf14coeffs.txt -DOUT=include/dipole/detail/igrf14_coefficients.hpp \
 #         -P scripts/gen_igrf_header.cmake
 #
 # The numbers are copied as text (each becomes a long double literal), so nothing is rounded
@@ -140,7 +141,8 @@ file(WRITE "${OUT}" "#pragma once
 //
 // The IGRF-14 Gauss coefficients, Schmidt semi-normalised, in nT, exactly as printed in the
 // IAGA release table (IAGA Working Group V-MOD, doi:10.5281/zenodo.14012302; provenance in
-// data/PROVENANCE.md). Reference radius 6371.2 km. Use them through dipole/igrf.hpp.
+// data/PROVENANCE.md). Reference radius 6371.2 km. Use them through the set dipole::igrf14
+// (dipole/igrf_coefficients.hpp).
 
 // The layout below is the generator's; clang-format leaves it alone.
 // clang-format off
@@ -182,7 +184,7 @@ if(DEFINED CHECK_AGAINST)
   file(READ "${CHECK_AGAINST}" _checked_in)
   if(NOT _fresh STREQUAL _checked_in)
     message(FATAL_ERROR "${CHECK_AGAINST} is out of date with ${IN}; regenerate it with\n"
-      "  cmake -DIN=data/igrf14coeffs.txt -DOUT=include/dipole/igrf14_coefficients.hpp "
+      "  cmake -DIN=data/igrf14coeffs.txt -DOUT=include/dipole/detail/igrf14_coefficients.hpp "
       "-P scripts/gen_igrf_header.cmake")
   endif()
   message(STATUS "${CHECK_AGAINST} matches ${IN}")

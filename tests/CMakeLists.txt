@@ -76,6 +76,7 @@ endif()
 dipole_add_catch_test(test_vector_dipole test_vector_dipole.cpp)
 dipole_add_catch_test(test_frames test_frames.cpp)
 dipole_add_catch_test(test_rates test_rates.cpp)
+dipole_add_catch_test(test_frame_rates test_frame_rates.cpp)
 # No allocation in the vector dipole, frames and rates (as test_no_alloc, without NDEBUG).
 dipole_add_catch_test(test_no_alloc_vector test_no_alloc_vector.cpp)
 target_compile_options(test_no_alloc_vector PRIVATE -UNDEBUG)
@@ -111,6 +112,7 @@ dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
 dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
+dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
 # The allocation counter needs Eigen's malloc guard live (STYLE.md point 10), in both TUs.
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)
@@ -120,7 +122,7 @@ target_compile_definitions(test_igrf_scalar PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 add_test(NAME igrf14_header_is_current
   COMMAND "${CMAKE_COMMAND}" "-DIN=${DIPOLE_IGRF_TABLE}"
           "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/igrf14_coefficients.hpp"
-          "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/igrf14_coefficients.hpp"
+          "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/detail/igrf14_coefficients.hpp"
           -P "${PROJECT_SOURCE_DIR}/scripts/gen_igrf_header.cmake")
 
 # Cross-check against GeographicLib's MagneticModel (Debian: libgeographiclib-dev).

@@ -507,7 +507,7 @@ TEST_CASE("IGRF along the orbit: degree 1 is the epoch dipole, in every frame", 
   }
 }
 
-TEST_CASE("IGRF rows equal the library's igrf_field_O", "[cli][igrf]") {
+TEST_CASE("IGRF rows equal the library's model_field_O", "[cli][igrf]") {
   const process_result r = run_process(
       csv_app, {"--model", "igrf", "--epoch", "2003.7", "--samples", "50", "--dt", "97"});
   REQUIRE(r.status == 0);
@@ -516,7 +516,7 @@ TEST_CASE("IGRF rows equal the library's igrf_field_O", "[cli][igrf]") {
   REQUIRE(model.ok());
   const dipole::orbit_params<double> p = dipole::report_case<double>();
   for (const auto& row : rows_of(r.out)) {
-    const Eigen::Vector3d B = dipole::igrf_field_O(p, model.model, row[0]);
+    const Eigen::Vector3d B = dipole::model_field_O(p, model.model, row[0]);
     CHECK(row[1] == B[0]);  // the same operations: bit for bit
     CHECK(row[2] == B[1]);
     CHECK(row[3] == B[2]);

@@ -163,7 +163,7 @@ TEST_CASE("dipole-field prints shortest round-trip numbers equal to the library'
   const auto m = dipole::make_igrf_model<double>(2020.5).model;
   const Eigen::Vector3d B =
       m.field(6871200.0, dipole::deg_to_rad<double>(33.3L), dipole::deg_to_rad<double>(-71.25L))
-          .B_NED *
+          .B_NEDgc *
       1e9;
   // Same operations on the same doubles, printed with a round-trip format: equal to rounding
   // of the nT scaling (1 ulp) and of the app's own rotation (short formula).

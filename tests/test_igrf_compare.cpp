@@ -1,5 +1,5 @@
-// The IGRF along an orbit in orbit-frame components (igrf_field_O) and the dipole-vs-IGRF
-// comparison. Three independent paths meet: the degree-1 IGRF through igrf_field_O's frames,
+// The IGRF along an orbit in orbit-frame components (model_field_O) and the dipole-vs-IGRF
+// comparison. Three independent paths meet: the degree-1 IGRF through model_field_O's frames,
 // the vector dipole of tests/support/vector_reference.hpp (written from the physics), and the
 // closed form of orbit_field_model.
 #include <cmath>
@@ -27,7 +27,7 @@ orbit_params<S> test_orbit(S year) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("igrf_field_O at degree 1 equals the vector dipole in the orbit frame",
+TEMPLATE_TEST_CASE("model_field_O of the IGRF at degree 1 equals the vector dipole in the orbit frame",
                    "[igrf][compare]", float, double) {
   using S = TestType;
   const orbit_params<S> p = test_orbit<S>(S(2025));
@@ -39,7 +39,7 @@ TEMPLATE_TEST_CASE("igrf_field_O at degree 1 equals the vector dipole in the orb
     // Both see the same rounded angles and phases; each is a short formula of quantities
     // <= 2K, so their difference is rounding, bounded like the closed form's (ERRATA accuracy).
     const S w = p.mean_motion_rad_s() + p.earth_rate_rad_s;
-    CHECK((igrf_field_O(p, deg1, t) - ref).norm() <= S(2) * test::field_bound_over_K<S>(w, t) * K);
+    CHECK((model_field_O(p, deg1, t) - ref).norm() <= S(2) * test::field_bound_over_K<S>(w, t) * K);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "dipole/epoch_dipole.hpp"
+#include "dipole/igrf_model.hpp"
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
@@ -62,7 +63,7 @@ TEMPLATE_TEST_CASE("degree 1 equals the vector dipole from g10, g11, h11", "[igr
       const auto B_ref = dipole_field_T(c, r.template cast<long double>());
       const long double bound = static_cast<long double>(test::short_formula_rel<S>) * B_ref.norm();
       CHECK((model.model.field_E(r).template cast<long double>() - B_ref).norm() <= bound);
-      CHECK((ed.dipole.field_E(r).template cast<long double>() - B_ref).norm() <= bound);
+      CHECK((ed.dipole.vector().field_E(r).template cast<long double>() - B_ref).norm() <= bound);
     }
   }
 }
@@ -116,13 +117,13 @@ TEMPLATE_TEST_CASE("the epoch dipole fills orbit_params and keeps the rest", "[i
 TEMPLATE_TEST_CASE("the epoch dipole follows the time rule's range and warning", "[igrf][dipole]",
                    float, double) {
   using S = TestType;
-  CHECK(make_epoch_dipole<S>(S(1899.5)).status.problem == igrf_problem::year_out_of_range);
+  CHECK(make_epoch_dipole<S>(S(1899.5)).status().problem == igrf_problem::year_out_of_range);
   CHECK(std::isnan(make_epoch_dipole<S>(S(1899.5)).dipole.moment_Wbm));
-  CHECK(make_epoch_dipole<S>(S(2035.5)).status.problem == igrf_problem::year_out_of_range);
-  CHECK(make_epoch_dipole<S>(std::numeric_limits<S>::quiet_NaN()).status.problem ==
+  CHECK(make_epoch_dipole<S>(S(2035.5)).status().problem == igrf_problem::year_out_of_range);
+  CHECK(make_epoch_dipole<S>(std::numeric_limits<S>::quiet_NaN()).status().problem ==
         igrf_problem::year_not_finite);
   const auto late = make_epoch_dipole<S>(S(2031));
   CHECK(late.ok());
-  CHECK(late.status.extrapolation_warning);
-  CHECK_FALSE(make_epoch_dipole<S>(S(2030)).status.extrapolation_warning);
+  CHECK(late.status().extrapolation_warning);
+  CHECK_FALSE(make_epoch_dipole<S>(S(2030)).status().extrapolation_warning);
 }

@@ -78,12 +78,12 @@ TEMPLATE_TEST_CASE("WGS84 geodetic to Earth-fixed at known points", "[frames][ge
   const S eps = std::numeric_limits<S>::epsilon();
   const S a = S(6378137.0), b = S(6356752.314245);  // WGS84 (IGRF_NOTES.md "Geodetic input")
   const geocentric_point<S> eq = geocentric_from_geodetic<S>({S(0), S(0), S(0)});
-  CHECK((eq.r_E_m - Vector3<S>(a, S(0), S(0))).norm() <= S(2) * eps * a);
+  CHECK((eq.r_E - Vector3<S>(a, S(0), S(0))).norm() <= S(2) * eps * a);
   CHECK(std::abs(eq.sin_psi) <= S(2) * eps);
   const geocentric_point<S> np = geocentric_from_geodetic<S>({deg_to_rad<S>(90.0L), S(0), S(1000)});
   // b is printed to 1e-6 m (6356752.314245179... m): that rounding plus 4 eps of a.
-  CHECK(std::abs(np.r_E_m[2] - (b + S(1000))) <= S(4) * eps * a + S(5e-7));
-  CHECK(std::abs(np.r_E_m[0]) <= S(4) * eps * a);
+  CHECK(std::abs(np.r_E[2] - (b + S(1000))) <= S(4) * eps * a + S(5e-7));
+  CHECK(std::abs(np.r_E[0]) <= S(4) * eps * a);
   CHECK(std::abs(np.sin_psi) <= S(4) * eps);
   CHECK(std::abs(np.cos_psi - S(1)) <= S(4) * eps);
 }
@@ -170,15 +170,15 @@ TEMPLATE_TEST_CASE("the geodetic field is the geocentric field turned by psi", "
     geodetic_position<S> p{S(std::asin(2 * u(rng) - 1)), S(6.28 * u(rng)), S(1e6 * u(rng))};
     if (k == 0) p.lat_rad = deg_to_rad<S>(90.0L);
     if (k == 1) p.lat_rad = deg_to_rad<S>(-90.0L);
-    const igrf_field<S> gd = m.field_geodetic(p);
+    const geodetic_ned_field<S> gd = m.field_geodetic(p);
     const geocentric_point<S> g = geocentric_from_geodetic(p);
     const Vector3<S> B_gc =
-        m.field(g.radius_m, std::atan2(g.sin_colat, g.cos_colat), p.lon_rad).B_NED;
+        m.field(g.radius_m, std::atan2(g.sin_colat, g.cos_colat), p.lon_rad).B_NEDgc;
     const Vector3<S> B_gd = dcm_NEDgd_NEDgc_from_trig<S>(g.sin_psi, g.cos_psi) * B_gc;
-    REQUIRE(gd.B_NED.allFinite());
+    REQUIRE(gd.B_NEDgd.allFinite());
     // Two syntheses at positions equal to ~8 u (field gradient ~3|B|/r -> 24 u = 12 eps) plus
     // the rotations (short formulas).
-    CHECK((B_gd - gd.B_NED).norm() <=
-          (test::igrf_two_syntheses_rel<S> + test::short_formula_rel<S>)*gd.B_NED.norm());
+    CHECK((B_gd - gd.B_NEDgd).norm() <=
+          (test::igrf_two_syntheses_rel<S> + test::short_formula_rel<S>)*gd.B_NEDgd.norm());
   }
 }

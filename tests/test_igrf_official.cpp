@@ -33,7 +33,7 @@ official_point parse(const csv_row& row, const char* second_column) {
 }
 
 template <class S>
-igrf_field<S> geocentric_field(const official_point& p) {
+geocentric_ned_field<S> geocentric_field(const official_point& p) {
   const auto built = make_igrf_model<S>(static_cast<S>(p.year));
   REQUIRE(built.ok());
   return built.model.field(static_cast<S>(p.radius_or_alt_km * 1000.0L), deg_to_rad<S>(p.colat_deg),
@@ -41,7 +41,7 @@ igrf_field<S> geocentric_field(const official_point& p) {
 }
 
 template <class S>
-igrf_field<S> geodetic_field(const official_point& p) {
+geodetic_ned_field<S> geodetic_field(const official_point& p) {
   const auto built = make_igrf_model<S>(static_cast<S>(p.year));
   REQUIRE(built.ok());
   const geodetic_position<S> g{deg_to_rad<S>(90.0L - p.colat_deg), deg_to_rad<S>(p.lon_deg),
@@ -62,7 +62,7 @@ TEST_CASE("all 400 geocentric check values within 0.1 nT per component", "[igrf]
     const official_point p = parse(row, "radius_km");
     INFO("year " << row.text("decimal_year") << " r " << row.text("radius_km") << " colat "
                  << row.text("colatitude_deg") << " lon " << row.text("east_longitude_deg"));
-    const Eigen::Vector3d XYZ = in_nT(geocentric_field<double>(p).B_NED);
+    const Eigen::Vector3d XYZ = in_nT(geocentric_field<double>(p).B_NEDgc);
     const double err = (XYZ - p.XYZ_nT).cwiseAbs().maxCoeff();
     worst = std::max(worst, err);
     CHECK(err <= test::igrf_official_nT);
@@ -82,7 +82,7 @@ TEST_CASE("all 400 geodetic check values within 0.1 nT per component", "[igrf][o
     const official_point p = parse(row, "altitude_km");
     INFO("year " << row.text("decimal_year") << " h " << row.text("altitude_km") << " colat "
                  << row.text("colatitude_deg") << " lon " << row.text("east_longitude_deg"));
-    const Eigen::Vector3d XYZ = in_nT(geodetic_field<double>(p).B_NED);
+    const Eigen::Vector3d XYZ = in_nT(geodetic_field<double>(p).B_NEDgd);
     CHECK((XYZ - p.XYZ_nT).cwiseAbs().maxCoeff() <= test::igrf_official_nT);
     CHECK(std::abs(XYZ.norm() - p.F_nT) <= test::igrf_official_nT);
     if (p.colat_deg < 10.0L || p.colat_deg > 170.0L) ++polar;
@@ -100,7 +100,7 @@ TEST_CASE("the geodetic file is not the geocentric one: the frame rotation matte
     official_point p = parse(row, "altitude_km");
     p.radius_or_alt_km += 6371.2L;
     worst = std::max(worst,
-                     (in_nT(geocentric_field<double>(p).B_NED) - p.XYZ_nT).cwiseAbs().maxCoeff());
+                     (in_nT(geocentric_field<double>(p).B_NEDgc) - p.XYZ_nT).cwiseAbs().maxCoeff());
   }
   CHECK(worst > 100.0);
 }
@@ -123,11 +123,11 @@ TEMPLATE_TEST_CASE("float and double agree at the official points within the syn
       Vector3<long double> Bl;
       if (geodetic) {
         const S lat = deg_to_rad<S>(90.0L - p.colat_deg);
-        Bs = ms.field_geodetic({lat, lon, second}).B_NED;
-        Bl = ml.field_geodetic({lat, lon, second}).B_NED;
+        Bs = ms.field_geodetic({lat, lon, second}).B_NEDgd;
+        Bl = ml.field_geodetic({lat, lon, second}).B_NEDgd;
       } else {
-        Bs = ms.field(second, colat, lon).B_NED;
-        Bl = ml.field(second, colat, lon).B_NED;
+        Bs = ms.field(second, colat, lon).B_NEDgc;
+        Bl = ml.field(second, colat, lon).B_NEDgc;
       }
       const long double bound = static_cast<long double>(test::igrf_synthesis_rel<S>) * Bl.norm();
       CHECK((Bs.template cast<long double>() - Bl).norm() <= bound);

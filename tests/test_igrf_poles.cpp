@@ -23,22 +23,22 @@ TEMPLATE_TEST_CASE("at colatitude 0 and 180 deg the field is finite and is the m
           INFO("year " << year << " r " << r << " lon " << lon_deg << (north ? " N" : " S"));
           const S pole = north ? S(0) : deg_to_rad<S>(180.0L);
           const S step = north ? delta : -delta;
-          const igrf_field<S> f0 = m.field(r, pole, lon);
-          REQUIRE(f0.B_NED.allFinite());
+          const geocentric_ned_field<S> f0 = m.field(r, pole, lon);
+          REQUIRE(f0.B_NEDgc.allFinite());
           REQUIRE(f0.B_E.allFinite());
-          const S F = f0.B_NED.norm();
+          const S F = f0.B_NEDgc.norm();
           CHECK(F > S(1e-7));  // at least 100 nT (nonzero)
           CHECK(F < S(1e-4));  // at most 100000 nT: no blow-up
-          const Vector3<S> B1 = m.field(r, pole + step, lon).B_NED;
-          const Vector3<S> B2 = m.field(r, pole + S(2) * step, lon).B_NED;
+          const Vector3<S> B1 = m.field(r, pole + step, lon).B_NEDgc;
+          const Vector3<S> B2 = m.field(r, pole + S(2) * step, lon).B_NEDgc;
           // B is smooth along the meridian through the pole, so B(0) = 2 B(d) - B(2 d) + O(d^2);
           // d^2 |B''| <= (3e-8)^2 * 15^2 |B| is far below rounding, so the bound is the rounding
           // of the four syntheses involved (1 + 2 + 1).
           const S bound = S(4) * test::igrf_synthesis_rel<S> * F;
-          CHECK((f0.B_NED - (S(2) * B1 - B2)).norm() <= bound);
+          CHECK((f0.B_NEDgc - (S(2) * B1 - B2)).norm() <= bound);
           // And the micro-degree point is close: the field turns with the frame by at most
           // ~15 d |B| (degree 13), plus rounding.
-          CHECK((f0.B_NED - B1).norm() <=
+          CHECK((f0.B_NEDgc - B1).norm() <=
                 S(15) * delta * F + S(2) * test::igrf_synthesis_rel<S> * F);
         }
       }
@@ -58,8 +58,8 @@ TEMPLATE_TEST_CASE("at the pole the Earth-fixed field does not depend on the mer
   }
   // The horizontal field at the pole has the same size along every meridian; only its
   // north/east split turns with the meridian.
-  const Vector3<S> n0 = m.field_NED(r, S(0), S(0));
-  const Vector3<S> n1 = m.field_NED(r, S(0), deg_to_rad<S>(90.0L));
+  const Vector3<S> n0 = m.field_NEDgc(r, S(0), S(0));
+  const Vector3<S> n1 = m.field_NEDgc(r, S(0), deg_to_rad<S>(90.0L));
   CHECK(std::abs(std::hypot(n0[0], n0[1]) - std::hypot(n1[0], n1[1])) <=
         test::short_formula_rel<S> * n0.norm());
   CHECK(n0[2] == n1[2]);  // down is -z at both

@@ -5,6 +5,7 @@
 #include "support/counting_new.hpp"  // first: the counting operator new, Eigen's malloc guard
 
 #include "dipole/dipole.hpp"
+#include "dipole/igrf_compare.hpp"
 #include "support/catch.hpp"
 
 namespace dipole {
@@ -12,13 +13,14 @@ namespace dipole {
   template class igrf_model<S>;                                                                \
   template class igrf_series<S>;                                                               \
   template struct igrf_model_result<S>;                                                        \
-  template igrf_model_result<S> make_igrf_model(const S&, int,                                 \
+  template igrf_model_result<S> make_igrf_model(double, int,                                   \
                                                 const igrf_coefficient_set&) noexcept;         \
+  template igrf_model_result<S> make_igrf_model(double, const igrf_coefficient_set&) noexcept; \
   template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,  \
                                          int) noexcept;                                        \
   template struct epoch_dipole<S>;                                                             \
   template struct epoch_dipole_result<S>;                                                      \
-  template epoch_dipole_result<S> make_epoch_dipole(const S&,                                  \
+  template epoch_dipole_result<S> make_epoch_dipole(double,                                    \
                                                     const igrf_coefficient_set&) noexcept;     \
   template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;    \
   template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                  \
@@ -32,8 +34,8 @@ namespace dipole {
   template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;          \
   template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                  \
   template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;                                      \
-  template Vector3<S> igrf_field_O(const orbit_params<S>&, const igrf_model<S>&,               \
-                                   const S&) noexcept;                                         \
+  template Vector3<S> model_field_O(const orbit_params<S>&, const igrf_model<S>&,              \
+                                    const S&) noexcept;                                        \
   template struct dipole_igrf_comparison<S>;                                                   \
   template dipole_igrf_comparison<S> compare_dipole_igrf(                                      \
       const orbit_params<S>&, const igrf_model<S>&, const S&, const S&, long) noexcept;
@@ -49,27 +51,26 @@ double igrf_from_other_tu(double year);  // test_igrf_scalar_b.cpp
 
 TEST_CASE("the IGRF API links from two TUs", "[igrf][scalar]") {
   const auto m = make_igrf_model<double>(2010.0).model;
-  CHECK(igrf_from_other_tu(2010.0) == m.field(7e6, 1.0, 2.0).B_NED[2]);
+  CHECK(igrf_from_other_tu(2010.0) == m.field(7e6, 1.0, 2.0).B_NEDgc[2]);
 }
 
 TEMPLATE_TEST_CASE("IGRF calls are noexcept", "[igrf][scalar]", float, double) {
   using S = TestType;
-  STATIC_REQUIRE(noexcept(make_igrf_model<S>(std::declval<const S&>(), 13, igrf14)));
-  STATIC_REQUIRE(noexcept(make_epoch_dipole<S>(std::declval<const S&>())));
+  STATIC_REQUIRE(noexcept(make_igrf_model<S>(2025.0, 13, igrf14)));
+  STATIC_REQUIRE(noexcept(make_epoch_dipole<S>(2025.0)));
   STATIC_REQUIRE(
       noexcept(std::declval<const igrf_model<S>&>().field_E(std::declval<const Vector3<S>&>())));
   STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field(
       std::declval<const S&>(), std::declval<const S&>(), std::declval<const S&>())));
   STATIC_REQUIRE(noexcept(std::declval<const igrf_model<S>&>().field_geodetic(
       std::declval<const geodetic_position<S>&>())));
-  STATIC_REQUIRE(
-      noexcept(std::declval<const epoch_dipole<S>&>().field_E(std::declval<const Vector3<S>&>())));
+  STATIC_REQUIRE(noexcept(std::declval<const epoch_dipole<S>&>().vector()));
   STATIC_REQUIRE(noexcept(dcm_NED_E<S>(std::declval<const S&>(), std::declval<const S&>())));
   STATIC_REQUIRE(noexcept(geodetic_from_position_E<S>(std::declval<const Vector3<S>&>())));
   STATIC_REQUIRE(noexcept(check_igrf_request(2000.0L, 13)));
-  STATIC_REQUIRE(noexcept(std::declval<igrf_model<S>&>().rebuild(std::declval<const S&>())));
-  STATIC_REQUIRE(noexcept(std::declval<const igrf_series<S>&>().model_at(
-      std::declval<const S&>(), std::declval<igrf_model<S>&>())));
+  STATIC_REQUIRE(noexcept(std::declval<igrf_model<S>&>().rebuild(2025.0)));
+  STATIC_REQUIRE(noexcept(
+      std::declval<const igrf_series<S>&>().model_at(2025.0, std::declval<igrf_model<S>&>())));
 }
 
 TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][scalar][alloc]",
@@ -79,17 +80,17 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
   igrf_model<S> from_series;
   const long before = test::allocation_count.load();
   Eigen::internal::set_is_malloc_allowed(false);  // Eigen asserts on any allocation of its own
-  const auto built = make_igrf_model<S>(S(2024.5));
+  const auto built = make_igrf_model<S>(2024.5);
   igrf_model<S> rebuilt;
-  rebuilt.rebuild(S(1931.7), 10);
-  series.model_at(S(2001.3), from_series);
-  const auto ed = make_epoch_dipole<S>(S(2024.5));
+  rebuilt.rebuild(1931.7, 10);
+  series.model_at(2001.3, from_series);
+  const auto ed = make_epoch_dipole<S>(2024.5);
   Vector3<S> sum = Vector3<S>::Zero();
   for (int k = 0; k < 100; ++k) {
     const S c = S(0.03) * S(k);
-    sum += built.model.field(S(7e6), c, S(2) * c).B_NED;
+    sum += built.model.field(S(7e6), c, S(2) * c).B_NEDgc;
     sum += built.model.field_geodetic({c - S(1.5), c, S(4e5)}).B_E;
-    sum += ed.dipole.field_E(Vector3<S>(S(7e6), c, c));
+    sum += ed.dipole.vector().field_E(Vector3<S>(S(7e6), c, c));
     sum +=
         rebuilt.field_E(Vector3<S>(S(7e6), c, c)) + from_series.field_E(Vector3<S>(c, S(7e6), c));
     sum += geodetic_from_position_E<S>(Vector3<S>(S(7e6), c, c)).height_m * Vector3<S>::Ones();

@@ -2,5 +2,5 @@
 #include "dipole/dipole.hpp"
 
 double igrf_from_other_tu(double year) {
-  return dipole::make_igrf_model<double>(year).model.field(7e6, 1.0, 2.0).B_NED[2];
+  return dipole::make_igrf_model<double>(year).model.field(7e6, 1.0, 2.0).B_NEDgc[2];
 }

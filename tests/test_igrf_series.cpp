@@ -36,8 +36,8 @@ TEMPLATE_TEST_CASE("the series model equals the rebuilt model at any year", "[ig
     REQUIRE(st.ok());
     const auto slow = make_igrf_model<S>(t);
     REQUIRE(slow.ok());
-    CHECK(st.extrapolation_warning == slow.status.extrapolation_warning);
-    CHECK(fast.decimal_year() == t);
+    CHECK(st.extrapolation_warning == slow.status().extrapolation_warning);
+    CHECK(fast.decimal_year() == double(t));  // the year is kept as a double
     // g interpolated in S from two rounded epoch values, against g interpolated in double and
     // rounded once: a few roundings, 4 eps.
     CHECK(std::abs(fast.g_T(1, 0) - slow.model.g_T(1, 0)) <=

@@ -167,8 +167,8 @@ TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail; after 2030 a warnin
   for (const expectation& c : cases) {
     INFO("year " << c.year);
     const auto built = make_igrf_model<S>(c.year);
-    CHECK(built.status.problem == c.problem);
-    CHECK(built.status.extrapolation_warning == c.warning);
+    CHECK(built.status().problem == c.problem);
+    CHECK(built.status().extrapolation_warning == c.warning);
     CHECK(built.model.status().problem == c.problem);
     const Vector3<S> B = built.model.field_E(Vector3<S>(S(7e6), S(0), S(0)));
     if (c.problem == igrf_problem::none) {
@@ -184,7 +184,7 @@ TEMPLATE_TEST_CASE("max_degree outside [1, 13] fails", "[igrf][time]", float, do
   using S = TestType;
   for (const int N : {-1, 0, 14, 100}) {
     const auto built = make_igrf_model<S>(S(2020), N);
-    CHECK(built.status.problem == igrf_problem::degree_out_of_range);
+    CHECK(built.status().problem == igrf_problem::degree_out_of_range);
   }
   for (int N = 1; N <= 13; ++N) {
     const auto built = make_igrf_model<S>(S(2020), N);
@@ -193,7 +193,9 @@ TEMPLATE_TEST_CASE("max_degree outside [1, 13] fails", "[igrf][time]", float, do
     CHECK(built.model.g_T(N, 0) != S(0));
     CHECK(built.model.g_T(N + 1, 0) == S(0));  // truncated
   }
-  CHECK(std::string(to_string(igrf_problem::degree_out_of_range)).find("[1, 13]") !=
-        std::string::npos);
+  // The allowed range comes from the set, not from the message text.
+  CHECK(allowed_degrees(igrf14).min_degree == 1);
+  CHECK(allowed_degrees(igrf14).max_degree == 13);
+  CHECK(std::string(to_string(igrf_problem::degree_out_of_range)).find("13") == std::string::npos);
   CHECK(std::string(make_igrf_model<S>(S(2000)).model.set_name()) == "igrf14");
 }

@@ -90,7 +90,6 @@ TEMPLATE_TEST_CASE("validate names the field and the reason", "[params]", float,
     const param_error e = validate(p);
     INFO(to_string(c.field) << " = " << c.value);
     CHECK(!e.ok());
-    CHECK(bool(e));
     CHECK(e.field == c.field);
     CHECK(e.problem == c.problem);
     CHECK(std::strlen(to_string(e.problem)) > 5);

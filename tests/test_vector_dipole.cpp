@@ -86,8 +86,8 @@ TEMPLATE_TEST_CASE("the IGRF 2025 dipole: B0, Me and the pole match the publishe
   const double B0_T = double(d.moment_Wbm()) / (igrf_radius_m * igrf_radius_m * igrf_radius_m);
   CHECK_THAT(B0_T * 1e9, Catch::Matchers::WithinAbs(29733.4, 0.05));
   CHECK_THAT(double(d.moment_Wbm()), Catch::Matchers::WithinAbs(7.69e15, 0.005e15));
-  CHECK_THAT(double(d.pole_colatitude_rad()) / deg, Catch::Matchers::WithinAbs(9.21, 0.005));
-  CHECK_THAT(double(d.pole_longitude_rad()) / deg, Catch::Matchers::WithinAbs(-72.76, 0.005));
+  CHECK_THAT(double(d.pole_colat_rad()) / deg, Catch::Matchers::WithinAbs(9.21, 0.005));
+  CHECK_THAT(double(d.pole_lon_rad()) / deg, Catch::Matchers::WithinAbs(-72.76, 0.005));
   // m_hat is unit to the rounding of three divisions by a correctly rounded root: 2 eps.
   CHECK(std::abs(double(d.m_hat_E().norm()) - 1) <= 2 * double(test::eps<S>));
   // The moment points south (g10 < 0 means m_hat.z = g10/B0 < 0).
@@ -104,8 +104,8 @@ TEMPLATE_TEST_CASE("from_pole and from_gauss_nT describe the same dipole", "[vec
     const vector_dipole<S> d = vector_dipole<S>::from_pole(Me, colat, lon);
     // Round trip of the pole angles: cos/sin (1 ulp each) then atan2 (1 ulp): a few eps of the
     // angle's scale (pi); 4 eps * pi.
-    CHECK(std::abs(d.pole_colatitude_rad() - colat) <= S(4) * test::eps<S> * S(pi));
-    CHECK(std::abs(d.pole_longitude_rad() - lon) <= S(4) * test::eps<S> * S(pi));
+    CHECK(std::abs(d.pole_colat_rad() - colat) <= S(4) * test::eps<S> * S(pi));
+    CHECK(std::abs(d.pole_lon_rad() - lon) <= S(4) * test::eps<S> * S(pi));
     // Gauss coefficients of that dipole: B0 = Me / a^3, (g11, h11, g10) = B0 m_hat, in nT.
     const double a = igrf_radius_m;
     const double B0_nT = double(Me) / (a * a * a) * 1e9;

@@ -113,7 +113,7 @@ struct field_block {
 /// times |dH/du| + |dH/de| <= 4K) and 6 u of products per path. Observed: 14 epsilon K in double
 /// and 12 in float over the report's run (the bound there: 74); at most 0.4 of the bound over
 /// 1e7 samples and over random orbits. This is the form of field_O's own bound against exact
-/// values (ERRATA.md, "Accuracy"), and below it: the batch is as accurate as the scalar path.
+/// values (docs/errata.md, "Accuracy"), and below it: the batch is as accurate as the scalar path.
 /// The rate dH/dt obeys the same bound with 33 for 23 (more products) in units of
 /// K (w0 + |we|) instead of K; the unit vector, 2.5 times the field bound (over K) plus
 /// 5 epsilon (|d(H/|H|)| <= 2 |dH| / |H|, |H| >= K, and both paths' normalisation).
@@ -135,14 +135,7 @@ class orbit_field_batch {
       : model_(p), t0_(t0_s), dt_(dt_s) {
     using std::cos;
     using std::sin;
-    // The model's own coefficients, so that both paths use the same values.
     const S K = model_.field_scale_T();
-    const typename orbit_field_model<S>::invariants c = model_.invariants_T();
-    K_ce_si_ = c.K_ce_si;
-    K_se_ci_ = c.K_se_ci;
-    K_se_ = c.K_se;
-    K_ce_ci_ = c.K_ce_ci;
-    K_se_si_ = c.K_se_si;
     // 2^-floor(log2 K): scales H into [1, 4) exactly, so |H|^2 neither under- nor overflows.
     unit_scale_ = std::ldexp(S(1), -std::ilogb(K));
     const S du = model_.mean_motion_rad_s() * dt_;  // w0 dt: one rounding
@@ -268,48 +261,45 @@ class orbit_field_batch {
     const S t_a = time_s(a);
     const S u = model_.arg_lat0_rad() + model_.mean_motion_rad_s() * t_a;
     const S e = model_.earth_rate_rad_s() * t_a + model_.dipole_phase_rad();
-    const S cu = cos(u), su = sin(u), ce = cos(e), se = sin(e);
+    const S cos_u = cos(u), sin_u = sin(u), cos_e = cos(e), sin_e = sin(e);
     if (d.rx != nullptr) {
-      kernel<true>(jb, je - jb, cu, su, ce, se, d.hx, d.hy, d.hz, d.rx, d.ry, d.rz);
+      kernel<true>(jb, je - jb, cos_u, sin_u, cos_e, sin_e, d.hx, d.hy, d.hz, d.rx, d.ry, d.rz);
     } else {
-      kernel<false>(jb, je - jb, cu, su, ce, se, d.hx, d.hy, d.hz, nullptr, nullptr, nullptr);
+      kernel<false>(jb, je - jb, cos_u, sin_u, cos_e, sin_e, d.hx, d.hy, d.hz, nullptr, nullptr,
+                    nullptr);
     }
     if (d.t != nullptr) times(a, jb, je - jb, d.t);
     if (d.ux != nullptr) unit(je - jb, d.hx, d.hy, d.hz, d.ux, d.uy, d.uz);
   }
 
-  // H (and dH/dt) of n samples from table row jb, anchored at (cu_a, su_a), (ce_a, se_a).
+  // H (and dH/dt) of n samples from table row jb, anchored at (cos, sin) of u_a and of e_a.
   template <bool with_rate>
-  void kernel(int jb, int n, S cu_a, S su_a, S ce_a, S se_a, S* DIPOLE_RESTRICT hx,
+  void kernel(int jb, int n, S cos_ua, S sin_ua, S cos_ea, S sin_ea, S* DIPOLE_RESTRICT hx,
               S* DIPOLE_RESTRICT hy, S* DIPOLE_RESTRICT hz, S* DIPOLE_RESTRICT rx,
               S* DIPOLE_RESTRICT ry, S* DIPOLE_RESTRICT rz) const noexcept {
     const S* DIPOLE_RESTRICT Cu = cos_du_.data() + jb;
     const S* DIPOLE_RESTRICT Su = sin_du_.data() + jb;
     const S* DIPOLE_RESTRICT Ce = cos_de_.data() + jb;
     const S* DIPOLE_RESTRICT Se = sin_de_.data() + jb;
-    const S K_ce_si = K_ce_si_, K_se_ci = K_se_ci_, K_se = K_se_, K_ce_ci = K_ce_ci_,
-            K_se_si = K_se_si_;
+    const orbit_field_invariants<S> c = model_.invariants_T();  // the scalar path's own values
     const S w0 = model_.mean_motion_rad_s(), we = model_.earth_rate_rad_s();
     for (int i = 0; i < n; ++i) {
       // Angle addition: (u_a + j w0 dt), (e_a + j we dt).
-      const S cu = cu_a * Cu[i] - su_a * Su[i];
-      const S su = su_a * Cu[i] + cu_a * Su[i];
-      const S ce = ce_a * Ce[i] - se_a * Se[i];
-      const S se = se_a * Ce[i] + ce_a * Se[i];
-      // orbit_field_model::field_O's operations: eqs. (1)-(3) with ERRATA E1, E2.
-      const S KA = K_ce_si - K_se_ci * ce;  // K * A
-      const S Kss = K_se * se;              // K sin(eps) sin(e)
-      hx[i] = cu * KA - su * Kss;
-      hy[i] = -(K_ce_ci + K_se_si * ce);
-      hz[i] = S(2) * (su * KA + cu * Kss);
+      const S cos_u = cos_ua * Cu[i] - sin_ua * Su[i];
+      const S sin_u = sin_ua * Cu[i] + cos_ua * Su[i];
+      const S cos_e = cos_ea * Ce[i] - sin_ea * Se[i];
+      const S sin_e = sin_ea * Ce[i] + cos_ea * Se[i];
+      // Eqs. (1)-(3) and their rate: the scalar path's one definition (orbit_field.hpp).
+      S H1, H2, H3, dH1, dH2, dH3;
+      orbit_field_eqs<with_rate>(c, w0, we, cos_u, sin_u, cos_e, sin_e, H1, H2, H3, dH1, dH2,
+                                 dH3);
+      hx[i] = H1;
+      hy[i] = H2;
+      hz[i] = H3;
       if constexpr (with_rate) {
-        // d/dt of eqs. (1)-(3), orbit_field_model::field_and_rate_O's operations.
-        const S dKA = we * (K_se_ci * se);  // d(K A)/dt
-        const S dKss = we * (K_se * ce);    // d(K sin(eps) sin(e))/dt
-        const S w0KA = w0 * KA, w0Kss = w0 * Kss;
-        rx[i] = (cu * dKA - su * w0KA) - (cu * w0Kss + su * dKss);
-        ry[i] = we * (K_se_si * se);
-        rz[i] = S(2) * ((cu * w0KA + su * dKA) + (cu * dKss - su * w0Kss));
+        rx[i] = dH1;
+        ry[i] = dH2;
+        rz[i] = dH3;
       }
     }
   }
@@ -406,7 +396,6 @@ class orbit_field_batch {
 
   orbit_field_model<S> model_;
   S t0_, dt_;
-  S K_ce_si_, K_se_ci_, K_se_, K_ce_ci_, K_se_si_;
   S unit_scale_;
   column cos_du_, sin_du_, cos_de_, sin_de_;  // (cos, sin)(j w0 dt), (cos, sin)(j we dt)
 };

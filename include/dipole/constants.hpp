@@ -8,7 +8,7 @@ namespace dipole::constants {
 inline constexpr long double pi = 3.141592653589793238462643383279502884L;
 
 /// Tesla per nanotesla [T/nT]. Gauss coefficients come in nT and the API is in tesla: every
-/// nT -> T step uses this one constant (STYLE.md point 5).
+/// nT -> T step uses this one constant (docs/style.md, "Named sets").
 inline constexpr long double tesla_per_nanotesla = 1e-9L;
 /// Nanotesla per tesla [nT/T], for output in nT (dipole-field).
 inline constexpr long double nanotesla_per_tesla = 1e9L;
@@ -32,7 +32,7 @@ inline constexpr long double report_moment_Wbm = 7.943e15L;
 inline constexpr long double report_mu_m3_s2 = 3.98601e14L;
 /// Earth's rotation rate we [rad/s] (report: "7.29 x 10^-5").
 inline constexpr long double report_earth_rate_rad_s = 7.29e-5L;
-/// Tilt of the geomagnetic axis from the spin axis [deg] (report: "11.7", degrees per ERRATA E4).
+/// Tilt of the geomagnetic axis from the spin axis [deg] (report: "11.7", degrees per docs/errata.md, E4).
 inline constexpr long double report_tilt_deg = 11.7L;
 /// The report's student number n (report: "n = 20").
 inline constexpr int report_default_n = 20;
@@ -42,7 +42,7 @@ inline constexpr long report_samples = 54000;
 inline constexpr long double report_dt_s = 0.1L;
 
 /// East longitude of the boreal geomagnetic pole that makes the report's eq. (1) hold with
-/// RAAN = GMST0 = u0 = 0 [deg] (ERRATA.md, "beta0 = +90 deg").
+/// RAAN = GMST0 = u0 = 0 [deg] (docs/errata.md, "beta0 = +90 deg").
 inline constexpr long double report_pole_lon_deg = -90.0L;
 
 }  // namespace dipole::constants

@@ -1,5 +1,6 @@
 #pragma once
-// Umbrella header: the whole core library (no I/O).
+// Umbrella header: the whole core library (no I/O). The comparison statistics
+// (dipole/igrf_compare.hpp) are not physics and are included on their own.
 
 #include "dipole/batch.hpp"
 #include "dipole/constants.hpp"
@@ -7,10 +8,12 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
-#include "dipole/igrf.hpp"
-#include "dipole/igrf_compare.hpp"
+#include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_model.hpp"
+#include "dipole/igrf_series.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/orbit_field.hpp"
+#include "dipole/orbit_model_field.hpp"
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"

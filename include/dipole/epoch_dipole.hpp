@@ -1,17 +1,20 @@
 #pragma once
 // The epoch dipole: the degree-1 part of an IGRF coefficient set at a decimal year, as the
-// moment, tilt and pole longitude that orbit_params and the orbit-frame model use.
+// moment, tilt and pole longitude that orbit_params and the orbit-frame model use, and as the
+// library's one vector dipole (vector_dipole) for its field.
 
 #include <cmath>
 #include <limits>
 
-#include "dipole/igrf.hpp"
+#include "dipole/igrf_coefficients.hpp"
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"
+#include "dipole/vector_dipole.hpp"
 
 namespace dipole {
 
-/// The centred dipole of an IGRF model at one decimal year (IGRF_NOTES.md, "The dipole terms").
+/// The centred dipole of an IGRF model at one decimal year (docs/igrf-notes.md, "The dipole
+/// terms").
 ///
 /// From the degree-1 Gauss coefficients g10, g11, h11 (interpolated with the set's time rule):
 ///   B0 = sqrt(g10^2 + g11^2 + h11^2)                     [T]
@@ -22,13 +25,15 @@ namespace dipole {
 ///   pole longitude = atan2(-h11, -g11)                   [rad, east]
 /// and the field
 ///   B(r) = (a/r)^3 B0 [3 (m_hat . r_hat) r_hat - m_hat] = Me [3 (m_hat . r) r - r^2 m_hat] / r^5,
-/// which equals the degree-1 truncation of the model exactly. For 2025.0 (igrf14):
+/// which equals the degree-1 truncation of the model exactly; vector() is that field (the
+/// library's one vector dipole, with its guards at r = 0 and against overflow). For 2025.0
+/// (igrf14):
 /// B0 = 29733.4 nT, Me = 7.69e15 Wb m, tilt 9.21 deg, pole longitude -72.76 deg.
 template <class S>
 struct epoch_dipole {
   static_assert(std::is_floating_point_v<S>, "dipole: epoch_dipole needs a floating-point S");
 
-  S decimal_year;        ///< the year it was built for
+  double decimal_year;   ///< the year it was built for (a double whatever S is)
   S reference_radius_m;  ///< a [m]
   Vector3<S> g1_E;       ///< (g11, h11, g10) [T]: B0 times the moment direction, E components
   S B0_T;                ///< |g1| [T]: the equatorial dipole field at r = a
@@ -39,16 +44,8 @@ struct epoch_dipole {
   /// The unit moment direction in E components (points south: m_hat_E[2] < 0 for igrf14).
   Vector3<S> m_hat_E() const noexcept { return g1_E / B0_T; }
 
-  /// The dipole field [T] in E components at the Earth-fixed position r_E_m [m] (r > 0):
-  /// a^3 [3 (g1 . r) r - r^2 g1] / r^5.
-  Vector3<S> field_E(const Vector3<S>& r_E_m) const noexcept {
-    using std::sqrt;
-    const S r2 = r_E_m.squaredNorm();
-    const S a = reference_radius_m;
-    const S inv_r = S(1) / sqrt(r2);
-    const S k = (a * inv_r) * (a * inv_r) * (a * inv_r) / r2;  // a^3 / r^5
-    return k * (S(3) * g1_E.dot(r_E_m) * r_E_m - r2 * g1_E);
-  }
+  /// The dipole as a vector field: vector().field_E(r_E), field_N, gradient_E ...
+  vector_dipole<S> vector() const noexcept { return vector_dipole<S>(moment_Wbm, m_hat_E()); }
 
   /// p with its dipole replaced by this one: moment_Wbm, tilt_rad and pole_lon_rad set, all
   /// other fields (orbit, Earth rate, phase) kept. The orbit-frame model then uses the epoch's
@@ -62,19 +59,20 @@ struct epoch_dipole {
 };
 
 /// An epoch dipole and how its build went (same rules as make_igrf_model: fails outside
-/// [1900, 2035] for igrf14, warns after 2030). On failure the numbers are NaN.
+/// allowed_years(set), warns after set.warn_after_year). On failure the numbers are NaN.
 template <class S>
 struct epoch_dipole_result {
   epoch_dipole<S> dipole;
-  igrf_status status;
+  igrf_status build_status;
 
-  bool ok() const noexcept { return status.ok(); }
+  bool ok() const noexcept { return build_status.ok(); }
+  const igrf_status& status() const noexcept { return build_status; }
 };
 
 /// The epoch dipole of `set` (default igrf14) at decimal_year [year]: linear interpolation
-/// between the 5-year epochs, the secular variation after the last one (IGRF_NOTES.md, "Time").
+/// between the epochs, the secular variation after the last one (docs/igrf-notes.md, "Time").
 template <class S>
-epoch_dipole_result<S> make_epoch_dipole(const S& decimal_year,
+epoch_dipole_result<S> make_epoch_dipole(double decimal_year,
                                          const igrf_coefficient_set& set = igrf14) noexcept {
   static_assert(std::is_floating_point_v<S>, "dipole: make_epoch_dipole needs a floating-point S");
   using std::atan2;
@@ -83,8 +81,8 @@ epoch_dipole_result<S> make_epoch_dipole(const S& decimal_year,
   epoch_dipole_result<S> out;
   const S nan = std::numeric_limits<S>::quiet_NaN();
   out.dipole = {decimal_year, nan, Vector3<S>::Constant(nan), nan, nan, nan, nan};
-  out.status = check_igrf_request(static_cast<long double>(decimal_year), 1, set);
-  if (!out.status.ok()) return out;
+  out.build_status = check_igrf_request(static_cast<long double>(decimal_year), 1, set);
+  if (!out.build_status.ok()) return out;
   const igrf_time_point when(set, static_cast<long double>(decimal_year));
   long double g10 = 0.0L, g11 = 0.0L, h11 = 0.0L;
   for (int row = 0; row < set.num_rows; ++row) {

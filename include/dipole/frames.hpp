@@ -2,13 +2,13 @@
 // Rotations between the inertial (N), Earth-fixed (E) and orbit (O) frames, and the state of the
 // circular orbit the closed form assumes.
 //
-// Frames (ERRATA.md, "Conventions"; issue "Any orbit, any frame"):
+// Frames (docs/errata.md, "Conventions"):
 //  - N, inertial (ECI): Z along Earth's spin axis, X toward the reference direction from which
 //    the right ascension of the node and the Earth rotation angle are measured.
 //  - E, Earth-fixed (ECEF): N turned about Z by the Earth rotation angle theta = theta0 + we t.
 //  - O, orbit frame: x along the velocity's part transverse to r, z toward nadir (-r_hat),
 //    y = z x x (the negative orbit normal).
-// A matrix dcm_AB maps B components to A components: v_A = dcm_AB * v_B (STYLE.md point 5).
+// A matrix dcm_AB maps B components to A components: v_A = dcm_AB * v_B (docs/style.md).
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -107,7 +107,7 @@ S earth_rotation_angle_rad(const orbit_params<S>& p, const S& t_s) noexcept {
 }
 
 /// ECI -> orbit frame, from the position r_N [m] and velocity v_N [m/s] of any orbit
-/// (ERRATA.md, "Conventions"): the rows of the matrix are the O axes in N components,
+/// (docs/errata.md, "Conventions"): the rows of the matrix are the O axes in N components,
 ///   z = -r_hat,   y = (z x v) / |z x v|   (= -h_hat, h = r x v),   x = y x z,
 /// so x is the unit vector along the velocity's part transverse to r, and y = z x x.
 /// Built this way, x is orthogonal to y and z to rounding whatever the flight-path angle; the
@@ -156,6 +156,49 @@ Vector3<S> omega_ON_O(const Vector3<S>& r_N, const Vector3<S>& v_N) noexcept {
   // |r x v| / r^2 = |r_hat x v| / r: no square of r is formed.
   const S rate = detail::norm_and_unit(Vector3<S>(r_hat.cross(v_N)), unused) / r;
   return Vector3<S>(S(0), -rate, S(0));
+}
+
+/// The rate of a vector's components in a frame A that turns relative to a frame B with
+/// angular velocity omega_AB_A (of A relative to B, in A components), from the rate of its
+/// components in B (the transport theorem):
+///   v_A = dcm_AB v_B   =>   dv_A/dt = dcm_AB dv_B/dt - omega_AB_A x v_A.
+/// v_A [any unit] and dv_B [the unit per second] in, dv_A out. Every frame change of a rate in
+/// this library is this one line (rate_N_from_O, rate_E_from_N below; a body frame likewise).
+template <class S>
+Vector3<S> rate_in_turning_frame(const Matrix3<S>& dcm_AB, const Vector3<S>& omega_AB_A,
+                                 const Vector3<S>& v_A, const Vector3<S>& dv_B) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  return dcm_AB * dv_B - omega_AB_A.cross(v_A);
+}
+
+/// The inertial rate dv_N/dt of a vector whose orbit-frame components v_O change at dv_O/dt,
+/// with dcm_NO = dcm_ON^T and omega_ON_O from omega_ON_O(r_N, v_N):
+///   dv_N/dt = dcm_NO (dv_O/dt + omega_ON_O x v_O)
+/// (rate_in_turning_frame with A = N, B = O, omega_NO_N = -dcm_NO omega_ON_O). For the field
+/// of orbit_field_model this is the rate an inertial observer at the satellite sees.
+template <class S>
+Vector3<S> rate_N_from_O(const Matrix3<S>& dcm_NO, const Vector3<S>& omega_ON_O,
+                         const Vector3<S>& v_O, const Vector3<S>& dv_O) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  return dcm_NO * Vector3<S>(dv_O + omega_ON_O.cross(v_O));
+}
+
+/// The orbit-frame rate dv_O/dt from the inertial one (the inverse of rate_N_from_O):
+///   dv_O/dt = dcm_ON dv_N/dt - omega_ON_O x v_O.
+template <class S>
+Vector3<S> rate_O_from_N(const Matrix3<S>& dcm_ON, const Vector3<S>& omega_ON_O,
+                         const Vector3<S>& v_O, const Vector3<S>& dv_N) noexcept {
+  return rate_in_turning_frame(dcm_ON, omega_ON_O, v_O, dv_N);
+}
+
+/// The Earth-fixed rate dv_E/dt (seen by an observer fixed to the Earth) from the inertial one,
+/// the Earth turning at earth_rate_rad_s about the common Z axis, with v_E = dcm_EN v_N:
+///   dv_E/dt = dcm_EN dv_N/dt - we z x v_E.
+template <class S>
+Vector3<S> rate_E_from_N(const Matrix3<S>& dcm_EN, const S& earth_rate_rad_s,
+                         const Vector3<S>& v_E, const Vector3<S>& dv_N) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  return dcm_EN * dv_N - earth_rate_rad_s * Vector3<S>::UnitZ().cross(v_E);
 }
 
 /// Inertial position [m] and velocity [m/s] of a satellite.

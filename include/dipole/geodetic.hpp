@@ -40,8 +40,8 @@ struct geodetic_position {
 /// The geocentric view of a geodetic point: what the field synthesis and the frame rotation need.
 template <class S>
 struct geocentric_point {
-  Vector3<S> r_E_m;  ///< Earth-fixed position [m]
-  S radius_m;        ///< |r_E_m| [m]
+  Vector3<S> r_E;  ///< Earth-fixed position [m]
+  S radius_m;      ///< |r_E| [m]
   S sin_colat;       ///< sin of the geocentric colatitude: rho / r
   S cos_colat;       ///< cos of the geocentric colatitude: z / r
   S sin_psi;         ///< sin(psi), psi = theta_gc - theta_gd
@@ -72,7 +72,7 @@ geocentric_point<S> geocentric_from_geodetic_trig(const S& sin_lat, const S& cos
   const S z = (N * (S(1) - e2) + height_m) * sin_lat;
   const S r = hypot(rho, z);
   geocentric_point<S> g;
-  g.r_E_m = Vector3<S>(rho * cos_lon, rho * sin_lon, z);
+  g.r_E = Vector3<S>(rho * cos_lon, rho * sin_lon, z);
   g.radius_m = r;
   g.sin_colat = rho / r;
   g.cos_colat = z / r;
@@ -94,10 +94,10 @@ geocentric_point<S> geocentric_from_geodetic(const geodetic_position<S>& p) noex
 /// The Earth-fixed position [m] of the geodetic position p.
 template <class S>
 Vector3<S> position_E_from_geodetic(const geodetic_position<S>& p) noexcept {
-  return geocentric_from_geodetic<S>(p).r_E_m;
+  return geocentric_from_geodetic<S>(p).r_E;
 }
 
-/// The WGS84 geodetic coordinates of the Earth-fixed position r_E_m [m], in closed form
+/// The WGS84 geodetic coordinates of the Earth-fixed position r_E [m], in closed form
 /// (Vermeille, J. Geodesy 76, 451-454, 2002, section 2, no iteration):
 ///   p = (x^2 + y^2) / a^2, q = (1 - e^2) z^2 / a^2, r = (p + q - e^4) / 6,
 ///   s = e^4 p q / (4 r^3), t = cbrt(1 + s + sqrt(s (2 + s))), u = r (1 + t + 1/t),
@@ -107,7 +107,7 @@ Vector3<S> position_E_from_geodetic(const geodetic_position<S>& p) noexcept {
 /// Valid where r > 0, i.e. everywhere except a region within a e^2 ~ 43 km of the Earth's
 /// centre; on the spin axis the longitude is 0 (atan2(0, 0)).
 template <class S>
-geodetic_position<S> geodetic_from_position_E(const Vector3<S>& r_E_m) noexcept {
+geodetic_position<S> geodetic_from_position_E(const Vector3<S>& r_E) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   using std::atan;
   using std::atan2;
@@ -117,8 +117,8 @@ geodetic_position<S> geodetic_from_position_E(const Vector3<S>& r_E_m) noexcept 
   const S a = scalar_cast<S>(wgs84::semi_major_axis_m);
   const S e2 = scalar_cast<S>(wgs84::eccentricity_squared);
   const S e4 = e2 * e2;
-  const S rho = hypot(r_E_m[0], r_E_m[1]);
-  const S z = r_E_m[2];
+  const S rho = hypot(r_E[0], r_E[1]);
+  const S z = r_E[2];
   const S p = (rho / a) * (rho / a);
   const S q = (S(1) - e2) * (z / a) * (z / a);
   const S r = (p + q - e4) / S(6);
@@ -130,13 +130,13 @@ geodetic_position<S> geodetic_from_position_E(const Vector3<S>& r_E_m) noexcept 
   const S k = sqrt(u + v + w * w) - w;
   const S D = k * rho / (k + e2);
   const S Dz = hypot(D, z);
-  return {S(2) * atan(z / (D + Dz)), atan2(r_E_m[1], r_E_m[0]), (k + e2 - S(1)) / k * Dz};
+  return {S(2) * atan(z / (D + Dz)), atan2(r_E[1], r_E[0]), (k + e2 - S(1)) / k * Dz};
 }
 
 /// The rotation about the common east axis that maps geocentric NED components to geodetic
 /// NED components, given sin and cos of psi = theta_gc - theta_gd:
 ///   X_gd = X_gc cos psi + Z_gc sin psi,  Y_gd = Y_gc,  Z_gd = -X_gc sin psi + Z_gc cos psi
-/// (IGRF_NOTES.md, "Geodetic input"; the sign is pinned by a test against dcm_NED_E at the
+/// (docs/igrf-notes.md, "Geodetic input"; the sign is pinned by a test against dcm_NED_E at the
 /// geodetic colatitude).
 template <class S>
 Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S& sin_psi, const S& cos_psi) noexcept {

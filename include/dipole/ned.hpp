@@ -69,16 +69,16 @@ struct spherical_position {
   S lon_rad;    ///< east longitude [rad], in [-pi, pi]; on the spin axis see below
 };
 
-/// The geocentric spherical coordinates of the Earth-fixed position r_E_m [m]. Colatitude from
+/// The geocentric spherical coordinates of the Earth-fixed position r_E [m]. Colatitude from
 /// atan2(rho, z), so it is accurate near the poles too. On the spin axis (rho = 0) any longitude
 /// is right; atan2(y, x) then gives 0 (or +-pi when x is a negative zero).
 template <class S>
-spherical_position<S> spherical_from_position_E(const Vector3<S>& r_E_m) noexcept {
+spherical_position<S> spherical_from_position_E(const Vector3<S>& r_E) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   using std::atan2;
   using std::hypot;
-  const S rho = hypot(r_E_m[0], r_E_m[1]);
-  return {hypot(rho, r_E_m[2]), atan2(rho, r_E_m[2]), atan2(r_E_m[1], r_E_m[0])};
+  const S rho = hypot(r_E[0], r_E[1]);
+  return {hypot(rho, r_E[2]), atan2(rho, r_E[2]), atan2(r_E[1], r_E[0])};
 }
 
 }  // namespace dipole

@@ -19,13 +19,14 @@ constexpr S deg_to_rad(Degrees deg) noexcept {
 
 /// Everything the tilted-dipole orbit-frame model needs. SI units throughout.
 ///
-/// Geometry (ERRATA.md, "Conventions"; issue "Any orbit, any frame"): a circular orbit of radius
+/// Geometry (docs/errata.md, "Conventions"): a circular orbit of radius
 /// `radius_m` and inclination `inclination_rad`, whose ascending node lies at right ascension
 /// `raan_rad`; the satellite's argument of latitude is `arg_lat0_rad` at t = 0. The Earth's
 /// rotation angle (GMST) is `gmst0_rad` at t = 0 and grows at `earth_rate_rad_s`. The boreal
 /// geomagnetic pole sits at colatitude `tilt_rad` and east longitude `pole_lon_rad`; the moment
 /// points the other way (into the southern hemisphere).
-/// The defaults of the last four (0, 0, 0, -90 deg) are the report's phase (ERRATA beta0 = 90 deg).
+/// The defaults of the last four (0, 0, 0, -90 deg) are the report's phase (docs/errata.md,
+/// "beta0 = +90 deg").
 template <class S>
 struct orbit_params {
   DIPOLE_REQUIRE_SCALAR(S);
@@ -74,7 +75,7 @@ struct orbit_params {
 inline constexpr int report_min_n = 0;
 inline constexpr int report_max_n = 200;
 
-/// The report's case for student number n (ERRATA.md, "Report case n"):
+/// The report's case for student number n (docs/errata.md, "Report case n"):
 /// i = 80 + 0.5 n deg, r0 = (6378.14 + 500 + 2 n) km, Me = 7.943e15 Wb m, mu = 3.98601e14 m^3/s^2,
 /// we = 7.29e-5 rad/s, eps = 11.7 deg, and the report's phase. n outside
 /// [report_min_n, report_max_n] gives an inclination above 180 deg, which validate() rejects.
@@ -123,8 +124,8 @@ struct param_error {
   param_field field = param_field::none;
   param_problem problem = param_problem::none;
 
+  /// True if the parameters passed. There is no conversion to bool: test ok() by name.
   constexpr bool ok() const noexcept { return problem == param_problem::none; }
-  constexpr explicit operator bool() const noexcept { return !ok(); }
 };
 
 /// The member name of a field, e.g. "radius_m".

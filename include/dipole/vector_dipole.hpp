@@ -16,7 +16,7 @@ namespace dipole {
 /// and its unit direction m_hat_E in Earth-fixed (ECEF) components. The moment points into the
 /// southern hemisphere, away from the boreal geomagnetic pole.
 ///
-/// Field (ERRATA.md, "Conventions"; IGRF_NOTES.md, "The dipole terms"):
+/// Field (docs/errata.md, "Conventions"; docs/igrf-notes.md, "The dipole terms"):
 ///     B = (Me / r^3) [3 (m_hat . r_hat) r_hat - m_hat]                        [T]
 /// Gradient dB_i/dr_j (differentiating the line above):
 ///     G = (3 Me / r^4) [r_hat m_hat^T + m_hat r_hat^T + (m_hat . r_hat)(I - 5 r_hat r_hat^T)]
@@ -49,7 +49,7 @@ class vector_dipole {
   }
 
   /// From IGRF-style degree-1 Gauss coefficients g10, g11, h11 [nT] with reference radius a [m]
-  /// (IGRF_NOTES.md, "The dipole terms"): B0 = sqrt(g10^2 + g11^2 + h11^2),
+  /// (docs/igrf-notes.md, "The dipole terms"): B0 = sqrt(g10^2 + g11^2 + h11^2),
   /// m_hat_E = (g11, h11, g10) / B0, Me = B0 a^3 with B0 in tesla. The field then equals the
   /// degree-1 truncation of the spherical-harmonic model exactly. All three zero give Me = 0
   /// and m_hat_E = 0 (the zero field).
@@ -75,14 +75,14 @@ class vector_dipole {
   /// Unit direction of the moment, ECEF components.
   const Vector3<S>& m_hat_E() const noexcept { return m_hat_E_; }
   /// Colatitude of the boreal geomagnetic pole [rad], in [0, pi]: acos(-m_hat_E.z).
-  S pole_colatitude_rad() const noexcept {
+  S pole_colat_rad() const noexcept {
     using std::atan2;
     using std::sqrt;
     // atan2 of the horizontal and vertical parts: accurate near the poles, where acos is not.
     return atan2(sqrt(m_hat_E_[0] * m_hat_E_[0] + m_hat_E_[1] * m_hat_E_[1]), -m_hat_E_[2]);
   }
   /// East longitude of the boreal geomagnetic pole [rad], in [-pi, pi].
-  S pole_longitude_rad() const noexcept {
+  S pole_lon_rad() const noexcept {
     using std::atan2;
     return atan2(-m_hat_E_[1], -m_hat_E_[0]);
   }

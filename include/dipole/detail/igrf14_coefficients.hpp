@@ -4,7 +4,8 @@
 //
 // The IGRF-14 Gauss coefficients, Schmidt semi-normalised, in nT, exactly as printed in the
 // IAGA release table (IAGA Working Group V-MOD, doi:10.5281/zenodo.14012302; provenance in
-// data/PROVENANCE.md). Reference radius 6371.2 km. Use them through dipole/igrf.hpp.
+// data/PROVENANCE.md). Reference radius 6371.2 km. Use them through the set dipole::igrf14
+// (dipole/igrf_coefficients.hpp).
 
 // The layout below is the generator's; clang-format leaves it alone.
 // clang-format off
