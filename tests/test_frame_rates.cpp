@@ -117,7 +117,7 @@ TEST_CASE("rate_O_from_N undoes rate_N_from_O; a body frame uses the same rule",
   const Matrix3<double> dcm_AN = dcm_EN(w * t);  // the same rotation about z
   const Vector3<double> v_A = dcm_AN * v_N;
   const Vector3<double> dv_A =
-      rate_in_turning_frame(dcm_AN, Vector3<double>(0, 0, w), v_A, Vector3<double>::Zero());
+      rate_in_turning_frame(dcm_AN, Vector3<double>(0, 0, w), v_A, Vector3<double>(0, 0, 0));
   const Vector3<double> by_hand(w * v_A[1], -w * v_A[0], 0.0);  // -w z x v_A
   CHECK((dv_A - by_hand).norm() <= 4 * test::eps<double> * w * v_N.norm());  // products: 1 u each
 }
