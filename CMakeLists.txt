@@ -18,7 +18,7 @@ option(DIPOLE_INSTALL "Generate the dipole install and export rules" ${PROJECT_I
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
-# Unversioned on purpose: Eigen 5.x rejects a request for 3.4 (STYLE.md point 3).
+# Unversioned on purpose: Eigen 5.x rejects a request for 3.4 (docs/style.md, point 3).
 find_package(Eigen3 REQUIRED NO_MODULE)
 if(Eigen3_VERSION VERSION_LESS 3.4)
   message(FATAL_ERROR "dipole needs Eigen 3.4 or newer; found ${Eigen3_VERSION}")

@@ -6,7 +6,7 @@ if(DIPOLE_INSTALL)
   install(TARGETS dipole-csv RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
 
-# --- B-dot detumbling example (issue "Any orbit, any frame"); not installed. ---
+# --- B-dot detumbling example; not installed. ---
 add_executable(bdot_example bdot_example.cpp)
 target_link_libraries(bdot_example PRIVATE dipole::dipole)
 dipole_set_warnings(bdot_example)

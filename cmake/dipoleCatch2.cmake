@@ -1,4 +1,4 @@
-# Catch2 v3 where a user has it, else Debian's v2, from one test source (STYLE.md point 4).
+# Catch2 v3 where a user has it, else Debian's v2, from one test source (docs/style.md, point 4).
 find_package(Catch2 3 QUIET)
 if(NOT Catch2_FOUND)
   find_package(Catch2 2 REQUIRED)

@@ -1,4 +1,4 @@
-# Install and export rules for the header-only dipole target (STYLE.md point 2).
+# Install and export rules for the header-only dipole target (docs/style.md, point 2).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 

@@ -1,4 +1,4 @@
-# Warnings as errors on our own targets only; never global (STYLE.md point 1).
+# Warnings as errors on our own targets only; never global (docs/style.md, point 1).
 set(DIPOLE_WARNINGS
   -Wall -Wextra -Wpedantic -Wconversion -Wsign-conversion -Wdouble-promotion -Wshadow -Werror)
 

@@ -1,5 +1,5 @@
 // The model runs on Eigen::AutoDiffScalar, and its time derivative equals the analytic one,
-// differentiated here by hand from ERRATA.md's eqs. (1)-(3).
+// differentiated here by hand from docs/errata.md's eqs. (1)-(3).
 #include <cmath>
 #include <random>
 

@@ -1,4 +1,4 @@
-// The batch path against the scalar one (STYLE.md point 9), for float and double: the same
+// The batch path against the scalar one (docs/style.md, point 9), for float and double: the same
 // samples within the bound stated in batch.hpp, over the report's run, over 1e7 samples and
 // over random orbits, phases and grids; its rate against orbit_field_model::rate_O, automatic
 // differentiation and finite differences; its bookkeeping (times, blocks, chunking) exact.
@@ -17,7 +17,7 @@
 #include "support/tolerance.hpp"
 
 namespace dipole {
-// Every public class template instantiated (STYLE.md point 6).
+// Every public class template instantiated (docs/style.md, point 6).
 template class orbit_field_batch<float>;
 template class orbit_field_batch<double>;
 template class orbit_field_batch<long double>;
@@ -107,7 +107,7 @@ struct checker {
     }
     if (r && !std::is_same_v<S, long double>) {
       // AD runs on the double model at the same t and the same S-valued parameters: for
-      // float, the float scalar path's own error against it (its bound, ERRATA.md, in units
+      // float, the float scalar path's own error against it (its bound, docs/errata.md, in units
       // of K w as in test_autodiff.cpp) adds to the batch's bound against that path.
       const double w = Kw / K;
       const double own =
@@ -187,7 +187,7 @@ TEMPLATE_TEST_CASE("batch equals the scalar path over the report's run", "[batch
     REQUIRE(out.t[i] == S(0) + static_cast<S>(k) * dt);
   }
   check.require_within();
-  // The bound is no looser than the scalar path's own (ERRATA.md, tolerance.hpp) at the run's
+  // The bound is no looser than the scalar path's own (docs/errata.md, tolerance.hpp) at the run's
   // end, so the batch is as accurate as field_O.
   const S w = b.model().mean_motion_rad_s() + b.model().earth_rate_rad_s();
   CHECK(field_bound_over_K(b, std::int64_t(n)) <=

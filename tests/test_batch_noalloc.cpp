@@ -1,4 +1,4 @@
-// The batch path allocates nothing (STYLE.md point 10): every global operator new is counted,
+// The batch path allocates nothing (docs/style.md, point 10): every global operator new is counted,
 // and Eigen's own allocations trip EIGEN_RUNTIME_NO_MALLOC, which is live only without NDEBUG.
 #include "support/counting_new.hpp"  // first: it sets up Eigen's malloc guard
 

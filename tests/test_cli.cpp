@@ -143,7 +143,7 @@ TEST_CASE("the known values come out of the app", "[cli]") {
     REQUIRE(r.status == 0);
     const auto cells = dipole::test::split_csv_line(lines_of(r.out).at(1));
     const double K = row.number("K");
-    // ERRATA.md bound at t = 0: 1e-14 K per vector, so per component too.
+    // docs/errata.md bound at t = 0: 1e-14 K per vector, so per component too.
     CHECK(std::abs(std::strtod(cells[1].c_str(), nullptr) - row.number("H1")) <= 1e-14 * K);
     CHECK(std::abs(std::strtod(cells[2].c_str(), nullptr) - row.number("H2")) <= 1e-14 * K);
     CHECK(std::strtod(cells[3].c_str(), nullptr) == 0.0);
@@ -469,7 +469,7 @@ TEST_CASE("rate columns are the time derivative of the field columns", "[cli][ra
 }
 
 TEST_CASE("IGRF along the orbit: degree 1 is the epoch dipole, in every frame", "[cli][igrf]") {
-  // IGRF-14 truncated at degree 1 is exactly the centred dipole of the epoch (IGRF_NOTES.md),
+  // IGRF-14 truncated at degree 1 is exactly the centred dipole of the epoch (docs/igrf-notes.md),
   // which --epoch feeds to the closed form: the two paths share no code past the coefficients.
   const std::vector<std::string> base = {
       "--epoch",    "2017.3", "--inclination-deg", "63",  "--raan-deg", "40",

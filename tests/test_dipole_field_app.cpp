@@ -1,4 +1,4 @@
-// The dipole-field app, tested as a tool (STYLE.md point 13): the official check values through
+// The dipole-field app, tested as a tool (docs/style.md, point 13): the official check values through
 // the binary, the header, strict parsing with line-numbered messages and exit code 2, write
 // errors (/dev/full) with exit code 1, --help, --version and bad options.
 #include <fcntl.h>

@@ -1,7 +1,7 @@
 // Frame rotations (frames.hpp): dcm_EN, dcm_NE, dcm_ON are rotations (orthonormal, det +1) and
 // map the vectors that define them where they must; the circular-orbit state has the geometry
 // of the closed form; and the closed form equals the vector dipole rotated by dcm_ON
-// (STYLE.md point 9) for any Omega, u0, theta0, phi_p.
+// (docs/style.md, point 9) for any Omega, u0, theta0, phi_p.
 #include <cmath>
 #include <limits>
 #include <random>

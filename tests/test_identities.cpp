@@ -1,4 +1,4 @@
-// The physical identities C1-C13 of ERRATA.md, over random parameters (STYLE.md point 12).
+// The physical identities C1-C13 of docs/errata.md, over random parameters (docs/style.md, point 12).
 #include <cmath>
 #include <random>
 
@@ -27,7 +27,7 @@ struct random_case {
   S time() { return S(uni(-2e4, 2e4)); }
 };
 
-// |dH| allowed for one model at time t [T] (ERRATA.md accuracy bound, see tolerance.hpp).
+// |dH| allowed for one model at time t [T] (docs/errata.md accuracy bound, see tolerance.hpp).
 template <class S>
 S bound(const orbit_field_model<S>& m, S t) {
   return test::field_bound_over_K<S>(

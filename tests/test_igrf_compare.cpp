@@ -37,7 +37,7 @@ TEMPLATE_TEST_CASE("model_field_O of the IGRF at degree 1 equals the vector dipo
     const S t = S(100) * S(k);
     const Vector3<S> ref = test::vector_reference_field_O(p, t);
     // Both see the same rounded angles and phases; each is a short formula of quantities
-    // <= 2K, so their difference is rounding, bounded like the closed form's (ERRATA accuracy).
+    // <= 2K, so their difference is rounding, bounded like the closed form's (docs/errata.md, "Accuracy").
     const S w = p.mean_motion_rad_s() + p.earth_rate_rad_s;
     CHECK((model_field_O(p, deg1, t) - ref).norm() <= S(2) * test::field_bound_over_K<S>(w, t) * K);
   }

@@ -1,7 +1,7 @@
 // The dipole limit: the degree-1 model equals the vector dipole built from g10, g11, h11,
 // computed here from the table's printed values (data/igrf14coeffs.txt, rows g 1 0, g 1 1,
 // h 1 1) and the closed formula B = (a/r)^3 [3 (m.r_hat) r_hat - m], m = (g11, h11, g10)
-// (IGRF_NOTES.md, "The dipole terms"); and the epoch dipole's numbers.
+// (docs/igrf-notes.md, "The dipole terms"); and the epoch dipole's numbers.
 #include <cmath>
 #include <random>
 
@@ -74,7 +74,7 @@ TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude"
   const auto ed = make_epoch_dipole<S>(S(2025));
   REQUIRE(ed.ok());
   const epoch_dipole<S>& d = ed.dipole;
-  // Published rounded values (data/PROVENANCE.md and IGRF_NOTES.md): |g1| = 29733.4 nT,
+  // Published rounded values (data/PROVENANCE.md and docs/igrf-notes.md): |g1| = 29733.4 nT,
   // Me = 7.69e15 Wb m, tilt 9.21 deg, pole at 72.76 deg W; each within half its last digit.
   CHECK(std::abs(double(d.B0_T) * 1e9 - 29733.4) <= 0.05);
   CHECK(std::abs(double(d.moment_Wbm) - 7.69e15) <= 0.005e15);

@@ -76,7 +76,7 @@ TEMPLATE_TEST_CASE("WGS84 geodetic to Earth-fixed at known points", "[frames][ge
                    double) {
   using S = TestType;
   const S eps = std::numeric_limits<S>::epsilon();
-  const S a = S(6378137.0), b = S(6356752.314245);  // WGS84 (IGRF_NOTES.md "Geodetic input")
+  const S a = S(6378137.0), b = S(6356752.314245);  // WGS84 (docs/igrf-notes.md "Geodetic input")
   const geocentric_point<S> eq = geocentric_from_geodetic<S>({S(0), S(0), S(0)});
   CHECK((eq.r_E - Vector3<S>(a, S(0), S(0))).norm() <= S(2) * eps * a);
   CHECK(std::abs(eq.sin_psi) <= S(2) * eps);

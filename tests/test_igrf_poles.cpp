@@ -1,5 +1,5 @@
 // The poles, where polar orbits pass: colatitude exactly 0 and 180 deg gives a finite field,
-// equal to the limit along the same meridian (IGRF_NOTES.md, "Poles"). Pins the known failure
+// equal to the limit along the same meridian (docs/igrf-notes.md, "Poles"). Pins the known failure
 // classes: NaN at latitude 90 (ppigrf) and ~1e27 near the poles (a 1/sin(theta) somewhere).
 #include <cmath>
 

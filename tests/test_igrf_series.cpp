@@ -1,6 +1,6 @@
 // igrf_series (every epoch folded once, then interpolated) is the fast path of rebuild() (fold
 // the interpolated coefficients): the two give the same model, to rounding, on both sides of
-// every epoch and in the SV span, for float and double (STYLE.md point 9).
+// every epoch and in the SV span, for float and double (docs/style.md, point 9).
 #include <cmath>
 #include <memory>
 #include <random>

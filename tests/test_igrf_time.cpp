@@ -1,4 +1,4 @@
-// The time rule (IGRF_NOTES.md, "Time"): exact values at every epoch, continuity and the right
+// The time rule (docs/igrf-notes.md, "Time"): exact values at every epoch, continuity and the right
 // slope on both sides of each epoch (the SV exactly from 2025.0 on), the validity range and its
 // warning. Expected coefficients come from the text of data/igrf14coeffs.txt, read by the test's
 // own parser (tests/support/igrf_table.hpp), not from the generated header.

@@ -1,6 +1,6 @@
 // Evaluating the report's 54000 samples allocates nothing: a test-only global operator new
 // counts every allocation, and Eigen's runtime malloc guard asserts on any of its own (it is
-// silent under NDEBUG, so this TU is built without it; STYLE.md point 10).
+// silent under NDEBUG, so this TU is built without it; docs/style.md, point 10).
 #include "support/counting_new.hpp"  // first: it sets up Eigen's malloc guard
 
 #include "dipole/dipole.hpp"

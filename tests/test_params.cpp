@@ -43,7 +43,7 @@ TEMPLATE_TEST_CASE("report_case(n) follows the report's formulas", "[params]", f
 TEST_CASE("w0 and K are derived from the stored parameters", "[params]") {
   orbit_params<double> p = report_case<double>();
   const double w0 = p.mean_motion_rad_s();
-  // ERRATA.md: w0 = 1.0971984168923094e-3 rad/s and K = 2.3989241871907379e-5 T for n = 20.
+  // docs/errata.md: w0 = 1.0971984168923094e-3 rad/s and K = 2.3989241871907379e-5 T for n = 20.
   CHECK(std::abs(w0 - 1.0971984168923094e-3) <= 2 * test::eps<double> * w0);
   CHECK(std::abs(p.field_scale_T() - 2.3989241871907379e-5) <=
         2 * test::eps<double> * p.field_scale_T());

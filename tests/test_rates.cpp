@@ -69,7 +69,7 @@ TEMPLATE_TEST_CASE("field_and_rate_O equals field_O and rate_O bit for bit", "[r
     REQUIRE(dH == m.rate_O(t));
   }
   // The report's case at t = 0: dH2/dt = K we sin(eps) sin(i) sin(e) = 0 (e = 0), and
-  // dH3/dt = 2K [w0 A + we sin(eps)] with A = sin(i - eps) (ERRATA C1): checked to 8 eps.
+  // dH3/dt = 2K [w0 A + we sin(eps)] with A = sin(i - eps) (docs/errata.md, C1): checked to 8 eps.
   const orbit_params<S> p = report_case<S>();
   const orbit_field_model<S> m(p);
   const Vector3<S> dH0 = m.rate_O(S(0));

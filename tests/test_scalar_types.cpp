@@ -1,4 +1,4 @@
-// Every public template instantiated for float, double and long double (STYLE.md point 6), in
+// Every public template instantiated for float, double and long double (docs/style.md, point 6), in
 // a TU built with -Wconversion -Wdouble-promotion -Werror, so a double literal in float code
 // fails the build. Also one of two TUs that call the API, to catch a missing inline.
 #include "dipole/dipole.hpp"

@@ -1,5 +1,5 @@
 // Independent check: the inertial vector dipole projected on the orbit axes equals the closed
-// form within 1e-13 K, over random parameters, phases and times (STYLE.md point 9).
+// form within 1e-13 K, over random parameters, phases and times (docs/style.md, point 9).
 #include <random>
 
 #include "dipole/dipole.hpp"

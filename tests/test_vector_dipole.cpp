@@ -1,6 +1,6 @@
 // The vector dipole (vector_dipole.hpp): its moment from (Me, pole) and from IGRF Gauss
 // coefficients against the published 2025 dipole numbers; its field against the degree-1
-// spherical-harmonic synthesis written from IGRF_NOTES.md, against -grad V by AutoDiff, and
+// spherical-harmonic synthesis written from docs/igrf-notes.md, against -grad V by AutoDiff, and
 // against a long double evaluation; exact symmetries; and the defined behaviour at r = 0 and
 // for non-finite input.
 #include <cmath>
@@ -17,7 +17,7 @@
 #include "support/tolerance_vector.hpp"
 
 // Every public template of vector_dipole.hpp and frames.hpp instantiated for float, double and
-// long double under the project's -Wconversion -Wdouble-promotion -Werror (STYLE.md point 6).
+// long double under the project's -Wconversion -Wdouble-promotion -Werror (docs/style.md, point 6).
 namespace dipole {
 template class vector_dipole<float>;
 template class vector_dipole<double>;
@@ -46,13 +46,13 @@ constexpr double deg = pi / 180;
 
 // IGRF-14, 2025.0 dipole terms [nT] and the reference radius a = 6371.2 km
 // (shared/data/PROVENANCE.md "Dipole terms at 2025.0", from the IAGA release table
-// igrf14coeffs.txt lines 5-7; a from IGRF_NOTES.md "The model").
+// igrf14coeffs.txt lines 5-7; a from docs/igrf-notes.md "The model").
 constexpr double g10_2025_nT = -29350.0, g11_2025_nT = -1410.3, h11_2025_nT = 4545.5;
 constexpr double igrf_radius_m = 6371200.0;
 
 using dipole::test::rng_t;
 
-// The degree-1 spherical-harmonic field in ECEF [T], written from IGRF_NOTES.md "The model"
+// The degree-1 spherical-harmonic field in ECEF [T], written from docs/igrf-notes.md "The model"
 // (not from the library): B_r = 2 (a/r)^3 [g10 cos th + (g11 cos ph + h11 sin ph) sin th],
 // B_th = (a/r)^3 [g10 sin th - (g11 cos ph + h11 sin ph) cos th],
 // B_ph = (a/r)^3 (g11 sin ph - h11 cos ph), then along r_hat, th_hat, ph_hat.
@@ -80,7 +80,7 @@ TEMPLATE_TEST_CASE("the IGRF 2025 dipole: B0, Me and the pole match the publishe
   using S = TestType;
   const vector_dipole<S> d = vector_dipole<S>::from_gauss_nT(S(g10_2025_nT), S(g11_2025_nT),
                                                              S(h11_2025_nT), S(igrf_radius_m));
-  // Published to the digits given (IGRF_NOTES.md "The dipole terms"): B0 = 29 733.4 nT,
+  // Published to the digits given (docs/igrf-notes.md "The dipole terms"): B0 = 29 733.4 nT,
   // pole colatitude 9.21 deg, east longitude -72.76 deg, Me = 7.69e15 T m^3. Tolerances are half
   // the last quoted digit (the computation itself is good to a few eps, far below that).
   const double B0_T = double(d.moment_Wbm()) / (igrf_radius_m * igrf_radius_m * igrf_radius_m);
@@ -156,7 +156,7 @@ TEMPLATE_TEST_CASE("field_E is -grad V, V = Me (m_hat . r) / r^3, by AutoDiff", 
     const vector_dipole<S> d =
         vector_dipole<S>::from_pole(S(rng.uni(1e15, 1e16)), S(rng.uni(0, pi)), S(rng.uni(-pi, pi)));
     const Vector3<S> r = (rng.uni(6.4e6, 4.2e7) * rng.unit()).cast<S>();
-    // The dipole's scalar potential (B = -grad V, IGRF_NOTES.md "The model", n = 1),
+    // The dipole's scalar potential (B = -grad V, docs/igrf-notes.md "The model", n = 1),
     // differentiated by AD.
     Vector3<AD> ra;
     for (int i = 0; i < 3; ++i) ra[i] = AD(r[i], 3, i);
@@ -289,7 +289,7 @@ TEMPLATE_TEST_CASE("the vector dipole's defined behaviour at r = 0 and for non-f
 
 TEST_CASE("the vector dipole and frame calls are noexcept", "[vector_dipole][frames]") {
   using V = Vector3<double>;
-  // declval arguments, since an Eigen temporary's constructor is not noexcept (STYLE.md 10).
+  // declval arguments, since an Eigen temporary's constructor is not noexcept (docs/style.md, point 10).
 #define DIPOLE_D std::declval<const vector_dipole<double>&>()
 #define DIPOLE_R std::declval<const V&>()
   STATIC_REQUIRE(noexcept(DIPOLE_D.field_E(DIPOLE_R)));

@@ -1,5 +1,5 @@
 // Every core header under flight-software rules: built with -fno-exceptions -fno-rtti and
-// EIGEN_NO_IO (STYLE.md point 10). The build fails if any of them pulls in <iostream>.
+// EIGEN_NO_IO (docs/style.md, point 10). The build fails if any of them pulls in <iostream>.
 #ifndef EIGEN_NO_IO
 #error "this TU must be built with EIGEN_NO_IO"
 #endif

@@ -9,8 +9,8 @@ namespace dipole::test {
 template <class S>
 constexpr S eps = std::numeric_limits<S>::epsilon();
 
-/// Bound on |H_computed - H_exact| / K for the closed form at time t (ERRATA.md, "Accuracy").
-/// In double it is the bound ERRATA.md justifies, (1e-14 + 2e-15 (w0 + we)|t|) K, i.e.
+/// Bound on |H_computed - H_exact| / K for the closed form at time t (docs/errata.md, "Accuracy").
+/// In double it is the bound docs/errata.md justifies, (1e-14 + 2e-15 (w0 + we)|t|) K, i.e.
 /// 45 eps for input rounding (Me, mu, i, eps, r0 -> K, w0), four sin/cos of <= 1 ulp and the
 /// formula's products, plus 9 eps per radian of phase, which sin/cos inherit from the rounded
 /// argument w0 t. The same multiples of epsilon are used for float.

@@ -2,7 +2,7 @@
 // An independent vector computation of the orbit-frame field, written from the physics, not
 // from the closed form: position and velocity from the orbit's Euler angles, the moment from the
 // pole's Earth-fixed coordinates turned by the Earth's rotation, B = K [3 (m.r) r - m], then
-// projected on the orbit axes x = v_hat, z = -r_hat, y = z x x (ERRATA.md, "Conventions").
+// projected on the orbit axes x = v_hat, z = -r_hat, y = z x x (docs/errata.md, "Conventions").
 #include <cmath>
 
 #include <Eigen/Geometry>
