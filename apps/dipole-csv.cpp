@@ -207,8 +207,8 @@ int main(int argc, char** argv) {
       const igrf_year_range years = allowed_years(set);
       std::fprintf(stderr, "dipole-csv: --epoch %s: %s; allowed: [%s, %s] for %s\n",
                    app::shortest(epoch).c_str(), to_string(st.problem),
-                   app::shortest(years.first_year).c_str(),
-                   app::shortest(years.last_year).c_str(), set.display_name);
+                   app::shortest(years.first_year).c_str(), app::shortest(years.last_year).c_str(),
+                   set.display_name);
       return 2;
     }
   }
@@ -216,8 +216,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "dipole-csv: warning: --epoch %s is after %s: %s's secular variation "
                  "is extrapolated beyond the span it was made for\n",
-                 app::shortest(*opt.epoch_year).c_str(),
-                 app::shortest(set.warn_after_year).c_str(), set.display_name);
+                 app::shortest(*opt.epoch_year).c_str(), app::shortest(set.warn_after_year).c_str(),
+                 set.display_name);
 
   app::output_target out;
   if (!out.open(opt.output, error)) {

@@ -20,9 +20,9 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
-#include "dipole/vector_dipole.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/params.hpp"
+#include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
 #include "flag_parser.hpp"
 #include "point_line.hpp"
@@ -153,7 +153,8 @@ int main(int argc, char** argv) {
   const std::vector<flag> flags = {
       switch_flag("--geodetic", opt.geodetic),
       choice_flag("--model", {"igrf", "dipole"}, model),
-      integer_flag("--max-degree", "IGRF-14 degree", dipole::allowed_degrees(dipole::igrf14).min_degree,
+      integer_flag("--max-degree", "IGRF-14 degree",
+                   dipole::allowed_degrees(dipole::igrf14).min_degree,
                    dipole::allowed_degrees(dipole::igrf14).max_degree, max_degree),
   };
   std::vector<std::string> given;

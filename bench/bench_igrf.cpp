@@ -113,7 +113,8 @@ void igrf_field_spherical_double(benchmark::State& state) {
   for (auto _ : state) {
     for (int k = 0; k < num_points; ++k) {
       const auto i = static_cast<std::size_t>(k);
-      dipole::geocentric_ned_field<double> f = model.field(p.radius_m[i], p.colat_rad[i], p.lon_rad[i]);
+      dipole::geocentric_ned_field<double> f =
+          model.field(p.radius_m[i], p.colat_rad[i], p.lon_rad[i]);
       benchmark::DoNotOptimize(f);
     }
   }
@@ -149,7 +150,7 @@ void igrf_series_and_field_E_double(benchmark::State& state) {
 }
 
 void epoch_dipole_field_E_double(benchmark::State& state) {
-  const auto d = dipole::make_epoch_dipole<double>(year).dipole;
+  const auto d = dipole::make_epoch_dipole<double>(year).dipole.vector();  // a vector_dipole
   const auto& p = points().r_E_m;
   for (auto _ : state) {
     for (const auto& r : p) {

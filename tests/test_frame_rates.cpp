@@ -11,6 +11,28 @@
 
 using namespace dipole;
 
+// The new templates instantiated for every scalar type under the project's warnings
+// (docs/style.md, point 6).
+namespace dipole {
+#define DIPOLE_INSTANTIATE_RATES(S)                                                          \
+  template Vector3<S> rate_in_turning_frame(const Matrix3<S>&, const Vector3<S>&,            \
+                                            const Vector3<S>&, const Vector3<S>&) noexcept;  \
+  template Vector3<S> rate_N_from_O(const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, \
+                                    const Vector3<S>&) noexcept;                             \
+  template Vector3<S> rate_O_from_N(const Matrix3<S>&, const Vector3<S>&, const Vector3<S>&, \
+                                    const Vector3<S>&) noexcept;                             \
+  template Vector3<S> rate_E_from_N(const Matrix3<S>&, const S&, const Vector3<S>&,          \
+                                    const Vector3<S>&) noexcept;                             \
+  template Vector3<S> model_field_O(const orbit_params<S>&, const vector_dipole<S>&,         \
+                                    const S&) noexcept;                                      \
+  template struct orbit_field_model_result<S>;                                               \
+  template orbit_field_model_result<S> make_orbit_field_model(const orbit_params<S>&) noexcept;
+DIPOLE_INSTANTIATE_RATES(float)
+DIPOLE_INSTANTIATE_RATES(double)
+DIPOLE_INSTANTIATE_RATES(long double)
+#undef DIPOLE_INSTANTIATE_RATES
+}  // namespace dipole
+
 namespace {
 
 // Everything a test needs at one time along the circular orbit of p.
@@ -118,6 +140,6 @@ TEST_CASE("rate_O_from_N undoes rate_N_from_O; a body frame uses the same rule",
   const Vector3<double> v_A = dcm_AN * v_N;
   const Vector3<double> dv_A =
       rate_in_turning_frame(dcm_AN, Vector3<double>(0, 0, w), v_A, Vector3<double>(0, 0, 0));
-  const Vector3<double> by_hand(w * v_A[1], -w * v_A[0], 0.0);  // -w z x v_A
+  const Vector3<double> by_hand(w * v_A[1], -w * v_A[0], 0.0);               // -w z x v_A
   CHECK((dv_A - by_hand).norm() <= 4 * test::eps<double> * w * v_N.norm());  // products: 1 u each
 }

@@ -27,8 +27,9 @@ orbit_params<S> test_orbit(S year) {
 }
 }  // namespace
 
-TEMPLATE_TEST_CASE("model_field_O of the IGRF at degree 1 equals the vector dipole in the orbit frame",
-                   "[igrf][compare]", float, double) {
+TEMPLATE_TEST_CASE(
+    "model_field_O of the IGRF at degree 1 equals the vector dipole in the orbit frame",
+    "[igrf][compare]", float, double) {
   using S = TestType;
   const orbit_params<S> p = test_orbit<S>(S(2025));
   const auto deg1 = make_igrf_model<S>(S(2025), 1).model;

@@ -9,35 +9,34 @@
 #include "support/catch.hpp"
 
 namespace dipole {
-#define DIPOLE_INSTANTIATE(S)                                                                  \
-  template class igrf_model<S>;                                                                \
-  template class igrf_series<S>;                                                               \
-  template struct igrf_model_result<S>;                                                        \
-  template igrf_model_result<S> make_igrf_model(double, int,                                   \
-                                                const igrf_coefficient_set&) noexcept;         \
-  template igrf_model_result<S> make_igrf_model(double, const igrf_coefficient_set&) noexcept; \
-  template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,  \
-                                         int) noexcept;                                        \
-  template struct epoch_dipole<S>;                                                             \
-  template struct epoch_dipole_result<S>;                                                      \
-  template epoch_dipole_result<S> make_epoch_dipole(double,                                    \
-                                                    const igrf_coefficient_set&) noexcept;     \
-  template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;    \
-  template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                  \
-  template Matrix3<S> dcm_E_NED(const S&, const S&) noexcept;                                  \
-  template Vector3<S> position_E_from_spherical(const S&, const S&, const S&) noexcept;        \
-  template spherical_position<S> spherical_from_position_E(const Vector3<S>&) noexcept;        \
-  template geocentric_point<S> geocentric_from_geodetic_trig(const S&, const S&, const S&,     \
-                                                             const S&, const S&) noexcept;     \
-  template geocentric_point<S> geocentric_from_geodetic(const geodetic_position<S>&) noexcept; \
-  template Vector3<S> position_E_from_geodetic(const geodetic_position<S>&) noexcept;          \
-  template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;          \
-  template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                  \
-  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;                                      \
-  template Vector3<S> model_field_O(const orbit_params<S>&, const igrf_model<S>&,              \
-                                    const S&) noexcept;                                        \
-  template struct dipole_igrf_comparison<S>;                                                   \
-  template dipole_igrf_comparison<S> compare_dipole_igrf(                                      \
+#define DIPOLE_INSTANTIATE(S)                                                                      \
+  template class igrf_model<S>;                                                                    \
+  template class igrf_series<S>;                                                                   \
+  template struct igrf_model_result<S>;                                                            \
+  template igrf_model_result<S> make_igrf_model(double, int,                                       \
+                                                const igrf_coefficient_set&) noexcept;             \
+  template igrf_model_result<S> make_igrf_model(double, const igrf_coefficient_set&) noexcept;     \
+  template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,      \
+                                         int) noexcept;                                            \
+  template struct epoch_dipole<S>;                                                                 \
+  template struct epoch_dipole_result<S>;                                                          \
+  template epoch_dipole_result<S> make_epoch_dipole(double, const igrf_coefficient_set&) noexcept; \
+  template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;        \
+  template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                      \
+  template Matrix3<S> dcm_E_NED(const S&, const S&) noexcept;                                      \
+  template Vector3<S> position_E_from_spherical(const S&, const S&, const S&) noexcept;            \
+  template spherical_position<S> spherical_from_position_E(const Vector3<S>&) noexcept;            \
+  template geocentric_point<S> geocentric_from_geodetic_trig(const S&, const S&, const S&,         \
+                                                             const S&, const S&) noexcept;         \
+  template geocentric_point<S> geocentric_from_geodetic(const geodetic_position<S>&) noexcept;     \
+  template Vector3<S> position_E_from_geodetic(const geodetic_position<S>&) noexcept;              \
+  template geodetic_position<S> geodetic_from_position_E(const Vector3<S>&) noexcept;              \
+  template Matrix3<S> dcm_NEDgd_NEDgc_from_trig(const S&, const S&) noexcept;                      \
+  template Matrix3<S> dcm_NEDgd_NEDgc(const S&) noexcept;                                          \
+  template Vector3<S> model_field_O(const orbit_params<S>&, const igrf_model<S>&,                  \
+                                    const S&) noexcept;                                            \
+  template struct dipole_igrf_comparison<S>;                                                       \
+  template dipole_igrf_comparison<S> compare_dipole_igrf(                                          \
       const orbit_params<S>&, const igrf_model<S>&, const S&, const S&, long) noexcept;
 DIPOLE_INSTANTIATE(float)
 DIPOLE_INSTANTIATE(double)

@@ -52,7 +52,8 @@ TEMPLATE_TEST_CASE("closed form matches the 50-digit reference, every row", "[re
   }
 }
 
-TEST_CASE("the report's printed eq. (3) differs from ours by the docs/errata.md, E2 term", "[reference]") {
+TEST_CASE("the report's printed eq. (3) differs from ours by the docs/errata.md, E2 term",
+          "[reference]") {
   // The listing's rows (t = k s) share H1 and H2 with the corrected model; H3 differs by
   // ours - printed = 2K sin(eps) sin(we t) (cos(w0 t) + 2 sin(w0 t)) (docs/errata.md, E2). Pinning the
   // difference keeps anyone from "fixing" eq. (3) back to the printed form.

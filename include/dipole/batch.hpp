@@ -291,8 +291,7 @@ class orbit_field_batch {
       const S sin_e = sin_ea * Ce[i] + cos_ea * Se[i];
       // Eqs. (1)-(3) and their rate: the scalar path's one definition (orbit_field.hpp).
       S H1, H2, H3, dH1, dH2, dH3;
-      orbit_field_eqs<with_rate>(c, w0, we, cos_u, sin_u, cos_e, sin_e, H1, H2, H3, dH1, dH2,
-                                 dH3);
+      orbit_field_eqs<with_rate>(c, w0, we, cos_u, sin_u, cos_e, sin_e, H1, H2, H3, dH1, dH2, dH3);
       hx[i] = H1;
       hy[i] = H2;
       hz[i] = H3;

@@ -195,8 +195,8 @@ Vector3<S> rate_O_from_N(const Matrix3<S>& dcm_ON, const Vector3<S>& omega_ON_O,
 /// the Earth turning at earth_rate_rad_s about the common Z axis, with v_E = dcm_EN v_N:
 ///   dv_E/dt = dcm_EN dv_N/dt - we z x v_E.
 template <class S>
-Vector3<S> rate_E_from_N(const Matrix3<S>& dcm_EN, const S& earth_rate_rad_s,
-                         const Vector3<S>& v_E, const Vector3<S>& dv_N) noexcept {
+Vector3<S> rate_E_from_N(const Matrix3<S>& dcm_EN, const S& earth_rate_rad_s, const Vector3<S>& v_E,
+                         const Vector3<S>& dv_N) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   return dcm_EN * dv_N - earth_rate_rad_s * Vector3<S>::UnitZ().cross(v_E);
 }

@@ -42,10 +42,10 @@ template <class S>
 struct geocentric_point {
   Vector3<S> r_E;  ///< Earth-fixed position [m]
   S radius_m;      ///< |r_E| [m]
-  S sin_colat;       ///< sin of the geocentric colatitude: rho / r
-  S cos_colat;       ///< cos of the geocentric colatitude: z / r
-  S sin_psi;         ///< sin(psi), psi = theta_gc - theta_gd
-  S cos_psi;         ///< cos(psi)
+  S sin_colat;     ///< sin of the geocentric colatitude: rho / r
+  S cos_colat;     ///< cos of the geocentric colatitude: z / r
+  S sin_psi;       ///< sin(psi), psi = theta_gc - theta_gd
+  S cos_psi;       ///< cos(psi)
 };
 
 /// The geocentric point of geodetic latitude phi (given by its sin and cos), east longitude

@@ -35,11 +35,11 @@ struct dipole_igrf_comparison {
 /// The errors of one sample: the closed form's field B_d against the IGRF's B_i.
 template <class S>
 struct dipole_igrf_sample {
-  S t_s;            ///< the sample's time [s]
-  S angle_rad;      ///< atan2(|B_d x B_i|, B_d . B_i) [rad]
-  S magnitude_T;    ///< |B_d| - |B_i| [T]
-  S igrf_norm_T;    ///< |B_i| [T]
-  S vector_rel;     ///< |B_d - B_i| / |B_i|
+  S t_s;          ///< the sample's time [s]
+  S angle_rad;    ///< atan2(|B_d x B_i|, B_d . B_i) [rad]
+  S magnitude_T;  ///< |B_d| - |B_i| [T]
+  S igrf_norm_T;  ///< |B_i| [T]
+  S vector_rel;   ///< |B_d - B_i| / |B_i|
 };
 
 /// Accumulates the statistics of dipole_igrf_comparison one sample at a time, so that a caller

@@ -83,7 +83,8 @@ class igrf_model {
   /// The field [T] at geocentric radius radius_m [m], colatitude colat_rad [rad] and east
   /// longitude lon_rad [rad], in geocentric north/east/down and in Earth-fixed components. At
   /// a pole (colatitude 0 or pi) NED is the limit along the meridian lon_rad.
-  geocentric_ned_field<S> field(const S& radius_m, const S& colat_rad, const S& lon_rad) const noexcept {
+  geocentric_ned_field<S> field(const S& radius_m, const S& colat_rad,
+                                const S& lon_rad) const noexcept {
     using std::cos;
     using std::sin;
     return field_trig(radius_m, sin(colat_rad), cos(colat_rad), sin(lon_rad), cos(lon_rad));
@@ -91,7 +92,7 @@ class igrf_model {
 
   /// As field(), from sin and cos of the geocentric colatitude and of the longitude.
   geocentric_ned_field<S> field_trig(const S& radius_m, const S& sin_colat, const S& cos_colat,
-                                 const S& sin_lon, const S& cos_lon) const noexcept {
+                                     const S& sin_lon, const S& cos_lon) const noexcept {
     geocentric_ned_field<S> f;
     f.B_E = synthesise_E(radius_m * sin_colat * cos_lon, radius_m * sin_colat * sin_lon,
                          radius_m * cos_colat);
@@ -116,7 +117,7 @@ class igrf_model {
   /// As field_geodetic(), from sin and cos of the geodetic latitude and of the longitude. The
   /// geodetic NED frame is dcm_NED_E at the geodetic colatitude (sin th_gd = cos lat).
   geodetic_ned_field<S> field_geodetic_trig(const S& sin_lat, const S& cos_lat, const S& sin_lon,
-                                        const S& cos_lon, const S& height_m) const noexcept {
+                                            const S& cos_lon, const S& height_m) const noexcept {
     const geocentric_point<S> g =
         geocentric_from_geodetic_trig<S>(sin_lat, cos_lat, sin_lon, cos_lon, height_m);
     geodetic_ned_field<S> f;

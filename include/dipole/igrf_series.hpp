@@ -40,7 +40,8 @@ class igrf_series {
     status_ = check_igrf_request(static_cast<long double>(set.first_epoch_year), max_degree, set);
     if (status_.ok() && set.max_degree > detail::igrf_storage_degree)
       status_.problem = igrf_problem::set_degree_unsupported;
-    if (status_.ok() && set.num_epochs + 1 > Columns) status_.problem = igrf_problem::too_many_epochs;
+    if (status_.ok() && set.num_epochs + 1 > Columns)
+      status_.problem = igrf_problem::too_many_epochs;
     status_.extrapolation_warning = false;
     if (!status_.ok()) return;
     using W = typename detail::igrf_factors<S>::wide;

@@ -56,8 +56,8 @@ struct orbit_field_invariants {
 /// Inline, branch-free and call-free, so that the batch loop still vectorises.
 template <bool with_rate, class S>
 inline void orbit_field_eqs(const orbit_field_invariants<S>& c, const S& w0, const S& we,
-                            const S& cos_u, const S& sin_u, const S& cos_e, const S& sin_e,
-                            S& H1, S& H2, S& H3, S& dH1, S& dH2, S& dH3) noexcept {
+                            const S& cos_u, const S& sin_u, const S& cos_e, const S& sin_e, S& H1,
+                            S& H2, S& H3, S& dH1, S& dH2, S& dH3) noexcept {
   const S KA = c.K_cos_eps_sin_i - c.K_sin_eps_cos_i * cos_e;  // K A
   const S Kss = c.K_sin_eps * sin_e;                           // K sin(eps) sin(e)
   H1 = cos_u * KA - sin_u * Kss;
@@ -131,8 +131,8 @@ class orbit_field_model {
   /// H_O is computed by the same operations as field_O, so it equals field_O(t) bit for bit.
   void field_and_rate_O(const S& t_s, Vector3<S>& H_O, Vector3<S>& dH_O) const noexcept {
     const phase p = phase_at(t_s);
-    orbit_field_eqs<true>(c_, w0_, we_, p.cos_u, p.sin_u, p.cos_e, p.sin_e, H_O[0], H_O[1],
-                          H_O[2], dH_O[0], dH_O[1], dH_O[2]);
+    orbit_field_eqs<true>(c_, w0_, we_, p.cos_u, p.sin_u, p.cos_e, p.sin_e, H_O[0], H_O[1], H_O[2],
+                          dH_O[0], dH_O[1], dH_O[2]);
   }
 
   /// The time-invariant products of eqs. (1)-(3) [T], for fast paths that must use exactly

@@ -6,8 +6,9 @@
 
 int main() {
   const dipole::orbit_params<double> p = dipole::report_case<double>(20);
-  if (!dipole::validate(p).ok()) return 1;
-  const dipole::orbit_field_model<double> model(p);
+  const auto built = dipole::make_orbit_field_model(p);  // validates, caches the trig
+  if (!built.ok()) return 1;
+  const dipole::orbit_field_model<double>& model = built.model;
   const Eigen::Vector3d H_O = model.field_O(100.0);      // tesla, orbit frame
   const Eigen::Vector3d u_O = dipole::unit_vector(H_O);  // direction cosines
   std::printf("%.17g %.17g %.17g\n", H_O[0], H_O[1], H_O[2]);
