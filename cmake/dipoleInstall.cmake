@@ -5,6 +5,8 @@ include(CMakePackageConfigHelpers)
 set(DIPOLE_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_DATAROOTDIR}/cmake/dipole"
   CACHE STRING "Where dipoleConfig.cmake is installed")
 
+# The whole tree, include/dipole/detail/ (the generated table, the synthesis' factors) included:
+# the public headers include them.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/dipole"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
 install(TARGETS dipole EXPORT dipoleTargets)

@@ -4,6 +4,7 @@
 #error "this TU must be built with EIGEN_NO_IO"
 #endif
 #include "dipole/dipole.hpp"
+#include "dipole/igrf_compare.hpp"  // not in the umbrella, still a core header
 
 #if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
 #error "a core header included <iostream>"
