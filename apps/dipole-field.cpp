@@ -144,7 +144,7 @@ class evaluator {
     } else {
       const auto built = dipole::make_epoch_dipole<double>(year);
       if (!built.ok()) return false;
-      dipole_ = dipole::vector_dipole<double>(built.dipole.moment_Wbm, built.dipole.m_hat_E());
+      dipole_ = built.dipole.vector();  // the library's one vector dipole
     }
     year_ = year;
     has_model_ = true;
@@ -158,7 +158,7 @@ class evaluator {
     const double lon = dipole::deg_to_rad<double>(static_cast<long double>(lon_deg));
     const double r_or_h_m = second_km * 1000.0;
     if (!geodetic_) {
-      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NED;
+      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NEDgc;
       return dipole::dcm_NED_E<double>(colat, lon) *
              dipole_.field_E(dipole::position_E_from_spherical<double>(r_or_h_m, colat, lon));
     }
@@ -167,11 +167,11 @@ class evaluator {
     const double st = std::sin(colat), ct = std::cos(colat);
     const double sp = std::sin(lon), cp = std::cos(lon);
     if (model_ == model_kind::igrf)
-      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NED;
+      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NEDgd;
     const dipole::geocentric_point<double> g =
         dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
     // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
-    return dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E_m);
+    return dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
   }
 
  private:
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
       bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
-    if (v[0] > 2030.0) ++late_lines;
+    if (v[0] > dipole::igrf14.warn_after_year) ++late_lines;
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
@@ -296,9 +296,10 @@ int main(int argc, char** argv) {
   }
   if (late_lines > 0)
     std::fprintf(stderr,
-                 "%s: warning: %lld line(s) after 2030.0: the 2025-2030 secular variation is "
-                 "extrapolated beyond its span\n",
-                 program, late_lines);
+                 "%s: warning: %lld line(s) after %s: %s's secular variation is extrapolated "
+                 "beyond its span\n",
+                 program, late_lines, shortest(dipole::igrf14.warn_after_year).c_str(),
+                 dipole::igrf14.display_name);
   if (bad_lines > 0) {
     if (bad_lines > max_messages)
       std::fprintf(stderr, "%s: ... %lld bad lines in all\n", program, bad_lines);

@@ -1,4 +1,4 @@
-// The dipole-field app, tested as a tool (STYLE.md point 13): the official check values through
+// The dipole-field app, tested as a tool (docs/style.md, point 13): the official check values through
 // the binary, the header, strict parsing with line-numbered messages and exit code 2, write
 // errors (/dev/full) with exit code 1, --help, --version and bad options, and -o FILE.
 #include <fcntl.h>
@@ -164,7 +164,7 @@ TEST_CASE("dipole-field prints shortest round-trip numbers equal to the library'
   const auto m = dipole::make_igrf_model<double>(2020.5).model;
   const Eigen::Vector3d B =
       m.field(6871200.0, dipole::deg_to_rad<double>(33.3L), dipole::deg_to_rad<double>(-71.25L))
-          .B_NED *
+          .B_NEDgc *
       1e9;
   // Same operations on the same doubles, printed with a round-trip format: equal to rounding
   // of the nT scaling (1 ulp) and of the app's own rotation (short formula).

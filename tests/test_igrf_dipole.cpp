@@ -1,11 +1,12 @@
 // The dipole limit: the degree-1 model equals the vector dipole built from g10, g11, h11,
 // computed here from the table's printed values (data/igrf14coeffs.txt, rows g 1 0, g 1 1,
 // h 1 1) and the closed formula B = (a/r)^3 [3 (m.r_hat) r_hat - m], m = (g11, h11, g10)
-// (IGRF_NOTES.md, "The dipole terms"); and the epoch dipole's numbers.
+// (docs/igrf-notes.md, "The dipole terms"); and the epoch dipole's numbers.
 #include <cmath>
 #include <random>
 
 #include "dipole/epoch_dipole.hpp"
+#include "dipole/igrf_model.hpp"
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
@@ -62,7 +63,7 @@ TEMPLATE_TEST_CASE("degree 1 equals the vector dipole from g10, g11, h11", "[igr
       const auto B_ref = dipole_field_T(c, r.template cast<long double>());
       const long double bound = static_cast<long double>(test::short_formula_rel<S>) * B_ref.norm();
       CHECK((model.model.field_E(r).template cast<long double>() - B_ref).norm() <= bound);
-      CHECK((ed.dipole.field_E(r).template cast<long double>() - B_ref).norm() <= bound);
+      CHECK((ed.dipole.vector().field_E(r).template cast<long double>() - B_ref).norm() <= bound);
     }
   }
 }
@@ -73,7 +74,7 @@ TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude"
   const auto ed = make_epoch_dipole<S>(S(2025));
   REQUIRE(ed.ok());
   const epoch_dipole<S>& d = ed.dipole;
-  // Published rounded values (data/PROVENANCE.md and IGRF_NOTES.md): |g1| = 29733.4 nT,
+  // Published rounded values (data/PROVENANCE.md and docs/igrf-notes.md): |g1| = 29733.4 nT,
   // Me = 7.69e15 Wb m, tilt 9.21 deg, pole at 72.76 deg W; each within half its last digit.
   CHECK(std::abs(double(d.B0_T) * 1e9 - 29733.4) <= 0.05);
   CHECK(std::abs(double(d.moment_Wbm) - 7.69e15) <= 0.005e15);
@@ -116,13 +117,13 @@ TEMPLATE_TEST_CASE("the epoch dipole fills orbit_params and keeps the rest", "[i
 TEMPLATE_TEST_CASE("the epoch dipole follows the time rule's range and warning", "[igrf][dipole]",
                    float, double) {
   using S = TestType;
-  CHECK(make_epoch_dipole<S>(S(1899.5)).status.problem == igrf_problem::year_out_of_range);
+  CHECK(make_epoch_dipole<S>(S(1899.5)).status().problem == igrf_problem::year_out_of_range);
   CHECK(std::isnan(make_epoch_dipole<S>(S(1899.5)).dipole.moment_Wbm));
-  CHECK(make_epoch_dipole<S>(S(2035.5)).status.problem == igrf_problem::year_out_of_range);
-  CHECK(make_epoch_dipole<S>(std::numeric_limits<S>::quiet_NaN()).status.problem ==
+  CHECK(make_epoch_dipole<S>(S(2035.5)).status().problem == igrf_problem::year_out_of_range);
+  CHECK(make_epoch_dipole<S>(std::numeric_limits<S>::quiet_NaN()).status().problem ==
         igrf_problem::year_not_finite);
   const auto late = make_epoch_dipole<S>(S(2031));
   CHECK(late.ok());
-  CHECK(late.status.extrapolation_warning);
-  CHECK_FALSE(make_epoch_dipole<S>(S(2030)).status.extrapolation_warning);
+  CHECK(late.status().extrapolation_warning);
+  CHECK_FALSE(make_epoch_dipole<S>(S(2030)).status().extrapolation_warning);
 }
