@@ -98,7 +98,7 @@ TEST_CASE("dipole-field --max-degree: the model truncated at that degree", "[app
     INFO("point " << k);
     for (const int N : {3, 13}) {
       const auto m = dipole::make_igrf_model<double>(p.year, N).model;
-      const Vector3d ref = m.field(p.r_km * 1e3, p.colat_deg * deg, p.lon_deg * deg).B_NED * 1e9;
+      const Vector3d ref = m.field(p.r_km * 1e3, p.colat_deg * deg, p.lon_deg * deg).B_NEDgc * 1e9;
       // Same synthesis, inputs converted on both sides (km -> m, deg -> rad: 1 ulp each, the
       // field moving by (N + 2) |B| per unit of relative position and <= N |B| per radian):
       // 64 eps |B| at degree 13.

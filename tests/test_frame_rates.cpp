@@ -116,7 +116,7 @@ TEST_CASE("rate_E_from_N gives the Earth-fixed rate of the field", "[frames][rat
   }
 }
 
-TEST_CASE("rate_O_from_N undoes rate_N_from_O; a body frame uses the same rule",
+TEST_CASE("rate_O_from_N undoes rate_N_from_O, and a body frame uses the same rule",
           "[frames][rates]") {
   test::rng_t rng(0x0B0DULL);
   for (int k = 0; k < 1000; ++k) {

@@ -65,7 +65,7 @@ TEMPLATE_TEST_CASE("make_orbit_field_model validates, then builds the closed for
   CHECK(r.status().problem == param_problem::not_above_earth_radius);
 }
 
-TEST_CASE("igrf14 states its own numbers; apps read them from the set", "[igrf][sets][api]") {
+TEST_CASE("igrf14 states its own numbers, and apps read them from the set", "[igrf][sets][api]") {
   CHECK(igrf14.max_degree == 13);
   CHECK(igrf14.first_epoch_year == 1900);
   CHECK(igrf14.valid_until_year == 2035.0);
