@@ -202,6 +202,12 @@ TEST_CASE("Each kind of malformed line gives its own error, line and column") {
       {"ephemeris type", edited(iss1, 63, '?'), iss2, P::expected_digit, 1, 63},
       {"blank catalogue number", edited(iss1, 3, "     "), edited(iss2, 3, "     "),
        P::expected_digit, 1, 7},
+      {"epoch day 000", edited(iss1, 21, "000"), iss2, P::epoch_day_range, 1, 21},
+      {"epoch day 366 of a common year (2023)", edited(iss1, 19, "23366"), iss2, P::epoch_day_range,
+       1, 21},
+      {"epoch day 367 of a leap year (2008)", edited(iss1, 21, "367"), iss2, P::epoch_day_range, 1,
+       21},
+      {"epoch day 999", edited(iss1, 21, "999"), iss2, P::epoch_day_range, 1, 21},
   };
   for (const auto& c : cases) {
     INFO(c.what);
@@ -258,4 +264,19 @@ TEST_CASE("The parsed set is a plain struct") {
   // The struct is trivially copyable: no std::string inside, a fixed array for the name.
   STATIC_REQUIRE(std::is_trivially_copyable_v<dipole::tle>);
   STATIC_REQUIRE(sizeof(dipole::tle{}.name) == 25);
+}
+
+TEST_CASE("The last day of the year parses; the epoch as a UTC Julian date") {
+  dipole::tle t;
+  // 2008 is a leap year: day 366.5 is 31 December 12h, JD 2454832.0.
+  REQUIRE(dipole::parse_tle(edited(iss1, 21, "366.50000000"), iss2, t).ok());
+  CHECK(t.epoch_utc().jd1 == 2454831.5);  // 0h of 2008-12-31 (exact: a half-integer)
+  CHECK(t.epoch_utc().jd2 == 0.5);        // columns 25-32 ".50000000", exact in binary
+  // 2023 is not: day 365 is its last, 0h of 2023-12-31 = JD 2460309.5.
+  REQUIRE(dipole::parse_tle(edited(iss1, 19, "23365.25000000"), iss2, t).ok());
+  CHECK(t.epoch_utc().jd1 == 2460309.5);
+  // One day and 90 s after that epoch, counted in SI seconds (both parts exact in binary).
+  const dipole::julian_date later{2460310.5, 0.25 + 90.0 / 86400.0};
+  // Tolerance: the rounding of 90/86400 in jd2 (ulp 5.6e-17 day) times 86400 s is 4.8e-12 s.
+  CHECK(std::fabs(dipole::seconds_since_epoch(t, later) - 86490.0) <= 1e-11);
 }

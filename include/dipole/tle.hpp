@@ -14,6 +14,9 @@
 #include <cstdint>
 #include <string_view>
 
+#include "dipole/constants.hpp"
+#include "dipole/time.hpp"
+
 namespace dipole {
 
 /// What is wrong with a TLE, if anything.
@@ -31,7 +34,8 @@ enum class tle_problem {
   bad_alpha5,          ///< the first catalogue character is a letter not allowed (I, O) or lower
   bad_classification,  ///< column 8 of line 1 is not 'U', 'C', 'S' or blank
   name_too_long,       ///< the name line has more than 24 characters (after a "0 " prefix)
-  missing_line         ///< the text has fewer than two data lines
+  missing_line,        ///< the text has fewer than two data lines
+  epoch_day_range      ///< the epoch's day of year (columns 21-23) is not in 1..days in the year
 };
 
 /// The result of parsing: ok() or the first problem found, with its place.
@@ -61,6 +65,8 @@ constexpr const char* to_string(tle_problem p) noexcept {
     case tle_problem::bad_classification: return "classification must be U, C, S or blank";
     case tle_problem::name_too_long: return "name line longer than 24 characters";
     case tle_problem::missing_line: return "two data lines are required";
+    case tle_problem::epoch_day_range:
+      return "epoch day of year must be 1..365 (1..366 in a leap year)";
   }
   return "unknown";
 }
@@ -96,7 +102,19 @@ struct tle {
   double epoch_days_since_1950() const noexcept {
     return (epoch_jd_day + epoch_day_fraction) - 2433281.5;
   }
+
+  /// The epoch as a two-part UTC Julian date (0 h of the day, fraction of the day), the form
+  /// dipole/time.hpp and dipole/earth_orientation.hpp take. The fraction is the TLE's fraction
+  /// of 86400 s (element sets carry no leap-second information).
+  constexpr julian_date epoch_utc() const noexcept { return {epoch_jd_day, epoch_day_fraction}; }
 };
+
+/// Seconds from the element set's epoch to the UTC instant utc (negative before the epoch), the
+/// time basic_sgp4::propagate_s takes. Days count 86400 s: SGP4's time argument is UTC-based and
+/// ignores a leap second between the epoch and utc, as the element sets themselves do.
+constexpr double seconds_since_epoch(const tle& t, const julian_date& utc) noexcept {
+  return ((utc.jd1 - t.epoch_jd_day) + (utc.jd2 - t.epoch_day_fraction)) * seconds_per_day;
+}
 
 /// Options of parse_tle.
 struct tle_parse_options {
@@ -105,9 +123,6 @@ struct tle_parse_options {
 };
 
 namespace detail::tle_parse {
-
-inline constexpr double pi = 3.14159265358979323846;
-inline constexpr double seconds_per_day = 86400.0;
 
 constexpr bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
 constexpr bool is_letter(char c) noexcept {
@@ -333,6 +348,11 @@ inline tle_error parse_line1(std::string_view line, tle& out) noexcept {
   // each exact or correctly rounded.
   std::uint32_t day = 0;
   DIPOLE_TLE_TRY(col.unsigned_integer(21, 23, day, false));
+  // Day 1 is 1 January; the fraction (columns 25-32) is below one day, so a day within
+  // 1..days_in_year keeps the instant inside the epoch's year (day 366 in leap years only).
+  if (day < 1 || day > static_cast<std::uint32_t>(days_in_year(out.epoch_year))) {
+    return {tle_problem::epoch_day_range, 1, 21};
+  }
   if (col.at(24) != '.') {
     return {is_letter(col.at(24)) ? tle_problem::letter_in_number : tle_problem::expected_point, 1,
             24};
@@ -362,7 +382,7 @@ inline tle_error parse_line1(std::string_view line, tle& out) noexcept {
   std::uint32_t set_number = 0;
   DIPOLE_TLE_TRY(col.unsigned_integer(65, 68, set_number, true));
   out.element_set_number = static_cast<int>(set_number);
-  const double rev = 2.0 * pi;
+  const double rev = 2.0 * static_cast<double>(constants::pi);
   out.mean_motion_dot_rad_s2 = 2.0 * ndot_half_rev_day2 * rev / (seconds_per_day * seconds_per_day);
   out.mean_motion_ddot_rad_s3 =
       6.0 * nddot_sixth_rev_day3 * rev / (seconds_per_day * seconds_per_day * seconds_per_day);
@@ -376,7 +396,7 @@ inline tle_error parse_line2(std::string_view line, tle& out) noexcept {
   DIPOLE_TLE_TRY(col.catalog(catalog));
   if (catalog != out.catalog_number) return {tle_problem::catalog_mismatch, 2, 3};
   DIPOLE_TLE_TRY(col.space(8));
-  const double deg = pi / 180.0;
+  const double deg = static_cast<double>(constants::pi) / 180.0;
   double inclination_deg = 0, raan_deg = 0, arg_perigee_deg = 0, mean_anomaly_deg = 0;
   DIPOLE_TLE_TRY(col.decimal(9, 16, inclination_deg));
   DIPOLE_TLE_TRY(col.space(17));
@@ -395,7 +415,8 @@ inline tle_error parse_line2(std::string_view line, tle& out) noexcept {
   out.raan_rad = raan_deg * deg;
   out.arg_perigee_rad = arg_perigee_deg * deg;
   out.mean_anomaly_rad = mean_anomaly_deg * deg;
-  out.mean_motion_rad_s = mean_motion_rev_day * (2.0 * pi) / seconds_per_day;
+  out.mean_motion_rad_s =
+      mean_motion_rev_day * (2.0 * static_cast<double>(constants::pi)) / seconds_per_day;
   return {};
 }
 
