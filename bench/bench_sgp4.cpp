@@ -38,7 +38,7 @@ void propagate(benchmark::State& state, const tle_lines& lines, const char* vs) 
   const dipole::sgp4 sat(parsed(lines));
   double t = 0.0;
   for (auto _ : state) {
-    const dipole::sgp4_result r = sat.propagate(t);
+    const dipole::sgp4_result r = sat.propagate_minutes(t);
     benchmark::DoNotOptimize(r);
     t += 1440.0 / 256.0;
     if (t >= 1440.0) t = 0.0;

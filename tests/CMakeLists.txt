@@ -244,3 +244,14 @@ add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
 dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
+
+# Every public and detail header in one TU with -Wshadow -Werror, and a check that the TU does
+# list every header under include/dipole.
+add_executable(test_all_headers compile_only/all_headers.cpp)
+target_link_libraries(test_all_headers PRIVATE dipole::dipole)
+dipole_set_warnings(test_all_headers)
+target_compile_options(test_all_headers PRIVATE -Wshadow)
+add_test(NAME all_headers COMMAND test_all_headers)
+add_test(NAME all_headers_listed
+  COMMAND bash -c "cd \"$0\" && for h in dipole/*.hpp dipole/detail/*.hpp; do grep -qx \"#include \\\"$h\\\"\" \"$1\" || { echo \"missing: $h\"; exit 1; }; done"
+          "${PROJECT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/compile_only/all_headers.cpp")

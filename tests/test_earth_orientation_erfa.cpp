@@ -33,7 +33,7 @@ double rotation_angle(const Matrix3<double>& a, const Matrix3<double>& b) {
 }
 
 double angle_difference(double a, double b) {
-  return std::fabs(std::remainder(a - b, dipole::two_pi));
+  return std::fabs(std::remainder(a - b, static_cast<double>(dipole::constants::two_pi)));
 }
 
 // One instant: UTC from the random draw, and its TT and UT1 through ERFA (so that both sides

@@ -3,6 +3,7 @@
 #include "support/counting_new.hpp"  // first: it sets up Eigen's malloc guard
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "dipole/sgp4.hpp"
@@ -50,8 +51,11 @@ TEST_CASE("Epoch elements outside the theory give codes 1 and 2 at every time") 
     el.mean_motion_rad_s = c.n_rad_s;
     const dipole::sgp4 sat(el);
     CHECK(sat.initial_error().code == c.code);
+    // The value is SI: the eccentricity, or the mean motion in rad/s as given.
+    CHECK(sat.initial_error().value ==
+          (c.code == dipole::sgp4_error_code::mean_motion ? c.n_rad_s : c.ecc));
     for (double t : {0.0, 100.0, -100.0}) {
-      const dipole::sgp4_result r = sat.propagate(t);
+      const dipole::sgp4_result r = sat.propagate_minutes(t);
       CHECK(r.error.code == c.code);
       CHECK(r.state.position_m.isZero());
     }
@@ -61,10 +65,12 @@ TEST_CASE("Epoch elements outside the theory give codes 1 and 2 at every time") 
 TEST_CASE("Code 5 (sub-orbital epoch elements) is not raised: decay shows as code 6") {
   const dipole::sgp4 sat(parsed(minotaur1, minotaur2));
   CHECK(sat.initial_error().ok());
-  CHECK(sat.propagate(0.0).ok());  // tcppver.out lists this state
-  const dipole::sgp4_result later = sat.propagate(60.0);
+  CHECK(sat.propagate_minutes(0.0).ok());  // tcppver.out lists this state
+  const dipole::sgp4_result later = sat.propagate_minutes(60.0);
   CHECK(later.error.code == dipole::sgp4_error_code::decayed);
-  CHECK(later.error.value < 1.0);  // the radius in Earth radii
+  // The radius in metres (SI): below one WGS-72 Earth radius, and not a value in Earth radii.
+  CHECK(later.error.value < 6378135.0);
+  CHECK(later.error.value > 1000.0);
   CHECK(std::string(dipole::to_string(later.error.code)).find("decayed") != std::string::npos);
 }
 
@@ -74,11 +80,11 @@ TEST_CASE("propagate() depends on the time alone, not on earlier calls") {
   const dipole::sgp4 used(t);
   REQUIRE(used.deep_space());
   // Visit times out of order and across the epoch, as a cached integrator would resume them.
-  for (double visit : {2880.0, -1440.0, 300.0, 10000.0}) CHECK(used.propagate(visit).ok());
+  for (double visit : {2880.0, -1440.0, 300.0, 10000.0}) CHECK(used.propagate_minutes(visit).ok());
   for (double tm : {5000.0, -700.0, 719.0, 721.0, 1440.0}) {
     INFO("t = " << tm);
-    const dipole::sgp4_result a = fresh.propagate(tm);
-    const dipole::sgp4_result b = used.propagate(tm);
+    const dipole::sgp4_result a = fresh.propagate_minutes(tm);
+    const dipole::sgp4_result b = used.propagate_minutes(tm);
     CHECK(a.state.position_m == b.state.position_m);  // bit for bit
     CHECK(a.state.velocity_m_s == b.state.velocity_m_s);
   }
@@ -94,7 +100,7 @@ TEST_CASE("Parsing and propagating allocate nothing") {
     dipole::tle t;
     const bool ok = dipole::parse_tle(lines[0], lines[1], t).ok();
     const dipole::sgp4 sat(t);
-    for (int k = -10; k <= 10; ++k) sum += sat.propagate(144.0 * k).state.position_m[0];
+    for (int k = -10; k <= 10; ++k) sum += sat.propagate_minutes(144.0 * k).state.position_m[0];
     sum += ok ? 1.0 : 0.0;
   }
   Eigen::internal::set_is_malloc_allowed(true);
@@ -119,16 +125,92 @@ TEST_CASE("float's cost, measured: rounding the elements and the time to float")
   f.mean_motion_rad_s = round_to_float(el.mean_motion_rad_s);
   const dipole::sgp4 exact(el), rounded(f);
   const double day = 1440.0;
-  const double elements_cost_m =
-      (rounded.propagate(day).state.position_m - exact.propagate(day).state.position_m).norm();
+  const double elements_cost_m = (rounded.propagate_minutes(day).state.position_m -
+                                  exact.propagate_minutes(day).state.position_m)
+                                     .norm();
   CHECK(elements_cost_m > 10.0);  // measured 18.6 m
   CHECK(elements_cost_m < 100.0);
   // The time since epoch as float seconds (ulp 7.8 ms near one day): the along-track error.
   const double t_s = day * 60.0 + 0.123456789;
   const double t_float_min = round_to_float(t_s) / 60.0;
-  const double time_cost_m =
-      (exact.propagate(t_float_min).state.position_m - exact.propagate(t_s / 60.0).state.position_m)
-          .norm();
+  const double time_cost_m = (exact.propagate_minutes(t_float_min).state.position_m -
+                              exact.propagate_minutes(t_s / 60.0).state.position_m)
+                                 .norm();
   CHECK(time_cost_m > 5.0);  // measured 11.9 m
   CHECK(time_cost_m < 60.0);
+}
+
+TEST_CASE("Non-finite elements and inclinations outside [0, pi] are refused by name (codes 7, 8)") {
+  const dipole::sgp4_elements good = dipole::sgp4_elements::from(parsed(iss1, iss2));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  struct {
+    const char* element;
+    double dipole::sgp4_elements::*field;
+    double value;
+    dipole::sgp4_error_code code;
+  } cases[] = {
+      {"epoch_days_since_1950", &dipole::sgp4_elements::epoch_days_since_1950, nan,
+       dipole::sgp4_error_code::not_finite},
+      {"bstar_per_earth_radius", &dipole::sgp4_elements::bstar_per_earth_radius, inf,
+       dipole::sgp4_error_code::not_finite},
+      {"inclination_rad", &dipole::sgp4_elements::inclination_rad, nan,
+       dipole::sgp4_error_code::not_finite},
+      {"raan_rad", &dipole::sgp4_elements::raan_rad, -inf, dipole::sgp4_error_code::not_finite},
+      {"eccentricity", &dipole::sgp4_elements::eccentricity, nan,
+       dipole::sgp4_error_code::not_finite},
+      {"arg_perigee_rad", &dipole::sgp4_elements::arg_perigee_rad, nan,
+       dipole::sgp4_error_code::not_finite},
+      {"mean_anomaly_rad", &dipole::sgp4_elements::mean_anomaly_rad, inf,
+       dipole::sgp4_error_code::not_finite},
+      {"mean_motion_rad_s", &dipole::sgp4_elements::mean_motion_rad_s, nan,
+       dipole::sgp4_error_code::not_finite},
+      {"inclination_rad", &dipole::sgp4_elements::inclination_rad, -1e-3,
+       dipole::sgp4_error_code::out_of_range},
+      {"inclination_rad", &dipole::sgp4_elements::inclination_rad, 3.2,
+       dipole::sgp4_error_code::out_of_range},
+  };
+  for (const auto& c : cases) {
+    INFO(c.element << " = " << c.value);
+    dipole::sgp4_elements el = good;
+    el.*c.field = c.value;
+    const dipole::sgp4 sat(el);
+    CHECK(sat.initial_error().code == c.code);
+    CHECK(std::string(sat.initial_error().element) == c.element);
+    if (std::isnan(c.value)) {
+      CHECK(std::isnan(sat.initial_error().value));
+    } else {
+      CHECK(sat.initial_error().value == c.value);
+    }
+    const dipole::sgp4_result r = sat.propagate_s(600.0);
+    CHECK(r.error.code == c.code);
+    CHECK(r.state.position_m.isZero());
+  }
+  // The limits themselves are allowed: i = 0 and i = pi (equatorial, direct and retrograde).
+  for (double i : {0.0, static_cast<double>(dipole::constants::pi)}) {
+    dipole::sgp4_elements el = good;
+    el.inclination_rad = i;
+    const dipole::sgp4_result r = dipole::sgp4(el).propagate_s(600.0);
+    CHECK(r.ok());
+    CHECK(r.state.position_m.allFinite());
+  }
+}
+
+TEST_CASE("propagate_s takes seconds: the same state as propagate_minutes at t / 60") {
+  const dipole::tle t = parsed(iss1, iss2);
+  const dipole::sgp4 sat(t);
+  for (double seconds : {-86400.0, 0.0, 5400.0, 86400.0}) {
+    // Same arithmetic after the one division by 60: identical bits.
+    CHECK(sat.propagate_s(seconds).state.position_m ==
+          sat.propagate_minutes(seconds / 60.0).state.position_m);
+  }
+  // From a UTC instant: 90 min after the epoch (epoch_utc + 90/1440 day).
+  const dipole::julian_date epoch = t.epoch_utc();
+  const dipole::julian_date later{epoch.jd1, epoch.jd2 + 90.0 / 1440.0};
+  const double s = dipole::seconds_since_epoch(t, later);
+  CHECK(std::fabs(s - 5400.0) < 1e-9);  // rounding of jd2 (ulp 1.1e-16 day = 1e-11 s), x 86400
+  // 10 us of time moves the ISS by < 0.1 m; the position difference bounds the time error.
+  CHECK(
+      (sat.propagate_s(s).state.position_m - sat.propagate_minutes(90.0).state.position_m).norm() <
+      1e-3);
 }

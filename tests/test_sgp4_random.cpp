@@ -44,7 +44,7 @@ TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO ele
     dipole::tle elements;
     REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
     const dipole::sgp4 sat(elements, options_of(row));
-    const dipole::sgp4_result r = sat.propagate(row.number("t_min"));
+    const dipole::sgp4_result r = sat.propagate_minutes(row.number("t_min"));
     REQUIRE(static_cast<int>(r.error.code) == static_cast<int>(row.number("error")));
     if (!r.ok()) continue;
     if (sat.deep_space()) ++deep;

@@ -153,7 +153,7 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
     // A case that fails at the epoch is listed as a copy of the previous case's last line.
     if (failure != expected_failures().end() && rec.lines.size() == 1 && previous_line &&
         rec.lines[0].r_km[0] == previous_line->r_km[0]) {
-      const dipole::sgp4_result r = sat.propagate(0.0);
+      const dipole::sgp4_result r = sat.propagate_minutes(0.0);
       CHECK(static_cast<int>(r.error.code) == failure->second);
       continue;
     }
@@ -163,7 +163,7 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
       const expected_line& e = rec.lines[k];
       INFO("t = " << e.t_min << " min");
       REQUIRE(std::fabs(e.t_min - times[k]) < 1e-7);  // the file lists the schedule's times
-      const dipole::sgp4_result r = sat.propagate(times[k]);
+      const dipole::sgp4_result r = sat.propagate_minutes(times[k]);
       REQUIRE(r.ok());
       for (int j = 0; j < 3; ++j) {
         const double dr = std::fabs(r.state.position_m[j] / 1000.0 - e.r_km[j]);
@@ -188,7 +188,7 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
     if (rec.lines.size() < times.size()) {
       // The listing stops early: the next scheduled time fails with the published code.
       REQUIRE(failure != expected_failures().end());
-      const dipole::sgp4_result r = sat.propagate(times[rec.lines.size()]);
+      const dipole::sgp4_result r = sat.propagate_minutes(times[rec.lines.size()]);
       CHECK(static_cast<int>(r.error.code) == failure->second);
     } else {
       CHECK(failure == expected_failures().end());

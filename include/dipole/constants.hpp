@@ -45,4 +45,9 @@ inline constexpr long double report_dt_s = 0.1L;
 /// RAAN = GMST0 = u0 = 0 [deg] (ERRATA.md, "beta0 = +90 deg").
 inline constexpr long double report_pole_lon_deg = -90.0L;
 
+/// 2 pi, one turn [rad] (narrowed by the caller, as pi).
+inline constexpr long double two_pi = 2.0L * pi;
+/// Radians per arcsecond [rad/arcsec]: pi / (180 x 3600).
+inline constexpr long double rad_per_arcsec = pi / 648000.0L;
+
 }  // namespace dipole::constants

@@ -20,13 +20,13 @@
 #include "dipole/detail/iau2000b_nutation_series.hpp"
 #include "dipole/detail/iau2006_cio_locator_series.hpp"
 #include "dipole/scalar.hpp"
+#include "dipole/sidereal_time.hpp"
 #include "dipole/time.hpp"
 
 namespace dipole {
 
-inline constexpr double two_pi = static_cast<double>(2.0L * constants::pi);
 /// Radians per arcsecond.
-inline constexpr double rad_per_arcsec = static_cast<double>(constants::pi / 648000.0L);
+inline constexpr double rad_per_arcsec = static_cast<double>(constants::rad_per_arcsec);
 
 /// The Earth's rotation rate [rad/s of UT1]: the rate of the Earth rotation angle, 2 pi x
 /// 1.00273781191135448 / 86400 s (IERS Conventions (2010) eq. 5.15).
@@ -43,11 +43,6 @@ struct polar_motion {
 };
 
 namespace detail {
-
-inline double wrap_two_pi(double a) noexcept {
-  a = std::fmod(a, two_pi);
-  return a < 0.0 ? a + two_pi : a;
-}
 
 // The elementary rotations of the IERS Conventions (2010) chapter 5: R_i(a) rotates the axes
 // by +a about axis i (so a vector's coordinates turn by -a).
@@ -106,43 +101,7 @@ inline double combine(const delaunay_arguments& a, int l, int lp, int f, int d, 
 
 }  // namespace detail
 
-// --- Earth rotation angle and sidereal time ---------------------------------------------------
-
-/// The Earth rotation angle [rad, 0..2 pi) at UT1 (IAU 2000 Resolution B1.8; IERS Conventions
-/// (2010) eq. 5.15): ERA = 2 pi (0.7790572732640 + 1.00273781191135448 Tu), Tu = JD(UT1) -
-/// 2451545.0. The whole days of Tu drop out of the fraction, so the day fractions of the two
-/// parts are taken first (precision ~1e-16 of a turn instead of ~1e-12).
-inline double earth_rotation_angle(const julian_date& ut1) noexcept {
-  const double tu = (ut1.jd1 - jd_j2000) + ut1.jd2;
-  const double turns = 0.7790572732640 + 0.00273781191135448 * tu + std::fmod(ut1.jd1, 1.0) +
-                       std::fmod(ut1.jd2, 1.0);
-  return detail::wrap_two_pi(two_pi * turns);
-}
-
-/// Greenwich mean sidereal time, IAU 1982 [rad, 0..2 pi) at UT1: the angle of the TEME frame
-/// (Aoki et al. 1982, Astron. Astrophys. 105, 359; IERS Conventions (1996) ch. 5):
-///   GMST = 24110.54841 s + 8640184.812866 s T + 0.093104 s T^2 - 6.2e-6 s T^3 + UT1 of day,
-/// T = Julian centuries of UT1 since J2000.0, taken at the instant (the T terms then carry the
-/// ratio of sidereal to solar time).
-inline double gmst82(const julian_date& ut1) noexcept {
-  const double t = julian_centuries_since_j2000(ut1);
-  // UT1 seconds since 0 h: the Julian day starts at noon, hence the 43200 s.
-  const double day_seconds =
-      seconds_per_day * (std::fmod(ut1.jd1, 1.0) + std::fmod(ut1.jd2, 1.0)) - 43200.0;
-  const double seconds =
-      24110.54841 + ((8640184.812866 + (0.093104 - 6.2e-6 * t) * t) * t) + day_seconds;
-  return detail::wrap_two_pi(seconds * (two_pi / seconds_per_day));
-}
-
-/// The rate of GMST82 [rad/s of UT1]: d/dt of the expression above (its T terms give the
-/// precession in right ascension on top of the rotation).
-inline double gmst82_rate_rad_s(const julian_date& ut1) noexcept {
-  const double t = julian_centuries_since_j2000(ut1);
-  const double seconds_per_century = seconds_per_day * days_per_julian_century;
-  const double d_seconds =
-      1.0 + (8640184.812866 + (2.0 * 0.093104 - 3.0 * 6.2e-6 * t) * t) / seconds_per_century;
-  return d_seconds * (two_pi / seconds_per_day);
-}
+// The Earth rotation angle and GMST82 (and its rate) are in dipole/sidereal_time.hpp.
 
 // --- Precession, nutation, frame bias ---------------------------------------------------------
 

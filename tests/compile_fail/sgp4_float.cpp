@@ -3,5 +3,5 @@
 
 int main() {
   const dipole::basic_sgp4<float> sat(dipole::tle{});
-  return sat.propagate(0.0).ok() ? 0 : 1;
+  return sat.propagate_s(0.0).ok() ? 0 : 1;
 }

@@ -1,0 +1,35 @@
+// Every header of include/dipole (and detail/) in one translation unit, built with the project's
+// warnings (-Wshadow among them) as errors: a name one header declares that another shadows, or
+// two headers that define the same name, fail this build. The test all_headers_listed checks
+// that no header is missing from the list below.
+#include "dipole/attitude.hpp"
+#include "dipole/batch.hpp"
+#include "dipole/constants.hpp"
+#include "dipole/detail/iau2000b_nutation_series.hpp"
+#include "dipole/detail/iau2006_cio_locator_series.hpp"
+#include "dipole/detail/sgp4_deep_space.hpp"
+#include "dipole/detail/wmm2025_coefficients.hpp"
+#include "dipole/dipole.hpp"
+#include "dipole/direction.hpp"
+#include "dipole/earth_orientation.hpp"
+#include "dipole/epoch_dipole.hpp"
+#include "dipole/frames.hpp"
+#include "dipole/geodetic.hpp"
+#include "dipole/igrf.hpp"
+#include "dipole/igrf14_coefficients.hpp"
+#include "dipole/igrf_compare.hpp"
+#include "dipole/magnetometer.hpp"
+#include "dipole/ned.hpp"
+#include "dipole/orbit_field.hpp"
+#include "dipole/params.hpp"
+#include "dipole/random.hpp"
+#include "dipole/scalar.hpp"
+#include "dipole/sgp4.hpp"
+#include "dipole/sidereal_time.hpp"
+#include "dipole/time.hpp"
+#include "dipole/tle.hpp"
+#include "dipole/trajectory_interpolation.hpp"
+#include "dipole/vector_dipole.hpp"
+#include "dipole/version.hpp"
+
+int main() { return 0; }
