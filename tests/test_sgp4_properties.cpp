@@ -74,7 +74,7 @@ TEST_CASE("Code 5 (sub-orbital epoch elements) is not raised: decay shows as cod
   CHECK(std::string(dipole::to_string(later.error.code)).find("decayed") != std::string::npos);
 }
 
-TEST_CASE("propagate() depends on the time alone, not on earlier calls") {
+TEST_CASE("propagate_minutes() depends on the time alone, not on earlier calls") {
   const dipole::tle t = parsed(molniya1, molniya2);
   const dipole::sgp4 fresh(t);
   const dipole::sgp4 used(t);

@@ -260,7 +260,8 @@ inline secular_rates secular_rates_of(double n0, double p0_sq_inv, double beta0,
                                       const gravity_constants& k) noexcept {
   const double cos2 = cos_i * cos_i;
   const double cos4 = cos2 * cos2;
-  // 3 k2 n0'' / p0^2, its second-order companion and the J4 factor (-(45/8)... of [HR80]).
+  // 3 k2 n0'' / p0^2 (k2 = J2/2), its second-order companion 3 k2^2 n0'' / p0^4 and the J4
+  // factor -(15/32) J4 n0'' / p0^4, p0 = a0'' beta0^2.
   const double j2_first_order = 1.5 * k.j2 * p0_sq_inv * n0;
   const double j2_second_order = 0.5 * j2_first_order * k.j2 * p0_sq_inv;
   const double j4_term = -0.46875 * k.j4 * p0_sq_inv * p0_sq_inv * n0;

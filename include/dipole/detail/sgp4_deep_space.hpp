@@ -25,7 +25,7 @@ namespace dipole::detail::sgp4 {
 /// A perturbing body's mean orbit as SDP4 models it ([HR80] section 10 constants).
 struct perturber {
   double eccentricity;         ///< e of the Sun's (Earth's) or the Moon's mean orbit [1]
-  double strength;             ///< C1: n_body^2 (m_body / (m_body + ...)) / a^3 factor [rad/min]
+  double strength;             ///< the body's perturbation strength factor [rad/min]
   double mean_motion_rad_min;  ///< n of the body's mean anomaly [rad/min]
 };
 inline constexpr perturber sun{0.01675, 2.9864797e-6, 1.19459e-5};
