@@ -31,7 +31,7 @@ void propagate(benchmark::State& state, const tle_lines& lines, const char* vs) 
   int k = 0;
   double t = 0.0;
   for (auto _ : state) {
-    const dipole::sgp4_result r = sat.propagate(t);
+    const dipole::sgp4_result r = sat.propagate_minutes(t);
     benchmark::DoNotOptimize(r);
     if (++k == dipole::bench::num_times) k = 0;
     t = dipole::bench::minutes_at(k);
