@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <thread>
 #include <vector>
@@ -396,4 +397,121 @@ TEST_CASE("the parameters are validated, naming the field", "[magnetometer]") {
   }
   CHECK(std::string(dipole::to_string(F::drift_tau)) == "drift_tau_s");
   CHECK(std::string(dipole::to_string(P::not_positive)) == "must be > 0");
+}
+
+TEST_CASE("a rejected sensor measures NaN, and the error names the bad value", "[magnetometer]") {
+  magnetometer_params<double> p;
+  p.noise_density_T_rtHz = 1e-9;
+  p.drift_sigma_T = 1e-8;
+  p.drift_tau_s = -1;
+  const auto made = magnetometer<double>::make(p);
+  REQUIRE(!made.ok());
+  CHECK(made.error.field == dipole::magnetometer_field::drift_tau);
+  CHECK(made.error.value == -1.0);
+  CHECK(std::string(dipole::message(made.error).text) == "drift_tau_s = -1: must be > 0");
+  const magnetometer<double>& m = made.value;
+  CHECK(!m.valid());
+  const V B(2e-5, -1e-5, 4e-5);
+  dipole::magnetometer_run<double> run(m, 5);
+  const V y = run.next(B);
+  const V y_drift0 = m.measure_S(B, m.drift_start());
+  const V u = m.unquantised_S(B, m.drift_at(3));
+  const V n = m.white_noise_T(7);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(std::isnan(y[i]));
+    CHECK(std::isnan(y_drift0[i]));
+    CHECK(std::isnan(u[i]));
+    CHECK(std::isnan(n[i]));
+    CHECK(std::isnan(m.drift_start().x_T[i]));
+  }
+  CHECK(std::isnan(m.drift_phi()));
+  CHECK(std::isnan(m.drift_gain_T()));
+  CHECK(std::isnan(m.sensor_matrix()(0, 0)));
+  // The default sensor stays a working perfect one.
+  CHECK(magnetometer<double>().valid());
+  CHECK(magnetometer<double>().measure_S(B, {}) == B);
+}
+
+TEST_CASE("validation errors carry the offending value", "[magnetometer]") {
+  using F = dipole::magnetometer_field;
+  const auto error_of = [](void (*set)(magnetometer_params<double>&)) {
+    magnetometer_params<double> p;
+    set(p);
+    return dipole::validate(p);
+  };
+  CHECK(std::isnan(
+      error_of([](magnetometer_params<double>& p) { p.matrix(1, 2) = std::nan(""); }).value));
+  // A non-unit mount names its norm: |(0.9, 0, 0, 0)| = 0.9.
+  CHECK(error_of([](magnetometer_params<double>& p) { p.mount_qw = 0.9; }).value == 0.9);
+  CHECK(error_of([](magnetometer_params<double>& p) {
+          p.bias_T[2] = -std::numeric_limits<double>::infinity();
+        }).value == -std::numeric_limits<double>::infinity());
+  CHECK(error_of([](magnetometer_params<double>& p) { p.sample_rate_Hz = -5; }).value == -5.0);
+  CHECK(error_of([](magnetometer_params<double>& p) { p.noise_density_T_rtHz = -2e-9; }).value ==
+        -2e-9);
+  const dipole::magnetometer_error below = error_of([](magnetometer_params<double>& p) {
+    p.lsb_T = 1e-6;
+    p.range_T = 5e-7;
+  });
+  CHECK(below.value == 5e-7);
+  CHECK(std::string(dipole::message(below).text) == "range_T = 5e-07: must be at least one LSB");
+  const dipole::magnetometer_error id =
+      error_of([](magnetometer_params<double>& p) { p.sensor_id = 0x80000000u; });
+  CHECK(id.field == F::sensor_id);
+  CHECK(id.value == 2147483648.0);
+  CHECK(error_of([](magnetometer_params<double>& p) { p.sensor_id = 0x7fffffffu; }).ok());
+}
+
+TEST_CASE("sensor_id: two sensors on one seed get independent noise; id 0 keeps streams 0, 1",
+          "[magnetometer]") {
+  magnetometer_params<double> p;
+  p.noise_density_T_rtHz = 1e-9;
+  p.drift_sigma_T = 1e-8;
+  p.drift_tau_s = 50;
+  p.sample_rate_Hz = 10;
+  p.seed = 42;
+  const magnetometer<double> a = magnetometer<double>::make(p).value;
+  p.sensor_id = 1;
+  const magnetometer<double> b = magnetometer<double>::make(p).value;
+  p.sensor_id = 7;
+  const magnetometer<double> c = magnetometer<double>::make(p).value;
+  CHECK(a.sensor_id() == 0);
+  CHECK(c.sensor_id() == 7);
+  const double sigma_n = 1e-9 * std::sqrt(5.0);
+  for (std::uint64_t k = 0; k < 50; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      const auto axis = static_cast<std::uint32_t>(i);
+      // id 0: the white noise of stream 0, as before sensor_id existed.
+      CHECK(a.white_noise_T(k)[i] == sigma_n * dipole::standard_normal(42, 0, k, axis));
+      // id 1 and 7: streams 2 and 14.
+      CHECK(b.white_noise_T(k)[i] == sigma_n * dipole::standard_normal(42, 2, k, axis));
+      CHECK(c.white_noise_T(k)[i] == sigma_n * dipole::standard_normal(42, 14, k, axis));
+      CHECK(a.white_noise_T(k)[i] != b.white_noise_T(k)[i]);
+      CHECK(a.white_noise_T(k)[i] != c.white_noise_T(k)[i]);
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    const auto axis = static_cast<std::uint32_t>(i);
+    CHECK(a.drift_start().x_T[i] == 1e-8 * dipole::standard_normal(42, 1, 0, axis));
+    CHECK(b.drift_start().x_T[i] == 1e-8 * dipole::standard_normal(42, 3, 0, axis));
+    CHECK(a.drift_at(20).x_T[i] != b.drift_at(20).x_T[i]);
+  }
+}
+
+TEST_CASE("the drift gain keeps full precision as dt / tau -> 0", "[magnetometer]") {
+  // gain = sigma sqrt(1 - phi^2) = sigma sqrt(-expm1(-2 x)), x = dt / tau. Reference: glibc's
+  // expm1 (< 1 ulp). Ours: deterministic_expm1 (<= 3 ulp), sqrt halves it, times sigma rounds:
+  // <= 3 ulp of the gain. 1 - phi^2 from a rounded phi would be off by ~1e-16 / x relative
+  // (1e-4 at x = 1e-12).
+  for (const double tau_s : {1e12, 1e9, 1e6, 1e3, 10.0, 1.0, 0.3}) {
+    magnetometer_params<double> p;
+    p.drift_sigma_T = 1e-7;
+    p.drift_tau_s = tau_s;
+    p.sample_rate_Hz = 1;
+    const magnetometer<double> m = magnetometer<double>::make(p).value;
+    const double x = 1.0 / tau_s;
+    const double reference = 1e-7 * std::sqrt(-std::expm1(-2.0 * x));
+    INFO("dt/tau " << x);
+    CHECK(std::abs(m.drift_gain_T() - reference) <= 3 * 2.2204460492503131e-16 * reference);
+  }
 }

@@ -1,9 +1,12 @@
 // include/dipole/random.hpp: Philox4x32-10 against its published known answers, the normal
 // transform and the deterministic exp to the bit against an independent Python oracle, their
 // accuracy against the standard library, and the distribution of the normals.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "dipole/random.hpp"
 #include "support/catch.hpp"
@@ -173,4 +176,38 @@ TEST_CASE("the normals have the tail probabilities of N(0, 1)", "[random]") {
   // Mean within 4 / sqrt N; second moment within 4 sqrt(2 / N) of 1 (var of z^2 is 2).
   CHECK(std::abs(sum / N) <= 4 / std::sqrt(static_cast<double>(N)));
   CHECK(std::abs(sum2 / N - 1) <= 4 * std::sqrt(2.0 / N));
+}
+
+TEST_CASE("the deterministic expm1 is accurate, down to tiny arguments", "[random]") {
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst_uniform = 0, worst_tiny = 0;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    const std::uint64_t w = spread(i);
+    // Uniform on [-50, 0], and log-uniform on -[1e-16, 1] (where 1 - e^x cancels).
+    const double u = std::ldexp(static_cast<double>(w >> 11), -53);
+    const double x_uniform = -50.0 * u;
+    const double x_tiny = -std::pow(10.0, -16.0 * u);
+    // The reference in long double (64-bit significand), rounded once to double.
+    const auto ref = [](double x) {
+      return static_cast<double>(std::expm1(static_cast<long double>(x)));
+    };
+    const double r1 = ref(x_uniform), r2 = ref(x_tiny);
+    if (r1 != 0) {
+      worst_uniform =
+          std::max(worst_uniform,
+                   std::abs(dipole::deterministic_expm1(x_uniform) - r1) / (eps * std::abs(r1)));
+    }
+    worst_tiny = std::max(
+        worst_tiny, std::abs(dipole::deterministic_expm1(x_tiny) - r2) / (eps * std::abs(r2)));
+  }
+  std::printf("deterministic_expm1: worst %.3g eps on [-50, 0], %.3g eps on -[1e-16, 1]\n",
+              worst_uniform, worst_tiny);
+  // The series branch: x times a Horner sum near 1 (14 fma, each rounding once, the sum's error
+  // dominated by the first: ~1 eps) and one product (0.5 eps); the exp branch: exp's <= 1 ulp
+  // plus the subtraction's rounding, relative to |e^x - 1| >= 0.29: <= 2.5 eps. Bound: 3 eps.
+  CHECK(worst_uniform <= 3.0);
+  CHECK(worst_tiny <= 3.0);
+  CHECK(dipole::deterministic_expm1(0.0) == 0.0);
+  CHECK(dipole::deterministic_expm1(-1e-300) == -1e-300);
+  CHECK(std::isnan(dipole::deterministic_expm1(std::nan(""))));
 }

@@ -11,8 +11,10 @@
 //  - b_drift [T]: per axis a first-order Gauss-Markov process of steady-state sigma and
 //    correlation time tau, discretised exactly for the step dt = 1/f_s:
 //      x_{k+1} = phi x_k + sigma sqrt(1 - phi^2) w_{k+1},   phi = exp(-dt / tau),
-//    which is the exact transition of dx/dt = -x / tau + white noise at any dt (not Euler's
-//    1 - dt/tau), started from its stationary distribution: x_0 = sigma w_0;
+//    with 1 - phi^2 = -expm1(-2 dt / tau) (random.hpp's deterministic_expm1: full precision
+//    as dt / tau -> 0, where fma(-phi, phi, 1) keeps only ~1e-16 tau / dt of it), which is the
+//    exact transition of dx/dt = -x / tau + white noise at any dt (not Euler's 1 - dt/tau), started
+//    from its stationary distribution: x_0 = sigma w_0;
 //  - n_k [T]: white noise of noise density D [T/sqrt(Hz)], with per-sample standard deviation
 //      sigma_n = D sqrt(f_s / 2):
 //    D is the one-sided amplitude spectral density (what sensor datasheets quote), flat over
@@ -24,18 +26,21 @@
 //  - sat: clamping to +-range [T]; with an LSB as well, to the largest level not above the
 //    range, floor(range / LSB) LSB, so that every output is a whole number of LSB.
 //
-// Reproducible noise (random.hpp): w and n of sample k depend only on (seed, k, axis): the
-// normal of Philox counter (k, axis, stream) under key seed, stream 0 for the white noise and 1
-// for the drift. The white noise is random access. The drift is a recursion: its value at
-// sample k is defined as the recursion run from sample 0 (drift_at(k) computes it in O(k)
-// steps, the same operations in the same order whoever calls it), so a run that starts at
-// sample k0, or a thread that computes samples [k0, k1), gets the same bytes as one run from 0.
-// The arithmetic after the normals is written with explicit std::fma wherever a product meets a
-// sum, so an FMA-contracting compiler cannot change it: for the same B_B bytes, parameters and
-// seed, the output bytes are the same on every IEEE-754 platform where random_bytes_portable.
+// Reproducible noise (random.hpp): w and n of sample k depend only on (seed, sensor_id, k,
+// axis): the normal of Philox counter (k, axis, stream) under key seed, stream 2 sensor_id for
+// the white noise and 2 sensor_id + 1 for the drift (sensor_id 0: streams 0 and 1), so that
+// sensors sharing a seed have independent noise. The white noise is random access. The drift is a
+// recursion: its value at sample k is defined as the recursion run from sample 0 (drift_at(k)
+// computes it in O(k) steps, the same operations in the same order whoever calls it), so a run that
+// starts at sample k0, or a thread that computes samples [k0, k1), gets the same bytes as one run
+// from 0. The arithmetic after the normals is written with explicit std::fma wherever a product
+// meets a sum, so an FMA-contracting compiler cannot change it: for the same B_B bytes, parameters
+// and seed, the output bytes are the same on every IEEE-754 platform where random_bytes_portable.
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <optional>
 #include <type_traits>
 
@@ -68,8 +73,11 @@ struct magnetometer_params {
   std::optional<S> lsb_T;
   /// saturation: outputs are clamped to +-range [T], > 0; absent: no saturation
   std::optional<S> range_T;
-  /// the noise seed: (seed, sample, axis) fixes every random number
+  /// the noise seed: (seed, sensor_id, sample, axis) fixes every random number
   std::uint64_t seed = 1;
+  /// which sensor of several sharing a seed, < 2^31: its noise streams are 2 id and 2 id + 1
+  /// (0: the streams 0 and 1 of a single sensor)
+  std::uint32_t sensor_id = 0;
 };
 
 /// Which parameter a validation failure is about.
@@ -83,7 +91,8 @@ enum class magnetometer_field : unsigned char {
   drift_tau,
   sample_rate,
   lsb,
-  range
+  range,
+  sensor_id
 };
 
 /// Why it was rejected.
@@ -93,7 +102,8 @@ enum class magnetometer_problem : unsigned char {
   negative,      ///< must be >= 0
   not_positive,  ///< must be > 0
   not_unit,      ///< the mount quaternion's norm differs from 1 by more than 1e-6
-  below_lsb      ///< range < LSB: every output would be 0
+  below_lsb,     ///< range < LSB: every output would be 0
+  too_large      ///< sensor_id >= 2^31 (its stream 2 id would wrap onto another sensor's)
 };
 
 /// The parameter's member name, e.g. "drift_tau_s".
@@ -109,6 +119,7 @@ constexpr const char* to_string(magnetometer_field f) noexcept {
     case magnetometer_field::sample_rate: return "sample_rate_Hz";
     case magnetometer_field::lsb: return "lsb_T";
     case magnetometer_field::range: return "range_T";
+    case magnetometer_field::sensor_id: return "sensor_id";
   }
   return "unknown";
 }
@@ -122,17 +133,45 @@ constexpr const char* to_string(magnetometer_problem p) noexcept {
     case magnetometer_problem::not_positive: return "must be > 0";
     case magnetometer_problem::not_unit: return "must have norm 1 (within 1e-6)";
     case magnetometer_problem::below_lsb: return "must be at least one LSB";
+    case magnetometer_problem::too_large: return "must be < 2^31";
   }
   return "unknown";
 }
 
-/// The result of validation: ok() or the first failing field and why.
+/// The result of validation: ok() or the first failing field, why, and the offending value (the
+/// first non-finite entry of a matrix or vector, the mount quaternion's norm when it is not unit).
 struct magnetometer_error {
   magnetometer_field field = magnetometer_field::none;
   magnetometer_problem problem = magnetometer_problem::none;
+  double value = 0.0;
 
   constexpr bool ok() const noexcept { return problem == magnetometer_problem::none; }
 };
+
+/// A one-line message for an error, e.g. "drift_tau_s = -1: must be > 0".
+struct magnetometer_message {
+  char text[96];
+};
+inline magnetometer_message message(const magnetometer_error& e) noexcept {
+  magnetometer_message m{};
+  std::snprintf(m.text, sizeof m.text, "%s = %.15g: %s", to_string(e.field), e.value,
+                to_string(e.problem));
+  return m;
+}
+
+namespace detail {
+/// The first non-finite entry of a matrix or vector (NaN if all are finite: not called then).
+template <class Derived>
+double first_non_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
+  for (Eigen::Index i = 0; i < m.size(); ++i) {
+    if (!std::isfinite(m.coeff(i))) return static_cast<double>(m.coeff(i));
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+}  // namespace detail
+
+/// sensor_id must be below this: its streams 2 id and 2 id + 1 must fit in 32 bits.
+inline constexpr std::uint32_t max_sensor_id_exclusive = std::uint32_t{1} << 31;
 
 /// Checks the parameters in declaration order and reports the first failure.
 template <class S>
@@ -140,21 +179,27 @@ magnetometer_error validate(const magnetometer_params<S>& p) noexcept {
   using F = magnetometer_field;
   using P = magnetometer_problem;
   using std::isfinite;
-  if (!p.matrix.allFinite()) return {F::matrix, P::not_finite};
+  if (!p.matrix.allFinite()) return {F::matrix, P::not_finite, detail::first_non_finite(p.matrix)};
   switch (detail::check_quaternion(p.mount_qw, p.mount_qx, p.mount_qy, p.mount_qz)) {
     case attitude_problem::none: break;
-    case attitude_problem::quaternion_not_finite: return {F::mount, P::not_finite};
-    default: return {F::mount, P::not_unit};
+    case attitude_problem::quaternion_not_finite:
+      return {F::mount, P::not_finite,
+              detail::quaternion_bad_value(p.mount_qw, p.mount_qx, p.mount_qy, p.mount_qz)};
+    default:
+      return {F::mount, P::not_unit,
+              detail::quaternion_bad_value(p.mount_qw, p.mount_qx, p.mount_qy, p.mount_qz)};
   }
-  if (!p.bias_T.allFinite()) return {F::bias, P::not_finite};
+  if (!p.bias_T.allFinite()) return {F::bias, P::not_finite, detail::first_non_finite(p.bias_T)};
   const auto non_negative = [](const S& x, F f) -> magnetometer_error {
-    if (!isfinite(x)) return {f, P::not_finite};
-    if (!(x >= S(0))) return {f, P::negative};
+    const double v = static_cast<double>(x);
+    if (!isfinite(x)) return {f, P::not_finite, v};
+    if (!(x >= S(0))) return {f, P::negative, v};
     return {};
   };
   const auto positive = [](const S& x, F f) -> magnetometer_error {
-    if (!isfinite(x)) return {f, P::not_finite};
-    if (!(x > S(0))) return {f, P::not_positive};
+    const double v = static_cast<double>(x);
+    if (!isfinite(x)) return {f, P::not_finite, v};
+    if (!(x > S(0))) return {f, P::not_positive, v};
     return {};
   };
   magnetometer_error e = non_negative(p.noise_density_T_rtHz, F::noise_density);
@@ -163,7 +208,10 @@ magnetometer_error validate(const magnetometer_params<S>& p) noexcept {
   if (e.ok()) e = positive(p.sample_rate_Hz, F::sample_rate);
   if (e.ok() && p.lsb_T) e = positive(*p.lsb_T, F::lsb);
   if (e.ok() && p.range_T) e = positive(*p.range_T, F::range);
-  if (e.ok() && p.lsb_T && p.range_T && *p.range_T < *p.lsb_T) e = {F::range, P::below_lsb};
+  if (e.ok() && p.lsb_T && p.range_T && *p.range_T < *p.lsb_T)
+    e = {F::range, P::below_lsb, static_cast<double>(*p.range_T)};
+  if (e.ok() && p.sensor_id >= max_sensor_id_exclusive)
+    e = {F::sensor_id, P::too_large, static_cast<double>(p.sensor_id)};
   return e;
 }
 
@@ -176,7 +224,7 @@ struct magnetometer_drift {
 template <class S>
 class magnetometer;
 
-/// A magnetometer, or why its parameters were rejected (then a perfect sensor).
+/// A magnetometer, or why its parameters were rejected (then a sensor whose every output is NaN).
 template <class S>
 struct magnetometer_build {
   magnetometer<S> value;
@@ -226,14 +274,22 @@ class magnetometer {
   static_assert(std::is_floating_point_v<S>, "dipole: the magnetometer needs a floating-point S");
 
  public:
-  /// The noise streams of random.hpp's standard_normal (lane = axis 0, 1, 2).
+  /// The noise streams of random.hpp's standard_normal (lane = axis 0, 1, 2) for sensor_id 0;
+  /// sensor id uses white_stream_of(id) and drift_stream_of(id).
   static constexpr std::uint32_t white_stream = 0, drift_stream = 1;
+  static constexpr std::uint32_t white_stream_of(std::uint32_t id) noexcept {
+    return 2 * id + white_stream;
+  }
+  static constexpr std::uint32_t drift_stream_of(std::uint32_t id) noexcept {
+    return 2 * id + drift_stream;
+  }
 
-  /// Validates and builds; on failure the error names the field and a perfect sensor is
-  /// returned.
+  /// Validates and builds; on failure the error names the field and its value, and the sensor
+  /// returned measures NaN (every output: measure_S, unquantised_S, the noise, the drift, the
+  /// accessors), so that a failure that is not checked cannot pass for a measurement.
   static magnetometer_build<S> make(const magnetometer_params<S>& p) noexcept {
     const magnetometer_error e = validate(p);
-    if (!e.ok()) return {magnetometer(), e};
+    if (!e.ok()) return {failed(), e};
     return {magnetometer(p), {}};
   }
 
@@ -250,15 +306,21 @@ class magnetometer {
   /// Outputs clamp to +-this [T] (infinite without saturation).
   S saturation_level_T() const noexcept { return top_; }
   std::uint64_t seed() const noexcept { return seed_; }
+  std::uint32_t sensor_id() const noexcept { return (white_stream_ - white_stream) / 2; }
+  /// The drift's gain per step, sigma sqrt(1 - phi^2) = sigma sqrt(-expm1(-2 / (f_s tau))) [T].
+  double drift_gain_T() const noexcept { return drift_gain_; }
+  /// False for the sensor make() returns on a validation failure (all its outputs are NaN).
+  bool valid() const noexcept { return valid_; }
 
   /// The white noise of sample k [T], sensor axes: sigma_n times the normals of (seed, k, axis),
   /// each product rounded (measure_S adds the same noise inside one fma, rounded once with the
   /// sum).
   Vector3<double> white_noise_T(std::uint64_t k) const noexcept {
+    if (!valid_) return Vector3<double>::Constant(std::numeric_limits<double>::quiet_NaN());
     Vector3<double> n = Vector3<double>::Zero();
     if (white_sigma_ > 0.0) {
       for (std::uint32_t axis = 0; axis < 3; ++axis)
-        n[axis] = white_sigma_ * standard_normal(seed_, white_stream, k, axis);
+        n[axis] = white_sigma_ * standard_normal(seed_, white_stream_, k, axis);
     }
     return n;
   }
@@ -266,20 +328,22 @@ class magnetometer {
   /// The drift at sample 0, drawn from the stationary distribution: x_0 = sigma w_0.
   magnetometer_drift drift_start() const noexcept {
     magnetometer_drift d;
-    if (drift_sigma_ > 0.0) {
+    if (!valid_) {
+      for (double& x : d.x_T) x = std::numeric_limits<double>::quiet_NaN();
+    } else if (drift_sigma_ > 0.0) {
       for (std::uint32_t axis = 0; axis < 3; ++axis)
-        d.x_T[axis] = drift_sigma_ * standard_normal(seed_, drift_stream, 0, axis);
+        d.x_T[axis] = drift_sigma_ * standard_normal(seed_, drift_stream_, 0, axis);
     }
     return d;
   }
 
   /// One step: the drift at sample k + 1 from the drift at k,
-  /// x = fma(phi, x, sigma sqrt(1 - phi^2) w_{k+1}).
+  /// x = fma(phi, x, sigma sqrt(1 - phi^2) w_{k+1}) (NaN stays NaN).
   void advance(magnetometer_drift& d) const noexcept {
     ++d.sample;
     if (!(drift_sigma_ > 0.0)) return;
     for (std::uint32_t axis = 0; axis < 3; ++axis) {
-      const double w = standard_normal(seed_, drift_stream, d.sample, axis);
+      const double w = standard_normal(seed_, drift_stream_, d.sample, axis);
       d.x_T[axis] = std::fma(phi_, d.x_T[axis], drift_gain_ * w);
     }
   }
@@ -288,7 +352,7 @@ class magnetometer {
   /// same bytes as any run that reaches k by advance().
   magnetometer_drift drift_at(std::uint64_t k) const noexcept {
     magnetometer_drift d = drift_start();
-    if (!(drift_sigma_ > 0.0)) {
+    if (!valid_ || !(drift_sigma_ > 0.0)) {
       d.sample = k;
       return d;
     }
@@ -299,6 +363,7 @@ class magnetometer {
   /// Everything before quantisation and saturation, for the sample d.sample [T], per axis
   ///   y_i = fma(sigma_n, z_i, ((A_i . B_B) + b_i) + x_i)   (A = M C_SB, in S).
   Vector3<S> unquantised_S(const Vector3<S>& B_B, const magnetometer_drift& d) const noexcept {
+    if (!valid_) return Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
     const Vector3<double> z = white_noise_unit(d.sample);
     Vector3<S> y;
     for (int i = 0; i < 3; ++i) {
@@ -314,6 +379,7 @@ class magnetometer {
   /// The measurement m_S [T] of the sample d.sample, for the true field B_B [T]. NaN in, NaN
   /// out.
   Vector3<S> measure_S(const Vector3<S>& B_B, const magnetometer_drift& d) const noexcept {
+    if (!valid_) return Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
     Vector3<S> y = unquantised_S(B_B, d);
     for (int i = 0; i < 3; ++i) y[i] = quantise_and_clamp(y[i]);
     return y;
@@ -337,7 +403,11 @@ class magnetometer {
   }
 
  private:
-  explicit magnetometer(const magnetometer_params<S>& p) noexcept : bias_(p.bias_T), seed_(p.seed) {
+  explicit magnetometer(const magnetometer_params<S>& p) noexcept
+      : bias_(p.bias_T),
+        seed_(p.seed),
+        white_stream_(white_stream_of(p.sensor_id)),
+        drift_stream_(drift_stream_of(p.sensor_id)) {
     const Matrix3<S> C_SB =
         detail::dcm_of_quaternion_fma(p.mount_qw, p.mount_qx, p.mount_qy, p.mount_qz);
     for (int i = 0; i < 3; ++i) {
@@ -349,8 +419,9 @@ class magnetometer {
     const double fs = static_cast<double>(p.sample_rate_Hz);
     white_sigma_ = static_cast<double>(p.noise_density_T_rtHz) * std::sqrt(fs * 0.5);
     drift_sigma_ = static_cast<double>(p.drift_sigma_T);
-    phi_ = deterministic_exp(-((1.0 / fs) / static_cast<double>(p.drift_tau_s)));
-    drift_gain_ = drift_sigma_ * std::sqrt(std::fma(-phi_, phi_, 1.0));
+    const double dt_over_tau = (1.0 / fs) / static_cast<double>(p.drift_tau_s);
+    phi_ = deterministic_exp(-dt_over_tau);
+    drift_gain_ = drift_sigma_ * std::sqrt(-deterministic_expm1(-2.0 * dt_over_tau));
     has_lsb_ = p.lsb_T.has_value();
     lsb_ = has_lsb_ ? *p.lsb_T : S(0);
     const S range = p.range_T ? *p.range_T : std::numeric_limits<S>::infinity();
@@ -358,11 +429,23 @@ class magnetometer {
     top_ = has_lsb_ ? max_count_ * lsb_ : range;
   }
 
+  /// The sensor make() returns on a validation failure: every value NaN.
+  static magnetometer failed() noexcept {
+    magnetometer m;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    m.valid_ = false;
+    m.A_ = Matrix3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
+    m.bias_ = Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
+    m.white_sigma_ = m.drift_sigma_ = m.phi_ = m.drift_gain_ = nan;
+    m.top_ = m.max_count_ = std::numeric_limits<S>::quiet_NaN();
+    return m;
+  }
+
   Vector3<double> white_noise_unit(std::uint64_t k) const noexcept {
     Vector3<double> z = Vector3<double>::Zero();
     if (white_sigma_ > 0.0) {
       for (std::uint32_t axis = 0; axis < 3; ++axis)
-        z[axis] = standard_normal(seed_, white_stream, k, axis);
+        z[axis] = standard_normal(seed_, white_stream_, k, axis);
     }
     return z;
   }
@@ -370,6 +453,8 @@ class magnetometer {
   Matrix3<S> A_;
   Vector3<S> bias_;
   std::uint64_t seed_;
+  std::uint32_t white_stream_ = white_stream, drift_stream_ = drift_stream;
+  bool valid_ = true;
   double white_sigma_ = 0, drift_sigma_ = 0, phi_ = 0, drift_gain_ = 0;
   bool has_lsb_ = false;
   S lsb_ = S(0), max_count_ = S(0), top_ = S(0);

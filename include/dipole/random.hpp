@@ -170,6 +170,26 @@ inline double deterministic_exp(double x) noexcept {
   return std::ldexp(detail::horner(c, r), static_cast<int>(n));
 }
 
+/// exp(x) - 1 [-] from exactly specified operations only (the same bytes on every libm; std::expm1
+/// is not correctly rounded and differs between libms), for the Gauss-Markov gain
+/// sqrt(1 - phi^2) = sqrt(-expm1(-2 dt / tau)), which 1 - phi^2 loses as dt / tau -> 0 (phi's
+/// half-ulp rounding is then a relative error of ~1e-16 tau / dt in 1 - phi^2). For |x| <= ln2 / 2:
+/// x times the Taylor series of (e^x - 1) / x = sum_k x^k / (k + 1)! to k = 13 (truncation
+/// < 0.35^14 / 15! < 3e-19 relative; coefficients 1 / (k + 1)! rounded once), no cancellation.
+/// Beyond: deterministic_exp(x) - 1, where |e^x - 1| >= 0.29 keeps the subtraction's error to
+/// about an ulp of e^x. Within 3 ulp of expm1 on [-50, 0] (tests/test_random.cpp, against
+/// std::expm1); meant for x <= 0, as deterministic_exp. NaN gives NaN.
+inline double deterministic_expm1(double x) noexcept {
+  static constexpr double c[14] = {
+      0x1.0000000000000p+0,  0x1.0000000000000p-1,  0x1.5555555555555p-3,  0x1.5555555555555p-5,
+      0x1.1111111111111p-7,  0x1.6c16c16c16c17p-10, 0x1.a01a01a01a01ap-13, 0x1.a01a01a01a01ap-16,
+      0x1.71de3a556c734p-19, 0x1.27e4fb7789f5cp-22, 0x1.ae64567f544e4p-26, 0x1.1eed8eff8d898p-29,
+      0x1.6124613a86d09p-33, 0x1.93974a8c07c9dp-37};
+  if (std::isnan(x)) return x;
+  if (std::fabs(x) <= 0.5 * detail::ln2_hi) return x * detail::horner(c, x);
+  return deterministic_exp(x) - 1.0;
+}
+
 /// The standard normal of two 64-bit words (Box-Muller, cosine branch): u1 = (a >> 11) + 1 over
 /// 2^53 in (0, 1], u2 = (b >> 11) over 2^53 in [0, 1); z = sqrt(-2 ln u1) cos(2 pi u2).
 /// |z| <= sqrt(106 ln 2) = 8.57 (u1 = 2^-53): the tail beyond, of probability 1e-17, is cut.
