@@ -270,3 +270,71 @@ TEMPLATE_TEST_CASE("attitude errors are values naming the sample", "[attitude]",
   CHECK(std::string(dipole::to_string(attitude_problem::quaternion_not_unit)).find("norm 1") !=
         std::string::npos);
 }
+
+TEST_CASE("attitude errors carry the offending value", "[attitude]") {
+  using dipole::attitude_problem;
+  dipole::quaternion_sample<double> k[3] = {
+      {0.0, 1, 0, 0, 0}, {1.0, 1, 0, 0, 0}, {0.5, 1, 0, 0, 0}};
+  auto e = dipole::attitude_series<double>::make(k, 3).error;
+  CHECK((e.problem == attitude_problem::times_not_increasing && e.index == 2 && e.value == 0.5));
+  k[2].t_s = 2.0;
+  k[1].qw = 1.5;  // |q| = 1.5
+  e = dipole::attitude_series<double>::make(k, 3).error;
+  CHECK((e.problem == attitude_problem::quaternion_not_unit && e.index == 1 && e.value == 1.5));
+  CHECK(std::string(dipole::message(e).text) ==
+        "quaternion must have norm 1 (within 1e-6): sample 1, value 1.5");
+  k[1].qw = 1.0;
+  k[1].qz = -std::numeric_limits<double>::infinity();
+  e = dipole::attitude_series<double>::make(k, 3).error;
+  CHECK((e.problem == attitude_problem::quaternion_not_finite &&
+         e.value == -std::numeric_limits<double>::infinity()));
+  CHECK(dipole::attitude_series<double>::make(k, 1).error.value == 1.0);
+  k[1].qz = 0.0;
+  const auto series = dipole::attitude_series<double>::make(k, 3);
+  REQUIRE(series.ok());
+  CHECK(series.value.at(2.25).error.value == 2.25);
+  CHECK(dipole::attitude_source<double>::inertial(0.0, 0.0, 0.0, 0.5).error.value == 0.5);
+  const dipole::Vector3<double> r(7e6, 0, 0);
+  CHECK(dipole::orbit_aligned_attitude(r, dipole::Vector3<double>(1e3, 0, 0)).error.value == 7e6);
+}
+
+TEST_CASE("Basilisk's beta_BN and Markley's scalar-last q_BN: pass the conjugate", "[attitude]") {
+  // Hand-worked: B is N turned by +90 deg about n3, so b1 = n2, b2 = -n1, b3 = n3; the rows of
+  // [BN] are the body axes in N components. Basilisk's Euler parameters of that rotation (Schaub
+  // & Junkins: beta0 = cos(Phi/2), beta_i = e_i sin(Phi/2)) are (cos 45, 0, 0, sin 45).
+  const double h = std::sqrt(0.5);
+  dipole::Matrix3<double> BN_by_hand;
+  BN_by_hand << 0, 1, 0, -1, 0, 0, 0, 0, 1;
+  // One rounding of 0.5 in each product: a few eps.
+  CHECK(max_abs_diff(dipole::dcm_BN_of_quaternion(h, -0.0, -0.0, -h), BN_by_hand) <=
+        4 * eps<double>);
+  // Passed unconjugated, it is the opposite turn.
+  CHECK(max_abs_diff(dipole::dcm_BN_of_quaternion(h, 0.0, 0.0, h), BN_by_hand.transpose()) <=
+        4 * eps<double>);
+
+  // A general case against the written-out formulas. beta = (0.8, 0.36, -0.48, 0), unit.
+  const double b0 = 0.8, b1 = 0.36, b2 = -0.48, b3 = 0.0;
+  // Schaub & Junkins's [BN] = C(beta), row by row.
+  dipole::Matrix3<double> C;
+  C << b0 * b0 + b1 * b1 - b2 * b2 - b3 * b3, 2 * (b1 * b2 + b0 * b3), 2 * (b1 * b3 - b0 * b2),
+      2 * (b1 * b2 - b0 * b3), b0 * b0 - b1 * b1 + b2 * b2 - b3 * b3, 2 * (b2 * b3 + b0 * b1),
+      2 * (b1 * b3 + b0 * b2), 2 * (b2 * b3 - b0 * b1), b0 * b0 - b1 * b1 - b2 * b2 + b3 * b3;
+  // Markley & Crassidis's A(q) = (q4^2 - |q|^2) I + 2 q q^T - 2 q4 [q x], q = (q1, q2, q3), q4.
+  const dipole::Vector3<double> q(b1, b2, b3);
+  const double q4 = b0;
+  dipole::Matrix3<double> qx;
+  qx << 0, -q[2], q[1], q[2], 0, -q[0], -q[1], q[0], 0;
+  const dipole::Matrix3<double> A =
+      (q4 * q4 - q.squaredNorm()) * dipole::Matrix3<double>::Identity() + 2 * q * q.transpose() -
+      2 * q4 * qx;
+  // Entries are sums of a few products of numbers <= 1: a few eps.
+  CHECK(max_abs_diff(A, C) <= 4 * eps<double>);
+  CHECK(max_abs_diff(dipole::dcm_BN_of_quaternion(b0, -b1, -b2, -b3), C) <= 4 * eps<double>);
+  CHECK(max_abs_diff(dipole::dcm_BN_of_quaternion(b0, b1, b2, b3), C) > 0.5);
+  // From Basilisk's MRP sigma_BN = beta_1:3 / (1 + beta0): (1 - s, -2 sigma) / (1 + s).
+  const dipole::Vector3<double> sigma = q / (1 + b0);
+  const double s = sigma.squaredNorm();
+  const dipole::Vector3<double> v = -2 * sigma / (1 + s);
+  CHECK(max_abs_diff(dipole::dcm_BN_of_quaternion((1 - s) / (1 + s), v[0], v[1], v[2]), C) <=
+        8 * eps<double>);
+}

@@ -9,6 +9,13 @@
 // has body components (0, 1, 0)); the body axes, the rows of C_BN, are N's axes turned by -a.
 // A quaternion that maps body to inertial components (q_NB, as in ROS) is the conjugate of this
 // one. q and -q give the same C_BN.
+// From Basilisk's Euler parameters beta_BN = (b0, b1, b2, b3) (scalar first; v_B = [BN] v_N with
+// [BN]_12 = 2 (b1 b2 + b0 b3), Schaub & Junkins, "Analytical Mechanics of Space Systems") pass
+// (b0, -b1, -b2, -b3); from Markley & Crassidis's (and Shuster's) q_BN = (q1, q2, q3, q4)
+// (scalar last; A(q) = (q4^2 - |q1:3|^2) I + 2 q1:3 q1:3^T - 2 q4 [q1:3 x], A_12 = 2 (q1 q2 +
+// q3 q4), "Fundamentals of Spacecraft Attitude Determination and Control", 2014) pass (q4, -q1,
+// -q2, -q3): ours is the conjugate of both. From Basilisk's MRP sigma_BN (s = |sigma|^2):
+// beta_BN = (1 - s, 2 sigma) / (1 + s), so pass (1 - s, -2 sigma) / (1 + s).
 // The body rate omega_BN_B (B relative to N, in B components, rad/s) obeys
 //   d(C_BN)/dt = -[omega_BN_B x] C_BN,
 // the convention of frames.hpp's omega_ON_O, so a field seen in the body changes at
@@ -22,6 +29,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <type_traits>
 
@@ -79,13 +87,29 @@ constexpr const char* to_string(attitude_problem p) noexcept {
   return "unknown";
 }
 
-/// An attitude failure: the problem and, for a series, the index of the offending sample.
+/// An attitude failure: the problem, for a series the index of the offending sample, and the
+/// offending value: the time [s] (time_not_finite, times_not_increasing, time_outside_series),
+/// the first non-finite component or the norm (quaternion_not_finite, quaternion_not_unit), the
+/// sample count (too_few_samples), |r| [m] (orbit_frame_undefined).
 struct attitude_error {
   attitude_problem problem = attitude_problem::none;
   std::size_t index = 0;
+  double value = 0.0;
 
   constexpr bool ok() const noexcept { return problem == attitude_problem::none; }
 };
+
+/// A one-line message for an error, e.g. "quaternion must have norm 1 (within 1e-6): sample 3,
+/// value 1.5".
+struct attitude_message {
+  char text[128];
+};
+inline attitude_message message(const attitude_error& e) noexcept {
+  attitude_message m{};
+  std::snprintf(m.text, sizeof m.text, "%s: sample %zu, value %.15g", to_string(e.problem), e.index,
+                e.value);
+  return m;
+}
 
 /// An attitude sample, or why there is none (then the sample is NaN).
 template <class S>
@@ -132,6 +156,16 @@ attitude_problem check_quaternion(const S& qw, const S& qx, const S& qy, const S
   return attitude_problem::none;
 }
 
+/// The value an attitude_error names for a rejected quaternion: its first non-finite component,
+/// else its norm.
+template <class S>
+double quaternion_bad_value(const S& qw, const S& qx, const S& qy, const S& qz) noexcept {
+  for (const S& c : {qw, qx, qy, qz}) {
+    if (!std::isfinite(c)) return static_cast<double>(c);
+  }
+  return static_cast<double>(Eigen::Matrix<S, 4, 1>(qw, qx, qy, qz).norm());
+}
+
 template <class S>
 Eigen::Quaternion<S> unit_quaternion(const quaternion_sample<S>& k) noexcept {
   return Eigen::Quaternion<S>(k.qw, k.qx, k.qy, k.qz).normalized();
@@ -158,22 +192,22 @@ class attitude_series {
                                               std::size_t count) noexcept {
     attitude_build<attitude_series> out{attitude_series(), {}};
     if (samples == nullptr || count < 2) {
-      out.error = {attitude_problem::too_few_samples, 0};
+      out.error = {attitude_problem::too_few_samples, 0, static_cast<double>(count)};
       return out;
     }
     for (std::size_t i = 0; i < count; ++i) {
       const quaternion_sample<S>& k = samples[i];
       if (!std::isfinite(k.t_s)) {
-        out.error = {attitude_problem::time_not_finite, i};
+        out.error = {attitude_problem::time_not_finite, i, static_cast<double>(k.t_s)};
         return out;
       }
       if (i > 0 && !(k.t_s > samples[i - 1].t_s)) {
-        out.error = {attitude_problem::times_not_increasing, i};
+        out.error = {attitude_problem::times_not_increasing, i, static_cast<double>(k.t_s)};
         return out;
       }
       const attitude_problem q = detail::check_quaternion(k.qw, k.qx, k.qy, k.qz);
       if (q != attitude_problem::none) {
-        out.error = {q, i};
+        out.error = {q, i, detail::quaternion_bad_value(k.qw, k.qx, k.qy, k.qz)};
         return out;
       }
     }
@@ -194,9 +228,12 @@ class attitude_series {
     using std::atan2;
     using std::cos;
     using std::sin;
-    if (count_ < 2) return {detail::nan_attitude<S>(), {attitude_problem::too_few_samples, 0}};
+    if (count_ < 2)
+      return {detail::nan_attitude<S>(),
+              {attitude_problem::too_few_samples, 0, static_cast<double>(count_)}};
     if (!(t_s >= samples_[0].t_s && t_s <= samples_[count_ - 1].t_s))
-      return {detail::nan_attitude<S>(), {attitude_problem::time_outside_series, 0}};
+      return {detail::nan_attitude<S>(),
+              {attitude_problem::time_outside_series, 0, static_cast<double>(t_s)}};
     std::size_t lo = 0, hi = count_ - 1;  // invariant: t_lo <= t <= t_hi
     while (hi - lo > 1) {
       const std::size_t mid = lo + (hi - lo) / 2;
@@ -238,7 +275,8 @@ attitude_result<S> orbit_aligned_attitude(const Vector3<S>& r_N, const Vector3<S
   static_assert(std::is_floating_point_v<S>, "dipole: attitude needs a floating-point S");
   const Matrix3<S> C = dcm_ON(r_N, v_N);
   if (!std::isfinite(C(0, 0)))
-    return {detail::nan_attitude<S>(), {attitude_problem::orbit_frame_undefined, 0}};
+    return {detail::nan_attitude<S>(),
+            {attitude_problem::orbit_frame_undefined, 0, static_cast<double>(r_N.norm())}};
   return {{C, omega_ON_O(r_N, v_N)}, {}};
 }
 
@@ -256,7 +294,7 @@ class attitude_source {
     attitude_build<attitude_source> out{attitude_source(kind::inertial), {}};
     const attitude_problem p = detail::check_quaternion(qw, qx, qy, qz);
     if (p != attitude_problem::none) {
-      out.error = {p, 0};
+      out.error = {p, 0, detail::quaternion_bad_value(qw, qx, qy, qz)};
       out.value.fixed_ = detail::nan_attitude<S>();
       return out;
     }
