@@ -283,3 +283,35 @@ TEST_CASE("calendar: day counts and the MJD epoch", "[time]") {
   }
   CHECK(mismatches == 0);
 }
+
+TEST_CASE("an empty or null leap-second table is an error at every entry point", "[time]") {
+  static constexpr dipole::leap_second_entry one[] = {{1972, 1, 10}};
+  const dipole::leap_second_table empty{one, 0}, null{nullptr, 5};
+  const utc_civil t{2024, 3, 1, 12, 0, 0.0};
+  const julian_date jd{2460370.5, 0.5};
+  for (const dipole::leap_second_table& table : {empty, null}) {
+    INFO("size " << table.size);
+    const auto is_table_error = [](const dipole::time_error& e) {
+      return e.field == time_field::leap_second_table &&
+             e.problem == time_problem::table_not_ordered;
+    };
+    CHECK(is_table_error(dipole::validate(table)));
+    CHECK(is_table_error(dipole::validate(t, table)));
+    CHECK(is_table_error(dipole::utc_to_julian_date(t, table).error));
+    CHECK(is_table_error(dipole::julian_date_to_utc(jd, table).error));
+    CHECK(is_table_error(dipole::utc_to_tai(jd, table).error));
+    CHECK(is_table_error(dipole::tai_to_utc(jd, table).error));
+    CHECK(is_table_error(dipole::utc_to_tt(jd, table).error));
+    CHECK(is_table_error(dipole::utc_to_ut1(jd, 0.1, table).error));
+    CHECK(is_table_error(dipole::decimal_year(jd, table).error));
+    CHECK(is_table_error(dipole::decimal_year(t, table).error));
+    CHECK(dipole::validate(t, table).value == static_cast<double>(table.size));
+  }
+  // A one-entry table is usable: TAI - UTC = 10 s from 1972 on.
+  const dipole::leap_second_table single{one, 1};
+  const auto tai = dipole::utc_to_tai(jd, single);
+  REQUIRE(tai.ok());
+  // jd2 = (43200 + 10) / 86400, one division: half an ulp of 0.5.
+  CHECK(std::abs(tai.value.jd2 - 43210.0 / 86400.0) <=
+        0.5 * std::numeric_limits<double>::epsilon());
+}

@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace dipole {
 
@@ -241,13 +242,28 @@ constexpr time_error validate(const leap_second_table& table) noexcept {
   return {};
 }
 
-/// MJD of the table's first day.
+namespace detail {
+/// The check every entry point makes before it reads table.entries[0]: a table with no entries
+/// (or a null pointer) is an error value, not undefined behaviour. (The full check of a user's
+/// table is validate(table), O(size), for the caller to run once.)
+constexpr time_error check_table_usable(const leap_second_table& table) noexcept {
+  if (table.entries == nullptr || table.size == 0)
+    return {time_field::leap_second_table, time_problem::table_not_ordered,
+            static_cast<double>(table.size)};
+  return {};
+}
+}  // namespace detail
+
+/// MJD of the table's first day (an empty table: the largest long, every date before it).
 constexpr long first_table_mjd(const leap_second_table& table) noexcept {
+  if (table.entries == nullptr || table.size == 0) return std::numeric_limits<long>::max();
   return mjd_from_date(table.entries[0].year, table.entries[0].month, 1);
 }
 
-/// TAI - UTC [s] during the UTC day mjd (which must be on or after the table's first day).
+/// TAI - UTC [s] during the UTC day mjd (which must be on or after the table's first day; the
+/// empty table gives 0).
 constexpr int tai_minus_utc_on(long mjd, const leap_second_table& table) noexcept {
+  if (table.entries == nullptr || table.size == 0) return 0;
   for (std::size_t k = table.size; k-- > 0;) {
     const leap_second_entry& e = table.entries[k];
     if (mjd >= mjd_from_date(e.year, e.month, 1)) return e.tai_minus_utc_s;
@@ -268,6 +284,7 @@ constexpr double utc_day_length_s(long mjd, const leap_second_table& table) noex
 /// in the last minute of a day that ends with a leap second.
 inline time_error validate(const utc_civil& t,
                            const leap_second_table& table = default_leap_seconds()) noexcept {
+  if (const time_error e = detail::check_table_usable(table)) return e;
   if (!std::isfinite(t.second)) return {time_field::second, time_problem::not_finite, t.second};
   if (t.year > 9999)
     return {time_field::year, time_problem::out_of_range, static_cast<double>(t.year)};
@@ -314,6 +331,7 @@ struct utc_day_seconds {
 };
 inline time_result<utc_day_seconds> split_utc(const julian_date& utc,
                                               const leap_second_table& table) noexcept {
+  if (const time_error e = check_table_usable(table)) return {{}, e};
   if (!std::isfinite(utc.jd1) || !std::isfinite(utc.jd2))
     return {{}, {time_field::julian_date, time_problem::not_finite, utc.jd1 + utc.jd2}};
   const double a = utc.jd1 - 2400000.5;
@@ -367,6 +385,7 @@ inline time_result<julian_date> utc_to_tai(
 /// UTC from TAI (the inverse of utc_to_tai): the UTC day whose span holds the instant.
 inline time_result<julian_date> tai_to_utc(
     const julian_date& tai, const leap_second_table& table = default_leap_seconds()) noexcept {
+  if (const time_error e = detail::check_table_usable(table)) return {{}, e};
   if (!std::isfinite(tai.jd1) || !std::isfinite(tai.jd2))
     return {{}, {time_field::julian_date, time_problem::not_finite, tai.jd1 + tai.jd2}};
   const double a = tai.jd1 - 2400000.5;
