@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -74,7 +75,7 @@ template <class S>
 Matrix3<S> to_scalar(const Matrix3<double>& m) noexcept {
   Matrix3<S> out;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out(i, j) = scalar_cast<S>(static_cast<long double>(m(i, j)));
+    for (int j = 0; j < 3; ++j) out(i, j) = scalar_from_double<S>(m(i, j));
   return out;
 }
 
@@ -305,7 +306,8 @@ Vector3<S> earth_angular_velocity_itrf(const julian_date& tt,
   DIPOLE_REQUIRE_SCALAR(S);
   const Vector3<double> w =
       tirs_to_itrf<double>(tt, pm) * Vector3<double>(0.0, 0.0, earth_rotation_rate_rad_s);
-  return Vector3<S>(scalar_cast<S>(w[0]), scalar_cast<S>(w[1]), scalar_cast<S>(w[2]));
+  return Vector3<S>(scalar_from_double<S>(w[0]), scalar_from_double<S>(w[1]),
+                    scalar_from_double<S>(w[2]));
 }
 
 /// The same angular velocity in GCRF coordinates [rad/s]: along the CIP, Q (0, 0, dERA/dt).
@@ -314,7 +316,8 @@ Vector3<S> earth_angular_velocity_gcrf(const julian_date& tt) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   const Vector3<double> w =
       gcrf_to_cirs<double>(tt).transpose() * Vector3<double>(0.0, 0.0, earth_rotation_rate_rad_s);
-  return Vector3<S>(scalar_cast<S>(w[0]), scalar_cast<S>(w[1]), scalar_cast<S>(w[2]));
+  return Vector3<S>(scalar_from_double<S>(w[0]), scalar_from_double<S>(w[1]),
+                    scalar_from_double<S>(w[2]));
 }
 
 /// The cross-product matrix [w]x, with [w]x v = w x v.
@@ -367,7 +370,63 @@ earth_frame<S> teme_frame_at(const julian_date& tt, const julian_date& ut1,
   const Vector3<double> w =
       tirs_to_itrf<double>(tt, pm) * Vector3<double>(0.0, 0.0, gmst82_rate_rad_s(ut1));
   return {teme_to_itrf<S>(tt, ut1, pm),
-          Vector3<S>(scalar_cast<S>(w[0]), scalar_cast<S>(w[1]), scalar_cast<S>(w[2]))};
+          Vector3<S>(scalar_from_double<S>(w[0]), scalar_from_double<S>(w[1]),
+                     scalar_from_double<S>(w[2]))};
+}
+
+// --- The common path: one UTC instant ---------------------------------------------------------
+
+/// The time scales of one instant and its GCRF -> ITRF frame.
+template <class S = double>
+struct earth_orientation_instant {
+  julian_date tt;        ///< TT of the instant
+  julian_date ut1;       ///< UT1 of the instant
+  earth_frame<S> frame;  ///< earth_frame_at(tt, ut1, pm)
+};
+
+/// The Earth's orientation at a UTC instant (a UTC Julian date as utc_to_julian_date gives it)
+/// with dUT1 = UT1 - UTC [s] and polar motion: TT (utc_to_tt), UT1 (utc_to_ut1) and
+/// earth_frame_at(tt, ut1, pm), so that the two dates, both plain julian_date, cannot be swapped
+/// (a swap is TT - UT1 ~ 69 s of rotation, 0.29 deg, ~35 km along a low orbit). Errors: those of
+/// utc_to_tt and utc_to_ut1 (dUT1, the date, the table); then tt, ut1 and the frame are NaN.
+template <class S = double>
+time_result<earth_orientation_instant<S>> earth_orientation_at(
+    const julian_date& utc, double dut1_s = 0.0, const polar_motion& pm = {},
+    const leap_second_table& table = default_leap_seconds()) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  time_result<earth_orientation_instant<S>> out;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  out.value.tt = out.value.ut1 = {nan, nan};
+  out.value.frame = {Matrix3<S>::Constant(scalar_from_double<S>(nan)),
+                     Vector3<S>::Constant(scalar_from_double<S>(nan))};
+  const time_result<julian_date> tt = utc_to_tt(utc, table);
+  if (!tt.ok()) {
+    out.error = tt.error;
+    return out;
+  }
+  const time_result<julian_date> ut1 = utc_to_ut1(utc, dut1_s, table);
+  if (!ut1.ok()) {
+    out.error = ut1.error;
+    return out;
+  }
+  out.value = {tt.value, ut1.value, earth_frame_at<S>(tt.value, ut1.value, pm)};
+  return out;
+}
+
+/// The same from a civil UTC time (utc_to_julian_date first; its errors as well).
+template <class S = double>
+time_result<earth_orientation_instant<S>> earth_orientation_at(
+    const utc_civil& utc, double dut1_s = 0.0, const polar_motion& pm = {},
+    const leap_second_table& table = default_leap_seconds()) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  const time_result<julian_date> jd = utc_to_julian_date(utc, table);
+  if (!jd.ok()) {
+    time_result<earth_orientation_instant<S>> out =
+        earth_orientation_at<S>(julian_date{std::numeric_limits<double>::quiet_NaN(), 0.0});
+    out.error = jd.error;
+    return out;
+  }
+  return earth_orientation_at<S>(jd.value, dut1_s, pm, table);
 }
 
 }  // namespace dipole

@@ -37,6 +37,18 @@ constexpr S scalar_cast(long double x) noexcept {
   }
 }
 
+/// A double computed at run time, converted to S in one step: no long double in between (a
+/// runtime long double is x87 code on x86-64 and a software quad on AArch64 and RISC-V). The
+/// value is the same as scalar_cast's (widening a double is exact), the code is not.
+template <class S>
+constexpr S scalar_from_double(double x) noexcept {
+  if constexpr (std::is_floating_point_v<S>) {
+    return static_cast<S>(x);
+  } else {
+    return S(static_cast<typename S::Real>(x));
+  }
+}
+
 template <class S>
 using Vector3 = Eigen::Matrix<S, 3, 1>;
 template <class S>

@@ -162,8 +162,8 @@ interpolated_state<S> interpolate_lagrange(const trajectory_view<S>& traj, doubl
       derivative = derivative * factor + basis / denominator;  // product rule, one factor at a time
       basis *= factor;
     }
-    out.position += traj.positions[j] * scalar_cast<S>(static_cast<long double>(basis));
-    out.velocity += traj.positions[j] * scalar_cast<S>(static_cast<long double>(derivative));
+    out.position += traj.positions[j] * scalar_from_double<S>(basis);
+    out.velocity += traj.positions[j] * scalar_from_double<S>(derivative);
   }
   return out;
 }
@@ -188,7 +188,7 @@ interpolated_state<S> interpolate_hermite(const trajectory_view<S>& traj, double
   const double h01 = s * s * (3.0 - 2.0 * s), h11 = s * s * (s - 1.0);
   const double d00 = 6.0 * s * (s - 1.0), d10 = (1.0 - s) * (1.0 - 3.0 * s);
   const double d01 = -d00, d11 = s * (3.0 * s - 2.0);
-  auto c = [](double x) { return scalar_cast<S>(static_cast<long double>(x)); };
+  auto c = [](double x) { return scalar_from_double<S>(x); };
   const Vector3<S>& r0 = traj.positions[i];
   const Vector3<S>& r1 = traj.positions[i + 1];
   const Vector3<S>& v0 = traj.velocities[i];
