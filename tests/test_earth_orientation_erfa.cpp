@@ -100,10 +100,18 @@ TEST_CASE("ERA, GMST82, nutation, bias and GCRF->ITRF against ERFA at 20000 inst
       "TEME vs IAU 1976/1980 %.1f mas\n",
       worst_era, worst_gmst, worst_dpsi, worst_deps, worst_c2t / mas, worst_c2t_no_pm / mas,
       worst_teme / mas);
-  // 1e-12 rad: the issue's bound; both sides reduce the day fractions first, so what is left is
-  // a few ulp of 2 pi (~1e-15 rad) plus T-term rounding (~1e-14 rad).
-  CHECK(worst_era <= 1e-12);
-  CHECK(worst_gmst <= 1e-12);
+  // Both sides reduce the day fractions first and sum the same terms in double; what is left is
+  // rounding at the size of the largest term. ERA: 0.0027378 Tu reaches 50 turns over 1972-2050
+  // (half an ulp: 3.6e-15 turn), Tu itself is rounded at 18263 days (5e-15 turn after the
+  // factor), three sums of up to 51 turns (1.1e-14 turn): 1.9e-14 turn = 1.2e-13 rad, plus the
+  // product 2 pi turns rounded at ~320 rad (2.8e-14 rad): 1.5e-13 rad a side, 3e-13 rad for the
+  // two. GMST82: 8640184.8 s T reaches 4.3e6 s (ulp 9.3e-10 s): T's rounding (4.3e-10 s), the
+  // product's and two sums' (1.4e-9 s) make 1.8e-9 s = 1.3e-13 rad, plus the product by 2 pi /
+  // 86400 at ~314 rad (2.8e-14): 1.6e-13 rad a side, 3.5e-13 rad for the two. (The issue's 1e-12
+  // is looser; a uniformly ~1e-14 bound is below what double allows at these magnitudes: the
+  // measured worst cases are 5.7e-14 and 1.1e-13 rad.)
+  CHECK(worst_era <= 3e-13);
+  CHECK(worst_gmst <= 3.5e-13);
   // The same 77 terms and fundamental arguments: the sums agree to rounding, a few ulp of a
   // ~1e-4 rad sum (ulp 1.4e-20 rad) over 77 terms; 1e-17 rad is far below one unit of the table
   // (0.1 microarcsecond = 4.8e-13 rad), so any copying error in a coefficient would show.
@@ -136,8 +144,9 @@ TEST_CASE("TEME -> ITRF is ERFA's polar motion times R3(eraGmst82)", "[earth_ori
     worst = std::max(worst, rotation_angle(dipole::teme_to_itrf(at.tt, at.ut1, pm), expected));
   }
   std::printf("TEME->ITRF vs eraPom00 * R3(eraGmst82): worst %.3g rad\n", worst);
-  // Same angles to 1e-13 rad (the GMST82 match above), products of three rotations: 1e-12 rad.
-  CHECK(worst <= 1e-12);
+  // GMST82 against eraGmst82 within 3.5e-13 rad (derived above), then products of three
+  // rotations (a few eps, 1e-15 rad): 4e-13 rad.
+  CHECK(worst <= 4e-13);
 }
 
 TEST_CASE("EME2000 is the frame bias of eraBp06", "[earth_orientation][erfa]") {
@@ -175,13 +184,20 @@ TEST_CASE("Angular velocity: the GCRF->ITRF rate against central differences of 
     const dipole::Vector3<double> v_gcrf = f.velocity_gcrf(r_itrf, dipole::Vector3<double>::Zero());
     worst_v = std::max(worst_v, f.velocity_itrf(r_gcrf, v_gcrf).norm());
   }
-  std::printf("GCRF->ITRF rate vs central differences of eraC2t06a: worst %.3g /s\n", worst);
+  std::printf(
+      "GCRF->ITRF rate vs central differences of eraC2t06a: worst %.3g /s; ITRF-fixed point "
+      "round trip %.3g m/s\n",
+      worst, worst_v);
   // The left-out precession-nutation rate is < 3e-11 rad/s (precession 50"/yr = 7.7e-12,
   // nutation's largest rates ~6e-12 rad/s); the central difference over 1 s errs by
   // omega^3 h^2 / 6 ~ 6e-14 plus rounding 1e-16 / 1 s. Bound: 5e-11 /s.
   CHECK(worst <= 5e-11);
-  // Round trip of the velocity formulas: rounding of 7e6 m * 7e-5 /s products, ~1e-12 m/s.
-  CHECK(worst_v <= 1e-9);
+  // Round trip of the velocity formulas for |r| = 7.1e6 m: omega x r is ~520 m/s (ulp 1.1e-13
+  // m/s); each of the two rotations (three products, two sums a component) and the two cross
+  // products (two products, a difference) rounds at most ~3 ulp of 520 m/s, 1.3e-12 m/s in
+  // all a component, and the position's round trip R^T R r errs by ~3 ulp of 7e6 m (2.8e-9 m,
+  // 2e-13 m/s after omega): 1.5e-12 m/s a component, 2.6e-12 m/s as a norm: 3e-12 m/s.
+  CHECK(worst_v <= 3e-12);
 }
 
 TEST_CASE("Frames in float and long double follow the double ones", "[earth_orientation]") {
@@ -193,4 +209,58 @@ TEST_CASE("Frames in float and long double follow the double ones", "[earth_orie
   CHECK((f.cast<double>() - d).cwiseAbs().maxCoeff() <= 6e-8);
   // long double gets the double values exactly (computed in double, widened).
   CHECK((l.cast<double>() - d).cwiseAbs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("earth_orientation_at: TT, UT1 and the frame of one UTC instant",
+          "[earth_orientation][erfa]") {
+  dipole::test::random_utc draw(20260106ULL);
+  const dipole::polar_motion pm{0.1 * dipole::rad_per_arcsec, -0.3 * dipole::rad_per_arcsec};
+  const double dut1 = -0.4;
+  double worst_tt_s = 0, worst_ut1_s = 0, worst_c2t = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const dipole::utc_civil t = draw.next();
+    const auto got = dipole::earth_orientation_at(t, dut1, pm);
+    REQUIRE(got.ok());
+    // The two-argument form, fed by hand the dates it needs: the same bytes.
+    const julian_date utc = dipole::utc_to_julian_date(t).value;
+    const julian_date tt = dipole::utc_to_tt(utc).value, ut1 = dipole::utc_to_ut1(utc, dut1).value;
+    const dipole::earth_frame<double> by_hand = dipole::earth_frame_at(tt, ut1, pm);
+    CHECK(got.value.frame.gcrf_to_itrf == by_hand.gcrf_to_itrf);
+    CHECK(got.value.frame.omega_itrf == by_hand.omega_itrf);
+    CHECK(dipole::earth_orientation_at(utc, dut1, pm).value.frame.gcrf_to_itrf ==
+          by_hand.gcrf_to_itrf);
+    // And against ERFA's own chain: the dates, then eraC2t06a.
+    const instant at = erfa_instant(t, dut1);
+    worst_tt_s = std::max(
+        worst_tt_s,
+        std::fabs(((got.value.tt.jd1 - at.tt.jd1) + (got.value.tt.jd2 - at.tt.jd2)) * 86400.0));
+    worst_ut1_s = std::max(
+        worst_ut1_s,
+        std::fabs(((got.value.ut1.jd1 - at.ut1.jd1) + (got.value.ut1.jd2 - at.ut1.jd2)) * 86400.0));
+    double c2t[3][3];
+    eraC2t06a(at.tt.jd1, at.tt.jd2, at.ut1.jd1, at.ut1.jd2, pm.xp_rad, pm.yp_rad, c2t);
+    worst_c2t = std::max(worst_c2t, rotation_angle(got.value.frame.gcrf_to_itrf, from_erfa(c2t)));
+  }
+  // test_time_erfa's bound on the dates (1e-9 s: a few roundings of a day fraction, ulp 1e-11
+  // s), and this file's 2 mas on the matrix (the 2000B truncation).
+  CHECK(worst_tt_s <= 1e-9);
+  CHECK(worst_ut1_s <= 1e-9);
+  CHECK(worst_c2t <= 2.0 * mas);
+  // Swapping TT and UT1 in the two-argument form turns the Earth by TT - UT1 = 32.184 s + 37 s -
+  // dUT1 = 69.584 s of rotation (0.29 deg, 35 km at 7000 km); the precession-nutation taken 70 s
+  // off moves < 70 s x 3e-11 rad/s = 2e-9 rad, 4e-7 of it: 1e-6 relative.
+  const auto got = dipole::earth_orientation_at(dipole::utc_civil{2024, 6, 1, 0, 0, 0.0}, dut1, pm);
+  const double swap = rotation_angle(dipole::gcrf_to_itrf(got.value.ut1, got.value.tt, pm),
+                                     got.value.frame.gcrf_to_itrf);
+  CHECK(std::fabs(swap - 69.584 * dipole::earth_rotation_rate_rad_s) <= 1e-6 * swap);
+
+  // Errors: those of the time chain, with NaN values.
+  const auto bad_dut1 = dipole::earth_orientation_at(dipole::utc_civil{2024, 6, 1, 0, 0, 0.0}, 1.5);
+  CHECK(bad_dut1.error.field == dipole::time_field::dut1);
+  CHECK(bad_dut1.error.value == 1.5);
+  CHECK(std::isnan(bad_dut1.value.frame.gcrf_to_itrf(0, 0)));
+  CHECK(std::isnan(bad_dut1.value.tt.jd1));
+  const auto bad_day = dipole::earth_orientation_at(dipole::utc_civil{2023, 2, 29, 0, 0, 0.0});
+  CHECK(bad_day.error.field == dipole::time_field::day);
+  CHECK(std::isnan(bad_day.value.frame.omega_itrf[2]));
 }

@@ -15,9 +15,12 @@
 
 namespace {
 
-// The same formulas in double, evaluated in another order (python-sgp4 on the same glibc libm):
-// measured worst 3.2e-10 km and 1.8e-13 km/s (x86-64); 30x margin for a libm whose sin/cos differ
-// by an ulp, amplified by the resonance integration (the bound, 1e-6 km, is looser).
+// A regression bound, not a derived one: the same formulas in double evaluated in another order
+// (python-sgp4 on the same glibc libm) differ by rounding that the Kepler iteration and the deep-
+// space resonance integration amplify by factors no closed form bounds. Measured worst 3.2e-10 km
+// and 1.8e-13 km/s (x86-64); the bound is that times 30 (room for a libm whose sin/cos differ by
+// an ulp), still 100x below the 1e-6 km, so a wrong term or coefficient (>= 1e-6
+// relative, i.e. >= 7e-3 km) fails it while rounding does not.
 constexpr double position_tolerance_km = 1e-8;
 constexpr double velocity_tolerance_km_s = 1e-11;
 

@@ -31,9 +31,11 @@ double seconds_between(const julian_date& a, const julian_date& b) {
 
 TEST_CASE("decimal year: hand-worked values at year boundaries, leap days and leap seconds",
           "[time]") {
-  // A decimal year near 2000 is one division of a day count by 365 or 366 plus the year: the
-  // result is within 1 ulp of the year (2.3e-13 near 2024) of the exact value; allow 2 ulp.
-  const double tol = 2.0 * std::numeric_limits<double>::epsilon() * 2048.0;
+  // A decimal year is one division of a day count by 365 or 366 (half an ulp of a fraction < 1)
+  // plus the year (half an ulp of the year: 1.1e-13 for 1024..2047, 2.3e-13 for 2048..4095):
+  // within 1 ulp of the exact value; the expected value rounds as much again: 2 ulp of the
+  // expected value (4.5e-13 near 2024, 9.1e-13 for 2100).
+  const auto tol = [](double year) { return 2.0 * (std::nextafter(year, 1e300) - year); };
   struct hand_worked {
     utc_civil t;
     double expected;
@@ -67,7 +69,7 @@ TEST_CASE("decimal year: hand-worked values at year boundaries, leap days and le
   for (const hand_worked& c : cases) {
     INFO(c.t.year << "-" << c.t.month << "-" << c.t.day << " " << c.t.hour << ":" << c.t.minute
                   << ":" << c.t.second);
-    CHECK(std::fabs(decimal_year_of(c.t) - c.expected) <= tol);
+    CHECK(std::fabs(decimal_year_of(c.t) - c.expected) <= tol(c.expected));
   }
   // Monotone across the leap second and the year boundary.
   CHECK(decimal_year_of({2016, 12, 31, 23, 59, 59.5}) <
