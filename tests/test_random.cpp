@@ -90,6 +90,24 @@ constexpr exp_golden exp_goldens[] = {
     {-0x1.56e1fc2f8f359p-997, 0x1.0p+0},
 };
 
+// tests/data/random_golden.py's "{x, expm1(x)}" lines: both branches, their boundary x = -ln2/2,
+// and the drift gain's -2 dt / tau down to 2e-12.
+constexpr exp_golden expm1_goldens[] = {
+    {-0x1.19799812dea11p-39, -0x1.19799812dd6b9p-39},
+    {-0x1.12e0be826d695p-29, -0x1.12e0be7dd0d1ep-29},
+    {-0x1.0c6f7a0b5ed8dp-19, -0x1.0c6f6873c61c6p-19},
+    {-0x1.0624dd2f1a9fcp-9, -0x1.05e1ccc32891cp-9},
+    {-0x1.999999999999ap-3, -0x1.733d4a7a67a9bp-3},
+    {-0x1.62e42fefa39efp-2, -0x1.2bec333018867p-2},
+    {-0x1.6666666666666p-2, -0x1.2e663ed31c11ep-2},
+    {-0x1.0000000000000p-1, -0x1.92e9a0720d3ecp-2},
+    {-0x1.0000000000000p+0, -0x1.43a54e4e98864p-1},
+    {-0x1.4000000000000p+1, -0x1.d5f8f47ed617bp-1},
+    {-0x1.4000000000000p+4, -0x1.ffffffee4b79bp-1},
+    {-0x1.9000000000000p+9, -0x1.0000000000000p+0},
+    {-0x1.56e1fc2f8f359p-997, -0x1.56e1fc2f8f359p-997},
+};
+
 // The n-th value of a fixed 64-bit sequence (SplitMix64's finaliser of n), only to spread test
 // arguments; its statistical quality does not matter here.
 std::uint64_t spread(std::uint64_t n) {
@@ -120,6 +138,10 @@ TEST_CASE("the standard normal is bit-identical to the independent oracle", "[ra
   for (const exp_golden& g : exp_goldens) {
     INFO("x = " << g.x);
     CHECK(same_bits(dipole::deterministic_exp(g.x), g.e));
+  }
+  for (const exp_golden& g : expm1_goldens) {
+    INFO("x = " << g.x);
+    CHECK(same_bits(dipole::deterministic_expm1(g.x), g.e));
   }
 }
 

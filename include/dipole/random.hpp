@@ -178,7 +178,8 @@ inline double deterministic_exp(double x) noexcept {
 /// < 0.35^14 / 15! < 3e-19 relative; coefficients 1 / (k + 1)! rounded once), no cancellation.
 /// Beyond: deterministic_exp(x) - 1, where |e^x - 1| >= 0.29 keeps the subtraction's error to
 /// about an ulp of e^x. Within 3 ulp of expm1 on [-50, 0] (tests/test_random.cpp, against
-/// std::expm1); meant for x <= 0, as deterministic_exp. NaN gives NaN.
+/// std::expm1 in long double) and bit-identical to random_golden.py's; meant for x <= 0, as
+/// deterministic_exp. NaN gives NaN.
 inline double deterministic_expm1(double x) noexcept {
   static constexpr double c[14] = {
       0x1.0000000000000p+0,  0x1.0000000000000p-1,  0x1.5555555555555p-3,  0x1.5555555555555p-5,

@@ -70,6 +70,8 @@ SQRT2 = math.sqrt(2.0)  # correctly rounded
 LOG_C = [float(Fraction(1, 2 * j + 1)) for j in range(12)]
 # exp: sum_j r^j / j!, j = 0..13 (|r| <= ln2 / 2 + rounding)
 EXP_C = [float(Fraction(1, math.factorial(j))) for j in range(14)]
+# expm1: x sum_k x^k / (k + 1)!, k = 0..13 (|x| <= ln2 / 2)
+EXPM1_C = [float(Fraction(1, math.factorial(k + 1))) for k in range(14)]
 # cos(2 pi x) = sum_j (-1)^j (2 pi)^(2j) / (2j)! x^(2j), j = 0..9;  x in [0, 1/8]
 COS_C = [float((-1) ** j * TWO_PI ** (2 * j) / math.factorial(2 * j)) for j in range(10)]
 # sin(2 pi x) = x sum_j (-1)^j (2 pi)^(2j+1) / (2j+1)! x^(2j), j = 0..8
@@ -103,6 +105,13 @@ def det_exp(x):
     r = fma(-n, LN2_HI, x)
     r = fma(-n, LN2_LO, r)
     return math.ldexp(horner(EXP_C, r), int(n))
+
+
+def det_expm1(x):
+    """exp(x) - 1 as random.hpp's deterministic_expm1 computes it."""
+    if abs(x) <= 0.5 * LN2_HI:
+        return x * horner(EXPM1_C, x)
+    return det_exp(x) - 1.0
 
 
 def round_half_away(v):
@@ -154,7 +163,8 @@ def hexlit(x):
 def print_constants():
     print("LN2_HI", hexlit(LN2_HI), "LN2_LO", hexlit(LN2_LO), "INV_LN2", hexlit(INV_LN2))
     print("SQRT2", hexlit(SQRT2))
-    for name, cs in (("log", LOG_C), ("exp", EXP_C), ("cos", COS_C), ("sin", SIN_C)):
+    for name, cs in (("log", LOG_C), ("exp", EXP_C), ("expm1", EXPM1_C), ("cos", COS_C),
+                     ("sin", SIN_C)):
         print(name, ", ".join(hexlit(c) for c in cs))
 
 
@@ -165,6 +175,9 @@ WORD_CASES = [(0, 0), (2**64 - 1, 0), (2**64 - 1, 2**64 - 1), (0, 1 << 63), (1 <
               (0x0123456789ABCDEF, 0xFEDCBA9876543210), (2**11, 3 << 61), (12345 << 11, 5 << 60),
               (0xDEADBEEFCAFEF00D, 0x9E3779B97F4A7C15), (1 << 62, 7 << 61)]
 EXP_CASES = [-1e-6, -0.001, -0.5, -1.0, -2.5, -10.0, -100.0, -700.0, -740.0, -1e-300]
+# Both branches of expm1, its boundary, and the drift gain's -2 dt / tau for tiny dt / tau.
+EXPM1_CASES = [-2e-12, -2e-9, -2e-6, -0.002, -0.2, -0.34657359027997264, -0.35, -0.5, -1.0, -2.5,
+               -20.0, -800.0, -1e-300]
 
 
 def print_golden():
@@ -177,6 +190,9 @@ def print_golden():
     print("// {x, exp(x)}")
     for x in EXP_CASES:
         print("{%s, %s}," % (hexlit(x), hexlit(det_exp(x))))
+    print("// {x, expm1(x)}")
+    for x in EXPM1_CASES:
+        print("{%s, %s}," % (hexlit(x), hexlit(det_expm1(x))))
 
 
 if __name__ == "__main__":
