@@ -1,9 +1,12 @@
 // include/dipole/random.hpp: Philox4x32-10 against its published known answers, the normal
 // transform and the deterministic exp to the bit against an independent Python oracle, their
 // accuracy against the standard library, and the distribution of the normals.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "dipole/random.hpp"
 #include "support/catch.hpp"
@@ -87,6 +90,24 @@ constexpr exp_golden exp_goldens[] = {
     {-0x1.56e1fc2f8f359p-997, 0x1.0p+0},
 };
 
+// tests/data/random_golden.py's "{x, expm1(x)}" lines: both branches, their boundary x = -ln2/2,
+// and the drift gain's -2 dt / tau down to 2e-12.
+constexpr exp_golden expm1_goldens[] = {
+    {-0x1.19799812dea11p-39, -0x1.19799812dd6b9p-39},
+    {-0x1.12e0be826d695p-29, -0x1.12e0be7dd0d1ep-29},
+    {-0x1.0c6f7a0b5ed8dp-19, -0x1.0c6f6873c61c6p-19},
+    {-0x1.0624dd2f1a9fcp-9, -0x1.05e1ccc32891cp-9},
+    {-0x1.999999999999ap-3, -0x1.733d4a7a67a9bp-3},
+    {-0x1.62e42fefa39efp-2, -0x1.2bec333018867p-2},
+    {-0x1.6666666666666p-2, -0x1.2e663ed31c11ep-2},
+    {-0x1.0000000000000p-1, -0x1.92e9a0720d3ecp-2},
+    {-0x1.0000000000000p+0, -0x1.43a54e4e98864p-1},
+    {-0x1.4000000000000p+1, -0x1.d5f8f47ed617bp-1},
+    {-0x1.4000000000000p+4, -0x1.ffffffee4b79bp-1},
+    {-0x1.9000000000000p+9, -0x1.0000000000000p+0},
+    {-0x1.56e1fc2f8f359p-997, -0x1.56e1fc2f8f359p-997},
+};
+
 // The n-th value of a fixed 64-bit sequence (SplitMix64's finaliser of n), only to spread test
 // arguments; its statistical quality does not matter here.
 std::uint64_t spread(std::uint64_t n) {
@@ -117,6 +138,10 @@ TEST_CASE("the standard normal is bit-identical to the independent oracle", "[ra
   for (const exp_golden& g : exp_goldens) {
     INFO("x = " << g.x);
     CHECK(same_bits(dipole::deterministic_exp(g.x), g.e));
+  }
+  for (const exp_golden& g : expm1_goldens) {
+    INFO("x = " << g.x);
+    CHECK(same_bits(dipole::deterministic_expm1(g.x), g.e));
   }
 }
 
@@ -173,4 +198,38 @@ TEST_CASE("the normals have the tail probabilities of N(0, 1)", "[random]") {
   // Mean within 4 / sqrt N; second moment within 4 sqrt(2 / N) of 1 (var of z^2 is 2).
   CHECK(std::abs(sum / N) <= 4 / std::sqrt(static_cast<double>(N)));
   CHECK(std::abs(sum2 / N - 1) <= 4 * std::sqrt(2.0 / N));
+}
+
+TEST_CASE("the deterministic expm1 is accurate, down to tiny arguments", "[random]") {
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst_uniform = 0, worst_tiny = 0;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    const std::uint64_t w = spread(i);
+    // Uniform on [-50, 0], and log-uniform on -[1e-16, 1] (where 1 - e^x cancels).
+    const double u = std::ldexp(static_cast<double>(w >> 11), -53);
+    const double x_uniform = -50.0 * u;
+    const double x_tiny = -std::pow(10.0, -16.0 * u);
+    // The reference in long double (64-bit significand), rounded once to double.
+    const auto ref = [](double x) {
+      return static_cast<double>(std::expm1(static_cast<long double>(x)));
+    };
+    const double r1 = ref(x_uniform), r2 = ref(x_tiny);
+    if (r1 != 0) {
+      worst_uniform =
+          std::max(worst_uniform,
+                   std::abs(dipole::deterministic_expm1(x_uniform) - r1) / (eps * std::abs(r1)));
+    }
+    worst_tiny = std::max(
+        worst_tiny, std::abs(dipole::deterministic_expm1(x_tiny) - r2) / (eps * std::abs(r2)));
+  }
+  std::printf("deterministic_expm1: worst %.3g eps on [-50, 0], %.3g eps on -[1e-16, 1]\n",
+              worst_uniform, worst_tiny);
+  // The series branch: x times a Horner sum near 1 (14 fma, each rounding once, the sum's error
+  // dominated by the first: ~1 eps) and one product (0.5 eps); the exp branch: exp's <= 1 ulp
+  // plus the subtraction's rounding, relative to |e^x - 1| >= 0.29: <= 2.5 eps. Bound: 3 eps.
+  CHECK(worst_uniform <= 3.0);
+  CHECK(worst_tiny <= 3.0);
+  CHECK(dipole::deterministic_expm1(0.0) == 0.0);
+  CHECK(dipole::deterministic_expm1(-1e-300) == -1e-300);
+  CHECK(std::isnan(dipole::deterministic_expm1(std::nan(""))));
 }

@@ -31,9 +31,11 @@ double seconds_between(const julian_date& a, const julian_date& b) {
 
 TEST_CASE("decimal year: hand-worked values at year boundaries, leap days and leap seconds",
           "[time]") {
-  // A decimal year near 2000 is one division of a day count by 365 or 366 plus the year: the
-  // result is within 1 ulp of the year (2.3e-13 near 2024) of the exact value; allow 2 ulp.
-  const double tol = 2.0 * std::numeric_limits<double>::epsilon() * 2048.0;
+  // A decimal year is one division of a day count by 365 or 366 (half an ulp of a fraction < 1)
+  // plus the year (half an ulp of the year: 1.1e-13 for 1024..2047, 2.3e-13 for 2048..4095):
+  // within 1 ulp of the exact value; the expected value rounds as much again: 2 ulp of the
+  // expected value (4.5e-13 near 2024, 9.1e-13 for 2100).
+  const auto tol = [](double year) { return 2.0 * (std::nextafter(year, 1e300) - year); };
   struct hand_worked {
     utc_civil t;
     double expected;
@@ -67,7 +69,7 @@ TEST_CASE("decimal year: hand-worked values at year boundaries, leap days and le
   for (const hand_worked& c : cases) {
     INFO(c.t.year << "-" << c.t.month << "-" << c.t.day << " " << c.t.hour << ":" << c.t.minute
                   << ":" << c.t.second);
-    CHECK(std::fabs(decimal_year_of(c.t) - c.expected) <= tol);
+    CHECK(std::fabs(decimal_year_of(c.t) - c.expected) <= tol(c.expected));
   }
   // Monotone across the leap second and the year boundary.
   CHECK(decimal_year_of({2016, 12, 31, 23, 59, 59.5}) <
@@ -282,4 +284,36 @@ TEST_CASE("calendar: day counts and the MJD epoch", "[time]") {
       ++mismatches;
   }
   CHECK(mismatches == 0);
+}
+
+TEST_CASE("an empty or null leap-second table is an error at every entry point", "[time]") {
+  static constexpr dipole::leap_second_entry one[] = {{1972, 1, 10}};
+  const dipole::leap_second_table empty{one, 0}, null{nullptr, 5};
+  const utc_civil t{2024, 3, 1, 12, 0, 0.0};
+  const julian_date jd{2460370.5, 0.5};
+  for (const dipole::leap_second_table& table : {empty, null}) {
+    INFO("size " << table.size);
+    const auto is_table_error = [](const dipole::time_error& e) {
+      return e.field == time_field::leap_second_table &&
+             e.problem == time_problem::table_not_ordered;
+    };
+    CHECK(is_table_error(dipole::validate(table)));
+    CHECK(is_table_error(dipole::validate(t, table)));
+    CHECK(is_table_error(dipole::utc_to_julian_date(t, table).error));
+    CHECK(is_table_error(dipole::julian_date_to_utc(jd, table).error));
+    CHECK(is_table_error(dipole::utc_to_tai(jd, table).error));
+    CHECK(is_table_error(dipole::tai_to_utc(jd, table).error));
+    CHECK(is_table_error(dipole::utc_to_tt(jd, table).error));
+    CHECK(is_table_error(dipole::utc_to_ut1(jd, 0.1, table).error));
+    CHECK(is_table_error(dipole::decimal_year(jd, table).error));
+    CHECK(is_table_error(dipole::decimal_year(t, table).error));
+    CHECK(dipole::validate(t, table).value == static_cast<double>(table.size));
+  }
+  // A one-entry table is usable: TAI - UTC = 10 s from 1972 on.
+  const dipole::leap_second_table single{one, 1};
+  const auto tai = dipole::utc_to_tai(jd, single);
+  REQUIRE(tai.ok());
+  // jd2 = (43200 + 10) / 86400, one division: half an ulp of 0.5.
+  CHECK(std::abs(tai.value.jd2 - 43210.0 / 86400.0) <=
+        0.5 * std::numeric_limits<double>::epsilon());
 }
