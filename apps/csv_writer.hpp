@@ -14,6 +14,21 @@
 
 namespace dipole::app {
 
+/// Writes all `n` bytes at `data` to `fd`, retrying short writes and EINTR. Returns 0, or the
+/// errno of the failed write.
+inline int write_all(int fd, const char* data, std::size_t n) noexcept {
+  std::size_t done = 0;
+  while (done < n) {
+    const ssize_t w = ::write(fd, data + done, n - done);
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    done += std::size_t(w);
+  }
+  return 0;
+}
+
 class csv_writer {
  public:
   /// Writes to the open file descriptor `fd` (not owned). The buffer is allocated once here.
@@ -38,25 +53,16 @@ class csv_writer {
   }
   /// Appends a row of doubles separated by commas, ended by '\n'.
   bool row(const double* values, std::size_t count) noexcept {
-    if (!reserve(count * max_number_chars + 1)) return false;
-    for (std::size_t k = 0; k < count; ++k) {
-      if (k) put(',');
-      number(values[k]);
-    }
-    put('\n');
+    if (!reserve(max_row_chars(count))) return false;
+    len_ = std::size_t(format_row(buf_.get() + len_, values, count) - buf_.get());
     return true;
   }
   /// Writes out the buffer, retrying short writes and EINTR. False on error, with errno kept.
   bool flush() noexcept {
-    std::size_t done = 0;
-    while (done < len_) {
-      const ssize_t n = ::write(fd_, buf_.get() + done, len_ - done);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        error_ = errno;
-        return false;
-      }
-      done += std::size_t(n);
+    const int err = write_all(fd_, buf_.get(), len_);
+    if (err) {
+      error_ = err;
+      return false;
     }
     len_ = 0;
     return true;
@@ -66,6 +72,21 @@ class csv_writer {
 
   /// The longest shortest-form double: "-2.2250738585072014e-308" is 24 characters.
   static constexpr std::size_t max_number_chars = 24;
+  /// The most a row of `count` numbers can take, commas and newline included.
+  static constexpr std::size_t max_row_chars(std::size_t count) noexcept {
+    return count * (max_number_chars + 1);
+  }
+  /// Formats a row of `count` doubles, comma-separated and ended by '\n', at `out`, which has
+  /// room for max_row_chars(count); returns the end of the row.
+  static char* format_row(char* out, const double* values, std::size_t count) noexcept {
+    char* const limit = out + max_row_chars(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k) *out++ = ',';
+      out = std::to_chars(out, limit, values[k]).ptr;
+    }
+    *out++ = '\n';
+    return out;
+  }
 
  private:
   int fd_;

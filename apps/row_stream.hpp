@@ -1,9 +1,18 @@
 #pragma once
-// Streams rows k = 0 .. N-1 of doubles as CSV to a file descriptor, on one thread or several.
-// With several, blocks of rows are formatted in parallel and written strictly in order, so the
-// bytes are identical to the one-thread path whatever the thread count.
+// Streams rows k = 0 .. N-1 to a file descriptor, encoded on one thread or several (as CSV, or
+// as any fixed-bound byte encoding such as .npy records). Rows are encoded in blocks; blocks are
+// claimed in order by whichever thread is free and written strictly in order, so the bytes are
+// identical to the one-thread path whatever the thread count.
+//
+// Why it is shaped so (a 54 000-row run lasts ~20 ms): the calling thread is one of the
+// workers, so --threads 2 starts one thread, not two; blocks are small (~512 KiB, a few per
+// thread in flight) so the last block leaves little imbalance, and a thread whose block is done
+// out of turn goes on to the next one instead of waiting for the writer; whichever thread
+// completes the block that is next in order writes it, and every later block that is ready.
+// The buffers are allocated once, before any thread starts, and reused, so their page faults
+// are paid once for a few MiB, not for the whole output.
 
-#include <atomic>
+#include <algorithm>
 #include <cerrno>
 #include <condition_variable>
 #include <cstdint>
@@ -17,78 +26,103 @@
 
 namespace dipole::app {
 
-/// fill(k, values) writes the `columns` values of row k. progress(done) is called now and then,
-/// never from two threads at once. Returns 0, or the errno of the first failed write.
-template <class Fill, class Progress>
-int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
-                const Progress& progress) {
-  constexpr std::int64_t block_rows = 16384;
-  const std::size_t row_bytes = columns * (csv_writer::max_number_chars + 1);
-  std::vector<double> scratch(columns);
+/// Bytes a block may hold at most: big enough that write(2) calls are few, small enough that a
+/// few per thread stay in cache and the last block is a small share of a short run.
+inline constexpr std::size_t stream_block_bytes = std::size_t(1) << 19;
 
-  if (threads <= 1 || rows <= block_rows) {
-    csv_writer out(fd);
-    for (std::int64_t k = 0; k < rows; ++k) {
-      fill(k, scratch.data());
-      if (!out.row(scratch.data(), columns)) return out.error();
-      if ((k & 0xFFFF) == 0) progress(k);
-    }
-    return out.flush() ? 0 : out.error();
-  }
-
+/// encode(k, out) writes row k at `out` (at most `max_row_bytes`) and returns the end of what
+/// it wrote; it is called from several threads at once, for different rows. progress(done) is
+/// called now and then, never from two threads at once. Returns 0, or the errno of the first
+/// failed write.
+template <class Encode, class Progress>
+int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
+                        const Encode& encode, const Progress& progress) {
+  const std::int64_t block_rows =
+      std::max<std::int64_t>(64, std::int64_t(stream_block_bytes / max_row_bytes));
   const std::int64_t blocks = (rows + block_rows - 1) / block_rows;
+  threads = int(std::clamp<std::int64_t>(threads, 1, std::max<std::int64_t>(1, blocks)));
+  // One buffer is enough for one thread; several let a thread run ahead of the writer.
+  const int buffers = threads == 1 ? 1 : 3 * threads;
+  const std::size_t buffer_bytes = std::size_t(block_rows) * max_row_bytes;
+
+  std::vector<std::unique_ptr<char[]>> buffer(static_cast<std::size_t>(buffers));
+  for (auto& b : buffer) b.reset(new char[buffer_bytes]);
+  std::vector<std::size_t> length(static_cast<std::size_t>(buffers), 0);
+  std::vector<char> ready(static_cast<std::size_t>(buffers), 0);
+
   std::mutex m;
-  std::condition_variable turn_changed;
-  std::int64_t next_block = 0;  // the block whose turn it is to be written
-  std::atomic<int> first_error{0};
+  std::condition_variable changed;
+  std::int64_t next_claim = 0;  // the next block to encode
+  std::int64_t next_write = 0;  // the next block to write
+  bool writing = false;         // a thread is writing blocks out
+  int first_error = 0;
 
-  // Every buffer is allocated before any thread starts (big enough for a whole block, so it
-  // never flushes on its own): an allocation failure cannot strand a started worker.
-  std::vector<std::unique_ptr<csv_writer>> buffers;
-  buffers.reserve(std::size_t(threads));
-  for (int id = 0; id < threads; ++id)
-    buffers.push_back(std::make_unique<csv_writer>(fd, std::size_t(block_rows) * row_bytes + 1));
-
-  auto fail = [&](int err) {  // call with the mutex held
-    int expected = 0;
-    first_error.compare_exchange_strong(expected, err);
-    turn_changed.notify_all();
-  };
-  auto worker = [&](int id) {
-    csv_writer& buf = *buffers[std::size_t(id)];
-    std::vector<double> values(columns);
-    for (std::int64_t b = id; b < blocks; b += threads) {
-      if (first_error.load()) return;
-      const std::int64_t end = std::min(rows, (b + 1) * block_rows);
-      for (std::int64_t k = b * block_rows; k < end; ++k) {
-        fill(k, values.data());
-        buf.row(values.data(), columns);
-      }
-      std::unique_lock<std::mutex> lock(m);
-      turn_changed.wait(lock, [&] { return next_block == b || first_error.load(); });
-      if (first_error.load()) return;
+  // Writes every ready block from next_write on, in order. Called, and returns, with the lock.
+  auto write_ready = [&](std::unique_lock<std::mutex>& lock) {
+    writing = true;
+    while (!first_error && next_write < blocks && ready[std::size_t(next_write % buffers)]) {
+      const std::size_t slot = std::size_t(next_write % buffers);
       lock.unlock();
-      const bool ok = buf.flush();  // only the block whose turn it is writes
+      const int err = write_all(fd, buffer[slot].get(), length[slot]);
       lock.lock();
-      if (!ok) fail(buf.error());
-      ++next_block;
-      turn_changed.notify_all();
-      progress(end);  // under the lock: the meter is not thread-safe, and it is cheap
+      ready[slot] = 0;
+      if (err) first_error = err;
+      ++next_write;
+      progress(std::min(rows, next_write * block_rows));
+      changed.notify_all();
+    }
+    writing = false;
+  };
+  auto worker = [&] {
+    std::unique_lock<std::mutex> lock(m);
+    for (;;) {
+      changed.wait(lock, [&] {
+        return first_error || next_claim >= blocks || next_claim < next_write + buffers;
+      });
+      if (first_error || next_claim >= blocks) return;
+      const std::int64_t b = next_claim++;
+      const std::size_t slot = std::size_t(b % buffers);
+      lock.unlock();
+      char* const begin = buffer[slot].get();
+      char* out = begin;
+      const std::int64_t end = std::min(rows, (b + 1) * block_rows);
+      for (std::int64_t k = b * block_rows; k < end; ++k) out = encode(k, out);
+      lock.lock();
+      length[slot] = std::size_t(out - begin);
+      ready[slot] = 1;
+      if (!writing) write_ready(lock);
     }
   };
+
   std::vector<std::thread> pool;
-  pool.reserve(std::size_t(threads));
-  for (int id = 0; id < threads; ++id) {
+  pool.reserve(std::size_t(threads - 1));
+  for (int id = 1; id < threads; ++id) {
     try {
-      pool.emplace_back(worker, id);
-    } catch (const std::system_error& e) {  // no thread: the started ones must not wait for it
-      const std::lock_guard<std::mutex> lock(m);
-      fail(e.code().value() ? e.code().value() : EAGAIN);
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {  // fewer threads: the same bytes, a little later
       break;
     }
   }
+  worker();  // this thread is a worker too
   for (auto& t : pool) t.join();
-  return first_error.load();
+  return first_error;
+}
+
+/// fill(k, values) writes the `columns` values of row k; they are written as a CSV row.
+/// progress(done) is called now and then, never from two threads at once. Returns 0, or the
+/// errno of the first failed write.
+template <class Fill, class Progress>
+int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
+                const Progress& progress) {
+  constexpr std::size_t max_columns = 16;
+  if (columns > max_columns) return EINVAL;
+  auto encode = [&](std::int64_t k, char* out) {
+    double values[max_columns];
+    fill(k, values);
+    return csv_writer::format_row(out, values, columns);
+  };
+  return stream_encoded_rows(fd, rows, csv_writer::max_row_chars(columns), threads, encode,
+                             progress);
 }
 
 }  // namespace dipole::app
