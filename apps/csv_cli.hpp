@@ -36,6 +36,7 @@ struct csv_options {
   std::int64_t threads = 0;    ///< 0: not given, use the machine's cores (at most 8)
   bool sync = false;           ///< fsync the output file before renaming it into place
   std::string output;          ///< empty: standard output
+  std::string format = "csv";  ///< csv, or npy (NumPy .npy 1.0)
 };
 
 /// Limits stated in --help and in every range message.
@@ -152,6 +153,9 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
                       .help("write FILE atomically (a temporary beside it, renamed into place "
                             "after the last row)",
                             "stdout"),
+                  choice_flag("--format", {"csv", "npy"}, opt.format)
+                      .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, "
+                            "a record per row with the CSV's column names as float64 fields"),
                   switch_flag("--sync", opt.sync)
                       .help("fsync FILE before the rename, for durability across a power loss"),
               }),

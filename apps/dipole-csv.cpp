@@ -20,6 +20,7 @@
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
 #include "field_rows.hpp"
+#include "npy_writer.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
 #include "usage.hpp"
@@ -37,6 +38,9 @@ the velocity, y the negative orbit normal, z toward nadir), from the report's ti
 model, corrected (docs/differences-from-report.md), or from IGRF-14. Defaults are the
 report's run: n = 20, 54000 samples, dt = 0.1 s.
 
+With --format npy the same columns are the float64 fields of a NumPy .npy file
+(np.load(f)["Hx_T"]); the values are the CSV's, bit for bit.
+
 Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless);
 other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s ... (T/s).
 )";
@@ -46,6 +50,7 @@ other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s .
   dipole-csv --n 0 --samples 10 --dt 60
   dipole-csv --inclination-deg 51.6 --altitude-km 420 --samples 5400 --dt 1 | head
   dipole-csv --model igrf --epoch 2025.5 --frame ecef --rate -o igrf.csv
+  dipole-csv --samples 10000000 --format npy -o field.npy
   dipole-csv --compare
 
 Exit status: 0 ok; 1 output error; 2 bad arguments; 141 when the reader of stdout closes early.
@@ -174,6 +179,10 @@ int main(int argc, char** argv) {
                  "is extrapolated beyond the five years it was made for\n",
                  app::shortest(*opt.epoch_year).c_str());
 
+  if (opt.compare && opt.format != "csv")
+    return app::usage_error(
+        info, "--format " + opt.format + ": --compare writes a text table; allowed: --format csv");
+
   app::output_target out;
   if (!out.open(opt.output, error)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
@@ -182,13 +191,10 @@ int main(int argc, char** argv) {
   if (opt.compare) return run_compare(opt, params, igrf, out);
 
   const app::output_frame frame = app::frame_from_name(opt.frame);
-  {
-    app::csv_writer header(out.fd(), 512);
-    header.text(app::csv_header(frame, opt.rate));
-    if (!header.flush()) return report_output_error(out, header.error());
-  }
+  const std::string header = app::csv_header(frame, opt.rate);
   const app::dipole_rows dipole_rows(params, frame, opt.rate);
   const app::igrf_rows igrf_rows(params, igrf, frame, opt.rate);
+  const std::size_t columns = dipole_rows.columns();
   const bool use_igrf = opt.model == "igrf";
   auto fill = [&](std::int64_t k, double* row) {
     const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
@@ -202,8 +208,42 @@ int main(int argc, char** argv) {
                           ? int(opt.threads)
                           : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
   progress_meter progress(opt.samples);
-  const int write_error = app::stream_rows(out.fd(), opt.samples, dipole_rows.columns(), threads,
-                                           fill, [&](std::int64_t done) { progress.update(done); });
+  auto show_progress = [&](std::int64_t done) { progress.update(done); };
+  int write_error = 0;
+  if (opt.format == "npy") {
+    // The CSV's column names, as float64 fields; the row count is known, so the header is
+    // complete before the first record (and a pipe works as well as a file).
+    std::vector<app::npy_field> fields;
+    for (std::size_t at = 0; at < header.size() - 1;) {
+      const std::size_t end = std::min(header.find(',', at), header.size() - 1);
+      fields.push_back({header.substr(at, end - at), app::npy_type::float64});
+      at = end + 1;
+    }
+    app::npy_writer npy(out.fd(), std::move(fields), std::uint64_t(opt.samples));
+    write_error = npy.begin();
+    if (!write_error) {
+      constexpr std::size_t max_columns = 16;
+      auto encode = [&](std::int64_t k, char* p) {
+        double row[max_columns];
+        fill(k, row);
+        for (std::size_t c = 0; c < columns; ++c) p = app::npy_put_float64(p, row[c]);
+        return p;
+      };
+      write_error = app::stream_encoded_rows(out.fd(), opt.samples, npy.row_bytes(), threads,
+                                             encode, show_progress);
+    }
+    if (!write_error) {
+      npy.add_rows_written(std::uint64_t(opt.samples));
+      write_error = npy.finish();
+    }
+  } else {
+    {
+      app::csv_writer head(out.fd(), header.size());
+      head.text(header);
+      if (!head.flush()) return report_output_error(out, head.error());
+    }
+    write_error = app::stream_rows(out.fd(), opt.samples, columns, threads, fill, show_progress);
+  }
   progress.finish();
   if (write_error) return report_output_error(out, write_error);
   if (!out.commit(error, opt.sync)) {
