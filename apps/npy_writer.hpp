@@ -126,7 +126,8 @@ class npy_writer {
              std::size_t buffer_bytes = std::size_t(1) << 20)
       : fd_(fd),
         fields_(std::move(fields)),
-        expected_(rows),
+        known_(rows.has_value()),
+        expected_(rows.value_or(0)),
         row_bytes_(fields_.size() * npy_field_bytes),
         cap_(buffer_bytes < row_bytes_ ? row_bytes_ : buffer_bytes),
         buf_(new char[cap_]) {}
@@ -138,12 +139,12 @@ class npy_writer {
 
   /// Writes the header. Without a known count the file must be seekable: ESPIPE otherwise.
   int begin() {
-    if (!expected_) {
+    if (!known_) {
       const off_t at = ::lseek(fd_, 0, SEEK_CUR);
       if (at < 0) return errno;    // ESPIPE for a pipe
       if (at != 0) return EINVAL;  // the header is rewritten at offset 0
     }
-    return write_all(fd_, npy_header(fields_, expected_.value_or(0)).data(), header_bytes());
+    return write_all(fd_, npy_header(fields_, expected_).data(), header_bytes());
   }
 
   /// The fields of one record, in order, then end_row().
@@ -170,7 +171,7 @@ class npy_writer {
   /// given in advance was not the count written (the file would be corrupt).
   int finish() {
     if (const int err = flush()) return err;
-    if (expected_) return *expected_ == rows_ ? 0 : EINVAL;
+    if (known_) return expected_ == rows_ ? 0 : EINVAL;
     const std::string header = npy_header(fields_, rows_);
     std::size_t done = 0;
     while (done < header.size()) {
@@ -189,7 +190,8 @@ class npy_writer {
 
   int fd_;
   std::vector<npy_field> fields_;
-  std::optional<std::uint64_t> expected_;
+  bool known_;              ///< the count was given in advance ...
+  std::uint64_t expected_;  ///< ... and is this
   std::size_t row_bytes_;
   std::size_t cap_;
   std::unique_ptr<char[]> buf_;

@@ -34,4 +34,4 @@ ensure_packages() {
 # What building the library, its apps and its tests needs.
 DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
 # What the whole test suite needs beyond that.
-DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev)
+DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev python3-numpy)

@@ -38,6 +38,37 @@ if(TARGET dipole-csv)
   add_dependencies(test_cli dipole-csv)
 endif()
 
+# The .npy writer (apps/npy_writer.hpp), and dipole-csv --format npy read back by numpy against
+# the CSV. numpy is a test-only dependency (Debian: python3-numpy): the first python3 that
+# imports it, /usr/bin's before the PATH's.
+set(DIPOLE_NUMPY_PYTHON "" CACHE FILEPATH "A python3 with numpy, for the .npy tests")
+if(NOT DIPOLE_NUMPY_PYTHON)
+  find_program(_dipole_py_path python3)
+  foreach(_py /usr/bin/python3 ${_dipole_py_path})
+    if(EXISTS "${_py}" AND NOT DIPOLE_NUMPY_PYTHON)
+      execute_process(COMMAND "${_py}" -c "import numpy" RESULT_VARIABLE _rc OUTPUT_QUIET
+                      ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(DIPOLE_NUMPY_PYTHON "${_py}" CACHE FILEPATH "A python3 with numpy" FORCE)
+      endif()
+    endif()
+  endforeach()
+endif()
+dipole_add_catch_test(test_npy_writer test_npy_writer.cpp)
+target_include_directories(test_npy_writer PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+if(DIPOLE_NUMPY_PYTHON)
+  target_compile_definitions(test_npy_writer PRIVATE DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
+  if(TARGET dipole-csv)
+    add_test(NAME cli_npy_against_csv
+      COMMAND "${DIPOLE_NUMPY_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/npy_against_csv.py"
+              "$<TARGET_FILE:dipole-csv>")
+    set_tests_properties(cli_npy_against_csv PROPERTIES LABELS tool)
+  endif()
+else()
+  message(WARNING "no python3 with numpy (Debian: python3-numpy): the .npy files are not read "
+    "back by numpy (cli_npy_against_csv, and that part of test_npy_writer)")
+endif()
+
 # Package consumers: find_package after cmake --install, and add_subdirectory.
 foreach(_mode find_package add_subdirectory)
   add_test(NAME consumer_${_mode}
