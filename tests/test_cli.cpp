@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -137,6 +138,42 @@ TEST_CASE("parallel formatting (--threads) and writes the same bytes", "[cli]") 
   CHECK(lines_of(full.err).size() == 1);
 }
 
+TEST_CASE("npy output: one size, the same bytes for any thread count, faults", "[cli][npy]") {
+  // 20011 rows: several blocks; each record is 7 float64 fields after a 64-byte-aligned header.
+  const process_result one =
+      run_process(csv_app, {"--samples", "20011", "--format", "npy", "--threads", "1"});
+  REQUIRE(one.status == 0);
+  CHECK(one.err.empty());
+  REQUIRE(one.out.size() > 10);
+  CHECK(one.out.compare(0, 6, "\x93NUMPY") == 0);
+  const std::size_t header =
+      10 + (std::size_t(std::uint8_t(one.out[8])) | std::size_t(std::uint8_t(one.out[9])) << 8);
+  CHECK(header % 64 == 0);
+  CHECK(one.out.size() == header + 20011 * 7 * 8);
+  for (const char* n : {"2", "3", "7"}) {
+    const process_result many =
+        run_process(csv_app, {"--samples", "20011", "--format", "npy", "--threads", n});
+    CHECK(many.status == 0);
+    CHECK(many.out == one.out);
+  }
+  temp_dir dir;
+  const std::string path = dir.file("f.npy");
+  const process_result file =
+      run_process(csv_app, {"--samples", "20011", "--format", "npy", "--threads", "2", "-o", path});
+  CHECK(file.status == 0);
+  CHECK(slurp(path) == one.out);
+  for (const char* threads : {"1", "2"}) {
+    const process_result full =
+        run_process(csv_app, {"--format", "npy", "--threads", threads, "-o", "/dev/full"});
+    CHECK(full.status == 1);
+    CHECK(full.err.find("No space left on device") != std::string::npos);
+    CHECK(lines_of(full.err).size() == 1);
+  }
+  const process_result closed = run_process(csv_app, {"--format", "npy"}, {}, {}, 100);
+  CHECK(closed.status == 128 + SIGPIPE);
+  CHECK(closed.err.empty());
+}
+
 TEST_CASE("the known values come out of the app", "[cli]") {
   // The reference rows of n = 0 and n = 40 at t = 0, through the command line.
   for (const auto& row : dipole::test::read_reference_csv("seed_visible.csv")) {
@@ -172,6 +209,10 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"--dt", "1e999"}, "--dt"},
       {{"--dt"}, "--dt"},
       {{"--samples", "0"}, "--samples"},
+      {{"--format", "NPY"}, "--format"},
+      {{"--format", "parquet"}, "--format"},
+      {{"--format"}, "--format"},
+      {{"--compare", "--format", "npy"}, "--format"},
       {{"--samples", "-5"}, "--samples"},
       {{"--samples", "1.5"}, "--samples"},
       {{"--samples", "1e3"}, "--samples"},
