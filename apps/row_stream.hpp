@@ -5,7 +5,7 @@
 // identical to the one-thread path whatever the thread count.
 //
 // Why it is shaped so (a 54 000-row run lasts ~20 ms): the calling thread is one of the
-// workers, so --threads 2 starts one thread, not two; blocks are small (~512 KiB, a few per
+// workers, so --threads 2 starts one thread, not two; blocks are small (256 KiB, a few per
 // thread in flight) so the last block leaves little imbalance, and a thread whose block is done
 // out of turn goes on to the next one instead of waiting for the writer; whichever thread
 // completes the block that is next in order writes it, and every later block that is ready.
@@ -28,7 +28,7 @@ namespace dipole::app {
 
 /// Bytes a block may hold at most: big enough that write(2) calls are few, small enough that a
 /// few per thread stay in cache and the last block is a small share of a short run.
-inline constexpr std::size_t stream_block_bytes = std::size_t(1) << 19;
+inline constexpr std::size_t stream_block_bytes = std::size_t(1) << 18;
 
 /// encode(k, out) writes row k at `out` (at most `max_row_bytes`) and returns the end of what
 /// it wrote; it is called from several threads at once, for different rows. progress(done) is

@@ -124,7 +124,7 @@ TEST_CASE("a file gets the same bytes as standard output, and flags override --n
 }
 
 TEST_CASE("parallel formatting (--threads) and writes the same bytes", "[cli]") {
-  // 100003 rows: several 16384-row blocks and a short last one.
+  // 100003 rows: many blocks of rows (row_stream.hpp: ~1500 CSV rows each) and a short last one.
   const process_result one = run_process(csv_app, {"--samples", "100003", "--threads", "1"});
   REQUIRE(one.status == 0);
   for (const char* n : {"2", "3", "7"}) {
