@@ -198,6 +198,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
     COMMAND bash -c "want=$(\"$0\") || exit 1; got=$(\"$1\"); rc=$?; [ $rc -eq 77 ] && exit 77; echo \"$want $got\"; [ $rc -eq 0 ] && [ \"$want\" = \"$got\" ]"
             "$<TARGET_FILE:test_sensor_bytes>" "$<TARGET_FILE:test_sensor_bytes_fma>")
   set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
+endif()
 
 # --help, --version and command-line errors of every app (apps/usage.hpp), and the README's
 # usage blocks against what the apps print.
