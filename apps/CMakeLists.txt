@@ -18,3 +18,11 @@ dipole_set_warnings(dipole-field)
 if(DIPOLE_INSTALL)
   install(TARGETS dipole-field RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
+
+# --- dipole-track: the field along an ephemeris (CSV or CCSDS OEM) --------------------------
+add_executable(dipole-track dipole-track.cpp)
+target_link_libraries(dipole-track PRIVATE dipole::dipole Threads::Threads)
+dipole_set_warnings(dipole-track)
+if(DIPOLE_INSTALL)
+  install(TARGETS dipole-track RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()

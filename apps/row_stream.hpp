@@ -17,20 +17,21 @@
 
 namespace dipole::app {
 
-/// fill(k, values) writes the `columns` values of row k. progress(done) is called now and then,
-/// never from two threads at once. Returns 0, or the errno of the first failed write.
-template <class Fill, class Progress>
-int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
-                const Progress& progress) {
+/// write_row(k, out) appends row k, at most max_row_bytes bytes, to the csv_writer `out` (room
+/// for it is reserved before the call): rows of any kind, text included. progress(done) is
+/// called now and then, never from two threads at once. Returns 0, or the errno of the first
+/// failed write.
+template <class WriteRow, class Progress>
+int stream_rows_with(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
+                     const WriteRow& write_row, const Progress& progress) {
   constexpr std::int64_t block_rows = 16384;
-  const std::size_t row_bytes = columns * (csv_writer::max_number_chars + 1);
-  std::vector<double> scratch(columns);
+  const std::size_t row_bytes = max_row_bytes;
 
   if (threads <= 1 || rows <= block_rows) {
     csv_writer out(fd);
     for (std::int64_t k = 0; k < rows; ++k) {
-      fill(k, scratch.data());
-      if (!out.row(scratch.data(), columns)) return out.error();
+      if (!out.reserve(row_bytes)) return out.error();
+      write_row(k, out);
       if ((k & 0xFFFF) == 0) progress(k);
     }
     return out.flush() ? 0 : out.error();
@@ -56,13 +57,11 @@ int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, con
   };
   auto worker = [&](int id) {
     csv_writer& buf = *buffers[std::size_t(id)];
-    std::vector<double> values(columns);
     for (std::int64_t b = id; b < blocks; b += threads) {
       if (first_error.load()) return;
       const std::int64_t end = std::min(rows, (b + 1) * block_rows);
       for (std::int64_t k = b * block_rows; k < end; ++k) {
-        fill(k, values.data());
-        buf.row(values.data(), columns);
+        write_row(k, buf);
       }
       std::unique_lock<std::mutex> lock(m);
       turn_changed.wait(lock, [&] { return next_block == b || first_error.load(); });
@@ -89,6 +88,21 @@ int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, con
   }
   for (auto& t : pool) t.join();
   return first_error.load();
+}
+
+/// fill(k, values) writes the `columns` values of row k, written as one CSV row of doubles
+/// (the rules of stream_rows_with).
+template <class Fill, class Progress>
+int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
+                const Progress& progress) {
+  auto write_row = [&](std::int64_t k, csv_writer& out) {
+    thread_local std::vector<double> values;  // one scratch row per thread, kept across rows
+    values.resize(columns);
+    fill(k, values.data());
+    out.row(values.data(), columns);
+  };
+  return stream_rows_with(fd, rows, columns * (csv_writer::max_number_chars + 1) + 1, threads,
+                          write_row, progress);
 }
 
 }  // namespace dipole::app

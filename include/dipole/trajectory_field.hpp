@@ -1,0 +1,273 @@
+#pragma once
+// The field along a trajectory: for a state (r, v) in GCRF, EME2000, TEME or ITRF at a UTC
+// instant, the field of a model at that instant's own decimal year, in GCRF, TEME, ITRF, the
+// local geodetic NED frame or the orbit frame, with its time derivative seen in that frame.
+// docs/time-and-frames.md defines the frames and time scales.
+//
+// The model is any adapter of dipole/trajectory_models.hpp. Its year follows the sample:
+// decimal_year(utc) of dipole/time.hpp for every sample, no epoch held over a run.
+//
+// Rates, "seen in the frame F": for B_F = C_FE B_E with C_FE turning,
+//   dB_F/dt = C_FE dB_E/dt + (dC_FE/dt) B_E
+// and dB_E/dt = (spatial part along the ECEF velocity) + (secular variation at fixed r):
+//   inertial (GCRF, TEME):  dC_IE/dt = C_IE [w x]  (w: the Earth's angular velocity, ITRF
+//                           components; dC_EI/dt = -[w x] C_EI, dipole/earth_orientation.hpp),
+//                           so dB_I/dt = C_IE (dB_E/dt + w x B_E);
+//   NED (geodetic):         the frame turns relative to ITRF with the transport rate
+//                           rho = (l' cos(lat), -lat', -l' sin(lat)) (NED components), with
+//                           lat' = v_N / (M + h), l' cos(lat) = v_E / (N + h) (M, N the WGS84
+//                           meridian and prime-vertical radii), so dB_NED/dt = C_NE dB_E/dt -
+//                           rho x B_NED; undefined at the poles (l' sin(lat) diverges);
+//   orbit frame O:          from the GCRF state, dB_O/dt = C_ON dB_N/dt - w_ON_O x B_O
+//                           (dipole/frames.hpp: in-plane acceleration, no roll rate).
+// The secular variation is a central difference in the decimal year at fixed position, of
+// +-1 hour: IGRF is linear in time between its 5-year epochs, so this is exact to rounding
+// except within an hour of an epoch (2025.0), where the derivative has a kink and the
+// difference returns the mean of both sides. Its size: tens of nT per year, ~1e-6 nT/s.
+// The Earth's rotation vector is the constant-rate one (precession-nutation and polar-motion
+// rates, < 1e-11 rad/s, are left out: a relative 1.5e-7 of the rotation term).
+
+#include <cmath>
+#include <limits>
+
+#include "dipole/earth_orientation.hpp"
+#include "dipole/frames.hpp"
+#include "dipole/geodetic.hpp"
+#include "dipole/ned.hpp"
+#include "dipole/scalar.hpp"
+#include "dipole/time.hpp"
+#include "dipole/trajectory_models.hpp"
+
+namespace dipole {
+
+/// The frame of the given state.
+enum class state_frame : unsigned char { gcrf, eme2000, teme, itrf };
+/// The frame of the field components.
+enum class field_frame : unsigned char { gcrf, teme, itrf, ned, orbit };
+
+/// The Earth-orientation inputs: dUT1 = UT1 - UTC [s] (|dUT1| < 0.9 s) and polar motion.
+struct earth_orientation_inputs {
+  double dut1_s = 0.0;
+  polar_motion pm{};
+};
+
+/// Why a sample has no field.
+enum class trajectory_field_problem : unsigned char {
+  none,
+  bad_time,         ///< the UTC instant or dUT1 is refused (see `time`)
+  year_not_valid,   ///< the model does not accept the sample's decimal year
+  state_not_finite  ///< a position or velocity component is NaN or infinite
+};
+
+constexpr const char* to_string(trajectory_field_problem p) noexcept {
+  switch (p) {
+    case trajectory_field_problem::none: return "ok";
+    case trajectory_field_problem::bad_time: return "the time is refused";
+    case trajectory_field_problem::year_not_valid:
+      return "the decimal year is outside the model's validity";
+    case trajectory_field_problem::state_not_finite: return "the state must be finite";
+  }
+  return "unknown";
+}
+
+/// The error value: the problem, the time error behind bad_time, and for year_not_valid the
+/// year and the years the model accepts.
+struct trajectory_field_error {
+  trajectory_field_problem problem = trajectory_field_problem::none;
+  time_error time{};
+  double decimal_year = 0.0;
+  double valid_from_year = 0.0;
+  double valid_until_year = 0.0;
+
+  constexpr bool ok() const noexcept { return problem == trajectory_field_problem::none; }
+};
+
+/// One sample of the field along the trajectory.
+template <class S>
+struct trajectory_field_sample {
+  Vector3<S> r_itrf_m = Vector3<S>::Zero();         ///< position, ITRF [m]
+  Vector3<S> v_itrf_m_s = Vector3<S>::Zero();       ///< velocity relative to ITRF, ITRF components
+  geodetic_position<S> geodetic{S(0), S(0), S(0)};  ///< WGS84 latitude, longitude, height
+  double decimal_year = 0.0;                        ///< the model's time for this sample
+  Vector3<S> B_T = Vector3<S>::Zero();              ///< B in the requested frame [T]
+  Vector3<S> dB_dt_T_s = Vector3<S>::Zero();        ///< dB/dt seen in that frame [T/s] (if asked)
+  trajectory_field_error error{};
+
+  constexpr bool ok() const noexcept { return error.ok(); }
+};
+
+/// The instants a sample needs, from its UTC Julian date: TT, UT1 and the decimal year.
+struct sample_instant {
+  julian_date tt{};
+  julian_date ut1{};
+  double decimal_year = 0.0;
+  time_error error{};
+
+  constexpr bool ok() const noexcept { return error.ok(); }
+};
+
+inline sample_instant instant_from_utc(const julian_date& utc,
+                                       const earth_orientation_inputs& eo) noexcept {
+  sample_instant out;
+  const time_result<julian_date> tt = utc_to_tt(utc);
+  if (!tt.ok()) return out.error = tt.error, out;
+  const time_result<julian_date> ut1 = utc_to_ut1(utc, eo.dut1_s);
+  if (!ut1.ok()) return out.error = ut1.error, out;
+  const time_result<double> year = decimal_year(utc);
+  if (!year.ok()) return out.error = year.error, out;
+  out.tt = tt.value;
+  out.ut1 = ut1.value;
+  out.decimal_year = year.value;
+  return out;
+}
+
+namespace detail {
+template <class S>
+bool finite_state(const Vector3<S>& r, const Vector3<S>& v) noexcept {
+  return all_finite_real(r) && all_finite_real(v);
+}
+
+/// The transport rate of the geodetic NED frame relative to ITRF, NED components [rad/s].
+template <class S>
+Vector3<S> ned_transport_rate(const geodetic_position<S>& g, const Vector3<S>& v_ned) noexcept {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  const S a = scalar_cast<S>(wgs84::semi_major_axis_m);
+  const S e2 = scalar_cast<S>(wgs84::eccentricity_squared);
+  const S sl = sin(g.lat_rad), cl = cos(g.lat_rad);
+  const S w = sqrt(S(1) - e2 * sl * sl);
+  const S N = a / w;                          // prime-vertical radius of curvature
+  const S M = a * (S(1) - e2) / (w * w * w);  // meridian radius of curvature
+  const S lat_rate = v_ned[0] / (M + g.height_m);
+  const S lon_rate_cos = v_ned[1] / (N + g.height_m);  // l' cos(lat)
+  return Vector3<S>(lon_rate_cos, -lat_rate, -lon_rate_cos * sl / cl);
+}
+}  // namespace detail
+
+/// The field of `model` (an adapter of dipole/trajectory_models.hpp) at the state (r_m, v_m_s)
+/// given in `in_frame` at the UTC Julian date utc, in `out_frame`; with `want_rate`, also its
+/// time derivative seen in out_frame. noexcept, no allocation.
+template <class S, class Model>
+trajectory_field_sample<S> field_along_trajectory(
+    const Model& model, const julian_date& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+    state_frame in_frame, field_frame out_frame, bool want_rate,
+    const earth_orientation_inputs& eo = {}) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  trajectory_field_sample<S> out;
+  if (!detail::finite_state(r_m, v_m_s)) {
+    out.error.problem = trajectory_field_problem::state_not_finite;
+    return out;
+  }
+  const sample_instant when = instant_from_utc(utc, eo);
+  if (!when.ok()) {
+    out.error.problem = trajectory_field_problem::bad_time;
+    out.error.time = when.error;
+    return out;
+  }
+  out.decimal_year = when.decimal_year;
+  const field_model_check valid = model.check(when.decimal_year);
+  if (!valid.ok()) {
+    out.error = {trajectory_field_problem::year_not_valid,
+                 {},
+                 when.decimal_year,
+                 valid.valid_from_year,
+                 valid.valid_until_year};
+    return out;
+  }
+
+  // The state in GCRF and in ITRF.
+  const earth_frame<S> ef = earth_frame_at<S>(when.tt, when.ut1, eo.pm);
+  Vector3<S> r_I = r_m, v_I = v_m_s, r_E = r_m, v_E = v_m_s;
+  switch (in_frame) {
+    case state_frame::eme2000: {
+      const Matrix3<S> to_gcrf = gcrf_to_eme2000<S>().transpose();
+      r_I = to_gcrf * r_m;
+      v_I = to_gcrf * v_m_s;
+    }
+      [[fallthrough]];
+    case state_frame::gcrf:
+      r_E = ef.position_itrf(r_I);
+      v_E = ef.velocity_itrf(r_I, v_I);
+      break;
+    case state_frame::teme: {
+      const earth_frame<S> tf = teme_frame_at<S>(when.tt, when.ut1, eo.pm);
+      r_E = tf.position_itrf(r_m);
+      v_E = tf.velocity_itrf(r_m, v_m_s);
+      r_I = ef.position_gcrf(r_E);
+      v_I = ef.velocity_gcrf(r_E, v_E);
+      break;
+    }
+    case state_frame::itrf:
+      r_E = r_m;
+      v_E = v_m_s;
+      r_I = ef.position_gcrf(r_E);
+      v_I = ef.velocity_gcrf(r_E, v_E);
+      break;
+  }
+  out.r_itrf_m = r_E;
+  out.v_itrf_m_s = v_E;
+  out.geodetic = geodetic_from_position_E<S>(r_E);
+
+  const Vector3<S> B_E = model.field_E(when.decimal_year, r_E);
+  Vector3<S> dB_E = Vector3<S>::Zero();
+  if (want_rate) {
+    // Secular variation at fixed r: +-1 hour in decimal years (see the header comment).
+    const double year_seconds =
+        static_cast<double>(days_in_year(static_cast<int>(std::floor(when.decimal_year)))) *
+        seconds_per_day;
+    const double hour_in_years = 3600.0 / year_seconds;
+    const Vector3<S> sv = (model.field_E(when.decimal_year + hour_in_years, r_E) -
+                           model.field_E(when.decimal_year - hour_in_years, r_E)) /
+                          scalar_cast<S>(static_cast<long double>(2.0 * 3600.0));
+    dB_E = model.spatial_rate_E(when.decimal_year, r_E, v_E) + sv;
+  }
+
+  const Vector3<S>& w_E = ef.omega_itrf;
+  switch (out_frame) {
+    case field_frame::itrf:
+      out.B_T = B_E;
+      out.dB_dt_T_s = dB_E;
+      break;
+    case field_frame::gcrf:
+      out.B_T = ef.gcrf_to_itrf.transpose() * B_E;
+      if (want_rate) out.dB_dt_T_s = ef.gcrf_to_itrf.transpose() * (dB_E + w_E.cross(B_E));
+      break;
+    case field_frame::teme: {
+      const earth_frame<S> tf = teme_frame_at<S>(when.tt, when.ut1, eo.pm);
+      out.B_T = tf.gcrf_to_itrf.transpose() * B_E;  // gcrf_to_itrf holds TEME -> ITRF here
+      if (want_rate)
+        out.dB_dt_T_s = tf.gcrf_to_itrf.transpose() * (dB_E + tf.omega_itrf.cross(B_E));
+      break;
+    }
+    case field_frame::ned: {
+      using std::cos;
+      using std::sin;
+      const S sl = sin(out.geodetic.lat_rad), cl = cos(out.geodetic.lat_rad);
+      const S so = sin(out.geodetic.lon_rad), co = cos(out.geodetic.lon_rad);
+      // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
+      const Matrix3<S> C_NE = dcm_NED_E_from_trig<S>(cl, sl, so, co);
+      out.B_T = C_NE * B_E;
+      if (want_rate) {
+        const Vector3<S> rho = detail::ned_transport_rate<S>(out.geodetic, C_NE * v_E);
+        out.dB_dt_T_s = C_NE * dB_E - rho.cross(out.B_T);
+      }
+      break;
+    }
+    case field_frame::orbit: {
+      const Matrix3<S> C_ON = dcm_ON<S>(r_I, v_I);
+      const Matrix3<S> C_NE = ef.gcrf_to_itrf.transpose();
+      const Vector3<S> B_N = C_NE * B_E;
+      out.B_T = C_ON * B_N;
+      if (want_rate) {
+        const Vector3<S> dB_N = C_NE * (dB_E + w_E.cross(B_E));
+        out.dB_dt_T_s = C_ON * dB_N - omega_ON_O<S>(r_I, v_I).cross(out.B_T);
+      }
+      break;
+    }
+  }
+  if (!want_rate) out.dB_dt_T_s = Vector3<S>::Constant(detail::quiet_nan<S>());
+  return out;
+}
+
+}  // namespace dipole
