@@ -244,3 +244,16 @@ add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
 dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
+
+# --- dipole-track: the field along an ephemeris, against ERFA + GeographicLib, as a tool -----
+if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
+   DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
+  dipole_add_catch_test(test_dipole_track test_dipole_track.cpp)
+  target_include_directories(test_dipole_track SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_dipole_track PRIVATE "${DIPOLE_ERFA_LIBRARY}"
+    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(test_dipole_track PRIVATE
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+  add_dependencies(test_dipole_track dipole-track)
+endif()
