@@ -583,3 +583,34 @@ TEST_CASE("dipole-track: | head closes the pipe: exit 141, nothing on stderr", "
   CHECK(r.err.empty());
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+TEST_CASE("dipole-track: one thread or several, the same bytes (more rows than one block)",
+          "[track]") {
+  const auto states = kepler_ephemeris({2025, 3, 1, 0, 0, 0.0}, 4, 60);
+  const std::string dir = temp_dir();
+  write_text(dir + "/e.csv", csv_text(states));
+  // 180 s / 0.01 s = 18001 rows: more than the 16384-row blocks the threads format.
+  const std::vector<std::string> a = {"--ephemeris", dir + "/e.csv", "--step", "0.01",
+                                      "--rate",      "--model",      "dipole"};
+  auto with = [&](const char* threads) {
+    std::vector<std::string> b = a;
+    b.insert(b.end(), {"--threads", threads});
+    return track(b);
+  };
+  const auto one = with("1"), three = with("3");
+  REQUIRE(one.status == 0);
+  REQUIRE(three.status == 0);
+  CHECK(parse_csv(one.out).rows.size() == 18001);
+  CHECK(one.out == three.out);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST_CASE("dipole-track: a write error (/dev/full) exits 1 naming the output", "[track]") {
+  const auto states = kepler_ephemeris({2025, 3, 1, 0, 0, 0.0}, 4, 60);
+  const std::string dir = temp_dir();
+  write_text(dir + "/e.csv", csv_text(states));
+  const auto r = track({"--ephemeris", dir + "/e.csv", "-o", "/dev/full"});
+  CHECK(r.status == 1);
+  CHECK(r.err.find("/dev/full") != std::string::npos);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
