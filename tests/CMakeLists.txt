@@ -257,3 +257,10 @@ if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
     DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
   add_dependencies(test_dipole_track dipole-track)
 endif()
+# The plot script draws its PNG from its own day-long ISS-like ephemeris.
+if(TARGET dipole-track AND DIPOLE_GNUPLOT)
+  add_test(NAME plot_track_script
+    COMMAND bash -c "set -e; d=$(mktemp -d); DIPOLE_TRACK=\"$0\" \"$1\" '' \"$d/t.png\"; s=$(stat -c %s \"$d/t.png\"); rm -rf \"$d\"; test \"$s\" -gt 10000"
+            "$<TARGET_FILE:dipole-track>" "${PROJECT_SOURCE_DIR}/scripts/plot_track")
+  set_tests_properties(plot_track_script PROPERTIES LABELS tool)
+endif()

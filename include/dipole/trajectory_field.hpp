@@ -25,7 +25,7 @@
 // except within an hour of an epoch (2025.0), where the derivative has a kink and the
 // difference returns the mean of both sides. Its size: tens of nT per year, ~1e-6 nT/s.
 // The Earth's rotation vector is the constant-rate one (precession-nutation and polar-motion
-// rates, < 1e-11 rad/s, are left out: a relative 1.5e-7 of the rotation term).
+// rates, < 3e-11 rad/s, are left out: a relative 4e-7 of the rotation term; docs/time-and-frames.md).
 
 #include <cmath>
 #include <limits>
