@@ -614,3 +614,45 @@ TEST_CASE("dipole-track: a write error (/dev/full) exits 1 naming the output", "
   CHECK(r.err.find("/dev/full") != std::string::npos);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+// The secular variation alone: a point at rest in ITRF (v = 0: no spatial rate, no transport
+// rate), so the NED rate is IGRF's dB/dt at fixed position, against GeographicLib's analytic
+// time derivative (nT/yr, divided by the year's seconds). Our central difference of +-1 h of a
+// model linear in time between epochs is exact but for rounding: 2 x 32 eps |B| / 7200 s =
+// 4.4e-23 T/s, against an SV of ~1e-15 T/s.
+TEST_CASE("dipole-track: the secular variation at rest in ITRF against GeographicLib",
+          "[track][geographiclib]") {
+  const std::string dir = temp_dir();
+  const GeographicLib::Geocentric& earth = GeographicLib::Geocentric::WGS84();
+  double worst = 0;
+  for (double lat : {-60.0, -10.0, 35.0, 80.0}) {
+    for (double lon : {-150.0, 20.0, 100.0}) {
+      double x, y, z;
+      earth.Forward(lat, lon, 500e3, x, y, z);
+      std::string csv = "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n";
+      for (const char* t : {"2026-07-01T00:00:00Z", "2026-07-01T00:01:00Z"})
+        csv += std::string(t) + "," + number(x / 1000) + "," + number(y / 1000) + "," +
+               number(z / 1000) + ",0,0,0\n";
+      write_text(dir + "/e.csv", csv);
+      const auto r = track(
+          {"--ephemeris", dir + "/e.csv", "--ephemeris-frame", "itrf", "--frame", "ned", "--rate"});
+      REQUIRE(r.status == 0);
+      const table tb = parse_csv(r.out);
+      // 2026-07-01T00:00 UTC: day 182 of a common year.
+      const double year = 2026 + 181.0 / 365.0;
+      double be, bn, bu, bet, bnt, but;
+      igrf14(13)(year, tb.at(0, "lat_deg"), tb.at(0, "lon_deg"), tb.at(0, "alt_km") * 1000, be, bn,
+                 bu, bet, bnt, but);
+      const double per_s = 1e-9 / (365.0 * 86400.0);  // nT/yr -> T/s
+      const double want[3] = {bnt * per_s, bet * per_s, -but * per_s};
+      const char* cols[3] = {"dBN_dt_T_s", "dBE_dt_T_s", "dBD_dt_T_s"};
+      for (int i = 0; i < 3; ++i) {
+        INFO(cols[i] << " " << tb.at(0, cols[i]) << " vs " << want[i]);
+        CHECK(std::fabs(tb.at(0, cols[i]) - want[i]) <= 4.4e-23);
+        worst = std::max(worst, std::fabs(tb.at(0, cols[i]) - want[i]));
+      }
+    }
+  }
+  std::printf("secular variation at rest vs GeographicLib: worst %.3g T/s\n", worst);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
