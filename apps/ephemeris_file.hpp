@@ -6,6 +6,7 @@
 // Times are held exactly: whole TAI seconds since 1972-01-01T00:00:00 TAI plus picoseconds,
 // integers, so that the same instants given in UTC, TAI, TT or GPS give the same numbers (and
 // the tool the same bytes). Fractions beyond 12 digits (below a picosecond) are dropped.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -66,7 +67,7 @@ inline dipole::julian_date utc_julian_date(const utc_split& u) {
 /// "YYYY-MM-DDThh:mm:ss.ffffffZ" (microseconds, rounded) of a TAI instant given as whole
 /// seconds S plus a fraction in [0, 1).
 inline std::string utc_text_us(std::int64_t S, double fraction) {
-  std::int64_t us = std::int64_t(fraction * 1e6 + 0.5);
+  std::int64_t us = std::llround(fraction * 1e6);
   if (us >= 1000000) {
     us -= 1000000;
     ++S;
