@@ -6,6 +6,7 @@
 
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
+#include "support/igrf_tolerance.hpp"
 
 namespace dipole {
 #define DIPOLE_INSTANTIATE(S)                                                                  \
@@ -45,11 +46,17 @@ DIPOLE_INSTANTIATE(long double)
 
 using namespace dipole;
 
-double igrf_from_other_tu(double year);  // test_igrf_scalar_b.cpp
+// test_igrf_scalar_b.cpp: the worst component error there against the official check values.
+double igrf_worst_official_error_nT_from_other_tu();
 
-TEST_CASE("the IGRF API links from two TUs", "[igrf][scalar]") {
-  const auto m = make_igrf_model<double>(2010.0).model;
-  CHECK(igrf_from_other_tu(2010.0) == m.field(7e6, 1.0, 2.0).B_NED[2]);
+TEST_CASE("the IGRF API called from a second TU gives the official check values",
+          "[igrf][scalar]") {
+  // Two TUs calling the API (a missing inline fails the link); the second one evaluates all
+  // 400 official igrf14syn check values (read there: this TU replaces operator new), within
+  // their 0.1 nT (tests/support/igrf_tolerance.hpp).
+  const double worst = igrf_worst_official_error_nT_from_other_tu();
+  INFO("worst component error " << worst << " nT");
+  CHECK(worst <= test::igrf_official_nT);
 }
 
 TEMPLATE_TEST_CASE("IGRF calls are noexcept", "[igrf][scalar]", float, double) {
