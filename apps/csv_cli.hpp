@@ -30,7 +30,7 @@ struct csv_options {
   bool rate = false;
   std::string model = "dipole";
   std::optional<double> epoch_year;
-  std::int64_t max_degree = 13;
+  std::int64_t max_degree = igrf14.max_degree;
   bool compare = false;
   std::string compare_series;  ///< with --compare: a per-sample CSV of the errors
   std::int64_t threads = 0;    ///< 0: not given, use the machine's cores (at most 8)
@@ -43,8 +43,8 @@ inline constexpr std::int64_t max_samples = 10'000'000'000;  // 1e10 rows, ~700 
 inline constexpr double max_abs_time_s = 1e9;  // ~32 years; the phase error grows with |t|
 inline constexpr double earth_radius_km = double(constants::report_earth_radius_m / 1000.0L);
 inline constexpr double earth_radius_m = double(constants::report_earth_radius_m);
-/// The IGRF epoch when --epoch is not given.
-inline constexpr double default_epoch_year = 2025.0;
+/// The IGRF epoch when --epoch is not given: the set's own.
+inline constexpr double default_epoch_year = igrf14.default_epoch_year;
 
 /// The report's value of a parameter, as --help shows it.
 inline std::string report_default(long double v) { return shortest(double(v)); }
@@ -115,15 +115,16 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
               {
                   choice_flag("--model", {"dipole", "igrf"}, opt.model)
                       .help("the closed-form dipole, or IGRF-14 along the same orbit"),
-                  real_flag("--epoch", "decimal year", double(igrf.first_epoch_year), closed,
-                            double(igrf.valid_until_year), closed, opt.epoch_year)
+                  real_flag("--epoch", "decimal year", allowed_years(igrf).first_year, closed,
+                            allowed_years(igrf).last_year, closed, opt.epoch_year)
                       .value("YEAR")
                       .help("for igrf the model epoch; for dipole, IGRF-14's dipole of that year "
                             "replaces the report's moment, tilt and pole longitude (explicit flags "
                             "still win); with --compare the IGRF's epoch. A warning after " +
                                 shortest(double(igrf.warn_after_year)),
                             shortest(default_epoch_year)),
-                  integer_flag("--max-degree", "IGRF-14 degree", 1, igrf.max_degree, opt.max_degree)
+                  integer_flag("--max-degree", "IGRF-14 degree", allowed_degrees(igrf).min_degree,
+                               allowed_degrees(igrf).max_degree, opt.max_degree)
                       .help("truncate IGRF-14 at degree N"),
                   switch_flag("--compare", opt.compare)
                       .help("instead of the CSV: a table of the direction and magnitude errors of "
@@ -191,7 +192,7 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   if (opt.epoch_year && opt.model == "dipole" && !opt.compare) {
     const epoch_dipole_result<double> d = make_epoch_dipole<double>(*opt.epoch_year);
     if (!d.ok()) {
-      error = std::string("--epoch: ") + to_string(d.status.problem);
+      error = std::string("--epoch: ") + to_string(d.status().problem);
       return false;
     }
     p = d.dipole.apply_to(p);
@@ -209,7 +210,7 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   if (opt.gmst_deg) p.gmst0_rad = deg_to_rad<double>(*opt.gmst_deg);
   if (opt.pole_lon_deg) p.pole_lon_rad = deg_to_rad<double>(*opt.pole_lon_deg);
   const param_error e = validate(p);
-  if (e) {
+  if (!e.ok()) {
     // Name the flags that set the field (the flag ranges already exclude the rest).
     const char* flags = "";
     switch (e.field) {

@@ -16,7 +16,7 @@ double igrf_worst_official_error_nT_from_other_tu() {
             .model
             .field(row.number("radius_km") * 1e3, row.number("colatitude_deg") * deg,
                    row.number("east_longitude_deg") * deg)
-            .B_NED *
+            .B_NEDgc *
         1e9;
     worst = std::max({worst, std::abs(B[0] - row.number("X_north_nT")),
                       std::abs(B[1] - row.number("Y_east_nT")),
