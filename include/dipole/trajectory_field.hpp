@@ -257,7 +257,7 @@ trajectory_field_sample<S> field_along_trajectory(
       out.B_T = C_NE * B_E;
       if (want_rate) {
         const Vector3<S> rho = detail::ned_transport_rate<S>(out.geodetic, C_NE * v_E);
-        out.dB_dt_T_s = C_NE * dB_E - rho.cross(out.B_T);
+        out.dB_dt_T_s = rate_in_turning_frame<S>(C_NE, rho, out.B_T, dB_E);
       }
       break;
     }
@@ -268,7 +268,7 @@ trajectory_field_sample<S> field_along_trajectory(
       out.B_T = C_ON * B_N;
       if (want_rate) {
         const Vector3<S> dB_N = C_NE * (dB_E + w_E.cross(B_E));
-        out.dB_dt_T_s = C_ON * dB_N - omega_ON_O<S>(r_I, v_I).cross(out.B_T);
+        out.dB_dt_T_s = rate_O_from_N<S>(C_ON, omega_ON_O<S>(r_I, v_I), out.B_T, dB_N);
       }
       break;
     }

@@ -15,7 +15,9 @@
 #include <limits>
 
 #include "dipole/epoch_dipole.hpp"
-#include "dipole/igrf.hpp"
+#include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_model.hpp"
+#include "dipole/igrf_series.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"
 
@@ -36,7 +38,7 @@ namespace detail {
 /// |d^3 B / ds^3| <= 60 |B| / r^3 along any direction):
 ///   error(h) <= (h^2 / 6) 60 |B| / r^3 + rounding_eps |B| / h     (h: the step in metres)
 /// minimal at h = r (rounding_eps / 20)^(1/3); with rounding_eps = 32 eps (the IGRF synthesis'
-/// rounding bound, dipole/igrf.hpp) h = 7.1e-6 r for double, and the bound is then
+/// rounding bound, dipole/igrf_model.hpp) h = 7.1e-6 r for double, and the bound is then
 /// 3 rounding_eps |B| / (2 h) = 1.0e-9 |B| / r, e.g. 7e-24 T/m x |v| at 7000 km: about
 /// 5e-17 T/s (5e-8 nT/s) at 7.5 km/s.
 template <class S>
@@ -70,13 +72,12 @@ class trajectory_dipole_model {
 
  private:
   static vector_dipole<S> at(double decimal_year) noexcept {
-    const epoch_dipole_result<S> built = make_epoch_dipole<S>(static_cast<S>(decimal_year));
-    return vector_dipole<S>(built.dipole.moment_Wbm, built.dipole.m_hat_E());
+    return make_epoch_dipole<S>(decimal_year).dipole.vector();
   }
 };
 
 /// IGRF-14 truncated at a degree, at the sample's own decimal year, through a folded series
-/// (dipole/igrf.hpp: one interpolation of the folded epochs per sample). The series is 250 KB:
+/// (dipole/igrf_series.hpp: one interpolation of the folded epochs per sample). The series is 250 KB:
 /// the caller builds it once (on the heap) and keeps it alive while this adapter is used.
 /// Until the analytic gradient of the spherical-harmonic synthesis exists, dB_E/dt along v_E is
 /// a central difference with the step of detail::central_difference_step_m (bound stated
@@ -96,7 +97,7 @@ class trajectory_igrf_model {
 
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
     igrf_model<S> m;
-    series_->model_at(static_cast<S>(decimal_year), m);
+    series_->model_at(decimal_year, m);
     return m.field_E(r_E_m);
   }
   Vector3<S> spatial_rate_E(double decimal_year, const Vector3<S>& r_E_m,
@@ -104,7 +105,7 @@ class trajectory_igrf_model {
     const S speed = v_E_m_s.norm();
     if (!(speed > S(0))) return Vector3<S>::Zero();
     igrf_model<S> m;
-    series_->model_at(static_cast<S>(decimal_year), m);
+    series_->model_at(decimal_year, m);
     const S tau = detail::central_difference_step_m(r_E_m.norm()) / speed;  // [s]
     const Vector3<S> step = v_E_m_s * tau;
     return (m.field_E(r_E_m + step) - m.field_E(r_E_m - step)) / (S(2) * tau);
