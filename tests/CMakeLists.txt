@@ -316,5 +316,31 @@ add_test(NAME all_headers_listed
   COMMAND bash -c "cd \"$0\" && for h in dipole/*.hpp dipole/detail/*.hpp; do grep -qx \"#include \\\"$h\\\"\" \"$1\" || { echo \"missing: $h\"; exit 1; }; done"
           "${PROJECT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/compile_only/all_headers.cpp")
 
+# --- dipole-track: the field along an ephemeris, against ERFA + GeographicLib, as a tool -----
+if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
+   DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
+  dipole_add_catch_test(test_dipole_track test_dipole_track.cpp)
+  target_include_directories(test_dipole_track SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_dipole_track PRIVATE "${DIPOLE_ERFA_LIBRARY}"
+    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(test_dipole_track PRIVATE
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+  add_dependencies(test_dipole_track dipole-track)
+endif()
+# The plot script draws its PNG from its own day-long ISS-like ephemeris.
+if(TARGET dipole-track AND DIPOLE_GNUPLOT)
+  add_test(NAME plot_track_script
+    COMMAND bash -c "set -e; d=$(mktemp -d); DIPOLE_TRACK=\"$0\" \"$1\" '' \"$d/t.png\"; s=$(stat -c %s \"$d/t.png\"); rm -rf \"$d\"; test \"$s\" -gt 10000"
+            "$<TARGET_FILE:dipole-track>" "${PROJECT_SOURCE_DIR}/scripts/plot_track")
+  set_tests_properties(plot_track_script PROPERTIES LABELS tool)
+endif()
+# The trajectory-field headers under flight-software rules (as test_flight_rules).
+add_executable(test_flight_rules_track compile_only/flight_rules_track.cpp)
+target_link_libraries(test_flight_rules_track PRIVATE dipole::dipole)
+target_compile_definitions(test_flight_rules_track PRIVATE EIGEN_NO_IO)
+target_compile_options(test_flight_rules_track PRIVATE -fno-exceptions -fno-rtti)
+dipole_set_warnings(test_flight_rules_track)
+add_test(NAME flight_rules_track COMMAND test_flight_rules_track)
 # Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
 dipole_catch_discovery_check()

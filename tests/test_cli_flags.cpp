@@ -480,6 +480,7 @@ TEST_CASE("every flag in --help has its test here or in test_compare_columns.cpp
                                         "--threads",
                                         "--output",
                                         "--sync",
+                                        "--format",  // npy_against_csv.py: bit-exact vs the CSV
                                         "--help",
                                         "--version"};  // --help, --version: test_cli.cpp
   const process_result r = run_process(csv_app, {"--help"});

@@ -462,7 +462,7 @@ TEST_CASE("validation errors carry the offending value", "[magnetometer]") {
   CHECK(error_of([](magnetometer_params<double>& p) { p.sensor_id = 0x7fffffffu; }).ok());
 }
 
-TEST_CASE("sensor_id: two sensors on one seed get independent noise; id 0 keeps streams 0, 1",
+TEST_CASE("sensor_id: two sensors on one seed get independent noise, and id 0 keeps streams 0, 1",
           "[magnetometer]") {
   magnetometer_params<double> p;
   p.noise_density_T_rtHz = 1e-9;

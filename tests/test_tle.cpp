@@ -266,7 +266,7 @@ TEST_CASE("The parsed set is a plain struct") {
   STATIC_REQUIRE(sizeof(dipole::tle{}.name) == 25);
 }
 
-TEST_CASE("The last day of the year parses; the epoch as a UTC Julian date") {
+TEST_CASE("The last day of the year parses, and the epoch as a UTC Julian date") {
   dipole::tle t;
   // 2008 is a leap year: day 366.5 is 31 December 12h, JD 2454832.0.
   REQUIRE(dipole::parse_tle(edited(iss1, 21, "366.50000000"), iss2, t).ok());
