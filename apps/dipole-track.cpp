@@ -279,7 +279,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
   const double t_first = c.plan.time(c.eph, 0);
   constexpr double rad_to_deg = double(180.0L / dipole::constants::pi);
   const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
-  auto encode_row = [&](std::int64_t k, char* out) {
+  auto encode_row = [&](std::int64_t k, char* at) {
     dipole::Vector3<double> r, v;
     dipole::state_frame frame{};
     split_instant when{};
@@ -299,9 +299,9 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
     }
     const std::string utc = text_of(when);
-    std::memcpy(out, utc.data(), utc.size());
-    *(out + utc.size()) = ',';
-    return app::csv_writer::format_row(out + utc.size() + 1, row, c.rate ? 14 : 11);
+    std::memcpy(at, utc.data(), utc.size());
+    at[utc.size()] = ',';
+    return app::csv_writer::format_row(at + utc.size() + 1, row, c.rate ? 14 : 11);
   };
   return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
                                   [](std::int64_t) {});
