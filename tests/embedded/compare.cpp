@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
       int s, k;
       std::string h[6];
       ls >> s >> k >> h[0] >> h[1] >> h[2] >> h[3] >> h[4] >> h[5];
-      const dipole::sgp4_result r = sats[s].propagate(c::sgp4_minutes[k]);
+      const dipole::sgp4_result r = sats[s].propagate_minutes(c::sgp4_minutes[k]);
       if (!r.ok()) return 2;
       const dipole::Vector3<double>& p = r.state.position_m;
       const dipole::Vector3<double>& v = r.state.velocity_m_s;

@@ -28,6 +28,7 @@ inline constexpr std::array<long double, 2 * data::igrf14_num_rows> flight_value
 
 inline constexpr dipole::igrf_coefficient_set igrf14_flight = {
     "igrf14-2025",
+    "IGRF-14 (2025 epoch only)",
     data::igrf14_max_degree,
     data::igrf14_num_rows,
     1,
@@ -36,6 +37,7 @@ inline constexpr dipole::igrf_coefficient_set igrf14_flight = {
     dipole::igrf14.reference_radius_m,
     dipole::igrf14.valid_until_year,
     dipole::igrf14.warn_after_year,
+    dipole::igrf14.default_epoch_year,
     data::igrf14_kind,
     data::igrf14_degree,
     data::igrf14_order,

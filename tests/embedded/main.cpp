@@ -230,7 +230,7 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
     const dipole::sgp4 sat(t);
 #if DIPOLE_EMBEDDED_COUNT
     count_mark();
-    const dipole::sgp4_result r = sat.propagate(opaque(c::sgp4_minutes[5]));
+    const dipole::sgp4_result r = sat.propagate_minutes(opaque(c::sgp4_minutes[5]));
     count_mark();
     sink_d = r.state.position_m[0];
     if (!e.ok()) return false;
@@ -240,7 +240,7 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
       return false;
     }
     for (int k = 0; k < c::num_sgp4_minutes; ++k) {
-      const dipole::sgp4_result r = sat.propagate(opaque(c::sgp4_minutes[k]));
+      const dipole::sgp4_result r = sat.propagate_minutes(opaque(c::sgp4_minutes[k]));
       if (!r.ok()) {
         line("FAIL").word("sgp4").index(s).index(k).print();
         return false;
