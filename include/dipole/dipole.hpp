@@ -18,3 +18,18 @@
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
+
+// Real times and real orbits: time scales, Earth orientation, trajectories, TLEs and SGP4.
+#include "dipole/earth_orientation.hpp"
+#include "dipole/sgp4.hpp"
+#include "dipole/sidereal_time.hpp"
+#include "dipole/time.hpp"
+#include "dipole/tle.hpp"
+#include "dipole/trajectory_field.hpp"
+#include "dipole/trajectory_interpolation.hpp"
+#include "dipole/trajectory_models.hpp"
+
+// What a magnetometer reads: attitude, reproducible random numbers, the sensor.
+#include "dipole/attitude.hpp"
+#include "dipole/magnetometer.hpp"
+#include "dipole/random.hpp"
