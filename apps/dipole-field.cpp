@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -19,12 +18,9 @@
 
 #include "csv_writer.hpp"
 #include "dipole/epoch_dipole.hpp"
-#include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
-#include "dipole/ned.hpp"
-#include "dipole/params.hpp"
-#include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
+#include "field_evaluator.hpp"
 #include "flag_parser.hpp"
 #include "output_target.hpp"
 #include "point_line.hpp"
@@ -86,8 +82,6 @@ dipole::app::app_info field_app_info() {
   return info;
 }
 
-enum class model_kind { igrf, dipole };
-
 struct options {
   bool geodetic = false;
   std::string model = "igrf";
@@ -124,66 +118,6 @@ std::vector<dipole::app::flag> field_flags(options& opt) {
       })});
 }
 
-// ---- the evaluator -----------------------------------------------------------------------
-
-class evaluator {
- public:
-  evaluator(model_kind model, int max_degree, bool geodetic)
-      : model_(model),
-        geodetic_(geodetic),
-        series_(model == model_kind::igrf
-                    ? std::make_unique<dipole::igrf_series<double>>(max_degree)
-                    : nullptr) {}
-
-  /// Builds (or reuses) the model for `year`; false if the library refuses it.
-  bool prepare(double year) {
-    if (has_model_ && year == year_) return true;
-    if (model_ == model_kind::igrf) {
-      // The year may change on every line: interpolate the pre-folded epochs (igrf_series).
-      if (!series_->model_at(year, igrf_).ok()) return false;
-    } else {
-      const auto built = dipole::make_epoch_dipole<double>(year);
-      if (!built.ok()) return false;
-      dipole_ = dipole::vector_dipole<double>(built.dipole.moment_Wbm, built.dipole.m_hat_E());
-    }
-    year_ = year;
-    has_model_ = true;
-    return true;
-  }
-
-  /// B [T] in the output NED frame (geocentric, or geodetic with --geodetic), through the
-  /// library's own entry points.
-  dipole::Vector3<double> field_NED(double second_km, double colat_deg, double lon_deg) const {
-    const double colat = dipole::deg_to_rad<double>(static_cast<long double>(colat_deg));
-    const double lon = dipole::deg_to_rad<double>(static_cast<long double>(lon_deg));
-    const double r_or_h_m = second_km * 1000.0;
-    if (!geodetic_) {
-      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NED;
-      return dipole::dcm_NED_E<double>(colat, lon) *
-             dipole_.field_E(dipole::position_E_from_spherical<double>(r_or_h_m, colat, lon));
-    }
-    // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat),
-    // taken from the colatitude itself so that 90 - colat is never rounded.
-    const double st = std::sin(colat), ct = std::cos(colat);
-    const double sp = std::sin(lon), cp = std::cos(lon);
-    if (model_ == model_kind::igrf)
-      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NED;
-    const dipole::geocentric_point<double> g =
-        dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
-    // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
-    return dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E_m);
-  }
-
- private:
-  model_kind model_;
-  bool geodetic_;
-  std::unique_ptr<const dipole::igrf_series<double>> series_;  // 250 KB: on the heap
-  bool has_model_ = false;
-  double year_ = 0;
-  dipole::igrf_model<double> igrf_;
-  dipole::vector_dipole<double> dipole_{0.0, dipole::Vector3<double>::Zero()};
-};
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -216,7 +150,7 @@ int main(int argc, char** argv) {
   point_field_spec specs[4];
   point_field_specs(opt.geodetic, specs);
 
-  evaluator eval(model, int(opt.max_degree), opt.geodetic);
+  field_evaluator eval(model, int(opt.max_degree), opt.geodetic);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;
   auto bad = [&](const std::string& what) {

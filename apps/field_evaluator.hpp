@@ -1,0 +1,86 @@
+#pragma once
+// What dipole-field computes at one point: IGRF-14 (per-point years through igrf_series) or
+// its epoch dipole, geocentric or geodetic, in the local north/east/down frame. In a header so
+// that the app and the Python module (python/src/module.cpp) run the same code.
+
+#include <cmath>
+#include <memory>
+
+#include "dipole/epoch_dipole.hpp"
+#include "dipole/geodetic.hpp"
+#include "dipole/igrf.hpp"
+#include "dipole/ned.hpp"
+#include "dipole/params.hpp"
+#include "dipole/vector_dipole.hpp"
+
+namespace dipole::app {
+
+enum class model_kind { igrf, dipole };
+
+class field_evaluator {
+ public:
+  /// The pre-folded epochs of IGRF-14 truncated at max_degree (250 KB: on the heap); build it
+  /// once and share it between evaluators: it is read-only after construction.
+  static std::shared_ptr<const igrf_series<double>> make_series(int max_degree) {
+    return std::make_shared<const igrf_series<double>>(max_degree);
+  }
+
+  field_evaluator(model_kind model, int max_degree, bool geodetic)
+      : field_evaluator(model, model == model_kind::igrf ? make_series(max_degree) : nullptr,
+                        geodetic) {}
+
+  /// With a series from make_series (required for model_kind::igrf).
+  field_evaluator(model_kind model, std::shared_ptr<const igrf_series<double>> series,
+                  bool geodetic)
+      : model_(model), geodetic_(geodetic), series_(std::move(series)) {}
+
+  /// Builds (or reuses) the model for `year`; false if the library refuses it.
+  bool prepare(double year) {
+    if (has_model_ && year == year_) return true;
+    if (model_ == model_kind::igrf) {
+      // The year may change on every line: interpolate the pre-folded epochs (igrf_series).
+      if (!series_->model_at(year, igrf_).ok()) return false;
+    } else {
+      const auto built = make_epoch_dipole<double>(year);
+      if (!built.ok()) return false;
+      dipole_ = vector_dipole<double>(built.dipole.moment_Wbm, built.dipole.m_hat_E());
+    }
+    year_ = year;
+    has_model_ = true;
+    return true;
+  }
+
+  /// B [T] in the output NED frame (geocentric, or geodetic with --geodetic), through the
+  /// library's own entry points.
+  Vector3<double> field_NED(double second_km, double colat_deg, double lon_deg) const {
+    const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg));
+    const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
+    const double r_or_h_m = second_km * 1000.0;
+    if (!geodetic_) {
+      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NED;
+      return dcm_NED_E<double>(colat, lon) *
+             dipole_.field_E(position_E_from_spherical<double>(r_or_h_m, colat, lon));
+    }
+    // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat),
+    // taken from the colatitude itself so that 90 - colat is never rounded.
+    const double st = std::sin(colat), ct = std::cos(colat);
+    const double sp = std::sin(lon), cp = std::cos(lon);
+    if (model_ == model_kind::igrf)
+      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NED;
+    const geocentric_point<double> g =
+        geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
+    // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
+    return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E_m);
+  }
+
+ private:
+  model_kind model_;
+  bool geodetic_;
+  std::shared_ptr<const igrf_series<double>> series_;
+  bool has_model_ = false;
+  double year_ = 0;
+  igrf_model<double> igrf_;
+  vector_dipole<double> dipole_{0.0, Vector3<double>::Zero()};
+};
+
+}  // namespace dipole::app
