@@ -20,6 +20,7 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/version.hpp"
+#include "field_cli.hpp"
 #include "field_evaluator.hpp"
 #include "flag_parser.hpp"
 #include "output_target.hpp"
@@ -82,59 +83,23 @@ dipole::app::app_info field_app_info() {
   return info;
 }
 
-struct options {
-  bool geodetic = false;
-  std::string model = "igrf";
-  std::int64_t max_degree = dipole::igrf14.max_degree;
-  std::string output;  ///< empty: standard output
-};
-
-// dipole-field's flags, storing into `opt`: the parser's table and the source of --help.
-std::vector<dipole::app::flag> field_flags(options& opt) {
-  namespace app = dipole::app;
-  app::point_field_spec geodetic[4];
-  app::point_field_specs(true, geodetic);
-  return app::flag_table({app::section(
-      "Options",
-      {
-          app::switch_flag("--geodetic", opt.geodetic)
-              .help("the second field is the altitude above the WGS84 ellipsoid in km, " +
-                    app::range_text(geodetic[1]) +
-                    ", and the third the geodetic colatitude; the output is in the geodetic "
-                    "north/east/down frame. WGS84: a = 6378137 m, 1/f = 298.257223563 (exact, "
-                    "not the official program's rounded a^2, b^2)"),
-          app::choice_flag("--model", {"igrf", "dipole"}, opt.model)
-              .help("igrf: the full IGRF-14 field; dipole: the epoch's centred dipole only "
-                    "(degree 1 of IGRF-14)"),
-          app::integer_flag("--max-degree", "IGRF-14 degree", 1, dipole::igrf14.max_degree,
-                            opt.max_degree)
-              .help("truncate IGRF-14 at degree N (not with --model dipole)"),
-          app::text_flag("--output", "a file path, or - for standard output", opt.output)
-              .alias("-o")
-              .help("write FILE atomically (a temporary beside it, renamed into place after "
-                    "the last line); after a bad input line FILE is not written and an "
-                    "existing one is kept",
-                    "stdout"),
-      })});
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace dipole::app;
   const app_info info = field_app_info();
-  options opt;
+  field_options opt;
   std::vector<std::string> given;
   {
     const std::vector<flag> flags = field_flags(opt);
     const parse_outcome parsed = parse_flags(argc, argv, flags, given);
-    options defaults;  // --help shows the defaults, whatever came before it
+    field_options defaults;  // --help shows the defaults, whatever came before it
     const int status = finish_parse(parsed, info, field_flags(defaults));
     if (status >= 0) return status;
   }
   const model_kind model = opt.model == "dipole" ? model_kind::dipole : model_kind::igrf;
-  if (was_given(given, "--max-degree") && model == model_kind::dipole)
-    return usage_error(info, "--max-degree applies to the IGRF; allowed: with --model igrf");
+  if (const std::string why = field_options_error(opt, given); !why.empty())
+    return usage_error(info, why);
 
   std::string error;
   output_target target;
