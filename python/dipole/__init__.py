@@ -1,0 +1,171 @@
+"""Earth's magnetic field along a satellite orbit: the dipole C++ library (include/dipole) for
+Python, the same numbers as its command-line apps to the bit.
+
+Every function converts its inputs to contiguous float64 (or datetime64[ns]) numpy arrays, then
+calls the C++ core with the GIL released: calls are safe, and run in parallel, from several
+threads. Bad inputs raise ValueError with the one-line message of the matching CLI.
+
+Not yet available (they need library work that has not landed): ``gradient`` and ``track``.
+"""
+from __future__ import annotations
+
+import warnings
+from typing import Optional, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from . import _core
+
+__version__: str = _core.__version__
+__all__ = ["__version__", "orbit_field", "field", "tle_states"]
+
+ArrayLike = npt.ArrayLike
+
+
+def _float64_vector(name: str, value: ArrayLike) -> np.ndarray:
+    a = np.asarray(value, dtype=np.float64)
+    if a.ndim > 1:
+        raise ValueError(f"{name}: shape {a.shape}; allowed: a scalar or a 1-D array")
+    return np.ascontiguousarray(np.atleast_1d(a))
+
+
+def orbit_field(
+    t_s: ArrayLike,
+    *,
+    n: int = 20,
+    inclination_deg: Optional[float] = None,
+    r0_km: Optional[float] = None,
+    altitude_km: Optional[float] = None,
+    tilt_deg: Optional[float] = None,
+    moment: Optional[float] = None,
+    mu: Optional[float] = None,
+    earth_rate: Optional[float] = None,
+    raan_deg: float = 0.0,
+    arg_lat_deg: float = 0.0,
+    gmst_deg: float = 0.0,
+    pole_lon_deg: float = -90.0,
+    frame: str = "orbit",
+    rate: bool = False,
+) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
+    """The closed-form tilted-dipole field along the report's circular orbit.
+
+    The same numbers as ``dipole-csv`` with the same flags (``--n``, ``--inclination-deg``, ...),
+    columns Hx, Hy, Hz (and with ``rate`` the dH/dt columns).
+
+    Args:
+        t_s: times [s] since the orbit's t = 0, a scalar or a 1-D array, |t| <= 1e9 s.
+        n: the report's case number; the unset parameters below take its values.
+        inclination_deg: orbit inclination [deg], in [0, 180].
+        r0_km: orbit radius [km] from the Earth's centre (not with altitude_km).
+        altitude_km: orbit altitude [km] above 6378.14 km (not with r0_km).
+        tilt_deg: dipole tilt from the spin axis [deg].
+        moment: dipole moment Me [Wb m].
+        mu: gravitational parameter [m^3/s^2].
+        earth_rate: Earth rotation rate [rad/s].
+        raan_deg: right ascension of the ascending node [deg].
+        arg_lat_deg: argument of latitude at t = 0 [deg].
+        gmst_deg: Earth rotation angle at t = 0 [deg].
+        pole_lon_deg: east longitude of the boreal geomagnetic pole [deg].
+        frame: "orbit" (the report's frame), "eci" or "ecef".
+        rate: also return dH/dt [T/s] in that frame (orbit: of the orbit-frame components;
+            eci: as an inertial observer sees it; ecef: as an Earth-fixed observer sees it).
+
+    Returns:
+        The field, an (N, 3) float64 array [T]; with ``rate``, a tuple (field [T], rate [T/s]).
+
+    Raises:
+        ValueError: with dipole-csv's message for a bad parameter, or for a time out of range.
+    """
+    t = _float64_vector("t_s", t_s)
+    out = _core.orbit_field(
+        t, int(n), _opt(inclination_deg), _opt(r0_km), _opt(altitude_km), _opt(tilt_deg),
+        _opt(moment), _opt(mu), _opt(earth_rate), float(raan_deg), float(arg_lat_deg),
+        float(gmst_deg), float(pole_lon_deg), str(frame), bool(rate))
+    if rate:
+        return np.ascontiguousarray(out[:, :3]), np.ascontiguousarray(out[:, 3:])
+    return out
+
+
+def _opt(v: Optional[float]) -> Optional[float]:
+    return None if v is None else float(v)
+
+
+def field(
+    model: str,
+    year: ArrayLike,
+    radius_km: ArrayLike,
+    colat_deg: ArrayLike,
+    elon_deg: ArrayLike,
+    *,
+    geodetic: bool = False,
+    max_degree: Optional[int] = None,
+) -> np.ndarray:
+    """The geomagnetic field at points, as ``dipole-field`` computes it.
+
+    The four inputs broadcast together (numpy rules) and are flattened in C order.
+
+    Args:
+        model: "igrf" (IGRF-14) or "dipole" (the epoch's centred dipole, degree 1 of IGRF-14).
+        year: decimal year, in [1900, 2035]; after 2030 the secular variation is extrapolated
+            (a warning).
+        radius_km: geocentric radius [km], in [3485, 100000]; with ``geodetic`` the altitude
+            above the WGS84 ellipsoid [km], in [-2500, 100000].
+        colat_deg: colatitude [deg], geocentric (geodetic with ``geodetic``), in [0, 180].
+        elon_deg: east longitude [deg], in [-360, 360].
+        geodetic: geodetic inputs, and the output in the geodetic north/east/down frame.
+        max_degree: truncate IGRF-14 at this degree, in [1, 13] (igrf only).
+
+    Returns:
+        An (N, 4) float64 array: X north, Y east, Z down, F [nT].
+
+    Raises:
+        ValueError: dipole-field's message for a bad model, degree or point (the point named by
+            its index in the flattened broadcast), or for inputs that do not broadcast.
+    """
+    arrays = [np.asarray(a, dtype=np.float64) for a in (year, radius_km, colat_deg, elon_deg)]
+    try:
+        broadcast = np.broadcast_arrays(*arrays)
+    except ValueError:
+        shapes = ", ".join(str(a.shape) for a in arrays)
+        raise ValueError(
+            f"year, radius_km, colat_deg, elon_deg: shapes {shapes} do not broadcast; "
+            "allowed: shapes that broadcast together") from None
+    flat = [np.ascontiguousarray(b).reshape(-1) for b in broadcast]
+    out = _core.field(str(model), *flat, bool(geodetic),
+                      None if max_degree is None else _integer("max_degree", max_degree))
+    if flat[0].size and np.max(flat[0]) > 2030.0:
+        warnings.warn("year after 2030.0: the 2025-2030 secular variation is extrapolated "
+                      "beyond its span", stacklevel=2)
+    return out
+
+
+def _integer(name: str, v) -> int:
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
+        raise ValueError(f"{name}: {v!r}; allowed: an integer")
+    return int(v)
+
+
+def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.ndarray]:
+    """TEME states from SGP4 for a two-line element set.
+
+    Args:
+        line1, line2: the TLE's two 69-character data lines (checksums verified).
+        utc: UTC times, anything numpy turns into datetime64 (a datetime64 array, ISO strings),
+            a scalar or a 1-D array, from 1972 on. datetime64 has no leap seconds.
+
+    Returns:
+        (positions [km], velocities [km/s]), each an (N, 3) float64 array in TEME.
+
+    Raises:
+        ValueError: for a bad TLE (the line, column and problem), a time before 1972 or NaT,
+            or an SGP4 error at a time (its code and meaning).
+    """
+    t = np.asarray(utc)
+    if not np.issubdtype(t.dtype, np.datetime64):
+        t = t.astype("datetime64[ns]")
+    if t.ndim > 1:
+        raise ValueError(f"utc: shape {t.shape}; allowed: a scalar or a 1-D array")
+    ns = np.ascontiguousarray(np.atleast_1d(t.astype("datetime64[ns]")).view(np.int64))
+    out = _core.tle_states(str(line1), str(line2), ns)
+    return np.ascontiguousarray(out[:, :3]), np.ascontiguousarray(out[:, 3:])

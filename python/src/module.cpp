@@ -1,0 +1,300 @@
+// dipole._core: the C++ library for Python. Thin: each function turns its arguments into the
+// command line of the app it mirrors (apps/csv_cli.hpp, apps/field_cli.hpp), so that the flags'
+// ranges, checks and messages are the apps' own, then runs the apps' per-row code with the GIL
+// released. The public, numpy-facing API is python/dipole/__init__.py.
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "csv_cli.hpp"
+#include "dipole/sgp4.hpp"
+#include "dipole/time.hpp"
+#include "dipole/tle.hpp"
+#include "dipole/version.hpp"
+#include "field_cli.hpp"
+#include "field_evaluator.hpp"
+#include "field_rows.hpp"
+#include "point_line.hpp"
+
+namespace nb = nanobind;
+
+namespace {
+
+using input_vector = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+using input_times = nb::ndarray<const std::int64_t, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+using output_matrix = nb::ndarray<nb::numpy, double, nb::ndim<2>>;
+
+/// A rows x cols float64 numpy array that owns `data`.
+output_matrix to_numpy(std::unique_ptr<double[]> data, std::size_t rows, std::size_t cols) {
+  double* raw = data.release();
+  nb::capsule owner(raw, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  return output_matrix(raw, {rows, cols}, owner);
+}
+
+/// argv for the apps' parsers: the program name, then "--flag=value" strings.
+struct command_line {
+  std::vector<std::string> args;
+  explicit command_line(const char* program) : args{program} {}
+  void add(const std::string& flag) { args.push_back(flag); }
+  void add(const std::string& flag, double v) {
+    args.push_back(flag + "=" + dipole::app::shortest(v));
+  }
+  void add(const std::string& flag, std::int64_t v) {
+    args.push_back(flag + "=" + std::to_string(v));
+  }
+  void add(const std::string& flag, const std::string& v) { args.push_back(flag + "=" + v); }
+  std::vector<const char*> argv() const {
+    std::vector<const char*> out;
+    for (const std::string& a : args) out.push_back(a.c_str());
+    return out;
+  }
+};
+
+[[noreturn]] void value_error(const std::string& message) {
+  throw nb::value_error(message.c_str());
+}
+
+// ---- orbit_field: dipole-csv's rows ---------------------------------------------------------
+
+output_matrix orbit_field(const input_vector& t, std::int64_t n,
+                          std::optional<double> inclination_deg, std::optional<double> r0_km,
+                          std::optional<double> altitude_km, std::optional<double> tilt_deg,
+                          std::optional<double> moment, std::optional<double> mu,
+                          std::optional<double> earth_rate, double raan_deg, double arg_lat_deg,
+                          double gmst_deg, double pole_lon_deg, const std::string& frame,
+                          bool rate) {
+  namespace app = dipole::app;
+  command_line cl("dipole-csv");
+  cl.add("--n", n);
+  auto optional_flag = [&](const char* name, const std::optional<double>& v) {
+    if (v) cl.add(name, *v);
+  };
+  optional_flag("--inclination-deg", inclination_deg);
+  optional_flag("--r0-km", r0_km);
+  optional_flag("--altitude-km", altitude_km);
+  optional_flag("--tilt-deg", tilt_deg);
+  optional_flag("--moment", moment);
+  optional_flag("--mu", mu);
+  optional_flag("--earth-rate", earth_rate);
+  cl.add("--raan-deg", raan_deg);
+  cl.add("--arg-lat-deg", arg_lat_deg);
+  cl.add("--gmst-deg", gmst_deg);
+  cl.add("--pole-lon-deg", pole_lon_deg);
+  cl.add("--frame", frame);
+  if (rate) cl.add("--rate");
+  const std::vector<const char*> argv = cl.argv();
+  app::csv_options opt;
+  const app::parse_outcome parsed = app::parse_csv_args(int(argv.size()), argv.data(), opt);
+  if (parsed.status != app::parse_status::run) value_error(parsed.message);
+  dipole::orbit_params<double> p;
+  std::string error;
+  if (!app::build_params(opt, p, error)) value_error(error);
+
+  const std::size_t rows = t.shape(0);
+  const double* times = t.data();
+  for (std::size_t k = 0; k < rows; ++k)
+    if (!(std::abs(times[k]) <= app::max_abs_time_s))
+      value_error("t_s[" + std::to_string(k) + "] = " + app::shortest(times[k]) +
+                  " s is out of range; allowed: |t| <= " + app::shortest(app::max_abs_time_s) +
+                  " s");
+  const std::size_t cols = rate ? 6 : 3;
+  auto out = std::make_unique<double[]>(rows * cols);
+  {
+    nb::gil_scoped_release release;
+    const app::dipole_rows model(p, app::frame_from_name(opt.frame), rate);
+    double row[10];
+    for (std::size_t k = 0; k < rows; ++k) {
+      model.fill(times[k], row);
+      double* dst = out.get() + k * cols;
+      dst[0] = row[1], dst[1] = row[2], dst[2] = row[3];  // H; row[4..6] is its unit vector
+      if (rate) dst[3] = row[7], dst[4] = row[8], dst[5] = row[9];
+    }
+  }
+  return to_numpy(std::move(out), rows, cols);
+}
+
+// ---- field: dipole-field's rows -------------------------------------------------------------
+
+/// IGRF-14's pre-folded epochs for each degree, built on first use and shared by every call
+/// and thread (read-only once built).
+std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(int degree) {
+  static std::mutex mutex;
+  static std::array<std::shared_ptr<const dipole::igrf_series<double>>, 64> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::shared_ptr<const dipole::igrf_series<double>>& slot = cache[std::size_t(degree)];
+  if (!slot) slot = dipole::app::field_evaluator::make_series(degree);
+  return slot;
+}
+
+output_matrix field(const std::string& model, const input_vector& year,
+                    const input_vector& second_km, const input_vector& colat_deg,
+                    const input_vector& elon_deg, bool geodetic,
+                    std::optional<std::int64_t> max_degree) {
+  namespace app = dipole::app;
+  command_line cl("dipole-field");
+  cl.add("--model", model);
+  if (geodetic) cl.add("--geodetic");
+  if (max_degree) cl.add("--max-degree", *max_degree);
+  const std::vector<const char*> argv = cl.argv();
+  app::field_options opt;
+  std::vector<std::string> given;
+  const app::parse_outcome parsed =
+      app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
+  if (parsed.status != app::parse_status::run) value_error(parsed.message);
+  if (const std::string why = app::field_options_error(opt, given); !why.empty()) value_error(why);
+
+  const std::size_t rows = year.shape(0);
+  if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
+    value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
+  const double* columns[4] = {year.data(), second_km.data(), colat_deg.data(), elon_deg.data()};
+  app::point_field_spec specs[4];
+  app::point_field_specs(opt.geodetic, specs);
+  // Each point is checked as dipole-field checks an input line; a bad one is re-parsed as the
+  // line it would be (each value in shortest round-trip text) for the app's own message.
+  for (std::size_t k = 0; k < rows; ++k)
+    for (int j = 0; j < 4; ++j) {
+      const double v = columns[j][k];
+      if (v >= specs[j].lo && v <= specs[j].hi) continue;
+      std::string line;
+      for (int i = 0; i < 4; ++i) line += (i ? "," : "") + app::shortest(columns[i][k]);
+      double parsed_values[4];
+      std::string why;
+      app::parse_point_line(line, specs, parsed_values, why);
+      value_error("point " + std::to_string(k) + ": " + why);
+    }
+  const app::model_kind kind =
+      opt.model == "dipole" ? app::model_kind::dipole : app::model_kind::igrf;
+  auto out = std::make_unique<double[]>(rows * 4);
+  std::size_t refused = rows;  // the first point whose year the model refuses
+  {
+    nb::gil_scoped_release release;
+    app::field_evaluator eval(
+        kind, kind == app::model_kind::igrf ? series_of_degree(int(opt.max_degree)) : nullptr,
+        opt.geodetic);
+    const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
+    for (std::size_t k = 0; k < rows; ++k) {
+      if (!eval.prepare(columns[0][k])) {  // cannot happen after the range check; a guard
+        refused = k;
+        break;
+      }
+      const dipole::Vector3<double> B_nT =
+          eval.field_NED(columns[1][k], columns[2][k], columns[3][k]) * nT_per_T;
+      double* dst = out.get() + k * 4;
+      dst[0] = B_nT[0], dst[1] = B_nT[1], dst[2] = B_nT[2], dst[3] = B_nT.norm();
+    }
+  }
+  if (refused < rows)
+    value_error("point " + std::to_string(refused) + ": decimal_year " +
+                app::shortest(columns[0][refused]) + ": the model refuses it");
+  return to_numpy(std::move(out), rows, 4);
+}
+
+// ---- tle_states: SGP4 ----------------------------------------------------------------------
+
+/// The one place that calls the propagator (its time argument's unit is being renamed).
+dipole::sgp4_result propagate_minutes(const dipole::sgp4& s, double minutes) noexcept {
+  return s.propagate(minutes);
+}
+
+/// A time in ns since 1970-01-01 00:00 UTC (numpy datetime64[ns], no leap seconds) as a UTC
+/// Julian date, through the library's calendar.
+dipole::time_result<dipole::julian_date> julian_date_from_unix_ns(std::int64_t ns) noexcept {
+  constexpr std::int64_t ns_per_day = 86'400'000'000'000;
+  constexpr std::int64_t ns_per_minute = 60'000'000'000;
+  constexpr long mjd_1970 = 40587;  // MJD of 1970-01-01
+  std::int64_t day = ns / ns_per_day, in_day = ns % ns_per_day;
+  if (in_day < 0) in_day += ns_per_day, --day;
+  const dipole::calendar_date d = dipole::date_from_mjd(mjd_1970 + long(day));
+  dipole::utc_civil c;
+  c.year = d.year, c.month = d.month, c.day = d.day;
+  const std::int64_t minutes = in_day / ns_per_minute;
+  c.hour = int(minutes / 60), c.minute = int(minutes % 60);
+  c.second = double(in_day % ns_per_minute) / 1e9;
+  return dipole::utc_to_julian_date(c);
+}
+
+output_matrix tle_states(const std::string& line1, const std::string& line2,
+                         const input_times& unix_ns) {
+  dipole::tle elements;
+  const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
+  if (!te.ok())
+    value_error("TLE line " + std::to_string(te.line) + ", column " + std::to_string(te.column) +
+                ": " + dipole::to_string(te.problem));
+  const std::size_t rows = unix_ns.shape(0);
+  const std::int64_t* ns = unix_ns.data();
+  constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
+  for (std::size_t k = 0; k < rows; ++k)
+    if (ns[k] == nat) value_error("utc[" + std::to_string(k) + "] is NaT; allowed: a time");
+  auto out = std::make_unique<double[]>(rows * 6);
+  std::size_t bad = rows;
+  dipole::time_error time_fail;
+  dipole::sgp4_error sgp4_problem;
+  {
+    nb::gil_scoped_release release;
+    const dipole::sgp4 propagator(elements);
+    for (std::size_t k = 0; k < rows && bad == rows; ++k) {
+      const auto jd = julian_date_from_unix_ns(ns[k]);
+      if (!jd.ok()) {
+        time_fail = jd.error, bad = k;
+        break;
+      }
+      // The two parts apart, as SGP4's reference code subtracts the epoch.
+      const double minutes =
+          ((jd.value.jd1 - elements.epoch_jd_day) + (jd.value.jd2 - elements.epoch_day_fraction)) *
+          1440.0;
+      const dipole::sgp4_result r = propagate_minutes(propagator, minutes);
+      if (!r.ok()) {
+        sgp4_problem = r.error, bad = k;
+        break;
+      }
+      double* dst = out.get() + k * 6;
+      for (int i = 0; i < 3; ++i) {
+        dst[i] = r.state.position_m[i] / 1000.0;
+        dst[3 + i] = r.state.velocity_m_s[i] / 1000.0;
+      }
+    }
+  }
+  if (bad < rows) {
+    const std::string where = "utc[" + std::to_string(bad) + "]: ";
+    if (!time_fail.ok())
+      value_error(where + dipole::to_string(time_fail.field) + " " +
+                  dipole::to_string(time_fail.problem));
+    value_error(where + "SGP4 error " + std::to_string(int(sgp4_problem.code)) + ": " +
+                dipole::to_string(sgp4_problem.code) + " (value " +
+                dipole::app::shortest(sgp4_problem.value) + ")");
+  }
+  return to_numpy(std::move(out), rows, 6);
+}
+
+}  // namespace
+
+NB_MODULE(_core, m) {
+  m.doc() = "The dipole C++ library (include/dipole) for Python; use the dipole package.";
+  m.attr("__version__") = dipole::version_string;
+  m.def("orbit_field", &orbit_field, nb::arg("t_s"), nb::arg("n"),
+        nb::arg("inclination_deg").none(), nb::arg("r0_km").none(), nb::arg("altitude_km").none(),
+        nb::arg("tilt_deg").none(), nb::arg("moment").none(), nb::arg("mu").none(),
+        nb::arg("earth_rate").none(), nb::arg("raan_deg"), nb::arg("arg_lat_deg"),
+        nb::arg("gmst_deg"), nb::arg("pole_lon_deg"), nb::arg("frame"), nb::arg("rate"),
+        "The closed-form field [T] (columns 0-2) and with rate its rate [T/s] (columns 3-5) at "
+        "the times t_s [s], as dipole-csv with the same flags. GIL released.");
+  m.def("field", &field, nb::arg("model"), nb::arg("year"), nb::arg("radius_km"),
+        nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
+        nb::arg("max_degree").none(),
+        "X north, Y east, Z down, F [nT] at equal-length 1-D float64 inputs, as dipole-field. "
+        "GIL released.");
+  m.def("tle_states", &tle_states, nb::arg("line1"), nb::arg("line2"), nb::arg("unix_ns"),
+        "TEME positions [km] (columns 0-2) and velocities [km/s] (columns 3-5) from SGP4 at UTC "
+        "times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
+}
