@@ -35,3 +35,5 @@ ensure_packages() {
 DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
 # What the whole test suite needs beyond that.
 DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev)
+# What the Python package's build and tests need (scripts/test-python; the rest from PyPI).
+DIPOLE_PYTHON_PACKAGES=(python3-venv python3-dev)

@@ -82,8 +82,6 @@ def orbit_field(
         t, int(n), _opt(inclination_deg), _opt(r0_km), _opt(altitude_km), _opt(tilt_deg),
         _opt(moment), _opt(mu), _opt(earth_rate), float(raan_deg), float(arg_lat_deg),
         float(gmst_deg), float(pole_lon_deg), str(frame), bool(rate))
-    if rate:
-        return np.ascontiguousarray(out[:, :3]), np.ascontiguousarray(out[:, 3:])
     return out
 
 
@@ -132,9 +130,9 @@ def field(
             f"year, radius_km, colat_deg, elon_deg: shapes {shapes} do not broadcast; "
             "allowed: shapes that broadcast together") from None
     flat = [np.ascontiguousarray(b).reshape(-1) for b in broadcast]
-    out = _core.field(str(model), *flat, bool(geodetic),
-                      None if max_degree is None else _integer("max_degree", max_degree))
-    if flat[0].size and np.max(flat[0]) > 2030.0:
+    out, late = _core.field(str(model), *flat, bool(geodetic),
+                            None if max_degree is None else _integer("max_degree", max_degree))
+    if late:
         warnings.warn("year after 2030.0: the 2025-2030 secular variation is extrapolated "
                       "beyond its span", stacklevel=2)
     return out
@@ -166,6 +164,5 @@ def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.n
         t = t.astype("datetime64[ns]")
     if t.ndim > 1:
         raise ValueError(f"utc: shape {t.shape}; allowed: a scalar or a 1-D array")
-    ns = np.ascontiguousarray(np.atleast_1d(t.astype("datetime64[ns]")).view(np.int64))
-    out = _core.tle_states(str(line1), str(line2), ns)
-    return np.ascontiguousarray(out[:, :3]), np.ascontiguousarray(out[:, 3:])
+    ns = np.ascontiguousarray(np.atleast_1d(t.astype("datetime64[ns]", copy=False)).view(np.int64))
+    return _core.tle_states(str(line1), str(line2), ns)

@@ -67,13 +67,12 @@ struct command_line {
 
 // ---- orbit_field: dipole-csv's rows ---------------------------------------------------------
 
-output_matrix orbit_field(const input_vector& t, std::int64_t n,
-                          std::optional<double> inclination_deg, std::optional<double> r0_km,
-                          std::optional<double> altitude_km, std::optional<double> tilt_deg,
-                          std::optional<double> moment, std::optional<double> mu,
-                          std::optional<double> earth_rate, double raan_deg, double arg_lat_deg,
-                          double gmst_deg, double pole_lon_deg, const std::string& frame,
-                          bool rate) {
+nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<double> inclination_deg,
+                       std::optional<double> r0_km, std::optional<double> altitude_km,
+                       std::optional<double> tilt_deg, std::optional<double> moment,
+                       std::optional<double> mu, std::optional<double> earth_rate, double raan_deg,
+                       double arg_lat_deg, double gmst_deg, double pole_lon_deg,
+                       const std::string& frame, bool rate) {
   namespace app = dipole::app;
   command_line cl("dipole-csv");
   cl.add("--n", n);
@@ -108,20 +107,25 @@ output_matrix orbit_field(const input_vector& t, std::int64_t n,
       value_error("t_s[" + std::to_string(k) + "] = " + app::shortest(times[k]) +
                   " s is out of range; allowed: |t| <= " + app::shortest(app::max_abs_time_s) +
                   " s");
-  const std::size_t cols = rate ? 6 : 3;
-  auto out = std::make_unique<double[]>(rows * cols);
+  auto field_T = std::make_unique<double[]>(rows * 3);
+  auto rate_T_s = std::make_unique<double[]>(rate ? rows * 3 : 0);
   {
     nb::gil_scoped_release release;
     const app::dipole_rows model(p, app::frame_from_name(opt.frame), rate);
     double row[10];
     for (std::size_t k = 0; k < rows; ++k) {
       model.fill(times[k], row);
-      double* dst = out.get() + k * cols;
-      dst[0] = row[1], dst[1] = row[2], dst[2] = row[3];  // H; row[4..6] is its unit vector
-      if (rate) dst[3] = row[7], dst[4] = row[8], dst[5] = row[9];
+      double* f = field_T.get() + k * 3;
+      f[0] = row[1], f[1] = row[2], f[2] = row[3];  // H; row[4..6] is its unit vector
+      if (rate) {
+        double* r = rate_T_s.get() + k * 3;
+        r[0] = row[7], r[1] = row[8], r[2] = row[9];
+      }
     }
   }
-  return to_numpy(std::move(out), rows, cols);
+  if (!rate) return nb::cast(to_numpy(std::move(field_T), rows, 3));
+  return nb::make_tuple(to_numpy(std::move(field_T), rows, 3),
+                        to_numpy(std::move(rate_T_s), rows, 3));
 }
 
 // ---- field: dipole-field's rows -------------------------------------------------------------
@@ -137,10 +141,9 @@ std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(int degree) 
   return slot;
 }
 
-output_matrix field(const std::string& model, const input_vector& year,
-                    const input_vector& second_km, const input_vector& colat_deg,
-                    const input_vector& elon_deg, bool geodetic,
-                    std::optional<std::int64_t> max_degree) {
+nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
+                const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
+                std::optional<std::int64_t> max_degree) {
   namespace app = dipole::app;
   command_line cl("dipole-field");
   cl.add("--model", model);
@@ -177,6 +180,7 @@ output_matrix field(const std::string& model, const input_vector& year,
       opt.model == "dipole" ? app::model_kind::dipole : app::model_kind::igrf;
   auto out = std::make_unique<double[]>(rows * 4);
   std::size_t refused = rows;  // the first point whose year the model refuses
+  std::size_t late = 0;        // points after 2030, where dipole-field warns
   {
     nb::gil_scoped_release release;
     app::field_evaluator eval(
@@ -188,6 +192,7 @@ output_matrix field(const std::string& model, const input_vector& year,
         refused = k;
         break;
       }
+      if (columns[0][k] > 2030.0) ++late;
       const dipole::Vector3<double> B_nT =
           eval.field_NED(columns[1][k], columns[2][k], columns[3][k]) * nT_per_T;
       double* dst = out.get() + k * 4;
@@ -197,7 +202,7 @@ output_matrix field(const std::string& model, const input_vector& year,
   if (refused < rows)
     value_error("point " + std::to_string(refused) + ": decimal_year " +
                 app::shortest(columns[0][refused]) + ": the model refuses it");
-  return to_numpy(std::move(out), rows, 4);
+  return nb::make_tuple(to_numpy(std::move(out), rows, 4), late);
 }
 
 // ---- tle_states: SGP4 ----------------------------------------------------------------------
@@ -224,8 +229,8 @@ dipole::time_result<dipole::julian_date> julian_date_from_unix_ns(std::int64_t n
   return dipole::utc_to_julian_date(c);
 }
 
-output_matrix tle_states(const std::string& line1, const std::string& line2,
-                         const input_times& unix_ns) {
+nb::tuple tle_states(const std::string& line1, const std::string& line2,
+                     const input_times& unix_ns) {
   dipole::tle elements;
   const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
   if (!te.ok())
@@ -236,7 +241,8 @@ output_matrix tle_states(const std::string& line1, const std::string& line2,
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
   for (std::size_t k = 0; k < rows; ++k)
     if (ns[k] == nat) value_error("utc[" + std::to_string(k) + "] is NaT; allowed: a time");
-  auto out = std::make_unique<double[]>(rows * 6);
+  auto position_km = std::make_unique<double[]>(rows * 3);
+  auto velocity_km_s = std::make_unique<double[]>(rows * 3);
   std::size_t bad = rows;
   dipole::time_error time_fail;
   dipole::sgp4_error sgp4_problem;
@@ -258,10 +264,9 @@ output_matrix tle_states(const std::string& line1, const std::string& line2,
         sgp4_problem = r.error, bad = k;
         break;
       }
-      double* dst = out.get() + k * 6;
       for (int i = 0; i < 3; ++i) {
-        dst[i] = r.state.position_m[i] / 1000.0;
-        dst[3 + i] = r.state.velocity_m_s[i] / 1000.0;
+        position_km[k * 3 + std::size_t(i)] = r.state.position_m[i] / 1000.0;
+        velocity_km_s[k * 3 + std::size_t(i)] = r.state.velocity_m_s[i] / 1000.0;
       }
     }
   }
@@ -274,7 +279,8 @@ output_matrix tle_states(const std::string& line1, const std::string& line2,
                 dipole::to_string(sgp4_problem.code) + " (value " +
                 dipole::app::shortest(sgp4_problem.value) + ")");
   }
-  return to_numpy(std::move(out), rows, 6);
+  return nb::make_tuple(to_numpy(std::move(position_km), rows, 3),
+                        to_numpy(std::move(velocity_km_s), rows, 3));
 }
 
 }  // namespace
@@ -287,14 +293,15 @@ NB_MODULE(_core, m) {
         nb::arg("tilt_deg").none(), nb::arg("moment").none(), nb::arg("mu").none(),
         nb::arg("earth_rate").none(), nb::arg("raan_deg"), nb::arg("arg_lat_deg"),
         nb::arg("gmst_deg"), nb::arg("pole_lon_deg"), nb::arg("frame"), nb::arg("rate"),
-        "The closed-form field [T] (columns 0-2) and with rate its rate [T/s] (columns 3-5) at "
+        "The closed-form field [T], (N, 3), and with rate the tuple (field, rate [T/s]), at "
         "the times t_s [s], as dipole-csv with the same flags. GIL released.");
   m.def("field", &field, nb::arg("model"), nb::arg("year"), nb::arg("radius_km"),
         nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
         nb::arg("max_degree").none(),
-        "X north, Y east, Z down, F [nT] at equal-length 1-D float64 inputs, as dipole-field. "
+        "(X north, Y east, Z down, F [nT] as (N, 4), the number of points after 2030) at "
+        "equal-length 1-D float64 inputs, as dipole-field. "
         "GIL released.");
   m.def("tle_states", &tle_states, nb::arg("line1"), nb::arg("line2"), nb::arg("unix_ns"),
-        "TEME positions [km] (columns 0-2) and velocities [km/s] (columns 3-5) from SGP4 at UTC "
+        "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 at UTC "
         "times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
 }

@@ -1,0 +1,48 @@
+"""Shared helpers: the C++ apps that are the package's reference, run on the same inputs.
+
+scripts/test sets DIPOLE_APPS_DIR to the release build's apps (build/release/apps); without it
+the tests fail rather than skip, since comparing with the apps is their point.
+"""
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def app(name):
+    apps = os.environ.get("DIPOLE_APPS_DIR")
+    if not apps:
+        pytest.fail("DIPOLE_APPS_DIR is not set: point it at build/release/apps (scripts/test does)")
+    path = pathlib.Path(apps) / name
+    if not path.is_file():
+        pytest.fail(f"{path} not found: build the release preset first")
+    return str(path)
+
+
+def run_app(name, args, stdin=""):
+    """(exit status, stdout, stderr) of an app."""
+    r = subprocess.run([app(name), *args], input=stdin, capture_output=True, text=True)
+    return r.returncode, r.stdout, r.stderr
+
+
+def read_csv(text):
+    """A header line and rows of shortest round-trip doubles: Python's float() reads each back
+    to the very double the app printed."""
+    lines = text.splitlines()
+    header = lines[0].split(",")
+    rows = np.array([[float(x) for x in line.split(",")] for line in lines[1:]], dtype=np.float64)
+    return header, rows.reshape(len(lines) - 1, len(header))
+
+
+def cli_error(name, args, stdin=""):
+    """The app's one-line message for a bad input (after 'name: '), checking it exits 2."""
+    status, _, err = run_app(name, args, stdin)
+    assert status == 2, err
+    first = err.splitlines()[0]
+    prefix = name + ": "
+    assert first.startswith(prefix), first
+    return first[len(prefix):]

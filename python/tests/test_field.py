@@ -1,0 +1,108 @@
+"""dipole.field against dipole-field: the same points give the same doubles."""
+import warnings
+
+import numpy as np
+import pytest
+
+import dipole
+from conftest import cli_error, read_csv, run_app
+
+
+def random_points(seed, count, geodetic=False):
+    rng = np.random.default_rng(seed)
+    year = rng.uniform(1900.0, 2030.0, count)  # a different year on every point
+    second = rng.uniform(-100.0, 2000.0, count) if geodetic else rng.uniform(6000.0, 42000.0, count)
+    colat = rng.uniform(0.0, 180.0, count)
+    colat[:2] = [0.0, 180.0]  # the poles
+    lon = rng.uniform(-360.0, 360.0, count)
+    return year, second, colat, lon
+
+
+def cli_field(points, flags):
+    # repr() is Python's shortest round trip: the app reads back the very doubles.
+    lines = "".join(",".join(repr(float(v)) for v in p) + "\n" for p in zip(*points))
+    status, out, err = run_app("dipole-field", flags, lines)
+    assert status == 0, err
+    header, rows = read_csv(out)
+    assert header == ["X_north_nT", "Y_east_nT", "Z_down_nT", "F_nT"]
+    return rows
+
+
+@pytest.mark.parametrize("model,geodetic,max_degree", [
+    ("igrf", False, None), ("igrf", True, None), ("igrf", False, 5), ("igrf", True, 1),
+    ("dipole", False, None), ("dipole", True, None)])
+def test_same_doubles_as_dipole_field(model, geodetic, max_degree):
+    points = random_points(16, 300, geodetic)
+    flags = ["--model", model] + (["--geodetic"] if geodetic else [])
+    flags += ["--max-degree", str(max_degree)] if max_degree else []
+    expected = cli_field(points, flags)
+    got = dipole.field(model, *points, geodetic=geodetic, max_degree=max_degree)
+    assert got.shape == (300, 4) and got.dtype == np.float64
+    assert np.array_equal(got, expected)  # bit-identical
+
+
+def test_broadcasting_follows_numpy():
+    year, radius = 2020.5, [6771.0, 7000.0, 8000.0]
+    colat = np.array([[10.0], [90.0]])  # (2, 1) with (3,) -> (2, 3)
+    got = dipole.field("igrf", year, radius, colat, 45.0)
+    assert got.shape == (6, 4)
+    b = np.broadcast_arrays(np.float64(year), np.array(radius), colat, np.float64(45.0))
+    for k, (y, r, c, l) in enumerate(zip(*(x.reshape(-1) for x in b))):
+        assert np.array_equal(got[k], dipole.field("igrf", [y], [r], [c], [l])[0])
+
+
+def test_dtype_rules():
+    ref = dipole.field("igrf", [2025.0], [6771.0], [30.0], [10.0])
+    assert np.array_equal(dipole.field("igrf", 2025, 6771, 30, 10), ref)  # ints and scalars
+    colat32 = np.float32(30.1)
+    got = dipole.field("igrf", 2025.0, 6771.0, np.array([colat32]), 10.0)
+    assert got.dtype == np.float64
+    assert np.array_equal(got, dipole.field("igrf", 2025.0, 6771.0, float(colat32), 10.0))
+    assert dipole.field("igrf", [], [], [], []).shape == (0, 4)
+
+
+def test_shapes_that_do_not_broadcast():
+    with pytest.raises(ValueError, match="do not broadcast"):
+        dipole.field("igrf", 2025.0, [6771.0, 7000.0], [1.0, 2.0, 3.0], 0.0)
+
+
+@pytest.mark.parametrize("model,max_degree,flags", [
+    ("wmm", None, ["--model", "wmm"]),
+    ("dipole", 5, ["--model", "dipole", "--max-degree", "5"]),
+    ("igrf", 14, ["--max-degree", "14"]),
+    ("igrf", 0, ["--max-degree", "0"]),
+])
+def test_bad_options_raise_the_cli_message(model, max_degree, flags):
+    expected = cli_error("dipole-field", flags)
+    with pytest.raises(ValueError) as e:
+        dipole.field(model, 2025.0, 6771.0, 0.0, 0.0, max_degree=max_degree)
+    assert str(e.value) == expected
+
+
+@pytest.mark.parametrize("point,line,geodetic", [
+    ((2025.0, 100.0, 90.0, 0.0), "2025,100,90,0", False),
+    ((1899.5, 7000.0, 90.0, 0.0), "1899.5,7000,90,0", False),
+    ((2025.0, 7000.0, 180.5, 0.0), "2025,7000,180.5,0", False),
+    ((2025.0, 7000.0, 90.0, float("nan")), "2025,7000,90,nan", False),
+    ((2025.0, -3000.0, 90.0, 0.0), "2025,-3000,90,0", True),
+])
+def test_bad_points_raise_the_cli_message(point, line, geodetic):
+    status, _, err = run_app("dipole-field", ["--geodetic"] if geodetic else [], line + "\n")
+    assert status == 2
+    prefix = "dipole-field: line 1: "
+    expected = err.splitlines()[0]
+    assert expected.startswith(prefix)
+    good = (2025.0, 7000.0, 90.0, 0.0)
+    with pytest.raises(ValueError) as e:
+        dipole.field("igrf", *([g, p] for g, p in zip(good, point)), geodetic=geodetic)
+    assert str(e.value) == "point 1: " + expected[len(prefix):]
+
+
+def test_warns_after_2030_as_the_cli():
+    status, _, err = run_app("dipole-field", [], "2031,7000,90,0\n")
+    assert status == 0 and "extrapolated" in err
+    with pytest.warns(UserWarning, match="extrapolated"):
+        dipole.field("igrf", 2031.0, 7000.0, 90.0, 0.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        dipole.field("igrf", 2030.0, 7000.0, 90.0, 0.0)

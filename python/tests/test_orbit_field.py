@@ -1,0 +1,74 @@
+"""dipole.orbit_field against dipole-csv: the same flags give the same doubles."""
+import numpy as np
+import pytest
+
+import dipole
+from conftest import cli_error, read_csv, run_app
+
+# (Python keyword arguments, the same as dipole-csv flags)
+CASES = [
+    ({}, []),
+    ({"n": 5, "inclination_deg": 70.5, "altitude_km": 500, "tilt_deg": 11.2, "raan_deg": 30,
+      "arg_lat_deg": 10, "gmst_deg": 40, "pole_lon_deg": -70.25},
+     ["--n", "5", "--inclination-deg", "70.5", "--altitude-km", "500", "--tilt-deg", "11.2",
+      "--raan-deg", "30", "--arg-lat-deg", "10", "--gmst-deg", "40", "--pole-lon-deg", "-70.25"]),
+    ({"r0_km": 7000, "moment": 7.9e15, "mu": 3.986e14, "earth_rate": 7.3e-5},
+     ["--r0-km", "7000", "--moment", "7.9e15", "--mu", "3.986e14", "--earth-rate", "7.3e-5"]),
+]
+FRAMES = [("orbit", False), ("orbit", True), ("eci", False), ("eci", True), ("ecef", False),
+          ("ecef", True)]
+
+
+@pytest.mark.parametrize("kwargs,flags", CASES)
+@pytest.mark.parametrize("frame,rate", FRAMES)
+def test_same_doubles_as_dipole_csv(kwargs, flags, frame, rate):
+    args = [*flags, "--frame", frame, "--samples", "40", "--dt", "37.5", "--t0", "-100"]
+    status, out, err = run_app("dipole-csv", args + (["--rate"] if rate else []))
+    assert status == 0, err
+    header, rows = read_csv(out)
+    t = rows[:, 0]
+    got = dipole.orbit_field(t, frame=frame, rate=rate, **kwargs)
+    if rate:
+        field, field_rate = got
+        assert np.array_equal(field_rate, rows[:, 7:10])  # bit-identical
+    else:
+        field = got
+    assert field.shape == (40, 3) and field.dtype == np.float64
+    assert np.array_equal(field, rows[:, 1:4])  # bit-identical
+    assert header[1].startswith("Hx")
+
+
+def test_inputs_lists_scalars_float32():
+    t64 = np.array([0.0, 12.5, 1000.0])
+    ref = dipole.orbit_field(t64)
+    assert np.array_equal(dipole.orbit_field([0, 12.5, 1000]), ref)
+    assert np.array_equal(dipole.orbit_field(12.5), ref[1:2])
+    t32 = np.array([0.1, 7.3], dtype=np.float32)
+    got = dipole.orbit_field(t32)
+    assert got.dtype == np.float64
+    assert np.array_equal(got, dipole.orbit_field(t32.astype(np.float64)))
+    assert dipole.orbit_field(np.array([])).shape == (0, 3)
+
+
+@pytest.mark.parametrize("kwargs,flags", [
+    ({"inclination_deg": 200}, ["--inclination-deg", "200"]),
+    ({"r0_km": 7000, "altitude_km": 500}, ["--r0-km", "7000", "--altitude-km", "500"]),
+    ({"frame": "gcrf"}, ["--frame", "gcrf"]),
+    ({"n": 10**6}, ["--n", "1000000"]),
+    ({"tilt_deg": float("nan")}, ["--tilt-deg", "nan"]),
+    ({"moment": 1e-300, "mu": 1e-300}, ["--moment", "1e-300", "--mu", "1e-300"]),
+])
+def test_bad_parameters_raise_the_cli_message(kwargs, flags):
+    expected = cli_error("dipole-csv", [*flags, "--samples", "1"])
+    with pytest.raises(ValueError) as e:
+        dipole.orbit_field([0.0], **kwargs)
+    assert str(e.value) == expected
+
+
+def test_bad_times():
+    with pytest.raises(ValueError, match=r"t_s\[1\] = 2e\+09 s is out of range"):
+        dipole.orbit_field([0.0, 2e9])
+    with pytest.raises(ValueError, match=r"t_s\[0\] = nan"):
+        dipole.orbit_field([float("nan")])
+    with pytest.raises(ValueError, match="1-D"):
+        dipole.orbit_field(np.zeros((2, 2)))

@@ -1,0 +1,78 @@
+"""dipole.tle_states against the sgp4 package (Vallado's C++ SGP4 in a wheel, or Debian's
+python3-sgp4): an independent implementation of the same published algorithm."""
+import numpy as np
+import pytest
+from sgp4.api import Satrec
+
+import dipole
+
+SETS = {
+    # ISS (the sgp4 package's own example), near-Earth SGP4
+    "iss": ("1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
+            "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537"),
+    # Molniya 2-14 (the verification set's 08195), deep-space SDP4 with 12 h resonance
+    "molniya": ("1 08195U 75081A   06176.33215444  .00000099  00000-0  11873-3 0   813",
+                "2 08195  64.1586 279.0717 6877146 264.7651  20.2257  2.00491383225656"),
+}
+
+
+def wheel_states(line1, line2, utc):
+    sat = Satrec.twoline2rv(line1, line2)  # WGS-72, improved mode: our defaults
+    ns = utc.astype("datetime64[ns]").view(np.int64)
+    day, in_day = np.divmod(ns, 86_400_000_000_000)
+    jd = 2440587.5 + day.astype(np.float64)  # JD of 0 h UTC of each day
+    fr = in_day.astype(np.float64) / 86_400e9
+    err, r, v = sat.sgp4_array(jd, fr)
+    assert not err.any()
+    return r, v
+
+
+@pytest.mark.parametrize("name", SETS)
+def test_within_a_micrometre_per_km_of_the_sgp4_package(name):
+    line1, line2 = SETS[name]
+    epoch = np.datetime64("2008-09-20T12:25:40", "ns") if name == "iss" else np.datetime64(
+        "2006-06-25T07:58:18", "ns")
+    utc = epoch + (np.arange(-20, 60) * np.timedelta64(37_123_456_789, "ns") * 60)
+    r, v = dipole.tle_states(line1, line2, utc)
+    r_ref, v_ref = wheel_states(line1, line2, utc)
+    assert r.shape == (80, 3) and r.dtype == np.float64
+    # Two implementations of the same equations: positions within 1e-6 km (the project's bound
+    # for SGP4 against the wheel), velocities within 1e-9 km/s (the same relative size, 1e-6 m
+    # over the ~1000 s that divides a position into a velocity in the theory's units).
+    assert np.max(np.abs(r - r_ref)) <= 1e-6
+    assert np.max(np.abs(v - v_ref)) <= 1e-9
+
+
+def test_utc_inputs():
+    line1, line2 = SETS["iss"]
+    utc = np.array(["2008-09-21T00:00:00", "2008-09-21T06:30:00.5"], dtype="datetime64[ns]")
+    r, v = dipole.tle_states(line1, line2, utc)
+    r_s, v_s = dipole.tle_states(line1, line2, ["2008-09-21T00:00:00", "2008-09-21T06:30:00.5"])
+    assert np.array_equal(r, r_s) and np.array_equal(v, v_s)
+    r1, _ = dipole.tle_states(line1, line2, np.datetime64("2008-09-21T06:30:00.5"))
+    assert r1.shape == (1, 3) and np.array_equal(r1[0], r[1])
+    r_us, _ = dipole.tle_states(line1, line2, utc.astype("datetime64[us]"))
+    assert np.array_equal(r_us, r)
+
+
+def test_bad_inputs():
+    line1, line2 = SETS["iss"]
+    bad_checksum = line1[:-1] + "8"
+    with pytest.raises(ValueError, match="TLE line 1, column 69: checksum does not match"):
+        dipole.tle_states(bad_checksum, line2, np.datetime64("2008-09-21"))
+    with pytest.raises(ValueError, match="TLE line 2.*line is not 69 characters long"):
+        dipole.tle_states(line1, line2[:60], np.datetime64("2008-09-21"))
+    with pytest.raises(ValueError, match=r"utc\[1\]: year must be on or after 1972"):
+        dipole.tle_states(line1, line2, np.array(["2008-09-21", "1960-01-01"], "datetime64[ns]"))
+    with pytest.raises(ValueError, match=r"utc\[0\] is NaT"):
+        dipole.tle_states(line1, line2, np.array(["NaT"], "datetime64[ns]"))
+    # The ISS set with a drag term B* = 0.5 / Earth radius decays within days.
+    draggy = with_checksum(line1[:53] + " 50000-0" + line1[61:])
+    with pytest.raises(ValueError, match=r"utc\[1\]: SGP4 error [1-6]: "):
+        dipole.tle_states(draggy, line2, np.array(["2008-09-20T12:25:40", "2008-12-01"], "datetime64[ns]"))
+
+
+def with_checksum(line):
+    """The line with its column-69 checksum recomputed (digits summed, '-' as 1, mod 10)."""
+    total = sum(int(c) if c.isdigit() else c == "-" for c in line[:68])
+    return line[:68] + str(total % 10)
