@@ -122,8 +122,9 @@ def field(
             its index in the flattened broadcast), or for inputs that do not broadcast.
     """
     arrays = [np.asarray(a, dtype=np.float64) for a in (year, radius_km, colat_deg, elon_deg)]
-    try:
-        broadcast = np.broadcast_arrays(*arrays)
+    try:  # equal shapes (e.g. four scalars) need no broadcast: a few microseconds less
+        same = all(a.shape == arrays[0].shape for a in arrays)
+        broadcast = arrays if same else np.broadcast_arrays(*arrays)
     except ValueError:
         shapes = ", ".join(str(a.shape) for a in arrays)
         raise ValueError(

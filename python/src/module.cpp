@@ -92,13 +92,26 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
   cl.add("--pole-lon-deg", pole_lon_deg);
   cl.add("--frame", frame);
   if (rate) cl.add("--rate");
-  const std::vector<const char*> argv = cl.argv();
-  app::csv_options opt;
-  const app::parse_outcome parsed = app::parse_csv_args(int(argv.size()), argv.data(), opt);
-  if (parsed.status != app::parse_status::run) value_error(parsed.message);
-  dipole::orbit_params<double> p;
-  std::string error;
-  if (!app::build_params(opt, p, error)) value_error(error);
+  // Parsing the flag table costs tens of microseconds: repeated calls with the same arguments
+  // (one thread's loop over single points) reuse the last successful parse.
+  struct parsed_csv {
+    std::vector<std::string> args;
+    app::csv_options opt;
+    dipole::orbit_params<double> p;
+  };
+  thread_local parsed_csv last;
+  if (last.args != cl.args) {
+    const std::vector<const char*> argv = cl.argv();
+    app::csv_options opt;
+    const app::parse_outcome parsed = app::parse_csv_args(int(argv.size()), argv.data(), opt);
+    if (parsed.status != app::parse_status::run) value_error(parsed.message);
+    dipole::orbit_params<double> p;
+    std::string error;
+    if (!app::build_params(opt, p, error)) value_error(error);
+    last = {cl.args, opt, p};
+  }
+  const app::csv_options& opt = last.opt;
+  const dipole::orbit_params<double> p = last.p;
 
   const std::size_t rows = t.shape(0);
   const double* times = t.data();
@@ -149,13 +162,24 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
   cl.add("--model", model);
   if (geodetic) cl.add("--geodetic");
   if (max_degree) cl.add("--max-degree", *max_degree);
-  const std::vector<const char*> argv = cl.argv();
-  app::field_options opt;
-  std::vector<std::string> given;
-  const app::parse_outcome parsed =
-      app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
-  if (parsed.status != app::parse_status::run) value_error(parsed.message);
-  if (const std::string why = app::field_options_error(opt, given); !why.empty()) value_error(why);
+  // As in orbit_field: the last successful parse of the same arguments is reused.
+  struct parsed_field {
+    std::vector<std::string> args;
+    app::field_options opt;
+  };
+  thread_local parsed_field last;
+  if (last.args != cl.args) {
+    const std::vector<const char*> argv = cl.argv();
+    app::field_options opt;
+    std::vector<std::string> given;
+    const app::parse_outcome parsed =
+        app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
+    if (parsed.status != app::parse_status::run) value_error(parsed.message);
+    if (const std::string why = app::field_options_error(opt, given); !why.empty())
+      value_error(why);
+    last = {cl.args, opt};
+  }
+  const app::field_options opt = last.opt;
 
   const std::size_t rows = year.shape(0);
   if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
