@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
       bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
-    if (v[0] > 2030.0) ++late_lines;
+    if (v[0] > dipole::igrf14.warn_after_year) ++late_lines;
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
@@ -195,9 +195,10 @@ int main(int argc, char** argv) {
   }
   if (late_lines > 0)
     std::fprintf(stderr,
-                 "%s: warning: %lld line(s) after 2030.0: the 2025-2030 secular variation is "
-                 "extrapolated beyond its span\n",
-                 program, late_lines);
+                 "%s: warning: %lld line(s) after %s: %s's secular variation is extrapolated "
+                 "beyond its span\n",
+                 program, late_lines, shortest(dipole::igrf14.warn_after_year).c_str(),
+                 dipole::igrf14.display_name);
   if (bad_lines > 0) {
     if (bad_lines > max_messages)
       std::fprintf(stderr, "%s: ... %lld bad lines in all\n", program, bad_lines);

@@ -43,7 +43,7 @@ class field_evaluator {
     } else {
       const auto built = make_epoch_dipole<double>(year);
       if (!built.ok()) return false;
-      dipole_ = vector_dipole<double>(built.dipole.moment_Wbm, built.dipole.m_hat_E());
+      dipole_ = built.dipole.vector();  // the library's one vector dipole
     }
     year_ = year;
     has_model_ = true;
@@ -57,7 +57,7 @@ class field_evaluator {
     const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
     const double r_or_h_m = second_km * 1000.0;
     if (!geodetic_) {
-      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NED;
+      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NEDgc;
       return dcm_NED_E<double>(colat, lon) *
              dipole_.field_E(position_E_from_spherical<double>(r_or_h_m, colat, lon));
     }
@@ -66,11 +66,11 @@ class field_evaluator {
     const double st = std::sin(colat), ct = std::cos(colat);
     const double sp = std::sin(lon), cp = std::cos(lon);
     if (model_ == model_kind::igrf)
-      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NED;
+      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NEDgd;
     const geocentric_point<double> g =
         geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
     // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
-    return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E_m);
+    return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
   }
 
  private:

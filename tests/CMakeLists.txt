@@ -36,6 +36,13 @@ if(TARGET dipole-csv)
   target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
   target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/apps")
   add_dependencies(test_cli dipole-csv)
+  # Every flag's effect, the --compare report's every column, and the 50-digit references at
+  # general phases through the flags, each against values computed in the test (no apps/ code).
+  foreach(_t test_cli_flags test_compare_columns test_general_reference)
+    dipole_add_catch_test(${_t} ${_t}.cpp)
+    target_compile_definitions(${_t} PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+    add_dependencies(${_t} dipole-csv)
+  endforeach()
 endif()
 
 # Package consumers: find_package after cmake --install, and add_subdirectory.
@@ -61,6 +68,8 @@ if(DIPOLE_GNUPLOT AND TARGET dipole-csv)
             "$<TARGET_FILE:dipole-csv>" "${PROJECT_SOURCE_DIR}/scripts/plot")
   set_tests_properties(plot_script PROPERTIES LABELS tool)
 endif()
+dipole_require_test_tool(gnuplot DIPOLE_GNUPLOT
+  "gnuplot not found (Debian: gnuplot-nox): plot_script and plot_bdot_script are not registered")
 
 # Progress: shown on a terminal for a run of over a second (script(1) gives it a pty), and
 # never otherwise (every other CLI test checks that stderr stays empty).
@@ -71,17 +80,24 @@ if(DIPOLE_SCRIPT_TOOL AND TARGET dipole-csv)
             "${DIPOLE_SCRIPT_TOOL}" "$<TARGET_FILE:dipole-csv>")
   set_tests_properties(cli_progress_on_terminal PROPERTIES LABELS tool)
 endif()
+dipole_require_test_tool(script DIPOLE_SCRIPT_TOOL
+  "script(1) not found (Debian: bsdutils): the progress-on-a-terminal test is not registered")
 
 # --- Issue "Any orbit, any frame": vector dipole, frame rotations, rates, B-dot example. ---
 dipole_add_catch_test(test_vector_dipole test_vector_dipole.cpp)
 dipole_add_catch_test(test_frames test_frames.cpp)
 dipole_add_catch_test(test_rates test_rates.cpp)
+dipole_add_catch_test(test_frame_rates test_frame_rates.cpp)
 # No allocation in the vector dipole, frames and rates (as test_no_alloc, without NDEBUG).
 dipole_add_catch_test(test_no_alloc_vector test_no_alloc_vector.cpp)
 target_compile_options(test_no_alloc_vector PRIVATE -UNDEBUG)
 
 # The B-dot example, tested as a tool; and its plot script (when gnuplot is there).
 if(TARGET bdot_example)
+  # Every flag's effect, against values derived by hand (tests/test_bdot_flags.cpp).
+  dipole_add_catch_test(test_bdot_flags test_bdot_flags.cpp)
+  target_compile_definitions(test_bdot_flags PRIVATE DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>")
+  add_dependencies(test_bdot_flags bdot_example)
   foreach(_check header detumble magnetometer torque_free bad_args)
     add_test(NAME bdot_example_${_check}
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bdot_example_test.sh"
@@ -111,8 +127,9 @@ dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
 dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
+dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
-# The allocation counter needs Eigen's malloc guard live (STYLE.md point 10), in both TUs.
+# The allocation counter needs Eigen's malloc guard live (docs/style.md, point 10), in both TUs.
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)
 target_compile_definitions(test_igrf_scalar PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 
@@ -120,7 +137,7 @@ target_compile_definitions(test_igrf_scalar PRIVATE EIGEN_RUNTIME_NO_MALLOC)
 add_test(NAME igrf14_header_is_current
   COMMAND "${CMAKE_COMMAND}" "-DIN=${DIPOLE_IGRF_TABLE}"
           "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/igrf14_coefficients.hpp"
-          "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/igrf14_coefficients.hpp"
+          "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/detail/igrf14_coefficients.hpp"
           -P "${PROJECT_SOURCE_DIR}/scripts/gen_igrf_header.cmake")
 
 # Cross-check against GeographicLib's MagneticModel (Debian: libgeographiclib-dev).
@@ -131,10 +148,12 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
   target_include_directories(test_igrf_geographiclib SYSTEM PRIVATE
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_igrf_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  set(_dipole_have_geographiclib TRUE)
 else()
-  message(WARNING "GeographicLib not found (Debian: libgeographiclib-dev): "
-    "the IGRF cross-check test_igrf_geographiclib is not built")
+  set(_dipole_have_geographiclib FALSE)
 endif()
+dipole_require_test_tool(GeographicLib _dipole_have_geographiclib
+  "GeographicLib not found (Debian: libgeographiclib-dev): test_igrf_geographiclib is not built")
 
 # The dipole-field app, run as a tool.
 if(TARGET dipole-field)
@@ -142,6 +161,10 @@ if(TARGET dipole-field)
   target_compile_definitions(test_dipole_field_app PRIVATE
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_app dipole-field)
+  dipole_add_catch_test(test_dipole_field_flags test_dipole_field_flags.cpp)
+  target_compile_definitions(test_dipole_field_flags PRIVATE
+    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
+  add_dependencies(test_dipole_field_flags dipole-field)
 endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
@@ -230,10 +253,12 @@ if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
     target_include_directories(${_t} SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
     target_link_libraries(${_t} PRIVATE "${DIPOLE_ERFA_LIBRARY}")
   endforeach()
+  set(_dipole_have_erfa TRUE)
 else()
-  message(WARNING "ERFA not found (Debian: liberfa-dev): the time and Earth-orientation "
-    "cross-checks test_time_erfa and test_earth_orientation_erfa are not built")
+  set(_dipole_have_erfa FALSE)
 endif()
+dipole_require_test_tool(ERFA _dipole_have_erfa
+  "ERFA not found (Debian: liberfa-dev): test_time_erfa and test_earth_orientation_erfa are not built")
 # The same headers under flight-software rules (as test_flight_rules).
 add_executable(test_flight_rules_time compile_only/flight_rules_time.cpp)
 target_link_libraries(test_flight_rules_time PRIVATE dipole::dipole)
@@ -244,3 +269,6 @@ add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
 dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
+
+# Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
+dipole_catch_discovery_check()

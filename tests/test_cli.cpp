@@ -146,7 +146,7 @@ TEST_CASE("the known values come out of the app", "[cli]") {
     REQUIRE(r.status == 0);
     const auto cells = dipole::test::split_csv_line(lines_of(r.out).at(1));
     const double K = row.number("K");
-    // ERRATA.md bound at t = 0: 1e-14 K per vector, so per component too.
+    // docs/errata.md bound at t = 0: 1e-14 K per vector, so per component too.
     CHECK(std::abs(std::strtod(cells[1].c_str(), nullptr) - row.number("H1")) <= 1e-14 * K);
     CHECK(std::abs(std::strtod(cells[2].c_str(), nullptr) - row.number("H2")) <= 1e-14 * K);
     CHECK(std::strtod(cells[3].c_str(), nullptr) == 0.0);
@@ -516,7 +516,7 @@ TEST_CASE("rate columns are the time derivative of the field columns", "[cli][ra
 }
 
 TEST_CASE("IGRF along the orbit: degree 1 is the epoch dipole, in every frame", "[cli][igrf]") {
-  // IGRF-14 truncated at degree 1 is exactly the centred dipole of the epoch (IGRF_NOTES.md),
+  // IGRF-14 truncated at degree 1 is exactly the centred dipole of the epoch (docs/igrf-notes.md),
   // which --epoch feeds to the closed form: the two paths share no code past the coefficients.
   const std::vector<std::string> base = {
       "--epoch",    "2017.3", "--inclination-deg", "63",  "--raan-deg", "40",
@@ -554,7 +554,7 @@ TEST_CASE("IGRF along the orbit: degree 1 is the epoch dipole, in every frame", 
   }
 }
 
-TEST_CASE("IGRF rows equal the library's igrf_field_O", "[cli][igrf]") {
+TEST_CASE("IGRF rows equal the library's model_field_O", "[cli][igrf]") {
   const process_result r = run_process(
       csv_app, {"--model", "igrf", "--epoch", "2003.7", "--samples", "50", "--dt", "97"});
   REQUIRE(r.status == 0);
@@ -563,7 +563,7 @@ TEST_CASE("IGRF rows equal the library's igrf_field_O", "[cli][igrf]") {
   REQUIRE(model.ok());
   const dipole::orbit_params<double> p = dipole::report_case<double>();
   for (const auto& row : rows_of(r.out)) {
-    const Eigen::Vector3d B = dipole::igrf_field_O(p, model.model, row[0]);
+    const Eigen::Vector3d B = dipole::model_field_O(p, model.model, row[0]);
     CHECK(row[1] == B[0]);  // the same operations: bit for bit
     CHECK(row[2] == B[1]);
     CHECK(row[3] == B[2]);

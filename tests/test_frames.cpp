@@ -1,7 +1,7 @@
 // Frame rotations (frames.hpp): dcm_EN, dcm_NE, dcm_ON are rotations (orthonormal, det +1) and
 // map the vectors that define them where they must; the circular-orbit state has the geometry
 // of the closed form; and the closed form equals the vector dipole rotated by dcm_ON
-// (STYLE.md point 9) for any Omega, u0, theta0, phi_p.
+// (docs/style.md, point 9) for any Omega, u0, theta0, phi_p.
 #include <cmath>
 #include <limits>
 #include <random>
@@ -238,7 +238,7 @@ TEMPLATE_TEST_CASE("omega_ON_O is the rotation rate of dcm_ON for Keplerian stat
     CHECK(std::abs(double(w[1]) + rate) <= 4 * double(test::eps<S>) * rate);
   }
   INFO("worst |d(dcm_ON)/dt + [w x] dcm_ON| / (eps rates) = " << worst);
-  CHECK(worst > 0);
+  CHECK(worst <= 8);  // the per-point bound above, reported with the measured worst
 }
 
 TEMPLATE_TEST_CASE("the closed form equals dcm_ON * field_N for any Omega, u0, theta0, phi_p",

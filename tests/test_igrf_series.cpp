@@ -1,6 +1,6 @@
 // igrf_series (every epoch folded once, then interpolated) is the fast path of rebuild() (fold
 // the interpolated coefficients): the two give the same model, to rounding, on both sides of
-// every epoch and in the SV span, for float and double (STYLE.md point 9).
+// every epoch and in the SV span, for float and double (docs/style.md, point 9).
 #include <cmath>
 #include <memory>
 #include <random>
@@ -36,8 +36,8 @@ TEMPLATE_TEST_CASE("the series model equals the rebuilt model at any year", "[ig
     REQUIRE(st.ok());
     const auto slow = make_igrf_model<S>(t);
     REQUIRE(slow.ok());
-    CHECK(st.extrapolation_warning == slow.status.extrapolation_warning);
-    CHECK(fast.decimal_year() == t);
+    CHECK(st.extrapolation_warning == slow.status().extrapolation_warning);
+    CHECK(fast.decimal_year() == double(t));  // the year is kept as a double
     // g interpolated in S from two rounded epoch values, against g interpolated in double and
     // rounded once: a few roundings, 4 eps.
     CHECK(std::abs(fast.g_T(1, 0) - slow.model.g_T(1, 0)) <=

@@ -216,7 +216,7 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
         refused = k;
         break;
       }
-      if (columns[0][k] > 2030.0) ++late;
+      if (columns[0][k] > dipole::igrf14.warn_after_year) ++late;
       const dipole::Vector3<double> B_nT =
           eval.field_NED(columns[1][k], columns[2][k], columns[3][k]) * nT_per_T;
       double* dst = out.get() + k * 4;
