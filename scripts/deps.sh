@@ -38,3 +38,5 @@ DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
 # bsdutils (the progress-on-a-terminal test), numpy (the .npy read-back test). A missing one
 # fails the configure of scripts/test (DIPOLE_REQUIRE_ALL_TESTS).
 DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev bsdutils python3-numpy)
+# What the Python package's build and tests need (scripts/test-python; the rest from PyPI).
+DIPOLE_PYTHON_PACKAGES=(python3-venv python3-dev)
