@@ -174,6 +174,12 @@ add_test(NAME igrf14_header_is_current
           "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/igrf14_coefficients.hpp"
           "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/detail/igrf14_coefficients.hpp"
           -P "${PROJECT_SOURCE_DIR}/scripts/gen_igrf_header.cmake")
+# The same for WMM2025 (its synthesis arrives with the WMM issue; the table is here already).
+add_test(NAME wmm2025_header_is_current
+  COMMAND "${CMAKE_COMMAND}" "-DIN=${PROJECT_SOURCE_DIR}/data/WMM2025.COF"
+          "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/wmm2025_coefficients.hpp"
+          "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/detail/wmm2025_coefficients.hpp"
+          -P "${PROJECT_SOURCE_DIR}/scripts/gen_wmm_header.cmake")
 
 # Cross-check against GeographicLib's MagneticModel (Debian: libgeographiclib-dev).
 find_library(DIPOLE_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic)
