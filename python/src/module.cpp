@@ -231,9 +231,9 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
 
 // ---- tle_states: SGP4 ----------------------------------------------------------------------
 
-/// The one place that calls the propagator (its time argument's unit is being renamed).
+/// The one place that calls the propagator: minutes since the epoch, as the TLE's theory counts.
 dipole::sgp4_result propagate_minutes(const dipole::sgp4& s, double minutes) noexcept {
-  return s.propagate(minutes);
+  return s.propagate_minutes(minutes);
 }
 
 /// A time in ns since 1970-01-01 00:00 UTC (numpy datetime64[ns], no leap seconds) as a UTC
