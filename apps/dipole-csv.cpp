@@ -172,11 +172,10 @@ int main(int argc, char** argv) {
     const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree), set);
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
-      return app::usage_error(info, "--epoch " + app::shortest(epoch) + ": " +
-                                        to_string(st.problem) + "; allowed: [" +
-                                        app::shortest(years.first_year) + ", " +
-                                        app::shortest(years.last_year) + "] for " +
-                                        set.display_name);
+      return app::usage_error(
+          info, "--epoch " + app::shortest(epoch) + ": " + to_string(st.problem) + "; allowed: [" +
+                    app::shortest(years.first_year) + ", " + app::shortest(years.last_year) +
+                    "] for " + set.display_name);
     }
   }
   if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1, set).extrapolation_warning)

@@ -299,9 +299,9 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
     }
     const std::string utc = text_of(when);
-    std::memcpy(at, utc.data(), utc.size());
-    at[utc.size()] = ',';
-    return app::csv_writer::format_row(at + utc.size() + 1, row, c.rate ? 14 : 11);
+    at = std::copy(utc.begin(), utc.end(), at);
+    *at++ = ',';
+    return app::csv_writer::format_row(at, row, c.rate ? 14 : 11);
   };
   return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
                                   [](std::int64_t) {});

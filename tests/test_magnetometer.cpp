@@ -285,8 +285,9 @@ TEMPLATE_TEST_CASE("quantisation to whole LSBs, ties away from zero, exact satur
                                        sat.value.drift_at(0))[0]));
 }
 
-TEST_CASE("the same seed gives the same bytes: threads, runs, first samples, and other seeds differ",
-          "[magnetometer]") {
+TEST_CASE(
+    "the same seed gives the same bytes: threads, runs, first samples, and other seeds differ",
+    "[magnetometer]") {
   magnetometer_params<double> p;
   p.matrix << 1.01, 0.002, 0, -0.003, 0.99, 0.001, 0, 0.004, 1.0;
   p.mount_qw = 0.6;
