@@ -10,6 +10,7 @@
 # 1900.0 ... 2025.0 every 5 years then "2025-30", and 195 rows "g|h n m" + 26 values + SV in the
 # order n = 1..13, m = 0..n, g before h. Anything else stops with an error.
 cmake_minimum_required(VERSION 3.21)
+include("${CMAKE_CURRENT_LIST_DIR}/gen_header_common.cmake")
 
 if(NOT DEFINED IN OR NOT DEFINED OUT)
   message(FATAL_ERROR "usage: cmake -DIN=<igrf14coeffs.txt> -DOUT=<header> -P gen_igrf_header.cmake")
@@ -26,12 +27,6 @@ if(NOT _num_lines EQUAL 199)
   message(FATAL_ERROR "${IN}: expected 199 lines (4 header + 195 rows), found ${_num_lines}")
 endif()
 
-# Splits a line on runs of blanks into the list variable named by out.
-function(_split line out)
-  string(STRIP "${line}" _s)
-  string(REGEX REPLACE "[ \t]+" ";" _s "${_s}")
-  set(${out} "${_s}" PARENT_SCOPE)
-endfunction()
 
 # Header line 4: "g/h n m 1900.0 ... 2025.0 2025-30".
 list(GET _lines 3 _epoch_line)
@@ -65,27 +60,6 @@ foreach(_n RANGE 1 ${_max_degree})
   endforeach()
 endforeach()
 
-# Wraps a ", "-separated list to lines of at most ~96 characters, indented by 4.
-function(_wrap text out)
-  string(REGEX REPLACE ", $" "," text "${text}")
-  string(REPLACE ", " ",;" _items "${text}")
-  set(_result "    ")
-  set(_len 4)
-  foreach(_it IN LISTS _items)
-    string(LENGTH "${_it}" _l)
-    math(EXPR _new "${_len} + ${_l} + 1")
-    if(_new GREATER 96)
-      string(APPEND _result "\n    ")
-      set(_len 4)
-    elseif(_len GREATER 4)
-      string(APPEND _result " ")
-      math(EXPR _len "${_len} + 1")
-    endif()
-    string(APPEND _result "${_it}")
-    math(EXPR _len "${_len} + ${_l}")
-  endforeach()
-  set(${out} "${_result}\n" PARENT_SCOPE)
-endfunction()
 set(_kinds "")
 set(_degrees "")
 set(_orders "")

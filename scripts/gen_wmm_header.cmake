@@ -10,6 +10,7 @@
 # The file's layout is checked: a first line "2025.0 WMM-2025 date", 90 rows "n m g h dg dh" in
 # the order n = 1..12, m = 0..n, then two lines of 9s. Anything else stops with an error.
 cmake_minimum_required(VERSION 3.21)
+include("${CMAKE_CURRENT_LIST_DIR}/gen_header_common.cmake")
 
 if(NOT DEFINED IN OR NOT DEFINED OUT)
   message(FATAL_ERROR "usage: cmake -DIN=<WMM2025.COF> -DOUT=<header> -P gen_wmm_header.cmake")
@@ -26,11 +27,6 @@ if(NOT _num_lines EQUAL _expect_lines)
   message(FATAL_ERROR "${IN}: expected ${_expect_lines} lines (1 header + ${_num_pairs} rows + 2 end), found ${_num_lines}")
 endif()
 
-function(_split line out)
-  string(STRIP "${line}" _s)
-  string(REGEX REPLACE "[ \t]+" ";" _s "${_s}")
-  set(${out} "${_s}" PARENT_SCOPE)
-endfunction()
 
 list(GET _lines 0 _head)
 _split("${_head}" _fields)
@@ -49,27 +45,6 @@ foreach(_end ${_end1} ${_end2})
   endif()
 endforeach()
 
-# Wraps a ", "-separated list to lines of at most ~96 characters, indented by 4.
-function(_wrap text out)
-  string(REGEX REPLACE ", $" "," text "${text}")
-  string(REPLACE ", " ",;" _items "${text}")
-  set(_result "    ")
-  set(_len 4)
-  foreach(_it IN LISTS _items)
-    string(LENGTH "${_it}" _l)
-    math(EXPR _new "${_len} + ${_l} + 1")
-    if(_new GREATER 96)
-      string(APPEND _result "\n    ")
-      set(_len 4)
-    elseif(_len GREATER 4)
-      string(APPEND _result " ")
-      math(EXPR _len "${_len} + 1")
-    endif()
-    string(APPEND _result "${_it}")
-    math(EXPR _len "${_len} + ${_l}")
-  endforeach()
-  set(${out} "${_result}\n" PARENT_SCOPE)
-endfunction()
 
 # A decimal token of the file as a long double literal.
 function(_literal tok lineno out)
