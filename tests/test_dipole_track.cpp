@@ -656,3 +656,60 @@ TEST_CASE("dipole-track: the secular variation at rest in ITRF against Geographi
   std::printf("secular variation at rest vs GeographicLib: worst %.3g T/s\n", worst);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+// --ephemeris-frame teme: the same orbit given in TEME (converted here with ERFA: TEME =
+// R3(GMST82)^T W^T C2T GCRF, xp = yp = 0) gives the ITRF positions and the field of the GCRF
+// run. Bound: our GCRF -> ITRF (IAU 2000B) and ERFA's (2000A) differ by <= 1.01 mas, 3.5 cm at
+// 7000 km; TEME -> ITRF is GMST82 in both. 1e-4 km on positions; on B, 3|B|/r per metre of
+// position, 2e-11 T/m x 0.035 m < 1e-12 T. Velocities: the neglected rotation rate of
+// TEME vs GCRF (precession-nutation, < 3e-11 rad/s) moves v by < 3e-7 m/s: not in these columns.
+TEST_CASE("dipole-track --ephemeris-frame teme: TEME states give the GCRF run's output",
+          "[track][erfa]") {
+  const auto states = kepler_ephemeris({2025, 3, 1, 0, 0, 0.0}, 20, 60);
+  std::vector<state> teme = states;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const chain_instant c = chain_time(states[k].t, 0.0);
+    mat3 c2t;
+    eraC2t06a(c.tt1, c.tt2, c.ut11, c.ut12, 0.0, 0.0, c2t);
+    mat3 w;
+    eraPom00(0.0, 0.0, eraSp00(c.tt1, c.tt2), w);
+    const double g = eraGmst82(c.ut11, c.ut12);
+    for (int part = 0; part < 2; ++part) {
+      const double* in = part == 0 ? states[k].r_km : states[k].v_km_s;
+      double* out = part == 0 ? teme[k].r_km : teme[k].v_km_s;
+      double itrf[3], pef[3];
+      mat_vec(c2t, in, itrf);
+      mat_t_vec(w, itrf, pef);
+      out[0] = std::cos(g) * pef[0] - std::sin(g) * pef[1];
+      out[1] = std::sin(g) * pef[0] + std::cos(g) * pef[1];
+      out[2] = pef[2];
+    }
+    // The velocity through C2T loses the Earth-rotation term that TEME keeps: add it back
+    // (omega x r with GMST82's rate, in TEME, where the spin axis is z).
+    const double omega = 7.292115146706979e-5;  // rad/s, GMST82's rate (eraGmst82 derivative)
+    teme[k].v_km_s[0] -= omega * teme[k].r_km[1];
+    teme[k].v_km_s[1] += omega * teme[k].r_km[0];
+  }
+  const std::string dir = temp_dir();
+  write_text(dir + "/g.csv", csv_text(states));
+  write_text(dir + "/t.csv", csv_text(teme));
+  const auto a = track({"--ephemeris", dir + "/g.csv", "--frame", "itrf"});
+  const auto b =
+      track({"--ephemeris", dir + "/t.csv", "--ephemeris-frame", "teme", "--frame", "itrf"});
+  REQUIRE(a.status == 0);
+  REQUIRE(b.status == 0);
+  const table ta = parse_csv(a.out), tb = parse_csv(b.out);
+  REQUIRE(ta.rows.size() == states.size());
+  REQUIRE(tb.rows.size() == states.size());
+  double worst_r = 0, worst_B = 0;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    for (const char* col : {"x_itrf_km", "y_itrf_km", "z_itrf_km"})
+      worst_r = std::max(worst_r, std::fabs(ta.at(k, col) - tb.at(k, col)));
+    for (const char* col : {"Bx_ITRF_T", "By_ITRF_T", "Bz_ITRF_T"})
+      worst_B = std::max(worst_B, std::fabs(ta.at(k, col) - tb.at(k, col)));
+  }
+  std::printf("TEME input vs GCRF input: worst %.3g km, %.3g T\n", worst_r, worst_B);
+  CHECK(worst_r <= 1e-4);
+  CHECK(worst_B <= 1e-12);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
