@@ -17,6 +17,7 @@
 #include "dipole/scalar.hpp"
 #include "dipole/time.hpp"
 #include "dipole/trajectory_field.hpp"
+#include "dipole/trajectory_interpolation.hpp"
 #include "strict_number.hpp"
 
 namespace dipole::app {
