@@ -20,7 +20,7 @@ int main() {
     std::printf("tle %s %s | %s\n", c.name, c.line1, c.line2);
     for (int k = 0; k < dipole::bench::num_times; ++k) {
       const double minutes = dipole::bench::minutes_at(k);
-      const dipole::sgp4_result r = sat.propagate(minutes);
+      const dipole::sgp4_result r = sat.propagate_minutes(minutes);
       if (!r.ok()) {
         std::fprintf(stderr, "sgp4_states: %s fails at %g min: %s\n", c.name, minutes,
                      dipole::to_string(r.error.code));
