@@ -13,13 +13,19 @@ dipole_add_catch_test(test_params test_params.cpp)
 dipole_add_catch_test(test_autodiff test_autodiff.cpp)
 dipole_add_catch_test(test_scalar_types test_scalar_types.cpp test_scalar_types_b.cpp)
 
-# Flight-software rules: core headers without exceptions, RTTI or iostream, run as a test.
-add_executable(test_flight_rules compile_only/flight_rules.cpp)
-target_link_libraries(test_flight_rules PRIVATE dipole::dipole)
-target_compile_definitions(test_flight_rules PRIVATE EIGEN_NO_IO)
-target_compile_options(test_flight_rules PRIVATE -fno-exceptions -fno-rtti)
-dipole_set_warnings(test_flight_rules)
-add_test(NAME flight_rules COMMAND test_flight_rules)
+# Flight-software rules (docs/style.md, point 10): core headers built without exceptions, RTTI or
+# iostream, run as a test named `name` (its source includes compile_only/flight_rules_check.hpp).
+function(dipole_add_flight_rules_test name source)
+  add_executable(test_${name} ${source})
+  target_link_libraries(test_${name} PRIVATE dipole::dipole)
+  target_compile_definitions(test_${name} PRIVATE EIGEN_NO_IO)
+  target_compile_options(test_${name} PRIVATE -fno-exceptions -fno-rtti)
+  dipole_set_warnings(test_${name})
+  add_test(NAME ${name} COMMAND test_${name})
+endfunction()
+
+# Every core header under flight-software rules.
+dipole_add_flight_rules_test(flight_rules compile_only/flight_rules.cpp)
 
 # Must-not-compile: an integer scalar stops at the static_assert with its message.
 add_test(NAME compile_fail_integer_scalar
@@ -216,12 +222,7 @@ dipole_add_catch_test(test_tle test_tle.cpp)
 dipole_add_catch_test(test_sgp4_properties test_sgp4_properties.cpp)
 target_compile_options(test_sgp4_properties PRIVATE -UNDEBUG)
 # Flight-software rules for tle.hpp and sgp4.hpp (no exceptions, RTTI or iostream).
-add_executable(test_flight_rules_sgp4 compile_only/flight_rules_sgp4.cpp)
-target_link_libraries(test_flight_rules_sgp4 PRIVATE dipole::dipole)
-target_compile_definitions(test_flight_rules_sgp4 PRIVATE EIGEN_NO_IO)
-target_compile_options(test_flight_rules_sgp4 PRIVATE -fno-exceptions -fno-rtti)
-dipole_set_warnings(test_flight_rules_sgp4)
-add_test(NAME flight_rules_sgp4 COMMAND test_flight_rules_sgp4)
+dipole_add_flight_rules_test(flight_rules_sgp4 compile_only/flight_rules_sgp4.cpp)
 # Must-not-compile: basic_sgp4<float> stops at its static_assert with the reason.
 add_test(NAME compile_fail_sgp4_float
   COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target dipole_compile_fail_sgp4_float
@@ -242,12 +243,7 @@ target_link_libraries(test_magnetometer PRIVATE Threads::Threads)
 dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp)
 target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
 # The sensor headers under flight-software rules (as test_flight_rules).
-add_executable(test_flight_rules_sensor compile_only/flight_rules_sensor.cpp)
-target_link_libraries(test_flight_rules_sensor PRIVATE dipole::dipole)
-target_compile_definitions(test_flight_rules_sensor PRIVATE EIGEN_NO_IO)
-target_compile_options(test_flight_rules_sensor PRIVATE -fno-exceptions -fno-rtti)
-dipole_set_warnings(test_flight_rules_sensor)
-add_test(NAME flight_rules_sensor COMMAND test_flight_rules_sensor)
+dipole_add_flight_rules_test(flight_rules_sensor compile_only/flight_rules_sensor.cpp)
 # The same bytes with and without FMA contraction (x86-64 with GCC or Clang).
 add_executable(test_sensor_bytes sensor_bytes.cpp)
 target_link_libraries(test_sensor_bytes PRIVATE dipole::dipole)
@@ -301,12 +297,7 @@ endif()
 dipole_require_test_tool(ERFA _dipole_have_erfa
   "ERFA not found (Debian: liberfa-dev): test_time_erfa and test_earth_orientation_erfa are not built")
 # The same headers under flight-software rules (as test_flight_rules).
-add_executable(test_flight_rules_time compile_only/flight_rules_time.cpp)
-target_link_libraries(test_flight_rules_time PRIVATE dipole::dipole)
-target_compile_definitions(test_flight_rules_time PRIVATE EIGEN_NO_IO)
-target_compile_options(test_flight_rules_time PRIVATE -fno-exceptions -fno-rtti)
-dipole_set_warnings(test_flight_rules_time)
-add_test(NAME flight_rules_time COMMAND test_flight_rules_time)
+dipole_add_flight_rules_test(flight_rules_time compile_only/flight_rules_time.cpp)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
 dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
@@ -342,11 +333,6 @@ if(TARGET dipole-track AND DIPOLE_GNUPLOT)
   set_tests_properties(plot_track_script PROPERTIES LABELS tool)
 endif()
 # The trajectory-field headers under flight-software rules (as test_flight_rules).
-add_executable(test_flight_rules_track compile_only/flight_rules_track.cpp)
-target_link_libraries(test_flight_rules_track PRIVATE dipole::dipole)
-target_compile_definitions(test_flight_rules_track PRIVATE EIGEN_NO_IO)
-target_compile_options(test_flight_rules_track PRIVATE -fno-exceptions -fno-rtti)
-dipole_set_warnings(test_flight_rules_track)
-add_test(NAME flight_rules_track COMMAND test_flight_rules_track)
+dipole_add_flight_rules_test(flight_rules_track compile_only/flight_rules_track.cpp)
 # Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
 dipole_catch_discovery_check()

@@ -17,14 +17,17 @@
 #include "csv_cli.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 #if !defined(DIPOLE_CSV_PATH) || !defined(DIPOLE_FIELD_EXE) || !defined(DIPOLE_BDOT_PATH) || \
     !defined(DIPOLE_README_PATH)
 #error "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH and DIPOLE_README_PATH must be set"
 #endif
 
+using dipole::test::lines_of;
 using dipole::test::process_result;
 using dipole::test::run_process;
+using dipole::test::slurp;
 
 namespace {
 
@@ -41,18 +44,6 @@ const std::vector<app_under_test>& apps() {
       {"bdot_example", DIPOLE_BDOT_PATH, {"--every=2", "--every", "2"}, {"--every", "3"}},
   };
   return all;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
 }
 
 // Runs `program` with standard output on `stdout_fd` (the caller keeps its own copy, or not)

@@ -20,14 +20,17 @@
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 #include "support/tolerance.hpp"
 
 #ifndef DIPOLE_CSV_PATH
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
 #endif
 
+using dipole::test::lines_of;
 using dipole::test::process_result;
 using dipole::test::run_process;
+using dipole::test::slurp;
 
 namespace {
 const std::string csv_app = DIPOLE_CSV_PATH;
@@ -51,17 +54,6 @@ struct temp_dir {
   }
 };
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 }  // namespace
 
 TEST_CASE("the default run writes the report's 54000 rows under the exact header", "[cli]") {

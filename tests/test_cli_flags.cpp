@@ -23,6 +23,7 @@
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 #include "support/tolerance.hpp"
 #include "support/vector_reference.hpp"
 
@@ -33,6 +34,7 @@
 using dipole::orbit_params;
 using dipole::test::process_result;
 using dipole::test::run_process;
+using dipole::test::slurp;
 using Eigen::Vector3d;
 
 namespace {
@@ -410,12 +412,7 @@ TEST_CASE("dipole-csv --epoch with the dipole model: IGRF-14's dipole of that ye
   check_dipole_flag({"--epoch", "1987.25", "--tilt-deg", "15"}, p);
 }
 
-namespace {
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-}  // namespace
+namespace {}  // namespace
 
 TEST_CASE("dipole-csv -o, --output, --sync and --threads write the same bytes as standard output",
           "[cli][flags]") {

@@ -17,6 +17,7 @@
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 #include "support/vector_reference.hpp"
 
 #ifndef DIPOLE_CSV_PATH
@@ -24,6 +25,8 @@
 #endif
 
 using dipole::orbit_params;
+using dipole::test::lines_of;
+using dipole::test::slurp;
 using Eigen::Vector3d;
 
 namespace {
@@ -33,18 +36,6 @@ constexpr double deg_per_rad = 180 / pi_l;
 
 double rad(double deg) {
   return double(static_cast<long double>(deg) * (3.14159265358979323846264338327950288L / 180));
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
 }
 
 // The cells of a Markdown table row "| a | b | ... |", trimmed; "\\|" is a bar inside a cell.

@@ -22,10 +22,13 @@
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/reference_csv.hpp"
+#include "support/text_file.hpp"
 
 #ifndef DIPOLE_FIELD_EXE
 #error "DIPOLE_FIELD_EXE must name the dipole-field binary"
 #endif
+
+using dipole::test::lines_of;
 
 namespace {
 
@@ -87,14 +90,6 @@ run_result run(const std::vector<std::string>& args, const std::string& input,
   std::remove(out_path.c_str());
   std::remove(err_path.c_str());
   return r;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream ss(text);
-  std::string line;
-  while (std::getline(ss, line)) lines.push_back(line);
-  return lines;
 }
 
 /// The four numbers of an output line, each parsed in full.

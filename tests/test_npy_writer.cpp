@@ -14,17 +14,14 @@
 #include "npy_writer.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 using dipole::app::npy_field;
 using dipole::app::npy_type;
 using dipole::app::npy_writer;
+using dipole::test::slurp;
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
 
 struct temp_file {
   std::string path;

@@ -1,17 +1,9 @@
 // Every core header under flight-software rules: built with -fno-exceptions -fno-rtti and
 // EIGEN_NO_IO (docs/style.md, point 10). The build fails if any of them pulls in <iostream>.
-#ifndef EIGEN_NO_IO
-#error "this TU must be built with EIGEN_NO_IO"
-#endif
 #include "dipole/dipole.hpp"
 #include "dipole/igrf_compare.hpp"  // not in the umbrella, still a core header
 
-#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
-#error "a core header included <iostream>"
-#endif
-#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
-#error "this TU must be built with -fno-exceptions"
-#endif
+#include "flight_rules_check.hpp"  // last: checks what the headers above pulled in
 
 int main() {
   const dipole::orbit_field_model<float> model(dipole::report_case<float>());

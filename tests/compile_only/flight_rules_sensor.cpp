@@ -1,21 +1,13 @@
 // The attitude, random and magnetometer headers under flight-software rules: built with
 // -fno-exceptions -fno-rtti and EIGEN_NO_IO (STYLE.md point 10), no <iostream>, and the
 // per-sample calls noexcept (checked with std::declval arguments).
-#ifndef EIGEN_NO_IO
-#error "this TU must be built with EIGEN_NO_IO"
-#endif
 #include <utility>
 
 #include "dipole/attitude.hpp"
 #include "dipole/magnetometer.hpp"
 #include "dipole/random.hpp"
 
-#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
-#error "a core header included <iostream>"
-#endif
-#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
-#error "this TU must be built with -fno-exceptions"
-#endif
+#include "flight_rules_check.hpp"  // last: checks what the headers above pulled in
 
 namespace {
 using dipole::Vector3;

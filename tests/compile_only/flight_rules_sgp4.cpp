@@ -1,17 +1,9 @@
 // tle.hpp and sgp4.hpp under flight-software rules: built with -fno-exceptions -fno-rtti and
 // EIGEN_NO_IO, and the build fails if either pulls in <iostream>.
-#ifndef EIGEN_NO_IO
-#error "this TU must be built with EIGEN_NO_IO"
-#endif
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 
-#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
-#error "a core header included <iostream>"
-#endif
-#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
-#error "this TU must be built with -fno-exceptions"
-#endif
+#include "flight_rules_check.hpp"  // last: checks what the headers above pulled in
 
 int main() {
   dipole::tle t;

@@ -1,19 +1,11 @@
 // The time, Earth-orientation and interpolation headers under flight-software rules: built with
 // -fno-exceptions -fno-rtti and EIGEN_NO_IO (STYLE.md point 10); the build fails if any of them
 // pulls in <iostream>.
-#ifndef EIGEN_NO_IO
-#error "this TU must be built with EIGEN_NO_IO"
-#endif
 #include "dipole/earth_orientation.hpp"
 #include "dipole/time.hpp"
 #include "dipole/trajectory_interpolation.hpp"
 
-#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
-#error "a core header included <iostream>"
-#endif
-#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
-#error "this TU must be built with -fno-exceptions"
-#endif
+#include "flight_rules_check.hpp"  // last: checks what the headers above pulled in
 
 int main() {
   const auto utc = dipole::utc_to_julian_date(dipole::utc_civil{2016, 12, 31, 23, 59, 60.5});

@@ -1,18 +1,10 @@
 // The trajectory-field headers under flight-software rules: built with -fno-exceptions
 // -fno-rtti and EIGEN_NO_IO (docs/style.md); the build fails if any of them pulls in
 // <iostream>. Both model adapters are instantiated, in float and double.
-#ifndef EIGEN_NO_IO
-#error "this TU must be built with EIGEN_NO_IO"
-#endif
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_models.hpp"
 
-#if defined(_GLIBCXX_IOSTREAM) || defined(_LIBCPP_IOSTREAM)
-#error "a core header included <iostream>"
-#endif
-#if defined(__cpp_exceptions) || defined(__EXCEPTIONS)
-#error "this TU must be built with -fno-exceptions"
-#endif
+#include "flight_rules_check.hpp"  // last: checks what the headers above pulled in
 
 namespace {
 const dipole::igrf_series<double> series(13);  // 250 KB: static storage, built once
