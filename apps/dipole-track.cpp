@@ -21,6 +21,7 @@
 #include "flag_parser.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
+#include "track_cli.hpp"
 #include "usage.hpp"
 
 namespace {
@@ -59,109 +60,9 @@ dipole::app::app_info track_app_info() {
   return info;
 }
 
-struct options {
-  std::string ephemeris, oem, ephemeris_frame = "gcrf", start, stop;
-  std::optional<double> step_s;
-  std::string model = "igrf";
-  std::int64_t max_degree = 13;
-  std::string frame = "itrf";
-  bool rate = false;
-  double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
-  std::string output;
-  std::int64_t threads = 0;
-};
-
-std::vector<dipole::app::flag> track_flags(options& o) {
-  namespace app = dipole::app;
-  using app::bound;
-  return app::flag_table(
-      {app::section("Input",
-                    {
-                        app::text_flag("--ephemeris", "a CSV file path", o.ephemeris)
-                            .help("the states as CSV (see above)"),
-                        app::text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
-                            .help("the states as a CCSDS OEM (see above)"),
-                        app::choice_flag("--ephemeris-frame", {"gcrf", "eme2000", "teme", "itrf"},
-                                         o.ephemeris_frame)
-                            .help("the frame of the --ephemeris states (an OEM names its own)"),
-                    }),
-       app::section(
-           "Sampling",
-           {
-               app::text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
-                   .value("UTC")
-                   .help("first sample", "the first state"),
-               app::text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
-                   .value("UTC")
-                   .help("last sample, inclusive where it falls on the grid", "the last state"),
-               app::real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
-                   .value("SECONDS")
-                   .help("a regular grid from --start, interpolated", "the file's own epochs"),
-           }),
-       app::section(
-           "Model and frame",
-           {
-               app::choice_flag("--model", {"dipole", "igrf"}, o.model)
-                   .help("igrf: IGRF-14; dipole: IGRF-14's centred dipole of each sample's year"),
-               app::integer_flag("--max-degree", "IGRF-14 degree", 1, 13, o.max_degree)
-                   .help("truncate IGRF-14 at degree N (not with --model dipole)"),
-               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit"}, o.frame)
-                   .help("the frame of the field components"),
-               app::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
-               app::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
-                   .value("SECONDS")
-                   .help("UT1 - UTC (IERS Bulletin A)"),
-               app::real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
-                              o.xp_arcsec)
-                   .help("polar motion x (IERS Bulletin A)"),
-               app::real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
-                              o.yp_arcsec)
-                   .help("polar motion y (IERS Bulletin A)"),
-           }),
-       app::section(
-           "Output",
-           {
-               app::text_flag("--output", "a file path, or - for standard output", o.output)
-                   .alias("-o")
-                   .help("write FILE atomically (a temporary beside it, renamed at the end)",
-                         "stdout"),
-               app::integer_flag("--threads", "threads", 0, 64, o.threads)
-                   .help("threads formatting rows; 0: the machine's cores, up to 8"),
-           })});
-}
-
-std::string column_header(const std::string& frame, bool rate) {
-  std::string h = "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,";
-  std::string c[3];
-  if (frame == "ned") {
-    c[0] = "N", c[1] = "E", c[2] = "D";
-  } else {
-    const std::string tag = frame == "orbit"  ? "O"
-                            : frame == "gcrf" ? "GCRF"
-                            : frame == "teme" ? "TEME"
-                                              : "ITRF";
-    for (int k = 0; k < 3; ++k) c[k] = std::string(1, char('x' + k)) + "_" + tag;
-  }
-  for (int k = 0; k < 3; ++k) h += "B" + c[k] + "_T,";
-  h += "B_T";
-  if (rate)
-    for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
-  return h + "\n";
-}
-
-dipole::state_frame state_frame_from(const std::string& s) {
-  if (s == "eme2000") return dipole::state_frame::eme2000;
-  if (s == "teme") return dipole::state_frame::teme;
-  if (s == "itrf") return dipole::state_frame::itrf;
-  return dipole::state_frame::gcrf;
-}
-dipole::field_frame field_frame_from(const std::string& s) {
-  if (s == "gcrf") return dipole::field_frame::gcrf;
-  if (s == "teme") return dipole::field_frame::teme;
-  if (s == "ned") return dipole::field_frame::ned;
-  if (s == "orbit") return dipole::field_frame::orbit;
-  return dipole::field_frame::itrf;
-}
+using dipole::app::field_frame_from;
+using dipole::app::state_frame_from;
+using dipole::app::track_options;
 
 using dipole::app::ephemeris;
 using dipole::app::tai_instant;
@@ -277,7 +178,6 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
                int threads) {
   namespace app = dipole::app;
   const double t_first = c.plan.time(c.eph, 0);
-  constexpr double rad_to_deg = double(180.0L / dipole::constants::pi);
   const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
   auto encode_row = [&](std::int64_t k, char* at) {
     dipole::Vector3<double> r, v;
@@ -289,19 +189,12 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
       const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
           model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
-      row[0] = c.plan.time(c.eph, k) - t_first;
-      for (int i = 0; i < 3; ++i) row[1 + i] = f.r_itrf_m[i] / 1000.0;
-      row[4] = f.geodetic.lat_rad * rad_to_deg;
-      row[5] = f.geodetic.lon_rad * rad_to_deg;
-      row[6] = f.geodetic.height_m / 1000.0;
-      for (int i = 0; i < 3; ++i) row[7 + i] = f.B_T[i];
-      row[10] = f.B_T.norm();
-      for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
+      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, row);
     }
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
-    return app::csv_writer::format_row(at, row, c.rate ? 14 : 11);
+    return app::csv_writer::format_row(at, row, std::size_t(app::track_row_values(c.rate)));
   };
   return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
                                   [](std::int64_t) {});
@@ -313,13 +206,13 @@ int main(int argc, char** argv) {
   namespace app = dipole::app;
   ::signal(SIGPIPE, SIG_IGN);  // EPIPE is handled where it happens
   const app::app_info info = track_app_info();
-  options opt;
+  track_options opt;
   std::vector<std::string> given;
   {
-    const std::vector<app::flag> flags = track_flags(opt);
+    const std::vector<app::flag> flags = app::track_flags(opt);
     const app::parse_outcome parsed = app::parse_flags(argc, argv, flags, given);
-    options defaults;
-    const int status = app::finish_parse(parsed, info, track_flags(defaults));
+    track_options defaults;
+    const int status = app::finish_parse(parsed, info, app::track_flags(defaults));
     if (status >= 0) return status;
   }
   if (opt.ephemeris.empty() == opt.oem.empty())
@@ -328,8 +221,8 @@ int main(int argc, char** argv) {
     return app::usage_error(info,
                             "--ephemeris-frame applies to --ephemeris; an OEM names its "
                             "REF_FRAME");
-  if (app::was_given(given, "--max-degree") && opt.model == "dipole")
-    return app::usage_error(info, "--max-degree applies to the IGRF; allowed: with --model igrf");
+  if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
+    return app::usage_error(info, why);
 
   ephemeris eph;
   std::string why;
@@ -426,7 +319,7 @@ int main(int argc, char** argv) {
   }
   {
     app::csv_writer header(out.fd(), 1024);
-    header.text(column_header(opt.frame, opt.rate));
+    header.text(app::track_column_header(opt.frame, opt.rate));
     if (!header.flush()) return report_output_error(out, header.error());
   }
   const int threads = opt.threads > 0

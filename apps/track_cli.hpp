@@ -1,0 +1,154 @@
+#pragma once
+// dipole-track's command line and row layout: its flags, the column header and the numbers of
+// one row from a trajectory sample. Shared by the tool and the Python package (python/), so
+// that both read the same options with the same messages and give the same bits.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dipole/constants.hpp"
+#include "dipole/trajectory_field.hpp"
+#include "flag_parser.hpp"
+
+namespace dipole::app {
+
+/// What dipole-track was asked for (the flags of track_flags()).
+struct track_options {
+  std::string ephemeris, oem, ephemeris_frame = "gcrf", start, stop;
+  std::optional<double> step_s;
+  std::string model = "igrf";
+  std::int64_t max_degree = 13;
+  std::string frame = "itrf";
+  bool rate = false;
+  double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
+  std::string output;
+  std::int64_t threads = 0;
+};
+
+/// dipole-track's flags, in --help order, writing into o.
+inline std::vector<flag> track_flags(track_options& o) {
+  namespace app = dipole::app;
+  using app::bound;
+  return app::flag_table(
+      {app::section("Input",
+                    {
+                        app::text_flag("--ephemeris", "a CSV file path", o.ephemeris)
+                            .help("the states as CSV (see above)"),
+                        app::text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
+                            .help("the states as a CCSDS OEM (see above)"),
+                        app::choice_flag("--ephemeris-frame", {"gcrf", "eme2000", "teme", "itrf"},
+                                         o.ephemeris_frame)
+                            .help("the frame of the --ephemeris states (an OEM names its own)"),
+                    }),
+       app::section(
+           "Sampling",
+           {
+               app::text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
+                   .value("UTC")
+                   .help("first sample", "the first state"),
+               app::text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
+                   .value("UTC")
+                   .help("last sample, inclusive where it falls on the grid", "the last state"),
+               app::real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
+                   .value("SECONDS")
+                   .help("a regular grid from --start, interpolated", "the file's own epochs"),
+           }),
+       app::section(
+           "Model and frame",
+           {
+               app::choice_flag("--model", {"dipole", "igrf"}, o.model)
+                   .help("igrf: IGRF-14; dipole: IGRF-14's centred dipole of each sample's year"),
+               app::integer_flag("--max-degree", "IGRF-14 degree", 1, 13, o.max_degree)
+                   .help("truncate IGRF-14 at degree N (not with --model dipole)"),
+               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit"}, o.frame)
+                   .help("the frame of the field components"),
+               app::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
+               app::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
+                   .value("SECONDS")
+                   .help("UT1 - UTC (IERS Bulletin A)"),
+               app::real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
+                              o.xp_arcsec)
+                   .help("polar motion x (IERS Bulletin A)"),
+               app::real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
+                              o.yp_arcsec)
+                   .help("polar motion y (IERS Bulletin A)"),
+           }),
+       app::section(
+           "Output",
+           {
+               app::text_flag("--output", "a file path, or - for standard output", o.output)
+                   .alias("-o")
+                   .help("write FILE atomically (a temporary beside it, renamed at the end)",
+                         "stdout"),
+               app::integer_flag("--threads", "threads", 0, 64, o.threads)
+                   .help("threads formatting rows; 0: the machine's cores, up to 8"),
+           })});
+}
+
+/// The CSV header line of the rows (with its '\n'): the columns are fixed, scripts read them
+/// by name.
+inline std::string track_column_header(const std::string& frame, bool rate) {
+  std::string h = "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,";
+  std::string c[3];
+  if (frame == "ned") {
+    c[0] = "N", c[1] = "E", c[2] = "D";
+  } else {
+    const std::string tag = frame == "orbit"  ? "O"
+                            : frame == "gcrf" ? "GCRF"
+                            : frame == "teme" ? "TEME"
+                                              : "ITRF";
+    for (int k = 0; k < 3; ++k) c[k] = std::string(1, char('x' + k)) + "_" + tag;
+  }
+  for (int k = 0; k < 3; ++k) h += "B" + c[k] + "_T,";
+  h += "B_T";
+  if (rate)
+    for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
+  return h + "\n";
+}
+
+/// The frame of the input states named by --ephemeris-frame.
+inline dipole::state_frame state_frame_from(const std::string& s) {
+  if (s == "eme2000") return dipole::state_frame::eme2000;
+  if (s == "teme") return dipole::state_frame::teme;
+  if (s == "itrf") return dipole::state_frame::itrf;
+  return dipole::state_frame::gcrf;
+}
+/// The frame of the field named by --frame.
+inline dipole::field_frame field_frame_from(const std::string& s) {
+  if (s == "gcrf") return dipole::field_frame::gcrf;
+  if (s == "teme") return dipole::field_frame::teme;
+  if (s == "ned") return dipole::field_frame::ned;
+  if (s == "orbit") return dipole::field_frame::orbit;
+  return dipole::field_frame::itrf;
+}
+
+/// What is wrong with the model and frame options together (empty if nothing): the checks that
+/// need no input file.
+inline std::string track_model_options_error(const track_options& opt,
+                                             const std::vector<std::string>& given) {
+  if (was_given(given, "--max-degree") && opt.model == "dipole")
+    return "--max-degree applies to the IGRF; allowed: with --model igrf";
+  return {};
+}
+
+/// The number of values fill_track_row() writes (after the utc column).
+constexpr int track_row_values(bool rate) noexcept { return rate ? 14 : 11; }
+
+/// The values of one row after its utc column: t_s, the ITRF position [km], geodetic latitude
+/// and longitude [deg] and height [km], the field [T] in the output frame, |B|, and with rate
+/// the field's rate [T/s]. t_s: seconds since the first sample.
+inline void fill_track_row(const dipole::trajectory_field_sample<double>& f, double t_s,
+                           double* row) noexcept {
+  constexpr double rad_to_deg = double(180.0L / dipole::constants::pi);
+  row[0] = t_s;
+  for (int i = 0; i < 3; ++i) row[1 + i] = f.r_itrf_m[i] / 1000.0;
+  row[4] = f.geodetic.lat_rad * rad_to_deg;
+  row[5] = f.geodetic.lon_rad * rad_to_deg;
+  row[6] = f.geodetic.height_m / 1000.0;
+  for (int i = 0; i < 3; ++i) row[7 + i] = f.B_T[i];
+  row[10] = f.B_T.norm();
+  for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
+}
+
+}  // namespace dipole::app
