@@ -189,7 +189,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
       const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
           model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
-      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, row);
+      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
     }
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);

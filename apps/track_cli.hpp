@@ -137,8 +137,8 @@ constexpr int track_row_values(bool rate) noexcept { return rate ? 14 : 11; }
 
 /// The values of one row after its utc column: t_s, the ITRF position [km], geodetic latitude
 /// and longitude [deg] and height [km], the field [T] in the output frame, |B|, and with rate
-/// the field's rate [T/s]. t_s: seconds since the first sample.
-inline void fill_track_row(const dipole::trajectory_field_sample<double>& f, double t_s,
+/// the field's rate [T/s]: track_row_values(rate) values. t_s: seconds since the first sample.
+inline void fill_track_row(const dipole::trajectory_field_sample<double>& f, double t_s, bool rate,
                            double* row) noexcept {
   constexpr double rad_to_deg = double(180.0L / dipole::constants::pi);
   row[0] = t_s;
@@ -148,7 +148,8 @@ inline void fill_track_row(const dipole::trajectory_field_sample<double>& f, dou
   row[6] = f.geodetic.height_m / 1000.0;
   for (int i = 0; i < 3; ++i) row[7 + i] = f.B_T[i];
   row[10] = f.B_T.norm();
-  for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
+  if (rate)
+    for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
 }
 
 }  // namespace dipole::app

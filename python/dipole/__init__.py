@@ -5,7 +5,7 @@ Every function converts its inputs to contiguous float64 (or datetime64[ns]) num
 calls the C++ core with the GIL released: calls are safe, and run in parallel, from several
 threads. Bad inputs raise ValueError with the one-line message of the matching CLI.
 
-Not yet available (they need library work that has not landed): ``gradient`` and ``track``.
+Not yet available (it needs library work that has not landed): ``gradient``.
 """
 from __future__ import annotations
 
@@ -18,7 +18,7 @@ import numpy.typing as npt
 from . import _core
 
 __version__: str = _core.__version__
-__all__ = ["__version__", "orbit_field", "field", "tle_states"]
+__all__ = ["__version__", "orbit_field", "field", "track", "tle_states"]
 
 ArrayLike = npt.ArrayLike
 
@@ -167,3 +167,76 @@ def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.n
         raise ValueError(f"utc: shape {t.shape}; allowed: a scalar or a 1-D array")
     ns = np.ascontiguousarray(np.atleast_1d(t.astype("datetime64[ns]", copy=False)).view(np.int64))
     return _core.tle_states(str(line1), str(line2), ns)
+
+
+def _utc_ns(utc: ArrayLike) -> np.ndarray:
+    t = np.asarray(utc)
+    if not np.issubdtype(t.dtype, np.datetime64):
+        t = t.astype("datetime64[ns]")
+    if t.ndim > 1:
+        raise ValueError(f"utc: shape {t.shape}; allowed: a scalar or a 1-D array")
+    return np.ascontiguousarray(np.atleast_1d(t.astype("datetime64[ns]", copy=False)))
+
+
+def _states(name: str, value: ArrayLike) -> np.ndarray:
+    a = np.asarray(value, dtype=np.float64)
+    if a.ndim == 1 and a.shape[0] == 3:
+        a = a.reshape(1, 3)
+    if a.ndim != 2 or a.shape[1] != 3:
+        raise ValueError(f"{name}: shape {a.shape}; allowed: (N, 3) or (3,)")
+    return np.ascontiguousarray(a)
+
+
+def track(
+    utc: ArrayLike,
+    r_km: ArrayLike,
+    v_km_s: ArrayLike,
+    *,
+    frame_in: str = "gcrf",
+    model: str = "igrf",
+    frame: str = "itrf",
+    rate: bool = False,
+    max_degree: Optional[int] = None,
+    dut1_s: float = 0.0,
+    xp_arcsec: float = 0.0,
+    yp_arcsec: float = 0.0,
+) -> "dict[str, np.ndarray]":
+    """The field along a trajectory, as ``dipole-track`` computes it for an ephemeris of these
+    states read at its own epochs.
+
+    Each sample's model time follows its own UTC time (the decimal year of that instant).
+
+    Args:
+        utc: UTC times, anything numpy turns into datetime64 (a datetime64 array, ISO strings),
+            a scalar or a 1-D array, from 1972 on. datetime64 has no leap seconds.
+        r_km: positions [km], (N, 3), in ``frame_in``.
+        v_km_s: velocities [km/s], (N, 3), in ``frame_in``.
+        frame_in: "gcrf", "eme2000", "teme" or "itrf" (``--ephemeris-frame``).
+        model: "igrf" (IGRF-14) or "dipole" (IGRF-14's centred dipole of each sample's year).
+        frame: the field's frame, "gcrf", "teme", "itrf", "ned" (geodetic) or "orbit".
+        rate: also the field's time derivative seen in that frame [T/s].
+        max_degree: truncate IGRF-14 at this degree, in [1, 13] (igrf only).
+        dut1_s: UT1 - UTC [s], |dut1_s| < 0.9; xp_arcsec, yp_arcsec: polar motion [arcsec].
+
+    Returns:
+        A dict of 1-D arrays named as dipole-track's columns: "utc" (the times given, as
+        datetime64[ns]), "t_s" (SI seconds since the first sample, leap seconds counted),
+        "x_itrf_km" ... "alt_km", the field [T] ("Bx_ITRF_T", ... or "BN_T", ...), "B_T", and
+        with ``rate`` the rate columns ("dBx_ITRF_dt_T_s", ...).
+
+    Raises:
+        ValueError: with dipole-track's message for a bad option, or naming the bad sample (a
+            NaT, a time before 1972, a state that is not finite, a year outside the model).
+    """
+    t = _utc_ns(utc)
+    r = _states("r_km", r_km)
+    v = _states("v_km_s", v_km_s)
+    names, values = _core.track(
+        t.view(np.int64), r, v, str(frame_in), str(model), str(frame), bool(rate),
+        None if max_degree is None else _integer("max_degree", max_degree), float(dut1_s),
+        float(xp_arcsec), float(yp_arcsec))
+    columns = np.ascontiguousarray(values.T)  # each column contiguous
+    out = {"utc": t}
+    for j, name in enumerate(names):
+        out[name] = columns[j]
+    return out

@@ -6,6 +6,7 @@
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
 
 #include <array>
 #include <cmath>
@@ -21,11 +22,15 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
+#include "dipole/trajectory_field.hpp"
+#include "dipole/trajectory_models.hpp"
 #include "dipole/version.hpp"
+#include "ephemeris_file.hpp"
 #include "field_cli.hpp"
 #include "field_evaluator.hpp"
 #include "field_rows.hpp"
 #include "point_line.hpp"
+#include "track_cli.hpp"
 
 namespace nb = nanobind;
 
@@ -34,6 +39,7 @@ namespace {
 using input_vector = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 using input_times = nb::ndarray<const std::int64_t, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 using output_matrix = nb::ndarray<nb::numpy, double, nb::ndim<2>>;
+using input_states = nb::ndarray<const double, nb::shape<-1, 3>, nb::c_contig, nb::device::cpu>;
 
 /// A rows x cols float64 numpy array that owns `data`.
 output_matrix to_numpy(std::unique_ptr<double[]> data, std::size_t rows, std::size_t cols) {
@@ -307,6 +313,131 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
                         to_numpy(std::move(velocity_km_s), rows, 3));
 }
 
+// ---- track: dipole-track's rows ------------------------------------------------------------
+
+/// A time in ns since 1970-01-01 00:00 UTC (datetime64[ns], no leap seconds) as dipole-track's
+/// TAI instant (whole TAI seconds since 1972 and picoseconds), or false before 1972-01-01.
+bool tai_instant_from_unix_ns(std::int64_t ns, dipole::app::tai_instant& out) noexcept {
+  constexpr std::int64_t ns_per_day = 86'400'000'000'000, ns_per_s = 1'000'000'000;
+  constexpr long mjd_1970 = 40587;  // MJD of 1970-01-01
+  std::int64_t day = ns / ns_per_day, in_day = ns % ns_per_day;
+  if (in_day < 0) in_day += ns_per_day, --day;
+  const long mjd = mjd_1970 + long(day);
+  if (mjd < dipole::app::tai_origin_mjd) return false;
+  out.s = dipole::app::tai_at_utc_midnight(mjd) + in_day / ns_per_s;
+  out.ps = (in_day % ns_per_s) * 1000;
+  return true;
+}
+
+/// The same samples as dipole-track would give for an ephemeris of these states at these
+/// times, read at its own epochs: (the column names after utc, the (N, columns) values).
+nb::tuple track(const input_times& unix_ns, const input_states& r_km, const input_states& v_km_s,
+                const std::string& frame_in, const std::string& model, const std::string& frame,
+                bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
+                double yp_arcsec) {
+  namespace app = dipole::app;
+  command_line cl("dipole-track");
+  cl.add("--ephemeris-frame", frame_in);
+  cl.add("--model", model);
+  if (max_degree) cl.add("--max-degree", *max_degree);
+  cl.add("--frame", frame);
+  if (rate) cl.add("--rate");
+  cl.add("--dut1", dut1_s);
+  cl.add("--xp-arcsec", xp_arcsec);
+  cl.add("--yp-arcsec", yp_arcsec);
+  app::track_options opt;
+  {
+    const std::vector<const char*> argv = cl.argv();
+    std::vector<std::string> given;
+    const app::parse_outcome parsed =
+        app::parse_flags(int(argv.size()), argv.data(), app::track_flags(opt), given);
+    if (parsed.status != app::parse_status::run) value_error(parsed.message);
+    if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
+      value_error(why);
+  }
+  const std::size_t rows = unix_ns.shape(0);
+  if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
+    value_error("utc, r_km, v_km_s: " + std::to_string(rows) + ", " +
+                std::to_string(r_km.shape(0)) + " and " + std::to_string(v_km_s.shape(0)) +
+                " samples; allowed: one state per time");
+  std::vector<app::tai_instant> instants(rows);
+  constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::int64_t ns = unix_ns.data()[k];
+    if (ns == nat) value_error("utc[" + std::to_string(k) + "] is NaT; allowed: a time");
+    if (!tai_instant_from_unix_ns(ns, instants[k]))
+      value_error("utc[" + std::to_string(k) + "] is before 1972-01-01; allowed: UTC times " +
+                  "from 1972 (the leap-second table's start)");
+    for (int i = 0; i < 3; ++i) {
+      const double r = r_km.data()[k * 3 + std::size_t(i)],
+                   v = v_km_s.data()[k * 3 + std::size_t(i)];
+      if (!std::isfinite(r) || !std::isfinite(v))
+        value_error("sample " + std::to_string(k) + ": the state is not finite (" +
+                    app::shortest(r) + ", " + app::shortest(v) + "); allowed: finite numbers");
+    }
+  }
+  const int columns = app::track_row_values(opt.rate);
+  auto out = std::make_unique<double[]>(rows * std::size_t(columns));
+  std::size_t bad = rows;
+  dipole::trajectory_field_sample<double> failed;
+  {
+    nb::gil_scoped_release release;
+    const dipole::earth_orientation_inputs eo{
+        opt.dut1_s,
+        {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
+    const dipole::state_frame in = app::state_frame_from(opt.ephemeris_frame);
+    const dipole::field_frame out_frame = app::field_frame_from(opt.frame);
+    auto run = [&](const auto& field_model) {
+      for (std::size_t k = 0; k < rows; ++k) {
+        const app::tai_instant& e = instants[k];
+        const app::utc_split u = app::utc_from_tai(e.s, double(e.ps) * 1e-12);
+        const dipole::Vector3<double> r(r_km.data()[k * 3] * 1000.0,
+                                        r_km.data()[k * 3 + 1] * 1000.0,
+                                        r_km.data()[k * 3 + 2] * 1000.0);
+        const dipole::Vector3<double> v(v_km_s.data()[k * 3] * 1000.0,
+                                        v_km_s.data()[k * 3 + 1] * 1000.0,
+                                        v_km_s.data()[k * 3 + 2] * 1000.0);
+        const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
+            field_model, app::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
+        if (!f.ok()) {
+          bad = k, failed = f;
+          return;
+        }
+        app::fill_track_row(f, app::seconds_between(instants[0], e), opt.rate,
+                            out.get() + k * std::size_t(columns));
+      }
+    };
+    if (opt.model == "igrf") {
+      run(dipole::trajectory_igrf_model<double>(*series_of_degree(int(opt.max_degree))));
+    } else {
+      run(dipole::trajectory_dipole_model<double>());
+    }
+  }
+  if (bad < rows) {
+    const std::string where = "sample " + std::to_string(bad) + ": ";
+    if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
+      value_error(where + "decimal year " + app::shortest(failed.error.decimal_year) +
+                  " is outside the " + opt.model + " model's validity, " +
+                  app::shortest(failed.error.valid_from_year) + " to " +
+                  app::shortest(failed.error.valid_until_year));
+    if (failed.error.problem == dipole::trajectory_field_problem::bad_time)
+      value_error(where + "the time is refused: " + dipole::to_string(failed.error.time.field) +
+                  " " + dipole::to_string(failed.error.time.problem));
+    value_error(where + dipole::to_string(failed.error.problem));
+  }
+  std::vector<std::string> names;
+  {
+    std::string header = app::track_column_header(opt.frame, opt.rate);
+    header.pop_back();  // '\n'
+    std::size_t at = 0;
+    for (std::size_t comma; (comma = header.find(',', at)) != std::string::npos; at = comma + 1)
+      names.push_back(header.substr(at, comma - at));
+    names.push_back(header.substr(at));
+    names.erase(names.begin());  // utc: the caller's own times
+  }
+  return nb::make_tuple(names, to_numpy(std::move(out), rows, std::size_t(columns)));
+}
+
 }  // namespace
 
 NB_MODULE(_core, m) {
@@ -328,4 +459,9 @@ NB_MODULE(_core, m) {
   m.def("tle_states", &tle_states, nb::arg("line1"), nb::arg("line2"), nb::arg("unix_ns"),
         "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 at UTC "
         "times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
+  m.def("track", &track, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
+        nb::arg("frame_in"), nb::arg("model"), nb::arg("frame"), nb::arg("rate"),
+        nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),
+        "(the column names after utc, the (N, columns) values) of dipole-track for states "
+        "(N, 3) [km, km/s] at UTC times given as int64 ns since 1970-01-01. GIL released.");
 }

@@ -22,6 +22,9 @@ CALLS = {
     "field_dipole_geodetic": lambda: dipole.field("dipole", *POINTS, geodetic=True),
     "orbit_field": lambda: np.hstack(dipole.orbit_field(TIMES, frame="ecef", rate=True)),
     "tle_states": lambda: np.hstack(dipole.tle_states(*ISS, UTC)),
+    "track": lambda: np.stack([c for k, c in dipole.track(
+        UTC, *dipole.tle_states(*ISS, UTC), frame_in="teme", frame="orbit", rate=True).items()
+        if k != "utc"]),
 }
 
 
