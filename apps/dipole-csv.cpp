@@ -219,13 +219,8 @@ int main(int argc, char** argv) {
   if (opt.format == "npy") {
     // The CSV's column names, as float64 fields; the row count is known, so the header is
     // complete before the first record (and a pipe works as well as a file).
-    std::vector<app::npy_field> fields;
-    for (std::size_t at = 0; at < header.size() - 1;) {
-      const std::size_t end = std::min(header.find(',', at), header.size() - 1);
-      fields.push_back({header.substr(at, end - at), app::npy_type::float64});
-      at = end + 1;
-    }
-    app::npy_writer npy(out.fd(), std::move(fields), std::uint64_t(opt.samples));
+    app::npy_writer npy(out.fd(), app::npy_fields_of_csv_header(header),
+                        std::uint64_t(opt.samples));
     write_error = npy.begin();
     if (!write_error) {
       constexpr std::size_t max_columns = 16;

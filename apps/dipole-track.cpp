@@ -19,6 +19,7 @@
 #include "dipole/version.hpp"
 #include "ephemeris_file.hpp"
 #include "flag_parser.hpp"
+#include "npy_writer.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
 #include "track_cli.hpp"
@@ -135,6 +136,8 @@ struct run_context {
   dipole::field_frame frame;
   bool rate;
   dipole::earth_orientation_inputs eo;
+  bool npy;                                        ///< --format npy, else CSV
+  std::vector<dipole::app::npy_field> npy_fields;  ///< with npy: utc, then the values
 };
 
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
@@ -178,23 +181,45 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
                int threads) {
   namespace app = dipole::app;
   const double t_first = c.plan.time(c.eph, 0);
-  const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
-  auto encode_row = [&](std::int64_t k, char* at) {
+  const std::size_t values = std::size_t(app::track_row_values(c.rate));
+  // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
+  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
     dipole::Vector3<double> r, v;
     dipole::state_frame frame{};
-    split_instant when{};
-    double row[14];
-    std::fill(std::begin(row), std::end(row), std::nan(""));
+    std::fill(row, row + values, std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
       const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
       const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
           model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
       dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
     }
+  };
+  if (c.npy) {
+    app::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
+    if (const int err = npy.begin()) return err;
+    auto encode_record = [&](std::int64_t k, char* at) {
+      split_instant when{};
+      double row[14];
+      sample(k, when, row);
+      at = app::npy_put_datetime64_us(at, app::utc_unix_us(when.s, when.fraction));
+      for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
+      return at;
+    };
+    if (const int err = app::stream_encoded_rows(out.fd(), c.plan.count, npy.row_bytes(), threads,
+                                                 encode_record, [](std::int64_t) {}))
+      return err;
+    npy.add_rows_written(std::uint64_t(c.plan.count));
+    return npy.finish();
+  }
+  const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
+  auto encode_row = [&](std::int64_t k, char* at) {
+    split_instant when{};
+    double row[14];
+    sample(k, when, row);
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
-    return app::csv_writer::format_row(at, row, std::size_t(app::track_row_values(c.rate)));
+    return app::csv_writer::format_row(at, row, values);
   };
   return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
                                   [](std::int64_t) {});
@@ -288,7 +313,14 @@ int main(int argc, char** argv) {
 
   const dipole::earth_orientation_inputs eo{
       opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-  const run_context ctx{eph, plan, field_frame_from(opt.frame), opt.rate, eo};
+  const std::string header = app::track_column_header(opt.frame, opt.rate);
+  std::vector<app::npy_field> npy_fields;
+  if (opt.format == "npy") {
+    npy_fields = app::npy_fields_of_csv_header(header);
+    npy_fields[0].type = app::npy_type::datetime64_us;  // utc
+  }
+  const run_context ctx{
+      eph, plan, field_frame_from(opt.frame), opt.rate, eo, opt.format == "npy", npy_fields};
 
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;
@@ -317,10 +349,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 1;
   }
-  {
-    app::csv_writer header(out.fd(), 1024);
-    header.text(app::track_column_header(opt.frame, opt.rate));
-    if (!header.flush()) return report_output_error(out, header.error());
+  if (!ctx.npy) {
+    app::csv_writer head(out.fd(), header.size());
+    head.text(header);
+    if (!head.flush()) return report_output_error(out, head.error());
   }
   const int threads = opt.threads > 0
                           ? int(opt.threads)

@@ -85,6 +85,23 @@ inline std::string utc_text_us(std::int64_t S, double fraction) {
   return buf;
 }
 
+/// Microseconds since 1970-01-01T00:00:00 UTC without leap seconds (numpy's datetime64[us]) of
+/// a TAI instant given as whole seconds S plus a fraction in [0, 1), rounded as utc_text_us()
+/// rounds. A time inside a leap second, which datetime64 cannot name, is held at the last
+/// microsecond before the next midnight, so that times never decrease.
+inline std::int64_t utc_unix_us(std::int64_t S, double fraction) {
+  std::int64_t us = std::llround(fraction * 1e6);
+  if (us >= 1000000) {
+    us -= 1000000;
+    ++S;
+  }
+  constexpr long mjd_1970 = 40587;
+  const utc_split u = utc_from_tai(S, 0.0);
+  const std::int64_t midnight_us = std::int64_t(u.mjd - mjd_1970) * 86400 * 1000000;
+  if (u.second_of_day >= 86400) return midnight_us + std::int64_t(86400) * 1000000 - 1;
+  return midnight_us + u.second_of_day * 1000000 + us;
+}
+
 /// Parses "YYYY-MM-DDThh:mm:ss[.fraction]" (or "YYYY-DDDThh:mm:ss[.fraction]" when allow_doy)
 /// with a final "Z" required (require_z) or optional, in time system ts, into a TAI instant.
 /// On failure, `why` says what is wrong and what is allowed.

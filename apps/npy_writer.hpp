@@ -15,6 +15,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -45,6 +46,20 @@ inline constexpr std::size_t npy_alignment = 64;
 
 inline const char* npy_descr(npy_type t) noexcept {
   return t == npy_type::datetime64_us ? "<M8[us]" : "<f8";
+}
+
+/// One float64 field per column of a CSV header line ("a,b,c\n" or without the '\n'), named
+/// as the columns.
+inline std::vector<npy_field> npy_fields_of_csv_header(const std::string& header) {
+  std::vector<npy_field> fields;
+  const std::size_t size =
+      !header.empty() && header.back() == '\n' ? header.size() - 1 : header.size();
+  for (std::size_t at = 0; at <= size;) {
+    const std::size_t end = std::min(header.find(',', at), size);
+    fields.push_back({header.substr(at, end - at), npy_type::float64});
+    at = end + 1;
+  }
+  return fields;
 }
 
 /// The header for `rows` records: magic, version, length and the padded dict. Its length is

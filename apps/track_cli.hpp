@@ -24,6 +24,7 @@ struct track_options {
   double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
   std::string output;
   std::int64_t threads = 0;
+  std::string format = "csv";
 };
 
 /// dipole-track's flags, in --help order, writing into o.
@@ -83,6 +84,10 @@ inline std::vector<flag> track_flags(track_options& o) {
                          "stdout"),
                app::integer_flag("--threads", "threads", 0, 64, o.threads)
                    .help("threads formatting rows; 0: the machine's cores, up to 8"),
+               app::choice_flag("--format", {"csv", "npy"}, o.format)
+                   .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, a "
+                         "record per row with the CSV's column names as fields (utc as "
+                         "datetime64[us], the others float64)"),
            })});
 }
 

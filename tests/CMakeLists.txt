@@ -77,6 +77,12 @@ if(DIPOLE_NUMPY_PYTHON)
               "$<TARGET_FILE:dipole-csv>")
     set_tests_properties(cli_npy_against_csv PROPERTIES LABELS tool)
   endif()
+  if(TARGET dipole-track)
+    add_test(NAME track_npy_against_csv
+      COMMAND "${DIPOLE_NUMPY_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/track_npy_against_csv.py"
+              "$<TARGET_FILE:dipole-track>")
+    set_tests_properties(track_npy_against_csv PROPERTIES LABELS tool)
+  endif()
 endif()
 if(DIPOLE_NUMPY_PYTHON)
   set(_dipole_have_numpy TRUE)
@@ -84,7 +90,7 @@ else()
   set(_dipole_have_numpy FALSE)
 endif()
 dipole_require_test_tool(numpy _dipole_have_numpy
-  "no python3 with numpy (Debian: python3-numpy): the .npy files are not read back by numpy (cli_npy_against_csv, and that part of test_npy_writer)")
+  "no python3 with numpy (Debian: python3-numpy): the .npy files are not read back by numpy (cli_npy_against_csv, track_npy_against_csv, and that part of test_npy_writer)")
 
 # Package consumers: find_package after cmake --install, and add_subdirectory.
 foreach(_mode find_package add_subdirectory)
