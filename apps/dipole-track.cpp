@@ -1,5 +1,5 @@
-// dipole-track: the geomagnetic field along an ephemeris from any propagator (CSV or CCSDS OEM),
-// at the samples' own times, in the frame asked for. Thin: read, check every requested time,
+// dipole-track: the geomagnetic field along an ephemeris from any propagator (CSV or CCSDS OEM)
+// or along a TLE propagated with SGP4, at the samples' own times, in the frame asked for. Thin: read, check every requested time,
 // then stream the rows through the library (dipole/trajectory_field.hpp).
 #include <algorithm>
 #include <cmath>
@@ -22,6 +22,7 @@
 #include "npy_writer.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
+#include "tle_source.hpp"
 #include "track_cli.hpp"
 #include "usage.hpp"
 
@@ -32,7 +33,7 @@ constexpr const char* program = "dipole-track";
 dipole::app::app_info track_app_info() {
   dipole::app::app_info info;
   info.program = program;
-  info.synopsis = "(--ephemeris FILE | --oem FILE) [options]";
+  info.synopsis = "(--ephemeris FILE | --oem FILE | --tle FILE) [options]";
   info.about =
       "The geomagnetic field along a satellite's ephemeris, at each sample's own UTC time (the\n"
       "model's decimal year follows the samples), in the frame asked for.\n"
@@ -44,6 +45,14 @@ dipole::app::app_info track_app_info() {
       "UTC, TAI, TT or GPS; INTERPOLATION LAGRANGE (of INTERPOLATION_DEGREE, on positions and on\n"
       "velocities) or HERMITE (cubic, whatever the degree); COVARIANCE sections are skipped.\n"
       "The ephemeris is read into memory; the output is streamed.\n"
+      "\n"
+      "--tle FILE: two- or three-line element sets, several allowed (the first is used, or\n"
+      "the one --norad names), propagated with SGP4 (WGS-72, improved mode) to TEME states on\n"
+      "the grid --start (the epoch) to --stop (a day later) every --step (10 s); TEME -> ITRF\n"
+      "through GMST82. Every time is propagated before any output: one where SGP4 fails\n"
+      "(decay) is an error naming it. --states-only writes the states instead of the field:\n"
+      "utc,t_s,x_teme_km,y_teme_km,z_teme_km,vx_teme_km_s,vy_teme_km_s,vz_teme_km_s (km,\n"
+      "km/s; the model and frame options are then refused).\n"
       "\n"
       "Output: the header, then one row per sample:\n"
       "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km, the field [T] in the frame\n"
@@ -138,12 +147,26 @@ struct run_context {
   dipole::earth_orientation_inputs eo;
   bool npy;                                        ///< --format npy, else CSV
   std::vector<dipole::app::npy_field> npy_fields;  ///< with npy: utc, then the values
+  const dipole::app::tle_source* tle = nullptr;    ///< with --tle: the states are SGP4's
+  const dipole::sgp4* sgp4 = nullptr;
 };
+
+dipole::julian_date utc_jd(const split_instant& when) {
+  return dipole::app::utc_julian_date(dipole::app::utc_from_tai(when.s, when.fraction));
+}
 
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
 bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
               dipole::Vector3<double>& v, dipole::state_frame& frame, split_instant& when) {
   const double t = c.plan.time(c.eph, k);
+  if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
+    when = instant_at(c.eph, t);
+    const dipole::sgp4_result s = dipole::app::tle_state_at(*c.sgp4, c.tle->elements, utc_jd(when));
+    r = s.state.position_m;
+    v = s.state.velocity_m_s;
+    frame = dipole::state_frame::teme;
+    return s.ok();
+  }
   if (!c.plan.grid) {
     const sample_plan::ref& ref = c.plan.refs[std::size_t(k)];
     const auto& seg = c.eph.segments[ref.segment];
@@ -176,30 +199,18 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   return true;
 }
 
-template <class Model>
-int write_rows(const Model& model, const run_context& c, dipole::app::output_target& out,
-               int threads) {
+/// Streams the rows: sample(k, when, row) gives row k's instant and its `values` numbers (at
+/// most 14), written as CSV after the utc column or as .npy records.
+template <class Sample>
+int write_samples(const Sample& sample, std::size_t values, const run_context& c,
+                  dipole::app::output_target& out, int threads) {
   namespace app = dipole::app;
-  const double t_first = c.plan.time(c.eph, 0);
-  const std::size_t values = std::size_t(app::track_row_values(c.rate));
-  // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
-  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
-    dipole::Vector3<double> r, v;
-    dipole::state_frame frame{};
-    std::fill(row, row + values, std::nan(""));
-    if (state_at(c, k, r, v, frame, when)) {
-      const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
-      const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-          model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
-      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
-    }
-  };
   if (c.npy) {
     app::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
     if (const int err = npy.begin()) return err;
     auto encode_record = [&](std::int64_t k, char* at) {
       split_instant when{};
-      double row[14];
+      double row[14] = {};  // sample() fills `values` of them
       sample(k, when, row);
       at = app::npy_put_datetime64_us(at, app::utc_unix_us(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
@@ -214,7 +225,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
   const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
   auto encode_row = [&](std::int64_t k, char* at) {
     split_instant when{};
-    double row[14];
+    double row[14] = {};  // sample() fills `values` of them
     sample(k, when, row);
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
@@ -225,6 +236,41 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
                                   [](std::int64_t) {});
 }
 
+template <class Model>
+int write_rows(const Model& model, const run_context& c, dipole::app::output_target& out,
+               int threads) {
+  const double t_first = c.plan.time(c.eph, 0);
+  const std::size_t values = std::size_t(dipole::app::track_row_values(c.rate));
+  // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
+  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
+    dipole::Vector3<double> r, v;
+    dipole::state_frame frame{};
+    std::fill(row, row + values, std::nan(""));
+    if (state_at(c, k, r, v, frame, when)) {
+      const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
+      const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
+          model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
+      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
+    }
+  };
+  return write_samples(sample, values, c, out, threads);
+}
+
+/// --states-only: t_s and the TEME state [km, km/s] of each sample.
+int write_states(const run_context& c, dipole::app::output_target& out, int threads) {
+  const double t_first = c.plan.time(c.eph, 0);
+  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
+    dipole::Vector3<double> r, v;
+    dipole::state_frame frame{};
+    std::fill(row, row + 7, std::nan(""));
+    if (state_at(c, k, r, v, frame, when)) {
+      row[0] = c.plan.time(c.eph, k) - t_first;
+      for (int i = 0; i < 3; ++i) row[1 + i] = r[i] / 1000.0, row[4 + i] = v[i] / 1000.0;
+    }
+  };
+  return write_samples(sample, 7, c, out, threads);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -232,38 +278,72 @@ int main(int argc, char** argv) {
   ::signal(SIGPIPE, SIG_IGN);  // EPIPE is handled where it happens
   const app::app_info info = track_app_info();
   track_options opt;
+  app::tle_options tle_opt;
   std::vector<std::string> given;
   {
-    const std::vector<app::flag> flags = app::track_flags(opt);
+    const std::vector<app::flag> flags = app::with_tle_flags(app::track_flags(opt), tle_opt);
     const app::parse_outcome parsed = app::parse_flags(argc, argv, flags, given);
     track_options defaults;
-    const int status = app::finish_parse(parsed, info, app::track_flags(defaults));
+    app::tle_options tle_defaults;
+    const int status = app::finish_parse(
+        parsed, info, app::with_tle_flags(app::track_flags(defaults), tle_defaults));
     if (status >= 0) return status;
   }
-  if (opt.ephemeris.empty() == opt.oem.empty())
-    return app::usage_error(info, "give one of --ephemeris FILE or --oem FILE");
-  if (app::was_given(given, "--ephemeris-frame") && !opt.oem.empty())
-    return app::usage_error(info,
-                            "--ephemeris-frame applies to --ephemeris; an OEM names its "
-                            "REF_FRAME");
+  const bool from_tle = !tle_opt.path.empty();
+  {
+    std::vector<std::string> inputs;
+    for (const char* name : {"--ephemeris", "--oem", "--tle"})
+      if (app::was_given(given, name)) inputs.push_back(name);
+    if (inputs.empty())
+      return app::usage_error(info, "give one of --ephemeris FILE, --oem FILE or --tle FILE");
+    if (inputs.size() > 1)
+      return app::usage_error(
+          info, inputs[0] + " and " + inputs[1] + " are exclusive; allowed: one input file");
+  }
+  for (const char* name : {"--norad", "--states-only"})
+    if (app::was_given(given, name) && !from_tle)
+      return app::usage_error(info, std::string(name) + " applies to --tle; allowed: with --tle");
+  if (tle_opt.states_only)
+    for (const char* name :
+         {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
+      if (app::was_given(given, name))
+        return app::usage_error(info, std::string(name) +
+                                          " applies to the field; --states-only writes TEME "
+                                          "states only; allowed: without it");
+  if (app::was_given(given, "--ephemeris-frame") && opt.ephemeris.empty())
+    return app::usage_error(info, opt.oem.empty()
+                                      ? "--ephemeris-frame applies to --ephemeris; TLE states "
+                                        "are TEME"
+                                      : "--ephemeris-frame applies to --ephemeris; an OEM names "
+                                        "its REF_FRAME");
   if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
     return app::usage_error(info, why);
 
   ephemeris eph;
   std::string why;
+  app::tle_source tle;
   const bool read_ok =
-      opt.oem.empty()
+      from_tle ? app::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
+      : opt.oem.empty()
           ? app::read_csv_ephemeris(opt.ephemeris, state_frame_from(opt.ephemeris_frame), eph, why)
           : app::read_oem(opt.oem, eph, why);
   if (!read_ok) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 2;
   }
+  std::optional<dipole::sgp4> sgp4;
+  if (from_tle) {  // no states: the times are seconds from the TLE epoch, any span
+    eph.path =
+        tle.path + " (catalogue number " + app::catalog_text(tle.elements.catalog_number) + ")";
+    eph.origin = tle.epoch;
+    sgp4.emplace(tle.elements);
+  }
   const std::string& path = eph.path;
 
-  // The requested span.
-  double span_lo = useable_start(eph, 0), span_hi = useable_stop(eph, eph.segments.size() - 1);
-  double lo = span_lo, hi = span_hi;
+  // The requested span (a TLE's: unbounded, from its epoch to a day later by default).
+  const double span_lo = from_tle ? -HUGE_VAL : useable_start(eph, 0);
+  const double span_hi = from_tle ? HUGE_VAL : useable_stop(eph, eph.segments.size() - 1);
+  double lo = from_tle ? 0.0 : span_lo, hi = from_tle ? 86400.0 : span_hi;
   for (const char* name : {"--start", "--stop"}) {
     const std::string& text = std::string(name) == "--start" ? opt.start : opt.stop;
     if (text.empty()) continue;
@@ -276,17 +356,28 @@ int main(int argc, char** argv) {
                                         path + ": " + spans_text(eph));
     (std::string(name) == "--start" ? lo : hi) = t;
   }
+  if (from_tle && opt.stop.empty()) hi = lo + 86400.0;
   if (hi < lo) return app::usage_error(info, "--stop is before --start; allowed: stop >= start");
 
   sample_plan plan;
-  if (opt.step_s) {
+  if (opt.step_s || from_tle) {
     plan.grid = true;
     plan.t0 = lo;
-    plan.step = *opt.step_s;
+    plan.step = opt.step_s.value_or(10.0);
     // Inclusive of hi where it falls on the grid (to a relative 1e-9 of a step).
     plan.count = std::int64_t(std::floor((hi - lo) / plan.step + 1e-9)) + 1;
     for (std::int64_t k = 0; k < plan.count; ++k) {  // every time checked before any output
       const double t = plan.time(eph, k);
+      if (from_tle) {
+        const split_instant when = instant_at(eph, t);
+        const dipole::sgp4_result s = app::tle_state_at(*sgp4, tle.elements, utc_jd(when));
+        if (!s.ok())
+          return app::usage_error(
+              info, path + ": SGP4 fails at " + text_of(when) + " (" + app::shortest(t) +
+                        " s from the epoch): " + app::sgp4_failure_text(s.error) +
+                        "; allowed: times where the elements propagate");
+        continue;
+      }
       if (segment_of(eph, t) < 0)
         return app::usage_error(info, "--step: the time " + text_of(instant_at(eph, t)) +
                                           " falls in a gap between the segments of " + path + " (" +
@@ -313,24 +404,33 @@ int main(int argc, char** argv) {
 
   const dipole::earth_orientation_inputs eo{
       opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-  const std::string header = app::track_column_header(opt.frame, opt.rate);
+  const std::string header = tle_opt.states_only ? app::tle_states_header()
+                                                 : app::track_column_header(opt.frame, opt.rate);
   std::vector<app::npy_field> npy_fields;
   if (opt.format == "npy") {
     npy_fields = app::npy_fields_of_csv_header(header);
     npy_fields[0].type = app::npy_type::datetime64_us;  // utc
   }
-  const run_context ctx{
-      eph, plan, field_frame_from(opt.frame), opt.rate, eo, opt.format == "npy", npy_fields};
+  const run_context ctx{eph,
+                        plan,
+                        field_frame_from(opt.frame),
+                        opt.rate,
+                        eo,
+                        opt.format == "npy",
+                        npy_fields,
+                        from_tle ? &tle : nullptr,
+                        sgp4 ? &*sgp4 : nullptr};
 
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;
   std::optional<dipole::trajectory_igrf_model<double>> igrf;
   const dipole::trajectory_dipole_model<double> dipole_model;
-  if (opt.model == "igrf") {
+  if (opt.model == "igrf" && !tle_opt.states_only) {
     series = std::make_unique<dipole::igrf_series<double>>(int(opt.max_degree));
     igrf.emplace(*series);
   }
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {
+    if (tle_opt.states_only) break;  // no model
     const split_instant when = instant_at(eph, plan.time(eph, k));
     const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
     const dipole::sample_instant si = dipole::instant_from_utc(dipole::app::utc_julian_date(u), eo);
@@ -357,8 +457,9 @@ int main(int argc, char** argv) {
   const int threads = opt.threads > 0
                           ? int(opt.threads)
                           : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-  const int err =
-      igrf ? write_rows(*igrf, ctx, out, threads) : write_rows(dipole_model, ctx, out, threads);
+  const int err = tle_opt.states_only ? write_states(ctx, out, threads)
+                  : igrf              ? write_rows(*igrf, ctx, out, threads)
+                                      : write_rows(dipole_model, ctx, out, threads);
   if (err) return report_output_error(out, err);
   if (!out.commit(why, false)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());

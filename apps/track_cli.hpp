@@ -47,13 +47,15 @@ inline std::vector<flag> track_flags(track_options& o) {
            {
                app::text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
                    .value("UTC")
-                   .help("first sample", "the first state"),
+                   .help("first sample", "the first state; the epoch for --tle"),
                app::text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
                    .value("UTC")
-                   .help("last sample, inclusive where it falls on the grid", "the last state"),
+                   .help("last sample, inclusive where it falls on the grid",
+                         "the last state; --start + 1 day for --tle"),
                app::real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
                    .value("SECONDS")
-                   .help("a regular grid from --start, interpolated", "the file's own epochs"),
+                   .help("a regular grid from --start, interpolated",
+                         "the file's own epochs; 10 for --tle"),
            }),
        app::section(
            "Model and frame",

@@ -1,0 +1,237 @@
+#pragma once
+// dipole-track's TLE input: reading a file of two- or three-line element sets, choosing one by
+// catalogue number, its epoch as an exact instant, and the SGP4 states (TEME) at UTC instants.
+// Parsing and propagation are the library's (dipole/tle.hpp, dipole/sgp4.hpp); this header only
+// splits the file into sets, maps the parser's error to the file's line, and words the messages.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dipole/sgp4.hpp"
+#include "dipole/tle.hpp"
+#include "ephemeris_file.hpp"
+#include "flag_parser.hpp"
+#include "strict_number.hpp"
+
+namespace dipole::app {
+
+/// The catalogue numbers a TLE can carry: five digits, or Alpha-5 up to Z9999.
+inline constexpr std::uint32_t max_catalog_number = 339999;
+
+/// A catalogue number as given on the command line: digits (0..339999), or Alpha-5 (a letter
+/// A-Z without I and O, then four digits), decoded by the TLE parser's own rule.
+inline bool parse_catalog_number(std::string_view text, std::uint32_t& out) {
+  if (text.empty() || text.size() > 6) return false;
+  const bool alpha5 = text.size() == 5 && text[0] >= 'A' && text[0] <= 'Z';
+  if (alpha5) {
+    // Columns 3-7 of a line 1: the parser's decoder (it refuses I and O).
+    const std::string line = "1 " + std::string(text);
+    return dipole::detail::tle_parse::columns(line, 1).catalog(out).ok();
+  }
+  std::uint32_t v = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return false;
+    v = v * 10u + std::uint32_t(c - '0');
+  }
+  if (v > max_catalog_number) return false;
+  out = v;
+  return true;
+}
+
+/// A catalogue number as a TLE writes it: five digits, or Alpha-5 from 100000 on.
+inline std::string catalog_text(std::uint32_t n) {
+  char buf[16];
+  if (n < 100000) {
+    std::snprintf(buf, sizeof buf, "%05u", unsigned(n));
+    return buf;
+  }
+  const char letters[] = "ABCDEFGHJKLMNPQRSTUVWXYZ";  // 10..33, without I and O
+  std::snprintf(buf, sizeof buf, "%c%04u", letters[n / 10000 - 10], unsigned(n % 10000));
+  return buf;
+}
+
+/// --norad ID: a catalogue number, stored as given (0 and empty mean "not given").
+inline flag norad_flag(std::uint32_t& dst, bool& given) {
+  flag f = make_flag("--norad", true, "a catalogue number, 0 to 339999 or Alpha-5 (A0000-Z9999)",
+                     [&dst, &given](std::string_view text) {
+                       if (!parse_catalog_number(text, dst))
+                         return std::string("is not a catalogue number");
+                       given = true;
+                       return std::string();
+                     });
+  f.value_name = "ID";
+  return f;
+}
+
+/// dipole-track's TLE options (the flags of with_tle_flags()).
+struct tle_options {
+  std::string path;  ///< --tle FILE
+  std::uint32_t norad = 0;
+  bool norad_given = false;
+  bool states_only = false;
+};
+
+/// `flags` with the TLE ones added: --tle and --norad at the end of the "Input" section,
+/// --states-only at the end of "Output" (kept out of track_flags(), which the Python package
+/// shares and which has no TLE input).
+inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o) {
+  auto append_to = [&flags](const std::string& section, flag f) {
+    std::size_t at = flags.size();
+    for (std::size_t k = 0; k < flags.size(); ++k)
+      if (flags[k].section == section) at = k + 1;
+    f.section = section;
+    flags.insert(flags.begin() + std::ptrdiff_t(at), std::move(f));
+  };
+  append_to("Input", text_flag("--tle", "a TLE file path", o.path)
+                         .help("element sets propagated with SGP4 (see above)"));
+  append_to("Input", norad_flag(o.norad, o.norad_given)
+                         .help("the --tle set with this catalogue number", "the first set"));
+  append_to("Output", switch_flag("--states-only", o.states_only)
+                          .help("with --tle: the TEME states, no field (see above)"));
+  return flags;
+}
+
+/// One element set read from a file.
+struct tle_source {
+  std::string path;
+  dipole::tle elements;
+  int first_line = 0;                  ///< the file's line of the set's first data line
+  tai_instant epoch;                   ///< the element set's epoch, exactly
+  std::vector<std::uint32_t> in_file;  ///< the catalogue numbers of every set in the file
+};
+
+/// The TLE epoch as an instant. Columns 25-32 hold eight decimals of a day, which are whole
+/// multiples of 864 microseconds: exact in picoseconds (the day counts 86400 s, as SGP4's time).
+inline tai_instant tle_epoch_instant(const dipole::tle& t) {
+  const long mjd = long(std::llround(t.epoch_jd_day - 2400000.5));
+  const std::int64_t units = std::llround(t.epoch_day_fraction * 1e8);  // of 1e-8 day
+  const std::int64_t ps = units * 864000000;                            // 1e-8 day in ps
+  tai_instant at;
+  at.s = tai_at_utc_midnight(mjd) + ps / 1000000000000;
+  at.ps = ps % 1000000000000;
+  return at;
+}
+
+/// Reads the element sets of `path` (two- or three-line, blank lines skipped, every set checked)
+/// and keeps the first one, or the one numbered `norad` when `by_norad`. On failure `why` is one
+/// line naming the file, the line and column, and what is allowed there.
+inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t norad,
+                          tle_source& out, std::string& why) {
+  std::ifstream in(path);
+  if (!in) {
+    why = path + ": cannot open";
+    return false;
+  }
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  auto blank = [](const std::string& l) {
+    return l.find_first_not_of(" \t\r") == std::string::npos;
+  };
+  auto data_line = [](const std::string& l) { return l.size() >= 2 && l[0] == '1' && l[1] == ' '; };
+  out.path = path;
+  out.in_file.clear();
+  bool found = false;
+  std::size_t k = 0;
+  while (k < lines.size()) {
+    if (blank(lines[k])) {
+      ++k;
+      continue;
+    }
+    // The set's lines: an optional name line, then two data lines (blank lines between skipped).
+    std::size_t at[3];
+    int want = data_line(lines[k]) ? 2 : 3;
+    int got = 0;
+    for (std::size_t j = k; j < lines.size() && got < want; ++j)
+      if (!blank(lines[j])) at[got++] = j;
+    if (got < want) {
+      why = path + " line " + std::to_string(lines.size()) + ": the element set from line " +
+            std::to_string(k + 1) + " ends early; allowed: two data lines (1 ..., 2 ...) after " +
+            "an optional name line";
+      return false;
+    }
+    dipole::tle t;
+    const dipole::tle_error e =
+        want == 2 ? dipole::parse_tle(lines[at[0]], lines[at[1]], t)
+                  : dipole::parse_tle(lines[at[0]], lines[at[1]], lines[at[2]], t);
+    if (!e.ok()) {
+      // The parser's line: 0 the name line, 1 and 2 the data lines.
+      const std::size_t file_line = at[want == 2 ? e.line - 1 : e.line] + 1;
+      why = path + " line " + std::to_string(file_line) +
+            (e.column > 0 ? ", column " + std::to_string(e.column) : std::string()) + ": " +
+            dipole::to_string(e.problem);
+      return false;
+    }
+    out.in_file.push_back(t.catalog_number);
+    if (!found && (!by_norad || t.catalog_number == norad)) {
+      found = true;
+      out.elements = t;
+      out.first_line = int(at[want - 2]) + 1;
+    }
+    k = at[want - 1] + 1;
+  }
+  if (out.in_file.empty()) {
+    why = path + ": no element set; allowed: two data lines (1 ..., 2 ...) after an optional " +
+          "name line";
+    return false;
+  }
+  if (!found) {
+    std::string present;
+    const std::size_t shown = std::min<std::size_t>(out.in_file.size(), 10);
+    for (std::size_t i = 0; i < shown; ++i)
+      present += (i ? ", " : "") + catalog_text(out.in_file[i]);
+    if (shown < out.in_file.size()) present += ", ...";
+    why = path + ": no element set with catalogue number " + catalog_text(norad) + "; the file " +
+          "holds " + std::to_string(out.in_file.size()) + " (" + present + ")";
+    return false;
+  }
+  if (out.elements.epoch_year < 1972) {
+    why = path + " line " + std::to_string(out.first_line) + ": the epoch year " +
+          std::to_string(out.elements.epoch_year) +
+          " is before 1972; allowed: epochs from 1972 on (earlier UTC is not supported)";
+    return false;
+  }
+  out.epoch = tle_epoch_instant(out.elements);
+  return true;
+}
+
+/// The SGP4 state at the UTC instant `utc` (SGP4's time since epoch counts UTC days of 86400 s).
+inline dipole::sgp4_result tle_state_at(const dipole::sgp4& sat, const dipole::tle& t,
+                                        const dipole::julian_date& utc) {
+  return sat.propagate_s(dipole::seconds_since_epoch(t, utc));
+}
+
+/// "satellite has decayed (...) (SGP4 error 6, radius 6370.123 km)": the error and its value.
+inline std::string sgp4_failure_text(const dipole::sgp4_error& e) {
+  char value[64];
+  switch (e.code) {
+    case dipole::sgp4_error_code::semi_latus_rectum:
+      std::snprintf(value, sizeof value, "semi-latus rectum %.6g km", e.value / 1000.0);
+      break;
+    case dipole::sgp4_error_code::decayed:
+      std::snprintf(value, sizeof value, "radius %.6f km", e.value / 1000.0);
+      break;
+    case dipole::sgp4_error_code::mean_motion:
+      std::snprintf(value, sizeof value, "mean motion %.6g rad/s", e.value);
+      break;
+    case dipole::sgp4_error_code::out_of_range:
+      std::snprintf(value, sizeof value, "inclination %.6g rad", e.value);
+      break;
+    default: std::snprintf(value, sizeof value, "value %.6g", e.value); break;
+  }
+  std::string text = std::string(dipole::to_string(e.code)) + " (SGP4 error " +
+                     std::to_string(int(e.code)) + ", " + value;
+  if (e.element && *e.element) text += std::string(", element ") + e.element;
+  return text + ")";
+}
+
+/// The header of --states-only.
+inline const char* tle_states_header() {
+  return "utc,t_s,x_teme_km,y_teme_km,z_teme_km,vx_teme_km_s,vy_teme_km_s,vz_teme_km_s\n";
+}
+
+}  // namespace dipole::app
