@@ -35,8 +35,10 @@ ensure_packages() {
 DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
 # What the whole test suite needs beyond that: gnuplot (the plot-script tests), GeographicLib
 # (the IGRF cross-checks), ERFA (the time and Earth-orientation cross-checks), script(1) from
-# bsdutils (the progress-on-a-terminal test), numpy (the .npy read-back test). A missing one
-# fails the configure of scripts/test (DIPOLE_REQUIRE_ALL_TESTS).
-DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev bsdutils python3-numpy)
+# bsdutils (the progress-on-a-terminal test), numpy (the .npy read-back test), python3-sgp4
+# (the SGP4 oracle scripts tests/data/gen_*.py). A missing library fails the configure of
+# scripts/test (DIPOLE_REQUIRE_ALL_TESTS).
+DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev bsdutils python3-numpy
+                      python3-sgp4)
 # What the Python package's build and tests need (scripts/test-python; the rest from PyPI).
 DIPOLE_PYTHON_PACKAGES=(python3-venv python3-dev)
