@@ -330,6 +330,15 @@ if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
   target_compile_definitions(test_dipole_track PRIVATE
     DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
   add_dependencies(test_dipole_track dipole-track)
+  # --tle: python-sgp4's states (tests/data) through ERFA's GMST82 and GeographicLib's IGRF-14.
+  dipole_add_catch_test(test_dipole_track_tle test_dipole_track_tle.cpp)
+  target_include_directories(test_dipole_track_tle SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_dipole_track_tle PRIVATE "${DIPOLE_ERFA_LIBRARY}"
+    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(test_dipole_track_tle PRIVATE
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+  add_dependencies(test_dipole_track_tle dipole-track)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)
