@@ -178,8 +178,12 @@ trajectory_field_sample<S> field_along_trajectory(
     return out;
   }
 
-  // The state in GCRF and in ITRF.
-  const earth_frame<S> ef = earth_frame_at<S>(when.tt, when.ut1, eo.pm);
+  // The state in GCRF and in ITRF. The GCRF frame (precession-nutation: most of a sample's
+  // cost) only where a GCRF quantity is used: a GCRF or EME2000 state, GCRF or orbit components.
+  const bool gcrf_used = in_frame == state_frame::gcrf || in_frame == state_frame::eme2000 ||
+                         out_frame == field_frame::gcrf || out_frame == field_frame::orbit;
+  earth_frame<S> ef{};
+  if (gcrf_used) ef = earth_frame_at<S>(when.tt, when.ut1, eo.pm);
   Vector3<S> r_I = r_m, v_I = v_m_s, r_E = r_m, v_E = v_m_s;
   switch (in_frame) {
     case state_frame::eme2000: {
@@ -196,15 +200,13 @@ trajectory_field_sample<S> field_along_trajectory(
       const earth_frame<S> tf = teme_frame_at<S>(when.tt, when.ut1, eo.pm);
       r_E = tf.position_itrf(r_m);
       v_E = tf.velocity_itrf(r_m, v_m_s);
-      r_I = ef.position_gcrf(r_E);
-      v_I = ef.velocity_gcrf(r_E, v_E);
+      if (gcrf_used) r_I = ef.position_gcrf(r_E), v_I = ef.velocity_gcrf(r_E, v_E);
       break;
     }
     case state_frame::itrf:
       r_E = r_m;
       v_E = v_m_s;
-      r_I = ef.position_gcrf(r_E);
-      v_I = ef.velocity_gcrf(r_E, v_E);
+      if (gcrf_used) r_I = ef.position_gcrf(r_E), v_I = ef.velocity_gcrf(r_E, v_E);
       break;
   }
   out.r_itrf_m = r_E;
