@@ -182,7 +182,7 @@ trajectory_field_sample<S> field_along_trajectory(
   // cost) only where a GCRF quantity is used: a GCRF or EME2000 state, GCRF or orbit components.
   const bool gcrf_used = in_frame == state_frame::gcrf || in_frame == state_frame::eme2000 ||
                          out_frame == field_frame::gcrf || out_frame == field_frame::orbit;
-  earth_frame<S> ef{};
+  earth_frame<S> ef{Matrix3<S>::Identity(), Vector3<S>::Zero()};  // unused unless gcrf_used
   if (gcrf_used) ef = earth_frame_at<S>(when.tt, when.ut1, eo.pm);
   Vector3<S> r_I = r_m, v_I = v_m_s, r_E = r_m, v_E = v_m_s;
   switch (in_frame) {
