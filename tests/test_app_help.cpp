@@ -20,8 +20,9 @@
 #include "support/text_file.hpp"
 
 #if !defined(DIPOLE_CSV_PATH) || !defined(DIPOLE_FIELD_EXE) || !defined(DIPOLE_BDOT_PATH) || \
-    !defined(DIPOLE_README_PATH)
-#error "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH and DIPOLE_README_PATH must be set"
+    !defined(DIPOLE_TRACK_EXE) || !defined(DIPOLE_README_PATH)
+#error \
+    "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH, DIPOLE_TRACK_EXE and DIPOLE_README_PATH must be set"
 #endif
 
 using dipole::test::lines_of;
@@ -42,6 +43,7 @@ const std::vector<app_under_test>& apps() {
       {"dipole-csv", DIPOLE_CSV_PATH, {"--dt", "1", "--dt", "1"}, {"--dt", "5"}},
       {"dipole-field", DIPOLE_FIELD_EXE, {"--geodetic", "--geodetic"}, {"--max-degree", "3"}},
       {"bdot_example", DIPOLE_BDOT_PATH, {"--every=2", "--every", "2"}, {"--every", "3"}},
+      {"dipole-track", DIPOLE_TRACK_EXE, {"--step", "1", "--step=1"}, {"--step", "5"}},
   };
   return all;
 }
@@ -98,7 +100,9 @@ TEST_CASE("every app: --help and -h print the same generated text", "[cli][help]
     const process_result help = run_process(app.path, {"--help"});
     CHECK(help.status == 0);
     CHECK(help.err.empty());
-    CHECK(help.out.rfind("Usage: " + app.name + " [options]", 0) == 0);
+    // "Usage: APP [options]", or with the required input first (dipole-track).
+    CHECK(help.out.rfind("Usage: " + app.name + " ", 0) == 0);
+    CHECK(help.out.substr(0, help.out.find('\n')).find("[options]") != std::string::npos);
     CHECK(help.out.find("usage:") == std::string::npos);  // one spelling
     CHECK(help.out.find("\n  -h, --help ") != std::string::npos);
     CHECK(help.out.find("\n  --version ") != std::string::npos);
@@ -258,5 +262,5 @@ TEST_CASE("the README's usage blocks are what the apps print", "[cli][help][docs
       ++blocks;
     }
   }
-  CHECK(blocks >= 3);  // one per app at least
+  CHECK(blocks >= 4);  // one per app at least
 }
