@@ -482,7 +482,10 @@ TEST_CASE("dipole-track --tle: bad files and bad flags, one line each, exit 2", 
   letter[zero] = 'x';
   std::string alpha = lines[7];  // I is not an Alpha-5 letter (the checksum is not reached)
   alpha[2] = 'I';
+  std::string old = lines[1];  // the ISS's epoch year 08 -> 71: 1971 (the digit sum is kept)
+  old.replace(18, 2, "71");
   const file_case cases[] = {
+      {1, old, "line 2: the epoch year 1971 is before 1972"},
       {8, b6251_2, "line 9, column 69: checksum does not match"},
       {5, letter,
        "line 6, column " + std::to_string(zero + 1) + ": a letter where a number is required"},
