@@ -282,6 +282,18 @@ TEST_CASE("dipole-track --tle --states-only: the library's SGP4 and python-sgp4"
   // both reproduce Vallado's verification listing.
   CHECK(worst_r <= 1e-9);
   CHECK(worst_v <= 1e-12);
+
+  // --format npy: the same columns as fields, one 64-byte record (datetime64 + 7 float64) a row;
+  // the values themselves are the CSV's (track_npy_against_csv checks the writer).
+  const auto npy = track({"--tle", sets_path, "--states-only", "--step", "600", "--format", "npy"});
+  REQUIRE(npy.status == 0);
+  REQUIRE(npy.out.size() > 10u);
+  CHECK(npy.out.compare(0, 6, "\x93NUMPY") == 0);
+  const std::size_t header_bytes =
+      10 + std::size_t((unsigned char)npy.out[8]) + 256 * std::size_t((unsigned char)npy.out[9]);
+  CHECK(npy.out.find("('x_teme_km', '<f8')") < header_bytes);
+  CHECK(npy.out.find("('vz_teme_km_s', '<f8')") < header_bytes);
+  CHECK(npy.out.size() - header_bytes == 145u * 64u);
 }
 
 TEST_CASE("dipole-track --tle --norad: the set with that catalogue number, Alpha-5 too",
