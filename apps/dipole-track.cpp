@@ -1,6 +1,7 @@
 // dipole-track: the geomagnetic field along an ephemeris from any propagator (CSV or CCSDS OEM)
-// or along a TLE propagated with SGP4, at the samples' own times, in the frame asked for. Thin: read, check every requested time,
-// then stream the rows through the library (dipole/trajectory_field.hpp).
+// or along a TLE propagated with SGP4 (apps/tle_source.hpp), at the samples' own times, in the
+// frame asked for. Thin: read, check every requested time, then stream the rows through the
+// library (dipole/trajectory_field.hpp).
 #include <algorithm>
 #include <cmath>
 #include <csignal>
