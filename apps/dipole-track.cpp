@@ -150,6 +150,7 @@ struct run_context {
   std::vector<dipole::app::npy_field> npy_fields;  ///< with npy: utc, then the values
   const dipole::app::tle_source* tle = nullptr;    ///< with --tle: the states are SGP4's
   const dipole::sgp4* sgp4 = nullptr;
+  bool states_only = false;  ///< --tle --states-only: the TEME states, no field
 };
 
 dipole::julian_date utc_jd(const split_instant& when) {
@@ -200,18 +201,32 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   return true;
 }
 
-/// Streams the rows: sample(k, when, row) gives row k's instant and its `values` numbers (at
-/// most 14), written as CSV after the utc column or as .npy records.
-template <class Sample>
-int write_samples(const Sample& sample, std::size_t values, const run_context& c,
-                  dipole::app::output_target& out, int threads) {
+template <class Model>
+int write_rows(const Model& model, const run_context& c, dipole::app::output_target& out,
+               int threads) {
   namespace app = dipole::app;
+  const double t_first = c.plan.time(c.eph, 0);
+  const std::size_t values =
+      c.states_only ? app::tle_state_values : std::size_t(app::track_row_values(c.rate));
+  // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
+  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
+    dipole::Vector3<double> r, v;
+    dipole::state_frame frame{};
+    std::fill(row, row + values, std::nan(""));
+    if (state_at(c, k, r, v, frame, when)) {
+      if (c.states_only) return app::fill_tle_state_row(c.plan.time(c.eph, k) - t_first, r, v, row);
+      const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
+      const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
+          model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
+      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
+    }
+  };
   if (c.npy) {
     app::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
     if (const int err = npy.begin()) return err;
     auto encode_record = [&](std::int64_t k, char* at) {
       split_instant when{};
-      double row[14] = {};  // sample() fills `values` of them
+      double row[14];
       sample(k, when, row);
       at = app::npy_put_datetime64_us(at, app::utc_unix_us(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
@@ -226,7 +241,7 @@ int write_samples(const Sample& sample, std::size_t values, const run_context& c
   const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
   auto encode_row = [&](std::int64_t k, char* at) {
     split_instant when{};
-    double row[14] = {};  // sample() fills `values` of them
+    double row[14];
     sample(k, when, row);
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
@@ -235,41 +250,6 @@ int write_samples(const Sample& sample, std::size_t values, const run_context& c
   };
   return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
                                   [](std::int64_t) {});
-}
-
-template <class Model>
-int write_rows(const Model& model, const run_context& c, dipole::app::output_target& out,
-               int threads) {
-  const double t_first = c.plan.time(c.eph, 0);
-  const std::size_t values = std::size_t(dipole::app::track_row_values(c.rate));
-  // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
-  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
-    dipole::Vector3<double> r, v;
-    dipole::state_frame frame{};
-    std::fill(row, row + values, std::nan(""));
-    if (state_at(c, k, r, v, frame, when)) {
-      const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
-      const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-          model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
-      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
-    }
-  };
-  return write_samples(sample, values, c, out, threads);
-}
-
-/// --states-only: t_s and the TEME state [km, km/s] of each sample.
-int write_states(const run_context& c, dipole::app::output_target& out, int threads) {
-  const double t_first = c.plan.time(c.eph, 0);
-  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
-    dipole::Vector3<double> r, v;
-    dipole::state_frame frame{};
-    std::fill(row, row + 7, std::nan(""));
-    if (state_at(c, k, r, v, frame, when)) {
-      row[0] = c.plan.time(c.eph, k) - t_first;
-      for (int i = 0; i < 3; ++i) row[1 + i] = r[i] / 1000.0, row[4 + i] = v[i] / 1000.0;
-    }
-  };
-  return write_samples(sample, 7, c, out, threads);
 }
 
 }  // namespace
@@ -420,7 +400,8 @@ int main(int argc, char** argv) {
                         opt.format == "npy",
                         npy_fields,
                         from_tle ? &tle : nullptr,
-                        sgp4 ? &*sgp4 : nullptr};
+                        sgp4 ? &*sgp4 : nullptr,
+                        tle_opt.states_only};
 
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;
@@ -458,9 +439,8 @@ int main(int argc, char** argv) {
   const int threads = opt.threads > 0
                           ? int(opt.threads)
                           : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-  const int err = tle_opt.states_only ? write_states(ctx, out, threads)
-                  : igrf              ? write_rows(*igrf, ctx, out, threads)
-                                      : write_rows(dipole_model, ctx, out, threads);
+  const int err =
+      igrf ? write_rows(*igrf, ctx, out, threads) : write_rows(dipole_model, ctx, out, threads);
   if (err) return report_output_error(out, err);
   if (!out.commit(why, false)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());

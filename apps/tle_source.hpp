@@ -3,6 +3,7 @@
 // catalogue number, its epoch as an exact instant, and the SGP4 states (TEME) at UTC instants.
 // Parsing and propagation are the library's (dipole/tle.hpp, dipole/sgp4.hpp); this header only
 // splits the file into sets, maps the parser's error to the file's line, and words the messages.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -232,6 +233,16 @@ inline std::string sgp4_failure_text(const dipole::sgp4_error& e) {
 /// The header of --states-only.
 inline const char* tle_states_header() {
   return "utc,t_s,x_teme_km,y_teme_km,z_teme_km,vx_teme_km_s,vy_teme_km_s,vz_teme_km_s\n";
+}
+
+/// The number of values of a --states-only row after its utc column.
+inline constexpr std::size_t tle_state_values = 7;
+
+/// A --states-only row after its utc column: t_s, the TEME position [km] and velocity [km/s].
+inline void fill_tle_state_row(double t_s, const dipole::Vector3<double>& r_m,
+                               const dipole::Vector3<double>& v_m_s, double* row) noexcept {
+  row[0] = t_s;
+  for (int i = 0; i < 3; ++i) row[1 + i] = r_m[i] / 1000.0, row[4 + i] = v_m_s[i] / 1000.0;
 }
 
 }  // namespace dipole::app
