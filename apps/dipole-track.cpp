@@ -271,32 +271,8 @@ int main(int argc, char** argv) {
     if (status >= 0) return status;
   }
   const bool from_tle = !tle_opt.path.empty();
-  {
-    std::vector<std::string> inputs;
-    for (const char* name : {"--ephemeris", "--oem", "--tle"})
-      if (app::was_given(given, name)) inputs.push_back(name);
-    if (inputs.empty())
-      return app::usage_error(info, "give one of --ephemeris FILE, --oem FILE or --tle FILE");
-    if (inputs.size() > 1)
-      return app::usage_error(
-          info, inputs[0] + " and " + inputs[1] + " are exclusive; allowed: one input file");
-  }
-  for (const char* name : {"--norad", "--states-only"})
-    if (app::was_given(given, name) && !from_tle)
-      return app::usage_error(info, std::string(name) + " applies to --tle; allowed: with --tle");
-  if (tle_opt.states_only)
-    for (const char* name :
-         {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
-      if (app::was_given(given, name))
-        return app::usage_error(info, std::string(name) +
-                                          " applies to the field; --states-only writes TEME "
-                                          "states only; allowed: without it");
-  if (app::was_given(given, "--ephemeris-frame") && opt.ephemeris.empty())
-    return app::usage_error(info, opt.oem.empty()
-                                      ? "--ephemeris-frame applies to --ephemeris; TLE states "
-                                        "are TEME"
-                                      : "--ephemeris-frame applies to --ephemeris; an OEM names "
-                                        "its REF_FRAME");
+  if (const std::string why = app::input_options_error(given); !why.empty())
+    return app::usage_error(info, why);
   if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
     return app::usage_error(info, why);
 

@@ -97,6 +97,32 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
   return flags;
 }
 
+/// What is wrong with dipole-track's input options together (empty if nothing): exactly one of
+/// --ephemeris, --oem and --tle; --norad and --states-only only with --tle; with --states-only
+/// no option of the field; --ephemeris-frame only with --ephemeris.
+inline std::string input_options_error(const std::vector<std::string>& given) {
+  std::vector<std::string> inputs;
+  for (const char* name : {"--ephemeris", "--oem", "--tle"})
+    if (was_given(given, name)) inputs.push_back(name);
+  if (inputs.empty()) return "give one of --ephemeris FILE, --oem FILE or --tle FILE";
+  if (inputs.size() > 1)
+    return inputs[0] + " and " + inputs[1] + " are exclusive; allowed: one input file";
+  const bool tle = inputs[0] == "--tle";
+  for (const char* name : {"--norad", "--states-only"})
+    if (was_given(given, name) && !tle)
+      return std::string(name) + " applies to --tle; allowed: with --tle";
+  if (was_given(given, "--states-only"))
+    for (const char* name :
+         {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
+      if (was_given(given, name))
+        return std::string(name) +
+               " applies to the field; --states-only writes TEME states only; allowed: without it";
+  if (was_given(given, "--ephemeris-frame") && inputs[0] != "--ephemeris")
+    return tle ? "--ephemeris-frame applies to --ephemeris; TLE states are TEME"
+               : "--ephemeris-frame applies to --ephemeris; an OEM names its REF_FRAME";
+  return {};
+}
+
 /// One element set read from a file.
 struct tle_source {
   std::string path;
