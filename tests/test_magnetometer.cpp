@@ -285,6 +285,32 @@ TEMPLATE_TEST_CASE("quantisation to whole LSBs, ties away from zero, exact satur
                                        sat.value.drift_at(0))[0]));
 }
 
+TEMPLATE_TEST_CASE("a range that is a whole number of LSB keeps its top level", "[magnetometer]",
+                   float, double) {
+  using S = TestType;
+  using VS = dipole::Vector3<S>;
+  // 7e-5 / 1e-9 rounds to 69999.99999999999 in double: a bare floor loses the 70000th level.
+  const auto levels = [](S range, S lsb) {
+    magnetometer_params<S> p;
+    p.lsb_T = lsb;
+    p.range_T = range;
+    auto made = magnetometer<S>::make(p);
+    REQUIRE(made.ok());
+    const magnetometer<S>& m = made.value;
+    // A field far beyond the range reads the top level: a whole count of LSB.
+    const VS out = m.measure_S(VS(S(1), S(-1), S(0)), m.drift_at(0));
+    CHECK(out[0] == m.saturation_level_T());
+    CHECK(out[1] == -m.saturation_level_T());
+    return std::round(out[0] / lsb);
+  };
+  CHECK(levels(S(7e-5), S(1e-9)) == S(70000));
+  CHECK(levels(S(8e-5), S(1e-9)) == S(80000));
+  CHECK(levels(S(1e-4), S(3e-9)) == S(33333));        // 33333.33: not a multiple, floored
+  CHECK(levels(S(69999.9e-9), S(1e-9)) == S(69999));  // 0.1 below a level: floored
+  // Both ends of the range: with range = 70000 LSB exactly, the top level is 70000 LSB.
+  CHECK(levels(S(70000) * S(0x1p-30), S(0x1p-30)) == S(70000));
+}
+
 TEST_CASE(
     "the same seed gives the same bytes: threads, runs, first samples, and other seeds differ",
     "[magnetometer]") {

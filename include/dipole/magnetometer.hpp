@@ -24,7 +24,9 @@
 //    D / sqrt(2 tau);
 //  - Q: quantisation to the LSB [T], round to nearest with ties away from zero (std::round);
 //  - sat: clamping to +-range [T]; with an LSB as well, to the largest level not above the
-//    range, floor(range / LSB) LSB, so that every output is a whole number of LSB.
+//    range, floor(range / LSB) LSB, so that every output is a whole number of LSB (a quotient
+//    within 4 eps of a whole number n counts as n: 7e-5 / 1e-9 gives 70000 levels, not the
+//    69999 a bare floor of the rounded quotient gives).
 //
 // Reproducible noise (random.hpp): w and n of sample k depend only on (seed, sensor_id, k,
 // axis): the normal of Philox counter (k, axis, stream) under key seed, stream 2 sensor_id for
@@ -387,7 +389,7 @@ class magnetometer {
   }
 
   /// Q then sat of one axis: with an LSB, c = round(y / LSB) (ties away from zero) clamped to
-  /// +-floor(range / LSB), times LSB; without, y clamped to +-range.
+  /// +-floor(range / LSB) (see top_count), times LSB; without, y clamped to +-range.
   S quantise_and_clamp(S y) const noexcept {
     if (has_lsb_) {
       S c = std::round(y / lsb_);
@@ -426,8 +428,21 @@ class magnetometer {
     has_lsb_ = p.lsb_T.has_value();
     lsb_ = has_lsb_ ? *p.lsb_T : S(0);
     const S range = p.range_T ? *p.range_T : std::numeric_limits<S>::infinity();
-    max_count_ = has_lsb_ ? std::floor(range / lsb_) : S(0);
+    max_count_ = has_lsb_ ? top_count(range, lsb_) : S(0);
     top_ = has_lsb_ ? max_count_ * lsb_ : range;
+  }
+
+  /// The number of whole LSB levels within +-range: floor(range / LSB), except that a quotient
+  /// within 4 eps (relative) of a whole number n counts as n. range and LSB typed in decimal
+  /// are each rounded (0.5 eps), and so is the division (0.5 eps): a range that is an exact
+  /// multiple of the LSB, e.g. 7e-5 / 1e-9 = 69999.99999999999 in double, keeps its top level
+  /// 70000 (a bare floor gives 69999); 4 eps leaves a margin over the 1.5 eps those roundings
+  /// can make.
+  static S top_count(S range, S lsb) noexcept {
+    const S q = range / lsb;
+    if (!std::isfinite(q)) return q;
+    const S n = std::round(q);
+    return std::abs(q - n) <= S(4) * std::numeric_limits<S>::epsilon() * n ? n : std::floor(q);
   }
 
   /// The sensor make() returns on a validation failure: every value NaN.
