@@ -21,6 +21,7 @@
 #include "flag_parser.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
+#include "sensor_columns.hpp"
 #include "usage.hpp"
 
 namespace {
@@ -46,11 +47,22 @@ dipole::app::app_info track_app_info() {
       "Output: the header, then one row per sample:\n"
       "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km, the field [T] in the frame\n"
       "(Bx_GCRF_T,By_GCRF_T,Bz_GCRF_T; _TEME_, _ITRF_, _O_ likewise; BN_T,BE_T,BD_T for ned),\n"
-      "B_T, and with --rate its time derivative seen in that frame (dBx_GCRF_dt_T_s, ...).\n"
+      "B_T, and with --rate its time derivative seen in that frame (dBx_GCRF_dt_T_s, ...);\n"
+      "with a magnetometer flag, last, what it reads: mx_S_T,my_S_T,mz_S_T (sensor axes).\n"
       "utc with microseconds; t_s since the first sample (SI seconds); lat/lon/alt WGS84\n"
       "geodetic. Frames: gcrf (IAU 2006/2000B, frame bias), teme (SGP4's), itrf (with\n"
       "--xp-arcsec/--yp-arcsec), ned (local geodetic north/east/down), orbit (x along the\n"
-      "transverse velocity, z to the Earth's centre, y = z x x, from the GCRF state).\n";
+      "transverse velocity, z to the Earth's centre, y = z x x, from the GCRF state), body\n"
+      "(Bx_B_T, ...: the attitude's axes; its rate is dB_B/dt = C_BN dB_N/dt - w_BN x B_B).\n"
+      "\n"
+      "Attitude: C_BN (v_B = C_BN v_N, N = GCRF) = Eigen::Quaterniond(qw,qx,qy,qz)\n"
+      ".toRotationMatrix(); a quaternion's norm must be 1 within 1e-6 (it is then normalised).\n"
+      "--attitude FILE: CSV utc,qw,qx,qy,qz, SLERP between the samples, every output sample\n"
+      "within them. Magnetometer: m_S = sat(Q(M C_SB B_B + b + drift + noise)), read at every\n"
+      "sample; it needs an attitude. Its sample index k = round(t / step), t since the\n"
+      "ephemeris's first epoch, fixes the noise (seed, k, axis): an instant reads the same noise\n"
+      "whatever --start and --threads; the drift runs from k = 0. Noise and drift need --step\n"
+      "(f_s = 1 / step); without them the file's epochs may be used.\n";
   info.epilogue =
       "Exit status: 0 success; 1 a read or write error; 2 a bad option or bad input (one line\n"
       "on standard error naming the file and line, or the flag; no output file is written).\n"
@@ -69,6 +81,7 @@ struct options {
   double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
   std::string output;
   std::int64_t threads = 0;
+  dipole::app::sensor_options sensor;
 };
 
 std::vector<dipole::app::flag> track_flags(options& o) {
@@ -105,7 +118,8 @@ std::vector<dipole::app::flag> track_flags(options& o) {
                    .help("igrf: IGRF-14; dipole: IGRF-14's centred dipole of each sample's year"),
                app::integer_flag("--max-degree", "IGRF-14 degree", 1, 13, o.max_degree)
                    .help("truncate IGRF-14 at degree N (not with --model dipole)"),
-               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit"}, o.frame)
+               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit", "body"},
+                                o.frame)
                    .help("the frame of the field components"),
                app::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
                app::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
@@ -127,16 +141,18 @@ std::vector<dipole::app::flag> track_flags(options& o) {
                          "stdout"),
                app::integer_flag("--threads", "threads", 0, 64, o.threads)
                    .help("threads formatting rows; 0: the machine's cores, up to 8"),
-           })});
+           }),
+       app::sensor_flags(o.sensor)});
 }
 
-std::string column_header(const std::string& frame, bool rate) {
+std::string column_header(const std::string& frame, bool rate, bool sensor) {
   std::string h = "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,";
   std::string c[3];
   if (frame == "ned") {
     c[0] = "N", c[1] = "E", c[2] = "D";
   } else {
     const std::string tag = frame == "orbit"  ? "O"
+                            : frame == "body" ? "B"
                             : frame == "gcrf" ? "GCRF"
                             : frame == "teme" ? "TEME"
                                               : "ITRF";
@@ -146,6 +162,7 @@ std::string column_header(const std::string& frame, bool rate) {
   h += "B_T";
   if (rate)
     for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
+  if (sensor) h += ",mx_S_T,my_S_T,mz_S_T";
   return h + "\n";
 }
 
@@ -234,6 +251,8 @@ struct run_context {
   dipole::field_frame frame;
   bool rate;
   dipole::earth_orientation_inputs eo;
+  bool body;                                // --frame body
+  const dipole::app::sensor_setup& sensor;  // attitude and magnetometer, if any
 };
 
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
@@ -278,18 +297,22 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
   namespace app = dipole::app;
   const double t_first = c.plan.time(c.eph, 0);
   constexpr double rad_to_deg = double(180.0L / dipole::constants::pi);
-  const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
+  const std::size_t max_row_bytes = 40 + 18 * (app::csv_writer::max_number_chars + 1);
   auto encode_row = [&](std::int64_t k, char* at) {
     dipole::Vector3<double> r, v;
     dipole::state_frame frame{};
     split_instant when{};
-    double row[14];
+    double row[17];
     std::fill(std::begin(row), std::end(row), std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
       const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
-      const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-          model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
-      row[0] = c.plan.time(c.eph, k) - t_first;
+      const dipole::julian_date jd = dipole::app::utc_julian_date(u);
+      const double t = c.plan.time(c.eph, k);
+      const dipole::trajectory_field_sample<double> f =
+          c.body ? c.sensor.body_field(model, jd, t, r, v, frame, c.rate, c.eo)
+                 : dipole::field_along_trajectory<double>(model, jd, r, v, frame, c.frame, c.rate,
+                                                          c.eo);
+      row[0] = t - t_first;
       for (int i = 0; i < 3; ++i) row[1 + i] = f.r_itrf_m[i] / 1000.0;
       row[4] = f.geodetic.lat_rad * rad_to_deg;
       row[5] = f.geodetic.lon_rad * rad_to_deg;
@@ -297,11 +320,18 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       for (int i = 0; i < 3; ++i) row[7 + i] = f.B_T[i];
       row[10] = f.B_T.norm();
       for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
+      if (c.sensor.has_sensor()) {
+        const dipole::Vector3<double> B_B =
+            c.body ? f.B_T : c.sensor.body_field(model, jd, t, r, v, frame, false, c.eo).B_T;
+        const dipole::Vector3<double> m = c.sensor.measure(k, B_B);
+        for (int i = 0; i < 3; ++i) row[(c.rate ? 14 : 11) + i] = m[i];
+      }
     }
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
-    return app::csv_writer::format_row(at, row, c.rate ? 14 : 11);
+    return app::csv_writer::format_row(
+        at, row, std::size_t(c.rate ? 14 : 11) + (c.sensor.has_sensor() ? 3 : 0));
   };
   return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
                                   [](std::int64_t) {});
@@ -395,7 +425,20 @@ int main(int argc, char** argv) {
 
   const dipole::earth_orientation_inputs eo{
       opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-  const run_context ctx{eph, plan, field_frame_from(opt.frame), opt.rate, eo};
+  // The attitude and the magnetometer: every sample within the attitude's span.
+  app::sensor_setup sensor;
+  if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why))
+    return app::usage_error(info, why);
+  const bool body = opt.frame == "body";
+  if (body && !sensor.has_attitude())
+    return app::usage_error(info,
+                            "--frame body needs an attitude; allowed: with --attitude FILE, "
+                            "--attitude-inertial Q or --attitude-orbit");
+  if (!sensor.check_span(
+          plan.count, [&](std::int64_t k) { return plan.time(eph, k); }, eph, why))
+    return app::usage_error(info, why);
+  sensor.prepare(plan.count, plan.grid, plan.t0);
+  const run_context ctx{eph, plan, field_frame_from(opt.frame), opt.rate, eo, body, sensor};
 
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;
@@ -426,7 +469,7 @@ int main(int argc, char** argv) {
   }
   {
     app::csv_writer header(out.fd(), 1024);
-    header.text(column_header(opt.frame, opt.rate));
+    header.text(column_header(opt.frame, opt.rate, sensor.has_sensor()));
     if (!header.flush()) return report_output_error(out, header.error());
   }
   const int threads = opt.threads > 0
