@@ -266,14 +266,14 @@ endif()
 
 # --help, --version and command-line errors of every app (apps/usage.hpp), and the README's
 # usage blocks against what the apps print.
-if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example)
+if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
   dipole_add_catch_test(test_app_help test_app_help.cpp)
   target_compile_definitions(test_app_help PRIVATE
     DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
-    DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>"
+    DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
     DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
   target_include_directories(test_app_help PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-  add_dependencies(test_app_help dipole-csv dipole-field bdot_example)
+  add_dependencies(test_app_help dipole-csv dipole-field bdot_example dipole-track)
 endif()
 
 # --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
@@ -333,6 +333,13 @@ if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
   target_compile_definitions(test_dipole_track PRIVATE
     DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
   add_dependencies(test_dipole_track dipole-track)
+endif()
+# The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
+if(TARGET dipole-track)
+  dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp)
+  target_compile_definitions(test_dipole_track_sensor PRIVATE
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+  add_dependencies(test_dipole_track_sensor dipole-track)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)

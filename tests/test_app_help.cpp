@@ -19,8 +19,9 @@
 #include "support/run_process.hpp"
 
 #if !defined(DIPOLE_CSV_PATH) || !defined(DIPOLE_FIELD_EXE) || !defined(DIPOLE_BDOT_PATH) || \
-    !defined(DIPOLE_README_PATH)
-#error "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH and DIPOLE_README_PATH must be set"
+    !defined(DIPOLE_TRACK_EXE) || !defined(DIPOLE_README_PATH)
+#error \
+    "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH, DIPOLE_TRACK_EXE and DIPOLE_README_PATH must be set"
 #endif
 
 using dipole::test::process_result;
@@ -39,6 +40,7 @@ const std::vector<app_under_test>& apps() {
       {"dipole-csv", DIPOLE_CSV_PATH, {"--dt", "1", "--dt", "1"}, {"--dt", "5"}},
       {"dipole-field", DIPOLE_FIELD_EXE, {"--geodetic", "--geodetic"}, {"--max-degree", "3"}},
       {"bdot_example", DIPOLE_BDOT_PATH, {"--every=2", "--every", "2"}, {"--every", "3"}},
+      {"dipole-track", DIPOLE_TRACK_EXE, {"--seed", "2", "--seed", "2"}, {"--seed", "7"}},
   };
   return all;
 }
@@ -267,5 +269,5 @@ TEST_CASE("the README's usage blocks are what the apps print", "[cli][help][docs
       ++blocks;
     }
   }
-  CHECK(blocks >= 3);  // one per app at least
+  CHECK(blocks >= 4);  // one per app at least
 }
