@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "dipole/magnetometer.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
 
@@ -456,4 +457,61 @@ TEST_CASE("dipole-track: bad attitude and sensor inputs, each refused with one l
   refused(plus(att, {"--mag-bias", "1e-7,2e-7"}), {"--mag-bias", "2 numbers", "three"});
   refused(plus(att, {"--mag-mount", "0.7,0,0,0.7"}), {"--mag-mount", "norm"});
   refused(plus(att, {"--seed", "-1"}), {"--seed"});
+}
+
+TEST_CASE("dipole-track: the sensor columns are the library's magnetometer at k = round(t / step)",
+          "[track][sensor]") {
+  // The wiring, not the model (test_magnetometer checks that): the tool's columns, from the
+  // tool's own B_B columns, are magnetometer_run's bytes from sample k0 = round(t0 / step) on,
+  // t0 counted from the ephemeris's first epoch: here 00:20:00.5 at 0.5 s, k0 = 2401.
+  const scratch s(60);
+  const table t = run_table(s, {"--frame",
+                                "body",
+                                "--attitude-inertial",
+                                "0.6,0,0,0.8",
+                                "--step",
+                                "0.5",
+                                "--start",
+                                "2025-03-01T00:20:00.5Z",
+                                "--stop",
+                                "2025-03-01T00:25:00Z",
+                                "--mag-noise",
+                                "3e-9",
+                                "--mag-drift",
+                                "5e-8,120",
+                                "--mag-bias",
+                                "1e-7,0,-2e-7",
+                                "--mag-mount",
+                                "0.6,0.8,0,0",
+                                "--mag-matrix",
+                                "1.01,0.002,0,-0.003,0.99,0.001,0,0.004,1",
+                                "--mag-lsb",
+                                "1e-10",
+                                "--mag-range",
+                                "4e-5",
+                                "--seed",
+                                "9"});
+  dipole::magnetometer_params<double> p;
+  p.matrix << 1.01, 0.002, 0, -0.003, 0.99, 0.001, 0, 0.004, 1.0;
+  p.mount_qw = 0.6;
+  p.mount_qx = 0.8;
+  p.bias_T << 1e-7, 0, -2e-7;
+  p.noise_density_T_rtHz = 3e-9;
+  p.drift_sigma_T = 5e-8;
+  p.drift_tau_s = 120;
+  p.sample_rate_Hz = 1 / 0.5;
+  p.lsb_T = 1e-10;
+  p.range_T = 4e-5;
+  p.seed = 9;
+  const auto made = dipole::magnetometer<double>::make(p);
+  REQUIRE(made.ok());
+  dipole::magnetometer_run<double> run(made.value, 2401);
+  REQUIRE(t.rows.size() == 600);
+  long same = 0;
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const dipole::Vector3<double> B(t.at(k, "Bx_B_T"), t.at(k, "By_B_T"), t.at(k, "Bz_B_T"));
+    const dipole::Vector3<double> m = run.next(B);
+    for (int i = 0; i < 3; ++i) same += t.at(k, sensor_cols[i]) == m[i];
+  }
+  CHECK(same == 3 * 600);
 }
