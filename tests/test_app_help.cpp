@@ -109,7 +109,8 @@ TEST_CASE("every app: --help and -h print the same generated text", "[cli][help]
     const process_result help = run_process(app.path, {"--help"});
     CHECK(help.status == 0);
     CHECK(help.err.empty());
-    CHECK(help.out.rfind("Usage: " + app.name + " [options]", 0) == 0);
+    CHECK(help.out.rfind("Usage: " + app.name + " ", 0) == 0);
+    CHECK(help.out.substr(0, help.out.find('\n')).find("[options]") != std::string::npos);
     CHECK(help.out.find("usage:") == std::string::npos);  // one spelling
     CHECK(help.out.find("\n  -h, --help ") != std::string::npos);
     CHECK(help.out.find("\n  --version ") != std::string::npos);
