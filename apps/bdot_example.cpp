@@ -12,9 +12,15 @@
 //  - Field in the body: B_B = dcm_BO H_O, dcm_BO = dcm_BN dcm_ON^T.
 //  - Magnetometer rate (default, "analytic"): the library's rate plus the body's rotation,
 //        dB_B/dt = dcm_BO dH_O/dt - w_BO x B_B,   w_BO = w - dcm_BO omega_ON_O,
-//    i.e. the rate of the body-frame components (dipole::rate_in_turning_frame). With --magnetometer the rate is instead the
-//    backward difference of two successive field samples, (B_B(t_k) - B_B(t_k-1)) / dt, as a
-//    real magnetometer would give it (no command on the first step).
+//    i.e. the rate of the body-frame components (dipole::rate_in_turning_frame).
+//  - With --magnetometer the field is read through a magnetometer (dipole/magnetometer.hpp,
+//    sensor axes = body axes, sampled once per step, f_s = 1 / dt): white noise of density
+//    --mag-noise [T/sqrt(Hz)] (sigma = D sqrt(f_s / 2) per sample), a fixed hard-iron bias
+//    magnetometer_bias_T = (400, -250, 150) nT, quantisation to --mag-lsb [T] (13 nT by
+//    default, a PNI RM3100's step at cycle count 200), noise from --seed; and the rate is the
+//    backward difference of two successive readings, (m(t_k) - m(t_k-1)) / dt, as flight
+//    software gets it (no command on the first step). The bias cancels in the difference; the
+//    noise and the quantisation do not: they set a floor on the rate estimate.
 //  - Control: m = -k dB_B/dt [A m^2], k = --gain [A m^2 s/T]; if any axis exceeds the
 //    magnetorquers' saturation --m-max [A m^2] (0.2 A m^2 by default), the whole command is
 //    scaled down so that its largest axis is at the limit (its direction is kept). The command
@@ -22,8 +28,9 @@
 //  - Dynamics: torque m x B_B [N m]; Euler's equations J dw/dt = m x B_B - w x J w; attitude
 //    dq_NB/dt = q_NB (0, w) / 2; both integrated together by classical RK4 with step --dt, the
 //    quaternion renormalised after each step.
-// Output CSV: t_s, wx_rad_s, wy_rad_s, wz_rad_s, w_norm_rad_s, Bx_T, By_T, Bz_T (body frame),
-// every --every steps and at the last step. A one-line summary goes to stderr.
+// Output CSV: t_s, wx_rad_s, wy_rad_s, wz_rad_s, w_norm_rad_s, Bx_T, By_T, Bz_T (the true
+// field, body frame), every --every steps and at the last step. A one-line summary goes to
+// stderr.
 //
 // Exit status: 0 ok; 1 output error; 2 bad arguments.
 
@@ -39,6 +46,7 @@
 
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
+#include "dipole/magnetometer.hpp"
 #include "flag_parser.hpp"
 #include "output_target.hpp"
 #include "usage.hpp"
@@ -55,8 +63,12 @@ dipole::app::app_info bdot_app_info() {
 (n = 20), from w = (0.10, -0.08, 0.06) rad/s. Magnetorquer dipole m = -k dB_body/dt, saturated;
 the body-frame field and its rate come from the dipole library.
 
+With --magnetometer the controller sees the field through a magnetometer (body axes, read
+every step: white noise --mag-noise, a bias of (400, -250, 150) nT, an LSB of --mag-lsb) and
+differentiates its readings.
+
 Columns: t_s (s), wx_rad_s, wy_rad_s, wz_rad_s, w_norm_rad_s (body rate, rad/s),
-Bx_T, By_T, Bz_T (field in body axes, tesla).
+Bx_T, By_T, Bz_T (the true field in body axes, tesla).
 )";
   info.epilogue = "Exit status: 0 ok; 1 output error; 2 bad arguments.\n";
   info.version = std::string("bdot_example ") + dipole::version_string;
@@ -70,6 +82,9 @@ struct options {
   double gain = 1e5;   // A m^2 s / T
   double m_max = 0.2;  // A m^2
   bool magnetometer = false;
+  double mag_noise = 1e-8;  // T/sqrt(Hz)
+  double mag_lsb = 1.3e-8;  // T; 0: no quantisation
+  std::int64_t seed = 1;
   std::string output;
 };
 
@@ -92,8 +107,14 @@ std::vector<dipole::app::flag> bdot_flags(options& opt) {
           app::real_flag("--m-max", "A m^2", 0, open, 1e3, closed, opt.m_max)
               .help("magnetorquer saturation per axis"),
           app::switch_flag("--magnetometer", opt.magnetometer)
-              .help("rate by backward difference of field samples (default: the library's "
-                    "rate)"),
+              .help("read the field through a magnetometer, rate by backward difference of "
+                    "its readings (default: the true field and the library's rate)"),
+          app::real_flag("--mag-noise", "T/sqrt(Hz)", 0, closed, 1e-3, closed, opt.mag_noise)
+              .help("with --magnetometer: its white-noise density"),
+          app::real_flag("--mag-lsb", "T; 0: none", 0, closed, 1e-3, closed, opt.mag_lsb)
+              .help("with --magnetometer: its quantisation step"),
+          app::integer_flag("--seed", "seed", 0, INT64_MAX, opt.seed)
+              .help("with --magnetometer: the noise seed"),
           app::text_flag("--output", "a file path, or - for standard output", opt.output)
               .alias("-o")
               .help("write FILE atomically (a temporary beside it, renamed into place after "
@@ -110,6 +131,8 @@ using M3 = Matrix3<double>;
 // The body: inertia and state.
 const V3 inertia_kg_m2(0.030, 0.032, 0.008);
 const V3 initial_rate_rad_s(0.10, -0.08, 0.06);
+// The magnetometer's hard-iron bias with --magnetometer [T].
+const V3 magnetometer_bias_T(400e-9, -250e-9, 150e-9);
 
 struct body_state {
   Eigen::Quaterniond q_NB;  // body to inertial
@@ -202,12 +225,17 @@ int main(int argc, char** argv) {
   namespace app = dipole::app;
   const app::app_info info = bdot_app_info();
   options opt;
+  std::vector<std::string> given;
   {
-    std::vector<std::string> given;
     const app::parse_outcome parsed = app::parse_flags(argc, argv, bdot_flags(opt), given);
     options defaults;  // --help shows the defaults, whatever came before it
     const int status = app::finish_parse(parsed, info, bdot_flags(defaults));
     if (status >= 0) return status;
+    for (const char* name : {"--mag-noise", "--mag-lsb", "--seed"})
+      if (app::was_given(given, name) && !opt.magnetometer)
+        return app::usage_error(info, std::string(name) +
+                                          " applies to the magnetometer; allowed: with "
+                                          "--magnetometer");
   }
 
   const dipole::orbit_params<double> p = dipole::report_case<double>();
@@ -224,8 +252,19 @@ int main(int argc, char** argv) {
   app::csv_writer csv(out.fd());
   csv.text("t_s,wx_rad_s,wy_rad_s,wz_rad_s,w_norm_rad_s,Bx_T,By_T,Bz_T\n");
 
+  // The magnetometer, read once per step (sample k at t = k dt).
+  dipole::magnetometer_params<double> mp;
+  mp.bias_T = magnetometer_bias_T;
+  mp.noise_density_T_rtHz = opt.mag_noise;
+  mp.sample_rate_Hz = 1 / opt.dt_s;
+  if (opt.mag_lsb > 0) mp.lsb_T = opt.mag_lsb;
+  mp.seed = std::uint64_t(opt.seed);
+  const dipole::magnetometer_build<double> sensor = dipole::magnetometer<double>::make(mp);
+  if (!sensor.ok()) return app::usage_error(info, dipole::message(sensor.error).text);
+  dipole::magnetometer_run<double> reading(sensor.value);
+
   body_state s{Eigen::Quaterniond::Identity(), initial_rate_rad_s};
-  V3 B_prev = V3::Zero();
+  V3 m_prev = V3::Zero();
   const double w_start = s.w.norm();
   double saturated_s = 0;  // time spent with the command at the limit
   for (std::int64_t k = 0; k <= steps; ++k) {
@@ -241,12 +280,13 @@ int main(int argc, char** argv) {
     if (k == steps) break;
     V3 dB_dt;
     if (opt.magnetometer) {
-      dB_dt = k == 0 ? V3::Zero() : V3((B - B_prev) / opt.dt_s);
+      const V3 m_read = reading.next(B);
+      dB_dt = k == 0 ? V3::Zero() : V3((m_read - m_prev) / opt.dt_s);
+      m_prev = m_read;
     } else {
       const V3 w_BO = s.w - dcm_BO * omega_ON_O;  // body rate relative to the orbit frame
       dB_dt = dipole::rate_in_turning_frame(dcm_BO, w_BO, B, dH_O);
     }
-    B_prev = B;
     const V3 m = bdot_command(dB_dt, opt.gain, opt.m_max);
     if (m.cwiseAbs().maxCoeff() >= opt.m_max) saturated_s += opt.dt_s;
     s = rk4_step(field, t, s, m, opt.dt_s);
@@ -257,11 +297,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   const double w_end = s.w.norm();
+  char rate_text[96];
+  std::snprintf(rate_text, sizeof rate_text, "magnetometer %.3g nT/rtHz, LSB %.3g nT, differenced",
+                opt.mag_noise * 1e9, opt.mag_lsb * 1e9);
   std::fprintf(stderr,
                "bdot_example: |w| %.4g -> %.4g rad/s in %.0f s (%.3g orbits, %s rate, "
                "saturated %.0f s): reduced by a factor of %.0f\n",
                w_start, w_end, double(steps) * opt.dt_s, opt.orbits,
-               opt.magnetometer ? "magnetometer-difference" : "library", saturated_s,
-               w_start / w_end);
+               opt.magnetometer ? rate_text : "library", saturated_s, w_start / w_end);
   return 0;
 }

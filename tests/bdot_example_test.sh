@@ -3,7 +3,8 @@
 #   header        a short run writes the header and the initial state
 #   detumble      three orbits take |w| from 0.141 rad/s below 1/20 of it (B-dot's floor is near
 #                 2 w0 = 2.2e-3 rad/s, a factor 64 below the start)
-#   magnetometer  the same with the rate from differenced field samples
+#   magnetometer  the same with the field read through the magnetometer (noise, bias, LSB) and
+#                 the rate from differenced readings
 #   torque_free   with --gain 0 the angular momentum |J w| and the energy w.J w/2 stay constant:
 #                 RK4 at dt = 0.5 s (|w| dt = 0.07 rad) drifts by 1.8e-7 over three orbits; 1e-6
 #   bad_args      a bad value exits with status 2 and a one-line message naming the flag
@@ -47,7 +48,8 @@ case $check in
       "$tmp/b.csv" || fail "angular momentum or energy not conserved"
     ;;
   bad_args)
-    for args in "--dt 0" "--orbits abc" "--every 0" "--m-max -1" "--bogus"; do
+    for args in "--dt 0" "--orbits abc" "--every 0" "--m-max -1" "--bogus" "--mag-noise 1e-9" \
+      "--magnetometer --mag-noise -1" "--magnetometer --mag-lsb -1e-9" "--magnetometer --seed x"; do
       # shellcheck disable=SC2086
       msg=$("$bin" $args 2>&1 >/dev/null)
       status=$?

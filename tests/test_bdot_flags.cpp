@@ -128,6 +128,52 @@ TEST_CASE("bdot_example --magnetometer: another rate estimate, the same field at
   CHECK(energy_loss(mag) > 0.5 * energy_loss(lib));
 }
 
+namespace {
+/// The seconds bdot_example's summary says the command spent saturated.
+double saturated_s(const process_result& r) {
+  const std::size_t at = r.err.find("saturated ");
+  REQUIRE(at != std::string::npos);
+  return std::strtod(r.err.c_str() + at + 10, nullptr);
+}
+}  // namespace
+
+TEST_CASE("bdot_example --magnetometer: the sensor noise reaches the command, seeds are exact",
+          "[bdot][flags][magnetometer]") {
+  const std::vector<std::string> base = {"--orbits", "0.2", "--magnetometer"};
+  auto run = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), base.begin(), base.end());
+    const process_result r = run_process(DIPOLE_BDOT_PATH, extra);
+    REQUIRE(r.status == 0);
+    return r;
+  };
+  const process_result a = run({}), again = run({}), other = run({"--seed", "2"});
+  CHECK(a.out == again.out);  // the same seed: the same bytes
+  CHECK(a.out != other.out);  // another seed: other noise, another trajectory
+  // The command m = -k (m_k - m_k-1) / dt carries the readings' noise: per axis its standard
+  // deviation is k sqrt(2) sigma / dt with sigma = D sqrt(f_s / 2) = D sqrt(1 / (2 dt)). At
+  // D = 1e-6 T/sqrt(Hz), dt = 0.5 s, k = 1e5: 0.28 A m^2, above the 0.2 A m^2 limit, so the
+  // largest axis saturates on most steps (1 - P(|z| < 0.71)^3 = 0.86 of them for the noise
+  // alone). At the default 1e-8 the noise part is 0.0028 A m^2 and saturation is the field's
+  // doing, only while the body still turns fast: as with the library's rate (177 s), under
+  // 20 % of 0.2 orbit = 229 s.
+  const double t_end = 0.2 * period_s;
+  const double quiet = saturated_s(a), noisy = saturated_s(run({"--mag-noise", "1e-6"}));
+  INFO("saturated: default noise " << quiet << " s, 1e-6 T/sqrt(Hz) " << noisy << " s of "
+                                   << t_end);
+  CHECK(noisy > 0.6 * t_end);
+  CHECK(quiet < 0.2 * t_end);
+  const double library = saturated_s(run_process(DIPOLE_BDOT_PATH, {"--orbits", "0.2"}));
+  CHECK(std::abs(quiet - library) < 0.02 * t_end);
+  // Without noise and quantisation the readings are the field plus the bias, which the
+  // difference cancels (to rounding): the trajectory is that of differenced true fields, which
+  // detumbles as the library's rate does (test "another rate estimate" above).
+  const bdot_run lib = run_bdot({"--orbits", "0.2"});
+  const bdot_run clean =
+      run_bdot({"--orbits", "0.2", "--magnetometer", "--mag-noise", "0", "--mag-lsb", "0"});
+  CHECK(energy_loss(clean) > 0.9 * energy_loss(lib));
+  CHECK(energy_loss(clean) < 1.1 * energy_loss(lib));
+}
+
 TEST_CASE("bdot_example: the body-frame field has the orbit field's magnitude", "[bdot][field]") {
   // B_body = R B_O with R a rotation: |B_body| = |H(t)| of the report's dipole. R comes from a
   // quaternion integrated by RK4 and normalised (bdot_example.cpp), so |R| = 1 within a few eps;
