@@ -23,6 +23,7 @@
 #include "npy_writer.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
+#include "sensor_columns.hpp"
 #include "tle_source.hpp"
 #include "track_cli.hpp"
 #include "usage.hpp"
@@ -58,11 +59,22 @@ dipole::app::app_info track_app_info() {
       "Output: the header, then one row per sample:\n"
       "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km, the field [T] in the frame\n"
       "(Bx_GCRF_T,By_GCRF_T,Bz_GCRF_T; _TEME_, _ITRF_, _O_ likewise; BN_T,BE_T,BD_T for ned),\n"
-      "B_T, and with --rate its time derivative seen in that frame (dBx_GCRF_dt_T_s, ...).\n"
+      "B_T, and with --rate its time derivative seen in that frame (dBx_GCRF_dt_T_s, ...);\n"
+      "with a magnetometer flag, last, what it reads: mx_S_T,my_S_T,mz_S_T (sensor axes).\n"
       "utc with microseconds; t_s since the first sample (SI seconds); lat/lon/alt WGS84\n"
       "geodetic. Frames: gcrf (IAU 2006/2000B, frame bias), teme (SGP4's), itrf (with\n"
       "--xp-arcsec/--yp-arcsec), ned (local geodetic north/east/down), orbit (x along the\n"
-      "transverse velocity, z to the Earth's centre, y = z x x, from the GCRF state).\n";
+      "transverse velocity, z to the Earth's centre, y = z x x, from the GCRF state), body\n"
+      "(Bx_B_T, ...: the attitude's axes; its rate is dB_B/dt = C_BN dB_N/dt - w_BN x B_B).\n"
+      "\n"
+      "Attitude: C_BN (v_B = C_BN v_N, N = GCRF) = Eigen::Quaterniond(qw,qx,qy,qz)\n"
+      ".toRotationMatrix(); a quaternion's norm must be 1 within 1e-6 (it is then normalised).\n"
+      "--attitude FILE: CSV utc,qw,qx,qy,qz, SLERP between the samples, every output sample\n"
+      "within them. Magnetometer: m_S = sat(Q(M C_SB B_B + b + drift + noise)), read at every\n"
+      "sample; it needs an attitude. Its sample index k = round(t / step), t since the\n"
+      "ephemeris's first epoch, fixes the noise (seed, k, axis): an instant reads the same noise\n"
+      "whatever --start and --threads; the drift runs from k = 0. Noise and drift need --step\n"
+      "(f_s = 1 / step); without them the file's epochs may be used.\n";
   info.epilogue =
       "Exit status: 0 success; 1 a read or write error; 2 a bad option or bad input (one line\n"
       "on standard error naming the file and line, or the flag; no output file is written).\n"
@@ -151,6 +163,8 @@ struct run_context {
   const dipole::app::tle_source* tle = nullptr;    ///< with --tle: the states are SGP4's
   const dipole::sgp4* sgp4 = nullptr;
   bool states_only = false;  ///< --tle --states-only: the TEME states, no field
+  bool body = false;         ///< --frame body
+  const dipole::app::sensor_setup* sensor = nullptr;  ///< attitude and magnetometer, if any
 };
 
 dipole::julian_date utc_jd(const split_instant& when) {
@@ -206,8 +220,11 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
                int threads) {
   namespace app = dipole::app;
   const double t_first = c.plan.time(c.eph, 0);
+  const app::sensor_setup& sensor = *c.sensor;
+  const std::size_t field_values = std::size_t(app::track_row_values(c.rate));
   const std::size_t values =
-      c.states_only ? app::tle_state_values : std::size_t(app::track_row_values(c.rate));
+      c.states_only ? app::tle_state_values : field_values + (sensor.has_sensor() ? 3 : 0);
+  constexpr std::size_t max_values = 17;
   // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
   auto sample = [&](std::int64_t k, split_instant& when, double* row) {
     dipole::Vector3<double> r, v;
@@ -215,10 +232,20 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     std::fill(row, row + values, std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
       if (c.states_only) return app::fill_tle_state_row(c.plan.time(c.eph, k) - t_first, r, v, row);
-      const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
-      const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-          model, dipole::app::utc_julian_date(u), r, v, frame, c.frame, c.rate, c.eo);
-      dipole::app::fill_track_row(f, c.plan.time(c.eph, k) - t_first, c.rate, row);
+      const dipole::julian_date jd =
+          dipole::app::utc_julian_date(dipole::app::utc_from_tai(when.s, when.fraction));
+      const double t = c.plan.time(c.eph, k);
+      const dipole::trajectory_field_sample<double> f =
+          c.body ? sensor.body_field(model, jd, t, r, v, frame, c.rate, c.eo)
+                 : dipole::field_along_trajectory<double>(model, jd, r, v, frame, c.frame, c.rate,
+                                                          c.eo);
+      dipole::app::fill_track_row(f, t - t_first, c.rate, row);
+      if (sensor.has_sensor()) {  // last: what the magnetometer reads
+        const dipole::Vector3<double> B_B =
+            c.body ? f.B_T : sensor.body_field(model, jd, t, r, v, frame, false, c.eo).B_T;
+        const dipole::Vector3<double> m = sensor.measure(k, B_B);
+        for (std::size_t i = 0; i < 3; ++i) row[field_values + i] = m[int(i)];
+      }
     }
   };
   if (c.npy) {
@@ -226,7 +253,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     if (const int err = npy.begin()) return err;
     auto encode_record = [&](std::int64_t k, char* at) {
       split_instant when{};
-      double row[14];
+      double row[max_values];
       sample(k, when, row);
       at = app::npy_put_datetime64_us(at, app::utc_unix_us(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
@@ -238,10 +265,10 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     npy.add_rows_written(std::uint64_t(c.plan.count));
     return npy.finish();
   }
-  const std::size_t max_row_bytes = 40 + 15 * (app::csv_writer::max_number_chars + 1);
+  const std::size_t max_row_bytes = 40 + (max_values + 1) * (app::csv_writer::max_number_chars + 1);
   auto encode_row = [&](std::int64_t k, char* at) {
     split_instant when{};
-    double row[14];
+    double row[max_values];
     sample(k, when, row);
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
@@ -361,8 +388,27 @@ int main(int argc, char** argv) {
 
   const dipole::earth_orientation_inputs eo{
       opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-  const std::string header = tle_opt.states_only ? app::tle_states_header()
-                                                 : app::track_column_header(opt.frame, opt.rate);
+  // The attitude and the magnetometer: every sample within the attitude's span.
+  app::sensor_setup sensor;
+  if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why))
+    return app::usage_error(info, why);
+  const bool body = opt.frame == "body";
+  if (body && !sensor.has_attitude())
+    return app::usage_error(info,
+                            "--frame body needs an attitude; allowed: with --attitude FILE, "
+                            "--attitude-inertial Q or --attitude-orbit");
+  if (tle_opt.states_only && (sensor.has_attitude() || sensor.has_sensor()))
+    return app::usage_error(info,
+                            "the attitude and magnetometer flags apply to the field; "
+                            "--states-only writes TEME states only; allowed: without them");
+  if (!sensor.check_span(
+          plan.count, [&](std::int64_t k) { return plan.time(eph, k); }, eph, why))
+    return app::usage_error(info, why);
+  sensor.prepare(plan.count, plan.grid, plan.t0);
+
+  const std::string header =
+      tle_opt.states_only ? app::tle_states_header()
+                          : app::track_column_header(opt.frame, opt.rate, sensor.has_sensor());
   std::vector<app::npy_field> npy_fields;
   if (opt.format == "npy") {
     npy_fields = app::npy_fields_of_csv_header(header);
@@ -377,7 +423,9 @@ int main(int argc, char** argv) {
                         npy_fields,
                         from_tle ? &tle : nullptr,
                         sgp4 ? &*sgp4 : nullptr,
-                        tle_opt.states_only};
+                        tle_opt.states_only,
+                        body,
+                        &sensor};
 
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;

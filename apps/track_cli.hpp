@@ -10,6 +10,7 @@
 #include "dipole/constants.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "flag_parser.hpp"
+#include "sensor_columns.hpp"
 
 namespace dipole::app {
 
@@ -25,6 +26,7 @@ struct track_options {
   std::string output;
   std::int64_t threads = 0;
   std::string format = "csv";
+  sensor_options sensor;  ///< attitude and magnetometer (apps/sensor_columns.hpp)
 };
 
 /// dipole-track's flags, in --help order, writing into o.
@@ -64,7 +66,8 @@ inline std::vector<flag> track_flags(track_options& o) {
                    .help("igrf: IGRF-14; dipole: IGRF-14's centred dipole of each sample's year"),
                app::integer_flag("--max-degree", "IGRF-14 degree", 1, 13, o.max_degree)
                    .help("truncate IGRF-14 at degree N (not with --model dipole)"),
-               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit"}, o.frame)
+               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit", "body"},
+                                o.frame)
                    .help("the frame of the field components"),
                app::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
                app::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
@@ -90,18 +93,20 @@ inline std::vector<flag> track_flags(track_options& o) {
                    .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, a "
                          "record per row with the CSV's column names as fields (utc as "
                          "datetime64[us], the others float64)"),
-           })});
+           }),
+       sensor_flags(o.sensor)});
 }
 
 /// The CSV header line of the rows (with its '\n'): the columns are fixed, scripts read them
-/// by name.
-inline std::string track_column_header(const std::string& frame, bool rate) {
+/// by name. With `sensor`, the magnetometer's columns come last.
+inline std::string track_column_header(const std::string& frame, bool rate, bool sensor = false) {
   std::string h = "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,";
   std::string c[3];
   if (frame == "ned") {
     c[0] = "N", c[1] = "E", c[2] = "D";
   } else {
     const std::string tag = frame == "orbit"  ? "O"
+                            : frame == "body" ? "B"
                             : frame == "gcrf" ? "GCRF"
                             : frame == "teme" ? "TEME"
                                               : "ITRF";
@@ -111,6 +116,7 @@ inline std::string track_column_header(const std::string& frame, bool rate) {
   h += "B_T";
   if (rate)
     for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
+  if (sensor) h += ",mx_S_T,my_S_T,mz_S_T";
   return h + "\n";
 }
 

@@ -340,6 +340,13 @@ if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
     DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
   add_dependencies(test_dipole_track_tle dipole-track)
 endif()
+# The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
+if(TARGET dipole-track)
+  dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp)
+  target_compile_definitions(test_dipole_track_sensor PRIVATE
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+  add_dependencies(test_dipole_track_sensor dipole-track)
+endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)
   add_test(NAME plot_track_script

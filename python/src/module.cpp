@@ -354,6 +354,9 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     if (parsed.status != app::parse_status::run) value_error(parsed.message);
     if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
       value_error(why);
+    if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
+      value_error("frame 'body' needs an attitude (dipole-track --attitude...); allowed here: "
+                  "gcrf, teme, itrf, ned, orbit");
   }
   const std::size_t rows = unix_ns.shape(0);
   if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)

@@ -98,6 +98,7 @@ def test_one_state_as_a_vector():
 @pytest.mark.parametrize("kwargs, message", [
     (dict(model="wmm2"), "--model: 'wmm2'"),
     (dict(frame="body2"), "--frame: 'body2'"),
+    (dict(frame="body"), "frame 'body' needs an attitude"),
     (dict(frame_in="ned"), "--ephemeris-frame: 'ned'"),
     (dict(model="dipole", max_degree=3), "--max-degree applies to the IGRF"),
     (dict(max_degree=14), "--max-degree"),
