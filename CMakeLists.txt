@@ -15,6 +15,13 @@ project(dipole
 option(DIPOLE_BUILD_TESTS "Build the dipole tests" ${PROJECT_IS_TOP_LEVEL})
 option(DIPOLE_BUILD_APPS "Build the dipole command-line apps" ${PROJECT_IS_TOP_LEVEL})
 option(DIPOLE_INSTALL "Generate the dipole install and export rules" ${PROJECT_IS_TOP_LEVEL})
+# Off: this build's programs run on any CPU of the target architecture (SSE2 on x86-64). On:
+# this build's own apps, tests and benchmarks are compiled for the build machine's CPU (e.g.
+# AVX2 and FMA for the lanes of dipole/igrf_batch.hpp). Not passed on to the library's users.
+option(DIPOLE_NATIVE "Compile this build's own targets with -march=native" OFF)
+if(DIPOLE_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 

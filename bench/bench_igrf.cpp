@@ -14,11 +14,13 @@
 // (make_igrf_model: the fold of every coefficient), "series_and_field" takes it from an
 // igrf_series (the pre-folded epochs interpolated): the cost of a call with the time rule
 // included, to compare with "FieldGeocentric_own_year" (random years 1900-2035).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -26,6 +28,7 @@
 
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/igrf_batch.hpp"
 
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
 #include <GeographicLib/MagneticModel.hpp>
@@ -38,6 +41,8 @@ constexpr double year = 2025.3;
 
 constexpr const char* field_E_double = "igrf/field_E/double";
 constexpr const char* field_E_float = "igrf/field_E/float";
+constexpr const char* batch_double = "igrf/field_E_batch/double";
+constexpr const char* batch_float = "igrf/field_E_batch/float";
 constexpr const char* build_double = "igrf/make_model+field_E/double";
 constexpr const char* series_double = "igrf/series_model_at+field_E/double";
 // The baselines' labels are "vs=" + name: the name starts 3 characters in.
@@ -52,6 +57,8 @@ std::map<std::string, std::string>& labels() {
 struct point_set {
   std::vector<Eigen::Vector3d> r_E_m;
   std::vector<Eigen::Vector3f> r_E_m_float;
+  std::vector<double> x_m, y_m, z_m;  // r_E_m as structure of arrays, for the batch
+  std::vector<float> x_m_float, y_m_float, z_m_float;
   std::vector<double> radius_m, colat_rad, lon_rad, years;
 };
 
@@ -71,6 +78,12 @@ const point_set& points() {
       s.r_E_m.emplace_back(r * std::sin(colat) * std::cos(lon), r * std::sin(colat) * std::sin(lon),
                            r * std::cos(colat));
       s.r_E_m_float.push_back(s.r_E_m.back().cast<float>());
+      s.x_m.push_back(s.r_E_m.back()[0]);
+      s.y_m.push_back(s.r_E_m.back()[1]);
+      s.z_m.push_back(s.r_E_m.back()[2]);
+      s.x_m_float.push_back(s.r_E_m_float.back()[0]);
+      s.y_m_float.push_back(s.r_E_m_float.back()[1]);
+      s.z_m_float.push_back(s.r_E_m_float.back()[2]);
     }
     return s;
   }();
@@ -103,6 +116,41 @@ void igrf_field_E_float(benchmark::State& state) {
       Eigen::Vector3f B = model.field_E(r);
       benchmark::DoNotOptimize(B);
     }
+  }
+  per_point(state);
+}
+
+/// igrf_field_E_batch over the same points, Lanes at a time, into arrays allocated once.
+template <class S, int Lanes>
+void igrf_field_E_batch(benchmark::State& state) {
+  const auto model = dipole::make_igrf_model<S>(year, 13).model;
+  const auto& p = points();
+  const std::vector<S>& x = [&]() -> const std::vector<S>& {
+    if constexpr (std::is_same_v<S, float>)
+      return p.x_m_float;
+    else
+      return p.x_m;
+  }();
+  const std::vector<S>& y = [&]() -> const std::vector<S>& {
+    if constexpr (std::is_same_v<S, float>)
+      return p.y_m_float;
+    else
+      return p.y_m;
+  }();
+  const std::vector<S>& z = [&]() -> const std::vector<S>& {
+    if constexpr (std::is_same_v<S, float>)
+      return p.z_m_float;
+    else
+      return p.z_m;
+  }();
+  std::vector<S> bx(num_points), by(num_points), bz(num_points);
+  for (auto _ : state) {
+    dipole::igrf_field_E_batch<S, Lanes>(model, num_points, x.data(), y.data(), z.data(), bx.data(),
+                                         by.data(), bz.data());
+    benchmark::DoNotOptimize(bx.data());
+    benchmark::DoNotOptimize(by.data());
+    benchmark::DoNotOptimize(bz.data());
+    benchmark::ClobberMemory();
   }
   per_point(state);
 }
@@ -210,11 +258,17 @@ class summary_reporter : public benchmark::ConsoleReporter {
     std::printf("ratios of the medians, baseline / ours (real, cpu):\n");
     for (const auto& [name, vs] : labels()) {
       if (vs.size() < 4) continue;
-      const auto b = median_ns_.find(vs.substr(3)), o = median_ns_.find(name);
-      if (b != median_ns_.end() && o != median_ns_.end())
-        std::printf("  %-52s %6.2f %6.2f  (vs %s)\n", name.c_str(),
-                    b->second.first / o->second.first, b->second.second / o->second.second,
-                    vs.substr(3).c_str());
+      // "vs=a,b": one row per baseline.
+      for (std::size_t from = 3; from < vs.size();) {
+        const std::size_t comma = std::min(vs.find(',', from), vs.size());
+        const std::string baseline = vs.substr(from, comma - from);
+        from = comma + 1;
+        const auto b = median_ns_.find(baseline), o = median_ns_.find(name);
+        if (b != median_ns_.end() && o != median_ns_.end())
+          std::printf("  %-52s %6.2f %6.2f  (vs %s)\n", name.c_str(),
+                      b->second.first / o->second.first, b->second.second / o->second.second,
+                      baseline.c_str());
+      }
     }
   }
 
@@ -237,6 +291,15 @@ int main(int argc, char** argv) {
   };
   reg(field_E_double, igrf_field_E_double, gl_same_year);
   reg(field_E_float, igrf_field_E_float, gl_same_year);
+  // The batch against GeographicLib and against the one-point path, in the same run.
+  static const std::string batch_double_vs = std::string(gl_same_year) + "," + field_E_double;
+  static const std::string batch_float_vs = std::string(gl_same_year) + "," + field_E_float;
+  reg(batch_double, igrf_field_E_batch<double, 4>, batch_double_vs.c_str());
+  reg("igrf/field_E_batch_lanes2/double", igrf_field_E_batch<double, 2>, batch_double_vs.c_str());
+  reg("igrf/field_E_batch_lanes8/double", igrf_field_E_batch<double, 8>, batch_double_vs.c_str());
+  reg(batch_float, igrf_field_E_batch<float, 8>, batch_float_vs.c_str());
+  reg("igrf/field_E_batch_lanes4/float", igrf_field_E_batch<float, 4>, batch_float_vs.c_str());
+  reg("igrf/field_E_batch_lanes16/float", igrf_field_E_batch<float, 16>, batch_float_vs.c_str());
   reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);
   reg(build_double, igrf_build_and_field_E_double, gl_own_year);
   reg(series_double, igrf_series_and_field_E_double, gl_own_year);

@@ -164,6 +164,8 @@ dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
+# Many points at a time (include/dipole/igrf_batch.hpp) against the one-point synthesis.
+dipole_add_catch_test(test_igrf_batch test_igrf_batch.cpp)
 # The allocation counter needs Eigen's malloc guard live (docs/style.md, point 10), in both TUs.
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)
 target_compile_definitions(test_igrf_scalar PRIVATE EIGEN_RUNTIME_NO_MALLOC)

@@ -40,6 +40,8 @@ struct geodetic_ned_field {
 
 template <class S, int Columns = igrf_data::igrf14_num_epochs + 1>
 class igrf_series;
+template <class S>
+struct igrf_batch_access;  // dipole/igrf_batch.hpp
 
 /// The IGRF main field at one decimal year, truncated at max_degree, ready to evaluate.
 ///
@@ -326,6 +328,7 @@ class igrf_model {
 
   template <class T, int C>
   friend class igrf_series;
+  friend struct igrf_batch_access<S>;
 };
 
 /// A model and how its build went: the model holds its own status (status(), ok()). On failure

@@ -18,6 +18,7 @@
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/igrf_batch.hpp"
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/igrf_compare.hpp"
 #include "dipole/igrf_model.hpp"
