@@ -25,6 +25,8 @@ struct csv_options {
   double dt_s = double(constants::report_dt_s);
   std::int64_t samples = constants::report_samples;
   double t0_s = 0;
+  std::int64_t first_index = 0;  ///< the global sample index of the first row (sharded runs)
+  bool no_header = false;        ///< csv without its header line (the shards after the first)
   std::optional<double> raan_deg, arg_lat_deg, gmst_deg, pole_lon_deg;
   std::string frame = "orbit";
   bool rate = false;
@@ -41,6 +43,9 @@ struct csv_options {
 
 /// Limits stated in --help and in every range message.
 inline constexpr std::int64_t max_samples = 10'000'000'000;  // 1e10 rows, ~700 GB of CSV
+/// The largest --first-index: with max_samples rows after it, k stays far below 2^53, where
+/// double(k) is exact (and below 2^63, where k would overflow).
+inline constexpr std::int64_t max_first_index = 1'000'000'000'000;  // 1e12
 inline constexpr double max_abs_time_s = 1e9;  // ~32 years; the phase error grows with |t|
 inline constexpr double earth_radius_km = double(constants::report_earth_radius_m / 1000.0L);
 inline constexpr double earth_radius_m = double(constants::report_earth_radius_m);
@@ -143,6 +148,11 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
               real_flag("--t0", "seconds", -max_abs_time_s, closed, max_abs_time_s, closed,
                         opt.t0_s)
                   .help("first time; row k is at t0 + k dt"),
+              integer_flag("--first-index", "sample index", 0, max_first_index, opt.first_index)
+                  .help("the global index of the first row: rows k = N, N+1, ... at t0 + k dt; "
+                        "shards from N = 0, n1, n1+n2, ... (--no-header after the first) "
+                        "concatenate to the single run's output, byte for byte",
+                        "0"),
           }),
       section("Output",
               {
@@ -157,6 +167,9 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
                   choice_flag("--format", {"csv", "npy"}, opt.format)
                       .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, "
                             "a record per row with the CSV's column names as float64 fields"),
+                  switch_flag("--no-header", opt.no_header)
+                      .help("csv: leave out the header line (for the shards after the first); "
+                            "not with npy, whose header is part of the format"),
                   switch_flag("--sync", opt.sync)
                       .help("fsync FILE before the rename, for durability across a power loss"),
               }),
@@ -180,10 +193,25 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
         "--model, --rate and --frame");
   if (!opt.compare_series.empty() && !opt.compare)
     return error("--compare-series goes with --compare; allowed: --compare --compare-series FILE");
-  const double t_end = opt.t0_s + double(opt.samples - 1) * opt.dt_s;
-  if (!(std::abs(t_end) <= max_abs_time_s))
-    return error("--t0, --dt, --samples: the last time t0 + (N-1) dt = " + shortest(t_end) +
-                 " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s");
+  if (opt.no_header && opt.format == "npy")
+    return error(
+        "--no-header with --format npy: a .npy file cannot be read without its header; allowed: "
+        "--no-header with --format csv (each npy shard is a complete file)");
+  if (opt.compare && (was_given(given, "--first-index") || opt.no_header))
+    return error(
+        "--first-index and --no-header shard the rows; --compare writes one table of the whole "
+        "run; allowed: --compare without them");
+  // Both bounded (max_first_index + max_samples): the sum cannot overflow.
+  const std::int64_t last_index = opt.first_index + opt.samples - 1;
+  const double t_end = opt.t0_s + double(last_index) * opt.dt_s;
+  if (!(std::abs(t_end) <= max_abs_time_s)) {
+    if (opt.first_index == 0)
+      return error("--t0, --dt, --samples: the last time t0 + (N-1) dt = " + shortest(t_end) +
+                   " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s");
+    return error(
+        "--t0, --dt, --first-index, --samples: the last time t0 + (K+N-1) dt = " + shortest(t_end) +
+        " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s");
+  }
   return {};
 }
 

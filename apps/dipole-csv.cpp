@@ -52,6 +52,7 @@ other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s .
   dipole-csv --model igrf --epoch 2025.5 --frame ecef --rate -o igrf.csv
   dipole-csv --samples 10000000 --format npy -o field.npy
   dipole-csv --compare
+  dipole-csv --samples 400 --first-index 600 --no-header   (rows 600-999 of a 1000-row run)
 
 Exit status: 0 ok; 1 output error; 2 bad arguments; 141 when the reader of stdout closes early.
 )";
@@ -203,7 +204,8 @@ int main(int argc, char** argv) {
   const std::size_t columns = dipole_rows.columns();
   const bool use_igrf = opt.model == "igrf";
   auto fill = [&](std::int64_t k, double* row) {
-    const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
+    // From the global index, never accumulated: a shard's row is the single run's, bit for bit.
+    const double t = opt.t0_s + double(opt.first_index + k) * opt.dt_s;
     if (use_igrf) {
       igrf_rows.fill(t, row);
     } else {
@@ -243,7 +245,7 @@ int main(int argc, char** argv) {
       write_error = npy.finish();
     }
   } else {
-    {
+    if (!opt.no_header) {
       app::csv_writer head(out.fd(), header.size());
       head.text(header);
       if (!head.flush()) return report_output_error(out, head.error());

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -174,6 +175,66 @@ TEST_CASE("npy output: one size, the same bytes for any thread count, faults", "
   CHECK(closed.err.empty());
 }
 
+TEST_CASE("sharded runs (--first-index, --no-header) concatenate to the single run", "[cli]") {
+  // Three uneven shards of 1000 rows, each formatted with its own thread count, at a time grid
+  // whose t0 + k dt rounds differently from an accumulated sum.
+  const std::vector<std::string> grid = {"--t0", "-3.3", "--dt", "0.7"};
+  const std::int64_t shard_rows[3] = {137, 600, 263};
+  for (const std::vector<std::string>& model :
+       {std::vector<std::string>{}, std::vector<std::string>{"--model", "igrf", "--rate"}}) {
+    auto args = [&](std::int64_t first, std::int64_t rows, std::vector<std::string> more) {
+      std::vector<std::string> a = grid;
+      a.insert(a.end(), model.begin(), model.end());
+      a.insert(a.end(), {"--samples", std::to_string(rows)});
+      if (first >= 0) a.insert(a.end(), {"--first-index", std::to_string(first)});
+      a.insert(a.end(), more.begin(), more.end());
+      return a;
+    };
+    const process_result single = run_process(csv_app, args(-1, 1000, {}));
+    REQUIRE(single.status == 0);
+    std::string joined;
+    std::int64_t first = 0;
+    for (int s = 0; s < 3; ++s) {
+      std::vector<std::string> more = {"--threads", std::to_string(s + 1)};
+      if (s > 0) more.push_back("--no-header");
+      const process_result shard = run_process(csv_app, args(first, shard_rows[s], more));
+      REQUIRE(shard.status == 0);
+      CHECK(shard.err.empty());
+      joined += shard.out;
+      first += shard_rows[s];
+    }
+    CHECK(joined == single.out);
+    // --first-index 0 is the default; --no-header drops exactly the first line.
+    const process_result zero = run_process(csv_app, args(0, 1000, {}));
+    CHECK(zero.out == single.out);
+    const process_result bare = run_process(csv_app, args(-1, 1000, {"--no-header"}));
+    CHECK(bare.out == single.out.substr(single.out.find('\n') + 1));
+
+    // npy: each shard is a complete file (its own header); the records are the single run's.
+    const process_result single_npy = run_process(csv_app, args(-1, 1000, {"--format", "npy"}));
+    REQUIRE(single_npy.status == 0);
+    // One float64 field per CSV column.
+    const std::string header = lines_of(single.out)[0];
+    const std::size_t row_bytes =
+        8 * std::size_t(std::count(header.begin(), header.end(), ',') + 1);
+    REQUIRE(single_npy.out.size() > 1000 * row_bytes);
+    const std::string records = single_npy.out.substr(single_npy.out.size() - 1000 * row_bytes);
+    std::string joined_records;
+    first = 0;
+    for (int s = 0; s < 3; ++s) {
+      const process_result shard =
+          run_process(csv_app, args(first, shard_rows[s], {"--format", "npy"}));
+      REQUIRE(shard.status == 0);
+      const std::size_t bytes = std::size_t(shard_rows[s]) * row_bytes;
+      REQUIRE(shard.out.size() > bytes);
+      CHECK(shard.out.compare(0, 6, "\x93NUMPY") == 0);
+      joined_records += shard.out.substr(shard.out.size() - bytes);
+      first += shard_rows[s];
+    }
+    CHECK(joined_records == records);
+  }
+}
+
 TEST_CASE("the known values come out of the app", "[cli]") {
   // The reference rows of n = 0 and n = 40 at t = 0, through the command line.
   for (const auto& row : dipole::test::read_reference_csv("seed_visible.csv")) {
@@ -273,6 +334,14 @@ TEST_CASE("bad command lines: exit 2, one line naming the flag, no output file",
       {{"--gmst-deg", "-361"}, "--gmst-deg"},
       {{"--pole-lon-deg", "inf"}, "--pole-lon-deg"},
       {{"--threads", "65"}, "--threads"},
+      {{"--first-index", "-1"}, "--first-index"},
+      {{"--first-index", "1.5"}, "--first-index"},
+      {{"--first-index", "1000000000001"}, "--first-index"},
+      // Within its own range, but the last row's time is not: t0 + (K+N-1) dt > 1e9 s.
+      {{"--first-index", "1000000000000", "--dt", "1"}, "--first-index"},
+      {{"--no-header", "--format", "npy"}, "--no-header"},
+      {{"--compare", "--first-index", "5"}, "--first-index"},
+      {{"--compare", "--no-header"}, "--no-header"},
       // Regression (found by fuzz_csv_args): a control character in a word once split the
       // message over two lines; it is now shown escaped.
       {{"--dt", "0.1\n2"}, "0.1\\x0a2"},
