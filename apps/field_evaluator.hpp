@@ -4,11 +4,13 @@
 // that the app and the Python module (python/src/module.cpp) run the same code.
 
 #include <cmath>
+#include <cstddef>
 #include <memory>
 
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/igrf_batch.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/params.hpp"
 #include "dipole/vector_dipole.hpp"
@@ -71,6 +73,51 @@ class field_evaluator {
         geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
     // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
     return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
+  }
+
+  /// field_NED at `count` points of the prepare()d year, into B_NED_T[3 k + i] [T]: the same
+  /// values, with IGRF's synthesis run many points at a time (dipole/igrf_batch.hpp) on the
+  /// positions field_NED would make.
+  void field_NED_batch(std::size_t count, const double* second_km, const double* colat_deg,
+                       const double* lon_deg, double* B_NED_T) const {
+    if (model_ != model_kind::igrf) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const Vector3<double> B = field_NED(second_km[k], colat_deg[k], lon_deg[k]);
+        for (int i = 0; i < 3; ++i) B_NED_T[3 * k + std::size_t(i)] = B[i];
+      }
+      return;
+    }
+    constexpr std::size_t chunk = 256;  // on the stack, and small enough to stay in L1
+    double x[chunk], y[chunk], z[chunk], bx[chunk], by[chunk], bz[chunk];
+    double st[chunk], ct[chunk], sp[chunk], cp[chunk];
+    for (std::size_t from = 0; from < count; from += chunk) {
+      const std::size_t n = count - from < chunk ? count - from : chunk;
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::size_t k = from + j;
+        const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg[k]));
+        const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg[k]));
+        const double r_or_h_m = second_km[k] * 1000.0;
+        st[j] = std::sin(colat), ct[j] = std::cos(colat);
+        sp[j] = std::sin(lon), cp[j] = std::cos(lon);
+        // The positions igrf_model::field_trig and field_geodetic_trig make (see field_NED).
+        Vector3<double> r_E;
+        if (geodetic_) {
+          r_E = geocentric_from_geodetic_trig<double>(ct[j], st[j], sp[j], cp[j], r_or_h_m).r_E;
+        } else {
+          r_E =
+              Vector3<double>(r_or_h_m * st[j] * cp[j], r_or_h_m * st[j] * sp[j], r_or_h_m * ct[j]);
+        }
+        x[j] = r_E[0], y[j] = r_E[1], z[j] = r_E[2];
+      }
+      igrf_field_E_batch(igrf_, n, x, y, z, bx, by, bz);
+      for (std::size_t j = 0; j < n; ++j) {
+        // Geocentric NED at the colatitude, or geodetic NED at the geodetic colatitude: the
+        // same matrix from the same sines (field_NED).
+        const Vector3<double> B = dcm_NED_E_from_trig<double>(st[j], ct[j], sp[j], cp[j]) *
+                                  Vector3<double>(bx[j], by[j], bz[j]);
+        for (int i = 0; i < 3; ++i) B_NED_T[3 * (from + j) + std::size_t(i)] = B[i];
+      }
+    }
   }
 
  private:

@@ -211,16 +211,26 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
         kind, kind == app::model_kind::igrf ? series_of_degree(int(opt.max_degree)) : nullptr,
         opt.geodetic);
     const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    for (std::size_t k = 0; k < rows; ++k) {
-      if (!eval.prepare(columns[0][k])) {  // cannot happen after the range check; a guard
+    // Runs of points with one year (often all of them) go through the batch synthesis.
+    std::size_t run_end = 0;
+    for (std::size_t k = 0; k < rows; k = run_end) {
+      const double run_year = columns[0][k];
+      if (!eval.prepare(run_year)) {  // cannot happen after the range check; a guard
         refused = k;
         break;
       }
-      if (columns[0][k] > dipole::igrf14.warn_after_year) ++late;
-      const dipole::Vector3<double> B_nT =
-          eval.field_NED(columns[1][k], columns[2][k], columns[3][k]) * nT_per_T;
+      run_end = k + 1;
+      while (run_end < rows && columns[0][run_end] == run_year) ++run_end;
+      if (run_year > dipole::igrf14.warn_after_year) late += run_end - k;
       double* dst = out.get() + k * 4;
-      dst[0] = B_nT[0], dst[1] = B_nT[1], dst[2] = B_nT[2], dst[3] = B_nT.norm();
+      eval.field_NED_batch(run_end - k, columns[1] + k, columns[2] + k, columns[3] + k, dst);
+      // The batch wrote 3 values per point from dst: spread them to 4 from the back.
+      for (std::size_t j = run_end - k; j-- > 0;) {
+        const dipole::Vector3<double> B_nT =
+            dipole::Vector3<double>(dst[3 * j], dst[3 * j + 1], dst[3 * j + 2]) * nT_per_T;
+        double* row = dst + 4 * j;
+        row[0] = B_nT[0], row[1] = B_nT[1], row[2] = B_nT[2], row[3] = B_nT.norm();
+      }
     }
   }
   if (refused < rows)

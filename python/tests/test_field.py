@@ -41,6 +41,19 @@ def test_same_doubles_as_dipole_field(model, geodetic, max_degree):
     assert np.array_equal(got, expected)  # bit-identical
 
 
+@pytest.mark.parametrize("geodetic", [False, True])
+@pytest.mark.parametrize("years", ["one", "runs"])
+def test_points_sharing_a_year_give_dipole_fields_doubles(geodetic, years):
+    # Points with one year go through the batch synthesis (include/dipole/igrf_batch.hpp);
+    # dipole-field evaluates them one at a time. 1003 points: not a multiple of any lane width.
+    year, second, colat, lon = random_points(17, 1003, geodetic)
+    year = np.full_like(year, 2021.5) if years == "one" else np.repeat(year[::7], 7)[:1003]
+    points = (year, second, colat, lon)
+    expected = cli_field(points, ["--geodetic"] if geodetic else [])
+    got = dipole.field("igrf", *points, geodetic=geodetic)
+    assert np.array_equal(got, expected)  # bit-identical
+
+
 def test_broadcasting_follows_numpy():
     year, radius = 2020.5, [6771.0, 7000.0, 8000.0]
     colat = np.array([[10.0], [90.0]])  # (2, 1) with (3,) -> (2, 3)
