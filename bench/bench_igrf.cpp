@@ -29,6 +29,7 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/igrf_batch.hpp"
+#include "field_evaluator.hpp"
 
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
 #include <GeographicLib/MagneticModel.hpp>
@@ -150,6 +151,28 @@ void igrf_field_E_batch(benchmark::State& state) {
     benchmark::DoNotOptimize(bx.data());
     benchmark::DoNotOptimize(by.data());
     benchmark::DoNotOptimize(bz.data());
+    benchmark::ClobberMemory();
+  }
+  per_point(state);
+}
+
+/// What dipole.field (python/src/module.cpp) runs for one year without Python: km and degrees
+/// in, geocentric NED out, through the apps' field_evaluator::field_NED_batch.
+void igrf_field_NED_batch_deg(benchmark::State& state) {
+  static const auto series = dipole::app::field_evaluator::make_series(13);
+  dipole::app::field_evaluator eval(dipole::app::model_kind::igrf, series, false);
+  eval.prepare(year);
+  const auto& p = points();
+  std::vector<double> r_km(num_points), colat_deg(num_points), lon_deg(num_points);
+  for (std::size_t k = 0; k < r_km.size(); ++k) {
+    r_km[k] = p.radius_m[k] / 1000.0;
+    colat_deg[k] = p.colat_rad[k] * 57.29577951308232;
+    lon_deg[k] = p.lon_rad[k] * 57.29577951308232;
+  }
+  std::vector<double> B(3 * num_points);
+  for (auto _ : state) {
+    eval.field_NED_batch(num_points, r_km.data(), colat_deg.data(), lon_deg.data(), B.data());
+    benchmark::DoNotOptimize(B.data());
     benchmark::ClobberMemory();
   }
   per_point(state);
@@ -300,6 +323,8 @@ int main(int argc, char** argv) {
   reg(batch_float, igrf_field_E_batch<float, 8>, batch_float_vs.c_str());
   reg("igrf/field_E_batch_lanes4/float", igrf_field_E_batch<float, 4>, batch_float_vs.c_str());
   reg("igrf/field_E_batch_lanes16/float", igrf_field_E_batch<float, 16>, batch_float_vs.c_str());
+  reg("igrf/field_NED_batch_deg/double", igrf_field_NED_batch_deg,
+      "vs=igrf/field_spherical/double");
   reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);
   reg(build_double, igrf_build_and_field_E_double, gl_own_year);
   reg(series_double, igrf_series_and_field_E_double, gl_own_year);

@@ -18,7 +18,8 @@ execute_process(
   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT COMMAND_ERROR_IS_FATAL ANY)
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_core NB_STATIC src/module.cpp)
+# NOMINSIZE: nanobind would add -Os, which costs the SH batch its vectorised loops (~1.5x).
+nanobind_add_module(_core NB_STATIC NOMINSIZE src/module.cpp)
 target_compile_features(_core PRIVATE cxx_std_17)
 target_link_libraries(_core PRIVATE dipole::dipole)
 target_include_directories(_core PRIVATE "${DIPOLE_ROOT}/apps")
