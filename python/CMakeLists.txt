@@ -18,7 +18,8 @@ execute_process(
   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT COMMAND_ERROR_IS_FATAL ANY)
 find_package(nanobind CONFIG REQUIRED)
 
-# NOMINSIZE: nanobind would add -Os, which costs the SH batch its vectorised loops (~1.5x).
+# NOMINSIZE: nanobind would add -Os, which makes the SH batch ~1.4x slower (dipole_bench_igrf
+# built with -Os: 491 against 361 ns per point, CPU time).
 nanobind_add_module(_core NB_STATIC NOMINSIZE src/module.cpp)
 target_compile_features(_core PRIVATE cxx_std_17)
 target_link_libraries(_core PRIVATE dipole::dipole)
