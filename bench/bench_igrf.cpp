@@ -317,10 +317,14 @@ int main(int argc, char** argv) {
   // The batch against GeographicLib and against the one-point path, in the same run.
   static const std::string batch_double_vs = std::string(gl_same_year) + "," + field_E_double;
   static const std::string batch_float_vs = std::string(gl_same_year) + "," + field_E_float;
-  reg(batch_double, igrf_field_E_batch<double, 4>, batch_double_vs.c_str());
+  reg(batch_double, igrf_field_E_batch<double, dipole::igrf_batch_default_lanes<double>>,
+      batch_double_vs.c_str());
   reg("igrf/field_E_batch_lanes2/double", igrf_field_E_batch<double, 2>, batch_double_vs.c_str());
+  reg("igrf/field_E_batch_lanes4/double", igrf_field_E_batch<double, 4>, batch_double_vs.c_str());
   reg("igrf/field_E_batch_lanes8/double", igrf_field_E_batch<double, 8>, batch_double_vs.c_str());
-  reg(batch_float, igrf_field_E_batch<float, 8>, batch_float_vs.c_str());
+  reg(batch_float, igrf_field_E_batch<float, dipole::igrf_batch_default_lanes<float>>,
+      batch_float_vs.c_str());
+  reg("igrf/field_E_batch_lanes8/float", igrf_field_E_batch<float, 8>, batch_float_vs.c_str());
   reg("igrf/field_E_batch_lanes4/float", igrf_field_E_batch<float, 4>, batch_float_vs.c_str());
   reg("igrf/field_E_batch_lanes16/float", igrf_field_E_batch<float, 16>, batch_float_vs.c_str());
   reg("igrf/field_NED_batch_deg/double", igrf_field_NED_batch_deg,

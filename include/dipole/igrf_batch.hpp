@@ -11,15 +11,15 @@
 
 namespace dipole {
 
-/// The lane width igrf_field_E_batch uses by default, the fastest measured (bench/bench_igrf.cpp):
-/// 8 floats (two SSE registers, or one AVX register), 4 doubles with SSE2 (two registers),
-/// 8 doubles with AVX (two registers).
+/// The lane width igrf_field_E_batch uses by default, the fastest measured
+/// (bench/bench_igrf.cpp, GCC 12 -O3): with SSE2 only, 2 doubles (one register per value:
+/// 4 or 8 run out of the 16 registers) and 8 floats; with AVX, 8 of either.
 template <class S>
 inline constexpr int igrf_batch_default_lanes =
 #if defined(__AVX__)
     8;
 #else
-    sizeof(S) <= 4 ? 8 : 4;
+    sizeof(S) <= 4 ? 8 : 2;
 #endif
 
 /// The only code that reads an igrf_model's folded terms besides the model itself (the model
