@@ -480,6 +480,8 @@ TEST_CASE("every flag in --help has its test here or in test_compare_columns.cpp
                                         "--threads",
                                         "--output",
                                         "--sync",
+                                        "--first-index",  // test_cli.cpp: sharded runs
+                                        "--no-header",    // test_cli.cpp: sharded runs
                                         "--format",  // npy_against_csv.py: bit-exact vs the CSV
                                         "--help",
                                         "--version"};  // --help, --version: test_cli.cpp
