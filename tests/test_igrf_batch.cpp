@@ -5,6 +5,7 @@
 // and without touching the outputs past count.
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <vector>
@@ -70,7 +71,11 @@ void check_against_field_E(const igrf_model<S>& model, const std::vector<std::si
     INFO("lanes " << Lanes << ", count " << n);
     const std::size_t room = n + static_cast<std::size_t>(Lanes);  // room past count
     std::vector<S> bx(room, sentinel), by(room, sentinel), bz(room, sentinel);
-    igrf_field_E_batch<S, Lanes>(model, n, p.x.data(), p.y.data(), p.z.data(), bx.data(), by.data(),
+    // Inputs of exactly n points, freshly allocated: under ASan a read past them fails.
+    const auto end = static_cast<std::ptrdiff_t>(n);
+    const std::vector<S> x(p.x.begin(), p.x.begin() + end), y(p.y.begin(), p.y.begin() + end),
+        z(p.z.begin(), p.z.begin() + end);
+    igrf_field_E_batch<S, Lanes>(model, n, x.data(), y.data(), z.data(), bx.data(), by.data(),
                                  bz.data());
     std::size_t mismatches = 0;
     for (std::size_t k = 0; k < n; ++k) {
