@@ -18,7 +18,9 @@ execute_process(
   OUTPUT_STRIP_TRAILING_WHITESPACE OUTPUT_VARIABLE nanobind_ROOT COMMAND_ERROR_IS_FATAL ANY)
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_core NB_STATIC src/module.cpp)
+# NOMINSIZE: nanobind would add -Os, which makes the SH batch ~1.4x slower (dipole_bench_igrf
+# built with -Os: 491 against 361 ns per point, CPU time).
+nanobind_add_module(_core NB_STATIC NOMINSIZE src/module.cpp)
 target_compile_features(_core PRIVATE cxx_std_17)
 target_link_libraries(_core PRIVATE dipole::dipole)
 target_include_directories(_core PRIVATE "${DIPOLE_ROOT}/apps")
