@@ -163,6 +163,9 @@ dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
+# WMM2025 through the same synthesis, NOAA's test values, and the magnetic elements.
+dipole_add_catch_test(test_wmm2025 test_wmm2025.cpp)
+dipole_add_catch_test(test_magnetic_elements test_magnetic_elements.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
 # The allocation counter needs Eigen's malloc guard live (docs/style.md, point 10), in both TUs.
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)

@@ -11,6 +11,7 @@
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
+#include "dipole/magnetic_elements.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/orbit_model_field.hpp"
@@ -18,6 +19,7 @@
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
+#include "dipole/wmm2025.hpp"
 
 // Real times and real orbits: time scales, Earth orientation, trajectories, TLEs and SGP4.
 #include "dipole/earth_orientation.hpp"

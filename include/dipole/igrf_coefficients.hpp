@@ -51,6 +51,9 @@ struct igrf_coefficient_set {
   constexpr double first_year() const noexcept { return static_cast<double>(first_epoch_year); }
 };
 
+/// The same struct under a model-neutral name, for code that handles IGRF and WMM alike.
+using sh_coefficient_set = igrf_coefficient_set;
+
 /// IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302): epochs 1900.0 ... 2025.0 every 5 years,
 /// SV for 2025-2030 (degrees 1-8), degree 13 from 2000 (degrees 11-13 are zero before).
 /// a = 6371.2 km. Valid 1900.0 to 2035.0, with a warning after 2030.0, as the official program
@@ -161,7 +164,8 @@ struct igrf_time_point {
     const long double first = static_cast<long double>(set.first_epoch_year);
     const long double step = static_cast<long double>(set.epoch_step_years);
     const long double last = set.last_epoch_year();
-    if (decimal_year >= last) {
+    // One epoch (WMM): every accepted year is at or after it, and step is never divided by.
+    if (decimal_year >= last || set.num_epochs < 2) {
       column = set.num_epochs - 1;
       use_sv = true;
       weight = decimal_year - last;
