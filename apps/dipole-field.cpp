@@ -3,7 +3,7 @@
 //
 // Reads lines "decimal_year radius_km colatitude_deg east_longitude_deg" (comma- or
 // blank-separated) from standard input and writes one CSV line X_north_nT,Y_east_nT,Z_down_nT,F_nT
-// per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
+// (with --elements also D_deg,I_deg,H_nT) per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
 // call the library, write. No iostream; output through one buffer and write(2), numbers with
 // std::to_chars (shortest round trip).
 #include <cerrno>
@@ -19,10 +19,12 @@
 #include "csv_writer.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/magnetic_elements.hpp"
 #include "dipole/version.hpp"
 #include "field_cli.hpp"
 #include "field_evaluator.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "output_target.hpp"
 #include "point_line.hpp"
 #include "usage.hpp"
@@ -43,8 +45,8 @@ dipole::app::app_info field_app_info() {
   info.program = "dipole-field";
   info.synopsis = "[options] < points";
   info.about =
-      "The geomagnetic field of IGRF-14 (or of its epoch dipole) at the points read from\n"
-      "standard input, one point per line:\n"
+      "The geomagnetic field of IGRF-14 (or of its epoch dipole, or of WMM2025) at the points\n"
+      "read from standard input, one point per line:\n"
       "\n"
       "  decimal_year radius_km colatitude_deg east_longitude_deg\n"
       "\n"
@@ -53,7 +55,10 @@ dipole::app::app_info field_app_info() {
       "  decimal_year        " +
       range_text(geocentric[0]) + "; after " + warn_year +
       " the secular variation is extrapolated\n"
-      "                      (a warning is printed at the end)\n"
+      "                      (a warning is printed at the end); with --model wmm " +
+      dipole::app::years_text(dipole::wmm2025) +
+      ",\n"
+      "                      no extrapolation\n"
       "  radius_km           geocentric radius, " +
       range_text(geocentric[1]) +
       "\n"
@@ -67,13 +72,17 @@ dipole::app::app_info field_app_info() {
       "Output: the header X_north_nT,Y_east_nT,Z_down_nT,F_nT, then one line per point: the\n"
       "field in the local north/east/down frame and its magnitude, in nT, each number the\n"
       "shortest text that reads back to the same double. At a pole (colatitude 0 or 180) north\n"
-      "and east are the limits along the given meridian.\n";
+      "and east are the limits along the given meridian. --elements appends D_deg,I_deg,H_nT.\n";
   info.epilogue =
       "Model: IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302), Schmidt semi-normalised,\n"
       "reference radius 6371.2 km, linear in time between the 5-year epochs " +
       std::to_string(set.first_epoch_year) + "-" +
       dipole::app::shortest(double(set.last_epoch_year())) +
       ".\n"
+      "WMM2025 (NOAA NCEI and BGS): one epoch, " +
+      dipole::app::shortest(double(dipole::wmm2025.last_epoch_year())) +
+      ", degree " + std::to_string(dipole::wmm2025.max_degree) +
+      ", linear secular variation, the same synthesis.\n"
       "\n"
       "Exit status: 0 success; 1 a read or write error (e.g. a full disk); 2 a bad option,\n"
       "or at least one bad input line (reported on standard error with its line number; the\n"
@@ -97,7 +106,8 @@ int main(int argc, char** argv) {
     const int status = finish_parse(parsed, info, field_flags(defaults));
     if (status >= 0) return status;
   }
-  const model_kind model = opt.model == "dipole" ? model_kind::dipole : model_kind::igrf;
+  const model_kind model = model_kind_of(opt.model);
+  const dipole::igrf_coefficient_set& set = set_of(model);
   if (const std::string why = field_options_error(opt, given); !why.empty())
     return usage_error(info, why);
 
@@ -109,13 +119,14 @@ int main(int argc, char** argv) {
   }
   csv_writer out(target.fd(), std::size_t(1) << 16);
   out.reserve(64);
-  out.text("X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
+  out.text(opt.elements ? "X_north_nT,Y_east_nT,Z_down_nT,F_nT,D_deg,I_deg,H_nT\n"
+                        : "X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
   bool write_failed = false;
 
   point_field_spec specs[4];
-  point_field_specs(opt.geodetic, specs);
+  point_field_specs(opt.geodetic, specs, set);
 
-  field_evaluator eval(model, int(opt.max_degree), opt.geodetic);
+  field_evaluator eval(model, field_max_degree(opt), opt.geodetic);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;
   auto bad = [&](const std::string& what) {
@@ -142,12 +153,15 @@ int main(int argc, char** argv) {
       bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
-    if (v[0] > dipole::igrf14.warn_after_year) ++late_lines;
+    if (v[0] > set.warn_after_year) ++late_lines;
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    const double row[4] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
-    if (!out.row(row, 4)) write_failed = true;
+    const dipole::magnetic_elements<double> e = dipole::magnetic_elements_from_NED<double>(B_nT);
+    const double deg = 180.0 / double(dipole::constants::pi);
+    const double row[7] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm(), e.declination_rad * deg,
+                           e.inclination_rad * deg, e.horizontal};
+    if (!out.row(row, opt.elements ? 7 : 4)) write_failed = true;
   };
 
   // A line split across blocks is kept up to one byte past the limit: enough to report it.
@@ -197,8 +211,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "%s: warning: %lld line(s) after %s: %s's secular variation is extrapolated "
                  "beyond its span\n",
-                 program, late_lines, shortest(dipole::igrf14.warn_after_year).c_str(),
-                 dipole::igrf14.display_name);
+                 program, late_lines, shortest(set.warn_after_year).c_str(), set.display_name);
   if (bad_lines > 0) {
     if (bad_lines > max_messages)
       std::fprintf(stderr, "%s: ... %lld bad lines in all\n", program, bad_lines);

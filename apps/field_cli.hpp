@@ -8,6 +8,7 @@
 
 #include "dipole/igrf.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "point_line.hpp"
 
 namespace dipole::app {
@@ -15,9 +16,15 @@ namespace dipole::app {
 struct field_options {
   bool geodetic = false;
   std::string model = "igrf";
-  std::int64_t max_degree = igrf14.max_degree;
-  std::string output;  ///< empty: standard output
+  std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
+  bool elements = false;        ///< append D, I, H
+  std::string output;           ///< empty: standard output
 };
+
+/// The degree the model is truncated at: --max-degree, or the model's full degree.
+inline int field_max_degree(const field_options& opt) {
+  return opt.max_degree > 0 ? int(opt.max_degree) : set_of_model(opt.model).max_degree;
+}
 
 // dipole-field's flags, storing into `opt`: the parser's table and the source of --help.
 inline std::vector<flag> field_flags(field_options& opt) {
@@ -32,11 +39,19 @@ inline std::vector<flag> field_flags(field_options& opt) {
                     ", and the third the geodetic colatitude; the output is in the geodetic "
                     "north/east/down frame. WGS84: a = 6378137 m, 1/f = 298.257223563 (exact, "
                     "not the official program's rounded a^2, b^2)"),
-          choice_flag("--model", {"igrf", "dipole"}, opt.model)
-              .help("igrf: the full IGRF-14 field; dipole: the epoch's centred dipole only "
-                    "(degree 1 of IGRF-14)"),
-          integer_flag("--max-degree", "IGRF-14 degree", 1, igrf14.max_degree, opt.max_degree)
-              .help("truncate IGRF-14 at degree N (not with --model dipole)"),
+          choice_flag("--model", {"igrf", "dipole", "wmm"}, opt.model)
+              .help(std::string("igrf: the full ") + igrf14.display_name +
+                    " field; dipole: the epoch's centred dipole only (degree 1 of " +
+                    igrf14.display_name + "); wmm: " + wmm2025.display_name +
+                    ", decimal_year in " + years_text(wmm2025)),
+          integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
+                       max_degree_of_all_models(), opt.max_degree)
+              .help("truncate the model at degree N (not with --model dipole)",
+                    "the model's full degree"),
+          switch_flag("--elements", opt.elements)
+              .help("append the magnetic elements D_deg,I_deg,H_nT: declination (east of the "
+                    "frame's north), inclination (positive down), horizontal intensity; D is "
+                    "nan where H = 0, and at a pole it is measured from the given meridian"),
           text_flag("--output", "a file path, or - for standard output", opt.output)
               .alias("-o")
               .help("write FILE atomically (a temporary beside it, renamed into place after "
@@ -50,7 +65,9 @@ inline std::vector<flag> field_flags(field_options& opt) {
 inline std::string field_options_error(const field_options& opt,
                                        const std::vector<std::string>& given) {
   if (was_given(given, "--max-degree") && opt.model == "dipole")
-    return "--max-degree applies to the IGRF; allowed: with --model igrf";
+    return "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm";
+  if (was_given(given, "--max-degree"))
+    return model_degree_error("--max-degree", opt.max_degree, set_of_model(opt.model));
   return {};
 }
 

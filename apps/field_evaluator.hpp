@@ -1,6 +1,6 @@
 #pragma once
-// What dipole-field computes at one point: IGRF-14 (per-point years through igrf_series) or
-// its epoch dipole, geocentric or geodetic, in the local north/east/down frame. In a header so
+// What dipole-field computes at one point: IGRF-14 or WMM2025 (per-point years through
+// igrf_series) or IGRF-14's epoch dipole, geocentric or geodetic, in the local north/east/down frame. In a header so
 // that the app and the Python module (python/src/module.cpp) run the same code.
 
 #include <cmath>
@@ -12,24 +12,42 @@
 #include "dipole/ned.hpp"
 #include "dipole/params.hpp"
 #include "dipole/vector_dipole.hpp"
+#include "dipole/wmm2025.hpp"
 
 namespace dipole::app {
 
-enum class model_kind { igrf, dipole };
+enum class model_kind { igrf, dipole, wmm };
+
+/// The model a --model word names (dipole-field's choices: igrf, dipole, wmm).
+inline model_kind model_kind_of(const std::string& word) {
+  if (word == "dipole") return model_kind::dipole;
+  if (word == "wmm") return model_kind::wmm;
+  return model_kind::igrf;
+}
+
+/// The coefficient set a model synthesises (the dipole is IGRF-14's degree 1).
+inline const igrf_coefficient_set& set_of(model_kind model) noexcept {
+  return model == model_kind::wmm ? wmm2025 : igrf14;
+}
+
+/// Whether the model is a spherical-harmonic series (and so needs a series).
+inline bool uses_series(model_kind model) noexcept { return model != model_kind::dipole; }
 
 class field_evaluator {
  public:
-  /// The pre-folded epochs of IGRF-14 truncated at max_degree (250 KB: on the heap); build it
-  /// once and share it between evaluators: it is read-only after construction.
-  static std::shared_ptr<const igrf_series<double>> make_series(int max_degree) {
-    return std::make_shared<const igrf_series<double>>(max_degree);
+  /// The pre-folded epochs of `set` (IGRF-14 by default) truncated at max_degree (250 KB: on
+  /// the heap); build it once and share it between evaluators: it is read-only after
+  /// construction.
+  static std::shared_ptr<const igrf_series<double>> make_series(
+      int max_degree, const igrf_coefficient_set& set = igrf14) {
+    return std::make_shared<const igrf_series<double>>(max_degree, set);
   }
 
   field_evaluator(model_kind model, int max_degree, bool geodetic)
-      : field_evaluator(model, model == model_kind::igrf ? make_series(max_degree) : nullptr,
+      : field_evaluator(model, uses_series(model) ? make_series(max_degree, set_of(model)) : nullptr,
                         geodetic) {}
 
-  /// With a series from make_series (required for model_kind::igrf).
+  /// With a series from make_series of the model's set (required for igrf and wmm).
   field_evaluator(model_kind model, std::shared_ptr<const igrf_series<double>> series,
                   bool geodetic)
       : model_(model), geodetic_(geodetic), series_(std::move(series)) {}
@@ -37,7 +55,7 @@ class field_evaluator {
   /// Builds (or reuses) the model for `year`; false if the library refuses it.
   bool prepare(double year) {
     if (has_model_ && year == year_) return true;
-    if (model_ == model_kind::igrf) {
+    if (uses_series(model_)) {
       // The year may change on every line: interpolate the pre-folded epochs (igrf_series).
       if (!series_->model_at(year, igrf_).ok()) return false;
     } else {
@@ -57,7 +75,7 @@ class field_evaluator {
     const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
     const double r_or_h_m = second_km * 1000.0;
     if (!geodetic_) {
-      if (model_ == model_kind::igrf) return igrf_.field(r_or_h_m, colat, lon).B_NEDgc;
+      if (uses_series(model_)) return igrf_.field(r_or_h_m, colat, lon).B_NEDgc;
       return dcm_NED_E<double>(colat, lon) *
              dipole_.field_E(position_E_from_spherical<double>(r_or_h_m, colat, lon));
     }
@@ -65,7 +83,7 @@ class field_evaluator {
     // taken from the colatitude itself so that 90 - colat is never rounded.
     const double st = std::sin(colat), ct = std::cos(colat);
     const double sp = std::sin(lon), cp = std::cos(lon);
-    if (model_ == model_kind::igrf)
+    if (uses_series(model_))
       return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NEDgd;
     const geocentric_point<double> g =
         geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);

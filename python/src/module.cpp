@@ -143,14 +143,16 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
 
 // ---- field: dipole-field's rows -------------------------------------------------------------
 
-/// IGRF-14's pre-folded epochs for each degree, built on first use and shared by every call
-/// and thread (read-only once built).
-std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(int degree) {
+/// The pre-folded epochs of a model's set (IGRF-14 or WMM2025) for each degree, built on first
+/// use and shared by every call and thread (read-only once built).
+std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::app::model_kind kind,
+                                                                    int degree) {
   static std::mutex mutex;
-  static std::array<std::shared_ptr<const dipole::igrf_series<double>>, 64> cache;
+  static std::array<std::shared_ptr<const dipole::igrf_series<double>>, 64> cache[2];
   const std::lock_guard<std::mutex> lock(mutex);
-  std::shared_ptr<const dipole::igrf_series<double>>& slot = cache[std::size_t(degree)];
-  if (!slot) slot = dipole::app::field_evaluator::make_series(degree);
+  std::shared_ptr<const dipole::igrf_series<double>>& slot =
+      cache[kind == dipole::app::model_kind::wmm ? 1 : 0][std::size_t(degree)];
+  if (!slot) slot = dipole::app::field_evaluator::make_series(degree, dipole::app::set_of(kind));
   return slot;
 }
 
@@ -186,7 +188,8 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
     value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
   const double* columns[4] = {year.data(), second_km.data(), colat_deg.data(), elon_deg.data()};
   app::point_field_spec specs[4];
-  app::point_field_specs(opt.geodetic, specs);
+  const app::model_kind kind = app::model_kind_of(opt.model);
+  app::point_field_specs(opt.geodetic, specs, app::set_of(kind));
   // Each point is checked as dipole-field checks an input line; a bad one is re-parsed as the
   // line it would be (each value in shortest round-trip text) for the app's own message.
   for (std::size_t k = 0; k < rows; ++k)
@@ -200,15 +203,13 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
       app::parse_point_line(line, specs, parsed_values, why);
       value_error("point " + std::to_string(k) + ": " + why);
     }
-  const app::model_kind kind =
-      opt.model == "dipole" ? app::model_kind::dipole : app::model_kind::igrf;
   auto out = std::make_unique<double[]>(rows * 4);
   std::size_t refused = rows;  // the first point whose year the model refuses
   std::size_t late = 0;        // points after 2030, where dipole-field warns
   {
     nb::gil_scoped_release release;
     app::field_evaluator eval(
-        kind, kind == app::model_kind::igrf ? series_of_degree(int(opt.max_degree)) : nullptr,
+        kind, app::uses_series(kind) ? series_of_degree(kind, app::field_max_degree(opt)) : nullptr,
         opt.geodetic);
     const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
     for (std::size_t k = 0; k < rows; ++k) {
@@ -216,7 +217,7 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
         refused = k;
         break;
       }
-      if (columns[0][k] > dipole::igrf14.warn_after_year) ++late;
+      if (columns[0][k] > app::set_of(kind).warn_after_year) ++late;
       const dipole::Vector3<double> B_nT =
           eval.field_NED(columns[1][k], columns[2][k], columns[3][k]) * nT_per_T;
       double* dst = out.get() + k * 4;

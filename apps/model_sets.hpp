@@ -1,0 +1,96 @@
+#pragma once
+// The spherical-harmonic models the apps offer by name (--model igrf|wmm, --compare-model), and
+// the texts their messages state. Every number comes from the coefficient set, never a literal.
+
+#include <algorithm>
+#include <string>
+#include <string_view>
+
+#include "dipole/igrf_coefficients.hpp"
+#include "dipole/wmm2025.hpp"
+#include "strict_number.hpp"
+
+namespace dipole::app {
+
+/// A command-line model word and the set it names.
+struct named_model_set {
+  const char* word;
+  const igrf_coefficient_set* set;
+};
+
+/// The sets the apps offer, in the order --help lists them.
+inline constexpr named_model_set model_sets[] = {{"igrf", &igrf14}, {"wmm", &wmm2025}};
+
+/// The set of a model word: wmm2025 for "wmm", igrf14 otherwise (also for "dipole", whose epoch
+/// dipole is IGRF-14's).
+inline const igrf_coefficient_set& set_of_model(std::string_view word) noexcept {
+  for (const named_model_set& m : model_sets)
+    if (word == m.word) return *m.set;
+  return igrf14;
+}
+
+/// "[first, last]" of a set's decimal years.
+inline std::string years_text(const igrf_coefficient_set& set) {
+  const igrf_year_range y = allowed_years(set);
+  return "[" + shortest(y.first_year) + ", " + shortest(y.last_year) + "]";
+}
+
+/// "[1, N]" of a set's degrees.
+inline std::string degrees_text(const igrf_coefficient_set& set) {
+  const igrf_degree_range d = allowed_degrees(set);
+  return "[" + std::to_string(d.min_degree) + ", " + std::to_string(d.max_degree) + "]";
+}
+
+/// Every set's years, for a flag shared by the models: "igrf [1900, 2035], wmm [2025, 2030]".
+inline std::string years_by_model_text() {
+  std::string s;
+  for (const named_model_set& m : model_sets)
+    s += std::string(s.empty() ? "" : ", ") + m.word + " " + years_text(*m.set);
+  return s;
+}
+
+/// Every set's degrees: "igrf [1, 13], wmm [1, 12]".
+inline std::string degrees_by_model_text() {
+  std::string s;
+  for (const named_model_set& m : model_sets)
+    s += std::string(s.empty() ? "" : ", ") + m.word + " " + degrees_text(*m.set);
+  return s;
+}
+
+/// The widest span of years over the sets (what a shared flag accepts before the model is
+/// known; the model's own range is checked after parsing).
+inline igrf_year_range years_of_all_models() noexcept {
+  igrf_year_range r = allowed_years(*model_sets[0].set);
+  for (const named_model_set& m : model_sets) {
+    r.first_year = std::min(r.first_year, allowed_years(*m.set).first_year);
+    r.last_year = std::max(r.last_year, allowed_years(*m.set).last_year);
+  }
+  return r;
+}
+
+/// The highest degree over the sets.
+inline int max_degree_of_all_models() noexcept {
+  int n = 1;
+  for (const named_model_set& m : model_sets) n = std::max(n, allowed_degrees(*m.set).max_degree);
+  return n;
+}
+
+/// The one-line reason a year or degree given by `flag` is refused for `set`, or empty:
+/// "--epoch 2031: outside [2025, 2030], the decimal years of WMM2025".
+inline std::string model_year_error(const char* flag, double year,
+                                    const igrf_coefficient_set& set) {
+  const igrf_status st = check_igrf_request(static_cast<long double>(year), 1, set);
+  if (st.ok()) return {};
+  return std::string(flag) + " " + shortest(year) + ": " + to_string(st.problem) +
+         "; allowed: " + years_text(set) + " for " + set.display_name;
+}
+inline std::string model_degree_error(const char* flag, long long degree,
+                                      const igrf_coefficient_set& set) {
+  const igrf_degree_range d = allowed_degrees(set);
+  if (degree >= d.min_degree && degree <= d.max_degree) return {};
+  return std::string(flag) + " " + std::to_string(degree) + ": " +
+         to_string(igrf_problem::degree_out_of_range) + "; allowed: " + degrees_text(set) +
+         " for " + set.display_name;
+}
+
+}  // namespace dipole::app
