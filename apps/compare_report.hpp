@@ -29,10 +29,11 @@ inline std::string fixed(double v, int digits) {
 /// The report: the orbit, the IGRF model, then one table row per dipole.
 inline std::string compare_table(const orbit_params<double>& orbit, const igrf_model<double>& igrf,
                                  double t0, double dt, std::int64_t samples,
-                                 const compared_dipole* rows, std::size_t count) {
+                                 const compared_dipole* rows, std::size_t count,
+                                 const std::string& model_name = igrf14.display_name) {
   const double deg = 180 / double(constants::pi);
   const double nT = double(constants::nanotesla_per_tesla);
-  std::string s = "Centred dipoles against IGRF-14 (degree " + std::to_string(igrf.max_degree()) +
+  std::string s = "Centred dipoles against " + model_name + " (degree " + std::to_string(igrf.max_degree()) +
                   ", epoch " + fixed(igrf.decimal_year(), 2) + ") along the orbit:\n";
   s += "i = " + shortest(orbit.inclination_rad * deg) +
        " deg, r0 = " + shortest(orbit.radius_m / 1000) + " km, RAAN " +

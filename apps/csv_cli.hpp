@@ -12,6 +12,7 @@
 #include "dipole/dipole.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "strict_number.hpp"
 
 namespace dipole::app {
@@ -30,8 +31,9 @@ struct csv_options {
   bool rate = false;
   std::string model = "dipole";
   std::optional<double> epoch_year;
-  std::int64_t max_degree = igrf14.max_degree;
+  std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
   bool compare = false;
+  std::string compare_model = "igrf";  ///< with --compare: the field the dipoles are held against
   std::string compare_series;  ///< with --compare: a per-sample CSV of the errors
   std::int64_t threads = 0;    ///< 0: not given, use the machine's cores (at most 8)
   bool sync = false;           ///< fsync the output file before renaming it into place
@@ -47,6 +49,22 @@ inline constexpr double earth_radius_m = double(constants::report_earth_radius_m
 /// The IGRF epoch when --epoch is not given: the set's own.
 inline constexpr double default_epoch_year = igrf14.default_epoch_year;
 
+/// The spherical-harmonic set the run synthesises: --compare-model with --compare, else --model
+/// (igrf14 for the dipole, whose --epoch picks IGRF-14's dipole).
+inline const igrf_coefficient_set& csv_model_set(const csv_options& opt) {
+  return set_of_model(opt.compare ? opt.compare_model : opt.model);
+}
+
+/// The degree the model is truncated at: --max-degree, or the set's full degree.
+inline int csv_max_degree(const csv_options& opt) {
+  return opt.max_degree > 0 ? int(opt.max_degree) : csv_model_set(opt).max_degree;
+}
+
+/// The epoch of the run: --epoch, or the set's default.
+inline double csv_epoch(const csv_options& opt) {
+  return opt.epoch_year.value_or(csv_model_set(opt).default_epoch_year);
+}
+
 /// The report's value of a parameter, as --help shows it.
 inline std::string report_default(long double v) { return shortest(double(v)); }
 
@@ -56,7 +74,9 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
   constexpr auto closed = bound::closed;
   const std::string radius_km = shortest(earth_radius_km) + " km";
   const std::string from_n = "from --n";
-  // The model's ranges come from its coefficient set, not from literals here.
+  // The models' ranges come from their coefficient sets, not from literals here; the flags
+  // accept the widest, and parse_csv_args checks the chosen model's own.
+  const igrf_year_range any_year = years_of_all_models();
   const dipole::igrf_coefficient_set& igrf = dipole::igrf14;
   return flag_table({
       section(
@@ -114,23 +134,28 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
               }),
       section("Model",
               {
-                  choice_flag("--model", {"dipole", "igrf"}, opt.model)
-                      .help("the closed-form dipole, or IGRF-14 along the same orbit"),
-                  real_flag("--epoch", "decimal year", allowed_years(igrf).first_year, closed,
-                            allowed_years(igrf).last_year, closed, opt.epoch_year)
+                  choice_flag("--model", {"dipole", "igrf", "wmm"}, opt.model)
+                      .help(std::string("the closed-form dipole, or ") + igrf.display_name +
+                            " or " + wmm2025.display_name + " along the same orbit"),
+                  real_flag("--epoch", "decimal year; " + years_by_model_text(),
+                            any_year.first_year, closed, any_year.last_year, closed,
+                            opt.epoch_year)
                       .value("YEAR")
-                      .help("for igrf the model epoch; for dipole, IGRF-14's dipole of that year "
-                            "replaces the report's moment, tilt and pole longitude (explicit flags "
-                            "still win); with --compare the IGRF's epoch. A warning after " +
+                      .help("for igrf and wmm the model epoch; for dipole, IGRF-14's dipole of "
+                            "that year replaces the report's moment, tilt and pole longitude "
+                            "(explicit flags still win); with --compare the compared model's "
+                            "epoch. For igrf a warning after " +
                                 shortest(double(igrf.warn_after_year)),
                             shortest(default_epoch_year)),
-                  integer_flag("--max-degree", "IGRF-14 degree", allowed_degrees(igrf).min_degree,
-                               allowed_degrees(igrf).max_degree, opt.max_degree)
-                      .help("truncate IGRF-14 at degree N"),
+                  integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
+                               max_degree_of_all_models(), opt.max_degree)
+                      .help("truncate the model at degree N", "the model's full degree"),
                   switch_flag("--compare", opt.compare)
                       .help("instead of the CSV: a table of the direction and magnitude errors of "
-                            "the flags' dipole and of IGRF-14's own dipole against the IGRF, along "
-                            "the orbit and times given"),
+                            "the flags' dipole and of the model's own dipole against the model of "
+                            "--compare-model, along the orbit and times given"),
+                  choice_flag("--compare-model", {"igrf", "wmm"}, opt.compare_model)
+                      .help("with --compare: the field the dipoles are compared with"),
                   text_flag("--compare-series", "a file path", opt.compare_series)
                       .help("with --compare: also the per-sample errors as CSV"),
               }),
@@ -172,8 +197,21 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_optio
   auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };
   if (opt.r0_km && opt.altitude_km)
     return error("--r0-km and --altitude-km both set the orbit radius; allowed: one of them");
-  if (was_given(given, "--max-degree") && opt.model != "igrf" && !opt.compare)
-    return error("--max-degree applies to the IGRF; allowed: with --model igrf or --compare");
+  if (was_given(given, "--max-degree") && opt.model == "dipole" && !opt.compare)
+    return error(
+        "--max-degree applies to igrf and wmm; allowed: with --model igrf, --model wmm or "
+        "--compare");
+  if (was_given(given, "--compare-model") && !opt.compare)
+    return error("--compare-model goes with --compare; allowed: --compare --compare-model WORD");
+  // The chosen model's own ranges (the flags accepted the widest of all models).
+  if (opt.epoch_year) {
+    const std::string why = model_year_error("--epoch", *opt.epoch_year, csv_model_set(opt));
+    if (!why.empty()) return error(why);
+  }
+  if (was_given(given, "--max-degree")) {
+    const std::string why = model_degree_error("--max-degree", opt.max_degree, csv_model_set(opt));
+    if (!why.empty()) return error(why);
+  }
   if (opt.compare && (opt.model != "dipole" || opt.rate || opt.frame != "orbit"))
     return error(
         "--compare compares the dipole with the IGRF in the orbit frame; allowed: without "

@@ -35,7 +35,7 @@ dipole::app::app_info csv_app_info() {
   info.about =
       R"(Writes the geomagnetic field along a circular orbit, by default in the orbit frame (x along
 the velocity, y the negative orbit normal, z toward nadir), from the report's tilted-dipole
-model, corrected (docs/differences-from-report.md), or from IGRF-14. Defaults are the
+model, corrected (docs/differences-from-report.md), or from IGRF-14 or WMM2025. Defaults are the
 report's run: n = 20, 54000 samples, dt = 0.1 s.
 
 With --format npy the same columns are the float64 fields of a NumPy .npy file
@@ -100,17 +100,18 @@ int report_output_error(dipole::app::output_target& out, int err) {
   return 1;
 }
 
-// --compare: the flags' dipole and IGRF-14's own dipole of the epoch, against the IGRF.
+// --compare: the flags' dipole and the model's own dipole of the epoch, against the model.
 int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<double>& params,
-                const dipole::igrf_model<double>& igrf, dipole::app::output_target& out) {
+                const dipole::igrf_model<double>& igrf, const dipole::igrf_coefficient_set& set,
+                dipole::app::output_target& out) {
   using namespace dipole;
-  const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year());
+  const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year(), set);
   app::compared_dipole rows[2] = {
       {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg ? "the flags' dipole"
                                                           : "the report's dipole",
        params,
        {}},
-      {"IGRF-14 dipole of the epoch", own.dipole.apply_to(params), {}}};
+      {std::string(set.display_name) + " dipole of the epoch", own.dipole.apply_to(params), {}}};
   std::string error;
   // One pass computes the statistics and, with --compare-series, the per-sample file.
   app::output_target series;
@@ -126,7 +127,7 @@ int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<
     return report_output_error(series, err);
   }
   const std::string table =
-      app::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2);
+      app::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, set.display_name);
   app::csv_writer w(out.fd(), table.size() + 1);
   w.text(table);
   if (!w.flush()) {
@@ -165,11 +166,12 @@ int main(int argc, char** argv) {
   if (!app::build_params(opt, params, error)) return app::usage_error(info, error);
 
   // The IGRF model, when one is needed: built once, for the whole run.
-  const igrf_coefficient_set& set = igrf14;
-  const double epoch = opt.epoch_year.value_or(set.default_epoch_year);
+  const igrf_coefficient_set& set = app::csv_model_set(opt);
+  const double epoch = app::csv_epoch(opt);
   igrf_model<double> igrf;
-  if (opt.model == "igrf" || opt.compare) {
-    const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree), set);
+  const bool use_igrf = opt.model != "dipole";  // igrf or wmm: the spherical-harmonic rows
+  if (use_igrf || opt.compare) {
+    const igrf_status st = igrf.rebuild(epoch, app::csv_max_degree(opt), set);
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
       return app::usage_error(
@@ -194,14 +196,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
-  if (opt.compare) return run_compare(opt, params, igrf, out);
+  if (opt.compare) return run_compare(opt, params, igrf, set, out);
 
   const app::output_frame frame = app::frame_from_name(opt.frame);
   const std::string header = app::csv_header(frame, opt.rate);
   const app::dipole_rows dipole_rows(params, frame, opt.rate);
   const app::igrf_rows igrf_rows(params, igrf, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
-  const bool use_igrf = opt.model == "igrf";
   auto fill = [&](std::int64_t k, double* row) {
     const double t = opt.t0_s + double(k) * opt.dt_s;  // from k, never accumulated
     if (use_igrf) {
