@@ -19,6 +19,7 @@
 #include "dipole/version.hpp"
 #include "ephemeris_file.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
 #include "usage.hpp"
@@ -63,7 +64,7 @@ struct options {
   std::string ephemeris, oem, ephemeris_frame = "gcrf", start, stop;
   std::optional<double> step_s;
   std::string model = "igrf";
-  std::int64_t max_degree = 13;
+  std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
   std::string frame = "itrf";
   bool rate = false;
   double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
@@ -101,10 +102,16 @@ std::vector<dipole::app::flag> track_flags(options& o) {
        app::section(
            "Model and frame",
            {
-               app::choice_flag("--model", {"dipole", "igrf"}, o.model)
-                   .help("igrf: IGRF-14; dipole: IGRF-14's centred dipole of each sample's year"),
-               app::integer_flag("--max-degree", "IGRF-14 degree", 1, 13, o.max_degree)
-                   .help("truncate IGRF-14 at degree N (not with --model dipole)"),
+               app::choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
+                   .help(std::string("igrf: ") + dipole::igrf14.display_name + "; dipole: " +
+                         dipole::igrf14.display_name +
+                         "'s centred dipole of each sample's year; wmm: " +
+                         dipole::wmm2025.display_name + ", samples in " +
+                         app::years_text(dipole::wmm2025)),
+               app::integer_flag("--max-degree", "degree; " + app::degrees_by_model_text(), 1,
+                                 app::max_degree_of_all_models(), o.max_degree)
+                   .help("truncate the model at degree N (not with --model dipole)",
+                         "the model's full degree"),
                app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit"}, o.frame)
                    .help("the frame of the field components"),
                app::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
@@ -329,7 +336,15 @@ int main(int argc, char** argv) {
                             "--ephemeris-frame applies to --ephemeris; an OEM names its "
                             "REF_FRAME");
   if (app::was_given(given, "--max-degree") && opt.model == "dipole")
-    return app::usage_error(info, "--max-degree applies to the IGRF; allowed: with --model igrf");
+    return app::usage_error(
+        info, "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm");
+  if (app::was_given(given, "--max-degree")) {
+    const std::string why =
+        app::model_degree_error("--max-degree", opt.max_degree, app::set_of_model(opt.model));
+    if (!why.empty()) return app::usage_error(info, why);
+  }
+  const int max_degree =
+      opt.max_degree > 0 ? int(opt.max_degree) : app::set_of_model(opt.model).max_degree;
 
   ephemeris eph;
   std::string why;
@@ -400,17 +415,20 @@ int main(int argc, char** argv) {
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;
   std::optional<dipole::trajectory_igrf_model<double>> igrf;
+  std::optional<dipole::trajectory_wmm_model<double>> wmm;
   const dipole::trajectory_dipole_model<double> dipole_model;
-  if (opt.model == "igrf") {
-    series = std::make_unique<dipole::igrf_series<double>>(int(opt.max_degree));
-    igrf.emplace(*series);
-  }
+  if (opt.model != "dipole")
+    series = std::make_unique<dipole::igrf_series<double>>(max_degree,
+                                                           app::set_of_model(opt.model));
+  if (opt.model == "igrf") igrf.emplace(*series);
+  if (opt.model == "wmm") wmm.emplace(*series);
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {
     const split_instant when = instant_at(eph, plan.time(eph, k));
     const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
     const dipole::sample_instant si = dipole::instant_from_utc(dipole::app::utc_julian_date(u), eo);
-    const dipole::field_model_check check =
-        igrf ? igrf->check(si.decimal_year) : dipole_model.check(si.decimal_year);
+    const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
+                                            : wmm ? wmm->check(si.decimal_year)
+                                                  : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
       return app::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
                                         app::shortest(si.decimal_year) + ") is outside the " +
@@ -432,8 +450,9 @@ int main(int argc, char** argv) {
   const int threads = opt.threads > 0
                           ? int(opt.threads)
                           : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-  const int err =
-      igrf ? write_rows(*igrf, ctx, out, threads) : write_rows(dipole_model, ctx, out, threads);
+  const int err = igrf  ? write_rows(*igrf, ctx, out, threads)
+                  : wmm ? write_rows(*wmm, ctx, out, threads)
+                        : write_rows(dipole_model, ctx, out, threads);
   if (err) return report_output_error(out, err);
   if (!out.commit(why, false)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());

@@ -20,6 +20,7 @@
 #include "dipole/igrf_series.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"
+#include "dipole/wmm2025.hpp"
 
 namespace dipole {
 
@@ -113,6 +114,26 @@ class trajectory_igrf_model {
 
  private:
   const igrf_series<S>* series_;
+};
+
+/// WMM2025 truncated at a degree, at the sample's own decimal year: the IGRF adapter's field
+/// and rate code on a series folded from wmm2025 (`igrf_series<S>(degree, wmm2025)`, kept alive
+/// by the caller), with WMM2025's own validity (2025.0-2030.0, no extrapolation).
+template <class S>
+class trajectory_wmm_model : public trajectory_igrf_model<S> {
+ public:
+  explicit trajectory_wmm_model(const igrf_series<S>& series) noexcept
+      : trajectory_igrf_model<S>(series), max_degree_(series.max_degree()) {}
+
+  field_model_check check(double decimal_year) const noexcept {
+    const igrf_coefficient_set& set = wmm2025;
+    return {check_igrf_request(static_cast<long double>(decimal_year), max_degree_, set).ok(),
+            set.first_year(), set.valid_until_year};
+  }
+  const char* name() const noexcept { return "wmm"; }
+
+ private:
+  int max_degree_;
 };
 
 }  // namespace dipole
