@@ -189,6 +189,10 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
   target_include_directories(test_igrf_geographiclib SYSTEM PRIVATE
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_igrf_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  # The secular variation against GeographicLib's time derivative.
+  dipole_add_catch_test(test_igrf_sv test_igrf_sv.cpp)
+  target_include_directories(test_igrf_sv SYSTEM PRIVATE "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_igrf_sv PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
   set(_dipole_have_geographiclib TRUE)
 else()
   set(_dipole_have_geographiclib FALSE)

@@ -179,6 +179,13 @@ struct igrf_time_point {
   /// The coefficient of one row at this time [T], evaluated in W.
   template <class W>
   W value_T(const igrf_coefficient_set& set, int row) const noexcept;
+
+  /// Its time derivative, the secular variation [T/yr], evaluated in W: the slope of the
+  /// segment this time point lies on, (g_{k+1} - g_k)/step between epochs, the SV column at or
+  /// after the last epoch. The rate is piecewise constant and right-continuous: at an epoch
+  /// instant T_k it is the slope of the segment that starts there.
+  template <class W>
+  W rate_T(const igrf_coefficient_set& set, int row) const noexcept;
 };
 
 /// One entry of a set's table in tesla, evaluated in W: the value at epoch `column` [T], or for
@@ -197,6 +204,13 @@ W igrf_time_point::value_T(const igrf_coefficient_set& set, int row) const noexc
   const W v0 = igrf_table_T<W>(set, row, column);
   if (use_sv) return v0 + igrf_table_T<W>(set, row, set.num_epochs) * w;
   return v0 + w * (igrf_table_T<W>(set, row, column + 1) - v0);
+}
+
+template <class W>
+W igrf_time_point::rate_T(const igrf_coefficient_set& set, int row) const noexcept {
+  if (use_sv) return igrf_table_T<W>(set, row, set.num_epochs);
+  return (igrf_table_T<W>(set, row, column + 1) - igrf_table_T<W>(set, row, column)) /
+         static_cast<W>(set.epoch_step_years);
 }
 
 /// The Schmidt semi-normalised Gauss coefficient of one table row at a time point [T],

@@ -38,6 +38,22 @@ struct geodetic_ned_field {
   Vector3<S> B_E;      ///< Earth-fixed Cartesian components [T]
 };
 
+/// The secular variation (the time derivative of the field at a fixed point, from the model's
+/// time rule) at a point given in geocentric coordinates, in tesla per year.
+template <class S>
+struct geocentric_ned_sv {
+  Vector3<S> dB_NEDgc_dt;  ///< geocentric north, east, down [T/yr]
+  Vector3<S> dB_E_dt;      ///< Earth-fixed Cartesian components [T/yr]
+};
+
+/// The secular variation at a point given in WGS84 geodetic coordinates [T/yr]: the NED frame is
+/// the geodetic one, as in geodetic_ned_field.
+template <class S>
+struct geodetic_ned_sv {
+  Vector3<S> dB_NEDgd_dt;  ///< geodetic north, east, down [T/yr]
+  Vector3<S> dB_E_dt;      ///< Earth-fixed Cartesian components [T/yr]
+};
+
 template <class S, int Columns = igrf_data::igrf14_num_epochs + 1>
 class igrf_series;
 
@@ -56,6 +72,13 @@ class igrf_series;
 /// the limit along the given meridian. Degree 1 alone is exactly the dipole
 /// (a/r)^3 B0 [3 (m.r) r - m], m = (g11, h11, g10)/B0 (see dipole/epoch_dipole.hpp).
 /// The decimal year is a double whatever S is: a float year would be quantised to ~1 hour.
+///
+/// Secular variation (secular_variation_E() and the NED variants): the field is linear in the
+/// coefficients, so dB/dt at a fixed point is the same synthesis with the rates dg/dt, dh/dt of
+/// the time rule (igrf_time_point::rate_T) folded in place of g, h. The rate is that of the
+/// segment the model's year lies on and is right-continuous: at an epoch instant T_k (e.g.
+/// 2020.0) it is the slope of T_k..T_k + step (2020-2025), at and after the last epoch the
+/// set's SV column (tests/test_igrf_sv.cpp checks both against GeographicLib).
 ///
 /// Accuracy (tests/test_igrf_official.cpp, test_igrf_geographiclib.cpp): in double the official
 /// check values (igrf14syn output, good to ~0.01 nT) are matched within 0.014 nT geocentric and
@@ -77,7 +100,41 @@ class igrf_model {
 
   /// The field [T] in Earth-fixed components at the Earth-fixed position r_E [m].
   Vector3<S> field_E(const Vector3<S>& r_E) const noexcept {
-    return synthesise_E(r_E[0], r_E[1], r_E[2]);
+    return synthesise_E(terms_.data(), r_E[0], r_E[1], r_E[2]);
+  }
+
+  /// The secular variation dB/dt [T/yr] in Earth-fixed components at the Earth-fixed position
+  /// r_E [m]: the time derivative of field_E(r_E) under the set's time rule (see the class
+  /// comment for the side an epoch instant takes). Same cost and rounding as field_E().
+  Vector3<S> secular_variation_E(const Vector3<S>& r_E) const noexcept {
+    return synthesise_E(rate_terms_.data(), r_E[0], r_E[1], r_E[2]);
+  }
+
+  /// The secular variation [T/yr] at the point of field(), in geocentric NED and Earth-fixed
+  /// components (the NED frame is fixed at the point, so it rotates the rate as it rotates B).
+  geocentric_ned_sv<S> secular_variation(const S& radius_m, const S& colat_rad,
+                                         const S& lon_rad) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S st = sin(colat_rad), ct = cos(colat_rad), sl = sin(lon_rad), cl = cos(lon_rad);
+    geocentric_ned_sv<S> f;
+    f.dB_E_dt =
+        secular_variation_E(Vector3<S>(radius_m * st * cl, radius_m * st * sl, radius_m * ct));
+    f.dB_NEDgc_dt = dcm_NED_E_from_trig<S>(st, ct, sl, cl) * f.dB_E_dt;
+    return f;
+  }
+
+  /// The secular variation [T/yr] at the point of field_geodetic(), in geodetic NED and
+  /// Earth-fixed components.
+  geodetic_ned_sv<S> secular_variation_geodetic(const geodetic_position<S>& p) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S sphi = sin(p.lat_rad), cphi = cos(p.lat_rad), sl = sin(p.lon_rad), cl = cos(p.lon_rad);
+    const geocentric_point<S> g = geocentric_from_geodetic_trig<S>(sphi, cphi, sl, cl, p.height_m);
+    geodetic_ned_sv<S> f;
+    f.dB_E_dt = secular_variation_E(g.r_E);
+    f.dB_NEDgd_dt = dcm_NED_E_from_trig<S>(cphi, sphi, sl, cl) * f.dB_E_dt;
+    return f;
   }
 
   /// The field [T] at geocentric radius radius_m [m], colatitude colat_rad [rad] and east
@@ -94,8 +151,8 @@ class igrf_model {
   geocentric_ned_field<S> field_trig(const S& radius_m, const S& sin_colat, const S& cos_colat,
                                      const S& sin_lon, const S& cos_lon) const noexcept {
     geocentric_ned_field<S> f;
-    f.B_E = synthesise_E(radius_m * sin_colat * cos_lon, radius_m * sin_colat * sin_lon,
-                         radius_m * cos_colat);
+    f.B_E = synthesise_E(terms_.data(), radius_m * sin_colat * cos_lon,
+                         radius_m * sin_colat * sin_lon, radius_m * cos_colat);
     f.B_NEDgc = dcm_NED_E_from_trig<S>(sin_colat, cos_colat, sin_lon, cos_lon) * f.B_E;
     return f;
   }
@@ -131,6 +188,10 @@ class igrf_model {
   S g_T(int n, int m) const noexcept { return coefficient(g_, n, m); }
   /// The interpolated Schmidt semi-normalised coefficient h_n^m [T] (0 for m = 0).
   S h_T(int n, int m) const noexcept { return coefficient(h_, n, m); }
+  /// The rate dg_n^m/dt [T/yr] of the time rule at the model's year (see secular_variation_E).
+  S g_rate_T(int n, int m) const noexcept { return coefficient(g_rate_, n, m); }
+  /// The rate dh_n^m/dt [T/yr] (0 for m = 0).
+  S h_rate_T(int n, int m) const noexcept { return coefficient(h_rate_, n, m); }
 
   /// The degree at which the model is truncated (0 if it failed to build).
   int max_degree() const noexcept { return max_degree_; }
@@ -166,7 +227,11 @@ class igrf_model {
     set_name_ = set.name;
     using W = typename detail::igrf_factors<S>::wide;
     const igrf_time_point when(set, static_cast<long double>(decimal_year));
-    fold(set, true, [&](int row) { return when.value_T<W>(set, row); });
+    fold(
+        set, true, [&](int row) { return when.value_T<W>(set, row); }, g_, h_, terms_);
+    fold(
+        set, false, [&](int row) { return when.rate_T<W>(set, row); }, g_rate_, h_rate_,
+        rate_terms_);
     return st;
   }
   /// The same at the set's full degree.
@@ -183,6 +248,9 @@ class igrf_model {
     g_.fill(nan);
     h_.fill(nan);
     terms_.fill(nan);
+    g_rate_.fill(nan);
+    h_rate_.fill(nan);
+    rate_terms_.fill(nan);
     a_ = nan;
     year_ = std::numeric_limits<double>::quiet_NaN();
     max_degree_ = 0;
@@ -197,20 +265,22 @@ class igrf_model {
     return c[static_cast<std::size_t>(detail::tri(n, m))];
   }
 
-  /// Sets g_, h_ and terms_ from the coefficients value_T(row) [T] (evaluated in the wide type
+  /// Sets g, h and t from the coefficients value_T(row) [T] (evaluated in the wide type
   /// W): each coefficient, times its constant factors, is added to the weights of the terms it
   /// multiplies (igrf_factors::scatter). Without recursion factors (k1 = k2 = 0) the terms are a
-  /// pure rate, for igrf_series's SV column.
+  /// pure rate (the rate weights, igrf_series's SV column): the synthesis takes its recursion
+  /// factors from terms_ and only the weights from a rate array.
   template <class Value>
-  void fold(const igrf_coefficient_set& set, bool recursion_factors, Value&& value_T) noexcept {
+  void fold(const igrf_coefficient_set& set, bool recursion_factors, Value&& value_T, coeffs& g,
+            coeffs& h, terms& t) noexcept {
     using F = detail::igrf_factors<S>;
     using W = typename F::wide;
-    g_.fill(S(0));
-    h_.fill(S(0));
+    g.fill(S(0));
+    h.fill(S(0));
     if (recursion_factors) {
-      terms_ = F::prototype;
+      t = F::prototype;
     } else {
-      terms_.fill(S(0));
+      t.fill(S(0));
     }
     // The weights are sums of up to two products: accumulate in W, round to S once.
     [[maybe_unused]] std::array<
@@ -222,12 +292,12 @@ class igrf_model {
       const int i = detail::tri(n, set.order[row]);
       const bool is_g = set.kind[row] == 'g';
       const W v = value_T(row);
-      (is_g ? g_ : h_)[static_cast<std::size_t>(i)] = static_cast<S>(v);
+      (is_g ? g : h)[static_cast<std::size_t>(i)] = static_cast<S>(v);
       const int which = 2 * i + (is_g ? 0 : 1);
       const auto& sc = F::scatter_of[static_cast<std::size_t>(which)];
       auto& acc = [&]() -> auto& {
         if constexpr (std::is_same_v<S, W>) {
-          return terms_;
+          return t;
         } else {
           return wide_acc;
         }
@@ -238,18 +308,19 @@ class igrf_model {
     }
     if constexpr (!std::is_same_v<S, W>) {
       for (std::size_t k = 0; k < terms_.size(); ++k)
-        if (k % detail::igrf_term_size >= detail::igrf_xV) terms_[k] = static_cast<S>(wide_acc[k]);
+        if (k % detail::igrf_term_size >= detail::igrf_xV) t[k] = static_cast<S>(wide_acc[k]);
     }
   }
 
-  /// B [T] in E components at (x, y, z) [m]: the V/W recursions of M&G section 3.2, with the
-  /// weighted sum taken as each term is made, so no V/W array is stored.
+  /// B [T] in E components at (x, y, z) [m] for the weights `w` (terms_ for B, rate_terms_ for
+  /// dB/dt; the recursion factors k1, k2 always come from terms_): the V/W recursions of M&G
+  /// section 3.2, with the weighted sum taken as each term is made, so no V/W array is stored.
   ///   V_00 = a/r, W_00 = 0
   ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),
   ///   W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~ V_{m-1,m-1})
   ///   V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
   /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2.
-  Vector3<S> synthesise_E(const S& x, const S& y, const S& z) const noexcept {
+  Vector3<S> synthesise_E(const S* w, const S& x, const S& y, const S& z) const noexcept {
     using std::sqrt;
     namespace d = detail;
     constexpr int T = d::igrf_term_size;
@@ -265,10 +336,11 @@ class igrf_model {
       S V1 = t[T + d::igrf_k1] * za * V2;  // V_10
       for (int n = 2; n <= top; ++n) {
         const S* tn = t + T * n;
+        const S* wn = w + T * n;
         const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
-        bxV += tn[d::igrf_xV] * V;
-        byV += tn[d::igrf_yV] * V;
-        bzV += tn[d::igrf_zV] * V;
+        bxV += wn[d::igrf_xV] * V;
+        byV += wn[d::igrf_yV] * V;
+        bzV += wn[d::igrf_zV] * V;
         V2 = V1;
         V1 = V;
       }
@@ -279,34 +351,38 @@ class igrf_model {
       const S Vn = fd * (xa * Vd - ya * Wd);
       Wd = fd * (xa * Wd + ya * Vd);
       Vd = Vn;
-      const S* t = terms_.data() + T * d::igrf_column_start(m);
-      bxV += t[d::igrf_xV] * Vd;
-      bxW += t[d::igrf_xW] * Wd;
-      byV += t[d::igrf_yV] * Vd;
-      byW += t[d::igrf_yW] * Wd;
-      bzV += t[d::igrf_zV] * Vd;
-      bzW += t[d::igrf_zW] * Wd;
+      const int at = T * d::igrf_column_start(m);
+      const S* t = terms_.data() + at;
+      const S* wm = w + at;
+      bxV += wm[d::igrf_xV] * Vd;
+      bxW += wm[d::igrf_xW] * Wd;
+      byV += wm[d::igrf_yV] * Vd;
+      byW += wm[d::igrf_yW] * Wd;
+      bzV += wm[d::igrf_zV] * Vd;
+      bzW += wm[d::igrf_zW] * Wd;
       if (m == top) break;
       const S* t1 = t + T;
+      const S* w1 = wm + T;
       S V2 = Vd, W2 = Wd;
       S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
-      bxV += t1[d::igrf_xV] * V1;
-      bxW += t1[d::igrf_xW] * W1;
-      byV += t1[d::igrf_yV] * V1;
-      byW += t1[d::igrf_yW] * W1;
-      bzV += t1[d::igrf_zV] * V1;
-      bzW += t1[d::igrf_zW] * W1;
+      bxV += w1[d::igrf_xV] * V1;
+      bxW += w1[d::igrf_xW] * W1;
+      byV += w1[d::igrf_yV] * V1;
+      byW += w1[d::igrf_yW] * W1;
+      bzV += w1[d::igrf_zV] * V1;
+      bzW += w1[d::igrf_zW] * W1;
       for (int j = 2; j <= top - m; ++j) {
         const S* tn = t + T * j;
+        const S* wn = wm + T * j;
         const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
         const S V = f1 * V1 - f2 * V2;
         const S W = f1 * W1 - f2 * W2;
-        bxV += tn[d::igrf_xV] * V;
-        bxW += tn[d::igrf_xW] * W;
-        byV += tn[d::igrf_yV] * V;
-        byW += tn[d::igrf_yW] * W;
-        bzV += tn[d::igrf_zV] * V;
-        bzW += tn[d::igrf_zW] * W;
+        bxV += wn[d::igrf_xV] * V;
+        bxW += wn[d::igrf_xW] * W;
+        byV += wn[d::igrf_yV] * V;
+        byW += wn[d::igrf_yW] * W;
+        bzV += wn[d::igrf_zV] * V;
+        bzW += wn[d::igrf_zW] * W;
         V2 = V1;
         V1 = V;
         W2 = W1;
@@ -316,8 +392,10 @@ class igrf_model {
     return Vector3<S>(bxV + bxW, byV + byW, bzV + bzW);
   }
 
-  coeffs g_, h_;  // Schmidt semi-normalised coefficients at the year [T]
-  terms terms_;   // recursion factors and folded weights, see igrf_factors
+  coeffs g_, h_;            // Schmidt semi-normalised coefficients at the year [T]
+  coeffs g_rate_, h_rate_;  // their rates under the time rule [T/yr]
+  terms terms_;             // recursion factors and folded weights, see igrf_factors
+  terms rate_terms_;        // folded rate weights [T/yr] (k1, k2 unused: taken from terms_)
   S a_;
   double year_;
   int max_degree_;

@@ -19,7 +19,8 @@ namespace dipole {
 ///
 /// The fold is linear in the coefficients and the coefficients are linear in time between
 /// epochs, so interpolating the folded weights gives the same model as folding the
-/// interpolated coefficients, to rounding (tests/test_igrf_series.cpp). Fixed-size storage:
+/// interpolated coefficients, to rounding (tests/test_igrf_series.cpp); the same holds for the
+/// rate weights (the secular variation), the slope of the two folded epochs or the folded SV. Fixed-size storage:
 /// Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double; build it once, and not
 /// on a small stack. Columns must be at least set.num_epochs + 1.
 template <class S, int Columns>
@@ -49,11 +50,10 @@ class igrf_series {
     scratch.max_degree_ = max_degree;
     for (int c = 0; c <= set.num_epochs; ++c) {
       // Column num_epochs is the SV: a pure rate, with no recursion factors.
-      scratch.fold(set, c < set.num_epochs, [&](int row) { return igrf_table_T<W>(set, row, c); });
       column& col = columns_[static_cast<std::size_t>(c)];
-      col.g = scratch.g_;
-      col.h = scratch.h_;
-      col.terms = scratch.terms_;
+      scratch.fold(
+          set, c < set.num_epochs, [&](int row) { return igrf_table_T<W>(set, row, c); }, col.g,
+          col.h, col.terms);
     }
   }
 
@@ -76,12 +76,21 @@ class igrf_series {
       lerp_rate(a.terms, sv.terms, w, out.terms_);
       lerp_rate(a.g, sv.g, w, out.g_);
       lerp_rate(a.h, sv.h, w, out.h_);
+      out.rate_terms_ = sv.terms;  // dg/dt = SV
+      out.g_rate_ = sv.g;
+      out.h_rate_ = sv.h;
     } else {  // g(t) = g_k + w (g_{k+1} - g_k), folded
       const int next = when.column + 1;
       const column& b = columns_[static_cast<std::size_t>(next)];
       lerp(a.terms, b.terms, w, out.terms_);
       lerp(a.g, b.g, w, out.g_);
       lerp(a.h, b.h, w, out.h_);
+      // dg/dt = (g_{k+1} - g_k)/step (the k1, k2 slots become 0: the rate weights do not use
+      // them, see igrf_model::fold)
+      const S inv_step = S(1) / static_cast<S>(set_->epoch_step_years);
+      slope(a.terms, b.terms, inv_step, out.rate_terms_);
+      slope(a.g, b.g, inv_step, out.g_rate_);
+      slope(a.h, b.h, inv_step, out.h_rate_);
     }
     out.status_ = st;
     out.max_degree_ = max_degree_;
@@ -106,6 +115,11 @@ class igrf_series {
   static void lerp(const std::array<S, N>& a, const std::array<S, N>& b, const S& w,
                    std::array<S, N>& out) noexcept {
     for (std::size_t k = 0; k < N; ++k) out[k] = a[k] + w * (b[k] - a[k]);
+  }
+  template <std::size_t N>
+  static void slope(const std::array<S, N>& a, const std::array<S, N>& b, const S& inv_step,
+                    std::array<S, N>& out) noexcept {
+    for (std::size_t k = 0; k < N; ++k) out[k] = (b[k] - a[k]) * inv_step;
   }
   template <std::size_t N>
   static void lerp_rate(const std::array<S, N>& a, const std::array<S, N>& rate, const S& dt,
