@@ -156,3 +156,34 @@ TEST_CASE("NOAA's WMM2025 test values: the element rates from NOAA's own field a
     CHECK(std::abs(r.inclination_rad * deg_per_rad - p.dI_deg_yr) <= angle_rate_deg_yr);
   }
 }
+
+TEST_CASE("NOAA's WMM2025 test values: the secular variation and the element rates",
+          "[wmm][official][sv]") {
+  const auto rows = read_wmm_test_values("wmm2025_testvalues_visible.txt");
+  REQUIRE(rows.size() >= 50);
+  double worst_rate = 0.0, worst_angle_rate = 0.0;
+  for (const wmm_test_value& p : rows) {
+    INFO(p.line);
+    const auto built = make_igrf_model<double>(p.year, wmm2025);
+    REQUIRE(built.ok());
+    const geodetic_position<double> at{deg_to_rad<double>(p.lat_deg), deg_to_rad<double>(p.lon_deg),
+                                       p.height_km * 1000.0};
+    const Eigen::Vector3d B_nT = built.model.field_geodetic(at).B_NEDgd * nT;
+    const Eigen::Vector3d dB_nT_yr = built.model.secular_variation_geodetic(at).dB_NEDgd_dt * nT;
+    const magnetic_element_rates<double> r =
+        magnetic_element_rates_from_NED<double>(B_nT, dB_nT_yr);
+    const double d[5] = {dB_nT_yr[0] - p.dX_nT_yr, dB_nT_yr[1] - p.dY_nT_yr,
+                         dB_nT_yr[2] - p.dZ_nT_yr, r.horizontal - p.dH_nT_yr, r.total - p.dF_nT_yr};
+    for (const double e : d) {
+      CHECK(std::abs(e) <= rate_nT_yr);
+      worst_rate = std::max(worst_rate, std::abs(e));
+    }
+    const double dD = r.declination_rad * deg_per_rad - p.dD_deg_yr;
+    const double dI = r.inclination_rad * deg_per_rad - p.dI_deg_yr;
+    CHECK(std::abs(dD) <= angle_rate_deg_yr);
+    CHECK(std::abs(dI) <= angle_rate_deg_yr);
+    worst_angle_rate = std::max({worst_angle_rate, std::abs(dD), std::abs(dI)});
+  }
+  WARN("WMM2025 SV: worst " << worst_rate << " nT/yr, worst dD/dI " << worst_angle_rate
+                            << " deg/yr over " << rows.size() << " rows");
+}
