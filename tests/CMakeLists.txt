@@ -196,6 +196,12 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
   dipole_add_catch_test(test_igrf_sv test_igrf_sv.cpp)
   target_include_directories(test_igrf_sv SYSTEM PRIVATE "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_igrf_sv PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  dipole_add_catch_test(test_elements_geographiclib test_elements_geographiclib.cpp)
+  target_include_directories(test_elements_geographiclib SYSTEM PRIVATE
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_elements_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(test_elements_geographiclib PRIVATE
+    DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   set(_dipole_have_geographiclib TRUE)
 else()
   set(_dipole_have_geographiclib FALSE)
