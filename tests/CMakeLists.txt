@@ -344,7 +344,8 @@ if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
   target_link_libraries(test_dipole_track PRIVATE "${DIPOLE_ERFA_LIBRARY}"
     "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
   target_compile_definitions(test_dipole_track PRIVATE
-    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
+    DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   add_dependencies(test_dipole_track dipole-track)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.

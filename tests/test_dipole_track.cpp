@@ -13,13 +13,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#include "support/geographiclib_wmm2025.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
@@ -307,13 +310,13 @@ const double* chain_of(const chain_field& f, const std::string& frame) {
 
 /// The worst |tool - chain| [nT] over the samples and components, per frame.
 void check_against_chain(const std::vector<state>& states, const std::string& model, int degree,
-                         double tolerance_nT) {
+                         double tolerance_nT, const GeographicLib::MagneticModel* mag = nullptr) {
   const std::string dir = temp_dir();
   const std::string eph = dir + "/eph.csv";
   write_text(eph, csv_text(states));
   const double dut1 = 0.1234, xp = 0.12, yp = 0.34;
   std::vector<chain_field> want;
-  for (const state& s : states) want.push_back(chain(igrf14(degree), s, dut1, xp, yp));
+  for (const state& s : states) want.push_back(chain(mag ? *mag : igrf14(degree), s, dut1, xp, yp));
   for (const frame_case& fc : frames) {
     const auto r = track({"--ephemeris", eph, "--model", model, "--frame", fc.name, "--dut1",
                           number(dut1), "--xp-arcsec", number(xp), "--yp-arcsec", number(yp)});
@@ -357,6 +360,17 @@ TEST_CASE("dipole-track: the epoch dipole against GeographicLib's degree-1 IGRF-
           "[track][erfa][geographiclib]") {
   const auto states = kepler_ephemeris({2026, 7, 15, 12, 0, 0.0}, 40, 60);
   check_against_chain(states, "dipole", 1, 1e-3);  // same bound as above
+}
+
+TEST_CASE("dipole-track --model wmm: WMM2025 against ERFA + GeographicLib's WMM2025",
+          "[track][wmm][erfa][geographiclib]") {
+  const std::string dir = dipole::test::write_geographiclib_wmm2025();
+  {
+    const GeographicLib::MagneticModel wmm("wmm2025", dir);
+    const auto states = kepler_ephemeris({2026, 9, 30, 6, 0, 0.0}, 95, 60);
+    check_against_chain(states, "wmm", 12, 1e-3, &wmm);  // the bound of the IGRF-14 case
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("dipole-track: the same states as CSV and as OEM in UTC, TAI, TT, GPS: same bytes",
@@ -570,6 +584,24 @@ TEST_CASE("dipole-track: bad inputs, each refused with one line", "[track][bad]"
     a.insert(a.end(), {"--frame", "eci"});
     expect_refused(a, dir, {"--frame"});
   }
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST_CASE("dipole-track --model wmm: a time before 2025.0 and degree 13 are refused",
+          "[track][wmm][bad]") {
+  const std::string dir = temp_dir();
+  write_text(dir + "/old.csv", csv_text(kepler_ephemeris({2024, 12, 31, 23, 50, 0.0}, 5, 60)));
+  write_text(dir + "/new.csv", csv_text(kepler_ephemeris({2026, 1, 1, 0, 0, 0.0}, 5, 60)));
+  const dipole::igrf_year_range y = dipole::allowed_years(dipole::wmm2025);
+  const std::string span = number(y.first_year) + " to " + number(y.last_year);
+  expect_refused({"--ephemeris", dir + "/old.csv", "--model", "wmm"}, dir,
+                 {"old.csv", "2024-12-31T23:50:00", "wmm", span});
+  expect_refused({"--ephemeris", dir + "/new.csv", "--model", "wmm", "--max-degree", "13"}, dir,
+                 {"--max-degree 13", "[1, 12]", "WMM2025"});
+  expect_refused({"--ephemeris", dir + "/new.csv", "--model", "wmm", "--max-degree", "0"}, dir,
+                 {"--max-degree", "0"});
+  // The IGRF-14 run of the same file is accepted: the refusal is WMM2025's span.
+  CHECK(track({"--ephemeris", dir + "/old.csv", "--model", "igrf"}).status == 0);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
