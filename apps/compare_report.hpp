@@ -33,8 +33,9 @@ inline std::string compare_table(const orbit_params<double>& orbit, const igrf_m
                                  const std::string& model_name = igrf14.display_name) {
   const double deg = 180 / double(constants::pi);
   const double nT = double(constants::nanotesla_per_tesla);
-  std::string s = "Centred dipoles against " + model_name + " (degree " + std::to_string(igrf.max_degree()) +
-                  ", epoch " + fixed(igrf.decimal_year(), 2) + ") along the orbit:\n";
+  std::string s = "Centred dipoles against " + model_name + " (degree " +
+                  std::to_string(igrf.max_degree()) + ", epoch " + fixed(igrf.decimal_year(), 2) +
+                  ") along the orbit:\n";
   s += "i = " + shortest(orbit.inclination_rad * deg) +
        " deg, r0 = " + shortest(orbit.radius_m / 1000) + " km, RAAN " +
        shortest(orbit.raan_rad * deg) + " deg, u0 " + shortest(orbit.arg_lat0_rad * deg) +

@@ -34,11 +34,11 @@ struct csv_options {
   std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
   bool compare = false;
   std::string compare_model = "igrf";  ///< with --compare: the field the dipoles are held against
-  std::string compare_series;  ///< with --compare: a per-sample CSV of the errors
-  std::int64_t threads = 0;    ///< 0: not given, use the machine's cores (at most 8)
-  bool sync = false;           ///< fsync the output file before renaming it into place
-  std::string output;          ///< empty: standard output
-  std::string format = "csv";  ///< csv, or npy (NumPy .npy 1.0)
+  std::string compare_series;          ///< with --compare: a per-sample CSV of the errors
+  std::int64_t threads = 0;            ///< 0: not given, use the machine's cores (at most 8)
+  bool sync = false;                   ///< fsync the output file before renaming it into place
+  std::string output;                  ///< empty: standard output
+  std::string format = "csv";          ///< csv, or npy (NumPy .npy 1.0)
 };
 
 /// Limits stated in --help and in every range message.
@@ -138,8 +138,7 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
                       .help(std::string("the closed-form dipole, or ") + igrf.display_name +
                             " or " + wmm2025.display_name + " along the same orbit"),
                   real_flag("--epoch", "decimal year; " + years_by_model_text(),
-                            any_year.first_year, closed, any_year.last_year, closed,
-                            opt.epoch_year)
+                            any_year.first_year, closed, any_year.last_year, closed, opt.epoch_year)
                       .value("YEAR")
                       .help("for igrf and wmm the model epoch; for dipole, IGRF-14's dipole of "
                             "that year replaces the report's moment, tilt and pole longitude "

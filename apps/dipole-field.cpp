@@ -80,8 +80,8 @@ dipole::app::app_info field_app_info() {
       dipole::app::shortest(double(set.last_epoch_year())) +
       ".\n"
       "WMM2025 (NOAA NCEI and BGS): one epoch, " +
-      dipole::app::shortest(double(dipole::wmm2025.last_epoch_year())) +
-      ", degree " + std::to_string(dipole::wmm2025.max_degree) +
+      dipole::app::shortest(double(dipole::wmm2025.last_epoch_year())) + ", degree " +
+      std::to_string(dipole::wmm2025.max_degree) +
       ", linear secular variation, the same synthesis.\n"
       "\n"
       "Exit status: 0 success; 1 a read or write error (e.g. a full disk); 2 a bad option,\n"
@@ -159,8 +159,13 @@ int main(int argc, char** argv) {
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
     const dipole::magnetic_elements<double> e = dipole::magnetic_elements_from_NED<double>(B_nT);
     const double deg = 180.0 / double(dipole::constants::pi);
-    const double row[7] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm(), e.declination_rad * deg,
-                           e.inclination_rad * deg, e.horizontal};
+    const double row[7] = {B_nT[0],
+                           B_nT[1],
+                           B_nT[2],
+                           B_nT.norm(),
+                           e.declination_rad * deg,
+                           e.inclination_rad * deg,
+                           e.horizontal};
     if (!out.row(row, opt.elements ? 7 : 4)) write_failed = true;
   };
 

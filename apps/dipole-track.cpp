@@ -103,8 +103,8 @@ std::vector<dipole::app::flag> track_flags(options& o) {
            "Model and frame",
            {
                app::choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
-                   .help(std::string("igrf: ") + dipole::igrf14.display_name + "; dipole: " +
-                         dipole::igrf14.display_name +
+                   .help(std::string("igrf: ") + dipole::igrf14.display_name +
+                         "; dipole: " + dipole::igrf14.display_name +
                          "'s centred dipole of each sample's year; wmm: " +
                          dipole::wmm2025.display_name + ", samples in " +
                          app::years_text(dipole::wmm2025)),
@@ -418,8 +418,8 @@ int main(int argc, char** argv) {
   std::optional<dipole::trajectory_wmm_model<double>> wmm;
   const dipole::trajectory_dipole_model<double> dipole_model;
   if (opt.model != "dipole")
-    series = std::make_unique<dipole::igrf_series<double>>(max_degree,
-                                                           app::set_of_model(opt.model));
+    series =
+        std::make_unique<dipole::igrf_series<double>>(max_degree, app::set_of_model(opt.model));
   if (opt.model == "igrf") igrf.emplace(*series);
   if (opt.model == "wmm") wmm.emplace(*series);
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {

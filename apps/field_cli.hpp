@@ -42,8 +42,8 @@ inline std::vector<flag> field_flags(field_options& opt) {
           choice_flag("--model", {"igrf", "dipole", "wmm"}, opt.model)
               .help(std::string("igrf: the full ") + igrf14.display_name +
                     " field; dipole: the epoch's centred dipole only (degree 1 of " +
-                    igrf14.display_name + "); wmm: " + wmm2025.display_name +
-                    ", decimal_year in " + years_text(wmm2025)),
+                    igrf14.display_name + "); wmm: " + wmm2025.display_name + ", decimal_year in " +
+                    years_text(wmm2025)),
           integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
                        max_degree_of_all_models(), opt.max_degree)
               .help("truncate the model at degree N (not with --model dipole)",

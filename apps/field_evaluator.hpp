@@ -44,7 +44,8 @@ class field_evaluator {
   }
 
   field_evaluator(model_kind model, int max_degree, bool geodetic)
-      : field_evaluator(model, uses_series(model) ? make_series(max_degree, set_of(model)) : nullptr,
+      : field_evaluator(model,
+                        uses_series(model) ? make_series(max_degree, set_of(model)) : nullptr,
                         geodetic) {}
 
   /// With a series from make_series of the model's set (required for igrf and wmm).
@@ -83,8 +84,7 @@ class field_evaluator {
     // taken from the colatitude itself so that 90 - colat is never rounded.
     const double st = std::sin(colat), ct = std::cos(colat);
     const double sp = std::sin(lon), cp = std::cos(lon);
-    if (uses_series(model_))
-      return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NEDgd;
+    if (uses_series(model_)) return igrf_.field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NEDgd;
     const geocentric_point<double> g =
         geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
     // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).

@@ -219,6 +219,13 @@ if(TARGET dipole-field)
   target_compile_definitions(test_dipole_field_flags PRIVATE
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_flags dipole-field)
+  # --model wmm, --elements, --compare-model through dipole-field and dipole-csv.
+  if(TARGET dipole-csv)
+    dipole_add_catch_test(test_wmm_apps test_wmm_apps.cpp)
+    target_compile_definitions(test_wmm_apps PRIVATE
+      DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>" DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+    add_dependencies(test_wmm_apps dipole-field dipole-csv)
+  endif()
 endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
