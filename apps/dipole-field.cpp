@@ -82,7 +82,8 @@ dipole::app::app_info field_app_info() {
       "WMM2025 (NOAA NCEI and BGS): one epoch, " +
       dipole::app::shortest(double(dipole::wmm2025.last_epoch_year())) + ", degree " +
       std::to_string(dipole::wmm2025.max_degree) +
-      ", linear secular variation, the same synthesis.\n"
+      ",\n"
+      "linear secular variation, the same synthesis.\n"
       "\n"
       "Exit status: 0 success; 1 a read or write error (e.g. a full disk); 2 a bad option,\n"
       "or at least one bad input line (reported on standard error with its line number; the\n"

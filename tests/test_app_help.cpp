@@ -243,7 +243,11 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
   CHECK(help.find(std::to_string(dipole::igrf14.first_epoch_year) +
                   " <= X <= " + dipole::app::shortest(double(dipole::igrf14.valid_until_year))) !=
         std::string::npos);
-  CHECK(help.find("1 <= N <= " + std::to_string(dipole::igrf14.max_degree) + " (IGRF-14 degree)") !=
+  CHECK(help.find("1 <= N <= " + std::to_string(dipole::igrf14.max_degree) + " (degree; igrf [1, " +
+                  std::to_string(dipole::igrf14.max_degree) + "], wmm [1, " +
+                  std::to_string(dipole::wmm2025.max_degree) + "])") != std::string::npos);
+  CHECK(help.find("wmm [" + std::to_string(dipole::wmm2025.first_epoch_year) + ", " +
+                  dipole::app::shortest(double(dipole::wmm2025.valid_until_year)) + "]") !=
         std::string::npos);
 }
 

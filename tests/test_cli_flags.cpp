@@ -474,6 +474,7 @@ TEST_CASE("every flag in --help has its test here or in test_compare_columns.cpp
                                         "--max-degree",
                                         "--compare",
                                         "--compare-series",
+                                        "--compare-model",  // test_wmm_apps.cpp
                                         "--dt",
                                         "--samples",
                                         "--t0",

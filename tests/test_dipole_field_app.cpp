@@ -250,7 +250,7 @@ TEST_CASE("dipole-field: --help, --version and bad options", "[app][cli]") {
   CHECK(version.out.find(DIPOLE_VERSION_STRING) != std::string::npos);
   CHECK(version.out.find("igrf14") != std::string::npos);
   for (const std::vector<std::string>& args : {std::vector<std::string>{"--frobnicate"},
-                                               {"--model", "wmm"},
+                                               {"--model", "wmm2025"},
                                                {"--model"},
                                                {"--max-degree", "14"},
                                                {"--max-degree", "0"},
