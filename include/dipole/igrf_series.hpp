@@ -20,9 +20,9 @@ namespace dipole {
 /// The fold is linear in the coefficients and the coefficients are linear in time between
 /// epochs, so interpolating the folded weights gives the same model as folding the
 /// interpolated coefficients, to rounding (tests/test_igrf_series.cpp); the same holds for the
-/// rate weights (the secular variation), the slope of the two folded epochs or the folded SV. Fixed-size storage:
-/// Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double; build it once, and not
-/// on a small stack. Columns must be at least set.num_epochs + 1.
+/// rate weights (the secular variation), the slope of the two folded epochs or the folded SV.
+/// Fixed-size storage: Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double;
+/// build it once, and not on a small stack. Columns must be at least set.num_epochs + 1.
 template <class S, int Columns>
 class igrf_series {
   static_assert(std::is_floating_point_v<S>, "dipole: igrf_series needs a floating-point S");
@@ -58,8 +58,12 @@ class igrf_series {
   }
 
   /// Sets `out` to the model at decimal_year (the rules of make_igrf_model) and returns how it
-  /// went; on failure `out` returns NaN.
-  igrf_status model_at(double decimal_year, igrf_model<S>& out) const noexcept {
+  /// went; on failure `out` returns NaN. with_gradient also maps the interpolated weights to
+  /// the gradient's (about twice the interpolation's work; in S, so a float model's gradient
+  /// weights are rounded twice); without it, out.field_and_gradient_E() keeps stale weights and
+  /// out.has_gradient() is false.
+  igrf_status model_at(double decimal_year, igrf_model<S>& out,
+                       bool with_gradient = false) const noexcept {
     igrf_status st = status_;
     if (st.ok())
       st = check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
@@ -97,6 +101,11 @@ class igrf_series {
     out.year_ = decimal_year;
     out.a_ = scalar_cast<S>(set_->reference_radius_m);
     out.set_name_ = set_->name;
+    if (with_gradient) {
+      out.fold_gradient_from_terms();
+    } else {
+      out.has_gradient_ = false;
+    }
     return st;
   }
 

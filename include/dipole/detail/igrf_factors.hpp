@@ -46,6 +46,23 @@ constexpr int igrf_column_start(int m) noexcept {
 /// Index of the term (n', m').
 constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n - m; }
 
+/// Layout of the field-and-gradient terms (igrf_model::field_and_gradient_E): the gradient of
+/// degree n uses V/W of degree n + 2, so one term per V_n''m''/W_n''m'' with n'' = 0..15, column-
+/// major like the field's, each term igrf_grad_term_size numbers: k1, k2, then for each of 12
+/// outputs (Bx, By, Bz, then G_xx, G_xy, ..., G_zz row-major, G_ik = dB_i/dx_k) the weight of V
+/// (at igrf_grad_weight + 2 k) and of W (+1).
+inline constexpr int igrf_grad_degree = igrf_storage_degree + 2;
+inline constexpr int igrf_grad_num_terms = tri(igrf_grad_degree + 1, 0);  // n'' <= 15: 136
+inline constexpr int igrf_grad_outputs = 12;
+inline constexpr int igrf_grad_weight = 2;
+inline constexpr int igrf_grad_term_size = igrf_grad_weight + 2 * igrf_grad_outputs;
+/// Index of the first term of column m'' in the gradient layout.
+constexpr int igrf_grad_column_start(int m) noexcept {
+  return (igrf_grad_degree + 1) * m - m * (m - 1) / 2;
+}
+/// Index of the term (n'', m'') in the gradient layout.
+constexpr int igrf_grad_term(int n, int m) noexcept { return igrf_grad_column_start(m) + n - m; }
+
 /// Constant factors of the synthesis, made at compile time for each scalar type.
 template <class S>
 struct igrf_factors {
@@ -131,7 +148,25 @@ struct igrf_factors {
     return sc;
   }
 
+  /// The gradient layout's terms with their recursion factors (as make_prototype, to n'' = 15)
+  /// and zero weights.
+  static constexpr std::array<S, igrf_grad_term_size * igrf_grad_num_terms>
+  make_grad_prototype() noexcept {
+    std::array<S, igrf_grad_term_size * igrf_grad_num_terms> t{};
+    for (int m = 0; m <= igrf_grad_degree; ++m) {
+      for (int n = m + 1; n <= igrf_grad_degree; ++n) {
+        const auto i = static_cast<std::size_t>(igrf_grad_term_size * igrf_grad_term(n, m));
+        const long double d = static_cast<long double>(n - m);
+        t[i + igrf_k1] = scalar_cast<S>(static_cast<long double>(2 * n - 1) / d);
+        t[i + igrf_k2] = scalar_cast<S>(static_cast<long double>(n + m - 1) / d);
+      }
+    }
+    return t;
+  }
+
   static constexpr std::array<S, igrf_term_size* igrf_num_vw> prototype = make_prototype();
+  static constexpr std::array<S, igrf_grad_term_size* igrf_grad_num_terms> grad_prototype =
+      make_grad_prototype();
   /// scatter_of[2 tri(n, m)] for g_nm, [2 tri(n, m) + 1] for h_nm.
   static constexpr std::array<scatter, 2 * igrf_num_coeffs> scatter_of = make_scatter();
 };

@@ -1,0 +1,232 @@
+// The analytic gradient G = dB/dr of the spherical-harmonic synthesis
+// (igrf_model::field_and_gradient_E): against central differences of the field with a derived
+// bound, symmetric and trace-free to rounding, near and on the poles, at degrees 1, 2 and 13,
+// the dipole's closed-form gradient at degree 1, NED bases, igrf_series, and float.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <random>
+
+#include "dipole/epoch_dipole.hpp"
+#include "dipole/igrf.hpp"
+#include "dipole/params.hpp"
+#include "support/catch.hpp"
+#include "support/igrf_tolerance.hpp"
+
+using namespace dipole;
+
+namespace {
+
+/// A random Earth-fixed point [m], r from 6000 km to GEO; one in five within a micro-degree of
+/// a pole, one in twenty exactly on one.
+Eigen::Vector3d random_point(std::mt19937_64& rng, int k) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double micro = 1e-6 * double(constants::pi) / 180.0;
+  const double r = 6.0e6 + 3.6e7 * u(rng) * u(rng);
+  double colat = std::acos(2.0 * u(rng) - 1.0);
+  if (k % 10 == 0) colat = k % 20 == 0 ? 0.0 : micro * u(rng);
+  if (k % 10 == 5)
+    colat = k % 20 == 5 ? double(constants::pi) : double(constants::pi) - micro * u(rng);
+  const double lon = 2.0 * double(constants::pi) * u(rng);
+  return {r * std::sin(colat) * std::cos(lon), r * std::sin(colat) * std::sin(lon),
+          r * std::cos(colat)};
+}
+
+/// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T]: a bound on |B_n| anywhere on the
+/// sphere of radius r (each component of -grad of a unit Schmidt harmonic is at most
+/// (n + 1) |P| + n |dP| + n |P/sin| <= 2n + 1 in size, |P_n^m| <= 1).
+double degree_bound_T(const igrf_model<double>& m, int n, double r) {
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
+  return std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
+}
+
+/// The field's size for rounding, sum_n S_n [T], and the gradient's, sum_n (n + 2)/r S_n [T/m]
+/// (one derivative of a degree-n solid harmonic term r^-(n+2) scales it by <= (n + 2)/r).
+double field_scale_T(const igrf_model<double>& m, double r) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) s += degree_bound_T(m, n, r);
+  return s;
+}
+double gradient_scale_T_m(const igrf_model<double>& m, double r) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) s += double(n + 2) / r * degree_bound_T(m, n, r);
+  return s;
+}
+/// The third derivative's size, sum_n (n + 2)(n + 3)(n + 4)/r^3 S_n [T/m^3].
+double third_scale_T_m3(const igrf_model<double>& m, double r) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n)
+    s += double((n + 2) * (n + 3) * (n + 4)) / (r * r * r) * degree_bound_T(m, n, r);
+  return s;
+}
+
+/// Central differences of field_E, column k = dB/dx_k.
+Eigen::Matrix3d central_gradient(const igrf_model<double>& m, const Eigen::Vector3d& r, double h) {
+  Eigen::Matrix3d G;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[k] = h;
+    G.col(k) = (m.field_E(r + e) - m.field_E(r - e)) / (2.0 * h);
+  }
+  return G;
+}
+
+}  // namespace
+
+TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "[igrf][gradient]") {
+  std::mt19937_64 rng(20261230);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  for (int N : {1, 2, 13}) {
+    double worst = 0.0;
+    for (int k = 0; k < 2000; ++k) {
+      const auto m = make_igrf_model<double>(year(rng), N).model;
+      const Eigen::Vector3d r_E = random_point(rng, k);
+      const double r = r_E.norm();
+      // Central difference error per entry: truncation h^2/6 |d^3 B| plus rounding
+      // 2 x 32 eps |B| / (2h) (igrf_synthesis_rel of each field, on the scale sum S_n).
+      // h minimises the sum: h^3 = 3 rounding / third.
+      const double rounding = test::igrf_synthesis_rel<double> * field_scale_T(m, r);
+      const double third = third_scale_T_m3(m, r);
+      const double h = std::cbrt(3.0 * rounding / third);
+      const double bound = h * h / 6.0 * third + rounding / h;
+      const auto fg = m.field_and_gradient_E(r_E);
+      const Eigen::Matrix3d cd = central_gradient(m, r_E, h);
+      INFO("N " << N << " r_E " << r_E.transpose() << " h " << h);
+      // Each entry within the bound; the 3x3 norm within 3x it.
+      CHECK((fg.G_E - cd).cwiseAbs().maxCoeff() <= bound);
+      worst = std::max(worst, (fg.G_E - cd).cwiseAbs().maxCoeff() / bound);
+      // A bound that is not empty: the gradient is 1e5 times larger.
+      CHECK(fg.G_E.norm() > 1e5 * bound);
+      // B from the same recursion equals field_E to two syntheses' rounding.
+      CHECK((fg.B_E - m.field_E(r_E)).norm() <=
+            test::igrf_two_syntheses_rel<double> * field_scale_T(m, r));
+    }
+    WARN("degree " << N << ": worst |G - central difference| / bound " << worst);
+  }
+}
+
+TEST_CASE("gradient: symmetric and trace-free to rounding", "[igrf][gradient]") {
+  // Outside the sources B = -grad V (G symmetric) and div B = 0 (trace 0). The nine entries
+  // are separate weighted sums, each rounded like a synthesis (32 eps on the gradient's
+  // scale sum (n + 2)/r S_n): an antisymmetric part or trace within 2 x that.
+  std::mt19937_64 rng(20261231);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  double worst_asym = 0.0, worst_trace = 0.0;
+  for (int N : {1, 2, 13}) {
+    for (int k = 0; k < 3000; ++k) {
+      const auto m = make_igrf_model<double>(year(rng), N).model;
+      const Eigen::Vector3d r_E = random_point(rng, k);
+      const Eigen::Matrix3d G = m.field_and_gradient_E(r_E).G_E;
+      const double scale = gradient_scale_T_m(m, r_E.norm());
+      const double bound = test::igrf_two_syntheses_rel<double> * scale;
+      const double asym = (G - G.transpose()).cwiseAbs().maxCoeff();
+      const double trace = std::abs(G.trace());
+      CHECK(asym <= bound);
+      CHECK(trace <= bound);
+      worst_asym = std::max(worst_asym, asym / scale / std::numeric_limits<double>::epsilon());
+      worst_trace = std::max(worst_trace, trace / scale / std::numeric_limits<double>::epsilon());
+    }
+  }
+  WARN("worst asymmetry " << worst_asym << " eps, worst trace " << worst_trace
+                          << " eps (of the gradient scale)");
+}
+
+TEST_CASE("gradient at degree 1 equals the dipole's closed form", "[igrf][gradient][dipole]") {
+  // epoch_dipole of the same year is the degree-1 truncation; vector_dipole::gradient_E is
+  // its closed-form gradient. Two short formulas (short_formula_rel) on the gradient scale.
+  std::mt19937_64 rng(20270101);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  for (int k = 0; k < 1000; ++k) {
+    const double t = year(rng);
+    const auto m = make_igrf_model<double>(t, 1).model;
+    const auto dip = make_epoch_dipole<double>(t);
+    REQUIRE(dip.ok());
+    const Eigen::Vector3d r_E = random_point(rng, k);
+    const Eigen::Matrix3d G = m.field_and_gradient_E(r_E).G_E;
+    const Eigen::Matrix3d G_dip = dip.dipole.vector().gradient_E(r_E);
+    INFO("t " << t << " r_E " << r_E.transpose());
+    CHECK((G - G_dip).cwiseAbs().maxCoeff() <=
+          test::short_formula_rel<double> * gradient_scale_T_m(m, r_E.norm()));
+  }
+}
+
+TEST_CASE("gradient in a NED basis: displacements along N, E, D", "[igrf][gradient][ned]") {
+  // (C G C^T)_ik = d(C B)_i / ds_k for a displacement s along the fixed basis C = dcm_NED_E:
+  // the central differences of the NED field along N, E, D, with the bound of the E test.
+  std::mt19937_64 rng(20270102);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 500; ++k) {
+    const auto m = make_igrf_model<double>(1900.0 + 135.0 * u(rng)).model;
+    const geodetic_position<double> p{(u(rng) - 0.5) * double(constants::pi),
+                                      2.0 * double(constants::pi) * u(rng), 1e6 * u(rng)};
+    const Eigen::Vector3d r_E = geocentric_from_geodetic(p).r_E;
+    const Eigen::Matrix3d C = dcm_NED_E_from_trig<double>(std::cos(p.lat_rad), std::sin(p.lat_rad),
+                                                          std::sin(p.lon_rad), std::cos(p.lon_rad));
+    const Eigen::Matrix3d G_NED =
+        igrf_model<double>::gradient_NED(m.field_and_gradient_E(r_E).G_E, C);
+    const double r = r_E.norm();
+    const double rounding = test::igrf_synthesis_rel<double> * field_scale_T(m, r);
+    const double third = third_scale_T_m3(m, r);
+    const double h = std::cbrt(3.0 * rounding / third);
+    const double bound = h * h / 6.0 * third + rounding / h;
+    for (int j = 0; j < 3; ++j) {
+      const Eigen::Vector3d e = C.row(j).transpose() * h;
+      const Eigen::Vector3d d = C * (m.field_E(r_E + e) - m.field_E(r_E - e)) / (2.0 * h);
+      // The rotation adds a few roundings of |G| (rotation_entry_abs per product).
+      CHECK((G_NED.col(j) - d).cwiseAbs().maxCoeff() <=
+            bound + 2.0 * test::rotation_entry_abs<double> * G_NED.norm());
+    }
+  }
+}
+
+TEST_CASE("igrf_series::model_at with the gradient gives make_igrf_model's",
+          "[igrf][gradient][series]") {
+  auto series = std::make_unique<igrf_series<double>>();
+  REQUIRE(series->status().ok());
+  std::mt19937_64 rng(20270103);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  igrf_model<double> m;
+  for (int k = 0; k < 300; ++k) {
+    const double t = year(rng);
+    REQUIRE(series->model_at(t, m, true).ok());
+    CHECK(m.has_gradient());
+    const auto direct = make_igrf_model<double>(t).model;
+    CHECK(direct.has_gradient());
+    const Eigen::Vector3d r_E = random_point(rng, k);
+    // Interpolated folded weights against folded interpolated coefficients: both syntheses'
+    // rounding on the gradient scale.
+    CHECK((m.field_and_gradient_E(r_E).G_E - direct.field_and_gradient_E(r_E).G_E)
+              .cwiseAbs()
+              .maxCoeff() <=
+          test::igrf_two_syntheses_rel<double> * gradient_scale_T_m(direct, r_E.norm()));
+  }
+  REQUIRE(series->model_at(2000.0, m).ok());
+  CHECK(!m.has_gradient());
+  // A model that failed to build has a NaN gradient.
+  const auto bad = make_igrf_model<double>(1800.0);
+  CHECK(!bad.ok());
+  CHECK(std::isnan(bad.model.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0)).G_E(0, 0)));
+}
+
+TEST_CASE("gradient in float: built in double, rounded once", "[igrf][gradient][float]") {
+  // The float weights are the double ones rounded once; the float synthesis then rounds like
+  // the field (32 eps_float), plus the float position's rounding moving each degree-n term by
+  // (n + 3) eps/2 relative: 2 x igrf_synthesis_rel<float> on the gradient scale.
+  std::mt19937_64 rng(20270104);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = year(rng);
+    const auto md = make_igrf_model<double>(t).model;
+    const auto mf = make_igrf_model<float>(t).model;
+    const Eigen::Vector3d r_E = random_point(rng, k).cast<float>().cast<double>();
+    const Eigen::Matrix3d G_d = md.field_and_gradient_E(r_E).G_E;
+    const Eigen::Matrix3d G_f = mf.field_and_gradient_E(r_E.cast<float>()).G_E.cast<double>();
+    const double rel = (G_f - G_d).cwiseAbs().maxCoeff() / gradient_scale_T_m(md, r_E.norm());
+    worst = std::max(worst, rel / double(std::numeric_limits<float>::epsilon()));
+    CHECK(rel <= double(test::igrf_two_syntheses_rel<float>));
+  }
+  WARN("gradient in float: worst " << worst << " eps_float of the gradient scale");
+}
