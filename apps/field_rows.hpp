@@ -60,7 +60,8 @@ class dipole_rows {
       if (frame_ == output_frame::eci) {
         H = B_N, dH = dB_N;
       } else {
-        const Matrix3<double> dcm = dcm_EN(earth_rotation_angle_rad(p_, t));
+        const double theta = earth_rotation_angle_rad(p_, t);
+        const Matrix3<double> dcm = dcm_EN(theta);
         H = dcm * B_N;
         if (rate_) dH = rate_E_from_N(dcm, p_.earth_rate_rad_s, H, dB_N);
       }
@@ -83,18 +84,19 @@ class dipole_rows {
 /// state (circular_state_N), turned into the Earth-fixed frame at theta = theta0 + we t, the
 /// field synthesised there (igrf_model::field_E) and rotated into the chosen frame. The model is
 /// built once for its epoch and used for the whole run (the secular variation, <= ~0.02 nT per
-/// hour, is below the model's own accuracy).
+/// hour, is below the model's own accuracy), so the rate columns are the time derivative of
+/// these columns and carry no secular variation.
 ///
-/// Rate: a central difference in time of the same components with h = 2^-9 s, so each frame
-/// gets the derivative it names (orbit-frame components, inertial, Earth-fixed observer). Error,
-/// relative to the rate's size |B| w (w = w0 + |we|): the truncation h^2/6 (14 w)^2 (degree-13
-/// harmonics), below 1e-10 in LEO; the synthesis' rounding 32 eps / (h w), about 3e-9; and the
-/// rounding of the phase w t in both evaluations, eps |t| / h = 1.2e-13 |t|/s, which dominates
-/// past |t| ~ 1e4 s (1e-7 at 1e6 s, 1e-4 at the largest |t| = 1e9 s the CLI allows).
+/// Rate, analytic: the Earth-fixed observer sees dB_E/dt = G_E v_E, G_E the model's gradient
+/// (igrf_model::field_and_gradient_E) and v_E = dcm_EN v_N - we z x r_E the velocity relative to
+/// the Earth (rate_E_from_N applied to the position); then eci: dB_N/dt = dcm_NE dB_E/dt +
+/// we z x B_N, orbit: dB_O/dt = dcm_ON dB_N/dt - omega_ON_O x B_O (rate_in_turning_frame,
+/// rate_O_from_N of dipole/frames.hpp). Error: the gradient's rounding, 64 eps of its scale
+/// sum_n (n + 2)/r S_n (tests/test_igrf_gradient.cpp), times |v|, plus a few eps |B| w of the
+/// rotations (w = w0 + |we|): about 1e-14 relative to the rate's size |B| w, and, unlike a
+/// difference in time, no growth with |t| beyond the phase's own rounding in the state.
 class igrf_rows {
  public:
-  static constexpr double rate_step_s = 1.0 / 512;
-
   igrf_rows(const orbit_params<double>& p, const igrf_model<double>& model, output_frame frame,
             bool rate)
       : p_(p), model_(model), frame_(frame), rate_(rate) {}
@@ -102,27 +104,35 @@ class igrf_rows {
   std::size_t columns() const { return rate_ ? 10 : 7; }
 
   void fill(double t, double* row) const noexcept {
-    const Vector3<double> B = field(t);
+    const state_N<double> s = circular_state_N(p_, t);
+    const double theta = earth_rotation_angle_rad(p_, t);
+    const Matrix3<double> dcm = dcm_EN(theta);
+    const Vector3<double> r_E = dcm * s.r_N;
+    Vector3<double> B = model_.field_E(r_E);  // not const: returned in the chosen frame
+    Vector3<double> dB = Vector3<double>::Zero();
+    if (rate_) {
+      const Vector3<double> v_E = rate_E_from_N(dcm, p_.earth_rate_rad_s, r_E, s.v_N);
+      dB = model_.field_and_gradient_E(r_E).G_E * v_E;
+    }
+    if (frame_ != output_frame::ecef) {
+      const Matrix3<double> C_NE = dcm_NE(theta);
+      const Vector3<double> B_N = C_NE * B;
+      const Vector3<double> w_NE_N(0.0, 0.0, -p_.earth_rate_rad_s);  // N turning relative to E
+      Vector3<double> dB_N = Vector3<double>::Zero();
+      if (rate_) dB_N = rate_in_turning_frame(C_NE, w_NE_N, B_N, dB);
+      if (frame_ == output_frame::eci) {
+        B = B_N, dB = dB_N;
+      } else {
+        const Matrix3<double> dcm_ON_ = dcm_ON(s.r_N, s.v_N);
+        B = dcm_ON_ * B_N;
+        if (rate_) dB = rate_O_from_N(dcm_ON_, omega_ON_O(s.r_N, s.v_N), B, dB_N);
+      }
+    }
     const Vector3<double> u = unit_vector(B);
     row[0] = t;
     row[1] = B[0], row[2] = B[1], row[3] = B[2];
     row[4] = u[0], row[5] = u[1], row[6] = u[2];
-    if (rate_) {
-      const Vector3<double> dB =
-          (field(t + rate_step_s) - field(t - rate_step_s)) / (2 * rate_step_s);
-      row[7] = dB[0], row[8] = dB[1], row[9] = dB[2];
-    }
-  }
-
-  /// The field [T] in the chosen frame at t.
-  Vector3<double> field(double t) const noexcept {
-    const state_N<double> s = circular_state_N(p_, t);
-    const double theta = earth_rotation_angle_rad(p_, t);
-    Vector3<double> B_E = model_.field_E(dcm_EN(theta) * s.r_N);  // not const: returned
-    if (frame_ == output_frame::ecef) return B_E;
-    Vector3<double> B_N = dcm_NE(theta) * B_E;
-    if (frame_ == output_frame::eci) return B_N;
-    return dcm_ON(s.r_N, s.v_N) * B_N;
+    if (rate_) row[7] = dB[0], row[8] = dB[1], row[9] = dB[2];
   }
 
  private:

@@ -390,6 +390,81 @@ TEST_CASE("dipole-csv --model igrf with --epoch and --max-degree: that model alo
   CHECK(std::abs(b.rows[3][1] - c.rows[3][1]) > 1e-8);
 }
 
+namespace {
+using AD1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+
+// expected_igrf's path on AutoDiff, seeded d/dt = 1: the exact time derivative of those
+// columns, through the library's field synthesis (igrf_model::field_E on AutoDiff), not its
+// gradient. Also r_E and v_E = dr_E/dt, for the degree-1 dipole check.
+dipole::Vector3<AD1> expected_igrf_ad(const orbit_params<double>& p,
+                                      const dipole::igrf_model<double>& m, double t, frame f,
+                                      dipole::Vector3<AD1>* r_E_out = nullptr) {
+  const orbit_params<AD1> pa = p.cast<AD1>();
+  const auto s = dipole::test::vector_reference_at(pa, AD1(t, 1, 0));
+  const dipole::Vector3<AD1> r_E =
+      dipole::test::vector_reference_to_E(s, dipole::Vector3<AD1>(pa.radius_m * s.r_hat));
+  if (r_E_out) *r_E_out = r_E;
+  const dipole::Vector3<AD1> B_E = m.field_E(r_E);
+  if (f == frame::ecef) return B_E;
+  using std::cos;
+  using std::sin;
+  const AD1 c = cos(s.theta), sn = sin(s.theta);
+  const dipole::Vector3<AD1> B_N(c * B_E[0] - sn * B_E[1], sn * B_E[0] + c * B_E[1], B_E[2]);
+  return f == frame::eci ? B_N : dipole::test::vector_reference_to_O(s, B_N);
+}
+
+Vector3d derivative(const dipole::Vector3<AD1>& v) {
+  return Vector3d(v[0].derivatives()[0], v[1].derivatives()[0], v[2].derivatives()[0]);
+}
+}  // namespace
+
+TEST_CASE("dipole-csv --model igrf --rate: the analytic rate is d/dt of the field columns",
+          "[cli][flags][igrf][rates]") {
+  // The app's rate is G v (the gradient) turned into the frame's rate; the reference is
+  // AutoDiff through the field synthesis along the vector computation's path. Both are exact
+  // derivatives of the same columns, so they differ by rounding only: the field test's budget
+  // (1024 eps + the phase term, check_igrf_rows), on the rate's scale (N + 3) |B| w, w = w0 +
+  // |we| (a degree-N field changes by (N + 3) |B| per radian of the orbit, at most 16 |B|).
+  orbit_params<double> p = report_run();
+  p.inclination_rad = rad(63);
+  p.raan_rad = rad(40);
+  p.gmst0_rad = rad(-20);
+  const double W = p.mean_motion_rad_s() + std::abs(p.earth_rate_rad_s);
+  for (int degree : {1, 6, 13}) {
+    const auto built = dipole::make_igrf_model<double>(2003.7, degree);
+    REQUIRE(built.ok());
+    const auto dip = dipole::make_epoch_dipole<double>(2003.7);
+    for (const auto& [name, f] : {std::pair<std::string, frame>{"orbit", frame::orbit},
+                                  {"eci", frame::eci},
+                                  {"ecef", frame::ecef}}) {
+      INFO("--frame " << name << " --max-degree " << degree);
+      const csv_output out =
+          run_csv(with_grid({"--model", "igrf", "--epoch", "2003.7", "--max-degree",
+                             std::to_string(degree), "--inclination-deg", "63", "--raan-deg", "40",
+                             "--gmst-deg", "-20", "--frame", name, "--rate"}));
+      REQUIRE(out.header.size() == 10);
+      CHECK(out.header[7].rfind("dHx", 0) == 0);
+      for (const auto& row : out.rows) {
+        const double t = row[0];
+        const Vector3d dB(row[7], row[8], row[9]);
+        dipole::Vector3<AD1> r_E;
+        const dipole::Vector3<AD1> ref = expected_igrf_ad(p, built.model, t, f, &r_E);
+        const double B = Vector3d(ref[0].value(), ref[1].value(), ref[2].value()).norm();
+        const double tol = (1024 * eps + 16 * 9 * eps * W * std::abs(t)) * 16 * B * W;
+        CHECK((dB - derivative(ref)).norm() <= tol);
+        CHECK(derivative(ref).norm() > 1e6 * tol);  // a bound far below the rate itself
+        if (degree == 1 && f == frame::ecef) {
+          // Degree 1 is IGRF's centred dipole: the vector dipole's closed-form gradient
+          // (vector_dipole::gradient_E) times the Earth-relative velocity gives the same rate.
+          const Vector3d rE(r_E[0].value(), r_E[1].value(), r_E[2].value());
+          const Vector3d dip_rate = dip.dipole.vector().gradient_E(rE) * derivative(r_E);
+          CHECK((dB - dip_rate).norm() <= tol);
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("dipole-csv --epoch with the dipole model: IGRF-14's dipole of that year",
           "[cli][flags][igrf]") {
   // The centred dipole of the epoch from its degree-1 Gauss coefficients, derived here:

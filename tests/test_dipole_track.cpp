@@ -395,8 +395,9 @@ TEST_CASE("dipole-track: the same states as CSV and as OEM in UTC, TAI, TT, GPS:
 // The bound derived per sample: the difference's truncation error is h^2/6 |B'''|; the
 // difference of D(h) and D(h/2) estimates it as (4/3)|D(h) - D(h/2)| ~ (h^2/6)|B'''|, so
 // |rate - D(h)| <= 2 |D(h) - D(h/2)| + the printed field's rounding (eps |B| / h, twice) +
-// the tool's own rate error (the IGRF step's bound, ~5e-17 T/s, and the rotation terms'
-// omitted precession-nutation rate, 3 |B| 3e-11 rad/s). The orbit frame's rate assumes no
+// the tool's own rate error (the analytic gradient's rounding, 64 eps of its scale, <= 16 |B| / r
+// at degree 13 in LEO, times |v| <= 8 km/s, and the rotation terms' omitted precession-nutation
+// rate, 3 |B| 3e-11 rad/s). The orbit frame's rate assumes no
 // roll (in-plane acceleration): the Hermite path between Keplerian states is a combination of
 // in-plane vectors, so it stays in the orbit plane and has none.
 TEST_CASE("dipole-track: the rate columns against central differences of the field columns",
@@ -426,7 +427,7 @@ TEST_CASE("dipole-track: the rate columns against central differences of the fie
           const double d_h2 = (tb.at(3, c) - tb.at(1, c)) / h;
           const double B = tb.at(2, "B_T");
           const double rounding = 2 * 32 * 2.3e-16 * B / h;  // 32 eps |B| per field, 2 D's
-          const double model_rate = 5e-17 + 3 * B * 3e-11;
+          const double model_rate = 64 * 2.3e-16 * 16 * B / 6.4e6 * 8e3 + 3 * B * 3e-11;
           const double bound = 2 * std::fabs(d_h - d_h2) + rounding + model_rate;
           worst_err = std::max(worst_err, std::fabs(rate - d_h));
           worst_ratio = std::max(worst_ratio, std::fabs(rate - d_h) / bound);

@@ -20,11 +20,11 @@
 //                           rho x B_NED; undefined at the poles (l' sin(lat) diverges);
 //   orbit frame O:          from the GCRF state, dB_O/dt = C_ON dB_N/dt - w_ON_O x B_O
 //                           (dipole/frames.hpp: in-plane acceleration, no roll rate).
-// The secular variation is a central difference in the decimal year at fixed position, of
-// +-1 hour (double; longer where S cannot resolve an hour of the year): IGRF is linear in time
-// between its 5-year epochs, so this is exact to rounding except within an hour of an epoch
-// (2025.0), where the derivative has a kink and the difference returns the mean of both sides. Its
-// size: tens of nT per year, ~1e-6 nT/s. The Earth's rotation vector is the constant-rate one
+// The secular variation is the model's own (the adapter's secular_rate_E: the time rule's rate
+// of the coefficients, per second of the sample's year): IGRF is linear in time between its
+// 5-year epochs, so the rate is piecewise constant and takes, at an epoch instant, the slope of
+// the segment that starts there (dipole/igrf_model.hpp). Its size: tens of nT per year,
+// ~1e-6 nT/s. The Earth's rotation vector is the constant-rate one
 // (precession-nutation and polar-motion rates, < 3e-11 rad/s, are left out: a relative 4e-7 of the
 // rotation term; docs/time-and-frames.md).
 
@@ -213,22 +213,9 @@ trajectory_field_sample<S> field_along_trajectory(
 
   const Vector3<S> B_E = model.field_E(when.decimal_year, r_E);
   Vector3<S> dB_E = Vector3<S>::Zero();
-  if (want_rate) {
-    // Secular variation at fixed r: +-1 hour in decimal years (see the header comment), or
-    // +-16 ulp of the year in S where that is longer (float: ~34 h), the two years rounded to
-    // S first so that the step divided by is the one the model sees.
-    const double year_seconds =
-        static_cast<double>(days_in_year(static_cast<int>(std::floor(when.decimal_year)))) *
-        seconds_per_day;
-    const double ulp_years = 16.0 * static_cast<double>(std::numeric_limits<S>::epsilon()) *
-                             std::fabs(when.decimal_year);
-    const double half_step = std::max(3600.0 / year_seconds, ulp_years);
-    const double y_hi = static_cast<double>(static_cast<S>(when.decimal_year + half_step));
-    const double y_lo = static_cast<double>(static_cast<S>(when.decimal_year - half_step));
-    const Vector3<S> sv = (model.field_E(y_hi, r_E) - model.field_E(y_lo, r_E)) /
-                          scalar_cast<S>(static_cast<long double>((y_hi - y_lo) * year_seconds));
-    dB_E = model.spatial_rate_E(when.decimal_year, r_E, v_E) + sv;
-  }
+  if (want_rate)  // along the ECEF velocity, plus the secular variation at fixed r
+    dB_E = model.spatial_rate_E(when.decimal_year, r_E, v_E) +
+           model.secular_rate_E(when.decimal_year, r_E);
 
   const Vector3<S>& w_E = ef.omega_itrf;
   switch (out_frame) {

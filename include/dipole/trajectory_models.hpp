@@ -1,15 +1,18 @@
 #pragma once
 // The field models as trajectory_field.hpp uses them: one adapter per model, each answering
 // "is this decimal year valid" and "B [T] in ECEF components at this year and ECEF position",
-// plus the spatial rate along an ECEF velocity. Every call into the model headers of the
-// library is in this file, so that a change of their API is adapted here and nowhere else.
+// plus the spatial rate along an ECEF velocity and the secular variation at a fixed point.
+// Every call into the model headers of the library is in this file, so that a change of their
+// API is adapted here and nowhere else.
 //
-// A third model (e.g. WMM2025) is one more class with the same four members:
+// A third model (e.g. WMM2025) is one more class with the same five members:
 //   field_model_check check(double decimal_year) const noexcept;
 //   const char* name() const noexcept;
 //   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept;
 //   Vector3<S> spatial_rate_E(double decimal_year, const Vector3<S>& r_E_m,
-//                             const Vector3<S>& v_E_m_s) const noexcept;
+//                             const Vector3<S>& v_E_m_s) const noexcept;      // G_E v_E [T/s]
+//   Vector3<S> secular_rate_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept;
+//                                                              // dB_E/dt at fixed r_E [T/s]
 
 #include <cmath>
 #include <limits>
@@ -19,6 +22,7 @@
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
 #include "dipole/scalar.hpp"
+#include "dipole/time.hpp"
 #include "dipole/vector_dipole.hpp"
 
 namespace dipole {
@@ -33,25 +37,25 @@ struct field_model_check {
 };
 
 namespace detail {
-/// The step of a central difference of a degree-n potential field along a straight line,
-/// from the error bound (dipole-dominated field, |B| ~ r^-3, so that
-/// |d^3 B / ds^3| <= 60 |B| / r^3 along any direction):
-///   error(h) <= (h^2 / 6) 60 |B| / r^3 + rounding_eps |B| / h     (h: the step in metres)
-/// minimal at h = r (rounding_eps / 20)^(1/3); with rounding_eps = 32 eps (the IGRF synthesis'
-/// rounding bound, dipole/igrf_model.hpp) h = 7.1e-6 r for double, and the bound is then
-/// 3 rounding_eps |B| / (2 h) = 1.0e-9 |B| / r, e.g. 7e-24 T/m x |v| at 7000 km: about
-/// 5e-17 T/s (5e-8 nT/s) at 7.5 km/s.
+/// Seconds in the calendar year a decimal year lies in: the secular variation [T/yr] of the
+/// models is per decimal year, and a decimal year advances by 1/(days_in_year 86400 s) per
+/// second within its year (dipole/time.hpp, decimal_year).
+inline double seconds_in_decimal_year(double decimal_year) noexcept {
+  return static_cast<double>(days_in_year(static_cast<int>(std::floor(decimal_year)))) *
+         seconds_per_day;
+}
+
+/// The secular variation [T/yr] of a model, in T/s at that year.
 template <class S>
-S central_difference_step_m(const S& radius_m) noexcept {
-  using std::cbrt;
-  const S rounding_eps = S(32) * std::numeric_limits<S>::epsilon();
-  return radius_m * cbrt(rounding_eps / S(20));
+Vector3<S> per_second(const Vector3<S>& per_year, double decimal_year) noexcept {
+  return per_year / scalar_cast<S>(static_cast<long double>(seconds_in_decimal_year(decimal_year)));
 }
 }  // namespace detail
 
 /// IGRF-14's centred dipole of the sample's own decimal year (the degree-1 terms, interpolated
 /// with IGRF's time rule), as a vector dipole: B in closed form and dB/dt from its analytic
-/// gradient, dB_E/dt = G_E v_E.
+/// gradient, dB_E/dt = G_E v_E, plus the secular variation of the degree-1 terms (the dipole
+/// is the degree-1 truncation exactly, dipole/epoch_dipole.hpp, so its SV is that model's).
 template <class S>
 class trajectory_dipole_model {
  public:
@@ -69,6 +73,10 @@ class trajectory_dipole_model {
                             const Vector3<S>& v_E_m_s) const noexcept {
     return at(decimal_year).gradient_E(r_E_m) * v_E_m_s;
   }
+  Vector3<S> secular_rate_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
+    const igrf_model<S> m = make_igrf_model<S>(decimal_year, 1).model;
+    return detail::per_second<S>(m.secular_variation_E(r_E_m), decimal_year);
+  }
 
  private:
   static vector_dipole<S> at(double decimal_year) noexcept {
@@ -79,9 +87,11 @@ class trajectory_dipole_model {
 /// IGRF-14 truncated at a degree, at the sample's own decimal year, through a folded series
 /// (dipole/igrf_series.hpp: one interpolation of the folded epochs per sample). The series is 250 KB:
 /// the caller builds it once (on the heap) and keeps it alive while this adapter is used.
-/// Until the analytic gradient of the spherical-harmonic synthesis exists, dB_E/dt along v_E is
-/// a central difference with the step of detail::central_difference_step_m (bound stated
-/// there: ~5e-8 nT/s in LEO, against rates of tens of nT/s).
+/// dB_E/dt along v_E is the analytic gradient times the velocity, G_E v_E
+/// (igrf_model::field_and_gradient_E), and the secular variation the model's own time rule
+/// (igrf_model::secular_variation_E) in T/s of the sample's year. Their rounding: 64 eps of the
+/// gradient's scale times |v| (tests/test_igrf_gradient.cpp), ~1e-15 relative, i.e. ~1e-14 nT/s
+/// against rates of tens of nT/s in LEO.
 template <class S>
 class trajectory_igrf_model {
  public:
@@ -102,13 +112,14 @@ class trajectory_igrf_model {
   }
   Vector3<S> spatial_rate_E(double decimal_year, const Vector3<S>& r_E_m,
                             const Vector3<S>& v_E_m_s) const noexcept {
-    const S speed = v_E_m_s.norm();
-    if (!(speed > S(0))) return Vector3<S>::Zero();
+    igrf_model<S> m;
+    series_->model_at(decimal_year, m, true);
+    return m.field_and_gradient_E(r_E_m).G_E * v_E_m_s;
+  }
+  Vector3<S> secular_rate_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
     igrf_model<S> m;
     series_->model_at(decimal_year, m);
-    const S tau = detail::central_difference_step_m(r_E_m.norm()) / speed;  // [s]
-    const Vector3<S> step = v_E_m_s * tau;
-    return (m.field_E(r_E_m + step) - m.field_E(r_E_m - step)) / (S(2) * tau);
+    return detail::per_second<S>(m.secular_variation_E(r_E_m), decimal_year);
   }
 
  private:
