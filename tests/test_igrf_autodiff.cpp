@@ -1,0 +1,104 @@
+// The spherical-harmonic synthesis on Eigen::AutoDiffScalar (igrf_model::field_E<T> and
+// secular_variation_E<T>): a model built in double, evaluated on AutoDiff positions, gives the
+// exact Jacobian of its own rounding-free formula, against which the analytic gradient
+// (field_and_gradient_E) is checked; and the AutoDiff value is the double path.
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "dipole/igrf.hpp"
+#include "dipole/params.hpp"
+// After Eigen/Core, which this header does not include itself.
+#include <unsupported/Eigen/AutoDiff>
+
+#include "support/catch.hpp"
+#include "support/igrf_tolerance.hpp"
+
+using namespace dipole;
+
+namespace {
+using AD3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+
+Eigen::Vector3d random_point(std::mt19937_64& rng, int k) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double micro = 1e-6 * double(constants::pi) / 180.0;
+  const double r = 6.0e6 + 3.6e7 * u(rng) * u(rng);
+  double colat = std::acos(2.0 * u(rng) - 1.0);
+  if (k % 10 == 0) colat = k % 20 == 0 ? 0.0 : micro * u(rng);
+  if (k % 10 == 5)
+    colat = k % 20 == 5 ? double(constants::pi) : double(constants::pi) - micro * u(rng);
+  const double lon = 2.0 * double(constants::pi) * u(rng);
+  return {r * std::sin(colat) * std::cos(lon), r * std::sin(colat) * std::sin(lon),
+          r * std::cos(colat)};
+}
+
+/// The gradient's size for rounding [T/m]: sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m |g|+|h|
+/// (tests/test_igrf_gradient.cpp derives it); with rates = true the same of the SV's rates
+/// [T/(m yr)].
+double gradient_scale_T_m(const igrf_model<double>& m, double r, bool rates = false) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) {
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k)
+      sum += rates ? std::abs(m.g_rate_T(n, k)) + std::abs(m.h_rate_T(n, k))
+                   : std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
+    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
+  }
+  return s;
+}
+
+Vector3<AD3> seeded(const Eigen::Vector3d& r) {
+  Vector3<AD3> x;
+  for (int i = 0; i < 3; ++i) x[i] = AD3(r[i], 3, i);
+  return x;
+}
+}  // namespace
+
+TEST_CASE("AutoDiff through the synthesis: the Jacobian is the analytic gradient",
+          "[igrf][autodiff][gradient]") {
+  // Two roundings of the same derivative (the forward-mode chain through the V/W recursion,
+  // and the folded gradient weights): each like a synthesis, 32 eps of the gradient scale.
+  std::mt19937_64 rng(20270201);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  double worst = 0.0;
+  for (int N : {1, 2, 13}) {
+    for (int k = 0; k < 1000; ++k) {
+      const auto m = make_igrf_model<double>(year(rng), N).model;
+      const Eigen::Vector3d r = random_point(rng, k);
+      const Vector3<AD3> B = m.field_E(seeded(r));
+      Eigen::Matrix3d J;
+      for (int i = 0; i < 3; ++i) J.row(i) = B[i].derivatives().transpose();
+      const auto fg = m.field_and_gradient_E(r);
+      // The value is the double path bit for bit (same operations in the same order).
+      CHECK(Eigen::Vector3d(B[0].value(), B[1].value(), B[2].value()) == m.field_E(r));
+      const double scale = gradient_scale_T_m(m, r.norm());
+      INFO("N " << N << " r " << r.transpose());
+      CHECK((J - fg.G_E).cwiseAbs().maxCoeff() <= test::igrf_two_syntheses_rel<double> * scale);
+      worst = std::max(worst, (J - fg.G_E).cwiseAbs().maxCoeff() / scale /
+                                  std::numeric_limits<double>::epsilon());
+    }
+  }
+  WARN("AutoDiff Jacobian vs analytic gradient: worst " << worst << " eps of the scale");
+}
+
+TEST_CASE("AutoDiff through the SV synthesis: its value is secular_variation_E",
+          "[igrf][autodiff][sv]") {
+  // The SV is the same synthesis on the rate weights: on AutoDiff its value is the double
+  // SV bit for bit, and its Jacobian (dSV/dr) is symmetric and trace-free like G's.
+  std::mt19937_64 rng(20270202);
+  std::uniform_real_distribution<double> year(1900.0, 2035.0);
+  for (int k = 0; k < 500; ++k) {
+    const auto m = make_igrf_model<double>(year(rng)).model;
+    const Eigen::Vector3d r = random_point(rng, k);
+    const Vector3<AD3> sv = m.secular_variation_E(seeded(r));
+    CHECK(Eigen::Vector3d(sv[0].value(), sv[1].value(), sv[2].value()) == m.secular_variation_E(r));
+    Eigen::Matrix3d J;
+    for (int i = 0; i < 3; ++i) J.row(i) = sv[i].derivatives().transpose();
+    // Each entry rounds like a synthesis on the SV's gradient scale (as for G above).
+    const double bound =
+        test::igrf_two_syntheses_rel<double> * gradient_scale_T_m(m, r.norm(), true);
+    CHECK((J - J.transpose()).cwiseAbs().maxCoeff() <= bound);
+    CHECK(std::abs(J.trace()) <= bound);
+    CHECK(J.norm() > 1e6 * bound);
+  }
+}
