@@ -67,7 +67,8 @@ dipole::app::app_info field_app_info() {
       "Output: the header X_north_nT,Y_east_nT,Z_down_nT,F_nT, then one line per point: the\n"
       "field in the local north/east/down frame and its magnitude, in nT, each number the\n"
       "shortest text that reads back to the same double. At a pole (colatitude 0 or 180) north\n"
-      "and east are the limits along the given meridian.\n";
+      "and east are the limits along the given meridian. --sv, then --gradient, append their\n"
+      "columns in that order, in the same north/east/down basis.\n";
   info.epilogue =
       "Model: IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302), Schmidt semi-normalised,\n"
       "reference radius 6371.2 km, linear in time between the 5-year epochs " +
@@ -109,13 +110,20 @@ int main(int argc, char** argv) {
   }
   csv_writer out(target.fd(), std::size_t(1) << 16);
   out.reserve(64);
-  out.text("X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
+  // Column order: the field and F, then the SV (--sv), then the gradient (--gradient).
+  std::string header = "X_north_nT,Y_east_nT,Z_down_nT,F_nT";
+  if (opt.sv) header += ",dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr";
+  if (opt.gradient)
+    for (const char* b : {"X", "Y", "Z"})
+      for (const char* s : {"N", "E", "D"}) header += std::string(",d") + b + "_d" + s + "_nT_km";
+  out.text(header + "\n");
   bool write_failed = false;
 
   point_field_spec specs[4];
   point_field_specs(opt.geodetic, specs);
 
   field_evaluator eval(model, int(opt.max_degree), opt.geodetic);
+  eval.want_derivatives(opt.sv, opt.gradient);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;
   auto bad = [&](const std::string& what) {
@@ -146,8 +154,25 @@ int main(int argc, char** argv) {
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    const double row[4] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
-    if (!out.row(row, 4)) write_failed = true;
+    double row[4 + 4 + 9] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
+    std::size_t n = 4;
+    if (opt.sv || opt.gradient) {
+      const ned_derivatives d = eval.derivatives(v[1], v[2], v[3]);
+      if (opt.sv) {
+        const dipole::Vector3<double> sv_nT =
+            d.sv_T_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);
+        row[n++] = sv_nT[0], row[n++] = sv_nT[1], row[n++] = sv_nT[2];
+        row[n++] = B_nT.dot(sv_nT) / row[3];  // dF/dt = B . dB/dt / F
+      }
+      if (opt.gradient) {
+        // T/m -> nT/km: 1e9 nT/T x 1e3 m/km.
+        const double nT_km_per_T_m =
+            static_cast<double>(dipole::constants::nanotesla_per_tesla) * 1000.0;
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) row[n++] = d.G_T_m(i, k) * nT_km_per_T_m;
+      }
+    }
+    if (!out.row(row, n)) write_failed = true;
   };
 
   // A line split across blocks is kept up to one byte past the limit: enough to report it.

@@ -16,7 +16,9 @@ struct field_options {
   bool geodetic = false;
   std::string model = "igrf";
   std::int64_t max_degree = igrf14.max_degree;
-  std::string output;  ///< empty: standard output
+  bool sv = false;        ///< append the secular variation columns
+  bool gradient = false;  ///< append the nine gradient columns
+  std::string output;     ///< empty: standard output
 };
 
 // dipole-field's flags, storing into `opt`: the parser's table and the source of --help.
@@ -37,6 +39,14 @@ inline std::vector<flag> field_flags(field_options& opt) {
                     "(degree 1 of IGRF-14)"),
           integer_flag("--max-degree", "IGRF-14 degree", 1, igrf14.max_degree, opt.max_degree)
               .help("truncate IGRF-14 at degree N (not with --model dipole)"),
+          switch_flag("--sv", opt.sv)
+              .help("append the secular variation dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr: the "
+                    "field's rate of change at the fixed point under the model's time rule "
+                    "(at an epoch, the rate of the 5 years that start there)"),
+          switch_flag("--gradient", opt.gradient)
+              .help("append the gradient tensor dX_dN_nT_km,...,dZ_dD_nT_km, row-major: the "
+                    "rate of change of each output component along the output's north, east "
+                    "and down, in that basis held fixed, in nT/km (symmetric, trace zero)"),
           text_flag("--output", "a file path, or - for standard output", opt.output)
               .alias("-o")
               .help("write FILE atomically (a temporary beside it, renamed into place after "

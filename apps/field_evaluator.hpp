@@ -17,6 +17,13 @@ namespace dipole::app {
 
 enum class model_kind { igrf, dipole };
 
+/// The field at one point with its derivatives, all in the output's NED basis (geocentric, or
+/// geodetic with --geodetic).
+struct ned_derivatives {
+  Vector3<double> sv_T_yr;  ///< the secular variation dB_NED/dt at the fixed point [T/yr]
+  Matrix3<double> G_T_m;    ///< (G)_ik = dB_i/ds_k, s the displacement along N, E, D [T/m]
+};
+
 class field_evaluator {
  public:
   /// The pre-folded epochs of IGRF-14 truncated at max_degree (250 KB: on the heap); build it
@@ -34,16 +41,26 @@ class field_evaluator {
                   bool geodetic)
       : model_(model), geodetic_(geodetic), series_(std::move(series)) {}
 
+  /// Asks prepare() for what derivatives() needs: the gradient's weights (IGRF) and, for the
+  /// dipole's secular variation, its degree-1 model.
+  void want_derivatives(bool sv, bool gradient) {
+    want_sv_ = sv;
+    want_gradient_ = gradient;
+    has_model_ = false;
+  }
+
   /// Builds (or reuses) the model for `year`; false if the library refuses it.
   bool prepare(double year) {
     if (has_model_ && year == year_) return true;
     if (model_ == model_kind::igrf) {
       // The year may change on every line: interpolate the pre-folded epochs (igrf_series).
-      if (!series_->model_at(year, igrf_).ok()) return false;
+      if (!series_->model_at(year, igrf_, want_gradient_).ok()) return false;
     } else {
       const auto built = make_epoch_dipole<double>(year);
       if (!built.ok()) return false;
       dipole_ = built.dipole.vector();  // the library's one vector dipole
+      // The epoch dipole is IGRF's degree-1 truncation: its SV is that model's.
+      if (want_sv_ && !igrf_.rebuild(year, 1).ok()) return false;
     }
     year_ = year;
     has_model_ = true;
@@ -73,12 +90,41 @@ class field_evaluator {
     return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
   }
 
+  /// The secular variation and the gradient at the point of field_NED(), in its NED basis C:
+  /// sv = C dB_E/dt, G = C G_E C^T (igrf_model::gradient_NED). The dipole's gradient is its
+  /// closed form (vector_dipole::gradient_E), its SV that of IGRF's degree 1. Only the parts
+  /// asked for by want_derivatives() are computed (the others are NaN).
+  ned_derivatives derivatives(double second_km, double colat_deg, double lon_deg) const {
+    const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg));
+    const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
+    const double r_or_h_m = second_km * 1000.0;
+    const double st = std::sin(colat), ct = std::cos(colat);
+    const double sp = std::sin(lon), cp = std::cos(lon);
+    // Geocentric: C at the colatitude, r_E on the sphere; geodetic: C at the geodetic
+    // colatitude, r_E from the ellipsoid (as in field_NED).
+    const Matrix3<double> C = dcm_NED_E_from_trig<double>(st, ct, sp, cp);
+    const Vector3<double> r_E =
+        geodetic_ ? geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m).r_E
+                  : Vector3<double>(r_or_h_m * st * cp, r_or_h_m * st * sp, r_or_h_m * ct);
+    ned_derivatives d;
+    d.sv_T_yr = Vector3<double>::Constant(std::nan(""));
+    d.G_T_m = Matrix3<double>::Constant(std::nan(""));
+    if (want_sv_) d.sv_T_yr = C * igrf_.secular_variation_E(r_E);
+    if (want_gradient_) {
+      const Matrix3<double> G_E = model_ == model_kind::igrf ? igrf_.field_and_gradient_E(r_E).G_E
+                                                             : dipole_.gradient_E(r_E);
+      d.G_T_m = igrf_model<double>::gradient_NED(G_E, C);
+    }
+    return d;
+  }
+
  private:
   model_kind model_;
   bool geodetic_;
   std::shared_ptr<const igrf_series<double>> series_;
   bool has_model_ = false;
   double year_ = 0;
+  bool want_sv_ = false, want_gradient_ = false;
   igrf_model<double> igrf_;
   vector_dipole<double> dipole_{0.0, Vector3<double>::Zero()};
 };

@@ -212,6 +212,10 @@ if(TARGET dipole-field)
   target_compile_definitions(test_dipole_field_flags PRIVATE
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_flags dipole-field)
+  dipole_add_catch_test(test_dipole_field_derivatives test_dipole_field_derivatives.cpp)
+  target_compile_definitions(test_dipole_field_derivatives PRIVATE
+    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
+  add_dependencies(test_dipole_field_derivatives dipole-field)
 endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
