@@ -14,11 +14,16 @@
 // (make_igrf_model: the fold of every coefficient), "series_and_field" takes it from an
 // igrf_series (the pre-folded epochs interpolated): the cost of a call with the time rule
 // included, to compare with "FieldGeocentric_own_year" (random years 1900-2035).
+// "field_and_gradient_E" adds the nine gradient entries from the same recursion (to degree
+// N + 2), "field_gradient_sv" the secular variation too (a second recursion on the rate
+// weights); their "vs=" is the field alone in the same scalar, so the summary's ratio is
+// field / (field + gradient).
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -102,6 +107,43 @@ void igrf_field_E_float(benchmark::State& state) {
     for (const auto& r : p) {
       Eigen::Vector3f B = model.field_E(r);
       benchmark::DoNotOptimize(B);
+    }
+  }
+  per_point(state);
+}
+
+template <class S>
+const std::vector<Eigen::Matrix<S, 3, 1>>& points_of() {
+  if constexpr (std::is_same_v<S, float>) {
+    return points().r_E_m_float;
+  } else {
+    return points().r_E_m;
+  }
+}
+
+template <class S>
+void igrf_field_and_gradient_E(benchmark::State& state) {
+  const auto model = dipole::make_igrf_model<S>(year, 13).model;
+  const auto& p = points_of<S>();
+  for (auto _ : state) {
+    for (const auto& r : p) {
+      dipole::field_and_gradient<S> f = model.field_and_gradient_E(r);
+      benchmark::DoNotOptimize(f);
+    }
+  }
+  per_point(state);
+}
+
+template <class S>
+void igrf_field_gradient_sv_E(benchmark::State& state) {
+  const auto model = dipole::make_igrf_model<S>(year, 13).model;
+  const auto& p = points_of<S>();
+  for (auto _ : state) {
+    for (const auto& r : p) {
+      dipole::field_and_gradient<S> f = model.field_and_gradient_E(r);
+      Eigen::Matrix<S, 3, 1> sv = model.secular_variation_E(r);
+      benchmark::DoNotOptimize(f);
+      benchmark::DoNotOptimize(sv);
     }
   }
   per_point(state);
@@ -238,6 +280,12 @@ int main(int argc, char** argv) {
   reg(field_E_double, igrf_field_E_double, gl_same_year);
   reg(field_E_float, igrf_field_E_float, gl_same_year);
   reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);
+  reg("igrf/field_and_gradient_E/double", igrf_field_and_gradient_E<double>,
+      "vs=igrf/field_E/double");
+  reg("igrf/field_and_gradient_E/float", igrf_field_and_gradient_E<float>, "vs=igrf/field_E/float");
+  reg("igrf/field_gradient_sv_E/double", igrf_field_gradient_sv_E<double>,
+      "vs=igrf/field_E/double");
+  reg("igrf/field_gradient_sv_E/float", igrf_field_gradient_sv_E<float>, "vs=igrf/field_E/float");
   reg(build_double, igrf_build_and_field_E_double, gl_own_year);
   reg(series_double, igrf_series_and_field_E_double, gl_own_year);
   reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");

@@ -395,8 +395,8 @@ class igrf_model {
         const W* wj = w + T * d::igrf_term(n, m);
         W* uj = u + GT * d::igrf_grad_term(n, m);
         for (int i = 0; i < 3; ++i) {  // the B weights
-          uj[d::igrf_grad_weight + 2 * i] = wj[d::igrf_xV + 2 * i];
-          uj[d::igrf_grad_weight + 2 * i + 1] = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);
+          uj[d::igrf_grad_V + i] = wj[d::igrf_xV + 2 * i];
+          uj[d::igrf_grad_W + i] = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);
         }
         const W f = static_cast<W>((n - m + 2) * (n - m + 1));
         const W dz = static_cast<W>(n - m + 1);
@@ -406,31 +406,32 @@ class igrf_model {
         for (int i = 0; i < 3; ++i) {
           const W wV = wj[d::igrf_xV + 2 * i];
           const W wW = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);  // W_n0 = 0
-          // The V weight slots of G_ix, G_iy, G_iz (the W weight is the next slot).
-          const int gx = d::igrf_grad_weight + 2 * (3 + 3 * i);
-          const int gy = gx + 2, gz = gx + 4;
+          // The V weight slots of G_ix, G_iy, G_iz; their W weights are dW slots further.
+          constexpr int dW = d::igrf_grad_W - d::igrf_grad_V;
+          const int gx = d::igrf_grad_V + 3 + 3 * i;
+          const int gy = gx + 1, gz = gx + 2;
           if (m > 0) {
             up[gx] += -c * wV;
-            up[gx + 1] += -c * wW;
+            up[gx + dW] += -c * wW;
             um[gx] += f * c * wV;
-            um[gx + 1] += f * c * wW;
-            up[gy + 1] += -c * wV;
-            um[gy + 1] += -f * c * wV;
+            um[gx + dW] += f * c * wW;
+            up[gy + dW] += -c * wV;
+            um[gy + dW] += -f * c * wV;
             up[gy] += c * wW;
             um[gy] += f * c * wW;
           } else {
             up[gx] += -W(2) * c * wV;
-            up[gy + 1] += -W(2) * c * wV;
+            up[gy + dW] += -W(2) * c * wV;
           }
           uz[gz] += -W(2) * c * dz * wV;
-          uz[gz + 1] += -W(2) * c * dz * wW;
+          uz[gz + dW] += -W(2) * c * dz * wW;
         }
       }
     }
     // Column 0 has no W (W_n0 = 0): dW_n1/dx and dV_n1/dy put f W_{n+1,0} there; clear it.
     for (int n = 0; n <= d::igrf_grad_degree; ++n)
       for (int k = 0; k < d::igrf_grad_outputs; ++k)
-        u[GT * d::igrf_grad_term(n, 0) + d::igrf_grad_weight + 2 * k + 1] = W(0);
+        u[GT * d::igrf_grad_term(n, 0) + d::igrf_grad_W + k] = W(0);
   }
 
   /// The gradient weights of a model whose field weights were interpolated (igrf_series).
@@ -444,12 +445,15 @@ class igrf_model {
   field_and_gradient<S> synthesise_gradient_E(const S& x, const S& y, const S& z) const noexcept {
     using std::sqrt;
     namespace d = detail;
-    constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs, w0 = d::igrf_grad_weight;
-    const int top = max_degree_ + 2;  // the gradient of degree n uses degree n + 2
+    constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs;
+    using acc_t = Eigen::Matrix<S, K, 1>;
+    using weights = Eigen::Map<const acc_t>;  // 12 contiguous weights, unaligned
+    const int top = max_degree_ + 2;          // the gradient of degree n uses degree n + 2
     const S inv_r2 = S(1) / (x * x + y * y + z * z);
     const S a_r2 = a_ * inv_r2;
     const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a_ * a_r2;
-    S acc[K] = {};
+    // Two accumulators (V and W terms), so the sums do not wait on each other.
+    acc_t accV = acc_t::Zero(), accW = acc_t::Zero();
     {  // Column 0 (W_n0 = 0); degrees 0 and 1 carry no weight.
       const S* t = grad_.data();
       S V2 = sqrt(aa);
@@ -457,7 +461,7 @@ class igrf_model {
       for (int n = 2; n <= top; ++n) {
         const S* tn = t + GT * n;
         const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
-        for (int k = 0; k < K; ++k) acc[k] += tn[w0 + 2 * k] * V;
+        accV.noalias() += weights(tn + d::igrf_grad_V) * V;
         V2 = V1;
         V1 = V;
       }
@@ -469,24 +473,28 @@ class igrf_model {
       Wd = fd * (xa * Wd + ya * Vd);
       Vd = Vn;
       const S* t = grad_.data() + GT * d::igrf_grad_column_start(m);
-      for (int k = 0; k < K; ++k) acc[k] += t[w0 + 2 * k] * Vd + t[w0 + 2 * k + 1] * Wd;
+      accV.noalias() += weights(t + d::igrf_grad_V) * Vd;
+      accW.noalias() += weights(t + d::igrf_grad_W) * Wd;
       if (m == top) break;
       const S* t1 = t + GT;
       S V2 = Vd, W2 = Wd;
       S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
-      for (int k = 0; k < K; ++k) acc[k] += t1[w0 + 2 * k] * V1 + t1[w0 + 2 * k + 1] * W1;
+      accV.noalias() += weights(t1 + d::igrf_grad_V) * V1;
+      accW.noalias() += weights(t1 + d::igrf_grad_W) * W1;
       for (int j = 2; j <= top - m; ++j) {
         const S* tn = t + GT * j;
         const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
         const S V = f1 * V1 - f2 * V2;
         const S W = f1 * W1 - f2 * W2;
-        for (int k = 0; k < K; ++k) acc[k] += tn[w0 + 2 * k] * V + tn[w0 + 2 * k + 1] * W;
+        accV.noalias() += weights(tn + d::igrf_grad_V) * V;
+        accW.noalias() += weights(tn + d::igrf_grad_W) * W;
         V2 = V1;
         V1 = V;
         W2 = W1;
         W1 = W;
       }
     }
+    const acc_t acc = accV + accW;
     field_and_gradient<S> out;
     out.B_E = Vector3<S>(acc[0], acc[1], acc[2]);
     for (int i = 0; i < 3; ++i)

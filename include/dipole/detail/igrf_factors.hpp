@@ -50,12 +50,15 @@ constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n
 /// degree n uses V/W of degree n + 2, so one term per V_n''m''/W_n''m'' with n'' = 0..15, column-
 /// major like the field's, each term igrf_grad_term_size numbers: k1, k2, then for each of 12
 /// outputs (Bx, By, Bz, then G_xx, G_xy, ..., G_zz row-major, G_ik = dB_i/dx_k) the weight of V
-/// (at igrf_grad_weight + 2 k) and of W (+1).
+/// (at igrf_grad_V + k) and of W (at igrf_grad_W + k): the 12 V weights, then the 12 W weights,
+/// contiguous so that the 12 sums vectorise.
 inline constexpr int igrf_grad_degree = igrf_storage_degree + 2;
 inline constexpr int igrf_grad_num_terms = tri(igrf_grad_degree + 1, 0);  // n'' <= 15: 136
 inline constexpr int igrf_grad_outputs = 12;
 inline constexpr int igrf_grad_weight = 2;
 inline constexpr int igrf_grad_term_size = igrf_grad_weight + 2 * igrf_grad_outputs;
+inline constexpr int igrf_grad_V = igrf_grad_weight;
+inline constexpr int igrf_grad_W = igrf_grad_weight + igrf_grad_outputs;
 /// Index of the first term of column m'' in the gradient layout.
 constexpr int igrf_grad_column_start(int m) noexcept {
   return (igrf_grad_degree + 1) * m - m * (m - 1) / 2;
