@@ -17,7 +17,9 @@ struct field_options {
   bool geodetic = false;
   std::string model = "igrf";
   std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
-  bool elements = false;        ///< append D, I, H
+  bool elements = false;        ///< append D, I, H (and with --sv their rates)
+  bool sv = false;              ///< append the secular variation columns
+  bool gradient = false;        ///< append the nine gradient columns
   std::string output;           ///< empty: standard output
 };
 
@@ -52,6 +54,14 @@ inline std::vector<flag> field_flags(field_options& opt) {
               .help("append the magnetic elements D_deg,I_deg,H_nT: declination (east of the "
                     "frame's north), inclination (positive down), horizontal intensity; D is "
                     "nan where H = 0, and at a pole it is measured from the given meridian"),
+          switch_flag("--sv", opt.sv)
+              .help("append the secular variation dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr: the "
+                    "field's rate of change at the fixed point under the model's time rule "
+                    "(at an epoch, the rate of the 5 years that start there)"),
+          switch_flag("--gradient", opt.gradient)
+              .help("append the gradient tensor dX_dN_nT_km,...,dZ_dD_nT_km, row-major: the "
+                    "rate of change of each output component along the output's north, east "
+                    "and down, in that basis held fixed, in nT/km (symmetric, trace zero)"),
           text_flag("--output", "a file path, or - for standard output", opt.output)
               .alias("-o")
               .help("write FILE atomically (a temporary beside it, renamed into place after "

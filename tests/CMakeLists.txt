@@ -161,6 +161,8 @@ dipole_add_catch_test(test_igrf_poles test_igrf_poles.cpp)
 dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
 dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
+dipole_add_catch_test(test_igrf_gradient test_igrf_gradient.cpp)
+dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 # WMM2025 through the same synthesis, NOAA's test values, and the magnetic elements.
@@ -226,6 +228,10 @@ if(TARGET dipole-field)
       DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>" DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
     add_dependencies(test_wmm_apps dipole-field dipole-csv)
   endif()
+  dipole_add_catch_test(test_dipole_field_derivatives test_dipole_field_derivatives.cpp)
+  target_compile_definitions(test_dipole_field_derivatives PRIVATE
+    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
+  add_dependencies(test_dipole_field_derivatives dipole-field)
 endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----

@@ -119,6 +119,40 @@ TEST_CASE("dipole-field --model wmm --geodetic --elements reproduces NOAA's test
   }
 }
 
+TEST_CASE("dipole-field --model wmm --geodetic --elements --sv: NOAA's rates, in column order",
+          "[app][wmm][elements][sv]") {
+  const auto rows = dipole::test::read_wmm_test_values("wmm2025_testvalues_visible.txt");
+  std::string input;
+  for (const auto& p : rows)
+    input += text_of(p.year) + "," + text_of(p.height_km) + "," + text_of(90.0 - p.lat_deg) + "," +
+             text_of(p.lon_deg) + "\n";
+  const process_result r =
+      run_process(DIPOLE_FIELD_EXE, {"--model", "wmm", "--geodetic", "--elements", "--sv"}, input);
+  INFO("stderr: " << r.err);
+  REQUIRE(r.status == 0);
+  std::string header;
+  const auto out = numbers_of(r.out, header);
+  CHECK(header ==
+        "X_north_nT,Y_east_nT,Z_down_nT,F_nT,D_deg,I_deg,H_nT,dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr,"
+        "dD_deg_yr,dI_deg_yr,dH_nT_yr");
+  REQUIRE(out.size() == rows.size());
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& p = rows[k];
+    const auto& v = out[k];
+    INFO(p.line);
+    REQUIRE(v.size() == 14);
+    // NOAA's file: the nT/yr rates within 1e-5 nT/yr, dD/dt and dI/dt within 1e-5 deg/yr
+    // (printed to 1e-6; tests/data/PROVENANCE.md).
+    CHECK(std::abs(v[7] - p.dX_nT_yr) <= 1e-5);
+    CHECK(std::abs(v[8] - p.dY_nT_yr) <= 1e-5);
+    CHECK(std::abs(v[9] - p.dZ_nT_yr) <= 1e-5);
+    CHECK(std::abs(v[10] - p.dF_nT_yr) <= 1e-5);
+    CHECK(std::abs(v[11] - p.dD_deg_yr) <= 1e-5);
+    CHECK(std::abs(v[12] - p.dI_deg_yr) <= 1e-5);
+    CHECK(std::abs(v[13] - p.dH_nT_yr) <= 1e-5);
+  }
+}
+
 TEST_CASE("dipole-field --elements: D I H of the printed X Y Z, for igrf and dipole too",
           "[app][elements]") {
   const std::string input = "2021.3 6800 37 250\n1950.5,7000,120,-45\n2000 6371.2 0 10\n";

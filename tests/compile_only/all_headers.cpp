@@ -22,6 +22,7 @@
 #include "dipole/igrf_compare.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
+#include "dipole/magnetic_elements.hpp"
 #include "dipole/magnetometer.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/orbit_field.hpp"
@@ -38,5 +39,6 @@
 #include "dipole/trajectory_models.hpp"
 #include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
+#include "dipole/wmm2025.hpp"
 
 int main() { return 0; }
