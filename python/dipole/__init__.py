@@ -104,15 +104,16 @@ def field(
     The four inputs broadcast together (numpy rules) and are flattened in C order.
 
     Args:
-        model: "igrf" (IGRF-14) or "dipole" (the epoch's centred dipole, degree 1 of IGRF-14).
+        model: "igrf" (IGRF-14), "dipole" (the epoch's centred dipole, degree 1 of IGRF-14) or
+            "wmm" (WMM2025).
         year: decimal year, in [1900, 2035]; after 2030 the secular variation is extrapolated
-            (a warning).
+            (a warning). With "wmm" in [2025, 2030], no extrapolation.
         radius_km: geocentric radius [km], in [3485, 100000]; with ``geodetic`` the altitude
             above the WGS84 ellipsoid [km], in [-2500, 100000].
         colat_deg: colatitude [deg], geocentric (geodetic with ``geodetic``), in [0, 180].
         elon_deg: east longitude [deg], in [-360, 360].
         geodetic: geodetic inputs, and the output in the geodetic north/east/down frame.
-        max_degree: truncate IGRF-14 at this degree, in [1, 13] (igrf only).
+        max_degree: truncate the model at this degree, in [1, 13] (igrf) or [1, 12] (wmm).
 
     Returns:
         An (N, 4) float64 array: X north, Y east, Z down, F [nT].

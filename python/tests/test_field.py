@@ -41,6 +41,19 @@ def test_same_doubles_as_dipole_field(model, geodetic, max_degree):
     assert np.array_equal(got, expected)  # bit-identical
 
 
+@pytest.mark.parametrize("geodetic,max_degree", [(False, None), (True, None), (True, 4)])
+def test_wmm_same_doubles_as_dipole_field(geodetic, max_degree):
+    year, second, colat, lon = random_points(17, 200, geodetic)
+    year = np.random.default_rng(18).uniform(2025.0, 2030.0, year.size)  # WMM2025's span
+    points = (year, second, colat, lon)
+    flags = ["--model", "wmm"] + (["--geodetic"] if geodetic else [])
+    flags += ["--max-degree", str(max_degree)] if max_degree else []
+    expected = cli_field(points, flags)
+    got = dipole.field("wmm", *points, geodetic=geodetic, max_degree=max_degree)
+    assert np.array_equal(got, expected)  # bit-identical
+    assert not np.array_equal(got, dipole.field("igrf", *points, geodetic=geodetic))
+
+
 def test_broadcasting_follows_numpy():
     year, radius = 2020.5, [6771.0, 7000.0, 8000.0]
     colat = np.array([[10.0], [90.0]])  # (2, 1) with (3,) -> (2, 3)
@@ -67,7 +80,8 @@ def test_shapes_that_do_not_broadcast():
 
 
 @pytest.mark.parametrize("model,max_degree,flags", [
-    ("wmm", None, ["--model", "wmm"]),
+    ("wmm2025", None, ["--model", "wmm2025"]),
+    ("wmm", 13, ["--model", "wmm", "--max-degree", "13"]),
     ("dipole", 5, ["--model", "dipole", "--max-degree", "5"]),
     ("igrf", 14, ["--max-degree", "14"]),
     ("igrf", 0, ["--max-degree", "0"]),
