@@ -3,7 +3,7 @@
 //
 // Reads lines "decimal_year radius_km colatitude_deg east_longitude_deg" (comma- or
 // blank-separated) from standard input and writes one CSV line X_north_nT,Y_east_nT,Z_down_nT,F_nT
-// per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
+// (with --elements also D_deg,I_deg,H_nT) per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
 // call the library, write. No iostream; output through one buffer and write(2), numbers with
 // std::to_chars (shortest round trip).
 #include <cerrno>
@@ -19,10 +19,12 @@
 #include "csv_writer.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
+#include "dipole/magnetic_elements.hpp"
 #include "dipole/version.hpp"
 #include "field_cli.hpp"
 #include "field_evaluator.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "output_target.hpp"
 #include "point_line.hpp"
 #include "usage.hpp"
@@ -43,8 +45,8 @@ dipole::app::app_info field_app_info() {
   info.program = "dipole-field";
   info.synopsis = "[options] < points";
   info.about =
-      "The geomagnetic field of IGRF-14 (or of its epoch dipole) at the points read from\n"
-      "standard input, one point per line:\n"
+      "The geomagnetic field of IGRF-14 (or of its epoch dipole, or of WMM2025) at the points\n"
+      "read from standard input, one point per line:\n"
       "\n"
       "  decimal_year radius_km colatitude_deg east_longitude_deg\n"
       "\n"
@@ -53,7 +55,10 @@ dipole::app::app_info field_app_info() {
       "  decimal_year        " +
       range_text(geocentric[0]) + "; after " + warn_year +
       " the secular variation is extrapolated\n"
-      "                      (a warning is printed at the end)\n"
+      "                      (a warning is printed at the end); with --model wmm " +
+      dipole::app::years_text(dipole::wmm2025) +
+      ",\n"
+      "                      no extrapolation\n"
       "  radius_km           geocentric radius, " +
       range_text(geocentric[1]) +
       "\n"
@@ -67,13 +72,20 @@ dipole::app::app_info field_app_info() {
       "Output: the header X_north_nT,Y_east_nT,Z_down_nT,F_nT, then one line per point: the\n"
       "field in the local north/east/down frame and its magnitude, in nT, each number the\n"
       "shortest text that reads back to the same double. At a pole (colatitude 0 or 180) north\n"
-      "and east are the limits along the given meridian.\n";
+      "and east are the limits along the given meridian. --elements (D_deg,I_deg,H_nT), --sv\n"
+      "(and with --elements dD_deg_yr,dI_deg_yr,dH_nT_yr after it), then --gradient, append\n"
+      "their columns in that order, in the same north/east/down basis.\n";
   info.epilogue =
       "Model: IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302), Schmidt semi-normalised,\n"
       "reference radius 6371.2 km, linear in time between the 5-year epochs " +
       std::to_string(set.first_epoch_year) + "-" +
       dipole::app::shortest(double(set.last_epoch_year())) +
       ".\n"
+      "WMM2025 (NOAA NCEI and BGS): one epoch, " +
+      dipole::app::shortest(double(dipole::wmm2025.last_epoch_year())) + ", degree " +
+      std::to_string(dipole::wmm2025.max_degree) +
+      ",\n"
+      "linear secular variation, the same synthesis.\n"
       "\n"
       "Exit status: 0 success; 1 a read or write error (e.g. a full disk); 2 a bad option,\n"
       "or at least one bad input line (reported on standard error with its line number; the\n"
@@ -97,7 +109,8 @@ int main(int argc, char** argv) {
     const int status = finish_parse(parsed, info, field_flags(defaults));
     if (status >= 0) return status;
   }
-  const model_kind model = opt.model == "dipole" ? model_kind::dipole : model_kind::igrf;
+  const model_kind model = model_kind_of(opt.model);
+  const dipole::igrf_coefficient_set& set = set_of(model);
   if (const std::string why = field_options_error(opt, given); !why.empty())
     return usage_error(info, why);
 
@@ -109,13 +122,23 @@ int main(int argc, char** argv) {
   }
   csv_writer out(target.fd(), std::size_t(1) << 16);
   out.reserve(64);
-  out.text("X_north_nT,Y_east_nT,Z_down_nT,F_nT\n");
+  // Column order: the field and F, the elements (--elements), the SV (--sv) and with both the
+  // elements' rates, then the gradient (--gradient).
+  std::string header = "X_north_nT,Y_east_nT,Z_down_nT,F_nT";
+  if (opt.elements) header += ",D_deg,I_deg,H_nT";
+  if (opt.sv) header += ",dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr";
+  if (opt.sv && opt.elements) header += ",dD_deg_yr,dI_deg_yr,dH_nT_yr";
+  if (opt.gradient)
+    for (const char* b : {"X", "Y", "Z"})
+      for (const char* s : {"N", "E", "D"}) header += std::string(",d") + b + "_d" + s + "_nT_km";
+  out.text(header + "\n");
   bool write_failed = false;
 
   point_field_spec specs[4];
-  point_field_specs(opt.geodetic, specs);
+  point_field_specs(opt.geodetic, specs, set);
 
-  field_evaluator eval(model, int(opt.max_degree), opt.geodetic);
+  field_evaluator eval(model, field_max_degree(opt), opt.geodetic);
+  eval.want_derivatives(opt.sv, opt.gradient);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;
   auto bad = [&](const std::string& what) {
@@ -142,12 +165,41 @@ int main(int argc, char** argv) {
       bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
-    if (v[0] > dipole::igrf14.warn_after_year) ++late_lines;
+    if (v[0] > set.warn_after_year) ++late_lines;
     const dipole::Vector3<double> B_nT =
         eval.field_NED(v[1], v[2], v[3]) *
         static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    const double row[4] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
-    if (!out.row(row, 4)) write_failed = true;
+    const double deg = 180.0 / double(dipole::constants::pi);
+    double row[4 + 3 + 4 + 3 + 9] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
+    std::size_t n = 4;
+    if (opt.elements) {
+      const dipole::magnetic_elements<double> e = dipole::magnetic_elements_from_NED<double>(B_nT);
+      row[n++] = e.declination_rad * deg, row[n++] = e.inclination_rad * deg;
+      row[n++] = e.horizontal;
+    }
+    if (opt.sv || opt.gradient) {
+      const ned_derivatives d = eval.derivatives(v[1], v[2], v[3]);
+      if (opt.sv) {
+        const dipole::Vector3<double> sv_nT =
+            d.sv_T_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);
+        row[n++] = sv_nT[0], row[n++] = sv_nT[1], row[n++] = sv_nT[2];
+        row[n++] = B_nT.dot(sv_nT) / row[3];  // dF/dt = B . dB/dt / F
+        if (opt.elements) {
+          const dipole::magnetic_element_rates<double> r =
+              dipole::magnetic_element_rates_from_NED<double>(B_nT, sv_nT);
+          row[n++] = r.declination_rad * deg, row[n++] = r.inclination_rad * deg;
+          row[n++] = r.horizontal;
+        }
+      }
+      if (opt.gradient) {
+        // T/m -> nT/km: 1e9 nT/T x 1e3 m/km.
+        const double nT_km_per_T_m =
+            static_cast<double>(dipole::constants::nanotesla_per_tesla) * 1000.0;
+        for (int i = 0; i < 3; ++i)
+          for (int k = 0; k < 3; ++k) row[n++] = d.G_T_m(i, k) * nT_km_per_T_m;
+      }
+    }
+    if (!out.row(row, n)) write_failed = true;
   };
 
   // A line split across blocks is kept up to one byte past the limit: enough to report it.
@@ -197,8 +249,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "%s: warning: %lld line(s) after %s: %s's secular variation is extrapolated "
                  "beyond its span\n",
-                 program, late_lines, shortest(dipole::igrf14.warn_after_year).c_str(),
-                 dipole::igrf14.display_name);
+                 program, late_lines, shortest(set.warn_after_year).c_str(), set.display_name);
   if (bad_lines > 0) {
     if (bad_lines > max_messages)
       std::fprintf(stderr, "%s: ... %lld bad lines in all\n", program, bad_lines);

@@ -20,6 +20,7 @@
 #include "dipole/version.hpp"
 #include "ephemeris_file.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "npy_writer.hpp"
 #include "output_target.hpp"
 #include "row_stream.hpp"
@@ -302,6 +303,7 @@ int main(int argc, char** argv) {
     return app::usage_error(info, why);
   if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
     return app::usage_error(info, why);
+  const int max_degree = app::track_max_degree(opt);
 
   ephemeris eph;
   std::string why;
@@ -430,18 +432,22 @@ int main(int argc, char** argv) {
   // The model, and its validity at the first and the last sample (decimal years increase).
   std::unique_ptr<dipole::igrf_series<double>> series;
   std::optional<dipole::trajectory_igrf_model<double>> igrf;
+  std::optional<dipole::trajectory_wmm_model<double>> wmm;
   const dipole::trajectory_dipole_model<double> dipole_model;
-  if (opt.model == "igrf" && !tle_opt.states_only) {
-    series = std::make_unique<dipole::igrf_series<double>>(int(opt.max_degree));
-    igrf.emplace(*series);
+  if (opt.model != "dipole" && !tle_opt.states_only) {
+    series =
+        std::make_unique<dipole::igrf_series<double>>(max_degree, app::set_of_model(opt.model));
+    if (opt.model == "igrf") igrf.emplace(*series);
+    if (opt.model == "wmm") wmm.emplace(*series);
   }
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {
     if (tle_opt.states_only) break;  // no model
     const split_instant when = instant_at(eph, plan.time(eph, k));
     const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
     const dipole::sample_instant si = dipole::instant_from_utc(dipole::app::utc_julian_date(u), eo);
-    const dipole::field_model_check check =
-        igrf ? igrf->check(si.decimal_year) : dipole_model.check(si.decimal_year);
+    const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
+                                            : wmm ? wmm->check(si.decimal_year)
+                                                  : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
       return app::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
                                         app::shortest(si.decimal_year) + ") is outside the " +
@@ -463,8 +469,9 @@ int main(int argc, char** argv) {
   const int threads = opt.threads > 0
                           ? int(opt.threads)
                           : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
-  const int err =
-      igrf ? write_rows(*igrf, ctx, out, threads) : write_rows(dipole_model, ctx, out, threads);
+  const int err = igrf  ? write_rows(*igrf, ctx, out, threads)
+                  : wmm ? write_rows(*wmm, ctx, out, threads)
+                        : write_rows(dipole_model, ctx, out, threads);
   if (err) return report_output_error(out, err);
   if (!out.commit(why, false)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());

@@ -10,6 +10,7 @@
 #include "dipole/constants.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "flag_parser.hpp"
+#include "model_sets.hpp"
 #include "sensor_columns.hpp"
 
 namespace dipole::app {
@@ -19,7 +20,7 @@ struct track_options {
   std::string ephemeris, oem, ephemeris_frame = "gcrf", start, stop;
   std::optional<double> step_s;
   std::string model = "igrf";
-  std::int64_t max_degree = 13;
+  std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
   std::string frame = "itrf";
   bool rate = false;
   double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
@@ -62,10 +63,16 @@ inline std::vector<flag> track_flags(track_options& o) {
        app::section(
            "Model and frame",
            {
-               app::choice_flag("--model", {"dipole", "igrf"}, o.model)
-                   .help("igrf: IGRF-14; dipole: IGRF-14's centred dipole of each sample's year"),
-               app::integer_flag("--max-degree", "IGRF-14 degree", 1, 13, o.max_degree)
-                   .help("truncate IGRF-14 at degree N (not with --model dipole)"),
+               app::choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
+                   .help(std::string("igrf: ") + dipole::igrf14.display_name +
+                         "; dipole: " + dipole::igrf14.display_name +
+                         "'s centred dipole of each sample's year; wmm: " +
+                         dipole::wmm2025.display_name + ", samples in " +
+                         app::years_text(dipole::wmm2025)),
+               app::integer_flag("--max-degree", "degree; " + app::degrees_by_model_text(), 1,
+                                 app::max_degree_of_all_models(), o.max_degree)
+                   .help("truncate the model at degree N (not with --model dipole)",
+                         "the model's full degree"),
                app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit", "body"},
                                 o.frame)
                    .help("the frame of the field components"),
@@ -141,8 +148,15 @@ inline dipole::field_frame field_frame_from(const std::string& s) {
 inline std::string track_model_options_error(const track_options& opt,
                                              const std::vector<std::string>& given) {
   if (was_given(given, "--max-degree") && opt.model == "dipole")
-    return "--max-degree applies to the IGRF; allowed: with --model igrf";
+    return "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm";
+  if (was_given(given, "--max-degree"))
+    return model_degree_error("--max-degree", opt.max_degree, set_of_model(opt.model));
   return {};
+}
+
+/// The degree the spherical-harmonic model is truncated at: --max-degree, or the model's own.
+inline int track_max_degree(const track_options& opt) noexcept {
+  return opt.max_degree > 0 ? int(opt.max_degree) : set_of_model(opt.model).max_degree;
 }
 
 /// The number of values fill_track_row() writes (after the utc column).

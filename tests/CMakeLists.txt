@@ -173,8 +173,13 @@ dipole_add_catch_test(test_igrf_poles test_igrf_poles.cpp)
 dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
 dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
+dipole_add_catch_test(test_igrf_gradient test_igrf_gradient.cpp)
+dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
+# WMM2025 through the same synthesis, NOAA's test values, and the magnetic elements.
+dipole_add_catch_test(test_wmm2025 test_wmm2025.cpp)
+dipole_add_catch_test(test_magnetic_elements test_magnetic_elements.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
 # Many points at a time (include/dipole/igrf_batch.hpp) against the one-point synthesis.
 dipole_add_catch_test(test_igrf_batch test_igrf_batch.cpp)
@@ -203,6 +208,16 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
   target_include_directories(test_igrf_geographiclib SYSTEM PRIVATE
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_igrf_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  # The secular variation against GeographicLib's time derivative.
+  dipole_add_catch_test(test_igrf_sv test_igrf_sv.cpp)
+  target_include_directories(test_igrf_sv SYSTEM PRIVATE "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_igrf_sv PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  dipole_add_catch_test(test_elements_geographiclib test_elements_geographiclib.cpp)
+  target_include_directories(test_elements_geographiclib SYSTEM PRIVATE
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_elements_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(test_elements_geographiclib PRIVATE
+    DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   set(_dipole_have_geographiclib TRUE)
 else()
   set(_dipole_have_geographiclib FALSE)
@@ -220,6 +235,17 @@ if(TARGET dipole-field)
   target_compile_definitions(test_dipole_field_flags PRIVATE
     DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
   add_dependencies(test_dipole_field_flags dipole-field)
+  # --model wmm, --elements, --compare-model through dipole-field and dipole-csv.
+  if(TARGET dipole-csv)
+    dipole_add_catch_test(test_wmm_apps test_wmm_apps.cpp)
+    target_compile_definitions(test_wmm_apps PRIVATE
+      DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>" DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
+    add_dependencies(test_wmm_apps dipole-field dipole-csv)
+  endif()
+  dipole_add_catch_test(test_dipole_field_derivatives test_dipole_field_derivatives.cpp)
+  target_compile_definitions(test_dipole_field_derivatives PRIVATE
+    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
+  add_dependencies(test_dipole_field_derivatives dipole-field)
 endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
@@ -330,7 +356,8 @@ if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
   target_link_libraries(test_dipole_track PRIVATE "${DIPOLE_ERFA_LIBRARY}"
     "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
   target_compile_definitions(test_dipole_track PRIVATE
-    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
+    DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   add_dependencies(test_dipole_track dipole-track)
   # --tle: python-sgp4's states (tests/data) through ERFA's GMST82 and GeographicLib's IGRF-14.
   dipole_add_catch_test(test_dipole_track_tle test_dipole_track_tle.cpp)

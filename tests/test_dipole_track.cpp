@@ -13,13 +13,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#include "support/geographiclib_wmm2025.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
@@ -307,13 +310,13 @@ const double* chain_of(const chain_field& f, const std::string& frame) {
 
 /// The worst |tool - chain| [nT] over the samples and components, per frame.
 void check_against_chain(const std::vector<state>& states, const std::string& model, int degree,
-                         double tolerance_nT) {
+                         double tolerance_nT, const GeographicLib::MagneticModel* mag = nullptr) {
   const std::string dir = temp_dir();
   const std::string eph = dir + "/eph.csv";
   write_text(eph, csv_text(states));
   const double dut1 = 0.1234, xp = 0.12, yp = 0.34;
   std::vector<chain_field> want;
-  for (const state& s : states) want.push_back(chain(igrf14(degree), s, dut1, xp, yp));
+  for (const state& s : states) want.push_back(chain(mag ? *mag : igrf14(degree), s, dut1, xp, yp));
   for (const frame_case& fc : frames) {
     const auto r = track({"--ephemeris", eph, "--model", model, "--frame", fc.name, "--dut1",
                           number(dut1), "--xp-arcsec", number(xp), "--yp-arcsec", number(yp)});
@@ -359,6 +362,17 @@ TEST_CASE("dipole-track: the epoch dipole against GeographicLib's degree-1 IGRF-
   check_against_chain(states, "dipole", 1, 1e-3);  // same bound as above
 }
 
+TEST_CASE("dipole-track --model wmm: WMM2025 against ERFA + GeographicLib's WMM2025",
+          "[track][wmm][erfa][geographiclib]") {
+  const std::string dir = dipole::test::write_geographiclib_wmm2025();
+  {
+    const GeographicLib::MagneticModel wmm("wmm2025", dir);
+    const auto states = kepler_ephemeris({2026, 9, 30, 6, 0, 0.0}, 95, 60);
+    check_against_chain(states, "wmm", 12, 1e-3, &wmm);  // the bound of the IGRF-14 case
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("dipole-track: the same states as CSV and as OEM in UTC, TAI, TT, GPS: same bytes",
           "[track][oem]") {
   const auto states = kepler_ephemeris({2025, 3, 1, 0, 0, 0.0}, 30, 60);
@@ -395,8 +409,9 @@ TEST_CASE("dipole-track: the same states as CSV and as OEM in UTC, TAI, TT, GPS:
 // The bound derived per sample: the difference's truncation error is h^2/6 |B'''|; the
 // difference of D(h) and D(h/2) estimates it as (4/3)|D(h) - D(h/2)| ~ (h^2/6)|B'''|, so
 // |rate - D(h)| <= 2 |D(h) - D(h/2)| + the printed field's rounding (eps |B| / h, twice) +
-// the tool's own rate error (the IGRF step's bound, ~5e-17 T/s, and the rotation terms'
-// omitted precession-nutation rate, 3 |B| 3e-11 rad/s). The orbit frame's rate assumes no
+// the tool's own rate error (the analytic gradient's rounding, 64 eps of its scale, <= 16 |B| / r
+// at degree 13 in LEO, times |v| <= 8 km/s, and the rotation terms' omitted precession-nutation
+// rate, 3 |B| 3e-11 rad/s). The orbit frame's rate assumes no
 // roll (in-plane acceleration): the Hermite path between Keplerian states is a combination of
 // in-plane vectors, so it stays in the orbit plane and has none.
 TEST_CASE("dipole-track: the rate columns against central differences of the field columns",
@@ -426,7 +441,7 @@ TEST_CASE("dipole-track: the rate columns against central differences of the fie
           const double d_h2 = (tb.at(3, c) - tb.at(1, c)) / h;
           const double B = tb.at(2, "B_T");
           const double rounding = 2 * 32 * 2.3e-16 * B / h;  // 32 eps |B| per field, 2 D's
-          const double model_rate = 5e-17 + 3 * B * 3e-11;
+          const double model_rate = 64 * 2.3e-16 * 16 * B / 6.4e6 * 8e3 + 3 * B * 3e-11;
           const double bound = 2 * std::fabs(d_h - d_h2) + rounding + model_rate;
           worst_err = std::max(worst_err, std::fabs(rate - d_h));
           worst_ratio = std::max(worst_ratio, std::fabs(rate - d_h) / bound);
@@ -570,6 +585,24 @@ TEST_CASE("dipole-track: bad inputs, each refused with one line", "[track][bad]"
     a.insert(a.end(), {"--frame", "eci"});
     expect_refused(a, dir, {"--frame"});
   }
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST_CASE("dipole-track --model wmm: a time before 2025.0 and degree 13 are refused",
+          "[track][wmm][bad]") {
+  const std::string dir = temp_dir();
+  write_text(dir + "/old.csv", csv_text(kepler_ephemeris({2024, 12, 31, 23, 50, 0.0}, 5, 60)));
+  write_text(dir + "/new.csv", csv_text(kepler_ephemeris({2026, 1, 1, 0, 0, 0.0}, 5, 60)));
+  const dipole::igrf_year_range y = dipole::allowed_years(dipole::wmm2025);
+  const std::string span = number(y.first_year) + " to " + number(y.last_year);
+  expect_refused({"--ephemeris", dir + "/old.csv", "--model", "wmm"}, dir,
+                 {"old.csv", "2024-12-31T23:50:00", "wmm", span});
+  expect_refused({"--ephemeris", dir + "/new.csv", "--model", "wmm", "--max-degree", "13"}, dir,
+                 {"--max-degree 13", "[1, 12]", "WMM2025"});
+  expect_refused({"--ephemeris", dir + "/new.csv", "--model", "wmm", "--max-degree", "0"}, dir,
+                 {"--max-degree", "0"});
+  // The IGRF-14 run of the same file is accepted: the refusal is WMM2025's span.
+  CHECK(track({"--ephemeris", dir + "/old.csv", "--model", "igrf"}).status == 0);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 

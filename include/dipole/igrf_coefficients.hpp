@@ -51,6 +51,9 @@ struct igrf_coefficient_set {
   constexpr double first_year() const noexcept { return static_cast<double>(first_epoch_year); }
 };
 
+/// The same struct under a model-neutral name, for code that handles IGRF and WMM alike.
+using sh_coefficient_set = igrf_coefficient_set;
+
 /// IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302): epochs 1900.0 ... 2025.0 every 5 years,
 /// SV for 2025-2030 (degrees 1-8), degree 13 from 2000 (degrees 11-13 are zero before).
 /// a = 6371.2 km. Valid 1900.0 to 2035.0, with a warning after 2030.0, as the official program
@@ -161,7 +164,8 @@ struct igrf_time_point {
     const long double first = static_cast<long double>(set.first_epoch_year);
     const long double step = static_cast<long double>(set.epoch_step_years);
     const long double last = set.last_epoch_year();
-    if (decimal_year >= last) {
+    // One epoch (WMM): every accepted year is at or after it, and step is never divided by.
+    if (decimal_year >= last || set.num_epochs < 2) {
       column = set.num_epochs - 1;
       use_sv = true;
       weight = decimal_year - last;
@@ -179,6 +183,13 @@ struct igrf_time_point {
   /// The coefficient of one row at this time [T], evaluated in W.
   template <class W>
   W value_T(const igrf_coefficient_set& set, int row) const noexcept;
+
+  /// Its time derivative, the secular variation [T/yr], evaluated in W: the slope of the
+  /// segment this time point lies on, (g_{k+1} - g_k)/step between epochs, the SV column at or
+  /// after the last epoch. The rate is piecewise constant and right-continuous: at an epoch
+  /// instant T_k it is the slope of the segment that starts there.
+  template <class W>
+  W rate_T(const igrf_coefficient_set& set, int row) const noexcept;
 };
 
 /// One entry of a set's table in tesla, evaluated in W: the value at epoch `column` [T], or for
@@ -197,6 +208,13 @@ W igrf_time_point::value_T(const igrf_coefficient_set& set, int row) const noexc
   const W v0 = igrf_table_T<W>(set, row, column);
   if (use_sv) return v0 + igrf_table_T<W>(set, row, set.num_epochs) * w;
   return v0 + w * (igrf_table_T<W>(set, row, column + 1) - v0);
+}
+
+template <class W>
+W igrf_time_point::rate_T(const igrf_coefficient_set& set, int row) const noexcept {
+  if (use_sv) return igrf_table_T<W>(set, row, set.num_epochs);
+  return (igrf_table_T<W>(set, row, column + 1) - igrf_table_T<W>(set, row, column)) /
+         static_cast<W>(set.epoch_step_years);
 }
 
 /// The Schmidt semi-normalised Gauss coefficient of one table row at a time point [T],

@@ -104,15 +104,16 @@ def field(
     The four inputs broadcast together (numpy rules) and are flattened in C order.
 
     Args:
-        model: "igrf" (IGRF-14) or "dipole" (the epoch's centred dipole, degree 1 of IGRF-14).
+        model: "igrf" (IGRF-14), "dipole" (the epoch's centred dipole, degree 1 of IGRF-14) or
+            "wmm" (WMM2025).
         year: decimal year, in [1900, 2035]; after 2030 the secular variation is extrapolated
-            (a warning).
+            (a warning). With "wmm" in [2025, 2030], no extrapolation.
         radius_km: geocentric radius [km], in [3485, 100000]; with ``geodetic`` the altitude
             above the WGS84 ellipsoid [km], in [-2500, 100000].
         colat_deg: colatitude [deg], geocentric (geodetic with ``geodetic``), in [0, 180].
         elon_deg: east longitude [deg], in [-360, 360].
         geodetic: geodetic inputs, and the output in the geodetic north/east/down frame.
-        max_degree: truncate IGRF-14 at this degree, in [1, 13] (igrf only).
+        max_degree: truncate the model at this degree, in [1, 13] (igrf) or [1, 12] (wmm).
 
     Returns:
         An (N, 4) float64 array: X north, Y east, Z down, F [nT].
@@ -212,10 +213,11 @@ def track(
         r_km: positions [km], (N, 3), in ``frame_in``.
         v_km_s: velocities [km/s], (N, 3), in ``frame_in``.
         frame_in: "gcrf", "eme2000", "teme" or "itrf" (``--ephemeris-frame``).
-        model: "igrf" (IGRF-14) or "dipole" (IGRF-14's centred dipole of each sample's year).
+        model: "igrf" (IGRF-14), "wmm" (WMM2025, times in 2025.0-2030.0) or "dipole" (IGRF-14's
+            centred dipole of each sample's year).
         frame: the field's frame, "gcrf", "teme", "itrf", "ned" (geodetic) or "orbit".
         rate: also the field's time derivative seen in that frame [T/s].
-        max_degree: truncate IGRF-14 at this degree, in [1, 13] (igrf only).
+        max_degree: truncate the model at this degree (igrf: [1, 13], wmm: [1, 12]).
         dut1_s: UT1 - UTC [s], |dut1_s| < 0.9; xp_arcsec, yp_arcsec: polar motion [arcsec].
 
     Returns:

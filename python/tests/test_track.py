@@ -47,6 +47,7 @@ CASES = [
     dict(frame_in="gcrf", model="igrf", frame="orbit", rate=True),
     dict(frame_in="teme", model="igrf", frame="ned", rate=True, max_degree=8),
     dict(frame_in="itrf", model="dipole", frame="gcrf", rate=True),
+    dict(frame_in="gcrf", model="wmm", frame="ned", rate=True, max_degree=12),
     dict(frame_in="eme2000", model="igrf", frame="teme", rate=True, dut1_s=-0.3,
          xp_arcsec=0.2, yp_arcsec=0.35),
 ]
@@ -100,8 +101,9 @@ def test_one_state_as_a_vector():
     (dict(frame="body2"), "--frame: 'body2'"),
     (dict(frame="body"), "frame 'body' needs an attitude"),
     (dict(frame_in="ned"), "--ephemeris-frame: 'ned'"),
-    (dict(model="dipole", max_degree=3), "--max-degree applies to the IGRF"),
+    (dict(model="dipole", max_degree=3), "--max-degree applies to igrf and wmm"),
     (dict(max_degree=14), "--max-degree"),
+    (dict(model="wmm", max_degree=13), "--max-degree 13: .*allowed: .* for WMM2025"),
     (dict(dut1_s=0.9), "--dut1"),
 ])
 def test_bad_options_raise_the_tools_message(kwargs, message):
