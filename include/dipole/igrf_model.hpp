@@ -296,8 +296,8 @@ class igrf_model {
  private:
   using coeffs = std::array<S, detail::igrf_num_coeffs>;
   using terms = std::array<S, detail::igrf_term_size * detail::igrf_num_vw>;
-  static constexpr std::size_t grad_size =
-      static_cast<std::size_t>(detail::igrf_grad_term_size * detail::igrf_grad_num_terms);
+  static constexpr std::size_t grad_size = static_cast<std::size_t>(detail::igrf_grad_term_size) *
+                                           static_cast<std::size_t>(detail::igrf_grad_num_terms);
   using grad_terms = std::array<S, grad_size>;
 
   void clear(igrf_problem why) noexcept {

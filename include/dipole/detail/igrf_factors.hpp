@@ -158,7 +158,8 @@ struct igrf_factors {
     std::array<S, igrf_grad_term_size * igrf_grad_num_terms> t{};
     for (int m = 0; m <= igrf_grad_degree; ++m) {
       for (int n = m + 1; n <= igrf_grad_degree; ++n) {
-        const auto i = static_cast<std::size_t>(igrf_grad_term_size * igrf_grad_term(n, m));
+        const int at = igrf_grad_term_size * igrf_grad_term(n, m);
+        const auto i = static_cast<std::size_t>(at);
         const long double d = static_cast<long double>(n - m);
         t[i + igrf_k1] = scalar_cast<S>(static_cast<long double>(2 * n - 1) / d);
         t[i + igrf_k2] = scalar_cast<S>(static_cast<long double>(n + m - 1) / d);
