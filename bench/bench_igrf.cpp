@@ -149,6 +149,34 @@ void igrf_series_and_field_E_double(benchmark::State& state) {
   per_point(state);
 }
 
+void igrf_build_and_field_E_float(benchmark::State& state) {
+  const auto& p = points();
+  for (auto _ : state) {
+    for (int k = 0; k < num_points; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const auto built = dipole::make_igrf_model<float>(p.years[i], 13);
+      Eigen::Vector3f B = built.model.field_E(p.r_E_m_float[i]);
+      benchmark::DoNotOptimize(B);
+    }
+  }
+  per_point(state);
+}
+
+void igrf_series_and_field_E_float(benchmark::State& state) {
+  static const dipole::igrf_series<float> series(13);  // static storage
+  dipole::igrf_model<float> model;
+  const auto& p = points();
+  for (auto _ : state) {
+    for (int k = 0; k < num_points; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      series.model_at(p.years[i], model);
+      Eigen::Vector3f B = model.field_E(p.r_E_m_float[i]);
+      benchmark::DoNotOptimize(B);
+    }
+  }
+  per_point(state);
+}
+
 void epoch_dipole_field_E_double(benchmark::State& state) {
   const auto d = dipole::make_epoch_dipole<double>(year).dipole.vector();  // a vector_dipole
   const auto& p = points().r_E_m;
@@ -240,6 +268,8 @@ int main(int argc, char** argv) {
   reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);
   reg(build_double, igrf_build_and_field_E_double, gl_own_year);
   reg(series_double, igrf_series_and_field_E_double, gl_own_year);
+  reg("igrf/make_model+field_E/float", igrf_build_and_field_E_float, "");
+  reg("igrf/series_model_at+field_E/float", igrf_series_and_field_E_float, "");
   reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
   reg(gl_same_year + 3, geographiclib_FieldGeocentric, "");
