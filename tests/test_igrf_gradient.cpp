@@ -202,8 +202,14 @@ TEST_CASE("igrf_series::model_at with the gradient gives make_igrf_model's",
               .maxCoeff() <=
           test::igrf_two_syntheses_rel<double> * gradient_scale_T_m(direct, r_E.norm()));
   }
+  // A model rebuilt without the gradient after one with it: NaN, not the previous year's G.
+  REQUIRE(series->model_at(1990.0, m, true).ok());
+  REQUIRE(!std::isnan(m.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0)).G_E(0, 0)));
   REQUIRE(series->model_at(2000.0, m).ok());
   CHECK(!m.has_gradient());
+  const auto stale = m.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0));
+  CHECK(std::isnan(stale.G_E(0, 0)));
+  CHECK(std::isnan(stale.B_E[0]));
   // A model that failed to build has a NaN gradient.
   const auto bad = make_igrf_model<double>(1800.0);
   CHECK(!bad.ok());

@@ -138,6 +138,10 @@ class igrf_model {
   /// one recursion to degree N + 2 (see the class comment). NaN for a model from
   /// igrf_series::model_at without the gradient (has_gradient()).
   field_and_gradient<S> field_and_gradient_E(const Vector3<S>& r_E) const noexcept {
+    if (!has_gradient_) {  // no weights, or a previous model's: never return those
+      const S nan = std::numeric_limits<S>::quiet_NaN();
+      return {Vector3<S>::Constant(nan), Matrix3<S>::Constant(nan)};
+    }
     return synthesise_gradient_E(r_E[0], r_E[1], r_E[2]);
   }
 

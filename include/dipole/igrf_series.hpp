@@ -60,8 +60,8 @@ class igrf_series {
   /// Sets `out` to the model at decimal_year (the rules of make_igrf_model) and returns how it
   /// went; on failure `out` returns NaN. with_gradient also maps the interpolated weights to
   /// the gradient's (about twice the interpolation's work; in S, so a float model's gradient
-  /// weights are rounded twice); without it, out.field_and_gradient_E() keeps stale weights and
-  /// out.has_gradient() is false.
+  /// weights are rounded twice); without it, out.has_gradient() is false and
+  /// out.field_and_gradient_E() returns NaN.
   igrf_status model_at(double decimal_year, igrf_model<S>& out,
                        bool with_gradient = false) const noexcept {
     igrf_status st = status_;
