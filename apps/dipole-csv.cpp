@@ -167,9 +167,12 @@ int main(int argc, char** argv) {
   // The IGRF model, when one is needed: built once, for the whole run.
   const igrf_coefficient_set& set = igrf14;
   const double epoch = opt.epoch_year.value_or(set.default_epoch_year);
-  igrf_model<double> igrf;
+  // The gradient's weights only for --rate (dB/dt = G v; the field alone is a 9 KB model).
+  igrf_derivative_model<double> igrf_d;
+  const igrf_model<double>& igrf = igrf_d.model();
   if (opt.model == "igrf" || opt.compare) {
-    const igrf_status st = igrf.rebuild(epoch, int(opt.max_degree), set);
+    const igrf_status st =
+        igrf_d.rebuild(epoch, int(opt.max_degree), set, {false, opt.rate && !opt.compare});
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
       return app::usage_error(
@@ -199,7 +202,7 @@ int main(int argc, char** argv) {
   const app::output_frame frame = app::frame_from_name(opt.frame);
   const std::string header = app::csv_header(frame, opt.rate);
   const app::dipole_rows dipole_rows(params, frame, opt.rate);
-  const app::igrf_rows igrf_rows(params, igrf, frame, opt.rate);
+  const app::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
   const bool use_igrf = opt.model == "igrf";
   auto fill = [&](std::int64_t k, double* row) {

@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
       const ned_derivatives d = eval.derivatives(v[1], v[2], v[3]);
       if (opt.sv) {
         const dipole::Vector3<double> sv_nT =
-            d.sv_T_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);
+            d.sv_T_per_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);
         row[n++] = sv_nT[0], row[n++] = sv_nT[1], row[n++] = sv_nT[2];
         row[n++] = B_nT.dot(sv_nT) / row[3];  // dF/dt = B . dB/dt / F
       }

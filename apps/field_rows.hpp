@@ -88,7 +88,7 @@ class dipole_rows {
 /// these columns and carry no secular variation.
 ///
 /// Rate, analytic: the Earth-fixed observer sees dB_E/dt = G_E v_E, G_E the model's gradient
-/// (igrf_model::field_and_gradient_E) and v_E = dcm_EN v_N - we z x r_E the velocity relative to
+/// (igrf_derivative_model::field_and_gradient_E) and v_E = dcm_EN v_N - we z x r_E the velocity relative to
 /// the Earth (rate_E_from_N applied to the position); then eci: dB_N/dt = dcm_NE dB_E/dt +
 /// we z x B_N, orbit: dB_O/dt = dcm_ON dB_N/dt - omega_ON_O x B_O (rate_in_turning_frame,
 /// rate_O_from_N of dipole/frames.hpp). Error: the gradient's rounding, 64 eps of its scale
@@ -97,8 +97,9 @@ class dipole_rows {
 /// difference in time, no growth with |t| beyond the phase's own rounding in the state.
 class igrf_rows {
  public:
-  igrf_rows(const orbit_params<double>& p, const igrf_model<double>& model, output_frame frame,
-            bool rate)
+  /// `model` has the gradient when rate is asked for.
+  igrf_rows(const orbit_params<double>& p, const igrf_derivative_model<double>& model,
+            output_frame frame, bool rate)
       : p_(p), model_(model), frame_(frame), rate_(rate) {}
 
   std::size_t columns() const { return rate_ ? 10 : 7; }
@@ -108,11 +109,17 @@ class igrf_rows {
     const double theta = earth_rotation_angle_rad(p_, t);
     const Matrix3<double> dcm = dcm_EN(theta);
     const Vector3<double> r_E = dcm * s.r_N;
-    Vector3<double> B = model_.field_E(r_E);  // not const: returned in the chosen frame
+    // One synthesis: with the rate, B comes from the gradient's recursion too (not bit for bit
+    // field_E's, which the rows without the rate keep).
+    Vector3<double> B;  // not const: returned in the chosen frame
     Vector3<double> dB = Vector3<double>::Zero();
     if (rate_) {
       const Vector3<double> v_E = rate_E_from_N(dcm, p_.earth_rate_rad_s, r_E, s.v_N);
-      dB = model_.field_and_gradient_E(r_E).G_E * v_E;
+      const field_and_gradient<double> fg = model_.field_and_gradient_E(r_E);
+      B = fg.B_E;
+      dB = fg.G_E * v_E;
+    } else {
+      B = model_.field_E(r_E);
     }
     if (frame_ != output_frame::ecef) {
       const Matrix3<double> C_NE = dcm_NE(theta);
@@ -137,7 +144,7 @@ class igrf_rows {
 
  private:
   orbit_params<double> p_;
-  const igrf_model<double>& model_;
+  const igrf_derivative_model<double>& model_;
   output_frame frame_;
   bool rate_;
 };

@@ -126,13 +126,13 @@ TEST_CASE("dipole-field --gradient: the library's gradient in the output's NED b
       Matrix3d G_app;
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) G_app(i, j) = row[std::size_t(4 + 3 * i + j)];
-      const auto m = dipole::make_igrf_model<double>(p.year).model;
+      const auto m_d = dipole::make_igrf_derivative_model<double>(p.year);
+      const auto& m = m_d.model();
       Vector3d r_E;
       Matrix3d C;
       place(p, geodetic, r_E, C);
-      const Matrix3d G_ref =
-          dipole::igrf_model<double>::gradient_NED(m.field_and_gradient_E(r_E).G_E, C) *
-          1e12;  // T/m -> nT/km
+      const Matrix3d G_ref = dipole::gradient_NED<double>(m_d.field_and_gradient_E(r_E).G_E, C) *
+                             1e12;  // T/m -> nT/km
       // The app's series model (interpolated weights) against the rebuilt one, the inputs
       // converted on both sides (1 ulp each, moving G by (N + 3) of the scale per unit of
       // relative position) and the rotation: 2 x 32 eps + 16 eps of the gradient scale.
@@ -159,11 +159,11 @@ TEST_CASE("dipole-field --sv: the library's secular variation and dF", "[app][sv
       const auto& row = t.rows[k];
       REQUIRE(row.size() == 8);
       const Vector3d B(row[0], row[1], row[2]), dB(row[4], row[5], row[6]);
-      const auto m = dipole::make_igrf_model<double>(p.year).model;
+      const auto m_d = dipole::make_igrf_derivative_model<double>(p.year);
       Vector3d r_E;
       Matrix3d C;
       place(p, geodetic, r_E, C);
-      const Vector3d ref = C * m.secular_variation_E(r_E) * 1e9;
+      const Vector3d ref = C * m_d.secular_variation_E_T_per_yr(r_E) * 1e9;
       // The interpolated rate weights against the folded rates, the inputs converted on both
       // sides: 2 x 32 eps + 16 eps of |B| (the rate weights' rounding is relative to the
       // epochs' weights, test_igrf_sv.cpp) in nT per year of epoch span (5 years).
@@ -219,12 +219,12 @@ TEST_CASE("dipole-field --model dipole --gradient --sv: the vector dipole and de
       for (int j = 0; j < 3; ++j) G_app(i, j) = row[std::size_t(8 + 3 * i + j)];
     // Closed form on both sides, inputs converted on both: 64 eps of |G|.
     CHECK((G_app - G_ref).cwiseAbs().maxCoeff() <= 64 * eps * G_ref.norm());
-    const auto m1 = dipole::make_igrf_model<double>(p.year, 1).model;
-    const Vector3d sv_ref = C * m1.secular_variation_E(r_E) * 1e9;
+    const auto m1_d = dipole::make_igrf_derivative_model<double>(p.year, 1);
+    const Vector3d sv_ref = C * m1_d.secular_variation_E_T_per_yr(r_E) * 1e9;
     CHECK((Vector3d(row[4], row[5], row[6]) - sv_ref).norm() <= 64 * eps * sv_ref.norm());
     // Not the full model's: degrees 2-13 change the SV by nT/yr.
-    const auto m = dipole::make_igrf_model<double>(p.year).model;
-    CHECK((C * m.secular_variation_E(r_E) * 1e9 - sv_ref).norm() > 0.1);
+    const auto m_d = dipole::make_igrf_derivative_model<double>(p.year);
+    CHECK((C * m_d.secular_variation_E_T_per_yr(r_E) * 1e9 - sv_ref).norm() > 0.1);
   }
 }
 

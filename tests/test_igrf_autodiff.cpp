@@ -1,5 +1,5 @@
 // The spherical-harmonic synthesis on Eigen::AutoDiffScalar (igrf_model::field_E<T> and
-// secular_variation_E<T>): a model built in double, evaluated on AutoDiff positions, gives the
+// igrf_derivative_model::secular_variation_E_T_per_yr<T>): a model built in double, evaluated on AutoDiff positions, gives the
 // exact Jacobian of its own rounding-free formula, against which the analytic gradient
 // (field_and_gradient_E) is checked; and the AutoDiff value is the double path.
 #include <cmath>
@@ -35,12 +35,13 @@ Eigen::Vector3d random_point(std::mt19937_64& rng, int k) {
 /// The gradient's size for rounding [T/m]: sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m |g|+|h|
 /// (tests/test_igrf_gradient.cpp derives it); with rates = true the same of the SV's rates
 /// [T/(m yr)].
-double gradient_scale_T_m(const igrf_model<double>& m, double r, bool rates = false) {
+double gradient_scale_T_m(const igrf_derivative_model<double>& m_d, double r, bool rates = false) {
+  const igrf_model<double>& m = m_d.model();
   double s = 0.0;
   for (int n = 1; n <= m.max_degree(); ++n) {
     double sum = 0.0;
     for (int k = 0; k <= n; ++k)
-      sum += rates ? std::abs(m.g_rate_T(n, k)) + std::abs(m.h_rate_T(n, k))
+      sum += rates ? std::abs(m_d.g_rate_T_per_yr(n, k)) + std::abs(m_d.h_rate_T_per_yr(n, k))
                    : std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
     s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
   }
@@ -63,15 +64,16 @@ TEST_CASE("AutoDiff through the synthesis: the Jacobian is the analytic gradient
   double worst = 0.0;
   for (int N : {1, 2, 13}) {
     for (int k = 0; k < 1000; ++k) {
-      const auto m = make_igrf_model<double>(year(rng), N).model;
+      const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
+      const auto& m = m_d.model();
       const Eigen::Vector3d r = random_point(rng, k);
       const Vector3<AD3> B = m.field_E(seeded(r));
       Eigen::Matrix3d J;
       for (int i = 0; i < 3; ++i) J.row(i) = B[i].derivatives().transpose();
-      const auto fg = m.field_and_gradient_E(r);
+      const auto fg = m_d.field_and_gradient_E(r);
       // The value is the double path bit for bit (same operations in the same order).
       CHECK(Eigen::Vector3d(B[0].value(), B[1].value(), B[2].value()) == m.field_E(r));
-      const double scale = gradient_scale_T_m(m, r.norm());
+      const double scale = gradient_scale_T_m(m_d, r.norm());
       INFO("N " << N << " r " << r.transpose());
       CHECK((J - fg.G_E).cwiseAbs().maxCoeff() <= test::igrf_two_syntheses_rel<double> * scale);
       worst = std::max(worst, (J - fg.G_E).cwiseAbs().maxCoeff() / scale /
@@ -88,15 +90,16 @@ TEST_CASE("AutoDiff through the SV synthesis: its value is secular_variation_E",
   std::mt19937_64 rng(20270202);
   std::uniform_real_distribution<double> year(1900.0, 2035.0);
   for (int k = 0; k < 500; ++k) {
-    const auto m = make_igrf_model<double>(year(rng)).model;
+    const auto m_d = make_igrf_derivative_model<double>(year(rng));
     const Eigen::Vector3d r = random_point(rng, k);
-    const Vector3<AD3> sv = m.secular_variation_E(seeded(r));
-    CHECK(Eigen::Vector3d(sv[0].value(), sv[1].value(), sv[2].value()) == m.secular_variation_E(r));
+    const Vector3<AD3> sv = m_d.secular_variation_E_T_per_yr(seeded(r));
+    CHECK(Eigen::Vector3d(sv[0].value(), sv[1].value(), sv[2].value()) ==
+          m_d.secular_variation_E_T_per_yr(r));
     Eigen::Matrix3d J;
     for (int i = 0; i < 3; ++i) J.row(i) = sv[i].derivatives().transpose();
     // Each entry rounds like a synthesis on the SV's gradient scale (as for G above).
     const double bound =
-        test::igrf_two_syntheses_rel<double> * gradient_scale_T_m(m, r.norm(), true);
+        test::igrf_two_syntheses_rel<double> * gradient_scale_T_m(m_d, r.norm(), true);
     CHECK((J - J.transpose()).cwiseAbs().maxCoeff() <= bound);
     CHECK(std::abs(J.trace()) <= bound);
     CHECK(J.norm() > 1e6 * bound);

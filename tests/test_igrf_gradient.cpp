@@ -81,7 +81,8 @@ TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "
   for (int N : {1, 2, 13}) {
     double worst = 0.0;
     for (int k = 0; k < 2000; ++k) {
-      const auto m = make_igrf_model<double>(year(rng), N).model;
+      const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
+      const auto& m = m_d.model();
       const Eigen::Vector3d r_E = random_point(rng, k);
       const double r = r_E.norm();
       // Central difference error per entry: truncation h^2/6 |d^3 B| plus rounding
@@ -91,7 +92,7 @@ TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "
       const double third = third_scale_T_m3(m, r);
       const double h = std::cbrt(3.0 * rounding / third);
       const double bound = h * h / 6.0 * third + rounding / h;
-      const auto fg = m.field_and_gradient_E(r_E);
+      const auto fg = m_d.field_and_gradient_E(r_E);
       const Eigen::Matrix3d cd = central_gradient(m, r_E, h);
       INFO("N " << N << " r_E " << r_E.transpose() << " h " << h);
       // Each entry within the bound; the 3x3 norm within 3x it.
@@ -116,9 +117,10 @@ TEST_CASE("gradient: symmetric and trace-free to rounding", "[igrf][gradient]") 
   double worst_asym = 0.0, worst_trace = 0.0;
   for (int N : {1, 2, 13}) {
     for (int k = 0; k < 3000; ++k) {
-      const auto m = make_igrf_model<double>(year(rng), N).model;
+      const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
+      const auto& m = m_d.model();
       const Eigen::Vector3d r_E = random_point(rng, k);
-      const Eigen::Matrix3d G = m.field_and_gradient_E(r_E).G_E;
+      const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
       const double scale = gradient_scale_T_m(m, r_E.norm());
       const double bound = test::igrf_two_syntheses_rel<double> * scale;
       const double asym = (G - G.transpose()).cwiseAbs().maxCoeff();
@@ -140,11 +142,12 @@ TEST_CASE("gradient at degree 1 equals the dipole's closed form", "[igrf][gradie
   std::uniform_real_distribution<double> year(1900.0, 2035.0);
   for (int k = 0; k < 1000; ++k) {
     const double t = year(rng);
-    const auto m = make_igrf_model<double>(t, 1).model;
+    const auto m_d = make_igrf_derivative_model<double>(t, 1);
+    const auto& m = m_d.model();
     const auto dip = make_epoch_dipole<double>(t);
     REQUIRE(dip.ok());
     const Eigen::Vector3d r_E = random_point(rng, k);
-    const Eigen::Matrix3d G = m.field_and_gradient_E(r_E).G_E;
+    const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
     const Eigen::Matrix3d G_dip = dip.dipole.vector().gradient_E(r_E);
     INFO("t " << t << " r_E " << r_E.transpose());
     CHECK((G - G_dip).cwiseAbs().maxCoeff() <=
@@ -158,14 +161,14 @@ TEST_CASE("gradient in a NED basis: displacements along N, E, D", "[igrf][gradie
   std::mt19937_64 rng(20270102);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < 500; ++k) {
-    const auto m = make_igrf_model<double>(1900.0 + 135.0 * u(rng)).model;
+    const auto m_d = make_igrf_derivative_model<double>(1900.0 + 135.0 * u(rng));
+    const auto& m = m_d.model();
     const geodetic_position<double> p{(u(rng) - 0.5) * double(constants::pi),
                                       2.0 * double(constants::pi) * u(rng), 1e6 * u(rng)};
     const Eigen::Vector3d r_E = geocentric_from_geodetic(p).r_E;
     const Eigen::Matrix3d C = dcm_NED_E_from_trig<double>(std::cos(p.lat_rad), std::sin(p.lat_rad),
                                                           std::sin(p.lon_rad), std::cos(p.lon_rad));
-    const Eigen::Matrix3d G_NED =
-        igrf_model<double>::gradient_NED(m.field_and_gradient_E(r_E).G_E, C);
+    const Eigen::Matrix3d G_NED = gradient_NED<double>(m_d.field_and_gradient_E(r_E).G_E, C);
     const double r = r_E.norm();
     const double rounding = test::igrf_synthesis_rel<double> * field_scale_T(m, r);
     const double third = third_scale_T_m3(m, r);
@@ -187,33 +190,35 @@ TEST_CASE("igrf_series::model_at with the gradient gives make_igrf_model's",
   REQUIRE(series->status().ok());
   std::mt19937_64 rng(20270103);
   std::uniform_real_distribution<double> year(1900.0, 2035.0);
-  igrf_model<double> m;
+  igrf_derivative_model<double> m_d;
   for (int k = 0; k < 300; ++k) {
     const double t = year(rng);
-    REQUIRE(series->model_at(t, m, true).ok());
-    CHECK(m.has_gradient());
-    const auto direct = make_igrf_model<double>(t).model;
-    CHECK(direct.has_gradient());
+    REQUIRE(series->model_at(t, m_d, {false, true}).ok());
+    CHECK(m_d.has_gradient());
+    const auto direct_d = make_igrf_derivative_model<double>(t);
+    const auto& direct = direct_d.model();
+    CHECK(direct_d.has_gradient());
     const Eigen::Vector3d r_E = random_point(rng, k);
     // Interpolated folded weights against folded interpolated coefficients: both syntheses'
     // rounding on the gradient scale.
-    CHECK((m.field_and_gradient_E(r_E).G_E - direct.field_and_gradient_E(r_E).G_E)
+    CHECK((m_d.field_and_gradient_E(r_E).G_E - direct_d.field_and_gradient_E(r_E).G_E)
               .cwiseAbs()
               .maxCoeff() <=
           test::igrf_two_syntheses_rel<double> * gradient_scale_T_m(direct, r_E.norm()));
   }
   // A model rebuilt without the gradient after one with it: NaN, not the previous year's G.
-  REQUIRE(series->model_at(1990.0, m, true).ok());
-  REQUIRE(!std::isnan(m.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0)).G_E(0, 0)));
-  REQUIRE(series->model_at(2000.0, m).ok());
-  CHECK(!m.has_gradient());
-  const auto stale = m.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0));
+  REQUIRE(series->model_at(1990.0, m_d, {true, true}).ok());
+  REQUIRE(!std::isnan(m_d.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0)).G_E(0, 0)));
+  REQUIRE(series->model_at(2000.0, m_d, {true, false}).ok());
+  CHECK(!m_d.has_gradient());
+  CHECK(m_d.has_secular_variation());
+  const auto stale = m_d.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0));
   CHECK(std::isnan(stale.G_E(0, 0)));
   CHECK(std::isnan(stale.B_E[0]));
   // A model that failed to build has a NaN gradient.
-  const auto bad = make_igrf_model<double>(1800.0);
+  const auto bad = make_igrf_derivative_model<double>(1800.0);
   CHECK(!bad.ok());
-  CHECK(std::isnan(bad.model.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0)).G_E(0, 0)));
+  CHECK(std::isnan(bad.field_and_gradient_E(Eigen::Vector3d(7e6, 0, 0)).G_E(0, 0)));
 }
 
 TEST_CASE("gradient in float: built in double, rounded once", "[igrf][gradient][float]") {
@@ -225,11 +230,12 @@ TEST_CASE("gradient in float: built in double, rounded once", "[igrf][gradient][
   double worst = 0.0;
   for (int k = 0; k < 2000; ++k) {
     const double t = year(rng);
-    const auto md = make_igrf_model<double>(t).model;
-    const auto mf = make_igrf_model<float>(t).model;
+    const auto md_d = make_igrf_derivative_model<double>(t);
+    const auto& md = md_d.model();
+    const auto mf_d = make_igrf_derivative_model<float>(t);
     const Eigen::Vector3d r_E = random_point(rng, k).cast<float>().cast<double>();
-    const Eigen::Matrix3d G_d = md.field_and_gradient_E(r_E).G_E;
-    const Eigen::Matrix3d G_f = mf.field_and_gradient_E(r_E.cast<float>()).G_E.cast<double>();
+    const Eigen::Matrix3d G_d = md_d.field_and_gradient_E(r_E).G_E;
+    const Eigen::Matrix3d G_f = mf_d.field_and_gradient_E(r_E.cast<float>()).G_E.cast<double>();
     const double rel = (G_f - G_d).cwiseAbs().maxCoeff() / gradient_scale_T_m(md, r_E.norm());
     worst = std::max(worst, rel / double(std::numeric_limits<float>::epsilon()));
     CHECK(rel <= double(test::igrf_two_syntheses_rel<float>));

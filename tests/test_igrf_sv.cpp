@@ -1,5 +1,5 @@
-// The secular variation dB/dt of the spherical-harmonic models (igrf_model::secular_variation_E
-// and its NED variants): against GeographicLib's MagneticModel, which returns the field's time
+// The secular variation dB/dt of the spherical-harmonic models (igrf_derivative_model::
+// secular_variation_E_T_per_yr and its NED variants): against GeographicLib's MagneticModel, which returns the field's time
 // derivative from its own time rule (tests/data/geographiclib/, provenance in
 // tests/data/PROVENANCE.md), at epoch instants, through igrf_series, against a central
 // difference of the field in time, and for a one-epoch set with a linear SV (WMM2025's table).
@@ -13,6 +13,7 @@
 #include <GeographicLib/MagneticModel.hpp>
 
 #include "dipole/detail/wmm2025_coefficients.hpp"
+#include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
@@ -89,13 +90,13 @@ TEST_CASE(
   double worst = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
-    const auto built = make_igrf_model<double>(t);
+    const auto built = make_igrf_derivative_model<double>(t);
     REQUIRE(built.ok());
     const Eigen::Vector3d r_E = random_point(rng, int(k));
     double bx, by, bz, bxt, byt, bzt;
     mag.FieldGeocentric(t, r_E[0], r_E[1], r_E[2], bx, by, bz, bxt, byt, bzt);
     const Eigen::Vector3d sv_gl(bxt, byt, bzt);  // nT/yr
-    const Eigen::Vector3d sv = built.model.secular_variation_E(r_E) * 1e9;
+    const Eigen::Vector3d sv = built.secular_variation_E_T_per_yr(r_E) * 1e9;
     const double err = (sv - sv_gl).norm();
     INFO("t " << t << " r_E " << r_E.transpose());
     CHECK(err <= sv_independent_nT_yr);
@@ -112,7 +113,7 @@ TEST_CASE("SV in geodetic NED agrees with GeographicLib's (east, north, up) rate
   const std::vector<double> years = sv_years(rng, 2000);
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
-    const auto built = make_igrf_model<double>(t);
+    const auto built = make_igrf_derivative_model<double>(t);
     REQUIRE(built.ok());
     const double lat_deg = -90.0 + 180.0 * u(rng);
     const double lon_deg = -180.0 + 360.0 * u(rng);
@@ -121,12 +122,14 @@ TEST_CASE("SV in geodetic NED agrees with GeographicLib's (east, north, up) rate
     mag(t, lat_deg, lon_deg, h_m, Be, Bn, Bu, Bet, Bnt, But);
     const geodetic_position<double> p{deg_to_rad<double>(lat_deg), deg_to_rad<double>(lon_deg),
                                       h_m};
-    const auto sv = built.model.secular_variation_geodetic(p);
+    const auto sv = built.secular_variation_geodetic_T_per_yr(p);
     INFO("t " << t << " lat " << lat_deg << " lon " << lon_deg << " h " << h_m);
-    CHECK((sv.dB_NEDgd_dt * 1e9 - Eigen::Vector3d(Bnt, Bet, -But)).norm() <= sv_independent_nT_yr);
+    CHECK((sv.dB_NEDgd_dt_T_per_yr * 1e9 - Eigen::Vector3d(Bnt, Bet, -But)).norm() <=
+          sv_independent_nT_yr);
     // The E components are those of secular_variation_E at the same point.
-    CHECK((sv.dB_E_dt - built.model.secular_variation_E(geocentric_from_geodetic(p).r_E)).norm() ==
-          0.0);
+    CHECK(
+        (sv.dB_E_dt_T_per_yr - built.secular_variation_E_T_per_yr(geocentric_from_geodetic(p).r_E))
+            .norm() == 0.0);
   }
 }
 
@@ -135,25 +138,28 @@ TEST_CASE("SV at an epoch instant is the slope of the segment that starts there"
   // Rows 0..2 of the table are g10, g11, h11 (n = 1, m = 0, 1). At 2020.0 the rate is
   // (g(2025) - g(2020))/5, the same as anywhere in [2020, 2025); 1e-9 yr before, it is the
   // 2015-2020 slope; at 2025.0 and after, the SV column.
-  const auto at = [](double t) { return make_igrf_model<double>(t).model; };
+  const auto at = [](double t) { return make_igrf_derivative_model<double>(t); };
   const auto table = [](int row, int column) { return igrf_table_T<double>(igrf14, row, column); };
   const int k2020 = (2020 - 1900) / 5, k2015 = k2020 - 1, k2025 = k2020 + 1;
   const double slope_2020 = (table(0, k2025) - table(0, k2020)) / 5.0;
   const double slope_2015 = (table(0, k2020) - table(0, k2015)) / 5.0;
   const double sv_2025 = table(0, igrf14.num_epochs);
   // The model computes the same slope in the same operations: equal exactly.
-  CHECK(at(2020.0).g_rate_T(1, 0) == slope_2020);
-  CHECK(at(2024.999).g_rate_T(1, 0) == slope_2020);
-  CHECK(at(2020.0 - 1e-9).g_rate_T(1, 0) == slope_2015);
-  CHECK(at(2025.0).g_rate_T(1, 0) == sv_2025);
-  CHECK(at(2035.0).g_rate_T(1, 0) == sv_2025);
-  CHECK(at(1900.0).g_rate_T(1, 0) == (table(0, 1) - table(0, 0)) / 5.0);
+  CHECK(at(2020.0).g_rate_T_per_yr(1, 0) == slope_2020);
+  CHECK(at(2024.999).g_rate_T_per_yr(1, 0) == slope_2020);
+  CHECK(at(2020.0 - 1e-9).g_rate_T_per_yr(1, 0) == slope_2015);
+  CHECK(at(2025.0).g_rate_T_per_yr(1, 0) == sv_2025);
+  CHECK(at(2035.0).g_rate_T_per_yr(1, 0) == sv_2025);
+  CHECK(at(1900.0).g_rate_T_per_yr(1, 0) == (table(0, 1) - table(0, 0)) / 5.0);
   CHECK(slope_2020 != slope_2015);
   // The field's rate is then the same everywhere on the segment, and differs across an epoch.
   const Eigen::Vector3d r_E(4.0e6, -3.0e6, 4.5e6);
-  CHECK(at(2020.0).secular_variation_E(r_E) == at(2022.5).secular_variation_E(r_E));
-  CHECK(at(2020.0).secular_variation_E(r_E) != at(2020.0 - 1e-9).secular_variation_E(r_E));
-  CHECK(at(2025.0).secular_variation_E(r_E) == at(2031.0).secular_variation_E(r_E));
+  CHECK(at(2020.0).secular_variation_E_T_per_yr(r_E) ==
+        at(2022.5).secular_variation_E_T_per_yr(r_E));
+  CHECK(at(2020.0).secular_variation_E_T_per_yr(r_E) !=
+        at(2020.0 - 1e-9).secular_variation_E_T_per_yr(r_E));
+  CHECK(at(2025.0).secular_variation_E_T_per_yr(r_E) ==
+        at(2031.0).secular_variation_E_T_per_yr(r_E));
 }
 
 TEST_CASE("SV equals a central difference of the field in time inside a segment", "[igrf][sv]") {
@@ -167,13 +173,14 @@ TEST_CASE("SV equals a central difference of the field in time inside a segment"
     const double t0 = 1900.0 + 5.0 * segment, h = 1.0;
     const double t = t0 + h + (5.0 - 2.0 * h) * u(rng);  // t +- h stays inside the segment
     const Eigen::Vector3d r_E = random_point(rng, k);
-    const auto m = make_igrf_model<double>(t).model;
+    const auto m = make_igrf_derivative_model<double>(t);
     const Eigen::Vector3d cd = (make_igrf_model<double>(t + h).model.field_E(r_E) -
                                 make_igrf_model<double>(t - h).model.field_E(r_E)) /
                                (2.0 * h);
     const double B = m.field_E(r_E).norm();
     INFO("t " << t << " r_E " << r_E.transpose());
-    CHECK((m.secular_variation_E(r_E) - cd).norm() <= test::igrf_synthesis_rel<double> * B / h);
+    CHECK((m.secular_variation_E_T_per_yr(r_E) - cd).norm() <=
+          test::igrf_synthesis_rel<double> * B / h);
   }
 }
 
@@ -182,42 +189,42 @@ TEST_CASE("igrf_series::model_at gives the SV of make_igrf_model", "[igrf][sv][s
   REQUIRE(series->status().ok());
   std::mt19937_64 rng(20261219);
   const std::vector<double> years = sv_years(rng, 400);
-  igrf_model<double> m;
+  igrf_derivative_model<double> m;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
     REQUIRE(series->model_at(t, m).ok());
-    const auto direct = make_igrf_model<double>(t).model;
+    const auto direct = make_igrf_derivative_model<double>(t);
     const Eigen::Vector3d r_E = random_point(rng, int(k));
-    const Eigen::Vector3d sv = direct.secular_variation_E(r_E);
+    const Eigen::Vector3d sv = direct.secular_variation_E_T_per_yr(r_E);
     INFO("t " << t);
     // The slope of two folded epochs against the fold of the slopes: each weight differs by a
     // few roundings of the epoch weights, whose size is that of the field's weights, so the
     // difference is bounded by two syntheses' rounding relative to |B| (not to |SV|).
-    CHECK((m.secular_variation_E(r_E) - sv).norm() <=
+    CHECK((m.secular_variation_E_T_per_yr(r_E) - sv).norm() <=
           test::igrf_two_syntheses_rel<double> * direct.field_E(r_E).norm());
-    CHECK(m.g_rate_T(1, 0) == Approx(direct.g_rate_T(1, 0)).epsilon(1e-12));
+    CHECK(m.g_rate_T_per_yr(1, 0) == Approx(direct.g_rate_T_per_yr(1, 0)).epsilon(1e-12));
   }
 }
 
 TEST_CASE("SV of a one-epoch set with a linear SV (WMM2025's table)", "[igrf][sv][wmm]") {
   // Rate = the SV column at every accepted year; the field is linear in t over the whole span,
   // so a central difference over the span matches to rounding (as above).
-  const auto t2026 = make_igrf_model<double>(2026.0, wmm2025_table);
-  const auto t2029 = make_igrf_model<double>(2029.0, wmm2025_table);
-  const auto t2025 = make_igrf_model<double>(2025.0, wmm2025_table);
+  const auto t2026 = make_igrf_derivative_model<double>(2026.0, wmm2025_table);
+  const auto t2029 = make_igrf_derivative_model<double>(2029.0, wmm2025_table);
+  const auto t2025 = make_igrf_derivative_model<double>(2025.0, wmm2025_table);
   REQUIRE(t2025.ok());
   REQUIRE(t2026.ok());
   REQUIRE(t2029.ok());
-  CHECK(t2025.model.g_rate_T(1, 0) == igrf_table_T<double>(wmm2025_table, 0, 1));
+  CHECK(t2025.g_rate_T_per_yr(1, 0) == igrf_table_T<double>(wmm2025_table, 0, 1));
   std::mt19937_64 rng(20261220);
   for (int k = 0; k < 200; ++k) {
     const Eigen::Vector3d r_E = random_point(rng, k);
     const double mid = 2027.5, h = 1.5;
-    const auto m = make_igrf_model<double>(mid, wmm2025_table).model;
-    const Eigen::Vector3d cd = (t2029.model.field_E(r_E) - t2026.model.field_E(r_E)) / (2 * h);
-    const Eigen::Vector3d sv = m.secular_variation_E(r_E);
+    const auto m = make_igrf_derivative_model<double>(mid, wmm2025_table);
+    const Eigen::Vector3d cd = (t2029.field_E(r_E) - t2026.field_E(r_E)) / (2 * h);
+    const Eigen::Vector3d sv = m.secular_variation_E_T_per_yr(r_E);
     CHECK((sv - cd).norm() <= test::igrf_synthesis_rel<double> * m.field_E(r_E).norm() / h);
-    CHECK(sv == t2025.model.secular_variation_E(r_E));  // the same SV column folded
+    CHECK(sv == t2025.secular_variation_E_T_per_yr(r_E));  // the same SV column folded
     CHECK(sv.norm() > 0.0);
   }
 }
@@ -225,13 +232,14 @@ TEST_CASE("SV of a one-epoch set with a linear SV (WMM2025's table)", "[igrf][sv
 /// The rms of |dB/dt| over the sphere of radius r [T/yr] (the Lowes-Mauersberger spectrum
 /// of the rates, sum_n (n + 1) (a/r)^(2n+4) sum_m (dg^2 + dh^2)): the size of the SV's terms at
 /// r, which unlike |dB/dt| itself does not vanish where the terms cancel.
-double sv_rms_T_yr(const igrf_model<double>& m, double r) {
+double sv_rms_T_yr(const igrf_derivative_model<double>& m, double r) {
   double sum = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) {
+  for (int n = 1; n <= m.model().max_degree(); ++n) {
     double power = 0.0;
     for (int k = 0; k <= n; ++k)
-      power += m.g_rate_T(n, k) * m.g_rate_T(n, k) + m.h_rate_T(n, k) * m.h_rate_T(n, k);
-    sum += double(n + 1) * std::pow(m.reference_radius_m() / r, 2 * n + 4) * power;
+      power += m.g_rate_T_per_yr(n, k) * m.g_rate_T_per_yr(n, k) +
+               m.h_rate_T_per_yr(n, k) * m.h_rate_T_per_yr(n, k);
+    sum += double(n + 1) * std::pow(m.model().reference_radius_m() / r, 2 * n + 4) * power;
   }
   return std::sqrt(sum);
 }
@@ -248,14 +256,64 @@ TEST_CASE("SV in float: built in double, rounded once", "[igrf][sv][float]") {
   double worst = 0.0;
   for (int k = 0; k < 2000; ++k) {
     const double t = u(rng);
-    const auto md = make_igrf_model<double>(t).model;
-    const auto mf = make_igrf_model<float>(t).model;
+    const auto md = make_igrf_derivative_model<double>(t);
+    const auto mf = make_igrf_derivative_model<float>(t);
     const Eigen::Vector3d r_E = random_point(rng, k);
-    const Eigen::Vector3d sv_d = md.secular_variation_E(r_E);
-    const Eigen::Vector3d sv_f = mf.secular_variation_E(r_E.cast<float>()).cast<double>();
+    const Eigen::Vector3d sv_d = md.secular_variation_E_T_per_yr(r_E);
+    const Eigen::Vector3d sv_f = mf.secular_variation_E_T_per_yr(r_E.cast<float>()).cast<double>();
     const double rel = (sv_f - sv_d).norm() / sv_rms_T_yr(md, r_E.norm());
     worst = std::max(worst, rel / double(std::numeric_limits<float>::epsilon()));
     CHECK(rel <= double(test::igrf_two_syntheses_rel<float>));
   }
   WARN("SV in float: worst " << worst << " eps_float relative to the rms SV at r");
+}
+
+TEST_CASE("SV of a float igrf_series: the segment slopes are folded in double",
+          "[igrf][sv][float][series]") {
+  // The slope of two float-rounded epoch columns would lose eps_float |g| / |g_{k+1} - g_k| to
+  // cancellation (~1e-4 of the SV, some 1000 eps_float); folded in double and rounded once, the
+  // float series' SV rounds like the float rebuild's (the test above): 64 eps_float of the rms
+  // SV at r.
+  auto series = std::make_unique<igrf_series<float>>();
+  REQUIRE(series->status().ok());
+  std::mt19937_64 rng(20261222);
+  const std::vector<double> years = sv_years(rng, 1000);
+  auto m = std::make_unique<igrf_derivative_model<float>>();
+  double worst = 0.0;
+  for (std::size_t k = 0; k < years.size(); ++k) {
+    const double t = years[k];
+    REQUIRE(series->model_at(t, *m, {true, false}).ok());
+    const auto md = make_igrf_derivative_model<double>(t, igrf14, {true, false});
+    const Eigen::Vector3d r_E = random_point(rng, int(k));
+    const Eigen::Vector3d sv_d = md.secular_variation_E_T_per_yr(r_E);
+    const Eigen::Vector3d sv_f = m->secular_variation_E_T_per_yr(r_E.cast<float>()).cast<double>();
+    const double rel = (sv_f - sv_d).norm() / sv_rms_T_yr(md, r_E.norm());
+    worst = std::max(worst, rel / double(std::numeric_limits<float>::epsilon()));
+    INFO("t " << t);
+    CHECK(rel <= double(test::igrf_two_syntheses_rel<float>));
+  }
+  WARN("float series SV: worst " << worst << " eps_float relative to the rms SV at r");
+}
+
+TEST_CASE("the epoch dipole's rate dipole gives the SV of the degree-1 model",
+          "[igrf][sv][dipole]") {
+  // B of a dipole is linear in g1, so the field of the moment a^3 dg1/dt is dB/dt of the
+  // degree-1 truncation. Two short formulas (short_formula_rel) relative to |SV|, which for a
+  // dipole field is at least (a/r)^3 |dg1/dt| and never cancels; plus the model's rates, the
+  // slope of two double epoch values (each within eps/2 of the table's; the dipole's rates
+  // are taken in long double): up to eps |g| / step per coefficient, eps |B| / step in the field.
+  std::mt19937_64 rng(20261223);
+  const std::vector<double> years = sv_years(rng, 1000);
+  for (std::size_t k = 0; k < years.size(); ++k) {
+    const double t = years[k];
+    const auto dip = make_epoch_dipole<double>(t);
+    REQUIRE(dip.ok());
+    const auto m1 = make_igrf_derivative_model<double>(t, 1, igrf14, {true, false});
+    const Eigen::Vector3d r_E = random_point(rng, int(k));
+    const Eigen::Vector3d sv = m1.secular_variation_E_T_per_yr(r_E);
+    INFO("t " << t << " r_E " << r_E.transpose());
+    const double eps = std::numeric_limits<double>::epsilon();
+    CHECK((dip.dipole.vector_rate_per_yr().field_E(r_E) - sv).norm() <=
+          test::short_formula_rel<double> * sv.norm() + eps * m1.field_E(r_E).norm() / 5.0);
+  }
 }

@@ -9,6 +9,7 @@
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
 #include "dipole/ned.hpp"

@@ -40,12 +40,23 @@ struct epoch_dipole {
   S moment_Wbm;          ///< Me = B0 a^3 [Wb m = T m^3]
   S tilt_rad;            ///< colatitude of the boreal geomagnetic pole [rad], in [0, pi]
   S pole_lon_rad;        ///< east longitude of the boreal geomagnetic pole [rad], in [-pi, pi]
+  /// (dg11/dt, dh11/dt, dg10/dt) [T/yr]: the degree-1 rates of the time rule at the year (the
+  /// segment's slope, right-continuous at an epoch; the SV column after the last epoch).
+  Vector3<S> g1_rate_E_T_per_yr;
 
   /// The unit moment direction in E components (points south: m_hat_E[2] < 0 for igrf14).
   Vector3<S> m_hat_E() const noexcept { return g1_E / B0_T; }
 
   /// The dipole as a vector field: vector().field_E(r_E), field_N, gradient_E ...
   vector_dipole<S> vector() const noexcept { return vector_dipole<S>(moment_Wbm, m_hat_E()); }
+
+  /// The secular variation of the dipole as a vector field [T/yr]: B is linear in g1, so dB/dt
+  /// at a fixed point is the field of the moment a^3 dg1/dt (vector_dipole with Me = a^3 and
+  /// the unnormalised direction dg1/dt [T/yr]); equal to the SV of the degree-1 truncation.
+  vector_dipole<S> vector_rate_per_yr() const noexcept {
+    return vector_dipole<S>(reference_radius_m * reference_radius_m * reference_radius_m,
+                            g1_rate_E_T_per_yr);
+  }
 
   /// p with its dipole replaced by this one: moment_Wbm, tilt_rad and pole_lon_rad set, all
   /// other fields (orbit, Earth rate, phase) kept. The orbit-frame model then uses the epoch's
@@ -80,20 +91,26 @@ epoch_dipole_result<S> make_epoch_dipole(double decimal_year,
   using std::sqrt;
   epoch_dipole_result<S> out;
   const S nan = std::numeric_limits<S>::quiet_NaN();
-  out.dipole = {decimal_year, nan, Vector3<S>::Constant(nan), nan, nan, nan, nan};
+  out.dipole = {decimal_year, nan, Vector3<S>::Constant(nan), nan, nan,
+                nan,          nan, Vector3<S>::Constant(nan)};
   out.build_status = check_igrf_request(static_cast<long double>(decimal_year), 1, set);
   if (!out.build_status.ok()) return out;
   const igrf_time_point when(set, static_cast<long double>(decimal_year));
   long double g10 = 0.0L, g11 = 0.0L, h11 = 0.0L;
+  Vector3<S> rate = Vector3<S>::Zero();  // the rates of (g11, h11, g10)
   for (int row = 0; row < set.num_rows; ++row) {
     if (set.degree[row] != 1) continue;
     const long double v = igrf_gauss_coefficient_T<long double>(set, when, row);
+    const S v_rate = scalar_cast<S>(when.rate_T_per_yr<long double>(set, row));
     if (set.order[row] == 0) {
       g10 = v;
+      rate[2] = v_rate;
     } else if (set.kind[row] == 'g') {
       g11 = v;
+      rate[0] = v_rate;
     } else {
       h11 = v;
+      rate[1] = v_rate;
     }
   }
   const long double B0 = sqrt(g10 * g10 + g11 * g11 + h11 * h11);
@@ -105,6 +122,7 @@ epoch_dipole_result<S> make_epoch_dipole(double decimal_year,
   d.moment_Wbm = scalar_cast<S>(B0 * a * a * a);
   d.tilt_rad = scalar_cast<S>(atan2(hypot(g11, h11), -g10));
   d.pole_lon_rad = scalar_cast<S>(atan2(-h11, -g11));
+  d.g1_rate_E_T_per_yr = rate;
   return out;
 }
 

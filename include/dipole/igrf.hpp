@@ -4,5 +4,6 @@
 // per-point-year series (igrf_series.hpp).
 
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"

@@ -185,7 +185,7 @@ struct igrf_time_point {
   /// after the last epoch. The rate is piecewise constant and right-continuous: at an epoch
   /// instant T_k it is the slope of the segment that starts there.
   template <class W>
-  W rate_T(const igrf_coefficient_set& set, int row) const noexcept;
+  W rate_T_per_yr(const igrf_coefficient_set& set, int row) const noexcept;
 };
 
 /// One entry of a set's table in tesla, evaluated in W: the value at epoch `column` [T], or for
@@ -207,7 +207,7 @@ W igrf_time_point::value_T(const igrf_coefficient_set& set, int row) const noexc
 }
 
 template <class W>
-W igrf_time_point::rate_T(const igrf_coefficient_set& set, int row) const noexcept {
+W igrf_time_point::rate_T_per_yr(const igrf_coefficient_set& set, int row) const noexcept {
   if (use_sv) return igrf_table_T<W>(set, row, set.num_epochs);
   return (igrf_table_T<W>(set, row, column + 1) - igrf_table_T<W>(set, row, column)) /
          static_cast<W>(set.epoch_step_years);

@@ -38,32 +38,10 @@ struct geodetic_ned_field {
   Vector3<S> B_E;      ///< Earth-fixed Cartesian components [T]
 };
 
-/// The secular variation (the time derivative of the field at a fixed point, from the model's
-/// time rule) at a point given in geocentric coordinates, in tesla per year.
-template <class S>
-struct geocentric_ned_sv {
-  Vector3<S> dB_NEDgc_dt;  ///< geocentric north, east, down [T/yr]
-  Vector3<S> dB_E_dt;      ///< Earth-fixed Cartesian components [T/yr]
-};
-
-/// The secular variation at a point given in WGS84 geodetic coordinates [T/yr]: the NED frame is
-/// the geodetic one, as in geodetic_ned_field.
-template <class S>
-struct geodetic_ned_sv {
-  Vector3<S> dB_NEDgd_dt;  ///< geodetic north, east, down [T/yr]
-  Vector3<S> dB_E_dt;      ///< Earth-fixed Cartesian components [T/yr]
-};
-
-/// The field and its gradient at one point, in Earth-fixed components (igrf_model::
-/// field_and_gradient_E).
-template <class S>
-struct field_and_gradient {
-  Vector3<S> B_E;  ///< the field [T]
-  Matrix3<S> G_E;  ///< G_ik = dB_i/dx_k [T/m]: symmetric and trace-free (B = -grad V, div B = 0)
-};
-
 template <class S, int Columns = igrf_data::igrf14_num_epochs + 1>
 class igrf_series;
+template <class S>
+class igrf_derivative_model;
 
 /// The IGRF main field at one decimal year, truncated at max_degree, ready to evaluate.
 ///
@@ -80,29 +58,8 @@ class igrf_series;
 /// the limit along the given meridian. Degree 1 alone is exactly the dipole
 /// (a/r)^3 B0 [3 (m.r) r - m], m = (g11, h11, g10)/B0 (see dipole/epoch_dipole.hpp).
 /// The decimal year is a double whatever S is: a float year would be quantised to ~1 hour.
-///
-/// Secular variation (secular_variation_E() and the NED variants): the field is linear in the
-/// coefficients, so dB/dt at a fixed point is the same synthesis with the rates dg/dt, dh/dt of
-/// the time rule (igrf_time_point::rate_T) folded in place of g, h. The rate is that of the
-/// segment the model's year lies on and is right-continuous: at an epoch instant T_k (e.g.
-/// 2020.0) it is the slope of T_k..T_k + step (2020-2025), at and after the last epoch the
-/// set's SV column (tests/test_igrf_sv.cpp checks both against GeographicLib).
-///
-/// Gradient (field_and_gradient_E(), gradient_NED()): G = dB/dr is the same kind of synthesis
-/// one degree up. M&G (section 3.2, the partial derivatives of V_nm) give, with
-/// f = (n - m + 2)(n - m + 1) and the code's V_nm (V_00 = a/r), for m >= 1:
-///   dV_nm/dx = [-V_{n+1,m+1} + f V_{n+1,m-1}] / (2a),
-///   dW_nm/dx = [-W_{n+1,m+1} + f W_{n+1,m-1}] / (2a),
-///   dV_nm/dy = [-W_{n+1,m+1} - f W_{n+1,m-1}] / (2a),
-///   dW_nm/dy = [ V_{n+1,m+1} + f V_{n+1,m-1}] / (2a);
-/// for m = 0: dV_n0/dx = -V_{n+1,1}/a,  dV_n0/dy = -W_{n+1,1}/a  (W_n0 = 0), and for all m:
-///   dV_nm/dz = -(n - m + 1) V_{n+1,m}/a,  dW_nm/dz = -(n - m + 1) W_{n+1,m}/a.
-/// B_i = sum_j (w_ij^V V_j + w_ij^W W_j) over the folded terms j (degree <= N + 1), so
-/// G_ik = sum_j (w_ij^V dV_j/dx_k + w_ij^W dW_j/dx_k) is a weighted sum of V/W of degree <= N + 2:
-/// rebuild() maps the field's folded weights through these rules once (fold_gradient), and one
-/// recursion to N + 2 then gives B and all nine G_ik, never dividing by sin(colatitude). The
-/// nine are computed independently, so symmetry and zero trace hold to rounding only
-/// (tests/test_igrf_gradient.cpp). A float model maps the double weights and rounds each once.
+/// The secular variation and the gradient are in dipole/igrf_derivatives.hpp
+/// (igrf_derivative_model): a field-only model neither stores nor folds them.
 ///
 /// Accuracy (tests/test_igrf_official.cpp, test_igrf_geographiclib.cpp): in double the official
 /// check values (igrf14syn output, good to ~0.01 nT) are matched within 0.014 nT geocentric and
@@ -129,70 +86,11 @@ class igrf_model {
 
   /// The same synthesis on another scalar T (e.g. Eigen::AutoDiffScalar, to differentiate with
   /// respect to the position): the weights, made in S, are converted to T term by term.
-  template <class T, class = std::enable_if_t<!std::is_same_v<T, S>>>
+  /// T must not be a built-in arithmetic type: a float position on a double model is a
+  /// conversion to make explicitly, not a silent float synthesis.
+  template <class T, class = std::enable_if_t<!std::is_arithmetic_v<T>>>
   Vector3<T> field_E(const Vector3<T>& r_E) const noexcept {
     return synthesise_E<T>(terms_.data(), r_E[0], r_E[1], r_E[2]);
-  }
-
-  /// The field [T] and its gradient G = dB/dr [T/m] in Earth-fixed components at r_E [m], from
-  /// one recursion to degree N + 2 (see the class comment). NaN for a model from
-  /// igrf_series::model_at without the gradient (has_gradient()).
-  field_and_gradient<S> field_and_gradient_E(const Vector3<S>& r_E) const noexcept {
-    if (!has_gradient_) {  // no weights, or a previous model's: never return those
-      const S nan = std::numeric_limits<S>::quiet_NaN();
-      return {Vector3<S>::Constant(nan), Matrix3<S>::Constant(nan)};
-    }
-    return synthesise_gradient_E(r_E[0], r_E[1], r_E[2]);
-  }
-
-  /// The gradient in a local NED basis: G_NED = C G_E C^T with C = dcm_NED_E of that basis (the
-  /// rows of C are the N, E, D unit vectors in E components), so (G_NED)_ik = dB_i/dx_k with
-  /// both the field components and the displacement along N, E, D [T/m].
-  static Matrix3<S> gradient_NED(const Matrix3<S>& G_E, const Matrix3<S>& dcm_NED_E) noexcept {
-    return dcm_NED_E * G_E * dcm_NED_E.transpose();
-  }
-
-  /// Whether field_and_gradient_E() has its weights (always after rebuild(); after
-  /// igrf_series::model_at only when asked for).
-  bool has_gradient() const noexcept { return has_gradient_; }
-
-  /// The secular variation dB/dt [T/yr] in Earth-fixed components at the Earth-fixed position
-  /// r_E [m]: the time derivative of field_E(r_E) under the set's time rule (see the class
-  /// comment for the side an epoch instant takes). Same cost and rounding as field_E().
-  Vector3<S> secular_variation_E(const Vector3<S>& r_E) const noexcept {
-    return synthesise_E(rate_terms_.data(), r_E[0], r_E[1], r_E[2]);
-  }
-  /// The same on another scalar T (see the field_E template).
-  template <class T, class = std::enable_if_t<!std::is_same_v<T, S>>>
-  Vector3<T> secular_variation_E(const Vector3<T>& r_E) const noexcept {
-    return synthesise_E<T>(rate_terms_.data(), r_E[0], r_E[1], r_E[2]);
-  }
-
-  /// The secular variation [T/yr] at the point of field(), in geocentric NED and Earth-fixed
-  /// components (the NED frame is fixed at the point, so it rotates the rate as it rotates B).
-  geocentric_ned_sv<S> secular_variation(const S& radius_m, const S& colat_rad,
-                                         const S& lon_rad) const noexcept {
-    using std::cos;
-    using std::sin;
-    const S st = sin(colat_rad), ct = cos(colat_rad), sl = sin(lon_rad), cl = cos(lon_rad);
-    geocentric_ned_sv<S> f;
-    f.dB_E_dt =
-        secular_variation_E(Vector3<S>(radius_m * st * cl, radius_m * st * sl, radius_m * ct));
-    f.dB_NEDgc_dt = dcm_NED_E_from_trig<S>(st, ct, sl, cl) * f.dB_E_dt;
-    return f;
-  }
-
-  /// The secular variation [T/yr] at the point of field_geodetic(), in geodetic NED and
-  /// Earth-fixed components.
-  geodetic_ned_sv<S> secular_variation_geodetic(const geodetic_position<S>& p) const noexcept {
-    using std::cos;
-    using std::sin;
-    const S sphi = sin(p.lat_rad), cphi = cos(p.lat_rad), sl = sin(p.lon_rad), cl = cos(p.lon_rad);
-    const geocentric_point<S> g = geocentric_from_geodetic_trig<S>(sphi, cphi, sl, cl, p.height_m);
-    geodetic_ned_sv<S> f;
-    f.dB_E_dt = secular_variation_E(g.r_E);
-    f.dB_NEDgd_dt = dcm_NED_E_from_trig<S>(cphi, sphi, sl, cl) * f.dB_E_dt;
-    return f;
   }
 
   /// The field [T] at geocentric radius radius_m [m], colatitude colat_rad [rad] and east
@@ -246,11 +144,6 @@ class igrf_model {
   S g_T(int n, int m) const noexcept { return coefficient(g_, n, m); }
   /// The interpolated Schmidt semi-normalised coefficient h_n^m [T] (0 for m = 0).
   S h_T(int n, int m) const noexcept { return coefficient(h_, n, m); }
-  /// The rate dg_n^m/dt [T/yr] of the time rule at the model's year (see secular_variation_E).
-  S g_rate_T(int n, int m) const noexcept { return coefficient(g_rate_, n, m); }
-  /// The rate dh_n^m/dt [T/yr] (0 for m = 0).
-  S h_rate_T(int n, int m) const noexcept { return coefficient(h_rate_, n, m); }
-
   /// The degree at which the model is truncated (0 if it failed to build).
   int max_degree() const noexcept { return max_degree_; }
   /// The decimal year the model was built for (NaN if it failed to build).
@@ -270,6 +163,21 @@ class igrf_model {
   /// NaN.
   igrf_status rebuild(double decimal_year, int max_degree,
                       const igrf_coefficient_set& set = igrf14) noexcept {
+    return rebuild_keeping(decimal_year, max_degree, set, nullptr);
+  }
+  /// The same at the set's full degree.
+  igrf_status rebuild(double decimal_year, const igrf_coefficient_set& set = igrf14) noexcept {
+    return rebuild(decimal_year, set.max_degree, set);
+  }
+
+ private:
+  using wide = typename detail::igrf_factors<S>::wide;
+
+  /// rebuild(), which also leaves the folded weights before their rounding to S in
+  /// wide_weights when S is narrower than the build type (zero-initialised by the caller,
+  /// igrf_term_size * igrf_num_vw numbers; igrf_derivative_model maps them to the gradient).
+  igrf_status rebuild_keeping(double decimal_year, int max_degree, const igrf_coefficient_set& set,
+                              wide* wide_weights) noexcept {
     igrf_status st = check_igrf_request(static_cast<long double>(decimal_year), max_degree, set);
     if (st.ok() && set.max_degree > detail::igrf_storage_degree)
       st.problem = igrf_problem::set_degree_unsupported;
@@ -286,34 +194,17 @@ class igrf_model {
     using W = typename detail::igrf_factors<S>::wide;
     const igrf_time_point when(set, static_cast<long double>(decimal_year));
     fold(
-        set, true, [&](int row) { return when.value_T<W>(set, row); }, g_, h_, terms_, true);
-    fold(
-        set, false, [&](int row) { return when.rate_T<W>(set, row); }, g_rate_, h_rate_,
-        rate_terms_);
+        set, true, [&](int row) { return when.value_T<W>(set, row); }, g_, h_, terms_,
+        wide_weights);
     return st;
   }
-  /// The same at the set's full degree.
-  igrf_status rebuild(double decimal_year, const igrf_coefficient_set& set = igrf14) noexcept {
-    return rebuild(decimal_year, set.max_degree, set);
-  }
-
- private:
   using coeffs = std::array<S, detail::igrf_num_coeffs>;
   using terms = std::array<S, detail::igrf_term_size * detail::igrf_num_vw>;
-  static constexpr std::size_t grad_size =
-      static_cast<std::size_t>(detail::igrf_grad_term_size * detail::igrf_grad_num_terms);
-  using grad_terms = std::array<S, grad_size>;
-
   void clear(igrf_problem why) noexcept {
     const S nan = std::numeric_limits<S>::quiet_NaN();
     g_.fill(nan);
     h_.fill(nan);
     terms_.fill(nan);
-    g_rate_.fill(nan);
-    h_rate_.fill(nan);
-    rate_terms_.fill(nan);
-    grad_.fill(nan);
-    has_gradient_ = false;
     a_ = nan;
     year_ = std::numeric_limits<double>::quiet_NaN();
     max_degree_ = 0;
@@ -335,9 +226,9 @@ class igrf_model {
   /// factors from terms_ and only the weights from a rate array.
   template <class Value>
   void fold(const igrf_coefficient_set& set, bool recursion_factors, Value&& value_T, coeffs& g,
-            coeffs& h, terms& t, bool gradient = false) noexcept {
+            coeffs& h, terms& t, wide* wide_weights = nullptr) noexcept {
     using F = detail::igrf_factors<S>;
-    using W = typename F::wide;
+    using W = wide;
     g.fill(S(0));
     h.fill(S(0));
     if (recursion_factors) {
@@ -349,6 +240,12 @@ class igrf_model {
     [[maybe_unused]] std::array<
         W, std::is_same_v<S, W> ? 1 : detail::igrf_term_size * detail::igrf_num_vw>
         wide_acc{};
+    W* acc = nullptr;
+    if constexpr (std::is_same_v<S, W>) {
+      acc = t.data();
+    } else {
+      acc = wide_weights != nullptr ? wide_weights : wide_acc.data();
+    }
     for (int row = 0; row < set.num_rows; ++row) {
       const int n = set.degree[row];
       if (n > max_degree_) continue;
@@ -358,147 +255,16 @@ class igrf_model {
       (is_g ? g : h)[static_cast<std::size_t>(i)] = static_cast<S>(v);
       const int which = 2 * i + (is_g ? 0 : 1);
       const auto& sc = F::scatter_of[static_cast<std::size_t>(which)];
-      auto& acc = [&]() -> auto& {
-        if constexpr (std::is_same_v<S, W>) {
-          return t;
-        } else {
-          return wide_acc;
-        }
-      }
-      ();
       for (int e = 0; e < 5; ++e)  // all 5: a fixed trip count the compiler unrolls
-        acc[static_cast<std::size_t>(sc.slot[e])] += sc.factor[e] * v;
+        acc[sc.slot[e]] += sc.factor[e] * v;
     }
     if constexpr (!std::is_same_v<S, W>) {
-      for (std::size_t k = 0; k < terms_.size(); ++k)
-        if (k % detail::igrf_term_size >= detail::igrf_xV) t[k] = static_cast<S>(wide_acc[k]);
-      if (gradient) {  // from the wide weights, rounded once
-        std::array<W, grad_size> wide_grad{};
-        fold_gradient<W>(wide_acc.data(), wide_grad.data());
-        for (std::size_t k = 0; k < grad_size; ++k) grad_[k] = static_cast<S>(wide_grad[k]);
-      }
-    } else if (gradient) {
-      fold_gradient<S>(t.data(), grad_.data());
+      for (std::size_t k = 0; k < t.size(); ++k)
+        if (k % detail::igrf_term_size >= detail::igrf_xV) t[k] = static_cast<S>(acc[k]);
     }
-    if (gradient) has_gradient_ = true;
   }
 
-  /// Sets u (gradient layout) from the folded field weights w (field layout): the recursion
-  /// factors of the prototype, the B weights copied, and each field weight w_ij pushed through
-  /// M&G's derivative rules (class comment) onto the terms of the next degree.
-  template <class W>
-  void fold_gradient(const W* w, W* u) const noexcept {
-    namespace d = detail;
-    constexpr int T = d::igrf_term_size, GT = d::igrf_grad_term_size;
-    for (std::size_t k = 0; k < grad_size; ++k)
-      u[k] = static_cast<W>(d::igrf_factors<S>::grad_prototype[k]);
-    const W c = W(1) / (W(2) * static_cast<W>(a_));  // 1 / (2a)
-    const int top = max_degree_ + 1;                 // highest n' with a field weight
-    for (int m = 0; m <= top; ++m) {
-      for (int n = (m > 0 ? m : 1); n <= top; ++n) {
-        const W* wj = w + T * d::igrf_term(n, m);
-        W* uj = u + GT * d::igrf_grad_term(n, m);
-        for (int i = 0; i < 3; ++i) {  // the B weights
-          uj[d::igrf_grad_weight + 2 * i] = wj[d::igrf_xV + 2 * i];
-          uj[d::igrf_grad_weight + 2 * i + 1] = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);
-        }
-        const W f = static_cast<W>((n - m + 2) * (n - m + 1));
-        const W dz = static_cast<W>(n - m + 1);
-        W* up = u + GT * d::igrf_grad_term(n + 1, m + 1);
-        W* um = u + GT * d::igrf_grad_term(n + 1, m > 0 ? m - 1 : 0);
-        W* uz = u + GT * d::igrf_grad_term(n + 1, m);
-        for (int i = 0; i < 3; ++i) {
-          const W wV = wj[d::igrf_xV + 2 * i];
-          const W wW = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);  // W_n0 = 0
-          // The V weight slots of G_ix, G_iy, G_iz (the W weight is the next slot).
-          const int gx = d::igrf_grad_weight + 2 * (3 + 3 * i);
-          const int gy = gx + 2, gz = gx + 4;
-          if (m > 0) {
-            up[gx] += -c * wV;
-            up[gx + 1] += -c * wW;
-            um[gx] += f * c * wV;
-            um[gx + 1] += f * c * wW;
-            up[gy + 1] += -c * wV;
-            um[gy + 1] += -f * c * wV;
-            up[gy] += c * wW;
-            um[gy] += f * c * wW;
-          } else {
-            up[gx] += -W(2) * c * wV;
-            up[gy + 1] += -W(2) * c * wV;
-          }
-          uz[gz] += -W(2) * c * dz * wV;
-          uz[gz + 1] += -W(2) * c * dz * wW;
-        }
-      }
-    }
-    // Column 0 has no W (W_n0 = 0): dW_n1/dx and dV_n1/dy put f W_{n+1,0} there; clear it.
-    for (int n = 0; n <= d::igrf_grad_degree; ++n)
-      for (int k = 0; k < d::igrf_grad_outputs; ++k)
-        u[GT * d::igrf_grad_term(n, 0) + d::igrf_grad_weight + 2 * k + 1] = W(0);
-  }
-
-  /// The gradient weights of a model whose field weights were interpolated (igrf_series).
-  void fold_gradient_from_terms() noexcept {
-    fold_gradient<S>(terms_.data(), grad_.data());
-    has_gradient_ = true;
-  }
-
-  /// B [T] and G [T/m] in E components at (x, y, z) [m]: the recursion of synthesise_E to
-  /// degree N + 2 on the gradient layout, 12 weighted sums (B, then G row-major).
-  field_and_gradient<S> synthesise_gradient_E(const S& x, const S& y, const S& z) const noexcept {
-    using std::sqrt;
-    namespace d = detail;
-    constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs, w0 = d::igrf_grad_weight;
-    const int top = max_degree_ + 2;  // the gradient of degree n uses degree n + 2
-    const S inv_r2 = S(1) / (x * x + y * y + z * z);
-    const S a_r2 = a_ * inv_r2;
-    const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a_ * a_r2;
-    S acc[K] = {};
-    {  // Column 0 (W_n0 = 0); degrees 0 and 1 carry no weight.
-      const S* t = grad_.data();
-      S V2 = sqrt(aa);
-      S V1 = t[GT + d::igrf_k1] * za * V2;
-      for (int n = 2; n <= top; ++n) {
-        const S* tn = t + GT * n;
-        const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
-        for (int k = 0; k < K; ++k) acc[k] += tn[w0 + 2 * k] * V;
-        V2 = V1;
-        V1 = V;
-      }
-    }
-    S Vd = sqrt(aa), Wd = S(0);
-    for (int m = 1; m <= top; ++m) {
-      const S fd = static_cast<S>(2 * m - 1);
-      const S Vn = fd * (xa * Vd - ya * Wd);
-      Wd = fd * (xa * Wd + ya * Vd);
-      Vd = Vn;
-      const S* t = grad_.data() + GT * d::igrf_grad_column_start(m);
-      for (int k = 0; k < K; ++k) acc[k] += t[w0 + 2 * k] * Vd + t[w0 + 2 * k + 1] * Wd;
-      if (m == top) break;
-      const S* t1 = t + GT;
-      S V2 = Vd, W2 = Wd;
-      S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
-      for (int k = 0; k < K; ++k) acc[k] += t1[w0 + 2 * k] * V1 + t1[w0 + 2 * k + 1] * W1;
-      for (int j = 2; j <= top - m; ++j) {
-        const S* tn = t + GT * j;
-        const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
-        const S V = f1 * V1 - f2 * V2;
-        const S W = f1 * W1 - f2 * W2;
-        for (int k = 0; k < K; ++k) acc[k] += tn[w0 + 2 * k] * V + tn[w0 + 2 * k + 1] * W;
-        V2 = V1;
-        V1 = V;
-        W2 = W1;
-        W1 = W;
-      }
-    }
-    field_and_gradient<S> out;
-    out.B_E = Vector3<S>(acc[0], acc[1], acc[2]);
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) out.G_E(i, k) = acc[3 + 3 * i + k];
-    return out;
-  }
-
-  /// B [T] in E components at (x, y, z) [m] for the weights `w` (terms_ for B, rate_terms_ for
+  /// B [T] in E components at (x, y, z) [m] for the weights `w` (terms_ for B, the rate weights for
   /// dB/dt; the recursion factors k1, k2 always come from terms_): the V/W recursions of M&G
   /// section 3.2, with the weighted sum taken as each term is made, so no V/W array is stored.
   ///   V_00 = a/r, W_00 = 0
@@ -511,7 +277,7 @@ class igrf_model {
     using std::sqrt;
     namespace d = detail;
     constexpr int TS = d::igrf_term_size;
-    const int top = max_degree_ + 1;  // the gradient of degree n uses degree n + 1
+    const int top = max_degree_ + 1;  // B of degree n uses V/W of degree n + 1
     const T inv_r2 = T(1) / (x * x + y * y + z * z);
     const T a_r2 = a_ * inv_r2;  // a / r^2
     const T xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a_ * a_r2;
@@ -579,12 +345,8 @@ class igrf_model {
     return Vector3<T>(bxV + bxW, byV + byW, bzV + bzW);
   }
 
-  coeffs g_, h_;            // Schmidt semi-normalised coefficients at the year [T]
-  coeffs g_rate_, h_rate_;  // their rates under the time rule [T/yr]
-  terms terms_;             // recursion factors and folded weights, see igrf_factors
-  terms rate_terms_;        // folded rate weights [T/yr] (k1, k2 unused: taken from terms_)
-  grad_terms grad_;         // recursion factors, B and G weights on the gradient layout
-  bool has_gradient_ = false;
+  coeffs g_, h_;  // Schmidt semi-normalised coefficients at the year [T]
+  terms terms_;   // recursion factors and folded weights, see igrf_factors
   S a_;
   double year_;
   int max_degree_;
@@ -593,6 +355,7 @@ class igrf_model {
 
   template <class T, int C>
   friend class igrf_series;
+  friend class igrf_derivative_model<S>;
 };
 
 /// A model and how its build went: the model holds its own status (status(), ok()). On failure

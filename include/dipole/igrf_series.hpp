@@ -4,9 +4,11 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include "dipole/detail/igrf_factors.hpp"
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/scalar.hpp"
 
@@ -21,8 +23,10 @@ namespace dipole {
 /// epochs, so interpolating the folded weights gives the same model as folding the
 /// interpolated coefficients, to rounding (tests/test_igrf_series.cpp); the same holds for the
 /// rate weights (the secular variation), the slope of the two folded epochs or the folded SV.
-/// Fixed-size storage: Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double;
-/// build it once, and not on a small stack. Columns must be at least set.num_epochs + 1.
+/// A float series folds the segment slopes in double too (the slope of two float-rounded
+/// epochs would lose ~eps_float |g| / |g_{k+1} - g_k| ~ 1e-4 of the SV to cancellation).
+/// Fixed-size storage: Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double
+/// (float: the same with the slopes); build it once, and not on a small stack. Columns must be at least set.num_epochs + 1.
 template <class S, int Columns>
 class igrf_series {
   static_assert(std::is_floating_point_v<S>, "dipole: igrf_series needs a floating-point S");
@@ -55,15 +59,25 @@ class igrf_series {
           set, c < set.num_epochs, [&](int row) { return igrf_table_T<W>(set, row, c); }, col.g,
           col.h, col.terms);
     }
+    if constexpr (folds_slopes) {
+      // A narrow S: the slope of two S-rounded epochs would lose ~eps_S |g| / |g_{k+1} - g_k|
+      // of the rate to cancellation (1e-4 of the SV in float); fold the slopes in W instead.
+      const W step = static_cast<W>(set.epoch_step_years);
+      for (int c = 0; c + 1 < set.num_epochs; ++c) {
+        column& col = slopes_[static_cast<std::size_t>(c)];
+        scratch.fold(
+            set, false,
+            [&](int row) {
+              return (igrf_table_T<W>(set, row, c + 1) - igrf_table_T<W>(set, row, c)) / step;
+            },
+            col.g, col.h, col.terms);
+      }
+    }
   }
 
   /// Sets `out` to the model at decimal_year (the rules of make_igrf_model) and returns how it
-  /// went; on failure `out` returns NaN. with_gradient also maps the interpolated weights to
-  /// the gradient's (about twice the interpolation's work; in S, so a float model's gradient
-  /// weights are rounded twice); without it, out.has_gradient() is false and
-  /// out.field_and_gradient_E() returns NaN.
-  igrf_status model_at(double decimal_year, igrf_model<S>& out,
-                       bool with_gradient = false) const noexcept {
+  /// went; on failure `out` returns NaN.
+  igrf_status model_at(double decimal_year, igrf_model<S>& out) const noexcept {
     igrf_status st = status_;
     if (st.ok())
       st = check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
@@ -80,31 +94,54 @@ class igrf_series {
       lerp_rate(a.terms, sv.terms, w, out.terms_);
       lerp_rate(a.g, sv.g, w, out.g_);
       lerp_rate(a.h, sv.h, w, out.h_);
-      out.rate_terms_ = sv.terms;  // dg/dt = SV
-      out.g_rate_ = sv.g;
-      out.h_rate_ = sv.h;
     } else {  // g(t) = g_k + w (g_{k+1} - g_k), folded
-      const int next = when.column + 1;
-      const column& b = columns_[static_cast<std::size_t>(next)];
+      const column& b = columns_[static_cast<std::size_t>(when.column + 1)];
       lerp(a.terms, b.terms, w, out.terms_);
       lerp(a.g, b.g, w, out.g_);
       lerp(a.h, b.h, w, out.h_);
-      // dg/dt = (g_{k+1} - g_k)/step (the k1, k2 slots become 0: the rate weights do not use
-      // them, see igrf_model::fold)
-      const S inv_step = S(1) / static_cast<S>(set_->epoch_step_years);
-      slope(a.terms, b.terms, inv_step, out.rate_terms_);
-      slope(a.g, b.g, inv_step, out.g_rate_);
-      slope(a.h, b.h, inv_step, out.h_rate_);
     }
     out.status_ = st;
     out.max_degree_ = max_degree_;
     out.year_ = decimal_year;
     out.a_ = scalar_cast<S>(set_->reference_radius_m);
     out.set_name_ = set_->name;
-    if (with_gradient) {
-      out.fold_gradient_from_terms();
-    } else {
-      out.has_gradient_ = false;
+    return st;
+  }
+
+  /// The same with the derivatives asked for (igrf_derivatives): the secular variation is the
+  /// folded segment slope or SV column (no fold at run time), the gradient maps the interpolated
+  /// field weights (about twice the interpolation's work; in S, so a float model's gradient
+  /// weights are rounded twice). What is not asked for returns NaN.
+  igrf_status model_at(double decimal_year, igrf_derivative_model<S>& out,
+                       igrf_derivatives what = {}) const noexcept {
+    out.has_sv_ = out.has_gradient_ = false;
+    const igrf_status st = model_at(decimal_year, out.field_);
+    if (!st.ok()) return st;
+    if (what.secular_variation) {
+      const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
+      if (when.use_sv) {  // dg/dt = SV
+        const column& sv = columns_[static_cast<std::size_t>(set_->num_epochs)];
+        out.rate_terms_ = sv.terms;
+        out.g_rate_ = sv.g;
+        out.h_rate_ = sv.h;
+      } else if constexpr (folds_slopes) {  // the slope folded in the wide type
+        const column& r = slopes_[static_cast<std::size_t>(when.column)];
+        out.rate_terms_ = r.terms;
+        out.g_rate_ = r.g;
+        out.h_rate_ = r.h;
+      } else {  // dg/dt = (g_{k+1} - g_k)/step of the folded columns (k1, k2 slots: 0)
+        const column& a = columns_[static_cast<std::size_t>(when.column)];
+        const column& b = columns_[static_cast<std::size_t>(when.column + 1)];
+        const S inv_step = S(1) / static_cast<S>(set_->epoch_step_years);
+        slope(a.terms, b.terms, inv_step, out.rate_terms_);
+        slope(a.g, b.g, inv_step, out.g_rate_);
+        slope(a.h, b.h, inv_step, out.h_rate_);
+      }
+      out.has_sv_ = true;
+    }
+    if (what.gradient) {
+      out.template fold_gradient<S>(out.field_.terms_.data(), out.grad_.data());
+      out.has_gradient_ = true;
     }
     return st;
   }
@@ -136,10 +173,15 @@ class igrf_series {
     for (std::size_t k = 0; k < N; ++k) out[k] = a[k] + rate[k] * dt;
   }
 
+  static constexpr bool folds_slopes = !std::is_same_v<S, typename detail::igrf_factors<S>::wide>;
+
   const igrf_coefficient_set* set_;
   int max_degree_;
   igrf_status status_;
   std::array<column, static_cast<std::size_t>(Columns)> columns_{};
+  // A narrow S only: the segment slopes (g_{k+1} - g_k)/step folded in the wide type.
+  std::array<column, (folds_slopes && Columns > 2) ? static_cast<std::size_t>(Columns - 2) : 0>
+      slopes_{};
 };
 
 }  // namespace dipole

@@ -48,6 +48,14 @@ Matrix3<S> dcm_E_NED(const S& colat_rad, const S& lon_rad) noexcept {
   return dcm_NED_E<S>(colat_rad, lon_rad).transpose();
 }
 
+/// A gradient (or any rank-2 tensor) G_E = dB_E/dr_E [T/m] in a local NED basis: C G_E C^T with
+/// C = dcm_NED_E of that basis (its rows are the N, E, D unit vectors in E components), so
+/// (G_NED)_ik = dB_i/ds_k with both the field components and the displacement s along N, E, D.
+template <class S>
+Matrix3<S> gradient_NED(const Matrix3<S>& G_E, const Matrix3<S>& dcm_NED_E) noexcept {
+  return dcm_NED_E * G_E * dcm_NED_E.transpose();
+}
+
 /// The Earth-fixed position [m] of the point at radius radius_m [m], colatitude colat_rad
 /// [rad] and east longitude lon_rad [rad]: r (sin th cos ph, sin th sin ph, cos th).
 template <class S>

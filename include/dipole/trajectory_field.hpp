@@ -20,7 +20,7 @@
 //                           rho x B_NED; undefined at the poles (l' sin(lat) diverges);
 //   orbit frame O:          from the GCRF state, dB_O/dt = C_ON dB_N/dt - w_ON_O x B_O
 //                           (dipole/frames.hpp: in-plane acceleration, no roll rate).
-// The secular variation is the model's own (the adapter's secular_rate_E: the time rule's rate
+// The secular variation is the model's own (the adapter's field_and_rate_E: the time rule's rate
 // of the coefficients, per second of the sample's year): IGRF is linear in time between its
 // 5-year epochs, so the rate is piecewise constant and takes, at an epoch instant, the slope of
 // the segment that starts there (dipole/igrf_model.hpp). Its size: tens of nT per year,
@@ -211,11 +211,16 @@ trajectory_field_sample<S> field_along_trajectory(
   out.v_itrf_m_s = v_E;
   out.geodetic = geodetic_from_position_E<S>(r_E);
 
-  const Vector3<S> B_E = model.field_E(when.decimal_year, r_E);
-  Vector3<S> dB_E = Vector3<S>::Zero();
-  if (want_rate)  // along the ECEF velocity, plus the secular variation at fixed r
-    dB_E = model.spatial_rate_E(when.decimal_year, r_E, v_E) +
-           model.secular_rate_E(when.decimal_year, r_E);
+  // One model per sample: with the rate, B and dB_E/dt (along the ECEF velocity, plus the
+  // secular variation at fixed r) come from the same one.
+  Vector3<S> B_E, dB_E = Vector3<S>::Zero();
+  if (want_rate) {
+    const field_and_rate<S> f = model.field_and_rate_E(when.decimal_year, r_E, v_E);
+    B_E = f.B_E;
+    dB_E = f.dB_E_dt_T_s;
+  } else {
+    B_E = model.field_E(when.decimal_year, r_E);
+  }
 
   const Vector3<S>& w_E = ef.omega_itrf;
   switch (out_frame) {

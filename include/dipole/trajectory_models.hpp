@@ -5,20 +5,21 @@
 // Every call into the model headers of the library is in this file, so that a change of their
 // API is adapted here and nowhere else.
 //
-// A third model (e.g. WMM2025) is one more class with the same five members:
+// A third model (e.g. WMM2025) is one more class with the same four members:
 //   field_model_check check(double decimal_year) const noexcept;
 //   const char* name() const noexcept;
 //   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept;
-//   Vector3<S> spatial_rate_E(double decimal_year, const Vector3<S>& r_E_m,
-//                             const Vector3<S>& v_E_m_s) const noexcept;      // G_E v_E [T/s]
-//   Vector3<S> secular_rate_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept;
-//                                                              // dB_E/dt at fixed r_E [T/s]
+//   field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
+//                                      const Vector3<S>& v_E_m_s) const noexcept;
+// the last giving B_E [T] and dB_E/dt [T/s] = G_E v_E (along the ECEF velocity) + the secular
+// variation at fixed r_E, from one model per sample; its B_E is field_E's, bit for bit.
 
 #include <cmath>
 #include <limits>
 
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
 #include "dipole/scalar.hpp"
@@ -26,6 +27,13 @@
 #include "dipole/vector_dipole.hpp"
 
 namespace dipole {
+
+/// The field and its time derivative seen from the Earth-fixed frame at one sample.
+template <class S>
+struct field_and_rate {
+  Vector3<S> B_E;          ///< the field [T], ECEF components
+  Vector3<S> dB_E_dt_T_s;  ///< G_E v_E plus the secular variation [T/s], ECEF components
+};
 
 /// Whether a model accepts a decimal year, and the years it accepts.
 struct field_model_check {
@@ -45,7 +53,7 @@ inline double seconds_in_decimal_year(double decimal_year) noexcept {
          seconds_per_day;
 }
 
-/// The secular variation [T/yr] of a model, in T/s at that year.
+/// A secular variation [T/yr], in T/s at that year.
 template <class S>
 Vector3<S> per_second(const Vector3<S>& per_year, double decimal_year) noexcept {
   return per_year / scalar_cast<S>(static_cast<long double>(seconds_in_decimal_year(decimal_year)));
@@ -53,9 +61,10 @@ Vector3<S> per_second(const Vector3<S>& per_year, double decimal_year) noexcept 
 }  // namespace detail
 
 /// IGRF-14's centred dipole of the sample's own decimal year (the degree-1 terms, interpolated
-/// with IGRF's time rule), as a vector dipole: B in closed form and dB/dt from its analytic
-/// gradient, dB_E/dt = G_E v_E, plus the secular variation of the degree-1 terms (the dipole
-/// is the degree-1 truncation exactly, dipole/epoch_dipole.hpp, so its SV is that model's).
+/// with IGRF's time rule), as a vector dipole: B in closed form, dB/dt = G_E v_E from its
+/// analytic gradient plus the secular variation, the field of the degree-1 rates' dipole
+/// (epoch_dipole::vector_rate_per_yr; the dipole is the degree-1 truncation exactly,
+/// dipole/epoch_dipole.hpp, so this is that model's SV). No SH model is built.
 template <class S>
 class trajectory_dipole_model {
  public:
@@ -67,31 +76,29 @@ class trajectory_dipole_model {
   const char* name() const noexcept { return "dipole"; }
 
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
-    return at(decimal_year).field_E(r_E_m);
+    return make_epoch_dipole<S>(decimal_year).dipole.vector().field_E(r_E_m);
   }
-  Vector3<S> spatial_rate_E(double decimal_year, const Vector3<S>& r_E_m,
-                            const Vector3<S>& v_E_m_s) const noexcept {
-    return at(decimal_year).gradient_E(r_E_m) * v_E_m_s;
-  }
-  Vector3<S> secular_rate_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
-    const igrf_model<S> m = make_igrf_model<S>(decimal_year, 1).model;
-    return detail::per_second<S>(m.secular_variation_E(r_E_m), decimal_year);
-  }
-
- private:
-  static vector_dipole<S> at(double decimal_year) noexcept {
-    return make_epoch_dipole<S>(decimal_year).dipole.vector();
+  field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
+                                     const Vector3<S>& v_E_m_s) const noexcept {
+    const epoch_dipole<S> d = make_epoch_dipole<S>(decimal_year).dipole;
+    const vector_dipole<S> dip = d.vector();
+    field_and_rate<S> out;
+    out.B_E = dip.field_E(r_E_m);
+    out.dB_E_dt_T_s = dip.gradient_E(r_E_m) * v_E_m_s +
+                      detail::per_second<S>(d.vector_rate_per_yr().field_E(r_E_m), decimal_year);
+    return out;
   }
 };
 
 /// IGRF-14 truncated at a degree, at the sample's own decimal year, through a folded series
-/// (dipole/igrf_series.hpp: one interpolation of the folded epochs per sample). The series is 250 KB:
-/// the caller builds it once (on the heap) and keeps it alive while this adapter is used.
-/// dB_E/dt along v_E is the analytic gradient times the velocity, G_E v_E
-/// (igrf_model::field_and_gradient_E), and the secular variation the model's own time rule
-/// (igrf_model::secular_variation_E) in T/s of the sample's year. Their rounding: 64 eps of the
-/// gradient's scale times |v| (tests/test_igrf_gradient.cpp), ~1e-15 relative, i.e. ~1e-14 nT/s
-/// against rates of tens of nT/s in LEO.
+/// (dipole/igrf_series.hpp: one interpolation of the folded epochs per sample). The series is
+/// 250 KB: the caller builds it once (on the heap) and keeps it alive while this adapter is
+/// used. field_and_rate_E takes one igrf_derivative_model per sample (the series' model_at with
+/// the SV and the gradient): B from its field_E, dB_E/dt along v_E the analytic gradient times
+/// the velocity, G_E v_E (field_and_gradient_E), plus the secular variation of the model's own
+/// time rule in T/s of the sample's year. Their rounding: 64 eps of the gradient's scale times
+/// |v| (tests/test_igrf_gradient.cpp), ~1e-15 relative, i.e. ~1e-14 nT/s against rates of tens
+/// of nT/s in LEO.
 template <class S>
 class trajectory_igrf_model {
  public:
@@ -110,16 +117,15 @@ class trajectory_igrf_model {
     series_->model_at(decimal_year, m);
     return m.field_E(r_E_m);
   }
-  Vector3<S> spatial_rate_E(double decimal_year, const Vector3<S>& r_E_m,
-                            const Vector3<S>& v_E_m_s) const noexcept {
-    igrf_model<S> m;
-    series_->model_at(decimal_year, m, true);
-    return m.field_and_gradient_E(r_E_m).G_E * v_E_m_s;
-  }
-  Vector3<S> secular_rate_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
-    igrf_model<S> m;
+  field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
+                                     const Vector3<S>& v_E_m_s) const noexcept {
+    igrf_derivative_model<S> m;  // 47 KB for double; nothing in it is filled twice
     series_->model_at(decimal_year, m);
-    return detail::per_second<S>(m.secular_variation_E(r_E_m), decimal_year);
+    field_and_rate<S> out;
+    out.B_E = m.field_E(r_E_m);
+    out.dB_E_dt_T_s = m.field_and_gradient_E(r_E_m).G_E * v_E_m_s +
+                      detail::per_second<S>(m.secular_variation_E_T_per_yr(r_E_m), decimal_year);
+    return out;
   }
 
  private:

@@ -1,0 +1,358 @@
+#pragma once
+// The derivatives of the spherical-harmonic field of dipole/igrf_model.hpp: the secular
+// variation dB/dt at a fixed point (the time rule's rate) and the gradient G = dB/dr, in a
+// model that also holds the field. Opt-in: a field-only igrf_model neither stores nor folds them.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
+#include "dipole/detail/igrf_factors.hpp"
+#include "dipole/geodetic.hpp"
+#include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_model.hpp"
+#include "dipole/ned.hpp"
+#include "dipole/scalar.hpp"
+
+namespace dipole {
+
+/// The secular variation (the time derivative of the field at a fixed point, from the model's
+/// time rule) at a point given in geocentric coordinates, in tesla per (decimal) year.
+template <class S>
+struct geocentric_ned_sv {
+  Vector3<S> dB_NEDgc_dt_T_per_yr;  ///< geocentric north, east, down [T/yr]
+  Vector3<S> dB_E_dt_T_per_yr;      ///< Earth-fixed Cartesian components [T/yr]
+};
+
+/// The secular variation at a point given in WGS84 geodetic coordinates [T/yr]: the NED frame is
+/// the geodetic one, as in geodetic_ned_field.
+template <class S>
+struct geodetic_ned_sv {
+  Vector3<S> dB_NEDgd_dt_T_per_yr;  ///< geodetic north, east, down [T/yr]
+  Vector3<S> dB_E_dt_T_per_yr;      ///< Earth-fixed Cartesian components [T/yr]
+};
+
+/// The field and its gradient at one point, in Earth-fixed components (igrf_derivative_model::
+/// field_and_gradient_E).
+template <class S>
+struct field_and_gradient {
+  Vector3<S> B_E;  ///< the field [T]
+  Matrix3<S> G_E;  ///< G_ik = dB_i/dx_k [T/m]: symmetric and trace-free (B = -grad V, div B = 0)
+};
+
+/// Which derivatives an igrf_derivative_model folds (each costs about one more fold of the field;
+/// what is not asked for returns NaN).
+struct igrf_derivatives {
+  bool secular_variation = true;  ///< dB/dt at a fixed point
+  bool gradient = true;           ///< G = dB/dr
+};
+
+/// A field model (igrf_model, model()) with the secular variation and the gradient of its field,
+/// as asked for at build time (igrf_derivatives). Built by make_igrf_derivative_model() or
+/// rebuild() (make_igrf_model's rules), or by igrf_series::model_at. 47 KB for double (the field
+/// model alone is 9.4 KB): build it once and reuse it when the year changes.
+///
+/// Secular variation (secular_variation_E_T_per_yr() and the NED variants; docs/igrf-notes.md,
+/// "Secular variation and gradient"): the field is linear in the coefficients, so dB/dt at a
+/// fixed point is the same synthesis with the rates dg/dt, dh/dt of the time rule
+/// (igrf_time_point::rate_T_per_yr) folded in place of g, h. The rate is that of the segment
+/// the model's year lies on and is right-continuous: at an epoch instant T_k (e.g. 2020.0) it is
+/// the slope of T_k..T_k + step (2020-2025), at and after the last epoch the set's SV column
+/// (tests/test_igrf_sv.cpp checks both against GeographicLib). Per decimal year, not per second:
+/// a decimal year's length depends on the calendar year (trajectory_models.hpp converts).
+///
+/// Gradient (field_and_gradient_E(); gradient_NED() of dipole/ned.hpp for a local basis):
+/// G = dB/dr is the same kind of synthesis one degree up. Montenbruck & Gill (Satellite Orbits,
+/// 2000, eq. 3.33, after Cunningham, Celestial Mechanics 2, 207, 1970) give the acceleration of
+/// a potential sum C_nm V_nm + S_nm W_nm as sums of V/W one degree up; read for a unit
+/// coefficient (C_nm = 1 or S_nm = 1, the others 0) they are the derivatives of V_nm and W_nm
+/// themselves. With f = (n - m + 2)(n - m + 1) and the code's V_nm (V_00 = a/r), for m >= 1:
+///   dV_nm/dx = [-V_{n+1,m+1} + f V_{n+1,m-1}] / (2a),
+///   dW_nm/dx = [-W_{n+1,m+1} + f W_{n+1,m-1}] / (2a),
+///   dV_nm/dy = [-W_{n+1,m+1} - f W_{n+1,m-1}] / (2a),
+///   dW_nm/dy = [ V_{n+1,m+1} + f V_{n+1,m-1}] / (2a);
+/// for m = 0: dV_n0/dx = -V_{n+1,1}/a,  dV_n0/dy = -W_{n+1,1}/a  (W_n0 = 0), and for all m:
+///   dV_nm/dz = -(n - m + 1) V_{n+1,m}/a,  dW_nm/dz = -(n - m + 1) W_{n+1,m}/a.
+/// B_i = sum_j (w_ij^V V_j + w_ij^W W_j) over the folded terms j (degree <= N + 1), so
+/// G_ik = sum_j (w_ij^V dV_j/dx_k + w_ij^W dW_j/dx_k) is a weighted sum of V/W of degree <= N + 2:
+/// the build maps the field's folded weights through these rules once (fold_gradient), and one
+/// recursion to N + 2 then gives B and all nine G_ik, never dividing by sin(colatitude). The
+/// nine are computed independently, so symmetry and zero trace hold to rounding only
+/// (tests/test_igrf_gradient.cpp). A float model maps the double weights and rounds each once
+/// (from igrf_series: the float weights, so rounded twice).
+template <class S>
+class igrf_derivative_model {
+  static_assert(std::is_floating_point_v<S>,
+                "dipole: igrf_derivative_model needs a floating-point scalar");
+
+ public:
+  using scalar = S;
+
+  /// A model not built yet: its field and derivatives are NaN.
+  igrf_derivative_model() noexcept = default;
+
+  /// Rebuilds the field (igrf_model::rebuild's rules) and the derivatives asked for.
+  igrf_status rebuild(double decimal_year, int max_degree, const igrf_coefficient_set& set = igrf14,
+                      igrf_derivatives what = {}) noexcept {
+    has_sv_ = has_gradient_ = false;
+    using W = typename detail::igrf_factors<S>::wide;
+    constexpr bool narrow = !std::is_same_v<S, W>;
+    // A float model's gradient comes from the field weights before their rounding to float.
+    [[maybe_unused]] std::array<W, narrow ? detail::igrf_term_size * detail::igrf_num_vw : 1>
+        wide_weights{};
+    const igrf_status st = field_.rebuild_keeping(
+        decimal_year, max_degree, set, narrow && what.gradient ? wide_weights.data() : nullptr);
+    if (!st.ok()) return st;
+    if (what.secular_variation) {
+      const igrf_time_point when(set, static_cast<long double>(decimal_year));
+      field_.fold(
+          set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, g_rate_, h_rate_,
+          rate_terms_);
+      has_sv_ = true;
+    }
+    if (what.gradient) {
+      if constexpr (narrow) {
+        std::array<W, grad_size> wide_grad;  // every entry is set by fold_gradient
+        fold_gradient<W>(wide_weights.data(), wide_grad.data());
+        for (std::size_t k = 0; k < grad_size; ++k) grad_[k] = static_cast<S>(wide_grad[k]);
+      } else {
+        fold_gradient<S>(field_.terms_.data(), grad_.data());
+      }
+      has_gradient_ = true;
+    }
+    return st;
+  }
+  /// The same at the set's full degree.
+  igrf_status rebuild(double decimal_year, const igrf_coefficient_set& set = igrf14,
+                      igrf_derivatives what = {}) noexcept {
+    return rebuild(decimal_year, set.max_degree, set, what);
+  }
+
+  /// The field model (field_E, field, field_geodetic, the coefficients, status).
+  const igrf_model<S>& model() const noexcept { return field_; }
+  /// The field [T] in Earth-fixed components at r_E [m] (model().field_E).
+  Vector3<S> field_E(const Vector3<S>& r_E) const noexcept { return field_.field_E(r_E); }
+  /// How the build went (that of the field model).
+  const igrf_status& status() const noexcept { return field_.status(); }
+  /// True if the model was built.
+  bool ok() const noexcept { return field_.ok(); }
+  /// Whether the secular variation was folded (asked for and built).
+  bool has_secular_variation() const noexcept { return has_sv_; }
+  /// Whether the gradient was folded (asked for and built).
+  bool has_gradient() const noexcept { return has_gradient_; }
+
+  /// The secular variation dB/dt [T/yr] in Earth-fixed components at the Earth-fixed position
+  /// r_E [m]: the time derivative of field_E(r_E) under the set's time rule (see the class
+  /// comment for the side an epoch instant takes). Same cost and rounding as field_E(). NaN
+  /// without has_secular_variation().
+  Vector3<S> secular_variation_E_T_per_yr(const Vector3<S>& r_E) const noexcept {
+    if (!has_sv_) return Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
+    return field_.synthesise_E(rate_terms_.data(), r_E[0], r_E[1], r_E[2]);
+  }
+  /// The same on another, non-arithmetic scalar T (see igrf_model::field_E).
+  template <class T, class = std::enable_if_t<!std::is_arithmetic_v<T>>>
+  Vector3<T> secular_variation_E_T_per_yr(const Vector3<T>& r_E) const noexcept {
+    if (!has_sv_) return Vector3<T>::Constant(T(std::numeric_limits<S>::quiet_NaN()));
+    return field_.template synthesise_E<T>(rate_terms_.data(), r_E[0], r_E[1], r_E[2]);
+  }
+
+  /// The secular variation [T/yr] at the point of igrf_model::field(), in geocentric NED and
+  /// Earth-fixed components (the NED frame is fixed at the point, so it turns the rate as it
+  /// turns B).
+  geocentric_ned_sv<S> secular_variation_T_per_yr(const S& radius_m, const S& colat_rad,
+                                                  const S& lon_rad) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S st = sin(colat_rad), ct = cos(colat_rad), sl = sin(lon_rad), cl = cos(lon_rad);
+    geocentric_ned_sv<S> f;
+    f.dB_E_dt_T_per_yr = secular_variation_E_T_per_yr(
+        Vector3<S>(radius_m * st * cl, radius_m * st * sl, radius_m * ct));
+    f.dB_NEDgc_dt_T_per_yr = dcm_NED_E_from_trig<S>(st, ct, sl, cl) * f.dB_E_dt_T_per_yr;
+    return f;
+  }
+
+  /// The secular variation [T/yr] at the point of igrf_model::field_geodetic(), in geodetic NED
+  /// and Earth-fixed components.
+  geodetic_ned_sv<S> secular_variation_geodetic_T_per_yr(
+      const geodetic_position<S>& p) const noexcept {
+    using std::cos;
+    using std::sin;
+    const S sphi = sin(p.lat_rad), cphi = cos(p.lat_rad), sl = sin(p.lon_rad), cl = cos(p.lon_rad);
+    const geocentric_point<S> g = geocentric_from_geodetic_trig<S>(sphi, cphi, sl, cl, p.height_m);
+    geodetic_ned_sv<S> f;
+    f.dB_E_dt_T_per_yr = secular_variation_E_T_per_yr(g.r_E);
+    f.dB_NEDgd_dt_T_per_yr = dcm_NED_E_from_trig<S>(cphi, sphi, sl, cl) * f.dB_E_dt_T_per_yr;
+    return f;
+  }
+
+  /// The rate dg_n^m/dt [T/yr] of the time rule at the model's year (0 outside the truncated
+  /// model, NaN without has_secular_variation()).
+  S g_rate_T_per_yr(int n, int m) const noexcept { return rate(g_rate_, n, m); }
+  /// The rate dh_n^m/dt [T/yr] (0 for m = 0).
+  S h_rate_T_per_yr(int n, int m) const noexcept { return rate(h_rate_, n, m); }
+
+  /// The field [T] and its gradient G = dB/dr [T/m] in Earth-fixed components at r_E [m], from
+  /// one recursion to degree N + 2 (see the class comment). NaN without has_gradient() (never
+  /// the weights of a previous build).
+  field_and_gradient<S> field_and_gradient_E(const Vector3<S>& r_E) const noexcept {
+    if (!has_gradient_) {
+      const S nan = std::numeric_limits<S>::quiet_NaN();
+      return {Vector3<S>::Constant(nan), Matrix3<S>::Constant(nan)};
+    }
+    return synthesise_gradient_E(r_E[0], r_E[1], r_E[2]);
+  }
+
+ private:
+  using coeffs = std::array<S, detail::igrf_num_coeffs>;
+  using terms = std::array<S, detail::igrf_term_size * detail::igrf_num_vw>;
+  static constexpr std::size_t grad_size =
+      static_cast<std::size_t>(detail::igrf_grad_term_size * detail::igrf_grad_num_terms);
+  using grad_terms = std::array<S, grad_size>;
+
+  S rate(const coeffs& c, int n, int m) const noexcept {
+    if (!has_sv_) return std::numeric_limits<S>::quiet_NaN();
+    if (n < 1 || n > field_.max_degree_ || m < 0 || m > n) return S(0);
+    return c[static_cast<std::size_t>(detail::tri(n, m))];
+  }
+
+  /// Sets u (gradient layout) from the folded field weights w (field layout): the recursion
+  /// factors of the prototype, the B weights copied, and each field weight w_ij pushed through
+  /// the derivative rules (class comment) onto the terms of the next degree.
+  template <class W>
+  void fold_gradient(const W* w, W* u) const noexcept {
+    namespace d = detail;
+    constexpr int T = d::igrf_term_size, GT = d::igrf_grad_term_size;
+    for (std::size_t k = 0; k < grad_size; ++k)
+      u[k] = static_cast<W>(d::igrf_factors<S>::grad_prototype[k]);
+    const W c = W(1) / (W(2) * static_cast<W>(field_.a_));  // 1 / (2a)
+    const int top = field_.max_degree_ + 1;                 // highest n' with a field weight
+    for (int m = 0; m <= top; ++m) {
+      for (int n = (m > 0 ? m : 1); n <= top; ++n) {
+        const W* wj = w + T * d::igrf_term(n, m);
+        W* uj = u + GT * d::igrf_grad_term(n, m);
+        for (int i = 0; i < 3; ++i) {  // the B weights
+          uj[d::igrf_grad_weight + 2 * i] = wj[d::igrf_xV + 2 * i];
+          uj[d::igrf_grad_weight + 2 * i + 1] = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);
+        }
+        const W f = static_cast<W>((n - m + 2) * (n - m + 1));
+        const W dz = static_cast<W>(n - m + 1);
+        W* up = u + GT * d::igrf_grad_term(n + 1, m + 1);
+        W* um = u + GT * d::igrf_grad_term(n + 1, m > 0 ? m - 1 : 0);
+        W* uz = u + GT * d::igrf_grad_term(n + 1, m);
+        for (int i = 0; i < 3; ++i) {
+          const W wV = wj[d::igrf_xV + 2 * i];
+          const W wW = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);  // W_n0 = 0
+          // The V weight slots of G_ix, G_iy, G_iz (the W weight is the next slot).
+          const int gx = d::igrf_grad_weight + 2 * (3 + 3 * i);
+          const int gy = gx + 2, gz = gx + 4;
+          if (m > 0) {
+            up[gx] += -c * wV;
+            up[gx + 1] += -c * wW;
+            um[gx] += f * c * wV;
+            um[gx + 1] += f * c * wW;
+            up[gy + 1] += -c * wV;
+            um[gy + 1] += -f * c * wV;
+            up[gy] += c * wW;
+            um[gy] += f * c * wW;
+          } else {
+            up[gx] += -W(2) * c * wV;
+            up[gy + 1] += -W(2) * c * wV;
+          }
+          uz[gz] += -W(2) * c * dz * wV;
+          uz[gz + 1] += -W(2) * c * dz * wW;
+        }
+      }
+    }
+    // Column 0 has no W (W_n0 = 0): dW_n1/dx and dV_n1/dy put f W_{n+1,0} there; clear it.
+    for (int n = 0; n <= d::igrf_grad_degree; ++n)
+      for (int k = 0; k < d::igrf_grad_outputs; ++k)
+        u[GT * d::igrf_grad_term(n, 0) + d::igrf_grad_weight + 2 * k + 1] = W(0);
+  }
+
+  /// B [T] and G [T/m] in E components at (x, y, z) [m]: the recursion of synthesise_E to
+  /// degree N + 2 on the gradient layout, 12 weighted sums (B, then G row-major).
+  field_and_gradient<S> synthesise_gradient_E(const S& x, const S& y, const S& z) const noexcept {
+    using std::sqrt;
+    namespace d = detail;
+    constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs, w0 = d::igrf_grad_weight;
+    const int top = field_.max_degree_ + 2;  // G of degree n uses V/W of degree n + 2
+    const S inv_r2 = S(1) / (x * x + y * y + z * z);
+    const S a_r2 = field_.a_ * inv_r2;
+    const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = field_.a_ * a_r2;
+    S acc[K] = {};
+    {  // Column 0 (W_n0 = 0); degrees 0 and 1 carry no weight.
+      const S* t = grad_.data();
+      S V2 = sqrt(aa);
+      S V1 = t[GT + d::igrf_k1] * za * V2;
+      for (int n = 2; n <= top; ++n) {
+        const S* tn = t + GT * n;
+        const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
+        for (int k = 0; k < K; ++k) acc[k] += tn[w0 + 2 * k] * V;
+        V2 = V1;
+        V1 = V;
+      }
+    }
+    S Vd = sqrt(aa), Wd = S(0);
+    for (int m = 1; m <= top; ++m) {
+      const S fd = static_cast<S>(2 * m - 1);
+      const S Vn = fd * (xa * Vd - ya * Wd);
+      Wd = fd * (xa * Wd + ya * Vd);
+      Vd = Vn;
+      const S* t = grad_.data() + GT * d::igrf_grad_column_start(m);
+      for (int k = 0; k < K; ++k) acc[k] += t[w0 + 2 * k] * Vd + t[w0 + 2 * k + 1] * Wd;
+      if (m == top) break;
+      const S* t1 = t + GT;
+      S V2 = Vd, W2 = Wd;
+      S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
+      for (int k = 0; k < K; ++k) acc[k] += t1[w0 + 2 * k] * V1 + t1[w0 + 2 * k + 1] * W1;
+      for (int j = 2; j <= top - m; ++j) {
+        const S* tn = t + GT * j;
+        const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
+        const S V = f1 * V1 - f2 * V2;
+        const S W = f1 * W1 - f2 * W2;
+        for (int k = 0; k < K; ++k) acc[k] += tn[w0 + 2 * k] * V + tn[w0 + 2 * k + 1] * W;
+        V2 = V1;
+        V1 = V;
+        W2 = W1;
+        W1 = W;
+      }
+    }
+    field_and_gradient<S> out;
+    out.B_E = Vector3<S>(acc[0], acc[1], acc[2]);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) out.G_E(i, k) = acc[3 + 3 * i + k];
+    return out;
+  }
+
+  igrf_model<S> field_;     // the field; its terms_ also give the rates' recursion factors
+  coeffs g_rate_, h_rate_;  // the coefficients' rates under the time rule [T/yr]
+  terms rate_terms_;        // folded rate weights [T/yr] (k1, k2 unused: taken from field_)
+  grad_terms grad_;         // recursion factors, B and G weights on the gradient layout
+  bool has_sv_ = false, has_gradient_ = false;
+
+  template <class T, int C>
+  friend class igrf_series;
+};
+
+/// The field and the derivatives asked for of `set` at decimal_year, truncated at max_degree
+/// (make_igrf_model's rules; check ok()).
+template <class S>
+igrf_derivative_model<S> make_igrf_derivative_model(double decimal_year, int max_degree,
+                                                    const igrf_coefficient_set& set = igrf14,
+                                                    igrf_derivatives what = {}) noexcept {
+  igrf_derivative_model<S> out;
+  out.rebuild(decimal_year, max_degree, set, what);
+  return out;
+}
+
+/// The same at the set's full degree.
+template <class S>
+igrf_derivative_model<S> make_igrf_derivative_model(double decimal_year,
+                                                    const igrf_coefficient_set& set = igrf14,
+                                                    igrf_derivatives what = {}) noexcept {
+  return make_igrf_derivative_model<S>(decimal_year, set.max_degree, set, what);
+}
+
+}  // namespace dipole
