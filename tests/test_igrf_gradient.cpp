@@ -95,7 +95,7 @@ TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "
       const auto fg = m_d.field_and_gradient_E(r_E);
       const Eigen::Matrix3d cd = central_gradient(m, r_E, h);
       INFO("N " << N << " r_E " << r_E.transpose() << " h " << h);
-      // Each entry within the bound; the 3x3 norm within 3x it.
+      // Each entry within the bound.
       CHECK((fg.G_E - cd).cwiseAbs().maxCoeff() <= bound);
       worst = std::max(worst, (fg.G_E - cd).cwiseAbs().maxCoeff() / bound);
       // A bound that is not empty: the gradient is 1e5 times larger.

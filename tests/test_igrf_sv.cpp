@@ -169,7 +169,8 @@ TEST_CASE("SV equals a central difference of the field in time inside a segment"
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int k = 0; k < 500; ++k) {
-    const int segment = int(u(rng) * 27.0);  // 26 interpolation segments, then the SV span
+    // 0..24: the 25 interpolation segments 1900-2025; 25, 26: the SV span 2025-2035 in two bins.
+    const int segment = int(u(rng) * 27.0);
     const double t0 = 1900.0 + 5.0 * segment, h = 1.0;
     const double t = t0 + h + (5.0 - 2.0 * h) * u(rng);  // t +- h stays inside the segment
     const Eigen::Vector3d r_E = random_point(rng, k);

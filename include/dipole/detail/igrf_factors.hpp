@@ -27,8 +27,8 @@ constexpr long double constexpr_sqrt(long double x) noexcept {
   return y;
 }
 
-/// Highest degree the synthesis supports, and the size of its triangular arrays: the gradient
-/// of degree n needs the V/W terms of degree n + 1.
+/// Highest degree the synthesis supports, and the size of its triangular arrays: the field
+/// (B = -grad V) of degree n needs the V/W terms of degree n + 1.
 inline constexpr int igrf_storage_degree = 13;
 inline constexpr int igrf_num_coeffs = tri(igrf_storage_degree + 1, 0);  // n <= 13: 105
 inline constexpr int igrf_num_vw = tri(igrf_storage_degree + 2, 0);      // n <= 14: 120
