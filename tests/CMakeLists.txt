@@ -163,6 +163,9 @@ dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_gradient test_igrf_gradient.cpp)
 dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp)
+# Its AutoDiff values are compared bit for bit with the double path: the same operations only
+# if neither path is contracted into FMAs (x86-64 without -march has none; aarch64 contracts).
+target_compile_options(test_igrf_autodiff PRIVATE -ffp-contract=off)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)

@@ -21,6 +21,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/igrf_tolerance.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/tolerance.hpp"
@@ -413,6 +414,18 @@ dipole::Vector3<AD1> expected_igrf_ad(const orbit_params<double>& p,
   return f == frame::eci ? B_N : dipole::test::vector_reference_to_O(s, B_N);
 }
 
+/// The gradient's scale for rounding [T/m], sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m |g|+|h|
+/// (tests/test_igrf_gradient.cpp derives it).
+double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) {
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
+    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
+  }
+  return s;
+}
+
 Vector3d derivative(const dipole::Vector3<AD1>& v) {
   return Vector3d(v[0].derivatives()[0], v[1].derivatives()[0], v[2].derivatives()[0]);
 }
@@ -422,9 +435,11 @@ TEST_CASE("dipole-csv --model igrf --rate: the analytic rate is d/dt of the fiel
           "[cli][flags][igrf][rates]") {
   // The app's rate is G v (the gradient) turned into the frame's rate; the reference is
   // AutoDiff through the field synthesis along the vector computation's path. Both are exact
-  // derivatives of the same columns, so they differ by rounding only: the field test's budget
-  // (1024 eps + the phase term, check_igrf_rows), on the rate's scale (N + 3) |B| w, w = w0 +
-  // |we| (a degree-N field changes by (N + 3) |B| per radian of the orbit, at most 16 |B|).
+  // derivatives of the same columns, so they differ by rounding only: each rounds like a
+  // synthesis on the gradient's scale (32 eps, igrf_synthesis_rel) times |v| <= r w, w = w0 +
+  // |we|; the frame's turning terms (w x B, the rotations) a few roundings of |B| w (16 eps);
+  // and the phase's rounding in the state (check_igrf_rows' 16 x 9 eps w |t|) moves the point
+  // along the orbit, on the rate's scale (N + 3) |B| w <= 16 |B| w.
   orbit_params<double> p = report_run();
   p.inclination_rad = rad(63);
   p.raan_rad = rad(40);
@@ -450,7 +465,11 @@ TEST_CASE("dipole-csv --model igrf --rate: the analytic rate is d/dt of the fiel
         dipole::Vector3<AD1> r_E;
         const dipole::Vector3<AD1> ref = expected_igrf_ad(p, built.model, t, f, &r_E);
         const double B = Vector3d(ref[0].value(), ref[1].value(), ref[2].value()).norm();
-        const double tol = (1024 * eps + 16 * 9 * eps * W * std::abs(t)) * 16 * B * W;
+        const double r = p.radius_m;
+        const double tol = (2.0 * dipole::test::igrf_synthesis_rel<double> *
+                                gradient_scale_T_m(built.model, r) * r +
+                            16 * eps * B + 16 * 9 * eps * W * std::abs(t) * 16 * B) *
+                           W;
         CHECK((dB - derivative(ref)).norm() <= tol);
         CHECK(derivative(ref).norm() > 1e6 * tol);  // a bound far below the rate itself
         if (degree == 1 && f == frame::ecef) {

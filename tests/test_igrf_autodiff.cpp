@@ -71,7 +71,8 @@ TEST_CASE("AutoDiff through the synthesis: the Jacobian is the analytic gradient
       Eigen::Matrix3d J;
       for (int i = 0; i < 3; ++i) J.row(i) = B[i].derivatives().transpose();
       const auto fg = m_d.field_and_gradient_E(r);
-      // The value is the double path bit for bit (same operations in the same order).
+      // The value is the double path bit for bit (same operations in the same order; the
+      // target is built with -ffp-contract=off so that neither path is fused differently).
       CHECK(Eigen::Vector3d(B[0].value(), B[1].value(), B[2].value()) == m.field_E(r));
       const double scale = gradient_scale_T_m(m_d, r.norm());
       INFO("N " << N << " r " << r.transpose());

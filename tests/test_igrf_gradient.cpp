@@ -110,29 +110,29 @@ TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "
 
 TEST_CASE("gradient: symmetric and trace-free to rounding", "[igrf][gradient]") {
   // Outside the sources B = -grad V (G symmetric) and div B = 0 (trace 0). The nine entries
-  // are separate weighted sums, each rounded like a synthesis (32 eps on the gradient's
-  // scale sum (n + 2)/r S_n): an antisymmetric part or trace within 2 x that.
+  // are separate weighted sums, each rounded like a synthesis: 32 eps of the gradient's scale
+  // sum (n + 2)/r S_n (worst seen here 3.1 eps of it), which overstates |G| by up to ~10x.
+  // Relative to |G| itself the worst seen over 1e5 points per degree (1, 2, 13) is 2.1 eps
+  // (asymmetry) and 8.1 eps (trace, degree 13): one synthesis' budget, 32 eps |G|, bounds both.
   std::mt19937_64 rng(20261231);
   std::uniform_real_distribution<double> year(1900.0, 2035.0);
   double worst_asym = 0.0, worst_trace = 0.0;
   for (int N : {1, 2, 13}) {
     for (int k = 0; k < 3000; ++k) {
       const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
-      const auto& m = m_d.model();
       const Eigen::Vector3d r_E = random_point(rng, k);
       const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
-      const double scale = gradient_scale_T_m(m, r_E.norm());
-      const double bound = test::igrf_two_syntheses_rel<double> * scale;
+      const double bound = test::igrf_synthesis_rel<double> * G.norm();
       const double asym = (G - G.transpose()).cwiseAbs().maxCoeff();
       const double trace = std::abs(G.trace());
       CHECK(asym <= bound);
       CHECK(trace <= bound);
-      worst_asym = std::max(worst_asym, asym / scale / std::numeric_limits<double>::epsilon());
-      worst_trace = std::max(worst_trace, trace / scale / std::numeric_limits<double>::epsilon());
+      worst_asym = std::max(worst_asym, asym / G.norm() / std::numeric_limits<double>::epsilon());
+      worst_trace =
+          std::max(worst_trace, trace / G.norm() / std::numeric_limits<double>::epsilon());
     }
   }
-  WARN("worst asymmetry " << worst_asym << " eps, worst trace " << worst_trace
-                          << " eps (of the gradient scale)");
+  WARN("worst asymmetry " << worst_asym << " eps, worst trace " << worst_trace << " eps (of |G|)");
 }
 
 TEST_CASE("gradient at degree 1 equals the dipole's closed form", "[igrf][gradient][dipole]") {

@@ -28,8 +28,35 @@ const GeographicLib::MagneticModel& geographiclib_igrf14() {
   return mag;
 }
 
-/// The issue's bound for the SV of two independent double syntheses [nT/yr].
-constexpr double sv_independent_nT_yr = 1e-6;
+/// sum_n (a/r)^(n+2) (2n + 1) sum_m (|c_nm| + |d_nm|) for the coefficients c, d (the g, h or
+/// their rates): a bound on the size of the degree-n terms of B (or dB/dt) on the sphere of
+/// radius r (tests/test_igrf_gradient.cpp, degree_bound_T, derives it).
+template <class Coefficient>
+double term_scale(const igrf_model<double>& m, double r, Coefficient&& c) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) {
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) sum += std::abs(c('g', n, k)) + std::abs(c('h', n, k));
+    s += std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
+  }
+  return s;
+}
+
+/// The bound [nT/yr] for the SV of two independent double implementations (ours, GeographicLib)
+/// at radius r: each synthesis rounds within 32 eps of the SV's term scale
+/// (igrf_synthesis_rel), and each takes a rate as the difference of two double epoch values
+/// over 5 years, within ~2 eps |g| / 5 per coefficient (both values and the quotient rounded),
+/// so 2 eps of the field's term scale / 5 per implementation.
+double sv_independent_nT_yr(const igrf_derivative_model<double>& d, double r) {
+  const igrf_model<double>& m = d.model();
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double sv_scale = term_scale(m, r, [&](char kind, int n, int k) {
+    return kind == 'g' ? d.g_rate_T_per_yr(n, k) : d.h_rate_T_per_yr(n, k);
+  });
+  const double field_scale = term_scale(
+      m, r, [&](char kind, int n, int k) { return kind == 'g' ? m.g_T(n, k) : m.h_T(n, k); });
+  return 1e9 * (test::igrf_two_syntheses_rel<double> * sv_scale + 4.0 * eps * field_scale / 5.0);
+}
 
 /// A random Earth-fixed point [m], r from 6000 km to GEO, one in five within a micro-degree of
 /// a pole.
@@ -81,13 +108,13 @@ constexpr igrf_coefficient_set wmm2025_table = {"wmm2025-test",
 }  // namespace
 
 TEST_CASE(
-    "SV: 10079 points (every epoch instant included) agree with GeographicLib within "
-    "1e-6 nT/yr",
+    "SV: 10079 points (every epoch instant included) agree with GeographicLib to the two "
+    "implementations' rounding",
     "[igrf][sv][geographiclib]") {
   const auto& mag = geographiclib_igrf14();
   std::mt19937_64 rng(20261216);
   const std::vector<double> years = sv_years(rng, 10000);
-  double worst = 0.0;
+  double worst = 0.0, worst_rel = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
     const auto built = make_igrf_derivative_model<double>(t);
@@ -99,10 +126,13 @@ TEST_CASE(
     const Eigen::Vector3d sv = built.secular_variation_E_T_per_yr(r_E) * 1e9;
     const double err = (sv - sv_gl).norm();
     INFO("t " << t << " r_E " << r_E.transpose());
-    CHECK(err <= sv_independent_nT_yr);
+    const double bound = sv_independent_nT_yr(built, r_E.norm());
+    CHECK(err <= bound);
     worst = std::max(worst, err);
+    worst_rel = std::max(worst_rel, err / bound);
   }
-  WARN("SV against GeographicLib: worst difference " << worst << " nT/yr");
+  WARN("SV against GeographicLib: worst difference " << worst << " nT/yr, " << worst_rel
+                                                     << " of the bound");
 }
 
 TEST_CASE("SV in geodetic NED agrees with GeographicLib's (east, north, up) rates",
@@ -124,8 +154,9 @@ TEST_CASE("SV in geodetic NED agrees with GeographicLib's (east, north, up) rate
                                       h_m};
     const auto sv = built.secular_variation_geodetic_T_per_yr(p);
     INFO("t " << t << " lat " << lat_deg << " lon " << lon_deg << " h " << h_m);
+    const double r = geocentric_from_geodetic(p).r_E.norm();
     CHECK((sv.dB_NEDgd_dt_T_per_yr * 1e9 - Eigen::Vector3d(Bnt, Bet, -But)).norm() <=
-          sv_independent_nT_yr);
+          sv_independent_nT_yr(built, r));
     // The E components are those of secular_variation_E at the same point.
     CHECK(
         (sv.dB_E_dt_T_per_yr - built.secular_variation_E_T_per_yr(geocentric_from_geodetic(p).r_E))
@@ -203,7 +234,10 @@ TEST_CASE("igrf_series::model_at gives the SV of make_igrf_model", "[igrf][sv][s
     // difference is bounded by two syntheses' rounding relative to |B| (not to |SV|).
     CHECK((m.secular_variation_E_T_per_yr(r_E) - sv).norm() <=
           test::igrf_two_syntheses_rel<double> * direct.field_E(r_E).norm());
-    CHECK(m.g_rate_T_per_yr(1, 0) == Approx(direct.g_rate_T_per_yr(1, 0)).epsilon(1e-12));
+    // The same two double epoch values on both sides: (b - a) * (1/5 rounded) against
+    // (b - a) / 5, three roundings of u = eps/2 apart at most.
+    CHECK(std::abs(m.g_rate_T_per_yr(1, 0) - direct.g_rate_T_per_yr(1, 0)) <=
+          1.5 * std::numeric_limits<double>::epsilon() * std::abs(direct.g_rate_T_per_yr(1, 0)));
   }
 }
 
