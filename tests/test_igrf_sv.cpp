@@ -135,6 +135,31 @@ TEST_CASE(
                                                      << " of the bound");
 }
 
+TEST_CASE("SV truncated at degrees 1 and 2 agrees with GeographicLib's truncated model",
+          "[igrf][sv][geographiclib]") {
+  // The same comparison with both models truncated (GeographicLib's Nmax = Mmax = N): the
+  // low degrees' rates alone, where a wrong factor would not hide among the others.
+  std::mt19937_64 rng(20261224);
+  const std::vector<double> years = sv_years(rng, 1000);
+  for (int N : {1, 2}) {
+    const GeographicLib::MagneticModel mag("igrf14", DIPOLE_TEST_DATA_DIR "/geographiclib",
+                                           GeographicLib::Geocentric::WGS84(), N, N);
+    for (std::size_t k = 0; k < years.size(); ++k) {
+      const double t = years[k];
+      const auto built = make_igrf_derivative_model<double>(t, N);
+      REQUIRE(built.ok());
+      const Eigen::Vector3d r_E = random_point(rng, int(k));
+      double bx, by, bz, bxt, byt, bzt;
+      mag.FieldGeocentric(t, r_E[0], r_E[1], r_E[2], bx, by, bz, bxt, byt, bzt);
+      const Eigen::Vector3d sv = built.secular_variation_E_T_per_yr(r_E) * 1e9;
+      INFO("N " << N << " t " << t << " r_E " << r_E.transpose());
+      CHECK((sv - Eigen::Vector3d(bxt, byt, bzt)).norm() <=
+            sv_independent_nT_yr(built, r_E.norm()));
+      CHECK(sv.norm() > 0.0);
+    }
+  }
+}
+
 TEST_CASE("SV in geodetic NED agrees with GeographicLib's (east, north, up) rates",
           "[igrf][sv][geographiclib][geodetic]") {
   const auto& mag = geographiclib_igrf14();
