@@ -88,13 +88,13 @@ class dipole_rows {
 /// these columns and carry no secular variation.
 ///
 /// Rate, analytic: the Earth-fixed observer sees dB_E/dt = G_E v_E, G_E the model's gradient
-/// (igrf_derivative_model::field_and_gradient_E) and v_E = dcm_EN v_N - we z x r_E the velocity relative to
-/// the Earth (rate_E_from_N applied to the position); then eci: dB_N/dt = dcm_NE dB_E/dt +
-/// we z x B_N, orbit: dB_O/dt = dcm_ON dB_N/dt - omega_ON_O x B_O (rate_in_turning_frame,
-/// rate_O_from_N of dipole/frames.hpp). Error: the gradient's rounding, 64 eps of its scale
-/// sum_n (n + 2)/r S_n (tests/test_igrf_gradient.cpp), times |v|, plus a few eps |B| w of the
-/// rotations (w = w0 + |we|): about 1e-14 relative to the rate's size |B| w, and, unlike a
-/// difference in time, no growth with |t| beyond the phase's own rounding in the state.
+/// (igrf_derivative_model::field_and_gradient_E) and v_E = dcm_EN v_N - we z x r_E the velocity
+/// relative to the Earth (rate_E_from_N applied to the position); then eci: dB_N/dt = dcm_NE
+/// dB_E/dt + we z x B_N, orbit: dB_O/dt = dcm_ON dB_N/dt - omega_ON_O x B_O (rate_in_turning_frame,
+/// rate_O_from_N of dipole/frames.hpp). Error: the gradient's rounding, 64 eps of its scale sum_n
+/// (n + 2)/r S_n (tests/test_igrf_gradient.cpp), times |v|, plus a few eps |B| w of the rotations
+/// (w = w0 + |we|): about 1e-14 relative to the rate's size |B| w, and, unlike a difference in
+/// time, no growth with |t| beyond the phase's own rounding in the state.
 class igrf_rows {
  public:
   /// `model` has the gradient when rate is asked for.

@@ -1,7 +1,7 @@
 // The spherical-harmonic synthesis on Eigen::AutoDiffScalar (igrf_model::field_E<T> and
-// igrf_derivative_model::secular_variation_E_T_per_yr<T>): a model built in double, evaluated on AutoDiff positions, gives the
-// exact Jacobian of its own rounding-free formula, against which the analytic gradient
-// (field_and_gradient_E) is checked; and the AutoDiff value is the double path.
+// igrf_derivative_model::secular_variation_E_T_per_yr<T>): a model built in double, evaluated on
+// AutoDiff positions, gives the exact Jacobian of its own rounding-free formula, against which the
+// analytic gradient (field_and_gradient_E) is checked; and the AutoDiff value is the double path.
 #include <cmath>
 #include <limits>
 #include <random>

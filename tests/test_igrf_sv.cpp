@@ -1,7 +1,7 @@
 // The secular variation dB/dt of the spherical-harmonic models (igrf_derivative_model::
-// secular_variation_E_T_per_yr and its NED variants): against GeographicLib's MagneticModel, which returns the field's time
-// derivative from its own time rule (tests/data/geographiclib/, provenance in
-// tests/data/PROVENANCE.md), at epoch instants, through igrf_series, against a central
+// secular_variation_E_T_per_yr and its NED variants): against GeographicLib's MagneticModel, which
+// returns the field's time derivative from its own time rule (tests/data/geographiclib/, provenance
+// in tests/data/PROVENANCE.md), at epoch instants, through igrf_series, against a central
 // difference of the field in time, and for a one-epoch set with a linear SV (WMM2025's table).
 #include <algorithm>
 #include <cmath>

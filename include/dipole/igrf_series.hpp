@@ -19,14 +19,14 @@ namespace dipole {
 /// instead of the fold of every coefficient that rebuild() does: the tool for inputs whose
 /// year changes from one point to the next (dipole-field, GeographicLib's per-call time rule).
 ///
-/// The fold is linear in the coefficients and the coefficients are linear in time between
-/// epochs, so interpolating the folded weights gives the same model as folding the
-/// interpolated coefficients, to rounding (tests/test_igrf_series.cpp); the same holds for the
-/// rate weights (the secular variation), the slope of the two folded epochs or the folded SV.
-/// A float series folds the segment slopes in double too (the slope of two float-rounded
-/// epochs would lose ~eps_float |g| / |g_{k+1} - g_k| ~ 1e-4 of the SV to cancellation).
-/// Fixed-size storage: Columns (epochs + 1 for the SV) x ~1170 numbers, 250 KB for double
-/// (float: the same with the slopes); build it once, and not on a small stack. Columns must be at least set.num_epochs + 1.
+/// The fold is linear in the coefficients and the coefficients are linear in time between epochs,
+/// so interpolating the folded weights gives the same model as folding the interpolated
+/// coefficients, to rounding (tests/test_igrf_series.cpp); the same holds for the rate weights (the
+/// secular variation), the slope of the two folded epochs or the folded SV. A float series folds
+/// the segment slopes in double too (the slope of two float-rounded epochs would lose ~eps_float
+/// |g| / |g_{k+1} - g_k| ~ 1e-4 of the SV to cancellation). Fixed-size storage: Columns (epochs + 1
+/// for the SV) x ~1170 numbers, 250 KB for double (float: the same with the slopes); build it once,
+/// and not on a small stack. Columns must be at least set.num_epochs + 1.
 template <class S, int Columns>
 class igrf_series {
   static_assert(std::is_floating_point_v<S>, "dipole: igrf_series needs a floating-point S");

@@ -46,11 +46,11 @@ constexpr int igrf_column_start(int m) noexcept {
 /// Index of the term (n', m').
 constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n - m; }
 
-/// Layout of the field-and-gradient terms (igrf_model::field_and_gradient_E): the gradient of
-/// degree n uses V/W of degree n + 2, so one term per V_n''m''/W_n''m'' with n'' = 0..15, column-
-/// major like the field's, each term igrf_grad_term_size numbers: k1, k2, then for each of 12
-/// outputs (Bx, By, Bz, then G_xx, G_xy, ..., G_zz row-major, G_ik = dB_i/dx_k) the weight of V
-/// (at igrf_grad_weight + 2 k) and of W (+1).
+/// Layout of the field-and-gradient terms (igrf_derivative_model::field_and_gradient_E): the
+/// gradient of degree n uses V/W of degree n + 2, so one term per V_n''m''/W_n''m'' with n'' =
+/// 0..15, column-major like the field's, each term igrf_grad_term_size numbers: k1, k2, then for
+/// each of 12 outputs (Bx, By, Bz, then G_xx, G_xy, ..., G_zz row-major, G_ik = dB_i/dx_k) the
+/// weight of V (at igrf_grad_weight + 2 k) and of W (+1).
 inline constexpr int igrf_grad_degree = igrf_storage_degree + 2;
 inline constexpr int igrf_grad_num_terms = tri(igrf_grad_degree + 1, 0);  // n'' <= 15: 136
 inline constexpr int igrf_grad_outputs = 12;
