@@ -361,9 +361,12 @@ TEST_CASE("the epoch dipole's rate dipole gives the SV of the degree-1 model",
   // degree-1 truncation. Two short formulas (short_formula_rel) relative to |SV|, which for a
   // dipole field is at least (a/r)^3 |dg1/dt| and never cancels; plus the model's rates, the
   // slope of two double epoch values (each within eps/2 of the table's; the dipole's rates
-  // are taken in long double): up to eps |g| / step per coefficient, eps |B| / step in the field.
+  // are taken in long double): up to eps |g| / step per coefficient, so in the field at most
+  // eps/step sum_i |g_i| 2 (a/r)^3 <= 2 sqrt(3) eps |g1| (a/r)^3 / step <= 4 eps |B| / step
+  // (|B| >= (a/r)^3 |g1| for a dipole).
   std::mt19937_64 rng(20261223);
   const std::vector<double> years = sv_years(rng, 1000);
+  double worst = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
     const auto dip = make_epoch_dipole<double>(t);
@@ -374,6 +377,9 @@ TEST_CASE("the epoch dipole's rate dipole gives the SV of the degree-1 model",
     INFO("t " << t << " r_E " << r_E.transpose());
     const double eps = std::numeric_limits<double>::epsilon();
     CHECK((dip.dipole.vector_rate_per_yr().field_E(r_E) - sv).norm() <=
-          test::short_formula_rel<double> * sv.norm() + eps * m1.field_E(r_E).norm() / 5.0);
+          test::short_formula_rel<double> * sv.norm() + 4.0 * eps * m1.field_E(r_E).norm() / 5.0);
+    worst = std::max(worst, (dip.dipole.vector_rate_per_yr().field_E(r_E) - sv).norm() /
+                                (eps * m1.field_E(r_E).norm() / 5.0));
   }
+  WARN("rate dipole vs degree-1 SV: worst " << worst << " eps |B| / step");
 }
