@@ -173,15 +173,16 @@ class igrf_series {
     for (std::size_t k = 0; k < N; ++k) out[k] = a[k] + rate[k] * dt;
   }
 
-  static constexpr bool folds_slopes = !std::is_same_v<S, typename detail::igrf_factors<S>::wide>;
+  // A narrow S folds the segment slopes (a set of Columns - 1 epochs has Columns - 2).
+  static constexpr bool folds_slopes =
+      !std::is_same_v<S, typename detail::igrf_factors<S>::wide> && Columns > 2;
 
   const igrf_coefficient_set* set_;
   int max_degree_;
   igrf_status status_;
   std::array<column, static_cast<std::size_t>(Columns)> columns_{};
   // A narrow S only: the segment slopes (g_{k+1} - g_k)/step folded in the wide type.
-  std::array<column, (folds_slopes && Columns > 2) ? static_cast<std::size_t>(Columns - 2) : 0>
-      slopes_{};
+  std::array<column, folds_slopes ? static_cast<std::size_t>(Columns - 2) : 0> slopes_{};
 };
 
 }  // namespace dipole
