@@ -219,9 +219,15 @@ TEST_CASE("dipole-field --model dipole --gradient --sv: the vector dipole and de
       for (int j = 0; j < 3; ++j) G_app(i, j) = row[std::size_t(8 + 3 * i + j)];
     // Closed form on both sides, inputs converted on both: 64 eps of |G|.
     CHECK((G_app - G_ref).cwiseAbs().maxCoeff() <= 64 * eps * G_ref.norm());
-    const auto m1_d = dipole::make_igrf_derivative_model<double>(p.year, 1);
-    const Vector3d sv_ref = C * m1_d.secular_variation_E_T_per_yr(r_E) * 1e9;
+    // The SV: the closed-form field of the degree-1 rates' dipole on both sides (64 eps of
+    // |SV|), which is degree 1's SV (test_igrf_sv.cpp derives the bound: 16 eps |SV| plus the
+    // model's double rates, 4 eps |B| / step).
+    const Vector3d sv_ref = C * dip.dipole.vector_rate_per_yr().field_E(r_E) * 1e9;
     CHECK((Vector3d(row[4], row[5], row[6]) - sv_ref).norm() <= 64 * eps * sv_ref.norm());
+    const auto m1_d = dipole::make_igrf_derivative_model<double>(p.year, 1);
+    const Vector3d sv_1 = C * m1_d.secular_variation_E_T_per_yr(r_E) * 1e9;
+    CHECK((sv_1 - sv_ref).norm() <=
+          16 * eps * sv_ref.norm() + 4 * eps * m1_d.field_E(r_E).norm() * 1e9 / 5.0);
     // Not the full model's: degrees 2-13 change the SV by nT/yr.
     const auto m_d = dipole::make_igrf_derivative_model<double>(p.year);
     CHECK((C * m_d.secular_variation_E_T_per_yr(r_E) * 1e9 - sv_ref).norm() > 0.1);

@@ -20,6 +20,7 @@
 #include "dipole/igrf.hpp"
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/igrf_compare.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
 #include "dipole/magnetometer.hpp"
