@@ -169,10 +169,13 @@ int main(int argc, char** argv) {
   // The IGRF model, when one is needed: built once, for the whole run.
   const igrf_coefficient_set& set = app::csv_model_set(opt);
   const double epoch = app::csv_epoch(opt);
-  igrf_model<double> igrf;
+  // The gradient's weights only for --rate (dB/dt = G v; the field alone is a 9 KB model).
+  igrf_derivative_model<double> igrf_d;
+  const igrf_model<double>& igrf = igrf_d.model();
   const bool use_igrf = opt.model != "dipole";  // igrf or wmm: the spherical-harmonic rows
   if (use_igrf || opt.compare) {
-    const igrf_status st = igrf.rebuild(epoch, app::csv_max_degree(opt), set);
+    const igrf_status st = igrf_d.rebuild(epoch, app::csv_max_degree(opt), set,
+                                          {false, opt.rate && use_igrf && !opt.compare});
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
       return app::usage_error(
@@ -202,7 +205,7 @@ int main(int argc, char** argv) {
   const app::output_frame frame = app::frame_from_name(opt.frame);
   const std::string header = app::csv_header(frame, opt.rate);
   const app::dipole_rows dipole_rows(params, frame, opt.rate);
-  const app::igrf_rows igrf_rows(params, igrf, frame, opt.rate);
+  const app::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
   auto fill = [&](std::int64_t k, double* row) {
     // From the global index, never accumulated: a shard's row is the single run's, bit for bit.

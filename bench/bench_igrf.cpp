@@ -136,7 +136,7 @@ const std::vector<Eigen::Matrix<S, 3, 1>>& points_of() {
 
 template <class S>
 void igrf_field_and_gradient_E(benchmark::State& state) {
-  const auto model = dipole::make_igrf_model<S>(year, 13).model;
+  const auto model = dipole::make_igrf_derivative_model<S>(year, 13, dipole::igrf14, {false, true});
   const auto& p = points_of<S>();
   for (auto _ : state) {
     for (const auto& r : p) {
@@ -149,12 +149,12 @@ void igrf_field_and_gradient_E(benchmark::State& state) {
 
 template <class S>
 void igrf_field_gradient_sv_E(benchmark::State& state) {
-  const auto model = dipole::make_igrf_model<S>(year, 13).model;
+  const auto model = dipole::make_igrf_derivative_model<S>(year, 13);
   const auto& p = points_of<S>();
   for (auto _ : state) {
     for (const auto& r : p) {
       dipole::field_and_gradient<S> f = model.field_and_gradient_E(r);
-      Eigen::Matrix<S, 3, 1> sv = model.secular_variation_E(r);
+      Eigen::Matrix<S, 3, 1> sv = model.secular_variation_E_T_per_yr(r);
       benchmark::DoNotOptimize(f);
       benchmark::DoNotOptimize(sv);
     }
@@ -255,6 +255,34 @@ void igrf_series_and_field_E_double(benchmark::State& state) {
       const auto i = static_cast<std::size_t>(k);
       series.model_at(p.years[i], model);
       Eigen::Vector3d B = model.field_E(p.r_E_m[i]);
+      benchmark::DoNotOptimize(B);
+    }
+  }
+  per_point(state);
+}
+
+void igrf_build_and_field_E_float(benchmark::State& state) {
+  const auto& p = points();
+  for (auto _ : state) {
+    for (int k = 0; k < num_points; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      const auto built = dipole::make_igrf_model<float>(p.years[i], 13);
+      Eigen::Vector3f B = built.model.field_E(p.r_E_m_float[i]);
+      benchmark::DoNotOptimize(B);
+    }
+  }
+  per_point(state);
+}
+
+void igrf_series_and_field_E_float(benchmark::State& state) {
+  static const dipole::igrf_series<float> series(13);  // static storage
+  dipole::igrf_model<float> model;
+  const auto& p = points();
+  for (auto _ : state) {
+    for (int k = 0; k < num_points; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      series.model_at(p.years[i], model);
+      Eigen::Vector3f B = model.field_E(p.r_E_m_float[i]);
       benchmark::DoNotOptimize(B);
     }
   }
@@ -379,6 +407,8 @@ int main(int argc, char** argv) {
   reg("igrf/field_gradient_sv_E/float", igrf_field_gradient_sv_E<float>, "vs=igrf/field_E/float");
   reg(build_double, igrf_build_and_field_E_double, gl_own_year);
   reg(series_double, igrf_series_and_field_E_double, gl_own_year);
+  reg("igrf/make_model+field_E/float", igrf_build_and_field_E_float, "");
+  reg("igrf/series_model_at+field_E/float", igrf_series_and_field_E_float, "");
   reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
   reg(gl_same_year + 3, geographiclib_FieldGeocentric, "");

@@ -41,7 +41,7 @@ void compare_elements(const GeographicLib::MagneticModel& mag, const igrf_coeffi
   double worst = 0.0, worst_rate = 0.0;
   for (int k = 0; k < count; ++k) {
     const double t = years.first_year + (years.last_year - years.first_year) * u(rng);
-    const auto built = make_igrf_model<double>(t, set);
+    const auto built = make_igrf_derivative_model<double>(t, set, {true, false});
     REQUIRE(built.ok());
     const double lat_deg = std::asin(2.0 * u(rng) - 1.0) / deg;
     const double lon_deg = -180.0 + 360.0 * u(rng);
@@ -53,8 +53,9 @@ void compare_elements(const GeographicLib::MagneticModel& mag, const igrf_coeffi
                                                   It);
     const geodetic_position<double> p{deg_to_rad<double>(lat_deg), deg_to_rad<double>(lon_deg),
                                       h_m};
-    const Eigen::Vector3d B_nT = built.model.field_geodetic(p).B_NEDgd * nT;
-    const Eigen::Vector3d dB_nT = built.model.secular_variation_geodetic(p).dB_NEDgd_dt * nT;
+    const Eigen::Vector3d B_nT = built.model().field_geodetic(p).B_NEDgd * nT;
+    const Eigen::Vector3d dB_nT =
+        built.secular_variation_geodetic_T_per_yr(p).dB_NEDgd_dt_T_per_yr * nT;
     const magnetic_elements<double> e = magnetic_elements_from_NED<double>(B_nT);
     const magnetic_element_rates<double> r = magnetic_element_rates_from_NED<double>(B_nT, dB_nT);
     INFO(set.display_name << " t " << t << " lat " << lat_deg << " lon " << lon_deg << " h "

@@ -164,12 +164,13 @@ TEST_CASE("NOAA's WMM2025 test values: the secular variation and the element rat
   double worst_rate = 0.0, worst_angle_rate = 0.0;
   for (const wmm_test_value& p : rows) {
     INFO(p.line);
-    const auto built = make_igrf_model<double>(p.year, wmm2025);
+    const auto built = make_igrf_derivative_model<double>(p.year, wmm2025, {true, false});
     REQUIRE(built.ok());
     const geodetic_position<double> at{deg_to_rad<double>(p.lat_deg), deg_to_rad<double>(p.lon_deg),
                                        p.height_km * 1000.0};
-    const Eigen::Vector3d B_nT = built.model.field_geodetic(at).B_NEDgd * nT;
-    const Eigen::Vector3d dB_nT_yr = built.model.secular_variation_geodetic(at).dB_NEDgd_dt * nT;
+    const Eigen::Vector3d B_nT = built.model().field_geodetic(at).B_NEDgd * nT;
+    const Eigen::Vector3d dB_nT_yr =
+        built.secular_variation_geodetic_T_per_yr(at).dB_NEDgd_dt_T_per_yr * nT;
     const magnetic_element_rates<double> r =
         magnetic_element_rates_from_NED<double>(B_nT, dB_nT_yr);
     const double d[5] = {dB_nT_yr[0] - p.dX_nT_yr, dB_nT_yr[1] - p.dY_nT_yr,
