@@ -161,6 +161,8 @@ dipole_add_catch_test(test_igrf_poles test_igrf_poles.cpp)
 dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
 dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
+dipole_add_catch_test(test_igrf_gradient test_igrf_gradient.cpp)
+dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 # WMM2025 through the same synthesis, NOAA's test values, and the magnetic elements.
