@@ -13,12 +13,16 @@ PARTS = [("none", "start-up, output, stack paint (the baseline)"),
          ("igrf_flight", "IGRF-14, flight set: 2025 + SV (float model)"),
          ("sgp4", "TLE parsing + SGP4/SDP4 (double)"),
          ("magnetometer", "magnetometer with noise and drift (float; noise in double)"),
+         ("wmm", "WMM2025: one epoch + SV (float model)"),
+         ("gradient", "IGRF-14, full table, field and analytic gradient (float model)"),
          ("all", "all of the above")]
 FLASH = {".vectors", ".text", ".ARM.extab", ".ARM.exidx", ".init_array", ".data"}
 RAM = {".data", ".bss"}
 TABLES = [("IGRF-14 full table", r"igrf14_values_nT"),
           ("IGRF flight set (2 columns)", r"flight_values_nT"),
           ("IGRF row index (kind, n, m)", r"igrf14_(kind|degree|order)"),
+          ("WMM2025 table (2025.0 + SV)", r"wmm2025_values_nT"),
+          ("WMM2025 row index (kind, n, m)", r"wmm2025_(kind|degree|order)"),
           ("IGRF folding factors", r"igrf_factors<.*>::(prototype|scatter_of)")]
 # The evaluations between consecutive count_mark() calls, in main.cpp's order (None: a gap
 # between groups, not an evaluation).
@@ -29,7 +33,11 @@ INTERVALS = ["overhead", None, "dipole field_O (1 sample)", "unit_vector",
              None, "IGRF flight rebuild, degree 6", "IGRF flight field_E, degree 6",
              None, "TLE parse + SGP4 init, ISS", "SGP4 propagate, ISS (1440 min)",
              None, "TLE parse + SDP4 init, Molniya", "SDP4 propagate, Molniya (1440 min)",
-             None, "magnetometer measure_S + advance, noisy (float)"]
+             None, "magnetometer measure_S + advance, noisy (float)",
+             None, "WMM rebuild, degree 12", "WMM field_E, degree 12",
+             None, "WMM rebuild, degree 6", "WMM field_E, degree 6",
+             None, "IGRF field_E, degree 13 (gradient part)",
+             "IGRF field_and_gradient_E, degree 13"]
 
 
 def sections(img):
@@ -97,10 +105,11 @@ def static_stack(build, target):
 
     roots = {}
     for n in frames:
-        for part, fn in (("dipole", "run_dipole"), ("igrf", "run_igrf"), ("sgp4", "run_sgp4"),
-                         ("magnetometer", "run_magnetometer")):
+        for part, fn in (("dipole", "run_dipole"), ("igrf", "run_sh_field"),
+                         ("sgp4", "run_sgp4"), ("magnetometer", "run_magnetometer"),
+                         ("gradient", "run_gradient")):
             if fn in n:
-                roots[part] = depth(n)
+                roots[part] = max(roots.get(part, 0), depth(n))
     return roots
 
 
@@ -163,8 +172,9 @@ def main():
     print()
     print("| part | measured -Os | static -Os | measured -O2 | static -O2 |")
     print("|---|---:|---:|---:|---:|")
-    for p in ("none", "dipole", "igrf", "igrf_flight", "sgp4", "magnetometer"):
-        key = "igrf" if p == "igrf_flight" else p
+    for p in ("none", "dipole", "igrf", "igrf_flight", "sgp4", "magnetometer", "wmm", "gradient"):
+        # One template, run_sh_field, serves IGRF, its flight set and WMM2025.
+        key = "igrf" if p in ("igrf_flight", "wmm") else p
         cells = []
         for lv in LEVELS:
             cells += [str(stack[lv].get(p, "")), str(static[lv].get(key, "")) if p != "none" else ""]
@@ -185,6 +195,10 @@ def main():
     for name in INTERVALS:
         if name and name != "overhead":
             print(f"| {name} | {c['Os'][name]} | {c['O2'][name]} |")
+    field, both = "IGRF field_E, degree 13 (gradient part)", "IGRF field_and_gradient_E, degree 13"
+    print()
+    print("Field and gradient against the field alone at degree 13 (same point, same model): "
+          + ", ".join(f"{c[lv][both] / c[lv][field]:.2f}x at -{lv}" for lv in LEVELS) + ".")
 
 
 if __name__ == "__main__":

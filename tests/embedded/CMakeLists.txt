@@ -19,7 +19,8 @@ if(CMAKE_CROSSCOMPILING)
   # The issue's two levels: MinSizeRel is -Os, Release is -O2 here (CMake's default is -O3).
   set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
   # part name -> DIPOLE_EMBEDDED_PARTS mask (main.cpp)
-  set(_parts none 0 dipole 1 igrf 2 sgp4 4 igrf_flight 8 magnetometer 16 all 31)
+  set(_parts none 0 dipole 1 igrf 2 sgp4 4 igrf_flight 8 magnetometer 16 wmm 32 gradient 64
+             all 127)
   set(_images)
   while(_parts)
     list(POP_FRONT _parts _name _mask)

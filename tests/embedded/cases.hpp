@@ -15,6 +15,12 @@ constexpr float dipole_time_s(int k) noexcept { return 18.0f * static_cast<float
 inline constexpr float igrf_year = 2026.0f;
 inline constexpr int igrf_degrees[] = {13, 6};
 
+/// WMM2025 (one epoch, 2025.0, and its SV) halfway through its span, at its full degree 12 and
+/// truncated at 6; the analytic gradient of IGRF-14 at degree 13, at igrf_year. Same points.
+inline constexpr float wmm_year = 2027.5f;
+inline constexpr int wmm_degrees[] = {12, 6};
+inline constexpr int gradient_degree = 13;
+
 /// Earth-fixed points [m], integers below 2^24 (exact in float): both poles at the surface
 /// (a = 6371.2 km) and at LEO, the equator, and points in every octant from 0.9 a to 1.3 a.
 struct point {

@@ -21,6 +21,7 @@
 #include "dipole/params.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
+#include "dipole/wmm2025.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/tolerance.hpp"
 
@@ -36,6 +37,29 @@ namespace t = dipole::test;
 /// by at most the arguments' size over the result's (~100 rad of mean anomaly in a day on
 /// 6700 km: ~15 eps) and by Kepler's equation (1 / (1 - e) = 3.4 for Molniya); 64 eps.
 constexpr double sgp4_target_rel = 64 * t::eps<double>;
+
+/// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T], a bound on |B_n| on the sphere of
+/// radius r, and the gradient's rounding scale sum_n (n + 2)/r S_n [T/m] (one derivative of a
+/// degree-n term r^-(n+2) scales it by at most (n + 2)/r): the scale on which
+/// tests/test_igrf_gradient.cpp ("gradient in float") states the float gradient's bound.
+double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) {
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
+    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
+  }
+  return s;
+}
+
+/// The float gradient against the double one, per entry, on gradient_scale_T_m: the float
+/// weights are the double ones rounded once, and the synthesis to degree N + 2 rounds like the
+/// field's (igrf_synthesis_rel<float>, 32 eps); the two together 2 x igrf_synthesis_rel<float>
+/// (igrf_two_syntheses_rel<float>, as tests/test_igrf_gradient.cpp), plus the double
+/// reference's own rounding (igrf_two_syntheses_rel<double>). The points are exact in float, so
+/// the position adds no rounding here.
+constexpr double gradient_target_rel =
+    double(t::igrf_two_syntheses_rel<float>) + t::igrf_two_syntheses_rel<double>;
 
 float as_float(const std::string& hex) {
   const auto bits = static_cast<std::uint32_t>(std::stoul(hex, nullptr, 16));
@@ -84,9 +108,13 @@ int main(int argc, char** argv) {
   const dipole::orbit_params<double> pd = dipole::report_case<double>();
   const dipole::orbit_field_model<double> dip(pd);
   const double K = dip.field_scale_T(), rate = dip.mean_motion_rad_s() + pd.earth_rate_rad_s;
-  dipole::igrf_model<double> igrf_d[2];
-  for (int i = 0; i < 2; ++i)
+  dipole::igrf_model<double> igrf_d[2], wmm_d[2];
+  for (int i = 0; i < 2; ++i) {
     if (!igrf_d[i].rebuild(double(c::igrf_year), c::igrf_degrees[i]).ok()) return 2;
+    if (!wmm_d[i].rebuild(double(c::wmm_year), c::wmm_degrees[i], dipole::wmm2025).ok()) return 2;
+  }
+  dipole::igrf_model<double> gradient_d;
+  if (!gradient_d.rebuild(double(c::igrf_year), c::gradient_degree).ok()) return 2;
   dipole::sgp4 sats[c::num_sgp4_sets] = {dipole::sgp4(dipole::tle{}), dipole::sgp4(dipole::tle{})};
   for (int s = 0; s < c::num_sgp4_sets; ++s) {
     dipole::tle tl;
@@ -116,6 +144,11 @@ int main(int argc, char** argv) {
   worst unit{"dipole unit_vector, |du| / unit_vector_bound<float>"};
   worst igrf{"IGRF-14 field_E deg 13 and 6, |dB| / (igrf_synthesis_rel<float> |B|)"};
   worst flight{"IGRF flight set against full table, bits differing"};
+  worst wmm{"WMM2025 field_E deg 12 and 6, |dB| / (igrf_synthesis_rel<float> |B|)"};
+  worst grad_B{"IGRF-14 field_and_gradient_E deg 13, B: |dB| / (igrf_synthesis_rel<float> |B|)"};
+  worst grad_G{"IGRF-14 field_and_gradient_E deg 13, G: |dG_ik| / (2 igrf_synthesis_rel<float> scale)"};
+  // Reported beside the bound: the worst entry error relative to |G| (Frobenius), in eps_float.
+  double grad_worst_eps_of_G = 0;
   worst mag_ideal{"magnetometer<float> without noise, components differing in bits"};
   worst sgp4_r{"SGP4 position, |dr_i| / (64 eps |r|)"};
   worst sgp4_v{"SGP4 velocity, |dv_i| / (64 eps |v|)"};
@@ -162,6 +195,36 @@ int main(int argc, char** argv) {
         // Same time rule, same fold, same numbers: the same bits (bound 0).
         flight.add(full_igrf[which][k] == bits ? 0.0 : 1.0, 0.0);
       }
+    } else if (tag == "wmm") {
+      int d, k;
+      std::string h[3];
+      ls >> d >> k >> h[0] >> h[1] >> h[2];
+      const int which = d == c::wmm_degrees[0] ? 0 : 1;
+      const c::point& q = c::igrf_points[k];
+      const dipole::Vector3<double> B = wmm_d[which].field_E(dipole::Vector3<double>(q.x, q.y, q.z));
+      const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
+      // The same synthesis on another table: the field's stated bound, plus double's own.
+      wmm.add((Bf - B).norm(),
+              double(t::igrf_synthesis_rel<float>) * B.norm() + 32 * t::eps<double> * B.norm());
+    } else if (tag == "gradient") {
+      int d, k;
+      std::string h[12];
+      ls >> d >> k;
+      for (std::string& w : h) ls >> w;
+      const c::point& q = c::igrf_points[k];
+      const dipole::Vector3<double> r(q.x, q.y, q.z);
+      const dipole::field_and_gradient<double> fg = gradient_d.field_and_gradient_E(r);
+      const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
+      grad_B.add((Bf - fg.B_E).norm(), double(t::igrf_synthesis_rel<float>) * fg.B_E.norm() +
+                                           32 * t::eps<double> * fg.B_E.norm());
+      const double scale = gradient_scale_T_m(gradient_d, r.norm());
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double e = std::abs(double(as_float(h[3 + 3 * i + j])) - fg.G_E(i, j));
+          grad_G.add(e, gradient_target_rel * scale);
+          grad_worst_eps_of_G =
+              std::max(grad_worst_eps_of_G, e / (double(t::eps<float>) * fg.G_E.norm()));
+        }
     } else if (tag == "sgp4") {
       int s, k;
       std::string h[6];
@@ -217,13 +280,17 @@ int main(int argc, char** argv) {
   }
   int failures = 0;
   std::printf("%s: %d lines\n", label, lines);
-  for (const worst* w : {&field, &unit, &igrf, &flight, &mag_ideal, &sgp4_r, &sgp4_v}) {
+  for (const worst* w :
+       {&field, &unit, &igrf, &flight, &wmm, &grad_B, &grad_G, &mag_ideal, &sgp4_r, &sgp4_v}) {
     if (w->count == 0) continue;
     failures += w->failures;
     std::printf("%s  %-72s n=%-5d worst %.3g (bound %.3g; ratio %.3g)%s\n", label, w->what,
                 w->count, w->error, w->bound, w->bound > 0 ? w->ratio : w->error,
                 w->failures ? "  FAIL" : "");
   }
+  if (grad_G.count > 0)
+    std::printf("%s  (reported) gradient: worst |dG_ik| = %.3g eps_float |G|\n", label,
+                grad_worst_eps_of_G);
   if (sgp4_components > 0)
     std::printf("%s  SGP4 components bit-identical to the host: %d of %d\n", label, sgp4_identical,
                 sgp4_components);

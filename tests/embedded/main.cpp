@@ -2,14 +2,15 @@
 // without an OS, run under QEMU (-M mps2-an386) by scripts/embedded. In float: the orbit-frame
 // dipole and its unit vector over samples of the report's run, IGRF-14 at one epoch at degree
 // 13 and 6 (full table, and the two-column "flight" set), the magnetometer model; SGP4 in
-// double (software double on this FPU). Each result is printed through semihosting as one line of
+// double (software double on this FPU); WMM2025 at one epoch at degree 12 and 6, and IGRF-14's
+// analytic gradient (field_and_gradient_E) at degree 13, in float. Each result is printed through semihosting as one line of
 // the exact bit patterns:
 //   <tag> <index...> <hex word>...
 // (32-bit words for float, 64-bit for double), which tests/embedded/compare.cpp checks against
 // the host's double results. And per part the deepest stack use (a painted stack).
 //
 // Built with DIPOLE_EMBEDDED_PARTS (a bit mask: 1 dipole, 2 IGRF full table, 4 SGP4, 8 IGRF
-// flight set, 16 magnetometer) to measure each part's size alone; with DIPOLE_EMBEDDED_COUNT each
+// flight set, 16 magnetometer, 32 WMM2025, 64 IGRF gradient) to measure each part's size alone; with DIPOLE_EMBEDDED_COUNT each
 // evaluation runs once between calls of count_mark(), whose address scripts/embedded finds in
 // QEMU's instruction trace to count the instructions between them.
 #include <cmath>
@@ -20,21 +21,28 @@
 #include "semihosting.hpp"
 
 #ifndef DIPOLE_EMBEDDED_PARTS
-#define DIPOLE_EMBEDDED_PARTS 31
+#define DIPOLE_EMBEDDED_PARTS 127
 #endif
+#define PARTS_ALL 127
 #define PART_DIPOLE ((DIPOLE_EMBEDDED_PARTS & 1) != 0)
 #define PART_IGRF ((DIPOLE_EMBEDDED_PARTS & 2) != 0)
 #define PART_SGP4 ((DIPOLE_EMBEDDED_PARTS & 4) != 0)
 #define PART_IGRF_FLIGHT ((DIPOLE_EMBEDDED_PARTS & 8) != 0)
 #define PART_MAGNETOMETER ((DIPOLE_EMBEDDED_PARTS & 16) != 0)
+#define PART_WMM ((DIPOLE_EMBEDDED_PARTS & 32) != 0)
+#define PART_GRADIENT ((DIPOLE_EMBEDDED_PARTS & 64) != 0)
+#define PART_SH_MODEL (PART_IGRF || PART_IGRF_FLIGHT || PART_WMM || PART_GRADIENT)
 
 #if PART_DIPOLE
 #include "dipole/direction.hpp"
 #include "dipole/orbit_field.hpp"
 #include "dipole/params.hpp"
 #endif
-#if PART_IGRF || PART_IGRF_FLIGHT
+#if PART_SH_MODEL
 #include "dipole/igrf.hpp"
+#endif
+#if PART_WMM
+#include "dipole/wmm2025.hpp"
 #endif
 #if PART_IGRF_FLIGHT
 #include "flight_igrf.hpp"
@@ -176,17 +184,26 @@ __attribute__((noinline)) void run_dipole() noexcept {
 }
 #endif
 
-#if PART_IGRF || PART_IGRF_FLIGHT
-// IGRF-14 in float at one epoch, at each degree of the cases, at every point, Earth-fixed
-// components [T]. The model (4.7 KB) is a function-local static, in .bss: a namespace-scope
-// igrf_model would need a static initialiser (its default constructor, which fills NaN, is not
-// constexpr), which startup.cpp refuses.
-__attribute__((noinline)) bool run_igrf(const dipole::igrf_coefficient_set& set,
-                                        const char* tag) noexcept {
-  static dipole::igrf_model<float> igrf;
-  for (int d : c::igrf_degrees) {
+#if PART_SH_MODEL
+// The one float spherical-harmonic model every SH part rebuilds in turn (IGRF, the flight set,
+// WMM2025, the gradient), so an image with several of them holds one. A function-local
+// static, in .bss: a namespace-scope igrf_model would need a static initialiser (its default
+// constructor, which fills NaN, is not constexpr), which startup.cpp refuses.
+dipole::igrf_model<float>& float_model() noexcept {
+  static dipole::igrf_model<float> model;
+  return model;
+}
+
+// A field model in float at one epoch, at each of the given degrees, at every point,
+// Earth-fixed components [T]: IGRF-14 (full table or flight set) or WMM2025.
+template <std::size_t NumDegrees>
+__attribute__((noinline)) bool run_sh_field(const dipole::igrf_coefficient_set& set, float year_f,
+                                            const int (&degrees)[NumDegrees],
+                                            const char* tag) noexcept {
+  dipole::igrf_model<float>& igrf = float_model();
+  for (int d : degrees) {
 #if DIPOLE_EMBEDDED_COUNT
-    const float year = opaque(c::igrf_year);
+    const float year = opaque(year_f);
     count_mark();
     const dipole::igrf_status st = igrf.rebuild(year, d, set);
     count_mark();
@@ -200,7 +217,7 @@ __attribute__((noinline)) bool run_igrf(const dipole::igrf_coefficient_set& set,
       return false;
     }
 #else
-    const dipole::igrf_status st = igrf.rebuild(opaque(c::igrf_year), d, set);
+    const dipole::igrf_status st = igrf.rebuild(opaque(year_f), d, set);
     if (!st.ok()) {
       line("FAIL").word(tag).word("rebuild").index(d).print();
       return false;
@@ -213,6 +230,43 @@ __attribute__((noinline)) bool run_igrf(const dipole::igrf_coefficient_set& set,
     }
 #endif
   }
+  return true;
+}
+#endif
+
+#if PART_GRADIENT
+// IGRF-14's field and analytic gradient G = dB/dr [T/m] in float at degree 13, at every point:
+// one line per point, B_E then G_E row by row. The count image times field_E and
+// field_and_gradient_E at the same point, for their ratio.
+__attribute__((noinline)) bool run_gradient() noexcept {
+  dipole::igrf_model<float>& igrf = float_model();
+  const dipole::igrf_status st = igrf.rebuild(opaque(c::igrf_year), c::gradient_degree);
+  if (!st.ok() || !igrf.has_gradient()) {
+    line("FAIL").word("gradient").word("rebuild").print();
+    return false;
+  }
+#if DIPOLE_EMBEDDED_COUNT
+  const c::point& q = c::igrf_points[6];
+  const dipole::Vector3<float> r(opaque(q.x), opaque(q.y), opaque(q.z));
+  count_mark();
+  const dipole::Vector3<float> B = igrf.field_E(r);
+  count_mark();
+  const dipole::field_and_gradient<float> fg = igrf.field_and_gradient_E(r);
+  count_mark();
+  sink_f = B[0] + fg.G_E(0, 0);
+#else
+  for (int k = 0; k < c::num_igrf_points; ++k) {
+    const c::point& q = c::igrf_points[k];
+    const dipole::field_and_gradient<float> fg =
+        igrf.field_and_gradient_E(dipole::Vector3<float>(opaque(q.x), opaque(q.y), opaque(q.z)));
+    line out("gradient");
+    out.index(c::gradient_degree).index(k);
+    for (int i = 0; i < 3; ++i) out.value(fg.B_E[i]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out.value(fg.G_E(i, j));
+    out.print();
+  }
+#endif
   return true;
 }
 #endif
@@ -264,7 +318,7 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
 }
 #endif
 
-#if DIPOLE_EMBEDDED_PARTS == 31 && !DIPOLE_EMBEDDED_COUNT
+#if DIPOLE_EMBEDDED_PARTS == PARTS_ALL && !DIPOLE_EMBEDDED_COUNT
 // What the C library's fma does (C99 7.12.13.1: x y + z rounded once). 1 - 2^-60 rounds to 1,
 // so a fused fma gives -2^-60 and a*b + c gives 0. random.hpp relies on a fused std::fma in
 // double for its platform-independent bytes; the float one is the FPU's VFMA.F32.
@@ -335,12 +389,12 @@ extern "C" int embedded_main() {
 #endif
 #if PART_IGRF
   paint_stack();
-  ok = run_igrf(dipole::igrf14, "igrf") && ok;
+  ok = run_sh_field(dipole::igrf14, c::igrf_year, c::igrf_degrees, "igrf") && ok;
   report_stack("igrf");
 #endif
 #if PART_IGRF_FLIGHT
   paint_stack();
-  ok = run_igrf(embedded_cases::igrf14_flight, "igrf_flight") && ok;
+  ok = run_sh_field(c::igrf14_flight, c::igrf_year, c::igrf_degrees, "igrf_flight") && ok;
   report_stack("igrf_flight");
 #endif
 #if PART_SGP4
@@ -353,7 +407,17 @@ extern "C" int embedded_main() {
   ok = run_magnetometer() && ok;
   report_stack("magnetometer");
 #endif
-#if DIPOLE_EMBEDDED_PARTS == 31 && !DIPOLE_EMBEDDED_COUNT
+#if PART_WMM
+  paint_stack();
+  ok = run_sh_field(dipole::wmm2025, c::wmm_year, c::wmm_degrees, "wmm") && ok;
+  report_stack("wmm");
+#endif
+#if PART_GRADIENT
+  paint_stack();
+  ok = run_gradient() && ok;
+  report_stack("gradient");
+#endif
+#if DIPOLE_EMBEDDED_PARTS == PARTS_ALL && !DIPOLE_EMBEDDED_COUNT
   probe_fma();
 #endif
   line(ok ? "done" : "FAIL").print();
