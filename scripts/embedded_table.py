@@ -23,7 +23,8 @@ TABLES = [("IGRF-14 full table", r"igrf14_values_nT"),
           ("IGRF row index (kind, n, m)", r"igrf14_(kind|degree|order)"),
           ("WMM2025 table (2025.0 + SV)", r"wmm2025_values_nT"),
           ("WMM2025 row index (kind, n, m)", r"wmm2025_(kind|degree|order)"),
-          ("IGRF folding factors", r"igrf_factors<.*>::(prototype|scatter_of)")]
+          ("IGRF folding factors", r"igrf_factors<.*>::(prototype|scatter_of)"),
+          ("IGRF gradient layout factors", r"igrf_factors<.*>::grad_prototype")]
 # The evaluations between consecutive count_mark() calls, in main.cpp's order (None: a gap
 # between groups, not an evaluation).
 INTERVALS = ["overhead", None, "dipole field_O (1 sample)", "unit_vector",

@@ -52,14 +52,21 @@ double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
   return s;
 }
 
-/// The float gradient against the double one, per entry, on gradient_scale_T_m: the float
-/// weights are the double ones rounded once, and the synthesis to degree N + 2 rounds like the
-/// field's (igrf_synthesis_rel<float>, 32 eps); the two together 2 x igrf_synthesis_rel<float>
-/// (igrf_two_syntheses_rel<float>, as tests/test_igrf_gradient.cpp), plus the double
-/// reference's own rounding (igrf_two_syntheses_rel<double>). The points are exact in float, so
-/// the position adds no rounding here.
-constexpr double gradient_target_rel =
+/// The float gradient against the double one, per entry, two ways. (1) The bound
+/// tests/test_igrf_gradient.cpp states ("gradient in float"), on gradient_scale_T_m: the float
+/// weights are the double ones rounded once and the synthesis to degree N + 2 rounds like the
+/// field's, 2 x igrf_synthesis_rel<float> (igrf_two_syntheses_rel<float>), plus the double
+/// reference's own rounding. The scale sums |g| + |h| without cancellation, so this bound is
+/// safe but loose (the scale is ~20-100 |G|).
+constexpr double gradient_scale_target_rel =
     double(t::igrf_two_syntheses_rel<float>) + t::igrf_two_syntheses_rel<double>;
+/// (2) Relative to |G| itself (Frobenius), as the field's bound is to |B|. igrf_model.hpp states
+/// none for the gradient in float, so it is measured the way the field's was: the worst of
+/// max_ik |G_float - G_double| over 10^6 random points (r in [0.9 a, 1.3 a], poles included)
+/// and years 1900-2035 is 11.3 eps_float |G| (embedded_gradient_rounding 100 10000); the
+/// field's 32 eps (igrf_synthesis_rel<float>) gives it a factor 2.8 of margin. Plus the double
+/// reference's own (32 eps_double |G|).
+constexpr double gradient_target_rel = double(t::igrf_synthesis_rel<float>) + 32 * t::eps<double>;
 
 float as_float(const std::string& hex) {
   const auto bits = static_cast<std::uint32_t>(std::stoul(hex, nullptr, 16));
@@ -146,9 +153,9 @@ int main(int argc, char** argv) {
   worst flight{"IGRF flight set against full table, bits differing"};
   worst wmm{"WMM2025 field_E deg 12 and 6, |dB| / (igrf_synthesis_rel<float> |B|)"};
   worst grad_B{"IGRF-14 field_and_gradient_E deg 13, B: |dB| / (igrf_synthesis_rel<float> |B|)"};
-  worst grad_G{"IGRF-14 field_and_gradient_E deg 13, G: |dG_ik| / (2 igrf_synthesis_rel<float> scale)"};
-  // Reported beside the bound: the worst entry error relative to |G| (Frobenius), in eps_float.
-  double grad_worst_eps_of_G = 0;
+  worst grad_G{"IGRF-14 field_and_gradient_E deg 13, G: |dG_ik| / (igrf_synthesis_rel<float> |G|)"};
+  worst grad_G_scale{
+      "IGRF-14 field_and_gradient_E deg 13, G: |dG_ik| / (igrf_two_syntheses_rel<float> scale)"};
   worst mag_ideal{"magnetometer<float> without noise, components differing in bits"};
   worst sgp4_r{"SGP4 position, |dr_i| / (64 eps |r|)"};
   worst sgp4_v{"SGP4 velocity, |dv_i| / (64 eps |v|)"};
@@ -201,7 +208,8 @@ int main(int argc, char** argv) {
       ls >> d >> k >> h[0] >> h[1] >> h[2];
       const int which = d == c::wmm_degrees[0] ? 0 : 1;
       const c::point& q = c::igrf_points[k];
-      const dipole::Vector3<double> B = wmm_d[which].field_E(dipole::Vector3<double>(q.x, q.y, q.z));
+      const dipole::Vector3<double> B =
+          wmm_d[which].field_E(dipole::Vector3<double>(q.x, q.y, q.z));
       const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
       // The same synthesis on another table: the field's stated bound, plus double's own.
       wmm.add((Bf - B).norm(),
@@ -221,9 +229,8 @@ int main(int argc, char** argv) {
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           const double e = std::abs(double(as_float(h[3 + 3 * i + j])) - fg.G_E(i, j));
-          grad_G.add(e, gradient_target_rel * scale);
-          grad_worst_eps_of_G =
-              std::max(grad_worst_eps_of_G, e / (double(t::eps<float>) * fg.G_E.norm()));
+          grad_G.add(e, gradient_target_rel * fg.G_E.norm());
+          grad_G_scale.add(e, gradient_scale_target_rel * scale);
         }
     } else if (tag == "sgp4") {
       int s, k;
@@ -280,17 +287,14 @@ int main(int argc, char** argv) {
   }
   int failures = 0;
   std::printf("%s: %d lines\n", label, lines);
-  for (const worst* w :
-       {&field, &unit, &igrf, &flight, &wmm, &grad_B, &grad_G, &mag_ideal, &sgp4_r, &sgp4_v}) {
+  for (const worst* w : {&field, &unit, &igrf, &flight, &wmm, &grad_B, &grad_G, &grad_G_scale,
+                         &mag_ideal, &sgp4_r, &sgp4_v}) {
     if (w->count == 0) continue;
     failures += w->failures;
-    std::printf("%s  %-72s n=%-5d worst %.3g (bound %.3g; ratio %.3g)%s\n", label, w->what,
+    std::printf("%s  %-88s n=%-5d worst %.3g (bound %.3g; ratio %.3g)%s\n", label, w->what,
                 w->count, w->error, w->bound, w->bound > 0 ? w->ratio : w->error,
                 w->failures ? "  FAIL" : "");
   }
-  if (grad_G.count > 0)
-    std::printf("%s  (reported) gradient: worst |dG_ik| = %.3g eps_float |G|\n", label,
-                grad_worst_eps_of_G);
   if (sgp4_components > 0)
     std::printf("%s  SGP4 components bit-identical to the host: %d of %d\n", label, sgp4_identical,
                 sgp4_components);
