@@ -154,6 +154,22 @@ volatile float sink_f;
 volatile double sink_d;
 #endif
 
+#if DIPOLE_EMBEDDED_COUNT && PART_SH_MODEL
+// The counted SH evaluations go through these, as an application's calls would: out of line
+// and opaque to the optimiser (noipa: no inlining, no cloning with the caller's constants).
+// Inlined into this program's loops, where the degree and the model's address are compile-time
+// constants, GCC gives ~27% fewer instructions (IGRF-14 field_E at degree 13, -O2: 2287 in an
+// IGRF-only image against 3127 here), and the counts would depend on which parts an image has.
+__attribute__((noipa)) dipole::Vector3<float> counted_field_E(
+    const dipole::igrf_model<float>& m, const dipole::Vector3<float>& r) noexcept {
+  return m.field_E(r);
+}
+__attribute__((noipa)) dipole::field_and_gradient<float> counted_field_and_gradient_E(
+    const dipole::igrf_model<float>& m, const dipole::Vector3<float>& r) noexcept {
+  return m.field_and_gradient_E(r);
+}
+#endif
+
 #if PART_DIPOLE
 // The orbit-frame dipole of the report's case (n = 20) and its unit vector, in float.
 __attribute__((noinline)) void run_dipole() noexcept {
@@ -209,7 +225,7 @@ __attribute__((noinline)) bool run_sh_field(const dipole::igrf_coefficient_set& 
     count_mark();
     const c::point& q = c::igrf_points[6];
     const dipole::Vector3<float> B =
-        igrf.field_E(dipole::Vector3<float>(opaque(q.x), opaque(q.y), opaque(q.z)));
+        counted_field_E(igrf, dipole::Vector3<float>(opaque(q.x), opaque(q.y), opaque(q.z)));
     count_mark();
     sink_f = B[0];
     if (!st.ok()) {
@@ -249,9 +265,9 @@ __attribute__((noinline)) bool run_gradient() noexcept {
   const c::point& q = c::igrf_points[6];
   const dipole::Vector3<float> r(opaque(q.x), opaque(q.y), opaque(q.z));
   count_mark();
-  const dipole::Vector3<float> B = igrf.field_E(r);
+  const dipole::Vector3<float> B = counted_field_E(igrf, r);
   count_mark();
-  const dipole::field_and_gradient<float> fg = igrf.field_and_gradient_E(r);
+  const dipole::field_and_gradient<float> fg = counted_field_and_gradient_E(igrf, r);
   count_mark();
   sink_f = B[0] + fg.G_E(0, 0);
 #else
