@@ -57,7 +57,7 @@ double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
 /// weights are the double ones rounded once and the synthesis to degree N + 2 rounds like the
 /// field's, 2 x igrf_synthesis_rel<float> (igrf_two_syntheses_rel<float>), plus the double
 /// reference's own rounding. The scale sums |g| + |h| without cancellation, so this bound is
-/// safe but loose (the scale is ~20-100 |G|).
+/// safe but loose (the scale is 4.5-9.1 |G| at these points).
 constexpr double gradient_scale_target_rel =
     double(t::igrf_two_syntheses_rel<float>) + t::igrf_two_syntheses_rel<double>;
 /// (2) Relative to |G| itself (Frobenius), as the field's bound is to |B|. igrf_model.hpp states
