@@ -21,6 +21,7 @@
 #include "dipole/params.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
+#include "dipole/wmm2025.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/tolerance.hpp"
 
@@ -36,6 +37,36 @@ namespace t = dipole::test;
 /// by at most the arguments' size over the result's (~100 rad of mean anomaly in a day on
 /// 6700 km: ~15 eps) and by Kepler's equation (1 / (1 - e) = 3.4 for Molniya); 64 eps.
 constexpr double sgp4_target_rel = 64 * t::eps<double>;
+
+/// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T], a bound on |B_n| on the sphere of
+/// radius r, and the gradient's rounding scale sum_n (n + 2)/r S_n [T/m] (one derivative of a
+/// degree-n term r^-(n+2) scales it by at most (n + 2)/r): the scale on which
+/// tests/test_igrf_gradient.cpp ("gradient in float") states the float gradient's bound.
+double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
+  double s = 0.0;
+  for (int n = 1; n <= m.max_degree(); ++n) {
+    double sum = 0.0;
+    for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
+    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
+  }
+  return s;
+}
+
+/// The float gradient against the double one, per entry, two ways. (1) The bound
+/// tests/test_igrf_gradient.cpp states ("gradient in float"), on gradient_scale_T_m: the float
+/// weights are the double ones rounded once and the synthesis to degree N + 2 rounds like the
+/// field's, 2 x igrf_synthesis_rel<float> (igrf_two_syntheses_rel<float>), plus the double
+/// reference's own rounding. The scale sums |g| + |h| without cancellation, so this bound is
+/// safe but loose (the scale is 4.5-9.1 |G| at these points).
+constexpr double gradient_scale_target_rel =
+    double(t::igrf_two_syntheses_rel<float>) + t::igrf_two_syntheses_rel<double>;
+/// (2) Relative to |G| itself (Frobenius), as the field's bound is to |B|. igrf_model.hpp states
+/// none for the gradient in float, so it is measured the way the field's was: the worst of
+/// max_ik |G_float - G_double| over 10^6 random points (r in [0.9 a, 1.3 a], poles included)
+/// and years 1900-2035 is 11.3 eps_float |G| (embedded_gradient_rounding 100 10000); the
+/// field's 32 eps (igrf_synthesis_rel<float>) gives it a factor 2.8 of margin. Plus the double
+/// reference's own (32 eps_double |G|).
+constexpr double gradient_target_rel = double(t::igrf_synthesis_rel<float>) + 32 * t::eps<double>;
 
 float as_float(const std::string& hex) {
   const auto bits = static_cast<std::uint32_t>(std::stoul(hex, nullptr, 16));
@@ -84,9 +115,13 @@ int main(int argc, char** argv) {
   const dipole::orbit_params<double> pd = dipole::report_case<double>();
   const dipole::orbit_field_model<double> dip(pd);
   const double K = dip.field_scale_T(), rate = dip.mean_motion_rad_s() + pd.earth_rate_rad_s;
-  dipole::igrf_model<double> igrf_d[2];
-  for (int i = 0; i < 2; ++i)
+  dipole::igrf_model<double> igrf_d[2], wmm_d[2];
+  for (int i = 0; i < 2; ++i) {
     if (!igrf_d[i].rebuild(double(c::igrf_year), c::igrf_degrees[i]).ok()) return 2;
+    if (!wmm_d[i].rebuild(double(c::wmm_year), c::wmm_degrees[i], dipole::wmm2025).ok()) return 2;
+  }
+  dipole::igrf_model<double> gradient_d;
+  if (!gradient_d.rebuild(double(c::igrf_year), c::gradient_degree).ok()) return 2;
   dipole::sgp4 sats[c::num_sgp4_sets] = {dipole::sgp4(dipole::tle{}), dipole::sgp4(dipole::tle{})};
   for (int s = 0; s < c::num_sgp4_sets; ++s) {
     dipole::tle tl;
@@ -116,6 +151,11 @@ int main(int argc, char** argv) {
   worst unit{"dipole unit_vector, |du| / unit_vector_bound<float>"};
   worst igrf{"IGRF-14 field_E deg 13 and 6, |dB| / (igrf_synthesis_rel<float> |B|)"};
   worst flight{"IGRF flight set against full table, bits differing"};
+  worst wmm{"WMM2025 field_E deg 12 and 6, |dB| / (igrf_synthesis_rel<float> |B|)"};
+  worst grad_B{"IGRF-14 field_and_gradient_E deg 13, B: |dB| / (igrf_synthesis_rel<float> |B|)"};
+  worst grad_G{"IGRF-14 field_and_gradient_E deg 13, G: |dG_ik| / (igrf_synthesis_rel<float> |G|)"};
+  worst grad_G_scale{
+      "IGRF-14 field_and_gradient_E deg 13, G: |dG_ik| / (igrf_two_syntheses_rel<float> scale)"};
   worst mag_ideal{"magnetometer<float> without noise, components differing in bits"};
   worst sgp4_r{"SGP4 position, |dr_i| / (64 eps |r|)"};
   worst sgp4_v{"SGP4 velocity, |dv_i| / (64 eps |v|)"};
@@ -162,6 +202,36 @@ int main(int argc, char** argv) {
         // Same time rule, same fold, same numbers: the same bits (bound 0).
         flight.add(full_igrf[which][k] == bits ? 0.0 : 1.0, 0.0);
       }
+    } else if (tag == "wmm") {
+      int d, k;
+      std::string h[3];
+      ls >> d >> k >> h[0] >> h[1] >> h[2];
+      const int which = d == c::wmm_degrees[0] ? 0 : 1;
+      const c::point& q = c::igrf_points[k];
+      const dipole::Vector3<double> B =
+          wmm_d[which].field_E(dipole::Vector3<double>(q.x, q.y, q.z));
+      const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
+      // The same synthesis on another table: the field's stated bound, plus double's own.
+      wmm.add((Bf - B).norm(),
+              double(t::igrf_synthesis_rel<float>) * B.norm() + 32 * t::eps<double> * B.norm());
+    } else if (tag == "gradient") {
+      int d, k;
+      std::string h[12];
+      ls >> d >> k;
+      for (std::string& w : h) ls >> w;
+      const c::point& q = c::igrf_points[k];
+      const dipole::Vector3<double> r(q.x, q.y, q.z);
+      const dipole::field_and_gradient<double> fg = gradient_d.field_and_gradient_E(r);
+      const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
+      grad_B.add((Bf - fg.B_E).norm(), double(t::igrf_synthesis_rel<float>) * fg.B_E.norm() +
+                                           32 * t::eps<double> * fg.B_E.norm());
+      const double scale = gradient_scale_T_m(gradient_d, r.norm());
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const double e = std::abs(double(as_float(h[3 + 3 * i + j])) - fg.G_E(i, j));
+          grad_G.add(e, gradient_target_rel * fg.G_E.norm());
+          grad_G_scale.add(e, gradient_scale_target_rel * scale);
+        }
     } else if (tag == "sgp4") {
       int s, k;
       std::string h[6];
@@ -217,10 +287,11 @@ int main(int argc, char** argv) {
   }
   int failures = 0;
   std::printf("%s: %d lines\n", label, lines);
-  for (const worst* w : {&field, &unit, &igrf, &flight, &mag_ideal, &sgp4_r, &sgp4_v}) {
+  for (const worst* w : {&field, &unit, &igrf, &flight, &wmm, &grad_B, &grad_G, &grad_G_scale,
+                         &mag_ideal, &sgp4_r, &sgp4_v}) {
     if (w->count == 0) continue;
     failures += w->failures;
-    std::printf("%s  %-72s n=%-5d worst %.3g (bound %.3g; ratio %.3g)%s\n", label, w->what,
+    std::printf("%s  %-88s n=%-5d worst %.3g (bound %.3g; ratio %.3g)%s\n", label, w->what,
                 w->count, w->error, w->bound, w->bound > 0 ? w->ratio : w->error,
                 w->failures ? "  FAIL" : "");
   }
