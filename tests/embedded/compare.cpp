@@ -120,8 +120,10 @@ int main(int argc, char** argv) {
     if (!igrf_d[i].rebuild(double(c::igrf_year), c::igrf_degrees[i]).ok()) return 2;
     if (!wmm_d[i].rebuild(double(c::wmm_year), c::wmm_degrees[i], dipole::wmm2025).ok()) return 2;
   }
-  dipole::igrf_model<double> gradient_d;
-  if (!gradient_d.rebuild(double(c::igrf_year), c::gradient_degree).ok()) return 2;
+  dipole::igrf_derivative_model<double> gradient_d;
+  if (!gradient_d.rebuild(double(c::igrf_year), c::gradient_degree, dipole::igrf14, {false, true})
+           .ok())
+    return 2;
   dipole::sgp4 sats[c::num_sgp4_sets] = {dipole::sgp4(dipole::tle{}), dipole::sgp4(dipole::tle{})};
   for (int s = 0; s < c::num_sgp4_sets; ++s) {
     dipole::tle tl;
@@ -225,7 +227,7 @@ int main(int argc, char** argv) {
       const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
       grad_B.add((Bf - fg.B_E).norm(), double(t::igrf_synthesis_rel<float>) * fg.B_E.norm() +
                                            32 * t::eps<double> * fg.B_E.norm());
-      const double scale = gradient_scale_T_m(gradient_d, r.norm());
+      const double scale = gradient_scale_T_m(gradient_d.model(), r.norm());
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           const double e = std::abs(double(as_float(h[3 + 3 * i + j])) - fg.G_E(i, j));

@@ -165,7 +165,7 @@ __attribute__((noipa)) dipole::Vector3<float> counted_field_E(
   return m.field_E(r);
 }
 __attribute__((noipa)) dipole::field_and_gradient<float> counted_field_and_gradient_E(
-    const dipole::igrf_model<float>& m, const dipole::Vector3<float>& r) noexcept {
+    const dipole::igrf_derivative_model<float>& m, const dipole::Vector3<float>& r) noexcept {
   return m.field_and_gradient_E(r);
 }
 #endif
@@ -255,8 +255,11 @@ __attribute__((noinline)) bool run_sh_field(const dipole::igrf_coefficient_set& 
 // one line per point, B_E then G_E row by row. The count image times field_E and
 // field_and_gradient_E at the same point, for their ratio.
 __attribute__((noinline)) bool run_gradient() noexcept {
-  dipole::igrf_model<float>& igrf = float_model();
-  const dipole::igrf_status st = igrf.rebuild(opaque(c::igrf_year), c::gradient_degree);
+  // The gradient's weights live beside the field model (dipole/igrf_derivatives.hpp): a
+  // function-local static for the same reason as float_model().
+  static dipole::igrf_derivative_model<float> igrf;
+  const dipole::igrf_status st =
+      igrf.rebuild(opaque(c::igrf_year), c::gradient_degree, dipole::igrf14, {false, true});
   if (!st.ok() || !igrf.has_gradient()) {
     line("FAIL").word("gradient").word("rebuild").print();
     return false;
@@ -265,7 +268,7 @@ __attribute__((noinline)) bool run_gradient() noexcept {
   const c::point& q = c::igrf_points[6];
   const dipole::Vector3<float> r(opaque(q.x), opaque(q.y), opaque(q.z));
   count_mark();
-  const dipole::Vector3<float> B = counted_field_E(igrf, r);
+  const dipole::Vector3<float> B = counted_field_E(igrf.model(), r);
   count_mark();
   const dipole::field_and_gradient<float> fg = counted_field_and_gradient_E(igrf, r);
   count_mark();
