@@ -5,7 +5,6 @@ Every function converts its inputs to contiguous float64 (or datetime64[ns]) num
 calls the C++ core with the GIL released: calls are safe, and run in parallel, from several
 threads. Bad inputs raise ValueError with the one-line message of the matching CLI.
 
-Not yet available (it needs library work that has not landed): ``gradient``.
 """
 from __future__ import annotations
 
@@ -18,7 +17,7 @@ import numpy.typing as npt
 from . import _core
 
 __version__: str = _core.__version__
-__all__ = ["__version__", "orbit_field", "field", "track", "tle_states"]
+__all__ = ["__version__", "orbit_field", "field", "gradient", "track", "tle_states"]
 
 ArrayLike = npt.ArrayLike
 
@@ -122,6 +121,15 @@ def field(
         ValueError: dipole-field's message for a bad model, degree or point (the point named by
             its index in the flattened broadcast), or for inputs that do not broadcast.
     """
+    out, late = _core.field(str(model), *_broadcast_points(year, radius_km, colat_deg, elon_deg),
+                            bool(geodetic),
+                            None if max_degree is None else _integer("max_degree", max_degree))
+    _warn_late(late)
+    return out
+
+
+def _broadcast_points(year, radius_km, colat_deg, elon_deg):
+    """The four point inputs broadcast together (numpy rules), flattened in C order."""
     arrays = [np.asarray(a, dtype=np.float64) for a in (year, radius_km, colat_deg, elon_deg)]
     try:  # equal shapes (e.g. four scalars) need no broadcast: a few microseconds less
         same = all(a.shape == arrays[0].shape for a in arrays)
@@ -131,12 +139,44 @@ def field(
         raise ValueError(
             f"year, radius_km, colat_deg, elon_deg: shapes {shapes} do not broadcast; "
             "allowed: shapes that broadcast together") from None
-    flat = [np.ascontiguousarray(b).reshape(-1) for b in broadcast]
-    out, late = _core.field(str(model), *flat, bool(geodetic),
-                            None if max_degree is None else _integer("max_degree", max_degree))
+    return [np.ascontiguousarray(b).reshape(-1) for b in broadcast]
+
+
+def _warn_late(late: int) -> None:
     if late:
         warnings.warn("year after 2030.0: the 2025-2030 secular variation is extrapolated "
-                      "beyond its span", stacklevel=2)
+                      "beyond its span", stacklevel=3)
+
+
+def gradient(
+    model: str,
+    year: ArrayLike,
+    radius_km: ArrayLike,
+    colat_deg: ArrayLike,
+    elon_deg: ArrayLike,
+    *,
+    geodetic: bool = False,
+    max_degree: Optional[int] = None,
+) -> np.ndarray:
+    """The gradient tensor of the field at points, as ``dipole-field --gradient`` computes it.
+
+    The arguments are those of :func:`field`. G[k, i, j] = dB_i/ds_j [nT/km], B = (X, Y, Z) and
+    s the displacement along north, east, down of point k's NED basis (geocentric, or geodetic
+    with ``geodetic``): G_NED = C G_E C^T, the tensor of the fixed Earth-fixed field, symmetric
+    and trace-free (it is not the derivative of the NED components while moving). Analytic
+    (IGRF-14, WMM2025: the spherical-harmonic synthesis differentiated; dipole: closed form).
+
+    Returns:
+        An (N, 3, 3) float64 array [nT/km].
+
+    Raises:
+        ValueError: dipole-field's message for a bad model, degree or point, as for field().
+    """
+    out, late = _core.gradient(str(model),
+                               *_broadcast_points(year, radius_km, colat_deg, elon_deg),
+                               bool(geodetic),
+                               None if max_degree is None else _integer("max_degree", max_degree))
+    _warn_late(late)
     return out
 
 

@@ -162,6 +162,26 @@ std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::app:
   return slot;
 }
 
+/// Each point checked as dipole-field checks an input line; a bad one is re-parsed as the line
+/// it would be (each value in shortest round-trip text) for the app's own message.
+void check_points(const double* const (&columns)[4], std::size_t rows, bool geodetic,
+                  dipole::app::model_kind kind) {
+  namespace app = dipole::app;
+  app::point_field_spec specs[4];
+  app::point_field_specs(geodetic, specs, app::set_of(kind));
+  for (std::size_t k = 0; k < rows; ++k)
+    for (int j = 0; j < 4; ++j) {
+      const double v = columns[j][k];
+      if (v >= specs[j].lo && v <= specs[j].hi) continue;
+      std::string line;
+      for (int i = 0; i < 4; ++i) line += (i ? "," : "") + app::shortest(columns[i][k]);
+      double parsed_values[4];
+      std::string why;
+      app::parse_point_line(line, specs, parsed_values, why);
+      value_error("point " + std::to_string(k) + ": " + why);
+    }
+}
+
 nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
                 const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
                 std::optional<std::int64_t> max_degree) {
@@ -193,22 +213,8 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
   if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
     value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
   const double* columns[4] = {year.data(), second_km.data(), colat_deg.data(), elon_deg.data()};
-  app::point_field_spec specs[4];
   const app::model_kind kind = app::model_kind_of(opt.model);
-  app::point_field_specs(opt.geodetic, specs, app::set_of(kind));
-  // Each point is checked as dipole-field checks an input line; a bad one is re-parsed as the
-  // line it would be (each value in shortest round-trip text) for the app's own message.
-  for (std::size_t k = 0; k < rows; ++k)
-    for (int j = 0; j < 4; ++j) {
-      const double v = columns[j][k];
-      if (v >= specs[j].lo && v <= specs[j].hi) continue;
-      std::string line;
-      for (int i = 0; i < 4; ++i) line += (i ? "," : "") + app::shortest(columns[i][k]);
-      double parsed_values[4];
-      std::string why;
-      app::parse_point_line(line, specs, parsed_values, why);
-      value_error("point " + std::to_string(k) + ": " + why);
-    }
+  check_points(columns, rows, opt.geodetic, kind);
   auto out = std::make_unique<double[]>(rows * 4);
   std::size_t refused = rows;  // the first point whose year the model refuses
   std::size_t late = 0;        // points after 2030, where dipole-field warns
@@ -244,6 +250,67 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
     value_error("point " + std::to_string(refused) + ": decimal_year " +
                 app::shortest(columns[0][refused]) + ": the model refuses it");
   return nb::make_tuple(to_numpy(std::move(out), rows, 4), late);
+}
+
+// ---- gradient: dipole-field --gradient's columns ------------------------------------------
+
+using output_tensor = nb::ndarray<nb::numpy, double, nb::ndim<3>>;
+
+/// The gradient tensor [nT/km] in the NED basis of each point, (N, 3, 3), as dipole-field
+/// --gradient writes its nine columns (row-major dB_i/ds_k), and the number of points after the
+/// model's warning year.
+nb::tuple gradient(const std::string& model, const input_vector& year,
+                   const input_vector& second_km, const input_vector& colat_deg,
+                   const input_vector& elon_deg, bool geodetic,
+                   std::optional<std::int64_t> max_degree) {
+  namespace app = dipole::app;
+  command_line cl("dipole-field");
+  cl.add("--model", model);
+  if (geodetic) cl.add("--geodetic");
+  if (max_degree) cl.add("--max-degree", *max_degree);
+  cl.add("--gradient");
+  app::field_options opt;
+  {
+    const std::vector<const char*> argv = cl.argv();
+    std::vector<std::string> given;
+    const app::parse_outcome parsed =
+        app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
+    if (parsed.status != app::parse_status::run) value_error(parsed.message);
+    if (const std::string why = app::field_options_error(opt, given); !why.empty())
+      value_error(why);
+  }
+  const std::size_t rows = year.shape(0);
+  if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
+    value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
+  const double* columns[4] = {year.data(), second_km.data(), colat_deg.data(), elon_deg.data()};
+  const app::model_kind kind = app::model_kind_of(opt.model);
+  check_points(columns, rows, opt.geodetic, kind);
+  auto out = std::make_unique<double[]>(rows * 9);
+  std::size_t late = 0;
+  {
+    nb::gil_scoped_release release;
+    app::field_evaluator eval(
+        kind, app::uses_series(kind) ? series_of_degree(kind, app::field_max_degree(opt)) : nullptr,
+        opt.geodetic);
+    eval.want_derivatives(false, true);
+    // T/m -> nT/km, as dipole-field: 1e9 nT/T x 1e3 m/km.
+    const double nT_km_per_T_m =
+        static_cast<double>(dipole::constants::nanotesla_per_tesla) * 1000.0;
+    for (std::size_t k = 0; k < rows; ++k) {
+      if (!eval.prepare(columns[0][k])) {  // cannot happen after the range check; a guard
+        for (std::size_t j = 0; j < 9; ++j) out[k * 9 + j] = std::nan("");
+        continue;
+      }
+      if (columns[0][k] > app::set_of(kind).warn_after_year) ++late;
+      const app::ned_derivatives d = eval.derivatives(columns[1][k], columns[2][k], columns[3][k]);
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          out[k * 9 + std::size_t(3 * i + j)] = d.G_T_m(i, j) * nT_km_per_T_m;
+    }
+  }
+  double* raw = out.release();
+  nb::capsule owner(raw, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+  return nb::make_tuple(output_tensor(raw, {rows, 3, 3}, owner), late);
 }
 
 // ---- tle_states: SGP4 ----------------------------------------------------------------------
@@ -474,6 +541,12 @@ NB_MODULE(_core, m) {
         "(X north, Y east, Z down, F [nT] as (N, 4), the number of points after 2030) at "
         "equal-length 1-D float64 inputs, as dipole-field. "
         "GIL released.");
+  m.def("gradient", &gradient, nb::arg("model"), nb::arg("year"), nb::arg("radius_km"),
+        nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
+        nb::arg("max_degree").none(),
+        "(the gradient dB_i/ds_k [nT/km] in each point's NED basis as (N, 3, 3), the number of "
+        "points after the warning year) at equal-length 1-D float64 inputs, as dipole-field "
+        "--gradient. GIL released.");
   m.def("tle_states", &tle_states, nb::arg("line1"), nb::arg("line2"), nb::arg("unix_ns"),
         "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 at UTC "
         "times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");

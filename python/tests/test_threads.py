@@ -20,6 +20,7 @@ UTC = np.datetime64("2008-09-20T12:00", "ns") + np.arange(2000) * np.timedelta64
 CALLS = {
     "field": lambda: dipole.field("igrf", *POINTS),
     "field_dipole_geodetic": lambda: dipole.field("dipole", *POINTS, geodetic=True),
+    "gradient": lambda: dipole.gradient("igrf", *POINTS),
     "orbit_field": lambda: np.hstack(dipole.orbit_field(TIMES, frame="ecef", rate=True)),
     "tle_states": lambda: np.hstack(dipole.tle_states(*ISS, UTC)),
     "track": lambda: np.stack([c for k, c in dipole.track(
