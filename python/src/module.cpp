@@ -162,6 +162,30 @@ std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::app:
   return slot;
 }
 
+/// dipole-field's options from its command line, through its own parser and checks (a
+/// ValueError with its message). As in orbit_field, the last successful parse of the same
+/// arguments is reused.
+dipole::app::field_options parsed_field_options(const command_line& cl) {
+  namespace app = dipole::app;
+  struct parsed_field {
+    std::vector<std::string> args;
+    app::field_options opt;
+  };
+  thread_local parsed_field last;
+  if (last.args != cl.args) {
+    const std::vector<const char*> argv = cl.argv();
+    app::field_options opt;
+    std::vector<std::string> given;
+    const app::parse_outcome parsed =
+        app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
+    if (parsed.status != app::parse_status::run) value_error(parsed.message);
+    if (const std::string why = app::field_options_error(opt, given); !why.empty())
+      value_error(why);
+    last = {cl.args, opt};
+  }
+  return last.opt;
+}
+
 /// Each point checked as dipole-field checks an input line; a bad one is re-parsed as the line
 /// it would be (each value in shortest round-trip text) for the app's own message.
 void check_points(const double* const (&columns)[4], std::size_t rows, bool geodetic,
@@ -190,24 +214,7 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
   cl.add("--model", model);
   if (geodetic) cl.add("--geodetic");
   if (max_degree) cl.add("--max-degree", *max_degree);
-  // As in orbit_field: the last successful parse of the same arguments is reused.
-  struct parsed_field {
-    std::vector<std::string> args;
-    app::field_options opt;
-  };
-  thread_local parsed_field last;
-  if (last.args != cl.args) {
-    const std::vector<const char*> argv = cl.argv();
-    app::field_options opt;
-    std::vector<std::string> given;
-    const app::parse_outcome parsed =
-        app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
-    if (parsed.status != app::parse_status::run) value_error(parsed.message);
-    if (const std::string why = app::field_options_error(opt, given); !why.empty())
-      value_error(why);
-    last = {cl.args, opt};
-  }
-  const app::field_options opt = last.opt;
+  const app::field_options opt = parsed_field_options(cl);
 
   const std::size_t rows = year.shape(0);
   if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
@@ -269,16 +276,7 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
   if (geodetic) cl.add("--geodetic");
   if (max_degree) cl.add("--max-degree", *max_degree);
   cl.add("--gradient");
-  app::field_options opt;
-  {
-    const std::vector<const char*> argv = cl.argv();
-    std::vector<std::string> given;
-    const app::parse_outcome parsed =
-        app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
-    if (parsed.status != app::parse_status::run) value_error(parsed.message);
-    if (const std::string why = app::field_options_error(opt, given); !why.empty())
-      value_error(why);
-  }
+  const app::field_options opt = parsed_field_options(cl);
   const std::size_t rows = year.shape(0);
   if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
     value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");

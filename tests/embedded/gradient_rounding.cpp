@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include "dipole/igrf.hpp"
@@ -26,9 +27,12 @@ int main(int argc, char** argv) {
   double worst = 0, worst_r = 0, worst_year = 0;
   for (int y = 0; y < years; ++y) {
     const double year = 1900.0 + 135.0 * u(rng);  // IGRF-14's span and its SV extrapolation
-    dipole::igrf_model<double> md;
-    dipole::igrf_model<float> mf;
-    if (!md.rebuild(year, 13).ok() || !mf.rebuild(year, 13).ok()) return 2;
+    // Heap: the derivative models are 47 and 24 KB.
+    const auto md = std::make_unique<dipole::igrf_derivative_model<double>>();
+    const auto mf = std::make_unique<dipole::igrf_derivative_model<float>>();
+    if (!md->rebuild(year, 13, dipole::igrf14, {false, true}).ok() ||
+        !mf->rebuild(year, 13, dipole::igrf14, {false, true}).ok())
+      return 2;
     for (int k = 0; k < points; ++k) {
       // r in [0.9 a, 1.3 a] (the embedded points' range), any direction, poles included.
       const double r = a * (0.9 + 0.4 * u(rng));
@@ -39,8 +43,8 @@ int main(int argc, char** argv) {
       const Eigen::Vector3f rf(float(r * std::sin(colat) * std::cos(lon)),
                                float(r * std::sin(colat) * std::sin(lon)),
                                float(r * std::cos(colat)));
-      const Eigen::Matrix3d G_d = md.field_and_gradient_E(rf.cast<double>()).G_E;
-      const Eigen::Matrix3d G_f = mf.field_and_gradient_E(rf).G_E.cast<double>();
+      const Eigen::Matrix3d G_d = md->field_and_gradient_E(rf.cast<double>()).G_E;
+      const Eigen::Matrix3d G_f = mf->field_and_gradient_E(rf).G_E.cast<double>();
       const double e = (G_f - G_d).cwiseAbs().maxCoeff() / (eps_f * G_d.norm());
       if (e > worst) {
         worst = e;
