@@ -95,7 +95,7 @@ class igrf_series {
       lerp_rate(a.g, sv.g, w, out.g_);
       lerp_rate(a.h, sv.h, w, out.h_);
     } else {  // g(t) = g_k + w (g_{k+1} - g_k), folded
-      const column& b = columns_[static_cast<std::size_t>(when.column + 1)];
+      const column& b = columns_[static_cast<std::size_t>(when.column) + 1];
       lerp(a.terms, b.terms, w, out.terms_);
       lerp(a.g, b.g, w, out.g_);
       lerp(a.h, b.h, w, out.h_);
@@ -131,7 +131,7 @@ class igrf_series {
         out.h_rate_ = r.h;
       } else {  // dg/dt = (g_{k+1} - g_k)/step of the folded columns (k1, k2 slots: 0)
         const column& a = columns_[static_cast<std::size_t>(when.column)];
-        const column& b = columns_[static_cast<std::size_t>(when.column + 1)];
+        const column& b = columns_[static_cast<std::size_t>(when.column) + 1];
         const S inv_step = S(1) / static_cast<S>(set_->epoch_step_years);
         slope(a.terms, b.terms, inv_step, out.rate_terms_);
         slope(a.g, b.g, inv_step, out.g_rate_);
