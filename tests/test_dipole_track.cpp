@@ -22,6 +22,7 @@
 
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#include "support/csv_table.hpp"
 #include "support/geographiclib_wmm2025.hpp"
 #include "support/run_process.hpp"
 
@@ -166,34 +167,8 @@ dipole::test::process_result track(const std::vector<std::string>& args) {
   return dipole::test::run_process(DIPOLE_TRACK_EXE, args);
 }
 
-struct table {
-  std::vector<std::string> names;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    REQUIRE(it != names.end());
-    return std::size_t(it - names.begin());
-  }
-  double at(std::size_t row, const std::string& name) const {
-    return std::strtod(rows[row][col(name)].c_str(), nullptr);
-  }
-};
-
-table parse_csv(const std::string& text) {
-  table t;
-  std::istringstream in(text);
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    return f;
-  };
-  if (std::getline(in, line)) t.names = split(line);
-  while (std::getline(in, line)) t.rows.push_back(split(line));
-  return t;
-}
+using dipole::test::parse_csv;
+using dipole::test::table;
 
 // ---- the independent chain -----------------------------------------------------------------
 

@@ -17,6 +17,7 @@
 
 #include "dipole/magnetometer.hpp"
 #include "support/catch.hpp"
+#include "support/csv_table.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
@@ -71,34 +72,8 @@ dipole::test::process_result track(const scratch& s, std::vector<std::string> ar
   return dipole::test::run_process(DIPOLE_TRACK_EXE, args);
 }
 
-struct table {
-  std::vector<std::string> names;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    REQUIRE(it != names.end());
-    return std::size_t(it - names.begin());
-  }
-  double at(std::size_t row, const std::string& name) const {
-    return std::strtod(rows[row][col(name)].c_str(), nullptr);
-  }
-};
-
-table parse_csv(const std::string& text) {
-  table t;
-  std::istringstream in(text);
-  std::string line;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    return f;
-  };
-  if (std::getline(in, line)) t.names = split(line);
-  while (std::getline(in, line)) t.rows.push_back(split(line));
-  return t;
-}
+using dipole::test::parse_csv;
+using dipole::test::table;
 
 table run_table(const scratch& s, const std::vector<std::string>& args) {
   const auto r = track(s, args);

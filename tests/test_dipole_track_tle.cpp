@@ -23,6 +23,7 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
+#include "support/csv_table.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
@@ -39,36 +40,8 @@ dipole::test::process_result track(const std::vector<std::string>& args) {
   return dipole::test::run_process(DIPOLE_TRACK_EXE, args);
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> f;
-  std::stringstream ss(line);
-  std::string x;
-  while (std::getline(ss, x, ',')) f.push_back(x);
-  if (!line.empty() && line.back() == ',') f.emplace_back();
-  return f;
-}
-
-struct table {
-  std::vector<std::string> names;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    REQUIRE(it != names.end());
-    return std::size_t(it - names.begin());
-  }
-  double at(std::size_t row, const std::string& name) const {
-    return std::strtod(rows[row][col(name)].c_str(), nullptr);
-  }
-};
-
-table parse_csv(const std::string& text) {
-  table t;
-  std::istringstream in(text);
-  std::string line;
-  if (std::getline(in, line)) t.names = split(line);
-  while (std::getline(in, line)) t.rows.push_back(split(line));
-  return t;
-}
+using dipole::test::parse_csv;
+using dipole::test::table;
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -112,7 +85,7 @@ std::vector<oracle_state> oracle(const std::string& catalogue) {
   std::getline(in, line);
   std::vector<oracle_state> out;
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = split(line);
+    const std::vector<std::string> f = dipole::test::split_csv_line(line);
     REQUIRE(f.size() == 9);
     if (f[0] != catalogue) continue;
     oracle_state s{};
