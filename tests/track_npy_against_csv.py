@@ -6,30 +6,16 @@ and the same bytes for any thread count and to a pipe.
 
 usage: track_npy_against_csv.py PATH/TO/dipole-track
 """
-import io
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
 import numpy as np
 
-app = sys.argv[1]
-failures = []
+from npy_csv_check import checker
 
-
-def run(args):
-    r = subprocess.run([app, *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    if r.returncode != 0:
-        sys.exit(f"{app} {' '.join(args)}: status {r.returncode}: {r.stderr.decode()}")
-    return r.stdout
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
+c = checker(sys.argv[1])
 
 
 def ephemeris(path):
@@ -76,31 +62,13 @@ with tempfile.TemporaryDirectory() as tmp:
     for extra in cases:
         args = ["--ephemeris", eph, *extra]
         name = " ".join(extra) or "default"
-        csv_text = run(args).decode()
-        npy_path = os.path.join(tmp, "f.npy")
-        run([*args, "--format", "npy", "-o", npy_path, "--threads", "1"])
-        with open(npy_path, "rb") as f:
-            npy_bytes = f.read()
-        a = np.load(io.BytesIO(npy_bytes))
-        lines = csv_text.splitlines()
-        header = lines[0].split(",")
-        cells = [line.split(",") for line in lines[1:]]
-        check(a.dtype.names == tuple(header), f"{name}: field names {a.dtype.names} vs {header}")
-        check(a.dtype["utc"] == np.dtype("<M8[us]"), f"{name}: utc is {a.dtype['utc']}")
-        check(all(a.dtype[n] == np.dtype("<f8") for n in header[1:]), f"{name}: not all <f8")
-        check(a.shape == (len(cells),), f"{name}: shape {a.shape} vs {len(cells)} rows")
-        utc = np.array([datetime64_of(c[0]) for c in cells])
-        check(np.array_equal(a["utc"], utc), f"{name}: utc differs from the CSV's text")
-        check(any(c[0][17:19] == "60" for c in cells), f"{name}: no sample in the leap second")
-        check(bool(np.all(np.diff(a["utc"].astype(np.int64)) >= 0)), f"{name}: utc decreases")
-        values = np.array([[float(x) for x in c[1:]] for c in cells])
-        for j, n in enumerate(header[1:]):
-            same = np.array_equal(a[n].view(np.uint64), values[:, j].view(np.uint64))
-            check(same, f"{name}: column {n} differs from the CSV")
-        for threads in ("2", "3"):
-            piped = run([*args, "--format", "npy", "--threads", threads])
-            check(piped == npy_bytes, f"{name}: --threads {threads} to stdout differs")
+        header, cells, npy_bytes, a = c.csv_and_npy(args, tmp)
+        c.same_float_columns(name, a, header, cells, 1)
+        c.check(a.dtype["utc"] == np.dtype("<M8[us]"), f"{name}: utc is {a.dtype['utc']}")
+        utc = np.array([datetime64_of(row[0]) for row in cells])
+        c.check(np.array_equal(a["utc"], utc), f"{name}: utc differs from the CSV's text")
+        c.check(any(row[0][17:19] == "60" for row in cells), f"{name}: no sample in the leap second")
+        c.check(bool(np.all(np.diff(a["utc"].astype(np.int64)) >= 0)), f"{name}: utc decreases")
+        c.same_bytes_piped(name, args, npy_bytes)
 
-if failures:
-    sys.exit(f"{len(failures)} failures")
-print(f"{len(cases)} runs: npy equal to the CSV bit for bit")
+c.finish(len(cases))

@@ -206,22 +206,44 @@ void check_points(const double* const (&columns)[4], std::size_t rows, bool geod
     }
 }
 
+/// The checked arguments of a dipole-field call (field, gradient): its options through
+/// dipole-field's own parser (with --gradient if asked), and the points, checked as the app
+/// checks its input lines.
+struct field_call {
+  dipole::app::field_options opt;
+  dipole::app::model_kind kind;
+  std::size_t rows;
+  const double* columns[4];
+
+  field_call(const std::string& model, const input_vector& year, const input_vector& second_km,
+             const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
+             std::optional<std::int64_t> max_degree, bool gradient) {
+    namespace app = dipole::app;
+    command_line cl("dipole-field");
+    cl.add("--model", model);
+    if (geodetic) cl.add("--geodetic");
+    if (max_degree) cl.add("--max-degree", *max_degree);
+    if (gradient) cl.add("--gradient");
+    opt = parsed_field_options(cl);
+    rows = year.shape(0);
+    if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
+      value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
+    columns[0] = year.data(), columns[1] = second_km.data();
+    columns[2] = colat_deg.data(), columns[3] = elon_deg.data();
+    kind = app::model_kind_of(opt.model);
+    check_points(columns, rows, opt.geodetic, kind);
+  }
+};
+
 nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
                 const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
                 std::optional<std::int64_t> max_degree) {
   namespace app = dipole::app;
-  command_line cl("dipole-field");
-  cl.add("--model", model);
-  if (geodetic) cl.add("--geodetic");
-  if (max_degree) cl.add("--max-degree", *max_degree);
-  const app::field_options opt = parsed_field_options(cl);
-
-  const std::size_t rows = year.shape(0);
-  if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
-    value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
-  const double* columns[4] = {year.data(), second_km.data(), colat_deg.data(), elon_deg.data()};
-  const app::model_kind kind = app::model_kind_of(opt.model);
-  check_points(columns, rows, opt.geodetic, kind);
+  const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, false);
+  const app::field_options& opt = call.opt;
+  const app::model_kind kind = call.kind;
+  const std::size_t rows = call.rows;
+  const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 4);
   std::size_t refused = rows;  // the first point whose year the model refuses
   std::size_t late = 0;        // points after 2030, where dipole-field warns
@@ -271,18 +293,11 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
                    const input_vector& elon_deg, bool geodetic,
                    std::optional<std::int64_t> max_degree) {
   namespace app = dipole::app;
-  command_line cl("dipole-field");
-  cl.add("--model", model);
-  if (geodetic) cl.add("--geodetic");
-  if (max_degree) cl.add("--max-degree", *max_degree);
-  cl.add("--gradient");
-  const app::field_options opt = parsed_field_options(cl);
-  const std::size_t rows = year.shape(0);
-  if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
-    value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
-  const double* columns[4] = {year.data(), second_km.data(), colat_deg.data(), elon_deg.data()};
-  const app::model_kind kind = app::model_kind_of(opt.model);
-  check_points(columns, rows, opt.geodetic, kind);
+  const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, true);
+  const app::field_options& opt = call.opt;
+  const app::model_kind kind = call.kind;
+  const std::size_t rows = call.rows;
+  const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 9);
   std::size_t late = 0;
   {
