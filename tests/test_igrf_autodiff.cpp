@@ -13,24 +13,12 @@
 
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
+#include "support/random_igrf_inputs.hpp"
 
 using namespace dipole;
 
 namespace {
 using AD3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
-
-Eigen::Vector3d random_point(std::mt19937_64& rng, int k) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double micro = 1e-6 * double(constants::pi) / 180.0;
-  const double r = 6.0e6 + 3.6e7 * u(rng) * u(rng);
-  double colat = std::acos(2.0 * u(rng) - 1.0);
-  if (k % 10 == 0) colat = k % 20 == 0 ? 0.0 : micro * u(rng);
-  if (k % 10 == 5)
-    colat = k % 20 == 5 ? double(constants::pi) : double(constants::pi) - micro * u(rng);
-  const double lon = 2.0 * double(constants::pi) * u(rng);
-  return {r * std::sin(colat) * std::cos(lon), r * std::sin(colat) * std::sin(lon),
-          r * std::cos(colat)};
-}
 
 /// The gradient's size for rounding [T/m]: sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m |g|+|h|
 /// (tests/test_igrf_gradient.cpp derives it); with rates = true the same of the SV's rates
@@ -66,7 +54,7 @@ TEST_CASE("AutoDiff through the synthesis: the Jacobian is the analytic gradient
     for (int k = 0; k < 1000; ++k) {
       const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
       const auto& m = m_d.model();
-      const Eigen::Vector3d r = random_point(rng, k);
+      const Eigen::Vector3d r = dipole::test::random_pole_rich_point(rng, k);
       const Vector3<AD3> B = m.field_E(seeded(r));
       Eigen::Matrix3d J;
       for (int i = 0; i < 3; ++i) J.row(i) = B[i].derivatives().transpose();
@@ -92,7 +80,7 @@ TEST_CASE("AutoDiff through the SV synthesis: its value is secular_variation_E",
   std::uniform_real_distribution<double> year(1900.0, 2035.0);
   for (int k = 0; k < 500; ++k) {
     const auto m_d = make_igrf_derivative_model<double>(year(rng));
-    const Eigen::Vector3d r = random_point(rng, k);
+    const Eigen::Vector3d r = dipole::test::random_pole_rich_point(rng, k);
     const Vector3<AD3> sv = m_d.secular_variation_E_T_per_yr(seeded(r));
     CHECK(Eigen::Vector3d(sv[0].value(), sv[1].value(), sv[2].value()) ==
           m_d.secular_variation_E_T_per_yr(r));

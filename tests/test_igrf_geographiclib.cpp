@@ -13,6 +13,7 @@
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
+#include "support/random_igrf_inputs.hpp"
 
 using namespace dipole;
 
@@ -21,21 +22,6 @@ namespace {
 const GeographicLib::MagneticModel& geographiclib_igrf14() {
   static const GeographicLib::MagneticModel mag("igrf14", DIPOLE_TEST_DATA_DIR "/geographiclib");
   return mag;
-}
-
-/// Decimal years: uniform over [1900, 2035], plus each epoch exactly and 1e-7 yr either side.
-std::vector<double> test_years(std::mt19937_64& rng, int n_random) {
-  std::vector<double> years;
-  for (int T = 1900; T <= 2025; T += 5) {
-    years.push_back(T);
-    if (T > 1900) years.push_back(T - 1e-7);
-    years.push_back(T + 1e-7);
-  }
-  years.push_back(2030.0);
-  years.push_back(2035.0);
-  std::uniform_real_distribution<double> u(1900.0, 2035.0);
-  for (int k = 0; k < n_random; ++k) years.push_back(u(rng));
-  return years;
 }
 
 /// A colatitude [rad]: one point in five within a micro-degree of a pole (some exactly on it).
@@ -56,7 +42,7 @@ TEST_CASE("geocentric: 12000 random points agree with GeographicLib within 1e-3 
   const auto& mag = geographiclib_igrf14();
   std::mt19937_64 rng(20260101);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::vector<double> years = test_years(rng, 12000 - 79);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 12000 - 79);
   REQUIRE(years.size() == 12000);
   double worst_nT = 0.0, worst_rel = 0.0;
   int polar = 0;
@@ -91,7 +77,7 @@ TEST_CASE("geodetic: 12000 random points agree with GeographicLib within 1e-3 nT
   const auto& mag = geographiclib_igrf14();
   std::mt19937_64 rng(20260102);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::vector<double> years = test_years(rng, 12000 - 79);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 12000 - 79);
   double worst_nT = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];

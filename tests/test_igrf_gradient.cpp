@@ -13,25 +13,11 @@
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
+#include "support/random_igrf_inputs.hpp"
 
 using namespace dipole;
 
 namespace {
-
-/// A random Earth-fixed point [m], r from 6000 km to GEO; one in five within a micro-degree of
-/// a pole, one in twenty exactly on one.
-Eigen::Vector3d random_point(std::mt19937_64& rng, int k) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double micro = 1e-6 * double(constants::pi) / 180.0;
-  const double r = 6.0e6 + 3.6e7 * u(rng) * u(rng);
-  double colat = std::acos(2.0 * u(rng) - 1.0);
-  if (k % 10 == 0) colat = k % 20 == 0 ? 0.0 : micro * u(rng);
-  if (k % 10 == 5)
-    colat = k % 20 == 5 ? double(constants::pi) : double(constants::pi) - micro * u(rng);
-  const double lon = 2.0 * double(constants::pi) * u(rng);
-  return {r * std::sin(colat) * std::cos(lon), r * std::sin(colat) * std::sin(lon),
-          r * std::cos(colat)};
-}
 
 /// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T]: a bound on |B_n| anywhere on the
 /// sphere of radius r (each component of -grad of a unit Schmidt harmonic is at most
@@ -83,7 +69,7 @@ TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "
     for (int k = 0; k < 2000; ++k) {
       const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
       const auto& m = m_d.model();
-      const Eigen::Vector3d r_E = random_point(rng, k);
+      const Eigen::Vector3d r_E = dipole::test::random_pole_rich_point(rng, k);
       const double r = r_E.norm();
       // Central difference error per entry: truncation h^2/6 |d^3 B| plus rounding
       // 2 x 32 eps |B| / (2h) (igrf_synthesis_rel of each field, on the scale sum S_n).
@@ -120,7 +106,7 @@ TEST_CASE("gradient: symmetric and trace-free to rounding", "[igrf][gradient]") 
   for (int N : {1, 2, 13}) {
     for (int k = 0; k < 3000; ++k) {
       const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
-      const Eigen::Vector3d r_E = random_point(rng, k);
+      const Eigen::Vector3d r_E = dipole::test::random_pole_rich_point(rng, k);
       const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
       const double bound = test::igrf_synthesis_rel<double> * G.norm();
       const double asym = (G - G.transpose()).cwiseAbs().maxCoeff();
@@ -146,7 +132,7 @@ TEST_CASE("gradient at degree 1 equals the dipole's closed form", "[igrf][gradie
     const auto& m = m_d.model();
     const auto dip = make_epoch_dipole<double>(t);
     REQUIRE(dip.ok());
-    const Eigen::Vector3d r_E = random_point(rng, k);
+    const Eigen::Vector3d r_E = dipole::test::random_pole_rich_point(rng, k);
     const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
     const Eigen::Matrix3d G_dip = dip.dipole.vector().gradient_E(r_E);
     INFO("t " << t << " r_E " << r_E.transpose());
@@ -198,7 +184,7 @@ TEST_CASE("igrf_series::model_at with the gradient gives make_igrf_model's",
     const auto direct_d = make_igrf_derivative_model<double>(t);
     const auto& direct = direct_d.model();
     CHECK(direct_d.has_gradient());
-    const Eigen::Vector3d r_E = random_point(rng, k);
+    const Eigen::Vector3d r_E = dipole::test::random_pole_rich_point(rng, k);
     // Interpolated folded weights against folded interpolated coefficients: both syntheses'
     // rounding on the gradient scale.
     CHECK((m_d.field_and_gradient_E(r_E).G_E - direct_d.field_and_gradient_E(r_E).G_E)
@@ -233,7 +219,8 @@ TEST_CASE("gradient in float: built in double, rounded once", "[igrf][gradient][
     const auto md_d = make_igrf_derivative_model<double>(t);
     const auto& md = md_d.model();
     const auto mf_d = make_igrf_derivative_model<float>(t);
-    const Eigen::Vector3d r_E = random_point(rng, k).cast<float>().cast<double>();
+    const Eigen::Vector3d r_E =
+        dipole::test::random_pole_rich_point(rng, k).cast<float>().cast<double>();
     const Eigen::Matrix3d G_d = md_d.field_and_gradient_E(r_E).G_E;
     const Eigen::Matrix3d G_f = mf_d.field_and_gradient_E(r_E.cast<float>()).G_E.cast<double>();
     const double rel = (G_f - G_d).cwiseAbs().maxCoeff() / gradient_scale_T_m(md, r_E.norm());

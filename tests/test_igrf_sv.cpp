@@ -18,6 +18,7 @@
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
+#include "support/random_igrf_inputs.hpp"
 
 using namespace dipole;
 
@@ -72,21 +73,6 @@ Eigen::Vector3d random_point(std::mt19937_64& rng, int k) {
           r * std::cos(colat)};
 }
 
-/// Decimal years: every epoch exactly, 1e-7 yr either side, 2030 and 2035, then uniform.
-std::vector<double> sv_years(std::mt19937_64& rng, int n_random) {
-  std::vector<double> years;
-  for (int T = 1900; T <= 2025; T += 5) {
-    years.push_back(T);
-    if (T > 1900) years.push_back(T - 1e-7);
-    years.push_back(T + 1e-7);
-  }
-  years.push_back(2030.0);
-  years.push_back(2035.0);
-  std::uniform_real_distribution<double> u(1900.0, 2035.0);
-  for (int k = 0; k < n_random; ++k) years.push_back(u(rng));
-  return years;
-}
-
 /// WMM2025's table as a one-epoch set with a linear SV (test-local: the library's own WMM set
 /// arrives with the WMM work; only the data layout matters here).
 constexpr igrf_coefficient_set wmm2025_table = {"wmm2025-test",
@@ -113,7 +99,7 @@ TEST_CASE(
     "[igrf][sv][geographiclib]") {
   const auto& mag = geographiclib_igrf14();
   std::mt19937_64 rng(20261216);
-  const std::vector<double> years = sv_years(rng, 10000);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 10000);
   double worst = 0.0, worst_rel = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
@@ -140,7 +126,7 @@ TEST_CASE("SV truncated at degrees 1 and 2 agrees with GeographicLib's truncated
   // The same comparison with both models truncated (GeographicLib's Nmax = Mmax = N): the
   // low degrees' rates alone, where a wrong factor would not hide among the others.
   std::mt19937_64 rng(20261224);
-  const std::vector<double> years = sv_years(rng, 1000);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 1000);
   for (int N : {1, 2}) {
     const GeographicLib::MagneticModel mag("igrf14", DIPOLE_TEST_DATA_DIR "/geographiclib",
                                            GeographicLib::Geocentric::WGS84(), N, N);
@@ -165,7 +151,7 @@ TEST_CASE("SV in geodetic NED agrees with GeographicLib's (east, north, up) rate
   const auto& mag = geographiclib_igrf14();
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const std::vector<double> years = sv_years(rng, 2000);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 2000);
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
     const auto built = make_igrf_derivative_model<double>(t);
@@ -245,7 +231,7 @@ TEST_CASE("igrf_series::model_at gives the SV of make_igrf_model", "[igrf][sv][s
   auto series = std::make_unique<igrf_series<double>>();
   REQUIRE(series->status().ok());
   std::mt19937_64 rng(20261219);
-  const std::vector<double> years = sv_years(rng, 400);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 400);
   igrf_derivative_model<double> m;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
@@ -337,7 +323,7 @@ TEST_CASE("SV of a float igrf_series: the segment slopes are folded in double",
   auto series = std::make_unique<igrf_series<float>>();
   REQUIRE(series->status().ok());
   std::mt19937_64 rng(20261222);
-  const std::vector<double> years = sv_years(rng, 1000);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 1000);
   auto m = std::make_unique<igrf_derivative_model<float>>();
   double worst = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
@@ -365,7 +351,7 @@ TEST_CASE("the epoch dipole's rate dipole gives the SV of the degree-1 model",
   // eps/step sum_i |g_i| 2 (a/r)^3 <= 2 sqrt(3) eps |g1| (a/r)^3 / step <= 4 eps |B| / step
   // (|B| >= (a/r)^3 |g1| for a dipole).
   std::mt19937_64 rng(20261223);
-  const std::vector<double> years = sv_years(rng, 1000);
+  const std::vector<double> years = dipole::test::igrf_test_years(rng, 1000);
   double worst = 0.0;
   for (std::size_t k = 0; k < years.size(); ++k) {
     const double t = years[k];
