@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -162,8 +163,32 @@ void igrf_field_gradient_sv_E(benchmark::State& state) {
   per_point(state);
 }
 
-/// igrf_field_E_batch over the same points, Lanes at a time, into arrays allocated once.
+/// The batch kernels measured: the portable one at Lanes (lanes_kernel), a simd_level's
+/// (level_kernel), and what a user's igrf_field_E_batch call runs (dispatched_kernel).
 template <class S, int Lanes>
+struct lanes_kernel {
+  static void run(const dipole::igrf_model<S>& m, std::size_t n, const S* x, const S* y, const S* z,
+                  S* bx, S* by, S* bz) {
+    dipole::igrf_field_E_batch_lanes<S, Lanes>(m, n, x, y, z, bx, by, bz);
+  }
+};
+template <class S, dipole::simd_level Level>
+struct level_kernel {
+  static void run(const dipole::igrf_model<S>& m, std::size_t n, const S* x, const S* y, const S* z,
+                  S* bx, S* by, S* bz) {
+    if (!dipole::igrf_field_E_batch_at(Level, m, n, x, y, z, bx, by, bz)) std::abort();
+  }
+};
+template <class S>
+struct dispatched_kernel {
+  static void run(const dipole::igrf_model<S>& m, std::size_t n, const S* x, const S* y, const S* z,
+                  S* bx, S* by, S* bz) {
+    dipole::igrf_field_E_batch(m, n, x, y, z, bx, by, bz);
+  }
+};
+
+/// A batch kernel over the same points, into arrays allocated once.
+template <class S, class Kernel>
 void igrf_field_E_batch(benchmark::State& state) {
   const auto model = dipole::make_igrf_model<S>(year, 13).model;
   const auto& p = points();
@@ -187,8 +212,7 @@ void igrf_field_E_batch(benchmark::State& state) {
   }();
   std::vector<S> bx(num_points), by(num_points), bz(num_points);
   for (auto _ : state) {
-    dipole::igrf_field_E_batch<S, Lanes>(model, num_points, x.data(), y.data(), z.data(), bx.data(),
-                                         by.data(), bz.data());
+    Kernel::run(model, num_points, x.data(), y.data(), z.data(), bx.data(), by.data(), bz.data());
     benchmark::DoNotOptimize(bx.data());
     benchmark::DoNotOptimize(by.data());
     benchmark::DoNotOptimize(bz.data());
@@ -386,16 +410,44 @@ int main(int argc, char** argv) {
   // The batch against GeographicLib and against the one-point path, in the same run.
   static const std::string batch_double_vs = std::string(gl_same_year) + "," + field_E_double;
   static const std::string batch_float_vs = std::string(gl_same_year) + "," + field_E_float;
-  reg(batch_double, igrf_field_E_batch<double, dipole::igrf_batch_default_lanes<double>>,
+  // The default call (the widest level this processor runs), each level's kernel (the ones the
+  // processor lacks are not registered), and the portable kernel at other lane widths.
+  using dipole::simd_level;
+  reg(batch_double, igrf_field_E_batch<double, dispatched_kernel<double>>, batch_double_vs.c_str());
+  reg(batch_float, igrf_field_E_batch<float, dispatched_kernel<float>>, batch_float_vs.c_str());
+  reg("igrf/field_E_batch_baseline/double",
+      igrf_field_E_batch<double, level_kernel<double, simd_level::baseline>>,
       batch_double_vs.c_str());
-  reg("igrf/field_E_batch_lanes2/double", igrf_field_E_batch<double, 2>, batch_double_vs.c_str());
-  reg("igrf/field_E_batch_lanes4/double", igrf_field_E_batch<double, 4>, batch_double_vs.c_str());
-  reg("igrf/field_E_batch_lanes8/double", igrf_field_E_batch<double, 8>, batch_double_vs.c_str());
-  reg(batch_float, igrf_field_E_batch<float, dipole::igrf_batch_default_lanes<float>>,
+  reg("igrf/field_E_batch_baseline/float",
+      igrf_field_E_batch<float, level_kernel<float, simd_level::baseline>>, batch_float_vs.c_str());
+  if (dipole::igrf_batch_supports(simd_level::avx2)) {
+    reg("igrf/field_E_batch_avx2/double",
+        igrf_field_E_batch<double, level_kernel<double, simd_level::avx2>>,
+        batch_double_vs.c_str());
+    reg("igrf/field_E_batch_avx2/float",
+        igrf_field_E_batch<float, level_kernel<float, simd_level::avx2>>, batch_float_vs.c_str());
+  }
+  if (dipole::igrf_batch_supports(simd_level::avx512)) {
+    reg("igrf/field_E_batch_avx512/double",
+        igrf_field_E_batch<double, level_kernel<double, simd_level::avx512>>,
+        batch_double_vs.c_str());
+    reg("igrf/field_E_batch_avx512/float",
+        igrf_field_E_batch<float, level_kernel<float, simd_level::avx512>>, batch_float_vs.c_str());
+  }
+  std::printf("igrf_field_E_batch runs the %s kernel on this processor\n",
+              dipole::simd_level_name(dipole::igrf_batch_level()));
+  reg("igrf/field_E_batch_lanes2/double", igrf_field_E_batch<double, lanes_kernel<double, 2>>,
+      batch_double_vs.c_str());
+  reg("igrf/field_E_batch_lanes4/double", igrf_field_E_batch<double, lanes_kernel<double, 4>>,
+      batch_double_vs.c_str());
+  reg("igrf/field_E_batch_lanes8/double", igrf_field_E_batch<double, lanes_kernel<double, 8>>,
+      batch_double_vs.c_str());
+  reg("igrf/field_E_batch_lanes4/float", igrf_field_E_batch<float, lanes_kernel<float, 4>>,
       batch_float_vs.c_str());
-  reg("igrf/field_E_batch_lanes8/float", igrf_field_E_batch<float, 8>, batch_float_vs.c_str());
-  reg("igrf/field_E_batch_lanes4/float", igrf_field_E_batch<float, 4>, batch_float_vs.c_str());
-  reg("igrf/field_E_batch_lanes16/float", igrf_field_E_batch<float, 16>, batch_float_vs.c_str());
+  reg("igrf/field_E_batch_lanes8/float", igrf_field_E_batch<float, lanes_kernel<float, 8>>,
+      batch_float_vs.c_str());
+  reg("igrf/field_E_batch_lanes16/float", igrf_field_E_batch<float, lanes_kernel<float, 16>>,
+      batch_float_vs.c_str());
   reg("igrf/field_NED_batch_deg/double", igrf_field_NED_batch_deg,
       "vs=igrf/field_spherical/double");
   reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);

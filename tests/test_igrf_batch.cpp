@@ -2,7 +2,8 @@
 // igrf_model::field_E (itself checked against the official values and GeographicLib in
 // test_igrf_official.cpp and test_igrf_geographiclib.cpp): the same value at every point, for
 // any count (0, 1, a tail that is not a multiple of the lane width), at the poles, in place,
-// and without touching the outputs past count.
+// without touching the outputs past count, and on every instruction-set level this processor
+// runs (simd_level).
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -62,21 +63,42 @@ constexpr bool may_fuse =
     false;
 #endif
 
-/// Checks the batch of `Lanes` at every prefix length in `counts` against field_E.
+/// The portable kernel at Lanes points a time.
 template <class S, int Lanes>
-void check_against_field_E(const igrf_model<S>& model, const std::vector<std::size_t>& counts) {
+struct lanes_kernel {
+  static constexpr std::size_t width = static_cast<std::size_t>(Lanes);
+  void operator()(const igrf_model<S>& m, std::size_t n, const S* x, const S* y, const S* z, S* bx,
+                  S* by, S* bz) const {
+    igrf_field_E_batch_lanes<S, Lanes>(m, n, x, y, z, bx, by, bz);
+  }
+};
+
+/// A simd_level's kernel (the caller checks igrf_batch_supports first).
+template <class S>
+struct level_kernel {
+  static constexpr std::size_t width = 32;  // at least any level's lane count
+  simd_level level;
+  void operator()(const igrf_model<S>& m, std::size_t n, const S* x, const S* y, const S* z, S* bx,
+                  S* by, S* bz) const {
+    REQUIRE(igrf_field_E_batch_at(level, m, n, x, y, z, bx, by, bz));
+  }
+};
+
+/// Checks a batch kernel at every prefix length in `counts` against field_E.
+template <class S, class Kernel>
+void check_against_field_E(const igrf_model<S>& model, const std::vector<std::size_t>& counts,
+                           const Kernel& kernel = {}) {
   const soa_points<S> p = test_points<S>(counts.back());
   const S sentinel = S(-7.25);  // a value the batch never writes
   for (const std::size_t n : counts) {
-    INFO("lanes " << Lanes << ", count " << n);
-    const std::size_t room = n + static_cast<std::size_t>(Lanes);  // room past count
+    INFO("lane width (or bound) " << Kernel::width << ", count " << n);
+    const std::size_t room = n + Kernel::width;  // room past count
     std::vector<S> bx(room, sentinel), by(room, sentinel), bz(room, sentinel);
     // Inputs of exactly n points, freshly allocated: under ASan a read past them fails.
     const auto end = static_cast<std::ptrdiff_t>(n);
     const std::vector<S> x(p.x.begin(), p.x.begin() + end), y(p.y.begin(), p.y.begin() + end),
         z(p.z.begin(), p.z.begin() + end);
-    igrf_field_E_batch<S, Lanes>(model, n, x.data(), y.data(), z.data(), bx.data(), by.data(),
-                                 bz.data());
+    kernel(model, n, x.data(), y.data(), z.data(), bx.data(), by.data(), bz.data());
     std::size_t mismatches = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const Vector3<S> B = model.field_E(Vector3<S>(p.x[k], p.y[k], p.z[k]));
@@ -110,14 +132,55 @@ TEMPLATE_TEST_CASE("the batch gives field_E's value at every point, tail and pol
       INFO("degree " << degree << ", year " << year);
       const auto built = make_igrf_model<S>(year, degree);
       REQUIRE(built.ok());
-      check_against_field_E<S, L>(built.model, counts);
+      check_against_field_E(built.model, counts, lanes_kernel<S, L>{});
     }
   }
   // Other lane widths, odd ones too: the kernel is the same for any width.
   const auto m = make_igrf_model<S>(2020.5).model;
-  check_against_field_E<S, 1>(m, {0, 1, 7});
-  check_against_field_E<S, 3>(m, {0, 1, 2, 3, 4, 11});
-  check_against_field_E<S, 16>(m, {0, 1, 15, 16, 17, 40});
+  check_against_field_E(m, {0, 1, 7}, lanes_kernel<S, 1>{});
+  check_against_field_E(m, {0, 1, 2, 3, 4, 11}, lanes_kernel<S, 3>{});
+  check_against_field_E(m, {0, 1, 15, 16, 17, 40}, lanes_kernel<S, 16>{});
+}
+
+TEMPLATE_TEST_CASE("every instruction-set level this processor runs gives field_E's value",
+                   "[igrf][batch][simd]", float, double) {
+  using S = TestType;
+  // Counts around the widest kernel's 16 lanes and the AVX2 kernel's 8.
+  const std::vector<std::size_t> counts = {0, 1, 7, 8, 9, 15, 16, 17, 35, 1000};
+  std::size_t levels_run = 0;
+  for (const simd_level level : {simd_level::baseline, simd_level::avx2, simd_level::avx512}) {
+    INFO("level " << simd_level_name(level));
+    if (!igrf_batch_supports(level)) {
+      // Refused without touching the outputs.
+      const soa_points<S> p = test_points<S>(3);
+      std::vector<S> b(3, S(-7.25));
+      CHECK_FALSE(igrf_field_E_batch_at(level, make_igrf_model<S>(2020.0).model, 3, p.x.data(),
+                                        p.y.data(), p.z.data(), b.data(), b.data(), b.data()));
+      CHECK(b == std::vector<S>(3, S(-7.25)));
+      WARN("level " << simd_level_name(level) << " not run: this processor or build lacks it");
+      continue;
+    }
+    ++levels_run;
+    for (const int degree : {1, 13}) {
+      for (const double year : {1987.3, 2034.9}) {
+        INFO("degree " << degree << ", year " << year);
+        const auto built = make_igrf_model<S>(year, degree);
+        REQUIRE(built.ok());
+        check_against_field_E(built.model, counts, level_kernel<S>{level});
+      }
+    }
+  }
+  CHECK(levels_run >= 1);
+  // The default call runs the widest level: the same values as that level's kernel.
+  CHECK(igrf_batch_supports(igrf_batch_level()));
+  const auto m = make_igrf_model<S>(2003.0).model;
+  const soa_points<S> p = test_points<S>(77);
+  std::vector<S> b1(3 * 77), b2(3 * 77);
+  igrf_field_E_batch(m, 77, p.x.data(), p.y.data(), p.z.data(), b1.data(), b1.data() + 77,
+                     b1.data() + 154);
+  REQUIRE(igrf_field_E_batch_at(igrf_batch_level(), m, 77, p.x.data(), p.y.data(), p.z.data(),
+                                b2.data(), b2.data() + 77, b2.data() + 154));
+  CHECK(b1 == b2);
 }
 
 TEMPLATE_TEST_CASE("the batch works in place and reads nothing for count 0", "[igrf][batch]", float,

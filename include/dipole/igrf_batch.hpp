@@ -1,7 +1,9 @@
 #pragma once
 // The spherical-harmonic synthesis of dipole/igrf_model.hpp at many points in one call: the
 // points go through the recursion a few at a time ("lanes") in lock-step, so that each step of
-// the recursion is one vector operation across the lanes' points (SSE2 on baseline x86-64).
+// the recursion is one vector operation across the lanes' points. On x86-64 built with GCC for
+// the baseline instruction set, the same kernel is also compiled for AVX2 and AVX-512 and the
+// widest the processor has is picked at run time, bit-identical to the others.
 
 #include <cmath>
 #include <cstddef>
@@ -11,9 +13,9 @@
 
 namespace dipole {
 
-/// The lane width igrf_field_E_batch uses by default, the fastest measured
-/// (bench/bench_igrf.cpp, GCC 12 -O3): with SSE2 only, 2 doubles (one register per value:
-/// 4 or 8 run out of the 16 registers) and 8 floats; with AVX, 8 of either.
+/// The lane width of the portable kernel (igrf_field_E_batch_lanes) by default, among the
+/// fastest measured (bench/bench_igrf.cpp, GCC 12 -O3): with SSE2 only, 2 doubles (2, 4 and 8
+/// are within 5%) and 8 floats; with AVX, 8 of either.
 template <class S>
 inline constexpr int igrf_batch_default_lanes =
 #if defined(__AVX__)
@@ -136,16 +138,12 @@ struct igrf_batch_access {
   }
 };
 
-/// B [T] in Earth-fixed components at `count` Earth-fixed points (x_m[k], y_m[k], z_m[k]) [m],
-/// into (Bx_T[k], By_T[k], Bz_T[k]): the same values as model.field_E at each point (bit for
-/// bit on a build without FMA contraction; see igrf_batch_access::lanes), Lanes points at a
-/// time. The points' arrays are structure-of-arrays; an output array may be an input array
-/// (in place), otherwise they must not overlap. A tail of count % Lanes points goes through
-/// the same kernel, padded with copies of its first point. No allocation; count = 0 does
-/// nothing. A model that failed to build gives NaN, like field_E.
+/// igrf_field_E_batch with Lanes points at a time, compiled for the instruction set of the
+/// including translation unit (no run-time choice): the kernel every simd_level runs. A tail of
+/// count % Lanes points goes through the same kernel, padded with copies of its first point.
 template <class S, int Lanes = igrf_batch_default_lanes<S>>
-void igrf_field_E_batch(const igrf_model<S>& model, std::size_t count, const S* x_m, const S* y_m,
-                        const S* z_m, S* Bx_T, S* By_T, S* Bz_T) noexcept {
+void igrf_field_E_batch_lanes(const igrf_model<S>& model, std::size_t count, const S* x_m,
+                              const S* y_m, const S* z_m, S* Bx_T, S* By_T, S* Bz_T) noexcept {
   static_assert(Lanes >= 1, "dipole: igrf_field_E_batch needs at least one lane");
   constexpr auto L = static_cast<std::size_t>(Lanes);
   S x[L], y[L], z[L], bx[L], by[L], bz[L];
@@ -178,6 +176,109 @@ void igrf_field_E_batch(const igrf_model<S>& model, std::size_t count, const S* 
     By_T[k + l] = by[l];
     Bz_T[k + l] = bz[l];
   }
+}
+
+/// The instruction sets igrf_field_E_batch has a kernel for. `baseline` is the kernel compiled
+/// with the including translation unit's own flags (SSE2 on a default x86-64 build, whatever
+/// -march gives otherwise); the others exist only on x86-64 with GCC in a build that does not
+/// already target AVX2 (DIPOLE_BATCH_MULTIVERSION).
+enum class simd_level { baseline, avx2, avx512 };
+
+/// The name of a level, for reports: "baseline", "avx2" or "avx512".
+constexpr const char* simd_level_name(simd_level level) noexcept {
+  return level == simd_level::avx512 ? "avx512" : level == simd_level::avx2 ? "avx2" : "baseline";
+}
+
+#if !defined(DIPOLE_BATCH_MULTIVERSION)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
+#define DIPOLE_BATCH_MULTIVERSION 1
+#else
+#define DIPOLE_BATCH_MULTIVERSION 0
+#endif
+#endif
+
+namespace detail {
+
+#if DIPOLE_BATCH_MULTIVERSION
+// The lane kernel recompiled for wider registers: `flatten` inlines it (and everything it calls)
+// so that all of it is generated for the target. Neither may contract a * b + c into one fused
+// operation (AVX2 here is without FMA; AVX-512 implies FMA, hence fp-contract=off), so every
+// level performs the same IEEE operations in the same order and rounds the same: bit-identical
+// to the baseline kernel and to igrf_model::field_E. The lane counts are the fastest measured
+// (bench/bench_igrf.cpp, GCC 12 -O3): 8 in AVX2's 16 registers, 16 in AVX-512's 32.
+template <class S>
+__attribute__((target("avx2"), flatten)) void igrf_field_E_batch_avx2(const igrf_model<S>& model,
+                                                                      std::size_t count,
+                                                                      const S* x_m, const S* y_m,
+                                                                      const S* z_m, S* Bx_T,
+                                                                      S* By_T, S* Bz_T) noexcept {
+  igrf_field_E_batch_lanes<S, 8>(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
+}
+template <class S>
+__attribute__((target("arch=x86-64-v4"), optimize("fp-contract=off"), flatten)) void
+igrf_field_E_batch_avx512(const igrf_model<S>& model, std::size_t count, const S* x_m, const S* y_m,
+                          const S* z_m, S* Bx_T, S* By_T, S* Bz_T) noexcept {
+  igrf_field_E_batch_lanes<S, 16>(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
+}
+#endif
+
+}  // namespace detail
+
+/// Whether this processor and build can run level's kernel.
+inline bool igrf_batch_supports(simd_level level) noexcept {
+  switch (level) {
+    case simd_level::baseline: return true;
+#if DIPOLE_BATCH_MULTIVERSION
+    case simd_level::avx2: return __builtin_cpu_supports("avx2");
+    case simd_level::avx512:  // x86-64-v4: F, CD, VL, DQ, BW
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
+             __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&
+             __builtin_cpu_supports("avx512bw");
+#else
+    case simd_level::avx2:
+    case simd_level::avx512: return false;
+#endif
+  }
+  return false;
+}
+
+/// The widest level this processor and build support: what igrf_field_E_batch runs.
+inline simd_level igrf_batch_level() noexcept {
+  if (igrf_batch_supports(simd_level::avx512)) return simd_level::avx512;
+  if (igrf_batch_supports(simd_level::avx2)) return simd_level::avx2;
+  return simd_level::baseline;
+}
+
+/// igrf_field_E_batch on the given level's kernel (for tests and benchmarks of each level).
+/// Returns false, and writes nothing, if igrf_batch_supports(level) is false.
+template <class S>
+bool igrf_field_E_batch_at(simd_level level, const igrf_model<S>& model, std::size_t count,
+                           const S* x_m, const S* y_m, const S* z_m, S* Bx_T, S* By_T,
+                           S* Bz_T) noexcept {
+  if (!igrf_batch_supports(level)) return false;
+  switch (level) {
+#if DIPOLE_BATCH_MULTIVERSION
+    case simd_level::avx512:
+      detail::igrf_field_E_batch_avx512(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
+      return true;
+    case simd_level::avx2:
+      detail::igrf_field_E_batch_avx2(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
+      return true;
+#endif
+    default: igrf_field_E_batch_lanes(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T); return true;
+  }
+}
+
+/// B [T] in Earth-fixed components at `count` Earth-fixed points (x_m[k], y_m[k], z_m[k]) [m],
+/// into (Bx_T[k], By_T[k], Bz_T[k]): the same values as model.field_E at each point (bit for
+/// bit on a build without FMA contraction; see igrf_batch_access::lanes), on the widest kernel
+/// the processor runs (igrf_batch_level). The points' arrays are structure-of-arrays; an output
+/// array may be an input array (in place), otherwise they must not overlap. No allocation;
+/// count = 0 does nothing. A model that failed to build gives NaN, like field_E.
+template <class S>
+void igrf_field_E_batch(const igrf_model<S>& model, std::size_t count, const S* x_m, const S* y_m,
+                        const S* z_m, S* Bx_T, S* By_T, S* Bz_T) noexcept {
+  igrf_field_E_batch_at(igrf_batch_level(), model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
 }
 
 }  // namespace dipole
