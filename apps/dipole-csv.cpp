@@ -207,14 +207,26 @@ int main(int argc, char** argv) {
   const app::dipole_rows dipole_rows(params, frame, opt.rate);
   const app::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
-  auto fill = [&](std::int64_t k, double* row) {
-    // From the global index, never accumulated: a shard's row is the single run's, bit for bit.
-    const double t = opt.t0_s + double(opt.first_index + k) * opt.dt_s;
-    if (use_igrf) {
-      igrf_rows.fill(t, row);
-    } else {
-      dipole_rows.fill(t, row);
-    }
+  // Rows in chunks: the IGRF rows' field from one vectorised synthesis per chunk.
+  constexpr std::size_t chunk = app::igrf_rows::max_block, max_columns = 16;
+  auto encode_range_with = [&](auto put_row) {
+    return [&, put_row](std::int64_t k_begin, std::int64_t k_end, char* at) {
+      double t[chunk], rows[chunk * max_columns];
+      for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
+        const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));
+        // From the global index, never accumulated: a shard's row is the single run's, bit
+        // for bit.
+        for (std::size_t j = 0; j < n; ++j)
+          t[j] = opt.t0_s + double(opt.first_index + k0 + std::int64_t(j)) * opt.dt_s;
+        if (use_igrf) {
+          igrf_rows.fill_block(t, n, rows, max_columns);
+        } else {
+          for (std::size_t j = 0; j < n; ++j) dipole_rows.fill(t[j], rows + j * max_columns);
+        }
+        for (std::size_t j = 0; j < n; ++j) at = put_row(rows + j * max_columns, at);
+      }
+      return at;
+    };
   };
   const int threads = opt.threads > 0
                           ? int(opt.threads)
@@ -229,15 +241,12 @@ int main(int argc, char** argv) {
                         std::uint64_t(opt.samples));
     write_error = npy.begin();
     if (!write_error) {
-      constexpr std::size_t max_columns = 16;
-      auto encode = [&](std::int64_t k, char* p) {
-        double row[max_columns];
-        fill(k, row);
+      auto put = [&](const double* row, char* p) {
         for (std::size_t c = 0; c < columns; ++c) p = app::npy_put_float64(p, row[c]);
         return p;
       };
-      write_error = app::stream_encoded_rows(out.fd(), opt.samples, npy.row_bytes(), threads,
-                                             encode, show_progress);
+      write_error = app::stream_encoded_ranges(out.fd(), opt.samples, npy.row_bytes(), threads,
+                                               encode_range_with(put), show_progress);
     }
     if (!write_error) {
       npy.add_rows_written(std::uint64_t(opt.samples));
@@ -249,7 +258,12 @@ int main(int argc, char** argv) {
       head.text(header);
       if (!head.flush()) return report_output_error(out, head.error());
     }
-    write_error = app::stream_rows(out.fd(), opt.samples, columns, threads, fill, show_progress);
+    auto put = [&](const double* row, char* p) {
+      return app::csv_writer::format_row(p, row, columns);
+    };
+    write_error =
+        app::stream_encoded_ranges(out.fd(), opt.samples, app::csv_writer::max_row_chars(columns),
+                                   threads, encode_range_with(put), show_progress);
   }
   progress.finish();
   if (write_error) return report_output_error(out, write_error);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "dipole/dipole.hpp"
+#include "dipole/igrf_batch.hpp"
 
 namespace dipole::app {
 
@@ -111,16 +112,43 @@ class igrf_rows {
     const Vector3<double> r_E = dcm * s.r_N;
     // One synthesis: with the rate, B comes from the gradient's recursion too (not bit for bit
     // field_E's, which the rows without the rate keep).
-    Vector3<double> B;  // not const: returned in the chosen frame
-    Vector3<double> dB = Vector3<double>::Zero();
     if (rate_) {
       const Vector3<double> v_E = rate_E_from_N(dcm, p_.earth_rate_rad_s, r_E, s.v_N);
       const field_and_gradient<double> fg = model_.field_and_gradient_E(r_E);
-      B = fg.B_E;
-      dB = fg.G_E * v_E;
+      finish(t, s, theta, fg.B_E, fg.G_E * v_E, row);
     } else {
-      B = model_.field_E(r_E);
+      finish(t, s, theta, model_.field_E(r_E), Vector3<double>::Zero(), row);
     }
+  }
+
+  /// The rows at the n <= max_block times t[j], `columns()` values each from rows + j * stride:
+  /// fill()'s values bit for bit, with the field of every row without the rate from one
+  /// igrf_field_E_batch call (the vectorised synthesis, bit-identical to field_E).
+  static constexpr std::size_t max_block = 64;
+  void fill_block(const double* t, std::size_t n, double* rows, std::size_t stride) const noexcept {
+    if (rate_ || n > max_block) {
+      for (std::size_t j = 0; j < n; ++j) fill(t[j], rows + j * stride);
+      return;
+    }
+    state_N<double> s[max_block];
+    double theta[max_block], x[max_block], y[max_block], z[max_block];
+    for (std::size_t j = 0; j < n; ++j) {
+      s[j] = circular_state_N(p_, t[j]);
+      theta[j] = earth_rotation_angle_rad(p_, t[j]);
+      const Vector3<double> r_E = dcm_EN(theta[j]) * s[j].r_N;
+      x[j] = r_E[0], y[j] = r_E[1], z[j] = r_E[2];
+    }
+    igrf_field_E_batch(model_.model(), n, x, y, z, x, y, z);  // in place: B_E over r_E
+    for (std::size_t j = 0; j < n; ++j)
+      finish(t[j], s[j], theta[j], Vector3<double>(x[j], y[j], z[j]), Vector3<double>::Zero(),
+             rows + j * stride);
+  }
+
+ private:
+  /// The row from B_E and dB_E/dt (zero without the rate) at t: the chosen frame, the unit
+  /// vector.
+  void finish(double t, const state_N<double>& s, double theta, Vector3<double> B,
+              Vector3<double> dB, double* row) const noexcept {
     if (frame_ != output_frame::ecef) {
       const Matrix3<double> C_NE = dcm_NE(theta);
       const Vector3<double> B_N = C_NE * B;
@@ -142,7 +170,6 @@ class igrf_rows {
     if (rate_) row[7] = dB[0], row[8] = dB[1], row[9] = dB[2];
   }
 
- private:
   orbit_params<double> p_;
   const igrf_derivative_model<double>& model_;
   output_frame frame_;

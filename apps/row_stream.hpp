@@ -30,13 +30,14 @@ namespace dipole::app {
 /// few per thread stay in cache and the last block is a small share of a short run.
 inline constexpr std::size_t stream_block_bytes = std::size_t(1) << 18;
 
-/// encode(k, out) writes row k at `out` (at most `max_row_bytes`) and returns the end of what
-/// it wrote; it is called from several threads at once, for different rows. progress(done) is
-/// called now and then, never from two threads at once. Returns 0, or the errno of the first
-/// failed write.
-template <class Encode, class Progress>
-int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                        const Encode& encode, const Progress& progress) {
+/// encode_range(k_begin, k_end, out) writes rows k_begin .. k_end - 1 at `out` (at most
+/// `max_row_bytes` each) and returns the end of what it wrote; it is called from several threads
+/// at once, for different rows, with ranges of a block at most (a few thousand rows).
+/// progress(done) is called now and then, never from two threads at once. Returns 0, or the
+/// errno of the first failed write.
+template <class EncodeRange, class Progress>
+int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
+                          const EncodeRange& encode_range, const Progress& progress) {
   const std::int64_t block_rows =
       std::max<std::int64_t>(64, std::int64_t(stream_block_bytes / max_row_bytes));
   const std::int64_t blocks = (rows + block_rows - 1) / block_rows;
@@ -86,7 +87,7 @@ int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, in
       char* const begin = buffer[slot].get();
       char* out = begin;
       const std::int64_t end = std::min(rows, (b + 1) * block_rows);
-      for (std::int64_t k = b * block_rows; k < end; ++k) out = encode(k, out);
+      out = encode_range(b * block_rows, end, out);
       lock.lock();
       length[slot] = std::size_t(out - begin);
       ready[slot] = 1;
@@ -106,6 +107,18 @@ int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, in
   worker();  // this thread is a worker too
   for (auto& t : pool) t.join();
   return first_error;
+}
+
+/// stream_encoded_ranges with one row at a time: encode(k, out) writes row k at `out` (at most
+/// `max_row_bytes`) and returns the end of what it wrote.
+template <class Encode, class Progress>
+int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
+                        const Encode& encode, const Progress& progress) {
+  auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
+    for (std::int64_t k = k_begin; k < k_end; ++k) out = encode(k, out);
+    return out;
+  };
+  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress);
 }
 
 /// fill(k, values) writes the `columns` values of row k; they are written as a CSV row.
