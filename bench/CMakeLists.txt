@@ -38,3 +38,24 @@ dipole_set_warnings(dipole_mag_samples)
 add_executable(sgp4_states sgp4_states.cpp)
 target_link_libraries(sgp4_states PRIVATE dipole::dipole)
 dipole_set_warnings(sgp4_states)
+
+# dipole-track's peer for bench/track_vs_peer.sh: the same job from ERFA (eraC2t06a) and
+# GeographicLib's MagneticModel, as a user would assemble it (no dipole code). Built only when
+# both are found (Debian: liberfa-dev, libgeographiclib-dev); the script says so otherwise.
+find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
+find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
+if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND DIPOLE_GEOGRAPHICLIB_LIBRARY AND
+   DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
+  add_executable(dipole_track_peer track_peer.cpp)
+  set_target_properties(dipole_track_peer PROPERTIES OUTPUT_NAME dipole-track-peer)
+  target_include_directories(dipole_track_peer SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(dipole_track_peer PRIVATE "${DIPOLE_ERFA_LIBRARY}"
+    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(dipole_track_peer PRIVATE
+    DIPOLE_BENCH_GEOGRAPHICLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/geographiclib")
+  dipole_set_warnings(dipole_track_peer)
+else()
+  message(WARNING "ERFA or GeographicLib not found (Debian: liberfa-dev, libgeographiclib-dev): "
+    "dipole-track-peer is not built and bench/track_vs_peer.sh cannot run")
+endif()
