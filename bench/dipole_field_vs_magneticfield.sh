@@ -4,8 +4,10 @@
 # hyperfine; prints each median and the median ratio. Both read the IGRF-14 table: dipole-field
 # from its compiled-in header, MagneticField from tests/data/geographiclib/.
 #
-# usage: bench/dipole_field_vs_magneticfield.sh [build-dir] [points]
-#        (defaults: build/release, 200000; needs hyperfine, MagneticField, python3, awk)
+# usage: bench/dipole_field_vs_magneticfield.sh [--runs N] [--markdown] [build-dir] [points]
+#        (defaults: 7 timed runs after one warm-up, build/release, 200000 points; needs
+#        hyperfine, MagneticField, python3, awk)
+#   --markdown  print only a Markdown table on stdout (the progress goes to stderr), for bench/run
 #
 # Two inputs: "random years" (a new decimal year, 1900.0-2034.9, on every line, as the official
 # test files have) and "one year" (2025.0 everywhere, a snapshot). Points: geodetic latitude and
@@ -13,6 +15,19 @@
 # runs with --geodetic). The outputs are checked to agree within 0.1 nT first.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+runs=7
+markdown=0
+while (($#)); do
+  case $1 in
+    --runs) runs=${2:?--runs needs a number}; shift 2 ;;
+    --markdown) markdown=1; shift ;;
+    *) break ;;
+  esac
+done
+if ! [[ $runs =~ ^[0-9]+$ ]] || ((runs < 2)); then
+  echo "dipole_field_vs_magneticfield.sh: --runs must be an integer >= 2 (hyperfine's minimum), not '$runs'" >&2
+  exit 2
+fi
 build=${1:-$root/build/release}
 n=${2:-200000}
 tool="$build/apps/dipole-field"
@@ -25,6 +40,9 @@ done
 [[ -x $tool ]] || { echo "no $tool: build the release preset first" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# In Markdown mode the progress lines go to stderr and the table rows collect in $tmp/rows.md.
+if ((markdown)); then exec 3>&1 1>&2; fi
+: >"$tmp/rows.md"
 
 # The same points for both tools, written in each tool's input format.
 make_inputs() {  # $1 = fixed year or "random"
@@ -45,7 +63,7 @@ check_agree() {
   head -n 2000 "$tmp/df.txt" >"$tmp/df.head"
   MagneticField -n igrf14 -d "$data" <"$tmp/mf.head" >"$tmp/mf.out"
   "$tool" --geodetic <"$tmp/df.head" 2>/dev/null | tail -n +2 >"$tmp/df.out"
-  python3 - "$tmp/mf.out" "$tmp/df.out" <<'EOF'
+  python3 - "$tmp/mf.out" "$tmp/df.out" "$tmp/worst.txt" <<'EOF'
 import sys
 worst = 0.0
 with open(sys.argv[1]) as mf, open(sys.argv[2]) as df:
@@ -54,6 +72,8 @@ with open(sys.argv[1]) as mf, open(sys.argv[2]) as df:
         x, y, z = (float(v) for v in b.split(",")[:3])
         worst = max(worst, abs(n - x), abs(e - y), abs(d - z))
 print(f"  outputs agree: worst component difference {worst:.3f} nT (MagneticField prints 0.1 nT)")
+with open(sys.argv[3], "w") as f:
+    f.write(f"{worst:.3f}")
 if worst > 0.15:
     sys.exit("  the two tools disagree")
 EOF
@@ -63,17 +83,33 @@ for kind in random 2025.0; do
   make_inputs "$kind"
   echo "== $n points, year: $kind"
   check_agree
-  hyperfine --style basic --warmup 1 --runs 7 --export-json "$tmp/h.json" \
+  load=$(cut -d' ' -f1 /proc/loadavg)
+  hyperfine --style basic --warmup 1 --runs "$runs" --export-json "$tmp/h.json" \
     -n MagneticField "MagneticField -n igrf14 -d '$data' < '$tmp/mf.txt' > /dev/null" \
     -n dipole-field "'$tool' --geodetic < '$tmp/df.txt' > /dev/null 2>&1" >/dev/null \
     2>"$tmp/h.err" || { cat "$tmp/h.err" >&2; exit 1; }
   grep -q outliers "$tmp/h.err" && echo "  (hyperfine saw statistical outliers: a busy machine)"
-  python3 - "$tmp/h.json" "$n" <<'EOF'
+  python3 - "$tmp/h.json" "$n" "$kind" "$load" "$(cut -d' ' -f1 /proc/loadavg)" \
+    "$(cat "$tmp/worst.txt")" "$tmp/rows.md" <<'EOF'
 import json, sys
 runs = {r["command"]: r for r in json.load(open(sys.argv[1]))["results"]}
-n = int(sys.argv[2])
+n, kind, load0, load1, worst = int(sys.argv[2]), *sys.argv[3:7]
 mf, df = runs["MagneticField"]["median"], runs["dipole-field"]["median"]
 print(f"  median MagneticField {mf:.3f} s ({mf / n * 1e6:.2f} us/point), "
       f"dipole-field {df:.3f} s ({df / n * 1e6:.2f} us/point): ratio {mf / df:.1f}")
+years = "a new year on every line (1900.0-2034.9)" if kind == "random" else f"one year ({kind})"
+with open(sys.argv[7], "a") as f:
+    f.write(f"| {years} | {df * 1e3:.1f} ms ({df / n * 1e6:.2f} us/point) | {mf * 1e3:.1f} ms "
+            f"({mf / n * 1e6:.2f} us/point) | {mf / df:.1f}x | {worst} nT | {load0} / {load1} |\n")
 EOF
 done
+
+if ((markdown)); then
+  exec 1>&3
+  echo "$n geodetic points (latitude and longitude uniform, height 0-1000 km), whole processes"
+  echo "reading a file, writing to /dev/null; hyperfine, $runs runs after one warm-up, medians."
+  echo
+  echo "| years | \`dipole-field --geodetic\` | \`MagneticField -n igrf14\` | speed-up | worst difference (first 2000 points) | load average at start / end |"
+  echo "|---|---:|---:|---:|---:|---:|"
+  cat "$tmp/rows.md"
+fi

@@ -24,10 +24,10 @@ done
 build=${1:-$root/build/bench}
 track=$build/apps/dipole-track
 peer=$build/bench/dipole-track-peer
-[[ $samples =~ ^[0-9]+$ ]] && ((samples >= 2 && samples <= 86400)) || {
+if ! [[ $samples =~ ^[0-9]+$ ]] || ((samples < 2 || samples > 86400)); then
   echo "track_vs_peer.sh: --samples must be an integer from 2 to 86400 (one day at 1 Hz), not '$samples'" >&2
   exit 2
-}
+fi
 [[ -x $track ]] || { echo "track_vs_peer.sh: no dipole-track at $track (build the bench preset)" >&2; exit 1; }
 [[ -x $peer ]] || {
   echo "track_vs_peer.sh: no dipole-track-peer at $peer (the bench preset builds it when ERFA and GeographicLib are found: liberfa-dev, libgeographiclib-dev)" >&2
@@ -55,9 +55,8 @@ awk -v n="$samples" 'BEGIN {
   }
 }' >"$work/eph.csv"
 
-track_args="--ephemeris $work/eph.csv --model igrf --frame ned"
-# shellcheck disable=SC2086  # track_args is split on purpose (no spaces inside its words)
-"$track" $track_args -o "$work/track.csv"
+track_args=(--ephemeris "$work/eph.csv" --model igrf --frame ned)
+"$track" "${track_args[@]}" -o "$work/track.csv"
 "$peer" "$work/eph.csv" "$work/peer.csv"
 
 # The same rows: utc identical, positions and field within what the frames' models allow.
@@ -96,12 +95,15 @@ python3 "$root/bench/interleave.py" --runs "$runs" --warmup 1 --json "$work/r.js
   --label "dipole-track-peer (ERFA + GeographicLib)" --label "dipole-track --threads 1" \
   --label "dipole-track (default threads)" \
   "$peer $work/eph.csv $work/peer_t.csv" \
-  "$track $track_args --threads 1 -o $work/track_t1.csv" \
-  "$track $track_args -o $work/track_t.csv" >&2
-cmp -s "$work/track.csv" "$work/track_t1.csv" && cmp -s "$work/track.csv" "$work/track_t.csv" || {
-  echo "track_vs_peer.sh: dipole-track's output depends on its thread count" >&2
-  exit 1
-}
+  "$track ${track_args[*]} --threads 1 -o $work/track_t1.csv" \
+  "$track ${track_args[*]} -o $work/track_t.csv" >&2
+cmp -s "$work/peer.csv" "$work/peer_t.csv" || { echo "track_vs_peer.sh: the peer's output changed" >&2; exit 1; }
+for t in track_t1 track_t; do
+  cmp -s "$work/track.csv" "$work/$t.csv" || {
+    echo "track_vs_peer.sh: dipole-track's output depends on its thread count" >&2
+    exit 1
+  }
+done
 
 python3 - "$work/r.json" "$runs" "$samples" "$(nproc)" <<'PY'
 import json, sys
