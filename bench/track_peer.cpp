@@ -2,14 +2,17 @@
 // GeographicLib the way a user would, so that the two whole processes can be timed against each
 // other. It reads the CSV ephemeris dipole-track reads (utc,x_km,y_km,z_km,vx_km_s,vy_km_s,
 // vz_km_s; GCRF), and for each state: UTC -> TAI -> TT and UT1 (UT1 - UTC = 0, polar motion 0:
-// dipole-track's defaults), ERFA's GCRS -> ITRS matrix eraC2t06a (IAU 2006/2000A), the position
-// turned into ITRF, WGS84 geodetic coordinates and GeographicLib's MagneticModel "igrf14" at the
+// dipole-track's defaults), ERFA's GCRS -> ITRS matrix, the position turned into ITRF, WGS84 geodetic coordinates and GeographicLib's MagneticModel "igrf14" at the
 // sample's decimal year. It writes dipole-track's `--frame ned` columns,
 // utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,BN_T,BE_T,BD_T,B_T, every number
 // shortest round-trip (std::to_chars), as dipole-track prints them.
 //
-// usage: dipole-track-peer EPHEMERIS.csv OUTPUT.csv [GEOGRAPHICLIB_DATA_DIR]
-// (data directory default: the repository's tests/data/geographiclib, which holds igrf14.wmm)
+// usage: dipole-track-peer [--nutation 2000a|2000b] EPHEMERIS.csv OUTPUT.csv [DATA_DIR]
+//   --nutation 2000a  eraC2t06a: IAU 2006 precession, IAU 2000A nutation (the default; ERFA's
+//                     full model, and the oracle of dipole's tests)
+//   --nutation 2000b  eraC2t00b: IAU 2000 precession, IAU 2000B nutation (77 luni-solar terms
+//                     instead of 1365: about ten times faster; dipole-track's nutation model)
+//   DATA_DIR          holds igrf14.wmm [the repository's tests/data/geographiclib]
 //
 // Not a dipole program: it uses neither dipole's headers nor its apps' code. The output is
 // written to OUTPUT.csv.tmp and renamed when complete; bad input is one line on stderr, exit 2.
@@ -114,8 +117,18 @@ char* put(char* out, double v) {
 }  // namespace
 
 int main(int argc, char** argv) try {
+  bool nutation_2000b = false;
+  if (argc > 1 && std::string_view(argv[1]) == "--nutation") {
+    const std::string model = argc > 2 ? argv[2] : "";
+    if (model != "2000a" && model != "2000b")
+      bad_input("--nutation must be 2000a or 2000b, not '" + model + "'");
+    nutation_2000b = model == "2000b";
+    argc -= 2, argv += 2;
+  }
   if (argc < 3 || argc > 4) {
-    std::fprintf(stderr, "usage: dipole-track-peer EPHEMERIS.csv OUTPUT.csv [DATA_DIR]\n");
+    std::fprintf(stderr,
+                 "usage: dipole-track-peer [--nutation 2000a|2000b] EPHEMERIS.csv OUTPUT.csv "
+                 "[DATA_DIR]\n");
     return 2;
   }
   const std::vector<ephemeris_state> states = read_ephemeris(argv[1]);
@@ -142,7 +155,10 @@ int main(int argc, char** argv) try {
     }
     if (k == 0) tai0_1 = tai1, tai0_2 = tai2;
     double c2t[3][3];
-    eraC2t06a(tt1, tt2, ut11, ut12, xp_rad, yp_rad, c2t);
+    if (nutation_2000b)
+      eraC2t00b(tt1, tt2, ut11, ut12, xp_rad, yp_rad, c2t);
+    else
+      eraC2t06a(tt1, tt2, ut11, ut12, xp_rad, yp_rad, c2t);
     double r_m[3], itrf_m[3];
     for (int i = 0; i < 3; ++i) r_m[i] = s.r_km[i] * 1000.0;
     eraRxp(c2t, r_m, itrf_m);

@@ -2,9 +2,11 @@
 # dipole-track --model igrf against its peer, as whole processes, in one interleaved run: a
 # GCRF ephemeris of a circular LEO orbit at 1 Hz (a day: 86 400 states) to the IGRF-14 field in
 # local NED, by dipole-track (--threads 1, and its default thread count) and by
-# dipole-track-peer (bench/track_peer.cpp: ERFA's eraC2t06a and GeographicLib's MagneticModel,
-# as a user would assemble them). Both read the same CSV and write the same columns to a file;
-# the outputs are checked to agree first. Prints a Markdown table of medians and ratios.
+# dipole-track-peer (bench/track_peer.cpp: ERFA's GCRS -> ITRS matrix and GeographicLib's
+# MagneticModel, as a user would assemble them), with eraC2t06a (IAU 2000A nutation, ERFA's
+# full model) and with eraC2t00b (IAU 2000B, the nutation model dipole-track uses). All read the
+# same CSV and write the same columns to a file; the outputs are checked to agree first. Prints a
+# Markdown table of medians and ratios.
 #
 # Usage: bench/track_vs_peer.sh [--runs N] [--samples N] [BUILD_DIR]
 #   --runs N     interleaved timed rounds [5] (after one warm-up round)
@@ -57,71 +59,83 @@ awk -v n="$samples" 'BEGIN {
 
 track_args=(--ephemeris "$work/eph.csv" --model igrf --frame ned)
 "$track" "${track_args[@]}" -o "$work/track.csv"
-"$peer" "$work/eph.csv" "$work/peer.csv"
+"$peer" --nutation 2000a "$work/eph.csv" "$work/peer_a.csv"
+"$peer" --nutation 2000b "$work/eph.csv" "$work/peer_b.csv"
 
 # The same rows: utc identical, positions and field within what the frames' models allow.
-python3 - "$work/track.csv" "$work/peer.csv" <<'PY' >&2
-import csv, math, sys
-with open(sys.argv[1]) as a, open(sys.argv[2]) as b:
-    ta, tb = list(csv.reader(a)), list(csv.reader(b))
-if ta[0] != tb[0] or len(ta) != len(tb):
-    sys.exit(f"track_vs_peer.sh: the outputs differ in header or length ({len(ta)}, {len(tb)} lines)")
-col = {name: i for i, name in enumerate(ta[0])}
 # dipole-track's GCRF -> ITRF (IAU 2006/2000B) is within 1.01 mas of eraC2t06a (IAU 2000A) over
-# 1980-2050 (docs/time-and-frames.md): delta = 4.9e-9 rad. The position moves by |r| delta; the
-# field by |grad B| |r| delta <= 3 |B| delta (dipole-dominated) plus the NED axes' turn |B| delta:
-# 4 |B| delta in all. The two IGRF-14 syntheses agree to 1e-10 nT, and the printed numbers
-# round-trip, so nothing else enters but 1e-9 of slack for the shortest-digit prints.
-delta = 4.9e-9
-worst_r = worst_b = 0.0
-for k, (ra, rb) in enumerate(zip(ta[1:], tb[1:]), 2):
-    if ra[0] != rb[0]:
-        sys.exit(f"track_vs_peer.sh: line {k}: utc {ra[0]} against {rb[0]}")
-    pa = [float(ra[col[c]]) for c in ("x_itrf_km", "y_itrf_km", "z_itrf_km")]
-    pb = [float(rb[col[c]]) for c in ("x_itrf_km", "y_itrf_km", "z_itrf_km")]
-    r = math.sqrt(sum(x * x for x in pa))
-    worst_r = max(worst_r, math.dist(pa, pb) / (r * delta + 1e-9))
-    big_b = float(ra[col["B_T"]]) * 1e9
-    for c in ("BN_T", "BE_T", "BD_T"):
-        diff_nT = abs(float(ra[col[c]]) - float(rb[col[c]])) * 1e9
-        worst_b = max(worst_b, diff_nT / (4 * big_b * delta + 1e-9))
-print(f"track_vs_peer.sh: {len(ta) - 1} rows agree: worst position difference {worst_r:.2f} of "
-      f"|r| delta, worst field component {worst_b:.2f} of 4 |B| delta (delta = 1.01 mas)")
-if worst_r > 1 or worst_b > 1:
-    sys.exit("track_vs_peer.sh: dipole-track and its peer disagree beyond the bound")
+# 1980-2050 (docs/time-and-frames.md); eraC2t00b (IAU 2000/2000B) is within 1.38 mas of
+# eraC2t06a over 1980-2050 (the angle of C2T06a C2T00b^T, ERFA 2.0, daily; 0.75 mas in 2025), so
+# within 1.01 + 1.38 mas of dipole-track. With delta that angle in radians, the position moves by
+# |r| delta; the field by |grad B| |r| delta <= 3 |B| delta (dipole-dominated) plus the NED
+# axes' turn |B| delta: 4 |B| delta in all. The two IGRF-14 syntheses agree to 1e-10 nT and the
+# printed numbers round-trip, so nothing else enters (1e-9 of slack for the shortest prints).
+python3 - "$work/track.csv" "$work/peer_a.csv" 1.01 "$work/peer_b.csv" 2.39 <<'PY' >&2
+import csv, math, sys
+def rows(path):
+    with open(path) as f:
+        return list(csv.reader(f))
+ta = rows(sys.argv[1])
+col = {name: i for i, name in enumerate(ta[0])}
+xyz = [col[c] for c in ("x_itrf_km", "y_itrf_km", "z_itrf_km")]
+bned = [col[c] for c in ("BN_T", "BE_T", "BD_T")]
+for path, mas in zip(sys.argv[2::2], sys.argv[3::2]):
+    tb, delta = rows(path), float(mas) * math.pi / 648e6
+    if ta[0] != tb[0] or len(ta) != len(tb):
+        sys.exit(f"track_vs_peer.sh: {path} differs in header or length ({len(ta)}, {len(tb)} lines)")
+    worst_r = worst_b = 0.0
+    for k, (ra, rb) in enumerate(zip(ta[1:], tb[1:]), 2):
+        if ra[0] != rb[0]:
+            sys.exit(f"track_vs_peer.sh: {path} line {k}: utc {ra[0]} against {rb[0]}")
+        pa, pb = [float(ra[i]) for i in xyz], [float(rb[i]) for i in xyz]
+        worst_r = max(worst_r, math.dist(pa, pb) / (math.hypot(*pa) * delta + 1e-9))
+        big_b = float(ra[col["B_T"]]) * 1e9
+        for i in bned:
+            diff_nT = abs(float(ra[i]) - float(rb[i])) * 1e9
+            worst_b = max(worst_b, diff_nT / (4 * big_b * delta + 1e-9))
+    print(f"track_vs_peer.sh: {len(ta) - 1} rows of {path.split('/')[-1]} agree: worst position "
+          f"difference {worst_r:.2f} of |r| delta, worst field component {worst_b:.2f} of "
+          f"4 |B| delta (delta = {mas} mas)")
+    if worst_r > 1 or worst_b > 1:
+        sys.exit("track_vs_peer.sh: dipole-track and its peer disagree beyond the bound")
 PY
 
 python3 "$root/bench/interleave.py" --runs "$runs" --warmup 1 --json "$work/r.json" \
-  --label "dipole-track-peer (ERFA + GeographicLib)" --label "dipole-track --threads 1" \
-  --label "dipole-track (default threads)" \
-  "$peer $work/eph.csv $work/peer_t.csv" \
+  --label "dipole-track-peer --nutation 2000a" --label "dipole-track-peer --nutation 2000b" \
+  --label "dipole-track --threads 1" --label "dipole-track (default threads)" \
+  "$peer --nutation 2000a $work/eph.csv $work/peer_a_t.csv" \
+  "$peer --nutation 2000b $work/eph.csv $work/peer_b_t.csv" \
   "$track ${track_args[*]} --threads 1 -o $work/track_t1.csv" \
   "$track ${track_args[*]} -o $work/track_t.csv" >&2
-cmp -s "$work/peer.csv" "$work/peer_t.csv" || { echo "track_vs_peer.sh: the peer's output changed" >&2; exit 1; }
-for t in track_t1 track_t; do
-  cmp -s "$work/track.csv" "$work/$t.csv" || {
-    echo "track_vs_peer.sh: dipole-track's output depends on its thread count" >&2
-    exit 1
-  }
+for t in peer_a peer_b track track; do
+  case $t in track) timed=(track_t1 track_t) ;; *) timed=("${t}_t") ;; esac
+  for u in "${timed[@]}"; do
+    cmp -s "$work/$t.csv" "$work/$u.csv" || {
+      echo "track_vs_peer.sh: $u.csv differs from $t.csv (the same command's output)" >&2
+      exit 1
+    }
+  done
 done
 
 python3 - "$work/r.json" "$runs" "$samples" "$(nproc)" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 runs, n, cpus = sys.argv[2], int(sys.argv[3]), sys.argv[4]
-(pw, t1w, tw), (pc, t1c, tc) = ([x[k] for x in r["results"]] for k in ("wall_median_s", "cpu_median_s"))
+wall = [x["wall_median_s"] for x in r["results"]]
+cpu = [x["cpu_median_s"] for x in r["results"]]
 ms = lambda s: f"{s * 1e3:.1f} ms"
 us = lambda s: f"{s / n * 1e6:.2f} us"
 print(f"{n} GCRF states at 1 Hz from 2025-03-01T00:00:00Z (circular LEO, 500 km, 51.6 deg) to "
-      f"`--frame ned` CSV files. Load average {r['load_start'][0]:.2f} at the start, "
-      f"{r['load_end'][0]:.2f} at the end; {runs} interleaved rounds, medians; {cpus} CPUs.")
+      f"`--frame ned` CSV files, whole processes. Load average {r['load_start'][0]:.2f} at the "
+      f"start, {r['load_end'][0]:.2f} at the end; {runs} interleaved rounds, medians; {cpus} CPUs.")
 print()
-print("| command | wall median | per sample | CPU (user + sys) median | peer / it, wall | peer / it, CPU |")
+print("| command | wall median | per sample | CPU (user + sys) | 2000A peer / it (wall, CPU) | "
+      "2000B peer / it (wall, CPU) |")
 print("|---|---:|---:|---:|---:|---:|")
-print(f"| `dipole-track-peer` (ERFA `eraC2t06a` + GeographicLib `MagneticModel`) | {ms(pw)} | "
-      f"{us(pw)} | {ms(pc)} | 1 | 1 |")
-print(f"| `dipole-track --threads 1` | {ms(t1w)} | {us(t1w)} | {ms(t1c)} | {pw / t1w:.1f}x | "
-      f"{pc / t1c:.1f}x |")
-print(f"| `dipole-track` (default threads) | {ms(tw)} | {us(tw)} | {ms(tc)} | {pw / tw:.1f}x | "
-      f"{pc / tc:.1f}x |")
+names = ["`dipole-track-peer --nutation 2000a` (ERFA `eraC2t06a` + GeographicLib `MagneticModel`)",
+         "`dipole-track-peer --nutation 2000b` (ERFA `eraC2t00b` + GeographicLib `MagneticModel`)",
+         "`dipole-track --frame ned --threads 1`", "`dipole-track --frame ned` (default threads)"]
+for name, w, c in zip(names, wall, cpu):
+    print(f"| {name} | {ms(w)} | {us(w)} | {ms(c)} | {wall[0] / w:.1f}x, {cpu[0] / c:.1f}x | "
+          f"{wall[1] / w:.1f}x, {cpu[1] / c:.1f}x |")
 PY
