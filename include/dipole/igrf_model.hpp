@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <type_traits>
 
@@ -267,35 +268,73 @@ class igrf_model {
   }
 
   /// B [T] in E components at (x, y, z) [m] for the weights `w` (terms_ for B, the rate weights for
-  /// dB/dt; the recursion factors k1, k2 always come from terms_): the V/W recursions of M&G
-  /// section 3.2, with the weighted sum taken as each term is made, so no V/W array is stored.
+  /// dB/dt; the recursion factors k1, k2 always come from terms_): synthesise_sets_E with one set.
+  template <class T = S>
+  Vector3<T> synthesise_E(const S* w, const T& x, const T& y, const T& z) const noexcept {
+    return synthesise_sets_E<1, T>(terms_.data(), {w}, a_, max_degree_, x, y, z)[0];
+  }
+
+  /// The fields [T] in E components at (x, y, z) [m] of NW weight arrays w[s] at once: one pass
+  /// of the V/W recursions of M&G section 3.2 (factors k1, k2 from `factors`, a terms array whose
+  /// k1, k2 slots are filled: a model's or an epoch column's), each term added to every set's
+  /// sums as it is made, so no V/W array is stored. The sums are linear in the weights: two sets
+  /// (igrf_series's two columns of a segment) give the field at any time on it from one pass.
   ///   V_00 = a/r, W_00 = 0
   ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),
   ///   W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~ V_{m-1,m-1})
   ///   V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
   /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2.
-  template <class T = S>
-  Vector3<T> synthesise_E(const S* w, const T& x, const T& y, const T& z) const noexcept {
+  template <std::size_t NW, class T = S>
+  static std::array<Vector3<T>, NW> synthesise_sets_E(const S* factors,
+                                                      const std::array<const S*, NW>& w, const S& a,
+                                                      int max_degree, const T& x, const T& y,
+                                                      const T& z) noexcept {
     using std::sqrt;
     namespace d = detail;
     constexpr int TS = d::igrf_term_size;
-    const int top = max_degree_ + 1;  // B of degree n uses V/W of degree n + 1
+    const int top = max_degree + 1;  // B of degree n uses V/W of degree n + 1
     const T inv_r2 = T(1) / (x * x + y * y + z * z);
-    const T a_r2 = a_ * inv_r2;  // a / r^2
-    const T xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a_ * a_r2;
-    // Six accumulators, so the sums do not wait on each other.
-    T bxV = T(0), bxW = T(0), byV = T(0), byW = T(0), bzV = T(0), bzW = T(0);
+    const T a_r2 = a * inv_r2;  // a / r^2
+    const T xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a * a_r2;
+    // Six accumulators per set (x, y, z of V and of W), so the sums do not wait on each other;
+    // named members, which GCC keeps in registers as it did six scalars (one set is the
+    // one-set synthesis's operations in its order, so its rounding is unchanged).
+    struct sums {
+      T xV, xW, yV, yW, zV, zW;
+    };
+    std::array<sums, NW> acc;
+    for (sums& b : acc) b = {T(0), T(0), T(0), T(0), T(0), T(0)};
+    // The term whose factors are at `term`, of value V (and W), into every set's sums (its
+    // weights at the same offset in each set's array).
+    const auto add_V = [&](const S* term, const T& V) {
+      for (std::size_t s = 0; s < NW; ++s) {
+        const S* ws = w[s] + (term - factors);
+        sums& b = acc[s];
+        b.xV += ws[d::igrf_xV] * V;
+        b.yV += ws[d::igrf_yV] * V;
+        b.zV += ws[d::igrf_zV] * V;
+      }
+    };
+    const auto add_VW = [&](const S* term, const T& V, const T& W) {
+      for (std::size_t s = 0; s < NW; ++s) {
+        const S* ws = w[s] + (term - factors);
+        sums& b = acc[s];
+        b.xV += ws[d::igrf_xV] * V;
+        b.xW += ws[d::igrf_xW] * W;
+        b.yV += ws[d::igrf_yV] * V;
+        b.yW += ws[d::igrf_yW] * W;
+        b.zV += ws[d::igrf_zV] * V;
+        b.zW += ws[d::igrf_zW] * W;
+      }
+    };
     {  // Column 0: W_n0 = 0. V_00 and V_10 carry no weight (there is no degree 0).
-      const S* t = terms_.data();
+      const S* t = factors;
       T V2 = sqrt(aa);                      // V_00 = a / r
       T V1 = t[TS + d::igrf_k1] * za * V2;  // V_10
       for (int n = 2; n <= top; ++n) {
         const S* tn = t + TS * n;
-        const S* wn = w + TS * n;
         const T V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
-        bxV += wn[d::igrf_xV] * V;
-        byV += wn[d::igrf_yV] * V;
-        bzV += wn[d::igrf_zV] * V;
+        add_V(tn, V);
         V2 = V1;
         V1 = V;
       }
@@ -306,45 +345,31 @@ class igrf_model {
       const T Vn = fd * (xa * Vd - ya * Wd);
       Wd = fd * (xa * Wd + ya * Vd);
       Vd = Vn;
-      const int at = TS * d::igrf_column_start(m);
-      const S* t = terms_.data() + at;
-      const S* wm = w + at;
-      bxV += wm[d::igrf_xV] * Vd;
-      bxW += wm[d::igrf_xW] * Wd;
-      byV += wm[d::igrf_yV] * Vd;
-      byW += wm[d::igrf_yW] * Wd;
-      bzV += wm[d::igrf_zV] * Vd;
-      bzW += wm[d::igrf_zW] * Wd;
+      const S* t = factors + TS * d::igrf_column_start(m);
+      add_VW(t, Vd, Wd);
       if (m == top) break;
       const S* t1 = t + TS;
-      const S* w1 = wm + TS;
       T V2 = Vd, W2 = Wd;
       T V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
-      bxV += w1[d::igrf_xV] * V1;
-      bxW += w1[d::igrf_xW] * W1;
-      byV += w1[d::igrf_yV] * V1;
-      byW += w1[d::igrf_yW] * W1;
-      bzV += w1[d::igrf_zV] * V1;
-      bzW += w1[d::igrf_zW] * W1;
+      add_VW(t1, V1, W1);
       for (int j = 2; j <= top - m; ++j) {
         const S* tn = t + TS * j;
-        const S* wn = wm + TS * j;
         const T f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
         const T V = f1 * V1 - f2 * V2;
         const T W = f1 * W1 - f2 * W2;
-        bxV += wn[d::igrf_xV] * V;
-        bxW += wn[d::igrf_xW] * W;
-        byV += wn[d::igrf_yV] * V;
-        byW += wn[d::igrf_yW] * W;
-        bzV += wn[d::igrf_zV] * V;
-        bzW += wn[d::igrf_zW] * W;
+        add_VW(tn, V, W);
         V2 = V1;
         V1 = V;
         W2 = W1;
         W1 = W;
       }
     }
-    return Vector3<T>(bxV + bxW, byV + byW, bzV + bzW);
+    std::array<Vector3<T>, NW> B;
+    for (std::size_t s = 0; s < NW; ++s) {
+      const sums& b = acc[s];
+      B[s] = Vector3<T>(b.xV + b.xW, b.yV + b.yW, b.zV + b.zW);
+    }
+    return B;
   }
 
   coeffs g_, h_;  // Schmidt semi-normalised coefficients at the year [T]

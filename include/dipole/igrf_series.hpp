@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <type_traits>
 
 #include "dipole/detail/igrf_factors.hpp"
@@ -14,10 +15,20 @@
 
 namespace dipole {
 
+/// The field and its secular variation at one point (igrf_series::field_and_sv_E).
+template <class S>
+struct igrf_field_and_sv {
+  Vector3<S> B_E;               ///< the field [T], Earth-fixed components
+  Vector3<S> dB_E_dt_T_per_yr;  ///< its secular variation at the fixed point [T/yr]
+};
+
 /// Every epoch of a coefficient set folded once, so that a model for any decimal year costs one
-/// linear interpolation of the folded weights (about 1000 multiply-adds, which vectorise)
-/// instead of the fold of every coefficient that rebuild() does: the tool for inputs whose
-/// year changes from one point to the next (dipole-field, GeographicLib's per-call time rule).
+/// linear interpolation of the folded weights (model_at: about 1200 multiply-adds, which
+/// vectorise, into a 9 KB model) instead of the fold of every coefficient that rebuild() does:
+/// the tool for inputs whose year changes from one point to the next (dipole-field,
+/// GeographicLib's per-call time rule). For one point per year, field_E (and field_and_sv_E)
+/// makes no model: one recursion at the point weighs the segment's two folded columns, about
+/// 1.3 syntheses' work in all.
 ///
 /// The fold is linear in the coefficients and the coefficients are linear in time between epochs,
 /// so interpolating the folded weights gives the same model as folding the interpolated
@@ -41,7 +52,7 @@ class igrf_series {
   /// synthesis cannot store (set_degree_unsupported) or with more than Columns - 1 epochs
   /// (too_many_epochs).
   explicit igrf_series(int max_degree, const igrf_coefficient_set& set = igrf14) noexcept
-      : set_(&set), max_degree_(max_degree) {
+      : set_(&set), max_degree_(max_degree), radius_(scalar_cast<S>(set.reference_radius_m)) {
     status_ = check_igrf_request(static_cast<long double>(set.first_epoch_year), max_degree, set);
     if (status_.ok() && set.max_degree > detail::igrf_storage_degree)
       status_.problem = igrf_problem::set_degree_unsupported;
@@ -78,9 +89,7 @@ class igrf_series {
   /// Sets `out` to the model at decimal_year (the rules of make_igrf_model) and returns how it
   /// went; on failure `out` returns NaN.
   igrf_status model_at(double decimal_year, igrf_model<S>& out) const noexcept {
-    igrf_status st = status_;
-    if (st.ok())
-      st = check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
+    const igrf_status st = status_at(decimal_year);
     if (!st.ok()) {
       out.clear(st.problem);
       out.status_ = st;
@@ -103,9 +112,28 @@ class igrf_series {
     out.status_ = st;
     out.max_degree_ = max_degree_;
     out.year_ = decimal_year;
-    out.a_ = scalar_cast<S>(set_->reference_radius_m);
+    out.a_ = radius_;
     out.set_name_ = set_->name;
     return st;
+  }
+
+  /// The field [T] in Earth-fixed components at the Earth-fixed position r_E [m] at decimal_year:
+  /// model_at(decimal_year, m) then m.field_E(r_E), to rounding, without making the model. The
+  /// synthesis is linear in the weights and the weights are linear in time on a segment, so one
+  /// recursion at r_E weighs both of the segment's columns, a and b (or a and the rate column):
+  ///   B(t) = S(a) + w (S(b) - S(a)),   or S(a) + (t - T_k) S(rate)
+  /// (about 1.3 syntheses, against model_at's interpolation of ~1200 numbers then one synthesis).
+  /// The same checks as model_at (status_at); NaN if they fail. At an epoch instant (w = 0) it is
+  /// m.field_E(r_E) bit for bit; elsewhere S(a) and S(b) each round like a synthesis.
+  Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E) const noexcept {
+    return field_and_sv_E(decimal_year, r_E).B_E;
+  }
+
+  /// How a request at decimal_year goes: the fold's status, then check_igrf_request (the year's
+  /// range, the degree). model_at and field_E apply it.
+  igrf_status status_at(double decimal_year) const noexcept {
+    if (!status_.ok()) return status_;
+    return check_igrf_request(static_cast<long double>(decimal_year), max_degree_, *set_);
   }
 
   /// The same with the derivatives asked for (igrf_derivatives): the secular variation is the
@@ -146,6 +174,40 @@ class igrf_series {
     return st;
   }
 
+  /// field_E and, from the same two-set synthesis, the secular variation dB/dt [T/yr] at fixed
+  /// r_E under the set's time rule (the rate of the segment t lies on, as
+  /// igrf_derivative_model's): (S(b) - S(a))/step in double; in float the sum of the slope
+  /// folded in double, or of the SV, which keeps their precision. NaN if status_at fails.
+  igrf_field_and_sv<S> field_and_sv_E(double decimal_year, const Vector3<S>& r_E) const noexcept {
+    if (!status_at(decimal_year).ok()) {
+      const Vector3<S> nan = Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
+      return {nan, nan};
+    }
+    const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
+    const S* a = columns_[static_cast<std::size_t>(when.column)].terms.data();
+    const S* rate = nullptr;          // a rate column, [T/yr]
+    long double along = when.weight;  // t - T_k [yr], the rate's factor
+    if (when.use_sv) {
+      rate = columns_[static_cast<std::size_t>(set_->num_epochs)].terms.data();
+    } else if constexpr (folds_slopes) {
+      rate = slopes_[static_cast<std::size_t>(when.column)].terms.data();
+      along = when.weight * static_cast<long double>(set_->epoch_step_years);
+    }
+    // The recursion factors from column a: the rate columns have none.
+    using model = igrf_model<S>;
+    if (rate != nullptr) {
+      const std::array<Vector3<S>, 2> sums = model::template synthesise_sets_E<2>(
+          a, {a, rate}, radius_, max_degree_, r_E[0], r_E[1], r_E[2]);
+      return {sums[0] + static_cast<S>(along) * sums[1], sums[1]};
+    }
+    const S* b = columns_[static_cast<std::size_t>(when.column) + 1].terms.data();
+    const std::array<Vector3<S>, 2> sums = model::template synthesise_sets_E<2>(
+        a, {a, b}, radius_, max_degree_, r_E[0], r_E[1], r_E[2]);
+    const Vector3<S> change = sums[1] - sums[0];
+    return {sums[0] + static_cast<S>(when.weight) * change,
+            change / static_cast<S>(set_->epoch_step_years)};
+  }
+
   /// How the fold went.
   const igrf_status& status() const noexcept { return status_; }
   /// The degree every model of this series is truncated at.
@@ -179,6 +241,7 @@ class igrf_series {
 
   const igrf_coefficient_set* set_;
   int max_degree_;
+  S radius_;  // the set's reference radius a [m]
   igrf_status status_;
   std::array<column, static_cast<std::size_t>(Columns)> columns_{};
   // A narrow S only: the segment slopes (g_{k+1} - g_k)/step folded in the wide type.

@@ -92,14 +92,15 @@ class trajectory_dipole_model {
 };
 
 /// IGRF-14 truncated at a degree, at the sample's own decimal year, through a folded series
-/// (dipole/igrf_series.hpp: one interpolation of the folded epochs per sample). The series is
-/// 250 KB: the caller builds it once (on the heap) and keeps it alive while this adapter is
-/// used. field_and_rate_E takes one igrf_derivative_model per sample (the series' model_at with
-/// the SV and the gradient): B from its field_E, dB_E/dt along v_E the analytic gradient times
-/// the velocity, G_E v_E (field_and_gradient_E), plus the secular variation of the model's own
-/// time rule in T/s of the sample's year. Their rounding: 64 eps of the gradient's scale times
-/// |v| (tests/test_igrf_gradient.cpp), ~1e-15 relative, i.e. ~1e-14 nT/s against rates of tens
-/// of nT/s in LEO.
+/// (dipole/igrf_series.hpp). The series is 250 KB: the caller builds it once (on the heap) and
+/// keeps it alive while this adapter is used. field_E is the series' field_E: one recursion at
+/// r_E weighing the two folded columns of the year's segment, no model made per sample.
+/// field_and_rate_E takes B and the secular variation (in T/s of the sample's year) from the
+/// series' field_and_sv_E, the same sums, so its B_E is field_E's bit for bit, and the spatial
+/// part along v_E, G_E v_E, from the analytic gradient of one igrf_derivative_model per sample
+/// (the series' model_at with the gradient only; field_and_gradient_E). Their rounding: 64 eps
+/// of the gradient's scale times |v| (tests/test_igrf_gradient.cpp), ~1e-15 relative, i.e.
+/// ~1e-14 nT/s against rates of tens of nT/s in LEO.
 template <class S>
 class trajectory_igrf_model {
  public:
@@ -114,18 +115,17 @@ class trajectory_igrf_model {
   const char* name() const noexcept { return "igrf"; }
 
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
-    igrf_model<S> m;
-    series_->model_at(decimal_year, m);
-    return m.field_E(r_E_m);
+    return series_->field_E(decimal_year, r_E_m);
   }
   field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
                                      const Vector3<S>& v_E_m_s) const noexcept {
-    igrf_derivative_model<S> m;  // 47 KB for double; nothing in it is filled twice
-    series_->model_at(decimal_year, m);
+    const igrf_field_and_sv<S> f = series_->field_and_sv_E(decimal_year, r_E_m);
+    igrf_derivative_model<S> m;  // 47 KB for double; only the field and the gradient filled
+    series_->model_at(decimal_year, m, {false, true});
     field_and_rate<S> out;
-    out.B_E = m.field_E(r_E_m);
+    out.B_E = f.B_E;
     out.dB_E_dt_T_s = m.field_and_gradient_E(r_E_m).G_E * v_E_m_s +
-                      detail::per_second<S>(m.secular_variation_E_T_per_yr(r_E_m), decimal_year);
+                      detail::per_second<S>(f.dB_E_dt_T_per_yr, decimal_year);
     return out;
   }
 
