@@ -296,35 +296,49 @@ class igrf_model {
     const T inv_r2 = T(1) / (x * x + y * y + z * z);
     const T a_r2 = a * inv_r2;  // a / r^2
     const T xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a * a_r2;
-    // Six accumulators per set (x, y, z of V and of W), so the sums do not wait on each other;
-    // named members, which GCC keeps in registers as it did six scalars (one set is the
-    // one-set synthesis's operations in its order, so its rounding is unchanged).
+    // Per set, the sums of x, y, z as (V part, W part) pairs: a term's weights of V and of W
+    // are adjacent slots (igrf_xV, igrf_xW, ...), so one packed multiply and one packed add
+    // take both where S is T. Each lane's sum is the same additions in the same order as six
+    // scalar sums (so one set rounds as the one-set synthesis always has), and three pairs per
+    // set leave registers free for the recursion.
+    static_assert(d::igrf_xW == d::igrf_xV + 1 && d::igrf_yW == d::igrf_yV + 1 &&
+                      d::igrf_zW == d::igrf_zV + 1,
+                  "dipole: a term's V and W weights must be adjacent");
+    using pair = Eigen::Array<T, 2, 1>;
     struct sums {
-      T xV, xW, yV, yW, zV, zW;
+      pair x, y, z;
     };
     std::array<sums, NW> acc;
-    for (sums& b : acc) b = {T(0), T(0), T(0), T(0), T(0), T(0)};
-    // The term whose factors are at `term`, of value V (and W), into every set's sums (its
-    // weights at the same offset in each set's array).
+    for (sums& b : acc) b.x = b.y = b.z = pair::Constant(T(0));
+    // The weights of the term whose factors are at `term` in set s (the same offset in every
+    // set's array).
+    const auto weights = [&](std::size_t s, const S* term) { return w[s] + (term - factors); };
     const auto add_V = [&](const S* term, const T& V) {
       for (std::size_t s = 0; s < NW; ++s) {
-        const S* ws = w[s] + (term - factors);
+        const S* ws = weights(s, term);
         sums& b = acc[s];
-        b.xV += ws[d::igrf_xV] * V;
-        b.yV += ws[d::igrf_yV] * V;
-        b.zV += ws[d::igrf_zV] * V;
+        b.x[0] += ws[d::igrf_xV] * V;
+        b.y[0] += ws[d::igrf_yV] * V;
+        b.z[0] += ws[d::igrf_zV] * V;
       }
     };
-    const auto add_VW = [&](const S* term, const T& V, const T& W) {
+    const auto add_VW = [&](const S* term, const pair& VW) {
       for (std::size_t s = 0; s < NW; ++s) {
-        const S* ws = w[s] + (term - factors);
+        const S* ws = weights(s, term);
         sums& b = acc[s];
-        b.xV += ws[d::igrf_xV] * V;
-        b.xW += ws[d::igrf_xW] * W;
-        b.yV += ws[d::igrf_yV] * V;
-        b.yW += ws[d::igrf_yW] * W;
-        b.zV += ws[d::igrf_zV] * V;
-        b.zW += ws[d::igrf_zW] * W;
+        if constexpr (std::is_same_v<S, T>) {
+          using weight_pair = Eigen::Map<const pair>;
+          b.x += weight_pair(ws + d::igrf_xV) * VW;
+          b.y += weight_pair(ws + d::igrf_yV) * VW;
+          b.z += weight_pair(ws + d::igrf_zV) * VW;
+        } else {  // e.g. an AutoDiffScalar T: the products S * T, lane by lane
+          b.x[0] += ws[d::igrf_xV] * VW[0];
+          b.x[1] += ws[d::igrf_xW] * VW[1];
+          b.y[0] += ws[d::igrf_yV] * VW[0];
+          b.y[1] += ws[d::igrf_yW] * VW[1];
+          b.z[0] += ws[d::igrf_zV] * VW[0];
+          b.z[1] += ws[d::igrf_zW] * VW[1];
+        }
       }
     };
     {  // Column 0: W_n0 = 0. V_00 and V_10 carry no weight (there is no degree 0).
@@ -339,35 +353,34 @@ class igrf_model {
         V1 = V;
       }
     }
-    T Vd = sqrt(aa), Wd = T(0);  // the diagonal V_mm, W_mm
+    // Columns m >= 1 with V and W as pairs (V_nm, W_nm): the recursions apply the same factors
+    // to both. The diagonal's (x~ V - y~ W, x~ W + y~ V) is x~ (V, W) + y~ (-W, V), exactly.
+    const pair swap_sign(T(-1), T(1));
+    pair VWd(sqrt(aa), T(0));  // the diagonal (V_mm, W_mm), from (V_00, W_00)
     for (int m = 1; m <= top; ++m) {
       const S fd = static_cast<S>(2 * m - 1);
-      const T Vn = fd * (xa * Vd - ya * Wd);
-      Wd = fd * (xa * Wd + ya * Vd);
-      Vd = Vn;
+      const pair next = fd * (xa * VWd + ya * (VWd.reverse() * swap_sign));  // no aliasing
+      VWd = next;
       const S* t = factors + TS * d::igrf_column_start(m);
-      add_VW(t, Vd, Wd);
+      add_VW(t, VWd);
       if (m == top) break;
       const S* t1 = t + TS;
-      T V2 = Vd, W2 = Wd;
-      T V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
-      add_VW(t1, V1, W1);
+      pair VW2 = VWd;
+      pair VW1 = (t1[d::igrf_k1] * za) * VWd;
+      add_VW(t1, VW1);
       for (int j = 2; j <= top - m; ++j) {
         const S* tn = t + TS * j;
         const T f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
-        const T V = f1 * V1 - f2 * V2;
-        const T W = f1 * W1 - f2 * W2;
-        add_VW(tn, V, W);
-        V2 = V1;
-        V1 = V;
-        W2 = W1;
-        W1 = W;
+        const pair VW = f1 * VW1 - f2 * VW2;
+        add_VW(tn, VW);
+        VW2 = VW1;
+        VW1 = VW;
       }
     }
     std::array<Vector3<T>, NW> B;
     for (std::size_t s = 0; s < NW; ++s) {
       const sums& b = acc[s];
-      B[s] = Vector3<T>(b.xV + b.xW, b.yV + b.yW, b.zV + b.zW);
+      B[s] = Vector3<T>(b.x[0] + b.x[1], b.y[0] + b.y[1], b.z[0] + b.z[1]);
     }
     return B;
   }
