@@ -1,12 +1,16 @@
 // Time scales without an oracle: the decimal year against hand-worked values (leap and common
 // years, year boundaries, 29 February, a leap-second day), the leap second itself, the bad
-// inputs and their error values, and a user-supplied leap-second table.
+// inputs and their error values, a user-supplied leap-second table, and the three time scales of
+// one trajectory sample from one split of its date.
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "dipole/time.hpp"
+#include "dipole/trajectory_field.hpp"
 #include "support/catch.hpp"
 
 using dipole::julian_date;
@@ -316,4 +320,47 @@ TEST_CASE("an empty or null leap-second table is an error at every entry point",
   // jd2 = (43200 + 10) / 86400, one division: half an ulp of 0.5.
   CHECK(std::abs(tai.value.jd2 - 43210.0 / 86400.0) <=
         0.5 * std::numeric_limits<double>::epsilon());
+}
+
+TEST_CASE("instant_from_utc is utc_to_tt, utc_to_ut1 and decimal_year of the date", "[time]") {
+  // One split of the date serves the three (dipole/trajectory_field.hpp): the same numbers bit
+  // for bit and the same first error, on days with and without a leap second.
+  const auto same = [](const julian_date& a, const julian_date& b) {
+    return a.jd1 == b.jd1 && a.jd2 == b.jd2;
+  };
+  std::vector<julian_date> dates;
+  for (const utc_civil& t :
+       {utc_civil{1972, 1, 1, 0, 0, 0.0}, utc_civil{2008, 9, 20, 12, 25, 40.1},
+        utc_civil{2016, 12, 31, 23, 59, 60.5}, utc_civil{2024, 2, 29, 23, 59, 59.9},
+        utc_civil{2024, 12, 31, 23, 59, 59.999}}) {
+    const auto jd = dipole::utc_to_julian_date(t);
+    REQUIRE(jd.ok());
+    dates.push_back(jd.value);
+  }
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> day(0.0, 25000.0), fraction(-2.0, 2.0);
+  for (int k = 0; k < 2000; ++k) dates.push_back({2441317.5 + std::floor(day(rng)), fraction(rng)});
+  for (const julian_date& utc : dates) {
+    for (const double dut1 : {0.0, -0.3, 0.8999}) {
+      INFO("jd " << utc.jd1 << " + " << utc.jd2 << ", dUT1 " << dut1);
+      const dipole::sample_instant s = dipole::instant_from_utc(utc, {dut1, {}});
+      const auto tt = dipole::utc_to_tt(utc);
+      const auto ut1 = dipole::utc_to_ut1(utc, dut1);
+      const auto year = dipole::decimal_year(utc);
+      REQUIRE(s.ok() == (tt.ok() && ut1.ok() && year.ok()));
+      if (!s.ok()) continue;  // a draw before 1972
+      CHECK(same(s.tt, tt.value));
+      CHECK(same(s.ut1, ut1.value));
+      CHECK(s.decimal_year == year.value);
+    }
+  }
+  // The first error: the date's (utc_to_tt's) before dUT1's, then dUT1's.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const julian_date bad_date{nan, 0.0}, early{2441317.5 - 1.0, 0.0}, good = dates[1];
+  CHECK(dipole::instant_from_utc(bad_date, {2.0, {}}).error.problem ==
+        dipole::utc_to_tt(bad_date).error.problem);
+  CHECK(dipole::instant_from_utc(early, {2.0, {}}).error.problem == time_problem::before_1972);
+  const dipole::time_error dut1_error = dipole::instant_from_utc(good, {2.0, {}}).error;
+  CHECK(dut1_error.field == time_field::dut1);
+  CHECK(dut1_error.problem == dipole::utc_to_ut1(good, 2.0).error.problem);
 }

@@ -326,9 +326,9 @@ template <class S = double>
 earth_frame<S> teme_frame_at(const julian_date& tt, const julian_date& ut1,
                              const polar_motion& pm = {}) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
-  const Vector3<double> w =
-      tirs_to_itrf<double>(tt, pm) * Vector3<double>(0.0, 0.0, gmst82_rate_rad_s(ut1));
-  return {teme_to_itrf<S>(tt, ut1, pm),
+  const Matrix3<double> polar = tirs_to_itrf<double>(tt, pm);  // once for both (teme_to_itrf's)
+  const Vector3<double> w = polar * Vector3<double>(0.0, 0.0, gmst82_rate_rad_s(ut1));
+  return {detail::to_scalar<S>(polar * detail::rot3(gmst82(ut1))),
           Vector3<S>(scalar_from_double<S>(w[0]), scalar_from_double<S>(w[1]),
                      scalar_from_double<S>(w[2]))};
 }

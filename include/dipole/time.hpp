@@ -350,6 +350,25 @@ inline time_result<utc_day_seconds> split_utc(const julian_date& utc,
     return {{}, {time_field::julian_date, time_problem::before_1972, utc.jd1 + utc.jd2}};
   return {{mjd, fraction * utc_day_length_s(mjd, table)}, {}};
 }
+
+/// TAI (as utc_to_tai returns it), UT1 (utc_to_ut1, dUT1 checked by the caller) and the decimal
+/// year (decimal_year) of a split UTC instant: an instant that needs all three splits it once.
+inline julian_date tai_from_split(const utc_day_seconds& s,
+                                  const leap_second_table& table) noexcept {
+  const double offset = static_cast<double>(tai_minus_utc_on(s.mjd, table));
+  return {2400000.5 + static_cast<double>(s.mjd), (s.seconds + offset) / seconds_per_day};
+}
+inline julian_date ut1_from_split(const utc_day_seconds& s, double dut1_s) noexcept {
+  return {2400000.5 + static_cast<double>(s.mjd), (s.seconds + dut1_s) / seconds_per_day};
+}
+inline double decimal_year_from_split(const utc_day_seconds& s,
+                                      const leap_second_table& table) noexcept {
+  const calendar_date d = date_from_mjd(s.mjd);
+  const double day_of_year = static_cast<double>(s.mjd - mjd_from_date(d.year, 1, 1));
+  const double day_fraction = s.seconds / utc_day_length_s(s.mjd, table);
+  return static_cast<double>(d.year) +
+         (day_of_year + day_fraction) / static_cast<double>(days_in_year(d.year));
+}
 }  // namespace detail
 
 /// A UTC Julian date back to civil time (second to double precision, not rounded).
@@ -376,10 +395,7 @@ inline time_result<julian_date> utc_to_tai(
     const julian_date& utc, const leap_second_table& table = default_leap_seconds()) noexcept {
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return {{}, s.error};
-  const double offset = static_cast<double>(tai_minus_utc_on(s.value.mjd, table));
-  return {
-      {2400000.5 + static_cast<double>(s.value.mjd), (s.value.seconds + offset) / seconds_per_day},
-      {}};
+  return {detail::tai_from_split(s.value, table), {}};
 }
 
 /// UTC from TAI (the inverse of utc_to_tai): the UTC day whose span holds the instant.
@@ -452,9 +468,7 @@ inline time_result<julian_date> utc_to_ut1(
   if (!e.ok()) return {{}, e};
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return {{}, s.error};
-  return {
-      {2400000.5 + static_cast<double>(s.value.mjd), (s.value.seconds + dut1_s) / seconds_per_day},
-      {}};
+  return {detail::ut1_from_split(s.value, dut1_s), {}};
 }
 
 // --- Decimal year ------------------------------------------------------------------------------
@@ -467,12 +481,7 @@ inline time_result<double> decimal_year(
     const julian_date& utc, const leap_second_table& table = default_leap_seconds()) noexcept {
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return {{}, s.error};
-  const calendar_date d = date_from_mjd(s.value.mjd);
-  const double day_of_year = static_cast<double>(s.value.mjd - mjd_from_date(d.year, 1, 1));
-  const double day_fraction = s.value.seconds / utc_day_length_s(s.value.mjd, table);
-  return {static_cast<double>(d.year) +
-              (day_of_year + day_fraction) / static_cast<double>(days_in_year(d.year)),
-          {}};
+  return {detail::decimal_year_from_split(s.value, table), {}};
 }
 
 /// The decimal year of a civil UTC time (see the Julian-date overload).

@@ -108,18 +108,18 @@ struct sample_instant {
   constexpr bool ok() const noexcept { return error.ok(); }
 };
 
+/// utc_to_tt, utc_to_ut1 and decimal_year of utc (the same values and the same first error: the
+/// date's, then dUT1's), from one split of the date into its UTC day and seconds.
 inline sample_instant instant_from_utc(const julian_date& utc,
                                        const earth_orientation_inputs& eo) noexcept {
   sample_instant out;
-  const time_result<julian_date> tt = utc_to_tt(utc);
-  if (!tt.ok()) return out.error = tt.error, out;
-  const time_result<julian_date> ut1 = utc_to_ut1(utc, eo.dut1_s);
-  if (!ut1.ok()) return out.error = ut1.error, out;
-  const time_result<double> year = decimal_year(utc);
-  if (!year.ok()) return out.error = year.error, out;
-  out.tt = tt.value;
-  out.ut1 = ut1.value;
-  out.decimal_year = year.value;
+  const leap_second_table table = default_leap_seconds();
+  const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
+  if (!s.ok()) return out.error = s.error, out;
+  if (const time_error e = validate_dut1(eo.dut1_s); !e.ok()) return out.error = e, out;
+  out.tt = tai_to_tt(detail::tai_from_split(s.value, table));
+  out.ut1 = detail::ut1_from_split(s.value, eo.dut1_s);
+  out.decimal_year = detail::decimal_year_from_split(s.value, table);
   return out;
 }
 
