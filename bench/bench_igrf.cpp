@@ -13,7 +13,9 @@
 // model is built once per year. "build_and_field" builds our model at every point's own year
 // (make_igrf_model: the fold of every coefficient), "series_and_field" takes it from an
 // igrf_series (the pre-folded epochs interpolated): the cost of a call with the time rule
-// included, to compare with "FieldGeocentric_own_year" (random years 1900-2035).
+// included, to compare with "FieldGeocentric_own_year" (random years 1900-2035);
+// "series_field_E" is the series' field_E, which makes no model (one recursion weighing the
+// segment's two folded columns), against "series_model_at+field_E".
 // "field_and_gradient_E" adds the nine gradient entries from the same recursion (to degree
 // N + 2), "field_gradient_sv" the secular variation too (a second recursion on the rate
 // weights); their "vs=" is the field alone in the same scalar, so the summary's ratio is
@@ -261,6 +263,30 @@ void igrf_series_and_field_E_double(benchmark::State& state) {
   per_point(state);
 }
 
+// The series' own field_E at each point's year: no model made, one recursion weighing the two
+// folded columns of the year's segment.
+template <class S>
+void igrf_series_field_E(benchmark::State& state) {
+  static const dipole::igrf_series<S> series(13);  // 250 KB (float: more): static storage
+  const auto& p = points();
+  const auto& r_E = [&p]() -> const auto& {
+    if constexpr (std::is_same_v<S, float>) {
+      return p.r_E_m_float;
+    } else {
+      return p.r_E_m;
+    }
+  }
+  ();
+  for (auto _ : state) {
+    for (int k = 0; k < num_points; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      dipole::Vector3<S> B = series.field_E(p.years[i], r_E[i]);
+      benchmark::DoNotOptimize(B);
+    }
+  }
+  per_point(state);
+}
+
 void igrf_build_and_field_E_float(benchmark::State& state) {
   const auto& p = points();
   for (auto _ : state) {
@@ -409,6 +435,11 @@ int main(int argc, char** argv) {
   reg(series_double, igrf_series_and_field_E_double, gl_own_year);
   reg("igrf/make_model+field_E/float", igrf_build_and_field_E_float, "");
   reg("igrf/series_model_at+field_E/float", igrf_series_and_field_E_float, "");
+  // The series' field_E against its model_at + field_E (and GeographicLib's own-year call).
+  static const std::string series_field_vs = std::string(gl_own_year) + "," + series_double;
+  reg("igrf/series_field_E/double", igrf_series_field_E<double>, series_field_vs.c_str());
+  reg("igrf/series_field_E/float", igrf_series_field_E<float>,
+      "vs=igrf/series_model_at+field_E/float");
   reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
   reg(gl_same_year + 3, geographiclib_FieldGeocentric, "");
