@@ -328,6 +328,8 @@ namespace detail {
 struct utc_day_seconds {
   long mjd;
   double seconds;
+  int tai_minus_utc_s;  ///< tai_minus_utc_on(mjd), read once for the day
+  double day_length_s;  ///< utc_day_length_s(mjd)
 };
 inline time_result<utc_day_seconds> split_utc(const julian_date& utc,
                                               const leap_second_table& table) noexcept {
@@ -348,24 +350,26 @@ inline time_result<utc_day_seconds> split_utc(const julian_date& utc,
   }
   if (mjd < first_table_mjd(table))
     return {{}, {time_field::julian_date, time_problem::before_1972, utc.jd1 + utc.jd2}};
-  return {{mjd, fraction * utc_day_length_s(mjd, table)}, {}};
+  // utc_day_length_s(mjd) with the day's TAI - UTC kept for the callers.
+  const int offset = tai_minus_utc_on(mjd, table);
+  const double length =
+      seconds_per_day + static_cast<double>(tai_minus_utc_on(mjd + 1, table) - offset);
+  return {{mjd, fraction * length, offset, length}, {}};
 }
 
 /// TAI (as utc_to_tai returns it), UT1 (utc_to_ut1, dUT1 checked by the caller) and the decimal
 /// year (decimal_year) of a split UTC instant: an instant that needs all three splits it once.
-inline julian_date tai_from_split(const utc_day_seconds& s,
-                                  const leap_second_table& table) noexcept {
-  const double offset = static_cast<double>(tai_minus_utc_on(s.mjd, table));
+inline julian_date tai_from_split(const utc_day_seconds& s) noexcept {
+  const double offset = static_cast<double>(s.tai_minus_utc_s);
   return {2400000.5 + static_cast<double>(s.mjd), (s.seconds + offset) / seconds_per_day};
 }
 inline julian_date ut1_from_split(const utc_day_seconds& s, double dut1_s) noexcept {
   return {2400000.5 + static_cast<double>(s.mjd), (s.seconds + dut1_s) / seconds_per_day};
 }
-inline double decimal_year_from_split(const utc_day_seconds& s,
-                                      const leap_second_table& table) noexcept {
+inline double decimal_year_from_split(const utc_day_seconds& s) noexcept {
   const calendar_date d = date_from_mjd(s.mjd);
   const double day_of_year = static_cast<double>(s.mjd - mjd_from_date(d.year, 1, 1));
-  const double day_fraction = s.seconds / utc_day_length_s(s.mjd, table);
+  const double day_fraction = s.seconds / s.day_length_s;
   return static_cast<double>(d.year) +
          (day_of_year + day_fraction) / static_cast<double>(days_in_year(d.year));
 }
@@ -395,7 +399,7 @@ inline time_result<julian_date> utc_to_tai(
     const julian_date& utc, const leap_second_table& table = default_leap_seconds()) noexcept {
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return {{}, s.error};
-  return {detail::tai_from_split(s.value, table), {}};
+  return {detail::tai_from_split(s.value), {}};
 }
 
 /// UTC from TAI (the inverse of utc_to_tai): the UTC day whose span holds the instant.
@@ -481,7 +485,7 @@ inline time_result<double> decimal_year(
     const julian_date& utc, const leap_second_table& table = default_leap_seconds()) noexcept {
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return {{}, s.error};
-  return {detail::decimal_year_from_split(s.value, table), {}};
+  return {detail::decimal_year_from_split(s.value), {}};
 }
 
 /// The decimal year of a civil UTC time (see the Julian-date overload).

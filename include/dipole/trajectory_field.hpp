@@ -117,9 +117,9 @@ inline sample_instant instant_from_utc(const julian_date& utc,
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return out.error = s.error, out;
   if (const time_error e = validate_dut1(eo.dut1_s); !e.ok()) return out.error = e, out;
-  out.tt = tai_to_tt(detail::tai_from_split(s.value, table));
+  out.tt = tai_to_tt(detail::tai_from_split(s.value));
   out.ut1 = detail::ut1_from_split(s.value, eo.dut1_s);
-  out.decimal_year = detail::decimal_year_from_split(s.value, table);
+  out.decimal_year = detail::decimal_year_from_split(s.value);
   return out;
 }
 
