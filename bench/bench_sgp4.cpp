@@ -87,7 +87,7 @@ void chain(benchmark::State& state, const tle_lines& lines, const char* vs) {
 // of at every sample's decimal year (their secular change over a day is ~0.05 nT), and without
 // the geodetic coordinates: SGP4, GMST82 and polar motion (teme_frame_at), the degree-13 sum.
 // The gap to `chain` is the series' field_E at the sample's year (one recursion weighing two
-// folded columns, ~1.5 syntheses), the time scales of the sample (TT, UT1 and the decimal year
+// folded columns, ~1.6 syntheses), the time scales of the sample (TT, UT1 and the decimal year
 // from one split of the UTC date) and the geodetic coordinates (dipole-track's lat/lon/alt).
 void chain_coefficients_once(benchmark::State& state, const tle_lines& lines, const char* vs) {
   const dipole::tle t = parsed(lines);

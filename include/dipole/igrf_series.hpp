@@ -28,7 +28,9 @@ struct igrf_field_and_sv {
 /// the tool for inputs whose year changes from one point to the next (dipole-field,
 /// GeographicLib's per-call time rule). For one point per year, field_E (and field_and_sv_E)
 /// makes no model: one recursion at the point weighs the segment's two folded columns, about
-/// 1.3 syntheses' work in all.
+/// 1.6 syntheses' time in double, 0.6 of model_at then field_E (bench/bench_igrf.cpp,
+/// series_field_E); in float, whose (V, W) pairs do not vectorise, 1.9 syntheses, about 10%
+/// slower than model_at then field_E.
 ///
 /// The fold is linear in the coefficients and the coefficients are linear in time between epochs,
 /// so interpolating the folded weights gives the same model as folding the interpolated
@@ -122,7 +124,7 @@ class igrf_series {
   /// synthesis is linear in the weights and the weights are linear in time on a segment, so one
   /// recursion at r_E weighs both of the segment's columns, a and b (or a and the rate column):
   ///   B(t) = S(a) + w (S(b) - S(a)),   or S(a) + (t - T_k) S(rate)
-  /// (about 1.3 syntheses, against model_at's interpolation of ~1200 numbers then one synthesis).
+  /// (see the class comment for its cost against model_at's interpolation then one synthesis).
   /// The same checks as model_at (status_at); NaN if they fail. At an epoch instant (w = 0) it is
   /// m.field_E(r_E) bit for bit; elsewhere S(a) and S(b) each round like a synthesis.
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E) const noexcept {
