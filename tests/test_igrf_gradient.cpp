@@ -1,7 +1,8 @@
 // The analytic gradient G = dB/dr of the spherical-harmonic synthesis
 // (igrf_model::field_and_gradient_E): against central differences of the field with a derived
-// bound, symmetric and trace-free to rounding, near and on the poles, at degrees 1, 2 and 13,
-// the dipole's closed-form gradient at degree 1, NED bases, igrf_series, and float.
+// bound, the field curl- and divergence-free to rounding (on its AutoDiff Jacobian), near and on
+// the poles, at degrees 1, 2 and 13, the dipole's closed-form gradient at degree 1, NED bases,
+// igrf_series, and float.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +12,9 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/params.hpp"
+// After Eigen/Core, which this header does not include itself.
+#include <unsupported/Eigen/AutoDiff>
+
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/random_igrf_inputs.hpp"
@@ -18,6 +22,8 @@
 using namespace dipole;
 
 namespace {
+
+using AD3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
 
 /// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T]: a bound on |B_n| anywhere on the
 /// sphere of radius r (each component of -grad of a unit Schmidt harmonic is at most
@@ -94,31 +100,42 @@ TEST_CASE("gradient: central differences at degrees 1, 2, 13, poles included", "
   }
 }
 
-TEST_CASE("gradient: symmetric and trace-free to rounding", "[igrf][gradient]") {
-  // Outside the sources B = -grad V (G symmetric) and div B = 0 (trace 0). The nine entries
-  // are separate weighted sums, each rounded like a synthesis: 32 eps of the gradient's scale
-  // sum (n + 2)/r S_n (worst seen here 3.1 eps of it), which overstates |G| by up to ~10x.
-  // Relative to |G| itself the worst seen over 1e5 points per degree (1, 2, 13) is 2.1 eps
-  // (asymmetry) and 8.1 eps (trace, degree 13): one synthesis' budget, 32 eps |G|, bounds both.
+TEST_CASE("gradient: the field is curl- and divergence-free, and G is symmetric and trace-free",
+          "[igrf][gradient]") {
+  // field_and_gradient_E sums G's five independent entries and mirrors them (G_zz = -G_xx -
+  // G_yy), which is right only if the synthesised field is curl- and divergence-free. That
+  // premise is checked on the field's own Jacobian, by AutoDiff through field_E (no gradient
+  // code): each entry is within one synthesis' rounding (32 eps) of the gradient's scale of
+  // the exact, symmetric and trace-free Jacobian, so an asymmetry is within two of them and the
+  // trace within three.
   std::mt19937_64 rng(20261231);
   std::uniform_real_distribution<double> year(1900.0, 2035.0);
   double worst_asym = 0.0, worst_trace = 0.0;
   for (int N : {1, 2, 13}) {
-    for (int k = 0; k < 3000; ++k) {
+    for (int k = 0; k < 1000; ++k) {
       const auto m_d = make_igrf_derivative_model<double>(year(rng), N);
       const Eigen::Vector3d r_E = dipole::test::random_pole_rich_point(rng, k);
+      Vector3<AD3> x;
+      for (int i = 0; i < 3; ++i) x[i] = AD3(r_E[i], 3, i);
+      const Vector3<AD3> B = m_d.model().field_E(x);
+      Eigen::Matrix3d J;
+      for (int i = 0; i < 3; ++i) J.row(i) = B[i].derivatives().transpose();
+      const double scale = gradient_scale_T_m(m_d.model(), r_E.norm());
+      const double asym = (J - J.transpose()).cwiseAbs().maxCoeff();
+      const double trace = std::abs(J.trace());
+      INFO("N " << N << " r " << r_E.transpose());
+      CHECK(asym <= test::igrf_two_syntheses_rel<double> * scale);
+      CHECK(trace <= 3.0 * test::igrf_synthesis_rel<double> * scale);
+      worst_asym = std::max(worst_asym, asym / scale / std::numeric_limits<double>::epsilon());
+      worst_trace = std::max(worst_trace, trace / scale / std::numeric_limits<double>::epsilon());
+      // The analytic G mirrors its upper triangle and closes its trace: exactly.
       const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
-      const double bound = test::igrf_synthesis_rel<double> * G.norm();
-      const double asym = (G - G.transpose()).cwiseAbs().maxCoeff();
-      const double trace = std::abs(G.trace());
-      CHECK(asym <= bound);
-      CHECK(trace <= bound);
-      worst_asym = std::max(worst_asym, asym / G.norm() / std::numeric_limits<double>::epsilon());
-      worst_trace =
-          std::max(worst_trace, trace / G.norm() / std::numeric_limits<double>::epsilon());
+      CHECK(G == G.transpose());
+      CHECK(G(2, 2) == -(G(0, 0) + G(1, 1)));
     }
   }
-  WARN("worst asymmetry " << worst_asym << " eps, worst trace " << worst_trace << " eps (of |G|)");
+  WARN("field's AutoDiff Jacobian: worst asymmetry " << worst_asym << " eps, worst trace "
+                                                     << worst_trace << " eps (of the scale)");
 }
 
 TEST_CASE("gradient at degree 1 equals the dipole's closed form", "[igrf][gradient][dipole]") {

@@ -78,9 +78,12 @@ struct igrf_derivatives {
 /// B_i = sum_j (w_ij^V V_j + w_ij^W W_j) over the folded terms j (degree <= N + 1), so
 /// G_ik = sum_j (w_ij^V dV_j/dx_k + w_ij^W dW_j/dx_k) is a weighted sum of V/W of degree <= N + 2:
 /// the build maps the field's folded weights through these rules once (fold_gradient), and one
-/// recursion to N + 2 then gives B and all nine G_ik, never dividing by sin(colatitude). The
-/// nine are computed independently, so symmetry and zero trace hold to rounding only
-/// (tests/test_igrf_gradient.cpp). A float model maps the double weights and rounds each once
+/// recursion to N + 2 then gives B and G, never dividing by sin(colatitude). Only G's five
+/// independent entries are summed (G_xx, G_xy, G_xz, G_yy, G_yz); G_yx, G_zx, G_zy are their
+/// mirrors and G_zz = -G_xx - G_yy, since outside the sources B = -grad V is curl- and
+/// divergence-free. That the field synthesised is so (the premise) is tested on its AutoDiff
+/// Jacobian, and all nine entries against it and against central differences
+/// (tests/test_igrf_gradient.cpp, test_igrf_autodiff.cpp). A float model maps the double weights and rounds each once
 /// (from igrf_series: the float weights, so rounded twice).
 template <class S>
 class igrf_derivative_model {
@@ -244,25 +247,36 @@ class igrf_derivative_model {
         for (int i = 0; i < 3; ++i) {
           const W wV = wj[d::igrf_xV + 2 * i];
           const W wW = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);  // W_n0 = 0
-          // The V weight slots of G_ix, G_iy, G_iz; their W weights are dW slots further.
+          // The V weight slots of G_ix, G_iy, G_iz (those stored: see igrf_grad_slot); their W
+          // weights are dW slots further.
           constexpr int dW = d::igrf_grad_W - d::igrf_grad_V;
-          const int gx = d::igrf_grad_V + 3 + 3 * i;
-          const int gy = gx + 1, gz = gx + 2;
-          if (m > 0) {
-            up[gx] += -c * wV;
-            up[gx + dW] += -c * wW;
-            um[gx] += f * c * wV;
-            um[gx + dW] += f * c * wW;
-            up[gy + dW] += -c * wV;
-            um[gy + dW] += -f * c * wV;
-            up[gy] += c * wW;
-            um[gy] += f * c * wW;
-          } else {
-            up[gx] += -W(2) * c * wV;
-            up[gy + dW] += -W(2) * c * wV;
+          const int sx = d::igrf_grad_slot(i, 0), sy = d::igrf_grad_slot(i, 1),
+                    sz = d::igrf_grad_slot(i, 2);
+          const int gx = d::igrf_grad_V + sx, gy = d::igrf_grad_V + sy, gz = d::igrf_grad_V + sz;
+          if (sx >= 0) {
+            if (m > 0) {
+              up[gx] += -c * wV;
+              up[gx + dW] += -c * wW;
+              um[gx] += f * c * wV;
+              um[gx + dW] += f * c * wW;
+            } else {
+              up[gx] += -W(2) * c * wV;
+            }
           }
-          uz[gz] += -W(2) * c * dz * wV;
-          uz[gz + dW] += -W(2) * c * dz * wW;
+          if (sy >= 0) {
+            if (m > 0) {
+              up[gy + dW] += -c * wV;
+              um[gy + dW] += -f * c * wV;
+              up[gy] += c * wW;
+              um[gy] += f * c * wW;
+            } else {
+              up[gy + dW] += -W(2) * c * wV;
+            }
+          }
+          if (sz >= 0) {
+            uz[gz] += -W(2) * c * dz * wV;
+            uz[gz + dW] += -W(2) * c * dz * wW;
+          }
         }
       }
     }
@@ -273,13 +287,13 @@ class igrf_derivative_model {
   }
 
   /// B [T] and G [T/m] in E components at (x, y, z) [m]: the recursion of synthesise_E to
-  /// degree N + 2 on the gradient layout, 12 weighted sums (B, then G row-major).
+  /// degree N + 2 on the gradient layout, 8 weighted sums (B, then G's independent entries).
   field_and_gradient<S> synthesise_gradient_E(const S& x, const S& y, const S& z) const noexcept {
     using std::sqrt;
     namespace d = detail;
     constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs;
     using acc_t = Eigen::Matrix<S, K, 1>;
-    using weights = Eigen::Map<const acc_t>;  // 12 contiguous weights, unaligned
+    using weights = Eigen::Map<const acc_t>;  // 8 contiguous weights, unaligned
     const int top = field_.max_degree_ + 2;   // G of degree n uses V/W of degree n + 2
     const S inv_r2 = S(1) / (x * x + y * y + z * z);
     const S a_r2 = field_.a_ * inv_r2;
@@ -329,8 +343,11 @@ class igrf_derivative_model {
     const acc_t acc = accV + accW;
     field_and_gradient<S> out;
     out.B_E = Vector3<S>(acc[0], acc[1], acc[2]);
-    for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) out.G_E(i, k) = acc[3 + 3 * i + k];
+    // Outside the sources B = -grad V and div B = 0: G is symmetric and trace-free, so its
+    // five independent entries are summed and the other four follow.
+    out.G_E << acc[3], acc[4], acc[5],  //
+        acc[4], acc[6], acc[7],         //
+        acc[5], acc[7], -(acc[3] + acc[6]);
     return out;
   }
 

@@ -48,13 +48,20 @@ constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n
 
 /// Layout of the field-and-gradient terms (igrf_model::field_and_gradient_E): the gradient of
 /// degree n uses V/W of degree n + 2, so one term per V_n''m''/W_n''m'' with n'' = 0..15, column-
-/// major like the field's, each term igrf_grad_term_size numbers: k1, k2, then for each of 12
-/// outputs (Bx, By, Bz, then G_xx, G_xy, ..., G_zz row-major, G_ik = dB_i/dx_k) the weight of V
-/// (at igrf_grad_V + k) and of W (at igrf_grad_W + k): the 12 V weights, then the 12 W weights,
-/// contiguous so that the 12 sums vectorise.
+/// major like the field's, each term igrf_grad_term_size numbers: k1, k2, then for each of 8
+/// outputs (Bx, By, Bz, then G_xx, G_xy, G_xz, G_yy, G_yz, G_ik = dB_i/dx_k: the independent
+/// entries of a symmetric, trace-free G) the weight of V (at igrf_grad_V + k) and of W (at
+/// igrf_grad_W + k): the 8 V weights, then the 8 W weights, contiguous so that the 8 sums
+/// vectorise.
 inline constexpr int igrf_grad_degree = igrf_storage_degree + 2;
 inline constexpr int igrf_grad_num_terms = tri(igrf_grad_degree + 1, 0);  // n'' <= 15: 136
-inline constexpr int igrf_grad_outputs = 12;
+inline constexpr int igrf_grad_outputs = 8;
+/// The output slot of G_ik (i <= k, not G_zz), counted from the first G slot (3); -1 for the
+/// entries the layout does not store (G_yx, G_zx, G_zy: the symmetric ones; G_zz = -G_xx - G_yy).
+constexpr int igrf_grad_slot(int i, int k) noexcept {
+  constexpr int slot[3][3] = {{3, 4, 5}, {-1, 6, 7}, {-1, -1, -1}};
+  return slot[i][k];
+}
 inline constexpr int igrf_grad_weight = 2;
 inline constexpr int igrf_grad_term_size = igrf_grad_weight + 2 * igrf_grad_outputs;
 inline constexpr int igrf_grad_V = igrf_grad_weight;
