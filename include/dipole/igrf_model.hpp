@@ -17,6 +17,7 @@
 #include <type_traits>
 
 #include "dipole/detail/igrf_factors.hpp"
+#include "dipole/detail/vw_pair.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/ned.hpp"
@@ -304,7 +305,11 @@ class igrf_model {
     static_assert(d::igrf_xW == d::igrf_xV + 1 && d::igrf_yW == d::igrf_yV + 1 &&
                       d::igrf_zW == d::igrf_zV + 1,
                   "dipole: a term's V and W weights must be adjacent");
-    using pair = Eigen::Array<T, 2, 1>;
+    // Packed only where Eigen vectorises a pair (two doubles in one SSE2 or NEON register);
+    // elsewhere (float, a microcontroller, AutoDiff) two plain scalars, so that no unvectorised
+    // Eigen expression costs calls at -Os (docs/embedded.md counts the instructions).
+    constexpr bool packed = std::is_same_v<S, T> && detail::vectorised_pair<T>;
+    using pair = std::conditional_t<packed, Eigen::Array<T, 2, 1>, detail::scalar_pair<T>>;
     struct sums {
       pair x, y, z;
     };
@@ -326,12 +331,12 @@ class igrf_model {
       for (std::size_t s = 0; s < NW; ++s) {
         const S* ws = weights(s, term);
         sums& b = acc[s];
-        if constexpr (std::is_same_v<S, T>) {
+        if constexpr (packed) {
           using weight_pair = Eigen::Map<const pair>;
           b.x += weight_pair(ws + d::igrf_xV) * VW;
           b.y += weight_pair(ws + d::igrf_yV) * VW;
           b.z += weight_pair(ws + d::igrf_zV) * VW;
-        } else {  // e.g. an AutoDiffScalar T: the products S * T, lane by lane
+        } else {  // lane by lane (and for an AutoDiffScalar T, the products S * T)
           b.x[0] += ws[d::igrf_xV] * VW[0];
           b.x[1] += ws[d::igrf_xW] * VW[1];
           b.y[0] += ws[d::igrf_yV] * VW[0];

@@ -10,6 +10,7 @@
 #include "dipole/detail/igrf14_coefficients.hpp"
 #include "dipole/detail/igrf_factors.hpp"
 #include "dipole/detail/sgp4_deep_space.hpp"
+#include "dipole/detail/vw_pair.hpp"
 #include "dipole/detail/wmm2025_coefficients.hpp"
 #include "dipole/dipole.hpp"
 #include "dipole/direction.hpp"
