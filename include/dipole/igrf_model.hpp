@@ -317,8 +317,9 @@ class igrf_model {
     for (sums& b : acc) b.x = b.y = b.z = pair::Constant(T(0));
     // The weights of the term whose factors are at `term` in set s (the same offset in every
     // set's array).
-    const auto weights = [&](std::size_t s, const S* term) { return w[s] + (term - factors); };
-    const auto add_V = [&](const S* term, const T& V) {
+    const auto weights = [&](std::size_t s, const S* term)
+                             DIPOLE_ALWAYS_INLINE { return w[s] + (term - factors); };
+    const auto add_V = [&](const S* term, const T& V) DIPOLE_ALWAYS_INLINE {
       for (std::size_t s = 0; s < NW; ++s) {
         const S* ws = weights(s, term);
         sums& b = acc[s];
@@ -327,7 +328,7 @@ class igrf_model {
         b.z[0] += ws[d::igrf_zV] * V;
       }
     };
-    const auto add_VW = [&](const S* term, const pair& VW) {
+    const auto add_VW = [&](const S* term, const pair& VW) DIPOLE_ALWAYS_INLINE {
       for (std::size_t s = 0; s < NW; ++s) {
         const S* ws = weights(s, term);
         sums& b = acc[s];

@@ -7,6 +7,16 @@
 
 #include <Eigen/Core>
 
+// Inlines a small function (the synthesis' per-term lambdas) even at -Os, where a call per
+// term would double a microcontroller's instruction count (docs/embedded.md).
+#if !defined(DIPOLE_ALWAYS_INLINE)
+#if defined(__GNUC__)
+#define DIPOLE_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define DIPOLE_ALWAYS_INLINE
+#endif
+#endif
+
 namespace dipole::detail {
 
 /// Whether Eigen holds an Array<T, 2, 1> in one vector register (two doubles under SSE2 or
