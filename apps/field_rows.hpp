@@ -122,8 +122,9 @@ class igrf_rows {
   }
 
   /// The rows at the n <= max_block times t[j], `columns()` values each from rows + j * stride:
-  /// fill()'s values bit for bit, with the field of every row without the rate from one
-  /// igrf_field_E_batch call (the vectorised synthesis, bit-identical to field_E).
+  /// fill()'s values, with the field of every row without the rate from one igrf_field_E_batch
+  /// call (the vectorised synthesis: bit-identical to field_E on a build without FMA
+  /// contraction, the default; within 2 x 32 eps |B| of it with -DDIPOLE_NATIVE=ON).
   static constexpr std::size_t max_block = 64;
   void fill_block(const double* t, std::size_t n, double* rows, std::size_t stride) const noexcept {
     if (rate_ || n > max_block) {

@@ -175,9 +175,11 @@ dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
 dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
 dipole_add_catch_test(test_igrf_gradient test_igrf_gradient.cpp)
 dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp)
-# Its AutoDiff values are compared bit for bit with the double path: the same operations only
-# if neither path is contracted into FMAs (x86-64 without -march has none; aarch64 contracts).
+# Its AutoDiff values are compared bit for bit with the double path, and the series' one-set and
+# two-set sums with each other at epoch instants: the same operations only if no path is
+# contracted into FMAs (x86-64 without -march has none; aarch64 contracts).
 target_compile_options(test_igrf_autodiff PRIVATE -ffp-contract=off)
+target_compile_options(test_igrf_series PRIVATE -ffp-contract=off)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp)
 # WMM2025 through the same synthesis, NOAA's test values, and the magnetic elements.

@@ -181,7 +181,9 @@ void igrf_field_E_batch_lanes(const igrf_model<S>& model, std::size_t count, con
 /// The instruction sets igrf_field_E_batch has a kernel for. `baseline` is the kernel compiled
 /// with the including translation unit's own flags (SSE2 on a default x86-64 build, whatever
 /// -march gives otherwise); the others exist only on x86-64 with GCC in a build that does not
-/// already target AVX2 (DIPOLE_BATCH_MULTIVERSION).
+/// already target AVX2 (DIPOLE_BATCH_MULTIVERSION). Like any header-only template code, the
+/// kernels assume one set of instruction-set flags per binary: translation units built with
+/// and without -mavx2 share the portable kernel's template instances.
 enum class simd_level { baseline, avx2, avx512 };
 
 /// The name of a level, for reports: "baseline", "avx2" or "avx512".
@@ -201,7 +203,9 @@ namespace detail {
 
 #if DIPOLE_BATCH_MULTIVERSION
 // The lane kernel recompiled for wider registers: `flatten` inlines it (and everything it calls)
-// so that all of it is generated for the target. Neither may contract a * b + c into one fused
+// so that all of it is generated for the target. The targets are lists of instruction sets, not
+// an `arch=`: GCC does not inline across different arches, which a -march=<older CPU> build
+// would make them. Neither may contract a * b + c into one fused
 // operation (AVX2 here is without FMA; AVX-512 implies FMA, hence fp-contract=off), so every
 // level performs the same IEEE operations in the same order and rounds the same: bit-identical
 // to the baseline kernel and to igrf_model::field_E. The lane counts are the fastest measured
@@ -215,7 +219,8 @@ __attribute__((target("avx2"), flatten)) void igrf_field_E_batch_avx2(const igrf
   igrf_field_E_batch_lanes<S, 8>(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
 }
 template <class S>
-__attribute__((target("arch=x86-64-v4"), optimize("fp-contract=off"), flatten)) void
+__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
+               optimize("fp-contract=off"), flatten)) void
 igrf_field_E_batch_avx512(const igrf_model<S>& model, std::size_t count, const S* x_m, const S* y_m,
                           const S* z_m, S* Bx_T, S* By_T, S* Bz_T) noexcept {
   igrf_field_E_batch_lanes<S, 16>(model, count, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
@@ -226,6 +231,9 @@ igrf_field_E_batch_avx512(const igrf_model<S>& model, std::size_t count, const S
 
 /// Whether this processor and build can run level's kernel.
 inline bool igrf_batch_supports(simd_level level) noexcept {
+#if DIPOLE_BATCH_MULTIVERSION
+  __builtin_cpu_init();  // idempotent; needed if called before libgcc's constructors ran
+#endif
   switch (level) {
     case simd_level::baseline: return true;
 #if DIPOLE_BATCH_MULTIVERSION
