@@ -29,8 +29,8 @@ struct igrf_field_and_sv {
 /// GeographicLib's per-call time rule). For one point per year, field_E (and field_and_sv_E)
 /// makes no model: one recursion at the point weighs the segment's two folded columns, about
 /// 1.6 syntheses' time in double, 0.6 of model_at then field_E (bench/bench_igrf.cpp,
-/// series_field_E); in float, whose (V, W) pairs do not vectorise, 1.9 syntheses, about 10%
-/// slower than model_at then field_E.
+/// series_field_E); in float, whose (V, W) pairs do not vectorise, 1.5 syntheses, about as
+/// fast as model_at then field_E.
 ///
 /// The fold is linear in the coefficients and the coefficients are linear in time between epochs,
 /// so interpolating the folded weights gives the same model as folding the interpolated
