@@ -21,6 +21,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/igrf_scales.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
@@ -416,18 +417,6 @@ dipole::Vector3<AD1> expected_igrf_ad(const orbit_params<double>& p,
   return f == frame::eci ? B_N : dipole::test::vector_reference_to_O(s, B_N);
 }
 
-/// The gradient's scale for rounding [T/m], sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m |g|+|h|
-/// (tests/test_igrf_gradient.cpp derives it).
-double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
-  double s = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) {
-    double sum = 0.0;
-    for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
-    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
-  }
-  return s;
-}
-
 Vector3d derivative(const dipole::Vector3<AD1>& v) {
   return Vector3d(v[0].derivatives()[0], v[1].derivatives()[0], v[2].derivatives()[0]);
 }
@@ -469,7 +458,7 @@ TEST_CASE("dipole-csv --model igrf --rate: the analytic rate is d/dt of the fiel
         const double B = Vector3d(ref[0].value(), ref[1].value(), ref[2].value()).norm();
         const double r = p.radius_m;
         const double tol = (2.0 * dipole::test::igrf_synthesis_rel<double> *
-                                gradient_scale_T_m(built.model, r) * r +
+                                dipole::test::gradient_scale_T_m(built.model, r) * r +
                             16 * eps * B + 16 * 9 * eps * W * std::abs(t) * 16 * B) *
                            W;
         CHECK((dB - derivative(ref)).norm() <= tol);

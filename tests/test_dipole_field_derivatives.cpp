@@ -14,6 +14,7 @@
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf.hpp"
 #include "support/catch.hpp"
+#include "support/igrf_scales.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 
@@ -93,17 +94,6 @@ void place(const point& p, bool geodetic, Vector3d& r_E, Matrix3d& C) {
   }
 }
 
-/// The size of the gradient for rounding [T/m] (tests/test_igrf_gradient.cpp derives it):
-/// sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m (|g| + |h|).
-double gradient_scale(const dipole::igrf_model<double>& m, double r) {
-  double s = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) {
-    double sum = 0.0;
-    for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
-    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
-  }
-  return s;
-}
 }  // namespace
 
 TEST_CASE("dipole-field --gradient: the library's gradient in the output's NED basis",
@@ -136,7 +126,7 @@ TEST_CASE("dipole-field --gradient: the library's gradient in the output's NED b
       // The app's series model (interpolated weights) against the rebuilt one, the inputs
       // converted on both sides (1 ulp each, moving G by (N + 3) of the scale per unit of
       // relative position) and the rotation: 2 x 32 eps + 16 eps of the gradient scale.
-      const double scale = gradient_scale(m, r_E.norm()) * 1e12;
+      const double scale = dipole::test::gradient_scale_T_m(m, r_E.norm()) * 1e12;
       CHECK((G_app - G_ref).cwiseAbs().maxCoeff() <= 80 * eps * scale);
       // Symmetric and trace-free: each entry rounded within that budget.
       CHECK((G_app - G_app.transpose()).cwiseAbs().maxCoeff() <= 80 * eps * scale);

@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/igrf_scales.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/random_igrf_inputs.hpp"
 
@@ -20,20 +21,13 @@ using namespace dipole;
 namespace {
 using AD3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
 
-/// The gradient's size for rounding [T/m]: sum_n (n + 2)/r (a/r)^(n+2) (2n + 1) sum_m |g|+|h|
-/// (tests/test_igrf_gradient.cpp derives it); with rates = true the same of the SV's rates
-/// [T/(m yr)].
+/// The gradient's size for rounding [T/m] (support/igrf_scales.hpp); with rates = true the
+/// same of the SV's rates [T/(m yr)].
 double gradient_scale_T_m(const igrf_derivative_model<double>& m_d, double r, bool rates = false) {
-  const igrf_model<double>& m = m_d.model();
-  double s = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) {
-    double sum = 0.0;
-    for (int k = 0; k <= n; ++k)
-      sum += rates ? std::abs(m_d.g_rate_T_per_yr(n, k)) + std::abs(m_d.h_rate_T_per_yr(n, k))
-                   : std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
-    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
-  }
-  return s;
+  if (!rates) return test::gradient_scale_T_m(m_d.model(), r);
+  return test::gradient_scale(m_d.model(), r, [&](char kind, int n, int k) {
+    return kind == 'g' ? m_d.g_rate_T_per_yr(n, k) : m_d.h_rate_T_per_yr(n, k);
+  });
 }
 
 Vector3<AD3> seeded(const Eigen::Vector3d& r) {

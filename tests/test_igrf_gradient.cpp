@@ -16,6 +16,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/igrf_scales.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/random_igrf_inputs.hpp"
 
@@ -24,28 +25,10 @@ using namespace dipole;
 namespace {
 
 using AD3 = Eigen::AutoDiffScalar<Eigen::Vector3d>;
+using test::degree_bound_T;
+using test::field_scale_T;
+using test::gradient_scale_T_m;
 
-/// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T]: a bound on |B_n| anywhere on the
-/// sphere of radius r (each component of -grad of a unit Schmidt harmonic is at most
-/// (n + 1) |P| + n |dP| + n |P/sin| <= 2n + 1 in size, |P_n^m| <= 1).
-double degree_bound_T(const igrf_model<double>& m, int n, double r) {
-  double sum = 0.0;
-  for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
-  return std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
-}
-
-/// The field's size for rounding, sum_n S_n [T], and the gradient's, sum_n (n + 2)/r S_n [T/m]
-/// (one derivative of a degree-n solid harmonic term r^-(n+2) scales it by <= (n + 2)/r).
-double field_scale_T(const igrf_model<double>& m, double r) {
-  double s = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) s += degree_bound_T(m, n, r);
-  return s;
-}
-double gradient_scale_T_m(const igrf_model<double>& m, double r) {
-  double s = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) s += double(n + 2) / r * degree_bound_T(m, n, r);
-  return s;
-}
 /// The third derivative's size, sum_n (n + 2)(n + 3)(n + 4)/r^3 S_n [T/m^3].
 double third_scale_T_m3(const igrf_model<double>& m, double r) {
   double s = 0.0;

@@ -22,6 +22,7 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 #include "dipole/wmm2025.hpp"
+#include "support/igrf_scales.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/tolerance.hpp"
 
@@ -37,20 +38,6 @@ namespace t = dipole::test;
 /// by at most the arguments' size over the result's (~100 rad of mean anomaly in a day on
 /// 6700 km: ~15 eps) and by Kepler's equation (1 / (1 - e) = 3.4 for Molniya); 64 eps.
 constexpr double sgp4_target_rel = 64 * t::eps<double>;
-
-/// S_n = (a/r)^(n+2) (2n + 1) sum_m (|g_nm| + |h_nm|) [T], a bound on |B_n| on the sphere of
-/// radius r, and the gradient's rounding scale sum_n (n + 2)/r S_n [T/m] (one derivative of a
-/// degree-n term r^-(n+2) scales it by at most (n + 2)/r): the scale on which
-/// tests/test_igrf_gradient.cpp ("gradient in float") states the float gradient's bound.
-double gradient_scale_T_m(const dipole::igrf_model<double>& m, double r) {
-  double s = 0.0;
-  for (int n = 1; n <= m.max_degree(); ++n) {
-    double sum = 0.0;
-    for (int k = 0; k <= n; ++k) sum += std::abs(m.g_T(n, k)) + std::abs(m.h_T(n, k));
-    s += double(n + 2) / r * std::pow(m.reference_radius_m() / r, n + 2) * double(2 * n + 1) * sum;
-  }
-  return s;
-}
 
 /// The float gradient against the double one, per entry, two ways. (1) The bound
 /// tests/test_igrf_gradient.cpp states ("gradient in float"), on gradient_scale_T_m: the float
@@ -227,7 +214,7 @@ int main(int argc, char** argv) {
       const dipole::Vector3<double> Bf(as_float(h[0]), as_float(h[1]), as_float(h[2]));
       grad_B.add((Bf - fg.B_E).norm(), double(t::igrf_synthesis_rel<float>) * fg.B_E.norm() +
                                            32 * t::eps<double> * fg.B_E.norm());
-      const double scale = gradient_scale_T_m(gradient_d.model(), r.norm());
+      const double scale = t::gradient_scale_T_m(gradient_d.model(), r.norm());
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) {
           const double e = std::abs(double(as_float(h[3 + 3 * i + j])) - fg.G_E(i, j));
