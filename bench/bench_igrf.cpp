@@ -68,6 +68,7 @@ struct point_set {
   std::vector<double> x_m, y_m, z_m;  // r_E_m as structure of arrays, for the batch
   std::vector<float> x_m_float, y_m_float, z_m_float;
   std::vector<double> radius_m, colat_rad, lon_rad, years;
+  std::vector<double> track_years;  // 1 Hz from 2025.3: one segment, as a day's track has
 };
 
 const point_set& points() {
@@ -83,6 +84,7 @@ const point_set& points() {
       s.colat_rad.push_back(colat);
       s.lon_rad.push_back(lon);
       s.years.push_back(1900.0 + 135.0 * u(rng));
+      s.track_years.push_back(2025.3 + k / (365.25 * 86400.0));
       s.r_E_m.emplace_back(r * std::sin(colat) * std::cos(lon), r * std::sin(colat) * std::sin(lon),
                            r * std::cos(colat));
       s.r_E_m_float.push_back(s.r_E_m.back().cast<float>());
@@ -311,6 +313,26 @@ void igrf_series_field_E(benchmark::State& state) {
   per_point(state);
 }
 
+// igrf_series_field_E_batch at each point's year: the years of a 1 Hz track (Track, one
+// segment: every block one two-set kernel call) or uniform over 1900-2035 (a segment per
+// point, mostly the one-point path).
+template <class S, bool Track>
+void igrf_series_field_E_batch(benchmark::State& state) {
+  static const dipole::igrf_series<S> series(13);  // static storage
+  const auto& p = points();
+  const std::vector<double>& years = Track ? p.track_years : p.years;
+  std::vector<S> x(p.x_m.begin(), p.x_m.end()), y(p.y_m.begin(), p.y_m.end()),
+      z(p.z_m.begin(), p.z_m.end());
+  std::vector<S> bx(x.size()), by(x.size()), bz(x.size());
+  for (auto _ : state) {
+    dipole::igrf_series_field_E_batch(series, x.size(), years.data(), x.data(), y.data(), z.data(),
+                                      bx.data(), by.data(), bz.data());
+    benchmark::DoNotOptimize(bx.data());
+    benchmark::ClobberMemory();
+  }
+  per_point(state);
+}
+
 void igrf_build_and_field_E_float(benchmark::State& state) {
   const auto& p = points();
   for (auto _ : state) {
@@ -492,6 +514,13 @@ int main(int argc, char** argv) {
   reg("igrf/series_field_E/double", igrf_series_field_E<double>, series_field_vs.c_str());
   reg("igrf/series_field_E/float", igrf_series_field_E<float>,
       "vs=igrf/series_model_at+field_E/float");
+  // The series batch against the series' one-point field_E (random years, as the batch's).
+  reg("igrf/series_field_E_batch_track/double", igrf_series_field_E_batch<double, true>,
+      "vs=igrf/series_field_E/double");
+  reg("igrf/series_field_E_batch_track/float", igrf_series_field_E_batch<float, true>,
+      "vs=igrf/series_field_E/float");
+  reg("igrf/series_field_E_batch_random_years/double", igrf_series_field_E_batch<double, false>,
+      "vs=igrf/series_field_E/double");
   reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
   reg(gl_same_year + 3, geographiclib_FieldGeocentric, "");

@@ -4,15 +4,19 @@
 // any count (0, 1, a tail that is not a multiple of the lane width), at the poles, in place,
 // without touching the outputs past count, and on every instruction-set level this processor
 // runs (simd_level).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "dipole/igrf.hpp"
 #include "dipole/igrf_batch.hpp"
+#include "dipole/igrf_series.hpp"
+#include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
 
@@ -218,4 +222,138 @@ TEMPLATE_TEST_CASE("a model that failed to build gives NaN in the batch, as fiel
     CHECK(std::isnan(by[k]));
     CHECK(std::isnan(bz[k]));
   }
+}
+
+namespace {
+
+/// Years for the series batch: a day of 1 Hz samples (one segment), a minute across an epoch,
+/// every epoch instant, uniform years over the set's whole span (the SV extrapolation too), and
+/// years the series refuses, interleaved so that blocks mix segments and refusals.
+std::vector<double> series_years(const igrf_coefficient_set& set, std::size_t random_count) {
+  std::vector<double> t;
+  const double seconds_per_year = 365.25 * 86400.0;
+  for (int k = 0; k < 300; ++k) t.push_back(2025.3 + 288.0 * k / seconds_per_year);
+  const double epoch = set.first_year() + double(set.epoch_step_years) * (set.num_epochs - 1);
+  for (int k = -40; k <= 40; ++k) t.push_back(epoch + k / seconds_per_year);
+  for (int e = 0; e < set.num_epochs; ++e)
+    t.push_back(set.first_year() + double(set.epoch_step_years) * e);
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> u(set.first_year(), set.valid_until_year);
+  for (std::size_t k = 0; k < random_count; ++k) {
+    t.push_back(u(rng));
+    if (k % 37 == 0) t.push_back(set.first_year() - 0.5);      // refused: before the first epoch
+    if (k % 53 == 0) t.push_back(set.valid_until_year + 1.0);  // refused: past the validity
+  }
+  return t;
+}
+
+/// Checks igrf_series_field_E_batch_at(level) against series.field_E at every point and year.
+template <class S>
+void check_series_batch(simd_level level, const igrf_series<S>& series,
+                        const igrf_coefficient_set& set, const std::vector<double>& years,
+                        const std::vector<std::size_t>& counts) {
+  const soa_points<S> p = test_points<S>(years.size());
+  const S sentinel = S(-7.25);
+  for (const std::size_t n : counts) {
+    INFO("count " << n);
+    const auto end = static_cast<std::ptrdiff_t>(n);
+    const std::vector<double> t(years.begin(), years.begin() + end);
+    const std::vector<S> x(p.x.begin(), p.x.begin() + end), y(p.y.begin(), p.y.begin() + end),
+        z(p.z.begin(), p.z.begin() + end);
+    std::vector<S> bx(n + 1, sentinel), by(n + 1, sentinel), bz(n + 1, sentinel);
+    REQUIRE(igrf_series_field_E_batch_at(level, series, n, t.data(), x.data(), y.data(), z.data(),
+                                         bx.data(), by.data(), bz.data()));
+    std::size_t mismatches = 0, refused = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vector3<S> r(x[k], y[k], z[k]);
+      const Vector3<S> B = series.field_E(t[k], r);
+      const Vector3<S> Bb(bx[k], by[k], bz[k]);
+      if (!series.status_at(t[k]).ok()) {
+        ++refused;
+        if (!(std::isnan(Bb[0]) && std::isnan(Bb[1]) && std::isnan(Bb[2]))) ++mismatches;
+      } else if (!may_fuse) {
+        // The same sums (the same operations in the same order), combined the same way.
+        if (!(Bb == B)) ++mismatches;
+      } else {
+        // Each path's two sums within a synthesis' rounding of the segment's end fields, plus
+        // 3 roundings of the combination (test_igrf_series.cpp's bound), twice: relative to the
+        // largest of the fields at the year and at the segment's ends.
+        const igrf_time_point when(set, static_cast<long double>(t[k]));
+        const double T_k = set.first_year() + double(set.epoch_step_years) * when.column;
+        const S scale = std::max({B.norm(), series.field_E(T_k, r).norm(),
+                                  series.field_E(T_k + double(set.epoch_step_years), r).norm()});
+        const S eps = std::numeric_limits<S>::epsilon();
+        if (!((Bb - B).norm() <= S(2) * (test::igrf_two_syntheses_rel<S> + S(8) * eps) * scale))
+          ++mismatches;
+      }
+    }
+    CHECK(mismatches == 0);
+    if (n == years.size()) CHECK(refused > 0);
+    CHECK(bx[n] == sentinel);  // nothing written past count
+    CHECK(by[n] == sentinel);
+    CHECK(bz[n] == sentinel);
+  }
+}
+
+}  // namespace
+
+TEMPLATE_TEST_CASE("the series batch gives series.field_E's value at every point's own year",
+                   "[igrf][batch][series]", float, double) {
+  using S = TestType;
+  for (const igrf_coefficient_set* set : {&igrf14, &wmm2025}) {
+    INFO(set->name);
+    const auto series = std::make_unique<igrf_series<S>>(*set);  // ~250 KB: not on the stack
+    REQUIRE(series->status().ok());
+    const std::vector<double> years = series_years(*set, 400);
+    std::size_t levels_run = 0;
+    for (const simd_level level : {simd_level::baseline, simd_level::avx2, simd_level::avx512}) {
+      INFO("level " << simd_level_name(level));
+      if (!igrf_batch_supports(level)) {
+        std::vector<S> b(3, S(-7.25));
+        const double t[3] = {2020.0, 2021.0, 2022.0};
+        const soa_points<S> p = test_points<S>(3);
+        CHECK_FALSE(igrf_series_field_E_batch_at(level, *series, 3, t, p.x.data(), p.y.data(),
+                                                 p.z.data(), b.data(), b.data(), b.data()));
+        CHECK(b == std::vector<S>(3, S(-7.25)));
+        continue;
+      }
+      ++levels_run;
+      // Around the 32-point block and the lane counts, and everything.
+      check_series_batch(level, *series, *set, years, {0, 1, 5, 31, 32, 33, 100, years.size()});
+    }
+    CHECK(levels_run >= 1);
+  }
+}
+
+TEMPLATE_TEST_CASE("the series batch works in place, at a lower degree too",
+                   "[igrf][batch][series]", float, double) {
+  using S = TestType;
+  const auto series = std::make_unique<igrf_series<S>>(8);
+  REQUIRE(series->status().ok());
+  const std::vector<double> years = series_years(igrf14, 50);
+  soa_points<S> p = test_points<S>(years.size());
+  const soa_points<S> original = p;
+  igrf_series_field_E_batch(*series, p.size(), years.data(), p.x.data(), p.y.data(), p.z.data(),
+                            p.x.data(), p.y.data(), p.z.data());
+  std::size_t mismatches = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vector3<S> B =
+        series->field_E(years[k], Vector3<S>(original.x[k], original.y[k], original.z[k]));
+    const Vector3<S> Bb(p.x[k], p.y[k], p.z[k]);
+    if (std::isnan(B[0])) {
+      if (!std::isnan(Bb[0])) ++mismatches;
+      continue;
+    }
+    // Bit for bit unless the build may fuse a * b + c: then the test above's bound, with the
+    // segment ends' fields taken as at most twice |B| (degree 8, r >= 0.9 a, 5-year steps).
+    const S bound =
+        may_fuse
+            ? S(4) * (test::igrf_two_syntheses_rel<S> + S(8) * std::numeric_limits<S>::epsilon()) *
+                  B.norm()
+            : S(0);
+    if (!((Bb - B).norm() <= bound)) ++mismatches;
+  }
+  CHECK(mismatches == 0);
+  igrf_series_field_E_batch<S>(*series, 0, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                               nullptr);
 }

@@ -22,6 +22,37 @@ struct igrf_field_and_sv {
   Vector3<S> dB_E_dt_T_per_yr;  ///< its secular variation at the fixed point [T/yr]
 };
 
+/// Where a decimal year falls in an igrf_series: the two weight columns whose syntheses S_0, S_1
+/// at a point give the field at that year, and how (igrf_series::weights_at). On a segment
+/// between epochs, S_1 is the next epoch's column: B = S_0 + w (S_1 - S_0), dB/dt = (S_1 - S_0) /
+/// step. Where S_1 is a rate (the SV column beyond the last epoch, or a narrow S's folded
+/// slope): B = S_0 + along S_1, dB/dt = S_1.
+template <class S>
+struct igrf_year_weights {
+  igrf_status status;   ///< status_at(year); the rest is meaningful only if it is ok()
+  const S* factors;     ///< the recursion factors (column S_0's: the rate columns have none)
+  const S* first;       ///< S_0's weights
+  const S* second;      ///< S_1's weights
+  bool second_is_rate;  ///< S_1 is a rate [T/yr], not the next epoch
+  S along;              ///< w (the segment's fraction), or t - T_k [yr] for a rate
+  S step_years;         ///< the epoch step [yr]
+  S radius_m;           ///< the reference radius a [m]
+  int max_degree;
+
+  /// B from the two sums (per component, or a whole vector: the same operations).
+  template <class T>
+  T field(const T& s0, const T& s1) const noexcept {
+    if (second_is_rate) return s0 + along * s1;
+    return s0 + along * (s1 - s0);
+  }
+  /// dB/dt [T/yr] from the two sums.
+  template <class T>
+  T secular_variation(const T& s0, const T& s1) const noexcept {
+    if (second_is_rate) return s1;
+    return (s1 - s0) / step_years;
+  }
+};
+
 /// Every epoch of a coefficient set folded once, so that a model for any decimal year costs one
 /// linear interpolation of the folded weights (model_at: about 1200 multiply-adds, which
 /// vectorise, into a 9 KB model) instead of the fold of every coefficient that rebuild() does:
@@ -181,33 +212,45 @@ class igrf_series {
   /// igrf_derivative_model's): (S(b) - S(a))/step in double; in float the sum of the slope
   /// folded in double, or of the SV, which keeps their precision. NaN if status_at fails.
   igrf_field_and_sv<S> field_and_sv_E(double decimal_year, const Vector3<S>& r_E) const noexcept {
-    if (!status_at(decimal_year).ok()) {
+    const igrf_year_weights<S> at = weights_at(decimal_year);
+    if (!at.status.ok()) {
       const Vector3<S> nan = Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
       return {nan, nan};
     }
+    const std::array<Vector3<S>, 2> sums = igrf_model<S>::template synthesise_sets_E<2>(
+        at.factors, {at.first, at.second}, radius_, max_degree_, r_E[0], r_E[1], r_E[2]);
+    return {at.field(sums[0], sums[1]), at.secular_variation(sums[0], sums[1])};
+  }
+
+  /// The two columns field_and_sv_E weighs at decimal_year and how it combines their sums (for
+  /// a synthesis of many points at once: igrf_series_field_E_batch). status_at(decimal_year)
+  /// first; the pointers are null if it fails.
+  igrf_year_weights<S> weights_at(double decimal_year) const noexcept {
+    igrf_year_weights<S> at{status_at(decimal_year),
+                            nullptr,
+                            nullptr,
+                            nullptr,
+                            false,
+                            S(0),
+                            static_cast<S>(set_->epoch_step_years),
+                            radius_,
+                            max_degree_};
+    if (!at.status.ok()) return at;
     const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
-    const S* a = columns_[static_cast<std::size_t>(when.column)].terms.data();
-    const S* rate = nullptr;          // a rate column, [T/yr]
-    long double along = when.weight;  // t - T_k [yr], the rate's factor
+    at.factors = at.first = columns_[static_cast<std::size_t>(when.column)].terms.data();
+    long double along = when.weight;  // w, or t - T_k [yr] for a rate
     if (when.use_sv) {
-      rate = columns_[static_cast<std::size_t>(set_->num_epochs)].terms.data();
+      at.second = columns_[static_cast<std::size_t>(set_->num_epochs)].terms.data();
+      at.second_is_rate = true;
     } else if constexpr (folds_slopes) {
-      rate = slopes_[static_cast<std::size_t>(when.column)].terms.data();
+      at.second = slopes_[static_cast<std::size_t>(when.column)].terms.data();
+      at.second_is_rate = true;
       along = when.weight * static_cast<long double>(set_->epoch_step_years);
+    } else {
+      at.second = columns_[static_cast<std::size_t>(when.column) + 1].terms.data();
     }
-    // The recursion factors from column a: the rate columns have none.
-    using model = igrf_model<S>;
-    if (rate != nullptr) {
-      const std::array<Vector3<S>, 2> sums = model::template synthesise_sets_E<2>(
-          a, {a, rate}, radius_, max_degree_, r_E[0], r_E[1], r_E[2]);
-      return {sums[0] + static_cast<S>(along) * sums[1], sums[1]};
-    }
-    const S* b = columns_[static_cast<std::size_t>(when.column) + 1].terms.data();
-    const std::array<Vector3<S>, 2> sums = model::template synthesise_sets_E<2>(
-        a, {a, b}, radius_, max_degree_, r_E[0], r_E[1], r_E[2]);
-    const Vector3<S> change = sums[1] - sums[0];
-    return {sums[0] + static_cast<S>(when.weight) * change,
-            change / static_cast<S>(set_->epoch_step_years)};
+    at.along = static_cast<S>(along);
+    return at;
   }
 
   /// How the fold went.
