@@ -249,35 +249,73 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       }
     }
   };
+  // Rows in chunks. The plain field (no rate, no sensor, not the body frame) of a chunk goes
+  // through field_along_trajectory_batch: the series' synthesis many samples at a time, the
+  // same values as field_along_trajectory's.
+  constexpr std::size_t chunk = 32;
+  const bool batched = !c.states_only && !c.body && !sensor.has_sensor() && !c.rate;
+  auto fill_chunk = [&](std::int64_t k0, std::size_t n, split_instant* when, double* rows) {
+    if (!batched) {
+      for (std::size_t j = 0; j < n; ++j)
+        sample(k0 + std::int64_t(j), when[j], rows + j * max_values);
+      return;
+    }
+    dipole::julian_date jd[chunk];
+    dipole::Vector3<double> r[chunk], v[chunk];
+    dipole::state_frame frame[chunk];
+    std::size_t row_of[chunk];
+    std::size_t g = 0;  // the rows whose state is had
+    for (std::size_t j = 0; j < n; ++j) {
+      std::fill(rows + j * max_values, rows + j * max_values + values, std::nan(""));
+      if (!state_at(c, k0 + std::int64_t(j), r[g], v[g], frame[g], when[j])) continue;
+      jd[g] = utc_jd(when[j]);
+      row_of[g++] = j;
+    }
+    dipole::trajectory_field_sample<double> f[chunk];
+    dipole::field_along_trajectory_batch<double>(model, g, jd, r, v, frame, c.frame, c.eo, f);
+    for (std::size_t q = 0; q < g; ++q) {
+      const std::size_t j = row_of[q];
+      const double t = c.plan.time(c.eph, k0 + std::int64_t(j));
+      dipole::app::fill_track_row(f[q], t - t_first, false, rows + j * max_values);
+    }
+  };
+  // encode(when, row, at) writes one row at `at` and returns its end.
+  auto encode_ranges_with = [&](auto encode) {
+    return [&, encode](std::int64_t k_begin, std::int64_t k_end, char* at) {
+      split_instant when[chunk];
+      double rows[chunk * max_values];
+      for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
+        const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));
+        fill_chunk(k0, n, when, rows);
+        for (std::size_t j = 0; j < n; ++j) at = encode(when[j], rows + j * max_values, at);
+      }
+      return at;
+    };
+  };
   if (c.npy) {
     app::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
     if (const int err = npy.begin()) return err;
-    auto encode_record = [&](std::int64_t k, char* at) {
-      split_instant when{};
-      double row[max_values];
-      sample(k, when, row);
+    auto encode_record = [&](const split_instant& when, const double* row, char* at) {
       at = app::npy_put_datetime64_us(at, app::utc_unix_us(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
       return at;
     };
-    if (const int err = app::stream_encoded_rows(out.fd(), c.plan.count, npy.row_bytes(), threads,
-                                                 encode_record, [](std::int64_t) {}))
+    if (const int err =
+            app::stream_encoded_ranges(out.fd(), c.plan.count, npy.row_bytes(), threads,
+                                       encode_ranges_with(encode_record), [](std::int64_t) {}))
       return err;
     npy.add_rows_written(std::uint64_t(c.plan.count));
     return npy.finish();
   }
   const std::size_t max_row_bytes = 40 + (max_values + 1) * (app::csv_writer::max_number_chars + 1);
-  auto encode_row = [&](std::int64_t k, char* at) {
-    split_instant when{};
-    double row[max_values];
-    sample(k, when, row);
+  auto encode_row = [&](const split_instant& when, const double* row, char* at) {
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
     return app::csv_writer::format_row(at, row, values);
   };
-  return app::stream_encoded_rows(out.fd(), c.plan.count, max_row_bytes, threads, encode_row,
-                                  [](std::int64_t) {});
+  return app::stream_encoded_ranges(out.fd(), c.plan.count, max_row_bytes, threads,
+                                    encode_ranges_with(encode_row), [](std::int64_t) {});
 }
 
 }  // namespace

@@ -339,6 +339,8 @@ dipole_require_test_tool(ERFA _dipole_have_erfa
 dipole_add_flight_rules_test(flight_rules_time compile_only/flight_rules_time.cpp)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
 dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
+# The trajectory batch against the one-sample field (include/dipole/trajectory_field.hpp).
+dipole_add_catch_test(test_trajectory_batch test_trajectory_batch.cpp)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
 
 # Every public and detail header in one TU with -Wshadow -Werror, and a check that the TU does

@@ -30,7 +30,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <type_traits>
+#include <utility>
 
 #include "dipole/earth_orientation.hpp"
 #include "dipole/frames.hpp"
@@ -147,26 +150,40 @@ Vector3<S> ned_transport_rate(const geodetic_position<S>& g, const Vector3<S>& v
 }
 }  // namespace detail
 
-/// The field of `model` (an adapter of dipole/trajectory_models.hpp) at the state (r_m, v_m_s)
-/// given in `in_frame` at the UTC Julian date utc, in `out_frame`; with `want_rate`, also its
-/// time derivative seen in out_frame. noexcept, no allocation.
+namespace detail {
+
+/// What a sample computes before its field and uses after it: the GCRF <-> ITRF frame (the
+/// identity unless a GCRF quantity is used), the GCRF state, and the instants (a TEME output
+/// frame is made from them).
+template <class S>
+struct trajectory_frames {
+  earth_frame<S> ef{Matrix3<S>::Identity(), Vector3<S>::Zero()};
+  Vector3<S> r_I = Vector3<S>::Zero(), v_I = Vector3<S>::Zero();
+  julian_date tt{}, ut1{};
+};
+
+/// The sample up to its field: out's error (if any), decimal year, ITRF state and geodetic
+/// position, and the frames trajectory_finish needs.
 template <class S, class Model>
-trajectory_field_sample<S> field_along_trajectory(
-    const Model& model, const julian_date& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
-    state_frame in_frame, field_frame out_frame, bool want_rate,
-    const earth_orientation_inputs& eo = {}) noexcept {
-  DIPOLE_REQUIRE_SCALAR(S);
-  trajectory_field_sample<S> out;
-  if (!detail::finite_state(r_m, v_m_s)) {
+trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& utc,
+                                        const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+                                        state_frame in_frame, field_frame out_frame,
+                                        const earth_orientation_inputs& eo,
+                                        trajectory_field_sample<S>& out) noexcept {
+  trajectory_frames<S> fr;
+  out = trajectory_field_sample<S>{};
+  if (!finite_state(r_m, v_m_s)) {
     out.error.problem = trajectory_field_problem::state_not_finite;
-    return out;
+    return fr;
   }
   const sample_instant when = instant_from_utc(utc, eo);
   if (!when.ok()) {
     out.error.problem = trajectory_field_problem::bad_time;
     out.error.time = when.error;
-    return out;
+    return fr;
   }
+  fr.tt = when.tt;
+  fr.ut1 = when.ut1;
   out.decimal_year = when.decimal_year;
   const field_model_check valid = model.check(when.decimal_year);
   if (!valid.ok()) {
@@ -175,14 +192,14 @@ trajectory_field_sample<S> field_along_trajectory(
                  when.decimal_year,
                  valid.valid_from_year,
                  valid.valid_until_year};
-    return out;
+    return fr;
   }
 
   // The state in GCRF and in ITRF. The GCRF frame (precession-nutation: most of a sample's
   // cost) only where a GCRF quantity is used: a GCRF or EME2000 state, GCRF or orbit components.
   const bool gcrf_used = in_frame == state_frame::gcrf || in_frame == state_frame::eme2000 ||
                          out_frame == field_frame::gcrf || out_frame == field_frame::orbit;
-  earth_frame<S> ef{Matrix3<S>::Identity(), Vector3<S>::Zero()};  // unused unless gcrf_used
+  earth_frame<S>& ef = fr.ef;
   if (gcrf_used) ef = earth_frame_at<S>(when.tt, when.ut1, eo.pm);
   Vector3<S> r_I = r_m, v_I = v_m_s, r_E = r_m, v_E = v_m_s;
   switch (in_frame) {
@@ -209,21 +226,22 @@ trajectory_field_sample<S> field_along_trajectory(
       if (gcrf_used) r_I = ef.position_gcrf(r_E), v_I = ef.velocity_gcrf(r_E, v_E);
       break;
   }
+  fr.r_I = r_I;
+  fr.v_I = v_I;
   out.r_itrf_m = r_E;
   out.v_itrf_m_s = v_E;
   out.geodetic = geodetic_from_position_E<S>(r_E);
+  return fr;
+}
 
-  // One model per sample: with the rate, B and dB_E/dt (along the ECEF velocity, plus the
-  // secular variation at fixed r) come from the same one.
-  Vector3<S> B_E, dB_E = Vector3<S>::Zero();
-  if (want_rate) {
-    const field_and_rate<S> f = model.field_and_rate_E(when.decimal_year, r_E, v_E);
-    B_E = f.B_E;
-    dB_E = f.dB_E_dt_T_s;
-  } else {
-    B_E = model.field_E(when.decimal_year, r_E);
-  }
-
+/// The sample after its field: B_E (and with want_rate dB_E/dt, both ECEF components) in
+/// out_frame, into out.
+template <class S>
+void trajectory_finish(const trajectory_frames<S>& fr, const Vector3<S>& B_E,
+                       const Vector3<S>& dB_E, field_frame out_frame, bool want_rate,
+                       const earth_orientation_inputs& eo,
+                       trajectory_field_sample<S>& out) noexcept {
+  const earth_frame<S>& ef = fr.ef;
   const Vector3<S>& w_E = ef.omega_itrf;
   switch (out_frame) {
     case field_frame::itrf:
@@ -235,7 +253,7 @@ trajectory_field_sample<S> field_along_trajectory(
       if (want_rate) out.dB_dt_T_s = ef.gcrf_to_itrf.transpose() * (dB_E + w_E.cross(B_E));
       break;
     case field_frame::teme: {
-      const earth_frame<S> tf = teme_frame_at<S>(when.tt, when.ut1, eo.pm);
+      const earth_frame<S> tf = teme_frame_at<S>(fr.tt, fr.ut1, eo.pm);
       out.B_T = tf.gcrf_to_itrf.transpose() * B_E;  // gcrf_to_itrf holds TEME -> ITRF here
       if (want_rate)
         out.dB_dt_T_s = tf.gcrf_to_itrf.transpose() * (dB_E + tf.omega_itrf.cross(B_E));
@@ -250,25 +268,112 @@ trajectory_field_sample<S> field_along_trajectory(
       const Matrix3<S> C_NE = dcm_NED_E_from_trig<S>(cl, sl, so, co);
       out.B_T = C_NE * B_E;
       if (want_rate) {
-        const Vector3<S> rho = detail::ned_transport_rate<S>(out.geodetic, C_NE * v_E);
+        const Vector3<S> rho = ned_transport_rate<S>(out.geodetic, C_NE * out.v_itrf_m_s);
         out.dB_dt_T_s = rate_in_turning_frame<S>(C_NE, rho, out.B_T, dB_E);
       }
       break;
     }
     case field_frame::orbit: {
-      const Matrix3<S> C_ON = dcm_ON<S>(r_I, v_I);
+      const Matrix3<S> C_ON = dcm_ON<S>(fr.r_I, fr.v_I);
       const Matrix3<S> C_NE = ef.gcrf_to_itrf.transpose();
       const Vector3<S> B_N = C_NE * B_E;
       out.B_T = C_ON * B_N;
       if (want_rate) {
         const Vector3<S> dB_N = C_NE * (dB_E + w_E.cross(B_E));
-        out.dB_dt_T_s = rate_O_from_N<S>(C_ON, omega_ON_O<S>(r_I, v_I), out.B_T, dB_N);
+        out.dB_dt_T_s = rate_O_from_N<S>(C_ON, omega_ON_O<S>(fr.r_I, fr.v_I), out.B_T, dB_N);
       }
       break;
     }
   }
-  if (!want_rate) out.dB_dt_T_s = Vector3<S>::Constant(detail::quiet_nan<S>());
+  if (!want_rate) out.dB_dt_T_s = Vector3<S>::Constant(quiet_nan<S>());
+}
+
+/// Whether Model has field_E_batch (dipole/trajectory_models.hpp).
+template <class Model, class S, class = void>
+struct has_field_E_batch : std::false_type {};
+template <class Model, class S>
+struct has_field_E_batch<
+    Model, S,
+    std::void_t<decltype(std::declval<const Model&>().field_E_batch(
+        std::size_t{}, static_cast<const double*>(nullptr), static_cast<const S*>(nullptr),
+        static_cast<const S*>(nullptr), static_cast<const S*>(nullptr), static_cast<S*>(nullptr),
+        static_cast<S*>(nullptr), static_cast<S*>(nullptr)))>> : std::true_type {};
+
+}  // namespace detail
+
+/// The field of `model` (an adapter of dipole/trajectory_models.hpp) at the state (r_m, v_m_s)
+/// given in `in_frame` at the UTC Julian date utc, in `out_frame`; with `want_rate`, also its
+/// time derivative seen in out_frame. noexcept, no allocation.
+template <class S, class Model>
+trajectory_field_sample<S> field_along_trajectory(
+    const Model& model, const julian_date& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+    state_frame in_frame, field_frame out_frame, bool want_rate,
+    const earth_orientation_inputs& eo = {}) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  trajectory_field_sample<S> out;
+  const detail::trajectory_frames<S> fr =
+      detail::trajectory_prelude(model, utc, r_m, v_m_s, in_frame, out_frame, eo, out);
+  if (!out.ok()) return out;
+  // One model per sample: with the rate, B and dB_E/dt (along the ECEF velocity, plus the
+  // secular variation at fixed r) come from the same one.
+  Vector3<S> B_E, dB_E = Vector3<S>::Zero();
+  if (want_rate) {
+    const field_and_rate<S> f =
+        model.field_and_rate_E(out.decimal_year, out.r_itrf_m, out.v_itrf_m_s);
+    B_E = f.B_E;
+    dB_E = f.dB_E_dt_T_s;
+  } else {
+    B_E = model.field_E(out.decimal_year, out.r_itrf_m);
+  }
+  detail::trajectory_finish<S>(fr, B_E, dB_E, out_frame, want_rate, eo, out);
   return out;
+}
+
+/// field_along_trajectory without the rate at `count` samples (utc[k], r_m[k], v_m_s[k],
+/// in_frame[k]) into out[k]: the same values, with the field of a model that has field_E_batch
+/// (IGRF, WMM: the series batch, each sample at its own year) synthesised many samples at a
+/// time. A sample with an error gets it, as field_along_trajectory gives it. noexcept, no
+/// allocation: 32 samples' frames (about 6 KB in double) on the stack.
+template <class S, class Model>
+void field_along_trajectory_batch(const Model& model, std::size_t count, const julian_date* utc,
+                                  const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                  const state_frame* in_frame, field_frame out_frame,
+                                  const earth_orientation_inputs& eo,
+                                  trajectory_field_sample<S>* out) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  constexpr std::size_t chunk = 32;
+  detail::trajectory_frames<S> fr[chunk];
+  std::size_t index[chunk];
+  double year[chunk];
+  S x[chunk], y[chunk], z[chunk];
+  for (std::size_t from = 0; from < count; from += chunk) {
+    const std::size_t n = count - from < chunk ? count - from : chunk;
+    std::size_t g = 0;  // the samples of the chunk that reach their field
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t k = from + j;
+      trajectory_field_sample<S>& o = out[k];
+      fr[j] = detail::trajectory_prelude(model, utc[k], r_m[k], v_m_s[k], in_frame[k], out_frame,
+                                         eo, o);
+      if (!o.ok()) continue;
+      index[g] = j;
+      year[g] = o.decimal_year;
+      x[g] = o.r_itrf_m[0], y[g] = o.r_itrf_m[1], z[g] = o.r_itrf_m[2];
+      ++g;
+    }
+    if constexpr (detail::has_field_E_batch<Model, S>::value) {
+      model.field_E_batch(g, year, x, y, z, x, y, z);  // in place: B over the positions
+    } else {
+      for (std::size_t q = 0; q < g; ++q) {
+        const Vector3<S> B = model.field_E(year[q], Vector3<S>(x[q], y[q], z[q]));
+        x[q] = B[0], y[q] = B[1], z[q] = B[2];
+      }
+    }
+    for (std::size_t q = 0; q < g; ++q) {
+      const std::size_t j = index[q];
+      detail::trajectory_finish<S>(fr[j], Vector3<S>(x[q], y[q], z[q]), Vector3<S>::Zero(),
+                                   out_frame, false, eo, out[from + j]);
+    }
+  }
 }
 
 }  // namespace dipole

@@ -12,12 +12,19 @@
 //   field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
 //                                      const Vector3<S>& v_E_m_s) const noexcept;
 // the last giving B_E [T] and dB_E/dt [T/s] = G_E v_E (along the ECEF velocity) + the secular
-// variation at fixed r_E, from one model per sample; its B_E is field_E's, bit for bit.
+// variation at fixed r_E, from one model per sample; its B_E is field_E's, bit for bit. A model
+// may also have
+//   void field_E_batch(std::size_t count, const double* decimal_year, const S* x_m,
+//                      const S* y_m, const S* z_m, S* Bx_T, S* By_T, S* Bz_T) const noexcept;
+// field_E at many points, each at its own year (the IGRF and WMM adapters: the series batch);
+// without it, field_along_trajectory_batch calls field_E point by point.
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 #include "dipole/epoch_dipole.hpp"
+#include "dipole/igrf_batch.hpp"
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
@@ -116,6 +123,12 @@ class trajectory_igrf_model {
 
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
     return series_->field_E(decimal_year, r_E_m);
+  }
+  /// field_E at `count` points, each at its own year: igrf_series_field_E_batch, bit for bit
+  /// field_E's values (on a build without FMA contraction).
+  void field_E_batch(std::size_t count, const double* decimal_year, const S* x_m, const S* y_m,
+                     const S* z_m, S* Bx_T, S* By_T, S* Bz_T) const noexcept {
+    igrf_series_field_E_batch(*series_, count, decimal_year, x_m, y_m, z_m, Bx_T, By_T, Bz_T);
   }
   field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
                                      const Vector3<S>& v_E_m_s) const noexcept {
