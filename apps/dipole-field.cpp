@@ -6,6 +6,7 @@
 // (with --elements also D_deg,I_deg,H_nT) per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
 // call the library, write. No iostream; output through one buffer and write(2), numbers with
 // std::to_chars (shortest round trip).
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -146,6 +147,58 @@ int main(int argc, char** argv) {
     if (bad_lines <= max_messages)
       std::fprintf(stderr, "%s: line %lld: %s\n", program, line_no, what.c_str());
   };
+  // Good points wait in blocks: the field of a block is one batch synthesis, each point at
+  // its own year (field_evaluator::field_NED_years); then the rows, in input order.
+  constexpr std::size_t block_points = 512;
+  std::array<std::vector<double>, 4> pending;  // year, r or h [km], colatitude, longitude [deg]
+  for (std::vector<double>& column : pending) column.reserve(block_points);
+  std::vector<double> block_B(3 * block_points);
+  auto write_pending = [&] {
+    const std::size_t count = pending[0].size();
+    eval.field_NED_years(count, pending[0].data(), pending[1].data(), pending[2].data(),
+                         pending[3].data(), block_B.data());
+    for (std::size_t p = 0; p < count && !write_failed; ++p) {
+      const double v[4] = {pending[0][p], pending[1][p], pending[2][p], pending[3][p]};
+      const dipole::Vector3<double> B_nT =
+          dipole::Vector3<double>(block_B[3 * p], block_B[3 * p + 1], block_B[3 * p + 2]) *
+          static_cast<double>(dipole::constants::nanotesla_per_tesla);
+      const double deg = 180.0 / double(dipole::constants::pi);
+      double row[4 + 3 + 4 + 3 + 9] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
+      std::size_t n = 4;
+      if (opt.elements) {
+        const dipole::magnetic_elements<double> e =
+            dipole::magnetic_elements_from_NED<double>(B_nT);
+        row[n++] = e.declination_rad * deg, row[n++] = e.inclination_rad * deg;
+        row[n++] = e.horizontal;
+      }
+      if (opt.sv || opt.gradient) {
+        ned_derivatives d{dipole::Vector3<double>::Constant(std::nan("")),
+                          dipole::Matrix3<double>::Constant(std::nan(""))};
+        if (eval.prepare(v[0])) d = eval.derivatives(v[1], v[2], v[3]);  // accepted: it succeeds
+        if (opt.sv) {
+          const dipole::Vector3<double> sv_nT =
+              d.sv_T_per_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);
+          row[n++] = sv_nT[0], row[n++] = sv_nT[1], row[n++] = sv_nT[2];
+          row[n++] = B_nT.dot(sv_nT) / row[3];  // dF/dt = B . dB/dt / F
+          if (opt.elements) {
+            const dipole::magnetic_element_rates<double> r =
+                dipole::magnetic_element_rates_from_NED<double>(B_nT, sv_nT);
+            row[n++] = r.declination_rad * deg, row[n++] = r.inclination_rad * deg;
+            row[n++] = r.horizontal;
+          }
+        }
+        if (opt.gradient) {
+          // T/m -> nT/km: 1e9 nT/T x 1e3 m/km.
+          const double nT_km_per_T_m =
+              static_cast<double>(dipole::constants::nanotesla_per_tesla) * 1000.0;
+          for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) row[n++] = d.G_T_m(i, k) * nT_km_per_T_m;
+        }
+      }
+      if (!out.row(row, n)) write_failed = true;
+    }
+    for (std::vector<double>& column : pending) column.clear();
+  };
   // Longer lines are reported, not held: memory stays bounded whatever the input.
   constexpr std::size_t max_line_bytes = 4096;
   auto process_line = [&](std::string_view line) {
@@ -161,45 +214,13 @@ int main(int argc, char** argv) {
       case line_kind::bad: bad(why); return;
       case line_kind::point: break;
     }
-    if (!eval.prepare(v[0])) {  // cannot happen after the range check; kept as a guard
+    if (!eval.accepts(v[0])) {  // cannot happen after the range check; kept as a guard
       bad("decimal_year " + shortest(v[0]) + ": the model refuses it");
       return;
     }
     if (v[0] > set.warn_after_year) ++late_lines;
-    const dipole::Vector3<double> B_nT =
-        eval.field_NED(v[1], v[2], v[3]) *
-        static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    const double deg = 180.0 / double(dipole::constants::pi);
-    double row[4 + 3 + 4 + 3 + 9] = {B_nT[0], B_nT[1], B_nT[2], B_nT.norm()};
-    std::size_t n = 4;
-    if (opt.elements) {
-      const dipole::magnetic_elements<double> e = dipole::magnetic_elements_from_NED<double>(B_nT);
-      row[n++] = e.declination_rad * deg, row[n++] = e.inclination_rad * deg;
-      row[n++] = e.horizontal;
-    }
-    if (opt.sv || opt.gradient) {
-      const ned_derivatives d = eval.derivatives(v[1], v[2], v[3]);
-      if (opt.sv) {
-        const dipole::Vector3<double> sv_nT =
-            d.sv_T_per_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);
-        row[n++] = sv_nT[0], row[n++] = sv_nT[1], row[n++] = sv_nT[2];
-        row[n++] = B_nT.dot(sv_nT) / row[3];  // dF/dt = B . dB/dt / F
-        if (opt.elements) {
-          const dipole::magnetic_element_rates<double> r =
-              dipole::magnetic_element_rates_from_NED<double>(B_nT, sv_nT);
-          row[n++] = r.declination_rad * deg, row[n++] = r.inclination_rad * deg;
-          row[n++] = r.horizontal;
-        }
-      }
-      if (opt.gradient) {
-        // T/m -> nT/km: 1e9 nT/T x 1e3 m/km.
-        const double nT_km_per_T_m =
-            static_cast<double>(dipole::constants::nanotesla_per_tesla) * 1000.0;
-        for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) row[n++] = d.G_T_m(i, k) * nT_km_per_T_m;
-      }
-    }
-    if (!out.row(row, n)) write_failed = true;
+    for (int c = 0; c < 4; ++c) pending[std::size_t(c)].push_back(v[c]);
+    if (pending[0].size() == block_points) write_pending();
   };
 
   // A line split across blocks is kept up to one byte past the limit: enough to report it.
@@ -232,6 +253,7 @@ int main(int argc, char** argv) {
     append_capped(carry, in.data() + start, got - start);
   }
   if (!carry.empty() && !write_failed) process_line(carry);  // last line without a newline
+  if (!write_failed && !pending[0].empty()) write_pending();
   if (!write_failed && !out.flush()) write_failed = true;
 
   if (write_failed) {

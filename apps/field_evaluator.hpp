@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/geodetic.hpp"
@@ -112,46 +113,48 @@ class field_evaluator {
     return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
   }
 
-  /// field_NED at `count` points of the prepare()d year, into B_NED_T[3 k + i] [T]: the same
-  /// values, with IGRF's synthesis run many points at a time (dipole/igrf_batch.hpp) on the
-  /// positions field_NED would make.
-  void field_NED_batch(std::size_t count, const double* second_km, const double* colat_deg,
-                       const double* lon_deg, double* B_NED_T) const {
+  /// Whether the model takes `year` (the guard before field_NED_years: the callers check the
+  /// range first).
+  bool accepts(double year) const {
+    if (uses_series(model_)) return series_->status_at(year).ok();
+    return make_epoch_dipole<double>(year).ok();
+  }
+
+  /// The field [T] in the output NED frame at `count` points, each at its own year[k], into
+  /// B_NED_T[3 k + i]: IGRF and WMM from the series at each point's year, many points at a
+  /// time (igrf_series_field_E_batch: bit for bit its field_E), on the positions field_NED
+  /// makes; the dipole point by point (prepare, then field_NED). dipole-field and the Python
+  /// module both call it, so their values are the same doubles. A year the model refuses gives
+  /// NaN (check accepts() first).
+  void field_NED_years(std::size_t count, const double* year, const double* second_km,
+                       const double* colat_deg, const double* lon_deg, double* B_NED_T) {
     if (!uses_series(model_)) {
       for (std::size_t k = 0; k < count; ++k) {
-        const Vector3<double> B = field_NED(second_km[k], colat_deg[k], lon_deg[k]);
+        Vector3<double> B = Vector3<double>::Constant(std::nan(""));
+        if (prepare(year[k])) B = field_NED(second_km[k], colat_deg[k], lon_deg[k]);
         for (int i = 0; i < 3; ++i) B_NED_T[3 * k + std::size_t(i)] = B[i];
       }
       return;
     }
-    constexpr std::size_t chunk = 256;  // on the stack, and small enough to stay in L1
-    double x[chunk], y[chunk], z[chunk], bx[chunk], by[chunk], bz[chunk];
-    double st[chunk], ct[chunk], sp[chunk], cp[chunk];
+    // 512 points: enough for uniform years to fill the kernel's lanes segment by segment.
+    constexpr std::size_t chunk = 512;
+    positions_.resize(7 * chunk);
+    double* x = positions_.data();
+    double *y = x + chunk, *z = y + chunk, *st = z + chunk, *ct = st + chunk, *sp = ct + chunk,
+           *cp = sp + chunk;
     for (std::size_t from = 0; from < count; from += chunk) {
       const std::size_t n = count - from < chunk ? count - from : chunk;
       for (std::size_t j = 0; j < n; ++j) {
         const std::size_t k = from + j;
-        const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg[k]));
-        const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg[k]));
-        const double r_or_h_m = second_km[k] * 1000.0;
-        st[j] = std::sin(colat), ct[j] = std::cos(colat);
-        sp[j] = std::sin(lon), cp[j] = std::cos(lon);
-        // The positions igrf_model::field_trig and field_geodetic_trig make (see field_NED).
-        Vector3<double> r_E;
-        if (geodetic_) {
-          r_E = geocentric_from_geodetic_trig<double>(ct[j], st[j], sp[j], cp[j], r_or_h_m).r_E;
-        } else {
-          r_E =
-              Vector3<double>(r_or_h_m * st[j] * cp[j], r_or_h_m * st[j] * sp[j], r_or_h_m * ct[j]);
-        }
+        const Vector3<double> r_E =
+            position_E(second_km[k], colat_deg[k], lon_deg[k], st[j], ct[j], sp[j], cp[j]);
         x[j] = r_E[0], y[j] = r_E[1], z[j] = r_E[2];
       }
-      igrf_field_E_batch(igrf_.model(), n, x, y, z, bx, by, bz);
+      // In place: the field overwrites the positions.
+      igrf_series_field_E_batch<chunk>(*series_, n, year + from, x, y, z, x, y, z);
       for (std::size_t j = 0; j < n; ++j) {
-        // Geocentric NED at the colatitude, or geodetic NED at the geodetic colatitude: the
-        // same matrix from the same sines (field_NED).
         const Vector3<double> B = dcm_NED_E_from_trig<double>(st[j], ct[j], sp[j], cp[j]) *
-                                  Vector3<double>(bx[j], by[j], bz[j]);
+                                  Vector3<double>(x[j], y[j], z[j]);
         for (int i = 0; i < 3; ++i) B_NED_T[3 * (from + j) + std::size_t(i)] = B[i];
       }
     }
@@ -190,6 +193,20 @@ class field_evaluator {
   }
 
  private:
+  /// The Earth-fixed position [m] igrf_model::field_trig (geocentric) or field_geodetic_trig
+  /// (--geodetic) makes from the point (see field_NED), with the sines and cosines of its
+  /// colatitude and longitude, which the NED frame is made of.
+  Vector3<double> position_E(double second_km, double colat_deg, double lon_deg, double& st,
+                             double& ct, double& sp, double& cp) const {
+    const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg));
+    const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
+    const double r_or_h_m = second_km * 1000.0;
+    st = std::sin(colat), ct = std::cos(colat);
+    sp = std::sin(lon), cp = std::cos(lon);
+    if (geodetic_) return geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m).r_E;
+    return Vector3<double>(r_or_h_m * st * cp, r_or_h_m * st * sp, r_or_h_m * ct);
+  }
+
   model_kind model_;
   bool geodetic_;
   std::shared_ptr<const igrf_series<double>> series_;
@@ -198,6 +215,7 @@ class field_evaluator {
   bool want_sv_ = false, want_gradient_ = false;
   // The field model with the derivatives asked for (47 KB; one per evaluator, reused per year).
   igrf_derivative_model<double> igrf_;
+  std::vector<double> positions_;  // field_NED_years' chunk: positions, then sines and cosines
   vector_dipole<double> dipole_{0.0, Vector3<double>::Zero()};
   vector_dipole<double> dipole_rate_{0.0, Vector3<double>::Zero()};  // its field: the SV [T/yr]
 };

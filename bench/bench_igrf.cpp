@@ -225,13 +225,14 @@ void igrf_field_E_batch(benchmark::State& state) {
   per_point(state);
 }
 
-/// What dipole.field (python/src/module.cpp) runs for one year without Python: km and degrees
-/// in, geocentric NED out, through the apps' field_evaluator::field_NED_batch.
-void igrf_field_NED_batch_deg(benchmark::State& state) {
+/// What dipole.field (python/src/module.cpp) and dipole-field run, here for one year, without
+/// Python or text: km and degrees in, geocentric NED out, through the apps'
+/// field_evaluator::field_NED_years.
+void igrf_field_NED_years_deg(benchmark::State& state) {
   static const auto series = dipole::app::field_evaluator::make_series(13);
   dipole::app::field_evaluator eval(dipole::app::model_kind::igrf, series, false);
-  eval.prepare(year);
   const auto& p = points();
+  const std::vector<double> years(num_points, year);
   std::vector<double> r_km(num_points), colat_deg(num_points), lon_deg(num_points);
   for (std::size_t k = 0; k < r_km.size(); ++k) {
     r_km[k] = p.radius_m[k] / 1000.0;
@@ -240,7 +241,8 @@ void igrf_field_NED_batch_deg(benchmark::State& state) {
   }
   std::vector<double> B(3 * num_points);
   for (auto _ : state) {
-    eval.field_NED_batch(num_points, r_km.data(), colat_deg.data(), lon_deg.data(), B.data());
+    eval.field_NED_years(num_points, years.data(), r_km.data(), colat_deg.data(), lon_deg.data(),
+                         B.data());
     benchmark::DoNotOptimize(B.data());
     benchmark::ClobberMemory();
   }
@@ -496,7 +498,7 @@ int main(int argc, char** argv) {
       batch_float_vs.c_str());
   reg("igrf/field_E_batch_lanes16/float", igrf_field_E_batch<float, lanes_kernel<float, 16>>,
       batch_float_vs.c_str());
-  reg("igrf/field_NED_batch_deg/double", igrf_field_NED_batch_deg,
+  reg("igrf/field_NED_years_deg/double", igrf_field_NED_years_deg,
       "vs=igrf/field_spherical/double");
   reg("igrf/field_spherical/double", igrf_field_spherical_double, gl_same_year);
   reg("igrf/field_and_gradient_E/double", igrf_field_and_gradient_E<double>,

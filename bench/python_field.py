@@ -17,7 +17,7 @@ loaded machine compare the CPU-time ratios).
   geocentric (igrf_gc), the same points as ours.
 - pyIGRF 0.3.3 carries IGRF-13, which equals IGRF-14 up to 2015 (IGRF-14 revised only 2020 on):
   year 2010.0, geodetic inputs (its igrf_value), against dipole.field(..., geodetic=True).
-- the C++ batch: dipole_bench_igrf's igrf/field_NED_batch_deg/double (the bench preset,
+- the C++ batch: dipole_bench_igrf's igrf/field_NED_years_deg/double (the bench preset,
   bench/bench_igrf.cpp), the same code dipole.field runs for one year (degrees and km in,
   geocentric NED out) without Python, on 4096 points like these; the target is dipole.field
   within 1.5x of it per point.
@@ -54,7 +54,7 @@ def cpp_batch_ns(bench_igrf):
     """(real, cpu) ns per point of the C++ batch, the median of 5 repetitions, or None."""
     if not pathlib.Path(bench_igrf).is_file():
         return None
-    name = "igrf/field_NED_batch_deg/double"
+    name = "igrf/field_NED_years_deg/double"
     with tempfile.NamedTemporaryFile(suffix=".json") as out:
         subprocess.run([bench_igrf, f"--benchmark_filter=^{name}$", "--benchmark_repetitions=5",
                         "--benchmark_min_time=0.2", f"--benchmark_out={out.name}",
@@ -138,7 +138,7 @@ def main():
     print(f"| dipole-field (C++ CLI, text in and out) | {n} | {ns(t_cli, n):.0f} | "
           f"{ns(t_cli, n) / ours_ns:.2f}x |")
     if cpp:
-        print(f"| C++ batch (field_NED_batch, no Python) | 4096 | {cpp[0]:.0f} | "
+        print(f"| C++ batch (field_NED_years, no Python) | 4096 | {cpp[0]:.0f} | "
               f"{cpp[0] / ours_ns:.2f}x |")
     print()
     pp_cpu_ratio = ns(cpu_pp, n) / ns(cpu_ours, n)

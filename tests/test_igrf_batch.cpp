@@ -322,6 +322,31 @@ TEMPLATE_TEST_CASE("the series batch gives series.field_E's value at every point
       check_series_batch(level, *series, *set, years, {0, 1, 5, 31, 32, 33, 100, years.size()});
     }
     CHECK(levels_run >= 1);
+    // Other blocks (one point: every segment alone; 512: many points per segment) give the same
+    // values as the default's.
+    const soa_points<S> p = test_points<S>(years.size());
+    const std::size_t n = years.size();
+    std::vector<S> b32(3 * n), b1(3 * n), b512(3 * n);
+    igrf_series_field_E_batch(*series, n, years.data(), p.x.data(), p.y.data(), p.z.data(),
+                              b32.data(), b32.data() + n, b32.data() + 2 * n);
+    igrf_series_field_E_batch<1>(*series, n, years.data(), p.x.data(), p.y.data(), p.z.data(),
+                                 b1.data(), b1.data() + n, b1.data() + 2 * n);
+    igrf_series_field_E_batch<512>(*series, n, years.data(), p.x.data(), p.y.data(), p.z.data(),
+                                   b512.data(), b512.data() + n, b512.data() + 2 * n);
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < 3 * n; ++k) {
+      const bool nan = std::isnan(b32[k]);
+      // Bit for bit unless the build may fuse (then, two paths' bound of check_series_batch).
+      const S bound =
+          may_fuse
+              ? S(4) *
+                    (test::igrf_two_syntheses_rel<S> + S(8) * std::numeric_limits<S>::epsilon()) *
+                    std::abs(b32[k])
+              : S(0);
+      for (const S other : {b1[k], b512[k]})
+        if (nan ? !std::isnan(other) : !(std::abs(other - b32[k]) <= bound)) ++differ;
+    }
+    CHECK(differ == 0);
   }
 }
 
@@ -354,6 +379,6 @@ TEMPLATE_TEST_CASE("the series batch works in place, at a lower degree too",
     if (!((Bb - B).norm() <= bound)) ++mismatches;
   }
   CHECK(mismatches == 0);
-  igrf_series_field_E_batch<S>(*series, 0, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
-                               nullptr);
+  igrf_series_field_E_batch<32, S>(*series, 0, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
+                                   nullptr);
 }

@@ -354,12 +354,13 @@ constexpr std::size_t igrf_batch_lanes(simd_level level) noexcept {
 
 /// igrf_series_field_E_batch on the given level's kernel (for tests and benchmarks of each
 /// level). Returns false, and writes nothing, if igrf_batch_supports(level) is false.
-template <class S, int Columns>
+template <std::size_t Block = 32, class S, int Columns>
 bool igrf_series_field_E_batch_at(simd_level level, const igrf_series<S, Columns>& series,
                                   std::size_t count, const double* decimal_year, const S* x_m,
                                   const S* y_m, const S* z_m, S* Bx_T, S* By_T, S* Bz_T) noexcept {
+  static_assert(Block >= 1, "dipole: igrf_series_field_E_batch needs a block of at least 1");
   if (!igrf_batch_supports(level)) return false;
-  constexpr std::size_t block = 32;
+  constexpr std::size_t block = Block;
   const std::size_t min_group = (igrf_batch_lanes<S>(level) + 3) / 4;
   igrf_year_weights<S> at[block];
   bool done[block];
@@ -421,15 +422,17 @@ bool igrf_series_field_E_batch_at(simd_level level, const igrf_series<S, Columns
 /// segment with too few points in a block to fill a quarter of the kernel's lanes takes the
 /// one-point path (a padded call costs about lanes / 4 one-point syntheses of two sets,
 /// bench/bench_igrf.cpp). A year the series refuses (series.status_at) gives NaN. Arrays and
-/// aliasing as igrf_field_E_batch: an output may be an input array. No allocation; a block of 32
-/// points' state is on the stack (about 5 KB in double). On the widest level the processor runs
+/// aliasing as igrf_field_E_batch: an output may be an input array. No allocation: a block of
+/// Block points' state is on the stack, about 160 bytes a point in double (5 KB for the default
+/// 32). Years spread over many segments want a larger block (dipole-field's 512: about 19 points
+/// per segment of IGRF-14's 27 for uniform years). On the widest level the processor runs
 /// (igrf_batch_level).
-template <class S, int Columns>
+template <std::size_t Block = 32, class S, int Columns>
 void igrf_series_field_E_batch(const igrf_series<S, Columns>& series, std::size_t count,
                                const double* decimal_year, const S* x_m, const S* y_m, const S* z_m,
                                S* Bx_T, S* By_T, S* Bz_T) noexcept {
-  igrf_series_field_E_batch_at(igrf_batch_level(), series, count, decimal_year, x_m, y_m, z_m, Bx_T,
-                               By_T, Bz_T);
+  igrf_series_field_E_batch_at<Block>(igrf_batch_level(), series, count, decimal_year, x_m, y_m,
+                                      z_m, Bx_T, By_T, Bz_T);
 }
 
 }  // namespace dipole

@@ -253,21 +253,16 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
         kind, app::uses_series(kind) ? series_of_degree(kind, app::field_max_degree(opt)) : nullptr,
         opt.geodetic);
     const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
-    // Runs of points with one year (often all of them) go through the batch synthesis.
-    std::size_t run_end = 0;
-    for (std::size_t k = 0; k < rows; k = run_end) {
-      const double run_year = columns[0][k];
-      if (!eval.prepare(run_year)) {  // cannot happen after the range check; a guard
-        refused = k;
-        break;
-      }
-      run_end = k + 1;
-      while (run_end < rows && columns[0][run_end] == run_year) ++run_end;
-      if (run_year > app::set_of(kind).warn_after_year) late += run_end - k;
-      double* dst = out.get() + k * 4;
-      eval.field_NED_batch(run_end - k, columns[1] + k, columns[2] + k, columns[3] + k, dst);
+    for (std::size_t k = 0; k < rows && refused == rows; ++k) {
+      if (!eval.accepts(columns[0][k])) refused = k;  // cannot happen after the range check
+      if (columns[0][k] > app::set_of(kind).warn_after_year) ++late;
+    }
+    if (refused == rows) {
+      // dipole-field's own call: each point at its own year, the same doubles.
+      double* dst = out.get();
+      eval.field_NED_years(rows, columns[0], columns[1], columns[2], columns[3], dst);
       // The batch wrote 3 values per point from dst: spread them to 4 from the back.
-      for (std::size_t j = run_end - k; j-- > 0;) {
+      for (std::size_t j = rows; j-- > 0;) {
         const dipole::Vector3<double> B_nT =
             dipole::Vector3<double>(dst[3 * j], dst[3 * j + 1], dst[3 * j + 2]) * nT_per_T;
         double* row = dst + 4 * j;
