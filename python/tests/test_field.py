@@ -44,8 +44,8 @@ def test_same_doubles_as_dipole_field(model, geodetic, max_degree):
 @pytest.mark.parametrize("geodetic", [False, True])
 @pytest.mark.parametrize("years", ["one", "runs"])
 def test_points_sharing_a_year_give_dipole_fields_doubles(geodetic, years):
-    # Points with one year go through the batch synthesis (include/dipole/igrf_batch.hpp);
-    # dipole-field evaluates them one at a time. 1003 points: not a multiple of any lane width.
+    # Points sharing a year, or runs of one: the series batch's shared segments
+    # (include/dipole/igrf_batch.hpp), 1003 points: not a multiple of any lane width or block.
     year, second, colat, lon = random_points(17, 1003, geodetic)
     year = np.full_like(year, 2021.5) if years == "one" else np.repeat(year[::7], 7)[:1003]
     points = (year, second, colat, lon)
