@@ -10,7 +10,9 @@
 // out of turn goes on to the next one instead of waiting for the writer; whichever thread
 // completes the block that is next in order writes it, and every later block that is ready.
 // The buffers are allocated once, before any thread starts, and reused, so their page faults
-// are paid once for a few MiB, not for the whole output.
+// are paid once for a few MiB, not for the whole output. The writer starts the disk's writeback
+// of a regular file as it goes (write_behind.hpp), so that replacing an existing file does not
+// pay it all inside the final rename(2).
 
 #include <algorithm>
 #include <cerrno>
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "csv_writer.hpp"
+#include "write_behind.hpp"
 
 namespace dipole::app {
 
@@ -57,6 +60,7 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
   std::int64_t next_write = 0;  // the next block to write
   bool writing = false;         // a thread is writing blocks out
   int first_error = 0;
+  write_behind behind(fd);  // used by the writing thread only
 
   // Writes every ready block from next_write on, in order. Called, and returns, with the lock.
   auto write_ready = [&](std::unique_lock<std::mutex>& lock) {
@@ -64,7 +68,8 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
     while (!first_error && next_write < blocks && ready[std::size_t(next_write % buffers)]) {
       const std::size_t slot = std::size_t(next_write % buffers);
       lock.unlock();
-      const int err = write_all(fd, buffer[slot].get(), length[slot]);
+      int err = write_all(fd, buffer[slot].get(), length[slot]);
+      if (!err) err = behind.wrote(length[slot]);
       lock.lock();
       ready[slot] = 0;
       if (err) first_error = err;
