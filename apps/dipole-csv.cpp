@@ -207,26 +207,12 @@ int main(int argc, char** argv) {
   const app::dipole_rows dipole_rows(params, frame, opt.rate);
   const app::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
+  const app::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
+                          opt.first_index);
   // Rows in chunks: the IGRF rows' field from one vectorised synthesis per chunk.
-  constexpr std::size_t chunk = app::igrf_rows::max_block, max_columns = 16;
-  auto encode_range_with = [&](auto put_row) {
-    return [&, put_row](std::int64_t k_begin, std::int64_t k_end, char* at) {
-      double t[chunk], rows[chunk * max_columns];
-      for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
-        const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));
-        // From the global index, never accumulated: a shard's row is the single run's, bit
-        // for bit.
-        for (std::size_t j = 0; j < n; ++j)
-          t[j] = opt.t0_s + double(opt.first_index + k0 + std::int64_t(j)) * opt.dt_s;
-        if (use_igrf) {
-          igrf_rows.fill_block(t, n, rows, max_columns);
-        } else {
-          for (std::size_t j = 0; j < n; ++j) dipole_rows.fill(t[j], rows + j * max_columns);
-        }
-        for (std::size_t j = 0; j < n; ++j) at = put_row(rows + j * max_columns, at);
-      }
-      return at;
-    };
+  static_assert(app::rows_per_chunk <= app::igrf_rows::max_block);
+  auto fill = [&run](std::int64_t k0, std::size_t n, double* rows) {
+    run.fill(k0, n, rows, app::max_row_values);
   };
   const int threads = opt.threads > 0
                           ? int(opt.threads)
@@ -245,8 +231,8 @@ int main(int argc, char** argv) {
         for (std::size_t c = 0; c < columns; ++c) p = app::npy_put_float64(p, row[c]);
         return p;
       };
-      write_error = app::stream_encoded_ranges(out.fd(), opt.samples, npy.row_bytes(), threads,
-                                               encode_range_with(put), show_progress);
+      write_error = app::stream_filled_rows(out.fd(), opt.samples, npy.row_bytes(), threads, fill,
+                                            put, show_progress);
     }
     if (!write_error) {
       npy.add_rows_written(std::uint64_t(opt.samples));
@@ -258,12 +244,8 @@ int main(int argc, char** argv) {
       head.text(header);
       if (!head.flush()) return report_output_error(out, head.error());
     }
-    auto put = [&](const double* row, char* p) {
-      return app::csv_writer::format_row(p, row, columns);
-    };
     write_error =
-        app::stream_encoded_ranges(out.fd(), opt.samples, app::csv_writer::max_row_chars(columns),
-                                   threads, encode_range_with(put), show_progress);
+        app::stream_csv_rows(out.fd(), opt.samples, columns, threads, fill, show_progress);
   }
   progress.finish();
   if (write_error) return report_output_error(out, write_error);

@@ -3,6 +3,7 @@
 // vector, and optionally its time derivative, with the header that names them.
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "dipole/dipole.hpp"
@@ -175,6 +176,38 @@ class igrf_rows {
   const igrf_derivative_model<double>& model_;
   output_frame frame_;
   bool rate_;
+};
+
+/// The rows of a run: row k at t_k = t0 + (first_index + k) dt, from the spherical-harmonic rows
+/// when `igrf` is given, else from the dipole's. t_k comes from the global index, never from an
+/// accumulated sum, so a shard's row (--first-index) is the single run's, bit for bit.
+class run_rows {
+ public:
+  /// The referenced rows must outlive this object.
+  run_rows(const dipole_rows& dipole, const igrf_rows* igrf, double t0_s, double dt_s,
+           std::int64_t first_index)
+      : dipole_(dipole), igrf_(igrf), t0_s_(t0_s), dt_s_(dt_s), first_index_(first_index) {}
+
+  std::size_t columns() const { return dipole_.columns(); }
+
+  /// Rows k0 .. k0 + n - 1 (n <= igrf_rows::max_block), row k0 + j's values from
+  /// rows + j * stride; with the spherical harmonics, one vectorised synthesis for them all.
+  void fill(std::int64_t k0, std::size_t n, double* rows, std::size_t stride) const noexcept {
+    double t[igrf_rows::max_block];
+    for (std::size_t j = 0; j < n; ++j)
+      t[j] = t0_s_ + double(first_index_ + k0 + std::int64_t(j)) * dt_s_;
+    if (igrf_) {
+      igrf_->fill_block(t, n, rows, stride);
+    } else {
+      for (std::size_t j = 0; j < n; ++j) dipole_.fill(t[j], rows + j * stride);
+    }
+  }
+
+ private:
+  const dipole_rows& dipole_;
+  const igrf_rows* igrf_;
+  double t0_s_, dt_s_;
+  std::int64_t first_index_;
 };
 
 }  // namespace dipole::app

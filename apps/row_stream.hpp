@@ -126,21 +126,43 @@ int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, in
   return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress);
 }
 
-/// fill(k, values) writes the `columns` values of row k; they are written as a CSV row.
+/// The rows a chunk holds and the values a row may have at most, for stream_filled_rows.
+inline constexpr std::size_t rows_per_chunk = 64;
+inline constexpr std::size_t max_row_values = 16;
+
+/// Rows computed a chunk at a time and encoded one by one: fill(k0, n, values) writes the values
+/// of rows k0 .. k0 + n - 1 (n <= rows_per_chunk), row k0 + j's from values + j * max_row_values;
+/// put_row(row_values, out) encodes one row at `out` (at most `max_row_bytes`) and returns the
+/// end of what it wrote. Both are called from several threads at once, for different rows; a
+/// chunk never straddles two blocks, and each block's chunks start at the block's first row.
 /// progress(done) is called now and then, never from two threads at once. Returns 0, or the
 /// errno of the first failed write.
+template <class Fill, class PutRow, class Progress>
+int stream_filled_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
+                       const Fill& fill, const PutRow& put_row, const Progress& progress) {
+  auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
+    double values[rows_per_chunk * max_row_values];
+    for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(rows_per_chunk)) {
+      const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(rows_per_chunk), k_end - k0));
+      fill(k0, n, values);
+      for (std::size_t j = 0; j < n; ++j) out = put_row(values + j * max_row_values, out);
+    }
+    return out;
+  };
+  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress);
+}
+
+/// stream_filled_rows with each row's first `columns` values written as a CSV row; EINVAL if
+/// `columns` exceeds max_row_values.
 template <class Fill, class Progress>
-int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
-                const Progress& progress) {
-  constexpr std::size_t max_columns = 16;
-  if (columns > max_columns) return EINVAL;
-  auto encode = [&](std::int64_t k, char* out) {
-    double values[max_columns];
-    fill(k, values);
+int stream_csv_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
+                    const Progress& progress) {
+  if (columns > max_row_values) return EINVAL;
+  auto put_row = [columns](const double* values, char* out) {
     return csv_writer::format_row(out, values, columns);
   };
-  return stream_encoded_rows(fd, rows, csv_writer::max_row_chars(columns), threads, encode,
-                             progress);
+  return stream_filled_rows(fd, rows, csv_writer::max_row_chars(columns), threads, fill, put_row,
+                            progress);
 }
 
 }  // namespace dipole::app

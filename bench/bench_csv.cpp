@@ -1,6 +1,7 @@
 // Figure 3: CSV rows per second of dipole-csv's writer (apps/row_stream.hpp over
-// apps/csv_writer.hpp, fed as the app feeds it) against the formatting limit: std::to_chars of
-// the same numbers into memory, with no field evaluation and no I/O.
+// apps/csv_writer.hpp, fed by the app's own rows, apps/field_rows.hpp, a chunk at a time) against
+// the formatting limit: std::to_chars of the same numbers into memory, with no field evaluation
+// and no I/O.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 
 #include "csv_writer.hpp"
 #include "dipole/dipole.hpp"
+#include "field_rows.hpp"
 #include "row_stream.hpp"
 
 namespace {
@@ -21,16 +23,16 @@ constexpr std::int64_t rows = constants::report_samples;
 constexpr std::size_t columns = 7;  // t_s, Hx_T, Hy_T, Hz_T, Hx0, Hy0, Hz0
 const double dt = double(constants::report_dt_s);
 
-// dipole-csv's row, as apps/dipole-csv.cpp computes it.
-struct app_fill {
-  orbit_field_model<double> model{report_case<double>()};
-  void operator()(std::int64_t k, double* row) const {
-    const double t = 0.0 + double(k) * dt;
-    const Vector3<double> H = model.field_O(t);
-    const Vector3<double> u = unit_vector(H);
-    row[0] = t;
-    row[1] = H[0], row[2] = H[1], row[3] = H[2];
-    row[4] = u[0], row[5] = u[1], row[6] = u[2];
+// dipole-csv's rows for the report's run (orbit frame, no rate), through the app's own classes.
+struct app_rows {
+  app::dipole_rows dipole{report_case<double>(), app::output_frame::orbit, false};
+  app::run_rows run{dipole, nullptr, 0.0, dt, 0};  // refers to `dipole`: not copyable
+  app_rows() = default;
+  app_rows(const app_rows&) = delete;
+  app_rows& operator=(const app_rows&) = delete;
+  // As dipole-csv hands them to the row stream: a chunk of rows, max_row_values apart.
+  void operator()(std::int64_t k0, std::size_t n, double* values) const noexcept {
+    run.fill(k0, n, values, app::max_row_values);
   }
 };
 
@@ -50,8 +52,9 @@ void set_rows(benchmark::State& state) {
 // the writer's separators, into a buffer of the writer's size (1 MiB) that is reused when full.
 void csv_format_limit(benchmark::State& state) {
   std::vector<double> values(std::size_t(rows) * columns);
-  const app_fill fill;
-  for (std::int64_t k = 0; k < rows; ++k) fill(k, values.data() + std::size_t(k) * columns);
+  const app_rows source;
+  for (std::int64_t k = 0; k < rows; ++k)
+    source.run.fill(k, 1, values.data() + std::size_t(k) * columns, columns);
   std::vector<char> buf(std::size_t(1) << 20);
   char* const begin = buf.data();
   char* const end = begin + buf.size();
@@ -78,13 +81,13 @@ void csv_format_limit(benchmark::State& state) {
   state.SetLabel("");
 }
 
-// The whole writer, one thread, as dipole-csv runs it: rows computed by the scalar model and
-// formatted, written to /dev/null in 1 MiB write(2) calls.
+// The whole writer, one thread, as dipole-csv runs it: rows computed by the scalar model a chunk
+// at a time and formatted, written to /dev/null in write(2) calls of a row_stream block.
 void csv_writer_app(benchmark::State& state) {
   const dev_null out;
-  const app_fill fill;
+  const app_rows fill;
   for (auto _ : state) {
-    const int err = app::stream_rows(out.fd, rows, columns, 1, fill, [](std::int64_t) {});
+    const int err = app::stream_csv_rows(out.fd, rows, columns, 1, fill, [](std::int64_t) {});
     if (err) state.SkipWithError("write to /dev/null failed");
   }
   set_rows(state);
