@@ -232,7 +232,7 @@ int main(int argc, char** argv) {
         return p;
       };
       write_error = app::stream_filled_rows(out.fd(), opt.samples, npy.row_bytes(), threads, fill,
-                                            put, show_progress);
+                                            put, show_progress, out.writeback_policy());
     }
     if (!write_error) {
       npy.add_rows_written(std::uint64_t(opt.samples));
@@ -244,8 +244,8 @@ int main(int argc, char** argv) {
       head.text(header);
       if (!head.flush()) return report_output_error(out, head.error());
     }
-    write_error =
-        app::stream_csv_rows(out.fd(), opt.samples, columns, threads, fill, show_progress);
+    write_error = app::stream_csv_rows(out.fd(), opt.samples, columns, threads, fill, show_progress,
+                                       out.writeback_policy());
   }
   progress.finish();
   if (write_error) return report_output_error(out, write_error);

@@ -15,6 +15,8 @@
 #include <cstring>
 #include <string>
 
+#include "write_behind.hpp"
+
 namespace dipole::app {
 
 namespace detail {
@@ -108,6 +110,7 @@ class output_target {
       return fail(error, "cannot create a temporary file beside");
     }
     owns_fd_ = true;
+    replaces_file_ = exists;
     std::memcpy(detail::pending_temps[slot_].path, temp_path_.c_str(), temp_path_.size() + 1);
     detail::pending_temps[slot_].active = 1;
     // Keep the existing file's permissions; a new file gets 0666 less the umask, as a shell
@@ -125,6 +128,12 @@ class output_target {
   }
 
   int fd() const noexcept { return fd_; }
+  /// as_written when the temporary will be renamed over an existing file: that rename would
+  /// otherwise write all of it back, serially, at the end (ext4's auto_da_alloc; see
+  /// write_behind.hpp). deferred for a new file, stdout or a device.
+  writeback writeback_policy() const noexcept {
+    return replaces_file_ ? writeback::as_written : writeback::deferred;
+  }
   const std::string& display_name() const noexcept {
     static const std::string stdout_name = "standard output";
     return final_path_.empty() ? stdout_name : final_path_;
@@ -154,6 +163,7 @@ class output_target {
   void abandon() noexcept {
     if (owns_fd_) ::close(fd_);
     owns_fd_ = false;
+    replaces_file_ = false;
     fd_ = -1;
     if (!temp_path_.empty()) {
       ::unlink(temp_path_.c_str());
@@ -176,6 +186,7 @@ class output_target {
 
   int fd_ = -1;
   bool owns_fd_ = false;
+  bool replaces_file_ = false;  ///< the temporary will replace an existing regular file
   std::string final_path_;
   std::string temp_path_;
   int slot_ = -1;  ///< this target's entry in detail::pending_temps, or -1

@@ -10,9 +10,9 @@
 // out of turn goes on to the next one instead of waiting for the writer; whichever thread
 // completes the block that is next in order writes it, and every later block that is ready.
 // The buffers are allocated once, before any thread starts, and reused, so their page faults
-// are paid once for a few MiB, not for the whole output. The writer starts the disk's writeback
-// of a regular file as it goes (write_behind.hpp), so that replacing an existing file does not
-// pay it all inside the final rename(2).
+// are paid once for a few MiB, not for the whole output. With writeback::as_written the writer
+// starts the disk's writeback of a regular file as it goes (write_behind.hpp), so that replacing
+// an existing file does not pay it all inside the final rename(2).
 
 #include <algorithm>
 #include <cerrno>
@@ -36,11 +36,13 @@ inline constexpr std::size_t stream_block_bytes = std::size_t(1) << 18;
 /// encode_range(k_begin, k_end, out) writes rows k_begin .. k_end - 1 at `out` (at most
 /// `max_row_bytes` each) and returns the end of what it wrote; it is called from several threads
 /// at once, for different rows, with ranges of a block at most (a few thousand rows).
-/// progress(done) is called now and then, never from two threads at once. Returns 0, or the
-/// errno of the first failed write.
+/// progress(done) is called now and then, never from two threads at once. `when`: see
+/// write_behind.hpp (output_target::writeback_policy() chooses it). Returns 0, or the errno of
+/// the first failed write or start of writeback.
 template <class EncodeRange, class Progress>
 int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                          const EncodeRange& encode_range, const Progress& progress) {
+                          const EncodeRange& encode_range, const Progress& progress,
+                          writeback when = writeback::deferred) {
   const std::int64_t block_rows =
       std::max<std::int64_t>(64, std::int64_t(stream_block_bytes / max_row_bytes));
   const std::int64_t blocks = (rows + block_rows - 1) / block_rows;
@@ -60,7 +62,7 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
   std::int64_t next_write = 0;  // the next block to write
   bool writing = false;         // a thread is writing blocks out
   int first_error = 0;
-  write_behind behind(fd);  // used by the writing thread only
+  write_behind behind(fd, when);  // used by the writing thread only
 
   // Writes every ready block from next_write on, in order. Called, and returns, with the lock.
   auto write_ready = [&](std::unique_lock<std::mutex>& lock) {
@@ -118,12 +120,13 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
 /// `max_row_bytes`) and returns the end of what it wrote.
 template <class Encode, class Progress>
 int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                        const Encode& encode, const Progress& progress) {
+                        const Encode& encode, const Progress& progress,
+                        writeback when = writeback::deferred) {
   auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
     for (std::int64_t k = k_begin; k < k_end; ++k) out = encode(k, out);
     return out;
   };
-  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress);
+  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress, when);
 }
 
 /// The rows a chunk holds and the values a row may have at most, for stream_filled_rows.
@@ -139,7 +142,8 @@ inline constexpr std::size_t max_row_values = 16;
 /// errno of the first failed write.
 template <class Fill, class PutRow, class Progress>
 int stream_filled_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                       const Fill& fill, const PutRow& put_row, const Progress& progress) {
+                       const Fill& fill, const PutRow& put_row, const Progress& progress,
+                       writeback when = writeback::deferred) {
   auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
     double values[rows_per_chunk * max_row_values];
     for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(rows_per_chunk)) {
@@ -149,20 +153,20 @@ int stream_filled_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int
     }
     return out;
   };
-  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress);
+  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress, when);
 }
 
 /// stream_filled_rows with each row's first `columns` values written as a CSV row; EINVAL if
 /// `columns` exceeds max_row_values.
 template <class Fill, class Progress>
 int stream_csv_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
-                    const Progress& progress) {
+                    const Progress& progress, writeback when = writeback::deferred) {
   if (columns > max_row_values) return EINVAL;
   auto put_row = [columns](const double* values, char* out) {
     return csv_writer::format_row(out, values, columns);
   };
   return stream_filled_rows(fd, rows, csv_writer::max_row_chars(columns), threads, fill, put_row,
-                            progress);
+                            progress, when);
 }
 
 }  // namespace dipole::app

@@ -8,7 +8,10 @@
 // block of the temporary inside rename(2), serially, after the last row (~10 ms for a 7.5 MB
 // CSV). Writeback started as the data is written moves that work to the writer, overlapped
 // with the other threads' encoding, and leaves rename only the tail. It waits for nothing, so
-// it neither weakens the atomic replacement nor replaces --sync's fsync.
+// it neither weakens the atomic replacement nor replaces --sync's fsync. For a new file nothing
+// forces the writeback before the process ends (the kernel's flusher does it later), so there
+// it is left to the kernel (writeback::deferred): started early it would only add its work to
+// the run, and bind a long run to the disk's speed rather than the page cache's.
 //
 // Only for a regular file: a pipe, a FIFO or a device (/dev/null, /dev/full) has no page cache
 // to write back (the call would fail with ESPIPE), so nothing is done for them; nor on systems
@@ -25,6 +28,12 @@
 
 namespace dipole::app {
 
+/// When a file's data starts on its way to the disk.
+enum class writeback {
+  deferred,    ///< when the kernel chooses: nothing is done here
+  as_written,  ///< a step at a time as it is written (a file that replaces another)
+};
+
 class write_behind {
  public:
   /// Bytes written between two starts of writeback: a few row_stream blocks, so the calls are
@@ -32,9 +41,11 @@ class write_behind {
   static constexpr std::size_t default_step_bytes = std::size_t(1) << 20;
 
   /// For the bytes written to `fd` from its current offset on.
-  explicit write_behind(int fd, std::size_t step_bytes = default_step_bytes) noexcept
+  explicit write_behind(int fd, writeback when = writeback::as_written,
+                        std::size_t step_bytes = default_step_bytes) noexcept
       : fd_(fd), step_(step_bytes) {
 #if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
+    if (when != writeback::as_written) return;
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) return;
     const off_t at = ::lseek(fd, 0, SEEK_CUR);
@@ -44,7 +55,7 @@ class write_behind {
 #endif
   }
 
-  /// Whether writeback is started at all (a regular file on Linux).
+  /// Whether writeback is started at all (as_written, a regular file, Linux).
   bool active() const noexcept { return active_; }
 
   /// After `n` more bytes were written at the end of what came before: starts the writeback of

@@ -1,5 +1,6 @@
-// apps/write_behind.hpp: writeback is started for a regular file only, a step at a time, and a
-// failure of it is returned, not swallowed; and the row stream over it still writes every byte.
+// apps/write_behind.hpp: writeback is started for a regular file only, when asked (output_target
+// asks when it replaces an existing file), a step at a time, and a failure of it is returned,
+// not swallowed; and the row stream over it still writes every byte.
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -7,12 +8,14 @@
 #include <cstdint>
 #include <string>
 
+#include "output_target.hpp"
 #include "row_stream.hpp"
 #include "support/catch.hpp"
 #include "support/text_file.hpp"
 #include "write_behind.hpp"
 
 using dipole::app::write_behind;
+using dipole::app::writeback;
 
 namespace {
 
@@ -45,6 +48,7 @@ TEST_CASE("write_behind: only a regular file has writeback started", "[write_beh
   const temp_file f;
   REQUIRE(f.fd >= 0);
   CHECK(write_behind(f.fd).active());
+  CHECK_FALSE(write_behind(f.fd, writeback::deferred).active());  // left to the kernel
 #endif
   int p[2];
   REQUIRE(pipe(p) == 0);
@@ -58,6 +62,37 @@ TEST_CASE("write_behind: only a regular file has writeback started", "[write_beh
   close(null_fd);
 }
 
+TEST_CASE("output_target: writeback as written only when an existing file is replaced",
+          "[write_behind]") {
+  char dir_tmpl[] = "/tmp/dipole-write-behind-dir-XXXXXX";
+  REQUIRE(mkdtemp(dir_tmpl) != nullptr);
+  const std::string dir = dir_tmpl, path = dir + "/out.csv";
+  std::string error;
+  {
+    dipole::app::output_target fresh;
+    REQUIRE(fresh.open(path, error));
+    CHECK(fresh.writeback_policy() == writeback::deferred);  // a new file: nothing forces it
+    REQUIRE(write_bytes(fresh.fd(), 10, 'a'));
+    REQUIRE(fresh.commit(error, false));
+  }
+  {
+    dipole::app::output_target replacing;
+    REQUIRE(replacing.open(path, error));
+    CHECK(replacing.writeback_policy() == writeback::as_written);  // rename would flush it
+    replacing.abandon();
+    CHECK(replacing.writeback_policy() == writeback::deferred);
+  }
+  CHECK(dipole::test::slurp(path) == std::string(10, 'a'));  // abandoned: the file untouched
+  for (const char* other : {"-", "/dev/null"}) {
+    CAPTURE(other);
+    dipole::app::output_target target;
+    REQUIRE(target.open(other, error));
+    CHECK(target.writeback_policy() == writeback::deferred);
+  }
+  unlink(path.c_str());
+  rmdir(dir.c_str());
+}
+
 #if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
 TEST_CASE("write_behind: writeback starts a step at a time, from the offset it began at",
           "[write_behind]") {
@@ -65,7 +100,7 @@ TEST_CASE("write_behind: writeback starts a step at a time, from the offset it b
   REQUIRE(f.fd >= 0);
   REQUIRE(write_bytes(f.fd, 100, 'h'));  // a header before the stream: the range starts at 100
   constexpr std::size_t step = 4096;
-  write_behind behind(f.fd, step);
+  write_behind behind(f.fd, writeback::as_written, step);
   for (int k = 0; k < 5; ++k) {
     REQUIRE(write_bytes(f.fd, 3000, 'r'));
     CHECK(behind.wrote(3000) == 0);  // every range it names is inside the file
@@ -76,7 +111,7 @@ TEST_CASE("write_behind: a failure to start writeback is returned", "[write_behi
   temp_file f;
   REQUIRE(f.fd >= 0);
   constexpr std::size_t step = 4096;
-  write_behind behind(f.fd, step);
+  write_behind behind(f.fd, writeback::as_written, step);
   REQUIRE(behind.active());
   REQUIRE(write_bytes(f.fd, step, 'r'));
   close(f.fd);  // sync_file_range on it now fails (EBADF), as it would on a disk error
@@ -104,11 +139,13 @@ TEST_CASE("the row stream writes every block to a regular file, whatever the thr
     for (std::int64_t k = 0; k < rows; ++k) expected.append(row, encode_range(k, k + 1, row));
   }
   for (int threads : {1, 2}) {
-    CAPTURE(threads);
-    const temp_file f;
-    REQUIRE(f.fd >= 0);
-    CHECK(dipole::app::stream_encoded_ranges(f.fd, rows, 16, threads, encode_range,
-                                             [](std::int64_t) {}) == 0);
-    CHECK(dipole::test::slurp(f.path) == expected);
+    for (writeback when : {writeback::deferred, writeback::as_written}) {
+      CAPTURE(threads, when == writeback::as_written);
+      const temp_file f;
+      REQUIRE(f.fd >= 0);
+      CHECK(dipole::app::stream_encoded_ranges(
+                f.fd, rows, 16, threads, encode_range, [](std::int64_t) {}, when) == 0);
+      CHECK(dipole::test::slurp(f.path) == expected);
+    }
   }
 }
