@@ -41,7 +41,7 @@ class write_behind {
   static constexpr std::size_t default_step_bytes = std::size_t(1) << 20;
 
   /// For the bytes written to `fd` from its current offset on.
-  explicit write_behind(int fd, writeback when = writeback::as_written,
+  explicit write_behind(int fd, [[maybe_unused]] writeback when = writeback::as_written,
                         std::size_t step_bytes = default_step_bytes) noexcept
       : fd_(fd), step_(step_bytes) {
 #if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
@@ -78,7 +78,7 @@ class write_behind {
     return 0;
   }
 
-  int fd_;
+  [[maybe_unused]] int fd_;  // unused without sync_file_range
   std::size_t step_;
   bool active_ = false;
   std::int64_t start_ = 0;  ///< the first byte whose writeback is not started
