@@ -138,8 +138,8 @@ inline constexpr std::size_t max_row_values = 16;
 /// put_row(row_values, out) encodes one row at `out` (at most `max_row_bytes`) and returns the
 /// end of what it wrote. Both are called from several threads at once, for different rows; a
 /// chunk never straddles two blocks, and each block's chunks start at the block's first row.
-/// progress(done) is called now and then, never from two threads at once. Returns 0, or the
-/// errno of the first failed write.
+/// progress and `when` as for stream_encoded_ranges. Returns 0, or the errno of the first failed
+/// write or start of writeback.
 template <class Fill, class PutRow, class Progress>
 int stream_filled_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
                        const Fill& fill, const PutRow& put_row, const Progress& progress,
