@@ -10,7 +10,9 @@
 // out of turn goes on to the next one instead of waiting for the writer; whichever thread
 // completes the block that is next in order writes it, and every later block that is ready.
 // The buffers are allocated once, before any thread starts, and reused, so their page faults
-// are paid once for a few MiB, not for the whole output.
+// are paid once for a few MiB, not for the whole output. With writeback::as_written the writer
+// starts the disk's writeback of a regular file as it goes (write_behind.hpp), so that replacing
+// an existing file does not pay it all inside the final rename(2).
 
 #include <algorithm>
 #include <cerrno>
@@ -23,6 +25,7 @@
 #include <vector>
 
 #include "csv_writer.hpp"
+#include "write_behind.hpp"
 
 namespace dipole::app {
 
@@ -33,11 +36,13 @@ inline constexpr std::size_t stream_block_bytes = std::size_t(1) << 18;
 /// encode_range(k_begin, k_end, out) writes rows k_begin .. k_end - 1 at `out` (at most
 /// `max_row_bytes` each) and returns the end of what it wrote; it is called from several threads
 /// at once, for different rows, with ranges of a block at most (a few thousand rows).
-/// progress(done) is called now and then, never from two threads at once. Returns 0, or the
-/// errno of the first failed write.
+/// progress(done) is called now and then, never from two threads at once. `when`: see
+/// write_behind.hpp (output_target::writeback_policy() chooses it). Returns 0, or the errno of
+/// the first failed write or start of writeback.
 template <class EncodeRange, class Progress>
 int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                          const EncodeRange& encode_range, const Progress& progress) {
+                          const EncodeRange& encode_range, const Progress& progress,
+                          writeback when = writeback::deferred) {
   const std::int64_t block_rows =
       std::max<std::int64_t>(64, std::int64_t(stream_block_bytes / max_row_bytes));
   const std::int64_t blocks = (rows + block_rows - 1) / block_rows;
@@ -57,6 +62,7 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
   std::int64_t next_write = 0;  // the next block to write
   bool writing = false;         // a thread is writing blocks out
   int first_error = 0;
+  write_behind behind(fd, when);  // used by the writing thread only
 
   // Writes every ready block from next_write on, in order. Called, and returns, with the lock.
   auto write_ready = [&](std::unique_lock<std::mutex>& lock) {
@@ -64,7 +70,8 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
     while (!first_error && next_write < blocks && ready[std::size_t(next_write % buffers)]) {
       const std::size_t slot = std::size_t(next_write % buffers);
       lock.unlock();
-      const int err = write_all(fd, buffer[slot].get(), length[slot]);
+      int err = write_all(fd, buffer[slot].get(), length[slot]);
+      if (!err) err = behind.wrote(length[slot]);
       lock.lock();
       ready[slot] = 0;
       if (err) first_error = err;
@@ -113,29 +120,53 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
 /// `max_row_bytes`) and returns the end of what it wrote.
 template <class Encode, class Progress>
 int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                        const Encode& encode, const Progress& progress) {
+                        const Encode& encode, const Progress& progress,
+                        writeback when = writeback::deferred) {
   auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
     for (std::int64_t k = k_begin; k < k_end; ++k) out = encode(k, out);
     return out;
   };
-  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress);
+  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress, when);
 }
 
-/// fill(k, values) writes the `columns` values of row k; they are written as a CSV row.
-/// progress(done) is called now and then, never from two threads at once. Returns 0, or the
-/// errno of the first failed write.
+/// The rows a chunk holds and the values a row may have at most, for stream_filled_rows.
+inline constexpr std::size_t rows_per_chunk = 64;
+inline constexpr std::size_t max_row_values = 16;
+
+/// Rows computed a chunk at a time and encoded one by one: fill(k0, n, values) writes the values
+/// of rows k0 .. k0 + n - 1 (n <= rows_per_chunk), row k0 + j's from values + j * max_row_values;
+/// put_row(row_values, out) encodes one row at `out` (at most `max_row_bytes`) and returns the
+/// end of what it wrote. Both are called from several threads at once, for different rows; a
+/// chunk never straddles two blocks, and each block's chunks start at the block's first row.
+/// progress and `when` as for stream_encoded_ranges. Returns 0, or the errno of the first failed
+/// write or start of writeback.
+template <class Fill, class PutRow, class Progress>
+int stream_filled_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
+                       const Fill& fill, const PutRow& put_row, const Progress& progress,
+                       writeback when = writeback::deferred) {
+  auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
+    double values[rows_per_chunk * max_row_values];
+    for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(rows_per_chunk)) {
+      const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(rows_per_chunk), k_end - k0));
+      fill(k0, n, values);
+      for (std::size_t j = 0; j < n; ++j) out = put_row(values + j * max_row_values, out);
+    }
+    return out;
+  };
+  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress, when);
+}
+
+/// stream_filled_rows with each row's first `columns` values written as a CSV row; EINVAL if
+/// `columns` exceeds max_row_values.
 template <class Fill, class Progress>
-int stream_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
-                const Progress& progress) {
-  constexpr std::size_t max_columns = 16;
-  if (columns > max_columns) return EINVAL;
-  auto encode = [&](std::int64_t k, char* out) {
-    double values[max_columns];
-    fill(k, values);
+int stream_csv_rows(int fd, std::int64_t rows, std::size_t columns, int threads, const Fill& fill,
+                    const Progress& progress, writeback when = writeback::deferred) {
+  if (columns > max_row_values) return EINVAL;
+  auto put_row = [columns](const double* values, char* out) {
     return csv_writer::format_row(out, values, columns);
   };
-  return stream_encoded_rows(fd, rows, csv_writer::max_row_chars(columns), threads, encode,
-                             progress);
+  return stream_filled_rows(fd, rows, csv_writer::max_row_chars(columns), threads, fill, put_row,
+                            progress, when);
 }
 
 }  // namespace dipole::app
