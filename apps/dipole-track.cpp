@@ -300,9 +300,9 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
       for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
       return at;
     };
-    if (const int err =
-            app::stream_encoded_ranges(out.fd(), c.plan.count, npy.row_bytes(), threads,
-                                       encode_ranges_with(encode_record), [](std::int64_t) {}))
+    if (const int err = app::stream_encoded_ranges(
+            out.fd(), c.plan.count, npy.row_bytes(), threads, encode_ranges_with(encode_record),
+            [](std::int64_t) {}, out.writeback_policy()))
       return err;
     npy.add_rows_written(std::uint64_t(c.plan.count));
     return npy.finish();
@@ -314,8 +314,9 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     *at++ = ',';
     return app::csv_writer::format_row(at, row, values);
   };
-  return app::stream_encoded_ranges(out.fd(), c.plan.count, max_row_bytes, threads,
-                                    encode_ranges_with(encode_row), [](std::int64_t) {});
+  return app::stream_encoded_ranges(
+      out.fd(), c.plan.count, max_row_bytes, threads, encode_ranges_with(encode_row),
+      [](std::int64_t) {}, out.writeback_policy());
 }
 
 }  // namespace
