@@ -282,7 +282,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
   // encode(when, row, at) writes one row at `at` and returns its end.
   auto encode_ranges_with = [&](auto encode) {
     return [&, encode](std::int64_t k_begin, std::int64_t k_end, char* at) {
-      split_instant when[chunk];
+      split_instant when[chunk]{};  // a row whose state is not had keeps a zero instant
       double rows[chunk * max_values];
       for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
         const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));

@@ -90,29 +90,6 @@ class field_evaluator {
     return true;
   }
 
-  /// B [T] in the output NED frame (geocentric, or geodetic with --geodetic), through the
-  /// library's own entry points.
-  Vector3<double> field_NED(double second_km, double colat_deg, double lon_deg) const {
-    const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg));
-    const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
-    const double r_or_h_m = second_km * 1000.0;
-    if (!geodetic_) {
-      if (uses_series(model_)) return igrf_.model().field(r_or_h_m, colat, lon).B_NEDgc;
-      return dcm_NED_E<double>(colat, lon) *
-             dipole_.field_E(position_E_from_spherical<double>(r_or_h_m, colat, lon));
-    }
-    // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat),
-    // taken from the colatitude itself so that 90 - colat is never rounded.
-    const double st = std::sin(colat), ct = std::cos(colat);
-    const double sp = std::sin(lon), cp = std::cos(lon);
-    if (uses_series(model_))
-      return igrf_.model().field_geodetic_trig(ct, st, sp, cp, r_or_h_m).B_NEDgd;
-    const geocentric_point<double> g =
-        geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
-    // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
-    return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
-  }
-
   /// Whether the model takes `year` (the guard before field_NED_years: the callers check the
   /// range first).
   bool accepts(double year) const {
@@ -122,8 +99,8 @@ class field_evaluator {
 
   /// The field [T] in the output NED frame at `count` points, each at its own year[k], into
   /// B_NED_T[3 k + i]: IGRF and WMM from the series at each point's year, many points at a
-  /// time (igrf_series_field_E_batch: bit for bit its field_E), on the positions field_NED
-  /// makes; the dipole point by point (prepare, then field_NED). dipole-field and the Python
+  /// time (igrf_series_field_E_batch: bit for bit its field_E), on the positions position_E
+  /// makes; the dipole point by point (prepare, then its closed form). dipole-field and the Python
   /// module both call it, so their values are the same doubles. A year the model refuses gives
   /// NaN (check accepts() first).
   void field_NED_years(std::size_t count, const double* year, const double* second_km,
@@ -131,7 +108,7 @@ class field_evaluator {
     if (!uses_series(model_)) {
       for (std::size_t k = 0; k < count; ++k) {
         Vector3<double> B = Vector3<double>::Constant(std::nan(""));
-        if (prepare(year[k])) B = field_NED(second_km[k], colat_deg[k], lon_deg[k]);
+        if (prepare(year[k])) B = dipole_field_NED(second_km[k], colat_deg[k], lon_deg[k]);
         for (int i = 0; i < 3; ++i) B_NED_T[3 * k + std::size_t(i)] = B[i];
       }
       return;
@@ -160,7 +137,7 @@ class field_evaluator {
     }
   }
 
-  /// The secular variation and the gradient at the point of field_NED(), in its NED basis C:
+  /// The secular variation and the gradient at the point of field_NED_years, in its NED basis C:
   /// sv = C dB_E/dt, G = C G_E C^T (gradient_NED of dipole/ned.hpp). The dipole's gradient is
   /// its closed form (vector_dipole::gradient_E), its SV that of IGRF's degree 1
   /// (epoch_dipole::vector_rate_per_yr). Only the parts
@@ -172,7 +149,7 @@ class field_evaluator {
     const double st = std::sin(colat), ct = std::cos(colat);
     const double sp = std::sin(lon), cp = std::cos(lon);
     // Geocentric: C at the colatitude, r_E on the sphere; geodetic: C at the geodetic
-    // colatitude, r_E from the ellipsoid (as in field_NED).
+    // colatitude, r_E from the ellipsoid (as position_E).
     const Matrix3<double> C = dcm_NED_E_from_trig<double>(st, ct, sp, cp);
     const Vector3<double> r_E =
         geodetic_ ? geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m).r_E
@@ -193,9 +170,29 @@ class field_evaluator {
   }
 
  private:
-  /// The Earth-fixed position [m] igrf_model::field_trig (geocentric) or field_geodetic_trig
-  /// (--geodetic) makes from the point (see field_NED), with the sines and cosines of its
-  /// colatitude and longitude, which the NED frame is made of.
+  /// The prepare()d dipole's B [T] in the output NED frame (geocentric, or geodetic with
+  /// --geodetic).
+  Vector3<double> dipole_field_NED(double second_km, double colat_deg, double lon_deg) const {
+    const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg));
+    const double lon = deg_to_rad<double>(static_cast<long double>(lon_deg));
+    const double r_or_h_m = second_km * 1000.0;
+    if (!geodetic_)
+      return dcm_NED_E<double>(colat, lon) *
+             dipole_.field_E(position_E_from_spherical<double>(r_or_h_m, colat, lon));
+    // Geodetic latitude = 90 deg - colatitude: sin(lat) = cos(colat), cos(lat) = sin(colat),
+    // taken from the colatitude itself so that 90 - colat is never rounded.
+    const double st = std::sin(colat), ct = std::cos(colat);
+    const double sp = std::sin(lon), cp = std::cos(lon);
+    const geocentric_point<double> g =
+        geocentric_from_geodetic_trig<double>(ct, st, sp, cp, r_or_h_m);
+    // The geodetic NED frame is dcm_NED_E at the geodetic colatitude (dipole/geodetic.hpp).
+    return dcm_NED_E_from_trig<double>(st, ct, sp, cp) * dipole_.field_E(g.r_E);
+  }
+
+  /// The Earth-fixed position [m] of the point: on the sphere (geocentric: r at the
+  /// colatitude, as igrf_model::field_trig makes it) or from the WGS84 ellipsoid (--geodetic,
+  /// the geodetic colatitude and height, as field_geodetic_trig makes it), with the sines and
+  /// cosines of its colatitude and longitude, which the NED frame is made of.
   Vector3<double> position_E(double second_km, double colat_deg, double lon_deg, double& st,
                              double& ct, double& sp, double& cp) const {
     const double colat = deg_to_rad<double>(static_cast<long double>(colat_deg));

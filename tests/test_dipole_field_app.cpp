@@ -11,12 +11,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "dipole/igrf.hpp"
+#include "dipole/igrf_series.hpp"
+#include "dipole/ned.hpp"
 #include "dipole/params.hpp"
 #include "dipole/version.hpp"
 #include "support/catch.hpp"
@@ -156,13 +159,18 @@ TEST_CASE("dipole-field prints shortest round-trip numbers equal to the library'
   const run_result r = run({}, "2020.5 6871.2 33.3 -71.25\n");
   REQUIRE(r.status == 0);
   const auto v = numbers(lines_of(r.out).at(1));
-  const auto m = dipole::make_igrf_model<double>(2020.5).model;
+  // dipole-field's field is the series' at the point's year (igrf_series::field_E), on the
+  // position and NED frame it makes from the sines of the colatitude and longitude.
+  const auto series = std::make_unique<dipole::igrf_series<double>>(13);  // 250 KB: the heap
+  const double colat = dipole::deg_to_rad<double>(33.3L), lon = dipole::deg_to_rad<double>(-71.25L);
+  const double st = std::sin(colat), ct = std::cos(colat), sp = std::sin(lon), cp = std::cos(lon);
+  const double radius = 6871200.0;
   const Eigen::Vector3d B =
-      m.field(6871200.0, dipole::deg_to_rad<double>(33.3L), dipole::deg_to_rad<double>(-71.25L))
-          .B_NEDgc *
+      dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) *
+      series->field_E(2020.5, Eigen::Vector3d(radius * st * cp, radius * st * sp, radius * ct)) *
       1e9;
   // Same operations on the same doubles, printed with a round-trip format: equal to rounding
-  // of the nT scaling (1 ulp) and of the app's own rotation (short formula).
+  // of the nT scaling (1 ulp) and of the rotation's order of operations (short formula).
   for (int k = 0; k < 3; ++k)
     CHECK(std::abs(v[std::size_t(k)] - B[k]) <= dipole::test::short_formula_rel<double> * B.norm());
 }

@@ -613,6 +613,39 @@ TEST_CASE("dipole-track: one thread or several, the same bytes (more rows than o
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
+TEST_CASE("dipole-track: the batched rows (no --rate) equal the one-sample rows (--rate)",
+          "[track][batch]") {
+  // Without --rate a chunk's fields come from one batch call (field_along_trajectory_batch);
+  // with it, each row is field_along_trajectory's. The same instants, positions and fields:
+  // the same bytes in every column they share, across 2025.0 (two segments in one chunk).
+  const auto states = kepler_ephemeris({2024, 12, 31, 23, 58, 0.0}, 6, 60);
+  const std::string dir = temp_dir();
+  write_text(dir + "/e.csv", csv_text(states));
+  for (const char* model : {"igrf", "dipole"}) {
+    for (const frame_case& fc : frames) {
+      INFO(model << " " << fc.name);
+      const std::vector<std::string> a = {"--ephemeris", dir + "/e.csv", "--model", model,
+                                          "--frame",     fc.name,        "--step",  "3.7"};
+      std::vector<std::string> with_rate = a;
+      with_rate.push_back("--rate");
+      const auto plain = track(a), rated = track(with_rate);
+      REQUIRE(plain.status == 0);
+      REQUIRE(rated.status == 0);
+      const table p = parse_csv(plain.out), r = parse_csv(rated.out);
+      REQUIRE(p.rows.size() == r.rows.size());
+      REQUIRE(p.rows.size() > 64);  // more than one chunk of rows
+      std::size_t differ = 0;
+      const std::vector<std::string> shared = {
+          "x_itrf_km", "lat_deg", "alt_km", fc.columns[0], fc.columns[1], fc.columns[2], "B_T"};
+      for (std::size_t k = 0; k < p.rows.size(); ++k)
+        for (const std::string& c : shared)
+          if (!(p.at(k, c) == r.at(k, c))) ++differ;
+      CHECK(differ == 0);
+    }
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
 TEST_CASE("dipole-track: a write error (/dev/full) exits 1 naming the output", "[track]") {
   const auto states = kepler_ephemeris({2025, 3, 1, 0, 0, 0.0}, 4, 60);
   const std::string dir = temp_dir();

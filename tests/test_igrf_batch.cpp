@@ -382,3 +382,20 @@ TEMPLATE_TEST_CASE("the series batch works in place, at a lower degree too",
   igrf_series_field_E_batch<32, S>(*series, 0, nullptr, nullptr, nullptr, nullptr, nullptr, nullptr,
                                    nullptr);
 }
+
+TEMPLATE_TEST_CASE("a series that failed to build gives NaN in the series batch",
+                   "[igrf][batch][series]", float, double) {
+  using S = TestType;
+  const auto bad = std::make_unique<igrf_series<S>>(14);  // beyond IGRF-14's degree 13
+  REQUIRE_FALSE(bad->status().ok());
+  const double t[3] = {1950.0, 2020.0, 2026.5};
+  const soa_points<S> p = test_points<S>(3);
+  std::vector<S> bx(3, S(1)), by(3, S(1)), bz(3, S(1));
+  igrf_series_field_E_batch(*bad, 3, t, p.x.data(), p.y.data(), p.z.data(), bx.data(), by.data(),
+                            bz.data());
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(std::isnan(bx[k]));
+    CHECK(std::isnan(by[k]));
+    CHECK(std::isnan(bz[k]));
+  }
+}

@@ -9,11 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "dipole/igrf.hpp"
+#include "dipole/igrf_series.hpp"
+#include "dipole/ned.hpp"
+#include "dipole/params.hpp"
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
@@ -184,14 +188,23 @@ TEST_CASE("dipole-field --model wmm --max-degree N is WMM2025 truncated at N", "
   std::string header;
   const auto out = numbers_of(r.out, header);
   REQUIRE(out.size() == 1);
-  const auto m4 = dipole::make_igrf_model<double>(2028.25, 4, dipole::wmm2025).model;
   const auto m12 = dipole::make_igrf_model<double>(2028.25, dipole::wmm2025).model;
   const double colat = 71.0 / deg_per_rad, lon = 33.0 / deg_per_rad;
-  const Eigen::Vector3d want = m4.field(6.9e6, colat, lon).B_NEDgc * 1e9;
   const Eigen::Vector3d full = m12.field(6.9e6, colat, lon).B_NEDgc * 1e9;
+  // dipole-field's field: the degree-4 WMM series at the year (igrf_series::field_E) on the
+  // position and NED frame it makes from the sines (the app's own arithmetic, 6.9e6 m radius).
+  const auto series = std::make_unique<dipole::igrf_series<double>>(4, dipole::wmm2025);
+  const double colat_app = dipole::deg_to_rad<double>(71.0L),
+               lon_app = dipole::deg_to_rad<double>(33.0L);
+  const double st = std::sin(colat_app), ct = std::cos(colat_app), sp = std::sin(lon_app),
+               cp = std::cos(lon_app);
+  const Eigen::Vector3d want =
+      dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp) *
+      series->field_E(2028.25, Eigen::Vector3d(6.9e6 * st * cp, 6.9e6 * st * sp, 6.9e6 * ct)) * 1e9;
   const Eigen::Vector3d got(out[0][0], out[0][1], out[0][2]);
-  // The series and the per-year build fold the same coefficients: 64 eps |B|.
-  CHECK((got - want).norm() <= 64 * std::numeric_limits<double>::epsilon() * want.norm());
+  // The same operations but the rotation's order and the nT scaling: a short formula's
+  // rounding, 16 eps |B|.
+  CHECK((got - want).norm() <= 16 * std::numeric_limits<double>::epsilon() * want.norm());
   CHECK((got - full).norm() > 1.0);  // degrees 5-12 are nT-size: the truncation is real
 }
 

@@ -18,14 +18,15 @@
 namespace dipole {
 
 /// The lane width of the portable kernel (igrf_field_E_batch_lanes) by default, among the
-/// fastest measured (bench/bench_igrf.cpp, GCC 12 -O3): with SSE2 only, 2 doubles (2, 4 and 8
-/// are within 5%) and 8 floats; with AVX, 8 of either.
+/// fastest measured (bench/bench_igrf.cpp, GCC 12 -O3): with SSE2 only, 4 doubles (182 ns a
+/// point, against 283 for 2 and 230 for 8) and 8 floats (4 to 16 within 10%); with AVX, 8 of
+/// either.
 template <class S>
 inline constexpr int igrf_batch_default_lanes =
 #if defined(__AVX__)
     8;
 #else
-    sizeof(S) <= 4 ? 8 : 2;
+    sizeof(S) <= 4 ? 8 : 4;
 #endif
 
 /// What one batch synthesis reads: the recursion factors k1, k2 (a terms array whose k1, k2
@@ -425,7 +426,7 @@ bool igrf_series_field_E_batch_at(simd_level level, const igrf_series<S, Columns
 /// aliasing as igrf_field_E_batch: an output may be an input array. No allocation: a block of
 /// Block points' state is on the stack, about 160 bytes a point in double (5 KB for the default
 /// 32). Years spread over many segments want a larger block (dipole-field's 512: about 19 points
-/// per segment of IGRF-14's 27 for uniform years). On the widest level the processor runs
+/// per segment of IGRF-14's 26 for uniform years: 25 between epochs, then the SV's). On the widest level the processor runs
 /// (igrf_batch_level).
 template <std::size_t Block = 32, class S, int Columns>
 void igrf_series_field_E_batch(const igrf_series<S, Columns>& series, std::size_t count,
