@@ -316,9 +316,9 @@ void igrf_series_field_E(benchmark::State& state) {
 }
 
 // igrf_series_field_E_batch at each point's year: the years of a 1 Hz track (Track, one
-// segment: every block one two-set kernel call) or uniform over 1900-2035 (a segment per
-// point, mostly the one-point path).
-template <class S, bool Track>
+// segment: every block one two-set kernel call) or uniform over 1900-2035 (in blocks of 32, a
+// segment per point, mostly the one-point path; in dipole-field's 512, ~20 points a segment).
+template <class S, bool Track, std::size_t Block = 32>
 void igrf_series_field_E_batch(benchmark::State& state) {
   static const dipole::igrf_series<S> series(13);  // static storage
   const auto& p = points();
@@ -327,8 +327,8 @@ void igrf_series_field_E_batch(benchmark::State& state) {
       z(p.z_m.begin(), p.z_m.end());
   std::vector<S> bx(x.size()), by(x.size()), bz(x.size());
   for (auto _ : state) {
-    dipole::igrf_series_field_E_batch(series, x.size(), years.data(), x.data(), y.data(), z.data(),
-                                      bx.data(), by.data(), bz.data());
+    dipole::igrf_series_field_E_batch<Block>(series, x.size(), years.data(), x.data(), y.data(),
+                                             z.data(), bx.data(), by.data(), bz.data());
     benchmark::DoNotOptimize(bx.data());
     benchmark::ClobberMemory();
   }
@@ -523,6 +523,8 @@ int main(int argc, char** argv) {
       "vs=igrf/series_field_E/float");
   reg("igrf/series_field_E_batch_random_years/double", igrf_series_field_E_batch<double, false>,
       "vs=igrf/series_field_E/double");
+  reg("igrf/series_field_E_batch512_random_years/double",
+      igrf_series_field_E_batch<double, false, 512>, "vs=igrf/series_field_E/double");
   reg("igrf/epoch_dipole_field_E/double", epoch_dipole_field_E_double, "");
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
   reg(gl_same_year + 3, geographiclib_FieldGeocentric, "");

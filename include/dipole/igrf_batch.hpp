@@ -45,6 +45,14 @@ struct igrf_synthesis_input {
 /// befriends it): the lane kernel of igrf_field_E_batch and its inputs.
 template <class S>
 struct igrf_batch_access {
+  /// The two sums igrf_series::field_and_sv_E makes at one point for the year's weights `at`
+  /// (igrf_model::synthesise_sets_E), for the batch's points that take the one-point path.
+  static std::array<Vector3<S>, 2> one_point(const igrf_year_weights<S>& at, const S& x, const S& y,
+                                             const S& z) noexcept {
+    return igrf_model<S>::template synthesise_sets_E<2>(at.factors, {at.first, at.second},
+                                                        at.radius_m, at.max_degree, x, y, z);
+  }
+
   /// A model's own factors and weights: its field.
   static igrf_synthesis_input<S, 1> input_of(const igrf_model<S>& model) noexcept {
     return {model.terms_.data(), {model.terms_.data()}, model.a_, model.max_degree_};
@@ -404,7 +412,10 @@ bool igrf_series_field_E_batch_at(simd_level level, const igrf_series<S, Columns
           By_T[k] = at[i].field(sums[0][1][q], sums[1][1][q]);
           Bz_T[k] = at[i].field(sums[0][2][q], sums[1][2][q]);
         } else {
-          const Vector3<S> B = series.field_E(decimal_year[k], Vector3<S>(gx[q], gy[q], gz[q]));
+          // series.field_E's own synthesis and combination, on the weights already found.
+          const std::array<Vector3<S>, 2> one =
+              igrf_batch_access<S>::one_point(at[i], gx[q], gy[q], gz[q]);
+          const Vector3<S> B = at[i].field(one[0], one[1]);
           Bx_T[k] = B[0], By_T[k] = B[1], Bz_T[k] = B[2];
         }
         done[i] = true;
