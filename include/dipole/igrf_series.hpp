@@ -29,15 +29,15 @@ struct igrf_field_and_sv {
 /// slope): B = S_0 + along S_1, dB/dt = S_1.
 template <class S>
 struct igrf_year_weights {
-  igrf_status status;   ///< status_at(year); the rest is meaningful only if it is ok()
-  const S* factors;     ///< the recursion factors (column S_0's: the rate columns have none)
-  const S* first;       ///< S_0's weights
-  const S* second;      ///< S_1's weights
-  bool second_is_rate;  ///< S_1 is a rate [T/yr], not the next epoch
-  S along;              ///< w (the segment's fraction), or t - T_k [yr] for a rate
-  S step_years;         ///< the epoch step [yr]
-  S radius_m;           ///< the reference radius a [m]
-  int max_degree;
+  const S* factors = nullptr;  ///< the recursion factors (S_0's: the rate columns have none)
+  const S* first = nullptr;    ///< S_0's weights
+  const S* second = nullptr;   ///< S_1's weights
+  S along = S(0);              ///< w (the segment's fraction), or t - T_k [yr] for a rate
+  S step_years = S(0);         ///< the epoch step [yr]
+  S radius_m = S(0);           ///< the reference radius a [m]
+  int max_degree = 0;
+  bool second_is_rate = false;  ///< S_1 is a rate [T/yr], not the next epoch
+  igrf_status status{};         ///< status_at(year); the rest is meaningful only if it is ok()
 
   /// B from the two sums (per component, or a whole vector: the same operations).
   template <class T>
@@ -226,15 +226,11 @@ class igrf_series {
   /// a synthesis of many points at once: igrf_series_field_E_batch). status_at(decimal_year)
   /// first; the pointers are null if it fails.
   igrf_year_weights<S> weights_at(double decimal_year) const noexcept {
-    igrf_year_weights<S> at{status_at(decimal_year),
-                            nullptr,
-                            nullptr,
-                            nullptr,
-                            false,
-                            S(0),
-                            static_cast<S>(set_->epoch_step_years),
-                            radius_,
-                            max_degree_};
+    igrf_year_weights<S> at;
+    at.status = status_at(decimal_year);
+    at.step_years = static_cast<S>(set_->epoch_step_years);
+    at.radius_m = radius_;
+    at.max_degree = max_degree_;
     if (!at.status.ok()) return at;
     const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
     at.factors = at.first = columns_[static_cast<std::size_t>(when.column)].terms.data();
