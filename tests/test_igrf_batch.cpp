@@ -58,14 +58,7 @@ soa_points<S> test_points(std::size_t count) {
   return p;
 }
 
-/// True if the two paths may round differently: a build that contracts a * b + c into one
-/// fused operation may do so in one path and not the other.
-constexpr bool may_fuse =
-#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
-    true;
-#else
-    false;
-#endif
+using test::may_fuse;
 
 /// The portable kernel at Lanes points a time.
 template <class S, int Lanes>

@@ -14,6 +14,7 @@
 #include "npy_writer.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
+#include "support/temp_file.hpp"
 #include "support/text_file.hpp"
 
 using dipole::app::npy_field;
@@ -21,21 +22,9 @@ using dipole::app::npy_type;
 using dipole::app::npy_writer;
 using dipole::test::slurp;
 
-namespace {
+using dipole::test::temp_file;
 
-struct temp_file {
-  std::string path;
-  int fd = -1;
-  temp_file() {
-    char tmpl[] = "/tmp/dipole-npy-XXXXXX";
-    fd = mkstemp(tmpl);
-    path = tmpl;
-  }
-  ~temp_file() {
-    if (fd >= 0) close(fd);
-    unlink(path.c_str());
-  }
-};
+namespace {
 
 const std::vector<npy_field> utc_and_x = {{"utc", npy_type::datetime64_us},
                                           {"x_T", npy_type::float64}};
@@ -83,7 +72,7 @@ TEST_CASE("names that a Python literal would misread are refused", "[npy]") {
 
 TEST_CASE("records stream after the header, and an unknown count is patched in at the end",
           "[npy]") {
-  temp_file f;
+  temp_file f("npy");
   REQUIRE(f.fd >= 0);
   {
     npy_writer w(f.fd, utc_and_x, {}, 16);  // a 16-byte buffer: a flush after every record

@@ -11,18 +11,13 @@
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_models.hpp"
 #include "support/catch.hpp"
+#include "support/igrf_tolerance.hpp"
 
 using namespace dipole;
 
 namespace {
 
-/// True if the two paths may round differently (a build that fuses a * b + c in one of them).
-constexpr bool may_fuse =
-#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
-    true;
-#else
-    false;
-#endif
+using test::may_fuse;
 
 template <class S>
 struct samples {

@@ -11,29 +11,16 @@
 #include "output_target.hpp"
 #include "row_stream.hpp"
 #include "support/catch.hpp"
+#include "support/temp_file.hpp"
 #include "support/text_file.hpp"
 #include "write_behind.hpp"
 
 using dipole::app::write_behind;
 using dipole::app::writeback;
 
-namespace {
+using dipole::test::temp_file;
 
-struct temp_file {
-  std::string path;
-  int fd = -1;
-  temp_file() {
-    char tmpl[] = "/tmp/dipole-write-behind-XXXXXX";
-    fd = mkstemp(tmpl);
-    path = tmpl;
-  }
-  temp_file(const temp_file&) = delete;
-  temp_file& operator=(const temp_file&) = delete;
-  ~temp_file() {
-    if (fd >= 0) close(fd);
-    unlink(path.c_str());
-  }
-};
+namespace {
 
 // Writes `n` bytes of `c` to fd; true if all were written.
 bool write_bytes(int fd, std::size_t n, char c) {
@@ -45,7 +32,7 @@ bool write_bytes(int fd, std::size_t n, char c) {
 
 TEST_CASE("write_behind: only a regular file has writeback started", "[write_behind]") {
 #if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
-  const temp_file f;
+  const temp_file f("write-behind");
   REQUIRE(f.fd >= 0);
   CHECK(write_behind(f.fd).active());
   CHECK_FALSE(write_behind(f.fd, writeback::deferred).active());  // left to the kernel
@@ -96,7 +83,7 @@ TEST_CASE("output_target: writeback as written only when an existing file is rep
 #if defined(__linux__) && defined(SYNC_FILE_RANGE_WRITE)
 TEST_CASE("write_behind: writeback starts a step at a time, from the offset it began at",
           "[write_behind]") {
-  const temp_file f;
+  const temp_file f("write-behind");
   REQUIRE(f.fd >= 0);
   REQUIRE(write_bytes(f.fd, 100, 'h'));  // a header before the stream: the range starts at 100
   constexpr std::size_t step = 4096;
@@ -108,7 +95,7 @@ TEST_CASE("write_behind: writeback starts a step at a time, from the offset it b
 }
 
 TEST_CASE("write_behind: a failure to start writeback is returned", "[write_behind]") {
-  temp_file f;
+  temp_file f("write-behind");
   REQUIRE(f.fd >= 0);
   constexpr std::size_t step = 4096;
   write_behind behind(f.fd, writeback::as_written, step);
@@ -141,7 +128,7 @@ TEST_CASE("the row stream writes every block to a regular file, whatever the thr
   for (int threads : {1, 2}) {
     for (writeback when : {writeback::deferred, writeback::as_written}) {
       CAPTURE(threads, when == writeback::as_written);
-      const temp_file f;
+      const temp_file f("write-behind");
       REQUIRE(f.fd >= 0);
       CHECK(dipole::app::stream_encoded_ranges(
                 f.fd, rows, 16, threads, encode_range, [](std::int64_t) {}, when) == 0);

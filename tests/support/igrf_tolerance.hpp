@@ -23,6 +23,15 @@ inline constexpr double igrf_independent_nT = 1e-3;
 template <class S>
 constexpr S igrf_synthesis_rel = S(32) * std::numeric_limits<S>::epsilon();
 
+/// True if two paths of the same operations may round differently: a build that contracts
+/// a * b + c into one fused operation may do so in one path and not the other.
+inline constexpr bool may_fuse =
+#if defined(__FMA__) || defined(__FP_FAST_FMA) || defined(__FP_FAST_FMAF)
+    true;
+#else
+    false;
+#endif
+
 /// Two syntheses that both err by igrf_synthesis_rel: twice it, relative to |B|.
 template <class S>
 constexpr S igrf_two_syntheses_rel = S(2) * igrf_synthesis_rel<S>;
