@@ -255,6 +255,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
   constexpr std::size_t chunk = 32;
   const bool batched = !c.states_only && !c.body && !sensor.has_sensor() && !c.rate;
   auto fill_chunk = [&](std::int64_t k0, std::size_t n, split_instant* when, double* rows) {
+    std::fill(when, when + n, split_instant{});  // a row whose state is not had: a zero instant
     if (!batched) {
       for (std::size_t j = 0; j < n; ++j)
         sample(k0 + std::int64_t(j), when[j], rows + j * max_values);
@@ -282,7 +283,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
   // encode(when, row, at) writes one row at `at` and returns its end.
   auto encode_ranges_with = [&](auto encode) {
     return [&, encode](std::int64_t k_begin, std::int64_t k_end, char* at) {
-      split_instant when[chunk]{};  // a row whose state is not had keeps a zero instant
+      split_instant when[chunk];
       double rows[chunk * max_values];
       for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
         const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));
