@@ -1,16 +1,17 @@
 #pragma once
-// A CSV writer at the formatting limit: std::to_chars into one large buffer, written with
-// write(2). No iostream and no locale, so every number is shortest round-trip and reads back
-// exactly.
+// A CSV writer at the formatting limit: every number in shortest round-trip form (the bytes of
+// std::to_chars, written by format_shortest in less time) into one large buffer,
+// written with write(2). No iostream and no locale, so every number reads back exactly.
 
 #include <unistd.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cstddef>
 #include <cstring>
 #include <memory>
 #include <string_view>
+
+#include "shortest_double.hpp"
 
 namespace dipole::app {
 
@@ -44,7 +45,7 @@ class csv_writer {
   }
   /// Appends a double in shortest round-trip form (at most 24 characters). Call reserve() first.
   void number(double v) noexcept {
-    len_ = std::size_t(std::to_chars(buf_.get() + len_, buf_.get() + cap_, v).ptr - buf_.get());
+    len_ = std::size_t(format_shortest(buf_.get() + len_, v) - buf_.get());
   }
   void put(char c) noexcept { buf_[len_++] = c; }
   void text(std::string_view s) noexcept {
@@ -71,7 +72,7 @@ class csv_writer {
   int error() const noexcept { return error_; }
 
   /// The longest shortest-form double: "-2.2250738585072014e-308" is 24 characters.
-  static constexpr std::size_t max_number_chars = 24;
+  static constexpr std::size_t max_number_chars = format_shortest_max_chars;
   /// The most a row of `count` numbers can take, commas and newline included.
   static constexpr std::size_t max_row_chars(std::size_t count) noexcept {
     return count * (max_number_chars + 1);
@@ -79,10 +80,9 @@ class csv_writer {
   /// Formats a row of `count` doubles, comma-separated and ended by '\n', at `out`, which has
   /// room for max_row_chars(count); returns the end of the row.
   static char* format_row(char* out, const double* values, std::size_t count) noexcept {
-    char* const limit = out + max_row_chars(count);
     for (std::size_t k = 0; k < count; ++k) {
       if (k) *out++ = ',';
-      out = std::to_chars(out, limit, values[k]).ptr;
+      out = format_shortest(out, values[k]);
     }
     *out++ = '\n';
     return out;

@@ -5,7 +5,7 @@
 // blank-separated) from standard input and writes one CSV line X_north_nT,Y_east_nT,Z_down_nT,F_nT
 // (with --elements also D_deg,I_deg,H_nT) per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
 // call the library, write. No iostream; output through one buffer and write(2), numbers with
-// std::to_chars (shortest round trip).
+// the shortest round trip (csv_writer.hpp).
 #include <array>
 #include <cerrno>
 #include <charconv>
