@@ -101,13 +101,21 @@ inline constexpr char digit_pairs[] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-/// Writes the 8 decimal digits of x < 10^8 at out.
+/// Writes the 8 decimal digits of x < 10^8 at out, two at a time from x / 10^6 in 16.48 fixed
+/// point: 281474977 = ceil(2^48 / 10^6) makes it too large, by under 10^8 0.29 units of 2^-48,
+/// about 1.03e-7, and each step's times 100 keeps the digits it cuts off exact while it scales
+/// that excess by 100: after three steps it is under 0.11 of the last digit, so no digit moves
+/// (every x is checked by the tests).
 inline void write_8_digits(char* out, std::uint32_t x) noexcept {
-  const std::uint32_t high = x / 10000, low = x % 10000;
-  std::memcpy(out, digit_pairs + 2 * (high / 100), 2);
-  std::memcpy(out + 2, digit_pairs + 2 * (high % 100), 2);
-  std::memcpy(out + 4, digit_pairs + 2 * (low / 100), 2);
-  std::memcpy(out + 6, digit_pairs + 2 * (low % 100), 2);
+  constexpr std::uint64_t fraction = (std::uint64_t(1) << 48) - 1;
+  std::uint64_t t = std::uint64_t(x) * 281474977;
+  std::memcpy(out, digit_pairs + 2 * (t >> 48), 2);
+  t = (t & fraction) * 100;
+  std::memcpy(out + 2, digit_pairs + 2 * (t >> 48), 2);
+  t = (t & fraction) * 100;
+  std::memcpy(out + 4, digit_pairs + 2 * (t >> 48), 2);
+  t = (t & fraction) * 100;
+  std::memcpy(out + 6, digit_pairs + 2 * (t >> 48), 2);
 }
 
 inline constexpr std::uint64_t powers_of_10[18] = {1,
@@ -161,6 +169,15 @@ inline void write_digits_backward(char* end, std::uint64_t d) noexcept {
     end[-1] = char('0' + x);
 }
 
+/// Writes the digits of 10^15 <= d < 10^17 ending at `end`, without a loop; writes end[-17]
+/// too ('0' for 16 digits), which the caller overwrites after.
+inline void write_16_or_17_digits(char* end, std::uint64_t d) noexcept {
+  const std::uint64_t high = d / 100000000;
+  write_8_digits(end - 8, std::uint32_t(d % 100000000));
+  write_8_digits(end - 16, std::uint32_t(high % 100000000));
+  end[-17] = char('0' + high / 100000000);
+}
+
 /// The shortest decimal d 10^e in the rounding interval of c 2^q (c > 0), nearest to it on a
 /// tie of length; false if the arithmetic could not settle it.
 inline bool shortest_decimal(std::uint64_t c, int q, bool wide_below, std::uint64_t& d,
@@ -175,8 +192,11 @@ inline bool shortest_decimal(std::uint64_t c, int q, bool wide_below, std::uint6
   // Scaled by 4: vb = 4 v 10^-k = cb 2^(q-k) 5^-k, and likewise the bounds. One product:
   // g (cb +- 2) 2^h = g cb 2^h +- g 2^(h+1), exactly (and g 2^h for the narrow lower bound).
   const u192 at_v = multiply(g, cb << h);
-  const u192 at_lower = subtract(at_v, shift_left(g, wide_below ? h + 1 : h));
-  const u192 at_upper = add(at_v, shift_left(g, h + 1));
+  const u192 step = shift_left(g, h + 1);
+  const u192 half_step = {step.top >> 1, (step.middle >> 1) | (step.top << 63),
+                          (step.bottom >> 1) | (step.middle << 63)};  // g 2^h, exactly
+  const u192 at_lower = subtract(at_v, wide_below ? step : half_step);
+  const u192 at_upper = add(at_v, step);
   bool vb_integer, vbl_integer, vbr_integer;
   const std::uint64_t vb = round_to_odd(at_v.top, at_v.middle, vb_integer);
   const std::uint64_t vbl = round_to_odd(at_lower.top, at_lower.middle, vbl_integer);
@@ -185,12 +205,11 @@ inline bool shortest_decimal(std::uint64_t c, int q, bool wide_below, std::uint6
       (vbl_integer && !is_integer_scaled(cbl, q - k, -k)) ||
       (vbr_integer && !is_integer_scaled(cbr, q - k, -k)))
     return false;
-  e = k;
   // At most one multiple of 10 lies in the interval (its width is below 10); if none, the
   // nearest of s = floor and t = s + 1 that lies in it (one does), the even one on a tie (vb
   // against 4 s + 2, the midpoint). Selected without branches: which way they go is data.
   const std::uint64_t s = vb >> 2, t = s + 1;
-  const std::uint64_t below10 = s / 10 * 10, above10 = below10 + 10;
+  const std::uint64_t s_tenths = s / 10, below10 = s_tenths * 10, above10 = below10 + 10;
   const bool below10_in = vbl + open <= below10 << 2;
   const bool above10_in = (above10 << 2) + open <= vbr;
   const bool s_in = vbl + open <= s << 2;
@@ -198,8 +217,9 @@ inline bool shortest_decimal(std::uint64_t c, int q, bool wide_below, std::uint6
   const std::uint64_t mid = (s + t) << 1;
   const bool s_nearer = vb < mid || (vb == mid && (s & 1) == 0);
   const std::uint64_t nearest = s_in && (!t_in || s_nearer) ? s : t;
-  const std::uint64_t tenfold = below10_in ? below10 : above10;
-  d = below10_in != above10_in ? tenfold : nearest;
+  const bool tenfold = below10_in != above10_in;  // then d is given in tens, one digit fewer
+  d = tenfold ? s_tenths + std::uint64_t(above10_in) : nearest;
+  e = k + int(tenfold);
   return true;
 }
 
@@ -252,19 +272,30 @@ inline char* format_shortest(char* out, double v) noexcept {
       for (int i = 0; i < e; ++i) out[n + i] = '0';
       return out + n + e;
     }
+    // Most doubles need 16 or 17 digits: those take the loop-free writer, whose extra digit
+    // lands on a character written after it.
     if (x >= 0) {  // dd.ddd
-      detail::write_digits_backward(out + n + 1, d);
+      if (n >= 16)
+        detail::write_16_or_17_digits(out + n + 1, d);
+      else
+        detail::write_digits_backward(out + n + 1, d);
       for (int i = 0; i <= x; ++i) out[i] = out[i + 1];
       out[x + 1] = '.';
       return out + n + 1;
     }
-    out[0] = '0';  // 0.000ddd
+    if (n >= 16)  // 0.000ddd
+      detail::write_16_or_17_digits(out + n + 1 - x, d);
+    else
+      detail::write_digits_backward(out + n + 1 - x, d);
+    out[0] = '0';
     out[1] = '.';
     for (int i = 2; i < 1 - x; ++i) out[i] = '0';
-    detail::write_digits_backward(out + n + 1 - x, d);
     return out + n + 1 - x;
   }
-  detail::write_digits_backward(out + 1 + n, d);  // d.ddde+xx
+  if (n >= 16)  // d.ddde+xx
+    detail::write_16_or_17_digits(out + 1 + n, d);
+  else
+    detail::write_digits_backward(out + 1 + n, d);
   out[0] = out[1];
   if (n > 1) {
     out[1] = '.';
