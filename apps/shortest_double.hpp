@@ -23,22 +23,40 @@ namespace dipole::app {
 
 namespace detail {
 
-struct u128_parts {
-  std::uint64_t high, low;
+#ifdef __SIZEOF_INT128__
+__extension__ using u128 = unsigned __int128;
+
+/// A 192-bit integer: its top 128 bits and its bottom 64.
+struct u192 {
+  u128 high;
+  std::uint64_t low;
 };
 
-/// The exact 128-bit product a * b.
-inline u128_parts multiply_64x64(std::uint64_t a, std::uint64_t b) noexcept {
-#ifdef __SIZEOF_INT128__
-  __extension__ using u128 = unsigned __int128;
-  const u128 p = u128(a) * b;
-  return {std::uint64_t(p >> 64), std::uint64_t(p)};
-#else
-  const std::uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
-  const std::uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
-  const std::uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
-  return {p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32), (mid << 32) | (p00 & 0xffffffffu)};
-#endif
+inline u192 add(u192 a, u192 b) noexcept {
+  const std::uint64_t low = a.low + b.low;
+  return {a.high + b.high + (low < a.low), low};
+}
+
+inline u192 subtract(u192 a, u192 b) noexcept {
+  return {a.high - b.high - (a.low < b.low), a.low - b.low};
+}
+
+/// g cp exactly, for g < 2^126 and cp < 2^64.
+inline u192 multiply(u128 g, std::uint64_t cp) noexcept {
+  const u128 low = u128(std::uint64_t(g)) * cp;
+  return {u128(std::uint64_t(g >> 64)) * cp + (low >> 64), std::uint64_t(low)};
+}
+
+/// g 2^s exactly, for g < 2^126 and 1 <= s <= 63.
+inline u192 shift_left(u128 g, int s) noexcept { return {g >> (64 - s), std::uint64_t(g) << s}; }
+
+/// The top 128 bits of a 192-bit integer, read as a scaled value rounded to odd:
+/// floor(P / 2^128), with its lowest bit set when bits 64..127 are not all zero. Bits 0..63 are
+/// below the error bound and never read. `looks_integer`: bits 64..127 are zero, which is
+/// exact for an integer and, for a fraction below 2^-64, wrong (the caller checks).
+inline std::uint64_t round_to_odd(u128 high, bool& looks_integer) noexcept {
+  looks_integer = std::uint64_t(high) == 0;
+  return std::uint64_t(high >> 64) | std::uint64_t(!looks_integer);
 }
 
 /// x = m 2^a 5^b is an integer (m > 0).
@@ -49,51 +67,6 @@ inline bool is_integer_scaled(std::uint64_t m, int a, int b) noexcept {
   std::uint64_t p = 1;
   for (int i = 0; i < -b; ++i) p *= 5;
   return m % p == 0;
-}
-
-/// The top two 64-bit limbs of a 192-bit integer, read as a scaled value rounded to odd:
-/// floor(P / 2^128), with its lowest bit set when bits 64..127 are not all zero. Bits 0..63 are
-/// below the error bound and never read. `looks_integer`: bits 64..127 are zero, which is
-/// exact for an integer and, for a fraction below 2^-64, wrong (the caller checks).
-inline std::uint64_t round_to_odd(std::uint64_t top, std::uint64_t middle,
-                                  bool& looks_integer) noexcept {
-  looks_integer = middle == 0;
-  return top | std::uint64_t(!looks_integer);
-}
-
-/// {top, middle, bottom} limbs of a 192-bit integer.
-struct u192 {
-  std::uint64_t top, middle, bottom;
-};
-
-inline u192 add(u192 a, u192 b) noexcept {
-  const std::uint64_t bottom = a.bottom + b.bottom;
-  const std::uint64_t carry0 = bottom < a.bottom;
-  const std::uint64_t middle0 = a.middle + b.middle;
-  const std::uint64_t middle = middle0 + carry0;
-  const std::uint64_t carry1 = std::uint64_t(middle0 < a.middle) + std::uint64_t(middle < middle0);
-  return {a.top + b.top + carry1, middle, bottom};
-}
-
-inline u192 subtract(u192 a, u192 b) noexcept {
-  const std::uint64_t borrow0 = a.bottom < b.bottom;
-  const std::uint64_t middle0 = a.middle - b.middle;
-  const std::uint64_t borrow1 =
-      std::uint64_t(a.middle < b.middle) + std::uint64_t(middle0 < borrow0);
-  return {a.top - b.top - borrow1, middle0 - borrow0, a.bottom - b.bottom};
-}
-
-/// g cp exactly, for g = {high, low} < 2^126 and cp < 2^64.
-inline u192 multiply(const std::uint64_t* g, std::uint64_t cp) noexcept {
-  const u128_parts low = multiply_64x64(g[1], cp);
-  const u128_parts high = multiply_64x64(g[0], cp);
-  const std::uint64_t middle = high.low + low.high;
-  return {high.high + std::uint64_t(middle < high.low), middle, low.low};
-}
-
-/// g 2^s exactly, for g = {high, low} < 2^126 and 1 <= s <= 63.
-inline u192 shift_left(const std::uint64_t* g, int s) noexcept {
-  return {g[0] >> (64 - s), (g[0] << s) | (g[1] >> (64 - s)), g[1] << s};
 }
 
 inline constexpr char digit_pairs[] =
@@ -188,19 +161,19 @@ inline bool shortest_decimal(std::uint64_t c, int q, bool wide_below, std::uint6
   // formulas are checked over every q by scripts/gen_shortest_table.py.
   const int k = wide_below ? (q * 315653) >> 20 : (q * 315653 - 131237) >> 20;
   const int h = q + ((-k * 1741647) >> 19) + 3;  // 3 .. 6
-  const std::uint64_t* g = shortest_pow10[-k - shortest_pow10_e_min];
+  const std::uint64_t* g_halves = shortest_pow10[-k - shortest_pow10_e_min];
+  const u128 g = u128(g_halves[0]) << 64 | g_halves[1];
   // Scaled by 4: vb = 4 v 10^-k = cb 2^(q-k) 5^-k, and likewise the bounds. One product:
   // g (cb +- 2) 2^h = g cb 2^h +- g 2^(h+1), exactly (and g 2^h for the narrow lower bound).
   const u192 at_v = multiply(g, cb << h);
   const u192 step = shift_left(g, h + 1);
-  const u192 half_step = {step.top >> 1, (step.middle >> 1) | (step.top << 63),
-                          (step.bottom >> 1) | (step.middle << 63)};  // g 2^h, exactly
+  const u192 half_step = shift_left(g, h);
   const u192 at_lower = subtract(at_v, wide_below ? step : half_step);
   const u192 at_upper = add(at_v, step);
   bool vb_integer, vbl_integer, vbr_integer;
-  const std::uint64_t vb = round_to_odd(at_v.top, at_v.middle, vb_integer);
-  const std::uint64_t vbl = round_to_odd(at_lower.top, at_lower.middle, vbl_integer);
-  const std::uint64_t vbr = round_to_odd(at_upper.top, at_upper.middle, vbr_integer);
+  const std::uint64_t vb = round_to_odd(at_v.high, vb_integer);
+  const std::uint64_t vbl = round_to_odd(at_lower.high, vbl_integer);
+  const std::uint64_t vbr = round_to_odd(at_upper.high, vbr_integer);
   if ((vb_integer && !is_integer_scaled(cb, q - k, -k)) ||
       (vbl_integer && !is_integer_scaled(cbl, q - k, -k)) ||
       (vbr_integer && !is_integer_scaled(cbr, q - k, -k)))
@@ -222,6 +195,7 @@ inline bool shortest_decimal(std::uint64_t c, int q, bool wide_below, std::uint6
   e = k + int(tenfold);
   return true;
 }
+#endif  // __SIZEOF_INT128__
 
 }  // namespace detail
 
@@ -232,6 +206,9 @@ inline constexpr std::size_t format_shortest_max_chars = 24;
 /// that reads back as v, fixed or scientific, whichever is shorter); `out` has room for
 /// format_shortest_max_chars. Returns the end of what it wrote.
 inline char* format_shortest(char* out, double v) noexcept {
+#ifndef __SIZEOF_INT128__  // no 128-bit products: the library's own, the same bytes
+  return std::to_chars(out, out + format_shortest_max_chars, v).ptr;
+#else
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
   const std::uint64_t fraction = bits & ((std::uint64_t(1) << 52) - 1);
@@ -313,6 +290,7 @@ inline char* format_shortest(char* out, double v) noexcept {
     std::memcpy(out, detail::digit_pairs + 2 * ax, 2);
   }
   return out + 2;
+#endif
 }
 
 }  // namespace dipole::app
