@@ -8,6 +8,7 @@ floor(e log2 10) over every exponent a double can need, and that the shift h lie
 
 Usage: scripts/gen_shortest_table.py [--check FILE] > apps/shortest_double_table.hpp
 """
+import math
 import sys
 from fractions import Fraction
 
@@ -16,8 +17,10 @@ Q_MIN, Q_MAX = -1074, 971  # binary exponents of the doubles, v = c 2^q
 
 
 def floor_log(x, base):
-    """floor(log_base(x)) for a positive Fraction x, exactly."""
-    k = 0
+    """floor(log_base(x)) for a positive Fraction x, exactly: a floating-point guess, then
+    exact comparisons settle it."""
+    guess = (x.numerator.bit_length() - x.denominator.bit_length()) * math.log(2) / math.log(base)
+    k = math.floor(guess)
     while Fraction(base) ** k > x:
         k -= 1
     while Fraction(base) ** (k + 1) <= x:

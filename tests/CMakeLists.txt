@@ -72,6 +72,17 @@ dipole_add_catch_test(test_write_behind test_write_behind.cpp)
 target_include_directories(test_write_behind PRIVATE "${PROJECT_SOURCE_DIR}/apps")
 find_package(Threads REQUIRED)
 target_link_libraries(test_write_behind PRIVATE Threads::Threads)
+# The shortest-decimal formatter's pieces (apps/shortest_double.hpp), and its generated table.
+dipole_add_catch_test(test_shortest_digits test_shortest_digits.cpp)
+target_include_directories(test_shortest_digits PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+find_program(DIPOLE_PYTHON3 python3)
+if(DIPOLE_PYTHON3)
+  add_test(NAME shortest_table_is_current
+    COMMAND "${DIPOLE_PYTHON3}" "${PROJECT_SOURCE_DIR}/scripts/gen_shortest_table.py"
+            --check "${PROJECT_SOURCE_DIR}/apps/shortest_double_table.hpp")
+else()
+  message(STATUS "no python3: apps/shortest_double_table.hpp is not checked against its generator")
+endif()
 dipole_add_catch_test(test_npy_writer test_npy_writer.cpp)
 target_include_directories(test_npy_writer PRIVATE "${PROJECT_SOURCE_DIR}/apps")
 if(DIPOLE_NUMPY_PYTHON)
