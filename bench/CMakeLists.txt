@@ -59,3 +59,11 @@ else()
   message(WARNING "ERFA or GeographicLib not found (Debian: liberfa-dev, libgeographiclib-dev): "
     "dipole-track-peer is not built and bench/track_vs_peer.sh cannot run")
 endif()
+
+# format_shortest (apps/shortest_double.hpp) against std::to_chars over 10^9 random doubles and
+# every float, and the time per value of both (not a benchmark of dipole_bench: a checker that
+# exits 1 on a mismatch; tests/test_shortest_double.cpp is its small, always-run part).
+add_executable(check_shortest check_shortest.cpp)
+target_include_directories(check_shortest PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(check_shortest PRIVATE Threads::Threads)
+dipole_set_warnings(check_shortest)
