@@ -15,6 +15,7 @@
 #include "dipole/dipole.hpp"
 #include "field_rows.hpp"
 #include "row_stream.hpp"
+#include "shortest_double.hpp"
 
 namespace {
 using namespace dipole;
@@ -50,7 +51,9 @@ void set_rows(benchmark::State& state) {
 
 // The limit: the rows' numbers computed beforehand; each iteration only formats them, with
 // the writer's separators, into a buffer of the writer's size (1 MiB) that is reused when full.
-void csv_format_limit(benchmark::State& state) {
+// `format(p, end, v)` writes v at p and returns the end: std::to_chars, or format_shortest.
+template <class Format>
+void format_rows(benchmark::State& state, Format format) {
   std::vector<double> values(std::size_t(rows) * columns);
   const app_rows source;
   for (std::int64_t k = 0; k < rows; ++k)
@@ -70,7 +73,7 @@ void csv_format_limit(benchmark::State& state) {
       }
       for (std::size_t c = 0; c < columns; ++c) {
         if (c) *p++ = ',';
-        p = std::to_chars(p, end, v[c]).ptr;
+        p = format(p, end, v[c]);
       }
       *p++ = '\n';
     }
@@ -78,7 +81,18 @@ void csv_format_limit(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   set_rows(state);
+}
+
+void csv_format_limit(benchmark::State& state) {
+  format_rows(state, [](char* p, char* end, double v) { return std::to_chars(p, end, v).ptr; });
   state.SetLabel("");
+}
+
+// The same rows through apps/shortest_double.hpp's format_shortest (the same bytes, checked by
+// tests/test_shortest_double.cpp and bench/check_shortest.cpp), against std::to_chars.
+void csv_format_shortest(benchmark::State& state) {
+  format_rows(state, [](char* p, char*, double v) { return app::format_shortest(p, v); });
+  state.SetLabel("vs=csv/format_limit/54000");
 }
 
 // The whole writer, one thread, as dipole-csv runs it: rows computed by the scalar model a chunk
@@ -118,5 +132,6 @@ void csv_writer_batch(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(csv_format_limit)->Name("csv/format_limit/54000")->Unit(benchmark::kMillisecond);
+BENCHMARK(csv_format_shortest)->Name("csv/format_shortest/54000")->Unit(benchmark::kMillisecond);
 BENCHMARK(csv_writer_app)->Name("csv/writer/54000")->Unit(benchmark::kMillisecond);
 BENCHMARK(csv_writer_batch)->Name("csv/writer_batch/54000")->Unit(benchmark::kMillisecond);
