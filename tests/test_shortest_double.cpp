@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <string>
@@ -267,6 +268,8 @@ TEST_CASE("shortest_double: exact ties between two shortest candidates", "[short
   // e.g. 2^50 + 0.25 (ulp 0.25), written 1125899906842624.2, not ...624.3.
   std::mt19937_64 rng(0x5eed0003);
   shortest_check check;
+  // 2^50 + 0.25 and + 0.75 (ulp 1/4; ...624.2 and ...624.8), 2^49 + 0.25 (ulp 1/8; ...312.2).
+  for (double v : {1125899906842624.25, 1125899906842624.75, 562949953421312.25}) check(v);
   std::size_t ties = 0;
   for (int e = -76; e <= -2; ++e) {
     // Only the steps near the shortest length: 10^q just below the ulp, as the ulp allows.
