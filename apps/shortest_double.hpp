@@ -1,6 +1,6 @@
 #pragma once
 // The shortest decimal that reads back as a given double, written exactly as the plain
-// std::to_chars(first, last, double) writes it, in about half its time.
+// std::to_chars(first, last, double) writes it, in about three quarters of its time.
 //
 // The digits come from Schubfach (R. Giulietti, "The Schubfach way to render doubles", 2020):
 // v's rounding interval, scaled by 10^-k so that its width lies in [1, 10), holds at most one
