@@ -26,3 +26,7 @@ dipole_set_warnings(dipole-track)
 if(DIPOLE_INSTALL)
   install(TARGETS dipole-track RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
+
+# The C++ runtime linked statically: a shorter start-up (cmake/dipoleStaticRuntime.cmake).
+include(dipoleStaticRuntime)
+dipole_use_static_runtime(dipole-csv bdot_example dipole-field dipole-track)

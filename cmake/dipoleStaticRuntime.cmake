@@ -1,0 +1,68 @@
+# Links the apps' C++ runtime (libstdc++, libgcc) statically: the dynamic loader then maps and
+# relocates one library (glibc) instead of three, which takes ~0.5-1 ms off each app's start-up
+# (README, "Performance"). glibc itself stays shared: a fully static binary would not get
+# glibc's security updates and needs static-PIE for ASLR, for ~0.3 ms more.
+#
+# dipole_use_static_runtime(<target>...) adds the flags to each target when the option is on,
+# the build is not sanitized and the toolchain links them. Never used by the library target or
+# the Python module (a shared object with its own copy of libstdc++ would not share its state
+# with the interpreter's other extensions).
+include_guard(GLOBAL)
+include(CheckCXXSourceCompiles)
+find_package(Threads REQUIRED)
+
+option(DIPOLE_STATIC_RUNTIME
+  "Link the apps with -static-libstdc++ -static-libgcc (not under sanitizers)" ON)
+
+set(_dipole_static_runtime_flags -static-libstdc++ -static-libgcc)
+set_property(GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_USABLE OFF)
+
+if(DIPOLE_STATIC_RUNTIME)
+  # ASan intercepts libstdc++'s __cxa_throw through the dynamic symbol table to unpoison the
+  # frames a throw unwinds; a static libstdc++'s calls bypass it, which leaves stale poison
+  # (false reports, or ASan's own CHECK failures, at a later call). So any -fsanitize in the
+  # flags turns the option off, whichever preset, command line or CXXFLAGS/LDFLAGS put it there.
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" _dipole_bt)
+  set(_dipole_all_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_dipole_bt}} \
+${CMAKE_EXE_LINKER_FLAGS} ${CMAKE_EXE_LINKER_FLAGS_${_dipole_bt}}")
+  if(_dipole_all_flags MATCHES "-fsanitize=")
+    message(STATUS "DIPOLE_STATIC_RUNTIME: off, the flags have -fsanitize (the apps link the "
+      "shared libstdc++ the sanitizer runtime intercepts)")
+  else()
+    # A program that throws and uses std::thread, linked with the flags: fails where the
+    # toolchain has no libstdc++.a / libgcc_eh.a (or does not know the flags).
+    set(CMAKE_REQUIRED_LINK_OPTIONS ${_dipole_static_runtime_flags})
+    set(CMAKE_REQUIRED_LIBRARIES Threads::Threads)
+    set(CMAKE_REQUIRED_QUIET ON)
+    check_cxx_source_compiles([[
+      #include <stdexcept>
+      #include <string>
+      #include <thread>
+      int main(int argc, char**) {
+        int n = 0;
+        std::thread t([&] { n = argc; });
+        t.join();
+        try { throw std::runtime_error(std::to_string(n)); } catch (const std::exception&) {}
+        return 0;
+      }]] DIPOLE_HAVE_STATIC_RUNTIME)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    unset(CMAKE_REQUIRED_LIBRARIES)
+    unset(CMAKE_REQUIRED_QUIET)
+    if(DIPOLE_HAVE_STATIC_RUNTIME)
+      set_property(GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_USABLE ON)
+      message(STATUS "DIPOLE_STATIC_RUNTIME: the apps link libstdc++ and libgcc statically")
+    else()
+      message(STATUS "DIPOLE_STATIC_RUNTIME: off, ${CMAKE_CXX_COMPILER_ID} does not link "
+        "-static-libstdc++ -static-libgcc here (no libstdc++.a?); the apps link them shared")
+    endif()
+  endif()
+endif()
+
+function(dipole_use_static_runtime)
+  get_property(_usable GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_USABLE)
+  if(_usable)
+    foreach(_target IN LISTS ARGN)
+      target_link_options(${_target} PRIVATE -static-libstdc++ -static-libgcc)
+    endforeach()
+  endif()
+endfunction()
