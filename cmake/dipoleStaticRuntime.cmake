@@ -1,12 +1,12 @@
 # Links the apps' C++ runtime (libstdc++, libgcc) statically: the dynamic loader then maps and
-# relocates one library (glibc) instead of three, which takes ~0.5-1 ms off each app's start-up
-# (README, "Performance"). glibc itself stays shared: a fully static binary would not get
-# glibc's security updates and needs static-PIE for ASLR, for ~0.3 ms more.
+# relocates two libraries (libc, libm) instead of four, which takes ~0.9 ms off each app's
+# start-up (docs/startup-2026-12-16.md). glibc stays shared: a fully static app would start
+# ~0.3 ms sooner but not get glibc's fixes from the system's updates.
 #
 # dipole_use_static_runtime(<target>...) adds the flags to each target when the option is on,
-# the build is not sanitized and the toolchain links them. Never used by the library target or
-# the Python module (a shared object with its own copy of libstdc++ would not share its state
-# with the interpreter's other extensions).
+# the build is neither sanitized nor static already, and the toolchain links them. Not for the
+# library target nor the Python module: a shared object with its own libstdc++ would not share
+# the runtime's state (exceptions, type_info, locale) with the interpreter's other extensions.
 include_guard(GLOBAL)
 include(CheckCXXSourceCompiles)
 find_package(Threads REQUIRED)
@@ -28,6 +28,10 @@ ${CMAKE_EXE_LINKER_FLAGS} ${CMAKE_EXE_LINKER_FLAGS_${_dipole_bt}}")
   if(_dipole_all_flags MATCHES "-fsanitize=")
     message(STATUS "DIPOLE_STATIC_RUNTIME: off, the flags have -fsanitize (the apps link the "
       "shared libstdc++ the sanitizer runtime intercepts)")
+  elseif(_dipole_all_flags MATCHES "(^| )-static(-pie)?( |$)")
+    # Already static; and GCC 12 links -static-pie with -static-libstdc++ into a program that
+    # crashes in _start.
+    message(STATUS "DIPOLE_STATIC_RUNTIME: off, the linker flags already link statically")
   else()
     # A program that throws and uses std::thread, linked with the flags: fails where the
     # toolchain has no libstdc++.a / libgcc_eh.a (or does not know the flags).
