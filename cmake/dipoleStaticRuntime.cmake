@@ -6,7 +6,8 @@
 # dipole_use_static_runtime(<target>...) adds the flags to each target when the option is on,
 # the build is neither sanitized nor static already, and the toolchain links them. Not for the
 # library target nor the Python module: a shared object with its own libstdc++ would not share
-# the runtime's state (exceptions, type_info, locale) with the interpreter's other extensions.
+# the runtime's state (exceptions, type_info, locale) with the interpreter's other extensions,
+# and that is not shown safe.
 include_guard(GLOBAL)
 include(CheckCXXSourceCompiles)
 find_package(Threads REQUIRED)
@@ -15,12 +16,13 @@ option(DIPOLE_STATIC_RUNTIME
   "Link the apps with -static-libstdc++ -static-libgcc (not under sanitizers)" ON)
 
 set(_dipole_static_runtime_flags -static-libstdc++ -static-libgcc)
-set_property(GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_USABLE OFF)
+# The flags dipole_use_static_runtime adds: none until the checks below pass.
+set_property(GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_FLAGS "")
 
 if(DIPOLE_STATIC_RUNTIME)
   # ASan intercepts libstdc++'s __cxa_throw through the dynamic symbol table to unpoison the
-  # frames a throw unwinds; a static libstdc++'s calls bypass it, which leaves stale poison
-  # (false reports, or ASan's own CHECK failures, at a later call). So any -fsanitize in the
+  # frames a throw unwinds; calls inside a static libstdc++ can bypass it, which leaves stale
+  # poison (false reports, or ASan's own CHECK failures, at a later call). So any -fsanitize in the
   # flags turns the option off, whichever preset, command line or CXXFLAGS/LDFLAGS put it there.
   string(TOUPPER "${CMAKE_BUILD_TYPE}" _dipole_bt)
   set(_dipole_all_flags "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_dipole_bt}} \
@@ -53,7 +55,7 @@ ${CMAKE_EXE_LINKER_FLAGS} ${CMAKE_EXE_LINKER_FLAGS_${_dipole_bt}}")
     unset(CMAKE_REQUIRED_LIBRARIES)
     unset(CMAKE_REQUIRED_QUIET)
     if(DIPOLE_HAVE_STATIC_RUNTIME)
-      set_property(GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_USABLE ON)
+      set_property(GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_FLAGS ${_dipole_static_runtime_flags})
       message(STATUS "DIPOLE_STATIC_RUNTIME: the apps link libstdc++ and libgcc statically")
     else()
       message(STATUS "DIPOLE_STATIC_RUNTIME: off, ${CMAKE_CXX_COMPILER_ID} does not link "
@@ -63,10 +65,8 @@ ${CMAKE_EXE_LINKER_FLAGS} ${CMAKE_EXE_LINKER_FLAGS_${_dipole_bt}}")
 endif()
 
 function(dipole_use_static_runtime)
-  get_property(_usable GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_USABLE)
-  if(_usable)
-    foreach(_target IN LISTS ARGN)
-      target_link_options(${_target} PRIVATE -static-libstdc++ -static-libgcc)
-    endforeach()
-  endif()
+  get_property(_flags GLOBAL PROPERTY DIPOLE_STATIC_RUNTIME_FLAGS)
+  foreach(_target IN LISTS ARGN)
+    target_link_options(${_target} PRIVATE ${_flags})
+  endforeach()
 endfunction()
