@@ -20,11 +20,10 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <system_error>
-#include <thread>
 #include <vector>
 
 #include "csv_writer.hpp"
+#include "worker_threads.hpp"
 #include "write_behind.hpp"
 
 namespace dipole::app {
@@ -102,17 +101,11 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
     }
   };
 
-  std::vector<std::thread> pool;
-  pool.reserve(std::size_t(threads - 1));
-  for (int id = 1; id < threads; ++id) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {  // fewer threads: the same bytes, a little later
-      break;
-    }
-  }
+  // Each on a CPU of its own from the start (worker_threads.hpp); if fewer can be started,
+  // the same bytes come a little later.
+  worker_threads<decltype(worker)> pool(threads - 1, worker);
   worker();  // this thread is a worker too
-  for (auto& t : pool) t.join();
+  pool.join();
   return first_error;
 }
 

@@ -83,6 +83,10 @@ if(DIPOLE_PYTHON3)
 else()
   message(STATUS "no python3: apps/shortest_double_table.hpp is not checked against its generator")
 endif()
+# Worker threads that start on a CPU of their own (apps/worker_threads.hpp).
+dipole_add_catch_test(test_worker_threads test_worker_threads.cpp)
+target_include_directories(test_worker_threads PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(test_worker_threads PRIVATE Threads::Threads)
 dipole_add_catch_test(test_npy_writer test_npy_writer.cpp)
 target_include_directories(test_npy_writer PRIVATE "${PROJECT_SOURCE_DIR}/apps")
 # The CSV's number formatter (apps/shortest_double.hpp) against std::to_chars, byte for byte.

@@ -1,0 +1,92 @@
+#pragma once
+// Worker threads that start on a CPU of their own.
+//
+// Linux queues a new thread on its creator's CPU; while the creator keeps running, the two share
+// that CPU until a load balance moves one of them, even with the other CPU idle. On the 2-core
+// machines this was measured on that took 5 to 10 ms (docs/benchmarks-2026-12-16.md, "Threads"),
+// most of the parallel part of a 20 ms run. So each worker is created bound to one allowed CPU
+// other than its creator's (pthread_attr_setaffinity_np), and its first act is to allow itself
+// every CPU the process may use again: the binding places its start, it does not pin it. Where
+// that is not available (not Linux, one allowed CPU, an unknown current CPU) the threads start
+// wherever the system puts them.
+
+#include <pthread.h>
+#include <sched.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace dipole::app {
+
+/// Runs body() once on each of up to `count` new threads, started at construction; join(), or the
+/// destructor, waits for them. If a thread cannot be created, fewer run (started() says how
+/// many); the caller's own share of the work must not depend on their number.
+template <class Body>
+class worker_threads {
+ public:
+  worker_threads(int count, const Body& body) : body_(body) {
+    threads_.reserve(count > 0 ? std::size_t(count) : 0);
+    std::vector<int> start_cpus = other_cpus();
+    for (int i = 0; i < count; ++i) {
+      pthread_attr_t attr;
+      if (pthread_attr_init(&attr) != 0) break;
+#ifdef __linux__
+      if (!start_cpus.empty()) {
+        cpu_set_t one;
+        CPU_ZERO(&one);
+        CPU_SET(std::size_t(start_cpus[std::size_t(i) % start_cpus.size()]), &one);
+        pthread_attr_setaffinity_np(&attr, sizeof one, &one);  // a hint: its failure is harmless
+      }
+#endif
+      pthread_t t;
+      const int err = pthread_create(&t, &attr, &run, this);
+      pthread_attr_destroy(&attr);
+      if (err != 0) break;
+      threads_.push_back(t);
+    }
+  }
+  worker_threads(const worker_threads&) = delete;
+  worker_threads& operator=(const worker_threads&) = delete;
+  ~worker_threads() { join(); }
+
+  int started() const noexcept { return int(threads_.size()); }
+
+  void join() noexcept {
+    for (pthread_t t : threads_) pthread_join(t, nullptr);
+    threads_.clear();
+  }
+
+ private:
+  /// The CPUs this process may use, less the calling thread's; empty when there is no other or
+  /// the calling thread's is unknown.
+  std::vector<int> other_cpus() {
+    std::vector<int> cpus;
+#ifdef __linux__
+    CPU_ZERO(&allowed_);
+    has_allowed_ = sched_getaffinity(0, sizeof allowed_, &allowed_) == 0;
+    const int self = sched_getcpu();
+    if (!has_allowed_ || self < 0) return cpus;
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (c != self && CPU_ISSET(std::size_t(c), &allowed_)) cpus.push_back(c);
+#endif
+    return cpus;
+  }
+
+  static void* run(void* self) {
+    auto* w = static_cast<worker_threads*>(self);
+#ifdef __linux__
+    if (w->has_allowed_) pthread_setaffinity_np(pthread_self(), sizeof w->allowed_, &w->allowed_);
+#endif
+    w->body_();
+    return nullptr;
+  }
+
+  const Body& body_;
+  std::vector<pthread_t> threads_;
+#ifdef __linux__
+  cpu_set_t allowed_;
+  bool has_allowed_ = false;
+#endif
+};
+
+}  // namespace dipole::app
