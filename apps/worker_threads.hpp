@@ -3,7 +3,7 @@
 //
 // Linux queues a new thread on its creator's CPU; while the creator keeps running, the two share
 // that CPU until a load balance moves one of them, even with the other CPU idle. On the 2-core
-// machines this was measured on that took 5 to 10 ms (docs/benchmarks-2026-12-16.md, "Threads"),
+// machines this was measured on they shared it for about 12 of 15 ms (bench/thread_start.cpp),
 // most of the parallel part of a 20 ms run. So each worker is created bound to one allowed CPU
 // other than its creator's (pthread_attr_setaffinity_np), and its first act is to allow itself
 // every CPU the process may use again: the binding places its start, it does not pin it. Where

@@ -67,3 +67,10 @@ add_executable(check_shortest check_shortest.cpp)
 target_include_directories(check_shortest PRIVATE "${PROJECT_SOURCE_DIR}/apps")
 target_link_libraries(check_shortest PRIVATE Threads::Threads)
 dipole_set_warnings(check_shortest)
+
+# When a second thread really runs beside its creator, started by std::thread or by
+# apps/worker_threads.hpp (a program, not a benchmark of dipole_bench; bench/run prints it).
+add_executable(thread_start thread_start.cpp)
+target_include_directories(thread_start PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(thread_start PRIVATE Threads::Threads)
+dipole_set_warnings(thread_start)
