@@ -9,7 +9,7 @@
 // 126-bit power of ten (shortest_double_table.hpp) and rounded to odd, which keeps every
 // comparison with an even integer exact (section 9). The product is exact and the power of ten
 // too large by under 2^-125 of itself, so a scaled value (< 2^59) is off by under 2^-66; the one
-// case that bound cannot settle, a fraction below 2^-64 that is not exactly zero, is passed to
+// case that bound cannot settle, a value within 2^-64 of an integer but not one, is passed to
 // std::to_chars. The layout (fixed or scientific, whichever is shorter, fixed on a tie; at least
 // two exponent digits) is [charconv.to.chars]'s.
 
@@ -22,42 +22,6 @@
 namespace dipole::app {
 
 namespace detail {
-
-#ifdef __SIZEOF_INT128__
-__extension__ using u128 = unsigned __int128;
-
-/// A 192-bit integer: its top 128 bits and its bottom 64.
-struct u192 {
-  u128 high;
-  std::uint64_t low;
-};
-
-inline u192 add(u192 a, u192 b) noexcept {
-  const std::uint64_t low = a.low + b.low;
-  return {a.high + b.high + (low < a.low), low};
-}
-
-inline u192 subtract(u192 a, u192 b) noexcept {
-  return {a.high - b.high - (a.low < b.low), a.low - b.low};
-}
-
-/// g cp exactly, for g < 2^126 and cp < 2^64.
-inline u192 multiply(u128 g, std::uint64_t cp) noexcept {
-  const u128 low = u128(std::uint64_t(g)) * cp;
-  return {u128(std::uint64_t(g >> 64)) * cp + (low >> 64), std::uint64_t(low)};
-}
-
-/// g 2^s exactly, for g < 2^126 and 1 <= s <= 63.
-inline u192 shift_left(u128 g, int s) noexcept { return {g >> (64 - s), std::uint64_t(g) << s}; }
-
-/// The top 128 bits of a 192-bit integer, read as a scaled value rounded to odd:
-/// floor(P / 2^128), with its lowest bit set when bits 64..127 are not all zero. Bits 0..63 are
-/// below the error bound and never read. `looks_integer`: bits 64..127 are zero, which is
-/// exact for an integer and, for a fraction below 2^-64, wrong (the caller checks).
-inline std::uint64_t round_to_odd(u128 high, bool& looks_integer) noexcept {
-  looks_integer = std::uint64_t(high) == 0;
-  return std::uint64_t(high >> 64) | std::uint64_t(!looks_integer);
-}
 
 /// x = m 2^a 5^b is an integer (m > 0).
 inline bool is_integer_scaled(std::uint64_t m, int a, int b) noexcept {
@@ -110,8 +74,10 @@ inline constexpr std::uint64_t powers_of_10[18] = {1,
                                                    10000000000000000,
                                                    100000000000000000};
 
-/// The number of decimal digits of 0 < d < 10^17: from its bit length (1233 / 4096 is just
-/// above log10 2, so the guess is the count or one less), corrected by one comparison.
+/// The number of decimal digits of 0 < d < 10^17: from its bit length b, floor(b 1233 / 4096)
+/// is floor(b log10 2) for every b <= 57 (1233 / 4096 is below log10 2 by 4.6e-6, and the
+/// nearest b log10 2 comes to an integer from above is 0.0103, at b = 10), the count or one
+/// less; one comparison settles it.
 inline int decimal_length(std::uint64_t d) noexcept {
 #if defined(__GNUC__)
   const int bits = 64 - __builtin_clzll(d);
@@ -149,6 +115,43 @@ inline void write_16_or_17_digits(char* end, std::uint64_t d) noexcept {
   write_8_digits(end - 8, std::uint32_t(d % 100000000));
   write_8_digits(end - 16, std::uint32_t(high % 100000000));
   end[-17] = char('0' + high / 100000000);
+}
+
+#ifdef __SIZEOF_INT128__
+__extension__ using u128 = unsigned __int128;
+
+/// A 192-bit integer: its top 128 bits and its bottom 64.
+struct u192 {
+  u128 high;
+  std::uint64_t low;
+};
+
+inline u192 add(u192 a, u192 b) noexcept {
+  const std::uint64_t low = a.low + b.low;
+  return {a.high + b.high + (low < a.low), low};
+}
+
+inline u192 subtract(u192 a, u192 b) noexcept {
+  return {a.high - b.high - (a.low < b.low), a.low - b.low};
+}
+
+/// g cp exactly, for g <= 2^126 and cp < 2^61.
+inline u192 multiply(u128 g, std::uint64_t cp) noexcept {
+  const u128 low = u128(std::uint64_t(g)) * cp;
+  return {u128(std::uint64_t(g >> 64)) * cp + (low >> 64), std::uint64_t(low)};
+}
+
+/// g 2^s exactly, for g <= 2^126 and 1 <= s <= 63.
+inline u192 shift_left(u128 g, int s) noexcept { return {g >> (64 - s), std::uint64_t(g) << s}; }
+
+/// The top 128 bits of a 192-bit integer, read as a scaled value rounded to odd:
+/// floor(P / 2^128), with its lowest bit set when bits 64..127 are not all zero. Bits 0..63
+/// are never read: the error, under 2^62 of their units, cannot reach bit 64 but by a carry.
+/// `looks_integer`: bits 64..127 are zero, which is exact for an integer and wrong for a value
+/// within 2^-64 above one or, with that carry, 2^-66 below one (the caller checks both).
+inline std::uint64_t round_to_odd(u128 high, bool& looks_integer) noexcept {
+  looks_integer = std::uint64_t(high) == 0;
+  return std::uint64_t(high >> 64) | std::uint64_t(!looks_integer);
 }
 
 /// The shortest decimal d 10^e in the rounding interval of c 2^q (c > 0), nearest to it on a
@@ -209,11 +212,12 @@ inline char* format_shortest(char* out, double v) noexcept {
 #ifndef __SIZEOF_INT128__  // no 128-bit products: the library's own, the same bytes
   return std::to_chars(out, out + format_shortest_max_chars, v).ptr;
 #else
+  char* const limit = out + format_shortest_max_chars;  // the caller's room, before any sign
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
   const std::uint64_t fraction = bits & ((std::uint64_t(1) << 52) - 1);
   const int biased = int((bits >> 52) & 0x7ff);
-  if (biased == 0x7ff) return std::to_chars(out, out + format_shortest_max_chars, v).ptr;
+  if (biased == 0x7ff) return std::to_chars(out, limit, v).ptr;
   if (bits >> 63) *out++ = '-';
   if (biased == 0 && fraction == 0) {
     *out++ = '0';
@@ -225,7 +229,7 @@ inline char* format_shortest(char* out, double v) noexcept {
   std::uint64_t d;
   int e;
   if (!detail::shortest_decimal(c, q, fraction != 0 || biased <= 1, d, e))
-    return std::to_chars(out, out + format_shortest_max_chars, bits >> 63 ? -v : v).ptr;
+    return std::to_chars(out, limit, bits >> 63 ? -v : v).ptr;
   if (d % 10 == 0) {  // rare but for short decimals: strip the zeros, the longest runs first
     while (d % 100000000 == 0) d /= 100000000, e += 8;
     if (d % 10000 == 0) d /= 10000, e += 4;
@@ -242,8 +246,7 @@ inline char* format_shortest(char* out, double v) noexcept {
   if (fixed_chars <= scientific_chars) {
     // An integer of 2^53 or more: std::to_chars writes its exact digits in fixed form, not
     // the shortest ones padded with zeros.
-    if (e > 0 && q > 0)
-      return std::to_chars(out, out + format_shortest_max_chars, bits >> 63 ? -v : v).ptr;
+    if (e > 0 && q > 0) return std::to_chars(out, limit, bits >> 63 ? -v : v).ptr;
     if (e >= 0) {  // ddd000
       detail::write_digits_backward(out + n, d);
       for (int i = 0; i < e; ++i) out[n + i] = '0';

@@ -105,7 +105,8 @@ void csv_writer_app(benchmark::State& state) {
     if (err) state.SkipWithError("write to /dev/null failed");
   }
   set_rows(state);
-  state.SetLabel("vs=csv/format_limit/54000");
+  // Against std::to_chars alone, and against its own formatter alone (the limit it can reach).
+  state.SetLabel("vs=csv/format_limit/54000,csv/format_shortest/54000");
 }
 
 // The same writer fed from orbit_field_batch blocks instead of one field_O call per row.
@@ -127,7 +128,7 @@ void csv_writer_batch(benchmark::State& state) {
     if (!(ok && w.flush())) state.SkipWithError("write to /dev/null failed");
   }
   set_rows(state);
-  state.SetLabel("vs=csv/format_limit/54000,csv/writer/54000");
+  state.SetLabel("vs=csv/format_limit/54000,csv/format_shortest/54000,csv/writer/54000");
 }
 }  // namespace
 

@@ -1,5 +1,5 @@
 // How soon a second thread really runs beside its creator: the creator and one new thread each
-// do the same fixed work (about 5 ms) after the process has been idle for a while, as the row
+// do the same fixed work (5 to 10 ms, calibrated) after the process has been idle for a while, as the row
 // stream's threads do in a short run. Started with std::thread, the kernel queues the new thread
 // on its creator's CPU and the two share it until a load balance moves one; started by
 // apps/worker_threads.hpp, it begins on another CPU. Prints, for each, the median over the
@@ -8,16 +8,16 @@
 //
 // usage: thread_start [--rounds N] [--idle-ms M]   (defaults 40 rounds, 20 ms idle before each)
 #include <sched.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "worker_threads.hpp"
@@ -82,18 +82,26 @@ int main(int argc, char** argv) {
   int rounds = 40, idle_ms = 20;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if ((a == "--rounds" || a == "--idle-ms") && i + 1 < argc) {
-      const int v = std::atoi(argv[++i]);
-      if (v <= 0) {
-        std::fprintf(stderr, "thread_start: %s %s: allowed: a positive integer\n", a.c_str(),
-                     argv[i]);
-        return 2;
-      }
-      (a == "--rounds" ? rounds : idle_ms) = v;
-    } else {
-      std::fprintf(stderr, "usage: thread_start [--rounds N] [--idle-ms M]\n");
+    if (a != "--rounds" && a != "--idle-ms") {
+      std::fprintf(stderr,
+                   "thread_start: unknown argument '%s'; allowed: --rounds N, --idle-ms M\n",
+                   a.c_str());
       return 2;
     }
+    if (i + 1 == argc) {
+      std::fprintf(stderr, "thread_start: %s needs a value: an integer in [1, 1000]\n", a.c_str());
+      return 2;
+    }
+    const char* text = argv[++i];
+    int v = 0;
+    const char* end = text + std::strlen(text);
+    const auto [ptr, ec] = std::from_chars(text, end, v);
+    if (ec != std::errc() || ptr != end || v < 1 || v > 1000) {
+      std::fprintf(stderr, "thread_start: %s '%s': allowed: an integer in [1, 1000]\n", a.c_str(),
+                   text);
+      return 2;
+    }
+    (a == "--rounds" ? rounds : idle_ms) = v;
   }
   // Steps for ~5 ms of work on one thread.
   long steps = 1000000;
@@ -106,17 +114,17 @@ int main(int argc, char** argv) {
   std::vector<double> alone;
   std::vector<round_result> plain, placed;
   for (int r = 0; r < rounds; ++r) {
-    usleep(useconds_t(idle_ms) * 1000);
+    std::this_thread::sleep_for(std::chrono::milliseconds(idle_ms));
     const auto t0 = clock_type::now();
     work(steps);
     alone.push_back(ms_since(t0));
-    usleep(useconds_t(idle_ms) * 1000);
+    std::this_thread::sleep_for(std::chrono::milliseconds(idle_ms));
     plain.push_back(one_round(steps, [](auto& body, auto creator) {
       std::thread t(body);
       creator();
       t.join();
     }));
-    usleep(useconds_t(idle_ms) * 1000);
+    std::this_thread::sleep_for(std::chrono::milliseconds(idle_ms));
     placed.push_back(one_round(steps, [](auto& body, auto creator) {
       dipole::app::worker_threads<std::remove_reference_t<decltype(body)>> pool(1, body);
       creator();

@@ -4,7 +4,8 @@ powers of ten of Schubfach's shortest-decimal algorithm, g(e) = floor(10^e 2^(12
 log2 10))) + 1 for e = -292 .. 324, so that 2^125 < g(e) <= 2^126 (R. Giulietti, "The Schubfach
 way to render doubles", 2020, section 9). Exact integer arithmetic only. It also verifies the
 integer formulas shortest_double.hpp uses for floor(q log10 2), floor(log10(3/4 2^q)) and
-floor(e log2 10) over every exponent a double can need, and that the shift h lies in 1..4.
+floor(e log2 10) over every exponent a double can need, and that the shift h lies in 3..6
+(so that a scaled significand, below 2^55 + 3, still fits in 64 bits after it).
 
 Usage: scripts/gen_shortest_table.py [--check FILE] > apps/shortest_double_table.hpp
 """

@@ -80,9 +80,10 @@ if(DIPOLE_PYTHON3)
   add_test(NAME shortest_table_is_current
     COMMAND "${DIPOLE_PYTHON3}" "${PROJECT_SOURCE_DIR}/scripts/gen_shortest_table.py"
             --check "${PROJECT_SOURCE_DIR}/apps/shortest_double_table.hpp")
-else()
-  message(STATUS "no python3: apps/shortest_double_table.hpp is not checked against its generator")
+  set_tests_properties(shortest_table_is_current PROPERTIES LABELS tool)
 endif()
+dipole_require_test_tool(python3 DIPOLE_PYTHON3
+  "python3 not found (Debian: python3): apps/shortest_double_table.hpp is not checked against its generator (shortest_table_is_current)")
 # Worker threads that start on a CPU of their own (apps/worker_threads.hpp).
 dipole_add_catch_test(test_worker_threads test_worker_threads.cpp)
 target_include_directories(test_worker_threads PRIVATE "${PROJECT_SOURCE_DIR}/apps")

@@ -212,7 +212,8 @@ TEST_CASE("shortest_double: the fixed/scientific switch, every digit count", "[s
   // The plain to_chars writes the shorter of the fixed and the scientific form, fixed when they
   // are as long: which depends on the number of digits n and the decimal exponent. For each n in
   // 1..17 and each exponent across both switches (small numbers, 0.0001 / 1e-05, and large ones,
-  // 1e+15 .. 1e+17, 123456789012345680000), digit patterns and their neighbours in the last bit.
+  // from 1e+05 for one digit to about 1e+21 for seventeen, 123456789012345680000), digit
+  // patterns and their neighbours in the last bit.
   std::mt19937_64 rng(0x5eed0001);
   shortest_check check;
   std::size_t fixed = 0, scientific = 0;

@@ -3,6 +3,7 @@
 #include <sched.h>
 
 #include <atomic>
+#include <initializer_list>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -17,10 +18,10 @@ TEST_CASE("worker_threads runs the body once on each thread, and join waits for 
   for (const int count : {0, 1, 3, 2 * int(std::thread::hardware_concurrency()) + 1}) {
     std::atomic<int> runs{0};
     auto body = [&runs] { runs.fetch_add(1); };
+    CAPTURE(count);
     worker_threads<decltype(body)> pool(count, body);
     CHECK(pool.started() == count);  // nothing here stops a thread from being created
     pool.join();
-    CAPTURE(count);
     CHECK(runs.load() == count);
     CHECK(pool.started() == 0);
   }
