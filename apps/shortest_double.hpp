@@ -117,6 +117,15 @@ inline void write_16_or_17_digits(char* end, std::uint64_t d) noexcept {
   end[-17] = char('0' + high / 100000000);
 }
 
+/// Writes the n = decimal_length(d) digits of d ending at `end`; the 16 or 17 most doubles need
+/// without a loop, and for 16 a '0' at end[-17] too, which the caller overwrites after.
+inline void write_digits_ending_at(char* end, std::uint64_t d, int n) noexcept {
+  if (n >= 16)
+    write_16_or_17_digits(end, d);
+  else
+    write_digits_backward(end, d);
+}
+
 #ifdef __SIZEOF_INT128__
 __extension__ using u128 = unsigned __int128;
 
@@ -247,35 +256,24 @@ inline char* format_shortest(char* out, double v) noexcept {
     // An integer of 2^53 or more: std::to_chars writes its exact digits in fixed form, not
     // the shortest ones padded with zeros.
     if (e > 0 && q > 0) return std::to_chars(out, limit, bits >> 63 ? -v : v).ptr;
-    if (e >= 0) {  // ddd000
+    if (e >= 0) {  // ddd000: nothing before the digits to overwrite, so never a 17th place
       detail::write_digits_backward(out + n, d);
       for (int i = 0; i < e; ++i) out[n + i] = '0';
       return out + n + e;
     }
-    // Most doubles need 16 or 17 digits: those take the loop-free writer, whose extra digit
-    // lands on a character written after it.
     if (x >= 0) {  // dd.ddd
-      if (n >= 16)
-        detail::write_16_or_17_digits(out + n + 1, d);
-      else
-        detail::write_digits_backward(out + n + 1, d);
+      detail::write_digits_ending_at(out + n + 1, d, n);
       for (int i = 0; i <= x; ++i) out[i] = out[i + 1];
       out[x + 1] = '.';
       return out + n + 1;
     }
-    if (n >= 16)  // 0.000ddd
-      detail::write_16_or_17_digits(out + n + 1 - x, d);
-    else
-      detail::write_digits_backward(out + n + 1 - x, d);
+    detail::write_digits_ending_at(out + n + 1 - x, d, n);  // 0.000ddd
     out[0] = '0';
     out[1] = '.';
     for (int i = 2; i < 1 - x; ++i) out[i] = '0';
     return out + n + 1 - x;
   }
-  if (n >= 16)  // d.ddde+xx
-    detail::write_16_or_17_digits(out + 1 + n, d);
-  else
-    detail::write_digits_backward(out + 1 + n, d);
+  detail::write_digits_ending_at(out + 1 + n, d, n);  // d.ddde+xx
   out[0] = out[1];
   if (n > 1) {
     out[1] = '.';

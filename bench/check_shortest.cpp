@@ -1,8 +1,8 @@
 // check_shortest: format_shortest (apps/shortest_double.hpp) against std::to_chars (libstdc++'s,
 // Ryu-based: the oracle) over many more values than the unit test can afford
 // (tests/test_shortest_double.cpp): N uniform random bit patterns and, optionally, every float
-// widened to double (all 2^32 bit patterns), on 2 threads; and its digit writers over all their
-// inputs. Prints the counts and the first mismatches with the double's bits, and exits 1 on any
+// widened to double (all 2^32 bit patterns), on 2 threads; and its digit count over every bit
+// length. Prints the counts and the first mismatches with the double's bits, and exits 1 on any
 // mismatch.
 //
 // Then the time per value of each, over the same values in the same run, one thread: the median
@@ -126,26 +126,16 @@ void check_all_floats(unsigned threads, mismatches& bad) {
                   });
 }
 
-// The digit writers under format_shortest, where one pass covers them all: write_8_digits for
-// every x < 10^8 (against the digits by division), and decimal_length at every bit length and
-// on both sides of every power of ten. Returns the number of wrong results (the first printed).
-std::uint64_t check_digit_writers(unsigned threads) {
-  std::atomic<std::uint64_t> wrong{0};
-  parallel_chunks(100000000, 1 << 20, threads, [&](std::uint64_t begin, std::uint64_t end) {
-    for (auto x = std::uint32_t(begin); x < end; ++x) {
-      char got[8], want[8];
-      dipole::app::detail::write_8_digits(got, x);
-      std::uint32_t y = x;
-      for (int i = 7; i >= 0; --i, y /= 10) want[i] = char('0' + y % 10);
-      if (std::memcmp(got, want, 8) != 0 && wrong.fetch_add(1) == 0)
-        std::printf("  write_8_digits(%u) wrote \"%.8s\"\n", x, got);
-    }
-  });
+// decimal_length, the digit count under format_shortest, at every bit length and on both sides
+// of every power of ten (write_8_digits is checked for every input by test_shortest_digits).
+// Returns the number of wrong results (the first printed).
+std::uint64_t check_decimal_length() {
+  std::uint64_t wrong = 0;
   auto length_wrong = [&](std::uint64_t d) {
     if (d == 0 || d >= 100000000000000000) return;  // 0 < d < 10^17
     const int want = int(std::to_string(d).size());
     const int got = dipole::app::detail::decimal_length(d);
-    if (got != want && wrong.fetch_add(1) == 0)
+    if (got != want && wrong++ == 0)
       std::printf("  decimal_length(%llu) = %d, not %d\n", static_cast<unsigned long long>(d), got,
                   want);
   };
@@ -155,7 +145,7 @@ std::uint64_t check_digit_writers(unsigned threads) {
       length_wrong(d);
   for (std::uint64_t p = 1; p <= 100000000000000000; p *= 10)
     for (std::uint64_t d : {p - 1, p, p + 1}) length_wrong(d);
-  return wrong.load();
+  return wrong;
 }
 
 // The time of one pass of `format` over `values` into a buffer of the CSV writer's size
@@ -272,11 +262,9 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(bad.count() - before));
   }
   bad.print();
-  const std::uint64_t digits_wrong = check_digit_writers(threads);
-  std::printf(
-      "write_8_digits for every x < 10^8, decimal_length at every bit length and power "
-      "of ten: %llu wrong\n",
-      static_cast<unsigned long long>(digits_wrong));
+  const std::uint64_t digits_wrong = check_decimal_length();
+  std::printf("decimal_length at every bit length and power of ten: %llu wrong\n",
+              static_cast<unsigned long long>(digits_wrong));
   std::fflush(stdout);
 
   // The timing sets: uniform bit patterns (finite and not), and the apps' ranges.
