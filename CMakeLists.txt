@@ -41,6 +41,9 @@ target_include_directories(dipole INTERFACE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 
+# The formats (readers, writers, the flag parser): a target of its own, above the physics.
+add_subdirectory(io)
+
 if(DIPOLE_INSTALL)
   include(dipoleInstall)
 endif()
@@ -51,6 +54,7 @@ endif()
 
 if(DIPOLE_BUILD_APPS)
   add_subdirectory(apps)
+  add_subdirectory(examples)
 endif()
 
 if(DIPOLE_BUILD_TESTS)

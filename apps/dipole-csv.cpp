@@ -15,21 +15,21 @@
 #include <string>
 #include <thread>
 
-#include "compare_report.hpp"
-#include "csv_cli.hpp"
-#include "csv_writer.hpp"
+#include "dipole/io/compare_report.hpp"
+#include "dipole/io/csv_cli.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
-#include "field_rows.hpp"
-#include "npy_writer.hpp"
-#include "output_target.hpp"
-#include "row_stream.hpp"
-#include "usage.hpp"
+#include "dipole/io/field_rows.hpp"
+#include "dipole/io/npy_writer.hpp"
+#include "dipole/io/output_target.hpp"
+#include "dipole/io/row_stream.hpp"
+#include "dipole/io/usage.hpp"
 
 namespace {
 
 // What --help says around the flag table (usage.hpp lists the flags from csv_flags()).
-dipole::app::app_info csv_app_info() {
-  dipole::app::app_info info;
+dipole::io::app_info csv_app_info() {
+  dipole::io::app_info info;
   info.program = "dipole-csv";
   info.synopsis = "[options]";
   info.about =
@@ -93,7 +93,7 @@ class progress_meter {
   bool shown_ = false;
 };
 
-int report_output_error(dipole::app::output_target& out, int err) {
+int report_output_error(dipole::io::output_target& out, int err) {
   out.abandon();
   if (err == EPIPE) return 128 + SIGPIPE;
   std::fprintf(stderr, "dipole-csv: cannot write %s: %s\n", out.display_name().c_str(),
@@ -102,12 +102,12 @@ int report_output_error(dipole::app::output_target& out, int err) {
 }
 
 // --compare: the flags' dipole and the model's own dipole of the epoch, against the model.
-int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<double>& params,
+int run_compare(const dipole::io::csv_options& opt, const dipole::orbit_params<double>& params,
                 const dipole::igrf_model<double>& igrf, const dipole::igrf_coefficient_set& set,
-                dipole::app::output_target& out) {
+                dipole::io::output_target& out) {
   using namespace dipole;
   const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year(), set);
-  app::compared_dipole rows[2] = {
+  io::compared_dipole rows[2] = {
       {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg ? "the flags' dipole"
                                                           : "the report's dipole",
        params,
@@ -115,21 +115,21 @@ int run_compare(const dipole::app::csv_options& opt, const dipole::orbit_params<
       {std::string(set.display_name) + " dipole of the epoch", own.dipole.apply_to(params), {}}};
   std::string error;
   // One pass computes the statistics and, with --compare-series, the per-sample file.
-  app::output_target series;
+  io::output_target series;
   if (!opt.compare_series.empty() && !series.open(opt.compare_series, error)) {
     out.abandon();
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
   const int series_fd = opt.compare_series.empty() ? -1 : series.fd();
-  const int err = app::compare_dipoles(igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, series_fd);
+  const int err = io::compare_dipoles(igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, series_fd);
   if (err) {
     out.abandon();
     return report_output_error(series, err);
   }
   const std::string table =
-      app::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, set.display_name);
-  app::csv_writer w(out.fd(), table.size() + 1);
+      io::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, set.display_name);
+  io::csv_writer w(out.fd(), table.size() + 1);
   w.text(table);
   if (!w.flush()) {
     if (series_fd >= 0) series.abandon();
@@ -154,33 +154,33 @@ int main(int argc, char** argv) {
   // EPIPE is handled where it happens: quiet, with the documented status.
   ::signal(SIGPIPE, SIG_IGN);
 
-  const app::app_info info = csv_app_info();
-  app::csv_options opt;
+  const io::app_info info = csv_app_info();
+  io::csv_options opt;
   {
-    const app::parse_outcome parsed = app::parse_csv_args(argc, argv, opt);
-    app::csv_options defaults;  // --help shows the defaults, whatever came before it
-    const int status = app::finish_parse(parsed, info, app::csv_flags(defaults));
+    const io::parse_outcome parsed = io::parse_csv_args(argc, argv, opt);
+    io::csv_options defaults;  // --help shows the defaults, whatever came before it
+    const int status = io::finish_parse(parsed, info, io::csv_flags(defaults));
     if (status >= 0) return status;
   }
   orbit_params<double> params;
   std::string error;
-  if (!app::build_params(opt, params, error)) return app::usage_error(info, error);
+  if (!io::build_params(opt, params, error)) return io::usage_error(info, error);
 
   // The IGRF model, when one is needed: built once, for the whole run.
-  const igrf_coefficient_set& set = app::csv_model_set(opt);
-  const double epoch = app::csv_epoch(opt);
+  const igrf_coefficient_set& set = io::csv_model_set(opt);
+  const double epoch = io::csv_epoch(opt);
   // The gradient's weights only for --rate (dB/dt = G v; the field alone is a 9 KB model).
   igrf_derivative_model<double> igrf_d;
   const igrf_model<double>& igrf = igrf_d.model();
   const bool use_igrf = opt.model != "dipole";  // igrf or wmm: the spherical-harmonic rows
   if (use_igrf || opt.compare) {
-    const igrf_status st = igrf_d.rebuild(epoch, app::csv_max_degree(opt), set,
+    const igrf_status st = igrf_d.rebuild(epoch, io::csv_max_degree(opt), set,
                                           {false, opt.rate && use_igrf && !opt.compare});
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
-      return app::usage_error(
-          info, "--epoch " + app::shortest(epoch) + ": " + to_string(st.problem) + "; allowed: [" +
-                    app::shortest(years.first_year) + ", " + app::shortest(years.last_year) +
+      return io::usage_error(
+          info, "--epoch " + io::shortest(epoch) + ": " + to_string(st.problem) + "; allowed: [" +
+                    io::shortest(years.first_year) + ", " + io::shortest(years.last_year) +
                     "] for " + set.display_name);
     }
   }
@@ -188,31 +188,31 @@ int main(int argc, char** argv) {
     std::fprintf(stderr,
                  "dipole-csv: warning: --epoch %s is after %s: %s's secular variation "
                  "is extrapolated beyond the span it was made for\n",
-                 app::shortest(*opt.epoch_year).c_str(), app::shortest(set.warn_after_year).c_str(),
+                 io::shortest(*opt.epoch_year).c_str(), io::shortest(set.warn_after_year).c_str(),
                  set.display_name);
 
   if (opt.compare && opt.format != "csv")
-    return app::usage_error(
+    return io::usage_error(
         info, "--format " + opt.format + ": --compare writes a text table; allowed: --format csv");
 
-  app::output_target out;
+  io::output_target out;
   if (!out.open(opt.output, error)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
   if (opt.compare) return run_compare(opt, params, igrf, set, out);
 
-  const app::output_frame frame = app::frame_from_name(opt.frame);
-  const std::string header = app::csv_header(frame, opt.rate);
-  const app::dipole_rows dipole_rows(params, frame, opt.rate);
-  const app::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
+  const io::output_frame frame = io::frame_from_name(opt.frame);
+  const std::string header = io::csv_header(frame, opt.rate);
+  const io::dipole_rows dipole_rows(params, frame, opt.rate);
+  const io::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
-  const app::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
+  const io::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
                           opt.first_index);
   // Rows in chunks: the IGRF rows' field from one vectorised synthesis per chunk.
-  static_assert(app::rows_per_chunk <= app::igrf_rows::max_block);
+  static_assert(io::rows_per_chunk <= io::igrf_rows::max_block);
   auto fill = [&run](std::int64_t k0, std::size_t n, double* rows) {
-    run.fill(k0, n, rows, app::max_row_values);
+    run.fill(k0, n, rows, io::max_row_values);
   };
   const int threads = opt.threads > 0
                           ? int(opt.threads)
@@ -223,15 +223,15 @@ int main(int argc, char** argv) {
   if (opt.format == "npy") {
     // The CSV's column names, as float64 fields; the row count is known, so the header is
     // complete before the first record (and a pipe works as well as a file).
-    app::npy_writer npy(out.fd(), app::npy_fields_of_csv_header(header),
+    io::npy_writer npy(out.fd(), io::npy_fields_of_csv_header(header),
                         std::uint64_t(opt.samples));
     write_error = npy.begin();
     if (!write_error) {
       auto put = [&](const double* row, char* p) {
-        for (std::size_t c = 0; c < columns; ++c) p = app::npy_put_float64(p, row[c]);
+        for (std::size_t c = 0; c < columns; ++c) p = io::npy_put_float64(p, row[c]);
         return p;
       };
-      write_error = app::stream_filled_rows(out.fd(), opt.samples, npy.row_bytes(), threads, fill,
+      write_error = io::stream_filled_rows(out.fd(), opt.samples, npy.row_bytes(), threads, fill,
                                             put, show_progress, out.writeback_policy());
     }
     if (!write_error) {
@@ -240,11 +240,11 @@ int main(int argc, char** argv) {
     }
   } else {
     if (!opt.no_header) {
-      app::csv_writer head(out.fd(), header.size());
+      io::csv_writer head(out.fd(), header.size());
       head.text(header);
       if (!head.flush()) return report_output_error(out, head.error());
     }
-    write_error = app::stream_csv_rows(out.fd(), opt.samples, columns, threads, fill, show_progress,
+    write_error = io::stream_csv_rows(out.fd(), opt.samples, columns, threads, fill, show_progress,
                                        out.writeback_policy());
   }
   progress.finish();

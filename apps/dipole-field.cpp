@@ -17,18 +17,18 @@
 #include <system_error>
 #include <vector>
 
-#include "csv_writer.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/magnetic_elements.hpp"
 #include "dipole/version.hpp"
-#include "field_cli.hpp"
-#include "field_evaluator.hpp"
-#include "flag_parser.hpp"
-#include "model_sets.hpp"
-#include "output_target.hpp"
-#include "point_line.hpp"
-#include "usage.hpp"
+#include "dipole/io/field_cli.hpp"
+#include "dipole/io/field_evaluator.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/model_sets.hpp"
+#include "dipole/io/output_target.hpp"
+#include "dipole/io/point_line.hpp"
+#include "dipole/io/usage.hpp"
 
 namespace {
 
@@ -36,13 +36,13 @@ constexpr const char* program = "dipole-field";
 
 // What --help says around the flag table; the input fields' ranges come from point_line.hpp
 // and the model's years from its coefficient set, as the parser and the model use them.
-dipole::app::app_info field_app_info() {
-  using dipole::app::range_text;
-  dipole::app::point_field_spec geocentric[4];
-  dipole::app::point_field_specs(false, geocentric);
+dipole::io::app_info field_app_info() {
+  using dipole::io::range_text;
+  dipole::io::point_field_spec geocentric[4];
+  dipole::io::point_field_specs(false, geocentric);
   const dipole::igrf_coefficient_set& set = dipole::igrf14;
-  const std::string warn_year = dipole::app::shortest(double(set.warn_after_year));
-  dipole::app::app_info info;
+  const std::string warn_year = dipole::io::shortest(double(set.warn_after_year));
+  dipole::io::app_info info;
   info.program = "dipole-field";
   info.synopsis = "[options] < points";
   info.about =
@@ -57,7 +57,7 @@ dipole::app::app_info field_app_info() {
       range_text(geocentric[0]) + "; after " + warn_year +
       " the secular variation is extrapolated\n"
       "                      (a warning is printed at the end); with --model wmm " +
-      dipole::app::years_text(dipole::wmm2025) +
+      dipole::io::years_text(dipole::wmm2025) +
       ",\n"
       "                      no extrapolation\n"
       "  radius_km           geocentric radius, " +
@@ -80,10 +80,10 @@ dipole::app::app_info field_app_info() {
       "Model: IGRF-14 (IAGA V-MOD, doi:10.5281/zenodo.14012302), Schmidt semi-normalised,\n"
       "reference radius 6371.2 km, linear in time between the 5-year epochs " +
       std::to_string(set.first_epoch_year) + "-" +
-      dipole::app::shortest(double(set.last_epoch_year())) +
+      dipole::io::shortest(double(set.last_epoch_year())) +
       ".\n"
       "WMM2025 (NOAA NCEI and BGS): one epoch, " +
-      dipole::app::shortest(double(dipole::wmm2025.last_epoch_year())) + ", degree " +
+      dipole::io::shortest(double(dipole::wmm2025.last_epoch_year())) + ", degree " +
       std::to_string(dipole::wmm2025.max_degree) +
       ",\n"
       "linear secular variation, the same synthesis.\n"
@@ -99,7 +99,7 @@ dipole::app::app_info field_app_info() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace dipole::app;
+  using namespace dipole::io;
   const app_info info = field_app_info();
   field_options opt;
   std::vector<std::string> given;

@@ -1,5 +1,5 @@
 // dipole-track: the geomagnetic field along an ephemeris from any propagator (CSV or CCSDS OEM)
-// or along a TLE propagated with SGP4 (apps/tle_source.hpp), at the samples' own times, in the
+// or along a TLE propagated with SGP4 (dipole/io/tle_source.hpp), at the samples' own times, in the
 // frame asked for. Thin: read, check every requested time, then stream the rows through the
 // library (dipole/trajectory_field.hpp).
 #include <algorithm>
@@ -13,28 +13,28 @@
 #include <thread>
 #include <vector>
 
-#include "csv_writer.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_interpolation.hpp"
 #include "dipole/trajectory_models.hpp"
 #include "dipole/version.hpp"
-#include "ephemeris_file.hpp"
-#include "flag_parser.hpp"
-#include "model_sets.hpp"
-#include "npy_writer.hpp"
-#include "output_target.hpp"
-#include "row_stream.hpp"
-#include "sensor_columns.hpp"
-#include "tle_source.hpp"
-#include "track_cli.hpp"
-#include "usage.hpp"
+#include "dipole/io/ephemeris_file.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/model_sets.hpp"
+#include "dipole/io/npy_writer.hpp"
+#include "dipole/io/output_target.hpp"
+#include "dipole/io/row_stream.hpp"
+#include "dipole/io/sensor_columns.hpp"
+#include "dipole/io/tle_source.hpp"
+#include "dipole/io/track_cli.hpp"
+#include "dipole/io/usage.hpp"
 
 namespace {
 
 constexpr const char* program = "dipole-track";
 
-dipole::app::app_info track_app_info() {
-  dipole::app::app_info info;
+dipole::io::app_info track_app_info() {
+  dipole::io::app_info info;
   info.program = program;
   info.synopsis = "(--ephemeris FILE | --oem FILE | --tle FILE) [options]";
   info.about =
@@ -84,12 +84,12 @@ dipole::app::app_info track_app_info() {
   return info;
 }
 
-using dipole::app::field_frame_from;
-using dipole::app::state_frame_from;
-using dipole::app::track_options;
+using dipole::io::field_frame_from;
+using dipole::io::state_frame_from;
+using dipole::io::track_options;
 
-using dipole::app::ephemeris;
-using dipole::app::tai_instant;
+using dipole::io::ephemeris;
+using dipole::io::tai_instant;
 
 /// A TAI instant as whole seconds plus a fraction in [0, 1).
 struct split_instant {
@@ -102,7 +102,7 @@ split_instant instant_at(const ephemeris& eph, double t) {
   return {eph.origin.s + std::int64_t(whole), total - whole};
 }
 split_instant instant_of(const tai_instant& e) { return {e.s, double(e.ps) * 1e-12}; }
-std::string text_of(const split_instant& i) { return dipole::app::utc_text_us(i.s, i.fraction); }
+std::string text_of(const split_instant& i) { return dipole::io::utc_text_us(i.s, i.fraction); }
 
 /// The requested samples: the file's epochs (refs) or a regular grid.
 struct sample_plan {
@@ -122,10 +122,10 @@ struct sample_plan {
 };
 
 double useable_start(const ephemeris& eph, std::size_t s) {
-  return dipole::app::seconds_between(eph.origin, eph.segments[s].useable_start);
+  return dipole::io::seconds_between(eph.origin, eph.segments[s].useable_start);
 }
 double useable_stop(const ephemeris& eph, std::size_t s) {
-  return dipole::app::seconds_between(eph.origin, eph.segments[s].useable_stop);
+  return dipole::io::seconds_between(eph.origin, eph.segments[s].useable_stop);
 }
 
 /// The segment whose useable span holds t (the first one, where two touch), or -1.
@@ -145,7 +145,7 @@ std::string spans_text(const ephemeris& eph) {
   return out;
 }
 
-int report_output_error(dipole::app::output_target& out, int err) {
+int report_output_error(dipole::io::output_target& out, int err) {
   out.abandon();
   if (err == EPIPE) return 128 + SIGPIPE;
   std::fprintf(stderr, "%s: cannot write %s: %s\n", program, out.display_name().c_str(),
@@ -160,16 +160,16 @@ struct run_context {
   bool rate;
   dipole::earth_orientation_inputs eo;
   bool npy;                                        ///< --format npy, else CSV
-  std::vector<dipole::app::npy_field> npy_fields;  ///< with npy: utc, then the values
-  const dipole::app::tle_source* tle = nullptr;    ///< with --tle: the states are SGP4's
+  std::vector<dipole::io::npy_field> npy_fields;  ///< with npy: utc, then the values
+  const dipole::io::tle_source* tle = nullptr;    ///< with --tle: the states are SGP4's
   const dipole::sgp4* sgp4 = nullptr;
   bool states_only = false;  ///< --tle --states-only: the TEME states, no field
   bool body = false;         ///< --frame body
-  const dipole::app::sensor_setup* sensor = nullptr;  ///< attitude and magnetometer, if any
+  const dipole::io::sensor_setup* sensor = nullptr;  ///< attitude and magnetometer, if any
 };
 
 dipole::julian_date utc_jd(const split_instant& when) {
-  return dipole::app::utc_julian_date(dipole::app::utc_from_tai(when.s, when.fraction));
+  return dipole::io::utc_julian_date(dipole::io::utc_from_tai(when.s, when.fraction));
 }
 
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
@@ -178,7 +178,7 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   const double t = c.plan.time(c.eph, k);
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
     when = instant_at(c.eph, t);
-    const dipole::sgp4_result s = dipole::app::tle_state_at(*c.sgp4, c.tle->elements, utc_jd(when));
+    const dipole::sgp4_result s = dipole::io::tle_state_at(*c.sgp4, c.tle->elements, utc_jd(when));
     r = s.state.position_m;
     v = s.state.velocity_m_s;
     frame = dipole::state_frame::teme;
@@ -199,7 +199,7 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   const dipole::trajectory_view<double> view{seg.t_s.data(), seg.r_m.data(), seg.v_m_s.data(),
                                              seg.t_s.size()};
   dipole::interpolated_state<double> st;
-  if (seg.interpolation == dipole::app::interpolation_kind::hermite) {
+  if (seg.interpolation == dipole::io::interpolation_kind::hermite) {
     st = dipole::interpolate_hermite(view, t);
   } else {
     st = dipole::interpolate_lagrange(view, t, seg.degree);
@@ -217,14 +217,14 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
 }
 
 template <class Model>
-int write_rows(const Model& model, const run_context& c, dipole::app::output_target& out,
+int write_rows(const Model& model, const run_context& c, dipole::io::output_target& out,
                int threads) {
-  namespace app = dipole::app;
+  namespace io = dipole::io;
   const double t_first = c.plan.time(c.eph, 0);
-  const app::sensor_setup& sensor = *c.sensor;
-  const std::size_t field_values = std::size_t(app::track_row_values(c.rate));
+  const io::sensor_setup& sensor = *c.sensor;
+  const std::size_t field_values = std::size_t(io::track_row_values(c.rate));
   const std::size_t values =
-      c.states_only ? app::tle_state_values : field_values + (sensor.has_sensor() ? 3 : 0);
+      c.states_only ? io::tle_state_values : field_values + (sensor.has_sensor() ? 3 : 0);
   constexpr std::size_t max_values = 17;
   // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
   auto sample = [&](std::int64_t k, split_instant& when, double* row) {
@@ -232,15 +232,15 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     dipole::state_frame frame{};
     std::fill(row, row + values, std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
-      if (c.states_only) return app::fill_tle_state_row(c.plan.time(c.eph, k) - t_first, r, v, row);
+      if (c.states_only) return io::fill_tle_state_row(c.plan.time(c.eph, k) - t_first, r, v, row);
       const dipole::julian_date jd =
-          dipole::app::utc_julian_date(dipole::app::utc_from_tai(when.s, when.fraction));
+          dipole::io::utc_julian_date(dipole::io::utc_from_tai(when.s, when.fraction));
       const double t = c.plan.time(c.eph, k);
       const dipole::trajectory_field_sample<double> f =
           c.body ? sensor.body_field(model, jd, t, r, v, frame, c.rate, c.eo)
                  : dipole::field_along_trajectory<double>(model, jd, r, v, frame, c.frame, c.rate,
                                                           c.eo);
-      dipole::app::fill_track_row(f, t - t_first, c.rate, row);
+      dipole::io::fill_track_row(f, t - t_first, c.rate, row);
       if (sensor.has_sensor()) {  // last: what the magnetometer reads
         const dipole::Vector3<double> B_B =
             c.body ? f.B_T : sensor.body_field(model, jd, t, r, v, frame, false, c.eo).B_T;
@@ -277,7 +277,7 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     for (std::size_t q = 0; q < g; ++q) {
       const std::size_t j = row_of[q];
       const double t = c.plan.time(c.eph, k0 + std::int64_t(j));
-      dipole::app::fill_track_row(f[q], t - t_first, false, rows + j * max_values);
+      dipole::io::fill_track_row(f[q], t - t_first, false, rows + j * max_values);
     }
   };
   // encode(when, row, at) writes one row at `at` and returns its end.
@@ -294,28 +294,28 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
     };
   };
   if (c.npy) {
-    app::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
+    io::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
     if (const int err = npy.begin()) return err;
     auto encode_record = [&](const split_instant& when, const double* row, char* at) {
-      at = app::npy_put_datetime64_us(at, app::utc_unix_us(when.s, when.fraction));
-      for (std::size_t i = 0; i < values; ++i) at = app::npy_put_float64(at, row[i]);
+      at = io::npy_put_datetime64_us(at, io::utc_unix_us(when.s, when.fraction));
+      for (std::size_t i = 0; i < values; ++i) at = io::npy_put_float64(at, row[i]);
       return at;
     };
-    if (const int err = app::stream_encoded_ranges(
+    if (const int err = io::stream_encoded_ranges(
             out.fd(), c.plan.count, npy.row_bytes(), threads, encode_ranges_with(encode_record),
             [](std::int64_t) {}, out.writeback_policy()))
       return err;
     npy.add_rows_written(std::uint64_t(c.plan.count));
     return npy.finish();
   }
-  const std::size_t max_row_bytes = 40 + (max_values + 1) * (app::csv_writer::max_number_chars + 1);
+  const std::size_t max_row_bytes = 40 + (max_values + 1) * (io::csv_writer::max_number_chars + 1);
   auto encode_row = [&](const split_instant& when, const double* row, char* at) {
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
-    return app::csv_writer::format_row(at, row, values);
+    return io::csv_writer::format_row(at, row, values);
   };
-  return app::stream_encoded_ranges(
+  return io::stream_encoded_ranges(
       out.fd(), c.plan.count, max_row_bytes, threads, encode_ranges_with(encode_row),
       [](std::int64_t) {}, out.writeback_policy());
 }
@@ -323,36 +323,36 @@ int write_rows(const Model& model, const run_context& c, dipole::app::output_tar
 }  // namespace
 
 int main(int argc, char** argv) {
-  namespace app = dipole::app;
+  namespace io = dipole::io;
   ::signal(SIGPIPE, SIG_IGN);  // EPIPE is handled where it happens
-  const app::app_info info = track_app_info();
+  const io::app_info info = track_app_info();
   track_options opt;
-  app::tle_options tle_opt;
+  io::tle_options tle_opt;
   std::vector<std::string> given;
   {
-    const std::vector<app::flag> flags = app::with_tle_flags(app::track_flags(opt), tle_opt);
-    const app::parse_outcome parsed = app::parse_flags(argc, argv, flags, given);
+    const std::vector<io::flag> flags = io::with_tle_flags(io::track_flags(opt), tle_opt);
+    const io::parse_outcome parsed = io::parse_flags(argc, argv, flags, given);
     track_options defaults;
-    app::tle_options tle_defaults;
-    const int status = app::finish_parse(
-        parsed, info, app::with_tle_flags(app::track_flags(defaults), tle_defaults));
+    io::tle_options tle_defaults;
+    const int status = io::finish_parse(
+        parsed, info, io::with_tle_flags(io::track_flags(defaults), tle_defaults));
     if (status >= 0) return status;
   }
   const bool from_tle = !tle_opt.path.empty();
-  if (const std::string why = app::input_options_error(given); !why.empty())
-    return app::usage_error(info, why);
-  if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
-    return app::usage_error(info, why);
-  const int max_degree = app::track_max_degree(opt);
+  if (const std::string why = io::input_options_error(given); !why.empty())
+    return io::usage_error(info, why);
+  if (const std::string why = io::track_model_options_error(opt, given); !why.empty())
+    return io::usage_error(info, why);
+  const int max_degree = io::track_max_degree(opt);
 
   ephemeris eph;
   std::string why;
-  app::tle_source tle;
+  io::tle_source tle;
   const bool read_ok =
-      from_tle ? app::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
+      from_tle ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
       : opt.oem.empty()
-          ? app::read_csv_ephemeris(opt.ephemeris, state_frame_from(opt.ephemeris_frame), eph, why)
-          : app::read_oem(opt.oem, eph, why);
+          ? io::read_csv_ephemeris(opt.ephemeris, state_frame_from(opt.ephemeris_frame), eph, why)
+          : io::read_oem(opt.oem, eph, why);
   if (!read_ok) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 2;
@@ -360,7 +360,7 @@ int main(int argc, char** argv) {
   std::optional<dipole::sgp4> sgp4;
   if (from_tle) {  // no states: the times are seconds from the TLE epoch, any span
     eph.path =
-        tle.path + " (catalogue number " + app::catalog_text(tle.elements.catalog_number) + ")";
+        tle.path + " (catalogue number " + io::catalog_text(tle.elements.catalog_number) + ")";
     eph.origin = tle.epoch;
     sgp4.emplace(tle.elements);
   }
@@ -374,16 +374,16 @@ int main(int argc, char** argv) {
     const std::string& text = std::string(name) == "--start" ? opt.start : opt.stop;
     if (text.empty()) continue;
     tai_instant at;
-    if (!app::parse_time(text, app::time_system::utc, true, false, at, why))
-      return app::usage_error(info, std::string(name) + ": " + why);
-    const double t = app::seconds_between(eph.origin, at);
+    if (!io::parse_time(text, io::time_system::utc, true, false, at, why))
+      return io::usage_error(info, std::string(name) + ": " + why);
+    const double t = io::seconds_between(eph.origin, at);
     if (t < span_lo || t > span_hi)
-      return app::usage_error(info, std::string(name) + " " + text + " is outside the span of " +
+      return io::usage_error(info, std::string(name) + " " + text + " is outside the span of " +
                                         path + ": " + spans_text(eph));
     (std::string(name) == "--start" ? lo : hi) = t;
   }
   if (from_tle && opt.stop.empty()) hi = lo + 86400.0;
-  if (hi < lo) return app::usage_error(info, "--stop is before --start; allowed: stop >= start");
+  if (hi < lo) return io::usage_error(info, "--stop is before --start; allowed: stop >= start");
 
   sample_plan plan;
   if (opt.step_s || from_tle) {
@@ -396,16 +396,16 @@ int main(int argc, char** argv) {
       const double t = plan.time(eph, k);
       if (from_tle) {
         const split_instant when = instant_at(eph, t);
-        const dipole::sgp4_result s = app::tle_state_at(*sgp4, tle.elements, utc_jd(when));
+        const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.elements, utc_jd(when));
         if (!s.ok())
-          return app::usage_error(
-              info, path + ": SGP4 fails at " + text_of(when) + " (" + app::shortest(t) +
-                        " s from the epoch): " + app::sgp4_failure_text(s.error) +
+          return io::usage_error(
+              info, path + ": SGP4 fails at " + text_of(when) + " (" + io::shortest(t) +
+                        " s from the epoch): " + io::sgp4_failure_text(s.error) +
                         "; allowed: times where the elements propagate");
         continue;
       }
       if (segment_of(eph, t) < 0)
-        return app::usage_error(info, "--step: the time " + text_of(instant_at(eph, t)) +
+        return io::usage_error(info, "--step: the time " + text_of(instant_at(eph, t)) +
                                           " falls in a gap between the segments of " + path + " (" +
                                           spans_text(eph) +
                                           "); allowed: times within a segment's useable span");
@@ -426,35 +426,35 @@ int main(int argc, char** argv) {
     plan.count = std::int64_t(plan.refs.size());
   }
   if (plan.count == 0)
-    return app::usage_error(info, "no sample between --start and --stop in " + path);
+    return io::usage_error(info, "no sample between --start and --stop in " + path);
 
   const dipole::earth_orientation_inputs eo{
       opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
   // The attitude and the magnetometer: every sample within the attitude's span.
-  app::sensor_setup sensor;
+  io::sensor_setup sensor;
   if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why))
-    return app::usage_error(info, why);
+    return io::usage_error(info, why);
   const bool body = opt.frame == "body";
   if (body && !sensor.has_attitude())
-    return app::usage_error(info,
+    return io::usage_error(info,
                             "--frame body needs an attitude; allowed: with --attitude FILE, "
                             "--attitude-inertial Q or --attitude-orbit");
   if (tle_opt.states_only && (sensor.has_attitude() || sensor.has_sensor()))
-    return app::usage_error(info,
+    return io::usage_error(info,
                             "the attitude and magnetometer flags apply to the field; "
                             "--states-only writes TEME states only; allowed: without them");
   if (!sensor.check_span(
           plan.count, [&](std::int64_t k) { return plan.time(eph, k); }, eph, why))
-    return app::usage_error(info, why);
+    return io::usage_error(info, why);
   sensor.prepare(plan.count, plan.grid, plan.t0);
 
   const std::string header =
-      tle_opt.states_only ? app::tle_states_header()
-                          : app::track_column_header(opt.frame, opt.rate, sensor.has_sensor());
-  std::vector<app::npy_field> npy_fields;
+      tle_opt.states_only ? io::tle_states_header()
+                          : io::track_column_header(opt.frame, opt.rate, sensor.has_sensor());
+  std::vector<io::npy_field> npy_fields;
   if (opt.format == "npy") {
-    npy_fields = app::npy_fields_of_csv_header(header);
-    npy_fields[0].type = app::npy_type::datetime64_us;  // utc
+    npy_fields = io::npy_fields_of_csv_header(header);
+    npy_fields[0].type = io::npy_type::datetime64_us;  // utc
   }
   const run_context ctx{eph,
                         plan,
@@ -476,33 +476,33 @@ int main(int argc, char** argv) {
   const dipole::trajectory_dipole_model<double> dipole_model;
   if (opt.model != "dipole" && !tle_opt.states_only) {
     series =
-        std::make_unique<dipole::igrf_series<double>>(max_degree, app::set_of_model(opt.model));
+        std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of_model(opt.model));
     if (opt.model == "igrf") igrf.emplace(*series);
     if (opt.model == "wmm") wmm.emplace(*series);
   }
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {
     if (tle_opt.states_only) break;  // no model
     const split_instant when = instant_at(eph, plan.time(eph, k));
-    const dipole::app::utc_split u = dipole::app::utc_from_tai(when.s, when.fraction);
-    const dipole::sample_instant si = dipole::instant_from_utc(dipole::app::utc_julian_date(u), eo);
+    const dipole::io::utc_split u = dipole::io::utc_from_tai(when.s, when.fraction);
+    const dipole::sample_instant si = dipole::instant_from_utc(dipole::io::utc_julian_date(u), eo);
     const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
                                             : wmm ? wmm->check(si.decimal_year)
                                                   : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
-      return app::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
-                                        app::shortest(si.decimal_year) + ") is outside the " +
+      return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
+                                        io::shortest(si.decimal_year) + ") is outside the " +
                                         opt.model + " model's validity, " +
-                                        app::shortest(check.valid_from_year) + " to " +
-                                        app::shortest(check.valid_until_year));
+                                        io::shortest(check.valid_from_year) + " to " +
+                                        io::shortest(check.valid_until_year));
   }
 
-  app::output_target out;
+  io::output_target out;
   if (!out.open(opt.output, why)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 1;
   }
   if (!ctx.npy) {
-    app::csv_writer head(out.fd(), header.size());
+    io::csv_writer head(out.fd(), header.size());
     head.text(header);
     if (!head.flush()) return report_output_error(out, head.error());
   }

@@ -10,10 +10,8 @@ include(dipoleWarnings)
 
 add_executable(dipole_bench main.cpp bench_field.cpp bench_csv.cpp)
 target_link_libraries(dipole_bench PRIVATE dipole::dipole benchmark::benchmark)
-# The CSV benchmarks measure the app's own writer (apps/csv_writer.hpp, apps/row_stream.hpp).
-target_include_directories(dipole_bench PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-find_package(Threads REQUIRED)
-target_link_libraries(dipole_bench PRIVATE Threads::Threads)
+# The CSV benchmarks measure the apps' own writer (dipole/io/csv_writer.hpp, row_stream.hpp).
+target_link_libraries(dipole_bench PRIVATE dipole::io)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _dipole_bench_config)
 target_compile_definitions(dipole_bench PRIVATE
   DIPOLE_BENCH_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_dipole_bench_config}}"
@@ -28,8 +26,7 @@ target_sources(dipole_bench PRIVATE bench_sgp4.cpp)
 # Raw magnetometer samples for bench/mag_vs_basilisk.sh (a data source, not a benchmark).
 add_executable(dipole_mag_samples mag_samples.cpp)
 set_target_properties(dipole_mag_samples PROPERTIES OUTPUT_NAME dipole-mag-samples)
-target_link_libraries(dipole_mag_samples PRIVATE dipole::dipole)
-target_include_directories(dipole_mag_samples PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(dipole_mag_samples PRIVATE dipole::io)
 dipole_set_warnings(dipole_mag_samples)
 
 # Our SGP4 states at the benchmark's times, which bench/sgp4_vs_wheel.py checks against the
@@ -60,17 +57,15 @@ else()
     "dipole-track-peer is not built and bench/track_vs_peer.sh cannot run")
 endif()
 
-# format_shortest (apps/shortest_double.hpp) against std::to_chars over 10^9 random doubles and
+# format_shortest (dipole/io/shortest_double.hpp) against std::to_chars over 10^9 random doubles and
 # every float, and the time per value of both (not a benchmark of dipole_bench: a checker that
 # exits 1 on a mismatch; tests/test_shortest_double.cpp is its small, always-run part).
 add_executable(check_shortest check_shortest.cpp)
-target_include_directories(check_shortest PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-target_link_libraries(check_shortest PRIVATE Threads::Threads)
+target_link_libraries(check_shortest PRIVATE dipole::io)
 dipole_set_warnings(check_shortest)
 
 # When a second thread really runs beside its creator, started by std::thread or by
-# apps/worker_threads.hpp (a program, not a benchmark of dipole_bench; bench/run prints it).
+# dipole/io/worker_threads.hpp (a program, not a benchmark of dipole_bench; bench/run prints it).
 add_executable(thread_start thread_start.cpp)
-target_include_directories(thread_start PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-target_link_libraries(thread_start PRIVATE Threads::Threads)
+target_link_libraries(thread_start PRIVATE dipole::io)
 dipole_set_warnings(thread_start)

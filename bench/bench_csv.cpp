@@ -1,5 +1,5 @@
-// Figure 3: CSV rows per second of dipole-csv's writer (apps/row_stream.hpp over
-// apps/csv_writer.hpp, fed by the app's own rows, apps/field_rows.hpp, a chunk at a time) against
+// Figure 3: CSV rows per second of dipole-csv's writer (dipole/io/row_stream.hpp over
+// dipole/io/csv_writer.hpp, fed by the app's own rows, dipole/io/field_rows.hpp, a chunk at a time) against
 // the formatting limit: std::to_chars of the same numbers into memory, with no field evaluation
 // and no I/O.
 #include <benchmark/benchmark.h>
@@ -11,11 +11,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "csv_writer.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
-#include "field_rows.hpp"
-#include "row_stream.hpp"
-#include "shortest_double.hpp"
+#include "dipole/io/field_rows.hpp"
+#include "dipole/io/row_stream.hpp"
+#include "dipole/io/shortest_double.hpp"
 
 namespace {
 using namespace dipole;
@@ -26,14 +26,14 @@ const double dt = double(constants::report_dt_s);
 
 // dipole-csv's rows for the report's run (orbit frame, no rate), through the app's own classes.
 struct app_rows {
-  app::dipole_rows dipole{report_case<double>(), app::output_frame::orbit, false};
-  app::run_rows run{dipole, nullptr, 0.0, dt, 0};  // refers to `dipole`: not copyable
+  io::dipole_rows dipole{report_case<double>(), io::output_frame::orbit, false};
+  io::run_rows run{dipole, nullptr, 0.0, dt, 0};  // refers to `dipole`: not copyable
   app_rows() = default;
   app_rows(const app_rows&) = delete;
   app_rows& operator=(const app_rows&) = delete;
   // As dipole-csv hands them to the row stream: a chunk of rows, max_row_values apart.
   void operator()(std::int64_t k0, std::size_t n, double* values) const noexcept {
-    run.fill(k0, n, values, app::max_row_values);
+    run.fill(k0, n, values, io::max_row_values);
   }
 };
 
@@ -61,7 +61,7 @@ void format_rows(benchmark::State& state, Format format) {
   std::vector<char> buf(std::size_t(1) << 20);
   char* const begin = buf.data();
   char* const end = begin + buf.size();
-  const std::size_t row_max = columns * (app::csv_writer::max_number_chars + 1);
+  const std::size_t row_max = columns * (io::csv_writer::max_number_chars + 1);
   for (auto _ : state) {
     char* p = begin;
     const double* v = values.data();
@@ -88,10 +88,10 @@ void csv_format_limit(benchmark::State& state) {
   state.SetLabel("");
 }
 
-// The same rows through apps/shortest_double.hpp's format_shortest (the same bytes, checked by
+// The same rows through dipole/io/shortest_double.hpp's format_shortest (the same bytes, checked by
 // tests/test_shortest_double.cpp and bench/check_shortest.cpp), against std::to_chars.
 void csv_format_shortest(benchmark::State& state) {
-  format_rows(state, [](char* p, char*, double v) { return app::format_shortest(p, v); });
+  format_rows(state, [](char* p, char*, double v) { return io::format_shortest(p, v); });
   state.SetLabel("vs=csv/format_limit/54000");
 }
 
@@ -101,7 +101,7 @@ void csv_writer_app(benchmark::State& state) {
   const dev_null out;
   const app_rows fill;
   for (auto _ : state) {
-    const int err = app::stream_csv_rows(out.fd, rows, columns, 1, fill, [](std::int64_t) {});
+    const int err = io::stream_csv_rows(out.fd, rows, columns, 1, fill, [](std::int64_t) {});
     if (err) state.SkipWithError("write to /dev/null failed");
   }
   set_rows(state);
@@ -114,7 +114,7 @@ void csv_writer_batch(benchmark::State& state) {
   const dev_null out;
   const orbit_params<double> p = report_case<double>();
   for (auto _ : state) {
-    app::csv_writer w(out.fd);
+    io::csv_writer w(out.fd);
     const orbit_field_batch<double> b(p, 0.0, dt);
     bool ok = true;
     b.stream(0, std::size_t(rows), batch_output::time | batch_output::unit,

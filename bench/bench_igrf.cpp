@@ -36,7 +36,7 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/igrf_batch.hpp"
-#include "field_evaluator.hpp"
+#include "dipole/io/field_evaluator.hpp"
 
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
 #include <GeographicLib/MagneticModel.hpp>
@@ -229,8 +229,8 @@ void igrf_field_E_batch(benchmark::State& state) {
 /// Python or text: km and degrees in, geocentric NED out, through the apps'
 /// field_evaluator::field_NED_years.
 void igrf_field_NED_years_deg(benchmark::State& state) {
-  static const auto series = dipole::app::field_evaluator::make_series(13);
-  dipole::app::field_evaluator eval(dipole::app::model_kind::igrf, series, false);
+  static const auto series = dipole::io::field_evaluator::make_series(13);
+  dipole::io::field_evaluator eval(dipole::io::model_kind::igrf, series, false);
   const auto& p = points();
   const std::vector<double> years(num_points, year);
   std::vector<double> r_km(num_points), colat_deg(num_points), lon_deg(num_points);

@@ -1,4 +1,4 @@
-// check_shortest: format_shortest (apps/shortest_double.hpp) against std::to_chars (libstdc++'s,
+// check_shortest: format_shortest (dipole/io/shortest_double.hpp) against std::to_chars (libstdc++'s,
 // Ryu-based: the oracle) over many more values than the unit test can afford
 // (tests/test_shortest_double.cpp): N uniform random bit patterns and, optionally, every float
 // widened to double (all 2^32 bit patterns), on 2 threads; and its digit count over every bit
@@ -28,7 +28,7 @@
 #include <thread>
 #include <vector>
 
-#include "shortest_double.hpp"
+#include "dipole/io/shortest_double.hpp"
 
 namespace {
 
@@ -76,7 +76,7 @@ class mismatches {
 inline void compare(double v, mismatches& bad) {
   char oracle[64], ours[64];
   const char* const oracle_end = std::to_chars(oracle, oracle + sizeof oracle, v).ptr;
-  const char* const ours_end = dipole::app::format_shortest(ours, v);
+  const char* const ours_end = dipole::io::format_shortest(ours, v);
   const auto n = std::size_t(oracle_end - oracle);
   const std::ptrdiff_t m = ours_end - ours;
   if (m >= 0 && std::size_t(m) == n && n <= max_chars && std::memcmp(oracle, ours, n) == 0) return;
@@ -134,7 +134,7 @@ std::uint64_t check_decimal_length() {
   auto length_wrong = [&](std::uint64_t d) {
     if (d == 0 || d >= 100000000000000000) return;  // 0 < d < 10^17
     const int want = int(std::to_string(d).size());
-    const int got = dipole::app::detail::decimal_length(d);
+    const int got = dipole::io::detail::decimal_length(d);
     if (got != want && wrong++ == 0)
       std::printf("  decimal_length(%llu) = %d, not %d\n", static_cast<unsigned long long>(d), got,
                   want);
@@ -182,7 +182,7 @@ void time_both(const char* name, const std::vector<double>& values, unsigned pas
   std::vector<double> ours, oracle;
   for (unsigned i = 0; i < passes; ++i) {
     ours.push_back(pass_ns_per_value(values, buf, sink, [](char* p, char*, double v) noexcept {
-      return dipole::app::format_shortest(p, v);
+      return dipole::io::format_shortest(p, v);
     }));
     oracle.push_back(pass_ns_per_value(
         values, buf, sink,

@@ -3,8 +3,8 @@
 # bench/run runs it with the other dipole_bench* programs.
 add_executable(dipole_bench_igrf "${CMAKE_CURRENT_LIST_DIR}/bench_igrf.cpp")
 target_link_libraries(dipole_bench_igrf PRIVATE dipole::dipole benchmark::benchmark)
-# The batch as dipole.field runs it (apps/field_evaluator.hpp).
-target_include_directories(dipole_bench_igrf PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+# The batch as dipole.field runs it (dipole/io/field_evaluator.hpp).
+target_link_libraries(dipole_bench_igrf PRIVATE dipole::io)
 dipole_set_warnings(dipole_bench_igrf)
 
 find_library(DIPOLE_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic)

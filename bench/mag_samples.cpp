@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "dipole/magnetometer.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/strict_number.hpp"
 
 namespace {
 
@@ -39,7 +39,7 @@ bool parse_list(std::string_view text, std::size_t n, double* out) {
     const bool last = i + 1 == n;
     if (last != (comma == std::string_view::npos)) return false;
     const std::string_view item = last ? text : text.substr(0, comma);
-    if (!dipole::app::parse_finite_double(item, out[i])) return false;
+    if (!dipole::io::parse_finite_double(item, out[i])) return false;
     if (!last) text.remove_prefix(comma + 1);
   }
   return true;
@@ -47,9 +47,9 @@ bool parse_list(std::string_view text, std::size_t n, double* out) {
 
 // Returns "" or the one-line error.
 std::string parse(int argc, char** argv, options& o) {
-  using dipole::app::parse_finite_double;
-  using dipole::app::parse_integer;
-  using dipole::app::printable;
+  using dipole::io::parse_finite_double;
+  using dipole::io::parse_integer;
+  using dipole::io::printable;
   for (int i = 1; i < argc; ++i) {
     const std::string_view flag = argv[i];
     if (i + 1 >= argc) return "flag " + printable(flag) + " needs a value";

@@ -2,7 +2,7 @@
 // do the same fixed work (5 to 10 ms, calibrated) after the process has been idle for a while, as the row
 // stream's threads do in a short run. Started with std::thread, the kernel queues the new thread
 // on its creator's CPU and the two share it until a load balance moves one; started by
-// apps/worker_threads.hpp, it begins on another CPU. Prints, for each, the median over the
+// dipole/io/worker_threads.hpp, it begins on another CPU. Prints, for each, the median over the
 // rounds (interleaved) of the time until both are done, of when the new thread first ran, and
 // of how long it ran on its creator's CPU, against the work's time on one thread alone.
 //
@@ -20,7 +20,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "worker_threads.hpp"
+#include "dipole/io/worker_threads.hpp"
 
 namespace {
 
@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
     }));
     std::this_thread::sleep_for(std::chrono::milliseconds(idle_ms));
     placed.push_back(one_round(steps, [](auto& body, auto creator) {
-      dipole::app::worker_threads<std::remove_reference_t<decltype(body)>> pool(1, body);
+      dipole::io::worker_threads<std::remove_reference_t<decltype(body)>> pool(1, body);
       creator();
       pool.join();
     }));

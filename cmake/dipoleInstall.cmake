@@ -1,4 +1,4 @@
-# Install and export rules for the header-only dipole target (docs/style.md, point 2).
+# Install and export rules for the header-only targets dipole::dipole and dipole::io (docs/style.md, point 2).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -9,7 +9,10 @@ set(DIPOLE_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_DATAROOTDIR}/cmake/dipole"
 # the public headers include them.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/dipole"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
-install(TARGETS dipole EXPORT dipoleTargets)
+# The io layer's headers beside the library's (include/dipole/io/), in the same export set.
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/io/include/dipole/io"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/dipole")
+install(TARGETS dipole dipole_io EXPORT dipoleTargets)
 install(EXPORT dipoleTargets NAMESPACE dipole:: DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")
 
 configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/dipoleConfig.cmake.in"

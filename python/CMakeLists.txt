@@ -1,6 +1,6 @@
 cmake_minimum_required(VERSION 3.21)
 # The dipole Python module, built by scikit-build-core (pyproject.toml) from the same headers as
-# the C++ apps: the library (../include) and the apps' command-line headers (../apps).
+# the C++ apps: the library (../include) and its io layer (../io).
 project(dipole_python LANGUAGES CXX)
 
 set(DIPOLE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/..")
@@ -22,8 +22,7 @@ find_package(nanobind CONFIG REQUIRED)
 # built with -Os: 491 against 361 ns per point, CPU time).
 nanobind_add_module(_core NB_STATIC NOMINSIZE src/module.cpp)
 target_compile_features(_core PRIVATE cxx_std_17)
-target_link_libraries(_core PRIVATE dipole::dipole)
-target_include_directories(_core PRIVATE "${DIPOLE_ROOT}/apps")
+target_link_libraries(_core PRIVATE dipole::io)
 # Our warnings as errors on our source; nanobind's headers are included as system headers.
 dipole_set_warnings(_core)
 get_target_property(_nb_includes nanobind-static INTERFACE_INCLUDE_DIRECTORIES)

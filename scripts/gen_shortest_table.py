@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes (or, with --check FILE, verifies) apps/shortest_double_table.hpp: the 126-bit
+"""Writes (or, with --check FILE, verifies) dipole/io/shortest_double_table.hpp: the 126-bit
 powers of ten of Schubfach's shortest-decimal algorithm, g(e) = floor(10^e 2^(125 - floor(e
 log2 10))) + 1 for e = -292 .. 324, so that 2^125 < g(e) <= 2^126 (R. Giulietti, "The Schubfach
 way to render doubles", 2020, section 9). Exact integer arithmetic only. It also verifies the
@@ -7,7 +7,7 @@ integer formulas shortest_double.hpp uses for floor(q log10 2), floor(log10(3/4 
 floor(e log2 10) over every exponent a double can need, and that the shift h lies in 3..6
 (so that a scaled significand, below 2^55 + 3, still fits in 64 bits after it).
 
-Usage: scripts/gen_shortest_table.py [--check FILE] > apps/shortest_double_table.hpp
+Usage: scripts/gen_shortest_table.py [--check FILE] > dipole/io/shortest_double_table.hpp
 """
 import math
 import sys

@@ -40,7 +40,7 @@ target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 if(TARGET dipole-csv)
   dipole_add_catch_test(test_cli test_cli.cpp)
   target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
-  target_include_directories(test_cli PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+  target_link_libraries(test_cli PRIVATE dipole::io)
   add_dependencies(test_cli dipole-csv)
   # Every flag's effect, the --compare report's every column, and the 50-digit references at
   # general phases through the flags, each against values computed in the test (no apps/ code).
@@ -51,7 +51,7 @@ if(TARGET dipole-csv)
   endforeach()
 endif()
 
-# The .npy writer (apps/npy_writer.hpp), and dipole-csv --format npy read back by numpy against
+# The .npy writer (dipole/io/npy_writer.hpp), and dipole-csv --format npy read back by numpy against
 # the CSV. numpy is a test-only dependency (Debian: python3-numpy): the first python3 that
 # imports it, /usr/bin's before the PATH's.
 set(DIPOLE_NUMPY_PYTHON "" CACHE FILEPATH "A python3 with numpy, for the .npy tests")
@@ -67,32 +67,32 @@ if(NOT DIPOLE_NUMPY_PYTHON)
     endif()
   endforeach()
 endif()
-# The output's writeback started as it is written (apps/write_behind.hpp), under the row stream.
+# The output's writeback started as it is written (dipole/io/write_behind.hpp), under the row stream.
 dipole_add_catch_test(test_write_behind test_write_behind.cpp)
-target_include_directories(test_write_behind PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(test_write_behind PRIVATE dipole::io)
 find_package(Threads REQUIRED)
 target_link_libraries(test_write_behind PRIVATE Threads::Threads)
-# The shortest-decimal formatter's pieces (apps/shortest_double.hpp), and its generated table.
+# The shortest-decimal formatter's pieces (dipole/io/shortest_double.hpp), and its generated table.
 dipole_add_catch_test(test_shortest_digits test_shortest_digits.cpp)
-target_include_directories(test_shortest_digits PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(test_shortest_digits PRIVATE dipole::io)
 find_program(DIPOLE_PYTHON3 python3)
 if(DIPOLE_PYTHON3)
   add_test(NAME shortest_table_is_current
     COMMAND "${DIPOLE_PYTHON3}" "${PROJECT_SOURCE_DIR}/scripts/gen_shortest_table.py"
-            --check "${PROJECT_SOURCE_DIR}/apps/shortest_double_table.hpp")
+            --check "${PROJECT_SOURCE_DIR}/io/include/dipole/io/shortest_double_table.hpp")
   set_tests_properties(shortest_table_is_current PROPERTIES LABELS tool)
 endif()
 dipole_require_test_tool(python3 DIPOLE_PYTHON3
-  "python3 not found (Debian: python3): apps/shortest_double_table.hpp is not checked against its generator (shortest_table_is_current)")
-# Worker threads that start on a CPU of their own (apps/worker_threads.hpp).
+  "python3 not found (Debian: python3): io/include/dipole/io/shortest_double_table.hpp is not checked against its generator (shortest_table_is_current)")
+# Worker threads that start on a CPU of their own (dipole/io/worker_threads.hpp).
 dipole_add_catch_test(test_worker_threads test_worker_threads.cpp)
-target_include_directories(test_worker_threads PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(test_worker_threads PRIVATE dipole::io)
 target_link_libraries(test_worker_threads PRIVATE Threads::Threads)
 dipole_add_catch_test(test_npy_writer test_npy_writer.cpp)
-target_include_directories(test_npy_writer PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-# The CSV's number formatter (apps/shortest_double.hpp) against std::to_chars, byte for byte.
+target_link_libraries(test_npy_writer PRIVATE dipole::io)
+# The CSV's number formatter (dipole/io/shortest_double.hpp) against std::to_chars, byte for byte.
 dipole_add_catch_test(test_shortest_double test_shortest_double.cpp)
-target_include_directories(test_shortest_double PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+target_link_libraries(test_shortest_double PRIVATE dipole::io)
 if(DIPOLE_NUMPY_PYTHON)
   target_compile_definitions(test_npy_writer PRIVATE DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
   if(TARGET dipole-csv)
@@ -323,7 +323,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
-# --help, --version and command-line errors of every app (apps/usage.hpp), and the README's
+# --help, --version and command-line errors of every app (dipole/io/usage.hpp), and the README's
 # usage blocks against what the apps print.
 if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
   dipole_add_catch_test(test_app_help test_app_help.cpp)
@@ -331,7 +331,7 @@ if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET 
     DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
     DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
     DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
-  target_include_directories(test_app_help PRIVATE "${PROJECT_SOURCE_DIR}/apps")
+  target_link_libraries(test_app_help PRIVATE dipole::io)
   add_dependencies(test_app_help dipole-csv dipole-field bdot_example dipole-track)
 endif()
 

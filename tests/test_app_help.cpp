@@ -1,5 +1,5 @@
 // --help, --version and command-line errors of every app, through the one routine they share
-// (apps/usage.hpp): the help is the flag table's, -h is --help, a write error is never silent,
+// (dipole/io/usage.hpp): the help is the flag table's, -h is --help, a write error is never silent,
 // and the README shows what the apps print.
 #include <fcntl.h>
 #include <sys/wait.h>
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "csv_cli.hpp"
+#include "dipole/io/csv_cli.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
@@ -181,8 +181,8 @@ TEST_CASE("every app: a repeated flag is an error, and a message points to --hel
 
 TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser allows",
           "[cli][help]") {
-  dipole::app::csv_options opt;
-  const std::vector<dipole::app::flag> flags = dipole::app::csv_flags(opt);
+  dipole::io::csv_options opt;
+  const std::vector<dipole::io::flag> flags = dipole::io::csv_flags(opt);
   const std::string help = collapsed(run_process(DIPOLE_CSV_PATH, {"--help"}).out);
   REQUIRE(flags.size() >= 25);
   // "lo < X <= hi (unit)" or "an integer lo <= N <= hi (unit)", as the table states a range.
@@ -223,7 +223,7 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
     const double lo = std::strtod(m.lo.c_str(), nullptr);
     const double hi = std::strtod(m.hi.c_str(), nullptr);
     auto text_of = [&](double v) {
-      return integer ? std::to_string(static_cast<long long>(v)) : dipole::app::shortest(v);
+      return integer ? std::to_string(static_cast<long long>(v)) : dipole::io::shortest(v);
     };
     const double below = integer ? lo - 1 : std::nextafter(lo, -INFINITY);
     const double above = integer ? hi + 1 : std::nextafter(hi, INFINITY);
@@ -236,13 +236,13 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
   // The model's ranges are the coefficient set's.
   CHECK(help.find("--epoch YEAR") != std::string::npos);
   CHECK(help.find(std::to_string(dipole::igrf14.first_epoch_year) +
-                  " <= X <= " + dipole::app::shortest(double(dipole::igrf14.valid_until_year))) !=
+                  " <= X <= " + dipole::io::shortest(double(dipole::igrf14.valid_until_year))) !=
         std::string::npos);
   CHECK(help.find("1 <= N <= " + std::to_string(dipole::igrf14.max_degree) + " (degree; igrf [1, " +
                   std::to_string(dipole::igrf14.max_degree) + "], wmm [1, " +
                   std::to_string(dipole::wmm2025.max_degree) + "])") != std::string::npos);
   CHECK(help.find("wmm [" + std::to_string(dipole::wmm2025.first_epoch_year) + ", " +
-                  dipole::app::shortest(double(dipole::wmm2025.valid_until_year)) + "]") !=
+                  dipole::io::shortest(double(dipole::wmm2025.valid_until_year)) + "]") !=
         std::string::npos);
 }
 

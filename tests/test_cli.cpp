@@ -15,9 +15,9 @@
 #include <thread>
 #include <vector>
 
-#include "csv_cli.hpp"
+#include "dipole/io/csv_cli.hpp"
 #include "dipole/dipole.hpp"
-#include "output_target.hpp"
+#include "dipole/io/output_target.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
@@ -454,7 +454,7 @@ TEST_CASE("output faults are detected and leave no partial file", "[cli][faults]
     if (pid == 0) {
       close(ready[0]);
       close(hold[1]);
-      dipole::app::output_target a, b;
+      dipole::io::output_target a, b;
       std::string error;
       if (!a.open(dir.file("a.csv"), error) || !b.open(dir.file("b.csv"), error)) _exit(3);
       if (write(ready[1], "x", 1) != 1) _exit(4);
@@ -546,16 +546,16 @@ TEST_CASE("frames: the headers name them and ECI/ECEF equal the vector dipole", 
       "--raan-deg",     "33",     "--arg-lat-deg",     "-71",  "--gmst-deg", "150",
       "--pole-lon-deg", "-72.76", "--inclination-deg", "51.6", "--samples",  "600",
       "--dt",           "10"};
-  dipole::app::csv_options opt;
+  dipole::io::csv_options opt;
   {
     std::vector<const char*> argv = {"dipole-csv"};
     for (const auto& g : geometry) argv.push_back(g.c_str());
-    REQUIRE(dipole::app::parse_csv_args(int(argv.size()), argv.data(), opt).status ==
-            dipole::app::parse_status::run);
+    REQUIRE(dipole::io::parse_csv_args(int(argv.size()), argv.data(), opt).status ==
+            dipole::io::parse_status::run);
   }
   dipole::orbit_params<double> p;
   std::string error;
-  REQUIRE(dipole::app::build_params(opt, p, error));
+  REQUIRE(dipole::io::build_params(opt, p, error));
   const auto dip = dipole::vector_dipole<double>::from_params(p);
   const double K = p.field_scale_T();
 

@@ -1,4 +1,4 @@
-// apps/npy_writer.hpp: the bytes against the .npy 1.0 layout (numpy.lib.format), the count
+// dipole/io/npy_writer.hpp: the bytes against the .npy 1.0 layout (numpy.lib.format), the count
 // patched in place, the faults; and, when Python's numpy is there, the file read back by numpy.
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,15 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "npy_writer.hpp"
+#include "dipole/io/npy_writer.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
 #include "support/temp_file.hpp"
 #include "support/text_file.hpp"
 
-using dipole::app::npy_field;
-using dipole::app::npy_type;
-using dipole::app::npy_writer;
+using dipole::io::npy_field;
+using dipole::io::npy_type;
+using dipole::io::npy_writer;
 using dipole::test::slurp;
 
 using dipole::test::temp_file;
@@ -39,7 +39,7 @@ std::string le_bytes(std::uint64_t bits) {
 }  // namespace
 
 TEST_CASE("the .npy 1.0 header: magic, version, length, dict, 64-byte alignment", "[npy]") {
-  const std::string h = dipole::app::npy_header(utc_and_x, 3);
+  const std::string h = dipole::io::npy_header(utc_and_x, 3);
   REQUIRE(h.size() > 10);
   CHECK(h.substr(0, 8) == std::string("\x93NUMPY\x01\x00", 8));
   const std::size_t len = std::size_t(std::uint8_t(h[8])) | std::size_t(std::uint8_t(h[9])) << 8;
@@ -52,22 +52,22 @@ TEST_CASE("the .npy 1.0 header: magic, version, length, dict, 64-byte alignment"
   // After the dict only spaces, then the newline.
   CHECK(h.find_first_not_of(' ', 10 + dict.size()) == h.size() - 1);
   // The same length for any count up to 20 digits, so it can be rewritten in place.
-  CHECK(dipole::app::npy_header(utc_and_x, 0).size() == h.size());
-  CHECK(dipole::app::npy_header(utc_and_x, 18446744073709551615u).size() == h.size());
+  CHECK(dipole::io::npy_header(utc_and_x, 0).size() == h.size());
+  CHECK(dipole::io::npy_header(utc_and_x, 18446744073709551615u).size() == h.size());
 }
 
 TEST_CASE("names that a Python literal would misread are refused", "[npy]") {
   std::string error;
-  CHECK(dipole::app::npy_check_fields(utc_and_x, error));
+  CHECK(dipole::io::npy_check_fields(utc_and_x, error));
   for (const char* bad : {"", "it's", "back\\slash", "tab\there"}) {
     INFO(bad);
     error.clear();
-    CHECK_FALSE(dipole::app::npy_check_fields({{bad, npy_type::float64}}, error));
+    CHECK_FALSE(dipole::io::npy_check_fields({{bad, npy_type::float64}}, error));
     CHECK(error.find("allowed") != std::string::npos);
   }
   CHECK_FALSE(
-      dipole::app::npy_check_fields({{"a", npy_type::float64}, {"a", npy_type::float64}}, error));
-  CHECK_FALSE(dipole::app::npy_check_fields({}, error));
+      dipole::io::npy_check_fields({{"a", npy_type::float64}, {"a", npy_type::float64}}, error));
+  CHECK_FALSE(dipole::io::npy_check_fields({}, error));
 }
 
 TEST_CASE("records stream after the header, and an unknown count is patched in at the end",
@@ -91,7 +91,7 @@ TEST_CASE("records stream after the header, and an unknown count is patched in a
     REQUIRE(w.finish() == 0);
   }
   const std::string bytes = slurp(f.path);
-  const std::string header = dipole::app::npy_header(utc_and_x, 3);
+  const std::string header = dipole::io::npy_header(utc_and_x, 3);
   REQUIRE(bytes.size() == header.size() + 3 * 16);
   CHECK(bytes.substr(0, header.size()) == header);
   // 1735689600000000 us = 0x00062A99_BA0C6000; 1.0 = 0x3FF0...; -2.5e-5 = 0xBEFA36E2EB1C432D;

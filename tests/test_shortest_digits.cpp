@@ -1,4 +1,4 @@
-// The pieces under apps/shortest_double.hpp that its byte-for-byte comparison with std::to_chars
+// The pieces under dipole/io/shortest_double.hpp that its byte-for-byte comparison with std::to_chars
 // (test_shortest_double) reaches only by sampling: the 8-digit writer, for every input; the
 // digit count at every power of ten; and the exactness test that decides when the 128-bit
 // arithmetic is passed over.
@@ -6,10 +6,10 @@
 #include <cstring>
 #include <string>
 
-#include "shortest_double.hpp"
+#include "dipole/io/shortest_double.hpp"
 #include "support/catch.hpp"
 
-namespace detail = dipole::app::detail;
+namespace detail = dipole::io::detail;
 
 TEST_CASE("write_8_digits writes every x < 10^8 as its 8 decimal digits", "[shortest]") {
   // The reference is an odometer: "00000000" counted up one by one, carries by hand.

@@ -1,4 +1,4 @@
-// apps/shortest_double.hpp: format_shortest writes every double byte for byte as the plain
+// dipole/io/shortest_double.hpp: format_shortest writes every double byte for byte as the plain
 // std::to_chars(first, last, double) of libstdc++ does (the oracle: an independent, Ryu-based
 // implementation): the same shortest round-trip digits, the same choice of fixed or scientific
 // form (the shorter, fixed on a tie), the same spelling of zeros, infinities and NaNs. And what
@@ -24,7 +24,7 @@
 #include <random>
 #include <string>
 
-#include "shortest_double.hpp"
+#include "dipole/io/shortest_double.hpp"
 #include "support/catch.hpp"
 
 namespace {
@@ -61,7 +61,7 @@ using formatter = char* (*)(char*, double) noexcept;
 // few mismatches with the double's bits, so that a failure names the value to reproduce it.
 class shortest_check {
  public:
-  explicit shortest_check(formatter format = &dipole::app::format_shortest, bool report = true)
+  explicit shortest_check(formatter format = &dipole::io::format_shortest, bool report = true)
       : format_(format), report_(report) {}
 
   void operator()(double v) {

@@ -1,4 +1,4 @@
-// apps/worker_threads.hpp: every worker runs its body once, and once running may use every CPU
+// dipole/io/worker_threads.hpp: every worker runs its body once, and once running may use every CPU
 // the process may use: its binding to another CPU than its creator's places its start only.
 #include <sched.h>
 
@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "support/catch.hpp"
-#include "worker_threads.hpp"
+#include "dipole/io/worker_threads.hpp"
 
-using dipole::app::worker_threads;
+using dipole::io::worker_threads;
 
 TEST_CASE("worker_threads runs the body once on each thread, and join waits for them",
           "[threads]") {

@@ -1,4 +1,4 @@
-// apps/write_behind.hpp: writeback is started for a regular file only, when asked (output_target
+// dipole/io/write_behind.hpp: writeback is started for a regular file only, when asked (output_target
 // asks when it replaces an existing file), a step at a time, and a failure of it is returned,
 // not swallowed; and the row stream over it still writes every byte.
 #include <fcntl.h>
@@ -8,15 +8,15 @@
 #include <cstdint>
 #include <string>
 
-#include "output_target.hpp"
-#include "row_stream.hpp"
+#include "dipole/io/output_target.hpp"
+#include "dipole/io/row_stream.hpp"
 #include "support/catch.hpp"
 #include "support/temp_file.hpp"
 #include "support/text_file.hpp"
-#include "write_behind.hpp"
+#include "dipole/io/write_behind.hpp"
 
-using dipole::app::write_behind;
-using dipole::app::writeback;
+using dipole::io::write_behind;
+using dipole::io::writeback;
 
 using dipole::test::temp_file;
 
@@ -25,7 +25,7 @@ namespace {
 // Writes `n` bytes of `c` to fd; true if all were written.
 bool write_bytes(int fd, std::size_t n, char c) {
   const std::string s(n, c);
-  return dipole::app::write_all(fd, s.data(), s.size()) == 0;
+  return dipole::io::write_all(fd, s.data(), s.size()) == 0;
 }
 
 }  // namespace
@@ -56,14 +56,14 @@ TEST_CASE("output_target: writeback as written only when an existing file is rep
   const std::string dir = dir_tmpl, path = dir + "/out.csv";
   std::string error;
   {
-    dipole::app::output_target fresh;
+    dipole::io::output_target fresh;
     REQUIRE(fresh.open(path, error));
     CHECK(fresh.writeback_policy() == writeback::deferred);  // a new file: nothing forces it
     REQUIRE(write_bytes(fresh.fd(), 10, 'a'));
     REQUIRE(fresh.commit(error, false));
   }
   {
-    dipole::app::output_target replacing;
+    dipole::io::output_target replacing;
     REQUIRE(replacing.open(path, error));
     CHECK(replacing.writeback_policy() == writeback::as_written);  // rename would flush it
     replacing.abandon();
@@ -72,7 +72,7 @@ TEST_CASE("output_target: writeback as written only when an existing file is rep
   CHECK(dipole::test::slurp(path) == std::string(10, 'a'));  // abandoned: the file untouched
   for (const char* other : {"-", "/dev/null"}) {
     CAPTURE(other);
-    dipole::app::output_target target;
+    dipole::io::output_target target;
     REQUIRE(target.open(other, error));
     CHECK(target.writeback_policy() == writeback::deferred);
   }
@@ -130,7 +130,7 @@ TEST_CASE("the row stream writes every block to a regular file, whatever the thr
       CAPTURE(threads, when == writeback::as_written);
       const temp_file f("write-behind");
       REQUIRE(f.fd >= 0);
-      CHECK(dipole::app::stream_encoded_ranges(
+      CHECK(dipole::io::stream_encoded_ranges(
                 f.fd, rows, 16, threads, encode_range, [](std::int64_t) {}, when) == 0);
       CHECK(dipole::test::slurp(f.path) == expected);
     }

@@ -1,5 +1,5 @@
 // dipole._core: the C++ library for Python. Thin: each function turns its arguments into the
-// command line of the app it mirrors (apps/csv_cli.hpp, apps/field_cli.hpp), so that the flags'
+// command line of the app it mirrors (dipole/io/csv_cli.hpp, dipole/io/field_cli.hpp), so that the flags'
 // ranges, checks and messages are the apps' own, then runs the apps' per-row code with the GIL
 // released. The public, numpy-facing API is python/dipole/__init__.py.
 #include <nanobind/nanobind.h>
@@ -18,19 +18,19 @@
 #include <string>
 #include <vector>
 
-#include "csv_cli.hpp"
+#include "dipole/io/csv_cli.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_models.hpp"
 #include "dipole/version.hpp"
-#include "ephemeris_file.hpp"
-#include "field_cli.hpp"
-#include "field_evaluator.hpp"
-#include "field_rows.hpp"
-#include "point_line.hpp"
-#include "track_cli.hpp"
+#include "dipole/io/ephemeris_file.hpp"
+#include "dipole/io/field_cli.hpp"
+#include "dipole/io/field_evaluator.hpp"
+#include "dipole/io/field_rows.hpp"
+#include "dipole/io/point_line.hpp"
+#include "dipole/io/track_cli.hpp"
 
 namespace nb = nanobind;
 
@@ -54,7 +54,7 @@ struct command_line {
   explicit command_line(const char* program) : args{program} {}
   void add(const std::string& flag) { args.push_back(flag); }
   void add(const std::string& flag, double v) {
-    args.push_back(flag + "=" + dipole::app::shortest(v));
+    args.push_back(flag + "=" + dipole::io::shortest(v));
   }
   void add(const std::string& flag, std::int64_t v) {
     args.push_back(flag + "=" + std::to_string(v));
@@ -79,7 +79,7 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
                        std::optional<double> mu, std::optional<double> earth_rate, double raan_deg,
                        double arg_lat_deg, double gmst_deg, double pole_lon_deg,
                        const std::string& frame, bool rate) {
-  namespace app = dipole::app;
+  namespace io = dipole::io;
   command_line cl("dipole-csv");
   cl.add("--n", n);
   auto optional_flag = [&](const char* name, const std::optional<double>& v) {
@@ -102,35 +102,35 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
   // (one thread's loop over single points) reuse the last successful parse.
   struct parsed_csv {
     std::vector<std::string> args;
-    app::csv_options opt;
+    io::csv_options opt;
     dipole::orbit_params<double> p;
   };
   thread_local parsed_csv last;
   if (last.args != cl.args) {
     const std::vector<const char*> argv = cl.argv();
-    app::csv_options opt;
-    const app::parse_outcome parsed = app::parse_csv_args(int(argv.size()), argv.data(), opt);
-    if (parsed.status != app::parse_status::run) value_error(parsed.message);
+    io::csv_options opt;
+    const io::parse_outcome parsed = io::parse_csv_args(int(argv.size()), argv.data(), opt);
+    if (parsed.status != io::parse_status::run) value_error(parsed.message);
     dipole::orbit_params<double> p;
     std::string error;
-    if (!app::build_params(opt, p, error)) value_error(error);
+    if (!io::build_params(opt, p, error)) value_error(error);
     last = {cl.args, opt, p};
   }
-  const app::csv_options& opt = last.opt;
+  const io::csv_options& opt = last.opt;
   const dipole::orbit_params<double> p = last.p;
 
   const std::size_t rows = t.shape(0);
   const double* times = t.data();
   for (std::size_t k = 0; k < rows; ++k)
-    if (!(std::abs(times[k]) <= app::max_abs_time_s))
-      value_error("t_s[" + std::to_string(k) + "] = " + app::shortest(times[k]) +
-                  " s is out of range; allowed: |t| <= " + app::shortest(app::max_abs_time_s) +
+    if (!(std::abs(times[k]) <= io::max_abs_time_s))
+      value_error("t_s[" + std::to_string(k) + "] = " + io::shortest(times[k]) +
+                  " s is out of range; allowed: |t| <= " + io::shortest(io::max_abs_time_s) +
                   " s");
   auto field_T = std::make_unique<double[]>(rows * 3);
   auto rate_T_s = std::make_unique<double[]>(rate ? rows * 3 : 0);
   {
     nb::gil_scoped_release release;
-    const app::dipole_rows model(p, app::frame_from_name(opt.frame), rate);
+    const io::dipole_rows model(p, io::frame_from_name(opt.frame), rate);
     double row[10];
     for (std::size_t k = 0; k < rows; ++k) {
       model.fill(times[k], row);
@@ -151,35 +151,35 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
 
 /// The pre-folded epochs of a model's set (IGRF-14 or WMM2025) for each degree, built on first
 /// use and shared by every call and thread (read-only once built).
-std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::app::model_kind kind,
+std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::io::model_kind kind,
                                                                     int degree) {
   static std::mutex mutex;
   static std::array<std::shared_ptr<const dipole::igrf_series<double>>, 64> cache[2];
   const std::lock_guard<std::mutex> lock(mutex);
   std::shared_ptr<const dipole::igrf_series<double>>& slot =
-      cache[kind == dipole::app::model_kind::wmm ? 1 : 0][std::size_t(degree)];
-  if (!slot) slot = dipole::app::field_evaluator::make_series(degree, dipole::app::set_of(kind));
+      cache[kind == dipole::io::model_kind::wmm ? 1 : 0][std::size_t(degree)];
+  if (!slot) slot = dipole::io::field_evaluator::make_series(degree, dipole::io::set_of(kind));
   return slot;
 }
 
 /// dipole-field's options from its command line, through its own parser and checks (a
 /// ValueError with its message). As in orbit_field, the last successful parse of the same
 /// arguments is reused.
-dipole::app::field_options parsed_field_options(const command_line& cl) {
-  namespace app = dipole::app;
+dipole::io::field_options parsed_field_options(const command_line& cl) {
+  namespace io = dipole::io;
   struct parsed_field {
     std::vector<std::string> args;
-    app::field_options opt;
+    io::field_options opt;
   };
   thread_local parsed_field last;
   if (last.args != cl.args) {
     const std::vector<const char*> argv = cl.argv();
-    app::field_options opt;
+    io::field_options opt;
     std::vector<std::string> given;
-    const app::parse_outcome parsed =
-        app::parse_flags(int(argv.size()), argv.data(), app::field_flags(opt), given);
-    if (parsed.status != app::parse_status::run) value_error(parsed.message);
-    if (const std::string why = app::field_options_error(opt, given); !why.empty())
+    const io::parse_outcome parsed =
+        io::parse_flags(int(argv.size()), argv.data(), io::field_flags(opt), given);
+    if (parsed.status != io::parse_status::run) value_error(parsed.message);
+    if (const std::string why = io::field_options_error(opt, given); !why.empty())
       value_error(why);
     last = {cl.args, opt};
   }
@@ -189,19 +189,19 @@ dipole::app::field_options parsed_field_options(const command_line& cl) {
 /// Each point checked as dipole-field checks an input line; a bad one is re-parsed as the line
 /// it would be (each value in shortest round-trip text) for the app's own message.
 void check_points(const double* const (&columns)[4], std::size_t rows, bool geodetic,
-                  dipole::app::model_kind kind) {
-  namespace app = dipole::app;
-  app::point_field_spec specs[4];
-  app::point_field_specs(geodetic, specs, app::set_of(kind));
+                  dipole::io::model_kind kind) {
+  namespace io = dipole::io;
+  io::point_field_spec specs[4];
+  io::point_field_specs(geodetic, specs, io::set_of(kind));
   for (std::size_t k = 0; k < rows; ++k)
     for (int j = 0; j < 4; ++j) {
       const double v = columns[j][k];
       if (v >= specs[j].lo && v <= specs[j].hi) continue;
       std::string line;
-      for (int i = 0; i < 4; ++i) line += (i ? "," : "") + app::shortest(columns[i][k]);
+      for (int i = 0; i < 4; ++i) line += (i ? "," : "") + io::shortest(columns[i][k]);
       double parsed_values[4];
       std::string why;
-      app::parse_point_line(line, specs, parsed_values, why);
+      io::parse_point_line(line, specs, parsed_values, why);
       value_error("point " + std::to_string(k) + ": " + why);
     }
 }
@@ -210,15 +210,15 @@ void check_points(const double* const (&columns)[4], std::size_t rows, bool geod
 /// dipole-field's own parser (with --gradient if asked), and the points, checked as the app
 /// checks its input lines.
 struct field_call {
-  dipole::app::field_options opt;
-  dipole::app::model_kind kind;
+  dipole::io::field_options opt;
+  dipole::io::model_kind kind;
   std::size_t rows;
   const double* columns[4];
 
   field_call(const std::string& model, const input_vector& year, const input_vector& second_km,
              const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
              std::optional<std::int64_t> max_degree, bool gradient) {
-    namespace app = dipole::app;
+    namespace io = dipole::io;
     command_line cl("dipole-field");
     cl.add("--model", model);
     if (geodetic) cl.add("--geodetic");
@@ -230,7 +230,7 @@ struct field_call {
       value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
     columns[0] = year.data(), columns[1] = second_km.data();
     columns[2] = colat_deg.data(), columns[3] = elon_deg.data();
-    kind = app::model_kind_of(opt.model);
+    kind = io::model_kind_of(opt.model);
     check_points(columns, rows, opt.geodetic, kind);
   }
 };
@@ -238,10 +238,10 @@ struct field_call {
 nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
                 const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
                 std::optional<std::int64_t> max_degree) {
-  namespace app = dipole::app;
+  namespace io = dipole::io;
   const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, false);
-  const app::field_options& opt = call.opt;
-  const app::model_kind kind = call.kind;
+  const io::field_options& opt = call.opt;
+  const io::model_kind kind = call.kind;
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 4);
@@ -249,13 +249,13 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
   std::size_t late = 0;        // points after 2030, where dipole-field warns
   {
     nb::gil_scoped_release release;
-    app::field_evaluator eval(
-        kind, app::uses_series(kind) ? series_of_degree(kind, app::field_max_degree(opt)) : nullptr,
+    io::field_evaluator eval(
+        kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
         opt.geodetic);
     const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
     for (std::size_t k = 0; k < rows && refused == rows; ++k) {
       if (!eval.accepts(columns[0][k])) refused = k;  // cannot happen after the range check
-      if (columns[0][k] > app::set_of(kind).warn_after_year) ++late;
+      if (columns[0][k] > io::set_of(kind).warn_after_year) ++late;
     }
     if (refused == rows) {
       // dipole-field's own call: each point at its own year, the same doubles.
@@ -272,7 +272,7 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
   }
   if (refused < rows)
     value_error("point " + std::to_string(refused) + ": decimal_year " +
-                app::shortest(columns[0][refused]) + ": the model refuses it");
+                io::shortest(columns[0][refused]) + ": the model refuses it");
   return nb::make_tuple(to_numpy(std::move(out), rows, 4), late);
 }
 
@@ -287,18 +287,18 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
                    const input_vector& second_km, const input_vector& colat_deg,
                    const input_vector& elon_deg, bool geodetic,
                    std::optional<std::int64_t> max_degree) {
-  namespace app = dipole::app;
+  namespace io = dipole::io;
   const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, true);
-  const app::field_options& opt = call.opt;
-  const app::model_kind kind = call.kind;
+  const io::field_options& opt = call.opt;
+  const io::model_kind kind = call.kind;
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 9);
   std::size_t late = 0;
   {
     nb::gil_scoped_release release;
-    app::field_evaluator eval(
-        kind, app::uses_series(kind) ? series_of_degree(kind, app::field_max_degree(opt)) : nullptr,
+    io::field_evaluator eval(
+        kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
         opt.geodetic);
     eval.want_derivatives(false, true);
     // T/m -> nT/km, as dipole-field: 1e9 nT/T x 1e3 m/km.
@@ -309,8 +309,8 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
         for (std::size_t j = 0; j < 9; ++j) out[k * 9 + j] = std::nan("");
         continue;
       }
-      if (columns[0][k] > app::set_of(kind).warn_after_year) ++late;
-      const app::ned_derivatives d = eval.derivatives(columns[1][k], columns[2][k], columns[3][k]);
+      if (columns[0][k] > io::set_of(kind).warn_after_year) ++late;
+      const io::ned_derivatives d = eval.derivatives(columns[1][k], columns[2][k], columns[3][k]);
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
           out[k * 9 + std::size_t(3 * i + j)] = d.G_T_m(i, j) * nT_km_per_T_m;
@@ -393,7 +393,7 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
                   dipole::to_string(time_fail.problem));
     value_error(where + "SGP4 error " + std::to_string(int(sgp4_problem.code)) + ": " +
                 dipole::to_string(sgp4_problem.code) + " (value " +
-                dipole::app::shortest(sgp4_problem.value) + ")");
+                dipole::io::shortest(sgp4_problem.value) + ")");
   }
   return nb::make_tuple(to_numpy(std::move(position_km), rows, 3),
                         to_numpy(std::move(velocity_km_s), rows, 3));
@@ -403,14 +403,14 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
 
 /// A time in ns since 1970-01-01 00:00 UTC (datetime64[ns], no leap seconds) as dipole-track's
 /// TAI instant (whole TAI seconds since 1972 and picoseconds), or false before 1972-01-01.
-bool tai_instant_from_unix_ns(std::int64_t ns, dipole::app::tai_instant& out) noexcept {
+bool tai_instant_from_unix_ns(std::int64_t ns, dipole::io::tai_instant& out) noexcept {
   constexpr std::int64_t ns_per_day = 86'400'000'000'000, ns_per_s = 1'000'000'000;
   constexpr long mjd_1970 = 40587;  // MJD of 1970-01-01
   std::int64_t day = ns / ns_per_day, in_day = ns % ns_per_day;
   if (in_day < 0) in_day += ns_per_day, --day;
   const long mjd = mjd_1970 + long(day);
-  if (mjd < dipole::app::tai_origin_mjd) return false;
-  out.s = dipole::app::tai_at_utc_midnight(mjd) + in_day / ns_per_s;
+  if (mjd < dipole::io::tai_origin_mjd) return false;
+  out.s = dipole::io::tai_at_utc_midnight(mjd) + in_day / ns_per_s;
   out.ps = (in_day % ns_per_s) * 1000;
   return true;
 }
@@ -421,7 +421,7 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                 const std::string& frame_in, const std::string& model, const std::string& frame,
                 bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
                 double yp_arcsec) {
-  namespace app = dipole::app;
+  namespace io = dipole::io;
   command_line cl("dipole-track");
   cl.add("--ephemeris-frame", frame_in);
   cl.add("--model", model);
@@ -431,14 +431,14 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
   cl.add("--dut1", dut1_s);
   cl.add("--xp-arcsec", xp_arcsec);
   cl.add("--yp-arcsec", yp_arcsec);
-  app::track_options opt;
+  io::track_options opt;
   {
     const std::vector<const char*> argv = cl.argv();
     std::vector<std::string> given;
-    const app::parse_outcome parsed =
-        app::parse_flags(int(argv.size()), argv.data(), app::track_flags(opt), given);
-    if (parsed.status != app::parse_status::run) value_error(parsed.message);
-    if (const std::string why = app::track_model_options_error(opt, given); !why.empty())
+    const io::parse_outcome parsed =
+        io::parse_flags(int(argv.size()), argv.data(), io::track_flags(opt), given);
+    if (parsed.status != io::parse_status::run) value_error(parsed.message);
+    if (const std::string why = io::track_model_options_error(opt, given); !why.empty())
       value_error(why);
     if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
       value_error(
@@ -450,7 +450,7 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     value_error("utc, r_km, v_km_s: " + std::to_string(rows) + ", " +
                 std::to_string(r_km.shape(0)) + " and " + std::to_string(v_km_s.shape(0)) +
                 " samples; allowed: one state per time");
-  std::vector<app::tai_instant> instants(rows);
+  std::vector<io::tai_instant> instants(rows);
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
   for (std::size_t k = 0; k < rows; ++k) {
     const std::int64_t ns = unix_ns.data()[k];
@@ -463,10 +463,10 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                    v = v_km_s.data()[k * 3 + std::size_t(i)];
       if (!std::isfinite(r) || !std::isfinite(v))
         value_error("sample " + std::to_string(k) + ": the state is not finite (" +
-                    app::shortest(r) + ", " + app::shortest(v) + "); allowed: finite numbers");
+                    io::shortest(r) + ", " + io::shortest(v) + "); allowed: finite numbers");
     }
   }
-  const int columns = app::track_row_values(opt.rate);
+  const int columns = io::track_row_values(opt.rate);
   auto out = std::make_unique<double[]>(rows * std::size_t(columns));
   std::size_t bad = rows;
   dipole::trajectory_field_sample<double> failed;
@@ -475,12 +475,12 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     const dipole::earth_orientation_inputs eo{
         opt.dut1_s,
         {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-    const dipole::state_frame in = app::state_frame_from(opt.ephemeris_frame);
-    const dipole::field_frame out_frame = app::field_frame_from(opt.frame);
+    const dipole::state_frame in = io::state_frame_from(opt.ephemeris_frame);
+    const dipole::field_frame out_frame = io::field_frame_from(opt.frame);
     auto run = [&](const auto& field_model) {
       for (std::size_t k = 0; k < rows; ++k) {
-        const app::tai_instant& e = instants[k];
-        const app::utc_split u = app::utc_from_tai(e.s, double(e.ps) * 1e-12);
+        const io::tai_instant& e = instants[k];
+        const io::utc_split u = io::utc_from_tai(e.s, double(e.ps) * 1e-12);
         const dipole::Vector3<double> r(r_km.data()[k * 3] * 1000.0,
                                         r_km.data()[k * 3 + 1] * 1000.0,
                                         r_km.data()[k * 3 + 2] * 1000.0);
@@ -488,20 +488,20 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                                         v_km_s.data()[k * 3 + 1] * 1000.0,
                                         v_km_s.data()[k * 3 + 2] * 1000.0);
         const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-            field_model, app::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
+            field_model, io::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
         if (!f.ok()) {
           bad = k, failed = f;
           return;
         }
-        app::fill_track_row(f, app::seconds_between(instants[0], e), opt.rate,
+        io::fill_track_row(f, io::seconds_between(instants[0], e), opt.rate,
                             out.get() + k * std::size_t(columns));
       }
     };
-    const int degree = app::track_max_degree(opt);
+    const int degree = io::track_max_degree(opt);
     if (opt.model == "igrf") {
-      run(dipole::trajectory_igrf_model<double>(*series_of_degree(app::model_kind::igrf, degree)));
+      run(dipole::trajectory_igrf_model<double>(*series_of_degree(io::model_kind::igrf, degree)));
     } else if (opt.model == "wmm") {
-      run(dipole::trajectory_wmm_model<double>(*series_of_degree(app::model_kind::wmm, degree)));
+      run(dipole::trajectory_wmm_model<double>(*series_of_degree(io::model_kind::wmm, degree)));
     } else {
       run(dipole::trajectory_dipole_model<double>());
     }
@@ -509,10 +509,10 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
   if (bad < rows) {
     const std::string where = "sample " + std::to_string(bad) + ": ";
     if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
-      value_error(where + "decimal year " + app::shortest(failed.error.decimal_year) +
+      value_error(where + "decimal year " + io::shortest(failed.error.decimal_year) +
                   " is outside the " + opt.model + " model's validity, " +
-                  app::shortest(failed.error.valid_from_year) + " to " +
-                  app::shortest(failed.error.valid_until_year));
+                  io::shortest(failed.error.valid_from_year) + " to " +
+                  io::shortest(failed.error.valid_until_year));
     if (failed.error.problem == dipole::trajectory_field_problem::bad_time)
       value_error(where + "the time is refused: " + dipole::to_string(failed.error.time.field) +
                   " " + dipole::to_string(failed.error.time.problem));
@@ -520,7 +520,7 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
   }
   std::vector<std::string> names;
   {
-    std::string header = app::track_column_header(opt.frame, opt.rate);
+    std::string header = io::track_column_header(opt.frame, opt.rate);
     header.pop_back();  // '\n'
     std::size_t at = 0;
     for (std::size_t comma; (comma = header.find(',', at)) != std::string::npos; at = comma + 1)

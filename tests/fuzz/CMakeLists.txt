@@ -2,8 +2,7 @@
 # Each fuzz_<name>.cpp has its seed corpus in corpus/<name>/.
 foreach(_name csv_args point_line tle ephemeris)
   add_executable(fuzz_${_name} fuzz_${_name}.cpp)
-  target_include_directories(fuzz_${_name} PRIVATE "${PROJECT_SOURCE_DIR}/apps")
-  target_link_libraries(fuzz_${_name} PRIVATE dipole::dipole)
+  target_link_libraries(fuzz_${_name} PRIVATE dipole::io)
   target_compile_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer,address,undefined -g -O1)
   target_link_options(fuzz_${_name} PRIVATE -fsanitize=fuzzer,address,undefined)
   dipole_set_warnings(fuzz_${_name})

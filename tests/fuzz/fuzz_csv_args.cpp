@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "csv_cli.hpp"
+#include "dipole/io/csv_cli.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::vector<std::string> words{"dipole-csv"};
@@ -24,21 +24,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<const char*> argv;
   for (const auto& w : words) argv.push_back(w.c_str());
 
-  dipole::app::csv_options opt;
-  const auto outcome = dipole::app::parse_csv_args(int(argv.size()), argv.data(), opt);
-  using dipole::app::parse_status;
+  dipole::io::csv_options opt;
+  const auto outcome = dipole::io::parse_csv_args(int(argv.size()), argv.data(), opt);
+  using dipole::io::parse_status;
   if (outcome.status == parse_status::error) {
     if (outcome.message.empty() || outcome.message.find('\n') != std::string::npos) std::abort();
     return 0;
   }
   if (outcome.status != parse_status::run) return 0;
   if (!(opt.dt_s >= 1e-9 && opt.dt_s <= 1e6)) std::abort();
-  if (opt.samples < 1 || opt.samples > dipole::app::max_samples) std::abort();
+  if (opt.samples < 1 || opt.samples > dipole::io::max_samples) std::abort();
   if (opt.n < dipole::report_min_n || opt.n > dipole::report_max_n) std::abort();
   if (opt.r0_km && opt.altitude_km) std::abort();
   dipole::orbit_params<double> p;
   std::string error;
-  const bool ok = dipole::app::build_params(opt, p, error);
+  const bool ok = dipole::io::build_params(opt, p, error);
   if (ok != dipole::validate(p).ok()) std::abort();
   if (!ok && (error.empty() || error.find('\n') != std::string::npos)) std::abort();
   return 0;

@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "ephemeris_file.hpp"
+#include "dipole/io/ephemeris_file.hpp"
 
 namespace {
-void check(bool ok, const dipole::app::ephemeris& eph, const std::string& why) {
+void check(bool ok, const dipole::io::ephemeris& eph, const std::string& why) {
   if (!ok) {
     if (why.empty() || why.find('\n') != std::string::npos) std::abort();
     return;
@@ -32,15 +32,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size != 0 && std::fwrite(data, 1, size, f) != size) std::abort();
   std::fclose(f);
   {
-    dipole::app::ephemeris eph;
+    dipole::io::ephemeris eph;
     std::string why;
-    const bool ok = dipole::app::read_csv_ephemeris(path, dipole::state_frame::gcrf, eph, why);
+    const bool ok = dipole::io::read_csv_ephemeris(path, dipole::state_frame::gcrf, eph, why);
     check(ok, eph, why);
   }
   {
-    dipole::app::ephemeris eph;
+    dipole::io::ephemeris eph;
     std::string why;
-    const bool ok = dipole::app::read_oem(path, eph, why);
+    const bool ok = dipole::io::read_oem(path, eph, why);
     check(ok, eph, why);
   }
   return 0;

@@ -6,22 +6,22 @@
 #include <string>
 #include <string_view>
 
-#include "point_line.hpp"
+#include "dipole/io/point_line.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view line(reinterpret_cast<const char*>(data), size);
   for (const bool geodetic : {false, true}) {
-    dipole::app::point_field_spec specs[4];
-    dipole::app::point_field_specs(geodetic, specs);
+    dipole::io::point_field_spec specs[4];
+    dipole::io::point_field_specs(geodetic, specs);
     double v[4] = {0, 0, 0, 0};
     std::string why;
-    switch (dipole::app::parse_point_line(line, specs, v, why)) {
-      case dipole::app::line_kind::skip: break;
-      case dipole::app::line_kind::point:
+    switch (dipole::io::parse_point_line(line, specs, v, why)) {
+      case dipole::io::line_kind::skip: break;
+      case dipole::io::line_kind::point:
         for (int k = 0; k < 4; ++k)
           if (!(v[k] >= specs[k].lo && v[k] <= specs[k].hi)) std::abort();
         break;
-      case dipole::app::line_kind::bad:
+      case dipole::io::line_kind::bad:
         if (why.empty() || why.find('\n') != std::string::npos) std::abort();
         break;
     }

@@ -9,7 +9,7 @@
 #include "dipole/dipole.hpp"
 #include "dipole/igrf_batch.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 enum class output_frame { orbit, eci, ecef };
 
@@ -210,4 +210,4 @@ class run_rows {
   std::int64_t first_index_;
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

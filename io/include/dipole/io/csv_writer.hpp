@@ -11,9 +11,9 @@
 #include <memory>
 #include <string_view>
 
-#include "shortest_double.hpp"
+#include "dipole/io/shortest_double.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// Writes all `n` bytes at `data` to `fd`, retrying short writes and EINTR. Returns 0, or the
 /// errno of the failed write.
@@ -96,4 +96,4 @@ class csv_writer {
   int error_ = 0;
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

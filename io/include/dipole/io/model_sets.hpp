@@ -8,9 +8,9 @@
 
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/wmm2025.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// A command-line model word and the set it names.
 struct named_model_set {
@@ -93,4 +93,4 @@ inline std::string model_degree_error(const char* flag, long long degree,
          " for " + set.display_name;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

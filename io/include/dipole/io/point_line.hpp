@@ -8,9 +8,9 @@
 #include <string_view>
 
 #include "dipole/igrf_coefficients.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 struct point_field_spec {
   const char* name;
@@ -89,4 +89,4 @@ inline line_kind parse_point_line(std::string_view line, const point_field_spec 
   return line_kind::point;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

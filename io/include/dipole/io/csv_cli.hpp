@@ -11,11 +11,11 @@
 
 #include "dipole/dipole.hpp"
 #include "dipole/epoch_dipole.hpp"
-#include "flag_parser.hpp"
-#include "model_sets.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/model_sets.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// Everything dipole-csv takes from its command line. Unset optionals take the value that
 /// --n implies (the report's case).
@@ -297,4 +297,4 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
   return true;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

@@ -22,11 +22,11 @@
 #include <mutex>
 #include <vector>
 
-#include "csv_writer.hpp"
-#include "worker_threads.hpp"
-#include "write_behind.hpp"
+#include "dipole/io/csv_writer.hpp"
+#include "dipole/io/worker_threads.hpp"
+#include "dipole/io/write_behind.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// Bytes a block may hold at most: big enough that write(2) calls are few, small enough that a
 /// few per thread stay in cache and the last block is a small share of a short run.
@@ -162,4 +162,4 @@ int stream_csv_rows(int fd, std::int64_t rows, std::size_t columns, int threads,
                             progress, when);
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

@@ -15,11 +15,11 @@
 
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
-#include "ephemeris_file.hpp"
-#include "flag_parser.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/ephemeris_file.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// The catalogue numbers a TLE can carry: five digits, or Alpha-5 up to Z9999.
 inline constexpr std::uint32_t max_catalog_number = 339999;
@@ -271,4 +271,4 @@ inline void fill_tle_state_row(double t_s, const dipole::Vector3<double>& r_m,
   for (int i = 0; i < 3; ++i) row[1 + i] = r_m[i] / 1000.0, row[4 + i] = v_m_s[i] / 1000.0;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

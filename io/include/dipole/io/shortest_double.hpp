@@ -17,9 +17,9 @@
 #include <cstdint>
 #include <cstring>
 
-#include "shortest_double_table.hpp"
+#include "dipole/io/shortest_double_table.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 namespace detail {
 
@@ -294,4 +294,4 @@ inline char* format_shortest(char* out, double v) noexcept {
 #endif
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

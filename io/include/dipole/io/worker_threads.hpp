@@ -18,7 +18,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// Runs body() once on each of up to `count` new threads, started at construction; join(), or the
 /// destructor, waits for them. If a thread cannot be created, fewer run (started(), before
@@ -96,4 +96,4 @@ class worker_threads {
 #endif
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

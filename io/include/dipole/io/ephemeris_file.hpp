@@ -18,9 +18,9 @@
 #include "dipole/time.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_interpolation.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// MJD of 1972-01-01, the origin of tai_instant.
 inline constexpr long tai_origin_mjd = 41317;
@@ -519,4 +519,4 @@ inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why) 
   return true;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

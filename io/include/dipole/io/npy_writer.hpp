@@ -24,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "csv_writer.hpp"  // write_all
+#include "dipole/io/csv_writer.hpp"  // write_all
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// The field types: float64 ('<f8'), and datetime64[us] ('<M8[us]'), microseconds since
 /// 1970-01-01T00:00:00 as an int64 (UTC without leap seconds, as numpy counts).
@@ -214,4 +214,4 @@ class npy_writer {
   std::uint64_t rows_ = 0;
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

@@ -44,18 +44,18 @@
 
 #include <Eigen/Geometry>
 
-#include "csv_writer.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
 #include "dipole/magnetometer.hpp"
-#include "flag_parser.hpp"
-#include "output_target.hpp"
-#include "usage.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/output_target.hpp"
+#include "dipole/io/usage.hpp"
 
 namespace {
 
 // What --help says around the flag table (bdot_flags()).
-dipole::app::app_info bdot_app_info() {
-  dipole::app::app_info info;
+dipole::io::app_info bdot_app_info() {
+  dipole::io::app_info info;
   info.program = "bdot_example";
   info.synopsis = "[options]";
   info.about =
@@ -89,33 +89,33 @@ struct options {
 };
 
 // bdot_example's flags, storing into `opt`: the parser's table and the source of --help.
-std::vector<dipole::app::flag> bdot_flags(options& opt) {
-  namespace app = dipole::app;
-  constexpr auto open = app::bound::open;
-  constexpr auto closed = app::bound::closed;
-  return app::flag_table({app::section(
+std::vector<dipole::io::flag> bdot_flags(options& opt) {
+  namespace io = dipole::io;
+  constexpr auto open = io::bound::open;
+  constexpr auto closed = io::bound::closed;
+  return io::flag_table({io::section(
       "Options",
       {
-          app::real_flag("--orbits", "orbital periods", 0, open, 100, closed, opt.orbits)
+          io::real_flag("--orbits", "orbital periods", 0, open, 100, closed, opt.orbits)
               .help("simulated time"),
-          app::real_flag("--dt", "seconds", 0, open, 10, closed, opt.dt_s)
+          io::real_flag("--dt", "seconds", 0, open, 10, closed, opt.dt_s)
               .help("integration and control step"),
-          app::integer_flag("--every", "steps", 1, 1'000'000, opt.every)
+          io::integer_flag("--every", "steps", 1, 1'000'000, opt.every)
               .help("write every N-th step (and the last)"),
-          app::real_flag("--gain", "A m^2 s/T", 0, closed, 1e9, closed, opt.gain)
+          io::real_flag("--gain", "A m^2 s/T", 0, closed, 1e9, closed, opt.gain)
               .help("B-dot gain k"),
-          app::real_flag("--m-max", "A m^2", 0, open, 1e3, closed, opt.m_max)
+          io::real_flag("--m-max", "A m^2", 0, open, 1e3, closed, opt.m_max)
               .help("magnetorquer saturation per axis"),
-          app::switch_flag("--magnetometer", opt.magnetometer)
+          io::switch_flag("--magnetometer", opt.magnetometer)
               .help("read the field through a magnetometer, rate by backward difference of "
                     "its readings (default: the true field and the library's rate)"),
-          app::real_flag("--mag-noise", "T/sqrt(Hz)", 0, closed, 1e-3, closed, opt.mag_noise)
+          io::real_flag("--mag-noise", "T/sqrt(Hz)", 0, closed, 1e-3, closed, opt.mag_noise)
               .help("with --magnetometer: its white-noise density"),
-          app::real_flag("--mag-lsb", "T; 0: none", 0, closed, 1e-3, closed, opt.mag_lsb)
+          io::real_flag("--mag-lsb", "T; 0: none", 0, closed, 1e-3, closed, opt.mag_lsb)
               .help("with --magnetometer: its quantisation step"),
-          app::integer_flag("--seed", "seed", 0, INT64_MAX, opt.seed)
+          io::integer_flag("--seed", "seed", 0, INT64_MAX, opt.seed)
               .help("with --magnetometer: the noise seed"),
-          app::text_flag("--output", "a file path, or - for standard output", opt.output)
+          io::text_flag("--output", "a file path, or - for standard output", opt.output)
               .alias("-o")
               .help("write FILE atomically (a temporary beside it, renamed into place after "
                     "the last row)",
@@ -212,7 +212,7 @@ V3 bdot_command(const V3& dB_dt, double gain, double m_max) {
   return m;
 }
 
-int output_error(dipole::app::output_target& out, int err) {
+int output_error(dipole::io::output_target& out, int err) {
   out.abandon();
   std::fprintf(stderr, "bdot_example: cannot write %s: %s\n", out.display_name().c_str(),
                std::strerror(err));
@@ -222,18 +222,18 @@ int output_error(dipole::app::output_target& out, int err) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  namespace app = dipole::app;
-  const app::app_info info = bdot_app_info();
+  namespace io = dipole::io;
+  const io::app_info info = bdot_app_info();
   options opt;
   std::vector<std::string> given;
   {
-    const app::parse_outcome parsed = app::parse_flags(argc, argv, bdot_flags(opt), given);
+    const io::parse_outcome parsed = io::parse_flags(argc, argv, bdot_flags(opt), given);
     options defaults;  // --help shows the defaults, whatever came before it
-    const int status = app::finish_parse(parsed, info, bdot_flags(defaults));
+    const int status = io::finish_parse(parsed, info, bdot_flags(defaults));
     if (status >= 0) return status;
     for (const char* name : {"--mag-noise", "--mag-lsb", "--seed"})
-      if (app::was_given(given, name) && !opt.magnetometer)
-        return app::usage_error(info, std::string(name) +
+      if (io::was_given(given, name) && !opt.magnetometer)
+        return io::usage_error(info, std::string(name) +
                                           " applies to the magnetometer; allowed: with "
                                           "--magnetometer");
   }
@@ -244,12 +244,12 @@ int main(int argc, char** argv) {
   const auto steps = static_cast<std::int64_t>(std::ceil(t_end / opt.dt_s));
 
   std::string error;
-  app::output_target out;
+  io::output_target out;
   if (!out.open(opt.output, error)) {
     std::fprintf(stderr, "bdot_example: %s\n", error.c_str());
     return 1;
   }
-  app::csv_writer csv(out.fd());
+  io::csv_writer csv(out.fd());
   csv.text("t_s,wx_rad_s,wy_rad_s,wz_rad_s,w_norm_rad_s,Bx_T,By_T,Bz_T\n");
 
   // The magnetometer, read once per step (sample k at t = k dt).
@@ -260,7 +260,7 @@ int main(int argc, char** argv) {
   if (opt.mag_lsb > 0) mp.lsb_T = opt.mag_lsb;
   mp.seed = std::uint64_t(opt.seed);
   const dipole::magnetometer_build<double> sensor = dipole::magnetometer<double>::make(mp);
-  if (!sensor.ok()) return app::usage_error(info, dipole::message(sensor.error).text);
+  if (!sensor.ok()) return io::usage_error(info, dipole::message(sensor.error).text);
   dipole::magnetometer_run<double> reading(sensor.value);
 
   body_state s{Eigen::Quaterniond::Identity(), initial_rate_rad_s};

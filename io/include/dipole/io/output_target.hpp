@@ -15,9 +15,9 @@
 #include <cstring>
 #include <string>
 
-#include "write_behind.hpp"
+#include "dipole/io/write_behind.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 namespace detail {
 // The temporaries' paths, for the signal handler (unlink(2) is async-signal-safe). A few
@@ -192,4 +192,4 @@ class output_target {
   int slot_ = -1;  ///< this target's entry in detail::pending_temps, or -1
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

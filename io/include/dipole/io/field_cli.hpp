@@ -7,11 +7,11 @@
 #include <vector>
 
 #include "dipole/igrf.hpp"
-#include "flag_parser.hpp"
-#include "model_sets.hpp"
-#include "point_line.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/model_sets.hpp"
+#include "dipole/io/point_line.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 struct field_options {
   bool geodetic = false;
@@ -81,4 +81,4 @@ inline std::string field_options_error(const field_options& opt,
   return {};
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

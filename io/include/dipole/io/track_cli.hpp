@@ -9,11 +9,11 @@
 
 #include "dipole/constants.hpp"
 #include "dipole/trajectory_field.hpp"
-#include "flag_parser.hpp"
-#include "model_sets.hpp"
-#include "sensor_columns.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/model_sets.hpp"
+#include "dipole/io/sensor_columns.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// What dipole-track was asked for (the flags of track_flags()).
 struct track_options {
@@ -27,76 +27,76 @@ struct track_options {
   std::string output;
   std::int64_t threads = 0;
   std::string format = "csv";
-  sensor_options sensor;  ///< attitude and magnetometer (apps/sensor_columns.hpp)
+  sensor_options sensor;  ///< attitude and magnetometer (dipole/io/sensor_columns.hpp)
 };
 
 /// dipole-track's flags, in --help order, writing into o.
 inline std::vector<flag> track_flags(track_options& o) {
-  namespace app = dipole::app;
-  using app::bound;
-  return app::flag_table(
-      {app::section("Input",
+  namespace io = dipole::io;
+  using io::bound;
+  return io::flag_table(
+      {io::section("Input",
                     {
-                        app::text_flag("--ephemeris", "a CSV file path", o.ephemeris)
+                        io::text_flag("--ephemeris", "a CSV file path", o.ephemeris)
                             .help("the states as CSV (see above)"),
-                        app::text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
+                        io::text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
                             .help("the states as a CCSDS OEM (see above)"),
-                        app::choice_flag("--ephemeris-frame", {"gcrf", "eme2000", "teme", "itrf"},
+                        io::choice_flag("--ephemeris-frame", {"gcrf", "eme2000", "teme", "itrf"},
                                          o.ephemeris_frame)
                             .help("the frame of the --ephemeris states (an OEM names its own)"),
                     }),
-       app::section(
+       io::section(
            "Sampling",
            {
-               app::text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
+               io::text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
                    .value("UTC")
                    .help("first sample", "the first state; the epoch for --tle"),
-               app::text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
+               io::text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
                    .value("UTC")
                    .help("last sample, inclusive where it falls on the grid",
                          "the last state; --start + 1 day for --tle"),
-               app::real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
+               io::real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
                    .value("SECONDS")
                    .help("a regular grid from --start, interpolated",
                          "the file's own epochs; 10 for --tle"),
            }),
-       app::section(
+       io::section(
            "Model and frame",
            {
-               app::choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
+               io::choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
                    .help(std::string("igrf: ") + dipole::igrf14.display_name +
                          "; dipole: " + dipole::igrf14.display_name +
                          "'s centred dipole of each sample's year; wmm: " +
                          dipole::wmm2025.display_name + ", samples in " +
-                         app::years_text(dipole::wmm2025)),
-               app::integer_flag("--max-degree", "degree; " + app::degrees_by_model_text(), 1,
-                                 app::max_degree_of_all_models(), o.max_degree)
+                         io::years_text(dipole::wmm2025)),
+               io::integer_flag("--max-degree", "degree; " + io::degrees_by_model_text(), 1,
+                                 io::max_degree_of_all_models(), o.max_degree)
                    .help("truncate the model at degree N (not with --model dipole)",
                          "the model's full degree"),
-               app::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit", "body"},
+               io::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit", "body"},
                                 o.frame)
                    .help("the frame of the field components"),
-               app::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
-               app::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
+               io::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
+               io::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
                    .value("SECONDS")
                    .help("UT1 - UTC (IERS Bulletin A)"),
-               app::real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
+               io::real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
                               o.xp_arcsec)
                    .help("polar motion x (IERS Bulletin A)"),
-               app::real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
+               io::real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
                               o.yp_arcsec)
                    .help("polar motion y (IERS Bulletin A)"),
            }),
-       app::section(
+       io::section(
            "Output",
            {
-               app::text_flag("--output", "a file path, or - for standard output", o.output)
+               io::text_flag("--output", "a file path, or - for standard output", o.output)
                    .alias("-o")
                    .help("write FILE atomically (a temporary beside it, renamed at the end)",
                          "stdout"),
-               app::integer_flag("--threads", "threads", 0, 64, o.threads)
+               io::integer_flag("--threads", "threads", 0, 64, o.threads)
                    .help("threads formatting rows; 0: the machine's cores, up to 8"),
-               app::choice_flag("--format", {"csv", "npy"}, o.format)
+               io::choice_flag("--format", {"csv", "npy"}, o.format)
                    .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, a "
                          "record per row with the CSV's column names as fields (utc as "
                          "datetime64[us], the others float64)"),
@@ -179,4 +179,4 @@ inline void fill_track_row(const dipole::trajectory_field_sample<double>& f, dou
     for (int i = 0; i < 3; ++i) row[11 + i] = f.dB_dt_T_s[i];
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

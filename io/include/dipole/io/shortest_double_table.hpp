@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-namespace dipole::app::detail {
+namespace dipole::io::detail {
 
 inline constexpr int shortest_pow10_e_min = -292;
 inline constexpr int shortest_pow10_e_max = 324;
@@ -632,4 +632,4 @@ inline constexpr std::uint64_t shortest_pow10[617][2] = {
 };
 // clang-format on
 
-}  // namespace dipole::app::detail
+}  // namespace dipole::io::detail

@@ -13,9 +13,9 @@
 #include <string_view>
 #include <vector>
 
-#include "flag_parser.hpp"
+#include "dipole/io/flag_parser.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// What an app says of itself around its flag table.
 struct app_info {
@@ -153,4 +153,4 @@ inline int finish_parse(const parse_outcome& outcome, const app_info& app,
   return -1;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

@@ -26,7 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// When a file's data starts on its way to the disk.
 enum class writeback {
@@ -85,4 +85,4 @@ class write_behind {
   std::int64_t end_ = 0;    ///< the end of what was written
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

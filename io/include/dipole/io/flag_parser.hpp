@@ -12,9 +12,9 @@
 #include <string_view>
 #include <vector>
 
-#include "strict_number.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 enum class parse_status { run, help, version, error };
 
@@ -231,4 +231,4 @@ inline bool was_given(const std::vector<std::string>& given, std::string_view na
   return false;
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

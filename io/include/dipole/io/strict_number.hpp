@@ -8,7 +8,7 @@
 #include <string_view>
 #include <system_error>
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// Parses all of `text` as a finite double. Rejects empty text, a leading '+' or space,
 /// trailing characters, "nan", "inf" and values that overflow.
@@ -58,4 +58,4 @@ inline std::string shortest(double v) {
   return std::string(buf, res.ptr);
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

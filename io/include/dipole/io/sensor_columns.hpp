@@ -28,11 +28,11 @@
 #include "dipole/attitude.hpp"
 #include "dipole/magnetometer.hpp"
 #include "dipole/trajectory_field.hpp"
-#include "ephemeris_file.hpp"
-#include "flag_parser.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/ephemeris_file.hpp"
+#include "dipole/io/flag_parser.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 struct sensor_options {
   std::string attitude_file, attitude_inertial;
@@ -380,4 +380,4 @@ class sensor_setup {
   std::vector<magnetometer_drift> checkpoints_;
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

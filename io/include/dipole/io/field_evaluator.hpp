@@ -17,7 +17,7 @@
 #include "dipole/vector_dipole.hpp"
 #include "dipole/wmm2025.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 enum class model_kind { igrf, dipole, wmm };
 
@@ -217,4 +217,4 @@ class field_evaluator {
   vector_dipole<double> dipole_rate_{0.0, Vector3<double>::Zero()};  // its field: the SV [T/yr]
 };
 
-}  // namespace dipole::app
+}  // namespace dipole::io

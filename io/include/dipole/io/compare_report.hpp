@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <string>
 
-#include "csv_writer.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
 #include "dipole/igrf_compare.hpp"
-#include "strict_number.hpp"
+#include "dipole/io/strict_number.hpp"
 
-namespace dipole::app {
+namespace dipole::io {
 
 /// One row of the table: a dipole and its errors against the IGRF.
 struct compared_dipole {
@@ -101,4 +101,4 @@ inline int compare_dipoles(const igrf_model<double>& igrf, double t0, double dt,
   return !series || out.flush() ? 0 : out.error();
 }
 
-}  // namespace dipole::app
+}  // namespace dipole::io

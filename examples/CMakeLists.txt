@@ -1,0 +1,6 @@
+# The B-dot detumbling example (examples/bdot_example.cpp): built and tested, not installed.
+add_executable(bdot_example bdot_example.cpp)
+target_link_libraries(bdot_example PRIVATE dipole::io)
+dipole_set_warnings(bdot_example)
+include(dipoleStaticRuntime)
+dipole_use_static_runtime(bdot_example)
