@@ -12,5 +12,8 @@ else()
   find_package(dipole 0.1 REQUIRED)
 endif()
 
+# The README's two C++ examples (tests/test_app_help.cpp checks they are the README's code).
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE dipole::dipole)
+add_executable(consumer_track readme_track.cpp)
+target_link_libraries(consumer_track PRIVATE dipole::dipole)
