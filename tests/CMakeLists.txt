@@ -323,14 +323,15 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   set_tests_properties(sensor_bytes_fma_contraction PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
-# --help, --version and command-line errors of every app (dipole/io/usage.hpp), and the README's
-# usage blocks against what the apps print.
+# --help, --version and command-line errors of every app (dipole/io/usage.hpp), docs/cli.md's
+# usage blocks against what the apps print, and the README's C++ examples against tests/consumer.
 if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
   dipole_add_catch_test(test_app_help test_app_help.cpp)
   target_compile_definitions(test_app_help PRIVATE
     DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
     DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
-    DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
+    DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md"
+    DIPOLE_CLI_DOC_PATH="${PROJECT_SOURCE_DIR}/docs/cli.md")
   target_link_libraries(test_app_help PRIVATE dipole::io)
   add_dependencies(test_app_help dipole-csv dipole-field bdot_example dipole-track)
 endif()

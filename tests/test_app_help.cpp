@@ -1,13 +1,17 @@
 // --help, --version and command-line errors of every app, through the one routine they share
 // (dipole/io/usage.hpp): the help is the flag table's, -h is --help, a write error is never silent,
-// and the README shows what the apps print.
+// docs/cli.md (scripts/gen_cli_doc) is what the apps print, and the README's C++ examples are the
+// ones the build compiles and runs (tests/consumer).
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -20,9 +24,9 @@
 #include "support/text_file.hpp"
 
 #if !defined(DIPOLE_CSV_PATH) || !defined(DIPOLE_FIELD_EXE) || !defined(DIPOLE_BDOT_PATH) || \
-    !defined(DIPOLE_TRACK_EXE) || !defined(DIPOLE_README_PATH)
+    !defined(DIPOLE_TRACK_EXE) || !defined(DIPOLE_README_PATH) || !defined(DIPOLE_CLI_DOC_PATH)
 #error \
-    "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH, DIPOLE_TRACK_EXE and DIPOLE_README_PATH must be set"
+    "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH, DIPOLE_TRACK_EXE, DIPOLE_README_PATH and DIPOLE_CLI_DOC_PATH must be set"
 #endif
 
 using dipole::test::lines_of;
@@ -246,25 +250,110 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
         std::string::npos);
 }
 
-TEST_CASE("the README's usage blocks are what the apps print", "[cli][help][docs]") {
-  // Each block follows a line "<!-- help: APP -->" and must appear verbatim in APP --help.
-  const std::string readme = slurp(DIPOLE_README_PATH);
-  REQUIRE(!readme.empty());
-  int blocks = 0;
+TEST_CASE("docs/cli.md holds each app's whole --help as the app prints it", "[cli][help][docs]") {
+  // scripts/gen_cli_doc writes one block per app after a line "<!-- help: APP -->"; the block
+  // must be the whole --help, so a flag added, removed or reworded fails here until the
+  // reference is regenerated.
+  const std::string doc = slurp(DIPOLE_CLI_DOC_PATH);
+  REQUIRE(!doc.empty());
   for (const auto& app : apps()) {
+    INFO(app.name << " (regenerate with scripts/gen_cli_doc)");
     const std::string help = run_process(app.path, {"--help"}).out;
+    REQUIRE(!help.empty());
     const std::string marker = "<!-- help: " + app.name + " -->\n```\n";
-    for (std::size_t at = readme.find(marker); at != std::string::npos;
-         at = readme.find(marker, at + 1)) {
-      const std::size_t start = at + marker.size();
-      const std::size_t end = readme.find("```", start);
-      REQUIRE(end != std::string::npos);
-      const std::string block = readme.substr(start, end - start);
-      INFO(app.name << " README block:\n" << block);
-      CHECK(!block.empty());
-      CHECK(help.find(block) != std::string::npos);
-      ++blocks;
+    const std::size_t at = doc.find(marker);
+    REQUIRE(at != std::string::npos);
+    CHECK(doc.find(marker, at + 1) == std::string::npos);  // one block per app
+    const std::size_t start = at + marker.size();
+    const std::size_t end = doc.find("\n```\n", start);
+    REQUIRE(end != std::string::npos);
+    CHECK(doc.substr(start, end + 1 - start) == help);
+  }
+  // No block names an app that is not tested here.
+  std::size_t blocks = 0;
+  for (std::size_t at = doc.find("<!-- help: "); at != std::string::npos;
+       at = doc.find("<!-- help: ", at + 1))
+    ++blocks;
+  CHECK(blocks == apps().size());
+}
+
+namespace {
+// The lines of `text` without their leading blanks, blank lines dropped: the same code
+// indented differently (inside main in the example file) compares equal.
+std::vector<std::string> code_lines(const std::string& text) {
+  std::vector<std::string> out;
+  for (const auto& line : lines_of(text)) {
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first != std::string::npos) out.push_back(line.substr(first));
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("the README's C++ examples are code the build compiles and runs", "[docs]") {
+  // Each ```cpp block after a line "<!-- example: PATH -->" (PATH relative to the README) must
+  // appear in PATH, line for line and in one piece; tests/consumer builds PATH against the
+  // installed package and runs it, so the README's code compiles and gives what it says.
+  const std::string readme_path = DIPOLE_README_PATH;
+  const std::string root = readme_path.substr(0, readme_path.rfind('/') + 1);
+  const std::string readme = slurp(readme_path);
+  REQUIRE(!readme.empty());
+  CHECK(readme.find("<!-- help: ") == std::string::npos);  // the flag reference is docs/cli.md
+  const std::string marker = "<!-- example: ";
+  int examples = 0;
+  for (std::size_t at = readme.find(marker); at != std::string::npos;
+       at = readme.find(marker, at + 1)) {
+    const std::size_t path_start = at + marker.size();
+    const std::size_t path_end = readme.find(" -->\n```cpp\n", path_start);
+    REQUIRE(path_end != std::string::npos);
+    const std::string path = readme.substr(path_start, path_end - path_start);
+    const std::size_t start = readme.find('\n', readme.find("```cpp", path_end)) + 1;
+    const std::size_t end = readme.find("\n```\n", start);
+    REQUIRE(end != std::string::npos);
+    const std::vector<std::string> block = code_lines(readme.substr(start, end + 1 - start));
+    const std::vector<std::string> file = code_lines(slurp(root + path));
+    INFO(path << ": the README's block\n" << readme.substr(start, end - start));
+    REQUIRE(block.size() >= 3);
+    REQUIRE(file.size() >= block.size());
+    bool found = false;
+    for (std::size_t k = 0; k + block.size() <= file.size() && !found; ++k)
+      found = std::equal(block.begin(), block.end(), file.begin() + static_cast<std::ptrdiff_t>(k));
+    CHECK(found);
+    ++examples;
+  }
+  CHECK(examples >= 2);  // the real job (a TLE or an ephemeris) and the report's model
+}
+
+TEST_CASE("every relative link of the README and docs/ names a file that exists", "[docs]") {
+  // Markdown links "](target)" outside code blocks; a URL ("scheme:") or a bare "#anchor" is
+  // not a file. A file moved without its links fails here.
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(DIPOLE_README_PATH).parent_path();
+  std::vector<fs::path> pages = {root / "README.md"};
+  for (const fs::path& dir : {root / "docs", root / "docs" / "benchmarks"})
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().extension() == ".md") pages.push_back(entry.path());
+  REQUIRE(pages.size() >= 10);
+  int links = 0;
+  for (const auto& page : pages) {
+    bool in_code = false;
+    for (const auto& line : lines_of(slurp(page.string()))) {
+      if (line.rfind("```", 0) == 0) in_code = !in_code;
+      if (in_code) continue;
+      for (std::size_t at = line.find("]("); at != std::string::npos;
+           at = line.find("](", at + 2)) {
+        const std::size_t end = line.find(')', at + 2);
+        if (end == std::string::npos) break;
+        const std::string target = line.substr(at + 2, end - at - 2);
+        const std::string file = target.substr(0, target.find('#'));
+        if (file.empty() || file.find(':') != std::string::npos ||
+            file.find(' ') != std::string::npos)
+          continue;
+        INFO(page.string() << ": " << target);
+        CHECK(fs::exists(page.parent_path() / file));
+        ++links;
+      }
     }
   }
-  CHECK(blocks >= 4);  // one per app at least
+  CHECK(links >= 50);
 }
