@@ -1,7 +1,7 @@
 # Links the apps' C++ runtime (libstdc++, libgcc) statically: the dynamic loader then maps and
 # relocates two libraries (libc, libm) instead of four, which takes ~0.9 ms off each app's
-# start-up (docs/startup-2026-12-16.md). glibc stays shared: a fully static app would start
-# ~0.3 ms sooner but not get glibc's fixes from the system's updates.
+# start-up (docs/benchmarks/2026-12-16-startup.md). glibc stays shared: a fully static app would
+# start ~0.3 ms sooner but not get glibc's fixes from the system's updates.
 #
 # dipole_use_static_runtime(<target>...) adds the flags to each target when the option is on,
 # the build is neither sanitized nor static already, and the toolchain links them. Not for the

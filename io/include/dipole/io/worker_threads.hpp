@@ -5,7 +5,7 @@
 // creator's CPU; while the creator keeps running, the two share that CPU until a load balance
 // moves one of them. In bench/thread_start.cpp, with the other CPU idle before each round, the
 // new thread ran 11.8 ms on its creator's CPU, and 8 ms of work on each of two threads took
-// 14.3 ms (docs/benchmarks-2026-12-16.md): most of the parallel part of a 20 ms run. So each
+// 14.3 ms (docs/benchmarks/2026-12-16.md): most of the parallel part of a 20 ms run. So each
 // worker is created bound to one allowed CPU other than its creator's
 // (pthread_attr_setaffinity_np), and its first act is to allow itself again every CPU its
 // creator may use: the binding places its start, it does not pin it. Where that is not
