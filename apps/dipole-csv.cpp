@@ -15,10 +15,10 @@
 #include <string>
 #include <thread>
 
+#include "dipole/dipole.hpp"
 #include "dipole/io/compare_report.hpp"
 #include "dipole/io/csv_cli.hpp"
 #include "dipole/io/csv_writer.hpp"
-#include "dipole/dipole.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/npy_writer.hpp"
 #include "dipole/io/output_target.hpp"
@@ -178,10 +178,9 @@ int main(int argc, char** argv) {
                                           {false, opt.rate && use_igrf && !opt.compare});
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
-      return io::usage_error(
-          info, "--epoch " + io::shortest(epoch) + ": " + to_string(st.problem) + "; allowed: [" +
-                    io::shortest(years.first_year) + ", " + io::shortest(years.last_year) +
-                    "] for " + set.display_name);
+      return io::usage_error(info, "--epoch " + io::shortest(epoch) + ": " + to_string(st.problem) +
+                                       "; allowed: [" + io::shortest(years.first_year) + ", " +
+                                       io::shortest(years.last_year) + "] for " + set.display_name);
     }
   }
   if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1, set).extrapolation_warning)
@@ -202,13 +201,13 @@ int main(int argc, char** argv) {
   }
   if (opt.compare) return run_compare(opt, params, igrf, set, out);
 
-  const io::output_frame frame = io::frame_from_name(opt.frame);
+  const io::output_frame frame = *io::value_named(io::output_frame_names, opt.frame);  // checked
   const std::string header = io::csv_header(frame, opt.rate);
   const io::dipole_rows dipole_rows(params, frame, opt.rate);
   const io::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
   const io::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
-                          opt.first_index);
+                         opt.first_index);
   // Rows in chunks: the IGRF rows' field from one vectorised synthesis per chunk.
   static_assert(io::rows_per_chunk <= io::igrf_rows::max_block);
   auto fill = [&run](std::int64_t k0, std::size_t n, double* rows) {
@@ -223,8 +222,7 @@ int main(int argc, char** argv) {
   if (opt.format == "npy") {
     // The CSV's column names, as float64 fields; the row count is known, so the header is
     // complete before the first record (and a pipe works as well as a file).
-    io::npy_writer npy(out.fd(), io::npy_fields_of_csv_header(header),
-                        std::uint64_t(opt.samples));
+    io::npy_writer npy(out.fd(), io::npy_fields_of_csv_header(header), std::uint64_t(opt.samples));
     write_error = npy.begin();
     if (!write_error) {
       auto put = [&](const double* row, char* p) {
@@ -232,7 +230,7 @@ int main(int argc, char** argv) {
         return p;
       };
       write_error = io::stream_filled_rows(out.fd(), opt.samples, npy.row_bytes(), threads, fill,
-                                            put, show_progress, out.writeback_policy());
+                                           put, show_progress, out.writeback_policy());
     }
     if (!write_error) {
       npy.add_rows_written(std::uint64_t(opt.samples));
@@ -245,7 +243,7 @@ int main(int argc, char** argv) {
       if (!head.flush()) return report_output_error(out, head.error());
     }
     write_error = io::stream_csv_rows(out.fd(), opt.samples, columns, threads, fill, show_progress,
-                                       out.writeback_policy());
+                                      out.writeback_policy());
   }
   progress.finish();
   if (write_error) return report_output_error(out, write_error);

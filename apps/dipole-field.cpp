@@ -17,11 +17,9 @@
 #include <system_error>
 #include <vector>
 
-#include "dipole/io/csv_writer.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf.hpp"
-#include "dipole/magnetic_elements.hpp"
-#include "dipole/version.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_evaluator.hpp"
 #include "dipole/io/flag_parser.hpp"
@@ -29,6 +27,8 @@
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/point_line.hpp"
 #include "dipole/io/usage.hpp"
+#include "dipole/magnetic_elements.hpp"
+#include "dipole/version.hpp"
 
 namespace {
 

@@ -14,10 +14,6 @@
 #include <vector>
 
 #include "dipole/io/csv_writer.hpp"
-#include "dipole/trajectory_field.hpp"
-#include "dipole/trajectory_interpolation.hpp"
-#include "dipole/trajectory_models.hpp"
-#include "dipole/version.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
@@ -28,6 +24,10 @@
 #include "dipole/io/tle_source.hpp"
 #include "dipole/io/track_cli.hpp"
 #include "dipole/io/usage.hpp"
+#include "dipole/trajectory_field.hpp"
+#include "dipole/trajectory_interpolation.hpp"
+#include "dipole/trajectory_models.hpp"
+#include "dipole/version.hpp"
 
 namespace {
 
@@ -84,8 +84,6 @@ dipole::io::app_info track_app_info() {
   return info;
 }
 
-using dipole::io::field_frame_from;
-using dipole::io::state_frame_from;
 using dipole::io::track_options;
 
 using dipole::io::ephemeris;
@@ -159,7 +157,7 @@ struct run_context {
   dipole::field_frame frame;
   bool rate;
   dipole::earth_orientation_inputs eo;
-  bool npy;                                        ///< --format npy, else CSV
+  bool npy;                                       ///< --format npy, else CSV
   std::vector<dipole::io::npy_field> npy_fields;  ///< with npy: utc, then the values
   const dipole::io::tle_source* tle = nullptr;    ///< with --tle: the states are SGP4's
   const dipole::sgp4* sgp4 = nullptr;
@@ -334,8 +332,8 @@ int main(int argc, char** argv) {
     const io::parse_outcome parsed = io::parse_flags(argc, argv, flags, given);
     track_options defaults;
     io::tle_options tle_defaults;
-    const int status = io::finish_parse(
-        parsed, info, io::with_tle_flags(io::track_flags(defaults), tle_defaults));
+    const int status =
+        io::finish_parse(parsed, info, io::with_tle_flags(io::track_flags(defaults), tle_defaults));
     if (status >= 0) return status;
   }
   const bool from_tle = !tle_opt.path.empty();
@@ -351,7 +349,9 @@ int main(int argc, char** argv) {
   const bool read_ok =
       from_tle ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
       : opt.oem.empty()
-          ? io::read_csv_ephemeris(opt.ephemeris, state_frame_from(opt.ephemeris_frame), eph, why)
+          ? io::read_csv_ephemeris(opt.ephemeris,
+                                   *io::value_named(io::state_frame_names, opt.ephemeris_frame),
+                                   eph, why)
           : io::read_oem(opt.oem, eph, why);
   if (!read_ok) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
@@ -379,7 +379,7 @@ int main(int argc, char** argv) {
     const double t = io::seconds_between(eph.origin, at);
     if (t < span_lo || t > span_hi)
       return io::usage_error(info, std::string(name) + " " + text + " is outside the span of " +
-                                        path + ": " + spans_text(eph));
+                                       path + ": " + spans_text(eph));
     (std::string(name) == "--start" ? lo : hi) = t;
   }
   if (from_tle && opt.stop.empty()) hi = lo + 86400.0;
@@ -398,17 +398,17 @@ int main(int argc, char** argv) {
         const split_instant when = instant_at(eph, t);
         const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.elements, utc_jd(when));
         if (!s.ok())
-          return io::usage_error(
-              info, path + ": SGP4 fails at " + text_of(when) + " (" + io::shortest(t) +
-                        " s from the epoch): " + io::sgp4_failure_text(s.error) +
-                        "; allowed: times where the elements propagate");
+          return io::usage_error(info, path + ": SGP4 fails at " + text_of(when) + " (" +
+                                           io::shortest(t) +
+                                           " s from the epoch): " + io::sgp4_failure_text(s.error) +
+                                           "; allowed: times where the elements propagate");
         continue;
       }
       if (segment_of(eph, t) < 0)
         return io::usage_error(info, "--step: the time " + text_of(instant_at(eph, t)) +
-                                          " falls in a gap between the segments of " + path + " (" +
-                                          spans_text(eph) +
-                                          "); allowed: times within a segment's useable span");
+                                         " falls in a gap between the segments of " + path + " (" +
+                                         spans_text(eph) +
+                                         "); allowed: times within a segment's useable span");
     }
   } else {
     double last = -INFINITY;
@@ -432,17 +432,16 @@ int main(int argc, char** argv) {
       opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
   // The attitude and the magnetometer: every sample within the attitude's span.
   io::sensor_setup sensor;
-  if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why))
-    return io::usage_error(info, why);
+  if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why)) return io::usage_error(info, why);
   const bool body = opt.frame == "body";
   if (body && !sensor.has_attitude())
     return io::usage_error(info,
-                            "--frame body needs an attitude; allowed: with --attitude FILE, "
-                            "--attitude-inertial Q or --attitude-orbit");
+                           "--frame body needs an attitude; allowed: with --attitude FILE, "
+                           "--attitude-inertial Q or --attitude-orbit");
   if (tle_opt.states_only && (sensor.has_attitude() || sensor.has_sensor()))
     return io::usage_error(info,
-                            "the attitude and magnetometer flags apply to the field; "
-                            "--states-only writes TEME states only; allowed: without them");
+                           "the attitude and magnetometer flags apply to the field; "
+                           "--states-only writes TEME states only; allowed: without them");
   if (!sensor.check_span(
           plan.count, [&](std::int64_t k) { return plan.time(eph, k); }, eph, why))
     return io::usage_error(info, why);
@@ -458,7 +457,7 @@ int main(int argc, char** argv) {
   }
   const run_context ctx{eph,
                         plan,
-                        field_frame_from(opt.frame),
+                        *io::track_field_frame(opt.frame),  // a word of the flag's own list
                         opt.rate,
                         eo,
                         opt.format == "npy",
@@ -475,8 +474,7 @@ int main(int argc, char** argv) {
   std::optional<dipole::trajectory_wmm_model<double>> wmm;
   const dipole::trajectory_dipole_model<double> dipole_model;
   if (opt.model != "dipole" && !tle_opt.states_only) {
-    series =
-        std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of_model(opt.model));
+    series = std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of_model(opt.model));
     if (opt.model == "igrf") igrf.emplace(*series);
     if (opt.model == "wmm") wmm.emplace(*series);
   }
@@ -490,10 +488,10 @@ int main(int argc, char** argv) {
                                                   : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
       return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
-                                        io::shortest(si.decimal_year) + ") is outside the " +
-                                        opt.model + " model's validity, " +
-                                        io::shortest(check.valid_from_year) + " to " +
-                                        io::shortest(check.valid_until_year));
+                                       io::shortest(si.decimal_year) + ") is outside the " +
+                                       opt.model + " model's validity, " +
+                                       io::shortest(check.valid_from_year) + " to " +
+                                       io::shortest(check.valid_until_year));
   }
 
   io::output_target out;

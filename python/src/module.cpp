@@ -1,7 +1,8 @@
-// dipole._core: the C++ library for Python. Thin: each function turns its arguments into the
-// command line of the app it mirrors (dipole/io/csv_cli.hpp, dipole/io/field_cli.hpp), so that the flags'
-// ranges, checks and messages are the apps' own, then runs the apps' per-row code with the GIL
-// released. The public, numpy-facing API is python/dipole/__init__.py.
+// dipole._core: the C++ library for Python. Thin: each function sets its arguments into the
+// options of the app it mirrors (dipole/io/csv_cli.hpp, field_cli.hpp, track_cli.hpp), checks
+// them with the apps' own tables and cross-checks (no command line: no number goes to text and
+// back), words every refusal with the Python argument's name, then runs the apps' per-row code
+// with the GIL released. The public, numpy-facing API is python/dipole/__init__.py.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
@@ -16,21 +17,24 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "dipole/io/csv_cli.hpp"
-#include "dipole/sgp4.hpp"
-#include "dipole/time.hpp"
-#include "dipole/tle.hpp"
-#include "dipole/trajectory_field.hpp"
-#include "dipole/trajectory_models.hpp"
-#include "dipole/version.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_evaluator.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/point_line.hpp"
 #include "dipole/io/track_cli.hpp"
+#include "dipole/sgp4.hpp"
+#include "dipole/time.hpp"
+#include "dipole/tle.hpp"
+#include "dipole/trajectory_field.hpp"
+#include "dipole/trajectory_models.hpp"
+#include "dipole/version.hpp"
 
 namespace nb = nanobind;
 
@@ -48,28 +52,30 @@ output_matrix to_numpy(std::unique_ptr<double[]> data, std::size_t rows, std::si
   return output_matrix(raw, {rows, cols}, owner);
 }
 
-/// argv for the apps' parsers: the program name, then "--flag=value" strings.
-struct command_line {
-  std::vector<std::string> args;
-  explicit command_line(const char* program) : args{program} {}
-  void add(const std::string& flag) { args.push_back(flag); }
-  void add(const std::string& flag, double v) {
-    args.push_back(flag + "=" + dipole::io::shortest(v));
-  }
-  void add(const std::string& flag, std::int64_t v) {
-    args.push_back(flag + "=" + std::to_string(v));
-  }
-  void add(const std::string& flag, const std::string& v) { args.push_back(flag + "=" + v); }
-  std::vector<const char*> argv() const {
-    std::vector<const char*> out;
-    for (const std::string& a : args) out.push_back(a.c_str());
-    return out;
-  }
-};
-
 [[noreturn]] void value_error(const std::string& message) {
   throw nb::value_error(message.c_str());
 }
+
+/// Options set from Python arguments: the flags that were set (by name, as the apps' checks
+/// ask), and the refusal of the first bad one, with the Python arguments' names.
+struct set_options {
+  std::vector<std::string> given;
+  template <class T>
+  void set(const char* flag, const std::optional<T>& v, T& dst) {
+    if (v) dst = *v, given.push_back(flag);
+  }
+  template <class T>
+  void set(const char* flag, const T& v, T& dst) {
+    dst = v, given.push_back(flag);
+  }
+  /// Each value against its flag's range, then `cross_check()` (the app's checks across flags).
+  template <class CrossCheck>
+  void check(const std::vector<dipole::io::flag>& flags, CrossCheck cross_check) const {
+    std::string why = dipole::io::check_values(flags, given);
+    if (why.empty()) why = cross_check();
+    if (!why.empty()) value_error(dipole::io::with_argument_names(why, flags));
+  }
+};
 
 // ---- orbit_field: dipole-csv's rows ---------------------------------------------------------
 
@@ -80,57 +86,56 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
                        double arg_lat_deg, double gmst_deg, double pole_lon_deg,
                        const std::string& frame, bool rate) {
   namespace io = dipole::io;
-  command_line cl("dipole-csv");
-  cl.add("--n", n);
-  auto optional_flag = [&](const char* name, const std::optional<double>& v) {
-    if (v) cl.add(name, *v);
-  };
-  optional_flag("--inclination-deg", inclination_deg);
-  optional_flag("--r0-km", r0_km);
-  optional_flag("--altitude-km", altitude_km);
-  optional_flag("--tilt-deg", tilt_deg);
-  optional_flag("--moment", moment);
-  optional_flag("--mu", mu);
-  optional_flag("--earth-rate", earth_rate);
-  cl.add("--raan-deg", raan_deg);
-  cl.add("--arg-lat-deg", arg_lat_deg);
-  cl.add("--gmst-deg", gmst_deg);
-  cl.add("--pole-lon-deg", pole_lon_deg);
-  cl.add("--frame", frame);
-  if (rate) cl.add("--rate");
-  // Parsing the flag table costs tens of microseconds: repeated calls with the same arguments
-  // (one thread's loop over single points) reuse the last successful parse.
-  struct parsed_csv {
-    std::vector<std::string> args;
+  // The options and the model built from them are kept from the last call with the same
+  // arguments: building the flag table costs tens of microseconds, and one thread's loop over
+  // single points repeats the same call.
+  const auto key =
+      std::make_tuple(n, inclination_deg, r0_km, altitude_km, tilt_deg, moment, mu, earth_rate,
+                      raan_deg, arg_lat_deg, gmst_deg, pole_lon_deg, frame, rate);
+  struct checked_csv {
+    std::decay_t<decltype(key)> args;
     io::csv_options opt;
     dipole::orbit_params<double> p;
   };
-  thread_local parsed_csv last;
-  if (last.args != cl.args) {
-    const std::vector<const char*> argv = cl.argv();
+  thread_local std::optional<checked_csv> last;
+  if (!last || last->args != key) {
     io::csv_options opt;
-    const io::parse_outcome parsed = io::parse_csv_args(int(argv.size()), argv.data(), opt);
-    if (parsed.status != io::parse_status::run) value_error(parsed.message);
+    set_options in;
+    in.set("--n", n, opt.n);
+    in.set("--inclination-deg", inclination_deg, opt.inclination_deg);
+    in.set("--r0-km", r0_km, opt.r0_km);
+    in.set("--altitude-km", altitude_km, opt.altitude_km);
+    in.set("--tilt-deg", tilt_deg, opt.tilt_deg);
+    in.set("--moment", moment, opt.moment_Wbm);
+    in.set("--mu", mu, opt.mu_m3_s2);
+    in.set("--earth-rate", earth_rate, opt.earth_rate_rad_s);
+    in.set("--raan-deg", std::optional<double>(raan_deg), opt.raan_deg);
+    in.set("--arg-lat-deg", std::optional<double>(arg_lat_deg), opt.arg_lat_deg);
+    in.set("--gmst-deg", std::optional<double>(gmst_deg), opt.gmst_deg);
+    in.set("--pole-lon-deg", std::optional<double>(pole_lon_deg), opt.pole_lon_deg);
+    in.set("--frame", frame, opt.frame);
+    opt.rate = rate;
+    const std::vector<io::flag> flags = io::csv_flags(opt);
+    in.check(flags, [&] { return io::csv_options_error(opt, in.given); });
     dipole::orbit_params<double> p;
     std::string error;
-    if (!io::build_params(opt, p, error)) value_error(error);
-    last = {cl.args, opt, p};
+    if (!io::build_params(opt, p, error)) value_error(io::with_argument_names(error, flags));
+    last = checked_csv{key, opt, p};
   }
-  const io::csv_options& opt = last.opt;
-  const dipole::orbit_params<double> p = last.p;
+  const io::csv_options& opt = last->opt;
+  const dipole::orbit_params<double> p = last->p;
 
   const std::size_t rows = t.shape(0);
   const double* times = t.data();
   for (std::size_t k = 0; k < rows; ++k)
     if (!(std::abs(times[k]) <= io::max_abs_time_s))
       value_error("t_s[" + std::to_string(k) + "] = " + io::shortest(times[k]) +
-                  " s is out of range; allowed: |t| <= " + io::shortest(io::max_abs_time_s) +
-                  " s");
+                  " s is out of range; allowed: |t| <= " + io::shortest(io::max_abs_time_s) + " s");
   auto field_T = std::make_unique<double[]>(rows * 3);
   auto rate_T_s = std::make_unique<double[]>(rate ? rows * 3 : 0);
   {
     nb::gil_scoped_release release;
-    const io::dipole_rows model(p, io::frame_from_name(opt.frame), rate);
+    const io::dipole_rows model(p, *io::value_named(io::output_frame_names, opt.frame), rate);
     double row[10];
     for (std::size_t k = 0; k < rows; ++k) {
       model.fill(times[k], row);
@@ -160,30 +165,6 @@ std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::io::
       cache[kind == dipole::io::model_kind::wmm ? 1 : 0][std::size_t(degree)];
   if (!slot) slot = dipole::io::field_evaluator::make_series(degree, dipole::io::set_of(kind));
   return slot;
-}
-
-/// dipole-field's options from its command line, through its own parser and checks (a
-/// ValueError with its message). As in orbit_field, the last successful parse of the same
-/// arguments is reused.
-dipole::io::field_options parsed_field_options(const command_line& cl) {
-  namespace io = dipole::io;
-  struct parsed_field {
-    std::vector<std::string> args;
-    io::field_options opt;
-  };
-  thread_local parsed_field last;
-  if (last.args != cl.args) {
-    const std::vector<const char*> argv = cl.argv();
-    io::field_options opt;
-    std::vector<std::string> given;
-    const io::parse_outcome parsed =
-        io::parse_flags(int(argv.size()), argv.data(), io::field_flags(opt), given);
-    if (parsed.status != io::parse_status::run) value_error(parsed.message);
-    if (const std::string why = io::field_options_error(opt, given); !why.empty())
-      value_error(why);
-    last = {cl.args, opt};
-  }
-  return last.opt;
 }
 
 /// Each point checked as dipole-field checks an input line; a bad one is re-parsed as the line
@@ -219,12 +200,19 @@ struct field_call {
              const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
              std::optional<std::int64_t> max_degree, bool gradient) {
     namespace io = dipole::io;
-    command_line cl("dipole-field");
-    cl.add("--model", model);
-    if (geodetic) cl.add("--geodetic");
-    if (max_degree) cl.add("--max-degree", *max_degree);
-    if (gradient) cl.add("--gradient");
-    opt = parsed_field_options(cl);
+    // As orbit_field: the options of the last call with the same arguments are kept.
+    const auto key = std::make_tuple(model, geodetic, max_degree, gradient);
+    thread_local std::optional<std::pair<std::decay_t<decltype(key)>, io::field_options>> last;
+    if (!last || last->first != key) {
+      io::field_options o;
+      set_options in;
+      in.set("--model", model, o.model);
+      o.geodetic = geodetic, o.gradient = gradient;
+      in.set("--max-degree", max_degree, o.max_degree);
+      in.check(io::field_flags(o), [&] { return io::field_options_error(o, in.given); });
+      last.emplace(key, o);
+    }
+    opt = last->second;
     rows = year.shape(0);
     if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
       value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
@@ -422,28 +410,24 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                 bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
                 double yp_arcsec) {
   namespace io = dipole::io;
-  command_line cl("dipole-track");
-  cl.add("--ephemeris-frame", frame_in);
-  cl.add("--model", model);
-  if (max_degree) cl.add("--max-degree", *max_degree);
-  cl.add("--frame", frame);
-  if (rate) cl.add("--rate");
-  cl.add("--dut1", dut1_s);
-  cl.add("--xp-arcsec", xp_arcsec);
-  cl.add("--yp-arcsec", yp_arcsec);
   io::track_options opt;
   {
-    const std::vector<const char*> argv = cl.argv();
-    std::vector<std::string> given;
-    const io::parse_outcome parsed =
-        io::parse_flags(int(argv.size()), argv.data(), io::track_flags(opt), given);
-    if (parsed.status != io::parse_status::run) value_error(parsed.message);
-    if (const std::string why = io::track_model_options_error(opt, given); !why.empty())
-      value_error(why);
-    if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
-      value_error(
-          "frame 'body' needs an attitude (dipole-track --attitude...); allowed here: "
-          "gcrf, teme, itrf, ned, orbit");
+    set_options in;
+    in.set("--ephemeris-frame", frame_in, opt.ephemeris_frame);
+    in.set("--model", model, opt.model);
+    in.set("--max-degree", max_degree, opt.max_degree);
+    in.set("--frame", frame, opt.frame);
+    opt.rate = rate;
+    in.set("--dut1", dut1_s, opt.dut1_s);
+    in.set("--xp-arcsec", xp_arcsec, opt.xp_arcsec);
+    in.set("--yp-arcsec", yp_arcsec, opt.yp_arcsec);
+    in.check(io::track_flags(opt), [&] {
+      if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
+        return std::string(
+            "--frame 'body' needs an attitude (dipole-track --attitude...); allowed here: "
+            "gcrf, teme, itrf, ned, orbit");
+      return io::track_model_options_error(opt, in.given);
+    });
   }
   const std::size_t rows = unix_ns.shape(0);
   if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
@@ -475,8 +459,9 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     const dipole::earth_orientation_inputs eo{
         opt.dut1_s,
         {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-    const dipole::state_frame in = io::state_frame_from(opt.ephemeris_frame);
-    const dipole::field_frame out_frame = io::field_frame_from(opt.frame);
+    // Both words passed check_values against these very lists; "body" was refused above.
+    const dipole::state_frame in = *io::value_named(io::state_frame_names, opt.ephemeris_frame);
+    const dipole::field_frame out_frame = *io::track_field_frame(opt.frame);
     auto run = [&](const auto& field_model) {
       for (std::size_t k = 0; k < rows; ++k) {
         const io::tai_instant& e = instants[k];
@@ -494,7 +479,7 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
           return;
         }
         io::fill_track_row(f, io::seconds_between(instants[0], e), opt.rate,
-                            out.get() + k * std::size_t(columns));
+                           out.get() + k * std::size_t(columns));
       }
     };
     const int degree = io::track_max_degree(opt);

@@ -5,6 +5,7 @@ the tests fail rather than skip, since comparing with the apps is their point.
 """
 import os
 import pathlib
+import re
 import subprocess
 
 import numpy as np
@@ -36,6 +37,18 @@ def read_csv(text):
     header = lines[0].split(",")
     rows = np.array([[float(x) for x in line.split(",")] for line in lines[1:]], dtype=np.float64)
     return header, rows.reshape(len(lines) - 1, len(header))
+
+
+# The Python arguments whose names are not the flag's own (dipole/io/track_cli.hpp).
+_ARGUMENT_OF_FLAG = {"--ephemeris-frame": "frame_in", "--dut1": "dut1_s"}
+
+
+def as_arguments(message):
+    """An app's message with each flag named as the Python argument that sets it, as the
+    package words it ("--r0-km and --altitude-km" -> "r0_km and altitude_km")."""
+    return re.sub(r"--[a-z0-9]+(?:-[a-z0-9]+)*",
+                  lambda m: _ARGUMENT_OF_FLAG.get(m.group(0), m.group(0)[2:].replace("-", "_")),
+                  message)
 
 
 def cli_error(name, args, stdin=""):

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import dipole
-from conftest import cli_error, read_csv, run_app
+from conftest import as_arguments, cli_error, read_csv, run_app
 
 
 def random_points(seed, count, geodetic=False):
@@ -100,10 +100,10 @@ def test_shapes_that_do_not_broadcast():
     ("igrf", 0, ["--max-degree", "0"]),
 ])
 def test_bad_options_raise_the_cli_message(model, max_degree, flags):
-    expected = cli_error("dipole-field", flags)
+    expected = as_arguments(cli_error("dipole-field", flags))
     with pytest.raises(ValueError) as e:
         dipole.field(model, 2025.0, 6771.0, 0.0, 0.0, max_degree=max_degree)
-    assert str(e.value) == expected
+    assert str(e.value) == expected and "--" not in expected  # Python's names, not the flags
 
 
 @pytest.mark.parametrize("point,line,geodetic", [

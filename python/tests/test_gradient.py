@@ -48,7 +48,7 @@ def test_a_potential_fields_gradient_is_symmetric_and_trace_free():
 def test_broadcasting_and_bad_inputs():
     G = dipole.gradient("igrf", 2020.5, [6771.0, 7000.0, 8000.0], [[10.0], [90.0]], 45.0)
     assert G.shape == (6, 3, 3)
-    with pytest.raises(ValueError, match="--model"):
+    with pytest.raises(ValueError, match="^model: 'wmm2025' is not a known choice"):
         dipole.gradient("wmm2025", 2020.5, 7000.0, 10.0, 45.0)
     with pytest.raises(ValueError, match="point 0"):
         dipole.gradient("wmm", 2020.5, 7000.0, 10.0, 45.0)  # before WMM2025's span

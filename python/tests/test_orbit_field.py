@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import dipole
-from conftest import cli_error, read_csv, run_app
+from conftest import as_arguments, cli_error, read_csv, run_app
 
 # (Python keyword arguments, the same as dipole-csv flags)
 CASES = [
@@ -59,10 +59,10 @@ def test_inputs_lists_scalars_float32():
     ({"moment": 1e-300, "mu": 1e-300}, ["--moment", "1e-300", "--mu", "1e-300"]),
 ])
 def test_bad_parameters_raise_the_cli_message(kwargs, flags):
-    expected = cli_error("dipole-csv", [*flags, "--samples", "1"])
+    expected = as_arguments(cli_error("dipole-csv", [*flags, "--samples", "1"]))
     with pytest.raises(ValueError) as e:
         dipole.orbit_field([0.0], **kwargs)
-    assert str(e.value) == expected
+    assert str(e.value) == expected and "--" not in expected  # Python's names, not the flags
 
 
 def test_bad_times():

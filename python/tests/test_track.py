@@ -97,19 +97,21 @@ def test_one_state_as_a_vector():
 
 
 @pytest.mark.parametrize("kwargs, message", [
-    (dict(model="wmm2"), "--model: 'wmm2'"),
-    (dict(frame="body2"), "--frame: 'body2'"),
-    (dict(frame="body"), "frame 'body' needs an attitude"),
-    (dict(frame_in="ned"), "--ephemeris-frame: 'ned'"),
-    (dict(model="dipole", max_degree=3), "--max-degree applies to igrf and wmm"),
-    (dict(max_degree=14), "--max-degree"),
-    (dict(model="wmm", max_degree=13), "--max-degree 13: .*allowed: .* for WMM2025"),
-    (dict(dut1_s=0.9), "--dut1"),
+    (dict(model="wmm2"), "^model: 'wmm2'"),
+    (dict(frame="body2"), "^frame: 'body2'"),
+    (dict(frame="body"), "^frame 'body' needs an attitude"),
+    (dict(frame_in="ned"), "^frame_in: 'ned'"),
+    (dict(model="dipole", max_degree=3), "^max_degree applies to igrf and wmm; allowed: with "
+                                         "model igrf or model wmm"),
+    (dict(max_degree=14), "^max_degree"),
+    (dict(model="wmm", max_degree=13), "^max_degree 13: .*allowed: .* for WMM2025"),
+    (dict(dut1_s=0.9), "^dut1_s: '0.9' is out of range"),
 ])
 def test_bad_options_raise_the_tools_message(kwargs, message):
     utc, r, v = circular_states(3, 10.0)
-    with pytest.raises(ValueError, match=message.replace("(", r"\(")):
+    with pytest.raises(ValueError, match=message.replace("(", r"\(")) as e:
         dipole.track(utc, r, v, **kwargs)
+    assert "--" not in str(e.value)  # the Python arguments' names, not the flags
 
 
 def test_bad_samples_are_named():

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <string>
 
-#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
 #include "dipole/igrf_compare.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/io/strict_number.hpp"
 
 namespace dipole::io {

@@ -11,6 +11,7 @@
 
 #include "dipole/dipole.hpp"
 #include "dipole/epoch_dipole.hpp"
+#include "dipole/io/field_rows.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/strict_number.hpp"
@@ -130,7 +131,7 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
           }),
       section("Frame and rate",
               {
-                  choice_flag("--frame", {"orbit", "eci", "ecef"}, opt.frame)
+                  choice_flag("--frame", names_of(output_frame_names), opt.frame)
                       .help("the components of columns 2-7"),
                   switch_flag("--rate", opt.rate)
                       .help("append dH/dt of columns 2-4 in T/s: orbit: of the orbit-frame "
@@ -200,55 +201,60 @@ inline std::vector<flag> csv_flags(csv_options& opt) {
   });
 }
 
+/// The checks across options, after each value passed its own (from the command line, or
+/// check_values for the Python module): an empty string, or the one line that names the flags
+/// and what is allowed. `given`: the flags that were set.
+inline std::string csv_options_error(const csv_options& opt,
+                                     const std::vector<std::string>& given) {
+  if (opt.r0_km && opt.altitude_km)
+    return "--r0-km and --altitude-km both set the orbit radius; allowed: one of them";
+  if (was_given(given, "--max-degree") && opt.model == "dipole" && !opt.compare)
+    return "--max-degree applies to igrf and wmm; allowed: with --model igrf, --model wmm or "
+           "--compare";
+  if (was_given(given, "--compare-model") && !opt.compare)
+    return "--compare-model goes with --compare; allowed: --compare --compare-model WORD";
+  // The chosen model's own ranges (the flags accepted the widest of all models).
+  if (opt.epoch_year) {
+    const std::string why = model_year_error("--epoch", *opt.epoch_year, csv_model_set(opt));
+    if (!why.empty()) return why;
+  }
+  if (was_given(given, "--max-degree")) {
+    const std::string why = model_degree_error("--max-degree", opt.max_degree, csv_model_set(opt));
+    if (!why.empty()) return why;
+  }
+  if (opt.compare && (opt.model != "dipole" || opt.rate || opt.frame != "orbit"))
+    return "--compare compares the dipole with the IGRF in the orbit frame; allowed: without "
+           "--model, --rate and --frame";
+  if (!opt.compare_series.empty() && !opt.compare)
+    return "--compare-series goes with --compare; allowed: --compare --compare-series FILE";
+  if (opt.no_header && opt.format == "npy")
+    return "--no-header with --format npy: a .npy file cannot be read without its header; allowed: "
+           "--no-header with --format csv (each npy shard is a complete file)";
+  if (opt.compare && (was_given(given, "--first-index") || opt.no_header))
+    return "--first-index and --no-header shard the rows; --compare writes one table of the whole "
+           "run; allowed: --compare without them";
+  // Both bounded (max_first_index + max_samples): the sum cannot overflow.
+  const std::int64_t last_index = opt.first_index + opt.samples - 1;
+  const double t_end = opt.t0_s + double(last_index) * opt.dt_s;
+  if (!(std::abs(t_end) <= max_abs_time_s)) {
+    if (opt.first_index == 0)
+      return "--t0, --dt, --samples: the last time t0 + (N-1) dt = " + shortest(t_end) +
+             " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s";
+    return "--t0, --dt, --first-index, --samples: the last time t0 + (K+N-1) dt = " +
+           shortest(t_end) + " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) +
+           " s";
+  }
+  return {};
+}
+
 /// Parses argv into `opt`. Every error is one line that names the flag and what is allowed.
 inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_options& opt) {
   const std::vector<flag> flags = csv_flags(opt);
   std::vector<std::string> given;
   parse_outcome outcome = parse_flags(argc, argv, flags, given);
   if (outcome.status != parse_status::run) return outcome;
-  auto error = [](std::string text) { return parse_outcome{parse_status::error, std::move(text)}; };
-  if (opt.r0_km && opt.altitude_km)
-    return error("--r0-km and --altitude-km both set the orbit radius; allowed: one of them");
-  if (was_given(given, "--max-degree") && opt.model == "dipole" && !opt.compare)
-    return error(
-        "--max-degree applies to igrf and wmm; allowed: with --model igrf, --model wmm or "
-        "--compare");
-  if (was_given(given, "--compare-model") && !opt.compare)
-    return error("--compare-model goes with --compare; allowed: --compare --compare-model WORD");
-  // The chosen model's own ranges (the flags accepted the widest of all models).
-  if (opt.epoch_year) {
-    const std::string why = model_year_error("--epoch", *opt.epoch_year, csv_model_set(opt));
-    if (!why.empty()) return error(why);
-  }
-  if (was_given(given, "--max-degree")) {
-    const std::string why = model_degree_error("--max-degree", opt.max_degree, csv_model_set(opt));
-    if (!why.empty()) return error(why);
-  }
-  if (opt.compare && (opt.model != "dipole" || opt.rate || opt.frame != "orbit"))
-    return error(
-        "--compare compares the dipole with the IGRF in the orbit frame; allowed: without "
-        "--model, --rate and --frame");
-  if (!opt.compare_series.empty() && !opt.compare)
-    return error("--compare-series goes with --compare; allowed: --compare --compare-series FILE");
-  if (opt.no_header && opt.format == "npy")
-    return error(
-        "--no-header with --format npy: a .npy file cannot be read without its header; allowed: "
-        "--no-header with --format csv (each npy shard is a complete file)");
-  if (opt.compare && (was_given(given, "--first-index") || opt.no_header))
-    return error(
-        "--first-index and --no-header shard the rows; --compare writes one table of the whole "
-        "run; allowed: --compare without them");
-  // Both bounded (max_first_index + max_samples): the sum cannot overflow.
-  const std::int64_t last_index = opt.first_index + opt.samples - 1;
-  const double t_end = opt.t0_s + double(last_index) * opt.dt_s;
-  if (!(std::abs(t_end) <= max_abs_time_s)) {
-    if (opt.first_index == 0)
-      return error("--t0, --dt, --samples: the last time t0 + (N-1) dt = " + shortest(t_end) +
-                   " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s");
-    return error(
-        "--t0, --dt, --first-index, --samples: the last time t0 + (K+N-1) dt = " + shortest(t_end) +
-        " s is out of range; allowed: |t| <= " + shortest(max_abs_time_s) + " s");
-  }
+  std::string why = csv_options_error(opt, given);
+  if (!why.empty()) return {parse_status::error, std::move(why)};
   return {};
 }
 

@@ -14,11 +14,11 @@
 #include <string_view>
 #include <vector>
 
+#include "dipole/io/strict_number.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/time.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_interpolation.hpp"
-#include "dipole/io/strict_number.hpp"
 
 namespace dipole::io {
 

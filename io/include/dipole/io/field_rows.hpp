@@ -8,16 +8,15 @@
 
 #include "dipole/dipole.hpp"
 #include "dipole/igrf_batch.hpp"
+#include "dipole/io/named.hpp"
 
 namespace dipole::io {
 
 enum class output_frame { orbit, eci, ecef };
 
-inline output_frame frame_from_name(const std::string& name) {
-  return name == "eci"    ? output_frame::eci
-         : name == "ecef" ? output_frame::ecef
-                          : output_frame::orbit;
-}
+/// dipole-csv's --frame words, in --help order, with the frame each names.
+inline constexpr named<output_frame> output_frame_names[] = {
+    {"orbit", output_frame::orbit}, {"eci", output_frame::eci}, {"ecef", output_frame::ecef}};
 
 /// The header line. The orbit frame keeps the report's names (Hx_T ...); the others carry the
 /// frame in every name. Rates are d(column)/dt in T/s.

@@ -5,6 +5,8 @@
 // error, not "the last one wins": a second number is more likely a mistake than an intent);
 // every error one line that names the flag and what is allowed.
 
+#include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -40,6 +42,12 @@ struct flag {
   std::string section;       ///< the --help heading it is listed under
   std::string description;   ///< what it sets or does, for --help
   std::string default_text;  ///< shown as [default] in --help; empty: none shown
+  /// The check of a value set without text (the Python module fills the options directly):
+  /// an empty string, or "'<value>' <why>" as store() words it. Unset: nothing to check.
+  std::function<std::string()> check_current;
+  /// The name of this option as a Python argument: the flag's name without "--" and with '_'
+  /// for '-', unless set (argument_name()).
+  std::string argument;
 
   /// What --help says of the flag; a non-empty `default_text` replaces the one taken from the
   /// destination's initial value.
@@ -51,6 +59,11 @@ struct flag {
   /// The placeholder of the value in --help ("YEAR" instead of "X").
   flag&& value(std::string placeholder) && {
     value_name = std::move(placeholder);
+    return std::move(*this);
+  }
+  /// The Python argument that sets this option, where it is not the flag's own name.
+  flag&& argument_name(std::string python_name) && {
+    argument = std::move(python_name);
     return std::move(*this);
   }
   /// A short alias ("-o") that the parser accepts and --help lists.
@@ -100,15 +113,24 @@ flag real_flag(std::string name, const std::string& unit, double lo, bound lo_ki
                bound hi_kind, Dst& dst) {
   std::string allowed = shortest(lo) + (lo_kind == bound::open ? " < X " : " <= X ") +
                         (hi_kind == bound::open ? "< " : "<= ") + shortest(hi) + " (" + unit + ")";
+  auto in_range = [=](double v) {
+    const bool lo_ok = lo_kind == bound::open ? v > lo : v >= lo;
+    const bool hi_ok = hi_kind == bound::open ? v < hi : v <= hi;
+    return lo_ok && hi_ok;  // false for NaN
+  };
   flag f = make_flag(std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
     double v = 0;
     if (!parse_finite_double(text, v)) return std::string("is not a finite number");
-    const bool lo_ok = lo_kind == bound::open ? v > lo : v >= lo;
-    const bool hi_ok = hi_kind == bound::open ? v < hi : v <= hi;
-    if (!(lo_ok && hi_ok)) return std::string("is out of range");
+    if (!in_range(v)) return std::string("is out of range");
     dst = v;
     return std::string();
   });
+  f.check_current = [=, &dst]() {
+    const std::optional<double> v = dst;
+    if (!v) return std::string();
+    if (!std::isfinite(*v)) return "'" + shortest(*v) + "' is not a finite number";
+    return in_range(*v) ? std::string() : "'" + shortest(*v) + "' is out of range";
+  };
   f.value_name = "X";
   f.default_text = detail::default_of(dst);
   return f;
@@ -126,6 +148,9 @@ inline flag integer_flag(std::string name, const std::string& unit, std::int64_t
     dst = v;
     return std::string();
   });
+  f.check_current = [=, &dst]() {
+    return dst < lo || dst > hi ? "'" + std::to_string(dst) + "' is out of range" : std::string();
+  };
   f.value_name = "N";
   f.default_text = std::to_string(dst);
   return f;
@@ -144,6 +169,11 @@ inline flag choice_flag(std::string name, std::vector<std::string> choices, std:
           }
         return std::string("is not a known choice");
       });
+  f.check_current = [choices, &dst]() {
+    for (const auto& c : choices)
+      if (dst == c) return std::string();
+    return "'" + printable(dst) + "' is not a known choice";
+  };
   f.value_name = "WORD";
   f.default_text = dst;
   return f;
@@ -229,6 +259,52 @@ inline bool was_given(const std::vector<std::string>& given, std::string_view na
   for (const auto& g : given)
     if (g == name) return true;
   return false;
+}
+
+/// The name of `f` as a Python argument (flag::argument).
+inline std::string argument_of(const flag& f) {
+  if (!f.argument.empty()) return f.argument;
+  std::string a = f.name.substr(f.name.rfind('-', 1) == 1 ? 2 : 0);
+  for (char& c : a)
+    if (c == '-') c = '_';
+  return a;
+}
+
+/// The values set directly in the options (the Python module's path: no text, no parse), each
+/// checked against its flag's range or choices; `given` names the flags that were set. An
+/// empty string, or the first refusal worded as parse_flags words it, with the flag's name.
+inline std::string check_values(const std::vector<flag>& flags,
+                                const std::vector<std::string>& given) {
+  for (const auto& f : flags) {
+    if (!f.check_current || !was_given(given, f.name)) continue;
+    const std::string why = f.check_current();
+    if (!why.empty()) return f.name + ": " + why + "; allowed: " + f.allowed;
+  }
+  return {};
+}
+
+/// A message that names flags ("--r0-km and --altitude-km ...") reworded for Python: each flag
+/// of `flags` named as its argument ("r0_km and altitude_km ...").
+inline std::string with_argument_names(std::string message, const std::vector<flag>& flags) {
+  std::string out;
+  for (std::size_t k = 0; k < message.size();) {
+    const flag* best = nullptr;
+    if (message.compare(k, 2, "--") == 0)
+      for (const auto& f : flags)  // the longest flag name that ends at a word boundary
+        if (message.compare(k, f.name.size(), f.name) == 0 &&
+            (k + f.name.size() == message.size() ||
+             !(std::isalnum(static_cast<unsigned char>(message[k + f.name.size()])) ||
+               message[k + f.name.size()] == '-')) &&
+            (!best || f.name.size() > best->name.size()))
+          best = &f;
+    if (best) {
+      out += argument_of(*best);
+      k += best->name.size();
+    } else {
+      out += message[k++];
+    }
+  }
+  return out;
 }
 
 }  // namespace dipole::io

@@ -7,8 +7,8 @@
 #include <string_view>
 
 #include "dipole/igrf_coefficients.hpp"
-#include "dipole/wmm2025.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/wmm2025.hpp"
 
 namespace dipole::io {
 

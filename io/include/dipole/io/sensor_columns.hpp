@@ -26,11 +26,11 @@
 #include <vector>
 
 #include "dipole/attitude.hpp"
-#include "dipole/magnetometer.hpp"
-#include "dipole/trajectory_field.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/magnetometer.hpp"
+#include "dipole/trajectory_field.hpp"
 
 namespace dipole::io {
 

@@ -13,11 +13,11 @@
 #include <string_view>
 #include <vector>
 
-#include "dipole/sgp4.hpp"
-#include "dipole/tle.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/sgp4.hpp"
+#include "dipole/tle.hpp"
 
 namespace dipole::io {
 

@@ -8,10 +8,11 @@
 #include <vector>
 
 #include "dipole/constants.hpp"
-#include "dipole/trajectory_field.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
+#include "dipole/io/named.hpp"
 #include "dipole/io/sensor_columns.hpp"
+#include "dipole/trajectory_field.hpp"
 
 namespace dipole::io {
 
@@ -30,77 +31,98 @@ struct track_options {
   sensor_options sensor;  ///< attitude and magnetometer (dipole/io/sensor_columns.hpp)
 };
 
+/// The --ephemeris-frame words, in --help order, with the frame of the states each names.
+inline constexpr named<dipole::state_frame> state_frame_names[] = {
+    {"gcrf", dipole::state_frame::gcrf},
+    {"eme2000", dipole::state_frame::eme2000},
+    {"teme", dipole::state_frame::teme},
+    {"itrf", dipole::state_frame::itrf}};
+/// The --frame words, in --help order, with the frame of the field each names.
+inline constexpr named<dipole::field_frame> field_frame_names[] = {
+    {"gcrf", dipole::field_frame::gcrf},
+    {"teme", dipole::field_frame::teme},
+    {"itrf", dipole::field_frame::itrf},
+    {"ned", dipole::field_frame::ned},
+    {"orbit", dipole::field_frame::orbit}};
+/// The --frame words: the field frames, then "body" (the attitude's body axes).
+inline std::vector<std::string> track_frame_words() {
+  std::vector<std::string> words = names_of(field_frame_names);
+  words.emplace_back("body");
+  return words;
+}
+/// The frame the field is computed in for the --frame word: for "body", GCRF, which the
+/// attitude rotates into body axes (sensor_columns.hpp); nothing for a word it does not know.
+inline std::optional<dipole::field_frame> track_field_frame(const std::string& word) {
+  if (word == "body") return dipole::field_frame::gcrf;
+  return value_named(field_frame_names, word);
+}
+
 /// dipole-track's flags, in --help order, writing into o.
 inline std::vector<flag> track_flags(track_options& o) {
-  namespace io = dipole::io;
-  using io::bound;
-  return io::flag_table(
-      {io::section("Input",
-                    {
-                        io::text_flag("--ephemeris", "a CSV file path", o.ephemeris)
-                            .help("the states as CSV (see above)"),
-                        io::text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
-                            .help("the states as a CCSDS OEM (see above)"),
-                        io::choice_flag("--ephemeris-frame", {"gcrf", "eme2000", "teme", "itrf"},
-                                         o.ephemeris_frame)
-                            .help("the frame of the --ephemeris states (an OEM names its own)"),
-                    }),
-       io::section(
-           "Sampling",
-           {
-               io::text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
-                   .value("UTC")
-                   .help("first sample", "the first state; the epoch for --tle"),
-               io::text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
-                   .value("UTC")
-                   .help("last sample, inclusive where it falls on the grid",
-                         "the last state; --start + 1 day for --tle"),
-               io::real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
-                   .value("SECONDS")
-                   .help("a regular grid from --start, interpolated",
-                         "the file's own epochs; 10 for --tle"),
-           }),
-       io::section(
-           "Model and frame",
-           {
-               io::choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
-                   .help(std::string("igrf: ") + dipole::igrf14.display_name +
-                         "; dipole: " + dipole::igrf14.display_name +
-                         "'s centred dipole of each sample's year; wmm: " +
-                         dipole::wmm2025.display_name + ", samples in " +
-                         io::years_text(dipole::wmm2025)),
-               io::integer_flag("--max-degree", "degree; " + io::degrees_by_model_text(), 1,
-                                 io::max_degree_of_all_models(), o.max_degree)
-                   .help("truncate the model at degree N (not with --model dipole)",
-                         "the model's full degree"),
-               io::choice_flag("--frame", {"gcrf", "teme", "itrf", "ned", "orbit", "body"},
-                                o.frame)
-                   .help("the frame of the field components"),
-               io::switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
-               io::real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
-                   .value("SECONDS")
-                   .help("UT1 - UTC (IERS Bulletin A)"),
-               io::real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
-                              o.xp_arcsec)
-                   .help("polar motion x (IERS Bulletin A)"),
-               io::real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
-                              o.yp_arcsec)
-                   .help("polar motion y (IERS Bulletin A)"),
-           }),
-       io::section(
-           "Output",
-           {
-               io::text_flag("--output", "a file path, or - for standard output", o.output)
-                   .alias("-o")
-                   .help("write FILE atomically (a temporary beside it, renamed at the end)",
-                         "stdout"),
-               io::integer_flag("--threads", "threads", 0, 64, o.threads)
-                   .help("threads formatting rows; 0: the machine's cores, up to 8"),
-               io::choice_flag("--format", {"csv", "npy"}, o.format)
-                   .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, a "
-                         "record per row with the CSV's column names as fields (utc as "
-                         "datetime64[us], the others float64)"),
-           }),
+  return flag_table(
+      {section("Input",
+               {
+                   text_flag("--ephemeris", "a CSV file path", o.ephemeris)
+                       .help("the states as CSV (see above)"),
+                   text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
+                       .help("the states as a CCSDS OEM (see above)"),
+                   choice_flag("--ephemeris-frame", names_of(state_frame_names), o.ephemeris_frame)
+                       .argument_name("frame_in")
+                       .help("the frame of the --ephemeris states (an OEM names its own)"),
+               }),
+       section("Sampling",
+               {
+                   text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
+                       .value("UTC")
+                       .help("first sample", "the first state; the epoch for --tle"),
+                   text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
+                       .value("UTC")
+                       .help("last sample, inclusive where it falls on the grid",
+                             "the last state; --start + 1 day for --tle"),
+                   real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
+                       .value("SECONDS")
+                       .help("a regular grid from --start, interpolated",
+                             "the file's own epochs; 10 for --tle"),
+               }),
+       section("Model and frame",
+               {
+                   choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
+                       .help(std::string("igrf: ") + dipole::igrf14.display_name +
+                             "; dipole: " + dipole::igrf14.display_name +
+                             "'s centred dipole of each sample's year; wmm: " +
+                             dipole::wmm2025.display_name + ", samples in " +
+                             years_text(dipole::wmm2025)),
+                   integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
+                                max_degree_of_all_models(), o.max_degree)
+                       .help("truncate the model at degree N (not with --model dipole)",
+                             "the model's full degree"),
+                   choice_flag("--frame", track_frame_words(), o.frame)
+                       .help("the frame of the field components"),
+                   switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
+                   real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
+                       .argument_name("dut1_s")
+                       .value("SECONDS")
+                       .help("UT1 - UTC (IERS Bulletin A)"),
+                   real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
+                             o.xp_arcsec)
+                       .help("polar motion x (IERS Bulletin A)"),
+                   real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
+                             o.yp_arcsec)
+                       .help("polar motion y (IERS Bulletin A)"),
+               }),
+       section("Output",
+               {
+                   text_flag("--output", "a file path, or - for standard output", o.output)
+                       .alias("-o")
+                       .help("write FILE atomically (a temporary beside it, renamed at the end)",
+                             "stdout"),
+                   integer_flag("--threads", "threads", 0, 64, o.threads)
+                       .help("threads formatting rows; 0: the machine's cores, up to 8"),
+                   choice_flag("--format", {"csv", "npy"}, o.format)
+                       .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, a "
+                             "record per row with the CSV's column names as fields (utc as "
+                             "datetime64[us], the others float64)"),
+               }),
        sensor_flags(o.sensor)});
 }
 
@@ -125,22 +147,6 @@ inline std::string track_column_header(const std::string& frame, bool rate, bool
     for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
   if (sensor) h += ",mx_S_T,my_S_T,mz_S_T";
   return h + "\n";
-}
-
-/// The frame of the input states named by --ephemeris-frame.
-inline dipole::state_frame state_frame_from(const std::string& s) {
-  if (s == "eme2000") return dipole::state_frame::eme2000;
-  if (s == "teme") return dipole::state_frame::teme;
-  if (s == "itrf") return dipole::state_frame::itrf;
-  return dipole::state_frame::gcrf;
-}
-/// The frame of the field named by --frame.
-inline dipole::field_frame field_frame_from(const std::string& s) {
-  if (s == "gcrf") return dipole::field_frame::gcrf;
-  if (s == "teme") return dipole::field_frame::teme;
-  if (s == "ned") return dipole::field_frame::ned;
-  if (s == "orbit") return dipole::field_frame::orbit;
-  return dipole::field_frame::itrf;
 }
 
 /// What is wrong with the model and frame options together (empty if nothing): the checks that

@@ -1,0 +1,35 @@
+#pragma once
+// Words that name the values of an enum (a --frame word and the frame it names): one table
+// gives the flag's choices and the value of each, so that an unknown word is refused and never
+// mapped to a default.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace dipole::io {
+
+template <class E>
+struct named {
+  const char* name;
+  E value;
+};
+
+/// The value `word` names in `table`, or nothing for a word it does not have.
+template <class E, std::size_t N>
+std::optional<E> value_named(const named<E> (&table)[N], std::string_view word) noexcept {
+  for (const named<E>& n : table)
+    if (word == n.name) return n.value;
+  return std::nullopt;
+}
+
+/// The words of `table`, in order (a choice flag's list).
+template <class E, std::size_t N>
+std::vector<std::string> names_of(const named<E> (&table)[N]) {
+  std::vector<std::string> out;
+  for (const named<E>& n : table) out.emplace_back(n.name);
+  return out;
+}
+
+}  // namespace dipole::io
