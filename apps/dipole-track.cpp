@@ -87,20 +87,10 @@ dipole::io::app_info track_app_info() {
 using dipole::io::track_options;
 
 using dipole::io::ephemeris;
-using dipole::io::tai_instant;
 
-/// A TAI instant as whole seconds plus a fraction in [0, 1).
-struct split_instant {
-  std::int64_t s;
-  double fraction;
-};
-split_instant instant_at(const ephemeris& eph, double t) {
-  const double total = double(eph.origin.ps) * 1e-12 + t;
-  const double whole = std::floor(total);
-  return {eph.origin.s + std::int64_t(whole), total - whole};
-}
-split_instant instant_of(const tai_instant& e) { return {e.s, double(e.ps) * 1e-12}; }
-std::string text_of(const split_instant& i) { return dipole::io::utc_text_us(i.s, i.fraction); }
+using dipole::tai_seconds;
+tai_seconds instant_at(const ephemeris& eph, double t) { return dipole::offset_by(eph.origin, t); }
+std::string text_of(const tai_seconds& i) { return dipole::io::utc_text_us(i); }
 
 /// The requested samples: the file's epochs (refs) or a regular grid.
 struct sample_plan {
@@ -120,10 +110,10 @@ struct sample_plan {
 };
 
 double useable_start(const ephemeris& eph, std::size_t s) {
-  return dipole::io::seconds_between(eph.origin, eph.segments[s].useable_start);
+  return dipole::seconds_between(eph.origin, eph.segments[s].useable_start);
 }
 double useable_stop(const ephemeris& eph, std::size_t s) {
-  return dipole::io::seconds_between(eph.origin, eph.segments[s].useable_stop);
+  return dipole::seconds_between(eph.origin, eph.segments[s].useable_stop);
 }
 
 /// The segment whose useable span holds t (the first one, where two touch), or -1.
@@ -137,8 +127,8 @@ std::string spans_text(const ephemeris& eph) {
   std::string out;
   for (std::size_t s = 0; s < eph.segments.size(); ++s) {
     if (s) out += ", ";
-    out += text_of(instant_of(eph.segments[s].useable_start)) + " to " +
-           text_of(instant_of(eph.segments[s].useable_stop));
+    out += text_of(dipole::split(eph.segments[s].useable_start)) + " to " +
+           text_of(dipole::split(eph.segments[s].useable_stop));
   }
   return out;
 }
@@ -166,13 +156,13 @@ struct run_context {
   const dipole::io::sensor_setup* sensor = nullptr;  ///< attitude and magnetometer, if any
 };
 
-dipole::julian_date utc_jd(const split_instant& when) {
-  return dipole::io::utc_julian_date(dipole::io::utc_from_tai(when.s, when.fraction));
+dipole::julian_date utc_jd(const tai_seconds& when) {
+  return dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
 }
 
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
 bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
-              dipole::Vector3<double>& v, dipole::state_frame& frame, split_instant& when) {
+              dipole::Vector3<double>& v, dipole::state_frame& frame, tai_seconds& when) {
   const double t = c.plan.time(c.eph, k);
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
     when = instant_at(c.eph, t);
@@ -188,7 +178,7 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
     r = seg.r_m[ref.index];
     v = seg.v_m_s[ref.index];
     frame = seg.frame;
-    when = instant_of(seg.epochs[ref.index]);
+    when = dipole::split(seg.epochs[ref.index]);
     return true;
   }
   const int s = segment_of(c.eph, t);
@@ -225,14 +215,14 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
       c.states_only ? io::tle_state_values : field_values + (sensor.has_sensor() ? 3 : 0);
   constexpr std::size_t max_values = 17;
   // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
-  auto sample = [&](std::int64_t k, split_instant& when, double* row) {
+  auto sample = [&](std::int64_t k, tai_seconds& when, double* row) {
     dipole::Vector3<double> r, v;
     dipole::state_frame frame{};
     std::fill(row, row + values, std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
       if (c.states_only) return io::fill_tle_state_row(c.plan.time(c.eph, k) - t_first, r, v, row);
       const dipole::julian_date jd =
-          dipole::io::utc_julian_date(dipole::io::utc_from_tai(when.s, when.fraction));
+          dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
       const double t = c.plan.time(c.eph, k);
       const dipole::trajectory_field_sample<double> f =
           c.body ? sensor.body_field(model, jd, t, r, v, frame, c.rate, c.eo)
@@ -252,8 +242,8 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   // same values as field_along_trajectory's.
   constexpr std::size_t chunk = 32;
   const bool batched = !c.states_only && !c.body && !sensor.has_sensor() && !c.rate;
-  auto fill_chunk = [&](std::int64_t k0, std::size_t n, split_instant* when, double* rows) {
-    std::fill(when, when + n, split_instant{});  // a row whose state is not had: a zero instant
+  auto fill_chunk = [&](std::int64_t k0, std::size_t n, tai_seconds* when, double* rows) {
+    std::fill(when, when + n, tai_seconds{});  // a row whose state is not had: a zero instant
     if (!batched) {
       for (std::size_t j = 0; j < n; ++j)
         sample(k0 + std::int64_t(j), when[j], rows + j * max_values);
@@ -281,7 +271,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   // encode(when, row, at) writes one row at `at` and returns its end.
   auto encode_ranges_with = [&](auto encode) {
     return [&, encode](std::int64_t k_begin, std::int64_t k_end, char* at) {
-      split_instant when[chunk];
+      tai_seconds when[chunk];
       double rows[chunk * max_values];
       for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
         const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));
@@ -294,8 +284,8 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   if (c.npy) {
     io::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
     if (const int err = npy.begin()) return err;
-    auto encode_record = [&](const split_instant& when, const double* row, char* at) {
-      at = io::npy_put_datetime64_us(at, io::utc_unix_us(when.s, when.fraction));
+    auto encode_record = [&](const tai_seconds& when, const double* row, char* at) {
+      at = io::npy_put_datetime64_us(at, dipole::unix_us_of(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = io::npy_put_float64(at, row[i]);
       return at;
     };
@@ -307,7 +297,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     return npy.finish();
   }
   const std::size_t max_row_bytes = 40 + (max_values + 1) * (io::csv_writer::max_number_chars + 1);
-  auto encode_row = [&](const split_instant& when, const double* row, char* at) {
+  auto encode_row = [&](const tai_seconds& when, const double* row, char* at) {
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
@@ -373,10 +363,10 @@ int main(int argc, char** argv) {
   for (const char* name : {"--start", "--stop"}) {
     const std::string& text = std::string(name) == "--start" ? opt.start : opt.stop;
     if (text.empty()) continue;
-    tai_instant at;
-    if (!io::parse_time(text, io::time_system::utc, true, false, at, why))
+    dipole::tai_instant at;
+    if (!io::parse_time(text, dipole::time_scale::utc, true, false, at, why))
       return io::usage_error(info, std::string(name) + ": " + why);
-    const double t = io::seconds_between(eph.origin, at);
+    const double t = dipole::seconds_between(eph.origin, at);
     if (t < span_lo || t > span_hi)
       return io::usage_error(info, std::string(name) + " " + text + " is outside the span of " +
                                        path + ": " + spans_text(eph));
@@ -395,7 +385,7 @@ int main(int argc, char** argv) {
     for (std::int64_t k = 0; k < plan.count; ++k) {  // every time checked before any output
       const double t = plan.time(eph, k);
       if (from_tle) {
-        const split_instant when = instant_at(eph, t);
+        const tai_seconds when = instant_at(eph, t);
         const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.elements, utc_jd(when));
         if (!s.ok())
           return io::usage_error(info, path + ": SGP4 fails at " + text_of(when) + " (" +
@@ -480,9 +470,9 @@ int main(int argc, char** argv) {
   }
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {
     if (tle_opt.states_only) break;  // no model
-    const split_instant when = instant_at(eph, plan.time(eph, k));
-    const dipole::io::utc_split u = dipole::io::utc_from_tai(when.s, when.fraction);
-    const dipole::sample_instant si = dipole::instant_from_utc(dipole::io::utc_julian_date(u), eo);
+    const tai_seconds when = instant_at(eph, plan.time(eph, k));
+    const dipole::utc_split u = dipole::utc_from_tai(when.s, when.fraction);
+    const dipole::sample_instant si = dipole::instant_from_utc(dipole::utc_julian_date(u), eo);
     const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
                                             : wmm ? wmm->check(si.decimal_year)
                                                   : dipole_model.check(si.decimal_year);

@@ -417,5 +417,7 @@ if(TARGET dipole-track AND DIPOLE_GNUPLOT)
 endif()
 # The trajectory-field headers under flight-software rules (as test_flight_rules).
 dipole_add_flight_rules_test(flight_rules_track compile_only/flight_rules_track.cpp)
+# The exact instant (include/dipole/instant.hpp): text in every scale, Unix time, leap seconds.
+dipole_add_catch_test(test_instant test_instant.cpp)
 # Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
 dipole_catch_discovery_check()

@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "dipole/instant.hpp"
 #include "dipole/io/csv_cli.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/field_cli.hpp"
@@ -316,23 +317,6 @@ dipole::sgp4_result propagate_minutes(const dipole::sgp4& s, double minutes) noe
   return s.propagate_minutes(minutes);
 }
 
-/// A time in ns since 1970-01-01 00:00 UTC (numpy datetime64[ns], no leap seconds) as a UTC
-/// Julian date, through the library's calendar.
-dipole::time_result<dipole::julian_date> julian_date_from_unix_ns(std::int64_t ns) noexcept {
-  constexpr std::int64_t ns_per_day = 86'400'000'000'000;
-  constexpr std::int64_t ns_per_minute = 60'000'000'000;
-  constexpr long mjd_1970 = 40587;  // MJD of 1970-01-01
-  std::int64_t day = ns / ns_per_day, in_day = ns % ns_per_day;
-  if (in_day < 0) in_day += ns_per_day, --day;
-  const dipole::calendar_date d = dipole::date_from_mjd(mjd_1970 + long(day));
-  dipole::utc_civil c;
-  c.year = d.year, c.month = d.month, c.day = d.day;
-  const std::int64_t minutes = in_day / ns_per_minute;
-  c.hour = int(minutes / 60), c.minute = int(minutes % 60);
-  c.second = double(in_day % ns_per_minute) / 1e9;
-  return dipole::utc_to_julian_date(c);
-}
-
 nb::tuple tle_states(const std::string& line1, const std::string& line2,
                      const input_times& unix_ns) {
   dipole::tle elements;
@@ -354,7 +338,7 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
     nb::gil_scoped_release release;
     const dipole::sgp4 propagator(elements);
     for (std::size_t k = 0; k < rows && bad == rows; ++k) {
-      const auto jd = julian_date_from_unix_ns(ns[k]);
+      const auto jd = dipole::utc_julian_date_of_unix_ns(ns[k]);
       if (!jd.ok()) {
         time_fail = jd.error, bad = k;
         break;
@@ -389,20 +373,6 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
 
 // ---- track: dipole-track's rows ------------------------------------------------------------
 
-/// A time in ns since 1970-01-01 00:00 UTC (datetime64[ns], no leap seconds) as dipole-track's
-/// TAI instant (whole TAI seconds since 1972 and picoseconds), or false before 1972-01-01.
-bool tai_instant_from_unix_ns(std::int64_t ns, dipole::io::tai_instant& out) noexcept {
-  constexpr std::int64_t ns_per_day = 86'400'000'000'000, ns_per_s = 1'000'000'000;
-  constexpr long mjd_1970 = 40587;  // MJD of 1970-01-01
-  std::int64_t day = ns / ns_per_day, in_day = ns % ns_per_day;
-  if (in_day < 0) in_day += ns_per_day, --day;
-  const long mjd = mjd_1970 + long(day);
-  if (mjd < dipole::io::tai_origin_mjd) return false;
-  out.s = dipole::io::tai_at_utc_midnight(mjd) + in_day / ns_per_s;
-  out.ps = (in_day % ns_per_s) * 1000;
-  return true;
-}
-
 /// The same samples as dipole-track would give for an ephemeris of these states at these
 /// times, read at its own epochs: (the column names after utc, the (N, columns) values).
 nb::tuple track(const input_times& unix_ns, const input_states& r_km, const input_states& v_km_s,
@@ -434,12 +404,12 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     value_error("utc, r_km, v_km_s: " + std::to_string(rows) + ", " +
                 std::to_string(r_km.shape(0)) + " and " + std::to_string(v_km_s.shape(0)) +
                 " samples; allowed: one state per time");
-  std::vector<io::tai_instant> instants(rows);
+  std::vector<dipole::tai_instant> instants(rows);
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
   for (std::size_t k = 0; k < rows; ++k) {
     const std::int64_t ns = unix_ns.data()[k];
     if (ns == nat) value_error("utc[" + std::to_string(k) + "] is NaT; allowed: a time");
-    if (!tai_instant_from_unix_ns(ns, instants[k]))
+    if (!dipole::instant_of_unix_ns(ns, instants[k]))
       value_error("utc[" + std::to_string(k) + "] is before 1972-01-01; allowed: UTC times " +
                   "from 1972 (the leap-second table's start)");
     for (int i = 0; i < 3; ++i) {
@@ -464,8 +434,8 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     const dipole::field_frame out_frame = *io::track_field_frame(opt.frame);
     auto run = [&](const auto& field_model) {
       for (std::size_t k = 0; k < rows; ++k) {
-        const io::tai_instant& e = instants[k];
-        const io::utc_split u = io::utc_from_tai(e.s, double(e.ps) * 1e-12);
+        const dipole::tai_instant& e = instants[k];
+        const dipole::utc_split u = dipole::utc_from_tai(e.s, double(e.ps) * 1e-12);
         const dipole::Vector3<double> r(r_km.data()[k * 3] * 1000.0,
                                         r_km.data()[k * 3 + 1] * 1000.0,
                                         r_km.data()[k * 3 + 2] * 1000.0);
@@ -473,12 +443,12 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                                         v_km_s.data()[k * 3 + 1] * 1000.0,
                                         v_km_s.data()[k * 3 + 2] * 1000.0);
         const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-            field_model, io::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
+            field_model, dipole::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
         if (!f.ok()) {
           bad = k, failed = f;
           return;
         }
-        io::fill_track_row(f, io::seconds_between(instants[0], e), opt.rate,
+        io::fill_track_row(f, dipole::seconds_between(instants[0], e), opt.rate,
                            out.get() + k * std::size_t(columns));
       }
     };

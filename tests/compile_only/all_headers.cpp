@@ -25,6 +25,7 @@
 #include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
+#include "dipole/instant.hpp"
 #include "dipole/magnetic_elements.hpp"
 #include "dipole/magnetometer.hpp"
 #include "dipole/ned.hpp"

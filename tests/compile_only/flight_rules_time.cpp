@@ -2,6 +2,7 @@
 // -fno-exceptions -fno-rtti and EIGEN_NO_IO (STYLE.md point 10); the build fails if any of them
 // pulls in <iostream>.
 #include "dipole/earth_orientation.hpp"
+#include "dipole/instant.hpp"
 #include "dipole/time.hpp"
 #include "dipole/trajectory_interpolation.hpp"
 
@@ -16,6 +17,11 @@ int main() {
   const dipole::Vector3<float> r[] = {{7e6f, 0.0f, 0.0f}, {7e6f, 4.6e5f, 0.0f}};
   const dipole::Vector3<float> v[] = {{0.0f, 7.5e3f, 0.0f}, {-5e2f, 7.5e3f, 0.0f}};
   const auto s = dipole::interpolate_hermite(dipole::trajectory_view<float>{times, r, v, 2}, 30.0);
-  const bool ok = utc.ok() && tt.ok() && ut1.ok() && s.ok() && f.gcrf_to_itrf.allFinite();
+  dipole::tai_instant at;
+  const bool text_ok =
+      dipole::parse_instant("2016-366T23:59:60.25Z", dipole::time_scale::utc, {true, true}, at)
+          .ok();
+  const bool ok =
+      utc.ok() && tt.ok() && ut1.ok() && s.ok() && f.gcrf_to_itrf.allFinite() && text_ok;
   return ok ? 0 : 1;
 }

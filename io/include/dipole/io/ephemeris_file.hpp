@@ -14,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dipole/instant.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/time.hpp"
@@ -22,48 +23,10 @@
 
 namespace dipole::io {
 
-/// MJD of 1972-01-01, the origin of tai_instant.
-inline constexpr long tai_origin_mjd = 41317;
-
-/// An instant: TAI seconds since 1972-01-01T00:00:00 TAI, whole seconds and picoseconds.
-struct tai_instant {
-  std::int64_t s = 0;
-  std::int64_t ps = 0;  ///< in [0, 1e12)
-};
-
-/// Seconds from a to b (b - a), rounded once.
-inline double seconds_between(const tai_instant& a, const tai_instant& b) {
-  return double(b.s - a.s) + double(b.ps - a.ps) * 1e-12;
-}
-
-enum class time_system { utc, tai, tt, gps };
-
-/// TAI seconds (since the origin) at 00:00 UTC of the UTC day mjd.
-inline std::int64_t tai_at_utc_midnight(long mjd) {
-  return std::int64_t(mjd - tai_origin_mjd) * 86400 +
-         dipole::tai_minus_utc_on(mjd, dipole::default_leap_seconds());
-}
-
-/// A UTC instant: the day, the whole seconds into it, the fraction [s].
-struct utc_split {
-  long mjd;
-  std::int64_t second_of_day;  ///< 0 .. 86399, or 86400 in a leap second
-  double fraction;
-};
-
-/// The UTC day and second of a TAI instant given as whole seconds S plus a fraction.
-inline utc_split utc_from_tai(std::int64_t S, double fraction) {
-  long mjd = tai_origin_mjd + long(S / 86400);
-  while (mjd > tai_origin_mjd && tai_at_utc_midnight(mjd) > S) --mjd;
-  while (tai_at_utc_midnight(mjd + 1) <= S) ++mjd;
-  return {mjd, S - tai_at_utc_midnight(mjd), fraction};
-}
-
-/// The UTC (quasi-)Julian date of a split UTC instant (dipole/time.hpp's convention).
-inline dipole::julian_date utc_julian_date(const utc_split& u) {
-  const double day_length = dipole::utc_day_length_s(u.mjd, dipole::default_leap_seconds());
-  return {2400000.5 + double(u.mjd), (double(u.second_of_day) + u.fraction) / day_length};
-}
+// The instant and its scales are the library's (dipole/instant.hpp); the reader only words
+// its refusals.
+using dipole::tai_instant;
+using dipole::time_scale;
 
 /// "YYYY-MM-DDThh:mm:ss.ffffffZ" (microseconds, rounded) of a TAI instant given as whole
 /// seconds S plus a fraction in [0, 1).
@@ -73,128 +36,56 @@ inline std::string utc_text_us(std::int64_t S, double fraction) {
     us -= 1000000;
     ++S;
   }
-  const utc_split u = utc_from_tai(S, 0.0);
-  const dipole::calendar_date d = dipole::date_from_mjd(u.mjd);
-  std::int64_t sec = u.second_of_day;
-  int hour = int(sec / 3600), minute = int((sec % 3600) / 60);
-  int second = int(sec % 60);
-  if (sec >= 86400) hour = 23, minute = 59, second = 60;  // the leap second
+  const dipole::utc_fields c = dipole::civil_of(dipole::utc_from_tai(S, 0.0));
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%06lldZ", d.year, d.month, d.day,
-                hour, minute, second, static_cast<long long>(us));
+  std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%06lldZ", c.year, c.month, c.day,
+                c.hour, c.minute, c.second, static_cast<long long>(us));
   return buf;
 }
-
-/// Microseconds since 1970-01-01T00:00:00 UTC without leap seconds (numpy's datetime64[us]) of
-/// a TAI instant given as whole seconds S plus a fraction in [0, 1), rounded as utc_text_us()
-/// rounds. A time inside a leap second, which datetime64 cannot name, is held at the last
-/// microsecond before the next midnight, so that times never decrease.
-inline std::int64_t utc_unix_us(std::int64_t S, double fraction) {
-  std::int64_t us = std::llround(fraction * 1e6);
-  if (us >= 1000000) {
-    us -= 1000000;
-    ++S;
-  }
-  constexpr long mjd_1970 = 40587;
-  const utc_split u = utc_from_tai(S, 0.0);
-  const std::int64_t midnight_us = std::int64_t(u.mjd - mjd_1970) * 86400 * 1000000;
-  if (u.second_of_day >= 86400) return midnight_us + std::int64_t(86400) * 1000000 - 1;
-  return midnight_us + u.second_of_day * 1000000 + us;
+inline std::string utc_text_us(const dipole::tai_seconds& t) {
+  return utc_text_us(t.s, t.fraction);
 }
 
 /// Parses "YYYY-MM-DDThh:mm:ss[.fraction]" (or "YYYY-DDDThh:mm:ss[.fraction]" when allow_doy)
-/// with a final "Z" required (require_z) or optional, in time system ts, into a TAI instant.
-/// On failure, `why` says what is wrong and what is allowed.
-inline bool parse_time(std::string_view text, time_system ts, bool require_z, bool allow_doy,
+/// with a final "Z" required (require_z) or optional, in time scale ts, into a TAI instant
+/// (dipole::parse_instant). On failure, `why` says what is wrong and what is allowed.
+inline bool parse_time(std::string_view text, time_scale ts, bool require_z, bool allow_doy,
                        tai_instant& out, std::string& why) {
+  const dipole::instant_error e = dipole::parse_instant(text, ts, {require_z, allow_doy}, out);
+  if (e.ok()) return true;
   const std::string allowed = require_z ? "an ISO 8601 UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z"
                                         : "a CCSDS time YYYY-MM-DDThh:mm:ss[.fraction] or "
                                           "YYYY-DDDThh:mm:ss[.fraction]";
-  std::string_view t = text;
-  const bool has_z = !t.empty() && t.back() == 'Z';
-  if (has_z) t.remove_suffix(1);
-  auto bad = [&](const std::string& detail) {
-    why = "time '" + printable(text) + "' " + detail + "; allowed: " + allowed;
-    return false;
-  };
-  if (require_z && !has_z) return bad("does not end with Z");
-  auto digits = [&](std::size_t pos, std::size_t n, int& v) {
-    if (pos + n > t.size()) return false;
-    v = 0;
-    for (std::size_t k = pos; k < pos + n; ++k) {
-      if (t[k] < '0' || t[k] > '9') return false;
-      v = v * 10 + (t[k] - '0');
-    }
-    return true;
-  };
-  int year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0;
-  std::size_t p = 0;
-  if (!digits(0, 4, year) || t.size() < 5 || t[4] != '-') return bad("is malformed");
-  bool doy = false;
-  if (t.size() > 8 && t[8] == 'T' && allow_doy) {  // YYYY-DDD
-    int d = 0;
-    if (!digits(5, 3, d)) return bad("is malformed");
-    if (d < 1 || d > dipole::days_in_year(year)) return bad("has a day of year out of range");
-    doy = true;
-    const long mjd = dipole::mjd_from_date(year, 1, 1) + d - 1;
-    const dipole::calendar_date c = dipole::date_from_mjd(mjd);
-    month = c.month;
-    day = c.day;
-    p = 9;
-  } else {
-    if (!digits(5, 2, month) || t.size() < 11 || t[7] != '-' || !digits(8, 2, day) || t[10] != 'T')
-      return bad("is malformed");
-    p = 11;
+  std::string detail;
+  switch (e.problem) {
+    case dipole::instant_problem::no_z: detail = "does not end with Z"; break;
+    case dipole::instant_problem::day_of_year_range:
+      detail = "has a day of year out of range";
+      break;
+    case dipole::instant_problem::month_range: detail = "has a month out of range (1-12)"; break;
+    case dipole::instant_problem::before_1972:
+      detail = "is before 1972 (earlier UTC is not supported)";
+      break;
+    case dipole::instant_problem::day_range: detail = "has a day out of range for its month"; break;
+    case dipole::instant_problem::hour_minute_range:
+      detail = "has an hour or minute out of range";
+      break;
+    case dipole::instant_problem::not_a_leap_second:
+      detail =
+          "is not a leap second: 23:59:60 exists only at the end of a day that ends "
+          "with one (the last: 2016-12-31)";
+      break;
+    case dipole::instant_problem::civil:
+      detail = std::string("has a ") + dipole::to_string(e.civil_error.field) + " that " +
+               dipole::to_string(e.civil_error.problem);
+      break;
+    case dipole::instant_problem::second_60_not_utc:
+      detail = "has second 60, which exists only in UTC (TAI, TT and GPS have no leap seconds)";
+      break;
+    default: detail = "is malformed"; break;
   }
-  (void)doy;
-  if (!digits(p, 2, hour) || t.size() < p + 8 || t[p + 2] != ':' || !digits(p + 3, 2, minute) ||
-      t[p + 5] != ':' || !digits(p + 6, 2, second))
-    return bad("is malformed");
-  p += 8;
-  std::int64_t ps = 0;
-  if (p < t.size()) {
-    if (t[p] != '.' || p + 1 >= t.size()) return bad("is malformed");
-    std::int64_t scale = 100000000000;  // the first digit's picoseconds
-    for (std::size_t k = p + 1; k < t.size(); ++k) {
-      if (t[k] < '0' || t[k] > '9') return bad("is malformed");
-      ps += (t[k] - '0') * scale;
-      scale /= 10;
-    }
-  }
-  if (month < 1 || month > 12) return bad("has a month out of range (1-12)");
-  if (year < 1972) return bad("is before 1972 (earlier UTC is not supported)");
-  if (day < 1 || day > dipole::days_in_month(year, month))
-    return bad("has a day out of range for its month");
-  if (hour > 23 || minute > 59) return bad("has an hour or minute out of range");
-  const long mjd = dipole::mjd_from_date(year, month, day);
-  if (ts == time_system::utc) {
-    const dipole::utc_civil civil{year, month, day, hour, minute, double(second)};
-    const dipole::time_error e = dipole::validate(civil);
-    if (!e.ok()) {
-      if (e.problem == dipole::time_problem::not_a_leap_second)
-        return bad(
-            "is not a leap second: 23:59:60 exists only at the end of a day that ends "
-            "with one (the last: 2016-12-31)");
-      return bad(std::string("has a ") + dipole::to_string(e.field) + " that " +
-                 dipole::to_string(e.problem));
-    }
-    out.s = tai_at_utc_midnight(mjd) + hour * 3600 + minute * 60 + second;
-    out.ps = ps;
-    return true;
-  }
-  if (second > 59)
-    return bad("has second 60, which exists only in UTC (TAI, TT and GPS have no leap seconds)");
-  std::int64_t s = std::int64_t(mjd - tai_origin_mjd) * 86400 + hour * 3600 + minute * 60 + second;
-  if (ts == time_system::tt) {  // TAI = TT - 32.184 s
-    s -= 32;
-    ps -= 184000000000;
-    if (ps < 0) ps += 1000000000000, --s;
-  } else if (ts == time_system::gps) {  // TAI = GPS + 19 s
-    s += 19;
-  }
-  out.s = s;
-  out.ps = ps;
-  return true;
+  why = "time '" + printable(text) + "' " + detail + "; allowed: " + allowed;
+  return false;
 }
 
 enum class interpolation_kind { hermite, lagrange };
@@ -303,7 +194,7 @@ inline bool read_csv_ephemeris(const std::string& path, dipole::state_frame fram
                              csv_header_text + ")");
     tai_instant at;
     std::string t_why;
-    if (!parse_time(f[0], time_system::utc, true, false, at, t_why)) return fail(k + 1, t_why);
+    if (!parse_time(f[0], time_scale::utc, true, false, at, t_why)) return fail(k + 1, t_why);
     double v[6];
     static const char* names[6] = {"x_km", "y_km", "z_km", "vx_km_s", "vy_km_s", "vz_km_s"};
     for (int c = 0; c < 6; ++c)
@@ -332,7 +223,7 @@ inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why) 
   enum class where { header, meta, data, covariance } at = where::header;
   bool version_seen = false;
   ephemeris_segment seg;
-  time_system ts = time_system::utc;
+  time_scale ts = time_scale::utc;
   std::string start_text, stop_text, ustart_text, ustop_text;
   std::size_t start_line = 0, stop_line = 0, ustart_line = 0, ustop_line = 0;
   bool have_frame = false, have_center = false, have_ts = false;
@@ -469,13 +360,13 @@ inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why) 
       have_frame = true;
     } else if (key == "TIME_SYSTEM") {
       if (value == "UTC") {
-        ts = time_system::utc;
+        ts = time_scale::utc;
       } else if (value == "TAI") {
-        ts = time_system::tai;
+        ts = time_scale::tai;
       } else if (value == "TT") {
-        ts = time_system::tt;
+        ts = time_scale::tt;
       } else if (value == "GPS") {
-        ts = time_system::gps;
+        ts = time_scale::gps;
       } else {
         return fail("TIME_SYSTEM '" + value + "'; allowed: UTC, TAI, TT, GPS");
       }

@@ -316,9 +316,7 @@ class sensor_setup {
   }
 
   static std::string text_at(const ephemeris& eph, double t) {
-    const double total = double(eph.origin.ps) * 1e-12 + t;
-    const double whole = std::floor(total);
-    return utc_text_us(eph.origin.s + std::int64_t(whole), total - whole);
+    return utc_text_us(dipole::offset_by(eph.origin, t));
   }
 
   bool read_attitude(const std::string& path, const ephemeris& eph, std::string& why) {
@@ -344,7 +342,7 @@ class sensor_setup {
         return fail("has " + std::to_string(f.size()) + " columns; allowed: 5 (" + header + ")");
       tai_instant at;
       std::string t_why;
-      if (!parse_time(f[0], time_system::utc, true, false, at, t_why)) return fail(t_why);
+      if (!parse_time(f[0], time_scale::utc, true, false, at, t_why)) return fail(t_why);
       double q[4];
       for (std::size_t c = 0; c < 4; ++c)
         if (!parse_finite_double(f[c + 1], q[c]))

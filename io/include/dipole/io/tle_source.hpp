@@ -139,8 +139,8 @@ inline tai_instant tle_epoch_instant(const dipole::tle& t) {
   const std::int64_t units = std::llround(t.epoch_day_fraction * 1e8);  // of 1e-8 day
   const std::int64_t ps = units * 864000000;                            // 1e-8 day in ps
   tai_instant at;
-  at.s = tai_at_utc_midnight(mjd) + ps / 1000000000000;
-  at.ps = ps % 1000000000000;
+  at.s = dipole::tai_at_utc_midnight(mjd) + ps / dipole::ps_per_s;
+  at.ps = ps % dipole::ps_per_s;
   return at;
 }
 
