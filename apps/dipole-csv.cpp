@@ -94,11 +94,7 @@ class progress_meter {
 };
 
 int report_output_error(dipole::io::output_target& out, int err) {
-  out.abandon();
-  if (err == EPIPE) return 128 + SIGPIPE;
-  std::fprintf(stderr, "dipole-csv: cannot write %s: %s\n", out.display_name().c_str(),
-               std::strerror(err));
-  return 1;
+  return dipole::io::abandon_after_write_error("dipole-csv", out, err);
 }
 
 // --compare: the flags' dipole and the model's own dipole of the epoch, against the model.
@@ -112,7 +108,7 @@ int run_compare(const dipole::io::csv_options& opt, const dipole::orbit_params<d
                                                           : "the report's dipole",
        params,
        {}},
-      {std::string(set.display_name) + " dipole of the epoch", own.dipole.apply_to(params), {}}};
+      {std::string(set.display_name) + " dipole of the epoch", own.value.apply_to(params), {}}};
   std::string error;
   // One pass computes the statistics and, with --compare-series, the per-sample file.
   io::output_target series;
@@ -201,21 +197,20 @@ int main(int argc, char** argv) {
   }
   if (opt.compare) return run_compare(opt, params, igrf, set, out);
 
-  const io::output_frame frame = *io::value_named(io::output_frame_names, opt.frame);  // checked
+  const dipole::orbit_row_frame frame =
+      *io::value_named(io::output_frame_names, opt.frame);  // checked
   const std::string header = io::csv_header(frame, opt.rate);
-  const io::dipole_rows dipole_rows(params, frame, opt.rate);
-  const io::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
+  const dipole::dipole_rows dipole_rows(params, frame, opt.rate);
+  const dipole::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
-  const io::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
-                         opt.first_index);
+  const dipole::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
+                             opt.first_index);
   // Rows in chunks: the IGRF rows' field from one vectorised synthesis per chunk.
-  static_assert(io::rows_per_chunk <= io::igrf_rows::max_block);
+  static_assert(io::rows_per_chunk <= dipole::igrf_rows::max_block);
   auto fill = [&run](std::int64_t k0, std::size_t n, double* rows) {
     run.fill(k0, n, rows, io::max_row_values);
   };
-  const int threads = opt.threads > 0
-                          ? int(opt.threads)
-                          : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  const int threads = opt.threads > 0 ? int(opt.threads) : dipole::io::default_thread_count();
   progress_meter progress(opt.samples);
   auto show_progress = [&](std::int64_t done) { progress.update(done); };
   int write_error = 0;

@@ -134,11 +134,7 @@ std::string spans_text(const ephemeris& eph) {
 }
 
 int report_output_error(dipole::io::output_target& out, int err) {
-  out.abandon();
-  if (err == EPIPE) return 128 + SIGPIPE;
-  std::fprintf(stderr, "%s: cannot write %s: %s\n", program, out.display_name().c_str(),
-               std::strerror(err));
-  return 1;
+  return dipole::io::abandon_after_write_error(program, out, err);
 }
 
 struct run_context {
@@ -167,8 +163,8 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
     when = instant_at(c.eph, t);
     const dipole::sgp4_result s = dipole::io::tle_state_at(*c.sgp4, c.tle->elements, utc_jd(when));
-    r = s.state.position_m;
-    v = s.state.velocity_m_s;
+    r = s.value.position_m;
+    v = s.value.velocity_m_s;
     frame = dipole::state_frame::teme;
     return s.ok();
   }
@@ -494,9 +490,7 @@ int main(int argc, char** argv) {
     head.text(header);
     if (!head.flush()) return report_output_error(out, head.error());
   }
-  const int threads = opt.threads > 0
-                          ? int(opt.threads)
-                          : int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+  const int threads = opt.threads > 0 ? int(opt.threads) : dipole::io::default_thread_count();
   const int err = igrf  ? write_rows(*igrf, ctx, out, threads)
                   : wmm ? write_rows(*wmm, ctx, out, threads)
                         : write_rows(dipole_model, ctx, out, threads);

@@ -11,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/row_stream.hpp"
 #include "dipole/io/shortest_double.hpp"
@@ -26,8 +26,8 @@ const double dt = double(constants::report_dt_s);
 
 // dipole-csv's rows for the report's run (orbit frame, no rate), through the app's own classes.
 struct app_rows {
-  io::dipole_rows dipole{report_case<double>(), io::output_frame::orbit, false};
-  io::run_rows run{dipole, nullptr, 0.0, dt, 0};  // refers to `dipole`: not copyable
+  dipole::dipole_rows dipole{report_case<double>(), dipole::orbit_row_frame::orbit, false};
+  dipole::run_rows run{dipole, nullptr, 0.0, dt, 0};  // refers to `dipole`: not copyable
   app_rows() = default;
   app_rows(const app_rows&) = delete;
   app_rows& operator=(const app_rows&) = delete;

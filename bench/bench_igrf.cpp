@@ -107,7 +107,7 @@ void per_point(benchmark::State& state) {
 }
 
 void igrf_field_E_double(benchmark::State& state) {
-  const auto model = dipole::make_igrf_model<double>(year, 13).model;
+  const auto model = dipole::make_igrf_model<double>(year, 13).value;
   const auto& p = points().r_E_m;
   for (auto _ : state) {
     for (const auto& r : p) {
@@ -119,7 +119,7 @@ void igrf_field_E_double(benchmark::State& state) {
 }
 
 void igrf_field_E_float(benchmark::State& state) {
-  const auto model = dipole::make_igrf_model<float>(static_cast<float>(year), 13).model;
+  const auto model = dipole::make_igrf_model<float>(static_cast<float>(year), 13).value;
   const auto& p = points().r_E_m_float;
   for (auto _ : state) {
     for (const auto& r : p) {
@@ -194,7 +194,7 @@ struct dispatched_kernel {
 /// A batch kernel over the same points, into arrays allocated once.
 template <class S, class Kernel>
 void igrf_field_E_batch(benchmark::State& state) {
-  const auto model = dipole::make_igrf_model<S>(year, 13).model;
+  const auto model = dipole::make_igrf_model<S>(year, 13).value;
   const auto& p = points();
   const std::vector<S>& x = [&]() -> const std::vector<S>& {
     if constexpr (std::is_same_v<S, float>)
@@ -250,7 +250,7 @@ void igrf_field_NED_years_deg(benchmark::State& state) {
 }
 
 void igrf_field_spherical_double(benchmark::State& state) {
-  const auto model = dipole::make_igrf_model<double>(year, 13).model;
+  const auto model = dipole::make_igrf_model<double>(year, 13).value;
   const auto& p = points();
   for (auto _ : state) {
     for (int k = 0; k < num_points; ++k) {
@@ -269,7 +269,7 @@ void igrf_build_and_field_E_double(benchmark::State& state) {
     for (int k = 0; k < num_points; ++k) {
       const auto i = static_cast<std::size_t>(k);
       const auto built = dipole::make_igrf_model<double>(p.years[i], 13);
-      Eigen::Vector3d B = built.model.field_E(p.r_E_m[i]);
+      Eigen::Vector3d B = built.value.field_E(p.r_E_m[i]);
       benchmark::DoNotOptimize(B);
     }
   }
@@ -341,7 +341,7 @@ void igrf_build_and_field_E_float(benchmark::State& state) {
     for (int k = 0; k < num_points; ++k) {
       const auto i = static_cast<std::size_t>(k);
       const auto built = dipole::make_igrf_model<float>(p.years[i], 13);
-      Eigen::Vector3f B = built.model.field_E(p.r_E_m_float[i]);
+      Eigen::Vector3f B = built.value.field_E(p.r_E_m_float[i]);
       benchmark::DoNotOptimize(B);
     }
   }
@@ -364,7 +364,7 @@ void igrf_series_and_field_E_float(benchmark::State& state) {
 }
 
 void epoch_dipole_field_E_double(benchmark::State& state) {
-  const auto d = dipole::make_epoch_dipole<double>(year).dipole.vector();  // a vector_dipole
+  const auto d = dipole::make_epoch_dipole<double>(year).value.vector();  // a vector_dipole
   const auto& p = points().r_E_m;
   for (auto _ : state) {
     for (const auto& r : p) {

@@ -74,7 +74,7 @@ void chain(benchmark::State& state, const tle_lines& lines, const char* vs) {
     const dipole::julian_date utc{t.epoch_jd_day, t.epoch_day_fraction + minutes / 1440.0};
     const dipole::sgp4_result s = sat.propagate_s(dipole::seconds_since_epoch(t, utc));
     const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory(
-        igrf, utc, s.state.position_m, s.state.velocity_m_s, dipole::state_frame::teme,
+        igrf, utc, s.value.position_m, s.value.velocity_m_s, dipole::state_frame::teme,
         dipole::field_frame::itrf, false, eo);
     benchmark::DoNotOptimize(f);
     if (++k == dipole::bench::num_times) k = 0;
@@ -104,7 +104,7 @@ void chain_coefficients_once(benchmark::State& state, const tle_lines& lines, co
     const dipole::julian_date ut1{at_epoch.ut1.jd1, at_epoch.ut1.jd2 + days};
     const dipole::sgp4_result s = sat.propagate_s(days * 86400.0);
     const dipole::earth_frame<double> tf = dipole::teme_frame_at<double>(tt, ut1, pm);
-    const dipole::Vector3<double> B = model.field_E(tf.position_itrf(s.state.position_m));
+    const dipole::Vector3<double> B = model.field_E(tf.position_itrf(s.value.position_m));
     benchmark::DoNotOptimize(B);
     if (++k == dipole::bench::num_times) k = 0;
   }

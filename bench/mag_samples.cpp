@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "dipole/magnetometer.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/magnetometer.hpp"
 
 namespace {
 
@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   options o;
   const std::string error = parse(argc, argv, o);
   if (!error.empty()) return fail(error);
-  const auto built = dipole::magnetometer<double>::make(o.params);
+  const auto built = dipole::make_magnetometer<double>(o.params);
   if (!built.ok()) {
     return fail(std::string("the sensor's ") + to_string(built.error.field) + " " +
                 to_string(built.error.problem));

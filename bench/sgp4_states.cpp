@@ -23,11 +23,11 @@ int main() {
       const dipole::sgp4_result r = sat.propagate_minutes(minutes);
       if (!r.ok()) {
         std::fprintf(stderr, "sgp4_states: %s fails at %g min: %s\n", c.name, minutes,
-                     dipole::to_string(r.error.code));
+                     dipole::to_string(r.error.problem));
         return 1;
       }
-      const auto& p = r.state.position_m;
-      const auto& v = r.state.velocity_m_s;
+      const auto& p = r.value.position_m;
+      const auto& v = r.value.velocity_m_s;
       std::printf("state %s %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", c.name, minutes,
                   p[0] / 1e3, p[1] / 1e3, p[2] / 1e3, v[0] / 1e3, v[1] / 1e3, v[2] / 1e3);
     }

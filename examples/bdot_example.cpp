@@ -44,12 +44,12 @@
 
 #include <Eigen/Geometry>
 
-#include "dipole/io/csv_writer.hpp"
 #include "dipole/dipole.hpp"
-#include "dipole/magnetometer.hpp"
+#include "dipole/io/csv_writer.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/usage.hpp"
+#include "dipole/magnetometer.hpp"
 
 namespace {
 
@@ -213,10 +213,7 @@ V3 bdot_command(const V3& dB_dt, double gain, double m_max) {
 }
 
 int output_error(dipole::io::output_target& out, int err) {
-  out.abandon();
-  std::fprintf(stderr, "bdot_example: cannot write %s: %s\n", out.display_name().c_str(),
-               std::strerror(err));
-  return 1;
+  return dipole::io::abandon_after_write_error("bdot_example", out, err);
 }
 
 }  // namespace
@@ -234,8 +231,8 @@ int main(int argc, char** argv) {
     for (const char* name : {"--mag-noise", "--mag-lsb", "--seed"})
       if (io::was_given(given, name) && !opt.magnetometer)
         return io::usage_error(info, std::string(name) +
-                                          " applies to the magnetometer; allowed: with "
-                                          "--magnetometer");
+                                         " applies to the magnetometer; allowed: with "
+                                         "--magnetometer");
   }
 
   const dipole::orbit_params<double> p = dipole::report_case<double>();
@@ -259,7 +256,7 @@ int main(int argc, char** argv) {
   mp.sample_rate_Hz = 1 / opt.dt_s;
   if (opt.mag_lsb > 0) mp.lsb_T = opt.mag_lsb;
   mp.seed = std::uint64_t(opt.seed);
-  const dipole::magnetometer_build<double> sensor = dipole::magnetometer<double>::make(mp);
+  const dipole::magnetometer_build<double> sensor = dipole::make_magnetometer<double>(mp);
   if (!sensor.ok()) return io::usage_error(info, dipole::message(sensor.error).text);
   dipole::magnetometer_run<double> reading(sensor.value);
 

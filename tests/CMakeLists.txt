@@ -419,5 +419,9 @@ endif()
 dipole_add_flight_rules_test(flight_rules_track compile_only/flight_rules_track.cpp)
 # The exact instant (include/dipole/instant.hpp): text in every scale, Unix time, leap seconds.
 dipole_add_catch_test(test_instant test_instant.cpp)
+# The field at points in their NED frame, each at its own year (include/dipole/ned_field.hpp).
+dipole_add_catch_test(test_ned_field test_ned_field.cpp)
+# The field in body axes (include/dipole/body_field.hpp) against its definition.
+dipole_add_catch_test(test_body_field test_body_field.cpp)
 # Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
 dipole_catch_discovery_check()

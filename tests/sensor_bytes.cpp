@@ -23,7 +23,7 @@ int main() {
   p.drift_tau_s = 100;
   p.sample_rate_Hz = 10;
   p.lsb_T = 1e-9;
-  const dipole::magnetometer<double> m = dipole::magnetometer<double>::make(p).value;
+  const dipole::magnetometer<double> m = dipole::make_magnetometer<double>(p).value;
   dipole::magnetometer_run<double> run(m, 0);
   std::uint64_t h = 1469598103934665603u;
   const auto mix = [&h](const dipole::Vector3<double>& v) {

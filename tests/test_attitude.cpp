@@ -92,28 +92,28 @@ TEMPLATE_TEST_CASE("SLERP: the midpoint, the short way, the rate of a hand-worke
   // Identity at t = 0, +90 deg about z at t = 2 s.
   const dipole::quaternion_sample<S> turn[] = {{S(0), S(1), S(0), S(0), S(0)},
                                                {S(2), h, S(0), S(0), h}};
-  const auto made = dipole::attitude_series<S>::make(turn, 2);
+  const auto made = dipole::make_attitude_series<S>(turn, 2);
   REQUIRE(made.ok());
   const dipole::attitude_result<S> mid = made.value.at(S(1));
   REQUIRE(mid.ok());
   // Halfway is +45 deg about z; a few roundings of quantities <= 1 in the quaternion
   // product, sin/cos and toRotationMatrix: 8 eps.
-  CHECK(max_abs_diff(mid.sample.dcm_BN, active_rotation<S>(2, pi / 4)) <= 8 * eps<S>);
+  CHECK(max_abs_diff(mid.value.dcm_BN, active_rotation<S>(2, pi / 4)) <= 8 * eps<S>);
   // C_BN = R_z(+w t) gives d(C_BN)/dt = -[omega x] C_BN with omega_BN_B = (0, 0, -w), w = pi/4.
-  CHECK(max_abs_diff(mid.sample.omega_BN_B, dipole::Vector3<S>(0, 0, -pi / 4)) <= 8 * eps<S>);
+  CHECK(max_abs_diff(mid.value.omega_BN_B, dipole::Vector3<S>(0, 0, -pi / 4)) <= 8 * eps<S>);
 
   // The same rotation given as -q at the end: SLERP must take the short way (45 deg, not the
   // other way round through 135 deg), and give the same attitude and rate at every time.
   const dipole::quaternion_sample<S> flipped[] = {{S(0), S(1), S(0), S(0), S(0)},
                                                   {S(2), -h, S(0), S(0), -h}};
-  const auto made_flipped = dipole::attitude_series<S>::make(flipped, 2);
+  const auto made_flipped = dipole::make_attitude_series<S>(flipped, 2);
   REQUIRE(made_flipped.ok());
   for (int j = 0; j <= 8; ++j) {
     const S t = S(j) / S(4);
     const auto a = made.value.at(t), b = made_flipped.value.at(t);
     REQUIRE(b.ok());
-    CHECK(max_abs_diff(a.sample.dcm_BN, b.sample.dcm_BN) <= 4 * eps<S>);  // same ops, +-
-    CHECK(max_abs_diff(a.sample.omega_BN_B, b.sample.omega_BN_B) <= 4 * eps<S>);
+    CHECK(max_abs_diff(a.value.dcm_BN, b.value.dcm_BN) <= 4 * eps<S>);  // same ops, +-
+    CHECK(max_abs_diff(a.value.omega_BN_B, b.value.omega_BN_B) <= 4 * eps<S>);
   }
 
   // The SLERP midpoint of any two quaternions is the normalised sum (q0 + q1)/|q0 + q1| (the
@@ -121,17 +121,17 @@ TEMPLATE_TEST_CASE("SLERP: the midpoint, the short way, the rate of a hand-worke
   for (int i = 0; i < 6; ++i) {
     const Eigen::Quaternion<S> q0 = test_quaternion<S>(i), q1 = test_quaternion<S>(i + 7);
     const dipole::quaternion_sample<S> two[] = {sample(S(10), q0), sample(S(13), q1)};
-    const auto s = dipole::attitude_series<S>::make(two, 2);
+    const auto s = dipole::make_attitude_series<S>(two, 2);
     REQUIRE(s.ok());
     const S sign = q0.dot(q1) < 0 ? S(-1) : S(1);
     Eigen::Quaternion<S> sum(q0.coeffs() + sign * q1.coeffs());
     sum.normalize();
     INFO("pair " << i << ", q0 . q1 = " << q0.dot(q1));
     // Both sides a few roundings of unit-size quantities (sin/cos of the half angle, products).
-    CHECK(max_abs_diff(s.value.at(S(11.5)).sample.dcm_BN, sum.toRotationMatrix()) <= 16 * eps<S>);
+    CHECK(max_abs_diff(s.value.at(S(11.5)).value.dcm_BN, sum.toRotationMatrix()) <= 16 * eps<S>);
     // At the samples themselves, the sample's own attitude.
-    CHECK(max_abs_diff(s.value.at(S(10)).sample.dcm_BN, q0.toRotationMatrix()) <= 4 * eps<S>);
-    CHECK(max_abs_diff(s.value.at(S(13)).sample.dcm_BN, q1.toRotationMatrix()) <= 16 * eps<S>);
+    CHECK(max_abs_diff(s.value.at(S(10)).value.dcm_BN, q0.toRotationMatrix()) <= 4 * eps<S>);
+    CHECK(max_abs_diff(s.value.at(S(13)).value.dcm_BN, q1.toRotationMatrix()) <= 16 * eps<S>);
   }
 }
 
@@ -143,7 +143,7 @@ TEMPLATE_TEST_CASE("the body rate and dB_B/dt against central differences", "[at
   dipole::quaternion_sample<S> knots[6];
   for (int i = 0; i < 6; ++i)
     knots[i] = sample(S(3 * i) + S(0.25) * S(i * i), test_quaternion<S>(i));
-  const auto made = dipole::attitude_series<S>::make(knots, 6);
+  const auto made = dipole::make_attitude_series<S>(knots, 6);
   REQUIRE(made.ok());
   const dipole::attitude_series<S>& series = made.value;
   // A field that changes in N: B_N(t) = 3e-5 (cos 0.3t, sin 0.2t, 0.5 cos 0.1t) T.
@@ -160,27 +160,27 @@ TEMPLATE_TEST_CASE("the body rate and dB_B/dt against central differences", "[at
       const S t = knots[i].t_s + frac * (knots[i + 1].t_s - knots[i].t_s);
       const auto a = series.at(t);
       REQUIRE(a.ok());
-      const S w = a.sample.omega_BN_B.norm();
+      const S w = a.value.omega_BN_B.norm();
       // Step h = cbrt(eps) / max(w, 1): balances the central difference's truncation, at most
       // |C'''| h^2 / 6 = w^3 h^2 / 6 per entry, against its rounding, 4 eps / h per entry (two
       // entries of error <= 4 eps each over 2h).
       const S h = std::cbrt(eps<S>) / std::max(w, S(1));
-      const M Cp = series.at(t + h).sample.dcm_BN, Cm = series.at(t - h).sample.dcm_BN;
-      const M W = -((Cp - Cm) / (2 * h)) * a.sample.dcm_BN.transpose();  // = [omega x]
+      const M Cp = series.at(t + h).value.dcm_BN, Cm = series.at(t - h).value.dcm_BN;
+      const M W = -((Cp - Cm) / (2 * h)) * a.value.dcm_BN.transpose();  // = [omega x]
       const V omega_fd((W(2, 1) - W(1, 2)) / 2, (W(0, 2) - W(2, 0)) / 2, (W(1, 0) - W(0, 1)) / 2);
       // Entry bound times 3 for the product with C^T (rows of unit norm).
       const S tol = 3 * (w * w * w * h * h / 6 + 4 * eps<S> / h);
       INFO("segment " << i << " t = " << t << " |omega| = " << w);
-      CHECK(max_abs_diff(omega_fd, a.sample.omega_BN_B) <= tol);
+      CHECK(max_abs_diff(omega_fd, a.value.omega_BN_B) <= tol);
       // Constant within a segment.
-      CHECK(max_abs_diff(series.at(t + h).sample.omega_BN_B, a.sample.omega_BN_B) <=
+      CHECK(max_abs_diff(series.at(t + h).value.omega_BN_B, a.value.omega_BN_B) <=
             8 * eps<S> * std::max(w, S(1)));
 
       // dB_B/dt from field_rate_B against the central difference of B_B(t) = C_BN(t) B_N(t).
-      const V fd = (dipole::field_B(series.at(t + h).sample, B_N(t + h)) -
-                    dipole::field_B(series.at(t - h).sample, B_N(t - h))) /
+      const V fd = (dipole::field_B(series.at(t + h).value, B_N(t + h)) -
+                    dipole::field_B(series.at(t - h).value, B_N(t - h))) /
                    (2 * h);
-      const V rate = dipole::field_rate_B(a.sample, B_N(t), dB_N(t));
+      const V rate = dipole::field_rate_B(a.value, B_N(t), dB_N(t));
       // Truncation (w + 0.3)^3 |B| h^2 / 6 (the fastest of the turn and the field), rounding
       // 4 eps |B| / h per component; |B| <= 4.5e-5 T.
       const S Bmax = S(4.5e-5), wf = w + S(0.3);
@@ -197,40 +197,40 @@ TEMPLATE_TEST_CASE("the fixed attitudes through one interface", "[attitude]", fl
   const auto orbit = dipole::attitude_source<S>::orbit_aligned();
   const dipole::attitude_result<S> o = orbit.at(S(1234), s.r_N, s.v_N);
   REQUIRE(o.ok());
-  CHECK(o.sample.dcm_BN == dipole::dcm_ON(s.r_N, s.v_N));
+  CHECK(o.value.dcm_BN == dipole::dcm_ON(s.r_N, s.v_N));
   // On the circular orbit omega_ON_O = (0, -w0, 0) (frames.hpp): 4 eps relative covers
   // |r x v| / r^2 against sqrt(mu / r0^3).
-  CHECK(std::abs(o.sample.omega_BN_B[1] + p.mean_motion_rad_s()) <=
+  CHECK(std::abs(o.value.omega_BN_B[1] + p.mean_motion_rad_s()) <=
         4 * eps<S> * p.mean_motion_rad_s());
-  CHECK(o.sample.omega_BN_B[0] == 0);
-  CHECK(o.sample.omega_BN_B[2] == 0);
+  CHECK(o.value.omega_BN_B[0] == 0);
+  CHECK(o.value.omega_BN_B[2] == 0);
   const auto bad = orbit.at(S(0), dipole::Vector3<S>::Zero(), s.v_N);
   CHECK(bad.error.problem == dipole::attitude_problem::orbit_frame_undefined);
-  CHECK(std::isnan(bad.sample.dcm_BN(0, 0)));
+  CHECK(std::isnan(bad.value.dcm_BN(0, 0)));
 
   const S h = std::sqrt(S(0.5));
-  const auto inertial = dipole::attitude_source<S>::inertial(h, S(0), h, S(0));
+  const auto inertial = dipole::make_inertial_attitude<S>(h, S(0), h, S(0));
   REQUIRE(inertial.ok());
   const auto i1 = inertial.value.at(S(0), s.r_N, s.v_N),
              i2 = inertial.value.at(S(5e3), s.v_N, s.r_N);
-  CHECK(i1.sample.dcm_BN == i2.sample.dcm_BN);  // fixed: independent of t and of the state
-  CHECK(i1.sample.omega_BN_B == dipole::Vector3<S>::Zero());
-  CHECK(max_abs_diff(i1.sample.dcm_BN, active_rotation<S>(1, S(1.57079632679489661923L))) <=
+  CHECK(i1.value.dcm_BN == i2.value.dcm_BN);  // fixed: independent of t and of the state
+  CHECK(i1.value.omega_BN_B == dipole::Vector3<S>::Zero());
+  CHECK(max_abs_diff(i1.value.dcm_BN, active_rotation<S>(1, S(1.57079632679489661923L))) <=
         2 * eps<S>);  // the 90-degree case above
   // A slightly non-unit quaternion (within 1e-6) is accepted and normalised.
-  const auto near = dipole::attitude_source<S>::inertial(S(0.7071068), S(0), S(0), S(0.7071068));
+  const auto near = dipole::make_inertial_attitude<S>(S(0.7071068), S(0), S(0), S(0.7071068));
   REQUIRE(near.ok());
-  const dipole::Matrix3<S> C = near.value.at(S(0), s.r_N, s.v_N).sample.dcm_BN;
+  const dipole::Matrix3<S> C = near.value.at(S(0), s.r_N, s.v_N).value.dcm_BN;
   // Orthogonal to rounding after normalisation: 8 eps per entry of C C^T - I.
   CHECK(max_abs_diff(dipole::Matrix3<S>(C * C.transpose()), dipole::Matrix3<S>::Identity()) <=
         8 * eps<S>);
 
   dipole::quaternion_sample<S> knots[] = {{S(0), S(1), S(0), S(0), S(0)},
                                           {S(10), h, h, S(0), S(0)}};
-  const auto series = dipole::attitude_series<S>::make(knots, 2);
+  const auto series = dipole::make_attitude_series<S>(knots, 2);
   REQUIRE(series.ok());
   const auto from_series = dipole::attitude_source<S>::from_series(series.value);
-  CHECK(from_series.at(S(5), s.r_N, s.v_N).sample.dcm_BN == series.value.at(S(5)).sample.dcm_BN);
+  CHECK(from_series.at(S(5), s.r_N, s.v_N).value.dcm_BN == series.value.at(S(5)).value.dcm_BN);
 }
 
 TEMPLATE_TEST_CASE("attitude errors are values naming the sample", "[attitude]", float, double) {
@@ -239,33 +239,33 @@ TEMPLATE_TEST_CASE("attitude errors are values naming the sample", "[attitude]",
   const S h = std::sqrt(S(0.5));
   dipole::quaternion_sample<S> k[] = {
       {S(0), S(1), S(0), S(0), S(0)}, {S(1), h, h, S(0), S(0)}, {S(2), S(1), S(0), S(0), S(0)}};
-  const auto good = dipole::attitude_series<S>::make(k, 3);
+  const auto good = dipole::make_attitude_series<S>(k, 3);
   REQUIRE(good.ok());
   // Outside the span is an error, never an extrapolation; the ends themselves are inside.
   CHECK(good.value.at(S(-1e-3)).error.problem == attitude_problem::time_outside_series);
   CHECK(good.value.at(S(2.001)).error.problem == attitude_problem::time_outside_series);
   CHECK(good.value.at(std::numeric_limits<S>::quiet_NaN()).error.problem ==
         attitude_problem::time_outside_series);
-  CHECK(std::isnan(good.value.at(S(3)).sample.omega_BN_B[0]));
+  CHECK(std::isnan(good.value.at(S(3)).value.omega_BN_B[0]));
   CHECK(good.value.at(S(0)).ok());
   CHECK(good.value.at(S(2)).ok());
 
-  CHECK(dipole::attitude_series<S>::make(k, 1).error.problem == attitude_problem::too_few_samples);
+  CHECK(dipole::make_attitude_series<S>(k, 1).error.problem == attitude_problem::too_few_samples);
   CHECK(dipole::attitude_series<S>().at(S(0)).error.problem == attitude_problem::too_few_samples);
   k[2].t_s = S(1);
-  auto e = dipole::attitude_series<S>::make(k, 3).error;
+  auto e = dipole::make_attitude_series<S>(k, 3).error;
   CHECK((e.problem == attitude_problem::times_not_increasing && e.index == 2));
   k[2].t_s = std::numeric_limits<S>::infinity();
-  e = dipole::attitude_series<S>::make(k, 3).error;
+  e = dipole::make_attitude_series<S>(k, 3).error;
   CHECK((e.problem == attitude_problem::time_not_finite && e.index == 2));
   k[2].t_s = S(2);
   k[1].qx = S(0.71);  // |q| = 1.0021
-  e = dipole::attitude_series<S>::make(k, 3).error;
+  e = dipole::make_attitude_series<S>(k, 3).error;
   CHECK((e.problem == attitude_problem::quaternion_not_unit && e.index == 1));
   k[1].qx = std::numeric_limits<S>::quiet_NaN();
-  e = dipole::attitude_series<S>::make(k, 3).error;
+  e = dipole::make_attitude_series<S>(k, 3).error;
   CHECK((e.problem == attitude_problem::quaternion_not_finite && e.index == 1));
-  CHECK(dipole::attitude_source<S>::inertial(S(0), S(0), S(0), S(0)).error.problem ==
+  CHECK(dipole::make_inertial_attitude<S>(S(0), S(0), S(0), S(0)).error.problem ==
         attitude_problem::quaternion_not_unit);
   CHECK(std::string(dipole::to_string(attitude_problem::quaternion_not_unit)).find("norm 1") !=
         std::string::npos);
@@ -275,25 +275,25 @@ TEST_CASE("attitude errors carry the offending value", "[attitude]") {
   using dipole::attitude_problem;
   dipole::quaternion_sample<double> k[3] = {
       {0.0, 1, 0, 0, 0}, {1.0, 1, 0, 0, 0}, {0.5, 1, 0, 0, 0}};
-  auto e = dipole::attitude_series<double>::make(k, 3).error;
+  auto e = dipole::make_attitude_series<double>(k, 3).error;
   CHECK((e.problem == attitude_problem::times_not_increasing && e.index == 2 && e.value == 0.5));
   k[2].t_s = 2.0;
   k[1].qw = 1.5;  // |q| = 1.5
-  e = dipole::attitude_series<double>::make(k, 3).error;
+  e = dipole::make_attitude_series<double>(k, 3).error;
   CHECK((e.problem == attitude_problem::quaternion_not_unit && e.index == 1 && e.value == 1.5));
   CHECK(std::string(dipole::message(e).text) ==
         "quaternion must have norm 1 (within 1e-6): sample 1, value 1.5");
   k[1].qw = 1.0;
   k[1].qz = -std::numeric_limits<double>::infinity();
-  e = dipole::attitude_series<double>::make(k, 3).error;
+  e = dipole::make_attitude_series<double>(k, 3).error;
   CHECK((e.problem == attitude_problem::quaternion_not_finite &&
          e.value == -std::numeric_limits<double>::infinity()));
-  CHECK(dipole::attitude_series<double>::make(k, 1).error.value == 1.0);
+  CHECK(dipole::make_attitude_series<double>(k, 1).error.value == 1.0);
   k[1].qz = 0.0;
-  const auto series = dipole::attitude_series<double>::make(k, 3);
+  const auto series = dipole::make_attitude_series<double>(k, 3);
   REQUIRE(series.ok());
   CHECK(series.value.at(2.25).error.value == 2.25);
-  CHECK(dipole::attitude_source<double>::inertial(0.0, 0.0, 0.0, 0.5).error.value == 0.5);
+  CHECK(dipole::make_inertial_attitude<double>(0.0, 0.0, 0.0, 0.5).error.value == 0.5);
   const dipole::Vector3<double> r(7e6, 0, 0);
   CHECK(dipole::orbit_aligned_attitude(r, dipole::Vector3<double>(1e3, 0, 0)).error.value == 7e6);
 }

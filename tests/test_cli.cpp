@@ -15,8 +15,8 @@
 #include <thread>
 #include <vector>
 
-#include "dipole/io/csv_cli.hpp"
 #include "dipole/dipole.hpp"
+#include "dipole/io/csv_cli.hpp"
 #include "dipole/io/output_target.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
@@ -665,7 +665,7 @@ TEST_CASE("IGRF rows equal the library's model_field_O", "[cli][igrf]") {
   REQUIRE(model.ok());
   const dipole::orbit_params<double> p = dipole::report_case<double>();
   for (const auto& row : rows_of(r.out)) {
-    const Eigen::Vector3d B = dipole::model_field_O(p, model.model, row[0]);
+    const Eigen::Vector3d B = dipole::model_field_O(p, model.value, row[0]);
     CHECK(row[1] == B[0]);  // the same operations: bit for bit
     CHECK(row[2] == B[1]);
     CHECK(row[3] == B[2]);

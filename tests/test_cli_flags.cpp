@@ -355,7 +355,7 @@ void check_igrf_rows(const csv_output& out, const orbit_params<double>& p, doubl
   for (const auto& row : out.rows) {
     const double t = row[0];
     const Vector3d B(row[1], row[2], row[3]);
-    const Vector3d ref = expected_igrf(p, built.model, t, f);
+    const Vector3d ref = expected_igrf(p, built.value, t, f);
     // Position and rotations rounded differently on the two sides: a few eps of r0 and of the
     // angles (the phase w0 t's 9 eps per radian, tolerance.hpp); the field changes by
     // <= (3 + N) |B| per unit of relative position (degree N). 64 eps + the phase term, times
@@ -454,11 +454,11 @@ TEST_CASE("dipole-csv --model igrf --rate: the analytic rate is d/dt of the fiel
         const double t = row[0];
         const Vector3d dB(row[7], row[8], row[9]);
         dipole::Vector3<AD1> r_E;
-        const dipole::Vector3<AD1> ref = expected_igrf_ad(p, built.model, t, f, &r_E);
+        const dipole::Vector3<AD1> ref = expected_igrf_ad(p, built.value, t, f, &r_E);
         const double B = Vector3d(ref[0].value(), ref[1].value(), ref[2].value()).norm();
         const double r = p.radius_m;
         const double tol = (2.0 * dipole::test::igrf_synthesis_rel<double> *
-                                dipole::test::gradient_scale_T_m(built.model, r) * r +
+                                dipole::test::gradient_scale_T_m(built.value, r) * r +
                             16 * eps * B + 16 * 9 * eps * W * std::abs(t) * 16 * B) *
                            W;
         CHECK((dB - derivative(ref)).norm() <= tol);
@@ -467,7 +467,7 @@ TEST_CASE("dipole-csv --model igrf --rate: the analytic rate is d/dt of the fiel
           // Degree 1 is IGRF's centred dipole: the vector dipole's closed-form gradient
           // (vector_dipole::gradient_E) times the Earth-relative velocity gives the same rate.
           const Vector3d rE(r_E[0].value(), r_E[1].value(), r_E[2].value());
-          const Vector3d dip_rate = dip.dipole.vector().gradient_E(rE) * derivative(r_E);
+          const Vector3d dip_rate = dip.value.vector().gradient_E(rE) * derivative(r_E);
           CHECK((dB - dip_rate).norm() <= tol);
         }
       }
@@ -481,7 +481,7 @@ TEST_CASE("dipole-csv --epoch with the dipole model: IGRF-14's dipole of that ye
   // B0 = sqrt(g10^2 + g11^2 + h11^2) is the equatorial field at r = a, so Me = B0 a^3 (K = Me /
   // r^3 is the closed form's equatorial field); the boreal pole, where the moment's opposite
   // points, is at colatitude acos(-g10 / B0) and east longitude atan2(-h11, -g11).
-  const auto m = dipole::make_igrf_model<double>(1987.25).model;
+  const auto m = dipole::make_igrf_model<double>(1987.25).value;
   const double g10 = m.g_T(1, 0), g11 = m.g_T(1, 1), h11 = m.h_T(1, 1);
   const double B0 = std::sqrt(g10 * g10 + g11 * g11 + h11 * h11);
   const double a = 6371.2e3;

@@ -138,7 +138,7 @@ TEST_CASE("dipole-csv --compare at degree 10: every column of the table and of t
   p.pole_lon_rad = rad(-60);
   const auto igrf = dipole::make_igrf_model<double>(year, degree);
   REQUIRE(igrf.ok());
-  const double g10 = igrf.model.g_T(1, 0), g11 = igrf.model.g_T(1, 1), h11 = igrf.model.h_T(1, 1);
+  const double g10 = igrf.value.g_T(1, 0), g11 = igrf.value.g_T(1, 1), h11 = igrf.value.h_T(1, 1);
   const double B0 = std::sqrt(g10 * g10 + g11 * g11 + h11 * h11);
   orbit_params<double> own = p;
   own.moment_Wbm = B0 * 6371.2e3 * 6371.2e3 * 6371.2e3;
@@ -157,7 +157,7 @@ TEST_CASE("dipole-csv --compare at degree 10: every column of the table and of t
     REQUIRE(cells.size() == 6);
     const double t = t0 + double(k) * dt;
     CHECK(std::abs(number(cells[0]) - t) <= eps * t);
-    const Vector3d B_i = igrf_O(p, igrf.model, t);
+    const Vector3d B_i = igrf_O(p, igrf.value, t);
     const double F = B_i.norm();
     // Both sides' fields are within ~1e-13 of each other relative to |B| (the position's and
     // rotations' roundings times the degree's gradient, test_cli_flags.cpp: 1024 eps, and the

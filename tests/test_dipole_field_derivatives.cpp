@@ -203,7 +203,7 @@ TEST_CASE("dipole-field --model dipole --gradient --sv: the vector dipole and de
     place(p, false, r_E, C);
     const auto dip = dipole::make_epoch_dipole<double>(p.year);
     REQUIRE(dip.ok());
-    const Matrix3d G_ref = C * dip.dipole.vector().gradient_E(r_E) * C.transpose() * 1e12;
+    const Matrix3d G_ref = C * dip.value.vector().gradient_E(r_E) * C.transpose() * 1e12;
     Matrix3d G_app;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) G_app(i, j) = row[std::size_t(8 + 3 * i + j)];
@@ -212,7 +212,7 @@ TEST_CASE("dipole-field --model dipole --gradient --sv: the vector dipole and de
     // The SV: the closed-form field of the degree-1 rates' dipole on both sides (64 eps of
     // |SV|), which is degree 1's SV (test_igrf_sv.cpp derives the bound: 16 eps |SV| plus the
     // model's double rates, 4 eps |B| / step).
-    const Vector3d sv_ref = C * dip.dipole.vector_rate_per_yr().field_E(r_E) * 1e9;
+    const Vector3d sv_ref = C * dip.value.vector_rate_per_yr().field_E(r_E) * 1e9;
     CHECK((Vector3d(row[4], row[5], row[6]) - sv_ref).norm() <= 64 * eps * sv_ref.norm());
     const auto m1_d = dipole::make_igrf_derivative_model<double>(p.year, 1);
     const Vector3d sv_1 = C * m1_d.secular_variation_E_T_per_yr(r_E) * 1e9;

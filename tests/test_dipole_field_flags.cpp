@@ -65,7 +65,7 @@ std::vector<Vector3d> run_field(const std::vector<std::string>& args) {
 // g = (g11, h11, g10), so B = -grad V = (a / r)^3 [3 (g.r_hat) r_hat - g]; north = -e_theta,
 // east = e_lambda, down = -r_hat.
 Vector3d dipole_NED_nT(const point& p) {
-  const auto m = dipole::make_igrf_model<double>(p.year).model;
+  const auto m = dipole::make_igrf_model<double>(p.year).value;
   const Vector3d g(m.g_T(1, 1), m.h_T(1, 1), m.g_T(1, 0));
   const double th = p.colat_deg * deg, la = p.lon_deg * deg;
   const Vector3d r_hat(std::sin(th) * std::cos(la), std::sin(th) * std::sin(la), std::cos(th));
@@ -97,7 +97,7 @@ TEST_CASE("dipole-field --max-degree: the model truncated at that degree", "[app
     const point& p = points[k];
     INFO("point " << k);
     for (const int N : {3, 13}) {
-      const auto m = dipole::make_igrf_model<double>(p.year, N).model;
+      const auto m = dipole::make_igrf_model<double>(p.year, N).value;
       const Vector3d ref = m.field(p.r_km * 1e3, p.colat_deg * deg, p.lon_deg * deg).B_NEDgc * 1e9;
       // Same synthesis, inputs converted on both sides (km -> m, deg -> rad: 1 ulp each, the
       // field moving by (N + 2) |B| per unit of relative position and <= N |B| per radian):

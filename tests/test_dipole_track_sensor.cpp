@@ -478,7 +478,7 @@ TEST_CASE("dipole-track: the sensor columns are the library's magnetometer at k 
   p.lsb_T = 1e-10;
   p.range_T = 4e-5;
   p.seed = 9;
-  const auto made = dipole::magnetometer<double>::make(p);
+  const auto made = dipole::make_magnetometer<double>(p);
   REQUIRE(made.ok());
   dipole::magnetometer_run<double> run(made.value, 2401);
   REQUIRE(t.rows.size() == 600);

@@ -235,9 +235,9 @@ TEST_CASE("dipole-track --tle --states-only: the library's SGP4 and python-sgp4"
     REQUIRE(s.ok());
     for (int i = 0; i < 3; ++i) {
       worst_lib_r = std::max(worst_lib_r,
-                             std::fabs(t.at(k, state_columns[i]) - s.state.position_m[i] / 1000.0));
+                             std::fabs(t.at(k, state_columns[i]) - s.value.position_m[i] / 1000.0));
       worst_lib_v = std::max(
-          worst_lib_v, std::fabs(t.at(k, state_columns[3 + i]) - s.state.velocity_m_s[i] / 1000.0));
+          worst_lib_v, std::fabs(t.at(k, state_columns[3 + i]) - s.value.velocity_m_s[i] / 1000.0));
     }
   }
   // The tool's time since epoch comes from the sample's UTC Julian date, (jd1 - epoch day) +

@@ -25,7 +25,7 @@ namespace dipole {
                                     const Vector3<S>&) noexcept;                             \
   template Vector3<S> model_field_O(const orbit_params<S>&, const vector_dipole<S>&,         \
                                     const S&) noexcept;                                      \
-  template struct orbit_field_model_result<S>;                                               \
+  template struct result<orbit_field_model<S>, param_error>;                                 \
   template orbit_field_model_result<S> make_orbit_field_model(const orbit_params<S>&) noexcept;
 DIPOLE_INSTANTIATE_RATES(float)
 DIPOLE_INSTANTIATE_RATES(double)

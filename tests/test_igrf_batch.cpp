@@ -129,11 +129,11 @@ TEMPLATE_TEST_CASE("the batch gives field_E's value at every point, tail and pol
       INFO("degree " << degree << ", year " << year);
       const auto built = make_igrf_model<S>(year, degree);
       REQUIRE(built.ok());
-      check_against_field_E(built.model, counts, lanes_kernel<S, L>{});
+      check_against_field_E(built.value, counts, lanes_kernel<S, L>{});
     }
   }
   // Other lane widths, odd ones too: the kernel is the same for any width.
-  const auto m = make_igrf_model<S>(2020.5).model;
+  const auto m = make_igrf_model<S>(2020.5).value;
   check_against_field_E(m, {0, 1, 7}, lanes_kernel<S, 1>{});
   check_against_field_E(m, {0, 1, 2, 3, 4, 11}, lanes_kernel<S, 3>{});
   check_against_field_E(m, {0, 1, 15, 16, 17, 40}, lanes_kernel<S, 16>{});
@@ -151,7 +151,7 @@ TEMPLATE_TEST_CASE("every instruction-set level this processor runs gives field_
       // Refused without touching the outputs.
       const soa_points<S> p = test_points<S>(3);
       std::vector<S> b(3, S(-7.25));
-      CHECK_FALSE(igrf_field_E_batch_at(level, make_igrf_model<S>(2020.0).model, 3, p.x.data(),
+      CHECK_FALSE(igrf_field_E_batch_at(level, make_igrf_model<S>(2020.0).value, 3, p.x.data(),
                                         p.y.data(), p.z.data(), b.data(), b.data(), b.data()));
       CHECK(b == std::vector<S>(3, S(-7.25)));
       WARN("level " << simd_level_name(level) << " not run: this processor or build lacks it");
@@ -163,14 +163,14 @@ TEMPLATE_TEST_CASE("every instruction-set level this processor runs gives field_
         INFO("degree " << degree << ", year " << year);
         const auto built = make_igrf_model<S>(year, degree);
         REQUIRE(built.ok());
-        check_against_field_E(built.model, counts, level_kernel<S>{level});
+        check_against_field_E(built.value, counts, level_kernel<S>{level});
       }
     }
   }
   CHECK(levels_run >= 1);
   // The default call runs the widest level: the same values as that level's kernel.
   CHECK(igrf_batch_supports(igrf_batch_level()));
-  const auto m = make_igrf_model<S>(2003.0).model;
+  const auto m = make_igrf_model<S>(2003.0).value;
   const soa_points<S> p = test_points<S>(77);
   std::vector<S> b1(3 * 77), b2(3 * 77);
   igrf_field_E_batch(m, 77, p.x.data(), p.y.data(), p.z.data(), b1.data(), b1.data() + 77,
@@ -183,7 +183,7 @@ TEMPLATE_TEST_CASE("every instruction-set level this processor runs gives field_
 TEMPLATE_TEST_CASE("the batch works in place and reads nothing for count 0", "[igrf][batch]", float,
                    double) {
   using S = TestType;
-  const auto m = make_igrf_model<S>(2015.0).model;
+  const auto m = make_igrf_model<S>(2015.0).value;
   soa_points<S> p = test_points<S>(13);
   const soa_points<S> original = p;
   // In place: the field overwrites the positions.
@@ -208,7 +208,7 @@ TEMPLATE_TEST_CASE("a model that failed to build gives NaN in the batch, as fiel
   REQUIRE_FALSE(bad.ok());
   const soa_points<S> p = test_points<S>(5);
   std::vector<S> bx(5), by(5), bz(5);
-  igrf_field_E_batch(bad.model, 5, p.x.data(), p.y.data(), p.z.data(), bx.data(), by.data(),
+  igrf_field_E_batch(bad.value, 5, p.x.data(), p.y.data(), p.z.data(), bx.data(), by.data(),
                      bz.data());
   for (std::size_t k = 0; k < 5; ++k) {
     CHECK(std::isnan(bx[k]));

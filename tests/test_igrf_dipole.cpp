@@ -62,8 +62,8 @@ TEMPLATE_TEST_CASE("degree 1 equals the vector dipole from g10, g11, h11", "[igr
       r *= S(6371200.0 * (4.0 + 3.0 * u(rng))) / r.norm();
       const auto B_ref = dipole_field_T(c, r.template cast<long double>());
       const long double bound = static_cast<long double>(test::short_formula_rel<S>) * B_ref.norm();
-      CHECK((model.model.field_E(r).template cast<long double>() - B_ref).norm() <= bound);
-      CHECK((ed.dipole.vector().field_E(r).template cast<long double>() - B_ref).norm() <= bound);
+      CHECK((model.value.field_E(r).template cast<long double>() - B_ref).norm() <= bound);
+      CHECK((ed.value.vector().field_E(r).template cast<long double>() - B_ref).norm() <= bound);
     }
   }
 }
@@ -73,7 +73,7 @@ TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude"
   using S = TestType;
   const auto ed = make_epoch_dipole<S>(S(2025));
   REQUIRE(ed.ok());
-  const epoch_dipole<S>& d = ed.dipole;
+  const epoch_dipole<S>& d = ed.value;
   // Published rounded values (data/PROVENANCE.md and docs/igrf-notes.md): |g1| = 29733.4 nT,
   // Me = 7.69e15 Wb m, tilt 9.21 deg, pole at 72.76 deg W; each within half its last digit.
   CHECK(std::abs(double(d.B0_T) * 1e9 - 29733.4) <= 0.05);
@@ -99,10 +99,10 @@ TEMPLATE_TEST_CASE("the epoch dipole fills orbit_params and keeps the rest", "[i
   using S = TestType;
   const auto ed = make_epoch_dipole<S>(S(2025));
   const orbit_params<S> report = report_case<S>(20);
-  const orbit_params<S> p = ed.dipole.apply_to(report);
-  CHECK(p.moment_Wbm == ed.dipole.moment_Wbm);
-  CHECK(p.tilt_rad == ed.dipole.tilt_rad);
-  CHECK(p.pole_lon_rad == ed.dipole.pole_lon_rad);
+  const orbit_params<S> p = ed.value.apply_to(report);
+  CHECK(p.moment_Wbm == ed.value.moment_Wbm);
+  CHECK(p.tilt_rad == ed.value.tilt_rad);
+  CHECK(p.pole_lon_rad == ed.value.pole_lon_rad);
   CHECK(p.inclination_rad == report.inclination_rad);
   CHECK(p.radius_m == report.radius_m);
   CHECK(p.mu_m3_s2 == report.mu_m3_s2);
@@ -118,7 +118,7 @@ TEMPLATE_TEST_CASE("the epoch dipole follows the time rule's range and warning",
                    float, double) {
   using S = TestType;
   CHECK(make_epoch_dipole<S>(S(1899.5)).status().problem == igrf_problem::year_out_of_range);
-  CHECK(std::isnan(make_epoch_dipole<S>(S(1899.5)).dipole.moment_Wbm));
+  CHECK(std::isnan(make_epoch_dipole<S>(S(1899.5)).value.moment_Wbm));
   CHECK(make_epoch_dipole<S>(S(2035.5)).status().problem == igrf_problem::year_out_of_range);
   CHECK(make_epoch_dipole<S>(std::numeric_limits<S>::quiet_NaN()).status().problem ==
         igrf_problem::year_not_finite);

@@ -60,7 +60,7 @@ TEST_CASE("geocentric: 12000 random points agree with GeographicLib within 1e-3 
     double bx, by, bz, bxt, byt, bzt;
     mag.FieldGeocentric(t, r_E[0], r_E[1], r_E[2], bx, by, bz, bxt, byt, bzt);
     const Eigen::Vector3d B_gl_nT(bx, by, bz);
-    const Eigen::Vector3d B_nT = built.model.field_E(r_E) * 1e9;
+    const Eigen::Vector3d B_nT = built.value.field_E(r_E) * 1e9;
     const double err = (B_nT - B_gl_nT).norm();
     INFO("t " << t << " r " << r << " colat " << colat << " lon " << lon);
     CHECK(err <= test::igrf_independent_nT);
@@ -91,7 +91,7 @@ TEST_CASE("geodetic: 12000 random points agree with GeographicLib within 1e-3 nT
     const Eigen::Vector3d B_gl_nT(Bn, Be, -Bu);  // east/north/up -> north/east/down
     const geodetic_position<double> p{deg_to_rad<double>(lat_deg), deg_to_rad<double>(lon_deg),
                                       h_m};
-    const Eigen::Vector3d B_nT = built.model.field_geodetic(p).B_NEDgd * 1e9;
+    const Eigen::Vector3d B_nT = built.value.field_geodetic(p).B_NEDgd * 1e9;
     const double err = (B_nT - B_gl_nT).norm();
     INFO("t " << t << " lat " << lat_deg << " lon " << lon_deg << " h " << h_m);
     CHECK(err <= test::igrf_independent_nT);

@@ -134,7 +134,7 @@ TEST_CASE("gradient at degree 1 equals the dipole's closed form", "[igrf][gradie
     REQUIRE(dip.ok());
     const Eigen::Vector3d r_E = dipole::test::random_pole_rich_point(rng, k);
     const Eigen::Matrix3d G = m_d.field_and_gradient_E(r_E).G_E;
-    const Eigen::Matrix3d G_dip = dip.dipole.vector().gradient_E(r_E);
+    const Eigen::Matrix3d G_dip = dip.value.vector().gradient_E(r_E);
     INFO("t " << t << " r_E " << r_E.transpose());
     CHECK((G - G_dip).cwiseAbs().maxCoeff() <=
           test::short_formula_rel<double> * gradient_scale_T_m(m, r_E.norm()));

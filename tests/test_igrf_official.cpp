@@ -36,7 +36,7 @@ template <class S>
 geocentric_ned_field<S> geocentric_field(const official_point& p) {
   const auto built = make_igrf_model<S>(static_cast<S>(p.year));
   REQUIRE(built.ok());
-  return built.model.field(static_cast<S>(p.radius_or_alt_km * 1000.0L), deg_to_rad<S>(p.colat_deg),
+  return built.value.field(static_cast<S>(p.radius_or_alt_km * 1000.0L), deg_to_rad<S>(p.colat_deg),
                            deg_to_rad<S>(p.lon_deg));
 }
 
@@ -46,7 +46,7 @@ geodetic_ned_field<S> geodetic_field(const official_point& p) {
   REQUIRE(built.ok());
   const geodetic_position<S> g{deg_to_rad<S>(90.0L - p.colat_deg), deg_to_rad<S>(p.lon_deg),
                                static_cast<S>(p.radius_or_alt_km * 1000.0L)};
-  return built.model.field_geodetic(g);
+  return built.value.field_geodetic(g);
 }
 
 Eigen::Vector3d in_nT(const Eigen::Vector3d& B_T) { return B_T * 1e9; }
@@ -128,8 +128,8 @@ TEMPLATE_TEST_CASE("float and double agree at the official points within the syn
       const S year = static_cast<S>(p.year);
       const S second = static_cast<S>(p.radius_or_alt_km * 1000.0L);
       const S colat = deg_to_rad<S>(p.colat_deg), lon = deg_to_rad<S>(p.lon_deg);
-      const auto ms = make_igrf_model<S>(year).model;
-      const auto ml = make_igrf_model<long double>(year).model;
+      const auto ms = make_igrf_model<S>(year).value;
+      const auto ml = make_igrf_model<long double>(year).value;
       Vector3<S> Bs;
       Vector3<long double> Bl;
       if (geodetic) {

@@ -13,14 +13,14 @@ namespace dipole {
 #define DIPOLE_INSTANTIATE(S)                                                                      \
   template class igrf_model<S>;                                                                    \
   template class igrf_series<S>;                                                                   \
-  template struct igrf_model_result<S>;                                                            \
+  template struct result<igrf_model<S>, igrf_status>;                                              \
   template igrf_model_result<S> make_igrf_model(double, int,                                       \
                                                 const igrf_coefficient_set&) noexcept;             \
   template igrf_model_result<S> make_igrf_model(double, const igrf_coefficient_set&) noexcept;     \
   template S igrf_gauss_coefficient_T<S>(const igrf_coefficient_set&, const igrf_time_point&,      \
                                          int) noexcept;                                            \
   template struct epoch_dipole<S>;                                                                 \
-  template struct epoch_dipole_result<S>;                                                          \
+  template struct result<epoch_dipole<S>, igrf_status>;                                            \
   template epoch_dipole_result<S> make_epoch_dipole(double, const igrf_coefficient_set&) noexcept; \
   template Matrix3<S> dcm_NED_E_from_trig(const S&, const S&, const S&, const S&) noexcept;        \
   template Matrix3<S> dcm_NED_E(const S&, const S&) noexcept;                                      \
@@ -94,15 +94,15 @@ TEMPLATE_TEST_CASE("building and evaluating a model allocates nothing", "[igrf][
   Vector3<S> sum = Vector3<S>::Zero();
   for (int k = 0; k < 100; ++k) {
     const S c = S(0.03) * S(k);
-    sum += built.model.field(S(7e6), c, S(2) * c).B_NEDgc;
-    sum += built.model.field_geodetic({c - S(1.5), c, S(4e5)}).B_E;
-    sum += ed.dipole.vector().field_E(Vector3<S>(S(7e6), c, c));
+    sum += built.value.field(S(7e6), c, S(2) * c).B_NEDgc;
+    sum += built.value.field_geodetic({c - S(1.5), c, S(4e5)}).B_E;
+    sum += ed.value.vector().field_E(Vector3<S>(S(7e6), c, c));
     sum +=
         rebuilt.field_E(Vector3<S>(S(7e6), c, c)) + from_series.field_E(Vector3<S>(c, S(7e6), c));
     sum += geodetic_from_position_E<S>(Vector3<S>(S(7e6), c, c)).height_m * Vector3<S>::Ones();
   }
   const auto cmp =
-      compare_dipole_igrf(ed.dipole.apply_to(report_case<S>()), built.model, S(0), S(10), 50);
+      compare_dipole_igrf(ed.value.apply_to(report_case<S>()), built.value, S(0), S(10), 50);
   Eigen::internal::set_is_malloc_allowed(true);
   const long after = test::allocation_count.load();
   CHECK(cmp.samples == 50);

@@ -13,7 +13,7 @@ double igrf_worst_official_error_nT_from_other_tu() {
   for (const auto& row : rows) {
     const Eigen::Vector3d B =
         dipole::make_igrf_model<double>(row.number("decimal_year"))
-            .model
+            .value
             .field(row.number("radius_km") * 1e3, row.number("colatitude_deg") * deg,
                    row.number("east_longitude_deg") * deg)
             .B_NEDgc *

@@ -46,11 +46,11 @@ TEMPLATE_TEST_CASE("the series model equals the rebuilt model at any year", "[ig
     CHECK(fast.decimal_year() == double(t));  // the year is kept as a double
     // g interpolated in S from two rounded epoch values, against g interpolated in double and
     // rounded once: a few roundings, 4 eps.
-    CHECK(std::abs(fast.g_T(1, 0) - slow.model.g_T(1, 0)) <=
-          S(4) * std::numeric_limits<S>::epsilon() * std::abs(slow.model.g_T(1, 0)));
+    CHECK(std::abs(fast.g_T(1, 0) - slow.value.g_T(1, 0)) <=
+          S(4) * std::numeric_limits<S>::epsilon() * std::abs(slow.value.g_T(1, 0)));
     const bool at_epoch = t <= S(2025) && std::fmod(t, S(5)) == S(0);
     for (const Vector3<S>& r : r_E) {
-      const Vector3<S> B = slow.model.field_E(r);
+      const Vector3<S> B = slow.value.field_E(r);
       if (at_epoch) {
         CHECK(fast.field_E(r) == B);  // w = 0: the same folded weights, bit for bit
       } else {

@@ -217,8 +217,8 @@ TEST_CASE("SV equals a central difference of the field in time inside a segment"
     const double t = t0 + h + (5.0 - 2.0 * h) * u(rng);  // t +- h stays inside the segment
     const Eigen::Vector3d r_E = random_point(rng, k);
     const auto m = make_igrf_derivative_model<double>(t);
-    const Eigen::Vector3d cd = (make_igrf_model<double>(t + h).model.field_E(r_E) -
-                                make_igrf_model<double>(t - h).model.field_E(r_E)) /
+    const Eigen::Vector3d cd = (make_igrf_model<double>(t + h).value.field_E(r_E) -
+                                make_igrf_model<double>(t - h).value.field_E(r_E)) /
                                (2.0 * h);
     const double B = m.field_E(r_E).norm();
     INFO("t " << t << " r_E " << r_E.transpose());
@@ -362,9 +362,9 @@ TEST_CASE("the epoch dipole's rate dipole gives the SV of the degree-1 model",
     const Eigen::Vector3d sv = m1.secular_variation_E_T_per_yr(r_E);
     INFO("t " << t << " r_E " << r_E.transpose());
     const double eps = std::numeric_limits<double>::epsilon();
-    CHECK((dip.dipole.vector_rate_per_yr().field_E(r_E) - sv).norm() <=
+    CHECK((dip.value.vector_rate_per_yr().field_E(r_E) - sv).norm() <=
           test::short_formula_rel<double> * sv.norm() + 4.0 * eps * m1.field_E(r_E).norm() / 5.0);
-    worst = std::max(worst, (dip.dipole.vector_rate_per_yr().field_E(r_E) - sv).norm() /
+    worst = std::max(worst, (dip.value.vector_rate_per_yr().field_E(r_E) - sv).norm() /
                                 (eps * m1.field_E(r_E).norm() / 5.0));
   }
   WARN("rate dipole vs degree-1 SV: worst " << worst << " eps |B| / step");

@@ -38,7 +38,7 @@ template <class S>
 igrf_model<S> model_at(S year) {
   const auto built = make_igrf_model<S>(year);
   REQUIRE(built.ok());
-  return built.model;
+  return built.value;
 }
 
 }  // namespace
@@ -136,8 +136,8 @@ TEST_CASE("degrees 11-13 are zero before 2000 and ramp in over 1995-2000", "[igr
   CHECK(std::abs(model_at(1997.5).g_T(11, 0) - 1.35e-9) <= 1e-24);
   // So before 1995 the degree-10 and degree-13 models give the same field, bit for bit (the
   // extra terms have zero weights).
-  const auto m10 = make_igrf_model<double>(1990.0, 10).model;
-  const auto m13 = make_igrf_model<double>(1990.0, 13).model;
+  const auto m10 = make_igrf_model<double>(1990.0, 10).value;
+  const auto m13 = make_igrf_model<double>(1990.0, 13).value;
   const Eigen::Vector3d r(4.1e6, -3.3e6, 3.9e6);
   CHECK(m10.field_E(r) == m13.field_E(r));
 }
@@ -169,13 +169,13 @@ TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail, and after 2030 a wa
     const auto built = make_igrf_model<S>(c.year);
     CHECK(built.status().problem == c.problem);
     CHECK(built.status().extrapolation_warning == c.warning);
-    CHECK(built.model.status().problem == c.problem);
-    const Vector3<S> B = built.model.field_E(Vector3<S>(S(7e6), S(0), S(0)));
+    CHECK(built.value.status().problem == c.problem);
+    const Vector3<S> B = built.value.field_E(Vector3<S>(S(7e6), S(0), S(0)));
     if (c.problem == igrf_problem::none) {
       CHECK(B.allFinite());
     } else {
       CHECK(B.array().isNaN().all());  // a failed model cannot be used by mistake
-      CHECK(std::isnan(built.model.g_T(1, 0)));
+      CHECK(std::isnan(built.value.g_T(1, 0)));
     }
   }
 }
@@ -189,13 +189,13 @@ TEMPLATE_TEST_CASE("max_degree outside [1, 13] fails", "[igrf][time]", float, do
   for (int N = 1; N <= 13; ++N) {
     const auto built = make_igrf_model<S>(S(2020), N);
     REQUIRE(built.ok());
-    CHECK(built.model.max_degree() == N);
-    CHECK(built.model.g_T(N, 0) != S(0));
-    CHECK(built.model.g_T(N + 1, 0) == S(0));  // truncated
+    CHECK(built.value.max_degree() == N);
+    CHECK(built.value.g_T(N, 0) != S(0));
+    CHECK(built.value.g_T(N + 1, 0) == S(0));  // truncated
   }
   // The allowed range comes from the set, not from the message text.
   CHECK(allowed_degrees(igrf14).min_degree == 1);
   CHECK(allowed_degrees(igrf14).max_degree == 13);
   CHECK(std::string(to_string(igrf_problem::degree_out_of_range)).find("13") == std::string::npos);
-  CHECK(std::string(make_igrf_model<S>(S(2000)).model.set_name()) == "igrf14");
+  CHECK(std::string(make_igrf_model<S>(S(2000)).value.set_name()) == "igrf14");
 }

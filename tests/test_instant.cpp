@@ -1,10 +1,21 @@
 // The exact instant (include/dipole/instant.hpp): text in every scale and form to TAI seconds
 // and picoseconds, against values worked out by hand from the published scale offsets (TAI - UTC
 // from IERS Bulletin C, TT - TAI = 32.184 s, TAI - GPS = 19 s), never from the code under test.
+// At the end: the one result pattern of docs/style.md, checked at compile time.
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
+#include "dipole/attitude.hpp"
+#include "dipole/epoch_dipole.hpp"
+#include "dipole/igrf_model.hpp"
 #include "dipole/instant.hpp"
+#include "dipole/magnetometer.hpp"
+#include "dipole/orbit_field.hpp"
+#include "dipole/sgp4.hpp"
+#include "dipole/tle.hpp"
+#include "dipole/trajectory_field.hpp"
+#include "dipole/trajectory_interpolation.hpp"
 #include "support/catch.hpp"
 
 namespace {
@@ -143,4 +154,32 @@ TEST_CASE("offset_by and seconds_between") {
   CHECK(dipole::seconds_between(origin, tai_instant{1002, 250'000'000'000}) == 1.5);
   CHECK(dipole::offset_by(origin, -0.75).s == 1000);
   CHECK(dipole::offset_by(origin, -0.75).fraction == 0.0);
+}
+
+// docs/style.md, "Results and errors": nothing converts to bool, so `if (r)` cannot compile and
+// cannot be read two ways; every result has its value under one name.
+namespace {
+template <class... T>
+constexpr bool none_converts_to_bool = (!std::is_constructible_v<bool, T> && ...);
+static_assert(none_converts_to_bool<
+              dipole::time_error, dipole::tle_error, dipole::sgp4_error, dipole::instant_error,
+              dipole::interpolation_error, dipole::trajectory_field_error, dipole::param_error,
+              dipole::igrf_status, dipole::attitude_error, dipole::magnetometer_error,
+              dipole::sgp4_result, dipole::time_result<dipole::julian_date>,
+              dipole::igrf_model_result<double>, dipole::epoch_dipole_result<double>,
+              dipole::orbit_field_model_result<double>, dipole::attitude_result<double>,
+              dipole::magnetometer_build<double>>);
+static_assert(std::is_same_v<decltype(dipole::sgp4_result::value), dipole::teme_state>);
+static_assert(
+    std::is_same_v<decltype(dipole::epoch_dipole_result<double>::error), dipole::igrf_status>);
+}  // namespace
+
+TEST_CASE("Every result reads the same way: value, error, ok(), status()") {
+  const dipole::epoch_dipole_result<double> good = dipole::make_epoch_dipole<double>(2020.0);
+  const dipole::epoch_dipole_result<double> bad = dipole::make_epoch_dipole<double>(1850.0);
+  CHECK(good.ok());
+  CHECK(good.value.moment_Wbm > 0);
+  CHECK_FALSE(bad.ok());
+  CHECK(&bad.status() == &bad.error);
+  CHECK(bad.error.problem != dipole::igrf_problem::none);
 }

@@ -117,7 +117,7 @@ TEST_CASE("at a geographic pole D is measured from the given meridian's north",
   for (const double lat_deg : {90.0, -90.0}) {
     const double sign = lat_deg > 0.0 ? 1.0 : -1.0;
     const auto at = [&](double lon_deg) {
-      return m.model.field_geodetic(
+      return m.value.field_geodetic(
           {deg_to_rad<double>(lat_deg), deg_to_rad<double>(lon_deg), 400e3});
     };
     const Eigen::Vector3d B0 = at(0.0).B_NEDgd;

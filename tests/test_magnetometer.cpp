@@ -21,6 +21,7 @@ namespace {
 
 using dipole::magnetometer;
 using dipole::magnetometer_params;
+using dipole::make_magnetometer;
 using V = dipole::Vector3<double>;
 
 struct moments {
@@ -49,7 +50,7 @@ std::vector<V> run(const magnetometer<double>& m, const V& B_B, std::uint64_t fi
 }
 
 magnetometer<double> build(const magnetometer_params<double>& p) {
-  const auto b = magnetometer<double>::make(p);
+  const auto b = make_magnetometer<double>(p);
   REQUIRE(b.ok());
   return b.value;
 }
@@ -234,7 +235,7 @@ TEMPLATE_TEST_CASE("quantisation to whole LSBs, ties away from zero, exact satur
   p.sample_rate_Hz = S(10);
   p.lsb_T = S(13e-9);  // not a power of two
   p.range_T = S(8e-5);
-  auto made = magnetometer<S>::make(p);
+  auto made = make_magnetometer<S>(p);
   REQUIRE(made.ok());
   const magnetometer<S>& m = made.value;
   // floor(8e-5 / 13e-9) = floor(6153.846) = 6153 levels (by hand).
@@ -267,7 +268,7 @@ TEMPLATE_TEST_CASE("quantisation to whole LSBs, ties away from zero, exact satur
   // Ties: with a power-of-two LSB and no noise, y = 2.5 LSB exactly: rounds away from zero.
   magnetometer_params<S> q;
   q.lsb_T = S(0x1p-20);
-  auto exact = magnetometer<S>::make(q);
+  auto exact = make_magnetometer<S>(q);
   REQUIRE(exact.ok());
   const VS tie(S(2.5) * *q.lsb_T, S(-2.5) * *q.lsb_T, S(2.25) * *q.lsb_T);
   const VS got = exact.value.measure_S(tie, exact.value.drift_at(0));
@@ -276,7 +277,7 @@ TEMPLATE_TEST_CASE("quantisation to whole LSBs, ties away from zero, exact satur
   // Without an LSB, saturation clamps to the range itself.
   magnetometer_params<S> r;
   r.range_T = S(6.5e-5);
-  auto sat = magnetometer<S>::make(r);
+  auto sat = make_magnetometer<S>(r);
   REQUIRE(sat.ok());
   const VS in(S(1e-4), S(-7e-5), S(6.4e-5));
   CHECK(sat.value.measure_S(in, sat.value.drift_at(0)) == VS(S(6.5e-5), S(-6.5e-5), S(6.4e-5)));
@@ -294,7 +295,7 @@ TEMPLATE_TEST_CASE("a range that is a whole number of LSB keeps its top level", 
     magnetometer_params<S> p;
     p.lsb_T = lsb;
     p.range_T = range;
-    auto made = magnetometer<S>::make(p);
+    auto made = make_magnetometer<S>(p);
     REQUIRE(made.ok());
     const magnetometer<S>& m = made.value;
     // A field far beyond the range reads the top level: a whole count of LSB.
@@ -416,7 +417,7 @@ TEST_CASE("the parameters are validated, naming the field", "[magnetometer]") {
   for (const bad_case& c : cases) {
     magnetometer_params<double> p;
     c.set(p);
-    const auto made = magnetometer<double>::make(p);
+    const auto made = make_magnetometer<double>(p);
     INFO(dipole::to_string(c.field) << " " << dipole::to_string(c.problem));
     CHECK(made.error.field == c.field);
     CHECK(made.error.problem == c.problem);
@@ -431,7 +432,7 @@ TEST_CASE("a rejected sensor measures NaN, and the error names the bad value", "
   p.noise_density_T_rtHz = 1e-9;
   p.drift_sigma_T = 1e-8;
   p.drift_tau_s = -1;
-  const auto made = magnetometer<double>::make(p);
+  const auto made = make_magnetometer<double>(p);
   REQUIRE(!made.ok());
   CHECK(made.error.field == dipole::magnetometer_field::drift_tau);
   CHECK(made.error.value == -1.0);
@@ -497,11 +498,11 @@ TEST_CASE("sensor_id: two sensors on one seed get independent noise, and id 0 ke
   p.drift_tau_s = 50;
   p.sample_rate_Hz = 10;
   p.seed = 42;
-  const magnetometer<double> a = magnetometer<double>::make(p).value;
+  const magnetometer<double> a = make_magnetometer<double>(p).value;
   p.sensor_id = 1;
-  const magnetometer<double> b = magnetometer<double>::make(p).value;
+  const magnetometer<double> b = make_magnetometer<double>(p).value;
   p.sensor_id = 7;
-  const magnetometer<double> c = magnetometer<double>::make(p).value;
+  const magnetometer<double> c = make_magnetometer<double>(p).value;
   CHECK(a.sensor_id() == 0);
   CHECK(c.sensor_id() == 7);
   const double sigma_n = 1e-9 * std::sqrt(5.0);
@@ -535,7 +536,7 @@ TEST_CASE("the drift gain keeps full precision as dt / tau -> 0", "[magnetometer
     p.drift_sigma_T = 1e-7;
     p.drift_tau_s = tau_s;
     p.sample_rate_Hz = 1;
-    const magnetometer<double> m = magnetometer<double>::make(p).value;
+    const magnetometer<double> m = make_magnetometer<double>(p).value;
     const double x = 1.0 / tau_s;
     const double reference = 1e-7 * std::sqrt(-std::expm1(-2.0 * x));
     INFO("dt/tau " << x);

@@ -11,7 +11,7 @@ TEST_CASE("the sensor headers link from two translation units", "[magnetometer]"
   p.noise_density_T_rtHz = 2e-9;
   p.sample_rate_Hz = 2;  // sigma = 2e-9 T exactly
   p.seed = 5;
-  const auto m = dipole::magnetometer<double>::make(p);
+  const auto m = dipole::make_magnetometer<double>(p);
   REQUIRE(m.ok());
   // The model's white noise is sigma times random.hpp's normal of (seed, k, stream 0, axis).
   CHECK(m.value.white_noise_T(11)[1] == 2e-9 * dipole::standard_normal(5u, 0u, 11u, 1u));

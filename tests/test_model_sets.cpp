@@ -56,7 +56,7 @@ TEMPLATE_TEST_CASE("make_orbit_field_model validates, then builds the closed for
   const orbit_field_model_result<S> good = make_orbit_field_model(p);
   REQUIRE(good.ok());
   CHECK(good.status().problem == param_problem::none);
-  CHECK(good.model.field_O(S(123)) == orbit_field_model<S>(p).field_O(S(123)));  // same model
+  CHECK(good.value.field_O(S(123)) == orbit_field_model<S>(p).field_O(S(123)));  // same model
   orbit_params<S> bad = p;
   bad.radius_m = S(1e6);  // inside the Earth
   const orbit_field_model_result<S> r = make_orbit_field_model(bad);
@@ -75,7 +75,7 @@ TEST_CASE("igrf14 states its own numbers, and apps read them from the set", "[ig
   CHECK(y.first_year == 1900.0);
   CHECK(y.last_year == 2035.0);
   CHECK(allowed_degrees(igrf14).max_degree == 13);
-  CHECK(make_igrf_model<double>(igrf14.default_epoch_year).model.max_degree() == 13);
+  CHECK(make_igrf_model<double>(igrf14.default_epoch_year).value.max_degree() == 13);
 }
 
 TEMPLATE_TEST_CASE("a one-epoch set with a linear SV (WMM's layout) is data only",
@@ -84,11 +84,11 @@ TEMPLATE_TEST_CASE("a one-epoch set with a linear SV (WMM's layout) is data only
   const auto m = make_igrf_model<S>(2027.5, one_epoch_set);
   REQUIRE(m.ok());
   CHECK_FALSE(m.status().extrapolation_warning);
-  CHECK(m.model.max_degree() == 1);
+  CHECK(m.value.max_degree() == 1);
   // g10(2027.5) = -29000 + 2.5 * 8 nT, rounded once into S from the double evaluation:
   // half an ulp relative, 1 eps.
   const double g10 = (-29000.0 + 2.5 * 8.0) * 1e-9;
-  CHECK(std::abs(double(m.model.g_T(1, 0)) - g10) <= double(test::eps<S>) * std::abs(g10));
+  CHECK(std::abs(double(m.value.g_T(1, 0)) - g10) <= double(test::eps<S>) * std::abs(g10));
   CHECK(make_igrf_model<S>(2030.0, one_epoch_set).ok());
   CHECK_FALSE(make_igrf_model<S>(2030.0, one_epoch_set).status().extrapolation_warning);
   CHECK(make_igrf_model<S>(2024.99, one_epoch_set).status().problem ==
@@ -104,8 +104,8 @@ TEMPLATE_TEST_CASE("a one-epoch set with a linear SV (WMM's layout) is data only
   REQUIRE(series.model_at(2027.5, from_series).ok());
   const Vector3<S> r(S(4e6), S(-3e6), S(5e6));
   // One interpolation of folded weights against the fold of interpolated coefficients.
-  CHECK((from_series.field_E(r) - m.model.field_E(r)).norm() <=
-        test::igrf_synthesis_rel<S> * m.model.field_E(r).norm());
+  CHECK((from_series.field_E(r) - m.value.field_E(r)).norm() <=
+        test::igrf_synthesis_rel<S> * m.value.field_E(r).norm());
   // The epoch dipole follows the same rules.
   CHECK(make_epoch_dipole<S>(2027.5, one_epoch_set).ok());
   CHECK_FALSE(make_epoch_dipole<S>(2031.0, one_epoch_set).ok());
@@ -132,8 +132,8 @@ TEST_CASE("the decimal year stays a double in a float model", "[igrf][api]") {
   // 2024 + 1/8760 (one hour later) is not a float: a float year would round it to 2024.0001.
   const double year = 2024.0 + 1.0 / 8760.0;
   REQUIRE(double(float(year)) != year);
-  CHECK(make_igrf_model<float>(year).model.decimal_year() == year);
-  CHECK(make_epoch_dipole<float>(year).dipole.decimal_year == year);
+  CHECK(make_igrf_model<float>(year).value.decimal_year() == year);
+  CHECK(make_epoch_dipole<float>(year).value.decimal_year == year);
   const auto series = std::make_unique<igrf_series<float>>();
   igrf_model<float> m;
   REQUIRE(series->model_at(year, m).ok());
@@ -145,13 +145,13 @@ TEMPLATE_TEST_CASE("the epoch dipole is a vector_dipole equal to the degree-1 mo
   using S = TestType;
   const epoch_dipole_result<S> ed = make_epoch_dipole<S>(2025.0);
   REQUIRE(ed.ok());
-  const vector_dipole<S> d = ed.dipole.vector();
-  CHECK(d.moment_Wbm() == ed.dipole.moment_Wbm);
+  const vector_dipole<S> d = ed.value.vector();
+  CHECK(d.moment_Wbm() == ed.value.moment_Wbm);
   // Pole angles through m_hat and atan2 against the direct atan2 of the coefficients: a few
   // roundings of unit-size numbers, 4 eps times pi.
-  CHECK(std::abs(d.pole_colat_rad() - ed.dipole.tilt_rad) <= S(4) * test::eps<S> * S(3.2));
-  CHECK(std::abs(d.pole_lon_rad() - ed.dipole.pole_lon_rad) <= S(4) * test::eps<S> * S(3.2));
-  const auto deg1 = make_igrf_model<S>(2025.0, 1).model;
+  CHECK(std::abs(d.pole_colat_rad() - ed.value.tilt_rad) <= S(4) * test::eps<S> * S(3.2));
+  CHECK(std::abs(d.pole_lon_rad() - ed.value.pole_lon_rad) <= S(4) * test::eps<S> * S(3.2));
+  const auto deg1 = make_igrf_model<S>(2025.0, 1).value;
   for (const Vector3<S>& r : {Vector3<S>(S(7e6), S(0), S(0)), Vector3<S>(S(0), S(0), S(-7e6)),
                               Vector3<S>(S(3e6), S(-4e6), S(5e6))}) {
     const Vector3<S> B = deg1.field_E(r);
@@ -179,7 +179,7 @@ TEMPLATE_TEST_CASE("the comparison's per-sample errors make its statistics", "[i
                    float, double) {
   using S = TestType;
   const orbit_params<S> p = report_case<S>();
-  const auto igrf = make_igrf_model<S>(2025.0).model;
+  const auto igrf = make_igrf_model<S>(2025.0).value;
   std::vector<dipole_igrf_sample<S>> seen;
   const dipole_igrf_comparison<S> c = compare_dipole_igrf(
       p, igrf, S(5), S(20), 300, [&](const dipole_igrf_sample<S>& e) { seen.push_back(e); });

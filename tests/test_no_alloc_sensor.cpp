@@ -22,8 +22,8 @@ TEMPLATE_TEST_CASE("attitude, random and magnetometer allocate nothing", "[alloc
   Eigen::internal::set_is_malloc_allowed(false);
   S sum = 0;
   {
-    const auto series = dipole::attitude_series<S>::make(knots, 3);
-    const auto inertial = dipole::attitude_source<S>::inertial(h, h, S(0), S(0));
+    const auto series = dipole::make_attitude_series<S>(knots, 3);
+    const auto inertial = dipole::make_inertial_attitude<S>(h, h, S(0), S(0));
     const dipole::attitude_source<S> sources[] = {
         inertial.value, dipole::attitude_source<S>::orbit_aligned(),
         dipole::attitude_source<S>::from_series(series.value)};
@@ -33,14 +33,14 @@ TEMPLATE_TEST_CASE("attitude, random and magnetometer allocate nothing", "[alloc
     p.drift_tau_s = S(20);
     p.lsb_T = S(1e-8);
     p.range_T = S(1e-4);
-    const auto made = dipole::magnetometer<S>::make(p);
+    const auto made = dipole::make_magnetometer<S>(p);
     dipole::magnetometer_run<S> run(made.value, 7);
     const V r(S(7e6), S(0), S(0)), v(S(0), S(7.5e3), S(0)), B_N(S(2e-5), S(-1e-5), S(3e-5));
     for (int k = 0; k < 100; ++k) {
       for (const auto& src : sources) {
         const auto a = src.at(S(k), r, v);
-        const V B_B = dipole::field_B(a.sample, B_N);
-        sum += dipole::field_rate_B(a.sample, B_N, V(S(1e-8), S(0), S(0)))[0] + run.next(B_B)[1];
+        const V B_B = dipole::field_B(a.value, B_N);
+        sum += dipole::field_rate_B(a.value, B_N, V(S(1e-8), S(0), S(0)))[0] + run.next(B_B)[1];
       }
       sum += S(dipole::standard_normal(3u, 1u, std::uint64_t(k), 2u));
     }

@@ -50,14 +50,14 @@ TEST_CASE("Epoch elements outside the theory give codes 1 and 2 at every time") 
     el.eccentricity = c.ecc;
     el.mean_motion_rad_s = c.n_rad_s;
     const dipole::sgp4 sat(el);
-    CHECK(sat.initial_error().code == c.code);
+    CHECK(sat.initial_error().problem == c.code);
     // The value is SI: the eccentricity, or the mean motion in rad/s as given.
     CHECK(sat.initial_error().value ==
           (c.code == dipole::sgp4_error_code::mean_motion ? c.n_rad_s : c.ecc));
     for (double t : {0.0, 100.0, -100.0}) {
       const dipole::sgp4_result r = sat.propagate_minutes(t);
-      CHECK(r.error.code == c.code);
-      CHECK(r.state.position_m.isZero());
+      CHECK(r.error.problem == c.code);
+      CHECK(r.value.position_m.isZero());
     }
   }
 }
@@ -67,11 +67,11 @@ TEST_CASE("Code 5 (sub-orbital epoch elements) is not raised: decay shows as cod
   CHECK(sat.initial_error().ok());
   CHECK(sat.propagate_minutes(0.0).ok());  // tcppver.out lists this state
   const dipole::sgp4_result later = sat.propagate_minutes(60.0);
-  CHECK(later.error.code == dipole::sgp4_error_code::decayed);
+  CHECK(later.error.problem == dipole::sgp4_error_code::decayed);
   // The radius in metres (SI): below one WGS-72 Earth radius, and not a value in Earth radii.
   CHECK(later.error.value < 6378135.0);
   CHECK(later.error.value > 1000.0);
-  CHECK(std::string(dipole::to_string(later.error.code)).find("decayed") != std::string::npos);
+  CHECK(std::string(dipole::to_string(later.error.problem)).find("decayed") != std::string::npos);
 }
 
 TEST_CASE("propagate_minutes() depends on the time alone, not on earlier calls") {
@@ -85,8 +85,8 @@ TEST_CASE("propagate_minutes() depends on the time alone, not on earlier calls")
     INFO("t = " << tm);
     const dipole::sgp4_result a = fresh.propagate_minutes(tm);
     const dipole::sgp4_result b = used.propagate_minutes(tm);
-    CHECK(a.state.position_m == b.state.position_m);  // bit for bit
-    CHECK(a.state.velocity_m_s == b.state.velocity_m_s);
+    CHECK(a.value.position_m == b.value.position_m);  // bit for bit
+    CHECK(a.value.velocity_m_s == b.value.velocity_m_s);
   }
 }
 
@@ -100,7 +100,7 @@ TEST_CASE("Parsing and propagating allocate nothing") {
     dipole::tle t;
     const bool ok = dipole::parse_tle(lines[0], lines[1], t).ok();
     const dipole::sgp4 sat(t);
-    for (int k = -10; k <= 10; ++k) sum += sat.propagate_minutes(144.0 * k).state.position_m[0];
+    for (int k = -10; k <= 10; ++k) sum += sat.propagate_minutes(144.0 * k).value.position_m[0];
     sum += ok ? 1.0 : 0.0;
   }
   Eigen::internal::set_is_malloc_allowed(true);
@@ -125,16 +125,16 @@ TEST_CASE("float's cost, measured: rounding the elements and the time to float")
   f.mean_motion_rad_s = round_to_float(el.mean_motion_rad_s);
   const dipole::sgp4 exact(el), rounded(f);
   const double day = 1440.0;
-  const double elements_cost_m = (rounded.propagate_minutes(day).state.position_m -
-                                  exact.propagate_minutes(day).state.position_m)
+  const double elements_cost_m = (rounded.propagate_minutes(day).value.position_m -
+                                  exact.propagate_minutes(day).value.position_m)
                                      .norm();
   CHECK(elements_cost_m > 10.0);  // measured 18.6 m
   CHECK(elements_cost_m < 100.0);
   // The time since epoch as float seconds (ulp 7.8 ms near one day): the along-track error.
   const double t_s = day * 60.0 + 0.123456789;
   const double t_float_min = round_to_float(t_s) / 60.0;
-  const double time_cost_m = (exact.propagate_minutes(t_float_min).state.position_m -
-                              exact.propagate_minutes(t_s / 60.0).state.position_m)
+  const double time_cost_m = (exact.propagate_minutes(t_float_min).value.position_m -
+                              exact.propagate_minutes(t_s / 60.0).value.position_m)
                                  .norm();
   CHECK(time_cost_m > 5.0);  // measured 11.9 m
   CHECK(time_cost_m < 60.0);
@@ -175,7 +175,7 @@ TEST_CASE("Non-finite elements and inclinations outside [0, pi] are refused by n
     dipole::sgp4_elements el = good;
     el.*c.field = c.value;
     const dipole::sgp4 sat(el);
-    CHECK(sat.initial_error().code == c.code);
+    CHECK(sat.initial_error().problem == c.code);
     CHECK(std::string(sat.initial_error().element) == c.element);
     if (std::isnan(c.value)) {
       CHECK(std::isnan(sat.initial_error().value));
@@ -183,8 +183,8 @@ TEST_CASE("Non-finite elements and inclinations outside [0, pi] are refused by n
       CHECK(sat.initial_error().value == c.value);
     }
     const dipole::sgp4_result r = sat.propagate_s(600.0);
-    CHECK(r.error.code == c.code);
-    CHECK(r.state.position_m.isZero());
+    CHECK(r.error.problem == c.code);
+    CHECK(r.value.position_m.isZero());
   }
   // The limits themselves are allowed: i = 0 and i = pi (equatorial, direct and retrograde).
   for (double i : {0.0, static_cast<double>(dipole::constants::pi)}) {
@@ -192,7 +192,7 @@ TEST_CASE("Non-finite elements and inclinations outside [0, pi] are refused by n
     el.inclination_rad = i;
     const dipole::sgp4_result r = dipole::sgp4(el).propagate_s(600.0);
     CHECK(r.ok());
-    CHECK(r.state.position_m.allFinite());
+    CHECK(r.value.position_m.allFinite());
   }
 }
 
@@ -201,8 +201,8 @@ TEST_CASE("propagate_s takes seconds: the same state as propagate_minutes at t /
   const dipole::sgp4 sat(t);
   for (double seconds : {-86400.0, 0.0, 5400.0, 86400.0}) {
     // Same arithmetic after the one division by 60: identical bits.
-    CHECK(sat.propagate_s(seconds).state.position_m ==
-          sat.propagate_minutes(seconds / 60.0).state.position_m);
+    CHECK(sat.propagate_s(seconds).value.position_m ==
+          sat.propagate_minutes(seconds / 60.0).value.position_m);
   }
   // From a UTC instant: 90 min after the epoch (epoch_utc + 90/1440 day).
   const dipole::julian_date epoch = t.epoch_utc();
@@ -211,6 +211,6 @@ TEST_CASE("propagate_s takes seconds: the same state as propagate_minutes at t /
   CHECK(std::fabs(s - 5400.0) < 1e-9);  // rounding of jd2 (ulp 1.1e-16 day = 1e-11 s), x 86400
   // 10 us of time moves the ISS by < 0.1 m; the position difference bounds the time error.
   CHECK(
-      (sat.propagate_s(s).state.position_m - sat.propagate_minutes(90.0).state.position_m).norm() <
+      (sat.propagate_s(s).value.position_m - sat.propagate_minutes(90.0).value.position_m).norm() <
       1e-3);
 }

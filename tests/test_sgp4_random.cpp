@@ -48,7 +48,7 @@ TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO ele
     REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
     const dipole::sgp4 sat(elements, options_of(row));
     const dipole::sgp4_result r = sat.propagate_minutes(row.number("t_min"));
-    REQUIRE(static_cast<int>(r.error.code) == static_cast<int>(row.number("error")));
+    REQUIRE(static_cast<int>(r.error.problem) == static_cast<int>(row.number("error")));
     if (!r.ok()) continue;
     if (sat.deep_space()) ++deep;
     if (sat.deep_space() && elements.inclination_rad < 0.2) ++lyddane;
@@ -56,8 +56,8 @@ TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO ele
     const char* axes[3] = {"x", "y", "z"};
     for (int j = 0; j < 3; ++j) {
       const double dr =
-          std::fabs(r.state.position_m[j] / 1000.0 - row.number(std::string(axes[j]) + "_km"));
-      const double dv = std::fabs(r.state.velocity_m_s[j] / 1000.0 -
+          std::fabs(r.value.position_m[j] / 1000.0 - row.number(std::string(axes[j]) + "_km"));
+      const double dv = std::fabs(r.value.velocity_m_s[j] / 1000.0 -
                                   row.number(std::string("v") + axes[j] + "_km_s"));
       CHECK(dr < position_tolerance_km);
       CHECK(dv < velocity_tolerance_km_s);

@@ -154,7 +154,7 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
     if (failure != expected_failures().end() && rec.lines.size() == 1 && previous_line &&
         rec.lines[0].r_km[0] == previous_line->r_km[0]) {
       const dipole::sgp4_result r = sat.propagate_minutes(0.0);
-      CHECK(static_cast<int>(r.error.code) == failure->second);
+      CHECK(static_cast<int>(r.error.problem) == failure->second);
       continue;
     }
 
@@ -166,8 +166,8 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
       const dipole::sgp4_result r = sat.propagate_minutes(times[k]);
       REQUIRE(r.ok());
       for (int j = 0; j < 3; ++j) {
-        const double dr = std::fabs(r.state.position_m[j] / 1000.0 - e.r_km[j]);
-        const double dv = std::fabs(r.state.velocity_m_s[j] / 1000.0 - e.v_km_s[j]);
+        const double dr = std::fabs(r.value.position_m[j] / 1000.0 - e.r_km[j]);
+        const double dv = std::fabs(r.value.velocity_m_s[j] / 1000.0 - e.v_km_s[j]);
         if (dr > worst_r_km) {
           worst_r_km = dr;
           worst_r_catalog = rec.catalog;
@@ -189,7 +189,7 @@ TEST_CASE("SGP4 reproduces Vallado's verification set (WGS-72, improved mode)") 
       // The listing stops early: the next scheduled time fails with the published code.
       REQUIRE(failure != expected_failures().end());
       const dipole::sgp4_result r = sat.propagate_minutes(times[rec.lines.size()]);
-      CHECK(static_cast<int>(r.error.code) == failure->second);
+      CHECK(static_cast<int>(r.error.problem) == failure->second);
     } else {
       CHECK(failure == expected_failures().end());
     }

@@ -2,9 +2,11 @@
 // of malformed line giving its own error with line and column.
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
@@ -214,7 +216,6 @@ TEST_CASE("Each kind of malformed line gives its own error, line and column") {
     dipole::tle t;
     const dipole::tle_error e = dipole::parse_tle(c.line1, c.line2, t);
     CHECK(!e.ok());
-    CHECK(static_cast<bool>(e));
     CHECK(e.problem == c.problem);
     CHECK(e.line == c.line);
     CHECK(e.column == c.column);
@@ -279,4 +280,45 @@ TEST_CASE("The last day of the year parses, and the epoch as a UTC Julian date")
   const dipole::julian_date later{2460310.5, 0.25 + 90.0 / 86400.0};
   // Tolerance: the rounding of 90/86400 in jd2 (ulp 5.6e-17 day) times 86400 s is 4.8e-12 s.
   CHECK(std::fabs(dipole::seconds_since_epoch(t, later) - 86490.0) <= 1e-11);
+}
+
+TEST_CASE("Catalogue numbers: Alpha-5 written and read back, and its letters without I and O") {
+  char five[6];
+  std::uint32_t back = 0;
+  std::size_t wrong = 0;
+  for (std::uint32_t n = 0; n <= 339999; ++n) {
+    if (!dipole::encode_catalog_number(n, five) ||
+        !dipole::decode_catalog_number(five, back).ok() || back != n)
+      ++wrong;
+  }
+  CHECK(wrong == 0);
+  // Published Alpha-5 examples (Space-Track's Alpha-5 note): A = 10, J = 18 (I skipped),
+  // P = 23 (O skipped), Z = 33.
+  const std::pair<std::uint32_t, const char*> known[] = {
+      {25544, "25544"}, {100000, "A0000"}, {180000, "J0000"}, {230000, "P0000"}, {339999, "Z9999"}};
+  for (const auto& [n, text] : known) {
+    REQUIRE(dipole::encode_catalog_number(n, five));
+    CHECK(std::string(five) == text);
+  }
+  CHECK_FALSE(dipole::encode_catalog_number(340000, five));
+  CHECK(dipole::decode_catalog_number("I0000", back).problem == dipole::tle_problem::bad_alpha5);
+  CHECK(dipole::decode_catalog_number("O1234", back).problem == dipole::tle_problem::bad_alpha5);
+  CHECK_FALSE(dipole::decode_catalog_number("1234", back).ok());
+}
+
+TEST_CASE("A TLE's epoch as an exact instant equals the same time read as text") {
+  // ISS (ZARYA), epoch 08264.51782528: day 264 of 2008 = 2008-09-20, and 0.51782528 day =
+  // 44740.104192 s exactly (8 decimals of a day are multiples of 864 us) = 12:25:40.104192.
+  dipole::tle t;
+  REQUIRE(dipole::parse_tle("1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
+                            "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537",
+                            t)
+              .ok());
+  dipole::tai_instant want;
+  REQUIRE(dipole::parse_instant("2008-09-20T12:25:40.104192Z", dipole::time_scale::utc,
+                                {true, false}, want)
+              .ok());
+  const dipole::tai_instant got = dipole::tle_epoch_instant(t);
+  CHECK(got.s == want.s);
+  CHECK(got.ps == want.ps);
 }

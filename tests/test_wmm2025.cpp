@@ -46,7 +46,7 @@ geodetic_ned_field<double> wmm_field(const wmm_test_value& p) {
   const auto built = make_igrf_model<double>(p.year, wmm2025);
   REQUIRE(built.ok());
   REQUIRE_FALSE(built.status().extrapolation_warning);
-  return built.model.field_geodetic(
+  return built.value.field_geodetic(
       {deg_to_rad<double>(p.lat_deg), deg_to_rad<double>(p.lon_deg), p.height_km * 1000.0});
 }
 
@@ -74,14 +74,14 @@ TEST_CASE("wmm2025 rejects years outside 2025.0-2030.0 and never warns inside", 
     const auto m = make_igrf_model<double>(t, wmm2025);
     CHECK(m.ok());
     CHECK_FALSE(m.status().extrapolation_warning);
-    CHECK(m.model.max_degree() == 12);
-    CHECK(std::string(m.model.set_name()) == "wmm2025");
+    CHECK(m.value.max_degree() == 12);
+    CHECK(std::string(m.value.set_name()) == "wmm2025");
   }
   for (const double t :
        {std::nextafter(2025.0, 0.0), std::nextafter(2030.0, 3000.0), 2035.0, 2020.0}) {
     const auto m = make_igrf_model<double>(t, wmm2025);
     CHECK(m.status().problem == igrf_problem::year_out_of_range);
-    CHECK(std::isnan(m.model.field_E(Eigen::Vector3d(7e6, 0.0, 0.0))[0]));
+    CHECK(std::isnan(m.value.field_E(Eigen::Vector3d(7e6, 0.0, 0.0))[0]));
   }
   CHECK(make_igrf_model<double>(2026.0, 13, wmm2025).status().problem ==
         igrf_problem::degree_out_of_range);
@@ -95,7 +95,7 @@ TEST_CASE("wmm2025's time rule is g(2025.0) + (t - 2025.0) dg/dt with one epoch"
   // The model's long double value narrowed once, the expectation's 3 double roundings: 4 ulp
   // of 3e4 nT.
   const double tol_T = 4.0 * 29351.8e-9 * std::numeric_limits<double>::epsilon();
-  const auto at = [](double t) { return make_igrf_model<double>(t, wmm2025).model; };
+  const auto at = [](double t) { return make_igrf_model<double>(t, wmm2025).value; };
   CHECK(std::abs(at(2025.0).g_T(1, 0) - -29351.8e-9) <= tol_T);
   CHECK(std::abs(at(2027.5).g_T(1, 0) - (-29351.8 + 2.5 * 12.0) * 1e-9) <= tol_T);
   CHECK(std::abs(at(2030.0).g_T(1, 1) - (-1410.8 + 5.0 * 9.7) * 1e-9) <= tol_T);

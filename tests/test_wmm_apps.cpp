@@ -188,7 +188,7 @@ TEST_CASE("dipole-field --model wmm --max-degree N is WMM2025 truncated at N", "
   std::string header;
   const auto out = numbers_of(r.out, header);
   REQUIRE(out.size() == 1);
-  const auto m12 = dipole::make_igrf_model<double>(2028.25, dipole::wmm2025).model;
+  const auto m12 = dipole::make_igrf_model<double>(2028.25, dipole::wmm2025).value;
   const double colat = 71.0 / deg_per_rad, lon = 33.0 / deg_per_rad;
   const Eigen::Vector3d full = m12.field(6.9e6, colat, lon).B_NEDgc * 1e9;
   // dipole-field's field: the degree-4 WMM series at the year (igrf_series::field_E) on the
@@ -243,8 +243,8 @@ TEST_CASE("dipole-csv --model wmm: WMM2025 at the orbit's known first position",
   const Eigen::Vector3d got(out[0][1], out[0][2], out[0][3]);
   const Eigen::Vector3d r_E(7e6, 0.0, 0.0);
   const Eigen::Vector3d wmm =
-      dipole::make_igrf_model<double>(2027.5, dipole::wmm2025).model.field_E(r_E);
-  const Eigen::Vector3d igrf = dipole::make_igrf_model<double>(2027.5).model.field_E(r_E);
+      dipole::make_igrf_model<double>(2027.5, dipole::wmm2025).value.field_E(r_E);
+  const Eigen::Vector3d igrf = dipole::make_igrf_model<double>(2027.5).value.field_E(r_E);
   // The same synthesis at the same exact position: only the output rotation (identity at
   // GMST 0) could round, 4 eps |B|.
   CHECK((got - wmm).norm() <= 4 * std::numeric_limits<double>::epsilon() * wmm.norm());

@@ -8,8 +8,8 @@
 #include <thread>
 #include <vector>
 
-#include "support/catch.hpp"
 #include "dipole/io/worker_threads.hpp"
+#include "support/catch.hpp"
 
 using dipole::io::worker_threads;
 

@@ -10,10 +10,10 @@
 
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/row_stream.hpp"
+#include "dipole/io/write_behind.hpp"
 #include "support/catch.hpp"
 #include "support/temp_file.hpp"
 #include "support/text_file.hpp"
-#include "dipole/io/write_behind.hpp"
 
 using dipole::io::write_behind;
 using dipole::io::writeback;

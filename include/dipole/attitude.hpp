@@ -34,6 +34,7 @@
 #include <type_traits>
 
 #include "dipole/frames.hpp"
+#include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 
 namespace dipole {
@@ -113,21 +114,11 @@ inline attitude_message message(const attitude_error& e) noexcept {
 
 /// An attitude sample, or why there is none (then the sample is NaN).
 template <class S>
-struct attitude_result {
-  attitude_sample<S> sample;
-  attitude_error error;
-
-  bool ok() const noexcept { return error.ok(); }
-};
+using attitude_result = result<attitude_sample<S>, attitude_error>;
 
 /// A value built by a factory (a series, an attitude source), or why it could not be built.
 template <class T>
-struct attitude_build {
-  T value;
-  attitude_error error;
-
-  bool ok() const noexcept { return error.ok(); }
-};
+using attitude_build = result<T, attitude_error>;
 
 /// One sample of an attitude time series: time [s] and the quaternion of C_BN (convention above).
 template <class S>
@@ -186,34 +177,9 @@ class attitude_series {
   static_assert(std::is_floating_point_v<S>, "dipole: attitude needs a floating-point S");
 
  public:
-  /// Checks every sample (finite time, strictly increasing, finite unit quaternion) and returns
-  /// the series or the first failure with its index. O(count), nothing allocated.
-  static attitude_build<attitude_series> make(const quaternion_sample<S>* samples,
-                                              std::size_t count) noexcept {
-    attitude_build<attitude_series> out{attitude_series(), {}};
-    if (samples == nullptr || count < 2) {
-      out.error = {attitude_problem::too_few_samples, 0, static_cast<double>(count)};
-      return out;
-    }
-    for (std::size_t i = 0; i < count; ++i) {
-      const quaternion_sample<S>& k = samples[i];
-      if (!std::isfinite(k.t_s)) {
-        out.error = {attitude_problem::time_not_finite, i, static_cast<double>(k.t_s)};
-        return out;
-      }
-      if (i > 0 && !(k.t_s > samples[i - 1].t_s)) {
-        out.error = {attitude_problem::times_not_increasing, i, static_cast<double>(k.t_s)};
-        return out;
-      }
-      const attitude_problem q = detail::check_quaternion(k.qw, k.qx, k.qy, k.qz);
-      if (q != attitude_problem::none) {
-        out.error = {q, i, detail::quaternion_bad_value(k.qw, k.qx, k.qy, k.qz)};
-        return out;
-      }
-    }
-    out.value = attitude_series(samples, count);
-    return out;
-  }
+  template <class T>
+  friend attitude_build<attitude_series<T>> make_attitude_series(const quaternion_sample<T>*,
+                                                                 std::size_t) noexcept;
 
   /// An empty series: at() reports too_few_samples.
   attitude_series() noexcept = default;
@@ -267,6 +233,36 @@ class attitude_series {
   std::size_t count_ = 0;
 };
 
+/// Checks every sample (finite time, strictly increasing, finite unit quaternion) and returns
+/// the series or the first failure with its index. O(count), nothing allocated.
+template <class S>
+attitude_build<attitude_series<S>> make_attitude_series(const quaternion_sample<S>* samples,
+                                                        std::size_t count) noexcept {
+  attitude_build<attitude_series<S>> out{attitude_series<S>(), {}};
+  if (samples == nullptr || count < 2) {
+    out.error = {attitude_problem::too_few_samples, 0, static_cast<double>(count)};
+    return out;
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const quaternion_sample<S>& k = samples[i];
+    if (!std::isfinite(k.t_s)) {
+      out.error = {attitude_problem::time_not_finite, i, static_cast<double>(k.t_s)};
+      return out;
+    }
+    if (i > 0 && !(k.t_s > samples[i - 1].t_s)) {
+      out.error = {attitude_problem::times_not_increasing, i, static_cast<double>(k.t_s)};
+      return out;
+    }
+    const attitude_problem q = detail::check_quaternion(k.qw, k.qx, k.qy, k.qz);
+    if (q != attitude_problem::none) {
+      out.error = {q, i, detail::quaternion_bad_value(k.qw, k.qx, k.qy, k.qz)};
+      return out;
+    }
+  }
+  out.value = attitude_series<S>(samples, count);
+  return out;
+}
+
 /// The orbit-aligned (nadir-pointing) attitude at the state (r_N [m], v_N [m/s]): body axes =
 /// orbit-frame axes, C_BN = dcm_ON(r, v) and omega_BN_B = omega_ON_O(r, v) (frames.hpp; an
 /// in-plane acceleration is assumed, as there).
@@ -288,20 +284,9 @@ class attitude_source {
  public:
   enum class kind : unsigned char { inertial, orbit_aligned, series };
 
-  /// Inertially fixed: C_BN of the unit quaternion (qw, qx, qy, qz) (normalised), omega = 0.
-  static attitude_build<attitude_source> inertial(const S& qw, const S& qx, const S& qy,
-                                                  const S& qz) noexcept {
-    attitude_build<attitude_source> out{attitude_source(kind::inertial), {}};
-    const attitude_problem p = detail::check_quaternion(qw, qx, qy, qz);
-    if (p != attitude_problem::none) {
-      out.error = {p, 0, detail::quaternion_bad_value(qw, qx, qy, qz)};
-      out.value.fixed_ = detail::nan_attitude<S>();
-      return out;
-    }
-    const Eigen::Quaternion<S> q = Eigen::Quaternion<S>(qw, qx, qy, qz).normalized();
-    out.value.fixed_ = {q.toRotationMatrix(), Vector3<S>::Zero()};
-    return out;
-  }
+  template <class T>
+  friend attitude_build<attitude_source<T>> make_inertial_attitude(const T&, const T&, const T&,
+                                                                   const T&) noexcept;
   /// Body axes = orbit-frame axes (orbit_aligned_attitude).
   static attitude_source orbit_aligned() noexcept { return attitude_source(kind::orbit_aligned); }
   /// A quaternion time series (the series' samples must outlive the source).
@@ -330,6 +315,23 @@ class attitude_source {
   attitude_sample<S> fixed_;
   attitude_series<S> series_;
 };
+
+/// Inertially fixed: C_BN of the unit quaternion (qw, qx, qy, qz) (normalised), omega = 0.
+template <class S>
+attitude_build<attitude_source<S>> make_inertial_attitude(const S& qw, const S& qx, const S& qy,
+                                                          const S& qz) noexcept {
+  attitude_build<attitude_source<S>> out{attitude_source<S>(attitude_source<S>::kind::inertial),
+                                         {}};
+  const attitude_problem p = detail::check_quaternion(qw, qx, qy, qz);
+  if (p != attitude_problem::none) {
+    out.error = {p, 0, detail::quaternion_bad_value(qw, qx, qy, qz)};
+    out.value.fixed_ = detail::nan_attitude<S>();
+    return out;
+  }
+  const Eigen::Quaternion<S> q = Eigen::Quaternion<S>(qw, qx, qy, qz).normalized();
+  out.value.fixed_ = {q.toRotationMatrix(), Vector3<S>::Zero()};
+  return out;
+}
 
 /// The field in body axes [T]: B_B = C_BN B_N.
 template <class S>

@@ -8,6 +8,7 @@
 
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/params.hpp"
+#include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"
 
@@ -72,13 +73,7 @@ struct epoch_dipole {
 /// An epoch dipole and how its build went (same rules as make_igrf_model: fails outside
 /// allowed_years(set), warns after set.warn_after_year). On failure the numbers are NaN.
 template <class S>
-struct epoch_dipole_result {
-  epoch_dipole<S> dipole;
-  igrf_status build_status;
-
-  bool ok() const noexcept { return build_status.ok(); }
-  const igrf_status& status() const noexcept { return build_status; }
-};
+using epoch_dipole_result = result<epoch_dipole<S>, igrf_status>;
 
 /// The epoch dipole of `set` (default igrf14) at decimal_year [year]: linear interpolation
 /// between the epochs, the secular variation after the last one (docs/igrf-notes.md, "Time").
@@ -91,10 +86,10 @@ epoch_dipole_result<S> make_epoch_dipole(double decimal_year,
   using std::sqrt;
   epoch_dipole_result<S> out;
   const S nan = std::numeric_limits<S>::quiet_NaN();
-  out.dipole = {decimal_year, nan, Vector3<S>::Constant(nan), nan, nan,
-                nan,          nan, Vector3<S>::Constant(nan)};
-  out.build_status = check_igrf_request(static_cast<long double>(decimal_year), 1, set);
-  if (!out.build_status.ok()) return out;
+  out.value = {decimal_year, nan, Vector3<S>::Constant(nan), nan, nan,
+               nan,          nan, Vector3<S>::Constant(nan)};
+  out.error = check_igrf_request(static_cast<long double>(decimal_year), 1, set);
+  if (!out.error.ok()) return out;
   const igrf_time_point when(set, static_cast<long double>(decimal_year));
   long double g10 = 0.0L, g11 = 0.0L, h11 = 0.0L;
   Vector3<S> rate = Vector3<S>::Zero();  // the rates of (g11, h11, g10)
@@ -115,7 +110,7 @@ epoch_dipole_result<S> make_epoch_dipole(double decimal_year,
   }
   const long double B0 = sqrt(g10 * g10 + g11 * g11 + h11 * h11);
   const long double a = set.reference_radius_m;
-  epoch_dipole<S>& d = out.dipole;
+  epoch_dipole<S>& d = out.value;
   d.reference_radius_m = scalar_cast<S>(a);
   d.g1_E = Vector3<S>(scalar_cast<S>(g11), scalar_cast<S>(h11), scalar_cast<S>(g10));
   d.B0_T = scalar_cast<S>(B0);

@@ -21,6 +21,7 @@
 #include "dipole/geodetic.hpp"
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/ned.hpp"
+#include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 
 namespace dipole {
@@ -405,15 +406,10 @@ class igrf_model {
   friend struct igrf_batch_access<S>;
 };
 
-/// A model and how its build went: the model holds its own status (status(), ok()). On failure
+/// A model and how its build went (the model holds its own status too). On failure
 /// the model returns NaN.
 template <class S>
-struct igrf_model_result {
-  igrf_model<S> model;
-
-  bool ok() const noexcept { return model.ok(); }
-  const igrf_status& status() const noexcept { return model.status(); }
-};
+using igrf_model_result = result<igrf_model<S>, igrf_status>;
 
 /// The one validating factory: the model of `set` (default igrf14) at decimal_year [year],
 /// truncated at max_degree. Fails (status().problem) for a non-finite year, a year outside
@@ -424,7 +420,8 @@ igrf_model_result<S> make_igrf_model(double decimal_year, int max_degree,
                                      const igrf_coefficient_set& set = igrf14) noexcept {
   static_assert(std::is_floating_point_v<S>, "dipole: make_igrf_model needs a floating-point S");
   igrf_model_result<S> out;
-  out.model.rebuild(decimal_year, max_degree, set);
+  out.value.rebuild(decimal_year, max_degree, set);
+  out.error = out.value.status();  // the model keeps its own status too
   return out;
 }
 

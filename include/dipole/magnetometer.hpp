@@ -48,6 +48,7 @@
 
 #include "dipole/attitude.hpp"
 #include "dipole/random.hpp"
+#include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 
 namespace dipole {
@@ -228,12 +229,7 @@ class magnetometer;
 
 /// A magnetometer, or why its parameters were rejected (then a sensor whose every output is NaN).
 template <class S>
-struct magnetometer_build {
-  magnetometer<S> value;
-  magnetometer_error error;
-
-  bool ok() const noexcept { return error.ok(); }
-};
+using magnetometer_build = result<magnetometer<S>, magnetometer_error>;
 
 namespace detail {
 
@@ -286,14 +282,8 @@ class magnetometer {
     return 2 * id + drift_stream;
   }
 
-  /// Validates and builds; on failure the error names the field and its value, and the sensor
-  /// returned measures NaN (every output: measure_S, unquantised_S, the noise, the drift, the
-  /// accessors), so that a failure that is not checked cannot pass for a measurement.
-  static magnetometer_build<S> make(const magnetometer_params<S>& p) noexcept {
-    const magnetometer_error e = validate(p);
-    if (!e.ok()) return {failed(), e};
-    return {magnetometer(p), {}};
-  }
+  template <class T>
+  friend magnetometer_build<T> make_magnetometer(const magnetometer_params<T>&) noexcept;
 
   /// A perfect sensor (identity, no errors), read at 1 Hz.
   magnetometer() noexcept : magnetometer(magnetometer_params<S>{}) {}
@@ -475,6 +465,16 @@ class magnetometer {
   bool has_lsb_ = false;
   S lsb_ = S(0), max_count_ = S(0), top_ = S(0);
 };
+
+/// Validates and builds; on failure the error names the field and its value, and the sensor
+/// returned measures NaN (every output: measure_S, unquantised_S, the noise, the drift, the
+/// accessors), so that a failure that is not checked cannot pass for a measurement.
+template <class S>
+magnetometer_build<S> make_magnetometer(const magnetometer_params<S>& p) noexcept {
+  const magnetometer_error e = validate(p);
+  if (!e.ok()) return {magnetometer<S>::failed(), e};
+  return {magnetometer<S>(p), {}};
+}
 
 /// A run of consecutive samples from first_sample on: measures sample() and steps the drift.
 /// A run started at k0 gives, for every k >= k0, the bytes a run from 0 gives for k.

@@ -56,17 +56,25 @@ Matrix3<S> gradient_NED(const Matrix3<S>& G_E, const Matrix3<S>& dcm_NED_E) noex
   return dcm_NED_E * G_E * dcm_NED_E.transpose();
 }
 
-/// The Earth-fixed position [m] of the point at radius radius_m [m], colatitude colat_rad
-/// [rad] and east longitude lon_rad [rad]: r (sin th cos ph, sin th sin ph, cos th).
+/// The Earth-fixed position [m] of the point at radius radius_m [m] from the sines and cosines
+/// of its colatitude (st, ct) and east longitude (sp, cp): r (st cp, st sp, ct).
+template <class S>
+Vector3<S> position_E_from_spherical_trig(const S& radius_m, const S& st, const S& ct, const S& sp,
+                                          const S& cp) noexcept {
+  DIPOLE_REQUIRE_SCALAR(S);
+  return Vector3<S>(radius_m * st * cp, radius_m * st * sp, radius_m * ct);
+}
+
+/// The same from the colatitude colat_rad [rad] and east longitude lon_rad [rad]:
+/// r (sin th cos ph, sin th sin ph, cos th).
 template <class S>
 Vector3<S> position_E_from_spherical(const S& radius_m, const S& colat_rad,
                                      const S& lon_rad) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   using std::cos;
   using std::sin;
-  const S st = sin(colat_rad);
-  return Vector3<S>(radius_m * st * cos(lon_rad), radius_m * st * sin(lon_rad),
-                    radius_m * cos(colat_rad));
+  return position_E_from_spherical_trig<S>(radius_m, sin(colat_rad), cos(colat_rad), sin(lon_rad),
+                                           cos(lon_rad));
 }
 
 /// Geocentric spherical coordinates of a point.

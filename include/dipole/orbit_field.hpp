@@ -5,6 +5,7 @@
 
 #include "dipole/constants.hpp"
 #include "dipole/params.hpp"
+#include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 
 namespace dipole {
@@ -170,13 +171,7 @@ class orbit_field_model {
 /// A closed-form model and the validation of the parameters it was built from. On failure
 /// (ok() false) the model is built anyway but its values mean nothing.
 template <class S>
-struct orbit_field_model_result {
-  orbit_field_model<S> model;
-  param_error error;
-
-  bool ok() const noexcept { return error.ok(); }
-  const param_error& status() const noexcept { return error; }
-};
+using orbit_field_model_result = result<orbit_field_model<S>, param_error>;
 
 /// The one validating factory of the closed form: validate(p), then the model. No exceptions.
 template <class S>

@@ -24,6 +24,7 @@
 
 #include "dipole/constants.hpp"
 #include "dipole/detail/sgp4_deep_space.hpp"
+#include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/sidereal_time.hpp"
 #include "dipole/tle.hpp"
@@ -63,16 +64,15 @@ enum class sgp4_error_code : int {
   out_of_range = 8             ///< (this library) the epoch inclination is not in [0, pi]
 };
 
-/// What went wrong, if anything: the code, the offending value in SI (eccentricity [1], mean
+/// What went wrong, if anything: the problem, the offending value in SI (eccentricity [1], mean
 /// motion [rad/s], semi-latus rectum or radius [m], inclination [rad]) and, for an epoch
 /// element, its name (the sgp4_elements member).
 struct sgp4_error {
-  sgp4_error_code code = sgp4_error_code::none;
+  sgp4_error_code problem = sgp4_error_code::none;
   double value = 0.0;
   const char* element = "";  ///< the sgp4_elements member at fault, or "" if not one
 
-  constexpr bool ok() const noexcept { return code == sgp4_error_code::none; }
-  constexpr explicit operator bool() const noexcept { return !ok(); }
+  constexpr bool ok() const noexcept { return problem == sgp4_error_code::none; }
 };
 
 /// A description of each code, e.g. for a CLI's one-line message.
@@ -121,12 +121,7 @@ struct teme_state {
 };
 
 /// The result of one propagation: the state when error.ok(), else the error (state zero).
-struct sgp4_result {
-  teme_state state;
-  sgp4_error error;
-
-  bool ok() const noexcept { return error.ok(); }
-};
+using sgp4_result = result<teme_state, sgp4_error>;
 
 namespace detail::sgp4 {
 
@@ -673,8 +668,8 @@ sgp4_result basic_sgp4<S>::propagate_minutes(double t) const noexcept {
   }
   // r = r_k U; rdot = rdot_k U + (r fdot)_k V, in er and er/min x ke, then SI.
   const double speed_m_s = earth_radius_m * k.ke_er15_per_min / 60.0;
-  out.state.position_m = (radius_k * earth_radius_m) * radial;
-  out.state.velocity_m_s =
+  out.value.position_m = (radius_k * earth_radius_m) * radial;
+  out.value.velocity_m_s =
       speed_m_s * (radial_velocity_k * radial + transverse_velocity_k * transverse);
   return out;
 }

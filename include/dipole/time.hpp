@@ -27,6 +27,8 @@
 #include <cstddef>
 #include <limits>
 
+#include "dipole/result.hpp"
+
 namespace dipole {
 
 /// A two-part Julian date: the instant jd1 + jd2 days. Split it any way; functions here return
@@ -122,17 +124,11 @@ struct time_error {
   double value = 0.0;
 
   constexpr bool ok() const noexcept { return problem == time_problem::none; }
-  constexpr explicit operator bool() const noexcept { return !ok(); }
 };
 
 /// A value or the reason there is none (value is meaningless unless ok()).
 template <class T>
-struct time_result {
-  T value{};
-  time_error error{};
-
-  constexpr bool ok() const noexcept { return error.ok(); }
-};
+using time_result = result<T, time_error>;
 
 /// The name of a field, e.g. "month".
 constexpr const char* to_string(time_field f) noexcept {
@@ -284,7 +280,7 @@ constexpr double utc_day_length_s(long mjd, const leap_second_table& table) noex
 /// in the last minute of a day that ends with a leap second.
 inline time_error validate(const utc_civil& t,
                            const leap_second_table& table = default_leap_seconds()) noexcept {
-  if (const time_error e = detail::check_table_usable(table)) return e;
+  if (const time_error e = detail::check_table_usable(table); !e.ok()) return e;
   if (!std::isfinite(t.second)) return {time_field::second, time_problem::not_finite, t.second};
   if (t.year > 9999)
     return {time_field::year, time_problem::out_of_range, static_cast<double>(t.year)};
@@ -333,7 +329,7 @@ struct utc_day_seconds {
 };
 inline time_result<utc_day_seconds> split_utc(const julian_date& utc,
                                               const leap_second_table& table) noexcept {
-  if (const time_error e = check_table_usable(table)) return {{}, e};
+  if (const time_error e = check_table_usable(table); !e.ok()) return {{}, e};
   if (!std::isfinite(utc.jd1) || !std::isfinite(utc.jd2))
     return {{}, {time_field::julian_date, time_problem::not_finite, utc.jd1 + utc.jd2}};
   const double a = utc.jd1 - 2400000.5;
@@ -405,7 +401,7 @@ inline time_result<julian_date> utc_to_tai(
 /// UTC from TAI (the inverse of utc_to_tai): the UTC day whose span holds the instant.
 inline time_result<julian_date> tai_to_utc(
     const julian_date& tai, const leap_second_table& table = default_leap_seconds()) noexcept {
-  if (const time_error e = detail::check_table_usable(table)) return {{}, e};
+  if (const time_error e = detail::check_table_usable(table); !e.ok()) return {{}, e};
   if (!std::isfinite(tai.jd1) || !std::isfinite(tai.jd2))
     return {{}, {time_field::julian_date, time_problem::not_finite, tai.jd1 + tai.jd2}};
   const double a = tai.jd1 - 2400000.5;

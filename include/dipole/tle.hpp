@@ -10,11 +10,13 @@
 // Propagation is separate (dipole/sgp4.hpp): these are mean elements of the SGP4 theory, which
 // only make sense to that propagator.
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
 
 #include "dipole/constants.hpp"
+#include "dipole/instant.hpp"
 #include "dipole/time.hpp"
 
 namespace dipole {
@@ -45,7 +47,6 @@ struct tle_error {
   int column = 0;  ///< 1-based column of the offending character (0: the whole line)
 
   constexpr bool ok() const noexcept { return problem == tle_problem::none; }
-  constexpr explicit operator bool() const noexcept { return !ok(); }
 };
 
 /// A short description of a problem, e.g. "checksum does not match".
@@ -480,6 +481,43 @@ inline tle_error parse_tle_text(std::string_view text, tle& out,
   }
   if (count < 3) return {tle_problem::missing_line, 2, 0};
   return parse_tle(lines[0], lines[1], lines[2], out, options);
+}
+
+/// The catalogue number written in five TLE columns: five digits (leading blanks allowed), or
+/// Alpha-5, a letter A-Z without I and O standing for 10..33 followed by four digits
+/// (0 .. 339999), by the parser's own rule for columns 3-7 of line 1.
+constexpr tle_error decode_catalog_number(std::string_view five, std::uint32_t& out) noexcept {
+  if (five.size() != 5) return {tle_problem::line_length, 1, 3};
+  char line[8] = {'1', ' ', five[0], five[1], five[2], five[3], five[4], ' '};
+  return detail::tle_parse::columns(std::string_view(line, 8), 1).catalog(out);
+}
+
+/// The catalogue number n as a TLE writes it in five columns: five digits below 100000, Alpha-5
+/// up to 339999 (the inverse of decode_catalog_number); false above.
+constexpr bool encode_catalog_number(std::uint32_t n, char (&out)[6]) noexcept {
+  if (n > 339999) return false;
+  constexpr char letters[] = "ABCDEFGHJKLMNPQRSTUVWXYZ";  // 10..33, without I and O
+  std::uint32_t low = n;
+  if (n >= 100000) {
+    out[0] = letters[n / 10000 - 10];
+    low = n % 10000;
+  } else {
+    out[0] = char('0' + n / 10000);
+    low = n % 10000;
+  }
+  for (int k = 4; k >= 1; --k, low /= 10) out[k] = char('0' + low % 10);
+  out[5] = '\0';
+  return true;
+}
+
+/// The element set's epoch as an exact instant. Columns 25-32 hold eight decimals of a day,
+/// whole multiples of 864 microseconds: exact in picoseconds (the day counts 86400 s, as SGP4's
+/// time does).
+inline tai_instant tle_epoch_instant(const tle& t) noexcept {
+  const long mjd = long(std::llround(t.epoch_jd_day - 2400000.5));
+  const std::int64_t units = std::llround(t.epoch_day_fraction * 1e8);  // of 1e-8 day
+  const std::int64_t ps = units * 864000000;                            // 1e-8 day in ps
+  return {tai_at_utc_midnight(mjd) + ps / ps_per_s, ps % ps_per_s};
 }
 
 }  // namespace dipole

@@ -59,9 +59,10 @@ struct earth_orientation_inputs {
 /// Why a sample has no field.
 enum class trajectory_field_problem : unsigned char {
   none,
-  bad_time,         ///< the UTC instant or dUT1 is refused (see `time`)
-  year_not_valid,   ///< the model does not accept the sample's decimal year
-  state_not_finite  ///< a position or velocity component is NaN or infinite
+  bad_time,                ///< the UTC instant or dUT1 is refused (see `time`)
+  year_not_valid,          ///< the model does not accept the sample's decimal year
+  state_not_finite,        ///< a position or velocity component is NaN or infinite
+  attitude_not_available,  ///< the body frame's attitude cannot be had then (body_field.hpp)
 };
 
 constexpr const char* to_string(trajectory_field_problem p) noexcept {
@@ -71,6 +72,8 @@ constexpr const char* to_string(trajectory_field_problem p) noexcept {
     case trajectory_field_problem::year_not_valid:
       return "the decimal year is outside the model's validity";
     case trajectory_field_problem::state_not_finite: return "the state must be finite";
+    case trajectory_field_problem::attitude_not_available:
+      return "the attitude is not available at the sample";
   }
   return "unknown";
 }

@@ -57,7 +57,6 @@ struct interpolation_error {
   double span_end_s = 0.0;
 
   constexpr bool ok() const noexcept { return problem == interpolation_problem::none; }
-  constexpr explicit operator bool() const noexcept { return !ok(); }
 };
 
 /// What is allowed, as a sentence fragment.

@@ -84,11 +84,11 @@ class trajectory_dipole_model {
   const char* name() const noexcept { return "dipole"; }
 
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
-    return make_epoch_dipole<S>(decimal_year).dipole.vector().field_E(r_E_m);
+    return make_epoch_dipole<S>(decimal_year).value.vector().field_E(r_E_m);
   }
   field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
                                      const Vector3<S>& v_E_m_s) const noexcept {
-    const epoch_dipole<S> d = make_epoch_dipole<S>(decimal_year).dipole;
+    const epoch_dipole<S> d = make_epoch_dipole<S>(decimal_year).value;
     const vector_dipole<S> dip = d.vector();
     field_and_rate<S> out;
     out.B_E = dip.field_E(r_E_m);

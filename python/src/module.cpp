@@ -136,7 +136,7 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
   auto rate_T_s = std::make_unique<double[]>(rate ? rows * 3 : 0);
   {
     nb::gil_scoped_release release;
-    const io::dipole_rows model(p, *io::value_named(io::output_frame_names, opt.frame), rate);
+    const dipole::dipole_rows model(p, *io::value_named(io::output_frame_names, opt.frame), rate);
     double row[10];
     for (std::size_t k = 0; k < rows; ++k) {
       model.fill(times[k], row);
@@ -353,8 +353,8 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
         break;
       }
       for (int i = 0; i < 3; ++i) {
-        position_km[k * 3 + std::size_t(i)] = r.state.position_m[i] / 1000.0;
-        velocity_km_s[k * 3 + std::size_t(i)] = r.state.velocity_m_s[i] / 1000.0;
+        position_km[k * 3 + std::size_t(i)] = r.value.position_m[i] / 1000.0;
+        velocity_km_s[k * 3 + std::size_t(i)] = r.value.velocity_m_s[i] / 1000.0;
       }
     }
   }
@@ -363,8 +363,8 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
     if (!time_fail.ok())
       value_error(where + dipole::to_string(time_fail.field) + " " +
                   dipole::to_string(time_fail.problem));
-    value_error(where + "SGP4 error " + std::to_string(int(sgp4_problem.code)) + ": " +
-                dipole::to_string(sgp4_problem.code) + " (value " +
+    value_error(where + "SGP4 error " + std::to_string(int(sgp4_problem.problem)) + ": " +
+                dipole::to_string(sgp4_problem.problem) + " (value " +
                 dipole::io::shortest(sgp4_problem.value) + ")");
   }
   return nb::make_tuple(to_numpy(std::move(position_km), rows, 3),

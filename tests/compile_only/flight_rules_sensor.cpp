@@ -16,13 +16,13 @@ void check_noexcept() {
   static_assert(noexcept(dipole::standard_normal(1u, 0u, 2u, 3u)));
   static_assert(noexcept(dipole::deterministic_exp(-1.0)));
   static_assert(
-      noexcept(dipole::magnetometer<S>::make(std::declval<dipole::magnetometer_params<S>>())));
+      noexcept(dipole::make_magnetometer<S>(std::declval<dipole::magnetometer_params<S>>())));
   static_assert(noexcept(std::declval<const dipole::magnetometer<S>&>().measure_S(
       std::declval<const Vector3<S>&>(), std::declval<const dipole::magnetometer_drift&>())));
   static_assert(noexcept(std::declval<const dipole::magnetometer<S>&>().drift_at(5u)));
   static_assert(noexcept(
       std::declval<dipole::magnetometer_run<S>&>().next(std::declval<const Vector3<S>&>())));
-  static_assert(noexcept(dipole::attitude_series<S>::make(nullptr, 0)));
+  static_assert(noexcept(dipole::make_attitude_series<S>(nullptr, 0)));
   static_assert(noexcept(std::declval<const dipole::attitude_series<S>&>().at(S(0))));
   static_assert(noexcept(std::declval<const dipole::attitude_source<S>&>().at(
       S(0), std::declval<const Vector3<S>&>(), std::declval<const Vector3<S>&>())));
@@ -38,7 +38,7 @@ int main() {
   dipole::magnetometer_params<float> p;
   p.noise_density_T_rtHz = 1e-9f;
   p.lsb_T = 1e-8f;
-  const auto m = dipole::magnetometer<float>::make(p);
+  const auto m = dipole::make_magnetometer<float>(p);
   dipole::magnetometer_run<float> run(m.value, 10);
   const Vector3<float> out = run.next(Vector3<float>(2e-5f, 0, -1e-5f));
   const auto a = dipole::attitude_source<double>::orbit_aligned().at(

@@ -12,6 +12,6 @@ int main() {
                         "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537", t);
   if (!e.ok()) return 1;
   const dipole::sgp4 sat(t);
-  return sat.propagate_s(5400.0).ok() && sat.propagate_s(5400.0).state.position_m.allFinite() ? 0
+  return sat.propagate_s(5400.0).ok() && sat.propagate_s(5400.0).value.position_m.allFinite() ? 0
                                                                                               : 1;
 }

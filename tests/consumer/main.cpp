@@ -16,14 +16,14 @@ int main() {
                  to_string(built.status().problem));
     return 2;
   }
-  const Eigen::Vector3d H_O = built.model.field_O(100.0);  // tesla, orbit frame, at t = 100 s
+  const Eigen::Vector3d H_O = built.value.field_O(100.0);  // tesla, orbit frame, at t = 100 s
   const Eigen::Vector3d u_O = dipole::unit_vector(H_O);    // eq. (4): the direction cosines
   // README end
 
   std::printf("%.17g %.17g %.17g\n", H_O[0], H_O[1], H_O[2]);
   // K <= |H| <= 2K (docs/errata.md, C4) and |u| = 1 within 2 eps (the README's bound): the
   // package works, not just links.
-  const double K = built.model.field_scale_T();
+  const double K = built.value.field_scale_T();
   return (H_O.norm() >= K && H_O.norm() <= 2 * K &&
           std::abs(u_O.norm() - 1) <= 2 * std::numeric_limits<double>::epsilon())
              ? 0

@@ -35,8 +35,8 @@ int run() {
   const dipole::sgp4_result s = sat.propagate_s(dipole::seconds_since_epoch(t, utc.value));
   const auto series = std::make_unique<dipole::igrf_series<double>>(13);  // IGRF-14, 250 KB, once
   const dipole::trajectory_igrf_model<double> igrf(*series);
-  const auto f = dipole::field_along_trajectory(igrf, utc.value, s.state.position_m,
-                                                s.state.velocity_m_s, dipole::state_frame::teme,
+  const auto f = dipole::field_along_trajectory(igrf, utc.value, s.value.position_m,
+                                                s.value.velocity_m_s, dipole::state_frame::teme,
                                                 dipole::field_frame::ned, false);  // f.B_T [T]
   // An ephemeris instead: its state r_N [m], v_N [m/s] in GCRF (or EME2000, TEME, ITRF):
   const auto g =

@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
   // The magnetometer on the host, float as on the target, and its outputs sample by sample.
   dipole::Vector3<float> mag_host[2][c::magnetometer_samples];
   for (int noisy = 0; noisy < 2; ++noisy) {
-    const auto built = dipole::magnetometer<float>::make(
+    const auto built = dipole::make_magnetometer<float>(
         c::magnetometer_case<dipole::magnetometer_params<float>>(noisy != 0));
     if (!built.ok()) return 2;
     dipole::magnetometer_drift drift = built.value.drift_start();
@@ -227,8 +227,8 @@ int main(int argc, char** argv) {
       ls >> s >> k >> h[0] >> h[1] >> h[2] >> h[3] >> h[4] >> h[5];
       const dipole::sgp4_result r = sats[s].propagate_minutes(c::sgp4_minutes[k]);
       if (!r.ok()) return 2;
-      const dipole::Vector3<double>& p = r.state.position_m;
-      const dipole::Vector3<double>& v = r.state.velocity_m_s;
+      const dipole::Vector3<double>& p = r.value.position_m;
+      const dipole::Vector3<double>& v = r.value.velocity_m_s;
       for (int i = 0; i < 3; ++i) {
         sgp4_components += 2;
         sgp4_identical += (as_double(h[i]) == p[i]) + (as_double(h[3 + i]) == v[i]);

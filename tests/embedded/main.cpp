@@ -305,7 +305,7 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
     count_mark();
     const dipole::sgp4_result r = sat.propagate_minutes(opaque(c::sgp4_minutes[5]));
     count_mark();
-    sink_d = r.state.position_m[0];
+    sink_d = r.value.position_m[0];
     if (!e.ok()) return false;
 #else
     if (!e.ok()) {
@@ -318,8 +318,8 @@ __attribute__((noinline)) bool run_sgp4() noexcept {
         line("FAIL").word("sgp4").index(s).index(k).print();
         return false;
       }
-      const auto& p = r.state.position_m;
-      const auto& v = r.state.velocity_m_s;
+      const auto& p = r.value.position_m;
+      const auto& v = r.value.velocity_m_s;
       line("sgp4")
           .index(s)
           .index(k)
@@ -357,7 +357,7 @@ void probe_fma() noexcept {
 // promises to be the same on every IEEE-754 platform.
 __attribute__((noinline)) bool run_magnetometer() noexcept {
   for (int noisy = 0; noisy < 2; ++noisy) {
-    const auto built = dipole::magnetometer<float>::make(
+    const auto built = dipole::make_magnetometer<float>(
         c::magnetometer_case<dipole::magnetometer_params<float>>(noisy != 0));
     if (!built.ok()) {
       line("FAIL").word("magnetometer").index(noisy).print();

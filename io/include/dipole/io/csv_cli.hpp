@@ -270,7 +270,7 @@ inline bool build_params(const csv_options& opt, orbit_params<double>& p, std::s
       error = std::string("--epoch: ") + to_string(d.status().problem);
       return false;
     }
-    p = d.dipole.apply_to(p);
+    p = d.value.apply_to(p);
   }
   if (opt.inclination_deg) p.inclination_rad = deg_to_rad<double>(*opt.inclination_deg);
   if (opt.r0_km) p.radius_m = *opt.r0_km * 1000.0;

@@ -74,11 +74,7 @@ inline std::vector<flag> field_flags(field_options& opt) {
 /// The checks across flags after parsing: an empty string, or the one-line reason.
 inline std::string field_options_error(const field_options& opt,
                                        const std::vector<std::string>& given) {
-  if (was_given(given, "--max-degree") && opt.model == "dipole")
-    return "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm";
-  if (was_given(given, "--max-degree"))
-    return model_degree_error("--max-degree", opt.max_degree, set_of_model(opt.model));
-  return {};
+  return max_degree_for_model_error(opt.model, was_given(given, "--max-degree"), opt.max_degree);
 }
 
 }  // namespace dipole::io

@@ -93,4 +93,14 @@ inline std::string model_degree_error(const char* flag, long long degree,
          " for " + set.display_name;
 }
 
+/// --max-degree against --model, as dipole-field and dipole-track check it: the epoch dipole
+/// has no degree to truncate, and a series takes its own set's degrees. Empty, or the reason.
+inline std::string max_degree_for_model_error(const std::string& model, bool degree_given,
+                                              long long degree) {
+  if (!degree_given) return {};
+  if (model == "dipole")
+    return "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm";
+  return model_degree_error("--max-degree", degree, set_of_model(model));
+}
+
 }  // namespace dipole::io

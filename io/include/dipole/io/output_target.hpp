@@ -192,4 +192,15 @@ class output_target {
   int slot_ = -1;  ///< this target's entry in detail::pending_temps, or -1
 };
 
+/// After a failed write of errno `err` to `out`: the output is abandoned (no partial file), a
+/// closed pipe (| head) ends the program quietly with 128 + SIGPIPE, anything else is one line
+/// "program: cannot write NAME: reason" and exit status 1.
+inline int abandon_after_write_error(const char* program, output_target& out, int err) {
+  out.abandon();
+  if (err == EPIPE) return 128 + SIGPIPE;
+  std::fprintf(stderr, "%s: cannot write %s: %s\n", program, out.display_name().c_str(),
+               std::strerror(err));
+  return 1;
+}
+
 }  // namespace dipole::io

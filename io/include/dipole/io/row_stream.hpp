@@ -109,19 +109,6 @@ int stream_encoded_ranges(int fd, std::int64_t rows, std::size_t max_row_bytes, 
   return first_error;
 }
 
-/// stream_encoded_ranges with one row at a time: encode(k, out) writes row k at `out` (at most
-/// `max_row_bytes`) and returns the end of what it wrote.
-template <class Encode, class Progress>
-int stream_encoded_rows(int fd, std::int64_t rows, std::size_t max_row_bytes, int threads,
-                        const Encode& encode, const Progress& progress,
-                        writeback when = writeback::deferred) {
-  auto encode_range = [&](std::int64_t k_begin, std::int64_t k_end, char* out) {
-    for (std::int64_t k = k_begin; k < k_end; ++k) out = encode(k, out);
-    return out;
-  };
-  return stream_encoded_ranges(fd, rows, max_row_bytes, threads, encode_range, progress, when);
-}
-
 /// The rows a chunk holds and the values a row may have at most, for stream_filled_rows.
 inline constexpr std::size_t rows_per_chunk = 64;
 inline constexpr std::size_t max_row_values = 16;

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "dipole/attitude.hpp"
+#include "dipole/body_field.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/strict_number.hpp"
@@ -150,7 +151,7 @@ class sensor_setup {
       if (!detail::parse_list("--attitude-inertial", o.attitude_inertial, 4,
                               "qw,qx,qy,qz, four finite numbers", q, why))
         return false;
-      auto built = attitude_source<double>::inertial(q[0], q[1], q[2], q[3]);
+      auto built = make_inertial_attitude<double>(q[0], q[1], q[2], q[3]);
       if (!built.ok()) {
         why = detail::quaternion_problem_text("--attitude-inertial " + o.attitude_inertial,
                                               built.error);
@@ -220,7 +221,7 @@ class sensor_setup {
     }
     step_s_ = step_s.value_or(1.0);
     p.sample_rate_Hz = 1.0 / step_s_;
-    const magnetometer_build<double> built = magnetometer<double>::make(p);
+    const magnetometer_build<double> built = make_magnetometer<double>(p);
     if (!built.ok()) {
       const magnetometer_field f = built.error.field;
       const char* flag_name =
@@ -266,24 +267,14 @@ class sensor_setup {
     }
   }
 
-  /// The field of `model` at the state in body axes, with its body-frame rate if asked
-  /// (dB_B/dt = C_BN dB_N/dt - omega_BN_B x B_B); the rest of the sample (ITRF position,
-  /// geodetic) as field_along_trajectory gives it. t_s: the time since the first epoch.
+  /// The field of `model` at the state in the attitude's body axes, with its body-frame rate
+  /// if asked (dipole/body_field.hpp). t_s: the time since the first epoch.
   template <class Model>
   trajectory_field_sample<double> body_field(const Model& model, const julian_date& utc, double t_s,
                                              const Vector3<double>& r, const Vector3<double>& v,
                                              state_frame in_frame, bool rate,
                                              const earth_orientation_inputs& eo) const {
-    if (orbit_aligned())  // the body is the orbit frame: its field and rate as they are
-      return field_along_trajectory<double>(model, utc, r, v, in_frame, field_frame::orbit, rate,
-                                            eo);
-    trajectory_field_sample<double> f =
-        field_along_trajectory<double>(model, utc, r, v, in_frame, field_frame::gcrf, rate, eo);
-    const attitude_result<double> a = attitude_->at(t_s, r, v);  // r, v unused: not orbit
-    const Vector3<double> B_N = f.B_T;
-    f.B_T = field_B(a.sample, B_N);
-    if (rate) f.dB_dt_T_s = field_rate_B(a.sample, B_N, f.dB_dt_T_s);
-    return f;
+    return field_along_trajectory_B<double>(model, utc, t_s, r, v, in_frame, *attitude_, rate, eo);
   }
 
   /// What the magnetometer reads [T] at row j for the true field B_B [T].
@@ -351,7 +342,7 @@ class sensor_setup {
       samples_.push_back({seconds_between(eph.origin, at), q[0], q[1], q[2], q[3]});
       sample_line.push_back(line_no);
     }
-    const auto built = attitude_series<double>::make(samples_.data(), samples_.size());
+    const auto built = make_attitude_series<double>(samples_.data(), samples_.size());
     if (!built.ok()) {
       if (built.error.problem == attitude_problem::too_few_samples) {
         line_no = lines.size();

@@ -29,11 +29,7 @@ inline constexpr std::uint32_t max_catalog_number = 339999;
 inline bool parse_catalog_number(std::string_view text, std::uint32_t& out) {
   if (text.empty() || text.size() > 6) return false;
   const bool alpha5 = text.size() == 5 && text[0] >= 'A' && text[0] <= 'Z';
-  if (alpha5) {
-    // Columns 3-7 of a line 1: the parser's decoder (it refuses I and O).
-    const std::string line = "1 " + std::string(text);
-    return dipole::detail::tle_parse::columns(line, 1).catalog(out).ok();
-  }
+  if (alpha5) return dipole::decode_catalog_number(text, out).ok();
   std::uint32_t v = 0;
   for (const char c : text) {
     if (c < '0' || c > '9') return false;
@@ -46,14 +42,9 @@ inline bool parse_catalog_number(std::string_view text, std::uint32_t& out) {
 
 /// A catalogue number as a TLE writes it: five digits, or Alpha-5 from 100000 on.
 inline std::string catalog_text(std::uint32_t n) {
-  char buf[16];
-  if (n < 100000) {
-    std::snprintf(buf, sizeof buf, "%05u", unsigned(n));
-    return buf;
-  }
-  const char letters[] = "ABCDEFGHJKLMNPQRSTUVWXYZ";  // 10..33, without I and O
-  std::snprintf(buf, sizeof buf, "%c%04u", letters[n / 10000 - 10], unsigned(n % 10000));
-  return buf;
+  char five[6];
+  if (dipole::encode_catalog_number(n, five)) return five;
+  return std::to_string(n);  // beyond a TLE's columns: its digits
 }
 
 /// --norad ID: a catalogue number, stored as given (0 and empty mean "not given").
@@ -131,18 +122,6 @@ struct tle_source {
   tai_instant epoch;                   ///< the element set's epoch, exactly
   std::vector<std::uint32_t> in_file;  ///< the catalogue numbers of every set in the file
 };
-
-/// The TLE epoch as an instant. Columns 25-32 hold eight decimals of a day, which are whole
-/// multiples of 864 microseconds: exact in picoseconds (the day counts 86400 s, as SGP4's time).
-inline tai_instant tle_epoch_instant(const dipole::tle& t) {
-  const long mjd = long(std::llround(t.epoch_jd_day - 2400000.5));
-  const std::int64_t units = std::llround(t.epoch_day_fraction * 1e8);  // of 1e-8 day
-  const std::int64_t ps = units * 864000000;                            // 1e-8 day in ps
-  tai_instant at;
-  at.s = dipole::tai_at_utc_midnight(mjd) + ps / dipole::ps_per_s;
-  at.ps = ps % dipole::ps_per_s;
-  return at;
-}
 
 /// Reads the element sets of `path` (two- or three-line, blank lines skipped, every set checked)
 /// and keeps the first one, or the one numbered `norad` when `by_norad`. On failure `why` is one
@@ -222,7 +201,7 @@ inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t 
           " is before 1972; allowed: epochs from 1972 on (earlier UTC is not supported)";
     return false;
   }
-  out.epoch = tle_epoch_instant(out.elements);
+  out.epoch = dipole::tle_epoch_instant(out.elements);
   return true;
 }
 
@@ -235,7 +214,7 @@ inline dipole::sgp4_result tle_state_at(const dipole::sgp4& sat, const dipole::t
 /// "satellite has decayed (...) (SGP4 error 6, radius 6370.123 km)": the error and its value.
 inline std::string sgp4_failure_text(const dipole::sgp4_error& e) {
   char value[64];
-  switch (e.code) {
+  switch (e.problem) {
     case dipole::sgp4_error_code::semi_latus_rectum:
       std::snprintf(value, sizeof value, "semi-latus rectum %.6g km", e.value / 1000.0);
       break;
@@ -250,8 +229,8 @@ inline std::string sgp4_failure_text(const dipole::sgp4_error& e) {
       break;
     default: std::snprintf(value, sizeof value, "value %.6g", e.value); break;
   }
-  std::string text = std::string(dipole::to_string(e.code)) + " (SGP4 error " +
-                     std::to_string(int(e.code)) + ", " + value;
+  std::string text = std::string(dipole::to_string(e.problem)) + " (SGP4 error " +
+                     std::to_string(int(e.problem)) + ", " + value;
   if (e.element && *e.element) text += std::string(", element ") + e.element;
   return text + ")";
 }

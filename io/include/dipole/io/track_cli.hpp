@@ -153,11 +153,7 @@ inline std::string track_column_header(const std::string& frame, bool rate, bool
 /// need no input file.
 inline std::string track_model_options_error(const track_options& opt,
                                              const std::vector<std::string>& given) {
-  if (was_given(given, "--max-degree") && opt.model == "dipole")
-    return "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm";
-  if (was_given(given, "--max-degree"))
-    return model_degree_error("--max-degree", opt.max_degree, set_of_model(opt.model));
-  return {};
+  return max_degree_for_model_error(opt.model, was_given(given, "--max-degree"), opt.max_degree);
 }
 
 /// The degree the spherical-harmonic model is truncated at: --max-degree, or the model's own.

@@ -15,7 +15,9 @@
 #include <pthread.h>
 #include <sched.h>
 
+#include <algorithm>
 #include <cstddef>
+#include <thread>
 #include <vector>
 
 namespace dipole::io {
@@ -95,5 +97,11 @@ class worker_threads {
   bool has_allowed_ = false;
 #endif
 };
+
+/// The threads a run uses when --threads is not given: the machine's cores, at most 8 (more
+/// only wait on the one output file).
+inline int default_thread_count() {
+  return int(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
+}
 
 }  // namespace dipole::io
