@@ -1,5 +1,5 @@
 // Figure 3: CSV rows per second of dipole-csv's writer (dipole/io/row_stream.hpp over
-// dipole/io/csv_writer.hpp, fed by the app's own rows, dipole/io/field_rows.hpp, a chunk at a time) against
+// dipole/io/csv_writer.hpp, fed by the app's own rows, dipole/orbit_rows.hpp, a chunk at a time) against
 // the formatting limit: std::to_chars of the same numbers into memory, with no field evaluation
 // and no I/O.
 #include <benchmark/benchmark.h>

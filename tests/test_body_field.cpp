@@ -54,7 +54,10 @@ TEST_CASE("A turning body adds -omega x B_B to the turned rate") {
       model, utc, r_gcrf, v_gcrf, dipole::state_frame::gcrf, dipole::field_frame::gcrf, true, {});
   REQUIRE(f.ok());
   const auto a = source.at(50.0, r_gcrf, v_gcrf).value;
-  REQUIRE(std::abs(a.omega_BN_B.norm() - 3.141592653589793 / 200.0) <= 1e-15);
+  // |omega| = (the quarter turn's angle) / 100 s: the knots' sqrt(0.5) rounds (eps/2), and the
+  // angle from its half-angle cosine cos(pi/8) grows that by 1/sin(pi/8) = 2.6: 64 eps covers it.
+  const double w = 3.141592653589793 / 200.0;
+  REQUIRE(std::abs(a.omega_BN_B.norm() - w) <= 64 * 2.220446049250313e-16 * w);
   const Vector3<double> B_B = a.dcm_BN * n.B_T;
   const Vector3<double> dB_B = a.dcm_BN * n.dB_dt_T_s - a.omega_BN_B.cross(B_B);
   for (int i = 0; i < 3; ++i) {

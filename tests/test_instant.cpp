@@ -110,6 +110,13 @@ TEST_CASE("Each refused text has its own problem") {
   CHECK(refusal("2016-12-31T23:58:60Z") != instant_problem::none);
   CHECK(refusal("2016-12-31T23:59:60", time_scale::tai, {false, false}) ==
         instant_problem::second_60_not_utc);
+  // UTC starts at 1972-01-01T00:00:00 UTC = 00:00:10 TAI = 00:00:42.184 TT: earlier TAI and TT
+  // texts of 1972 have no UTC; the first UTC second is taken in every scale.
+  CHECK(refusal("1972-01-01T00:00:09.999", time_scale::tai, {false, false}) ==
+        instant_problem::before_utc_start);
+  CHECK(refusal("1972-01-01T00:00:00", time_scale::tt, {false, false}) ==
+        instant_problem::before_utc_start);
+  CHECK(parsed("1972-01-01T00:00:42.184", time_scale::tt, {false, false}).s == 10);
 }
 
 TEST_CASE("An instant's UTC day, second and civil fields, across the leap second") {
@@ -146,6 +153,17 @@ TEST_CASE("Unix times (no leap seconds) and instants") {
   CHECK(dipole::unix_us_of(at.s, 0.9999996) == unix_2017 * 1'000'000 + 1'000'000);
 }
 
+TEST_CASE("A Unix time's UTC Julian date, through the civil time") {
+  // 2016-12-31T23:59:59.5 UTC: MJD 57753, a day of 86401 SI seconds (it ends with a leap second),
+  // so the fraction is 86399.5 / 86401; Unix has no leap seconds: 17166 days after 1970-01-01.
+  const std::int64_t ns = (std::int64_t(17166) * day_s + 86399) * 1'000'000'000 + 500'000'000;
+  const auto jd = dipole::utc_julian_date_of_unix_ns(ns);
+  REQUIRE(jd.ok());
+  CHECK(jd.value.jd1 == 2400000.5 + 57753);
+  CHECK(jd.value.jd2 == 86399.5 / 86401.0);
+  CHECK_FALSE(dipole::utc_julian_date_of_unix_ns(0).ok());  // 1970: before UTC's span here
+}
+
 TEST_CASE("offset_by and seconds_between") {
   const tai_instant origin{1000, 750'000'000'000};
   const dipole::tai_seconds t = dipole::offset_by(origin, 0.5);
@@ -180,6 +198,5 @@ TEST_CASE("Every result reads the same way: value, error, ok(), status()") {
   CHECK(good.ok());
   CHECK(good.value.moment_Wbm > 0);
   CHECK_FALSE(bad.ok());
-  CHECK(&bad.status() == &bad.error);
-  CHECK(bad.error.problem != dipole::igrf_problem::none);
+  CHECK(bad.status().problem == dipole::igrf_problem::year_out_of_range);
 }

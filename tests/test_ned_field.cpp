@@ -85,6 +85,33 @@ TEST_CASE("The epoch dipole path equals the closed form of each year's dipole") 
   }
 }
 
+TEST_CASE("The epoch dipole on the ellipsoid, and its SV and gradient") {
+  const points p = random_points(40, true, 13u);
+  auto eval = std::make_unique<dipole::ned_field_evaluator>(dipole::ned_kind::geodetic);
+  eval->want_derivatives(true, true);
+  for (std::size_t k = 0; k < p.year.size(); ++k) {
+    double B[3];
+    eval->field_NED_years(1, &p.year[k], &p.r_or_h_m[k], &p.colat[k], &p.lon[k], B);
+    const auto d = dipole::make_epoch_dipole<double>(p.year[k]);
+    REQUIRE(d.ok());
+    const double st = std::sin(p.colat[k]), ct = std::cos(p.colat[k]);
+    const double sp = std::sin(p.lon[k]), cp = std::cos(p.lon[k]);
+    // Geodetic latitude = 90 deg - the colatitude: its sine is the colatitude's cosine.
+    const Vector3<double> r_E =
+        dipole::geocentric_from_geodetic_trig<double>(ct, st, sp, cp, p.r_or_h_m[k]).r_E;
+    const Matrix3<double> C = dipole::dcm_NED_E_from_trig<double>(st, ct, sp, cp);
+    const Vector3<double> want = C * d.value.vector().field_E(r_E);
+    for (int i = 0; i < 3; ++i) CHECK(B[i] == want[i]);
+    // The same year is prepared: the SV is the degree-1 rates' dipole, the gradient the closed
+    // form's, both in the point's geodetic NED basis.
+    const dipole::ned_derivatives g = eval->derivatives(p.r_or_h_m[k], p.colat[k], p.lon[k]);
+    const Vector3<double> sv = C * d.value.vector_rate_per_yr().field_E(r_E);
+    const Matrix3<double> G = dipole::gradient_NED<double>(d.value.vector().gradient_E(r_E), C);
+    for (int i = 0; i < 3; ++i) CHECK(g.sv_T_per_yr[i] == sv[i]);
+    CHECK((g.G_T_m - G).cwiseAbs().maxCoeff() == 0.0);
+  }
+}
+
 TEST_CASE("A refused year gives NaN and accepts() says so, and derivatives are the model's") {
   const auto series = std::make_unique<dipole::igrf_series<double>>(13);
   auto eval = std::make_unique<dipole::ned_field_evaluator>(*series, dipole::ned_kind::geocentric);

@@ -5,6 +5,8 @@
 // omega_BN_B x B_B (field_rate_B). An orbit-aligned body is the orbit frame itself: its sample is
 // field_along_trajectory's in field_frame::orbit, as it is.
 
+#include <limits>
+
 #include "dipole/attitude.hpp"
 #include "dipole/trajectory_field.hpp"
 

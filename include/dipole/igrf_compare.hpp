@@ -104,7 +104,7 @@ class dipole_igrf_accumulator {
 /// Compares orbit_field_model(p) (the closed-form tilted dipole of p's moment, tilt and pole
 /// longitude) with the IGRF `igrf` along p's orbit at t = t0_s + k dt_s, k = 0 .. num_samples-1
 /// (model_field_O), and hands each sample's errors to sink(const dipole_igrf_sample<S>&) as it
-/// goes. With p's dipole from make_epoch_dipole(year).dipole.apply_to() and a degree-1 igrf at
+/// goes. With p's dipole from make_epoch_dipole(year).value.apply_to() and a degree-1 igrf at
 /// the same year, every error is rounding (tests/test_igrf_compare.cpp).
 template <class S, class Sink>
 dipole_igrf_comparison<S> compare_dipole_igrf(const orbit_params<S>& p, const igrf_model<S>& igrf,

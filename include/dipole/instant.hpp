@@ -76,7 +76,8 @@ struct utc_split {
   double fraction;
 };
 
-/// The UTC day and second of the instant S + fraction [TAI s since the origin].
+/// The UTC day and second of the instant S + fraction [TAI s since the origin]; S from
+/// 1972-01-01T00:00:00 UTC on (S >= 10), where UTC starts.
 constexpr utc_split utc_from_tai(std::int64_t S, double fraction,
                                  const leap_second_table& table = default_leap_seconds()) noexcept {
   long mjd = tai_origin_mjd + long(S / 86400);
@@ -174,7 +175,29 @@ enum class instant_problem : unsigned char {
   not_a_leap_second,  ///< second 60 where the UTC day ends without a leap second
   civil,              ///< another refusal of the civil UTC time (civil_error says which)
   second_60_not_utc,  ///< second 60 in TAI, TT or GPS, which have no leap seconds
+  before_utc_start,   ///< a TAI, TT or GPS time before 1972-01-01T00:00:00 UTC (00:00:10 TAI)
 };
+
+/// What an instant_problem means, as a sentence fragment.
+constexpr const char* to_string(instant_problem p) noexcept {
+  switch (p) {
+    case instant_problem::none: return "ok";
+    case instant_problem::no_z: return "does not end with Z";
+    case instant_problem::malformed: return "is malformed";
+    case instant_problem::day_of_year_range: return "has a day of year out of range";
+    case instant_problem::month_range: return "has a month out of range (1-12)";
+    case instant_problem::before_1972: return "is before 1972 (earlier UTC is not supported)";
+    case instant_problem::day_range: return "has a day out of range for its month";
+    case instant_problem::hour_minute_range: return "has an hour or minute out of range";
+    case instant_problem::not_a_leap_second: return "is not a leap second";
+    case instant_problem::civil: return "is not a valid UTC time";
+    case instant_problem::second_60_not_utc:
+      return "has second 60, which exists only in UTC (TAI, TT and GPS have no leap seconds)";
+    case instant_problem::before_utc_start:
+      return "is before 1972-01-01T00:00:00 UTC (earlier UTC is not supported)";
+  }
+  return "unknown";
+}
 
 /// The error value of parse_instant: ok(), or the problem (and time.hpp's error for civil).
 struct instant_error {
@@ -263,6 +286,9 @@ inline instant_error parse_instant(
   } else if (ts == time_scale::gps) {  // TAI = GPS + 19 s
     s += tai_minus_gps_s;
   }
+  // UTC starts at 1972-01-01T00:00:00 UTC = 00:00:10 TAI: earlier instants have no UTC here.
+  if (s < tai_at_utc_midnight(tai_origin_mjd, table))
+    return fail(instant_problem::before_utc_start);
   out.s = s;
   out.ps = ps;
   return err;

@@ -6,9 +6,11 @@
 // may change on every point) or IGRF-14's epoch dipole (dipole/epoch_dipole.hpp); with it the
 // secular variation and the gradient tensor in the same NED basis (dipole/ned.hpp).
 //
-// This is what dipole-field and dipole.field compute; the io layer gives it degrees and
-// kilometres converted here's way (dipole/io/field_evaluator.hpp), so both give the same doubles.
-// Per point: noexcept and no allocation (the series is the caller's, shared and read-only).
+// This is what dipole-field and dipole.field compute: both reach it through the io layer's
+// dipole/io/field_evaluator.hpp, which converts their degrees and kilometres at the edge, so
+// both give the same doubles. Per point: noexcept and no allocation (the series is the caller's,
+// shared and read-only). An evaluator is about 76 KB (the 47 KB derivative model and a 28 KB
+// chunk of positions): put it on the heap on a small stack.
 
 #include <array>
 #include <cmath>

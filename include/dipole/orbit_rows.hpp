@@ -27,7 +27,7 @@ class dipole_rows {
   dipole_rows(const orbit_params<double>& p, orbit_row_frame frame, bool rate)
       : p_(p), model_(p), frame_(frame), rate_(rate) {}
 
-  std::size_t columns() const { return rate_ ? 10 : 7; }
+  std::size_t columns() const noexcept { return rate_ ? 10 : 7; }
 
   void fill(double t, double* row) const noexcept {
     Vector3<double> H, dH = Vector3<double>::Zero();
@@ -87,7 +87,7 @@ class igrf_rows {
             orbit_row_frame frame, bool rate)
       : p_(p), model_(model), frame_(frame), rate_(rate) {}
 
-  std::size_t columns() const { return rate_ ? 10 : 7; }
+  std::size_t columns() const noexcept { return rate_ ? 10 : 7; }
 
   void fill(double t, double* row) const noexcept {
     const state_N<double> s = circular_state_N(p_, t);
@@ -171,7 +171,7 @@ class run_rows {
            std::int64_t first_index)
       : dipole_(dipole), igrf_(igrf), t0_s_(t0_s), dt_s_(dt_s), first_index_(first_index) {}
 
-  std::size_t columns() const { return dipole_.columns(); }
+  std::size_t columns() const noexcept { return dipole_.columns(); }
 
   /// Rows k0 .. k0 + n - 1 (n <= igrf_rows::max_block), row k0 + j's values from
   /// rows + j * stride; with the spherical harmonics, one vectorised synthesis for them all.

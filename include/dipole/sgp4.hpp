@@ -75,7 +75,7 @@ struct sgp4_error {
   constexpr bool ok() const noexcept { return problem == sgp4_error_code::none; }
 };
 
-/// A description of each code, e.g. for a CLI's one-line message.
+/// A description of each problem, e.g. for a CLI's one-line message.
 constexpr const char* to_string(sgp4_error_code c) noexcept {
   switch (c) {
     case sgp4_error_code::none: return "no error";

@@ -391,13 +391,11 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     in.set("--dut1", dut1_s, opt.dut1_s);
     in.set("--xp-arcsec", xp_arcsec, opt.xp_arcsec);
     in.set("--yp-arcsec", yp_arcsec, opt.yp_arcsec);
-    in.check(io::track_flags(opt), [&] {
-      if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
-        return std::string(
-            "--frame 'body' needs an attitude (dipole-track --attitude...); allowed here: "
-            "gcrf, teme, itrf, ned, orbit");
-      return io::track_model_options_error(opt, in.given);
-    });
+    in.check(io::track_flags(opt), [&] { return io::track_model_options_error(opt, in.given); });
+    if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
+      value_error(
+          "frame 'body' needs an attitude, which track() does not take; allowed here: gcrf, "
+          "teme, itrf, ned, orbit");
   }
   const std::size_t rows = unix_ns.shape(0);
   if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)

@@ -56,34 +56,15 @@ inline bool parse_time(std::string_view text, time_scale ts, bool require_z, boo
   const std::string allowed = require_z ? "an ISO 8601 UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z"
                                         : "a CCSDS time YYYY-MM-DDThh:mm:ss[.fraction] or "
                                           "YYYY-DDDThh:mm:ss[.fraction]";
-  std::string detail;
-  switch (e.problem) {
-    case dipole::instant_problem::no_z: detail = "does not end with Z"; break;
-    case dipole::instant_problem::day_of_year_range:
-      detail = "has a day of year out of range";
-      break;
-    case dipole::instant_problem::month_range: detail = "has a month out of range (1-12)"; break;
-    case dipole::instant_problem::before_1972:
-      detail = "is before 1972 (earlier UTC is not supported)";
-      break;
-    case dipole::instant_problem::day_range: detail = "has a day out of range for its month"; break;
-    case dipole::instant_problem::hour_minute_range:
-      detail = "has an hour or minute out of range";
-      break;
-    case dipole::instant_problem::not_a_leap_second:
-      detail =
-          "is not a leap second: 23:59:60 exists only at the end of a day that ends "
-          "with one (the last: 2016-12-31)";
-      break;
-    case dipole::instant_problem::civil:
-      detail = std::string("has a ") + dipole::to_string(e.civil_error.field) + " that " +
-               dipole::to_string(e.civil_error.problem);
-      break;
-    case dipole::instant_problem::second_60_not_utc:
-      detail = "has second 60, which exists only in UTC (TAI, TT and GPS have no leap seconds)";
-      break;
-    default: detail = "is malformed"; break;
-  }
+  // The core's words, except where the reader says more.
+  std::string detail = dipole::to_string(e.problem);
+  if (e.problem == dipole::instant_problem::not_a_leap_second)
+    detail =
+        "is not a leap second: 23:59:60 exists only at the end of a day that ends "
+        "with one (the last: 2016-12-31)";
+  else if (e.problem == dipole::instant_problem::civil)
+    detail = std::string("has a ") + dipole::to_string(e.civil_error.field) + " that " +
+             dipole::to_string(e.civil_error.problem);
   why = "time '" + printable(text) + "' " + detail + "; allowed: " + allowed;
   return false;
 }

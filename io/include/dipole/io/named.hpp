@@ -3,6 +3,7 @@
 // gives the flag's choices and the value of each, so that an unknown word is refused and never
 // mapped to a default.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>

@@ -131,9 +131,6 @@ class sensor_setup {
 
   bool has_attitude() const { return attitude_.has_value(); }
   bool has_sensor() const { return sensor_.has_value(); }
-  bool orbit_aligned() const {
-    return attitude_ && attitude_->type() == attitude_source<double>::kind::orbit_aligned;
-  }
 
   /// Reads and checks the flags. `given` says which were given; `step_s` is --step (absent:
   /// the file's epochs). False with a one-line `why` naming the flag or file line.
