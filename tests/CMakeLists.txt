@@ -416,5 +416,19 @@ if(TARGET dipole-track AND DIPOLE_GNUPLOT)
 endif()
 # The trajectory-field headers under flight-software rules (as test_flight_rules).
 dipole_add_flight_rules_test(flight_rules_track compile_only/flight_rules_track.cpp)
+# Issue 24: dipole-track's inputs against independent expectations (REF_FRAME and ERFA's frame
+# bias, Lagrange of each degree, the useable span, the sensor index, TEME velocities and rate,
+# the geodetic columns against GeographicLib).
+if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
+   DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
+  dipole_add_catch_test(test_track_inputs test_track_inputs.cpp)
+  target_include_directories(test_track_inputs SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_track_inputs PRIVATE "${DIPOLE_ERFA_LIBRARY}"
+    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_compile_definitions(test_track_inputs PRIVATE
+    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
+  add_dependencies(test_track_inputs dipole-track)
+endif()
 # Every Catch2 test case is exactly one ctest entry (after the last dipole_add_catch_test).
 dipole_catch_discovery_check()

@@ -364,3 +364,86 @@ TEST_CASE("instant_from_utc is utc_to_tt, utc_to_ut1 and decimal_year of the dat
   CHECK(dut1_error.field == time_field::dut1);
   CHECK(dut1_error.problem == dipole::utc_to_ut1(good, 2.0).error.problem);
 }
+
+TEST_CASE("second 60 exists only at 23:59 of a UTC day that ends with a leap second",
+          "[time][leap]") {
+  // 2016-12-31 ended with a leap second: 23:59:60 is its only second 60. Minute 59 of every
+  // other hour has no second 60, whatever the day.
+  CHECK(dipole::utc_to_julian_date(utc_civil{2016, 12, 31, 23, 59, 60.0}).ok());
+  for (int hour = 0; hour <= 22; ++hour) {
+    INFO("2016-12-31 " << hour << ":59:60");
+    const dipole::time_error e =
+        dipole::utc_to_julian_date(utc_civil{2016, 12, 31, hour, 59, 60.0}).error;
+    CHECK(e.field == time_field::second);
+    CHECK(e.problem == time_problem::not_a_leap_second);
+  }
+  for (int minute : {0, 1, 30, 57, 58}) {
+    INFO("2016-12-31 23:" << minute << ":60.5");
+    CHECK(dipole::utc_to_julian_date(utc_civil{2016, 12, 31, 23, minute, 60.5}).error.problem ==
+          time_problem::not_a_leap_second);
+  }
+  CHECK(dipole::utc_to_julian_date(utc_civil{2015, 6, 30, 22, 59, 60.0}).error.problem ==
+        time_problem::not_a_leap_second);
+  CHECK(dipole::utc_to_julian_date(utc_civil{2015, 6, 30, 0, 59, 60.0}).error.problem ==
+        time_problem::not_a_leap_second);
+}
+
+TEST_CASE("a negative leap second: 23:59:58 is the last second of its day", "[time][leap]") {
+  // The built-in entries, then a hypothetical negative leap second at the end of 2030-06-30
+  // (TAI - UTC from 37 s to 36 s): that day has 86399 SI seconds.
+  static constexpr dipole::leap_second_entry entries[] = {
+      {1972, 1, 10}, {1972, 7, 11}, {1973, 1, 12}, {1974, 1, 13}, {1975, 1, 14}, {1976, 1, 15},
+      {1977, 1, 16}, {1978, 1, 17}, {1979, 1, 18}, {1980, 1, 19}, {1981, 7, 20}, {1982, 7, 21},
+      {1983, 7, 22}, {1985, 7, 23}, {1988, 1, 24}, {1990, 1, 25}, {1991, 1, 26}, {1992, 7, 27},
+      {1993, 7, 28}, {1994, 7, 29}, {1996, 1, 30}, {1997, 7, 31}, {1999, 1, 32}, {2006, 1, 33},
+      {2009, 1, 34}, {2012, 7, 35}, {2015, 7, 36}, {2017, 1, 37}, {2030, 7, 36}};
+  constexpr dipole::leap_second_table table{entries, std::size(entries)};
+  CHECK(dipole::validate(table).ok());
+  const long day = dipole::mjd_from_date(2030, 6, 30);
+  CHECK(dipole::utc_day_length_s(day, table) == 86399.0);
+  CHECK(dipole::utc_day_length_s(day - 1, table) == 86400.0);
+
+  // 23:59:58.x exists; 23:59:59 and 23:59:60 do not.
+  const utc_civil last{2030, 6, 30, 23, 59, 58.75};
+  REQUIRE(dipole::utc_to_julian_date(last, table).ok());
+  for (double s : {59.0, 59.5, 60.0}) {
+    INFO("23:59:" << s);
+    const dipole::time_error e =
+        dipole::utc_to_julian_date(utc_civil{2030, 6, 30, 23, 59, s}, table).error;
+    CHECK_FALSE(e.ok());
+    CHECK(e.field == time_field::second);
+  }
+  // Other minutes of that day keep their 60 seconds.
+  CHECK(dipole::utc_to_julian_date(utc_civil{2030, 6, 30, 23, 58, 59.5}, table).ok());
+  CHECK(dipole::utc_to_julian_date(utc_civil{2030, 6, 30, 22, 59, 59.5}, table).ok());
+
+  // TAI runs on: 23:59:58.75 is 0.25 s before the next midnight, where TAI - UTC is 36 s.
+  const auto jd_last = dipole::utc_to_julian_date(last, table);
+  const auto jd_next = dipole::utc_to_julian_date(utc_civil{2030, 7, 1, 0, 0, 0.0}, table);
+  REQUIRE(jd_next.ok());
+  const auto tai_last = dipole::utc_to_tai(jd_last.value, table);
+  const auto tai_next = dipole::utc_to_tai(jd_next.value, table);
+  REQUIRE(tai_last.ok());
+  REQUIRE(tai_next.ok());
+  // Differences of two-part dates near 2.5e6 days: a few ulps of a day fraction, < 1e-10 s.
+  CHECK(std::fabs(seconds_between(tai_next.value, tai_last.value) - 0.25) <= 1e-10);
+  // Noon on 1 July: TAI - UTC = 36 s.
+  const auto jd_noon = dipole::utc_to_julian_date(utc_civil{2030, 7, 1, 12, 0, 0.0}, table);
+  const auto tai_noon = dipole::utc_to_tai(jd_noon.value, table);
+  REQUIRE(tai_noon.ok());
+  CHECK(std::fabs(seconds_between(tai_noon.value, jd_noon.value) - 36.0) <= 1e-10);
+  // Back to civil time: the same second of the short day, and TAI back to UTC.
+  const auto civil = dipole::julian_date_to_utc(jd_last.value, table);
+  REQUIRE(civil.ok());
+  CHECK(civil.value.hour == 23);
+  CHECK(civil.value.minute == 59);
+  CHECK(std::fabs(civil.value.second - 58.75) <= 1e-9);  // a day fraction's ulp times 86399 s
+  const auto utc_back = dipole::tai_to_utc(tai_last.value, table);
+  REQUIRE(utc_back.ok());
+  CHECK(std::fabs(seconds_between(utc_back.value, jd_last.value)) <= 1e-10);
+  // The decimal year of the short day's last instant is still inside 2030's 181st day.
+  const auto year = dipole::decimal_year(last, table);
+  REQUIRE(year.ok());
+  CHECK(year.value < 2030.0 + 181.0 / 365.0);
+  CHECK(year.value > 2030.0 + 180.9999 / 365.0);
+}
