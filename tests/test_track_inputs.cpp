@@ -232,9 +232,10 @@ const char* const itrf_pos[3] = {"x_itrf_km", "y_itrf_km", "z_itrf_km"};
 
 // ---- REF_FRAME ---------------------------------------------------------------------------------
 
-TEST_CASE("dipole-track: an OEM in each REF_FRAME gives the bytes of its states as CSV with "
-          "--ephemeris-frame",
-          "[track][oem][frames]") {
+TEST_CASE(
+    "dipole-track: an OEM in each REF_FRAME gives the bytes of its states as CSV with "
+    "--ephemeris-frame",
+    "[track][oem][frames]") {
   const scratch s;
   const auto states = kepler(21, 60.0);
   const std::string csv = s.file("eph.csv", csv_text(states));
@@ -242,9 +243,11 @@ TEST_CASE("dipole-track: an OEM in each REF_FRAME gives the bytes of its states 
     const char* oem;
     const char* flag;
   };
-  const frame_pair pairs[] = {
-      {"GCRF", "gcrf"}, {"EME2000", "eme2000"}, {"TEME", "teme"}, {"ITRF2014", "itrf"},
-      {"ITRF-93", "itrf"}};
+  const frame_pair pairs[] = {{"GCRF", "gcrf"},
+                              {"EME2000", "eme2000"},
+                              {"TEME", "teme"},
+                              {"ITRF2014", "itrf"},
+                              {"ITRF-93", "itrf"}};
   std::vector<std::string> outputs;
   for (const frame_pair& p : pairs) {
     oem_meta m;
@@ -311,8 +314,8 @@ TEST_CASE("dipole-track: EME2000 states through ERFA's frame bias (eraBp06)",
     }
     worst_unbiased = std::min(worst_unbiased, std::sqrt(miss));
   }
-  std::printf("EME2000 input vs ERFA: worst %.3g km; the bias moves the points >= %.3g km\n",
-              worst, worst_unbiased);
+  std::printf("EME2000 input vs ERFA: worst %.3g km; the bias moves the points >= %.3g km\n", worst,
+              worst_unbiased);
   REQUIRE(worst_unbiased > 1.5e-4);  // the test can see a missing bias
   CHECK(worst <= 5e-5);
 }
@@ -450,9 +453,10 @@ TEST_CASE("dipole-track: OEM LAGRANGE of each degree reproduces polynomial traje
         weakest_power = std::min(weakest_power, std::fabs(lead * node_poly) / r_bound);
       }
     }
-    std::printf("Lagrange degree %d: worst error / bound %.3g; degree %d would miss by >= %.3g "
-                "bounds\n",
-                degree, worst_ratio, degree - 1, weakest_power);
+    std::printf(
+        "Lagrange degree %d: worst error / bound %.3g; degree %d would miss by >= %.3g "
+        "bounds\n",
+        degree, worst_ratio, degree - 1, weakest_power);
     CHECK(weakest_power > 100);
   }
 }
@@ -490,11 +494,11 @@ TEST_CASE("dipole-track: USEABLE_START_TIME and USEABLE_STOP_TIME bound the rows
       if (grid.names[c] != "t_s") CHECK(a[c] == b[c]);
   }
   // --start before the useable start and --stop after its stop are refused, naming the span.
-  for (const auto& flag : std::vector<std::vector<std::string>>{
-           {"--start", "2025-03-01T00:02:59Z"},
-           {"--stop", "2025-03-01T00:14:31Z"},
-           {"--start", "2025-03-01T00:00:00Z"},
-           {"--stop", "2025-03-01T00:20:00Z"}}) {
+  for (const auto& flag :
+       std::vector<std::vector<std::string>>{{"--start", "2025-03-01T00:02:59Z"},
+                                             {"--stop", "2025-03-01T00:14:31Z"},
+                                             {"--start", "2025-03-01T00:00:00Z"},
+                                             {"--stop", "2025-03-01T00:20:00Z"}}) {
     std::vector<std::string> a = {"--oem", part, "--step", "30"};
     a.insert(a.end(), flag.begin(), flag.end());
     const auto r = track(a);
@@ -506,8 +510,8 @@ TEST_CASE("dipole-track: USEABLE_START_TIME and USEABLE_STOP_TIME bound the rows
     CHECK(r.err.find("2025-03-01T00:14:30") != std::string::npos);
   }
   // At the span's ends, they are taken.
-  const table ends = run_table({"--oem", part, "--step", "30", "--start",
-                                "2025-03-01T00:03:00Z", "--stop", "2025-03-01T00:14:30Z"});
+  const table ends = run_table({"--oem", part, "--step", "30", "--start", "2025-03-01T00:03:00Z",
+                                "--stop", "2025-03-01T00:14:30Z"});
   CHECK(ends.rows.size() == 24);
 }
 
@@ -523,10 +527,9 @@ TEST_CASE("dipole-track: the sensor's first sample index is rounded where t0 / s
           "[track][sensor]") {
   const scratch s;
   const std::string csv = s.file("eph.csv", csv_text(kepler(3, 60.0)));
-  const std::vector<std::string> sensor = {"--ephemeris", csv,   "--frame",    "body",
-                                           "--attitude-inertial", "1,0,0,0",   "--mag-noise",
-                                           "3e-9",        "--step", "0.1",   "--stop",
-                                           "2025-03-01T00:00:20Z"};
+  const std::vector<std::string> sensor = {
+      "--ephemeris", csv,      "--frame", "body",   "--attitude-inertial", "1,0,0,0", "--mag-noise",
+      "3e-9",        "--step", "0.1",     "--stop", "2025-03-01T00:00:20Z"};
   auto run = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = sensor;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -537,8 +540,8 @@ TEST_CASE("dipole-track: the sensor's first sample index is rounded where t0 / s
   int inexact = 0;
   for (const char* start : {"00.3", "00.7", "02.3", "04.1", "05.7", "12.9"}) {
     // The tool's t0: whole seconds plus picoseconds times 1e-12 (ephemeris_file.hpp).
-    const double t0 = double(std::atoi(start)) + double(std::lround(std::atof(start) * 10) % 10) *
-                                                     1e11 * 1e-12;
+    const double t0 =
+        double(std::atoi(start)) + double(std::lround(std::atof(start) * 10) % 10) * 1e11 * 1e-12;
     inexact += std::floor(t0 / 0.1) != std::round(t0 / 0.1);
     const table late = run({"--start", std::string("2025-03-01T00:00:") + start + "Z"});
     const std::size_t shift = std::size_t(std::lround(t0 / 0.1));
@@ -563,17 +566,18 @@ TEST_CASE("dipole-track: the sensor's first sample index is rounded where t0 / s
 // (< 3e-11 rad/s) moves v by < 2e-7 m/s. B_O turns with the orbit frame: |B| 1e-8 = 5e-13 T,
 // plus the position's 3 |B| / r x 3.4 cm = 7.4e-13 T: < 2e-12 T. The rate: |dB/dt| 1e-8 relative plus the
 // frame error times |B| |w_ON| (1.2e-3 rad/s) and the gradient at dv: < 1e-14 T/s.
-TEST_CASE("dipole-track --ephemeris-frame teme: the velocities, through the orbit frame and the "
-          "rate",
-          "[track][teme][erfa]") {
+TEST_CASE(
+    "dipole-track --ephemeris-frame teme: the velocities, through the orbit frame and the "
+    "rate",
+    "[track][teme][erfa]") {
   const scratch s;
   const auto gcrf = kepler(21, 60.0);
   const std::string g = s.file("g.csv", csv_text(gcrf));
   const std::string t = s.file("t.csv", csv_text(teme_of(gcrf)));
   for (const char* frame : {"orbit", "gcrf", "ned"}) {
     const table a = run_table({"--ephemeris", g, "--frame", frame, "--rate", "--step", "30"});
-    const table b = run_table(
-        {"--ephemeris", t, "--ephemeris-frame", "teme", "--frame", frame, "--rate", "--step", "30"});
+    const table b = run_table({"--ephemeris", t, "--ephemeris-frame", "teme", "--frame", frame,
+                               "--rate", "--step", "30"});
     REQUIRE(a.rows.size() == b.rows.size());
     double worst_B = 0, worst_rate = 0;
     for (std::size_t k = 0; k < a.rows.size(); ++k)
@@ -629,9 +633,10 @@ TEST_CASE("dipole-track --frame teme --rate: the GCRF rate turned into TEME by E
     const double w = gmst82_rate_published(c);
     smallest_spin_term = std::min(smallest_spin_term, w * std::hypot(B_t[0], B_t[1]));
   }
-  std::printf("TEME rate vs ERFA-turned GCRF rate: worst %.3g T/s (B %.3g T); spin term >= %.3g "
-              "T/s\n",
-              worst, worst_B, smallest_spin_term);
+  std::printf(
+      "TEME rate vs ERFA-turned GCRF rate: worst %.3g T/s (B %.3g T); spin term >= %.3g "
+      "T/s\n",
+      worst, worst_B, smallest_spin_term);
   CHECK(worst_B <= 1e-12);  // |B| 5e-9 rad + rounding
   CHECK(worst <= 4e-15);
   REQUIRE(smallest_spin_term * 1e-3 > 4e-15);  // a spin-rate error of 0.1% would show
@@ -681,9 +686,10 @@ TEST_CASE("dipole-track: lat_deg, lon_deg, alt_km against GeographicLib's Geocen
         std::max({worst_reverse_angle, std::fabs(lat - rlat), std::fabs(lon - rlon)});
     worst_reverse_h = std::max(worst_reverse_h, std::fabs(h - rh / 1000.0));
   }
-  std::printf("geodetic columns: vs Forward's inputs %.3g deg, %.3g km; vs Reverse %.3g deg, "
-              "%.3g km\n",
-              worst_angle, worst_h, worst_reverse_angle, worst_reverse_h);
+  std::printf(
+      "geodetic columns: vs Forward's inputs %.3g deg, %.3g km; vs Reverse %.3g deg, "
+      "%.3g km\n",
+      worst_angle, worst_h, worst_reverse_angle, worst_reverse_h);
   CHECK(worst_angle <= 1e-11);
   CHECK(worst_h <= 1e-10);
   CHECK(worst_reverse_angle <= 1e-11);
