@@ -7,8 +7,18 @@ an exact text that must occur exactly once in its file, and its replacement. Eac
 the ctest entries most likely to kill it (a regex); those are built and run first, and only if
 they all pass is the whole suite built and run, so the verdict is the whole suite's either way.
 
-Exit status: 0 when every mutant selected is killed; 1 when one survives, is stale (its text is
-no longer in the file, or occurs twice) or does not compile; 2 for bad usage.
+The unmutated tree is checked first on the same tests (the hint tests of the mutants
+selected), and on the whole suite only before the first mutant that needs the whole suite.
+Compiles go through ccache when it is installed (its base directory the scratch copy, so that
+runs share their compiles).
+
+--uncovered lists every header and source with logic (under include/, io/include/dipole/io,
+apps/ and python/src) that no mutant touches; a file without logic (a generated table of
+coefficients, a version number) is named on an 'exempt: PATH: why' line of the list instead.
+
+Exit status: 0 when every mutant selected is killed (or, with --uncovered, no file is left
+uncovered); 1 when one survives, is stale (its text is no longer in the file, or occurs twice)
+or does not compile (or a file is uncovered); 2 for bad usage.
 """
 
 import argparse
@@ -40,16 +50,30 @@ class Mutant:
         return "\n".join(self.new)
 
 
-def parse_mutants(path):
+# Where the files with logic live, and which of their files count (--uncovered).
+COVERED_TREES = ["include", "io/include/dipole/io", "apps", "python/src"]
+COVERED_SUFFIXES = (".hpp", ".cpp", ".h", ".cc")
+
+
+def parse_mutants(path, exempt=None):
     """The list format: '== name', then 'file: PATH', 'hint: REGEX', then the original lines
     each prefixed '- ' and the replacement lines each prefixed '+ ' (a lone '-' or '+' is an
-    empty line). '#' starts a comment line outside a mutant's text."""
+    empty line). '#' starts a comment line outside a mutant's text. 'exempt: PATH: why' (outside
+    a mutant) names a file without logic, which --uncovered then leaves out."""
     mutants = []
     current = None
     with open(path, encoding="utf-8") as f:
         for number, raw in enumerate(f, 1):
             line = raw.rstrip("\n")
             where = f"{path}:{number}"
+            if line.startswith("exempt: "):
+                file, _, why = line[8:].partition(":")
+                if not why.strip():
+                    sys.exit(f"mutate: {where}: 'exempt: PATH: why' needs its reason")
+                if exempt is not None:
+                    exempt[file.strip()] = why.strip()
+                current = None
+                continue
             if line.startswith("== "):
                 current = Mutant(line[3:].strip(), where)
                 if any(m.name == current.name for m in mutants):
@@ -92,11 +116,29 @@ def tests_and_targets(build, regex):
     tests = json.loads(show.stdout).get("tests", [])
     targets = set()
     for t in tests:
+        # A Catch2 executable not built yet stands as one placeholder test named after it.
+        placeholder = re.match(r"(.+)_NOT_BUILT(?:-[0-9a-f]+)?$", t["name"])
+        if placeholder:
+            targets.add(placeholder.group(1))
         # The test's program, and any program of the build it is handed (a script's tool).
         for arg in t.get("command") or []:
             if arg.startswith(build + os.sep) and os.path.isfile(arg) and os.access(arg, os.X_OK):
                 targets.add(os.path.relpath(arg, build))
     return [t["name"] for t in tests], sorted(targets)
+
+
+def uncovered_files(root, mutants, exempt):
+    """The files with logic that no mutant touches and no exempt line names."""
+    touched = {m.file for m in mutants}
+    left = []
+    for tree in COVERED_TREES:
+        for base, dirs, files in os.walk(os.path.join(root, tree)):
+            dirs.sort()
+            for name in sorted(files):
+                rel = os.path.relpath(os.path.join(base, name), root)
+                if name.endswith(COVERED_SUFFIXES) and rel not in touched and rel not in exempt:
+                    left.append(rel)
+    return left
 
 
 def main():
@@ -108,10 +150,21 @@ def main():
     parser.add_argument("--keep", action="store_true", help="keep the scratch copy")
     parser.add_argument("--check", action="store_true",
                         help="only check that every mutant applies to the tree (no builds)")
+    parser.add_argument("--uncovered", action="store_true",
+                        help="list the files with logic that no mutant touches (no builds)")
     args = parser.parse_args()
 
     root = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
-    mutants = parse_mutants(os.path.join(root, args.list))
+    exempt = {}
+    mutants = parse_mutants(os.path.join(root, args.list), exempt)
+    if args.uncovered:
+        gone = [f for f in exempt if not os.path.isfile(os.path.join(root, f))]
+        for f in gone:
+            print(f"mutate: exempt file {f} does not exist", file=sys.stderr)
+        left = uncovered_files(root, mutants, exempt)
+        for f in left:
+            print(f)
+        return 1 if left or gone else 0
     if args.only:
         mutants = [m for m in mutants if any(re.search(p, m.name) for p in args.only)]
         if not mutants:
@@ -139,7 +192,9 @@ def main():
 
     scratch = tempfile.mkdtemp(prefix="dipole-mutate-")
     src = os.path.join(scratch, "src")
-    build = os.path.join(scratch, "build")
+    # The build inside the copy, at the depth of build/<preset> in a checkout: with ccache's base
+    # directory above both, the copy's compiles and a checkout's share their cache entries.
+    build = os.path.join(src, "build", "mutate")
     log = os.path.join(scratch, "mutate.log")
     ignore = shutil.ignore_patterns("build", ".git", "__pycache__", "field.csv")
     shutil.copytree(root, src, ignore=ignore, symlinks=True)
@@ -151,13 +206,36 @@ def main():
     print(f"mutate: {len(mutants)} mutants; scratch copy {scratch}, log {log}", file=sys.stderr)
 
     configure = ["cmake", "-S", src, "-B", build, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release"]
-    if run(configure, scratch, log, env) or run(["cmake", "--build", build, "-j", str(args.jobs)],
-                                                scratch, log, env):
-        print(f"mutate: the unmutated tree does not build; see {log}", file=sys.stderr)
+    if shutil.which("ccache"):
+        configure.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+        env.setdefault("CCACHE_NOHASHDIR", "true")
+        if not scratch.startswith(env.get("CCACHE_BASEDIR", "//").rstrip("/") + os.sep):
+            env["CCACHE_BASEDIR"] = scratch
+    if run(configure, scratch, log, env):
+        print(f"mutate: the unmutated tree does not configure; see {log}", file=sys.stderr)
         return 1
-    if run(["ctest", "--test-dir", build, "-j", str(args.jobs)], scratch, log, env):
-        print(f"mutate: the unmutated tree fails its tests; see {log}", file=sys.stderr)
-        return 1
+    # The unmutated tree on the selected mutants' hint tests (the whole suite: lazily, below).
+    hints = "|".join(f"(?:{m.hint})" for m in mutants if m.hint)
+    if hints:
+        names, targets = tests_and_targets(build, hints)
+        if not names:
+            print(f"mutate: no test matches the hints {hints}", file=sys.stderr)
+            return 1
+        if (targets and run(["cmake", "--build", build, "-j", str(args.jobs), "--target", *targets],
+                            scratch, log, env)) or run(
+                ["ctest", "--test-dir", build, "-j", str(args.jobs), "-R", hints], scratch, log, env):
+            print(f"mutate: the unmutated tree fails its hint tests; see {log}", file=sys.stderr)
+            return 1
+    suite_checked = False
+
+    def check_suite():
+        if run(["cmake", "--build", build, "-j", str(args.jobs)], scratch, log, env):
+            print(f"mutate: the unmutated tree does not build; see {log}", file=sys.stderr)
+            return False
+        if run(["ctest", "--test-dir", build, "-j", str(args.jobs)], scratch, log, env):
+            print(f"mutate: the unmutated tree fails its tests; see {log}", file=sys.stderr)
+            return False
+        return True
 
     rows = []
     for m in mutants:
@@ -176,6 +254,14 @@ def main():
                                 *targets] if targets else None, m.hint))
             stages.append((["cmake", "--build", build, "-j", str(args.jobs)], None))
             for build_cmd, regex in stages:
+                if regex is None and not suite_checked:  # the whole suite, unmutated, first
+                    with open(path, "w", encoding="utf-8") as f:
+                        f.write(original)
+                    if not check_suite():
+                        return 1
+                    suite_checked = True
+                    with open(path, "w", encoding="utf-8") as f:
+                        f.write(original.replace(m.old_text, m.new_text, 1))
                 if build_cmd and run(build_cmd, scratch, log, env):
                     verdict, by = "no-compile", ""
                     break
