@@ -113,7 +113,9 @@ def tests_and_targets(build, regex):
     """The ctest entries matching regex and the build targets (executables) they run."""
     show = subprocess.run(["ctest", "--test-dir", build, "-R", regex, "--show-only=json-v1"],
                           capture_output=True, text=True, check=True)
-    tests = json.loads(show.stdout).get("tests", [])
+    # ctest may print its notes on unbuilt executables before the JSON.
+    text = show.stdout[show.stdout.find("{"):] if "{" in show.stdout else "{}"
+    tests = json.loads(text).get("tests", [])
     targets = set()
     for t in tests:
         # A Catch2 executable not built yet stands as one placeholder test named after it.
@@ -215,7 +217,9 @@ def main():
         print(f"mutate: the unmutated tree does not configure; see {log}", file=sys.stderr)
         return 1
     # The unmutated tree on the selected mutants' hint tests (the whole suite: lazily, below).
-    hints = "|".join(f"(?:{m.hint})" for m in mutants if m.hint)
+    # (ctest's regular expressions have no (?:...); '|' binds loosest, so plain joining is one
+    # alternation of every hint.)
+    hints = "|".join(dict.fromkeys(m.hint for m in mutants if m.hint))
     if hints:
         names, targets = tests_and_targets(build, hints)
         if not names:
