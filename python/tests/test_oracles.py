@@ -50,15 +50,20 @@ def test_field_geocentric_against_ppigrf(year):
 
 
 # Geodetic inputs: ppigrf converts geodetic to geocentric itself (its own WGS84 constants and
-# formulas), then turns the components; an error of d in that conversion moves the point by
-# d r and turns the components by d: |dB| <= (3 + 1) |B| d. ppigrf's closed-form conversion is
-# exact to rounding (d ~ 1e-15): 4 x 65000 nT x 1e-15 = 3e-10 nT, with the synthesis' 6e-9 nT.
+# formulas), then turns the components by an angle it takes as psi ~ sin(psi) (ppigrf's
+# geod2geoc), psi the geodetic-geocentric latitude difference, <= 3.4e-3 rad: that costs
+# |B| psi^3 / 6 <= 6.5e-9 |B|, 4.3e-4 nT at 65000 nT. Bound: 6.5e-9 |B| + the synthesis' 1e-8 nT.
 @pytest.mark.parametrize("year", EPOCHS)
 def test_field_geodetic_against_ppigrf(year):
     h, colat, lon = points(year + 1, 200, geodetic=True)
     ours = dipole.field("igrf", float(year), h, colat, lon, geodetic=True)
     want = ppigrf_gd(year, h, 90.0 - colat, lon)
-    assert np.max(np.abs(ours[:, :3] - want)) <= 1e-8
+    bound = 6.5e-9 * ours[:, 3:4] + 1e-8
+    assert np.all(np.abs(ours[:, :3] - want) <= bound)
+    # A rotation by the whole psi (geocentric components taken as geodetic) would miss by up to
+    # psi |B| = 3.4e-3 |B|: the bound sees it.
+    assert np.max(np.abs(dipole.field("igrf", float(year), h + 6371.2, colat, lon)[:, :3] - want)
+                  - bound) > 1.0
 
 
 def test_field_dipole_is_ppigrf_degree_one():
@@ -98,10 +103,10 @@ def test_field_wmm_against_pygeomag():
     want = np.array([[res.x, res.y, res.z] for res in (
         gm.calculate(glat=90.0 - c, glon=lo, alt=a, time=y, allow_date_outside_lifespan=False)
         for a, c, lo, y in zip(h, colat, lon, years))])
-    # pygeomag is the NOAA reference code in double precision; both use the same 12-degree
-    # table and the same decimal year: the syntheses agree to rounding, ~1e-8 nT; its geodetic
-    # conversion is iterative-free too. 1e-6 nT leaves room for its float accumulation order.
-    assert np.max(np.abs(ours[:, :3] - want)) <= 1e-6
+    # pygeomag follows NOAA's reference code in double precision with the same 12-degree table
+    # and decimal year, but returns X, Y, Z rebuilt from F, D and I in degrees (each a few ulps
+    # of its own rounding): 1e-10 |B| (measured 2.5e-11 |B|).
+    assert np.all(np.abs(ours[:, :3] - want) <= 1e-10 * ours[:, 3:4])
 
 
 # ---- dipole.track against ERFA (pyerfa) and ppigrf ------------------------------------------
