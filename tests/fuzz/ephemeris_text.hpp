@@ -1,7 +1,7 @@
 #pragma once
-// For the ephemeris fuzzers: an ephemeris written back as text (CSV in UTC, OEM in TAI) with
-// every value exact (times to the picosecond, numbers round-trip), and the comparison of two
-// readings. A file that reads must read again, from its own writing, to the same values.
+// For the ephemeris fuzzers: an ephemeris written back as text (CSV in UTC; OEM in TT, UTC or
+// TAI) with every value exact (times to the picosecond, numbers round-trip), and the comparison
+// of two readings. A file that reads must read again, from its own writing, to the same values.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,24 +24,47 @@ inline std::string number(double v) {
   return buf;
 }
 
-/// A time as the readers take it: "YYYY-MM-DDThh:mm:ss.pppppppppppp" (12 digits), in UTC (23:59:60
-/// in a leap second) or in TAI.
-inline std::string time_text(const io::tai_instant& at, bool utc) {
-  long mjd = 0;
-  std::int64_t sec = 0;
-  if (utc) {
+enum class system { utc, tt, tai };
+
+/// The calendar day (MJD) and second of day of an instant in a time system (UTC: 86400 in a
+/// leap second; TT = TAI + 32.184 s).
+inline void day_and_second(io::tai_instant at, system sys, long& mjd, std::int64_t& sec) {
+  if (sys == system::utc) {
     const io::utc_split u = io::utc_from_tai(at.s, 0.0);
     mjd = u.mjd, sec = u.second_of_day;
-  } else {
-    const std::int64_t days = at.s >= 0 ? at.s / 86400 : -((-at.s + 86399) / 86400);
-    mjd = io::tai_origin_mjd + long(days), sec = at.s - days * 86400;
+    return;
   }
+  if (sys == system::tt) {
+    at.s += 32, at.ps += 184000000000;
+    if (at.ps >= 1000000000000) at.ps -= 1000000000000, ++at.s;
+  }
+  const std::int64_t days = at.s >= 0 ? at.s / 86400 : -((-at.s + 86399) / 86400);
+  mjd = io::tai_origin_mjd + long(days), sec = at.s - days * 86400;
+}
+
+/// Whether the readers can take the instant written in `sys`: a year 1972 to 9999.
+inline bool writable(const io::tai_instant& at, system sys) {
+  if (sys == system::utc && at.s < 10) return false;  // UTC begins at 1972-01-01T00:00:10 TAI
+  long mjd = 0;
+  std::int64_t sec = 0;
+  day_and_second(at, sys, mjd, sec);
+  const int year = date_from_mjd(mjd).year;
+  return year >= 1972 && year <= 9999;
+}
+
+/// A time as the readers take it: "YYYY-MM-DDThh:mm:ss.pppppppppppp" (12 digits), in `sys`
+/// (UTC: 23:59:60 in a leap second).
+inline std::string time_text(const io::tai_instant& at, system sys) {
+  long mjd = 0;
+  std::int64_t sec = 0;
+  day_and_second(at, sys, mjd, sec);
+  const std::int64_t ps = sys == system::tt ? (at.ps + 184000000000) % 1000000000000 : at.ps;
   const calendar_date d = date_from_mjd(mjd);
   int hour = int(sec / 3600), minute = int((sec % 3600) / 60), second = int(sec % 60);
   if (sec >= 86400) hour = 23, minute = 59, second = 60;
   char buf[64];
   std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%012lld", d.year, d.month, d.day,
-                hour, minute, second, static_cast<long long>(at.ps));
+                hour, minute, second, static_cast<long long>(ps));
   return buf;
 }
 
@@ -56,7 +79,7 @@ inline std::string csv_text(const io::ephemeris& eph) {
   std::string s = std::string(io::csv_header_text) + "\n";
   for (const auto& seg : eph.segments)
     for (std::size_t k = 0; k < seg.epochs.size(); ++k) {
-      s += time_text(seg.epochs[k], true) + "Z";
+      s += time_text(seg.epochs[k], system::utc) + "Z";
       append_state(s, seg, k, ',');
     }
   return s;
@@ -72,18 +95,31 @@ inline const char* frame_name(state_frame f) {
   std::abort();
 }
 
+/// The OEM form, each segment in the first of TT, UTC and TAI that can write all its times
+/// (the reader takes a year from 1972 to 9999 in each; whichever system a segment came in, one
+/// of them can write it).
 inline std::string oem_text(const io::ephemeris& eph) {
   std::string s = "CCSDS_OEM_VERS = 2.0\n";
   for (const auto& seg : eph.segments) {
+    system sys = system::tt;
+    for (system c : {system::tt, system::utc, system::tai}) {
+      bool all = writable(seg.useable_start, c) && writable(seg.useable_stop, c);
+      for (const auto& e : seg.epochs) all = all && writable(e, c);
+      if (all) {
+        sys = c;
+        break;
+      }
+    }
+    const char* name = sys == system::tt ? "TT" : sys == system::utc ? "UTC" : "TAI";
     s += "META_START\nCENTER_NAME = EARTH\nREF_FRAME = " + std::string(frame_name(seg.frame)) +
-         "\nTIME_SYSTEM = TAI\nSTART_TIME = " + time_text(seg.epochs.front(), false) +
-         "\nSTOP_TIME = " + time_text(seg.epochs.back(), false) +
-         "\nUSEABLE_START_TIME = " + time_text(seg.useable_start, false) +
-         "\nUSEABLE_STOP_TIME = " + time_text(seg.useable_stop, false) + "\nINTERPOLATION = " +
+         "\nTIME_SYSTEM = " + name + "\nSTART_TIME = " + time_text(seg.epochs.front(), sys) +
+         "\nSTOP_TIME = " + time_text(seg.epochs.back(), sys) +
+         "\nUSEABLE_START_TIME = " + time_text(seg.useable_start, sys) +
+         "\nUSEABLE_STOP_TIME = " + time_text(seg.useable_stop, sys) + "\nINTERPOLATION = " +
          (seg.interpolation == io::interpolation_kind::lagrange ? "LAGRANGE" : "HERMITE") +
          "\nINTERPOLATION_DEGREE = " + std::to_string(seg.degree) + "\nMETA_STOP\n";
     for (std::size_t k = 0; k < seg.epochs.size(); ++k) {
-      s += time_text(seg.epochs[k], false);
+      s += time_text(seg.epochs[k], sys);
       append_state(s, seg, k, ' ');
     }
   }

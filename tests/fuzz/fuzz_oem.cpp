@@ -1,6 +1,6 @@
 // libFuzzer target: dipole-track's CCSDS OEM reader, fed the input as a file. Beyond not
 // crashing: a refusal is one non-empty line; an accepted file has segments with strictly
-// increasing times and a useable span inside their data; written back as an OEM in TAI
+// increasing times and a useable span inside their data; written back as an OEM
 // (ephemeris_text.hpp) it reads again to the same segments: frames, interpolation, degree,
 // useable spans, epochs to the picosecond, states.
 #include <unistd.h>
