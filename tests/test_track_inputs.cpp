@@ -695,3 +695,56 @@ TEST_CASE("dipole-track: lat_deg, lon_deg, alt_km against GeographicLib's Geocen
   CHECK(worst_reverse_angle <= 1e-11);
   CHECK(worst_reverse_h <= 1e-10);
 }
+
+// ---- times before UTC began ---------------------------------------------------------------------
+
+// UTC begins at 1972-01-01T00:00:00 UTC = 00:00:10 TAI = 00:00:42.184 TT (= 1971-12-31T23:59:51
+// GPS, which no GPS time from 1972 on precedes). An OEM time in TAI or TT before that has no UTC
+// date (nor a decimal year): refused by name, as a UTC time before 1972 is; the first UTC second
+// itself is taken.
+TEST_CASE("dipole-track: an OEM time before 1972-01-01 UTC in TAI or TT is refused",
+          "[track][oem][bad]") {
+  const scratch s;
+  struct when {
+    const char* system;
+    const char* before;
+    const char* first;
+  };
+  const when cases[] = {{"TAI", "1972-01-01T00:00:09.999", "1972-01-01T00:00:10"},
+                        {"TT", "1972-01-01T00:00:42.183", "1972-01-01T00:00:42.184"}};
+  for (const when& w : cases) {
+    auto oem = [&](const std::string& t0) {
+      return "CCSDS_OEM_VERS = 2.0\nMETA_START\nCENTER_NAME = EARTH\nREF_FRAME = ITRF2014\n"
+             "TIME_SYSTEM = " +
+             std::string(w.system) + "\nSTART_TIME = " + t0 +
+             "\nSTOP_TIME = 1972-01-01T00:02:00\nMETA_STOP\n" + t0 +
+             " 7000 0 0 0 7.5 0\n1972-01-01T00:02:00 6990 450 0 -0.5 7.4 0\n";
+    };
+    const auto bad = track({"--oem", s.file("bad.oem", oem(w.before)), "--model", "dipole"});
+    INFO(w.system << " " << w.before << ": " << bad.err);
+    CHECK(bad.status == 2);
+    CHECK(bad.out.empty());
+    CHECK(bad.err.find(w.before) != std::string::npos);
+    CHECK(bad.err.find("before 1972-01-01T00:00:00 UTC") != std::string::npos);
+    const auto good = track({"--oem", s.file("good.oem", oem(w.first)), "--model", "dipole"});
+    INFO(good.err);
+    CHECK(good.status == 0);
+  }
+}
+
+// An open bound is not a value: --dut1 must lie strictly inside (-0.9, 0.9) s (the IERS keeps
+// |UT1 - UTC| < 0.9 s), refused at the flag with its range, not later by the time scales.
+TEST_CASE("dipole-track: a flag at its open bound is refused, naming the range",
+          "[track][flags][bad]") {
+  const scratch s;
+  const std::string csv = s.file("eph.csv", csv_text(kepler(3, 60.0)));
+  for (const char* v : {"-0.9", "0.9"}) {
+    const auto r = track({"--ephemeris", csv, "--dut1", v});
+    INFO("--dut1 " << v << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("--dut1") != std::string::npos);
+    CHECK(r.err.find("-0.9 < X < 0.9") != std::string::npos);
+  }
+  CHECK(track({"--ephemeris", csv, "--dut1", "-0.8999999"}).status == 0);
+}

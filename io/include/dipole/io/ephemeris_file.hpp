@@ -192,6 +192,8 @@ inline bool parse_time(std::string_view text, time_system ts, bool require_z, bo
   } else if (ts == time_system::gps) {  // TAI = GPS + 19 s
     s += 19;
   }
+  // UTC begins at 1972-01-01T00:00:10 TAI: an earlier TAI, TT or GPS time has no UTC date.
+  if (s < 10) return bad("is before 1972-01-01T00:00:00 UTC (earlier UTC is not supported)");
   out.s = s;
   out.ps = ps;
   return true;
