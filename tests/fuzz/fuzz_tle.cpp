@@ -1,14 +1,54 @@
-// libFuzzer target: the TLE parser (tle.hpp), then SGP4 on whatever it accepts. Beyond not
-// crashing, it checks the parser's promises: an accepted set has an Alpha-5 catalogue number
-// (<= 339999); a refused one names line 0, 1 or 2 and says why.
+// libFuzzer target: the TLE parser (tle.hpp), then SGP4 on whatever it accepts, and
+// dipole-track's TLE file reader (tle_source.hpp) on the same bytes as a file. Beyond not
+// crashing, it checks their promises: an accepted set has an Alpha-5 catalogue number
+// (<= 339999); a refused one names line 0, 1 or 2 and says why; a file that reads keeps its
+// first set, whose epoch instant is the set's own, and its first and last catalogue numbers
+// are found again by --norad, with that number (or refused for an epoch before 1972); a
+// refusal is one non-empty line.
+#include <unistd.h>
+
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <string_view>
 
+#include "dipole/io/tle_source.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 
+namespace {
+void check_file(const std::uint8_t* data, std::size_t size) {
+  static const std::string path = "/tmp/dipole-fuzz-tle-" + std::to_string(getpid());
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (f == nullptr) std::abort();
+  if (size != 0 && std::fwrite(data, 1, size, f) != size) std::abort();
+  if (std::fclose(f) != 0) std::abort();
+  dipole::io::tle_source first;
+  std::string why;
+  if (!dipole::io::read_tle_file(path, false, 0, first, why)) {
+    if (why.empty() || why.find('\n') != std::string::npos) std::abort();
+    return;
+  }
+  if (first.in_file.empty() || first.first_line < 1) std::abort();
+  if (first.elements.catalog_number != first.in_file.front()) std::abort();
+  const dipole::io::tai_instant at = dipole::io::tle_epoch_instant(first.elements);
+  if (at.s != first.epoch.s || at.ps != first.epoch.ps) std::abort();
+  for (const std::uint32_t n : {first.in_file.front(), first.in_file.back()}) {
+    dipole::io::tle_source by_number;
+    if (!dipole::io::read_tle_file(path, true, n, by_number, why)) {
+      // Only the chosen set's epoch is held to 1972 on: another set may be older.
+      if (why.find("before 1972") == std::string::npos) std::abort();
+      continue;
+    }
+    if (by_number.elements.catalog_number != n || by_number.first_line < first.first_line)
+      std::abort();
+  }
+}
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  check_file(data, size);
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   dipole::tle t;
   const dipole::tle_error e = dipole::parse_tle_text(text, t);
