@@ -37,30 +37,95 @@ else()
   set(DIPOLE_CATCH2_MAJOR 2)
 endif()
 
-# dipole_add_catch_test(name src...): a Catch2 test executable, registered test by test.
-# Every such executable is also recorded (global property DIPOLE_CATCH_TEST_TARGETS) for the
-# check that ctest holds exactly one entry per Catch2 test case.
+# Shared precompiled header for the Catch2 test programs (the suite's build time, issue 32):
+# Eigen, Catch2 and the umbrella header are parsed once per build instead of once per test
+# source. Every dipole_add_catch_test executable reuses it (REUSE_FROM dipole_test_pch); GCC
+# and Clang check that a program's flags match the header's and otherwise include the headers
+# as text, so a program built with other flags (-UNDEBUG) is only slower, never different.
+# EIGEN_RUNTIME_NO_MALLOC is on for every test source (dipole_test_support), so that the
+# header's Eigen has the malloc guard that tests/support/counting_new.hpp relies on.
+option(DIPOLE_TEST_PCH "Precompile Eigen, Catch2 and dipole/dipole.hpp for the tests" ON)
+function(_dipole_test_pch_target)
+  if(TARGET dipole_test_pch OR NOT DIPOLE_TEST_PCH)
+    return()
+  endif()
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/dipole_test_pch.cpp"
+    "// The translation unit that builds the tests' precompiled header.\n")
+  add_library(dipole_test_pch OBJECT "${CMAKE_CURRENT_BINARY_DIR}/dipole_test_pch.cpp")
+  target_link_libraries(dipole_test_pch PRIVATE dipole::dipole dipole_catch_main
+                                                dipole_test_support)
+  dipole_set_warnings(dipole_test_pch)
+  target_precompile_headers(dipole_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry>
+    "${PROJECT_SOURCE_DIR}/tests/support/catch.hpp" "${PROJECT_SOURCE_DIR}/include/dipole/dipole.hpp")
+endfunction()
+
+# dipole_add_catch_test(name src... [AREA area] [NO_PCH]): Catch2 test sources, registered test
+# case by test case as the ctest entries "name:<test case>".
+#   Without AREA: an executable `name` of its own, built from src.
+#   With AREA: src joins the executable `area` (one program per area of the library, created by
+#   its first call; the program's flags are the area's), and `name:` registers only the test
+#   cases written in src (Catch2's filename tags, -#), so the entries keep their names.
+#   NO_PCH: no precompiled header (for a program built with other flags, e.g. -UNDEBUG).
+# Every registration is recorded (global property DIPOLE_CATCH_REGISTRATIONS) for the check
+# that ctest holds exactly one entry per Catch2 test case.
 set(DIPOLE_TEST_RNG_SEED 20260101 CACHE STRING "Fixed Catch2 --rng-seed for reproducible tests")
 function(dipole_add_catch_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE dipole::dipole dipole_catch_main dipole_test_support)
-  dipole_set_warnings(${name})
-  catch_discover_tests(${name}
+  cmake_parse_arguments(PARSE_ARGV 1 _arg "NO_PCH" "AREA" "")
+  set(_sources ${_arg_UNPARSED_ARGUMENTS})
+  if(_arg_AREA)
+    set(_exe ${_arg_AREA})
+    set(_spec "-#")  # Catch2: every test case tagged with its file name, [#stem]
+    set(_tags "")
+    foreach(_src IN LISTS _sources)
+      get_filename_component(_stem "${_src}" NAME_WE)
+      list(APPEND _tags "[#${_stem}]")
+    endforeach()
+    list(JOIN _tags "," _tags)
+    list(APPEND _spec "${_tags}")
+  else()
+    set(_exe ${name})
+    set(_spec "")
+  endif()
+  if(NOT TARGET ${_exe})
+    add_executable(${_exe} ${_sources})
+    target_link_libraries(${_exe} PRIVATE dipole::dipole dipole_catch_main dipole_test_support)
+    dipole_set_warnings(${_exe})
+    _dipole_test_pch_target()
+    if(DIPOLE_TEST_PCH AND NOT _arg_NO_PCH)
+      target_precompile_headers(${_exe} REUSE_FROM dipole_test_pch)
+    endif()
+    set_property(GLOBAL APPEND PROPERTY DIPOLE_CATCH_TEST_TARGETS ${_exe})
+  else()
+    target_sources(${_exe} PRIVATE ${_sources})
+  endif()
+  catch_discover_tests(${_exe}
     TEST_PREFIX "${name}:"
+    TEST_SPEC ${_spec}
     EXTRA_ARGS --rng-seed ${DIPOLE_TEST_RNG_SEED} ${DIPOLE_CATCH_STRICT_ARGS}
     PROPERTIES LABELS unit)
-  set_property(GLOBAL APPEND PROPERTY DIPOLE_CATCH_TEST_TARGETS ${name})
+  list(JOIN _spec " " _spec_text)
+  set_property(GLOBAL APPEND PROPERTY DIPOLE_CATCH_REGISTRATIONS "${name}|${_exe}|${_spec_text}")
 endfunction()
 
 # dipole_catch_discovery_check(): registers the ctest `catch_discovery_matches_test_cases`, which
-# compares, for every executable made by dipole_add_catch_test, the ctest entries it was
-# registered as with the test cases Catch2 lists (names and count), and rejects names that
-# catch_discover_tests cannot pass through intact. Call it once, after the last test target.
+# compares, for every registration made by dipole_add_catch_test, the ctest entries it made with
+# the test cases Catch2 lists for it (names and count), checks that every test case of every
+# program belongs to exactly one registration, and rejects names that catch_discover_tests
+# cannot pass through intact. Call it once, after the last test target.
 function(dipole_catch_discovery_check)
+  get_property(_registrations GLOBAL PROPERTY DIPOLE_CATCH_REGISTRATIONS)
   get_property(_targets GLOBAL PROPERTY DIPOLE_CATCH_TEST_TARGETS)
   set(_lines "")
-  foreach(_t IN LISTS _targets)
-    string(APPEND _lines "${_t}=$<TARGET_FILE:${_t}>\n")
+  foreach(_r IN LISTS _registrations)
+    string(REPLACE "|" ";" _fields "${_r}")
+    list(GET _fields 0 _name)
+    list(GET _fields 1 _t)
+    list(LENGTH _fields _n)
+    set(_spec "")
+    if(_n GREATER 2)
+      list(GET _fields 2 _spec)
+    endif()
+    string(APPEND _lines "${_name}|${_t}|$<TARGET_FILE:${_t}>|${_spec}\n")
   endforeach()
   set(_manifest "${CMAKE_CURRENT_BINARY_DIR}/catch_test_executables.txt")
   file(GENERATE OUTPUT "${_manifest}" CONTENT "${_lines}")

@@ -3,15 +3,28 @@ include(dipoleCatch2)
 add_library(dipole_test_support INTERFACE)
 target_include_directories(dipole_test_support INTERFACE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(dipole_test_support INTERFACE
-  DIPOLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  DIPOLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  # The same Eigen in every test source, the precompiled one included: with the malloc guard
+  # (live only where NDEBUG is off, i.e. in the no-allocation tests; support/counting_new.hpp).
+  EIGEN_RUNTIME_NO_MALLOC)
+# -pthread for every test source alike (the io tests need it), so that they share one
+# precompiled header (cmake/dipoleCatch2.cmake).
+find_package(Threads REQUIRED)
+target_link_libraries(dipole_test_support INTERFACE Threads::Threads)
 
-dipole_add_catch_test(test_reference test_reference.cpp)
-dipole_add_catch_test(test_unit_norm test_unit_norm.cpp)
-dipole_add_catch_test(test_vector_check test_vector_check.cpp)
-dipole_add_catch_test(test_identities test_identities.cpp)
-dipole_add_catch_test(test_params test_params.cpp)
-dipole_add_catch_test(test_autodiff test_autodiff.cpp)
-dipole_add_catch_test(test_scalar_types test_scalar_types.cpp test_scalar_types_b.cpp)
+# The test programs are one per area (dipole_add_catch_test's AREA), each file's test cases
+# registered under its own name ("test_frames:<case>"): fewer links, and one precompiled
+# header for all (docs/test-time.md). A file that needs flags of its own has a program of its
+# own: the no-allocation tests (-UNDEBUG, and each defines the global operator new), and the
+# bit-for-bit AutoDiff and series tests (-ffp-contract=off, an area of their own).
+
+# The tilted dipole, its frames, rates and batch path (area test_core).
+foreach(_t test_reference test_unit_norm test_vector_check test_identities test_params
+           test_autodiff)
+  dipole_add_catch_test(${_t} ${_t}.cpp AREA test_core)
+endforeach()
+dipole_add_catch_test(test_scalar_types test_scalar_types.cpp test_scalar_types_b.cpp
+  AREA test_core)
 
 # Flight-software rules (docs/style.md, point 10): core headers built without exceptions, RTTI or
 # iostream, run as a test named `name` (its source includes compile_only/flight_rules_check.hpp).
@@ -31,23 +44,33 @@ dipole_add_flight_rules_test(flight_rules compile_only/flight_rules.cpp)
 add_test(NAME compile_fail_integer_scalar
   COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target dipole_compile_fail_integer
           --config $<CONFIG>)
+# Label `source`: a static_assert's message, whatever the build's flags (the sanitize preset
+# leaves it to the release run).
 set_tests_properties(compile_fail_integer_scalar PROPERTIES
-  PASS_REGULAR_EXPRESSION "the scalar type must be float, double, long double")
+  PASS_REGULAR_EXPRESSION "the scalar type must be float, double, long double" LABELS source)
 add_executable(dipole_compile_fail_integer EXCLUDE_FROM_ALL compile_fail/integer_scalar.cpp)
 target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 
 # The apps, tested as tools.
-if(TARGET dipole-csv)
-  dipole_add_catch_test(test_cli test_cli.cpp)
-  target_compile_definitions(test_cli PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
-  target_link_libraries(test_cli PRIVATE dipole::io)
-  add_dependencies(test_cli dipole-csv)
+# One program for all of them (area test_tools), which knows every app's path.
+if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
+  set(_dipole_have_apps TRUE)
+else()
+  set(_dipole_have_apps FALSE)
+endif()
+if(_dipole_have_apps)
+  dipole_add_catch_test(test_cli test_cli.cpp AREA test_tools)
+  target_compile_definitions(test_tools PRIVATE
+    DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
+    DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
+    DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md"
+    DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
+  target_link_libraries(test_tools PRIVATE dipole::io)
+  add_dependencies(test_tools dipole-csv dipole-field bdot_example dipole-track)
   # Every flag's effect, the --compare report's every column, and the 50-digit references at
   # general phases through the flags, each against values computed in the test (no apps/ code).
   foreach(_t test_cli_flags test_compare_columns test_general_reference)
-    dipole_add_catch_test(${_t} ${_t}.cpp)
-    target_compile_definitions(${_t} PRIVATE DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
-    add_dependencies(${_t} dipole-csv)
+    dipole_add_catch_test(${_t} ${_t}.cpp AREA test_tools)
   endforeach()
 endif()
 
@@ -68,33 +91,28 @@ if(NOT DIPOLE_NUMPY_PYTHON)
   endforeach()
 endif()
 # The output's writeback started as it is written (dipole/io/write_behind.hpp), under the row stream.
-dipole_add_catch_test(test_write_behind test_write_behind.cpp)
-target_link_libraries(test_write_behind PRIVATE dipole::io)
-find_package(Threads REQUIRED)
-target_link_libraries(test_write_behind PRIVATE Threads::Threads)
+# The io layer's pieces are one program (area test_io).
+dipole_add_catch_test(test_write_behind test_write_behind.cpp AREA test_io)
+target_link_libraries(test_io PRIVATE dipole::io)
 # The shortest-decimal formatter's pieces (dipole/io/shortest_double.hpp), and its generated table.
-dipole_add_catch_test(test_shortest_digits test_shortest_digits.cpp)
-target_link_libraries(test_shortest_digits PRIVATE dipole::io)
+dipole_add_catch_test(test_shortest_digits test_shortest_digits.cpp AREA test_io)
 find_program(DIPOLE_PYTHON3 python3)
 if(DIPOLE_PYTHON3)
   add_test(NAME shortest_table_is_current
     COMMAND "${DIPOLE_PYTHON3}" "${PROJECT_SOURCE_DIR}/scripts/gen_shortest_table.py"
             --check "${PROJECT_SOURCE_DIR}/io/include/dipole/io/shortest_double_table.hpp")
-  set_tests_properties(shortest_table_is_current PROPERTIES LABELS tool)
+  set_tests_properties(shortest_table_is_current PROPERTIES LABELS "tool;source")
 endif()
 dipole_require_test_tool(python3 DIPOLE_PYTHON3
   "python3 not found (Debian: python3): io/include/dipole/io/shortest_double_table.hpp is not checked against its generator (shortest_table_is_current)")
 # Worker threads that start on a CPU of their own (dipole/io/worker_threads.hpp).
-dipole_add_catch_test(test_worker_threads test_worker_threads.cpp)
-target_link_libraries(test_worker_threads PRIVATE dipole::io)
-target_link_libraries(test_worker_threads PRIVATE Threads::Threads)
-dipole_add_catch_test(test_npy_writer test_npy_writer.cpp)
-target_link_libraries(test_npy_writer PRIVATE dipole::io)
+dipole_add_catch_test(test_worker_threads test_worker_threads.cpp AREA test_io)
+dipole_add_catch_test(test_npy_writer test_npy_writer.cpp AREA test_io)
 # The CSV's number formatter (dipole/io/shortest_double.hpp) against std::to_chars, byte for byte.
-dipole_add_catch_test(test_shortest_double test_shortest_double.cpp)
-target_link_libraries(test_shortest_double PRIVATE dipole::io)
+dipole_add_catch_test(test_shortest_double test_shortest_double.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
-  target_compile_definitions(test_npy_writer PRIVATE DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
+  set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
   if(TARGET dipole-csv)
     add_test(NAME cli_npy_against_csv
       COMMAND "${DIPOLE_NUMPY_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/npy_against_csv.py"
@@ -124,11 +142,13 @@ foreach(_mode find_package add_subdirectory)
             "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${_mode}"
             "-DGENERATOR=${CMAKE_GENERATOR}"
             -P "${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake")
-  set_tests_properties(consumer_${_mode} PROPERTIES LABELS package)
+  # Label `source`: the result depends on the sources only, not on the build's flags, so the
+  # sanitize preset (CMakePresets.json) leaves these to the release run.
+  set_tests_properties(consumer_${_mode} PROPERTIES LABELS "package;source")
 endforeach()
 
 # No allocation on the hot path: built without NDEBUG so Eigen's malloc guard is live.
-dipole_add_catch_test(test_no_alloc test_no_alloc.cpp)
+dipole_add_catch_test(test_no_alloc test_no_alloc.cpp NO_PCH)
 target_compile_options(test_no_alloc PRIVATE -UNDEBUG)
 
 # The plot script draws its seven figures from a short run (gnuplot-nox from scripts/test).
@@ -155,20 +175,19 @@ dipole_require_test_tool(script DIPOLE_SCRIPT_TOOL
   "script(1) not found (Debian: bsdutils): the progress-on-a-terminal test is not registered")
 
 # --- Issue "Any orbit, any frame": vector dipole, frame rotations, rates, B-dot example. ---
-dipole_add_catch_test(test_vector_dipole test_vector_dipole.cpp)
-dipole_add_catch_test(test_frames test_frames.cpp)
-dipole_add_catch_test(test_rates test_rates.cpp)
-dipole_add_catch_test(test_frame_rates test_frame_rates.cpp)
+foreach(_t test_vector_dipole test_frames test_rates test_frame_rates)
+  dipole_add_catch_test(${_t} ${_t}.cpp AREA test_core)
+endforeach()
 # No allocation in the vector dipole, frames and rates (as test_no_alloc, without NDEBUG).
-dipole_add_catch_test(test_no_alloc_vector test_no_alloc_vector.cpp)
+dipole_add_catch_test(test_no_alloc_vector test_no_alloc_vector.cpp NO_PCH)
 target_compile_options(test_no_alloc_vector PRIVATE -UNDEBUG)
 
 # The B-dot example, tested as a tool; and its plot script (when gnuplot is there).
 if(TARGET bdot_example)
   # Every flag's effect, against values derived by hand (tests/test_bdot_flags.cpp).
-  dipole_add_catch_test(test_bdot_flags test_bdot_flags.cpp)
-  target_compile_definitions(test_bdot_flags PRIVATE DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>")
-  add_dependencies(test_bdot_flags bdot_example)
+  if(_dipole_have_apps)
+    dipole_add_catch_test(test_bdot_flags test_bdot_flags.cpp AREA test_tools)
+  endif()
   foreach(_check header detumble magnetometer torque_free bad_args)
     add_test(NAME bdot_example_${_check}
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/bdot_example_test.sh"
@@ -184,34 +203,33 @@ if(TARGET bdot_example)
 endif()
 
 # Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
-dipole_add_catch_test(test_batch test_batch.cpp)
-dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp)
+dipole_add_catch_test(test_batch test_batch.cpp AREA test_core)
+dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp NO_PCH)
 target_compile_options(test_batch_noalloc PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
 
 # --- IGRF-14: official values, time rule, poles, dipole limit, frames, GeographicLib ----------
 set(DIPOLE_IGRF_TABLE "${PROJECT_SOURCE_DIR}/data/igrf14coeffs.txt")
-dipole_add_catch_test(test_igrf_official test_igrf_official.cpp)
-dipole_add_catch_test(test_igrf_time test_igrf_time.cpp)
-target_compile_definitions(test_igrf_time PRIVATE DIPOLE_IGRF_TABLE="${DIPOLE_IGRF_TABLE}")
-dipole_add_catch_test(test_igrf_poles test_igrf_poles.cpp)
-dipole_add_catch_test(test_igrf_dipole test_igrf_dipole.cpp)
-dipole_add_catch_test(test_igrf_frames test_igrf_frames.cpp)
-dipole_add_catch_test(test_igrf_series test_igrf_series.cpp)
-dipole_add_catch_test(test_igrf_gradient test_igrf_gradient.cpp)
-dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp)
+dipole_add_catch_test(test_igrf_official test_igrf_official.cpp AREA test_igrf)
+dipole_add_catch_test(test_igrf_time test_igrf_time.cpp AREA test_igrf)
+target_compile_definitions(test_igrf PRIVATE DIPOLE_IGRF_TABLE="${DIPOLE_IGRF_TABLE}")
+foreach(_t test_igrf_poles test_igrf_dipole test_igrf_frames test_igrf_gradient)
+  dipole_add_catch_test(${_t} ${_t}.cpp AREA test_igrf)
+endforeach()
 # Its AutoDiff values are compared bit for bit with the double path, and the series' one-set and
 # two-set sums with each other at epoch instants: the same operations only if no path is
-# contracted into FMAs (x86-64 without -march has none; aarch64 contracts).
-target_compile_options(test_igrf_autodiff PRIVATE -ffp-contract=off)
-target_compile_options(test_igrf_series PRIVATE -ffp-contract=off)
-dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp)
-dipole_add_catch_test(test_model_sets test_model_sets.cpp)
+# contracted into FMAs (x86-64 without -march has none; aarch64 contracts). Every source of
+# their program is built so, or an inline function's contracted copy could be the one linked.
+dipole_add_catch_test(test_igrf_series test_igrf_series.cpp AREA test_igrf_exact)
+dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp AREA test_igrf_exact)
+target_compile_options(test_igrf_exact PRIVATE -ffp-contract=off)
+dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp AREA test_igrf)
+dipole_add_catch_test(test_model_sets test_model_sets.cpp AREA test_igrf)
 # WMM2025 through the same synthesis, NOAA's test values, and the magnetic elements.
-dipole_add_catch_test(test_wmm2025 test_wmm2025.cpp)
-dipole_add_catch_test(test_magnetic_elements test_magnetic_elements.cpp)
-dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp)
+dipole_add_catch_test(test_wmm2025 test_wmm2025.cpp AREA test_igrf)
+dipole_add_catch_test(test_magnetic_elements test_magnetic_elements.cpp AREA test_igrf)
+dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp NO_PCH)
 # Many points at a time (include/dipole/igrf_batch.hpp) against the one-point synthesis.
-dipole_add_catch_test(test_igrf_batch test_igrf_batch.cpp)
+dipole_add_catch_test(test_igrf_batch test_igrf_batch.cpp AREA test_igrf)
 # The allocation counter needs Eigen's malloc guard live (docs/style.md, point 10), in both TUs.
 target_compile_options(test_igrf_scalar PRIVATE -UNDEBUG)
 target_compile_definitions(test_igrf_scalar PRIVATE EIGEN_RUNTIME_NO_MALLOC)
@@ -222,30 +240,28 @@ add_test(NAME igrf14_header_is_current
           "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/igrf14_coefficients.hpp"
           "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/detail/igrf14_coefficients.hpp"
           -P "${PROJECT_SOURCE_DIR}/scripts/gen_igrf_header.cmake")
+set_tests_properties(igrf14_header_is_current PROPERTIES LABELS source)
 # The same for WMM2025 (its synthesis arrives with the WMM issue; the table is here already).
 add_test(NAME wmm2025_header_is_current
   COMMAND "${CMAKE_COMMAND}" "-DIN=${PROJECT_SOURCE_DIR}/data/WMM2025.COF"
           "-DOUT=${CMAKE_CURRENT_BINARY_DIR}/wmm2025_coefficients.hpp"
           "-DCHECK_AGAINST=${PROJECT_SOURCE_DIR}/include/dipole/detail/wmm2025_coefficients.hpp"
           -P "${PROJECT_SOURCE_DIR}/scripts/gen_wmm_header.cmake")
+set_tests_properties(wmm2025_header_is_current PROPERTIES LABELS source)
 
 # Cross-check against GeographicLib's MagneticModel (Debian: libgeographiclib-dev).
 find_library(DIPOLE_GEOGRAPHICLIB_LIBRARY NAMES GeographicLib Geographic)
 find_path(DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/MagneticModel.hpp)
 if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
-  dipole_add_catch_test(test_igrf_geographiclib test_igrf_geographiclib.cpp)
-  target_include_directories(test_igrf_geographiclib SYSTEM PRIVATE
-    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
-  target_link_libraries(test_igrf_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  # In the area test_igrf, which then links GeographicLib.
+  dipole_add_catch_test(test_igrf_geographiclib test_igrf_geographiclib.cpp AREA test_igrf)
+  target_include_directories(test_igrf SYSTEM PRIVATE "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_igrf PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
   # The secular variation against GeographicLib's time derivative.
-  dipole_add_catch_test(test_igrf_sv test_igrf_sv.cpp)
-  target_include_directories(test_igrf_sv SYSTEM PRIVATE "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
-  target_link_libraries(test_igrf_sv PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
-  dipole_add_catch_test(test_elements_geographiclib test_elements_geographiclib.cpp)
-  target_include_directories(test_elements_geographiclib SYSTEM PRIVATE
-    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
-  target_link_libraries(test_elements_geographiclib PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
-  target_compile_definitions(test_elements_geographiclib PRIVATE
+  dipole_add_catch_test(test_igrf_sv test_igrf_sv.cpp AREA test_igrf)
+  dipole_add_catch_test(test_elements_geographiclib test_elements_geographiclib.cpp
+    AREA test_igrf)
+  target_compile_definitions(test_igrf PRIVATE
     DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   set(_dipole_have_geographiclib TRUE)
 else()
@@ -255,34 +271,22 @@ dipole_require_test_tool(GeographicLib _dipole_have_geographiclib
   "GeographicLib not found (Debian: libgeographiclib-dev): test_igrf_geographiclib is not built")
 
 # The dipole-field app, run as a tool.
-if(TARGET dipole-field)
-  dipole_add_catch_test(test_dipole_field_app test_dipole_field_app.cpp)
-  target_compile_definitions(test_dipole_field_app PRIVATE
-    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
-  add_dependencies(test_dipole_field_app dipole-field)
-  dipole_add_catch_test(test_dipole_field_flags test_dipole_field_flags.cpp)
-  target_compile_definitions(test_dipole_field_flags PRIVATE
-    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
-  add_dependencies(test_dipole_field_flags dipole-field)
+if(_dipole_have_apps)
+  dipole_add_catch_test(test_dipole_field_app test_dipole_field_app.cpp AREA test_tools)
+  dipole_add_catch_test(test_dipole_field_flags test_dipole_field_flags.cpp AREA test_tools)
   # --model wmm, --elements, --compare-model through dipole-field and dipole-csv.
-  if(TARGET dipole-csv)
-    dipole_add_catch_test(test_wmm_apps test_wmm_apps.cpp)
-    target_compile_definitions(test_wmm_apps PRIVATE
-      DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>" DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>")
-    add_dependencies(test_wmm_apps dipole-field dipole-csv)
-  endif()
-  dipole_add_catch_test(test_dipole_field_derivatives test_dipole_field_derivatives.cpp)
-  target_compile_definitions(test_dipole_field_derivatives PRIVATE
-    DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>")
-  add_dependencies(test_dipole_field_derivatives dipole-field)
+  dipole_add_catch_test(test_wmm_apps test_wmm_apps.cpp AREA test_tools)
+  dipole_add_catch_test(test_dipole_field_derivatives test_dipole_field_derivatives.cpp
+    AREA test_tools)
 endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
-dipole_add_catch_test(test_sgp4_verification test_sgp4_verification.cpp)
-dipole_add_catch_test(test_sgp4_random test_sgp4_random.cpp)
-dipole_add_catch_test(test_tle test_tle.cpp)
+# With the time scales and Earth orientation below: the area test_sgp4_time_frames.
+foreach(_t test_sgp4_verification test_sgp4_random test_tle)
+  dipole_add_catch_test(${_t} ${_t}.cpp AREA test_sgp4_time_frames)
+endforeach()
 # Errors, statelessness, no allocation (counting operator new: without NDEBUG), float's cost.
-dipole_add_catch_test(test_sgp4_properties test_sgp4_properties.cpp)
+dipole_add_catch_test(test_sgp4_properties test_sgp4_properties.cpp NO_PCH)
 target_compile_options(test_sgp4_properties PRIVATE -UNDEBUG)
 # Flight-software rules for tle.hpp and sgp4.hpp (no exceptions, RTTI or iostream).
 dipole_add_flight_rules_test(flight_rules_sgp4 compile_only/flight_rules_sgp4.cpp)
@@ -291,19 +295,19 @@ add_test(NAME compile_fail_sgp4_float
   COMMAND "${CMAKE_COMMAND}" --build "${CMAKE_BINARY_DIR}" --target dipole_compile_fail_sgp4_float
           --config $<CONFIG>)
 set_tests_properties(compile_fail_sgp4_float PROPERTIES
-  PASS_REGULAR_EXPRESSION "dipole::basic_sgp4 is double only")
+  PASS_REGULAR_EXPRESSION "dipole::basic_sgp4 is double only" LABELS source)
 add_executable(dipole_compile_fail_sgp4_float EXCLUDE_FROM_ALL compile_fail/sgp4_float.cpp)
 target_link_libraries(dipole_compile_fail_sgp4_float PRIVATE dipole::dipole)
 # ---- end of SGP4/SDP4 and TLE parsing ----
 
 # --- Issue "What the magnetometer reads": attitude, reproducible randomness, the sensor model --
-dipole_add_catch_test(test_random test_random.cpp)
-dipole_add_catch_test(test_attitude test_attitude.cpp)
-dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp)
-find_package(Threads REQUIRED)
-target_link_libraries(test_magnetometer PRIVATE Threads::Threads)
+# (area test_sensor; threads come with dipole_test_support)
+dipole_add_catch_test(test_random test_random.cpp AREA test_sensor)
+dipole_add_catch_test(test_attitude test_attitude.cpp AREA test_sensor)
+dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp
+  AREA test_sensor)
 # No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).
-dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp)
+dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp NO_PCH)
 target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
 # The sensor headers under flight-software rules (as test_flight_rules).
 dipole_add_flight_rules_test(flight_rules_sensor compile_only/flight_rules_sensor.cpp)
@@ -325,34 +329,39 @@ endif()
 
 # --help, --version and command-line errors of every app (dipole/io/usage.hpp), and the README's
 # usage blocks against what the apps print.
-if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
-  dipole_add_catch_test(test_app_help test_app_help.cpp)
-  target_compile_definitions(test_app_help PRIVATE
-    DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
-    DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
-    DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md")
-  target_link_libraries(test_app_help PRIVATE dipole::io)
-  add_dependencies(test_app_help dipole-csv dipole-field bdot_example dipole-track)
+if(_dipole_have_apps)
+  dipole_add_catch_test(test_app_help test_app_help.cpp AREA test_tools)
+endif()
+
+# The Python package's pytest tests (python/tests) against this build's apps, so that a plain
+# ctest is the whole suite: scripts/test-python --offline rebuilds the package in
+# build/python-venv (made by scripts/test-python or scripts/test, which fetch its requirements)
+# and runs pytest; without that venv the entry is skipped (exit 77), visibly.
+if(_dipole_have_apps)
+  add_test(NAME python_tests COMMAND "${PROJECT_SOURCE_DIR}/scripts/test-python" --offline)
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "DIPOLE_APPS_DIR=$<TARGET_FILE_DIR:dipole-csv>" SKIP_RETURN_CODE 77
+    LABELS python)
 endif()
 
 # --- Time scales and Earth orientation (include/dipole/time.hpp, earth_orientation.hpp) -------
-dipole_add_catch_test(test_time test_time.cpp)
-dipole_add_catch_test(test_frame_angles test_frame_angles.cpp)
-dipole_add_catch_test(test_nutation_table test_nutation_table.cpp)
-target_compile_definitions(test_nutation_table PRIVATE
+foreach(_t test_time test_frame_angles test_nutation_table)
+  dipole_add_catch_test(${_t} ${_t}.cpp AREA test_sgp4_time_frames)
+endforeach()
+target_compile_definitions(test_sgp4_time_frames PRIVATE
   DIPOLE_NUTATION_TABLE="${PROJECT_SOURCE_DIR}/data/iau2000b_nutation_77.txt")
 # No allocation in the time and frame functions (Eigen's malloc guard needs NDEBUG off).
-dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp)
+dipole_add_catch_test(test_time_frames_noalloc test_time_frames_noalloc.cpp NO_PCH)
 target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
 # Against ERFA (Debian: liberfa-dev), a test-only oracle like GeographicLib.
 find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
 find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
 if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
   foreach(_t test_time_erfa test_earth_orientation_erfa)
-    dipole_add_catch_test(${_t} ${_t}.cpp)
-    target_include_directories(${_t} SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
-    target_link_libraries(${_t} PRIVATE "${DIPOLE_ERFA_LIBRARY}")
+    dipole_add_catch_test(${_t} ${_t}.cpp AREA test_sgp4_time_frames)
   endforeach()
+  target_include_directories(test_sgp4_time_frames SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
+  target_link_libraries(test_sgp4_time_frames PRIVATE "${DIPOLE_ERFA_LIBRARY}")
   set(_dipole_have_erfa TRUE)
 else()
   set(_dipole_have_erfa FALSE)
@@ -362,9 +371,10 @@ dipole_require_test_tool(ERFA _dipole_have_erfa
 # The same headers under flight-software rules (as test_flight_rules).
 dipole_add_flight_rules_test(flight_rules_time compile_only/flight_rules_time.cpp)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
-dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp)
+dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolation.cpp
+  AREA test_sgp4_time_frames)
 # The trajectory batch against the one-sample field (include/dipole/trajectory_field.hpp).
-dipole_add_catch_test(test_trajectory_batch test_trajectory_batch.cpp)
+dipole_add_catch_test(test_trajectory_batch test_trajectory_batch.cpp AREA test_sgp4_time_frames)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
 
 # Every public and detail header in one TU with -Wshadow -Werror, and a check that the TU does
@@ -377,35 +387,22 @@ add_test(NAME all_headers COMMAND test_all_headers)
 add_test(NAME all_headers_listed
   COMMAND bash -c "cd \"$0\" && for h in dipole/*.hpp dipole/detail/*.hpp; do grep -qx \"#include \\\"$h\\\"\" \"$1\" || { echo \"missing: $h\"; exit 1; }; done"
           "${PROJECT_SOURCE_DIR}/include" "${CMAKE_CURRENT_SOURCE_DIR}/compile_only/all_headers.cpp")
+set_tests_properties(all_headers_listed PROPERTIES LABELS source)
 
 # --- dipole-track: the field along an ephemeris, against ERFA + GeographicLib, as a tool -----
-if(TARGET dipole-track AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
+if(_dipole_have_apps AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
    DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
-  dipole_add_catch_test(test_dipole_track test_dipole_track.cpp)
-  target_include_directories(test_dipole_track SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
-    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
-  target_link_libraries(test_dipole_track PRIVATE "${DIPOLE_ERFA_LIBRARY}"
-    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
-  target_compile_definitions(test_dipole_track PRIVATE
-    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
-    DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
-  add_dependencies(test_dipole_track dipole-track)
+  dipole_add_catch_test(test_dipole_track test_dipole_track.cpp AREA test_tools)
   # --tle: python-sgp4's states (tests/data) through ERFA's GMST82 and GeographicLib's IGRF-14.
-  dipole_add_catch_test(test_dipole_track_tle test_dipole_track_tle.cpp)
-  target_include_directories(test_dipole_track_tle SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
+  dipole_add_catch_test(test_dipole_track_tle test_dipole_track_tle.cpp AREA test_tools)
+  target_include_directories(test_tools SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
-  target_link_libraries(test_dipole_track_tle PRIVATE "${DIPOLE_ERFA_LIBRARY}"
+  target_link_libraries(test_tools PRIVATE "${DIPOLE_ERFA_LIBRARY}"
     "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
-  target_compile_definitions(test_dipole_track_tle PRIVATE
-    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
-  add_dependencies(test_dipole_track_tle dipole-track)
 endif()
 # The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
-if(TARGET dipole-track)
-  dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp)
-  target_compile_definitions(test_dipole_track_sensor PRIVATE
-    DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>")
-  add_dependencies(test_dipole_track_sensor dipole-track)
+if(_dipole_have_apps)
+  dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)

@@ -1,9 +1,11 @@
 # Run as the ctest `catch_discovery_matches_test_cases` (cmake/dipoleCatch2.cmake): for every
-# Catch2 test executable, the ctest entries registered for it ("<exe>:<name>") must be exactly
-# the test cases the executable lists, one entry per case. A name that catch_discover_tests
-# splits (a ';') or mangles shows up here as a missing and an unexpected entry.
+# registration of dipole_add_catch_test, the ctest entries it made ("<name>:<test case>") must be
+# exactly the test cases its executable lists for it (all of them, or those of its sources when
+# the executable is an area's), one entry per case; and every test case of every executable must
+# belong to exactly one registration. A name that catch_discover_tests splits (a ';') or mangles
+# shows up here as a missing and an unexpected entry.
 #
-# -DMANIFEST=file   lines "<target>=<executable path>"
+# -DMANIFEST=file   lines "<name>|<target>|<executable path>|<test spec, ' '-separated, or empty>"
 # -DCTEST=path      the ctest to ask for the registered entries (ctest -N)
 # -DBUILD_DIR=dir   the build tree
 # -DCATCH2_MAJOR=2|3
@@ -71,12 +73,24 @@ file(STRINGS "${MANIFEST}" manifest)
 set(failures 0)
 set(total_cases 0)
 set(total_entries 0)
+set(exes "")
 foreach(entry IN LISTS manifest)
-  string(FIND "${entry}" "=" eq)
-  string(SUBSTRING "${entry}" 0 ${eq} target)
-  math(EXPR from "${eq} + 1")
-  string(SUBSTRING "${entry}" ${from} -1 exe)
-  execute_process(COMMAND "${exe}" ${list_args} OUTPUT_VARIABLE listed RESULT_VARIABLE rc)
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 target)  # the registration's name, the entries' prefix
+  list(GET fields 1 exe_target)
+  list(GET fields 2 exe)
+  list(LENGTH fields n_fields)
+  set(spec "")
+  if(n_fields GREATER 3)
+    list(GET fields 3 spec)
+    separate_arguments(spec UNIX_COMMAND "${spec}")
+  endif()
+  if(NOT exe_target IN_LIST exes)
+    list(APPEND exes "${exe_target}")
+    set(exe_of_${exe_target} "${exe}")
+    set(claimed_${exe_target} 0)
+  endif()
+  execute_process(COMMAND "${exe}" ${spec} ${list_args} OUTPUT_VARIABLE listed RESULT_VARIABLE rc)
   if(rc LESS 0 OR NOT rc MATCHES "^[0-9]+$")
     message(SEND_ERROR "${target}: listing its test cases failed (${rc})")
     math(EXPR failures "${failures} + 1")
@@ -110,6 +124,7 @@ foreach(entry IN LISTS manifest)
   endforeach()
   list(LENGTH cases n_cases)
   list(LENGTH entries n_entries)
+  math(EXPR claimed_${exe_target} "${claimed_${exe_target}} + ${n_cases}")
   math(EXPR total_cases "${total_cases} + ${n_cases}")
   math(EXPR total_entries "${total_entries} + ${n_entries}")
   if(n_cases EQUAL 0)
@@ -129,6 +144,25 @@ foreach(entry IN LISTS manifest)
     math(EXPR failures "${failures} + 1")
   endif()
 endforeach()
+# Every test case of an executable is some registration's: a source added to an area's
+# executable without its registration would otherwise run nowhere.
+foreach(exe_target IN LISTS exes)
+  execute_process(COMMAND "${exe_of_${exe_target}}" ${list_args} OUTPUT_VARIABLE listed
+    RESULT_VARIABLE rc)
+  lines_of("${listed}" listed_lines)
+  set(n_all 0)
+  foreach(name IN LISTS listed_lines)
+    if(NOT name STREQUAL "" AND NOT name MATCHES "^[0-9]+ (matching )?test cases?")
+      math(EXPR n_all "${n_all} + 1")
+    endif()
+  endforeach()
+  if(NOT n_all EQUAL claimed_${exe_target})
+    message(SEND_ERROR "${exe_target}: ${n_all} Catch2 test cases, but its registrations "
+      "claim ${claimed_${exe_target}} (a source of the program without its registration, or "
+      "one registered twice)")
+    math(EXPR failures "${failures} + 1")
+  endif()
+endforeach()
 list(LENGTH lenient n_lenient)
 if(n_lenient GREATER 0)
   list(JOIN lenient "\n    " lenient_text)
@@ -136,9 +170,10 @@ if(n_lenient GREATER 0)
     "would pass):\n    ${lenient_text}")
   math(EXPR failures "${failures} + 1")
 endif()
-list(LENGTH manifest n_exes)
-message(STATUS "${n_exes} Catch2 executables: ${total_cases} test cases, "
-  "${total_entries} ctest entries")
+list(LENGTH manifest n_registrations)
+list(LENGTH exes n_exes)
+message(STATUS "${n_exes} Catch2 executables, ${n_registrations} registrations: "
+  "${total_cases} test cases, ${total_entries} ctest entries")
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} discovery problem(s)")
 endif()
