@@ -60,7 +60,7 @@ def table():
         "",
         "#include <cstdint>",
         "",
-        "namespace dipole::app::detail {",
+        "namespace dipole::io::detail {",
         "",
         f"inline constexpr int shortest_pow10_e_min = {E_MIN};",
         f"inline constexpr int shortest_pow10_e_max = {E_MAX};",
@@ -71,7 +71,7 @@ def table():
     for e in range(E_MIN, E_MAX + 1):
         v = g(e)
         lines.append(f"    {{0x{v >> 64:016x}, 0x{v & (2**64 - 1):016x}}},  // e = {e}")
-    lines += ["};", "// clang-format on", "", "}  // namespace dipole::app::detail", ""]
+    lines += ["};", "// clang-format on", "", "}  // namespace dipole::io::detail", ""]
     return "\n".join(lines)
 
 
