@@ -59,13 +59,36 @@ function(_dipole_test_pch_target)
     "${PROJECT_SOURCE_DIR}/tests/support/catch.hpp" "${PROJECT_SOURCE_DIR}/include/dipole/dipole.hpp")
 endfunction()
 
+# Each candidate program reuses the header unless its own options change what the header was
+# built with (-UNDEBUG, -D, -m..., -O..., -std=, -fno-exceptions, -fno-rtti): GCC would then
+# refuse the header, and -Winvalid-pch with -Werror makes that an error. Such a program
+# includes its headers itself, as with NO_PCH.
+function(_dipole_reuse_test_pch)
+  get_property(_targets GLOBAL PROPERTY DIPOLE_CATCH_PCH_CANDIDATES)
+  get_target_property(_base dipole_test_pch COMPILE_OPTIONS)
+  foreach(_t IN LISTS _targets)
+    get_target_property(_opts ${_t} COMPILE_OPTIONS)
+    set(_reuse TRUE)
+    foreach(_o IN LISTS _opts)
+      if(NOT _o IN_LIST _base AND
+         _o MATCHES "^-(U|D|m|O|std=|fno-exceptions|fno-rtti|fexceptions|frtti)")
+        set(_reuse FALSE)
+      endif()
+    endforeach()
+    if(_reuse)
+      target_precompile_headers(${_t} REUSE_FROM dipole_test_pch)
+    endif()
+  endforeach()
+endfunction()
+
 # dipole_add_catch_test(name src... [AREA area] [NO_PCH]): Catch2 test sources, registered test
 # case by test case as the ctest entries "name:<test case>".
 #   Without AREA: an executable `name` of its own, built from src.
 #   With AREA: src joins the executable `area` (one program per area of the library, created by
 #   its first call; the program's flags are the area's), and `name:` registers only the test
 #   cases written in src (Catch2's filename tags, -#), so the entries keep their names.
-#   NO_PCH: no precompiled header (for a program built with other flags, e.g. -UNDEBUG).
+#   NO_PCH: no precompiled header (a program whose options would change it, e.g. -UNDEBUG,
+#   goes without it anyway; see _dipole_reuse_test_pch).
 # Every registration is recorded (global property DIPOLE_CATCH_REGISTRATIONS) for the check
 # that ctest holds exactly one entry per Catch2 test case.
 set(DIPOLE_TEST_RNG_SEED 20260101 CACHE STRING "Fixed Catch2 --rng-seed for reproducible tests")
@@ -92,7 +115,13 @@ function(dipole_add_catch_test name)
     dipole_set_warnings(${_exe})
     _dipole_test_pch_target()
     if(DIPOLE_TEST_PCH AND NOT _arg_NO_PCH)
-      target_precompile_headers(${_exe} REUSE_FROM dipole_test_pch)
+      # Decided at the end of the directory, once the program's own options are all set.
+      set_property(GLOBAL APPEND PROPERTY DIPOLE_CATCH_PCH_CANDIDATES ${_exe})
+      get_property(_deferred GLOBAL PROPERTY DIPOLE_CATCH_PCH_DEFERRED)
+      if(NOT _deferred)
+        set_property(GLOBAL PROPERTY DIPOLE_CATCH_PCH_DEFERRED TRUE)
+        cmake_language(DEFER CALL _dipole_reuse_test_pch)
+      endif()
     endif()
     set_property(GLOBAL APPEND PROPERTY DIPOLE_CATCH_TEST_TARGETS ${_exe})
   else()
