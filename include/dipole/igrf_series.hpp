@@ -42,8 +42,12 @@ struct igrf_year_weights {
   /// B from the two sums (per component, or a whole vector: the same operations).
   template <class T>
   T field(const T& s0, const T& s1) const noexcept {
+    // The batch's sums are written through igrf_sets_E_batch_at's run-time dispatch, which
+    // clang-tidy's analyzer cannot follow: it calls them garbage (tests/test_igrf_batch.cpp
+    // checks every sum against the one-point synthesis).
+    // NOLINTNEXTLINE(clang-analyzer-core.UndefinedBinaryOperatorResult)
     if (second_is_rate) return s0 + along * s1;
-    return s0 + along * (s1 - s0);
+    return s0 + along * (s1 - s0);  // NOLINT(clang-analyzer-core.UndefinedBinaryOperatorResult)
   }
   /// dB/dt [T/yr] from the two sums.
   template <class T>

@@ -182,7 +182,7 @@ class ned_field_evaluator {
   // The field model with the derivatives asked for (47 KB; reused from year to year).
   igrf_derivative_model<double> igrf_;
   // field_NED_years' chunk: positions (then the field), the colatitudes' and longitudes' trig.
-  std::array<double, 7 * chunk> chunk_;
+  std::array<double, 7 * chunk> chunk_{};
   vector_dipole<double> dipole_{0.0, Vector3<double>::Zero()};
   vector_dipole<double> dipole_rate_{0.0, Vector3<double>::Zero()};  // its field: the SV [T/yr]
 };

@@ -30,7 +30,7 @@ enum class system { utc, tt, tai };
 /// leap second; TT = TAI + 32.184 s).
 inline void day_and_second(io::tai_instant at, system sys, long& mjd, std::int64_t& sec) {
   if (sys == system::utc) {
-    const io::utc_split u = io::utc_from_tai(at.s, 0.0);
+    const utc_split u = utc_from_tai(at.s, 0.0);
     mjd = u.mjd, sec = u.second_of_day;
     return;
   }
@@ -39,7 +39,7 @@ inline void day_and_second(io::tai_instant at, system sys, long& mjd, std::int64
     if (at.ps >= 1000000000000) at.ps -= 1000000000000, ++at.s;
   }
   const std::int64_t days = at.s >= 0 ? at.s / 86400 : -((-at.s + 86399) / 86400);
-  mjd = io::tai_origin_mjd + long(days), sec = at.s - days * 86400;
+  mjd = tai_origin_mjd + long(days), sec = at.s - days * 86400;
 }
 
 /// Whether the readers can take the instant written in `sys`: a year 1972 to 9999.
@@ -169,8 +169,8 @@ inline void check_reading(bool ok, const io::ephemeris& eph, const std::string& 
       std::abort();
     for (std::size_t k = 1; k < seg.t_s.size(); ++k)
       if (!(seg.t_s[k] > seg.t_s[k - 1])) std::abort();
-    if (io::seconds_between(seg.epochs.front(), seg.useable_start) < 0.0 ||
-        io::seconds_between(seg.useable_stop, seg.epochs.back()) < 0.0)
+    if (seconds_between(seg.epochs.front(), seg.useable_start) < 0.0 ||
+        seconds_between(seg.useable_stop, seg.epochs.back()) < 0.0)
       std::abort();
     for (const auto& v : seg.r_m)
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2])) std::abort();

@@ -54,13 +54,13 @@ std::vector<double> sample_times(const std::string& text, const dipole::io::tai_
     if (f.size() != 5) std::abort();
     dipole::io::tai_instant at;
     std::string why;
-    if (!dipole::io::parse_time(trim(f[0]), dipole::io::time_system::utc, true, false, at, why))
+    if (!dipole::io::parse_time(trim(f[0]), dipole::io::time_scale::utc, true, false, at, why))
       std::abort();
     const double q[4] = {number_of(f[1]), number_of(f[2]), number_of(f[3]), number_of(f[4])};
     const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     // The reader's norm (Eigen's, scaled) and this one differ by a few ulps: 1e-6 + 1e-12.
     if (!(std::fabs(norm - 1.0) <= 1e-6 + 1e-12)) std::abort();
-    const double t = dipole::io::seconds_between(origin, at);
+    const double t = dipole::seconds_between(origin, at);
     if (!times.empty() && !(t > times.back())) std::abort();
     times.push_back(t);
   }
@@ -75,7 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   dipole::fuzz::write_file(path, data, size);
   dipole::io::ephemeris eph;  // the times count from its origin, 2025-03-01T00:00:00 UTC
   std::string why;
-  if (!dipole::io::parse_time("2025-03-01T00:00:00Z", dipole::io::time_system::utc, true, false,
+  if (!dipole::io::parse_time("2025-03-01T00:00:00Z", dipole::io::time_scale::utc, true, false,
                               eph.origin, why))
     std::abort();
   dipole::io::sensor_options o;

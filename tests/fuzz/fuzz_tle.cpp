@@ -32,7 +32,7 @@ void check_file(const std::uint8_t* data, std::size_t size) {
   }
   if (first.in_file.empty() || first.first_line < 1) std::abort();
   if (first.elements.catalog_number != first.in_file.front()) std::abort();
-  const dipole::io::tai_instant at = dipole::io::tle_epoch_instant(first.elements);
+  const dipole::io::tai_instant at = dipole::tle_epoch_instant(first.elements);
   if (at.s != first.epoch.s || at.ps != first.epoch.ps) std::abort();
   for (const std::uint32_t n : {first.in_file.front(), first.in_file.back()}) {
     dipole::io::tle_source by_number;

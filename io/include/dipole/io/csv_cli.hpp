@@ -215,11 +215,11 @@ inline std::string csv_options_error(const csv_options& opt,
     return "--compare-model goes with --compare; allowed: --compare --compare-model WORD";
   // The chosen model's own ranges (the flags accepted the widest of all models).
   if (opt.epoch_year) {
-    const std::string why = model_year_error("--epoch", *opt.epoch_year, csv_model_set(opt));
+    std::string why = model_year_error("--epoch", *opt.epoch_year, csv_model_set(opt));
     if (!why.empty()) return why;
   }
   if (was_given(given, "--max-degree")) {
-    const std::string why = model_degree_error("--max-degree", opt.max_degree, csv_model_set(opt));
+    std::string why = model_degree_error("--max-degree", opt.max_degree, csv_model_set(opt));
     if (!why.empty()) return why;
   }
   if (opt.compare && (opt.model != "dipole" || opt.rate || opt.frame != "orbit"))

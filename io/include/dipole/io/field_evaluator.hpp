@@ -70,7 +70,7 @@ class field_evaluator {
   void field_NED_years(std::size_t count, const double* year, const double* second_km,
                        const double* colat_deg, const double* lon_deg, double* B_NED_T) noexcept {
     constexpr std::size_t chunk = 512;
-    double r_m[chunk], colat_rad[chunk], lon_rad[chunk];
+    double r_m[chunk]{}, colat_rad[chunk]{}, lon_rad[chunk]{};  // zeros: no lane reads garbage
     for (std::size_t from = 0; from < count; from += chunk) {
       const std::size_t n = count - from < chunk ? count - from : chunk;
       for (std::size_t j = 0; j < n; ++j)
