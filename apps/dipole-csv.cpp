@@ -179,7 +179,8 @@ int main(int argc, char** argv) {
                                        io::shortest(years.last_year) + "] for " + set.display_name);
     }
   }
-  if (opt.epoch_year && check_igrf_request(*opt.epoch_year, 1, set).extrapolation_warning)
+  if (opt.epoch_year &&
+      check_igrf_request(static_cast<long double>(*opt.epoch_year), 1, set).extrapolation_warning)
     std::fprintf(stderr,
                  "dipole-csv: warning: --epoch %s is after %s: %s's secular variation "
                  "is extrapolated beyond the span it was made for\n",

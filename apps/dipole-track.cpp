@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -397,7 +398,7 @@ int main(int argc, char** argv) {
                                          "); allowed: times within a segment's useable span");
     }
   } else {
-    double last = -INFINITY;
+    double last = -std::numeric_limits<double>::infinity();
     for (std::size_t s = 0; s < eph.segments.size(); ++s) {
       const auto& seg = eph.segments[s];
       for (std::size_t i = 0; i < seg.t_s.size(); ++i) {

@@ -40,5 +40,10 @@ DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
 # scripts/test (DIPOLE_REQUIRE_ALL_TESTS).
 DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev bsdutils python3-numpy
                       python3-sgp4)
+# What the sanitize preset (clang's ASan + UBSan) and scripts/fuzz (libFuzzer) need: clang only
+# Recommends its sanitizer runtimes, so they are named here (docs/test-time.md says why clang).
+DIPOLE_CLANG_PACKAGES=(clang libclang-rt-dev)
+# What scripts/lint needs.
+DIPOLE_LINT_PACKAGES=(clang-format clang-tidy)
 # What the Python package's build and tests need (scripts/test-python; the rest from PyPI).
 DIPOLE_PYTHON_PACKAGES=(python3-venv python3-dev)

@@ -229,8 +229,10 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
     auto text_of = [&](double v) {
       return integer ? std::to_string(static_cast<long long>(v)) : dipole::io::shortest(v);
     };
-    const double below = integer ? lo - 1 : std::nextafter(lo, -INFINITY);
-    const double above = integer ? hi + 1 : std::nextafter(hi, INFINITY);
+    const double below =
+        integer ? lo - 1 : std::nextafter(lo, -std::numeric_limits<double>::infinity());
+    const double above =
+        integer ? hi + 1 : std::nextafter(hi, std::numeric_limits<double>::infinity());
     CHECK(f.store(text_of(lo)).empty() == (m.lo_rel == "<="));
     CHECK(f.store(text_of(hi)).empty() == (m.hi_rel == "<="));
     CHECK(!f.store(text_of(below)).empty());
