@@ -93,7 +93,7 @@ TEMPLATE_TEST_CASE("dcm_ON is a rotation for any orbit, with x along v's transve
     const Eigen::Vector3d v_d = v * (std::cos(gamma) * t_hat + std::sin(gamma) * r_hat);
     const Vector3<S> r_N = r_d.cast<S>(), v_N = v_d.cast<S>();
     const Matrix3<S> R = dcm_ON(r_N, v_N);
-    const LD cond = LD(1) / std::cos(gamma);
+    const LD cond = LD(1) / LD(std::cos(gamma));
     // z = -r_hat and y are unit to 2 eps (unit_vector's bound, doubled as a squared norm);
     // y . z is the rounding of the cross product z x v_hat (~sqrt(3) u) over its length
     // cos(gamma), i.e. <= cond eps; x = y x z adds ~3 u to its norm and dots: (4 + cond) eps.
@@ -106,9 +106,9 @@ TEMPLATE_TEST_CASE("dcm_ON is a rotation for any orbit, with x along v's transve
     // y = z x x = -h_hat. Each axis is within a few eps of S plus S's rounding of the inputs
     // (u per component); the t_hat direction inherits cond (as above): (4 + 2 cond) eps.
     const LD axis_tol = (LD(4) + 2 * cond) * LD(test::eps<S>);
-    CHECK((R.row(2).transpose().template cast<double>() + r_hat).norm() <= axis_tol);
-    CHECK((R.row(0).transpose().template cast<double>() - t_hat).norm() <= axis_tol);
-    CHECK((R.row(1).transpose().template cast<double>() + h_dir).norm() <= axis_tol);
+    CHECK(LD((R.row(2).transpose().template cast<double>() + r_hat).norm()) <= axis_tol);
+    CHECK(LD((R.row(0).transpose().template cast<double>() - t_hat).norm()) <= axis_tol);
+    CHECK(LD((R.row(1).transpose().template cast<double>() + h_dir).norm()) <= axis_tol);
     // In O the velocity has no y part and a positive x part.
     const Vector3<S> v_O = R * v_N;
     CHECK(v_O[0] > S(0));
