@@ -75,9 +75,9 @@ TEST_CASE("the default run writes the report's 54000 rows under the exact header
     for (int c = 0; c < 7; ++c) v[c] = std::strtod(cells[std::size_t(c)].c_str(), nullptr);
     const double t = double(k - 1) * 0.1;
     REQUIRE(v[0] == t);  // t from k, not accumulated
-    const long double n =
-        std::sqrt((long double)v[4] * v[4] + (long double)v[5] * v[5] + (long double)v[6] * v[6]);
-    REQUIRE(std::abs(n - 1.0L) <= 2 * std::numeric_limits<double>::epsilon());
+    const auto x = (long double)v[4], y = (long double)v[5], z = (long double)v[6];
+    const long double n = std::sqrt(x * x + y * y + z * z);
+    REQUIRE(std::abs(n - 1.0L) <= 2.0L * (long double)std::numeric_limits<double>::epsilon());
     if (k % 4999 == 1) {  // a row equals the library's value, bit for bit
       const Eigen::Vector3d H = model.field_O(t);
       const Eigen::Vector3d u = dipole::unit_vector(H);

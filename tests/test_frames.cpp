@@ -86,6 +86,9 @@ TEMPLATE_TEST_CASE("dcm_ON is a rotation for any orbit, with x along v's transve
     // v and the local horizontal) is within 80 deg, so |v| / |v_transverse| = 1/cos(gamma) <= 5.8.
     const Eigen::Vector3d r_hat = rng.unit();
     Eigen::Vector3d h_dir = rng.unit().cross(r_hat).normalized();
+    // Made orthogonal to r_hat to rounding: a cross product with a random vector nearly along
+    // r_hat leaves h_dir . r_hat at u / sin(angle), an error of the input, not of dcm_ON.
+    h_dir = (h_dir - h_dir.dot(r_hat) * r_hat).normalized();
     const Eigen::Vector3d t_hat = h_dir.cross(r_hat);  // transverse direction
     const double gamma = rng.uni(-80, 80) * pi / 180;
     const double r = rng.uni(6.4e6, 4e8), v = rng.uni(100, 2e4);
@@ -200,7 +203,8 @@ TEMPLATE_TEST_CASE("omega_ON_O is the rotation rate of dcm_ON for Keplerian stat
   for (int k = 0; k < 5000; ++k) {
     // A Keplerian state (elliptical: speed below escape), flight-path angle within 60 deg.
     const Eigen::Vector3d r_hat = rng.unit();
-    const Eigen::Vector3d h_dir = rng.unit().cross(r_hat).normalized();
+    Eigen::Vector3d h_dir = rng.unit().cross(r_hat).normalized();
+    h_dir = (h_dir - h_dir.dot(r_hat) * r_hat).normalized();  // as in the test above
     const Eigen::Vector3d t_hat = h_dir.cross(r_hat);
     const double r = rng.uni(6.6e6, 4e7), gamma = rng.uni(-60, 60) * pi / 180;
     const double v = rng.uni(0.3, 1.35) * std::sqrt(mu / r);
@@ -233,9 +237,13 @@ TEMPLATE_TEST_CASE("omega_ON_O is the rotation rate of dcm_ON for Keplerian stat
     const double err = double((dC + wx * C0).cwiseAbs().maxCoeff());
     worst = std::max(worst, err / (double(test::eps<S>) * rates));
     CHECK(err <= 8 * double(test::eps<S>) * rates);
-    // The rate is that of the true anomaly, h / r^2.
+    // The rate is that of the true anomaly, h / r^2. Both sides form |r x v|: each cross
+    // component rounds by ~u r v, relative to |r x v| = r v cos(gamma) that is ~2 u cond, and
+    // r_hat's direction error (~u) adds u cond; the norms, squares and divisions ~4 u in all.
+    // Both sides: (2 + 3 cond) eps. Measured 4.0 eps (GCC), 4.7 (clang), at cond 1.43 (bound 6.3).
     const double rate = r_d.cross(v_d).norm() / (r * r);
-    CHECK(std::abs(double(w[1]) + rate) <= 4 * double(test::eps<S>) * rate);
+    const double cond = 1 / std::cos(gamma);
+    CHECK(std::abs(double(w[1]) + rate) <= (2 + 3 * cond) * double(test::eps<S>) * rate);
   }
   INFO("worst |d(dcm_ON)/dt + [w x] dcm_ON| / (eps rates) = " << worst);
   CHECK(worst <= 8);  // the per-point bound above, reported with the measured worst

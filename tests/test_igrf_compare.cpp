@@ -23,7 +23,7 @@ orbit_params<S> test_orbit(S year) {
   p.arg_lat0_rad = deg_to_rad<S>(12.5L);
   p.gmst0_rad = deg_to_rad<S>(200.0L);
   p.earth_rate_rad_s = S(7.2921150e-5);
-  return make_epoch_dipole<S>(year).value.apply_to(p);
+  return make_epoch_dipole<S>(double(year)).value.apply_to(p);
 }
 }  // namespace
 
@@ -32,7 +32,7 @@ TEMPLATE_TEST_CASE(
     "[igrf][compare]", float, double) {
   using S = TestType;
   const orbit_params<S> p = test_orbit<S>(S(2025));
-  const auto deg1 = make_igrf_model<S>(S(2025), 1).value;
+  const auto deg1 = make_igrf_model<S>(2025.0, 1).value;
   const S K = p.field_scale_T();
   for (int k = 0; k <= 60; ++k) {
     const S t = S(100) * S(k);
@@ -48,7 +48,7 @@ TEMPLATE_TEST_CASE("the epoch dipole's closed form and the degree-1 IGRF agree t
                    "[igrf][compare]", float, double) {
   using S = TestType;
   const orbit_params<S> p = test_orbit<S>(S(2025));
-  const auto deg1 = make_igrf_model<S>(S(2025), 1).value;
+  const auto deg1 = make_igrf_model<S>(2025.0, 1).value;
   const dipole_igrf_comparison<S> c = compare_dipole_igrf(p, deg1, S(0), S(10), 541);
   CHECK(c.samples == 541);
   // |B| >= K, so relative errors are bounded by the absolute bound over K at t <= 5400 s

@@ -50,9 +50,9 @@ TEMPLATE_TEST_CASE("degree 1 equals the vector dipole from g10, g11, h11", "[igr
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (const dipole_terms& c : cases) {
     INFO("year " << c.year);
-    const auto model = make_igrf_model<S>(static_cast<S>(c.year), 1);
+    const auto model = make_igrf_model<S>(double(static_cast<S>(c.year)), 1);
     REQUIRE(model.ok());
-    const auto ed = make_epoch_dipole<S>(static_cast<S>(c.year));
+    const auto ed = make_epoch_dipole<S>(double(static_cast<S>(c.year)));
     REQUIRE(ed.ok());
     for (int k = 0; k < 200; ++k) {
       // Random directions (the poles included) and radii from a to 7 a.
@@ -71,7 +71,7 @@ TEMPLATE_TEST_CASE("degree 1 equals the vector dipole from g10, g11, h11", "[igr
 TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude", "[igrf][dipole]",
                    float, double) {
   using S = TestType;
-  const auto ed = make_epoch_dipole<S>(S(2025));
+  const auto ed = make_epoch_dipole<S>(2025.0);
   REQUIRE(ed.ok());
   const epoch_dipole<S>& d = ed.value;
   // Published rounded values (data/PROVENANCE.md and docs/igrf-notes.md): |g1| = 29733.4 nT,
@@ -97,7 +97,7 @@ TEMPLATE_TEST_CASE("the epoch dipole of 2025.0: B0, Me, tilt and pole longitude"
 TEMPLATE_TEST_CASE("the epoch dipole fills orbit_params and keeps the rest", "[igrf][dipole]",
                    float, double) {
   using S = TestType;
-  const auto ed = make_epoch_dipole<S>(S(2025));
+  const auto ed = make_epoch_dipole<S>(2025.0);
   const orbit_params<S> report = report_case<S>(20);
   const orbit_params<S> p = ed.value.apply_to(report);
   CHECK(p.moment_Wbm == ed.value.moment_Wbm);
@@ -117,13 +117,13 @@ TEMPLATE_TEST_CASE("the epoch dipole fills orbit_params and keeps the rest", "[i
 TEMPLATE_TEST_CASE("the epoch dipole follows the time rule's range and warning", "[igrf][dipole]",
                    float, double) {
   using S = TestType;
-  CHECK(make_epoch_dipole<S>(S(1899.5)).status().problem == igrf_problem::year_out_of_range);
-  CHECK(std::isnan(make_epoch_dipole<S>(S(1899.5)).value.moment_Wbm));
-  CHECK(make_epoch_dipole<S>(S(2035.5)).status().problem == igrf_problem::year_out_of_range);
-  CHECK(make_epoch_dipole<S>(std::numeric_limits<S>::quiet_NaN()).status().problem ==
+  CHECK(make_epoch_dipole<S>(1899.5).status().problem == igrf_problem::year_out_of_range);
+  CHECK(std::isnan(make_epoch_dipole<S>(1899.5).value.moment_Wbm));
+  CHECK(make_epoch_dipole<S>(2035.5).status().problem == igrf_problem::year_out_of_range);
+  CHECK(make_epoch_dipole<S>(std::numeric_limits<double>::quiet_NaN()).status().problem ==
         igrf_problem::year_not_finite);
-  const auto late = make_epoch_dipole<S>(S(2031));
+  const auto late = make_epoch_dipole<S>(2031.0);
   CHECK(late.ok());
   CHECK(late.status().extrapolation_warning);
-  CHECK_FALSE(make_epoch_dipole<S>(S(2030)).status().extrapolation_warning);
+  CHECK_FALSE(make_epoch_dipole<S>(2030.0).status().extrapolation_warning);
 }

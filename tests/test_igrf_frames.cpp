@@ -165,7 +165,7 @@ TEMPLATE_TEST_CASE("the geodetic field is the geocentric field turned by psi", "
   using S = TestType;
   std::mt19937 rng(15);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto m = make_igrf_model<S>(S(2015.5)).value;
+  const auto m = make_igrf_model<S>(2015.5).value;
   for (int k = 0; k < 300; ++k) {
     geodetic_position<S> p{S(std::asin(2 * u(rng) - 1)), S(6.28 * u(rng)), S(1e6 * u(rng))};
     if (k == 0) p.lat_rad = deg_to_rad<S>(90.0L);

@@ -128,17 +128,17 @@ TEMPLATE_TEST_CASE("float and double agree at the official points within the syn
       const S year = static_cast<S>(p.year);
       const S second = static_cast<S>(p.radius_or_alt_km * 1000.0L);
       const S colat = deg_to_rad<S>(p.colat_deg), lon = deg_to_rad<S>(p.lon_deg);
-      const auto ms = make_igrf_model<S>(year).value;
-      const auto ml = make_igrf_model<long double>(year).value;
+      const auto ms = make_igrf_model<S>(double(year)).value;
+      const auto ml = make_igrf_model<long double>(double(year)).value;
       Vector3<S> Bs;
       Vector3<long double> Bl;
       if (geodetic) {
         const S lat = deg_to_rad<S>(90.0L - p.colat_deg);
         Bs = ms.field_geodetic({lat, lon, second}).B_NEDgd;
-        Bl = ml.field_geodetic({lat, lon, second}).B_NEDgd;
+        Bl = ml.field_geodetic({(long double)lat, (long double)lon, (long double)second}).B_NEDgd;
       } else {
         Bs = ms.field(second, colat, lon).B_NEDgc;
-        Bl = ml.field(second, colat, lon).B_NEDgc;
+        Bl = ml.field((long double)second, (long double)colat, (long double)lon).B_NEDgc;
       }
       const long double bound = static_cast<long double>(test::igrf_synthesis_rel<S>) * Bl.norm();
       CHECK((Bs.template cast<long double>() - Bl).norm() <= bound);

@@ -15,7 +15,7 @@ TEMPLATE_TEST_CASE("at colatitude 0 and 180 deg the field is finite and is the m
   using S = TestType;
   const S delta = deg_to_rad<S>(1e-6L);  // a micro-degree
   for (const S year : {S(1900), S(1987.3), S(2025), S(2034.9)}) {
-    const auto m = make_igrf_model<S>(year).value;
+    const auto m = make_igrf_model<S>(double(year)).value;
     for (const S r : {S(6371200), S(6878137), S(2.6e7)}) {
       for (const long double lon_deg : {0.0L, 37.5L, -120.0L, 180.0L, 271.0L}) {
         const S lon = deg_to_rad<S>(lon_deg);
@@ -49,7 +49,7 @@ TEMPLATE_TEST_CASE("at colatitude 0 and 180 deg the field is finite and is the m
 TEMPLATE_TEST_CASE("at the pole the Earth-fixed field does not depend on the meridian",
                    "[igrf][poles]", float, double) {
   using S = TestType;
-  const auto m = make_igrf_model<S>(S(2020)).value;
+  const auto m = make_igrf_model<S>(2020.0).value;
   const S r = S(7e6);
   // Colatitude 0: the position is exactly (0, 0, r) for every longitude.
   const Vector3<S> B_axis = m.field_E(Vector3<S>(S(0), S(0), r));

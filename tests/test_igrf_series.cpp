@@ -38,9 +38,9 @@ TEMPLATE_TEST_CASE("the series model equals the rebuilt model at any year", "[ig
   igrf_model<S> fast;
   for (const S t : years) {
     INFO("year " << t);
-    const igrf_status st = series->model_at(t, fast);
+    const igrf_status st = series->model_at(double(t), fast);
     REQUIRE(st.ok());
-    const auto slow = make_igrf_model<S>(t);
+    const auto slow = make_igrf_model<S>(double(t));
     REQUIRE(slow.ok());
     CHECK(st.extrapolation_warning == slow.status().extrapolation_warning);
     CHECK(fast.decimal_year() == double(t));  // the year is kept as a double
@@ -68,11 +68,11 @@ TEMPLATE_TEST_CASE("the series follows the same range rules", "[igrf][series]", 
   REQUIRE(series->status().ok());
   CHECK(series->max_degree() == 8);
   igrf_model<S> m;
-  CHECK(series->model_at(S(1899.5), m).problem == igrf_problem::year_out_of_range);
+  CHECK(series->model_at(1899.5, m).problem == igrf_problem::year_out_of_range);
   CHECK(std::isnan(m.field_E(Vector3<S>(S(7e6), S(0), S(0)))[0]));
-  CHECK(series->model_at(std::numeric_limits<S>::quiet_NaN(), m).problem ==
+  CHECK(series->model_at(std::numeric_limits<double>::quiet_NaN(), m).problem ==
         igrf_problem::year_not_finite);
-  CHECK(series->model_at(S(2031), m).extrapolation_warning);
+  CHECK(series->model_at(2031.0, m).extrapolation_warning);
   CHECK(m.max_degree() == 8);
   CHECK(m.g_T(9, 0) == S(0));
   CHECK(m.g_T(8, 0) != S(0));

@@ -36,7 +36,7 @@ S coefficient_T(const igrf_model<S>& m, const test::igrf_table_row& row) {
 
 template <class S>
 igrf_model<S> model_at(S year) {
-  const auto built = make_igrf_model<S>(year);
+  const auto built = make_igrf_model<S>(double(year));
   REQUIRE(built.ok());
   return built.value;
 }
@@ -166,7 +166,7 @@ TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail, and after 2030 a wa
   };
   for (const expectation& c : cases) {
     INFO("year " << c.year);
-    const auto built = make_igrf_model<S>(c.year);
+    const auto built = make_igrf_model<S>(double(c.year));
     CHECK(built.status().problem == c.problem);
     CHECK(built.status().extrapolation_warning == c.warning);
     CHECK(built.value.status().problem == c.problem);
@@ -183,11 +183,11 @@ TEMPLATE_TEST_CASE("decimal years outside [1900, 2035] fail, and after 2030 a wa
 TEMPLATE_TEST_CASE("max_degree outside [1, 13] fails", "[igrf][time]", float, double) {
   using S = TestType;
   for (const int N : {-1, 0, 14, 100}) {
-    const auto built = make_igrf_model<S>(S(2020), N);
+    const auto built = make_igrf_model<S>(2020.0, N);
     CHECK(built.status().problem == igrf_problem::degree_out_of_range);
   }
   for (int N = 1; N <= 13; ++N) {
-    const auto built = make_igrf_model<S>(S(2020), N);
+    const auto built = make_igrf_model<S>(2020.0, N);
     REQUIRE(built.ok());
     CHECK(built.value.max_degree() == N);
     CHECK(built.value.g_T(N, 0) != S(0));
@@ -197,5 +197,5 @@ TEMPLATE_TEST_CASE("max_degree outside [1, 13] fails", "[igrf][time]", float, do
   CHECK(allowed_degrees(igrf14).min_degree == 1);
   CHECK(allowed_degrees(igrf14).max_degree == 13);
   CHECK(std::string(to_string(igrf_problem::degree_out_of_range)).find("13") == std::string::npos);
-  CHECK(std::string(make_igrf_model<S>(S(2000)).value.set_name()) == "igrf14");
+  CHECK(std::string(make_igrf_model<S>(2000.0).value.set_name()) == "igrf14");
 }

@@ -349,7 +349,7 @@ struct polynomial_orbit {
     static const long double r0[3] = {6000.0L, 2500.0L, 2800.0L};
     static const long double A[3] = {90.0L, -70.0L, 60.0L}, B[3] = {-40.0L, 55.0L, 35.0L};
     static const long double C[3] = {0.5L, 0.3L, -0.4L};
-    const long double half = span_s / 2.0L, tau = ((long double)t - half) / half;
+    const long double half = (long double)span_s / 2.0L, tau = ((long double)t - half) / half;
     long double T, dT;
     chebyshev(degree, tau, T, dT);
     for (int i = 0; i < 3; ++i) {
