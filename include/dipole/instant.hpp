@@ -86,6 +86,46 @@ constexpr utc_split utc_from_tai(std::int64_t S, double fraction,
   return {mjd, S - tai_at_utc_midnight(mjd, table), fraction};
 }
 
+/// A UTC instant exactly as the UTC calendar names it: the day (MJD) and the picoseconds into
+/// it (below 86400 s, or 86401 s on a day that ends with a leap second). It needs no leap-second
+/// table, so it also holds the element sets' epochs before 1972 (TLE years from 1957), and it
+/// gives the time in UTC days that SGP4 counts (utc_day_seconds_between).
+struct utc_day_time {
+  long mjd = 0;
+  std::int64_t ps_of_day = 0;  ///< picoseconds since 00:00 UTC of the day
+};
+
+/// The UTC day and time of the instant t (t from 1972-01-01T00:00:00 UTC on, as utc_from_tai).
+constexpr utc_day_time utc_day_time_of(
+    const tai_instant& t, const leap_second_table& table = default_leap_seconds()) noexcept {
+  const utc_split u = utc_from_tai(t.s, 0.0, table);
+  return {u.mjd, u.second_of_day * ps_per_s + t.ps};
+}
+
+/// The instant of a UTC day and time (mjd >= tai_origin_mjd).
+constexpr tai_instant instant_of(const utc_day_time& u,
+                                 const leap_second_table& table = default_leap_seconds()) noexcept {
+  return {tai_at_utc_midnight(u.mjd, table) + u.ps_of_day / ps_per_s, u.ps_of_day % ps_per_s};
+}
+
+/// Seconds from a to b (b - a) counting every UTC day as 86400 s, rounded once: a leap second
+/// between them adds nothing, and a time inside one (23:59:60.x) counts as the next day's
+/// 00:00:00.x. This is how SGP4's time since epoch is counted (Vallado et al. 2006, "Revisiting
+/// Spacetrack Report #3", AIAA 2006-6753: tsince from Julian dates of 86400-s UTC days), and
+/// how the element sets are fitted.
+constexpr double utc_day_seconds_between(const utc_day_time& a, const utc_day_time& b) noexcept {
+  const std::int64_t ps = b.ps_of_day - a.ps_of_day;
+  const std::int64_t whole = std::int64_t(b.mjd - a.mjd) * 86400 + ps / ps_per_s;
+  return double(whole) + double(ps % ps_per_s) * 1e-12;
+}
+
+/// The same to a split UTC instant b (its fraction a double: dipole-track's grid times).
+constexpr double utc_day_seconds_between(const utc_day_time& a, const utc_split& b) noexcept {
+  const std::int64_t whole =
+      std::int64_t(b.mjd - a.mjd) * 86400 + b.second_of_day - a.ps_of_day / ps_per_s;
+  return double(whole) + (b.fraction - double(a.ps_of_day % ps_per_s) * 1e-12);
+}
+
 /// The UTC (quasi-)Julian date of a split UTC instant (dipole/time.hpp's convention: a day with
 /// a leap second has 86401 SI seconds).
 inline julian_date utc_julian_date(

@@ -24,6 +24,7 @@
 
 #include "dipole/constants.hpp"
 #include "dipole/detail/sgp4_deep_space.hpp"
+#include "dipole/gp_elements.hpp"
 #include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/sidereal_time.hpp"
@@ -113,6 +114,17 @@ struct sgp4_elements {
             t.mean_motion_rad_s};
   }
 };
+
+/// The mean elements SGP4 starts from, of a GP element set (dipole/gp_elements.hpp), or the
+/// element set's refusal (check(gp_elements): SGP4-XP, another theory, a catalogue number above
+/// nine digits), named. The values are those sgp4_elements::from(tle) gives for the same TLE,
+/// bit for bit (the epoch's days since 1950 round alike).
+inline result<sgp4_elements, gp_error> sgp4_elements_of(const gp_elements& g) noexcept {
+  if (const gp_error e = check(g); !e.ok()) return {{}, e};
+  return {{g.epoch_days_since_1950(), g.bstar_per_earth_radius, g.inclination_rad, g.raan_rad,
+           g.eccentricity, g.arg_perigee_rad, g.mean_anomaly_rad, g.mean_motion_rad_s},
+          {}};
+}
 
 /// A TEME state.
 struct teme_state {
@@ -293,7 +305,8 @@ class basic_sgp4 {
       : basic_sgp4(sgp4_elements::from(t), options) {}
 
   /// The state at seconds_since_epoch [s] (may be negative), or the SGP4 error at that time.
-  /// seconds_since_epoch(tle, utc) (dipole/tle.hpp) gives the time from a UTC instant.
+  /// seconds_since_epoch(gp_elements, instant) (dipole/gp_elements.hpp) gives the time from an
+  /// instant, in UTC days as the theory counts them.
   sgp4_result propagate_s(double seconds_since_epoch) const noexcept {
     return propagate_minutes(seconds_since_epoch / 60.0);
   }

@@ -7,8 +7,10 @@
 // or in the unit its member name states. Parsing allocates nothing and throws nothing: a bad line
 // gives a tle_error naming the line, the column and what the column must hold.
 //
-// Propagation is separate (dipole/sgp4.hpp): these are mean elements of the SGP4 theory, which
-// only make sense to that propagator.
+// A TLE is one encoding of a GP element set (dipole/gp_elements.hpp): parse_tle yields either
+// this column-level record (`tle`, with the TLE's own epoch fields) or the format-free
+// gp_elements (to_gp_elements of it). Propagation is separate (dipole/sgp4.hpp): these are mean
+// elements of the SGP4 theory, which only make sense to that propagator.
 
 #include <cmath>
 #include <cstddef>
@@ -16,6 +18,7 @@
 #include <string_view>
 
 #include "dipole/constants.hpp"
+#include "dipole/gp_elements.hpp"
 #include "dipole/instant.hpp"
 #include "dipole/time.hpp"
 
@@ -112,7 +115,10 @@ struct tle {
 
 /// Seconds from the element set's epoch to the UTC instant utc (negative before the epoch), the
 /// time basic_sgp4::propagate_s takes. Days count 86400 s: SGP4's time argument is UTC-based and
-/// ignores a leap second between the epoch and utc, as the element sets themselves do.
+/// ignores a leap second between the epoch and utc, as the element sets themselves do. Within a
+/// day that ends with a leap second a julian_date's fraction is of 86401 s (time.hpp), which
+/// this reads as of 86400 s (up to 1 s off on that day): seconds_since_epoch(gp_elements,
+/// instant) (dipole/gp_elements.hpp) counts exactly.
 constexpr double seconds_since_epoch(const tle& t, const julian_date& utc) noexcept {
   return ((utc.jd1 - t.epoch_jd_day) + (utc.jd2 - t.epoch_day_fraction)) * seconds_per_day;
 }
@@ -510,14 +516,102 @@ constexpr bool encode_catalog_number(std::uint32_t n, char (&out)[6]) noexcept {
   return true;
 }
 
-/// The element set's epoch as an exact instant. Columns 25-32 hold eight decimals of a day,
-/// whole multiples of 864 microseconds: exact in picoseconds (the day counts 86400 s, as SGP4's
-/// time does).
-inline tai_instant tle_epoch_instant(const tle& t) noexcept {
+/// The epoch's UTC day and time, exactly. Columns 25-32 hold eight decimals of a day, whole
+/// multiples of 864 microseconds: exact in picoseconds (the day counts 86400 s, as SGP4's time
+/// does).
+inline utc_day_time tle_epoch_utc(const tle& t) noexcept {
   const long mjd = long(std::llround(t.epoch_jd_day - 2400000.5));
   const std::int64_t units = std::llround(t.epoch_day_fraction * 1e8);  // of 1e-8 day
-  const std::int64_t ps = units * 864000000;                            // 1e-8 day in ps
-  return {tai_at_utc_midnight(mjd) + ps / ps_per_s, ps % ps_per_s};
+  return {mjd, units * 864000000};                                      // 1e-8 day in ps
+}
+
+/// The element set's epoch as an exact instant (epochs from 1972 on).
+inline tai_instant tle_epoch_instant(const tle& t) noexcept { return instant_of(tle_epoch_utc(t)); }
+
+namespace detail::tle_parse {
+
+/// A TLE designator "YYNNNP{PP}" (launch year, launch number, piece) as COSPAR writes it,
+/// "YYYY-NNNP{PP}", by the epoch's year rule (57-99 -> 19xx, 00-56 -> 20xx); false if the text
+/// is not of that shape.
+constexpr bool cospar_designator(const char* tle_text, char (&out)[12]) noexcept {
+  std::size_t n = 0;
+  while (tle_text[n] != '\0') ++n;
+  if (n < 6 || n > 8) return false;
+  for (std::size_t i = 0; i < 5; ++i)
+    if (!is_digit(tle_text[i])) return false;
+  for (std::size_t i = 5; i < n; ++i)
+    if (tle_text[i] < 'A' || tle_text[i] > 'Z') return false;
+  const int yy = (tle_text[0] - '0') * 10 + (tle_text[1] - '0');
+  const char* century = yy < 57 ? "20" : "19";
+  std::size_t k = 0;
+  out[k++] = century[0];
+  out[k++] = century[1];
+  out[k++] = tle_text[0];
+  out[k++] = tle_text[1];
+  out[k++] = '-';
+  for (std::size_t i = 2; i < n; ++i) out[k++] = tle_text[i];
+  out[k] = '\0';
+  return true;
+}
+
+}  // namespace detail::tle_parse
+
+/// The GP element set a TLE encodes: every field carried over in the same unit, the epoch
+/// exactly (tle_epoch_utc), the designator in COSPAR form, the theory SGP4 (a TLE names none;
+/// its column 63 ephemeris type is kept, so an SGP4-XP set, type 4, is still refused).
+inline gp_elements to_gp_elements(const tle& t) noexcept {
+  gp_elements g;
+  for (std::size_t i = 0; i < sizeof t.name; ++i) g.object_name[i] = t.name[i];
+  if (!detail::tle_parse::cospar_designator(t.international_designator,
+                                            g.international_designator)) {
+    for (std::size_t i = 0; i < sizeof t.international_designator; ++i)
+      g.international_designator[i] = t.international_designator[i];
+  }
+  g.catalog_number = t.catalog_number;
+  g.classification = t.classification;
+  g.epoch = tle_epoch_utc(t);
+  g.mean_motion_rad_s = t.mean_motion_rad_s;
+  g.eccentricity = t.eccentricity;
+  g.inclination_rad = t.inclination_rad;
+  g.raan_rad = t.raan_rad;
+  g.arg_perigee_rad = t.arg_perigee_rad;
+  g.mean_anomaly_rad = t.mean_anomaly_rad;
+  g.bstar_per_earth_radius = t.bstar_per_earth_radius;
+  g.mean_motion_dot_rad_s2 = t.mean_motion_dot_rad_s2;
+  g.mean_motion_ddot_rad_s3 = t.mean_motion_ddot_rad_s3;
+  g.element_set_number = static_cast<std::uint32_t>(t.element_set_number);
+  g.revolution_number = t.revolution_number;
+  g.ephemeris_type = t.ephemeris_type;
+  g.theory = mean_element_theory::sgp4;
+  return g;
+}
+
+/// parse_tle into a GP element set: two data lines.
+inline tle_error parse_tle(std::string_view line1, std::string_view line2, gp_elements& out,
+                           const tle_parse_options& options = {}) noexcept {
+  tle t;
+  if (const tle_error e = parse_tle(line1, line2, t, options); !e.ok()) return e;
+  out = to_gp_elements(t);
+  return {};
+}
+
+/// parse_tle into a GP element set: a name line and two data lines.
+inline tle_error parse_tle(std::string_view name_line, std::string_view line1,
+                           std::string_view line2, gp_elements& out,
+                           const tle_parse_options& options = {}) noexcept {
+  tle t;
+  if (const tle_error e = parse_tle(name_line, line1, line2, t, options); !e.ok()) return e;
+  out = to_gp_elements(t);
+  return {};
+}
+
+/// parse_tle_text into a GP element set.
+inline tle_error parse_tle_text(std::string_view text, gp_elements& out,
+                                const tle_parse_options& options = {}) noexcept {
+  tle t;
+  if (const tle_error e = parse_tle_text(text, t, options); !e.ok()) return e;
+  out = to_gp_elements(t);
+  return {};
 }
 
 }  // namespace dipole

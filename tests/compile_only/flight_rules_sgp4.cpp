@@ -1,5 +1,6 @@
-// tle.hpp and sgp4.hpp under flight-software rules: built with -fno-exceptions -fno-rtti and
+// tle.hpp, gp_elements.hpp and sgp4.hpp under flight-software rules: built with -fno-exceptions -fno-rtti and
 // EIGEN_NO_IO, and the build fails if either pulls in <iostream>.
+#include "dipole/gp_elements.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 
@@ -11,7 +12,10 @@ int main() {
       dipole::parse_tle("1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
                         "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537", t);
   if (!e.ok()) return 1;
-  const dipole::sgp4 sat(t);
+  dipole::gp_elements g = dipole::to_gp_elements(t);
+  const auto start = dipole::sgp4_elements_of(g);
+  if (!start.ok()) return 1;
+  const dipole::sgp4 sat(start.value);
   return sat.propagate_s(5400.0).ok() && sat.propagate_s(5400.0).value.position_m.allFinite() ? 0
                                                                                               : 1;
 }
