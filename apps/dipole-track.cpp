@@ -163,7 +163,7 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   const double t = c.plan.time(c.eph, k);
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
     when = instant_at(c.eph, t);
-    const dipole::sgp4_result s = dipole::io::tle_state_at(*c.sgp4, c.tle->elements, utc_jd(when));
+    const dipole::sgp4_result s = dipole::io::tle_state_at(*c.sgp4, c.tle->gp, when);
     r = s.value.position_m;
     v = s.value.velocity_m_s;
     frame = dipole::state_frame::teme;
@@ -349,7 +349,7 @@ int main(int argc, char** argv) {
     eph.path =
         tle.path + " (catalogue number " + io::catalog_text(tle.elements.catalog_number) + ")";
     eph.origin = tle.epoch;
-    sgp4.emplace(tle.elements);
+    sgp4.emplace(io::tle_propagator(tle));
   }
   const std::string& path = eph.path;
 
@@ -383,7 +383,7 @@ int main(int argc, char** argv) {
       const double t = plan.time(eph, k);
       if (from_tle) {
         const tai_seconds when = instant_at(eph, t);
-        const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.elements, utc_jd(when));
+        const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.gp, when);
         if (!s.ok())
           return io::usage_error(info, path + ": SGP4 fails at " + text_of(when) + " (" +
                                            io::shortest(t) +

@@ -240,8 +240,9 @@ TEST_CASE("dipole-track --tle --states-only: the library's SGP4 and python-sgp4"
           worst_lib_v, std::fabs(t.at(k, state_columns[3 + i]) - s.value.velocity_m_s[i] / 1000.0));
     }
   }
-  // The tool's time since epoch comes from the sample's UTC Julian date, (jd1 - epoch day) +
-  // (jd2 - epoch fraction): within 2 ulp of a day fraction, 2.5e-11 s; at 7.7 km/s, 2e-10 km.
+  // The tool's time since epoch is the UTC day count from the exact epoch to the sample (whole
+  // seconds exact, the grid time's fraction rounded once), against k * 600 s rounded once:
+  // within 2.5e-11 s; at 7.7 km/s, 2e-10 km.
   CHECK(worst_lib_r <= 2e-10);
   CHECK(worst_lib_v <= 1e-12);  // 2.5e-11 s at 9e-3 km/s^2, and the km/s value's ulp (1e-15)
   double worst_r = 0, worst_v = 0;
@@ -424,6 +425,92 @@ TEST_CASE("dipole-track --tle: a set that decays stops the run, naming the time 
                          text_at(fail_us - 60000000L), "--states-only"});
   CHECK(ok.status == 0);
   CHECK(parse_csv(ok.out).rows.size() == std::size_t(fail[0].tsince_min));
+  rmdir(dir.c_str());
+}
+
+TEST_CASE("dipole-track --tle across the 2005-12-31 leap second: UTC days, as python-sgp4",
+          "[track][tle]") {
+  // The oracle: python-sgp4's states of a made-up set with epoch 2005-12-31 12:00 UTC
+  // (tests/data/gen_gp_leap_second.py); its two TLE lines head the file after "# ".
+  std::ifstream in(DIPOLE_TEST_DATA_DIR "/gp_leap_second_states.csv");
+  REQUIRE(in);
+  std::string line1, line2, line;
+  REQUIRE(std::getline(in, line1));
+  REQUIRE(std::getline(in, line2));
+  REQUIRE(std::getline(in, line));  // header
+  struct expected {
+    dipole::tai_instant at;
+    double state[6];
+    bool seen = false;
+  };
+  auto instant = [](const std::string& text) {
+    dipole::tai_instant t;
+    REQUIRE(dipole::parse_instant(text, dipole::time_scale::utc, {true, false}, t).ok());
+    return t;
+  };
+  std::vector<expected> want;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = dipole::test::split_csv_line(line);
+    REQUIRE(f.size() == 9);
+    expected e{instant(f[0]), {}, false};
+    for (int i = 0; i < 6; ++i) e.state[i] = std::strtod(f[std::size_t(3 + i)].c_str(), nullptr);
+    want.push_back(e);
+  }
+  REQUIRE(want.size() == 10u);
+  const std::string dir = temp_dir();
+  const std::string path = dir + "/leap.tle";
+  write_text(path, line1.substr(2) + "\n" + line2.substr(2) + "\n");
+  // Grids in SI seconds from --start: the epoch and 18:00; half seconds through the leap second
+  // (23:59:59 to 00:00:01, 23:59:60.5 among them); half-hours of the day after.
+  const std::vector<std::vector<std::string>> grids = {
+      {"--start", "2005-12-31T12:00:00Z", "--stop", "2005-12-31T18:00:00Z", "--step", "21600"},
+      {"--start", "2005-12-31T23:59:59Z", "--stop", "2006-01-01T00:00:01Z", "--step", "0.5"},
+      {"--start", "2006-01-01T00:00:00Z", "--stop", "2006-01-02T12:00:00Z", "--step", "1800"}};
+  double worst_r = 0, worst_v = 0;
+  for (const std::vector<std::string>& grid : grids) {
+    std::vector<std::string> args = {"--tle", path, "--states-only"};
+    args.insert(args.end(), grid.begin(), grid.end());
+    const auto r = track(args);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const table t = parse_csv(r.out);
+    for (std::size_t k = 0; k < t.rows.size(); ++k) {
+      const dipole::tai_instant at = instant(t.rows[k][0]);
+      for (expected& e : want) {
+        if (e.at.s != at.s || e.at.ps != at.ps) continue;
+        e.seen = true;
+        for (int i = 0; i < 3; ++i) {
+          worst_r = std::max(worst_r, std::fabs(t.at(k, state_columns[i]) - e.state[i]));
+          worst_v = std::max(worst_v, std::fabs(t.at(k, state_columns[3 + i]) - e.state[3 + i]));
+        }
+      }
+    }
+  }
+  for (const expected& e : want) CHECK(e.seen);
+  // As the --states-only test's bounds (rounding of two implementations of the same equations);
+  // counting the leap second as SGP4 time would move this LEO by 7.7 km after it.
+  CHECK(worst_r <= 1e-9);
+  CHECK(worst_v <= 1e-12);
+  std::remove(path.c_str());
+  rmdir(dir.c_str());
+}
+
+TEST_CASE("dipole-track --tle: an SGP4-XP set (ephemeris type 4) is refused by name",
+          "[track][tle]") {
+  const std::string dir = temp_dir();
+  const std::string path = dir + "/xp.tle";
+  // The ISS's set with column 63 rewritten to 4, its checksum 7 -> 1 (4 more, modulo 10).
+  write_text(path,
+             "ISS (ZARYA)\n"
+             "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 4  2921\n"
+             "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537\n");
+  const auto r = track({"--tle", path, "--states-only"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  INFO(r.err);
+  CHECK(r.err.find(path + " line 2: EPHEMERIS_TYPE 4 is SGP4-XP") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  std::remove(path.c_str());
   rmdir(dir.c_str());
 }
 

@@ -319,11 +319,15 @@ dipole::sgp4_result propagate_minutes(const dipole::sgp4& s, double minutes) noe
 
 nb::tuple tle_states(const std::string& line1, const std::string& line2,
                      const input_times& unix_ns) {
-  dipole::tle elements;
+  dipole::gp_elements elements;
   const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
   if (!te.ok())
     value_error("TLE line " + std::to_string(te.line) + ", column " + std::to_string(te.column) +
                 ": " + dipole::to_string(te.problem));
+  // SGP4-XP sets (ephemeris type 4) are refused by name.
+  const auto start = dipole::sgp4_elements_of(elements);
+  if (!start.ok())
+    value_error(std::string("TLE line 1, column 63: ") + dipole::to_string(start.error.problem));
   const std::size_t rows = unix_ns.shape(0);
   const std::int64_t* ns = unix_ns.data();
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
@@ -336,17 +340,16 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
   dipole::sgp4_error sgp4_problem;
   {
     nb::gil_scoped_release release;
-    const dipole::sgp4 propagator(elements);
+    const dipole::sgp4 propagator(start.value);
     for (std::size_t k = 0; k < rows && bad == rows; ++k) {
+      // The civil time's checks (UTC from 1972 on); the time since epoch is counted below.
       const auto jd = dipole::utc_julian_date_of_unix_ns(ns[k]);
       if (!jd.ok()) {
         time_fail = jd.error, bad = k;
         break;
       }
-      // The two parts apart, as SGP4's reference code subtracts the epoch.
-      const double minutes =
-          ((jd.value.jd1 - elements.epoch_jd_day) + (jd.value.jd2 - elements.epoch_day_fraction)) *
-          1440.0;
+      // UTC days of 86400 s from the epoch, as SGP4 counts (Unix time counts them so too).
+      const double minutes = dipole::seconds_since_epoch_of_unix_ns(elements, ns[k]) / 60.0;
       const dipole::sgp4_result r = propagate_minutes(propagator, minutes);
       if (!r.ok()) {
         sgp4_problem = r.error, bad = k;

@@ -76,3 +76,24 @@ def with_checksum(line):
     """The line with its column-69 checksum recomputed (digits summed, '-' as 1, mod 10)."""
     total = sum(int(c) if c.isdigit() else c == "-" for c in line[:68])
     return line[:68] + str(total % 10)
+
+
+def test_utc_days_across_the_2005_leap_second():
+    """SGP4 counts UTC days of 86400 s from the epoch (the sgp4 package's sgp4(jd, fr) too): the
+    leap second at the end of 2005-12-31 adds nothing to the time since epoch."""
+    line1 = with_checksum("1 99901U 05999A   05365.50000000  .00001000  00000-0  50000-4 0  9990")
+    line2 = with_checksum("2 99901  51.6000 120.0000 0005000  90.0000 270.0000 15.50000000 10000")
+    utc = np.array(["2005-12-31T18:00:00", "2005-12-31T23:59:59", "2006-01-01T00:00:00",
+                    "2006-01-01T06:00:00", "2006-01-02T12:00:00"], dtype="datetime64[ns]")
+    r, v = dipole.tle_states(line1, line2, utc)
+    r_ref, v_ref = wheel_states(line1, line2, utc)
+    # The bounds above; a second of SI time in the argument would move this LEO by 7.7 km.
+    assert np.max(np.abs(r - r_ref)) <= 1e-6
+    assert np.max(np.abs(v - v_ref)) <= 1e-9
+
+
+def test_sgp4_xp_refused():
+    line1, line2 = SETS["iss"]
+    xp = with_checksum(line1[:62] + "4" + line1[63:])  # ephemeris type 4: SGP4-XP
+    with pytest.raises(ValueError, match="column 63: EPHEMERIS_TYPE 4 is SGP4-XP"):
+        dipole.tle_states(xp, line2, np.datetime64("2008-09-21"))

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "dipole/gp_elements.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/strict_number.hpp"
@@ -117,7 +118,8 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
 /// One element set read from a file.
 struct tle_source {
   std::string path;
-  dipole::tle elements;
+  dipole::tle elements;                ///< the set's TLE fields
+  dipole::gp_elements gp;              ///< the same as a GP element set: what SGP4 starts from
   int first_line = 0;                  ///< the file's line of the set's first data line
   tai_instant epoch;                   ///< the element set's epoch, exactly
   std::vector<std::uint32_t> in_file;  ///< the catalogue numbers of every set in the file
@@ -201,14 +203,26 @@ inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t 
           " is before 1972; allowed: epochs from 1972 on (earlier UTC is not supported)";
     return false;
   }
+  out.gp = dipole::to_gp_elements(out.elements);
+  if (const dipole::gp_error e = dipole::check(out.gp); !e.ok()) {
+    why = path + " line " + std::to_string(out.first_line) + ": " + dipole::to_string(e.problem);
+    return false;
+  }
   out.epoch = dipole::tle_epoch_instant(out.elements);
   return true;
 }
 
-/// The SGP4 state at the UTC instant `utc` (SGP4's time since epoch counts UTC days of 86400 s).
-inline dipole::sgp4_result tle_state_at(const dipole::sgp4& sat, const dipole::tle& t,
-                                        const dipole::julian_date& utc) {
-  return sat.propagate_s(dipole::seconds_since_epoch(t, utc));
+/// The propagator of an element set read_tle_file accepted (check() passed there).
+inline dipole::sgp4 tle_propagator(const tle_source& t) {
+  return dipole::sgp4(dipole::sgp4_elements_of(t.gp).value);
+}
+
+/// The SGP4 state at the instant `when`: the time since epoch in UTC days of 86400 s, as SGP4
+/// counts it (a leap second between the epoch and `when` adds nothing; docs/sgp4.md).
+inline dipole::sgp4_result tle_state_at(const dipole::sgp4& sat, const dipole::gp_elements& g,
+                                        const dipole::tai_seconds& when) {
+  return sat.propagate_s(
+      dipole::seconds_since_epoch(g, dipole::utc_from_tai(when.s, when.fraction)));
 }
 
 /// "satellite has decayed (...) (SGP4 error 6, radius 6370.123 km)": the error and its value.
