@@ -102,6 +102,14 @@ TEST_CASE("Parsing and propagating allocate nothing") {
     const dipole::sgp4 sat(t);
     for (int k = -10; k <= 10; ++k) sum += sat.propagate_minutes(144.0 * k).value.position_m[0];
     sum += ok ? 1.0 : 0.0;
+    // The GP element set's path: parse, check, start SGP4, the UTC day count.
+    dipole::gp_elements g;
+    const bool gp_ok = dipole::parse_tle(lines[0], lines[1], g).ok();
+    const auto start = dipole::sgp4_elements_of(g);
+    const dipole::sgp4 from_gp(start.value);
+    const dipole::tai_instant later{dipole::instant_of(g.epoch).s + 3600, 0};
+    sum += from_gp.propagate_s(dipole::seconds_since_epoch(g, later)).value.position_m[0];
+    sum += gp_ok && start.ok() && dipole::check(dipole::gp_metadata{}).ok() ? 1.0 : 0.0;
   }
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(dipole::test::allocation_count.load() == before);
