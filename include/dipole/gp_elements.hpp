@@ -38,7 +38,7 @@ constexpr mean_element_theory mean_element_theory_of(std::string_view text) noex
   return mean_element_theory::other;
 }
 
-/// One GP element set. OMM keywords (CCSDS 502.0-B-3, table 4-1..4-3) in brackets.
+/// One GP element set. The OMM keywords (CCSDS 502.0-B-3, OMM metadata and data) in brackets.
 struct gp_elements {
   char object_name[gp_name_capacity + 1] = {};  ///< [OBJECT_NAME], NUL-terminated, may be empty
   /// [OBJECT_ID] COSPAR international designator "YYYY-NNNP{PP}" (a TLE's "YYNNNP{PP}" is
@@ -186,7 +186,7 @@ constexpr gp_error check(const gp_elements& g) noexcept {
   return {};
 }
 
-/// The metadata of an OMM (CCSDS 502.0-B-3, table 4-2) in its order, as text; the defaults
+/// The metadata of an OMM (CCSDS 502.0-B-3) in its order, as text; the defaults
 /// are the only values SGP4's elements can carry.
 struct gp_metadata {
   std::string_view center_name = "EARTH";         ///< CENTER_NAME
