@@ -19,6 +19,7 @@
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
+#include "dipole/gp_elements.hpp"
 #include "dipole/igrf.hpp"
 #include "dipole/igrf_batch.hpp"
 #include "dipole/igrf_coefficients.hpp"
