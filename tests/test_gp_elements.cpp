@@ -261,6 +261,8 @@ TEST_CASE("Each refusal names its field: SGP4-XP, theory, catalogue number") {
     const auto r = dipole::sgp4_elements_of(g);
     CHECK(r.error.problem == P::catalog_number_range);
     CHECK(std::string(r.error.found) == "1000000000");
+    CHECK(std::string(dipole::message(r.error).text) ==
+          "NORAD_CAT_ID above 999999999; allowed: up to nine digits (found: 1000000000)");
     CHECK(std::string(dipole::to_string(r.error.problem)).find("NORAD_CAT_ID") !=
           std::string::npos);
   }
@@ -295,6 +297,13 @@ TEST_CASE("OMM metadata other than EARTH, TEME, UTC and SGP4 is refused by name"
   dipole::gp_metadata xp;
   xp.mean_element_theory = "SGP4-XP";
   refused(xp, P::theory_sgp4_xp, "SGP4-XP", "SGP4-XP");
+  // The one-line message names the value, unless to_string already does.
+  CHECK(std::string(dipole::message(dipole::check(frame)).text) ==
+        "REF_FRAME is not TEME (SGP4 elements are TEME); allowed: TEME (found: GCRF)");
+  CHECK(std::string(dipole::message(dipole::check(dsst)).text) ==
+        std::string(dipole::to_string(P::theory_not_sgp4)) + " (found: DSST)");
+  CHECK(std::string(dipole::message(dipole::check(xp)).text) ==
+        dipole::to_string(P::theory_sgp4_xp));
   // A long value is cut to 24 characters, not overrun.
   dipole::gp_metadata long_frame;
   long_frame.ref_frame = "A_REFERENCE_FRAME_NAME_OF_40_CHARACTERS__";

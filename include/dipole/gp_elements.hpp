@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string_view>
 
 #include "dipole/instant.hpp"
@@ -142,6 +143,23 @@ struct gp_error {
 
   constexpr bool ok() const noexcept { return problem == gp_problem::none; }
 };
+
+/// The error in one line, e.g. "REF_FRAME is not TEME (SGP4 elements are TEME); allowed: TEME
+/// (found: GCRF)"; the value is left out where to_string already names it (SGP4-XP).
+struct gp_message {
+  char text[160];
+};
+inline gp_message message(const gp_error& e) noexcept {
+  gp_message m{};
+  const bool named =
+      e.problem == gp_problem::ephemeris_type_xp || e.problem == gp_problem::theory_sgp4_xp;
+  if (named || e.found[0] == '\0') {
+    std::snprintf(m.text, sizeof m.text, "%s", to_string(e.problem));
+  } else {
+    std::snprintf(m.text, sizeof m.text, "%s (found: %s)", to_string(e.problem), e.found);
+  }
+  return m;
+}
 
 namespace detail::gp {
 

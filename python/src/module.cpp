@@ -327,7 +327,7 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
   // SGP4-XP sets (ephemeris type 4) are refused by name.
   const auto start = dipole::sgp4_elements_of(elements);
   if (!start.ok())
-    value_error(std::string("TLE line 1, column 63: ") + dipole::to_string(start.error.problem));
+    value_error(std::string("TLE line 1, column 63: ") + dipole::message(start.error).text);
   const std::size_t rows = unix_ns.shape(0);
   const std::int64_t* ns = unix_ns.data();
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT

@@ -205,7 +205,7 @@ inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t 
   }
   out.gp = dipole::to_gp_elements(out.elements);
   if (const dipole::gp_error e = dipole::check(out.gp); !e.ok()) {
-    why = path + " line " + std::to_string(out.first_line) + ": " + dipole::to_string(e.problem);
+    why = path + " line " + std::to_string(out.first_line) + ": " + dipole::message(e).text;
     return false;
   }
   out.epoch = dipole::tle_epoch_instant(out.elements);
