@@ -16,6 +16,7 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
+#include "support/tle_lines.hpp"
 
 namespace {
 
@@ -23,21 +24,7 @@ const std::string iss_name = "ISS (ZARYA)";
 const std::string iss1 = "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927";
 const std::string iss2 = "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
 
-// The checksum rule (digits summed, '-' as 1, modulo 10), to build valid lines after an edit.
-std::string with_checksum(std::string line) {
-  int sum = 0;
-  for (std::size_t i = 0; i < 68; ++i) {
-    if (line[i] >= '0' && line[i] <= '9') sum += line[i] - '0';
-    if (line[i] == '-') sum += 1;
-  }
-  line[68] = static_cast<char>('0' + sum % 10);
-  return line;
-}
-
-std::string edited(std::string line, int column, const std::string& text) {
-  line.replace(static_cast<std::size_t>(column - 1), text.size(), text);
-  return with_checksum(line);
-}
+using dipole::test::edited;
 
 // Every field equal (memcmp would compare the padding too).
 bool same_fields(const dipole::gp_elements& a, const dipole::gp_elements& b) {

@@ -10,6 +10,7 @@
 
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
+#include "support/tle_lines.hpp"
 
 namespace {
 
@@ -28,28 +29,7 @@ const std::string vanguard1 =
 const std::string vanguard2 =
     "2 00005  34.2682 348.7242 1859667 331.7664  19.3264 10.82419157413667";
 
-// The checksum rule (digits summed, '-' as 1, modulo 10), written here independently of the
-// parser, to build valid test lines after an edit.
-std::string with_checksum(std::string line) {
-  int sum = 0;
-  for (std::size_t i = 0; i < 68; ++i) {
-    if (line[i] >= '0' && line[i] <= '9') sum += line[i] - '0';
-    if (line[i] == '-') sum += 1;
-  }
-  line[68] = static_cast<char>('0' + sum % 10);
-  return line;
-}
-
-std::string edited(std::string line, int column, char c) {
-  line[static_cast<std::size_t>(column - 1)] = c;
-  return with_checksum(line);
-}
-
-std::string edited(std::string line, int column, const std::string& text) {
-  line.replace(static_cast<std::size_t>(column - 1), text.size(), text);
-  return with_checksum(line);
-}
-
+using dipole::test::edited;
 // Relative tolerance for a field computed as decimal literal times a conversion factor: the
 // parser's value is the correctly rounded literal, then one or two multiplications (2 ulp each).
 constexpr double rel = 4e-16;
