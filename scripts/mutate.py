@@ -216,6 +216,12 @@ def main():
     if run(configure, scratch, log, env):
         print(f"mutate: the unmutated tree does not configure; see {log}", file=sys.stderr)
         return 1
+    # The unmutated tree built whole first: until an area's program is built, ctest lists it as
+    # one placeholder named after the area (test_core_NOT_BUILT-...), which a hint naming a
+    # file's cases (test_frames) cannot match.
+    if run(["cmake", "--build", build, "-j", str(args.jobs)], scratch, log, env):
+        print(f"mutate: the unmutated tree does not build; see {log}", file=sys.stderr)
+        return 1
     # The unmutated tree on the selected mutants' hint tests (the whole suite: lazily, below).
     # (ctest's regular expressions have no (?:...); '|' binds loosest, so plain joining is one
     # alternation of every hint.)
