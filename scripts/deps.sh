@@ -1,5 +1,6 @@
 # Sourced by scripts/run and scripts/test: installs the Debian/Ubuntu packages that are missing.
-# usage: ensure_packages pkg...
+# usage: ensure_packages pkg...   (a name ending in '?' is installed only where the
+# distribution has it: e.g. libclang-rt-dev, which older releases fold into clang's own packages)
 
 ensure_packages() {
   local missing=() pkg
@@ -10,8 +11,15 @@ ensure_packages() {
     exit 1
   fi
   for pkg in "$@"; do
-    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" ||
-      missing+=("$pkg")
+    dpkg-query -W -f='${Status}' "${pkg%\?}" 2>/dev/null | grep -q "install ok installed" &&
+      continue
+    # An optional name this release's package lists do not know is not missing (without lists,
+    # apt-get update below finds out).
+    if [[ $pkg == *\? ]] && compgen -G '/var/lib/apt/lists/*_Packages*' >/dev/null &&
+      ! apt-cache show "${pkg%\?}" >/dev/null 2>&1; then
+      continue
+    fi
+    missing+=("$pkg")
   done
   ((${#missing[@]})) || return 0
   local sudo=()
@@ -23,8 +31,21 @@ ensure_packages() {
     sudo=(sudo)
   fi
   echo "Installing missing packages: ${missing[*]}" >&2
-  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq >&2 &&
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq >&2 || {
+    echo "apt-get update failed" >&2
+    exit 1
+  }
+  local wanted=()
+  for pkg in "${missing[@]}"; do
+    if [[ $pkg == *\? ]]; then
+      apt-cache show "${pkg%\?}" >/dev/null 2>&1 && wanted+=("${pkg%\?}")
+    else
+      wanted+=("$pkg")
+    fi
+  done
+  ((${#wanted[@]})) || return 0
+  missing=("${wanted[@]}")
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
       "${missing[@]}" >&2 || {
     echo "apt-get could not install: ${missing[*]}" >&2
     exit 1
@@ -41,8 +62,9 @@ DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2)
 DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev bsdutils python3-numpy
                       python3-sgp4)
 # What the sanitize preset (clang's ASan + UBSan) and scripts/fuzz (libFuzzer) need: clang only
-# Recommends its sanitizer runtimes, so they are named here (docs/test-time.md says why clang).
-DIPOLE_CLANG_PACKAGES=(clang libclang-rt-dev)
+# Recommends its sanitizer runtimes, so they are named here (docs/test-time.md says why clang);
+# releases before Debian 12 ship them in clang's own libclang-common-*-dev.
+DIPOLE_CLANG_PACKAGES=(clang 'libclang-rt-dev?')
 # What scripts/lint needs.
 DIPOLE_LINT_PACKAGES=(clang-format clang-tidy)
 # What the Python package's build and tests need (scripts/test-python; the rest from PyPI).
