@@ -111,6 +111,8 @@ dipole_add_catch_test(test_worker_threads test_worker_threads.cpp AREA test_io)
 dipole_add_catch_test(test_npy_writer test_npy_writer.cpp AREA test_io)
 # The CSV's number formatter (dipole/io/shortest_double.hpp) against std::to_chars, byte for byte.
 dipole_add_catch_test(test_shortest_double test_shortest_double.cpp AREA test_io)
+# GP element sets from OMM KVN and CelesTrak CSV (dipole/io/gp_reader.hpp) against python-sgp4.
+dipole_add_catch_test(test_gp_reader test_gp_reader.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
   set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")

@@ -1,0 +1,660 @@
+#pragma once
+// GP element sets from text: the CCSDS Orbit Mean-Elements Message in KVN (CCSDS 502.0-B-3,
+// section 4; versions 2.0 and 3.0), CelesTrak's CSV rendering of the same fields, and two- or
+// three-line TLEs, told apart by the content. Every set becomes a dipole::gp_elements (SI);
+// refusals are one line naming the file, the line, the object and the field, with what is
+// allowed. Values are string_views into the text, which is read once (no per-line allocation).
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "dipole/constants.hpp"
+#include "dipole/gp_elements.hpp"
+#include "dipole/instant.hpp"
+#include "dipole/io/strict_number.hpp"
+#include "dipole/time.hpp"
+#include "dipole/tle.hpp"
+
+namespace dipole::io {
+
+/// One element set read, and the line of the text where it starts (1-based).
+struct gp_record {
+  dipole::gp_elements elements;
+  int line = 0;
+};
+
+/// The formats read_gp_text tells apart.
+enum class gp_format { omm_kvn, celestrak_csv, tle };
+
+namespace detail::gp_read {
+
+// The fields a GP element set is made of (OMM keywords; CCSDS 502.0-B-3 tables 4-2 and 4-3).
+enum field : unsigned char {
+  object_name,
+  object_id,
+  center_name,
+  ref_frame,
+  time_system,
+  mean_element_theory,
+  epoch,
+  mean_motion,
+  eccentricity,
+  inclination,
+  ra_of_asc_node,
+  arg_of_pericenter,
+  mean_anomaly,
+  ephemeris_type,
+  classification_type,
+  norad_cat_id,
+  element_set_no,
+  rev_at_epoch,
+  bstar,
+  mean_motion_dot,
+  mean_motion_ddot,
+  field_count
+};
+
+inline constexpr std::string_view field_names[field_count] = {
+    "OBJECT_NAME",  "OBJECT_ID",       "CENTER_NAME",
+    "REF_FRAME",    "TIME_SYSTEM",     "MEAN_ELEMENT_THEORY",
+    "EPOCH",        "MEAN_MOTION",     "ECCENTRICITY",
+    "INCLINATION",  "RA_OF_ASC_NODE",  "ARG_OF_PERICENTER",
+    "MEAN_ANOMALY", "EPHEMERIS_TYPE",  "CLASSIFICATION_TYPE",
+    "NORAD_CAT_ID", "ELEMENT_SET_NO",  "REV_AT_EPOCH",
+    "BSTAR",        "MEAN_MOTION_DOT", "MEAN_MOTION_DDOT"};
+
+// The unit each may carry in brackets (502.0-B-3 section 7.7.2: units in square brackets after
+// the value, as the tables write them); empty: none allowed.
+inline constexpr std::string_view field_units[field_count] = {
+    "",    "",    "", "", "", "", "", "rev/day", "",           "deg",       "deg",
+    "deg", "deg", "", "", "", "", "", "1/ER",    "rev/day**2", "rev/day**3"};
+
+inline int field_of(std::string_view key) noexcept {
+  for (int k = 0; k < field_count; ++k)
+    if (field_names[k] == key) return k;
+  return -1;
+}
+
+// One set's values as written (views into the text), and the line of each (0: absent).
+struct raw_set {
+  std::string_view value[field_count];
+  std::string_view unit[field_count];
+  int line[field_count] = {};
+  int first_line = 0;
+};
+
+inline std::string_view trim(std::string_view s) noexcept {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
+  return s;
+}
+
+inline bool unit_matches(std::string_view a, std::string_view b) noexcept {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const char x = a[i] >= 'A' && a[i] <= 'Z' ? char(a[i] - 'A' + 'a') : a[i];
+    const char y = b[i] >= 'A' && b[i] <= 'Z' ? char(b[i] - 'A' + 'a') : b[i];
+    if (x != y) return false;
+  }
+  return true;
+}
+
+// A number as KVN and CSV write it: an optional sign, then what from_chars takes.
+inline bool number(std::string_view t, double& v) noexcept {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  if (!t.empty() && (t[0] == '+' || t[0] == '-') && t.size() > 1 && (t[1] == '+' || t[1] == '-'))
+    return false;
+  return parse_finite_double(t, v);
+}
+inline bool integer(std::string_view t, std::int64_t& v) noexcept {
+  if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+  if (!t.empty() && t[0] == '+') return false;
+  return parse_integer(t, v);
+}
+
+// "FILE line N: object 25544: " -- the place of a message about the set.
+inline std::string where(const std::string& file, int line, const raw_set& s) {
+  std::string w = file + " line " + std::to_string(line) + ": object ";
+  if (!s.value[norad_cat_id].empty())
+    w += printable(s.value[norad_cat_id]);
+  else if (!s.value[object_name].empty())
+    w += "'" + printable(s.value[object_name]) + "'";
+  else
+    w += "(unnamed)";
+  return w + ": ";
+}
+
+// The set's fields into SI (gp_elements.hpp), or false and `why`. `defaults`: CSV has no
+// metadata columns, so CENTER_NAME, REF_FRAME, TIME_SYSTEM and MEAN_ELEMENT_THEORY take
+// gp_metadata's values (CelesTrak's CSV is SGP4, TEME, UTC, EARTH) when absent.
+inline bool to_elements(const raw_set& s, const std::string& file, bool metadata_defaults,
+                        dipole::gp_elements& g, std::string& why) {
+  auto fail = [&](int f, const std::string& text) {
+    why = where(file, s.line[f] ? s.line[f] : s.first_line, s) + std::string(field_names[f]) + " " +
+          text;
+    return false;
+  };
+  // Mandatory (502.0-B-3 tables 4-2, 4-3); EPHEMERIS_TYPE (0), CLASSIFICATION_TYPE (U) have
+  // the standard's defaults; ELEMENT_SET_NO and REV_AT_EPOCH, optional there without a
+  // default, read 0 as a TLE's blank columns do (SGP4 does not use them). NORAD_CAT_ID is
+  // required here: selection and the duplicate check go by it.
+  for (int f = 0; f < field_count; ++f) {
+    const bool meta =
+        f == center_name || f == ref_frame || f == time_system || f == mean_element_theory;
+    const bool optional = f == ephemeris_type || f == classification_type || f == element_set_no ||
+                          f == rev_at_epoch || (meta && metadata_defaults);
+    if (s.line[f] == 0 && !optional)
+      return fail(f,
+                  "is missing; allowed: a set with every mandatory field (CCSDS 502.0-B-3 tables "
+                  "4-2, 4-3)");
+    if (s.line[f] != 0 && !field_units[f].empty() && !s.unit[f].empty() &&
+        !unit_matches(s.unit[f], field_units[f]))
+      return fail(f, "has the unit [" + printable(s.unit[f]) + "]; allowed: [" +
+                         std::string(field_units[f]) + "]");
+    if (s.line[f] != 0 && field_units[f].empty() && !s.unit[f].empty())
+      return fail(f, "has a unit [" + printable(s.unit[f]) + "]; allowed: none");
+  }
+  dipole::gp_metadata m;
+  if (s.line[center_name]) m.center_name = s.value[center_name];
+  if (s.line[ref_frame]) m.ref_frame = s.value[ref_frame];
+  if (s.line[time_system]) m.time_system = s.value[time_system];
+  if (s.line[mean_element_theory]) m.mean_element_theory = s.value[mean_element_theory];
+  if (const dipole::gp_error e = dipole::check(m); !e.ok()) {
+    const int f = e.problem == dipole::gp_problem::center_not_earth      ? center_name
+                  : e.problem == dipole::gp_problem::ref_frame_not_teme  ? ref_frame
+                  : e.problem == dipole::gp_problem::time_system_not_utc ? time_system
+                                                                         : mean_element_theory;
+    why = where(file, s.line[f] ? s.line[f] : s.first_line, s) + dipole::message(e).text;
+    return false;
+  }
+  g = dipole::gp_elements{};
+  g.theory = dipole::mean_element_theory_of(m.mean_element_theory);
+  const std::string_view name = s.value[object_name];
+  if (name.size() > dipole::gp_name_capacity)
+    return fail(object_name, "has " + std::to_string(name.size()) + " characters; allowed: up to " +
+                                 std::to_string(dipole::gp_name_capacity));
+  std::copy(name.begin(), name.end(), g.object_name);
+  const std::string_view id = s.value[object_id];
+  if (id.size() >= sizeof g.international_designator)
+    return fail(object_id, "'" + printable(id) + "' is too long; allowed: YYYY-NNNP{PP}");
+  std::copy(id.begin(), id.end(), g.international_designator);
+
+  const dipole::instant_syntax syntax{false, true};
+  dipole::tai_instant t{};
+  const dipole::instant_error te =
+      dipole::parse_instant(s.value[epoch], dipole::time_scale::utc, syntax, t);
+  if (!te.ok())
+    return fail(epoch, "'" + printable(s.value[epoch]) + "' " + dipole::to_string(te.problem) +
+                           "; allowed: YYYY-MM-DDThh:mm:ss[.d...] or YYYY-DDDThh:mm:ss[.d...] UTC");
+  g.epoch = dipole::utc_day_time_of(t);
+
+  auto real = [&](int f, double lo, double hi, bool hi_open, const char* range, double& v) {
+    if (!number(s.value[f], v))
+      return fail(f, "'" + printable(s.value[f]) + "' is not a number; allowed: a decimal number");
+    if (!(v >= lo && (hi_open ? v < hi : v <= hi)))
+      return fail(f, printable(s.value[f]) + " is out of range; allowed: " + range);
+    return true;
+  };
+  auto whole = [&](int f, std::int64_t hi, std::int64_t fallback, std::int64_t& v) {
+    if (s.line[f] == 0) return v = fallback, true;
+    if (!integer(s.value[f], v))
+      return fail(f, "'" + printable(s.value[f]) + "' is not an integer; allowed: digits");
+    if (v < 0 || v > hi)
+      return fail(f,
+                  printable(s.value[f]) + " is out of range; allowed: 0 to " + std::to_string(hi));
+    return true;
+  };
+  const double rev = 2.0 * static_cast<double>(dipole::constants::pi);
+  const double deg = static_cast<double>(dipole::constants::pi) / 180.0;
+  const double day = dipole::seconds_per_day;
+  double n = 0, e = 0, i = 0, raan = 0, argp = 0, ma = 0, b = 0, ndot = 0, nddot = 0;
+  if (!real(mean_motion, 0, HUGE_VAL, true, "above 0 rev/day", n)) return false;
+  if (!(n > 0))
+    return fail(mean_motion,
+                printable(s.value[mean_motion]) + " is out of range; allowed: above 0 rev/day");
+  if (!real(eccentricity, 0, 1, true, "0 <= e < 1", e)) return false;
+  if (!real(inclination, 0, 180, false, "0 to 180 deg", i)) return false;
+  if (!real(ra_of_asc_node, 0, 360, true, "0 <= deg < 360", raan)) return false;
+  if (!real(arg_of_pericenter, 0, 360, true, "0 <= deg < 360", argp)) return false;
+  if (!real(mean_anomaly, 0, 360, true, "0 <= deg < 360", ma)) return false;
+  if (!real(bstar, -HUGE_VAL, HUGE_VAL, false, "a finite number", b)) return false;
+  if (!real(mean_motion_dot, -HUGE_VAL, HUGE_VAL, false, "a finite number", ndot)) return false;
+  if (!real(mean_motion_ddot, -HUGE_VAL, HUGE_VAL, false, "a finite number", nddot)) return false;
+  // The same expressions as tle.hpp's, so that a TLE and its OMM give the same doubles.
+  g.mean_motion_rad_s = n * rev / day;
+  g.eccentricity = e;
+  g.inclination_rad = i * deg;
+  g.raan_rad = raan * deg;
+  g.arg_perigee_rad = argp * deg;
+  g.mean_anomaly_rad = ma * deg;
+  g.bstar_per_earth_radius = b;
+  g.mean_motion_dot_rad_s2 = 2.0 * ndot * rev / (day * day);          // OMM holds half of dn/dt
+  g.mean_motion_ddot_rad_s3 = 6.0 * nddot * rev / (day * day * day);  // and a sixth of d2n/dt2
+
+  std::int64_t v = 0;
+  if (!whole(norad_cat_id, dipole::gp_max_catalog_number, 0, v)) return false;
+  g.catalog_number = std::uint32_t(v);
+  if (!whole(element_set_no, 999'999'999, 0, v)) return false;
+  g.element_set_number = std::uint32_t(v);
+  if (!whole(rev_at_epoch, 999'999'999, 0, v)) return false;
+  g.revolution_number = std::uint32_t(v);
+  if (!whole(ephemeris_type, 9, 0, v)) return false;
+  g.ephemeris_type = int(v);
+  if (s.line[classification_type]) {
+    const std::string_view c = s.value[classification_type];
+    if (c != "U" && c != "C" && c != "S")
+      return fail(classification_type, "'" + printable(c) + "' is not a class; allowed: U, C, S");
+    g.classification = c[0];
+  }
+  if (const dipole::gp_error ge = dipole::check(g); !ge.ok()) {
+    const int f = ge.problem == dipole::gp_problem::catalog_number_range ? norad_cat_id
+                  : ge.problem == dipole::gp_problem::ephemeris_type_xp ||
+                          ge.problem == dipole::gp_problem::ephemeris_type_range
+                      ? ephemeris_type
+                      : mean_element_theory;
+    why = where(file, s.line[f] ? s.line[f] : s.first_line, s) + dipole::message(ge).text;
+    return false;
+  }
+  return true;
+}
+
+// Splits `text` into lines (no copy), calling f(line, number) for each; false stops.
+template <class F>
+bool for_each_line(std::string_view text, F&& f) {
+  int number = 0;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(at, end - at);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (!f(line, ++number)) return false;
+    at = end + 1;
+  }
+  return true;
+}
+
+// The keywords of an OMM KVN that are read and ignored: the header's and metadata's others,
+// GM, the spacecraft parameters, and the covariance (502.0-B-3 tables 4-1 to 4-4).
+inline bool ignored_keyword(std::string_view k) noexcept {
+  static constexpr std::string_view names[] = {
+      "CREATION_DATE",   "ORIGINATOR", "MESSAGE_ID", "CLASSIFICATION",
+      "REF_FRAME_EPOCH", "GM",         "MASS",       "SOLAR_RAD_AREA",
+      "SOLAR_RAD_COEFF", "DRAG_AREA",  "DRAG_COEFF", "COV_REF_FRAME"};
+  for (const std::string_view n : names)
+    if (k == n) return true;
+  if (k.substr(0, 13) == "USER_DEFINED_") return true;
+  // Covariance elements CX_X, CY_DOT_X, ... CZ_DOT_Z_DOT (section 4.2.4, table 4-4).
+  if (k.size() >= 4 && k[0] == 'C' && (k[1] == 'X' || k[1] == 'Y' || k[1] == 'Z') &&
+      k.find_first_not_of("XYZ_DOT", 1) == std::string_view::npos)
+    return true;
+  return false;
+}
+
+}  // namespace detail::gp_read
+
+/// The element sets of an OMM KVN text (one message or several concatenated), appended to
+/// `out`; `file` names the text in messages. Each message's header must open with
+/// CCSDS_OMM_VERS 2.0 or 3.0 (502.0-B-3 section 4.2.2).
+inline bool read_omm_kvn(std::string_view text, const std::string& file,
+                         std::vector<gp_record>& out, std::string& why) {
+  using namespace detail::gp_read;
+  std::size_t messages = 0;
+  for (std::size_t at = text.find("CCSDS_OMM_VERS"); at != std::string_view::npos;
+       at = text.find("CCSDS_OMM_VERS", at + 1))
+    ++messages;
+  out.reserve(out.size() + messages);
+  raw_set s;
+  bool open = false, seen_creation = false, seen_originator = false;
+  auto close = [&]() {
+    if (!open) return true;
+    if (!seen_creation || !seen_originator) {
+      why = where(file, s.first_line, s) + (seen_creation ? "ORIGINATOR" : "CREATION_DATE") +
+            " is missing; allowed: a header with CCSDS_OMM_VERS, CREATION_DATE, ORIGINATOR";
+      return false;
+    }
+    gp_record r;
+    r.line = s.first_line;
+    if (!to_elements(s, file, false, r.elements, why)) return false;
+    out.push_back(r);
+    return true;
+  };
+  const bool ok = for_each_line(text, [&](std::string_view raw, int n) {
+    const std::string_view line = trim(raw);
+    if (line.empty()) return true;
+    if (line.substr(0, 7) == "COMMENT" && (line.size() == 7 || line[7] == ' ' || line[7] == '\t'))
+      return true;
+    const std::size_t eq = line.find('=');
+    if (eq == std::string_view::npos) {
+      why = file + " line " + std::to_string(n) + ": '" + printable(line) +
+            "' is not KEYWORD = value; allowed: KVN lines, COMMENT lines, blank lines";
+      return false;
+    }
+    const std::string_view key = trim(line.substr(0, eq));
+    std::string_view value = trim(line.substr(eq + 1));
+    if (key == "CCSDS_OMM_VERS") {
+      if (!close()) return false;
+      if (value != "2.0" && value != "3.0") {
+        why = file + " line " + std::to_string(n) + ": CCSDS_OMM_VERS '" + printable(value) +
+              "' is not read; allowed: 2.0, 3.0";
+        return false;
+      }
+      s = raw_set{};
+      s.first_line = n;
+      open = true;
+      seen_creation = seen_originator = false;
+      return true;
+    }
+    if (!open) {
+      why = file + " line " + std::to_string(n) + ": " + printable(key) +
+            " before CCSDS_OMM_VERS; allowed: a message opening with CCSDS_OMM_VERS = 2.0 or 3.0";
+      return false;
+    }
+    if (key == "CREATION_DATE") seen_creation = true;
+    if (key == "ORIGINATOR") seen_originator = true;
+    const int f = field_of(key);
+    if (f < 0) {
+      if (ignored_keyword(key)) return true;
+      why = where(file, n, s) + "the keyword " + printable(key) +
+            " is not an OMM's; allowed: CCSDS 502.0-B-3 tables 4-1 to 4-4" +
+            (key == "SEMI_MAJOR_AXIS" ? " (with SGP4: MEAN_MOTION)"
+             : key == "BTERM"         ? " (with SGP4: BSTAR)"
+             : key == "AGOM"          ? " (with SGP4: MEAN_MOTION_DDOT)"
+                                      : "");
+      return false;
+    }
+    if (s.line[f] != 0) {
+      why = where(file, n, s) + std::string(field_names[f]) + " given twice (lines " +
+            std::to_string(s.line[f]) + " and " + std::to_string(n) +
+            "); allowed: once per message";
+      return false;
+    }
+    // Units in brackets after a numeric value (section 7.7.2); text values keep their brackets.
+    std::string_view unit;
+    if (f >= epoch && f != classification_type && !value.empty() && value.back() == ']') {
+      const std::size_t open_at = value.rfind('[');
+      if (open_at != std::string_view::npos) {
+        unit = trim(value.substr(open_at + 1, value.size() - open_at - 2));
+        value = trim(value.substr(0, open_at));
+      }
+    }
+    s.value[f] = value;
+    s.unit[f] = unit;
+    s.line[f] = n;
+    return true;
+  });
+  if (!ok) return false;
+  return close();
+}
+
+/// The element sets of CelesTrak's CSV: a header naming the columns (any order, the OMM
+/// keywords; others ignored), then one set per line, in OMM's units (rev/day, deg).
+inline bool read_gp_csv(std::string_view text, const std::string& file, std::vector<gp_record>& out,
+                        std::string& why) {
+  using namespace detail::gp_read;
+  std::vector<int> column_field;  // field of each column, -1 ignored
+  int header_line = 0;
+  std::vector<std::string_view> cells;
+  std::vector<std::string> unquoted;  // cells with "" inside, unescaped (rare)
+  out.reserve(out.size() + std::size_t(std::count(text.begin(), text.end(), '\n')));
+  auto split = [&](std::string_view line, int n) {
+    cells.clear();
+    unquoted.clear();
+    unquoted.reserve(column_field.empty() ? 64 : column_field.size());
+    std::size_t at = 0;
+    while (true) {
+      if (at < line.size() && line[at] == '"') {  // RFC 4180 quoting
+        std::string cell;
+        std::size_t k = at + 1;
+        bool closed = false;
+        for (; k < line.size(); ++k) {
+          if (line[k] != '"') {
+            cell.push_back(line[k]);
+          } else if (k + 1 < line.size() && line[k + 1] == '"') {
+            cell.push_back('"'), ++k;
+          } else {
+            closed = true;
+            break;
+          }
+        }
+        if (!closed || (k + 1 < line.size() && line[k + 1] != ',')) {
+          why = file + " line " + std::to_string(n) +
+                ": a quoted cell is not closed before the end of the line or a comma; allowed: "
+                "\"text\" with \"\" for a quote";
+          return false;
+        }
+        unquoted.push_back(std::move(cell));
+        cells.push_back(unquoted.back());
+        at = k + 1;
+      } else {
+        std::size_t end = line.find(',', at);
+        if (end == std::string_view::npos) end = line.size();
+        cells.push_back(trim(line.substr(at, end - at)));
+        at = end;
+      }
+      if (at >= line.size()) break;
+      ++at;  // the comma
+      if (at == line.size()) {
+        cells.push_back({});
+        break;
+      }
+    }
+    return true;
+  };
+  raw_set s;
+  const bool ok = for_each_line(text, [&](std::string_view line, int n) {
+    if (trim(line).empty()) return true;
+    if (!split(line, n)) return false;
+    if (header_line == 0) {
+      header_line = n;
+      int seen[field_count] = {};
+      for (const std::string_view c : cells) {
+        const int f = field_of(c);
+        if (f >= 0 && seen[f]) {
+          why = file + " line " + std::to_string(n) + ": the column " + std::string(c) +
+                " is named twice; allowed: once";
+          return false;
+        }
+        if (f >= 0) seen[f] = 1;
+        column_field.push_back(f);
+      }
+      for (int f = 0; f < field_count; ++f) {
+        const bool meta =
+            f == center_name || f == ref_frame || f == time_system || f == mean_element_theory;
+        if (!seen[f] && !meta) {
+          why = file + " line " + std::to_string(n) + ": the header has no column " +
+                std::string(field_names[f]) +
+                "; allowed: CelesTrak's header (OBJECT_NAME,OBJECT_ID,EPOCH,MEAN_MOTION,...)";
+          return false;
+        }
+      }
+      return true;
+    }
+    if (cells.size() != column_field.size()) {
+      why = file + " line " + std::to_string(n) + ": " + std::to_string(cells.size()) +
+            " cells; allowed: " + std::to_string(column_field.size()) + " as the header (line " +
+            std::to_string(header_line) + ")";
+      return false;
+    }
+    s = raw_set{};
+    s.first_line = n;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const int f = column_field[c];
+      if (f < 0) continue;
+      // An empty cell is an absent value: optional fields take their defaults, others fail.
+      if (cells[c].empty() && f != object_name && f != object_id) continue;
+      s.value[f] = cells[c];
+      s.line[f] = n;
+    }
+    gp_record r;
+    r.line = n;
+    if (!to_elements(s, file, true, r.elements, why)) return false;
+    out.push_back(r);
+    return true;
+  });
+  if (!ok) return false;
+  if (header_line == 0) {
+    why = file + ": no header; allowed: CelesTrak's CSV header line, then one set per line";
+    return false;
+  }
+  return true;
+}
+
+/// The element sets of a text of two- or three-line TLEs (blank lines skipped), as gp_elements.
+inline bool read_tle_text(std::string_view text, const std::string& file,
+                          std::vector<gp_record>& out, std::string& why) {
+  using detail::gp_read::trim;
+  std::vector<std::pair<std::string_view, int>> lines;
+  lines.reserve(std::size_t(std::count(text.begin(), text.end(), '\n')) + 1);
+  detail::gp_read::for_each_line(text, [&](std::string_view l, int n) {
+    if (!trim(l).empty()) lines.emplace_back(l, n);
+    return true;
+  });
+  out.reserve(out.size() + lines.size() / 2);
+  for (std::size_t k = 0; k < lines.size();) {
+    const bool two = lines[k].first.size() >= 2 && lines[k].first.substr(0, 2) == "1 ";
+    const std::size_t want = two ? 2 : 3;
+    if (k + want > lines.size()) {
+      why = file + " line " + std::to_string(lines.back().second) + ": the element set from line " +
+            std::to_string(lines[k].second) +
+            " ends early; allowed: two data lines (1 ..., 2 ...) after an optional name line";
+      return false;
+    }
+    gp_record r;
+    r.line = lines[k].second;
+    const dipole::tle_error e =
+        two ? dipole::parse_tle(lines[k].first, lines[k + 1].first, r.elements)
+            : dipole::parse_tle(lines[k].first, lines[k + 1].first, lines[k + 2].first, r.elements);
+    if (!e.ok()) {
+      const std::size_t at = k + std::size_t(two ? e.line - 1 : e.line);
+      why = file + " line " + std::to_string(lines[at].second) +
+            (e.column > 0 ? ", column " + std::to_string(e.column) : std::string()) + ": " +
+            dipole::to_string(e.problem);
+      return false;
+    }
+    if (r.elements.epoch.mjd < dipole::tai_origin_mjd) {
+      why = file + " line " + std::to_string(r.line) +
+            ": the epoch is before 1972; allowed: epochs from 1972 on (earlier UTC is not "
+            "supported)";
+      return false;
+    }
+    if (const dipole::gp_error ge = dipole::check(r.elements); !ge.ok()) {
+      why = file + " line " + std::to_string(r.line) + ": " + dipole::message(ge).text;
+      return false;
+    }
+    out.push_back(r);
+    k += want;
+  }
+  return true;
+}
+
+/// The format of a text: OMM KVN if its first keyword line is CCSDS_OMM_VERS, CSV if its first
+/// line names OMM columns with commas, else TLE. JSON and XML are named and refused.
+inline bool detect_gp_format(std::string_view text, const std::string& file, gp_format& out,
+                             std::string& why) {
+  std::string_view first;
+  detail::gp_read::for_each_line(text, [&](std::string_view l, int) {
+    first = detail::gp_read::trim(l);
+    return first.empty() || (first.substr(0, 7) == "COMMENT");
+  });
+  if (first.empty()) {
+    why = file + ": no element set; allowed: OMM KVN, CelesTrak CSV, or TLEs";
+    return false;
+  }
+  if (first.substr(0, 14) == "CCSDS_OMM_VERS") return out = gp_format::omm_kvn, true;
+  if (first[0] == '{' || first[0] == '[' || first[0] == '<') {
+    why = file + ": " + (first[0] == '<' ? "XML" : "JSON") +
+          " is not read here; allowed: OMM KVN, CelesTrak CSV, or TLEs";
+    return false;
+  }
+  if (first.find(',') != std::string_view::npos &&
+      (first.find("NORAD_CAT_ID") != std::string_view::npos ||
+       first.find("OBJECT_NAME") != std::string_view::npos))
+    return out = gp_format::celestrak_csv, true;
+  return out = gp_format::tle, true;
+}
+
+/// A text's element sets, its format detected; then no catalogue number twice.
+inline bool read_gp_text(std::string_view text, const std::string& file,
+                         std::vector<gp_record>& out, std::string& why) {
+  gp_format f{};
+  if (!detect_gp_format(text, file, f, why)) return false;
+  const bool ok = f == gp_format::omm_kvn         ? read_omm_kvn(text, file, out, why)
+                  : f == gp_format::celestrak_csv ? read_gp_csv(text, file, out, why)
+                                                  : read_tle_text(text, file, out, why);
+  if (!ok) return false;
+  if (out.empty()) {
+    why = file + ": no element set; allowed: one or more";
+    return false;
+  }
+  std::vector<std::pair<std::uint32_t, int>> by_number;
+  by_number.reserve(out.size());
+  for (const gp_record& r : out) by_number.emplace_back(r.elements.catalog_number, r.line);
+  std::sort(by_number.begin(), by_number.end());
+  for (std::size_t k = 1; k < by_number.size(); ++k)
+    if (by_number[k].first == by_number[k - 1].first) {
+      why = file + " line " + std::to_string(by_number[k].second) + ": object " +
+            std::to_string(by_number[k].first) + ": NORAD_CAT_ID " +
+            std::to_string(by_number[k].first) + " also at line " +
+            std::to_string(by_number[k - 1].second) + "; allowed: one set per catalogue number";
+      return false;
+    }
+  return true;
+}
+
+/// The same from a file.
+inline bool read_gp_file(const std::string& path, std::vector<gp_record>& out, std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = path + ": cannot open";
+    return false;
+  }
+  std::ostringstream all;
+  all << in.rdbuf();
+  const std::string text = std::move(all).str();
+  return read_gp_text(text, path, out, why);
+}
+
+/// How one set is chosen from a file (--norad, --name, --object-id; none: the only one).
+struct gp_selector {
+  enum kind_t { none, norad, name, object_id } kind = none;
+  std::uint32_t number = 0;
+  std::string text;
+};
+
+/// The index of the set `sel` chooses among `sets` (read_gp_text's, non-empty), or -1 and why.
+inline long select_gp(const std::vector<gp_record>& sets, const gp_selector& sel,
+                      const std::string& file, std::string& why) {
+  if (sel.kind == gp_selector::none) {
+    if (sets.size() == 1) return 0;
+    why = file + ": " + std::to_string(sets.size()) +
+          " element sets; allowed: one, or choose with --norad ID, --name TEXT or --object-id "
+          "YYYY-NNNP";
+    return -1;
+  }
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const dipole::gp_elements& g = sets[k].elements;
+    if ((sel.kind == gp_selector::norad && g.catalog_number == sel.number) ||
+        (sel.kind == gp_selector::name && sel.text == g.object_name) ||
+        (sel.kind == gp_selector::object_id && sel.text == g.international_designator))
+      return long(k);
+  }
+  const char* what = sel.kind == gp_selector::norad  ? "catalogue number "
+                     : sel.kind == gp_selector::name ? "OBJECT_NAME "
+                                                     : "OBJECT_ID ";
+  const std::string value =
+      sel.kind == gp_selector::norad ? std::to_string(sel.number) : "'" + printable(sel.text) + "'";
+  why = file + ": no element set with " + what + value + " among its " +
+        std::to_string(sets.size()) + "; allowed: one the file holds";
+  return -1;
+}
+
+}  // namespace dipole::io
