@@ -37,7 +37,7 @@ constexpr const char* program = "dipole-track";
 dipole::io::app_info track_app_info() {
   dipole::io::app_info info;
   info.program = program;
-  info.synopsis = "(--ephemeris FILE | --oem FILE | --tle FILE) [options]";
+  info.synopsis = "(--ephemeris FILE | --oem FILE | --tle FILE | --gp FILE) [options]";
   info.about =
       "The geomagnetic field along a satellite's ephemeris, at each sample's own UTC time (the\n"
       "model's decimal year follows the samples), in the frame asked for.\n"
@@ -57,6 +57,10 @@ dipole::io::app_info track_app_info() {
       "(decay) is an error naming it. --states-only writes the states instead of the field:\n"
       "utc,t_s,x_teme_km,y_teme_km,z_teme_km,vx_teme_km_s,vy_teme_km_s,vz_teme_km_s (km,\n"
       "km/s; the model and frame options are then refused).\n"
+      "--gp FILE: GP element sets as a CCSDS OMM KVN (502.0-B-3, v2.0/3.0; TEME, UTC, SGP4),\n"
+      "CelesTrak's CSV or TLEs, told from the content, catalogue numbers up to 999999999; one\n"
+      "set, or the one --norad, --name (OBJECT_NAME) or --object-id (OBJECT_ID) names; a\n"
+      "catalogue number twice in the file is an error. Otherwise as --tle.\n"
       "\n"
       "Output: the header, then one row per sample:\n"
       "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km, the field [T] in the frame\n"
@@ -323,7 +327,8 @@ int main(int argc, char** argv) {
         io::finish_parse(parsed, info, io::with_tle_flags(io::track_flags(defaults), tle_defaults));
     if (status >= 0) return status;
   }
-  const bool from_tle = !tle_opt.path.empty();
+  const bool from_gp = !tle_opt.gp_path.empty();
+  const bool from_tle = !tle_opt.path.empty() || from_gp;
   if (const std::string why = io::input_options_error(given); !why.empty())
     return io::usage_error(info, why);
   if (const std::string why = io::track_model_options_error(opt, given); !why.empty())
@@ -334,7 +339,8 @@ int main(int argc, char** argv) {
   std::string why;
   io::tle_source tle;
   const bool read_ok =
-      from_tle ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
+      from_gp    ? io::read_gp_source(tle_opt.gp_path, tle_opt, tle, why)
+      : from_tle ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
       : opt.oem.empty()
           ? io::read_csv_ephemeris(opt.ephemeris,
                                    *io::value_named(io::state_frame_names, opt.ephemeris_frame),
@@ -346,8 +352,7 @@ int main(int argc, char** argv) {
   }
   std::optional<dipole::sgp4> sgp4;
   if (from_tle) {  // no states: the times are seconds from the TLE epoch, any span
-    eph.path =
-        tle.path + " (catalogue number " + io::catalog_text(tle.elements.catalog_number) + ")";
+    eph.path = tle.path + " (catalogue number " + io::catalog_text(tle.gp.catalog_number) + ")";
     eph.origin = tle.epoch;
     sgp4.emplace(io::tle_propagator(tle));
   }

@@ -409,6 +409,8 @@ endif()
 # The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
 if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
+  # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
+  dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)

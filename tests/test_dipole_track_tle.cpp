@@ -304,8 +304,8 @@ TEST_CASE("dipole-track --tle --norad: the set with that catalogue number, Alpha
   CHECK(missing.out.empty());
   CHECK(missing.err.find("12345") != std::string::npos);
   CHECK(missing.err.find("holds 3 (25544, 00005, B6251)") != std::string::npos);
-  // Not a catalogue number: I and O are not Alpha-5 letters; above Z9999 = 339999.
-  for (const std::string bad : {"I0001", "O0001", "340000", "25544x", "-5", "a0005"}) {
+  // Not a catalogue number: I and O are not Alpha-5 letters; above nine digits.
+  for (const std::string bad : {"I0001", "O0001", "1000000000", "25544x", "-5", "a0005"}) {
     INFO("--norad " << bad);
     const auto r = run(bad);
     CHECK(r.status == 2);
@@ -588,7 +588,8 @@ TEST_CASE("dipole-track --tle: bad files and bad flags, one line each, exit 2", 
   // Flags.
   expect_error({"--tle", sets_path, "--ephemeris", "x.csv"}, "--ephemeris and --tle are exclusive");
   expect_error({"--tle", sets_path, "--oem", "x.oem"}, "--oem and --tle are exclusive");
-  expect_error({"--norad", "5"}, "give one of --ephemeris FILE, --oem FILE or --tle FILE");
+  expect_error({"--norad", "5"},
+               "give one of --ephemeris FILE, --oem FILE, --tle FILE or --gp FILE");
   expect_error({"--ephemeris", "x.csv", "--norad", "5"}, "--norad applies to --tle");
   expect_error({"--oem", "x.oem", "--states-only"}, "--states-only applies to --tle");
   expect_error({"--tle", sets_path, "--ephemeris-frame", "teme"},

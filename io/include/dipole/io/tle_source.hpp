@@ -16,19 +16,20 @@
 #include "dipole/gp_elements.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
+#include "dipole/io/gp_reader.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 
 namespace dipole::io {
 
-/// The catalogue numbers a TLE can carry: five digits, or Alpha-5 up to Z9999.
-inline constexpr std::uint32_t max_catalog_number = 339999;
+/// The catalogue numbers --norad takes: nine digits (OMM, CSV; a TLE's end at Alpha-5 Z9999).
+inline constexpr std::uint32_t max_catalog_number = dipole::gp_max_catalog_number;
 
-/// A catalogue number as given on the command line: digits (0..339999), or Alpha-5 (a letter
-/// A-Z without I and O, then four digits), decoded by the TLE parser's own rule.
+/// A catalogue number as given on the command line: digits (0..999999999), or Alpha-5 (a
+/// letter A-Z without I and O, then four digits), decoded by the TLE parser's own rule.
 inline bool parse_catalog_number(std::string_view text, std::uint32_t& out) {
-  if (text.empty() || text.size() > 6) return false;
+  if (text.empty() || text.size() > 9) return false;
   const bool alpha5 = text.size() == 5 && text[0] >= 'A' && text[0] <= 'Z';
   if (alpha5) return dipole::decode_catalog_number(text, out).ok();
   std::uint32_t v = 0;
@@ -50,7 +51,7 @@ inline std::string catalog_text(std::uint32_t n) {
 
 /// --norad ID: a catalogue number, stored as given (0 and empty mean "not given").
 inline flag norad_flag(std::uint32_t& dst, bool& given) {
-  flag f = make_flag("--norad", true, "a catalogue number, 0 to 339999 or Alpha-5 (A0000-Z9999)",
+  flag f = make_flag("--norad", true, "a catalogue number, 0 to 999999999 or Alpha-5 (A0000-Z9999)",
                      [&dst, &given](std::string_view text) {
                        if (!parse_catalog_number(text, dst))
                          return std::string("is not a catalogue number");
@@ -63,9 +64,12 @@ inline flag norad_flag(std::uint32_t& dst, bool& given) {
 
 /// dipole-track's TLE options (the flags of with_tle_flags()).
 struct tle_options {
-  std::string path;  ///< --tle FILE
+  std::string path;     ///< --tle FILE
+  std::string gp_path;  ///< --gp FILE
   std::uint32_t norad = 0;
   bool norad_given = false;
+  std::string name;       ///< --name TEXT (OBJECT_NAME)
+  std::string object_id;  ///< --object-id ID (OBJECT_ID)
   bool states_only = false;
 };
 
@@ -82,27 +86,50 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
   };
   append_to("Input", text_flag("--tle", "a TLE file path", o.path)
                          .help("element sets propagated with SGP4 (see above)"));
+  append_to("Input",
+            text_flag("--gp", "a file of GP element sets", o.gp_path)
+                .help("OMM KVN, CelesTrak CSV or TLEs, told from the content (see above)"));
   append_to("Input", norad_flag(o.norad, o.norad_given)
-                         .help("the --tle set with this catalogue number", "the first set"));
+                         .help("the --tle or --gp set with this catalogue number",
+                               "--tle: the first set; --gp: the only one"));
+  flag name = text_flag("--name", "an OBJECT_NAME", o.name)
+                  .help("the --gp set of this OBJECT_NAME (exact)");
+  name.value_name = "TEXT";
+  append_to("Input", std::move(name));
+  flag id = text_flag("--object-id", "a COSPAR designator, e.g. 2026-123A", o.object_id)
+                .help("the --gp set of this OBJECT_ID (exact)");
+  id.value_name = "ID";
+  append_to("Input", std::move(id));
   append_to("Output", switch_flag("--states-only", o.states_only)
-                          .help("with --tle: the TEME states, no field (see above)"));
+                          .help("with --tle or --gp: the TEME states, no field (see above)"));
   return flags;
 }
 
 /// What is wrong with dipole-track's input options together (empty if nothing): exactly one of
-/// --ephemeris, --oem and --tle; --norad and --states-only only with --tle; with --states-only
-/// no option of the field; --ephemeris-frame only with --ephemeris.
+/// --ephemeris, --oem, --tle and --gp; --norad and --states-only only with --tle or --gp,
+/// --name and --object-id only with --gp, one selector; with --states-only no option of the
+/// field; --ephemeris-frame only with --ephemeris.
 inline std::string input_options_error(const std::vector<std::string>& given) {
   std::vector<std::string> inputs;
-  for (const char* name : {"--ephemeris", "--oem", "--tle"})
+  for (const char* name : {"--ephemeris", "--oem", "--tle", "--gp"})
     if (was_given(given, name)) inputs.push_back(name);
-  if (inputs.empty()) return "give one of --ephemeris FILE, --oem FILE or --tle FILE";
+  if (inputs.empty()) return "give one of --ephemeris FILE, --oem FILE, --tle FILE or --gp FILE";
   if (inputs.size() > 1)
     return inputs[0] + " and " + inputs[1] + " are exclusive; allowed: one input file";
-  const bool tle = inputs[0] == "--tle";
+  const bool gp = inputs[0] == "--gp";
+  const bool tle = inputs[0] == "--tle" || gp;
   for (const char* name : {"--norad", "--states-only"})
     if (was_given(given, name) && !tle)
-      return std::string(name) + " applies to --tle; allowed: with --tle";
+      return std::string(name) + " applies to --tle or --gp; allowed: with --tle or --gp";
+  for (const char* name : {"--name", "--object-id"})
+    if (was_given(given, name) && !gp)
+      return std::string(name) + " applies to --gp; allowed: with --gp";
+  std::vector<std::string> selectors;
+  for (const char* name : {"--norad", "--name", "--object-id"})
+    if (was_given(given, name)) selectors.push_back(name);
+  if (selectors.size() > 1)
+    return selectors[0] + " and " + selectors[1] +
+           " are exclusive; allowed: one of --norad, --name, --object-id";
   if (was_given(given, "--states-only"))
     for (const char* name :
          {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
@@ -110,7 +137,7 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
         return std::string(name) +
                " applies to the field; --states-only writes TEME states only; allowed: without it";
   if (was_given(given, "--ephemeris-frame") && inputs[0] != "--ephemeris")
-    return tle ? "--ephemeris-frame applies to --ephemeris; TLE states are TEME"
+    return tle ? "--ephemeris-frame applies to --ephemeris; SGP4 states are TEME"
                : "--ephemeris-frame applies to --ephemeris; an OEM names its REF_FRAME";
   return {};
 }
@@ -209,6 +236,30 @@ inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t 
     return false;
   }
   out.epoch = dipole::tle_epoch_instant(out.elements);
+  return true;
+}
+
+/// dipole-track --gp: the element sets of `path` (OMM KVN, CelesTrak CSV or TLEs, told from the
+/// content; gp_reader.hpp), the one `o`'s selector names or the only one, into `out` (its
+/// `elements` stay empty: there may be no TLE). On failure `why` is one line.
+inline bool read_gp_source(const std::string& path, const tle_options& o, tle_source& out,
+                           std::string& why) {
+  std::vector<gp_record> sets;
+  if (!read_gp_file(path, sets, why)) return false;
+  gp_selector sel;
+  if (o.norad_given) sel.kind = gp_selector::norad, sel.number = o.norad;
+  if (!o.name.empty()) sel.kind = gp_selector::name, sel.text = o.name;
+  if (!o.object_id.empty()) sel.kind = gp_selector::object_id, sel.text = o.object_id;
+  const long k = select_gp(sets, sel, path, why);
+  if (k < 0) return false;
+  out.path = path;
+  out.elements = dipole::tle{};
+  out.gp = sets[std::size_t(k)].elements;
+  out.first_line = sets[std::size_t(k)].line;
+  out.epoch = dipole::instant_of(out.gp.epoch);
+  out.in_file.clear();
+  out.in_file.reserve(sets.size());
+  for (const gp_record& r : sets) out.in_file.push_back(r.elements.catalog_number);
   return true;
 }
 
