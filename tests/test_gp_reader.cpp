@@ -386,3 +386,17 @@ TEST_CASE("30 000 KVN messages and CSV rows read in well under a second") {
     CHECK(s < 5.0);  // well under a second in a release build; ASan builds are ~5x slower
   }
 }
+
+TEST_CASE("TLE text: angles out of OMM's ranges refused as in OMM") {
+  std::vector<std::string> tle;
+  reference(tle);
+  REQUIRE(tle.size() == 2);
+  // Inclination 181 deg (columns 9-16) with the checksum made right again.
+  std::string l2 = tle[1].substr(0, 8) + "181.0000" + tle[1].substr(16);
+  int sum = 0;
+  for (std::size_t i = 0; i < 68; ++i)
+    sum += l2[i] >= '0' && l2[i] <= '9' ? l2[i] - '0' : (l2[i] == '-' ? 1 : 0);
+  l2[68] = char('0' + sum % 10);
+  CHECK(read_error("LEO\n" + tle[0] + "\n" + l2 + "\n") ==
+        "in.omm line 3: object 69991: out of range, INCLINATION: allowed: 0 to 180 deg");
+}

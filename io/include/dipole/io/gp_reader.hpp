@@ -540,6 +540,21 @@ inline bool read_tle_text(std::string_view text, const std::string& file,
             dipole::to_string(e.problem);
       return false;
     }
+    // The ranges the OMM and CSV readers hold their values to (tle.hpp reads any digits).
+    const dipole::gp_elements& g = r.elements;
+    const double deg = static_cast<double>(dipole::constants::pi) / 180.0;
+    const char* range =
+        !(g.mean_motion_rad_s > 0)          ? "MEAN_MOTION: allowed: above 0 rev/day"
+        : !(g.inclination_rad <= 180 * deg) ? "INCLINATION: allowed: 0 to 180 deg"
+        : !(g.raan_rad < 360 * deg)         ? "RA_OF_ASC_NODE: allowed: 0 <= deg < 360"
+        : !(g.arg_perigee_rad < 360 * deg)  ? "ARG_OF_PERICENTER: allowed: 0 <= deg < 360"
+        : !(g.mean_anomaly_rad < 360 * deg) ? "MEAN_ANOMALY: allowed: 0 <= deg < 360"
+                                            : nullptr;
+    if (range != nullptr) {
+      why = file + " line " + std::to_string(lines[k + (two ? 1 : 2)].second) + ": object " +
+            std::to_string(g.catalog_number) + ": out of range, " + range;
+      return false;
+    }
     if (r.elements.epoch.mjd < dipole::tai_origin_mjd) {
       why = file + " line " + std::to_string(r.line) +
             ": the epoch is before 1972; allowed: epochs from 1972 on (earlier UTC is not "
