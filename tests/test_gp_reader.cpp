@@ -85,7 +85,6 @@ void compare(const std::vector<dipole::io::gp_record>& sets) {
 std::vector<dipole::io::gp_record> read_ok(const std::string& text, const std::string& name) {
   std::vector<dipole::io::gp_record> sets;
   std::string why;
-  INFO(why);
   const bool ok = dipole::io::read_gp_text(text, name, sets, why);
   INFO(why);
   REQUIRE(ok);
@@ -399,4 +398,21 @@ TEST_CASE("TLE text: angles out of OMM's ranges refused as in OMM") {
   l2[68] = char('0' + sum % 10);
   CHECK(read_error("LEO\n" + tle[0] + "\n" + l2 + "\n") ==
         "in.omm line 3: object 69991: out of range, INCLINATION: allowed: 0 to 180 deg");
+}
+
+TEST_CASE("CelesTrak CSV: many quoted columns keep their names") {
+  // More quoted cells than any first guess: each cell's text must stay where it was read.
+  std::string t = first_csv();
+  const std::size_t eol = t.find('\n');
+  std::string extra_header, extra_row;
+  for (int k = 0; k < 100; ++k) {
+    extra_header += ",\"EXTRA_" + std::to_string(k) + "\"";
+    extra_row += ",\"x\"\"" + std::to_string(k) + "\"";
+  }
+  t.insert(t.size() - 1, extra_row);
+  t.insert(eol, extra_header);
+  const std::string quoted = replaced(t, "NORAD_CAT_ID,", "\"NORAD_CAT_ID\",");
+  const auto sets = read_ok(quoted, "q");
+  REQUIRE(sets.size() == 1);
+  CHECK(sets[0].elements.catalog_number == 69991u);
 }

@@ -408,7 +408,8 @@ inline bool read_gp_csv(std::string_view text, const std::string& file, std::vec
   auto split = [&](std::string_view line, int n) {
     cells.clear();
     unquoted.clear();
-    unquoted.reserve(column_field.empty() ? 64 : column_field.size());
+    // One string per cell at most, reserved first: `cells` views them, so none may move.
+    unquoted.reserve(std::size_t(std::count(line.begin(), line.end(), ',')) + 1);
     std::size_t at = 0;
     while (true) {
       if (at < line.size() && line[at] == '"') {  // RFC 4180 quoting
