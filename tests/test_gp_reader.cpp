@@ -3,10 +3,8 @@
 // nine digits) against python-sgp4 (tests/data/gen_gp_omm.py), the same set as a TLE and as an
 // OMM alike, and every malformed input refused with its named error.
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -17,6 +15,7 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
+#include "support/tle_lines.hpp"
 
 namespace {
 
@@ -362,8 +361,8 @@ TEST_CASE("select_gp: by catalogue number, name, designator, or the only set") {
   CHECK(dipole::io::select_gp(one, gp_selector{}, "f", why) == 0);
 }
 
-TEST_CASE("30 000 KVN messages and CSV rows read in well under a second") {
-  // Same sets renumbered; the time is checked loosely (a shared, sanitized machine).
+TEST_CASE("30 000 KVN messages and CSV rows read, each set in its place") {
+  // A whole catalogue's size, the same set renumbered (how fast: bench, not a test).
   const std::string one = first_kvn();
   const std::string csv = first_csv();
   const std::string header = csv.substr(0, csv.find('\n') + 1);
@@ -376,13 +375,11 @@ TEST_CASE("30 000 KVN messages and CSV rows read in well under a second") {
     csv_all += n + row.substr(row.find(','));
   }
   for (const std::string* text : {&kvn_all, &csv_all}) {
-    const auto t0 = std::chrono::steady_clock::now();
     const auto sets = read_ok(*text, "big");
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("read %zu sets in %.3f s\n", sets.size(), s);
-    CHECK(sets.size() == 30000);
+    REQUIRE(sets.size() == 30000);
+    CHECK(sets.front().elements.catalog_number == 100000u);
+    CHECK(sets[12345].elements.catalog_number == 112345u);
     CHECK(sets.back().elements.catalog_number == 129999u);
-    CHECK(s < 5.0);  // well under a second in a release build; ASan builds are ~5x slower
   }
 }
 
@@ -391,11 +388,7 @@ TEST_CASE("TLE text: angles out of OMM's ranges refused as in OMM") {
   reference(tle);
   REQUIRE(tle.size() == 2);
   // Inclination 181 deg (columns 9-16) with the checksum made right again.
-  std::string l2 = tle[1].substr(0, 8) + "181.0000" + tle[1].substr(16);
-  int sum = 0;
-  for (std::size_t i = 0; i < 68; ++i)
-    sum += l2[i] >= '0' && l2[i] <= '9' ? l2[i] - '0' : (l2[i] == '-' ? 1 : 0);
-  l2[68] = char('0' + sum % 10);
+  const std::string l2 = dipole::test::edited(tle[1], 9, "181.0000");
   CHECK(read_error("LEO\n" + tle[0] + "\n" + l2 + "\n") ==
         "in.omm line 3: object 69991: out of range, INCLINATION: allowed: 0 to 180 deg");
 }
