@@ -95,6 +95,10 @@ import json, sys
 runs = {r["command"]: r for r in json.load(open(sys.argv[1]))["results"]}
 n, kind, load0, load1, worst = int(sys.argv[2]), *sys.argv[3:7]
 mf, df = runs["MagneticField"]["median"], runs["dipole-field"]["median"]
+if not (mf > 0 and df > 0):
+    # hyperfine subtracts the shell's start-up time: a run shorter than its noise reads 0 s.
+    sys.exit(f"  a median of 0 s (MagneticField {mf}, dipole-field {df}): too few points to "
+             f"time on this machine; allowed: more points (here {n})")
 print(f"  median MagneticField {mf:.3f} s ({mf / n * 1e6:.2f} us/point), "
       f"dipole-field {df:.3f} s ({df / n * 1e6:.2f} us/point): ratio {mf / df:.1f}")
 years = "a new year on every line (1900.0-2034.9)" if kind == "random" else f"one year ({kind})"
