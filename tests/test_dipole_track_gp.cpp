@@ -20,6 +20,7 @@
 #include "support/catch.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
@@ -34,15 +35,8 @@ dipole::test::process_result track(const std::vector<std::string>& args) {
   return dipole::test::run_process(DIPOLE_TRACK_EXE, args);
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
+using dipole::test::slurp;
+using dipole::test::write_text;
 
 // python-sgp4's states of one catalogue number: tsince [min] -> x..vz [km, km/s].
 std::map<int, std::vector<double>> oracle(const std::string& norad) {

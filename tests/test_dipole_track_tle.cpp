@@ -25,6 +25,7 @@
 #include "support/catch.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
@@ -43,15 +44,8 @@ dipole::test::process_result track(const std::vector<std::string>& args) {
 using dipole::test::parse_csv;
 using dipole::test::table;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
+using dipole::test::slurp;
+using dipole::test::write_text;
 
 std::string temp_dir() {
   char t[] = "/tmp/dipole_track_tle_XXXXXX";

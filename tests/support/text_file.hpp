@@ -15,6 +15,12 @@ inline std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+/// Writes `text` to the file at `path`, replacing it (the tests' inputs).
+inline void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+}
+
 /// The lines of `text`, without their '\n'.
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
