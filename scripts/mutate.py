@@ -204,6 +204,15 @@ def main():
     shared = os.path.join(os.path.dirname(root), "shared")
     if os.path.isdir(shared):
         os.symlink(shared, os.path.join(scratch, "shared"))
+    # The checkout's Python venv (scripts/test makes it), copied: without one the copy's
+    # python_tests is skipped, and a mutant only Python's tests can see would survive. A copy,
+    # not a link: the tests reinstall the package, from the mutated sources, into their venv.
+    venv = os.path.join(root, "build", "python-venv")
+    if os.path.isdir(venv):
+        shutil.copytree(venv, os.path.join(src, "build", "python-venv"), symlinks=True)
+    else:
+        print("mutate: no build/python-venv (scripts/test makes it): python_tests is skipped, "
+              "and the Python mutants survive", file=sys.stderr)
     env = dict(os.environ, CTEST_OUTPUT_ON_FAILURE="0")
     print(f"mutate: {len(mutants)} mutants; scratch copy {scratch}, log {log}", file=sys.stderr)
 
