@@ -19,6 +19,7 @@
 #include "support/catch.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
@@ -40,10 +41,7 @@ std::string number(double v) {
   return buf;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
+using dipole::test::write_text;
 
 struct scratch {
   std::string dir;
