@@ -3,6 +3,7 @@
 // frame asked for. Thin: read, check every requested time, then stream the rows through the
 // library (dipole/trajectory_field.hpp).
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -25,6 +26,7 @@
 #include "dipole/io/tle_source.hpp"
 #include "dipole/io/track_cli.hpp"
 #include "dipole/io/usage.hpp"
+#include "dipole/io/worker_threads.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_interpolation.hpp"
 #include "dipole/trajectory_models.hpp"
@@ -142,6 +144,15 @@ int report_output_error(dipole::io::output_target& out, int err) {
   return dipole::io::abandon_after_write_error(program, out, err);
 }
 
+/// --all: one element set of the --gp file, timed as a single --gp run of it would be (from its
+/// own epoch), so that its rows are that run's to the bit.
+struct gp_object {
+  const dipole::gp_elements* gp;
+  dipole::sgp4 sgp4;
+  dipole::tai_instant origin;  ///< the set's epoch
+  double t0 = 0.0;             ///< --start, in seconds from the epoch
+};
+
 struct run_context {
   const ephemeris& eph;
   const sample_plan& plan;
@@ -155,6 +166,25 @@ struct run_context {
   bool states_only = false;  ///< --tle --states-only: the TEME states, no field
   bool body = false;         ///< --frame body
   const dipole::io::sensor_setup* sensor = nullptr;  ///< attitude and magnetometer, if any
+  /// --all: the sets, each plan.count rows, object after object; the rows start with the
+  /// catalogue number. Null otherwise.
+  const std::vector<gp_object>* objects = nullptr;
+
+  std::int64_t rows() const {
+    return objects ? plan.count * std::int64_t(objects->size()) : plan.count;
+  }
+  const gp_object& object_of(std::int64_t k) const {
+    return (*objects)[std::size_t(k / plan.count)];
+  }
+  /// Row k's time in seconds from its origin (the ephemeris's, or the set's epoch).
+  double time(std::int64_t k) const {
+    if (!objects) return plan.time(eph, k);
+    return object_of(k).t0 + double(k % plan.count) * plan.step;  // from k, never accumulated
+  }
+  /// Row k's t_s: seconds since its first sample.
+  double t_s(std::int64_t k) const {
+    return time(k) - (objects ? object_of(k).t0 : plan.time(eph, 0));
+  }
 };
 
 dipole::julian_date utc_jd(const tai_seconds& when) {
@@ -164,7 +194,16 @@ dipole::julian_date utc_jd(const tai_seconds& when) {
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
 bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
               dipole::Vector3<double>& v, dipole::state_frame& frame, tai_seconds& when) {
-  const double t = c.plan.time(c.eph, k);
+  const double t = c.time(k);
+  if (c.objects) {  // --all: the object's SGP4, from its epoch
+    const gp_object& o = c.object_of(k);
+    when = dipole::offset_by(o.origin, t);
+    const dipole::sgp4_result s = dipole::io::tle_state_at(o.sgp4, *o.gp, when);
+    r = s.value.position_m;
+    v = s.value.velocity_m_s;
+    frame = dipole::state_frame::teme;
+    return s.ok();
+  }
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
     when = instant_at(c.eph, t);
     const dipole::sgp4_result s = dipole::io::tle_state_at(*c.sgp4, c.tle->gp, when);
@@ -209,7 +248,6 @@ template <class Model>
 int write_rows(const Model& model, const run_context& c, dipole::io::output_target& out,
                int threads) {
   namespace io = dipole::io;
-  const double t_first = c.plan.time(c.eph, 0);
   const io::sensor_setup& sensor = *c.sensor;
   const std::size_t field_values = std::size_t(io::track_row_values(c.rate));
   const std::size_t values =
@@ -221,15 +259,15 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     dipole::state_frame frame{};
     std::fill(row, row + values, std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
-      if (c.states_only) return io::fill_tle_state_row(c.plan.time(c.eph, k) - t_first, r, v, row);
+      if (c.states_only) return io::fill_tle_state_row(c.t_s(k), r, v, row);
       const dipole::julian_date jd =
           dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
-      const double t = c.plan.time(c.eph, k);
+      const double t = c.time(k);
       const dipole::trajectory_field_sample<double> f =
           c.body ? sensor.body_field(model, jd, t, r, v, frame, c.rate, c.eo)
                  : dipole::field_along_trajectory<double>(model, jd, r, v, frame, c.frame, c.rate,
                                                           c.eo);
-      dipole::io::fill_track_row(f, t - t_first, c.rate, row);
+      dipole::io::fill_track_row(f, c.t_s(k), c.rate, row);
       if (sensor.has_sensor()) {  // last: what the magnetometer reads
         const dipole::Vector3<double> B_B =
             c.body ? f.B_T : sensor.body_field(model, jd, t, r, v, frame, false, c.eo).B_T;
@@ -265,11 +303,10 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     dipole::field_along_trajectory_batch<double>(model, g, jd, r, v, frame, c.frame, c.eo, f);
     for (std::size_t q = 0; q < g; ++q) {
       const std::size_t j = row_of[q];
-      const double t = c.plan.time(c.eph, k0 + std::int64_t(j));
-      dipole::io::fill_track_row(f[q], t - t_first, false, rows + j * max_values);
+      dipole::io::fill_track_row(f[q], c.t_s(k0 + std::int64_t(j)), false, rows + j * max_values);
     }
   };
-  // encode(when, row, at) writes one row at `at` and returns its end.
+  // encode(k, when, row, at) writes row k at `at` and returns its end.
   auto encode_ranges_with = [&](auto encode) {
     return [&, encode](std::int64_t k_begin, std::int64_t k_end, char* at) {
       tai_seconds when[chunk];
@@ -277,36 +314,250 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
       for (std::int64_t k0 = k_begin; k0 < k_end; k0 += std::int64_t(chunk)) {
         const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(chunk), k_end - k0));
         fill_chunk(k0, n, when, rows);
-        for (std::size_t j = 0; j < n; ++j) at = encode(when[j], rows + j * max_values, at);
+        for (std::size_t j = 0; j < n; ++j)
+          at = encode(k0 + std::int64_t(j), when[j], rows + j * max_values, at);
       }
       return at;
     };
   };
   if (c.npy) {
-    io::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.plan.count));
+    io::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.rows()));
     if (const int err = npy.begin()) return err;
-    auto encode_record = [&](const tai_seconds& when, const double* row, char* at) {
+    auto encode_record = [&](std::int64_t k, const tai_seconds& when, const double* row,
+                             char* at) {
+      if (c.objects) at = io::npy_put_int64(at, std::int64_t(c.object_of(k).gp->catalog_number));
       at = io::npy_put_datetime64_us(at, dipole::unix_us_of(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = io::npy_put_float64(at, row[i]);
       return at;
     };
     if (const int err = io::stream_encoded_ranges(
-            out.fd(), c.plan.count, npy.row_bytes(), threads, encode_ranges_with(encode_record),
+            out.fd(), c.rows(), npy.row_bytes(), threads, encode_ranges_with(encode_record),
             [](std::int64_t) {}, out.writeback_policy()))
       return err;
-    npy.add_rows_written(std::uint64_t(c.plan.count));
+    npy.add_rows_written(std::uint64_t(c.rows()));
     return npy.finish();
   }
-  const std::size_t max_row_bytes = 40 + (max_values + 1) * (io::csv_writer::max_number_chars + 1);
-  auto encode_row = [&](const tai_seconds& when, const double* row, char* at) {
+  const std::size_t max_row_bytes =
+      40 + (c.objects ? 10 : 0) + (max_values + 1) * (io::csv_writer::max_number_chars + 1);
+  auto encode_row = [&](std::int64_t k, const tai_seconds& when, const double* row, char* at) {
+    if (c.objects) {  // the catalogue number's digits (up to nine), then a comma
+      char digits[10];
+      int n = 0;
+      for (std::uint32_t v = c.object_of(k).gp->catalog_number; n == 0 || v != 0; v /= 10)
+        digits[n++] = char('0' + v % 10);
+      while (n > 0) *at++ = digits[--n];
+      *at++ = ',';
+    }
     const std::string utc = text_of(when);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
     return io::csv_writer::format_row(at, row, values);
   };
   return io::stream_encoded_ranges(
-      out.fd(), c.plan.count, max_row_bytes, threads, encode_ranges_with(encode_row),
+      out.fd(), c.rows(), max_row_bytes, threads, encode_ranges_with(encode_row),
       [](std::int64_t) {}, out.writeback_policy());
+}
+
+/// The model, its validity at the rows `checked` (each object's first and last: decimal years
+/// increase along a grid), then the output: the header and the rows, committed at the end.
+int write_output(const dipole::io::app_info& info, const track_options& opt,
+                 const run_context& ctx, const std::string& header,
+                 const std::vector<std::int64_t>& checked, const std::string& path,
+                 int max_degree) {
+  namespace io = dipole::io;
+  std::unique_ptr<dipole::igrf_series<double>> series;
+  std::optional<dipole::trajectory_igrf_model<double>> igrf;
+  std::optional<dipole::trajectory_wmm_model<double>> wmm;
+  const dipole::trajectory_dipole_model<double> dipole_model;
+  if (opt.model != "dipole" && !ctx.states_only) {
+    series = std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of_model(opt.model));
+    if (opt.model == "igrf") igrf.emplace(*series);
+    if (opt.model == "wmm") wmm.emplace(*series);
+  }
+  for (std::int64_t k : checked) {
+    if (ctx.states_only) break;  // no model
+    const tai_seconds when = ctx.objects ? dipole::offset_by(ctx.object_of(k).origin, ctx.time(k))
+                                         : instant_at(ctx.eph, ctx.time(k));
+    const dipole::utc_split u = dipole::utc_from_tai(when.s, when.fraction);
+    const dipole::sample_instant si = dipole::instant_from_utc(dipole::utc_julian_date(u), ctx.eo);
+    const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
+                                            : wmm ? wmm->check(si.decimal_year)
+                                                  : dipole_model.check(si.decimal_year);
+    if (!si.ok() || !check.ok())
+      return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
+                                       io::shortest(si.decimal_year) + ") is outside the " +
+                                       opt.model + " model's validity, " +
+                                       io::shortest(check.valid_from_year) + " to " +
+                                       io::shortest(check.valid_until_year));
+  }
+
+  io::output_target out;
+  std::string why;
+  if (!out.open(opt.output, why)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 1;
+  }
+  if (!ctx.npy) {
+    io::csv_writer head(out.fd(), header.size());
+    head.text(header);
+    if (!head.flush()) return report_output_error(out, head.error());
+  }
+  const int threads = opt.threads > 0 ? int(opt.threads) : dipole::io::default_thread_count();
+  const int err = igrf  ? write_rows(*igrf, ctx, out, threads)
+                  : wmm ? write_rows(*wmm, ctx, out, threads)
+                        : write_rows(dipole_model, ctx, out, threads);
+  if (err) return report_output_error(out, err);
+  if (!out.commit(why, false)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 1;
+  }
+  return 0;
+}
+
+/// Where SGP4 first fails for one --all set on the grid, if it does.
+struct gp_failure {
+  bool failed = false;
+  double t = 0.0;  ///< seconds from the set's epoch
+  tai_seconds when{};
+  dipole::sgp4_error error{};
+};
+
+/// "FILE: object 987654321 (NAME): SGP4 fails at ... (... s from the epoch): ...".
+std::string gp_failure_text(const std::string& path, const gp_object& o, const gp_failure& f) {
+  return path + ": object " + std::to_string(o.gp->catalog_number) + " (" +
+         dipole::io::printable(o.gp->object_name) + "): SGP4 fails at " + text_of(f.when) + " (" +
+         dipole::io::shortest(f.t) +
+         " s from the epoch): " + dipole::io::sgp4_failure_text(f.error);
+}
+
+/// dipole-track --gp FILE --all: every set of the file on the grid --start .. --stop every
+/// --step, its rows after the previous set's (file order), each starting with the catalogue
+/// number. Each set is timed from its own epoch as a single --gp run of it is (its rows are
+/// that run's to the bit). Every time of every set is propagated first, on the worker
+/// threads: a failure is an error naming the set, or with --skip-failed a line on standard
+/// error and the set left out (exit 2 if none is left).
+int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
+               const dipole::io::tle_options& tle_opt, int max_degree) {
+  namespace io = dipole::io;
+  const std::string& path = tle_opt.gp_path;
+  if (opt.frame == "body")
+    return io::usage_error(info,
+                           "--frame body needs an attitude, which --all does not take; allowed: "
+                           "gcrf, teme, itrf, ned, orbit");
+  std::string why;
+  std::vector<io::gp_record> sets;
+  if (!io::read_gp_file(path, sets, why)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 2;
+  }
+  dipole::tai_instant start, stop;  // both given (input_options_error)
+  if (!io::parse_time(opt.start, dipole::time_scale::utc, true, false, start, why))
+    return io::usage_error(info, "--start: " + why);
+  if (!io::parse_time(opt.stop, dipole::time_scale::utc, true, false, stop, why))
+    return io::usage_error(info, "--stop: " + why);
+  if (dipole::seconds_between(start, stop) < 0)
+    return io::usage_error(info, "--stop is before --start; allowed: stop >= start");
+
+  sample_plan plan;
+  plan.grid = true;
+  plan.step = opt.step_s.value_or(10.0);
+  std::vector<gp_object> objects;
+  objects.reserve(sets.size());
+  for (const io::gp_record& rec : sets) {
+    const auto elements = dipole::sgp4_elements_of(rec.elements);
+    if (!elements.ok())  // the readers check() every set: a guard
+      return io::usage_error(info, path + " line " + std::to_string(rec.line) + ": " +
+                                       dipole::message(elements.error).text);
+    gp_object o{&rec.elements, dipole::sgp4(elements.value), dipole::instant_of(rec.elements.epoch),
+                0.0};
+    // As a single run: the span in seconds from the epoch, inclusive of --stop where it falls
+    // on the grid (to a relative 1e-9 of a step).
+    o.t0 = dipole::seconds_between(o.origin, start);
+    const double hi = dipole::seconds_between(o.origin, stop);
+    const std::int64_t count = std::int64_t(std::floor((hi - o.t0) / plan.step + 1e-9)) + 1;
+    if (objects.empty()) plan.count = count;
+    if (count != plan.count)  // only if --stop is within a rounding of a grid point
+      return io::usage_error(info, "--stop " + opt.stop + " is within a rounding of the grid's " +
+                                       std::to_string(plan.count) +
+                                       "th point; allowed: a --stop on the grid or clear of it");
+    objects.push_back(std::move(o));
+  }
+
+  // Every time of every set, before any output; the first failure of each set, whatever the
+  // thread count.
+  std::vector<gp_failure> failures(objects.size());
+  std::atomic<std::size_t> next{0};
+  auto check_sets = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < objects.size();) {
+      const gp_object& o = objects[i];
+      for (std::int64_t j = 0; j < plan.count; ++j) {
+        const double t = o.t0 + double(j) * plan.step;  // as run_context::time
+        const tai_seconds when = dipole::offset_by(o.origin, t);
+        const dipole::sgp4_result s = io::tle_state_at(o.sgp4, *o.gp, when);
+        if (!s.ok()) {
+          failures[i] = {true, t, when, s.error};
+          break;
+        }
+      }
+    }
+  };
+  const int threads = opt.threads > 0 ? int(opt.threads) : io::default_thread_count();
+  {
+    io::worker_threads<decltype(check_sets)> pool(
+        int(std::min<std::size_t>(std::size_t(threads), objects.size())) - 1, check_sets);
+    check_sets();
+  }
+  std::vector<gp_object> kept;
+  kept.reserve(objects.size());
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    if (!failures[i].failed) {
+      kept.push_back(std::move(objects[i]));
+      continue;
+    }
+    const std::string text = gp_failure_text(path, objects[i], failures[i]);
+    if (!tle_opt.skip_failed)
+      return io::usage_error(info, text +
+                                       "; allowed: times where the elements propagate, or "
+                                       "--skip-failed to leave the set out");
+    std::fprintf(stderr, "%s: skipped %s\n", program, text.c_str());
+  }
+  if (kept.empty())
+    return io::usage_error(info, path + ": SGP4 fails for all " + std::to_string(sets.size()) +
+                                     " element sets on the grid (each listed above); nothing "
+                                     "to write");
+
+  const std::string header =
+      "norad_cat_id," + (tle_opt.states_only ? std::string(io::tle_states_header())
+                                             : io::track_column_header(opt.frame, opt.rate));
+  std::vector<io::npy_field> npy_fields;
+  if (opt.format == "npy") {
+    npy_fields = io::npy_fields_of_csv_header(header);
+    npy_fields[0].type = io::npy_type::int64;          // norad_cat_id
+    npy_fields[1].type = io::npy_type::datetime64_us;  // utc
+  }
+  ephemeris eph;  // no states: each set's SGP4 gives them
+  eph.path = path;
+  const dipole::earth_orientation_inputs eo{
+      opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
+  const io::sensor_setup no_sensor;
+  run_context ctx{eph,
+                  plan,
+                  *io::track_field_frame(opt.frame),  // a word of the flag's own list
+                  opt.rate,
+                  eo,
+                  opt.format == "npy",
+                  npy_fields,
+                  nullptr,
+                  nullptr,
+                  tle_opt.states_only,
+                  false,
+                  &no_sensor};
+  ctx.objects = &kept;
+  std::vector<std::int64_t> checked;  // each set's first and last rows
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    checked.insert(checked.end(), {std::int64_t(i) * plan.count,
+                                   std::int64_t(i + 1) * plan.count - 1});
+  return write_output(info, opt, ctx, header, checked, path, max_degree);
 }
 
 }  // namespace
@@ -334,6 +585,7 @@ int main(int argc, char** argv) {
   if (const std::string why = io::track_model_options_error(opt, given); !why.empty())
     return io::usage_error(info, why);
   const int max_degree = io::track_max_degree(opt);
+  if (tle_opt.all) return run_gp_all(info, opt, tle_opt, max_degree);
 
   ephemeris eph;
   std::string why;
@@ -460,50 +712,5 @@ int main(int argc, char** argv) {
                         body,
                         &sensor};
 
-  // The model, and its validity at the first and the last sample (decimal years increase).
-  std::unique_ptr<dipole::igrf_series<double>> series;
-  std::optional<dipole::trajectory_igrf_model<double>> igrf;
-  std::optional<dipole::trajectory_wmm_model<double>> wmm;
-  const dipole::trajectory_dipole_model<double> dipole_model;
-  if (opt.model != "dipole" && !tle_opt.states_only) {
-    series = std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of_model(opt.model));
-    if (opt.model == "igrf") igrf.emplace(*series);
-    if (opt.model == "wmm") wmm.emplace(*series);
-  }
-  for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {
-    if (tle_opt.states_only) break;  // no model
-    const tai_seconds when = instant_at(eph, plan.time(eph, k));
-    const dipole::utc_split u = dipole::utc_from_tai(when.s, when.fraction);
-    const dipole::sample_instant si = dipole::instant_from_utc(dipole::utc_julian_date(u), eo);
-    const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
-                                            : wmm ? wmm->check(si.decimal_year)
-                                                  : dipole_model.check(si.decimal_year);
-    if (!si.ok() || !check.ok())
-      return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
-                                       io::shortest(si.decimal_year) + ") is outside the " +
-                                       opt.model + " model's validity, " +
-                                       io::shortest(check.valid_from_year) + " to " +
-                                       io::shortest(check.valid_until_year));
-  }
-
-  io::output_target out;
-  if (!out.open(opt.output, why)) {
-    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
-    return 1;
-  }
-  if (!ctx.npy) {
-    io::csv_writer head(out.fd(), header.size());
-    head.text(header);
-    if (!head.flush()) return report_output_error(out, head.error());
-  }
-  const int threads = opt.threads > 0 ? int(opt.threads) : dipole::io::default_thread_count();
-  const int err = igrf  ? write_rows(*igrf, ctx, out, threads)
-                  : wmm ? write_rows(*wmm, ctx, out, threads)
-                        : write_rows(dipole_model, ctx, out, threads);
-  if (err) return report_output_error(out, err);
-  if (!out.commit(why, false)) {
-    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
-    return 1;
-  }
-  return 0;
+  return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree);
 }

@@ -28,9 +28,10 @@
 
 namespace dipole::io {
 
-/// The field types: float64 ('<f8'), and datetime64[us] ('<M8[us]'), microseconds since
-/// 1970-01-01T00:00:00 as an int64 (UTC without leap seconds, as numpy counts).
-enum class npy_type { float64, datetime64_us };
+/// The field types: float64 ('<f8'), datetime64[us] ('<M8[us]'), microseconds since
+/// 1970-01-01T00:00:00 as an int64 (UTC without leap seconds, as numpy counts), and int64
+/// ('<i8', a catalogue number).
+enum class npy_type { float64, datetime64_us, int64 };
 
 struct npy_field {
   std::string name;
@@ -45,7 +46,7 @@ inline constexpr std::size_t npy_count_digits = 21;
 inline constexpr std::size_t npy_alignment = 64;
 
 inline const char* npy_descr(npy_type t) noexcept {
-  return t == npy_type::datetime64_us ? "<M8[us]" : "<f8";
+  return t == npy_type::datetime64_us ? "<M8[us]" : t == npy_type::int64 ? "<i8" : "<f8";
 }
 
 /// One float64 field per column of a CSV header line ("a,b,c\n" or without the '\n'), named
@@ -129,6 +130,9 @@ inline char* npy_put_float64(char* out, double v) noexcept {
 }
 inline char* npy_put_datetime64_us(char* out, std::int64_t us_since_1970) noexcept {
   return npy_put_uint64(out, std::uint64_t(us_since_1970));  // two's complement, as int64
+}
+inline char* npy_put_int64(char* out, std::int64_t v) noexcept {
+  return npy_put_uint64(out, std::uint64_t(v));  // two's complement
 }
 
 /// Streams an .npy file to `fd` (not owned): begin(), the records (through the buffered

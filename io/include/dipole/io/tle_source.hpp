@@ -17,6 +17,7 @@
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/gp_reader.hpp"
+#include "dipole/io/sensor_columns.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
@@ -71,6 +72,8 @@ struct tle_options {
   std::string name;       ///< --name TEXT (OBJECT_NAME)
   std::string object_id;  ///< --object-id ID (OBJECT_ID)
   bool states_only = false;
+  bool all = false;          ///< --all: every set of the --gp file, on one grid
+  bool skip_failed = false;  ///< --skip-failed: with --all, the sets SGP4 fails on left out
 };
 
 /// `flags` with the TLE ones added: --tle and --norad at the end of the "Input" section,
@@ -100,6 +103,11 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
                 .help("the --gp set of this OBJECT_ID (exact)");
   id.value_name = "ID";
   append_to("Input", std::move(id));
+  append_to("Input", switch_flag("--all", o.all)
+                         .help("with --gp: every set of the file, on one grid (see above)"));
+  append_to("Input",
+            switch_flag("--skip-failed", o.skip_failed)
+                .help("with --all: leave out the sets SGP4 fails on, each named on stderr"));
   append_to("Output", switch_flag("--states-only", o.states_only)
                           .help("with --tle or --gp: the TEME states, no field (see above)"));
   return flags;
@@ -107,8 +115,9 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
 
 /// What is wrong with dipole-track's input options together (empty if nothing): exactly one of
 /// --ephemeris, --oem, --tle and --gp; --norad and --states-only only with --tle or --gp,
-/// --name and --object-id only with --gp, one selector; with --states-only no option of the
-/// field; --ephemeris-frame only with --ephemeris.
+/// --name and --object-id only with --gp, one selector; --all only with --gp, without a
+/// selector or an attitude or magnetometer flag, with --start and --stop; --skip-failed only
+/// with --all; with --states-only no option of the field; --ephemeris-frame only with --ephemeris.
 inline std::string input_options_error(const std::vector<std::string>& given) {
   std::vector<std::string> inputs;
   for (const char* name : {"--ephemeris", "--oem", "--tle", "--gp"})
@@ -130,6 +139,22 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
   if (selectors.size() > 1)
     return selectors[0] + " and " + selectors[1] +
            " are exclusive; allowed: one of --norad, --name, --object-id";
+  if (was_given(given, "--all")) {
+    if (!gp) return "--all applies to --gp; allowed: with --gp";
+    if (!selectors.empty())
+      return "--all and " + selectors[0] +
+             " are exclusive; allowed: --all for every set, or one selector";
+    sensor_options names;
+    for (const flag& f : sensor_flags(names))
+      if (was_given(given, f.name))
+        return f.name + " applies to one set's attitude; allowed: without it with --all";
+    for (const char* name : {"--start", "--stop"})
+      if (!was_given(given, name))
+        return std::string("--all needs ") + name +
+               " (one grid for every set; their epochs differ); allowed: --start UTC --stop UTC";
+  }
+  if (was_given(given, "--skip-failed") && !was_given(given, "--all"))
+    return "--skip-failed applies to --all; allowed: with --gp FILE --all";
   if (was_given(given, "--states-only"))
     for (const char* name :
          {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
