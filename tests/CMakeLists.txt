@@ -411,6 +411,9 @@ if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
+  # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;
+  # a set that decays mid-grid, --skip-failed, the conflicts.
+  dipole_add_catch_test(test_dipole_track_gp_all test_dipole_track_gp_all.cpp AREA test_tools)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)

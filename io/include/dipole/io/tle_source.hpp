@@ -147,7 +147,9 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
     sensor_options names;
     for (const flag& f : sensor_flags(names))
       if (was_given(given, f.name))
-        return f.name + " applies to one set's attitude; allowed: without it with --all";
+        return f.name +
+               " is not taken with --all (the attitude and magnetometer flags describe one "
+               "spacecraft); allowed: without it, or one set chosen with --norad";
     for (const char* name : {"--start", "--stop"})
       if (!was_given(given, name))
         return std::string("--all needs ") + name +
