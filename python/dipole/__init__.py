@@ -8,8 +8,9 @@ threads. Bad inputs raise ValueError with the one-line message of the matching C
 """
 from __future__ import annotations
 
+import os
 import warnings
-from typing import Optional, Tuple, Union
+from typing import List, Optional, Tuple, Union, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -17,7 +18,8 @@ import numpy.typing as npt
 from . import _core
 
 __version__: str = _core.__version__
-__all__ = ["__version__", "orbit_field", "field", "gradient", "track", "tle_states"]
+__all__ = ["__version__", "orbit_field", "field", "gradient", "track", "tle_states", "read_gp",
+           "GPElements"]
 
 ArrayLike = npt.ArrayLike
 
@@ -186,13 +188,49 @@ def _integer(name: str, v) -> int:
     return int(v)
 
 
-def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.ndarray]:
-    """TEME states from SGP4 for a two-line element set.
+GPElements = _core.GPElements
+
+
+def read_gp(path_or_text: Union[str, "os.PathLike[str]"]) -> List[GPElements]:
+    """The GP element sets of a file or a text, as ``dipole-track --gp`` reads them.
+
+    Args:
+        path_or_text: a path (str or os.PathLike), or the text itself: a str holding a line
+            break is read as text. CCSDS OMM KVN (502.0-B-3, versions 2.0 and 3.0; one message
+            or several), CelesTrak's CSV, or two- and three-line TLEs, told from the content.
+
+    Returns:
+        A list of :class:`GPElements` in the file's order (SI attributes; see its docstring).
+
+    Raises:
+        ValueError: "path_or_text: ..." with dipole-track's one-line message naming the file (or
+            the text), the line, the object and the field; a catalogue number twice; no set.
+    """
+    if isinstance(path_or_text, os.PathLike):
+        return _core.read_gp(os.fspath(path_or_text), True)
+    if not isinstance(path_or_text, str):
+        raise ValueError(f"path_or_text: {type(path_or_text).__name__}; allowed: a path or a str")
+    is_text = "\n" in path_or_text or "\r" in path_or_text
+    return _core.read_gp(path_or_text, not is_text)
+
+
+@overload
+def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.ndarray]: ...
+@overload
+def tle_states(line1: GPElements, line2: ArrayLike) -> Tuple[np.ndarray, np.ndarray]: ...
+
+
+def tle_states(line1, line2, utc=None):
+    """TEME states from SGP4 for a two-line element set, or for a GP element set.
+
+    ``tle_states(line1, line2, utc)``, or ``tle_states(elements, utc)`` with a
+    :class:`GPElements` of :func:`read_gp` in place of the two lines.
 
     Args:
         line1, line2: the TLE's two 69-character data lines (checksums verified).
         utc: UTC times, anything numpy turns into datetime64 (a datetime64 array, ISO strings),
-            a scalar or a 1-D array, from 1972 on. datetime64 has no leap seconds.
+            a scalar or a 1-D array, from 1972 on. datetime64 has no leap seconds. The time
+            since epoch is counted in UTC days of 86400 s, as SGP4's element sets are fitted.
 
     Returns:
         (positions [km], velocities [km/s]), each an (N, 3) float64 array in TEME.
@@ -201,12 +239,14 @@ def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.n
         ValueError: for a bad TLE (the line, column and problem), a time before 1972 or NaT,
             or an SGP4 error at a time (its code and meaning).
     """
-    t = np.asarray(utc)
-    if not np.issubdtype(t.dtype, np.datetime64):
-        t = t.astype("datetime64[ns]")
-    if t.ndim > 1:
-        raise ValueError(f"utc: shape {t.shape}; allowed: a scalar or a 1-D array")
-    ns = np.ascontiguousarray(np.atleast_1d(t.astype("datetime64[ns]", copy=False)).view(np.int64))
+    if isinstance(line1, GPElements):
+        if utc is not None:
+            raise ValueError("utc: given twice; allowed: tle_states(elements, utc)")
+        return _core.gp_states(line1, _utc_ns(line2).view(np.int64))
+    if utc is None:
+        raise ValueError("utc: missing; allowed: tle_states(line1, line2, utc) or "
+                         "tle_states(elements, utc)")
+    ns = _utc_ns(utc).view(np.int64)
     return _core.tle_states(str(line1), str(line2), ns)
 
 

@@ -22,12 +22,14 @@
 #include <utility>
 #include <vector>
 
+#include "dipole/gp_elements.hpp"
 #include "dipole/instant.hpp"
 #include "dipole/io/csv_cli.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_evaluator.hpp"
 #include "dipole/io/field_rows.hpp"
+#include "dipole/io/gp_reader.hpp"
 #include "dipole/io/point_line.hpp"
 #include "dipole/io/track_cli.hpp"
 #include "dipole/sgp4.hpp"
@@ -317,17 +319,13 @@ dipole::sgp4_result propagate_minutes(const dipole::sgp4& s, double minutes) noe
   return s.propagate_minutes(minutes);
 }
 
-nb::tuple tle_states(const std::string& line1, const std::string& line2,
-                     const input_times& unix_ns) {
-  dipole::gp_elements elements;
-  const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
-  if (!te.ok())
-    value_error("TLE line " + std::to_string(te.line) + ", column " + std::to_string(te.column) +
-                ": " + dipole::to_string(te.problem));
+/// SGP4's TEME states of `elements` at the Unix times `unix_ns` [km, km/s], or ValueError naming
+/// the bad time; `refused` prefixes a refusal of the elements themselves.
+nb::tuple gp_states_at(const dipole::gp_elements& elements, const input_times& unix_ns,
+                       const std::string& refused) {
   // SGP4-XP sets (ephemeris type 4) are refused by name.
   const auto start = dipole::sgp4_elements_of(elements);
-  if (!start.ok())
-    value_error(std::string("TLE line 1, column 63: ") + dipole::message(start.error).text);
+  if (!start.ok()) value_error(refused + dipole::message(start.error).text);
   const std::size_t rows = unix_ns.shape(0);
   const std::int64_t* ns = unix_ns.data();
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
@@ -372,6 +370,50 @@ nb::tuple tle_states(const std::string& line1, const std::string& line2,
   }
   return nb::make_tuple(to_numpy(std::move(position_km), rows, 3),
                         to_numpy(std::move(velocity_km_s), rows, 3));
+}
+
+nb::tuple tle_states(const std::string& line1, const std::string& line2,
+                     const input_times& unix_ns) {
+  dipole::gp_elements elements;
+  const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
+  if (!te.ok())
+    value_error("TLE line " + std::to_string(te.line) + ", column " + std::to_string(te.column) +
+                ": " + dipole::to_string(te.problem));
+  return gp_states_at(elements, unix_ns, "TLE line 1, column 63: ");
+}
+
+nb::tuple gp_states(const dipole::gp_elements& elements, const input_times& unix_ns) {
+  return gp_states_at(elements, unix_ns,
+                      "elements (object " + std::to_string(elements.catalog_number) + "): ");
+}
+
+// ---- read_gp: GP element sets ---------------------------------------------------------------
+
+/// The element sets of a file (`is_path`) or of a text, in their order: dipole-track --gp's
+/// reader (dipole/io/gp_reader.hpp), its refusals prefixed with the argument's name.
+std::vector<dipole::gp_elements> read_gp(const std::string& path_or_text, bool is_path) {
+  std::vector<dipole::io::gp_record> sets;
+  std::string why;
+  bool ok;
+  {
+    nb::gil_scoped_release release;
+    ok = is_path ? dipole::io::read_gp_file(path_or_text, sets, why)
+                 : dipole::io::read_gp_text(path_or_text, "path_or_text", sets, why);
+  }
+  if (!ok) value_error(is_path ? "path_or_text: " + why : why);
+  std::vector<dipole::gp_elements> out;
+  out.reserve(sets.size());
+  for (const dipole::io::gp_record& r : sets) out.push_back(r.elements);
+  return out;
+}
+
+/// The epoch as Unix ns (numpy's datetime64[ns]: UTC days of 86400 s, so 23:59:60 reads as the
+/// next day's first second); exact for the epochs the formats write (OMM's microseconds, a
+/// TLE's 1e-8 day = 864 us).
+std::int64_t epoch_unix_ns(const dipole::gp_elements& g) noexcept {
+  constexpr std::int64_t ns_per_day = 86'400'000'000'000;
+  return std::int64_t(g.epoch.mjd - dipole::unix_origin_mjd) * ns_per_day +
+         g.epoch.ps_of_day / 1000;
 }
 
 // ---- track: dipole-track's rows ------------------------------------------------------------
@@ -492,6 +534,58 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
 NB_MODULE(_core, m) {
   m.doc() = "The dipole C++ library (include/dipole) for Python; use the dipole package.";
   m.attr("__version__") = dipole::version_string;
+  using dipole::gp_elements;
+  nb::class_<gp_elements>(m, "GPElements",
+      "One GP element set, as :func:`read_gp` returns it; read-only attributes, named\n"
+      "after the OMM keywords, in SI (the library's units, not OMM's rev/day and degrees):\n"
+      "\n"
+      "    norad_cat_id (int, 0..999999999), object_name (str, may be empty), object_id (str, the COSPAR\n"
+      "    designator \"YYYY-NNNP\", a TLE's rewritten so), classification_type (str, \"U\", \"C\", \"S\"),\n"
+      "    epoch (numpy.datetime64[ns], UTC; exact for OMM's microseconds and a TLE's 1e-8 day),\n"
+      "    epoch_unix_ns (int, the same as ns since 1970-01-01), mean_motion_rad_s (Kozai mean motion\n"
+      "    [rad/s]), eccentricity, inclination_rad, ra_of_asc_node_rad, arg_of_pericenter_rad,\n"
+      "    mean_anomaly_rad [rad], bstar_per_earth_radius (B* [1/Earth radius]),\n"
+      "    mean_motion_dot_rad_s2 (dn/dt [rad/s^2]: twice OMM's MEAN_MOTION_DOT),\n"
+      "    mean_motion_ddot_rad_s3 (d2n/dt2 [rad/s^3]: six times OMM's MEAN_MOTION_DDOT),\n"
+      "    element_set_no, rev_at_epoch, ephemeris_type (int).\n"
+      "\n"
+      "Usable wherever a TLE's two lines are: ``tle_states(elements, utc)``. SGP4 starts from the\n"
+      "exact values kept inside (the epoch to the picosecond), not from the attributes.\n"
+      "\n")
+      .def_prop_ro("norad_cat_id", [](const gp_elements& g) { return g.catalog_number; })
+      .def_prop_ro("object_name", [](const gp_elements& g) { return std::string(g.object_name); })
+      .def_prop_ro("object_id",
+                   [](const gp_elements& g) { return std::string(g.international_designator); })
+      .def_prop_ro("classification_type",
+                   [](const gp_elements& g) { return std::string(1, g.classification); })
+      .def_prop_ro(
+          "epoch",
+          [](const gp_elements& g) {
+            return nb::module_::import_("numpy").attr("datetime64")(epoch_unix_ns(g), "ns");
+          },
+          nb::for_getter(nb::sig("def epoch(self, /) -> numpy.datetime64")))
+      .def_prop_ro("epoch_unix_ns", &epoch_unix_ns)
+      .def_prop_ro("mean_motion_rad_s", [](const gp_elements& g) { return g.mean_motion_rad_s; })
+      .def_prop_ro("eccentricity", [](const gp_elements& g) { return g.eccentricity; })
+      .def_prop_ro("inclination_rad", [](const gp_elements& g) { return g.inclination_rad; })
+      .def_prop_ro("ra_of_asc_node_rad", [](const gp_elements& g) { return g.raan_rad; })
+      .def_prop_ro("arg_of_pericenter_rad",
+                   [](const gp_elements& g) { return g.arg_perigee_rad; })
+      .def_prop_ro("mean_anomaly_rad", [](const gp_elements& g) { return g.mean_anomaly_rad; })
+      .def_prop_ro("bstar_per_earth_radius",
+                   [](const gp_elements& g) { return g.bstar_per_earth_radius; })
+      .def_prop_ro("mean_motion_dot_rad_s2",
+                   [](const gp_elements& g) { return g.mean_motion_dot_rad_s2; })
+      .def_prop_ro("mean_motion_ddot_rad_s3",
+                   [](const gp_elements& g) { return g.mean_motion_ddot_rad_s3; })
+      .def_prop_ro("element_set_no", [](const gp_elements& g) { return g.element_set_number; })
+      .def_prop_ro("rev_at_epoch", [](const gp_elements& g) { return g.revolution_number; })
+      .def_prop_ro("ephemeris_type", [](const gp_elements& g) { return g.ephemeris_type; })
+      .def("__repr__", [](const gp_elements& g) {
+        return "GPElements(norad_cat_id=" + std::to_string(g.catalog_number) + ", object_name='" +
+               dipole::io::printable(g.object_name) + "', object_id='" +
+               dipole::io::printable(g.international_designator) + "')";
+      });
   m.def("orbit_field", &orbit_field, nb::arg("t_s"), nb::arg("n"),
         nb::arg("inclination_deg").none(), nb::arg("r0_km").none(), nb::arg("altitude_km").none(),
         nb::arg("tilt_deg").none(), nb::arg("moment").none(), nb::arg("mu").none(),
@@ -514,6 +608,12 @@ NB_MODULE(_core, m) {
   m.def("tle_states", &tle_states, nb::arg("line1"), nb::arg("line2"), nb::arg("unix_ns"),
         "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 at UTC "
         "times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
+  m.def("gp_states", &gp_states, nb::arg("elements"), nb::arg("unix_ns"),
+        "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 for a GPElements at "
+        "UTC times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
+  m.def("read_gp", &read_gp, nb::arg("path_or_text"), nb::arg("is_path"),
+        "The GPElements of a file (is_path) or a text: OMM KVN, CelesTrak CSV or TLEs, as "
+        "dipole-track --gp reads them. GIL released while reading.");
   m.def("track", &track, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
         nb::arg("frame_in"), nb::arg("model"), nb::arg("frame"), nb::arg("rate"),
         nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),

@@ -22,8 +22,10 @@ def test_stubs_are_installed_and_name_the_core():
     folder = pathlib.Path(dipole.__file__).parent
     assert (folder / "py.typed").is_file()
     stub = (folder / "_core.pyi").read_text()
-    for name in ("orbit_field", "field", "tle_states"):
+    for name in ("orbit_field", "field", "tle_states", "gp_states", "read_gp"):
         assert re.search(rf"^def {name}\(", stub, re.M), name
+    assert re.search(r"^class GPElements:", stub, re.M)
+    assert re.search(r"def epoch\(self\) -> numpy.datetime64", stub)
 
 
 def test_public_signatures():
