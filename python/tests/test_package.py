@@ -25,7 +25,7 @@ def test_stubs_are_installed_and_name_the_core():
     for name in ("orbit_field", "field", "tle_states", "gp_states", "read_gp"):
         assert re.search(rf"^def {name}\(", stub, re.M), name
     assert re.search(r"^class GPElements:", stub, re.M)
-    assert re.search(r"def epoch\(self\) -> numpy.datetime64", stub)
+    assert re.search(r"def epoch\(self, /\) -> numpy.datetime64", stub)
 
 
 def test_public_signatures():
