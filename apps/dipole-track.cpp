@@ -158,6 +158,8 @@ struct gp_object {
   dipole::sgp4 sgp4;
   dipole::tai_instant origin;  ///< the set's epoch
   double t0 = 0.0;             ///< --start, in seconds from the epoch
+  /// The TEME states of the check, r [m] then v [m/s] per time, or null: propagate again.
+  const double* cached = nullptr;
 };
 
 struct run_context {
@@ -205,6 +207,13 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   if (c.objects) {  // --all: the object's SGP4, from its epoch
     const gp_object& o = c.object_of(k);
     when = dipole::offset_by(o.origin, t);
+    frame = dipole::state_frame::teme;
+    if (o.cached) {  // the very doubles the check had
+      const double* x = o.cached + std::size_t(k % c.plan.count) * 6;
+      r = dipole::Vector3<double>(x[0], x[1], x[2]);
+      v = dipole::Vector3<double>(x[3], x[4], x[5]);
+      return true;
+    }
     const dipole::sgp4_result s = dipole::io::tle_state_at(o.sgp4, *o.gp, when);
     r = s.value.position_m;
     v = s.value.velocity_m_s;
@@ -491,7 +500,12 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
   }
 
   // Every time of every set, before any output; the first failure of each set, whatever the
-  // thread count.
+  // thread count. The states of the sets that fit in --state-cache-mib are kept for the rows.
+  const std::size_t state_values = std::size_t(plan.count) * 6;
+  const std::size_t cached_sets = std::min(
+      objects.size(), std::size_t(tle_opt.state_cache_mib) * (std::size_t(1) << 20) /
+                          (state_values * sizeof(double)));
+  std::vector<double> cache(cached_sets * state_values);
   std::vector<gp_failure> failures(objects.size());
   std::atomic<std::size_t> next{0};
   auto check_sets = [&] {
@@ -504,6 +518,10 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
         if (!s.ok()) {
           failures[i] = {true, t, when, s.error};
           break;
+        }
+        if (i < cached_sets) {
+          double* x = cache.data() + i * state_values + std::size_t(j) * 6;
+          for (int a = 0; a < 3; ++a) x[a] = s.value.position_m[a], x[3 + a] = s.value.velocity_m_s[a];
         }
       }
     }
@@ -518,6 +536,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
   kept.reserve(objects.size());
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (!failures[i].failed) {
+      if (i < cached_sets) objects[i].cached = cache.data() + i * state_values;
       kept.push_back(std::move(objects[i]));
       continue;
     }

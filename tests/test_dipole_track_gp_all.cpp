@@ -103,11 +103,17 @@ void check_same_as_single_runs(const std::string& path, const std::vector<std::s
     CHECK(all_lines[0] == "norad_cat_id," + header);
     CHECK(rows_of(all.out, norad, header) == one.out);
   }
-  // The thread count changes nothing.
+  // The thread count changes nothing, nor whether the rows' states come from the check's
+  // cache (the default) or are propagated again (--state-cache-mib 0).
   for (const char* threads : {"1", "2", "3"}) {
     const auto t = track(with(with({"--gp", path, "--all", "--threads", threads}, grid), extra));
     CHECK(t.status == 0);
     CHECK(t.out == all.out);
+    const auto u = track(with(
+        with({"--gp", path, "--all", "--threads", threads, "--state-cache-mib", "0"}, grid),
+        extra));
+    CHECK(u.status == 0);
+    CHECK(u.out == all.out);
   }
 }
 
@@ -269,6 +275,9 @@ TEST_CASE("dipole-track --gp --all: the options it conflicts with, exit 2, no ou
   expect_error(with({"--oem", kvn_path, "--all"}, grid), "--all applies to --gp");
   expect_error(with({"--gp", kvn_path, "--norad", "69991", "--skip-failed"}, grid),
                "--skip-failed applies to --all");
+  expect_error(with({"--gp", kvn_path, "--norad", "69991", "--state-cache-mib", "1"}, grid),
+               "--state-cache-mib applies to --all");
+  expect_error(with(all, {"--state-cache-mib", "-1"}), "--state-cache-mib");
   expect_error({"--gp", kvn_path, "--all", "--start", "2026-07-20T00:00:00Z"},
                "--all needs --stop");
   expect_error({"--gp", kvn_path, "--all", "--stop", "2026-07-20T00:00:00Z"},

@@ -74,6 +74,9 @@ struct tle_options {
   bool states_only = false;
   bool all = false;          ///< --all: every set of the --gp file, on one grid
   bool skip_failed = false;  ///< --skip-failed: with --all, the sets SGP4 fails on left out
+  /// --state-cache-mib: with --all, the memory [MiB] for the states of the check before any
+  /// output, written from there instead of propagated again (the sets that fit, in file order)
+  std::int64_t state_cache_mib = 256;
 };
 
 /// `flags` with the TLE ones added: --tle and --norad at the end of the "Input" section,
@@ -108,6 +111,11 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
   append_to("Input",
             switch_flag("--skip-failed", o.skip_failed)
                 .help("with --all: leave out the sets SGP4 fails on, each named on stderr"));
+  flag cache = integer_flag("--state-cache-mib", "MiB", 0, 1 << 20, o.state_cache_mib)
+                   .help("with --all: memory for the states of the check, written from there "
+                         "(48 bytes a state); 0: each propagated again for its row");
+  cache.value_name = "MIB";
+  append_to("Output", std::move(cache));
   append_to("Output", switch_flag("--states-only", o.states_only)
                           .help("with --tle or --gp: the TEME states, no field (see above)"));
   return flags;
@@ -116,8 +124,8 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
 /// What is wrong with dipole-track's input options together (empty if nothing): exactly one of
 /// --ephemeris, --oem, --tle and --gp; --norad and --states-only only with --tle or --gp,
 /// --name and --object-id only with --gp, one selector; --all only with --gp, without a
-/// selector or an attitude or magnetometer flag, with --start and --stop; --skip-failed only
-/// with --all; with --states-only no option of the field; --ephemeris-frame only with --ephemeris.
+/// selector or an attitude or magnetometer flag, with --start and --stop; --skip-failed and
+/// --state-cache-mib only with --all; with --states-only no option of the field; --ephemeris-frame only with --ephemeris.
 inline std::string input_options_error(const std::vector<std::string>& given) {
   std::vector<std::string> inputs;
   for (const char* name : {"--ephemeris", "--oem", "--tle", "--gp"})
@@ -155,8 +163,9 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
         return std::string("--all needs ") + name +
                " (one grid for every set; their epochs differ); allowed: --start UTC --stop UTC";
   }
-  if (was_given(given, "--skip-failed") && !was_given(given, "--all"))
-    return "--skip-failed applies to --all; allowed: with --gp FILE --all";
+  for (const char* name : {"--skip-failed", "--state-cache-mib"})
+    if (was_given(given, name) && !was_given(given, "--all"))
+      return std::string(name) + " applies to --all; allowed: with --gp FILE --all";
   if (was_given(given, "--states-only"))
     for (const char* name :
          {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
