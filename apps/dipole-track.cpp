@@ -339,8 +339,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   if (c.npy) {
     io::npy_writer npy(out.fd(), c.npy_fields, std::uint64_t(c.rows()));
     if (const int err = npy.begin()) return err;
-    auto encode_record = [&](std::int64_t k, const tai_seconds& when, const double* row,
-                             char* at) {
+    auto encode_record = [&](std::int64_t k, const tai_seconds& when, const double* row, char* at) {
       if (c.objects) at = io::npy_put_int64(at, std::int64_t(c.object_of(k).gp->catalog_number));
       at = io::npy_put_datetime64_us(at, dipole::unix_us_of(when.s, when.fraction));
       for (std::size_t i = 0; i < values; ++i) at = io::npy_put_float64(at, row[i]);
@@ -376,10 +375,9 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
 
 /// The model, its validity at the rows `checked` (each object's first and last: decimal years
 /// increase along a grid), then the output: the header and the rows, committed at the end.
-int write_output(const dipole::io::app_info& info, const track_options& opt,
-                 const run_context& ctx, const std::string& header,
-                 const std::vector<std::int64_t>& checked, const std::string& path,
-                 int max_degree) {
+int write_output(const dipole::io::app_info& info, const track_options& opt, const run_context& ctx,
+                 const std::string& header, const std::vector<std::int64_t>& checked,
+                 const std::string& path, int max_degree) {
   namespace io = dipole::io;
   std::unique_ptr<dipole::igrf_series<double>> series;
   std::optional<dipole::trajectory_igrf_model<double>> igrf;
@@ -496,15 +494,15 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
       return io::usage_error(info, "--stop " + opt.stop + " is within a rounding of the grid's " +
                                        std::to_string(plan.count) +
                                        "th point; allowed: a --stop on the grid or clear of it");
-    objects.push_back(std::move(o));
+    objects.push_back(o);
   }
 
   // Every time of every set, before any output; the first failure of each set, whatever the
   // thread count. The states of the sets that fit in --state-cache-mib are kept for the rows.
   const std::size_t state_values = std::size_t(plan.count) * 6;
-  const std::size_t cached_sets = std::min(
-      objects.size(), std::size_t(tle_opt.state_cache_mib) * (std::size_t(1) << 20) /
-                          (state_values * sizeof(double)));
+  const std::size_t cached_sets =
+      std::min(objects.size(), std::size_t(tle_opt.state_cache_mib) * (std::size_t(1) << 20) /
+                                   std::max<std::size_t>(1, state_values * sizeof(double)));
   std::vector<double> cache(cached_sets * state_values);
   std::vector<gp_failure> failures(objects.size());
   std::atomic<std::size_t> next{0};
@@ -521,7 +519,8 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
         }
         if (i < cached_sets) {
           double* x = cache.data() + i * state_values + std::size_t(j) * 6;
-          for (int a = 0; a < 3; ++a) x[a] = s.value.position_m[a], x[3 + a] = s.value.velocity_m_s[a];
+          for (int a = 0; a < 3; ++a)
+            x[a] = s.value.position_m[a], x[3 + a] = s.value.velocity_m_s[a];
         }
       }
     }
@@ -537,7 +536,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
   for (std::size_t i = 0; i < objects.size(); ++i) {
     if (!failures[i].failed) {
       if (i < cached_sets) objects[i].cached = cache.data() + i * state_values;
-      kept.push_back(std::move(objects[i]));
+      kept.push_back(objects[i]);
       continue;
     }
     const std::string text = gp_failure_text(path, objects[i], failures[i]);
@@ -581,8 +580,8 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
   ctx.objects = &kept;
   std::vector<std::int64_t> checked;  // each set's first and last rows
   for (std::size_t i = 0; i < kept.size(); ++i)
-    checked.insert(checked.end(), {std::int64_t(i) * plan.count,
-                                   std::int64_t(i + 1) * plan.count - 1});
+    checked.insert(checked.end(),
+                   {std::int64_t(i) * plan.count, std::int64_t(i + 1) * plan.count - 1});
   return write_output(info, opt, ctx, header, checked, path, max_degree);
 }
 

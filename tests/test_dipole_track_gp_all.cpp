@@ -35,8 +35,8 @@ const std::string decaying_path = DIPOLE_TEST_DATA_DIR "/gp_decaying.kvn";
 // The file order of the sets in gp_omm.kvn and gp_omm.csv (tests/data/gen_gp_omm.py).
 const std::vector<std::string> file_order = {"69991", "100042", "987654321", "123456"};
 // The oracle's grid (tests/data/gen_gp_all.py).
-const std::vector<std::string> grid = {"--start", "2026-07-20T00:00:00Z", "--stop",
-                                       "2026-07-21T00:00:00Z", "--step", "7200"};
+const std::vector<std::string> grid = {
+    "--start", "2026-07-20T00:00:00Z", "--stop", "2026-07-21T00:00:00Z", "--step", "7200"};
 
 dipole::test::process_result track(const std::vector<std::string>& args) {
   return dipole::test::run_process(DIPOLE_TRACK_EXE, args);
@@ -109,9 +109,9 @@ void check_same_as_single_runs(const std::string& path, const std::vector<std::s
     const auto t = track(with(with({"--gp", path, "--all", "--threads", threads}, grid), extra));
     CHECK(t.status == 0);
     CHECK(t.out == all.out);
-    const auto u = track(with(
-        with({"--gp", path, "--all", "--threads", threads, "--state-cache-mib", "0"}, grid),
-        extra));
+    const auto u = track(
+        with(with({"--gp", path, "--all", "--threads", threads, "--state-cache-mib", "0"}, grid),
+             extra));
     CHECK(u.status == 0);
     CHECK(u.out == all.out);
   }
@@ -163,9 +163,8 @@ TEST_CASE("dipole-track --gp --all --format npy: norad_cat_id an int64, then the
   scratch s;
   const std::string npy_path = s.dir + "/all.npy";
   const auto csv = track(with({"--gp", kvn_path, "--all", "--states-only"}, grid));
-  const auto npy = track(with({"--gp", kvn_path, "--all", "--states-only", "--format", "npy",
-                               "--output", npy_path},
-                              grid));
+  const auto npy = track(with(
+      {"--gp", kvn_path, "--all", "--states-only", "--format", "npy", "--output", npy_path}, grid));
   INFO(npy.err);
   REQUIRE(csv.status == 0);
   REQUIRE(npy.status == 0);
@@ -206,21 +205,25 @@ TEST_CASE("dipole-track --gp --all --format npy: norad_cat_id an int64, then the
   }
 }
 
-TEST_CASE("dipole-track --gp --all: a set SGP4 fails on stops the run, --skip-failed leaves it out") {
+TEST_CASE(
+    "dipole-track --gp --all: a set SGP4 fails on stops the run, --skip-failed leaves it out") {
   scratch s;
   const std::string both = s.dir + "/with_decaying.kvn", out = s.dir + "/out.csv";
   write_text(both, slurp(kvn_path) + slurp(decaying_path));
   // python-sgp4's first failing grid time and error code (tests/data/gen_gp_all.py).
-  const std::vector<std::string> ref_lines = lines_of(slurp(DIPOLE_TEST_DATA_DIR "/gp_all_states.csv"));
+  const std::vector<std::string> ref_lines =
+      lines_of(slurp(DIPOLE_TEST_DATA_DIR "/gp_all_states.csv"));
   const std::vector<std::string> fail = dipole::test::split_csv_line(ref_lines.back().substr(2));
   REQUIRE(fail.size() == 3);
-  const std::string named = both + ": object " + fail[0] + " (DIPOLE TEST DECAYING): SGP4 fails at " +
-                            fail[1].substr(0, 19) + ".000000Z";
+  const std::string named = both + ": object " + fail[0] +
+                            " (DIPOLE TEST DECAYING): SGP4 fails at " + fail[1].substr(0, 19) +
+                            ".000000Z";
   const std::string code = "(SGP4 error " + fail[2] + ",";
   for (const char* format : {"csv", "npy"})
     for (const bool to_file : {true, false}) {
       INFO(format << (to_file ? " to a file" : " to stdout"));
-      std::vector<std::string> a = with({"--gp", both, "--all", "--states-only", "--format", format}, grid);
+      std::vector<std::string> a =
+          with({"--gp", both, "--all", "--states-only", "--format", format}, grid);
       if (to_file) a.insert(a.end(), {"--output", out});
       const auto r = track(a);
       INFO(r.err);
@@ -232,8 +235,8 @@ TEST_CASE("dipole-track --gp --all: a set SGP4 fails on stops the run, --skip-fa
       CHECK_FALSE(std::ifstream(out).good());
     }
   // --skip-failed: the others, as a file without the decaying set gives them; one line for it.
-  const auto skip = track(
-      with({"--gp", both, "--all", "--states-only", "--skip-failed", "--output", out}, grid));
+  const auto skip =
+      track(with({"--gp", both, "--all", "--states-only", "--skip-failed", "--output", out}, grid));
   const auto others = track(with({"--gp", kvn_path, "--all", "--states-only"}, grid));
   INFO(skip.err);
   CHECK(skip.status == 0);

@@ -535,14 +535,18 @@ NB_MODULE(_core, m) {
   m.doc() = "The dipole C++ library (include/dipole) for Python; use the dipole package.";
   m.attr("__version__") = dipole::version_string;
   using dipole::gp_elements;
-  nb::class_<gp_elements>(m, "GPElements",
+  nb::class_<gp_elements>(
+      m, "GPElements",
       "One GP element set, as :func:`read_gp` returns it; read-only attributes, named\n"
       "after the OMM keywords, in SI (the library's units, not OMM's rev/day and degrees):\n"
       "\n"
-      "    norad_cat_id (int, 0..999999999), object_name (str, may be empty), object_id (str, the COSPAR\n"
-      "    designator \"YYYY-NNNP\", a TLE's rewritten so), classification_type (str, \"U\", \"C\", \"S\"),\n"
+      "    norad_cat_id (int, 0..999999999), object_name (str, may be empty), object_id (str, the "
+      "COSPAR\n"
+      "    designator \"YYYY-NNNP\", a TLE's rewritten so), classification_type (str, \"U\", "
+      "\"C\", \"S\"),\n"
       "    epoch (numpy.datetime64[ns], UTC; exact for OMM's microseconds and a TLE's 1e-8 day),\n"
-      "    epoch_unix_ns (int, the same as ns since 1970-01-01), mean_motion_rad_s (Kozai mean motion\n"
+      "    epoch_unix_ns (int, the same as ns since 1970-01-01), mean_motion_rad_s (Kozai mean "
+      "motion\n"
       "    [rad/s]), eccentricity, inclination_rad, ra_of_asc_node_rad, arg_of_pericenter_rad,\n"
       "    mean_anomaly_rad [rad], bstar_per_earth_radius (B* [1/Earth radius]),\n"
       "    mean_motion_dot_rad_s2 (dn/dt [rad/s^2]: twice OMM's MEAN_MOTION_DOT),\n"
@@ -569,8 +573,7 @@ NB_MODULE(_core, m) {
       .def_prop_ro("eccentricity", [](const gp_elements& g) { return g.eccentricity; })
       .def_prop_ro("inclination_rad", [](const gp_elements& g) { return g.inclination_rad; })
       .def_prop_ro("ra_of_asc_node_rad", [](const gp_elements& g) { return g.raan_rad; })
-      .def_prop_ro("arg_of_pericenter_rad",
-                   [](const gp_elements& g) { return g.arg_perigee_rad; })
+      .def_prop_ro("arg_of_pericenter_rad", [](const gp_elements& g) { return g.arg_perigee_rad; })
       .def_prop_ro("mean_anomaly_rad", [](const gp_elements& g) { return g.mean_anomaly_rad; })
       .def_prop_ro("bstar_per_earth_radius",
                    [](const gp_elements& g) { return g.bstar_per_earth_radius; })

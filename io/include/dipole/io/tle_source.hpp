@@ -112,8 +112,9 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
             switch_flag("--skip-failed", o.skip_failed)
                 .help("with --all: leave out the sets SGP4 fails on, each named on stderr"));
   flag cache = integer_flag("--state-cache-mib", "MiB", 0, 1 << 20, o.state_cache_mib)
-                   .help("with --all: memory for the states of the check, written from there "
-                         "(48 bytes a state); 0: each propagated again for its row");
+                   .help(
+                       "with --all: memory for the states of the check, written from there "
+                       "(48 bytes a state); 0: each propagated again for its row");
   cache.value_name = "MIB";
   append_to("Output", std::move(cache));
   append_to("Output", switch_flag("--states-only", o.states_only)
