@@ -15,6 +15,7 @@ import argparse
 import io
 import os
 import random
+import resource
 import statistics
 import subprocess
 import sys
@@ -108,34 +109,42 @@ def main():
         dv = float(np.max(np.abs(vel - v.reshape(-1, 3))))
         if dr > POSITION_TOL_KM or dv > VELOCITY_TOL_KM_S:
             sys.exit("gp_all_vs_wheel.py: states differ by %.3g km, %.3g km/s" % (dr, dv))
-        rounds = {"ours": [], "ours1": [], "wheel": [], "wheel_setup": []}
+        rounds = {k: [] for k in ("ours", "ours1", "wheel", "wheel_setup")}
+        cpu = {k: [] for k in rounds}
+
+        def children_cpu():
+            u = resource.getrusage(resource.RUSAGE_CHILDREN)
+            return u.ru_utime + u.ru_stime
+
+        def timed(name, f):
+            w0, c0, p0 = time.perf_counter(), children_cpu(), time.process_time()
+            f()
+            rounds[name].append(time.perf_counter() - w0)
+            cpu[name].append(children_cpu() - c0 + time.process_time() - p0)
+
         for _ in range(a.runs):
-            t0 = time.perf_counter()
-            subprocess.run(cmd, check=True)
-            t1 = time.perf_counter()
-            subprocess.run(cmd + ["--threads", "1"], check=True)
-            t2 = time.perf_counter()
-            arr = wheel_setup(text)
-            t3 = time.perf_counter()
-            arr.sgp4(jd, fr)
-            t4 = time.perf_counter()
-            rounds["ours"].append(t1 - t0)
-            rounds["ours1"].append(t2 - t1)
-            rounds["wheel_setup"].append(t3 - t2)
-            rounds["wheel"].append(t4 - t3)
+            timed("ours", lambda: subprocess.run(cmd, check=True))
+            timed("ours1", lambda: subprocess.run(cmd + ["--threads", "1"], check=True))
+            box = []
+            timed("wheel_setup", lambda: box.append(wheel_setup(text)))
+            timed("wheel", lambda: box[0].sgp4(jd, fr))
     med = {k: statistics.median(x) for k, x in rounds.items()}
+    med_cpu = {k: statistics.median(x) for k, x in cpu.items()}
+    load = os.getloadavg()[0]
     print("%d sets x %d times = %d states; our states agree with the wheel's within %.2g km, "
-          "%.2g km/s. Medians of %d interleaved rounds; `sgp4` %s (accelerated)."
-          % (a.objects, times, states, dr, dv, a.runs, wheel_version))
+          "%.2g km/s. Medians of %d interleaved rounds; `sgp4` %s (accelerated); 1-minute load "
+          "average %.1f at the end." % (a.objects, times, states, dr, dv, a.runs, wheel_version,
+                                        load))
     print()
-    print("| what | wall | ns per state |")
-    print("|---|---:|---:|")
-    print("| `dipole-track --gp FILE --all --states-only --format npy` (whole process, %s) | %.3f s | %.0f |"
-          % ("default threads", med["ours"], med["ours"] / states * 1e9))
-    print("| the same, `--threads 1` | %.3f s | %.0f |" % (med["ours1"], med["ours1"] / states * 1e9))
-    print("| the wheel: `SatrecArray.sgp4(jd, fr)`, propagation only (one thread) | %.3f s | %.0f |"
-          % (med["wheel"], med["wheel"] / states * 1e9))
-    print("| the wheel: its OMM CSV read and `Satrec` initialisation | %.3f s | |" % med["wheel_setup"])
+    print("| what | wall | wall ns per state | CPU | CPU ns per state |")
+    print("|---|---:|---:|---:|---:|")
+    rows = [("`dipole-track --gp FILE --all --states-only --format npy` (whole process, default "
+             "threads)", "ours"), ("the same, `--threads 1`", "ours1"),
+            ("the wheel: `SatrecArray.sgp4(jd, fr)`, propagation only (one thread)", "wheel"),
+            ("the wheel: its OMM CSV read and `Satrec` initialisation", "wheel_setup")]
+    for what, k in rows:
+        print("| %s | %.3f s | %.0f | %.3f s | %.0f |" % (what, med[k], med[k] / states * 1e9,
+                                                         med_cpu[k], med_cpu[k] / states * 1e9))
 
 
 main()
