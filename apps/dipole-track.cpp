@@ -217,7 +217,6 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
     const dipole::sgp4_result s = dipole::io::tle_state_at(o.sgp4, *o.gp, when);
     r = s.value.position_m;
     v = s.value.velocity_m_s;
-    frame = dipole::state_frame::teme;
     return s.ok();
   }
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
@@ -491,9 +490,10 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
     const std::int64_t count = std::int64_t(std::floor((hi - o.t0) / plan.step + 1e-9)) + 1;
     if (objects.empty()) plan.count = count;
     if (count != plan.count)  // only if --stop is within a rounding of a grid point
-      return io::usage_error(info, "--stop " + opt.stop + " is within a rounding of the grid's " +
-                                       std::to_string(plan.count) +
-                                       "th point; allowed: a --stop on the grid or clear of it");
+      return io::usage_error(info, "--stop " + opt.stop +
+                                       " is within a rounding of a grid point: the sets' grids "
+                                       "would differ in length; allowed: a --stop on the grid "
+                                       "or clear of it");
     objects.push_back(o);
   }
 
