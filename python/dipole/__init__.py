@@ -218,13 +218,15 @@ def read_gp(path_or_text: Union[str, "os.PathLike[str]"]) -> List[GPElements]:
 def tle_states(line1: str, line2: str, utc: ArrayLike) -> Tuple[np.ndarray, np.ndarray]: ...
 @overload
 def tle_states(line1: GPElements, line2: ArrayLike) -> Tuple[np.ndarray, np.ndarray]: ...
+@overload
+def tle_states(line1: GPElements, *, utc: ArrayLike) -> Tuple[np.ndarray, np.ndarray]: ...
 
 
-def tle_states(line1, line2, utc=None):
+def tle_states(line1, line2=None, utc=None):
     """TEME states from SGP4 for a two-line element set, or for a GP element set.
 
-    ``tle_states(line1, line2, utc)``, or ``tle_states(elements, utc)`` with a
-    :class:`GPElements` of :func:`read_gp` in place of the two lines.
+    ``tle_states(line1, line2, utc)``, or ``tle_states(elements, utc)`` (``utc`` positional or
+    by name) with a :class:`GPElements` of :func:`read_gp` in place of the two lines.
 
     Args:
         line1, line2: the TLE's two 69-character data lines (checksums verified).
@@ -240,10 +242,11 @@ def tle_states(line1, line2, utc=None):
             or an SGP4 error at a time (its code and meaning).
     """
     if isinstance(line1, GPElements):
-        if utc is not None:
-            raise ValueError("utc: given twice; allowed: tle_states(elements, utc)")
-        return _core.gp_states(line1, _utc_ns(line2).view(np.int64))
-    if utc is None:
+        if (line2 is None) == (utc is None):
+            raise ValueError("utc: %s; allowed: tle_states(elements, utc)"
+                             % ("missing" if utc is None else "given twice"))
+        return _core.gp_states(line1, _utc_ns(utc if line2 is None else line2).view(np.int64))
+    if line2 is None or utc is None:
         raise ValueError("utc: missing; allowed: tle_states(line1, line2, utc) or "
                          "tle_states(elements, utc)")
     ns = _utc_ns(utc).view(np.int64)

@@ -66,7 +66,7 @@ def test_path_text_and_pathlike_read_the_same():
     assert [g.norad_cat_id for g in by_path] == [g.norad_cat_id for g in by_text]
     utc = np.datetime64("2026-07-20T00:00:00", "ns") + np.arange(3) * np.timedelta64(3600, "s")
     for a, b, c in zip(by_path, by_text, by_pathlike):
-        for x, y in zip(dipole.tle_states(a, utc), dipole.tle_states(b, utc)):
+        for x, y in zip(dipole.tle_states(a, utc), dipole.tle_states(b, utc=utc)):
             assert np.array_equal(x, y)
         assert np.array_equal(dipole.tle_states(a, utc)[0], dipole.tle_states(c, utc)[0])
 
@@ -125,5 +125,7 @@ def test_refusals_name_the_argument(tmp_path):
         dipole.tle_states(g, np.array(["2026-07-20T00:00", "2026-07-21T00:00"], "datetime64[ns]"))
     with pytest.raises(ValueError, match="utc: given twice"):
         dipole.tle_states(g, "2026-07-20", "2026-07-20")
+    with pytest.raises(ValueError, match="utc: missing"):
+        dipole.tle_states(g)
     with pytest.raises(ValueError, match="utc: missing"):
         dipole.tle_states("1 25544U", "2 25544")
