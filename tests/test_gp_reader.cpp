@@ -1,4 +1,5 @@
-// GP element sets read from OMM KVN (CCSDS 502.0-B-3) and CelesTrak's CSV (dipole/io/gp_reader.hpp):
+// GP element sets read from OMM KVN (CCSDS 502.0-B-3) and CelesTrak's CSV (dipole/io/gp_reader.hpp;
+// XML and JSON: test_gp_formats.cpp):
 // SGP4 states of four made-up sets (LEO, MEO, Molniya, GEO; catalogue numbers of five, six and
 // nine digits) against python-sgp4 (tests/data/gen_gp_omm.py), the same set as a TLE and as an
 // OMM alike, and every malformed input refused with its named error.
@@ -15,71 +16,14 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
+#include "support/gp_states.hpp"
 #include "support/tle_lines.hpp"
 
 namespace {
 
-std::string data(const std::string& name) {
-  std::ifstream in(std::string(DIPOLE_TEST_DATA_DIR) + "/" + name, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct reference_state {
-  double t_min;
-  double r[3], v[3];
-};
-
-// python-sgp4's states by catalogue number, and the TLE lines of the LEO.
-std::map<std::uint32_t, std::vector<reference_state>> reference(std::vector<std::string>& tle) {
-  std::istringstream in(data("gp_omm_states.csv"));
-  std::map<std::uint32_t, std::vector<reference_state>> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("# ", 0) == 0) {
-      tle.push_back(line.substr(2));
-      continue;
-    }
-    if (line.rfind("norad", 0) == 0) continue;
-    std::istringstream row(line);
-    std::string cell;
-    std::vector<double> v;
-    while (std::getline(row, cell, ',')) v.push_back(std::stod(cell));
-    REQUIRE(v.size() == 8);
-    out[std::uint32_t(v[0])].push_back({v[1], {v[2], v[3], v[4]}, {v[5], v[6], v[7]}});
-  }
-  return out;
-}
-
-// The worst position [km] and velocity [km/s] differences of the sets' states from python-sgp4.
-void compare(const std::vector<dipole::io::gp_record>& sets) {
-  std::vector<std::string> tle;
-  const auto ref = reference(tle);
-  REQUIRE(sets.size() == 4);
-  REQUIRE(ref.size() == 4);
-  for (const auto& rec : sets) {
-    const dipole::gp_elements& g = rec.elements;
-    INFO("NORAD_CAT_ID " << g.catalog_number);
-    REQUIRE(ref.count(g.catalog_number) == 1);
-    const auto e = dipole::sgp4_elements_of(g);
-    REQUIRE(e.error.ok());
-    const dipole::sgp4 sat(e.value);
-    double worst_r = 0, worst_v = 0;
-    for (const reference_state& s : ref.at(g.catalog_number)) {
-      const dipole::sgp4_result r = sat.propagate_s(s.t_min * 60.0);
-      REQUIRE(r.error.ok());
-      for (int i = 0; i < 3; ++i) {
-        worst_r = std::fmax(worst_r, std::fabs(r.value.position_m[i] / 1000.0 - s.r[i]));
-        worst_v = std::fmax(worst_v, std::fabs(r.value.velocity_m_s[i] / 1000.0 - s.v[i]));
-      }
-    }
-    // The same algorithm in doubles; python-sgp4's epoch (datetime seconds / 86400) and its
-    // unit conversions round differently from ours by a few ulp, far below 1 mm and 1 nm/s.
-    CHECK(worst_r < 1e-6);
-    CHECK(worst_v < 1e-9);
-  }
-}
+using dipole::test::compare;
+using dipole::test::data;
+using dipole::test::reference;
 
 std::vector<dipole::io::gp_record> read_ok(const std::string& text, const std::string& name) {
   std::vector<dipole::io::gp_record> sets;
@@ -322,7 +266,7 @@ TEST_CASE("CelesTrak CSV: malformed input named") {
   CHECK(read_error(with_frame).find("REF_FRAME is not TEME") != std::string::npos);
 }
 
-TEST_CASE("the format is told from the content, JSON and XML named") {
+TEST_CASE("the format is told from the content, JSON and XML too") {
   dipole::io::gp_format f{};
   std::string why;
   CHECK(dipole::io::detect_gp_format(first_kvn(), "x", f, why));
@@ -331,10 +275,16 @@ TEST_CASE("the format is told from the content, JSON and XML named") {
   CHECK(f == dipole::io::gp_format::celestrak_csv);
   CHECK(dipole::io::detect_gp_format("ISS\n1 25544U ...", "x", f, why));
   CHECK(f == dipole::io::gp_format::tle);
-  CHECK_FALSE(dipole::io::detect_gp_format("[{\"OBJECT_NAME\": 1}]", "x", f, why));
-  CHECK(why == "x: JSON is not read here; allowed: OMM KVN, CelesTrak CSV, or TLEs");
-  CHECK_FALSE(dipole::io::detect_gp_format("<?xml version=\"1.0\"?>", "x", f, why));
-  CHECK(why.find("XML is not read here") != std::string::npos);
+  CHECK(dipole::io::detect_gp_format("\n [{\"OBJECT_NAME\": 1}]", "x", f, why));
+  CHECK(f == dipole::io::gp_format::gp_json);
+  CHECK(dipole::io::detect_gp_format("{}", "x", f, why));
+  CHECK(f == dipole::io::gp_format::gp_json);
+  CHECK(dipole::io::detect_gp_format("<?xml version=\"1.0\"?>", "x", f, why));
+  CHECK(f == dipole::io::gp_format::omm_xml);
+  CHECK(dipole::io::detect_gp_format("\xEF\xBB\xBF<ndm>", "x", f, why));
+  CHECK(f == dipole::io::gp_format::omm_xml);
+  CHECK_FALSE(dipole::io::detect_gp_format(" \n\n", "x", f, why));
+  CHECK(why == "x: no element set; allowed: OMM KVN or XML, JSON, CelesTrak CSV, or TLEs");
 }
 
 TEST_CASE("select_gp: by catalogue number, name, designator, or the only set") {

@@ -1,8 +1,13 @@
 #!/usr/bin/python3
-"""Writes tests/data/gp_omm.kvn, gp_omm.csv and gp_omm_states.csv: four made-up GP element sets
-(not real objects) as a CCSDS OMM KVN (502.0-B-3) and as CelesTrak's CSV, and the SGP4 states
+"""Writes tests/data/gp_omm.kvn, gp_omm.csv, gp_omm.xml, gp_omm_celestrak.json,
+gp_omm_spacetrack.json and gp_omm_states.csv: four made-up GP element sets (not real objects)
+as a CCSDS OMM KVN (502.0-B-3), as CelesTrak's CSV, as an OMM XML (an <ndm> of <omm>s, the
+NDM/XML schema, as CelesTrak's FORMAT=xml), as CelesTrak's JSON (numbers as JSON numbers) and as
+Space-Track's JSON (every value a string, with its extra fields), and the SGP4 states
 python-sgp4 (Debian package python3-sgp4, 2.15) computes from the CSV through its own reader
-(sgp4.omm.parse_csv, sgp4.omm.initialize), outside this project.
+(sgp4.omm.parse_csv, sgp4.omm.initialize), outside this project. The states python-sgp4
+computes from the XML (sgp4.omm.parse_xml) and from both JSON files (json.load, then
+sgp4.omm.initialize) are checked here to be the same doubles, so one states file serves all.
 
 Run:  /usr/bin/python3 tests/data/gen_gp_omm.py tests/data
 
@@ -19,6 +24,7 @@ which round-trips the double).
 """
 
 import io
+import json
 import os
 import sys
 
@@ -95,6 +101,82 @@ def kvn(k, s):
     return "\n".join(out) + "\n"
 
 
+XML_HEAD = ('<?xml version="1.0" encoding="UTF-8"?>\n'
+            '<ndm xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
+            'xsi:noNamespaceSchemaLocation="https://sanaregistry.org/r/ndmxml_unqualified/'
+            'ndmxml-3.0.0-master-3.0.xsd">\n')
+METADATA = ("OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "TIME_SYSTEM",
+            "MEAN_ELEMENT_THEORY")
+MEAN = ("EPOCH", "MEAN_MOTION", "ECCENTRICITY", "INCLINATION", "RA_OF_ASC_NODE",
+        "ARG_OF_PERICENTER", "MEAN_ANOMALY")
+TLE_PARAMETERS = ("EPHEMERIS_TYPE", "CLASSIFICATION_TYPE", "NORAD_CAT_ID", "ELEMENT_SET_NO",
+                  "REV_AT_EPOCH", "BSTAR", "MEAN_MOTION_DOT", "MEAN_MOTION_DDOT")
+META_VALUES = dict(CENTER_NAME="EARTH", REF_FRAME="TEME", TIME_SYSTEM="UTC",
+                   MEAN_ELEMENT_THEORY="SGP4")
+TEXT_FIELDS = ("OBJECT_NAME", "OBJECT_ID", "EPOCH", "CLASSIFICATION_TYPE") + tuple(META_VALUES)
+
+
+def xml_omm(k, s):
+    """One <omm>: version 2.0 and 3.0 alternating, units attributes on every other one, a
+    COMMENT, GM and the spacecraft parameters on the second, as the schema places them."""
+    v = dict(s, **META_VALUES)
+    u = lambda f: ' units="%s"' % UNITS[f] if k % 2 == 0 and f in UNITS else ""
+    el = lambda f, ind: "%s<%s%s>%s</%s>" % (ind, f, u(f), v[f], f)
+    out = ['<omm id="CCSDS_OMM_VERS" version="%s">' % ("3.0" if k % 2 else "2.0"),
+           "  <header>", "    <COMMENT>made up for dipole's tests (tests/data/gen_gp_omm.py)"
+           "</COMMENT>", "    <CREATION_DATE>2026-12-24T00:00:00</CREATION_DATE>",
+           "    <ORIGINATOR>DIPOLE</ORIGINATOR>", "  </header>", "  <body>", "    <segment>",
+           "      <metadata>"]
+    out += [el(f, "        ") for f in METADATA]
+    out += ["      </metadata>", "      <data>", "        <meanElements>"]
+    out += [el(f, "          ") for f in MEAN]
+    if k == 1:
+        out += ['          <GM units="km**3/s**2">398600.8</GM>', "        </meanElements>",
+                "        <spacecraftParameters>", '          <MASS units="kg">100.0</MASS>',
+                "        </spacecraftParameters>"]
+    else:
+        out += ["        </meanElements>"]
+    out += ["        <tleParameters>"] + [el(f, "          ") for f in TLE_PARAMETERS]
+    out += ["        </tleParameters>", "      </data>", "    </segment>", "  </body>",
+            "</omm>"]
+    return "\n".join(out) + "\n"
+
+
+def celestrak_json(s):
+    """CelesTrak's keys and order; the numbers written as JSON numbers with the set's digits."""
+    keys = ("OBJECT_NAME", "OBJECT_ID", "EPOCH") + MEAN[1:] + TLE_PARAMETERS
+    cells = ['"%s":%s' % (f, '"%s"' % s[f] if f in TEXT_FIELDS else s[f]) for f in keys]
+    return "{" + ",".join(cells) + "}"
+
+
+def spacetrack_json(k, s):
+    """Space-Track's gp class: every value a string (DECAY_DATE null), its extra fields."""
+    v = dict(s, **META_VALUES)
+    cells = [("CCSDS_OMM_VERS", "3.0"), ("COMMENT", "GENERATED VIA SPACE-TRACK.ORG API"),
+             ("CREATION_DATE", "2026-12-24T00:00:00"), ("ORIGINATOR", "18 SPCS")]
+    cells += [(f, v[f]) for f in METADATA + MEAN + TLE_PARAMETERS]
+    cells += [("SEMIMAJOR_AXIS", "7000.000"), ("PERIOD", "90.000"), ("APOAPSIS", "700.000"),
+              ("PERIAPSIS", "600.000"), ("OBJECT_TYPE", "PAYLOAD"), ("RCS_SIZE", "SMALL"),
+              ("COUNTRY_CODE", "TBD"), ("LAUNCH_DATE", "2026-01-01"), ("SITE", "TBD"),
+              ("DECAY_DATE", None), ("FILE", "4000000"), ("GP_ID", str(300000000 + k)),
+              ("TLE_LINE0", "0 " + s["OBJECT_NAME"]), ("TLE_LINE1", "1 made up"),
+              ("TLE_LINE2", "2 made up")]
+    return "{" + ",".join('"%s":%s' % (f, "null" if x is None else '"%s"' % x)
+                          for f, x in cells) + "}"
+
+
+def states(fields):
+    sat = Satrec()
+    omm.initialize(sat, fields)
+    rows = []
+    for t in range(-1440, 1441, 120):
+        e, r, v = sat.sgp4_tsince(float(t))
+        if e:
+            raise SystemExit("%s fails at %d min: %d" % (fields["NORAD_CAT_ID"], t, e))
+        rows.append((t, *r, *v))
+    return rows
+
+
 def main():
     d = sys.argv[1]
     with open(os.path.join(d, "gp_omm.kvn"), "w") as f:
@@ -103,6 +185,22 @@ def main():
         ",".join(s.get(c, "") for c in CSV_COLUMNS) + "\n" for s in SETS)
     with open(os.path.join(d, "gp_omm.csv"), "w") as f:
         f.write(csv_text)
+    xml_text = XML_HEAD + "".join(xml_omm(k, s) for k, s in enumerate(SETS)) + "</ndm>\n"
+    with open(os.path.join(d, "gp_omm.xml"), "w") as f:
+        f.write(xml_text)
+    celestrak = "[" + ",\n".join(celestrak_json(s) for s in SETS) + "]\n"
+    with open(os.path.join(d, "gp_omm_celestrak.json"), "w") as f:
+        f.write(celestrak)
+    spacetrack = "[" + ",".join(spacetrack_json(k, s) for k, s in enumerate(SETS)) + "]\n"
+    with open(os.path.join(d, "gp_omm_spacetrack.json"), "w") as f:
+        f.write(spacetrack)
+    # python-sgp4's states from each rendering: the same doubles as from the CSV.
+    from_csv = [states(x) for x in omm.parse_csv(io.StringIO(csv_text))]
+    for name, sets in (("xml", list(omm.parse_xml(io.StringIO(xml_text)))),
+                       ("celestrak json", json.loads(celestrak)),
+                       ("spacetrack json", json.loads(spacetrack))):
+        if [states(x) for x in sets] != from_csv:
+            raise SystemExit("python-sgp4's states from the %s differ from the CSV's" % name)
     with open(os.path.join(d, "gp_omm_states.csv"), "w") as f:
         for line in LEO_TLE:
             f.write("# %s\n" % checksum(line.ljust(68)))
