@@ -53,8 +53,9 @@ ensure_packages() {
 }
 
 # What building the library, its apps and its tests needs.
-# (pugixml and simdjson: dipole::io's OMM XML and JSON readers; the core needs neither).
-DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libpugixml-dev libsimdjson-dev)
+# (pugixml and nlohmann/json: dipole::io's OMM XML and JSON readers; the core needs neither).
+DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libpugixml-dev
+                       nlohmann-json3-dev)
 # What the whole test suite needs beyond that: gnuplot (the plot-script tests), GeographicLib
 # (the IGRF cross-checks), ERFA (the time and Earth-orientation cross-checks), script(1) from
 # bsdutils (the progress-on-a-terminal test), numpy (the .npy read-back test), python3-sgp4

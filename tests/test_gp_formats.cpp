@@ -332,10 +332,9 @@ TEST_CASE("JSON: out of range, mixed number forms, text as number, XP, frames re
            "OBJECT_NAME is a boolean; allowed: a string"},
           {"\"EPOCH\":\"2026-01-15T12:00:00.000000\"", "\"EPOCH\":20260115",
            "EPOCH is a number (20260115); allowed: a string"},
-          {"\"MEAN_MOTION\":15.50000000", "\"MEAN_MOTION\":15.5.0",
-           "MEAN_MOTION '15.5.0' is not a JSON number; allowed: RFC 8259 numbers"},
+
           {"\"MEAN_MOTION\":15.50000000", "\"MEAN_MOTION\":015.5",
-           "MEAN_MOTION '015.5' is not a JSON number"},
+           "malformed JSON: syntax error while parsing object"},
           {"\"BSTAR\":0.00005", "\"BSTAR\":[0.00005]",
            "BSTAR is an array; allowed: a string, a number or null"},
           {"\"BSTAR\":0.00005", "\"BSTAR\":false",
@@ -347,18 +346,24 @@ TEST_CASE("JSON: out of range, mixed number forms, text as number, XP, frames re
            "the key X is given twice; allowed: once"},
           {"\"BSTAR\":0.00005", "\"BSTAR\":0.00005,\"X\":{}",
            "the key X is an object; allowed: a string, a number or null"},
-          {"\"BSTAR\":0.00005", "\"BSTAR\":0.00005,\"X\":1x",
-           "the key X '1x' is not a JSON number"},
+          {"\"BSTAR\":0.00005", "\"BSTAR\":0.00005,\"X\":1x", "malformed JSON"},
           {"[{", "[1,{",
-           "in line 1: array element 1 is not an object; allowed: an array of GP objects"},
-          {"[{", "[[{", "array element 1 is not an object"},
+           "in line 1: array element 1 is a number, not an object; allowed: an array of GP "
+           "objects"},
+          {"[{", "[[{", "array element 1 is an array, not an object"},
           {"]\n", "],[]\n", "in line 1 (byte "},
-
           {"\"OBJECT_NAME\":\"DIPOLE", "\"OBJECT_NAME\":\"DIPOLE\\q", "malformed JSON"},
       });
+  // The parser's message, at the byte it stopped on: the second '.' of 15.5.0, the second ].
+  const std::string two_points = replaced(celestrak, ":15.50000000", ":15.5.0");
+  CHECK(read_error(two_points) ==
+        "in line 1 (byte " + std::to_string(two_points.find("15.5.0") + 4) +
+            "): malformed JSON: syntax error while parsing object - invalid literal; last read: "
+            "'15.5.'; expected '}'; allowed: an array of GP objects or one");
   CHECK(read_error(celestrak + "]") == "in line 2 (byte " + std::to_string(celestrak.size()) +
-                                           "): malformed JSON: Unexpected trailing content in the "
-                                           "JSON input.; allowed: an array of GP objects or one");
+                                           "): malformed JSON: syntax error while parsing value - "
+                                           "unexpected ']'; expected end of input; allowed: an "
+                                           "array of GP objects or one");
   // Not told as JSON by read_gp_text (it opens with neither [ nor {), but read_gp_json alone:
   std::vector<gp_record> sets;
   std::string why;
