@@ -1,4 +1,5 @@
-// dipole-track --gp: OMM KVN, CelesTrak CSV and TLEs told from the content, a set chosen by
+// dipole-track --gp: OMM KVN and XML, CelesTrak's and Space-Track's JSON, CelesTrak CSV and TLEs
+// told from the content, a set chosen by
 // --norad, --name or --object-id; its --states-only states against python-sgp4
 // (tests/data/gp_omm_states.csv, tests/data/gen_gp_omm.py); every refusal exit 2, one line on
 // standard error, no output file.
@@ -180,10 +181,51 @@ TEST_CASE("dipole-track --gp: refusals exit 2 with one line and no output file")
   write_text(dir + "/dup.kvn", first + first);
   expect_error({"--gp", dir + "/dup.kvn"}, "NORAD_CAT_ID 69991 also at line 1");
   write_text(dir + "/x.json", "[{\"OBJECT_NAME\":\"A\"}]\n");
-  expect_error({"--gp", dir + "/x.json"}, "JSON is not read here");
+  expect_error({"--gp", dir + "/x.json"},
+               "x.json line 1: object 'A' (array element 1): OBJECT_ID is missing");
   expect_error({"--gp", dir + "/absent"}, "absent: cannot open");
   for (const char* f :
        {"xp.kvn", "frame.kvn", "nobstar.kvn", "text.kvn", "range.kvn", "dup.kvn", "x.json"})
     std::remove((dir + "/" + f).c_str());
+  rmdir(dir.c_str());
+}
+
+TEST_CASE("dipole-track --gp: XML and both JSONs against python-sgp4, their refusals") {
+  const std::string data = DIPOLE_TEST_DATA_DIR;
+  check_against_oracle({"--gp", data + "/gp_omm.xml", "--norad", "987654321"}, "987654321");
+  check_against_oracle({"--gp", data + "/gp_omm_celestrak.json", "--norad", "100042"}, "100042");
+  check_against_oracle({"--gp", data + "/gp_omm_spacetrack.json", "--name", "DIPOLE TEST GEO"},
+                       "123456");
+  char d[] = "/tmp/dipole_track_gp_XXXXXX";
+  REQUIRE(mkdtemp(d) != nullptr);
+  const std::string dir = d, out = dir + "/out.csv";
+  auto expect_error = [&](const std::string& name, const std::string& text,
+                          const std::string& part) {
+    INFO(part);
+    write_text(dir + "/" + name, text);
+    const auto r = track({"--gp", dir + "/" + name, "--states-only", "--output", out});
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("dipole-track: " + dir + "/" + name + " line ", 0) == 0);
+    CHECK(r.err.find(part) != std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    std::ifstream written(out);
+    CHECK_FALSE(written.good());
+    std::remove((dir + "/" + name).c_str());
+  };
+  const std::string xml = slurp(data + "/gp_omm.xml");
+  const std::string json = slurp(data + "/gp_omm_celestrak.json");
+  expect_error("cut.xml", xml.substr(0, xml.size() / 2), "malformed XML");
+  expect_error("xp.xml",
+               xml.substr(0, xml.find("<EPHEMERIS_TYPE>0")) + "<EPHEMERIS_TYPE>4" +
+                   xml.substr(xml.find("<EPHEMERIS_TYPE>0") + 17),
+               "line 30: object 69991 (omm 1): EPHEMERIS_TYPE 4 is SGP4-XP");
+  expect_error("cut.json", json.substr(0, json.size() / 2), "malformed JSON");
+  expect_error("mixed.json",
+               json.substr(0, json.find("\"BSTAR\":0.00005")) + "\"BSTAR\":\"0.00005\"" +
+                   json.substr(json.find("\"BSTAR\":0.00005") + 16),
+               "line 1: object 69991 (array element 1): BSTAR is a string where MEAN_MOTION is a "
+               "number");
   rmdir(dir.c_str());
 }

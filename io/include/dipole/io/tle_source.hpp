@@ -94,7 +94,7 @@ inline std::vector<flag> with_tle_flags(std::vector<flag> flags, tle_options& o)
                          .help("element sets propagated with SGP4 (see above)"));
   append_to("Input",
             text_flag("--gp", "a file of GP element sets", o.gp_path)
-                .help("OMM KVN, CelesTrak CSV or TLEs, told from the content (see above)"));
+                .help("OMM KVN or XML, JSON, CSV or TLEs, told from the content (see above)"));
   append_to("Input", norad_flag(o.norad, o.norad_given)
                          .help("the --tle or --gp set with this catalogue number",
                                "--tle: the first set; --gp: the only one"));
