@@ -229,6 +229,10 @@ TEST_CASE("OMM XML: out of range, text for a number, SGP4-XP, frames, theories, 
            "in line 30: object 69991 (omm 1): EPHEMERIS_TYPE 4 is SGP4-XP, whose theory is not "
            "public"},
           {">TEME<", ">GCRF<", "in line 15: object 69991 (omm 1): REF_FRAME is not TEME"},
+          // A value across lines (found by fuzz_omm_xml): the message stays one line.
+          {">TEME<", ">TE\nME<",
+           "REF_FRAME is not TEME (SGP4 elements are TEME); allowed: TEME "
+           "(found: TE\\x0aME)"},
           {">SGP4<", ">SGP4-XP<", "MEAN_ELEMENT_THEORY SGP4-XP is not public"},
           {">SGP4<", ">DSST<", "(found: DSST)"},
           {">UTC<", ">TAI<", "TIME_SYSTEM is not UTC"},
@@ -386,6 +390,7 @@ TEST_CASE("JSON: out of range, mixed number forms, text as number, XP, frames re
            "OBJECT_ID is a number (2026001); allowed: a string"},
           {"\"EPHEMERIS_TYPE\":\"0\"", "\"EPHEMERIS_TYPE\":\"4\"", "EPHEMERIS_TYPE 4 is SGP4-XP"},
           {"\"REF_FRAME\":\"TEME\"", "\"REF_FRAME\":\"GCRF\"", "REF_FRAME is not TEME"},
+          {"\"REF_FRAME\":\"TEME\"", "\"REF_FRAME\":\"TE\\r\\nME\"", "(found: TE\\x0d\\x0aME)"},
           {"\"MEAN_ELEMENT_THEORY\":\"SGP4\"", "\"MEAN_ELEMENT_THEORY\":\"SGP4-XP\"",
            "MEAN_ELEMENT_THEORY SGP4-XP is not public"},
           {"\"TIME_SYSTEM\":\"UTC\"", "\"TIME_SYSTEM\":\"TT\"", "TIME_SYSTEM is not UTC"},

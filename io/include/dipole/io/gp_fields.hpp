@@ -116,6 +116,24 @@ inline bool integer(std::string_view t, std::int64_t& v) noexcept {
   return parse_integer(t, v);
 }
 
+// `text` with its control bytes escaped as \xNN (not shortened, unlike printable): a message
+// quoting a value, which XML and JSON may write across lines, stays one line.
+inline std::string one_line(std::string_view text) {
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out.push_back(ch);
+    } else {
+      out += "\\x";
+      out.push_back(hex[c >> 4]);
+      out.push_back(hex[c & 15]);
+    }
+  }
+  return out;
+}
+
 // "FILE line N: object 25544: " -- the place of a message about the set.
 inline std::string where(const std::string& file, int line, const raw_set& s) {
   std::string w = file + " line " + std::to_string(line) + ": object ";
@@ -169,7 +187,7 @@ inline bool to_elements(const raw_set& s, const std::string& file, bool metadata
                   : e.problem == dipole::gp_problem::ref_frame_not_teme  ? ref_frame
                   : e.problem == dipole::gp_problem::time_system_not_utc ? time_system
                                                                          : mean_element_theory;
-    why = where(file, s.line[f] ? s.line[f] : s.first_line, s) + dipole::message(e).text;
+    why = where(file, s.line[f] ? s.line[f] : s.first_line, s) + one_line(dipole::message(e).text);
     return false;
   }
   g = dipole::gp_elements{};

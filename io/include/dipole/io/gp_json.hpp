@@ -138,7 +138,8 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
       what = what.substr(colon + 2);
     const std::size_t at = position == 0 ? 0 : position - 1;
     why_ = file_ + " line " + std::to_string(lines_.line_of(at)) + " (byte " + std::to_string(at) +
-           "): malformed JSON: " + what + "; allowed: an array of GP objects or one";
+           "): malformed JSON: " + gp_read::one_line(what) +
+           "; allowed: an array of GP objects or one";
     return false;
   }
 

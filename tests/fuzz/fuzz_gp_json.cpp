@@ -1,0 +1,42 @@
+// libFuzzer target: the GP JSON reader alone (gp_json.hpp, read_gp_json: CelesTrak's and
+// Space-Track's forms), without the format detection in front of it, so that every input
+// reaches the JSON parser and the record walk. Beyond not crashing: the readers' promises
+// (gp_invariants.hpp), one set per '{' at most, and an accepted text read again with white
+// space after it gives the same sets at the same lines (RFC 8259 section 2: insignificant).
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dipole/io/gp_json.hpp"
+#include "gp_invariants.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  std::vector<dipole::io::gp_record> sets;
+  std::string why;
+  if (!dipole::io::read_gp_json(text, "in", sets, why)) {
+    dipole::fuzz::check_refusal(why, "in");
+    return 0;
+  }
+  dipole::fuzz::check_sets(sets, dipole::fuzz::set_lines::non_decreasing);
+  std::size_t objects = 0;
+  for (const char c : text) objects += c == '{';
+  if (sets.size() > objects) std::abort();
+  const std::string padded = std::string(text) + "\n\t \n";
+  std::vector<dipole::io::gp_record> again;
+  if (!dipole::io::read_gp_json(padded, "in", again, why)) std::abort();
+  if (again.size() != sets.size()) std::abort();
+  for (std::size_t k = 0; k < sets.size(); ++k) {
+    const dipole::gp_elements &a = sets[k].elements, &b = again[k].elements;
+    if (again[k].line != sets[k].line) std::abort();
+    if (a.catalog_number != b.catalog_number || a.epoch.mjd != b.epoch.mjd ||
+        a.epoch.ps_of_day != b.epoch.ps_of_day || a.mean_motion_rad_s != b.mean_motion_rad_s ||
+        a.eccentricity != b.eccentricity || a.bstar_per_earth_radius != b.bstar_per_earth_radius ||
+        std::strcmp(a.object_name, b.object_name) != 0)
+      std::abort();
+  }
+  return 0;
+}
