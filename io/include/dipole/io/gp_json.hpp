@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <string>
 #include <string_view>
@@ -74,9 +75,9 @@ inline const char* kind_name(kind k) noexcept {
 // The SAX handler: one record at a time into a raw_set, then to_elements.
 class reader : public nlohmann::json_sax<nlohmann::json> {
  public:
-  reader(std::string_view text, const std::string& file, const gp_read::line_index& lines,
-         std::vector<gp_record>& out, std::string& why)
-      : text_(text), file_(file), lines_(lines), out_(out), why_(why) {}
+  reader(std::string_view text, const std::string& file, std::vector<gp_record>& out,
+         std::string& why)
+      : text_(text), file_(file), out_(out), why_(why) {}
 
   const char* last_read = nullptr;  // tracking_iterator's
 
@@ -119,14 +120,21 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
     return true;
   }
   bool key(string_t& k) override {
-    for (std::size_t i = 0; i < key_count_; ++i)
-      if (keys_[i] == k)
-        return fail_record(line_here(), (gp_read::field_of(k) >= 0 ? "" : "the key ") +
-                                            printable(k) + " is given twice; allowed: once");
-    if (key_count_ == keys_.size()) keys_.emplace_back();
-    keys_[key_count_++] = k;
-    key_ = k;
     field_ = gp_read::field_of(k);
+    // An OMM key twice is found by its bit, another by its text (Space-Track has two dozen).
+    bool twice = false;
+    if (field_ >= 0) {
+      twice = (seen_ >> field_) & 1u;
+      seen_ |= 1u << field_;
+    } else {
+      for (std::size_t i = 0; i < key_count_ && !twice; ++i) twice = keys_[i] == k;
+      if (key_count_ == keys_.size()) keys_.emplace_back();
+      keys_[key_count_++] = k;
+      key_ = k;
+    }
+    if (twice)
+      return fail_record(line_here(), (field_ >= 0 ? "" : "the key ") + printable(k) +
+                                          " is given twice; allowed: once");
     return true;
   }
   bool parse_error(std::size_t position, const std::string&,
@@ -137,7 +145,7 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
     if (what.find("parse error at line") != std::string::npos && colon != std::string::npos)
       what = what.substr(colon + 2);
     const std::size_t at = position == 0 ? 0 : position - 1;
-    why_ = file_ + " line " + std::to_string(lines_.line_of(at)) + " (byte " + std::to_string(at) +
+    why_ = file_ + " line " + std::to_string(line_of(at)) + " (byte " + std::to_string(at) +
            "): malformed JSON: " + gp_read::one_line(what) +
            "; allowed: an array of GP objects or one";
     return false;
@@ -146,7 +154,8 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
  private:
   std::string_view text_;
   const std::string& file_;
-  const gp_read::line_index& lines_;
+  std::size_t scanned_ = 0;  // the text before this byte is counted in line_
+  int line_ = 1;
   std::vector<gp_record>& out_;
   std::string& why_;
   int depth_ = 0;
@@ -156,13 +165,29 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
   std::string values_[gp_read::field_count];  // the record's texts (capacity kept)
   std::vector<std::string> keys_;             // its keys so far (capacity kept)
   std::size_t key_count_ = 0;
+  std::uint32_t seen_ = 0;  // the OMM keys given so far, a bit per field
   std::string key_, number_;
   int field_ = -1;       // the current key's field, -1 another key
   int form_field_ = -1;  // the numeric field that set the record's form
   bool typed_ = false;   // CelesTrak's numbers (else Space-Track's strings)
 
-  int line_here() const {
-    return lines_.line_of(last_read == nullptr ? 0 : std::size_t(last_read - text_.data()));
+  // The line of a byte at or after the last one asked about: the parser only moves forward,
+  // so the text is counted once (a line index's search per value cost more than the parse).
+  int line_of(std::size_t offset) {
+    if (offset > text_.size()) offset = text_.size();
+    while (scanned_ < offset) {
+      const void* nl = std::memchr(text_.data() + scanned_, '\n', offset - scanned_);
+      if (nl == nullptr) {
+        scanned_ = offset;
+        break;
+      }
+      ++line_;
+      scanned_ = std::size_t(static_cast<const char*>(nl) - text_.data()) + 1;
+    }
+    return line_;
+  }
+  int line_here() {
+    return line_of(last_read == nullptr ? 0 : std::size_t(last_read - text_.data()));
   }
   std::string key_name() const {
     return field_ >= 0 ? std::string(gp_read::field_names[field_]) : "the key " + printable(key_);
@@ -189,6 +214,7 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
     s_.index = top_array_ ? ++index_ : 0;
     s_.index_name = "array element";
     key_count_ = 0;
+    seen_ = 0;
     form_field_ = -1;
     field_ = -1;
   }
@@ -244,10 +270,9 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
 inline bool read_gp_json(std::string_view text, const std::string& file,
                          std::vector<gp_record>& out, std::string& why) {
   using detail::gp_json::tracking_iterator;
-  const detail::gp_read::line_index lines(text);
   // One object per '{' at most: a reservation, not a count.
   out.reserve(out.size() + std::size_t(std::count(text.begin(), text.end(), '{')));
-  detail::gp_json::reader sax(text, file, lines, out, why);
+  detail::gp_json::reader sax(text, file, out, why);
   const tracking_iterator first{text.data(), &sax.last_read};
   const tracking_iterator last{text.data() + text.size(), &sax.last_read};
   // Strict: nothing but white space after the value; a UTF-8 byte-order mark first is skipped.
