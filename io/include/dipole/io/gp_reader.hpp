@@ -337,10 +337,11 @@ inline bool detect_gp_format(std::string_view text, const std::string& file, gp_
     why = file + ": no element set; allowed: OMM KVN or XML, JSON, CelesTrak CSV, or TLEs";
     return false;
   }
-  // A UTF-8 byte-order mark is not text.
-  if (first.substr(0, 3) == "\xEF\xBB\xBF") first.remove_prefix(3);
-  if (!first.empty() && first[0] == '<') return out = gp_format::omm_xml, true;
-  if (!first.empty() && (first[0] == '[' || first[0] == '{')) return out = gp_format::gp_json, true;
+  // XML and JSON may open with a UTF-8 byte-order mark (their parsers skip it).
+  std::string_view head = first;
+  if (head.substr(0, 3) == "\xEF\xBB\xBF") head.remove_prefix(3);
+  if (!head.empty() && head[0] == '<') return out = gp_format::omm_xml, true;
+  if (!head.empty() && (head[0] == '[' || head[0] == '{')) return out = gp_format::gp_json, true;
   if (first.substr(0, 14) == "CCSDS_OMM_VERS") return out = gp_format::omm_kvn, true;
   if (first.find(',') != std::string_view::npos &&
       (first.find("NORAD_CAT_ID") != std::string_view::npos ||

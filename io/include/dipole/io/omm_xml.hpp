@@ -5,7 +5,6 @@
 // conversion and checks as the KVN's (gp_fields.hpp). Refusals name the file, the line (from
 // the parser's byte offsets), the object and the field.
 #include <cstddef>
-#include <cstring>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,8 +17,6 @@
 namespace dipole::io {
 
 namespace detail::omm_xml {
-
-using gp_read::field_count;
 
 // The element holding each field (505.0-B-2's omm schema): metadata the first six, then
 // meanElements up to MEAN_ANOMALY, then tleParameters.
