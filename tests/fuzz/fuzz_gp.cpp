@@ -26,8 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (sets.empty()) std::abort();
   dipole::io::gp_format format{};
   if (!dipole::io::detect_gp_format(text, "in", format, why)) std::abort();
-  const bool one_line_many = format == dipole::io::gp_format::omm_xml ||
-                             format == dipole::io::gp_format::gp_json;
+  const bool one_line_many =
+      format == dipole::io::gp_format::omm_xml || format == dipole::io::gp_format::gp_json;
   dipole::fuzz::check_sets(sets, one_line_many ? dipole::fuzz::set_lines::non_decreasing
                                                : dipole::fuzz::set_lines::increasing);
   for (std::size_t k = 0; k < sets.size(); ++k) {

@@ -33,8 +33,7 @@ inline void check_sets(const std::vector<dipole::io::gp_record>& sets,
     if (g.epoch.ps_of_day < 0 || g.epoch.ps_of_day >= 86401 * dipole::ps_per_s) std::abort();
     if (g.object_name[dipole::gp_name_capacity] != '\0') std::abort();
     if (g.international_designator[sizeof g.international_designator - 1] != '\0') std::abort();
-    if (r.line < last_line || (order == set_lines::increasing && r.line == last_line))
-      std::abort();
+    if (r.line < last_line || (order == set_lines::increasing && r.line == last_line)) std::abort();
     last_line = r.line;
     const auto e = dipole::sgp4_elements_of(g);
     if (!e.ok()) std::abort();
