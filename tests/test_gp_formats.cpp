@@ -429,7 +429,11 @@ TEST_CASE("30 000 XML messages and JSON records read, each set in its place") {
   // A whole catalogue's size, the same set renumbered (how fast: bench/gp_json_read, not a test).
   const std::string xml = first_xml();
   const std::size_t from = xml.find("<omm"), to = xml.find("</ndm>");
-  const std::string omm = xml.substr(from, to - from);
+  // The message without its indentation (as CelesTrak writes it), to keep the text small.
+  std::string omm;
+  for (std::size_t k = from; k < to; ++k)
+    if (xml[k] != '\n' && !(xml[k] == ' ' && (omm.empty() || omm.back() == '>'))) omm += xml[k];
+  omm += '\n';
   const std::string json = first_json("gp_omm_celestrak.json");
   const std::string record = json.substr(1, json.rfind(']') - 1);
   std::string xml_all = xml.substr(0, from), json_all = "[";
