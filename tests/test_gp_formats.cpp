@@ -277,6 +277,19 @@ TEST_CASE("OMM XML: out of range, text for a number, SGP4-XP, frames, theories, 
         "OMM XML");
 }
 
+TEST_CASE("XML and JSON: a NUL byte refused, even after the end (found by fuzz_gp)") {
+  // Both parsers would stop at it and take the text before it alone.
+  const std::string xml = first_xml(), json = first_json("gp_omm_celestrak.json");
+  CHECK(read_error(xml + std::string(1, '\0') + xml) ==
+        "in line 44 (byte " + std::to_string(xml.size()) +
+            "): a NUL byte; allowed: XML text (XML 1.0 excludes U+0000)");
+  CHECK(read_error(json + std::string(1, '\0') + "[") ==
+        "in line 2 (byte " + std::to_string(json.size()) +
+            "): a NUL byte; allowed: JSON text (RFC 8259 has none)");
+  CHECK(read_error(replaced(json, "DIPOLE TEST", std::string("DIPOLE\0TEST", 11)))
+            .find("in line 1 (byte 23): a NUL byte") == 0);
+}
+
 TEST_CASE("OMM XML: truncated anywhere, refused") {
   const std::string t = first_xml();
   // Every cut before the root's end tag closes leaves a document that is not well formed, or

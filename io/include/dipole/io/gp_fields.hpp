@@ -297,6 +297,19 @@ bool for_each_line(std::string_view text, F&& f) {
   return true;
 }
 
+// False, and why, if `text` holds a NUL byte: neither XML (1.0 section 2.2, Char) nor JSON
+// (RFC 8259 section 7, outside strings and unescaped inside) allows one, and both parsers
+// would take it for the end of the text, reading what comes before it alone.
+inline bool no_nul_byte(std::string_view text, const std::string& file, const char* allowed,
+                        std::string& why) {
+  const std::size_t at = text.find('\0');
+  if (at == std::string_view::npos) return true;
+  const auto line = 1 + std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n');
+  why = file + " line " + std::to_string(line) + " (byte " + std::to_string(at) +
+        "): a NUL byte; allowed: " + allowed;
+  return false;
+}
+
 // The line (1-based) of each byte offset of a text, for the parsers that report offsets.
 class line_index {
  public:

@@ -270,6 +270,7 @@ class reader : public nlohmann::json_sax<nlohmann::json> {
 inline bool read_gp_json(std::string_view text, const std::string& file,
                          std::vector<gp_record>& out, std::string& why) {
   using detail::gp_json::tracking_iterator;
+  if (!detail::gp_read::no_nul_byte(text, file, "JSON text (RFC 8259 has none)", why)) return false;
   // One object per '{' at most: a reservation, not a count.
   out.reserve(out.size() + std::size_t(std::count(text.begin(), text.end(), '{')));
   detail::gp_json::reader sax(text, file, out, why);

@@ -220,6 +220,8 @@ struct reader {
 /// to `out`; `file` names the text in messages.
 inline bool read_omm_xml(std::string_view text, const std::string& file,
                          std::vector<gp_record>& out, std::string& why) {
+  if (!detail::gp_read::no_nul_byte(text, file, "XML text (XML 1.0 excludes U+0000)", why))
+    return false;
   const detail::gp_read::line_index lines(text);
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed =
