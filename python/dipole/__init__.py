@@ -197,7 +197,8 @@ def read_gp(path_or_text: Union[str, "os.PathLike[str]"]) -> List[GPElements]:
     Args:
         path_or_text: a path (str or os.PathLike), or the text itself: a str holding a line
             break is read as text. CCSDS OMM KVN (502.0-B-3, versions 2.0 and 3.0; one message
-            or several), CelesTrak's CSV, or two- and three-line TLEs, told from the content.
+            or several) or XML (one <omm> or an <ndm> of them), CelesTrak's or Space-Track's
+            JSON, CelesTrak's CSV, or two- and three-line TLEs, told from the content.
 
     Returns:
         A list of :class:`GPElements` in the file's order (SI attributes; see its docstring).

@@ -615,7 +615,8 @@ NB_MODULE(_core, m) {
         "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 for a GPElements at "
         "UTC times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
   m.def("read_gp", &read_gp, nb::arg("path_or_text"), nb::arg("is_path"),
-        "The GPElements of a file (is_path) or a text: OMM KVN, CelesTrak CSV or TLEs, as "
+        "The GPElements of a file (is_path) or a text: OMM KVN or XML, JSON, CelesTrak CSV or "
+        "TLEs, as "
         "dipole-track --gp reads them. GIL released while reading.");
   m.def("track", &track, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
         nb::arg("frame_in"), nb::arg("model"), nb::arg("frame"), nb::arg("rate"),

@@ -71,6 +71,20 @@ def test_path_text_and_pathlike_read_the_same():
         assert np.array_equal(dipole.tle_states(a, utc)[0], dipole.tle_states(c, utc)[0])
 
 
+def test_xml_and_both_jsons_read_as_the_kvn():
+    # The same four sets in every rendering (tests/data/gen_gp_omm.py): the same fields, the
+    # same states, bit for bit.
+    kvn = dipole.read_gp(KVN)
+    utc = np.datetime64("2026-07-20T00:00:00", "ns") + np.arange(3) * np.timedelta64(3600, "s")
+    for name in ("gp_omm.xml", "gp_omm_celestrak.json", "gp_omm_spacetrack.json"):
+        other = dipole.read_gp(DATA / name)
+        assert [g.norad_cat_id for g in other] == [g.norad_cat_id for g in kvn]
+        for a, b in zip(kvn, other):
+            assert a.epoch_unix_ns == b.epoch_unix_ns and a.object_id == b.object_id
+            for x, y in zip(dipole.tle_states(a, utc), dipole.tle_states(b, utc)):
+                assert np.array_equal(x, y)
+
+
 def test_nine_digit_set_from_kvn_equals_dipole_track_gp():
     (g,) = [s for s in dipole.read_gp(KVN) if s.norad_cat_id == 987654321]
     args = ["--gp", str(KVN), "--norad", "987654321", "--states-only", "--start",
