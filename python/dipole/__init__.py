@@ -191,7 +191,7 @@ def _integer(name: str, v) -> int:
 GPElements = _core.GPElements
 
 
-def read_gp(path_or_text: Union[str, "os.PathLike[str]"]) -> List[GPElements]:
+def read_gp(path_or_text: Union[str, bytes, "os.PathLike[str]"]) -> List[GPElements]:
     """The GP element sets of a file or a text, as ``dipole-track --gp`` reads them.
 
     Args:
@@ -209,9 +209,17 @@ def read_gp(path_or_text: Union[str, "os.PathLike[str]"]) -> List[GPElements]:
     """
     if isinstance(path_or_text, os.PathLike):
         return _core.read_gp(os.fspath(path_or_text), True)
+    if isinstance(path_or_text, (bytes, bytearray)):  # the content, as a file would give it
+        try:
+            return _core.read_gp(bytes(path_or_text).decode("utf-8"), False)
+        except UnicodeDecodeError as e:
+            raise ValueError(f"path_or_text: byte {e.start} is not UTF-8") from None
     if not isinstance(path_or_text, str):
-        raise ValueError(f"path_or_text: {type(path_or_text).__name__}; allowed: a path or a str")
-    is_text = "\n" in path_or_text or "\r" in path_or_text
+        raise TypeError(
+            f"path_or_text: {type(path_or_text).__name__}; allowed: a path, a str or bytes")
+    # A JSON or XML text can be one line (CelesTrak's JSON is): no file name starts like it.
+    is_text = ("\n" in path_or_text or "\r" in path_or_text
+               or path_or_text.lstrip("\ufeff \t").startswith(("{", "[", "<")))
     return _core.read_gp(path_or_text, not is_text)
 
 

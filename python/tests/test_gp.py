@@ -124,6 +124,18 @@ def test_tle_text_gives_the_lines_states():
         assert np.array_equal(x, y)
 
 
+def test_one_line_json_and_bytes_are_texts():
+    # A JSON text on one line without a final newline (as an HTTP body often is) is a text,
+    # not a file name.
+    text = "".join(line.strip() for line in (DATA / "gp_omm_celestrak.json").open())
+    assert "\n" not in text and not text.endswith("\n")
+    by_path = dipole.read_gp(DATA / "gp_omm_celestrak.json")
+    for other in (dipole.read_gp(text), dipole.read_gp(text.encode()),
+                  dipole.read_gp(KVN.read_bytes())):
+        assert [g.norad_cat_id for g in other] == [g.norad_cat_id for g in by_path]
+        assert [g.epoch_unix_ns for g in other] == [g.epoch_unix_ns for g in by_path]
+
+
 def test_refusals_name_the_argument(tmp_path):
     with pytest.raises(ValueError, match=r"^path_or_text: .*absent: cannot open$"):
         dipole.read_gp(str(tmp_path / "absent"))
@@ -132,8 +144,10 @@ def test_refusals_name_the_argument(tmp_path):
         dipole.read_gp("CCSDS_OMM_VERS" + first.replace("BSTAR = 0.00005\n", ""))
     with pytest.raises(ValueError, match="NORAD_CAT_ID 69991 also at line 1"):
         dipole.read_gp("CCSDS_OMM_VERS" + first + "CCSDS_OMM_VERS" + first)
-    with pytest.raises(ValueError, match=r"^path_or_text: bytes; allowed: a path or a str$"):
-        dipole.read_gp(b"CCSDS_OMM_VERS = 2.0\n")
+    with pytest.raises(TypeError, match=r"^path_or_text: int; allowed: a path, a str or bytes$"):
+        dipole.read_gp(17)
+    with pytest.raises(ValueError, match=r"^path_or_text: byte 3 is not UTF-8$"):
+        dipole.read_gp(b"CCS\xffDS_OMM_VERS = 2.0\n")
     (g,) = dipole.read_gp(DATA / "gp_decaying.kvn")
     with pytest.raises(ValueError, match=r"^utc\[1\]: SGP4 error 6: "):
         dipole.tle_states(g, np.array(["2026-07-20T00:00", "2026-07-21T00:00"], "datetime64[ns]"))
