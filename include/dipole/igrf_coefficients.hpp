@@ -104,7 +104,8 @@ enum class igrf_problem : unsigned char {
   year_out_of_range,       ///< outside allowed_years(set)
   degree_out_of_range,     ///< outside allowed_degrees(set)
   set_degree_unsupported,  ///< the set's max_degree exceeds what the synthesis stores
-  too_many_epochs          ///< the set has more epochs than an igrf_series was sized for
+  too_many_epochs,         ///< the set has more epochs than an igrf_series was sized for
+  allocation_failed        ///< a run-time model (dipole/sh_model.hpp) could not get its storage
 };
 
 /// What is allowed, as a sentence fragment; the numbers are the set's (see allowed_years).
@@ -117,9 +118,12 @@ constexpr const char* to_string(igrf_problem p) noexcept {
       return "the decimal year must lie in the set's span (first epoch to valid_until)";
     case igrf_problem::degree_out_of_range: return "max_degree must be in [1, the set's degree]";
     case igrf_problem::set_degree_unsupported:
-      return "the set's degree exceeds the synthesis' storage (degree 13)";
+      return "the set's degree exceeds the synthesis' storage (degree 13 compiled in; "
+             "sh_max_degree for a run-time model)";
     case igrf_problem::too_many_epochs:
       return "the set has more epochs than the series' Columns - 1";
+    case igrf_problem::allocation_failed:
+      return "the run-time model's coefficient storage could not be allocated";
   }
   return "unknown";
 }

@@ -47,6 +47,8 @@ template <class S>
 struct igrf_batch_access;  // dipole/igrf_batch.hpp
 template <class S>
 class igrf_derivative_model;
+template <class S>
+class sh_model;  // dipole/sh_model.hpp
 
 /// The IGRF main field at one decimal year, truncated at max_degree, ready to evaluate.
 ///
@@ -285,12 +287,13 @@ class igrf_model {
   ///   V_mm = (2m - 1)(x~ V_{m-1,m-1} - y~ W_{m-1,m-1}),
   ///   W_mm = (2m - 1)(x~ W_{m-1,m-1} + y~ V_{m-1,m-1})
   ///   V_nm = k1 z~ V_{n-1,m} - k2 a~ V_{n-2,m}   (V_{m-1,m} = 0), the same for W
-  /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2.
+  /// with (x~, y~, z~) = (x, y, z) a / r^2 and a~ = a^2 / r^2. storage_degree is the layout's
+  /// (detail::sh_column_start): the compiled-in one, or a run-time model's (dipole/sh_model.hpp),
+  /// which shares this routine, so that both round alike.
   template <std::size_t NW, class T = S>
-  static std::array<Vector3<T>, NW> synthesise_sets_E(const S* factors,
-                                                      const std::array<const S*, NW>& w, const S& a,
-                                                      int max_degree, const T& x, const T& y,
-                                                      const T& z) noexcept {
+  static std::array<Vector3<T>, NW> synthesise_sets_E(
+      const S* factors, const std::array<const S*, NW>& w, const S& a, int max_degree, const T& x,
+      const T& y, const T& z, int storage_degree = detail::igrf_storage_degree) noexcept {
     using std::sqrt;
     namespace d = detail;
     constexpr int TS = d::igrf_term_size;
@@ -368,7 +371,7 @@ class igrf_model {
       const S fd = static_cast<S>(2 * m - 1);
       const pair next = fd * (xa * VWd + ya * (VWd.reverse() * swap_sign));  // no aliasing
       VWd = next;
-      const S* t = factors + TS * d::igrf_column_start(m);
+      const S* t = factors + TS * d::sh_column_start(m, storage_degree);
       add_VW(t, VWd);
       if (m == top) break;
       const S* t1 = t + TS;
@@ -404,6 +407,7 @@ class igrf_model {
   friend class igrf_series;
   friend class igrf_derivative_model<S>;
   friend struct igrf_batch_access<S>;
+  friend class sh_model<S>;
 };
 
 /// A model and how its build went (the model holds its own status too). On failure

@@ -19,7 +19,7 @@ constexpr int tri(int n, int m) noexcept { return n * (n + 1) / 2 + m; }
 /// monotonically, so it stops at the first step that does not decrease.
 constexpr long double constexpr_sqrt(long double x) noexcept {
   long double y = x > 1.0L ? x : 1.0L;
-  for (int i = 0; i < 1000; ++i) {
+  for (int i = 0; i < 4000; ++i) {  // from 1 down to sqrt(2/280!) ~ 1e-281 takes ~940 halvings
     const long double next = 0.5L * (y + x / y);
     if (!(next < y)) break;
     y = next;
@@ -39,11 +39,23 @@ inline constexpr int igrf_num_vw = tri(igrf_storage_degree + 2, 0);      // n <=
 inline constexpr int igrf_term_size = 8;
 inline constexpr int igrf_k1 = 0, igrf_k2 = 1, igrf_xV = 2, igrf_xW = 3, igrf_yV = 4, igrf_yW = 5,
                      igrf_zV = 6, igrf_zW = 7;
-/// Index of the first term of column m'.
-constexpr int igrf_column_start(int m) noexcept {
-  return (igrf_storage_degree + 2) * m - m * (m - 1) / 2;
+/// Index of the first term of column m' in the layout of a model of storage degree D (terms to
+/// n' = D + 1): the compiled-in sets use D = igrf_storage_degree, a run-time model
+/// (dipole/sh_model.hpp) its own degree. The synthesis' arithmetic does not depend on D.
+constexpr int sh_column_start(int m, int storage_degree) noexcept {
+  return (storage_degree + 2) * m - m * (m - 1) / 2;
 }
-/// Index of the term (n', m').
+/// Index of the term (n', m') in the layout of storage degree D.
+constexpr int sh_term(int n, int m, int storage_degree) noexcept {
+  return sh_column_start(m, storage_degree) + n - m;
+}
+/// Number of terms (n' = 0..D + 1) in the layout of storage degree D.
+constexpr int sh_num_terms(int storage_degree) noexcept { return tri(storage_degree + 2, 0); }
+/// Index of the first term of column m' (compiled-in layout).
+constexpr int igrf_column_start(int m) noexcept {
+  return sh_column_start(m, igrf_storage_degree);
+}
+/// Index of the term (n', m') (compiled-in layout).
 constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n - m; }
 
 /// Layout of the field-and-gradient terms (igrf_model::field_and_gradient_E): the gradient of
@@ -95,16 +107,23 @@ struct igrf_factors {
   /// on the subdiagonal n = m + 1 only k1 = 2m + 1 is used (V_{m-1,m} = 0); none on the diagonal.
   static constexpr std::array<S, igrf_term_size * igrf_num_vw> make_prototype() noexcept {
     std::array<S, igrf_term_size * igrf_num_vw> t{};
-    for (int m = 0; m <= igrf_storage_degree + 1; ++m) {
-      for (int n = m + 1; n <= igrf_storage_degree + 1; ++n) {
-        const int at = igrf_term_size * igrf_term(n, m);
+    set_recursion_factors(t.data(), igrf_storage_degree);
+    return t;
+  }
+
+  /// Writes the recursion factors k1, k2 of every term of the layout of storage degree D into
+  /// t (sh_num_terms(D) terms; the weights are left alone): the compiled-in prototype and a
+  /// run-time model's terms, by the same arithmetic.
+  static constexpr void set_recursion_factors(S* t, int storage_degree) noexcept {
+    for (int m = 0; m <= storage_degree + 1; ++m) {
+      for (int n = m + 1; n <= storage_degree + 1; ++n) {
+        const int at = igrf_term_size * sh_term(n, m, storage_degree);
         const auto i = static_cast<std::size_t>(at);
         const long double d = static_cast<long double>(n - m);
         t[i + igrf_k1] = scalar_cast<S>(static_cast<long double>(2 * n - 1) / d);
         t[i + igrf_k2] = scalar_cast<S>(static_cast<long double>(n + m - 1) / d);
       }
     }
-    return t;
   }
 
   /// Where one Gauss coefficient goes: M&G's acceleration formula with GM/R^2 -> 1 and
@@ -127,32 +146,42 @@ struct igrf_factors {
       ++count;
     }
   };
+  /// The scatters of g_nm and of h_nm in the layout of storage degree D (compile time for the
+  /// compiled-in table, run time for a run-time model: the same arithmetic, the same factors).
+  static constexpr void make_scatter_pair(int n, int m, int storage_degree, scatter& g,
+                                          scatter& h) noexcept {
+    make_scatter_pair_from(n, m, storage_degree, schmidt(n, m), g, h);
+  }
+  /// The same from the Schmidt factor s = schmidt(n, m), made before.
+  static constexpr void make_scatter_pair_from(int n, int m, int storage_degree, long double s,
+                                               scatter& g, scatter& h) noexcept {
+    const int D = storage_degree;
+    const long double half_f = 0.5L * static_cast<long double>((n - m + 2) * (n - m + 1));
+    const long double dz = static_cast<long double>(n - m + 1);
+    if (m == 0) {
+      g.add(sh_term(n + 1, 1, D), igrf_xV, s);
+      g.add(sh_term(n + 1, 1, D), igrf_yW, s);
+      g.add(sh_term(n + 1, 0, D), igrf_zV, dz * s);
+      return;  // h_n0 does not exist
+    }
+    g.add(sh_term(n + 1, m + 1, D), igrf_xV, 0.5L * s);
+    g.add(sh_term(n + 1, m + 1, D), igrf_yW, 0.5L * s);
+    g.add(sh_term(n + 1, m - 1, D), igrf_xV, -half_f * s);
+    g.add(sh_term(n + 1, m - 1, D), igrf_yW, half_f * s);
+    g.add(sh_term(n + 1, m, D), igrf_zV, dz * s);
+    h.add(sh_term(n + 1, m + 1, D), igrf_xW, 0.5L * s);
+    h.add(sh_term(n + 1, m + 1, D), igrf_yV, -0.5L * s);
+    h.add(sh_term(n + 1, m - 1, D), igrf_xW, -half_f * s);
+    h.add(sh_term(n + 1, m - 1, D), igrf_yV, -half_f * s);
+    h.add(sh_term(n + 1, m, D), igrf_zW, dz * s);
+  }
   static constexpr std::array<scatter, 2 * igrf_num_coeffs> make_scatter() noexcept {
     std::array<scatter, 2 * igrf_num_coeffs> sc{};
     for (int n = 1; n <= igrf_storage_degree; ++n) {
       for (int m = 0; m <= n; ++m) {
-        const long double s = schmidt(n, m);
-        const long double half_f = 0.5L * static_cast<long double>((n - m + 2) * (n - m + 1));
-        const long double dz = static_cast<long double>(n - m + 1);
         const int ig = 2 * tri(n, m), ih = ig + 1;
-        scatter& g = sc[static_cast<std::size_t>(ig)];
-        scatter& h = sc[static_cast<std::size_t>(ih)];
-        if (m == 0) {
-          g.add(igrf_term(n + 1, 1), igrf_xV, s);
-          g.add(igrf_term(n + 1, 1), igrf_yW, s);
-          g.add(igrf_term(n + 1, 0), igrf_zV, dz * s);
-          continue;  // h_n0 does not exist
-        }
-        g.add(igrf_term(n + 1, m + 1), igrf_xV, 0.5L * s);
-        g.add(igrf_term(n + 1, m + 1), igrf_yW, 0.5L * s);
-        g.add(igrf_term(n + 1, m - 1), igrf_xV, -half_f * s);
-        g.add(igrf_term(n + 1, m - 1), igrf_yW, half_f * s);
-        g.add(igrf_term(n + 1, m), igrf_zV, dz * s);
-        h.add(igrf_term(n + 1, m + 1), igrf_xW, 0.5L * s);
-        h.add(igrf_term(n + 1, m + 1), igrf_yV, -0.5L * s);
-        h.add(igrf_term(n + 1, m - 1), igrf_xW, -half_f * s);
-        h.add(igrf_term(n + 1, m - 1), igrf_yV, -half_f * s);
-        h.add(igrf_term(n + 1, m), igrf_zW, dz * s);
+        make_scatter_pair(n, m, igrf_storage_degree, sc[static_cast<std::size_t>(ig)],
+                          sc[static_cast<std::size_t>(ih)]);
       }
     }
     return sc;
