@@ -1,0 +1,455 @@
+#pragma once
+// Readers of spherical-harmonic coefficient files, for a model at run time
+// (dipole/sh_model.hpp):
+//   - NOAA's WMM format (.COF: WMM2010 ... WMM2025, WMMHR2025): a header line
+//     `epoch model-name release-date`, then `n m g h dg/dt dh/dt` per line [nT, nT/yr], ended by
+//     lines of 9s (NOAA's WMM2025 report; data/PROVENANCE.md). One epoch plus a linear SV; the
+//     model is valid for the epoch to epoch + 5 years, with no warning band (as wmm2025).
+//   - IAGA's IGRF table (igrf14coeffs.txt, data/PROVENANCE.md): '#' comments, a `c/s deg ord`
+//     line, the epoch line `g/h n m 1900.0 ... 2025.0 2025-30`, then `g|h n m` and one value per
+//     epoch [nT] and the SV [nT/yr]. Valid from the first epoch to the last + 10 years, with a
+//     warning after the last + 5 (the rule of the official igrf14syn, as the compiled-in igrf14).
+// Strict: every (n, m) up to the file's highest degree exactly once, numbers that are plain
+// decimals, nothing after the end lines; a refusal is one line naming the file, the line and what
+// is wrong. The numbers are converted as the compiler converts the compiled-in tables' literals
+// (correctly rounded to long double), so a compiled-in set's own file gives its model to the bit.
+
+#include <cctype>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dipole/io/strict_number.hpp"
+#include "dipole/sh_model.hpp"
+
+namespace dipole::io {
+
+namespace sh_file_detail {
+
+inline std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t k = 0;
+  while (k < line.size()) {
+    while (k < line.size() && (line[k] == ' ' || line[k] == '\t' || line[k] == '\r')) ++k;
+    const std::size_t start = k;
+    while (k < line.size() && line[k] != ' ' && line[k] != '\t' && line[k] != '\r') ++k;
+    if (k > start) out.push_back(line.substr(start, k - start));
+  }
+  return out;
+}
+
+/// A plain decimal: optional '-', digits, optionally '.' and digits (the files' only form).
+inline bool plain_decimal(std::string_view t) noexcept {
+  std::size_t k = 0;
+  if (k < t.size() && t[k] == '-') ++k;
+  const std::size_t int_start = k;
+  while (k < t.size() && std::isdigit(static_cast<unsigned char>(t[k]))) ++k;
+  if (k == int_start) return false;
+  if (k < t.size() && t[k] == '.') {
+    ++k;
+    const std::size_t frac_start = k;
+    while (k < t.size() && std::isdigit(static_cast<unsigned char>(t[k]))) ++k;
+    if (k == frac_start) return false;
+  }
+  return k == t.size() && t.size() <= 40;
+}
+
+/// The decimal as long double, correctly rounded (as the compiled-in literals are).
+inline bool decimal_value(std::string_view t, long double& out) {
+  if (!plain_decimal(t)) return false;
+  const std::string s(t);
+  out = std::strtold(s.c_str(), nullptr);
+  return true;
+}
+
+/// A degree or order: digits only, at most 3 of them.
+inline bool small_integer(std::string_view t, int& out) noexcept {
+  if (t.empty() || t.size() > 3) return false;
+  int v = 0;
+  for (const char c : t) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+    v = 10 * v + (c - '0');
+  }
+  out = v;
+  return true;
+}
+
+inline std::string at(const std::string& file, int line) {
+  return file + " line " + std::to_string(line) + ": ";
+}
+
+/// The rows as read, before they become a table.
+struct rows {
+  std::vector<char> kind;
+  std::vector<unsigned char> degree, order;
+  std::vector<long double> values;
+  std::vector<int> line_of;  ///< the file line of each row
+};
+
+/// Every (n, m) with n <= N, m <= n, present once: flags by tri(n, m) and kind.
+inline bool complete(const rows& r, int N, const std::string& file, int last_line,
+                     std::string& why) {
+  std::vector<char> seen(2 * static_cast<std::size_t>(detail::tri(N + 1, 0)), 0);
+  for (std::size_t k = 0; k < r.kind.size(); ++k)
+    seen[2 * static_cast<std::size_t>(detail::tri(r.degree[k], r.order[k])) +
+         (r.kind[k] == 'h' ? 1U : 0U)] = 1;
+  for (int n = 1; n <= N; ++n)
+    for (int m = 0; m <= n; ++m)
+      for (const char kind : {'g', 'h'}) {
+        if (kind == 'h' && m == 0) continue;
+        if (!seen[2 * static_cast<std::size_t>(detail::tri(n, m)) + (kind == 'h' ? 1U : 0U)]) {
+          why = at(file, last_line) + "no " + std::string(1, kind) + " coefficient for n " +
+                std::to_string(n) + ", m " + std::to_string(m) +
+                "; allowed: every (n, m) up to the highest degree " + std::to_string(N);
+          return false;
+        }
+      }
+  return true;
+}
+
+inline bool make_table(const rows& r, igrf_coefficient_set set, const std::string& file,
+                       sh_coefficient_table& out, std::string& why) {
+  set.num_rows = static_cast<int>(r.kind.size());
+  set.kind = r.kind.data();
+  set.degree = r.degree.data();
+  set.order = r.order.data();
+  set.values_nT = r.values.data();
+  sh_table_result t = make_sh_coefficient_table(set);
+  if (!t.ok()) {  // the reader's own checks come first; this is the core's last word
+    why = file + (t.error.row >= 0 ? " line " + std::to_string(r.line_of[static_cast<std::size_t>(
+                                                     t.error.row)])
+                                   : std::string()) +
+          ": " + to_string(t.error.problem);
+    return false;
+  }
+  out = std::move(t.value);
+  return true;
+}
+
+/// A set name from a model name: lower case, letters and digits only ("WMM-2025" -> "wmm2025").
+inline std::string set_name_of(std::string_view display) {
+  std::string out;
+  for (const char c : display)
+    if (std::isalnum(static_cast<unsigned char>(c)))
+      out.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(c))));
+  return out.empty() ? std::string("model") : out;
+}
+
+/// The lines of a text (\n separated; a final line without \n counts).
+inline std::vector<std::string_view> lines_of(std::string_view text) {
+  std::vector<std::string_view> out;
+  std::size_t k = 0;
+  while (k < text.size()) {
+    const std::size_t e = text.find('\n', k);
+    const std::size_t end = e == std::string_view::npos ? text.size() : e;
+    out.push_back(text.substr(k, end - k));
+    k = end + 1;
+  }
+  return out;
+}
+
+inline bool blank(std::string_view line) { return split(line).empty(); }
+
+inline bool nines(std::string_view line) {
+  const auto f = split(line);
+  if (f.size() != 1) return false;
+  for (const char c : f[0])
+    if (c != '9') return false;
+  return f[0].size() >= 4;
+}
+
+}  // namespace sh_file_detail
+
+/// Reads a WMM-format .COF text into `out`; false and a one-line `why` if it is not one.
+inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
+                              sh_coefficient_table& out, std::string& why) {
+  namespace d = sh_file_detail;
+  const std::vector<std::string_view> lines = d::lines_of(text);
+  std::size_t k = 0;
+  while (k < lines.size() && d::blank(lines[k])) ++k;
+  if (k == lines.size()) {
+    why = file + ": empty; allowed: a WMM coefficient file (header `epoch name date`, rows "
+                 "`n m g h dg dh`, lines of 9s)";
+    return false;
+  }
+  const int header_line = static_cast<int>(k) + 1;
+  const auto header = d::split(lines[k]);
+  long double epoch = 0;
+  if (header.size() < 2 || !d::decimal_value(header[0], epoch)) {
+    why = d::at(file, header_line) + "header '" + printable(lines[k]) +
+          "'; allowed: `epoch model-name release-date`, e.g. `2025.0 WMM-2025 11/13/2024`";
+    return false;
+  }
+  if (!(epoch >= 1000.0L && epoch <= 3000.0L) || epoch != static_cast<long double>(static_cast<int>(epoch))) {
+    why = d::at(file, header_line) + "epoch '" + printable(header[0]) +
+          "'; allowed: a whole year in [1000, 3000]";
+    return false;
+  }
+  const std::string display(header[1]);
+  const std::string name = d::set_name_of(display);
+  d::rows r;
+  std::vector<char> seen;  // by tri(n, m), grown as degrees appear
+  int N = 0;
+  bool ended = false;
+  int last_line = header_line;
+  for (++k; k < lines.size(); ++k) {
+    const int line = static_cast<int>(k) + 1;
+    if (d::blank(lines[k])) continue;
+    if (d::nines(lines[k])) {
+      ended = true;
+      last_line = line;
+      continue;
+    }
+    if (ended) {
+      why = d::at(file, line) + "'" + printable(lines[k]) +
+            "' after the end lines of 9s; allowed: nothing more";
+      return false;
+    }
+    const auto f = d::split(lines[k]);
+    if (f.size() != 6) {
+      why = d::at(file, line) + std::to_string(f.size()) + " fields in '" + printable(lines[k]) +
+            "'; allowed: 6, `n m g h dg/dt dh/dt`";
+      return false;
+    }
+    int n = 0, m = 0;
+    if (!d::small_integer(f[0], n) || n < 1 || n > sh_max_degree<double>) {
+      why = d::at(file, line) + "degree n '" + printable(f[0]) + "'; allowed: 1 to " +
+            std::to_string(sh_max_degree<double>);
+      return false;
+    }
+    if (!d::small_integer(f[1], m) || m > n) {
+      why = d::at(file, line) + "order m '" + printable(f[1]) + "'; allowed: 0 to n = " +
+            std::to_string(n);
+      return false;
+    }
+    const auto i = static_cast<std::size_t>(detail::tri(n, m));
+    if (seen.size() <= i) seen.resize(static_cast<std::size_t>(detail::tri(n + 1, 0)), 0);
+    if (seen[i]) {
+      why = d::at(file, line) + "n " + std::to_string(n) + ", m " + std::to_string(m) +
+            " a second time; allowed: each (n, m) once";
+      return false;
+    }
+    seen[i] = 1;
+    long double v[4];
+    static const char* const what[4] = {"g", "h", "dg/dt", "dh/dt"};
+    for (int c = 0; c < 4; ++c)
+      if (!d::decimal_value(f[static_cast<std::size_t>(2 + c)], v[c])) {
+        why = d::at(file, line) + what[c] + " '" + printable(f[static_cast<std::size_t>(2 + c)]) +
+              "' is not a number; allowed: a decimal such as -29351.8";
+        return false;
+      }
+    if (m == 0 && (v[1] != 0.0L || v[3] != 0.0L)) {
+      why = d::at(file, line) + "h or dh/dt nonzero for m = 0; allowed: 0 (h_n0 does not exist)";
+      return false;
+    }
+    if (n > N) N = n;
+    const auto add = [&](char kind, long double value, long double rate) {
+      r.kind.push_back(kind);
+      r.degree.push_back(static_cast<unsigned char>(n));
+      r.order.push_back(static_cast<unsigned char>(m));
+      r.values.push_back(value);
+      r.values.push_back(rate);
+      r.line_of.push_back(line);
+    };
+    add('g', v[0], v[2]);
+    if (m > 0) add('h', v[1], v[3]);
+    last_line = line;
+  }
+  if (r.kind.empty()) {
+    why = file + ": no coefficient rows; allowed: rows `n m g h dg/dt dh/dt`";
+    return false;
+  }
+  if (!ended) {
+    why = d::at(file, last_line) + "the file ends without its end line of 9s; allowed: a "
+                                   "truncated file is refused";
+    return false;
+  }
+  if (!d::complete(r, N, file, last_line, why)) return false;
+  const int year = static_cast<int>(epoch);
+  igrf_coefficient_set set{};
+  set.name = name.c_str();
+  set.display_name = display.c_str();
+  set.max_degree = N;
+  set.num_epochs = 1;
+  set.first_epoch_year = year;
+  set.epoch_step_years = 0;
+  set.reference_radius_m = 6371200.0L;  // the WMM's a (NOAA's report; the file does not say)
+  set.valid_until_year = static_cast<double>(year + 5);
+  set.warn_after_year = static_cast<double>(year + 5);
+  set.default_epoch_year = static_cast<double>(year);
+  return d::make_table(r, set, file, out, why);
+}
+
+/// Reads an IAGA IGRF coefficient table (igrf14coeffs.txt's format) into `out`.
+inline bool read_igrf_table_text(std::string_view text, const std::string& file,
+                                 sh_coefficient_table& out, std::string& why) {
+  namespace d = sh_file_detail;
+  const std::vector<std::string_view> lines = d::lines_of(text);
+  std::string display = "IGRF";
+  std::size_t k = 0;
+  for (; k < lines.size(); ++k) {
+    const std::string_view l = lines[k];
+    if (d::blank(l)) continue;
+    if (l[0] == '#') {
+      // "# 14th Generation International Geomagnetic Reference Field ...": the set's name.
+      const auto f = d::split(l.substr(1));
+      if (f.size() >= 2 && f[1] == "Generation" && display == "IGRF") {
+        std::string digits;
+        for (const char c : f[0])
+          if (std::isdigit(static_cast<unsigned char>(c))) digits.push_back(c);
+        if (!digits.empty() && digits.size() <= 3) display = "IGRF-" + digits;
+      }
+      continue;
+    }
+    if (d::split(l).front() == "c/s") continue;
+    break;
+  }
+  if (k == lines.size() || d::split(lines[k]).front() != "g/h") {
+    why = (k == lines.size() ? file + ": no epoch line"
+                             : d::at(file, static_cast<int>(k) + 1) + "'" +
+                                   printable(lines[k]) + "' is not the epoch line") +
+          "; allowed: `g/h n m 1900.0 ... 2025.0 2025-30` after the comments";
+    return false;
+  }
+  const int epoch_line = static_cast<int>(k) + 1;
+  const auto head = d::split(lines[k]);
+  if (head.size() < 5 || head[1] != "n" || head[2] != "m") {
+    why = d::at(file, epoch_line) + "epoch line '" + printable(lines[k]) +
+          "'; allowed: `g/h n m` then the epochs and the SV column";
+    return false;
+  }
+  const int num_epochs = static_cast<int>(head.size()) - 4;
+  std::vector<int> years;
+  for (int e = 0; e < num_epochs; ++e) {
+    long double y = 0;
+    const std::string_view t = head[static_cast<std::size_t>(3 + e)];
+    if (!d::decimal_value(t, y) || !(y >= 1000.0L && y <= 3000.0L) ||
+        y != static_cast<long double>(static_cast<int>(y))) {
+      why = d::at(file, epoch_line) + "epoch '" + printable(t) +
+            "'; allowed: a whole year in [1000, 3000] such as 1900.0";
+      return false;
+    }
+    years.push_back(static_cast<int>(y));
+  }
+  const int step = num_epochs > 1 ? years[1] - years[0] : 0;
+  for (int e = 1; e < num_epochs; ++e)
+    if (step <= 0 || years[static_cast<std::size_t>(e)] - years[static_cast<std::size_t>(e - 1)] !=
+                         step) {
+      why = d::at(file, epoch_line) + "epoch " + std::to_string(years[static_cast<std::size_t>(e)]) +
+            " breaks the spacing; allowed: equally spaced, increasing epochs";
+      return false;
+    }
+  const std::string_view sv_label = head.back();
+  const std::string last = std::to_string(years.back());
+  if (sv_label.substr(0, last.size()) != last || sv_label.size() <= last.size() ||
+      sv_label[last.size()] != '-') {
+    why = d::at(file, epoch_line) + "SV column '" + printable(sv_label) + "'; allowed: " + last +
+          "-YY, the secular variation after the last epoch";
+    return false;
+  }
+  const int columns = num_epochs + 1;
+  d::rows r;
+  std::vector<char> seen;
+  int N = 0, last_line = epoch_line;
+  for (++k; k < lines.size(); ++k) {
+    const int line = static_cast<int>(k) + 1;
+    if (d::blank(lines[k])) continue;
+    const auto f = d::split(lines[k]);
+    if (static_cast<int>(f.size()) != 3 + columns) {
+      why = d::at(file, line) + std::to_string(f.size()) + " fields; allowed: " +
+            std::to_string(3 + columns) + " (`g|h n m`, " + std::to_string(num_epochs) +
+            " epochs, the SV)";
+      return false;
+    }
+    if (f[0] != "g" && f[0] != "h") {
+      why = d::at(file, line) + "kind '" + printable(f[0]) + "'; allowed: g or h";
+      return false;
+    }
+    const char kind = f[0][0];
+    int n = 0, m = 0;
+    if (!d::small_integer(f[1], n) || n < 1 || n > sh_max_degree<double>) {
+      why = d::at(file, line) + "degree n '" + printable(f[1]) + "'; allowed: 1 to " +
+            std::to_string(sh_max_degree<double>);
+      return false;
+    }
+    if (!d::small_integer(f[2], m) || m > n || (kind == 'h' && m == 0)) {
+      why = d::at(file, line) + "order m '" + printable(f[2]) + "'; allowed: " +
+            (kind == 'h' ? "1" : "0") + " to n = " + std::to_string(n);
+      return false;
+    }
+    const std::size_t i = 2 * static_cast<std::size_t>(detail::tri(n, m)) + (kind == 'h' ? 1U : 0U);
+    if (seen.size() <= i) seen.resize(2 * static_cast<std::size_t>(detail::tri(n + 1, 0)), 0);
+    if (seen[i]) {
+      why = d::at(file, line) + kind + " n " + std::to_string(n) + ", m " + std::to_string(m) +
+            " a second time; allowed: each coefficient once";
+      return false;
+    }
+    seen[i] = 1;
+    for (int c = 0; c < columns; ++c) {
+      long double v = 0;
+      const std::string_view t = f[static_cast<std::size_t>(3 + c)];
+      if (!d::decimal_value(t, v)) {
+        why = d::at(file, line) + "column " + std::to_string(4 + c) + " '" + printable(t) +
+              "' is not a number; allowed: a decimal such as -29350.0";
+        return false;
+      }
+      r.values.push_back(v);
+    }
+    r.kind.push_back(kind);
+    r.degree.push_back(static_cast<unsigned char>(n));
+    r.order.push_back(static_cast<unsigned char>(m));
+    r.line_of.push_back(line);
+    if (n > N) N = n;
+    last_line = line;
+  }
+  if (r.kind.empty()) {
+    why = file + ": no coefficient rows; allowed: rows `g|h n m` and the values";
+    return false;
+  }
+  if (!d::complete(r, N, file, last_line, why)) return false;
+  const std::string name = d::set_name_of(display);
+  igrf_coefficient_set set{};
+  set.name = name.c_str();
+  set.display_name = display.c_str();
+  set.max_degree = N;
+  set.num_epochs = num_epochs;
+  set.first_epoch_year = years.front();
+  set.epoch_step_years = step;
+  set.reference_radius_m = 6371200.0L;  // IGRF's a (Alken et al. 2021; the table does not say)
+  set.valid_until_year = static_cast<double>(years.back() + 10);
+  set.warn_after_year = static_cast<double>(years.back() + 5);
+  set.default_epoch_year = static_cast<double>(years.back());
+  return d::make_table(r, set, file, out, why);
+}
+
+/// Reads either format, told apart by the first line that is not blank: a '#', `c/s` or `g/h`
+/// starts an IGRF table, anything else is read as a WMM .COF.
+inline bool read_sh_coefficient_text(std::string_view text, const std::string& file,
+                                     sh_coefficient_table& out, std::string& why) {
+  for (const std::string_view l : sh_file_detail::lines_of(text)) {
+    const auto f = sh_file_detail::split(l);
+    if (f.empty()) continue;
+    if (f[0][0] == '#' || f[0] == "c/s" || f[0] == "g/h")
+      return read_igrf_table_text(text, file, out, why);
+    break;
+  }
+  return read_wmm_cof_text(text, file, out, why);
+}
+
+/// The same from a file (read whole).
+inline bool read_sh_coefficient_file(const std::string& path, sh_coefficient_table& out,
+                                     std::string& why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    why = path + ": cannot open";
+    return false;
+  }
+  std::ostringstream all;
+  all << in.rdbuf();
+  return read_sh_coefficient_text(std::move(all).str(), path, out, why);
+}
+
+}  // namespace dipole::io

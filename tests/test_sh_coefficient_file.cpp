@@ -1,0 +1,199 @@
+// The coefficient-file readers (dipole/io/sh_coefficient_file.hpp): IGRF-14's and WMM2025's own
+// files read at run time give the compiled-in sets' numbers and models to the bit; WMMHR2025 is
+// read whole and reproduces NOAA's published row; every malformed file is refused in one line
+// naming the file, the line and what is wrong.
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "dipole/igrf.hpp"
+#include "dipole/io/sh_coefficient_file.hpp"
+#include "dipole/params.hpp"
+#include "dipole/sh_model.hpp"
+#include "dipole/wmm2025.hpp"
+#include "support/catch.hpp"
+
+#ifndef DIPOLE_DATA_DIR
+#error "DIPOLE_DATA_DIR must name data/"
+#endif
+
+using namespace dipole;
+
+namespace {
+
+sh_coefficient_table read_or_fail(const std::string& path) {
+  sh_coefficient_table t;
+  std::string why;
+  INFO(why);
+  REQUIRE(io::read_sh_coefficient_file(path, t, why));
+  REQUIRE(t.ok());
+  return t;
+}
+
+/// The file's set equals the compiled-in one entry by entry (the long double values exactly),
+/// and its models equal the compiled-in models bit for bit at random points.
+void check_same_set(const igrf_coefficient_set& got, const igrf_coefficient_set& want,
+                    const std::vector<double>& years) {
+  CHECK(std::string(got.name) == want.name);
+  CHECK(got.max_degree == want.max_degree);
+  REQUIRE(got.num_rows == want.num_rows);
+  REQUIRE(got.num_epochs == want.num_epochs);
+  CHECK(got.first_epoch_year == want.first_epoch_year);
+  CHECK((got.num_epochs == 1 || got.epoch_step_years == want.epoch_step_years));
+  CHECK(got.reference_radius_m == want.reference_radius_m);
+  CHECK(got.valid_until_year == want.valid_until_year);
+  CHECK(got.warn_after_year == want.warn_after_year);
+  CHECK(got.default_epoch_year == want.default_epoch_year);
+  int differing = 0;
+  for (int row = 0; row < want.num_rows; ++row) {
+    differing += got.kind[row] != want.kind[row] || got.degree[row] != want.degree[row] ||
+                 got.order[row] != want.order[row];
+    for (int c = 0; c <= want.num_epochs; ++c)
+      differing += got.values_nT[row * (want.num_epochs + 1) + c] !=
+                   want.values_nT[row * (want.num_epochs + 1) + c];
+  }
+  CHECK(differing == 0);
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const double year : years) {
+    const auto compiled = make_igrf_model<double>(year, want);
+    const auto run_time = make_sh_model<double>(year, got);
+    REQUIRE(compiled.ok());
+    REQUIRE(run_time.ok());
+    for (int i = 0; i < 50; ++i) {
+      const Vector3<double> r(6.4e6 * u(rng), 6.4e6 * u(rng), 6.4e6 * u(rng));
+      const Vector3<double> a = compiled.value.field_E(r), b = run_time.value.field_E(r);
+      CHECK(a[0] == b[0]);  // bit for bit
+      CHECK(a[1] == b[1]);
+      CHECK(a[2] == b[2]);
+    }
+  }
+}
+
+/// The reader's verdict on `text`: empty if accepted, else the message.
+std::string refusal(const std::string& text) {
+  sh_coefficient_table t;
+  std::string why;
+  if (io::read_sh_coefficient_text(text, "m.cof", t, why)) return "";
+  CHECK(why.find('\n') == std::string::npos);  // one line
+  CHECK(why.rfind("m.cof", 0) == 0);            // naming the file
+  return why.empty() ? "(empty message)" : why;
+}
+
+const std::string small_cof =
+    "    2025.0            WMM-2025     11/13/2024\n"
+    "  1  0  -29351.8       0.0       12.0        0.0\n"
+    "  1  1   -1410.8    4545.4        9.7      -21.5\n"
+    "  2  0   -2556.6       0.0      -11.6        0.0\n"
+    "  2  1    2951.1   -3133.6       -5.2      -27.7\n"
+    "  2  2    1649.3    -815.1       -8.0      -12.1\n"
+    "999999999999999999999999999999999999999999999999\n"
+    "999999999999999999999999999999999999999999999999\n";
+
+const std::string small_igrf =
+    "# 14th Generation International Geomagnetic Reference Field\n"
+    "c/s deg ord DGRF IGRF SV\n"
+    "g/h n m 2020.0 2025.0 2025-30\n"
+    "g  1  0 -29404.8 -29350.0 12.6\n"
+    "g  1  1  -1450.7  -1410.3 10.0\n"
+    "h  1  1   4652.9   4545.5 -21.5\n";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("igrf14coeffs.txt read at run time is igrf14 to the bit", "[sh_file]") {
+  const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/igrf14coeffs.txt");
+  CHECK(std::string(t.set().display_name) == "IGRF-14");
+  check_same_set(t.set(), igrf14, {1900.0, 1947.3, 2000.0, 2020.5, 2025.0, 2032.0});
+}
+
+TEST_CASE("WMM2025.COF read at run time is wmm2025 to the bit", "[sh_file]") {
+  const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMM2025.COF");
+  CHECK(std::string(t.set().display_name) == "WMM-2025");
+  check_same_set(t.set(), wmm2025, {2025.0, 2027.5, 2030.0});
+  // Outside 2025.0-2030.0 the model refuses, as wmm2025 does.
+  CHECK(make_sh_model<double>(2030.01, t.set()).error.problem == igrf_problem::year_out_of_range);
+  CHECK(make_sh_model<double>(2024.99, t.set()).error.problem == igrf_problem::year_out_of_range);
+}
+
+TEST_CASE("WMMHR2025.COF: degree 133, and NOAA's published row", "[sh_file]") {
+  const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMMHR2025.COF");
+  const igrf_coefficient_set& s = t.set();
+  CHECK(std::string(s.name) == "wmmhr2025");
+  CHECK(s.max_degree == 133);
+  CHECK(s.num_rows == 133 * 135);  // sum over n = 1..133 of (2n + 1) g and h
+  CHECK(s.valid_until_year == 2030.0);
+  const auto m = make_sh_model<double>(2025.0, s);
+  REQUIRE(m.ok());
+  // NOAA's row (WMMHR2025 report's test values, quoted in issue 27): 2025.0, 0 km, 80 N, 0 E.
+  const geodetic_ned_field<double> f =
+      m.value.field_geodetic({deg_to_rad<double>(80.0), 0.0, 0.0});
+  // Printed to 0.1 nT: half a printed unit, plus 1e-6 nT for our own rounding.
+  const double tol_nT = 0.05 + 1e-6;
+  CHECK(std::fabs(f.B_NEDgd[0] * 1e9 - 6517.4) <= tol_nT);
+  CHECK(std::fabs(f.B_NEDgd[1] * 1e9 - 144.8) <= tol_nT);
+  CHECK(std::fabs(f.B_NEDgd[2] * 1e9 - 54701.3) <= tol_nT);
+  // float cannot hold the degree (sh_max_degree<float> = 20): refused, or truncated on request.
+  CHECK(make_sh_model<float>(2025.0, 133, s).error.problem ==
+        igrf_problem::set_degree_unsupported);
+  CHECK(make_sh_model<float>(2025.0, s).value.max_degree() == 20);
+}
+
+TEST_CASE("a WMM .COF: each malformation is named with its line", "[sh_file]") {
+  REQUIRE(refusal(small_cof).empty());
+  const auto has = [](const std::string& why, const std::string& what) {
+    INFO(why);
+    CHECK(why.find(what) != std::string::npos);
+  };
+  // A missing degree (the last row of n = 2 gone): named after the last row.
+  has(refusal(replace(small_cof, "  2  2    1649.3    -815.1       -8.0      -12.1\n", "")),
+      "no g coefficient for n 2, m 2");
+  has(refusal(replace(small_cof, "  2  1 ", "  2  0 ")), "line 5: n 2, m 0 a second time");
+  has(refusal(replace(small_cof, "-1410.8", "-14x0.8")), "line 3: g '-14x0.8' is not a number");
+  has(refusal(replace(small_cof, "-11.6", "1e5")), "line 4: dg/dt '1e5' is not a number");
+  has(refusal(replace(small_cof, "  2  2 ", "141  2 ")), "line 6: degree n '141'; allowed: 1 to 140");
+  has(refusal(replace(small_cof, "  2  2 ", "  2  3 ")), "line 6: order m '3'");
+  has(refusal(replace(small_cof, "       0.0      -11.6", "       0.5      -11.6")),
+      "line 4: h or dh/dt nonzero for m = 0");
+  has(refusal(replace(small_cof, "        9.7      -21.5", "        9.7")), "line 3: 5 fields");
+  has(refusal(replace(small_cof, "    2025.0 ", "    2025.5 ")), "line 1: epoch '2025.5'");
+  has(refusal(replace(small_cof, "    2025.0 ", "    WMM ")), "line 1: header");
+  has(refusal(small_cof.substr(0, small_cof.find("9999"))), "line 6: the file ends without");
+  has(refusal(small_cof + "  3  0 1.0 0.0 0.0 0.0\n"), "line 9: '  3  0 1.0 0.0 0.0 0.0' after");
+  has(refusal(""), "m.cof: empty");
+}
+
+TEST_CASE("an IGRF table: each malformation is named with its line", "[sh_file]") {
+  REQUIRE(refusal(small_igrf).empty());
+  sh_coefficient_table t;
+  std::string why;
+  REQUIRE(io::read_sh_coefficient_text(small_igrf, "m.cof", t, why));
+  CHECK(std::string(t.set().name) == "igrf14");
+  CHECK(t.set().num_epochs == 2);
+  CHECK(t.set().epoch_step_years == 5);
+  CHECK(t.set().valid_until_year == 2035.0);
+  CHECK(t.set().warn_after_year == 2030.0);
+  const auto has = [](const std::string& w, const std::string& what) {
+    INFO(w);
+    CHECK(w.find(what) != std::string::npos);
+  };
+  has(refusal(replace(small_igrf, "h  1  1   4652.9   4545.5 -21.5\n", "")),
+      "no h coefficient for n 1, m 1");
+  has(refusal(replace(small_igrf, "g  1  1 ", "g  1  0 ")), "line 5: g n 1, m 0 a second time");
+  has(refusal(replace(small_igrf, "-1410.3", "-1410,3")), "line 5: column 5 '-1410,3'");
+  has(refusal(replace(small_igrf, "h  1  1 ", "h  1  0 ")), "line 6: order m '0'");
+  has(refusal(replace(small_igrf, "h  1  1 ", "x  1  1 ")), "line 6: kind 'x'");
+  has(refusal(replace(small_igrf, " 12.6\n", "\n")), "line 4: 5 fields; allowed: 6");
+  has(refusal(replace(small_igrf, "2025.0 2025-30", "2026.0 2025-30")),
+      "line 3: SV column '2025-30'");
+  has(refusal(replace(small_igrf, "2025.0 2025-30", "2020.0 2020-25")), "breaks the spacing");
+  has(refusal(replace(small_igrf, "g/h n m", "g/h x m")), "line 3: epoch line");
+  has(refusal(replace(small_igrf, "g/h n m 2020.0 2025.0 2025-30\n", "")), "line 3: 'g  1  0");
+}
