@@ -273,6 +273,8 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
   dipole_add_catch_test(test_igrf_sv test_igrf_sv.cpp AREA test_igrf)
   dipole_add_catch_test(test_elements_geographiclib test_elements_geographiclib.cpp
     AREA test_igrf)
+  # WMMHR2025 (degree 133) read at run time against GeographicLib's MagneticModel.
+  dipole_add_catch_test(test_wmmhr_geographiclib test_wmmhr_geographiclib.cpp AREA test_igrf)
   target_compile_definitions(test_igrf PRIVATE
     DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   set(_dipole_have_geographiclib TRUE)
