@@ -6,12 +6,14 @@
 // (with --elements also D_deg,I_deg,H_nT) per input line, to standard output or (-o FILE) to a file replaced atomically. Thin: parse,
 // call the library, write. No iostream; output through one buffer and write(2), numbers with
 // the shortest round trip (csv_writer.hpp).
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -26,6 +28,7 @@
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/point_line.hpp"
+#include "dipole/io/sh_coefficient_file.hpp"
 #include "dipole/io/usage.hpp"
 #include "dipole/magnetic_elements.hpp"
 #include "dipole/version.hpp"
@@ -46,8 +49,9 @@ dipole::io::app_info field_app_info() {
   info.program = "dipole-field";
   info.synopsis = "[options] < points";
   info.about =
-      "The geomagnetic field of IGRF-14 (or of its epoch dipole, or of WMM2025) at the points\n"
-      "read from standard input, one point per line:\n"
+      "The geomagnetic field of IGRF-14 (or of its epoch dipole, or of WMM2025: the models\n"
+      "built in; or of a coefficient file, --model-file) at the points read from standard\n"
+      "input, one point per line:\n"
       "\n"
       "  decimal_year radius_km colatitude_deg east_longitude_deg\n"
       "\n"
@@ -111,9 +115,18 @@ int main(int argc, char** argv) {
     if (status >= 0) return status;
   }
   const model_kind model = model_kind_of(opt.model);
-  const dipole::igrf_coefficient_set& set = set_of(model);
   if (const std::string why = field_options_error(opt, given); !why.empty())
     return usage_error(info, why);
+  // --model-file: the model is the file's (read whole, checked, before any output).
+  std::shared_ptr<dipole::sh_coefficient_table> table;
+  if (!opt.model_file.empty()) {
+    table = std::make_shared<dipole::sh_coefficient_table>();
+    std::string why;
+    if (!read_sh_coefficient_file(opt.model_file, *table, why)) return usage_error(info, why);
+    if (const std::string e = model_file_error(opt, given, table->set()); !e.empty())
+      return usage_error(info, e);
+  }
+  const dipole::igrf_coefficient_set& set = table ? table->set() : set_of(model);
 
   std::string error;
   output_target target;
@@ -138,7 +151,13 @@ int main(int argc, char** argv) {
   point_field_spec specs[4];
   point_field_specs(opt.geodetic, specs, set);
 
-  field_evaluator eval(model, field_max_degree(opt), opt.geodetic);
+  field_evaluator eval =
+      table ? field_evaluator(table,
+                              opt.max_degree > 0
+                                  ? int(opt.max_degree)
+                                  : std::min(set.max_degree, dipole::sh_max_degree<double>),
+                              opt.geodetic)
+            : field_evaluator(model, field_max_degree(opt), opt.geodetic);
   eval.want_derivatives(opt.sv, opt.gradient);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;

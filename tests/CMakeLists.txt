@@ -70,6 +70,9 @@ if(_dipole_have_apps)
   add_dependencies(test_tools dipole-csv dipole-field bdot_example dipole-track)
   # Every flag's effect, the --compare report's every column, and the 50-digit references at
   # general phases through the flags, each against values computed in the test (no apps/ code).
+  # --model-file (a coefficient file read at run time) in the apps.
+  dipole_add_catch_test(test_model_file_app test_model_file_app.cpp AREA test_tools)
+  target_compile_definitions(test_tools PRIVATE DIPOLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   foreach(_t test_cli_flags test_compare_columns test_general_reference)
     dipole_add_catch_test(${_t} ${_t}.cpp AREA test_tools)
   endforeach()

@@ -10,6 +10,7 @@
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/point_line.hpp"
+#include "dipole/sh_model.hpp"
 
 namespace dipole::io {
 
@@ -21,6 +22,7 @@ struct field_options {
   bool sv = false;              ///< append the secular variation columns
   bool gradient = false;        ///< append the nine gradient columns
   std::string output;           ///< empty: standard output
+  std::string model_file;       ///< --model-file: a coefficient file read at run time, or empty
 };
 
 /// The degree the model is truncated at: --max-degree, or the model's full degree.
@@ -46,8 +48,15 @@ inline std::vector<flag> field_flags(field_options& opt) {
                     " field; dipole: the epoch's centred dipole only (degree 1 of " +
                     igrf14.display_name + "); wmm: " + wmm2025.display_name + ", decimal_year in " +
                     years_text(wmm2025)),
-          integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
-                       max_degree_of_all_models(), opt.max_degree)
+          text_flag("--model-file", "a WMM .COF file or an IAGA IGRF table", opt.model_file)
+              .help("the model read from FILE at run time instead of a built-in one (not with "
+                    "--model): any degree up to " +
+                    std::to_string(sh_max_degree<double>) +
+                    ", its own epochs, time rule and span (a .COF: its epoch to 5 years on; an "
+                    "IGRF table: as IGRF-14's); --gradient up to degree 13"),
+          integer_flag("--max-degree",
+                       "degree; " + degrees_by_model_text() + ", --model-file [1, its degree]", 1,
+                       sh_max_degree<double>, opt.max_degree)
               .help("truncate the model at degree N (not with --model dipole)",
                     "the model's full degree"),
           switch_flag("--elements", opt.elements)
@@ -74,7 +83,25 @@ inline std::vector<flag> field_flags(field_options& opt) {
 /// The checks across flags after parsing: an empty string, or the one-line reason.
 inline std::string field_options_error(const field_options& opt,
                                        const std::vector<std::string>& given) {
+  if (!opt.model_file.empty()) {
+    if (was_given(given, "--model"))
+      return "--model-file and --model: allowed: one of them (the file is the model)";
+    return {};  // --max-degree and --gradient are checked once the file is read
+  }
   return max_degree_for_model_error(opt.model, was_given(given, "--max-degree"), opt.max_degree);
+}
+
+/// --max-degree and --gradient against a model read from a file: empty, or the reason. The
+/// gradient is offered up to degree 13 (the built-in path, field_evaluator::fits_series).
+inline std::string model_file_error(const field_options& opt,
+                                    const std::vector<std::string>& given,
+                                    const igrf_coefficient_set& set) {
+  if (opt.gradient && set.max_degree > dipole::detail::igrf_storage_degree)
+    return std::string("--gradient with --model-file of degree ") +
+           std::to_string(set.max_degree) + " (" + set.display_name +
+           "): allowed: a model file of degree 13 or less";
+  if (!was_given(given, "--max-degree")) return {};
+  return model_degree_error("--max-degree", opt.max_degree, set);
 }
 
 }  // namespace dipole::io

@@ -92,15 +92,15 @@ struct rows {
 /// Every (n, m) with n <= N, m <= n, present once: flags by tri(n, m) and kind.
 inline bool complete(const rows& r, int N, const std::string& file, int last_line,
                      std::string& why) {
-  std::vector<char> seen(2 * static_cast<std::size_t>(detail::tri(N + 1, 0)), 0);
+  std::vector<char> seen(2 * static_cast<std::size_t>(dipole::detail::tri(N + 1, 0)), 0);
   for (std::size_t k = 0; k < r.kind.size(); ++k)
-    seen[2 * static_cast<std::size_t>(detail::tri(r.degree[k], r.order[k])) +
+    seen[2 * static_cast<std::size_t>(dipole::detail::tri(r.degree[k], r.order[k])) +
          (r.kind[k] == 'h' ? 1U : 0U)] = 1;
   for (int n = 1; n <= N; ++n)
     for (int m = 0; m <= n; ++m)
       for (const char kind : {'g', 'h'}) {
         if (kind == 'h' && m == 0) continue;
-        if (!seen[2 * static_cast<std::size_t>(detail::tri(n, m)) + (kind == 'h' ? 1U : 0U)]) {
+        if (!seen[2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (kind == 'h' ? 1U : 0U)]) {
           why = at(file, last_line) + "no " + std::string(1, kind) + " coefficient for n " +
                 std::to_string(n) + ", m " + std::to_string(m) +
                 "; allowed: every (n, m) up to the highest degree " + std::to_string(N);
@@ -225,8 +225,8 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
             std::to_string(n);
       return false;
     }
-    const auto i = static_cast<std::size_t>(detail::tri(n, m));
-    if (seen.size() <= i) seen.resize(static_cast<std::size_t>(detail::tri(n + 1, 0)), 0);
+    const auto i = static_cast<std::size_t>(dipole::detail::tri(n, m));
+    if (seen.size() <= i) seen.resize(static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
     if (seen[i]) {
       why = d::at(file, line) + "n " + std::to_string(n) + ", m " + std::to_string(m) +
             " a second time; allowed: each (n, m) once";
@@ -380,8 +380,8 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
             (kind == 'h' ? "1" : "0") + " to n = " + std::to_string(n);
       return false;
     }
-    const std::size_t i = 2 * static_cast<std::size_t>(detail::tri(n, m)) + (kind == 'h' ? 1U : 0U);
-    if (seen.size() <= i) seen.resize(2 * static_cast<std::size_t>(detail::tri(n + 1, 0)), 0);
+    const std::size_t i = 2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (kind == 'h' ? 1U : 0U);
+    if (seen.size() <= i) seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
     if (seen[i]) {
       why = d::at(file, line) + kind + " n " + std::to_string(n) + ", m " + std::to_string(m) +
             " a second time; allowed: each coefficient once";

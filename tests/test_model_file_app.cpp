@@ -1,0 +1,99 @@
+// dipole-field --model-file: a built-in set's own file gives the built-in model's output byte
+// for byte (field, SV, gradient, elements, both frames); WMMHR2025 (degree 133) gives NOAA's
+// published row; every refusal is exit 2 with one line naming the file, line or flag.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "support/catch.hpp"
+#include "support/run_process.hpp"
+
+#ifndef DIPOLE_FIELD_EXE
+#error "DIPOLE_FIELD_EXE must name the dipole-field binary"
+#endif
+#ifndef DIPOLE_DATA_DIR
+#error "DIPOLE_DATA_DIR must name data/"
+#endif
+
+using dipole::test::process_result;
+using dipole::test::run_process;
+
+namespace {
+
+const std::string data = DIPOLE_DATA_DIR;
+
+void expect_refused(const std::vector<std::string>& args, const std::string& input,
+                    const std::string& what) {
+  const process_result r = run_process(DIPOLE_FIELD_EXE, args, input);
+  INFO(r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(what) != std::string::npos);
+  CHECK(r.err.find("dipole-field: ") == 0);
+}
+
+}  // namespace
+
+TEST_CASE("dipole-field --model-file of a built-in set's file is the built-in model, byte for byte",
+          "[model_file][tools]") {
+  const std::string igrf_points =
+      "1900,6371.2,0,0\n1953.7,7000,45.5,-120\n2020,6500,90,10\n2025,42164,179.999,359\n"
+      "2031.5,6371.2,180,33\n";
+  const std::string wmm_points = "2025,6371.2,10,0\n2027.5,6471.2,60,120\n2030,7000,170,240\n";
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"--sv", "--elements"}, {"--gradient", "--geodetic"},
+        {"--max-degree", "5", "--sv"}}) {
+    std::vector<std::string> built_in = extra, from_file = extra;
+    from_file.insert(from_file.end(), {"--model-file", data + "/igrf14coeffs.txt"});
+    const process_result a = run_process(DIPOLE_FIELD_EXE, built_in, igrf_points);
+    const process_result b = run_process(DIPOLE_FIELD_EXE, from_file, igrf_points);
+    REQUIRE(a.status == 0);
+    CHECK(b.status == 0);
+    CHECK(a.out == b.out);
+    CHECK(a.err == b.err);  // the same extrapolation warning, naming IGRF-14
+    built_in.insert(built_in.end(), {"--model", "wmm"});
+    from_file.back() = data + "/WMM2025.COF";
+    const process_result c = run_process(DIPOLE_FIELD_EXE, built_in, wmm_points);
+    const process_result d = run_process(DIPOLE_FIELD_EXE, from_file, wmm_points);
+    REQUIRE(c.status == 0);
+    CHECK(d.status == 0);
+    CHECK(c.out == d.out);
+  }
+}
+
+TEST_CASE("dipole-field --model-file WMMHR2025.COF: NOAA's row at degree 133", "[model_file][tools]") {
+  const process_result r = run_process(
+      DIPOLE_FIELD_EXE, {"--model-file", data + "/WMMHR2025.COF", "--geodetic", "--sv"},
+      "2025.0,0,10,0\n");
+  REQUIRE(r.status == 0);
+  const std::size_t nl = r.out.find('\n');
+  CHECK(r.out.substr(0, nl) ==
+        "X_north_nT,Y_east_nT,Z_down_nT,F_nT,dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr");
+  double x = 0, y = 0, z = 0;
+  REQUIRE(std::sscanf(r.out.c_str() + nl + 1, "%lf,%lf,%lf", &x, &y, &z) == 3);
+  // NOAA prints 0.1 nT: half a printed unit, plus 1e-6 nT of our rounding.
+  CHECK(std::fabs(x - 6517.4) <= 0.05 + 1e-6);
+  CHECK(std::fabs(y - 144.8) <= 0.05 + 1e-6);
+  CHECK(std::fabs(z - 54701.3) <= 0.05 + 1e-6);
+}
+
+TEST_CASE("dipole-field --model-file refusals: exit 2, one line", "[model_file][tools]") {
+  const std::string hr = data + "/WMMHR2025.COF";
+  expect_refused({"--model-file", hr, "--model", "igrf"}, "", "--model-file and --model");
+  expect_refused({"--model-file", "/nonexistent/x.cof"}, "", "/nonexistent/x.cof: cannot open");
+  expect_refused({"--model-file", hr, "--gradient"}, "", "--gradient with --model-file of degree 133");
+  expect_refused({"--model-file", hr, "--max-degree", "134"}, "",
+                 "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");
+  expect_refused({"--model-file", data + "/WMM2025.COF", "--max-degree", "13"}, "",
+                 "allowed: [1, 12] for WMM-2025");
+  expect_refused({"--model-file", hr}, "2030.5,6371.2,10,0\n", "line 1: field 1 (decimal_year)");
+  // A malformed file: its own line named.
+  const std::string bad = "model_file_app_bad.cof";
+  std::FILE* f = std::fopen(bad.c_str(), "wb");
+  REQUIRE(f != nullptr);
+  std::fputs("2025.0 X 1/1/2025\n  1  0 1.0 0.0 0.0 0.0\n  1  1 1.0 2.O 0.0 0.0\n", f);
+  std::fclose(f);
+  expect_refused({"--model-file", bad}, "", bad + " line 3: h '2.O' is not a number");
+  std::remove(bad.c_str());
+}
