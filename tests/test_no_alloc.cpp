@@ -4,6 +4,7 @@
 #include "support/counting_new.hpp"  // first: it sets up Eigen's malloc guard
 
 #include "dipole/dipole.hpp"
+#include "dipole/sh_model.hpp"
 #include "support/catch.hpp"
 
 using dipole::test::allocation_count;
@@ -26,5 +27,29 @@ TEMPLATE_TEST_CASE("54000 samples allocate nothing", "[alloc]", float, double) {
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(allocation_count.load() == before);
   CHECK(valid);
+  CHECK(std::isfinite(sum));
+}
+
+TEMPLATE_TEST_CASE("a run-time model allocates at construction only, not to evaluate", "[alloc]",
+                   float, double) {
+  using S = TestType;
+  // Made (allocating) before the count starts: IGRF-14 copied into run-time storage.
+  const auto table = dipole::make_sh_coefficient_table(dipole::igrf14);
+  REQUIRE(table.ok());
+  auto built = dipole::make_sh_model<S>(2027.0, table.value.set());
+  REQUIRE(built.ok());
+  const long before = allocation_count.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  S sum = 0;
+  for (int k = 0; k < 1000; ++k) {
+    const dipole::Vector3<S> r(S(7e6), S(1e3) * S(k), S(-2e6));
+    sum += built.value.field_E(r)[2] + built.value.field_and_rate_E(r).dB_dt_E[0] +
+           built.value.field(S(7e6), S(0.001) * S(k), S(1)).B_NEDgc[1];
+  }
+  // A rebuild at another year and at a lower degree reuses the storage.
+  const bool rebuilt = built.value.rebuild(2021.5, 8, table.value.set()).ok();
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(allocation_count.load() == before);
+  CHECK(rebuilt);
   CHECK(std::isfinite(sum));
 }

@@ -20,6 +20,7 @@
 #include "dipole/scalar.hpp"
 #include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/wmm2025.hpp"
 
 // Real times and real orbits: time scales, Earth orientation, trajectories, TLEs and SGP4.

@@ -40,6 +40,7 @@
 #include "dipole/result.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/sgp4.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/sidereal_time.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
