@@ -240,6 +240,7 @@ dipole_add_catch_test(test_magnetic_elements test_magnetic_elements.cpp AREA tes
 # Coefficient files read at run time (dipole/io/sh_coefficient_file.hpp): IGRF-14's and
 # WMM2025's files against the compiled-in sets, WMMHR2025, malformed files.
 dipole_add_catch_test(test_sh_coefficient_file test_sh_coefficient_file.cpp AREA test_igrf)
+dipole_add_catch_test(test_wmm_pygeomag test_wmm_pygeomag.cpp AREA test_igrf)
 target_compile_definitions(test_igrf PRIVATE DIPOLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_link_libraries(test_igrf PRIVATE dipole::io)
 dipole_add_catch_test(test_igrf_scalar test_igrf_scalar.cpp test_igrf_scalar_b.cpp NO_PCH)
