@@ -39,8 +39,9 @@ struct deep_set {
       for (int m = 0; m <= n; ++m) {
         const long double scale = n == 1 ? 30000.0L : 3000.0L / (n * n);
         const long double sv_scale = n <= 15 ? 10.0L / n : 0.0L;
-        add('g', n, m, scale * u(rng), sv_scale * u(rng));
-        if (m > 0) add('h', n, m, scale * u(rng), sv_scale * u(rng));
+        const auto draw = [&] { return static_cast<long double>(u(rng)); };
+        add('g', n, m, scale * draw(), sv_scale * draw());
+        if (m > 0) add('h', n, m, scale * draw(), sv_scale * draw());
       }
     set = {"deep",         "Deep",      N,           static_cast<int>(kind.size()),
            1,              2025,        0,           6371200.0L,
@@ -141,8 +142,9 @@ TEST_CASE("degree 133 at and near the poles: finite, the hand-derived pole limit
       const long double p = std::pow(q, n + 2) * 1e-9L;
       const long double k = std::sqrt(static_cast<long double>(n * (n + 1)) / 2);
       // The model's coefficients [T] (its inputs, at the one epoch), times 1e9 into p's nT.
-      const long double g0 = 1e9L * model.g_T(n, 0), g1 = 1e9L * model.g_T(n, 1),
-                        h1 = 1e9L * model.h_T(n, 1);
+      const long double g0 = 1e9L * static_cast<long double>(model.g_T(n, 0)),
+                        g1 = 1e9L * static_cast<long double>(model.g_T(n, 1)),
+                        h1 = 1e9L * static_cast<long double>(model.h_T(n, 1));
       X += p * k * (g1 * std::cos(0.7L) + h1 * std::sin(0.7L));
       Y += p * k * (g1 * std::sin(0.7L) - h1 * std::cos(0.7L));
       Z -= (n + 1) * p * g0;
