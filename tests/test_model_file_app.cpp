@@ -41,9 +41,10 @@ TEST_CASE("dipole-field --model-file of a built-in set's file is the built-in mo
       "1900,6371.2,0,0\n1953.7,7000,45.5,-120\n2020,6500,90,10\n2025,42164,179.999,359\n"
       "2031.5,6371.2,180,33\n";
   const std::string wmm_points = "2025,6371.2,10,0\n2027.5,6471.2,60,120\n2030,7000,170,240\n";
-  for (const std::vector<std::string>& extra :
-       {std::vector<std::string>{}, {"--sv", "--elements"}, {"--gradient", "--geodetic"},
-        {"--max-degree", "5", "--sv"}}) {
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{},
+                                                {"--sv", "--elements"},
+                                                {"--gradient", "--geodetic"},
+                                                {"--max-degree", "5", "--sv"}}) {
     std::vector<std::string> built_in = extra, from_file = extra;
     from_file.insert(from_file.end(), {"--model-file", data + "/igrf14coeffs.txt"});
     const process_result a = run_process(DIPOLE_FIELD_EXE, built_in, igrf_points);
@@ -62,10 +63,11 @@ TEST_CASE("dipole-field --model-file of a built-in set's file is the built-in mo
   }
 }
 
-TEST_CASE("dipole-field --model-file WMMHR2025.COF: NOAA's row at degree 133", "[model_file][tools]") {
-  const process_result r = run_process(
-      DIPOLE_FIELD_EXE, {"--model-file", data + "/WMMHR2025.COF", "--geodetic", "--sv"},
-      "2025.0,0,10,0\n");
+TEST_CASE("dipole-field --model-file WMMHR2025.COF: NOAA's row at degree 133",
+          "[model_file][tools]") {
+  const process_result r =
+      run_process(DIPOLE_FIELD_EXE, {"--model-file", data + "/WMMHR2025.COF", "--geodetic", "--sv"},
+                  "2025.0,0,10,0\n");
   REQUIRE(r.status == 0);
   const std::size_t nl = r.out.find('\n');
   CHECK(r.out.substr(0, nl) ==
@@ -82,9 +84,11 @@ TEST_CASE("dipole-field --model-file refusals: exit 2, one line", "[model_file][
   const std::string hr = data + "/WMMHR2025.COF";
   expect_refused({"--model-file", hr, "--model", "igrf"}, "", "--model-file and --model");
   expect_refused({"--model-file", "/nonexistent/x.cof"}, "", "/nonexistent/x.cof: cannot open");
-  expect_refused({"--model-file", hr, "--gradient"}, "", "--gradient with --model-file of degree 133");
-  expect_refused({"--model-file", hr, "--max-degree", "134"}, "",
-                 "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");
+  expect_refused({"--model-file", hr, "--gradient"}, "",
+                 "--gradient with --model-file of degree 133");
+  expect_refused(
+      {"--model-file", hr, "--max-degree", "134"}, "",
+      "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");
   expect_refused({"--model-file", data + "/WMM2025.COF", "--max-degree", "13"}, "",
                  "allowed: [1, 12] for WMM-2025");
   expect_refused({"--model-file", hr}, "2030.5,6371.2,10,0\n", "line 1: field 1 (decimal_year)");

@@ -78,7 +78,7 @@ std::string refusal(const std::string& text) {
   std::string why;
   if (io::read_sh_coefficient_text(text, "m.cof", t, why)) return "";
   CHECK(why.find('\n') == std::string::npos);  // one line
-  CHECK(why.rfind("m.cof", 0) == 0);            // naming the file
+  CHECK(why.rfind("m.cof", 0) == 0);           // naming the file
   return why.empty() ? "(empty message)" : why;
 }
 
@@ -133,16 +133,14 @@ TEST_CASE("WMMHR2025.COF: degree 133, and NOAA's published row", "[sh_file]") {
   const auto m = make_sh_model<double>(2025.0, s);
   REQUIRE(m.ok());
   // NOAA's row (WMMHR2025 report's test values, quoted in issue 27): 2025.0, 0 km, 80 N, 0 E.
-  const geodetic_ned_field<double> f =
-      m.value.field_geodetic({deg_to_rad<double>(80.0), 0.0, 0.0});
+  const geodetic_ned_field<double> f = m.value.field_geodetic({deg_to_rad<double>(80.0), 0.0, 0.0});
   // Printed to 0.1 nT: half a printed unit, plus 1e-6 nT for our own rounding.
   const double tol_nT = 0.05 + 1e-6;
   CHECK(std::fabs(f.B_NEDgd[0] * 1e9 - 6517.4) <= tol_nT);
   CHECK(std::fabs(f.B_NEDgd[1] * 1e9 - 144.8) <= tol_nT);
   CHECK(std::fabs(f.B_NEDgd[2] * 1e9 - 54701.3) <= tol_nT);
   // float cannot hold the degree (sh_max_degree<float> = 20): refused, or truncated on request.
-  CHECK(make_sh_model<float>(2025.0, 133, s).error.problem ==
-        igrf_problem::set_degree_unsupported);
+  CHECK(make_sh_model<float>(2025.0, 133, s).error.problem == igrf_problem::set_degree_unsupported);
   CHECK(make_sh_model<float>(2025.0, s).value.max_degree() == 20);
 }
 
@@ -158,7 +156,8 @@ TEST_CASE("a WMM .COF: each malformation is named with its line", "[sh_file]") {
   has(refusal(replace(small_cof, "  2  1 ", "  2  0 ")), "line 5: n 2, m 0 a second time");
   has(refusal(replace(small_cof, "-1410.8", "-14x0.8")), "line 3: g '-14x0.8' is not a number");
   has(refusal(replace(small_cof, "-11.6", "1e5")), "line 4: dg/dt '1e5' is not a number");
-  has(refusal(replace(small_cof, "  2  2 ", "141  2 ")), "line 6: degree n '141'; allowed: 1 to 140");
+  has(refusal(replace(small_cof, "  2  2 ", "141  2 ")),
+      "line 6: degree n '141'; allowed: 1 to 140");
   has(refusal(replace(small_cof, "  2  2 ", "  2  3 ")), "line 6: order m '3'");
   has(refusal(replace(small_cof, "       0.0      -11.6", "       0.5      -11.6")),
       "line 4: h or dh/dt nonzero for m = 0");

@@ -43,10 +43,21 @@ struct deep_set {
         add('g', n, m, scale * draw(), sv_scale * draw());
         if (m > 0) add('h', n, m, scale * draw(), sv_scale * draw());
       }
-    set = {"deep",         "Deep",      N,           static_cast<int>(kind.size()),
-           1,              2025,        0,           6371200.0L,
-           2030.0,         2030.0,      2025.0,      kind.data(),
-           degree.data(),  order.data(), values.data()};
+    set = {"deep",
+           "Deep",
+           N,
+           static_cast<int>(kind.size()),
+           1,
+           2025,
+           0,
+           6371200.0L,
+           2030.0,
+           2030.0,
+           2025.0,
+           kind.data(),
+           degree.data(),
+           order.data(),
+           values.data()};
   }
 };
 
@@ -70,10 +81,10 @@ TEMPLATE_TEST_CASE("a run-time copy of a compiled-in set gives its numbers to th
     CHECK(std::string(set.name) == base->name);
     CHECK(set.values_nT != base->values_nT);  // its own storage
     std::mt19937_64 rng(2027);
-    const std::vector<double> years = base == &igrf14
-                                          ? std::vector<double>{1900.0, 1953.7, 2000.0, 2024.99,
-                                                                2025.0, 2031.25, 2035.0}
-                                          : std::vector<double>{2025.0, 2027.5, 2030.0};
+    const std::vector<double> years =
+        base == &igrf14
+            ? std::vector<double>{1900.0, 1953.7, 2000.0, 2024.99, 2025.0, 2031.25, 2035.0}
+            : std::vector<double>{2025.0, 2027.5, 2030.0};
     for (const double year : years)
       for (const int degree : {base->max_degree, 8, 1}) {
         const auto compiled = make_igrf_model<S>(year, degree, *base);
@@ -154,7 +165,8 @@ TEST_CASE("degree 133 at and near the poles: finite, the hand-derived pole limit
     // Rounding: each of the ~N^2/2 terms' sums rounds by a few eps of the running sum, bounded
     // by N eps of the sum of magnitudes for a degree-N synthesis; 4 N eps leaves the factor of
     // the recursions' own rounding (a few eps per step of the column, scaled by the term).
-    const double tol = 4 * 133 * std::numeric_limits<double>::epsilon() * static_cast<double>(scale);
+    const double tol =
+        4 * 133 * std::numeric_limits<double>::epsilon() * static_cast<double>(scale);
     CHECK(std::fabs(f0.B_NEDgc[0] - static_cast<double>(X)) <= tol);
     CHECK(std::fabs(f0.B_NEDgc[1] - static_cast<double>(Y)) <= tol);
     CHECK(std::fabs(f0.B_NEDgc[2] - static_cast<double>(Z)) <= tol);

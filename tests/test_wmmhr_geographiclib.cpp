@@ -49,8 +49,8 @@ TEST_CASE("WMMHR2025 at degree 133 agrees with GeographicLib's MagneticModel",
     // Latitude: 1 point in 4 at or within a milli-degree of a pole.
     const double pole_offsets_deg[] = {0.0, 1e-9, 1e-6, 1e-3};
     double lat_deg = std::asin(2 * u(rng) - 1) * to_deg;
-    if (k % 4 == 0) lat_deg = (k % 8 == 0 ? 90.0 : -90.0) - (k % 8 == 0 ? 1 : -1) *
-                                                               pole_offsets_deg[(k / 8) % 4];
+    if (k % 4 == 0)
+      lat_deg = (k % 8 == 0 ? 90.0 : -90.0) - (k % 8 == 0 ? 1 : -1) * pole_offsets_deg[(k / 8) % 4];
     const double lon_deg = -180.0 + 360.0 * u(rng);
     const double h_m = -1e3 + 851e3 * u(rng);
     double X, Y, Z;
@@ -74,8 +74,7 @@ TEST_CASE("WMMHR2025 at degree 133 agrees with GeographicLib's MagneticModel",
     mag(t, lat_deg, lon_deg, h_m, Be, Bn, Bu);
     const Vector3<double> ned_gl(Bn, Be, -Bu);
     const Vector3<double> ned =
-        built.value
-            .field_geodetic({deg_to_rad<double>(lat_deg), deg_to_rad<double>(lon_deg), h_m})
+        built.value.field_geodetic({deg_to_rad<double>(lat_deg), deg_to_rad<double>(lon_deg), h_m})
             .B_NEDgd *
         1e9;
     if (std::fabs(lat_deg) < 90.0 - 1e-4) {  // at a pole the two NED frames' meridians differ

@@ -181,7 +181,8 @@ class sh_coefficient_table {
     sh_table_status st;
     const auto rows = static_cast<std::size_t>(s.num_rows);
     const std::size_t values = rows * static_cast<std::size_t>(s.num_epochs + 1);
-    const std::size_t name_len = std::strlen(s.name) + 1, display_len = std::strlen(s.display_name) + 1;
+    const std::size_t name_len = std::strlen(s.name) + 1,
+                      display_len = std::strlen(s.display_name) + 1;
     names_.reset(new (std::nothrow) char[name_len + display_len]);
     kind_.reset(new (std::nothrow) char[rows]);
     degree_.reset(new (std::nothrow) unsigned char[rows]);
@@ -231,8 +232,8 @@ inline sh_table_result make_sh_coefficient_table(const igrf_coefficient_set& set
 /// The time derivative of the field beside the field, from one synthesis.
 template <class S>
 struct sh_field_and_rate {
-  Vector3<S> B_E;        ///< the field [T], Earth-fixed components
-  Vector3<S> dB_dt_E;    ///< its secular variation at fixed position [T/yr], the set's time rule
+  Vector3<S> B_E;      ///< the field [T], Earth-fixed components
+  Vector3<S> dB_dt_E;  ///< its secular variation at fixed position [T/yr], the set's time rule
 };
 
 /// The field of a run-time coefficient set (any degree up to sh_max_degree<S>) at one decimal
@@ -270,8 +271,7 @@ class sh_model {
       return *this;
     }
     std::copy(o.terms_.get(), o.terms_.get() + size_terms(capacity_), terms_.get());
-    std::copy(o.rate_terms_.get(), o.rate_terms_.get() + size_terms(capacity_),
-              rate_terms_.get());
+    std::copy(o.rate_terms_.get(), o.rate_terms_.get() + size_terms(capacity_), rate_terms_.get());
     std::copy(o.g_.get(), o.g_.get() + size_coeffs(capacity_), g_.get());
     std::copy(o.h_.get(), o.h_.get() + size_coeffs(capacity_), h_.get());
     a_ = o.a_;
@@ -285,9 +285,8 @@ class sh_model {
   /// The field [T] in Earth-fixed components at the Earth-fixed position r_E [m].
   Vector3<S> field_E(const Vector3<S>& r_E) const noexcept {
     if (!status_.ok()) return nan3();
-    return igrf_model<S>::template synthesise_sets_E<1>(terms_.get(), {terms_.get()}, a_,
-                                                        max_degree_, r_E[0], r_E[1], r_E[2],
-                                                        capacity_)[0];
+    return igrf_model<S>::template synthesise_sets_E<1>(
+        terms_.get(), {terms_.get()}, a_, max_degree_, r_E[0], r_E[1], r_E[2], capacity_)[0];
   }
 
   /// The field [T] and its secular variation [T/yr] at fixed r_E [m], from one pass.
@@ -371,8 +370,10 @@ class sh_model {
     name_[len] = '\0';
     using W = wide;
     const igrf_time_point when(set, static_cast<long double>(decimal_year));
-    fold(set, true, [&](int row) { return when.value_T<W>(set, row); }, true);
-    fold(set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, false);
+    fold(
+        set, true, [&](int row) { return when.value_T<W>(set, row); }, true);
+    fold(
+        set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, false);
     return st;
   }
   igrf_status rebuild(double decimal_year, const igrf_coefficient_set& set) noexcept {

@@ -52,9 +52,7 @@ constexpr int sh_term(int n, int m, int storage_degree) noexcept {
 /// Number of terms (n' = 0..D + 1) in the layout of storage degree D.
 constexpr int sh_num_terms(int storage_degree) noexcept { return tri(storage_degree + 2, 0); }
 /// Index of the first term of column m' (compiled-in layout).
-constexpr int igrf_column_start(int m) noexcept {
-  return sh_column_start(m, igrf_storage_degree);
-}
+constexpr int igrf_column_start(int m) noexcept { return sh_column_start(m, igrf_storage_degree); }
 /// Index of the term (n', m') (compiled-in layout).
 constexpr int igrf_term(int n, int m) noexcept { return igrf_column_start(m) + n - m; }
 

@@ -93,13 +93,11 @@ inline std::string field_options_error(const field_options& opt,
 
 /// --max-degree and --gradient against a model read from a file: empty, or the reason. The
 /// gradient is offered up to degree 13 (the built-in path, field_evaluator::fits_series).
-inline std::string model_file_error(const field_options& opt,
-                                    const std::vector<std::string>& given,
+inline std::string model_file_error(const field_options& opt, const std::vector<std::string>& given,
                                     const igrf_coefficient_set& set) {
   if (opt.gradient && set.max_degree > dipole::detail::igrf_storage_degree)
-    return std::string("--gradient with --model-file of degree ") +
-           std::to_string(set.max_degree) + " (" + set.display_name +
-           "): allowed: a model file of degree 13 or less";
+    return std::string("--gradient with --model-file of degree ") + std::to_string(set.max_degree) +
+           " (" + set.display_name + "): allowed: a model file of degree 13 or less";
   if (!was_given(given, "--max-degree")) return {};
   return model_degree_error("--max-degree", opt.max_degree, set);
 }

@@ -75,8 +75,7 @@ class field_evaluator {
   /// max_degree. If fits_series(), the built-in path on the table's set; else a dipole::sh_model,
   /// rebuilt in place when the year changes (a fold of the table: about 1 ms at degree 133),
   /// point by point, with the field and the SV but no gradient (model_file_error refuses it).
-  field_evaluator(std::shared_ptr<const sh_coefficient_table> table, int max_degree,
-                  bool geodetic)
+  field_evaluator(std::shared_ptr<const sh_coefficient_table> table, int max_degree, bool geodetic)
       : series_(fits_series(table->set()) ? make_series(max_degree, table->set()) : nullptr),
         eval_(series_ ? dipole::ned_field_evaluator(*series_, kind_of(geodetic))
                       : dipole::ned_field_evaluator(kind_of(geodetic))),

@@ -100,7 +100,8 @@ inline bool complete(const rows& r, int N, const std::string& file, int last_lin
     for (int m = 0; m <= n; ++m)
       for (const char kind : {'g', 'h'}) {
         if (kind == 'h' && m == 0) continue;
-        if (!seen[2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (kind == 'h' ? 1U : 0U)]) {
+        if (!seen[2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) +
+                  (kind == 'h' ? 1U : 0U)]) {
           why = at(file, last_line) + "no " + std::string(1, kind) + " coefficient for n " +
                 std::to_string(n) + ", m " + std::to_string(m) +
                 "; allowed: every (n, m) up to the highest degree " + std::to_string(N);
@@ -119,9 +120,10 @@ inline bool make_table(const rows& r, igrf_coefficient_set set, const std::strin
   set.values_nT = r.values.data();
   sh_table_result t = make_sh_coefficient_table(set);
   if (!t.ok()) {  // the reader's own checks come first; this is the core's last word
-    why = file + (t.error.row >= 0 ? " line " + std::to_string(r.line_of[static_cast<std::size_t>(
-                                                     t.error.row)])
-                                   : std::string()) +
+    why = file +
+          (t.error.row >= 0
+               ? " line " + std::to_string(r.line_of[static_cast<std::size_t>(t.error.row)])
+               : std::string()) +
           ": " + to_string(t.error.problem);
     return false;
   }
@@ -171,8 +173,9 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
   std::size_t k = 0;
   while (k < lines.size() && d::blank(lines[k])) ++k;
   if (k == lines.size()) {
-    why = file + ": empty; allowed: a WMM coefficient file (header `epoch name date`, rows "
-                 "`n m g h dg dh`, lines of 9s)";
+    why = file +
+          ": empty; allowed: a WMM coefficient file (header `epoch name date`, rows "
+          "`n m g h dg dh`, lines of 9s)";
     return false;
   }
   const int header_line = static_cast<int>(k) + 1;
@@ -183,7 +186,8 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
           "'; allowed: `epoch model-name release-date`, e.g. `2025.0 WMM-2025 11/13/2024`";
     return false;
   }
-  if (!(epoch >= 1000.0L && epoch <= 3000.0L) || epoch != static_cast<long double>(static_cast<int>(epoch))) {
+  if (!(epoch >= 1000.0L && epoch <= 3000.0L) ||
+      epoch != static_cast<long double>(static_cast<int>(epoch))) {
     why = d::at(file, header_line) + "epoch '" + printable(header[0]) +
           "'; allowed: a whole year in [1000, 3000]";
     return false;
@@ -221,8 +225,8 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
       return false;
     }
     if (!d::small_integer(f[1], m) || m > n) {
-      why = d::at(file, line) + "order m '" + printable(f[1]) + "'; allowed: 0 to n = " +
-            std::to_string(n);
+      why = d::at(file, line) + "order m '" + printable(f[1]) +
+            "'; allowed: 0 to n = " + std::to_string(n);
       return false;
     }
     const auto i = static_cast<std::size_t>(dipole::detail::tri(n, m));
@@ -263,8 +267,9 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
     return false;
   }
   if (!ended) {
-    why = d::at(file, last_line) + "the file ends without its end line of 9s; allowed: a "
-                                   "truncated file is refused";
+    why = d::at(file, last_line) +
+          "the file ends without its end line of 9s; allowed: a "
+          "truncated file is refused";
     return false;
   }
   if (!d::complete(r, N, file, last_line, why)) return false;
@@ -309,8 +314,8 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
   }
   if (k == lines.size() || d::split(lines[k]).front() != "g/h") {
     why = (k == lines.size() ? file + ": no epoch line"
-                             : d::at(file, static_cast<int>(k) + 1) + "'" +
-                                   printable(lines[k]) + "' is not the epoch line") +
+                             : d::at(file, static_cast<int>(k) + 1) + "'" + printable(lines[k]) +
+                                   "' is not the epoch line") +
           "; allowed: `g/h n m 1900.0 ... 2025.0 2025-30` after the comments";
     return false;
   }
@@ -336,9 +341,10 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
   }
   const int step = num_epochs > 1 ? years[1] - years[0] : 0;
   for (int e = 1; e < num_epochs; ++e)
-    if (step <= 0 || years[static_cast<std::size_t>(e)] - years[static_cast<std::size_t>(e - 1)] !=
-                         step) {
-      why = d::at(file, epoch_line) + "epoch " + std::to_string(years[static_cast<std::size_t>(e)]) +
+    if (step <= 0 ||
+        years[static_cast<std::size_t>(e)] - years[static_cast<std::size_t>(e - 1)] != step) {
+      why = d::at(file, epoch_line) + "epoch " +
+            std::to_string(years[static_cast<std::size_t>(e)]) +
             " breaks the spacing; allowed: equally spaced, increasing epochs";
       return false;
     }
@@ -359,9 +365,9 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
     if (d::blank(lines[k])) continue;
     const auto f = d::split(lines[k]);
     if (static_cast<int>(f.size()) != 3 + columns) {
-      why = d::at(file, line) + std::to_string(f.size()) + " fields; allowed: " +
-            std::to_string(3 + columns) + " (`g|h n m`, " + std::to_string(num_epochs) +
-            " epochs, the SV)";
+      why = d::at(file, line) + std::to_string(f.size()) +
+            " fields; allowed: " + std::to_string(3 + columns) + " (`g|h n m`, " +
+            std::to_string(num_epochs) + " epochs, the SV)";
       return false;
     }
     if (f[0] != "g" && f[0] != "h") {
@@ -376,12 +382,14 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
       return false;
     }
     if (!d::small_integer(f[2], m) || m > n || (kind == 'h' && m == 0)) {
-      why = d::at(file, line) + "order m '" + printable(f[2]) + "'; allowed: " +
-            (kind == 'h' ? "1" : "0") + " to n = " + std::to_string(n);
+      why = d::at(file, line) + "order m '" + printable(f[2]) +
+            "'; allowed: " + (kind == 'h' ? "1" : "0") + " to n = " + std::to_string(n);
       return false;
     }
-    const std::size_t i = 2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (kind == 'h' ? 1U : 0U);
-    if (seen.size() <= i) seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
+    const std::size_t i =
+        2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (kind == 'h' ? 1U : 0U);
+    if (seen.size() <= i)
+      seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
     if (seen[i]) {
       why = d::at(file, line) + kind + " n " + std::to_string(n) + ", m " + std::to_string(m) +
             " a second time; allowed: each coefficient once";
