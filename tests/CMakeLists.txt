@@ -293,6 +293,8 @@ endforeach()
 # GP element sets (include/dipole/gp_elements.hpp): from a TLE, SGP4 from them, the refusals,
 # the UTC day count across the 2005-12-31 leap second against python-sgp4.
 dipole_add_catch_test(test_gp_elements test_gp_elements.cpp AREA test_sgp4_time_frames)
+# The Earth-orientation series (include/dipole/eop_series.hpp): interpolation, leap seconds.
+dipole_add_catch_test(test_eop_series test_eop_series.cpp AREA test_sgp4_time_frames)
 # Errors, statelessness, no allocation (counting operator new: without NDEBUG), float's cost.
 dipole_add_catch_test(test_sgp4_properties test_sgp4_properties.cpp NO_PCH)
 target_compile_options(test_sgp4_properties PRIVATE -UNDEBUG)

@@ -264,3 +264,55 @@ TEST_CASE("earth_orientation_at: TT, UT1 and the frame of one UTC instant",
   CHECK(bad_day.error.field == dipole::time_field::day);
   CHECK(std::isnan(bad_day.value.frame.omega_itrf[2]));
 }
+
+TEST_CASE("GCRF->ITRF with the celestial-pole offsets dX, dY against ERFA's CIO chain",
+          "[earth_orientation][erfa]") {
+  // ERFA's route for the offsets (SOFA cookbook "Earth attitude", section 5.5): eraXys06a's X,
+  // Y, s; X + dX, Y + dY into eraC2ixys; eraEra00; eraPom00 with eraSp00; eraC2tcio. Without
+  // offsets this is eraC2t06a.
+  dipole::test::random_utc draw(20261224ULL);
+  std::mt19937_64 rng(26);
+  std::uniform_real_distribution<double> pole_draw(-0.6 * dipole::rad_per_arcsec,
+                                                   0.6 * dipole::rad_per_arcsec);
+  // dX, dY up to 1 mas (Bulletin A's are a few tenths).
+  std::uniform_real_distribution<double> offset_draw(-1.0 * mas, 1.0 * mas);
+  double worst = 0, worst_effect = 0, smallest_effect = 1;
+  for (int k = 0; k < 2000; ++k) {
+    const instant at = erfa_instant(draw.next(), 0.1);
+    const dipole::polar_motion pm{pole_draw(rng), pole_draw(rng)};
+    const dipole::cip_offsets d{offset_draw(rng), offset_draw(rng)};
+    auto erfa_c2t = [&](double dx, double dy) {
+      double x = 0, y = 0, s = 0, rc2i[3][3], rpom[3][3], rc2t[3][3];
+      eraXys06a(at.tt.jd1, at.tt.jd2, &x, &y, &s);
+      eraC2ixys(x + dx, y + dy, s, rc2i);
+      eraPom00(pm.xp_rad, pm.yp_rad, eraSp00(at.tt.jd1, at.tt.jd2), rpom);
+      eraC2tcio(rc2i, eraEra00(at.ut1.jd1, at.ut1.jd2), rpom, rc2t);
+      return from_erfa(rc2t);
+    };
+    const Matrix3<double> erfa_with = erfa_c2t(d.dx_rad, d.dy_rad), erfa_without = erfa_c2t(0, 0);
+    const Matrix3<double> ours_with = dipole::gcrf_to_itrf(at.tt, at.ut1, pm, d);
+    const Matrix3<double> ours_without = dipole::gcrf_to_itrf(at.tt, at.ut1, pm);
+    worst = std::max(worst, rotation_angle(ours_with, erfa_with));
+    // The offsets' own effect, the rotation they add, on both sides.
+    const Matrix3<double> effect_ours = ours_with * ours_without.transpose();
+    const Matrix3<double> effect_erfa = erfa_with * erfa_without.transpose();
+    worst_effect = std::max(worst_effect, rotation_angle(effect_ours, effect_erfa));
+    smallest_effect = std::min(
+        smallest_effect, rotation_angle(effect_ours, Matrix3<double>::Identity()) /
+                             std::hypot(d.dx_rad, d.dy_rad));
+  }
+  std::printf("dX, dY vs ERFA's chain over 2000 instants: worst %.4f mas; the offsets' effect "
+              "agrees to %.3g rad; effect / |dXY| at least %.6f\n",
+              worst / mas, worst_effect, smallest_effect);
+  // The whole: as eraC2t06a without offsets (the 2000B nutation), 2 mas.
+  CHECK(worst <= 2.0 * mas);
+  // The offsets' effect: the same rotation on both sides, to second order in the models'
+  // 1 mas difference times dXY (1 mas x 1 mas = 2.4e-17 rad) and rounding: each element of
+  // the two 3x3 products (three terms each, of two rounded matrices) carries ~4 ulp = 4.4e-16,
+  // the Frobenius norm of nine such ~1.3e-15, times rotation_angle's 2 / (2 sqrt 2): 1e-15 a
+  // side, 2e-15 for the two.
+  CHECK(worst_effect <= 2e-15);
+  // And it is the offset itself: the pole turned by |dXY| (a lost or doubled offset would be 0
+  // or 2); s taken from the model's X, Y changes this by dX Y / 2 < 1e-11 rad.
+  CHECK(smallest_effect >= 0.999);
+}

@@ -43,6 +43,18 @@ struct polar_motion {
   double yp_rad = 0.0;
 };
 
+/// The celestial-pole offsets dX, dY [rad]: the observed CIP minus the IAU 2006/2000A model's,
+/// as coordinates in the GCRS (IERS Conventions (2010) section 5.5.4, eq. 5.26; IERS Bulletin A
+/// and the C04 series give them in mas, a few tenths at most: ~1 cm along a low orbit). Added to
+/// the CIP's X, Y before the CIO locator s is read (s from the model's X, Y, as ERFA's route
+/// eraXys06a + dX, dY -> eraC2ixys; the difference, dX Y / 2, is below 1e-11 rad). This
+/// library's CIP comes from IAU 2000B nutation, within 1.01 mas of 2000A: the offsets are
+/// applied to it all the same, so the pole moves by the observed offset.
+struct cip_offsets {
+  double dx_rad = 0.0;
+  double dy_rad = 0.0;
+};
+
 namespace detail {
 
 // The elementary rotations of the IERS Conventions (2010) chapter 5: R_i(a) rotates the axes
@@ -197,17 +209,19 @@ inline double cio_locator(const julian_date& tt, double x, double y) noexcept {
 
 /// GCRF -> CIRS (celestial intermediate reference system): the transpose of Q(t) of IERS
 /// Conventions (2010) eq. 5.10, i.e. R3(-s) times the rotation that takes the CIP (X, Y, Z) to
-/// the pole, with X, Y read from the NPB matrix (its third row is the CIP in the GCRS).
+/// the pole, with X, Y read from the NPB matrix (its third row is the CIP in the GCRS), plus
+/// the celestial-pole offsets dxy.
 template <class S = double>
-Matrix3<S> gcrf_to_cirs(const julian_date& tt) noexcept {
+Matrix3<S> gcrf_to_cirs(const julian_date& tt, const cip_offsets& dxy = {}) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   const Matrix3<double> npb = gcrf_to_true_of_date<double>(tt);
-  const double x = npb(2, 0), y = npb(2, 1);
+  const double x_model = npb(2, 0), y_model = npb(2, 1);
+  const double x = x_model + dxy.dx_rad, y = y_model + dxy.dy_rad;
   const double z = std::sqrt(1.0 - x * x - y * y);
   const double a = 1.0 / (1.0 + z);
   Matrix3<double> mt;  // transpose of eq. 5.10's matrix without its R3(s)
   mt << 1.0 - a * x * x, -a * x * y, -x, -a * x * y, 1.0 - a * y * y, -y, x, y, z;
-  return detail::to_scalar<S>(detail::rot3(-cio_locator(tt, x, y)) * mt);
+  return detail::to_scalar<S>(detail::rot3(-cio_locator(tt, x_model, y_model)) * mt);
 }
 
 /// TIRS -> ITRF, the polar-motion matrix W^T = R1(-yp) R2(-xp) R3(s') with the TIO locator
@@ -222,13 +236,14 @@ Matrix3<S> tirs_to_itrf(const julian_date& tt, const polar_motion& pm = {}) noex
 
 /// GCRF -> ITRF: W^T R3(ERA) Q^T (IERS Conventions (2010) eq. 5.1), with TT for precession and
 /// nutation and UT1 for the rotation. Within ~1 mas of the IAU 2006/2000A transformation
-/// (ERFA eraC2t06a) over 1980-2050.
+/// (ERFA eraC2t06a) over 1980-2050; with the celestial-pole offsets dxy, of the same with
+/// them added to the CIP (eraXys06a + dX, dY, eraC2ixys, eraC2tcio).
 template <class S = double>
-Matrix3<S> gcrf_to_itrf(const julian_date& tt, const julian_date& ut1,
-                        const polar_motion& pm = {}) noexcept {
+Matrix3<S> gcrf_to_itrf(const julian_date& tt, const julian_date& ut1, const polar_motion& pm = {},
+                        const cip_offsets& dxy = {}) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   const Matrix3<double> m = tirs_to_itrf<double>(tt, pm) * detail::rot3(earth_rotation_angle(ut1)) *
-                            gcrf_to_cirs<double>(tt);
+                            gcrf_to_cirs<double>(tt, dxy);
   return detail::to_scalar<S>(m);
 }
 
@@ -312,12 +327,13 @@ struct earth_frame {
   }
 };
 
-/// The GCRF -> ITRF frame at an instant (TT and UT1 of the same instant).
+/// The GCRF -> ITRF frame at an instant (TT and UT1 of the same instant), with polar motion and
+/// the celestial-pole offsets.
 template <class S = double>
 earth_frame<S> earth_frame_at(const julian_date& tt, const julian_date& ut1,
-                              const polar_motion& pm = {}) noexcept {
+                              const polar_motion& pm = {}, const cip_offsets& dxy = {}) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
-  return {gcrf_to_itrf<S>(tt, ut1, pm), earth_angular_velocity_itrf<S>(tt, pm)};
+  return {gcrf_to_itrf<S>(tt, ut1, pm, dxy), earth_angular_velocity_itrf<S>(tt, pm)};
 }
 
 /// The TEME -> ITRF frame at an instant: the same structure with the rotation R_pm R3(GMST82)
@@ -340,7 +356,7 @@ template <class S = double>
 struct earth_orientation_instant {
   julian_date tt;        ///< TT of the instant
   julian_date ut1;       ///< UT1 of the instant
-  earth_frame<S> frame;  ///< earth_frame_at(tt, ut1, pm)
+  earth_frame<S> frame;  ///< earth_frame_at(tt, ut1, pm, dxy)
 };
 
 /// The Earth's orientation at a UTC instant (a UTC Julian date as utc_to_julian_date gives it)
@@ -348,10 +364,12 @@ struct earth_orientation_instant {
 /// earth_frame_at(tt, ut1, pm), so that the two dates, both plain julian_date, cannot be swapped
 /// (a swap is TT - UT1 ~ 69 s of rotation, 0.29 deg, ~35 km along a low orbit). Errors: those of
 /// utc_to_tt and utc_to_ut1 (dUT1, the date, the table); then tt, ut1 and the frame are NaN.
+/// With a series of the IERS's values instead of constants: dipole/eop_series.hpp.
 template <class S = double>
 time_result<earth_orientation_instant<S>> earth_orientation_at(
     const julian_date& utc, double dut1_s = 0.0, const polar_motion& pm = {},
-    const leap_second_table& table = default_leap_seconds()) noexcept {
+    const leap_second_table& table = default_leap_seconds(),
+    const cip_offsets& dxy = {}) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   time_result<earth_orientation_instant<S>> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -368,7 +386,7 @@ time_result<earth_orientation_instant<S>> earth_orientation_at(
     out.error = ut1.error;
     return out;
   }
-  out.value = {tt.value, ut1.value, earth_frame_at<S>(tt.value, ut1.value, pm)};
+  out.value = {tt.value, ut1.value, earth_frame_at<S>(tt.value, ut1.value, pm, dxy)};
   return out;
 }
 

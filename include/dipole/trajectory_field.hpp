@@ -36,6 +36,7 @@
 #include <utility>
 
 #include "dipole/earth_orientation.hpp"
+#include "dipole/eop_series.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
 #include "dipole/ned.hpp"
@@ -50,16 +51,21 @@ enum class state_frame : unsigned char { gcrf, eme2000, teme, itrf };
 /// The frame of the field components.
 enum class field_frame : unsigned char { gcrf, teme, itrf, ned, orbit };
 
-/// The Earth-orientation inputs: dUT1 = UT1 - UTC [s] (|dUT1| < 0.9 s) and polar motion.
+/// The Earth-orientation inputs: dUT1 = UT1 - UTC [s] (|dUT1| < 0.9 s) and polar motion as
+/// constants, or a series of the IERS's values (dipole/eop_series.hpp, validated by the
+/// caller), interpolated at each sample, with its celestial-pole offsets where it has them. A
+/// series that is not empty replaces the constants.
 struct earth_orientation_inputs {
   double dut1_s = 0.0;
   polar_motion pm{};
+  eop_series series{};
 };
 
 /// Why a sample has no field.
 enum class trajectory_field_problem : unsigned char {
   none,
   bad_time,                ///< the UTC instant or dUT1 is refused (see `time`)
+  outside_eop_series,      ///< the instant is outside the Earth-orientation series (see `eop`)
   year_not_valid,          ///< the model does not accept the sample's decimal year
   state_not_finite,        ///< a position or velocity component is NaN or infinite
   attitude_not_available,  ///< the body frame's attitude cannot be had then (body_field.hpp)
@@ -69,6 +75,8 @@ constexpr const char* to_string(trajectory_field_problem p) noexcept {
   switch (p) {
     case trajectory_field_problem::none: return "ok";
     case trajectory_field_problem::bad_time: return "the time is refused";
+    case trajectory_field_problem::outside_eop_series:
+      return "the time is outside the Earth-orientation series";
     case trajectory_field_problem::year_not_valid:
       return "the decimal year is outside the model's validity";
     case trajectory_field_problem::state_not_finite: return "the state must be finite";
@@ -78,14 +86,15 @@ constexpr const char* to_string(trajectory_field_problem p) noexcept {
   return "unknown";
 }
 
-/// The error value: the problem, the time error behind bad_time, and for year_not_valid the
-/// year and the years the model accepts.
+/// The error value: the problem, the time error behind bad_time, the series' error behind
+/// outside_eop_series, and for year_not_valid the year and the years the model accepts.
 struct trajectory_field_error {
   trajectory_field_problem problem = trajectory_field_problem::none;
   time_error time{};
   double decimal_year = 0.0;
   double valid_from_year = 0.0;
   double valid_until_year = 0.0;
+  eop_error eop{};
 
   constexpr bool ok() const noexcept { return problem == trajectory_field_problem::none; }
 };
@@ -104,27 +113,41 @@ struct trajectory_field_sample {
   constexpr bool ok() const noexcept { return error.ok(); }
 };
 
-/// The instants a sample needs, from its UTC Julian date: TT, UT1 and the decimal year.
+/// The instants a sample needs, from its UTC Julian date: TT, UT1 and the decimal year, and the
+/// polar motion and celestial-pole offsets at the instant.
 struct sample_instant {
   julian_date tt{};
   julian_date ut1{};
   double decimal_year = 0.0;
+  polar_motion pm{};
+  cip_offsets dxy{};
   time_error error{};
+  eop_error eop{};  ///< the series' refusal of the instant (outside its span)
 
-  constexpr bool ok() const noexcept { return error.ok(); }
+  constexpr bool ok() const noexcept { return error.ok() && eop.ok(); }
 };
 
 /// utc_to_tt, utc_to_ut1 and decimal_year of utc (the same values and the same first error: the
-/// date's, then dUT1's), from one split of the date into its UTC day and seconds.
+/// date's, then dUT1's, or the series'), from one split of the date into its UTC day and
+/// seconds; dUT1, polar motion and dX, dY from eo's series where it has one.
 inline sample_instant instant_from_utc(const julian_date& utc,
                                        const earth_orientation_inputs& eo) noexcept {
   sample_instant out;
   const leap_second_table table = default_leap_seconds();
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) return out.error = s.error, out;
-  if (const time_error e = validate_dut1(eo.dut1_s); !e.ok()) return out.error = e, out;
+  double dut1_s = eo.dut1_s;
+  out.pm = eo.pm;
+  if (eo.series.size > 0) {
+    const eop_result<eop_values> v = detail::eop_at(eo.series, s.value.mjd, s.value.seconds, table);
+    if (!v.ok()) return out.eop = v.error, out;
+    dut1_s = v.value.dut1_s;
+    out.pm = v.value.pm;
+    out.dxy = v.value.dxy;  // zero where the series has none
+  }
+  if (const time_error e = validate_dut1(dut1_s); !e.ok()) return out.error = e, out;
   out.tt = tai_to_tt(detail::tai_from_split(s.value));
-  out.ut1 = detail::ut1_from_split(s.value, eo.dut1_s);
+  out.ut1 = detail::ut1_from_split(s.value, dut1_s);
   out.decimal_year = detail::decimal_year_from_split(s.value);
   return out;
 }
@@ -163,6 +186,7 @@ struct trajectory_frames {
   earth_frame<S> ef{Matrix3<S>::Identity(), Vector3<S>::Zero()};
   Vector3<S> r_I = Vector3<S>::Zero(), v_I = Vector3<S>::Zero();
   julian_date tt{}, ut1{};
+  polar_motion pm{};  ///< the sample's (the constant or the series' value)
 };
 
 /// The sample up to its field: out's error (if any), decimal year, ITRF state and geodetic
@@ -181,12 +205,15 @@ trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& u
   }
   const sample_instant when = instant_from_utc(utc, eo);
   if (!when.ok()) {
-    out.error.problem = trajectory_field_problem::bad_time;
+    out.error.problem = when.error.ok() ? trajectory_field_problem::outside_eop_series
+                                        : trajectory_field_problem::bad_time;
     out.error.time = when.error;
+    out.error.eop = when.eop;
     return fr;
   }
   fr.tt = when.tt;
   fr.ut1 = when.ut1;
+  fr.pm = when.pm;
   out.decimal_year = when.decimal_year;
   const field_model_check valid = model.check(when.decimal_year);
   if (!valid.ok()) {
@@ -203,7 +230,7 @@ trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& u
   const bool gcrf_used = in_frame == state_frame::gcrf || in_frame == state_frame::eme2000 ||
                          out_frame == field_frame::gcrf || out_frame == field_frame::orbit;
   earth_frame<S>& ef = fr.ef;
-  if (gcrf_used) ef = earth_frame_at<S>(when.tt, when.ut1, eo.pm);
+  if (gcrf_used) ef = earth_frame_at<S>(when.tt, when.ut1, when.pm, when.dxy);
   Vector3<S> r_I = r_m, v_I = v_m_s, r_E = r_m, v_E = v_m_s;
   switch (in_frame) {
     case state_frame::eme2000: {
@@ -217,7 +244,7 @@ trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& u
       v_E = ef.velocity_itrf(r_I, v_I);
       break;
     case state_frame::teme: {
-      const earth_frame<S> tf = teme_frame_at<S>(when.tt, when.ut1, eo.pm);
+      const earth_frame<S> tf = teme_frame_at<S>(when.tt, when.ut1, when.pm);
       r_E = tf.position_itrf(r_m);
       v_E = tf.velocity_itrf(r_m, v_m_s);
       if (gcrf_used) r_I = ef.position_gcrf(r_E), v_I = ef.velocity_gcrf(r_E, v_E);
@@ -242,7 +269,6 @@ trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& u
 template <class S>
 void trajectory_finish(const trajectory_frames<S>& fr, const Vector3<S>& B_E,
                        const Vector3<S>& dB_E, field_frame out_frame, bool want_rate,
-                       const earth_orientation_inputs& eo,
                        trajectory_field_sample<S>& out) noexcept {
   const earth_frame<S>& ef = fr.ef;
   const Vector3<S>& w_E = ef.omega_itrf;
@@ -256,7 +282,7 @@ void trajectory_finish(const trajectory_frames<S>& fr, const Vector3<S>& B_E,
       if (want_rate) out.dB_dt_T_s = ef.gcrf_to_itrf.transpose() * (dB_E + w_E.cross(B_E));
       break;
     case field_frame::teme: {
-      const earth_frame<S> tf = teme_frame_at<S>(fr.tt, fr.ut1, eo.pm);
+      const earth_frame<S> tf = teme_frame_at<S>(fr.tt, fr.ut1, fr.pm);
       out.B_T = tf.gcrf_to_itrf.transpose() * B_E;  // gcrf_to_itrf holds TEME -> ITRF here
       if (want_rate)
         out.dB_dt_T_s = tf.gcrf_to_itrf.transpose() * (dB_E + tf.omega_itrf.cross(B_E));
@@ -328,7 +354,7 @@ trajectory_field_sample<S> field_along_trajectory(
   } else {
     B_E = model.field_E(out.decimal_year, out.r_itrf_m);
   }
-  detail::trajectory_finish<S>(fr, B_E, dB_E, out_frame, want_rate, eo, out);
+  detail::trajectory_finish<S>(fr, B_E, dB_E, out_frame, want_rate, out);
   return out;
 }
 
@@ -374,7 +400,7 @@ void field_along_trajectory_batch(const Model& model, std::size_t count, const j
     for (std::size_t q = 0; q < g; ++q) {
       const std::size_t j = index[q];
       detail::trajectory_finish<S>(fr[j], Vector3<S>(x[q], y[q], z[q]), Vector3<S>::Zero(),
-                                   out_frame, false, eo, out[from + j]);
+                                   out_frame, false, out[from + j]);
     }
   }
 }
