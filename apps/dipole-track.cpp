@@ -179,6 +179,8 @@ struct run_context {
   /// --all: the sets, each plan.count rows, object after object; the rows start with the
   /// catalogue number. Null otherwise.
   const std::vector<gp_object>* objects = nullptr;
+  /// Lines for standard error once every check has passed (--eop's predictions).
+  std::string notes;
 
   std::int64_t rows() const {
     return objects ? plan.count * std::int64_t(objects->size()) : plan.count;
@@ -375,6 +377,12 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
 
 /// The model, its validity at the rows `checked` (each object's first and last: decimal years
 /// increase along a grid), then the output: the header and the rows, committed at the end.
+/// The note for --eop values that are predictions (the IERS files end with them).
+std::string eop_predicted_note(const track_options& opt) {
+  return std::string(program) + ": note: --eop " + opt.eop +
+         ": the last samples use predicted values (flag P)\n";
+}
+
 int write_output(const dipole::io::app_info& info, const track_options& opt, const run_context& ctx,
                  const std::string& header, const std::vector<std::int64_t>& checked,
                  const std::string& path, int max_degree) {
@@ -405,6 +413,7 @@ int write_output(const dipole::io::app_info& info, const track_options& opt, con
                                        io::shortest(check.valid_until_year));
   }
 
+  if (!ctx.notes.empty()) std::fputs(ctx.notes.c_str(), stderr);
   io::output_target out;
   std::string why;
   if (!out.open(opt.output, why)) {
@@ -563,8 +572,23 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
   }
   ephemeris eph;  // no states: each set's SGP4 gives them
   eph.path = path;
-  const dipole::earth_orientation_inputs eo{
-      opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
+  // The Earth orientation: the constants, or --eop's series over --start to --stop.
+  io::eop_table eop_table;
+  dipole::earth_orientation_inputs eo;
+  if (!io::track_earth_orientation(opt, eop_table, eo, why)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 2;
+  }
+  bool eop_predicted = false;
+  for (const dipole::tai_instant& at : {start, stop}) {
+    const tai_seconds when = dipole::split(at);
+    bool predicted = false;
+    if (const std::string e =
+            io::track_eop_time_error(opt, eo, utc_jd(when), text_of(when), predicted);
+        !e.empty())
+      return io::usage_error(info, e);
+    eop_predicted = eop_predicted || predicted;
+  }
   const io::sensor_setup no_sensor;
   run_context ctx{eph,
                   plan,
@@ -579,6 +603,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
                   false,
                   &no_sensor};
   ctx.objects = &kept;
+  if (eop_predicted) ctx.notes = eop_predicted_note(opt);
   std::vector<std::int64_t> checked;  // each set's first and last rows
   for (std::size_t i = 0; i < kept.size(); ++i)
     checked.insert(checked.end(),
@@ -698,8 +723,23 @@ int main(int argc, char** argv) {
   if (plan.count == 0)
     return io::usage_error(info, "no sample between --start and --stop in " + path);
 
-  const dipole::earth_orientation_inputs eo{
-      opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
+  // The Earth orientation: the constants, or --eop's series, every sample within it.
+  io::eop_table eop_table;
+  dipole::earth_orientation_inputs eo;
+  if (!io::track_earth_orientation(opt, eop_table, eo, why)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 2;
+  }
+  bool eop_predicted = false;
+  for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {  // times increase: the two ends
+    const tai_seconds when = instant_at(eph, plan.time(eph, k));
+    bool predicted = false;
+    if (const std::string e =
+            io::track_eop_time_error(opt, eo, utc_jd(when), text_of(when), predicted);
+        !e.empty())
+      return io::usage_error(info, e);
+    eop_predicted = eop_predicted || predicted;
+  }
   // The attitude and the magnetometer: every sample within the attitude's span.
   io::sensor_setup sensor;
   if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why)) return io::usage_error(info, why);
@@ -725,18 +765,19 @@ int main(int argc, char** argv) {
     npy_fields = io::npy_fields_of_csv_header(header);
     npy_fields[0].type = io::npy_type::datetime64_us;  // utc
   }
-  const run_context ctx{eph,
-                        plan,
-                        *io::track_field_frame(opt.frame),  // a word of the flag's own list
-                        opt.rate,
-                        eo,
-                        opt.format == "npy",
-                        npy_fields,
-                        from_tle ? &tle : nullptr,
-                        sgp4 ? &*sgp4 : nullptr,
-                        tle_opt.states_only,
-                        body,
-                        &sensor};
+  run_context ctx{eph,
+                  plan,
+                  *io::track_field_frame(opt.frame),  // a word of the flag's own list
+                  opt.rate,
+                  eo,
+                  opt.format == "npy",
+                  npy_fields,
+                  from_tle ? &tle : nullptr,
+                  sgp4 ? &*sgp4 : nullptr,
+                  tle_opt.states_only,
+                  body,
+                  &sensor};
+  if (eop_predicted) ctx.notes = eop_predicted_note(opt);
 
   return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree);
 }

@@ -408,6 +408,8 @@ if(_dipole_have_apps AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
   dipole_add_catch_test(test_dipole_track test_dipole_track.cpp AREA test_tools)
   # --tle: python-sgp4's states (tests/data) through ERFA's GMST82 and GeographicLib's IGRF-14.
   dipole_add_catch_test(test_dipole_track_tle test_dipole_track_tle.cpp AREA test_tools)
+  # --eop: each row against the run with the instant's values as constants, dX, dY by ERFA.
+  dipole_add_catch_test(test_dipole_track_eop test_dipole_track_eop.cpp AREA test_tools)
   target_include_directories(test_tools SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_tools PRIVATE "${DIPOLE_ERFA_LIBRARY}"

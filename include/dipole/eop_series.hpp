@@ -168,8 +168,8 @@ inline eop_result<eop_values> eop_at(const eop_series& series, long mjd, double 
                  first, last, {}};
     return out;
   }
-  if (n == 1) {  // a single entry: only its own midnight (at_last)
-    const eop_entry& a = e[0];
+  if (at_last) {  // the last entry's own midnight: its values as they are
+    const eop_entry& a = e[n - 1];
     out.value.dut1_s = a.dut1_s;
     out.value.pm = {a.xp_rad, a.yp_rad};
     out.value.has_dxy = std::isfinite(a.dx_rad) && std::isfinite(a.dy_rad);
@@ -178,8 +178,7 @@ inline eop_result<eop_values> eop_at(const eop_series& series, long mjd, double 
     out.value.predicted = a.predicted;
     return out;
   }
-  // lo: the last entry with e[lo].mjd <= mjd, below the last one (binary search; the last
-  // entry's own midnight is taken as the end of the last interval, f = 1).
+  // lo: the last entry with e[lo].mjd <= mjd (binary search; e[0].mjd <= mjd < e[n-1].mjd).
   std::size_t lo = 0, hi = n - 1;
   while (hi - lo > 1) {
     const std::size_t mid = lo + (hi - lo) / 2;

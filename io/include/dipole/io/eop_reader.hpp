@@ -157,10 +157,17 @@ bool for_each_line(std::string_view text, F&& f) {
   return true;
 }
 
-/// The entry appended in day order (and days before 1972 left out).
+/// The largest |x_p|, |y_p| accepted [arcsec], as dipole-track's --xp-arcsec, --yp-arcsec: the
+/// pole has stayed within 0.6 arcsec of the reference since 1900.
+constexpr double max_abs_pole_arcsec = 2.0;
+
+/// The entry appended in day order (and days before 1972 left out); columns for the messages.
+struct value_columns {
+  std::size_t mjd, xp, yp, dut1;
+};
 inline bool append(eop_table& out, const dipole::eop_entry& e, const std::string& file,
-                   std::size_t line, std::size_t mjd_column, std::size_t dut1_column,
-                   std::string& why) {
+                   std::size_t line, const value_columns& c, std::string& why) {
+  const std::size_t mjd_column = c.mjd, dut1_column = c.dut1;
   if (e.mjd < dipole::tai_origin_mjd) return true;
   if (!out.entries.empty() && !(e.mjd > out.entries.back().mjd))
     return fail(why, file, line, mjd_column,
@@ -170,6 +177,15 @@ inline bool append(eop_table& out, const dipole::eop_entry& e, const std::string
   if (!(e.dut1_s < dipole::max_abs_dut1_s && e.dut1_s > -dipole::max_abs_dut1_s))
     return fail(why, file, line, dut1_column, "UT1-UTC " + shortest(e.dut1_s) + " s",
                 "|UT1-UTC| < 0.9 s");
+  const double limit = max_abs_pole_arcsec * dipole::rad_per_arcsec;
+  if (!(std::fabs(e.xp_rad) <= limit))
+    return fail(why, file, line, c.xp,
+                "x_p " + shortest(e.xp_rad / dipole::rad_per_arcsec) + " arcsec",
+                "|x_p| <= 2 arcsec");
+  if (!(std::fabs(e.yp_rad) <= limit))
+    return fail(why, file, line, c.yp,
+                "y_p " + shortest(e.yp_rad / dipole::rad_per_arcsec) + " arcsec",
+                "|y_p| <= 2 arcsec");
   out.entries.push_back(e);
   return true;
 }
@@ -256,7 +272,10 @@ inline bool read_iers_finals(std::string_view text, const std::string& file, boo
       e.dy_rad = (nut_b ? dyb : dya) * mas;
     }
     e.predicted = (!ut1_b && ut1_flag == 'P') || (!pm_b && pm_flag == 'P');
-    return append(out, e, file, n, 8, ut1_b ? 155 : 59, why);
+    return append(out, e, file, n,
+                  {8, pm_b ? std::size_t(135) : 19, pm_b ? std::size_t(145) : 38,
+                   ut1_b ? std::size_t(155) : 59},
+                  why);
   });
   return ok && finish(out, file, why);
 }
@@ -279,19 +298,19 @@ inline bool read_iers_c04(std::string_view text, const std::string& file, eop_ta
     if (yr < 1900 || yr > 9999)
       return fail(why, file, n, 1, "year " + std::to_string(yr), "1900 to 9999");
     dipole::eop_entry e;
-    double x = 0, y = 0, dx = 0, dy_ = 0, lod = 0, rate = 0;
+    double x_as = 0, y_as = 0, dx_as = 0, dy_as = 0, lod = 0, rate = 0;  // arcsec, s
     if (!r.day(17, 26, int(yr), int(mo), int(dy), e.mjd) ||
-        !r.real(27, 38, "x_p", false, x) || !r.real(39, 50, "y_p", false, y) ||
-        !r.real(51, 62, "UT1-UTC", false, e.dut1_s) || !r.real(63, 74, "dX", false, dx) ||
-        !r.real(75, 86, "dY", false, dy_) || !r.real(87, 98, "x_p rate", false, rate) ||
+        !r.real(27, 38, "x_p", false, x_as) || !r.real(39, 50, "y_p", false, y_as) ||
+        !r.real(51, 62, "UT1-UTC", false, e.dut1_s) || !r.real(63, 74, "dX", false, dx_as) ||
+        !r.real(75, 86, "dY", false, dy_as) || !r.real(87, 98, "x_p rate", false, rate) ||
         !r.real(99, 110, "y_p rate", false, rate) || !r.real(111, 122, "LOD", false, lod))
       return false;
-    e.xp_rad = x * dipole::rad_per_arcsec;
-    e.yp_rad = y * dipole::rad_per_arcsec;
-    e.dx_rad = dx * dipole::rad_per_arcsec;
-    e.dy_rad = dy_ * dipole::rad_per_arcsec;
+    e.xp_rad = x_as * dipole::rad_per_arcsec;
+    e.yp_rad = y_as * dipole::rad_per_arcsec;
+    e.dx_rad = dx_as * dipole::rad_per_arcsec;
+    e.dy_rad = dy_as * dipole::rad_per_arcsec;
     e.lod_s = lod;
-    return append(out, e, file, n, 17, 51, why);
+    return append(out, e, file, n, {17, 27, 39, 51}, why);
   });
   return ok && finish(out, file, why);
 }
@@ -374,7 +393,7 @@ inline bool read_celestrak_eop_csv(
     e.dx_rad = dx * dipole::rad_per_arcsec;
     e.dy_rad = dy * dipole::rad_per_arcsec;
     e.predicted = field[11] == "P";
-    return append(out, e, file, n, column[1], column[4], why);
+    return append(out, e, file, n, {column[1], column[2], column[3], column[4]}, why);
   });
   return ok && finish(out, file, why);
 }

@@ -169,7 +169,8 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
       return std::string(name) + " applies to --all; allowed: with --gp FILE --all";
   if (was_given(given, "--states-only"))
     for (const char* name :
-         {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec"})
+         {"--model", "--max-degree", "--frame", "--rate", "--dut1", "--xp-arcsec", "--yp-arcsec",
+          "--eop"})
       if (was_given(given, name))
         return std::string(name) +
                " applies to the field; --states-only writes TEME states only; allowed: without it";

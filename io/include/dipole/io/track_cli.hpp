@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dipole/constants.hpp"
+#include "dipole/io/eop_reader.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/named.hpp"
@@ -25,6 +26,7 @@ struct track_options {
   std::string frame = "itrf";
   bool rate = false;
   double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
+  std::string eop;  ///< --eop: an Earth-orientation file (dipole/io/eop_reader.hpp)
   std::string output;
   std::int64_t threads = 0;
   std::string format = "csv";
@@ -109,6 +111,11 @@ inline std::vector<flag> track_flags(track_options& o) {
                    real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
                              o.yp_arcsec)
                        .help("polar motion y (IERS Bulletin A)"),
+                   text_flag("--eop", "an IERS finals2000A, EOP 20 C04 or CelesTrak EOP CSV path",
+                             o.eop)
+                       .help("UT1 - UTC, polar motion and dX, dY from FILE, interpolated at "
+                             "each sample (instead of the three constants)",
+                             "the constants"),
                }),
        section("Output",
                {
@@ -153,7 +160,49 @@ inline std::string track_column_header(const std::string& frame, bool rate, bool
 /// need no input file.
 inline std::string track_model_options_error(const track_options& opt,
                                              const std::vector<std::string>& given) {
+  if (was_given(given, "--eop"))
+    for (const char* name : {"--dut1", "--xp-arcsec", "--yp-arcsec"})
+      if (was_given(given, name))
+        return std::string("--eop and ") + name +
+               " are exclusive; allowed: the file's values or the constants";
   return max_degree_for_model_error(opt.model, was_given(given, "--max-degree"), opt.max_degree);
+}
+
+/// The Earth-orientation inputs of the options: the constants, or with --eop the series of the
+/// file, read into `table` (which the inputs view: it must outlive them). False and why for a
+/// file that cannot be read.
+inline bool track_earth_orientation(const track_options& opt, eop_table& table,
+                                    dipole::earth_orientation_inputs& eo, std::string& why) {
+  eo = {opt.dut1_s,
+        {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec},
+        {}};
+  if (opt.eop.empty()) return true;
+  if (!read_eop_file(opt.eop, table, why)) return false;
+  eo.series = table.series();
+  return true;
+}
+
+/// Why the sample at the UTC date `utc` (written `utc_text`) has no Earth orientation in
+/// --eop's series (empty if it has, or without --eop); `predicted` is set where its values are
+/// predictions.
+inline std::string track_eop_time_error(const track_options& opt,
+                                        const dipole::earth_orientation_inputs& eo,
+                                        const dipole::julian_date& utc,
+                                        const std::string& utc_text, bool& predicted) {
+  predicted = false;
+  if (eo.series.size == 0) return {};
+  const dipole::eop_result<dipole::eop_values> v = dipole::eop_values_at(eo.series, utc);
+  predicted = v.ok() && v.value.predicted;
+  if (v.ok() || v.error.problem != dipole::eop_problem::outside) return {};
+  const dipole::calendar_date a = dipole::date_from_mjd(v.error.first_mjd);
+  const dipole::calendar_date b = dipole::date_from_mjd(v.error.last_mjd);
+  char span[96];
+  std::snprintf(span, sizeof span, "MJD %ld to %ld (%04d-%02d-%02d to %04d-%02d-%02d)",
+                v.error.first_mjd, v.error.last_mjd, a.year, a.month, a.day, b.year, b.month,
+                b.day);
+  return "--eop " + opt.eop + ": the time " + utc_text +
+         " is outside its Earth-orientation series, " + span +
+         "; allowed: times within the file's days";
 }
 
 /// The degree the spherical-harmonic model is truncated at: --max-degree, or the model's own.
