@@ -118,6 +118,8 @@ dipole_add_catch_test(test_gp_formats test_gp_formats.cpp AREA test_io)
 
 # The Earth-orientation readers (io/include/dipole/io/eop_reader.hpp) against astropy's values.
 dipole_add_catch_test(test_eop_reader test_eop_reader.cpp AREA test_io)
+# The leap-second readers (leap_second_reader.hpp, sha1.hpp): IERS and IETF files.
+dipole_add_catch_test(test_leap_second_reader test_leap_second_reader.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
   set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")

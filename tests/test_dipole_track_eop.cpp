@@ -47,10 +47,11 @@ std::vector<epoch_state> orbit(const std::vector<std::string>& utc) {
     dipole::tai_instant t;
     REQUIRE(dipole::parse_instant(u, dipole::time_scale::utc, {}, t).ok());
     const double a = n * dipole::seconds_between(t0, t);
-    epoch_state s{u,
-                  {r * std::cos(a), r * std::sin(a) * std::cos(inc), r * std::sin(a) * std::sin(inc)},
-                  {-r * n * std::sin(a), r * n * std::cos(a) * std::cos(inc),
-                   r * n * std::cos(a) * std::sin(inc)}};
+    epoch_state s{
+        u,
+        {r * std::cos(a), r * std::sin(a) * std::cos(inc), r * std::sin(a) * std::sin(inc)},
+        {-r * n * std::sin(a), r * n * std::cos(a) * std::cos(inc),
+         r * n * std::cos(a) * std::sin(inc)}};
     out.push_back(s);
   }
   return out;
@@ -124,10 +125,10 @@ void check_chain(const std::vector<std::string>& epochs, const std::string& eop,
       REQUIRE(v.ok());
       const double xp_as = v.value.pm.xp_rad / dipole::rad_per_arcsec;
       const double yp_as = v.value.pm.yp_rad / dipole::rad_per_arcsec;
-      const auto alone = track({"--ephemeris", eph.path, "--frame", frame, "--start", epochs[k],
-                                "--stop", epochs[k], "--dut1", dipole::io::shortest(v.value.dut1_s),
-                                "--xp-arcsec", dipole::io::shortest(xp_as), "--yp-arcsec",
-                                dipole::io::shortest(yp_as)});
+      const auto alone =
+          track({"--ephemeris", eph.path, "--frame", frame, "--start", epochs[k], "--stop",
+                 epochs[k], "--dut1", dipole::io::shortest(v.value.dut1_s), "--xp-arcsec",
+                 dipole::io::shortest(xp_as), "--yp-arcsec", dipole::io::shortest(yp_as)});
       INFO(epochs[k] << " " << alone.err);
       REQUIRE(alone.status == 0);
       const dipole::test::table one = dipole::test::parse_csv(alone.out);
@@ -159,11 +160,11 @@ void check_chain(const std::vector<std::string>& epochs, const std::string& eop,
       // 3 |B| / r (a dipole's, 0.03 nT/m here), plus for GCRF components the rotation by
       // |dXY| of B (< 3e-5 nT).
       double dB = 0, B = 0;
-      for (int i = 0; i < 3; ++i) dB = std::hypot(dB, a.B_T[i] - b.B_T[i]), B = std::hypot(B, a.B_T[i]);
+      for (int i = 0; i < 3; ++i)
+        dB = std::hypot(dB, a.B_T[i] - b.B_T[i]), B = std::hypot(B, a.B_T[i]);
       const double r_m = 6798e3;
-      const double allowed_T = 1e-13 + (dxdy ? 3.0 * B / r_m * moved_m +
-                                                   std::hypot(dx, dy) * B
-                                             : 0.0);
+      const double allowed_T =
+          1e-13 + (dxdy ? 3.0 * B / r_m * moved_m + std::hypot(dx, dy) * B : 0.0);
       CHECK(dB <= allowed_T);
     }
   }
@@ -196,8 +197,8 @@ TEST_CASE("dipole-track --eop with dX, dY: the rows move by ERFA's effect of the
 
 TEST_CASE("dipole-track --eop: refusals (exit 2, one line, no output file)", "[track][eop]") {
   dipole::test::temp_file eph("eop-eph");
-  dipole::test::write_text(eph.path, ephemeris_csv(orbit({"2027-01-31T00:00:00Z",
-                                                          "2027-01-31T00:00:01Z"})));
+  dipole::test::write_text(eph.path,
+                           ephemeris_csv(orbit({"2027-01-31T00:00:00Z", "2027-01-31T00:00:01Z"})));
   dipole::test::temp_file bad("eop-bad");
   std::string text = dipole::test::slurp(finals_2000a);
   text[16] = 'X';  // line 1, column 17: the polar-motion flag
@@ -228,8 +229,8 @@ TEST_CASE("dipole-track --eop: refusals (exit 2, one line, no output file)", "[t
     CHECK(stat(out_path.c_str(), &st) != 0);
   }
   // The last day's own midnight is inside; its values are predictions, and a note says so.
-  const auto last = track({"--ephemeris", eph.path, "--stop", "2027-01-31T00:00:00Z", "--eop",
-                           finals_2000a});
+  const auto last =
+      track({"--ephemeris", eph.path, "--stop", "2027-01-31T00:00:00Z", "--eop", finals_2000a});
   CHECK(last.status == 0);
   CHECK(last.err == "dipole-track: note: --eop " + finals_2000a +
                         ": the last samples use predicted values (flag P)\n");

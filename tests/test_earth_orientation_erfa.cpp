@@ -297,13 +297,14 @@ TEST_CASE("GCRF->ITRF with the celestial-pole offsets dX, dY against ERFA's CIO 
     const Matrix3<double> effect_ours = ours_with * ours_without.transpose();
     const Matrix3<double> effect_erfa = erfa_with * erfa_without.transpose();
     worst_effect = std::max(worst_effect, rotation_angle(effect_ours, effect_erfa));
-    smallest_effect = std::min(
-        smallest_effect, rotation_angle(effect_ours, Matrix3<double>::Identity()) /
-                             std::hypot(d.dx_rad, d.dy_rad));
+    smallest_effect =
+        std::min(smallest_effect, rotation_angle(effect_ours, Matrix3<double>::Identity()) /
+                                      std::hypot(d.dx_rad, d.dy_rad));
   }
-  std::printf("dX, dY vs ERFA's chain over 2000 instants: worst %.4f mas; the offsets' effect "
-              "agrees to %.3g rad; effect / |dXY| at least %.6f\n",
-              worst / mas, worst_effect, smallest_effect);
+  std::printf(
+      "dX, dY vs ERFA's chain over 2000 instants: worst %.4f mas; the offsets' effect "
+      "agrees to %.3g rad; effect / |dXY| at least %.6f\n",
+      worst / mas, worst_effect, smallest_effect);
   // The whole: as eraC2t06a without offsets (the 2000B nutation), 2 mas.
   CHECK(worst <= 2.0 * mas);
   // The offsets' effect: the same rotation on both sides, to second order in the models'

@@ -38,7 +38,8 @@ struct reference_row {
 
 std::vector<reference_row> reference(const std::string& name) {
   std::vector<reference_row> rows;
-  for (const std::string& line : dipole::test::lines_of(dipole::test::slurp(data_dir + "/" + name))) {
+  for (const std::string& line :
+       dipole::test::lines_of(dipole::test::slurp(data_dir + "/" + name))) {
     if (line.empty() || line[0] == '#' || line.compare(0, 4, "utc,") == 0) continue;
     reference_row r;
     const std::size_t a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1),
@@ -67,10 +68,10 @@ worst_difference compare(const dipole::eop_series& series, const std::vector<ref
     INFO(r.utc);
     REQUIRE(v.ok());
     w.ut1_s = std::max(w.ut1_s, std::fabs(v.value.dut1_s - r.ut1_utc_s));
-    w.pm_arcsec = std::max(w.pm_arcsec,
-                           std::fabs(v.value.pm.xp_rad / dipole::rad_per_arcsec - r.x_arcsec));
-    w.pm_arcsec = std::max(w.pm_arcsec,
-                           std::fabs(v.value.pm.yp_rad / dipole::rad_per_arcsec - r.y_arcsec));
+    w.pm_arcsec =
+        std::max(w.pm_arcsec, std::fabs(v.value.pm.xp_rad / dipole::rad_per_arcsec - r.x_arcsec));
+    w.pm_arcsec =
+        std::max(w.pm_arcsec, std::fabs(v.value.pm.yp_rad / dipole::rad_per_arcsec - r.y_arcsec));
     if (r.utc.find("T23:59:60") != std::string::npos) ++w.leap_rows;
     // astropy marks a value predicted from its later entry's flag; ours is predicted where
     // either entry is.
@@ -101,9 +102,10 @@ TEST_CASE("eop reader: finals2000A 1992-2027 against astropy's IERS_A at 1099 ti
   const std::vector<reference_row> rows = reference("eop_astropy_finals.csv");
   REQUIRE(rows.size() == 1099);
   const worst_difference w = compare(t.series(), rows);
-  std::printf("eop vs astropy IERS_A over %zu times (%zu in leap seconds): UT1-UTC %.3g s, "
-              "polar motion %.3g arcsec\n",
-              rows.size(), w.leap_rows, w.ut1_s, w.pm_arcsec);
+  std::printf(
+      "eop vs astropy IERS_A over %zu times (%zu in leap seconds): UT1-UTC %.3g s, "
+      "polar motion %.3g arcsec\n",
+      rows.size(), w.leap_rows, w.ut1_s, w.pm_arcsec);
   CHECK(w.leap_rows == 22);  // two in each of the 11 leap seconds since 1992
   // The same linear interpolation of the same parsed values: what differs is the time's
   // fraction of the day (astropy's from a two-part JD, ~1e-16 day; ours from the instant) times
@@ -124,9 +126,10 @@ TEST_CASE("eop reader: EOP 20 C04 2016-2017 against astropy's IERS_B", "[eop][as
   const std::vector<reference_row> rows = reference("eop_astropy_c04.csv");
   REQUIRE(rows.size() >= 95);
   const worst_difference w = compare(t.series(), rows);
-  std::printf("eop vs astropy IERS_B (C04) over %zu times: UT1-UTC %.3g s, polar motion %.3g "
-              "arcsec\n",
-              rows.size(), w.ut1_s, w.pm_arcsec);
+  std::printf(
+      "eop vs astropy IERS_B (C04) over %zu times: UT1-UTC %.3g s, polar motion %.3g "
+      "arcsec\n",
+      rows.size(), w.ut1_s, w.pm_arcsec);
   CHECK(w.leap_rows == 2);
   // As for the finals above.
   CHECK(w.ut1_s <= 1e-15);
@@ -242,13 +245,17 @@ TEST_CASE("eop reader: malformed C04 and CelesTrak lines, and days before 1972",
   std::vector<std::string> c04 = dipole::test::lines_of(dipole::test::slurp(c04_path));
   std::string header, first;
   for (const std::string& line : c04) {
-    if (line[0] == '#') header += line + "\n";
-    else if (first.empty()) first = line;
+    if (line[0] == '#')
+      header += line + "\n";
+    else if (first.empty())
+      first = line;
   }
   REQUIRE(first.substr(0, 26) == "2016   7   1   0  57570.00");
   const std::string name = "eopc04.1962-now";
-  CHECK(refusal(header + with(first, 15, "12") + "\n", name).find(name + " line 7 column 13: hour 12") == 0);
-  CHECK(refusal(header + with(first, 30, "z") + "\n", name).find(name + " line 7 column 27: x_p") == 0);
+  CHECK(refusal(header + with(first, 15, "12") + "\n", name)
+            .find(name + " line 7 column 13: hour 12") == 0);
+  CHECK(refusal(header + with(first, 30, "z") + "\n", name).find(name + " line 7 column 27: x_p") ==
+        0);
   CHECK(refusal(header + first.substr(0, 110) + "\n", name).find("column 111: LOD is missing") !=
         std::string::npos);
   // A 1962 line first: left out (no UTC before 1972), the 2016 line read.
@@ -265,12 +272,12 @@ TEST_CASE("eop reader: malformed C04 and CelesTrak lines, and days before 1972",
   CHECK(refusal(header + old + "\n", name).find("no day on or after 1972-01-01") !=
         std::string::npos);
 
-  const std::vector<std::string> csv =
-      dipole::test::lines_of(dipole::test::slurp(celestrak_path));
+  const std::vector<std::string> csv = dipole::test::lines_of(dipole::test::slurp(celestrak_path));
   const std::string h = csv[0] + "\n", row = csv[1];
   REQUIRE(row.substr(0, 17) == "2016-11-08,57700,");
   const std::string file = "EOP-All.csv";
-  CHECK(refusal("DATE,MJD,X,Y\n" + row + "\n", file).find(file + " line 1 column 1: the header") == 0);
+  CHECK(refusal("DATE,MJD,X,Y\n" + row + "\n", file).find(file + " line 1 column 1: the header") ==
+        0);
   const std::size_t dat_column = row.rfind(",36,") + 2;
   std::string newer = row;
   newer.replace(dat_column - 1, 2, "37");
@@ -283,6 +290,6 @@ TEST_CASE("eop reader: malformed C04 and CelesTrak lines, and days before 1972",
         std::string::npos);
   CHECK(refusal(h + "2016-11-08,57701" + row.substr(16) + "\n", file)
             .find("line 2 column 12: MJD '57701'") != std::string::npos);
-  CHECK(refusal(h + row + "\n" + row + "\n", file).find("line 3 column 12: MJD 57700 does not follow") !=
-        std::string::npos);
+  CHECK(refusal(h + row + "\n" + row + "\n", file)
+            .find("line 3 column 12: MJD 57700 does not follow") != std::string::npos);
 }

@@ -65,8 +65,7 @@ TEST_CASE("eop_series: linear between entries, hand-derived", "[eop]") {
   CHECK(at.value.pm.yp_rad == 0.2697 * arcsec);
 }
 
-TEST_CASE("eop_series: UT1 - UTC across the 2016-12-31 leap second, the step removed",
-          "[eop]") {
+TEST_CASE("eop_series: UT1 - UTC across the 2016-12-31 leap second, the step removed", "[eop]") {
   // 2016-12-31T12:00:00: f = 43200 / 86401 (the day has 86401 s); UT1 - TAI is interpolated,
   // so UT1 - UTC = u0 + f (u1 - u0 - 1).
   const double f = 43200.0 / 86401.0;
@@ -153,12 +152,10 @@ TEST_CASE("eop_series through the trajectory: the same sample as its interpolate
     with_series.series = series;
     dipole::earth_orientation_inputs constants{values.value.dut1_s, values.value.pm, {}};
     for (auto frame : {dipole::state_frame::gcrf, dipole::state_frame::teme}) {
-      const auto a = dipole::field_along_trajectory<double>(model, jd, r, v, frame,
-                                                            dipole::field_frame::gcrf, true,
-                                                            with_series);
-      const auto b = dipole::field_along_trajectory<double>(model, jd, r, v, frame,
-                                                            dipole::field_frame::gcrf, true,
-                                                            constants);
+      const auto a = dipole::field_along_trajectory<double>(
+          model, jd, r, v, frame, dipole::field_frame::gcrf, true, with_series);
+      const auto b = dipole::field_along_trajectory<double>(
+          model, jd, r, v, frame, dipole::field_frame::gcrf, true, constants);
       REQUIRE(a.ok());
       REQUIRE(b.ok());
       if (frame == dipole::state_frame::teme || !values.value.has_dxy) {

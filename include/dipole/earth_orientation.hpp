@@ -368,8 +368,7 @@ struct earth_orientation_instant {
 template <class S = double>
 time_result<earth_orientation_instant<S>> earth_orientation_at(
     const julian_date& utc, double dut1_s = 0.0, const polar_motion& pm = {},
-    const leap_second_table& table = default_leap_seconds(),
-    const cip_offsets& dxy = {}) noexcept {
+    const leap_second_table& table = default_leap_seconds(), const cip_offsets& dxy = {}) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   time_result<earth_orientation_instant<S>> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();

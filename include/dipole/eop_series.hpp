@@ -38,10 +38,10 @@ namespace dipole {
 /// One tabulated day: the values at 0 h UTC of the UTC day mjd. dX, dY and LOD are NaN where
 /// the file gives none.
 struct eop_entry {
-  long mjd = 0;           ///< the UTC day (Modified Julian Date of its 0 h UTC)
-  double dut1_s = 0.0;    ///< UT1 - UTC [s]
-  double xp_rad = 0.0;    ///< polar motion x_p [rad]
-  double yp_rad = 0.0;    ///< polar motion y_p [rad]
+  long mjd = 0;         ///< the UTC day (Modified Julian Date of its 0 h UTC)
+  double dut1_s = 0.0;  ///< UT1 - UTC [s]
+  double xp_rad = 0.0;  ///< polar motion x_p [rad]
+  double yp_rad = 0.0;  ///< polar motion y_p [rad]
   double dx_rad = std::numeric_limits<double>::quiet_NaN();  ///< CIP offset dX [rad]
   double dy_rad = std::numeric_limits<double>::quiet_NaN();  ///< CIP offset dY [rad]
   double lod_s = std::numeric_limits<double>::quiet_NaN();   ///< excess length of day [s]
@@ -61,7 +61,7 @@ struct eop_values {
   cip_offsets dxy{};     ///< dX, dY [rad]; zero where the series has none (has_dxy false)
   bool has_dxy = false;  ///< both entries around the instant give dX and dY
   double lod_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN where not given
-  bool predicted = false;  ///< an entry used is a prediction
+  bool predicted = false;                                   ///< an entry used is a prediction
 };
 
 /// Why a series or an instant was refused.
@@ -164,8 +164,8 @@ inline eop_result<eop_values> eop_at(const eop_series& series, long mjd, double 
   const long first = e[0].mjd, last = e[n - 1].mjd;
   const bool at_last = mjd == last && seconds_of_day == 0.0;
   if (mjd < first || (mjd >= last && !at_last) || !(seconds_of_day >= 0.0)) {
-    out.error = {eop_problem::outside, 0, double(mjd) + seconds_of_day / seconds_per_day,
-                 first, last, {}};
+    out.error = {
+        eop_problem::outside, 0, double(mjd) + seconds_of_day / seconds_per_day, first, last, {}};
     return out;
   }
   if (at_last) {  // the last entry's own midnight: its values as they are
@@ -182,8 +182,10 @@ inline eop_result<eop_values> eop_at(const eop_series& series, long mjd, double 
   std::size_t lo = 0, hi = n - 1;
   while (hi - lo > 1) {
     const std::size_t mid = lo + (hi - lo) / 2;
-    if (e[mid].mjd <= mjd) lo = mid;
-    else hi = mid;
+    if (e[mid].mjd <= mjd)
+      lo = mid;
+    else
+      hi = mid;
   }
   const eop_entry& a = e[lo];
   const eop_entry& b = e[lo + 1];
@@ -195,8 +197,8 @@ inline eop_result<eop_values> eop_at(const eop_series& series, long mjd, double 
   auto lerp = [f](double u, double v) { return u + f * (v - u); };
   const int a0 = tai_minus_utc_on(a.mjd, table);
   const double step = double(tai_minus_utc_on(b.mjd, table) - a0);
-  out.value.dut1_s = a.dut1_s + f * ((b.dut1_s - a.dut1_s) - step) +
-                     double(tai_minus_utc_on(mjd, table) - a0);
+  out.value.dut1_s =
+      a.dut1_s + f * ((b.dut1_s - a.dut1_s) - step) + double(tai_minus_utc_on(mjd, table) - a0);
   out.value.pm = {lerp(a.xp_rad, b.xp_rad), lerp(a.yp_rad, b.yp_rad)};
   out.value.has_dxy = std::isfinite(a.dx_rad) && std::isfinite(a.dy_rad) &&
                       std::isfinite(b.dx_rad) && std::isfinite(b.dy_rad);
@@ -242,8 +244,8 @@ result<earth_orientation_instant<S>, eop_error> earth_orientation_at(
   result<earth_orientation_instant<S>, eop_error> out;
   const eop_result<eop_values> v = eop_values_at(series, utc, table);
   if (!v.ok()) {
-    out.value = earth_orientation_at<S>(julian_date{std::numeric_limits<double>::quiet_NaN(), 0.0})
-                    .value;
+    out.value =
+        earth_orientation_at<S>(julian_date{std::numeric_limits<double>::quiet_NaN(), 0.0}).value;
     out.error = v.error;
     return out;
   }

@@ -69,10 +69,14 @@ struct leap_second_entry {
   int tai_minus_utc_s;
 };
 
-/// A leap-second table: a view of entries in increasing date order (no ownership, no copy).
+/// A leap-second table: a view of entries in increasing date order (no ownership, no copy),
+/// and the UTC day from which the bulletin it was made from no longer vouches for it (IERS
+/// Leap_Second.dat "File expires on", the IETF leap-seconds.list #@ line): a leap second
+/// announced after that is not in it. 0: no expiry stated.
 struct leap_second_table {
   const leap_second_entry* entries;
   std::size_t size;
+  long expires_mjd = 0;
 };
 
 /// TAI - UTC since 1972, from IERS Bulletin C (IERS Earth Orientation Centre, Paris
@@ -85,9 +89,21 @@ inline constexpr leap_second_entry iers_leap_seconds_2017[] = {
     {1993, 7, 28}, {1994, 7, 29}, {1996, 1, 30}, {1997, 7, 31}, {1999, 1, 32}, {2006, 1, 33},
     {2009, 1, 34}, {2012, 7, 35}, {2015, 7, 36}, {2017, 1, 37}};
 
+/// The built-in table's expiry: 2027-06-28 (MJD 61584), that of IERS Bulletin C 72 (July 2026,
+/// no leap second at the end of 2026-12-31), as IERS Leap_Second.dat states it
+/// (tests/data/Leap_Second.dat; data/PROVENANCE.md).
+inline constexpr long iers_leap_seconds_expires_mjd = 61584;
+
 /// The built-in table (the last announced leap second: 2016-12-31 23:59:60).
 constexpr leap_second_table default_leap_seconds() noexcept {
-  return {iers_leap_seconds_2017, sizeof(iers_leap_seconds_2017) / sizeof(leap_second_entry)};
+  return {iers_leap_seconds_2017, sizeof(iers_leap_seconds_2017) / sizeof(leap_second_entry),
+          iers_leap_seconds_expires_mjd};
+}
+
+/// Whether the UTC day mjd is on or after the table's expiry (never, for a table without one):
+/// a time there may have a leap second the table does not know.
+constexpr bool past_expiry(long mjd, const leap_second_table& table) noexcept {
+  return table.expires_mjd > 0 && mjd >= table.expires_mjd;
 }
 
 /// Which input was rejected.

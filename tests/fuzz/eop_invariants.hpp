@@ -32,8 +32,7 @@ inline void check_eop_table(const dipole::io::eop_table& t) {
     if (k + 1 == s.size) break;
     const dipole::eop_entry& n = s.entries[k + 1];
     const double half = 0.5 * double(n.mjd - e.mjd);
-    const auto mid = dipole::eop_values_at(
-        s, dipole::julian_date{2400000.5 + double(e.mjd), half});
+    const auto mid = dipole::eop_values_at(s, dipole::julian_date{2400000.5 + double(e.mjd), half});
     if (!mid.ok()) std::abort();
     const double lo = std::fmin(e.xp_rad, n.xp_rad), hi = std::fmax(e.xp_rad, n.xp_rad);
     if (!(mid.value.pm.xp_rad >= lo - 1e-20 && mid.value.pm.xp_rad <= hi + 1e-20)) std::abort();

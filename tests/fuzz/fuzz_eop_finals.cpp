@@ -25,7 +25,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!dipole::io::read_eop_text(text, "in2000A", again, why)) std::abort();
     if (again.entries.size() != t.entries.size()) std::abort();
     for (std::size_t k = 0; k < t.entries.size(); ++k)
-      if (again.entries[k].mjd != t.entries[k].mjd || again.entries[k].dut1_s != t.entries[k].dut1_s)
+      if (again.entries[k].mjd != t.entries[k].mjd ||
+          again.entries[k].dut1_s != t.entries[k].dut1_s)
         std::abort();
   }
   return 0;

@@ -299,11 +299,11 @@ inline bool read_iers_c04(std::string_view text, const std::string& file, eop_ta
       return fail(why, file, n, 1, "year " + std::to_string(yr), "1900 to 9999");
     dipole::eop_entry e;
     double x_as = 0, y_as = 0, dx_as = 0, dy_as = 0, lod = 0, rate = 0;  // arcsec, s
-    if (!r.day(17, 26, int(yr), int(mo), int(dy), e.mjd) ||
-        !r.real(27, 38, "x_p", false, x_as) || !r.real(39, 50, "y_p", false, y_as) ||
-        !r.real(51, 62, "UT1-UTC", false, e.dut1_s) || !r.real(63, 74, "dX", false, dx_as) ||
-        !r.real(75, 86, "dY", false, dy_as) || !r.real(87, 98, "x_p rate", false, rate) ||
-        !r.real(99, 110, "y_p rate", false, rate) || !r.real(111, 122, "LOD", false, lod))
+    if (!r.day(17, 26, int(yr), int(mo), int(dy), e.mjd) || !r.real(27, 38, "x_p", false, x_as) ||
+        !r.real(39, 50, "y_p", false, y_as) || !r.real(51, 62, "UT1-UTC", false, e.dut1_s) ||
+        !r.real(63, 74, "dX", false, dx_as) || !r.real(75, 86, "dY", false, dy_as) ||
+        !r.real(87, 98, "x_p rate", false, rate) || !r.real(99, 110, "y_p rate", false, rate) ||
+        !r.real(111, 122, "LOD", false, lod))
       return false;
     e.xp_rad = x_as * dipole::rad_per_arcsec;
     e.yp_rad = y_as * dipole::rad_per_arcsec;
@@ -320,7 +320,8 @@ inline bool read_celestrak_eop_csv(
     std::string_view text, const std::string& file, eop_table& out, std::string& why,
     const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   using namespace eop_detail;
-  static constexpr std::string_view header = "DATE,MJD,X,Y,UT1-UTC,LOD,DPSI,DEPS,DX,DY,DAT,DATA_TYPE";
+  static constexpr std::string_view header =
+      "DATE,MJD,X,Y,UT1-UTC,LOD,DPSI,DEPS,DX,DY,DAT,DATA_TYPE";
   out = eop_table{};
   out.format = eop_format::celestrak_csv;
   const bool ok = for_each_line(text, [&](std::string_view line, std::size_t n) {
@@ -366,8 +367,9 @@ inline bool read_celestrak_eop_csv(
       return fail(why, file, n, 1, "DATE '" + printable(d) + "'", "a date YYYY-MM-DD");
     std::int64_t mjd = 0, dat = 0;
     if (!parse_integer(field[1], mjd) || mjd != dipole::mjd_from_date(int(y), int(m), int(dd)))
-      return fail(why, file, n, column[1], "MJD '" + printable(field[1]) + "'",
-                  "the MJD of DATE, " + std::to_string(dipole::mjd_from_date(int(y), int(m), int(dd))));
+      return fail(
+          why, file, n, column[1], "MJD '" + printable(field[1]) + "'",
+          "the MJD of DATE, " + std::to_string(dipole::mjd_from_date(int(y), int(m), int(dd))));
     dipole::eop_entry e;
     e.mjd = long(mjd);
     double x = 0, yp = 0, lod = 0, dpsi = 0, deps = 0, dx = 0, dy = 0;

@@ -187,8 +187,8 @@ inline bool track_earth_orientation(const track_options& opt, eop_table& table,
 /// predictions.
 inline std::string track_eop_time_error(const track_options& opt,
                                         const dipole::earth_orientation_inputs& eo,
-                                        const dipole::julian_date& utc,
-                                        const std::string& utc_text, bool& predicted) {
+                                        const dipole::julian_date& utc, const std::string& utc_text,
+                                        bool& predicted) {
   predicted = false;
   if (eo.series.size == 0) return {};
   const dipole::eop_result<dipole::eop_values> v = dipole::eop_values_at(eo.series, utc);
