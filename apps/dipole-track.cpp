@@ -378,6 +378,13 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
 
 /// The model, its validity at the rows `checked` (each object's first and last: decimal years
 /// increase along a grid), then the output: the header and the rows, committed at the end.
+/// The warning for a last sample on or after the leap-second table's expiry (empty before).
+std::string leap_expiry_note(const tai_seconds& last) {
+  const std::string w =
+      dipole::io::leap_second_expiry_warning(dipole::utc_from_tai(last.s, 0.0).mjd);
+  return w.empty() ? w : std::string(program) + ": warning: " + w + "\n";
+}
+
 /// The note for --eop values that are predictions (the IERS files end with them).
 std::string eop_predicted_note(const track_options& opt) {
   return std::string(program) + ": note: --eop " + opt.eop +
@@ -605,6 +612,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
                   &no_sensor};
   ctx.objects = &kept;
   if (eop_predicted) ctx.notes = eop_predicted_note(opt);
+  ctx.notes += leap_expiry_note(dipole::split(stop));
   std::vector<std::int64_t> checked;  // each set's first and last rows
   for (std::size_t i = 0; i < kept.size(); ++i)
     checked.insert(checked.end(),
@@ -779,6 +787,8 @@ int main(int argc, char** argv) {
                   body,
                   &sensor};
   if (eop_predicted) ctx.notes = eop_predicted_note(opt);
+  // The last sample after the built-in leap-second table's expiry: a warning (times increase).
+  ctx.notes += leap_expiry_note(instant_at(eph, plan.time(eph, plan.count - 1)));
 
   return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree);
 }

@@ -241,3 +241,22 @@ TEST_CASE("dipole-track --eop: refusals (exit 2, one line, no output file)", "[t
   CHECK(final_values.status == 0);
   CHECK(final_values.err.empty());
 }
+
+TEST_CASE("dipole-track: a time after the leap-second table's expiry warns, naming it",
+          "[track][leap_seconds]") {
+  // The built-in table's expiry: 2027-06-28 (IERS Bulletin C 72, Leap_Second.dat).
+  dipole::test::temp_file before("eop-eph"), after("eop-eph");
+  dipole::test::write_text(before.path, ephemeris_csv(orbit({"2027-06-27T00:00:00Z",
+                                                             "2027-06-27T23:59:59Z"})));
+  dipole::test::write_text(after.path, ephemeris_csv(orbit({"2027-06-27T23:59:59Z",
+                                                            "2027-07-01T00:00:00Z"})));
+  const auto quiet = track({"--ephemeris", before.path});
+  CHECK(quiet.status == 0);
+  CHECK(quiet.err.empty());
+  const auto warned = track({"--ephemeris", after.path});
+  CHECK(warned.status == 0);
+  CHECK(warned.err ==
+        "dipole-track: warning: 2027-07-01 is on or after 2027-06-28, the expiry of the "
+        "leap-second table: a leap second announced since is not applied\n");
+  CHECK(std::count(warned.out.begin(), warned.out.end(), '\n') == 3);  // the rows all the same
+}

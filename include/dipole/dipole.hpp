@@ -24,6 +24,7 @@
 
 // Real times and real orbits: time scales, Earth orientation, trajectories, TLEs and SGP4.
 #include "dipole/earth_orientation.hpp"
+#include "dipole/eop_series.hpp"
 #include "dipole/gp_elements.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/sidereal_time.hpp"

@@ -16,6 +16,7 @@
 #include "dipole/dipole.hpp"
 #include "dipole/direction.hpp"
 #include "dipole/earth_orientation.hpp"
+#include "dipole/eop_series.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"

@@ -3,6 +3,7 @@
 // one row from a trajectory sample. Shared by the tool and the Python package (python/), so
 // that both read the same options with the same messages and give the same bits.
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
@@ -203,6 +204,20 @@ inline std::string track_eop_time_error(const track_options& opt,
   return "--eop " + opt.eop + ": the time " + utc_text +
          " is outside its Earth-orientation series, " + span +
          "; allowed: times within the file's days";
+}
+
+/// The warning for a UTC day on or after the expiry of the leap-second table (empty before it).
+inline std::string leap_second_expiry_warning(
+    long utc_mjd, const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
+  if (!dipole::past_expiry(utc_mjd, table)) return {};
+  const dipole::calendar_date d = dipole::date_from_mjd(utc_mjd);
+  const dipole::calendar_date x = dipole::date_from_mjd(table.expires_mjd);
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "%04d-%02d-%02d is on or after %04d-%02d-%02d, the expiry of the leap-second "
+                "table: a leap second announced since is not applied",
+                d.year, d.month, d.day, x.year, x.month, x.day);
+  return text;
 }
 
 /// The degree the spherical-harmonic model is truncated at: --max-degree, or the model's own.
