@@ -135,6 +135,9 @@ TEST_CASE("leap seconds: malformed lines name the file, line and column", "[leap
   // Line 14 is the first data line, "    41317.0    1  1 1972       10".
   CHECK(refusal(with("41317.0    1  1 1972", "41317.0    2  1 1972"), name)
             .find(name + " line 14 column 16: the date 2 1 1972") == 0);
+  // A first of a month, but not the MJD's.
+  CHECK(refusal(with("41317.0    1  1 1972", "41317.0    1  7 1972"), name)
+            .find(name + " line 14 column 16: the date 1 7 1972") == 0);
   CHECK(refusal(with("41317.0", "41317.5"), name).find(name + " line 14 column 5: MJD '41317.5'") ==
         0);
   CHECK(refusal(with("1972       10", "1972       1x"), name).find("line 14 column 32: TAI-UTC") !=
