@@ -181,7 +181,7 @@ struct run_context {
   /// catalogue number. Null otherwise.
   const std::vector<gp_object>* objects = nullptr;
   /// Lines for standard error once every check has passed (--eop's predictions).
-  std::string notes;
+  std::string notes{};
 
   std::int64_t rows() const {
     return objects ? plan.count * std::int64_t(objects->size()) : plan.count;
@@ -488,6 +488,23 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
     return io::usage_error(info, "--stop: " + why);
   if (dipole::seconds_between(start, stop) < 0)
     return io::usage_error(info, "--stop is before --start; allowed: stop >= start");
+  // The Earth orientation: the constants, or --eop's series over --start to --stop.
+  io::eop_table eop_table;
+  dipole::earth_orientation_inputs eo;
+  if (!io::track_earth_orientation(opt, eop_table, eo, why)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 2;
+  }
+  bool eop_predicted = false;
+  for (const dipole::tai_instant& at : {start, stop}) {
+    const tai_seconds when = dipole::split(at);
+    bool predicted = false;
+    if (const std::string e =
+            io::track_eop_time_error(opt, eo, utc_jd(when), text_of(when), predicted);
+        !e.empty())
+      return io::usage_error(info, e);
+    eop_predicted = eop_predicted || predicted;
+  }
 
   sample_plan plan;
   plan.grid = true;
@@ -580,23 +597,6 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
   }
   ephemeris eph;  // no states: each set's SGP4 gives them
   eph.path = path;
-  // The Earth orientation: the constants, or --eop's series over --start to --stop.
-  io::eop_table eop_table;
-  dipole::earth_orientation_inputs eo;
-  if (!io::track_earth_orientation(opt, eop_table, eo, why)) {
-    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
-    return 2;
-  }
-  bool eop_predicted = false;
-  for (const dipole::tai_instant& at : {start, stop}) {
-    const tai_seconds when = dipole::split(at);
-    bool predicted = false;
-    if (const std::string e =
-            io::track_eop_time_error(opt, eo, utc_jd(when), text_of(when), predicted);
-        !e.empty())
-      return io::usage_error(info, e);
-    eop_predicted = eop_predicted || predicted;
-  }
   const io::sensor_setup no_sensor;
   run_context ctx{eph,
                   plan,

@@ -260,3 +260,41 @@ TEST_CASE("dipole-track: a time after the leap-second table's expiry warns, nami
         "leap-second table: a leap second announced since is not applied\n");
   CHECK(std::count(warned.out.begin(), warned.out.end(), '\n') == 3);  // the rows all the same
 }
+
+TEST_CASE("dipole-track --gp --all --eop: each set's rows are its --norad run's with --eop",
+          "[track][eop]") {
+  const std::string gp = std::string(DIPOLE_TEST_DATA_DIR) + "/gp_omm.csv";
+  const std::vector<std::string> grid = {"--start", "2026-07-20T00:00:00Z", "--stop",
+                                         "2026-07-20T00:10:00Z", "--step", "120", "--eop",
+                                         finals_2000a};
+  std::vector<std::string> all = {"--gp", gp, "--all"};
+  all.insert(all.end(), grid.begin(), grid.end());
+  const auto every = track(all);
+  INFO(every.err);
+  REQUIRE(every.status == 0);
+  std::vector<std::string> one = {"--gp", gp, "--norad", "69991"};
+  one.insert(one.end(), grid.begin(), grid.end());
+  const auto single = track(one);
+  REQUIRE(single.status == 0);
+  // The --all rows of 69991 without their first column are the --norad run's rows.
+  std::string rows;
+  for (const std::string& line : dipole::test::lines_of(every.out))
+    if (line.rfind("69991,", 0) == 0) rows += line.substr(6) + "\n";
+  const std::vector<std::string> single_lines = dipole::test::lines_of(single.out);
+  std::string expected;
+  for (std::size_t k = 1; k < single_lines.size(); ++k) expected += single_lines[k] + "\n";
+  CHECK(rows == expected);
+  CHECK_FALSE(rows.empty());
+  // And with constants the rows differ (the series is used).
+  std::vector<std::string> constants = {"--gp", gp, "--norad", "69991"};
+  constants.insert(constants.end(), grid.begin(), grid.end() - 2);
+  CHECK(track(constants).out != single.out);
+  // A --stop beyond the series: exit 2, one line.
+  all[all.size() - 5] = "2027-03-01T00:00:00Z";  // the --stop value
+  all[all.size() - 3] = "86400";                 // the --step value
+  const auto outside = track(all);
+  CHECK(outside.status == 2);
+  CHECK(outside.out.empty());
+  CHECK(outside.err.find("the time 2027-03-01T00:00:00.000000Z is outside its "
+                         "Earth-orientation series") != std::string::npos);
+}
