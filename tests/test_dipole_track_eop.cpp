@@ -246,10 +246,10 @@ TEST_CASE("dipole-track: a time after the leap-second table's expiry warns, nami
           "[track][leap_seconds]") {
   // The built-in table's expiry: 2027-06-28 (IERS Bulletin C 72, Leap_Second.dat).
   dipole::test::temp_file before("eop-eph"), after("eop-eph");
-  dipole::test::write_text(before.path, ephemeris_csv(orbit({"2027-06-27T00:00:00Z",
-                                                             "2027-06-27T23:59:59Z"})));
-  dipole::test::write_text(after.path, ephemeris_csv(orbit({"2027-06-27T23:59:59Z",
-                                                            "2027-07-01T00:00:00Z"})));
+  dipole::test::write_text(before.path,
+                           ephemeris_csv(orbit({"2027-06-27T00:00:00Z", "2027-06-27T23:59:59Z"})));
+  dipole::test::write_text(after.path,
+                           ephemeris_csv(orbit({"2027-06-27T23:59:59Z", "2027-07-01T00:00:00Z"})));
   const auto quiet = track({"--ephemeris", before.path});
   CHECK(quiet.status == 0);
   CHECK(quiet.err.empty());
@@ -264,9 +264,10 @@ TEST_CASE("dipole-track: a time after the leap-second table's expiry warns, nami
 TEST_CASE("dipole-track --gp --all --eop: each set's rows are its --norad run's with --eop",
           "[track][eop]") {
   const std::string gp = std::string(DIPOLE_TEST_DATA_DIR) + "/gp_omm.csv";
-  const std::vector<std::string> grid = {"--start", "2026-07-20T00:00:00Z", "--stop",
-                                         "2026-07-20T00:10:00Z", "--step", "120", "--eop",
-                                         finals_2000a};
+  const std::vector<std::string> grid = {"--start", "2026-07-20T00:00:00Z",
+                                         "--stop",  "2026-07-20T00:10:00Z",
+                                         "--step",  "120",
+                                         "--eop",   finals_2000a};
   std::vector<std::string> all = {"--gp", gp, "--all"};
   all.insert(all.end(), grid.begin(), grid.end());
   const auto every = track(all);

@@ -23,9 +23,9 @@ int main() {
       dipole::parse_instant("2016-366T23:59:60.25Z", dipole::time_scale::utc, {true, true}, at)
           .ok();
   const dipole::eop_entry days[] = {{57753, -0.4089, 3.7e-7, 1.3e-6},
-                                     {57754, 0.5912, 3.7e-7, 1.3e-6}};
+                                    {57754, 0.5912, 3.7e-7, 1.3e-6}};
   const auto eo = dipole::earth_orientation_at<float>(utc.value, dipole::eop_series{days, 2});
-  const bool ok = utc.ok() && tt.ok() && ut1.ok() && s.ok() && f.gcrf_to_itrf.allFinite() &&
-                  text_ok && eo.ok();
+  const bool ok =
+      utc.ok() && tt.ok() && ut1.ok() && s.ok() && f.gcrf_to_itrf.allFinite() && text_ok && eo.ok();
   return ok ? 0 : 1;
 }
