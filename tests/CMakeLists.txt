@@ -118,6 +118,11 @@ dipole_add_catch_test(test_shortest_double test_shortest_double.cpp AREA test_io
 dipole_add_catch_test(test_gp_reader test_gp_reader.cpp AREA test_io)
 # The same from OMM XML and CelesTrak's and Space-Track's JSON (omm_xml.hpp, gp_json.hpp).
 dipole_add_catch_test(test_gp_formats test_gp_formats.cpp AREA test_io)
+
+# The Earth-orientation readers (io/include/dipole/io/eop_reader.hpp) against astropy's values.
+dipole_add_catch_test(test_eop_reader test_eop_reader.cpp AREA test_io)
+# The leap-second readers (leap_second_reader.hpp, sha1.hpp): IERS and IETF files.
+dipole_add_catch_test(test_leap_second_reader test_leap_second_reader.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
   set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
@@ -306,6 +311,8 @@ endforeach()
 # GP element sets (include/dipole/gp_elements.hpp): from a TLE, SGP4 from them, the refusals,
 # the UTC day count across the 2005-12-31 leap second against python-sgp4.
 dipole_add_catch_test(test_gp_elements test_gp_elements.cpp AREA test_sgp4_time_frames)
+# The Earth-orientation series (include/dipole/eop_series.hpp): interpolation, leap seconds.
+dipole_add_catch_test(test_eop_series test_eop_series.cpp AREA test_sgp4_time_frames)
 # Errors, statelessness, no allocation (counting operator new: without NDEBUG), float's cost.
 dipole_add_catch_test(test_sgp4_properties test_sgp4_properties.cpp NO_PCH)
 target_compile_options(test_sgp4_properties PRIVATE -UNDEBUG)
@@ -416,6 +423,8 @@ if(_dipole_have_apps AND DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR AND
   dipole_add_catch_test(test_dipole_track test_dipole_track.cpp AREA test_tools)
   # --tle: python-sgp4's states (tests/data) through ERFA's GMST82 and GeographicLib's IGRF-14.
   dipole_add_catch_test(test_dipole_track_tle test_dipole_track_tle.cpp AREA test_tools)
+  # --eop: each row against the run with the instant's values as constants, dX, dY by ERFA.
+  dipole_add_catch_test(test_dipole_track_eop test_dipole_track_eop.cpp AREA test_tools)
   target_include_directories(test_tools SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}"
     "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
   target_link_libraries(test_tools PRIVATE "${DIPOLE_ERFA_LIBRARY}"
