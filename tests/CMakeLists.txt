@@ -115,6 +115,8 @@ dipole_add_catch_test(test_npy_writer test_npy_writer.cpp AREA test_io)
 # The CSV's number formatter (dipole/io/shortest_double.hpp) against std::to_chars, byte for byte.
 dipole_add_catch_test(test_shortest_double test_shortest_double.cpp AREA test_io)
 # GP element sets from OMM KVN and CelesTrak CSV (dipole/io/gp_reader.hpp) against python-sgp4.
+# The whole-file read in front of the GP, EOP, leap-second and coefficient readers.
+dipole_add_catch_test(test_text_file test_text_file.cpp AREA test_io)
 dipole_add_catch_test(test_gp_reader test_gp_reader.cpp AREA test_io)
 # The same from OMM XML and CelesTrak's and Space-Track's JSON (omm_xml.hpp, gp_json.hpp).
 dipole_add_catch_test(test_gp_formats test_gp_formats.cpp AREA test_io)

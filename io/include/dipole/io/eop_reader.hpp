@@ -22,14 +22,13 @@
 // is refused with the file, line and column and what is allowed there; the days must increase.
 #include <cstdint>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "dipole/eop_series.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/io/text_file.hpp"
 #include "dipole/time.hpp"
 
 namespace dipole::io {
@@ -454,14 +453,8 @@ inline bool read_eop_text(std::string_view text, const std::string& file, eop_ta
 
 /// The same from a file.
 inline bool read_eop_file(const std::string& path, eop_table& out, std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = path + ": cannot open";
-    return false;
-  }
-  std::ostringstream all;
-  all << in.rdbuf();
-  return read_eop_text(std::move(all).str(), path, out, why);
+  std::string text;
+  return read_text_file(path, text, why) && read_eop_text(text, path, out, why);
 }
 
 }  // namespace dipole::io

@@ -9,8 +9,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -23,6 +21,7 @@
 #include "dipole/io/gp_json.hpp"
 #include "dipole/io/omm_xml.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/io/text_file.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
 
@@ -382,15 +381,8 @@ inline bool read_gp_text(std::string_view text, const std::string& file,
 
 /// The same from a file.
 inline bool read_gp_file(const std::string& path, std::vector<gp_record>& out, std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = path + ": cannot open";
-    return false;
-  }
-  std::ostringstream all;
-  all << in.rdbuf();
-  const std::string text = std::move(all).str();
-  return read_gp_text(text, path, out, why);
+  std::string text;
+  return read_text_file(path, text, why) && read_gp_text(text, path, out, why);
 }
 
 /// How one set is chosen from a file (--norad, --name, --object-id; none: the only one).

@@ -17,14 +17,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "dipole/io/sha1.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/io/text_file.hpp"
 #include "dipole/time.hpp"
 
 namespace dipole::io {
@@ -287,14 +286,8 @@ inline bool read_leap_seconds_text(std::string_view text, const std::string& fil
 /// The same from a file.
 inline bool read_leap_seconds_file(const std::string& path, leap_second_file& out,
                                    std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = path + ": cannot open";
-    return false;
-  }
-  std::ostringstream all;
-  all << in.rdbuf();
-  return read_leap_seconds_text(std::move(all).str(), path, out, why);
+  std::string text;
+  return read_text_file(path, text, why) && read_leap_seconds_text(text, path, out, why);
 }
 
 }  // namespace dipole::io

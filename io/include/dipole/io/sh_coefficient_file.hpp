@@ -16,13 +16,12 @@
 
 #include <cctype>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "dipole/io/strict_number.hpp"
+#include "dipole/io/text_file.hpp"
 #include "dipole/sh_model.hpp"
 
 namespace dipole::io {
@@ -450,14 +449,8 @@ inline bool read_sh_coefficient_text(std::string_view text, const std::string& f
 /// The same from a file (read whole).
 inline bool read_sh_coefficient_file(const std::string& path, sh_coefficient_table& out,
                                      std::string& why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    why = path + ": cannot open";
-    return false;
-  }
-  std::ostringstream all;
-  all << in.rdbuf();
-  return read_sh_coefficient_text(std::move(all).str(), path, out, why);
+  std::string text;
+  return read_text_file(path, text, why) && read_sh_coefficient_text(text, path, out, why);
 }
 
 }  // namespace dipole::io
