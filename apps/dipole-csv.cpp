@@ -98,13 +98,13 @@ int report_output_error(dipole::io::output_target& out, int err) {
 }
 
 // --compare: the flags' dipole and the model's own dipole of the epoch, against the model.
-int run_compare(const dipole::io::csv_options& opt, const dipole::orbit_params<double>& params,
+int run_compare(const dipole::io::csv_request& opt, const dipole::orbit_params<double>& params,
                 const dipole::igrf_model<double>& igrf, const dipole::igrf_coefficient_set& set,
                 dipole::io::output_target& out) {
   using namespace dipole;
   const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year(), set);
   io::compared_dipole rows[2] = {
-      {opt.moment_Wbm || opt.tilt_deg || opt.pole_lon_deg ? "the flags' dipole"
+      {opt.moment_Wbm || opt.tilt_rad || opt.pole_lon_rad ? "the flags' dipole"
                                                           : "the report's dipole",
        params,
        {}},
@@ -151,16 +151,16 @@ int main(int argc, char** argv) {
   ::signal(SIGPIPE, SIG_IGN);
 
   const io::app_info info = csv_app_info();
-  io::csv_options opt;
+  // Flags -> the request, validated (each message names the flag).
+  io::csv_request opt;
   {
     const io::parse_outcome parsed = io::parse_csv_args(argc, argv, opt);
-    io::csv_options defaults;  // --help shows the defaults, whatever came before it
+    io::csv_request defaults;  // --help shows the defaults, whatever came before it
     const int status = io::finish_parse(parsed, info, io::csv_flags(defaults));
     if (status >= 0) return status;
   }
-  orbit_params<double> params;
+  const orbit_params<double> params = io::orbit_params_of(opt);
   std::string error;
-  if (!io::build_params(opt, params, error)) return io::usage_error(info, error);
 
   // The IGRF model, when one is needed: built once, for the whole run.
   const igrf_coefficient_set& set = io::csv_model_set(opt);
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
   // The gradient's weights only for --rate (dB/dt = G v; the field alone is a 9 KB model).
   igrf_derivative_model<double> igrf_d;
   const igrf_model<double>& igrf = igrf_d.model();
-  const bool use_igrf = opt.model != "dipole";  // igrf or wmm: the spherical-harmonic rows
+  const bool use_igrf = opt.model != io::model_kind::dipole;  // the spherical-harmonic rows
   if (use_igrf || opt.compare) {
     const igrf_status st = igrf_d.rebuild(epoch, io::csv_max_degree(opt), set,
                                           {false, opt.rate && use_igrf && !opt.compare});
@@ -187,10 +187,6 @@ int main(int argc, char** argv) {
                  io::shortest(*opt.epoch_year).c_str(), io::shortest(set.warn_after_year).c_str(),
                  set.display_name);
 
-  if (opt.compare && opt.format != "csv")
-    return io::usage_error(
-        info, "--format " + opt.format + ": --compare writes a text table; allowed: --format csv");
-
   io::output_target out;
   if (!out.open(opt.output, error)) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
@@ -198,24 +194,23 @@ int main(int argc, char** argv) {
   }
   if (opt.compare) return run_compare(opt, params, igrf, set, out);
 
-  const dipole::orbit_row_frame frame =
-      *io::value_named(io::output_frame_names, opt.frame);  // checked
+  const dipole::orbit_row_frame frame = opt.frame;
   const std::string header = io::csv_header(frame, opt.rate);
   const dipole::dipole_rows dipole_rows(params, frame, opt.rate);
   const dipole::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
   const dipole::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
-                             opt.first_index);
+                             opt.first_index.value_or(0));
   // Rows in chunks: the IGRF rows' field from one vectorised synthesis per chunk.
   static_assert(io::rows_per_chunk <= dipole::igrf_rows::max_block);
   auto fill = [&run](std::int64_t k0, std::size_t n, double* rows) {
     run.fill(k0, n, rows, io::max_row_values);
   };
-  const int threads = opt.threads > 0 ? int(opt.threads) : dipole::io::default_thread_count();
+  const int threads = opt.threads ? *opt.threads : dipole::io::default_thread_count();
   progress_meter progress(opt.samples);
   auto show_progress = [&](std::int64_t done) { progress.update(done); };
   int write_error = 0;
-  if (opt.format == "npy") {
+  if (opt.format == io::table_format::npy) {
     // The CSV's column names, as float64 fields; the row count is known, so the header is
     // complete before the first record (and a pipe works as well as a file).
     io::npy_writer npy(out.fd(), io::npy_fields_of_csv_header(header), std::uint64_t(opt.samples));

@@ -115,6 +115,8 @@ dipole_add_catch_test(test_shortest_double test_shortest_double.cpp AREA test_io
 dipole_add_catch_test(test_gp_reader test_gp_reader.cpp AREA test_io)
 # The same from OMM XML and CelesTrak's and Space-Track's JSON (omm_xml.hpp, gp_json.hpp).
 dipole_add_catch_test(test_gp_formats test_gp_formats.cpp AREA test_io)
+# The typed requests of the apps (dipole/io/csv_request.hpp, field_request.hpp) and their names.
+dipole_add_catch_test(test_requests test_requests.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
   set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")

@@ -185,8 +185,8 @@ TEST_CASE("every app: a repeated flag is an error, and a message points to --hel
 
 TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser allows",
           "[cli][help]") {
-  dipole::io::csv_options opt;
-  const std::vector<dipole::io::flag> flags = dipole::io::csv_flags(opt);
+  dipole::io::csv_request request;
+  const std::vector<dipole::io::flag> flags = dipole::io::csv_flags(request);
   const std::string help = collapsed(run_process(DIPOLE_CSV_PATH, {"--help"}).out);
   REQUIRE(flags.size() >= 25);
   // "lo < X <= hi (unit)" or "an integer lo <= N <= hi (unit)", as the table states a range.

@@ -546,16 +546,14 @@ TEST_CASE("frames: the headers name them and ECI/ECEF equal the vector dipole", 
       "--raan-deg",     "33",     "--arg-lat-deg",     "-71",  "--gmst-deg", "150",
       "--pole-lon-deg", "-72.76", "--inclination-deg", "51.6", "--samples",  "600",
       "--dt",           "10"};
-  dipole::io::csv_options opt;
+  dipole::io::csv_request request;
   {
     std::vector<const char*> argv = {"dipole-csv"};
     for (const auto& g : geometry) argv.push_back(g.c_str());
-    REQUIRE(dipole::io::parse_csv_args(int(argv.size()), argv.data(), opt).status ==
+    REQUIRE(dipole::io::parse_csv_args(int(argv.size()), argv.data(), request).status ==
             dipole::io::parse_status::run);
   }
-  dipole::orbit_params<double> p;
-  std::string error;
-  REQUIRE(dipole::io::build_params(opt, p, error));
+  const dipole::orbit_params<double> p = dipole::io::orbit_params_of(request);
   const auto dip = dipole::vector_dipole<double>::from_params(p);
   const double K = p.field_scale_T();
 

@@ -9,6 +9,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -24,10 +25,10 @@
 
 #include "dipole/gp_elements.hpp"
 #include "dipole/instant.hpp"
-#include "dipole/io/csv_cli.hpp"
+#include "dipole/io/csv_request.hpp"
 #include "dipole/io/ephemeris_file.hpp"
-#include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_evaluator.hpp"
+#include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/gp_reader.hpp"
 #include "dipole/io/point_line.hpp"
@@ -59,6 +60,48 @@ output_matrix to_numpy(std::unique_ptr<double[]> data, std::size_t rows, std::si
   throw nb::value_error(message.c_str());
 }
 
+/// A refused request, worded with the Python arguments' names (`names`: field -> argument).
+/// (A field that is no argument keeps the request's member name.)
+template <class Field, std::size_t N, std::size_t M>
+void check(const dipole::io::request_error<Field>& e, const dipole::io::named<Field> (&names)[N],
+           const dipole::io::named<Field> (&members)[M]) {
+  if (!e.ok()) value_error(dipole::io::message(e, names, members));
+}
+
+/// The value a word of `table` names, or the refusal naming `argument`, as the flags word it.
+template <class E, std::size_t N>
+E word_of(const dipole::io::named<E> (&table)[N], const std::string& word, const char* argument) {
+  if (const std::optional<E> v = dipole::io::value_named(table, word)) return *v;
+  std::string allowed;
+  for (const auto& n : table) allowed += (allowed.empty() ? " " : ", ") + std::string(n.name);
+  value_error(std::string(argument) + ": '" + dipole::io::printable(word) +
+              "' is not a known choice; allowed: one of" + allowed);
+}
+
+/// An argument in the edge's unit (degrees, km), in the request's.
+std::optional<double> in_si(const std::optional<double>& v, double (*to_si)(double)) {
+  return v ? std::optional<double>(to_si(*v)) : std::nullopt;
+}
+
+/// Each field of a csv_request as orbit_field() names it: its argument, else the member.
+constexpr dipole::io::named<dipole::io::csv_field> csv_argument_names[] = {
+    {"n", dipole::io::csv_field::n},
+    {"inclination_deg", dipole::io::csv_field::inclination},
+    {"r0_km", dipole::io::csv_field::radius},
+    {"altitude_km", dipole::io::csv_field::altitude},
+    {"tilt_deg", dipole::io::csv_field::tilt},
+    {"moment", dipole::io::csv_field::moment},
+    {"mu", dipole::io::csv_field::mu},
+    {"earth_rate", dipole::io::csv_field::earth_rate},
+    {"raan_deg", dipole::io::csv_field::raan},
+    {"arg_lat_deg", dipole::io::csv_field::arg_lat},
+    {"gmst_deg", dipole::io::csv_field::gmst},
+    {"pole_lon_deg", dipole::io::csv_field::pole_lon},
+    {"frame", dipole::io::csv_field::frame},
+    {"rate", dipole::io::csv_field::rate},
+    {"epoch", dipole::io::csv_field::epoch},
+};
+
 /// Options set from Python arguments: the flags that were set (by name, as the apps' checks
 /// ask), and the refusal of the first bad one, with the Python arguments' names.
 struct set_options {
@@ -89,43 +132,33 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
                        double arg_lat_deg, double gmst_deg, double pole_lon_deg,
                        const std::string& frame, bool rate) {
   namespace io = dipole::io;
-  // The options and the model built from them are kept from the last call with the same
-  // arguments: building the flag table costs tens of microseconds, and one thread's loop over
-  // single points repeats the same call.
+  // The request and the model built from it are kept from the last call with the same
+  // arguments: one thread's loop over single points repeats the same call.
   const auto key =
       std::make_tuple(n, inclination_deg, r0_km, altitude_km, tilt_deg, moment, mu, earth_rate,
                       raan_deg, arg_lat_deg, gmst_deg, pole_lon_deg, frame, rate);
   struct checked_csv {
     std::decay_t<decltype(key)> args;
-    io::csv_options opt;
+    io::csv_request request;
     dipole::orbit_params<double> p;
   };
   thread_local std::optional<checked_csv> last;
   if (!last || last->args != key) {
-    io::csv_options opt;
-    set_options in;
-    in.set("--n", n, opt.n);
-    in.set("--inclination-deg", inclination_deg, opt.inclination_deg);
-    in.set("--r0-km", r0_km, opt.r0_km);
-    in.set("--altitude-km", altitude_km, opt.altitude_km);
-    in.set("--tilt-deg", tilt_deg, opt.tilt_deg);
-    in.set("--moment", moment, opt.moment_Wbm);
-    in.set("--mu", mu, opt.mu_m3_s2);
-    in.set("--earth-rate", earth_rate, opt.earth_rate_rad_s);
-    in.set("--raan-deg", std::optional<double>(raan_deg), opt.raan_deg);
-    in.set("--arg-lat-deg", std::optional<double>(arg_lat_deg), opt.arg_lat_deg);
-    in.set("--gmst-deg", std::optional<double>(gmst_deg), opt.gmst_deg);
-    in.set("--pole-lon-deg", std::optional<double>(pole_lon_deg), opt.pole_lon_deg);
-    in.set("--frame", frame, opt.frame);
-    opt.rate = rate;
-    const std::vector<io::flag> flags = io::csv_flags(opt);
-    in.check(flags, [&] { return io::csv_options_error(opt, in.given); });
-    dipole::orbit_params<double> p;
-    std::string error;
-    if (!io::build_params(opt, p, error)) value_error(io::with_argument_names(error, flags));
-    last = checked_csv{key, opt, p};
+    // Arguments -> the request, in its units (the command line's conversions), validated.
+    io::csv_request r;
+    r.n = n;
+    r.inclination_rad = in_si(inclination_deg, io::rad_of_deg);
+    r.radius_m = in_si(r0_km, io::m_of_km);
+    r.altitude_m = in_si(altitude_km, io::m_of_km);
+    r.tilt_rad = in_si(tilt_deg, io::rad_of_deg);
+    r.moment_Wbm = moment, r.mu_m3_s2 = mu, r.earth_rate_rad_s = earth_rate;
+    r.raan_rad = io::rad_of_deg(raan_deg), r.arg_lat_rad = io::rad_of_deg(arg_lat_deg);
+    r.gmst_rad = io::rad_of_deg(gmst_deg), r.pole_lon_rad = io::rad_of_deg(pole_lon_deg);
+    r.frame = word_of(io::output_frame_names, frame, "frame");
+    r.rate = rate;
+    check(r.validate(), csv_argument_names, io::csv_field_names);
+    last = checked_csv{key, r, io::orbit_params_of(r)};
   }
-  const io::csv_options& opt = last->opt;
   const dipole::orbit_params<double> p = last->p;
 
   const std::size_t rows = t.shape(0);
@@ -138,7 +171,7 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
   auto rate_T_s = std::make_unique<double[]>(rate ? rows * 3 : 0);
   {
     nb::gil_scoped_release release;
-    const dipole::dipole_rows model(p, *io::value_named(io::output_frame_names, opt.frame), rate);
+    const dipole::dipole_rows model(p, last->request.frame, rate);
     double row[10];
     for (std::size_t k = 0; k < rows; ++k) {
       model.fill(times[k], row);

@@ -51,11 +51,9 @@ def test_inputs_lists_scalars_float32():
 
 
 @pytest.mark.parametrize("kwargs,flags", [
-    ({"inclination_deg": 200}, ["--inclination-deg", "200"]),
     ({"r0_km": 7000, "altitude_km": 500}, ["--r0-km", "7000", "--altitude-km", "500"]),
     ({"frame": "gcrf"}, ["--frame", "gcrf"]),
     ({"n": 10**6}, ["--n", "1000000"]),
-    ({"tilt_deg": float("nan")}, ["--tilt-deg", "nan"]),
     ({"moment": 1e-300, "mu": 1e-300}, ["--moment", "1e-300", "--mu", "1e-300"]),
 ])
 def test_bad_parameters_raise_the_cli_message(kwargs, flags):
@@ -63,6 +61,29 @@ def test_bad_parameters_raise_the_cli_message(kwargs, flags):
     with pytest.raises(ValueError) as e:
         dipole.orbit_field([0.0], **kwargs)
     assert str(e.value) == expected and "--" not in expected  # Python's names, not the flags
+
+
+@pytest.mark.parametrize("kwargs,flags,message", [
+    # The request holds radians and metres: its range, and the value, are stated in them
+    # (200 deg = 10 pi / 9 = 3.4906585..., 360.5 deg = 6.2919119..., 360 deg = 2 pi).
+    ({"inclination_deg": 200}, ["--inclination-deg", "200"],
+     r"^inclination_deg: '3\.49065850398865\d*' is out of range; "
+     r"allowed: 0 <= X <= 3\.14159265358979\d* \(rad\)$"),
+    ({"tilt_deg": float("nan")}, ["--tilt-deg", "nan"],
+     r"^tilt_deg: 'nan' is not a finite number; allowed: 0 <= X <= 3\.14159265358979\d* \(rad\)$"),
+    ({"raan_deg": -360.5}, ["--raan-deg=-360.5"],
+     r"^raan_deg: '-6\.29191195\d*' is out of range; "
+     r"allowed: -6\.28318530717958\d* <= X <= 6\.28318530717958\d* \(rad\)$"),
+    ({"altitude_km": 0}, ["--altitude-km", "0"],
+     r"^altitude_km: '0' is out of range; allowed: 0 < X <= 1e\+10 \(m above 6378140 m\)$"),
+])
+def test_bad_values_in_degrees_or_km_are_named_by_argument(kwargs, flags, message):
+    # The command line refuses them too, in its own units; Python's request refuses them in SI,
+    # naming the argument.
+    assert cli_error("dipole-csv", [*flags, "--samples", "1"]).startswith(flags[0].split("=")[0])
+    with pytest.raises(ValueError, match=message) as e:
+        dipole.orbit_field([0.0], **kwargs)
+    assert "--" not in str(e.value)
 
 
 def test_bad_times():

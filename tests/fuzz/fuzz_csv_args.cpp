@@ -1,7 +1,7 @@
 // libFuzzer target: dipole-csv's argument parser. The input is split at NUL bytes into argv
 // words. Beyond not crashing, it checks the parser's promises: an error is one non-empty line;
-// an accepted command line lies within every documented range and either builds valid
-// parameters or says why not.
+// an accepted command line lies within every documented range and is a valid request, whose
+// parameters the core accepts.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -24,22 +24,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::vector<const char*> argv;
   for (const auto& w : words) argv.push_back(w.c_str());
 
-  dipole::io::csv_options opt;
-  const auto outcome = dipole::io::parse_csv_args(int(argv.size()), argv.data(), opt);
+  dipole::io::csv_request r;
+  const auto outcome = dipole::io::parse_csv_args(int(argv.size()), argv.data(), r);
   using dipole::io::parse_status;
   if (outcome.status == parse_status::error) {
     if (outcome.message.empty() || outcome.message.find('\n') != std::string::npos) std::abort();
+    // A refusal names a flag, never a placeholder of the request's message.
+    if (outcome.message.find("{0}") != std::string::npos) std::abort();
     return 0;
   }
   if (outcome.status != parse_status::run) return 0;
-  if (!(opt.dt_s >= 1e-9 && opt.dt_s <= 1e6)) std::abort();
-  if (opt.samples < 1 || opt.samples > dipole::io::max_samples) std::abort();
-  if (opt.n < dipole::report_min_n || opt.n > dipole::report_max_n) std::abort();
-  if (opt.r0_km && opt.altitude_km) std::abort();
-  dipole::orbit_params<double> p;
-  std::string error;
-  const bool ok = dipole::io::build_params(opt, p, error);
-  if (ok != dipole::validate(p).ok()) std::abort();
-  if (!ok && (error.empty() || error.find('\n') != std::string::npos)) std::abort();
+  if (!(r.dt_s >= 1e-9 && r.dt_s <= 1e6)) std::abort();
+  if (r.samples < 1 || r.samples > dipole::io::max_samples) std::abort();
+  if (r.n < dipole::report_min_n || r.n > dipole::report_max_n) std::abort();
+  if (r.radius_m && r.altitude_m) std::abort();
+  // An accepted command line is a valid request whose parameters the core accepts.
+  if (!r.validate().ok()) std::abort();
+  if (!dipole::validate(dipole::io::orbit_params_of(r)).ok()) std::abort();
   return 0;
 }

@@ -16,24 +16,10 @@
 
 namespace dipole::io {
 
-enum class model_kind { igrf, dipole, wmm };
-
-/// dipole-field's --model words and the model each names.
-inline constexpr named<model_kind> model_kind_names[] = {
-    {"igrf", model_kind::igrf}, {"dipole", model_kind::dipole}, {"wmm", model_kind::wmm}};
-
 /// The model of a --model word that the flag accepted (a word of model_kind_names).
 inline model_kind model_kind_of(const std::string& word) {
   return *value_named(model_kind_names, word);
 }
-
-/// The coefficient set a model synthesises (the dipole is IGRF-14's degree 1): model_sets.hpp's.
-inline const igrf_coefficient_set& set_of(model_kind model) noexcept {
-  return set_of_model(model == model_kind::wmm ? "wmm" : "igrf");
-}
-
-/// Whether the model is a spherical-harmonic series (and so needs a series).
-inline bool uses_series(model_kind model) noexcept { return model != model_kind::dipole; }
 
 using dipole::ned_derivatives;
 

@@ -12,8 +12,10 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
+#include "dipole/io/named.hpp"
 #include "dipole/io/strict_number.hpp"
 
 namespace dipole::io {
@@ -107,40 +109,75 @@ inline std::string default_of(const std::optional<double>& v) {
 }
 }  // namespace detail
 
+/// A real range as --help and every message state it: "lo < X <= hi (unit)".
+inline std::string range_text(double lo, bound lo_kind, double hi, bound hi_kind,
+                              const std::string& unit) {
+  return shortest(lo) + (lo_kind == bound::open ? " < X " : " <= X ") +
+         (hi_kind == bound::open ? "< " : "<= ") + shortest(hi) + " (" + unit + ")";
+}
+/// An integer range: "an integer lo <= N <= hi (unit)".
+inline std::string integer_range_text(std::int64_t lo, std::int64_t hi, const std::string& unit) {
+  return "an integer " + std::to_string(lo) + " <= N <= " + std::to_string(hi) + " (" + unit + ")";
+}
+
+namespace detail {
+/// Whether v lies in the range (false for NaN).
+inline bool in_range(double v, double lo, bound lo_kind, double hi, bound hi_kind) noexcept {
+  const bool lo_ok = lo_kind == bound::open ? v > lo : v >= lo;
+  const bool hi_ok = hi_kind == bound::open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+/// The store() of a real flag: the text parsed strictly, checked against the range, then put.
+inline std::function<std::string(std::string_view)> real_store(double lo, bound lo_kind, double hi,
+                                                               bound hi_kind,
+                                                               std::function<void(double)> put) {
+  return [=](std::string_view text) {
+    double v = 0;
+    if (!parse_finite_double(text, v)) return std::string("is not a finite number");
+    if (!in_range(v, lo, lo_kind, hi, hi_kind)) return std::string("is out of range");
+    put(v);
+    return std::string();
+  };
+}
+}  // namespace detail
+
 /// A real number in a range, stored into `dst` (a double or an optional<double>).
 template <class Dst>
 flag real_flag(std::string name, const std::string& unit, double lo, bound lo_kind, double hi,
                bound hi_kind, Dst& dst) {
-  std::string allowed = shortest(lo) + (lo_kind == bound::open ? " < X " : " <= X ") +
-                        (hi_kind == bound::open ? "< " : "<= ") + shortest(hi) + " (" + unit + ")";
-  auto in_range = [=](double v) {
-    const bool lo_ok = lo_kind == bound::open ? v > lo : v >= lo;
-    const bool hi_ok = hi_kind == bound::open ? v < hi : v <= hi;
-    return lo_ok && hi_ok;  // false for NaN
-  };
-  flag f = make_flag(std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
-    double v = 0;
-    if (!parse_finite_double(text, v)) return std::string("is not a finite number");
-    if (!in_range(v)) return std::string("is out of range");
-    dst = v;
-    return std::string();
-  });
+  std::string allowed = range_text(lo, lo_kind, hi, hi_kind, unit);
+  flag f = make_flag(std::move(name), true, std::move(allowed),
+                     detail::real_store(lo, lo_kind, hi, hi_kind, [&dst](double v) { dst = v; }));
   f.check_current = [=, &dst]() {
     const std::optional<double> v = dst;
     if (!v) return std::string();
     if (!std::isfinite(*v)) return "'" + shortest(*v) + "' is not a finite number";
-    return in_range(*v) ? std::string() : "'" + shortest(*v) + "' is out of range";
+    return detail::in_range(*v, lo, lo_kind, hi, hi_kind) ? std::string()
+                                                          : "'" + shortest(*v) + "' is out of range";
   };
   f.value_name = "X";
   f.default_text = detail::default_of(dst);
   return f;
 }
 
+/// A real number in a range given in the flag's unit, stored into `dst` in the request's (SI)
+/// unit as to_si(value) (degrees to radians, km to metres). No default is taken from `dst`
+/// (it is in the other unit): help() states it.
+inline flag real_flag(std::string name, const std::string& unit, double lo, bound lo_kind,
+                      double hi, bound hi_kind, std::optional<double>& dst,
+                      double (*to_si)(double)) {
+  flag f = make_flag(
+      std::move(name), true, range_text(lo, lo_kind, hi, hi_kind, unit),
+      detail::real_store(lo, lo_kind, hi, hi_kind, [&dst, to_si](double v) { dst = to_si(v); }));
+  f.value_name = "X";
+  return f;
+}
+
 /// An integer in [lo, hi].
 inline flag integer_flag(std::string name, const std::string& unit, std::int64_t lo,
                          std::int64_t hi, std::int64_t& dst) {
-  std::string allowed =
-      "an integer " + std::to_string(lo) + " <= N <= " + std::to_string(hi) + " (" + unit + ")";
+  std::string allowed = integer_range_text(lo, hi, unit);
   flag f = make_flag(std::move(name), true, std::move(allowed), [=, &dst](std::string_view text) {
     std::int64_t v = 0;
     if (!parse_integer(text, v)) return std::string("is not an integer");
@@ -153,6 +190,39 @@ inline flag integer_flag(std::string name, const std::string& unit, std::int64_t
   };
   f.value_name = "N";
   f.default_text = std::to_string(dst);
+  return f;
+}
+
+/// An integer in [lo, hi], stored into an optional (unset: not given).
+template <class Int>
+flag integer_flag(std::string name, const std::string& unit, std::int64_t lo, std::int64_t hi,
+                  std::optional<Int>& dst) {
+  flag f = make_flag(std::move(name), true, integer_range_text(lo, hi, unit),
+                     [=, &dst](std::string_view text) {
+                       std::int64_t v = 0;
+                       if (!parse_integer(text, v)) return std::string("is not an integer");
+                       if (v < lo || v > hi) return std::string("is out of range");
+                       dst = Int(v);
+                       return std::string();
+                     });
+  f.value_name = "N";
+  return f;
+}
+
+/// One word of `table`, stored as the value it names (an enum, or an optional of one).
+template <class E, std::size_t N, class Dst>
+flag choice_flag(std::string name, const named<E> (&table)[N], Dst& dst) {
+  std::string allowed = "one of";
+  for (std::size_t k = 0; k < N; ++k) allowed += (k ? ", " : " ") + std::string(table[k].name);
+  flag f =
+      make_flag(std::move(name), true, std::move(allowed), [&table, &dst](std::string_view text) {
+        const std::optional<E> v = value_named(table, text);
+        if (!v) return std::string("is not a known choice");
+        dst = *v;
+        return std::string();
+      });
+  f.value_name = "WORD";
+  if constexpr (std::is_same_v<Dst, E>) f.default_text = name_of(table, dst);
   return f;
 }
 
@@ -195,6 +265,15 @@ inline flag text_flag(std::string name, std::string allowed, std::string& dst) {
 inline flag switch_flag(std::string name, bool& dst) {
   return make_flag(std::move(name), false, "no value", [&dst](std::string_view) {
     dst = true;
+    return std::string();
+  });
+}
+
+/// A switch without a value that sets `dst` to `value` (an enum: --geodetic sets the frame).
+template <class E>
+flag switch_flag(std::string name, E& dst, E value) {
+  return make_flag(std::move(name), false, "no value", [&dst, value](std::string_view) {
+    dst = value;
     return std::string();
   });
 }

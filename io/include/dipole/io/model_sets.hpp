@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/io/named.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/wmm2025.hpp"
 
@@ -28,6 +29,21 @@ inline const igrf_coefficient_set& set_of_model(std::string_view word) noexcept 
     if (word == m.word) return *m.set;
   return igrf14;
 }
+
+/// The models the apps offer: IGRF-14, its epoch dipole (degree 1), WMM2025.
+enum class model_kind { igrf, dipole, wmm };
+
+/// The coefficient set a model synthesises (the dipole is IGRF-14's degree 1).
+inline const igrf_coefficient_set& set_of(model_kind model) noexcept {
+  return model == model_kind::wmm ? wmm2025 : igrf14;
+}
+
+/// The model words, in dipole-field's --help order, with the model each names.
+inline constexpr named<model_kind> model_kind_names[] = {
+    {"igrf", model_kind::igrf}, {"dipole", model_kind::dipole}, {"wmm", model_kind::wmm}};
+
+/// Whether the model is a spherical-harmonic series (and so needs a series).
+inline bool uses_series(model_kind model) noexcept { return model != model_kind::dipole; }
 
 /// "[first, last]" of a set's decimal years.
 inline std::string years_text(const igrf_coefficient_set& set) {

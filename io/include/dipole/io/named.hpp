@@ -25,6 +25,14 @@ std::optional<E> value_named(const named<E> (&table)[N], std::string_view word) 
   return std::nullopt;
 }
 
+/// The word `table` gives `value`, or nullptr for a value it has no word for.
+template <class E, std::size_t N>
+const char* name_of(const named<E> (&table)[N], E value) noexcept {
+  for (const named<E>& n : table)
+    if (n.value == value) return n.name;
+  return nullptr;
+}
+
 /// The words of `table`, in order (a choice flag's list).
 template <class E, std::size_t N>
 std::vector<std::string> names_of(const named<E> (&table)[N]) {
