@@ -101,19 +101,17 @@ dipole::io::app_info field_app_info() {
 int main(int argc, char** argv) {
   using namespace dipole::io;
   const app_info info = field_app_info();
-  field_options opt;
-  std::vector<std::string> given;
+  // Flags -> the request, validated (each message names the flag).
+  field_request opt;
   {
-    const std::vector<flag> flags = field_flags(opt);
-    const parse_outcome parsed = parse_flags(argc, argv, flags, given);
-    field_options defaults;  // --help shows the defaults, whatever came before it
+    const parse_outcome parsed = parse_field_args(argc, argv, opt);
+    field_request defaults;  // --help shows the defaults, whatever came before it
     const int status = finish_parse(parsed, info, field_flags(defaults));
     if (status >= 0) return status;
   }
-  const model_kind model = model_kind_of(opt.model);
+  const model_kind model = opt.model;
   const dipole::igrf_coefficient_set& set = set_of(model);
-  if (const std::string why = field_options_error(opt, given); !why.empty())
-    return usage_error(info, why);
+  const bool geodetic = opt.frame == dipole::ned_kind::geodetic;
 
   std::string error;
   output_target target;
@@ -136,9 +134,9 @@ int main(int argc, char** argv) {
   bool write_failed = false;
 
   point_field_spec specs[4];
-  point_field_specs(opt.geodetic, specs, set);
+  point_field_specs(geodetic, specs, set);
 
-  field_evaluator eval(model, field_max_degree(opt), opt.geodetic);
+  field_evaluator eval(model, field_max_degree(opt), geodetic);
   eval.want_derivatives(opt.sv, opt.gradient);
   long long line_no = 0, bad_lines = 0, late_lines = 0;
   constexpr long long max_messages = 100;

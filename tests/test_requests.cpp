@@ -1,4 +1,4 @@
-// The typed requests (dipole/io/csv_request.hpp): every field named once in
+// The typed requests (dipole/io/csv_request.hpp, field_request.hpp): every field named once in
 // each name table (the members', the flags'), validate() refusing a bad field by naming it, the
 // flags in degrees and km filling the request's radians and metres at the ends of their ranges,
 // and the command line's message equal to the request's own with the flags put in.
@@ -12,6 +12,8 @@
 
 #include "dipole/io/csv_cli.hpp"
 #include "dipole/io/csv_request.hpp"
+#include "dipole/io/field_cli.hpp"
+#include "dipole/io/field_request.hpp"
 #include "dipole/io/request.hpp"
 #include "support/catch.hpp"
 
@@ -58,6 +60,18 @@ TEST_CASE("csv_request: every field has one member name and one flag, each a fla
     CHECK(flag_named(flags, n.name) != nullptr);
   }
   CHECK(flags.size() == std::size(io::csv_flag_names));  // and no flag without a field
+}
+
+TEST_CASE("field_request: every field has one member name and one flag", "[requests]") {
+  require_each_named_once(io::field_request_field_names, io::field_request_field::output);
+  require_each_named_once(io::field_flag_names, io::field_request_field::output);
+  io::field_request r;
+  const std::vector<io::flag> flags = io::field_flags(r);
+  for (const auto& n : io::field_flag_names) {
+    INFO(n.name);
+    CHECK(flag_named(flags, n.name) != nullptr);
+  }
+  CHECK(flags.size() == std::size(io::field_flag_names));
 }
 
 TEST_CASE("csv_request: the default is the report's run and valid", "[requests]") {
@@ -180,6 +194,30 @@ TEST_CASE("csv_request: the command line's refusals are the request's, with the 
   CHECK(out.message == "--r0-km and --altitude-km both set the orbit radius; allowed: one of them");
   CHECK(io::message(e, io::csv_field_names) ==
         "radius_m and altitude_m both set the orbit radius; allowed: one of them");
+}
+
+TEST_CASE("field_request: max_degree is checked against the model, and named by the caller",
+          "[requests]") {
+  io::field_request r;
+  CHECK(r.validate().ok());
+  r.max_degree = 13;
+  CHECK(r.validate().ok());  // IGRF-14's full degree
+  r.model = io::model_kind::wmm;
+  io::request_error<io::field_request_field> e = r.validate();
+  REQUIRE(!e.ok());
+  CHECK(e.problem == io::request_problem::model_range);
+  CHECK(io::message(e, io::field_request_field_names).rfind("max_degree 13: ", 0) == 0);
+  CHECK(io::message(e, io::field_request_field_names).find("for WMM2025") != std::string::npos);
+  r.model = io::model_kind::dipole;
+  e = r.validate();
+  CHECK(io::message(e, io::field_flag_names) ==
+        "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm");
+  r.model = io::model_kind::igrf, r.max_degree = 0;
+  e = r.validate();
+  CHECK(e.problem == io::request_problem::out_of_range);
+  CHECK(io::message(e, io::field_request_field_names) ==
+        "max_degree: '0' is out of range; allowed: an integer 1 <= N <= 13 (degree; igrf [1, 13], "
+        "wmm [1, 12])");
 }
 
 TEST_CASE("request messages: a field no table names keeps its place, and the fallback names it",

@@ -28,7 +28,7 @@
 #include "dipole/io/csv_request.hpp"
 #include "dipole/io/ephemeris_file.hpp"
 #include "dipole/io/field_evaluator.hpp"
-#include "dipole/io/field_cli.hpp"
+#include "dipole/io/field_request.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/gp_reader.hpp"
 #include "dipole/io/point_line.hpp"
@@ -100,27 +100,6 @@ constexpr dipole::io::named<dipole::io::csv_field> csv_argument_names[] = {
     {"frame", dipole::io::csv_field::frame},
     {"rate", dipole::io::csv_field::rate},
     {"epoch", dipole::io::csv_field::epoch},
-};
-
-/// Options set from Python arguments: the flags that were set (by name, as the apps' checks
-/// ask), and the refusal of the first bad one, with the Python arguments' names.
-struct set_options {
-  std::vector<std::string> given;
-  template <class T>
-  void set(const char* flag, const std::optional<T>& v, T& dst) {
-    if (v) dst = *v, given.push_back(flag);
-  }
-  template <class T>
-  void set(const char* flag, const T& v, T& dst) {
-    dst = v, given.push_back(flag);
-  }
-  /// Each value against its flag's range, then `cross_check()` (the app's checks across flags).
-  template <class CrossCheck>
-  void check(const std::vector<dipole::io::flag>& flags, CrossCheck cross_check) const {
-    std::string why = dipole::io::check_values(flags, given);
-    if (why.empty()) why = cross_check();
-    if (!why.empty()) value_error(dipole::io::with_argument_names(why, flags));
-  }
 };
 
 // ---- orbit_field: dipole-csv's rows ---------------------------------------------------------
@@ -223,12 +202,18 @@ void check_points(const double* const (&columns)[4], std::size_t rows, bool geod
     }
 }
 
-/// The checked arguments of a dipole-field call (field, gradient): its options through
-/// dipole-field's own parser (with --gradient if asked), and the points, checked as the app
-/// checks its input lines.
+/// Each field of a field_request as field() and gradient() name it.
+constexpr dipole::io::named<dipole::io::field_request_field> field_argument_names[] = {
+    {"geodetic", dipole::io::field_request_field::frame},
+    {"model", dipole::io::field_request_field::model},
+    {"max_degree", dipole::io::field_request_field::max_degree},
+};
+
+/// The checked arguments of a dipole-field call (field, gradient): the request filled from
+/// them (with the gradient if asked) and validated, and the points, checked as the app checks
+/// its input lines.
 struct field_call {
-  dipole::io::field_options opt;
-  dipole::io::model_kind kind;
+  dipole::io::field_request request;
   std::size_t rows;
   const double* columns[4];
 
@@ -236,27 +221,34 @@ struct field_call {
              const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
              std::optional<std::int64_t> max_degree, bool gradient) {
     namespace io = dipole::io;
-    // As orbit_field: the options of the last call with the same arguments are kept.
+    // As orbit_field: the request of the last call with the same arguments is kept.
     const auto key = std::make_tuple(model, geodetic, max_degree, gradient);
-    thread_local std::optional<std::pair<std::decay_t<decltype(key)>, io::field_options>> last;
+    thread_local std::optional<std::pair<std::decay_t<decltype(key)>, io::field_request>> last;
     if (!last || last->first != key) {
-      io::field_options o;
-      set_options in;
-      in.set("--model", model, o.model);
-      o.geodetic = geodetic, o.gradient = gradient;
-      in.set("--max-degree", max_degree, o.max_degree);
-      in.check(io::field_flags(o), [&] { return io::field_options_error(o, in.given); });
-      last.emplace(key, o);
+      io::field_request r;
+      r.model = word_of(io::model_kind_names, model, "model");
+      r.frame = geodetic ? dipole::ned_kind::geodetic : dipole::ned_kind::geocentric;
+      r.gradient = gradient;
+      if (max_degree) {
+        // Beyond int: out of range whatever it is (the range's own message).
+        const std::int64_t limit = io::field_max_degree_range().hi + 1;
+        r.max_degree = int(std::clamp<std::int64_t>(*max_degree, -limit, limit));
+        if (*max_degree != *r.max_degree)
+          value_error("max_degree: '" + std::to_string(*max_degree) +
+                      "' is out of range; allowed: " + io::field_max_degree_range().text());
+      }
+      check(r.validate(), field_argument_names, io::field_request_field_names);
+      last.emplace(key, r);
     }
-    opt = last->second;
+    request = last->second;
     rows = year.shape(0);
     if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
       value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
     columns[0] = year.data(), columns[1] = second_km.data();
     columns[2] = colat_deg.data(), columns[3] = elon_deg.data();
-    kind = io::model_kind_of(opt.model);
-    check_points(columns, rows, opt.geodetic, kind);
+    check_points(columns, rows, geodetic, request.model);
   }
+  bool geodetic() const noexcept { return request.frame == dipole::ned_kind::geodetic; }
 };
 
 nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
@@ -264,8 +256,8 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
                 std::optional<std::int64_t> max_degree) {
   namespace io = dipole::io;
   const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, false);
-  const io::field_options& opt = call.opt;
-  const io::model_kind kind = call.kind;
+  const io::field_request& opt = call.request;
+  const io::model_kind kind = opt.model;
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 4);
@@ -275,7 +267,7 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
     nb::gil_scoped_release release;
     io::field_evaluator eval(
         kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
-        opt.geodetic);
+        call.geodetic());
     const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
     for (std::size_t k = 0; k < rows && refused == rows; ++k) {
       if (!eval.accepts(columns[0][k])) refused = k;  // cannot happen after the range check
@@ -313,8 +305,8 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
                    std::optional<std::int64_t> max_degree) {
   namespace io = dipole::io;
   const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, true);
-  const io::field_options& opt = call.opt;
-  const io::model_kind kind = call.kind;
+  const io::field_request& opt = call.request;
+  const io::model_kind kind = opt.model;
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 9);
@@ -323,7 +315,7 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
     nb::gil_scoped_release release;
     io::field_evaluator eval(
         kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
-        opt.geodetic);
+        call.geodetic());
     eval.want_derivatives(false, true);
     // T/m -> nT/km, as dipole-field: 1e9 nT/T x 1e3 m/km.
     const double nT_km_per_T_m =
@@ -448,6 +440,27 @@ std::int64_t epoch_unix_ns(const dipole::gp_elements& g) noexcept {
   return std::int64_t(g.epoch.mjd - dipole::unix_origin_mjd) * ns_per_day +
          g.epoch.ps_of_day / 1000;
 }
+
+/// Options set from Python arguments: the flags that were set (by name, as the apps' checks
+/// ask), and the refusal of the first bad one, with the Python arguments' names.
+struct set_options {
+  std::vector<std::string> given;
+  template <class T>
+  void set(const char* flag, const std::optional<T>& v, T& dst) {
+    if (v) dst = *v, given.push_back(flag);
+  }
+  template <class T>
+  void set(const char* flag, const T& v, T& dst) {
+    dst = v, given.push_back(flag);
+  }
+  /// Each value against its flag's range, then `cross_check()` (the app's checks across flags).
+  template <class CrossCheck>
+  void check(const std::vector<dipole::io::flag>& flags, CrossCheck cross_check) const {
+    std::string why = dipole::io::check_values(flags, given);
+    if (why.empty()) why = cross_check();
+    if (!why.empty()) value_error(dipole::io::with_argument_names(why, flags));
+  }
+};
 
 // ---- track: dipole-track's rows ------------------------------------------------------------
 

@@ -1,68 +1,65 @@
 #pragma once
-// The dipole-field command line: its flags and the checks across them. Separate from main() so
-// that the Python module (python/src/module.cpp) takes the same options with the same messages.
+// The dipole-field command line: its flags, which fill a field_request (field_request.hpp), and
+// the name of each field as a flag. Separate from main() so tests can drive it.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "dipole/igrf.hpp"
+#include "dipole/io/field_evaluator.hpp"
+#include "dipole/io/field_request.hpp"
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/point_line.hpp"
 
 namespace dipole::io {
 
-struct field_options {
-  bool geodetic = false;
-  std::string model = "igrf";
-  std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
-  bool elements = false;        ///< append D, I, H (and with --sv their rates)
-  bool sv = false;              ///< append the secular variation columns
-  bool gradient = false;        ///< append the nine gradient columns
-  std::string output;           ///< empty: standard output
+/// Each field of the request as the command line names it (its flag).
+inline constexpr named<field_request_field> field_flag_names[] = {
+    {"--geodetic", field_request_field::frame},
+    {"--model", field_request_field::model},
+    {"--max-degree", field_request_field::max_degree},
+    {"--elements", field_request_field::elements},
+    {"--sv", field_request_field::sv},
+    {"--gradient", field_request_field::gradient},
+    {"--output", field_request_field::output},
 };
 
-/// The degree the model is truncated at: --max-degree, or the model's full degree.
-inline int field_max_degree(const field_options& opt) {
-  return opt.max_degree > 0 ? int(opt.max_degree) : set_of_model(opt.model).max_degree;
-}
-
 // dipole-field's flags, storing into `opt`: the parser's table and the source of --help.
-inline std::vector<flag> field_flags(field_options& opt) {
+inline std::vector<flag> field_flags(field_request& r) {
   point_field_spec geodetic[4];
   point_field_specs(true, geodetic);
   return flag_table({section(
       "Options",
       {
-          switch_flag("--geodetic", opt.geodetic)
+          switch_flag("--geodetic", r.frame, dipole::ned_kind::geodetic)
               .help("the second field is the altitude above the WGS84 ellipsoid in km, " +
                     range_text(geodetic[1]) +
                     ", and the third the geodetic colatitude; the output is in the geodetic "
                     "north/east/down frame. WGS84: a = 6378137 m, 1/f = 298.257223563 (exact, "
                     "not the official program's rounded a^2, b^2)"),
-          choice_flag("--model", {"igrf", "dipole", "wmm"}, opt.model)
+          choice_flag("--model", model_kind_names, r.model)
               .help(std::string("igrf: the full ") + igrf14.display_name +
                     " field; dipole: the epoch's centred dipole only (degree 1 of " +
                     igrf14.display_name + "); wmm: " + wmm2025.display_name + ", decimal_year in " +
                     years_text(wmm2025)),
-          integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
-                       max_degree_of_all_models(), opt.max_degree)
+          integer_flag("--max-degree", field_max_degree_range(), r.max_degree)
               .help("truncate the model at degree N (not with --model dipole)",
                     "the model's full degree"),
-          switch_flag("--elements", opt.elements)
+          switch_flag("--elements", r.elements)
               .help("append the magnetic elements D_deg,I_deg,H_nT: declination (east of the "
                     "frame's north), inclination (positive down), horizontal intensity; D is "
                     "nan where H = 0, and at a pole it is measured from the given meridian"),
-          switch_flag("--sv", opt.sv)
+          switch_flag("--sv", r.sv)
               .help("append the secular variation dX_nT_yr,dY_nT_yr,dZ_nT_yr,dF_nT_yr: the "
                     "field's rate of change at the fixed point under the model's time rule "
                     "(at an epoch, the rate of the 5 years that start there)"),
-          switch_flag("--gradient", opt.gradient)
+          switch_flag("--gradient", r.gradient)
               .help("append the gradient tensor dX_dN_nT_km,...,dZ_dD_nT_km, row-major: the "
                     "rate of change of each output component along the output's north, east "
                     "and down, in that basis held fixed, in nT/km (symmetric, trace zero)"),
-          text_flag("--output", "a file path, or - for standard output", opt.output)
+          text_flag("--output", "a file path, or - for standard output", r.output)
               .alias("-o")
               .help("write FILE atomically (a temporary beside it, renamed into place after "
                     "the last line); after a bad input line FILE is not written and an "
@@ -71,10 +68,14 @@ inline std::vector<flag> field_flags(field_options& opt) {
       })});
 }
 
-/// The checks across flags after parsing: an empty string, or the one-line reason.
-inline std::string field_options_error(const field_options& opt,
-                                       const std::vector<std::string>& given) {
-  return max_degree_for_model_error(opt.model, was_given(given, "--max-degree"), opt.max_degree);
+/// Parses argv into `r` and validates it; every error one line naming the flag.
+inline parse_outcome parse_field_args(int argc, const char* const* argv, field_request& r) {
+  std::vector<std::string> given;
+  parse_outcome outcome = parse_flags(argc, argv, field_flags(r), given);
+  if (outcome.status != parse_status::run) return outcome;
+  const request_error<field_request_field> e = r.validate();
+  if (!e.ok()) return {parse_status::error, message(e, field_flag_names)};
+  return {};
 }
 
 }  // namespace dipole::io

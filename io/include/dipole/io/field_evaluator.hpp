@@ -16,11 +16,6 @@
 
 namespace dipole::io {
 
-/// The model of a --model word that the flag accepted (a word of model_kind_names).
-inline model_kind model_kind_of(const std::string& word) {
-  return *value_named(model_kind_names, word);
-}
-
 using dipole::ned_derivatives;
 
 /// dipole::ned_field_evaluator for points in dipole-field's units (radius or height in km,
