@@ -385,6 +385,8 @@ dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolatio
   AREA test_sgp4_time_frames)
 # The trajectory batch against the one-sample field (include/dipole/trajectory_field.hpp).
 dipole_add_catch_test(test_trajectory_batch test_trajectory_batch.cpp AREA test_sgp4_time_frames)
+# The exact-instant overloads of the trajectory code against its UTC Julian date path, bit for bit.
+dipole_add_catch_test(test_trajectory_instant test_trajectory_instant.cpp AREA test_sgp4_time_frames)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
 
 # Every public and detail header in one TU with -Wshadow -Werror, and a check that the TU does

@@ -38,6 +38,7 @@
 #include "dipole/earth_orientation.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
+#include "dipole/instant.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/time.hpp"
@@ -129,6 +130,36 @@ inline sample_instant instant_from_utc(const julian_date& utc,
   return out;
 }
 
+/// instant_from_utc of the exact instant t: the same values, bit for bit, as of its UTC Julian
+/// date utc_julian_date(utc_from_tai(t.s, t.ps * 1e-12)), and the same first error. The UTC day
+/// and second come from the instant's integers, so the date is neither formed as two doubles
+/// nor split back into its day: the arithmetic left is split_utc's on the day fraction (the
+/// same roundings, hence the same bits). An instant before the table's first day, or beyond the
+/// dates split_utc takes, goes through the date to get its error.
+inline sample_instant instant_from_tai(const tai_instant& t,
+                                       const earth_orientation_inputs& eo) noexcept {
+  const leap_second_table table = default_leap_seconds();
+  const utc_split u = utc_from_tai(t.s, double(t.ps) * 1e-12, table);
+  const double mjd_limit = 3.0e6;  // split_utc's: day numbers beyond year 9999 are refused
+  if (!detail::check_table_usable(table).ok() || u.mjd < first_table_mjd(table) ||
+      t.s < tai_at_utc_midnight(first_table_mjd(table), table) || !(double(u.mjd) < mjd_limit))
+    return instant_from_utc(utc_julian_date(u, table), eo);
+  // split_utc of {2400000.5 + mjd, jd2}: the day part is exact, the fraction is jd2 itself.
+  const double jd2 = (double(u.second_of_day) + u.fraction) / utc_day_length_s(u.mjd, table);
+  detail::utc_day_seconds day{u.mjd, jd2, 0, 0.0};
+  if (jd2 >= 1.0) day.seconds = jd2 - 1.0, ++day.mjd;
+  day.tai_minus_utc_s = tai_minus_utc_on(day.mjd, table);
+  day.day_length_s =
+      seconds_per_day + double(tai_minus_utc_on(day.mjd + 1, table) - day.tai_minus_utc_s);
+  day.seconds *= day.day_length_s;
+  sample_instant out;
+  if (const time_error e = validate_dut1(eo.dut1_s); !e.ok()) return out.error = e, out;
+  out.tt = tai_to_tt(detail::tai_from_split(day));
+  out.ut1 = detail::ut1_from_split(day, eo.dut1_s);
+  out.decimal_year = detail::decimal_year_from_split(day);
+  return out;
+}
+
 namespace detail {
 template <class S>
 bool finite_state(const Vector3<S>& r, const Vector3<S>& v) noexcept {
@@ -167,11 +198,20 @@ struct trajectory_frames {
 
 /// The sample up to its field: out's error (if any), decimal year, ITRF state and geodetic
 /// position, and the frames trajectory_finish needs.
-template <class S, class Model>
-trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& utc,
-                                        const Vector3<S>& r_m, const Vector3<S>& v_m_s,
-                                        state_frame in_frame, field_frame out_frame,
-                                        const earth_orientation_inputs& eo,
+/// The sample's instants: of a UTC Julian date, or of an exact instant (the same bits).
+inline sample_instant instant_of(const julian_date& utc,
+                                 const earth_orientation_inputs& eo) noexcept {
+  return instant_from_utc(utc, eo);
+}
+inline sample_instant instant_of(const tai_instant& t,
+                                 const earth_orientation_inputs& eo) noexcept {
+  return instant_from_tai(t, eo);
+}
+
+template <class S, class Model, class Time>
+trajectory_frames<S> trajectory_prelude(const Model& model, const Time& utc, const Vector3<S>& r_m,
+                                        const Vector3<S>& v_m_s, state_frame in_frame,
+                                        field_frame out_frame, const earth_orientation_inputs& eo,
                                         trajectory_field_sample<S>& out) noexcept {
   trajectory_frames<S> fr;
   out = trajectory_field_sample<S>{};
@@ -179,7 +219,7 @@ trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& u
     out.error.problem = trajectory_field_problem::state_not_finite;
     return fr;
   }
-  const sample_instant when = instant_from_utc(utc, eo);
+  const sample_instant when = instant_of(utc, eo);
   if (!when.ok()) {
     out.error.problem = trajectory_field_problem::bad_time;
     out.error.time = when.error;
@@ -304,6 +344,21 @@ struct has_field_E_batch<
 
 }  // namespace detail
 
+namespace detail {
+template <class S, class Model, class Time>
+trajectory_field_sample<S> field_along_trajectory_at(const Model& model, const Time& utc,
+                                                     const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+                                                     state_frame in_frame, field_frame out_frame,
+                                                     bool want_rate,
+                                                     const earth_orientation_inputs& eo) noexcept;
+template <class S, class Model, class Time>
+void field_along_trajectory_batch_at(const Model& model, std::size_t count, const Time* utc,
+                                     const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                     const state_frame* in_frame, field_frame out_frame,
+                                     const earth_orientation_inputs& eo,
+                                     trajectory_field_sample<S>* out) noexcept;
+}  // namespace detail
+
 /// The field of `model` (an adapter of dipole/trajectory_models.hpp) at the state (r_m, v_m_s)
 /// given in `in_frame` at the UTC Julian date utc, in `out_frame`; with `want_rate`, also its
 /// time derivative seen in out_frame. noexcept, no allocation.
@@ -312,6 +367,26 @@ trajectory_field_sample<S> field_along_trajectory(
     const Model& model, const julian_date& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
     state_frame in_frame, field_frame out_frame, bool want_rate,
     const earth_orientation_inputs& eo = {}) noexcept {
+  return detail::field_along_trajectory_at<S>(model, utc, r_m, v_m_s, in_frame, out_frame,
+                                              want_rate, eo);
+}
+
+/// The same at the exact instant t (dipole/instant.hpp): the sample of its UTC Julian date,
+/// bit for bit, without the date (instant_from_tai).
+template <class S, class Model>
+trajectory_field_sample<S> field_along_trajectory(
+    const Model& model, const tai_instant& t, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+    state_frame in_frame, field_frame out_frame, bool want_rate,
+    const earth_orientation_inputs& eo = {}) noexcept {
+  return detail::field_along_trajectory_at<S>(model, t, r_m, v_m_s, in_frame, out_frame, want_rate,
+                                              eo);
+}
+
+template <class S, class Model, class Time>
+trajectory_field_sample<S> detail::field_along_trajectory_at(
+    const Model& model, const Time& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+    state_frame in_frame, field_frame out_frame, bool want_rate,
+    const earth_orientation_inputs& eo) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   trajectory_field_sample<S> out;
   const detail::trajectory_frames<S> fr =
@@ -343,6 +418,27 @@ void field_along_trajectory_batch(const Model& model, std::size_t count, const j
                                   const state_frame* in_frame, field_frame out_frame,
                                   const earth_orientation_inputs& eo,
                                   trajectory_field_sample<S>* out) noexcept {
+  detail::field_along_trajectory_batch_at<S>(model, count, utc, r_m, v_m_s, in_frame, out_frame, eo,
+                                             out);
+}
+
+/// The same at exact instants t[k] (the samples of their UTC Julian dates, bit for bit).
+template <class S, class Model>
+void field_along_trajectory_batch(const Model& model, std::size_t count, const tai_instant* t,
+                                  const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                  const state_frame* in_frame, field_frame out_frame,
+                                  const earth_orientation_inputs& eo,
+                                  trajectory_field_sample<S>* out) noexcept {
+  detail::field_along_trajectory_batch_at<S>(model, count, t, r_m, v_m_s, in_frame, out_frame, eo,
+                                             out);
+}
+
+template <class S, class Model, class Time>
+void detail::field_along_trajectory_batch_at(const Model& model, std::size_t count, const Time* utc,
+                                             const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                             const state_frame* in_frame, field_frame out_frame,
+                                             const earth_orientation_inputs& eo,
+                                             trajectory_field_sample<S>* out) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   constexpr std::size_t chunk = 32;
   detail::trajectory_frames<S> fr[chunk];

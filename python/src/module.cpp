@@ -524,7 +524,6 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     auto run = [&](const auto& field_model) {
       for (std::size_t k = 0; k < rows; ++k) {
         const dipole::tai_instant& e = instants[k];
-        const dipole::utc_split u = dipole::utc_from_tai(e.s, double(e.ps) * 1e-12);
         const dipole::Vector3<double> r(r_km.data()[k * 3] * 1000.0,
                                         r_km.data()[k * 3 + 1] * 1000.0,
                                         r_km.data()[k * 3 + 2] * 1000.0);
@@ -532,7 +531,7 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                                         v_km_s.data()[k * 3 + 1] * 1000.0,
                                         v_km_s.data()[k * 3 + 2] * 1000.0);
         const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-            field_model, dipole::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
+            field_model, e, r, v, in, out_frame, opt.rate, eo);  // the exact instant
         if (!f.ok()) {
           bad = k, failed = f;
           return;
