@@ -99,7 +99,8 @@ dipole::io::app_info track_app_info() {
   return info;
 }
 
-using dipole::io::track_options;
+using dipole::io::track_frame;
+using dipole::io::track_request;
 
 using dipole::io::ephemeris;
 
@@ -375,7 +376,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
 
 /// The model, its validity at the rows `checked` (each object's first and last: decimal years
 /// increase along a grid), then the output: the header and the rows, committed at the end.
-int write_output(const dipole::io::app_info& info, const track_options& opt, const run_context& ctx,
+int write_output(const dipole::io::app_info& info, const track_request& opt, const run_context& ctx,
                  const std::string& header, const std::vector<std::int64_t>& checked,
                  const std::string& path, int max_degree) {
   namespace io = dipole::io;
@@ -383,10 +384,10 @@ int write_output(const dipole::io::app_info& info, const track_options& opt, con
   std::optional<dipole::trajectory_igrf_model<double>> igrf;
   std::optional<dipole::trajectory_wmm_model<double>> wmm;
   const dipole::trajectory_dipole_model<double> dipole_model;
-  if (opt.model != "dipole" && !ctx.states_only) {
-    series = std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of_model(opt.model));
-    if (opt.model == "igrf") igrf.emplace(*series);
-    if (opt.model == "wmm") wmm.emplace(*series);
+  if (io::uses_series(opt.model) && !ctx.states_only) {
+    series = std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of(opt.model));
+    if (opt.model == io::model_kind::igrf) igrf.emplace(*series);
+    if (opt.model == io::model_kind::wmm) wmm.emplace(*series);
   }
   for (std::int64_t k : checked) {
     if (ctx.states_only) break;  // no model
@@ -400,9 +401,9 @@ int write_output(const dipole::io::app_info& info, const track_options& opt, con
     if (!si.ok() || !check.ok())
       return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
                                        io::shortest(si.decimal_year) + ") is outside the " +
-                                       opt.model + " model's validity, " +
-                                       io::shortest(check.valid_from_year) + " to " +
-                                       io::shortest(check.valid_until_year));
+                                       io::name_of(io::track_model_names, opt.model) +
+                                       " model's validity, " + io::shortest(check.valid_from_year) +
+                                       " to " + io::shortest(check.valid_until_year));
   }
 
   io::output_target out;
@@ -450,11 +451,12 @@ std::string gp_failure_text(const std::string& path, const gp_object& o, const g
 /// that run's to the bit). Every time of every set is propagated first, on the worker
 /// threads: a failure is an error naming the set, or with --skip-failed a line on standard
 /// error and the set left out (exit 2 if none is left).
-int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
-               const dipole::io::tle_options& tle_opt, int max_degree) {
+int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
+               const dipole::io::track_time_text& times, const dipole::io::tle_options& tle_opt,
+               int max_degree) {
   namespace io = dipole::io;
   const std::string& path = tle_opt.gp_path;
-  if (opt.frame == "body")
+  if (opt.frame == track_frame::body)
     return io::usage_error(info,
                            "--frame body needs an attitude, which --all does not take; allowed: "
                            "gcrf, teme, itrf, ned, orbit");
@@ -465,9 +467,9 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
     return 2;
   }
   dipole::tai_instant start, stop;  // both given (input_options_error)
-  if (!io::parse_time(opt.start, dipole::time_scale::utc, true, false, start, why))
+  if (!io::parse_time(times.start, dipole::time_scale::utc, true, false, start, why))
     return io::usage_error(info, "--start: " + why);
-  if (!io::parse_time(opt.stop, dipole::time_scale::utc, true, false, stop, why))
+  if (!io::parse_time(times.stop, dipole::time_scale::utc, true, false, stop, why))
     return io::usage_error(info, "--stop: " + why);
   if (dipole::seconds_between(start, stop) < 0)
     return io::usage_error(info, "--stop is before --start; allowed: stop >= start");
@@ -491,7 +493,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
     const std::int64_t count = std::int64_t(std::floor((hi - o.t0) / plan.step + 1e-9)) + 1;
     if (objects.empty()) plan.count = count;
     if (count != plan.count)  // only if --stop is within a rounding of a grid point
-      return io::usage_error(info, "--stop " + opt.stop +
+      return io::usage_error(info, "--stop " + times.stop +
                                        " is within a rounding of a grid point: the sets' grids "
                                        "would differ in length; allowed: a --stop on the grid "
                                        "or clear of it");
@@ -556,22 +558,21 @@ int run_gp_all(const dipole::io::app_info& info, const track_options& opt,
       "norad_cat_id," + (tle_opt.states_only ? std::string(io::tle_states_header())
                                              : io::track_column_header(opt.frame, opt.rate));
   std::vector<io::npy_field> npy_fields;
-  if (opt.format == "npy") {
+  if (opt.format == io::table_format::npy) {
     npy_fields = io::npy_fields_of_csv_header(header);
     npy_fields[0].type = io::npy_type::int64;          // norad_cat_id
     npy_fields[1].type = io::npy_type::datetime64_us;  // utc
   }
   ephemeris eph;  // no states: each set's SGP4 gives them
   eph.path = path;
-  const dipole::earth_orientation_inputs eo{
-      opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
+  const dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
   const io::sensor_setup no_sensor;
   run_context ctx{eph,
                   plan,
-                  *io::track_field_frame(opt.frame),  // a word of the flag's own list
+                  io::field_frame_of(opt.frame),
                   opt.rate,
                   eo,
-                  opt.format == "npy",
+                  opt.format == io::table_format::npy,
                   npy_fields,
                   nullptr,
                   nullptr,
@@ -592,26 +593,29 @@ int main(int argc, char** argv) {
   namespace io = dipole::io;
   ::signal(SIGPIPE, SIG_IGN);  // EPIPE is handled where it happens
   const io::app_info info = track_app_info();
-  track_options opt;
+  // Flags -> the request (--start and --stop as text until the input's span is known).
+  track_request opt;
+  io::track_time_text times;
   io::tle_options tle_opt;
   std::vector<std::string> given;
   {
-    const std::vector<io::flag> flags = io::with_tle_flags(io::track_flags(opt), tle_opt);
+    const std::vector<io::flag> flags = io::with_tle_flags(io::track_flags(opt, times), tle_opt);
     const io::parse_outcome parsed = io::parse_flags(argc, argv, flags, given);
-    track_options defaults;
+    track_request defaults;
+    io::track_time_text default_times;
     io::tle_options tle_defaults;
-    const int status =
-        io::finish_parse(parsed, info, io::with_tle_flags(io::track_flags(defaults), tle_defaults));
+    const int status = io::finish_parse(
+        parsed, info, io::with_tle_flags(io::track_flags(defaults, default_times), tle_defaults));
     if (status >= 0) return status;
   }
   const bool from_gp = !tle_opt.gp_path.empty();
   const bool from_tle = !tle_opt.path.empty() || from_gp;
   if (const std::string why = io::input_options_error(given); !why.empty())
     return io::usage_error(info, why);
-  if (const std::string why = io::track_model_options_error(opt, given); !why.empty())
-    return io::usage_error(info, why);
+  if (const io::request_error<io::track_field> e = opt.validate(); !e.ok())
+    return io::usage_error(info, io::message(e, io::track_flag_names));
   const int max_degree = io::track_max_degree(opt);
-  if (tle_opt.all) return run_gp_all(info, opt, tle_opt, max_degree);
+  if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree);
 
   ephemeris eph;
   std::string why;
@@ -619,11 +623,8 @@ int main(int argc, char** argv) {
   const bool read_ok =
       from_gp    ? io::read_gp_source(tle_opt.gp_path, tle_opt, tle, why)
       : from_tle ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
-      : opt.oem.empty()
-          ? io::read_csv_ephemeris(opt.ephemeris,
-                                   *io::value_named(io::state_frame_names, opt.ephemeris_frame),
-                                   eph, why)
-          : io::read_oem(opt.oem, eph, why);
+      : opt.oem.empty() ? io::read_csv_ephemeris(opt.ephemeris, opt.ephemeris_frame, eph, why)
+                        : io::read_oem(opt.oem, eph, why);
   if (!read_ok) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 2;
@@ -641,18 +642,20 @@ int main(int argc, char** argv) {
   const double span_hi = from_tle ? HUGE_VAL : useable_stop(eph, eph.segments.size() - 1);
   double lo = from_tle ? 0.0 : span_lo, hi = from_tle ? 86400.0 : span_hi;
   for (const char* name : {"--start", "--stop"}) {
-    const std::string& text = std::string(name) == "--start" ? opt.start : opt.stop;
+    const bool is_start = std::string(name) == "--start";
+    const std::string& text = is_start ? times.start : times.stop;
     if (text.empty()) continue;
     dipole::tai_instant at;
     if (!io::parse_time(text, dipole::time_scale::utc, true, false, at, why))
       return io::usage_error(info, std::string(name) + ": " + why);
+    (is_start ? opt.start : opt.stop) = at;
     const double t = dipole::seconds_between(eph.origin, at);
     if (t < span_lo || t > span_hi)
       return io::usage_error(info, std::string(name) + " " + text + " is outside the span of " +
                                        path + ": " + spans_text(eph));
     (std::string(name) == "--start" ? lo : hi) = t;
   }
-  if (from_tle && opt.stop.empty()) hi = lo + 86400.0;
+  if (from_tle && !opt.stop) hi = lo + 86400.0;
   if (hi < lo) return io::usage_error(info, "--stop is before --start; allowed: stop >= start");
 
   sample_plan plan;
@@ -698,12 +701,11 @@ int main(int argc, char** argv) {
   if (plan.count == 0)
     return io::usage_error(info, "no sample between --start and --stop in " + path);
 
-  const dipole::earth_orientation_inputs eo{
-      opt.dut1_s, {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
+  const dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
   // The attitude and the magnetometer: every sample within the attitude's span.
   io::sensor_setup sensor;
   if (!sensor.configure(opt.sensor, given, opt.step_s, eph, why)) return io::usage_error(info, why);
-  const bool body = opt.frame == "body";
+  const bool body = opt.frame == track_frame::body;
   if (body && !sensor.has_attitude())
     return io::usage_error(info,
                            "--frame body needs an attitude; allowed: with --attitude FILE, "
@@ -721,16 +723,16 @@ int main(int argc, char** argv) {
       tle_opt.states_only ? io::tle_states_header()
                           : io::track_column_header(opt.frame, opt.rate, sensor.has_sensor());
   std::vector<io::npy_field> npy_fields;
-  if (opt.format == "npy") {
+  if (opt.format == io::table_format::npy) {
     npy_fields = io::npy_fields_of_csv_header(header);
     npy_fields[0].type = io::npy_type::datetime64_us;  // utc
   }
   const run_context ctx{eph,
                         plan,
-                        *io::track_field_frame(opt.frame),  // a word of the flag's own list
+                        io::field_frame_of(opt.frame),
                         opt.rate,
                         eo,
-                        opt.format == "npy",
+                        opt.format == io::table_format::npy,
                         npy_fields,
                         from_tle ? &tle : nullptr,
                         sgp4 ? &*sgp4 : nullptr,

@@ -1,4 +1,4 @@
-// The typed requests (dipole/io/csv_request.hpp, field_request.hpp): every field named once in
+// The typed requests (dipole/io/csv_request.hpp, field_request.hpp, track_request.hpp): every field named once in
 // each name table (the members', the flags'), validate() refusing a bad field by naming it, the
 // flags in degrees and km filling the request's radians and metres at the ends of their ranges,
 // and the command line's message equal to the request's own with the flags put in.
@@ -15,6 +15,9 @@
 #include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_request.hpp"
 #include "dipole/io/request.hpp"
+#include "dipole/io/tle_source.hpp"
+#include "dipole/io/track_cli.hpp"
+#include "dipole/io/track_request.hpp"
 #include "support/catch.hpp"
 
 namespace io = dipole::io;
@@ -228,4 +231,58 @@ TEST_CASE("request messages: a field no table names keeps its place, and the fal
   CHECK(io::message(e, only_rate) == "RATE and {1}");
   CHECK(io::message(e, only_rate, io::csv_field_names) == "RATE and sync");
   CHECK(io::message(e, io::csv_flag_names) == "--rate and --sync");
+}
+
+TEST_CASE("track_request: every field has one member name and one flag of the table",
+          "[requests]") {
+  require_each_named_once(io::track_field_names, io::track_field::format);
+  require_each_named_once(io::track_flag_names, io::track_field::format);
+  io::track_request r;
+  io::track_time_text times;
+  const std::vector<io::flag> flags = io::track_flags(r, times);
+  for (const auto& n : io::track_flag_names) {
+    INFO(n.name);
+    CHECK(flag_named(flags, n.name) != nullptr);
+  }
+}
+
+TEST_CASE("track_request: the flags fill SI fields and enums, and validate() names the field",
+          "[requests]") {
+  io::track_request r;
+  io::track_time_text times;
+  const std::vector<io::flag> flags = io::track_flags(r, times);
+  std::vector<std::string> given;
+  const std::vector<const char*> argv = {
+      "dipole-track", "--frame", "body",     "--model", "wmm",     "--xp-arcsec",         "2",
+      "--yp-arcsec",  "-0.5",    "--format", "npy",     "--start", "2025-01-01T00:00:00Z"};
+  REQUIRE(io::parse_flags(int(argv.size()), argv.data(), flags, given).status ==
+          io::parse_status::run);
+  CHECK(r.frame == io::track_frame::body);
+  CHECK(io::field_frame_of(r.frame) == dipole::field_frame::gcrf);  // turned by the attitude
+  CHECK(r.model == io::model_kind::wmm);
+  CHECK(r.format == io::table_format::npy);
+  // 2 arcsec = 2 pi / 648000 rad, one rounding; -0.5 arcsec likewise.
+  CHECK(r.xp_rad == 2.0 * dipole::rad_per_arcsec);
+  CHECK(r.yp_rad == -0.5 * dipole::rad_per_arcsec);
+  CHECK(r.xp_rad == io::track_ranges::polar_motion().hi);  // the flag's end is the range's
+  CHECK(times.start == "2025-01-01T00:00:00Z");            // an instant once the input is read
+  CHECK(r.validate().ok());
+
+  io::track_request bad;
+  bad.dut1_s = 0.9;
+  io::request_error<io::track_field> e = bad.validate();
+  CHECK(io::message(e, io::track_flag_names) ==
+        "--dut1: '0.9' is out of range; allowed: -0.9 < X < 0.9 (s)");
+  CHECK(io::message(e, io::track_field_names).rfind("dut1_s: '0.9'", 0) == 0);
+  bad = io::track_request{};
+  bad.model = io::model_kind::dipole, bad.max_degree = 3;
+  e = bad.validate();
+  CHECK(e.problem == io::request_problem::combination);
+  CHECK(io::message(e, io::track_flag_names) ==
+        "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm");
+  bad = io::track_request{};
+  bad.xp_rad = 1e-5;  // ~2.06 arcsec
+  e = bad.validate();
+  CHECK(e.fields == std::vector<io::track_field>{io::track_field::xp});
+  CHECK(io::message(e, io::track_flag_names).rfind("--xp-arcsec: '1e-05' is out of range", 0) == 0);
 }

@@ -1,19 +1,19 @@
-// dipole._core: the C++ library for Python. Thin: each function sets its arguments into the
-// options of the app it mirrors (dipole/io/csv_cli.hpp, field_cli.hpp, track_cli.hpp), checks
-// them with the apps' own tables and cross-checks (no command line: no number goes to text and
-// back), words every refusal with the Python argument's name, then runs the apps' per-row code
-// with the GIL released. The public, numpy-facing API is python/dipole/__init__.py.
+// dipole._core: the C++ library for Python. Thin: each function fills the typed request of the
+// app it mirrors from its arguments (dipole/io/csv_request.hpp, field_request.hpp,
+// track_request.hpp; no command line: no number goes to text and back), validates it with the
+// request's own validate(), words every refusal with the Python argument's name (a table
+// field -> argument), then runs the apps' per-row code with the GIL released. The public, numpy-facing API is python/dipole/__init__.py.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -33,6 +33,7 @@
 #include "dipole/io/gp_reader.hpp"
 #include "dipole/io/point_line.hpp"
 #include "dipole/io/track_cli.hpp"
+#include "dipole/io/track_request.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
@@ -82,6 +83,29 @@ E word_of(const dipole::io::named<E> (&table)[N], const std::string& word, const
 std::optional<double> in_si(const std::optional<double>& v, double (*to_si)(double)) {
   return v ? std::optional<double>(to_si(*v)) : std::nullopt;
 }
+
+/// A max_degree argument (a Python int) as the request's int: a value beyond int is refused as
+/// out of `range`, as the range's own message words it.
+std::optional<int> degree_of(const std::optional<std::int64_t>& v,
+                             const dipole::io::integer_range& range) {
+  if (!v) return std::nullopt;
+  if (*v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())
+    value_error("max_degree: '" + std::to_string(*v) +
+                "' is out of range; allowed: " + range.text());
+  return int(*v);
+}
+
+/// Each field of a track_request as track() names it.
+constexpr dipole::io::named<dipole::io::track_field> track_argument_names[] = {
+    {"frame_in", dipole::io::track_field::ephemeris_frame},
+    {"model", dipole::io::track_field::model},
+    {"max_degree", dipole::io::track_field::max_degree},
+    {"frame", dipole::io::track_field::frame},
+    {"rate", dipole::io::track_field::rate},
+    {"dut1_s", dipole::io::track_field::dut1},
+    {"xp_arcsec", dipole::io::track_field::xp},
+    {"yp_arcsec", dipole::io::track_field::yp},
+};
 
 /// Each field of a csv_request as orbit_field() names it: its argument, else the member.
 constexpr dipole::io::named<dipole::io::csv_field> csv_argument_names[] = {
@@ -229,14 +253,7 @@ struct field_call {
       r.model = word_of(io::model_kind_names, model, "model");
       r.frame = geodetic ? dipole::ned_kind::geodetic : dipole::ned_kind::geocentric;
       r.gradient = gradient;
-      if (max_degree) {
-        // Beyond int: out of range whatever it is (the range's own message).
-        const std::int64_t limit = io::field_max_degree_range().hi + 1;
-        r.max_degree = int(std::clamp<std::int64_t>(*max_degree, -limit, limit));
-        if (*max_degree != *r.max_degree)
-          value_error("max_degree: '" + std::to_string(*max_degree) +
-                      "' is out of range; allowed: " + io::field_max_degree_range().text());
-      }
+      r.max_degree = degree_of(max_degree, io::field_max_degree_range());
       check(r.validate(), field_argument_names, io::field_request_field_names);
       last.emplace(key, r);
     }
@@ -441,27 +458,6 @@ std::int64_t epoch_unix_ns(const dipole::gp_elements& g) noexcept {
          g.epoch.ps_of_day / 1000;
 }
 
-/// Options set from Python arguments: the flags that were set (by name, as the apps' checks
-/// ask), and the refusal of the first bad one, with the Python arguments' names.
-struct set_options {
-  std::vector<std::string> given;
-  template <class T>
-  void set(const char* flag, const std::optional<T>& v, T& dst) {
-    if (v) dst = *v, given.push_back(flag);
-  }
-  template <class T>
-  void set(const char* flag, const T& v, T& dst) {
-    dst = v, given.push_back(flag);
-  }
-  /// Each value against its flag's range, then `cross_check()` (the app's checks across flags).
-  template <class CrossCheck>
-  void check(const std::vector<dipole::io::flag>& flags, CrossCheck cross_check) const {
-    std::string why = dipole::io::check_values(flags, given);
-    if (why.empty()) why = cross_check();
-    if (!why.empty()) value_error(dipole::io::with_argument_names(why, flags));
-  }
-};
-
 // ---- track: dipole-track's rows ------------------------------------------------------------
 
 /// The same samples as dipole-track would give for an ephemeris of these states at these
@@ -471,23 +467,20 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                 bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
                 double yp_arcsec) {
   namespace io = dipole::io;
-  io::track_options opt;
-  {
-    set_options in;
-    in.set("--ephemeris-frame", frame_in, opt.ephemeris_frame);
-    in.set("--model", model, opt.model);
-    in.set("--max-degree", max_degree, opt.max_degree);
-    in.set("--frame", frame, opt.frame);
-    opt.rate = rate;
-    in.set("--dut1", dut1_s, opt.dut1_s);
-    in.set("--xp-arcsec", xp_arcsec, opt.xp_arcsec);
-    in.set("--yp-arcsec", yp_arcsec, opt.yp_arcsec);
-    in.check(io::track_flags(opt), [&] { return io::track_model_options_error(opt, in.given); });
-    if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
-      value_error(
-          "frame 'body' needs an attitude, which track() does not take; allowed here: gcrf, "
-          "teme, itrf, ned, orbit");
-  }
+  // Arguments -> the request, in its units (the command line's conversions), validated.
+  io::track_request opt;
+  opt.ephemeris_frame = word_of(io::state_frame_names, frame_in, "frame_in");
+  opt.model = word_of(io::track_model_names, model, "model");
+  opt.max_degree = degree_of(max_degree, io::track_ranges::max_degree());
+  opt.frame = word_of(io::track_frame_names, frame, "frame");
+  opt.rate = rate;
+  opt.dut1_s = dut1_s;
+  opt.xp_rad = io::rad_of_arcsec(xp_arcsec), opt.yp_rad = io::rad_of_arcsec(yp_arcsec);
+  check(opt.validate(), track_argument_names, io::track_field_names);
+  if (opt.frame == io::track_frame::body)  // dipole-track's body frame needs an attitude
+    value_error(
+        "frame 'body' needs an attitude, which track() does not take; allowed here: gcrf, "
+        "teme, itrf, ned, orbit");
   const std::size_t rows = unix_ns.shape(0);
   if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
     value_error("utc, r_km, v_km_s: " + std::to_string(rows) + ", " +
@@ -515,12 +508,9 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
   dipole::trajectory_field_sample<double> failed;
   {
     nb::gil_scoped_release release;
-    const dipole::earth_orientation_inputs eo{
-        opt.dut1_s,
-        {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-    // Both words passed check_values against these very lists; "body" was refused above.
-    const dipole::state_frame in = *io::value_named(io::state_frame_names, opt.ephemeris_frame);
-    const dipole::field_frame out_frame = *io::track_field_frame(opt.frame);
+    const dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
+    const dipole::state_frame in = opt.ephemeris_frame;
+    const dipole::field_frame out_frame = io::field_frame_of(opt.frame);  // "body" refused above
     auto run = [&](const auto& field_model) {
       for (std::size_t k = 0; k < rows; ++k) {
         const dipole::tai_instant& e = instants[k];
@@ -541,9 +531,9 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
       }
     };
     const int degree = io::track_max_degree(opt);
-    if (opt.model == "igrf") {
+    if (opt.model == io::model_kind::igrf) {
       run(dipole::trajectory_igrf_model<double>(*series_of_degree(io::model_kind::igrf, degree)));
-    } else if (opt.model == "wmm") {
+    } else if (opt.model == io::model_kind::wmm) {
       run(dipole::trajectory_wmm_model<double>(*series_of_degree(io::model_kind::wmm, degree)));
     } else {
       run(dipole::trajectory_dipole_model<double>());
@@ -553,8 +543,8 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     const std::string where = "sample " + std::to_string(bad) + ": ";
     if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
       value_error(where + "decimal year " + io::shortest(failed.error.decimal_year) +
-                  " is outside the " + opt.model + " model's validity, " +
-                  io::shortest(failed.error.valid_from_year) + " to " +
+                  " is outside the " + std::string(io::name_of(io::track_model_names, opt.model)) +
+                  " model's validity, " + io::shortest(failed.error.valid_from_year) + " to " +
                   io::shortest(failed.error.valid_until_year));
     if (failed.error.problem == dipole::trajectory_field_problem::bad_time)
       value_error(where + "the time is refused: " + dipole::to_string(failed.error.time.field) +

@@ -44,13 +44,6 @@ struct flag {
   std::string section;       ///< the --help heading it is listed under
   std::string description;   ///< what it sets or does, for --help
   std::string default_text;  ///< shown as [default] in --help; empty: none shown
-  /// The check of a value set without text (the Python module fills the options directly):
-  /// an empty string, or "'<value>' <why>" as store() words it. Unset: nothing to check.
-  std::function<std::string()> check_current;
-  /// The name of this option as a Python argument: the flag's name without "--" and with '_'
-  /// for '-', unless set (argument_name()).
-  std::string argument;
-
   /// What --help says of the flag; a non-empty `default_text` replaces the one taken from the
   /// destination's initial value.
   flag&& help(std::string what, std::string default_text_ = {}) && {
@@ -61,11 +54,6 @@ struct flag {
   /// The placeholder of the value in --help ("YEAR" instead of "X").
   flag&& value(std::string placeholder) && {
     value_name = std::move(placeholder);
-    return std::move(*this);
-  }
-  /// The Python argument that sets this option, where it is not the flag's own name.
-  flag&& argument_name(std::string python_name) && {
-    argument = std::move(python_name);
     return std::move(*this);
   }
   /// A short alias ("-o") that the parser accepts and --help lists.
@@ -149,13 +137,6 @@ flag real_flag(std::string name, const std::string& unit, double lo, bound lo_ki
   std::string allowed = range_text(lo, lo_kind, hi, hi_kind, unit);
   flag f = make_flag(std::move(name), true, std::move(allowed),
                      detail::real_store(lo, lo_kind, hi, hi_kind, [&dst](double v) { dst = v; }));
-  f.check_current = [=, &dst]() {
-    const std::optional<double> v = dst;
-    if (!v) return std::string();
-    if (!std::isfinite(*v)) return "'" + shortest(*v) + "' is not a finite number";
-    return detail::in_range(*v, lo, lo_kind, hi, hi_kind) ? std::string()
-                                                          : "'" + shortest(*v) + "' is out of range";
-  };
   f.value_name = "X";
   f.default_text = detail::default_of(dst);
   return f;
@@ -163,10 +144,10 @@ flag real_flag(std::string name, const std::string& unit, double lo, bound lo_ki
 
 /// A real number in a range given in the flag's unit, stored into `dst` in the request's (SI)
 /// unit as to_si(value) (degrees to radians, km to metres). No default is taken from `dst`
-/// (it is in the other unit): help() states it.
-inline flag real_flag(std::string name, const std::string& unit, double lo, bound lo_kind,
-                      double hi, bound hi_kind, std::optional<double>& dst,
-                      double (*to_si)(double)) {
+/// (it is in the other unit): help() states it. `dst`: a double or an optional<double>.
+template <class Dst>
+flag real_flag(std::string name, const std::string& unit, double lo, bound lo_kind, double hi,
+               bound hi_kind, Dst& dst, double (*to_si)(double)) {
   flag f = make_flag(
       std::move(name), true, range_text(lo, lo_kind, hi, hi_kind, unit),
       detail::real_store(lo, lo_kind, hi, hi_kind, [&dst, to_si](double v) { dst = to_si(v); }));
@@ -185,9 +166,6 @@ inline flag integer_flag(std::string name, const std::string& unit, std::int64_t
     dst = v;
     return std::string();
   });
-  f.check_current = [=, &dst]() {
-    return dst < lo || dst > hi ? "'" + std::to_string(dst) + "' is out of range" : std::string();
-  };
   f.value_name = "N";
   f.default_text = std::to_string(dst);
   return f;
@@ -223,29 +201,6 @@ flag choice_flag(std::string name, const named<E> (&table)[N], Dst& dst) {
       });
   f.value_name = "WORD";
   if constexpr (std::is_same_v<Dst, E>) f.default_text = name_of(table, dst);
-  return f;
-}
-
-/// One word of a fixed list.
-inline flag choice_flag(std::string name, std::vector<std::string> choices, std::string& dst) {
-  std::string allowed = "one of";
-  for (std::size_t k = 0; k < choices.size(); ++k) allowed += (k ? ", " : " ") + choices[k];
-  flag f =
-      make_flag(std::move(name), true, std::move(allowed), [choices, &dst](std::string_view text) {
-        for (const auto& c : choices)
-          if (text == c) {
-            dst = c;
-            return std::string();
-          }
-        return std::string("is not a known choice");
-      });
-  f.check_current = [choices, &dst]() {
-    for (const auto& c : choices)
-      if (dst == c) return std::string();
-    return "'" + printable(dst) + "' is not a known choice";
-  };
-  f.value_name = "WORD";
-  f.default_text = dst;
   return f;
 }
 
@@ -338,52 +293,6 @@ inline bool was_given(const std::vector<std::string>& given, std::string_view na
   for (const auto& g : given)
     if (g == name) return true;
   return false;
-}
-
-/// The name of `f` as a Python argument (flag::argument).
-inline std::string argument_of(const flag& f) {
-  if (!f.argument.empty()) return f.argument;
-  std::string a = f.name.substr(f.name.rfind('-', 1) == 1 ? 2 : 0);
-  for (char& c : a)
-    if (c == '-') c = '_';
-  return a;
-}
-
-/// The values set directly in the options (the Python module's path: no text, no parse), each
-/// checked against its flag's range or choices; `given` names the flags that were set. An
-/// empty string, or the first refusal worded as parse_flags words it, with the flag's name.
-inline std::string check_values(const std::vector<flag>& flags,
-                                const std::vector<std::string>& given) {
-  for (const auto& f : flags) {
-    if (!f.check_current || !was_given(given, f.name)) continue;
-    const std::string why = f.check_current();
-    if (!why.empty()) return f.name + ": " + why + "; allowed: " + f.allowed;
-  }
-  return {};
-}
-
-/// A message that names flags ("--r0-km and --altitude-km ...") reworded for Python: each flag
-/// of `flags` named as its argument ("r0_km and altitude_km ...").
-inline std::string with_argument_names(std::string message, const std::vector<flag>& flags) {
-  std::string out;
-  for (std::size_t k = 0; k < message.size();) {
-    const flag* best = nullptr;
-    if (message.compare(k, 2, "--") == 0)
-      for (const auto& f : flags)  // the longest flag name that ends at a word boundary
-        if (message.compare(k, f.name.size(), f.name) == 0 &&
-            (k + f.name.size() == message.size() ||
-             !(std::isalnum(static_cast<unsigned char>(message[k + f.name.size()])) ||
-               message[k + f.name.size()] == '-')) &&
-            (!best || f.name.size() > best->name.size()))
-          best = &f;
-    if (best) {
-      out += argument_of(*best);
-      k += best->name.size();
-    } else {
-      out += message[k++];
-    }
-  }
-  return out;
 }
 
 }  // namespace dipole::io

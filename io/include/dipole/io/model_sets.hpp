@@ -22,14 +22,6 @@ struct named_model_set {
 /// The sets the apps offer, in the order --help lists them.
 inline constexpr named_model_set model_sets[] = {{"igrf", &igrf14}, {"wmm", &wmm2025}};
 
-/// The set of a model word: wmm2025 for "wmm", igrf14 otherwise (also for "dipole", whose epoch
-/// dipole is IGRF-14's).
-inline const igrf_coefficient_set& set_of_model(std::string_view word) noexcept {
-  for (const named_model_set& m : model_sets)
-    if (word == m.word) return *m.set;
-  return igrf14;
-}
-
 /// The models the apps offer: IGRF-14, its epoch dipole (degree 1), WMM2025.
 enum class model_kind { igrf, dipole, wmm };
 
@@ -91,7 +83,8 @@ inline int max_degree_of_all_models() noexcept {
   return n;
 }
 
-/// The one-line reason a year or degree given by `flag` is refused for `set`, or empty:
+/// The one-line reason a year or degree named `flag` (a flag, or a request's "{0}") is refused
+/// for `set`, or empty:
 /// "--epoch 2031: outside [2025, 2030], the decimal years of WMM2025".
 inline std::string model_year_error(const char* flag, double year,
                                     const igrf_coefficient_set& set) {
@@ -107,16 +100,6 @@ inline std::string model_degree_error(const char* flag, long long degree,
   return std::string(flag) + " " + std::to_string(degree) + ": " +
          to_string(igrf_problem::degree_out_of_range) + "; allowed: " + degrees_text(set) +
          " for " + set.display_name;
-}
-
-/// --max-degree against --model, as dipole-field and dipole-track check it: the epoch dipole
-/// has no degree to truncate, and a series takes its own set's degrees. Empty, or the reason.
-inline std::string max_degree_for_model_error(const std::string& model, bool degree_given,
-                                              long long degree) {
-  if (!degree_given) return {};
-  if (model == "dipole")
-    return "--max-degree applies to igrf and wmm; allowed: with --model igrf or --model wmm";
-  return model_degree_error("--max-degree", degree, set_of_model(model));
 }
 
 }  // namespace dipole::io

@@ -33,12 +33,4 @@ const char* name_of(const named<E> (&table)[N], E value) noexcept {
   return nullptr;
 }
 
-/// The words of `table`, in order (a choice flag's list).
-template <class E, std::size_t N>
-std::vector<std::string> names_of(const named<E> (&table)[N]) {
-  std::vector<std::string> out;
-  for (const named<E>& n : table) out.emplace_back(n.name);
-  return out;
-}
-
 }  // namespace dipole::io

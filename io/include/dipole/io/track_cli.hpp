@@ -1,7 +1,8 @@
 #pragma once
-// dipole-track's command line and row layout: its flags, the column header and the numbers of
-// one row from a trajectory sample. Shared by the tool and the Python package (python/), so
-// that both read the same options with the same messages and give the same bits.
+// dipole-track's command line and row layout: its flags, which fill a track_request
+// (track_request.hpp), the name of each field as a flag, the column header and the numbers of
+// one row from a trajectory sample. The header and the rows are shared with the Python package
+// (python/), so that both give the same bits.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -11,54 +12,41 @@
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/named.hpp"
+#include "dipole/io/request.hpp"
 #include "dipole/io/sensor_columns.hpp"
+#include "dipole/io/track_request.hpp"
 #include "dipole/trajectory_field.hpp"
 
 namespace dipole::io {
 
-/// What dipole-track was asked for (the flags of track_flags()).
-struct track_options {
-  std::string ephemeris, oem, ephemeris_frame = "gcrf", start, stop;
-  std::optional<double> step_s;
-  std::string model = "igrf";
-  std::int64_t max_degree = 0;  ///< 0: not given, the model's full degree
-  std::string frame = "itrf";
-  bool rate = false;
-  double dut1_s = 0.0, xp_arcsec = 0.0, yp_arcsec = 0.0;
-  std::string output;
-  std::int64_t threads = 0;
-  std::string format = "csv";
-  sensor_options sensor;  ///< attitude and magnetometer (dipole/io/sensor_columns.hpp)
+/// --start and --stop as given: UTC text, read into the request's instants by the caller (in
+/// dipole-track, after the input, whose span the messages state).
+struct track_time_text {
+  std::string start, stop;
 };
 
-/// The --ephemeris-frame words, in --help order, with the frame of the states each names.
-inline constexpr named<dipole::state_frame> state_frame_names[] = {
-    {"gcrf", dipole::state_frame::gcrf},
-    {"eme2000", dipole::state_frame::eme2000},
-    {"teme", dipole::state_frame::teme},
-    {"itrf", dipole::state_frame::itrf}};
-/// The --frame words, in --help order, with the frame of the field each names.
-inline constexpr named<dipole::field_frame> field_frame_names[] = {
-    {"gcrf", dipole::field_frame::gcrf},
-    {"teme", dipole::field_frame::teme},
-    {"itrf", dipole::field_frame::itrf},
-    {"ned", dipole::field_frame::ned},
-    {"orbit", dipole::field_frame::orbit}};
-/// The --frame words: the field frames, then "body" (the attitude's body axes).
-inline std::vector<std::string> track_frame_words() {
-  std::vector<std::string> words = names_of(field_frame_names);
-  words.emplace_back("body");
-  return words;
-}
-/// The frame the field is computed in for the --frame word: for "body", GCRF, which the
-/// attitude rotates into body axes (sensor_columns.hpp); nothing for a word it does not know.
-inline std::optional<dipole::field_frame> track_field_frame(const std::string& word) {
-  if (word == "body") return dipole::field_frame::gcrf;
-  return value_named(field_frame_names, word);
-}
+/// Each field of the request as the command line names it (its flag).
+inline constexpr named<track_field> track_flag_names[] = {
+    {"--ephemeris", track_field::ephemeris},
+    {"--oem", track_field::oem},
+    {"--ephemeris-frame", track_field::ephemeris_frame},
+    {"--start", track_field::start},
+    {"--stop", track_field::stop},
+    {"--step", track_field::step},
+    {"--model", track_field::model},
+    {"--max-degree", track_field::max_degree},
+    {"--frame", track_field::frame},
+    {"--rate", track_field::rate},
+    {"--dut1", track_field::dut1},
+    {"--xp-arcsec", track_field::xp},
+    {"--yp-arcsec", track_field::yp},
+    {"--output", track_field::output},
+    {"--threads", track_field::threads},
+    {"--format", track_field::format},
+};
 
 /// dipole-track's flags, in --help order, writing into o.
-inline std::vector<flag> track_flags(track_options& o) {
+inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
   return flag_table(
       {section("Input",
                {
@@ -66,49 +54,46 @@ inline std::vector<flag> track_flags(track_options& o) {
                        .help("the states as CSV (see above)"),
                    text_flag("--oem", "a CCSDS OEM (KVN) file path", o.oem)
                        .help("the states as a CCSDS OEM (see above)"),
-                   choice_flag("--ephemeris-frame", names_of(state_frame_names), o.ephemeris_frame)
-                       .argument_name("frame_in")
+                   choice_flag("--ephemeris-frame", state_frame_names, o.ephemeris_frame)
                        .help("the frame of the --ephemeris states (an OEM names its own)"),
                }),
        section("Sampling",
                {
-                   text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.start)
+                   text_flag("--start", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", times.start)
                        .value("UTC")
                        .help("first sample", "the first state; the epoch for --tle"),
-                   text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", o.stop)
+                   text_flag("--stop", "a UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z", times.stop)
                        .value("UTC")
                        .help("last sample, inclusive where it falls on the grid",
                              "the last state; --start + 1 day for --tle"),
-                   real_flag("--step", "s", 0.0, bound::open, 1e7, bound::closed, o.step_s)
+                   real_flag("--step", track_ranges::step(), o.step_s)
                        .value("SECONDS")
                        .help("a regular grid from --start, interpolated",
                              "the file's own epochs; 10 for --tle"),
                }),
        section("Model and frame",
                {
-                   choice_flag("--model", {"dipole", "igrf", "wmm"}, o.model)
+                   choice_flag("--model", track_model_names, o.model)
                        .help(std::string("igrf: ") + dipole::igrf14.display_name +
                              "; dipole: " + dipole::igrf14.display_name +
                              "'s centred dipole of each sample's year; wmm: " +
                              dipole::wmm2025.display_name + ", samples in " +
                              years_text(dipole::wmm2025)),
-                   integer_flag("--max-degree", "degree; " + degrees_by_model_text(), 1,
-                                max_degree_of_all_models(), o.max_degree)
+                   integer_flag("--max-degree", track_ranges::max_degree(), o.max_degree)
                        .help("truncate the model at degree N (not with --model dipole)",
                              "the model's full degree"),
-                   choice_flag("--frame", track_frame_words(), o.frame)
+                   choice_flag("--frame", track_frame_names, o.frame)
                        .help("the frame of the field components"),
                    switch_flag("--rate", o.rate).help("add dB/dt seen in that frame [T/s]"),
-                   real_flag("--dut1", "s", -0.9, bound::open, 0.9, bound::open, o.dut1_s)
-                       .argument_name("dut1_s")
+                   real_flag("--dut1", track_ranges::dut1(), o.dut1_s)
                        .value("SECONDS")
                        .help("UT1 - UTC (IERS Bulletin A)"),
                    real_flag("--xp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
-                             o.xp_arcsec)
-                       .help("polar motion x (IERS Bulletin A)"),
+                             o.xp_rad, rad_of_arcsec)
+                       .help("polar motion x (IERS Bulletin A)", "0"),
                    real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
-                             o.yp_arcsec)
-                       .help("polar motion y (IERS Bulletin A)"),
+                             o.yp_rad, rad_of_arcsec)
+                       .help("polar motion y (IERS Bulletin A)", "0"),
                }),
        section("Output",
                {
@@ -116,9 +101,9 @@ inline std::vector<flag> track_flags(track_options& o) {
                        .alias("-o")
                        .help("write FILE atomically (a temporary beside it, renamed at the end)",
                              "stdout"),
-                   integer_flag("--threads", "threads", 0, 64, o.threads)
+                   integer_flag("--threads", track_ranges::threads(), o.threads)
                        .help("threads formatting rows; 0: the machine's cores, up to 8"),
-                   choice_flag("--format", {"csv", "npy"}, o.format)
+                   choice_flag("--format", table_format_names, o.format)
                        .help("csv: text, every number shortest round-trip; npy: NumPy .npy 1.0, a "
                              "record per row with the CSV's column names as fields (utc as "
                              "datetime64[us], the others float64)"),
@@ -128,17 +113,17 @@ inline std::vector<flag> track_flags(track_options& o) {
 
 /// The CSV header line of the rows (with its '\n'): the columns are fixed, scripts read them
 /// by name. With `sensor`, the magnetometer's columns come last.
-inline std::string track_column_header(const std::string& frame, bool rate, bool sensor = false) {
+inline std::string track_column_header(track_frame frame, bool rate, bool sensor = false) {
   std::string h = "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,";
   std::string c[3];
-  if (frame == "ned") {
+  if (frame == track_frame::ned) {
     c[0] = "N", c[1] = "E", c[2] = "D";
   } else {
-    const std::string tag = frame == "orbit"  ? "O"
-                            : frame == "body" ? "B"
-                            : frame == "gcrf" ? "GCRF"
-                            : frame == "teme" ? "TEME"
-                                              : "ITRF";
+    const std::string tag = frame == track_frame::orbit  ? "O"
+                            : frame == track_frame::body ? "B"
+                            : frame == track_frame::gcrf ? "GCRF"
+                            : frame == track_frame::teme ? "TEME"
+                                                         : "ITRF";
     for (int k = 0; k < 3; ++k) c[k] = std::string(1, char('x' + k)) + "_" + tag;
   }
   for (int k = 0; k < 3; ++k) h += "B" + c[k] + "_T,";
@@ -147,18 +132,6 @@ inline std::string track_column_header(const std::string& frame, bool rate, bool
     for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
   if (sensor) h += ",mx_S_T,my_S_T,mz_S_T";
   return h + "\n";
-}
-
-/// What is wrong with the model and frame options together (empty if nothing): the checks that
-/// need no input file.
-inline std::string track_model_options_error(const track_options& opt,
-                                             const std::vector<std::string>& given) {
-  return max_degree_for_model_error(opt.model, was_given(given, "--max-degree"), opt.max_degree);
-}
-
-/// The degree the spherical-harmonic model is truncated at: --max-degree, or the model's own.
-inline int track_max_degree(const track_options& opt) noexcept {
-  return opt.max_degree > 0 ? int(opt.max_degree) : set_of_model(opt.model).max_degree;
 }
 
 /// The number of values fill_track_row() writes (after the utc column).
