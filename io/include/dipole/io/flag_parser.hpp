@@ -117,9 +117,8 @@ inline bool in_range(double v, double lo, bound lo_kind, double hi, bound hi_kin
 }
 
 /// The store() of a real flag: the text parsed strictly, checked against the range, then put.
-inline std::function<std::string(std::string_view)> real_store(double lo, bound lo_kind, double hi,
-                                                               bound hi_kind,
-                                                               std::function<void(double)> put) {
+inline std::function<std::string(std::string_view)> real_store(
+    double lo, bound lo_kind, double hi, bound hi_kind, const std::function<void(double)>& put) {
   return [=](std::string_view text) {
     double v = 0;
     if (!parse_finite_double(text, v)) return std::string("is not a finite number");
