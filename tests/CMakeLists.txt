@@ -125,6 +125,8 @@ dipole_add_catch_test(test_gp_formats test_gp_formats.cpp AREA test_io)
 dipole_add_catch_test(test_eop_reader test_eop_reader.cpp AREA test_io)
 # The leap-second readers (leap_second_reader.hpp, sha1.hpp): IERS and IETF files.
 dipole_add_catch_test(test_leap_second_reader test_leap_second_reader.cpp AREA test_io)
+# The typed requests of the apps (dipole/io/csv_request.hpp, field_request.hpp) and their names.
+dipole_add_catch_test(test_requests test_requests.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
   set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
     DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
@@ -405,6 +407,8 @@ dipole_add_catch_test(test_trajectory_interpolation test_trajectory_interpolatio
   AREA test_sgp4_time_frames)
 # The trajectory batch against the one-sample field (include/dipole/trajectory_field.hpp).
 dipole_add_catch_test(test_trajectory_batch test_trajectory_batch.cpp AREA test_sgp4_time_frames)
+# The exact-instant overloads of the trajectory code against its UTC Julian date path, bit for bit.
+dipole_add_catch_test(test_trajectory_instant test_trajectory_instant.cpp AREA test_sgp4_time_frames)
 # --- end of time scales, Earth orientation and trajectory interpolation ---
 
 # Every public and detail header in one TU with -Wshadow -Werror, and a check that the TU does

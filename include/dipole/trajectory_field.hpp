@@ -39,6 +39,7 @@
 #include "dipole/eop_series.hpp"
 #include "dipole/frames.hpp"
 #include "dipole/geodetic.hpp"
+#include "dipole/instant.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/scalar.hpp"
 #include "dipole/time.hpp"
@@ -127,29 +128,68 @@ struct sample_instant {
   constexpr bool ok() const noexcept { return error.ok() && eop.ok(); }
 };
 
-/// utc_to_tt, utc_to_ut1 and decimal_year of utc (the same values and the same first error: the
-/// date's, then dUT1's, or the series'), from one split of the date into its UTC day and
-/// seconds; dUT1, polar motion and dX, dY from eo's series where it has one.
-inline sample_instant instant_from_utc(const julian_date& utc,
-                                       const earth_orientation_inputs& eo) noexcept {
+namespace detail {
+/// The sample's instants from its UTC day and second `s`: the Earth orientation (the series'
+/// values at that second, or the constants), then TT, UT1 and the decimal year.
+inline sample_instant sample_instant_of_split(const utc_day_seconds& s,
+                                              const earth_orientation_inputs& eo,
+                                              const leap_second_table& table) noexcept {
   sample_instant out;
-  const leap_second_table table = default_leap_seconds();
-  const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
-  if (!s.ok()) return out.error = s.error, out;
   double dut1_s = eo.dut1_s;
   out.pm = eo.pm;
   if (eo.series.size > 0) {
-    const eop_result<eop_values> v = detail::eop_at(eo.series, s.value.mjd, s.value.seconds, table);
+    const eop_result<eop_values> v = eop_at(eo.series, s.mjd, s.seconds, table);
     if (!v.ok()) return out.eop = v.error, out;
     dut1_s = v.value.dut1_s;
     out.pm = v.value.pm;
     out.dxy = v.value.dxy;  // zero where the series has none
   }
   if (const time_error e = validate_dut1(dut1_s); !e.ok()) return out.error = e, out;
-  out.tt = tai_to_tt(detail::tai_from_split(s.value));
-  out.ut1 = detail::ut1_from_split(s.value, dut1_s);
-  out.decimal_year = detail::decimal_year_from_split(s.value);
+  out.tt = tai_to_tt(tai_from_split(s));
+  out.ut1 = ut1_from_split(s, dut1_s);
+  out.decimal_year = decimal_year_from_split(s);
   return out;
+}
+}  // namespace detail
+
+/// utc_to_tt, utc_to_ut1 and decimal_year of utc (the same values and the same first error: the
+/// date's, then dUT1's, or the series'), from one split of the date into its UTC day and
+/// seconds; dUT1, polar motion and dX, dY from eo's series where it has one.
+inline sample_instant instant_from_utc(const julian_date& utc,
+                                       const earth_orientation_inputs& eo) noexcept {
+  const leap_second_table table = default_leap_seconds();
+  const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
+  if (!s.ok()) {
+    sample_instant out;
+    out.error = s.error;
+    return out;
+  }
+  return detail::sample_instant_of_split(s.value, eo, table);
+}
+
+/// instant_from_utc of the exact instant t: the same values, bit for bit, as of its UTC Julian
+/// date utc_julian_date(utc_from_tai(t.s, t.ps * 1e-12)), and the same first error. The UTC day
+/// and second come from the instant's integers, so the date is neither formed as two doubles
+/// nor split back into its day: the arithmetic left is split_utc's on the day fraction (the
+/// same roundings, hence the same bits). An instant before the table's first day, or beyond the
+/// dates split_utc takes, goes through the date to get its error.
+inline sample_instant instant_from_tai(const tai_instant& t,
+                                       const earth_orientation_inputs& eo) noexcept {
+  const leap_second_table table = default_leap_seconds();
+  const utc_split u = utc_from_tai(t.s, double(t.ps) * 1e-12, table);
+  const double mjd_limit = 3.0e6;  // split_utc's: day numbers beyond year 9999 are refused
+  if (!detail::check_table_usable(table).ok() || u.mjd < first_table_mjd(table) ||
+      t.s < tai_at_utc_midnight(first_table_mjd(table), table) || !(double(u.mjd) < mjd_limit))
+    return instant_from_utc(utc_julian_date(u, table), eo);
+  // split_utc of {2400000.5 + mjd, jd2}: the day part is exact, the fraction is jd2 itself.
+  const double jd2 = (double(u.second_of_day) + u.fraction) / utc_day_length_s(u.mjd, table);
+  detail::utc_day_seconds day{u.mjd, jd2, 0, 0.0};
+  if (jd2 >= 1.0) day.seconds = jd2 - 1.0, ++day.mjd;
+  day.tai_minus_utc_s = tai_minus_utc_on(day.mjd, table);
+  day.day_length_s =
+      seconds_per_day + double(tai_minus_utc_on(day.mjd + 1, table) - day.tai_minus_utc_s);
+  day.seconds *= day.day_length_s;
+  return detail::sample_instant_of_split(day, eo, table);
 }
 
 namespace detail {
@@ -191,11 +231,20 @@ struct trajectory_frames {
 
 /// The sample up to its field: out's error (if any), decimal year, ITRF state and geodetic
 /// position, and the frames trajectory_finish needs.
-template <class S, class Model>
-trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& utc,
-                                        const Vector3<S>& r_m, const Vector3<S>& v_m_s,
-                                        state_frame in_frame, field_frame out_frame,
-                                        const earth_orientation_inputs& eo,
+/// The sample's instants: of a UTC Julian date, or of an exact instant (the same bits).
+inline sample_instant instant_of(const julian_date& utc,
+                                 const earth_orientation_inputs& eo) noexcept {
+  return instant_from_utc(utc, eo);
+}
+inline sample_instant instant_of(const tai_instant& t,
+                                 const earth_orientation_inputs& eo) noexcept {
+  return instant_from_tai(t, eo);
+}
+
+template <class S, class Model, class Time>
+trajectory_frames<S> trajectory_prelude(const Model& model, const Time& utc, const Vector3<S>& r_m,
+                                        const Vector3<S>& v_m_s, state_frame in_frame,
+                                        field_frame out_frame, const earth_orientation_inputs& eo,
                                         trajectory_field_sample<S>& out) noexcept {
   trajectory_frames<S> fr;
   out = trajectory_field_sample<S>{};
@@ -203,7 +252,7 @@ trajectory_frames<S> trajectory_prelude(const Model& model, const julian_date& u
     out.error.problem = trajectory_field_problem::state_not_finite;
     return fr;
   }
-  const sample_instant when = instant_from_utc(utc, eo);
+  const sample_instant when = instant_of(utc, eo);
   if (!when.ok()) {
     out.error.problem = when.error.ok() ? trajectory_field_problem::outside_eop_series
                                         : trajectory_field_problem::bad_time;
@@ -330,6 +379,21 @@ struct has_field_E_batch<
 
 }  // namespace detail
 
+namespace detail {
+template <class S, class Model, class Time>
+trajectory_field_sample<S> field_along_trajectory_at(const Model& model, const Time& utc,
+                                                     const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+                                                     state_frame in_frame, field_frame out_frame,
+                                                     bool want_rate,
+                                                     const earth_orientation_inputs& eo) noexcept;
+template <class S, class Model, class Time>
+void field_along_trajectory_batch_at(const Model& model, std::size_t count, const Time* utc,
+                                     const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                     const state_frame* in_frame, field_frame out_frame,
+                                     const earth_orientation_inputs& eo,
+                                     trajectory_field_sample<S>* out) noexcept;
+}  // namespace detail
+
 /// The field of `model` (an adapter of dipole/trajectory_models.hpp) at the state (r_m, v_m_s)
 /// given in `in_frame` at the UTC Julian date utc, in `out_frame`; with `want_rate`, also its
 /// time derivative seen in out_frame. noexcept, no allocation.
@@ -338,6 +402,26 @@ trajectory_field_sample<S> field_along_trajectory(
     const Model& model, const julian_date& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
     state_frame in_frame, field_frame out_frame, bool want_rate,
     const earth_orientation_inputs& eo = {}) noexcept {
+  return detail::field_along_trajectory_at<S>(model, utc, r_m, v_m_s, in_frame, out_frame,
+                                              want_rate, eo);
+}
+
+/// The same at the exact instant t (dipole/instant.hpp): the sample of its UTC Julian date,
+/// bit for bit, without the date (instant_from_tai).
+template <class S, class Model>
+trajectory_field_sample<S> field_along_trajectory(
+    const Model& model, const tai_instant& t, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+    state_frame in_frame, field_frame out_frame, bool want_rate,
+    const earth_orientation_inputs& eo = {}) noexcept {
+  return detail::field_along_trajectory_at<S>(model, t, r_m, v_m_s, in_frame, out_frame, want_rate,
+                                              eo);
+}
+
+template <class S, class Model, class Time>
+trajectory_field_sample<S> detail::field_along_trajectory_at(
+    const Model& model, const Time& utc, const Vector3<S>& r_m, const Vector3<S>& v_m_s,
+    state_frame in_frame, field_frame out_frame, bool want_rate,
+    const earth_orientation_inputs& eo) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   trajectory_field_sample<S> out;
   const detail::trajectory_frames<S> fr =
@@ -369,6 +453,27 @@ void field_along_trajectory_batch(const Model& model, std::size_t count, const j
                                   const state_frame* in_frame, field_frame out_frame,
                                   const earth_orientation_inputs& eo,
                                   trajectory_field_sample<S>* out) noexcept {
+  detail::field_along_trajectory_batch_at<S>(model, count, utc, r_m, v_m_s, in_frame, out_frame, eo,
+                                             out);
+}
+
+/// The same at exact instants t[k] (the samples of their UTC Julian dates, bit for bit).
+template <class S, class Model>
+void field_along_trajectory_batch(const Model& model, std::size_t count, const tai_instant* t,
+                                  const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                  const state_frame* in_frame, field_frame out_frame,
+                                  const earth_orientation_inputs& eo,
+                                  trajectory_field_sample<S>* out) noexcept {
+  detail::field_along_trajectory_batch_at<S>(model, count, t, r_m, v_m_s, in_frame, out_frame, eo,
+                                             out);
+}
+
+template <class S, class Model, class Time>
+void detail::field_along_trajectory_batch_at(const Model& model, std::size_t count, const Time* utc,
+                                             const Vector3<S>* r_m, const Vector3<S>* v_m_s,
+                                             const state_frame* in_frame, field_frame out_frame,
+                                             const earth_orientation_inputs& eo,
+                                             trajectory_field_sample<S>* out) noexcept {
   DIPOLE_REQUIRE_SCALAR(S);
   constexpr std::size_t chunk = 32;
   detail::trajectory_frames<S> fr[chunk];

@@ -1,8 +1,8 @@
-// dipole._core: the C++ library for Python. Thin: each function sets its arguments into the
-// options of the app it mirrors (dipole/io/csv_cli.hpp, field_cli.hpp, track_cli.hpp), checks
-// them with the apps' own tables and cross-checks (no command line: no number goes to text and
-// back), words every refusal with the Python argument's name, then runs the apps' per-row code
-// with the GIL released. The public, numpy-facing API is python/dipole/__init__.py.
+// dipole._core: the C++ library for Python. Thin: each function fills the typed request of the
+// app it mirrors from its arguments (dipole/io/csv_request.hpp, field_request.hpp,
+// track_request.hpp; no command line: no number goes to text and back), validates it with the
+// request's own validate(), words every refusal with the Python argument's name (a table
+// field -> argument), then runs the apps' per-row code with the GIL released. The public, numpy-facing API is python/dipole/__init__.py.
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -24,14 +25,15 @@
 
 #include "dipole/gp_elements.hpp"
 #include "dipole/instant.hpp"
-#include "dipole/io/csv_cli.hpp"
+#include "dipole/io/csv_request.hpp"
 #include "dipole/io/ephemeris_file.hpp"
-#include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_evaluator.hpp"
+#include "dipole/io/field_request.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/gp_reader.hpp"
 #include "dipole/io/point_line.hpp"
 #include "dipole/io/track_cli.hpp"
+#include "dipole/io/track_request.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
@@ -59,25 +61,69 @@ output_matrix to_numpy(std::unique_ptr<double[]> data, std::size_t rows, std::si
   throw nb::value_error(message.c_str());
 }
 
-/// Options set from Python arguments: the flags that were set (by name, as the apps' checks
-/// ask), and the refusal of the first bad one, with the Python arguments' names.
-struct set_options {
-  std::vector<std::string> given;
-  template <class T>
-  void set(const char* flag, const std::optional<T>& v, T& dst) {
-    if (v) dst = *v, given.push_back(flag);
-  }
-  template <class T>
-  void set(const char* flag, const T& v, T& dst) {
-    dst = v, given.push_back(flag);
-  }
-  /// Each value against its flag's range, then `cross_check()` (the app's checks across flags).
-  template <class CrossCheck>
-  void check(const std::vector<dipole::io::flag>& flags, CrossCheck cross_check) const {
-    std::string why = dipole::io::check_values(flags, given);
-    if (why.empty()) why = cross_check();
-    if (!why.empty()) value_error(dipole::io::with_argument_names(why, flags));
-  }
+/// A refused request, worded with the Python arguments' names (`names`: field -> argument).
+/// (A field that is no argument keeps the request's member name.)
+template <class Field, std::size_t N, std::size_t M>
+void check(const dipole::io::request_error<Field>& e, const dipole::io::named<Field> (&names)[N],
+           const dipole::io::named<Field> (&members)[M]) {
+  if (!e.ok()) value_error(dipole::io::message(e, names, members));
+}
+
+/// The value a word of `table` names, or the refusal naming `argument`, as the flags word it.
+template <class E, std::size_t N>
+E word_of(const dipole::io::named<E> (&table)[N], const std::string& word, const char* argument) {
+  if (const std::optional<E> v = dipole::io::value_named(table, word)) return *v;
+  std::string allowed;
+  for (const auto& n : table) allowed += (allowed.empty() ? " " : ", ") + std::string(n.name);
+  value_error(std::string(argument) + ": '" + dipole::io::printable(word) +
+              "' is not a known choice; allowed: one of" + allowed);
+}
+
+/// An argument in the edge's unit (degrees, km), in the request's.
+std::optional<double> in_si(const std::optional<double>& v, double (*to_si)(double)) {
+  return v ? std::optional<double>(to_si(*v)) : std::nullopt;
+}
+
+/// A max_degree argument (a Python int) as the request's int: a value beyond int is refused as
+/// out of `range`, as the range's own message words it.
+std::optional<int> degree_of(const std::optional<std::int64_t>& v,
+                             const dipole::io::integer_range& range) {
+  if (!v) return std::nullopt;
+  if (*v < std::numeric_limits<int>::min() || *v > std::numeric_limits<int>::max())
+    value_error("max_degree: '" + std::to_string(*v) +
+                "' is out of range; allowed: " + range.text());
+  return int(*v);
+}
+
+/// Each field of a track_request as track() names it.
+constexpr dipole::io::named<dipole::io::track_field> track_argument_names[] = {
+    {"frame_in", dipole::io::track_field::ephemeris_frame},
+    {"model", dipole::io::track_field::model},
+    {"max_degree", dipole::io::track_field::max_degree},
+    {"frame", dipole::io::track_field::frame},
+    {"rate", dipole::io::track_field::rate},
+    {"dut1_s", dipole::io::track_field::dut1},
+    {"xp_arcsec", dipole::io::track_field::xp},
+    {"yp_arcsec", dipole::io::track_field::yp},
+};
+
+/// Each field of a csv_request as orbit_field() names it: its argument, else the member.
+constexpr dipole::io::named<dipole::io::csv_field> csv_argument_names[] = {
+    {"n", dipole::io::csv_field::n},
+    {"inclination_deg", dipole::io::csv_field::inclination},
+    {"r0_km", dipole::io::csv_field::radius},
+    {"altitude_km", dipole::io::csv_field::altitude},
+    {"tilt_deg", dipole::io::csv_field::tilt},
+    {"moment", dipole::io::csv_field::moment},
+    {"mu", dipole::io::csv_field::mu},
+    {"earth_rate", dipole::io::csv_field::earth_rate},
+    {"raan_deg", dipole::io::csv_field::raan},
+    {"arg_lat_deg", dipole::io::csv_field::arg_lat},
+    {"gmst_deg", dipole::io::csv_field::gmst},
+    {"pole_lon_deg", dipole::io::csv_field::pole_lon},
+    {"frame", dipole::io::csv_field::frame},
+    {"rate", dipole::io::csv_field::rate},
+    {"epoch", dipole::io::csv_field::epoch},
 };
 
 // ---- orbit_field: dipole-csv's rows ---------------------------------------------------------
@@ -89,43 +135,33 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
                        double arg_lat_deg, double gmst_deg, double pole_lon_deg,
                        const std::string& frame, bool rate) {
   namespace io = dipole::io;
-  // The options and the model built from them are kept from the last call with the same
-  // arguments: building the flag table costs tens of microseconds, and one thread's loop over
-  // single points repeats the same call.
+  // The request and the model built from it are kept from the last call with the same
+  // arguments: one thread's loop over single points repeats the same call.
   const auto key =
       std::make_tuple(n, inclination_deg, r0_km, altitude_km, tilt_deg, moment, mu, earth_rate,
                       raan_deg, arg_lat_deg, gmst_deg, pole_lon_deg, frame, rate);
   struct checked_csv {
     std::decay_t<decltype(key)> args;
-    io::csv_options opt;
+    io::csv_request request;
     dipole::orbit_params<double> p;
   };
   thread_local std::optional<checked_csv> last;
   if (!last || last->args != key) {
-    io::csv_options opt;
-    set_options in;
-    in.set("--n", n, opt.n);
-    in.set("--inclination-deg", inclination_deg, opt.inclination_deg);
-    in.set("--r0-km", r0_km, opt.r0_km);
-    in.set("--altitude-km", altitude_km, opt.altitude_km);
-    in.set("--tilt-deg", tilt_deg, opt.tilt_deg);
-    in.set("--moment", moment, opt.moment_Wbm);
-    in.set("--mu", mu, opt.mu_m3_s2);
-    in.set("--earth-rate", earth_rate, opt.earth_rate_rad_s);
-    in.set("--raan-deg", std::optional<double>(raan_deg), opt.raan_deg);
-    in.set("--arg-lat-deg", std::optional<double>(arg_lat_deg), opt.arg_lat_deg);
-    in.set("--gmst-deg", std::optional<double>(gmst_deg), opt.gmst_deg);
-    in.set("--pole-lon-deg", std::optional<double>(pole_lon_deg), opt.pole_lon_deg);
-    in.set("--frame", frame, opt.frame);
-    opt.rate = rate;
-    const std::vector<io::flag> flags = io::csv_flags(opt);
-    in.check(flags, [&] { return io::csv_options_error(opt, in.given); });
-    dipole::orbit_params<double> p;
-    std::string error;
-    if (!io::build_params(opt, p, error)) value_error(io::with_argument_names(error, flags));
-    last = checked_csv{key, opt, p};
+    // Arguments -> the request, in its units (the command line's conversions), validated.
+    io::csv_request r;
+    r.n = n;
+    r.inclination_rad = in_si(inclination_deg, io::rad_of_deg);
+    r.radius_m = in_si(r0_km, io::m_of_km);
+    r.altitude_m = in_si(altitude_km, io::m_of_km);
+    r.tilt_rad = in_si(tilt_deg, io::rad_of_deg);
+    r.moment_Wbm = moment, r.mu_m3_s2 = mu, r.earth_rate_rad_s = earth_rate;
+    r.raan_rad = io::rad_of_deg(raan_deg), r.arg_lat_rad = io::rad_of_deg(arg_lat_deg);
+    r.gmst_rad = io::rad_of_deg(gmst_deg), r.pole_lon_rad = io::rad_of_deg(pole_lon_deg);
+    r.frame = word_of(io::output_frame_names, frame, "frame");
+    r.rate = rate;
+    check(r.validate(), csv_argument_names, io::csv_field_names);
+    last = checked_csv{key, r, io::orbit_params_of(r)};
   }
-  const io::csv_options& opt = last->opt;
   const dipole::orbit_params<double> p = last->p;
 
   const std::size_t rows = t.shape(0);
@@ -138,7 +174,7 @@ nb::object orbit_field(const input_vector& t, std::int64_t n, std::optional<doub
   auto rate_T_s = std::make_unique<double[]>(rate ? rows * 3 : 0);
   {
     nb::gil_scoped_release release;
-    const dipole::dipole_rows model(p, *io::value_named(io::output_frame_names, opt.frame), rate);
+    const dipole::dipole_rows model(p, last->request.frame, rate);
     double row[10];
     for (std::size_t k = 0; k < rows; ++k) {
       model.fill(times[k], row);
@@ -190,12 +226,18 @@ void check_points(const double* const (&columns)[4], std::size_t rows, bool geod
     }
 }
 
-/// The checked arguments of a dipole-field call (field, gradient): its options through
-/// dipole-field's own parser (with --gradient if asked), and the points, checked as the app
-/// checks its input lines.
+/// Each field of a field_request as field() and gradient() name it.
+constexpr dipole::io::named<dipole::io::field_request_field> field_argument_names[] = {
+    {"geodetic", dipole::io::field_request_field::frame},
+    {"model", dipole::io::field_request_field::model},
+    {"max_degree", dipole::io::field_request_field::max_degree},
+};
+
+/// The checked arguments of a dipole-field call (field, gradient): the request filled from
+/// them (with the gradient if asked) and validated, and the points, checked as the app checks
+/// its input lines.
 struct field_call {
-  dipole::io::field_options opt;
-  dipole::io::model_kind kind;
+  dipole::io::field_request request;
   std::size_t rows;
   const double* columns[4];
 
@@ -203,27 +245,27 @@ struct field_call {
              const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
              std::optional<std::int64_t> max_degree, bool gradient) {
     namespace io = dipole::io;
-    // As orbit_field: the options of the last call with the same arguments are kept.
+    // As orbit_field: the request of the last call with the same arguments is kept.
     const auto key = std::make_tuple(model, geodetic, max_degree, gradient);
-    thread_local std::optional<std::pair<std::decay_t<decltype(key)>, io::field_options>> last;
+    thread_local std::optional<std::pair<std::decay_t<decltype(key)>, io::field_request>> last;
     if (!last || last->first != key) {
-      io::field_options o;
-      set_options in;
-      in.set("--model", model, o.model);
-      o.geodetic = geodetic, o.gradient = gradient;
-      in.set("--max-degree", max_degree, o.max_degree);
-      in.check(io::field_flags(o), [&] { return io::field_options_error(o, in.given); });
-      last.emplace(key, o);
+      io::field_request r;
+      r.model = word_of(io::model_kind_names, model, "model");
+      r.frame = geodetic ? dipole::ned_kind::geodetic : dipole::ned_kind::geocentric;
+      r.gradient = gradient;
+      r.max_degree = degree_of(max_degree, io::field_max_degree_range());
+      check(r.validate(), field_argument_names, io::field_request_field_names);
+      last.emplace(key, r);
     }
-    opt = last->second;
+    request = last->second;
     rows = year.shape(0);
     if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
       value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
     columns[0] = year.data(), columns[1] = second_km.data();
     columns[2] = colat_deg.data(), columns[3] = elon_deg.data();
-    kind = io::model_kind_of(opt.model);
-    check_points(columns, rows, opt.geodetic, kind);
+    check_points(columns, rows, geodetic, request.model);
   }
+  bool geodetic() const noexcept { return request.frame == dipole::ned_kind::geodetic; }
 };
 
 nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
@@ -231,8 +273,8 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
                 std::optional<std::int64_t> max_degree) {
   namespace io = dipole::io;
   const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, false);
-  const io::field_options& opt = call.opt;
-  const io::model_kind kind = call.kind;
+  const io::field_request& opt = call.request;
+  const io::model_kind kind = opt.model;
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 4);
@@ -242,7 +284,7 @@ nb::tuple field(const std::string& model, const input_vector& year, const input_
     nb::gil_scoped_release release;
     io::field_evaluator eval(
         kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
-        opt.geodetic);
+        call.geodetic());
     const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
     for (std::size_t k = 0; k < rows && refused == rows; ++k) {
       if (!eval.accepts(columns[0][k])) refused = k;  // cannot happen after the range check
@@ -280,8 +322,8 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
                    std::optional<std::int64_t> max_degree) {
   namespace io = dipole::io;
   const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, true);
-  const io::field_options& opt = call.opt;
-  const io::model_kind kind = call.kind;
+  const io::field_request& opt = call.request;
+  const io::model_kind kind = opt.model;
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 9);
@@ -290,7 +332,7 @@ nb::tuple gradient(const std::string& model, const input_vector& year,
     nb::gil_scoped_release release;
     io::field_evaluator eval(
         kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
-        opt.geodetic);
+        call.geodetic());
     eval.want_derivatives(false, true);
     // T/m -> nT/km, as dipole-field: 1e9 nT/T x 1e3 m/km.
     const double nT_km_per_T_m =
@@ -425,23 +467,20 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                 bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
                 double yp_arcsec) {
   namespace io = dipole::io;
-  io::track_options opt;
-  {
-    set_options in;
-    in.set("--ephemeris-frame", frame_in, opt.ephemeris_frame);
-    in.set("--model", model, opt.model);
-    in.set("--max-degree", max_degree, opt.max_degree);
-    in.set("--frame", frame, opt.frame);
-    opt.rate = rate;
-    in.set("--dut1", dut1_s, opt.dut1_s);
-    in.set("--xp-arcsec", xp_arcsec, opt.xp_arcsec);
-    in.set("--yp-arcsec", yp_arcsec, opt.yp_arcsec);
-    in.check(io::track_flags(opt), [&] { return io::track_model_options_error(opt, in.given); });
-    if (opt.frame == "body")  // dipole-track's body frame needs an attitude, which this has not
-      value_error(
-          "frame 'body' needs an attitude, which track() does not take; allowed here: gcrf, "
-          "teme, itrf, ned, orbit");
-  }
+  // Arguments -> the request, in its units (the command line's conversions), validated.
+  io::track_request opt;
+  opt.ephemeris_frame = word_of(io::state_frame_names, frame_in, "frame_in");
+  opt.model = word_of(io::track_model_names, model, "model");
+  opt.max_degree = degree_of(max_degree, io::track_ranges::max_degree());
+  opt.frame = word_of(io::track_frame_names, frame, "frame");
+  opt.rate = rate;
+  opt.dut1_s = dut1_s;
+  opt.xp_rad = io::rad_of_arcsec(xp_arcsec), opt.yp_rad = io::rad_of_arcsec(yp_arcsec);
+  check(opt.validate(), track_argument_names, io::track_field_names);
+  if (opt.frame == io::track_frame::body)  // dipole-track's body frame needs an attitude
+    value_error(
+        "frame 'body' needs an attitude, which track() does not take; allowed here: gcrf, "
+        "teme, itrf, ned, orbit");
   const std::size_t rows = unix_ns.shape(0);
   if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
     value_error("utc, r_km, v_km_s: " + std::to_string(rows) + ", " +
@@ -469,16 +508,12 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
   dipole::trajectory_field_sample<double> failed;
   {
     nb::gil_scoped_release release;
-    const dipole::earth_orientation_inputs eo{
-        opt.dut1_s,
-        {opt.xp_arcsec * dipole::rad_per_arcsec, opt.yp_arcsec * dipole::rad_per_arcsec}};
-    // Both words passed check_values against these very lists; "body" was refused above.
-    const dipole::state_frame in = *io::value_named(io::state_frame_names, opt.ephemeris_frame);
-    const dipole::field_frame out_frame = *io::track_field_frame(opt.frame);
+    const dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
+    const dipole::state_frame in = opt.ephemeris_frame;
+    const dipole::field_frame out_frame = io::field_frame_of(opt.frame);  // "body" refused above
     auto run = [&](const auto& field_model) {
       for (std::size_t k = 0; k < rows; ++k) {
         const dipole::tai_instant& e = instants[k];
-        const dipole::utc_split u = dipole::utc_from_tai(e.s, double(e.ps) * 1e-12);
         const dipole::Vector3<double> r(r_km.data()[k * 3] * 1000.0,
                                         r_km.data()[k * 3 + 1] * 1000.0,
                                         r_km.data()[k * 3 + 2] * 1000.0);
@@ -486,7 +521,7 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
                                         v_km_s.data()[k * 3 + 1] * 1000.0,
                                         v_km_s.data()[k * 3 + 2] * 1000.0);
         const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-            field_model, dipole::utc_julian_date(u), r, v, in, out_frame, opt.rate, eo);
+            field_model, e, r, v, in, out_frame, opt.rate, eo);  // the exact instant
         if (!f.ok()) {
           bad = k, failed = f;
           return;
@@ -496,9 +531,9 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
       }
     };
     const int degree = io::track_max_degree(opt);
-    if (opt.model == "igrf") {
+    if (opt.model == io::model_kind::igrf) {
       run(dipole::trajectory_igrf_model<double>(*series_of_degree(io::model_kind::igrf, degree)));
-    } else if (opt.model == "wmm") {
+    } else if (opt.model == io::model_kind::wmm) {
       run(dipole::trajectory_wmm_model<double>(*series_of_degree(io::model_kind::wmm, degree)));
     } else {
       run(dipole::trajectory_dipole_model<double>());
@@ -508,8 +543,8 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     const std::string where = "sample " + std::to_string(bad) + ": ";
     if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
       value_error(where + "decimal year " + io::shortest(failed.error.decimal_year) +
-                  " is outside the " + opt.model + " model's validity, " +
-                  io::shortest(failed.error.valid_from_year) + " to " +
+                  " is outside the " + std::string(io::name_of(io::track_model_names, opt.model)) +
+                  " model's validity, " + io::shortest(failed.error.valid_from_year) + " to " +
                   io::shortest(failed.error.valid_until_year));
     if (failed.error.problem == dipole::trajectory_field_problem::bad_time)
       value_error(where + "the time is refused: " + dipole::to_string(failed.error.time.field) +

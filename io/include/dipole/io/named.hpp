@@ -25,12 +25,12 @@ std::optional<E> value_named(const named<E> (&table)[N], std::string_view word) 
   return std::nullopt;
 }
 
-/// The words of `table`, in order (a choice flag's list).
+/// The word `table` gives `value`, or nullptr for a value it has no word for.
 template <class E, std::size_t N>
-std::vector<std::string> names_of(const named<E> (&table)[N]) {
-  std::vector<std::string> out;
-  for (const named<E>& n : table) out.emplace_back(n.name);
-  return out;
+const char* name_of(const named<E> (&table)[N], E value) noexcept {
+  for (const named<E>& n : table)
+    if (n.value == value) return n.name;
+  return nullptr;
 }
 
 }  // namespace dipole::io
