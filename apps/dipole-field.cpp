@@ -151,8 +151,9 @@ int main(int argc, char** argv) {
 
   field_evaluator eval =
       table ? field_evaluator(table,
-                              opt.max_degree ? *opt.max_degree
-                                             : std::min(set.max_degree, dipole::sh_max_degree<double>),
+                              opt.max_degree
+                                  ? *opt.max_degree
+                                  : std::min(set.max_degree, dipole::sh_max_degree<double>),
                               geodetic)
             : field_evaluator(model, field_max_degree(opt), geodetic);
   eval.want_derivatives(opt.sv, opt.gradient);

@@ -86,6 +86,29 @@ TEST_CASE("dipole-field --model-file refusals: exit 2, one line", "[model_file][
   expect_refused({"--model-file", "/nonexistent/x.cof"}, "", "/nonexistent/x.cof: cannot open");
   expect_refused({"--model-file", hr, "--gradient"}, "",
                  "--gradient with --model-file of degree 133");
+  {
+    // An IGRF table of degree 1 with 27 epochs (1900 .. 2030, as IGRF-15's will have): more
+    // than the built-in path holds, so the run-time model, which has no gradient, evaluates it.
+    const std::string igrf27 = "model_file_app_27_epochs.txt";
+    std::string header = "c/s deg ord", years = "g/h n m", rows[3] = {"g 1 0", "g 1 1", "h 1 1"};
+    for (int k = 0; k < 27; ++k) {
+      header += " IGRF";
+      years += " " + std::to_string(1900 + 5 * k) + ".0";
+      for (int i = 0; i < 3; ++i) rows[i] += " " + std::to_string((i == 0 ? -30000 : 1000) + k);
+    }
+    std::FILE* t = std::fopen(igrf27.c_str(), "wb");
+    REQUIRE(t != nullptr);
+    std::fputs((header + " SV\n" + years + " 2030-35\n").c_str(), t);
+    for (const std::string& row : rows) std::fputs((row + " 1.0\n").c_str(), t);
+    std::fclose(t);
+    const process_result ok =
+        run_process(DIPOLE_FIELD_EXE, {"--model-file", igrf27}, "2026,7000,90,0\n");
+    CHECK(ok.status == 0);  // the field is offered
+    expect_refused({"--model-file", igrf27, "--gradient"}, "2026,7000,90,0\n",
+                   "--gradient with --model-file of degree 1 and 27 epochs (IGRF): allowed: a "
+                   "model file of degree 13 or less with at most 26 epochs");
+    std::remove(igrf27.c_str());
+  }
   expect_refused(
       {"--model-file", hr, "--max-degree", "134"}, "",
       "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");

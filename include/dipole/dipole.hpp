@@ -18,9 +18,9 @@
 #include "dipole/orbit_model_field.hpp"
 #include "dipole/params.hpp"
 #include "dipole/scalar.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
-#include "dipole/sh_model.hpp"
 #include "dipole/wmm2025.hpp"
 
 // Real times and real orbits: time scales, Earth orientation, trajectories, TLEs and SGP4.

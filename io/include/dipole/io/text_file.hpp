@@ -1,25 +1,54 @@
 #pragma once
 // A whole file read into memory for a reader that parses it in place (the GP, EOP, leap-second
-// and coefficient readers): one place that tells "cannot open" from "read error".
+// and coefficient readers): one place that tells "cannot open" from "read error", and that
+// bounds what it keeps (a /dev/zero or an endless pipe given as an input is an error, not an
+// exhausted memory).
+#include <cstddef>
 #include <cstdio>
+#include <new>
 #include <string>
 
 namespace dipole::io {
 
-/// The bytes of `path` into `text`; false with `why` = "PATH: cannot open" or "PATH: read
-/// error" (a directory, an I/O error) otherwise. stdio rather than a stream: libstdc++'s
-/// stream iterators throw on a failed read, and the readers promise one-line errors instead.
-inline bool read_text_file(const std::string& path, std::string& text, std::string& why) {
+/// The largest input read_text_file keeps: far above any catalogue, IERS table or model file
+/// (CelesTrak's whole catalogue in XML is about 30 MB, WMMHR2025.COF 1 MB).
+inline constexpr std::size_t max_text_file_bytes = std::size_t(1) << 30;
+
+/// The bytes of `path` into `text`; false with `why` = "PATH: cannot open", "PATH: read error"
+/// (a directory, an I/O error) or "PATH: larger than N bytes ..." (max_bytes) otherwise. stdio rather than
+/// a stream: libstdc++'s stream iterators throw on a failed read, and the readers promise
+/// one-line errors instead. Pipes and devices are read as files are (`--gp /dev/stdin`).
+inline bool read_text_file(const std::string& path, std::string& text, std::string& why,
+                           std::size_t max_bytes = max_text_file_bytes) {
+  if (path.find('\0') != std::string::npos) {  // c_str() would name another file
+    why = "a path with a NUL byte; allowed: a file path";
+    return false;
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) {
     why = path + ": cannot open";
     return false;
   }
   text.clear();
-  char buffer[65536];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  bool too_large = false;
+  try {
+    char buffer[65536];
+    for (std::size_t n; !too_large && (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) {
+      too_large = n > max_bytes - text.size();
+      if (!too_large) text.append(buffer, n);
+    }
+  } catch (const std::bad_alloc&) {
+    too_large = true;
+  }
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
+  if (too_large) {
+    text.clear();
+    text.shrink_to_fit();
+    why = path + ": larger than " + std::to_string(max_bytes) +
+          " bytes; allowed: a text file of at most that";
+    return false;
+  }
   if (failed) {
     why = path + ": read error";
     return false;

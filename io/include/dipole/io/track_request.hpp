@@ -79,10 +79,10 @@ struct track_request {
   model_kind model = model_kind::igrf;
   std::optional<int> max_degree;  ///< unset: the model's full degree
   track_frame frame = track_frame::itrf;
-  bool rate = false;         ///< add dB/dt seen in that frame
-  double dut1_s = 0;         ///< UT1 - UTC
-  double xp_rad = 0;         ///< polar motion x
-  double yp_rad = 0;         ///< polar motion y
+  bool rate = false;  ///< add dB/dt seen in that frame
+  double dut1_s = 0;  ///< UT1 - UTC
+  double xp_rad = 0;  ///< polar motion x
+  double yp_rad = 0;  ///< polar motion y
   /// An Earth-orientation file (eop_reader.hpp) whose series replaces dut1_s, xp_rad and yp_rad
   /// (track_cli.hpp, track_earth_orientation), or empty.
   std::string eop;
