@@ -239,8 +239,9 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
     long double v[4];
     static const char* const what[4] = {"g", "h", "dg/dt", "dh/dt"};
     for (int c = 0; c < 4; ++c)
-      if (!d::decimal_value(f[static_cast<std::size_t>(2 + c)], v[c])) {
-        why = d::at(file, line) + what[c] + " '" + printable(f[static_cast<std::size_t>(2 + c)]) +
+      if (!d::decimal_value(f[std::size_t(2) + static_cast<std::size_t>(c)], v[c])) {
+        why = d::at(file, line) + what[c] + " '" +
+              printable(f[std::size_t(2) + static_cast<std::size_t>(c)]) +
               "' is not a number; allowed: a decimal such as -29351.8";
         return false;
       }
@@ -329,7 +330,7 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
   std::vector<int> years;
   for (int e = 0; e < num_epochs; ++e) {
     long double y = 0;
-    const std::string_view t = head[static_cast<std::size_t>(3 + e)];
+    const std::string_view t = head[std::size_t(3) + static_cast<std::size_t>(e)];
     if (!d::decimal_value(t, y) || !(y >= 1000.0L && y <= 3000.0L) ||
         y != static_cast<long double>(static_cast<int>(y))) {
       why = d::at(file, epoch_line) + "epoch '" + printable(t) +
@@ -397,7 +398,7 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
     seen[i] = 1;
     for (int c = 0; c < columns; ++c) {
       long double v = 0;
-      const std::string_view t = f[static_cast<std::size_t>(3 + c)];
+      const std::string_view t = f[std::size_t(3) + static_cast<std::size_t>(c)];
       if (!d::decimal_value(t, v)) {
         why = d::at(file, line) + "column " + std::to_string(4 + c) + " '" + printable(t) +
               "' is not a number; allowed: a decimal such as -29350.0";
