@@ -29,8 +29,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using dipole::io::parse_status;
   if (outcome.status == parse_status::error) {
     if (outcome.message.empty() || outcome.message.find('\n') != std::string::npos) std::abort();
-    // A refusal names a flag, never a placeholder of the request's message.
-    if (outcome.message.find("{0}") != std::string::npos) std::abort();
+    // A refusal names a flag, never a placeholder of the request's message (unless the
+    // command line itself wrote one, which a refusal may quote).
+    bool typed_placeholder = false;
+    for (const auto& w : words)
+      typed_placeholder = typed_placeholder || w.find('{') != std::string::npos;
+    if (!typed_placeholder && outcome.message.find("{0}") != std::string::npos) std::abort();
     return 0;
   }
   if (outcome.status != parse_status::run) return 0;
