@@ -10,6 +10,7 @@
 #include <nanobind/stl/vector.h>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -23,18 +24,27 @@
 #include <utility>
 #include <vector>
 
+#include "dipole/attitude.hpp"
+#include "dipole/body_field.hpp"
 #include "dipole/gp_elements.hpp"
 #include "dipole/instant.hpp"
 #include "dipole/io/csv_request.hpp"
+#include "dipole/io/eop_reader.hpp"
 #include "dipole/io/ephemeris_file.hpp"
+#include "dipole/io/field_cli.hpp"
 #include "dipole/io/field_evaluator.hpp"
 #include "dipole/io/field_request.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/gp_reader.hpp"
 #include "dipole/io/point_line.hpp"
+#include "dipole/io/sensor_columns.hpp"
+#include "dipole/io/sh_coefficient_file.hpp"
+#include "dipole/io/tle_source.hpp"
 #include "dipole/io/track_cli.hpp"
 #include "dipole/io/track_request.hpp"
+#include "dipole/magnetometer.hpp"
 #include "dipole/sgp4.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
 #include "dipole/trajectory_field.hpp"
@@ -94,18 +104,6 @@ std::optional<int> degree_of(const std::optional<std::int64_t>& v,
                 "' is out of range; allowed: " + range.text());
   return int(*v);
 }
-
-/// Each field of a track_request as track() names it.
-constexpr dipole::io::named<dipole::io::track_field> track_argument_names[] = {
-    {"frame_in", dipole::io::track_field::ephemeris_frame},
-    {"model", dipole::io::track_field::model},
-    {"max_degree", dipole::io::track_field::max_degree},
-    {"frame", dipole::io::track_field::frame},
-    {"rate", dipole::io::track_field::rate},
-    {"dut1_s", dipole::io::track_field::dut1},
-    {"xp_arcsec", dipole::io::track_field::xp},
-    {"yp_arcsec", dipole::io::track_field::yp},
-};
 
 /// Each field of a csv_request as orbit_field() names it: its argument, else the member.
 constexpr dipole::io::named<dipole::io::csv_field> csv_argument_names[] = {
@@ -206,23 +204,53 @@ std::shared_ptr<const dipole::igrf_series<double>> series_of_degree(dipole::io::
   return slot;
 }
 
-/// Each point checked as dipole-field checks an input line; a bad one is re-parsed as the line
-/// it would be (each value in shortest round-trip text) for the app's own message.
+/// A model read from a coefficient file (load_model): the table dipole-field --model-file
+/// reads, shared by every call that uses it (read-only once read).
+struct loaded_model {
+  std::shared_ptr<const dipole::sh_coefficient_table> table;
+  std::string path;
+  const dipole::igrf_coefficient_set& set() const noexcept { return table->set(); }
+};
+
+loaded_model load_model(const std::string& path) {
+  auto table = std::make_shared<dipole::sh_coefficient_table>();
+  std::string why;
+  bool ok;
+  {
+    nb::gil_scoped_release release;
+    ok = dipole::io::read_sh_coefficient_file(path, *table, why);
+  }
+  if (!ok) value_error("path: " + why);
+  return loaded_model{std::move(table), path};
+}
+
+/// The ranges (lo, hi) of the four point inputs of field() and gradient() (dipole-field's input
+/// columns: decimal year, radius or altitude [km], colatitude, east longitude [deg]) for a model
+/// (a built-in name, or a loaded model), and the model's warning year.
+nb::tuple point_ranges(const std::string& model, const loaded_model* table, bool geodetic) {
+  namespace io = dipole::io;
+  const dipole::igrf_coefficient_set& set =
+      table ? table->set() : io::set_of(word_of(io::model_kind_names, model, "model"));
+  io::point_field_spec specs[4];
+  io::point_field_specs(geodetic, specs, set);
+  nb::list out;
+  for (const io::point_field_spec& s : specs) out.append(nb::make_tuple(s.lo, s.hi));
+  return nb::make_tuple(out, set.warn_after_year, std::string(set.display_name));
+}
+
+/// Each point checked as dipole-field checks an input line (a guard: the package checks each
+/// argument's range first, naming it and its index).
 void check_points(const double* const (&columns)[4], std::size_t rows, bool geodetic,
-                  dipole::io::model_kind kind) {
+                  const dipole::igrf_coefficient_set& set) {
   namespace io = dipole::io;
   io::point_field_spec specs[4];
-  io::point_field_specs(geodetic, specs, io::set_of(kind));
+  io::point_field_specs(geodetic, specs, set);
   for (std::size_t k = 0; k < rows; ++k)
     for (int j = 0; j < 4; ++j) {
       const double v = columns[j][k];
-      if (v >= specs[j].lo && v <= specs[j].hi) continue;
-      std::string line;
-      for (int i = 0; i < 4; ++i) line += (i ? "," : "") + io::shortest(columns[i][k]);
-      double parsed_values[4];
-      std::string why;
-      io::parse_point_line(line, specs, parsed_values, why);
-      value_error("point " + std::to_string(k) + ": " + why);
+      if (!(v >= specs[j].lo && v <= specs[j].hi))
+        value_error("point " + std::to_string(k) + ": " + specs[j].name + " " + io::shortest(v) +
+                    " outside " + io::range_text(specs[j]));
     }
 }
 
@@ -231,6 +259,7 @@ constexpr dipole::io::named<dipole::io::field_request_field> field_argument_name
     {"geodetic", dipole::io::field_request_field::frame},
     {"model", dipole::io::field_request_field::model},
     {"max_degree", dipole::io::field_request_field::max_degree},
+    {"model", dipole::io::field_request_field::model_file},
 };
 
 /// The checked arguments of a dipole-field call (field, gradient): the request filled from
@@ -238,115 +267,152 @@ constexpr dipole::io::named<dipole::io::field_request_field> field_argument_name
 /// its input lines.
 struct field_call {
   dipole::io::field_request request;
+  const loaded_model* table = nullptr;
   std::size_t rows;
   const double* columns[4];
 
-  field_call(const std::string& model, const input_vector& year, const input_vector& second_km,
-             const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
-             std::optional<std::int64_t> max_degree, bool gradient) {
+  field_call(const std::string& model, const loaded_model* loaded, const input_vector& year,
+             const input_vector& second_km, const input_vector& colat_deg,
+             const input_vector& elon_deg, bool geodetic, std::optional<std::int64_t> max_degree,
+             bool gradient)
+      : table(loaded) {
     namespace io = dipole::io;
-    // As orbit_field: the request of the last call with the same arguments is kept.
-    const auto key = std::make_tuple(model, geodetic, max_degree, gradient);
-    thread_local std::optional<std::pair<std::decay_t<decltype(key)>, io::field_request>> last;
-    if (!last || last->first != key) {
-      io::field_request r;
-      r.model = word_of(io::model_kind_names, model, "model");
-      r.frame = geodetic ? dipole::ned_kind::geodetic : dipole::ned_kind::geocentric;
-      r.gradient = gradient;
-      r.max_degree = degree_of(max_degree, io::field_max_degree_range());
-      check(r.validate(), field_argument_names, io::field_request_field_names);
-      last.emplace(key, r);
+    io::field_request r;
+    if (!table) r.model = word_of(io::model_kind_names, model, "model");
+    r.frame = geodetic ? dipole::ned_kind::geodetic : dipole::ned_kind::geocentric;
+    r.gradient = gradient;
+    r.max_degree = degree_of(max_degree, io::field_max_degree_range());
+    if (table) r.model_file = table->path;
+    check(r.validate(), field_argument_names, io::field_request_field_names);
+    if (table) {
+      std::string why = io::model_file_error(r, table->set());
+      if (!why.empty()) {
+        // The app's words, with the arguments' names.
+        for (const auto& [flag, arg] :
+             {std::pair<std::string, std::string>{"--gradient with --model-file",
+                                                  "gradient() with a loaded model"},
+              {"--max-degree", "max_degree"}})
+          if (const std::size_t at = why.find(flag); at != std::string::npos)
+            why.replace(at, flag.size(), arg);
+        value_error(why);
+      }
     }
-    request = last->second;
+    request = r;
     rows = year.shape(0);
     if (second_km.shape(0) != rows || colat_deg.shape(0) != rows || elon_deg.shape(0) != rows)
-      value_error("year, radius_km, colat_deg, elon_deg: lengths differ; allowed: equal lengths");
+      value_error("lengths differ; allowed: equal lengths");
     columns[0] = year.data(), columns[1] = second_km.data();
     columns[2] = colat_deg.data(), columns[3] = elon_deg.data();
-    check_points(columns, rows, geodetic, request.model);
+    check_points(columns, rows, geodetic, set());
   }
   bool geodetic() const noexcept { return request.frame == dipole::ned_kind::geodetic; }
+  const dipole::igrf_coefficient_set& set() const noexcept {
+    return table ? table->set() : dipole::io::set_of(request.model);
+  }
+  int degree() const noexcept {
+    return request.max_degree ? *request.max_degree : set().max_degree;
+  }
+  /// dipole-field's evaluator for this call.
+  dipole::io::field_evaluator evaluator() const {
+    namespace io = dipole::io;
+    if (table) return io::field_evaluator(table->table, degree(), geodetic());
+    const io::model_kind kind = request.model;
+    return io::field_evaluator(
+        kind,
+        io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(request)) : nullptr,
+        geodetic());
+  }
 };
 
-nb::tuple field(const std::string& model, const input_vector& year, const input_vector& second_km,
-                const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic,
+/// (X north, Y east, Z down, F [T] as (N, 4), the number of points after the warning year):
+/// dipole-field's batch, each point at its own year, its field in tesla (dipole-field writes
+/// the same doubles times 1e9).
+nb::tuple field(const std::string& model, const loaded_model* loaded, const input_vector& year,
+                const input_vector& second_km, const input_vector& colat_deg,
+                const input_vector& elon_deg, bool geodetic,
                 std::optional<std::int64_t> max_degree) {
-  namespace io = dipole::io;
-  const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, false);
-  const io::field_request& opt = call.request;
-  const io::model_kind kind = opt.model;
+  const field_call call(model, loaded, year, second_km, colat_deg, elon_deg, geodetic, max_degree,
+                        false);
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 4);
   std::size_t refused = rows;  // the first point whose year the model refuses
-  std::size_t late = 0;        // points after 2030, where dipole-field warns
+  std::size_t late = 0;        // points after the warning year, where dipole-field warns
   {
     nb::gil_scoped_release release;
-    io::field_evaluator eval(
-        kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
-        call.geodetic());
-    const double nT_per_T = static_cast<double>(dipole::constants::nanotesla_per_tesla);
+    dipole::io::field_evaluator eval = call.evaluator();
+    const double warn_after = call.set().warn_after_year;
     for (std::size_t k = 0; k < rows && refused == rows; ++k) {
       if (!eval.accepts(columns[0][k])) refused = k;  // cannot happen after the range check
-      if (columns[0][k] > io::set_of(kind).warn_after_year) ++late;
+      if (columns[0][k] > warn_after) ++late;
     }
     if (refused == rows) {
-      // dipole-field's own call: each point at its own year, the same doubles.
       double* dst = out.get();
       eval.field_NED_years(rows, columns[0], columns[1], columns[2], columns[3], dst);
       // The batch wrote 3 values per point from dst: spread them to 4 from the back.
       for (std::size_t j = rows; j-- > 0;) {
-        const dipole::Vector3<double> B_nT =
-            dipole::Vector3<double>(dst[3 * j], dst[3 * j + 1], dst[3 * j + 2]) * nT_per_T;
+        const dipole::Vector3<double> B_T(dst[3 * j], dst[3 * j + 1], dst[3 * j + 2]);
         double* row = dst + 4 * j;
-        row[0] = B_nT[0], row[1] = B_nT[1], row[2] = B_nT[2], row[3] = B_nT.norm();
+        row[0] = B_T[0], row[1] = B_T[1], row[2] = B_T[2], row[3] = B_T.norm();
       }
     }
   }
   if (refused < rows)
-    value_error("point " + std::to_string(refused) + ": decimal_year " +
-                io::shortest(columns[0][refused]) + ": the model refuses it");
+    value_error("point " + std::to_string(refused) + ": decimal year " +
+                dipole::io::shortest(columns[0][refused]) + ": the model refuses it");
   return nb::make_tuple(to_numpy(std::move(out), rows, 4), late);
+}
+
+/// For bench/bench_python_field.py: the seconds field()'s batch alone takes on these points
+/// (IGRF-14, the evaluator's field_NED_years into a buffer), timed here, so that the binding's
+/// own cost per point is field()'s time less this.
+double kernel_seconds(const input_vector& year, const input_vector& second_km,
+                      const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic) {
+  const std::size_t rows = year.shape(0);
+  std::vector<double> out(rows * 3);
+  nb::gil_scoped_release release;
+  const auto begin = std::chrono::steady_clock::now();
+  dipole::io::field_evaluator eval(
+      dipole::io::model_kind::igrf,
+      series_of_degree(dipole::io::model_kind::igrf, dipole::io::set_of(dipole::io::model_kind::igrf).max_degree),
+      geodetic);
+  eval.field_NED_years(rows, year.data(), second_km.data(), colat_deg.data(), elon_deg.data(),
+                       out.data());
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 }
 
 // ---- gradient: dipole-field --gradient's columns ------------------------------------------
 
 using output_tensor = nb::ndarray<nb::numpy, double, nb::ndim<3>>;
 
-/// The gradient tensor [nT/km] in the NED basis of each point, (N, 3, 3), as dipole-field
-/// --gradient writes its nine columns (row-major dB_i/ds_k), and the number of points after the
-/// model's warning year.
-nb::tuple gradient(const std::string& model, const input_vector& year,
+/// The gradient tensor [T/m] in the NED basis of each point, (N, 3, 3) (dipole-field --gradient
+/// writes the same doubles times 1e12, in nT/km), and the number of points after the warning
+/// year.
+nb::tuple gradient(const std::string& model, const loaded_model* loaded, const input_vector& year,
                    const input_vector& second_km, const input_vector& colat_deg,
                    const input_vector& elon_deg, bool geodetic,
                    std::optional<std::int64_t> max_degree) {
-  namespace io = dipole::io;
-  const field_call call(model, year, second_km, colat_deg, elon_deg, geodetic, max_degree, true);
-  const io::field_request& opt = call.request;
-  const io::model_kind kind = opt.model;
+  const field_call call(model, loaded, year, second_km, colat_deg, elon_deg, geodetic, max_degree,
+                        true);
   const std::size_t rows = call.rows;
   const double* const(&columns)[4] = call.columns;
   auto out = std::make_unique<double[]>(rows * 9);
   std::size_t late = 0;
   {
     nb::gil_scoped_release release;
-    io::field_evaluator eval(
-        kind, io::uses_series(kind) ? series_of_degree(kind, io::field_max_degree(opt)) : nullptr,
-        call.geodetic());
+    dipole::io::field_evaluator eval = call.evaluator();
     eval.want_derivatives(false, true);
-    // T/m -> nT/km, as dipole-field: 1e9 nT/T x 1e3 m/km.
-    const double nT_km_per_T_m =
-        static_cast<double>(dipole::constants::nanotesla_per_tesla) * 1000.0;
+    const double warn_after = call.set().warn_after_year;
     for (std::size_t k = 0; k < rows; ++k) {
       if (!eval.prepare(columns[0][k])) {  // cannot happen after the range check; a guard
         for (std::size_t j = 0; j < 9; ++j) out[k * 9 + j] = std::nan("");
         continue;
       }
-      if (columns[0][k] > io::set_of(kind).warn_after_year) ++late;
-      const io::ned_derivatives d = eval.derivatives(columns[1][k], columns[2][k], columns[3][k]);
+      if (columns[0][k] > warn_after) ++late;
+      const dipole::io::ned_derivatives d =
+          eval.derivatives(columns[1][k], columns[2][k], columns[3][k]);
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          out[k * 9 + std::size_t(3 * i + j)] = d.G_T_m(i, j) * nT_km_per_T_m;
+        for (int j = 0; j < 3; ++j) out[k * 9 + std::size_t(3 * i + j)] = d.G_T_m(i, j);
     }
   }
   double* raw = out.release();
@@ -364,7 +430,7 @@ dipole::sgp4_result propagate_minutes(const dipole::sgp4& s, double minutes) noe
 /// SGP4's TEME states of `elements` at the Unix times `unix_ns` [km, km/s], or ValueError naming
 /// the bad time; `refused` prefixes a refusal of the elements themselves.
 nb::tuple gp_states_at(const dipole::gp_elements& elements, const input_times& unix_ns,
-                       const std::string& refused) {
+                       const std::string& refused, const std::string& name) {
   // SGP4-XP sets (ephemeris type 4) are refused by name.
   const auto start = dipole::sgp4_elements_of(elements);
   if (!start.ok()) value_error(refused + dipole::message(start.error).text);
@@ -372,7 +438,7 @@ nb::tuple gp_states_at(const dipole::gp_elements& elements, const input_times& u
   const std::int64_t* ns = unix_ns.data();
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
   for (std::size_t k = 0; k < rows; ++k)
-    if (ns[k] == nat) value_error("utc[" + std::to_string(k) + "] is NaT; allowed: a time");
+    if (ns[k] == nat) value_error(name + "[" + std::to_string(k) + "] is NaT; allowed: a time");
   auto position_km = std::make_unique<double[]>(rows * 3);
   auto velocity_km_s = std::make_unique<double[]>(rows * 3);
   std::size_t bad = rows;
@@ -402,7 +468,7 @@ nb::tuple gp_states_at(const dipole::gp_elements& elements, const input_times& u
     }
   }
   if (bad < rows) {
-    const std::string where = "utc[" + std::to_string(bad) + "]: ";
+    const std::string where = name + "[" + std::to_string(bad) + "]: ";
     if (!time_fail.ok())
       value_error(where + dipole::to_string(time_fail.field) + " " +
                   dipole::to_string(time_fail.problem));
@@ -414,35 +480,25 @@ nb::tuple gp_states_at(const dipole::gp_elements& elements, const input_times& u
                         to_numpy(std::move(velocity_km_s), rows, 3));
 }
 
-nb::tuple tle_states(const std::string& line1, const std::string& line2,
-                     const input_times& unix_ns) {
-  dipole::gp_elements elements;
-  const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
-  if (!te.ok())
-    value_error("TLE line " + std::to_string(te.line) + ", column " + std::to_string(te.column) +
-                ": " + dipole::to_string(te.problem));
-  return gp_states_at(elements, unix_ns, "TLE line 1, column 63: ");
-}
-
-nb::tuple gp_states(const dipole::gp_elements& elements, const input_times& unix_ns) {
+nb::tuple gp_states(const dipole::gp_elements& elements, const input_times& unix_ns,
+                    const std::string& name) {
   return gp_states_at(elements, unix_ns,
-                      "elements (object " + std::to_string(elements.catalog_number) + "): ");
+                      "elements (object " + std::to_string(elements.catalog_number) + "): ", name);
 }
 
 // ---- read_gp: GP element sets ---------------------------------------------------------------
 
-/// The element sets of a file (`is_path`) or of a text, in their order: dipole-track --gp's
-/// reader (dipole/io/gp_reader.hpp), its refusals prefixed with the argument's name.
-std::vector<dipole::gp_elements> read_gp(const std::string& path_or_text, bool is_path) {
+/// The element sets of a text (`name` names it in a refusal), in their order: dipole-track
+/// --gp's reader (dipole/io/gp_reader.hpp).
+std::vector<dipole::gp_elements> read_gp(const std::string& text, const std::string& name) {
   std::vector<dipole::io::gp_record> sets;
   std::string why;
   bool ok;
   {
     nb::gil_scoped_release release;
-    ok = is_path ? dipole::io::read_gp_file(path_or_text, sets, why)
-                 : dipole::io::read_gp_text(path_or_text, "path_or_text", sets, why);
+    ok = dipole::io::read_gp_text(text, name, sets, why);
   }
-  if (!ok) value_error(is_path ? "path_or_text: " + why : why);
+  if (!ok) value_error(why);
   std::vector<dipole::gp_elements> out;
   out.reserve(sets.size());
   for (const dipole::io::gp_record& r : sets) out.push_back(r.elements);
@@ -458,76 +514,332 @@ std::int64_t epoch_unix_ns(const dipole::gp_elements& g) noexcept {
          g.epoch.ps_of_day / 1000;
 }
 
+// ---- decimal_year ---------------------------------------------------------------------------
+
+/// The instant of each Unix time in ns, or ValueError naming `name`[k].
+std::vector<dipole::tai_instant> instants_of(const input_times& unix_ns, const std::string& name) {
+  const std::size_t rows = unix_ns.shape(0);
+  std::vector<dipole::tai_instant> out(rows);
+  constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
+  for (std::size_t k = 0; k < rows; ++k) {
+    const std::int64_t ns = unix_ns.data()[k];
+    if (ns == nat) value_error(name + "[" + std::to_string(k) + "] is NaT; allowed: a time");
+    if (!dipole::instant_of_unix_ns(ns, out[k]))
+      value_error(name + "[" + std::to_string(k) +
+                  "] is before 1972-01-01; allowed: UTC times from 1972 (the leap-second "
+                  "table's start)");
+  }
+  return out;
+}
+
+/// The UTC Julian date of an instant, as dipole-track takes it.
+dipole::julian_date utc_jd(const dipole::tai_seconds& when) {
+  return dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
+}
+
+/// The decimal year of each UTC time, as dipole-track gives the model (dipole/time.hpp: days
+/// since 1 January over the year's days, a leap-second day's seconds over 86401).
+output_matrix decimal_year(const input_times& unix_ns, const std::string& name) {
+  const std::vector<dipole::tai_instant> at = instants_of(unix_ns, name);
+  auto out = std::make_unique<double[]>(at.size());
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const dipole::sample_instant si = dipole::instant_from_utc(utc_jd(dipole::split(at[k])), {});
+    if (!si.ok())
+      value_error(name + "[" + std::to_string(k) + "]: " + dipole::to_string(si.error.field) + " " +
+                  dipole::to_string(si.error.problem));
+    out[k] = si.decimal_year;
+  }
+  return to_numpy(std::move(out), at.size(), 1);
+}
+
+// ---- load_eop: an Earth-orientation series --------------------------------------------------
+
+struct loaded_eop {
+  std::shared_ptr<const dipole::io::eop_table> table;
+  std::string path;
+};
+
+loaded_eop load_eop(const std::string& path) {
+  auto table = std::make_shared<dipole::io::eop_table>();
+  std::string why;
+  bool ok;
+  {
+    nb::gil_scoped_release release;
+    ok = dipole::io::read_eop_file(path, *table, why);
+  }
+  if (!ok) value_error("path: " + why);
+  return loaded_eop{std::move(table), path};
+}
+
 // ---- track: dipole-track's rows ------------------------------------------------------------
 
-/// The same samples as dipole-track would give for an ephemeris of these states at these
-/// times, read at its own epochs: (the column names after utc, the (N, columns) values).
-nb::tuple track(const input_times& unix_ns, const input_states& r_km, const input_states& v_km_s,
-                const std::string& frame_in, const std::string& model, const std::string& frame,
-                bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
-                double yp_arcsec) {
+/// Each field of a track_request as track() names it.
+constexpr dipole::io::named<dipole::io::track_field> track_argument_names[] = {
+    {"frame_in", dipole::io::track_field::ephemeris_frame},
+    {"model", dipole::io::track_field::model},
+    {"max_degree", dipole::io::track_field::max_degree},
+    {"frame", dipole::io::track_field::frame},
+    {"rate", dipole::io::track_field::rate},
+    {"dut1_s", dipole::io::track_field::dut1},
+    {"xp_arcsec", dipole::io::track_field::xp},
+    {"yp_arcsec", dipole::io::track_field::yp},
+    {"eop", dipole::io::track_field::eop},
+};
+
+/// The magnetometer of Magnetometer(...), its fields in the library's units.
+struct magnetometer_args {
+  double noise_density = 0.0;
+  std::vector<double> bias, matrix, mount;  // 3, 9, 4 values or empty (the default)
+  std::optional<double> drift_sigma, drift_tau, lsb, range;
+  std::int64_t seed = 1;
+};
+
+const char* magnetometer_argument(dipole::magnetometer_field f) {
+  using m = dipole::magnetometer_field;
+  switch (f) {
+    case m::matrix: return "magnetometer.matrix";
+    case m::mount: return "magnetometer.mount";
+    case m::bias: return "magnetometer.bias";
+    case m::noise_density: return "magnetometer.noise_density";
+    case m::drift_sigma:
+    case m::drift_tau: return "magnetometer.drift";
+    case m::lsb: return "magnetometer.lsb";
+    case m::range: return "magnetometer.range";
+    default: return "magnetometer";
+  }
+}
+
+/// Where the states of a track come from: given states (an Ephemeris) or an element set's SGP4
+/// (a Satellite).
+struct state_source {
+  const dipole::gp_elements* gp = nullptr;  // a Satellite
+  const double* r_km = nullptr;             // an Ephemeris: (N, 3) each
+  const double* v_km_s = nullptr;
+  dipole::state_frame frame = dipole::state_frame::gcrf;
+};
+
+/// The rows of dipole-track for the source at the times `unix_ns`: (the column names after utc,
+/// the (N, columns) values, the utc column as datetime64[us] integers). A Satellite's times on a
+/// regular grid are the grid of --tle --start (the first) --step (the spacing); other times are
+/// each their own instant; an Ephemeris is read at its own epochs (--ephemeris without --step).
+nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const std::string& frame,
+                     const std::string& model, bool rate, std::optional<std::int64_t> max_degree,
+                     double dut1_s, double xp_arcsec, double yp_arcsec, const loaded_eop* eop,
+                     const std::string& attitude_kind, const input_vector& attitude_q,
+                     const input_times& attitude_ns, const input_vector& attitude_quats,
+                     const std::optional<magnetometer_args>& mag) {
   namespace io = dipole::io;
+  using dipole::tai_seconds;
   // Arguments -> the request, in its units (the command line's conversions), validated.
   io::track_request opt;
-  opt.ephemeris_frame = word_of(io::state_frame_names, frame_in, "frame_in");
+  opt.ephemeris_frame = src.frame;
   opt.model = word_of(io::track_model_names, model, "model");
   opt.max_degree = degree_of(max_degree, io::track_ranges::max_degree());
   opt.frame = word_of(io::track_frame_names, frame, "frame");
   opt.rate = rate;
   opt.dut1_s = dut1_s;
   opt.xp_rad = io::rad_of_arcsec(xp_arcsec), opt.yp_rad = io::rad_of_arcsec(yp_arcsec);
+  if (eop) opt.eop = eop->path;
   check(opt.validate(), track_argument_names, io::track_field_names);
-  if (opt.frame == io::track_frame::body)  // dipole-track's body frame needs an attitude
-    value_error(
-        "frame 'body' needs an attitude, which track() does not take; allowed here: gcrf, "
-        "teme, itrf, ned, orbit");
   const std::size_t rows = unix_ns.shape(0);
-  if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
-    value_error("utc, r_km, v_km_s: " + std::to_string(rows) + ", " +
-                std::to_string(r_km.shape(0)) + " and " + std::to_string(v_km_s.shape(0)) +
-                " samples; allowed: one state per time");
-  std::vector<dipole::tai_instant> instants(rows);
-  constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
-  for (std::size_t k = 0; k < rows; ++k) {
-    const std::int64_t ns = unix_ns.data()[k];
-    if (ns == nat) value_error("utc[" + std::to_string(k) + "] is NaT; allowed: a time");
-    if (!dipole::instant_of_unix_ns(ns, instants[k]))
-      value_error("utc[" + std::to_string(k) + "] is before 1972-01-01; allowed: UTC times " +
-                  "from 1972 (the leap-second table's start)");
-    for (int i = 0; i < 3; ++i) {
-      const double r = r_km.data()[k * 3 + std::size_t(i)],
-                   v = v_km_s.data()[k * 3 + std::size_t(i)];
-      if (!std::isfinite(r) || !std::isfinite(v))
-        value_error("sample " + std::to_string(k) + ": the state is not finite (" +
-                    io::shortest(r) + ", " + io::shortest(v) + "); allowed: finite numbers");
+  if (rows == 0) value_error("times: empty; allowed: one time or more");
+  const std::vector<dipole::tai_instant> instants = instants_of(unix_ns, "times");
+
+  // The run's origin and each row's time from it, as dipole-track plans them.
+  dipole::tai_instant origin = instants[0];
+  std::optional<dipole::sgp4> sgp4;
+  std::vector<double> t(rows);
+  bool grid = false;
+  double step = 1.0;
+  if (src.gp) {
+    const auto elements = dipole::sgp4_elements_of(*src.gp);
+    if (!elements.ok()) value_error(std::string("elements: ") + dipole::message(elements.error).text);
+    sgp4.emplace(elements.value);
+    origin = dipole::instant_of(src.gp->epoch);
+    const std::int64_t* ns = unix_ns.data();
+    grid = rows >= 2;
+    for (std::size_t k = 2; k < rows && grid; ++k) grid = ns[k] - ns[k - 1] == ns[1] - ns[0];
+    grid = grid && ns[1] > ns[0];
+    if (grid) step = double(ns[1] - ns[0]) / 1e9;  // the --step text's double
+    const double t0 = dipole::seconds_between(origin, instants[0]);
+    for (std::size_t k = 0; k < rows; ++k)
+      t[k] = grid ? t0 + double(k) * step : dipole::seconds_between(origin, instants[k]);
+  } else {
+    for (std::size_t k = 0; k < rows; ++k) {
+      t[k] = dipole::seconds_between(origin, instants[k]);
+      if (k > 0 && !(t[k] > t[k - 1]))
+        value_error("times[" + std::to_string(k) + "]: not after times[" + std::to_string(k - 1) +
+                    "]; allowed: increasing times");
+      for (int i = 0; i < 3; ++i) {
+        const double r = src.r_km[k * 3 + std::size_t(i)], v = src.v_km_s[k * 3 + std::size_t(i)];
+        if (!std::isfinite(r))
+          value_error("r_km[" + std::to_string(k) + ", " + std::to_string(i) +
+                      "]: " + io::shortest(r) + " is not finite; allowed: finite numbers");
+        if (!std::isfinite(v))
+          value_error("v_km_s[" + std::to_string(k) + ", " + std::to_string(i) +
+                      "]: " + io::shortest(v) + " is not finite; allowed: finite numbers");
+      }
     }
   }
-  const int columns = io::track_row_values(opt.rate);
-  auto out = std::make_unique<double[]>(rows * std::size_t(columns));
+  auto when_of = [&](std::size_t k) -> tai_seconds {
+    return src.gp ? dipole::offset_by(origin, t[k]) : dipole::split(instants[k]);
+  };
+
+  // The Earth orientation: the constants, or the series, every sample within it.
+  dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
+  if (eop) eo.series = eop->table->series();
+  std::vector<std::string> notes;
+  bool predicted_any = false;
+  for (std::size_t k = 0; k < rows && eop; ++k) {
+    const tai_seconds when = when_of(k);
+    bool predicted = false;
+    std::string e =
+        io::track_eop_time_error(opt, eo, utc_jd(when), io::utc_text_us(when), predicted);
+    if (!e.empty())
+      value_error("times[" + std::to_string(k) + "]: " + e.substr(e.find("the time")));
+    predicted_any = predicted_any || predicted;
+  }
+  if (predicted_any)
+    notes.push_back("eop " + eop->path + ": the last samples use predicted values (flag P)");
+
+  // The attitude and the magnetometer.
+  std::optional<dipole::attitude_source<double>> attitude;
+  std::vector<dipole::quaternion_sample<double>> samples;
+  dipole::attitude_series<double> series;
+  if (attitude_kind == "inertial") {
+    const double* q = attitude_q.data();
+    auto built = dipole::make_inertial_attitude<double>(q[0], q[1], q[2], q[3]);
+    if (!built.ok()) value_error(io::detail::quaternion_problem_text("attitude", built.error));
+    attitude = built.value;
+  } else if (attitude_kind == "orbit") {
+    attitude = dipole::attitude_source<double>::orbit_aligned();
+  } else if (attitude_kind == "series") {
+    const std::vector<dipole::tai_instant> at = instants_of(attitude_ns, "attitude times");
+    for (std::size_t j = 0; j < at.size(); ++j) {
+      const double* q = attitude_quats.data() + 4 * j;
+      samples.push_back({dipole::seconds_between(origin, at[j]), q[0], q[1], q[2], q[3]});
+    }
+    const auto built = dipole::make_attitude_series<double>(samples.data(), samples.size());
+    if (!built.ok()) {
+      if (built.error.problem == dipole::attitude_problem::too_few_samples)
+        value_error("attitude: fewer than 2 samples; allowed: 2 or more");
+      if (built.error.problem == dipole::attitude_problem::quaternion_not_unit)
+        value_error("attitude quaternions[" + std::to_string(built.error.index) +
+                    "]: the quaternion's norm is " + io::shortest(built.error.value) +
+                    "; allowed: norm 1 within 1e-6");
+      value_error("attitude[" + std::to_string(built.error.index) +
+                  "]: " + dipole::to_string(built.error.problem));
+    }
+    series = built.value;
+    attitude = dipole::attitude_source<double>::from_series(series);
+    const double lo = samples.front().t_s, hi = samples.back().t_s;
+    for (std::size_t k = 0; k < rows; ++k)
+      if (!(t[k] >= lo && t[k] <= hi))
+        value_error("times[" + std::to_string(k) + "]: " + io::utc_text_us(when_of(k)) +
+                    " is outside the attitude's span, " +
+                    io::utc_text_us(dipole::offset_by(origin, lo)) + " to " +
+                    io::utc_text_us(dipole::offset_by(origin, hi)) +
+                    "; allowed: times within it (no extrapolation)");
+  }
+  const bool body = opt.frame == io::track_frame::body;
+  if (body && !attitude)
+    value_error(
+        "frame 'body' needs an attitude; allowed: with attitude= (a quaternion, "
+        "\"orbit\" or (times, quaternions))");
+  std::optional<dipole::magnetometer<double>> sensor;
+  std::uint64_t first_sample = 0;
+  if (mag) {
+    if (!attitude)
+      value_error(
+          "magnetometer needs an attitude (the sensor reads the field in body axes); "
+          "allowed: with attitude=");
+    dipole::magnetometer_params<double> p;
+    p.seed = std::uint64_t(mag->seed);
+    p.noise_density_T_rtHz = mag->noise_density;
+    p.lsb_T = mag->lsb, p.range_T = mag->range;
+    if (!mag->bias.empty())
+      p.bias_T = dipole::Vector3<double>(mag->bias[0], mag->bias[1], mag->bias[2]);
+    if (mag->drift_sigma) p.drift_sigma_T = *mag->drift_sigma, p.drift_tau_s = *mag->drift_tau;
+    if (!mag->matrix.empty())
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) p.matrix(i, j) = mag->matrix[std::size_t(3 * i + j)];
+    if (!mag->mount.empty())
+      p.mount_qw = mag->mount[0], p.mount_qx = mag->mount[1], p.mount_qy = mag->mount[2],
+      p.mount_qz = mag->mount[3];
+    if (p.lsb_T && p.range_T && *p.range_T < *p.lsb_T)
+      value_error("magnetometer.range " + io::shortest(*p.range_T) + " is below lsb " +
+                  io::shortest(*p.lsb_T) + "; allowed: range >= lsb");
+    const bool random = p.noise_density_T_rtHz > 0.0 || p.drift_sigma_T > 0.0;
+    if (random && !grid)
+      value_error(std::string(p.noise_density_T_rtHz > 0.0 ? "magnetometer.noise_density"
+                                                           : "magnetometer.drift") +
+                  " needs evenly spaced times (the sample rate is 1 / their spacing); allowed: "
+                  "a Satellite's track on a regular grid of times");
+    const double sensor_step = grid ? step : 1.0;
+    p.sample_rate_Hz = 1.0 / sensor_step;
+    const dipole::magnetometer_build<double> built = dipole::make_magnetometer<double>(p);
+    if (!built.ok())
+      value_error(std::string(magnetometer_argument(built.error.field)) + ": " +
+                  dipole::message(built.error).text);
+    sensor.emplace(built.value);
+    first_sample = grid ? std::uint64_t(std::llround(t[0] / sensor_step)) : 0;
+  }
+
+  const std::size_t field_values = std::size_t(io::track_row_values(opt.rate));
+  const std::size_t columns = field_values + (sensor ? 3 : 0);
+  auto out = std::make_unique<double[]>(rows * columns);
+  auto utc_us = std::make_unique<std::int64_t[]>(rows);
   std::size_t bad = rows;
   dipole::trajectory_field_sample<double> failed;
+  dipole::sgp4_error sgp4_failed{};
+  bool sgp4_bad = false;
   {
     nb::gil_scoped_release release;
-    const dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
-    const dipole::state_frame in = opt.ephemeris_frame;
-    const dipole::field_frame out_frame = io::field_frame_of(opt.frame);  // "body" refused above
+    const dipole::field_frame out_frame = io::field_frame_of(opt.frame);
     auto run = [&](const auto& field_model) {
+      dipole::magnetometer_drift drift{};
+      if (sensor) drift = sensor->drift_at(first_sample);
       for (std::size_t k = 0; k < rows; ++k) {
-        const dipole::tai_instant& e = instants[k];
-        const dipole::Vector3<double> r(r_km.data()[k * 3] * 1000.0,
-                                        r_km.data()[k * 3 + 1] * 1000.0,
-                                        r_km.data()[k * 3 + 2] * 1000.0);
-        const dipole::Vector3<double> v(v_km_s.data()[k * 3] * 1000.0,
-                                        v_km_s.data()[k * 3 + 1] * 1000.0,
-                                        v_km_s.data()[k * 3 + 2] * 1000.0);
-        const dipole::trajectory_field_sample<double> f = dipole::field_along_trajectory<double>(
-            field_model, e, r, v, in, out_frame, opt.rate, eo);  // the exact instant
+        const tai_seconds when = when_of(k);
+        dipole::Vector3<double> r, v;
+        dipole::state_frame in = src.frame;
+        if (src.gp) {
+          const dipole::sgp4_result s = io::tle_state_at(*sgp4, *src.gp, when);
+          if (!s.ok()) {
+            bad = k, sgp4_bad = true, sgp4_failed = s.error;
+            return;
+          }
+          r = s.value.position_m, v = s.value.velocity_m_s;
+          in = dipole::state_frame::teme;
+        } else {
+          for (int i = 0; i < 3; ++i) {
+            r[i] = src.r_km[k * 3 + std::size_t(i)] * 1000.0;
+            v[i] = src.v_km_s[k * 3 + std::size_t(i)] * 1000.0;
+          }
+        }
+        const dipole::julian_date jd = utc_jd(when);
+        const dipole::trajectory_field_sample<double> f =
+            body ? dipole::field_along_trajectory_B<double>(field_model, jd, t[k], r, v, in,
+                                                            *attitude, opt.rate, eo)
+                 : dipole::field_along_trajectory<double>(field_model, jd, r, v, in, out_frame,
+                                                          opt.rate, eo);
         if (!f.ok()) {
           bad = k, failed = f;
           return;
         }
-        io::fill_track_row(f, dipole::seconds_between(instants[0], e), opt.rate,
-                           out.get() + k * std::size_t(columns));
+        double* row = out.get() + k * columns;
+        io::fill_track_row(f, t[k] - t[0], opt.rate, row);
+        if (sensor) {  // last: what the magnetometer reads
+          const dipole::Vector3<double> B_B =
+              body ? f.B_T
+                   : dipole::field_along_trajectory_B<double>(field_model, jd, t[k], r, v, in,
+                                                              *attitude, false, eo)
+                         .B_T;
+          const dipole::Vector3<double> m = sensor->measure_S(B_B, drift);
+          sensor->advance(drift);
+          for (std::size_t i = 0; i < 3; ++i) row[field_values + i] = m[int(i)];
+        }
+        utc_us[k] = dipole::unix_us_of(when.s, when.fraction);
       }
     };
     const int degree = io::track_max_degree(opt);
@@ -540,7 +852,10 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
     }
   }
   if (bad < rows) {
-    const std::string where = "sample " + std::to_string(bad) + ": ";
+    const std::string where = "times[" + std::to_string(bad) + "]: ";
+    if (sgp4_bad)
+      value_error(where + "SGP4 fails at " + io::utc_text_us(when_of(bad)) + ": " +
+                  io::sgp4_failure_text(sgp4_failed));
     if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
       value_error(where + "decimal year " + io::shortest(failed.error.decimal_year) +
                   " is outside the " + std::string(io::name_of(io::track_model_names, opt.model)) +
@@ -553,15 +868,64 @@ nb::tuple track(const input_times& unix_ns, const input_states& r_km, const inpu
   }
   std::vector<std::string> names;
   {
-    std::string header = io::track_column_header(opt.frame, opt.rate);
+    std::string header = io::track_column_header(opt.frame, opt.rate, sensor.has_value());
     header.pop_back();  // '\n'
     std::size_t at = 0;
     for (std::size_t comma; (comma = header.find(',', at)) != std::string::npos; at = comma + 1)
       names.push_back(header.substr(at, comma - at));
     names.push_back(header.substr(at));
-    names.erase(names.begin());  // utc: the caller's own times
+    names.erase(names.begin());  // utc: given apart
   }
-  return nb::make_tuple(names, to_numpy(std::move(out), rows, std::size_t(columns)));
+  std::int64_t* raw_us = utc_us.release();
+  nb::capsule us_owner(raw_us, [](void* p) noexcept { delete[] static_cast<std::int64_t*>(p); });
+  nb::ndarray<nb::numpy, std::int64_t, nb::ndim<1>> us(raw_us, {rows}, us_owner);
+  return nb::make_tuple(names, to_numpy(std::move(out), rows, columns), us, notes);
+}
+
+nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
+                          const input_states& v_km_s, const std::string& frame_in,
+                          const std::string& frame, const std::string& model, bool rate,
+                          std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
+                          double yp_arcsec, const loaded_eop* eop, const std::string& attitude_kind,
+                          const input_vector& attitude_q, const input_times& attitude_ns,
+                          const input_vector& attitude_quats,
+                          const std::optional<magnetometer_args>& mag) {
+  const std::size_t rows = unix_ns.shape(0);
+  if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
+    value_error("times, r_km, v_km_s: " + std::to_string(rows) + ", " +
+                std::to_string(r_km.shape(0)) + " and " + std::to_string(v_km_s.shape(0)) +
+                " samples; allowed: one state per time");
+  state_source src;
+  src.r_km = r_km.data(), src.v_km_s = v_km_s.data();
+  src.frame = word_of(dipole::io::state_frame_names, frame_in, "frame");
+  return track_rows(src, unix_ns, frame, model, rate, max_degree, dut1_s, xp_arcsec, yp_arcsec, eop,
+                    attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
+}
+
+nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_ns,
+                   const std::string& frame, const std::string& model, bool rate,
+                   std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
+                   double yp_arcsec, const loaded_eop* eop, const std::string& attitude_kind,
+                   const input_vector& attitude_q, const input_times& attitude_ns,
+                   const input_vector& attitude_quats,
+                   const std::optional<magnetometer_args>& mag) {
+  state_source src;
+  src.gp = &elements;
+  src.frame = dipole::state_frame::teme;
+  return track_rows(src, unix_ns, frame, model, rate, max_degree, dut1_s, xp_arcsec, yp_arcsec, eop,
+                    attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
+}
+
+/// A TLE's two lines as a GP element set (dipole/tle.hpp's parser, checksums verified).
+dipole::gp_elements gp_of_tle(const std::string& line1, const std::string& line2) {
+  dipole::gp_elements elements;
+  const dipole::tle_error te = dipole::parse_tle(line1, line2, elements);
+  if (!te.ok())
+    value_error("line" + std::to_string(te.line) + ", column " + std::to_string(te.column) + ": " +
+                dipole::to_string(te.problem));
+  const auto start = dipole::sgp4_elements_of(elements);
+  if (!start.ok()) value_error(std::string("line1, column 63: ") + dipole::message(start.error).text);
+  return elements;
 }
 
 }  // namespace
@@ -624,6 +988,46 @@ NB_MODULE(_core, m) {
                dipole::io::printable(g.object_name) + "', object_id='" +
                dipole::io::printable(g.international_designator) + "')";
       });
+  nb::class_<loaded_model>(m, "Model",
+                           "A geomagnetic model read from a coefficient file by load_model(): "
+                           "NOAA's WMM .COF, IAGA's IGRF table or an SHC file.")
+      .def_prop_ro("name", [](const loaded_model& l) { return std::string(l.set().display_name); })
+      .def_prop_ro("path", [](const loaded_model& l) { return l.path; })
+      .def_prop_ro("max_degree", [](const loaded_model& l) { return l.set().max_degree; })
+      .def_prop_ro("first_year", [](const loaded_model& l) { return l.set().first_year(); })
+      .def_prop_ro("valid_until_year",
+                   [](const loaded_model& l) { return l.set().valid_until_year; })
+      .def("__repr__", [](const loaded_model& l) {
+        return "Model(name='" + std::string(l.set().display_name) +
+               "', max_degree=" + std::to_string(l.set().max_degree) + ")";
+      });
+  m.def("load_model", &load_model, nb::arg("path"));
+  nb::class_<loaded_eop>(m, "EOP",
+                         "An Earth-orientation series read by load_eop(): IERS finals2000A, "
+                         "EOP 20 C04 or CelesTrak's EOP CSV.")
+      .def_prop_ro("path", [](const loaded_eop& e) { return e.path; })
+      .def_prop_ro(
+          "format",
+          [](const loaded_eop& e) { return std::string(dipole::io::to_string(e.table->format)); })
+      .def_prop_ro("first_mjd", [](const loaded_eop& e) { return e.table->entries.front().mjd; })
+      .def_prop_ro("last_mjd", [](const loaded_eop& e) { return e.table->entries.back().mjd; })
+      .def_prop_ro("days", [](const loaded_eop& e) { return e.table->entries.size(); })
+      .def("__repr__", [](const loaded_eop& e) {
+        return "EOP(path='" + dipole::io::printable(e.path) +
+               "', days=" + std::to_string(e.table->entries.size()) + ")";
+      });
+  m.def("load_eop", &load_eop, nb::arg("path"));
+  nb::class_<magnetometer_args>(m, "_MagnetometerArgs")
+      .def(nb::init<>())
+      .def_rw("noise_density", &magnetometer_args::noise_density)
+      .def_rw("bias", &magnetometer_args::bias)
+      .def_rw("matrix", &magnetometer_args::matrix)
+      .def_rw("mount", &magnetometer_args::mount)
+      .def_rw("drift_sigma", &magnetometer_args::drift_sigma)
+      .def_rw("drift_tau", &magnetometer_args::drift_tau)
+      .def_rw("lsb", &magnetometer_args::lsb)
+      .def_rw("range", &magnetometer_args::range)
+      .def_rw("seed", &magnetometer_args::seed);
   m.def("orbit_field", &orbit_field, nb::arg("t_s"), nb::arg("n"),
         nb::arg("inclination_deg").none(), nb::arg("r0_km").none(), nb::arg("altitude_km").none(),
         nb::arg("tilt_deg").none(), nb::arg("moment").none(), nb::arg("mu").none(),
@@ -631,31 +1035,36 @@ NB_MODULE(_core, m) {
         nb::arg("gmst_deg"), nb::arg("pole_lon_deg"), nb::arg("frame"), nb::arg("rate"),
         "The closed-form field [T], (N, 3), and with rate the tuple (field, rate [T/s]), at "
         "the times t_s [s], as dipole-csv with the same flags. GIL released.");
-  m.def("field", &field, nb::arg("model"), nb::arg("year"), nb::arg("radius_km"),
-        nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
+  m.def("point_ranges", &point_ranges, nb::arg("model"), nb::arg("loaded").none(),
+        nb::arg("geodetic"));
+  m.def("field", &field, nb::arg("model"), nb::arg("loaded").none(), nb::arg("year"),
+        nb::arg("radius_km"), nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
         nb::arg("max_degree").none(),
-        "(X north, Y east, Z down, F [nT] as (N, 4), the number of points after 2030) at "
-        "equal-length 1-D float64 inputs, as dipole-field. "
-        "GIL released.");
-  m.def("gradient", &gradient, nb::arg("model"), nb::arg("year"), nb::arg("radius_km"),
-        nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
+        "(X north, Y east, Z down, F [T] as (N, 4), the number of points after the warning "
+        "year) at equal-length 1-D float64 inputs, as dipole-field. GIL released.");
+  m.def("gradient", &gradient, nb::arg("model"), nb::arg("loaded").none(), nb::arg("year"),
+        nb::arg("radius_km"), nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"),
         nb::arg("max_degree").none(),
-        "(the gradient dB_i/ds_k [nT/km] in each point's NED basis as (N, 3, 3), the number of "
-        "points after the warning year) at equal-length 1-D float64 inputs, as dipole-field "
-        "--gradient. GIL released.");
-  m.def("tle_states", &tle_states, nb::arg("line1"), nb::arg("line2"), nb::arg("unix_ns"),
-        "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 at UTC "
-        "times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
-  m.def("gp_states", &gp_states, nb::arg("elements"), nb::arg("unix_ns"),
+        "(the gradient dB_i/ds_k [T/m] in each point's NED basis as (N, 3, 3), the number of "
+        "points after the warning year), as dipole-field --gradient. GIL released.");
+  m.def("_kernel_seconds", &kernel_seconds, nb::arg("year"), nb::arg("radius_km"),
+        nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"));
+  m.def("decimal_year", &decimal_year, nb::arg("unix_ns"), nb::arg("name"));
+  m.def("gp_of_tle", &gp_of_tle, nb::arg("line1"), nb::arg("line2"));
+  m.def("gp_states", &gp_states, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("name"),
         "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 for a GPElements at "
         "UTC times given as int64 ns since 1970-01-01 (datetime64[ns]). GIL released.");
-  m.def("read_gp", &read_gp, nb::arg("path_or_text"), nb::arg("is_path"),
+  m.def("read_gp", &read_gp, nb::arg("text"), nb::arg("name"),
         "The GPElements of a file (is_path) or a text: OMM KVN or XML, JSON, CelesTrak CSV or "
-        "TLEs, as "
-        "dipole-track --gp reads them. GIL released while reading.");
-  m.def("track", &track, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
-        nb::arg("frame_in"), nb::arg("model"), nb::arg("frame"), nb::arg("rate"),
+        "TLEs, as dipole-track --gp reads them. GIL released while reading.");
+  m.def("track_ephemeris", &track_ephemeris, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
+        nb::arg("frame_in"), nb::arg("frame"), nb::arg("model"), nb::arg("rate"),
         nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),
-        "(the column names after utc, the (N, columns) values) of dipole-track for states "
-        "(N, 3) [km, km/s] at UTC times given as int64 ns since 1970-01-01. GIL released.");
+        nb::arg("eop").none(), nb::arg("attitude_kind"), nb::arg("attitude_q"),
+        nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());
+  m.def("track_gp", &track_gp, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("frame"),
+        nb::arg("model"), nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"),
+        nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(), nb::arg("attitude_kind"),
+        nb::arg("attitude_q"), nb::arg("attitude_ns"), nb::arg("attitude_quats"),
+        nb::arg("magnetometer").none());
 }
