@@ -70,7 +70,7 @@ def _years(name: str, value: Any) -> Tuple[np.ndarray, Optional[np.ndarray]]:
 
 
 def orbit_field(
-    t: Any,
+    t_s: Any,
     *,
     n: int = 20,
     inclination_deg: Optional[float] = None,
@@ -93,7 +93,7 @@ def orbit_field(
     ``rate`` dH/dt [T/s]).
 
     Args:
-        t: durations since the orbit's t = 0: seconds (numbers), numpy.timedelta64 of a fixed
+        t_s: durations since the orbit's t = 0: seconds (numbers), numpy.timedelta64 of a fixed
             unit or datetime.timedelta (converted exactly to the nearest double), any shape,
             |t| <= 1e9 s. A time (datetime64, datetime) is a TypeError.
         n: the report's case number; the unset parameters below take its values.
@@ -112,14 +112,14 @@ def orbit_field(
         rate: also return dH/dt [T/s] in that frame.
 
     Returns:
-        The field [T], shape ``t.shape + (3,)``; with ``rate`` the tuple (field [T], rate [T/s]).
+        The field [T], shape ``t_s.shape + (3,)``; with ``rate`` the tuple (field [T], rate [T/s]).
 
     Raises:
         ValueError: naming the argument (and the index of a time out of range).
         TypeError: for a time where a duration is taken.
     """
-    ts = durations_s("t", t)
-    check_range("t", ts, -1e9, 1e9, " s")
+    ts = durations_s("t_s", t_s)
+    check_range("t_s", ts, -1e9, 1e9, " s")
     out = _core.orbit_field(
         np.ascontiguousarray(ts.reshape(-1)), int(n), _opt(inclination_deg), _opt(r0_km),
         _opt(altitude_km), _opt(tilt_deg), _opt(moment), _opt(mu), _opt(earth_rate),

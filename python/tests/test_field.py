@@ -1,4 +1,7 @@
-"""dipole.field against dipole-field: the same points give the same doubles."""
+"""dipole.field against dipole-field: the same points give the same doubles. dipole-field
+writes X, Y, Z in nT as the library's tesla times 1e9 (one multiplication, ned_field.hpp's
+doubles): dipole.field's tesla times 1e9 is that very multiplication, so X, Y, Z compare
+exactly; F is the norm of the nT vector there and of the tesla vector here."""
 import warnings
 
 import numpy as np
@@ -16,6 +19,16 @@ def random_points(seed, count, geodetic=False):
     colat[:2] = [0.0, 180.0]  # the poles
     lon = rng.uniform(-360.0, 360.0, count)
     return year, second, colat, lon
+
+
+def same_as_cli(got_T, expected_nT):
+    """X, Y, Z: the same doubles (the same multiplication by 1e9); F: |B| of the scaled vector
+    against the scaled |B|, within 2 ulp (each side: three products, two sums and a square root,
+    correctly rounded, on operands that differ by the one rounding of the scaling: under 1.5 ulp
+    of F in all)."""
+    assert np.array_equal(got_T[..., :3] * 1e9, expected_nT[..., :3])
+    F = got_T[..., 3] * 1e9
+    assert np.all(np.abs(F - expected_nT[..., 3]) <= 2 * np.spacing(expected_nT[..., 3]))
 
 
 def cli_field(points, flags):
@@ -38,7 +51,7 @@ def test_same_doubles_as_dipole_field(model, geodetic, max_degree):
     expected = cli_field(points, flags)
     got = dipole.field(model, *points, geodetic=geodetic, max_degree=max_degree)
     assert got.shape == (300, 4) and got.dtype == np.float64
-    assert np.array_equal(got, expected)  # bit-identical
+    same_as_cli(got, expected)
 
 
 @pytest.mark.parametrize("geodetic", [False, True])
@@ -51,7 +64,7 @@ def test_points_sharing_a_year_give_dipole_fields_doubles(geodetic, years):
     points = (year, second, colat, lon)
     expected = cli_field(points, ["--geodetic"] if geodetic else [])
     got = dipole.field("igrf", *points, geodetic=geodetic)
-    assert np.array_equal(got, expected)  # bit-identical
+    same_as_cli(got, expected)
 
 
 @pytest.mark.parametrize("geodetic,max_degree", [(False, None), (True, None), (True, 4)])
@@ -63,7 +76,7 @@ def test_wmm_same_doubles_as_dipole_field(geodetic, max_degree):
     flags += ["--max-degree", str(max_degree)] if max_degree else []
     expected = cli_field(points, flags)
     got = dipole.field("wmm", *points, geodetic=geodetic, max_degree=max_degree)
-    assert np.array_equal(got, expected)  # bit-identical
+    same_as_cli(got, expected)
     assert not np.array_equal(got, dipole.field("igrf", *points, geodetic=geodetic))
 
 
@@ -71,20 +84,23 @@ def test_broadcasting_follows_numpy():
     year, radius = 2020.5, [6771.0, 7000.0, 8000.0]
     colat = np.array([[10.0], [90.0]])  # (2, 1) with (3,) -> (2, 3)
     got = dipole.field("igrf", year, radius, colat, 45.0)
-    assert got.shape == (6, 4)
+    assert got.shape == (2, 3, 4)  # broadcast_shape + (4,), not flattened
     b = np.broadcast_arrays(np.float64(year), np.array(radius), colat, np.float64(45.0))
-    for k, (y, r, c, l) in enumerate(zip(*(x.reshape(-1) for x in b))):
-        assert np.array_equal(got[k], dipole.field("igrf", [y], [r], [c], [l])[0])
+    for idx in np.ndindex(2, 3):
+        assert np.array_equal(got[idx], dipole.field("igrf", *(x[idx] for x in b)))
+    assert dipole.field("igrf", year, 7000.0, 10.0, 45.0).shape == (4,)  # a scalar: (k,)
 
 
 def test_dtype_rules():
     ref = dipole.field("igrf", [2025.0], [6771.0], [30.0], [10.0])
-    assert np.array_equal(dipole.field("igrf", 2025, 6771, 30, 10), ref)  # ints and scalars
+    assert np.array_equal(dipole.field("igrf", 2025, 6771, 30, 10), ref[0])  # ints and scalars
     colat32 = np.float32(30.1)
     got = dipole.field("igrf", 2025.0, 6771.0, np.array([colat32]), 10.0)
     assert got.dtype == np.float64
-    assert np.array_equal(got, dipole.field("igrf", 2025.0, 6771.0, float(colat32), 10.0))
+    assert np.array_equal(got[0], dipole.field("igrf", 2025.0, 6771.0, float(colat32), 10.0))
     assert dipole.field("igrf", [], [], [], []).shape == (0, 4)
+    with pytest.raises(TypeError, match="^elon_deg: "):
+        dipole.field("igrf", 2025.0, 6771.0, 30.0, "10")
 
 
 def test_shapes_that_do_not_broadcast():
@@ -106,23 +122,21 @@ def test_bad_options_raise_the_cli_message(model, max_degree, flags):
     assert str(e.value) == expected and "--" not in expected  # Python's names, not the flags
 
 
-@pytest.mark.parametrize("point,line,geodetic", [
-    ((2025.0, 100.0, 90.0, 0.0), "2025,100,90,0", False),
-    ((1899.5, 7000.0, 90.0, 0.0), "1899.5,7000,90,0", False),
-    ((2025.0, 7000.0, 180.5, 0.0), "2025,7000,180.5,0", False),
-    ((2025.0, 7000.0, 90.0, float("nan")), "2025,7000,90,nan", False),
-    ((2025.0, -3000.0, 90.0, 0.0), "2025,-3000,90,0", True),
+@pytest.mark.parametrize("point,geodetic,message", [
+    ((2025.0, 100.0, 90.0, 0.0), False, "radius_km[1]: 100.0 km outside [3485, 100000]"),
+    ((1899.5, 7000.0, 90.0, 0.0), False, "time[1]: 1899.5 (decimal year) outside [1900, 2035]"),
+    ((2025.0, 7000.0, 180.5, 0.0), False, "colat_deg[1]: 180.5 deg outside [0, 180]"),
+    ((2025.0, 7000.0, 90.0, float("nan")), False, "elon_deg[1]: nan deg outside [-360, 360]"),
+    ((2025.0, -3000.0, 90.0, 0.0), True, "altitude_km[1]: -3000.0 km outside [-2500, 100000]"),
 ])
-def test_bad_points_raise_the_cli_message(point, line, geodetic):
-    status, _, err = run_app("dipole-field", ["--geodetic"] if geodetic else [], line + "\n")
-    assert status == 2
-    prefix = "dipole-field: line 1: "
-    expected = err.splitlines()[0]
-    assert expected.startswith(prefix)
+def test_bad_points_name_the_argument_and_index(point, geodetic, message):
+    # The ranges are dipole-field's input columns' (its --help states them).
     good = (2025.0, 7000.0, 90.0, 0.0)
     with pytest.raises(ValueError) as e:
         dipole.field("igrf", *([g, p] for g, p in zip(good, point)), geodetic=geodetic)
-    assert str(e.value) == "point 1: " + expected[len(prefix):]
+    assert str(e.value) == message
+    with pytest.raises(ValueError, match=r"^colat_deg\[1, 0\]: 200.0 deg outside"):
+        dipole.field("igrf", 2025.0, 7000.0, [[1.0], [200.0]], [0.0, 1.0])
 
 
 def test_warns_after_2030_as_the_cli():

@@ -30,7 +30,9 @@ def test_same_doubles_as_dipole_field(model, geodetic, max_degree):
     expected = cli_gradient(points, flags)
     got = dipole.gradient(model, *points, geodetic=geodetic, max_degree=max_degree)
     assert got.shape == (250, 3, 3) and got.dtype == np.float64
-    assert np.array_equal(got, expected)  # bit-identical
+    # dipole-field writes T/m times 1e12 (1e9 nT/T x 1e3 m/km, one exact constant, one
+    # multiplication): the same doubles.
+    assert np.array_equal(got * 1e12, expected)
 
 
 def test_a_potential_fields_gradient_is_symmetric_and_trace_free():
@@ -47,10 +49,11 @@ def test_a_potential_fields_gradient_is_symmetric_and_trace_free():
 
 def test_broadcasting_and_bad_inputs():
     G = dipole.gradient("igrf", 2020.5, [6771.0, 7000.0, 8000.0], [[10.0], [90.0]], 45.0)
-    assert G.shape == (6, 3, 3)
+    assert G.shape == (2, 3, 3, 3)
+    assert dipole.gradient("igrf", 2020.5, 7000.0, 10.0, 45.0).shape == (3, 3)
     with pytest.raises(ValueError, match="^model: 'wmm2025' is not a known choice"):
         dipole.gradient("wmm2025", 2020.5, 7000.0, 10.0, 45.0)
-    with pytest.raises(ValueError, match="point 0"):
+    with pytest.raises(ValueError, match=r"^time: 2020.5 \(decimal year\) outside \[2025, 2030\]"):
         dipole.gradient("wmm", 2020.5, 7000.0, 10.0, 45.0)  # before WMM2025's span
     with pytest.raises(ValueError, match="do not broadcast"):
         dipole.gradient("igrf", [2020.0, 2021.0], [7000.0, 7100.0, 7200.0], 10.0, 45.0)

@@ -1,5 +1,8 @@
 """dipole.orbit_field against dipole-csv: the same flags give the same doubles."""
+import datetime
+
 import numpy as np
+import pandas as pd
 import pytest
 
 import dipole
@@ -42,7 +45,8 @@ def test_inputs_lists_scalars_float32():
     t64 = np.array([0.0, 12.5, 1000.0])
     ref = dipole.orbit_field(t64)
     assert np.array_equal(dipole.orbit_field([0, 12.5, 1000]), ref)
-    assert np.array_equal(dipole.orbit_field(12.5), ref[1:2])
+    assert np.array_equal(dipole.orbit_field(12.5), ref[1])  # a scalar: (3,)
+    assert dipole.orbit_field(np.zeros((2, 5))).shape == (2, 5, 3)  # no flattening
     t32 = np.array([0.1, 7.3], dtype=np.float32)
     got = dipole.orbit_field(t32)
     assert got.dtype == np.float64
@@ -87,9 +91,23 @@ def test_bad_values_in_degrees_or_km_are_named_by_argument(kwargs, flags, messag
 
 
 def test_bad_times():
-    with pytest.raises(ValueError, match=r"t_s\[1\] = 2e\+09 s is out of range"):
+    with pytest.raises(ValueError, match=r"^t_s\[1\]: 2000000000.0 s outside \[-1e\+09, 1e\+09\]"):
         dipole.orbit_field([0.0, 2e9])
-    with pytest.raises(ValueError, match=r"t_s\[0\] = nan"):
-        dipole.orbit_field([float("nan")])
-    with pytest.raises(ValueError, match="1-D"):
-        dipole.orbit_field(np.zeros((2, 2)))
+    with pytest.raises(ValueError, match=r"^t_s\[0, 1\]: nan s outside"):
+        dipole.orbit_field([[0.0, float("nan")]])
+
+
+def test_durations_are_converted_by_their_unit():
+    # 90 minutes are 5400 s, not 90 s (the trap: timedelta64's integer read as seconds).
+    ref = dipole.orbit_field(5400.0)
+    assert np.array_equal(dipole.orbit_field(np.timedelta64(90, "m")), ref)
+    assert not np.array_equal(dipole.orbit_field(90.0), ref)
+    assert np.array_equal(dipole.orbit_field(datetime.timedelta(minutes=90)), ref)
+    ns = np.array([1, 1_500_000_001, -7], dtype="timedelta64[ns]")
+    # Whole nanoseconds over 1e9, each rounded once (exact integers in a double here).
+    assert np.array_equal(dipole.orbit_field(ns), dipole.orbit_field(np.array([1, 1500000001, -7]) / 1e9))
+    assert np.array_equal(dipole.orbit_field(pd.to_timedelta([90], unit="min")), ref[None])
+    with pytest.raises(TypeError, match="^t_s: a time"):
+        dipole.orbit_field(np.datetime64("2025-01-01"))  # was read as 20089 s
+    with pytest.raises(TypeError, match=r"^t_s: timedelta64\[M\] has no fixed length"):
+        dipole.orbit_field(np.timedelta64(1, "M"))

@@ -1,11 +1,17 @@
-"""dipole.track against dipole-track on the same states: the same numbers to the bit."""
+"""Satellite.track and Ephemeris.track against dipole-track --format npy with the same options:
+the very structured array np.load gives, byte for byte (dtype, names, every double)."""
+import warnings
+
 import numpy as np
 import pytest
 
 import dipole
-from conftest import run_app
+from conftest import REPO, run_app
 
 MU = 3.986004418e14  # [m^3/s^2], for a plausible circular orbit only
+ISS = ("1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
+       "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537")
+EOP_FILE = REPO / "tests" / "data" / "finals2000A_1992_2027.all"
 
 
 def circular_states(n, step_s, radius_km=6878.0, inclination_deg=51.6, start="2025-06-30T22:00"):
@@ -21,62 +27,178 @@ def circular_states(n, step_s, radius_km=6878.0, inclination_deg=51.6, start="20
     return utc, r, v
 
 
+def iso(t):
+    return np.datetime_as_string(t, unit="ns") + "Z"
+
+
 def ephemeris_csv(path, utc, r, v):
     """dipole-track's CSV ephemeris: repr() is the shortest round-trip text, read back by the
     tool to the very doubles given here; times with their nanoseconds."""
     with open(path, "w") as f:
         f.write("utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n")
         for t, p, q in zip(utc, r, v):
-            f.write(f"{np.datetime_as_string(t, unit='ns')}Z," +
-                    ",".join(repr(float(x)) for x in (*p, *q)) + "\n")
+            f.write(f"{iso(t)}," + ",".join(repr(float(x)) for x in (*p, *q)) + "\n")
 
 
-def tool(path, *flags):
-    status, out, err = run_app("dipole-track", ["--ephemeris", str(path), *flags])
+def attitude_series(start, n, step_s, seed=3):
+    """(times, unit quaternions (n, 4)) of a tumbling body, and the same as --attitude's CSV."""
+    rng = np.random.default_rng(seed)
+    q = rng.normal(size=(n, 4))
+    q /= np.linalg.norm(q, axis=1)[:, None]
+    q[:, 0] = np.abs(q[:, 0])
+    times = np.datetime64(start, "ns") + np.arange(n) * np.timedelta64(int(step_s * 1e9), "ns")
+    text = "utc,qw,qx,qy,qz\n" + "".join(
+        f"{iso(t)}," + ",".join(repr(float(x)) for x in row) + "\n" for t, row in zip(times, q))
+    return (times, q), text
+
+
+def cli_npy(tmp_path, args):
+    out = tmp_path / "out.npy"
+    status, _, err = run_app("dipole-track", [*args, "--format", "npy", "--output", str(out)])
     assert status == 0, err
-    lines = out.splitlines()
-    header = lines[0].split(",")
-    cells = [line.split(",") for line in lines[1:]]
-    utc = [c[0] for c in cells]
-    values = np.array([[float(x) for x in c[1:]] for c in cells], dtype=np.float64)
-    return header, utc, values
+    return np.load(out)
 
 
-CASES = [
-    dict(frame_in="gcrf", model="igrf", frame="itrf", rate=False),
-    dict(frame_in="gcrf", model="igrf", frame="orbit", rate=True),
-    dict(frame_in="teme", model="igrf", frame="ned", rate=True, max_degree=8),
-    dict(frame_in="itrf", model="dipole", frame="gcrf", rate=True),
-    dict(frame_in="gcrf", model="wmm", frame="ned", rate=True, max_degree=12),
-    dict(frame_in="eme2000", model="igrf", frame="teme", rate=True, dut1_s=-0.3,
-         xp_arcsec=0.2, yp_arcsec=0.35),
+def assert_same_bytes(got, expected):
+    assert got.dtype == expected.dtype  # names, order, <M8[us] and <f8
+    assert got.shape == expected.shape
+    assert got.tobytes() == expected.tobytes()  # every double, bit for bit
+
+
+SENSOR = dict(bias=[1e-6, -2e-6, 3e-7], matrix=[[1.01, 0.002, 0.0], [0.0, 0.99, -0.003],
+                                                [0.001, 0.0, 1.0]],
+              mount=[0.9238795325112867, 0.0, 0.3826834323650898, 0.0], lsb=1e-9, range=6e-5,
+              seed=11)
+SENSOR_FLAGS = ["--mag-bias", "1e-06,-2e-06,3e-07",
+                "--mag-matrix", "1.01,0.002,0.0,0.0,0.99,-0.003,0.001,0.0,1.0",
+                "--mag-mount", "0.9238795325112867,0.0,0.3826834323650898,0.0",
+                "--mag-lsb", "1e-09", "--mag-range", "6e-05", "--seed", "11"]
+Q = [0.5, 0.5, -0.5, 0.5]
+
+EPHEMERIS_CASES = [
+    ("gcrf", dict(frame="gcrf"), []),
+    ("teme", dict(frame="teme", rate=True), ["--rate"]),
+    ("itrf", dict(frame="itrf", rate=True, xp_arcsec=0.2, yp_arcsec=0.35, dut1_s=-0.3),
+     ["--rate", "--xp-arcsec", "0.2", "--yp-arcsec", "0.35", "--dut1", "-0.3"]),
+    ("ned", dict(frame="ned", rate=True, max_degree=8), ["--rate", "--max-degree", "8"]),
+    ("orbit", dict(frame="orbit", rate=True, model="dipole"), ["--rate", "--model", "dipole"]),
+    ("body-inertial", dict(frame="body", rate=True, attitude=Q),
+     ["--rate", "--attitude-inertial", "0.5,0.5,-0.5,0.5"]),
+    ("body-orbit-sensor", dict(frame="body", attitude="orbit", magnetometer=SENSOR),
+     ["--attitude-orbit", *SENSOR_FLAGS]),
+    ("ned-sensor", dict(frame="ned", rate=True, attitude=Q, magnetometer=SENSOR, model="wmm"),
+     ["--rate", "--attitude-inertial", "0.5,0.5,-0.5,0.5", "--model", "wmm", *SENSOR_FLAGS]),
+    ("itrf-eop", dict(frame="itrf", rate=True, eop=EOP_FILE), ["--rate", "--eop", str(EOP_FILE)]),
 ]
 
 
-@pytest.mark.parametrize("case", CASES, ids=lambda c: "-".join(str(v) for v in c.values()))
-def test_the_same_bits_as_dipole_track(tmp_path, case):
-    # Across 2025-07-01 00:00 UTC is no leap second, but across the decimal year's middle;
-    # 120 samples at 61.25 s, fractions of a second included.
-    utc, r, v = circular_states(120, 61.25)
+def _options(opts):
+    opts = dict(opts)
+    if "magnetometer" in opts:
+        opts["magnetometer"] = dipole.Magnetometer(**opts["magnetometer"])
+    return opts
+
+
+# Every output case from GCRF states; the other input frames on two output frames.
+INPUT_CASES = [("gcrf", c) for c in EPHEMERIS_CASES] + [
+    (f, c) for f in ("teme", "itrf", "eme2000") for c in EPHEMERIS_CASES
+    if c[0] in ("ned", "body-inertial")]
+
+
+@pytest.mark.parametrize("frame_in,case", INPUT_CASES, ids=[f"{f}-{c[0]}" for f, c in INPUT_CASES])
+def test_ephemeris_track_is_dipole_tracks_npy(tmp_path, frame_in, case):
+    name, opts, flags = case
+    # Across 2025-07-01 00:00 UTC, 60 samples at 61.25 s (fractions of a second included).
+    utc, r, v = circular_states(60, 61.25)
     path = tmp_path / "states.csv"
     ephemeris_csv(path, utc, r, v)
-    flags = ["--ephemeris-frame", case["frame_in"], "--model", case["model"], "--frame",
-             case["frame"]]
-    if case.get("rate"):
-        flags.append("--rate")
-    for key, flag in (("max_degree", "--max-degree"), ("dut1_s", "--dut1"),
-                      ("xp_arcsec", "--xp-arcsec"), ("yp_arcsec", "--yp-arcsec")):
-        if key in case:
-            flags += [flag, repr(case[key])]
-    header, utc_text, values = tool(path, *flags)
-    got = dipole.track(utc, r, v, **case)
-    assert list(got) == header
-    assert np.array_equal(got["utc"], utc)
-    # The tool prints microseconds; the times given are whole microseconds here.
-    assert utc_text == [np.datetime_as_string(t, unit="us") + "Z" for t in utc]
-    for j, name in enumerate(header[1:]):
-        assert got[name].dtype == np.float64 and got[name].shape == (120,)
-        assert np.array_equal(got[name], values[:, j]), name
+    expected = cli_npy(tmp_path, ["--ephemeris", str(path), "--ephemeris-frame", frame_in,
+                                  "--frame", opts.get("frame", "ned"), *flags])
+    got = dipole.Ephemeris(utc, r, v, frame=frame_in).track(**_options(opts))
+    assert_same_bytes(got, expected)
+
+
+def test_ephemeris_track_with_an_attitude_series(tmp_path):
+    utc, r, v = circular_states(40, 30.0)
+    path = tmp_path / "states.csv"
+    ephemeris_csv(path, utc, r, v)
+    attitude, text = attitude_series(utc[0] - np.timedelta64(5, "s"), 30, 45.0)
+    (tmp_path / "q.csv").write_text(text)
+    expected = cli_npy(tmp_path, ["--ephemeris", str(path), "--frame", "body", "--rate",
+                                  "--attitude", str(tmp_path / "q.csv"), *SENSOR_FLAGS])
+    got = dipole.Ephemeris(utc, r, v, frame="gcrf").track(
+        frame="body", rate=True, attitude=attitude, magnetometer=dipole.Magnetometer(**SENSOR))
+    assert_same_bytes(got, expected)
+
+
+SAT_CASES = [
+    ("ned", dict(frame="ned"), ["--frame", "ned"]),
+    ("gcrf-rate", dict(frame="gcrf", rate=True), ["--frame", "gcrf", "--rate"]),
+    ("teme-rate", dict(frame="teme", rate=True), ["--frame", "teme", "--rate"]),
+    ("itrf-eop", dict(frame="itrf", rate=True, eop=str(EOP_FILE)),
+     ["--frame", "itrf", "--rate", "--eop", str(EOP_FILE)]),
+    ("orbit-wmm", dict(frame="orbit", rate=True, model="dipole"),
+     ["--frame", "orbit", "--rate", "--model", "dipole"]),
+    ("body-noise", dict(frame="body", rate=True, attitude="orbit",
+                        magnetometer=dict(SENSOR, noise_density=2e-9, drift=(5e-8, 900.0))),
+     ["--frame", "body", "--rate", "--attitude-orbit", *SENSOR_FLAGS, "--mag-noise", "2e-09",
+      "--mag-drift", "5e-08,900.0"]),
+]
+
+
+@pytest.mark.parametrize("name,opts,flags", SAT_CASES, ids=[c[0] for c in SAT_CASES])
+def test_satellite_track_is_dipole_tracks_npy(tmp_path, name, opts, flags):
+    # A grid from 31.5 s after an instant off the epoch's, every 7.25 s: --start, --step.
+    (tmp_path / "iss.tle").write_text("ISS (ZARYA)\n" + "\n".join(ISS) + "\n")
+    start = np.datetime64("2008-09-20T13:00:31.5", "ns")
+    times = start + np.arange(50) * np.timedelta64(7_250_000_000, "ns")
+    expected = cli_npy(tmp_path, ["--tle", str(tmp_path / "iss.tle"), "--start", iso(times[0]),
+                                  "--stop", iso(times[-1]), "--step", "7.25", *flags])
+    sat = dipole.Satellite.from_tle(*ISS)
+    got = sat.track(times, **_options(opts))
+    assert_same_bytes(got, expected)
+
+
+def test_satellite_from_gp_with_an_attitude_series_is_dipole_track_gp(tmp_path):
+    (tmp_path / "iss.tle").write_text("\n".join(ISS) + "\n")
+    times = np.datetime64("2008-09-20T14:00", "ns") + np.arange(30) * np.timedelta64(20, "s")
+    attitude, text = attitude_series(times[0], 12, 60.0)
+    (tmp_path / "q.csv").write_text(text)
+    expected = cli_npy(tmp_path, ["--gp", str(tmp_path / "iss.tle"), "--start", iso(times[0]),
+                                  "--stop", iso(times[-1]), "--step", "20", "--frame", "ned",
+                                  "--attitude", str(tmp_path / "q.csv"), *SENSOR_FLAGS,
+                                  "--mag-noise", "1e-09"])
+    sat = dipole.Satellite.from_gp(dipole.read_gp(tmp_path / "iss.tle")[0])
+    got = sat.track(times, frame="ned", attitude=attitude,
+                    magnetometer=dipole.Magnetometer(**SENSOR, noise_density=1e-9))
+    assert_same_bytes(got, expected)
+
+
+def test_irregular_times_are_each_their_own_instant():
+    sat = dipole.Satellite.from_tle(*ISS)
+    times = np.array(["2008-09-20T13:00:00.25", "2008-09-20T13:00:03", "2008-09-20T13:01:10"],
+                     dtype="datetime64[ns]")
+    rows = sat.track(times, rate=True)
+    for k, t in enumerate(times):
+        one = sat.track(t, rate=True)
+        assert one.shape == (1,)
+        for name in rows.dtype.names:
+            if name != "t_s":
+                assert np.array_equal(one[name][0], rows[name][k]), name
+    assert rows["t_s"][0] == 0.0
+
+
+def test_frames_must_be_named_and_positions_be_km():
+    utc, r, v = circular_states(3, 10.0)
+    with pytest.raises(TypeError, match="frame"):
+        dipole.Ephemeris(utc, r, v)  # the trap: TEME states read as GCRF without a word
+    with pytest.raises(TypeError, match="frame_in"):
+        dipole.track(utc, r, v)
+    with pytest.raises(ValueError, match=r"^frame: 'ned'; allowed: one of gcrf, eme2000, teme"):
+        dipole.Ephemeris(utc, r, v, frame="ned")
+    with pytest.raises(ValueError, match=r"^r_km\[0\]: \|r\| = 6878000.0 km outside "
+                                         r"\[3485, 100000\] \(positions in km\)"):
+        dipole.Ephemeris(utc, r * 1000, v * 1000, frame="gcrf")  # metres
 
 
 def test_t_s_counts_the_leap_second():
@@ -88,29 +210,36 @@ def test_t_s_counts_the_leap_second():
     assert got["t_s"].tolist() == [0.0, 3.0]
 
 
-def test_one_state_as_a_vector():
-    utc, r, v = circular_states(1, 1.0)
-    a = dipole.track(utc[0], r[0], v[0])
-    b = dipole.track(utc, r, v)
-    for name in b:
-        assert np.array_equal(a[name], b[name])
+def test_tables_go_into_pandas_as_they_are():
+    pd = pytest.importorskip("pandas")
+    utc, r, v = circular_states(4, 10.0)
+    rows = dipole.Ephemeris(utc, r, v, frame="gcrf").track(rate=True)
+    frame = pd.DataFrame(rows)
+    assert list(frame.columns) == list(rows.dtype.names)
+    assert np.array_equal(frame["BN_T"].to_numpy(), rows["BN_T"])
 
 
 @pytest.mark.parametrize("kwargs, message", [
     (dict(model="wmm2"), "^model: 'wmm2'"),
     (dict(frame="body2"), "^frame: 'body2'"),
     (dict(frame="body"), "^frame 'body' needs an attitude"),
-    (dict(frame_in="ned"), "^frame_in: 'ned'"),
     (dict(model="dipole", max_degree=3), "^max_degree applies to igrf and wmm; allowed: with "
                                          "model igrf or model wmm"),
     (dict(max_degree=14), "^max_degree"),
     (dict(model="wmm", max_degree=13), "^max_degree 13: .*allowed: .* for WMM2025"),
     (dict(dut1_s=0.9), "^dut1_s: '0.9' is out of range"),
+    (dict(eop=EOP_FILE, dut1_s=0.1), "^eop and dut1_s: allowed: one of them"),
+    (dict(attitude=[1.0, 0.1, 0.0, 0.0]), "^attitude: the quaternion's norm is"),
+    (dict(magnetometer=dipole.Magnetometer(bias=[1e-6, 0, 0])), "^magnetometer needs an attitude"),
+    (dict(attitude="orbit", magnetometer=dipole.Magnetometer(noise_density=1e-9)),
+     "^magnetometer.noise_density needs evenly spaced times"),
+    (dict(attitude="orbit", magnetometer=dipole.Magnetometer(mount=[1.0, 0.1, 0.0, 0.0])),
+     "^magnetometer.mount: "),
 ])
-def test_bad_options_raise_the_tools_message(kwargs, message):
+def test_bad_options_name_the_arguments(kwargs, message):
     utc, r, v = circular_states(3, 10.0)
     with pytest.raises(ValueError, match=message.replace("(", r"\(")) as e:
-        dipole.track(utc, r, v, **kwargs)
+        dipole.Ephemeris(utc, r, v, frame="gcrf").track(**kwargs)
     assert "--" not in str(e.value)  # the Python arguments' names, not the flags
 
 
@@ -118,16 +247,28 @@ def test_bad_samples_are_named():
     utc, r, v = circular_states(3, 10.0)
     bad = r.copy()
     bad[1, 2] = np.nan
-    with pytest.raises(ValueError, match="sample 1: the state is not finite"):
-        dipole.track(utc, bad, v)
-    with pytest.raises(ValueError, match=r"utc\[2\] is NaT"):
-        dipole.track(np.array([utc[0], utc[1], np.datetime64("NaT")]), r, v)
-    with pytest.raises(ValueError, match=r"utc\[0\] is before 1972"):
-        dipole.track(np.datetime64("1971-12-31T23:59:59", "ns"), r[0], v[0])
-    with pytest.raises(ValueError, match="sample 0: decimal year 2040.* outside the igrf "
+    with pytest.raises(ValueError, match=r"^r_km\[1\]: \|r\| = nan km outside"):
+        dipole.Ephemeris(utc, bad, v, frame="gcrf")
+    with pytest.raises(ValueError, match=r"^times\[2\] is NaT"):
+        dipole.Ephemeris(np.array([utc[0], utc[1], np.datetime64("NaT")]), r, v, frame="gcrf").track()
+    with pytest.raises(ValueError, match=r"^times\[0\] is before 1972"):
+        dipole.Ephemeris(np.datetime64("1971-12-31T23:59:59", "ns"), r[0], v[0], frame="gcrf").track()
+    with pytest.raises(ValueError, match=r"^times\[0\]: decimal year 2040.* outside the igrf "
                                          "model's validity, 1900 to 2035"):
-        dipole.track(np.datetime64("2040-01-01", "ns"), r[0], v[0])
-    with pytest.raises(ValueError, match="one state per time"):
-        dipole.track(utc, r[:2], v)
-    with pytest.raises(ValueError, match=r"r_km: shape \(3, 2\)"):
-        dipole.track(utc, r[:, :2], v)
+        dipole.Ephemeris(np.datetime64("2040-01-01", "ns"), r[0], v[0], frame="gcrf").track()
+    with pytest.raises(ValueError, match=r"^times\[0\]: .* is outside its Earth-orientation series"):
+        dipole.Ephemeris(np.datetime64("2030-01-01", "ns"), r[0], v[0], frame="gcrf").track(eop=EOP_FILE)
+    with pytest.raises(ValueError, match=r"^r_km: shape \(2, 3\); allowed: \(3, 3\)"):
+        dipole.Ephemeris(utc, r[:2], v, frame="gcrf")
+    with pytest.raises(ValueError, match=r"^times\[1\]: not after times\[0\]"):
+        dipole.Ephemeris(utc[[0, 0, 1]], r, v, frame="gcrf").track()
+
+
+def test_predicted_eop_values_are_reported():
+    # The file's values are predictions from 2026-12-04 (tests/data/PROVENANCE.md).
+    utc, r, v = circular_states(2, 10.0, start="2027-01-10T00:00")
+    with pytest.warns(UserWarning, match="predicted values"):
+        dipole.Ephemeris(utc, r, v, frame="gcrf").track(eop=dipole.load_eop(EOP_FILE))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        dipole.Ephemeris(utc - np.timedelta64(400, "D"), r, v, frame="gcrf").track(eop=EOP_FILE)
