@@ -18,7 +18,7 @@ with ParquetFile("field.parquet").read_row_group(k).
 
 The orbits are Keplerian (no J2, no drag): this is an example of distributing the field
 computation, not a propagator. For real satellites, give dipole.track states from your own
-ephemeris or from dipole.tle_states.
+ephemeris (dipole.Ephemeris) or from a TLE (dipole.Satellite).
 """
 from __future__ import annotations
 
@@ -74,11 +74,11 @@ def satellite_field(elements: Dict[str, float], start: str, days: float, step_s:
         "timedelta64[ns]")
     r, v = circular_states(elements["raan_deg"], inclination_deg, elements["arg_lat_deg"],
                            altitude_km, t_s)
-    columns = dipole.track(utc, r, v, frame_in="gcrf", model=model, frame=frame, rate=True)
+    rows = dipole.Ephemeris(utc, r, v, frame="gcrf").track(model=model, frame=frame, rate=True)
     table = {"satellite": np.full(count, elements["satellite"], dtype=np.int32),
              "plane": np.full(count, elements["plane"], dtype=np.int32),
              "slot": np.full(count, elements["slot"], dtype=np.int32)}
-    table.update(columns)
+    table.update({name: rows[name] for name in rows.dtype.names})
     return pa.table(table)
 
 

@@ -354,7 +354,7 @@ def tle_states(line1, line2=None, utc=None):
                             % ("missing" if utc is None else "given twice"))
         return Satellite.from_gp(line1).states(utc if line2 is None else line2, name="utc")
     if line2 is None or utc is None:
-        raise TypeError("tle_states(line1, line2, utc) or tle_states(elements, utc)")
+        raise TypeError("tle_states(line1, line2, utc): utc missing")
     return Satellite.from_tle(line1, line2).states(utc, name="utc")
 
 

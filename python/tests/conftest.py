@@ -1,12 +1,19 @@
 """Shared helpers: the C++ apps that are the package's reference, run on the same inputs.
 
-scripts/test sets DIPOLE_APPS_DIR to the release build's apps (build/release/apps); without it
-the tests fail rather than skip, since comparing with the apps is their point.
+scripts/test sets DIPOLE_APPS_DIR to the release build's apps (build/release/apps) and runs
+every comparison; without it (an installed package's tests, no C++ build) those tests skip,
+saying why, and the others run. The package under test is the installed one: the source tree
+(python/, which holds python/dipole without its compiled _core) is taken off sys.path, where
+`python -m pytest` run from python/ would have put it.
 """
 import os
 import pathlib
 import re
 import subprocess
+import sys
+
+_SOURCE = pathlib.Path(__file__).resolve().parents[1]
+sys.path[:] = [p for p in sys.path if pathlib.Path(p or os.getcwd()).resolve() != _SOURCE]
 
 import numpy as np
 import pytest
@@ -17,10 +24,11 @@ REPO = pathlib.Path(__file__).resolve().parents[2]
 def app(name):
     apps = os.environ.get("DIPOLE_APPS_DIR")
     if not apps:
-        pytest.fail("DIPOLE_APPS_DIR is not set: point it at build/release/apps (scripts/test does)")
+        pytest.skip("DIPOLE_APPS_DIR is not set: the comparison with the C++ apps runs in "
+                    "scripts/test (point it at build/release/apps)")
     path = pathlib.Path(apps) / name
     if not path.is_file():
-        pytest.fail(f"{path} not found: build the release preset first")
+        pytest.fail(f"DIPOLE_APPS_DIR: {path} not found: build the release preset first")
     return str(path)
 
 

@@ -137,7 +137,7 @@ def test_one_line_json_and_bytes_are_texts():
 
 
 def test_refusals_name_the_argument(tmp_path):
-    with pytest.raises(ValueError, match=r"^path_or_text: .*absent: cannot open$"):
+    with pytest.raises(ValueError, match=r"^path_or_text: .*absent: No such file or directory$"):
         dipole.read_gp(str(tmp_path / "absent"))
     first = KVN.read_text().split("CCSDS_OMM_VERS", 2)[1]
     with pytest.raises(ValueError, match=r"^path_or_text line \d+: object 69991: BSTAR is missing"):
@@ -151,9 +151,9 @@ def test_refusals_name_the_argument(tmp_path):
     (g,) = dipole.read_gp(DATA / "gp_decaying.kvn")
     with pytest.raises(ValueError, match=r"^utc\[1\]: SGP4 error 6: "):
         dipole.tle_states(g, np.array(["2026-07-20T00:00", "2026-07-21T00:00"], "datetime64[ns]"))
-    with pytest.raises(ValueError, match="utc: given twice"):
-        dipole.tle_states(g, "2026-07-20", "2026-07-20")
-    with pytest.raises(ValueError, match="utc: missing"):
+    with pytest.raises(TypeError, match="utc given twice"):
+        dipole.tle_states(g, np.datetime64("2026-07-20"), np.datetime64("2026-07-20"))
+    with pytest.raises(TypeError, match="utc missing"):
         dipole.tle_states(g)
-    with pytest.raises(ValueError, match="utc: missing"):
+    with pytest.raises(TypeError, match="utc missing"):
         dipole.tle_states("1 25544U", "2 25544")

@@ -42,7 +42,7 @@ def points(seed, count, geodetic):
 @pytest.mark.parametrize("year", EPOCHS)
 def test_field_geocentric_against_ppigrf(year):
     r, colat, lon = points(year, 200, geodetic=False)
-    ours = dipole.field("igrf", float(year), r, colat, lon)
+    ours = dipole.field("igrf", float(year), r, colat, lon) * 1e9
     want = ppigrf_gc(year, r, colat, lon)
     assert ours.shape == (200, 4)
     assert np.max(np.abs(ours[:, :3] - want)) <= 1e-8
@@ -56,14 +56,14 @@ def test_field_geocentric_against_ppigrf(year):
 @pytest.mark.parametrize("year", EPOCHS)
 def test_field_geodetic_against_ppigrf(year):
     h, colat, lon = points(year + 1, 200, geodetic=True)
-    ours = dipole.field("igrf", float(year), h, colat, lon, geodetic=True)
+    ours = dipole.field("igrf", float(year), h, colat, lon, geodetic=True) * 1e9
     want = ppigrf_gd(year, h, 90.0 - colat, lon)
     bound = 6.5e-9 * ours[:, 3:4] + 1e-8
     assert np.all(np.abs(ours[:, :3] - want) <= bound)
     # A rotation by the whole psi (geocentric components taken as geodetic) would miss by up to
     # psi |B| = 3.4e-3 |B|: the bound sees it.
-    assert np.max(np.abs(dipole.field("igrf", float(year), h + 6371.2, colat, lon)[:, :3] - want)
-                  - bound) > 1.0
+    assert np.max(np.abs(dipole.field("igrf", float(year), h + 6371.2, colat, lon)[:, :3] * 1e9
+                         - want) - bound) > 1.0
 
 
 def test_field_dipole_is_ppigrf_degree_one():
@@ -81,7 +81,7 @@ def test_field_dipole_is_ppigrf_degree_one():
     bt = k * (g10 * np.sin(t) - horizontal * np.cos(t))
     bp = k * (g11 * np.sin(p) - h11 * np.cos(p))
     want = np.stack([-bt, bp, -br], axis=1)
-    ours = dipole.field("dipole", 2020.0, r, colat, lon)
+    ours = dipole.field("dipole", 2020.0, r, colat, lon) * 1e9
     # Three terms, a few ulps of 30000 nT each: 1e-10 nT.
     assert np.max(np.abs(ours[:, :3] - want)) <= 1e-9
     # And ppigrf's full field differs from the dipole by the higher degrees (tens of percent at
@@ -99,7 +99,7 @@ def test_field_wmm_against_pygeomag():
     gm = pygeomag.GeoMag(coefficients_file=cof)
     h, colat, lon = points(2025, 60, geodetic=True)
     years = np.linspace(2025.0, 2029.9, h.size)
-    ours = dipole.field("wmm", years, h, colat, lon, geodetic=True)
+    ours = dipole.field("wmm", years, h, colat, lon, geodetic=True) * 1e9
     want = np.array([[res.x, res.y, res.z] for res in (
         gm.calculate(glat=90.0 - c, glon=lo, alt=a, time=y, allow_date_outside_lifespan=False)
         for a, c, lo, y in zip(h, colat, lon, years))])
@@ -146,7 +146,7 @@ def erfa_itrf(utc, r_km):
 def test_track_against_erfa_and_ppigrf():
     utc = np.datetime64("2020-01-01T00:00:00", "ns") + np.arange(25) * np.timedelta64(5, "s")
     r, v = gcrf_states(25, 5.0)
-    out = dipole.track(utc, r, v, frame="ned")
+    out = dipole.track(utc, r, v, frame_in="gcrf", frame="ned")
     itrf = np.stack([out["x_itrf_km"], out["y_itrf_km"], out["z_itrf_km"]], axis=1)
     assert np.max(np.abs(itrf - erfa_itrf(utc, r))) <= 5e-5
     lon, lat, h = erfa.gc2gd(1, itrf * 1000.0)  # 1 = WGS84

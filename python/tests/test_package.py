@@ -4,6 +4,8 @@ import inspect
 import pathlib
 import re
 
+import pytest
+
 import dipole
 from conftest import REPO, run_app
 
@@ -22,7 +24,8 @@ def test_stubs_are_installed_and_name_the_core():
     folder = pathlib.Path(dipole.__file__).parent
     assert (folder / "py.typed").is_file()
     stub = (folder / "_core.pyi").read_text()
-    for name in ("orbit_field", "field", "tle_states", "gp_states", "read_gp"):
+    for name in ("orbit_field", "field", "gradient", "gp_states", "read_gp", "decimal_year",
+                 "track_gp", "track_ephemeris", "load_model", "load_eop", "gp_of_tle"):
         assert re.search(rf"^def {name}\(", stub, re.M), name
     assert re.search(r"^class GPElements:", stub, re.M)
     assert re.search(r"def epoch\(self, /\) -> numpy.datetime64", stub)
@@ -40,9 +43,51 @@ def test_public_signatures():
                         "pole_lon_deg": -90.0, "frame": "orbit", "rate": False}
     assert all(p.kind == p.KEYWORD_ONLY for k, p in sig.parameters.items() if k != "t_s")
     sig = inspect.signature(dipole.field)
-    assert list(sig.parameters) == ["model", "year", "radius_km", "colat_deg", "elon_deg",
+    assert list(sig.parameters) == ["model", "time", "radius_km", "colat_deg", "elon_deg",
                                     "geodetic", "max_degree"]
     assert sig.parameters["geodetic"].kind == inspect.Parameter.KEYWORD_ONLY
     assert list(inspect.signature(dipole.tle_states).parameters) == ["line1", "line2", "utc"]
-    for f in (dipole.orbit_field, dipole.field, dipole.tle_states):
-        assert "[" in f.__doc__  # units in brackets, e.g. [T], [nT], [km]
+    for f in (dipole.orbit_field, dipole.field, dipole.gradient, dipole.tle_states,
+              dipole.Satellite.track, dipole.Satellite.states, dipole.Ephemeris, dipole.Magnetometer):
+        assert "[" in f.__doc__  # units in brackets, e.g. [T], [km]
+        assert "nT" not in f.__doc__.replace("nT/km", "").replace("in nT", "")  # tesla only
+    assert "frame" in inspect.signature(dipole.Ephemeris).parameters
+    assert inspect.signature(dipole.Ephemeris).parameters["frame"].default is inspect.Parameter.empty
+    sig = inspect.signature(dipole.Satellite.track)
+    assert [k for k in sig.parameters][:2] == ["self", "times"]
+    assert {k: sig.parameters[k].default for k in ("model", "frame", "rate", "eop", "attitude",
+                                                   "magnetometer")} == {
+        "model": "igrf", "frame": "ned", "rate": False, "eop": None, "attitude": None,
+        "magnetometer": None}
+    assert list(inspect.signature(dipole.Magnetometer).parameters) == [
+        "noise_density", "bias", "drift", "matrix", "mount", "lsb", "range", "seed"]
+
+
+def test_the_installed_package_is_tested_not_the_source_tree():
+    # Run from python/ (or with it on sys.path), python/dipole would shadow the installed
+    # package, which has no _core there: conftest.py takes the source tree off sys.path.
+    installed = pathlib.Path(dipole.__file__).resolve().parent
+    assert installed != (REPO / "python" / "dipole").resolve()
+    assert (installed / "_core.pyi").is_file()
+
+
+def test_the_sdist_is_self_contained(tmp_path):
+    """python -m build --sdist python: the tarball carries the headers and CMake files the
+    build needs (../include, ../io, ../cmake, the generated model headers' sources)."""
+    import subprocess
+    import sys
+    import tarfile
+
+    if not (REPO / "python" / "pyproject.toml").is_file():
+        pytest.skip("no source tree next to the tests (an installed copy of them)")
+    pytest.importorskip("build")
+    r = subprocess.run([sys.executable, "-m", "build", "--sdist", "--no-isolation", "--outdir",
+                        str(tmp_path), str(REPO / "python")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    (sdist,) = tmp_path.glob("dipole-*.tar.gz")
+    with tarfile.open(sdist) as t:
+        names = {n.split("/", 1)[1] for n in t.getnames() if "/" in n}
+    for needed in ("include/dipole/version.hpp", "include/dipole/igrf.hpp",
+                   "io/include/dipole/io/track_cli.hpp", "src/module.cpp", "CMakeLists.txt",
+                   "pyproject.toml", "dipole/__init__.py"):
+        assert needed in names, needed

@@ -23,9 +23,11 @@ CALLS = {
     "gradient": lambda: dipole.gradient("igrf", *POINTS),
     "orbit_field": lambda: np.hstack(dipole.orbit_field(TIMES, frame="ecef", rate=True)),
     "tle_states": lambda: np.hstack(dipole.tle_states(*ISS, UTC)),
-    "track": lambda: np.stack([c for k, c in dipole.track(
-        UTC, *dipole.tle_states(*ISS, UTC), frame_in="teme", frame="orbit", rate=True).items()
-        if k != "utc"]),
+    "track": lambda: dipole.track(UTC, *dipole.tle_states(*ISS, UTC), frame_in="teme",
+                                  frame="orbit", rate=True).view(np.uint8),
+    "satellite_track": lambda: dipole.Satellite.from_tle(*ISS).track(
+        UTC, frame="body", attitude="orbit", rate=True,
+        magnetometer=dipole.Magnetometer(noise_density=1e-9, bias=[1e-7, 0, 0])).view(np.uint8),
 }
 
 

@@ -47,20 +47,39 @@ def test_utc_inputs():
     line1, line2 = SETS["iss"]
     utc = np.array(["2008-09-21T00:00:00", "2008-09-21T06:30:00.5"], dtype="datetime64[ns]")
     r, v = dipole.tle_states(line1, line2, utc)
-    r_s, v_s = dipole.tle_states(line1, line2, ["2008-09-21T00:00:00", "2008-09-21T06:30:00.5"])
-    assert np.array_equal(r, r_s) and np.array_equal(v, v_s)
     r1, _ = dipole.tle_states(line1, line2, np.datetime64("2008-09-21T06:30:00.5"))
-    assert r1.shape == (1, 3) and np.array_equal(r1[0], r[1])
+    assert r1.shape == (3,) and np.array_equal(r1, r[1])  # a scalar time: (3,)
     r_us, _ = dipole.tle_states(line1, line2, utc.astype("datetime64[us]"))
     assert np.array_equal(r_us, r)
+    r_2d, _ = dipole.tle_states(line1, line2, utc.reshape(2, 1))
+    assert r_2d.shape == (2, 1, 3) and np.array_equal(r_2d[:, 0], r)
+    with pytest.raises(TypeError, match="^utc: "):
+        dipole.tle_states(line1, line2, ["2008-09-21T00:00:00"])  # text is not a time type
+
+
+def test_lines_as_other_tools_give_them():
+    # Trailing blanks, a \r from a DOS file, bytes from a socket: the same set.
+    line1, line2 = SETS["iss"]
+    utc = np.datetime64("2008-09-21T06:30", "ns")
+    ref = dipole.tle_states(line1, line2, utc)
+    for a, b in [(line1 + "  ", line2 + "\r"), (line1.encode(), line2.encode() + b"\r\n"),
+                 (line1 + "\t\r\n", line2 + " ")]:
+        got = dipole.tle_states(a, b, utc)
+        assert np.array_equal(got[0], ref[0]) and np.array_equal(got[1], ref[1])
+    three = "ISS (ZARYA)   \r\n" + line1 + " \r\n" + line2 + "  \r\n"
+    (g,) = dipole.read_gp(three)
+    assert g.object_name == "ISS (ZARYA)"
+    assert np.array_equal(dipole.Satellite.from_gp(g).states(utc)[0], ref[0])
+    (g,) = dipole.read_gp(three.encode())
+    assert g.norad_cat_id == 25544
 
 
 def test_bad_inputs():
     line1, line2 = SETS["iss"]
     bad_checksum = line1[:-1] + "8"
-    with pytest.raises(ValueError, match="TLE line 1, column 69: checksum does not match"):
+    with pytest.raises(ValueError, match="^line1, column 69: checksum does not match"):
         dipole.tle_states(bad_checksum, line2, np.datetime64("2008-09-21"))
-    with pytest.raises(ValueError, match="TLE line 2.*line is not 69 characters long"):
+    with pytest.raises(ValueError, match="^line2, .*line is not 69 characters long"):
         dipole.tle_states(line1, line2[:60], np.datetime64("2008-09-21"))
     with pytest.raises(ValueError, match=r"utc\[1\]: year must be on or after 1972"):
         dipole.tle_states(line1, line2, np.array(["2008-09-21", "1960-01-01"], "datetime64[ns]"))
