@@ -1,9 +1,11 @@
 cmake_minimum_required(VERSION 3.21)
 # The dipole Python module, built by scikit-build-core (pyproject.toml) from the same headers as
-# the C++ apps: the library (../include) and its io layer (../io).
+# the C++ apps: the library (include/) and its io layer (io/), reached through cpp/, whose
+# entries are symbolic links to the repository's own (cpp/include -> ../../include, ...). The
+# sdist stores the files they point to (sdist.resolve-symlinks), so that it builds on its own.
 project(dipole_python LANGUAGES CXX)
 
-set(DIPOLE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/..")
+set(DIPOLE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/cpp")
 # The library target only: no apps, tests or install rules of the C++ project.
 set(DIPOLE_BUILD_TESTS OFF)
 set(DIPOLE_BUILD_APPS OFF)

@@ -428,7 +428,7 @@ def _finite_list(name: str, v: Any, *shapes: Tuple[int, ...]) -> List[float]:
     bad = ~np.isfinite(a)
     if bad.any():
         k = int(np.flatnonzero(bad.ravel())[0])
-        raise ValueError(f"{index_text(name, a.shape, k)}: {a.ravel()[k]!r} is not finite")
+        raise ValueError(f"{index_text(name, a.shape, k)}: {float(a.ravel()[k])!r} is not finite")
     return [float(x) for x in a.ravel()]
 
 
@@ -455,7 +455,7 @@ def _attitude_args(attitude: Any):
         if bad.any():
             k = int(np.flatnonzero(bad.ravel())[0])
             raise ValueError(f"{index_text('attitude quaternions', q.shape, k)}: "
-                             f"{q.ravel()[k]!r} is not finite")
+                             f"{float(q.ravel()[k])!r} is not finite")
         return ("series", _NO_Q, np.ascontiguousarray(ns).view(np.int64),
                 np.ascontiguousarray(q.reshape(-1)))
     q = np.array(_finite_list("attitude", attitude, (4,)))

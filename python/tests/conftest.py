@@ -21,6 +21,14 @@ import pytest
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
 
+def need(path):
+    """path, or a skip where the tests run without the repository around them (an sdist's
+    tests against the installed package): its test data are the repository's."""
+    if not pathlib.Path(path).exists():
+        pytest.skip(f"{path} is not here: the repository's test data (scripts/test has them)")
+    return path
+
+
 def app(name):
     apps = os.environ.get("DIPOLE_APPS_DIR")
     if not apps:

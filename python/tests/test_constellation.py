@@ -11,6 +11,7 @@ import pytest
 from conftest import REPO
 
 EXAMPLE = REPO / "examples" / "constellation.py"
+pytestmark = pytest.mark.skipif(not EXAMPLE.exists(), reason=f"{EXAMPLE} is not here: the repository's (scripts/test runs these)")
 
 
 def example_module():

@@ -14,6 +14,7 @@ import dipole
 from conftest import REPO, read_csv, run_app
 
 DATA = REPO / "tests/data"
+pytestmark = pytest.mark.skipif(not DATA.exists(), reason=f"{DATA} is not here: the repository's (scripts/test runs these)")
 KVN = DATA / "gp_omm.kvn"
 CSV = DATA / "gp_omm.csv"
 

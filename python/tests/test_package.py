@@ -7,11 +7,11 @@ import re
 import pytest
 
 import dipole
-from conftest import REPO, run_app
+from conftest import REPO, need, run_app
 
 
 def test_version_is_the_cpp_version():
-    text = (REPO / "include/dipole/version.hpp").read_text()
+    text = need(REPO / "include/dipole/version.hpp").read_text()
     parts = [re.search(rf"#define DIPOLE_VERSION_{p} (\d+)", text).group(1)
              for p in ("MAJOR", "MINOR", "PATCH")]
     assert dipole.__version__ == ".".join(parts)
@@ -87,7 +87,10 @@ def test_the_sdist_is_self_contained(tmp_path):
     (sdist,) = tmp_path.glob("dipole-*.tar.gz")
     with tarfile.open(sdist) as t:
         names = {n.split("/", 1)[1] for n in t.getnames() if "/" in n}
-    for needed in ("include/dipole/version.hpp", "include/dipole/igrf.hpp",
-                   "io/include/dipole/io/track_cli.hpp", "src/module.cpp", "CMakeLists.txt",
-                   "pyproject.toml", "dipole/__init__.py"):
+    for needed in ("cpp/include/dipole/version.hpp", "cpp/include/dipole/igrf.hpp",
+                   "cpp/io/include/dipole/io/track_cli.hpp", "cpp/io/CMakeLists.txt",
+                   "cpp/CMakeLists.txt", "cpp/cmake/dipoleWarnings.cmake", "src/module.cpp",
+                   "CMakeLists.txt", "pyproject.toml", "dipole/__init__.py"):
         assert needed in names, needed
+    with tarfile.open(sdist) as t:  # the files themselves, not links out of the tarball
+        assert not [m.name for m in t.getmembers() if m.issym() or m.islnk()]

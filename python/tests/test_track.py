@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import dipole
-from conftest import REPO, run_app
+from conftest import REPO, need, run_app
 
 MU = 3.986004418e14  # [m^3/s^2], for a plausible circular orbit only
 ISS = ("1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
@@ -108,6 +108,8 @@ INPUT_CASES = [("gcrf", c) for c in EPHEMERIS_CASES] + [
 @pytest.mark.parametrize("frame_in,case", INPUT_CASES, ids=[f"{f}-{c[0]}" for f, c in INPUT_CASES])
 def test_ephemeris_track_is_dipole_tracks_npy(tmp_path, frame_in, case):
     name, opts, flags = case
+    if "eop" in opts:
+        need(EOP_FILE)
     # Across 2025-07-01 00:00 UTC, 60 samples at 61.25 s (fractions of a second included).
     utc, r, v = circular_states(60, 61.25)
     path = tmp_path / "states.csv"
@@ -148,6 +150,8 @@ SAT_CASES = [
 
 @pytest.mark.parametrize("name,opts,flags", SAT_CASES, ids=[c[0] for c in SAT_CASES])
 def test_satellite_track_is_dipole_tracks_npy(tmp_path, name, opts, flags):
+    if "eop" in opts:
+        need(EOP_FILE)
     # A grid from 31.5 s after an instant off the epoch's, every 7.25 s: --start, --step.
     (tmp_path / "iss.tle").write_text("ISS (ZARYA)\n" + "\n".join(ISS) + "\n")
     start = np.datetime64("2008-09-20T13:00:31.5", "ns")
@@ -244,6 +248,7 @@ def test_bad_options_name_the_arguments(kwargs, message):
 
 
 def test_bad_samples_are_named():
+    need(EOP_FILE)
     utc, r, v = circular_states(3, 10.0)
     bad = r.copy()
     bad[1, 2] = np.nan
@@ -265,6 +270,7 @@ def test_bad_samples_are_named():
 
 
 def test_predicted_eop_values_are_reported():
+    need(EOP_FILE)
     # The file's values are predictions from 2026-12-04 (tests/data/PROVENANCE.md).
     utc, r, v = circular_states(2, 10.0, start="2027-01-10T00:00")
     with pytest.warns(UserWarning, match="predicted values"):
