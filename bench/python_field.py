@@ -83,7 +83,7 @@ def main():
 
     # ours against ppigrf, geocentric, 2025.0
     import ppigrf
-    ours = dipole.field("igrf", 2025.0, r_km, colat, lon)
+    ours = dipole.field("igrf", 2025.0, r_km, colat, lon) * 1e9  # [T] -> [nT], as the peers
     t_ours = best_of(lambda: dipole.field("igrf", 2025.0, r_km, colat, lon))
     cpu_ours = best_of(lambda: dipole.field("igrf", 2025.0, r_km, colat, lon),
                        clock=time.process_time)
@@ -100,7 +100,7 @@ def main():
     m = min(args.pyigrf_points, n)
     h_km = r_km[:m] - 6371.2
     lat = 90.0 - colat[:m]
-    ours_gd = dipole.field("igrf", 2010.0, h_km, colat[:m], lon[:m], geodetic=True)
+    ours_gd = dipole.field("igrf", 2010.0, h_km, colat[:m], lon[:m], geodetic=True) * 1e9
     t = time.perf_counter()
     ref_gd = np.array([pyIGRF.igrf_value(la, lo, h, 2010.0)[3:6]
                        for la, lo, h in zip(lat, lon[:m], h_km)])

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <ctime>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -363,22 +364,37 @@ nb::tuple field(const std::string& model, const loaded_model* loaded, const inpu
   return nb::make_tuple(to_numpy(std::move(out), rows, 4), late);
 }
 
-/// For bench/bench_python_field.py: the seconds field()'s batch alone takes on these points
-/// (IGRF-14, the evaluator's field_NED_years into a buffer), timed here, so that the binding's
-/// own cost per point is field()'s time less this.
-double kernel_seconds(const input_vector& year, const input_vector& second_km,
-                      const input_vector& colat_deg, const input_vector& elon_deg, bool geodetic) {
+/// This thread's CPU time [s] (POSIX CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_seconds() noexcept {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
+}
+
+/// For bench/python_field_process.py: (wall, this thread's CPU) seconds that field()'s batch
+/// alone takes on these points (IGRF-14, the evaluator's field_NED_years into a buffer), timed
+/// here, so that the binding's own cost per point is field()'s time less this.
+nb::tuple kernel_seconds(const input_vector& year, const input_vector& second_km,
+                         const input_vector& colat_deg, const input_vector& elon_deg,
+                         bool geodetic) {
   const std::size_t rows = year.shape(0);
   std::vector<double> out(rows * 3);
-  nb::gil_scoped_release release;
-  const auto begin = std::chrono::steady_clock::now();
-  dipole::io::field_evaluator eval(
-      dipole::io::model_kind::igrf,
-      series_of_degree(dipole::io::model_kind::igrf, dipole::io::set_of(dipole::io::model_kind::igrf).max_degree),
-      geodetic);
-  eval.field_NED_years(rows, year.data(), second_km.data(), colat_deg.data(), elon_deg.data(),
-                       out.data());
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  double wall = 0, cpu = 0;
+  {
+    nb::gil_scoped_release release;
+    const auto begin = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_seconds();
+    namespace io = dipole::io;
+    io::field_evaluator eval(
+        io::model_kind::igrf,
+        series_of_degree(io::model_kind::igrf, io::set_of(io::model_kind::igrf).max_degree),
+        geodetic);
+    eval.field_NED_years(rows, year.data(), second_km.data(), colat_deg.data(), elon_deg.data(),
+                         out.data());
+    cpu = thread_cpu_seconds() - cpu0;
+    wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
+  return nb::make_tuple(wall, cpu);
 }
 
 // ---- gradient: dipole-field --gradient's columns ------------------------------------------

@@ -21,6 +21,18 @@ import pytest
 REPO = pathlib.Path(__file__).resolve().parents[2]
 
 
+def oracle(module):
+    """An oracle's module (an independent implementation from PyPI). In scripts/test (which sets
+    DIPOLE_APPS_DIR and installs them) a missing one is an error; elsewhere (an installed
+    package's tests in a bare venv) the tests that need it skip, saying so."""
+    import importlib
+
+    if os.environ.get("DIPOLE_APPS_DIR"):
+        return importlib.import_module(module)
+    return pytest.importorskip(module, reason=f"{module} is not installed (scripts/test-python "
+                               "installs the oracles)")
+
+
 def need(path):
     """path, or a skip where the tests run without the repository around them (an sdist's
     tests against the installed package): its test data are the repository's."""

@@ -5,10 +5,11 @@ import subprocess
 import sys
 
 import numpy as np
-import pyarrow.parquet as pq
 import pytest
 
-from conftest import REPO
+from conftest import REPO, oracle
+
+pq = oracle("pyarrow.parquet")
 
 EXAMPLE = REPO / "examples" / "constellation.py"
 pytestmark = pytest.mark.skipif(not EXAMPLE.exists(), reason=f"{EXAMPLE} is not here: the repository's (scripts/test runs these)")

@@ -7,11 +7,12 @@ import pathlib
 
 import numpy as np
 import pytest
-from sgp4 import omm
-from sgp4.api import Satrec
 
 import dipole
-from conftest import REPO, read_csv, run_app
+from conftest import REPO, oracle, read_csv, run_app
+
+Satrec = oracle("sgp4.api").Satrec
+omm = oracle("sgp4.omm")
 
 DATA = REPO / "tests/data"
 pytestmark = pytest.mark.skipif(not DATA.exists(), reason=f"{DATA} is not here: the repository's (scripts/test runs these)")

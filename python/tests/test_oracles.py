@@ -3,12 +3,14 @@ row-filling code): ppigrf (IGRF-14 in pure Python), pygeomag (WMM2025 in pure Py
 (ERFA: GCRF -> ITRF, WGS84 geodetic coordinates) and the sgp4 package (test_tle.py)."""
 import datetime
 
-import erfa
 import numpy as np
-import ppigrf
 import pytest
 
 import dipole
+from conftest import oracle
+
+erfa = oracle("erfa")
+ppigrf = oracle("ppigrf")
 
 # IGRF-14's epochs: at an epoch, every implementation's decimal-year convention gives the
 # epoch's own coefficients, so the comparison is of the syntheses alone.

@@ -2,9 +2,11 @@
 python3-sgp4): an independent implementation of the same published algorithm."""
 import numpy as np
 import pytest
-from sgp4.api import Satrec
 
 import dipole
+from conftest import oracle
+
+Satrec = oracle("sgp4.api").Satrec
 
 SETS = {
     # ISS (the sgp4 package's own example), near-Earth SGP4
