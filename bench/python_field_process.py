@@ -14,7 +14,7 @@ on a shared machine the thread ratio is bounded by the cores that are free).
   digits) in a file on its standard input, its output to /dev/null; wall time of the process
   (start, parsing, the batch, formatting). Target: dipole.field >= 3x faster per point.
 - the binding's own cost: dipole.field's time less the batch's own time on the same arrays
-  (dipole._core._kernel_seconds: the evaluator's field_NED_years timed inside C++, the code
+  (dipole._core.kernel_seconds: the evaluator's field_NED_years timed inside C++, the code
   dipole.field runs), per point. Target: < 30 ns.
 - threads: two Python threads each calling dipole.field on its own 1e6 points against one
   thread doing one call: throughput ratio 2 t1 / t2. Target: >= 1.7 (the GIL is released).
@@ -87,7 +87,7 @@ def main():
         rounds = {"field": [], "kernel": [], "process": [], "one_thread": [], "two_threads": []}
         for _ in range(a.repeat):  # interleaved, so that a change of load hits all alike
             rounds["field"].append(timed(lambda: dipole.field("igrf", *p, geodetic=True)))
-            rounds["kernel"].append(dipole._core._kernel_seconds(*flat, True))
+            rounds["kernel"].append(dipole._core.kernel_seconds(*flat, True))
 
             def process():
                 with open(csv_path) as stdin, open(os.devnull, "w") as sink:

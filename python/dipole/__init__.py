@@ -385,7 +385,7 @@ class Magnetometer:
                  matrix: Optional[ArrayLike] = None, mount: Optional[ArrayLike] = None,
                  lsb: Optional[float] = None, range: Optional[float] = None,  # noqa: A002
                  seed: int = 1) -> None:
-        a = _core._MagnetometerArgs()
+        a = _core.MagnetometerArgs()
         a.noise_density = _real_in("noise_density", noise_density, 0.0, 1e-3)
         a.bias = _finite_list("bias", bias, (3,))
         a.matrix = _finite_list("matrix", matrix, (3, 3), (9,))

@@ -669,7 +669,8 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   double step = 1.0;
   if (src.gp) {
     const auto elements = dipole::sgp4_elements_of(*src.gp);
-    if (!elements.ok()) value_error(std::string("elements: ") + dipole::message(elements.error).text);
+    if (!elements.ok())
+      value_error(std::string("elements: ") + dipole::message(elements.error).text);
     sgp4.emplace(elements.value);
     origin = dipole::instant_of(src.gp->epoch);
     const std::int64_t* ns = unix_ns.data();
@@ -940,7 +941,8 @@ dipole::gp_elements gp_of_tle(const std::string& line1, const std::string& line2
     value_error("line" + std::to_string(te.line) + ", column " + std::to_string(te.column) + ": " +
                 dipole::to_string(te.problem));
   const auto start = dipole::sgp4_elements_of(elements);
-  if (!start.ok()) value_error(std::string("line1, column 63: ") + dipole::message(start.error).text);
+  if (!start.ok())
+    value_error(std::string("line1, column 63: ") + dipole::message(start.error).text);
   return elements;
 }
 
@@ -1033,7 +1035,7 @@ NB_MODULE(_core, m) {
                "', days=" + std::to_string(e.table->entries.size()) + ")";
       });
   m.def("load_eop", &load_eop, nb::arg("path"));
-  nb::class_<magnetometer_args>(m, "_MagnetometerArgs")
+  nb::class_<magnetometer_args>(m, "MagnetometerArgs")
       .def(nb::init<>())
       .def_rw("noise_density", &magnetometer_args::noise_density)
       .def_rw("bias", &magnetometer_args::bias)
@@ -1063,7 +1065,7 @@ NB_MODULE(_core, m) {
         nb::arg("max_degree").none(),
         "(the gradient dB_i/ds_k [T/m] in each point's NED basis as (N, 3, 3), the number of "
         "points after the warning year), as dipole-field --gradient. GIL released.");
-  m.def("_kernel_seconds", &kernel_seconds, nb::arg("year"), nb::arg("radius_km"),
+  m.def("kernel_seconds", &kernel_seconds, nb::arg("year"), nb::arg("radius_km"),
         nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"));
   m.def("decimal_year", &decimal_year, nb::arg("unix_ns"), nb::arg("name"));
   m.def("gp_of_tle", &gp_of_tle, nb::arg("line1"), nb::arg("line2"));

@@ -2,7 +2,6 @@
 import datetime
 
 import numpy as np
-import pandas as pd
 import pytest
 
 import dipole
@@ -106,6 +105,7 @@ def test_durations_are_converted_by_their_unit():
     ns = np.array([1, 1_500_000_001, -7], dtype="timedelta64[ns]")
     # Whole nanoseconds over 1e9, each rounded once (exact integers in a double here).
     assert np.array_equal(dipole.orbit_field(ns), dipole.orbit_field(np.array([1, 1500000001, -7]) / 1e9))
+    pd = pytest.importorskip("pandas")
     assert np.array_equal(dipole.orbit_field(pd.to_timedelta([90], unit="min")), ref[None])
     with pytest.raises(TypeError, match="^t_s: a time"):
         dipole.orbit_field(np.datetime64("2025-01-01"))  # was read as 20089 s
