@@ -84,7 +84,8 @@ def main():
         assert np.array_equal(ours[:1000, :3] * 1e9, cli), "dipole.field differs from the app"
 
         flat = [np.ascontiguousarray(x) for x in p]
-        rounds = {"field": [], "kernel": [], "process": [], "one_thread": [], "two_threads": []}
+        rounds = {"field": [], "kernel": [], "process": [], "one_thread": [], "two_threads": [],
+                  "parallelism": []}
         for _ in range(a.repeat):  # interleaved, so that a change of load hits all alike
             rounds["field"].append(timed(lambda: dipole.field("igrf", *p, geodetic=True)))
             rounds["kernel"].append(dipole._core.kernel_seconds(*flat, True))
@@ -103,7 +104,11 @@ def main():
                     t.start()
                 for t in ts:
                     t.join()
+            c0 = time.process_time()
             rounds["two_threads"].append(timed(two))
+            # The process' CPU time over the wall time of the two threads: 2 where both ran in
+            # parallel the whole time (the GIL released), 1 where they took turns.
+            rounds["parallelism"].append((time.process_time() - c0,) * 2)
     finally:
         os.unlink(csv_path)
     wall = {k: statistics.median(w for w, _ in v) for k, v in rounds.items()}
@@ -125,7 +130,9 @@ def main():
           f"{ns(cpu['field'] - cpu['kernel']):.1f} CPU (target < 30)")
     print(f"two threads / one thread throughput: "
           f"{2 * wall['one_thread'] / wall['two_threads']:.2f}x (target >= 1.7; one "
-          f"{wall['one_thread']:.3f} s, two {wall['two_threads']:.3f} s wall)")
+          f"{wall['one_thread']:.3f} s, two {wall['two_threads']:.3f} s wall); process CPU "
+          f"over wall during the two threads: {wall['parallelism'] / wall['two_threads']:.2f} "
+          "(2: in parallel throughout)")
 
 
 if __name__ == "__main__":
