@@ -718,6 +718,11 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   }
   if (predicted_any)
     notes.push_back("eop " + eop->path + ": the last samples use predicted values (flag P)");
+  // As dipole-track: a last sample after the built-in leap-second table's expiry is warned of.
+  if (const std::string w =
+          io::leap_second_expiry_warning(dipole::utc_from_tai(when_of(rows - 1).s, 0.0).mjd);
+      !w.empty())
+    notes.push_back(w);
 
   // The attitude and the magnetometer.
   std::optional<dipole::attitude_source<double>> attitude;

@@ -278,3 +278,14 @@ def test_predicted_eop_values_are_reported():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         dipole.Ephemeris(utc - np.timedelta64(400, "D"), r, v, frame="gcrf").track(eop=EOP_FILE)
+
+
+def test_times_after_the_leap_second_tables_expiry_warn():
+    # The built-in table expires 2027-06-28 (IERS Bulletin C 72): dipole-track warns, so do we.
+    utc, r, v = circular_states(2, 10.0, start="2027-08-01T00:00")
+    with pytest.warns(UserWarning, match="2027-08-01 is on or after 2027-06-28, the expiry of "
+                                         "the leap-second table"):
+        dipole.Ephemeris(utc, r, v, frame="gcrf").track()
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        dipole.Ephemeris(utc - np.timedelta64(60, "D"), r, v, frame="gcrf").track()
