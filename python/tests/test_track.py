@@ -63,6 +63,8 @@ def assert_same_bytes(got, expected):
     assert got.dtype == expected.dtype  # names, order, <M8[us] and <f8
     assert got.shape == expected.shape
     assert got.tobytes() == expected.tobytes()  # every double, bit for bit
+    for name in got.dtype.names[1:]:  # and numbers, not NaN on both sides
+        assert not np.isnan(got[name]).any(), name
 
 
 SENSOR = dict(bias=[1e-6, -2e-6, 3e-7], matrix=[[1.01, 0.002, 0.0], [0.0, 0.99, -0.003],
