@@ -107,7 +107,9 @@ using dipole::io::ephemeris;
 
 using dipole::tai_seconds;
 tai_seconds instant_at(const ephemeris& eph, double t) { return dipole::offset_by(eph.origin, t); }
-std::string text_of(const tai_seconds& i) { return dipole::io::utc_text_us(i); }
+std::string text_of(const tai_seconds& i, const dipole::leap_second_table& table) {
+  return dipole::io::utc_text_us(i, table);
+}
 
 /// The requested samples: the file's epochs (refs) or a regular grid.
 struct sample_plan {
@@ -144,8 +146,8 @@ std::string spans_text(const ephemeris& eph) {
   std::string out;
   for (std::size_t s = 0; s < eph.segments.size(); ++s) {
     if (s) out += ", ";
-    out += text_of(dipole::split(eph.segments[s].useable_start)) + " to " +
-           text_of(dipole::split(eph.segments[s].useable_stop));
+    out += text_of(dipole::split(eph.segments[s].useable_start), eph.leap_seconds) + " to " +
+           text_of(dipole::split(eph.segments[s].useable_stop), eph.leap_seconds);
   }
   return out;
 }
@@ -201,8 +203,8 @@ struct run_context {
   }
 };
 
-dipole::julian_date utc_jd(const tai_seconds& when) {
-  return dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
+dipole::julian_date utc_jd(const tai_seconds& when, const dipole::leap_second_table& table) {
+  return dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction, table), table);
 }
 
 /// The state of the ephemeris at t (exact at its own epochs, else interpolated).
@@ -219,14 +221,15 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
       v = dipole::Vector3<double>(x[3], x[4], x[5]);
       return true;
     }
-    const dipole::sgp4_result s = dipole::io::tle_state_at(o.sgp4, *o.gp, when);
+    const dipole::sgp4_result s = dipole::io::tle_state_at(o.sgp4, *o.gp, when, c.eo.leap_seconds);
     r = s.value.position_m;
     v = s.value.velocity_m_s;
     return s.ok();
   }
   if (c.sgp4) {  // --tle: SGP4 at the grid time, TEME
     when = instant_at(c.eph, t);
-    const dipole::sgp4_result s = dipole::io::tle_state_at(*c.sgp4, c.tle->gp, when);
+    const dipole::sgp4_result s =
+        dipole::io::tle_state_at(*c.sgp4, c.tle->gp, when, c.eo.leap_seconds);
     r = s.value.position_m;
     v = s.value.velocity_m_s;
     frame = dipole::state_frame::teme;
@@ -280,8 +283,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     std::fill(row, row + values, std::nan(""));
     if (state_at(c, k, r, v, frame, when)) {
       if (c.states_only) return io::fill_tle_state_row(c.t_s(k), r, v, row);
-      const dipole::julian_date jd =
-          dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
+      const dipole::julian_date jd = utc_jd(when, c.eo.leap_seconds);
       const double t = c.time(k);
       const dipole::trajectory_field_sample<double> f =
           c.body ? sensor.body_field(model, jd, t, r, v, frame, c.rate, c.eo)
@@ -316,7 +318,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     for (std::size_t j = 0; j < n; ++j) {
       std::fill(rows + j * max_values, rows + j * max_values + values, std::nan(""));
       if (!state_at(c, k0 + std::int64_t(j), r[g], v[g], frame[g], when[j])) continue;
-      jd[g] = utc_jd(when[j]);
+      jd[g] = utc_jd(when[j], c.eo.leap_seconds);
       row_of[g++] = j;
     }
     dipole::trajectory_field_sample<double> f[chunk];
@@ -345,7 +347,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     if (const int err = npy.begin()) return err;
     auto encode_record = [&](std::int64_t k, const tai_seconds& when, const double* row, char* at) {
       if (c.objects) at = io::npy_put_int64(at, std::int64_t(c.object_of(k).gp->catalog_number));
-      at = io::npy_put_datetime64_us(at, dipole::unix_us_of(when.s, when.fraction));
+      at = io::npy_put_datetime64_us(at, dipole::unix_us_of(when.s, when.fraction, c.eo.leap_seconds));
       for (std::size_t i = 0; i < values; ++i) at = io::npy_put_float64(at, row[i]);
       return at;
     };
@@ -367,7 +369,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
       while (n > 0) *at++ = digits[--n];
       *at++ = ',';
     }
-    const std::string utc = text_of(when);
+    const std::string utc = text_of(when, c.eo.leap_seconds);
     at = std::copy(utc.begin(), utc.end(), at);
     *at++ = ',';
     return io::csv_writer::format_row(at, row, values);
@@ -380,9 +382,9 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
 /// The model, its validity at the rows `checked` (each object's first and last: decimal years
 /// increase along a grid), then the output: the header and the rows, committed at the end.
 /// The warning for a last sample on or after the leap-second table's expiry (empty before).
-std::string leap_expiry_note(const tai_seconds& last) {
+std::string leap_expiry_note(const tai_seconds& last, const dipole::leap_second_table& table) {
   const std::string w =
-      dipole::io::leap_second_expiry_warning(dipole::utc_from_tai(last.s, 0.0).mjd);
+      dipole::io::leap_second_expiry_warning(dipole::utc_from_tai(last.s, 0.0, table).mjd, table);
   return w.empty() ? w : std::string(program) + ": warning: " + w + "\n";
 }
 
@@ -405,17 +407,17 @@ int write_output(const dipole::io::app_info& info, const track_request& opt, con
     if (opt.model == io::model_kind::igrf) igrf.emplace(*series);
     if (opt.model == io::model_kind::wmm) wmm.emplace(*series);
   }
+  const dipole::leap_second_table& leap = ctx.eo.leap_seconds;
   for (std::int64_t k : checked) {
     if (ctx.states_only) break;  // no model
     const tai_seconds when = ctx.objects ? dipole::offset_by(ctx.object_of(k).origin, ctx.time(k))
                                          : instant_at(ctx.eph, ctx.time(k));
-    const dipole::utc_split u = dipole::utc_from_tai(when.s, when.fraction);
-    const dipole::sample_instant si = dipole::instant_from_utc(dipole::utc_julian_date(u), ctx.eo);
+    const dipole::sample_instant si = dipole::instant_from_utc(utc_jd(when, leap), ctx.eo);
     const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
                                             : wmm ? wmm->check(si.decimal_year)
                                                   : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
-      return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
+      return io::usage_error(info, path + ": the time " + text_of(when, leap) + " (decimal year " +
                                        io::shortest(si.decimal_year) + ") is outside the " +
                                        io::name_of(io::track_model_names, opt.model) +
                                        " model's validity, " + io::shortest(check.valid_from_year) +
@@ -455,9 +457,10 @@ struct gp_failure {
 };
 
 /// "FILE: object 987654321 (NAME): SGP4 fails at ... (... s from the epoch): ...".
-std::string gp_failure_text(const std::string& path, const gp_object& o, const gp_failure& f) {
+std::string gp_failure_text(const std::string& path, const gp_object& o, const gp_failure& f,
+                            const dipole::leap_second_table& table) {
   return path + ": object " + std::to_string(o.gp->catalog_number) + " (" +
-         dipole::io::printable(o.gp->object_name) + "): SGP4 fails at " + text_of(f.when) + " (" +
+         dipole::io::printable(o.gp->object_name) + "): SGP4 fails at " + text_of(f.when, table) + " (" +
          dipole::io::shortest(f.t) +
          " s from the epoch): " + dipole::io::sgp4_failure_text(f.error);
 }
@@ -470,7 +473,7 @@ std::string gp_failure_text(const std::string& path, const gp_object& o, const g
 /// error and the set left out (exit 2 if none is left).
 int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
                const dipole::io::track_time_text& times, const dipole::io::tle_options& tle_opt,
-               int max_degree) {
+               int max_degree, const dipole::leap_second_table& leap) {
   namespace io = dipole::io;
   const std::string& path = tle_opt.gp_path;
   if (opt.frame == track_frame::body)
@@ -484,28 +487,17 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
     return 2;
   }
   dipole::tai_instant start, stop;  // both given (input_options_error)
-  if (!io::parse_time(times.start, dipole::time_scale::utc, true, false, start, why))
+  if (!io::parse_time(times.start, dipole::time_scale::utc, true, false, start, why, leap))
     return io::usage_error(info, "--start: " + why);
-  if (!io::parse_time(times.stop, dipole::time_scale::utc, true, false, stop, why))
+  if (!io::parse_time(times.stop, dipole::time_scale::utc, true, false, stop, why, leap))
     return io::usage_error(info, "--stop: " + why);
   if (dipole::seconds_between(start, stop) < 0)
     return io::usage_error(info, "--stop is before --start; allowed: stop >= start");
-  // The Earth orientation: the constants, or --eop's series over --start to --stop.
   io::eop_table eop_table;
   dipole::earth_orientation_inputs eo;
-  if (!io::track_earth_orientation(opt, eop_table, eo, why)) {
+  if (!io::track_earth_orientation(opt, eop_table, eo, why, leap)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 2;
-  }
-  bool eop_predicted = false;
-  for (const dipole::tai_instant& at : {start, stop}) {
-    const tai_seconds when = dipole::split(at);
-    bool predicted = false;
-    if (const std::string e =
-            io::track_eop_time_error(opt, eo, utc_jd(when), text_of(when), predicted);
-        !e.empty())
-      return io::usage_error(info, e);
-    eop_predicted = eop_predicted || predicted;
   }
 
   sample_plan plan;
@@ -518,8 +510,8 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
     if (!elements.ok())  // the readers check() every set: a guard
       return io::usage_error(info, path + " line " + std::to_string(rec.line) + ": " +
                                        dipole::message(elements.error).text);
-    gp_object o{&rec.elements, dipole::sgp4(elements.value), dipole::instant_of(rec.elements.epoch),
-                0.0};
+    gp_object o{&rec.elements, dipole::sgp4(elements.value),
+                dipole::instant_of(rec.elements.epoch, leap), 0.0};
     // As a single run: the span in seconds from the epoch, inclusive of --stop where it falls
     // on the grid (to a relative 1e-9 of a step).
     o.t0 = dipole::seconds_between(o.origin, start);
@@ -532,6 +524,26 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
                                        "would differ in length; allowed: a --stop on the grid "
                                        "or clear of it");
     objects.push_back(o);
+  }
+  // The Earth orientation: the constants, or --eop's series at each set's own first and last
+  // rows (times increase; the rows are --start to the last grid time at or before --stop, each
+  // timed from its set's epoch as run_context::time does).
+  bool eop_predicted = false;
+  tai_seconds last_row{};  // the latest row of any set, for the leap-second table's expiry
+  for (const gp_object& o : objects) {
+    for (std::int64_t j : {std::int64_t(0), plan.count - 1}) {
+      const tai_seconds when = dipole::offset_by(o.origin, o.t0 + double(j) * plan.step);
+      if (when.s > last_row.s || (when.s == last_row.s && when.fraction > last_row.fraction))
+        last_row = when;
+      bool predicted = false;
+      if (const std::string e = io::track_eop_time_error(opt, eo, utc_jd(when, leap),
+                                                         text_of(when, leap), predicted);
+          !e.empty())
+        return io::usage_error(info, path + ": object " + std::to_string(o.gp->catalog_number) +
+                                         " (" + io::printable(o.gp->object_name) + "), its " +
+                                         (j == 0 ? "first" : "last") + " row: " + e);
+      eop_predicted = eop_predicted || predicted;
+    }
   }
 
   // Every time of every set, before any output; the first failure of each set, whatever the
@@ -549,7 +561,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
       for (std::int64_t j = 0; j < plan.count; ++j) {
         const double t = o.t0 + double(j) * plan.step;  // as run_context::time
         const tai_seconds when = dipole::offset_by(o.origin, t);
-        const dipole::sgp4_result s = io::tle_state_at(o.sgp4, *o.gp, when);
+        const dipole::sgp4_result s = io::tle_state_at(o.sgp4, *o.gp, when, leap);
         if (!s.ok()) {
           failures[i] = {true, t, when, s.error};
           break;
@@ -576,7 +588,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
       kept.push_back(objects[i]);
       continue;
     }
-    const std::string text = gp_failure_text(path, objects[i], failures[i]);
+    const std::string text = gp_failure_text(path, objects[i], failures[i], leap);
     if (!tle_opt.skip_failed)
       return io::usage_error(info, text +
                                        "; allowed: times where the elements propagate, or "
@@ -599,6 +611,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
   }
   ephemeris eph;  // no states: each set's SGP4 gives them
   eph.path = path;
+  eph.leap_seconds = leap;
   const io::sensor_setup no_sensor;
   run_context ctx{eph,
                   plan,
@@ -614,7 +627,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
                   &no_sensor};
   ctx.objects = &kept;
   if (eop_predicted) ctx.notes = eop_predicted_note(opt);
-  ctx.notes += leap_expiry_note(dipole::split(stop));
+  ctx.notes += leap_expiry_note(last_row, leap);
   std::vector<std::int64_t> checked;  // each set's first and last rows
   for (std::size_t i = 0; i < kept.size(); ++i)
     checked.insert(checked.end(),
@@ -652,16 +665,24 @@ int main(int argc, char** argv) {
   if (const io::request_error<io::track_field> e = opt.validate(); !e.ok())
     return io::usage_error(info, io::message(e, io::track_flag_names));
   const int max_degree = io::track_max_degree(opt);
-  if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree);
+  // The leap-second table of every UTC time of the run, read first.
+  std::string why;
+  io::leap_second_file leap_file;
+  dipole::leap_second_table leap;
+  if (!io::track_leap_seconds(opt, leap_file, leap, why)) {
+    std::fprintf(stderr, "%s: %s\n", program, why.c_str());
+    return 2;
+  }
+  if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree, leap);
 
   ephemeris eph;
-  std::string why;
   io::tle_source tle;
   const bool read_ok =
-      from_gp    ? io::read_gp_source(tle_opt.gp_path, tle_opt, tle, why)
-      : from_tle ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why)
-      : opt.oem.empty() ? io::read_csv_ephemeris(opt.ephemeris, opt.ephemeris_frame, eph, why)
-                        : io::read_oem(opt.oem, eph, why);
+      from_gp ? io::read_gp_source(tle_opt.gp_path, tle_opt, tle, why, leap)
+      : from_tle
+          ? io::read_tle_file(tle_opt.path, tle_opt.norad_given, tle_opt.norad, tle, why, leap)
+      : opt.oem.empty() ? io::read_csv_ephemeris(opt.ephemeris, opt.ephemeris_frame, eph, why, leap)
+                        : io::read_oem(opt.oem, eph, why, leap);
   if (!read_ok) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 2;
@@ -670,6 +691,7 @@ int main(int argc, char** argv) {
   if (from_tle) {  // no states: the times are seconds from the TLE epoch, any span
     eph.path = tle.path + " (catalogue number " + io::catalog_text(tle.gp.catalog_number) + ")";
     eph.origin = tle.epoch;
+    eph.leap_seconds = leap;
     sgp4.emplace(io::tle_propagator(tle));
   }
   const std::string& path = eph.path;
@@ -683,7 +705,7 @@ int main(int argc, char** argv) {
     const std::string& text = is_start ? times.start : times.stop;
     if (text.empty()) continue;
     dipole::tai_instant at;
-    if (!io::parse_time(text, dipole::time_scale::utc, true, false, at, why))
+    if (!io::parse_time(text, dipole::time_scale::utc, true, false, at, why, leap))
       return io::usage_error(info, std::string(name) + ": " + why);
     (is_start ? opt.start : opt.stop) = at;
     const double t = dipole::seconds_between(eph.origin, at);
@@ -706,16 +728,16 @@ int main(int argc, char** argv) {
       const double t = plan.time(eph, k);
       if (from_tle) {
         const tai_seconds when = instant_at(eph, t);
-        const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.gp, when);
+        const dipole::sgp4_result s = io::tle_state_at(*sgp4, tle.gp, when, leap);
         if (!s.ok())
-          return io::usage_error(info, path + ": SGP4 fails at " + text_of(when) + " (" +
+          return io::usage_error(info, path + ": SGP4 fails at " + text_of(when, leap) + " (" +
                                            io::shortest(t) +
                                            " s from the epoch): " + io::sgp4_failure_text(s.error) +
                                            "; allowed: times where the elements propagate");
         continue;
       }
       if (segment_of(eph, t) < 0)
-        return io::usage_error(info, "--step: the time " + text_of(instant_at(eph, t)) +
+        return io::usage_error(info, "--step: the time " + text_of(instant_at(eph, t), leap) +
                                          " falls in a gap between the segments of " + path + " (" +
                                          spans_text(eph) +
                                          "); allowed: times within a segment's useable span");
@@ -741,7 +763,7 @@ int main(int argc, char** argv) {
   // The Earth orientation: the constants, or --eop's series, every sample within it.
   io::eop_table eop_table;
   dipole::earth_orientation_inputs eo;
-  if (!io::track_earth_orientation(opt, eop_table, eo, why)) {
+  if (!io::track_earth_orientation(opt, eop_table, eo, why, leap)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
     return 2;
   }
@@ -749,8 +771,8 @@ int main(int argc, char** argv) {
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {  // times increase: the two ends
     const tai_seconds when = instant_at(eph, plan.time(eph, k));
     bool predicted = false;
-    if (const std::string e =
-            io::track_eop_time_error(opt, eo, utc_jd(when), text_of(when), predicted);
+    if (const std::string e = io::track_eop_time_error(opt, eo, utc_jd(when, leap),
+                                                       text_of(when, leap), predicted);
         !e.empty())
       return io::usage_error(info, e);
     eop_predicted = eop_predicted || predicted;
@@ -793,8 +815,8 @@ int main(int argc, char** argv) {
                   body,
                   &sensor};
   if (eop_predicted) ctx.notes = eop_predicted_note(opt);
-  // The last sample after the built-in leap-second table's expiry: a warning (times increase).
-  ctx.notes += leap_expiry_note(instant_at(eph, plan.time(eph, plan.count - 1)));
+  // The last sample on or after the leap-second table's expiry: a warning (times increase).
+  ctx.notes += leap_expiry_note(instant_at(eph, plan.time(eph, plan.count - 1)), leap);
 
   return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree);
 }

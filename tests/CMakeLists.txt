@@ -444,6 +444,8 @@ if(_dipole_have_apps)
   # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;
   # a set that decays mid-grid, --skip-failed, the conflicts.
   dipole_add_catch_test(test_dipole_track_gp_all test_dipole_track_gp_all.cpp AREA test_tools)
+  # --leap-seconds: a fictitious leap second's 23:59:60 row, t_s and decimal year by hand.
+  dipole_add_catch_test(test_dipole_track_leap test_dipole_track_leap.cpp AREA test_tools)
 endif()
 # The plot script draws its PNG from its own day-long ISS-like ephemeris.
 if(TARGET dipole-track AND DIPOLE_GNUPLOT)

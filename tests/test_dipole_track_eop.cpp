@@ -299,3 +299,40 @@ TEST_CASE("dipole-track --gp --all --eop: each set's rows are its --norad run's 
   CHECK(outside.err.find("the time 2027-03-01T00:00:00.000000Z is outside its "
                          "Earth-orientation series") != std::string::npos);
 }
+
+TEST_CASE("dipole-track --gp --all --eop: the span is checked at each set's own rows",
+          "[track][eop]") {
+  // The finals file ends at MJD 61436 (2027-01-31), its own midnight inside. The grid from
+  // 2027-01-30T23:58:00 every 100 s: 23:58:00, 23:59:40, then 2027-01-31T00:01:20 (by hand).
+  const std::string gp = std::string(DIPOLE_TEST_DATA_DIR) + "/gp_omm.csv";
+  auto run = [&](const std::string& stop, const std::string& out_path) {
+    return track({"--gp", gp, "--all", "--start", "2027-01-30T23:58:00Z", "--stop", stop,
+                  "--step", "100", "--eop", finals_2000a, "--skip-failed", "--output", out_path});
+  };
+  dipole::test::temp_file out("eop-gp-all");
+  // --stop 00:00:30 is past the series, but the last row, 23:59:40, is within it: accepted.
+  const auto inside = run("2027-01-31T00:00:30Z", out.path);
+  INFO(inside.err);
+  REQUIRE(inside.status == 0);
+  const std::vector<std::string> lines = dipole::test::lines_of(dipole::test::slurp(out.path));
+  REQUIRE(lines.size() > 2);
+  CHECK(lines.back().find(",2027-01-30T23:59:40.000000Z,") != std::string::npos);
+  // --stop 00:01:30: the last row, 00:01:20, is past the series: refused, naming that row and
+  // the set (the file's first, 69991), exit 2, one line, no output file.
+  const std::string refused_path = out.path + ".refused";
+  const auto outside = run("2027-01-31T00:01:30Z", refused_path);
+  CHECK(outside.status == 2);
+  CHECK(std::count(outside.err.begin(), outside.err.end(), '\n') == 1);
+  CHECK(outside.err.find(gp + ": object 69991 (DIPOLE TEST LEO), its last row: --eop " +
+                         finals_2000a +
+                         ": the time 2027-01-31T00:01:20.000000Z is outside its "
+                         "Earth-orientation series, MJD 48622 to 61436") != std::string::npos);
+  struct stat st;
+  CHECK(stat(refused_path.c_str(), &st) != 0);
+  // And at the start: a first row before 1992-01-01, the series' first day.
+  const auto early = track({"--gp", gp, "--all", "--start", "1991-12-31T23:59:00Z", "--stop",
+                            "1992-01-01T00:01:00Z", "--step", "60", "--eop", finals_2000a});
+  CHECK(early.status == 2);
+  CHECK(early.err.find("object 69991 (DIPOLE TEST LEO), its first row: --eop " + finals_2000a +
+                       ": the time 1991-12-31T23:59:00.000000Z is outside") != std::string::npos);
+}

@@ -293,3 +293,97 @@ TEST_CASE("eop reader: malformed C04 and CelesTrak lines, and days before 1972",
   CHECK(refusal(h + row + "\n" + row + "\n", file)
             .find("line 3 column 12: MJD 57700 does not follow") != std::string::npos);
 }
+
+TEST_CASE("eop reader: the EOP 14 C04 layout gives the same days as the 20 C04 file", "[eop]") {
+  // eopc04_14_2016_2017.txt holds EOP 20 C04's values for 2016-12-01 .. 2017-01-31 in the
+  // 14 C04 columns (gen_eopc04_14.py; the same decimal text): the same doubles, day by day.
+  const dipole::io::eop_table t = read(data_dir + "/eopc04_14_2016_2017.txt");
+  CHECK(t.format == dipole::io::eop_format::iers_c04_14);
+  CHECK(t.predicted_from == t.entries.size());  // final values
+  REQUIRE(t.entries.size() == 62);              // 31 + 31 days
+  const dipole::io::eop_table c20 = read(c04_path);
+  std::size_t k20 = 0;
+  for (const dipole::eop_entry& e : t.entries) {
+    while (k20 < c20.entries.size() && c20.entries[k20].mjd < e.mjd) ++k20;
+    REQUIRE(k20 < c20.entries.size());
+    const dipole::eop_entry& f = c20.entries[k20];
+    INFO(e.mjd);
+    CHECK(f.mjd == e.mjd);
+    CHECK(e.dut1_s == f.dut1_s);
+    CHECK(e.xp_rad == f.xp_rad);
+    CHECK(e.yp_rad == f.yp_rad);
+    CHECK(e.dx_rad == f.dx_rad);
+    CHECK(e.dy_rad == f.dy_rad);
+    CHECK(e.lod_s == f.lod_s);
+  }
+  CHECK(t.entries.front().mjd == 57723);  // 2016-12-01
+  CHECK(t.entries.back().mjd == 57784);   // 2017-01-31
+  // The day before the leap second, by hand from the file's line "2016  12  31  57753 ...".
+  const std::string text = dipole::test::slurp(data_dir + "/eopc04_14_2016_2017.txt");
+  const std::size_t at = text.find("2016  12  31  57753");
+  REQUIRE(at != std::string::npos);
+  const std::string line = text.substr(at, 155);
+  CHECK(t.entries[30].mjd == 57753);
+  CHECK(t.entries[30].dut1_s == std::strtod(line.substr(41, 12).c_str(), nullptr));
+  CHECK(t.entries[30].xp_rad ==
+        std::strtod(line.substr(19, 11).c_str(), nullptr) * dipole::rad_per_arcsec);
+  CHECK(t.entries[30].lod_s == std::strtod(line.substr(53, 12).c_str(), nullptr));
+}
+
+TEST_CASE("eop reader: malformed EOP 14 C04 lines name the file, line and column", "[eop]") {
+  const std::vector<std::string> all =
+      dipole::test::lines_of(dipole::test::slurp(data_dir + "/eopc04_14_2016_2017.txt"));
+  std::string header;
+  std::size_t first_data = 0;
+  while (all[first_data].empty() || !(all[first_data][0] >= '0' && all[first_data][0] <= '9'))
+    header += all[first_data++] + "\n";
+  const std::string first = all[first_data], second = all[first_data + 1];
+  const std::string n1 = std::to_string(first_data + 1), n2 = std::to_string(first_data + 2);
+  REQUIRE(first.substr(0, 19) == "2016  12   1  57723");
+  const std::string name = "eopc04_14_IAU2000.62-now";
+  struct bad {
+    std::size_t column;
+    std::string text;
+    std::string said;
+  };
+  const bad cases[] = {
+      {25, "x", "column 20: x_p '   0.x29928' is not a number"},
+      {45, "?", "column 42: UT1-UTC"},
+      {60, "z", "column 54: LOD"},
+      {70, "a", "column 66: dX"},
+      {150, "#", "column 144: dY error"},
+      {19, "4", "column 1: the date 2016-12-1 is not MJD 57724"},
+      {13, "x", "column 13: MJD"},
+      {156, "9", "column 156: characters after column 155"},
+      {42, "     0.95000", "column 42: UT1-UTC 0.95 s; allowed: |UT1-UTC| < 0.9 s"},
+      {20, "   3.000000", "column 20: x_p 3 arcsec; allowed: |x_p| <= 2 arcsec"},
+  };
+  for (const bad& c : cases) {
+    std::string line = first + (c.column > first.size() ? std::string(" ") : std::string());
+    line.replace(c.column - 1, c.text.size(), c.text);
+    const std::string why = refusal(header + line + "\n", name);
+    INFO(why);
+    CHECK(why.find(name + " line " + n1 + " " + c.said) == 0);
+  }
+  // A line cut short, the days out of order, a blank line among the data.
+  CHECK(refusal(header + first.substr(0, 131) + "\n", name).find("column 132: dX error") !=
+        std::string::npos);
+  CHECK(refusal(header + second + "\n" + first + "\n", name)
+            .find(name + " line " + n2 + " column 13: MJD 57723 does not follow MJD 57724") == 0);
+  CHECK(refusal(header + first + "\n\n" + second + "\n", name)
+            .find(name + " line " + n2 + " column 1: year") == 0);
+  // The IAU 1980 file (its column header names dPsi, dEps): those columns are not dX, dY.
+  std::string iau1980 = header;
+  iau1980.replace(iau1980.find("dX        dY"), 12, "dPsi      dEps");
+  dipole::io::eop_table t;
+  std::string why;
+  REQUIRE(dipole::io::read_eop_text(iau1980 + first + "\n", name, t, why));
+  CHECK(t.format == dipole::io::eop_format::iers_c04_14);
+  CHECK(std::isnan(t.entries[0].dx_rad));
+  CHECK(std::isnan(t.entries[0].dy_rad));
+  REQUIRE(dipole::io::read_eop_text(header + first + "\n", name, t, why));
+  CHECK(t.entries[0].dx_rad == 0.000026 * dipole::rad_per_arcsec);
+  // Without the 14 C04 header, the reader refuses; the detection does not take it for one.
+  CHECK_FALSE(dipole::io::read_iers_c04_14(first + "\n", name, t, why));
+  CHECK(why.find(name + " line 1 column 1: no 'EOP (IERS) 14 C04' header") == 0);
+}

@@ -3,12 +3,14 @@
 // built-in table and its expiry; NIST's leap-seconds.list (2016, its #h verified) and a
 // fictitious one with a leap second at the end of 2027-06-30 (its #h by Python's hashlib),
 // which the core then uses; and the refusals, each naming the file, line and column.
+#include <cmath>
 #include <string>
 
 #include "dipole/instant.hpp"
 #include "dipole/io/leap_second_reader.hpp"
 #include "dipole/io/sha1.hpp"
 #include "dipole/time.hpp"
+#include "dipole/trajectory_field.hpp"
 #include "support/catch.hpp"
 #include "support/text_file.hpp"
 
@@ -120,6 +122,53 @@ TEST_CASE("leap seconds: a fictitious leap second at the end of 2027-06-30, from
   // The built-in table does not know it, and says so from 2027-06-28 on.
   CHECK(dipole::past_expiry(day, dipole::default_leap_seconds()));
   CHECK_FALSE(dipole::past_expiry(day, table));
+}
+
+TEST_CASE("leap seconds: a loaded table reaches instant_from_tai and instant_from_utc",
+          "[leap_seconds]") {
+  const dipole::io::leap_second_file f = read("leap-seconds_fictitious_2027.list");
+  dipole::earth_orientation_inputs eo;
+  eo.leap_seconds = f.table();
+  // 2027-06-30T23:59:60.5 UTC in the fictitious table: MJD 61586, second 86400.5 of a day of
+  // 86401 s, TAI - UTC 37 s then. By hand: TAI = 1972-01-01 + (61586 - 41317) days + 86400.5 +
+  // 37 s; TT = TAI + 32.184 s; the decimal year 2027 + (180 + 86400.5 / 86401) / 365
+  // (2027-06-30 is day 181, 180 whole days after 1 January).
+  const long mjd = dipole::mjd_from_date(2027, 6, 30);
+  REQUIRE(mjd == 61586);
+  const dipole::tai_instant t{std::int64_t(61586 - 41317) * 86400 + 86400 + 37,
+                              dipole::ps_per_s / 2};
+  const dipole::sample_instant a = dipole::instant_from_tai(t, eo);
+  REQUIRE(a.ok());
+  CHECK(a.decimal_year == 2027.0 + (180.0 + 86400.5 / 86401.0) / 365.0);
+  // TT as a two-part date from 0 h UTC of the day: (86400.5 + 37 + 32.184) / 86400 days on.
+  CHECK(a.tt.jd1 == 2400000.5 + 61586.0);
+  // jd2 near 1: the day-length division and product, the TAI sum and the TT addition, one
+  // rounding each (4 ulps of 1.0, 2.2e-16 each).
+  CHECK(std::fabs(a.tt.jd2 - (86400.5 + 37.0 + 32.184) / 86400.0) <= 4.0 * 2.3e-16);
+  // The same instant as its UTC Julian date in that table.
+  const dipole::sample_instant b =
+      dipole::instant_from_utc({2400000.5 + 61586.0, 86400.5 / 86401.0}, eo);
+  REQUIRE(b.ok());
+  CHECK(b.decimal_year == a.decimal_year);
+  // The built-in table has no such second: the same TAI instant is 2027-07-01T00:00:00.5 UTC
+  // (TAI - UTC 37 s, no leap second), i.e. day 182 + 0.5 s, and it is past that table's expiry.
+  dipole::earth_orientation_inputs built_in;
+  const dipole::sample_instant c = dipole::instant_from_tai(t, built_in);
+  CHECK(c.error.problem == dipole::time_problem::past_table_expiry);
+  CHECK(c.error.value == 61584.0);  // 2027-06-28, the built-in table's expiry
+  built_in.allow_past_leap_second_expiry = true;
+  const dipole::sample_instant d = dipole::instant_from_tai(t, built_in);
+  REQUIRE(d.ok());
+  CHECK(d.decimal_year == 2027.0 + (181.0 + 0.5 / 86400.0) / 365.0);
+  // The loaded table's own expiry, 2028-06-28 (MJD 61950): the day before is fine, that day is
+  // an error value, unless allowed.
+  const dipole::julian_date before{2400000.5 + 61949.0, 0.5}, on{2400000.5 + 61950.0, 0.0};
+  CHECK(dipole::instant_from_utc(before, eo).ok());
+  CHECK(dipole::instant_from_utc(on, eo).error.problem ==
+        dipole::time_problem::past_table_expiry);
+  CHECK(dipole::instant_from_utc(on, eo).error.value == 61950.0);
+  eo.allow_past_leap_second_expiry = true;
+  CHECK(dipole::instant_from_utc(on, eo).ok());
 }
 
 TEST_CASE("leap seconds: malformed lines name the file, line and column", "[leap_seconds]") {

@@ -343,7 +343,10 @@ TEST_CASE("instant_from_utc is utc_to_tt, utc_to_ut1 and decimal_year of the dat
   for (const julian_date& utc : dates) {
     for (const double dut1 : {0.0, -0.3, 0.8999}) {
       INFO("jd " << utc.jd1 << " + " << utc.jd2 << ", dUT1 " << dut1);
-      const dipole::sample_instant s = dipole::instant_from_utc(utc, {dut1, {}});
+      // Dates to 2040: past the built-in table's expiry, allowed here (utc_to_tt has no expiry).
+      dipole::earth_orientation_inputs eo{dut1, {}};
+      eo.allow_past_leap_second_expiry = true;
+      const dipole::sample_instant s = dipole::instant_from_utc(utc, eo);
       const auto tt = dipole::utc_to_tt(utc);
       const auto ut1 = dipole::utc_to_ut1(utc, dut1);
       const auto year = dipole::decimal_year(utc);

@@ -64,8 +64,11 @@ TEST_CASE("instant_from_tai gives instant_from_utc's values of the instant's dat
   for (const double dut1 : {0.0, -0.4, 0.8999}) {
     std::size_t mismatches = 0;
     for (const tai_instant& t : ts) {
-      const sample_instant a = instant_from_tai(t, {dut1, {}});
-      const sample_instant b = instant_from_utc(date_of(t), {dut1, {}});
+      // Instants to 2040: past the built-in table's expiry, allowed (compared, not refused).
+      earth_orientation_inputs eo{dut1, {}};
+      eo.allow_past_leap_second_expiry = true;
+      const sample_instant a = instant_from_tai(t, eo);
+      const sample_instant b = instant_from_utc(date_of(t), eo);
       REQUIRE(a.ok() == b.ok());
       if (!same(a.tt, b.tt) || !same(a.ut1, b.ut1) || !(a.decimal_year == b.decimal_year))
         ++mismatches;
@@ -96,7 +99,8 @@ TEMPLATE_TEST_CASE("field_along_trajectory at an instant is the sample at its da
   const auto series = std::make_unique<igrf_series<S>>(13);  // ~250 KB: not on the stack
   const trajectory_igrf_model<S> igrf(*series);
   const trajectory_dipole_model<S> dipole_model;
-  const earth_orientation_inputs eo{0.2, {1e-6, -2e-6}};
+  earth_orientation_inputs eo{0.2, {1e-6, -2e-6}};
+  eo.allow_past_leap_second_expiry = true;  // instants to 2040 (instants())
   const Vector3<S> r(S(6.5e6), S(1.2e6), S(2.1e6)), v(S(-1.5e3), S(6.9e3), S(2.4e3));
   const field_frame outs[] = {field_frame::gcrf, field_frame::teme, field_frame::itrf,
                               field_frame::ned, field_frame::orbit};

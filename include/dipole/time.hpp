@@ -130,7 +130,8 @@ enum class time_problem : unsigned char {
   dut1_too_large,     ///< |dUT1| >= 0.9 s
   table_not_ordered,  ///< leap-second entries not in increasing date order, or empty
   table_bad_step,     ///< consecutive TAI-UTC values differ by other than +-1 s
-  table_bad_start     ///< the table does not start at 1972-01-01 with TAI-UTC = 10 s
+  table_bad_start,    ///< the table does not start at 1972-01-01 with TAI-UTC = 10 s
+  past_table_expiry   ///< a UTC day on or after the table's expiry (value: the expiry's MJD)
 };
 
 /// The error value: ok(), or the field, the reason and the offending value.
@@ -180,6 +181,9 @@ constexpr const char* to_string(time_problem p) noexcept {
       return "must list entries in increasing date order (and not be empty)";
     case time_problem::table_bad_step: return "must change TAI-UTC by +-1 s per entry";
     case time_problem::table_bad_start: return "must start with 1972-01 and TAI-UTC = 10 s";
+    case time_problem::past_table_expiry:
+      return "must be before the leap-second table's expiry (a leap second announced since is "
+             "not in it)";
   }
   return "unknown";
 }

@@ -55,11 +55,18 @@ enum class field_frame : unsigned char { gcrf, teme, itrf, ned, orbit };
 /// The Earth-orientation inputs: dUT1 = UT1 - UTC [s] (|dUT1| < 0.9 s) and polar motion as
 /// constants, or a series of the IERS's values (dipole/eop_series.hpp, validated by the
 /// caller), interpolated at each sample, with its celestial-pole offsets where it has them. A
-/// series that is not empty replaces the constants.
+/// series that is not empty replaces the constants. The leap-second table turns each UTC time
+/// into TAI (and gives its decimal year): the built-in one, or one read at run time (it views
+/// the caller's entries, which must outlive the inputs, as the series does). A UTC day on or
+/// after the table's expiry (past_expiry, dipole/time.hpp) is an error value
+/// (time_problem::past_table_expiry), unless the caller allows it (a program that warns
+/// instead, as dipole-track does: the table may then miss a leap second announced since).
 struct earth_orientation_inputs {
   double dut1_s = 0.0;
   polar_motion pm{};
   eop_series series{};
+  leap_second_table leap_seconds = default_leap_seconds();
+  bool allow_past_leap_second_expiry = false;
 };
 
 /// Why a sample has no field.
@@ -135,6 +142,10 @@ inline sample_instant sample_instant_of_split(const utc_day_seconds& s,
                                               const earth_orientation_inputs& eo,
                                               const leap_second_table& table) noexcept {
   sample_instant out;
+  if (!eo.allow_past_leap_second_expiry && past_expiry(s.mjd, table))
+    return out.error = {time_field::julian_date, time_problem::past_table_expiry,
+                        double(table.expires_mjd)},
+           out;
   double dut1_s = eo.dut1_s;
   out.pm = eo.pm;
   if (eo.series.size > 0) {
@@ -152,12 +163,13 @@ inline sample_instant sample_instant_of_split(const utc_day_seconds& s,
 }
 }  // namespace detail
 
-/// utc_to_tt, utc_to_ut1 and decimal_year of utc (the same values and the same first error: the
-/// date's, then dUT1's, or the series'), from one split of the date into its UTC day and
-/// seconds; dUT1, polar motion and dX, dY from eo's series where it has one.
+/// utc_to_tt, utc_to_ut1 and decimal_year of utc with eo's leap-second table (the same values
+/// and the same first error: the date's, the table's expiry, then dUT1's, or the series'), from
+/// one split of the date into its UTC day and seconds; dUT1, polar motion and dX, dY from eo's
+/// series where it has one.
 inline sample_instant instant_from_utc(const julian_date& utc,
                                        const earth_orientation_inputs& eo) noexcept {
-  const leap_second_table table = default_leap_seconds();
+  const leap_second_table& table = eo.leap_seconds;
   const time_result<detail::utc_day_seconds> s = detail::split_utc(utc, table);
   if (!s.ok()) {
     sample_instant out;
@@ -175,7 +187,7 @@ inline sample_instant instant_from_utc(const julian_date& utc,
 /// dates split_utc takes, goes through the date to get its error.
 inline sample_instant instant_from_tai(const tai_instant& t,
                                        const earth_orientation_inputs& eo) noexcept {
-  const leap_second_table table = default_leap_seconds();
+  const leap_second_table& table = eo.leap_seconds;
   const utc_split u = utc_from_tai(t.s, double(t.ps) * 1e-12, table);
   const double mjd_limit = 3.0e6;  // split_utc's: day numbers beyond year 9999 are refused
   if (!detail::check_table_usable(table).ok() || u.mjd < first_table_mjd(table) ||

@@ -14,6 +14,12 @@
 //   - IERS EOP 20 C04 (eopc04.1962-now, "EOP (IERS) 20 C04" in its '#' header): the fixed
 //     columns of its ReadMe: date and hour (1-16), MJD (17-26), x_p, y_p (27-50 arcsec),
 //     UT1 - UTC (51-62 s), dX, dY (63-86 arcsec), LOD (111-122 s). Final values: none predicted.
+//   - IERS EOP 14 C04 (eopc04_14_IAU2000.62-now, eopc04_14.62-now; "EOP (IERS) 14 C04" in the
+//     header before the first data line, which is text or '#' lines): the columns of its
+//     FORMAT(3(I4),I7,2(F11.6),2(F12.7),2(F11.6),2(F11.6),2(F11.7),2(F12.6)): year, month, day
+//     (1-12), MJD (13-19), x_p, y_p (20-41 arcsec), UT1 - UTC (42-53 s), LOD (54-65 s), dX, dY
+//     (66-87 arcsec; dPsi, dEps of IAU 1980 in eopc04_14.62-now, whose column header says so:
+//     then they are not read), then their six errors (88-155). Final values: none predicted.
 //   - CelesTrak's EOP-All.csv: the header DATE,MJD,X,Y,UT1-UTC,LOD,DPSI,DEPS,DX,DY,DAT,DATA_TYPE,
 //     then one day a line: X, Y, DX, DY in arcsec, UT1-UTC and LOD in s, DAT = TAI - UTC [s]
 //     (checked against the leap-second table: a file that knows a newer leap second is refused),
@@ -34,13 +40,14 @@
 namespace dipole::io {
 
 /// The formats read_eop_text tells apart.
-enum class eop_format : unsigned char { iers_finals, iers_c04, celestrak_csv };
+enum class eop_format : unsigned char { iers_finals, iers_c04, celestrak_csv, iers_c04_14 };
 
 constexpr const char* to_string(eop_format f) noexcept {
   switch (f) {
     case eop_format::iers_finals: return "IERS finals";
     case eop_format::iers_c04: return "IERS EOP 20 C04";
     case eop_format::celestrak_csv: return "CelesTrak EOP CSV";
+    case eop_format::iers_c04_14: return "IERS EOP 14 C04";
   }
   return "unknown";
 }
@@ -314,6 +321,76 @@ inline bool read_iers_c04(std::string_view text, const std::string& file, eop_ta
   return ok && finish(out, file, why);
 }
 
+namespace eop_detail {
+/// The header of an EOP 14 C04 text: the lines before its first data line (one that starts
+/// with a digit, the year).
+inline std::string_view c04_14_header(std::string_view text) noexcept {
+  std::size_t at = 0;
+  while (at < text.size() && !(text[at] >= '0' && text[at] <= '9')) {
+    const std::size_t nl = text.find('\n', at);
+    if (nl == text.npos) return text;
+    at = nl + 1;
+  }
+  return text.substr(0, at);
+}
+}  // namespace eop_detail
+
+/// The IERS EOP 14 C04 format (see the top of this file): dX, dY read unless the column header
+/// names dPsi, dEps (the IAU 1980 file).
+inline bool read_iers_c04_14(std::string_view text, const std::string& file, eop_table& out,
+                             std::string& why) {
+  using namespace eop_detail;
+  out = eop_table{};
+  out.format = eop_format::iers_c04_14;
+  const std::string_view header = c04_14_header(text);
+  if (!contains(header, "14 C04"))
+    return fail(why, file, 1, 1, "no 'EOP (IERS) 14 C04' header before the first data line",
+                "the header of eopc04_14_IAU2000.62-now");
+  const bool dxdy = !contains(header, "dPsi");
+  bool data = false;
+  const bool ok = for_each_line(text, [&](std::string_view line, std::size_t n) {
+    if (!data && (line.empty() || !(line[0] >= '0' && line[0] <= '9'))) return true;  // header
+    data = true;
+    line_reader r{line, file, n, why};
+    std::int64_t yr = 0, mo = 0, dy = 0, mjd = 0;
+    if (!r.integer(1, 4, "year", yr) || !r.integer(5, 8, "month", mo) ||
+        !r.integer(9, 12, "day", dy) || !r.integer(13, 19, "MJD", mjd))
+      return false;
+    if (yr < 1900 || yr > 9999)
+      return fail(why, file, n, 1, "year " + std::to_string(yr), "1900 to 9999");
+    if (mo < 1 || mo > 12 || dy < 1 || dy > dipole::days_in_month(int(yr), int(mo)) ||
+        dipole::mjd_from_date(int(yr), int(mo), int(dy)) != mjd)
+      return fail(why, file, n, 1,
+                  "the date " + std::to_string(yr) + "-" + std::to_string(mo) + "-" +
+                      std::to_string(dy) + " is not MJD " + std::to_string(mjd),
+                  "the calendar date of the line's MJD");
+    dipole::eop_entry e;
+    e.mjd = long(mjd);
+    double x_as = 0, y_as = 0, lod = 0, n0 = 0, n1 = 0, err = 0;  // arcsec, s
+    if (!r.real(20, 30, "x_p", false, x_as) || !r.real(31, 41, "y_p", false, y_as) ||
+        !r.real(42, 53, "UT1-UTC", false, e.dut1_s) || !r.real(54, 65, "LOD", false, lod) ||
+        !r.real(66, 76, dxdy ? "dX" : "dPsi", false, n0) ||
+        !r.real(77, 87, dxdy ? "dY" : "dEps", false, n1) ||
+        !r.real(88, 98, "x_p error", false, err) || !r.real(99, 109, "y_p error", false, err) ||
+        !r.real(110, 120, "UT1-UTC error", false, err) ||
+        !r.real(121, 131, "LOD error", false, err) ||
+        !r.real(132, 143, dxdy ? "dX error" : "dPsi error", false, err) ||
+        !r.real(144, 155, dxdy ? "dY error" : "dEps error", false, err))
+      return false;
+    if (line.size() > 155 && !blank(columns(line, 156, line.size())))
+      return fail(why, file, n, 156, "characters after column 155", "nothing there");
+    e.xp_rad = x_as * dipole::rad_per_arcsec;
+    e.yp_rad = y_as * dipole::rad_per_arcsec;
+    e.lod_s = lod;
+    if (dxdy) {
+      e.dx_rad = n0 * dipole::rad_per_arcsec;
+      e.dy_rad = n1 * dipole::rad_per_arcsec;
+    }
+    return append(out, e, file, n, {13, 20, 31, 42}, why);
+  });
+  return ok && finish(out, file, why);
+}
+
 /// CelesTrak's EOP CSV (see the top of this file); DAT checked against `table`.
 inline bool read_celestrak_eop_csv(
     std::string_view text, const std::string& file, eop_table& out, std::string& why,
@@ -400,8 +477,9 @@ inline bool read_celestrak_eop_csv(
 }
 
 /// The format of a text: CelesTrak's CSV if it starts with "DATE,MJD,", EOP 20 C04 if it
-/// starts with a '#' header that names "20 C04", IERS finals if its first line has the finals
-/// layout (cols 1-6 the date, col 7 blank, an MJD with its '.' in col 13).
+/// starts with a '#' header that names "20 C04", EOP 14 C04 if the lines before its first data
+/// line (one starting with a digit) name "14 C04", IERS finals if its first line has the
+/// finals layout (cols 1-6 the date, col 7 blank, an MJD with its '.' in col 13).
 inline bool detect_eop_format(std::string_view text, const std::string& file, eop_format& out,
                               std::string& why) {
   using namespace eop_detail;
@@ -422,21 +500,27 @@ inline bool detect_eop_format(std::string_view text, const std::string& file, eo
       return true;
     }
   }
+  if (contains(c04_14_header(text), "14 C04")) {
+    out = eop_format::iers_c04_14;
+    return true;
+  }
   if (first.size() >= 15 && first[6] == ' ' && first[12] == '.') {
     out = eop_format::iers_finals;
     return true;
   }
   why = file +
         ": not an Earth-orientation file this reader knows; allowed: IERS finals "
-        "(finals2000A.all, .data, .daily, finals.all), IERS EOP 20 C04 (eopc04...), CelesTrak "
-        "EOP-All.csv";
+        "(finals2000A.all, .data, .daily, finals.all), IERS EOP 20 C04 (eopc04.1962-now), IERS "
+        "EOP 14 C04 (eopc04_14_IAU2000.62-now), CelesTrak EOP-All.csv";
   return false;
 }
 
 /// A text's series, its format detected (`file` names it in messages and, for the finals
-/// format, says whether columns 98-125 are dX, dY: a name with "2000A").
+/// format, says whether columns 98-125 are dX, dY: a name with "2000A"); a TAI - UTC column
+/// (CelesTrak's) is checked against `table`.
 inline bool read_eop_text(std::string_view text, const std::string& file, eop_table& out,
-                          std::string& why) {
+                          std::string& why,
+                          const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   eop_format f{};
   if (!detect_eop_format(text, file, f, why)) return false;
   switch (f) {
@@ -446,15 +530,17 @@ inline bool read_eop_text(std::string_view text, const std::string& file, eop_ta
       return read_iers_finals(text, file, eop_detail::contains(base, "2000A"), out, why);
     }
     case eop_format::iers_c04: return read_iers_c04(text, file, out, why);
-    case eop_format::celestrak_csv: return read_celestrak_eop_csv(text, file, out, why);
+    case eop_format::iers_c04_14: return read_iers_c04_14(text, file, out, why);
+    case eop_format::celestrak_csv: return read_celestrak_eop_csv(text, file, out, why, table);
   }
   return false;
 }
 
 /// The same from a file.
-inline bool read_eop_file(const std::string& path, eop_table& out, std::string& why) {
+inline bool read_eop_file(const std::string& path, eop_table& out, std::string& why,
+                          const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   std::string text;
-  return read_text_file(path, text, why) && read_eop_text(text, path, out, why);
+  return read_text_file(path, text, why) && read_eop_text(text, path, out, why, table);
 }
 
 }  // namespace dipole::io

@@ -29,39 +29,54 @@ using dipole::tai_instant;
 using dipole::time_scale;
 
 /// "YYYY-MM-DDThh:mm:ss.ffffffZ" (microseconds, rounded) of a TAI instant given as whole
-/// seconds S plus a fraction in [0, 1).
-inline std::string utc_text_us(std::int64_t S, double fraction) {
+/// seconds S plus a fraction in [0, 1), in the UTC of `table` (23:59:60 in its leap seconds).
+inline std::string utc_text_us(
+    std::int64_t S, double fraction,
+    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   std::int64_t us = std::llround(fraction * 1e6);
   if (us >= 1000000) {
     us -= 1000000;
     ++S;
   }
-  const dipole::utc_fields c = dipole::civil_of(dipole::utc_from_tai(S, 0.0));
+  const dipole::utc_fields c = dipole::civil_of(dipole::utc_from_tai(S, 0.0, table));
   char buf[48];
   std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d.%06lldZ", c.year, c.month, c.day,
                 c.hour, c.minute, c.second, static_cast<long long>(us));
   return buf;
 }
-inline std::string utc_text_us(const dipole::tai_seconds& t) {
-  return utc_text_us(t.s, t.fraction);
+inline std::string utc_text_us(
+    const dipole::tai_seconds& t,
+    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
+  return utc_text_us(t.s, t.fraction, table);
 }
 
 /// Parses "YYYY-MM-DDThh:mm:ss[.fraction]" (or "YYYY-DDDThh:mm:ss[.fraction]" when allow_doy)
 /// with a final "Z" required (require_z) or optional, in time scale ts, into a TAI instant
-/// (dipole::parse_instant). On failure, `why` says what is wrong and what is allowed.
+/// (dipole::parse_instant), UTC with the leap seconds of `table`. On failure, `why` says what is
+/// wrong and what is allowed.
 inline bool parse_time(std::string_view text, time_scale ts, bool require_z, bool allow_doy,
-                       tai_instant& out, std::string& why) {
-  const dipole::instant_error e = dipole::parse_instant(text, ts, {require_z, allow_doy}, out);
+                       tai_instant& out, std::string& why,
+                       const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
+  const dipole::instant_error e =
+      dipole::parse_instant(text, ts, {require_z, allow_doy}, out, table);
   if (e.ok()) return true;
   const std::string allowed = require_z ? "an ISO 8601 UTC time YYYY-MM-DDThh:mm:ss[.fraction]Z"
                                         : "a CCSDS time YYYY-MM-DDThh:mm:ss[.fraction] or "
                                           "YYYY-DDDThh:mm:ss[.fraction]";
   // The core's words, except where the reader says more.
   std::string detail = dipole::to_string(e.problem);
-  if (e.problem == dipole::instant_problem::not_a_leap_second)
+  if (e.problem == dipole::instant_problem::not_a_leap_second) {
+    // The table's last step starts a month: its leap second ends the day before.
+    const dipole::leap_second_entry& last = table.entries[table.size - 1];
+    const dipole::calendar_date d =
+        dipole::date_from_mjd(dipole::mjd_from_date(last.year, last.month, 1) - 1);
+    char day[16];
+    std::snprintf(day, sizeof day, "%04d-%02d-%02d", d.year, d.month, d.day);
     detail =
         "is not a leap second: 23:59:60 exists only at the end of a day that ends "
-        "with one (the last: 2016-12-31)";
+        "with one (the last: " +
+        std::string(day) + ")";
+  }
   else if (e.problem == dipole::instant_problem::civil)
     detail = std::string("has a ") + dipole::to_string(e.civil_error.field) + " that " +
              dipole::to_string(e.civil_error.problem);
@@ -87,6 +102,9 @@ struct ephemeris {
   std::string path;
   tai_instant origin{};  ///< the first epoch of the file
   std::vector<ephemeris_segment> segments;
+  /// The leap-second table its UTC times were read with (and are written with): it views the
+  /// caller's entries (dipole-track --leap-seconds), which must outlive it.
+  dipole::leap_second_table leap_seconds = dipole::default_leap_seconds();
 };
 
 namespace detail {
@@ -152,11 +170,14 @@ inline bool read_lines(const std::string& path, std::vector<std::string>& lines,
 inline const char* csv_header_text = "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s";
 
 /// The CSV form: one segment in `frame`, cubic Hermite on positions and velocities.
-inline bool read_csv_ephemeris(const std::string& path, dipole::state_frame frame, ephemeris& eph,
-                               std::string& why) {
+/// UTC times with the leap seconds of `table`.
+inline bool read_csv_ephemeris(
+    const std::string& path, dipole::state_frame frame, ephemeris& eph, std::string& why,
+    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   std::vector<std::string> lines;
   if (!read_lines(path, lines, why)) return false;
   eph.path = path;
+  eph.leap_seconds = table;
   ephemeris_segment seg;
   seg.frame = frame;
   seg.first_line = 2;
@@ -175,7 +196,8 @@ inline bool read_csv_ephemeris(const std::string& path, dipole::state_frame fram
                              csv_header_text + ")");
     tai_instant at;
     std::string t_why;
-    if (!parse_time(f[0], time_scale::utc, true, false, at, t_why)) return fail(k + 1, t_why);
+    if (!parse_time(f[0], time_scale::utc, true, false, at, t_why, table))
+      return fail(k + 1, t_why);
     double v[6];
     static const char* names[6] = {"x_km", "y_km", "z_km", "vx_km_s", "vy_km_s", "vz_km_s"};
     for (int c = 0; c < 6; ++c)
@@ -191,11 +213,14 @@ inline bool read_csv_ephemeris(const std::string& path, dipole::state_frame fram
   return true;
 }
 
-/// The OEM (KVN) form: segments with their META blocks; COVARIANCE sections skipped.
-inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why) {
+/// The OEM (KVN) form: segments with their META blocks; COVARIANCE sections skipped. UTC times
+/// with the leap seconds of `table`.
+inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why,
+                     const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   std::vector<std::string> lines;
   if (!read_lines(path, lines, why)) return false;
   eph.path = path;
+  eph.leap_seconds = table;
   std::size_t line_no = 0;
   auto fail = [&](const std::string& what) {
     why = path + ":" + std::to_string(line_no) + ": " + what;
@@ -260,7 +285,7 @@ inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why) 
         return fail("the META block lacks START_TIME or STOP_TIME");
       auto parse_meta_time = [&](const std::string& text, std::size_t ln, tai_instant& out) {
         std::string t_why;
-        if (parse_time(text, ts, false, true, out, t_why)) return true;
+        if (parse_time(text, ts, false, true, out, t_why, table)) return true;
         line_no = ln;
         fail(t_why);
         return false;
@@ -290,7 +315,7 @@ inline bool read_oem(const std::string& path, ephemeris& eph, std::string& why) 
                     " fields; allowed: epoch x y z vx vy vz [ax ay az] (km, km/s, km/s^2)");
       tai_instant when;
       std::string t_why;
-      if (!parse_time(f[0], ts, false, true, when, t_why)) return fail(t_why);
+      if (!parse_time(f[0], ts, false, true, when, t_why, table)) return fail(t_why);
       double v[6];
       for (int c = 0; c < 6; ++c)
         if (!parse_finite_double(f[std::size_t(c) + 1], v[c]))

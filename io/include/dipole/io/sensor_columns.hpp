@@ -304,7 +304,7 @@ class sensor_setup {
   }
 
   static std::string text_at(const ephemeris& eph, double t) {
-    return utc_text_us(dipole::offset_by(eph.origin, t));
+    return utc_text_us(dipole::offset_by(eph.origin, t), eph.leap_seconds);
   }
 
   bool read_attitude(const std::string& path, const ephemeris& eph, std::string& why) {
@@ -330,7 +330,8 @@ class sensor_setup {
         return fail("has " + std::to_string(f.size()) + " columns; allowed: 5 (" + header + ")");
       tai_instant at;
       std::string t_why;
-      if (!parse_time(f[0], time_scale::utc, true, false, at, t_why)) return fail(t_why);
+      if (!parse_time(f[0], time_scale::utc, true, false, at, t_why, eph.leap_seconds))
+        return fail(t_why);
       double q[4];
       for (std::size_t c = 0; c < 4; ++c)
         if (!parse_finite_double(f[c + 1], q[c]))

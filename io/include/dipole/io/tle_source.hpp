@@ -191,9 +191,11 @@ struct tle_source {
 
 /// Reads the element sets of `path` (two- or three-line, blank lines skipped, every set checked)
 /// and keeps the first one, or the one numbered `norad` when `by_norad`. On failure `why` is one
-/// line naming the file, the line and column, and what is allowed there.
+/// line naming the file, the line and column, and what is allowed there. The epoch as an
+/// instant with the leap seconds of `table`.
 inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t norad,
-                          tle_source& out, std::string& why) {
+                          tle_source& out, std::string& why,
+                          const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   std::ifstream in(path);
   if (!in) {
     why = path + ": cannot open";
@@ -272,15 +274,16 @@ inline bool read_tle_file(const std::string& path, bool by_norad, std::uint32_t 
     why = path + " line " + std::to_string(out.first_line) + ": " + dipole::message(e).text;
     return false;
   }
-  out.epoch = dipole::tle_epoch_instant(out.elements);
+  out.epoch = dipole::instant_of(dipole::tle_epoch_utc(out.elements), table);
   return true;
 }
 
 /// dipole-track --gp: the element sets of `path` (OMM KVN, CelesTrak CSV or TLEs, told from the
 /// content; gp_reader.hpp), the one `o`'s selector names or the only one, into `out` (its
 /// `elements` stay empty: there may be no TLE). On failure `why` is one line.
-inline bool read_gp_source(const std::string& path, const tle_options& o, tle_source& out,
-                           std::string& why) {
+inline bool read_gp_source(
+    const std::string& path, const tle_options& o, tle_source& out, std::string& why,
+    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   std::vector<gp_record> sets;
   if (!read_gp_file(path, sets, why)) return false;
   gp_selector sel;
@@ -293,7 +296,7 @@ inline bool read_gp_source(const std::string& path, const tle_options& o, tle_so
   out.elements = dipole::tle{};
   out.gp = sets[std::size_t(k)].elements;
   out.first_line = sets[std::size_t(k)].line;
-  out.epoch = dipole::instant_of(out.gp.epoch);
+  out.epoch = dipole::instant_of(out.gp.epoch, table);
   out.in_file.clear();
   out.in_file.reserve(sets.size());
   for (const gp_record& r : sets) out.in_file.push_back(r.elements.catalog_number);
@@ -307,10 +310,12 @@ inline dipole::sgp4 tle_propagator(const tle_source& t) {
 
 /// The SGP4 state at the instant `when`: the time since epoch in UTC days of 86400 s, as SGP4
 /// counts it (a leap second between the epoch and `when` adds nothing; docs/sgp4.md).
-inline dipole::sgp4_result tle_state_at(const dipole::sgp4& sat, const dipole::gp_elements& g,
-                                        const dipole::tai_seconds& when) {
+/// UTC with the leap seconds of `table`.
+inline dipole::sgp4_result tle_state_at(
+    const dipole::sgp4& sat, const dipole::gp_elements& g, const dipole::tai_seconds& when,
+    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   return sat.propagate_s(
-      dipole::seconds_since_epoch(g, dipole::utc_from_tai(when.s, when.fraction)));
+      dipole::seconds_since_epoch(g, dipole::utc_from_tai(when.s, when.fraction, table)));
 }
 
 /// "satellite has decayed (...) (SGP4 error 6, radius 6370.123 km)": the error and its value.

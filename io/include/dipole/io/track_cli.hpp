@@ -12,6 +12,7 @@
 #include "dipole/constants.hpp"
 #include "dipole/io/eop_reader.hpp"
 #include "dipole/io/flag_parser.hpp"
+#include "dipole/io/leap_second_reader.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/named.hpp"
 #include "dipole/io/request.hpp"
@@ -43,10 +44,28 @@ inline constexpr named<track_field> track_flag_names[] = {
     {"--xp-arcsec", track_field::xp},
     {"--yp-arcsec", track_field::yp},
     {"--eop", track_field::eop},
+    {"--leap-seconds", track_field::leap_seconds},
     {"--output", track_field::output},
     {"--threads", track_field::threads},
     {"--format", track_field::format},
 };
+
+/// "YYYY-MM-DD" of a UTC day.
+inline std::string iso_date_of_mjd(long mjd) {
+  const dipole::calendar_date d = dipole::date_from_mjd(mjd);
+  char text[16];
+  std::snprintf(text, sizeof text, "%04d-%02d-%02d", d.year, d.month, d.day);
+  return text;
+}
+
+/// The built-in leap-second table in words, read from it: its last step and its expiry.
+inline std::string built_in_leap_seconds_text() {
+  const dipole::leap_second_table t = dipole::default_leap_seconds();
+  const dipole::leap_second_entry& last = t.entries[t.size - 1];
+  return "the built-in table (TAI - UTC " + std::to_string(last.tai_minus_utc_s) + " s from " +
+         iso_date_of_mjd(dipole::mjd_from_date(last.year, last.month, 1)) + ", expires " +
+         iso_date_of_mjd(t.expires_mjd) + ")";
+}
 
 /// dipole-track's flags, in --help order, writing into o.
 inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
@@ -59,6 +78,13 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                        .help("the states as a CCSDS OEM (see above)"),
                    choice_flag("--ephemeris-frame", state_frame_names, o.ephemeris_frame)
                        .help("the frame of the --ephemeris states (an OEM names its own)"),
+                   text_flag("--leap-seconds",
+                             "an IERS Leap_Second.dat or IETF leap-seconds.list path",
+                             o.leap_seconds)
+                       .help("TAI - UTC from FILE for every UTC time of the run: the input's, "
+                             "--start, --stop and the rows' (23:59:60 in its leap seconds), "
+                             "the decimal year; a time on or after its expiry warns",
+                             built_in_leap_seconds_text()),
                }),
        section("Sampling",
                {
@@ -97,7 +123,7 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                    real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
                              o.yp_rad, rad_of_arcsec)
                        .help("polar motion y (IERS Bulletin A)", "0"),
-                   text_flag("--eop", "an IERS finals2000A, EOP 20 C04 or CelesTrak EOP CSV path",
+                   text_flag("--eop", "an IERS finals2000A, EOP 20 or 14 C04 or CelesTrak EOP CSV path",
                              o.eop)
                        .help("UT1 - UTC, polar motion and dX, dY from FILE, interpolated at "
                              "each sample (instead of the three constants)",
@@ -153,14 +179,30 @@ inline std::string track_eop_options_error(const std::vector<std::string>& given
   return {};
 }
 
-/// The Earth-orientation inputs of the request: the constants, or with eop the series of the
-/// file, read into `table` (which the inputs view: it must outlive them). False and why for a
-/// file that cannot be read.
+/// The leap-second table of the request: --leap-seconds' file read into `file` (which the
+/// table views: it must outlive it), or the built-in table. False and why (one line naming the
+/// file, line and column) for a file that cannot be read.
+inline bool track_leap_seconds(const track_request& opt, leap_second_file& file,
+                               dipole::leap_second_table& table, std::string& why) {
+  table = dipole::default_leap_seconds();
+  if (opt.leap_seconds.empty()) return true;
+  if (!read_leap_seconds_file(opt.leap_seconds, file, why)) return false;
+  table = file.table();
+  return true;
+}
+
+/// The Earth-orientation inputs of the request with the leap-second table `leap` (a time after
+/// its expiry allowed: the run warns): the constants, or with eop the series of the file, read
+/// into `table` (which the inputs view: it must outlive them; CelesTrak's TAI-UTC column is
+/// checked against `leap`). False and why for a file that cannot be read.
 inline bool track_earth_orientation(const track_request& opt, eop_table& table,
-                                    dipole::earth_orientation_inputs& eo, std::string& why) {
+                                    dipole::earth_orientation_inputs& eo, std::string& why,
+                                    const dipole::leap_second_table& leap =
+                                        dipole::default_leap_seconds()) {
   eo = earth_orientation_of(opt);
+  eo.leap_seconds = leap;
   if (opt.eop.empty()) return true;
-  if (!read_eop_file(opt.eop, table, why)) return false;
+  if (!read_eop_file(opt.eop, table, why, leap)) return false;
   eo.series = table.series();
   return true;
 }
@@ -174,7 +216,8 @@ inline std::string track_eop_time_error(const track_request& opt,
                                         bool& predicted) {
   predicted = false;
   if (eo.series.size == 0) return {};
-  const dipole::eop_result<dipole::eop_values> v = dipole::eop_values_at(eo.series, utc);
+  const dipole::eop_result<dipole::eop_values> v =
+      dipole::eop_values_at(eo.series, utc, eo.leap_seconds);
   predicted = v.ok() && v.value.predicted;
   if (v.ok() || v.error.problem != dipole::eop_problem::outside) return {};
   const dipole::calendar_date a = dipole::date_from_mjd(v.error.first_mjd);

@@ -65,6 +65,7 @@ enum class track_field {
   xp,
   yp,
   eop,
+  leap_seconds,
   output,
   threads,
   format
@@ -86,6 +87,9 @@ struct track_request {
   /// An Earth-orientation file (eop_reader.hpp) whose series replaces dut1_s, xp_rad and yp_rad
   /// (track_cli.hpp, track_earth_orientation), or empty.
   std::string eop;
+  /// A leap-second table file (leap_second_reader.hpp) for every UTC time of the run (track_cli.hpp,
+  /// track_leap_seconds), or empty: the built-in table.
+  std::string leap_seconds;
   std::string output;        ///< a path; empty or "-": standard output
   std::int64_t threads = 0;  ///< formatting threads; 0: the machine's cores, up to 8
   table_format format = table_format::csv;
@@ -110,6 +114,7 @@ inline constexpr named<track_field> track_field_names[] = {
     {"xp_rad", track_field::xp},
     {"yp_rad", track_field::yp},
     {"eop", track_field::eop},
+    {"leap_seconds", track_field::leap_seconds},
     {"output", track_field::output},
     {"threads", track_field::threads},
     {"format", track_field::format},
@@ -136,9 +141,13 @@ inline int track_max_degree(const track_request& r) noexcept {
   return r.max_degree ? *r.max_degree : set_of(r.model).max_degree;
 }
 
-/// The Earth-orientation inputs of the run.
+/// The Earth-orientation inputs of the run, with the built-in leap-second table (the file's
+/// replaces it: track_cli.hpp, track_earth_orientation). A time after the table's expiry is
+/// allowed: a run warns instead (leap_second_expiry_warning).
 inline dipole::earth_orientation_inputs earth_orientation_of(const track_request& r) noexcept {
-  return {r.dut1_s, {r.xp_rad, r.yp_rad}};
+  dipole::earth_orientation_inputs eo{r.dut1_s, {r.xp_rad, r.yp_rad}};
+  eo.allow_past_leap_second_expiry = true;
+  return eo;
 }
 
 inline request_error<track_field> track_request::validate() const {
