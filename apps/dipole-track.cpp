@@ -347,7 +347,8 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     if (const int err = npy.begin()) return err;
     auto encode_record = [&](std::int64_t k, const tai_seconds& when, const double* row, char* at) {
       if (c.objects) at = io::npy_put_int64(at, std::int64_t(c.object_of(k).gp->catalog_number));
-      at = io::npy_put_datetime64_us(at, dipole::unix_us_of(when.s, when.fraction, c.eo.leap_seconds));
+      at = io::npy_put_datetime64_us(at,
+                                     dipole::unix_us_of(when.s, when.fraction, c.eo.leap_seconds));
       for (std::size_t i = 0; i < values; ++i) at = io::npy_put_float64(at, row[i]);
       return at;
     };
@@ -460,8 +461,8 @@ struct gp_failure {
 std::string gp_failure_text(const std::string& path, const gp_object& o, const gp_failure& f,
                             const dipole::leap_second_table& table) {
   return path + ": object " + std::to_string(o.gp->catalog_number) + " (" +
-         dipole::io::printable(o.gp->object_name) + "): SGP4 fails at " + text_of(f.when, table) + " (" +
-         dipole::io::shortest(f.t) +
+         dipole::io::printable(o.gp->object_name) + "): SGP4 fails at " + text_of(f.when, table) +
+         " (" + dipole::io::shortest(f.t) +
          " s from the epoch): " + dipole::io::sgp4_failure_text(f.error);
 }
 
@@ -536,8 +537,8 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
       if (when.s > last_row.s || (when.s == last_row.s && when.fraction > last_row.fraction))
         last_row = when;
       bool predicted = false;
-      if (const std::string e = io::track_eop_time_error(opt, eo, utc_jd(when, leap),
-                                                         text_of(when, leap), predicted);
+      if (const std::string e =
+              io::track_eop_time_error(opt, eo, utc_jd(when, leap), text_of(when, leap), predicted);
           !e.empty())
         return io::usage_error(info, path + ": object " + std::to_string(o.gp->catalog_number) +
                                          " (" + io::printable(o.gp->object_name) + "), its " +
@@ -771,8 +772,8 @@ int main(int argc, char** argv) {
   for (std::int64_t k : {std::int64_t(0), plan.count - 1}) {  // times increase: the two ends
     const tai_seconds when = instant_at(eph, plan.time(eph, k));
     bool predicted = false;
-    if (const std::string e = io::track_eop_time_error(opt, eo, utc_jd(when, leap),
-                                                       text_of(when, leap), predicted);
+    if (const std::string e =
+            io::track_eop_time_error(opt, eo, utc_jd(when, leap), text_of(when, leap), predicted);
         !e.empty())
       return io::usage_error(info, e);
     eop_predicted = eop_predicted || predicted;

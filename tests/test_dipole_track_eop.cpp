@@ -306,8 +306,8 @@ TEST_CASE("dipole-track --gp --all --eop: the span is checked at each set's own 
   // 2027-01-30T23:58:00 every 100 s: 23:58:00, 23:59:40, then 2027-01-31T00:01:20 (by hand).
   const std::string gp = std::string(DIPOLE_TEST_DATA_DIR) + "/gp_omm.csv";
   auto run = [&](const std::string& stop, const std::string& out_path) {
-    return track({"--gp", gp, "--all", "--start", "2027-01-30T23:58:00Z", "--stop", stop,
-                  "--step", "100", "--eop", finals_2000a, "--skip-failed", "--output", out_path});
+    return track({"--gp", gp, "--all", "--start", "2027-01-30T23:58:00Z", "--stop", stop, "--step",
+                  "100", "--eop", finals_2000a, "--skip-failed", "--output", out_path});
   };
   dipole::test::temp_file out("eop-gp-all");
   // --stop 00:00:30 is past the series, but the last row, 23:59:40, is within it: accepted.

@@ -43,10 +43,9 @@ std::string fixed_itrf_ephemeris(const std::string& from, const std::string& to)
          ",6778,0,0,0,0,0\n";
 }
 
-const std::vector<std::string> across = {"--ephemeris-frame", "itrf",
-                                         "--step",            "1",
-                                         "--start",           "2027-06-30T23:59:58Z",
-                                         "--stop",            "2027-07-01T00:00:01Z"};
+const std::vector<std::string> across = {
+    "--ephemeris-frame",   "itrf", "--step", "1", "--start", "2027-06-30T23:59:58Z", "--stop",
+    "2027-07-01T00:00:01Z"};
 
 struct expected_row {
   std::string utc;
@@ -119,12 +118,13 @@ TEST_CASE("dipole-track --leap-seconds: the file's 23:59:60 in the input, and it
   // An ephemeris with a state at the fictitious leap second: read with the file's table, its
   // epochs are the rows (t_s 0, 1, 2: the leap second counts); refused with the built-in one.
   dipole::test::temp_file eph("leap-eph");
-  dipole::test::write_text(eph.path, "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n"
-                                     "2027-06-30T23:59:59Z,6778,0,0,0,0,0\n"
-                                     "2027-06-30T23:59:60Z,6778,0,0,0,0,0\n"
-                                     "2027-07-01T00:00:00Z,6778,0,0,0,0,0\n");
-  const auto read = track({"--ephemeris", eph.path, "--ephemeris-frame", "itrf",
-                           "--leap-seconds", fictitious});
+  dipole::test::write_text(eph.path,
+                           "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n"
+                           "2027-06-30T23:59:59Z,6778,0,0,0,0,0\n"
+                           "2027-06-30T23:59:60Z,6778,0,0,0,0,0\n"
+                           "2027-07-01T00:00:00Z,6778,0,0,0,0,0\n");
+  const auto read =
+      track({"--ephemeris", eph.path, "--ephemeris-frame", "itrf", "--leap-seconds", fictitious});
   REQUIRE(read.status == 0);
   const dipole::test::table t = dipole::test::parse_csv(read.out);
   REQUIRE(t.rows.size() == 3);
@@ -141,8 +141,8 @@ TEST_CASE("dipole-track --leap-seconds: the file's 23:59:60 in the input, and it
   dipole::test::temp_file late("leap-eph");
   dipole::test::write_text(late.path,
                            fixed_itrf_ephemeris("2028-06-27T00:00:00Z", "2028-06-28T00:00:00Z"));
-  const auto warned = track({"--ephemeris", late.path, "--ephemeris-frame", "itrf",
-                             "--leap-seconds", fictitious});
+  const auto warned =
+      track({"--ephemeris", late.path, "--ephemeris-frame", "itrf", "--leap-seconds", fictitious});
   CHECK(warned.status == 0);
   CHECK(warned.err ==
         "dipole-track: warning: 2028-06-28 is on or after 2028-06-28, the expiry of the "
@@ -160,7 +160,7 @@ TEST_CASE("dipole-track --leap-seconds: refusals (exit 2, one line, no output fi
   changed.replace(changed.find("\t38\t"), 4, "\t39\t");  // the last step's TAI - UTC
   dipole::test::write_text(bad_step.path, changed);
   changed = text;
-  changed.replace(changed.find("#h\t197c2a6f"), 12, "#h\t197c2a6e");  // the hash's first word
+  changed.replace(changed.find("#h\t197c2a6f"), 11, "#h\t197c2a6e");  // the hash's first word
   dipole::test::write_text(bad_hash.path, changed);
   changed = text;
   changed.replace(changed.find("\t37\t"), 4, "\t3x\t");

@@ -164,8 +164,7 @@ TEST_CASE("leap seconds: a loaded table reaches instant_from_tai and instant_fro
   // an error value, unless allowed.
   const dipole::julian_date before{2400000.5 + 61949.0, 0.5}, on{2400000.5 + 61950.0, 0.0};
   CHECK(dipole::instant_from_utc(before, eo).ok());
-  CHECK(dipole::instant_from_utc(on, eo).error.problem ==
-        dipole::time_problem::past_table_expiry);
+  CHECK(dipole::instant_from_utc(on, eo).error.problem == dipole::time_problem::past_table_expiry);
   CHECK(dipole::instant_from_utc(on, eo).error.value == 61950.0);
   eo.allow_past_leap_second_expiry = true;
   CHECK(dipole::instant_from_utc(on, eo).ok());

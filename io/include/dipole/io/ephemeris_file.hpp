@@ -76,8 +76,7 @@ inline bool parse_time(std::string_view text, time_scale ts, bool require_z, boo
         "is not a leap second: 23:59:60 exists only at the end of a day that ends "
         "with one (the last: " +
         std::string(day) + ")";
-  }
-  else if (e.problem == dipole::instant_problem::civil)
+  } else if (e.problem == dipole::instant_problem::civil)
     detail = std::string("has a ") + dipole::to_string(e.civil_error.field) + " that " +
              dipole::to_string(e.civil_error.problem);
   why = "time '" + printable(text) + "' " + detail + "; allowed: " + allowed;

@@ -78,8 +78,7 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                        .help("the states as a CCSDS OEM (see above)"),
                    choice_flag("--ephemeris-frame", state_frame_names, o.ephemeris_frame)
                        .help("the frame of the --ephemeris states (an OEM names its own)"),
-                   text_flag("--leap-seconds",
-                             "an IERS Leap_Second.dat or IETF leap-seconds.list path",
+                   text_flag("--leap-seconds", "a Leap_Second.dat or leap-seconds.list path",
                              o.leap_seconds)
                        .help("TAI - UTC from FILE for every UTC time of the run: the input's, "
                              "--start, --stop and the rows' (23:59:60 in its leap seconds), "
@@ -123,7 +122,7 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                    real_flag("--yp-arcsec", "arcsec", -2.0, bound::closed, 2.0, bound::closed,
                              o.yp_rad, rad_of_arcsec)
                        .help("polar motion y (IERS Bulletin A)", "0"),
-                   text_flag("--eop", "an IERS finals2000A, EOP 20 or 14 C04 or CelesTrak EOP CSV path",
+                   text_flag("--eop", "an IERS finals, EOP 20 or 14 C04 or CelesTrak EOP CSV path",
                              o.eop)
                        .help("UT1 - UTC, polar motion and dX, dY from FILE, interpolated at "
                              "each sample (instead of the three constants)",
@@ -195,10 +194,9 @@ inline bool track_leap_seconds(const track_request& opt, leap_second_file& file,
 /// its expiry allowed: the run warns): the constants, or with eop the series of the file, read
 /// into `table` (which the inputs view: it must outlive them; CelesTrak's TAI-UTC column is
 /// checked against `leap`). False and why for a file that cannot be read.
-inline bool track_earth_orientation(const track_request& opt, eop_table& table,
-                                    dipole::earth_orientation_inputs& eo, std::string& why,
-                                    const dipole::leap_second_table& leap =
-                                        dipole::default_leap_seconds()) {
+inline bool track_earth_orientation(
+    const track_request& opt, eop_table& table, dipole::earth_orientation_inputs& eo,
+    std::string& why, const dipole::leap_second_table& leap = dipole::default_leap_seconds()) {
   eo = earth_orientation_of(opt);
   eo.leap_seconds = leap;
   if (opt.eop.empty()) return true;
