@@ -62,6 +62,14 @@ if(DIPOLE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The MEX files for MATLAB and Octave (matlab/), where mkoctfile or MATLAB is found, and their
+# Octave tests. Off in the sanitize presets: mkoctfile's build is not sanitized.
+option(DIPOLE_BUILD_MEX "Build the MATLAB/Octave MEX files when mkoctfile or MATLAB is found"
+       ${PROJECT_IS_TOP_LEVEL})
+if(DIPOLE_BUILD_APPS OR DIPOLE_BUILD_TESTS)
+  add_subdirectory(matlab)
+endif()
+
 option(DIPOLE_BUILD_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(DIPOLE_BUILD_FUZZ)
   include(dipoleWarnings)
