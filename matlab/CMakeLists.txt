@@ -43,7 +43,7 @@ elseif(DIPOLE_MKOCTFILE)
     set(_out "${DIPOLE_MEX_DIR}/${_f}.mex")
     set(_libs "")
     if(_f STREQUAL "dipole_track")  # the GP reader's OMM XML
-      set(_libs "$<TARGET_FILE:${_pugixml_target}>")
+      set(_libs "-L$<TARGET_FILE_DIR:${_pugixml_target}>" -lpugixml)
     endif()
     add_custom_command(
       OUTPUT "${_out}"
@@ -86,7 +86,8 @@ endif()
 if(DIPOLE_MEX_BUILT AND DIPOLE_MKOCTFILE AND DIPOLE_OCTAVE_CLI AND TARGET dipole-csv
    AND TARGET dipole-field AND TARGET dipole-track)
   set(_octave "${DIPOLE_OCTAVE_CLI}" --no-history --no-init-file --no-window-system --quiet)
-  foreach(_t test_orbit_field test_field test_track test_errors test_memory test_report_run)
+  foreach(_t test_orbit_field test_field test_track test_errors test_memory test_report_run
+             test_help)
     add_test(NAME octave_${_t}
       COMMAND ${CMAKE_COMMAND} -E env
               "DIPOLE_CSV=$<TARGET_FILE:dipole-csv>" "DIPOLE_FIELD=$<TARGET_FILE:dipole-field>"

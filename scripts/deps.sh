@@ -60,11 +60,12 @@ DIPOLE_BUILD_PACKAGES=(cmake ninja-build g++ libeigen3-dev catch2 libpugixml-dev
 # (the IGRF cross-checks), ERFA (the time and Earth-orientation cross-checks), script(1) from
 # bsdutils (the progress-on-a-terminal test), numpy (the .npy read-back test), python3-sgp4
 # (the SGP4 oracle scripts tests/data/gen_*.py), Octave's octave-cli and mkoctfile (octave,
-# octave-dev: the MEX files of matlab/ and their tests; 149 packages, 24 s of apt here). A
+# octave-dev: the MEX files of matlab/ and their tests; 149 packages, 24 s of apt here) and
+# the font Octave's text renderer needs for figures (fonts-freefont-otf, Recommended only). A
 # missing library fails the configure of scripts/test (DIPOLE_REQUIRE_ALL_TESTS); without
 # Octave, its tests report themselves skipped.
 DIPOLE_TEST_PACKAGES=(gnuplot-nox libgeographiclib-dev liberfa-dev bsdutils python3-numpy
-                      python3-sgp4 octave octave-dev)
+                      python3-sgp4 octave octave-dev fonts-freefont-otf)
 # What the sanitize preset (clang's ASan + UBSan) and scripts/fuzz (libFuzzer) need: clang only
 # Recommends its sanitizer runtimes, so they are named here (docs/test-time.md says why clang);
 # releases before Debian 12 ship them in clang's own libclang-common-*-dev.

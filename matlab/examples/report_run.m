@@ -35,6 +35,12 @@ end
 if ~exist(out_dir, 'dir')
   mkdir(out_dir);
 end
+% Octave without a display draws with gnuplot, whose own PNG terminal needs no Ghostscript.
+device = '-dpng';
+if exist('OCTAVE_VERSION', 'builtin') && strcmp(graphics_toolkit(), 'gnuplot')
+  device = '-dpngcairo';
+  warning('off', 'Octave:gnuplot-graphics');
+end
 names = {'hx', 'hy', 'hz', 'hx0', 'hy0', 'hz0'};
 titles = {'x-component of the Magnetic Field Vector of Earth', ...
           'y-component of the Magnetic Field Vector of Earth', ...
@@ -51,7 +57,7 @@ for k = 1:6
   title(['Variation of the ' titles{k} ' with respect to time']);
   xlabel('Time (s)');
   ylabel(labels{k});
-  print(f, fullfile(out_dir, [names{k} '.png']), '-dpng');
+  print(f, fullfile(out_dir, [names{k} '.png']), device);
   close(f);
 end
 fprintf('report_run: |H| from %.4g to %.4g T; six figures in %s\n', ...

@@ -1,10 +1,12 @@
 function test_memory()
 %TEST_MEMORY  Memory does not grow over 1e4 calls of each function, for results and for
 %   refusals: the resident set (VmRSS) after 1e4 calls within 1 MiB of the one before, after
-%   200 warm-up calls of each (the models' caches and Octave's allocator pools are filled by
-%   then). 1 MiB over 1e4 calls: a leak of 105 bytes a call or more fails, i.e. any lost
-%   result array here (the smallest, 3 x 3 doubles, is 72 bytes of data plus its header) or
-%   a lost refusal message (over 100 characters each).
+%   1e4 warm-up calls of each. The warm-up fills the models' caches and the allocators' pools:
+%   measured, a refusal's RSS grows by 2.7 MiB over its first 2e4 calls, 0.9 MiB over the next
+%   2e4, then by 0 (as does a plain Octave error's, by less), while a leak grows alike in every
+%   block. 1 MiB over 1e4 calls: a leak of 105 bytes a call or more fails, i.e. any lost result
+%   array here (the smallest, 3 x 3 doubles, is 72 bytes of data plus its header) or a lost
+%   refusal message (over 100 characters each).
 l1 = '1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927';
 l2 = '2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537';
 utc = {'2026-06-01T00:00:00Z'; '2026-06-01T00:01:00Z'};
@@ -23,7 +25,7 @@ calls = {
   @() refuse(@() dipole_track('tle', l1, l2, struct('frame', 'body')))
 };
 for k = 1:numel(calls)
-  for j = 1:200
+  for j = 1:10000
     calls{k}();
   end
 end
