@@ -1,8 +1,9 @@
 % OCTAVE_MEX  The MEX interface's speed in Octave (or MATLAB): the report's loop as written
 % against dipole_orbit_field on the same times, and dipole_field on 1e6 points.
-%   octave-cli --eval "addpath('build/release/matlab'); run('bench/octave_mex.m')"
-% Prints wall times (tic/toc), the best of `repeats` runs for the MEX calls (one run of the
-% loop: it takes tens of seconds). Numbers in the README ("From MATLAB and Octave").
+%   octave-cli --eval "addpath([pwd '/build/release/matlab']); run('bench/octave_mex.m')"
+% Prints CPU times (cputime: the steadier figure on a shared machine) and wall times (tic/toc),
+% the best of `repeats` runs for the MEX calls (one run of the loop: it takes tens of
+% seconds). Numbers in the README ("From MATLAB and Octave").
 repeats = 3;
 
 % The report's listing (its appendix), as written: one step of the closed form per loop
@@ -18,6 +19,7 @@ r0 = (6378.14 + 500 + (2 * n)) * 1000;
 w0 = sqrt(mu / r0^3);
 N = 54000;
 clear Hx Hy Hz Hx0 Hy0 Hz0;
+c0 = cputime();
 tic;
 for k = 1:N
   hx = (Me / r0^3) * ((cos(w0 * k) * ((cos(epsilon) * sin(i)) - (sin(epsilon) * cos(i) * cos(we * k)))) - (sin(w0 * k) * sin(epsilon) * sin(we * k)));
@@ -34,17 +36,14 @@ for k = 1:N
   Hz0(:, k) = hz0;
 end
 loop_s = toc;
+loop_cpu = cputime() - c0;
 
 t = (1:N)';  % the loop's times
-mex_s = Inf;
-for r = 1:repeats
-  tic;
-  [H, H0] = dipole_orbit_field(t);
-  mex_s = min(mex_s, toc);
-end
-printf('report loop, %d steps:           %8.3f s (%.0f ns a step)\n', N, loop_s, loop_s / N * 1e9);
-printf('dipole_orbit_field, same times:  %8.4f s (%.0f ns a step, %.0fx faster)\n', mex_s, ...
-       mex_s / N * 1e9, loop_s / mex_s);
+[mex_cpu, mex_s] = mex_best_of(repeats, @() dipole_orbit_field(t));
+printf('report loop, %d steps:          CPU %8.3f s (%.0f ns a step), wall %8.3f s\n', N, ...
+       loop_cpu, loop_cpu / N * 1e9, loop_s);
+printf('dipole_orbit_field, same times: CPU %8.4f s (%.0f ns a step, %.0fx faster), wall %8.4f s\n', ...
+       mex_cpu, mex_cpu / N * 1e9, loop_cpu / mex_cpu, mex_s);
 
 % dipole_field on 1e6 points: random geodetic points, IGRF-14 at one year, and each at its own.
 rand('seed', 1);
@@ -54,20 +53,11 @@ lon = -180 + 360 * rand(P, 1);
 alt = 2000 * rand(P, 1);
 years = 2000 + 30 * rand(P, 1);
 for model = {'igrf', 'wmm'}
-  year = 2026.5;
-  best = Inf;
-  for r = 1:repeats
-    tic;
-    B = dipole_field(model{1}, year, lat, lon, alt);
-    best = min(best, toc);
-  end
-  printf('dipole_field %s, 1e6 points:    %8.3f s (%.0f ns a point)\n', model{1}, best, best / P * 1e9);
+  [cpu, wall] = mex_best_of(repeats, @() dipole_field(model{1}, 2026.5, lat, lon, alt));
+  printf('dipole_field %s, 1e6 points, one year:  CPU %6.3f s (%.0f ns a point), wall %6.3f s\n', ...
+         model{1}, cpu, cpu / P * 1e9, wall);
 end
-best = Inf;
-for r = 1:repeats
-  tic;
-  B = dipole_field('igrf', years, lat, lon, alt);
-  best = min(best, toc);
-end
-printf('dipole_field igrf, 1e6 points, each its own year: %8.3f s (%.0f ns a point)\n', best, ...
-       best / P * 1e9);
+[cpu, wall] = mex_best_of(repeats, @() dipole_field('igrf', years, lat, lon, alt));
+printf('dipole_field igrf, 1e6 points, own years: CPU %6.3f s (%.0f ns a point), wall %6.3f s\n', ...
+       cpu, cpu / P * 1e9, wall);
+
