@@ -48,7 +48,8 @@ struct point_argument {
 };
 
 point_argument point_of(const mxArray* a, const char* name) {
-  if (!mx::is_real_double(a)) mx::fail(mx::bad_argument, std::string(name) + ": must be a real double array");
+  if (!mx::is_real_double(a))
+    mx::fail(mx::bad_argument, std::string(name) + ": must be a real double array");
   return {name, mxGetPr(a), mxGetNumberOfElements(a), a};
 }
 
@@ -109,8 +110,7 @@ void field(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     } else if (option == "max_degree" && k + 1 < nrhs) {
       r.max_degree = int(mx::integer_of(prhs[++k], "'max_degree'", INT32_MIN, INT32_MAX));
     } else {
-      mx::fail(mx::bad_argument, "option " + std::to_string(k + 1) + ": '" +
-                                     io::printable(option) +
+      mx::fail(mx::bad_argument, "option " + std::to_string(k + 1) + ": '" + io::printable(option) +
                                      "' is not an option; allowed: 'geocentric', 'geodetic', "
                                      "'max_degree', N");
     }
@@ -121,7 +121,8 @@ void field(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const char* second_name = geocentric ? "radius_km" : "alt_km";
   const std::vector<double> years = years_of(prhs[1]);
   point_argument args[4] = {{"time", years.data(), years.size(), prhs[1]},
-                            point_of(prhs[2], "lat_deg"), point_of(prhs[3], "lon_deg"),
+                            point_of(prhs[2], "lat_deg"),
+                            point_of(prhs[3], "lon_deg"),
                             point_of(prhs[4], second_name)};
   // The shape of the points: that of the non-scalar arguments, which must agree.
   const mxArray* shape = nullptr;
@@ -146,11 +147,13 @@ void field(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
                  second = args[3].at(k);
     auto refuse = [&](const point_argument& a, double v, double lo, double hi) {
       mx::fail(mx::bad_argument, mx::element_name(a.name, a.count == 1 ? 0 : k) + " = " +
-                                     io::shortest(v) + (a.name == args[0].name ? " (decimal year)" : "") +
+                                     io::shortest(v) +
+                                     (a.name == args[0].name ? " (decimal year)" : "") +
                                      " is out of range; allowed: [" + io::shortest(lo) + ", " +
                                      io::shortest(hi) + "]");
     };
-    if (!(year >= specs[0].lo && year <= specs[0].hi)) refuse(args[0], year, specs[0].lo, specs[0].hi);
+    if (!(year >= specs[0].lo && year <= specs[0].hi))
+      refuse(args[0], year, specs[0].lo, specs[0].hi);
     if (!(lat >= lat_lo && lat <= lat_hi)) refuse(args[1], lat, lat_lo, lat_hi);
     if (!(lon >= specs[3].lo && lon <= specs[3].hi)) refuse(args[2], lon, specs[3].lo, specs[3].hi);
     if (!(second >= specs[1].lo && second <= specs[1].hi))
@@ -159,7 +162,8 @@ void field(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
     columns[2][k] = 90.0 - lat, columns[3][k] = lon;
   }
   io::field_evaluator eval(
-      r.model, io::uses_series(r.model) ? series_of_degree(r.model, io::field_max_degree(r)) : nullptr,
+      r.model,
+      io::uses_series(r.model) ? series_of_degree(r.model, io::field_max_degree(r)) : nullptr,
       !geocentric);
   std::size_t late = 0;  // points after the model's warning year, where dipole-field warns
   for (std::size_t k = 0; k < rows; ++k) {

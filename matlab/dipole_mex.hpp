@@ -188,8 +188,8 @@ inline dipole::tai_instant instant_of_unix(std::int64_t ns, const std::string& w
 inline double decimal_year_of(const dipole::tai_instant& t, const std::string& where) {
   const dipole::sample_instant si = dipole::instant_from_tai(t, dipole::earth_orientation_inputs{});
   if (!si.ok())
-    fail(bad_argument, where + ": the time is refused: " + dipole::to_string(si.error.field) +
-                           " " + dipole::to_string(si.error.problem));
+    fail(bad_argument, where + ": the time is refused: " + dipole::to_string(si.error.field) + " " +
+                           dipole::to_string(si.error.problem));
   return si.decimal_year;
 }
 

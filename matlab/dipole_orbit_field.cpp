@@ -120,8 +120,7 @@ void orbit_field(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const mxArray* t = prhs[0];
   if (!mx::is_real_double(t)) mx::fail(mx::bad_argument, "t: must be a real double array");
   // [] (0 x 0) asks for the grid; any other empty t is no time.
-  const bool given_times =
-      !(mxGetNumberOfDimensions(t) == 2 && mxGetM(t) == 0 && mxGetN(t) == 0);
+  const bool given_times = !(mxGetNumberOfDimensions(t) == 2 && mxGetM(t) == 0 && mxGetN(t) == 0);
   if (given_times && grid)
     mx::fail(mx::bad_argument,
              "t and opts.dt, opts.samples, opts.t0 both give the times; allowed: t, or [] and the "
@@ -140,8 +139,8 @@ void orbit_field(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   const bool use_igrf = r.model != io::model_kind::dipole;
   auto igrf = std::make_unique<dipole::igrf_derivative_model<double>>();
   if (use_igrf) {
-    const dipole::igrf_status st =
-        igrf->rebuild(io::csv_epoch(r), io::csv_max_degree(r), io::csv_model_set(r), {false, r.rate});
+    const dipole::igrf_status st = igrf->rebuild(io::csv_epoch(r), io::csv_max_degree(r),
+                                                 io::csv_model_set(r), {false, r.rate});
     if (!st.ok()) mx::fail(mx::bad_argument, std::string("opts.epoch: ") + to_string(st.problem));
   }
   const dipole::dipole_rows dipole_rows(p, r.frame, r.rate);

@@ -57,8 +57,8 @@ dipole::tai_instant instant_of_time(const mxArray* a, const std::string& name) {
   }
   const double d = mx::scalar_of(a, name + " (UTC text or a datenum)");
   if (!(d >= mx::datenum_threshold && d < 3e6))
-    mx::fail(mx::bad_argument, name + ": " + io::shortest(d) +
-                                   " is not a datenum; allowed: UTC text or a datenum");
+    mx::fail(mx::bad_argument,
+             name + ": " + io::shortest(d) + " is not a datenum; allowed: UTC text or a datenum");
   return mx::instant_of_unix(mx::unix_ns_of_datenum(d), name);
 }
 
@@ -130,8 +130,8 @@ void refuse_options(const track_options& o, std::initializer_list<const char*> n
                     const char* source) {
   for (const char* n : names)
     if (was_given(o, n))
-      mx::fail(mx::bad_argument, std::string("opts.") + n + ": not an option of the '" + source +
-                                     "' source");
+      mx::fail(mx::bad_argument,
+               std::string("opts.") + n + ": not an option of the '" + source + "' source");
 }
 
 /// The pre-folded epochs of a model's set for each degree, built on first use.
@@ -160,15 +160,15 @@ void add_row(const Model& model, const When& when, const std::string& utc,
   if (!f.ok()) {
     const std::string where = "the sample at " + utc + ": ";
     if (f.error.problem == dipole::trajectory_field_problem::year_not_valid)
-      mx::fail(mx::out_of_model,
-               where + "decimal year " + io::shortest(f.error.decimal_year) + " is outside the " +
-                   io::name_of(io::track_model_names, opt.model) + " model's validity, " +
-                   io::shortest(f.error.valid_from_year) + " to " +
-                   io::shortest(f.error.valid_until_year));
+      mx::fail(mx::out_of_model, where + "decimal year " + io::shortest(f.error.decimal_year) +
+                                     " is outside the " +
+                                     io::name_of(io::track_model_names, opt.model) +
+                                     " model's validity, " + io::shortest(f.error.valid_from_year) +
+                                     " to " + io::shortest(f.error.valid_until_year));
     if (f.error.problem == dipole::trajectory_field_problem::bad_time)
-      mx::fail(mx::bad_argument, where + "the time is refused: " +
-                                     dipole::to_string(f.error.time.field) + " " +
-                                     dipole::to_string(f.error.time.problem));
+      mx::fail(mx::bad_argument,
+               where + "the time is refused: " + dipole::to_string(f.error.time.field) + " " +
+                   dipole::to_string(f.error.time.problem));
     mx::fail(mx::bad_argument, where + dipole::to_string(f.error.problem));
   }
   const std::size_t at = out.values.size();
@@ -208,14 +208,14 @@ track_rows rows_of_elements(const io::tle_source& tle, const track_options& o) {
   const auto count = std::size_t(count_d);
   std::vector<dipole::tai_seconds> when(count);
   std::vector<dipole::Vector3<double>> r(count), v(count);
-  for (std::size_t k = 0; k < count; ++k) {  // every time propagated before any field
+  for (std::size_t k = 0; k < count; ++k) {                // every time propagated before any field
     const double t = lo + double(std::int64_t(k)) * step;  // from k, never accumulated
     when[k] = dipole::offset_by(tle.epoch, t);
     const dipole::sgp4_result s = io::tle_state_at(sat, tle.gp, when[k]);
     if (!s.ok())
       mx::fail(mx::sgp4_failed, "SGP4 fails at " + io::utc_text_us(when[k]) + " (" +
-                                    io::shortest(t) + " s from the epoch): " +
-                                    io::sgp4_failure_text(s.error) +
+                                    io::shortest(t) +
+                                    " s from the epoch): " + io::sgp4_failure_text(s.error) +
                                     "; allowed: times where the elements propagate");
     r[k] = s.value.position_m, v[k] = s.value.velocity_m_s;
   }
@@ -321,8 +321,8 @@ track_rows rows_of_ephemeris(const mxArray* utc, const mxArray* r_km, const mxAr
   const dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
   with_model(opt, [&](const auto& model) {
     for (std::size_t k = 0; k < rows; ++k)
-      add_row(model, at[k], io::utc_text_us(dipole::split(at[k])), r[k], v[k],
-              opt.ephemeris_frame, dipole::seconds_between(at[0], at[k]), opt, eo, out);
+      add_row(model, at[k], io::utc_text_us(dipole::split(at[k])), r[k], v[k], opt.ephemeris_frame,
+              dipole::seconds_between(at[0], at[k]), opt, eo, out);
   });
   return out;
 }
@@ -341,7 +341,8 @@ mxArray* columns_of(const track_rows& rows, const io::track_request& opt, bool t
   mxArray* s = mxCreateStructMatrix(1, 1, int(fields.size()), fields.data());
   const std::size_t n = rows.utc.size();
   mxArray* utc = mxCreateCellMatrix(mwSize(n), 1);
-  for (std::size_t k = 0; k < n; ++k) mxSetCell(utc, mwIndex(k), mxCreateString(rows.utc[k].c_str()));
+  for (std::size_t k = 0; k < n; ++k)
+    mxSetCell(utc, mwIndex(k), mxCreateString(rows.utc[k].c_str()));
   mxSetFieldByNumber(s, 0, 0, utc);
   const std::size_t values = std::size_t(io::track_row_values(opt.rate));
   for (std::size_t c = 0; c < values; ++c) {
@@ -353,8 +354,8 @@ mxArray* columns_of(const track_rows& rows, const io::track_request& opt, bool t
   if (!table) return s;
   mxArray* name = mxCreateString("struct2table");
   mxArray* exists = nullptr;
-  const bool have = mexCallMATLAB(1, &exists, 1, &name, "exist") == 0 && exists &&
-                    mxGetScalar(exists) != 0;
+  const bool have =
+      mexCallMATLAB(1, &exists, 1, &name, "exist") == 0 && exists && mxGetScalar(exists) != 0;
   if (!have) return s;
   mxArray* t = nullptr;
   return mexCallMATLAB(1, &t, 1, &s, "struct2table") == 0 && t ? t : s;
@@ -364,13 +365,14 @@ void track(int nlhs, mxArray* plhs[], int nrhs, const mxArray* prhs[]) {
   constexpr const char* forms =
       "dipole_track('tle', line1, line2, opts), dipole_track('gp', path, opts), "
       "dipole_track('ephemeris', utc, r_km, v_km_s, opts)";
-  if (nrhs < 1) mx::fail(mx::bad_argument, std::string("dipole_track: no source; allowed: ") + forms);
+  if (nrhs < 1)
+    mx::fail(mx::bad_argument, std::string("dipole_track: no source; allowed: ") + forms);
   if (nlhs > 1) mx::fail(mx::bad_argument, "dipole_track: one output (the columns)");
   const std::string source = mx::text_of(prhs[0], "source");
   auto arguments = [&](int n) {
     if (nrhs != n && nrhs != n + 1)
-      mx::fail(mx::bad_argument, "dipole_track('" + source + "', ...): " +
-                                     std::to_string(nrhs) + " arguments; allowed: " + forms);
+      mx::fail(mx::bad_argument, "dipole_track('" + source + "', ...): " + std::to_string(nrhs) +
+                                     " arguments; allowed: " + forms);
     return options_of(nrhs == n + 1 ? prhs[n] : nullptr);
   };
   track_rows rows;
