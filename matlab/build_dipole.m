@@ -17,6 +17,7 @@ incs = {['-I' fullfile(root, 'include')], ['-I' fullfile(root, 'io', 'include')]
         ['-I' here], ['-I' eigen_include]};
 names = {'dipole_orbit_field', 'dipole_field', 'dipole_track'};
 is_octave = exist('OCTAVE_VERSION', 'builtin') ~= 0;
+old_flags = getenv('CXXFLAGS');  % restored at the end: the session's own setting
 for k = 1:numel(names)
   src = fullfile(here, [names{k} '.cpp']);
   libs = {};
@@ -31,5 +32,8 @@ for k = 1:numel(names)
     mex('-largeArrayDims', 'CXXFLAGS=$CXXFLAGS -std=c++17', '-DNDEBUG', incs{:}, src, libs{:}, ...
         '-outdir', here, '-output', names{k});
   end
+end
+if is_octave
+  setenv('CXXFLAGS', old_flags);
 end
 end
