@@ -59,6 +59,18 @@ years = [2025.5; 2024.5];
 dn = [datenum(2025, 7, 2, 12, 0, 0); datenum(2024, 7, 2)];
 assert_same_bits(dipole_field('igrf', dn, [10; 10], [20; 20], [400; 400]), ...
                  dipole_field('igrf', years, [10; 10], [20; 20], [400; 400]), 'datenums');
+% After 2030 (IGRF-14's warning year, as dipole-field's): the warning dipole:extrapolated.
+lastwarn('', '');
+dipole_field('igrf', 2030, 0, 0, 0);
+[~, id] = lastwarn();
+if ~isempty(id)
+  error('dipole:test', '2030: a warning %s', id);
+end
+dipole_field('igrf', [2029 2030.5], 0, 0, 0);
+[~, id] = lastwarn();
+if ~strcmp(id, 'dipole:extrapolated')
+  error('dipole:test', '2030.5: no dipole:extrapolated warning (%s)', id);
+end
 rmdir_quiet(env.tmp);
 disp('test_field: passed');
 end
