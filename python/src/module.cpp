@@ -559,7 +559,9 @@ output_matrix decimal_year(const input_times& unix_ns, const std::string& name) 
   const std::vector<dipole::tai_instant> at = instants_of(unix_ns, name);
   auto out = std::make_unique<double[]>(at.size());
   for (std::size_t k = 0; k < at.size(); ++k) {
-    const dipole::sample_instant si = dipole::instant_from_utc(utc_jd(dipole::split(at[k])), {});
+    dipole::earth_orientation_inputs eo;
+    eo.allow_past_leap_second_expiry = true;  // a year after the table's expiry: the tracks warn
+    const dipole::sample_instant si = dipole::instant_from_utc(utc_jd(dipole::split(at[k])), eo);
     if (!si.ok())
       value_error(name + "[" + std::to_string(k) + "]: " + dipole::to_string(si.error.field) + " " +
                   dipole::to_string(si.error.problem));
