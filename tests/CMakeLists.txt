@@ -309,7 +309,7 @@ endif()
 
 # ---- SGP4/SDP4 and TLE parsing (include/dipole/tle.hpp, include/dipole/sgp4.hpp) ----
 # With the time scales and Earth orientation below: the area test_sgp4_time_frames.
-foreach(_t test_sgp4_verification test_sgp4_random test_tle)
+foreach(_t test_sgp4_verification test_sgp4_random test_sgp4_batch test_tle)
   dipole_add_catch_test(${_t} ${_t}.cpp AREA test_sgp4_time_frames)
 endforeach()
 # GP element sets (include/dipole/gp_elements.hpp): from a TLE, SGP4 from them, the refusals,

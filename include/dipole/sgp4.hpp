@@ -288,6 +288,8 @@ inline secular_rates secular_rates_of(double n0, double p0_sq_inv, double beta0,
 
 }  // namespace detail::sgp4
 
+struct sgp4_batch_access;  // dipole/sgp4_batch.hpp: the lane kernel reads the derived constants
+
 /// An SGP4/SDP4 propagator initialised from one element set. It holds the derived constants
 /// only: propagate_s() is const, reentrant and independent of earlier calls.
 template <class S = double>
@@ -327,6 +329,7 @@ class basic_sgp4 {
   const sgp4_options& options() const noexcept { return options_; }
 
  private:
+  friend struct sgp4_batch_access;
   void init(const sgp4_elements& el, const sgp4_options& options) noexcept;
 
   sgp4_options options_;
