@@ -276,12 +276,60 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   const std::size_t values =
       c.states_only ? io::tle_state_values : field_values + (sensor.has_sensor() ? 3 : 0);
   constexpr std::size_t max_values = 17;
+  // --all: the states of a chunk's rows, those of the sets not cached through the SGP4 batch
+  // at once (the same doubles as state_at's, dipole/sgp4_batch.hpp).
+  constexpr std::size_t chunk = 32;
+  struct chunk_states {
+    dipole::Vector3<double> r[chunk], v[chunk];
+    tai_seconds when[chunk];
+    bool ok[chunk];
+  };
+  auto gp_states = [&](std::int64_t k0, std::size_t n, chunk_states& got) {
+    const dipole::sgp4* sat[chunk];
+    const dipole::gp_elements* gp[chunk];
+    tai_seconds when[chunk];
+    std::size_t row_of[chunk];
+    std::size_t g = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::int64_t k = k0 + std::int64_t(j);
+      const gp_object& o = c.object_of(k);
+      if (o.cached) {
+        dipole::state_frame frame{};
+        got.ok[j] = state_at(c, k, got.r[j], got.v[j], frame, got.when[j]);
+        continue;
+      }
+      got.when[j] = when[g] = dipole::offset_by(o.origin, c.time(k));
+      sat[g] = &o.sgp4;
+      gp[g] = o.gp;
+      row_of[g++] = j;
+    }
+    double r[3][chunk], v[3][chunk];
+    dipole::sgp4_error error[chunk];
+    dipole::io::tle_states_at(g, sat, gp, when, {r[0], r[1], r[2], v[0], v[1], v[2], error},
+                              c.eo.leap_seconds);
+    for (std::size_t q = 0; q < g; ++q) {
+      const std::size_t j = row_of[q];
+      got.ok[j] = error[q].ok();
+      got.r[j] = dipole::Vector3<double>(r[0][q], r[1][q], r[2][q]);
+      got.v[j] = dipole::Vector3<double>(v[0][q], v[1][q], v[2][q]);
+    }
+  };
+  // Row k's state: the chunk's, with --all, else state_at's.
+  auto row_state = [&](const chunk_states* pre, std::int64_t k, std::size_t j,
+                       dipole::Vector3<double>& r, dipole::Vector3<double>& v,
+                       dipole::state_frame& frame, tai_seconds& when) {
+    if (!pre) return state_at(c, k, r, v, frame, when);
+    r = pre->r[j], v = pre->v[j], when = pre->when[j];
+    frame = dipole::state_frame::teme;
+    return pre->ok[j];
+  };
   // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
-  auto sample = [&](std::int64_t k, tai_seconds& when, double* row) {
+  auto sample = [&](const chunk_states* pre, std::int64_t k, std::size_t j, tai_seconds& when,
+                    double* row) {
     dipole::Vector3<double> r, v;
     dipole::state_frame frame{};
     std::fill(row, row + values, std::nan(""));
-    if (state_at(c, k, r, v, frame, when)) {
+    if (row_state(pre, k, j, r, v, frame, when)) {
       if (c.states_only) return io::fill_tle_state_row(c.t_s(k), r, v, row);
       const dipole::julian_date jd = utc_jd(when, c.eo.leap_seconds);
       const double t = c.time(k);
@@ -301,13 +349,18 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   // Rows in chunks. The plain field (no rate, no sensor, not the body frame) of a chunk goes
   // through field_along_trajectory_batch: the series' synthesis many samples at a time, the
   // same values as field_along_trajectory's.
-  constexpr std::size_t chunk = 32;
   const bool batched = !c.states_only && !c.body && !sensor.has_sensor() && !c.rate;
   auto fill_chunk = [&](std::int64_t k0, std::size_t n, tai_seconds* when, double* rows) {
     std::fill(when, when + n, tai_seconds{});  // a row whose state is not had: a zero instant
+    chunk_states states;
+    const chunk_states* pre = nullptr;
+    if (c.objects) {
+      gp_states(k0, n, states);
+      pre = &states;
+    }
     if (!batched) {
       for (std::size_t j = 0; j < n; ++j)
-        sample(k0 + std::int64_t(j), when[j], rows + j * max_values);
+        sample(pre, k0 + std::int64_t(j), j, when[j], rows + j * max_values);
       return;
     }
     dipole::julian_date jd[chunk];
@@ -317,7 +370,7 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
     std::size_t g = 0;  // the rows whose state is had
     for (std::size_t j = 0; j < n; ++j) {
       std::fill(rows + j * max_values, rows + j * max_values + values, std::nan(""));
-      if (!state_at(c, k0 + std::int64_t(j), r[g], v[g], frame[g], when[j])) continue;
+      if (!row_state(pre, k0 + std::int64_t(j), j, r[g], v[g], frame[g], when[j])) continue;
       jd[g] = utc_jd(when[j], c.eo.leap_seconds);
       row_of[g++] = j;
     }
@@ -557,20 +610,34 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
   std::vector<gp_failure> failures(objects.size());
   std::atomic<std::size_t> next{0};
   auto check_sets = [&] {
+    // The set's times a block at a time through the SGP4 batch (lanes across the times).
+    constexpr std::size_t block = 64;
+    tai_seconds when[block];
+    double r[3][block], v[3][block];
+    dipole::sgp4_error error[block];
+    const dipole::sgp4* sat[block];
+    const dipole::gp_elements* gp[block];
+    const dipole::sgp4_batch_output states{r[0], r[1], r[2], v[0], v[1], v[2], error};
     for (std::size_t i; (i = next.fetch_add(1)) < objects.size();) {
       const gp_object& o = objects[i];
-      for (std::int64_t j = 0; j < plan.count; ++j) {
-        const double t = o.t0 + double(j) * plan.step;  // as run_context::time
-        const tai_seconds when = dipole::offset_by(o.origin, t);
-        const dipole::sgp4_result s = io::tle_state_at(o.sgp4, *o.gp, when, leap);
-        if (!s.ok()) {
-          failures[i] = {true, t, when, s.error};
-          break;
-        }
-        if (i < cached_sets) {
-          double* x = cache.data() + i * state_values + std::size_t(j) * 6;
-          for (int a = 0; a < 3; ++a)
-            x[a] = s.value.position_m[a], x[3 + a] = s.value.velocity_m_s[a];
+      std::fill(sat, sat + block, &o.sgp4);
+      std::fill(gp, gp + block, o.gp);
+      for (std::int64_t j0 = 0; j0 < plan.count && !failures[i].failed;
+           j0 += std::int64_t(block)) {
+        const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(block), plan.count - j0));
+        for (std::size_t q = 0; q < n; ++q)  // as run_context::time
+          when[q] = dipole::offset_by(o.origin, o.t0 + double(j0 + std::int64_t(q)) * plan.step);
+        io::tle_states_at(n, sat, gp, when, states, leap);
+        for (std::size_t q = 0; q < n; ++q) {
+          const auto j = std::size_t(j0) + q;
+          if (!error[q].ok()) {
+            failures[i] = {true, o.t0 + double(j) * plan.step, when[q], error[q]};
+            break;
+          }
+          if (i < cached_sets) {
+            double* x = cache.data() + i * state_values + j * 6;
+            for (std::size_t a = 0; a < 3; ++a) x[a] = r[a][q], x[3 + a] = v[a][q];
+          }
         }
       }
     }

@@ -36,6 +36,12 @@ add_executable(sgp4_states sgp4_states.cpp)
 target_link_libraries(sgp4_states PRIVATE dipole::dipole)
 dipole_set_warnings(sgp4_states)
 
+# States per second of the SGP4 batch at each simd level against the scalar loop, near-Earth
+# and deep-space apart (bench/sgp4_batch_vs_wheel.py runs it next to the `sgp4` wheel).
+add_executable(sgp4_batch_rate sgp4_batch_rate.cpp)
+target_link_libraries(sgp4_batch_rate PRIVATE dipole::io)
+dipole_set_warnings(sgp4_batch_rate)
+
 # dipole-track's peer for bench/track_vs_peer.sh: the same job from ERFA (eraC2t06a) and
 # GeographicLib's MagneticModel, as a user would assemble it (no dipole code). Built only when
 # both are found (Debian: liberfa-dev, libgeographiclib-dev); the script says so otherwise.

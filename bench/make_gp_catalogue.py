@@ -4,7 +4,11 @@ random (seeded) from realistic ranges, as CelesTrak's JSON (FORMAT=json: a prett
 numbers as JSON numbers) and as an OMM XML <ndm> of <omm>s (FORMAT=xml), the same values in both.
 Prints the catalogue number and the epoch of the set in the middle, for a selector.
 
-usage: bench/make_gp_catalogue.py [--count N] [--seed S] JSON_OUT XML_OUT
+usage: bench/make_gp_catalogue.py [--count N] [--seed S] [--epoch-day D] JSON_OUT XML_OUT
+
+--epoch-day D puts every epoch on December D (the time of day still drawn), so that a grid on
+the days after it propagates every set (the high-drag LEO sets decay within weeks); the other
+values are those of the same seed without it.
 
 The mix: 80 % LEO (14 to 16.4 rev/day, e < 0.02, any inclination), 8 % MEO (about 2 rev/day,
 55 deg), 8 % GEO (1.0027 rev/day), 4 % Molniya (e 0.6 to 0.74, 63.4 deg); catalogue numbers
@@ -21,7 +25,7 @@ XML_HEAD = ('<?xml version="1.0" encoding="UTF-8"?>\n'
             'ndmxml-3.0.0-master-3.0.xsd">\n')
 
 
-def one_set(rng, k, count):
+def one_set(rng, k, count, epoch_day=None):
     kind = rng.random()
     if kind < 0.80:
         n, e, i = rng.uniform(14.0, 16.4), rng.uniform(0, 0.02), rng.uniform(0, 100)
@@ -35,6 +39,8 @@ def one_set(rng, k, count):
     if k % 1000 == 999:
         norad = 900000000 + k
     day = rng.randint(1, 31)
+    if epoch_day is not None:
+        day = epoch_day
     micro = rng.randrange(86400 * 1000000)
     epoch = "2026-12-%02dT%02d:%02d:%02d.%06d" % (day, micro // 3600000000,
                                                   micro // 60000000 % 60,
@@ -79,11 +85,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--count", type=int, default=12000)
     ap.add_argument("--seed", type=int, default=20261224)
+    ap.add_argument("--epoch-day", type=int, choices=range(1, 32), metavar="D")
     ap.add_argument("json_out")
     ap.add_argument("xml_out")
     a = ap.parse_args()
     rng = random.Random(a.seed)
-    sets = [one_set(rng, k, a.count) for k in range(a.count)]
+    sets = [one_set(rng, k, a.count, a.epoch_day) for k in range(a.count)]
     with open(a.json_out, "w") as f:
         json.dump([celestrak_record(s) for s in sets], f, indent=4)
         f.write("\n")

@@ -166,9 +166,12 @@ struct sgp4_batch_access {
 
     // --- Long-period periodics (J3) and Kepler's equation for E + omega.
     double a_xN[N], a_yN[N], kepler_u[N], epw[N], sin_epw[N], cos_epw[N];
-    for (std::size_t l = 0; l < N; ++l) w[l] = std::cos(m[l].arg_perigee);
-    for (std::size_t l = 0; l < N; ++l) a_xN[l] = m[l].eccentricity * w[l];
-    for (std::size_t l = 0; l < N; ++l) w[l] = std::sin(m[l].arg_perigee);
+    double cos_w[N];
+    for (std::size_t l = 0; l < N; ++l) {  // sin and cos of one angle in one loop: one sincos
+      cos_w[l] = std::cos(m[l].arg_perigee);
+      w[l] = std::sin(m[l].arg_perigee);
+    }
+    for (std::size_t l = 0; l < N; ++l) a_xN[l] = m[l].eccentricity * cos_w[l];
     for (std::size_t l = 0; l < N; ++l) {
       const double inv_a_beta_sq =
           1.0 / (semi_major_axis_er[l] * (1.0 - m[l].eccentricity * m[l].eccentricity));
@@ -266,12 +269,18 @@ struct sgp4_batch_access {
 
     // --- Unit vectors and the state in SI.
     double sin_uk[N], cos_uk[N], sin_node[N], cos_node[N], sin_ik[N], cos_ik[N];
-    for (std::size_t l = 0; l < N; ++l) sin_uk[l] = std::sin(argument_of_latitude_k[l]);
-    for (std::size_t l = 0; l < N; ++l) cos_uk[l] = std::cos(argument_of_latitude_k[l]);
-    for (std::size_t l = 0; l < N; ++l) sin_node[l] = std::sin(node_k[l]);
-    for (std::size_t l = 0; l < N; ++l) cos_node[l] = std::cos(node_k[l]);
-    for (std::size_t l = 0; l < N; ++l) sin_ik[l] = std::sin(inclination_k[l]);
-    for (std::size_t l = 0; l < N; ++l) cos_ik[l] = std::cos(inclination_k[l]);
+    for (std::size_t l = 0; l < N; ++l) {
+      sin_uk[l] = std::sin(argument_of_latitude_k[l]);
+      cos_uk[l] = std::cos(argument_of_latitude_k[l]);
+    }
+    for (std::size_t l = 0; l < N; ++l) {
+      sin_node[l] = std::sin(node_k[l]);
+      cos_node[l] = std::cos(node_k[l]);
+    }
+    for (std::size_t l = 0; l < N; ++l) {
+      sin_ik[l] = std::sin(inclination_k[l]);
+      cos_ik[l] = std::cos(inclination_k[l]);
+    }
     for (std::size_t l = 0; l < N; ++l) {
       const ds::gravity_constants& k = sat[l]->gravity_;
       const double earth_radius_m = k.earth_radius_km * 1000.0;

@@ -20,6 +20,7 @@
 #include "dipole/io/sensor_columns.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/sgp4.hpp"
+#include "dipole/sgp4_batch.hpp"
 #include "dipole/tle.hpp"
 
 namespace dipole::io {
@@ -316,6 +317,26 @@ inline dipole::sgp4_result tle_state_at(
     const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   return sat.propagate_s(
       dipole::seconds_since_epoch(g, dipole::utc_from_tai(when.s, when.fraction, table)));
+}
+
+/// tle_state_at for count (set, instant) pairs at once, through the SGP4 batch
+/// (dipole/sgp4_batch.hpp): entry k is bit for bit tle_state_at(*sat[k], *g[k], when[k], table).
+inline void tle_states_at(
+    std::size_t count, const dipole::sgp4* const* sat, const dipole::gp_elements* const* g,
+    const dipole::tai_seconds* when, const dipole::sgp4_batch_output& out,
+    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
+  constexpr std::size_t block = 64;
+  double seconds[block];
+  for (std::size_t k0 = 0; k0 < count; k0 += block) {
+    const std::size_t n = std::min(block, count - k0);
+    for (std::size_t j = 0; j < n; ++j)
+      seconds[j] = dipole::seconds_since_epoch(
+          *g[k0 + j], dipole::utc_from_tai(when[k0 + j].s, when[k0 + j].fraction, table));
+    const dipole::sgp4_batch_output at{out.x_m + k0,    out.y_m + k0,    out.z_m + k0,
+                                       out.vx_m_s + k0, out.vy_m_s + k0, out.vz_m_s + k0,
+                                       out.error + k0};
+    dipole::sgp4_propagate_batch(n, sat + k0, seconds, at);
+  }
 }
 
 /// "satellite has decayed (...) (SGP4 error 6, radius 6370.123 km)": the error and its value.
