@@ -7,10 +7,12 @@
 //
 // usage: sgp4_batch_rate CATALOGUE START_UNIX_S STEP_S TIMES [ROUNDS]
 // Prints one line per (class, method): "rate CLASS METHOD STATES NS_PER_STATE" (medians of
-// ROUNDS passes, 7 by default), and "sets CLASS N".
+// ROUNDS passes, 7 by default, in the thread's CPU time), "worst CLASS fast_LEVEL DR km DV
+// km/s" (the fast batch against the scalar loop) and "sets CLASS N".
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -62,6 +64,24 @@ void batch_pass(dipole::simd_level level, const grid_class& c, std::size_t times
                                     s.at(j * n));
 }
 
+void fast_pass(dipole::simd_level level, const grid_class& c, std::size_t times, states& s) {
+  const std::size_t n = c.sat.size();
+  for (std::size_t j = 0; j < times; ++j)
+    dipole::sgp4_propagate_batch_fast_at(level, n, c.sat.data(), c.seconds.data() + j * n,
+                                         s.at(j * n));
+}
+
+/// The largest difference of position [km] and velocity [km/s] components.
+void worst(const states& a, const states& b, double& dr_km, double& dv_km_s) {
+  dr_km = dv_km_s = 0.0;
+  for (std::size_t k = 0; k < a.x.size(); ++k) {
+    dr_km = std::max({dr_km, std::fabs(a.x[k] - b.x[k]) / 1e3, std::fabs(a.y[k] - b.y[k]) / 1e3,
+                      std::fabs(a.z[k] - b.z[k]) / 1e3});
+    dv_km_s = std::max({dv_km_s, std::fabs(a.vx[k] - b.vx[k]) / 1e3,
+                        std::fabs(a.vy[k] - b.vy[k]) / 1e3, std::fabs(a.vz[k] - b.vz[k]) / 1e3});
+  }
+}
+
 bool same_bits(const states& a, const states& b) {
   const auto eq = [](const std::vector<double>& u, const std::vector<double>& v) {
     return std::memcmp(u.data(), v.data(), u.size() * sizeof(double)) == 0;
@@ -75,11 +95,16 @@ bool same_bits(const states& a, const states& b) {
 template <class F>
 double median_ns_per_state(int rounds, std::size_t count, F pass) {
   std::vector<double> ns;
+  // The thread's CPU time: the machine may be shared (its wall time would count the others).
+  const auto cpu_ns = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) * 1e9 + double(ts.tv_nsec);
+  };
   for (int r = 0; r < rounds; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_ns();
     pass();
-    const auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / double(count));
+    ns.push_back((cpu_ns() - t0) / double(count));
   }
   std::sort(ns.begin(), ns.end());
   return ns[ns.size() / 2];
@@ -136,6 +161,13 @@ int main(int argc, char** argv) {
       }
       std::printf("rate %s batch_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
                   median_ns_per_state(rounds, count, [&] { batch_pass(level, c, times, got); }));
+      fast_pass(level, c, times, got);
+      double dr = 0, dv = 0;
+      worst(reference, got, dr, dv);
+      std::printf("rate %s fast_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
+                  median_ns_per_state(rounds, count, [&] { fast_pass(level, c, times, got); }));
+      std::printf("worst %s fast_%s %.3g km %.3g km/s\n", c.name, dipole::simd_level_name(level),
+                  dr, dv);
     }
   }
   return 0;

@@ -6,6 +6,7 @@
 // The scalar path is itself checked against python-sgp4 and the verification set's listings
 // (test_sgp4_verification, test_sgp4_random): equality to it is the batch's promise.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -156,4 +157,109 @@ TEST_CASE("The SGP4 batch equals the scalar propagator bit for bit on every simd
     CHECK(mismatches == 0);
   }
   CHECK(dipole::simd_supports(dipole::simd_widest_level()));
+}
+
+namespace {
+
+/// |got - want| in units of the last place of want (its ulp at want's magnitude).
+double ulps(double got, double want) {
+  const double ulp = std::nextafter(std::fabs(want), 1e300) - std::fabs(want);
+  return std::fabs(got - want) / ulp;
+}
+
+}  // namespace
+
+TEST_CASE("The lane math keeps its stated ulp bounds against glibc") {
+  namespace lm = dipole::detail::lane_math;
+  std::uint64_t state = 99;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  };
+  double worst_sin = 0, worst_cos = 0, worst_atan2 = 0, worst_sqrt = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Angles as SGP4 meets them: within a few turns, and up to 1e4 rad (a mean anomaly
+    // before its reduction, weeks from the epoch).
+    const double x = k % 2 ? uniform(-10.0, 10.0) : uniform(-1e4, 1e4);
+    double s, c;
+    lm::sincos(x, s, c);
+    worst_sin = std::max(worst_sin, ulps(s, std::sin(x)));
+    worst_cos = std::max(worst_cos, ulps(c, std::cos(x)));
+    const double y = uniform(-2.0, 2.0), z = uniform(-2.0, 2.0);
+    worst_atan2 = std::max(worst_atan2, ulps(lm::atan2(y, z), std::atan2(y, z)));
+    const double q = std::exp(uniform(-10.0, 10.0));
+    worst_sqrt = std::max(worst_sqrt, ulps(lm::sqrt_positive(q), std::sqrt(q)));
+  }
+  // The bounds of lane_math.hpp (3 ulp for sin/cos after a reduction of at most 2 ulp of the
+  // reduced angle; 12 ulp + 1 ulp of pi for atan2; 4 ulp for sqrt), plus 1 ulp for glibc's own
+  // error in the reference.
+  CHECK(worst_sin <= 4.0);
+  CHECK(worst_cos <= 4.0);
+  CHECK(worst_atan2 <= 14.0);
+  CHECK(worst_sqrt <= 5.0);
+  INFO("worst ulps: sin " << worst_sin << " cos " << worst_cos << " atan2 " << worst_atan2
+                          << " sqrt " << worst_sqrt);
+  CHECK(worst_sin > 0.0);  // the lane functions are not glibc's: some rounding differs
+}
+
+TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar path") {
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  add_refused_sets(p);
+  // Near-Earth pairs apart, in runs, so that whole lane blocks take the fast kernel; then the
+  // rest (deep space, refused sets) after them.
+  std::vector<const dipole::sgp4*> sat;
+  std::vector<double> seconds;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t k = 0; k < p.sat.size(); ++k)
+      if ((pass == 0) == (!p.sat[k]->deep_space() && p.sat[k]->initial_error().ok())) {
+        sat.push_back(p.sat[k]);
+        seconds.push_back(p.seconds[k]);
+      }
+  const std::size_t n = sat.size();
+  for (const dipole::simd_level level :
+       {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
+    INFO("level " << dipole::simd_level_name(level));
+    std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n);
+    std::vector<dipole::sgp4_error> e(n);
+    const dipole::sgp4_batch_output out{x.data(),  y.data(),  z.data(), vx.data(),
+                                        vy.data(), vz.data(), e.data()};
+    if (!dipole::sgp4_propagate_batch_fast_at(level, n, sat.data(), seconds.data(), out)) {
+      WARN("level " << dipole::simd_level_name(level)
+                    << " not run: this processor or build lacks it");
+      continue;
+    }
+    double worst_r_km = 0, worst_v_km_s = 0;
+    std::size_t wrong_codes = 0, deep_not_exact = 0, near_ok = 0, near_differ = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const dipole::sgp4_result r = sat[k]->propagate_s(seconds[k]);
+      if (e[k].problem != r.error.problem) ++wrong_codes;
+      const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
+      for (int i = 0; i < 3; ++i) {
+        worst_r_km = std::max(worst_r_km, std::fabs(got[i] - r.value.position_m[i]) / 1e3);
+        worst_v_km_s =
+            std::max(worst_v_km_s, std::fabs(got[3 + i] - r.value.velocity_m_s[i]) / 1e3);
+        if (sat[k]->deep_space() && (bits(got[i]) != bits(r.value.position_m[i]) ||
+                                     bits(got[3 + i]) != bits(r.value.velocity_m_s[i])))
+          ++deep_not_exact;
+      }
+      if (!sat[k]->deep_space() && r.ok()) {
+        ++near_ok;
+        if (bits(got[0]) != bits(r.value.position_m[0])) ++near_differ;
+      }
+    }
+    CHECK(near_ok > 800);
+    CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
+    CHECK(wrong_codes == 0);     // failures are the scalar path's (their blocks are exact)
+    CHECK(deep_not_exact == 0);  // deep-space lanes take the exact kernel
+    // The bound of docs/sgp4.md: a few ulp per lane-math call on r < 4.3e4 km is < 1e-9 km;
+    // the Kepler iteration stopping one step apart (|step| < 1e-12 rad) is < 4.3e-8 km and
+    // < 1e-11 km/s.
+    INFO("fast " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
+                 << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
+    CHECK(worst_r_km <= 1e-7);
+    CHECK(worst_v_km_s <= 1e-10);
+  }
 }

@@ -340,6 +340,9 @@ class basic_sgp4 {
   double mean_anomaly0_ = 0, bstar_ = 0;
   double mean_motion_unkozai_rad_min_ = 0;
   double sidereal_angle_at_epoch_ = 0;  ///< theta_G at epoch [rad], by mode
+  /// (ke / n0'')^(2/3) [er], as propagate_minutes computes it for a near-Earth set: for the
+  /// fast batch (dipole/sgp4_batch.hpp), which has no pow of its own.
+  double axis_without_drag_er_ = 0;
   bool deep_space_ = false;
   detail::sgp4::secular_rates rates_{};
   detail::sgp4::drag_coefficients drag_{};
@@ -474,6 +477,8 @@ void basic_sgp4<S>::init(const sgp4_elements& el, const sgp4_options& options) n
   const double epoch_eta_cos_m = 1.0 + eta * std::cos(mean_anomaly0_);
   drag_.epoch_eta_cos_m_cubed = epoch_eta_cos_m * epoch_eta_cos_m * epoch_eta_cos_m;
   drag_.sin_m0 = std::sin(mean_anomaly0_);
+
+  axis_without_drag_er_ = std::pow(k.ke_er15_per_min / n0, 2.0 / 3.0);
 
   // --- [HR80] section 10 (DEEP), for periods of 225 min and more.
   constexpr double turn = static_cast<double>(constants::two_pi);
