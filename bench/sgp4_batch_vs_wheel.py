@@ -1,6 +1,8 @@
 """The SGP4 batch (build/bench/bench/sgp4_batch_rate) against the `sgp4` wheel's
 SatrecArray.sgp4 on the same sets and times, in one run, near-Earth and deep-space apart: ns
-per state and states per second on one core, medians, as a Markdown table.
+per state and states per second on one core (thread CPU time: the machine may be shared),
+medians, as a Markdown table: the scalar loop, the exact batch (bit for bit the scalar path)
+and the fast batch (within 1e-7 km and 1e-10 km/s) at each simd level.
 
 Usage: python sgp4_batch_vs_wheel.py --rate EXE [--objects N] [--times N] [--step S] [--rounds N]
 The catalogue: bench/make_gp_catalogue.py --count N --epoch-day 23 (80 % LEO, 8 % MEO, 8 % GEO,
@@ -45,10 +47,13 @@ def main():
         with open(xml) as f:
             fields = list(omm.parse_xml(f))
     rates = {}
+    worst = {}
     for line in ours.splitlines():
         w = line.split()
         if w[0] == "rate":
             rates[(w[1], w[2])] = float(w[4])
+        elif w[0] == "worst":
+            worst[(w[1], w[2])] = "%s km, %s km/s" % (w[3], w[5])
     by_class = {"near_earth": [], "deep_space": []}
     for k, f in enumerate(fields):
         f = dict(f, NORAD_CAT_ID=str(k + 1))  # the wheel takes five digits; not used in SGP4
@@ -62,10 +67,10 @@ def main():
         arr = SatrecArray(sats)
         e, _, _ = arr.sgp4(jd, fr)
         ns = []
-        for _ in range(a.rounds):
-            t0 = time.perf_counter()
+        for _ in range(a.rounds):  # thread CPU time, as ours (the machine may be shared)
+            t0 = time.thread_time()
             arr.sgp4(jd, fr)
-            ns.append((time.perf_counter() - t0) * 1e9 / (len(sats) * a.times))
+            ns.append((time.thread_time() - t0) * 1e9 / (len(sats) * a.times))
         wheel[cls] = (statistics.median(ns), int((e != 0).sum()))
     print("%d sets (%d near-Earth, %d deep-space) x %d times every %g s; one core; medians of %d "
           "passes; `sgp4` %s (accelerated); our batch equals our scalar loop bit for bit at "
@@ -73,14 +78,16 @@ def main():
           % (a.objects, len(by_class["near_earth"]), len(by_class["deep_space"]), a.times,
              a.step, a.rounds, wheel_version, os.getloadavg()[0]))
     print()
-    print("| class | method | ns per state | M states/s | vs the wheel |")
-    print("|---|---|---:|---:|---:|")
+    print("| class | method | ns per state | M states/s | vs the wheel | worst vs scalar |")
+    print("|---|---|---:|---:|---:|---|")
     for cls in ("near_earth", "deep_space"):
         w = wheel[cls][0]
         for (c, m), ns in rates.items():
             if c == cls:
-                print("| %s | ours, %s | %.1f | %.2f | %.2fx |" % (cls, m, ns, 1e3 / ns, w / ns))
-        print("| %s | wheel `SatrecArray.sgp4` | %.1f | %.2f | 1x |" % (cls, w, 1e3 / w))
+                print("| %s | ours, %s | %.1f | %.2f | %.2fx | %s |" % (
+                    cls, m, ns, 1e3 / ns, w / ns,
+                    worst.get((c, m), "bit for bit" if m.startswith("batch") else "-")))
+        print("| %s | wheel `SatrecArray.sgp4` | %.1f | %.2f | 1x | |" % (cls, w, 1e3 / w))
 
 
 main()

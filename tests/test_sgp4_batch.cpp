@@ -254,9 +254,8 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
     CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
     CHECK(wrong_codes == 0);     // failures are the scalar path's (their blocks are exact)
     CHECK(deep_not_exact == 0);  // deep-space lanes take the exact kernel
-    // The bound of docs/sgp4.md: a few ulp per lane-math call on r < 4.3e4 km is < 1e-9 km;
-    // the Kepler iteration stopping one step apart (|step| < 1e-12 rad) is < 4.3e-8 km and
-    // < 1e-11 km/s.
+    // The bound derived in docs/sgp4.md (< 1.5e-8 km, < 3.5e-11 km/s: the lane math's ulps and
+    // the Kepler iteration stopping one step apart), held to the issue's 1e-7 km, 1e-10 km/s.
     INFO("fast " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
                  << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
     CHECK(worst_r_km <= 1e-7);

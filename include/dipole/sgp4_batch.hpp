@@ -454,7 +454,7 @@ bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
       step = step <= -0.95 ? -0.95 : step;
       epw[l] = on ? epw[l] + step : epw[l];
       const bool done = std::fabs(step) < 1.0e-12;
-      live[l] = on & !done ? 1.0 : 0.0;
+      live[l] = (on & !done) ? 1.0 : 0.0;
       any += live[l];
     }
     if (any == 0.0) break;

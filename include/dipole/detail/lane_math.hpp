@@ -121,8 +121,8 @@ DIPOLE_ALWAYS_INLINE inline void sincos(double x, double& s, double& c) noexcept
   const bool half = (quarter == 0.5) | (quarter == -0.5);
   const double s0 = odd ? cos_r : sin_r;
   const double c0 = odd ? sin_r : cos_r;
-  s = half | (quarter == -0.25) ? -s0 : s0;  // quadrants 2, 3
-  c = half | (quarter == 0.25) ? -c0 : c0;   // quadrants 1, 2
+  s = (half | (quarter == -0.25)) ? -s0 : s0;  // quadrants 2, 3
+  c = (half | (quarter == 0.25)) ? -c0 : c0;   // quadrants 1, 2
 }
 
 /// atan2(y, x) in [-pi, pi] (atan2(0, 0) is NaN).
