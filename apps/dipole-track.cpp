@@ -622,8 +622,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
       const gp_object& o = objects[i];
       std::fill(sat, sat + block, &o.sgp4);
       std::fill(gp, gp + block, o.gp);
-      for (std::int64_t j0 = 0; j0 < plan.count && !failures[i].failed;
-           j0 += std::int64_t(block)) {
+      for (std::int64_t j0 = 0; j0 < plan.count && !failures[i].failed; j0 += std::int64_t(block)) {
         const auto n = std::size_t(std::min<std::int64_t>(std::int64_t(block), plan.count - j0));
         for (std::size_t q = 0; q < n; ++q)  // as run_context::time
           when[q] = dipole::offset_by(o.origin, o.t0 + double(j0 + std::int64_t(q)) * plan.step);

@@ -11,12 +11,12 @@
 // km/s" (the fast batch against the scalar loop) and "sets CLASS N".
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -60,8 +60,7 @@ void scalar_pass(const grid_class& c, std::size_t times, states& s) {
 void batch_pass(dipole::simd_level level, const grid_class& c, std::size_t times, states& s) {
   const std::size_t n = c.sat.size();
   for (std::size_t j = 0; j < times; ++j)
-    dipole::sgp4_propagate_batch_at(level, n, c.sat.data(), c.seconds.data() + j * n,
-                                    s.at(j * n));
+    dipole::sgp4_propagate_batch_at(level, n, c.sat.data(), c.seconds.data() + j * n, s.at(j * n));
 }
 
 void fast_pass(dipole::simd_level level, const grid_class& c, std::size_t times, states& s) {

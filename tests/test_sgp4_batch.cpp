@@ -126,8 +126,8 @@ TEST_CASE("The SGP4 batch equals the scalar propagator bit for bit on every simd
     if (p.sat[k]->deep_space()) ++deep;
     if (!p.sat[k]->propagate_s(p.seconds[k]).ok()) ++failed;
   }
-  CHECK(deep > 200);    // the set's and the random deep-space cases are in the batch
-  CHECK(failed > 20);   // and lanes that fail, among the others
+  CHECK(deep > 200);   // the set's and the random deep-space cases are in the batch
+  CHECK(failed > 20);  // and lanes that fail, among the others
   for (const dipole::simd_level level :
        {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
     INFO("level " << dipole::simd_level_name(level));
@@ -252,8 +252,8 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
     }
     CHECK(near_ok > 800);
     CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
-    CHECK(wrong_codes == 0);     // failures are the scalar path's (their blocks are exact)
-    CHECK(deep_not_exact == 0);  // deep-space lanes take the exact kernel
+    CHECK(wrong_codes == 0);           // failures are the scalar path's (their blocks are exact)
+    CHECK(deep_not_exact == 0);        // deep-space lanes take the exact kernel
     // The bound derived in docs/sgp4.md (< 1.5e-8 km, < 3.5e-11 km/s: the lane math's ulps and
     // the Kepler iteration stopping one step apart), held to the issue's 1e-7 km, 1e-10 km/s.
     INFO("fast " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "

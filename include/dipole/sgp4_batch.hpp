@@ -20,8 +20,8 @@
 #include <cstddef>
 
 #include "dipole/detail/lane_math.hpp"
-#include "dipole/simd_level.hpp"
 #include "dipole/sgp4.hpp"
+#include "dipole/simd_level.hpp"
 
 namespace dipole {
 
@@ -161,8 +161,8 @@ struct sgp4_batch_access {
         live[l] = false;
         continue;
       }
-      inc[l] = ds::inclination_functions_at(std::sin(m[l].inclination),
-                                            std::cos(m[l].inclination), s.gravity_.j3_over_j2());
+      inc[l] = ds::inclination_functions_at(std::sin(m[l].inclination), std::cos(m[l].inclination),
+                                            s.gravity_.j3_over_j2());
     }
 
     // --- Long-period periodics (J3) and Kepler's equation for E + omega.
@@ -233,10 +233,10 @@ struct sgp4_batch_access {
       transverse_velocity[l] = std::sqrt(semi_latus_rectum_er[l]) / radius_er[l];
       beta_L[l] = std::sqrt(1.0 - e_L_sq);
       const double e_sin_E_over = e_sin_E / (1.0 + beta_L[l]);
-      sin_u[l] = semi_major_axis_er[l] / radius_er[l] *
-                 (sin_epw[l] - a_yN[l] - a_xN[l] * e_sin_E_over);
-      cos_u[l] = semi_major_axis_er[l] / radius_er[l] *
-                 (cos_epw[l] - a_xN[l] + a_yN[l] * e_sin_E_over);
+      sin_u[l] =
+          semi_major_axis_er[l] / radius_er[l] * (sin_epw[l] - a_yN[l] - a_xN[l] * e_sin_E_over);
+      cos_u[l] =
+          semi_major_axis_er[l] / radius_er[l] * (cos_epw[l] - a_xN[l] + a_yN[l] * e_sin_E_over);
     }
     for (std::size_t l = 0; l < N; ++l) w[l] = std::atan2(sin_u[l], cos_u[l]);
 
@@ -253,19 +253,17 @@ struct sgp4_batch_access {
       radius_k[l] =
           radius_er[l] * (1.0 - 1.5 * k2_over_p_sq * beta_L[l] * inc[l].three_cos2_minus_1) +
           0.5 * k2_over_p * inc[l].one_minus_cos2 * cos_2u;
-      argument_of_latitude_k[l] =
-          w[l] - 0.25 * k2_over_p_sq * inc[l].seven_cos2_minus_1 * sin_2u;
+      argument_of_latitude_k[l] = w[l] - 0.25 * k2_over_p_sq * inc[l].seven_cos2_minus_1 * sin_2u;
       node_k[l] = m[l].node + 1.5 * k2_over_p_sq * inc[l].cos_i * sin_2u;
       inclination_k[l] =
           m[l].inclination + 1.5 * k2_over_p_sq * inc[l].cos_i * inc[l].sin_i * cos_2u;
       radial_velocity_k[l] = radial_velocity[l] - mean_motion[l] * k2_over_p *
                                                       inc[l].one_minus_cos2 * sin_2u /
                                                       k.ke_er15_per_min;
-      transverse_velocity_k[l] =
-          transverse_velocity[l] +
-          mean_motion[l] * k2_over_p *
-              (inc[l].one_minus_cos2 * cos_2u + 1.5 * inc[l].three_cos2_minus_1) /
-              k.ke_er15_per_min;
+      transverse_velocity_k[l] = transverse_velocity[l] + mean_motion[l] * k2_over_p *
+                                                              (inc[l].one_minus_cos2 * cos_2u +
+                                                               1.5 * inc[l].three_cos2_minus_1) /
+                                                              k.ke_er15_per_min;
     }
 
     // --- Unit vectors and the state in SI.
@@ -320,7 +318,6 @@ struct sgp4_batch_access {
   template <int L>
   static bool fast_lanes(const sgp4* const* sat, const double* t_min, const sgp4_batch_output& out,
                          std::size_t first) noexcept;
-
 };
 
 /// The batch with L lanes, compiled for the including translation unit's instruction set (no
@@ -365,10 +362,9 @@ bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
   for (std::size_t l = 0; l < N; ++l)
     if (sat[l]->deep_space_ || !sat[l]->initial_error_.ok()) return false;
   // The constants, gathered once into lane arrays.
-  double t[N], e0[N], i0[N], node0[N], w0[N], M0[N], bstar[N], n0[N], Mdot[N], wdot[N],
-      nodedot[N], node_t2[N], C1[N], C4[N], C5[N], D2[N], D3[N], D4[N], eta[N], wrate[N],
-      Mscale[N], eta3[N], sinM0[N], L2[N], L3[N], L4[N], L5[N], trunc[N], a_nodrag[N], ke[N],
-      j2[N], Re_m[N];
+  double t[N], e0[N], i0[N], node0[N], w0[N], M0[N], bstar[N], n0[N], Mdot[N], wdot[N], nodedot[N],
+      node_t2[N], C1[N], C4[N], C5[N], D2[N], D3[N], D4[N], eta[N], wrate[N], Mscale[N], eta3[N],
+      sinM0[N], L2[N], L3[N], L4[N], L5[N], trunc[N], a_nodrag[N], ke[N], j2[N], Re_m[N];
   double inc_sin[N], inc_cos[N], inc_3c2m1[N], inc_1mc2[N], inc_7c2m1[N], inc_ay[N], inc_l[N];
   for (std::size_t l = 0; l < N; ++l) {
     const sgp4& s = *sat[l];
@@ -410,8 +406,7 @@ bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
     const double af = 1.0 - C1[l] * tl - trunc[l] * (D2[l] * t2 + D3[l] * t3 + D4[l] * t4);
     double s_Mp, c_Mp;
     lm::sincos(Mp, s_Mp, c_Mp);
-    const double edrop =
-        bstar[l] * C4[l] * tl + trunc[l] * bstar[l] * C5[l] * (s_Mp - sinM0[l]);
+    const double edrop = bstar[l] * C4[l] * tl + trunc[l] * bstar[l] * C5[l] * (s_Mp - sinM0[l]);
     const double ml_drag = L2[l] * t2 + trunc[l] * (L3[l] * t3 + t4 * (L4[l] + tl * L5[l]));
     a[l] = a_nodrag[l] * af * af;
     n[l] = ke[l] / (a[l] * lm::sqrt_positive(a[l]));
@@ -493,10 +488,8 @@ bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
     lm::sincos(incl_k, s_ik, c_ik);
     const double m_x = -s_node * c_ik;
     const double m_y = c_node * c_ik;
-    const double Ux = m_x * s_uk + c_node * c_uk, Uy = m_y * s_uk + s_node * c_uk,
-                 Uz = s_ik * s_uk;
-    const double Vx = m_x * c_uk - c_node * s_uk, Vy = m_y * c_uk - s_node * s_uk,
-                 Vz = s_ik * c_uk;
+    const double Ux = m_x * s_uk + c_node * c_uk, Uy = m_y * s_uk + s_node * c_uk, Uz = s_ik * s_uk;
+    const double Vx = m_x * c_uk - c_node * s_uk, Vy = m_y * c_uk - s_node * s_uk, Vz = s_ik * c_uk;
     const double r_m = radius_k * Re_m[l];
     const double speed = Re_m[l] * ke[l] / 60.0;
     r[0][l] = r_m * Ux, r[1][l] = r_m * Uy, r[2][l] = r_m * Uz;
@@ -522,7 +515,8 @@ bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
 /// blocks of L near-Earth pairs that propagate, the exact kernel for the other blocks.
 template <int L>
 void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
-                                     const double* seconds_s, const sgp4_batch_output& out) noexcept {
+                                     const double* seconds_s,
+                                     const sgp4_batch_output& out) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
   double t[N];
   std::size_t k = 0;
@@ -572,8 +566,8 @@ __attribute__((target("avx2"), flatten)) inline void sgp4_propagate_batch_avx2(
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
                optimize("fp-contract=off"), flatten)) inline void
-sgp4_propagate_batch_avx512(std::size_t count, const dipole::sgp4* const* sat, const double* seconds_s,
-                            const sgp4_batch_output& out) noexcept {
+sgp4_propagate_batch_avx512(std::size_t count, const dipole::sgp4* const* sat,
+                            const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_lanes<8>(count, sat, seconds_s, out);
 }
 #endif
@@ -588,8 +582,7 @@ __attribute__((target("avx2"), flatten)) inline void sgp4_propagate_batch_fast_a
     const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
 }
-__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
-               flatten)) inline void
+__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"), flatten)) inline void
 sgp4_propagate_batch_fast_avx512(std::size_t count, const dipole::sgp4* const* sat,
                                  const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
@@ -617,7 +610,9 @@ inline bool sgp4_propagate_batch_fast_at(simd_level level, std::size_t count,
     case simd_level::avx512:
       detail::sgp4_propagate_batch_fast_avx512(count, sat, seconds_s, out);
       break;
-    case simd_level::avx2: detail::sgp4_propagate_batch_fast_avx2(count, sat, seconds_s, out); break;
+    case simd_level::avx2:
+      detail::sgp4_propagate_batch_fast_avx2(count, sat, seconds_s, out);
+      break;
 #endif
     default: detail::sgp4_propagate_batch_fast_baseline(count, sat, seconds_s, out); break;
   }
