@@ -1,0 +1,264 @@
+// The SGP4/SDP4 batch (dipole/sgp4_batch.hpp) against the scalar propagator, bit for bit, on
+// every simd_level this processor runs: Vallado's verification set (tests/data/SGP4-VER.TLE,
+// near-Earth, deep-space, both resonances, and the cases that fail) and the random element
+// sets of tests/data/sgp4_random_cases.csv (four gravity/mode configurations), all pairs in
+// one batch in a shuffled order so that every lane group mixes orbit classes and failures.
+// The scalar path is itself checked against python-sgp4 and the verification set's listings
+// (test_sgp4_verification, test_sgp4_random): equality to it is the batch's promise.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dipole/sgp4.hpp"
+#include "dipole/sgp4_batch.hpp"
+#include "dipole/tle.hpp"
+#include "support/catch.hpp"
+#include "support/reference_csv.hpp"
+
+namespace {
+
+std::uint64_t bits(double x) {
+  std::uint64_t u;
+  std::memcpy(&u, &x, sizeof u);
+  return u;
+}
+
+struct pairs {
+  std::vector<dipole::sgp4> sats;  // reserved up front: the pointers below stay valid
+  std::vector<const dipole::sgp4*> sat;
+  std::vector<double> seconds;
+};
+
+/// Every case of Vallado's set from its start to its stop at its step, and past the stop (where
+/// the decaying cases fail).
+void add_verification_set(pairs& p) {
+  std::ifstream in(std::string(DIPOLE_TEST_DATA_DIR) + "/SGP4-VER.TLE");
+  REQUIRE(in.good());
+  std::string line1, line2;
+  std::vector<std::vector<double>> times;
+  while (std::getline(in, line1)) {
+    if (line1.rfind("1 ", 0) != 0) continue;
+    REQUIRE(std::getline(in, line2));
+    double start = 0, stop = 0, step = 0;
+    std::istringstream t(line2.substr(69));
+    t >> start >> stop >> step;
+    REQUIRE(!t.fail());
+    dipole::tle elements;
+    dipole::tle_parse_options lax;  // the set has lines with known-bad checksums
+    lax.verify_checksum = false;
+    REQUIRE(dipole::parse_tle(line1.substr(0, 69), line2.substr(0, 69), elements, lax).ok());
+    p.sats.emplace_back(elements);
+    std::vector<double> ts;
+    for (double m = start; m <= stop + 3.0 * step; m += step) ts.push_back(m * 60.0);
+    times.push_back(ts);
+  }
+  REQUIRE(p.sats.size() > 30);
+  for (std::size_t i = 0; i < times.size(); ++i)
+    for (double s : times[i]) {
+      p.sat.push_back(&p.sats[i]);
+      p.seconds.push_back(s);
+    }
+}
+
+dipole::sgp4_options options_of(const dipole::test::csv_row& row) {
+  dipole::sgp4_options o;
+  const std::string& g = row.text("gravity");
+  o.gravity = g == "wgs84"      ? dipole::sgp4_gravity::wgs84
+              : g == "wgs72old" ? dipole::sgp4_gravity::wgs72_old
+                                : dipole::sgp4_gravity::wgs72;
+  o.mode = row.text("mode") == "a" ? dipole::sgp4_mode::afspc : dipole::sgp4_mode::improved;
+  return o;
+}
+
+void add_random_sets(pairs& p) {
+  for (const auto& row : dipole::test::read_reference_csv("sgp4_random_cases.csv")) {
+    dipole::tle elements;
+    REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
+    p.sats.emplace_back(elements, options_of(row));
+    p.sat.push_back(&p.sats.back());
+    p.seconds.push_back(row.number("t_min") * 60.0);
+  }
+}
+
+/// Sets refused at their epoch (a NaN element, e >= 1): their lanes report the refusal.
+void add_refused_sets(pairs& p) {
+  dipole::sgp4_elements el{20000.0, 1e-4, 0.9, 0.1, 0.001, 0.2, 0.3, 0.0011};
+  el.raan_rad = std::numeric_limits<double>::quiet_NaN();
+  p.sats.emplace_back(el);
+  el.raan_rad = 0.1;
+  el.eccentricity = 1.5;
+  p.sats.emplace_back(el);
+  for (std::size_t i = p.sats.size() - 2; i < p.sats.size(); ++i)
+    for (double s : {0.0, 600.0}) {
+      p.sat.push_back(&p.sats[i]);
+      p.seconds.push_back(s);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("The SGP4 batch equals the scalar propagator bit for bit on every simd level") {
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  add_refused_sets(p);
+  REQUIRE(p.sats.size() < 4000);
+  // A fixed shuffle (a linear congruential sequence): neighbouring lanes of different classes.
+  std::uint64_t state = 12345;
+  for (std::size_t i = p.sat.size() - 1; i > 0; --i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const std::size_t j = std::size_t(state >> 33) % (i + 1);
+    std::swap(p.sat[i], p.sat[j]);
+    std::swap(p.seconds[i], p.seconds[j]);
+  }
+  // One pair fewer than a multiple of every lane count: the padded tail is exercised.
+  const std::size_t n = p.sat.size() - (p.sat.size() % 8) - 1;
+  std::size_t deep = 0, failed = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p.sat[k]->deep_space()) ++deep;
+    if (!p.sat[k]->propagate_s(p.seconds[k]).ok()) ++failed;
+  }
+  CHECK(deep > 200);   // the set's and the random deep-space cases are in the batch
+  CHECK(failed > 20);  // and lanes that fail, among the others
+  for (const dipole::simd_level level :
+       {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
+    INFO("level " << dipole::simd_level_name(level));
+    std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n);
+    std::vector<dipole::sgp4_error> e(n);
+    const dipole::sgp4_batch_output out{x.data(),  y.data(),  z.data(), vx.data(),
+                                        vy.data(), vz.data(), e.data()};
+    if (!dipole::sgp4_propagate_batch_at(level, n, p.sat.data(), p.seconds.data(), out)) {
+      WARN("level " << dipole::simd_level_name(level)
+                    << " not run: this processor or build lacks it");
+      continue;
+    }
+    std::size_t mismatches = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const dipole::sgp4_result r = p.sat[k]->propagate_s(p.seconds[k]);
+      const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
+      bool same = e[k].problem == r.error.problem && bits(e[k].value) == bits(r.error.value) &&
+                  std::strcmp(e[k].element, r.error.element) == 0;
+      for (int i = 0; i < 3; ++i)
+        same = same && bits(got[i]) == bits(r.value.position_m[i]) &&
+               bits(got[3 + i]) == bits(r.value.velocity_m_s[i]);
+      if (!same && mismatches++ < 5) {
+        INFO("pair " << k << " t = " << p.seconds[k] << " s, error " << int(r.error.problem));
+        CHECK(same);
+      }
+    }
+    CHECK(mismatches == 0);
+  }
+  CHECK(dipole::simd_supports(dipole::simd_widest_level()));
+}
+
+namespace {
+
+/// |got - want| in units of the last place of want (its ulp at want's magnitude).
+double ulps(double got, double want) {
+  const double ulp = std::nextafter(std::fabs(want), 1e300) - std::fabs(want);
+  return std::fabs(got - want) / ulp;
+}
+
+}  // namespace
+
+TEST_CASE("The lane math keeps its stated ulp bounds against glibc") {
+  namespace lm = dipole::detail::lane_math;
+  std::uint64_t state = 99;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  };
+  double worst_sin = 0, worst_cos = 0, worst_atan2 = 0, worst_sqrt = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Angles as SGP4 meets them: within a few turns, and up to 1e4 rad (a mean anomaly
+    // before its reduction, weeks from the epoch).
+    const double x = k % 2 ? uniform(-10.0, 10.0) : uniform(-1e4, 1e4);
+    double s, c;
+    lm::sincos(x, s, c);
+    worst_sin = std::max(worst_sin, ulps(s, std::sin(x)));
+    worst_cos = std::max(worst_cos, ulps(c, std::cos(x)));
+    const double y = uniform(-2.0, 2.0), z = uniform(-2.0, 2.0);
+    worst_atan2 = std::max(worst_atan2, ulps(lm::atan2(y, z), std::atan2(y, z)));
+    const double q = std::exp(uniform(-10.0, 10.0));
+    worst_sqrt = std::max(worst_sqrt, ulps(lm::sqrt_positive(q), std::sqrt(q)));
+  }
+  // The bounds of lane_math.hpp (3 ulp for sin/cos after a reduction of at most 2 ulp of the
+  // reduced angle; 12 ulp + 1 ulp of pi for atan2; 4 ulp for sqrt), plus 1 ulp for glibc's own
+  // error in the reference.
+  CHECK(worst_sin <= 4.0);
+  CHECK(worst_cos <= 4.0);
+  CHECK(worst_atan2 <= 14.0);
+  CHECK(worst_sqrt <= 5.0);
+  INFO("worst ulps: sin " << worst_sin << " cos " << worst_cos << " atan2 " << worst_atan2
+                          << " sqrt " << worst_sqrt);
+  CHECK(worst_sin > 0.0);  // the lane functions are not glibc's: some rounding differs
+}
+
+TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar path") {
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  add_refused_sets(p);
+  // Near-Earth pairs apart, in runs, so that whole lane blocks take the fast kernel; then the
+  // rest (deep space, refused sets) after them.
+  std::vector<const dipole::sgp4*> sat;
+  std::vector<double> seconds;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t k = 0; k < p.sat.size(); ++k)
+      if ((pass == 0) == (!p.sat[k]->deep_space() && p.sat[k]->initial_error().ok())) {
+        sat.push_back(p.sat[k]);
+        seconds.push_back(p.seconds[k]);
+      }
+  const std::size_t n = sat.size();
+  for (const dipole::simd_level level :
+       {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
+    INFO("level " << dipole::simd_level_name(level));
+    std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n);
+    std::vector<dipole::sgp4_error> e(n);
+    const dipole::sgp4_batch_output out{x.data(),  y.data(),  z.data(), vx.data(),
+                                        vy.data(), vz.data(), e.data()};
+    if (!dipole::sgp4_propagate_batch_fast_at(level, n, sat.data(), seconds.data(), out)) {
+      WARN("level " << dipole::simd_level_name(level)
+                    << " not run: this processor or build lacks it");
+      continue;
+    }
+    double worst_r_km = 0, worst_v_km_s = 0;
+    std::size_t wrong_codes = 0, deep_not_exact = 0, near_ok = 0, near_differ = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const dipole::sgp4_result r = sat[k]->propagate_s(seconds[k]);
+      if (e[k].problem != r.error.problem) ++wrong_codes;
+      const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
+      for (int i = 0; i < 3; ++i) {
+        worst_r_km = std::max(worst_r_km, std::fabs(got[i] - r.value.position_m[i]) / 1e3);
+        worst_v_km_s =
+            std::max(worst_v_km_s, std::fabs(got[3 + i] - r.value.velocity_m_s[i]) / 1e3);
+        if (sat[k]->deep_space() && (bits(got[i]) != bits(r.value.position_m[i]) ||
+                                     bits(got[3 + i]) != bits(r.value.velocity_m_s[i])))
+          ++deep_not_exact;
+      }
+      if (!sat[k]->deep_space() && r.ok()) {
+        ++near_ok;
+        if (bits(got[0]) != bits(r.value.position_m[0])) ++near_differ;
+      }
+    }
+    CHECK(near_ok > 800);
+    CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
+    CHECK(wrong_codes == 0);           // failures are the scalar path's (their blocks are exact)
+    CHECK(deep_not_exact == 0);        // deep-space lanes take the exact kernel
+    // The bound derived in docs/sgp4.md (< 1.5e-8 km, < 3.5e-11 km/s: the lane math's ulps and
+    // the Kepler iteration stopping one step apart), held to the 1e-7 km, 1e-10 km/s.
+    INFO("fast " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
+                 << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
+    CHECK(worst_r_km <= 1e-7);
+    CHECK(worst_v_km_s <= 1e-10);
+  }
+}
