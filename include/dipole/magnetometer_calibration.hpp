@@ -268,16 +268,30 @@ Matrix3<S> unit_symmetric(int j) noexcept {
   return symmetric_of<S>(e);
 }
 
-/// The reciprocal condition number of a symmetric positive semi-definite matrix: the LAPACK-style
-/// 1-norm estimate of Eigen's LDLT::rcond() (0 for a singular or non-finite matrix). No
-/// eigen-solver: it is not needed, and GCC 12 warns inside Eigen's tridiagonalisation of a
-/// fixed-size matrix.
+/// The reciprocal condition number lambda_min / lambda_max of a symmetric positive
+/// semi-definite matrix, by power iteration for lambda_max and inverse iteration (LDLT) for
+/// lambda_min, 40 steps each from the vector of ones (ample for the 1e-8 decisions made on it);
+/// 0 for a singular or non-finite matrix. (Not Eigen's eigen-solver nor LDLT::rcond: GCC 12
+/// warns -Wmaybe-uninitialized inside both for fixed sizes.)
 template <class S, int N>
 S reciprocal_condition(const Eigen::Matrix<S, N, N>& F) noexcept {
+  using Vec = Eigen::Matrix<S, N, 1>;
   if (!F.allFinite()) return S(0);
   const Eigen::LDLT<Eigen::Matrix<S, N, N>> ldlt(F);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return S(0);
-  const S rc = ldlt.rcond();
+  Vec u = Vec::Ones().normalized(), v = u;
+  S top = S(0), bottom_inv = S(0);
+  for (int i = 0; i < 40; ++i) {
+    const Vec Fu = F * u;
+    top = Fu.norm();
+    if (!(top > S(0))) return S(0);
+    u = Fu / top;
+    const Vec w = ldlt.solve(v);
+    bottom_inv = w.norm();
+    if (!std::isfinite(bottom_inv) || !(bottom_inv > S(0))) return S(0);
+    v = w / bottom_inv;
+  }
+  const S rc = S(1) / (bottom_inv * top);
   return std::isfinite(rc) ? rc : S(0);
 }
 
@@ -621,10 +635,14 @@ class calibration_filter {
   static_assert(std::is_floating_point_v<S>, "dipole: the calibration needs a floating-point S");
 
  public:
-  /// Starts at b_S = 0, D = 0 with standard deviations bias_sigma_T [T] and D_sigma [-] (a
-  /// prior: large against the errors expected), the reading noise sigma [T] per axis, and the
-  /// process noise per reading (variance added to each state's diagonal; 0: constant).
-  calibration_filter(S noise_sigma_T, S bias_sigma_T = S(1e-5), S D_sigma = S(0.1),
+  /// Starts at b_S = 0, D = 0 with standard deviations bias_sigma_T [T] and D_sigma [-] (the
+  /// prior: a few times the errors expected, not more; measured (docs/calibration.md), from
+  /// 2 uT and 0.03 against errors up to 600 nT and 2 % it settles within its covariance of the
+  /// batch estimate, from 10 uT and 0.1 some 150 (normalised) off: start it from a TWOSTEP of
+  /// the first readings where the errors are not known that well), the reading noise sigma [T]
+  /// per axis, and the process noise per reading (variance added to each state's diagonal;
+  /// 0: constant).
+  calibration_filter(S noise_sigma_T, S bias_sigma_T = S(2e-6), S D_sigma = S(0.03),
                      S scale_T = S(4e-5), S bias_process_T2 = S(0), S D_process = S(0)) noexcept
       : scale_(scale_T), sigma2_((noise_sigma_T / scale_T) * (noise_sigma_T / scale_T)) {
     const S bs = bias_sigma_T / scale_T;
