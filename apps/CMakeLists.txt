@@ -22,6 +22,14 @@ if(DIPOLE_INSTALL)
   install(TARGETS dipole-track RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 endif()
 
+# --- dipole-calibrate: the magnetometer's bias and matrix against the model field -----------
+add_executable(dipole-calibrate dipole-calibrate.cpp)
+target_link_libraries(dipole-calibrate PRIVATE dipole::io)
+dipole_set_warnings(dipole-calibrate)
+if(DIPOLE_INSTALL)
+  install(TARGETS dipole-calibrate RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endif()
+
 # The C++ runtime linked statically: a shorter start-up (cmake/dipoleStaticRuntime.cmake).
 include(dipoleStaticRuntime)
-dipole_use_static_runtime(dipole-csv dipole-field dipole-track)
+dipole_use_static_runtime(dipole-csv dipole-field dipole-track dipole-calibrate)

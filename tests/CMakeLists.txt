@@ -53,7 +53,8 @@ target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 
 # The apps, tested as tools.
 # One program for all of them (area test_tools), which knows every app's path.
-if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
+if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track
+   AND TARGET dipole-calibrate)
   set(_dipole_have_apps TRUE)
 else()
   set(_dipole_have_apps FALSE)
@@ -63,11 +64,12 @@ if(_dipole_have_apps)
   target_compile_definitions(test_tools PRIVATE
     DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
     DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
+    DIPOLE_CALIBRATE_EXE="$<TARGET_FILE:dipole-calibrate>"
     DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md"
     DIPOLE_CLI_DOC_PATH="${PROJECT_SOURCE_DIR}/docs/cli.md"
     DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   target_link_libraries(test_tools PRIVATE dipole::io)
-  add_dependencies(test_tools dipole-csv dipole-field bdot_example dipole-track)
+  add_dependencies(test_tools dipole-csv dipole-field bdot_example dipole-track dipole-calibrate)
   # Every flag's effect, the --compare report's every column, and the 50-digit references at
   # general phases through the flags, each against values computed in the test (no apps/ code).
   # --model-file (a coefficient file read at run time) in the apps.
@@ -442,6 +444,8 @@ endif()
 # The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
 if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
+  # dipole-calibrate end to end on dipole-track's readings, and its refusals.
+  dipole_add_catch_test(test_dipole_calibrate test_dipole_calibrate.cpp AREA test_tools)
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
   # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;

@@ -48,6 +48,7 @@ const std::vector<app_under_test>& apps() {
       {"dipole-field", DIPOLE_FIELD_EXE, {"--geodetic", "--geodetic"}, {"--max-degree", "3"}},
       {"bdot_example", DIPOLE_BDOT_PATH, {"--every=2", "--every", "2"}, {"--every", "3"}},
       {"dipole-track", DIPOLE_TRACK_EXE, {"--step", "1", "--step=1"}, {"--step", "5"}},
+      {"dipole-calibrate", DIPOLE_CALIBRATE_EXE, {"--json", "--json"}, {"--model", "dipole"}},
   };
   return all;
 }
