@@ -32,7 +32,7 @@ constexpr double poor_observability = 1e-4;
 dipole::io::app_info calibrate_app_info() {
   dipole::io::app_info info;
   info.program = program;
-  info.synopsis = "--readings FILE (--ephemeris FILE | --oem FILE | --tle FILE | --gp FILE) [options]";
+  info.synopsis = "--readings FILE (--ephemeris F | --oem F | --tle F | --gp F) [options]";
   info.about =
       "The magnetometer's bias and scale/misalignment matrix from its readings against the\n"
       "model field along the orbit, before any attitude is known (TWOSTEP: Alonso and Shuster\n"
@@ -125,9 +125,9 @@ int main(int argc, char** argv) {
       orbit.tle = std::move(tle);
     }
   } else {
-    read_ok = opt.oem.empty() ? io::read_csv_ephemeris(opt.ephemeris, opt.ephemeris_frame,
-                                                       orbit.eph, why)
-                              : io::read_oem(opt.oem, orbit.eph, why);
+    read_ok = opt.oem.empty()
+                  ? io::read_csv_ephemeris(opt.ephemeris, opt.ephemeris_frame, orbit.eph, why)
+                  : io::read_oem(opt.oem, orbit.eph, why);
     orbit.name = orbit.eph.path;
   }
   if (!read_ok) return io::usage_error(info, why);
@@ -157,9 +157,9 @@ int main(int argc, char** argv) {
         igrf  ? dipole::field_along_trajectory<double>(*igrf, jd, r, v, frame,
                                                       dipole::field_frame::gcrf, false, eo)
         : wmm ? dipole::field_along_trajectory<double>(*wmm, jd, r, v, frame,
-                                                      dipole::field_frame::gcrf, false, eo)
+                                                       dipole::field_frame::gcrf, false, eo)
               : dipole::field_along_trajectory<double>(dipole_model, jd, r, v, frame,
-                                                      dipole::field_frame::gcrf, false, eo);
+                                                       dipole::field_frame::gcrf, false, eo);
     if (!f.ok())
       return io::usage_error(info, where + "no model field at " + io::utc_text_us(at) + " (" +
                                        io::name_of(io::track_model_names, opt.model) +
@@ -181,7 +181,8 @@ int main(int argc, char** argv) {
     return dipole::Vector3<double>(readings.m_S_T[3 * k], readings.m_S_T[3 * k + 1],
                                    readings.m_S_T[3 * k + 2]);
   };
-  const residual_stats before = stats_of(n, [&](std::size_t k) { return (m_of(k).norm() - B[k]) * 1e9; });
+  const residual_stats before =
+      stats_of(n, [&](std::size_t k) { return (m_of(k).norm() - B[k]) * 1e9; });
   const residual_stats after =
       stats_of(n, [&](std::size_t k) { return (c.corrected_T(m_of(k)).norm() - B[k]) * 1e9; });
   const Eigen::Matrix<double, 9, 1> sd = c.standard_deviations();
@@ -192,11 +193,12 @@ int main(int argc, char** argv) {
   std::string out;
   if (opt.json) {
     out += "{\"readings\": " + std::to_string(n) + ", \"model\": \"" +
-           io::name_of(io::track_model_names, opt.model) + "\", \"noise_sigma_T\": " +
-           num(c.noise_sigma_T) + ", \"noise_estimated\": " +
-           (opt.noise_sigma_T ? "false" : "true") + ",\n \"bias_S_T\": [" + num(c.bias_T[0]) +
-           ", " + num(c.bias_T[1]) + ", " + num(c.bias_T[2]) + "], \"bias_S_sd_T\": [" +
-           num(sd[0]) + ", " + num(sd[1]) + ", " + num(sd[2]) + "],\n \"D\": [";
+           io::name_of(io::track_model_names, opt.model) +
+           "\", \"noise_sigma_T\": " + num(c.noise_sigma_T) +
+           ", \"noise_estimated\": " + (opt.noise_sigma_T ? "false" : "true") +
+           ",\n \"bias_S_T\": [" + num(c.bias_T[0]) + ", " + num(c.bias_T[1]) + ", " +
+           num(c.bias_T[2]) + "], \"bias_S_sd_T\": [" + num(sd[0]) + ", " + num(sd[1]) + ", " +
+           num(sd[2]) + "],\n \"D\": [";
     for (int i = 0; i < 3; ++i)
       out += std::string(i ? ", " : "") + "[" + num(c.D(i, 0)) + ", " + num(c.D(i, 1)) + ", " +
              num(c.D(i, 2)) + "]";
@@ -208,11 +210,11 @@ int main(int argc, char** argv) {
       return "{\"mean\": " + num(s.mean) + ", \"rms\": " + num(s.rms) +
              ", \"largest\": " + num(s.largest) + "}";
     };
-    out += "],\n \"residual_nT_before\": " + stats(before) + ", \"residual_nT_after\": " +
-           stats(after) + ",\n \"reciprocal_condition\": " + num(c.reciprocal_condition) +
-           ", \"poorly_observable\": " + (poor ? "true" : "false") +
-           ", \"chi2\": " + num(c.chi2) + ", \"iterations\": " + std::to_string(c.iterations) +
-           "}\n";
+    out += "],\n \"residual_nT_before\": " + stats(before) +
+           ", \"residual_nT_after\": " + stats(after) +
+           ",\n \"reciprocal_condition\": " + num(c.reciprocal_condition) +
+           ", \"poorly_observable\": " + (poor ? "true" : "false") + ", \"chi2\": " + num(c.chi2) +
+           ", \"iterations\": " + std::to_string(c.iterations) + "}\n";
   } else {
     out += "readings: " + std::to_string(n) + " (model " +
            io::name_of(io::track_model_names, opt.model) + ")\n";

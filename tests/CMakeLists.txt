@@ -64,7 +64,6 @@ if(_dipole_have_apps)
   target_compile_definitions(test_tools PRIVATE
     DIPOLE_CSV_PATH="$<TARGET_FILE:dipole-csv>" DIPOLE_FIELD_EXE="$<TARGET_FILE:dipole-field>"
     DIPOLE_BDOT_PATH="$<TARGET_FILE:bdot_example>" DIPOLE_TRACK_EXE="$<TARGET_FILE:dipole-track>"
-    DIPOLE_CALIBRATE_EXE="$<TARGET_FILE:dipole-calibrate>"
     DIPOLE_README_PATH="${PROJECT_SOURCE_DIR}/README.md"
     DIPOLE_CLI_DOC_PATH="${PROJECT_SOURCE_DIR}/docs/cli.md"
     DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
@@ -446,6 +445,9 @@ if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
   # dipole-calibrate end to end on dipole-track's readings, and its refusals.
   dipole_add_catch_test(test_dipole_calibrate test_dipole_calibrate.cpp AREA test_tools)
+  # Only the two sources that run it see its path (the area's other sources keep their flags).
+  set_source_files_properties(test_dipole_calibrate.cpp test_app_help.cpp PROPERTIES
+    COMPILE_DEFINITIONS "DIPOLE_CALIBRATE_EXE=\"$<TARGET_FILE:dipole-calibrate>\"")
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
   # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;

@@ -75,8 +75,9 @@ struct scratch {
     const Eigen::Vector3d a1 = Eigen::Vector3d(1, 2, 3).normalized();
     const Eigen::Vector3d a2 = Eigen::Vector3d(3, -1, 1).normalized();
     for (int k = 0; k <= 1200; ++k) {
-      const double t = 10.0 * k, w = 2 * pi / 900;
-      const Eigen::Quaterniond c(Eigen::AngleAxisd(w * t, a1) * Eigen::AngleAxisd(0.37 * w * t, a2));
+      const double time_s = 10.0 * k, w = 2 * pi / 900;
+      const Eigen::Quaterniond c(Eigen::AngleAxisd(w * time_s, a1) *
+                                 Eigen::AngleAxisd(0.37 * w * time_s, a2));
       char when[40];
       std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:%02dZ", k / 360, (k / 6) % 60,
                     (k % 6) * 10);
@@ -137,9 +138,9 @@ TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[cali
   Mm << M[0], M[1], M[2], M[3], M[4], M[5], M[6], M[7], M[8];
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Mm.inverse(),
                                               Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Matrix3d D_true = svd.matrixV() * svd.singularValues().asDiagonal() *
-                                     svd.matrixV().transpose() -
-                                 Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d D_true =
+      svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose() -
+      Eigen::Matrix3d::Identity();
   // Each of the 9 within 4.5 sd (the noise's sigma estimated from 592 dof: 3 % wide; a
   // false failure below 1e-4 for 9 normals)
   for (int i = 0; i < 3; ++i) {
@@ -153,9 +154,6 @@ TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[cali
       INFO("D " << i << j << ": " << D[k] << " +- " << D_sd[k] << ", truth " << D_true(i, j));
       CHECK(std::abs(D[k] - D_true(i, j)) < 4.5 * D_sd[k]);
     }
-  // the residual after: the noise's, about 1.1 nT; before: the errors', hundreds of nT
-  const std::vector<double> after = array_after("residual_nT_after", 1);
-  (void)after;
   const auto text = calibrate({"--readings", readings, "--ephemeris", s.eph()});
   REQUIRE(text.status == 0);
   CHECK(text.out.find("bias b_S [nT]:") != std::string::npos);
@@ -166,8 +164,8 @@ TEST_CASE("dipole-calibrate refuses bad inputs: one line, exit 2, no output", "[
   const scratch s;
   const std::string readings = s.path("readings.csv");
   const auto track = dipole::test::run_process(
-      DIPOLE_TRACK_EXE, {"--ephemeris", s.eph(), "--stop", "2025-03-01T00:30:00Z", "--step",
-                         "10", "--attitude", s.att(), "--mag-noise", "5e-9", "-o", readings});
+      DIPOLE_TRACK_EXE, {"--ephemeris", s.eph(), "--stop", "2025-03-01T00:30:00Z", "--step", "10",
+                         "--attitude", s.att(), "--mag-noise", "5e-9", "-o", readings});
   REQUIRE(track.status == 0);
   const std::string all = read_text(readings);
   auto refused = [&](const std::vector<std::string>& args, const std::string& words) {
@@ -190,7 +188,7 @@ TEST_CASE("dipole-calibrate refuses bad inputs: one line, exit 2, no output", "[
     std::istringstream in(all);
     std::string line, fixed;
     std::getline(in, line);
-    fixed = line + "\n";
+    fixed = "utc,mx_S_T,my_S_T,mz_S_T\n";
     for (int k = 0; k < 100 && std::getline(in, line); ++k)
       fixed += line.substr(0, line.find(',')) + ",1e-5,2e-5,-1e-5\n";
     write_text(s.path("fixed.csv"), fixed);
@@ -198,7 +196,8 @@ TEST_CASE("dipole-calibrate refuses bad inputs: one line, exit 2, no output", "[
             "unobservable");
   }
   SECTION("a reading outside the orbit's span") {
-    write_text(s.path("late.csv"), all + "2025-03-01T05:00:00.000000Z,1,0,0,0,0,0,0,0,0,0,0,1e-5,0,0\n");
+    write_text(s.path("late.csv"),
+               all + "2025-03-01T05:00:00.000000Z,1,0,0,0,0,0,0,0,0,0,0,1e-5,0,0\n");
     refused({"--readings", s.path("late.csv"), "--ephemeris", s.eph()}, "is outside the span of");
   }
   SECTION("a time not after the previous reading's") {

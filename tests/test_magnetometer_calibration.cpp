@@ -176,8 +176,7 @@ TEST_CASE("Where |B| hardly varies the ellipsoid fit loses the scale and TWOSTEP
     }
     sum_ellipsoid += nees(ell.value.parameters() - truth_of(p), est.value.covariance);
   }
-  INFO("TWOSTEP " << sum << ", ellipsoid fit " << sum_ellipsoid << " (" << refused
-                  << " refused)");
+  INFO("TWOSTEP " << sum << ", ellipsoid fit " << sum_ellipsoid << " (" << refused << " refused)");
   CHECK(sum > chi2_900_low);
   CHECK(sum < chi2_900_high);
   // The ellipsoid fit far outside the chi-square band of an efficient estimator: its errors
@@ -264,7 +263,7 @@ TEST_CASE("The sequential filter converges to the batch estimate within its cova
     }
   }
   INFO("filter sd / batch sd from " << worst_low << " to " << worst_high);
-  CHECK(worst_low > 0.9);  // measured 1.008
+  CHECK(worst_low > 0.9);   // measured 1.008
   CHECK(worst_high < 1.5);  // measured 1.19
 }
 
@@ -276,9 +275,8 @@ TEST_CASE("TWOSTEP and the filter in float") {
   std::vector<float> m(r.m.begin(), r.m.end()), B(r.B.begin(), r.B.end());
   dipole::twostep_options<float> opt;
   opt.noise_sigma_T = float(r.sigma_T);
-  const auto est =
-      dipole::calibrate_twostep(dipole::calibration_readings<float>{m.data(), B.data(), B.size()},
-                                opt);
+  const auto est = dipole::calibrate_twostep(
+      dipole::calibration_readings<float>{m.data(), B.data(), B.size()}, opt);
   REQUIRE(est.ok());
   const P9 e = est.value.parameters().cast<double>() - truth_of(p);
   // float's rounding of the readings (6e-8 relative, against a noise of 1e-4 relative) leaves
@@ -299,11 +297,16 @@ TEST_CASE("Calibration refuses bad inputs with error values") {
   dipole::twostep_options<double> opt;
   opt.noise_sigma_T = r.sigma_T;
   // fewer readings than unknowns + 1
-  auto few = dipole::calibrate_twostep(dipole::calibration_readings<double>{r.m.data(), r.B.data(), 9}, opt);
+  auto few = dipole::calibrate_twostep(
+      dipole::calibration_readings<double>{r.m.data(), r.B.data(), 9}, opt);
   CHECK(few.error.problem == P::too_few_readings);
   CHECK(few.error.index == 9);
-  CHECK(dipole::calibrate_twostep(dipole::calibration_readings<double>{r.m.data(), r.B.data(), 10}, opt).error.problem != P::too_few_readings);
-  CHECK(dipole::calibrate_ellipsoid_fit(dipole::calibration_readings<double>{r.m.data(), r.B.data(), 9}).error.problem == P::too_few_readings);
+  CHECK(dipole::calibrate_twostep(dipole::calibration_readings<double>{r.m.data(), r.B.data(), 10},
+                                  opt)
+            .error.problem != P::too_few_readings);
+  CHECK(dipole::calibrate_ellipsoid_fit(
+            dipole::calibration_readings<double>{r.m.data(), r.B.data(), 9})
+            .error.problem == P::too_few_readings);
   // a NaN reading, a zero magnitude: named by index
   readings bad = r;
   bad.m[3 * 17 + 1] = std::nan("");

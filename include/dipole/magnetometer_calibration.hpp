@@ -106,13 +106,13 @@ inline constexpr std::size_t ellipsoid_fit_unknowns = 10;
 /// Why a calibration failed.
 enum class calibration_problem : unsigned char {
   none,
-  too_few_readings,       ///< fewer than the unknowns + 1 (the centring takes one)
-  reading_not_finite,     ///< a reading's component is NaN or infinite (index, value)
-  magnitude_not_positive, ///< a model magnitude is not finite or not > 0 (index, value)
-  noise_not_positive,     ///< sigma is not finite or not > 0 (value)
-  unobservable,           ///< the information matrix's reciprocal condition is too small (value)
-  not_positive_definite,  ///< the estimate's I + E is not positive definite (an eigenvalue)
-  not_converged           ///< Gauss-Newton did not meet the tolerance (the last step, value)
+  too_few_readings,        ///< fewer than the unknowns + 1 (the centring takes one)
+  reading_not_finite,      ///< a reading's component is NaN or infinite (index, value)
+  magnitude_not_positive,  ///< a model magnitude is not finite or not > 0 (index, value)
+  noise_not_positive,      ///< sigma is not finite or not > 0 (value)
+  unobservable,            ///< the information matrix's reciprocal condition is too small (value)
+  not_positive_definite,   ///< the estimate's I + E is not positive definite (an eigenvalue)
+  not_converged            ///< Gauss-Newton did not meet the tolerance (the last step, value)
 };
 
 constexpr const char* to_string(calibration_problem p) noexcept {
@@ -152,17 +152,16 @@ inline calibration_message message(const calibration_error& e) noexcept {
   switch (e.problem) {
     case P::reading_not_finite:
     case P::magnitude_not_positive:
-      std::snprintf(m.text, sizeof m.text, "reading %zu: %s (%.17g)", e.index,
-                    to_string(e.problem), e.value);
+      std::snprintf(m.text, sizeof m.text, "reading %zu: %s (%.17g)", e.index, to_string(e.problem),
+                    e.value);
       break;
     case P::too_few_readings:
       std::snprintf(m.text, sizeof m.text, "%s: %zu readings, at least %zu needed",
                     to_string(e.problem), e.index, calibration_unknowns + 1);
       break;
     case P::unobservable:
-      std::snprintf(m.text, sizeof m.text,
-                    "%s (reciprocal condition of the information %.3g)", to_string(e.problem),
-                    e.value);
+      std::snprintf(m.text, sizeof m.text, "%s (reciprocal condition of the information %.3g)",
+                    to_string(e.problem), e.value);
       break;
     default:
       std::snprintf(m.text, sizeof m.text, "%s (%.6g)", to_string(e.problem), e.value);
@@ -329,7 +328,8 @@ calibration_error check_readings(const calibration_readings<S>& r, std::size_t m
   for (std::size_t k = 0; k < r.count; ++k) {
     for (std::size_t i = 0; i < 3; ++i)
       if (!std::isfinite(r.m_S_T[3 * k + i]))
-        return {calibration_problem::reading_not_finite, k, static_cast<double>(r.m_S_T[3 * k + i])};
+        return {calibration_problem::reading_not_finite, k,
+                static_cast<double>(r.m_S_T[3 * k + i])};
     const S b = r.B_T[k];
     if (!std::isfinite(b) || !(b > S(0)))
       return {calibration_problem::magnitude_not_positive, k, static_cast<double>(b)};
@@ -344,7 +344,7 @@ template <class S>
 struct twostep_state {
   vec9<S> theta = vec9<S>::Zero();
   Matrix3<S> E = Matrix3<S>::Zero();
-  Vector3<S> b = Vector3<S>::Zero();  ///< b_S = (I + E)^-1 c
+  Vector3<S> b = Vector3<S>::Zero();       ///< b_S = (I + E)^-1 c
   Matrix3<S> ID = Matrix3<S>::Identity();  ///< I + D
   bool positive = true;
 
@@ -546,13 +546,13 @@ calibration_result<S> calibrate_twostep(const calibration_readings<S>& readings,
   static_assert(std::is_floating_point_v<S>, "dipole: the calibration needs a floating-point S");
   using P = calibration_problem;
   S scale = S(0);
-  if (const calibration_error e =
-          detail::check_readings(readings, calibration_unknowns + 1, scale);
+  if (const calibration_error e = detail::check_readings(readings, calibration_unknowns + 1, scale);
       !e.ok())
     return {{}, e};
   if (opt.noise_sigma_T) {
     const S s = *opt.noise_sigma_T;
-    if (!std::isfinite(s) || !(s > S(0))) return {{}, {P::noise_not_positive, 0, static_cast<double>(s)}};
+    if (!std::isfinite(s) || !(s > S(0)))
+      return {{}, {P::noise_not_positive, 0, static_cast<double>(s)}};
     return detail::twostep_known_noise(readings, s, scale, opt);
   }
   // sigma unknown: its scale does not move the estimate (the weights scale with it, up to the
@@ -581,8 +581,7 @@ calibration_result<S> calibrate_ellipsoid_fit(
   using mat10 = Eigen::Matrix<S, 10, 10>;
   using vec10 = Eigen::Matrix<S, 10, 1>;
   S scale = S(0);
-  if (const calibration_error e =
-          detail::check_readings(readings, ellipsoid_fit_unknowns, scale);
+  if (const calibration_error e = detail::check_readings(readings, ellipsoid_fit_unknowns, scale);
       !e.ok())
     return {{}, e};
   const S inv = S(1) / scale;

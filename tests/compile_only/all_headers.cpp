@@ -31,6 +31,7 @@
 #include "dipole/instant.hpp"
 #include "dipole/magnetic_elements.hpp"
 #include "dipole/magnetometer.hpp"
+#include "dipole/magnetometer_calibration.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/ned_field.hpp"
 #include "dipole/orbit_field.hpp"

@@ -5,6 +5,7 @@
 
 #include "dipole/attitude.hpp"
 #include "dipole/magnetometer.hpp"
+#include "dipole/magnetometer_calibration.hpp"
 #include "dipole/random.hpp"
 
 #include "flight_rules_check.hpp"  // last: checks what the headers above pulled in
@@ -22,6 +23,14 @@ void check_noexcept() {
   static_assert(noexcept(std::declval<const dipole::magnetometer<S>&>().drift_at(5u)));
   static_assert(noexcept(
       std::declval<dipole::magnetometer_run<S>&>().next(std::declval<const Vector3<S>&>())));
+  static_assert(
+      noexcept(dipole::calibrate_twostep<S>(std::declval<const dipole::calibration_readings<S>&>(),
+                                            std::declval<const dipole::twostep_options<S>&>())));
+  static_assert(noexcept(dipole::calibrate_ellipsoid_fit<S>(
+      std::declval<const dipole::calibration_readings<S>&>(), S(0))));
+  static_assert(noexcept(std::declval<dipole::calibration_filter<S>&>().update(
+      std::declval<const Vector3<S>&>(), S(0))));
+  static_assert(noexcept(std::declval<const dipole::calibration_filter<S>&>().estimate()));
   static_assert(noexcept(dipole::make_attitude_series<S>(nullptr, 0)));
   static_assert(noexcept(std::declval<const dipole::attitude_series<S>&>().at(S(0))));
   static_assert(noexcept(std::declval<const dipole::attitude_source<S>&>().at(

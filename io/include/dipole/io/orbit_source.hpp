@@ -15,7 +15,7 @@
 namespace dipole::io {
 
 struct orbit_source {
-  ephemeris eph;                ///< the states (an ephemeris), or empty with a TLE
+  ephemeris eph;                  ///< the states (an ephemeris), or empty with a TLE
   std::optional<tle_source> tle;  ///< --tle or --gp: the element set
   std::optional<dipole::sgp4> sgp4;
   std::string name;  ///< for messages: the path (and the catalogue number)

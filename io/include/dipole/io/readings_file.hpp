@@ -18,7 +18,7 @@ namespace dipole::io {
 struct magnetometer_readings {
   std::string path;
   std::vector<tai_instant> times;
-  std::vector<double> m_S_T;  ///< three per reading: x, y, z [T]
+  std::vector<double> m_S_T;       ///< three per reading: x, y, z [T]
   std::vector<std::size_t> lines;  ///< each reading's line in the file (1-based)
 };
 
@@ -66,8 +66,8 @@ inline bool parse_magnetometer_readings(const std::string& path, std::string_vie
       continue;
     }
     if (f.size() != columns)
-      return fail(line_no, "has " + std::to_string(f.size()) + " columns; allowed: " +
-                               std::to_string(columns) + ", as the header");
+      return fail(line_no, "has " + std::to_string(f.size()) +
+                               " columns; allowed: " + std::to_string(columns) + ", as the header");
     tai_instant at;
     std::string t_why;
     if (!parse_time(f[column[0]], time_scale::utc, true, false, at, t_why))
