@@ -559,7 +559,7 @@ calibration_result<S> calibrate_twostep(const calibration_readings<S>& readings,
   // sigma^4 term), so a first pass with 1 nT gives the residuals, and sigma^2 follows from
   // chi2 / (count - 9).
   const S first = S(1e-9);
-  const calibration_result<S> r0 = detail::twostep_known_noise(readings, first, scale, opt);
+  calibration_result<S> r0 = detail::twostep_known_noise(readings, first, scale, opt);
   if (!r0.ok()) return r0;
   const S dof = static_cast<S>(readings.count - calibration_unknowns);
   const S sigma = first * std::sqrt(r0.value.chi2 / dof);
