@@ -53,7 +53,8 @@ target_link_libraries(dipole_compile_fail_integer PRIVATE dipole::dipole)
 
 # The apps, tested as tools.
 # One program for all of them (area test_tools), which knows every app's path.
-if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track)
+if(TARGET dipole-csv AND TARGET dipole-field AND TARGET bdot_example AND TARGET dipole-track
+   AND TARGET dipole-calibrate)
   set(_dipole_have_apps TRUE)
 else()
   set(_dipole_have_apps FALSE)
@@ -67,7 +68,7 @@ if(_dipole_have_apps)
     DIPOLE_CLI_DOC_PATH="${PROJECT_SOURCE_DIR}/docs/cli.md"
     DIPOLE_WMM_TABLE="${PROJECT_SOURCE_DIR}/data/WMM2025.COF")
   target_link_libraries(test_tools PRIVATE dipole::io)
-  add_dependencies(test_tools dipole-csv dipole-field bdot_example dipole-track)
+  add_dependencies(test_tools dipole-csv dipole-field bdot_example dipole-track dipole-calibrate)
   # Every flag's effect, the --compare report's every column, and the 50-digit references at
   # general phases through the flags, each against values computed in the test (no apps/ code).
   # --model-file (a coefficient file read at run time) in the apps.
@@ -338,6 +339,9 @@ dipole_add_catch_test(test_random test_random.cpp AREA test_sensor)
 dipole_add_catch_test(test_attitude test_attitude.cpp AREA test_sensor)
 dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp
   AREA test_sensor)
+# Issue 30: magnetometer calibration against the model field.
+dipole_add_catch_test(test_magnetometer_calibration test_magnetometer_calibration.cpp
+  AREA test_sensor)
 # No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).
 dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp NO_PCH)
 target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it
@@ -439,6 +443,11 @@ endif()
 # The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
 if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
+  # dipole-calibrate end to end on dipole-track's readings, and its refusals.
+  dipole_add_catch_test(test_dipole_calibrate test_dipole_calibrate.cpp AREA test_tools)
+  # Only the two sources that run it see its path (the area's other sources keep their flags).
+  set_source_files_properties(test_dipole_calibrate.cpp test_app_help.cpp PROPERTIES
+    COMPILE_DEFINITIONS "DIPOLE_CALIBRATE_EXE=\"$<TARGET_FILE:dipole-calibrate>\"")
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
   # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;
