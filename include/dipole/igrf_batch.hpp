@@ -32,13 +32,16 @@ inline constexpr int igrf_batch_default_lanes =
 /// What one batch synthesis reads: the recursion factors k1, k2 (a terms array whose k1, k2
 /// slots are filled: a model's or an epoch column's), NW weight arrays of the same layout (a
 /// model's terms, igrf_series's epoch, slope or SV columns), the reference radius a [m] and the
-/// degree. The sums are linear in the weights (igrf_model::synthesise_sets_E).
+/// degree, and the layout's storage degree (detail::sh_column_start: the compiled-in sets' 13,
+/// or a run-time model's own, dipole/sh_model.hpp). The sums are linear in the weights
+/// (igrf_model::synthesise_sets_E).
 template <class S, std::size_t NW>
 struct igrf_synthesis_input {
   const S* factors;
   std::array<const S*, NW> weights;
   S a;
   int max_degree;
+  int storage_degree = detail::igrf_storage_degree;
 };
 
 /// The only code that reads an igrf_model's folded terms besides the model itself (the model
@@ -140,7 +143,8 @@ struct igrf_batch_access {
     }
     for (int m = 1; m <= top; ++m) {
       const S fd = static_cast<S>(2 * m - 1);
-      const std::size_t o = T * static_cast<std::size_t>(d::igrf_column_start(m));
+      const std::size_t o =
+          T * static_cast<std::size_t>(d::sh_column_start(m, in.storage_degree));
       const term_weights td = weights_at(o);
       for (std::size_t l = 0; l < N; ++l) {
         const S Vn = fd * (xa[l] * Vd[l] - ya[l] * Wd[l]);

@@ -42,6 +42,173 @@ struct field_and_gradient {
   Matrix3<S> G_E;  ///< G_ik = dB_i/dx_k [T/m]: symmetric and trace-free (B = -grad V, div B = 0)
 };
 
+namespace detail {
+
+/// The gradient layout of a field layout of storage degree D (dipole/detail/igrf_factors.hpp):
+/// the terms of the field layout one degree up (n'' <= D + 2, i.e. the field layout of storage
+/// degree D + 1), each igrf_grad_term_size numbers (k1, k2, then the 8 V and the 8 W weights).
+/// The compiled-in one (D = 13) is igrf_grad_term.
+constexpr int sh_grad_term(int n, int m, int storage_degree) noexcept {
+  return sh_term(n, m, storage_degree + 1);
+}
+/// Numbers in the gradient layout of storage degree D.
+constexpr int sh_grad_size(int storage_degree) noexcept {
+  return igrf_grad_term_size * sh_num_terms(storage_degree + 1);
+}
+
+/// Sets u (the gradient layout of storage degree D, sh_grad_size(D) numbers, every one written)
+/// from the folded field weights w (the field layout of storage degree D) of a model of degree
+/// max_degree and reference radius a: the recursion factors (igrf_factors' expressions, so the
+/// compiled-in grad_prototype's values), the B weights copied, and each field weight w_ij pushed
+/// through the derivative rules (igrf_derivative_model's class comment) onto the terms of the
+/// next degree. The same operations at any D: the compiled-in models and a run-time one
+/// (dipole/sh_model.hpp) round alike.
+template <class S, class W>
+void sh_fold_gradient(const W* w, W* u, const W& a, int max_degree, int storage_degree) noexcept {
+  namespace d = detail;
+  constexpr int T = d::igrf_term_size, GT = d::igrf_grad_term_size;
+  const int D = storage_degree;
+  const auto size = static_cast<std::size_t>(sh_grad_size(D));
+  for (std::size_t k = 0; k < size; ++k) u[k] = W(0);
+  for (int m = 0; m <= D + 2; ++m) {  // igrf_factors::make_grad_prototype
+    for (int n = m + 1; n <= D + 2; ++n) {
+      W* un = u + GT * sh_grad_term(n, m, D);
+      const long double dn = static_cast<long double>(n - m);
+      un[d::igrf_k1] =
+          static_cast<W>(scalar_cast<S>(static_cast<long double>(2 * n - 1) / dn));
+      un[d::igrf_k2] =
+          static_cast<W>(scalar_cast<S>(static_cast<long double>(n + m - 1) / dn));
+    }
+  }
+  const W c = W(1) / (W(2) * a);  // 1 / (2a)
+  const int top = max_degree + 1;  // highest n' with a field weight
+  for (int m = 0; m <= top; ++m) {
+    for (int n = (m > 0 ? m : 1); n <= top; ++n) {
+      const W* wj = w + T * d::sh_term(n, m, D);
+      W* uj = u + GT * sh_grad_term(n, m, D);
+      for (int i = 0; i < 3; ++i) {  // the B weights
+        uj[d::igrf_grad_V + i] = wj[d::igrf_xV + 2 * i];
+        uj[d::igrf_grad_W + i] = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);
+      }
+      const W f = static_cast<W>((n - m + 2) * (n - m + 1));
+      const W dz = static_cast<W>(n - m + 1);
+      W* up = u + GT * sh_grad_term(n + 1, m + 1, D);
+      W* um = u + GT * sh_grad_term(n + 1, m > 0 ? m - 1 : 0, D);
+      W* uz = u + GT * sh_grad_term(n + 1, m, D);
+      for (int i = 0; i < 3; ++i) {
+        const W wV = wj[d::igrf_xV + 2 * i];
+        const W wW = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);  // W_n0 = 0
+        // The V weight slots of G_ix, G_iy, G_iz (those stored: see igrf_grad_slot); their W
+        // weights are dW slots further.
+        constexpr int dW = d::igrf_grad_W - d::igrf_grad_V;
+        const int sx = d::igrf_grad_slot(i, 0), sy = d::igrf_grad_slot(i, 1),
+                  sz = d::igrf_grad_slot(i, 2);
+        const int gx = d::igrf_grad_V + sx, gy = d::igrf_grad_V + sy, gz = d::igrf_grad_V + sz;
+        if (sx >= 0) {
+          if (m > 0) {
+            up[gx] += -c * wV;
+            up[gx + dW] += -c * wW;
+            um[gx] += f * c * wV;
+            um[gx + dW] += f * c * wW;
+          } else {
+            up[gx] += -W(2) * c * wV;
+          }
+        }
+        if (sy >= 0) {
+          if (m > 0) {
+            up[gy + dW] += -c * wV;
+            um[gy + dW] += -f * c * wV;
+            up[gy] += c * wW;
+            um[gy] += f * c * wW;
+          } else {
+            up[gy + dW] += -W(2) * c * wV;
+          }
+        }
+        if (sz >= 0) {
+          uz[gz] += -W(2) * c * dz * wV;
+          uz[gz + dW] += -W(2) * c * dz * wW;
+        }
+      }
+    }
+  }
+  // Column 0 has no W (W_n0 = 0): dW_n1/dx and dV_n1/dy put f W_{n+1,0} there; clear it.
+  for (int n = 0; n <= D + 2; ++n)
+    for (int k = 0; k < d::igrf_grad_outputs; ++k)
+      u[GT * sh_grad_term(n, 0, D) + d::igrf_grad_W + k] = W(0);
+}
+
+/// B [T] and G [T/m] in E components at (x, y, z) [m] from the gradient layout `grad` of storage
+/// degree D (sh_fold_gradient): the recursion of igrf_model::synthesise_sets_E to degree
+/// max_degree + 2, 8 weighted sums (B, then G's independent entries). Never divides by
+/// sin(colatitude): the poles are ordinary points.
+template <class S>
+field_and_gradient<S> sh_synthesise_gradient_E(const S* grad, const S& a, int max_degree,
+                                               int storage_degree, const S& x, const S& y,
+                                               const S& z) noexcept {
+  using std::sqrt;
+  namespace d = detail;
+  constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs;
+  using acc_t = Eigen::Matrix<S, K, 1>;
+  using weights = Eigen::Map<const acc_t>;  // 8 contiguous weights, unaligned
+  const int top = max_degree + 2;            // G of degree n uses V/W of degree n + 2
+  const S inv_r2 = S(1) / (x * x + y * y + z * z);
+  const S a_r2 = a * inv_r2;
+  const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a * a_r2;
+  // Two accumulators (V and W terms), so the sums do not wait on each other.
+  acc_t accV = acc_t::Zero(), accW = acc_t::Zero();
+  {  // Column 0 (W_n0 = 0); degrees 0 and 1 carry no weight.
+    const S* t = grad;
+    S V2 = sqrt(aa);
+    S V1 = t[GT + d::igrf_k1] * za * V2;
+    for (int n = 2; n <= top; ++n) {
+      const S* tn = t + GT * n;
+      const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
+      accV.noalias() += weights(tn + d::igrf_grad_V) * V;
+      V2 = V1;
+      V1 = V;
+    }
+  }
+  S Vd = sqrt(aa), Wd = S(0);
+  for (int m = 1; m <= top; ++m) {
+    const S fd = static_cast<S>(2 * m - 1);
+    const S Vn = fd * (xa * Vd - ya * Wd);
+    Wd = fd * (xa * Wd + ya * Vd);
+    Vd = Vn;
+    const S* t = grad + GT * sh_grad_term(m, m, storage_degree);
+    accV.noalias() += weights(t + d::igrf_grad_V) * Vd;
+    accW.noalias() += weights(t + d::igrf_grad_W) * Wd;
+    if (m == top) break;
+    const S* t1 = t + GT;
+    S V2 = Vd, W2 = Wd;
+    S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
+    accV.noalias() += weights(t1 + d::igrf_grad_V) * V1;
+    accW.noalias() += weights(t1 + d::igrf_grad_W) * W1;
+    for (int j = 2; j <= top - m; ++j) {
+      const S* tn = t + GT * j;
+      const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
+      const S V = f1 * V1 - f2 * V2;
+      const S W = f1 * W1 - f2 * W2;
+      accV.noalias() += weights(tn + d::igrf_grad_V) * V;
+      accW.noalias() += weights(tn + d::igrf_grad_W) * W;
+      V2 = V1;
+      V1 = V;
+      W2 = W1;
+      W1 = W;
+    }
+  }
+  const acc_t acc = accV + accW;
+  field_and_gradient<S> out;
+  out.B_E = Vector3<S>(acc[0], acc[1], acc[2]);
+  // Outside the sources B = -grad V and div B = 0: G is symmetric and trace-free, so its
+  // five independent entries are summed and the other four follow.
+  out.G_E << acc[3], acc[4], acc[5],  //
+      acc[4], acc[6], acc[7],         //
+      acc[5], acc[7], -(acc[3] + acc[6]);
+  return out;
+}
+
+}  // namespace detail
+
 /// Which derivatives an igrf_derivative_model folds (each costs about one more fold of the field;
 /// what is not asked for returns NaN).
 struct igrf_derivatives {
@@ -220,135 +387,19 @@ class igrf_derivative_model {
     return c[static_cast<std::size_t>(detail::tri(n, m))];
   }
 
-  /// Sets u (gradient layout) from the folded field weights w (field layout): the recursion
-  /// factors of the prototype, the B weights copied, and each field weight w_ij pushed through
-  /// the derivative rules (class comment) onto the terms of the next degree.
+  /// Sets u (gradient layout) from the folded field weights w (field layout): see
+  /// detail::sh_fold_gradient, on the compiled-in layouts.
   template <class W>
   void fold_gradient(const W* w, W* u) const noexcept {
-    namespace d = detail;
-    constexpr int T = d::igrf_term_size, GT = d::igrf_grad_term_size;
-    for (std::size_t k = 0; k < grad_size; ++k)
-      u[k] = static_cast<W>(d::igrf_factors<S>::grad_prototype[k]);
-    const W c = W(1) / (W(2) * static_cast<W>(field_.a_));  // 1 / (2a)
-    const int top = field_.max_degree_ + 1;                 // highest n' with a field weight
-    for (int m = 0; m <= top; ++m) {
-      for (int n = (m > 0 ? m : 1); n <= top; ++n) {
-        const W* wj = w + T * d::igrf_term(n, m);
-        W* uj = u + GT * d::igrf_grad_term(n, m);
-        for (int i = 0; i < 3; ++i) {  // the B weights
-          uj[d::igrf_grad_V + i] = wj[d::igrf_xV + 2 * i];
-          uj[d::igrf_grad_W + i] = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);
-        }
-        const W f = static_cast<W>((n - m + 2) * (n - m + 1));
-        const W dz = static_cast<W>(n - m + 1);
-        W* up = u + GT * d::igrf_grad_term(n + 1, m + 1);
-        W* um = u + GT * d::igrf_grad_term(n + 1, m > 0 ? m - 1 : 0);
-        W* uz = u + GT * d::igrf_grad_term(n + 1, m);
-        for (int i = 0; i < 3; ++i) {
-          const W wV = wj[d::igrf_xV + 2 * i];
-          const W wW = m > 0 ? wj[d::igrf_xW + 2 * i] : W(0);  // W_n0 = 0
-          // The V weight slots of G_ix, G_iy, G_iz (those stored: see igrf_grad_slot); their W
-          // weights are dW slots further.
-          constexpr int dW = d::igrf_grad_W - d::igrf_grad_V;
-          const int sx = d::igrf_grad_slot(i, 0), sy = d::igrf_grad_slot(i, 1),
-                    sz = d::igrf_grad_slot(i, 2);
-          const int gx = d::igrf_grad_V + sx, gy = d::igrf_grad_V + sy, gz = d::igrf_grad_V + sz;
-          if (sx >= 0) {
-            if (m > 0) {
-              up[gx] += -c * wV;
-              up[gx + dW] += -c * wW;
-              um[gx] += f * c * wV;
-              um[gx + dW] += f * c * wW;
-            } else {
-              up[gx] += -W(2) * c * wV;
-            }
-          }
-          if (sy >= 0) {
-            if (m > 0) {
-              up[gy + dW] += -c * wV;
-              um[gy + dW] += -f * c * wV;
-              up[gy] += c * wW;
-              um[gy] += f * c * wW;
-            } else {
-              up[gy + dW] += -W(2) * c * wV;
-            }
-          }
-          if (sz >= 0) {
-            uz[gz] += -W(2) * c * dz * wV;
-            uz[gz + dW] += -W(2) * c * dz * wW;
-          }
-        }
-      }
-    }
-    // Column 0 has no W (W_n0 = 0): dW_n1/dx and dV_n1/dy put f W_{n+1,0} there; clear it.
-    for (int n = 0; n <= d::igrf_grad_degree; ++n)
-      for (int k = 0; k < d::igrf_grad_outputs; ++k)
-        u[GT * d::igrf_grad_term(n, 0) + d::igrf_grad_W + k] = W(0);
+    detail::sh_fold_gradient<S, W>(w, u, static_cast<W>(field_.a_), field_.max_degree_,
+                                   detail::igrf_storage_degree);
   }
 
-  /// B [T] and G [T/m] in E components at (x, y, z) [m]: the recursion of synthesise_E to
-  /// degree N + 2 on the gradient layout, 8 weighted sums (B, then G's independent entries).
+  /// B [T] and G [T/m] in E components at (x, y, z) [m] (detail::sh_synthesise_gradient_E on
+  /// the compiled-in gradient layout).
   field_and_gradient<S> synthesise_gradient_E(const S& x, const S& y, const S& z) const noexcept {
-    using std::sqrt;
-    namespace d = detail;
-    constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs;
-    using acc_t = Eigen::Matrix<S, K, 1>;
-    using weights = Eigen::Map<const acc_t>;  // 8 contiguous weights, unaligned
-    const int top = field_.max_degree_ + 2;   // G of degree n uses V/W of degree n + 2
-    const S inv_r2 = S(1) / (x * x + y * y + z * z);
-    const S a_r2 = field_.a_ * inv_r2;
-    const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = field_.a_ * a_r2;
-    // Two accumulators (V and W terms), so the sums do not wait on each other.
-    acc_t accV = acc_t::Zero(), accW = acc_t::Zero();
-    {  // Column 0 (W_n0 = 0); degrees 0 and 1 carry no weight.
-      const S* t = grad_.data();
-      S V2 = sqrt(aa);
-      S V1 = t[GT + d::igrf_k1] * za * V2;
-      for (int n = 2; n <= top; ++n) {
-        const S* tn = t + GT * n;
-        const S V = tn[d::igrf_k1] * za * V1 - tn[d::igrf_k2] * aa * V2;
-        accV.noalias() += weights(tn + d::igrf_grad_V) * V;
-        V2 = V1;
-        V1 = V;
-      }
-    }
-    S Vd = sqrt(aa), Wd = S(0);
-    for (int m = 1; m <= top; ++m) {
-      const S fd = static_cast<S>(2 * m - 1);
-      const S Vn = fd * (xa * Vd - ya * Wd);
-      Wd = fd * (xa * Wd + ya * Vd);
-      Vd = Vn;
-      const S* t = grad_.data() + GT * d::igrf_grad_column_start(m);
-      accV.noalias() += weights(t + d::igrf_grad_V) * Vd;
-      accW.noalias() += weights(t + d::igrf_grad_W) * Wd;
-      if (m == top) break;
-      const S* t1 = t + GT;
-      S V2 = Vd, W2 = Wd;
-      S V1 = t1[d::igrf_k1] * za * Vd, W1 = t1[d::igrf_k1] * za * Wd;
-      accV.noalias() += weights(t1 + d::igrf_grad_V) * V1;
-      accW.noalias() += weights(t1 + d::igrf_grad_W) * W1;
-      for (int j = 2; j <= top - m; ++j) {
-        const S* tn = t + GT * j;
-        const S f1 = tn[d::igrf_k1] * za, f2 = tn[d::igrf_k2] * aa;
-        const S V = f1 * V1 - f2 * V2;
-        const S W = f1 * W1 - f2 * W2;
-        accV.noalias() += weights(tn + d::igrf_grad_V) * V;
-        accW.noalias() += weights(tn + d::igrf_grad_W) * W;
-        V2 = V1;
-        V1 = V;
-        W2 = W1;
-        W1 = W;
-      }
-    }
-    const acc_t acc = accV + accW;
-    field_and_gradient<S> out;
-    out.B_E = Vector3<S>(acc[0], acc[1], acc[2]);
-    // Outside the sources B = -grad V and div B = 0: G is symmetric and trace-free, so its
-    // five independent entries are summed and the other four follow.
-    out.G_E << acc[3], acc[4], acc[5],  //
-        acc[4], acc[6], acc[7],         //
-        acc[5], acc[7], -(acc[3] + acc[6]);
-    return out;
+    return detail::sh_synthesise_gradient_E<S>(grad_.data(), field_.a_, field_.max_degree_,
+                                               detail::igrf_storage_degree, x, y, z);
   }
 
   igrf_model<S> field_;     // the field; its terms_ also give the rates' recursion factors

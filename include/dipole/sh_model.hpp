@@ -35,8 +35,11 @@
 #include <type_traits>
 
 #include "dipole/detail/igrf_factors.hpp"
+#include "dipole/detail/sh_circle.hpp"
 #include "dipole/geodetic.hpp"
+#include "dipole/igrf_batch.hpp"
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/result.hpp"
@@ -272,6 +275,7 @@ class sh_model {
     }
     std::copy(o.terms_.get(), o.terms_.get() + size_terms(capacity_), terms_.get());
     std::copy(o.rate_terms_.get(), o.rate_terms_.get() + size_terms(capacity_), rate_terms_.get());
+    std::copy(o.grad_.get(), o.grad_.get() + size_grad(capacity_), grad_.get());
     std::copy(o.g_.get(), o.g_.get() + size_coeffs(capacity_), g_.get());
     std::copy(o.h_.get(), o.h_.get() + size_coeffs(capacity_), h_.get());
     a_ = o.a_;
@@ -336,6 +340,72 @@ class sh_model {
     return f;
   }
 
+  /// The field [T] and its gradient G = dB/dr [T/m] (symmetric, trace-free) in Earth-fixed
+  /// components at r_E [m]: igrf_derivative_model::field_and_gradient_E at any degree (one
+  /// recursion to degree N + 2 on the gradient weights folded at build time; the same operations
+  /// as the compiled-in sets', detail::sh_synthesise_gradient_E), pole-safe.
+  field_and_gradient<S> field_and_gradient_E(const Vector3<S>& r_E) const noexcept {
+    if (!status_.ok()) return {nan3(), Matrix3<S>::Constant(std::numeric_limits<S>::quiet_NaN())};
+    return detail::sh_synthesise_gradient_E<S>(grad_.get(), a_, max_degree_, capacity_, r_E[0],
+                                               r_E[1], r_E[2]);
+  }
+
+  /// field_E at `count` Earth-fixed points (x_m[k], y_m[k], z_m[k]) [m] into (Bx_T[k], By_T[k],
+  /// Bz_T[k]): igrf_field_E_batch's lane kernel on this model's layout (many points in lock-step,
+  /// the widest kernel the processor runs), the same operations in the same order as field_E, so
+  /// bit for bit field_E on a build without FMA contraction. Aliasing as igrf_field_E_batch. No
+  /// allocation.
+  void field_E_batch(std::size_t count, const S* x_m, const S* y_m, const S* z_m, S* Bx_T, S* By_T,
+                     S* Bz_T) const noexcept {
+    S* const out[1][3] = {{Bx_T, By_T, Bz_T}};
+    if (!status_.ok()) return fill_nan<1>(count, out);
+    const igrf_synthesis_input<S, 1> in{terms_.get(), {terms_.get()}, a_, max_degree_, capacity_};
+    igrf_sets_E_batch_at<S, 1>(igrf_batch_level(), in, count, x_m, y_m, z_m, out);
+  }
+
+  /// field_and_rate_E at `count` points: B into (Bx_T, By_T, Bz_T)[k], dB/dt [T/yr] into
+  /// (dBx, dBy, dBz)[k]; the two weight sets in one pass of the lane kernel (bit for bit
+  /// field_and_rate_E without FMA contraction).
+  void field_and_rate_E_batch(std::size_t count, const S* x_m, const S* y_m, const S* z_m, S* Bx_T,
+                              S* By_T, S* Bz_T, S* dBx_T_yr, S* dBy_T_yr,
+                              S* dBz_T_yr) const noexcept {
+    S* const out[2][3] = {{Bx_T, By_T, Bz_T}, {dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    if (!status_.ok()) return fill_nan<2>(count, out);
+    const igrf_synthesis_input<S, 2> in{
+        terms_.get(), {terms_.get(), rate_terms_.get()}, a_, max_degree_, capacity_};
+    igrf_sets_E_batch_at<S, 2>(igrf_batch_level(), in, count, x_m, y_m, z_m, out);
+  }
+
+  /// The field [T] in Earth-fixed components at `count` points of one circle of latitude: the
+  /// points (rho_m cos l_k, rho_m sin l_k, z_m) [m], given by cos_lon[k] = cos l_k and sin_lon[k]
+  /// = sin l_k (a row of a grid: one radius and colatitude, any longitudes). The Legendre part
+  /// is computed once for the circle (detail/sh_circle.hpp: O(N^2)), then each point costs
+  /// O(N), so a row of many points costs about N / 20 of field_E's time a point at degree 133
+  /// (bench/bench_sh_model.cpp). Not bit for bit field_E: within 5 (N + 2) eps of the sum of the
+  /// columns' magnitudes (the rotation's rounding, detail/sh_circle.hpp). No allocation (13.6 KB
+  /// of stack for two sets).
+  void field_circle_E(const S& rho_m, const S& z_m, std::size_t count, const S* cos_lon,
+                      const S* sin_lon, S* Bx_T, S* By_T, S* Bz_T) const noexcept {
+    S* const out[1][3] = {{Bx_T, By_T, Bz_T}};
+    if (!status_.ok()) return fill_nan<1>(count, out);
+    detail::sh_circle_sums<S, 1> c;
+    const S* const w[1] = {terms_.get()};
+    detail::sh_circle_columns<S, 1>(terms_.get(), w, a_, max_degree_, capacity_, rho_m, z_m, c);
+    circle_points<1>(c, count, cos_lon, sin_lon, out);
+  }
+
+  /// field_circle_E with the secular variation [T/yr] beside the field, from one recursion.
+  void field_and_rate_circle_E(const S& rho_m, const S& z_m, std::size_t count, const S* cos_lon,
+                               const S* sin_lon, S* Bx_T, S* By_T, S* Bz_T, S* dBx_T_yr,
+                               S* dBy_T_yr, S* dBz_T_yr) const noexcept {
+    S* const out[2][3] = {{Bx_T, By_T, Bz_T}, {dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    if (!status_.ok()) return fill_nan<2>(count, out);
+    detail::sh_circle_sums<S, 2> c;
+    const S* const w[2] = {terms_.get(), rate_terms_.get()};
+    detail::sh_circle_columns<S, 2>(terms_.get(), w, a_, max_degree_, capacity_, rho_m, z_m, c);
+    circle_points<2>(c, count, cos_lon, sin_lon, out);
+  }
+
   /// The interpolated Schmidt semi-normalised g_n^m [T] (0 outside the model, NaN if not built).
   S g_T(int n, int m) const noexcept { return coefficient(g_.get(), n, m); }
   /// The interpolated h_n^m [T] (0 for m = 0).
@@ -372,6 +442,16 @@ class sh_model {
     const igrf_time_point when(set, static_cast<long double>(decimal_year));
     fold(
         set, true, [&](int row) { return when.value_T<W>(set, row); }, true);
+    // The gradient weights from the field's before their rounding to S (igrf_derivative_model's
+    // rule): wide_acc_ holds them until the rate's fold.
+    if constexpr (std::is_same_v<S, W>) {
+      detail::sh_fold_gradient<S, W>(terms_.get(), grad_.get(), a_, max_degree_, capacity_);
+    } else {
+      detail::sh_fold_gradient<S, W>(wide_acc_.get(), wide_grad_.get(),
+                                     static_cast<W>(a_), max_degree_, capacity_);
+      const std::size_t ng = size_grad(capacity_);
+      for (std::size_t k = 0; k < ng; ++k) grad_[k] = static_cast<S>(wide_grad_[k]);
+    }
     fold(
         set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, false);
     return st;
@@ -387,6 +467,8 @@ class sh_model {
   void take(sh_model& o) noexcept {
     terms_ = std::move(o.terms_);
     rate_terms_ = std::move(o.rate_terms_);
+    grad_ = std::move(o.grad_);
+    wide_grad_ = std::move(o.wide_grad_);
     g_ = std::move(o.g_);
     h_ = std::move(o.h_);
     schmidt_ = std::move(o.schmidt_);
@@ -404,11 +486,40 @@ class sh_model {
   static std::size_t size_terms(int degree) noexcept {
     return static_cast<std::size_t>(TS) * static_cast<std::size_t>(detail::sh_num_terms(degree));
   }
+  static std::size_t size_grad(int degree) noexcept {
+    return static_cast<std::size_t>(detail::sh_grad_size(degree));
+  }
   static std::size_t size_coeffs(int degree) noexcept {
     return static_cast<std::size_t>(detail::tri(degree + 1, 0));
   }
   static Vector3<S> nan3() noexcept {
     return Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
+  }
+
+  template <std::size_t NW>
+  static void fill_nan(std::size_t count, S* const (&out)[NW][3]) noexcept {
+    for (std::size_t s = 0; s < NW; ++s)
+      for (std::size_t i = 0; i < 3; ++i)
+        std::fill(out[s][i], out[s][i] + count, std::numeric_limits<S>::quiet_NaN());
+  }
+
+  /// The circle's per-point sums on the widest kernel the processor runs (as igrf_batch.hpp
+  /// picks its lane kernels; every level performs the same operations, no FMA contraction).
+  template <std::size_t NW>
+  static void circle_points(const detail::sh_circle_sums<S, NW>& c, std::size_t count,
+                            const S* cos_lon, const S* sin_lon, S* const (&out)[NW][3]) noexcept {
+#if DIPOLE_BATCH_MULTIVERSION
+    switch (igrf_batch_level()) {
+      case simd_level::avx512:
+        detail::sh_circle_points_avx512<S, NW>(c, count, cos_lon, sin_lon, out);
+        return;
+      case simd_level::avx2:
+        detail::sh_circle_points_avx2<S, NW>(c, count, cos_lon, sin_lon, out);
+        return;
+      default: break;
+    }
+#endif
+    detail::sh_circle_points<S, NW, igrf_batch_default_lanes<S>>(c, count, cos_lon, sin_lon, out);
   }
 
   /// Storage for degree `degree` (the layout's storage degree), and the Schmidt factors, which
@@ -417,16 +528,22 @@ class sh_model {
     const std::size_t nt = size_terms(degree), nc = size_coeffs(degree);
     terms_.reset(new (std::nothrow) S[nt]);
     rate_terms_.reset(new (std::nothrow) S[nt]);
+    grad_.reset(new (std::nothrow) S[size_grad(degree)]);
     g_.reset(new (std::nothrow) S[nc]);
     h_.reset(new (std::nothrow) S[nc]);
     schmidt_.reset(new (std::nothrow) long double[nc]);
-    if constexpr (!std::is_same_v<S, wide>) wide_acc_.reset(new (std::nothrow) wide[nt]);
-    const bool ok = terms_ && rate_terms_ && g_ && h_ && schmidt_ &&
-                    (std::is_same_v<S, wide> || wide_acc_ != nullptr);
+    if constexpr (!std::is_same_v<S, wide>) {
+      wide_acc_.reset(new (std::nothrow) wide[nt]);
+      wide_grad_.reset(new (std::nothrow) wide[size_grad(degree)]);
+    }
+    const bool ok = terms_ && rate_terms_ && grad_ && g_ && h_ && schmidt_ &&
+                    (std::is_same_v<S, wide> || (wide_acc_ != nullptr && wide_grad_ != nullptr));
     if (!ok) {
       capacity_ = -1;
       terms_.reset();
       rate_terms_.reset();
+      grad_.reset();
+      wide_grad_.reset();
       g_.reset();
       h_.reset();
       schmidt_.reset();
@@ -498,6 +615,8 @@ class sh_model {
   }
 
   std::unique_ptr<S[]> terms_, rate_terms_;  // recursion factors and weights; rate weights
+  std::unique_ptr<S[]> grad_;                // the gradient layout (detail::sh_fold_gradient)
+  std::unique_ptr<wide[]> wide_grad_;        // its fold in the wide type when S is narrower
   std::unique_ptr<S[]> g_, h_;               // Schmidt coefficients at the year [T]
   std::unique_ptr<long double[]> schmidt_;   // s_nm, made once per allocation
   std::unique_ptr<wide[]> wide_acc_;         // the fold's accumulator when S is narrower
