@@ -191,7 +191,7 @@ int main(int argc, char** argv) {
       if (opt.sv || opt.gradient) {
         ned_derivatives d{dipole::Vector3<double>::Constant(std::nan("")),
                           dipole::Matrix3<double>::Constant(std::nan(""))};
-        if (eval.prepare(v[0])) d = eval.derivatives(v[1], v[2], v[3]);  // accepted: it succeeds
+        if (eval.prepare(v[0])) d = eval.block_derivatives(p, v[1], v[2], v[3]);  // accepted
         if (opt.sv) {
           const dipole::Vector3<double> sv_nT =
               d.sv_T_per_yr * static_cast<double>(dipole::constants::nanotesla_per_tesla);

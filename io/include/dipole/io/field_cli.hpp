@@ -90,16 +90,9 @@ inline parse_outcome parse_field_args(int argc, const char* const* argv, field_r
   return {};
 }
 
-/// --max-degree and --gradient against a model read from a file: empty, or the reason. The
-/// gradient is offered where the file takes the built-in path (field_evaluator::fits_series:
-/// degree 13 or less and at most IGRF-14's number of epochs).
+/// --max-degree against a model read from a file: empty, or the reason. (--gradient is offered
+/// for every file: the built-in path's for one that fits it, the run-time model's otherwise.)
 inline std::string model_file_error(const field_request& r, const igrf_coefficient_set& set) {
-  if (r.gradient && !field_evaluator::fits_series(set))
-    return std::string("--gradient with --model-file of degree ") + std::to_string(set.max_degree) +
-           " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
-           "): allowed: a model file of degree " +
-           std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
-           std::to_string(igrf14.num_epochs) + " epochs";
   if (!r.max_degree) return {};
   return model_degree_error("--max-degree", *r.max_degree, set);
 }
