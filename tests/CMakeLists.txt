@@ -240,6 +240,7 @@ dipole_add_catch_test(test_igrf_series test_igrf_series.cpp AREA test_igrf_exact
 dipole_add_catch_test(test_igrf_autodiff test_igrf_autodiff.cpp AREA test_igrf_exact)
 # The run-time model (dipole/sh_model.hpp): bit for bit against the compiled-in sets, degree 133.
 dipole_add_catch_test(test_sh_model test_sh_model.cpp AREA test_igrf_exact)
+dipole_add_catch_test(test_sh_model_fast test_sh_model_fast.cpp AREA test_igrf_exact)
 target_compile_options(test_igrf_exact PRIVATE -ffp-contract=off)
 dipole_add_catch_test(test_igrf_compare test_igrf_compare.cpp AREA test_igrf)
 dipole_add_catch_test(test_model_sets test_model_sets.cpp AREA test_igrf)
