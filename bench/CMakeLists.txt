@@ -20,6 +20,21 @@ dipole_set_warnings(dipole_bench)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/igrf.cmake OPTIONAL)
 
+# dipole_bench_sh_model: WMMHR2025 read at run time (degree 133), the one-point path, the batch
+# and a grid row's circle synthesis, against GeographicLib's MagneticModel and MagneticCircle on
+# the same points (bench/bench_sh_model.cpp). Needs GeographicLib (found by igrf.cmake).
+if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
+  add_executable(dipole_bench_sh_model bench_sh_model.cpp)
+  target_link_libraries(dipole_bench_sh_model PRIVATE dipole::io benchmark::benchmark
+    "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+  target_include_directories(dipole_bench_sh_model SYSTEM PRIVATE
+    "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_compile_definitions(dipole_bench_sh_model PRIVATE
+    DIPOLE_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+    DIPOLE_BENCH_GEOGRAPHICLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/geographiclib")
+  dipole_set_warnings(dipole_bench_sh_model)
+endif()
+
 # SGP4/SDP4 propagation and initialisation (bench/bench_sgp4.cpp).
 target_sources(dipole_bench PRIVATE bench_sgp4.cpp)
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "dipole/sh_model.hpp"
@@ -16,33 +17,10 @@
 
 using namespace dipole;
 using dipole::test::deep_set;
+using dipole::test::degree_bound_T;
 using dipole::test::E_point;
 
 namespace {
-
-/// An upper bound of max |B_n| over the sphere of radius r, summed over n [T], from the model's
-/// coefficients alone. With Schmidt semi-normalised P_n^m, sum_m (P_n^m)^2 = 1, so by Cauchy-
-/// Schwarz |V_n| <= a q^(n+1) sqrt(sum_m g^2 + h^2) (q = a/r); Bernstein's inequality on the
-/// sphere (the surface gradient of a degree-n harmonic is at most n times its maximum) with the
-/// radial factor (n + 1)/r gives |B_n| <= (2n + 1) q^(n+2) sqrt(sum_m g^2 + h^2). With order > 0
-/// each term is also multiplied by prod_{k=1..order} (2n + 2k + 1)/r: the same inequality for a
-/// derivative, a harmonic one degree up (the bound of B''' for the central differences).
-template <class Model>
-double degree_bound_T(const Model& m, double r, int order = 0) {
-  double sum = 0;
-  const double q = static_cast<double>(m.reference_radius_m()) / r;
-  for (int n = 1; n <= m.max_degree(); ++n) {
-    double c2 = 0;
-    for (int k = 0; k <= n; ++k) {
-      const auto g = static_cast<double>(m.g_T(n, k)), h = static_cast<double>(m.h_T(n, k));
-      c2 += g * g + h * h;
-    }
-    double term = (2 * n + 1) * std::pow(q, n + 2) * std::sqrt(c2);
-    for (int k = 1; k <= order; ++k) term *= (2 * n + 2 * k + 1) / r;
-    sum += term;
-  }
-  return sum;
-}
 
 /// Random points (E_point) and, at two radii, the poles and their neighbourhood (colatitudes 0,
 /// 1e-9, 1e-6 and 1e-3 degrees, north and south).
@@ -217,3 +195,25 @@ TEST_CASE("degree 133 secular variation: the slope of the field in time, poles i
     CHECK((rate - diff).cwiseAbs().maxCoeff() <= tol);
   }
 }
+
+// The fast paths are noexcept (docs/style.md point 10), checked on declval arguments.
+namespace {
+using M = sh_model<double>;
+#define DIPOLE_M std::declval<const M&>()
+#define DIPOLE_P std::declval<double*>()
+#define DIPOLE_D std::declval<const double&>()
+static_assert(noexcept(DIPOLE_M.field_E_batch(1, DIPOLE_P, DIPOLE_P, DIPOLE_P, DIPOLE_P, DIPOLE_P,
+                                              DIPOLE_P)));
+static_assert(noexcept(DIPOLE_M.field_and_rate_E_batch(1, DIPOLE_P, DIPOLE_P, DIPOLE_P, DIPOLE_P,
+                                                       DIPOLE_P, DIPOLE_P, DIPOLE_P, DIPOLE_P,
+                                                       DIPOLE_P)));
+static_assert(noexcept(DIPOLE_M.field_circle_E(DIPOLE_D, DIPOLE_D, 1, DIPOLE_P, DIPOLE_P, DIPOLE_P,
+                                               DIPOLE_P, DIPOLE_P)));
+static_assert(noexcept(DIPOLE_M.field_and_rate_circle_E(DIPOLE_D, DIPOLE_D, 1, DIPOLE_P, DIPOLE_P,
+                                                        DIPOLE_P, DIPOLE_P, DIPOLE_P, DIPOLE_P,
+                                                        DIPOLE_P, DIPOLE_P)));
+static_assert(noexcept(DIPOLE_M.field_and_gradient_E(std::declval<const Vector3<double>&>())));
+#undef DIPOLE_M
+#undef DIPOLE_P
+#undef DIPOLE_D
+}  // namespace

@@ -241,11 +241,21 @@ struct sh_field_and_rate {
 
 /// The field of a run-time coefficient set (any degree up to sh_max_degree<S>) at one decimal
 /// year: igrf_model's interface and accuracy class, with storage sized by the degree at
-/// construction (about 8 (N + 2)(N + 3) numbers for the field and as many for the rate:
-/// 1.2 MB in double at degree 133). The weights are folded exactly as igrf_model folds them
-/// and summed by the same routine, so a set equal to a compiled-in one gives its numbers to the
-/// bit. The secular variation comes with every model (field_and_rate_E: the two weight sets in
-/// one pass of the recursions).
+/// construction (about 4 (N + 2)(N + 3) numbers for the field, as many for the rate and
+/// 9 (N + 3)(N + 4) for the gradient: 2.6 MB in double at degree 133). The weights are folded
+/// exactly as igrf_model folds them and summed by the same routine, so a set equal to a
+/// compiled-in one gives its numbers to the bit. Every model has:
+///   - the secular variation (field_and_rate_E: the two weight sets in one pass);
+///   - the gradient (field_and_gradient_E: igrf_derivative_model's fold and synthesis, at the
+///     model's own layout);
+///   - a batch (field_E_batch, field_and_rate_E_batch: igrf_batch.hpp's lane kernel, bit for bit
+///     the one-point path; ~11x faster than it at degree 133 with AVX-512, bench/bench_sh_model);
+///   - the field along a circle of latitude (field_circle_E, field_and_rate_circle_E: a grid's
+///     row, the Legendre part once per circle; ~100x the one-point path for a 1440-point row).
+/// Rounding: the one-point path and the batch within 4 N eps of the sum of the terms'
+/// magnitudes (measured at degree 133: 1.4e-14 |B| from GeographicLib); the circle adds the
+/// rotation's, within (4 (N + 2)(1 + 2 sqrt(N + 2))) eps of the field's maximum on the circle
+/// (detail/sh_circle.hpp; measured ~1e-16 of the degree bound, tests/test_sh_model_fast.cpp).
 template <class S>
 class sh_model {
   static_assert(std::is_floating_point_v<S>, "dipole: sh_model needs a floating-point scalar");
@@ -281,6 +291,7 @@ class sh_model {
     a_ = o.a_;
     year_ = o.year_;
     max_degree_ = o.max_degree_;
+    rate_degree_ = o.rate_degree_;
     status_ = o.status_;
     std::memcpy(name_, o.name_, sizeof name_);
     return *this;
@@ -293,13 +304,14 @@ class sh_model {
         terms_.get(), {terms_.get()}, a_, max_degree_, r_E[0], r_E[1], r_E[2], capacity_)[0];
   }
 
-  /// The field [T] and its secular variation [T/yr] at fixed r_E [m], from one pass.
+  /// The field [T] and its secular variation [T/yr] at fixed r_E [m]. The rate's sums stop at
+  /// the highest degree with a nonzero rate (WMMHR2025's 15 of 133): the terms above add exact
+  /// zeros, so the numbers are those of a full-degree pass, in a few per cent of its time.
   sh_field_and_rate<S> field_and_rate_E(const Vector3<S>& r_E) const noexcept {
     if (!status_.ok()) return {nan3(), nan3()};
-    const std::array<Vector3<S>, 2> b = igrf_model<S>::template synthesise_sets_E<2>(
-        terms_.get(), {terms_.get(), rate_terms_.get()}, a_, max_degree_, r_E[0], r_E[1], r_E[2],
-        capacity_);
-    return {b[0], b[1]};
+    return {field_E(r_E), igrf_model<S>::template synthesise_sets_E<1>(
+                              terms_.get(), {rate_terms_.get()}, a_, rate_degree_, r_E[0], r_E[1],
+                              r_E[2], capacity_)[0]};
   }
 
   /// As igrf_model::field: geocentric radius [m], colatitude and east longitude [rad].
@@ -364,16 +376,22 @@ class sh_model {
   }
 
   /// field_and_rate_E at `count` points: B into (Bx_T, By_T, Bz_T)[k], dB/dt [T/yr] into
-  /// (dBx, dBy, dBz)[k]; the two weight sets in one pass of the lane kernel (bit for bit
-  /// field_and_rate_E without FMA contraction).
+  /// (dBx, dBy, dBz)[k] (bit for bit field_and_rate_E without FMA contraction). Unlike
+  /// field_E_batch's, these outputs must not overlap the inputs (two passes read them).
   void field_and_rate_E_batch(std::size_t count, const S* x_m, const S* y_m, const S* z_m, S* Bx_T,
                               S* By_T, S* Bz_T, S* dBx_T_yr, S* dBy_T_yr,
                               S* dBz_T_yr) const noexcept {
     S* const out[2][3] = {{Bx_T, By_T, Bz_T}, {dBx_T_yr, dBy_T_yr, dBz_T_yr}};
     if (!status_.ok()) return fill_nan<2>(count, out);
-    const igrf_synthesis_input<S, 2> in{
-        terms_.get(), {terms_.get(), rate_terms_.get()}, a_, max_degree_, capacity_};
-    igrf_sets_E_batch_at<S, 2>(igrf_batch_level(), in, count, x_m, y_m, z_m, out);
+    // Two passes, the rate's to its own degree (field_and_rate_E), then the field's.
+    S* const field[1][3] = {{Bx_T, By_T, Bz_T}};
+    S* const rate[1][3] = {{dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    const igrf_synthesis_input<S, 1> f{terms_.get(), {terms_.get()}, a_, max_degree_, capacity_};
+    const igrf_synthesis_input<S, 1> r{terms_.get(), {rate_terms_.get()}, a_, rate_degree_,
+                                       capacity_};
+    const simd_level level = igrf_batch_level();
+    igrf_sets_E_batch_at<S, 1>(level, r, count, x_m, y_m, z_m, rate);
+    igrf_sets_E_batch_at<S, 1>(level, f, count, x_m, y_m, z_m, field);
   }
 
   /// The field [T] in Earth-fixed components at `count` points of one circle of latitude: the
@@ -394,16 +412,23 @@ class sh_model {
     circle_points<1>(c, count, cos_lon, sin_lon, out);
   }
 
-  /// field_circle_E with the secular variation [T/yr] beside the field, from one recursion.
+  /// field_circle_E with the secular variation [T/yr] beside the field (its sums to its own
+  /// degree, as field_and_rate_E).
   void field_and_rate_circle_E(const S& rho_m, const S& z_m, std::size_t count, const S* cos_lon,
                                const S* sin_lon, S* Bx_T, S* By_T, S* Bz_T, S* dBx_T_yr,
                                S* dBy_T_yr, S* dBz_T_yr) const noexcept {
     S* const out[2][3] = {{Bx_T, By_T, Bz_T}, {dBx_T_yr, dBy_T_yr, dBz_T_yr}};
     if (!status_.ok()) return fill_nan<2>(count, out);
-    detail::sh_circle_sums<S, 2> c;
-    const S* const w[2] = {terms_.get(), rate_terms_.get()};
-    detail::sh_circle_columns<S, 2>(terms_.get(), w, a_, max_degree_, capacity_, rho_m, z_m, c);
-    circle_points<2>(c, count, cos_lon, sin_lon, out);
+    // The field's circle, then the rate's to its own degree (field_and_rate_E).
+    S* const field[1][3] = {{Bx_T, By_T, Bz_T}};
+    S* const rate[1][3] = {{dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    detail::sh_circle_sums<S, 1> c;
+    const S* const wf[1] = {terms_.get()};
+    detail::sh_circle_columns<S, 1>(terms_.get(), wf, a_, max_degree_, capacity_, rho_m, z_m, c);
+    circle_points<1>(c, count, cos_lon, sin_lon, field);
+    const S* const wr[1] = {rate_terms_.get()};
+    detail::sh_circle_columns<S, 1>(terms_.get(), wr, a_, rate_degree_, capacity_, rho_m, z_m, c);
+    circle_points<1>(c, count, cos_lon, sin_lon, rate);
   }
 
   /// The interpolated Schmidt semi-normalised g_n^m [T] (0 outside the model, NaN if not built).
@@ -452,6 +477,7 @@ class sh_model {
       const std::size_t ng = size_grad(capacity_);
       for (std::size_t k = 0; k < ng; ++k) grad_[k] = static_cast<S>(wide_grad_[k]);
     }
+    rate_degree_ = 1;
     fold(
         set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, false);
     return st;
@@ -477,6 +503,7 @@ class sh_model {
     a_ = o.a_;
     year_ = o.year_;
     max_degree_ = o.max_degree_;
+    rate_degree_ = o.rate_degree_;
     status_ = o.status_;
     std::memcpy(name_, o.name_, sizeof name_);
     o.capacity_ = -1;
@@ -562,6 +589,7 @@ class sh_model {
     a_ = std::numeric_limits<S>::quiet_NaN();
     year_ = std::numeric_limits<double>::quiet_NaN();
     max_degree_ = 0;
+    rate_degree_ = 1;
     status_ = igrf_status{};
     status_.problem = why;
     name_[0] = '\0';
@@ -602,6 +630,7 @@ class sh_model {
       const int i = detail::tri(n, m);
       const bool is_g = set.kind[row] == 'g';
       const W v = value_T(row);
+      if (!field && v != W(0)) rate_degree_ = std::max(rate_degree_, n);
       if (keep_coefficients) (is_g ? g_ : h_)[static_cast<std::size_t>(i)] = static_cast<S>(v);
       typename F::scatter sg, sh;
       F::make_scatter_pair_from(n, m, capacity_, schmidt_[static_cast<std::size_t>(i)], sg, sh);
@@ -624,6 +653,7 @@ class sh_model {
   S a_ = S(0);
   double year_ = 0;
   int max_degree_ = 0;
+  int rate_degree_ = 1;  // the highest degree with a nonzero rate (1 if none): the SV's sums
   igrf_status status_;
   char name_[64] = {};
 };

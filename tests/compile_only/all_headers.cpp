@@ -11,6 +11,7 @@
 #include "dipole/detail/igrf14_coefficients.hpp"
 #include "dipole/detail/igrf_factors.hpp"
 #include "dipole/detail/sgp4_deep_space.hpp"
+#include "dipole/detail/sh_circle.hpp"
 #include "dipole/detail/vw_pair.hpp"
 #include "dipole/detail/wmm2025_coefficients.hpp"
 #include "dipole/dipole.hpp"

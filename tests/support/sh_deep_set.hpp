@@ -1,6 +1,7 @@
 #pragma once
 // A synthetic degree-N coefficient set for the run-time model's tests (tests/test_sh_model.cpp,
-// test_sh_model_fast.cpp), and random Earth-fixed points.
+// test_sh_model_fast.cpp), random Earth-fixed points, and a bound of the field's size from a
+// model's coefficients (for the fast paths' rounding bounds, there and in the apps' tests).
 #include <cmath>
 #include <random>
 #include <vector>
@@ -60,6 +61,30 @@ inline Vector3<S> E_point(std::mt19937_64& rng) {
   const double r = rad(rng), c = z(rng), s = std::sqrt(1.0 - c * c), l = lon(rng);
   return Vector3<S>(static_cast<S>(r * s * std::cos(l)), static_cast<S>(r * s * std::sin(l)),
                     static_cast<S>(r * c));
+}
+
+/// An upper bound of max |B_n| over the sphere of radius r, summed over n [T], from the model's
+/// coefficients alone. With Schmidt semi-normalised P_n^m, sum_m (P_n^m)^2 = 1, so by Cauchy-
+/// Schwarz |V_n| <= a q^(n+1) sqrt(sum_m g^2 + h^2) (q = a/r); Bernstein's inequality on the
+/// sphere (the surface gradient of a degree-n harmonic is at most n times its maximum) with the
+/// radial factor (n + 1)/r gives |B_n| <= (2n + 1) q^(n+2) sqrt(sum_m g^2 + h^2). With order > 0
+/// each term is also multiplied by prod_{k=1..order} (2n + 2k + 1)/r: the same inequality for a
+/// derivative, a harmonic one degree up (the bound of B''' for the central differences).
+template <class Model>
+inline double degree_bound_T(const Model& m, double r, int order = 0) {
+  double sum = 0;
+  const double q = static_cast<double>(m.reference_radius_m()) / r;
+  for (int n = 1; n <= m.max_degree(); ++n) {
+    double c2 = 0;
+    for (int k = 0; k <= n; ++k) {
+      const auto g = static_cast<double>(m.g_T(n, k)), h = static_cast<double>(m.h_T(n, k));
+      c2 += g * g + h * h;
+    }
+    double term = (2 * n + 1) * std::pow(q, n + 2) * std::sqrt(c2);
+    for (int k = 1; k <= order; ++k) term *= (2 * n + 2 * k + 1) / r;
+    sum += term;
+  }
+  return sum;
 }
 
 }  // namespace dipole::test
