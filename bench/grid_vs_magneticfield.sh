@@ -120,8 +120,7 @@ n, job, load0, load1, worst = int(sys.argv[2]), *sys.argv[3:7]
 mf, df = runs["MagneticField"]["median"], runs["dipole-field"]["median"]
 if not (mf > 0 and df > 0):
     sys.exit(f"  a median of 0 s (MagneticField {mf}, dipole-field {df}): too few points")
-mfu = sum(runs["MagneticField"]["user"]) / len(runs["MagneticField"]["user"])
-dfu = sum(runs["dipole-field"]["user"]) / len(runs["dipole-field"]["user"])
+mfu, dfu = runs["MagneticField"]["user"], runs["dipole-field"]["user"]  # means over the runs
 print(f"  median MagneticField {mf:.2f} s ({mf / n * 1e6:.2f} us/point), "
       f"dipole-field {df:.3f} s ({df / n * 1e6:.3f} us/point): ratio {mf / df:.1f}")
 what = "field" if job == "field" else "field and rate (`--sv`, `-r`)"
