@@ -97,7 +97,8 @@ const point_set& points() {
       s.y.push_back(Y);
       s.z.push_back(Z);
     }
-    for (std::size_t k = 0; k < row_points; ++k) s.row_lon_deg.push_back(0.25 * static_cast<double>(k));
+    for (std::size_t k = 0; k < row_points; ++k)
+      s.row_lon_deg.push_back(0.25 * static_cast<double>(k));
     double Y = 0;
     wgs84.Forward(s.row_lat_deg, 0.0, 0.0, s.row_rho, Y, s.row_z);  // longitude 0: (rho, 0, z)
     return s;
@@ -188,8 +189,8 @@ void sh_circle(benchmark::State& state) {
       m.field_and_rate_circle_E(p.row_rho, p.row_z, row_points, c.data(), s.data(), b[0].data(),
                                 b[1].data(), b[2].data(), b[3].data(), b[4].data(), b[5].data());
     else
-      m.field_circle_E(p.row_rho, p.row_z, row_points, c.data(), s.data(), b[0].data(),
-                       b[1].data(), b[2].data());
+      m.field_circle_E(p.row_rho, p.row_z, row_points, c.data(), s.data(), b[0].data(), b[1].data(),
+                       b[2].data());
     benchmark::DoNotOptimize(b[0].data());
     benchmark::ClobberMemory();
   }
@@ -202,8 +203,7 @@ void gl_model_field(benchmark::State& state) {
   for (auto _ : state)
     for (std::size_t k = 0; k < num_points; ++k) {
       double bx = 0, by = 0, bz = 0;
-      g(year, p.lat_deg[k], p.lon_deg[k], p.h_m[k], bx, by,
-        bz);
+      g(year, p.lat_deg[k], p.lon_deg[k], p.h_m[k], bx, by, bz);
       benchmark::DoNotOptimize(bx + by + bz);
     }
   per_item(state, num_points);
@@ -215,8 +215,7 @@ void gl_model_field_and_rate(benchmark::State& state) {
   for (auto _ : state)
     for (std::size_t k = 0; k < num_points; ++k) {
       double bx = 0, by = 0, bz = 0, bxt = 0, byt = 0, bzt = 0;
-      g(year, p.lat_deg[k], p.lon_deg[k], p.h_m[k], bx, by,
-        bz, bxt, byt, bzt);
+      g(year, p.lat_deg[k], p.lon_deg[k], p.h_m[k], bx, by, bz, bxt, byt, bzt);
       benchmark::DoNotOptimize(bx + by + bz + bxt + byt + bzt);
     }
   per_item(state, num_points);
@@ -231,8 +230,7 @@ void gl_model_row(benchmark::State& state) {
     for (std::size_t k = 0; k < row_points; ++k) {
       double b[6] = {};
       if constexpr (Rate)
-        g(year, p.row_lat_deg, p.row_lon_deg[k], 0.0, b[0], b[1], b[2], b[3], b[4],
-          b[5]);
+        g(year, p.row_lat_deg, p.row_lon_deg[k], 0.0, b[0], b[1], b[2], b[3], b[4], b[5]);
       else
         g(year, p.row_lat_deg, p.row_lon_deg[k], 0.0, b[0], b[1], b[2]);
       benchmark::DoNotOptimize(b[0] + b[1] + b[2] + b[3]);

@@ -116,8 +116,8 @@ TEST_CASE("dipole-field --model-file WMMHR2025.COF --sv --gradient: the run-time
   for (int k = 0; k < 24; ++k) in += "2026.5,0,52.25," + std::to_string(15 * k) + "\n";
   in += "2026.5,0,1e-9,20\n";
   const process_result r = run_process(
-      DIPOLE_FIELD_EXE, {"--model-file", data + "/WMMHR2025.COF", "--geodetic", "--sv", "--gradient"},
-      in);
+      DIPOLE_FIELD_EXE,
+      {"--model-file", data + "/WMMHR2025.COF", "--geodetic", "--sv", "--gradient"}, in);
   REQUIRE(r.status == 0);
   dipole::sh_coefficient_table table;
   std::string why;

@@ -124,8 +124,7 @@ TEST_CASE("degree 133 along a circle of latitude: within the rotation's bound of
       for (int i = 0; i < 3; ++i) B[i].resize(n), R[i].resize(n), B1[i].resize(n);
       model.field_and_rate_circle_E(rho, z, n, c.data(), s.data(), B[0].data(), B[1].data(),
                                     B[2].data(), R[0].data(), R[1].data(), R[2].data());
-      model.field_circle_E(rho, z, n, c.data(), s.data(), B1[0].data(), B1[1].data(),
-                           B1[2].data());
+      model.field_circle_E(rho, z, n, c.data(), s.data(), B1[0].data(), B1[1].data(), B1[2].data());
       // The bound (dipole/detail/sh_circle.hpp): the rotation's m-th angle errs by (4m + 4) eps
       // and, by Parseval, sum_m |C_m| + |S_m| <= (1 + 2 sqrt(N + 2)) max|B| on the circle, with
       // max|B| <= degree_bound_T; plus the column sums' and field_E's own 4 N eps each. The

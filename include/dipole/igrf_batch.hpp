@@ -143,8 +143,7 @@ struct igrf_batch_access {
     }
     for (int m = 1; m <= top; ++m) {
       const S fd = static_cast<S>(2 * m - 1);
-      const std::size_t o =
-          T * static_cast<std::size_t>(d::sh_column_start(m, in.storage_degree));
+      const std::size_t o = T * static_cast<std::size_t>(d::sh_column_start(m, in.storage_degree));
       const term_weights td = weights_at(o);
       for (std::size_t l = 0; l < N; ++l) {
         const S Vn = fd * (xa[l] * Vd[l] - ya[l] * Wd[l]);

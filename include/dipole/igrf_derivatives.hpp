@@ -74,13 +74,11 @@ void sh_fold_gradient(const W* w, W* u, const W& a, int max_degree, int storage_
     for (int n = m + 1; n <= D + 2; ++n) {
       W* un = u + GT * sh_grad_term(n, m, D);
       const long double dn = static_cast<long double>(n - m);
-      un[d::igrf_k1] =
-          static_cast<W>(scalar_cast<S>(static_cast<long double>(2 * n - 1) / dn));
-      un[d::igrf_k2] =
-          static_cast<W>(scalar_cast<S>(static_cast<long double>(n + m - 1) / dn));
+      un[d::igrf_k1] = static_cast<W>(scalar_cast<S>(static_cast<long double>(2 * n - 1) / dn));
+      un[d::igrf_k2] = static_cast<W>(scalar_cast<S>(static_cast<long double>(n + m - 1) / dn));
     }
   }
-  const W c = W(1) / (W(2) * a);  // 1 / (2a)
+  const W c = W(1) / (W(2) * a);   // 1 / (2a)
   const int top = max_degree + 1;  // highest n' with a field weight
   for (int m = 0; m <= top; ++m) {
     for (int n = (m > 0 ? m : 1); n <= top; ++n) {
@@ -150,7 +148,7 @@ field_and_gradient<S> sh_synthesise_gradient_E(const S* grad, const S& a, int ma
   constexpr int GT = d::igrf_grad_term_size, K = d::igrf_grad_outputs;
   using acc_t = Eigen::Matrix<S, K, 1>;
   using weights = Eigen::Map<const acc_t>;  // 8 contiguous weights, unaligned
-  const int top = max_degree + 2;            // G of degree n uses V/W of degree n + 2
+  const int top = max_degree + 2;           // G of degree n uses V/W of degree n + 2
   const S inv_r2 = S(1) / (x * x + y * y + z * z);
   const S a_r2 = a * inv_r2;
   const S xa = x * a_r2, ya = y * a_r2, za = z * a_r2, aa = a * a_r2;

@@ -387,8 +387,8 @@ class sh_model {
     S* const field[1][3] = {{Bx_T, By_T, Bz_T}};
     S* const rate[1][3] = {{dBx_T_yr, dBy_T_yr, dBz_T_yr}};
     const igrf_synthesis_input<S, 1> f{terms_.get(), {terms_.get()}, a_, max_degree_, capacity_};
-    const igrf_synthesis_input<S, 1> r{terms_.get(), {rate_terms_.get()}, a_, rate_degree_,
-                                       capacity_};
+    const igrf_synthesis_input<S, 1> r{
+        terms_.get(), {rate_terms_.get()}, a_, rate_degree_, capacity_};
     const simd_level level = igrf_batch_level();
     igrf_sets_E_batch_at<S, 1>(level, r, count, x_m, y_m, z_m, rate);
     igrf_sets_E_batch_at<S, 1>(level, f, count, x_m, y_m, z_m, field);
@@ -472,8 +472,8 @@ class sh_model {
     if constexpr (std::is_same_v<S, W>) {
       detail::sh_fold_gradient<S, W>(terms_.get(), grad_.get(), a_, max_degree_, capacity_);
     } else {
-      detail::sh_fold_gradient<S, W>(wide_acc_.get(), wide_grad_.get(),
-                                     static_cast<W>(a_), max_degree_, capacity_);
+      detail::sh_fold_gradient<S, W>(wide_acc_.get(), wide_grad_.get(), static_cast<W>(a_),
+                                     max_degree_, capacity_);
       const std::size_t ng = size_grad(capacity_);
       for (std::size_t k = 0; k < ng; ++k) grad_[k] = static_cast<S>(wide_grad_[k]);
     }

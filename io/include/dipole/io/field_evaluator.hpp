@@ -173,8 +173,7 @@ class field_evaluator {
   /// through the circle synthesis, the rest gathered for the lane kernel; the SV beside the
   /// field when wanted (block_sv_, for block_derivatives).
   void table_field_NED_years(std::size_t count, const double* year, const double* second_km,
-                             const double* colat_deg, const double* lon_deg,
-                             double* B_NED_T) {
+                             const double* colat_deg, const double* lon_deg, double* B_NED_T) {
     constexpr std::size_t circle_min = 16;
     const double nan = std::nan("");
     block_sv_.assign(want_sv_ ? 3 * count : 0, nan);
