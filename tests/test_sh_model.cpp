@@ -46,7 +46,7 @@ TEMPLATE_TEST_CASE("a run-time copy of a compiled-in set gives its numbers to th
           CHECK(a[0] == b[0]);  // bit for bit: the same fold and the same synthesis
           CHECK(a[1] == b[1]);
           CHECK(a[2] == b[2]);
-          CHECK(run_time.value.field_and_rate_E(r).B_E == b);  // the two-set pass, too
+          CHECK(run_time.value.field_and_rate_E(r).B_E == b);  // with the rate, too
         }
         CHECK(run_time.value.g_T(1, 0) == compiled.value.g_T(1, 0));
         CHECK(run_time.value.h_T(degree, degree) == compiled.value.h_T(degree, degree));

@@ -245,13 +245,14 @@ struct sh_field_and_rate {
 /// 9 (N + 3)(N + 4) for the gradient: 2.6 MB in double at degree 133). The weights are folded
 /// exactly as igrf_model folds them and summed by the same routine, so a set equal to a
 /// compiled-in one gives its numbers to the bit. Every model has:
-///   - the secular variation (field_and_rate_E: the two weight sets in one pass);
+///   - the secular variation (field_and_rate_E: the rate weights on the same recursion, summed to
+///     the highest degree with a nonzero rate);
 ///   - the gradient (field_and_gradient_E: igrf_derivative_model's fold and synthesis, at the
 ///     model's own layout);
 ///   - a batch (field_E_batch, field_and_rate_E_batch: igrf_batch.hpp's lane kernel, bit for bit
-///     the one-point path; ~11x faster than it at degree 133 with AVX-512, bench/bench_sh_model);
+///     the one-point path; 9x faster than it at degree 133 with AVX-512, bench/bench_sh_model.cpp);
 ///   - the field along a circle of latitude (field_circle_E, field_and_rate_circle_E: a grid's
-///     row, the Legendre part once per circle; ~100x the one-point path for a 1440-point row).
+///     row, the Legendre part once per circle; ~270x the one-point path for a 1440-point row).
 /// Rounding: the one-point path and the batch within 4 N eps of the sum of the terms'
 /// magnitudes (measured at degree 133: 1.4e-14 |B| from GeographicLib); the circle adds the
 /// rotation's, within (4 (N + 2)(1 + 2 sqrt(N + 2))) eps of the field's maximum on the circle
@@ -398,10 +399,10 @@ class sh_model {
   /// points (rho_m cos l_k, rho_m sin l_k, z_m) [m], given by cos_lon[k] = cos l_k and sin_lon[k]
   /// = sin l_k (a row of a grid: one radius and colatitude, any longitudes). The Legendre part
   /// is computed once for the circle (detail/sh_circle.hpp: O(N^2)), then each point costs
-  /// O(N), so a row of many points costs about N / 20 of field_E's time a point at degree 133
-  /// (bench/bench_sh_model.cpp). Not bit for bit field_E: within 5 (N + 2) eps of the sum of the
-  /// columns' magnitudes (the rotation's rounding, detail/sh_circle.hpp). No allocation (13.6 KB
-  /// of stack for two sets).
+  /// O(N), so a row of 1440 points costs 1/270 of field_E's time a point at degree 133
+  /// (bench/bench_sh_model.cpp). Not bit for bit field_E: within (4 (N + 2)(1 + 2 sqrt(N + 2)) +
+  /// 4 N) eps of the field's size bound (detail/sh_circle.hpp). No allocation (the column sums,
+  /// 6.8 KB a set in double, on the stack).
   void field_circle_E(const S& rho_m, const S& z_m, std::size_t count, const S* cos_lon,
                       const S* sin_lon, S* Bx_T, S* By_T, S* Bz_T) const noexcept {
     S* const out[1][3] = {{Bx_T, By_T, Bz_T}};

@@ -14,12 +14,13 @@
 // (one real column recursion per m, no W), then per point an O(N) sum over m, with
 // (cos ml, sin ml) by the rotation (c, s) <- (c cos l - s sin l, s cos l + c sin l).
 //
-// Rounding (stated bound, tests/test_sh_model.cpp): the column sums round as the one-point
-// synthesis does (within ~(N + 2) eps of the sum of |terms|); the rotation's m-th angle is within
-// about 4 m eps of e^{iml} (each step is a complex product, which adds at most ~2 sqrt(2) eps
-// relative error, plus the input's rounding of cos l, sin l, 1 eps each), so each column's part
-// is within (4m + 4) eps of its |C_m| + |S_m|; in all within (5 (N + 2)) eps sum_m (|C_m| + |S_m|),
-// which at the surface is a few |B| (tests bound 4 x 5 (N + 2) eps |B|, stated there).
+// Rounding (stated bound, tests/test_sh_model_fast.cpp): the column sums round as the one-point
+// synthesis does (within 4 N eps of the sum of the degree terms' magnitudes); the rotation's m-th
+// angle is within about (4m + 4) eps of e^{iml} (each step a complex product, at most ~2 sqrt(2)
+// eps of relative error, plus the rounding of the input cos l, sin l), so column m's part errs by
+// (4m + 4) eps (|C_m| + |S_m|); by Parseval sum_m |C_m| + |S_m| <= (1 + 2 sqrt(N + 2)) max|B| on
+// the circle. In all: (4 (N + 2)(1 + 2 sqrt(N + 2)) + 4 N) eps of the field's size bound (3e-12 of
+// it at N = 133; measured ~1e-16 of it, 1.4e-14 |B|: the bound is far from reached).
 //
 // No allocation: the column sums live on the stack, sized by the largest degree a run-time model
 // evaluates (sh_circle_max_columns numbers per set and component, 13.6 KB for two sets in
