@@ -4,16 +4,20 @@
 // 850 km, 2025.0 to 2030.0, poles and their neighbourhood included.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/MagneticCircle.hpp>
 #include <GeographicLib/MagneticModel.hpp>
 
 #include "dipole/io/sh_coefficient_file.hpp"
 #include "dipole/params.hpp"
 #include "dipole/sh_model.hpp"
 #include "support/catch.hpp"
+#include "support/sh_deep_set.hpp"
 
 using namespace dipole;
 
@@ -85,4 +89,54 @@ TEST_CASE("WMMHR2025 at degree 133 agrees with GeographicLib's MagneticModel",
   }
   WARN("WMMHR2025 vs GeographicLib: worst " << worst << " of |B| (field), " << worst_rate
                                             << " (SV), " << worst_geodetic << " (geodetic NED)");
+}
+
+TEST_CASE("WMMHR2025 along circles of latitude agrees with GeographicLib's MagneticCircle",
+          "[sh_file][geographiclib]") {
+  sh_coefficient_table table;
+  std::string why;
+  REQUIRE(io::read_sh_coefficient_file(DIPOLE_DATA_DIR "/WMMHR2025.COF", table, why));
+  const GeographicLib::MagneticModel mag("wmmhr2025", DIPOLE_TEST_DATA_DIR "/geographiclib");
+  const GeographicLib::Geocentric& wgs84 = GeographicLib::Geocentric::WGS84();
+  const double t = 2028.25;
+  const auto built = make_sh_model<double>(t, table.set());
+  REQUIRE(built.ok());
+  const double eps = std::numeric_limits<double>::epsilon();
+  // Rows of a 1-degree grid (and the pole's neighbourhood), each through our circle synthesis
+  // and GeographicLib's circle engine (its Clenshaw sums along the circle).
+  for (const double lat_deg : {89.999, 72.5, 37.25, 0.0, -45.0, -89.999999})
+    for (const double h_m : {0.0, 400e3}) {
+      double rho = 0, y0 = 0, z = 0;
+      wgs84.Forward(lat_deg, 0.0, h_m, rho, y0, z);
+      const std::size_t n = 360;
+      std::vector<double> c(n), s(n), B[6];
+      for (std::size_t k = 0; k < n; ++k) {
+        const double lon = deg_to_rad<double>(static_cast<double>(k));
+        c[k] = std::cos(lon);
+        s[k] = std::sin(lon);
+      }
+      for (std::vector<double>& v : B) v.resize(n);
+      built.value.field_and_rate_circle_E(rho, z, n, c.data(), s.data(), B[0].data(), B[1].data(),
+                                          B[2].data(), B[3].data(), B[4].data(), B[5].data());
+      const GeographicLib::MagneticCircle circle = mag.Circle(t, lat_deg, h_m);
+      // Two independent syntheses (two_syntheses_rel of |B|, the test above) plus our circle's
+      // rotation (dipole/detail/sh_circle.hpp: (4 (N + 2)(1 + 2 sqrt(N + 2)) + 4 N) eps of the
+      // degree bound, tests/support/sh_deep_set.hpp).
+      const double S = test::degree_bound_T(built.value, std::hypot(rho, z)) * 1e9;
+      const double rotation = (4.0 * 135 * (1 + 2 * std::sqrt(135.0)) + 4.0 * 133) * eps * S;
+      const double lat = deg_to_rad<double>(lat_deg);
+      for (std::size_t k = 0; k < n; ++k) {
+        double be = 0, bn = 0, bu = 0, bet = 0, bnt = 0, but = 0;
+        circle(static_cast<double>(k), be, bn, bu, bet, bnt, but);
+        const Matrix3<double> C =
+            dcm_NED_E_from_trig<double>(std::cos(lat), std::sin(lat), s[k], c[k]);
+        const Vector3<double> ned = C * Vector3<double>(B[0][k], B[1][k], B[2][k]) * 1e9;
+        const Vector3<double> sv = C * Vector3<double>(B[3][k], B[4][k], B[5][k]) * 1e9;
+        const Vector3<double> ned_gl(bn, be, -bu), sv_gl(bnt, bet, -but);
+        // + the frames' rotations, 1e-13 of |B| as in the test above.
+        const double tol = (two_syntheses_rel + 1e-13) * ned_gl.norm() + rotation;
+        CHECK((ned - ned_gl).norm() <= tol);
+        CHECK((sv - sv_gl).norm() <= tol);
+      }
+    }
 }
