@@ -35,8 +35,11 @@
 #include <type_traits>
 
 #include "dipole/detail/igrf_factors.hpp"
+#include "dipole/detail/sh_circle.hpp"
 #include "dipole/geodetic.hpp"
+#include "dipole/igrf_batch.hpp"
 #include "dipole/igrf_coefficients.hpp"
+#include "dipole/igrf_derivatives.hpp"
 #include "dipole/igrf_model.hpp"
 #include "dipole/ned.hpp"
 #include "dipole/result.hpp"
@@ -238,11 +241,22 @@ struct sh_field_and_rate {
 
 /// The field of a run-time coefficient set (any degree up to sh_max_degree<S>) at one decimal
 /// year: igrf_model's interface and accuracy class, with storage sized by the degree at
-/// construction (about 8 (N + 2)(N + 3) numbers for the field and as many for the rate:
-/// 1.2 MB in double at degree 133). The weights are folded exactly as igrf_model folds them
-/// and summed by the same routine, so a set equal to a compiled-in one gives its numbers to the
-/// bit. The secular variation comes with every model (field_and_rate_E: the two weight sets in
-/// one pass of the recursions).
+/// construction (about 4 (N + 2)(N + 3) numbers for the field, as many for the rate and
+/// 9 (N + 3)(N + 4) for the gradient: 2.6 MB in double at degree 133). The weights are folded
+/// exactly as igrf_model folds them and summed by the same routine, so a set equal to a
+/// compiled-in one gives its numbers to the bit. Every model has:
+///   - the secular variation (field_and_rate_E: the rate weights on the same recursion, summed to
+///     the highest degree with a nonzero rate);
+///   - the gradient (field_and_gradient_E: igrf_derivative_model's fold and synthesis, at the
+///     model's own layout);
+///   - a batch (field_E_batch, field_and_rate_E_batch: igrf_batch.hpp's lane kernel, bit for bit
+///     the one-point path; 9x faster than it at degree 133 with AVX-512, bench/bench_sh_model.cpp);
+///   - the field along a circle of latitude (field_circle_E, field_and_rate_circle_E: a grid's
+///     row, the Legendre part once per circle; ~270x the one-point path for a 1440-point row).
+/// Rounding: the one-point path and the batch within 4 N eps of the sum of the terms'
+/// magnitudes (measured at degree 133: 1.4e-14 |B| from GeographicLib); the circle adds the
+/// rotation's, within (4 (N + 2)(1 + 2 sqrt(N + 2))) eps of the field's maximum on the circle
+/// (detail/sh_circle.hpp; measured ~1e-16 of the degree bound, tests/test_sh_model_fast.cpp).
 template <class S>
 class sh_model {
   static_assert(std::is_floating_point_v<S>, "dipole: sh_model needs a floating-point scalar");
@@ -272,11 +286,13 @@ class sh_model {
     }
     std::copy(o.terms_.get(), o.terms_.get() + size_terms(capacity_), terms_.get());
     std::copy(o.rate_terms_.get(), o.rate_terms_.get() + size_terms(capacity_), rate_terms_.get());
+    std::copy(o.grad_.get(), o.grad_.get() + size_grad(capacity_), grad_.get());
     std::copy(o.g_.get(), o.g_.get() + size_coeffs(capacity_), g_.get());
     std::copy(o.h_.get(), o.h_.get() + size_coeffs(capacity_), h_.get());
     a_ = o.a_;
     year_ = o.year_;
     max_degree_ = o.max_degree_;
+    rate_degree_ = o.rate_degree_;
     status_ = o.status_;
     std::memcpy(name_, o.name_, sizeof name_);
     return *this;
@@ -289,13 +305,14 @@ class sh_model {
         terms_.get(), {terms_.get()}, a_, max_degree_, r_E[0], r_E[1], r_E[2], capacity_)[0];
   }
 
-  /// The field [T] and its secular variation [T/yr] at fixed r_E [m], from one pass.
+  /// The field [T] and its secular variation [T/yr] at fixed r_E [m]. The rate's sums stop at
+  /// the highest degree with a nonzero rate (WMMHR2025's 15 of 133): the terms above add exact
+  /// zeros, so the numbers are those of a full-degree pass, in a few per cent of its time.
   sh_field_and_rate<S> field_and_rate_E(const Vector3<S>& r_E) const noexcept {
     if (!status_.ok()) return {nan3(), nan3()};
-    const std::array<Vector3<S>, 2> b = igrf_model<S>::template synthesise_sets_E<2>(
-        terms_.get(), {terms_.get(), rate_terms_.get()}, a_, max_degree_, r_E[0], r_E[1], r_E[2],
-        capacity_);
-    return {b[0], b[1]};
+    return {field_E(r_E), igrf_model<S>::template synthesise_sets_E<1>(
+                              terms_.get(), {rate_terms_.get()}, a_, rate_degree_, r_E[0], r_E[1],
+                              r_E[2], capacity_)[0]};
   }
 
   /// As igrf_model::field: geocentric radius [m], colatitude and east longitude [rad].
@@ -336,6 +353,85 @@ class sh_model {
     return f;
   }
 
+  /// The field [T] and its gradient G = dB/dr [T/m] (symmetric, trace-free) in Earth-fixed
+  /// components at r_E [m]: igrf_derivative_model::field_and_gradient_E at any degree (one
+  /// recursion to degree N + 2 on the gradient weights folded at build time; the same operations
+  /// as the compiled-in sets', detail::sh_synthesise_gradient_E), pole-safe.
+  field_and_gradient<S> field_and_gradient_E(const Vector3<S>& r_E) const noexcept {
+    if (!status_.ok()) return {nan3(), Matrix3<S>::Constant(std::numeric_limits<S>::quiet_NaN())};
+    return detail::sh_synthesise_gradient_E<S>(grad_.get(), a_, max_degree_, capacity_, r_E[0],
+                                               r_E[1], r_E[2]);
+  }
+
+  /// field_E at `count` Earth-fixed points (x_m[k], y_m[k], z_m[k]) [m] into (Bx_T[k], By_T[k],
+  /// Bz_T[k]): igrf_field_E_batch's lane kernel on this model's layout (many points in lock-step,
+  /// the widest kernel the processor runs), the same operations in the same order as field_E, so
+  /// bit for bit field_E on a build without FMA contraction. Aliasing as igrf_field_E_batch. No
+  /// allocation.
+  void field_E_batch(std::size_t count, const S* x_m, const S* y_m, const S* z_m, S* Bx_T, S* By_T,
+                     S* Bz_T) const noexcept {
+    S* const out[1][3] = {{Bx_T, By_T, Bz_T}};
+    if (!status_.ok()) return fill_nan<1>(count, out);
+    const igrf_synthesis_input<S, 1> in{terms_.get(), {terms_.get()}, a_, max_degree_, capacity_};
+    igrf_sets_E_batch_at<S, 1>(igrf_batch_level(), in, count, x_m, y_m, z_m, out);
+  }
+
+  /// field_and_rate_E at `count` points: B into (Bx_T, By_T, Bz_T)[k], dB/dt [T/yr] into
+  /// (dBx, dBy, dBz)[k] (bit for bit field_and_rate_E without FMA contraction). Unlike
+  /// field_E_batch's, these outputs must not overlap the inputs (two passes read them).
+  void field_and_rate_E_batch(std::size_t count, const S* x_m, const S* y_m, const S* z_m, S* Bx_T,
+                              S* By_T, S* Bz_T, S* dBx_T_yr, S* dBy_T_yr,
+                              S* dBz_T_yr) const noexcept {
+    S* const out[2][3] = {{Bx_T, By_T, Bz_T}, {dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    if (!status_.ok()) return fill_nan<2>(count, out);
+    // Two passes, the rate's to its own degree (field_and_rate_E), then the field's.
+    S* const field[1][3] = {{Bx_T, By_T, Bz_T}};
+    S* const rate[1][3] = {{dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    const igrf_synthesis_input<S, 1> f{terms_.get(), {terms_.get()}, a_, max_degree_, capacity_};
+    const igrf_synthesis_input<S, 1> r{
+        terms_.get(), {rate_terms_.get()}, a_, rate_degree_, capacity_};
+    const simd_level level = igrf_batch_level();
+    igrf_sets_E_batch_at<S, 1>(level, r, count, x_m, y_m, z_m, rate);
+    igrf_sets_E_batch_at<S, 1>(level, f, count, x_m, y_m, z_m, field);
+  }
+
+  /// The field [T] in Earth-fixed components at `count` points of one circle of latitude: the
+  /// points (rho_m cos l_k, rho_m sin l_k, z_m) [m], given by cos_lon[k] = cos l_k and sin_lon[k]
+  /// = sin l_k (a row of a grid: one radius and colatitude, any longitudes). The Legendre part
+  /// is computed once for the circle (detail/sh_circle.hpp: O(N^2)), then each point costs
+  /// O(N), so a row of 1440 points costs 1/270 of field_E's time a point at degree 133
+  /// (bench/bench_sh_model.cpp). Not bit for bit field_E: within (4 (N + 2)(1 + 2 sqrt(N + 2)) +
+  /// 4 N) eps of the field's size bound (detail/sh_circle.hpp). No allocation (the column sums,
+  /// 6.8 KB a set in double, on the stack).
+  void field_circle_E(const S& rho_m, const S& z_m, std::size_t count, const S* cos_lon,
+                      const S* sin_lon, S* Bx_T, S* By_T, S* Bz_T) const noexcept {
+    S* const out[1][3] = {{Bx_T, By_T, Bz_T}};
+    if (!status_.ok()) return fill_nan<1>(count, out);
+    detail::sh_circle_sums<S, 1> c;
+    const S* const w[1] = {terms_.get()};
+    detail::sh_circle_columns<S, 1>(terms_.get(), w, a_, max_degree_, capacity_, rho_m, z_m, c);
+    circle_points<1>(c, count, cos_lon, sin_lon, out);
+  }
+
+  /// field_circle_E with the secular variation [T/yr] beside the field (its sums to its own
+  /// degree, as field_and_rate_E).
+  void field_and_rate_circle_E(const S& rho_m, const S& z_m, std::size_t count, const S* cos_lon,
+                               const S* sin_lon, S* Bx_T, S* By_T, S* Bz_T, S* dBx_T_yr,
+                               S* dBy_T_yr, S* dBz_T_yr) const noexcept {
+    S* const out[2][3] = {{Bx_T, By_T, Bz_T}, {dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    if (!status_.ok()) return fill_nan<2>(count, out);
+    // The field's circle, then the rate's to its own degree (field_and_rate_E).
+    S* const field[1][3] = {{Bx_T, By_T, Bz_T}};
+    S* const rate[1][3] = {{dBx_T_yr, dBy_T_yr, dBz_T_yr}};
+    detail::sh_circle_sums<S, 1> c;
+    const S* const wf[1] = {terms_.get()};
+    detail::sh_circle_columns<S, 1>(terms_.get(), wf, a_, max_degree_, capacity_, rho_m, z_m, c);
+    circle_points<1>(c, count, cos_lon, sin_lon, field);
+    const S* const wr[1] = {rate_terms_.get()};
+    detail::sh_circle_columns<S, 1>(terms_.get(), wr, a_, rate_degree_, capacity_, rho_m, z_m, c);
+    circle_points<1>(c, count, cos_lon, sin_lon, rate);
+  }
+
   /// The interpolated Schmidt semi-normalised g_n^m [T] (0 outside the model, NaN if not built).
   S g_T(int n, int m) const noexcept { return coefficient(g_.get(), n, m); }
   /// The interpolated h_n^m [T] (0 for m = 0).
@@ -372,6 +468,17 @@ class sh_model {
     const igrf_time_point when(set, static_cast<long double>(decimal_year));
     fold(
         set, true, [&](int row) { return when.value_T<W>(set, row); }, true);
+    // The gradient weights from the field's before their rounding to S (igrf_derivative_model's
+    // rule): wide_acc_ holds them until the rate's fold.
+    if constexpr (std::is_same_v<S, W>) {
+      detail::sh_fold_gradient<S, W>(terms_.get(), grad_.get(), a_, max_degree_, capacity_);
+    } else {
+      detail::sh_fold_gradient<S, W>(wide_acc_.get(), wide_grad_.get(), static_cast<W>(a_),
+                                     max_degree_, capacity_);
+      const std::size_t ng = size_grad(capacity_);
+      for (std::size_t k = 0; k < ng; ++k) grad_[k] = static_cast<S>(wide_grad_[k]);
+    }
+    rate_degree_ = 1;
     fold(
         set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, false);
     return st;
@@ -387,6 +494,8 @@ class sh_model {
   void take(sh_model& o) noexcept {
     terms_ = std::move(o.terms_);
     rate_terms_ = std::move(o.rate_terms_);
+    grad_ = std::move(o.grad_);
+    wide_grad_ = std::move(o.wide_grad_);
     g_ = std::move(o.g_);
     h_ = std::move(o.h_);
     schmidt_ = std::move(o.schmidt_);
@@ -395,6 +504,7 @@ class sh_model {
     a_ = o.a_;
     year_ = o.year_;
     max_degree_ = o.max_degree_;
+    rate_degree_ = o.rate_degree_;
     status_ = o.status_;
     std::memcpy(name_, o.name_, sizeof name_);
     o.capacity_ = -1;
@@ -404,11 +514,40 @@ class sh_model {
   static std::size_t size_terms(int degree) noexcept {
     return static_cast<std::size_t>(TS) * static_cast<std::size_t>(detail::sh_num_terms(degree));
   }
+  static std::size_t size_grad(int degree) noexcept {
+    return static_cast<std::size_t>(detail::sh_grad_size(degree));
+  }
   static std::size_t size_coeffs(int degree) noexcept {
     return static_cast<std::size_t>(detail::tri(degree + 1, 0));
   }
   static Vector3<S> nan3() noexcept {
     return Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN());
+  }
+
+  template <std::size_t NW>
+  static void fill_nan(std::size_t count, S* const (&out)[NW][3]) noexcept {
+    for (std::size_t s = 0; s < NW; ++s)
+      for (std::size_t i = 0; i < 3; ++i)
+        std::fill(out[s][i], out[s][i] + count, std::numeric_limits<S>::quiet_NaN());
+  }
+
+  /// The circle's per-point sums on the widest kernel the processor runs (as igrf_batch.hpp
+  /// picks its lane kernels; every level performs the same operations, no FMA contraction).
+  template <std::size_t NW>
+  static void circle_points(const detail::sh_circle_sums<S, NW>& c, std::size_t count,
+                            const S* cos_lon, const S* sin_lon, S* const (&out)[NW][3]) noexcept {
+#if DIPOLE_BATCH_MULTIVERSION
+    switch (igrf_batch_level()) {
+      case simd_level::avx512:
+        detail::sh_circle_points_avx512<S, NW>(c, count, cos_lon, sin_lon, out);
+        return;
+      case simd_level::avx2:
+        detail::sh_circle_points_avx2<S, NW>(c, count, cos_lon, sin_lon, out);
+        return;
+      default: break;
+    }
+#endif
+    detail::sh_circle_points<S, NW, igrf_batch_default_lanes<S>>(c, count, cos_lon, sin_lon, out);
   }
 
   /// Storage for degree `degree` (the layout's storage degree), and the Schmidt factors, which
@@ -417,16 +556,22 @@ class sh_model {
     const std::size_t nt = size_terms(degree), nc = size_coeffs(degree);
     terms_.reset(new (std::nothrow) S[nt]);
     rate_terms_.reset(new (std::nothrow) S[nt]);
+    grad_.reset(new (std::nothrow) S[size_grad(degree)]);
     g_.reset(new (std::nothrow) S[nc]);
     h_.reset(new (std::nothrow) S[nc]);
     schmidt_.reset(new (std::nothrow) long double[nc]);
-    if constexpr (!std::is_same_v<S, wide>) wide_acc_.reset(new (std::nothrow) wide[nt]);
-    const bool ok = terms_ && rate_terms_ && g_ && h_ && schmidt_ &&
-                    (std::is_same_v<S, wide> || wide_acc_ != nullptr);
+    if constexpr (!std::is_same_v<S, wide>) {
+      wide_acc_.reset(new (std::nothrow) wide[nt]);
+      wide_grad_.reset(new (std::nothrow) wide[size_grad(degree)]);
+    }
+    const bool ok = terms_ && rate_terms_ && grad_ && g_ && h_ && schmidt_ &&
+                    (std::is_same_v<S, wide> || (wide_acc_ != nullptr && wide_grad_ != nullptr));
     if (!ok) {
       capacity_ = -1;
       terms_.reset();
       rate_terms_.reset();
+      grad_.reset();
+      wide_grad_.reset();
       g_.reset();
       h_.reset();
       schmidt_.reset();
@@ -445,6 +590,7 @@ class sh_model {
     a_ = std::numeric_limits<S>::quiet_NaN();
     year_ = std::numeric_limits<double>::quiet_NaN();
     max_degree_ = 0;
+    rate_degree_ = 1;
     status_ = igrf_status{};
     status_.problem = why;
     name_[0] = '\0';
@@ -485,6 +631,7 @@ class sh_model {
       const int i = detail::tri(n, m);
       const bool is_g = set.kind[row] == 'g';
       const W v = value_T(row);
+      if (!field && v != W(0)) rate_degree_ = std::max(rate_degree_, n);
       if (keep_coefficients) (is_g ? g_ : h_)[static_cast<std::size_t>(i)] = static_cast<S>(v);
       typename F::scatter sg, sh;
       F::make_scatter_pair_from(n, m, capacity_, schmidt_[static_cast<std::size_t>(i)], sg, sh);
@@ -498,6 +645,8 @@ class sh_model {
   }
 
   std::unique_ptr<S[]> terms_, rate_terms_;  // recursion factors and weights; rate weights
+  std::unique_ptr<S[]> grad_;                // the gradient layout (detail::sh_fold_gradient)
+  std::unique_ptr<wide[]> wide_grad_;        // its fold in the wide type when S is narrower
   std::unique_ptr<S[]> g_, h_;               // Schmidt coefficients at the year [T]
   std::unique_ptr<long double[]> schmidt_;   // s_nm, made once per allocation
   std::unique_ptr<wide[]> wide_acc_;         // the fold's accumulator when S is narrower
@@ -505,6 +654,7 @@ class sh_model {
   S a_ = S(0);
   double year_ = 0;
   int max_degree_ = 0;
+  int rate_degree_ = 1;  // the highest degree with a nonzero rate (1 if none): the SV's sums
   igrf_status status_;
   char name_[64] = {};
 };
