@@ -389,7 +389,7 @@ target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
 find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
 find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
 if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
-  foreach(_t test_time_erfa test_earth_orientation_erfa)
+  foreach(_t test_time_erfa test_earth_orientation_erfa test_sun_erfa)
     dipole_add_catch_test(${_t} ${_t}.cpp AREA test_sgp4_time_frames)
   endforeach()
   target_include_directories(test_sgp4_time_frames SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
@@ -399,7 +399,7 @@ else()
   set(_dipole_have_erfa FALSE)
 endif()
 dipole_require_test_tool(ERFA _dipole_have_erfa
-  "ERFA not found (Debian: liberfa-dev): test_time_erfa and test_earth_orientation_erfa are not built")
+  "ERFA not found (Debian: liberfa-dev): test_time_erfa, test_earth_orientation_erfa and test_sun_erfa are not built")
 # The same headers under flight-software rules (as test_flight_rules).
 dipole_add_flight_rules_test(flight_rules_time compile_only/flight_rules_time.cpp)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
