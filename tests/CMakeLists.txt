@@ -338,6 +338,7 @@ dipole_add_catch_test(test_random test_random.cpp AREA test_sensor)
 dipole_add_catch_test(test_attitude test_attitude.cpp AREA test_sensor)
 dipole_add_catch_test(test_earth_shadow test_earth_shadow.cpp AREA test_sensor)
 dipole_add_catch_test(test_attitude_from_vectors test_attitude_from_vectors.cpp AREA test_sensor)
+dipole_add_catch_test(test_attitude_mekf test_attitude_mekf.cpp AREA test_sensor)
 dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp
   AREA test_sensor)
 # No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).

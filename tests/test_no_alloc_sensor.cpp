@@ -5,8 +5,12 @@
 #include <cmath>
 
 #include "dipole/attitude.hpp"
+#include "dipole/attitude_from_vectors.hpp"
+#include "dipole/attitude_mekf.hpp"
+#include "dipole/earth_shadow.hpp"
 #include "dipole/magnetometer.hpp"
 #include "dipole/random.hpp"
+#include "dipole/sun_direction.hpp"
 #include "support/catch.hpp"
 
 using dipole::test::allocation_count;
@@ -45,6 +49,37 @@ TEMPLATE_TEST_CASE("attitude, random and magnetometer allocate nothing", "[alloc
       sum += S(dipole::standard_normal(3u, 1u, std::uint64_t(k), 2u));
     }
     sum += S(made.value.drift_at(250).x_T[0] + made.value.white_noise_T(9)[2]);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  CHECK(allocation_count.load() == before);
+  CHECK(std::isfinite(sum));
+}
+
+TEMPLATE_TEST_CASE("Sun, shadow, attitude from vectors and the MEKF allocate nothing", "[alloc]",
+                   float, double) {
+  using S = TestType;
+  using V = dipole::Vector3<S>;
+  REQUIRE(dipole::test::allocation_counter_works());
+  const dipole::vector_observation<S> obs[3] = {{V(S(1), S(0), S(0)), V(S(0), S(1), S(0)), S(1e-3)},
+                                                {V(S(0), S(0), S(1)), V(S(0), S(0), S(1)), S(2e-3)},
+                                                {V(S(0), S(1), S(1)), V(S(-1), S(0), S(1)), S(5e-3)}};
+  dipole::Matrix6<S> P0 = dipole::Matrix6<S>::Identity() * S(1e-2);
+  const long before = allocation_count.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  S sum = S(0);
+  {
+    const auto sun = dipole::sun_position_gcrf<S>(dipole::tai_instant{1'500'000'000, 0});
+    sum += dipole::conical_shadow<S>(V(S(-7e6), S(0), S(0)), sun.r_N_m()).lit_fraction;
+    sum += dipole::cylindrical_shadow<S>(V(S(-7e6), S(0), S(0)), sun.u_N).lit_fraction;
+    sum += dipole::triad(obs[0], obs[1]).value.loss + dipole::q_method(obs).value.loss +
+           dipole::quest(obs).value.loss;
+    auto f = dipole::make_attitude_mekf<S>(Eigen::Quaternion<S>::Identity(), V::Zero(), P0,
+                                           {S(5e-5), S(5e-7)});
+    for (int k = 0; k < 10; ++k) {
+      (void)f.value.propagate(V(S(1e-3), S(0), S(0)), S(1));
+      (void)f.value.update_vector(V(S(1), S(0.01), S(0)), V(S(1), S(0), S(0)), S(1e-3));
+    }
+    sum += f.value.covariance()(0, 0);
   }
   Eigen::internal::set_is_malloc_allowed(true);
   CHECK(allocation_count.load() == before);

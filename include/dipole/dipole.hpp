@@ -29,13 +29,18 @@
 #include "dipole/gp_elements.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/sidereal_time.hpp"
+#include "dipole/sun_direction.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
 #include "dipole/trajectory_field.hpp"
 #include "dipole/trajectory_interpolation.hpp"
 #include "dipole/trajectory_models.hpp"
 
-// What a magnetometer reads: attitude, reproducible random numbers, the sensor.
+// What a magnetometer reads: attitude, reproducible random numbers, the sensor; the Earth's
+// shadow, attitude from vectors and the attitude filter.
 #include "dipole/attitude.hpp"
+#include "dipole/attitude_from_vectors.hpp"
+#include "dipole/attitude_mekf.hpp"
+#include "dipole/earth_shadow.hpp"
 #include "dipole/magnetometer.hpp"
 #include "dipole/random.hpp"

@@ -3,6 +3,8 @@
 // two headers that define the same name, fail this build. The test all_headers_listed checks
 // that no header is missing from the list below.
 #include "dipole/attitude.hpp"
+#include "dipole/attitude_from_vectors.hpp"
+#include "dipole/attitude_mekf.hpp"
 #include "dipole/batch.hpp"
 #include "dipole/body_field.hpp"
 #include "dipole/constants.hpp"
@@ -16,6 +18,7 @@
 #include "dipole/dipole.hpp"
 #include "dipole/direction.hpp"
 #include "dipole/earth_orientation.hpp"
+#include "dipole/earth_shadow.hpp"
 #include "dipole/eop_series.hpp"
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/frames.hpp"
@@ -43,6 +46,7 @@
 #include "dipole/sgp4.hpp"
 #include "dipole/sh_model.hpp"
 #include "dipole/sidereal_time.hpp"
+#include "dipole/sun_direction.hpp"
 #include "dipole/time.hpp"
 #include "dipole/tle.hpp"
 #include "dipole/trajectory_field.hpp"
