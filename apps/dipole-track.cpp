@@ -76,7 +76,10 @@ dipole::io::app_info track_app_info() {
       "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km, the field [T] in the frame\n"
       "(Bx_GCRF_T,By_GCRF_T,Bz_GCRF_T; _TEME_, _ITRF_, _O_ likewise; BN_T,BE_T,BD_T for ned),\n"
       "B_T, and with --rate its time derivative seen in that frame (dBx_GCRF_dt_T_s, ...);\n"
-      "with a magnetometer flag, last, what it reads: mx_S_T,my_S_T,mz_S_T (sensor axes).\n"
+      "with a magnetometer flag, what it reads: mx_S_T,my_S_T,mz_S_T (sensor axes); with\n"
+      "--sun-sensor, last, the Sun's direction from the spacecraft in body axes with noise,\n"
+      "sx_B,sy_B,sz_B (NaN in the umbra), and sun_lit, the lit fraction of its disc (conical\n"
+      "Earth shadow; Meeus's apparent Sun, 0.01 deg).\n"
       "utc with microseconds; t_s since the first sample (SI seconds); lat/lon/alt WGS84\n"
       "geodetic. Frames: gcrf (IAU 2006/2000B, frame bias), teme (SGP4's), itrf (with\n"
       "--xp-arcsec/--yp-arcsec or --eop), ned (local geodetic north/east/down), orbit (x\n"
@@ -273,9 +276,11 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   namespace io = dipole::io;
   const io::sensor_setup& sensor = *c.sensor;
   const std::size_t field_values = std::size_t(io::track_row_values(c.rate));
+  const std::size_t mag_values = sensor.has_sensor() ? 3 : 0;
   const std::size_t values =
-      c.states_only ? io::tle_state_values : field_values + (sensor.has_sensor() ? 3 : 0);
-  constexpr std::size_t max_values = 17;
+      c.states_only ? io::tle_state_values
+                    : field_values + mag_values + (sensor.has_sun_sensor() ? 4 : 0);
+  constexpr std::size_t max_values = 21;
   // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
   auto sample = [&](std::int64_t k, tai_seconds& when, double* row) {
     dipole::Vector3<double> r, v;
@@ -296,13 +301,19 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
         const dipole::Vector3<double> m = sensor.measure(k, B_B);
         for (std::size_t i = 0; i < 3; ++i) row[field_values + i] = m[int(i)];
       }
+      if (sensor.has_sun_sensor()) {  // after the magnetometer: what the Sun sensor reads
+        const dipole::sun_sensor_reading<double> s = sensor.read_sun(k, f, jd, t, c.eo);
+        for (std::size_t i = 0; i < 3; ++i) row[field_values + mag_values + i] = s.u_B[int(i)];
+        row[field_values + mag_values + 3] = s.lit_fraction;
+      }
     }
   };
   // Rows in chunks. The plain field (no rate, no sensor, not the body frame) of a chunk goes
   // through field_along_trajectory_batch: the series' synthesis many samples at a time, the
   // same values as field_along_trajectory's.
   constexpr std::size_t chunk = 32;
-  const bool batched = !c.states_only && !c.body && !sensor.has_sensor() && !c.rate;
+  const bool batched =
+      !c.states_only && !c.body && !sensor.has_sensor() && !sensor.has_sun_sensor() && !c.rate;
   auto fill_chunk = [&](std::int64_t k0, std::size_t n, tai_seconds* when, double* rows) {
     std::fill(when, when + n, tai_seconds{});  // a row whose state is not had: a zero instant
     if (!batched) {
@@ -797,7 +808,8 @@ int main(int argc, char** argv) {
 
   const std::string header =
       tle_opt.states_only ? io::tle_states_header()
-                          : io::track_column_header(opt.frame, opt.rate, sensor.has_sensor());
+                          : io::track_column_header(opt.frame, opt.rate, sensor.has_sensor(),
+                                                    sensor.has_sun_sensor());
   std::vector<io::npy_field> npy_fields;
   if (opt.format == io::table_format::npy) {
     npy_fields = io::npy_fields_of_csv_header(header);

@@ -442,6 +442,7 @@ endif()
 # The attitude (--frame body) and magnetometer columns of dipole-track, as a tool.
 if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
+  dipole_add_catch_test(test_dipole_track_sun test_dipole_track_sun.cpp AREA test_tools)
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
   # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;

@@ -1,6 +1,8 @@
 #pragma once
-// dipole-track's attitude and magnetometer: the flags, their checks, and per row the field in
-// body axes (--frame body) and what the magnetometer reads (docs/magnetometer.md).
+// dipole-track's attitude, magnetometer and Sun sensor: the flags, their checks, and per row the
+// field in body axes (--frame body), what the magnetometer reads (docs/magnetometer.md) and what
+// the Sun sensor reads (--sun-sensor: dipole/sun_sensor.hpp, its sample index k as the
+// magnetometer's).
 //
 // The attitude is of the body B relative to N = GCRF (dipole/attitude.hpp's convention,
 // v_B = C_BN v_N, C_BN = Eigen::Quaterniond(qw, qx, qy, qz).toRotationMatrix()): a quaternion
@@ -31,6 +33,7 @@
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/magnetometer.hpp"
+#include "dipole/sun_sensor.hpp"
 #include "dipole/trajectory_field.hpp"
 
 namespace dipole::io {
@@ -39,6 +42,7 @@ struct sensor_options {
   std::string attitude_file, attitude_inertial;
   bool attitude_orbit = false;
   std::optional<double> noise_T_rtHz, lsb_T, range_T;
+  std::optional<double> sun_noise_rad;
   std::string bias, drift, matrix, mount;
   std::int64_t seed = 1;
 };
@@ -81,6 +85,12 @@ inline std::vector<flag> sensor_flags(sensor_options& o) {
               .help("saturation at +-T (the top whole LSB with --mag-lsb)", "none"),
           integer_flag("--seed", "seed", 0, INT64_MAX, o.seed)
               .help("the noise seed: (seed, k, axis) fixes every random number"),
+          real_flag("--sun-sensor", "rad", 0.0, bound::closed, 1.0, bound::closed,
+                    o.sun_noise_rad)
+              .value("NOISE_RAD")
+              .help("a Sun sensor of this noise per axis: sx_B,sy_B,sz_B (NaN in the umbra), "
+                    "sun_lit (the disc's lit fraction)",
+                    "none"),
       });
 }
 
@@ -131,6 +141,7 @@ class sensor_setup {
 
   bool has_attitude() const { return attitude_.has_value(); }
   bool has_sensor() const { return sensor_.has_value(); }
+  bool has_sun_sensor() const { return sun_noise_rad_.has_value(); }
 
   /// Reads and checks the flags. `given` says which were given; `step_s` is --step (absent:
   /// the file's epochs). False with a one-line `why` naming the flag or file line.
@@ -157,6 +168,16 @@ class sensor_setup {
       attitude_ = built.value;
     }
     if (o.attitude_orbit) attitude_ = attitude_source<double>::orbit_aligned();
+    if (o.sun_noise_rad) {
+      if (!attitude_) {
+        why = "--sun-sensor needs an attitude (the sensor reads the Sun in body axes); allowed: "
+              "with --attitude FILE, --attitude-inertial Q or --attitude-orbit";
+        return false;
+      }
+      sun_noise_rad_ = o.sun_noise_rad;
+      sun_seed_ = std::uint64_t(o.seed);
+      step_s_ = step_s.value_or(1.0);
+    }
 
     const char* first_sensor_flag = nullptr;
     for (const char* name : sensor_flag_names)
@@ -254,6 +275,7 @@ class sensor_setup {
   /// Prepares the sensor's sample indices and drift for the rows: grid runs start at sample
   /// round(t0 / step) (see the header comment); file-epoch runs at 0.
   void prepare(std::int64_t rows, bool grid, double t0_s) {
+    sun_first_sample_ = grid ? std::uint64_t(std::llround(t0_s / step_s_)) : 0;
     if (!sensor_) return;
     first_sample_ = grid ? std::uint64_t(std::llround(t0_s / step_s_)) : 0;
     checkpoints_.clear();
@@ -272,6 +294,16 @@ class sensor_setup {
                                              state_frame in_frame, bool rate,
                                              const earth_orientation_inputs& eo) const {
     return field_along_trajectory_B<double>(model, utc, t_s, r, v, in_frame, *attitude_, rate, eo);
+  }
+
+  /// What the Sun sensor reads at row j: f is the row's sample (its ITRF state), utc its time, t_s
+  /// the time since the first epoch (the attitude's axis). The sample index is the
+  /// magnetometer's (the --step grid's, see the header comment).
+  sun_sensor_reading<double> read_sun(std::int64_t j, const trajectory_field_sample<double>& f,
+                                      const julian_date& utc, double t_s,
+                                      const earth_orientation_inputs& eo) const {
+    return sun_sensor_along_trajectory<double>(f, utc, t_s, *attitude_, eo, *sun_noise_rad_,
+                                               sun_seed_, sun_first_sample_ + std::uint64_t(j));
   }
 
   /// What the magnetometer reads [T] at row j for the true field B_B [T].
@@ -364,6 +396,8 @@ class sensor_setup {
   std::optional<magnetometer<double>> sensor_;
   double step_s_ = 1.0;
   std::uint64_t first_sample_ = 0;
+  std::optional<double> sun_noise_rad_;
+  std::uint64_t sun_seed_ = 1, sun_first_sample_ = 0;
   std::vector<magnetometer_drift> checkpoints_;
 };
 

@@ -146,7 +146,8 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
 
 /// The CSV header line of the rows (with its '\n'): the columns are fixed, scripts read them
 /// by name. With `sensor`, the magnetometer's columns come last.
-inline std::string track_column_header(track_frame frame, bool rate, bool sensor = false) {
+inline std::string track_column_header(track_frame frame, bool rate, bool sensor = false,
+                                       bool sun_sensor = false) {
   std::string h = "utc,t_s,x_itrf_km,y_itrf_km,z_itrf_km,lat_deg,lon_deg,alt_km,";
   std::string c[3];
   if (frame == track_frame::ned) {
@@ -164,6 +165,7 @@ inline std::string track_column_header(track_frame frame, bool rate, bool sensor
   if (rate)
     for (int k = 0; k < 3; ++k) h += ",dB" + c[k] + "_dt_T_s";
   if (sensor) h += ",mx_S_T,my_S_T,mz_S_T";
+  if (sun_sensor) h += ",sx_B,sy_B,sz_B,sun_lit";
   return h + "\n";
 }
 
