@@ -219,6 +219,20 @@ if(TARGET bdot_example)
   endif()
 endif()
 
+# The attitude loop example, tested as a tool; and its plot script (when gnuplot is there).
+if(TARGET attitude_loop_example)
+  add_test(NAME attitude_loop_example_converges
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/attitude_loop_example_test.sh"
+            "$<TARGET_FILE:attitude_loop_example>")
+  set_tests_properties(attitude_loop_example_converges PROPERTIES LABELS tool)
+  if(DIPOLE_GNUPLOT)
+    add_test(NAME plot_attitude_script
+      COMMAND bash -c "set -e; d=$(mktemp -d); \"$0\" \"$1\" \"$d/a.png\"; s=$(stat -c %s \"$d/a.png\"); rm -rf \"$d\"; test \"$s\" -gt 10000"
+              "${PROJECT_SOURCE_DIR}/scripts/plot_attitude" "$<TARGET_FILE:attitude_loop_example>")
+    set_tests_properties(plot_attitude_script PROPERTIES LABELS tool)
+  endif()
+endif()
+
 # Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
 dipole_add_catch_test(test_batch test_batch.cpp AREA test_core)
 dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp NO_PCH)
