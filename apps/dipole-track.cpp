@@ -277,9 +277,9 @@ int write_rows(const Model& model, const run_context& c, dipole::io::output_targ
   const io::sensor_setup& sensor = *c.sensor;
   const std::size_t field_values = std::size_t(io::track_row_values(c.rate));
   const std::size_t mag_values = sensor.has_sensor() ? 3 : 0;
-  const std::size_t values =
-      c.states_only ? io::tle_state_values
-                    : field_values + mag_values + (sensor.has_sun_sensor() ? 4 : 0);
+  const std::size_t values = c.states_only
+                                 ? io::tle_state_values
+                                 : field_values + mag_values + (sensor.has_sun_sensor() ? 4 : 0);
   constexpr std::size_t max_values = 21;
   // Row k's instant and values (NaN where the state cannot be had: checked before, a guard).
   auto sample = [&](std::int64_t k, tai_seconds& when, double* row) {
@@ -806,10 +806,10 @@ int main(int argc, char** argv) {
     return io::usage_error(info, why);
   sensor.prepare(plan.count, plan.grid, plan.t0);
 
-  const std::string header =
-      tle_opt.states_only ? io::tle_states_header()
-                          : io::track_column_header(opt.frame, opt.rate, sensor.has_sensor(),
-                                                    sensor.has_sun_sensor());
+  const std::string header = tle_opt.states_only
+                                 ? io::tle_states_header()
+                                 : io::track_column_header(opt.frame, opt.rate, sensor.has_sensor(),
+                                                           sensor.has_sun_sensor());
   std::vector<io::npy_field> npy_fields;
   if (opt.format == io::table_format::npy) {
     npy_fields = io::npy_fields_of_csv_header(header);

@@ -33,11 +33,11 @@ constexpr std::string_view line2 =
 constexpr double deg = 3.14159265358979323846 / 180.0;
 
 // Sensor grades (as tests/test_attitude_mekf.cpp states them).
-constexpr double gyro_arw = 5e-5;       // rad/s^(1/2): 0.17 deg/h^(1/2)
-constexpr double gyro_bias_rw = 5e-7;   // rad/s^(3/2)
-constexpr double mag_noise = 10e-9;     // T/sqrt(Hz): 7 nT per sample at 1 Hz
+constexpr double gyro_arw = 5e-5;            // rad/s^(1/2): 0.17 deg/h^(1/2)
+constexpr double gyro_bias_rw = 5e-7;        // rad/s^(3/2)
+constexpr double mag_noise = 10e-9;          // T/sqrt(Hz): 7 nT per sample at 1 Hz
 constexpr double mag_sigma_filter = 100e-9;  // T: what the filter assumes (noise and model error)
-constexpr double sun_noise = 2e-3;      // rad per axis (0.11 deg)
+constexpr double sun_noise = 2e-3;           // rad per axis (0.11 deg)
 constexpr std::uint64_t seed = 30;
 
 Eigen::Vector3d normal3(std::uint32_t stream, std::uint64_t k) {
@@ -77,20 +77,21 @@ int run(std::FILE* out) {
   Eigen::Vector3d beta(0.005 * deg, -0.003 * deg, 0.004 * deg);
 
   // The filter: 30 deg off about an axis, the bias unknown.
-  const Eigen::Quaterniond q0 =
-      Eigen::Quaterniond(Eigen::AngleAxisd(30.0 * deg, Eigen::Vector3d(0.6, -0.8, 0).normalized())) *
-      truth;
+  const Eigen::Quaterniond q0 = Eigen::Quaterniond(Eigen::AngleAxisd(
+                                    30.0 * deg, Eigen::Vector3d(0.6, -0.8, 0).normalized())) *
+                                truth;
   dipole::Matrix6<double> P0 = dipole::Matrix6<double>::Zero();
   P0.topLeftCorner<3, 3>().diagonal().setConstant(std::pow(30.0 * deg, 2));
   P0.bottomRightCorner<3, 3>().diagonal().setConstant(std::pow(0.01 * deg, 2));
-  auto filter = dipole::make_attitude_mekf<double>(q0, Eigen::Vector3d::Zero(), P0,
-                                                   {gyro_arw, gyro_bias_rw});
+  auto filter =
+      dipole::make_attitude_mekf<double>(q0, Eigen::Vector3d::Zero(), P0, {gyro_arw, gyro_bias_rw});
   if (!filter.ok()) return 2;
 
   const double period_s = 2.0 * 3.14159265358979323846 / t.mean_motion_rad_s;
   const auto steps = static_cast<std::int64_t>(std::ceil(3.0 * period_s));
   const double dt = 1.0;
-  const double gyro_sigma = std::sqrt(gyro_arw * gyro_arw / dt + gyro_bias_rw * gyro_bias_rw * dt / 12);
+  const double gyro_sigma =
+      std::sqrt(gyro_arw * gyro_arw / dt + gyro_bias_rw * gyro_bias_rw * dt / 12);
   std::fprintf(out, "t_s,err_deg,sigma3_deg,bias_err_deg_h,lit\n");
   std::fprintf(out, "0,%.6g,%.6g,%.6g,nan\n", angle_of(truth, q0) / deg, 3.0 * 30.0,
                beta.norm() / deg * 3600.0);
@@ -100,7 +101,8 @@ int run(std::FILE* out) {
     // Truth and gyro (Crassidis & Junkins's discretisation of Farrenkopf's model).
     truth = Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * dt, -omega.normalized())) * truth;
     truth.normalize();
-    const Eigen::Vector3d beta_next = beta + gyro_bias_rw * std::sqrt(dt) * normal3(100, std::uint64_t(k));
+    const Eigen::Vector3d beta_next =
+        beta + gyro_bias_rw * std::sqrt(dt) * normal3(100, std::uint64_t(k));
     const Eigen::Vector3d gyro =
         omega + 0.5 * (beta + beta_next) + gyro_sigma * normal3(101, std::uint64_t(k));
     beta = beta_next;
@@ -110,9 +112,9 @@ int run(std::FILE* out) {
     const dipole::julian_date utc{start.value.jd1, start.value.jd2 + t_s / 86400.0};
     const dipole::sgp4_result s = sat.propagate_s(dipole::seconds_since_epoch(t, utc));
     if (!s.ok()) return 1;
-    const auto f = dipole::field_along_trajectory(igrf, utc, s.value.position_m,
-                                                  s.value.velocity_m_s, dipole::state_frame::teme,
-                                                  dipole::field_frame::gcrf, false);
+    const auto f =
+        dipole::field_along_trajectory(igrf, utc, s.value.position_m, s.value.velocity_m_s,
+                                       dipole::state_frame::teme, dipole::field_frame::gcrf, false);
     if (!f.ok()) return 1;
     const Eigen::Matrix3d C = truth.toRotationMatrix();
     const Eigen::Vector3d m_S = mag_run.next(C * f.B_T);  // sensor axes = body axes here
@@ -134,7 +136,8 @@ int run(std::FILE* out) {
     // A sensor sees the Sun (half its disc at least): the reference is the Sun from the
     // spacecraft, as the flight software would compute it from its orbit.
     if (sun.lit_fraction > 0.5 &&
-        !filter.value.update_vector(sun.u_B, dipole::sun_direction_from(sun_N, r_N), sun_noise).ok())
+        !filter.value.update_vector(sun.u_B, dipole::sun_direction_from(sun_N, r_N), sun_noise)
+             .ok())
       return 1;
 
     const double err = angle_of(truth, filter.value.q_BN());

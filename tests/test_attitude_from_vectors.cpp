@@ -106,14 +106,14 @@ TEST_CASE("TRIAD, q-method and QUEST are exact on noise-free vectors", "[attitud
     const k_gaps g = gaps_of(obs, 3);
     worst_triad = std::max(worst_triad, angle_between(t.value.q_BN, truth));
     worst_q = std::max(worst_q, angle_between(q.value.q_BN, truth) * g.smallest);
-    worst_quest =
-        std::max(worst_quest, angle_between(s.value.q_BN, truth) * g.product * g.product);
+    worst_quest = std::max(worst_quest, angle_between(s.value.q_BN, truth) * g.product * g.product);
     // TRIAD's anchor is reproduced: C r1 = b1 within a few ulps.
     CHECK((t.value.dcm_BN * obs[0].r_N.normalized() - obs[0].b_B.normalized()).norm() < 16 * eps);
     CHECK(t.value.loss < 1e-28);  // a residual of rounding only: (16 eps)^2
   }
-  std::printf("noise-free: worst TRIAD %.2e rad, q-method %.2e rad x gap, QUEST %.2e rad x gaps^2\n",
-              worst_triad, worst_q, worst_quest);
+  std::printf(
+      "noise-free: worst TRIAD %.2e rad, q-method %.2e rad x gap, QUEST %.2e rad x gaps^2\n",
+      worst_triad, worst_q, worst_quest);
   // Rounding of the triads: a normalised cross product of vectors sin >= 0.2 apart loses up to
   // 1 / sin = 5 times eps per product; 64 eps covers the two triads and the product.
   CHECK(worst_triad < 64 * eps);
@@ -146,7 +146,8 @@ TEST_CASE("q-method and QUEST against ahrs Davenport and QUEST", "[attitude_from
     worst_dav = std::max(worst_dav, angle_between(q.value.q_BN, dav.normalized()) * g.smallest);
     // ahrs forms adj S as det(S) inv(S): eps times S's condition number more.
     Matrix3<double> B = Matrix3<double>::Zero();
-    for (const auto& o : obs) B += o.b_B.normalized() * o.r_N.transpose() / (o.sigma_rad * o.sigma_rad);
+    for (const auto& o : obs)
+      B += o.b_B.normalized() * o.r_N.transpose() / (o.sigma_rad * o.sigma_rad);
     const Vector3<double> l =
         Eigen::SelfAdjointEigenSolver<Matrix3<double>>(Matrix3<double>(B + B.transpose()))
             .eigenvalues()
@@ -155,8 +156,10 @@ TEST_CASE("q-method and QUEST against ahrs Davenport and QUEST", "[attitude_from
     worst_quest = std::max(worst_quest, angle_between(s.value.q_BN, qst.normalized()) * g.product *
                                             g.product / (1 + cond_S));
   }
-  std::printf("vs ahrs: worst q-method - Davenport %.2e rad x gap, QUEST - QUEST %.2e rad x gaps^2 / (1 + cond S)\n",
-              worst_dav, worst_quest);
+  std::printf(
+      "vs ahrs: worst q-method - Davenport %.2e rad x gap, QUEST - QUEST %.2e rad x gaps^2 / (1 + "
+      "cond S)\n",
+      worst_dav, worst_quest);
   // Both sides solve the same equations in double: each difference times its conditioning
   // (gaps_of; for ahrs's QUEST also over 1 + cond(S), its adj S = det(S) inv(S)) is a few eps.
   // (ahrs's QUEST runs Newton 11 steps at least: converged to eps.)
@@ -244,8 +247,9 @@ TEST_CASE("Covariances against the scatter of noisy draws", "[attitude_from_vect
     nees_triad += nees(t.value);
   }
   const dipole::test::interval b = dipole::test::mean_chi_square_interval(3, draws);
-  std::printf("mean NEES over %d draws: QUEST %.3f, q-method %.3f, TRIAD %.3f (99.9%% [%.3f, %.3f])\n",
-              draws, nees_quest / draws, nees_q / draws, nees_triad / draws, b.low, b.high);
+  std::printf(
+      "mean NEES over %d draws: QUEST %.3f, q-method %.3f, TRIAD %.3f (99.9%% [%.3f, %.3f])\n",
+      draws, nees_quest / draws, nees_q / draws, nees_triad / draws, b.low, b.high);
   CHECK(nees_quest / draws > b.low);
   CHECK(nees_quest / draws < b.high);
   CHECK(nees_q / draws > b.low);
@@ -270,15 +274,16 @@ TEST_CASE("Attitude from vectors: degenerate inputs are errors", "[attitude_from
   vector_observation<double> zero[2] = {{x, x, 1e-3}, {Vector3<double>::Zero(), y, 1e-3}};
   CHECK(dipole::quest(zero).error.problem == P::vector_zero);
   CHECK(dipole::quest(zero).error.index == 1);
-  vector_observation<double> nan[2] = {{x, x, 1e-3}, {y, Vector3<double>(0, std::nan(""), 0), 1e-3}};
+  vector_observation<double> nan[2] = {{x, x, 1e-3},
+                                       {y, Vector3<double>(0, std::nan(""), 0), 1e-3}};
   CHECK(dipole::q_method(nan).error.problem == P::vector_not_finite);
   vector_observation<double> bad_sigma[2] = {{x, x, 0.0}, {y, y, 1e-3}};
   CHECK(dipole::triad(bad_sigma[0], bad_sigma[1]).error.problem == P::sigma_not_positive);
   CHECK(std::string(dipole::message(dipole::quest(zero).error).text) ==
         "vector must not be zero: observation 1, value 0");
   // Nearly parallel but resolvable in double: 1e-5 rad apart.
-  vector_observation<double> close[2] = {{x, x, 1e-3},
-                                         {Vector3<double>(1, 1e-5, 0), Vector3<double>(1, 0, 1e-5), 1e-3}};
+  vector_observation<double> close[2] = {
+      {x, x, 1e-3}, {Vector3<double>(1, 1e-5, 0), Vector3<double>(1, 0, 1e-5), 1e-3}};
   CHECK(dipole::quest(close).ok());
 }
 

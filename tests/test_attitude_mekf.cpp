@@ -26,9 +26,9 @@ using dipole::Vector3;
 namespace {
 
 // The sensor grades of the tests.
-constexpr double sigma_v = 5e-5;   // gyro ARW [rad/s^(1/2)]: 0.17 deg/h^(1/2), a MEMS gyro
-constexpr double sigma_u = 5e-7;   // gyro bias random walk [rad/s^(3/2)]
-constexpr double sigma_b0 = 2e-4;  // initial bias spread [rad/s]: 41 deg/h
+constexpr double sigma_v = 5e-5;      // gyro ARW [rad/s^(1/2)]: 0.17 deg/h^(1/2), a MEMS gyro
+constexpr double sigma_u = 5e-7;      // gyro bias random walk [rad/s^(3/2)]
+constexpr double sigma_b0 = 2e-4;     // initial bias spread [rad/s]: 41 deg/h
 constexpr double sigma_mag = 100e-9;  // magnetometer noise per axis [T] (3.3 mrad of 30 uT)
 constexpr double sigma_sun = 2e-3;    // Sun sensor noise per axis [rad] (0.11 deg)
 constexpr double dt = 1.0;            // gyro and sensors at 1 Hz [s]
@@ -60,8 +60,8 @@ double angle_of(const Eigen::Quaterniond& truth, const Eigen::Quaterniond& est) 
 }
 
 struct run_record {
-  std::vector<double> nees;       // per step
-  std::vector<double> angle_rad;  // attitude error per step
+  std::vector<double> nees;         // per step
+  std::vector<double> angle_rad;    // attitude error per step
   std::vector<double> angle_f_rad;  // the float filter's
 };
 
@@ -73,8 +73,9 @@ run_record run(std::uint64_t seed, int steps, double initial_error_rad, bool dra
   std::normal_distribution<double> N;
   const world w;
   const Vector3<double> axis = Vector3<double>(N(rng), N(rng), N(rng)).normalized();
-  Eigen::Quaterniond truth(Eigen::AngleAxisd(2 * M_PI * std::uniform_real_distribution<double>()(rng),
-                                             Vector3<double>(N(rng), N(rng), N(rng)).normalized()));
+  Eigen::Quaterniond truth(
+      Eigen::AngleAxisd(2 * M_PI * std::uniform_real_distribution<double>()(rng),
+                        Vector3<double>(N(rng), N(rng), N(rng)).normalized()));
   const Vector3<double> omega(0.0011, -0.0008, 0.0013);  // body rate [rad/s], 0.1 deg/s
   Vector3<double> beta = sigma_b0 * Vector3<double>(N(rng), N(rng), N(rng));
   // C_est = (I + [theta x]) C_true to first order, i.e. C_true = (I - [theta x]) C_est.
@@ -89,8 +90,7 @@ run_record run(std::uint64_t seed, int steps, double initial_error_rad, bool dra
   const dipole::gyro_noise<double> g{sigma_v, sigma_u};
   auto fd = dipole::make_attitude_mekf<double>(q0, Vector3<double>::Zero(), P0, g);
   auto ff = dipole::make_attitude_mekf<float>(q0.cast<float>(), Vector3<float>::Zero(),
-                                              P0.cast<float>(),
-                                              {float(sigma_v), float(sigma_u)});
+                                              P0.cast<float>(), {float(sigma_v), float(sigma_u)});
   REQUIRE(fd.ok());
   REQUIRE(ff.ok());
   run_record rec;
@@ -100,7 +100,8 @@ run_record run(std::uint64_t seed, int steps, double initial_error_rad, bool dra
     // Truth: C <- exp(-[omega x] dt) C, the rotation by |omega| dt about -omega.
     truth = Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * dt, -omega.normalized())) * truth;
     truth.normalize();
-    const Vector3<double> beta_next = beta + sigma_u * std::sqrt(dt) * Vector3<double>(N(rng), N(rng), N(rng));
+    const Vector3<double> beta_next =
+        beta + sigma_u * std::sqrt(dt) * Vector3<double>(N(rng), N(rng), N(rng));
     const Vector3<double> omega_meas =
         omega + 0.5 * (beta_next + beta) + gyro_sigma * Vector3<double>(N(rng), N(rng), N(rng));
     beta = beta_next;
@@ -112,9 +113,11 @@ run_record run(std::uint64_t seed, int steps, double initial_error_rad, bool dra
     REQUIRE(fd.value.update_vector(B_meas, B_N, sigma_mag).ok());
     REQUIRE(ff.value.update_vector(B_meas.cast<float>(), B_N.cast<float>(), float(sigma_mag)).ok());
     if (dipole::cylindrical_shadow<double>(w.r_N(t), w.sun_N).lit_fraction == 1.0) {
-      const Vector3<double> s_meas = C * w.sun_N + sigma_sun * Vector3<double>(N(rng), N(rng), N(rng));
+      const Vector3<double> s_meas =
+          C * w.sun_N + sigma_sun * Vector3<double>(N(rng), N(rng), N(rng));
       REQUIRE(fd.value.update_vector(s_meas, w.sun_N, sigma_sun).ok());
-      REQUIRE(ff.value.update_vector(s_meas.cast<float>(), w.sun_N.cast<float>(), float(sigma_sun)).ok());
+      REQUIRE(ff.value.update_vector(s_meas.cast<float>(), w.sun_N.cast<float>(), float(sigma_sun))
+                  .ok());
     }
     dipole::Vector6<double> e;
     e << error_angles(truth, fd.value.q_BN()), beta - fd.value.bias_rad_s();
@@ -164,8 +167,9 @@ TEST_CASE("MEKF: convergence from 30 deg, double and float", "[attitude_mekf]") 
       worst_float_gap = std::max(worst_float_gap, std::fabs(rec.angle_f_rad[k] - rec.angle_rad[k]));
     }
   }
-  std::printf("MEKF from 30 deg, after 300 s: worst error %.4f deg (float %.4f deg, gap %.2e deg)\n",
-              worst_after * 180 / M_PI, worst_float * 180 / M_PI, worst_float_gap * 180 / M_PI);
+  std::printf(
+      "MEKF from 30 deg, after 300 s: worst error %.4f deg (float %.4f deg, gap %.2e deg)\n",
+      worst_after * 180 / M_PI, worst_float * 180 / M_PI, worst_float_gap * 180 / M_PI);
   CHECK(worst_after < 0.25 * M_PI / 180.0);
   CHECK(worst_float < 0.25 * M_PI / 180.0);
   // Float's filter follows double's: its rounding (1.2e-7 relative per step, accumulated in the

@@ -55,9 +55,8 @@ struct scratch {
       char when[40];
       std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:00Z", k / 60, k % 60);
       const double p[3] = {x, y * std::cos(inc), y * std::sin(inc)};
-      s += std::string(when) + "," + number(p[0]) + "," + number(p[1]) + "," + number(p[2]) +
-           "," + number(vx) + "," + number(vy * std::cos(inc)) + "," +
-           number(vy * std::sin(inc)) + "\n";
+      s += std::string(when) + "," + number(p[0]) + "," + number(p[1]) + "," + number(p[2]) + "," +
+           number(vx) + "," + number(vy * std::cos(inc)) + "," + number(vy * std::sin(inc)) + "\n";
       // The tool reads the same decimal text: km to m as the reader does, one product.
       r_m.emplace_back(std::strtod(number(p[0]).c_str(), nullptr) * 1e3,
                        std::strtod(number(p[1]).c_str(), nullptr) * 1e3,
@@ -84,8 +83,7 @@ dipole::test::table run_table(const scratch& s, const std::vector<std::string>& 
 
 // The instant of row k: 2025-03-01T00:00:00Z + 60 k s (TAI - UTC = 37 s that day).
 dipole::tai_instant row_instant(std::size_t k) {
-  return {dipole::tai_at_utc_midnight(dipole::mjd_from_date(2025, 3, 1)) + 60 * std::int64_t(k),
-          0};
+  return {dipole::tai_at_utc_midnight(dipole::mjd_from_date(2025, 3, 1)) + 60 * std::int64_t(k), 0};
 }
 
 }  // namespace
@@ -95,9 +93,9 @@ TEST_CASE("dipole-track --sun-sensor 0: the Sun in body axes and the lit fractio
   const scratch s;
   // 90 deg about z: v_B = (v_y, -v_x, v_z) (attitude.hpp: N's x axis has body components (0, 1, 0)).
   const double c = std::sqrt(0.5);
-  const dipole::test::table t = run_table(
-      s, {"--frame", "gcrf", "--attitude-inertial", number(c) + ",0,0," + number(c),
-          "--sun-sensor", "0"});
+  const dipole::test::table t =
+      run_table(s, {"--frame", "gcrf", "--attitude-inertial", number(c) + ",0,0," + number(c),
+                    "--sun-sensor", "0"});
   REQUIRE(t.rows.size() == s.r_m.size());
   // Last columns, after the field (no magnetometer here).
   REQUIRE(t.names.size() == 16);

@@ -60,9 +60,10 @@ TEMPLATE_TEST_CASE("Sun, shadow, attitude from vectors and the MEKF allocate not
   using S = TestType;
   using V = dipole::Vector3<S>;
   REQUIRE(dipole::test::allocation_counter_works());
-  const dipole::vector_observation<S> obs[3] = {{V(S(1), S(0), S(0)), V(S(0), S(1), S(0)), S(1e-3)},
-                                                {V(S(0), S(0), S(1)), V(S(0), S(0), S(1)), S(2e-3)},
-                                                {V(S(0), S(1), S(1)), V(S(-1), S(0), S(1)), S(5e-3)}};
+  const dipole::vector_observation<S> obs[3] = {
+      {V(S(1), S(0), S(0)), V(S(0), S(1), S(0)), S(1e-3)},
+      {V(S(0), S(0), S(1)), V(S(0), S(0), S(1)), S(2e-3)},
+      {V(S(0), S(1), S(1)), V(S(-1), S(0), S(1)), S(5e-3)}};
   dipole::Matrix6<S> P0 = dipole::Matrix6<S>::Identity() * S(1e-2);
   const long before = allocation_count.load();
   Eigen::internal::set_is_malloc_allowed(false);

@@ -47,8 +47,7 @@ double angle_between(const Vector3<double>& a, const Vector3<double>& b) {
 
 }  // namespace
 
-TEST_CASE("Sun direction against ERFA eraEpv00 with aberration 1950-2050",
-          "[sun][erfa]") {
+TEST_CASE("Sun direction against ERFA eraEpv00 with aberration 1950-2050", "[sun][erfa]") {
   std::mt19937_64 rng(20261224);
   // TT Julian dates from 1950-01-01 to 2050-01-01.
   const double jd_1950 = 2433282.5, jd_2050 = 2469807.5;
@@ -65,7 +64,8 @@ TEST_CASE("Sun direction against ERFA eraEpv00 with aberration 1950-2050",
         std::max(worst_float_deg, angle_between(sun_f.u_N.cast<double>(), ref.u) * 180.0 / M_PI);
     worst_au = std::max(worst_au,
                         std::fabs(sun.distance_m / dipole::astronomical_unit_m - ref.distance_au));
-    CHECK(std::fabs(sun.u_N.norm() - 1.0) < 1e-15);  // a rotated unit vector: 3x3 products, a few ulps
+    CHECK(std::fabs(sun.u_N.norm() - 1.0) <
+          1e-15);  // a rotated unit vector: 3x3 products, a few ulps
   }
   std::printf("Sun vs ERFA 1950-2050: worst direction %.5f deg (float %.5f), distance %.2e au\n",
               worst_deg, worst_float_deg, worst_au);
@@ -79,13 +79,12 @@ TEST_CASE("Sun direction against ERFA eraEpv00 with aberration 1950-2050",
   CHECK(worst_au < 1e-4);
 }
 
-TEST_CASE("Sun direction at an exact instant equals that at its TT Julian date",
-          "[sun]") {
+TEST_CASE("Sun direction at an exact instant equals that at its TT Julian date", "[sun]") {
   // 2024-03-20 03:06 UTC (the March equinox): TAI = UTC + 37 s.
-  const dipole::tai_instant t{
-      dipole::tai_at_utc_midnight(dipole::mjd_from_date(2024, 3, 20), dipole::default_leap_seconds()) +
-          3 * 3600 + 6 * 60,
-      0};
+  const dipole::tai_instant t{dipole::tai_at_utc_midnight(dipole::mjd_from_date(2024, 3, 20),
+                                                          dipole::default_leap_seconds()) +
+                                  3 * 3600 + 6 * 60,
+                              0};
   const julian_date tt = dipole::tt_julian_date(t);
   // The same day's TT from ERFA's time scales, for the conversion itself.
   double u1 = 0, u2 = 0, a1 = 0, a2 = 0, t1 = 0, t2 = 0;

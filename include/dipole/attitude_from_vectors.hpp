@@ -65,8 +65,7 @@ constexpr const char* to_string(attitude_determination_problem p) noexcept {
       return "needs at least 2 vector observations";
     case attitude_determination_problem::vector_not_finite: return "vector must be finite";
     case attitude_determination_problem::vector_zero: return "vector must not be zero";
-    case attitude_determination_problem::sigma_not_positive:
-      return "sigma must be finite and > 0";
+    case attitude_determination_problem::sigma_not_positive: return "sigma must be finite and > 0";
     case attitude_determination_problem::vectors_parallel:
       return "vectors must not all be parallel (attitude unobservable about them)";
   }
@@ -252,7 +251,8 @@ attitude_estimate_result<S> triad(const vector_observation<S>& first,
     t.col(2) = t.col(0).cross(t.col(1));
     return t;
   };
-  const Matrix3<S> C = triad_of(first.b_B, second.b_B) * triad_of(first.r_N, second.r_N).transpose();
+  const Matrix3<S> C =
+      triad_of(first.b_B, second.b_B) * triad_of(first.r_N, second.r_N).transpose();
   const Eigen::Quaternion<S> q = [&] {
     Eigen::Quaternion<S> r(C);
     r.normalize();
@@ -261,11 +261,10 @@ attitude_estimate_result<S> triad(const vector_observation<S>& first,
   }();
   const Vector3<S> b1 = first.b_B.normalized(), b2 = second.b_B.normalized();
   const S s1 = first.sigma_rad * first.sigma_rad, s2 = second.sigma_rad * second.sigma_rad;
-  const Matrix3<S> P =
-      s1 * Matrix3<S>::Identity() +
-      ((s2 - s1) * b1 * b1.transpose() +
-       s1 * b1.dot(b2) * (b1 * b2.transpose() + b2 * b1.transpose())) /
-          b1.cross(b2).squaredNorm();
+  const Matrix3<S> P = s1 * Matrix3<S>::Identity() +
+                       ((s2 - s1) * b1 * b1.transpose() +
+                        s1 * b1.dot(b2) * (b1 * b2.transpose() + b2 * b1.transpose())) /
+                           b1.cross(b2).squaredNorm();
   return {{q, q.toRotationMatrix(), P, detail::wahba_loss(obs, 2, C)}, {}};
 }
 

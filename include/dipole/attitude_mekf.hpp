@@ -126,7 +126,8 @@ class attitude_mekf {
       // The series to the order kept above: the next terms are (angle)^3 / 6 and dt angle^3 / 24
       // relative, below 2e-10 at angle = 1e-3 (float's eps is 1.2e-7).
       R = Matrix3<S>::Identity() - dt * W + (dt * dt / S(2)) * (W * W);
-      integral = dt * Matrix3<S>::Identity() - (dt * dt / S(2)) * W + (dt * dt * dt / S(6)) * (W * W);
+      integral =
+          dt * Matrix3<S>::Identity() - (dt * dt / S(2)) * W + (dt * dt * dt / S(6)) * (W * W);
     }
     // The quaternion turned by R: C <- R C, R = exp(-[w x] dt).
     if (wn > S(0)) q_ = Eigen::Quaternion<S>(Eigen::AngleAxis<S>(angle, Vector3<S>(-w / wn))) * q_;
@@ -182,7 +183,8 @@ class attitude_mekf {
  private:
   template <class T>
   friend attitude_mekf_build<T> make_attitude_mekf(const Eigen::Quaternion<T>&, const Vector3<T>&,
-                                                   const Matrix6<T>&, const gyro_noise<T>&) noexcept;
+                                                   const Matrix6<T>&,
+                                                   const gyro_noise<T>&) noexcept;
 
   Eigen::Quaternion<S> q_ = Eigen::Quaternion<S>::Identity();
   Vector3<S> bias_ = Vector3<S>::Zero();

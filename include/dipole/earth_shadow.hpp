@@ -22,11 +22,11 @@ inline constexpr double sun_radius_m = 6.957e8;
 
 /// Where a spacecraft is relative to the Earth's shadow.
 enum class shadow_region : unsigned char {
-  sunlit,     ///< the whole disc seen
-  penumbra,   ///< part of the disc hidden
-  umbra,      ///< no part seen
-  antumbra,   ///< the Earth inside the disc (an annular eclipse: beyond the umbra's apex)
-  undefined   ///< an input out of the domain (see the file's comment)
+  sunlit,    ///< the whole disc seen
+  penumbra,  ///< part of the disc hidden
+  umbra,     ///< no part seen
+  antumbra,  ///< the Earth inside the disc (an annular eclipse: beyond the umbra's apex)
+  undefined  ///< an input out of the domain (see the file's comment)
 };
 
 /// What the spacecraft sees of the Sun: the fraction of the disc's area [0, 1] and the region.

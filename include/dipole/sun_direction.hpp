@@ -38,8 +38,8 @@ inline julian_date tt_julian_date(const tai_instant& t) noexcept {
 /// The Sun's apparent place from the Earth's centre.
 template <class S>
 struct sun_position {
-  Vector3<S> u_N;      ///< unit vector to the Sun, GCRF components
-  S distance_m;        ///< Earth-Sun distance [m]
+  Vector3<S> u_N;  ///< unit vector to the Sun, GCRF components
+  S distance_m;    ///< Earth-Sun distance [m]
   Vector3<S> r_N_m() const noexcept { return u_N * distance_m; }  ///< the Sun's position [m]
 };
 

@@ -37,8 +37,8 @@ struct sun_sensor_reading {
 /// (GCRF), with noise sigma_rad (>= 0; 0: the exact direction) from `seed`.
 template <class S>
 sun_sensor_reading<S> read_sun_sensor(const Matrix3<S>& dcm_BN, const sun_position<S>& sun,
-                                      const Vector3<S>& r_N, const S& sigma_rad,
-                                      std::uint64_t seed, std::uint64_t k) noexcept {
+                                      const Vector3<S>& r_N, const S& sigma_rad, std::uint64_t seed,
+                                      std::uint64_t k) noexcept {
   const S nan = std::numeric_limits<S>::quiet_NaN();
   const illumination<S> lit = conical_shadow<S>(r_N, sun.r_N_m());
   if (!(lit.lit_fraction > S(0))) return {Vector3<S>::Constant(nan), lit.lit_fraction};

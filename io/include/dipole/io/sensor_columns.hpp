@@ -85,8 +85,7 @@ inline std::vector<flag> sensor_flags(sensor_options& o) {
               .help("saturation at +-T (the top whole LSB with --mag-lsb)", "none"),
           integer_flag("--seed", "seed", 0, INT64_MAX, o.seed)
               .help("the noise seed: (seed, k, axis) fixes every random number"),
-          real_flag("--sun-sensor", "rad", 0.0, bound::closed, 1.0, bound::closed,
-                    o.sun_noise_rad)
+          real_flag("--sun-sensor", "rad", 0.0, bound::closed, 1.0, bound::closed, o.sun_noise_rad)
               .value("NOISE_RAD")
               .help("a Sun sensor of this noise per axis: sx_B,sy_B,sz_B (NaN in the umbra), "
                     "sun_lit (the disc's lit fraction)",
@@ -170,8 +169,9 @@ class sensor_setup {
     if (o.attitude_orbit) attitude_ = attitude_source<double>::orbit_aligned();
     if (o.sun_noise_rad) {
       if (!attitude_) {
-        why = "--sun-sensor needs an attitude (the sensor reads the Sun in body axes); allowed: "
-              "with --attitude FILE, --attitude-inertial Q or --attitude-orbit";
+        why =
+            "--sun-sensor needs an attitude (the sensor reads the Sun in body axes); allowed: "
+            "with --attitude FILE, --attitude-inertial Q or --attitude-orbit";
         return false;
       }
       sun_noise_rad_ = o.sun_noise_rad;
