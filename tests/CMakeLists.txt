@@ -220,6 +220,20 @@ if(TARGET bdot_example)
   endif()
 endif()
 
+# The attitude loop example, tested as a tool; and its plot script (when gnuplot is there).
+if(TARGET attitude_loop_example)
+  add_test(NAME attitude_loop_example_converges
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/attitude_loop_example_test.sh"
+            "$<TARGET_FILE:attitude_loop_example>")
+  set_tests_properties(attitude_loop_example_converges PROPERTIES LABELS tool)
+  if(DIPOLE_GNUPLOT)
+    add_test(NAME plot_attitude_script
+      COMMAND bash -c "set -e; d=$(mktemp -d); \"$0\" \"$1\" \"$d/a.png\"; s=$(stat -c %s \"$d/a.png\"); rm -rf \"$d\"; test \"$s\" -gt 10000"
+              "${PROJECT_SOURCE_DIR}/scripts/plot_attitude" "$<TARGET_FILE:attitude_loop_example>")
+    set_tests_properties(plot_attitude_script PROPERTIES LABELS tool)
+  endif()
+endif()
+
 # Batch evaluation (include/dipole/batch.hpp): against the scalar path, and without allocation.
 dipole_add_catch_test(test_batch test_batch.cpp AREA test_core)
 dipole_add_catch_test(test_batch_noalloc test_batch_noalloc.cpp NO_PCH)
@@ -338,6 +352,9 @@ target_link_libraries(dipole_compile_fail_sgp4_float PRIVATE dipole::dipole)
 # (area test_sensor; threads come with dipole_test_support)
 dipole_add_catch_test(test_random test_random.cpp AREA test_sensor)
 dipole_add_catch_test(test_attitude test_attitude.cpp AREA test_sensor)
+dipole_add_catch_test(test_earth_shadow test_earth_shadow.cpp AREA test_sensor)
+dipole_add_catch_test(test_attitude_from_vectors test_attitude_from_vectors.cpp AREA test_sensor)
+dipole_add_catch_test(test_attitude_mekf test_attitude_mekf.cpp AREA test_sensor)
 dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_b.cpp
   AREA test_sensor)
 # Issue 30: magnetometer calibration against the model field.
@@ -394,7 +411,7 @@ target_compile_options(test_time_frames_noalloc PRIVATE -UNDEBUG)
 find_library(DIPOLE_ERFA_LIBRARY NAMES erfa)
 find_path(DIPOLE_ERFA_INCLUDE_DIR erfa.h)
 if(DIPOLE_ERFA_LIBRARY AND DIPOLE_ERFA_INCLUDE_DIR)
-  foreach(_t test_time_erfa test_earth_orientation_erfa)
+  foreach(_t test_time_erfa test_earth_orientation_erfa test_sun_erfa)
     dipole_add_catch_test(${_t} ${_t}.cpp AREA test_sgp4_time_frames)
   endforeach()
   target_include_directories(test_sgp4_time_frames SYSTEM PRIVATE "${DIPOLE_ERFA_INCLUDE_DIR}")
@@ -404,7 +421,7 @@ else()
   set(_dipole_have_erfa FALSE)
 endif()
 dipole_require_test_tool(ERFA _dipole_have_erfa
-  "ERFA not found (Debian: liberfa-dev): test_time_erfa and test_earth_orientation_erfa are not built")
+  "ERFA not found (Debian: liberfa-dev): test_time_erfa, test_earth_orientation_erfa and test_sun_erfa are not built")
 # The same headers under flight-software rules (as test_flight_rules).
 dipole_add_flight_rules_test(flight_rules_time compile_only/flight_rules_time.cpp)
 # Trajectory interpolation (include/dipole/trajectory_interpolation.hpp).
@@ -449,6 +466,7 @@ if(_dipole_have_apps)
   # Only the two sources that run it see its path (the area's other sources keep their flags).
   set_source_files_properties(test_dipole_calibrate.cpp test_app_help.cpp PROPERTIES
     COMPILE_DEFINITIONS "DIPOLE_CALIBRATE_EXE=\"$<TARGET_FILE:dipole-calibrate>\"")
+  dipole_add_catch_test(test_dipole_track_sun test_dipole_track_sun.cpp AREA test_tools)
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)
   # --gp --all: every set of a file on one grid, each as its --norad run, against python-sgp4;
