@@ -23,6 +23,7 @@
 #include "dipole/io/npy_writer.hpp"
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/row_stream.hpp"
+#include "dipole/io/sh_coefficient_file.hpp"
 #include "dipole/io/usage.hpp"
 
 namespace {
@@ -162,15 +163,38 @@ int main(int argc, char** argv) {
   const orbit_params<double> params = io::orbit_params_of(opt);
   std::string error;
 
+  // --model-file: the model is the file's (read whole, checked, before any output).
+  sh_coefficient_table table;
+  const bool from_file = !opt.model_file.empty();
+  if (from_file) {
+    if (!io::read_sh_coefficient_file(opt.model_file, table, error))
+      return io::usage_error(info, error);
+    if (const std::string e = io::csv_model_file_error(opt, table.set()); !e.empty())
+      return io::usage_error(info, e);
+  }
+  // A file's model of degree > 13 (or more epochs than IGRF-14's): the run-time model.
+  const bool file_sh = from_file && !io::csv_model_file_fits(table.set());
+
   // The IGRF model, when one is needed: built once, for the whole run.
-  const igrf_coefficient_set& set = io::csv_model_set(opt);
-  const double epoch = io::csv_epoch(opt);
+  const igrf_coefficient_set& set = from_file ? table.set() : io::csv_model_set(opt);
+  const double epoch = opt.epoch_year.value_or(set.default_epoch_year);
+  const int max_degree = opt.max_degree ? *opt.max_degree
+                         : from_file    ? std::min(set.max_degree, sh_max_degree<double>)
+                                        : io::csv_max_degree(opt);
   // The gradient's weights only for --rate (dB/dt = G v; the field alone is a 9 KB model).
   igrf_derivative_model<double> igrf_d;
   const igrf_model<double>& igrf = igrf_d.model();
-  const bool use_igrf = opt.model != io::model_kind::dipole;  // the spherical-harmonic rows
-  if (use_igrf || opt.compare) {
-    const igrf_status st = igrf_d.rebuild(epoch, io::csv_max_degree(opt), set,
+  sh_model<double> file_model;
+  // The spherical-harmonic rows.
+  const bool use_igrf = opt.model != io::model_kind::dipole || (from_file && !opt.compare);
+  if (file_sh) {
+    const igrf_status st = file_model.rebuild(epoch, max_degree, set);
+    if (!st.ok())
+      return io::usage_error(info, "--model-file " + opt.model_file + ": " +
+                                       to_string(st.problem) + " at the epoch " +
+                                       io::shortest(epoch));
+  } else if (use_igrf || opt.compare) {
+    const igrf_status st = igrf_d.rebuild(epoch, max_degree, set,
                                           {false, opt.rate && use_igrf && !opt.compare});
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
@@ -197,7 +221,8 @@ int main(int argc, char** argv) {
   const dipole::orbit_row_frame frame = opt.frame;
   const std::string header = io::csv_header(frame, opt.rate);
   const dipole::dipole_rows dipole_rows(params, frame, opt.rate);
-  const dipole::igrf_rows igrf_rows(params, igrf_d, frame, opt.rate);
+  const dipole::igrf_rows igrf_rows = file_sh ? dipole::igrf_rows(params, file_model, frame)
+                                              : dipole::igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
   const dipole::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
                              opt.first_index.value_or(0));

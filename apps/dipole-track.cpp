@@ -23,6 +23,7 @@
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/row_stream.hpp"
 #include "dipole/io/sensor_columns.hpp"
+#include "dipole/io/sh_coefficient_file.hpp"
 #include "dipole/io/tle_source.hpp"
 #include "dipole/io/track_cli.hpp"
 #include "dipole/io/usage.hpp"
@@ -394,31 +395,57 @@ std::string eop_predicted_note(const track_request& opt) {
 
 int write_output(const dipole::io::app_info& info, const track_request& opt, const run_context& ctx,
                  const std::string& header, const std::vector<std::int64_t>& checked,
-                 const std::string& path, int max_degree) {
+                 const std::string& path, int max_degree,
+                 const dipole::sh_coefficient_table& model_table) {
   namespace io = dipole::io;
   std::unique_ptr<dipole::igrf_series<double>> series;
   std::optional<dipole::trajectory_igrf_model<double>> igrf;
   std::optional<dipole::trajectory_wmm_model<double>> wmm;
+  std::optional<dipole::trajectory_series_model<double>> file_series;
+  std::vector<dipole::sh_model<double>> file_epochs;  // a file's model at each epoch
+  std::optional<dipole::trajectory_sh_model<double>> file_sh;
   const dipole::trajectory_dipole_model<double> dipole_model;
-  if (io::uses_series(opt.model) && !ctx.states_only) {
+  const bool from_file = !opt.model_file.empty();
+  if (from_file && !ctx.states_only) {
+    const dipole::igrf_coefficient_set& set = model_table.set();
+    if (io::track_model_file_fits(set)) {
+      series = std::make_unique<dipole::igrf_series<double>>(max_degree, set);
+      file_series.emplace(*series);
+    } else {
+      file_epochs.resize(static_cast<std::size_t>(set.num_epochs));
+      for (int k = 0; k < set.num_epochs; ++k) {
+        const double epoch = static_cast<double>(set.first_epoch_year) +
+                             static_cast<double>(k) * static_cast<double>(set.epoch_step_years);
+        const dipole::igrf_status st =
+            file_epochs[static_cast<std::size_t>(k)].rebuild(epoch, max_degree, set);
+        if (!st.ok())
+          return io::usage_error(info, "--model-file " + opt.model_file + ": epoch " +
+                                           io::shortest(epoch) + ": " + to_string(st.problem));
+      }
+      file_sh.emplace(file_epochs.data(), set);
+    }
+  } else if (io::uses_series(opt.model) && !ctx.states_only) {
     series = std::make_unique<dipole::igrf_series<double>>(max_degree, io::set_of(opt.model));
     if (opt.model == io::model_kind::igrf) igrf.emplace(*series);
     if (opt.model == io::model_kind::wmm) wmm.emplace(*series);
   }
+  const std::string model_name =
+      from_file ? opt.model_file : io::name_of(io::track_model_names, opt.model);
   for (std::int64_t k : checked) {
     if (ctx.states_only) break;  // no model
     const tai_seconds when = ctx.objects ? dipole::offset_by(ctx.object_of(k).origin, ctx.time(k))
                                          : instant_at(ctx.eph, ctx.time(k));
     const dipole::utc_split u = dipole::utc_from_tai(when.s, when.fraction);
     const dipole::sample_instant si = dipole::instant_from_utc(dipole::utc_julian_date(u), ctx.eo);
-    const dipole::field_model_check check = igrf  ? igrf->check(si.decimal_year)
-                                            : wmm ? wmm->check(si.decimal_year)
-                                                  : dipole_model.check(si.decimal_year);
+    const dipole::field_model_check check = igrf          ? igrf->check(si.decimal_year)
+                                            : wmm           ? wmm->check(si.decimal_year)
+                                            : file_series   ? file_series->check(si.decimal_year)
+                                            : file_sh       ? file_sh->check(si.decimal_year)
+                                                            : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
       return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
                                        io::shortest(si.decimal_year) + ") is outside the " +
-                                       io::name_of(io::track_model_names, opt.model) +
-                                       " model's validity, " + io::shortest(check.valid_from_year) +
+                                       model_name + " model's validity, " + io::shortest(check.valid_from_year) +
                                        " to " + io::shortest(check.valid_until_year));
   }
 
@@ -435,9 +462,11 @@ int write_output(const dipole::io::app_info& info, const track_request& opt, con
     if (!head.flush()) return report_output_error(out, head.error());
   }
   const int threads = opt.threads > 0 ? int(opt.threads) : dipole::io::default_thread_count();
-  const int err = igrf  ? write_rows(*igrf, ctx, out, threads)
-                  : wmm ? write_rows(*wmm, ctx, out, threads)
-                        : write_rows(dipole_model, ctx, out, threads);
+  const int err = igrf          ? write_rows(*igrf, ctx, out, threads)
+                  : wmm         ? write_rows(*wmm, ctx, out, threads)
+                  : file_series ? write_rows(*file_series, ctx, out, threads)
+                  : file_sh     ? write_rows(*file_sh, ctx, out, threads)
+                                : write_rows(dipole_model, ctx, out, threads);
   if (err) return report_output_error(out, err);
   if (!out.commit(why, false)) {
     std::fprintf(stderr, "%s: %s\n", program, why.c_str());
@@ -470,7 +499,7 @@ std::string gp_failure_text(const std::string& path, const gp_object& o, const g
 /// error and the set left out (exit 2 if none is left).
 int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
                const dipole::io::track_time_text& times, const dipole::io::tle_options& tle_opt,
-               int max_degree) {
+               int max_degree, const dipole::sh_coefficient_table& model_table) {
   namespace io = dipole::io;
   const std::string& path = tle_opt.gp_path;
   if (opt.frame == track_frame::body)
@@ -619,7 +648,7 @@ int run_gp_all(const dipole::io::app_info& info, const track_request& opt,
   for (std::size_t i = 0; i < kept.size(); ++i)
     checked.insert(checked.end(),
                    {std::int64_t(i) * plan.count, std::int64_t(i + 1) * plan.count - 1});
-  return write_output(info, opt, ctx, header, checked, path, max_degree);
+  return write_output(info, opt, ctx, header, checked, path, max_degree, model_table);
 }
 
 }  // namespace
@@ -651,8 +680,23 @@ int main(int argc, char** argv) {
     return io::usage_error(info, why);
   if (const io::request_error<io::track_field> e = opt.validate(); !e.ok())
     return io::usage_error(info, io::message(e, io::track_flag_names));
-  const int max_degree = io::track_max_degree(opt);
-  if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree);
+  // --model-file: the model is the file's (read whole, checked, before any output).
+  dipole::sh_coefficient_table model_table;
+  if (!opt.model_file.empty()) {
+    if (io::was_given(given, "--model"))
+      return io::usage_error(
+          info, "--model-file and --model: allowed: one of them (the file is the model)");
+    std::string why;
+    if (!io::read_sh_coefficient_file(opt.model_file, model_table, why))
+      return io::usage_error(info, why);
+    if (const std::string e = io::track_model_file_error(opt, model_table.set()); !e.empty())
+      return io::usage_error(info, e);
+  }
+  const int max_degree =
+      opt.model_file.empty() ? io::track_max_degree(opt)
+      : opt.max_degree       ? *opt.max_degree
+                             : std::min(model_table.set().max_degree, dipole::sh_max_degree<double>);
+  if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree, model_table);
 
   ephemeris eph;
   std::string why;
@@ -796,5 +840,6 @@ int main(int argc, char** argv) {
   // The last sample after the built-in leap-second table's expiry: a warning (times increase).
   ctx.notes += leap_expiry_note(instant_at(eph, plan.time(eph, plan.count - 1)));
 
-  return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree);
+  return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree,
+                      model_table);
 }

@@ -113,7 +113,7 @@ TEST_CASE("dipole-field --model-file refusals: exit 2, one line", "[model_file][
       {"--model-file", hr, "--max-degree", "134"}, "",
       "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");
   expect_refused({"--model-file", data + "/WMM2025.COF", "--max-degree", "13"}, "",
-                 "allowed: [1, 12] for WMM-2025");
+                 "allowed: [1, 12] for WMM2025");
   expect_refused({"--model-file", hr}, "2030.5,6371.2,10,0\n", "line 1: field 1 (decimal_year)");
   // A malformed file: its own line named.
   const std::string bad = "model_file_app_bad.cof";

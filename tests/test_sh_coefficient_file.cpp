@@ -116,7 +116,7 @@ TEST_CASE("igrf14coeffs.txt read at run time is igrf14 to the bit", "[sh_file]")
 
 TEST_CASE("WMM2025.COF read at run time is wmm2025 to the bit", "[sh_file]") {
   const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMM2025.COF");
-  CHECK(std::string(t.set().display_name) == "WMM-2025");
+  CHECK(std::string(t.set().display_name) == "WMM2025");
   check_same_set(t.set(), wmm2025, {2025.0, 2027.5, 2030.0});
   // Outside 2025.0-2030.0 the model refuses, as wmm2025 does.
   CHECK(make_sh_model<double>(2030.01, t.set()).error.problem == igrf_problem::year_out_of_range);

@@ -257,6 +257,8 @@ class igrf_series {
   const igrf_status& status() const noexcept { return status_; }
   /// The degree every model of this series is truncated at.
   int max_degree() const noexcept { return max_degree_; }
+  /// The coefficient set it was folded from (its span and time rule).
+  const igrf_coefficient_set& set() const noexcept { return *set_; }
 
  private:
   struct column {

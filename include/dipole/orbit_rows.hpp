@@ -10,6 +10,7 @@
 
 #include "dipole/dipole.hpp"
 #include "dipole/igrf_batch.hpp"
+#include "dipole/sh_model.hpp"
 
 namespace dipole {
 
@@ -85,7 +86,11 @@ class igrf_rows {
   /// `model` has the gradient when rate is asked for.
   igrf_rows(const orbit_params<double>& p, const igrf_derivative_model<double>& model,
             orbit_row_frame frame, bool rate)
-      : p_(p), model_(model), frame_(frame), rate_(rate) {}
+      : p_(p), model_(&model), frame_(frame), rate_(rate) {}
+  /// The same rows, without the rate, from a model read at run time of any degree
+  /// (dipole/sh_model.hpp: sh_model::field_E, point by point; it has no gradient for the rate).
+  igrf_rows(const orbit_params<double>& p, const sh_model<double>& model, orbit_row_frame frame)
+      : p_(p), sh_(&model), frame_(frame), rate_(false) {}
 
   std::size_t columns() const noexcept { return rate_ ? 10 : 7; }
 
@@ -96,12 +101,14 @@ class igrf_rows {
     const Vector3<double> r_E = dcm * s.r_N;
     // One synthesis: with the rate, B comes from the gradient's recursion too (not bit for bit
     // field_E's, which the rows without the rate keep).
-    if (rate_) {
+    if (sh_) {
+      finish(t, s, theta, sh_->field_E(r_E), Vector3<double>::Zero(), row);
+    } else if (rate_) {
       const Vector3<double> v_E = rate_E_from_N(dcm, p_.earth_rate_rad_s, r_E, s.v_N);
-      const field_and_gradient<double> fg = model_.field_and_gradient_E(r_E);
+      const field_and_gradient<double> fg = model_->field_and_gradient_E(r_E);
       finish(t, s, theta, fg.B_E, fg.G_E * v_E, row);
     } else {
-      finish(t, s, theta, model_.field_E(r_E), Vector3<double>::Zero(), row);
+      finish(t, s, theta, model_->field_E(r_E), Vector3<double>::Zero(), row);
     }
   }
 
@@ -111,7 +118,7 @@ class igrf_rows {
   /// contraction, the default; within 2 x 32 eps |B| of it with -DDIPOLE_NATIVE=ON).
   static constexpr std::size_t max_block = 64;
   void fill_block(const double* t, std::size_t n, double* rows, std::size_t stride) const noexcept {
-    if (rate_ || n > max_block) {
+    if (rate_ || sh_ || n > max_block) {
       for (std::size_t j = 0; j < n; ++j) fill(t[j], rows + j * stride);
       return;
     }
@@ -123,7 +130,7 @@ class igrf_rows {
       const Vector3<double> r_E = dcm_EN(theta[j]) * s[j].r_N;
       x[j] = r_E[0], y[j] = r_E[1], z[j] = r_E[2];
     }
-    igrf_field_E_batch(model_.model(), n, x, y, z, x, y, z);  // in place: B_E over r_E
+    igrf_field_E_batch(model_->model(), n, x, y, z, x, y, z);  // in place: B_E over r_E
     for (std::size_t j = 0; j < n; ++j)
       finish(t[j], s[j], theta[j], Vector3<double>(x[j], y[j], z[j]), Vector3<double>::Zero(),
              rows + j * stride);
@@ -156,7 +163,8 @@ class igrf_rows {
   }
 
   orbit_params<double> p_;
-  const igrf_derivative_model<double>& model_;
+  const igrf_derivative_model<double>* model_ = nullptr;
+  const sh_model<double>* sh_ = nullptr;  // a run-time model instead of model_
   orbit_row_frame frame_;
   bool rate_;
 };

@@ -30,6 +30,7 @@
 #include "dipole/igrf_model.hpp"
 #include "dipole/igrf_series.hpp"
 #include "dipole/scalar.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/time.hpp"
 #include "dipole/vector_dipole.hpp"
 #include "dipole/wmm2025.hpp"
@@ -164,6 +165,72 @@ class trajectory_wmm_model : public trajectory_igrf_model<S> {
 
  private:
   int max_degree_;
+};
+
+/// A coefficient set read at run time that fits a series (degree <= 13, at most IGRF-14's
+/// epochs: igrf_series<S>(degree, table.set())): the IGRF adapter's field and rate on it, with
+/// the set's own validity and time rule. A compiled-in set's own file gives its numbers to the
+/// bit (the same literals, the same fold).
+template <class S>
+class trajectory_series_model : public trajectory_igrf_model<S> {
+ public:
+  explicit trajectory_series_model(const igrf_series<S>& series) noexcept
+      : trajectory_igrf_model<S>(series), series_(&series) {}
+
+  field_model_check check(double decimal_year) const noexcept {
+    const igrf_coefficient_set& set = series_->set();
+    return {check_igrf_request(static_cast<long double>(decimal_year), series_->max_degree(), set)
+                .ok(),
+            set.first_year(), set.valid_until_year};
+  }
+  const char* name() const noexcept { return series_->set().name; }
+
+ private:
+  const igrf_series<S>* series_;
+};
+
+/// A coefficient set read at run time of any degree (up to sh_max_degree<S>): one sh_model per
+/// epoch T_k, made by the caller at T_k (make_sh_model), each giving B(T_k) and the rate of the
+/// segment that starts there (the SV after the last epoch) from one synthesis, so that
+///   B(t) = B(T_k) + (t - T_k) dB/dt_k,
+/// the set's piecewise-linear time rule (the coefficients are linear in t on a segment, and the
+/// field is linear in them). Its rounding: a synthesis each (igrf_model's bound scaled by the
+/// degree, dipole/sh_model.hpp) plus one multiply-add, against a series' interpolation of
+/// folded columns: the same class, not the same bits. The rate along the velocity needs the
+/// gradient, which the run-time model does not have: field_and_rate_E returns the field and a
+/// NaN rate, and the programs refuse a rate with such a model.
+template <class S>
+class trajectory_sh_model {
+ public:
+  /// `epochs` holds set.num_epochs models, the k-th built at T_k; both outlive this adapter.
+  trajectory_sh_model(const sh_model<S>* epochs, const igrf_coefficient_set& set) noexcept
+      : epochs_(epochs), set_(&set) {}
+
+  field_model_check check(double decimal_year) const noexcept {
+    return {check_igrf_request(static_cast<long double>(decimal_year), epochs_[0].max_degree(),
+                               *set_)
+                .ok(),
+            set_->first_year(), set_->valid_until_year};
+  }
+  const char* name() const noexcept { return set_->name; }
+
+  Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
+    const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
+    const sh_field_and_rate<S> f = epochs_[when.column].field_and_rate_E(r_E_m);
+    // t - T_k [yr]: the weight itself after the last epoch, a fraction of the step before.
+    const long double years =
+        when.use_sv ? when.weight : when.weight * static_cast<long double>(set_->epoch_step_years);
+    return f.B_E + scalar_cast<S>(years) * f.dB_dt_E;
+  }
+  field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
+                                     const Vector3<S>& /*v_E_m_s*/) const noexcept {
+    return {field_E(decimal_year, r_E_m),
+            Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN())};
+  }
+
+ private:
+  const sh_model<S>* epochs_;
+  const igrf_coefficient_set* set_;
 };
 
 }  // namespace dipole

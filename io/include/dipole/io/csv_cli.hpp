@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "dipole/dipole.hpp"
@@ -16,6 +17,7 @@
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/request.hpp"
 #include "dipole/io/strict_number.hpp"
+#include "dipole/sh_model.hpp"
 
 namespace dipole::io {
 
@@ -36,6 +38,7 @@ inline constexpr named<csv_field> csv_flag_names[] = {
     {"--frame", csv_field::frame},
     {"--rate", csv_field::rate},
     {"--model", csv_field::model},
+    {"--model-file", csv_field::model_file},
     {"--epoch", csv_field::epoch},
     {"--max-degree", csv_field::max_degree},
     {"--compare", csv_field::compare},
@@ -139,6 +142,15 @@ inline std::vector<flag> csv_flags(csv_request& r) {
                   choice_flag("--model", csv_model_names, r.model)
                       .help(std::string("the closed-form dipole, or ") + igrf.display_name +
                             " or " + wmm2025.display_name + " along the same orbit"),
+                  text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
+                            r.model_file)
+                      .help("the rows' model (with --compare the compared one) read from FILE at "
+                            "run time instead of a built-in one (not with --model or "
+                            "--compare-model): any degree up to " +
+                            std::to_string(sh_max_degree<double>) +
+                            ", its own epochs, time rule and span; --rate and --compare up to "
+                            "degree " +
+                            std::to_string(dipole::detail::igrf_storage_degree)),
                   real_flag("--epoch", ranges::epoch(), r.epoch_year)
                       .value("YEAR")
                       .help("for igrf and wmm the model epoch; for dipole, IGRF-14's dipole of "
@@ -198,8 +210,43 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_reque
   std::vector<std::string> given;
   parse_outcome outcome = parse_flags(argc, argv, flags, given);
   if (outcome.status != parse_status::run) return outcome;
+  // The request holds a model word whether or not --model was given: the flag is what conflicts.
+  if (!r.model_file.empty() && was_given(given, "--model"))
+    return {parse_status::error,
+            "--model-file and --model: allowed: one of them (the file is the model)"};
   const request_error<csv_field> e = r.validate();
   if (!e.ok()) return {parse_status::error, message(e, csv_flag_names)};
+  return {};
+}
+
+/// Whether a set read at run time takes the built-in models' path (igrf_derivative_model: the
+/// batch, the rate through the gradient, --compare; bit for bit the built-in numbers for a
+/// built-in set's file): degree <= 13 and at most IGRF-14's epochs. Otherwise dipole::sh_model.
+inline bool csv_model_file_fits(const igrf_coefficient_set& set) noexcept {
+  return set.max_degree <= dipole::detail::igrf_storage_degree &&
+         set.num_epochs <= igrf14.num_epochs;
+}
+
+/// --epoch, --max-degree, --rate and --compare against a model read from a file: empty, or the
+/// one-line reason naming the flag.
+inline std::string csv_model_file_error(const csv_request& r, const igrf_coefficient_set& set) {
+  if (r.epoch_year) {
+    std::string why = model_year_error("--epoch", *r.epoch_year, set);
+    if (!why.empty()) return why;
+  }
+  if (r.max_degree) {
+    std::string why = model_degree_error("--max-degree", *r.max_degree, set);
+    if (!why.empty()) return why;
+  }
+  if (csv_model_file_fits(set)) return {};
+  for (const auto& [on, flag] : {std::pair<bool, const char*>{r.rate, "--rate"},
+                                 std::pair<bool, const char*>{r.compare, "--compare"}})
+    if (on)
+      return std::string(flag) + " with --model-file of degree " + std::to_string(set.max_degree) +
+             " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
+             "): allowed: a model file of degree " +
+             std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
+             std::to_string(igrf14.num_epochs) + " epochs";
   return {};
 }
 

@@ -15,6 +15,7 @@
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/request.hpp"
 #include "dipole/orbit_rows.hpp"
+#include "dipole/sh_model.hpp"
 
 namespace dipole::io {
 
@@ -35,6 +36,7 @@ enum class csv_field {
   frame,
   rate,
   model,
+  model_file,
   epoch,
   max_degree,
   compare,
@@ -63,6 +65,10 @@ struct csv_request {
   orbit_row_frame frame = orbit_row_frame::orbit;
   bool rate = false;  ///< append dH/dt
   model_kind model = model_kind::dipole;
+  /// A coefficient file read at run time (sh_coefficient_file.hpp) as the rows' model (or, with
+  /// compare, the compared one) instead of `model`, or empty; epoch_year and max_degree are
+  /// checked against it once it is read (csv_model_file_error).
+  std::string model_file;
   std::optional<double> epoch_year;         ///< decimal year; unset: the set's default epoch
   std::optional<int> max_degree;            ///< unset: the model's full degree
   bool compare = false;                     ///< a table of the dipoles' errors instead of the rows
@@ -98,6 +104,7 @@ inline constexpr named<csv_field> csv_field_names[] = {
     {"frame", csv_field::frame},
     {"rate", csv_field::rate},
     {"model", csv_field::model},
+    {"model_file", csv_field::model_file},
     {"epoch_year", csv_field::epoch},
     {"max_degree", csv_field::max_degree},
     {"compare", csv_field::compare},
@@ -151,7 +158,8 @@ struct csv_ranges {
             "decimal year; " + years_by_model_text()};
   }
   static integer_range max_degree() {
-    return {1, max_degree_of_all_models(), "degree; " + degrees_by_model_text()};
+    return {1, dipole::sh_max_degree<double>,
+            "degree; " + degrees_by_model_text() + ", a model file [1, its degree]"};
   }
   // 1 ns at least: a subnormal step would give every row the same time.
   static real_range dt() { return {1e-9, bound::closed, 1e6, bound::closed, "seconds"}; }
@@ -186,7 +194,7 @@ inline bool build_orbit_params(const csv_request& r, orbit_params<double>& p,
   p = report_case<double>(int(r.n));
   // The epoch with the dipole model: IGRF-14's own dipole of that year replaces the report's
   // 1970s moment, tilt and pole longitude; explicit fields below still override it.
-  if (r.epoch_year && r.model == model_kind::dipole && !r.compare) {
+  if (r.epoch_year && r.model == model_kind::dipole && !r.compare && r.model_file.empty()) {
     const epoch_dipole_result<double> d = make_epoch_dipole<double>(*r.epoch_year);
     if (!d.ok()) {
       e = refuse(request_problem::parameters, {csv_field::epoch},
@@ -278,18 +286,22 @@ inline request_error<csv_field> csv_request::validate() const {
   if (radius_m && altitude_m)
     return refuse(combination, {f::radius, f::altitude},
                   "{0} and {1} both set the orbit radius; allowed: one of them");
-  if (max_degree && model == model_kind::dipole && !compare)
+  if (!model_file.empty() && compare_model)
+    return refuse(combination, {f::compare_model, f::model_file},
+                  "{0} and {1}: allowed: one of them (with {1} the file is the compared model)");
+  if (max_degree && model == model_kind::dipole && !compare && model_file.empty())
     return refuse(combination, {f::max_degree, f::model, f::compare},
                   "{0} applies to igrf and wmm; allowed: with {1} igrf, {1} wmm or {2}");
   if (compare_model && !compare)
     return refuse(combination, {f::compare_model, f::compare},
                   "{0} goes with {1}; allowed: {1} {0} WORD");
-  // The chosen model's own ranges (the ranges above are the widest of all models).
-  if (epoch_year) {
+  // The chosen model's own ranges (the ranges above are the widest of all models); a model
+  // file's are checked once it is read (csv_model_file_error).
+  if (epoch_year && model_file.empty()) {
     std::string why = model_year_error("{0}", *epoch_year, csv_model_set(*this));
     if (!why.empty()) return refuse(request_problem::model_range, {f::epoch}, std::move(why));
   }
-  if (max_degree) {
+  if (max_degree && model_file.empty()) {
     std::string why = model_degree_error("{0}", *max_degree, csv_model_set(*this));
     if (!why.empty()) return refuse(request_problem::model_range, {f::max_degree}, std::move(why));
   }

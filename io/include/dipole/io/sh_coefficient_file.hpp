@@ -191,7 +191,14 @@ inline bool read_wmm_cof_text(std::string_view text, const std::string& file,
           "'; allowed: a whole year in [1000, 3000]";
     return false;
   }
-  const std::string display(header[1]);
+  // NOAA's reports name the model "WMM2025", its file "WMM-2025": the report's name, so that
+  // a built-in set's file states the built-in name ("WMMHR-2025" -> "WMMHR2025").
+  std::string display;
+  for (std::size_t c = 0; c < header[1].size(); ++c)
+    if (!(header[1][c] == '-' && c > 0 && c + 1 < header[1].size() &&
+          std::isalpha(static_cast<unsigned char>(header[1][c - 1])) &&
+          std::isdigit(static_cast<unsigned char>(header[1][c + 1]))))
+      display.push_back(header[1][c]);
   const std::string name = d::set_name_of(display);
   d::rows r;
   std::vector<char> seen;  // by tri(n, m), grown as degrees appear

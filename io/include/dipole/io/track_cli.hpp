@@ -17,6 +17,7 @@
 #include "dipole/io/request.hpp"
 #include "dipole/io/sensor_columns.hpp"
 #include "dipole/io/track_request.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/trajectory_field.hpp"
 
 namespace dipole::io {
@@ -36,6 +37,7 @@ inline constexpr named<track_field> track_flag_names[] = {
     {"--stop", track_field::stop},
     {"--step", track_field::step},
     {"--model", track_field::model},
+    {"--model-file", track_field::model_file},
     {"--max-degree", track_field::max_degree},
     {"--frame", track_field::frame},
     {"--rate", track_field::rate},
@@ -47,6 +49,30 @@ inline constexpr named<track_field> track_flag_names[] = {
     {"--threads", track_field::threads},
     {"--format", track_field::format},
 };
+
+/// Whether a set read at run time takes the built-in models' path (an igrf_series: the batch,
+/// the rate; bit for bit the built-in numbers for a built-in set's file): degree <= 13 and at
+/// most IGRF-14's epochs. Otherwise one dipole::sh_model per epoch (trajectory_sh_model).
+inline bool track_model_file_fits(const igrf_coefficient_set& set) noexcept {
+  return set.max_degree <= dipole::detail::igrf_storage_degree &&
+         set.num_epochs <= igrf14.num_epochs;
+}
+
+/// --model-file against --model (given), then --max-degree and --rate against the model read
+/// from the file: empty, or the one-line reason naming the flag.
+inline std::string track_model_file_error(const track_request& r, const igrf_coefficient_set& set) {
+  if (r.max_degree) {
+    std::string why = model_degree_error("--max-degree", *r.max_degree, set);
+    if (!why.empty()) return why;
+  }
+  if (r.rate && !track_model_file_fits(set))
+    return std::string("--rate with --model-file of degree ") + std::to_string(set.max_degree) +
+           " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
+           "): the rate needs the model's gradient; allowed: a model file of degree " +
+           std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
+           std::to_string(igrf14.num_epochs) + " epochs";
+  return {};
+}
 
 /// dipole-track's flags, in --help order, writing into o.
 inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
@@ -82,6 +108,13 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                              "'s centred dipole of each sample's year; wmm: " +
                              dipole::wmm2025.display_name + ", samples in " +
                              years_text(dipole::wmm2025)),
+                   text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
+                             o.model_file)
+                       .help("the model read from FILE at run time instead of a built-in one "
+                             "(not with --model): any degree up to " +
+                             std::to_string(sh_max_degree<double>) +
+                             ", its own epochs, time rule and span; --rate up to degree " +
+                             std::to_string(dipole::detail::igrf_storage_degree)),
                    integer_flag("--max-degree", track_ranges::max_degree(), o.max_degree)
                        .help("truncate the model at degree N (not with --model dipole)",
                              "the model's full degree"),

@@ -14,6 +14,7 @@
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/request.hpp"
 #include "dipole/io/sensor_columns.hpp"
+#include "dipole/sh_model.hpp"
 #include "dipole/trajectory_field.hpp"
 
 namespace dipole::io {
@@ -58,6 +59,7 @@ enum class track_field {
   stop,
   step,
   model,
+  model_file,
   max_degree,
   frame,
   rate,
@@ -77,6 +79,9 @@ struct track_request {
   std::optional<tai_instant> start, stop;                           ///< unset: the input's own span
   std::optional<double> step_s;  ///< a regular grid; unset: the input's epochs
   model_kind model = model_kind::igrf;
+  /// A coefficient file read at run time (sh_coefficient_file.hpp) instead of `model`, or empty;
+  /// max_degree and rate are checked against it once it is read (track_model_file_error).
+  std::string model_file;
   std::optional<int> max_degree;  ///< unset: the model's full degree
   track_frame frame = track_frame::itrf;
   bool rate = false;  ///< add dB/dt seen in that frame
@@ -103,6 +108,7 @@ inline constexpr named<track_field> track_field_names[] = {
     {"stop", track_field::stop},
     {"step_s", track_field::step},
     {"model", track_field::model},
+    {"model_file", track_field::model_file},
     {"max_degree", track_field::max_degree},
     {"frame", track_field::frame},
     {"rate", track_field::rate},
@@ -122,7 +128,8 @@ inline double rad_of_arcsec(double arcsec) noexcept { return arcsec * dipole::ra
 struct track_ranges {
   static real_range step() { return {0.0, bound::open, 1e7, bound::closed, "s"}; }
   static integer_range max_degree() {
-    return {1, max_degree_of_all_models(), "degree; " + degrees_by_model_text()};
+    return {1, dipole::sh_max_degree<double>,
+            "degree; " + degrees_by_model_text() + ", a model file [1, its degree]"};
   }
   static real_range dut1() { return {-0.9, bound::open, 0.9, bound::open, "s"}; }
   static real_range polar_motion() {
@@ -153,7 +160,7 @@ inline request_error<track_field> track_request::validate() const {
                          check_range(f::yp, yp_rad, ranges::polar_motion(), e) &&
                          check_range(f::threads, threads, ranges::threads(), e);
   if (!in_ranges) return e;
-  if (max_degree) {
+  if (max_degree && model_file.empty()) {  // a model file's degree: once it is read
     // The epoch dipole has no degree to truncate; a series takes its own set's degrees.
     if (model == model_kind::dipole)
       return refuse(request_problem::combination, {f::max_degree, f::model},
