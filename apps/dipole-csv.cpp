@@ -45,6 +45,9 @@ With --format npy the same columns are the float64 fields of a NumPy .npy file
 Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensionless);
 other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s ... (T/s).
 )";
+  info.about += "\nBuilt-in models: " + dipole::io::built_in_models_text() +
+                "; any other from a coefficient file\n(--model-file: a WMM .COF, an IAGA IGRF "
+                "table or an SHC file).\n";
   info.epilogue =
       R"(Examples:
   dipole-csv -o field.csv

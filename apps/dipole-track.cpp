@@ -92,7 +92,13 @@ dipole::io::app_info track_app_info() {
       "sample; it needs an attitude. Its sample index k = round(t / step), t since the\n"
       "ephemeris's first epoch, fixes the noise (seed, k, axis): an instant reads the same noise\n"
       "whatever --start and --threads; the drift runs from k = 0. Noise and drift need --step\n"
-      "(f_s = 1 / step); without them the file's epochs may be used.\n";
+      "(f_s = 1 / step); without them the file's epochs may be used.\n"
+      "\n"
+      "Built-in models: " +
+      dipole::io::built_in_models_text() +
+      " and IGRF-14's epoch dipole (dipole);\n"
+      "any other from a coefficient file (--model-file: a WMM .COF, an IAGA IGRF table or an\n"
+      "SHC file).\n";
   info.epilogue =
       "Exit status: 0 success; 1 a read or write error; 2 a bad option or bad input (one line\n"
       "on standard error naming the file and line, or the flag; no output file is written).\n"

@@ -72,6 +72,7 @@ if(_dipole_have_apps)
   # general phases through the flags, each against values computed in the test (no apps/ code).
   # --model-file (a coefficient file read at run time) in the apps.
   dipole_add_catch_test(test_model_file_app test_model_file_app.cpp AREA test_tools)
+  dipole_add_catch_test(test_model_file_tools test_model_file_tools.cpp AREA test_tools)
   target_compile_definitions(test_tools PRIVATE DIPOLE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   foreach(_t test_cli_flags test_compare_columns test_general_reference)
     dipole_add_catch_test(${_t} ${_t}.cpp AREA test_tools)

@@ -196,3 +196,99 @@ TEST_CASE("an IGRF table: each malformation is named with its line", "[sh_file]"
   has(refusal(replace(small_igrf, "g/h n m", "g/h x m")), "line 3: epoch line");
   has(refusal(replace(small_igrf, "g/h n m 2020.0 2025.0 2025-30\n", "")), "line 3: 'g  1  0");
 }
+
+namespace {
+const std::string small_shc =
+    "# 14th Generation International Geomagnetic Reference Field\n"
+    "# a comment\n"
+    "  1  2  2  2  1\n"
+    "     2020.0 2025.0\n"
+    "  1  0 -29404.8 -29350.0\n"
+    "  1  1  -1450.7  -1410.3\n"
+    "  1 -1   4652.9   4545.5\n"
+    "  2  0  -2500.0  -2556.0\n"
+    "  2  1   2982.0   2951.0\n"
+    "  2 -1  -2991.6  -3133.6\n"
+    "  2  2   1677.0   1649.3\n"
+    "  2 -2   -734.6   -815.1\n";
+}  // namespace
+
+TEST_CASE("an SHC rendering of IGRF-14 read at run time is igrf14's model to the bit",
+          "[sh_file]") {
+  // tests/data/igrf14.shc (gen_igrf14_shc.py): the table's epochs and the predicted 2030.0.
+  const sh_coefficient_table t = read_or_fail(DIPOLE_TEST_DATA_DIR "/igrf14.shc");
+  const igrf_coefficient_set& s = t.set();
+  CHECK(std::string(s.display_name) == "IGRF-14");
+  CHECK(s.max_degree == 13);
+  CHECK(s.num_epochs == 27);
+  CHECK(s.valid_until_year == 2030.0);  // no extrapolation past the last time
+  std::mt19937_64 rng(27);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // On the table's epochs and between them: the same interpolated numbers, the same bits.
+  for (const double year : {1900.0, 1903.2, 1947.3, 2000.0, 2020.5, 2024.999, 2025.0}) {
+    const auto compiled = make_igrf_model<double>(year, igrf14);
+    const auto run_time = make_sh_model<double>(year, s);
+    REQUIRE(compiled.ok());
+    REQUIRE(run_time.ok());
+    for (int i = 0; i < 40; ++i) {
+      const Vector3<double> r(6.4e6 * u(rng), 6.4e6 * u(rng), 6.4e6 * u(rng));
+      const Vector3<double> a = compiled.value.field_E(r), b = run_time.value.field_E(r);
+      CHECK(a[0] == b[0]);  // bit for bit
+      CHECK(a[1] == b[1]);
+      CHECK(a[2] == b[2]);
+    }
+  }
+  // 2025-2030: the SHC's segment to its 2030 column against igrf14's SV extrapolation, the same
+  // line through different roundings: g(t) within a few ulps of 3e4 nT (1e-11 nT), so the field
+  // within 32 eps |B| of each synthesis (igrf_model's bound) twice, plus 1e-20 T.
+  for (const double year : {2026.5, 2030.0}) {
+    const auto compiled = make_igrf_model<double>(year, igrf14);
+    const auto run_time = make_sh_model<double>(year, s);
+    REQUIRE(run_time.ok());
+    for (int i = 0; i < 20; ++i) {
+      const Vector3<double> r(6.4e6 * u(rng), 6.4e6 * u(rng), 6.4e6 * u(rng));
+      const Vector3<double> a = compiled.value.field_E(r), b = run_time.value.field_E(r);
+      CHECK((a - b).norm() <= 64 * 2.2e-16 * a.norm() + 1e-20);
+    }
+  }
+  CHECK(make_sh_model<double>(2030.01, s).error.problem == igrf_problem::year_out_of_range);
+}
+
+TEST_CASE("an SHC file: each malformation is named with its line", "[sh_file]") {
+  REQUIRE(refusal(small_shc).empty());
+  sh_coefficient_table t;
+  std::string why;
+  REQUIRE(io::read_sh_coefficient_text(small_shc, "m.cof", t, why));
+  CHECK(t.set().num_epochs == 2);
+  CHECK(t.set().first_epoch_year == 2020);
+  CHECK(t.set().epoch_step_years == 5);
+  CHECK(t.set().valid_until_year == 2025.0);
+  // h_1^1 (m = -1) at 2025: the value of its row; its rate the last segment's slope.
+  const auto m = make_sh_model<double>(2025.0, t.set());
+  REQUIRE(m.ok());
+  // nT -> T once in long double then to double: within an ulp (~1e-21 T) of the decimal.
+  CHECK(std::fabs(m.value.h_T(1, 1) - 4545.5e-9) <= 2e-21);
+  CHECK(std::fabs(m.value.g_T(2, 2) - 1649.3e-9) <= 2e-21);
+  const auto has = [](const std::string& w, const std::string& what) {
+    INFO(w);
+    CHECK(w.find(what) != std::string::npos);
+  };
+  has(refusal(replace(small_shc, "  2 -2   -734.6   -815.1\n", "")),
+      "no h coefficient for n 2, m 2");
+  has(refusal(replace(small_shc, "  2  1 ", "  2  0 ")), "line 9: n 2, m 0 a second time");
+  has(refusal(replace(small_shc, "  2 -1 ", "  1 -1 ")), "line 10: n 1, m -1 a second time");
+  has(refusal(replace(small_shc, "  2 -2 ", "  3 -2 ")), "line 12: degree n '3'; allowed: 1 to N_max = 2");
+  has(refusal(replace(small_shc, "-1450.7", "-1450.7x")), "line 6: column 3 '-1450.7x' is not a number");
+  has(refusal(replace(small_shc, "  2  2   1677.0", "  2  3   1677.0")), "line 11: order m '3'");
+  has(refusal(replace(small_shc, "  1 -1 ", "  1 -0 ")), "line 7: order m '-0'");
+  has(refusal(replace(small_shc, " -2556.0\n", "\n")), "line 8: 3 fields; allowed: 4");
+  has(refusal(replace(small_shc, "  1  2  2  2  1", "  1  3  2  2  1")),
+      "the highest degree is 2; allowed: N_max = 3");
+  has(refusal(replace(small_shc, "  1  2  2  2  1", "  2  2  2  2  1")), "line 3: N_min 2");
+  has(refusal(replace(small_shc, "  1  2  2  2  1", "  1  2  2  6  1")), "line 3: spline order 6");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2020.0")), "line 4: 1 times; allowed: N_times = 2");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2020.5 2025.0")), "line 4: time '2020.5'");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2025.0 2020.0")), "breaks the spacing");
+  has(refusal(replace(small_shc, "  1  2  2  2  1\n     2020.0 2025.0\n", "  1  2  2  2  1\n")),
+      "line 4: 4 times");
+}

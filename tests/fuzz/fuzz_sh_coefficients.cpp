@@ -1,5 +1,5 @@
-// libFuzzer target: the coefficient-file readers (dipole/io/sh_coefficient_file.hpp), WMM .COF
-// and IGRF table, on the same bytes. Beyond not crashing, it checks their promises: a refusal is
+// libFuzzer target: the coefficient-file readers (dipole/io/sh_coefficient_file.hpp), WMM .COF,
+// IGRF table and SHC, and the dispatcher that tells them apart, on the same bytes. Beyond not crashing, it checks their promises: a refusal is
 // one non-empty line naming the file; an accepted table is a complete, valid set (every (n, m)
 // to its degree once), whose run-time model at its first epoch evaluates to finite numbers at a
 // point outside the Earth.
@@ -14,11 +14,13 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  for (int format = 0; format < 2; ++format) {
+  for (int format = 0; format < 4; ++format) {
     dipole::sh_coefficient_table t;
     std::string why;
-    const bool ok = format == 0 ? dipole::io::read_wmm_cof_text(text, "f", t, why)
-                                : dipole::io::read_igrf_table_text(text, "f", t, why);
+    const bool ok = format == 0   ? dipole::io::read_wmm_cof_text(text, "f", t, why)
+                    : format == 1 ? dipole::io::read_igrf_table_text(text, "f", t, why)
+                    : format == 2 ? dipole::io::read_shc_text(text, "f", t, why)
+                                  : dipole::io::read_sh_coefficient_text(text, "f", t, why);
     if (!ok) {
       if (why.empty() || why.find('\n') != std::string::npos || why.rfind("f", 0) != 0)
         std::abort();

@@ -37,6 +37,14 @@ inline constexpr named<model_kind> model_kind_names[] = {
 /// Whether the model is a spherical-harmonic series (and so needs a series).
 inline bool uses_series(model_kind model) noexcept { return model != model_kind::dipole; }
 
+/// The models built in, for --help: "IGRF-14 (igrf), WMM2025 (wmm)".
+inline std::string built_in_models_text() {
+  std::string s;
+  for (const named_model_set& m : model_sets)
+    s += std::string(s.empty() ? "" : ", ") + m.set->display_name + " (" + m.word + ")";
+  return s;
+}
+
 /// "[first, last]" of a set's decimal years.
 inline std::string years_text(const igrf_coefficient_set& set) {
   const igrf_year_range y = allowed_years(set);

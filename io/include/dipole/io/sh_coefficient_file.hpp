@@ -9,11 +9,13 @@
 //     line, the epoch line `g/h n m 1900.0 ... 2025.0 2025-30`, then `g|h n m` and one value per
 //     epoch [nT] and the SV [nT/yr]. Valid from the first epoch to the last + 10 years, with a
 //     warning after the last + 5 (the rule of the official igrf14syn, as the compiled-in igrf14).
+//   - IAGA's SHC format (IGRF's and its candidate models' SHC files; read_shc_text below).
 // Strict: every (n, m) up to the file's highest degree exactly once, numbers that are plain
 // decimals, nothing after the end lines; a refusal is one line naming the file, the line and what
 // is wrong. The numbers are converted as the compiler converts the compiled-in tables' literals
 // (correctly rounded to long double), so a compiled-in set's own file gives its model to the bit.
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <string>
@@ -440,18 +442,229 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
   return d::make_table(r, set, file, out, why);
 }
 
-/// Reads either format, told apart by the first line that is not blank: a '#', `c/s` or `g/h`
-/// starts an IGRF table, anything else is read as a WMM .COF.
+/// Reads an SHC file (IAGA's format for IGRF and its candidate models, also CHAOS's) into `out`:
+/// '#' comment lines, the header `N_min N_max N_times spline_order N_step` (optionally the
+/// validity's start and end years after them), the line of the N_times times [decimal years],
+/// then rows `n m` and one value per time [nT], h_n^|m| in the rows with m < 0. The library's
+/// time rule is IGRF's, so: N_min 1; spline order 1 (one time) or 2 (piecewise linear between
+/// the times, which are whole years equally spaced; N_step, the knot spacing of higher orders,
+/// is read and not used); B-splines of higher order (CHAOS's core field, order 6) are refused.
+/// Valid from the first time to the last (no extrapolation: IGRF's SHC files carry the
+/// predicted epoch as their last time), or to the header's validity end if it is later than
+/// the last time; the rate after the last time is the last segment's slope (0 for one time).
+inline bool read_shc_text(std::string_view text, const std::string& file,
+                          sh_coefficient_table& out, std::string& why) {
+  namespace d = sh_file_detail;
+  const std::vector<std::string_view> lines = d::lines_of(text);
+  std::string display;
+  std::size_t k = 0;
+  for (; k < lines.size(); ++k) {
+    if (d::blank(lines[k])) continue;
+    if (d::split(lines[k]).front()[0] != '#') break;
+    // "# 14th Generation International Geomagnetic Reference Field ...": the set's name.
+    const auto f = d::split(lines[k].substr(lines[k].find('#') + 1));
+    if (f.size() >= 2 && f[1] == "Generation" && display.empty()) {
+      std::string digits;
+      for (const char c : f[0])
+        if (std::isdigit(static_cast<unsigned char>(c))) digits.push_back(c);
+      if (!digits.empty() && digits.size() <= 3) display = "IGRF-" + digits;
+    }
+  }
+  if (k == lines.size()) {
+    why = file + ": no header line; allowed: `N_min N_max N_times spline_order N_step` after "
+                 "the comments";
+    return false;
+  }
+  if (display.empty()) {  // the file's own name, without directories and extension
+    const std::size_t slash = file.find_last_of('/');
+    display = file.substr(slash == std::string::npos ? 0 : slash + 1);
+    display = display.substr(0, std::min(display.find('.'), std::size_t(48)));
+    if (display.empty()) display = "SHC";
+  }
+  const int header_line = static_cast<int>(k) + 1;
+  const auto head = d::split(lines[k]);
+  int h[5] = {};
+  bool header_ok = head.size() == 5 || head.size() == 7;
+  for (std::size_t c = 0; header_ok && c < 5; ++c) header_ok = d::small_integer(head[c], h[c]);
+  long double validity[2] = {0, 0};
+  for (std::size_t c = 5; header_ok && c < head.size(); ++c)
+    header_ok = d::decimal_value(head[c], validity[c - 5]);
+  if (!header_ok) {
+    why = d::at(file, header_line) + "header '" + printable(lines[k]) +
+          "'; allowed: `N_min N_max N_times spline_order N_step` (integers), optionally then "
+          "the validity's start and end years";
+    return false;
+  }
+  const int n_min = h[0], n_max = h[1], n_times = h[2], order = h[3];
+  if (n_min != 1) {
+    why = d::at(file, header_line) + "N_min " + std::to_string(n_min) +
+          "; allowed: 1 (a model of every degree from 1)";
+    return false;
+  }
+  if (n_max < 1 || n_max > sh_max_degree<double>) {
+    why = d::at(file, header_line) + "N_max " + std::to_string(n_max) + "; allowed: 1 to " +
+          std::to_string(sh_max_degree<double>);
+    return false;
+  }
+  if (n_times < 1) {
+    why = d::at(file, header_line) + "N_times 0; allowed: at least 1";
+    return false;
+  }
+  if (order != (n_times == 1 ? 1 : 2)) {
+    why = d::at(file, header_line) + "spline order " + std::to_string(order) + " with " +
+          std::to_string(n_times) + " times; allowed: " + (n_times == 1 ? "1" : "2") +
+          " (one time, or piecewise linear between the times; B-splines of higher order are "
+          "not read)";
+    return false;
+  }
+  // The times line.
+  for (++k; k < lines.size() && d::blank(lines[k]); ++k) {
+  }
+  if (k == lines.size()) {
+    why = file + ": no times line; allowed: the " + std::to_string(n_times) +
+          " times after the header";
+    return false;
+  }
+  const int times_line = static_cast<int>(k) + 1;
+  const auto tf = d::split(lines[k]);
+  if (static_cast<int>(tf.size()) != n_times) {
+    why = d::at(file, times_line) + std::to_string(tf.size()) + " times; allowed: N_times = " +
+          std::to_string(n_times);
+    return false;
+  }
+  std::vector<int> years;
+  for (const std::string_view t : tf) {
+    long double y = 0;
+    if (!d::decimal_value(t, y) || !(y >= 1000.0L && y <= 3000.0L) ||
+        y != static_cast<long double>(static_cast<int>(y))) {
+      why = d::at(file, times_line) + "time '" + printable(t) +
+            "'; allowed: a whole year in [1000, 3000] such as 2025.0";
+      return false;
+    }
+    years.push_back(static_cast<int>(y));
+  }
+  const int step = n_times > 1 ? years[1] - years[0] : 0;
+  for (std::size_t e = 1; e < years.size(); ++e)
+    if (step <= 0 || years[e] - years[e - 1] != step) {
+      why = d::at(file, times_line) + "time " + std::to_string(years[e]) +
+            " breaks the spacing; allowed: equally spaced, increasing times";
+      return false;
+    }
+  // The rows: n, m, then one value per time.
+  d::rows r;
+  std::vector<char> seen;
+  int N = 0, last_line = times_line;
+  for (++k; k < lines.size(); ++k) {
+    const int line = static_cast<int>(k) + 1;
+    if (d::blank(lines[k])) continue;
+    const auto f = d::split(lines[k]);
+    if (static_cast<int>(f.size()) != 2 + n_times) {
+      why = d::at(file, line) + std::to_string(f.size()) + " fields; allowed: " +
+            std::to_string(2 + n_times) + " (`n m`, then a value per time)";
+      return false;
+    }
+    int n = 0, m = 0;
+    if (!d::small_integer(f[0], n) || n < 1 || n > n_max) {
+      why = d::at(file, line) + "degree n '" + printable(f[0]) + "'; allowed: 1 to N_max = " +
+            std::to_string(n_max);
+      return false;
+    }
+    const bool is_h = !f[1].empty() && f[1][0] == '-';
+    if (!d::small_integer(is_h ? f[1].substr(1) : f[1], m) || m > n || (is_h && m == 0)) {
+      why = d::at(file, line) + "order m '" + printable(f[1]) + "'; allowed: -n to n = " +
+            std::to_string(n) + " (m < 0: the h coefficient of order |m|)";
+      return false;
+    }
+    const char kind = is_h ? 'h' : 'g';
+    const std::size_t i =
+        2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (is_h ? 1U : 0U);
+    if (seen.size() <= i)
+      seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
+    if (seen[i]) {
+      why = d::at(file, line) + "n " + std::to_string(n) + ", m " + printable(f[1]) +
+            " a second time; allowed: each coefficient once";
+      return false;
+    }
+    seen[i] = 1;
+    for (int c = 0; c < n_times; ++c) {
+      long double v = 0;
+      const std::string_view t = f[std::size_t(2) + static_cast<std::size_t>(c)];
+      if (!d::decimal_value(t, v)) {
+        why = d::at(file, line) + "column " + std::to_string(3 + c) + " '" + printable(t) +
+              "' is not a number; allowed: a decimal such as -29350.0";
+        return false;
+      }
+      r.values.push_back(v);
+    }
+    // The rate after the last time: the last segment's slope (none for one time).
+    const std::size_t last = r.values.size() - 1;
+    r.values.push_back(n_times > 1 ? (r.values[last] - r.values[last - 1]) /
+                                         static_cast<long double>(step)
+                                   : 0.0L);
+    r.kind.push_back(kind);
+    r.degree.push_back(static_cast<unsigned char>(n));
+    r.order.push_back(static_cast<unsigned char>(m));
+    r.line_of.push_back(line);
+    if (n > N) N = n;
+    last_line = line;
+  }
+  if (r.kind.empty()) {
+    why = file + ": no coefficient rows; allowed: rows `n m` and a value per time";
+    return false;
+  }
+  if (N != n_max) {
+    why = d::at(file, last_line) + "the highest degree is " + std::to_string(N) +
+          "; allowed: N_max = " + std::to_string(n_max) + " as the header says";
+    return false;
+  }
+  if (!d::complete(r, N, file, last_line, why)) return false;
+  double valid_until = static_cast<double>(years.back());
+  if (head.size() == 7 && validity[1] > static_cast<long double>(years.back()))
+    valid_until = static_cast<double>(validity[1]);
+  const std::string name = d::set_name_of(display);
+  igrf_coefficient_set set{};
+  set.name = name.c_str();
+  set.display_name = display.c_str();
+  set.max_degree = N;
+  set.num_epochs = n_times;
+  set.first_epoch_year = years.front();
+  set.epoch_step_years = step;
+  set.reference_radius_m = 6371200.0L;  // IGRF's and CHAOS's a (the format does not say)
+  set.valid_until_year = valid_until;
+  set.warn_after_year = valid_until;
+  set.default_epoch_year = static_cast<double>(years.back());
+  return d::make_table(r, set, file, out, why);
+}
+
+/// Whether a line is an SHC header: five integers (or five and two decimals).
+inline bool is_shc_header(std::string_view line) {
+  const auto f = sh_file_detail::split(line);
+  if (f.size() != 5 && f.size() != 7) return false;
+  int v = 0;
+  for (std::size_t c = 0; c < 5; ++c)
+    if (!sh_file_detail::small_integer(f[c], v)) return false;
+  return true;
+}
+
+/// Reads any of the formats, told apart by the first line that is neither blank nor a '#'
+/// comment: `c/s` or `g/h` starts an IGRF table, five integers an SHC file, anything else is
+/// read as a WMM .COF.
 inline bool read_sh_coefficient_text(std::string_view text, const std::string& file,
                                      sh_coefficient_table& out, std::string& why) {
+  bool comments = false;
   for (const std::string_view l : sh_file_detail::lines_of(text)) {
     const auto f = sh_file_detail::split(l);
     if (f.empty()) continue;
-    if (f[0][0] == '#' || f[0] == "c/s" || f[0] == "g/h")
-      return read_igrf_table_text(text, file, out, why);
+    if (f[0][0] == '#') {
+      comments = true;
+      continue;
+    }
+    if (f[0] == "c/s" || f[0] == "g/h") return read_igrf_table_text(text, file, out, why);
+    if (is_shc_header(l)) return read_shc_text(text, file, out, why);
     break;
   }
-  return read_wmm_cof_text(text, file, out, why);
+  return comments ? read_igrf_table_text(text, file, out, why)
+                  : read_wmm_cof_text(text, file, out, why);
 }
 
 /// The same from a file (read whole).
