@@ -41,6 +41,32 @@ target_include_directories(dipole INTERFACE
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 
+# WMMHR2025 (degree 133) as a built-in set, dipole::wmmhr2025 (dipole/wmmhr2025.hpp) and the
+# apps' --model wmmhr. On by default: the apps then offer the model the U.S./U.K. defence
+# standard recommends with no file to find. Its table is 17955 rows (812 KB of generated source,
+# 575 KB of long double values in a program that uses it); off leaves it out of the sources
+# (a program can still read data/WMMHR2025.COF at run time, --model-file). The header is
+# generated from data/WMMHR2025.COF at configure time into this build's tree (too large to keep
+# in the sources), as gen_wmm_header.cmake makes WMM2025's.
+option(DIPOLE_WMMHR "Build WMMHR2025 (degree 133) in as the named set wmmhr" ON)
+if(DIPOLE_WMMHR)
+  set(_dipole_generated "${PROJECT_BINARY_DIR}/generated/include")
+  file(MAKE_DIRECTORY "${_dipole_generated}/dipole/detail")
+  execute_process(
+    COMMAND "${CMAKE_COMMAND}" "-DIN=${CMAKE_CURRENT_SOURCE_DIR}/data/WMMHR2025.COF"
+            "-DOUT=${_dipole_generated}/dipole/detail/wmmhr2025_coefficients.hpp"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_wmmhr_header.cmake"
+    RESULT_VARIABLE _dipole_wmmhr_rc)
+  if(NOT _dipole_wmmhr_rc EQUAL 0)
+    message(FATAL_ERROR "generating the WMMHR2025 header failed (DIPOLE_WMMHR=OFF leaves it out)")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               "${CMAKE_CURRENT_SOURCE_DIR}/data/WMMHR2025.COF"
+               "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_wmmhr_header.cmake")
+  target_include_directories(dipole INTERFACE "$<BUILD_INTERFACE:${_dipole_generated}>")
+  target_compile_definitions(dipole INTERFACE DIPOLE_HAS_WMMHR2025=1)
+endif()
+
 # The formats (readers, writers, the flag parser): a target of its own, above the physics.
 add_subdirectory(io)
 

@@ -167,12 +167,21 @@ int main(int argc, char** argv) {
   std::string error;
 
   // --model-file: the model is the file's (read whole, checked, before any output).
+  // --model wmmhr: the built-in set of degree 133 takes the same run-time path, from a copy of
+  // its table.
   sh_coefficient_table table;
-  const bool from_file = !opt.model_file.empty();
+  const bool wmmhr = !opt.compare && opt.model == io::model_kind::wmmhr;
+  const bool from_file = !opt.model_file.empty() || wmmhr;
   if (from_file) {
-    if (!io::read_sh_coefficient_file(opt.model_file, table, error))
+    if (wmmhr) {
+      sh_table_result t = make_sh_coefficient_table(io::csv_model_set(opt));
+      if (!t.ok()) return io::usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
+      table = std::move(t.value);
+    } else if (!io::read_sh_coefficient_file(opt.model_file, table, error)) {
       return io::usage_error(info, error);
-    if (const std::string e = io::csv_model_file_error(opt, table.set()); !e.empty())
+    }
+    const std::string source = wmmhr ? "--model wmmhr" : "--model-file";
+    if (const std::string e = io::csv_model_file_error(opt, table.set(), source); !e.empty())
       return io::usage_error(info, e);
   }
   // A file's model of degree > 13 (or more epochs than IGRF-14's): the run-time model.

@@ -49,7 +49,9 @@ dipole::io::app_info field_app_info() {
   info.program = "dipole-field";
   info.synopsis = "[options] < points";
   info.about =
-      "The geomagnetic field of IGRF-14 (or of its epoch dipole, or of WMM2025: the models\n"
+      "The geomagnetic field of IGRF-14 (or of its epoch dipole, or of WMM2025" +
+      std::string(dipole::io::wmmhr_built_in ? " or WMMHR2025" : "") +
+      ": the models\n"
       "built in; or of a coefficient file, --model-file) at the points read from standard\n"
       "input, one point per line:\n"
       "\n"
@@ -116,12 +118,20 @@ int main(int argc, char** argv) {
   const model_kind model = opt.model;
   const bool geodetic = opt.frame == dipole::ned_kind::geodetic;
   // --model-file: the model is the file's (read whole, checked, before any output).
+  // --model wmmhr: the built-in set of degree 133 takes the same run-time path.
   std::shared_ptr<dipole::sh_coefficient_table> table;
-  if (!opt.model_file.empty()) {
+  if (!opt.model_file.empty() || model == model_kind::wmmhr) {
     table = std::make_shared<dipole::sh_coefficient_table>();
     std::string why;
-    if (!read_sh_coefficient_file(opt.model_file, *table, why)) return usage_error(info, why);
-    if (const std::string e = model_file_error(opt, table->set()); !e.empty())
+    if (opt.model_file.empty()) {
+      dipole::sh_table_result t = dipole::make_sh_coefficient_table(set_of(model));
+      if (!t.ok()) return usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
+      *table = std::move(t.value);
+    } else if (!read_sh_coefficient_file(opt.model_file, *table, why)) {
+      return usage_error(info, why);
+    }
+    const std::string source = opt.model_file.empty() ? "--model wmmhr" : "--model-file";
+    if (const std::string e = model_file_error(opt, table->set(), source); !e.empty())
       return usage_error(info, e);
   }
   const dipole::igrf_coefficient_set& set = table ? table->set() : set_of(model);

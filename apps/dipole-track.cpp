@@ -411,7 +411,7 @@ int write_output(const dipole::io::app_info& info, const track_request& opt, con
   std::vector<dipole::sh_model<double>> file_epochs;  // a file's model at each epoch
   std::optional<dipole::trajectory_sh_model<double>> file_sh;
   const dipole::trajectory_dipole_model<double> dipole_model;
-  const bool from_file = !opt.model_file.empty();
+  const bool from_file = model_table.ok();  // --model-file, or the built-in wmmhr
   if (from_file && !ctx.states_only) {
     const dipole::igrf_coefficient_set& set = model_table.set();
     if (io::track_model_file_fits(set)) {
@@ -436,7 +436,7 @@ int write_output(const dipole::io::app_info& info, const track_request& opt, con
     if (opt.model == io::model_kind::wmm) wmm.emplace(*series);
   }
   const std::string model_name =
-      from_file ? opt.model_file : io::name_of(io::track_model_names, opt.model);
+      !opt.model_file.empty() ? opt.model_file : io::name_of(io::track_cli_model_names, opt.model);
   for (std::int64_t k : checked) {
     if (ctx.states_only) break;  // no model
     const tai_seconds when = ctx.objects ? dipole::offset_by(ctx.object_of(k).origin, ctx.time(k))
@@ -687,19 +687,31 @@ int main(int argc, char** argv) {
   if (const io::request_error<io::track_field> e = opt.validate(); !e.ok())
     return io::usage_error(info, io::message(e, io::track_flag_names));
   // --model-file: the model is the file's (read whole, checked, before any output).
+  // --model wmmhr: the built-in set of degree 133 takes the same run-time path.
   dipole::sh_coefficient_table model_table;
-  if (!opt.model_file.empty()) {
-    if (io::was_given(given, "--model"))
+  const bool wmmhr = opt.model_file.empty() && opt.model == io::model_kind::wmmhr;
+  if (!opt.model_file.empty() || wmmhr) {
+    if (!wmmhr && io::was_given(given, "--model"))
       return io::usage_error(
           info, "--model-file and --model: allowed: one of them (the file is the model)");
     std::string why;
-    if (!io::read_sh_coefficient_file(opt.model_file, model_table, why))
+    if (wmmhr) {
+      dipole::sh_table_result t = dipole::make_sh_coefficient_table(io::set_of(opt.model));
+      if (!t.ok())
+        return io::usage_error(info,
+                               std::string("--model wmmhr: ") + dipole::to_string(t.error.problem));
+      model_table = std::move(t.value);
+    } else if (!io::read_sh_coefficient_file(opt.model_file, model_table, why)) {
       return io::usage_error(info, why);
-    if (const std::string e = io::track_model_file_error(opt, model_table.set()); !e.empty())
+    }
+    if (const std::string e = io::track_model_file_error(
+            opt, model_table.set(), wmmhr ? "--model wmmhr" : "--model-file");
+        !e.empty())
       return io::usage_error(info, e);
   }
+  const bool from_table = !opt.model_file.empty() || wmmhr;
   const int max_degree =
-      opt.model_file.empty() ? io::track_max_degree(opt)
+      !from_table ? io::track_max_degree(opt)
       : opt.max_degree       ? *opt.max_degree
                              : std::min(model_table.set().max_degree, dipole::sh_max_degree<double>);
   if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree, model_table);

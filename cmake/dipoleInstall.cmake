@@ -12,6 +12,11 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/dipole"
 # The io layer's headers beside the library's (include/dipole/io/), in the same export set.
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/io/include/dipole/io"
   DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/dipole")
+# The generated WMMHR2025 table (CMake option DIPOLE_WMMHR) beside the checked-in ones.
+if(DIPOLE_WMMHR)
+  install(FILES "${PROJECT_BINARY_DIR}/generated/include/dipole/detail/wmmhr2025_coefficients.hpp"
+          DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/dipole/detail")
+endif()
 install(TARGETS dipole dipole_io EXPORT dipoleTargets)
 install(EXPORT dipoleTargets NAMESPACE dipole:: DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")
 

@@ -56,8 +56,14 @@ inline constexpr named<csv_field> csv_flag_names[] = {
 };
 
 /// dipole-csv's --model and --compare-model words, in --help order.
-inline constexpr named<model_kind> csv_model_names[] = {
-    {"dipole", model_kind::dipole}, {"igrf", model_kind::igrf}, {"wmm", model_kind::wmm}};
+inline constexpr named<model_kind> csv_model_names[] = {{"dipole", model_kind::dipole},
+                                                        {"igrf", model_kind::igrf},
+                                                        {"wmm", model_kind::wmm},
+#if defined(DIPOLE_HAS_WMMHR2025)
+                                                        {"wmmhr", model_kind::wmmhr}
+#endif
+};
+// --compare needs the built-in series (degree <= 13): no wmmhr.
 inline constexpr named<model_kind> compare_model_names[] = {{"igrf", model_kind::igrf},
                                                             {"wmm", model_kind::wmm}};
 
@@ -141,7 +147,9 @@ inline std::vector<flag> csv_flags(csv_request& r) {
               {
                   choice_flag("--model", csv_model_names, r.model)
                       .help(std::string("the closed-form dipole, or ") + igrf.display_name +
-                            " or " + wmm2025.display_name + " along the same orbit"),
+                            " or " + wmm2025.display_name +
+                            (wmmhr_built_in ? " or WMMHR2025 (wmmhr; not with --rate)" : "") +
+                            " along the same orbit"),
                   text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
                             r.model_file)
                       .help("the rows' model (with --compare the compared one) read from FILE at "
@@ -229,7 +237,10 @@ inline bool csv_model_file_fits(const igrf_coefficient_set& set) noexcept {
 
 /// --epoch, --max-degree, --rate and --compare against a model read from a file: empty, or the
 /// one-line reason naming the flag.
-inline std::string csv_model_file_error(const csv_request& r, const igrf_coefficient_set& set) {
+/// `source` names where the model came from: "--model-file", or "--model wmmhr" for the
+/// built-in set of a degree beyond the series.
+inline std::string csv_model_file_error(const csv_request& r, const igrf_coefficient_set& set,
+                                        const std::string& source = "--model-file") {
   if (r.epoch_year) {
     std::string why = model_year_error("--epoch", *r.epoch_year, set);
     if (!why.empty()) return why;
@@ -242,7 +253,7 @@ inline std::string csv_model_file_error(const csv_request& r, const igrf_coeffic
   for (const auto& [on, flag] : {std::pair<bool, const char*>{r.rate, "--rate"},
                                  std::pair<bool, const char*>{r.compare, "--compare"}})
     if (on)
-      return std::string(flag) + " with --model-file of degree " + std::to_string(set.max_degree) +
+      return std::string(flag) + " with " + source + " of degree " + std::to_string(set.max_degree) +
              " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
              "): allowed: a model file of degree " +
              std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +

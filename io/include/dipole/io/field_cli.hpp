@@ -41,12 +41,13 @@ inline std::vector<flag> field_flags(field_request& r) {
                     ", and the third the geodetic colatitude; the output is in the geodetic "
                     "north/east/down frame. WGS84: a = 6378137 m, 1/f = 298.257223563 (exact, "
                     "not the official program's rounded a^2, b^2)"),
-          choice_flag("--model", model_kind_names, r.model)
+          choice_flag("--model", field_model_names, r.model)
               .help(std::string("igrf: the full ") + igrf14.display_name +
                     " field; dipole: the epoch's centred dipole only (degree 1 of " +
                     igrf14.display_name + "); wmm: " + wmm2025.display_name + ", decimal_year in " +
-                    years_text(wmm2025)),
-          text_flag("--model-file", "a WMM .COF file or an IAGA IGRF table", r.model_file)
+                    years_text(wmm2025) + wmmhr_help(" (no --gradient)")),
+          text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
+                    r.model_file)
               .help("the model read from FILE at run time instead of a built-in one (not with "
                     "--model): any degree up to " +
                     std::to_string(sh_max_degree<double>) +
@@ -93,9 +94,12 @@ inline parse_outcome parse_field_args(int argc, const char* const* argv, field_r
 /// --max-degree and --gradient against a model read from a file: empty, or the reason. The
 /// gradient is offered where the file takes the built-in path (field_evaluator::fits_series:
 /// degree 13 or less and at most IGRF-14's number of epochs).
-inline std::string model_file_error(const field_request& r, const igrf_coefficient_set& set) {
+/// `source` names where the model came from: "--model-file", or "--model wmmhr" for the
+/// built-in set of a degree beyond the series.
+inline std::string model_file_error(const field_request& r, const igrf_coefficient_set& set,
+                                    const std::string& source = "--model-file") {
   if (r.gradient && !field_evaluator::fits_series(set))
-    return std::string("--gradient with --model-file of degree ") + std::to_string(set.max_degree) +
+    return "--gradient with " + source + " of degree " + std::to_string(set.max_degree) +
            " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
            "): allowed: a model file of degree " +
            std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +

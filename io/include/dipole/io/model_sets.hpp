@@ -10,6 +10,9 @@
 #include "dipole/io/named.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/wmm2025.hpp"
+#if defined(DIPOLE_HAS_WMMHR2025)
+#include "dipole/wmmhr2025.hpp"
+#endif
 
 namespace dipole::io {
 
@@ -19,20 +22,48 @@ struct named_model_set {
   const igrf_coefficient_set* set;
 };
 
-/// The sets the apps offer, in the order --help lists them.
-inline constexpr named_model_set model_sets[] = {{"igrf", &igrf14}, {"wmm", &wmm2025}};
+/// The sets the apps offer, in the order --help lists them (WMMHR2025 where built in: the
+/// CMake option DIPOLE_WMMHR).
+inline constexpr named_model_set model_sets[] = {{"igrf", &igrf14},
+                                                 {"wmm", &wmm2025},
+#if defined(DIPOLE_HAS_WMMHR2025)
+                                                 {"wmmhr", &wmmhr2025}
+#endif
+};
 
-/// The models the apps offer: IGRF-14, its epoch dipole (degree 1), WMM2025.
-enum class model_kind { igrf, dipole, wmm };
+/// Whether WMMHR2025 is built in (--model wmmhr).
+inline constexpr bool wmmhr_built_in =
+#if defined(DIPOLE_HAS_WMMHR2025)
+    true;
+#else
+    false;
+#endif
+
+/// The models the apps offer: IGRF-14, its epoch dipole (degree 1), WMM2025, and WMMHR2025
+/// where built in (a degree beyond the built-in series: the apps run it as a model file).
+enum class model_kind { igrf, dipole, wmm, wmmhr };
 
 /// The coefficient set a model synthesises (the dipole is IGRF-14's degree 1).
 inline const igrf_coefficient_set& set_of(model_kind model) noexcept {
+#if defined(DIPOLE_HAS_WMMHR2025)
+  if (model == model_kind::wmmhr) return wmmhr2025;
+#endif
   return model == model_kind::wmm ? wmm2025 : igrf14;
 }
 
-/// The model words, in dipole-field's --help order, with the model each names.
+/// The model words Python's field() takes, with the model each names (no wmmhr yet: its
+/// degree needs the run-time model path, which python/src/module.cpp does not take).
 inline constexpr named<model_kind> model_kind_names[] = {
     {"igrf", model_kind::igrf}, {"dipole", model_kind::dipole}, {"wmm", model_kind::wmm}};
+
+/// dipole-field's --model words, in --help order: model_kind_names and wmmhr where built in.
+inline constexpr named<model_kind> field_model_names[] = {{"igrf", model_kind::igrf},
+                                                          {"dipole", model_kind::dipole},
+                                                          {"wmm", model_kind::wmm},
+#if defined(DIPOLE_HAS_WMMHR2025)
+                                                          {"wmmhr", model_kind::wmmhr}
+#endif
+};
 
 /// Whether the model is a spherical-harmonic series (and so needs a series).
 inline bool uses_series(model_kind model) noexcept { return model != model_kind::dipole; }
@@ -45,6 +76,10 @@ inline std::string built_in_models_text() {
   return s;
 }
 
+/// What --model's help adds for wmmhr where it is built in (else nothing): "; wmmhr: WMMHR2025
+/// (degree 133), in [2025, 2030]" and `note`.
+inline std::string wmmhr_help(const std::string& note = "");
+
 /// "[first, last]" of a set's decimal years.
 inline std::string years_text(const igrf_coefficient_set& set) {
   const igrf_year_range y = allowed_years(set);
@@ -55,6 +90,16 @@ inline std::string years_text(const igrf_coefficient_set& set) {
 inline std::string degrees_text(const igrf_coefficient_set& set) {
   const igrf_degree_range d = allowed_degrees(set);
   return "[" + std::to_string(d.min_degree) + ", " + std::to_string(d.max_degree) + "]";
+}
+
+inline std::string wmmhr_help(const std::string& note) {
+#if defined(DIPOLE_HAS_WMMHR2025)
+  return std::string("; wmmhr: ") + wmmhr2025.display_name + " (degree " +
+         std::to_string(wmmhr2025.max_degree) + "), in " + years_text(wmmhr2025) + note;
+#else
+  (void)note;
+  return {};
+#endif
 }
 
 /// Every set's years, for a flag shared by the models: "igrf [1900, 2035], wmm [2025, 2030]".

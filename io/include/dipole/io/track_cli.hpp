@@ -60,13 +60,15 @@ inline bool track_model_file_fits(const igrf_coefficient_set& set) noexcept {
 
 /// --model-file against --model (given), then --max-degree and --rate against the model read
 /// from the file: empty, or the one-line reason naming the flag.
-inline std::string track_model_file_error(const track_request& r, const igrf_coefficient_set& set) {
+/// `source` names where the model came from: "--model-file", or "--model wmmhr".
+inline std::string track_model_file_error(const track_request& r, const igrf_coefficient_set& set,
+                                          const std::string& source = "--model-file") {
   if (r.max_degree) {
     std::string why = model_degree_error("--max-degree", *r.max_degree, set);
     if (!why.empty()) return why;
   }
   if (r.rate && !track_model_file_fits(set))
-    return std::string("--rate with --model-file of degree ") + std::to_string(set.max_degree) +
+    return "--rate with " + source + " of degree " + std::to_string(set.max_degree) +
            " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
            "): the rate needs the model's gradient; allowed: a model file of degree " +
            std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
@@ -102,12 +104,12 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                }),
        section("Model and frame",
                {
-                   choice_flag("--model", track_model_names, o.model)
+                   choice_flag("--model", track_cli_model_names, o.model)
                        .help(std::string("igrf: ") + dipole::igrf14.display_name +
                              "; dipole: " + dipole::igrf14.display_name +
                              "'s centred dipole of each sample's year; wmm: " +
                              dipole::wmm2025.display_name + ", samples in " +
-                             years_text(dipole::wmm2025)),
+                             years_text(dipole::wmm2025) + wmmhr_help(" (no --rate)")),
                    text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
                              o.model_file)
                        .help("the model read from FILE at run time instead of a built-in one "

@@ -46,9 +46,17 @@ inline constexpr named<dipole::state_frame> state_frame_names[] = {
     {"eme2000", dipole::state_frame::eme2000},
     {"teme", dipole::state_frame::teme},
     {"itrf", dipole::state_frame::itrf}};
-/// The --model words, in --help order.
+/// The model words Python's track() takes (no wmmhr yet: see model_kind_names).
 inline constexpr named<model_kind> track_model_names[] = {
     {"dipole", model_kind::dipole}, {"igrf", model_kind::igrf}, {"wmm", model_kind::wmm}};
+/// dipole-track's --model words, in --help order: track_model_names and wmmhr where built in.
+inline constexpr named<model_kind> track_cli_model_names[] = {{"dipole", model_kind::dipole},
+                                                              {"igrf", model_kind::igrf},
+                                                              {"wmm", model_kind::wmm},
+#if defined(DIPOLE_HAS_WMMHR2025)
+                                                              {"wmmhr", model_kind::wmmhr}
+#endif
+};
 
 /// The fields of a track_request, to name them in its errors.
 enum class track_field {
