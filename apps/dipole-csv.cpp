@@ -46,8 +46,8 @@ Columns: t_s (s), Hx_T, Hy_T, Hz_T (tesla), Hx0, Hy0, Hz0 (unit vector, dimensio
 other frames add the frame to each name (Hx_ECI_T ...); --rate adds dHx_dt_T_s ... (T/s).
 )";
   info.about += "\nBuilt-in models: " + dipole::io::built_in_models_text() +
-                "; any other from a coefficient file\n(--model-file: a WMM .COF, an IAGA IGRF "
-                "table or an SHC file).\n";
+                ";\nany other from a coefficient file (--model-file: a WMM .COF, an IAGA IGRF "
+                "table or an\nSHC file).\n";
   info.epilogue =
       R"(Examples:
   dipole-csv -o field.csv

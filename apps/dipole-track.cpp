@@ -96,9 +96,8 @@ dipole::io::app_info track_app_info() {
       "\n"
       "Built-in models: " +
       dipole::io::built_in_models_text() +
-      " and IGRF-14's epoch dipole (dipole);\n"
-      "any other from a coefficient file (--model-file: a WMM .COF, an IAGA IGRF table or an\n"
-      "SHC file).\n";
+      "\nand IGRF-14's epoch dipole (dipole); any other from a coefficient file (--model-file: a\n"
+      "WMM .COF, an IAGA IGRF table or an SHC file).\n";
   info.epilogue =
       "Exit status: 0 success; 1 a read or write error; 2 a bad option or bad input (one line\n"
       "on standard error naming the file and line, or the flag; no output file is written).\n"

@@ -20,6 +20,9 @@
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
+#ifndef DIPOLE_FIELD_EXE
+#error "DIPOLE_FIELD_EXE must name the dipole-field binary"
+#endif
 #ifndef DIPOLE_DATA_DIR
 #error "DIPOLE_DATA_DIR must name data/"
 #endif
@@ -195,3 +198,32 @@ TEST_CASE("trajectory_sh_model: B(T_k) + (t - T_k) dB/dt is the model folded at 
     }
   }
 }
+
+#if defined(DIPOLE_HAS_WMMHR2025)
+TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte",
+          "[model_file][tools]") {
+  const std::string hr = data + "/WMMHR2025.COF";
+  const std::string points = "2025.0,6371.2,10,0\n2027.5,6471.2,90,120\n2030,7000,170,240\n";
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"--sv", "--elements", "--geodetic"}, {"--max-degree", "20"}}) {
+    const process_result a = run_process(DIPOLE_FIELD_EXE, plus(extra, {"--model", "wmmhr"}), points);
+    const process_result b = run_process(DIPOLE_FIELD_EXE, plus(extra, {"--model-file", hr}), points);
+    REQUIRE(a.status == 0);
+    CHECK(a.out == b.out);
+  }
+  expect_same(DIPOLE_CSV_PATH, {"--samples", "50", "--model", "wmmhr", "--frame", "eci"},
+              {"--samples", "50", "--model-file", hr, "--frame", "eci"});
+  const std::vector<std::string> track = {"--tle", tle, "--start", "2026-01-01T00:00:00Z",
+                                          "--stop", "2026-01-01T00:05:00Z", "--frame", "gcrf"};
+  expect_same(DIPOLE_TRACK_EXE, plus(track, {"--model", "wmmhr"}), plus(track, {"--model-file", hr}));
+  expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--rate"},
+                 "--rate with --model wmmhr of degree 133");
+  expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--epoch", "2031"},
+                 "--epoch 2031: ");
+  expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
+                 {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--model", "wmmhr", "--rate"},
+                 "--rate with --model wmmhr of degree 133");
+  expect_refused(DIPOLE_FIELD_EXE, "dipole-field", {"--model", "wmmhr", "--gradient"},
+                 "--gradient with --model wmmhr of degree 133");
+}
+#endif

@@ -14,6 +14,9 @@
 #include "dipole/sh_model.hpp"
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#if defined(DIPOLE_HAS_WMMHR2025)
+#include "dipole/wmmhr2025.hpp"
+#endif
 
 #ifndef DIPOLE_DATA_DIR
 #error "DIPOLE_DATA_DIR must name data/"
@@ -292,3 +295,69 @@ TEST_CASE("an SHC file: each malformation is named with its line", "[sh_file]") 
   has(refusal(replace(small_shc, "  1  2  2  2  1\n     2020.0 2025.0\n", "  1  2  2  2  1\n")),
       "line 4: 4 times");
 }
+
+TEST_CASE("WMM2020.COF read at run time reproduces NOAA's published test values", "[sh_file]") {
+  // NOAA's rows (README-WMM-COEFS.txt of NOAA's WMM2020COF.zip, 12/10/2019; tests/data/
+  // PROVENANCE.md): decimal year, height above WGS84 [km], geodetic lat, lon [deg], X, Y, Z [nT],
+  // Xdot, Ydot, Zdot [nT/yr], each printed to 0.1.
+  struct row {
+    double year, h_km, lat, lon, X, Y, Z, dX, dY, dZ;
+  };
+  const row rows[] = {
+      {2020.0, 66, 14, 143, 34916.8, 70.2, 8114.9, 29.6, -41.4, -46.4},
+      {2020.0, 18, 0, 21, 29311.2, 536.0, -14589.0, -0.9, 51.2, 54.5},
+      {2020.5, 6, -36, -137, 23948.6, 8791.9, -32897.6, -21.6, -3.8, 65.4},
+      {2020.5, 63, 26, 81, 34737.7, 259.2, 30023.4, 5.9, 2.4, 128.2},
+  };
+  const sh_coefficient_table t = read_or_fail(DIPOLE_TEST_DATA_DIR "/wmm/WMM2020.COF");
+  CHECK(std::string(t.set().display_name) == "WMM2020");
+  for (const row& w : rows) {
+    const auto m = make_sh_model<double>(w.year, t.set());
+    REQUIRE(m.ok());
+    const double lat = deg_to_rad<double>(w.lat), lon = deg_to_rad<double>(w.lon);
+    const geocentric_point<double> p = geocentric_from_geodetic_trig<double>(
+        std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon), w.h_km * 1000.0);
+    const Matrix3<double> C =
+        dcm_NED_E_from_trig<double>(std::cos(lat), std::sin(lat), std::sin(lon), std::cos(lon));
+    const sh_field_and_rate<double> f = m.value.field_and_rate_E(p.r_E);
+    const Vector3<double> B = C * f.B_E * 1e9, dB = C * f.dB_dt_E * 1e9;
+    // Printed to 0.1 nT (nT/yr): half a printed unit, plus 1e-6 for our own rounding.
+    const double tol = 0.05 + 1e-6;
+    CHECK(std::fabs(B[0] - w.X) <= tol);
+    CHECK(std::fabs(B[1] - w.Y) <= tol);
+    CHECK(std::fabs(B[2] - w.Z) <= tol);
+    CHECK(std::fabs(dB[0] - w.dX) <= tol);
+    CHECK(std::fabs(dB[1] - w.dY) <= tol);
+    CHECK(std::fabs(dB[2] - w.dZ) <= tol);
+  }
+}
+
+#if defined(DIPOLE_HAS_WMMHR2025)
+TEST_CASE("the built-in wmmhr2025 is WMMHR2025.COF read at run time, entry by entry",
+          "[sh_file]") {
+  const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMMHR2025.COF");
+  const igrf_coefficient_set& got = t.set();
+  const igrf_coefficient_set& want = wmmhr2025;
+  CHECK(std::string(got.name) == want.name);
+  CHECK(std::string(got.display_name) == want.display_name);
+  CHECK(got.max_degree == want.max_degree);
+  REQUIRE(got.num_rows == want.num_rows);
+  CHECK(got.num_epochs == want.num_epochs);
+  CHECK(got.first_epoch_year == want.first_epoch_year);
+  CHECK(got.valid_until_year == want.valid_until_year);
+  CHECK(got.warn_after_year == want.warn_after_year);
+  CHECK(got.default_epoch_year == want.default_epoch_year);
+  CHECK(got.reference_radius_m == want.reference_radius_m);
+  int differing = 0;
+  for (int row = 0; row < want.num_rows; ++row) {
+    differing += got.kind[row] != want.kind[row] || got.degree[row] != want.degree[row] ||
+                 got.order[row] != want.order[row];
+    for (int c = 0; c < 2; ++c) differing += got.values_nT[2 * row + c] != want.values_nT[2 * row + c];
+  }
+  CHECK(differing == 0);
+  // Outside 2025.0-2030.0 refused, as WMM2025.
+  CHECK(make_sh_model<double>(2030.01, want).error.problem == igrf_problem::year_out_of_range);
+  CHECK(make_sh_model<double>(2024.99, want).error.problem == igrf_problem::year_out_of_range);
+  CHECK(make_sh_model<double>(2030.0, want).ok());
+}
+#endif
