@@ -51,5 +51,8 @@
 #include "dipole/vector_dipole.hpp"
 #include "dipole/version.hpp"
 #include "dipole/wmm2025.hpp"
+#if defined(DIPOLE_HAS_WMMHR2025)  // the CMake option DIPOLE_WMMHR
+#include "dipole/wmmhr2025.hpp"
+#endif
 
 int main() { return 0; }
