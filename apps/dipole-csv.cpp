@@ -175,7 +175,8 @@ int main(int argc, char** argv) {
   if (from_file) {
     if (wmmhr) {
       sh_table_result t = make_sh_coefficient_table(io::csv_model_set(opt));
-      if (!t.ok()) return io::usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
+      if (!t.ok())
+        return io::usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
       table = std::move(t.value);
     } else if (!io::read_sh_coefficient_file(opt.model_file, table, error)) {
       return io::usage_error(info, error);
@@ -202,12 +203,11 @@ int main(int argc, char** argv) {
   if (file_sh) {
     const igrf_status st = file_model.rebuild(epoch, max_degree, set);
     if (!st.ok())
-      return io::usage_error(info, "--model-file " + opt.model_file + ": " +
-                                       to_string(st.problem) + " at the epoch " +
-                                       io::shortest(epoch));
+      return io::usage_error(info, "--model-file " + opt.model_file + ": " + to_string(st.problem) +
+                                       " at the epoch " + io::shortest(epoch));
   } else if (use_igrf || opt.compare) {
-    const igrf_status st = igrf_d.rebuild(epoch, max_degree, set,
-                                          {false, opt.rate && use_igrf && !opt.compare});
+    const igrf_status st =
+        igrf_d.rebuild(epoch, max_degree, set, {false, opt.rate && use_igrf && !opt.compare});
     if (!st.ok()) {
       const igrf_year_range years = allowed_years(set);
       return io::usage_error(info, "--epoch " + io::shortest(epoch) + ": " + to_string(st.problem) +

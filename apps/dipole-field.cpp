@@ -125,7 +125,8 @@ int main(int argc, char** argv) {
     std::string why;
     if (opt.model_file.empty()) {
       dipole::sh_table_result t = dipole::make_sh_coefficient_table(set_of(model));
-      if (!t.ok()) return usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
+      if (!t.ok())
+        return usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
       *table = std::move(t.value);
     } else if (!read_sh_coefficient_file(opt.model_file, *table, why)) {
       return usage_error(info, why);

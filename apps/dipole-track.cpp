@@ -443,15 +443,16 @@ int write_output(const dipole::io::app_info& info, const track_request& opt, con
     const dipole::utc_split u = dipole::utc_from_tai(when.s, when.fraction);
     const dipole::sample_instant si = dipole::instant_from_utc(dipole::utc_julian_date(u), ctx.eo);
     const dipole::field_model_check check = igrf          ? igrf->check(si.decimal_year)
-                                            : wmm           ? wmm->check(si.decimal_year)
-                                            : file_series   ? file_series->check(si.decimal_year)
-                                            : file_sh       ? file_sh->check(si.decimal_year)
-                                                            : dipole_model.check(si.decimal_year);
+                                            : wmm         ? wmm->check(si.decimal_year)
+                                            : file_series ? file_series->check(si.decimal_year)
+                                            : file_sh     ? file_sh->check(si.decimal_year)
+                                                          : dipole_model.check(si.decimal_year);
     if (!si.ok() || !check.ok())
       return io::usage_error(info, path + ": the time " + text_of(when) + " (decimal year " +
                                        io::shortest(si.decimal_year) + ") is outside the " +
-                                       model_name + " model's validity, " + io::shortest(check.valid_from_year) +
-                                       " to " + io::shortest(check.valid_until_year));
+                                       model_name + " model's validity, " +
+                                       io::shortest(check.valid_from_year) + " to " +
+                                       io::shortest(check.valid_until_year));
   }
 
   if (!ctx.notes.empty()) std::fputs(ctx.notes.c_str(), stderr);
@@ -703,16 +704,16 @@ int main(int argc, char** argv) {
     } else if (!io::read_sh_coefficient_file(opt.model_file, model_table, why)) {
       return io::usage_error(info, why);
     }
-    if (const std::string e = io::track_model_file_error(
-            opt, model_table.set(), wmmhr ? "--model wmmhr" : "--model-file");
+    if (const std::string e = io::track_model_file_error(opt, model_table.set(),
+                                                         wmmhr ? "--model wmmhr" : "--model-file");
         !e.empty())
       return io::usage_error(info, e);
   }
   const bool from_table = !opt.model_file.empty() || wmmhr;
   const int max_degree =
-      !from_table ? io::track_max_degree(opt)
-      : opt.max_degree       ? *opt.max_degree
-                             : std::min(model_table.set().max_degree, dipole::sh_max_degree<double>);
+      !from_table      ? io::track_max_degree(opt)
+      : opt.max_degree ? *opt.max_degree
+                       : std::min(model_table.set().max_degree, dipole::sh_max_degree<double>);
   if (tle_opt.all) return run_gp_all(info, opt, times, tle_opt, max_degree, model_table);
 
   ephemeris eph;
@@ -857,6 +858,5 @@ int main(int argc, char** argv) {
   // The last sample after the built-in leap-second table's expiry: a warning (times increase).
   ctx.notes += leap_expiry_note(instant_at(eph, plan.time(eph, plan.count - 1)));
 
-  return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree,
-                      model_table);
+  return write_output(info, opt, ctx, header, {0, plan.count - 1}, path, max_degree, model_table);
 }

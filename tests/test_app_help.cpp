@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "dipole/sh_model.hpp"
 #include "dipole/io/csv_cli.hpp"
+#include "dipole/sh_model.hpp"
 #include "support/catch.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
@@ -246,9 +246,10 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
                   " <= X <= " + dipole::io::shortest(double(dipole::igrf14.valid_until_year))) !=
         std::string::npos);
   // Up to the run-time model's limit (a model file), each built-in set's own range named.
-  CHECK(help.find("1 <= N <= " + std::to_string(dipole::sh_max_degree<double>) + " (degree; igrf [1, " +
-                  std::to_string(dipole::igrf14.max_degree) + "], wmm [1, " +
-                  std::to_string(dipole::wmm2025.max_degree) + "]") != std::string::npos);
+  CHECK(help.find("1 <= N <= " + std::to_string(dipole::sh_max_degree<double>) +
+                  " (degree; igrf [1, " + std::to_string(dipole::igrf14.max_degree) +
+                  "], wmm [1, " + std::to_string(dipole::wmm2025.max_degree) + "]") !=
+        std::string::npos);
   CHECK(help.find(", a model file [1, its degree])") != std::string::npos);
   CHECK(help.find("wmm [" + std::to_string(dipole::wmm2025.first_epoch_year) + ", " +
                   dipole::io::shortest(double(dipole::wmm2025.valid_until_year)) + "]") !=

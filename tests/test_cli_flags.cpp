@@ -555,7 +555,7 @@ TEST_CASE("every flag in --help has its test here or in test_compare_columns.cpp
                                         "--compare",
                                         "--compare-series",
                                         "--compare-model",  // test_wmm_apps.cpp
-                                        "--model-file",  // test_model_file_tools.cpp
+                                        "--model-file",     // test_model_file_tools.cpp
                                         "--dt",
                                         "--samples",
                                         "--t0",

@@ -90,8 +90,8 @@ TEST_CASE("dipole-csv --model-file of a built-in set's file is the built-in mode
 
 TEST_CASE("dipole-track --model-file of a built-in set's file is the built-in model, byte for byte",
           "[model_file][tools]") {
-  const std::vector<std::string> base = {"--tle", tle, "--start", "2026-01-01T00:00:00Z",
-                                         "--stop", "2026-01-01T00:30:00Z"};
+  const std::vector<std::string> base = {
+      "--tle", tle, "--start", "2026-01-01T00:00:00Z", "--stop", "2026-01-01T00:30:00Z"};
   for (const std::vector<std::string>& extra : {std::vector<std::string>{},
                                                 {"--frame", "ned", "--rate"},
                                                 {"--frame", "gcrf", "--max-degree", "3"}}) {
@@ -105,23 +105,23 @@ TEST_CASE("dipole-track --model-file of a built-in set's file is the built-in mo
 TEST_CASE("dipole-csv and dipole-track --model-file of degree 133 run and refuse the rate",
           "[model_file][tools]") {
   const std::string hr = data + "/WMMHR2025.COF";
-  const process_result c = run_process(DIPOLE_CSV_PATH, {"--samples", "20", "--model-file", hr}, "");
+  const process_result c =
+      run_process(DIPOLE_CSV_PATH, {"--samples", "20", "--model-file", hr}, "");
   INFO(c.err);
   CHECK(c.status == 0);
-  const process_result t = run_process(
-      DIPOLE_TRACK_EXE,
-      {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--stop", "2026-01-01T00:05:00Z",
-       "--model-file", hr, "--frame", "ned"},
-      "");
+  const process_result t =
+      run_process(DIPOLE_TRACK_EXE,
+                  {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--stop",
+                   "2026-01-01T00:05:00Z", "--model-file", hr, "--frame", "ned"},
+                  "");
   INFO(t.err);
   CHECK(t.status == 0);
   CHECK(t.out.find("nan") == std::string::npos);
   // The field differs from WMM2025's (the crustal field), by less than 1 % in LEO.
-  const process_result w = run_process(
-      DIPOLE_TRACK_EXE,
-      {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--stop", "2026-01-01T00:05:00Z",
-       "--model", "wmm", "--frame", "ned"},
-      "");
+  const process_result w = run_process(DIPOLE_TRACK_EXE,
+                                       {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--stop",
+                                        "2026-01-01T00:05:00Z", "--model", "wmm", "--frame", "ned"},
+                                       "");
   CHECK(w.status == 0);
   CHECK(w.out != t.out);
 
@@ -152,9 +152,9 @@ TEST_CASE("dipole-csv and dipole-track --model-file of degree 133 run and refuse
   expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
                  plus(track, {"--model-file", hr, "--model", "wmm"}),
                  "--model-file and --model: allowed: one of them");
-  expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
-                 plus(track, {"--model-file", hr, "--max-degree", "134"}),
-                 "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");
+  expect_refused(
+      DIPOLE_TRACK_EXE, "dipole-track", plus(track, {"--model-file", hr, "--max-degree", "134"}),
+      "--max-degree 134: max_degree must be in [1, the set's degree]; allowed: [1, 133]");
   expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
                  {"--tle", tle, "--start", "2031-01-01T00:00:00Z", "--model-file", hr},
                  "is outside the " + hr + " model's validity, 2025 to 2030");
@@ -206,16 +206,20 @@ TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte
   const std::string points = "2025.0,6371.2,10,0\n2027.5,6471.2,90,120\n2030,7000,170,240\n";
   for (const std::vector<std::string>& extra :
        {std::vector<std::string>{}, {"--sv", "--elements", "--geodetic"}, {"--max-degree", "20"}}) {
-    const process_result a = run_process(DIPOLE_FIELD_EXE, plus(extra, {"--model", "wmmhr"}), points);
-    const process_result b = run_process(DIPOLE_FIELD_EXE, plus(extra, {"--model-file", hr}), points);
+    const process_result a =
+        run_process(DIPOLE_FIELD_EXE, plus(extra, {"--model", "wmmhr"}), points);
+    const process_result b =
+        run_process(DIPOLE_FIELD_EXE, plus(extra, {"--model-file", hr}), points);
     REQUIRE(a.status == 0);
     CHECK(a.out == b.out);
   }
   expect_same(DIPOLE_CSV_PATH, {"--samples", "50", "--model", "wmmhr", "--frame", "eci"},
               {"--samples", "50", "--model-file", hr, "--frame", "eci"});
-  const std::vector<std::string> track = {"--tle", tle, "--start", "2026-01-01T00:00:00Z",
-                                          "--stop", "2026-01-01T00:05:00Z", "--frame", "gcrf"};
-  expect_same(DIPOLE_TRACK_EXE, plus(track, {"--model", "wmmhr"}), plus(track, {"--model-file", hr}));
+  const std::vector<std::string> track = {
+      "--tle",   tle,   "--start", "2026-01-01T00:00:00Z", "--stop", "2026-01-01T00:05:00Z",
+      "--frame", "gcrf"};
+  expect_same(DIPOLE_TRACK_EXE, plus(track, {"--model", "wmmhr"}),
+              plus(track, {"--model-file", hr}));
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--rate"},
                  "--rate with --model wmmhr of degree 133");
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--epoch", "2031"},

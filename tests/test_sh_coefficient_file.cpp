@@ -280,8 +280,10 @@ TEST_CASE("an SHC file: each malformation is named with its line", "[sh_file]") 
       "no h coefficient for n 2, m 2");
   has(refusal(replace(small_shc, "  2  1 ", "  2  0 ")), "line 9: n 2, m 0 a second time");
   has(refusal(replace(small_shc, "  2 -1 ", "  1 -1 ")), "line 10: n 1, m -1 a second time");
-  has(refusal(replace(small_shc, "  2 -2 ", "  3 -2 ")), "line 12: degree n '3'; allowed: 1 to N_max = 2");
-  has(refusal(replace(small_shc, "-1450.7", "-1450.7x")), "line 6: column 3 '-1450.7x' is not a number");
+  has(refusal(replace(small_shc, "  2 -2 ", "  3 -2 ")),
+      "line 12: degree n '3'; allowed: 1 to N_max = 2");
+  has(refusal(replace(small_shc, "-1450.7", "-1450.7x")),
+      "line 6: column 3 '-1450.7x' is not a number");
   has(refusal(replace(small_shc, "  2  2   1677.0", "  2  3   1677.0")), "line 11: order m '3'");
   has(refusal(replace(small_shc, "  1 -1 ", "  1 -0 ")), "line 7: order m '-0'");
   has(refusal(replace(small_shc, " -2556.0\n", "\n")), "line 8: 3 fields; allowed: 4");
@@ -289,7 +291,8 @@ TEST_CASE("an SHC file: each malformation is named with its line", "[sh_file]") 
       "the highest degree is 2; allowed: N_max = 3");
   has(refusal(replace(small_shc, "  1  2  2  2  1", "  2  2  2  2  1")), "line 3: N_min 2");
   has(refusal(replace(small_shc, "  1  2  2  2  1", "  1  2  2  6  1")), "line 3: spline order 6");
-  has(refusal(replace(small_shc, "2020.0 2025.0", "2020.0")), "line 4: 1 times; allowed: N_times = 2");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2020.0")),
+      "line 4: 1 times; allowed: N_times = 2");
   has(refusal(replace(small_shc, "2020.0 2025.0", "2020.5 2025.0")), "line 4: time '2020.5'");
   has(refusal(replace(small_shc, "2020.0 2025.0", "2025.0 2020.0")), "breaks the spacing");
   has(refusal(replace(small_shc, "  1  2  2  2  1\n     2020.0 2025.0\n", "  1  2  2  2  1\n")),
@@ -333,8 +336,7 @@ TEST_CASE("WMM2020.COF read at run time reproduces NOAA's published test values"
 }
 
 #if defined(DIPOLE_HAS_WMMHR2025)
-TEST_CASE("the built-in wmmhr2025 is WMMHR2025.COF read at run time, entry by entry",
-          "[sh_file]") {
+TEST_CASE("the built-in wmmhr2025 is WMMHR2025.COF read at run time, entry by entry", "[sh_file]") {
   const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMMHR2025.COF");
   const igrf_coefficient_set& got = t.set();
   const igrf_coefficient_set& want = wmmhr2025;
@@ -352,7 +354,8 @@ TEST_CASE("the built-in wmmhr2025 is WMMHR2025.COF read at run time, entry by en
   for (int row = 0; row < want.num_rows; ++row) {
     differing += got.kind[row] != want.kind[row] || got.degree[row] != want.degree[row] ||
                  got.order[row] != want.order[row];
-    for (int c = 0; c < 2; ++c) differing += got.values_nT[2 * row + c] != want.values_nT[2 * row + c];
+    for (int c = 0; c < 2; ++c)
+      differing += got.values_nT[2 * row + c] != want.values_nT[2 * row + c];
   }
   CHECK(differing == 0);
   // Outside 2025.0-2030.0 refused, as WMM2025.

@@ -179,9 +179,9 @@ class trajectory_series_model : public trajectory_igrf_model<S> {
 
   field_model_check check(double decimal_year) const noexcept {
     const igrf_coefficient_set& set = series_->set();
-    return {check_igrf_request(static_cast<long double>(decimal_year), series_->max_degree(), set)
-                .ok(),
-            set.first_year(), set.valid_until_year};
+    return {
+        check_igrf_request(static_cast<long double>(decimal_year), series_->max_degree(), set).ok(),
+        set.first_year(), set.valid_until_year};
   }
   const char* name() const noexcept { return series_->set().name; }
 
@@ -207,10 +207,10 @@ class trajectory_sh_model {
       : epochs_(epochs), set_(&set) {}
 
   field_model_check check(double decimal_year) const noexcept {
-    return {check_igrf_request(static_cast<long double>(decimal_year), epochs_[0].max_degree(),
-                               *set_)
-                .ok(),
-            set_->first_year(), set_->valid_until_year};
+    return {
+        check_igrf_request(static_cast<long double>(decimal_year), epochs_[0].max_degree(), *set_)
+            .ok(),
+        set_->first_year(), set_->valid_until_year};
   }
   const char* name() const noexcept { return set_->name; }
 

@@ -12,7 +12,8 @@
 // sh_max_degree<float>).
 
 #if !defined(DIPOLE_HAS_WMMHR2025)
-#error "dipole: WMMHR2025 is not built in (CMake option DIPOLE_WMMHR=OFF); read data/WMMHR2025.COF at run time instead (dipole/io/sh_coefficient_file.hpp)"
+#error \
+    "dipole: WMMHR2025 is not built in (CMake option DIPOLE_WMMHR=OFF); read data/WMMHR2025.COF at run time instead (dipole/io/sh_coefficient_file.hpp)"
 #endif
 
 #include "dipole/detail/wmmhr2025_coefficients.hpp"

@@ -253,9 +253,9 @@ inline std::string csv_model_file_error(const csv_request& r, const igrf_coeffic
   for (const auto& [on, flag] : {std::pair<bool, const char*>{r.rate, "--rate"},
                                  std::pair<bool, const char*>{r.compare, "--compare"}})
     if (on)
-      return std::string(flag) + " with " + source + " of degree " + std::to_string(set.max_degree) +
-             " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
-             "): allowed: a model file of degree " +
+      return std::string(flag) + " with " + source + " of degree " +
+             std::to_string(set.max_degree) + " and " + std::to_string(set.num_epochs) +
+             " epochs (" + set.display_name + "): allowed: a model file of degree " +
              std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
              std::to_string(igrf14.num_epochs) + " epochs";
   return {};

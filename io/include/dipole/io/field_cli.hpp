@@ -99,8 +99,8 @@ inline parse_outcome parse_field_args(int argc, const char* const* argv, field_r
 inline std::string model_file_error(const field_request& r, const igrf_coefficient_set& set,
                                     const std::string& source = "--model-file") {
   if (r.gradient && !field_evaluator::fits_series(set))
-    return "--gradient with " + source + " of degree " + std::to_string(set.max_degree) +
-           " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
+    return "--gradient with " + source + " of degree " + std::to_string(set.max_degree) + " and " +
+           std::to_string(set.num_epochs) + " epochs (" + set.display_name +
            "): allowed: a model file of degree " +
            std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
            std::to_string(igrf14.num_epochs) + " epochs";

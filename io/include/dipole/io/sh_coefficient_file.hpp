@@ -452,8 +452,8 @@ inline bool read_igrf_table_text(std::string_view text, const std::string& file,
 /// Valid from the first time to the last (no extrapolation: IGRF's SHC files carry the
 /// predicted epoch as their last time), or to the header's validity end if it is later than
 /// the last time; the rate after the last time is the last segment's slope (0 for one time).
-inline bool read_shc_text(std::string_view text, const std::string& file,
-                          sh_coefficient_table& out, std::string& why) {
+inline bool read_shc_text(std::string_view text, const std::string& file, sh_coefficient_table& out,
+                          std::string& why) {
   namespace d = sh_file_detail;
   const std::vector<std::string_view> lines = d::lines_of(text);
   std::string display;
@@ -471,8 +471,9 @@ inline bool read_shc_text(std::string_view text, const std::string& file,
     }
   }
   if (k == lines.size()) {
-    why = file + ": no header line; allowed: `N_min N_max N_times spline_order N_step` after "
-                 "the comments";
+    why = file +
+          ": no header line; allowed: `N_min N_max N_times spline_order N_step` after "
+          "the comments";
     return false;
   }
   if (display.empty()) {  // the file's own name, without directories and extension
@@ -528,8 +529,8 @@ inline bool read_shc_text(std::string_view text, const std::string& file,
   const int times_line = static_cast<int>(k) + 1;
   const auto tf = d::split(lines[k]);
   if (static_cast<int>(tf.size()) != n_times) {
-    why = d::at(file, times_line) + std::to_string(tf.size()) + " times; allowed: N_times = " +
-          std::to_string(n_times);
+    why = d::at(file, times_line) + std::to_string(tf.size()) +
+          " times; allowed: N_times = " + std::to_string(n_times);
     return false;
   }
   std::vector<int> years;
@@ -559,20 +560,21 @@ inline bool read_shc_text(std::string_view text, const std::string& file,
     if (d::blank(lines[k])) continue;
     const auto f = d::split(lines[k]);
     if (static_cast<int>(f.size()) != 2 + n_times) {
-      why = d::at(file, line) + std::to_string(f.size()) + " fields; allowed: " +
-            std::to_string(2 + n_times) + " (`n m`, then a value per time)";
+      why = d::at(file, line) + std::to_string(f.size()) +
+            " fields; allowed: " + std::to_string(2 + n_times) + " (`n m`, then a value per time)";
       return false;
     }
     int n = 0, m = 0;
     if (!d::small_integer(f[0], n) || n < 1 || n > n_max) {
-      why = d::at(file, line) + "degree n '" + printable(f[0]) + "'; allowed: 1 to N_max = " +
-            std::to_string(n_max);
+      why = d::at(file, line) + "degree n '" + printable(f[0]) +
+            "'; allowed: 1 to N_max = " + std::to_string(n_max);
       return false;
     }
     const bool is_h = !f[1].empty() && f[1][0] == '-';
     if (!d::small_integer(is_h ? f[1].substr(1) : f[1], m) || m > n || (is_h && m == 0)) {
-      why = d::at(file, line) + "order m '" + printable(f[1]) + "'; allowed: -n to n = " +
-            std::to_string(n) + " (m < 0: the h coefficient of order |m|)";
+      why = d::at(file, line) + "order m '" + printable(f[1]) +
+            "'; allowed: -n to n = " + std::to_string(n) +
+            " (m < 0: the h coefficient of order |m|)";
       return false;
     }
     const char kind = is_h ? 'h' : 'g';
@@ -598,9 +600,9 @@ inline bool read_shc_text(std::string_view text, const std::string& file,
     }
     // The rate after the last time: the last segment's slope (none for one time).
     const std::size_t last = r.values.size() - 1;
-    r.values.push_back(n_times > 1 ? (r.values[last] - r.values[last - 1]) /
-                                         static_cast<long double>(step)
-                                   : 0.0L);
+    r.values.push_back(n_times > 1
+                           ? (r.values[last] - r.values[last - 1]) / static_cast<long double>(step)
+                           : 0.0L);
     r.kind.push_back(kind);
     r.degree.push_back(static_cast<unsigned char>(n));
     r.order.push_back(static_cast<unsigned char>(m));

@@ -168,8 +168,8 @@ inline std::string input_options_error(const std::vector<std::string>& given) {
     if (was_given(given, name) && !was_given(given, "--all"))
       return std::string(name) + " applies to --all; allowed: with --gp FILE --all";
   if (was_given(given, "--states-only"))
-    for (const char* name : {"--model", "--model-file", "--max-degree", "--frame", "--rate", "--dut1",
-                             "--xp-arcsec", "--yp-arcsec", "--eop"})
+    for (const char* name : {"--model", "--model-file", "--max-degree", "--frame", "--rate",
+                             "--dut1", "--xp-arcsec", "--yp-arcsec", "--eop"})
       if (was_given(given, name))
         return std::string(name) +
                " applies to the field; --states-only writes TEME states only; allowed: without it";

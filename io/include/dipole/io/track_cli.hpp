@@ -68,8 +68,8 @@ inline std::string track_model_file_error(const track_request& r, const igrf_coe
     if (!why.empty()) return why;
   }
   if (r.rate && !track_model_file_fits(set))
-    return "--rate with " + source + " of degree " + std::to_string(set.max_degree) +
-           " and " + std::to_string(set.num_epochs) + " epochs (" + set.display_name +
+    return "--rate with " + source + " of degree " + std::to_string(set.max_degree) + " and " +
+           std::to_string(set.num_epochs) + " epochs (" + set.display_name +
            "): the rate needs the model's gradient; allowed: a model file of degree " +
            std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
            std::to_string(igrf14.num_epochs) + " epochs";
