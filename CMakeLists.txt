@@ -42,27 +42,29 @@ target_include_directories(dipole INTERFACE
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 
 # WMMHR2025 (degree 133) as a built-in set, dipole::wmmhr2025 (dipole/wmmhr2025.hpp) and the
-# apps' --model wmmhr. On by default: the apps then offer the model the U.S./U.K. defence
-# standard recommends with no file to find. Its table is 17955 rows (812 KB of generated source,
+# apps' --model wmmhr. On for the top-level build (docs/style.md, point 1): the apps then offer
+# the model the U.S./U.K. defence standard recommends with no file to find; off for a project
+# that adds this one as a guest (the Python module among them), which pays for it only if it asks. Its table is 17955 rows (812 KB of generated source,
 # 575 KB of long double values in a program that uses it); off leaves it out of the sources
 # (a program can still read data/WMMHR2025.COF at run time, --model-file). The header is
 # generated from data/WMMHR2025.COF at configure time into this build's tree (too large to keep
-# in the sources), as gen_wmm_header.cmake makes WMM2025's.
-option(DIPOLE_WMMHR "Build WMMHR2025 (degree 133) in as the named set wmmhr" ON)
+# in the sources) by cmake/dipoleGenWmmhrHeader.cmake, as scripts/gen_wmm_header.cmake makes
+# WMM2025's.
+option(DIPOLE_WMMHR "Build WMMHR2025 (degree 133) in as the named set wmmhr" ${PROJECT_IS_TOP_LEVEL})
 if(DIPOLE_WMMHR)
   set(_dipole_generated "${PROJECT_BINARY_DIR}/generated/include")
   file(MAKE_DIRECTORY "${_dipole_generated}/dipole/detail")
   execute_process(
     COMMAND "${CMAKE_COMMAND}" "-DIN=${CMAKE_CURRENT_SOURCE_DIR}/data/WMMHR2025.COF"
             "-DOUT=${_dipole_generated}/dipole/detail/wmmhr2025_coefficients.hpp"
-            -P "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_wmmhr_header.cmake"
+            -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dipoleGenWmmhrHeader.cmake"
     RESULT_VARIABLE _dipole_wmmhr_rc)
   if(NOT _dipole_wmmhr_rc EQUAL 0)
     message(FATAL_ERROR "generating the WMMHR2025 header failed (DIPOLE_WMMHR=OFF leaves it out)")
   endif()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
                "${CMAKE_CURRENT_SOURCE_DIR}/data/WMMHR2025.COF"
-               "${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen_wmmhr_header.cmake")
+               "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dipoleGenWmmhrHeader.cmake")
   target_include_directories(dipole INTERFACE "$<BUILD_INTERFACE:${_dipole_generated}>")
   target_compile_definitions(dipole INTERFACE DIPOLE_HAS_WMMHR2025=1)
 endif()

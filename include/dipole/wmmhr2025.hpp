@@ -2,7 +2,7 @@
 // The high-resolution World Magnetic Model 2025 (WMMHR2025, NOAA NCEI and BGS) as a coefficient
 // set for the run-time synthesis (dipole/sh_model.hpp): WMM2025's time rule and span, degree
 // 133 (the core field and its secular variation to degree 15, the crustal field to 133, static).
-// Built in by the CMake option DIPOLE_WMMHR (on by default), whose configure step generates
+// Built in by the CMake option DIPOLE_WMMHR (on in a top-level build), whose configure step generates
 // dipole/detail/wmmhr2025_coefficients.hpp from data/WMMHR2025.COF and defines
 // DIPOLE_HAS_WMMHR2025. Its table: 17955 rows of a value and an SV, 575 KB in long double; a
 // model made from it (sh_model<double>, degree 133) holds about 1.2 MB.

@@ -2,7 +2,7 @@
 # dipole/detail/wmmhr2025_coefficients.hpp, which the build writes into its own tree when the
 # CMake option DIPOLE_WMMHR is on (CMakeLists.txt; too large to keep in the sources: 17955 rows).
 #
-#   cmake -DIN=data/WMMHR2025.COF -DOUT=<header> -P scripts/gen_wmmhr_header.cmake
+#   cmake -DIN=data/WMMHR2025.COF -DOUT=<header> -P cmake/dipoleGenWmmhrHeader.cmake
 #
 # As gen_wmm_header.cmake does for WMM2025: the numbers are copied as text (each becomes a long
 # double literal), so nothing is rounded here; the rows are laid out as the IGRF table's (g and
@@ -14,7 +14,7 @@
 cmake_minimum_required(VERSION 3.21)
 
 if(NOT DEFINED IN OR NOT DEFINED OUT)
-  message(FATAL_ERROR "usage: cmake -DIN=<WMMHR2025.COF> -DOUT=<header> -P gen_wmmhr_header.cmake")
+  message(FATAL_ERROR "usage: cmake -DIN=<WMMHR2025.COF> -DOUT=<header> -P dipoleGenWmmhrHeader.cmake")
 endif()
 
 set(_max_degree 133)
@@ -92,7 +92,7 @@ endforeach()
 
 set(_tmp "${OUT}.tmp")
 file(WRITE "${_tmp}" "#pragma once
-// GENERATED from data/WMMHR2025.COF by scripts/gen_wmmhr_header.cmake at configure time (CMake
+// GENERATED from data/WMMHR2025.COF by cmake/dipoleGenWmmhrHeader.cmake at configure time (CMake
 // option DIPOLE_WMMHR): do not edit.
 //
 // The high-resolution World Magnetic Model 2025 (WMMHR2025, NOAA NCEI and BGS, release of
