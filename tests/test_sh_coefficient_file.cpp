@@ -14,6 +14,9 @@
 #include "dipole/sh_model.hpp"
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#if defined(DIPOLE_HAS_WMMHR2025)
+#include "dipole/wmmhr2025.hpp"
+#endif
 
 #ifndef DIPOLE_DATA_DIR
 #error "DIPOLE_DATA_DIR must name data/"
@@ -116,7 +119,7 @@ TEST_CASE("igrf14coeffs.txt read at run time is igrf14 to the bit", "[sh_file]")
 
 TEST_CASE("WMM2025.COF read at run time is wmm2025 to the bit", "[sh_file]") {
   const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMM2025.COF");
-  CHECK(std::string(t.set().display_name) == "WMM-2025");
+  CHECK(std::string(t.set().display_name) == "WMM2025");
   check_same_set(t.set(), wmm2025, {2025.0, 2027.5, 2030.0});
   // Outside 2025.0-2030.0 the model refuses, as wmm2025 does.
   CHECK(make_sh_model<double>(2030.01, t.set()).error.problem == igrf_problem::year_out_of_range);
@@ -196,3 +199,168 @@ TEST_CASE("an IGRF table: each malformation is named with its line", "[sh_file]"
   has(refusal(replace(small_igrf, "g/h n m", "g/h x m")), "line 3: epoch line");
   has(refusal(replace(small_igrf, "g/h n m 2020.0 2025.0 2025-30\n", "")), "line 3: 'g  1  0");
 }
+
+namespace {
+const std::string small_shc =
+    "# 14th Generation International Geomagnetic Reference Field\n"
+    "# a comment\n"
+    "  1  2  2  2  1\n"
+    "     2020.0 2025.0\n"
+    "  1  0 -29404.8 -29350.0\n"
+    "  1  1  -1450.7  -1410.3\n"
+    "  1 -1   4652.9   4545.5\n"
+    "  2  0  -2500.0  -2556.0\n"
+    "  2  1   2982.0   2951.0\n"
+    "  2 -1  -2991.6  -3133.6\n"
+    "  2  2   1677.0   1649.3\n"
+    "  2 -2   -734.6   -815.1\n";
+}  // namespace
+
+TEST_CASE("an SHC rendering of IGRF-14 read at run time is igrf14's model to the bit",
+          "[sh_file]") {
+  // tests/data/igrf14.shc (gen_igrf14_shc.py): the table's epochs and the predicted 2030.0.
+  const sh_coefficient_table t = read_or_fail(DIPOLE_TEST_DATA_DIR "/igrf14.shc");
+  const igrf_coefficient_set& s = t.set();
+  CHECK(std::string(s.display_name) == "IGRF-14");
+  CHECK(s.max_degree == 13);
+  CHECK(s.num_epochs == 27);
+  CHECK(s.valid_until_year == 2030.0);  // no extrapolation past the last time
+  std::mt19937_64 rng(27);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // On the table's epochs and between them: the same interpolated numbers, the same bits.
+  for (const double year : {1900.0, 1903.2, 1947.3, 2000.0, 2020.5, 2024.999, 2025.0}) {
+    const auto compiled = make_igrf_model<double>(year, igrf14);
+    const auto run_time = make_sh_model<double>(year, s);
+    REQUIRE(compiled.ok());
+    REQUIRE(run_time.ok());
+    for (int i = 0; i < 40; ++i) {
+      const Vector3<double> r(6.4e6 * u(rng), 6.4e6 * u(rng), 6.4e6 * u(rng));
+      const Vector3<double> a = compiled.value.field_E(r), b = run_time.value.field_E(r);
+      CHECK(a[0] == b[0]);  // bit for bit
+      CHECK(a[1] == b[1]);
+      CHECK(a[2] == b[2]);
+    }
+  }
+  // 2025-2030: the SHC's segment to its 2030 column against igrf14's SV extrapolation, the same
+  // line through different roundings: g(t) within a few ulps of 3e4 nT (1e-11 nT), so the field
+  // within 32 eps |B| of each synthesis (igrf_model's bound) twice, plus 1e-20 T.
+  for (const double year : {2026.5, 2030.0}) {
+    const auto compiled = make_igrf_model<double>(year, igrf14);
+    const auto run_time = make_sh_model<double>(year, s);
+    REQUIRE(run_time.ok());
+    for (int i = 0; i < 20; ++i) {
+      const Vector3<double> r(6.4e6 * u(rng), 6.4e6 * u(rng), 6.4e6 * u(rng));
+      const Vector3<double> a = compiled.value.field_E(r), b = run_time.value.field_E(r);
+      CHECK((a - b).norm() <= 64 * 2.2e-16 * a.norm() + 1e-20);
+    }
+  }
+  CHECK(make_sh_model<double>(2030.01, s).error.problem == igrf_problem::year_out_of_range);
+}
+
+TEST_CASE("an SHC file: each malformation is named with its line", "[sh_file]") {
+  REQUIRE(refusal(small_shc).empty());
+  sh_coefficient_table t;
+  std::string why;
+  REQUIRE(io::read_sh_coefficient_text(small_shc, "m.cof", t, why));
+  CHECK(t.set().num_epochs == 2);
+  CHECK(t.set().first_epoch_year == 2020);
+  CHECK(t.set().epoch_step_years == 5);
+  CHECK(t.set().valid_until_year == 2025.0);
+  // h_1^1 (m = -1) at 2025: the value of its row; its rate the last segment's slope.
+  const auto m = make_sh_model<double>(2025.0, t.set());
+  REQUIRE(m.ok());
+  // nT -> T once in long double then to double: within an ulp (~1e-21 T) of the decimal.
+  CHECK(std::fabs(m.value.h_T(1, 1) - 4545.5e-9) <= 2e-21);
+  CHECK(std::fabs(m.value.g_T(2, 2) - 1649.3e-9) <= 2e-21);
+  const auto has = [](const std::string& w, const std::string& what) {
+    INFO(w);
+    CHECK(w.find(what) != std::string::npos);
+  };
+  has(refusal(replace(small_shc, "  2 -2   -734.6   -815.1\n", "")),
+      "no h coefficient for n 2, m 2");
+  has(refusal(replace(small_shc, "  2  1 ", "  2  0 ")), "line 9: n 2, m 0 a second time");
+  has(refusal(replace(small_shc, "  2 -1 ", "  1 -1 ")), "line 10: n 1, m -1 a second time");
+  has(refusal(replace(small_shc, "  2 -2 ", "  3 -2 ")),
+      "line 12: degree n '3'; allowed: 1 to N_max = 2");
+  has(refusal(replace(small_shc, "-1450.7", "-1450.7x")),
+      "line 6: column 3 '-1450.7x' is not a number");
+  has(refusal(replace(small_shc, "  2  2   1677.0", "  2  3   1677.0")), "line 11: order m '3'");
+  has(refusal(replace(small_shc, "  1 -1 ", "  1 -0 ")), "line 7: order m '-0'");
+  has(refusal(replace(small_shc, " -2556.0\n", "\n")), "line 8: 3 fields; allowed: 4");
+  has(refusal(replace(small_shc, "  1  2  2  2  1", "  1  3  2  2  1")),
+      "the highest degree is 2; allowed: N_max = 3");
+  has(refusal(replace(small_shc, "  1  2  2  2  1", "  2  2  2  2  1")), "line 3: N_min 2");
+  has(refusal(replace(small_shc, "  1  2  2  2  1", "  1  2  2  6  1")), "line 3: spline order 6");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2020.0")),
+      "line 4: 1 times; allowed: N_times = 2");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2020.5 2025.0")), "line 4: time '2020.5'");
+  has(refusal(replace(small_shc, "2020.0 2025.0", "2025.0 2020.0")), "breaks the spacing");
+  has(refusal(replace(small_shc, "  1  2  2  2  1\n     2020.0 2025.0\n", "  1  2  2  2  1\n")),
+      "line 4: 4 times");
+}
+
+TEST_CASE("WMM2020.COF read at run time reproduces NOAA's published test values", "[sh_file]") {
+  // NOAA's rows (README-WMM-COEFS.txt of NOAA's WMM2020COF.zip, 12/10/2019; tests/data/
+  // PROVENANCE.md): decimal year, height above WGS84 [km], geodetic lat, lon [deg], X, Y, Z [nT],
+  // Xdot, Ydot, Zdot [nT/yr], each printed to 0.1.
+  struct row {
+    double year, h_km, lat, lon, X, Y, Z, dX, dY, dZ;
+  };
+  const row rows[] = {
+      {2020.0, 66, 14, 143, 34916.8, 70.2, 8114.9, 29.6, -41.4, -46.4},
+      {2020.0, 18, 0, 21, 29311.2, 536.0, -14589.0, -0.9, 51.2, 54.5},
+      {2020.5, 6, -36, -137, 23948.6, 8791.9, -32897.6, -21.6, -3.8, 65.4},
+      {2020.5, 63, 26, 81, 34737.7, 259.2, 30023.4, 5.9, 2.4, 128.2},
+  };
+  const sh_coefficient_table t = read_or_fail(DIPOLE_TEST_DATA_DIR "/wmm/WMM2020.COF");
+  CHECK(std::string(t.set().display_name) == "WMM2020");
+  for (const row& w : rows) {
+    const auto m = make_sh_model<double>(w.year, t.set());
+    REQUIRE(m.ok());
+    const double lat = deg_to_rad<double>(w.lat), lon = deg_to_rad<double>(w.lon);
+    const geocentric_point<double> p = geocentric_from_geodetic_trig<double>(
+        std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon), w.h_km * 1000.0);
+    const Matrix3<double> C =
+        dcm_NED_E_from_trig<double>(std::cos(lat), std::sin(lat), std::sin(lon), std::cos(lon));
+    const sh_field_and_rate<double> f = m.value.field_and_rate_E(p.r_E);
+    const Vector3<double> B = C * f.B_E * 1e9, dB = C * f.dB_dt_E * 1e9;
+    // Printed to 0.1 nT (nT/yr): half a printed unit, plus 1e-6 for our own rounding.
+    const double tol = 0.05 + 1e-6;
+    CHECK(std::fabs(B[0] - w.X) <= tol);
+    CHECK(std::fabs(B[1] - w.Y) <= tol);
+    CHECK(std::fabs(B[2] - w.Z) <= tol);
+    CHECK(std::fabs(dB[0] - w.dX) <= tol);
+    CHECK(std::fabs(dB[1] - w.dY) <= tol);
+    CHECK(std::fabs(dB[2] - w.dZ) <= tol);
+  }
+}
+
+#if defined(DIPOLE_HAS_WMMHR2025)
+TEST_CASE("the built-in wmmhr2025 is WMMHR2025.COF read at run time, entry by entry", "[sh_file]") {
+  const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMMHR2025.COF");
+  const igrf_coefficient_set& got = t.set();
+  const igrf_coefficient_set& want = wmmhr2025;
+  CHECK(std::string(got.name) == want.name);
+  CHECK(std::string(got.display_name) == want.display_name);
+  CHECK(got.max_degree == want.max_degree);
+  REQUIRE(got.num_rows == want.num_rows);
+  CHECK(got.num_epochs == want.num_epochs);
+  CHECK(got.first_epoch_year == want.first_epoch_year);
+  CHECK(got.valid_until_year == want.valid_until_year);
+  CHECK(got.warn_after_year == want.warn_after_year);
+  CHECK(got.default_epoch_year == want.default_epoch_year);
+  CHECK(got.reference_radius_m == want.reference_radius_m);
+  int differing = 0;
+  for (int row = 0; row < want.num_rows; ++row) {
+    differing += got.kind[row] != want.kind[row] || got.degree[row] != want.degree[row] ||
+                 got.order[row] != want.order[row];
+    for (int c = 0; c < 2; ++c)
+      differing += got.values_nT[2 * row + c] != want.values_nT[2 * row + c];
+  }
+  CHECK(differing == 0);
+  // Outside 2025.0-2030.0 refused, as WMM2025.
+  CHECK(make_sh_model<double>(2030.01, want).error.problem == igrf_problem::year_out_of_range);
+  CHECK(make_sh_model<double>(2024.99, want).error.problem == igrf_problem::year_out_of_range);
+  CHECK(make_sh_model<double>(2030.0, want).ok());
+}
+#endif
