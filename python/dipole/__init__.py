@@ -24,13 +24,14 @@ from ._convert import (broadcast, check_range, durations_s, fspath_or_none, inde
 
 __version__: str = _core.__version__
 __all__ = ["__version__", "decimal_year", "orbit_field", "field", "gradient", "track",
-           "tle_states", "read_gp", "load_model", "load_eop", "GPElements", "Model", "EOP",
-           "Satellite", "Ephemeris", "Magnetometer"]
+           "tle_states", "read_gp", "load_model", "load_eop", "load_leap_seconds", "GPElements",
+           "Model", "EOP", "LeapSeconds", "Satellite", "Ephemeris", "Magnetometer"]
 
 ArrayLike = npt.ArrayLike
 GPElements = _core.GPElements
 Model = _core.Model
 EOP = _core.EOP
+LeapSeconds = _core.LeapSeconds
 
 #: Positions of a track's states: |r| in this range [km] (dipole-field's radius range), so that
 #: metres given for kilometres are refused, not read as an orbit a thousand times higher.
@@ -41,7 +42,7 @@ def _ns_int(ns: np.ndarray) -> np.ndarray:
     return np.ascontiguousarray(ns.reshape(-1)).view(np.int64)
 
 
-def decimal_year(times: Any) -> Union[float, np.ndarray]:
+def decimal_year(times: Any, *, leap_seconds: Any = None) -> Union[float, np.ndarray]:
     """The decimal year of UTC times with the library's convention (the models' time argument):
     year + (days since 1 January 00:00 UTC) / (days in that year, 365 or 366), a day counted as
     one whatever its length. 2024-03-01 is 2024 + 60/366.
@@ -49,12 +50,15 @@ def decimal_year(times: Any) -> Union[float, np.ndarray]:
     Args:
         times: UTC times (numpy.datetime64 of any unit, datetime.datetime, pandas Timestamp or
             DatetimeIndex, astropy Time), from 1972 on.
+        leap_seconds: a leap-second table (:func:`load_leap_seconds`, or its path) whose leap
+            seconds lengthen their days, as ``dipole-track --leap-seconds``; default: the
+            built-in table.
 
     Returns:
         float64 of the input's shape (a float for a scalar).
     """
     ns = times_ns("times", times)
-    out = _core.decimal_year(_ns_int(ns), "times").reshape(ns.shape)
+    out = _core.decimal_year(_ns_int(ns), "times", _leap_args(leap_seconds)).reshape(ns.shape)
     return float(out) if out.ndim == 0 else out
 
 
@@ -62,7 +66,7 @@ def _years(name: str, value: Any) -> Tuple[np.ndarray, Optional[np.ndarray]]:
     """(decimal years, the times given or None) of a time argument that takes years too."""
     if is_time(value):
         ns = times_ns(name, value)
-        return _core.decimal_year(_ns_int(ns), name).reshape(ns.shape), ns
+        return _core.decimal_year(_ns_int(ns), name, None).reshape(ns.shape), ns
     return real_array(name, value), None
 
 
@@ -276,6 +280,31 @@ def load_eop(path: Union[str, "os.PathLike[str]"]) -> EOP:
     if p is None:
         raise TypeError(f"path: {type(path).__name__}; allowed: a path")
     return _core.load_eop(p)
+
+
+def load_leap_seconds(path: Union[str, "os.PathLike[str]"]) -> LeapSeconds:
+    """A leap-second table (TAI - UTC steps and the table's expiry) read from an IERS
+    Leap_Second.dat or an IETF leap-seconds.list (its SHA-1 line checked), the format told from
+    the content, as ``dipole-track --leap-seconds`` reads it. Pass it (or the path) as
+    ``leap_seconds=`` to the track functions and :func:`decimal_year`: every UTC time is then
+    read with its leap seconds, and a time after its expiry (not the built-in table's) warns.
+
+    Raises:
+        ValueError: "path: FILE line N column C: ..." naming what is wrong.
+    """
+    p = fspath_or_none(path)
+    if p is None:
+        raise TypeError(f"path: {type(path).__name__}; allowed: a path")
+    return _core.load_leap_seconds(p)
+
+
+def _leap_args(leap_seconds: Any) -> Optional[LeapSeconds]:
+    if leap_seconds is None or isinstance(leap_seconds, LeapSeconds):
+        return leap_seconds
+    if fspath_or_none(leap_seconds) is None:
+        raise TypeError(f"leap_seconds: {type(leap_seconds).__name__}; allowed: a LeapSeconds "
+                        "of load_leap_seconds() or a path")
+    return load_leap_seconds(leap_seconds)
 
 
 # ---- GP element sets and SGP4 -------------------------------------------------------------
@@ -508,6 +537,8 @@ _TRACK_DOC = """
             motion interpolated at each sample (not with the constants below).
         dut1_s, xp_arcsec, yp_arcsec: constant UT1 - UTC [s] and polar motion [arcsec]
             (default 0).
+        leap_seconds: a leap-second table (:func:`load_leap_seconds`, or its path) for every
+            UTC time (``dipole-track --leap-seconds``); default: the built-in table.
         attitude: C_BN of the body (v_B = C_BN v_N, N = GCRF): a quaternion (qw, qx, qy, qz),
             "orbit" (the orbit frame's axes) or (times, quaternions (M, 4)) SLERPed between.
         magnetometer: a :class:`Magnetometer`; adds its reading mx_S_T, my_S_T, mz_S_T [T]
@@ -559,7 +590,7 @@ class Satellite:
     def track(self, times: Any, *, model: str = "igrf", frame: str = "ned", rate: bool = False,
               max_degree: Optional[int] = None, eop: Any = None,
               dut1_s: Optional[float] = None, xp_arcsec: Optional[float] = None,
-              yp_arcsec: Optional[float] = None, attitude: Any = None,
+              yp_arcsec: Optional[float] = None, leap_seconds: Any = None, attitude: Any = None,
               magnetometer: Optional[Magnetometer] = None) -> np.ndarray:
         """The field along the satellite's SGP4 track, as ``dipole-track --tle`` (or ``--gp``)
         computes it: times on a regular grid are its ``--start`` (the first time) ``--step``
@@ -572,7 +603,8 @@ class Satellite:
         names, values, utc_us, notes = _core.track_gp(
             self.elements, _ns_int(ns), str(frame), _track_model(model), bool(rate),
             None if max_degree is None else _integer("max_degree", max_degree), dut1, xp, yp,
-            eop, *_attitude_args(attitude), _magnetometer_args(magnetometer))
+            eop, _leap_args(leap_seconds), *_attitude_args(attitude),
+            _magnetometer_args(magnetometer))
         return _table(names, values, utc_us, notes).reshape(ns.shape)
 
 
@@ -624,7 +656,7 @@ class Ephemeris:
     def track(self, *, model: str = "igrf", frame: str = "ned", rate: bool = False,
               max_degree: Optional[int] = None, eop: Any = None,
               dut1_s: Optional[float] = None, xp_arcsec: Optional[float] = None,
-              yp_arcsec: Optional[float] = None, attitude: Any = None,
+              yp_arcsec: Optional[float] = None, leap_seconds: Any = None, attitude: Any = None,
               magnetometer: Optional[Magnetometer] = None) -> np.ndarray:
         """The field at the ephemeris's own epochs, as ``dipole-track --ephemeris`` (without
         ``--step``) computes it: the options are those of :meth:`Satellite.track` (a
@@ -634,7 +666,8 @@ class Ephemeris:
             _ns_int(self.times), self.r_km, self.v_km_s, self.frame, str(frame),
             _track_model(model), bool(rate),
             None if max_degree is None else _integer("max_degree", max_degree), dut1, xp, yp,
-            eop, *_attitude_args(attitude), _magnetometer_args(magnetometer))
+            eop, _leap_args(leap_seconds), *_attitude_args(attitude),
+            _magnetometer_args(magnetometer))
         return _table(names, values, utc_us, notes)
 
 
@@ -661,10 +694,11 @@ def track(
     dut1_s: Optional[float] = None,
     xp_arcsec: Optional[float] = None,
     yp_arcsec: Optional[float] = None,
+    leap_seconds: Any = None,
 ) -> np.ndarray:
     """``Ephemeris(utc, r_km, v_km_s, frame=frame_in).track(...)``: the field along states at
     their own epochs, as dipole-track computes it. ``frame_in`` is required ("gcrf",
     "eme2000", "teme" or "itrf"); the result is that structured array (``out["B_T"]``...)."""
     return Ephemeris(utc, r_km, v_km_s, frame=frame_in).track(
         model=model, frame=frame, rate=rate, max_degree=max_degree, eop=eop, dut1_s=dut1_s,
-        xp_arcsec=xp_arcsec, yp_arcsec=yp_arcsec)
+        xp_arcsec=xp_arcsec, yp_arcsec=yp_arcsec, leap_seconds=leap_seconds)

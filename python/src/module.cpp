@@ -37,6 +37,7 @@
 #include "dipole/io/field_request.hpp"
 #include "dipole/io/field_rows.hpp"
 #include "dipole/io/gp_reader.hpp"
+#include "dipole/io/leap_second_reader.hpp"
 #include "dipole/io/point_line.hpp"
 #include "dipole/io/sensor_columns.hpp"
 #include "dipole/io/sh_coefficient_file.hpp"
@@ -530,17 +531,42 @@ std::int64_t epoch_unix_ns(const dipole::gp_elements& g) noexcept {
          g.epoch.ps_of_day / 1000;
 }
 
+// ---- load_leap_seconds: a leap-second table ------------------------------------------------
+
+struct loaded_leap_seconds {
+  std::shared_ptr<const dipole::io::leap_second_file> file;
+  std::string path;
+};
+
+loaded_leap_seconds load_leap_seconds(const std::string& path) {
+  auto file = std::make_shared<dipole::io::leap_second_file>();
+  std::string why;
+  bool ok;
+  {
+    nb::gil_scoped_release release;
+    ok = dipole::io::read_leap_seconds_file(path, *file, why);
+  }
+  if (!ok) value_error("path: " + why);
+  return loaded_leap_seconds{std::move(file), path};
+}
+
+/// The table of leap_seconds= (dipole-track --leap-seconds), or the built-in one.
+dipole::leap_second_table table_of(const loaded_leap_seconds* leap) noexcept {
+  return leap ? leap->file->table() : dipole::default_leap_seconds();
+}
+
 // ---- decimal_year ---------------------------------------------------------------------------
 
 /// The instant of each Unix time in ns, or ValueError naming `name`[k].
-std::vector<dipole::tai_instant> instants_of(const input_times& unix_ns, const std::string& name) {
+std::vector<dipole::tai_instant> instants_of(const input_times& unix_ns, const std::string& name,
+                                             const dipole::leap_second_table& table) {
   const std::size_t rows = unix_ns.shape(0);
   std::vector<dipole::tai_instant> out(rows);
   constexpr std::int64_t nat = INT64_MIN;  // numpy's NaT
   for (std::size_t k = 0; k < rows; ++k) {
     const std::int64_t ns = unix_ns.data()[k];
     if (ns == nat) value_error(name + "[" + std::to_string(k) + "] is NaT; allowed: a time");
-    if (!dipole::instant_of_unix_ns(ns, out[k]))
+    if (!dipole::instant_of_unix_ns(ns, out[k], table))
       value_error(name + "[" + std::to_string(k) +
                   "] is before 1972-01-01; allowed: UTC times from 1972 (the leap-second "
                   "table's start)");
@@ -549,19 +575,24 @@ std::vector<dipole::tai_instant> instants_of(const input_times& unix_ns, const s
 }
 
 /// The UTC Julian date of an instant, as dipole-track takes it.
-dipole::julian_date utc_jd(const dipole::tai_seconds& when) {
-  return dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction));
+dipole::julian_date utc_jd(const dipole::tai_seconds& when,
+                           const dipole::leap_second_table& table) {
+  return dipole::utc_julian_date(dipole::utc_from_tai(when.s, when.fraction, table), table);
 }
 
 /// The decimal year of each UTC time, as dipole-track gives the model (dipole/time.hpp: days
 /// since 1 January over the year's days, a leap-second day's seconds over 86401).
-output_matrix decimal_year(const input_times& unix_ns, const std::string& name) {
-  const std::vector<dipole::tai_instant> at = instants_of(unix_ns, name);
+output_matrix decimal_year(const input_times& unix_ns, const std::string& name,
+                           const loaded_leap_seconds* leap) {
+  const dipole::leap_second_table table = table_of(leap);
+  const std::vector<dipole::tai_instant> at = instants_of(unix_ns, name, table);
   auto out = std::make_unique<double[]>(at.size());
   for (std::size_t k = 0; k < at.size(); ++k) {
     dipole::earth_orientation_inputs eo;
+    eo.leap_seconds = table;
     eo.allow_past_leap_second_expiry = true;  // a year after the table's expiry: the tracks warn
-    const dipole::sample_instant si = dipole::instant_from_utc(utc_jd(dipole::split(at[k])), eo);
+    const dipole::sample_instant si =
+        dipole::instant_from_utc(utc_jd(dipole::split(at[k]), table), eo);
     if (!si.ok())
       value_error(name + "[" + std::to_string(k) + "]: " + dipole::to_string(si.error.field) + " " +
                   dipole::to_string(si.error.problem));
@@ -643,7 +674,7 @@ struct state_source {
 nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const std::string& frame,
                      const std::string& model, bool rate, std::optional<std::int64_t> max_degree,
                      double dut1_s, double xp_arcsec, double yp_arcsec, const loaded_eop* eop,
-                     const std::string& attitude_kind, const input_vector& attitude_q,
+                     const loaded_leap_seconds* leap, const std::string& attitude_kind, const input_vector& attitude_q,
                      const input_times& attitude_ns, const input_vector& attitude_quats,
                      const std::optional<magnetometer_args>& mag) {
   namespace io = dipole::io;
@@ -658,10 +689,13 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   opt.dut1_s = dut1_s;
   opt.xp_rad = io::rad_of_arcsec(xp_arcsec), opt.yp_rad = io::rad_of_arcsec(yp_arcsec);
   if (eop) opt.eop = eop->path;
+  if (leap) opt.leap_seconds = leap->path;
   check(opt.validate(), track_argument_names, io::track_field_names);
   const std::size_t rows = unix_ns.shape(0);
   if (rows == 0) value_error("times: empty; allowed: one time or more");
-  const std::vector<dipole::tai_instant> instants = instants_of(unix_ns, "times");
+  // The leap-second table of every UTC time of the run (--leap-seconds).
+  const dipole::leap_second_table table = table_of(leap);
+  const std::vector<dipole::tai_instant> instants = instants_of(unix_ns, "times", table);
 
   // The run's origin and each row's time from it, as dipole-track plans them.
   dipole::tai_instant origin = instants[0];
@@ -674,11 +708,19 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
     if (!elements.ok())
       value_error(std::string("elements: ") + dipole::message(elements.error).text);
     sgp4.emplace(elements.value);
-    origin = dipole::instant_of(src.gp->epoch);
+    origin = dipole::instant_of(src.gp->epoch, table);
     const std::int64_t* ns = unix_ns.data();
     grid = rows >= 2;
     for (std::size_t k = 2; k < rows && grid; ++k) grid = ns[k] - ns[k - 1] == ns[1] - ns[0];
     grid = grid && ns[1] > ns[0];
+    // Even in Unix time is even in SI seconds only without a leap second between the first and
+    // the last time (TAI - Unix time the same at both).
+    auto tai_minus_unix = [&](std::size_t k) {
+      constexpr std::int64_t ns_per_s = 1'000'000'000;
+      const std::int64_t s = ns[k] / ns_per_s - (ns[k] % ns_per_s < 0 ? 1 : 0);
+      return instants[k].s - s;
+    };
+    grid = grid && tai_minus_unix(0) == tai_minus_unix(rows - 1);
     if (grid) step = double(ns[1] - ns[0]) / 1e9;  // the --step text's double
     const double t0 = dipole::seconds_between(origin, instants[0]);
     for (std::size_t k = 0; k < rows; ++k)
@@ -706,6 +748,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
 
   // The Earth orientation: the constants, or the series, every sample within it.
   dipole::earth_orientation_inputs eo = io::earth_orientation_of(opt);
+  eo.leap_seconds = table;
   if (eop) eo.series = eop->table->series();
   std::vector<std::string> notes;
   bool predicted_any = false;
@@ -713,16 +756,17 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
     const tai_seconds when = when_of(k);
     bool predicted = false;
     std::string e =
-        io::track_eop_time_error(opt, eo, utc_jd(when), io::utc_text_us(when), predicted);
+        io::track_eop_time_error(opt, eo, utc_jd(when, table), io::utc_text_us(when, table),
+                                 predicted);
     if (!e.empty())
       value_error("times[" + std::to_string(k) + "]: " + e.substr(e.find("the time")));
     predicted_any = predicted_any || predicted;
   }
   if (predicted_any)
     notes.push_back("eop " + eop->path + ": the last samples use predicted values (flag P)");
-  // As dipole-track: a last sample after the built-in leap-second table's expiry is warned of.
-  if (const std::string w =
-          io::leap_second_expiry_warning(dipole::utc_from_tai(when_of(rows - 1).s, 0.0).mjd);
+  // As dipole-track: a last sample after the leap-second table's expiry is warned of.
+  if (const std::string w = io::leap_second_expiry_warning(
+          dipole::utc_from_tai(when_of(rows - 1).s, 0.0, table).mjd, table);
       !w.empty())
     notes.push_back(w);
 
@@ -738,7 +782,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   } else if (attitude_kind == "orbit") {
     attitude = dipole::attitude_source<double>::orbit_aligned();
   } else if (attitude_kind == "series") {
-    const std::vector<dipole::tai_instant> at = instants_of(attitude_ns, "attitude times");
+    const std::vector<dipole::tai_instant> at = instants_of(attitude_ns, "attitude times", table);
     for (std::size_t j = 0; j < at.size(); ++j) {
       const double* q = attitude_quats.data() + 4 * j;
       samples.push_back({dipole::seconds_between(origin, at[j]), q[0], q[1], q[2], q[3]});
@@ -759,10 +803,10 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
     const double lo = samples.front().t_s, hi = samples.back().t_s;
     for (std::size_t k = 0; k < rows; ++k)
       if (!(t[k] >= lo && t[k] <= hi))
-        value_error("times[" + std::to_string(k) + "]: " + io::utc_text_us(when_of(k)) +
+        value_error("times[" + std::to_string(k) + "]: " + io::utc_text_us(when_of(k), table) +
                     " is outside the attitude's span, " +
-                    io::utc_text_us(dipole::offset_by(origin, lo)) + " to " +
-                    io::utc_text_us(dipole::offset_by(origin, hi)) +
+                    io::utc_text_us(dipole::offset_by(origin, lo), table) + " to " +
+                    io::utc_text_us(dipole::offset_by(origin, hi), table) +
                     "; allowed: times within it (no extrapolation)");
   }
   const bool body = opt.frame == io::track_frame::body;
@@ -828,7 +872,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
         dipole::Vector3<double> r, v;
         dipole::state_frame in = src.frame;
         if (src.gp) {
-          const dipole::sgp4_result s = io::tle_state_at(*sgp4, *src.gp, when);
+          const dipole::sgp4_result s = io::tle_state_at(*sgp4, *src.gp, when, table);
           if (!s.ok()) {
             bad = k, sgp4_bad = true, sgp4_failed = s.error;
             return;
@@ -841,7 +885,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
             v[i] = src.v_km_s[k * 3 + std::size_t(i)] * 1000.0;
           }
         }
-        const dipole::julian_date jd = utc_jd(when);
+        const dipole::julian_date jd = utc_jd(when, table);
         const dipole::trajectory_field_sample<double> f =
             body ? dipole::field_along_trajectory_B<double>(field_model, jd, t[k], r, v, in,
                                                             *attitude, opt.rate, eo)
@@ -863,7 +907,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
           sensor->advance(drift);
           for (std::size_t i = 0; i < 3; ++i) row[field_values + i] = m[int(i)];
         }
-        utc_us[k] = dipole::unix_us_of(when.s, when.fraction);
+        utc_us[k] = dipole::unix_us_of(when.s, when.fraction, table);
       }
     };
     const int degree = io::track_max_degree(opt);
@@ -878,7 +922,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   if (bad < rows) {
     const std::string where = "times[" + std::to_string(bad) + "]: ";
     if (sgp4_bad)
-      value_error(where + "SGP4 fails at " + io::utc_text_us(when_of(bad)) + ": " +
+      value_error(where + "SGP4 fails at " + io::utc_text_us(when_of(bad), table) + ": " +
                   io::sgp4_failure_text(sgp4_failed));
     if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
       value_error(where + "decimal year " + io::shortest(failed.error.decimal_year) +
@@ -910,7 +954,8 @@ nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
                           const input_states& v_km_s, const std::string& frame_in,
                           const std::string& frame, const std::string& model, bool rate,
                           std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
-                          double yp_arcsec, const loaded_eop* eop, const std::string& attitude_kind,
+                          double yp_arcsec, const loaded_eop* eop,
+                          const loaded_leap_seconds* leap, const std::string& attitude_kind,
                           const input_vector& attitude_q, const input_times& attitude_ns,
                           const input_vector& attitude_quats,
                           const std::optional<magnetometer_args>& mag) {
@@ -923,13 +968,14 @@ nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
   src.r_km = r_km.data(), src.v_km_s = v_km_s.data();
   src.frame = word_of(dipole::io::state_frame_names, frame_in, "frame");
   return track_rows(src, unix_ns, frame, model, rate, max_degree, dut1_s, xp_arcsec, yp_arcsec, eop,
-                    attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
+                    leap, attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
 }
 
 nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_ns,
                    const std::string& frame, const std::string& model, bool rate,
                    std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
-                   double yp_arcsec, const loaded_eop* eop, const std::string& attitude_kind,
+                   double yp_arcsec, const loaded_eop* eop,
+                          const loaded_leap_seconds* leap, const std::string& attitude_kind,
                    const input_vector& attitude_q, const input_times& attitude_ns,
                    const input_vector& attitude_quats,
                    const std::optional<magnetometer_args>& mag) {
@@ -937,7 +983,7 @@ nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_
   src.gp = &elements;
   src.frame = dipole::state_frame::teme;
   return track_rows(src, unix_ns, frame, model, rate, max_degree, dut1_s, xp_arcsec, yp_arcsec, eop,
-                    attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
+                    leap, attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
 }
 
 /// A TLE's two lines as a GP element set (dipole/tle.hpp's parser, checksums verified).
@@ -1042,6 +1088,27 @@ NB_MODULE(_core, m) {
                "', days=" + std::to_string(e.table->entries.size()) + ")";
       });
   m.def("load_eop", &load_eop, nb::arg("path"));
+  nb::class_<loaded_leap_seconds>(m, "LeapSeconds",
+                                  "A leap-second table read by load_leap_seconds(): IERS "
+                                  "Leap_Second.dat or IETF leap-seconds.list.")
+      .def_prop_ro("path", [](const loaded_leap_seconds& l) { return l.path; })
+      .def_prop_ro("format",
+                   [](const loaded_leap_seconds& l) {
+                     return std::string(l.file->format == dipole::io::leap_second_format::iers_dat
+                                            ? "iers_dat"
+                                            : "ietf_list");
+                   })
+      .def_prop_ro("expires_mjd", [](const loaded_leap_seconds& l) { return l.file->expires_mjd; })
+      .def_prop_ro("tai_minus_utc_s",
+                   [](const loaded_leap_seconds& l) {
+                     return std::int64_t(l.file->entries.back().tai_minus_utc_s);
+                   })
+      .def_prop_ro("steps", [](const loaded_leap_seconds& l) { return l.file->entries.size(); })
+      .def("__repr__", [](const loaded_leap_seconds& l) {
+        return "LeapSeconds(path='" + dipole::io::printable(l.path) +
+               "', steps=" + std::to_string(l.file->entries.size()) + ")";
+      });
+  m.def("load_leap_seconds", &load_leap_seconds, nb::arg("path"));
   nb::class_<magnetometer_args>(m, "MagnetometerArgs")
       .def(nb::init<>())
       .def_rw("noise_density", &magnetometer_args::noise_density)
@@ -1074,7 +1141,8 @@ NB_MODULE(_core, m) {
         "points after the warning year), as dipole-field --gradient. GIL released.");
   m.def("kernel_seconds", &kernel_seconds, nb::arg("year"), nb::arg("radius_km"),
         nb::arg("colat_deg"), nb::arg("elon_deg"), nb::arg("geodetic"));
-  m.def("decimal_year", &decimal_year, nb::arg("unix_ns"), nb::arg("name"));
+  m.def("decimal_year", &decimal_year, nb::arg("unix_ns"), nb::arg("name"),
+        nb::arg("leap_seconds").none());
   m.def("gp_of_tle", &gp_of_tle, nb::arg("line1"), nb::arg("line2"));
   m.def("gp_states", &gp_states, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("name"),
         "(TEME positions [km], velocities [km/s]), each (N, 3), from SGP4 for a GPElements at "
@@ -1085,11 +1153,13 @@ NB_MODULE(_core, m) {
   m.def("track_ephemeris", &track_ephemeris, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
         nb::arg("frame_in"), nb::arg("frame"), nb::arg("model"), nb::arg("rate"),
         nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),
-        nb::arg("eop").none(), nb::arg("attitude_kind"), nb::arg("attitude_q"),
+        nb::arg("eop").none(), nb::arg("leap_seconds").none(), nb::arg("attitude_kind"),
+        nb::arg("attitude_q"),
         nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());
   m.def("track_gp", &track_gp, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("frame"),
         nb::arg("model"), nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"),
-        nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(), nb::arg("attitude_kind"),
+        nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(),
+        nb::arg("leap_seconds").none(), nb::arg("attitude_kind"),
         nb::arg("attitude_q"), nb::arg("attitude_ns"), nb::arg("attitude_quats"),
         nb::arg("magnetometer").none());
 }

@@ -25,7 +25,8 @@ def test_stubs_are_installed_and_name_the_core():
     assert (folder / "py.typed").is_file()
     stub = (folder / "_core.pyi").read_text()
     for name in ("orbit_field", "field", "gradient", "gp_states", "read_gp", "decimal_year",
-                 "track_gp", "track_ephemeris", "load_model", "load_eop", "gp_of_tle"):
+                 "track_gp", "track_ephemeris", "load_model", "load_eop", "load_leap_seconds",
+                 "gp_of_tle"):
         assert re.search(rf"^def {name}\(", stub, re.M), name
     assert re.search(r"^class GPElements:", stub, re.M)
     assert re.search(r"def epoch\(self, /\) -> numpy.datetime64", stub)
@@ -59,6 +60,8 @@ def test_public_signatures():
                                                    "magnetometer")} == {
         "model": "igrf", "frame": "ned", "rate": False, "eop": None, "attitude": None,
         "magnetometer": None}
+    for f in (dipole.Satellite.track, dipole.Ephemeris.track, dipole.track, dipole.decimal_year):
+        assert inspect.signature(f).parameters["leap_seconds"].default is None, f
     assert list(inspect.signature(dipole.Magnetometer).parameters) == [
         "noise_density", "bias", "drift", "matrix", "mount", "lsb", "range", "seed"]
 
