@@ -674,8 +674,9 @@ struct state_source {
 nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const std::string& frame,
                      const std::string& model, bool rate, std::optional<std::int64_t> max_degree,
                      double dut1_s, double xp_arcsec, double yp_arcsec, const loaded_eop* eop,
-                     const loaded_leap_seconds* leap, const std::string& attitude_kind, const input_vector& attitude_q,
-                     const input_times& attitude_ns, const input_vector& attitude_quats,
+                     const loaded_leap_seconds* leap, const std::string& attitude_kind,
+                     const input_vector& attitude_q, const input_times& attitude_ns,
+                     const input_vector& attitude_quats,
                      const std::optional<magnetometer_args>& mag) {
   namespace io = dipole::io;
   using dipole::tai_seconds;
@@ -755,9 +756,8 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   for (std::size_t k = 0; k < rows && eop; ++k) {
     const tai_seconds when = when_of(k);
     bool predicted = false;
-    std::string e =
-        io::track_eop_time_error(opt, eo, utc_jd(when, table), io::utc_text_us(when, table),
-                                 predicted);
+    std::string e = io::track_eop_time_error(opt, eo, utc_jd(when, table),
+                                             io::utc_text_us(when, table), predicted);
     if (!e.empty())
       value_error("times[" + std::to_string(k) + "]: " + e.substr(e.find("the time")));
     predicted_any = predicted_any || predicted;
@@ -954,10 +954,9 @@ nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
                           const input_states& v_km_s, const std::string& frame_in,
                           const std::string& frame, const std::string& model, bool rate,
                           std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
-                          double yp_arcsec, const loaded_eop* eop,
-                          const loaded_leap_seconds* leap, const std::string& attitude_kind,
-                          const input_vector& attitude_q, const input_times& attitude_ns,
-                          const input_vector& attitude_quats,
+                          double yp_arcsec, const loaded_eop* eop, const loaded_leap_seconds* leap,
+                          const std::string& attitude_kind, const input_vector& attitude_q,
+                          const input_times& attitude_ns, const input_vector& attitude_quats,
                           const std::optional<magnetometer_args>& mag) {
   const std::size_t rows = unix_ns.shape(0);
   if (r_km.shape(0) != rows || v_km_s.shape(0) != rows)
@@ -974,10 +973,9 @@ nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
 nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_ns,
                    const std::string& frame, const std::string& model, bool rate,
                    std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
-                   double yp_arcsec, const loaded_eop* eop,
-                          const loaded_leap_seconds* leap, const std::string& attitude_kind,
-                   const input_vector& attitude_q, const input_times& attitude_ns,
-                   const input_vector& attitude_quats,
+                   double yp_arcsec, const loaded_eop* eop, const loaded_leap_seconds* leap,
+                   const std::string& attitude_kind, const input_vector& attitude_q,
+                   const input_times& attitude_ns, const input_vector& attitude_quats,
                    const std::optional<magnetometer_args>& mag) {
   state_source src;
   src.gp = &elements;
@@ -1154,12 +1152,11 @@ NB_MODULE(_core, m) {
         nb::arg("frame_in"), nb::arg("frame"), nb::arg("model"), nb::arg("rate"),
         nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),
         nb::arg("eop").none(), nb::arg("leap_seconds").none(), nb::arg("attitude_kind"),
-        nb::arg("attitude_q"),
-        nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());
+        nb::arg("attitude_q"), nb::arg("attitude_ns"), nb::arg("attitude_quats"),
+        nb::arg("magnetometer").none());
   m.def("track_gp", &track_gp, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("frame"),
         nb::arg("model"), nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"),
         nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(),
-        nb::arg("leap_seconds").none(), nb::arg("attitude_kind"),
-        nb::arg("attitude_q"), nb::arg("attitude_ns"), nb::arg("attitude_quats"),
-        nb::arg("magnetometer").none());
+        nb::arg("leap_seconds").none(), nb::arg("attitude_kind"), nb::arg("attitude_q"),
+        nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());
 }
