@@ -14,7 +14,8 @@ on a shared machine the thread ratio is bounded by the cores that are free).
   digits) in a file on its standard input, its output to /dev/null; wall time of the process
   (start, parsing, the batch, formatting). Target: dipole.field >= 3x faster per point.
 - the binding's own cost: dipole.field's time less the batch's own time on the same arrays
-  (dipole._core.kernel_seconds: the evaluator's field_NED_years timed inside C++, the code
+  (dipole._core.kernel_seconds: field_NED_by_year, the evaluator's field_NED_years on the
+  points a window at a time in the order of their years, timed inside C++: the code
   dipole.field runs), per point. Target: < 30 ns.
 - threads: two Python threads each calling dipole.field on its own 1e6 points against one
   thread doing one call: throughput ratio 2 t1 / t2. Target: >= 1.7 (the GIL is released).

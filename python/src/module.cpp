@@ -9,6 +9,7 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -329,6 +330,52 @@ struct field_call {
 /// (X north, Y east, Z down, F [T] as (N, 4), the number of points after the warning year):
 /// dipole-field's batch, each point at its own year, its field in tesla (dipole-field writes
 /// the same doubles times 1e9).
+/// eval.field_NED_years on the points, B_NED_T[3 k + i], with the points of a window of many
+/// taken in the order of their whole years (a stable counting sort): the series batch groups
+/// the points of a block that share a segment of the model (two epochs) into one kernel call,
+/// so that years in random order (a few points a segment per block) cost about twice the same
+/// points sorted (bench/python_field_process.py: 220-340 against 124-127 ns a point, 1e6 points
+/// over 1900-2030). Each point's value does not depend on its neighbours
+/// (igrf_series_field_E_batch: series.field_E's, bit for bit), so the order changes nothing but
+/// the time.
+void field_NED_by_year(dipole::io::field_evaluator& eval, std::size_t rows,
+                       const double* const (&columns)[4], double* B_NED_T) {
+  constexpr std::size_t window = 16384;  // 0.9 MB of gathered points and their fields
+  constexpr int buckets = 256;           // whole years from the window's first
+  const std::size_t w = std::min(rows, window);
+  std::vector<double> gathered(w * 7);
+  std::vector<std::uint32_t> order(w);
+  std::vector<std::uint8_t> key(w);
+  for (std::size_t from = 0; from < rows; from += window) {
+    const std::size_t n = rows - from < window ? rows - from : window;
+    const double* year = columns[0] + from;
+    double lo = year[0], hi = year[0];
+    for (std::size_t j = 1; j < n; ++j) lo = std::min(lo, year[j]), hi = std::max(hi, year[j]);
+    if (!(hi - lo >= 1.0)) {  // one or two whole years: sorting would gain nothing
+      eval.field_NED_years(n, year, columns[1] + from, columns[2] + from, columns[3] + from,
+                           B_NED_T + 3 * from);
+      continue;
+    }
+    std::size_t start[buckets + 1] = {};
+    const double first = std::floor(lo);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double q = std::floor(year[j]) - first;
+      key[j] = std::uint8_t(q < double(buckets - 1) ? q : double(buckets - 1));
+      ++start[key[j] + 1];
+    }
+    for (int b = 0; b < buckets; ++b) start[b + 1] += start[b];
+    for (std::size_t j = 0; j < n; ++j) order[start[key[j]]++] = std::uint32_t(j);
+    double* sorted[4] = {gathered.data(), gathered.data() + w, gathered.data() + 2 * w,
+                         gathered.data() + 3 * w};
+    double* sorted_B = gathered.data() + 4 * w;
+    for (std::size_t q = 0; q < n; ++q)
+      for (int c = 0; c < 4; ++c) sorted[c][q] = columns[c][from + order[q]];
+    eval.field_NED_years(n, sorted[0], sorted[1], sorted[2], sorted[3], sorted_B);
+    for (std::size_t q = 0; q < n; ++q)
+      for (std::size_t i = 0; i < 3; ++i) B_NED_T[3 * (from + order[q]) + i] = sorted_B[3 * q + i];
+  }
+}
+
 nb::tuple field(const std::string& model, const loaded_model* loaded, const input_vector& year,
                 const input_vector& second_km, const input_vector& colat_deg,
                 const input_vector& elon_deg, bool geodetic,
@@ -350,7 +397,7 @@ nb::tuple field(const std::string& model, const loaded_model* loaded, const inpu
     }
     if (refused == rows) {
       double* dst = out.get();
-      eval.field_NED_years(rows, columns[0], columns[1], columns[2], columns[3], dst);
+      field_NED_by_year(eval, rows, columns, dst);
       // The batch wrote 3 values per point from dst: spread them to 4 from the back.
       for (std::size_t j = rows; j-- > 0;) {
         const dipole::Vector3<double> B_T(dst[3 * j], dst[3 * j + 1], dst[3 * j + 2]);
@@ -373,7 +420,7 @@ double thread_cpu_seconds() noexcept {
 }
 
 /// For bench/python_field_process.py: (wall, this thread's CPU) seconds that field()'s batch
-/// alone takes on these points (IGRF-14, the evaluator's field_NED_years into a buffer), timed
+/// alone takes on these points (IGRF-14, field_NED_by_year into a buffer, as field()), timed
 /// here, so that the binding's own cost per point is field()'s time less this.
 nb::tuple kernel_seconds(const input_vector& year, const input_vector& second_km,
                          const input_vector& colat_deg, const input_vector& elon_deg,
@@ -390,8 +437,9 @@ nb::tuple kernel_seconds(const input_vector& year, const input_vector& second_km
         io::model_kind::igrf,
         series_of_degree(io::model_kind::igrf, io::set_of(io::model_kind::igrf).max_degree),
         geodetic);
-    eval.field_NED_years(rows, year.data(), second_km.data(), colat_deg.data(), elon_deg.data(),
-                         out.data());
+    const double* const columns[4] = {year.data(), second_km.data(), colat_deg.data(),
+                                      elon_deg.data()};
+    field_NED_by_year(eval, rows, columns, out.data());
     cpu = thread_cpu_seconds() - cpu0;
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   }

@@ -23,12 +23,12 @@ def random_points(seed, count, geodetic=False):
 
 def same_as_cli(got_T, expected_nT):
     """X, Y, Z: the same doubles (the same multiplication by 1e9); F: |B| of the scaled vector
-    against the scaled |B|, within 2 ulp (each side: three products, two sums and a square root,
-    correctly rounded, on operands that differ by the one rounding of the scaling: under 1.5 ulp
-    of F in all)."""
+    against the scaled |B|, within 4 ulp: each side's X^2 + Y^2 + Z^2 (three products, two
+    sums) is within 2.5 u relative, its square root within 1.25 u + 0.5 u, and the scaling by
+    1e9 adds 0.5 u on one side: under 4 ulp of F between them (3 ulp seen in 17884 points)."""
     assert np.array_equal(got_T[..., :3] * 1e9, expected_nT[..., :3])
     F = got_T[..., 3] * 1e9
-    assert np.all(np.abs(F - expected_nT[..., 3]) <= 2 * np.spacing(expected_nT[..., 3]))
+    assert np.all(np.abs(F - expected_nT[..., 3]) <= 4 * np.spacing(expected_nT[..., 3]))
 
 
 def cli_field(points, flags):
@@ -64,6 +64,18 @@ def test_points_sharing_a_year_give_dipole_fields_doubles(geodetic, years):
     points = (year, second, colat, lon)
     expected = cli_field(points, ["--geodetic"] if geodetic else [])
     got = dipole.field("igrf", *points, geodetic=geodetic)
+    same_as_cli(got, expected)
+
+
+def test_years_in_random_order_over_two_windows_give_dipole_fields_doubles():
+    # dipole.field takes the points a window of 16384 at a time in the order of their whole
+    # years (python/src/module.cpp, field_NED_by_year): every point back in its place, over a
+    # window's end and a short last window holding a run of years within one year too.
+    year, second, colat, lon = random_points(19, 16384 + 1500, True)
+    year[16384:16384 + 700] = 2020.25 + year[16384:16384 + 700] / 1e4  # spread < 1 yr
+    points = (year, second, colat, lon)
+    expected = cli_field(points, ["--geodetic"])
+    got = dipole.field("igrf", *points, geodetic=True)
     same_as_cli(got, expected)
 
 
