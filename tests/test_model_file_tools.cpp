@@ -227,7 +227,13 @@ TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte
   expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
                  {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--model", "wmmhr", "--rate"},
                  "--rate with --model wmmhr of degree 133");
-  expect_refused(DIPOLE_FIELD_EXE, "dipole-field", {"--model", "wmmhr", "--gradient"},
-                 "--gradient with --model wmmhr of degree 133");
+  // The gradient at degree 133 is the run-time model's (dipole/sh_model.hpp): the same bytes too.
+  const process_result grad_a =
+      run_process(DIPOLE_FIELD_EXE, {"--model", "wmmhr", "--gradient"}, points);
+  const process_result grad_b =
+      run_process(DIPOLE_FIELD_EXE, {"--model-file", hr, "--gradient"}, points);
+  INFO(grad_a.err);
+  REQUIRE(grad_a.status == 0);
+  CHECK(grad_a.out == grad_b.out);
 }
 #endif

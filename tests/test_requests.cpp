@@ -218,9 +218,15 @@ TEST_CASE("field_request: max_degree is checked against the model, and named by 
   r.model = io::model_kind::igrf, r.max_degree = 0;
   e = r.validate();
   CHECK(e.problem == io::request_problem::out_of_range);
+#if defined(DIPOLE_HAS_WMMHR2025)  // the built-in sets are listed, wmmhr where built in
+  const std::string wmmhr_range = "wmmhr [1, 133], ";
+#else
+  const std::string wmmhr_range;
+#endif
   CHECK(io::message(e, io::field_request_field_names) ==
         "max_degree: '0' is out of range; allowed: an integer 1 <= N <= 140 (degree; igrf [1, 13], "
-        "wmm [1, 12], a model file [1, its degree])");
+        "wmm [1, 12], " +
+            wmmhr_range + "a model file [1, its degree])");
 }
 
 TEST_CASE("request messages: a field no table names keeps its place, and the fallback names it",
