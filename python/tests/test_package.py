@@ -83,9 +83,15 @@ def test_the_sdist_is_self_contained(tmp_path):
 
     if not (REPO / "python" / "pyproject.toml").is_file():
         pytest.skip("no source tree next to the tests (an installed copy of them)")
-    pytest.importorskip("build")
+    # From tmp_path: in the repository's root, its CMake build/ directory would be imported as a
+    # namespace package in place of the PyPA `build` package.
+    probe = subprocess.run([sys.executable, "-c", "import build.__main__"], cwd=tmp_path,
+                           capture_output=True)
+    if probe.returncode != 0:
+        pytest.skip("the PyPA 'build' package is not installed (scripts/test-python installs it)")
     r = subprocess.run([sys.executable, "-m", "build", "--sdist", "--no-isolation", "--outdir",
-                        str(tmp_path), str(REPO / "python")], capture_output=True, text=True)
+                        str(tmp_path), str(REPO / "python")], capture_output=True, text=True,
+                       cwd=tmp_path)
     assert r.returncode == 0, r.stderr[-2000:]
     (sdist,) = tmp_path.glob("dipole-*.tar.gz")
     with tarfile.open(sdist) as t:
