@@ -237,7 +237,7 @@ def gradient(
         float64, shape ``broadcast_shape + (3, 3)`` [T/m].
 
     Raises:
-        ValueError: as for field(); a loaded model of degree above 13 has no gradient here.
+        ValueError: as for field().
     """
     name, loaded, shape, flat, warn_after, display = _field_points(
         model, time, radius_km, colat_deg, elon_deg, geodetic)

@@ -169,8 +169,16 @@ def test_a_high_degree_model_and_its_refusals(tmp_path):
     assert hr.max_degree == 133
     B = dipole.field(hr, 2026.0, 0.0, [10.0, 90.0], [0.0, 120.0], geodetic=True)
     assert B.shape == (2, 4) and np.all((B[:, 3] > 2e-5) & (B[:, 3] < 7e-5))
-    with pytest.raises(ValueError, match="^gradient\\(\\) with a loaded model of degree 133"):
-        dipole.gradient(hr, 2026.0, 7000.0, 10.0, 0.0)
+    # The gradient at degree 133 (the run-time model's, dipole/sh_model.hpp): symmetric and
+    # trace-free as a potential field's is, to rounding (4 N eps of the largest entry, N = 133,
+    # the synthesis' bound), and within a few per cent of IGRF-14's degree-13 tensor at 629 km
+    # (the crustal terms above degree 13 are that small there).
+    G = dipole.gradient(hr, 2026.0, 7000.0, 10.0, 0.0)
+    scale = np.abs(G).max()
+    bound = 4 * 133 * np.finfo(float).eps * scale
+    assert abs(np.trace(G)) <= 3 * bound and np.abs(G - G.T).max() <= 2 * bound
+    G13 = dipole.gradient("igrf", 2026.0, 7000.0, 10.0, 0.0)
+    assert np.abs(G - G13).max() < 0.05 * scale and np.abs(G - G13).max() > 0
     (tmp_path / "bad.COF").write_text("    2025.0            WMM2025        11/13/2024\n1 0 x\n")
     with pytest.raises(ValueError, match="^path: .*bad.COF"):
         dipole.load_model(tmp_path / "bad.COF")
