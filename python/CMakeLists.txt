@@ -22,7 +22,7 @@ find_package(nanobind CONFIG REQUIRED)
 
 # NOMINSIZE: nanobind would add -Os, which makes the SH batch ~1.4x slower (dipole_bench_igrf
 # built with -Os: 491 against 361 ns per point, CPU time).
-nanobind_add_module(_core NB_STATIC NOMINSIZE src/module.cpp)
+nanobind_add_module(_core NB_STATIC NOMINSIZE src/module.cpp src/bind_attitude.cpp)
 target_compile_features(_core PRIVATE cxx_std_17)
 target_link_libraries(_core PRIVATE dipole::io)
 # Our warnings as errors on our source; nanobind's headers are included as system headers.
@@ -36,3 +36,6 @@ nanobind_add_stub(_core_stub MODULE _core OUTPUT _core.pyi PYTHON_PATH $<TARGET_
 
 install(TARGETS _core LIBRARY DESTINATION dipole)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/_core.pyi" DESTINATION dipole)
+# model="wmmhr" (dipole/_models.py): WMMHR2025's coefficient file, read at its first use, in
+# place of the 812 KB table that DIPOLE_WMMHR would compile in.
+install(FILES "${DIPOLE_ROOT}/data/WMMHR2025.COF" DESTINATION dipole/data)

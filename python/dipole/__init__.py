@@ -21,6 +21,9 @@ import numpy.typing as npt
 from . import _core
 from ._convert import (broadcast, check_range, durations_s, fspath_or_none, index_text, is_time,
                        real_array, times_ns, tle_line)
+from ._attitude import *  # noqa: F401,F403 (calibration, Sun, attitude, states)
+from ._attitude import __all__ as _attitude_all
+from ._models import FILE_MODELS, file_model
 
 __version__: str = _core.__version__
 __all__ = ["__version__", "decimal_year", "orbit_field", "field", "gradient", "track",
@@ -36,6 +39,7 @@ LeapSeconds = _core.LeapSeconds
 #: Positions of a track's states: |r| in this range [km] (dipole-field's radius range), so that
 #: metres given for kilometres are refused, not read as an orbit a thousand times higher.
 RADIUS_RANGE_KM = (3485.0, 100000.0)
+__all__ += _attitude_all
 
 
 def _ns_int(ns: np.ndarray) -> np.ndarray:
@@ -146,7 +150,12 @@ def _model_args(model: Union[str, Model]) -> Tuple[str, Optional[Model]]:
         return "", model
     if not isinstance(model, str):
         raise TypeError(f"model: {type(model).__name__}; allowed: a built-in model's name "
-                        "('igrf', 'wmm', 'dipole') or a Model from load_model()")
+                        "('igrf', 'wmm', 'dipole', 'wmmhr') or a Model from load_model()")
+    if model in FILE_MODELS:  # wmmhr: the package's data/WMMHR2025.COF (_models.py)
+        return "", file_model(model)
+    if model not in _core.model_words():  # the core's words and wmmhr, as dipole-field words it
+        raise ValueError(f"model: '{model}' is not a known choice; allowed: one of "
+                         + ", ".join(list(_core.model_words()) + list(FILE_MODELS)))
     return model, None
 
 
@@ -188,7 +197,8 @@ def field(
 
     Args:
         model: "igrf" (IGRF-14), "dipole" (the epoch's centred dipole, degree 1 of IGRF-14),
-            "wmm" (WMM2025), or a Model from :func:`load_model`.
+            "wmm" (WMM2025), "wmmhr" (WMMHR2025, degree 133: the package's copy of
+            data/WMMHR2025.COF, read at the first use), or a Model from :func:`load_model`.
         time: decimal years, or UTC times (datetime64, datetime, pandas, astropy; the decimal
             year of :func:`decimal_year`). IGRF: [1900, 2035], after 2030 the secular variation
             is extrapolated (a warning); WMM: [2025, 2030].
@@ -509,6 +519,9 @@ def _track_model(model: Any) -> str:
                          "'igrf', 'wmm', 'dipole'")
     if not isinstance(model, str):
         raise TypeError(f"model: {type(model).__name__}; allowed: 'igrf', 'wmm', 'dipole'")
+    if model in FILE_MODELS:
+        raise ValueError(f"model: '{model}' (degree 133) is taken by field() and gradient(); the "
+                         "tracks take a built-in series; allowed: 'igrf', 'wmm', 'dipole'")
     return model
 
 

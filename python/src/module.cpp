@@ -1047,6 +1047,8 @@ dipole::gp_elements gp_of_tle(const std::string& line1, const std::string& line2
 
 }  // namespace
 
+void bind_attitude(nb::module_& m);  // bind_attitude.cpp: calibration, Sun, attitude, SGP4 batch
+
 NB_MODULE(_core, m) {
   m.doc() = "The dipole C++ library (include/dipole) for Python; use the dipole package.";
   m.attr("__version__") = dipole::version_string;
@@ -1207,4 +1209,5 @@ NB_MODULE(_core, m) {
         nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(),
         nb::arg("leap_seconds").none(), nb::arg("attitude_kind"), nb::arg("attitude_q"),
         nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());
+  bind_attitude(m);
 }
