@@ -90,11 +90,14 @@ nb::dict calibration_dict(const dipole::magnetometer_calibration<double>& c) {
 [[noreturn]] void calibration_refused(const dipole::calibration_error& e) {
   using P = dipole::calibration_problem;
   std::string where;
-  if (e.problem == P::reading_not_finite) where = "m_S_T[" + std::to_string(e.index) + "]: ";
+  if (e.problem == P::reading_not_finite)
+    where = "m_S_T[" + std::to_string(e.index) + "]: ";
   else if (e.problem == P::magnitude_not_positive)
     where = "B_T[" + std::to_string(e.index) + "]: ";
-  else if (e.problem == P::noise_not_positive) where = "noise_sigma_T: ";
-  else if (e.problem == P::too_few_readings) where = "m_S_T: ";
+  else if (e.problem == P::noise_not_positive)
+    where = "noise_sigma_T: ";
+  else if (e.problem == P::too_few_readings)
+    where = "m_S_T: ";
   value_error(where + dipole::message(e).text);
 }
 
@@ -218,8 +221,8 @@ nb::tuple attitude(const std::string& method, const input_rows3& b_B, const inpu
     for (std::size_t j = 0; j < batches && bad == batches; ++j) {
       for (std::size_t i = 0; i < count; ++i) {
         const std::size_t k = j * count + i;
-        obs[i] = {{b_B(k, 0), b_B(k, 1), b_B(k, 2)}, {r_N(k, 0), r_N(k, 1), r_N(k, 2)},
-                  sigma_rad(k)};
+        obs[i] = {
+            {b_B(k, 0), b_B(k, 1), b_B(k, 2)}, {r_N(k, 0), r_N(k, 1), r_N(k, 2)}, sigma_rad(k)};
       }
       const dipole::attitude_estimate_result<double> e =
           method == "triad"   ? dipole::triad(obs[0], obs[1])
@@ -249,8 +252,9 @@ nb::tuple attitude(const std::string& method, const input_rows3& b_B, const inpu
                            value + ")")
                               .c_str());
   }
-  return nb::make_tuple(to_numpy(std::move(q), {batches, 4}), to_numpy(std::move(C), {batches, 3, 3}),
-                        to_numpy(std::move(P), {batches, 3, 3}), to_numpy(std::move(loss), {batches}));
+  return nb::make_tuple(
+      to_numpy(std::move(q), {batches, 4}), to_numpy(std::move(C), {batches, 3, 3}),
+      to_numpy(std::move(P), {batches, 3, 3}), to_numpy(std::move(loss), {batches}));
 }
 
 // ---- many satellites: the SGP4 batch ----------------------------------------------------------
@@ -291,8 +295,8 @@ nb::tuple gp_states_many(const std::vector<dipole::gp_elements>& sets, const inp
         seconds[i * nt + k] = dipole::seconds_since_epoch_of_unix_ns(sets[i], unix_ns(k));
       }
     double* s = soa.data();
-    const dipole::sgp4_batch_output out{s,         s + pairs,     s + 2 * pairs, s + 3 * pairs,
-                                        s + 4 * pairs, s + 5 * pairs, err.data()};
+    const dipole::sgp4_batch_output out{
+        s, s + pairs, s + 2 * pairs, s + 3 * pairs, s + 4 * pairs, s + 5 * pairs, err.data()};
     dipole::sgp4_propagate_batch(pairs, sat.data(), seconds.data(), out);
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t p = 0; p < pairs; ++p) {
@@ -318,8 +322,8 @@ void bind_attitude(nb::module_& m) {
   nb::class_<calibration_filter_py>(m, "CalibrationFilterCore")
       .def(
           "__init__",
-          [](calibration_filter_py* self, double noise_sigma_T, double bias_sigma_T,
-             double D_sigma, double scale_T, double bias_process_T2, double D_process) {
+          [](calibration_filter_py* self, double noise_sigma_T, double bias_sigma_T, double D_sigma,
+             double scale_T, double bias_process_T2, double D_process) {
             new (self) calibration_filter_py{dipole::calibration_filter<double>(
                 noise_sigma_T, bias_sigma_T, D_sigma, scale_T, bias_process_T2, D_process)};
           },
@@ -327,9 +331,10 @@ void bind_attitude(nb::module_& m) {
           nb::arg("bias_process_T2"), nb::arg("D_process"))
       .def("update", &calibration_filter_py::update, nb::arg("m_S_T"), nb::arg("B_T"))
       .def("estimate",
-           [](const calibration_filter_py& self) { return calibration_dict(self.filter.estimate()); })
-      .def_prop_ro("count",
-                   [](const calibration_filter_py& self) { return self.filter.count(); });
+           [](const calibration_filter_py& self) {
+             return calibration_dict(self.filter.estimate());
+           })
+      .def_prop_ro("count", [](const calibration_filter_py& self) { return self.filter.count(); });
   m.def("sun_position", &sun_position, nb::arg("unix_ns"), nb::arg("name"));
   m.def("shadow", &shadow, nb::arg("r_m"), nb::arg("sun_m"), nb::arg("model"));
   m.def("attitude", &attitude, nb::arg("method"), nb::arg("b_B"), nb::arg("r_N"),

@@ -386,3 +386,17 @@ def test_states_bit_for_bit_satellite_states_with_failures_in_their_own_pairs():
         dipole.states([gp, "ISS"], times)
     with pytest.raises(ValueError, match=r"^times\[1\]: NaT"):
         dipole.states([gp], np.array(["2008-09-21", "NaT"], "datetime64[s]"))
+
+
+def test_stubs_name_the_attitude_core_and_the_package_exports_it():
+    import pathlib
+    import re
+
+    stub = (pathlib.Path(dipole.__file__).parent / "_core.pyi").read_text()
+    for name in ("calibrate", "sun_position", "shadow", "attitude", "gp_states_many",
+                 "model_words"):
+        assert re.search(rf"^def {name}\(", stub, re.M), name
+    assert re.search(r"^class CalibrationFilterCore:", stub, re.M)
+    for name in ("calibrate", "CalibrationFilter", "sun_direction", "shadow", "triad",
+                 "q_method", "quest", "states"):
+        assert name in dipole.__all__ and callable(getattr(dipole, name)), name
