@@ -16,7 +16,7 @@ from . import _core
 from ._convert import index_text, real_array, times_ns
 
 __all__ = ["Calibration", "calibrate", "CalibrationFilter", "sun_direction", "shadow",
-           "Attitude", "triad", "q_method", "quest", "states", "SHADOW_REGIONS"]
+           "Attitude", "triad", "q_method", "quest", "AttitudeMEKF", "states", "SHADOW_REGIONS"]
 
 #: shadow()'s region codes (dipole::shadow_region).
 SHADOW_REGIONS = ("sunlit", "penumbra", "umbra", "antumbra", "undefined")
@@ -296,6 +296,85 @@ def quest(b: Any, r: Any, sigma: Any = None) -> Attitude:
     characteristic equation, with sequential rotations near a rotation by pi. Arguments as
     :func:`q_method`."""
     return _solve("quest", b, r, sigma)
+
+
+# ---- the attitude filter ----------------------------------------------------------------------
+
+
+def _finite(name: str, value: Any, shape: Tuple[int, ...]) -> np.ndarray:
+    a = real_array(name, value)
+    if a.shape != shape:
+        raise ValueError(f"{name}: shape {a.shape}; allowed: {shape}")
+    bad = ~np.isfinite(a.reshape(-1))
+    if bad.any():
+        k = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"{index_text(name, shape, k)}: {float(a.reshape(-1)[k])!r}; "
+                         "allowed: finite")
+    return np.ascontiguousarray(a)
+
+
+class AttitudeMEKF:
+    """The multiplicative extended Kalman filter of the attitude (Markley 2003; Markley and
+    Crassidis 2014, sec. 6.2): the estimate q_BN and the gyro bias, and the 6 x 6 covariance of
+    (body error angles theta [rad], bias error [rad/s]).
+
+    Args:
+        q_BN: the initial quaternion (w, x, y, z) of C_BN (normalised here).
+        bias_rad_s: the initial gyro bias [rad/s], (3,).
+        covariance: (6, 6), symmetric positive definite.
+        angle_random_walk_rad_sqrt_s, bias_random_walk_rad_s_sqrt_s: the gyro's noise (>= 0).
+    """
+
+    def __init__(self, q_BN: Any, bias_rad_s: Any, covariance: Any,
+                 angle_random_walk_rad_sqrt_s: float = 0.0,
+                 bias_random_walk_rad_s_sqrt_s: float = 0.0) -> None:
+        q = _finite("q_BN", q_BN, (4,))
+        if not np.linalg.norm(q) > 0:
+            raise ValueError("q_BN: a zero quaternion; allowed: any length > 0")
+        noise = {"angle_random_walk_rad_sqrt_s": angle_random_walk_rad_sqrt_s,
+                 "bias_random_walk_rad_s_sqrt_s": bias_random_walk_rad_s_sqrt_s}
+        for name, v in noise.items():
+            x = float(v)
+            if not (np.isfinite(x) and x >= 0):
+                raise ValueError(f"{name}: {x!r}; allowed: finite and >= 0")
+        self._core = _core.MEKFCore(q, _finite("bias_rad_s", bias_rad_s, (3,)),
+                                    _finite("covariance", covariance, (6, 6)),
+                                    float(angle_random_walk_rad_sqrt_s),
+                                    float(bias_random_walk_rad_s_sqrt_s))
+
+    def propagate(self, omega_B_rad_s: Any, dt_s: float) -> None:
+        """Over dt_s [s] (> 0) with the gyro's reading [rad/s] (body axes), held constant."""
+        self._core.propagate(_finite("omega_B_rad_s", omega_B_rad_s, (3,)), float(dt_s))
+
+    def update(self, y_B: Any, r_N: Any, sigma: float) -> None:
+        """With a vector y_B measured in body axes of the reference r_N (the same unit: T for a
+        magnetometer against the model, a unit vector for a Sun sensor), noise sigma (> 0) per
+        axis in that unit."""
+        s = float(sigma)
+        if not (np.isfinite(s) and s > 0):
+            raise ValueError(f"sigma: {s!r}; allowed: finite and > 0")
+        self._core.update(_finite("y_B", y_B, (3,)), _finite("r_N", r_N, (3,)), s)
+
+    @property
+    def q_BN(self) -> np.ndarray:
+        """(w, x, y, z), scalar first, of C_BN."""
+        return self._core.q_wxyz()
+
+    @property
+    def dcm_BN(self) -> np.ndarray:
+        w, x, y, z = self.q_BN
+        return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+
+    @property
+    def bias_rad_s(self) -> np.ndarray:
+        return self._core.bias_rad_s()
+
+    @property
+    def covariance(self) -> np.ndarray:
+        """(6, 6) of (theta [rad], bias error [rad/s])."""
+        return self._core.covariance()
 
 
 # ---- many satellites --------------------------------------------------------------------------

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dipole/attitude_from_vectors.hpp"
+#include "dipole/attitude_mekf.hpp"
 #include "dipole/earth_shadow.hpp"
 #include "dipole/gp_elements.hpp"
 #include "dipole/instant.hpp"
@@ -257,6 +258,28 @@ nb::tuple attitude(const std::string& method, const input_rows3& b_B, const inpu
       to_numpy(std::move(P), {batches, 3, 3}), to_numpy(std::move(loss), {batches}));
 }
 
+// ---- the attitude filter ---------------------------------------------------------------------
+
+using vec3_in = nb::ndarray<const double, nb::shape<3>, nb::c_contig, nb::device::cpu>;
+
+dipole::Vector3<double> vec3(const vec3_in& a) { return {a(0), a(1), a(2)}; }
+
+/// The MEKF (attitude_mekf.hpp); Python has checked the shapes and the arguments' finiteness,
+/// so a refusal here is the library's (worded by to_string) after `what`.
+struct mekf_py {
+  dipole::attitude_mekf<double> filter;
+
+  static void check(const dipole::mekf_error& e, const char* what) {
+    if (!e.ok()) value_error(std::string(what) + ": " + dipole::to_string(e.problem));
+  }
+  void propagate(const vec3_in& omega_B_rad_s, double dt_s) {
+    check(filter.propagate(vec3(omega_B_rad_s), dt_s), "dt_s");
+  }
+  void update(const vec3_in& y_B, const vec3_in& r_N, double sigma) {
+    check(filter.update_vector(vec3(y_B), vec3(r_N), sigma), "r_N");
+  }
+};
+
 // ---- many satellites: the SGP4 batch ----------------------------------------------------------
 
 /// States of every set at every time, (sets, times, 3) km and km/s, through the exact batch
@@ -335,6 +358,33 @@ void bind_attitude(nb::module_& m) {
              return calibration_dict(self.filter.estimate());
            })
       .def_prop_ro("count", [](const calibration_filter_py& self) { return self.filter.count(); });
+  using input_p6 = nb::ndarray<const double, nb::shape<6, 6>, nb::c_contig, nb::device::cpu>;
+  nb::class_<mekf_py>(m, "MEKFCore")
+      .def(
+          "__init__",
+          [](mekf_py* self,
+             const nb::ndarray<const double, nb::shape<4>, nb::c_contig, nb::device::cpu>& q_wxyz,
+             const vec3_in& bias_rad_s, const input_p6& P, double arw, double brw) {
+            Eigen::Matrix<double, 6, 6> Pm;
+            for (int i = 0; i < 6; ++i)
+              for (int j = 0; j < 6; ++j) Pm(i, j) = P(std::size_t(i), std::size_t(j));
+            const auto built = dipole::make_attitude_mekf<double>(
+                Eigen::Quaternion<double>(q_wxyz(0), q_wxyz(1), q_wxyz(2), q_wxyz(3)),
+                vec3(bias_rad_s), Pm, dipole::gyro_noise<double>{arw, brw});
+            mekf_py::check(built.error, "covariance");
+            new (self) mekf_py{built.value};
+          },
+          nb::arg("q_wxyz"), nb::arg("bias_rad_s"), nb::arg("covariance"), nb::arg("arw"),
+          nb::arg("brw"))
+      .def("propagate", &mekf_py::propagate, nb::arg("omega_B_rad_s"), nb::arg("dt_s"))
+      .def("update", &mekf_py::update, nb::arg("y_B"), nb::arg("r_N"), nb::arg("sigma"))
+      .def("q_wxyz",
+           [](const mekf_py& self) {
+             const Eigen::Quaternion<double>& q = self.filter.q_BN();
+             return numpy_of(Eigen::Matrix<double, 4, 1>(q.w(), q.x(), q.y(), q.z()));
+           })
+      .def("bias_rad_s", [](const mekf_py& self) { return numpy_of(self.filter.bias_rad_s()); })
+      .def("covariance", [](const mekf_py& self) { return numpy_of(self.filter.covariance()); });
   m.def("sun_position", &sun_position, nb::arg("unix_ns"), nb::arg("name"));
   m.def("shadow", &shadow, nb::arg("r_m"), nb::arg("sun_m"), nb::arg("model"));
   m.def("attitude", &attitude, nb::arg("method"), nb::arg("b_B"), nb::arg("r_N"),

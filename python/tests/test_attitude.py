@@ -397,6 +397,58 @@ def test_stubs_name_the_attitude_core_and_the_package_exports_it():
                  "model_words"):
         assert re.search(rf"^def {name}\(", stub, re.M), name
     assert re.search(r"^class CalibrationFilterCore:", stub, re.M)
+    assert re.search(r"^class MEKFCore:", stub, re.M)
     for name in ("calibrate", "CalibrationFilter", "sun_direction", "shadow", "triad",
-                 "q_method", "quest", "states"):
+                 "q_method", "quest", "states", "AttitudeMEKF"):
         assert name in dipole.__all__ and callable(getattr(dipole, name)), name
+
+
+# ---- the MEKF -------------------------------------------------------------------------------
+
+
+def rodrigues(axis_angle):
+    """exp([v x]) by Rodrigues' formula."""
+    angle = np.linalg.norm(axis_angle)
+    k = axis_angle / angle
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
+def test_mekf_propagates_by_the_exact_rotation_and_converges_from_30_degrees():
+    rng = np.random.default_rng(21)
+    C0 = rotation(rng)
+    w0, x0, y0, z0 = 0.5, 0.5, 0.5, 0.5  # any start: C_BN of (w, x, y, z)
+    q0 = np.array([w0, x0, y0, z0])
+    f = dipole.AttitudeMEKF(q0, [0, 0, 0], np.eye(6) * 1e-4)
+    omega = np.array([1e-3, -2e-3, 5e-4])
+    f.propagate(omega, 10.0)
+    # dC_BN/dt = -[omega x] C_BN: C(dt) = exp(-[omega x] dt) C(0)
+    expected = rodrigues(-omega * 10.0) @ quat_dcm(q0)
+    # a few roundings in the angle-axis, quaternion product and normalisation
+    np.testing.assert_allclose(f.dcm_BN, expected, rtol=0, atol=32 * EPS)
+    # from 30 deg off, noise-free field and Sun directions at a fixed attitude
+    truth = C0
+    start = rodrigues(np.radians(30.0) * unit(np.array([1.0, 1.0, 0.0]))) @ truth
+    q_start = dipole.q_method(start.T, np.eye(3)).q_BN  # b_i = C e_i: the quaternion of C
+    f = dipole.AttitudeMEKF(q_start, np.zeros(3), np.diag([0.3] * 3 + [1e-8] * 3),
+                            1e-6, 1e-9)
+    b_N, s_N = unit(np.array([0.3, -0.5, 0.8])), unit(np.array([1.0, 0.2, -0.1]))
+    for _ in range(200):
+        f.propagate(np.zeros(3), 1.0)
+        f.update(truth @ b_N * 4e-5, b_N * 4e-5, 1e-7)  # 100 nT of 40 uT: 2.5e-3 rad
+        f.update(truth @ s_N, s_N, 1e-3)
+    dC = f.dcm_BN @ truth.T
+    err = np.arccos(np.clip((np.trace(dC) - 1) / 2, -1, 1))
+    P = f.covariance
+    assert P.shape == (6, 6) and f.bias_rad_s.shape == (3,)
+    assert err < 3 * np.sqrt(np.trace(P[:3, :3]))  # within its own covariance (3 sigma)
+    with pytest.raises(ValueError, match=r"^dt_s: time step must be > 0"):
+        f.propagate(np.zeros(3), 0.0)
+    with pytest.raises(ValueError, match=r"^omega_B_rad_s\[1\]: nan; allowed: finite"):
+        f.propagate([0.0, np.nan, 0.0], 1.0)
+    with pytest.raises(ValueError, match=r"^sigma: 0.0; allowed: finite and > 0"):
+        f.update(b_N, b_N, 0.0)
+    with pytest.raises(ValueError, match=r"^covariance: .*symmetric positive definite"):
+        dipole.AttitudeMEKF(q0, np.zeros(3), -np.eye(6))
+    with pytest.raises(ValueError, match=r"^covariance: shape \(3, 3\); allowed: \(6, 6\)"):
+        dipole.AttitudeMEKF(q0, np.zeros(3), np.eye(3))
