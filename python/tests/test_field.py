@@ -129,6 +129,10 @@ def test_shapes_that_do_not_broadcast():
 ])
 def test_bad_options_raise_the_cli_message(model, max_degree, flags):
     expected = as_arguments(cli_error("dipole-field", flags))
+    # The CLI lists the degree range of every set built into it; the Python module's build has
+    # no built-in WMMHR2025 (it reads the shipped COF for model="wmmhr"), so its range text
+    # lists the others: the one difference allowed.
+    expected = expected.replace("wmmhr [1, 133], ", "")
     with pytest.raises(ValueError) as e:
         dipole.field(model, 2025.0, 6771.0, 0.0, 0.0, max_degree=max_degree)
     assert str(e.value) == expected and "--" not in expected  # Python's names, not the flags

@@ -321,10 +321,10 @@ inline dipole::sgp4_result tle_state_at(
 
 /// tle_state_at for count (set, instant) pairs at once, through the SGP4 batch
 /// (dipole/sgp4_batch.hpp): entry k is bit for bit tle_state_at(*sat[k], *g[k], when[k], table).
-inline void tle_states_at(
-    std::size_t count, const dipole::sgp4* const* sat, const dipole::gp_elements* const* g,
-    const dipole::tai_seconds* when, const dipole::sgp4_batch_output& out,
-    const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
+inline void tle_states_at(std::size_t count, const dipole::sgp4* const* sat,
+                          const dipole::gp_elements* const* g, const dipole::tai_seconds* when,
+                          const dipole::sgp4_batch_output& out,
+                          const dipole::leap_second_table& table = dipole::default_leap_seconds()) {
   constexpr std::size_t block = 64;
   double seconds[block];
   for (std::size_t k0 = 0; k0 < count; k0 += block) {
