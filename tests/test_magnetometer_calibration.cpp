@@ -345,6 +345,12 @@ TEST_CASE("Calibration refuses bad inputs with error values") {
     const auto q = dipole::calibrate_twostep(plane.view(), opt);
     CHECK(q.error.problem == P::unobservable);
     CHECK(q.error.value < 1e-8);
+    // The same plane with the sensor's z exactly 0 (no bias there): the information matrix
+    // has exact zero pivots, which a pseudo-inverse-like solve would hide.
+    for (std::size_t k = 0; k < plane.B.size(); ++k) plane.m[3 * k + 2] = 0.0;
+    const auto z = dipole::calibrate_twostep(plane.view(), opt);
+    CHECK(z.error.problem == P::unobservable);
+    CHECK(dipole::calibrate_ellipsoid_fit(plane.view()).error.problem == P::unobservable);
   }
   // the filter refuses a bad reading and keeps its state
   dipole::calibration_filter<double> f(r.sigma_T);

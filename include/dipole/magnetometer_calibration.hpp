@@ -278,6 +278,9 @@ S reciprocal_condition(const Eigen::Matrix<S, N, N>& F) noexcept {
   if (!F.allFinite()) return S(0);
   const Eigen::LDLT<Eigen::Matrix<S, N, N>> ldlt(F);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive()) return S(0);
+  // A zero pivot: LDLT's solve treats it as a pseudo-inverse would, so the inverse iteration
+  // below would never see that null space (readings with one axis exactly 0 give it).
+  if (!(ldlt.vectorD().minCoeff() > S(0))) return S(0);
   Vec u = Vec::Ones().normalized(), v = u;
   S top = S(0), bottom_inv = S(0);
   for (int i = 0; i < 40; ++i) {
