@@ -233,8 +233,9 @@ int main(int argc, char** argv) {
   const dipole::orbit_row_frame frame = opt.frame;
   const std::string header = io::csv_header(frame, opt.rate);
   const dipole::dipole_rows dipole_rows(params, frame, opt.rate);
-  const dipole::igrf_rows igrf_rows = file_sh ? dipole::igrf_rows(params, file_model, frame)
-                                              : dipole::igrf_rows(params, igrf_d, frame, opt.rate);
+  const dipole::igrf_rows igrf_rows = file_sh
+                                          ? dipole::igrf_rows(params, file_model, frame, opt.rate)
+                                          : dipole::igrf_rows(params, igrf_d, frame, opt.rate);
   const std::size_t columns = dipole_rows.columns();
   const dipole::run_rows run(dipole_rows, use_igrf ? &igrf_rows : nullptr, opt.t0_s, opt.dt_s,
                              opt.first_index.value_or(0));

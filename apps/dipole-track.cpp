@@ -803,9 +803,7 @@ int main(int argc, char** argv) {
     } else if (!io::read_sh_coefficient_file(opt.model_file, model_table, why)) {
       return io::usage_error(info, why);
     }
-    if (const std::string e = io::track_model_file_error(opt, model_table.set(),
-                                                         wmmhr ? "--model wmmhr" : "--model-file");
-        !e.empty())
+    if (const std::string e = io::track_model_file_error(opt, model_table.set()); !e.empty())
       return io::usage_error(info, e);
   }
   const bool from_table = !opt.model_file.empty() || wmmhr;

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "dipole/igrf_series.hpp"
 #include "dipole/io/sh_coefficient_file.hpp"
+#include "dipole/orbit_rows.hpp"
 #include "dipole/sh_model.hpp"
 #include "dipole/trajectory_models.hpp"
 #include "support/catch.hpp"
@@ -125,9 +127,19 @@ TEST_CASE("dipole-csv and dipole-track --model-file of degree 133 run and refuse
   CHECK(w.status == 0);
   CHECK(w.out != t.out);
 
-  expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model-file", hr, "--rate"},
-                 "--rate with --model-file of degree 133 and 1 epochs (WMMHR2025): allowed: a "
-                 "model file of degree 13 or less with at most 26 epochs");
+  for (const char* exe : {DIPOLE_CSV_PATH, DIPOLE_TRACK_EXE}) {  // the rate at degree 133
+    const bool csv = exe == std::string(DIPOLE_CSV_PATH);
+    const std::vector<std::string> args =
+        csv ? std::vector<std::string>{"--samples", "3", "--model-file", hr, "--rate"}
+            : std::vector<std::string>{"--tle",        tle,
+                                       "--start",      "2026-01-01T00:00:00Z",
+                                       "--stop",       "2026-01-01T00:01:00Z",
+                                       "--model-file", hr,
+                                       "--rate"};
+    const process_result r = run_process(exe, args, "");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("nan") == std::string::npos);
+  }
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model-file", hr, "--compare"},
                  "--compare with --model-file of degree 133");
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model-file", hr, "--model", "igrf"},
@@ -146,9 +158,6 @@ TEST_CASE("dipole-csv and dipole-track --model-file of degree 133 run and refuse
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model-file", "/nonexistent/x.cof"},
                  "/nonexistent/x.cof: cannot open");
   const std::vector<std::string> track = {"--tle", tle, "--start", "2026-01-01T00:00:00Z"};
-  expect_refused(DIPOLE_TRACK_EXE, "dipole-track", plus(track, {"--model-file", hr, "--rate"}),
-                 "--rate with --model-file of degree 133 and 1 epochs (WMMHR2025): the rate "
-                 "needs the model's gradient");
   expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
                  plus(track, {"--model-file", hr, "--model", "wmm"}),
                  "--model-file and --model: allowed: one of them");
@@ -199,6 +208,112 @@ TEST_CASE("trajectory_sh_model: B(T_k) + (t - T_k) dB/dt is the model folded at 
   }
 }
 
+TEST_CASE("trajectory_sh_model's rate at degree 133 is the time derivative of its field",
+          "[model_file][tools]") {
+  // WMMHR2025 along a straight ECEF track in LEO, the year moving with t: the adapter's
+  // dB/dt = (G(T_k) + (t - T_k) dG/dt) v + dB/dt|SV against the central difference
+  // (f(t + h) - f(t - h)) / 2h of its own field_E(year(t), r0 + v t).
+  dipole::sh_coefficient_table hr;
+  std::string why;
+  REQUIRE(dipole::io::read_sh_coefficient_file(data + "/WMMHR2025.COF", hr, why));
+  const dipole::igrf_coefficient_set& set = hr.set();
+  dipole::sh_model<double> epoch;
+  REQUIRE(epoch.rebuild(set.first_year(), set).ok());
+  const dipole::trajectory_sh_model<double> adapter(&epoch, set);
+  const double eps = 2.220446049250313e-16;
+  const double year0 = 2027.3;
+  const double s_per_yr = dipole::detail::seconds_in_decimal_year(year0);
+  const dipole::Vector3<double> r0s[] = {
+      {6771e3, 0, 0}, {1e6, -4e6, 5.2e6}, {0, 0, 6800e3}, {-3e6, 2e6, -5.6e6}};
+  const dipole::Vector3<double> v(1200.0, 7300.0, -1800.0);  // |v| 7.6 km/s, as in LEO
+  for (const dipole::Vector3<double>& r0 : r0s) {
+    const auto f = [&](double t) {
+      return adapter.field_E(year0 + t / s_per_yr, dipole::Vector3<double>(r0 + t * v));
+    };
+    const dipole::field_and_rate<double> got = adapter.field_and_rate_E(year0, r0, v);
+    CHECK(got.B_E == adapter.field_E(year0, r0));
+    // Truncation: h^2/6 |f'''|, |f'''| from the third difference at H = 20 s (its own error
+    // O(H^2 f^(5)), a few per cent here), taken twice. Rounding: each field_E within
+    // (64 N/13 + 4) eps |B| (the test above), so 2 of them over 2h: (64 N/13 + 4) eps |B| / h.
+    const double H = 20.0, h = 0.02;
+    const dipole::Vector3<double> d3 =
+        (f(2 * H) - 2.0 * f(H) + 2.0 * f(-H) - f(-2 * H)) / (2 * H * H * H);
+    const double rounding = (64.0 * set.max_degree / 13.0 + 4.0) * eps * got.B_E.norm() / h;
+    const double bound = h * h / 6.0 * 2.0 * d3.norm() + rounding;
+    const dipole::Vector3<double> diff = (f(h) - f(-h)) / (2 * h);
+    INFO("rate " << got.dB_E_dt_T_s.norm() << " T/s, off " << (got.dB_E_dt_T_s - diff).norm()
+                 << ", bound " << bound << ", rounding " << rounding);
+    CHECK((got.dB_E_dt_T_s - diff).norm() <= bound);
+    // The bound is tight enough to see the secular variation's part (~100 nT/yr, 3e-15 T/s):
+    // the rate without it is refused.
+    const dipole::Vector3<double> sv = epoch.field_and_rate_E(r0).dB_dt_E / s_per_yr;
+    INFO("SV " << sv.norm() << " T/s");
+    CHECK((got.dB_E_dt_T_s - sv - diff).norm() > bound);
+  }
+}
+
+TEST_CASE("the run-time model's rate at degree 13 is the built-in path's", "[model_file][tools]") {
+  // IGRF-14's table read at run time, forced through the run-time model (the programs take the
+  // series for it), against the compiled-in model: dipole-csv's rows with the rate
+  // (igrf_rows) and dipole-track's adapter (trajectory_sh_model against the series').
+  dipole::sh_coefficient_table igrf;
+  std::string why;
+  REQUIRE(dipole::io::read_sh_coefficient_file(data + "/igrf14coeffs.txt", igrf, why));
+  const dipole::igrf_coefficient_set& set = igrf.set();
+  const double eps = 2.220446049250313e-16;
+  {
+    const double year = 2026.5;
+    dipole::sh_model<double> sh;
+    REQUIRE(sh.rebuild(year, 13, set).ok());
+    const auto built = dipole::make_igrf_derivative_model<double>(year, 13);
+    REQUIRE(built.ok());
+    dipole::orbit_params<double> p = dipole::report_case<double>();
+    p.inclination_rad = 1.2;
+    for (const dipole::orbit_row_frame frame :
+         {dipole::orbit_row_frame::orbit, dipole::orbit_row_frame::eci,
+          dipole::orbit_row_frame::ecef}) {
+      const dipole::igrf_rows a(p, sh, frame, true), b(p, built, frame, true);
+      REQUIRE(a.columns() == 10);
+      for (const double t : {0.0, 1234.5, 5e5}) {
+        double ra[10], rb[10];
+        a.fill(t, ra);
+        b.fill(t, rb);
+        // The same folds and sums on the same layout (sh_fold_gradient, sh_synthesise_gradient_E
+        // at storage degree 13): equal to the bit on a build without FMA contraction; 4 eps of
+        // each value's row scale allows a contracted build.
+        for (int c = 0; c < 10; ++c) {
+          const double scale = c >= 7   ? std::fabs(rb[7]) + std::fabs(rb[8]) + std::fabs(rb[9])
+                               : c >= 4 ? 1.0
+                                        : std::fabs(rb[1]) + std::fabs(rb[2]) + std::fabs(rb[3]);
+          CHECK(std::fabs(ra[c] - rb[c]) <= 4.0 * eps * (c == 0 ? std::fabs(t) : scale));
+        }
+      }
+    }
+  }
+  std::vector<dipole::sh_model<double>> epochs(static_cast<std::size_t>(set.num_epochs));
+  for (int k = 0; k < set.num_epochs; ++k)
+    REQUIRE(epochs[static_cast<std::size_t>(k)]
+                .rebuild(set.first_year() + k * set.epoch_step_years, set)
+                .ok());
+  const dipole::trajectory_sh_model<double> sh(epochs.data(), set);
+  const dipole::igrf_series<double> series(13, set);
+  const dipole::trajectory_series_model<double> built(series);
+  const dipole::Vector3<double> v(1200.0, 7300.0, -1800.0);
+  for (const double year : {1900.3, 1987.25, 2020.0, 2026.37, 2031.5})
+    for (const dipole::Vector3<double>& r :
+         {dipole::Vector3<double>(6771e3, 0, 0), dipole::Vector3<double>(1e6, -4e6, 5.2e6),
+          dipole::Vector3<double>(0, 0, 6800e3)}) {
+      const dipole::field_and_rate<double> a = sh.field_and_rate_E(year, r, v),
+                                           b = built.field_and_rate_E(year, r, v);
+      // G v: each path's gradient within 64 eps of its scale, sum_n (n + 2)/r S_n <=
+      // 15/r sum_n S_n, S_n <= 2 |B| in LEO for IGRF (the dipole dominates), times |v|, plus the
+      // time rule's multiply-add on G (4 eps); the SV and its per-second scaling: 2 x 36 eps of
+      // the SV's size, below 1e-3 of the first term here.
+      const double gv = 64.0 * 15.0 / r.norm() * 2.0 * b.B_E.norm() * v.norm();
+      CHECK((a.dB_E_dt_T_s - b.dB_E_dt_T_s).norm() <= 2.0 * (gv + 4.0 * eps * gv) * eps * 1.001);
+    }
+}
+
 #if defined(DIPOLE_HAS_WMMHR2025)
 TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte",
           "[model_file][tools]") {
@@ -220,13 +335,12 @@ TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte
       "--frame", "gcrf"};
   expect_same(DIPOLE_TRACK_EXE, plus(track, {"--model", "wmmhr"}),
               plus(track, {"--model-file", hr}));
-  expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--rate"},
-                 "--rate with --model wmmhr of degree 133");
+  expect_same(DIPOLE_CSV_PATH, {"--samples", "5", "--model", "wmmhr", "--rate"},
+              {"--samples", "5", "--model-file", hr, "--rate"});
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--epoch", "2031"},
                  "--epoch 2031: ");
-  expect_refused(DIPOLE_TRACK_EXE, "dipole-track",
-                 {"--tle", tle, "--start", "2026-01-01T00:00:00Z", "--model", "wmmhr", "--rate"},
-                 "--rate with --model wmmhr of degree 133");
+  expect_same(DIPOLE_TRACK_EXE, plus(track, {"--model", "wmmhr", "--rate"}),
+              plus(track, {"--model-file", hr, "--rate"}));
   // The gradient at degree 133 is the run-time model's (dipole/sh_model.hpp): the same bytes too.
   const process_result grad_a =
       run_process(DIPOLE_FIELD_EXE, {"--model", "wmmhr", "--gradient"}, points);

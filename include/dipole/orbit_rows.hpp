@@ -87,10 +87,12 @@ class igrf_rows {
   igrf_rows(const orbit_params<double>& p, const igrf_derivative_model<double>& model,
             orbit_row_frame frame, bool rate)
       : p_(p), model_(&model), frame_(frame), rate_(rate) {}
-  /// The same rows, without the rate, from a model read at run time of any degree
-  /// (dipole/sh_model.hpp: sh_model::field_E, point by point; it has no gradient for the rate).
-  igrf_rows(const orbit_params<double>& p, const sh_model<double>& model, orbit_row_frame frame)
-      : p_(p), sh_(&model), frame_(frame), rate_(false) {}
+  /// The same rows from a model read at run time of any degree (dipole/sh_model.hpp: field_E,
+  /// point by point, and with the rate field_and_gradient_E: the same rate, the same error
+  /// bound scaled by the degree through the gradient's scale).
+  igrf_rows(const orbit_params<double>& p, const sh_model<double>& model, orbit_row_frame frame,
+            bool rate)
+      : p_(p), sh_(&model), frame_(frame), rate_(rate) {}
 
   std::size_t columns() const noexcept { return rate_ ? 10 : 7; }
 
@@ -102,13 +104,9 @@ class igrf_rows {
     // One synthesis: with the rate, B comes from the gradient's recursion too (not bit for bit
     // field_E's, which the rows without the rate keep).
     if (sh_) {
-      finish(t, s, theta, sh_->field_E(r_E), Vector3<double>::Zero(), row);
-    } else if (rate_) {
-      const Vector3<double> v_E = rate_E_from_N(dcm, p_.earth_rate_rad_s, r_E, s.v_N);
-      const field_and_gradient<double> fg = model_->field_and_gradient_E(r_E);
-      finish(t, s, theta, fg.B_E, fg.G_E * v_E, row);
+      fill_from(*sh_, t, s, theta, dcm, r_E, row);
     } else {
-      finish(t, s, theta, model_->field_E(r_E), Vector3<double>::Zero(), row);
+      fill_from(*model_, t, s, theta, dcm, r_E, row);
     }
   }
 
@@ -123,7 +121,8 @@ class igrf_rows {
       return;
     }
     state_N<double> s[max_block];
-    double theta[max_block], x[max_block], y[max_block], z[max_block];
+    // x, y, z zeroed: GCC 12+ cannot see that the loop below writes the n it reads.
+    double theta[max_block], x[max_block] = {}, y[max_block] = {}, z[max_block] = {};
     for (std::size_t j = 0; j < n; ++j) {
       s[j] = circular_state_N(p_, t[j]);
       theta[j] = earth_rotation_angle_rad(p_, t[j]);
@@ -137,6 +136,20 @@ class igrf_rows {
   }
 
  private:
+  /// The row at t from `model` (igrf_derivative_model or sh_model) at r_E = dcm s.r_N.
+  template <class Model>
+  void fill_from(const Model& model, double t, const state_N<double>& s, double theta,
+                 const Matrix3<double>& dcm, const Vector3<double>& r_E,
+                 double* row) const noexcept {
+    if (rate_) {
+      const Vector3<double> v_E = rate_E_from_N(dcm, p_.earth_rate_rad_s, r_E, s.v_N);
+      const field_and_gradient<double> fg = model.field_and_gradient_E(r_E);
+      finish(t, s, theta, fg.B_E, fg.G_E * v_E, row);
+    } else {
+      finish(t, s, theta, model.field_E(r_E), Vector3<double>::Zero(), row);
+    }
+  }
+
   /// The row from B_E and dB_E/dt (zero without the rate) at t: the chosen frame, the unit
   /// vector.
   void finish(double t, const state_N<double>& s, double theta, Vector3<double> B,

@@ -242,13 +242,14 @@ struct sh_field_and_rate {
 /// The field of a run-time coefficient set (any degree up to sh_max_degree<S>) at one decimal
 /// year: igrf_model's interface and accuracy class, with storage sized by the degree at
 /// construction (about 4 (N + 2)(N + 3) numbers for the field, as many for the rate and
-/// 9 (N + 3)(N + 4) for the gradient: 2.6 MB in double at degree 133). The weights are folded
+/// 9 (N + 3)(N + 4) for the gradient and as many for the rate's gradient: 3.9 MB in double at
+/// degree 133). The weights are folded
 /// exactly as igrf_model folds them and summed by the same routine, so a set equal to a
 /// compiled-in one gives its numbers to the bit. Every model has:
 ///   - the secular variation (field_and_rate_E: the rate weights on the same recursion, summed to
 ///     the highest degree with a nonzero rate);
 ///   - the gradient (field_and_gradient_E: igrf_derivative_model's fold and synthesis, at the
-///     model's own layout);
+///     model's own layout), and that of the secular variation (rate_and_rate_gradient_E);
 ///   - a batch (field_E_batch, field_and_rate_E_batch: igrf_batch.hpp's lane kernel, bit for bit
 ///     the one-point path; 9x faster than it at degree 133 with AVX-512, bench/bench_sh_model.cpp);
 ///   - the field along a circle of latitude (field_circle_E, field_and_rate_circle_E: a grid's
@@ -287,6 +288,7 @@ class sh_model {
     std::copy(o.terms_.get(), o.terms_.get() + size_terms(capacity_), terms_.get());
     std::copy(o.rate_terms_.get(), o.rate_terms_.get() + size_terms(capacity_), rate_terms_.get());
     std::copy(o.grad_.get(), o.grad_.get() + size_grad(capacity_), grad_.get());
+    std::copy(o.rate_grad_.get(), o.rate_grad_.get() + size_grad(capacity_), rate_grad_.get());
     std::copy(o.g_.get(), o.g_.get() + size_coeffs(capacity_), g_.get());
     std::copy(o.h_.get(), o.h_.get() + size_coeffs(capacity_), h_.get());
     a_ = o.a_;
@@ -361,6 +363,17 @@ class sh_model {
     if (!status_.ok()) return {nan3(), Matrix3<S>::Constant(std::numeric_limits<S>::quiet_NaN())};
     return detail::sh_synthesise_gradient_E<S>(grad_.get(), a_, max_degree_, capacity_, r_E[0],
                                                r_E[1], r_E[2]);
+  }
+
+  /// The secular variation dB/dt [T/yr] and its gradient dG/dt [T/(m yr)] at fixed r_E [m]: the
+  /// gradient's fold and synthesis on the rate weights (the field is linear in the coefficients,
+  /// so d/dt commutes with d/dr), summed to the rate's own degree as field_and_rate_E. A model
+  /// of a set's epoch T_k then has G(t) = G(T_k) + (t - T_k) dG/dt on the segment
+  /// (trajectory_sh_model). Its dB/dt is not field_and_rate_E's bits (another recursion).
+  field_and_gradient<S> rate_and_rate_gradient_E(const Vector3<S>& r_E) const noexcept {
+    if (!status_.ok()) return {nan3(), Matrix3<S>::Constant(std::numeric_limits<S>::quiet_NaN())};
+    return detail::sh_synthesise_gradient_E<S>(rate_grad_.get(), a_, rate_degree_, capacity_,
+                                               r_E[0], r_E[1], r_E[2]);
   }
 
   /// field_E at `count` Earth-fixed points (x_m[k], y_m[k], z_m[k]) [m] into (Bx_T[k], By_T[k],
@@ -470,17 +483,11 @@ class sh_model {
         set, true, [&](int row) { return when.value_T<W>(set, row); }, true);
     // The gradient weights from the field's before their rounding to S (igrf_derivative_model's
     // rule): wide_acc_ holds them until the rate's fold.
-    if constexpr (std::is_same_v<S, W>) {
-      detail::sh_fold_gradient<S, W>(terms_.get(), grad_.get(), a_, max_degree_, capacity_);
-    } else {
-      detail::sh_fold_gradient<S, W>(wide_acc_.get(), wide_grad_.get(), static_cast<W>(a_),
-                                     max_degree_, capacity_);
-      const std::size_t ng = size_grad(capacity_);
-      for (std::size_t k = 0; k < ng; ++k) grad_[k] = static_cast<S>(wide_grad_[k]);
-    }
+    fold_gradient(grad_.get(), max_degree_);
     rate_degree_ = 1;
     fold(
         set, false, [&](int row) { return when.rate_T_per_yr<W>(set, row); }, false);
+    fold_gradient(rate_grad_.get(), rate_degree_);  // the fold left the rate weights in acc
     return st;
   }
   igrf_status rebuild(double decimal_year, const igrf_coefficient_set& set) noexcept {
@@ -491,10 +498,27 @@ class sh_model {
   using wide = typename detail::igrf_factors<S>::wide;
   static constexpr int TS = detail::igrf_term_size;
 
+  /// The gradient layout `u` (grad_ or rate_grad_) from the weights the last fold accumulated
+  /// (the field's: terms_ or wide_acc_; the rate's: rate_terms_ or wide_acc_), for a sum to
+  /// `degree`.
+  void fold_gradient(S* u, int degree) noexcept {
+    using W = wide;
+    if constexpr (std::is_same_v<S, W>) {
+      detail::sh_fold_gradient<S, W>(u == grad_.get() ? terms_.get() : rate_terms_.get(), u, a_,
+                                     degree, capacity_);
+    } else {
+      detail::sh_fold_gradient<S, W>(wide_acc_.get(), wide_grad_.get(), static_cast<W>(a_), degree,
+                                     capacity_);
+      const std::size_t ng = size_grad(capacity_);
+      for (std::size_t k = 0; k < ng; ++k) u[k] = static_cast<S>(wide_grad_[k]);
+    }
+  }
+
   void take(sh_model& o) noexcept {
     terms_ = std::move(o.terms_);
     rate_terms_ = std::move(o.rate_terms_);
     grad_ = std::move(o.grad_);
+    rate_grad_ = std::move(o.rate_grad_);
     wide_grad_ = std::move(o.wide_grad_);
     g_ = std::move(o.g_);
     h_ = std::move(o.h_);
@@ -557,6 +581,7 @@ class sh_model {
     terms_.reset(new (std::nothrow) S[nt]);
     rate_terms_.reset(new (std::nothrow) S[nt]);
     grad_.reset(new (std::nothrow) S[size_grad(degree)]);
+    rate_grad_.reset(new (std::nothrow) S[size_grad(degree)]);
     g_.reset(new (std::nothrow) S[nc]);
     h_.reset(new (std::nothrow) S[nc]);
     schmidt_.reset(new (std::nothrow) long double[nc]);
@@ -564,13 +589,14 @@ class sh_model {
       wide_acc_.reset(new (std::nothrow) wide[nt]);
       wide_grad_.reset(new (std::nothrow) wide[size_grad(degree)]);
     }
-    const bool ok = terms_ && rate_terms_ && grad_ && g_ && h_ && schmidt_ &&
+    const bool ok = terms_ && rate_terms_ && grad_ && rate_grad_ && g_ && h_ && schmidt_ &&
                     (std::is_same_v<S, wide> || (wide_acc_ != nullptr && wide_grad_ != nullptr));
     if (!ok) {
       capacity_ = -1;
       terms_.reset();
       rate_terms_.reset();
       grad_.reset();
+      rate_grad_.reset();
       wide_grad_.reset();
       g_.reset();
       h_.reset();
@@ -646,6 +672,7 @@ class sh_model {
 
   std::unique_ptr<S[]> terms_, rate_terms_;  // recursion factors and weights; rate weights
   std::unique_ptr<S[]> grad_;                // the gradient layout (detail::sh_fold_gradient)
+  std::unique_ptr<S[]> rate_grad_;           // the same layout of the rate weights
   std::unique_ptr<wide[]> wide_grad_;        // its fold in the wide type when S is narrower
   std::unique_ptr<S[]> g_, h_;               // Schmidt coefficients at the year [T]
   std::unique_ptr<long double[]> schmidt_;   // s_nm, made once per allocation

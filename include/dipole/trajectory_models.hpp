@@ -21,7 +21,6 @@
 
 #include <cmath>
 #include <cstddef>
-#include <limits>
 
 #include "dipole/epoch_dipole.hpp"
 #include "dipole/igrf_batch.hpp"
@@ -66,6 +65,15 @@ inline double seconds_in_decimal_year(double decimal_year) noexcept {
 template <class S>
 Vector3<S> per_second(const Vector3<S>& per_year, double decimal_year) noexcept {
   return per_year / scalar_cast<S>(static_cast<long double>(seconds_in_decimal_year(decimal_year)));
+}
+
+/// The rate an Earth-fixed observer sees along the track [T/s]: dB_E/dt = G_E v_E (the
+/// gradient G_E [T/m] along the ECEF velocity [m/s]) + the secular variation [T/yr] at fixed
+/// r_E, in T/s of the sample's year. One expression for every spherical-harmonic adapter.
+template <class S>
+Vector3<S> track_rate_E(const Matrix3<S>& G_E, const Vector3<S>& v_E_m_s,
+                        const Vector3<S>& sv_T_per_yr, double decimal_year) noexcept {
+  return G_E * v_E_m_s + per_second<S>(sv_T_per_yr, decimal_year);
 }
 }  // namespace detail
 
@@ -138,8 +146,8 @@ class trajectory_igrf_model {
     series_->model_at(decimal_year, m, {false, true});
     field_and_rate<S> out;
     out.B_E = f.B_E;
-    out.dB_E_dt_T_s = m.field_and_gradient_E(r_E_m).G_E * v_E_m_s +
-                      detail::per_second<S>(f.dB_E_dt_T_per_yr, decimal_year);
+    out.dB_E_dt_T_s = detail::track_rate_E<S>(m.field_and_gradient_E(r_E_m).G_E, v_E_m_s,
+                                              f.dB_E_dt_T_per_yr, decimal_year);
     return out;
   }
 
@@ -196,9 +204,13 @@ class trajectory_series_model : public trajectory_igrf_model<S> {
 /// the set's piecewise-linear time rule (the coefficients are linear in t on a segment, and the
 /// field is linear in them). Its rounding: a synthesis each (igrf_model's bound scaled by the
 /// degree, dipole/sh_model.hpp) plus one multiply-add, against a series' interpolation of
-/// folded columns: the same class, not the same bits. The rate along the velocity needs the
-/// gradient, which the run-time model does not have: field_and_rate_E returns the field and a
-/// NaN rate, and the programs refuse a rate with such a model.
+/// folded columns: the same class, not the same bits. The rate, as the series adapter's
+/// (detail::track_rate_E): G(t) v_E + dB/dt_k, the gradient by the same time rule,
+///   G(t) = G(T_k) + (t - T_k) dG/dt_k
+/// (sh_model::field_and_gradient_E and rate_and_rate_gradient_E: exact on the segment, the
+/// gradient being linear in the coefficients too), where the series adapter folds a model at t:
+/// the same quantity, rounded in another order (the gradient's 64 eps of its scale each, plus
+/// the multiply-add).
 template <class S>
 class trajectory_sh_model {
  public:
@@ -215,20 +227,38 @@ class trajectory_sh_model {
   const char* name() const noexcept { return set_->name; }
 
   Vector3<S> field_E(double decimal_year, const Vector3<S>& r_E_m) const noexcept {
-    const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
-    const sh_field_and_rate<S> f = epochs_[when.column].field_and_rate_E(r_E_m);
-    // t - T_k [yr]: the weight itself after the last epoch, a fraction of the step before.
-    const long double years =
-        when.use_sv ? when.weight : when.weight * static_cast<long double>(set_->epoch_step_years);
-    return f.B_E + scalar_cast<S>(years) * f.dB_dt_E;
+    const segment at = segment_of(decimal_year);
+    const sh_field_and_rate<S> f = at.model->field_and_rate_E(r_E_m);
+    return f.B_E + at.years * f.dB_dt_E;
   }
+  /// B_E is field_E's, bit for bit; dB_E/dt [T/s] as the class comment says.
   field_and_rate<S> field_and_rate_E(double decimal_year, const Vector3<S>& r_E_m,
-                                     const Vector3<S>& /*v_E_m_s*/) const noexcept {
-    return {field_E(decimal_year, r_E_m),
-            Vector3<S>::Constant(std::numeric_limits<S>::quiet_NaN())};
+                                     const Vector3<S>& v_E_m_s) const noexcept {
+    const segment at = segment_of(decimal_year);
+    const sh_field_and_rate<S> f = at.model->field_and_rate_E(r_E_m);
+    const Matrix3<S> G_k = at.model->field_and_gradient_E(r_E_m).G_E;
+    const field_and_gradient<S> d = at.model->rate_and_rate_gradient_E(r_E_m);
+    field_and_rate<S> out;
+    out.B_E = f.B_E + at.years * f.dB_dt_E;
+    out.dB_E_dt_T_s =
+        detail::track_rate_E<S>(G_k + at.years * d.G_E, v_E_m_s, f.dB_dt_E, decimal_year);
+    return out;
   }
 
  private:
+  /// The model of the segment a year lies on and t - T_k [yr] (the weight itself after the last
+  /// epoch, a fraction of the step before).
+  struct segment {
+    const sh_model<S>* model;
+    S years;
+  };
+  segment segment_of(double decimal_year) const noexcept {
+    const igrf_time_point when(*set_, static_cast<long double>(decimal_year));
+    const long double years =
+        when.use_sv ? when.weight : when.weight * static_cast<long double>(set_->epoch_step_years);
+    return {&epochs_[when.column], scalar_cast<S>(years)};
+  }
+
   const sh_model<S>* epochs_;
   const igrf_coefficient_set* set_;
 };

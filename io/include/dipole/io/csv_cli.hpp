@@ -143,41 +143,40 @@ inline std::vector<flag> csv_flags(csv_request& r) {
                             "components; eci: as an inertial observer sees it; ecef: as an "
                             "observer fixed to the Earth sees it"),
               }),
-      section("Model",
-              {
-                  choice_flag("--model", csv_model_names, r.model)
-                      .help(std::string("the closed-form dipole, or ") + igrf.display_name +
-                            " or " + wmm2025.display_name +
-                            (wmmhr_built_in ? " or WMMHR2025 (wmmhr; not with --rate)" : "") +
-                            " along the same orbit"),
-                  text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
-                            r.model_file)
-                      .help("the rows' model (with --compare the compared one) read from FILE at "
-                            "run time instead of a built-in one (not with --model or "
-                            "--compare-model): any degree up to " +
-                            std::to_string(sh_max_degree<double>) +
-                            ", its own epochs, time rule and span; --rate and --compare up to "
-                            "degree " +
-                            std::to_string(dipole::detail::igrf_storage_degree)),
-                  real_flag("--epoch", ranges::epoch(), r.epoch_year)
-                      .value("YEAR")
-                      .help("for igrf and wmm the model epoch; for dipole, IGRF-14's dipole of "
-                            "that year replaces the report's moment, tilt and pole longitude "
-                            "(explicit flags still win); with --compare the compared model's "
-                            "epoch. For igrf a warning after " +
-                                shortest(double(igrf.warn_after_year)),
-                            shortest(default_epoch_year)),
-                  integer_flag("--max-degree", ranges::max_degree(), r.max_degree)
-                      .help("truncate the model at degree N", "the model's full degree"),
-                  switch_flag("--compare", r.compare)
-                      .help("instead of the CSV: a table of the direction and magnitude errors of "
-                            "the flags' dipole and of the model's own dipole against the model of "
-                            "--compare-model, along the orbit and times given"),
-                  choice_flag("--compare-model", compare_model_names, r.compare_model)
-                      .help("with --compare: the field the dipoles are compared with", "igrf"),
-                  text_flag("--compare-series", "a file path", r.compare_series)
-                      .help("with --compare: also the per-sample errors as CSV"),
-              }),
+      section(
+          "Model",
+          {
+              choice_flag("--model", csv_model_names, r.model)
+                  .help(std::string("the closed-form dipole, or ") + igrf.display_name + " or " +
+                        wmm2025.display_name + (wmmhr_built_in ? " or WMMHR2025 (wmmhr)" : "") +
+                        " along the same orbit"),
+              text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
+                        r.model_file)
+                  .help("the rows' model (with --compare the compared one) read from FILE at "
+                        "run time instead of a built-in one (not with --model or "
+                        "--compare-model): any degree up to " +
+                        std::to_string(sh_max_degree<double>) +
+                        ", its own epochs, time rule and span; --compare up to degree " +
+                        std::to_string(dipole::detail::igrf_storage_degree)),
+              real_flag("--epoch", ranges::epoch(), r.epoch_year)
+                  .value("YEAR")
+                  .help("for igrf and wmm the model epoch; for dipole, IGRF-14's dipole of "
+                        "that year replaces the report's moment, tilt and pole longitude "
+                        "(explicit flags still win); with --compare the compared model's "
+                        "epoch. For igrf a warning after " +
+                            shortest(double(igrf.warn_after_year)),
+                        shortest(default_epoch_year)),
+              integer_flag("--max-degree", ranges::max_degree(), r.max_degree)
+                  .help("truncate the model at degree N", "the model's full degree"),
+              switch_flag("--compare", r.compare)
+                  .help("instead of the CSV: a table of the direction and magnitude errors of "
+                        "the flags' dipole and of the model's own dipole against the model of "
+                        "--compare-model, along the orbit and times given"),
+              choice_flag("--compare-model", compare_model_names, r.compare_model)
+                  .help("with --compare: the field the dipoles are compared with", "igrf"),
+              text_flag("--compare-series", "a file path", r.compare_series)
+                  .help("with --compare: also the per-sample errors as CSV"),
+          }),
       section("Time",
               {
                   real_flag("--dt", ranges::dt(), r.dt_s).help("time step"),
@@ -228,15 +227,16 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_reque
 }
 
 /// Whether a set read at run time takes the built-in models' path (igrf_derivative_model: the
-/// batch, the rate through the gradient, --compare; bit for bit the built-in numbers for a
-/// built-in set's file): degree <= 13 and at most IGRF-14's epochs. Otherwise dipole::sh_model.
+/// batch, --compare; bit for bit the built-in numbers for a built-in set's file): degree <= 13
+/// and at most IGRF-14's epochs. Otherwise dipole::sh_model (the rate from its gradient).
 inline bool csv_model_file_fits(const igrf_coefficient_set& set) noexcept {
   return set.max_degree <= dipole::detail::igrf_storage_degree &&
          set.num_epochs <= igrf14.num_epochs;
 }
 
-/// --epoch, --max-degree, --rate and --compare against a model read from a file: empty, or the
-/// one-line reason naming the flag.
+/// --epoch, --max-degree and --compare against a model read from a file: empty, or the
+/// one-line reason naming the flag. --compare stays with the series' sets: its dipole
+/// comparison (compare_report.hpp) is written on igrf_model; --rate works at any degree.
 /// `source` names where the model came from: "--model-file", or "--model wmmhr" for the
 /// built-in set of a degree beyond the series.
 inline std::string csv_model_file_error(const csv_request& r, const igrf_coefficient_set& set,
@@ -250,14 +250,12 @@ inline std::string csv_model_file_error(const csv_request& r, const igrf_coeffic
     if (!why.empty()) return why;
   }
   if (csv_model_file_fits(set)) return {};
-  for (const auto& [on, flag] : {std::pair<bool, const char*>{r.rate, "--rate"},
-                                 std::pair<bool, const char*>{r.compare, "--compare"}})
-    if (on)
-      return std::string(flag) + " with " + source + " of degree " +
-             std::to_string(set.max_degree) + " and " + std::to_string(set.num_epochs) +
-             " epochs (" + set.display_name + "): allowed: a model file of degree " +
-             std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
-             std::to_string(igrf14.num_epochs) + " epochs";
+  if (r.compare)
+    return "--compare with " + source + " of degree " + std::to_string(set.max_degree) + " and " +
+           std::to_string(set.num_epochs) + " epochs (" + set.display_name +
+           "): allowed: a model file of degree " +
+           std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
+           std::to_string(igrf14.num_epochs) + " epochs";
   return {};
 }
 

@@ -45,7 +45,7 @@ inline std::vector<flag> field_flags(field_request& r) {
               .help(std::string("igrf: the full ") + igrf14.display_name +
                     " field; dipole: the epoch's centred dipole only (degree 1 of " +
                     igrf14.display_name + "); wmm: " + wmm2025.display_name + ", decimal_year in " +
-                    years_text(wmm2025) + wmmhr_help(" (no --gradient)")),
+                    years_text(wmm2025) + wmmhr_help()),
           text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
                     r.model_file)
               .help("the model read from FILE at run time instead of a built-in one (not with "

@@ -69,29 +69,22 @@ inline std::string built_in_leap_seconds_text() {
          iso_date_of_mjd(t.expires_mjd) + ")";
 }
 
-/// Whether a set read at run time takes the built-in models' path (an igrf_series: the batch,
-/// the rate; bit for bit the built-in numbers for a built-in set's file): degree <= 13 and at
-/// most IGRF-14's epochs. Otherwise one dipole::sh_model per epoch (trajectory_sh_model).
+/// Whether a set read at run time takes the built-in models' path (an igrf_series: the batch;
+/// bit for bit the built-in numbers for a built-in set's file): degree <= 13 and at most
+/// IGRF-14's epochs. Otherwise one dipole::sh_model per epoch (trajectory_sh_model, the rate
+/// from its gradient at any degree).
 inline bool track_model_file_fits(const igrf_coefficient_set& set) noexcept {
   return set.max_degree <= dipole::detail::igrf_storage_degree &&
          set.num_epochs <= igrf14.num_epochs;
 }
 
-/// --model-file against --model (given), then --max-degree and --rate against the model read
-/// from the file: empty, or the one-line reason naming the flag.
-/// `source` names where the model came from: "--model-file", or "--model wmmhr".
-inline std::string track_model_file_error(const track_request& r, const igrf_coefficient_set& set,
-                                          const std::string& source = "--model-file") {
+/// --max-degree against the model read from the file: empty, or the one-line reason naming the
+/// flag. (--rate works at any degree: trajectory_sh_model has the gradient.)
+inline std::string track_model_file_error(const track_request& r, const igrf_coefficient_set& set) {
   if (r.max_degree) {
     std::string why = model_degree_error("--max-degree", *r.max_degree, set);
     if (!why.empty()) return why;
   }
-  if (r.rate && !track_model_file_fits(set))
-    return "--rate with " + source + " of degree " + std::to_string(set.max_degree) + " and " +
-           std::to_string(set.num_epochs) + " epochs (" + set.display_name +
-           "): the rate needs the model's gradient; allowed: a model file of degree " +
-           std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
-           std::to_string(igrf14.num_epochs) + " epochs";
   return {};
 }
 
@@ -134,14 +127,13 @@ inline std::vector<flag> track_flags(track_request& o, track_time_text& times) {
                              "; dipole: " + dipole::igrf14.display_name +
                              "'s centred dipole of each sample's year; wmm: " +
                              dipole::wmm2025.display_name + ", samples in " +
-                             years_text(dipole::wmm2025) + wmmhr_help(" (no --rate)")),
+                             years_text(dipole::wmm2025) + wmmhr_help()),
                    text_flag("--model-file", "a WMM .COF file, an IAGA IGRF table or an SHC file",
                              o.model_file)
                        .help("the model read from FILE at run time instead of a built-in one "
                              "(not with --model): any degree up to " +
                              std::to_string(sh_max_degree<double>) +
-                             ", its own epochs, time rule and span; --rate up to degree " +
-                             std::to_string(dipole::detail::igrf_storage_degree)),
+                             ", its own epochs, time rule and span"),
                    integer_flag("--max-degree", track_ranges::max_degree(), o.max_degree)
                        .help("truncate the model at degree N (not with --model dipole)",
                              "the model's full degree"),

@@ -89,7 +89,7 @@ struct track_request {
   std::optional<double> step_s;  ///< a regular grid; unset: the input's epochs
   model_kind model = model_kind::igrf;
   /// A coefficient file read at run time (sh_coefficient_file.hpp) instead of `model`, or empty;
-  /// max_degree and rate are checked against it once it is read (track_model_file_error).
+  /// max_degree is checked against it once it is read (track_model_file_error).
   std::string model_file;
   std::optional<int> max_degree;  ///< unset: the model's full degree
   track_frame frame = track_frame::itrf;
