@@ -62,15 +62,15 @@ sun_sensor_reading<S> sun_sensor_along_trajectory(const trajectory_field_sample<
                                                   const S& sigma_rad, std::uint64_t seed,
                                                   std::uint64_t k) noexcept {
   const S nan = std::numeric_limits<S>::quiet_NaN();
-  const sun_sensor_reading<S> none{Vector3<S>::Constant(nan), nan};
-  if (!f.ok()) return none;
+  auto none = [nan] { return sun_sensor_reading<S>{Vector3<S>::Constant(nan), nan}; };
+  if (!f.ok()) return none();
   const sample_instant when = detail::instant_of(utc, eo);
-  if (!when.ok()) return none;
+  if (!when.ok()) return none();
   const earth_frame<S> ef = earth_frame_at<S>(when.tt, when.ut1, when.pm, when.dxy);
   const Vector3<S> r_N = ef.position_gcrf(f.r_itrf_m);
   const Vector3<S> v_N = ef.velocity_gcrf(f.r_itrf_m, f.v_itrf_m_s);
   const attitude_result<S> a = attitude.at(S(t_s), r_N, v_N);
-  if (!a.ok()) return none;
+  if (!a.ok()) return none();
   return read_sun_sensor<S>(a.value.dcm_BN, sun_position_gcrf<S>(when.tt), r_N, sigma_rad, seed, k);
 }
 
