@@ -31,7 +31,7 @@ constexpr double sigma_u = 5e-7;      // gyro bias random walk [rad/s^(3/2)]
 constexpr double sigma_b0 = 2e-4;     // initial bias spread [rad/s]: 41 deg/h
 constexpr double sigma_mag = 100e-9;  // magnetometer noise per axis [T] (3.3 mrad of 30 uT)
 constexpr double sigma_sun = 2e-3;    // Sun sensor noise per axis [rad] (0.11 deg)
-constexpr double dt = 1.0;            // gyro and sensors at 1 Hz [s]
+constexpr double dt = 2.0;            // gyro and sensors at 0.5 Hz [s] (not 1: see the NEES test)
 
 struct world {
   double orbit_rate = 2 * M_PI / 5700.0;
@@ -68,7 +68,8 @@ struct run_record {
 // One Monte Carlo run: the truth, the sensors, the double and float filters. P0's attitude sigma
 // is `initial_error_rad` per axis; the initial error is drawn from it (draw_from_P0: the filter's
 // own assumption, for the NEES) or is that angle about a random axis.
-run_record run(std::uint64_t seed, int steps, double initial_error_rad, bool draw_from_P0) {
+run_record run(std::uint64_t seed, double duration_s, double initial_error_rad, bool draw_from_P0) {
+  const int steps = static_cast<int>(std::lround(duration_s / dt));
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> N;
   const world w;
@@ -132,36 +133,53 @@ run_record run(std::uint64_t seed, int steps, double initial_error_rad, bool dra
 
 TEST_CASE("MEKF: NEES within chi-square bounds over Monte Carlo runs", "[attitude_mekf]") {
   // 20 runs of 3000 s (half an orbit, the shadow crossed), the initial errors drawn from P0
-  // (1 deg per axis, inside the linear region; the bias from its 41 deg/h spread).
-  const int runs = 20, steps = 3000;
-  const int checks[] = {600, 1200, 1800, 2400, 3000};
-  double sum[5] = {0, 0, 0, 0, 0}, all = 0;
+  // (1 deg per axis, inside the linear region; the bias from its 41 deg/h spread). At dt = 2 s,
+  // so that every dt of the discretisation counts (Q's sigma_v^2 dt, sigma_u^2 dt^3 / 3, ...:
+  // at 1 s a dt dropped would not show).
+  const int runs = 20;
+  const double duration_s = 3000;
+  // Checks 300 s apart from 600 s on (well-separated: the filter's memory is about 100 s).
+  constexpr int n_checks = 9;
+  double sum[n_checks] = {}, all = 0;
+  std::size_t all_count = 0;
   for (int r = 0; r < runs; ++r) {
-    const run_record rec = run(1000 + std::uint64_t(r), steps, 1.0 * M_PI / 180.0, true);
-    for (int c = 0; c < 5; ++c) sum[c] += rec.nees[std::size_t(checks[c] - 1)];
+    const run_record rec = run(1000 + std::uint64_t(r), duration_s, 1.0 * M_PI / 180.0, true);
+    for (int c = 0; c < n_checks; ++c)
+      sum[c] += rec.nees[std::size_t(std::lround((600.0 + 300.0 * c) / dt) - 1)];
     for (double v : rec.nees) all += v;
+    all_count += rec.nees.size();
   }
-  std::printf("MEKF mean NEES over all steps and runs: %.3f (6 expected)\n", all / (runs * steps));
-  // The mean over the runs of a chi-square of 6 degrees, two-sided 99.9 % at each of the five
-  // (well-separated: the filter's memory is about 100 s) checks.
+  std::printf("MEKF mean NEES over all steps and runs: %.3f (6 expected)\n",
+              all / double(all_count));
+  // At each check, the mean over the runs of a chi-square of 6 degrees, two-sided 99.9 %.
   const dipole::test::interval b = dipole::test::mean_chi_square_interval(6, runs);
-  for (int c = 0; c < 5; ++c) {
-    std::printf("MEKF mean NEES at t = %d s over %d runs: %.3f (99.9%% [%.3f, %.3f])\n", checks[c],
-                runs, sum[c] / runs, b.low, b.high);
+  double pooled = 0;
+  for (int c = 0; c < n_checks; ++c) {
+    std::printf("MEKF mean NEES at t = %.0f s over %d runs: %.3f (99.9%% [%.3f, %.3f])\n",
+                600.0 + 300.0 * c, runs, sum[c] / runs, b.low, b.high);
     CHECK(sum[c] / runs > b.low);
     CHECK(sum[c] / runs < b.high);
+    pooled += sum[c];
   }
+  // And pooled over the 9 x 20 (independent) draws: a band of about 6 +- 0.8, which sees a
+  // process noise off by a factor of 2 (the mutant mekf-arw-dt-dropped, at dt = 2 s).
+  const dipole::test::interval bp = dipole::test::mean_chi_square_interval(6, n_checks * runs);
+  pooled /= n_checks * runs;
+  std::printf("MEKF mean NEES pooled over %d checks x %d runs: %.3f (99.9%% [%.3f, %.3f])\n",
+              n_checks, runs, pooled, bp.low, bp.high);
+  CHECK(pooled > bp.low);
+  CHECK(pooled < bp.high);
 }
 
 TEST_CASE("MEKF: convergence from 30 deg, double and float", "[attitude_mekf]") {
   // The grades above (MEMS gyro 0.17 deg/h^(1/2), 41 deg/h initial bias; magnetometer 100 nT;
-  // Sun sensor 0.11 deg), 1 Hz, lit. Stated: from a 30 deg error about any axis the attitude error
+  // Sun sensor 0.11 deg), 0.5 Hz, lit. Stated: from a 30 deg error about any axis the attitude error
   // is below 0.25 deg from 300 s on (two vectors fix the attitude within the first updates; the
   // bias, 41 deg/h at the start, is learnt over the next minutes as the body turns).
   double worst_after = 0, worst_float = 0, worst_float_gap = 0;
   for (int r = 0; r < 5; ++r) {
     const run_record rec = run(2000 + std::uint64_t(r), 1500, 30.0 * M_PI / 180.0, false);
-    for (std::size_t k = 299; k < rec.angle_rad.size(); ++k) {
+    for (auto k = std::size_t(std::lround(300 / dt) - 1); k < rec.angle_rad.size(); ++k) {
       worst_after = std::max(worst_after, rec.angle_rad[k]);
       worst_float = std::max(worst_float, rec.angle_f_rad[k]);
       worst_float_gap = std::max(worst_float_gap, std::fabs(rec.angle_f_rad[k] - rec.angle_rad[k]));
