@@ -43,9 +43,9 @@ constexpr std::string_view line2 =
 constexpr double deg = 3.14159265358979323846 / 180.0;
 
 // Sensor grades (as tests/test_attitude_mekf.cpp states them).
-constexpr double gyro_arw = 5e-5;            // rad/s^(1/2): 0.17 deg/h^(1/2)
-constexpr double gyro_bias_rw = 5e-7;        // rad/s^(3/2)
-constexpr double mag_noise = 10e-9;          // T/sqrt(Hz): 7 nT per sample at 1 Hz
+constexpr double gyro_arw = 5e-5;      // rad/s^(1/2): 0.17 deg/h^(1/2)
+constexpr double gyro_bias_rw = 5e-7;  // rad/s^(3/2)
+constexpr double mag_noise = 10e-9;    // T/sqrt(Hz): 7 nT per sample at 1 Hz
 constexpr double mag_sigma_sample = mag_noise * 0.70710678118654752;  // D sqrt(f_s / 2) [T]
 constexpr double mag_sigma_filter = 100e-9;  // T: what the filter assumes (noise and model error)
 constexpr double sun_noise = 2e-3;           // rad per axis (0.11 deg)
@@ -120,8 +120,7 @@ int run(std::FILE* out) {
     s.t_s = double(k) * dt;
     if (k > 0) {
       // Truth and gyro (Crassidis & Junkins's discretisation of Farrenkopf's model).
-      truth =
-          Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * dt, -omega.normalized())) * truth;
+      truth = Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * dt, -omega.normalized())) * truth;
       truth.normalize();
       const Eigen::Vector3d beta_next =
           beta + gyro_bias_rw * std::sqrt(dt) * normal3(100, std::uint64_t(k));
@@ -197,10 +196,9 @@ int run(std::FILE* out) {
 
   // 3. The filter over the three orbits, 30 deg off about an axis, the bias unknown, on the
   // readings corrected with the ESTIMATED calibration, B_B = (I + D)(m_S - b_S).
-  const Eigen::Quaterniond q0 =
-      Eigen::Quaterniond(
-          Eigen::AngleAxisd(30.0 * deg, Eigen::Vector3d(0.6, -0.8, 0).normalized())) *
-      flight[0].truth;
+  const Eigen::Quaterniond q0 = Eigen::Quaterniond(Eigen::AngleAxisd(
+                                    30.0 * deg, Eigen::Vector3d(0.6, -0.8, 0).normalized())) *
+                                flight[0].truth;
   dipole::Matrix6<double> P0 = dipole::Matrix6<double>::Zero();
   P0.topLeftCorner<3, 3>().diagonal().setConstant(std::pow(30.0 * deg, 2));
   P0.bottomRightCorner<3, 3>().diagonal().setConstant(std::pow(0.01 * deg, 2));
@@ -211,9 +209,8 @@ int run(std::FILE* out) {
   auto raw_filter = filter;
 
   std::fprintf(out, "t_s,err_deg,sigma3_deg,bias_err_deg_h,lit,err_uncalibrated_deg\n");
-  std::fprintf(out, "0,%.6g,%.6g,%.6g,nan,%.6g\n", angle_of(flight[0].truth, q0) / deg,
-               3.0 * 30.0, flight[0].beta.norm() / deg * 3600.0,
-               angle_of(flight[0].truth, q0) / deg);
+  std::fprintf(out, "0,%.6g,%.6g,%.6g,nan,%.6g\n", angle_of(flight[0].truth, q0) / deg, 3.0 * 30.0,
+               flight[0].beta.norm() / deg * 3600.0, angle_of(flight[0].truth, q0) / deg);
   double worst_lit = 0, worst_dark = 0, final_err = 0, worst_raw = 0;
   for (std::int64_t k = 1; k <= steps; ++k) {
     const sample& s = flight[std::size_t(k)];
@@ -234,8 +231,8 @@ int run(std::FILE* out) {
     const double sigma3 = 3.0 * std::sqrt(es.eigenvalues()[2]);
     const double bias_err = (s.beta - filter.value.bias_rad_s()).norm() / deg * 3600.0;
     if (k % 10 == 0)
-      std::fprintf(out, "%.0f,%.6g,%.6g,%.6g,%.6g,%.6g\n", s.t_s, err / deg, sigma3 / deg,
-                   bias_err, s.lit, err_raw / deg);
+      std::fprintf(out, "%.0f,%.6g,%.6g,%.6g,%.6g,%.6g\n", s.t_s, err / deg, sigma3 / deg, bias_err,
+                   s.lit, err_raw / deg);
     double& worst = s.lit > 0.5 ? worst_lit : worst_dark;
     if (s.t_s >= 600) {
       worst = std::max(worst, err);
