@@ -64,7 +64,8 @@ if(DIPOLE_WMMHR)
   endif()
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
                "${CMAKE_CURRENT_SOURCE_DIR}/data/WMMHR2025.COF"
-               "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dipoleGenWmmhrHeader.cmake")
+               "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dipoleGenWmmhrHeader.cmake"
+               "${CMAKE_CURRENT_SOURCE_DIR}/cmake/dipoleCofTable.cmake")
   target_include_directories(dipole INTERFACE "$<BUILD_INTERFACE:${_dipole_generated}>")
   target_compile_definitions(dipole INTERFACE DIPOLE_HAS_WMMHR2025=1)
 endif()
