@@ -3,11 +3,14 @@
 // fuzz targets: a refusal is one line naming the text; an accepted series passes the core's
 // validate() (days from 1972 in increasing order, finite UT1 - UTC and polar motion within
 // 0.9 s), predicted_from is the first predicted day, and the series gives each entry's own
-// values at its midnight and, halfway to the next, x_p and UT1 - TAI between theirs. Any broken
-// promise aborts.
+// values at its midnight and, halfway to the next, x_p and UT1 - TAI between theirs; and a text
+// one reader accepts reads the same through the format detection. Any broken promise aborts.
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <string_view>
 
 #include "dipole/eop_series.hpp"
 #include "dipole/io/eop_reader.hpp"
@@ -48,6 +51,33 @@ inline void check_eop_table(const dipole::io::eop_table& t) {
   const auto after = dipole::eop_values_at(
       s, dipole::julian_date{2400000.5 + double(s.entries[s.size - 1].mjd), 0.5});
   if (after.error.problem != dipole::eop_problem::outside) std::abort();
+}
+
+/// A fuzz input through one reader, `read(text, file, table, why)` (the reader alone, without
+/// the format detection in front of it, so that every input reaches it): a refusal names the
+/// text in one line; an accepted table keeps the promises of check_eop_table and, when
+/// read_eop_text detects the text as the same format, reads again through it to the same days
+/// (named "in2000A", with which a finals text is read with columns 98-125 as dX, dY).
+template <class Reader>
+void check_eop_reader(const std::uint8_t* data, std::size_t size, Reader read) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  dipole::io::eop_table t;
+  std::string why;
+  if (!read(text, "in", t, why)) {
+    check_eop_refusal(why, "in");
+    return;
+  }
+  check_eop_table(t);
+  dipole::io::eop_format f{};
+  if (dipole::io::detect_eop_format(text, "in", f, why) && f == t.format) {
+    dipole::io::eop_table again;
+    if (!dipole::io::read_eop_text(text, "in2000A", again, why)) std::abort();
+    if (again.entries.size() != t.entries.size()) std::abort();
+    for (std::size_t k = 0; k < t.entries.size(); ++k)
+      if (again.entries[k].mjd != t.entries[k].mjd ||
+          again.entries[k].dut1_s != t.entries[k].dut1_s)
+        std::abort();
+  }
 }
 
 }  // namespace dipole::fuzz
