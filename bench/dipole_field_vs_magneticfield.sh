@@ -15,6 +15,8 @@
 # runs with --geodetic). The outputs are checked to agree within 0.1 nT first.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# shellcheck source=vs_magneticfield.sh
+source "$root/bench/vs_magneticfield.sh"
 runs=7
 markdown=0
 while (($#)); do
@@ -24,25 +26,12 @@ while (($#)); do
     *) break ;;
   esac
 done
-if ! [[ $runs =~ ^[0-9]+$ ]] || ((runs < 2)); then
-  echo "dipole_field_vs_magneticfield.sh: --runs must be an integer >= 2 (hyperfine's minimum), not '$runs'" >&2
-  exit 2
-fi
+vs_magneticfield_check_runs dipole_field_vs_magneticfield.sh "$runs"
 build=${1:-$root/build/release}
 n=${2:-200000}
 tool="$build/apps/dipole-field"
 data="$root/tests/data/geographiclib"
-source "$root/scripts/deps.sh"
-ensure_packages geographiclib-tools hyperfine python3 gawk
-for need in hyperfine MagneticField python3 awk; do
-  command -v "$need" >/dev/null || { echo "needs $need" >&2; exit 1; }
-done
-[[ -x $tool ]] || { echo "no $tool: build the release preset first" >&2; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-# In Markdown mode the progress lines go to stderr and the table rows collect in $tmp/rows.md.
-if ((markdown)); then exec 3>&1 1>&2; fi
-: >"$tmp/rows.md"
+vs_magneticfield_setup  # $tmp, $tmp/rows.md; in Markdown mode the progress to stderr
 
 # The same points for both tools, written in each tool's input format.
 make_inputs() {  # $1 = fixed year or "random"

@@ -18,6 +18,8 @@
 # every point of the first and last rows and on 2000 points spread over the grid.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# shellcheck source=vs_magneticfield.sh
+source "$root/bench/vs_magneticfield.sh"
 runs=2
 step=0.25
 markdown=0
@@ -29,10 +31,7 @@ while (($#)); do
     *) break ;;
   esac
 done
-if ! [[ $runs =~ ^[0-9]+$ ]] || ((runs < 2)); then
-  echo "grid_vs_magneticfield.sh: --runs must be an integer >= 2 (hyperfine's minimum), not '$runs'" >&2
-  exit 2
-fi
+vs_magneticfield_check_runs grid_vs_magneticfield.sh "$runs"
 if ! [[ $step =~ ^(0\.[0-9]+|[1-9][0-9]*(\.[0-9]+)?)$ ]]; then
   echo "grid_vs_magneticfield.sh: --step must be a positive number of degrees, not '$step'" >&2
   exit 2
@@ -41,16 +40,7 @@ build=${1:-$root/build/release}
 tool="$build/apps/dipole-field"
 cof="$root/data/WMMHR2025.COF"
 data="$root/tests/data/geographiclib"
-source "$root/scripts/deps.sh"
-ensure_packages geographiclib-tools hyperfine python3 gawk
-for need in hyperfine MagneticField python3 awk; do
-  command -v "$need" >/dev/null || { echo "needs $need" >&2; exit 1; }
-done
-[[ -x $tool ]] || { echo "no $tool: build the release preset first" >&2; exit 1; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-if ((markdown)); then exec 3>&1 1>&2; fi
-: >"$tmp/rows.md"
+vs_magneticfield_setup  # $tmp, $tmp/rows.md; in Markdown mode the progress to stderr
 
 # The grid in each tool's input format (the same decimal text for both).
 awk -v step="$step" -v mf="$tmp/mf.txt" -v df="$tmp/df.txt" 'BEGIN {
