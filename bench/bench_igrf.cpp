@@ -37,6 +37,7 @@
 #include "dipole/igrf.hpp"
 #include "dipole/igrf_batch.hpp"
 #include "dipole/io/field_evaluator.hpp"
+#include "vs_labels.hpp"
 
 #ifdef DIPOLE_BENCH_GEOGRAPHICLIB_DIR
 #include <GeographicLib/MagneticModel.hpp>
@@ -57,10 +58,7 @@ constexpr const char* series_double = "igrf/series_model_at+field_E/double";
 constexpr const char* gl_same_year = "vs=igrf/geographiclib_FieldGeocentric/double";
 constexpr const char* gl_own_year = "vs=igrf/geographiclib_FieldGeocentric_own_year/double";
 
-std::map<std::string, std::string>& labels() {
-  static std::map<std::string, std::string> l;
-  return l;
-}
+using dipole::bench::labels;
 
 struct point_set {
   std::vector<Eigen::Vector3d> r_E_m;
@@ -422,20 +420,14 @@ class summary_reporter : public benchmark::ConsoleReporter {
     for (const auto& [name, ns] : median_ns_)
       std::printf("  %-52s %10.1f %10.1f\n", name.c_str(), ns.first, ns.second);
     std::printf("ratios of the medians, baseline / ours (real, cpu):\n");
-    for (const auto& [name, vs] : labels()) {
-      if (vs.size() < 4) continue;
-      // "vs=a,b": one row per baseline.
-      for (std::size_t from = 3; from < vs.size();) {
-        const std::size_t comma = std::min(vs.find(',', from), vs.size());
-        const std::string baseline = vs.substr(from, comma - from);
-        from = comma + 1;
+    for (const auto& [name, vs] : labels())
+      for (const std::string& baseline : dipole::bench::baselines_of(vs)) {  // a row each
         const auto b = median_ns_.find(baseline), o = median_ns_.find(name);
         if (b != median_ns_.end() && o != median_ns_.end())
           std::printf("  %-52s %6.2f %6.2f  (vs %s)\n", name.c_str(),
                       b->second.first / o->second.first, b->second.second / o->second.second,
                       baseline.c_str());
       }
-    }
   }
 
  private:

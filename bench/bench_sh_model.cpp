@@ -35,6 +35,7 @@
 
 #include "dipole/io/sh_coefficient_file.hpp"
 #include "dipole/sh_model.hpp"
+#include "vs_labels.hpp"
 
 namespace {
 
@@ -48,10 +49,7 @@ constexpr const char* gl_rate = "vs=sh/geographiclib_MagneticModel_field_and_rat
 constexpr const char* gl_row_field = "vs=sh/geographiclib_MagneticModel_row_field/double";
 constexpr const char* gl_row_rate = "vs=sh/geographiclib_MagneticModel_row_field_and_rate/double";
 
-std::map<std::string, std::string>& labels() {
-  static std::map<std::string, std::string> l;
-  return l;
-}
+using dipole::bench::labels;
 
 const dipole::sh_model<double>& model() {
   static const dipole::sh_model<double> m = [] {
@@ -271,10 +269,7 @@ class summary_reporter : public benchmark::ConsoleReporter {
     for (const auto& [name, ns] : median_ns_) std::printf("  %-56s %10.1f\n", name.c_str(), ns);
     std::printf("ratios of the medians, baseline / ours:\n");
     for (const auto& [name, vs] : labels())
-      for (std::size_t from = 3; from < vs.size();) {
-        const std::size_t comma = std::min(vs.find(',', from), vs.size());
-        const std::string baseline = vs.substr(from, comma - from);
-        from = comma + 1;
+      for (const std::string& baseline : dipole::bench::baselines_of(vs)) {
         const auto b = median_ns_.find(baseline), o = median_ns_.find(name);
         if (b != median_ns_.end() && o != median_ns_.end())
           std::printf("  %-56s %8.2f  (vs %s)\n", name.c_str(), b->second / o->second,
