@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,8 +16,10 @@
 #include <Eigen/SVD>
 
 #include "support/catch.hpp"
+#include "support/circular_orbit_csv.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
@@ -29,25 +30,12 @@
 
 namespace {
 
+using dipole::test::circular_orbit_csv;
+using dipole::test::round_trip_decimal;
+using dipole::test::slurp;
+using dipole::test::write_text;
+
 constexpr double pi = 3.14159265358979323846;
-
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
-
-std::string read_text(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 /// A circular GCRF orbit (a = 6878 km, i = 80 deg) every 60 s for 200 minutes from
 /// 2025-03-01T00:00:00Z, and a body tumbling about two skew axes (quaternions every 10 s).
@@ -57,20 +45,7 @@ struct scratch {
     char t[] = "/tmp/dipole_calibrate_XXXXXX";
     REQUIRE(mkdtemp(t) != nullptr);
     dir = t;
-    const double mu = 398600.4418, a = 6878.0, inc = 80 * pi / 180;
-    const double n = std::sqrt(mu / (a * a * a));
-    std::string s = "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n";
-    for (int k = 0; k <= 200; ++k) {
-      const double u = n * 60.0 * k;
-      const double x = a * std::cos(u), y = a * std::sin(u);
-      const double vx = -a * n * std::sin(u), vy = a * n * std::cos(u);
-      char when[40];
-      std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:00Z", k / 60, k % 60);
-      s += std::string(when) + "," + number(x) + "," + number(y * std::cos(inc)) + "," +
-           number(y * std::sin(inc)) + "," + number(vx) + "," + number(vy * std::cos(inc)) + "," +
-           number(vy * std::sin(inc)) + "\n";
-    }
-    write_text(eph(), s);
+    write_text(eph(), circular_orbit_csv(80 * pi / 180, 200));
     std::string q = "utc,qw,qx,qy,qz\n";
     const Eigen::Vector3d a1 = Eigen::Vector3d(1, 2, 3).normalized();
     const Eigen::Vector3d a2 = Eigen::Vector3d(3, -1, 1).normalized();
@@ -81,8 +56,8 @@ struct scratch {
       char when[40];
       std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:%02dZ", k / 360, (k / 6) % 60,
                     (k % 6) * 10);
-      q += std::string(when) + "," + number(c.w()) + "," + number(c.x()) + "," + number(c.y()) +
-           "," + number(c.z()) + "\n";
+      q += std::string(when) + "," + round_trip_decimal(c.w()) + "," + round_trip_decimal(c.x()) +
+           "," + round_trip_decimal(c.y()) + "," + round_trip_decimal(c.z()) + "\n";
     }
     write_text(att(), q);
   }
@@ -103,13 +78,15 @@ TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[cali
   const double bias[3] = {420e-9, -260e-9, 150e-9};
   const double M[9] = {1.012, 0.002, -0.001, 0.0015, 0.991, 0.003, -0.0025, 0.001, 1.018};
   std::string matrix;
-  for (int i = 0; i < 9; ++i) matrix += (i ? "," : "") + number(M[i]);
+  for (int i = 0; i < 9; ++i) matrix += (i ? "," : "") + round_trip_decimal(M[i]);
   const std::string readings = s.path("readings.csv");
   // 100 minutes every 10 s: 601 readings; 5 nT/sqrt(Hz) at 0.1 Hz: sigma 1.118 nT
   const auto track = dipole::test::run_process(
       DIPOLE_TRACK_EXE,
       {"--ephemeris", s.eph(), "--stop", "2025-03-01T01:40:00Z", "--step", "10", "--attitude",
-       s.att(), "--mag-bias", number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]),
+       s.att(), "--mag-bias",
+       round_trip_decimal(bias[0]) + "," + round_trip_decimal(bias[1]) + "," +
+           round_trip_decimal(bias[2]),
        "--mag-matrix", matrix, "--mag-noise", "5e-9", "--seed", "3", "-o", readings});
   INFO("dipole-track: " << track.err);
   REQUIRE(track.status == 0);
@@ -167,7 +144,7 @@ TEST_CASE("dipole-calibrate refuses bad inputs: one line, exit 2, no output", "[
       DIPOLE_TRACK_EXE, {"--ephemeris", s.eph(), "--stop", "2025-03-01T00:30:00Z", "--step", "10",
                          "--attitude", s.att(), "--mag-noise", "5e-9", "-o", readings});
   REQUIRE(track.status == 0);
-  const std::string all = read_text(readings);
+  const std::string all = slurp(readings);
   auto refused = [&](const std::vector<std::string>& args, const std::string& words) {
     const auto r = calibrate(args);
     INFO("stderr: " << r.err);

@@ -10,15 +10,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "dipole/magnetometer.hpp"
 #include "support/catch.hpp"
+#include "support/circular_orbit_csv.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_process.hpp"
+#include "support/text_file.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
@@ -26,19 +26,12 @@
 
 namespace {
 
+using dipole::test::circular_orbit_csv;
+using dipole::test::round_trip_decimal;
+using dipole::test::write_text;
+
 constexpr double pi = 3.14159265358979323846;
 constexpr double eps = 2.220446049250313e-16;
-
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips
-  return buf;
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-}
 
 /// A scratch directory with a circular GCRF orbit (a = 6878 km, i = 51.6 deg) sampled every
 /// 60 s from 2025-03-01T00:00:00Z for `minutes` minutes, as eph.csv.
@@ -48,20 +41,7 @@ struct scratch {
     char t[] = "/tmp/dipole_track_sensor_XXXXXX";
     REQUIRE(mkdtemp(t) != nullptr);
     dir = t;
-    const double mu = 398600.4418, a = 6878.0, inc = 51.6 * pi / 180;
-    const double n = std::sqrt(mu / (a * a * a));
-    std::string s = "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n";
-    for (int k = 0; k <= minutes; ++k) {
-      const double u = n * 60.0 * k;
-      const double x = a * std::cos(u), y = a * std::sin(u);
-      const double vx = -a * n * std::sin(u), vy = a * n * std::cos(u);
-      char when[40];
-      std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:00Z", k / 60, k % 60);
-      s += std::string(when) + "," + number(x) + "," + number(y * std::cos(inc)) + "," +
-           number(y * std::sin(inc)) + "," + number(vx) + "," + number(vy * std::cos(inc)) + "," +
-           number(vy * std::sin(inc)) + "\n";
-    }
-    write_text(eph(), s);
+    write_text(eph(), circular_orbit_csv(51.6 * pi / 180, minutes));
   }
   ~scratch() { std::system(("rm -rf '" + dir + "'").c_str()); }
   std::string eph() const { return dir + "/eph.csv"; }
@@ -104,8 +84,8 @@ TEST_CASE("dipole-track --frame body: hand cases", "[track][sensor]") {
     // q = (cos 45, 0, 0, sin 45): C_BN turns a vector by +90 deg about z, (x, y) -> (-y, x)
     // (attitude.hpp: N's x axis has body components (0, 1, 0)).
     const double c = std::sqrt(0.5);
-    const table b = run_table(
-        s, {"--frame", "body", "--rate", "--attitude-inertial", number(c) + ",0,0," + number(c)});
+    const table b = run_table(s, {"--frame", "body", "--rate", "--attitude-inertial",
+                                  round_trip_decimal(c) + ",0,0," + round_trip_decimal(c)});
     REQUIRE(b.rows.size() == g.rows.size());
     double worst = 0;
     for (std::size_t k = 0; k < g.rows.size(); ++k) {
@@ -184,8 +164,8 @@ TEST_CASE("dipole-track --frame body --rate: a turning body against central diff
     const double h = 0.5 * w * 60.0 * k;
     char when[40];
     std::snprintf(when, sizeof when, "2025-03-01T00:%02d:00Z", k);
-    att += std::string(when) + "," + number(std::cos(h));
-    for (double c : n) att += "," + number(std::sin(h) * c);
+    att += std::string(when) + "," + round_trip_decimal(std::cos(h));
+    for (double c : n) att += "," + round_trip_decimal(std::sin(h) * c);
     att += "\n";
   }
   write_text(s.dir + "/att.csv", att);
@@ -196,8 +176,9 @@ TEST_CASE("dipole-track --frame body --rate: a turning body against central diff
     char start[40], stop[40];
     std::snprintf(start, sizeof start, "2025-03-01T00:%02d:28Z", minute);
     std::snprintf(stop, sizeof stop, "2025-03-01T00:%02d:32Z", minute);
-    const table t = run_table(s, {"--frame", "body", "--rate", "--attitude", s.dir + "/att.csv",
-                                  "--start", start, "--stop", stop, "--step", number(h / 2)});
+    const table t =
+        run_table(s, {"--frame", "body", "--rate", "--attitude", s.dir + "/att.csv", "--start",
+                      start, "--stop", stop, "--step", round_trip_decimal(h / 2)});
     REQUIRE(t.rows.size() == 5);
     for (int i = 0; i < 3; ++i) {
       const std::string c = body_cols[i];
@@ -231,11 +212,13 @@ TEST_CASE("dipole-track: zero noise, the sensor columns are Q(M C_SB B_B + b) ex
   const double mount[4] = {0.6, 0.0, 0.8, 0.0};  // 106 deg about y
   const double b[3] = {2.5e-7, -1.25e-7, 4e-8};
   std::string m_text;
-  for (int i = 0; i < 9; ++i) m_text += (i ? "," : "") + number(M[i / 3][i % 3]);
+  for (int i = 0; i < 9; ++i) m_text += (i ? "," : "") + round_trip_decimal(M[i / 3][i % 3]);
   const table t = run_table(
-      s, {"--frame", "body", "--attitude-inertial", "0.5,0.5,0.5,0.5", "--step", "20",
-          "--mag-matrix", m_text, "--mag-mount", "0.6,0,0.8,0", "--mag-bias",
-          number(b[0]) + "," + number(b[1]) + "," + number(b[2]), "--mag-lsb", number(lsb)});
+      s,
+      {"--frame", "body", "--attitude-inertial", "0.5,0.5,0.5,0.5", "--step", "20", "--mag-matrix",
+       m_text, "--mag-mount", "0.6,0,0.8,0", "--mag-bias",
+       round_trip_decimal(b[0]) + "," + round_trip_decimal(b[1]) + "," + round_trip_decimal(b[2]),
+       "--mag-lsb", round_trip_decimal(lsb)});
   double C[3][3];
   dcm_of(mount, C);
   long checked = 0, near_tie = 0;
@@ -265,10 +248,12 @@ TEST_CASE("dipole-track: white noise and bias, mean and spread within their samp
           "[track][sensor][noise]") {
   const scratch s(60);
   const double D = 2e-9, step = 0.25, b[3] = {3e-8, -5e-8, 1e-8};
-  const table t =
-      run_table(s, {"--frame", "body", "--attitude-orbit", "--step", number(step), "--stop",
-                    "2025-03-01T00:25:00Z", "--mag-noise", number(D), "--mag-bias",
-                    number(b[0]) + "," + number(b[1]) + "," + number(b[2]), "--seed", "42"});
+  const table t = run_table(
+      s,
+      {"--frame", "body", "--attitude-orbit", "--step", round_trip_decimal(step), "--stop",
+       "2025-03-01T00:25:00Z", "--mag-noise", round_trip_decimal(D), "--mag-bias",
+       round_trip_decimal(b[0]) + "," + round_trip_decimal(b[1]) + "," + round_trip_decimal(b[2]),
+       "--seed", "42"});
   const double sigma = D * std::sqrt(0.5 / step);  // D sqrt(f_s / 2), f_s = 1 / step
   const double N = double(t.rows.size());
   REQUIRE(N == 6001);

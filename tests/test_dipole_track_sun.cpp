@@ -17,6 +17,7 @@
 #include "dipole/sun_direction.hpp"
 #include "support/catch.hpp"
 #include "support/chi_square.hpp"
+#include "support/circular_orbit_csv.hpp"
 #include "support/csv_table.hpp"
 #include "support/run_process.hpp"
 
@@ -28,13 +29,9 @@ using dipole::Vector3;
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using dipole::test::round_trip_decimal;
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);  // round-trips
-  return buf;
-}
+constexpr double pi = 3.14159265358979323846;
 
 /// A scratch directory with a circular GCRF orbit (a = 6878 km, i = 51.6 deg) every 60 s from
 /// 2025-03-01T00:00:00Z for 100 minutes (the shadow crossed), as eph.csv; positions kept.
@@ -45,24 +42,12 @@ struct scratch {
     char t[] = "/tmp/dipole_track_sun_XXXXXX";
     REQUIRE(mkdtemp(t) != nullptr);
     dir = t;
-    const double mu = 398600.4418, a = 6878.0, inc = 51.6 * pi / 180;
-    const double n = std::sqrt(mu / (a * a * a));
-    std::string s = "utc,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s\n";
-    for (int k = 0; k <= 100; ++k) {
-      const double u = n * 60.0 * k;
-      const double x = a * std::cos(u), y = a * std::sin(u);
-      const double vx = -a * n * std::sin(u), vy = a * n * std::cos(u);
-      char when[40];
-      std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:00Z", k / 60, k % 60);
-      const double p[3] = {x, y * std::cos(inc), y * std::sin(inc)};
-      s += std::string(when) + "," + number(p[0]) + "," + number(p[1]) + "," + number(p[2]) + "," +
-           number(vx) + "," + number(vy * std::cos(inc)) + "," + number(vy * std::sin(inc)) + "\n";
-      // The tool reads the same decimal text: km to m as the reader does, one product.
-      r_m.emplace_back(std::strtod(number(p[0]).c_str(), nullptr) * 1e3,
-                       std::strtod(number(p[1]).c_str(), nullptr) * 1e3,
-                       std::strtod(number(p[2]).c_str(), nullptr) * 1e3);
-    }
+    const std::string s = dipole::test::circular_orbit_csv(51.6 * pi / 180, 100);
     std::ofstream(eph(), std::ios::binary) << s;
+    // The tool reads the same decimal text: km to m as the reader does, one product.
+    const dipole::test::table csv = dipole::test::parse_csv(s);
+    for (std::size_t k = 0; k < csv.rows.size(); ++k)
+      r_m.emplace_back(csv.at(k, "x_km") * 1e3, csv.at(k, "y_km") * 1e3, csv.at(k, "z_km") * 1e3);
   }
   ~scratch() { std::system(("rm -rf '" + dir + "'").c_str()); }
   std::string eph() const { return dir + "/eph.csv"; }
@@ -94,8 +79,8 @@ TEST_CASE("dipole-track --sun-sensor 0: the Sun in body axes and the lit fractio
   // 90 deg about z: v_B = (v_y, -v_x, v_z) (attitude.hpp: N's x axis has body components (0, 1, 0)).
   const double c = std::sqrt(0.5);
   const dipole::test::table t =
-      run_table(s, {"--frame", "gcrf", "--attitude-inertial", number(c) + ",0,0," + number(c),
-                    "--sun-sensor", "0"});
+      run_table(s, {"--frame", "gcrf", "--attitude-inertial",
+                    round_trip_decimal(c) + ",0,0," + round_trip_decimal(c), "--sun-sensor", "0"});
   REQUIRE(t.rows.size() == s.r_m.size());
   // Last columns, after the field (no magnetometer here).
   REQUIRE(t.names.size() == 16);
@@ -132,7 +117,7 @@ TEST_CASE("dipole-track --sun-sensor NOISE: the spread, the seed, the columns' p
   const std::vector<std::string> base = {"--step", "60", "--attitude-orbit", "--mag-noise", "1e-9"};
   std::vector<std::string> clean_args = base, noisy_args = base;
   clean_args.insert(clean_args.end(), {"--sun-sensor", "0"});
-  noisy_args.insert(noisy_args.end(), {"--sun-sensor", number(sigma), "--seed", "7"});
+  noisy_args.insert(noisy_args.end(), {"--sun-sensor", round_trip_decimal(sigma), "--seed", "7"});
   const dipole::test::table clean = run_table(s, clean_args);
   const dipole::test::table noisy = run_table(s, noisy_args);
   // After the magnetometer's columns.
