@@ -21,6 +21,7 @@
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
+#include "support/sgp4_random_cases.hpp"
 
 namespace {
 
@@ -67,25 +68,37 @@ void add_verification_set(pairs& p) {
     }
 }
 
-dipole::sgp4_options options_of(const dipole::test::csv_row& row) {
-  dipole::sgp4_options o;
-  const std::string& g = row.text("gravity");
-  o.gravity = g == "wgs84"      ? dipole::sgp4_gravity::wgs84
-              : g == "wgs72old" ? dipole::sgp4_gravity::wgs72_old
-                                : dipole::sgp4_gravity::wgs72;
-  o.mode = row.text("mode") == "a" ? dipole::sgp4_mode::afspc : dipole::sgp4_mode::improved;
-  return o;
-}
-
 void add_random_sets(pairs& p) {
   for (const auto& row : dipole::test::read_reference_csv("sgp4_random_cases.csv")) {
     dipole::tle elements;
     REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
-    p.sats.emplace_back(elements, options_of(row));
+    p.sats.emplace_back(elements, dipole::test::sgp4_options_of(row));
     p.sat.push_back(&p.sats.back());
     p.seconds.push_back(row.number("t_min") * 60.0);
   }
 }
+
+/// Every level the batch has; the ones this processor or build lacks are skipped with a WARN.
+constexpr dipole::simd_level all_levels[] = {dipole::simd_level::baseline, dipole::simd_level::avx2,
+                                             dipole::simd_level::avx512};
+
+/// Whether the batch ran at `level` (`ran`, its return); a WARN where it did not.
+bool ran_at(dipole::simd_level level, bool ran) {
+  if (!ran)
+    WARN("level " << dipole::simd_level_name(level)
+                  << " not run: this processor or build lacks it");
+  return ran;
+}
+
+/// A batch's output for n pairs: the arrays sgp4_batch_output points into.
+struct batch_states {
+  std::vector<double> x, y, z, vx, vy, vz;
+  std::vector<dipole::sgp4_error> e;
+  explicit batch_states(std::size_t n) : x(n), y(n), z(n), vx(n), vy(n), vz(n), e(n) {}
+  dipole::sgp4_batch_output out() {
+    return {x.data(), y.data(), z.data(), vx.data(), vy.data(), vz.data(), e.data()};
+  }
+};
 
 /// Sets refused at their epoch (a NaN element, e >= 1): their lanes report the refusal.
 void add_refused_sets(pairs& p) {
@@ -128,24 +141,18 @@ TEST_CASE("The SGP4 batch equals the scalar propagator bit for bit on every simd
   }
   CHECK(deep > 200);   // the set's and the random deep-space cases are in the batch
   CHECK(failed > 20);  // and lanes that fail, among the others
-  for (const dipole::simd_level level :
-       {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
+  for (const dipole::simd_level level : all_levels) {
     INFO("level " << dipole::simd_level_name(level));
-    std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n);
-    std::vector<dipole::sgp4_error> e(n);
-    const dipole::sgp4_batch_output out{x.data(),  y.data(),  z.data(), vx.data(),
-                                        vy.data(), vz.data(), e.data()};
-    if (!dipole::sgp4_propagate_batch_at(level, n, p.sat.data(), p.seconds.data(), out)) {
-      WARN("level " << dipole::simd_level_name(level)
-                    << " not run: this processor or build lacks it");
+    batch_states b(n);
+    if (!ran_at(level,
+                dipole::sgp4_propagate_batch_at(level, n, p.sat.data(), p.seconds.data(), b.out())))
       continue;
-    }
     std::size_t mismatches = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const dipole::sgp4_result r = p.sat[k]->propagate_s(p.seconds[k]);
-      const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
-      bool same = e[k].problem == r.error.problem && bits(e[k].value) == bits(r.error.value) &&
-                  std::strcmp(e[k].element, r.error.element) == 0;
+      const double got[6] = {b.x[k], b.y[k], b.z[k], b.vx[k], b.vy[k], b.vz[k]};
+      bool same = b.e[k].problem == r.error.problem && bits(b.e[k].value) == bits(r.error.value) &&
+                  std::strcmp(b.e[k].element, r.error.element) == 0;
       for (int i = 0; i < 3; ++i)
         same = same && bits(got[i]) == bits(r.value.position_m[i]) &&
                bits(got[3 + i]) == bits(r.value.velocity_m_s[i]);
@@ -219,24 +226,18 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
         seconds.push_back(p.seconds[k]);
       }
   const std::size_t n = sat.size();
-  for (const dipole::simd_level level :
-       {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
+  for (const dipole::simd_level level : all_levels) {
     INFO("level " << dipole::simd_level_name(level));
-    std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n);
-    std::vector<dipole::sgp4_error> e(n);
-    const dipole::sgp4_batch_output out{x.data(),  y.data(),  z.data(), vx.data(),
-                                        vy.data(), vz.data(), e.data()};
-    if (!dipole::sgp4_propagate_batch_fast_at(level, n, sat.data(), seconds.data(), out)) {
-      WARN("level " << dipole::simd_level_name(level)
-                    << " not run: this processor or build lacks it");
+    batch_states b(n);
+    if (!ran_at(level, dipole::sgp4_propagate_batch_fast_at(level, n, sat.data(), seconds.data(),
+                                                            b.out())))
       continue;
-    }
     double worst_r_km = 0, worst_v_km_s = 0;
     std::size_t wrong_codes = 0, deep_not_exact = 0, near_ok = 0, near_differ = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const dipole::sgp4_result r = sat[k]->propagate_s(seconds[k]);
-      if (e[k].problem != r.error.problem) ++wrong_codes;
-      const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
+      if (b.e[k].problem != r.error.problem) ++wrong_codes;
+      const double got[6] = {b.x[k], b.y[k], b.z[k], b.vx[k], b.vy[k], b.vz[k]};
       for (int i = 0; i < 3; ++i) {
         worst_r_km = std::max(worst_r_km, std::fabs(got[i] - r.value.position_m[i]) / 1e3);
         worst_v_km_s =

@@ -12,6 +12,7 @@
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
 #include "support/reference_csv.hpp"
+#include "support/sgp4_random_cases.hpp"
 
 namespace {
 
@@ -23,16 +24,6 @@ namespace {
 // relative, i.e. >= 7e-3 km) fails it while rounding does not.
 constexpr double position_tolerance_km = 1e-8;
 constexpr double velocity_tolerance_km_s = 1e-11;
-
-dipole::sgp4_options options_of(const dipole::test::csv_row& row) {
-  dipole::sgp4_options o;
-  const std::string& g = row.text("gravity");
-  o.gravity = g == "wgs84"      ? dipole::sgp4_gravity::wgs84
-              : g == "wgs72old" ? dipole::sgp4_gravity::wgs72_old
-                                : dipole::sgp4_gravity::wgs72;
-  o.mode = row.text("mode") == "a" ? dipole::sgp4_mode::afspc : dipole::sgp4_mode::improved;
-  return o;
-}
 
 }  // namespace
 
@@ -46,7 +37,7 @@ TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO ele
                           << " t = " << row.text("t_min"));
     dipole::tle elements;
     REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
-    const dipole::sgp4 sat(elements, options_of(row));
+    const dipole::sgp4 sat(elements, dipole::test::sgp4_options_of(row));
     const dipole::sgp4_result r = sat.propagate_minutes(row.number("t_min"));
     REQUIRE(static_cast<int>(r.error.problem) == static_cast<int>(row.number("error")));
     if (!r.ok()) continue;
