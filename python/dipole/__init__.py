@@ -512,17 +512,17 @@ def _eop_args(eop: Any, dut1_s, xp_arcsec, yp_arcsec):
     return (eop, float(dut1_s or 0.0), float(xp_arcsec or 0.0), float(yp_arcsec or 0.0))
 
 
-def _track_model(model: Any) -> str:
+def _track_model(model: Any) -> Tuple[str, Optional[Model]]:
+    """(a built-in word, None) or ("", the loaded Model): dipole-track's --model or
+    --model-file."""
     if isinstance(model, Model):
-        raise ValueError("model: a loaded Model is taken by field() and gradient(); the tracks "
-                         "take a built-in model (dipole-track has no model file yet); allowed: "
-                         "'igrf', 'wmm', 'dipole'")
+        return "", model
     if not isinstance(model, str):
-        raise TypeError(f"model: {type(model).__name__}; allowed: 'igrf', 'wmm', 'dipole'")
-    if model in FILE_MODELS:
-        raise ValueError(f"model: '{model}' (degree 133) is taken by field() and gradient(); the "
-                         "tracks take a built-in series; allowed: 'igrf', 'wmm', 'dipole'")
-    return model
+        raise TypeError(f"model: {type(model).__name__}; allowed: 'igrf', 'wmm', 'dipole', "
+                        "'wmmhr' or a Model from load_model()")
+    if model in FILE_MODELS:  # wmmhr: the package's data/WMMHR2025.COF, as --model-file
+        return "", file_model(model)
+    return model, None
 
 
 def _table(names: Sequence[str], values: np.ndarray, utc_us: np.ndarray,
@@ -541,7 +541,9 @@ def _table(names: Sequence[str], values: np.ndarray, utc_us: np.ndarray,
 _TRACK_DOC = """
         times: UTC times (datetime64 any unit, datetime, pandas, astropy), 1-D (a scalar gives
             one row).
-        model: "igrf" (IGRF-14), "wmm" (WMM2025, 2025.0 to 2030.0) or "dipole".
+        model: "igrf" (IGRF-14), "wmm" (WMM2025, 2025.0 to 2030.0), "dipole", "wmmhr"
+            (WMMHR2025, degree 133, 2025.0 to 2030.0) or a Model from :func:`load_model`
+            (``dipole-track --model-file``: the file's degree, epochs and span).
         frame: the field's frame: "gcrf", "teme", "itrf", "ned" (local geodetic), "orbit" or
             "body" (the attitude's axes; needs ``attitude``).
         rate: add the field's time derivative seen in that frame [T/s].
@@ -600,7 +602,8 @@ class Satellite:
         r, v = _core.gp_states(self.elements, _ns_int(ns), name)
         return _states_shape(ns, r, v)
 
-    def track(self, times: Any, *, model: str = "igrf", frame: str = "ned", rate: bool = False,
+    def track(self, times: Any, *, model: Union[str, Model] = "igrf", frame: str = "ned",
+              rate: bool = False,
               max_degree: Optional[int] = None, eop: Any = None,
               dut1_s: Optional[float] = None, xp_arcsec: Optional[float] = None,
               yp_arcsec: Optional[float] = None, leap_seconds: Any = None, attitude: Any = None,
@@ -614,7 +617,7 @@ class Satellite:
         ns = np.atleast_1d(times_ns("times", times))
         eop, dut1, xp, yp = _eop_args(eop, dut1_s, xp_arcsec, yp_arcsec)
         names, values, utc_us, notes = _core.track_gp(
-            self.elements, _ns_int(ns), str(frame), _track_model(model), bool(rate),
+            self.elements, _ns_int(ns), str(frame), *_track_model(model), bool(rate),
             None if max_degree is None else _integer("max_degree", max_degree), dut1, xp, yp,
             eop, _leap_args(leap_seconds), *_attitude_args(attitude),
             _magnetometer_args(magnetometer))
@@ -666,7 +669,7 @@ class Ephemeris:
     def __len__(self) -> int:
         return int(self.times.shape[0])
 
-    def track(self, *, model: str = "igrf", frame: str = "ned", rate: bool = False,
+    def track(self, *, model: Union[str, Model] = "igrf", frame: str = "ned", rate: bool = False,
               max_degree: Optional[int] = None, eop: Any = None,
               dut1_s: Optional[float] = None, xp_arcsec: Optional[float] = None,
               yp_arcsec: Optional[float] = None, leap_seconds: Any = None, attitude: Any = None,
@@ -677,7 +680,7 @@ class Ephemeris:
         eop, dut1, xp, yp = _eop_args(eop, dut1_s, xp_arcsec, yp_arcsec)
         names, values, utc_us, notes = _core.track_ephemeris(
             _ns_int(self.times), self.r_km, self.v_km_s, self.frame, str(frame),
-            _track_model(model), bool(rate),
+            *_track_model(model), bool(rate),
             None if max_degree is None else _integer("max_degree", max_degree), dut1, xp, yp,
             eop, _leap_args(leap_seconds), *_attitude_args(attitude),
             _magnetometer_args(magnetometer))
@@ -699,7 +702,7 @@ def track(
     v_km_s: ArrayLike,
     *,
     frame_in: str,
-    model: str = "igrf",
+    model: Union[str, Model] = "igrf",
     frame: str = "itrf",
     rate: bool = False,
     max_degree: Optional[int] = None,

@@ -720,7 +720,8 @@ struct state_source {
 /// regular grid are the grid of --tle --start (the first) --step (the spacing); other times are
 /// each their own instant; an Ephemeris is read at its own epochs (--ephemeris without --step).
 nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const std::string& frame,
-                     const std::string& model, bool rate, std::optional<std::int64_t> max_degree,
+                     const std::string& model, const loaded_model* loaded, bool rate,
+                     std::optional<std::int64_t> max_degree,
                      double dut1_s, double xp_arcsec, double yp_arcsec, const loaded_eop* eop,
                      const loaded_leap_seconds* leap, const std::string& attitude_kind,
                      const input_vector& attitude_q, const input_times& attitude_ns,
@@ -731,7 +732,11 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   // Arguments -> the request, in its units (the command line's conversions), validated.
   io::track_request opt;
   opt.ephemeris_frame = src.frame;
-  opt.model = word_of(io::track_model_names, model, "model");
+  if (loaded) {
+    opt.model_file = loaded->path;  // dipole-track --model-file
+  } else {
+    opt.model = word_of(io::track_model_names, model, "model");
+  }
   opt.max_degree = degree_of(max_degree, io::track_ranges::max_degree());
   opt.frame = word_of(io::track_frame_names, frame, "frame");
   opt.rate = rate;
@@ -740,6 +745,10 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   if (eop) opt.eop = eop->path;
   if (leap) opt.leap_seconds = leap->path;
   check(opt.validate(), track_argument_names, io::track_field_names);
+  if (loaded) {
+    std::string why = io::track_model_file_error(opt, loaded->set());
+    if (!why.empty()) value_error(why.replace(0, std::string("--max-degree").size(), "max_degree"));
+  }
   const std::size_t rows = unix_ns.shape(0);
   if (rows == 0) value_error("times: empty; allowed: one time or more");
   // The leap-second table of every UTC time of the run (--leap-seconds).
@@ -909,6 +918,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
   dipole::trajectory_field_sample<double> failed;
   dipole::sgp4_error sgp4_failed{};
   bool sgp4_bad = false;
+  std::string build_failed;  // a loaded model that could not be built (allocation)
   {
     nb::gil_scoped_release release;
     const dipole::field_frame out_frame = io::field_frame_of(opt.frame);
@@ -959,7 +969,31 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
       }
     };
     const int degree = io::track_max_degree(opt);
-    if (opt.model == io::model_kind::igrf) {
+    if (loaded) {
+      // As dipole-track --model-file: the series path for a set that fits it (a built-in set's
+      // file gives the built-in bytes), else one run-time model per epoch.
+      const dipole::igrf_coefficient_set& set = loaded->set();
+      const int file_degree = opt.max_degree ? *opt.max_degree
+                                             : std::min(set.max_degree, dipole::sh_max_degree<double>);
+      if (io::track_model_file_fits(set)) {
+        const auto file_series = std::make_unique<dipole::igrf_series<double>>(file_degree, set);
+        run(dipole::trajectory_series_model<double>(*file_series));
+      } else {
+        std::vector<dipole::sh_model<double>> epochs(static_cast<std::size_t>(set.num_epochs));
+        for (int k = 0; k < set.num_epochs; ++k) {
+          const double epoch = static_cast<double>(set.first_epoch_year) +
+                               static_cast<double>(k) * static_cast<double>(set.epoch_step_years);
+          const dipole::igrf_status st =
+              epochs[static_cast<std::size_t>(k)].rebuild(epoch, file_degree, set);
+          if (!st.ok()) {
+            build_failed = "model: " + loaded->path + ": epoch " + io::shortest(epoch) + ": " +
+                           dipole::to_string(st.problem);
+            break;
+          }
+        }
+        if (build_failed.empty()) run(dipole::trajectory_sh_model<double>(epochs.data(), set));
+      }
+    } else if (opt.model == io::model_kind::igrf) {
       run(dipole::trajectory_igrf_model<double>(*series_of_degree(io::model_kind::igrf, degree)));
     } else if (opt.model == io::model_kind::wmm) {
       run(dipole::trajectory_wmm_model<double>(*series_of_degree(io::model_kind::wmm, degree)));
@@ -967,6 +1001,7 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
       run(dipole::trajectory_dipole_model<double>());
     }
   }
+  if (!build_failed.empty()) value_error(build_failed);
   if (bad < rows) {
     const std::string where = "times[" + std::to_string(bad) + "]: ";
     if (sgp4_bad)
@@ -974,7 +1009,9 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
                   io::sgp4_failure_text(sgp4_failed));
     if (failed.error.problem == dipole::trajectory_field_problem::year_not_valid)
       value_error(where + "decimal year " + io::shortest(failed.error.decimal_year) +
-                  " is outside the " + std::string(io::name_of(io::track_model_names, opt.model)) +
+                  " is outside the " +
+                  (loaded ? std::string(loaded->set().display_name)
+                          : std::string(io::name_of(io::track_model_names, opt.model))) +
                   " model's validity, " + io::shortest(failed.error.valid_from_year) + " to " +
                   io::shortest(failed.error.valid_until_year));
     if (failed.error.problem == dipole::trajectory_field_problem::bad_time)
@@ -1000,7 +1037,8 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
 
 nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
                           const input_states& v_km_s, const std::string& frame_in,
-                          const std::string& frame, const std::string& model, bool rate,
+                          const std::string& frame, const std::string& model,
+                          const loaded_model* loaded, bool rate,
                           std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
                           double yp_arcsec, const loaded_eop* eop, const loaded_leap_seconds* leap,
                           const std::string& attitude_kind, const input_vector& attitude_q,
@@ -1014,13 +1052,14 @@ nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
   state_source src;
   src.r_km = r_km.data(), src.v_km_s = v_km_s.data();
   src.frame = word_of(dipole::io::state_frame_names, frame_in, "frame");
-  return track_rows(src, unix_ns, frame, model, rate, max_degree, dut1_s, xp_arcsec, yp_arcsec, eop,
-                    leap, attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
+  return track_rows(src, unix_ns, frame, model, loaded, rate, max_degree, dut1_s, xp_arcsec,
+                    yp_arcsec, eop, leap, attitude_kind, attitude_q, attitude_ns, attitude_quats,
+                    mag);
 }
 
 nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_ns,
-                   const std::string& frame, const std::string& model, bool rate,
-                   std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
+                   const std::string& frame, const std::string& model, const loaded_model* loaded,
+                   bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
                    double yp_arcsec, const loaded_eop* eop, const loaded_leap_seconds* leap,
                    const std::string& attitude_kind, const input_vector& attitude_q,
                    const input_times& attitude_ns, const input_vector& attitude_quats,
@@ -1028,8 +1067,9 @@ nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_
   state_source src;
   src.gp = &elements;
   src.frame = dipole::state_frame::teme;
-  return track_rows(src, unix_ns, frame, model, rate, max_degree, dut1_s, xp_arcsec, yp_arcsec, eop,
-                    leap, attitude_kind, attitude_q, attitude_ns, attitude_quats, mag);
+  return track_rows(src, unix_ns, frame, model, loaded, rate, max_degree, dut1_s, xp_arcsec,
+                    yp_arcsec, eop, leap, attitude_kind, attitude_q, attitude_ns, attitude_quats,
+                    mag);
 }
 
 /// A TLE's two lines as a GP element set (dipole/tle.hpp's parser, checksums verified).
@@ -1199,13 +1239,14 @@ NB_MODULE(_core, m) {
         "The GPElements of a file (is_path) or a text: OMM KVN or XML, JSON, CelesTrak CSV or "
         "TLEs, as dipole-track --gp reads them. GIL released while reading.");
   m.def("track_ephemeris", &track_ephemeris, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
-        nb::arg("frame_in"), nb::arg("frame"), nb::arg("model"), nb::arg("rate"),
+        nb::arg("frame_in"), nb::arg("frame"), nb::arg("model"), nb::arg("loaded").none(),
+        nb::arg("rate"),
         nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),
         nb::arg("eop").none(), nb::arg("leap_seconds").none(), nb::arg("attitude_kind"),
         nb::arg("attitude_q"), nb::arg("attitude_ns"), nb::arg("attitude_quats"),
         nb::arg("magnetometer").none());
   m.def("track_gp", &track_gp, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("frame"),
-        nb::arg("model"), nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"),
+        nb::arg("model"), nb::arg("loaded").none(), nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"),
         nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(),
         nb::arg("leap_seconds").none(), nb::arg("attitude_kind"), nb::arg("attitude_q"),
         nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());

@@ -291,3 +291,83 @@ def test_times_after_the_leap_second_tables_expiry_warn():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         dipole.Ephemeris(utc - np.timedelta64(60, "D"), r, v, frame="gcrf").track()
+
+
+# Issue 27: model= a loaded Model (dipole-track --model-file FILE) or "wmmhr" (the package's
+# data/WMMHR2025.COF): the CLI's rows, byte for byte, at degree 133 and for a file that takes
+# the built-in series' path.
+HR_COF = REPO / "data" / "WMMHR2025.COF"
+IGRF_TABLE = REPO / "data" / "igrf14coeffs.txt"
+FILE_CASES = [
+    ("ned", dict(frame="ned"), ["--frame", "ned"]),
+    ("itrf-rate", dict(frame="itrf", rate=True), ["--frame", "itrf", "--rate"]),
+    ("gcrf-rate-degree-40", dict(frame="gcrf", rate=True, max_degree=40),
+     ["--frame", "gcrf", "--rate", "--max-degree", "40"]),
+    ("body-sensor", dict(frame="body", rate=True, attitude=Q, magnetometer=SENSOR),
+     ["--frame", "body", "--rate", "--attitude-inertial", "0.5,0.5,-0.5,0.5", *SENSOR_FLAGS]),
+]
+
+
+@pytest.mark.parametrize("word", [False, True], ids=["load_model", "wmmhr"])
+@pytest.mark.parametrize("name,opts,flags", FILE_CASES, ids=[c[0] for c in FILE_CASES])
+def test_ephemeris_track_of_a_degree_133_model_is_dipole_track_model_file(tmp_path, name, opts,
+                                                                          flags, word):
+    path = need(HR_COF)
+    utc, r, v = circular_states(25, 97.5, radius_km=6771.0, start="2027-03-01T05:00")
+    states = tmp_path / "states.csv"
+    ephemeris_csv(states, utc, r, v)
+    expected = cli_npy(tmp_path, ["--ephemeris", str(states), "--model-file", str(path), *flags])
+    model = "wmmhr" if word else dipole.load_model(path)
+    got = dipole.Ephemeris(utc, r, v, frame="gcrf").track(model=model, **_options(opts))
+    assert_same_bytes(got, expected)
+    if name == "ned":  # and dipole.track, the same call
+        assert_same_bytes(dipole.track(utc, r, v, frame_in="gcrf", model=model, frame="ned"),
+                          expected)
+
+
+@pytest.mark.parametrize("flags,opts", [(["--frame", "ned"], dict(frame="ned")),
+                                         (["--rate", "--frame", "orbit"],
+                                          dict(rate=True, frame="orbit"))], ids=["ned", "orbit-rate"])
+def test_satellite_track_of_wmmhr_is_dipole_track_model_file(tmp_path, flags, opts):
+    path = need(HR_COF)
+    (tmp_path / "iss.tle").write_text("ISS (ZARYA)\n" + "\n".join(ISS) + "\n")
+    start = np.datetime64("2026-01-01T00:00:00.5", "ns")
+    times = start + np.arange(30) * np.timedelta64(10_500_000_000, "ns")
+    expected = cli_npy(tmp_path, ["--tle", str(tmp_path / "iss.tle"), "--start", iso(times[0]),
+                                  "--stop", iso(times[-1]), "--step", "10.5",
+                                  "--model-file", str(path), *flags])
+    got = dipole.Satellite.from_tle(*ISS).track(times, model=dipole.load_model(path), **opts)
+    assert_same_bytes(got, expected)
+    # Not the degree-12 WMM2025: the crustal field is in the rows.
+    wmm = dipole.Satellite.from_tle(*ISS).track(times, model="wmm", **opts)
+    assert not np.array_equal(got["B_T"], wmm["B_T"])
+
+
+def test_track_of_a_built_in_sets_file_is_the_built_in_model(tmp_path):
+    # IGRF-14's own table read at run time takes the series' path: the built-in bytes.
+    path = need(IGRF_TABLE)
+    utc, r, v = circular_states(20, 61.25)
+    eph = dipole.Ephemeris(utc, r, v, frame="gcrf")
+    got = eph.track(model=dipole.load_model(path), frame="ned", rate=True, max_degree=9)
+    assert_same_bytes(got, eph.track(model="igrf", frame="ned", rate=True, max_degree=9))
+    states = tmp_path / "states.csv"
+    ephemeris_csv(states, utc, r, v)
+    assert_same_bytes(got, cli_npy(tmp_path, ["--ephemeris", str(states), "--frame", "ned",
+                                              "--rate", "--max-degree", "9", "--model-file",
+                                              str(path)]))
+
+
+def test_track_of_a_loaded_model_refuses_by_argument():
+    path = need(HR_COF)
+    hr = dipole.load_model(path)
+    utc, r, v = circular_states(3, 10.0, start="2027-03-01T05:00")
+    eph = dipole.Ephemeris(utc, r, v, frame="gcrf")
+    with pytest.raises(ValueError, match=r"^max_degree 134: .*allowed: \[1, 133\] for WMMHR2025"):
+        eph.track(model=hr, max_degree=134)
+    early = dipole.Ephemeris(*circular_states(3, 10.0, start="2024-12-31T23:00")[0:3],
+                             frame="gcrf")
+    with pytest.raises(ValueError, match=r"^times\[0\]: decimal year 2024.99.* is outside the "
+                                         r"WMMHR2025 model's validity, 2025 to 2030"):
+        early.track(model="wmmhr")
+    with pytest.raises(TypeError, match=r"^model: int; allowed: .*a Model from load_model"):
+        eph.track(model=3)

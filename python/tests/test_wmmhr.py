@@ -46,11 +46,7 @@ def test_wmmhr_gradient_is_dipole_field_gradient():
     assert np.array_equal(G.reshape(20, 9) * 1e12, rows[:, 4:])
 
 
-def test_wmmhr_word_outside_field_and_gradient():
-    with pytest.raises(ValueError, match=r"^model: 'wmmhr' \(degree 133\) is taken by field\(\) "):
-        dipole.Satellite.from_tle(
-            "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927",
-            "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537",
-        ).track(np.datetime64("2025-09-20T13:00"), model="wmmhr")
+def test_wmmhr_word_outside_its_span():
+    # (the tracks with model="wmmhr": test_track.py, against dipole-track --model-file)
     with pytest.raises(ValueError, match=r"^time\[0\]: 2024.5 \(decimal year\) outside \[2025"):
         dipole.field("wmmhr", [2024.5], 7000.0, 10.0, 0.0)
