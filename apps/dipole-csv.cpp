@@ -101,12 +101,14 @@ int report_output_error(dipole::io::output_target& out, int err) {
   return dipole::io::abandon_after_write_error("dipole-csv", out, err);
 }
 
-// --compare: the flags' dipole and the model's own dipole of the epoch, against the model.
+// --compare: the flags' dipole and the model's own dipole of the epoch, against the model
+// (igrf_model of a built-in set or a file that fits it, else the run-time sh_model).
+template <class Model>
 int run_compare(const dipole::io::csv_request& opt, const dipole::orbit_params<double>& params,
-                const dipole::igrf_model<double>& igrf, const dipole::igrf_coefficient_set& set,
+                const Model& model, const dipole::igrf_coefficient_set& set,
                 dipole::io::output_target& out) {
   using namespace dipole;
-  const epoch_dipole_result<double> own = make_epoch_dipole<double>(igrf.decimal_year(), set);
+  const epoch_dipole_result<double> own = make_epoch_dipole<double>(model.decimal_year(), set);
   io::compared_dipole rows[2] = {
       {opt.moment_Wbm || opt.tilt_rad || opt.pole_lon_rad ? "the flags' dipole"
                                                           : "the report's dipole",
@@ -122,13 +124,13 @@ int run_compare(const dipole::io::csv_request& opt, const dipole::orbit_params<d
     return 1;
   }
   const int series_fd = opt.compare_series.empty() ? -1 : series.fd();
-  const int err = io::compare_dipoles(igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, series_fd);
+  const int err = io::compare_dipoles(model, opt.t0_s, opt.dt_s, opt.samples, rows, 2, series_fd);
   if (err) {
     out.abandon();
     return report_output_error(series, err);
   }
   const std::string table =
-      io::compare_table(params, igrf, opt.t0_s, opt.dt_s, opt.samples, rows, 2, set.display_name);
+      io::compare_table(params, model, opt.t0_s, opt.dt_s, opt.samples, rows, 2, set.display_name);
   io::csv_writer w(out.fd(), table.size() + 1);
   w.text(table);
   if (!w.flush()) {
@@ -167,22 +169,24 @@ int main(int argc, char** argv) {
   std::string error;
 
   // --model-file: the model is the file's (read whole, checked, before any output).
-  // --model wmmhr: the built-in set of degree 133 takes the same run-time path, from a copy of
-  // its table.
+  // --model wmmhr (--compare-model wmmhr): the built-in set of degree 133 takes the same
+  // run-time path, from a copy of its table.
   sh_coefficient_table table;
-  const bool wmmhr = !opt.compare && opt.model == io::model_kind::wmmhr;
+  const io::model_kind kind =
+      opt.compare ? opt.compare_model.value_or(io::model_kind::igrf) : opt.model;
+  const bool wmmhr = kind == io::model_kind::wmmhr;
   const bool from_file = !opt.model_file.empty() || wmmhr;
   if (from_file) {
     if (wmmhr) {
       sh_table_result t = make_sh_coefficient_table(io::csv_model_set(opt));
       if (!t.ok())
-        return io::usage_error(info, std::string("--model wmmhr: ") + to_string(t.error.problem));
+        return io::usage_error(info, std::string(opt.compare ? "--compare-model" : "--model") +
+                                         " wmmhr: " + to_string(t.error.problem));
       table = std::move(t.value);
     } else if (!io::read_sh_coefficient_file(opt.model_file, table, error)) {
       return io::usage_error(info, error);
     }
-    const std::string source = wmmhr ? "--model wmmhr" : "--model-file";
-    if (const std::string e = io::csv_model_file_error(opt, table.set(), source); !e.empty())
+    if (const std::string e = io::csv_model_file_error(opt, table.set()); !e.empty())
       return io::usage_error(info, e);
   }
   // A file's model of degree > 13 (or more epochs than IGRF-14's): the run-time model.
@@ -228,7 +232,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dipole-csv: %s\n", error.c_str());
     return 1;
   }
-  if (opt.compare) return run_compare(opt, params, igrf, set, out);
+  if (opt.compare)
+    return file_sh ? run_compare(opt, params, file_model, set, out)
+                   : run_compare(opt, params, igrf, set, out);
 
   const dipole::orbit_row_frame frame = opt.frame;
   const std::string header = io::csv_header(frame, opt.rate);

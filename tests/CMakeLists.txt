@@ -311,6 +311,12 @@ if(DIPOLE_GEOGRAPHICLIB_LIBRARY AND DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR)
 else()
   set(_dipole_have_geographiclib FALSE)
 endif()
+# dipole-csv --compare with a degree-133 model file (test_compare_columns.cpp) against it too.
+if(_dipole_have_apps AND _dipole_have_geographiclib)
+  target_compile_definitions(test_tools PRIVATE DIPOLE_TEST_GEOGRAPHICLIB)
+  target_include_directories(test_tools SYSTEM PRIVATE "${DIPOLE_GEOGRAPHICLIB_INCLUDE_DIR}")
+  target_link_libraries(test_tools PRIVATE "${DIPOLE_GEOGRAPHICLIB_LIBRARY}")
+endif()
 dipole_require_test_tool(GeographicLib _dipole_have_geographiclib
   "GeographicLib not found (Debian: libgeographiclib-dev): test_igrf_geographiclib is not built")
 

@@ -140,8 +140,14 @@ TEST_CASE("dipole-csv and dipole-track --model-file of degree 133 run and refuse
     CHECK(r.status == 0);
     CHECK(r.out.find("nan") == std::string::npos);
   }
-  expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model-file", hr, "--compare"},
-                 "--compare with --model-file of degree 133");
+  // --compare at degree 133 runs (its numbers: test_compare_columns.cpp against GeographicLib).
+  const process_result cmp =
+      run_process(DIPOLE_CSV_PATH, {"--samples", "20", "--model-file", hr, "--compare"}, "");
+  INFO(cmp.err);
+  CHECK(cmp.status == 0);
+  CHECK(cmp.out.find("against WMMHR2025 (degree 133, epoch 2025.00)") != std::string::npos);
+  expect_refused(DIPOLE_CSV_PATH, "dipole-csv",
+                 {"--model-file", hr, "--compare", "--epoch", "2024.5"}, "--epoch 2024.5: ");
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model-file", hr, "--model", "igrf"},
                  "--model-file and --model: allowed: one of them");
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv",
@@ -337,6 +343,10 @@ TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte
               plus(track, {"--model-file", hr}));
   expect_same(DIPOLE_CSV_PATH, {"--samples", "5", "--model", "wmmhr", "--rate"},
               {"--samples", "5", "--model-file", hr, "--rate"});
+  const std::vector<std::string> compare = {"--compare", "--samples", "40", "--dt", "60",
+                                            "--epoch", "2028.1"};
+  expect_same(DIPOLE_CSV_PATH, plus(compare, {"--compare-model", "wmmhr"}),
+              plus(compare, {"--model-file", hr}));
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--epoch", "2031"},
                  "--epoch 2031: ");
   expect_same(DIPOLE_TRACK_EXE, plus(track, {"--model", "wmmhr", "--rate"}),

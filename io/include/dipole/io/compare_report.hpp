@@ -1,6 +1,8 @@
 #pragma once
 // dipole-csv --compare: how far centred dipoles are from the IGRF along the orbit, as a
-// Markdown table, and optionally the per-sample errors as CSV.
+// Markdown table, and optionally the per-sample errors as CSV. The compared model is any
+// Earth-fixed model with field_E, max_degree() and decimal_year(): a built-in set's igrf_model
+// (degree <= 13) or a run-time sh_model (a file's, WMMHR2025's degree 133).
 
 #include <cmath>
 #include <cstdio>
@@ -26,15 +28,16 @@ inline std::string fixed(double v, int digits) {
   return buf;
 }
 
-/// The report: the orbit, the IGRF model, then one table row per dipole.
-inline std::string compare_table(const orbit_params<double>& orbit, const igrf_model<double>& igrf,
+/// The report: the orbit, the compared model, then one table row per dipole.
+template <class Model>
+std::string compare_table(const orbit_params<double>& orbit, const Model& model,
                                  double t0, double dt, std::int64_t samples,
                                  const compared_dipole* rows, std::size_t count,
                                  const std::string& model_name = igrf14.display_name) {
   const double deg = 180 / double(constants::pi);
   const double nT = double(constants::nanotesla_per_tesla);
   std::string s = "Centred dipoles against " + model_name + " (degree " +
-                  std::to_string(igrf.max_degree()) + ", epoch " + fixed(igrf.decimal_year(), 2) +
+                  std::to_string(model.max_degree()) + ", epoch " + fixed(model.decimal_year(), 2) +
                   ") along the orbit:\n";
   s += "i = " + shortest(orbit.inclination_rad * deg) +
        " deg, r0 = " + shortest(orbit.radius_m / 1000) + " km, RAAN " +
@@ -59,14 +62,14 @@ inline std::string compare_table(const orbit_params<double>& orbit, const igrf_m
   return s;
 }
 
-/// Compares every dipole of rows[0 .. count) with the IGRF along their common orbit (that of
-/// rows[0].params) in one pass: the IGRF field is computed once per sample and each dipole's
+/// Compares every dipole of rows[0 .. count) with `model` (igrf_model<double> or
+/// sh_model<double>) along their common orbit (that of rows[0].params) in one pass: the field is computed once per sample and each dipole's
 /// errors once (dipole_igrf_accumulator), into rows[k].errors and, if series_fd >= 0, into the
 /// per-sample CSV: t_s, then per dipole its angle to the IGRF field [deg] and
 /// |B_dipole| - |B_igrf| [nT], then |B_igrf| [nT]. Returns 0 or a write errno.
-inline int compare_dipoles(const igrf_model<double>& igrf, double t0, double dt,
-                           std::int64_t samples, compared_dipole* rows, std::size_t count,
-                           int series_fd) {
+template <class Model>
+int compare_dipoles(const Model& model, double t0, double dt, std::int64_t samples,
+                    compared_dipole* rows, std::size_t count, int series_fd) {
   const double deg = 180 / double(constants::pi);
   const double nT = double(constants::nanotesla_per_tesla);
   const bool series = series_fd >= 0;
@@ -85,7 +88,7 @@ inline int compare_dipoles(const igrf_model<double>& igrf, double t0, double dt,
   std::vector<double> values(2 * count + 2);
   for (std::int64_t i = 0; i < samples; ++i) {
     const double t = t0 + double(i) * dt;
-    const Vector3<double> B_i = model_field_O(rows[0].params, igrf, t);
+    const Vector3<double> B_i = model_field_O(rows[0].params, model, t);
     values[0] = t;
     double F_igrf_T = 0;
     for (std::size_t k = 0; k < count; ++k) {

@@ -63,9 +63,13 @@ inline constexpr named<model_kind> csv_model_names[] = {{"dipole", model_kind::d
                                                         {"wmmhr", model_kind::wmmhr}
 #endif
 };
-// --compare needs the built-in series (degree <= 13): no wmmhr.
+/// --compare-model's words: the spherical-harmonic models (not the dipole: it is what is compared).
 inline constexpr named<model_kind> compare_model_names[] = {{"igrf", model_kind::igrf},
-                                                            {"wmm", model_kind::wmm}};
+                                                            {"wmm", model_kind::wmm},
+#if defined(DIPOLE_HAS_WMMHR2025)
+                                                            {"wmmhr", model_kind::wmmhr}
+#endif
+};
 
 /// The IGRF epoch when --epoch is not given: the set's own.
 inline constexpr double default_epoch_year = igrf14.default_epoch_year;
@@ -156,8 +160,7 @@ inline std::vector<flag> csv_flags(csv_request& r) {
                         "run time instead of a built-in one (not with --model or "
                         "--compare-model): any degree up to " +
                         std::to_string(sh_max_degree<double>) +
-                        ", its own epochs, time rule and span; --compare up to degree " +
-                        std::to_string(dipole::detail::igrf_storage_degree)),
+                        ", its own epochs, time rule and span"),
               real_flag("--epoch", ranges::epoch(), r.epoch_year)
                   .value("YEAR")
                   .help("for igrf and wmm the model epoch; for dipole, IGRF-14's dipole of "
@@ -228,19 +231,17 @@ inline parse_outcome parse_csv_args(int argc, const char* const* argv, csv_reque
 
 /// Whether a set read at run time takes the built-in models' path (igrf_derivative_model: the
 /// batch, --compare; bit for bit the built-in numbers for a built-in set's file): degree <= 13
-/// and at most IGRF-14's epochs. Otherwise dipole::sh_model (the rate from its gradient).
+/// and at most IGRF-14's epochs. Otherwise dipole::sh_model (the rate from its gradient, and
+/// --compare's field: compare_report.hpp takes either model).
 inline bool csv_model_file_fits(const igrf_coefficient_set& set) noexcept {
   return set.max_degree <= dipole::detail::igrf_storage_degree &&
          set.num_epochs <= igrf14.num_epochs;
 }
 
-/// --epoch, --max-degree and --compare against a model read from a file: empty, or the
-/// one-line reason naming the flag. --compare stays with the series' sets: its dipole
-/// comparison (compare_report.hpp) is written on igrf_model; --rate works at any degree.
-/// `source` names where the model came from: "--model-file", or "--model wmmhr" for the
-/// built-in set of a degree beyond the series.
-inline std::string csv_model_file_error(const csv_request& r, const igrf_coefficient_set& set,
-                                        const std::string& source = "--model-file") {
+/// --epoch and --max-degree against a model read from a file (or WMMHR2025's built-in set, run
+/// the same way): empty, or the one-line reason naming the flag. --rate and --compare work at
+/// any degree.
+inline std::string csv_model_file_error(const csv_request& r, const igrf_coefficient_set& set) {
   if (r.epoch_year) {
     std::string why = model_year_error("--epoch", *r.epoch_year, set);
     if (!why.empty()) return why;
@@ -249,13 +250,6 @@ inline std::string csv_model_file_error(const csv_request& r, const igrf_coeffic
     std::string why = model_degree_error("--max-degree", *r.max_degree, set);
     if (!why.empty()) return why;
   }
-  if (csv_model_file_fits(set)) return {};
-  if (r.compare)
-    return "--compare with " + source + " of degree " + std::to_string(set.max_degree) + " and " +
-           std::to_string(set.num_epochs) + " epochs (" + set.display_name +
-           "): allowed: a model file of degree " +
-           std::to_string(dipole::detail::igrf_storage_degree) + " or less with at most " +
-           std::to_string(igrf14.num_epochs) + " epochs";
   return {};
 }
 
