@@ -1,10 +1,14 @@
 // The coefficient-file readers (dipole/io/sh_coefficient_file.hpp): IGRF-14's and WMM2025's own
 // files read at run time give the compiled-in sets' numbers and models to the bit; WMMHR2025 is
-// read whole and reproduces NOAA's published row; every malformed file is refused in one line
+// read whole and reproduces NOAA's published row and test-value table, WMM2015 and WMM2020
+// NOAA's test values; every malformed file is refused in one line
 // naming the file, the line and what is wrong.
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -332,6 +336,110 @@ TEST_CASE("WMM2020.COF read at run time reproduces NOAA's published test values"
     CHECK(std::fabs(dB[0] - w.dX) <= tol);
     CHECK(std::fabs(dB[1] - w.dY) <= tol);
     CHECK(std::fabs(dB[2] - w.dZ) <= tol);
+  }
+}
+
+namespace {
+
+// A NOAA test-value row: decimal year, height above WGS84 [km], geodetic latitude and longitude
+// [deg], X, Y, Z [nT] and their rates [nT/yr].
+struct noaa_row {
+  double year, h_km, lat, lon, X, Y, Z, dX, dY, dZ;
+};
+
+// The rows of a NOAA test-value table (tests/data/wmm/, PROVENANCE.md), '#' lines skipped;
+// `columns` gives the 0-based column of each of noaa_row's fields after the position.
+std::vector<noaa_row> noaa_rows(const std::string& path, const int (&columns)[6]) {
+  std::ifstream in(path);
+  std::vector<noaa_row> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::vector<double> v;
+    for (double x; fields >> x;) v.push_back(x);
+    REQUIRE(v.size() >= 18);
+    rows.push_back({v[0], v[1], v[2], v[3], v[std::size_t(columns[0])], v[std::size_t(columns[1])],
+                    v[std::size_t(columns[2])], v[std::size_t(columns[3])],
+                    v[std::size_t(columns[4])], v[std::size_t(columns[5])]});
+  }
+  return rows;
+}
+
+// X, Y, Z and their rates of a model read at run time at a row's point, in the geodetic NED
+// frame [nT, nT/yr].
+struct noaa_values {
+  Vector3<double> B, dB;
+};
+noaa_values noaa_values_at(const igrf_coefficient_set& set, const noaa_row& w, int degree) {
+  const auto m = make_sh_model<double>(w.year, degree, set);
+  REQUIRE(m.ok());
+  const double lat = deg_to_rad<double>(w.lat), lon = deg_to_rad<double>(w.lon);
+  const geocentric_point<double> p = geocentric_from_geodetic_trig<double>(
+      std::sin(lat), std::cos(lat), std::sin(lon), std::cos(lon), w.h_km * 1000.0);
+  const Matrix3<double> C =
+      dcm_NED_E_from_trig<double>(std::cos(lat), std::sin(lat), std::sin(lon), std::cos(lon));
+  const sh_field_and_rate<double> f = m.value.field_and_rate_E(p.r_E);
+  return {C * f.B_E * 1e9, C * f.dB_dt_E * 1e9};
+}
+
+}  // namespace
+
+TEST_CASE("WMMHR2025.COF read at run time reproduces NOAA's whole test-value table", "[sh_file]") {
+  // NOAA's WMMHR2025_TEST_VALUES.txt (tests/data/PROVENANCE.md): 100 points, 2025.0 to 2029.5,
+  // 0 to 98 km, X, Y, Z (columns 8-10) and their rates (15-17) printed to 1e-6 nT (nT/yr).
+  const std::vector<noaa_row> rows =
+      noaa_rows(DIPOLE_TEST_DATA_DIR "/wmm/WMMHR2025_TEST_VALUES.txt", {7, 8, 9, 14, 15, 16});
+  REQUIRE(rows.size() == 100);
+  const sh_coefficient_table t = read_or_fail(DIPOLE_DATA_DIR "/WMMHR2025.COF");
+  // Y, dY/dt, dZ/dt: half a printed unit, plus two independent degree-133 syntheses' rounding
+  // (2 x 4 N eps x 2 |B| <= 3e-8 nT at |B| < 6.3e4 nT, test_wmmhr_geographiclib.cpp).
+  const double printed_tol = 5e-7 + 3e-8;
+  // X, Z, dX/dt: NOAA's table is off its own printed digit there (measured: X 7.2e-4 nT at
+  // 2026.5, 12 km, 33 N, 145 W, where pygeomag, independent, gives our X to 1e-6 nT): 1e-3.
+  const double noaa_xz_tol = 1e-3;
+  Vector3<double> worst = Vector3<double>::Zero(), worst_rate = Vector3<double>::Zero();
+  double core_miss = 0;
+  for (const noaa_row& w : rows) {
+    INFO(w.year << " " << w.h_km << " km " << w.lat << " " << w.lon);
+    const noaa_values v = noaa_values_at(t.set(), w, 133);
+    const Vector3<double> want(w.X, w.Y, w.Z), want_rate(w.dX, w.dY, w.dZ);
+    const Vector3<double> e = (v.B - want).cwiseAbs(), e_rate = (v.dB - want_rate).cwiseAbs();
+    worst = worst.cwiseMax(e);
+    worst_rate = worst_rate.cwiseMax(e_rate);
+    CHECK(e[0] <= noaa_xz_tol);
+    CHECK(e[1] <= printed_tol);
+    CHECK(e[2] <= noaa_xz_tol);
+    CHECK(e_rate[0] <= noaa_xz_tol);
+    CHECK(e_rate[1] <= printed_tol);
+    CHECK(e_rate[2] <= printed_tol);
+    // The core alone (degree 15) misses the table: the crustal field is what is tested.
+    core_miss = std::max(core_miss, (noaa_values_at(t.set(), w, 15).B - want).cwiseAbs().maxCoeff());
+  }
+  INFO("worst |X, Y, Z - NOAA| " << worst.transpose() << " nT; rates " << worst_rate.transpose());
+  CHECK(core_miss > 10.0);
+}
+
+TEST_CASE("WMM2015.COF read at run time reproduces NOAA's published test values", "[sh_file]") {
+  // NOAA's WMM2015testvalues.pdf (tests/data/PROVENANCE.md): 12 rows, 2015.0 and 2017.5, 0 and
+  // 100 km, 80 N 0 E, 0 N 120 E, 80 S 240 E; X, Y, Z (columns 4-6) and their rates (12-14)
+  // printed to 0.1 nT (nT/yr).
+  const std::vector<noaa_row> rows =
+      noaa_rows(DIPOLE_TEST_DATA_DIR "/wmm/WMM2015testvalues.txt", {4, 5, 6, 12, 13, 14});
+  REQUIRE(rows.size() == 12);
+  const sh_coefficient_table t = read_or_fail(DIPOLE_TEST_DATA_DIR "/wmm/WMM2015.COF");
+  CHECK(std::string(t.set().display_name) == "WMM2015");
+  for (const noaa_row& w : rows) {
+    INFO(w.year << " " << w.h_km << " km " << w.lat << " " << w.lon);
+    const noaa_values v = noaa_values_at(t.set(), w, t.set().max_degree);
+    // Printed to 0.1 nT (nT/yr): half a printed unit, plus 1e-6 for our own rounding.
+    const double tol = 0.05 + 1e-6;
+    CHECK(std::fabs(v.B[0] - w.X) <= tol);
+    CHECK(std::fabs(v.B[1] - w.Y) <= tol);
+    CHECK(std::fabs(v.B[2] - w.Z) <= tol);
+    CHECK(std::fabs(v.dB[0] - w.dX) <= tol);
+    CHECK(std::fabs(v.dB[1] - w.dY) <= tol);
+    CHECK(std::fabs(v.dB[2] - w.dZ) <= tol);
   }
 }
 
