@@ -234,12 +234,22 @@ TEST_CASE("dipole-csv --compare with a degree-133 model file against GeographicL
   const std::string cof = std::string(DIPOLE_DATA_DIR) + "/WMMHR2025.COF";
   const double year = 2027.3, t0 = 40, dt = 13;
   const int samples = 400;
-  const dipole::test::process_result r = dipole::test::run_process(
-      DIPOLE_CSV_PATH,
-      {"--compare", "--compare-series", series_path, "--model-file", cof, "--inclination-deg", "97",
-       "--r0-km", "6720", "--raan-deg", "-70", "--arg-lat-deg", "25", "--gmst-deg", "110",
-       "--tilt-deg", "11", "--moment", "7.9e15", "--pole-lon-deg", "-72", "--epoch", "2027.3",
-       "--samples", "400", "--dt", "13", "--t0", "40"});
+  const dipole::test::process_result r =
+      dipole::test::run_process(DIPOLE_CSV_PATH, {"--compare", "--compare-series",
+                                                  series_path, "--model-file",
+                                                  cof,         "--inclination-deg",
+                                                  "97",        "--r0-km",
+                                                  "6720",      "--raan-deg",
+                                                  "-70",       "--arg-lat-deg",
+                                                  "25",        "--gmst-deg",
+                                                  "110",       "--tilt-deg",
+                                                  "11",        "--moment",
+                                                  "7.9e15",    "--pole-lon-deg",
+                                                  "-72",       "--epoch",
+                                                  "2027.3",    "--samples",
+                                                  "400",       "--dt",
+                                                  "13",        "--t0",
+                                                  "40"});
   INFO("stderr: " << r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());

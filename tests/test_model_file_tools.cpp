@@ -343,8 +343,8 @@ TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte
               plus(track, {"--model-file", hr}));
   expect_same(DIPOLE_CSV_PATH, {"--samples", "5", "--model", "wmmhr", "--rate"},
               {"--samples", "5", "--model-file", hr, "--rate"});
-  const std::vector<std::string> compare = {"--compare", "--samples", "40", "--dt", "60",
-                                            "--epoch", "2028.1"};
+  const std::vector<std::string> compare = {"--compare", "--samples", "40",    "--dt",
+                                            "60",        "--epoch",   "2028.1"};
   expect_same(DIPOLE_CSV_PATH, plus(compare, {"--compare-model", "wmmhr"}),
               plus(compare, {"--model-file", hr}));
   expect_refused(DIPOLE_CSV_PATH, "dipole-csv", {"--model", "wmmhr", "--epoch", "2031"},

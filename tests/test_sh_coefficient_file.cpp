@@ -414,7 +414,8 @@ TEST_CASE("WMMHR2025.COF read at run time reproduces NOAA's whole test-value tab
     CHECK(e_rate[1] <= printed_tol);
     CHECK(e_rate[2] <= printed_tol);
     // The core alone (degree 15) misses the table: the crustal field is what is tested.
-    core_miss = std::max(core_miss, (noaa_values_at(t.set(), w, 15).B - want).cwiseAbs().maxCoeff());
+    core_miss =
+        std::max(core_miss, (noaa_values_at(t.set(), w, 15).B - want).cwiseAbs().maxCoeff());
   }
   INFO("worst |X, Y, Z - NOAA| " << worst.transpose() << " nT; rates " << worst_rate.transpose());
   CHECK(core_miss > 10.0);

@@ -721,11 +721,10 @@ struct state_source {
 /// each their own instant; an Ephemeris is read at its own epochs (--ephemeris without --step).
 nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const std::string& frame,
                      const std::string& model, const loaded_model* loaded, bool rate,
-                     std::optional<std::int64_t> max_degree,
-                     double dut1_s, double xp_arcsec, double yp_arcsec, const loaded_eop* eop,
-                     const loaded_leap_seconds* leap, const std::string& attitude_kind,
-                     const input_vector& attitude_q, const input_times& attitude_ns,
-                     const input_vector& attitude_quats,
+                     std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
+                     double yp_arcsec, const loaded_eop* eop, const loaded_leap_seconds* leap,
+                     const std::string& attitude_kind, const input_vector& attitude_q,
+                     const input_times& attitude_ns, const input_vector& attitude_quats,
                      const std::optional<magnetometer_args>& mag) {
   namespace io = dipole::io;
   using dipole::tai_seconds;
@@ -973,8 +972,9 @@ nb::tuple track_rows(const state_source& src, const input_times& unix_ns, const 
       // As dipole-track --model-file: the series path for a set that fits it (a built-in set's
       // file gives the built-in bytes), else one run-time model per epoch.
       const dipole::igrf_coefficient_set& set = loaded->set();
-      const int file_degree = opt.max_degree ? *opt.max_degree
-                                             : std::min(set.max_degree, dipole::sh_max_degree<double>);
+      const int file_degree = opt.max_degree
+                                  ? *opt.max_degree
+                                  : std::min(set.max_degree, dipole::sh_max_degree<double>);
       if (io::track_model_file_fits(set)) {
         const auto file_series = std::make_unique<dipole::igrf_series<double>>(file_degree, set);
         run(dipole::trajectory_series_model<double>(*file_series));
@@ -1059,10 +1059,11 @@ nb::tuple track_ephemeris(const input_times& unix_ns, const input_states& r_km,
 
 nb::tuple track_gp(const dipole::gp_elements& elements, const input_times& unix_ns,
                    const std::string& frame, const std::string& model, const loaded_model* loaded,
-                   bool rate, std::optional<std::int64_t> max_degree, double dut1_s, double xp_arcsec,
-                   double yp_arcsec, const loaded_eop* eop, const loaded_leap_seconds* leap,
-                   const std::string& attitude_kind, const input_vector& attitude_q,
-                   const input_times& attitude_ns, const input_vector& attitude_quats,
+                   bool rate, std::optional<std::int64_t> max_degree, double dut1_s,
+                   double xp_arcsec, double yp_arcsec, const loaded_eop* eop,
+                   const loaded_leap_seconds* leap, const std::string& attitude_kind,
+                   const input_vector& attitude_q, const input_times& attitude_ns,
+                   const input_vector& attitude_quats,
                    const std::optional<magnetometer_args>& mag) {
   state_source src;
   src.gp = &elements;
@@ -1240,14 +1241,13 @@ NB_MODULE(_core, m) {
         "TLEs, as dipole-track --gp reads them. GIL released while reading.");
   m.def("track_ephemeris", &track_ephemeris, nb::arg("unix_ns"), nb::arg("r_km"), nb::arg("v_km_s"),
         nb::arg("frame_in"), nb::arg("frame"), nb::arg("model"), nb::arg("loaded").none(),
-        nb::arg("rate"),
-        nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"),
-        nb::arg("eop").none(), nb::arg("leap_seconds").none(), nb::arg("attitude_kind"),
-        nb::arg("attitude_q"), nb::arg("attitude_ns"), nb::arg("attitude_quats"),
-        nb::arg("magnetometer").none());
+        nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"), nb::arg("xp_arcsec"),
+        nb::arg("yp_arcsec"), nb::arg("eop").none(), nb::arg("leap_seconds").none(),
+        nb::arg("attitude_kind"), nb::arg("attitude_q"), nb::arg("attitude_ns"),
+        nb::arg("attitude_quats"), nb::arg("magnetometer").none());
   m.def("track_gp", &track_gp, nb::arg("elements"), nb::arg("unix_ns"), nb::arg("frame"),
-        nb::arg("model"), nb::arg("loaded").none(), nb::arg("rate"), nb::arg("max_degree").none(), nb::arg("dut1_s"),
-        nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(),
+        nb::arg("model"), nb::arg("loaded").none(), nb::arg("rate"), nb::arg("max_degree").none(),
+        nb::arg("dut1_s"), nb::arg("xp_arcsec"), nb::arg("yp_arcsec"), nb::arg("eop").none(),
         nb::arg("leap_seconds").none(), nb::arg("attitude_kind"), nb::arg("attitude_q"),
         nb::arg("attitude_ns"), nb::arg("attitude_quats"), nb::arg("magnetometer").none());
   bind_attitude(m);

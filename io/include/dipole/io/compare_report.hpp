@@ -30,10 +30,9 @@ inline std::string fixed(double v, int digits) {
 
 /// The report: the orbit, the compared model, then one table row per dipole.
 template <class Model>
-std::string compare_table(const orbit_params<double>& orbit, const Model& model,
-                                 double t0, double dt, std::int64_t samples,
-                                 const compared_dipole* rows, std::size_t count,
-                                 const std::string& model_name = igrf14.display_name) {
+std::string compare_table(const orbit_params<double>& orbit, const Model& model, double t0,
+                          double dt, std::int64_t samples, const compared_dipole* rows,
+                          std::size_t count, const std::string& model_name = igrf14.display_name) {
   const double deg = 180 / double(constants::pi);
   const double nT = double(constants::nanotesla_per_tesla);
   std::string s = "Centred dipoles against " + model_name + " (degree " +
