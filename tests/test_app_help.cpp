@@ -257,6 +257,9 @@ TEST_CASE("dipole-csv: --help lists every flag of the table with what the parser
         std::string::npos);
 }
 
+#if defined(DIPOLE_HAS_WMMHR2025)
+// docs/cli.md is the default build's reference (WMMHR2025 built in, the CMake option DIPOLE_WMMHR
+// on; scripts/gen_cli_doc refuses a build without it): checked in such a build.
 TEST_CASE("docs/cli.md holds each app's whole --help as the app prints it", "[cli][help][docs]") {
   // scripts/gen_cli_doc writes one block per app after a line "<!-- help: APP -->"; the block
   // must be the whole --help, so a flag added, removed or reworded fails here until the
@@ -283,6 +286,27 @@ TEST_CASE("docs/cli.md holds each app's whole --help as the app prints it", "[cl
     ++blocks;
   CHECK(blocks == apps().size());
 }
+#else
+// A build with DIPOLE_WMMHR=OFF: docs/cli.md (the default build's) names wmmhr and says that
+// such a build has no wmmhr; the apps' --help must then name it nowhere, and refuse the word.
+TEST_CASE("with DIPOLE_WMMHR off no --help offers wmmhr, as docs/cli.md says",
+          "[cli][help][docs]") {
+  const std::string doc = slurp(DIPOLE_CLI_DOC_PATH);
+  CHECK(doc.find("`-DDIPOLE_WMMHR=OFF` has no `wmmhr` model word") != std::string::npos);
+  CHECK(doc.find("one of dipole, igrf, wmm, wmmhr") != std::string::npos);
+  for (const auto& app : apps()) {
+    INFO(app.name);
+    const std::string help = run_process(app.path, {"--help"}).out;
+    REQUIRE(!help.empty());
+    CHECK(doc.find("<!-- help: " + app.name + " -->") != std::string::npos);
+    CHECK(help.find("wmmhr") == std::string::npos);
+    CHECK(help.find("WMMHR2025") == std::string::npos);
+  }
+  const process_result r = run_process(DIPOLE_FIELD_EXE, {"--model", "wmmhr"});
+  CHECK(r.status == 2);
+  CHECK(r.err.find("--model") != std::string::npos);
+}
+#endif
 
 namespace {
 // The lines of `text` without their leading blanks, blank lines dropped: the same code
