@@ -160,7 +160,9 @@ def test_a_loaded_model_is_the_built_in_one_bit_for_bit():
                               dipole.gradient(loaded, years, 7000.0, colat, lon))
     with pytest.raises(ValueError, match=r"^time\[0\]: 2024.0 \(decimal year\) outside \[2025, "):
         dipole.field(wmm, [2024.0], 500.0, 0.0, 0.0)
-    with pytest.raises(ValueError, match="^model: a loaded Model is taken by field"):
+    # The tracks take it too (test_track.py: dipole-track --model-file's bytes), in its span.
+    with pytest.raises(ValueError, match=r"^times\[0\]: decimal year 2008.7.* is outside the "
+                                         r"WMM2025 model's validity, 2025 to 2030"):
         dipole.Satellite.from_tle(*ISS).track(np.datetime64("2008-09-20T13:00"), model=wmm)
 
 
