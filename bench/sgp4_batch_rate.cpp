@@ -70,6 +70,11 @@ void fast_pass(dipole::simd_level level, const grid_class& c, std::size_t times,
                                          s.at(j * n));
 }
 
+void grid_pass(dipole::simd_level level, const dipole::sgp4_batch_sets& sets, const grid_class& c,
+               std::size_t times, states& s) {
+  dipole::sgp4_propagate_grid_fast_at(level, sets, times, c.seconds.data(), s.at(0));
+}
+
 /// The largest difference of position [km] and velocity [km/s] components.
 void worst(const states& a, const states& b, double& dr_km, double& dv_km_s) {
   dr_km = dv_km_s = 0.0;
@@ -166,6 +171,14 @@ int main(int argc, char** argv) {
       std::printf("rate %s fast_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
                   median_ns_per_state(rounds, count, [&] { fast_pass(level, c, times, got); }));
       std::printf("worst %s fast_%s %.3g km %.3g km/s\n", c.name, dipole::simd_level_name(level),
+                  dr, dv);
+      std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(c.sat.size()));
+      const dipole::sgp4_batch_sets sets(c.sat.data(), c.sat.size(), storage.data());
+      grid_pass(level, sets, c, times, got);
+      worst(reference, got, dr, dv);
+      std::printf("rate %s grid_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
+                  median_ns_per_state(rounds, count, [&] { grid_pass(level, sets, c, times, got); }));
+      std::printf("worst %s grid_%s %.3g km %.3g km/s\n", c.name, dipole::simd_level_name(level),
                   dr, dv);
     }
   }

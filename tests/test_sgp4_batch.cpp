@@ -263,3 +263,117 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
     CHECK(worst_v_km_s <= 1e-10);
   }
 }
+
+TEST_CASE("The fast SGP4 grid (sets x times) stays within 1e-7 km and 1e-10 km/s of the scalar path") {
+  // Every distinct set of Vallado's verification set, the random sets and the refused sets, in
+  // a fixed shuffle (blocks of lanes mix near-Earth, deep-space, failing and refused sets), at
+  // 7 times each: the set's own times spread over its test span and past it (decaying cases
+  // fail there), so that a block's lanes fail at different times.
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  add_refused_sets(p);
+  std::vector<const dipole::sgp4*> sets;
+  std::vector<double> last_s;  // the latest time of each set in p
+  for (std::size_t k = 0; k < p.sat.size(); ++k) {
+    if (sets.empty() || sets.back() != p.sat[k]) {
+      sets.push_back(p.sat[k]);
+      last_s.push_back(0.0);
+    }
+    last_s.back() = std::max(last_s.back(), std::fabs(p.seconds[k]));
+  }
+  std::uint64_t state = 777;
+  for (std::size_t i = sets.size() - 1; i > 0; --i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const std::size_t j = std::size_t(state >> 33) % (i + 1);
+    std::swap(sets[i], sets[j]);
+    std::swap(last_s[i], last_s[j]);
+  }
+  const std::size_t n = sets.size() - (sets.size() % 8) - 3;  // a tail of 5 in the last block
+  constexpr std::size_t times = 7;
+  std::vector<double> seconds(n * times);
+  for (std::size_t j = 0; j < times; ++j)
+    for (std::size_t i = 0; i < n; ++i)  // -1/6 of the span .. 4/3 of it
+      seconds[j * n + i] = (double(j) - 1.0) / 4.5 * (last_s[i] > 0.0 ? last_s[i] : 86400.0);
+  std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(n));
+  const dipole::sgp4_batch_sets grid(sets.data(), n, storage.data());
+  REQUIRE(grid.size() == n);
+  const std::size_t count = n * times;
+  for (const dipole::simd_level level :
+       {dipole::simd_level::baseline, dipole::simd_level::avx2, dipole::simd_level::avx512}) {
+    INFO("level " << dipole::simd_level_name(level));
+    std::vector<double> x(count), y(count), z(count), vx(count), vy(count), vz(count);
+    std::vector<dipole::sgp4_error> e(count);
+    const dipole::sgp4_batch_output out{x.data(),  y.data(),  z.data(), vx.data(),
+                                        vy.data(), vz.data(), e.data()};
+    if (!dipole::sgp4_propagate_grid_fast_at(level, grid, times, seconds.data(), out)) {
+      WARN("level " << dipole::simd_level_name(level)
+                    << " not run: this processor or build lacks it");
+      continue;
+    }
+    double worst_r_km = 0, worst_v_km_s = 0;
+    std::size_t wrong_errors = 0, not_exact = 0, near_ok = 0, near_differ = 0, failed = 0;
+    for (std::size_t j = 0; j < times; ++j)
+      for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t k = j * n + i;
+        const dipole::sgp4_result r = sets[i]->propagate_s(seconds[k]);
+        if (e[k].problem != r.error.problem || bits(e[k].value) != bits(r.error.value)) ++wrong_errors;
+        const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
+        bool same = true;
+        for (int c = 0; c < 3; ++c) {
+          worst_r_km = std::max(worst_r_km, std::fabs(got[c] - r.value.position_m[c]) / 1e3);
+          worst_v_km_s =
+              std::max(worst_v_km_s, std::fabs(got[3 + c] - r.value.velocity_m_s[c]) / 1e3);
+          same = same && bits(got[c]) == bits(r.value.position_m[c]) &&
+                 bits(got[3 + c]) == bits(r.value.velocity_m_s[c]);
+        }
+        if (!r.ok()) ++failed;
+        // Deep-space and failing pairs are the scalar path's (its fallback), to the bit.
+        if ((sets[i]->deep_space() || !r.ok()) && !same) ++not_exact;
+        if (!sets[i]->deep_space() && r.ok()) {
+          ++near_ok;
+          if (!same) ++near_differ;
+        }
+      }
+    CHECK(failed > 20);  // failing lanes among the others
+    CHECK(near_ok > 4000);
+    CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
+    CHECK(wrong_errors == 0);
+    CHECK(not_exact == 0);
+    // The bound derived in docs/sgp4.md, held to the issue's 1e-7 km and 1e-10 km/s.
+    INFO("grid " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
+                 << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
+    CHECK(worst_r_km <= 1e-7);
+    CHECK(worst_v_km_s <= 1e-10);
+  }
+}
+
+TEST_CASE("The lane math's small-angle sine and rotation keep their stated bounds") {
+  namespace lm = dipole::detail::lane_math;
+  std::uint64_t state = 4242;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  };
+  double worst_small = 0, worst_rotate = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double d = uniform(-lm::small_angle, lm::small_angle);
+    double s, c;
+    lm::sincos_small(d, s, c);
+    worst_small = std::max({worst_small, ulps(s, std::sin(d)), ulps(c, std::cos(d))});
+    const double x = uniform(-4.0, 4.0);
+    lm::rotate(std::sin(x), std::cos(x), d, s, c);
+    worst_rotate =
+        std::max({worst_rotate, std::fabs(s - std::sin(x + d)), std::fabs(c - std::cos(x + d))});
+  }
+  INFO("worst: sincos_small " << worst_small << " ulp, rotate " << worst_rotate);
+  // sincos_small: 1 ulp (Horner; the truncation, < 1.5e-21, is far below an ulp of d's sine
+  // for |d| >= 1e-5, the smallest of 20000 uniform draws to a high probability) plus glibc's
+  // own 1 ulp (and 1 ulp for the rounding of d's sine inside the products).
+  CHECK(worst_small <= 3.0);
+  // rotate: the inputs' 1 ulp each (glibc) times |cos d|, |sin d| <= 1, the rotation's 2 ulp of
+  // 1 (2.2e-16 each), the reference's rounding of x + d (1 ulp of 4, 8.9e-16, times |cos| <= 1)
+  // and glibc's 1 ulp: under 1.6e-15.
+  CHECK(worst_rotate <= 1.6e-15);
+}

@@ -25,6 +25,18 @@
 
 namespace dipole {
 
+namespace detail::sgp4_fast {
+/// The fast kernel's per-set constants, one column each in sgp4_batch_sets (see
+/// sgp4_batch_access::fast_constants for what each holds).
+enum field : std::size_t {
+  e0, i0, node0, w0, M0, n0, Mdot, wdot, nodedot, node_t2,  // epoch elements and secular rates
+  C1, C4b, C5b, D2, D3, D4, eta, wrate, Mscale, eta3, sinM0, L2, L3, L4, L5,  // drag
+  a_nodrag, ke, inv_ke, k2, Re_m, speed,  // (ke / n0'')^(2/3), gravity, scales to SI
+  inc_sin, inc_cos, inc_3c2m1, inc_1mc2, inc_7c2m1, inc_ay, inc_l,  // inclination functions
+  usable,  // 1 for a near-Earth set accepted at its epoch, else 0 (the exact kernel runs it)
+  field_count
+};
+}  // namespace detail::sgp4_fast
 /// Where a batch writes: TEME position [m] and velocity [m/s] as structure of arrays, one
 /// entry per (set, time) pair, and each pair's error (none when the state is good; else the
 /// state is zero, as sgp4_result's).
@@ -309,15 +321,30 @@ struct sgp4_batch_access {
     }
   }
 
-  /// The fast kernel: lanes l = 0..L-1 as lanes<L>, near-Earth sets only, with the libm calls
-  /// replaced by detail::lane_math (sin/cos, atan2, the reductions to one turn), a * sqrt(a)
-  /// for pow(a, 1.5) and the set's own (ke / n0'')^(2/3); everything else as lanes<L>. Every
-  /// loop is branch-free, so that it vectorises. Returns false, writing nothing, if a lane is
-  /// deep-space, refused at its epoch, fails (any SGP4 error) or is not finite: the caller
-  /// then runs lanes<L>, which gives those lanes the scalar path's errors.
+  /// The fast kernel's constants of one set (sgp4_batch_sets' columns): field f of the set at
+  /// c[f * stride]. The drag terms of perigees below 220 km are stored as zeros (so that the
+  /// kernel adds them without a branch), B* folded into C4 and C5 as the scalar path's
+  /// left-to-right B* C4 t and B* C5 (...) round.
+  static void fast_constants(const sgp4& s, double* c, std::size_t stride) noexcept;
+
+  /// The fast kernel on one block of L sets: the sets' constants at c (field f of lane l at
+  /// c[f * stride + l]), lane l at t_min[l] minutes since its epoch, TEME position [m] and
+  /// velocity [m/s] into r and v. failed[l] is 1 where lane l is not the fast kernel's (a set
+  /// not usable: deep space or refused at its epoch), fails (any SGP4 error), is not finite or
+  /// does not converge in Kepler's equation (its r and v are then not to be used), else 0; the
+  /// lanes are independent. Returns whether no lane failed. The theory's stages are separate
+  /// loops, in the scalar path's order.
   template <int L>
-  static bool fast_lanes(const sgp4* const* sat, const double* t_min, const sgp4_batch_output& out,
-                         std::size_t first) noexcept;
+  static bool fast_block(const double* c, std::size_t stride, const double* t_min,
+                         double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
+                         double (&failed)[std::size_t(L)]) noexcept;
+
+  /// The fast kernel for the pairs (sat[l], seconds_s[l]), l = 0..L-1, into entries first + l
+  /// of out, on fast_block (its constants gathered from the sets first); the lanes it declines
+  /// through sgp4_exact_pair (the scalar path), which gives them its errors.
+  template <int L>
+  static void fast_lanes(const sgp4* const* sat, const double* seconds_s,
+                         const sgp4_batch_output& out, std::size_t first) noexcept;
 };
 
 /// The batch with L lanes, compiled for the including translation unit's instruction set (no
@@ -352,72 +379,125 @@ void sgp4_propagate_batch_lanes(std::size_t count, const sgp4* const* sat, const
   }
 }
 
+/// One pair through the scalar path into entry o of out: s.propagate_s(seconds_s), its error
+/// and its state (zero with an error). The fast kernels' fallback for the lanes they decline;
+/// not inlined, so that the kernels' options (contraction at AVX2 and AVX-512) do not reach it
+/// and it stays the scalar path.
+__attribute__((noinline)) inline void sgp4_exact_pair(const sgp4& s, double seconds_s,
+                                                      const sgp4_batch_output& out,
+                                                      std::size_t o) noexcept {
+  const sgp4_result r = s.propagate_s(seconds_s);
+  out.x_m[o] = r.value.position_m[0], out.y_m[o] = r.value.position_m[1];
+  out.z_m[o] = r.value.position_m[2];
+  out.vx_m_s[o] = r.value.velocity_m_s[0], out.vy_m_s[o] = r.value.velocity_m_s[1];
+  out.vz_m_s[o] = r.value.velocity_m_s[2];
+  out.error[o] = r.error;
+}
+
 DIPOLE_LANE_MATH_BEGIN
 
+inline void sgp4_batch_access::fast_constants(const sgp4& s, double* c,
+                                              std::size_t stride) noexcept {
+  namespace f = detail::sgp4_fast;
+  const auto put = [c, stride](f::field k, double value) { c[std::size_t(k) * stride] = value; };
+  const detail::sgp4::drag_coefficients& d = s.drag_;
+  const double full = d.truncated ? 0.0 : 1.0;  // the terms of perigees of 220 km and more
+  put(f::e0, s.eccentricity0_), put(f::i0, s.inclination0_), put(f::node0, s.node0_);
+  put(f::w0, s.arg_perigee0_), put(f::M0, s.mean_anomaly0_);
+  put(f::n0, s.mean_motion_unkozai_rad_min_);
+  put(f::Mdot, s.rates_.mean_anomaly), put(f::wdot, s.rates_.arg_perigee);
+  put(f::nodedot, s.rates_.node), put(f::node_t2, d.node_t2);
+  put(f::C1, d.C1), put(f::C4b, s.bstar_ * d.C4), put(f::C5b, full * (s.bstar_ * d.C5));
+  put(f::D2, full * d.D2), put(f::D3, full * d.D3), put(f::D4, full * d.D4);
+  put(f::eta, d.eta), put(f::wrate, full * d.arg_perigee_rate);
+  put(f::Mscale, full * d.mean_anomaly_scale), put(f::eta3, d.epoch_eta_cos_m_cubed);
+  put(f::sinM0, d.sin_m0), put(f::L2, d.mean_longitude_t2);
+  put(f::L3, full * d.mean_longitude_t3), put(f::L4, full * d.mean_longitude_t4);
+  put(f::L5, full * d.mean_longitude_t5);
+  put(f::a_nodrag, s.axis_without_drag_er_);
+  put(f::ke, s.gravity_.ke_er15_per_min), put(f::inv_ke, 1.0 / s.gravity_.ke_er15_per_min);
+  put(f::k2, 0.5 * s.gravity_.j2);
+  const double earth_radius_m = s.gravity_.earth_radius_km * 1000.0;
+  put(f::Re_m, earth_radius_m), put(f::speed, earth_radius_m * s.gravity_.ke_er15_per_min / 60.0);
+  const detail::sgp4::inclination_functions& i = s.epoch_inclination_;
+  put(f::inc_sin, i.sin_i), put(f::inc_cos, i.cos_i), put(f::inc_3c2m1, i.three_cos2_minus_1);
+  put(f::inc_1mc2, i.one_minus_cos2), put(f::inc_7c2m1, i.seven_cos2_minus_1);
+  put(f::inc_ay, i.long_period_ay), put(f::inc_l, i.long_period_l);
+  put(f::usable, !s.deep_space_ && s.initial_error_.ok() ? 1.0 : 0.0);
+}
+
+// The fast kernel. Conditions combine with | (not ||) and the selects take computed values:
+// no branch in a loop across the lanes. Where a rotation by a small angle replaces a sine (the
+// drag's delta M, the Kepler steps, the short-period du and di), a branch on "any lane's angle
+// too large for lane_math::rotate" takes the full sine for the block instead.
 template <int L>
-bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
-                                   const sgp4_batch_output& out, std::size_t first) noexcept {
+DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, std::size_t stride, const double* t_min,
+                                   double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
+                                   double (&failed)[std::size_t(L)]) noexcept {
   namespace lm = detail::lane_math;
+  namespace f = detail::sgp4_fast;
   constexpr auto N = static_cast<std::size_t>(L);
-  for (std::size_t l = 0; l < N; ++l)
-    if (sat[l]->deep_space_ || !sat[l]->initial_error_.ok()) return false;
-  // The constants, gathered once into lane arrays.
-  double t[N], e0[N], i0[N], node0[N], w0[N], M0[N], bstar[N], n0[N], Mdot[N], wdot[N], nodedot[N],
-      node_t2[N], C1[N], C4[N], C5[N], D2[N], D3[N], D4[N], eta[N], wrate[N], Mscale[N], eta3[N],
-      sinM0[N], L2[N], L3[N], L4[N], L5[N], trunc[N], a_nodrag[N], ke[N], j2[N], Re_m[N];
-  double inc_sin[N], inc_cos[N], inc_3c2m1[N], inc_1mc2[N], inc_7c2m1[N], inc_ay[N], inc_l[N];
-  for (std::size_t l = 0; l < N; ++l) {
-    const sgp4& s = *sat[l];
-    t[l] = t_min[l];
-    e0[l] = s.eccentricity0_, i0[l] = s.inclination0_, node0[l] = s.node0_;
-    w0[l] = s.arg_perigee0_, M0[l] = s.mean_anomaly0_, bstar[l] = s.bstar_;
-    n0[l] = s.mean_motion_unkozai_rad_min_;
-    Mdot[l] = s.rates_.mean_anomaly, wdot[l] = s.rates_.arg_perigee, nodedot[l] = s.rates_.node;
-    const detail::sgp4::drag_coefficients& d = s.drag_;
-    node_t2[l] = d.node_t2, C1[l] = d.C1, C4[l] = d.C4, C5[l] = d.C5;
-    D2[l] = d.D2, D3[l] = d.D3, D4[l] = d.D4, eta[l] = d.eta, wrate[l] = d.arg_perigee_rate;
-    Mscale[l] = d.mean_anomaly_scale, eta3[l] = d.epoch_eta_cos_m_cubed, sinM0[l] = d.sin_m0;
-    L2[l] = d.mean_longitude_t2, L3[l] = d.mean_longitude_t3, L4[l] = d.mean_longitude_t4;
-    L5[l] = d.mean_longitude_t5, trunc[l] = d.truncated ? 0.0 : 1.0;
-    a_nodrag[l] = s.axis_without_drag_er_;
-    ke[l] = s.gravity_.ke_er15_per_min, j2[l] = s.gravity_.j2;
-    Re_m[l] = s.gravity_.earth_radius_km * 1000.0;
-    const detail::sgp4::inclination_functions& f = s.epoch_inclination_;
-    inc_sin[l] = f.sin_i, inc_cos[l] = f.cos_i, inc_3c2m1[l] = f.three_cos2_minus_1;
-    inc_1mc2[l] = f.one_minus_cos2, inc_7c2m1[l] = f.seven_cos2_minus_1;
-    inc_ay[l] = f.long_period_ay, inc_l[l] = f.long_period_l;
-  }
-  // Secular gravity and drag, down to the long-period periodics (as lanes<L>; the drag terms of
-  // perigees below 220 km multiplied by 0 rather than skipped). Conditions combine with | (not
-  // ||) and the selects take computed values: no branch in a loop.
+  const double *e0 = c + f::e0 * stride, *i0 = c + f::i0 * stride, *node0 = c + f::node0 * stride, *w0 = c + f::w0 * stride;
+  const double *M0 = c + f::M0 * stride, *n0 = c + f::n0 * stride, *Mdot = c + f::Mdot * stride, *wdot = c + f::wdot * stride;
+  const double *nodedot = c + f::nodedot * stride, *node_t2 = c + f::node_t2 * stride, *C1 = c + f::C1 * stride;
+  const double *C4b = c + f::C4b * stride, *C5b = c + f::C5b * stride, *D2 = c + f::D2 * stride, *D3 = c + f::D3 * stride;
+  const double *D4 = c + f::D4 * stride, *eta = c + f::eta * stride, *wrate = c + f::wrate * stride;
+  const double *Mscale = c + f::Mscale * stride, *eta3 = c + f::eta3 * stride, *sinM0 = c + f::sinM0 * stride;
+  const double *L2 = c + f::L2 * stride, *L3 = c + f::L3 * stride, *L4 = c + f::L4 * stride, *L5 = c + f::L5 * stride;
+  const double *a_nodrag = c + f::a_nodrag * stride, *ke = c + f::ke * stride, *inv_ke = c + f::inv_ke * stride;
+  const double *k2 = c + f::k2 * stride, *Re_m = c + f::Re_m * stride, *speed = c + f::speed * stride;
+  const double *inc_sin = c + f::inc_sin * stride, *inc_cos = c + f::inc_cos * stride;
+  const double *inc_3c2m1 = c + f::inc_3c2m1 * stride, *inc_1mc2 = c + f::inc_1mc2 * stride;
+  const double *inc_7c2m1 = c + f::inc_7c2m1 * stride, *inc_ay = c + f::inc_ay * stride, *inc_l = c + f::inc_l * stride;
+  const double* usable = c + f::usable * stride;
+
+  // --- Secular gravity and drag (as lanes<L>; the drag terms of perigees below 220 km are
+  // zero constants). sin M' = sin(M_df + delta) by rotating M_df's sine and cosine.
   double e[N], incl[N], node[N], argp[N], M[N], a[N], n[N], bad[N];
+  double Mp[N], delta[N], s_M[N], c_M[N], s_Mp[N], ml_drag[N], big = 0.0;
   for (std::size_t l = 0; l < N; ++l) {
-    const double tl = t[l], t2 = tl * tl, t3 = t2 * tl, t4 = t3 * tl;
+    const double tl = t_min[l], t2 = tl * tl, t3 = t2 * tl, t4 = t3 * tl;
     const double Mdf = M0[l] + Mdot[l] * tl;
     const double wdf = w0[l] + wdot[l] * tl;
     node[l] = node0[l] + nodedot[l] * tl + node_t2[l] * t2;
-    double s_M, c_M;
-    lm::sincos(Mdf, s_M, c_M);
-    const double eta_cos_m = 1.0 + eta[l] * c_M;
-    const double delta =
-        trunc[l] * (wrate[l] * tl + Mscale[l] * (eta_cos_m * eta_cos_m * eta_cos_m - eta3[l]));
-    const double Mp = Mdf + delta;
-    argp[l] = wdf - delta;
-    const double af = 1.0 - C1[l] * tl - trunc[l] * (D2[l] * t2 + D3[l] * t3 + D4[l] * t4);
-    double s_Mp, c_Mp;
-    lm::sincos(Mp, s_Mp, c_Mp);
-    const double edrop = bstar[l] * C4[l] * tl + trunc[l] * bstar[l] * C5[l] * (s_Mp - sinM0[l]);
-    const double ml_drag = L2[l] * t2 + trunc[l] * (L3[l] * t3 + t4 * (L4[l] + tl * L5[l]));
+    lm::sincos(Mdf, s_M[l], c_M[l]);
+    const double eta_cos_m = 1.0 + eta[l] * c_M[l];
+    delta[l] = wrate[l] * tl + Mscale[l] * (eta_cos_m * eta_cos_m * eta_cos_m - eta3[l]);
+    Mp[l] = Mdf + delta[l];
+    argp[l] = wdf - delta[l];
+    const double af = 1.0 - C1[l] * tl - (D2[l] * t2 + D3[l] * t3 + D4[l] * t4);
+    ml_drag[l] = L2[l] * t2 + (L3[l] * t3 + t4 * (L4[l] + tl * L5[l]));
     a[l] = a_nodrag[l] * af * af;
-    n[l] = ke[l] / (a[l] * lm::sqrt_positive(a[l]));
+    const double rs = lm::rsqrt_positive(a[l]);
+    n[l] = ke[l] * (rs * rs * rs);
+    incl[l] = i0[l];
+    big += std::fabs(delta[l]) > lm::small_angle ? 1.0 : 0.0;
+  }
+  if (big != 0.0) {
+    for (std::size_t l = 0; l < N; ++l) {
+      double cos_unused;
+      lm::sincos(Mp[l], s_Mp[l], cos_unused);
+    }
+  } else {
+    for (std::size_t l = 0; l < N; ++l) {
+      double cos_unused;
+      lm::rotate(s_M[l], c_M[l], delta[l], s_Mp[l], cos_unused);
+    }
+  }
+  for (std::size_t l = 0; l < N; ++l) {
+    const double edrop = C4b[l] * t_min[l] + C5b[l] * (s_Mp[l] - sinM0[l]);
     double ecc = e0[l] - edrop;
-    bad[l] = ((ecc >= 1.0) | (ecc < -0.001) | !(a[l] > 0.0)) ? 1.0 : 0.0;
+    bad[l] = ((usable[l] == 0.0) | (ecc >= 1.0) | (ecc < -0.001) | !(a[l] > 0.0)) ? 1.0 : 0.0;
     ecc = ecc < 1.0e-6 ? 1.0e-6 : ecc;
     e[l] = ecc;
-    incl[l] = i0[l];
-    M[l] = Mp + n0[l] * ml_drag;
+    M[l] = Mp[l] + n0[l] * ml_drag[l];
   }
-  // Long-period periodics (J3), the reductions to one turn and Kepler's equation.
+  // [Deep space: the lunar-solar secular rates and the resonances go here.]
+  // [Deep space: the lunar-solar periodics go here, after the reductions to one turn below.]
+
+  // --- Long-period periodics (J3), the reductions to one turn and Kepler's equation. After
+  // the first sine of E + omega, each Newton step rotates it (lm::rotate) unless a lane's step
+  // exceeds lm::small_angle.
   double axn[N], ayn[N], U[N], epw[N], s_epw[N], c_epw[N], live[N];
   for (std::size_t l = 0; l < N; ++l) {
     const double mean_longitude = M[l] + argp[l] + node[l];
@@ -432,115 +512,239 @@ bool sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* t_min,
     const double mean_longitude_lp = M[l] + argp[l] + node[l] + inv_a_beta_sq * inc_l[l] * axn[l];
     U[l] = lm::reduce_turn(mean_longitude_lp - node[l]);
     epw[l] = U[l];
-    s_epw[l] = c_epw[l] = 0.0;
+    lm::sincos(epw[l], s_epw[l], c_epw[l]);
     live[l] = 1.0;
   }
   for (int iteration = 0; iteration < 10; ++iteration) {
     double any = 0.0;
+    double step[N];
+    big = 0.0;
     for (std::size_t l = 0; l < N; ++l) {
-      double s_e, c_e;
-      lm::sincos(epw[l], s_e, c_e);
-      const bool on = live[l] != 0.0;
-      s_epw[l] = on ? s_e : s_epw[l];
-      c_epw[l] = on ? c_e : c_epw[l];
-      double step = 1.0 - c_e * axn[l] - s_e * ayn[l];
-      step = (U[l] - ayn[l] * c_e + axn[l] * s_e - epw[l]) / step;
-      step = step >= 0.95 ? 0.95 : step;  // |step| limited to 0.95
-      step = step <= -0.95 ? -0.95 : step;
-      epw[l] = on ? epw[l] + step : epw[l];
-      const bool done = std::fabs(step) < 1.0e-12;
-      live[l] = (on & !done) ? 1.0 : 0.0;
+      const double s_e = s_epw[l], c_e = c_epw[l];
+      double d = (U[l] - ayn[l] * c_e + axn[l] * s_e - epw[l]) / (1.0 - c_e * axn[l] - s_e * ayn[l]);
+      d = d >= 0.95 ? 0.95 : d;  // |step| limited to 0.95
+      d = d <= -0.95 ? -0.95 : d;
+      // As the scalar path, which adds the last step (below 1e-12) but keeps the sine and
+      // cosine of the iterate before it: a lane's last step is not taken here.
+      live[l] = (live[l] != 0.0) & !(std::fabs(d) < 1.0e-12) ? 1.0 : 0.0;
+      step[l] = live[l] != 0.0 ? d : 0.0;
+      epw[l] += step[l];
       any += live[l];
+      big += std::fabs(step[l]) > lm::small_angle ? 1.0 : 0.0;
+    }
+    if (big != 0.0) {
+      for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
+    } else {
+      for (std::size_t l = 0; l < N; ++l)
+        lm::rotate(s_epw[l], c_epw[l], step[l], s_epw[l], c_epw[l]);
     }
     if (any == 0.0) break;
   }
-  // The osculating quantities, the short-period periodics (J2), the unit vectors, the state.
-  double r[3][N], v[3][N];
+  // A lane still iterating after the scalar path's 10 sines has not converged: not bounded.
+  for (std::size_t l = 0; l < N; ++l) bad[l] = (bad[l] != 0.0) | (live[l] != 0.0) ? 1.0 : 0.0;
+
+  // --- The osculating quantities and the short-period periodics (J2). sin and cos of u + du
+  // and of i + di by rotating u's (sin_u, cos_u are its sine and cosine: Lyddane's identity)
+  // and the epoch inclination's, unless a lane's du or di exceeds lm::small_angle.
+  double s_u[N], c_u[N], du[N], di[N], node_k[N], radius_k[N], rdot_k[N], rfdot_k[N];
+  big = 0.0;
   for (std::size_t l = 0; l < N; ++l) {
     const double e_cos_E = axn[l] * c_epw[l] + ayn[l] * s_epw[l];
     const double e_sin_E = axn[l] * s_epw[l] - ayn[l] * c_epw[l];
     const double e_L_sq = axn[l] * axn[l] + ayn[l] * ayn[l];
     const double p_L = a[l] * (1.0 - e_L_sq);
     const double radius = a[l] * (1.0 - e_cos_E);
-    const double rdot = lm::sqrt_positive(a[l]) * e_sin_E / radius;
-    const double rfdot = lm::sqrt_positive(p_L) / radius;
+    const double inv_r = 1.0 / radius;
+    const double rdot = a[l] * lm::rsqrt_positive(a[l]) * e_sin_E * inv_r;
+    const double rfdot = lm::sqrt_positive(p_L) * inv_r;
     const double beta_L = lm::sqrt_positive(1.0 - e_L_sq);
     const double e_sin_E_over = e_sin_E / (1.0 + beta_L);
-    const double sin_u = a[l] / radius * (s_epw[l] - ayn[l] - axn[l] * e_sin_E_over);
-    const double cos_u = a[l] / radius * (c_epw[l] - axn[l] + ayn[l] * e_sin_E_over);
-    const double u = lm::atan2(sin_u, cos_u);
+    const double a_over_r = a[l] * inv_r;
+    const double sin_u = a_over_r * (s_epw[l] - ayn[l] - axn[l] * e_sin_E_over);
+    const double cos_u = a_over_r * (c_epw[l] - axn[l] + ayn[l] * e_sin_E_over);
     const double sin_2u = (cos_u + cos_u) * sin_u;
     const double cos_2u = 1.0 - 2.0 * sin_u * sin_u;
     const double inv_p = 1.0 / p_L;
-    const double k2_over_p = 0.5 * j2[l] * inv_p;
+    const double k2_over_p = k2[l] * inv_p;
     const double k2_over_p_sq = k2_over_p * inv_p;
-    const double radius_k = radius * (1.0 - 1.5 * k2_over_p_sq * beta_L * inc_3c2m1[l]) +
-                            0.5 * k2_over_p * inc_1mc2[l] * cos_2u;
-    const double u_k = u - 0.25 * k2_over_p_sq * inc_7c2m1[l] * sin_2u;
-    const double node_k = node[l] + 1.5 * k2_over_p_sq * inc_cos[l] * sin_2u;
-    const double incl_k = incl[l] + 1.5 * k2_over_p_sq * inc_cos[l] * inc_sin[l] * cos_2u;
-    const double rdot_k = rdot - n[l] * k2_over_p * inc_1mc2[l] * sin_2u / ke[l];
-    const double rfdot_k =
-        rfdot + n[l] * k2_over_p * (inc_1mc2[l] * cos_2u + 1.5 * inc_3c2m1[l]) / ke[l];
-    double s_uk, c_uk, s_node, c_node, s_ik, c_ik;
-    lm::sincos(u_k, s_uk, c_uk);
-    lm::sincos(node_k, s_node, c_node);
-    lm::sincos(incl_k, s_ik, c_ik);
-    const double m_x = -s_node * c_ik;
-    const double m_y = c_node * c_ik;
-    const double Ux = m_x * s_uk + c_node * c_uk, Uy = m_y * s_uk + s_node * c_uk, Uz = s_ik * s_uk;
-    const double Vx = m_x * c_uk - c_node * s_uk, Vy = m_y * c_uk - s_node * s_uk, Vz = s_ik * c_uk;
-    const double r_m = radius_k * Re_m[l];
-    const double speed = Re_m[l] * ke[l] / 60.0;
-    r[0][l] = r_m * Ux, r[1][l] = r_m * Uy, r[2][l] = r_m * Uz;
-    v[0][l] = speed * (rdot_k * Ux + rfdot_k * Vx);
-    v[1][l] = speed * (rdot_k * Uy + rfdot_k * Vy);
-    v[2][l] = speed * (rdot_k * Uz + rfdot_k * Vz);
-    const double sum = r[0][l] + r[1][l] + r[2][l] + v[0][l] + v[1][l] + v[2][l];
-    bad[l] = ((bad[l] != 0.0) | (p_L < 0.0) | (radius_k < 1.0) | (sum - sum != 0.0)) ? 1.0 : 0.0;
+    radius_k[l] = radius * (1.0 - 1.5 * k2_over_p_sq * beta_L * inc_3c2m1[l]) +
+                  0.5 * k2_over_p * inc_1mc2[l] * cos_2u;
+    du[l] = -0.25 * k2_over_p_sq * inc_7c2m1[l] * sin_2u;
+    node_k[l] = node[l] + 1.5 * k2_over_p_sq * inc_cos[l] * sin_2u;
+    di[l] = 1.5 * k2_over_p_sq * inc_cos[l] * inc_sin[l] * cos_2u;
+    rdot_k[l] = rdot - n[l] * k2_over_p * inc_1mc2[l] * sin_2u * inv_ke[l];
+    rfdot_k[l] = rfdot + n[l] * k2_over_p * (inc_1mc2[l] * cos_2u + 1.5 * inc_3c2m1[l]) * inv_ke[l];
+    s_u[l] = sin_u, c_u[l] = cos_u;
+    bad[l] = ((bad[l] != 0.0) | (p_L < 0.0) | (radius_k[l] < 1.0)) ? 1.0 : 0.0;
+    big += (std::fabs(du[l]) > lm::small_angle) | (std::fabs(di[l]) > lm::small_angle) ? 1.0 : 0.0;
+  }
+
+  // --- Unit vectors and the state in SI.
+  double s_uk[N], c_uk[N], s_ik[N], c_ik[N];
+  if (big != 0.0) {
+    for (std::size_t l = 0; l < N; ++l) {
+      lm::sincos(lm::atan2(s_u[l], c_u[l]) + du[l], s_uk[l], c_uk[l]);
+      lm::sincos(incl[l] + di[l], s_ik[l], c_ik[l]);
+    }
+  } else {
+    for (std::size_t l = 0; l < N; ++l) {
+      lm::rotate(s_u[l], c_u[l], du[l], s_uk[l], c_uk[l]);
+      lm::rotate(inc_sin[l], inc_cos[l], di[l], s_ik[l], c_ik[l]);
+    }
   }
   double any_bad = 0.0;
-  for (std::size_t l = 0; l < N; ++l) any_bad += bad[l];
-  if (any_bad != 0.0) return false;
+  for (std::size_t l = 0; l < N; ++l) {
+    double s_node, c_node;
+    lm::sincos(node_k[l], s_node, c_node);
+    const double m_x = -s_node * c_ik[l];
+    const double m_y = c_node * c_ik[l];
+    const double Ux = m_x * s_uk[l] + c_node * c_uk[l], Uy = m_y * s_uk[l] + s_node * c_uk[l];
+    const double Uz = s_ik[l] * s_uk[l];
+    const double Vx = m_x * c_uk[l] - c_node * s_uk[l], Vy = m_y * c_uk[l] - s_node * s_uk[l];
+    const double Vz = s_ik[l] * c_uk[l];
+    const double r_m = radius_k[l] * Re_m[l];
+    r[0][l] = r_m * Ux, r[1][l] = r_m * Uy, r[2][l] = r_m * Uz;
+    v[0][l] = speed[l] * (rdot_k[l] * Ux + rfdot_k[l] * Vx);
+    v[1][l] = speed[l] * (rdot_k[l] * Uy + rfdot_k[l] * Vy);
+    v[2][l] = speed[l] * (rdot_k[l] * Uz + rfdot_k[l] * Vz);
+    const double sum = r[0][l] + r[1][l] + r[2][l] + v[0][l] + v[1][l] + v[2][l];
+    failed[l] = ((bad[l] != 0.0) | (sum - sum != 0.0)) ? 1.0 : 0.0;
+    any_bad += failed[l];
+  }
+  return any_bad == 0.0;
+}
+
+template <int L>
+DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* seconds_s,
+                                   const sgp4_batch_output& out, std::size_t first) noexcept {
+  constexpr auto N = static_cast<std::size_t>(L);
+  double c[detail::sgp4_fast::field_count * N];  // the constants, gathered into lane columns
+  double t[N];
+  for (std::size_t l = 0; l < N; ++l) {
+    fast_constants(*sat[l], c + l, N);
+    t[l] = seconds_s[l] / 60.0;  // as propagate_s
+  }
+  double r[3][N], v[3][N], failed[N];
+  fast_block<L>(c, N, t, r, v, failed);
   for (std::size_t l = 0; l < N; ++l) {
     const std::size_t o = first + l;
+    if (failed[l] != 0.0) {
+      sgp4_exact_pair(*sat[l], seconds_s[l], out, o);
+      continue;
+    }
     out.x_m[o] = r[0][l], out.y_m[o] = r[1][l], out.z_m[o] = r[2][l];
     out.vx_m_s[o] = v[0][l], out.vy_m_s[o] = v[1][l], out.vz_m_s[o] = v[2][l];
     out.error[o] = {};
   }
-  return true;
 }
 
-/// sgp4_propagate_batch_lanes with the fast kernel (sgp4_batch_access::fast_lanes) for the
-/// blocks of L near-Earth pairs that propagate, the exact kernel for the other blocks.
+/// sgp4_propagate_batch_lanes on the fast kernel (sgp4_batch_access::fast_lanes): the lanes it
+/// declines (deep space, failures) through the scalar path.
 template <int L>
 void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
                                      const double* seconds_s,
                                      const sgp4_batch_output& out) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
-  double t[N];
   std::size_t k = 0;
-  for (; k + N <= count; k += N) {
-    for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[k + l] / 60.0;
-    if (!sgp4_batch_access::fast_lanes<L>(sat + k, t, out, k))
-      sgp4_batch_access::lanes<L>(sat + k, t, out, k);
-  }
+  for (; k + N <= count; k += N) sgp4_batch_access::fast_lanes<L>(sat + k, seconds_s + k, out, k);
   if (k == count) return;
   const std::size_t rest = count - k;
   const sgp4* s[N];
-  double x[N], y[N], z[N], vx[N], vy[N], vz[N];
+  double seconds[N], x[N], y[N], z[N], vx[N], vy[N], vz[N];
   sgp4_error e[N];
   for (std::size_t l = 0; l < N; ++l) {
     const std::size_t from = l < rest ? k + l : k;
     s[l] = sat[from];
-    t[l] = seconds_s[from] / 60.0;
+    seconds[l] = seconds_s[from];
   }
-  const sgp4_batch_output tail{x, y, z, vx, vy, vz, e};
-  if (!sgp4_batch_access::fast_lanes<L>(s, t, tail, 0)) sgp4_batch_access::lanes<L>(s, t, tail, 0);
+  sgp4_batch_access::fast_lanes<L>(s, seconds, {x, y, z, vx, vy, vz, e}, 0);
   for (std::size_t l = 0; l < rest; ++l) {
     out.x_m[k + l] = x[l], out.y_m[k + l] = y[l], out.z_m[k + l] = z[l];
     out.vx_m_s[k + l] = vx[l], out.vy_m_s[k + l] = vy[l], out.vz_m_s[k + l] = vz[l];
     out.error[k + l] = e[l];
+  }
+}
+
+DIPOLE_LANE_MATH_END
+
+/// The fast kernel's constants of many sets, built once, as structure of arrays (one column of
+/// doubles per constant, padded to a multiple of sgp4_batch_sets::lane_multiple with copies of
+/// the last set), for sgp4_propagate_grid_fast: no gather from the sgp4 objects per state. The
+/// storage is the caller's (no allocation here): storage_size(count) doubles, which must
+/// outlive this object, as must sat[0 .. count) and the sets they point to (the exact kernel
+/// reads them for the deep-space and failing blocks).
+class sgp4_batch_sets {
+ public:
+  /// Every level's lane count divides this.
+  static constexpr std::size_t lane_multiple = 8;
+  static constexpr std::size_t padded_size(std::size_t count) noexcept {
+    return (count + lane_multiple - 1) / lane_multiple * lane_multiple;
+  }
+  /// The doubles of storage that count sets take.
+  static constexpr std::size_t storage_size(std::size_t count) noexcept {
+    return detail::sgp4_fast::field_count * padded_size(count);
+  }
+  /// No sets.
+  sgp4_batch_sets() noexcept = default;
+  /// The constants of sat[0 .. count) into storage (storage_size(count) doubles).
+  sgp4_batch_sets(const sgp4* const* sat, std::size_t count, double* storage) noexcept
+      : sat_(sat), count_(count), stride_(padded_size(count)), columns_(storage) {
+    for (std::size_t i = 0; i < stride_; ++i)
+      sgp4_batch_access::fast_constants(*sat[i < count ? i : count - 1], storage + i, stride_);
+  }
+  std::size_t size() const noexcept { return count_; }
+  const sgp4* const* sets() const noexcept { return sat_; }
+  /// Column f (detail::sgp4_fast::field) from set i on.
+  const double* constants(std::size_t i) const noexcept { return columns_ + i; }
+  std::size_t stride() const noexcept { return stride_; }
+  /// Whether any of sets i .. i + lanes - 1 goes through the fast kernel (near-Earth, accepted).
+  bool any_fast(std::size_t i, std::size_t lanes) const noexcept {
+    const double* usable = columns_ + detail::sgp4_fast::usable * stride_ + i;
+    for (std::size_t l = 0; l < lanes; ++l)
+      if (usable[l] != 0.0) return true;
+    return false;
+  }
+
+ private:
+  const sgp4* const* sat_ = nullptr;
+  std::size_t count_ = 0, stride_ = 0;
+  double* columns_ = nullptr;
+};
+
+DIPOLE_LANE_MATH_BEGIN
+
+/// sgp4_propagate_grid_fast with L lanes: for each block of L sets, every time (the block's
+/// constants stay in the cache); the lanes the fast kernel declines through the scalar path.
+template <int L>
+void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t times,
+                                    const double* seconds_s,
+                                    const sgp4_batch_output& out) noexcept {
+  constexpr auto N = static_cast<std::size_t>(L);
+  const std::size_t n = sets.size();
+  const sgp4* const* sat = sets.sets();
+  for (std::size_t i = 0; i < n; i += N) {
+    const std::size_t rest = n - i < N ? n - i : N;  // the tail's constants are padded
+    const bool any_fast = sets.any_fast(i, rest);
+    for (std::size_t j = 0; j < times; ++j) {
+      const std::size_t o = j * n + i;
+      if (!any_fast) {  // deep space or refused: the scalar path
+        for (std::size_t l = 0; l < rest; ++l) sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
+        continue;
+      }
+      double t[N];
+      for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
+      double r[3][N], v[3][N], failed[N];
+      sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed);
+      for (std::size_t l = 0; l < rest; ++l) {
+        if (failed[l] != 0.0) {
+          sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
+          continue;
+        }
+        out.x_m[o + l] = r[0][l], out.y_m[o + l] = r[1][l], out.z_m[o + l] = r[2][l];
+        out.vx_m_s[o + l] = v[0][l], out.vy_m_s[o + l] = v[1][l], out.vz_m_s[o + l] = v[2][l];
+        out.error[o + l] = {};
+      }
+    }
   }
 }
 
@@ -573,19 +777,33 @@ sgp4_propagate_batch_avx512(std::size_t count, const dipole::sgp4* const* sat,
 #endif
 
 // The fast kernel's versions, in the lane-math region (its options: see lane_math.hpp). It
-// promises a bound, not equality, but its blocks that fall back to the exact kernel (deep
-// space, failures) stay exact: no contraction here either.
+// promises a bound, not equality: AVX2 and AVX-512 contract a * b + c into FMA
+// (fp-contract=fast over the region's off; the bound in docs/sgp4.md holds either way). Their
+// lanes that fall back (deep space, failures) call sgp4_exact_pair, which is not inlined: those
+// stay the scalar path's.
 DIPOLE_LANE_MATH_BEGIN
 #if DIPOLE_BATCH_MULTIVERSION
-__attribute__((target("avx2"), flatten)) inline void sgp4_propagate_batch_fast_avx2(
-    std::size_t count, const dipole::sgp4* const* sat, const double* seconds_s,
-    const sgp4_batch_output& out) noexcept {
+__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), flatten)) inline void
+sgp4_propagate_batch_fast_avx2(std::size_t count, const dipole::sgp4* const* sat,
+                               const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
 }
-__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"), flatten)) inline void
+__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
+               optimize("fp-contract=fast"), flatten)) inline void
 sgp4_propagate_batch_fast_avx512(std::size_t count, const dipole::sgp4* const* sat,
                                  const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
+}
+__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), flatten)) inline void
+sgp4_propagate_grid_fast_avx2(const sgp4_batch_sets& sets, std::size_t times,
+                              const double* seconds_s, const sgp4_batch_output& out) noexcept {
+  sgp4_propagate_grid_fast_lanes<8>(sets, times, seconds_s, out);
+}
+__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
+               optimize("fp-contract=fast"), flatten)) inline void
+sgp4_propagate_grid_fast_avx512(const sgp4_batch_sets& sets, std::size_t times,
+                                const double* seconds_s, const sgp4_batch_output& out) noexcept {
+  sgp4_propagate_grid_fast_lanes<8>(sets, times, seconds_s, out);
 }
 #endif
 __attribute__((flatten)) inline void sgp4_propagate_batch_fast_baseline(
@@ -593,10 +811,42 @@ __attribute__((flatten)) inline void sgp4_propagate_batch_fast_baseline(
     const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<sgp4_batch_default_lanes>(count, sat, seconds_s, out);
 }
+__attribute__((flatten)) inline void sgp4_propagate_grid_fast_baseline(
+    const sgp4_batch_sets& sets, std::size_t times, const double* seconds_s,
+    const sgp4_batch_output& out) noexcept {
+  sgp4_propagate_grid_fast_lanes<sgp4_batch_default_lanes>(sets, times, seconds_s, out);
+}
 
 DIPOLE_LANE_MATH_END
 
 }  // namespace detail
+
+/// Every set of `sets` at every time: entry j * n + i (n = sets.size(), time j outer) is set i
+/// at seconds_s[j * n + i] seconds since its epoch, within the fast batch's bound of
+/// sgp4::propagate_s (docs/sgp4.md), the errors the scalar path's; on the given level's
+/// kernel. Returns false, and writes nothing, if simd_supports(level) is false.
+inline bool sgp4_propagate_grid_fast_at(simd_level level, const sgp4_batch_sets& sets,
+                                        std::size_t times, const double* seconds_s,
+                                        const sgp4_batch_output& out) noexcept {
+  if (!simd_supports(level)) return false;
+  switch (level) {
+#if DIPOLE_BATCH_MULTIVERSION
+    case simd_level::avx512:
+      detail::sgp4_propagate_grid_fast_avx512(sets, times, seconds_s, out);
+      break;
+    case simd_level::avx2: detail::sgp4_propagate_grid_fast_avx2(sets, times, seconds_s, out); break;
+#endif
+    default: detail::sgp4_propagate_grid_fast_baseline(sets, times, seconds_s, out); break;
+  }
+  return true;
+}
+
+/// sgp4_propagate_grid_fast_at on the widest level the processor runs.
+inline void sgp4_propagate_grid_fast(const sgp4_batch_sets& sets, std::size_t times,
+                                     const double* seconds_s,
+                                     const sgp4_batch_output& out) noexcept {
+  sgp4_propagate_grid_fast_at(simd_widest_level(), sets, times, seconds_s, out);
+}
 
 /// The fast batch on the given level's kernel: each state within 1e-7 km and 1e-10 km/s of
 /// sgp4::propagate_s's (the bound: docs/sgp4.md), the errors the scalar path's. Returns false,

@@ -33,7 +33,8 @@ inline bool simd_supports(simd_level level) noexcept {
   switch (level) {
     case simd_level::baseline: return true;
 #if DIPOLE_BATCH_MULTIVERSION
-    case simd_level::avx2: return __builtin_cpu_supports("avx2");
+    case simd_level::avx2:  // with FMA (every AVX2 processor has it; the fast SGP4 uses it)
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case simd_level::avx512:  // x86-64-v4: F, CD, VL, DQ, BW
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512cd") &&
              __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512dq") &&

@@ -63,15 +63,15 @@ inline constexpr double one_over_two_pi = 0x1.45f306dc9c883p-3;
 inline constexpr double pi = 0x1.921fb54442d18p+1;
 inline constexpr double half_pi = 0x1.921fb54442d18p+0;
 
-/// sqrt x for normal x > 0 (the kernels check their arguments apart), without libm: GCC keeps
+/// 1/sqrt x and sqrt x for normal x > 0 (the kernels check their arguments apart), without libm: GCC keeps
 /// a libm call behind std::sqrt for errno unless the whole translation unit has
 /// -fno-math-errno (neither an optimize attribute nor pragma reaches that pass), and that
 /// branch stops a loop from vectorising. 1/sqrt x from the exponent halved (the integer
 /// shift-and-subtract estimate, relative error < 3.5e-2; C. Lomont, "Fast inverse square
 /// root", 2003, for the constant's derivation), four Newton steps r (3 - x r^2) / 2 (each
 /// squares the relative error: 3.5e-2 -> 1.8e-3 -> 5e-6 -> 4e-11 -> 2e-21), then x r: within
-/// 4 ulp of sqrt x.
-DIPOLE_ALWAYS_INLINE inline double sqrt_positive(double x) noexcept {
+/// 4 ulp of sqrt x (1/sqrt x: within 3 ulp).
+DIPOLE_ALWAYS_INLINE inline double rsqrt_positive(double x) noexcept {
   std::int64_t bits;
   std::memcpy(&bits, &x, sizeof bits);
   bits = 0x5fe6eb50c7b537a9 - (bits >> 1);
@@ -82,7 +82,33 @@ DIPOLE_ALWAYS_INLINE inline double sqrt_positive(double x) noexcept {
   r = r * (1.5 - half_x * r * r);
   r = r * (1.5 - half_x * r * r);
   r = r * (1.5 - half_x * r * r);
-  return x * r;
+  return r;
+}
+DIPOLE_ALWAYS_INLINE inline double sqrt_positive(double x) noexcept {
+  return x * rsqrt_positive(x);
+}
+
+/// The largest |d| sincos_small takes.
+inline constexpr double small_angle = 0.0625;
+
+/// sin d and cos d for |d| <= small_angle: the Taylor series to d^9 and d^10 (truncation below
+/// d^11/11! = 1.5e-21 and d^12/12! = 3.6e-24), Horner's evaluation in d^2: within 1 ulp of
+/// the result plus 1e-20 absolute.
+DIPOLE_ALWAYS_INLINE inline void sincos_small(double d, double& s, double& c) noexcept {
+  const double z = d * d;
+  s = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));
+  c = 1.0 - 0.5 * z +
+      z * z * (1.0 / 24.0 + z * (-1.0 / 720.0 + z * (1.0 / 40320.0 + z * (-1.0 / 3628800.0))));
+}
+
+/// sin(x + d) and cos(x + d) from s0 = sin x, c0 = cos x, |d| <= small_angle, by the angle
+/// addition formulas: the error of (s0, c0) plus sincos_small's plus 2 ulp of 1.
+DIPOLE_ALWAYS_INLINE inline void rotate(double s0, double c0, double d, double& s,
+                                        double& c) noexcept {
+  double sd, cd;
+  sincos_small(d, sd, cd);
+  s = s0 * cd + c0 * sd;
+  c = c0 * cd - s0 * sd;
 }
 
 /// x - 2 pi k, k = rint(x / 2 pi): the angle in [-pi, pi] (up to the rounding above).
