@@ -454,7 +454,7 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
   // --- Secular gravity and drag (as lanes<L>; the drag terms of perigees below 220 km are
   // zero constants). sin M' = sin(M_df + delta) by rotating M_df's sine and cosine.
   double e[N], incl[N], node[N], argp[N], M[N], a[N], n[N], bad[N];
-  double Mp[N], delta[N], s_M[N], c_M[N], s_Mp[N], ml_drag[N], big = 0.0;
+  double Mp[N], delta[N], s_M[N], c_M[N], s_Mp[N], ml_drag[N], sqrt_a[N];
   for (std::size_t l = 0; l < N; ++l) {
     const double tl = t_min[l], t2 = tl * tl, t3 = t2 * tl, t4 = t3 * tl;
     const double Mdf = M0[l] + Mdot[l] * tl;
@@ -470,10 +470,10 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
     a[l] = a_nodrag[l] * af * af;
     const double rs = lm::rsqrt_positive(a[l]);
     n[l] = ke[l] * (rs * rs * rs);
+    sqrt_a[l] = a[l] * rs;
     incl[l] = i0[l];
-    big += std::fabs(delta[l]) > lm::small_angle ? 1.0 : 0.0;
   }
-  if (big != 0.0) {
+  if (lm::any_beyond(delta, lm::small_angle)) {
     for (std::size_t l = 0; l < N; ++l) {
       double cos_unused;
       lm::sincos(Mp[l], s_Mp[l], cos_unused);
@@ -515,39 +515,39 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
     lm::sincos(epw[l], s_epw[l], c_epw[l]);
     live[l] = 1.0;
   }
+  // Newton's error after a step d is at most q d^2 (1.03 q d^2 for q d <= 0.01), q = e / (2 (1 -
+  // e)) >= max|f''| / (2 min|f'|) for f(E) = E - axn sin E + ayn cos E - U, e <= |axn| + |ayn|:
+  // a lane stops once q d^2 <= 5e-13, at most 0.52e-12 rad from the root (the scalar path stops
+  // at a step below 1e-12 and keeps the iterate before it: within 1e-12). For e >= 0.9, q is
+  // 1e12: it stops at |d| <= 7e-13, as the scalar path.
+  double q[N];
+  for (std::size_t l = 0; l < N; ++l) {
+    const double e_bound = std::fabs(axn[l]) + std::fabs(ayn[l]);
+    q[l] = e_bound < 0.9 ? 0.5 * e_bound / (1.0 - e_bound) : 1e12;
+  }
   for (int iteration = 0; iteration < 10; ++iteration) {
-    double any = 0.0;
     double step[N];
-    big = 0.0;
     for (std::size_t l = 0; l < N; ++l) {
       const double s_e = s_epw[l], c_e = c_epw[l];
       double d = (U[l] - ayn[l] * c_e + axn[l] * s_e - epw[l]) / (1.0 - c_e * axn[l] - s_e * ayn[l]);
       d = d >= 0.95 ? 0.95 : d;  // |step| limited to 0.95
       d = d <= -0.95 ? -0.95 : d;
-      // As the scalar path, which adds the last step (below 1e-12) but keeps the sine and
-      // cosine of the iterate before it: a lane's last step is not taken here.
-      live[l] = (live[l] != 0.0) & !(std::fabs(d) < 1.0e-12) ? 1.0 : 0.0;
-      step[l] = live[l] != 0.0 ? d : 0.0;
+      step[l] = live[l] * d;  // live is 1 or 0
+      live[l] = q[l] * d * d <= 5e-13 ? 0.0 : live[l];
       epw[l] += step[l];
-      any += live[l];
-      big += std::fabs(step[l]) > lm::small_angle ? 1.0 : 0.0;
+      lm::rotate(s_e, c_e, step[l], s_epw[l], c_epw[l]);  // replaced below if a step is large
     }
-    if (big != 0.0) {
+    if (lm::any_beyond(step, lm::small_angle))
       for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
-    } else {
-      for (std::size_t l = 0; l < N; ++l)
-        lm::rotate(s_epw[l], c_epw[l], step[l], s_epw[l], c_epw[l]);
-    }
-    if (any == 0.0) break;
+    if (!lm::any_beyond(live, 0.0)) break;
   }
   // A lane still iterating after the scalar path's 10 sines has not converged: not bounded.
-  for (std::size_t l = 0; l < N; ++l) bad[l] = (bad[l] != 0.0) | (live[l] != 0.0) ? 1.0 : 0.0;
+  for (std::size_t l = 0; l < N; ++l) bad[l] += live[l];  // bad: nonzero
 
   // --- The osculating quantities and the short-period periodics (J2). sin and cos of u + du
   // and of i + di by rotating u's (sin_u, cos_u are its sine and cosine: Lyddane's identity)
   // and the epoch inclination's, unless a lane's du or di exceeds lm::small_angle.
   double s_u[N], c_u[N], du[N], di[N], node_k[N], radius_k[N], rdot_k[N], rfdot_k[N];
-  big = 0.0;
   for (std::size_t l = 0; l < N; ++l) {
     const double e_cos_E = axn[l] * c_epw[l] + ayn[l] * s_epw[l];
     const double e_sin_E = axn[l] * s_epw[l] - ayn[l] * c_epw[l];
@@ -555,9 +555,9 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
     const double p_L = a[l] * (1.0 - e_L_sq);
     const double radius = a[l] * (1.0 - e_cos_E);
     const double inv_r = 1.0 / radius;
-    const double rdot = a[l] * lm::rsqrt_positive(a[l]) * e_sin_E * inv_r;
-    const double rfdot = lm::sqrt_positive(p_L) * inv_r;
+    const double rdot = sqrt_a[l] * e_sin_E * inv_r;
     const double beta_L = lm::sqrt_positive(1.0 - e_L_sq);
+    const double rfdot = sqrt_a[l] * beta_L * inv_r;  // sqrt(p_L) = sqrt(a) beta_L
     const double e_sin_E_over = e_sin_E / (1.0 + beta_L);
     const double a_over_r = a[l] * inv_r;
     const double sin_u = a_over_r * (s_epw[l] - ayn[l] - axn[l] * e_sin_E_over);
@@ -576,12 +576,11 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
     rfdot_k[l] = rfdot + n[l] * k2_over_p * (inc_1mc2[l] * cos_2u + 1.5 * inc_3c2m1[l]) * inv_ke[l];
     s_u[l] = sin_u, c_u[l] = cos_u;
     bad[l] = ((bad[l] != 0.0) | (p_L < 0.0) | (radius_k[l] < 1.0)) ? 1.0 : 0.0;
-    big += (std::fabs(du[l]) > lm::small_angle) | (std::fabs(di[l]) > lm::small_angle) ? 1.0 : 0.0;
   }
 
   // --- Unit vectors and the state in SI.
   double s_uk[N], c_uk[N], s_ik[N], c_ik[N];
-  if (big != 0.0) {
+  if (lm::any_beyond(du, lm::small_angle) || lm::any_beyond(di, lm::small_angle)) {
     for (std::size_t l = 0; l < N; ++l) {
       lm::sincos(lm::atan2(s_u[l], c_u[l]) + du[l], s_uk[l], c_uk[l]);
       lm::sincos(incl[l] + di[l], s_ik[l], c_ik[l]);
@@ -592,7 +591,6 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
       lm::rotate(inc_sin[l], inc_cos[l], di[l], s_ik[l], c_ik[l]);
     }
   }
-  double any_bad = 0.0;
   for (std::size_t l = 0; l < N; ++l) {
     double s_node, c_node;
     lm::sincos(node_k[l], s_node, c_node);
@@ -609,9 +607,8 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
     v[2][l] = speed[l] * (rdot_k[l] * Uz + rfdot_k[l] * Vz);
     const double sum = r[0][l] + r[1][l] + r[2][l] + v[0][l] + v[1][l] + v[2][l];
     failed[l] = ((bad[l] != 0.0) | (sum - sum != 0.0)) ? 1.0 : 0.0;
-    any_bad += failed[l];
   }
-  return any_bad == 0.0;
+  return !lm::any_beyond(failed, 0.0);
 }
 
 template <int L>
@@ -732,9 +729,21 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
         continue;
       }
       double t[N];
-      for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
+      if (rest == N) {
+        for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + l] / 60.0;  // as propagate_s
+      } else {
+        for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
+      }
       double r[3][N], v[3][N], failed[N];
-      sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed);
+      if (sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed) &&
+          rest == N) {
+        for (std::size_t l = 0; l < N; ++l) {
+          out.x_m[o + l] = r[0][l], out.y_m[o + l] = r[1][l], out.z_m[o + l] = r[2][l];
+          out.vx_m_s[o + l] = v[0][l], out.vy_m_s[o + l] = v[1][l], out.vz_m_s[o + l] = v[2][l];
+          out.error[o + l] = {};
+        }
+        continue;
+      }
       for (std::size_t l = 0; l < rest; ++l) {
         if (failed[l] != 0.0) {
           sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
@@ -783,24 +792,24 @@ sgp4_propagate_batch_avx512(std::size_t count, const dipole::sgp4* const* sat,
 // stay the scalar path's.
 DIPOLE_LANE_MATH_BEGIN
 #if DIPOLE_BATCH_MULTIVERSION
-__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), flatten)) inline void
+__attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx2(std::size_t count, const dipole::sgp4* const* sat,
                                const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
-               optimize("fp-contract=fast"), flatten)) inline void
+               DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx512(std::size_t count, const dipole::sgp4* const* sat,
                                  const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
 }
-__attribute__((target("avx2,fma"), optimize("fp-contract=fast"), flatten)) inline void
+__attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_grid_fast_avx2(const sgp4_batch_sets& sets, std::size_t times,
                               const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_grid_fast_lanes<8>(sets, times, seconds_s, out);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
-               optimize("fp-contract=fast"), flatten)) inline void
+               DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_grid_fast_avx512(const sgp4_batch_sets& sets, std::size_t times,
                                 const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_grid_fast_lanes<8>(sets, times, seconds_s, out);

@@ -23,6 +23,7 @@
 //    pi (the identities' pi/2 - a and pi - a). atan2(0, 0) is NaN here (not needed by SGP4).
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -40,9 +41,14 @@
   _Pragma("GCC push_options")  \
       _Pragma("GCC optimize(\"fp-contract=off\", \"no-math-errno\", \"no-trapping-math\")")
 #define DIPOLE_LANE_MATH_END _Pragma("GCC pop_options")
+// The region's options with contraction, for kernels that promise a bound rather than equality
+// (a function's optimize attribute replaces the region's options: all three are restated).
+#define DIPOLE_LANE_MATH_CONTRACT \
+  optimize("fp-contract=fast", "no-math-errno", "no-trapping-math")
 #else
 #define DIPOLE_LANE_MATH_BEGIN
 #define DIPOLE_LANE_MATH_END
+#define DIPOLE_LANE_MATH_CONTRACT
 #endif
 
 DIPOLE_LANE_MATH_BEGIN
@@ -147,6 +153,15 @@ DIPOLE_ALWAYS_INLINE inline void sincos(double x, double& s, double& c) noexcept
   const double c0 = odd ? sin_r : cos_r;
   s = (half | (quarter == -0.25)) ? -s0 : s0;  // quadrants 2, 3
   c = (half | (quarter == 0.25)) ? -c0 : c0;   // quadrants 1, 2
+}
+
+/// Whether |x[l]| > limit for any lane: the block-wide tests, in a loop of their own (a sum or
+/// an early exit inside a lane loop would keep that loop from vectorising).
+template <std::size_t N>
+DIPOLE_ALWAYS_INLINE inline bool any_beyond(const double (&x)[N], double limit) noexcept {
+  std::int64_t any = 0;  // an integer OR: a reduction the vectoriser takes
+  for (std::size_t l = 0; l < N; ++l) any |= std::fabs(x[l]) > limit ? std::int64_t(1) : 0;
+  return any != 0;
 }
 
 /// atan2(y, x) in [-pi, pi] (atan2(0, 0) is NaN).
