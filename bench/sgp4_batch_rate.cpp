@@ -176,8 +176,9 @@ int main(int argc, char** argv) {
       const dipole::sgp4_batch_sets sets(c.sat.data(), c.sat.size(), storage.data());
       grid_pass(level, sets, c, times, got);
       worst(reference, got, dr, dv);
-      std::printf("rate %s grid_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
-                  median_ns_per_state(rounds, count, [&] { grid_pass(level, sets, c, times, got); }));
+      std::printf(
+          "rate %s grid_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
+          median_ns_per_state(rounds, count, [&] { grid_pass(level, sets, c, times, got); }));
       std::printf("worst %s grid_%s %.3g km %.3g km/s\n", c.name, dipole::simd_level_name(level),
                   dr, dv);
     }

@@ -264,7 +264,8 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
   }
 }
 
-TEST_CASE("The fast SGP4 grid (sets x times) stays within 1e-7 km and 1e-10 km/s of the scalar path") {
+TEST_CASE(
+    "The fast SGP4 grid (sets x times) stays within 1e-7 km and 1e-10 km/s of the scalar path") {
   // Every distinct set of Vallado's verification set, the random sets and the refused sets, in
   // a fixed shuffle (blocks of lanes mix near-Earth, deep-space, failing and refused sets), at
   // 7 times each: the set's own times spread over its test span and past it (decaying cases
@@ -318,7 +319,8 @@ TEST_CASE("The fast SGP4 grid (sets x times) stays within 1e-7 km and 1e-10 km/s
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = j * n + i;
         const dipole::sgp4_result r = sets[i]->propagate_s(seconds[k]);
-        if (e[k].problem != r.error.problem || bits(e[k].value) != bits(r.error.value)) ++wrong_errors;
+        if (e[k].problem != r.error.problem || bits(e[k].value) != bits(r.error.value))
+          ++wrong_errors;
         const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
         bool same = true;
         for (int c = 0; c < 3; ++c) {

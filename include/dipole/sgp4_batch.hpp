@@ -29,10 +29,44 @@ namespace detail::sgp4_fast {
 /// The fast kernel's per-set constants, one column each in sgp4_batch_sets (see
 /// sgp4_batch_access::fast_constants for what each holds).
 enum field : std::size_t {
-  e0, i0, node0, w0, M0, n0, Mdot, wdot, nodedot, node_t2,  // epoch elements and secular rates
-  C1, C4b, C5b, D2, D3, D4, eta, wrate, Mscale, eta3, sinM0, L2, L3, L4, L5,  // drag
-  a_nodrag, ke, inv_ke, k2, Re_m, speed,  // (ke / n0'')^(2/3), gravity, scales to SI
-  inc_sin, inc_cos, inc_3c2m1, inc_1mc2, inc_7c2m1, inc_ay, inc_l,  // inclination functions
+  e0,
+  i0,
+  node0,
+  w0,
+  M0,
+  n0,
+  Mdot,
+  wdot,
+  nodedot,
+  node_t2,  // epoch elements and secular rates
+  C1,
+  C4b,
+  C5b,
+  D2,
+  D3,
+  D4,
+  eta,
+  wrate,
+  Mscale,
+  eta3,
+  sinM0,
+  L2,
+  L3,
+  L4,
+  L5,  // drag
+  a_nodrag,
+  ke,
+  inv_ke,
+  k2,
+  Re_m,
+  speed,  // (ke / n0'')^(2/3), gravity, scales to SI
+  inc_sin,
+  inc_cos,
+  inc_3c2m1,
+  inc_1mc2,
+  inc_7c2m1,
+  inc_ay,
+  inc_l,   // inclination functions
   usable,  // 1 for a near-Earth set accepted at its epoch, else 0 (the exact kernel runs it)
   field_count
 };
@@ -431,24 +465,33 @@ inline void sgp4_batch_access::fast_constants(const sgp4& s, double* c,
 // drag's delta M, the Kepler steps, the short-period du and di), a branch on "any lane's angle
 // too large for lane_math::rotate" takes the full sine for the block instead.
 template <int L>
-DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, std::size_t stride, const double* t_min,
-                                   double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
-                                   double (&failed)[std::size_t(L)]) noexcept {
+DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
+    const double* c, std::size_t stride, const double* t_min, double (&r)[3][std::size_t(L)],
+    double (&v)[3][std::size_t(L)], double (&failed)[std::size_t(L)]) noexcept {
   namespace lm = detail::lane_math;
   namespace f = detail::sgp4_fast;
   constexpr auto N = static_cast<std::size_t>(L);
-  const double *e0 = c + f::e0 * stride, *i0 = c + f::i0 * stride, *node0 = c + f::node0 * stride, *w0 = c + f::w0 * stride;
-  const double *M0 = c + f::M0 * stride, *n0 = c + f::n0 * stride, *Mdot = c + f::Mdot * stride, *wdot = c + f::wdot * stride;
-  const double *nodedot = c + f::nodedot * stride, *node_t2 = c + f::node_t2 * stride, *C1 = c + f::C1 * stride;
-  const double *C4b = c + f::C4b * stride, *C5b = c + f::C5b * stride, *D2 = c + f::D2 * stride, *D3 = c + f::D3 * stride;
+  const double *e0 = c + f::e0 * stride, *i0 = c + f::i0 * stride, *node0 = c + f::node0 * stride,
+               *w0 = c + f::w0 * stride;
+  const double *M0 = c + f::M0 * stride, *n0 = c + f::n0 * stride, *Mdot = c + f::Mdot * stride,
+               *wdot = c + f::wdot * stride;
+  const double *nodedot = c + f::nodedot * stride, *node_t2 = c + f::node_t2 * stride,
+               *C1 = c + f::C1 * stride;
+  const double *C4b = c + f::C4b * stride, *C5b = c + f::C5b * stride, *D2 = c + f::D2 * stride,
+               *D3 = c + f::D3 * stride;
   const double *D4 = c + f::D4 * stride, *eta = c + f::eta * stride, *wrate = c + f::wrate * stride;
-  const double *Mscale = c + f::Mscale * stride, *eta3 = c + f::eta3 * stride, *sinM0 = c + f::sinM0 * stride;
-  const double *L2 = c + f::L2 * stride, *L3 = c + f::L3 * stride, *L4 = c + f::L4 * stride, *L5 = c + f::L5 * stride;
-  const double *a_nodrag = c + f::a_nodrag * stride, *ke = c + f::ke * stride, *inv_ke = c + f::inv_ke * stride;
-  const double *k2 = c + f::k2 * stride, *Re_m = c + f::Re_m * stride, *speed = c + f::speed * stride;
+  const double *Mscale = c + f::Mscale * stride, *eta3 = c + f::eta3 * stride,
+               *sinM0 = c + f::sinM0 * stride;
+  const double *L2 = c + f::L2 * stride, *L3 = c + f::L3 * stride, *L4 = c + f::L4 * stride,
+               *L5 = c + f::L5 * stride;
+  const double *a_nodrag = c + f::a_nodrag * stride, *ke = c + f::ke * stride,
+               *inv_ke = c + f::inv_ke * stride;
+  const double *k2 = c + f::k2 * stride, *Re_m = c + f::Re_m * stride,
+               *speed = c + f::speed * stride;
   const double *inc_sin = c + f::inc_sin * stride, *inc_cos = c + f::inc_cos * stride;
   const double *inc_3c2m1 = c + f::inc_3c2m1 * stride, *inc_1mc2 = c + f::inc_1mc2 * stride;
-  const double *inc_7c2m1 = c + f::inc_7c2m1 * stride, *inc_ay = c + f::inc_ay * stride, *inc_l = c + f::inc_l * stride;
+  const double *inc_7c2m1 = c + f::inc_7c2m1 * stride, *inc_ay = c + f::inc_ay * stride,
+               *inc_l = c + f::inc_l * stride;
   const double* usable = c + f::usable * stride;
 
   // --- Secular gravity and drag (as lanes<L>; the drag terms of perigees below 220 km are
@@ -529,7 +572,8 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
     double step[N];
     for (std::size_t l = 0; l < N; ++l) {
       const double s_e = s_epw[l], c_e = c_epw[l];
-      double d = (U[l] - ayn[l] * c_e + axn[l] * s_e - epw[l]) / (1.0 - c_e * axn[l] - s_e * ayn[l]);
+      double d =
+          (U[l] - ayn[l] * c_e + axn[l] * s_e - epw[l]) / (1.0 - c_e * axn[l] - s_e * ayn[l]);
       d = d >= 0.95 ? 0.95 : d;  // |step| limited to 0.95
       d = d <= -0.95 ? -0.95 : d;
       step[l] = live[l] * d;  // live is 1 or 0
@@ -612,8 +656,10 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(const double* c, 
 }
 
 template <int L>
-DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const* sat, const double* seconds_s,
-                                   const sgp4_batch_output& out, std::size_t first) noexcept {
+DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const* sat,
+                                                               const double* seconds_s,
+                                                               const sgp4_batch_output& out,
+                                                               std::size_t first) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
   double c[detail::sgp4_fast::field_count * N];  // the constants, gathered into lane columns
   double t[N];
@@ -725,7 +771,8 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
     for (std::size_t j = 0; j < times; ++j) {
       const std::size_t o = j * n + i;
       if (!any_fast) {  // deep space or refused: the scalar path
-        for (std::size_t l = 0; l < rest; ++l) sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
+        for (std::size_t l = 0; l < rest; ++l)
+          sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
         continue;
       }
       double t[N];
@@ -843,7 +890,9 @@ inline bool sgp4_propagate_grid_fast_at(simd_level level, const sgp4_batch_sets&
     case simd_level::avx512:
       detail::sgp4_propagate_grid_fast_avx512(sets, times, seconds_s, out);
       break;
-    case simd_level::avx2: detail::sgp4_propagate_grid_fast_avx2(sets, times, seconds_s, out); break;
+    case simd_level::avx2:
+      detail::sgp4_propagate_grid_fast_avx2(sets, times, seconds_s, out);
+      break;
 #endif
     default: detail::sgp4_propagate_grid_fast_baseline(sets, times, seconds_s, out); break;
   }

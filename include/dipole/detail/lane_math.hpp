@@ -43,8 +43,7 @@
 #define DIPOLE_LANE_MATH_END _Pragma("GCC pop_options")
 // The region's options with contraction, for kernels that promise a bound rather than equality
 // (a function's optimize attribute replaces the region's options: all three are restated).
-#define DIPOLE_LANE_MATH_CONTRACT \
-  optimize("fp-contract=fast", "no-math-errno", "no-trapping-math")
+#define DIPOLE_LANE_MATH_CONTRACT optimize("fp-contract=fast", "no-math-errno", "no-trapping-math")
 #else
 #define DIPOLE_LANE_MATH_BEGIN
 #define DIPOLE_LANE_MATH_END
