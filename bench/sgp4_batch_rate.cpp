@@ -1,14 +1,16 @@
 // States per second of the SGP4 batch (dipole/sgp4_batch.hpp) on one core, at each simd level
 // this processor runs, against the scalar sgp4::propagate_s loop, for the near-Earth and the
 // deep-space sets of a GP catalogue apart: every set at every time of a grid, the lanes across
-// the sets at each time. Checks first that every level's states equal the scalar loop's bit
-// for bit. A benchmark, not a test; bench/sgp4_batch_vs_wheel.py runs it next to the `sgp4`
+// the sets at each time; and the fast grid (sgp4_propagate_grid_fast: sgp4_batch_sets built
+// once, outside the timing, each block of sets at every time). Checks first that every level's
+// exact states equal the scalar loop's bit for bit. A benchmark, not a test; bench/sgp4_batch_vs_wheel.py runs it next to the `sgp4`
 // wheel's SatrecArray.sgp4 on the same sets and times.
 //
 // usage: sgp4_batch_rate CATALOGUE START_UNIX_S STEP_S TIMES [ROUNDS]
 // Prints one line per (class, method): "rate CLASS METHOD STATES NS_PER_STATE" (medians of
 // ROUNDS passes, 7 by default, in the thread's CPU time), "worst CLASS fast_LEVEL DR km DV
-// km/s" (the fast batch against the scalar loop) and "sets CLASS N".
+// km/s" and "worst CLASS grid_LEVEL ..." (the fast batch and grid against the scalar loop) and
+// "sets CLASS N".
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,9 @@
 """The SGP4 batch (build/bench/bench/sgp4_batch_rate) against the `sgp4` wheel's
 SatrecArray.sgp4 on the same sets and times, in one run, near-Earth and deep-space apart: ns
 per state and states per second on one core (thread CPU time: the machine may be shared),
-medians, as a Markdown table: the scalar loop, the exact batch (bit for bit the scalar path)
-and the fast batch (within 1e-7 km and 1e-10 km/s) at each simd level.
+medians, as a Markdown table: the scalar loop, the exact batch (bit for bit the scalar path),
+the fast batch (within 1e-7 km and 1e-10 km/s) on (set, time) pairs and the fast grid
+(sgp4_propagate_grid_fast: the constants built once, sets x times) at each simd level.
 
 Usage: python sgp4_batch_vs_wheel.py --rate EXE [--objects N] [--times N] [--step S] [--rounds N]
 The catalogue: bench/make_gp_catalogue.py --count N --epoch-day 23 (80 % LEO, 8 % MEO, 8 % GEO,

@@ -77,9 +77,9 @@ inline constexpr double half_pi = 0x1.921fb54442d18p+0;
 /// squares the relative error: 3.5e-2 -> 1.8e-3 -> 5e-6 -> 4e-11 -> 2e-21), then x r: within
 /// 4 ulp of sqrt x (1/sqrt x: within 3 ulp).
 DIPOLE_ALWAYS_INLINE inline double rsqrt_positive(double x) noexcept {
-  std::int64_t bits;
+  std::uint64_t bits;  // unsigned: defined (and wrapping) for the x <= 0 of failing lanes too
   std::memcpy(&bits, &x, sizeof bits);
-  bits = 0x5fe6eb50c7b537a9 - (bits >> 1);
+  bits = 0x5fe6eb50c7b537a9u - (bits >> 1);
   double r;
   std::memcpy(&r, &bits, sizeof r);
   const double half_x = 0.5 * x;
