@@ -681,15 +681,46 @@ DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const
   }
 }
 
-/// sgp4_propagate_batch_lanes on the fast kernel (sgp4_batch_access::fast_lanes): the lanes it
-/// declines (deep space, failures) through the scalar path.
+/// The exact kernel on one block of pairs (sat[l] at t_min[l] minutes), for the fast driver's
+/// blocks without a near-Earth lane: a function parameter of the driver, so that a driver
+/// compiled with contraction calls one compiled without (detail::sgp4_exact_block_avx2, ...).
+using sgp4_exact_block_fn = void (*)(const sgp4* const* sat, const double* t_min,
+                                     const sgp4_batch_output& out, std::size_t first) noexcept;
 template <int L>
+void sgp4_exact_block(const sgp4* const* sat, const double* t_min, const sgp4_batch_output& out,
+                      std::size_t first) noexcept {
+  sgp4_batch_access::lanes<L>(sat, t_min, out, first);
+}
+
+/// One block of L pairs for sgp4_propagate_batch_fast_lanes: the fast kernel if a lane is
+/// near-Earth and accepted at its epoch, else the exact kernel.
+template <int L, sgp4_exact_block_fn exact>
+DIPOLE_ALWAYS_INLINE inline void sgp4_fast_pair_block(const sgp4* const* s, const double* seconds,
+                                                      const sgp4_batch_output& o,
+                                                      std::size_t first) noexcept {
+  constexpr auto N = static_cast<std::size_t>(L);
+  bool any_near = false;
+  for (std::size_t l = 0; l < N; ++l)
+    any_near = any_near || (!s[l]->deep_space() && s[l]->initial_error().ok());
+  if (any_near) {
+    sgp4_batch_access::fast_lanes<L>(s, seconds, o, first);
+    return;
+  }
+  double t[N];
+  for (std::size_t l = 0; l < N; ++l) t[l] = seconds[l] / 60.0;  // as propagate_s
+  exact(s, t, o, first);
+}
+
+/// sgp4_propagate_batch_lanes on the fast kernel (sgp4_batch_access::fast_lanes): the lanes it
+/// declines (deep space, failures) through the scalar path, the blocks without a near-Earth
+/// lane through the exact kernel (exact).
+template <int L, sgp4_exact_block_fn exact = sgp4_exact_block<L>>
 void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
                                      const double* seconds_s,
                                      const sgp4_batch_output& out) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
   std::size_t k = 0;
-  for (; k + N <= count; k += N) sgp4_batch_access::fast_lanes<L>(sat + k, seconds_s + k, out, k);
+  for (; k + N <= count; k += N) sgp4_fast_pair_block<L, exact>(sat + k, seconds_s + k, out, k);
   if (k == count) return;
   const std::size_t rest = count - k;
   const sgp4* s[N];
@@ -700,7 +731,7 @@ void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
     s[l] = sat[from];
     seconds[l] = seconds_s[from];
   }
-  sgp4_batch_access::fast_lanes<L>(s, seconds, {x, y, z, vx, vy, vz, e}, 0);
+  sgp4_fast_pair_block<L, exact>(s, seconds, {x, y, z, vx, vy, vz, e}, 0);
   for (std::size_t l = 0; l < rest; ++l) {
     out.x_m[k + l] = x[l], out.y_m[k + l] = y[l], out.z_m[k + l] = z[l];
     out.vx_m_s[k + l] = vx[l], out.vy_m_s[k + l] = vy[l], out.vz_m_s[k + l] = vz[l];
@@ -830,6 +861,19 @@ sgp4_propagate_batch_avx512(std::size_t count, const dipole::sgp4* const* sat,
                             const double* seconds_s, const sgp4_batch_output& out) noexcept {
   sgp4_propagate_batch_lanes<8>(count, sat, seconds_s, out);
 }
+// The exact kernel on one block at each level, for the fast drivers' blocks without a
+// near-Earth lane: not inlined into them (they contract), compiled as the exact batch above.
+__attribute__((target("avx2"), optimize("fp-contract=off"), flatten, noinline)) inline void
+sgp4_exact_block_avx2(const dipole::sgp4* const* sat, const double* t_min,
+                      const sgp4_batch_output& out, std::size_t first) noexcept {
+  sgp4_batch_access::lanes<8>(sat, t_min, out, first);
+}
+__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
+               optimize("fp-contract=off"), flatten, noinline)) inline void
+sgp4_exact_block_avx512(const dipole::sgp4* const* sat, const double* t_min,
+                        const sgp4_batch_output& out, std::size_t first) noexcept {
+  sgp4_batch_access::lanes<8>(sat, t_min, out, first);
+}
 #endif
 
 // The fast kernel's versions, in the lane-math region (its options: see lane_math.hpp). It
@@ -842,13 +886,13 @@ DIPOLE_LANE_MATH_BEGIN
 __attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx2(std::size_t count, const dipole::sgp4* const* sat,
                                const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
+  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx2>(count, sat, seconds_s, out);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
                DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx512(std::size_t count, const dipole::sgp4* const* sat,
                                  const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_batch_fast_lanes<8>(count, sat, seconds_s, out);
+  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx512>(count, sat, seconds_s, out);
 }
 __attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_grid_fast_avx2(const sgp4_batch_sets& sets, std::size_t times,
