@@ -1,14 +1,16 @@
 // States per second of the SGP4 batch (dipole/sgp4_batch.hpp) on one core, at each simd level
 // this processor runs, against the scalar sgp4::propagate_s loop, for the near-Earth and the
 // deep-space sets of a GP catalogue apart: every set at every time of a grid, the lanes across
-// the sets at each time. Checks first that every level's states equal the scalar loop's bit
-// for bit. A benchmark, not a test; bench/sgp4_batch_vs_wheel.py runs it next to the `sgp4`
+// the sets at each time; and the fast grid (sgp4_propagate_grid_fast: sgp4_batch_sets built
+// once, outside the timing, each block of sets at every time). Checks first that every level's
+// exact states equal the scalar loop's bit for bit. A benchmark, not a test; bench/sgp4_batch_vs_wheel.py runs it next to the `sgp4`
 // wheel's SatrecArray.sgp4 on the same sets and times.
 //
 // usage: sgp4_batch_rate CATALOGUE START_UNIX_S STEP_S TIMES [ROUNDS]
 // Prints one line per (class, method): "rate CLASS METHOD STATES NS_PER_STATE" (medians of
 // ROUNDS passes, 7 by default, in the thread's CPU time), "worst CLASS fast_LEVEL DR km DV
-// km/s" (the fast batch against the scalar loop) and "sets CLASS N".
+// km/s" and "worst CLASS grid_LEVEL ..." (the fast batch and grid against the scalar loop) and
+// "sets CLASS N".
 
 #include <algorithm>
 #include <cmath>
@@ -68,6 +70,11 @@ void fast_pass(dipole::simd_level level, const grid_class& c, std::size_t times,
   for (std::size_t j = 0; j < times; ++j)
     dipole::sgp4_propagate_batch_fast_at(level, n, c.sat.data(), c.seconds.data() + j * n,
                                          s.at(j * n));
+}
+
+void grid_pass(dipole::simd_level level, const dipole::sgp4_batch_sets& sets, const grid_class& c,
+               std::size_t times, states& s) {
+  dipole::sgp4_propagate_grid_fast_at(level, sets, times, c.seconds.data(), s.at(0));
 }
 
 /// The largest difference of position [km] and velocity [km/s] components.
@@ -166,6 +173,15 @@ int main(int argc, char** argv) {
       std::printf("rate %s fast_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
                   median_ns_per_state(rounds, count, [&] { fast_pass(level, c, times, got); }));
       std::printf("worst %s fast_%s %.3g km %.3g km/s\n", c.name, dipole::simd_level_name(level),
+                  dr, dv);
+      std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(c.sat.size()));
+      const dipole::sgp4_batch_sets sets(c.sat.data(), c.sat.size(), storage.data());
+      grid_pass(level, sets, c, times, got);
+      worst(reference, got, dr, dv);
+      std::printf(
+          "rate %s grid_%s %zu %.2f\n", c.name, dipole::simd_level_name(level), count,
+          median_ns_per_state(rounds, count, [&] { grid_pass(level, sets, c, times, got); }));
+      std::printf("worst %s grid_%s %.3g km %.3g km/s\n", c.name, dipole::simd_level_name(level),
                   dr, dv);
     }
   }
