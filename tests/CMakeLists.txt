@@ -367,6 +367,9 @@ dipole_add_catch_test(test_magnetometer test_magnetometer.cpp test_magnetometer_
 # Issue 30: magnetometer calibration against the model field.
 dipole_add_catch_test(test_magnetometer_calibration test_magnetometer_calibration.cpp
   AREA test_sensor)
+# TWOSTEP without a noise sigma, double and float, on the attitude loop example's orbit.
+dipole_add_catch_test(test_magnetometer_calibration_orbit test_magnetometer_calibration_orbit.cpp
+  AREA test_sensor)
 # No allocation in the attitude, the random numbers and the sensor (as test_no_alloc).
 dipole_add_catch_test(test_no_alloc_sensor test_no_alloc_sensor.cpp NO_PCH)
 target_compile_options(test_no_alloc_sensor PRIVATE -UNDEBUG)  # Eigen's malloc guard needs it

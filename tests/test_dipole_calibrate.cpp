@@ -71,6 +71,32 @@ dipole::test::process_result calibrate(std::vector<std::string> args) {
   return dipole::test::run_process(DIPOLE_CALIBRATE_EXE, args);
 }
 
+/// The first `count` numbers after "key": in dipole-calibrate's JSON (read by the key's
+/// position).
+std::vector<double> json_numbers(const std::string& json, const std::string& key, int count) {
+  std::vector<double> v;
+  std::size_t at = json.find("\"" + key + "\": ");
+  REQUIRE(at != std::string::npos);
+  at += key.size() + 3;
+  while (int(v.size()) < count) {
+    while (at < json.size() && !(std::isdigit(json[at]) || json[at] == '-')) ++at;
+    REQUIRE(at < json.size());
+    std::size_t used = 0;
+    v.push_back(std::stod(json.substr(at), &used));
+    at += used;
+  }
+  return v;
+}
+
+/// The truth of a sensor matrix M in the estimator's terms: I + D = the symmetric polar factor
+/// of M^-1 (JacobiSVD: M^-1 = W S V^T, I + D = V S V^T).
+Eigen::Matrix3d true_D(const Eigen::Matrix3d& M) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M.inverse(),
+                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
+  return svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose() -
+         Eigen::Matrix3d::Identity();
+}
+
 }  // namespace
 
 TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[calibrate]") {
@@ -94,30 +120,15 @@ TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[cali
   INFO("stdout: " << r.out << "\nstderr: " << r.err);
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());  // well observable: no warning
-  // The JSON's numbers, read by the keys' positions.
   auto array_after = [&](const std::string& key, int count) {
-    std::vector<double> v;
-    std::size_t at = r.out.find("\"" + key + "\": [");
-    REQUIRE(at != std::string::npos);
-    at += key.size() + 4;
-    while (int(v.size()) < count) {
-      while (at < r.out.size() && !(std::isdigit(r.out[at]) || r.out[at] == '-')) ++at;
-      std::size_t used = 0;
-      v.push_back(std::stod(r.out.substr(at), &used));
-      at += used;
-    }
-    return v;
+    return json_numbers(r.out, key, count);
   };
   const std::vector<double> b = array_after("bias_S_T", 3), b_sd = array_after("bias_S_sd_T", 3);
   const std::vector<double> D = array_after("D", 9), D_sd = array_after("D_sd", 9);
   // The truth: b_S = --mag-bias; I + D = the symmetric polar factor of M^-1.
   Eigen::Matrix3d Mm;
   Mm << M[0], M[1], M[2], M[3], M[4], M[5], M[6], M[7], M[8];
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(Mm.inverse(),
-                                              Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Matrix3d D_true =
-      svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose() -
-      Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d D_true = true_D(Mm);
   // Each of the 9 within 4.5 sd (the noise's sigma estimated from 592 dof: 3 % wide; a
   // false failure below 1e-4 for 9 normals)
   for (int i = 0; i < 3; ++i) {
@@ -135,6 +146,144 @@ TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[cali
   REQUIRE(text.status == 0);
   CHECK(text.out.find("bias b_S [nT]:") != std::string::npos);
   CHECK(text.out.find("(estimated from the residuals)") != std::string::npos);
+}
+
+TEST_CASE("dipole-calibrate without --noise-nT on the attitude loop example's kind of readings",
+          "[calibrate]") {
+  // examples/attitude_loop_example.cpp's flight through dipole-track: the ISS element set (SGP4),
+  // IGRF-14, a body turning at 0.04 deg/s in inertial space (quaternions every 10 s: SLERP is
+  // exact for a constant axis), one orbit at 1 Hz (5496 readings), the example's bias, D and
+  // 10 nT/sqrt(Hz) (7.07 nT a sample). Before issue 30's fix dipole-calibrate stopped here with
+  // "Gauss-Newton did not converge (0.00199003)" without --noise-nT, and "(3.96375e-05)" even
+  // with --noise-nT 7.0710678: the slow turn leaves the centred estimate 100 sigma off, and the
+  // second Gauss-Newton step was refused by a cost that was not the iteration's.
+  const scratch s;
+  write_text(s.path("iss.tle"),
+             "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927\n"
+             "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537\n");
+  const Eigen::Vector3d omega = Eigen::Vector3d(0.02, -0.015, 0.03) * (pi / 180);
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(1.0, Eigen::Vector3d(1, 2, 3).normalized()));
+  std::string q = "utc,qw,qx,qy,qz\n";
+  for (int k = 0; k <= 560; ++k) {  // 2008-09-20T13:00:00Z to 14:33:20Z
+    const int t = 10 * k;
+    const Eigen::Quaterniond c =
+        Eigen::Quaterniond(Eigen::AngleAxisd(omega.norm() * t, -omega.normalized())) * q0;
+    char when[40];
+    std::snprintf(when, sizeof when, "2008-09-20T%02d:%02d:%02dZ", 13 + t / 3600, (t / 60) % 60,
+                  t % 60);
+    q += std::string(when) + "," + number(c.w()) + "," + number(c.x()) + "," + number(c.y()) +
+         "," + number(c.z()) + "\n";
+  }
+  write_text(s.path("turn.csv"), q);
+  Eigen::Matrix3d D;
+  D << -0.01, 0.002, -0.001, 0.002, 0.012, 0.003, -0.001, 0.003, -0.005;
+  const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + D).inverse();
+  std::string matrix;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) matrix += (i + j ? "," : "") + number(M(i, j));
+  const double bias[3] = {400e-9, -250e-9, 150e-9};
+  const std::string readings = s.path("readings.csv");
+  const auto track = dipole::test::run_process(
+      DIPOLE_TRACK_EXE,
+      {"--tle", s.path("iss.tle"), "--start", "2008-09-20T13:00:00Z", "--stop",
+       "2008-09-20T14:31:35Z", "--step", "1", "--attitude", s.path("turn.csv"), "--mag-bias",
+       number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]), "--mag-matrix", matrix,
+       "--mag-noise", "1e-8", "--seed", "30", "-o", readings});
+  INFO("dipole-track: " << track.err);
+  REQUIRE(track.status == 0);
+  const auto r = calibrate({"--readings", readings, "--tle", s.path("iss.tle"), "--json"});
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("\"noise_estimated\": true") != std::string::npos);
+  CHECK(json_numbers(r.out, "readings", 1)[0] == 5496);
+  // sigma from chi2 / 5487: relative sd sqrt(1 / (2 5487)) = 0.95 %, 4 sd 3.8 %
+  const double sigma = 1e-8 * std::sqrt(0.5);
+  CHECK(std::abs(json_numbers(r.out, "noise_sigma_T", 1)[0] / sigma - 1) < 0.038);
+  const std::vector<double> b = json_numbers(r.out, "bias_S_T", 3);
+  const std::vector<double> b_sd = json_numbers(r.out, "bias_S_sd_T", 3);
+  const std::vector<double> De = json_numbers(r.out, "D", 9);
+  const std::vector<double> D_sd = json_numbers(r.out, "D_sd", 9);
+  const Eigen::Matrix3d D_true = true_D(M);
+  // each of the 9 within 4.5 sd (a false failure below 1e-4 for 9 normals, the sd from an
+  // estimated sigma 1 % wide)
+  for (int i = 0; i < 3; ++i) {
+    INFO("bias " << i << ": " << b[std::size_t(i)] << " +- " << b_sd[std::size_t(i)]);
+    CHECK(std::abs(b[std::size_t(i)] - bias[i]) < 4.5 * b_sd[std::size_t(i)]);
+    CHECK(b_sd[std::size_t(i)] < 1e-9);  // 7 nT over 5496 readings: the bias known to < 1 nT
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const std::size_t k = std::size_t(3 * i + j);
+      INFO("D " << i << j << ": " << De[k] << " +- " << D_sd[k] << ", truth " << D_true(i, j));
+      CHECK(std::abs(De[k] - D_true(i, j)) < 4.5 * D_sd[k]);
+    }
+  // The same readings with the sensor's sigma given: the same estimate (the sigma's scale does
+  // not move it: within a thousandth of its sd, far below the JSON's 17 digits' worth)
+  const auto given = calibrate(
+      {"--readings", readings, "--tle", s.path("iss.tle"), "--json", "--noise-nT", "7.0710678"});
+  INFO("given: " << given.err);
+  REQUIRE(given.status == 0);
+  const std::vector<double> bg = json_numbers(given.out, "bias_S_T", 3);
+  for (int i = 0; i < 3; ++i)
+    CHECK(std::abs(bg[std::size_t(i)] - b[std::size_t(i)]) < 1e-3 * b_sd[std::size_t(i)]);
+}
+
+TEST_CASE("dipole-calibrate warns where the geometry is poorly observable, refuses where not",
+          "[calibrate]") {
+  // An inertially fixed body on the ISS orbit: the field turns about the orbit's plane only, so
+  // the geometry is poor over an hour (reciprocal condition of the information measured 1.1e-5,
+  // below the warning's 1e-4 and far above the refusal's sqrt(eps) = 1.5e-8) and unobservable
+  // over 15 min (4e-12). 10 nT/sqrt(Hz) at 0.1 Hz: sigma 2.24 nT; M = I: D = 0.
+  const scratch s;
+  write_text(s.path("iss.tle"),
+             "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927\n"
+             "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537\n");
+  const double bias[3] = {400e-9, -250e-9, 150e-9};
+  auto readings_until = [&](const std::string& stop, const std::string& name) {
+    const std::string path = s.path(name);
+    const auto track = dipole::test::run_process(
+        DIPOLE_TRACK_EXE,
+        {"--tle", s.path("iss.tle"), "--start", "2008-09-20T13:00:00Z", "--stop", stop, "--step",
+         "10", "--attitude-inertial", "1,0,0,0", "--mag-bias",
+         number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]), "--mag-noise", "1e-8",
+         "--seed", "30", "-o", path});
+    INFO("dipole-track: " << track.err);
+    REQUIRE(track.status == 0);
+    return path;
+  };
+  const std::string hour = readings_until("2008-09-20T14:00:00Z", "hour.csv");
+  const auto r = calibrate({"--readings", hour, "--tle", s.path("iss.tle"), "--json"});
+  INFO("stdout: " << r.out << "\nstderr: " << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.rfind("dipole-calibrate: warning: the geometry is poorly observable (reciprocal "
+                    "condition ",
+                    0) == 0);
+  CHECK(r.err.find("below 1e-4") != std::string::npos);
+  CHECK(r.err.find('\n') == r.err.size() - 1);  // one line
+  CHECK(r.out.find("\"poorly_observable\": true") != std::string::npos);
+  const double rc = json_numbers(r.out, "reciprocal_condition", 1)[0];
+  CHECK(rc < 1e-4);
+  CHECK(rc > 1.5e-8);
+  // The estimate is still honest: each parameter within 4.5 of its (now large) standard
+  // deviations of the truth (a false failure below 1e-4 for 9 normals).
+  const std::vector<double> b = json_numbers(r.out, "bias_S_T", 3);
+  const std::vector<double> b_sd = json_numbers(r.out, "bias_S_sd_T", 3);
+  const std::vector<double> D = json_numbers(r.out, "D", 9);
+  const std::vector<double> D_sd = json_numbers(r.out, "D_sd", 9);
+  for (std::size_t i = 0; i < 3; ++i) CHECK(std::abs(b[i] - bias[i]) < 4.5 * b_sd[i]);
+  for (std::size_t k = 0; k < 9; ++k) CHECK(std::abs(D[k]) < 4.5 * D_sd[k]);
+  // and the text output states the same warning
+  const auto text = calibrate({"--readings", hour, "--tle", s.path("iss.tle")});
+  CHECK(text.status == 0);
+  CHECK(text.err == r.err);
+
+  const std::string quarter = readings_until("2008-09-20T13:15:00Z", "quarter.csv");
+  const auto u = calibrate({"--readings", quarter, "--tle", s.path("iss.tle")});
+  INFO("stderr: " << u.err);
+  CHECK(u.status == 2);
+  CHECK(u.out.empty());
+  CHECK(u.err.find("quarter.csv: the geometry is unobservable") != std::string::npos);
+  CHECK(u.err.find('\n') == u.err.size() - 1);
 }
 
 TEST_CASE("dipole-calibrate refuses bad inputs: one line, exit 2, no output", "[calibrate]") {

@@ -37,8 +37,12 @@
 //  2. Gauss-Newton on the whole likelihood from theta*: theta <- theta + F^-1 sum w_k psi_k r_k,
 //     r_k = z_k - mu - h_k(theta), psi_k = dh_k/dtheta = (2 (m_k - b_S), -(S(m_k) - S(b_S)))
 //     (2002a eq. 32-36, 2002b eq. 38-41), F = sum w_k psi_k psi_k^T the Fisher information,
-//     until the step is below `tolerance` in units of its own standard deviation
-//     (dtheta^T F dtheta); the weights follow the estimate. A step that raises the cost is halved.
+//     with the noise's mean mu and weights w_k of theta_i held through the step (the sum with
+//     the trial point's own weights has another minimum, which moves with the sigma assumed),
+//     until the step is below `tolerance` in the standard deviations of the covariance
+//     returned (dtheta^T F dtheta, times dof / chi2 where sigma is estimated), or stops
+//     shrinking below `stall_tolerance` (the rounding floor of theta in S). A step of more than
+//     a sigma that raises the weighted sum is halved.
 // The covariance of theta is F^-1 at the estimate (the Cramer-Rao bound: 2002b eq. 42); that of
 // (b_S, D) is J F^-1 J^T with J of b_S = (I + E)^-1 c and I + D = (I + E)^(1/2) (on the
 // eigenvectors V of I + E = V diag(l) V^T, dD = V [(V^T dE V)_ij / (sqrt l_i + sqrt l_j)] V^T).
@@ -218,10 +222,14 @@ struct twostep_options {
   std::optional<S> noise_sigma_T;
   /// the most Gauss-Newton steps
   int max_iterations = 50;
-  /// stop when the step dtheta^T F dtheta is below this (the step in its own sigmas, squared:
-  /// 1e-6 is a thousandth of a sigma; the iteration's floor, where the weights' dependence on
-  /// theta and the cost's rounding meet, is about 1e-10 here)
+  /// stop when the Gauss-Newton step is below this in the standard deviations of the
+  /// covariance returned, squared (dtheta^T P^-1 dtheta, with P from the estimated sigma where
+  /// sigma is estimated): 1e-6 is a thousandth of a sigma
   S tolerance = S(1e-6);
+  /// or when the step stops shrinking (by 4 from one iteration to the next) below this: the
+  /// rounding floor of theta in S (float, many readings of a quiet sensor); 1e-2 is a tenth
+  /// of a sigma
+  S stall_tolerance = S(1e-2);
   /// refuse below this reciprocal condition of F (dimensionless): sqrt(eps) of S
   S min_reciprocal_condition = std::sqrt(std::numeric_limits<S>::epsilon());
 };
@@ -423,7 +431,8 @@ magnetometer_calibration<S> calibration_of(const twostep_state<S>& st, const mat
 /// One TWOSTEP run for a known sigma (scaled units inside).
 template <class S>
 calibration_result<S> twostep_known_noise(const calibration_readings<S>& r, S sigma_T, S scale,
-                                          const twostep_options<S>& opt) noexcept {
+                                          const twostep_options<S>& opt,
+                                          bool estimate_sigma) noexcept {
   using P = calibration_problem;
   const S inv = S(1) / scale;
   const S sigma = sigma_T * inv, sigma2 = sigma * sigma;
@@ -463,20 +472,27 @@ calibration_result<S> twostep_known_noise(const calibration_readings<S>& r, S si
   // the others as they are; step 2 determines the former through the constraint.
   const S ridge = opt.min_reciprocal_condition * Ft.trace() / S(9);
   const vec9<S> theta = (Ft + ridge * mat9<S>::Identity()).ldlt().solve(g);
-  // Step 2, Gauss-Newton on the whole likelihood.
-  auto cost_and_normal = [&](const twostep_state<S>& st, mat9<S>* F, vec9<S>* grad) {
+  // Step 2, Gauss-Newton on the whole likelihood. The noise statistics of v_k (its mean mu
+  // and variance s_k^2, hence the weights) are those of the current estimate and held fixed
+  // through a step, as in Alonso and Shuster's iteration (F and the weights at theta_i): the
+  // step minimises sum w_k(theta_i) r_k(theta)^2, and the line search measures that sum. (The
+  // sum with the trial point's own weights has another minimum: its gradient holds
+  // sum r_k^2 dw_k/dtheta, which grows with chi2 / N, so it is no estimating equation and it
+  // moves with an assumed sigma; Gauss-Newton steps toward the fixed point stall against it.)
+  auto cost_and_normal = [&](const twostep_state<S>& at, const twostep_state<S>& noise, mat9<S>* F,
+                             vec9<S>* grad) {
     S cost = S(0);
     if (F) F->setZero();
     if (grad) grad->setZero();
-    const S mu = st.mean(sigma2);
+    const S mu = noise.mean(sigma2);
     for (std::size_t k = 0; k < n; ++k) {
       const Vector3<S> m = reading(r, k, inv);
       const S B = r.B_T[k] * inv;
-      const S w = S(1) / st.variance(m, sigma2);
-      const S res = m.squaredNorm() - B * B - mu - st.h(m);
+      const S w = S(1) / noise.variance(m, sigma2);
+      const S res = m.squaredNorm() - B * B - mu - at.h(m);
       cost += w * res * res;
       if (F) {
-        const vec9<S> p = st.psi(m);
+        const vec9<S> p = at.psi(m);
         F->noalias() += w * p * p.transpose();
         *grad += w * res * p;
       }
@@ -487,7 +503,8 @@ calibration_result<S> twostep_known_noise(const calibration_readings<S>& r, S si
   if (!st.positive) st = twostep_state<S>(vec9<S>::Zero());  // a start I + E cannot take
   mat9<S> F;
   vec9<S> grad;
-  S cost = cost_and_normal(st, &F, &grad);
+  S cost = cost_and_normal(st, st, &F, &grad);
+  const S dof = static_cast<S>(n - calibration_unknowns);
   int it = 0;
   S last_step = std::numeric_limits<S>::infinity();
   bool converged = false;
@@ -496,30 +513,52 @@ calibration_result<S> twostep_known_noise(const calibration_readings<S>& r, S si
     if (!(rc >= opt.min_reciprocal_condition))
       return {{}, {P::unobservable, n, static_cast<double>(rc)}};
     const vec9<S> step = F.ldlt().solve(grad);
-    last_step = step.dot(F * step);
-    if (last_step < opt.tolerance) {  // converged: the step is taken whole, and the last
+    // The stopping rule: the step in the standard deviations of the covariance the estimate
+    // will carry, squared: dtheta^T P^-1 dtheta. For the sigma of this pass P = F^-1; where
+    // sigma is still to be estimated (the 1 nT first pass), P = (chi2 / dof) F^-1 (sigma^2
+    // from chi2 / dof scales F^-1 so), so dtheta^T F dtheta dof / chi2: the same rule whatever
+    // sigma the pass assumed.
+    const S in_sigmas =
+        step.dot(F * step) * (estimate_sigma && cost > S(0) ? dof / cost : S(1));
+    // Near the fixed point the steps shrink by orders of magnitude per iteration (measured:
+    // from 1e3 to 1e-6 to 1e-16 sigma^2); a step that does not fall below a quarter of the last
+    // (half of it in sigmas) is one the arithmetic cannot take: theta's components (O(1e-2)
+    // here) hold a change only down to their ulp, eps |theta|, and theta's sd shrinks with
+    // sigma / sqrt(N): in float the steps stay at 1e-6 to 4e-6 sigma^2 for 5000-16000
+    // readings of a 1 nT sensor, above the tolerance. Such a floor is accepted below stall_tolerance: the estimate is then as near the
+    // fixed point as S holds it.
+    const bool stalled = in_sigmas < opt.stall_tolerance && in_sigmas > S(0.25) * last_step;
+    last_step = in_sigmas;
+    if (!(in_sigmas >= opt.tolerance) || stalled) {  // converged: the step is taken whole
       const twostep_state<S> last(st.theta + step);
       if (last.positive) st = last;
-      cost = cost_and_normal(st, &F, &grad);
+      cost = cost_and_normal(st, st, &F, &grad);
       converged = true;
       ++it;
       break;
     }
     S alpha = S(1);
     twostep_state<S> next(st.theta + step);
-    S next_cost = next.positive ? cost_and_normal(next, nullptr, nullptr)
-                                : std::numeric_limits<S>::infinity();
-    // Accept a step that does not raise the cost beyond its rounding (a relative 16 eps).
-    const S accept = cost * (S(1) + S(16) * std::numeric_limits<S>::epsilon());
-    for (int halving = 0; halving < 30 && !(next_cost <= accept); ++halving) {
-      alpha *= S(0.5);
-      next = twostep_state<S>(st.theta + alpha * step);
-      next_cost = next.positive ? cost_and_normal(next, nullptr, nullptr)
-                                : std::numeric_limits<S>::infinity();
+    // Within a sigma (in_sigmas <= 1) the step is taken whole: there the linearisation holds
+    // (the constraint's curvature changes the step by a relative O(|dtheta|), 1e-4 of it or
+    // less), and the decrease the step makes in the sum, dtheta^T F dtheta, is not above the
+    // sum's rounding where the type is short (sqrt(N) eps chi2: 0.04 in float for 5000
+    // readings at chi2 = N), so a test of the sum would halve it at random. A longer step is halved while it raises the sum beyond its rounding
+    // (a relative 16 eps).
+    if (in_sigmas > S(1)) {
+      S next_cost = next.positive ? cost_and_normal(next, st, nullptr, nullptr)
+                                  : std::numeric_limits<S>::infinity();
+      const S accept = cost * (S(1) + S(16) * std::numeric_limits<S>::epsilon());
+      for (int halving = 0; halving < 30 && !(next_cost <= accept); ++halving) {
+        alpha *= S(0.5);
+        next = twostep_state<S>(st.theta + alpha * step);
+        next_cost = next.positive ? cost_and_normal(next, st, nullptr, nullptr)
+                                  : std::numeric_limits<S>::infinity();
+      }
     }
     if (!next.positive) break;
     st = next;
-    cost = cost_and_normal(st, &F, &grad);
+    cost = cost_and_normal(st, st, &F, &grad);
   }
   if (!st.positive) {
     return {{}, {P::not_positive_definite, n, 0.0}};
@@ -556,18 +595,21 @@ calibration_result<S> calibrate_twostep(const calibration_readings<S>& readings,
     const S s = *opt.noise_sigma_T;
     if (!std::isfinite(s) || !(s > S(0)))
       return {{}, {P::noise_not_positive, 0, static_cast<double>(s)}};
-    return detail::twostep_known_noise(readings, s, scale, opt);
+    return detail::twostep_known_noise(readings, s, scale, opt, false);
   }
-  // sigma unknown: its scale does not move the estimate (the weights scale with it, up to the
-  // sigma^4 term), so a first pass with 1 nT gives the residuals, and sigma^2 follows from
-  // chi2 / (count - 9).
+  // sigma unknown: its scale hardly moves the estimate (the weights scale with it, up to the
+  // sigma^4 term, and are held through each step; the mean mu = sigma^2 tr(I + E) shifts it by
+  // a few hundredths of a sigma), so a first pass with 1 nT gives the residuals, and sigma^2
+  // follows from chi2 / (count - 9). The first pass stops on its step in the sigmas of that
+  // estimated covariance, not in the 1 nT one (chi2 / dof times tighter); the second, with
+  // the estimated sigma, gives the estimate and its covariance F^-1.
   const S first = S(1e-9);
-  calibration_result<S> r0 = detail::twostep_known_noise(readings, first, scale, opt);
+  calibration_result<S> r0 = detail::twostep_known_noise(readings, first, scale, opt, true);
   if (!r0.ok()) return r0;
   const S dof = static_cast<S>(readings.count - calibration_unknowns);
   const S sigma = first * std::sqrt(r0.value.chi2 / dof);
   if (!std::isfinite(sigma) || !(sigma > S(0))) return r0;  // an exact fit: keep 1 nT
-  return detail::twostep_known_noise(readings, sigma, scale, opt);
+  return detail::twostep_known_noise(readings, sigma, scale, opt, false);
 }
 
 /// The plain ellipsoid fit (the baseline): ordinary least squares of
