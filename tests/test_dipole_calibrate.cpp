@@ -171,8 +171,8 @@ TEST_CASE("dipole-calibrate without --noise-nT on the attitude loop example's ki
     char when[40];
     std::snprintf(when, sizeof when, "2008-09-20T%02d:%02d:%02dZ", 13 + t / 3600, (t / 60) % 60,
                   t % 60);
-    q += std::string(when) + "," + number(c.w()) + "," + number(c.x()) + "," + number(c.y()) +
-         "," + number(c.z()) + "\n";
+    q += std::string(when) + "," + number(c.w()) + "," + number(c.x()) + "," + number(c.y()) + "," +
+         number(c.z()) + "\n";
   }
   write_text(s.path("turn.csv"), q);
   Eigen::Matrix3d D;
@@ -185,10 +185,16 @@ TEST_CASE("dipole-calibrate without --noise-nT on the attitude loop example's ki
   const std::string readings = s.path("readings.csv");
   const auto track = dipole::test::run_process(
       DIPOLE_TRACK_EXE,
-      {"--tle", s.path("iss.tle"), "--start", "2008-09-20T13:00:00Z", "--stop",
-       "2008-09-20T14:31:35Z", "--step", "1", "--attitude", s.path("turn.csv"), "--mag-bias",
-       number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]), "--mag-matrix", matrix,
-       "--mag-noise", "1e-8", "--seed", "30", "-o", readings});
+      {"--tle",        s.path("iss.tle"),
+       "--start",      "2008-09-20T13:00:00Z",
+       "--stop",       "2008-09-20T14:31:35Z",
+       "--step",       "1",
+       "--attitude",   s.path("turn.csv"),
+       "--mag-bias",   number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]),
+       "--mag-matrix", matrix,
+       "--mag-noise",  "1e-8",
+       "--seed",       "30",
+       "-o",           readings});
   INFO("dipole-track: " << track.err);
   REQUIRE(track.status == 0);
   const auto r = calibrate({"--readings", readings, "--tle", s.path("iss.tle"), "--json"});
@@ -242,11 +248,10 @@ TEST_CASE("dipole-calibrate warns where the geometry is poorly observable, refus
   auto readings_until = [&](const std::string& stop, const std::string& name) {
     const std::string path = s.path(name);
     const auto track = dipole::test::run_process(
-        DIPOLE_TRACK_EXE,
-        {"--tle", s.path("iss.tle"), "--start", "2008-09-20T13:00:00Z", "--stop", stop, "--step",
-         "10", "--attitude-inertial", "1,0,0,0", "--mag-bias",
-         number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]), "--mag-noise", "1e-8",
-         "--seed", "30", "-o", path});
+        DIPOLE_TRACK_EXE, {"--tle", s.path("iss.tle"), "--start", "2008-09-20T13:00:00Z", "--stop",
+                           stop, "--step", "10", "--attitude-inertial", "1,0,0,0", "--mag-bias",
+                           number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]),
+                           "--mag-noise", "1e-8", "--seed", "30", "-o", path});
     INFO("dipole-track: " << track.err);
     REQUIRE(track.status == 0);
     return path;

@@ -71,10 +71,9 @@ const flight& example_flight() {
       const dipole::julian_date utc{start.value.jd1, start.value.jd2 + double(k) / 86400.0};
       const dipole::sgp4_result st = sat.propagate_s(dipole::seconds_since_epoch(t, utc));
       REQUIRE(st.ok());
-      const auto fs = dipole::field_along_trajectory(igrf, utc, st.value.position_m,
-                                                     st.value.velocity_m_s,
-                                                     dipole::state_frame::teme,
-                                                     dipole::field_frame::gcrf, false);
+      const auto fs = dipole::field_along_trajectory(
+          igrf, utc, st.value.position_m, st.value.velocity_m_s, dipole::state_frame::teme,
+          dipole::field_frame::gcrf, false);
       REQUIRE(fs.ok());
       out.B_B.push_back(truth.toRotationMatrix() * fs.B_T);
       out.B_T.push_back(fs.B_T.norm());
@@ -170,7 +169,8 @@ TEST_CASE("TWOSTEP without a noise sigma converges on the attitude loop example'
   }
 }
 
-TEST_CASE("TWOSTEP without a noise sigma over seeds on the example's orbit is within its covariance") {
+TEST_CASE(
+    "TWOSTEP without a noise sigma over seeds on the example's orbit is within its covariance") {
   // 20 seeds of the example's sensor, sigma estimated each time: the sum of NEES is chi-square
   // with 180 dof where the covariance (from the estimated sigma) is right: mean 180, sd
   // sqrt(360) = 19.0; the 4 sd band [104, 256] (a false failure 6e-5).
@@ -188,7 +188,8 @@ TEST_CASE("TWOSTEP without a noise sigma over seeds on the example's orbit is wi
   CHECK(sum < 256);
 }
 
-TEST_CASE("TWOSTEP in float on the example's orbit: without a sigma, and at float's rounding floor") {
+TEST_CASE(
+    "TWOSTEP in float on the example's orbit: without a sigma, and at float's rounding floor") {
   SECTION("the example's readings, sigma estimated") {
     const auto p = example_sensor(30, 10e-9);
     const readings<float> r = read<float>(p, orbit_readings);

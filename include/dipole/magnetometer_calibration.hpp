@@ -518,8 +518,7 @@ calibration_result<S> twostep_known_noise(const calibration_readings<S>& r, S si
     // sigma is still to be estimated (the 1 nT first pass), P = (chi2 / dof) F^-1 (sigma^2
     // from chi2 / dof scales F^-1 so), so dtheta^T F dtheta dof / chi2: the same rule whatever
     // sigma the pass assumed.
-    const S in_sigmas =
-        step.dot(F * step) * (estimate_sigma && cost > S(0) ? dof / cost : S(1));
+    const S in_sigmas = step.dot(F * step) * (estimate_sigma && cost > S(0) ? dof / cost : S(1));
     // Near the fixed point the steps shrink by orders of magnitude per iteration (measured:
     // from 1e3 to 1e-6 to 1e-16 sigma^2); a step that does not fall below a quarter of the last
     // (half of it in sigmas) is one the arithmetic cannot take: theta's components (O(1e-2)
