@@ -37,6 +37,17 @@ using dipole::test::write_text;
 
 constexpr double pi = 3.14159265358979323846;
 
+/// One row of an attitude CSV (utc,qw,qx,qy,qz), each number in round_trip_decimal's text.
+std::string quaternion_row(const char* when, const Eigen::Quaterniond& c) {
+  return std::string(when) + "," + round_trip_decimal(c.w()) + "," + round_trip_decimal(c.x()) +
+         "," + round_trip_decimal(c.y()) + "," + round_trip_decimal(c.z()) + "\n";
+}
+
+/// "x,y,z" of a three-vector, each number in round_trip_decimal's text.
+std::string triple(const double (&v)[3]) {
+  return round_trip_decimal(v[0]) + "," + round_trip_decimal(v[1]) + "," + round_trip_decimal(v[2]);
+}
+
 /// A circular GCRF orbit (a = 6878 km, i = 80 deg) every 60 s for 200 minutes from
 /// 2025-03-01T00:00:00Z, and a body tumbling about two skew axes (quaternions every 10 s).
 struct scratch {
@@ -56,8 +67,7 @@ struct scratch {
       char when[40];
       std::snprintf(when, sizeof when, "2025-03-01T%02d:%02d:%02dZ", k / 360, (k / 6) % 60,
                     (k % 6) * 10);
-      q += std::string(when) + "," + round_trip_decimal(c.w()) + "," + round_trip_decimal(c.x()) +
-           "," + round_trip_decimal(c.y()) + "," + round_trip_decimal(c.z()) + "\n";
+      q += quaternion_row(when, c);
     }
     write_text(att(), q);
   }
@@ -108,12 +118,9 @@ TEST_CASE("dipole-calibrate recovers dipole-track's magnetometer errors", "[cali
   const std::string readings = s.path("readings.csv");
   // 100 minutes every 10 s: 601 readings; 5 nT/sqrt(Hz) at 0.1 Hz: sigma 1.118 nT
   const auto track = dipole::test::run_process(
-      DIPOLE_TRACK_EXE,
-      {"--ephemeris", s.eph(), "--stop", "2025-03-01T01:40:00Z", "--step", "10", "--attitude",
-       s.att(), "--mag-bias",
-       round_trip_decimal(bias[0]) + "," + round_trip_decimal(bias[1]) + "," +
-           round_trip_decimal(bias[2]),
-       "--mag-matrix", matrix, "--mag-noise", "5e-9", "--seed", "3", "-o", readings});
+      DIPOLE_TRACK_EXE, {"--ephemeris", s.eph(), "--stop", "2025-03-01T01:40:00Z", "--step", "10",
+                         "--attitude", s.att(), "--mag-bias", triple(bias), "--mag-matrix", matrix,
+                         "--mag-noise", "5e-9", "--seed", "3", "-o", readings});
   INFO("dipole-track: " << track.err);
   REQUIRE(track.status == 0);
   const auto r = calibrate({"--readings", readings, "--ephemeris", s.eph(), "--json"});
@@ -171,8 +178,7 @@ TEST_CASE("dipole-calibrate without --noise-nT on the attitude loop example's ki
     char when[40];
     std::snprintf(when, sizeof when, "2008-09-20T%02d:%02d:%02dZ", 13 + t / 3600, (t / 60) % 60,
                   t % 60);
-    q += std::string(when) + "," + number(c.w()) + "," + number(c.x()) + "," + number(c.y()) + "," +
-         number(c.z()) + "\n";
+    q += quaternion_row(when, c);
   }
   write_text(s.path("turn.csv"), q);
   Eigen::Matrix3d D;
@@ -180,21 +186,20 @@ TEST_CASE("dipole-calibrate without --noise-nT on the attitude loop example's ki
   const Eigen::Matrix3d M = (Eigen::Matrix3d::Identity() + D).inverse();
   std::string matrix;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) matrix += (i + j ? "," : "") + number(M(i, j));
+    for (int j = 0; j < 3; ++j) matrix += (i + j ? "," : "") + round_trip_decimal(M(i, j));
   const double bias[3] = {400e-9, -250e-9, 150e-9};
   const std::string readings = s.path("readings.csv");
-  const auto track = dipole::test::run_process(
-      DIPOLE_TRACK_EXE,
-      {"--tle",        s.path("iss.tle"),
-       "--start",      "2008-09-20T13:00:00Z",
-       "--stop",       "2008-09-20T14:31:35Z",
-       "--step",       "1",
-       "--attitude",   s.path("turn.csv"),
-       "--mag-bias",   number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]),
-       "--mag-matrix", matrix,
-       "--mag-noise",  "1e-8",
-       "--seed",       "30",
-       "-o",           readings});
+  const auto track =
+      dipole::test::run_process(DIPOLE_TRACK_EXE, {"--tle",        s.path("iss.tle"),
+                                                   "--start",      "2008-09-20T13:00:00Z",
+                                                   "--stop",       "2008-09-20T14:31:35Z",
+                                                   "--step",       "1",
+                                                   "--attitude",   s.path("turn.csv"),
+                                                   "--mag-bias",   triple(bias),
+                                                   "--mag-matrix", matrix,
+                                                   "--mag-noise",  "1e-8",
+                                                   "--seed",       "30",
+                                                   "-o",           readings});
   INFO("dipole-track: " << track.err);
   REQUIRE(track.status == 0);
   const auto r = calibrate({"--readings", readings, "--tle", s.path("iss.tle"), "--json"});
@@ -250,8 +255,7 @@ TEST_CASE("dipole-calibrate warns where the geometry is poorly observable, refus
     const auto track = dipole::test::run_process(
         DIPOLE_TRACK_EXE, {"--tle", s.path("iss.tle"), "--start", "2008-09-20T13:00:00Z", "--stop",
                            stop, "--step", "10", "--attitude-inertial", "1,0,0,0", "--mag-bias",
-                           number(bias[0]) + "," + number(bias[1]) + "," + number(bias[2]),
-                           "--mag-noise", "1e-8", "--seed", "30", "-o", path});
+                           triple(bias), "--mag-noise", "1e-8", "--seed", "30", "-o", path});
     INFO("dipole-track: " << track.err);
     REQUIRE(track.status == 0);
     return path;
