@@ -255,8 +255,9 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
     CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
     CHECK(wrong_codes == 0);           // failures are the scalar path's (their blocks are exact)
     CHECK(deep_not_exact == 0);        // deep-space lanes take the exact kernel
-    // The bound derived in docs/sgp4.md (< 1.5e-8 km, < 3.5e-11 km/s: the lane math's ulps and
-    // the Kepler iteration stopping one step apart), held to the issue's 1e-7 km, 1e-10 km/s.
+    // The bound derived in docs/sgp4.md (< 5.5e-8 km, < 8.5e-11 km/s for |t| <= 30 days: the
+    // lane math's ulps, FMA's rounding of n0 t, Kepler's stops), held to the issue's 1e-7 km,
+    // 1e-10 km/s.
     INFO("fast " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
                  << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
     CHECK(worst_r_km <= 1e-7);
@@ -378,4 +379,63 @@ TEST_CASE("The lane math's small-angle sine and rotation keep their stated bound
   // 1 (2.2e-16 each), the reference's rounding of x + d (1 ulp of 4, 8.9e-16, times |cos| <= 1)
   // and glibc's 1 ulp: under 1.6e-15.
   CHECK(worst_rotate <= 1.6e-15);
+}
+
+TEST_CASE(
+    "The fast SGP4 batch and grid send pairs more than 30 days from epoch to the scalar path") {
+  // The fast kernel's bound is derived for |t| <= 30 days (docs/sgp4.md): beyond, each state
+  // and error must be propagate_s's to the bit; at 29.5 days the fast kernel still runs.
+  pairs p;
+  p.sats.reserve(4000);
+  add_random_sets(p);
+  std::vector<const dipole::sgp4*> sets;
+  for (const dipole::sgp4* s : p.sat)
+    if (!s->deep_space() && s->initial_error().ok() && sets.size() < 93) sets.push_back(s);
+  REQUIRE(sets.size() == 93);  // 11 blocks of 8 and a tail of 5
+  const double day = 86400.0;
+  const double at_s[] = {29.5 * day, 30.5 * day, -30.5 * day, 120.0 * day};
+  constexpr std::size_t times = 4;
+  const std::size_t n = sets.size(), count = n * times;
+  std::vector<const dipole::sgp4*> pair_sat(count);
+  std::vector<double> seconds(count);
+  for (std::size_t j = 0; j < times; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      pair_sat[j * n + i] = sets[i];
+      seconds[j * n + i] = at_s[j];
+    }
+  std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(n));
+  const dipole::sgp4_batch_sets grid(sets.data(), n, storage.data());
+  for (const dipole::simd_level level : all_levels)
+    for (const bool use_grid : {false, true}) {
+      INFO("level " << dipole::simd_level_name(level) << (use_grid ? ", grid" : ", pairs"));
+      batch_states b(count);
+      const bool ran = use_grid ? dipole::sgp4_propagate_grid_fast_at(level, grid, times,
+                                                                      seconds.data(), b.out())
+                                : dipole::sgp4_propagate_batch_fast_at(
+                                      level, count, pair_sat.data(), seconds.data(), b.out());
+      if (!ran_at(level, ran)) continue;
+      std::size_t beyond_not_exact = 0, within_ok = 0, within_differ = 0;
+      double worst_within_km = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        const dipole::sgp4_result r = pair_sat[k]->propagate_s(seconds[k]);
+        const double got[6] = {b.x[k], b.y[k], b.z[k], b.vx[k], b.vy[k], b.vz[k]};
+        bool same = b.e[k].problem == r.error.problem && bits(b.e[k].value) == bits(r.error.value);
+        for (int c = 0; c < 3; ++c) {
+          same = same && bits(got[c]) == bits(r.value.position_m[c]) &&
+                 bits(got[3 + c]) == bits(r.value.velocity_m_s[c]);
+          if (k < n && r.ok())
+            worst_within_km =
+                std::max(worst_within_km, std::fabs(got[c] - r.value.position_m[c]) / 1e3);
+        }
+        if (k >= n && !same) ++beyond_not_exact;
+        if (k < n && r.ok()) {
+          ++within_ok;
+          if (!same) ++within_differ;
+        }
+      }
+      CHECK(beyond_not_exact == 0);
+      CHECK(within_ok > 40);
+      CHECK(within_differ > within_ok / 2);  // at 29.5 days the fast kernel's own roundings
+      CHECK(worst_within_km <= 1e-7);        // docs/sgp4.md's bound, held to the issue's 1e-7 km
+    }
 }

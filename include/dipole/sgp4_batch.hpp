@@ -364,10 +364,14 @@ struct sgp4_batch_access {
   /// The fast kernel on one block of L sets: the sets' constants at c (field f of lane l at
   /// c[f * stride + l]), lane l at t_min[l] minutes since its epoch, TEME position [m] and
   /// velocity [m/s] into r and v. failed[l] is 1 where lane l is not the fast kernel's (a set
-  /// not usable: deep space or refused at its epoch), fails (any SGP4 error), is not finite or
+  /// not usable: deep space or refused at its epoch; more than max_fast_minutes from its
+  /// epoch), fails (any SGP4 error), is not finite or
   /// does not converge in Kepler's equation (its r and v are then not to be used), else 0; the
   /// lanes are independent. Returns whether no lane failed. The theory's stages are separate
   /// loops, in the scalar path's order.
+  /// The fast kernel's bound is derived for |t| <= 30 days (docs/sgp4.md: the rounding of
+  /// n0 t grows with t); lanes further from their epoch take the scalar path.
+  static constexpr double max_fast_minutes = 30.0 * 1440.0;
   template <int L>
   static bool fast_block(const double* c, std::size_t stride, const double* t_min,
                          double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
@@ -530,7 +534,11 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   for (std::size_t l = 0; l < N; ++l) {
     const double edrop = C4b[l] * t_min[l] + C5b[l] * (s_Mp[l] - sinM0[l]);
     double ecc = e0[l] - edrop;
-    bad[l] = ((usable[l] == 0.0) | (ecc >= 1.0) | (ecc < -0.001) | !(a[l] > 0.0)) ? 1.0 : 0.0;
+    // Beyond 30 days from epoch the bound (docs/sgp4.md) is not derived: the scalar path there.
+    bad[l] = ((usable[l] == 0.0) | !(std::fabs(t_min[l]) <= max_fast_minutes) | (ecc >= 1.0) |
+              (ecc < -0.001) | !(a[l] > 0.0))
+                 ? 1.0
+                 : 0.0;
     ecc = ecc < 1.0e-6 ? 1.0e-6 : ecc;
     e[l] = ecc;
     M[l] = Mp[l] + n0[l] * ml_drag[l];
