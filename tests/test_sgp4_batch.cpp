@@ -115,6 +115,84 @@ void add_refused_sets(pairs& p) {
     }
 }
 
+/// One in 16 of the resonant sets of p at times about the fast kernel's limit of 20 resonance
+/// steps (14 400 to 15 120 min) and beyond it, before and after the epoch.
+void add_long_resonant_times(pairs& p) {
+  const std::size_t sets = p.sats.size();
+  std::size_t resonant = 0;
+  for (std::size_t i = 0; i < sets; ++i) {
+    if (!p.sats[i].deep_resonance() || resonant++ % 16 != 0) continue;
+    for (double minutes : {14500.0, 15119.0, 15120.0, 20000.0, -15119.0, -15120.0, -30000.0}) {
+      p.sat.push_back(&p.sats[i]);
+      p.seconds.push_back(minutes * 60.0);
+    }
+  }
+}
+
+/// The largest state differences of a fast batch's output b from the scalar path, by orbit
+/// class, and the counts the assertions need.
+struct fast_check {
+  double worst_r_km[2] = {0, 0}, worst_v_km_s[2] = {0, 0};  // [near-Earth, deep-space]
+  std::size_t ok[2] = {0, 0}, differ[2] = {0, 0};
+  std::size_t wrong_errors = 0, failed = 0, failed_not_exact = 0;
+  std::size_t long_resonant = 0, long_resonant_not_exact = 0;
+};
+
+fast_check check_states(const std::vector<const dipole::sgp4*>& sat,
+                        const std::vector<double>& seconds, const batch_states& b) {
+  // Beyond this |t| a resonant lane takes the scalar path (max_resonance_steps).
+  const double resonance_limit_s =
+      double(dipole::detail::sgp4::max_resonance_steps + 1) * 720.0 * 60.0;
+  fast_check c;
+  for (std::size_t k = 0; k < sat.size(); ++k) {
+    const dipole::sgp4_result r = sat[k]->propagate_s(seconds[k]);
+    if (b.e[k].problem != r.error.problem || bits(b.e[k].value) != bits(r.error.value))
+      ++c.wrong_errors;
+    const int cls = sat[k]->deep_space() ? 1 : 0;
+    const double got[6] = {b.x[k], b.y[k], b.z[k], b.vx[k], b.vy[k], b.vz[k]};
+    bool exact = true;
+    for (int i = 0; i < 3; ++i) {
+      c.worst_r_km[cls] =
+          std::max(c.worst_r_km[cls], std::fabs(got[i] - r.value.position_m[i]) / 1e3);
+      c.worst_v_km_s[cls] =
+          std::max(c.worst_v_km_s[cls], std::fabs(got[3 + i] - r.value.velocity_m_s[i]) / 1e3);
+      exact = exact && bits(got[i]) == bits(r.value.position_m[i]) &&
+              bits(got[3 + i]) == bits(r.value.velocity_m_s[i]);
+    }
+    if (r.ok()) {
+      ++c.ok[cls];
+      if (!exact) ++c.differ[cls];
+    } else {
+      ++c.failed;
+      if (!exact) ++c.failed_not_exact;
+    }
+    if (sat[k]->deep_resonance() && std::fabs(seconds[k]) >= resonance_limit_s) {
+      ++c.long_resonant;
+      if (!exact) ++c.long_resonant_not_exact;
+    }
+  }
+  return c;
+}
+
+/// The bounds derived in docs/sgp4.md, held to the issue's 1e-7 km and 1e-10 km/s:
+/// near-Earth < 1.5e-8 km, < 3.5e-11 km/s (the lane math's ulps and the Kepler iteration
+/// stopping one step apart); deep-space < 6e-8 km, < 5e-11 km/s (those, the lunar-solar
+/// terms' ulps and at most 20 resonance steps' accumulated rounding of n and lambda, at up to
+/// 46 000 km); failing and long resonant pairs the scalar path's, to the bit.
+void check_bounds(const fast_check& c) {
+  INFO("near-Earth worst " << c.worst_r_km[0] << " km, " << c.worst_v_km_s[0] << " km/s over "
+                           << c.ok[0] << " states; deep-space worst " << c.worst_r_km[1]
+                           << " km, " << c.worst_v_km_s[1] << " km/s over " << c.ok[1]
+                           << " states (" << c.differ[1] << " not bit for bit)");
+  CHECK(c.wrong_errors == 0);
+  CHECK(c.failed_not_exact == 0);
+  CHECK(c.long_resonant_not_exact == 0);
+  CHECK(c.worst_r_km[0] <= 1e-7);
+  CHECK(c.worst_v_km_s[0] <= 1e-10);
+  CHECK(c.worst_r_km[1] <= 1e-7);
+  CHECK(c.worst_v_km_s[1] <= 1e-10);
+}
+
 }  // namespace
 
 TEST_CASE("The SGP4 batch equals the scalar propagator bit for bit on every simd level") {
@@ -215,16 +293,19 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
   add_verification_set(p);
   add_random_sets(p);
   add_refused_sets(p);
-  // Near-Earth pairs apart, in runs, so that whole lane blocks take the fast kernel; then the
-  // rest (deep space, refused sets) after them.
+  add_long_resonant_times(p);
+  // Near-Earth and deep-space pairs apart, in runs, so that whole lane blocks are of one class;
+  // then the refused sets after them.
   std::vector<const dipole::sgp4*> sat;
   std::vector<double> seconds;
-  for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t k = 0; k < p.sat.size(); ++k)
-      if ((pass == 0) == (!p.sat[k]->deep_space() && p.sat[k]->initial_error().ok())) {
+  for (int pass = 0; pass < 3; ++pass)
+    for (std::size_t k = 0; k < p.sat.size(); ++k) {
+      const int which = !p.sat[k]->initial_error().ok() ? 2 : (p.sat[k]->deep_space() ? 1 : 0);
+      if (which == pass) {
         sat.push_back(p.sat[k]);
         seconds.push_back(p.seconds[k]);
       }
+    }
   const std::size_t n = sat.size();
   for (const dipole::simd_level level : all_levels) {
     INFO("level " << dipole::simd_level_name(level));
@@ -232,36 +313,123 @@ TEST_CASE("The fast SGP4 batch stays within 1e-7 km and 1e-10 km/s of the scalar
     if (!ran_at(level, dipole::sgp4_propagate_batch_fast_at(level, n, sat.data(), seconds.data(),
                                                             b.out())))
       continue;
-    double worst_r_km = 0, worst_v_km_s = 0;
-    std::size_t wrong_codes = 0, deep_not_exact = 0, near_ok = 0, near_differ = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const dipole::sgp4_result r = sat[k]->propagate_s(seconds[k]);
-      if (b.e[k].problem != r.error.problem) ++wrong_codes;
-      const double got[6] = {b.x[k], b.y[k], b.z[k], b.vx[k], b.vy[k], b.vz[k]};
-      for (int i = 0; i < 3; ++i) {
-        worst_r_km = std::max(worst_r_km, std::fabs(got[i] - r.value.position_m[i]) / 1e3);
-        worst_v_km_s =
-            std::max(worst_v_km_s, std::fabs(got[3 + i] - r.value.velocity_m_s[i]) / 1e3);
-        if (sat[k]->deep_space() && (bits(got[i]) != bits(r.value.position_m[i]) ||
-                                     bits(got[3 + i]) != bits(r.value.velocity_m_s[i])))
-          ++deep_not_exact;
-      }
-      if (!sat[k]->deep_space() && r.ok()) {
-        ++near_ok;
-        if (bits(got[0]) != bits(r.value.position_m[0])) ++near_differ;
-      }
-    }
-    CHECK(near_ok > 800);
-    CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
-    CHECK(wrong_codes == 0);           // failures are the scalar path's (their blocks are exact)
-    CHECK(deep_not_exact == 0);        // deep-space lanes take the exact kernel
-    // The bound derived in docs/sgp4.md (< 1.5e-8 km, < 3.5e-11 km/s: the lane math's ulps and
-    // the Kepler iteration stopping one step apart), held to the issue's 1e-7 km, 1e-10 km/s.
-    INFO("fast " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
-                 << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
-    CHECK(worst_r_km <= 1e-7);
-    CHECK(worst_v_km_s <= 1e-10);
+    const fast_check c = check_states(sat, seconds, b);
+    CHECK(c.ok[0] > 800);
+    CHECK(c.ok[1] > 200);
+    CHECK(c.differ[0] > c.ok[0] / 2);  // the fast kernel ran (its roundings are not libm's)
+    CHECK(c.differ[1] > c.ok[1] / 2);  // for the deep-space lanes too
+    CHECK(c.long_resonant > 50);
+    check_bounds(c);
   }
+}
+
+TEST_CASE("The fast SGP4 batch on a shuffled mix of classes and failures keeps the input order") {
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  add_refused_sets(p);
+  add_long_resonant_times(p);
+  std::uint64_t state = 777;  // a fixed shuffle: every lane block mixes classes and failures
+  for (std::size_t i = p.sat.size() - 1; i > 0; --i) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const std::size_t j = std::size_t(state >> 33) % (i + 1);
+    std::swap(p.sat[i], p.sat[j]);
+    std::swap(p.seconds[i], p.seconds[j]);
+  }
+  p.sat.pop_back();  // not a multiple of the lane counts: the padded tail is exercised
+  p.seconds.pop_back();
+  const std::size_t n = p.sat.size();
+  for (const dipole::simd_level level : all_levels) {
+    INFO("level " << dipole::simd_level_name(level));
+    batch_states b(n);
+    if (!ran_at(level, dipole::sgp4_propagate_batch_fast_at(level, n, p.sat.data(),
+                                                            p.seconds.data(), b.out())))
+      continue;
+    const fast_check c = check_states(p.sat, p.seconds, b);
+    CHECK(c.differ[0] > c.ok[0] / 2);  // mixed blocks took the fast kernel
+    CHECK(c.differ[1] > c.ok[1] / 2);
+    check_bounds(c);
+  }
+}
+
+TEST_CASE("The fast SGP4 batch keeps geosynchronous states within their tighter bound") {
+  // The random geosynchronous sets (24-hour resonance, Lyddane's form below 0.2 rad) every 37
+  // min over two days each side of the epoch: about 5000 pairs, enough that some meet the
+  // Kepler iteration's stopping test within the two paths' difference (their lanes take the
+  // scalar path: kepler_step_unsure).
+  std::vector<dipole::sgp4> sats;
+  sats.reserve(64);
+  for (const auto& row : dipole::test::read_reference_csv("sgp4_random_cases.csv")) {
+    if (row.text("class") != "geosynchronous" || row.number("t_min") != 0.0) continue;
+    dipole::tle elements;
+    REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
+    sats.emplace_back(elements, dipole::test::sgp4_options_of(row));
+  }
+  REQUIRE(sats.size() > 20);
+  REQUIRE(sats.size() <= 64);
+  std::vector<const dipole::sgp4*> sat;
+  std::vector<double> seconds;
+  for (double minutes = -2880.0; minutes <= 2880.0; minutes += 37.0)
+    for (const dipole::sgp4& s : sats) {
+      REQUIRE(s.deep_resonance());
+      sat.push_back(&s);
+      seconds.push_back(minutes * 60.0);
+    }
+  const std::size_t n = sat.size();
+  for (const dipole::simd_level level : all_levels) {
+    INFO("level " << dipole::simd_level_name(level));
+    batch_states b(n);
+    if (!ran_at(level, dipole::sgp4_propagate_batch_fast_at(level, n, sat.data(), seconds.data(),
+                                                            b.out())))
+      continue;
+    const fast_check c = check_states(sat, seconds, b);
+    INFO("geosynchronous worst " << c.worst_r_km[1] << " km, " << c.worst_v_km_s[1] << " km/s");
+    CHECK(c.wrong_errors == 0);
+    CHECK(c.differ[1] > c.ok[1] / 2);
+    // docs/sgp4.md at r < 4.3e4 km: 1e-13 relative from the lane math (4.3e-9 km) and at most
+    // 4 resonance steps' rounding of lambda and n (< 1e-13 rad, 4.3e-9 km); v < 3.1 km/s.
+    CHECK(c.worst_r_km[1] <= 1e-8);
+    CHECK(c.worst_v_km_s[1] <= 1e-12);
+  }
+}
+
+TEST_CASE("The deep-space lanes reduce as fmod and flag the Kepler stopping test's band") {
+  namespace ds = dipole::detail::sgp4;
+  constexpr double turn = 6.283185307179586;
+  std::uint64_t state = 4242;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  };
+  double worst = 0;
+  std::size_t wrong_range = 0;
+  for (int k = 0; k < 20000; ++k) {
+    // Angles as the deep-space lanes meet them: a few turns, and a mean anomaly of years.
+    const double x = k % 3 == 0 ? uniform(-20.0, 20.0) : uniform(-2e5, 2e5);
+    const double got = ds::fmod_turn(x), want = std::fmod(x, turn);
+    // fmod's range: the sign of x, magnitude below the turn.
+    if (!(std::fabs(got) < turn) || (got != 0.0 && (got < 0.0) != (x < 0.0))) ++wrong_range;
+    worst = std::max(worst, ulps(got, want) * (std::fabs(want) < 1e-3 ? 0.0 : 1.0));
+  }
+  for (double x : {0.0, turn, -turn, 3.0 * turn, std::nextafter(turn, 0.0), 1e-300})
+    CHECK(std::fabs(ds::fmod_turn(x) - std::fmod(x, turn)) <= 1e-15);  // at the multiples
+  CHECK(wrong_range == 0);
+  CHECK(worst <= 1.0);  // fmod_turn's bound (x - k T1 exact, one rounding of k T2)
+  // The Kepler guard: a step within 10 % of the 1e-12 rad test, in a deep-space lane.
+  CHECK(ds::kepler_step_unsure(-1.05e-12));
+  CHECK(ds::kepler_step_unsure(0.95e-12));
+  CHECK(!ds::kepler_step_unsure(1.2e-12));
+  CHECK(!ds::kepler_step_unsure(0.8e-12));
+  ds::deep_space_lanes<4> lanes;
+  for (std::size_t l = 0; l < 4; ++l) lanes.clear_lane(l);
+  lanes.deep[0] = lanes.deep[1] = 1.0;  // lanes 2 and 3 near-Earth
+  const double unsure[4] = {1.0, 0.0, 0.0, 1.0};
+  lanes.redo_if_deep(unsure);
+  CHECK(lanes.redo[0] == 1.0);
+  CHECK(lanes.redo[1] == 0.0);
+  CHECK(lanes.redo[2] == 0.0);
+  CHECK(lanes.redo[3] == 0.0);
 }
 
 TEST_CASE(
@@ -313,8 +481,8 @@ TEST_CASE(
                     << " not run: this processor or build lacks it");
       continue;
     }
-    double worst_r_km = 0, worst_v_km_s = 0;
-    std::size_t wrong_errors = 0, not_exact = 0, near_ok = 0, near_differ = 0, failed = 0;
+    double worst_r_km[2] = {0, 0}, worst_v_km_s[2] = {0, 0};  // [near-Earth, deep-space]
+    std::size_t wrong_errors = 0, not_exact = 0, failed = 0, ok[2] = {0, 0}, differ[2] = {0, 0};
     for (std::size_t j = 0; j < times; ++j)
       for (std::size_t i = 0; i < n; ++i) {
         const std::size_t k = j * n + i;
@@ -323,31 +491,40 @@ TEST_CASE(
           ++wrong_errors;
         const double got[6] = {x[k], y[k], z[k], vx[k], vy[k], vz[k]};
         bool same = true;
+        double r_km = 0, v_km_s = 0;
         for (int c = 0; c < 3; ++c) {
-          worst_r_km = std::max(worst_r_km, std::fabs(got[c] - r.value.position_m[c]) / 1e3);
-          worst_v_km_s =
-              std::max(worst_v_km_s, std::fabs(got[3 + c] - r.value.velocity_m_s[c]) / 1e3);
+          r_km = std::max(r_km, std::fabs(got[c] - r.value.position_m[c]) / 1e3);
+          v_km_s = std::max(v_km_s, std::fabs(got[3 + c] - r.value.velocity_m_s[c]) / 1e3);
           same = same && bits(got[c]) == bits(r.value.position_m[c]) &&
                  bits(got[3 + c]) == bits(r.value.velocity_m_s[c]);
         }
         if (!r.ok()) ++failed;
-        // Deep-space and failing pairs are the scalar path's (its fallback), to the bit.
-        if ((sets[i]->deep_space() || !r.ok()) && !same) ++not_exact;
-        if (!sets[i]->deep_space() && r.ok()) {
-          ++near_ok;
-          if (!same) ++near_differ;
+        // Failing pairs are the scalar path's (its fallback), to the bit.
+        if (!r.ok() && !same) ++not_exact;
+        if (r.ok()) {
+          const int cls = sets[i]->deep_space() ? 1 : 0;
+          ++ok[cls];
+          if (!same) ++differ[cls];
+          worst_r_km[cls] = std::max(worst_r_km[cls], r_km);
+          worst_v_km_s[cls] = std::max(worst_v_km_s[cls], v_km_s);
         }
       }
     CHECK(failed > 20);  // failing lanes among the others
-    CHECK(near_ok > 4000);
-    CHECK(near_differ > near_ok / 2);  // the fast kernel ran (its roundings are not libm's)
+    CHECK(ok[0] > 4000);
+    CHECK(ok[1] > 500);
+    CHECK(differ[0] > ok[0] / 2);  // the fast kernel ran (its roundings are not libm's)
+    CHECK(differ[1] > ok[1] / 2);  // for the deep-space lanes too
     CHECK(wrong_errors == 0);
     CHECK(not_exact == 0);
-    // The bound derived in docs/sgp4.md, held to the issue's 1e-7 km and 1e-10 km/s.
-    INFO("grid " << dipole::simd_level_name(level) << ": worst " << worst_r_km << " km, "
-                 << worst_v_km_s << " km/s over " << near_ok << " near-Earth states");
-    CHECK(worst_r_km <= 1e-7);
-    CHECK(worst_v_km_s <= 1e-10);
+    // The bounds derived in docs/sgp4.md (see check_bounds), held to 1e-7 km and 1e-10 km/s.
+    INFO("grid " << dipole::simd_level_name(level) << ": near-Earth worst " << worst_r_km[0]
+                 << " km, " << worst_v_km_s[0] << " km/s over " << ok[0]
+                 << " states; deep-space worst " << worst_r_km[1] << " km, " << worst_v_km_s[1]
+                 << " km/s over " << ok[1]);
+    CHECK(worst_r_km[0] <= 1e-7);
+    CHECK(worst_v_km_s[0] <= 1e-10);
+    CHECK(worst_r_km[1] <= 1e-7);
+    CHECK(worst_v_km_s[1] <= 1e-10);
   }
 }
 

@@ -324,6 +324,10 @@ class basic_sgp4 {
 
   /// True for SDP4 (period >= 225 min).
   bool deep_space() const noexcept { return deep_space_; }
+  /// True for SDP4 in the 12-hour or the 24-hour resonance ([HR80] section 10).
+  bool deep_resonance() const noexcept {
+    return deep_space_ && deep_.kind != detail::sgp4::resonance::none;
+  }
   /// Original (un-Kozai'd) mean motion n0'' at epoch [rad/s] ([HR80] section 6).
   double mean_motion_unkozai_rad_s() const noexcept { return mean_motion_unkozai_rad_min_ / 60.0; }
   const sgp4_options& options() const noexcept { return options_; }

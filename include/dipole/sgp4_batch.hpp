@@ -20,6 +20,7 @@
 #include <cstddef>
 
 #include "dipole/detail/lane_math.hpp"
+#include "dipole/detail/sgp4_deep_space_lanes.hpp"
 #include "dipole/sgp4.hpp"
 #include "dipole/simd_level.hpp"
 
@@ -67,7 +68,8 @@ enum field : std::size_t {
   inc_7c2m1,
   inc_ay,
   inc_l,   // inclination functions
-  usable,  // 1 for a near-Earth set accepted at its epoch, else 0 (the exact kernel runs it)
+  usable,       // 1 for a near-Earth set accepted at its epoch, else 0
+  deep_usable,  // 1 for a deep-space set accepted at its epoch (deep_space_lanes), else 0
   field_count
 };
 }  // namespace detail::sgp4_fast
@@ -83,6 +85,19 @@ struct sgp4_batch_output {
   double* vz_m_s;
   sgp4_error* error;
 };
+
+/// The fast kernel on a block with deep-space lanes (sgp4_batch_access::fast_block<L, true>)
+/// as a function parameter of the fast drivers, so that a driver compiled with contraction
+/// calls one compiled without (detail::sgp4_deep_block_avx2, ...): the deep-space bound of
+/// docs/sgp4.md rests on the secular angles rounding as the scalar path's, and over years they
+/// reach 1e3 rad, where a fused multiply-add's other rounding (an ulp, 2e-13 rad) moves a
+/// position by up to 1e-7 km at the largest lever a sqrt((1 + e) / (1 - e)) taken.
+template <int L>
+using sgp4_deep_block_fn = bool (*)(const double* c, std::size_t stride, const double* t_min,
+                                    double (&r)[3][std::size_t(L)],
+                                    double (&v)[3][std::size_t(L)],
+                                    double (&failed)[std::size_t(L)],
+                                    detail::sgp4::deep_space_lanes<std::size_t(L)>* deep) noexcept;
 
 /// The only code besides basic_sgp4 that reads its derived constants (it befriends this): the
 /// lane kernel of the batch.
@@ -361,24 +376,36 @@ struct sgp4_batch_access {
   /// left-to-right B* C4 t and B* C5 (...) round.
   static void fast_constants(const sgp4& s, double* c, std::size_t stride) noexcept;
 
+  /// The deep-space constants of the sets sat[0 .. lanes) into d's lanes (lane l >= lanes
+  /// takes sat[lanes - 1]'s); a near-Earth set's or one refused at its epoch cleared.
+  template <std::size_t N>
+  static void deep_constants(const sgp4* const* sat, std::size_t lanes,
+                             detail::sgp4::deep_space_lanes<N>& d) noexcept;
+
   /// The fast kernel on one block of L sets: the sets' constants at c (field f of lane l at
   /// c[f * stride + l]), lane l at t_min[l] minutes since its epoch, TEME position [m] and
   /// velocity [m/s] into r and v. failed[l] is 1 where lane l is not the fast kernel's (a set
-  /// not usable: deep space or refused at its epoch), fails (any SGP4 error), is not finite or
-  /// does not converge in Kepler's equation (its r and v are then not to be used), else 0; the
-  /// lanes are independent. Returns whether no lane failed. The theory's stages are separate
-  /// loops, in the scalar path's order.
-  template <int L>
+  /// not usable: refused at its epoch, or deep space in a kernel without Deep), fails (any
+  /// SGP4 error), is not finite, does not converge in Kepler's equation, or (Deep) is one that
+  /// deep_space_lanes hands to the scalar path (its r and v are then not to be used), else 0;
+  /// the lanes are independent. Returns whether no lane failed. The theory's stages are
+  /// separate loops, in the scalar path's order. Deep: the deep-space lanes' constants in
+  /// *deep (deep_constants; its per-time fields are overwritten), the deep-space steps at the
+  /// scalar path's stage boundaries; without Deep the near-Earth kernel alone.
+  template <int L, bool Deep = false>
   static bool fast_block(const double* c, std::size_t stride, const double* t_min,
                          double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
-                         double (&failed)[std::size_t(L)]) noexcept;
+                         double (&failed)[std::size_t(L)],
+                         detail::sgp4::deep_space_lanes<std::size_t(L)>* deep = nullptr) noexcept;
 
   /// The fast kernel for the pairs (sat[l], seconds_s[l]), l = 0..L-1, into entries first + l
-  /// of out, on fast_block (its constants gathered from the sets first); the lanes it declines
-  /// through sgp4_exact_pair (the scalar path), which gives them its errors.
+  /// of out, on fast_block (its constants gathered from the sets first; a block with a
+  /// deep-space lane on deep_block); the lanes it declines through sgp4_exact_pair (the scalar
+  /// path), which gives them its errors.
   template <int L>
   static void fast_lanes(const sgp4* const* sat, const double* seconds_s,
-                         const sgp4_batch_output& out, std::size_t first) noexcept;
+                         const sgp4_batch_output& out, std::size_t first,
+                         sgp4_deep_block_fn<L> deep_block) noexcept;
 };
 
 /// The batch with L lanes, compiled for the including translation unit's instruction set (no
@@ -458,16 +485,34 @@ inline void sgp4_batch_access::fast_constants(const sgp4& s, double* c,
   put(f::inc_1mc2, i.one_minus_cos2), put(f::inc_7c2m1, i.seven_cos2_minus_1);
   put(f::inc_ay, i.long_period_ay), put(f::inc_l, i.long_period_l);
   put(f::usable, !s.deep_space_ && s.initial_error_.ok() ? 1.0 : 0.0);
+  put(f::deep_usable, s.deep_space_ && s.initial_error_.ok() ? 1.0 : 0.0);
+}
+
+template <std::size_t N>
+inline void sgp4_batch_access::deep_constants(const sgp4* const* sat, std::size_t lanes,
+                                              detail::sgp4::deep_space_lanes<N>& d) noexcept {
+  for (std::size_t l = 0; l < N; ++l) {
+    const sgp4& s = *sat[l < lanes ? l : lanes - 1];
+    if (!s.deep_space_ || !s.initial_error_.ok()) {
+      d.clear_lane(l);
+      continue;
+    }
+    d.set_lane(l, s.deep_, s.lunar_solar_, s.sidereal_angle_at_epoch_, s.arg_perigee0_,
+               s.rates_.arg_perigee, s.mean_motion_unkozai_rad_min_,
+               s.options_.mode == sgp4_mode::afspc, s.gravity_.j3_over_j2(), s.eccentricity0_,
+               s.gravity_.ke_er15_per_min);
+  }
 }
 
 // The fast kernel. Conditions combine with | (not ||) and the selects take computed values:
 // no branch in a loop across the lanes. Where a rotation by a small angle replaces a sine (the
 // drag's delta M, the Kepler steps, the short-period du and di), a branch on "any lane's angle
 // too large for lane_math::rotate" takes the full sine for the block instead.
-template <int L>
+template <int L, bool Deep>
 DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     const double* c, std::size_t stride, const double* t_min, double (&r)[3][std::size_t(L)],
-    double (&v)[3][std::size_t(L)], double (&failed)[std::size_t(L)]) noexcept {
+    double (&v)[3][std::size_t(L)], double (&failed)[std::size_t(L)],
+    [[maybe_unused]] detail::sgp4::deep_space_lanes<std::size_t(L)>* deep) noexcept {
   namespace lm = detail::lane_math;
   namespace f = detail::sgp4_fast;
   constexpr auto N = static_cast<std::size_t>(L);
@@ -493,6 +538,10 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   const double *inc_7c2m1 = c + f::inc_7c2m1 * stride, *inc_ay = c + f::inc_ay * stride,
                *inc_l = c + f::inc_l * stride;
   const double* usable = c + f::usable * stride;
+  [[maybe_unused]] const double* deep_usable = c + f::deep_usable * stride;
+  [[maybe_unused]] double af_of[N], inc_deep[7][N], kepler_unsure[N];
+  if constexpr (Deep)
+    for (std::size_t l = 0; l < N; ++l) deep->redo[l] = 0.0, kepler_unsure[l] = 0.0;
 
   // --- Secular gravity and drag (as lanes<L>; the drag terms of perigees below 220 km are
   // zero constants). sin M' = sin(M_df + delta) by rotating M_df's sine and cosine.
@@ -510,11 +559,26 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     argp[l] = wdf - delta[l];
     const double af = 1.0 - C1[l] * tl - (D2[l] * t2 + D3[l] * t3 + D4[l] * t4);
     ml_drag[l] = L2[l] * t2 + (L3[l] * t3 + t4 * (L4[l] + tl * L5[l]));
+    incl[l] = i0[l];
+    if constexpr (Deep) {  // a, n after the deep-space secular step (it may change n)
+      af_of[l] = af, a[l] = a_nodrag[l], e[l] = e0[l], M[l] = Mp[l], bad[l] = 0.0;
+      continue;
+    }
     a[l] = a_nodrag[l] * af * af;
     const double rs = lm::rsqrt_positive(a[l]);
     n[l] = ke[l] * (rs * rs * rs);
     sqrt_a[l] = a[l] * rs;
-    incl[l] = i0[l];
+  }
+  if constexpr (Deep) {
+    // --- Deep space: the lunar-solar secular rates and the resonances, on the elements after
+    // the drag's delta M and delta omega (a: in (ke / n0'')^(2/3), out (ke / n)^(2/3)).
+    deep->secular(t_min, ke, e, incl, node, argp, M, a, bad);
+    for (std::size_t l = 0; l < N; ++l) {
+      a[l] = a[l] * af_of[l] * af_of[l];
+      const double rs = lm::rsqrt_positive(a[l]);
+      n[l] = ke[l] * (rs * rs * rs);
+      sqrt_a[l] = a[l] * rs;
+    }
   }
   if (lm::any_beyond(delta, lm::small_angle)) {
     for (std::size_t l = 0; l < N; ++l) {
@@ -529,24 +593,52 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   }
   for (std::size_t l = 0; l < N; ++l) {
     const double edrop = C4b[l] * t_min[l] + C5b[l] * (s_Mp[l] - sinM0[l]);
+    if constexpr (Deep) {
+      double ecc = e[l] - edrop;
+      bad[l] = ((bad[l] != 0.0) | (usable[l] + deep_usable[l] == 0.0) | (ecc >= 1.0) |
+                (ecc < -0.001) | !(a[l] > 0.0))
+                   ? 1.0
+                   : 0.0;
+      e[l] = ecc < 1.0e-6 ? 1.0e-6 : ecc;
+      M[l] = M[l] + n0[l] * ml_drag[l];
+      continue;
+    }
     double ecc = e0[l] - edrop;
     bad[l] = ((usable[l] == 0.0) | (ecc >= 1.0) | (ecc < -0.001) | !(a[l] > 0.0)) ? 1.0 : 0.0;
     ecc = ecc < 1.0e-6 ? 1.0e-6 : ecc;
     e[l] = ecc;
     M[l] = Mp[l] + n0[l] * ml_drag[l];
   }
-  // [Deep space: the lunar-solar secular rates and the resonances go here.]
-  // [Deep space: the lunar-solar periodics go here, after the reductions to one turn below.]
+  if constexpr (Deep) {
+    // --- The reductions to one turn, then deep space: the lunar-solar periodics and the
+    // inclination functions at the perturbed inclination (per time, so into inc_deep).
+    deep->keep_unreduced(M, argp, node);
+    for (std::size_t l = 0; l < N; ++l) {
+      const double mean_longitude = M[l] + argp[l] + node[l];
+      node[l] = lm::reduce_turn(node[l]);
+      argp[l] = lm::reduce_turn(argp[l]);
+      M[l] = lm::reduce_turn(lm::reduce_turn(mean_longitude) - argp[l] - node[l]);
+      inc_deep[0][l] = inc_sin[l], inc_deep[1][l] = inc_cos[l], inc_deep[2][l] = inc_3c2m1[l];
+      inc_deep[3][l] = inc_1mc2[l], inc_deep[4][l] = inc_7c2m1[l], inc_deep[5][l] = inc_ay[l];
+      inc_deep[6][l] = inc_l[l];
+    }
+    deep->periodics(t_min, e, incl, node, argp, M, inc_deep[0], inc_deep[1], inc_deep[2],
+                    inc_deep[3], inc_deep[4], inc_deep[5], inc_deep[6], bad);
+    inc_sin = inc_deep[0], inc_cos = inc_deep[1], inc_3c2m1 = inc_deep[2];
+    inc_1mc2 = inc_deep[3], inc_7c2m1 = inc_deep[4], inc_ay = inc_deep[5], inc_l = inc_deep[6];
+  }
 
   // --- Long-period periodics (J3), the reductions to one turn and Kepler's equation. After
   // the first sine of E + omega, each Newton step rotates it (lm::rotate) unless a lane's step
   // exceeds lm::small_angle.
   double axn[N], ayn[N], U[N], epw[N], s_epw[N], c_epw[N], live[N];
   for (std::size_t l = 0; l < N; ++l) {
-    const double mean_longitude = M[l] + argp[l] + node[l];
-    node[l] = lm::reduce_turn(node[l]);
-    argp[l] = lm::reduce_turn(argp[l]);
-    M[l] = lm::reduce_turn(lm::reduce_turn(mean_longitude) - argp[l] - node[l]);
+    if constexpr (!Deep) {  // (Deep: reduced above)
+      const double mean_longitude = M[l] + argp[l] + node[l];
+      node[l] = lm::reduce_turn(node[l]);
+      argp[l] = lm::reduce_turn(argp[l]);
+      M[l] = lm::reduce_turn(lm::reduce_turn(mean_longitude) - argp[l] - node[l]);
+    }
     double s_w, c_w;
     lm::sincos(argp[l], s_w, c_w);
     axn[l] = e[l] * c_w;
@@ -576,8 +668,20 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
           (U[l] - ayn[l] * c_e + axn[l] * s_e - epw[l]) / (1.0 - c_e * axn[l] - s_e * ayn[l]);
       d = d >= 0.95 ? 0.95 : d;  // |step| limited to 0.95
       d = d <= -0.95 ? -0.95 : d;
-      step[l] = live[l] * d;  // live is 1 or 0
-      live[l] = q[l] * d * d <= 5e-13 ? 0.0 : live[l];
+      if constexpr (Deep) {
+        // A deep-space lane stops as the scalar path, at a step below 1e-12 whose sine it
+        // does not take (its radius makes the near-Earth rule's 1e-12 rad too much); within
+        // the band of kepler_step_unsure the two paths may stop apart: the scalar path's.
+        const bool is_deep = deep->deep[l] != 0.0, on = live[l] != 0.0;
+        kepler_unsure[l] =
+            (is_deep & on & detail::sgp4::kepler_step_unsure(d)) ? 1.0 : kepler_unsure[l];
+        const bool stop = is_deep ? std::fabs(d) < 1.0e-12 : q[l] * d * d <= 5e-13;
+        step[l] = (is_deep & stop) ? 0.0 : live[l] * d;
+        live[l] = stop ? 0.0 : live[l];
+      } else {
+        step[l] = live[l] * d;  // live is 1 or 0
+        live[l] = q[l] * d * d <= 5e-13 ? 0.0 : live[l];
+      }
       epw[l] += step[l];
       lm::rotate(s_e, c_e, step[l], s_epw[l], c_epw[l]);  // replaced below if a step is large
     }
@@ -587,6 +691,10 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   }
   // A lane still iterating after the scalar path's 10 sines has not converged: not bounded.
   for (std::size_t l = 0; l < N; ++l) bad[l] += live[l];  // bad: nonzero
+  if constexpr (Deep) {
+    deep->redo_if_deep(kepler_unsure);
+    for (std::size_t l = 0; l < N; ++l) bad[l] += deep->redo[l];
+  }
 
   // --- The osculating quantities and the short-period periodics (J2). sin and cos of u + du
   // and of i + di by rotating u's (sin_u, cos_u are its sine and cosine: Lyddane's identity)
@@ -656,10 +764,9 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
 }
 
 template <int L>
-DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const* sat,
-                                                               const double* seconds_s,
-                                                               const sgp4_batch_output& out,
-                                                               std::size_t first) noexcept {
+DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(
+    const sgp4* const* sat, const double* seconds_s, const sgp4_batch_output& out,
+    std::size_t first, sgp4_deep_block_fn<L> deep_block) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
   double c[detail::sgp4_fast::field_count * N];  // the constants, gathered into lane columns
   double t[N];
@@ -668,7 +775,16 @@ DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const
     t[l] = seconds_s[l] / 60.0;  // as propagate_s
   }
   double r[3][N], v[3][N], failed[N];
-  fast_block<L>(c, N, t, r, v, failed);
+  bool any_deep = false;
+  for (std::size_t l = 0; l < N; ++l)
+    any_deep = any_deep || c[detail::sgp4_fast::deep_usable * N + l] != 0.0;
+  if (any_deep) {
+    detail::sgp4::deep_space_lanes<N> deep;
+    deep_constants(sat, N, deep);
+    deep_block(c, N, t, r, v, failed, &deep);
+  } else {
+    fast_block<L>(c, N, t, r, v, failed);
+  }
   for (std::size_t l = 0; l < N; ++l) {
     const std::size_t o = first + l;
     if (failed[l] != 0.0) {
@@ -681,8 +797,17 @@ DIPOLE_ALWAYS_INLINE inline void sgp4_batch_access::fast_lanes(const sgp4* const
   }
 }
 
+/// The portable sgp4_deep_block_fn (the baseline level has no fused multiply-add).
+template <int L>
+bool sgp4_deep_block(const double* c, std::size_t stride, const double* t_min,
+                     double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
+                     double (&failed)[std::size_t(L)],
+                     detail::sgp4::deep_space_lanes<std::size_t(L)>* deep) noexcept {
+  return sgp4_batch_access::fast_block<L, true>(c, stride, t_min, r, v, failed, deep);
+}
+
 /// The exact kernel on one block of pairs (sat[l] at t_min[l] minutes), for the fast driver's
-/// blocks without a near-Earth lane: a function parameter of the driver, so that a driver
+/// blocks without a lane accepted at its epoch: a function parameter of the driver, so that a driver
 /// compiled with contraction calls one compiled without (detail::sgp4_exact_block_avx2, ...).
 using sgp4_exact_block_fn = void (*)(const sgp4* const* sat, const double* t_min,
                                      const sgp4_batch_output& out, std::size_t first) noexcept;
@@ -693,17 +818,16 @@ void sgp4_exact_block(const sgp4* const* sat, const double* t_min, const sgp4_ba
 }
 
 /// One block of L pairs for sgp4_propagate_batch_fast_lanes: the fast kernel if a lane is
-/// near-Earth and accepted at its epoch, else the exact kernel.
-template <int L, sgp4_exact_block_fn exact>
+/// accepted at its epoch (near-Earth or deep-space), else the exact kernel.
+template <int L, sgp4_exact_block_fn exact, sgp4_deep_block_fn<L> deep_block>
 DIPOLE_ALWAYS_INLINE inline void sgp4_fast_pair_block(const sgp4* const* s, const double* seconds,
                                                       const sgp4_batch_output& o,
                                                       std::size_t first) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
-  bool any_near = false;
-  for (std::size_t l = 0; l < N; ++l)
-    any_near = any_near || (!s[l]->deep_space() && s[l]->initial_error().ok());
-  if (any_near) {
-    sgp4_batch_access::fast_lanes<L>(s, seconds, o, first);
+  bool any_accepted = false;
+  for (std::size_t l = 0; l < N; ++l) any_accepted = any_accepted || s[l]->initial_error().ok();
+  if (any_accepted) {
+    sgp4_batch_access::fast_lanes<L>(s, seconds, o, first, deep_block);
     return;
   }
   double t[N];
@@ -712,15 +836,16 @@ DIPOLE_ALWAYS_INLINE inline void sgp4_fast_pair_block(const sgp4* const* s, cons
 }
 
 /// sgp4_propagate_batch_lanes on the fast kernel (sgp4_batch_access::fast_lanes): the lanes it
-/// declines (deep space, failures) through the scalar path, the blocks without a near-Earth
-/// lane through the exact kernel (exact).
-template <int L, sgp4_exact_block_fn exact = sgp4_exact_block<L>>
+/// declines (failures, deep-space lanes deep_space_lanes hands over) through the scalar path,
+/// the blocks without an accepted lane through the exact kernel (exact).
+template <int L, sgp4_exact_block_fn exact = sgp4_exact_block<L>,
+          sgp4_deep_block_fn<L> deep_block = sgp4_deep_block<L>>
 void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
                                      const double* seconds_s,
                                      const sgp4_batch_output& out) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
   std::size_t k = 0;
-  for (; k + N <= count; k += N) sgp4_fast_pair_block<L, exact>(sat + k, seconds_s + k, out, k);
+  for (; k + N <= count; k += N) sgp4_fast_pair_block<L, exact, deep_block>(sat + k, seconds_s + k, out, k);
   if (k == count) return;
   const std::size_t rest = count - k;
   const sgp4* s[N];
@@ -731,7 +856,7 @@ void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
     s[l] = sat[from];
     seconds[l] = seconds_s[from];
   }
-  sgp4_fast_pair_block<L, exact>(s, seconds, {x, y, z, vx, vy, vz, e}, 0);
+  sgp4_fast_pair_block<L, exact, deep_block>(s, seconds, {x, y, z, vx, vy, vz, e}, 0);
   for (std::size_t l = 0; l < rest; ++l) {
     out.x_m[k + l] = x[l], out.y_m[k + l] = y[l], out.z_m[k + l] = z[l];
     out.vx_m_s[k + l] = vx[l], out.vy_m_s[k + l] = vy[l], out.vz_m_s[k + l] = vz[l];
@@ -771,15 +896,23 @@ class sgp4_batch_sets {
   /// Column f (detail::sgp4_fast::field) from set i on.
   const double* constants(std::size_t i) const noexcept { return columns_ + i; }
   std::size_t stride() const noexcept { return stride_; }
-  /// Whether any of sets i .. i + lanes - 1 goes through the fast kernel (near-Earth, accepted).
+  /// Whether any of sets i .. i + lanes - 1 is near-Earth and accepted at its epoch.
   bool any_fast(std::size_t i, std::size_t lanes) const noexcept {
-    const double* usable = columns_ + detail::sgp4_fast::usable * stride_ + i;
-    for (std::size_t l = 0; l < lanes; ++l)
-      if (usable[l] != 0.0) return true;
-    return false;
+    return any_of(detail::sgp4_fast::usable, i, lanes);
+  }
+  /// Whether any of sets i .. i + lanes - 1 is deep-space and accepted at its epoch.
+  bool any_deep(std::size_t i, std::size_t lanes) const noexcept {
+    return any_of(detail::sgp4_fast::deep_usable, i, lanes);
   }
 
  private:
+  bool any_of(detail::sgp4_fast::field f, std::size_t i, std::size_t lanes) const noexcept {
+    const double* flag = columns_ + f * stride_ + i;
+    for (std::size_t l = 0; l < lanes; ++l)
+      if (flag[l] != 0.0) return true;
+    return false;
+  }
+
   const sgp4* const* sat_ = nullptr;
   std::size_t count_ = 0, stride_ = 0;
   double* columns_ = nullptr;
@@ -789,7 +922,7 @@ DIPOLE_LANE_MATH_BEGIN
 
 /// sgp4_propagate_grid_fast with L lanes: for each block of L sets, every time (the block's
 /// constants stay in the cache); the lanes the fast kernel declines through the scalar path.
-template <int L>
+template <int L, sgp4_deep_block_fn<L> deep_block = sgp4_deep_block<L>>
 void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t times,
                                     const double* seconds_s,
                                     const sgp4_batch_output& out) noexcept {
@@ -798,10 +931,13 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
   const sgp4* const* sat = sets.sets();
   for (std::size_t i = 0; i < n; i += N) {
     const std::size_t rest = n - i < N ? n - i : N;  // the tail's constants are padded
-    const bool any_fast = sets.any_fast(i, rest);
+    const bool any_deep = sets.any_deep(i, rest);
+    const bool any_fast = any_deep || sets.any_fast(i, rest);
+    detail::sgp4::deep_space_lanes<N> deep;  // the block's, gathered once for all its times
+    if (any_deep) sgp4_batch_access::deep_constants(sat + i, rest, deep);
     for (std::size_t j = 0; j < times; ++j) {
       const std::size_t o = j * n + i;
-      if (!any_fast) {  // deep space or refused: the scalar path
+      if (!any_fast) {  // all refused at their epochs: the scalar path's errors
         for (std::size_t l = 0; l < rest; ++l)
           sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
         continue;
@@ -813,8 +949,11 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
         for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
       }
       double r[3][N], v[3][N], failed[N];
-      if (sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed) &&
-          rest == N) {
+      const bool all =
+          any_deep ? deep_block(sets.constants(i), sets.stride(), t, r, v, failed, &deep)
+                   : sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v,
+                                                      failed);
+      if (all && rest == N) {
         for (std::size_t l = 0; l < N; ++l) {
           out.x_m[o + l] = r[0][l], out.y_m[o + l] = r[1][l], out.z_m[o + l] = r[2][l];
           out.vx_m_s[o + l] = v[0][l], out.vy_m_s[o + l] = v[1][l], out.vz_m_s[o + l] = v[2][l];
@@ -879,31 +1018,45 @@ sgp4_exact_block_avx512(const dipole::sgp4* const* sat, const double* t_min,
 // The fast kernel's versions, in the lane-math region (its options: see lane_math.hpp). It
 // promises a bound, not equality: AVX2 and AVX-512 contract a * b + c into FMA
 // (fp-contract=fast over the region's off; the bound in docs/sgp4.md holds either way). Their
-// lanes that fall back (deep space, failures) call sgp4_exact_pair, which is not inlined: those
+// lanes that fall back (failures, the deep-space lanes handed over) call sgp4_exact_pair, which is not inlined: those
 // stay the scalar path's.
 DIPOLE_LANE_MATH_BEGIN
 #if DIPOLE_BATCH_MULTIVERSION
+// The blocks with deep-space lanes at each level: not inlined into the drivers (they
+// contract), no contraction here (see sgp4_deep_block_fn).
+__attribute__((target("avx2"), flatten, noinline)) inline bool sgp4_deep_block_avx2(
+    const double* c, std::size_t stride, const double* t_min, double (&r)[3][8],
+    double (&v)[3][8], double (&failed)[8], sgp4::deep_space_lanes<8>* deep) noexcept {
+  return sgp4_batch_access::fast_block<8, true>(c, stride, t_min, r, v, failed, deep);
+}
+__attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"), flatten,
+               noinline)) inline bool
+sgp4_deep_block_avx512(const double* c, std::size_t stride, const double* t_min,
+                       double (&r)[3][8], double (&v)[3][8], double (&failed)[8],
+                       sgp4::deep_space_lanes<8>* deep) noexcept {
+  return sgp4_batch_access::fast_block<8, true>(c, stride, t_min, r, v, failed, deep);
+}
 __attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx2(std::size_t count, const dipole::sgp4* const* sat,
                                const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx2>(count, sat, seconds_s, out);
+  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx2, sgp4_deep_block_avx2>(count, sat, seconds_s, out);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
                DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx512(std::size_t count, const dipole::sgp4* const* sat,
                                  const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx512>(count, sat, seconds_s, out);
+  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx512, sgp4_deep_block_avx512>(count, sat, seconds_s, out);
 }
 __attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_grid_fast_avx2(const sgp4_batch_sets& sets, std::size_t times,
                               const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_grid_fast_lanes<8>(sets, times, seconds_s, out);
+  sgp4_propagate_grid_fast_lanes<8, sgp4_deep_block_avx2>(sets, times, seconds_s, out);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
                DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_grid_fast_avx512(const sgp4_batch_sets& sets, std::size_t times,
                                 const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_grid_fast_lanes<8>(sets, times, seconds_s, out);
+  sgp4_propagate_grid_fast_lanes<8, sgp4_deep_block_avx512>(sets, times, seconds_s, out);
 }
 #endif
 __attribute__((flatten)) inline void sgp4_propagate_batch_fast_baseline(

@@ -14,6 +14,7 @@
 #include "dipole/detail/igrf_factors.hpp"
 #include "dipole/detail/lane_math.hpp"
 #include "dipole/detail/sgp4_deep_space.hpp"
+#include "dipole/detail/sgp4_deep_space_lanes.hpp"
 #include "dipole/detail/sh_circle.hpp"
 #include "dipole/detail/vw_pair.hpp"
 #include "dipole/detail/wmm2025_coefficients.hpp"
