@@ -920,8 +920,40 @@ class sgp4_batch_sets {
 
 DIPOLE_LANE_MATH_BEGIN
 
+/// The block of sets i .. i + L - 1 of the grid (one with a deep-space set) at every time, on
+/// deep_block, its deep-space constants gathered once; the lanes it declines through the
+/// scalar path. Not inlined into the grid drivers: their near-Earth loop keeps its frame.
+template <int L, sgp4_deep_block_fn<L> deep_block>
+__attribute__((noinline)) void sgp4_grid_deep_block(const sgp4_batch_sets& sets, std::size_t i,
+                                                    std::size_t times, const double* seconds_s,
+                                                    const sgp4_batch_output& out) noexcept {
+  constexpr auto N = static_cast<std::size_t>(L);
+  const std::size_t n = sets.size();
+  const sgp4* const* sat = sets.sets();
+  const std::size_t rest = n - i < N ? n - i : N;  // the tail's constants are padded
+  detail::sgp4::deep_space_lanes<N> deep;
+  sgp4_batch_access::deep_constants(sat + i, rest, deep);
+  for (std::size_t j = 0; j < times; ++j) {
+    const std::size_t o = j * n + i;
+    double t[N];
+    for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
+    double r[3][N], v[3][N], failed[N];
+    deep_block(sets.constants(i), sets.stride(), t, r, v, failed, &deep);
+    for (std::size_t l = 0; l < rest; ++l) {
+      if (failed[l] != 0.0) {
+        sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
+        continue;
+      }
+      out.x_m[o + l] = r[0][l], out.y_m[o + l] = r[1][l], out.z_m[o + l] = r[2][l];
+      out.vx_m_s[o + l] = v[0][l], out.vy_m_s[o + l] = v[1][l], out.vz_m_s[o + l] = v[2][l];
+      out.error[o + l] = {};
+    }
+  }
+}
+
 /// sgp4_propagate_grid_fast with L lanes: for each block of L sets, every time (the block's
-/// constants stay in the cache); the lanes the fast kernel declines through the scalar path.
+/// constants stay in the cache); the lanes the fast kernel declines through the scalar path,
+/// the blocks with a deep-space set through sgp4_grid_deep_block.
 template <int L, sgp4_deep_block_fn<L> deep_block = sgp4_deep_block<L>>
 void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t times,
                                     const double* seconds_s,
@@ -931,13 +963,14 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
   const sgp4* const* sat = sets.sets();
   for (std::size_t i = 0; i < n; i += N) {
     const std::size_t rest = n - i < N ? n - i : N;  // the tail's constants are padded
-    const bool any_deep = sets.any_deep(i, rest);
-    const bool any_fast = any_deep || sets.any_fast(i, rest);
-    detail::sgp4::deep_space_lanes<N> deep;  // the block's, gathered once for all its times
-    if (any_deep) sgp4_batch_access::deep_constants(sat + i, rest, deep);
+    if (sets.any_deep(i, rest)) {
+      sgp4_grid_deep_block<L, deep_block>(sets, i, times, seconds_s, out);
+      continue;
+    }
+    const bool any_fast = sets.any_fast(i, rest);
     for (std::size_t j = 0; j < times; ++j) {
       const std::size_t o = j * n + i;
-      if (!any_fast) {  // all refused at their epochs: the scalar path's errors
+      if (!any_fast) {  // refused at their epochs: the scalar path's errors
         for (std::size_t l = 0; l < rest; ++l)
           sgp4_exact_pair(*sat[i + l], seconds_s[o + l], out, o + l);
         continue;
@@ -949,11 +982,8 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
         for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
       }
       double r[3][N], v[3][N], failed[N];
-      const bool all =
-          any_deep ? deep_block(sets.constants(i), sets.stride(), t, r, v, failed, &deep)
-                   : sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v,
-                                                      failed);
-      if (all && rest == N) {
+      if (sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed) &&
+          rest == N) {
         for (std::size_t l = 0; l < N; ++l) {
           out.x_m[o + l] = r[0][l], out.y_m[o + l] = r[1][l], out.z_m[o + l] = r[2][l];
           out.vx_m_s[o + l] = v[0][l], out.vy_m_s[o + l] = v[1][l], out.vz_m_s[o + l] = v[2][l];
