@@ -181,9 +181,9 @@ fast_check check_states(const std::vector<const dipole::sgp4*>& sat,
 /// 46 000 km); failing and long resonant pairs the scalar path's, to the bit.
 void check_bounds(const fast_check& c) {
   INFO("near-Earth worst " << c.worst_r_km[0] << " km, " << c.worst_v_km_s[0] << " km/s over "
-                           << c.ok[0] << " states; deep-space worst " << c.worst_r_km[1]
-                           << " km, " << c.worst_v_km_s[1] << " km/s over " << c.ok[1]
-                           << " states (" << c.differ[1] << " not bit for bit)");
+                           << c.ok[0] << " states; deep-space worst " << c.worst_r_km[1] << " km, "
+                           << c.worst_v_km_s[1] << " km/s over " << c.ok[1] << " states ("
+                           << c.differ[1] << " not bit for bit)");
   CHECK(c.wrong_errors == 0);
   CHECK(c.failed_not_exact == 0);
   CHECK(c.long_resonant_not_exact == 0);

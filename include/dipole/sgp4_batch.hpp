@@ -67,7 +67,7 @@ enum field : std::size_t {
   inc_1mc2,
   inc_7c2m1,
   inc_ay,
-  inc_l,   // inclination functions
+  inc_l,        // inclination functions
   usable,       // 1 for a near-Earth set accepted at its epoch, else 0
   deep_usable,  // 1 for a deep-space set accepted at its epoch (deep_space_lanes), else 0
   field_count
@@ -94,8 +94,7 @@ struct sgp4_batch_output {
 /// position by up to 1e-7 km at the largest lever a sqrt((1 + e) / (1 - e)) taken.
 template <int L>
 using sgp4_deep_block_fn = bool (*)(const double* c, std::size_t stride, const double* t_min,
-                                    double (&r)[3][std::size_t(L)],
-                                    double (&v)[3][std::size_t(L)],
+                                    double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
                                     double (&failed)[std::size_t(L)],
                                     detail::sgp4::deep_space_lanes<std::size_t(L)>* deep) noexcept;
 
@@ -845,7 +844,8 @@ void sgp4_propagate_batch_fast_lanes(std::size_t count, const sgp4* const* sat,
                                      const sgp4_batch_output& out) noexcept {
   constexpr auto N = static_cast<std::size_t>(L);
   std::size_t k = 0;
-  for (; k + N <= count; k += N) sgp4_fast_pair_block<L, exact, deep_block>(sat + k, seconds_s + k, out, k);
+  for (; k + N <= count; k += N)
+    sgp4_fast_pair_block<L, exact, deep_block>(sat + k, seconds_s + k, out, k);
   if (k == count) return;
   const std::size_t rest = count - k;
   const sgp4* s[N];
@@ -1055,27 +1055,29 @@ DIPOLE_LANE_MATH_BEGIN
 // The blocks with deep-space lanes at each level: not inlined into the drivers (they
 // contract), no contraction here (see sgp4_deep_block_fn).
 __attribute__((target("avx2"), flatten, noinline)) inline bool sgp4_deep_block_avx2(
-    const double* c, std::size_t stride, const double* t_min, double (&r)[3][8],
-    double (&v)[3][8], double (&failed)[8], sgp4::deep_space_lanes<8>* deep) noexcept {
+    const double* c, std::size_t stride, const double* t_min, double (&r)[3][8], double (&v)[3][8],
+    double (&failed)[8], sgp4::deep_space_lanes<8>* deep) noexcept {
   return sgp4_batch_access::fast_block<8, true>(c, stride, t_min, r, v, failed, deep);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"), flatten,
                noinline)) inline bool
-sgp4_deep_block_avx512(const double* c, std::size_t stride, const double* t_min,
-                       double (&r)[3][8], double (&v)[3][8], double (&failed)[8],
+sgp4_deep_block_avx512(const double* c, std::size_t stride, const double* t_min, double (&r)[3][8],
+                       double (&v)[3][8], double (&failed)[8],
                        sgp4::deep_space_lanes<8>* deep) noexcept {
   return sgp4_batch_access::fast_block<8, true>(c, stride, t_min, r, v, failed, deep);
 }
 __attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx2(std::size_t count, const dipole::sgp4* const* sat,
                                const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx2, sgp4_deep_block_avx2>(count, sat, seconds_s, out);
+  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx2, sgp4_deep_block_avx2>(count, sat,
+                                                                                  seconds_s, out);
 }
 __attribute__((target("avx2,fma,avx512f,avx512cd,avx512vl,avx512dq,avx512bw"),
                DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_batch_fast_avx512(std::size_t count, const dipole::sgp4* const* sat,
                                  const double* seconds_s, const sgp4_batch_output& out) noexcept {
-  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx512, sgp4_deep_block_avx512>(count, sat, seconds_s, out);
+  sgp4_propagate_batch_fast_lanes<8, sgp4_exact_block_avx512, sgp4_deep_block_avx512>(
+      count, sat, seconds_s, out);
 }
 __attribute__((target("avx2,fma"), DIPOLE_LANE_MATH_CONTRACT, flatten)) inline void
 sgp4_propagate_grid_fast_avx2(const sgp4_batch_sets& sets, std::size_t times,
