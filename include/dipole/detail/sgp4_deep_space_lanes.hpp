@@ -1,5 +1,5 @@
 #pragma once
-// SDP4's deep-space steps over lanes, for the fast SGP4 batch (sgp4_batch_access::fast_lanes in
+// SDP4's deep-space steps over lanes, for the fast SGP4 batch (sgp4_batch_access::fast_block in
 // dipole/sgp4_batch.hpp): the lunar-solar secular rates, the 12-hour and 24-hour resonances with
 // their fixed-step integrator, and the lunar-solar long-period periodics (with Lyddane's form at
 // small inclination), across L lanes in lock-step. The theory and its equations are those of
@@ -15,7 +15,7 @@
 //    constants zero, every added term exactly 0), deep-space without resonance, or in either
 //    resonance with different step counts; a block-level test skips what no lane needs.
 // docs/sgp4.md derives the bound on the difference from the scalar path, and why resonant
-// lanes beyond max_resonance_steps go to the exact kernel instead.
+// lanes beyond max_resonance_steps take the scalar path instead.
 // Units: the theory's (Earth radii, minutes, radians).
 
 #include <cmath>
@@ -29,15 +29,15 @@ namespace dipole::detail::sgp4 {
 
 /// The resonance integrator steps (720 min each) a lane may take in the fast kernel: past this
 /// (|t| >= (max_resonance_steps + 1) x 720 min = 10.5 days), the bound of docs/sgp4.md on the
-/// integrator's accumulated rounding is not promised, and the fast kernel hands the block to the
-/// exact one.
+/// integrator's accumulated rounding is not promised, and the fast kernel hands the block's
+/// lanes to the scalar path (sgp4_exact_pair).
 inline constexpr int max_resonance_steps = 20;
 
 /// The largest a sqrt((1 + e) / (1 - e)) [er] of a deep-space set the fast kernel takes (the
 /// most the position moves per radian of E or M: a at apogee, more near a perigee of high e):
 /// 78 er = 5e5 km, where the kernel's relative error of 1e-13 stays below 5e-8 km
-/// (docs/sgp4.md). Sets beyond it (orbits reaching past 5e5 km, or of e near 1) go to the
-/// exact kernel.
+/// (docs/sgp4.md). Sets beyond it (orbits reaching past 5e5 km, or of e near 1) take the
+/// scalar path.
 inline constexpr double max_fast_lever_er = 78.0;
 
 namespace lane_phases {
