@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -547,9 +548,9 @@ TEST_CASE("The lane math's small-angle sine and rotation keep their stated bound
         std::max({worst_rotate, std::fabs(s - std::sin(x + d)), std::fabs(c - std::cos(x + d))});
   }
   INFO("worst: sincos_small " << worst_small << " ulp, rotate " << worst_rotate);
-  // sincos_small: 1 ulp (Horner; the truncation, < 1.5e-21, is far below an ulp of d's sine
-  // for |d| >= 1e-5, the smallest of 20000 uniform draws to a high probability) plus glibc's
-  // own 1 ulp (and 1 ulp for the rounding of d's sine inside the products).
+  // sincos_small: 1.2 ulp (Horner's 1 ulp; the truncation, d^10/11! < 2.4e-17 relative to
+  // sin d at |d| <= 1/8, 0.11 ulp) plus glibc's own 1 ulp (and 1 ulp for the rounding of d's
+  // sine inside the products).
   CHECK(worst_small <= 3.0);
   // rotate: the inputs' 1 ulp each (glibc) times |cos d|, |sin d| <= 1, the rotation's 2 ulp of
   // 1 (2.2e-16 each), the reference's rounding of x + d (1 ulp of 4, 8.9e-16, times |cos| <= 1)
@@ -614,4 +615,218 @@ TEST_CASE(
       CHECK(within_differ > within_ok / 2);  // at 29.5 days the fast kernel's own roundings
       CHECK(worst_within_km <= 1e-7);        // docs/sgp4.md's bound, held to the issue's 1e-7 km
     }
+}
+
+TEST_CASE(
+    "The fast SGP4 grid rotates its sines between times within the bound, on even, uneven "
+    "and long grids") {
+  // Near-Earth sets (Vallado's, with the ones that decay or leave the eccentricity range within
+  // hours, then random ones): 7 blocks of 8 and a tail of 5. The grid takes each time's sines
+  // of M_DF, omega, U and the node by rotating the previous time's (angle_carry), full ones
+  // every angle_carry::reseed times and where M_DF moved more than rotate_limit.
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  std::vector<const dipole::sgp4*> sets;
+  for (const dipole::sgp4& s : p.sats)
+    if (!s.deep_space() && s.initial_error().ok() && sets.size() < 61) sets.push_back(&s);
+  REQUIRE(sets.size() == 61);
+  const std::size_t n = sets.size();
+  // Seconds since each set's epoch: even (60 s from -30 min, 160 times: past two orbits, so U
+  // and the node wrap), uneven (steps of 1 to 100 s: some move M_DF beyond rotate_limit, 0.11
+  // rad, where the block takes full sines), long (20 s, 600 times: 18 reseeds).
+  std::vector<std::vector<double>> grids(3);
+  for (int j = 0; j < 160; ++j) grids[0].push_back(-1800.0 + 60.0 * j);
+  std::uint64_t state = 31337;
+  double t = -600.0;
+  for (int j = 0; j < 160; ++j) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    t += 1.0 + 99.0 * double(state >> 11) * 0x1p-53;
+    grids[1].push_back(t);
+  }
+  for (int j = 0; j < 600; ++j) grids[2].push_back(3600.0 + 20.0 * j);
+  std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(n));
+  const dipole::sgp4_batch_sets grid(sets.data(), n, storage.data());
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const std::size_t times = grids[g].size(), count = n * times;
+    std::vector<const dipole::sgp4*> pair_sat(count);
+    std::vector<double> seconds(count);
+    for (std::size_t j = 0; j < times; ++j)
+      for (std::size_t i = 0; i < n; ++i) {
+        pair_sat[j * n + i] = sets[i];
+        seconds[j * n + i] = grids[g][j];
+      }
+    std::vector<dipole::sgp4_result> want(count);
+    std::size_t failing = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+      want[k] = pair_sat[k]->propagate_s(seconds[k]);
+      if (!want[k].ok()) ++failing;
+    }
+    CHECK(failing > 20);  // lanes fail among the others
+    for (const dipole::simd_level level : all_levels) {
+      INFO("grid " << g << ", level " << dipole::simd_level_name(level));
+      batch_states b(count), pair_fast(count);
+      if (!ran_at(level,
+                  dipole::sgp4_propagate_grid_fast_at(level, grid, times, seconds.data(), b.out())))
+        continue;
+      REQUIRE(dipole::sgp4_propagate_batch_fast_at(level, count, pair_sat.data(), seconds.data(),
+                                                   pair_fast.out()));
+      double worst_r_km = 0, worst_v_km_s = 0;
+      std::size_t wrong = 0, ok = 0, differ = 0, not_pairs = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        const dipole::sgp4_result& r = want[k];
+        const double got[6] = {b.x[k], b.y[k], b.z[k], b.vx[k], b.vy[k], b.vz[k]};
+        const double pair[6] = {pair_fast.x[k],  pair_fast.y[k],  pair_fast.z[k],
+                                pair_fast.vx[k], pair_fast.vy[k], pair_fast.vz[k]};
+        bool same = true, same_as_pairs = true;
+        for (int c = 0; c < 3; ++c) {
+          worst_r_km = std::max(worst_r_km, std::fabs(got[c] - r.value.position_m[c]) / 1e3);
+          worst_v_km_s =
+              std::max(worst_v_km_s, std::fabs(got[3 + c] - r.value.velocity_m_s[c]) / 1e3);
+          same = same && bits(got[c]) == bits(r.value.position_m[c]) &&
+                 bits(got[3 + c]) == bits(r.value.velocity_m_s[c]);
+          same_as_pairs = same_as_pairs && bits(got[c]) == bits(pair[c]) &&
+                          bits(got[3 + c]) == bits(pair[3 + c]);
+        }
+        if (b.e[k].problem != r.error.problem || bits(b.e[k].value) != bits(r.error.value) ||
+            (!r.ok() && !same))
+          ++wrong;  // errors and failing states: the scalar path's, to the bit
+        if (r.ok()) {
+          ++ok;
+          if (!same) ++differ;
+          if (!same_as_pairs) ++not_pairs;
+        }
+      }
+      INFO("worst " << worst_r_km << " km, " << worst_v_km_s << " km/s over " << ok << " states; "
+                    << not_pairs << " differ from the pair API's");
+      CHECK(wrong == 0);
+      CHECK(differ > ok / 2);  // the fast kernel ran
+      // The rotated sines are not the full ones the pair API takes (to the last bits): the grid
+      // rotated for most of the even and long grids' times.
+      if (g != 1) CHECK(not_pairs > ok / 2);
+      // docs/sgp4.md's bound with the rotations' drift (< 5.9e-8 km, < 8.9e-11 km/s), held to
+      // the issue's 1e-7 km and 1e-10 km/s as the other tests.
+      CHECK(worst_r_km <= 1e-7);
+      CHECK(worst_v_km_s <= 1e-10);
+    }
+  }
+}
+
+TEST_CASE("The grid's carried sines drift by at most their stated bound a rotation") {
+  // detail::sgp4_fast::carried_sincos over 4000 successive angles of each lane without a full
+  // sine in between (the grid reseeds every angle_carry::reseed = 32 times), against glibc.
+  namespace f = dipole::detail::sgp4_fast;
+  namespace lm = dipole::detail::lane_math;
+  constexpr std::size_t N = 4;
+  std::uint64_t state = 2718;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  };
+  f::angle_carry<N> carry{};
+  double x[N], s[N], c[N], moved_far[N] = {0, 0, 0, 0};
+  // Angles as M_DF meets them (up to 3000 rad, lanes of both signs) and as U (within a turn,
+  // wrapping: Wraps reduces the step).
+  for (const bool wraps : {false, true}) {
+    INFO((wraps ? "reduced angles" : "unreduced angles"));
+    for (std::size_t l = 0; l < N; ++l)
+      x[l] = wraps ? uniform(-3.0, 3.0) : uniform(-3000.0, 3000.0);
+    const auto sines = [&](bool rotate) {
+      if (wraps)
+        f::carried_sincos<true>(&carry, f::carried_U, rotate, x, s, c, moved_far);
+      else
+        f::carried_sincos<false>(&carry, f::carried_M, rotate, x, s, c, moved_far);
+    };
+    sines(false);
+    double worst_ratio = 0;
+    for (int k = 1; k <= 4000; ++k) {
+      for (std::size_t l = 0; l < N; ++l) {
+        x[l] += uniform(-0.9, 0.9) * lm::small_angle;
+        if (wraps) x[l] = lm::reduce_turn(x[l]);
+      }
+      sines(true);
+      for (std::size_t l = 0; l < N; ++l) {
+        const double err =
+            std::max(std::fabs(s[l] - std::sin(x[l])), std::fabs(c[l] - std::cos(x[l])));
+        // The seed's 4 ulp (lane_math::sincos, 8.9e-16) and per rotation the step's rounding
+        // (Wraps: reduce_turn's 2 ulp of d, 5.6e-17), sincos_small's 1.2 ulp of sin d and cos d
+        // times |c|, |s| <= 1 (1.4e-16) and the rotation's two products and sum, 1.5 ulp of 1
+        // (3.3e-16): under 5.3e-16 a step; plus glibc's 1 ulp in the reference (1.1e-16).
+        worst_ratio = std::max(worst_ratio, err / (8.9e-16 + 1.1e-16 + 5.3e-16 * k));
+      }
+    }
+    INFO("worst error over its bound " << worst_ratio);
+    CHECK(worst_ratio <= 1.0);
+    CHECK(worst_ratio > 0.0);
+    for (double m : moved_far) CHECK(m == 0.0);  // no step beyond small_angle
+  }
+}
+
+TEST_CASE("The fast SGP4 grid's deep-space lanes share the resonance steps across their times") {
+  // The random geosynchronous, Molniya and high deep-space sets (both resonances and none, in
+  // mixed blocks), at times out of order, both sides of the epoch, at the 720-min step
+  // boundaries and past the kernel's 20 steps: the grid keeps each block's integrator states
+  // from time to time (deep_space_lanes::fill_steps), the pair API starts each block afresh,
+  // so equal bits show the shared steps are those each time would take alone.
+  std::vector<dipole::sgp4> sats;
+  sats.reserve(128);
+  for (const auto& row : dipole::test::read_reference_csv("sgp4_random_cases.csv")) {
+    const std::string cls = row.text("class");
+    if (row.number("t_min") != 0.0 ||
+        (cls != "geosynchronous" && cls != "molniya" && cls != "high"))
+      continue;
+    dipole::tle elements;
+    REQUIRE(dipole::parse_tle(row.text("line1"), row.text("line2"), elements).ok());
+    dipole::sgp4 s(elements, dipole::test::sgp4_options_of(row));
+    if (s.deep_space() && s.initial_error().ok() && sats.size() < 128) sats.push_back(s);
+  }
+  std::vector<const dipole::sgp4*> sets;
+  for (const dipole::sgp4& s : sats) sets.push_back(&s);
+  sets.resize(sets.size() - sets.size() % 8);  // whole blocks: the two APIs' blocks alike
+  const std::size_t n = sets.size();
+  std::size_t resonant = 0;
+  for (const dipole::sgp4* s : sets)
+    if (s->deep_resonance()) ++resonant;
+  REQUIRE(n >= 64);
+  CHECK(resonant >= 48);
+  CHECK(resonant + 8 <= n);  // non-resonant lanes among them
+  const double minutes[] = {1500.0,  -800.0, 719.0, 720.0,  7300.0, -14390.0, 14500.0,
+                            15120.0, 1440.0, 0.0,   -720.0, 3000.5, -15120.0, 10.0};
+  const std::size_t times = std::size(minutes);
+  std::vector<double> seconds(n * times);
+  std::vector<const dipole::sgp4*> sat(n * times);
+  for (std::size_t j = 0; j < times; ++j)
+    for (std::size_t i = 0; i < n; ++i) {
+      seconds[j * n + i] = minutes[j] * 60.0;
+      sat[j * n + i] = sets[i];
+    }
+  std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(n));
+  const dipole::sgp4_batch_sets grid(sets.data(), n, storage.data());
+  for (const dipole::simd_level level : all_levels) {
+    INFO("level " << dipole::simd_level_name(level));
+    batch_states g(n * times), b(n * times);
+    if (!ran_at(level,
+                dipole::sgp4_propagate_grid_fast_at(level, grid, times, seconds.data(), g.out())))
+      continue;
+    for (std::size_t j = 0; j < times; ++j) {
+      const dipole::sgp4_batch_output at{
+          b.x.data() + j * n,  b.y.data() + j * n,  b.z.data() + j * n, b.vx.data() + j * n,
+          b.vy.data() + j * n, b.vz.data() + j * n, b.e.data() + j * n};
+      REQUIRE(
+          dipole::sgp4_propagate_batch_fast_at(level, n, sets.data(), seconds.data() + j * n, at));
+    }
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < n * times; ++k)
+      if (bits(g.x[k]) != bits(b.x[k]) || bits(g.y[k]) != bits(b.y[k]) ||
+          bits(g.z[k]) != bits(b.z[k]) || bits(g.vx[k]) != bits(b.vx[k]) ||
+          bits(g.vy[k]) != bits(b.vy[k]) || bits(g.vz[k]) != bits(b.vz[k]) ||
+          g.e[k].problem != b.e[k].problem)
+        ++differ;
+    CHECK(differ == 0);
+    const fast_check c = check_states(sat, seconds, g);
+    CHECK(c.differ[1] > c.ok[1] / 2);        // the fast kernel ran
+    CHECK(c.long_resonant >= 2 * resonant);  // +-15 120 min: the scalar path's bits
+    check_bounds(c);
+  }
 }

@@ -72,6 +72,34 @@ enum field : std::size_t {
   deep_usable,  // 1 for a deep-space set accepted at its epoch (deep_space_lanes), else 0
   field_count
 };
+
+/// The angles whose sines the grid rotates from one time to the next (angle_carry).
+enum carried : std::size_t {
+  carried_M,     // M_DF = M0 + Mdot t
+  carried_w,     // omega before its reduction to one turn
+  carried_U,     // U = E + omega's starting point, reduced
+  carried_node,  // the node before its reduction, plus its short-period term
+  carried_count
+};
+
+/// Every carried angle's value x and its sine s and cosine c at the last time of a grid block
+/// (the near-Earth kernel writes them at each time). When `rotate` is set, the next time takes
+/// each sine by rotating these by d = x' - x (lane_math::rotate; reduced to one turn for U)
+/// instead of a full sine. d is the difference of the two times' angles as computed, not a
+/// step times a rate, so the rotated angle does not drift from the computed x'; what does
+/// accumulate is the rotations' rounding, some 2.3 ulp of 1 a step (docs/sgp4.md), so the grid
+/// takes full sines again every `reseed` times.
+template <std::size_t N>
+struct angle_carry {
+  static constexpr int reseed = 32;
+  double x[carried_count][N], s[carried_count][N], c[carried_count][N];
+  /// In: rotate from x, s, c at this time. Out: whether the kernel did (it takes full sines
+  /// if a lane's M_DF moved more than rotate_limit since the last time).
+  bool rotate = false;
+  /// The largest |d| of M_DF that rotates; U moves by about as much, omega and the node by far
+  /// less (a lane whose d exceeds lane_math::small_angle anyway makes the block redo the time).
+  static constexpr double rotate_limit = 0.875 * lane_math::small_angle;
+};
 }  // namespace detail::sgp4_fast
 /// Where a batch writes: TEME position [m] and velocity [m/s] as structure of arrays, one
 /// entry per (set, time) pair, and each pair's error (none when the state is good; else the
@@ -391,7 +419,11 @@ struct sgp4_batch_access {
   /// Returns whether no lane failed. The theory's stages are separate loops, in the scalar
   /// path's order. Deep: the deep-space lanes' constants in *deep (deep_constants; its
   /// per-time fields are overwritten), the deep-space steps at the scalar path's stage
-  /// boundaries; without Deep the near-Earth kernel alone.
+  /// boundaries; without Deep the near-Earth kernel alone. carry (near-Earth only, the grid):
+  /// the angles of the block's previous time, from which this time's sines rotate if
+  /// carry->rotate (see angle_carry); failed[l] is then 2 where lane l's angle moved beyond
+  /// lane_math::small_angle (the caller redoes the time without rotating), and the kernel
+  /// leaves this time's angles and sines in *carry.
   /// The near-Earth kernel's bound is derived for |t| <= 30 days (docs/sgp4.md: with FMA the
   /// rounding of n0 t grows with t); its lanes further from their epoch take the scalar path.
   /// The Deep kernel is compiled without contraction (n0 t rounds as the scalar path's).
@@ -400,7 +432,8 @@ struct sgp4_batch_access {
   static bool fast_block(const double* c, std::size_t stride, const double* t_min,
                          double (&r)[3][std::size_t(L)], double (&v)[3][std::size_t(L)],
                          double (&failed)[std::size_t(L)],
-                         detail::sgp4::deep_space_lanes<std::size_t(L)>* deep = nullptr) noexcept;
+                         detail::sgp4::deep_space_lanes<std::size_t(L)>* deep = nullptr,
+                         detail::sgp4_fast::angle_carry<std::size_t(L)>* carry = nullptr) noexcept;
 
   /// The fast kernel for the pairs (sat[l], seconds_s[l]), l = 0..L-1, into entries first + l
   /// of out, on fast_block (its constants gathered from the sets first; a block with a
@@ -504,19 +537,48 @@ inline void sgp4_batch_access::deep_constants(const sgp4* const* sat, std::size_
     d.set_lane(l, s.deep_, s.lunar_solar_, s.sidereal_angle_at_epoch_, s.arg_perigee0_,
                s.rates_.arg_perigee, s.mean_motion_unkozai_rad_min_,
                s.options_.mode == sgp4_mode::afspc, s.gravity_.j3_over_j2(), s.eccentricity0_,
-               s.gravity_.ke_er15_per_min);
+               s.inclination0_, s.gravity_.ke_er15_per_min);
   }
 }
 
 // The fast kernel. Conditions combine with | (not ||) and the selects take computed values:
 // no branch in a loop across the lanes. Where a rotation by a small angle replaces a sine (the
-// drag's delta M, the Kepler steps, the short-period du and di), a branch on "any lane's angle
-// too large for lane_math::rotate" takes the full sine for the block instead.
+// drag's delta M, the Kepler steps of a block with e > 0.1, the grid's M_DF), a branch on "any
+// lane's angle too large for lane_math::rotate" takes the full sine for the block instead; the
+// short-period du and di and the smaller Kepler steps are bounded below lm::small_angle (see
+// there), and the grid's other carried angles ask for a redo (failed[l] = 2).
+namespace detail::sgp4_fast {
+/// sin x and cos x of the lanes into s, c: with `rotate`, by rotating the carried angle k's
+/// sine and cosine by d = x - (its x) (Wraps: reduced to one turn, for an angle that is
+/// itself reduced), moved_far[l] set to 1 where |d| > lane_math::small_angle; else lane_math's
+/// full sincos. With a carry, x, s and c are left in it for the next time.
+template <bool Wraps, std::size_t N>
+DIPOLE_ALWAYS_INLINE inline void carried_sincos(angle_carry<N>* carry, carried k, bool rotate,
+                                                const double (&x)[N], double (&s)[N],
+                                                double (&c)[N], double (&moved_far)[N]) noexcept {
+  namespace lm = lane_math;
+  if (rotate) {
+    for (std::size_t l = 0; l < N; ++l) {
+      double d = x[l] - carry->x[k][l];
+      if constexpr (Wraps) d = lm::reduce_turn(d);
+      moved_far[l] = std::fabs(d) > lm::small_angle ? 1.0 : moved_far[l];
+      lm::rotate(carry->s[k][l], carry->c[k][l], d, s[l], c[l]);
+    }
+  } else {
+    for (std::size_t l = 0; l < N; ++l) lm::sincos(x[l], s[l], c[l]);
+  }
+  if (carry == nullptr) return;
+  for (std::size_t l = 0; l < N; ++l)
+    carry->x[k][l] = x[l], carry->s[k][l] = s[l], carry->c[k][l] = c[l];
+}
+}  // namespace detail::sgp4_fast
+
 template <int L, bool Deep>
 DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     const double* c, std::size_t stride, const double* t_min, double (&r)[3][std::size_t(L)],
     double (&v)[3][std::size_t(L)], double (&failed)[std::size_t(L)],
-    [[maybe_unused]] detail::sgp4::deep_space_lanes<std::size_t(L)>* deep) noexcept {
+    [[maybe_unused]] detail::sgp4::deep_space_lanes<std::size_t(L)>* deep,
+    [[maybe_unused]] detail::sgp4_fast::angle_carry<std::size_t(L)>* carry) noexcept {
   namespace lm = detail::lane_math;
   namespace f = detail::sgp4_fast;
   constexpr auto N = static_cast<std::size_t>(L);
@@ -550,16 +612,32 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   // --- Secular gravity and drag (as lanes<L>; the drag terms of perigees below 220 km are
   // zero constants). sin M' = sin(M_df + delta) by rotating M_df's sine and cosine.
   double e[N], incl[N], node[N], argp[N], M[N], a[N], n[N], bad[N];
-  double Mp[N], delta[N], s_M[N], c_M[N], s_Mp[N], ml_drag[N], sqrt_a[N];
+  double Mp[N], delta[N], s_M[N], c_M[N], s_Mp[N], ml_drag[N], sqrt_a[N], Mdf[N];
+  // Grid (carry): rotate this time's sines from the last time's unless M_DF moved too far.
+  [[maybe_unused]] double moved_far[N];  // lanes whose carried angles moved beyond small_angle
+  [[maybe_unused]] bool rotate = false;
+  if constexpr (!Deep) {
+    for (std::size_t l = 0; l < N; ++l) Mdf[l] = M0[l] + Mdot[l] * t_min[l], moved_far[l] = 0.0;
+    if (carry != nullptr && carry->rotate) {
+      double d[N];
+      for (std::size_t l = 0; l < N; ++l) d[l] = Mdf[l] - carry->x[f::carried_M][l];
+      rotate = !lm::any_beyond(d, carry->rotate_limit);
+      carry->rotate = rotate;
+    }
+    f::carried_sincos<false>(carry, f::carried_M, rotate, Mdf, s_M, c_M, moved_far);
+  } else {
+    for (std::size_t l = 0; l < N; ++l) {
+      Mdf[l] = M0[l] + Mdot[l] * t_min[l];
+      lm::sincos(Mdf[l], s_M[l], c_M[l]);
+    }
+  }
   for (std::size_t l = 0; l < N; ++l) {
     const double tl = t_min[l], t2 = tl * tl, t3 = t2 * tl, t4 = t3 * tl;
-    const double Mdf = M0[l] + Mdot[l] * tl;
     const double wdf = w0[l] + wdot[l] * tl;
     node[l] = node0[l] + nodedot[l] * tl + node_t2[l] * t2;
-    lm::sincos(Mdf, s_M[l], c_M[l]);
     const double eta_cos_m = 1.0 + eta[l] * c_M[l];
     delta[l] = wrate[l] * tl + Mscale[l] * (eta_cos_m * eta_cos_m * eta_cos_m - eta3[l]);
-    Mp[l] = Mdf + delta[l];
+    Mp[l] = Mdf[l] + delta[l];
     argp[l] = wdf - delta[l];
     const double af = 1.0 - C1[l] * tl - (D2[l] * t2 + D3[l] * t3 + D4[l] * t4);
     ml_drag[l] = L2[l] * t2 + (L3[l] * t3 + t4 * (L4[l] + tl * L5[l]));
@@ -640,34 +718,49 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   // the first sine of E + omega, each Newton step rotates it (lm::rotate) unless a lane's step
   // exceeds lm::small_angle.
   double axn[N], ayn[N], U[N], epw[N], s_epw[N], c_epw[N], live[N];
-  for (std::size_t l = 0; l < N; ++l) {
-    if constexpr (!Deep) {  // (Deep: reduced above)
+  double s_w[N], c_w[N];
+  [[maybe_unused]] double node_x[N];  // near-Earth: the node before its reduction
+  if constexpr (Deep) {
+    for (std::size_t l = 0; l < N; ++l) lm::sincos(argp[l], s_w[l], c_w[l]);  // reduced above
+  } else {
+    // omega's sine of its value before the reduction (the same angle: within 2 ulp of it).
+    f::carried_sincos<false>(carry, f::carried_w, rotate, argp, s_w, c_w, moved_far);
+    for (std::size_t l = 0; l < N; ++l) {
       const double mean_longitude = M[l] + argp[l] + node[l];
+      node_x[l] = node[l];
       node[l] = lm::reduce_turn(node[l]);
       argp[l] = lm::reduce_turn(argp[l]);
       M[l] = lm::reduce_turn(lm::reduce_turn(mean_longitude) - argp[l] - node[l]);
     }
-    double s_w, c_w;
-    lm::sincos(argp[l], s_w, c_w);
-    axn[l] = e[l] * c_w;
+  }
+  for (std::size_t l = 0; l < N; ++l) {
+    axn[l] = e[l] * c_w[l];
     const double inv_a_beta_sq = 1.0 / (a[l] * (1.0 - e[l] * e[l]));
-    ayn[l] = e[l] * s_w + inv_a_beta_sq * inc_ay[l];
+    ayn[l] = e[l] * s_w[l] + inv_a_beta_sq * inc_ay[l];
     const double mean_longitude_lp = M[l] + argp[l] + node[l] + inv_a_beta_sq * inc_l[l] * axn[l];
     U[l] = lm::reduce_turn(mean_longitude_lp - node[l]);
     epw[l] = U[l];
-    lm::sincos(epw[l], s_epw[l], c_epw[l]);
     live[l] = 1.0;
+  }
+  if constexpr (Deep) {
+    for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
+  } else {
+    f::carried_sincos<true>(carry, f::carried_U, rotate, U, s_epw, c_epw, moved_far);
   }
   // Newton's error after a step d is at most q d^2 (1.03 q d^2 for q d <= 0.01), q = e / (2 (1 -
   // e)) >= max|f''| / (2 min|f'|) for f(E) = E - axn sin E + ayn cos E - U, e <= |axn| + |ayn|:
   // a lane stops once q d^2 <= 5e-13, at most 0.52e-12 rad from the root (the scalar path stops
   // at a step below 1e-12 and keeps the iterate before it: within 1e-12). For e >= 0.9, q is
   // 1e12: it stops at |d| <= 7e-13, as the scalar path.
-  double q[N];
+  // The steps: |d_1| = |f(U)| / f'(U) <= e / (1 - e), then |d_k+1| <= q d_k^2 (Taylor: f after
+  // a Newton step is f'' d_k^2 / 2, |f''| <= e), so for e <= 0.1 no step exceeds 0.112 and
+  // the block skips the per-step test for a full sine (one test instead of one a step).
+  double q[N], e_bound[N];
   for (std::size_t l = 0; l < N; ++l) {
-    const double e_bound = std::fabs(axn[l]) + std::fabs(ayn[l]);
-    q[l] = e_bound < 0.9 ? 0.5 * e_bound / (1.0 - e_bound) : 1e12;
+    e_bound[l] = std::fabs(axn[l]) + std::fabs(ayn[l]);
+    q[l] = e_bound[l] < 0.9 ? 0.5 * e_bound[l] / (1.0 - e_bound[l]) : 1e12;
   }
+  const bool small_steps = !lm::any_beyond(e_bound, 0.1);
   for (int iteration = 0; iteration < 10; ++iteration) {
     double step[N];
     for (std::size_t l = 0; l < N; ++l) {
@@ -693,9 +786,10 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
       epw[l] += step[l];
       lm::rotate(s_e, c_e, step[l], s_epw[l], c_epw[l]);  // replaced below if a step is large
     }
-    if (lm::any_beyond(step, lm::small_angle))
+    if (!small_steps && lm::any_beyond(step, lm::small_angle))
       for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
-    if (!lm::any_beyond(live, 0.0)) break;
+    // (A stopped lane's step is 0, which rotates exactly: the test may wait a step.)
+    if (iteration > 0 && !lm::any_beyond(live, 0.0)) break;
   }
   // A lane still iterating after the scalar path's 10 sines has not converged: not bounded.
   for (std::size_t l = 0; l < N; ++l) bad[l] += live[l];  // bad: nonzero
@@ -708,6 +802,8 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   // and of i + di by rotating u's (sin_u, cos_u are its sine and cosine: Lyddane's identity)
   // and the epoch inclination's, unless a lane's du or di exceeds lm::small_angle.
   double s_u[N], c_u[N], du[N], di[N], node_k[N], radius_k[N], rdot_k[N], rfdot_k[N];
+  // Near-Earth: node_k of the node before its reduction (the same angle within 2 ulp of it).
+  const double* node_base = Deep ? node : node_x;
   for (std::size_t l = 0; l < N; ++l) {
     const double e_cos_E = axn[l] * c_epw[l] + ayn[l] * s_epw[l];
     const double e_sin_E = axn[l] * s_epw[l] - ayn[l] * c_epw[l];
@@ -730,30 +826,32 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     radius_k[l] = radius * (1.0 - 1.5 * k2_over_p_sq * beta_L * inc_3c2m1[l]) +
                   0.5 * k2_over_p * inc_1mc2[l] * cos_2u;
     du[l] = -0.25 * k2_over_p_sq * inc_7c2m1[l] * sin_2u;
-    node_k[l] = node[l] + 1.5 * k2_over_p_sq * inc_cos[l] * sin_2u;
+    node_k[l] = node_base[l] + 1.5 * k2_over_p_sq * inc_cos[l] * sin_2u;
     di[l] = 1.5 * k2_over_p_sq * inc_cos[l] * inc_sin[l] * cos_2u;
     rdot_k[l] = rdot - n[l] * k2_over_p * inc_1mc2[l] * sin_2u * inv_ke[l];
     rfdot_k[l] = rfdot + n[l] * k2_over_p * (inc_1mc2[l] * cos_2u + 1.5 * inc_3c2m1[l]) * inv_ke[l];
     s_u[l] = sin_u, c_u[l] = cos_u;
-    bad[l] = ((bad[l] != 0.0) | (p_L < 0.0) | (radius_k[l] < 1.0)) ? 1.0 : 0.0;
+    // p_L >= 0.1 bounds du and di by lm::small_angle (below); smaller p_L (a perigee deep
+    // below the ground, so decayed) takes the scalar path.
+    bad[l] = ((bad[l] != 0.0) | !(p_L >= 0.1) | (radius_k[l] < 1.0)) ? 1.0 : 0.0;
   }
 
   // --- Unit vectors and the state in SI.
+  // |du| <= 1.5 k2 / p_L^2 and |di| <= 0.75 k2 / p_L^2, with k2 = J2 / 2 < 5.5e-4 and p_L >=
+  // 0.1 (else the lane is bad): at most 0.083 rad, within lm::small_angle: no test.
   double s_uk[N], c_uk[N], s_ik[N], c_ik[N];
-  if (lm::any_beyond(du, lm::small_angle) || lm::any_beyond(di, lm::small_angle)) {
-    for (std::size_t l = 0; l < N; ++l) {
-      lm::sincos(lm::atan2(s_u[l], c_u[l]) + du[l], s_uk[l], c_uk[l]);
-      lm::sincos(incl[l] + di[l], s_ik[l], c_ik[l]);
-    }
+  for (std::size_t l = 0; l < N; ++l) {
+    lm::rotate(s_u[l], c_u[l], du[l], s_uk[l], c_uk[l]);
+    lm::rotate(inc_sin[l], inc_cos[l], di[l], s_ik[l], c_ik[l]);
+  }
+  double s_nodes[N], c_nodes[N];
+  if constexpr (Deep) {
+    for (std::size_t l = 0; l < N; ++l) lm::sincos(node_k[l], s_nodes[l], c_nodes[l]);
   } else {
-    for (std::size_t l = 0; l < N; ++l) {
-      lm::rotate(s_u[l], c_u[l], du[l], s_uk[l], c_uk[l]);
-      lm::rotate(inc_sin[l], inc_cos[l], di[l], s_ik[l], c_ik[l]);
-    }
+    f::carried_sincos<false>(carry, f::carried_node, rotate, node_k, s_nodes, c_nodes, moved_far);
   }
   for (std::size_t l = 0; l < N; ++l) {
-    double s_node, c_node;
-    lm::sincos(node_k[l], s_node, c_node);
+    const double s_node = s_nodes[l], c_node = c_nodes[l];
     const double m_x = -s_node * c_ik[l];
     const double m_y = c_node * c_ik[l];
     const double Ux = m_x * s_uk[l] + c_node * c_uk[l], Uy = m_y * s_uk[l] + s_node * c_uk[l];
@@ -767,6 +865,7 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     v[2][l] = speed[l] * (rdot_k[l] * Uz + rfdot_k[l] * Vz);
     const double sum = r[0][l] + r[1][l] + r[2][l] + v[0][l] + v[1][l] + v[2][l];
     failed[l] = ((bad[l] != 0.0) | (sum - sum != 0.0)) ? 1.0 : 0.0;
+    if constexpr (!Deep) failed[l] = moved_far[l] != 0.0 ? 2.0 : failed[l];
   }
   return !lm::any_beyond(failed, 0.0);
 }
@@ -960,9 +1059,18 @@ __attribute__((noinline)) void sgp4_grid_deep_block(const sgp4_batch_sets& sets,
   }
 }
 
-/// sgp4_propagate_grid_fast with L lanes: for each block of L sets, every time (the block's
-/// constants stay in the cache); the lanes the fast kernel declines through the scalar path,
-/// the blocks with a deep-space set through sgp4_grid_deep_block.
+/// Whether a lane of a near-Earth fast_block with a carry asks for the time to be redone.
+template <std::size_t N>
+DIPOLE_ALWAYS_INLINE inline bool grid_redo_asked(const double (&failed)[N]) noexcept {
+  bool any = false;
+  for (std::size_t l = 0; l < N; ++l) any = any || failed[l] == 2.0;
+  return any;
+}
+
+/// sgp4_propagate_grid_fast with L lanes: for each block of L sets, every time in order (the
+/// block's constants stay in the cache; four of each time's sines rotated from the previous
+/// time's, detail::sgp4_fast::angle_carry); the lanes the fast kernel declines through the
+/// scalar path, the blocks with a deep-space set through sgp4_grid_deep_block.
 template <int L, sgp4_deep_block_fn<L> deep_block = sgp4_deep_block<L>>
 void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t times,
                                     const double* seconds_s,
@@ -977,6 +1085,10 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
       continue;
     }
     const bool any_fast = sets.any_fast(i, rest);
+    // The block's angles from one time to the next: sines by rotation, full ones every
+    // angle_carry::reseed times (and where an angle moved too far).
+    detail::sgp4_fast::angle_carry<N> carry{};
+    int rotated = 0;  // times since the last full sines
     for (std::size_t j = 0; j < times; ++j) {
       const std::size_t o = j * n + i;
       if (!any_fast) {  // refused at their epochs: the scalar path's errors
@@ -991,8 +1103,16 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
         for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
       }
       double r[3][N], v[3][N], failed[N];
-      if (sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed) &&
-          rest == N) {
+      carry.rotate = rotated != 0 && rotated < carry.reseed;
+      bool ok = sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed,
+                                                 nullptr, &carry);
+      if (!ok && carry.rotate && grid_redo_asked(failed)) {  // a lane's angle moved too far
+        carry.rotate = false;
+        ok = sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed,
+                                              nullptr, &carry);
+      }
+      rotated = carry.rotate ? rotated + 1 : 1;
+      if (ok && rest == N) {
         for (std::size_t l = 0; l < N; ++l) {
           out.x_m[o + l] = r[0][l], out.y_m[o + l] = r[1][l], out.z_m[o + l] = r[2][l];
           out.vx_m_s[o + l] = v[0][l], out.vy_m_s[o + l] = v[1][l], out.vz_m_s[o + l] = v[2][l];

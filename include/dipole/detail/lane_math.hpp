@@ -94,11 +94,11 @@ DIPOLE_ALWAYS_INLINE inline double sqrt_positive(double x) noexcept {
 }
 
 /// The largest |d| sincos_small takes.
-inline constexpr double small_angle = 0.0625;
+inline constexpr double small_angle = 0.125;
 
 /// sin d and cos d for |d| <= small_angle: the Taylor series to d^9 and d^10 (truncation below
-/// d^11/11! = 1.5e-21 and d^12/12! = 3.6e-24), Horner's evaluation in d^2: within 1 ulp of
-/// the result plus 1e-20 absolute.
+/// d^11/11! = 2.9e-18, relative to sin d below d^10/11! = 2.4e-17, 0.11 ulp, and d^12/12! =
+/// 3.1e-20), Horner's evaluation in d^2: within 1.2 ulp of the result.
 DIPOLE_ALWAYS_INLINE inline void sincos_small(double d, double& s, double& c) noexcept {
   const double z = d * d;
   s = d + d * z * (-1.0 / 6.0 + z * (1.0 / 120.0 + z * (-1.0 / 5040.0 + z * (1.0 / 362880.0))));

@@ -5,9 +5,12 @@
 // small inclination), across L lanes in lock-step. The theory and its equations are those of
 // dipole/detail/sgp4_deep_space.hpp ([HR80] section 10 DPSEC and DPPER, [V06]); this file does
 // the same operations, in the same order, as apply_deep_space_secular and
-// add_lunar_solar_periodics, with three differences:
+// add_lunar_solar_periodics, with these differences:
 //  - sin, cos and atan2 are detail::lane_math's (stated ulp bounds), the reductions to one turn
-//    fmod_turn below (within 1 ulp of std::fmod(x, 2 pi));
+//    fmod_turn below (within 1 ulp of std::fmod(x, 2 pi)); each body's sin f and the perturbed
+//    inclination's sin i are rotations (lane_math::rotate) of sin M and of the epoch's sin i0;
+//  - the integrator's states after each step count are kept per block (fill_steps), so that
+//    the grid's times share them (the same operations: the same values);
 //  - in the resonance rates, the sines and cosines of the ten (12-h) or three (24-h) resonant
 //    arguments come from sin/cos of lambda and omega by the angle-addition formulas, the
 //    tesseral phases' cos/sin being constants (each a few ulp from the direct evaluation);
@@ -20,6 +23,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "dipole/detail/lane_math.hpp"
 #include "dipole/detail/sgp4_deep_space.hpp"
@@ -98,10 +102,26 @@ struct deep_space_lanes {
   double D2201[N], D2211[N], D3210[N], D3222[N], D4410[N], D4422[N], D5220[N], D5232[N], D5421[N],
       D5433[N];
   double lambda0[N], lambda_rate_offset[N], theta0[N], w0[N], wdot[N], n0[N];
-  // Lunar-solar periodics: the amplitudes of each body, the bodies' mean anomalies at epoch.
-  body_periodic_amplitudes sun_amp[N], moon_amp[N];
-  double sun_M0[N], moon_M0[N];
-  double deep[N], afspc[N], j3_over_j2[N], far[N];
+  // Lunar-solar periodics: each body's (0 the Sun, 1 the Moon) amplitudes
+  // (body_periodic_amplitudes, one row per field) and mean anomaly at epoch.
+  enum amplitude : std::size_t {
+    e_f2,
+    e_f3,
+    i_f2,
+    i_f3,
+    m_f2,
+    m_f3,
+    m_sin_f,
+    perigee_f2,
+    perigee_f3,
+    perigee_sin_f,
+    node_f2,
+    node_f3,
+    amp_count
+  };
+  double amp[2][amp_count][N];
+  double M0_body[2][N];
+  double deep[N], afspc[N], j3_over_j2[N], far[N], incl0[N];
   bool any_deep = false, any24 = false, any12 = false;
   /// 1 in a lane whose state the fast kernel does not promise (a threshold of the scalar path
   /// within the two paths' difference: check_kepler_step, periodics): the caller writes the
@@ -109,6 +129,17 @@ struct deep_space_lanes {
   double redo[N];
   // Set by keep_unreduced(): the angles before their reduction to one turn.
   double M_unreduced[N], argp_unreduced[N], node_unreduced[N];
+  // The integrator's state after k steps (k = 0 .. max_resonance_steps) forwards (d = 0, step
+  // +720 min) and backwards (d = 1, -720 min), and the rates there: a lane's sequence of steps
+  // depends on its set and the sign of t alone, so the grid's times share it. Filled on demand
+  // (steps_filled[d] entries valid), by the operations the scalar path's loop performs.
+  struct integrator_states {
+    double lambda[max_resonance_steps + 1][N], n[max_resonance_steps + 1][N];
+    double ndot[max_resonance_steps + 1][N], lambda_dot[max_resonance_steps + 1][N];
+    double nddot[max_resonance_steps + 1][N];
+  };
+  integrator_states steps[2];
+  int steps_filled[2] = {0, 0};
 
   /// A near-Earth lane: every constant zero, so that each deep-space term adds exactly 0.
   void clear_lane(std::size_t l) noexcept {
@@ -117,14 +148,18 @@ struct deep_space_lanes {
     D2201[l] = D2211[l] = D3210[l] = D3222[l] = D4410[l] = D4422[l] = 0.0;
     D5220[l] = D5232[l] = D5421[l] = D5433[l] = 0.0;
     lambda0[l] = lambda_rate_offset[l] = theta0[l] = w0[l] = wdot[l] = n0[l] = 0.0;
-    sun_amp[l] = moon_amp[l] = body_periodic_amplitudes{};
-    sun_M0[l] = moon_M0[l] = deep[l] = afspc[l] = j3_over_j2[l] = redo[l] = far[l] = 0.0;
+    for (std::size_t b = 0; b < 2; ++b) {
+      for (std::size_t f = 0; f < amp_count; ++f) amp[b][f][l] = 0.0;
+      M0_body[b][l] = 0.0;
+    }
+    deep[l] = afspc[l] = j3_over_j2[l] = redo[l] = far[l] = incl0[l] = 0.0;
   }
 
   void set_lane(std::size_t l, const deep_space_secular& k,
                 const lunar_solar_periodic_coefficients& p, double sidereal_angle_epoch,
                 double arg_perigee_epoch, double arg_perigee_rate, double mean_motion_epoch,
-                bool afspc_mode, double j3_j2, double ecc_epoch, double ke) noexcept {
+                bool afspc_mode, double j3_j2, double ecc_epoch, double incl_epoch,
+                double ke) noexcept {
     e_rate[l] = k.e_rate, i_rate[l] = k.i_rate, M_rate[l] = k.mean_anomaly_rate;
     node_rate[l] = k.node_rate, w_rate[l] = k.arg_perigee_rate;
     const bool is24 = k.kind == resonance::synchronous_24h,
@@ -138,9 +173,16 @@ struct deep_space_lanes {
     lambda0[l] = k.resonant_angle_epoch, lambda_rate_offset[l] = k.resonant_angle_rate_offset;
     theta0[l] = sidereal_angle_epoch, w0[l] = arg_perigee_epoch, wdot[l] = arg_perigee_rate;
     n0[l] = mean_motion_epoch;
-    sun_amp[l] = p.sun, moon_amp[l] = p.moon;
-    sun_M0[l] = p.sun_mean_anomaly_epoch, moon_M0[l] = p.moon_mean_anomaly_epoch;
+    for (std::size_t b = 0; b < 2; ++b) {
+      const body_periodic_amplitudes& a = b == 0 ? p.sun : p.moon;
+      const double values[amp_count] = {a.e_f2,       a.e_f3,          a.i_f2,    a.i_f3,
+                                        a.m_f2,       a.m_f3,          a.m_sin_f, a.perigee_f2,
+                                        a.perigee_f3, a.perigee_sin_f, a.node_f2, a.node_f3};
+      for (std::size_t f = 0; f < amp_count; ++f) amp[b][f][l] = values[f];
+    }
+    M0_body[0][l] = p.sun_mean_anomaly_epoch, M0_body[1][l] = p.moon_mean_anomaly_epoch;
     deep[l] = 1.0, afspc[l] = afspc_mode ? 1.0 : 0.0, j3_over_j2[l] = j3_j2, redo[l] = 0.0;
+    incl0[l] = incl_epoch;
     // lever^6 = a^6 ((1 + e) / (1 - e))^3 with a^3 = (ke / n0'')^2: no root needed.
     const double a_cubed = (ke / mean_motion_epoch) * (ke / mean_motion_epoch);
     const double ratio = (1.0 + ecc_epoch) / (1.0 - ecc_epoch);
@@ -167,31 +209,45 @@ struct deep_space_lanes {
       bad[l] = far[l] != 0.0 ? 1.0 : bad[l];
     }
     if (!(any24 | any12)) return;
-    // The Euler-Maclaurin (second-order Taylor) steps of lambda and n, 720 min each, from the
-    // epoch, every lane until its |t - reached| < 720 (a lane done keeps its state): each pass
-    // evaluates the rates at every lane's current state, so that after the last pass they are
-    // those the scalar path finishes with.
-    constexpr double step_min = 720.0, half_step_sq = 259200.0;
-    double lambda[N], n[N], reached[N], step[N], ndot[N], lambda_dot[N], nddot[N];
+    // The integrator steps a lane until its |t - reached| < 720: each lane's step count first
+    // (the scalar path's loop test alone), then its state after that many steps and the rates
+    // there from the table of integrator states (fill_steps), which the grid's times share:
+    // the values the scalar path's loop finishes with, to the bit of the kernel's arithmetic.
+    constexpr double step_min = 720.0;
+    double reached[N], step[N], count[N];
+    int need[2] = {0, 0};  // the most steps a lane takes forwards, backwards
     for (std::size_t l = 0; l < N; ++l) {
-      lambda[l] = lambda0[l], n[l] = n0[l], reached[l] = 0.0;
+      reached[l] = 0.0, count[l] = 0.0;
       step[l] = t[l] > 0.0 ? step_min : -step_min;
     }
     for (int pass = 0;; ++pass) {
-      rates(lambda, n, reached, ndot, lambda_dot, nddot);
-      double any = 0.0;
+      std::int64_t any = 0;  // an integer OR: a reduction the vectoriser takes
       for (std::size_t l = 0; l < N; ++l) {
         const bool on = (res24[l] + res12[l] != 0.0) & (std::fabs(t[l] - reached[l]) >= step_min);
-        lambda[l] = on ? lambda[l] + (lambda_dot[l] * step[l] + ndot[l] * half_step_sq) : lambda[l];
-        n[l] = on ? n[l] + (ndot[l] * step[l] + nddot[l] * half_step_sq) : n[l];
         reached[l] = on ? reached[l] + step[l] : reached[l];
-        any += on ? 1.0 : 0.0;
+        count[l] = on ? count[l] + 1.0 : count[l];
+        any |= on ? std::int64_t(1) : 0;
       }
-      if (any == 0.0) break;
+      if (any == 0) break;
       if (pass == max_resonance_steps) {  // a lane needs more steps than the bound covers
         for (std::size_t l = 0; l < N; ++l) bad[l] = 1.0;
         return;
       }
+    }
+    std::size_t k_of[N], d_of[N];
+    for (std::size_t l = 0; l < N; ++l) {
+      k_of[l] = static_cast<std::size_t>(count[l]);
+      d_of[l] = t[l] > 0.0 ? 0 : 1;
+      const int k = static_cast<int>(k_of[l]);
+      need[d_of[l]] = k > need[d_of[l]] ? k : need[d_of[l]];
+    }
+    for (std::size_t d = 0; d < 2; ++d) fill_steps(d, need[d]);
+    double lambda[N], n[N], ndot[N], lambda_dot[N], nddot[N];
+    for (std::size_t l = 0; l < N; ++l) {
+      const integrator_states& s = steps[d_of[l]];
+      const std::size_t k = k_of[l];
+      lambda[l] = s.lambda[k][l], n[l] = s.n[k][l], ndot[l] = s.ndot[k][l];
+      lambda_dot[l] = s.lambda_dot[k][l], nddot[l] = s.nddot[k][l];
     }
     for (std::size_t l = 0; l < N; ++l) {
       const double rest = t[l] - reached[l];
@@ -217,6 +273,32 @@ struct deep_space_lanes {
       axis_er[l] = resonant ? y : axis_er[l];
       bad[l] = (resonant & !in_band) ? 1.0 : bad[l];
     }
+  }
+
+  /// The integrator's states of direction d (0: t > 0) through step count k (each lane's
+  /// state after j steps and the rates there, j <= k), those not yet in steps[d]: the
+  /// Euler-Maclaurin (second-order Taylor) steps of lambda and n, 720 min each, from the
+  /// epoch, the rates evaluated at each state, as the scalar path's loop.
+  DIPOLE_ALWAYS_INLINE void fill_steps(std::size_t d, int k) noexcept {
+    constexpr double half_step_sq = 259200.0;
+    const double step = d == 0 ? 720.0 : -720.0;
+    integrator_states& s = steps[d];
+    for (int j = steps_filled[d]; j <= k; ++j) {
+      const auto J = static_cast<std::size_t>(j);
+      double reached[N];
+      for (std::size_t l = 0; l < N; ++l) {
+        if (j == 0) {
+          s.lambda[0][l] = lambda0[l], s.n[0][l] = n0[l], reached[l] = 0.0;
+          continue;
+        }
+        s.lambda[J][l] =
+            s.lambda[J - 1][l] + (s.lambda_dot[J - 1][l] * step + s.ndot[J - 1][l] * half_step_sq);
+        s.n[J][l] = s.n[J - 1][l] + (s.ndot[J - 1][l] * step + s.nddot[J - 1][l] * half_step_sq);
+        reached[l] = static_cast<double>(j) * step;  // the loop's sum of steps, exact
+      }
+      rates(s.lambda[J], s.n[J], reached, s.ndot[J], s.lambda_dot[J], s.nddot[J]);
+    }
+    steps_filled[d] = k + 1 > steps_filled[d] ? k + 1 : steps_filled[d];
   }
 
   /// The resonance's ndot, lambda-dot and nddot at each lane's (lambda, n) and time reached
@@ -305,6 +387,29 @@ struct deep_space_lanes {
       redo[l] = ((unsure[l] != 0.0) & (deep[l] != 0.0)) ? 1.0 : redo[l];
   }
 
+  /// Body b's (0 the Sun, 1 the Moon) periodics of lane l at t [min] (periodics_of): its true
+  /// anomaly to first order in its eccentricity, f = M + 2 e sin M, F2 = sin^2 f / 2 - 1/4,
+  /// F3 = -sin f cos f / 2, and the e, i, M, perigee and node terms into out[0 .. 5).
+  DIPOLE_ALWAYS_INLINE void body_terms(std::size_t b, std::size_t l, double t,
+                                       double (&out)[5]) const noexcept {
+    namespace lm = lane_math;
+    const perturber& body = b == 0 ? sun : moon;
+    const double(&a)[amp_count][N] = amp[b];
+    const double Mb = M0_body[b][l] + body.mean_motion_rad_min * t;
+    double sM, cM, sf, cf;
+    lm::sincos(Mb, sM, cM);
+    // sin f, cos f by rotating M's by 2 e sin M, |2 e sin M| <= 0.1098 (the Moon's e): the
+    // small-angle series' truncation there is below 0.1098^11 / 11! = 7.1e-19 (sin) and
+    // 0.1098^12 / 12! = 6.5e-21 (cos), so within a few ulp of 1 as the full sine.
+    lm::rotate(sM, cM, 2.0 * body.eccentricity * sM, sf, cf);
+    const double F2 = 0.5 * sf * sf - 0.25, F3 = -0.5 * sf * cf;
+    out[0] = a[e_f2][l] * F2 + a[e_f3][l] * F3;
+    out[1] = a[i_f2][l] * F2 + a[i_f3][l] * F3;
+    out[2] = a[m_f2][l] * F2 + a[m_f3][l] * F3 + a[m_sin_f][l] * sf;
+    out[3] = a[perigee_f2][l] * F2 + a[perigee_f3][l] * F3 + a[perigee_sin_f][l] * sf;
+    out[4] = a[node_f2][l] * F2 + a[node_f3][l] * F3;
+  }
+
   /// [HR80] DPPER at t [min] (add_lunar_solar_periodics), then the flip of a negative
   /// inclination and the inclination functions at the perturbed inclination, in the deep-space
   /// lanes only (the others keep their elements and their epoch functions). M, argp, node: as
@@ -319,30 +424,19 @@ struct deep_space_lanes {
     namespace lm = lane_math;
     constexpr double turn = 6.283185307179586, half_turn = 3.141592653589793;
     if (!any_deep) return;
-    double di[N], dnode[N], dw[N], dm[N], s_i[N], c_i[N], lyd[N];
-    double any_lyddane = 0.0;
+    double de[N], di[N], dnode[N], dw[N], dm[N], s_i[N], c_i[N], lyd[N], delta_incl[N];
+    for (std::size_t l = 0; l < N; ++l) {  // each body's terms, the Sun's then the Moon's
+      double sun_terms[5], moon_terms[5];
+      body_terms(0, l, t[l], sun_terms);
+      body_terms(1, l, t[l], moon_terms);
+      de[l] = sun_terms[0] + moon_terms[0], di[l] = sun_terms[1] + moon_terms[1];
+      dm[l] = sun_terms[2] + moon_terms[2], dw[l] = sun_terms[3] + moon_terms[3];
+      dnode[l] = sun_terms[4] + moon_terms[4];
+    }
     for (std::size_t l = 0; l < N; ++l) {
-      // Each body's true anomaly to first order in its eccentricity, f = M + 2 e sin M, and
-      // F2 = sin^2 f / 2 - 1/4, F3 = -sin f cos f / 2 (periodics_of).
-      double sums[5] = {0, 0, 0, 0, 0};
-      for (int b = 0; b < 2; ++b) {
-        const perturber& body = b == 0 ? sun : moon;
-        const body_periodic_amplitudes& a = b == 0 ? sun_amp[l] : moon_amp[l];
-        const double Mb = (b == 0 ? sun_M0[l] : moon_M0[l]) + body.mean_motion_rad_min * t[l];
-        double sM, cM, sf, cf;
-        lm::sincos(Mb, sM, cM);
-        lm::sincos(Mb + 2.0 * body.eccentricity * sM, sf, cf);
-        const double F2 = 0.5 * sf * sf - 0.25, F3 = -0.5 * sf * cf;
-        sums[0] = sums[0] + (a.e_f2 * F2 + a.e_f3 * F3);
-        sums[1] = sums[1] + (a.i_f2 * F2 + a.i_f3 * F3);
-        sums[2] = sums[2] + (a.m_f2 * F2 + a.m_f3 * F3 + a.m_sin_f * sf);
-        sums[3] = sums[3] + (a.perigee_f2 * F2 + a.perigee_f3 * F3 + a.perigee_sin_f * sf);
-        sums[4] = sums[4] + (a.node_f2 * F2 + a.node_f3 * F3);
-      }
       const bool on = deep[l] != 0.0;
-      di[l] = sums[1], dm[l] = sums[2], dw[l] = sums[3], dnode[l] = sums[4];
-      incl[l] = on ? incl[l] + sums[1] : incl[l];
-      e[l] = on ? e[l] + sums[0] : e[l];
+      incl[l] = on ? incl[l] + di[l] : incl[l];
+      e[l] = on ? e[l] + de[l] : e[l];
       // The reductions of propagate_minutes: node, omega, the mean longitude, then M from it.
       const double node_r = fmod_turn(node_unreduced[l]);
       const double argp_r = fmod_turn(argp_unreduced[l]);
@@ -350,13 +444,24 @@ struct deep_space_lanes {
       node[l] = on ? node_r : node[l];
       argp[l] = on ? argp_r : argp[l];
       M[l] = on ? fmod_turn(longitude_r - argp_r - node_r) : M[l];
-      lm::sincos(incl[l], s_i[l], c_i[l]);
+      delta_incl[l] = on ? incl[l] - incl0[l] : 0.0;  // (a near-Earth lane's is not used)
       lyd[l] = (on & (incl[l] < 0.2)) ? 1.0 : 0.0;
       // Lyddane's form and the direct one differ at second order: a lane whose inclination is
       // within 1e-12 rad of the switch (the two paths' inclinations differ by < 1e-15 rad)
       // takes the scalar path.
       redo[l] = (on & (std::fabs(incl[l] - 0.2) < 1.0e-12)) ? 1.0 : redo[l];
-      any_lyddane += lyd[l];
+    }
+    // sin i and cos i by rotating the epoch's (inc_sin, inc_cos on entry: libm's sin i0, cos
+    // i0) by i - i0 (the lunar-solar secular and periodic terms, far below 1/16 rad within the
+    // kernel's 10.5 resonant days and for years otherwise), unless a lane's exceeds it.
+    if (lm::any_beyond(delta_incl, lm::small_angle)) {
+      for (std::size_t l = 0; l < N; ++l) lm::sincos(incl[l], s_i[l], c_i[l]);
+    } else {
+      for (std::size_t l = 0; l < N; ++l)
+        lm::rotate(inc_sin[l], inc_cos[l], delta_incl[l], s_i[l], c_i[l]);
+    }
+    for (std::size_t l = 0; l < N; ++l) {
+      const bool on = deep[l] != 0.0;
       // The direct form: the node and perigee periodics divided by sin i.
       const double delta_node = dnode[l] / s_i[l];
       const bool direct = on & !(incl[l] < 0.2);
@@ -364,7 +469,7 @@ struct deep_space_lanes {
       node[l] = direct ? node[l] + delta_node : node[l];
       M[l] = direct ? M[l] + dm[l] : M[l];
     }
-    if (any_lyddane != 0.0) {
+    if (lm::any_beyond(lyd, 0.0)) {
       // Lyddane's form for small inclinations: (sin i sin Omega, sin i cos Omega) and the
       // longitude M + omega + Omega cos i perturbed instead.
       for (std::size_t l = 0; l < N; ++l) {
