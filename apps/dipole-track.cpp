@@ -20,6 +20,7 @@
 #include "dipole/io/flag_parser.hpp"
 #include "dipole/io/model_sets.hpp"
 #include "dipole/io/npy_writer.hpp"
+#include "dipole/io/orbit_source.hpp"
 #include "dipole/io/output_target.hpp"
 #include "dipole/io/row_stream.hpp"
 #include "dipole/io/sensor_columns.hpp"
@@ -256,18 +257,7 @@ bool state_at(const run_context& c, std::int64_t k, dipole::Vector3<double>& r,
   const int s = segment_of(c.eph, t);
   if (s < 0) return false;
   const auto& seg = c.eph.segments[std::size_t(s)];
-  const dipole::trajectory_view<double> view{seg.t_s.data(), seg.r_m.data(), seg.v_m_s.data(),
-                                             seg.t_s.size()};
-  dipole::interpolated_state<double> st;
-  if (seg.interpolation == dipole::io::interpolation_kind::hermite) {
-    st = dipole::interpolate_hermite(view, t);
-  } else {
-    st = dipole::interpolate_lagrange(view, t, seg.degree);
-    // Velocities interpolated as their own series (the OEM convention), not differentiated.
-    const dipole::trajectory_view<double> vel{seg.t_s.data(), seg.v_m_s.data(), nullptr,
-                                              seg.t_s.size()};
-    st.velocity = dipole::interpolate_lagrange(vel, t, seg.degree).position;
-  }
+  const dipole::interpolated_state<double> st = dipole::io::segment_state_at(seg, t);
   if (!st.ok()) return false;
   r = st.position;
   v = st.velocity;

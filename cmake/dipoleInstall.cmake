@@ -1,4 +1,5 @@
-# Install and export rules for the header-only targets dipole::dipole and dipole::io (docs/style.md, point 2).
+# Install and export rules for dipole::dipole (header-only) and dipole::io (a static library)
+# (docs/style.md, point 2).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -24,7 +25,7 @@ configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/dipoleConfig.cmake.in
   "${PROJECT_BINARY_DIR}/dipoleConfig.cmake"
   INSTALL_DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/dipoleConfigVersion.cmake"
-  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+  COMPATIBILITY SameMajorVersion)  # not ARCH_INDEPENDENT: dipole::io is compiled
 install(FILES "${PROJECT_BINARY_DIR}/dipoleConfig.cmake"
   "${PROJECT_BINARY_DIR}/dipoleConfigVersion.cmake"
   DESTINATION "${DIPOLE_CMAKE_INSTALL_DIR}")

@@ -37,14 +37,18 @@ elseif(DIPOLE_MKOCTFILE)
       list(APPEND _flags -isystem "${_dir}")
     endif()
   endforeach()
+  # The definitions dipole::io's library was compiled with (WMMHR2025 built in or not), so that
+  # the MEX files' view of its headers is the library's.
+  if(DIPOLE_WMMHR)
+    list(APPEND _flags -DDIPOLE_HAS_WMMHR2025=1 "-I${PROJECT_BINARY_DIR}/generated/include")
+  endif()
   list(JOIN _flags " " _flags_text)
   set(_outputs "")
   foreach(_f ${DIPOLE_MEX_FUNCTIONS})
     set(_out "${DIPOLE_MEX_DIR}/${_f}.mex")
-    set(_libs "")
-    if(_f STREQUAL "dipole_track")  # the GP reader's OMM XML
-      set(_libs "-L$<TARGET_FILE_DIR:${_pugixml_target}>" -lpugixml)
-    endif()
+    # The io layer's static library (position-independent), then pugixml for the GP reader's
+    # OMM XML, which the library's objects need where a MEX file reaches them.
+    set(_libs "$<TARGET_FILE:dipole_io>" "-L$<TARGET_FILE_DIR:${_pugixml_target}>" -lpugixml)
     add_custom_command(
       OUTPUT "${_out}"
       COMMAND "${CMAKE_COMMAND}" -E env "CXX=${CMAKE_CXX_COMPILER}"
@@ -54,6 +58,7 @@ elseif(DIPOLE_MKOCTFILE)
               "-I${CMAKE_CURRENT_SOURCE_DIR}"
               "${CMAKE_CURRENT_SOURCE_DIR}/${_f}.cpp" ${_libs} -o "${_out}"
       DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${_f}.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/dipole_mex.hpp"
+              dipole_io
       DEPFILE "${_out}.d"
       COMMENT "mkoctfile --mex ${_f}.cpp"
       VERBATIM)

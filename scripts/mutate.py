@@ -51,7 +51,7 @@ class Mutant:
 
 
 # Where the files with logic live, and which of their files count (--uncovered).
-COVERED_TREES = ["include", "io/include/dipole/io", "apps", "python/src"]
+COVERED_TREES = ["include", "io/include/dipole/io", "io/src", "apps", "python/src"]
 COVERED_SUFFIXES = (".hpp", ".cpp", ".h", ".cc")
 
 

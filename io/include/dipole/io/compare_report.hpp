@@ -22,11 +22,7 @@ struct compared_dipole {
   dipole_igrf_comparison<double> errors;
 };
 
-inline std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
+std::string fixed(double v, int digits);
 
 /// The report: the orbit, the compared model, then one table row per dipole.
 template <class Model>

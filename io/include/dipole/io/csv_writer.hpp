@@ -17,18 +17,7 @@ namespace dipole::io {
 
 /// Writes all `n` bytes at `data` to `fd`, retrying short writes and EINTR. Returns 0, or the
 /// errno of the failed write.
-inline int write_all(int fd, const char* data, std::size_t n) noexcept {
-  std::size_t done = 0;
-  while (done < n) {
-    const ssize_t w = ::write(fd, data + done, n - done);
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      return errno;
-    }
-    done += std::size_t(w);
-  }
-  return 0;
-}
+int write_all(int fd, const char* data, std::size_t n) noexcept;
 
 class csv_writer {
  public:

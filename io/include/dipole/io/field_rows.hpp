@@ -20,16 +20,6 @@ inline constexpr named<orbit_row_frame> output_frame_names[] = {{"orbit", orbit_
 
 /// The header line. The orbit frame keeps the report's names (Hx_T ...); the others carry the
 /// frame in every name. Rates are d(column)/dt in T/s.
-inline std::string csv_header(orbit_row_frame frame, bool rate) {
-  const char* tag = frame == orbit_row_frame::eci    ? "_ECI"
-                    : frame == orbit_row_frame::ecef ? "_ECEF"
-                                                     : "";
-  std::string h = "t_s";
-  for (const char* c : {"x", "y", "z"}) h += std::string(",H") + c + tag + "_T";
-  for (const char* c : {"x", "y", "z"}) h += std::string(",H") + c + "0" + tag;
-  if (rate)
-    for (const char* c : {"x", "y", "z"}) h += std::string(",dH") + c + tag + "_dt_T_s";
-  return h + "\n";
-}
+std::string csv_header(orbit_row_frame frame, bool rate);
 
 }  // namespace dipole::io

@@ -44,12 +44,7 @@ inline constexpr bool wmmhr_built_in =
 enum class model_kind { igrf, dipole, wmm, wmmhr };
 
 /// The coefficient set a model synthesises (the dipole is IGRF-14's degree 1).
-inline const igrf_coefficient_set& set_of(model_kind model) noexcept {
-#if defined(DIPOLE_HAS_WMMHR2025)
-  if (model == model_kind::wmmhr) return wmmhr2025;
-#endif
-  return model == model_kind::wmm ? wmm2025 : igrf14;
-}
+const igrf_coefficient_set& set_of(model_kind model) noexcept;
 
 /// The model words Python's field() takes, with the model each names (no wmmhr yet: its
 /// degree needs the run-time model path, which python/src/module.cpp does not take).
@@ -69,16 +64,11 @@ inline constexpr named<model_kind> field_model_names[] = {{"igrf", model_kind::i
 inline bool uses_series(model_kind model) noexcept { return model != model_kind::dipole; }
 
 /// The models built in, for --help: "IGRF-14 (igrf), WMM2025 (wmm)".
-inline std::string built_in_models_text() {
-  std::string s;
-  for (const named_model_set& m : model_sets)
-    s += std::string(s.empty() ? "" : ", ") + m.set->display_name + " (" + m.word + ")";
-  return s;
-}
+std::string built_in_models_text();
 
 /// What --model's help adds for wmmhr where it is built in (else nothing): "; wmmhr: WMMHR2025
 /// (degree 133), in [2025, 2030]" and `note`.
-inline std::string wmmhr_help(const std::string& note = "");
+std::string wmmhr_help(const std::string& note = "");
 
 /// "[first, last]" of a set's decimal years.
 inline std::string years_text(const igrf_coefficient_set& set) {
@@ -92,67 +82,23 @@ inline std::string degrees_text(const igrf_coefficient_set& set) {
   return "[" + std::to_string(d.min_degree) + ", " + std::to_string(d.max_degree) + "]";
 }
 
-inline std::string wmmhr_help(const std::string& note) {
-#if defined(DIPOLE_HAS_WMMHR2025)
-  return std::string("; wmmhr: ") + wmmhr2025.display_name + " (degree " +
-         std::to_string(wmmhr2025.max_degree) + "), in " + years_text(wmmhr2025) + note;
-#else
-  (void)note;
-  return {};
-#endif
-}
-
 /// Every set's years, for a flag shared by the models: "igrf [1900, 2035], wmm [2025, 2030]".
-inline std::string years_by_model_text() {
-  std::string s;
-  for (const named_model_set& m : model_sets)
-    s += std::string(s.empty() ? "" : ", ") + m.word + " " + years_text(*m.set);
-  return s;
-}
+std::string years_by_model_text();
 
 /// Every set's degrees: "igrf [1, 13], wmm [1, 12]".
-inline std::string degrees_by_model_text() {
-  std::string s;
-  for (const named_model_set& m : model_sets)
-    s += std::string(s.empty() ? "" : ", ") + m.word + " " + degrees_text(*m.set);
-  return s;
-}
+std::string degrees_by_model_text();
 
 /// The widest span of years over the sets (what a shared flag accepts before the model is
 /// known; the model's own range is checked after parsing).
-inline igrf_year_range years_of_all_models() noexcept {
-  igrf_year_range r = allowed_years(*model_sets[0].set);
-  for (const named_model_set& m : model_sets) {
-    r.first_year = std::min(r.first_year, allowed_years(*m.set).first_year);
-    r.last_year = std::max(r.last_year, allowed_years(*m.set).last_year);
-  }
-  return r;
-}
+igrf_year_range years_of_all_models() noexcept;
 
 /// The highest degree over the sets.
-inline int max_degree_of_all_models() noexcept {
-  int n = 1;
-  for (const named_model_set& m : model_sets) n = std::max(n, allowed_degrees(*m.set).max_degree);
-  return n;
-}
+int max_degree_of_all_models() noexcept;
 
 /// The one-line reason a year or degree named `flag` (a flag, or a request's "{0}") is refused
 /// for `set`, or empty:
 /// "--epoch 2031: outside [2025, 2030], the decimal years of WMM2025".
-inline std::string model_year_error(const char* flag, double year,
-                                    const igrf_coefficient_set& set) {
-  const igrf_status st = check_igrf_request(static_cast<long double>(year), 1, set);
-  if (st.ok()) return {};
-  return std::string(flag) + " " + shortest(year) + ": " + to_string(st.problem) +
-         "; allowed: " + years_text(set) + " for " + set.display_name;
-}
-inline std::string model_degree_error(const char* flag, long long degree,
-                                      const igrf_coefficient_set& set) {
-  const igrf_degree_range d = allowed_degrees(set);
-  if (degree >= d.min_degree && degree <= d.max_degree) return {};
-  return std::string(flag) + " " + std::to_string(degree) + ": " +
-         to_string(igrf_problem::degree_out_of_range) + "; allowed: " + degrees_text(set) +
-         " for " + set.display_name;
-}
+std::string model_year_error(const char* flag, double year, const igrf_coefficient_set& set);
+std::string model_degree_error(const char* flag, long long degree, const igrf_coefficient_set& set);
 
 }  // namespace dipole::io

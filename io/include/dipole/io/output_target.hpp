@@ -54,12 +54,7 @@ class signal_block {
   sigset_t old_;
 };
 
-inline void install_temp_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = remove_temps_and_reraise;
-  sigemptyset(&sa.sa_mask);
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
-}
+void install_temp_handlers();
 }  // namespace detail
 
 class output_target {
@@ -195,12 +190,6 @@ class output_target {
 /// After a failed write of errno `err` to `out`: the output is abandoned (no partial file), a
 /// closed pipe (| head) ends the program quietly with 128 + SIGPIPE, anything else is one line
 /// "program: cannot write NAME: reason" and exit status 1.
-inline int abandon_after_write_error(const char* program, output_target& out, int err) {
-  out.abandon();
-  if (err == EPIPE) return 128 + SIGPIPE;
-  std::fprintf(stderr, "%s: cannot write %s: %s\n", program, out.display_name().c_str(),
-               std::strerror(err));
-  return 1;
-}
+int abandon_after_write_error(const char* program, output_target& out, int err);
 
 }  // namespace dipole::io

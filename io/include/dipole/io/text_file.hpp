@@ -18,42 +18,7 @@ inline constexpr std::size_t max_text_file_bytes = std::size_t(1) << 30;
 /// (a directory, an I/O error) or "PATH: larger than N bytes ..." (max_bytes) otherwise. stdio rather than
 /// a stream: libstdc++'s stream iterators throw on a failed read, and the readers promise
 /// one-line errors instead. Pipes and devices are read as files are (`--gp /dev/stdin`).
-inline bool read_text_file(const std::string& path, std::string& text, std::string& why,
-                           std::size_t max_bytes = max_text_file_bytes) {
-  if (path.find('\0') != std::string::npos) {  // c_str() would name another file
-    why = "a path with a NUL byte; allowed: a file path";
-    return false;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) {
-    why = path + ": cannot open";
-    return false;
-  }
-  text.clear();
-  bool too_large = false;
-  try {
-    char buffer[65536];
-    for (std::size_t n; !too_large && (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) {
-      too_large = n > max_bytes - text.size();
-      if (!too_large) text.append(buffer, n);
-    }
-  } catch (const std::bad_alloc&) {
-    too_large = true;
-  }
-  const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
-  if (too_large) {
-    text.clear();
-    text.shrink_to_fit();
-    why = path + ": larger than " + std::to_string(max_bytes) +
-          " bytes; allowed: a text file of at most that";
-    return false;
-  }
-  if (failed) {
-    why = path + ": read error";
-    return false;
-  }
-  return true;
-}
+bool read_text_file(const std::string& path, std::string& text, std::string& why,
+                    std::size_t max_bytes = max_text_file_bytes);
 
 }  // namespace dipole::io
