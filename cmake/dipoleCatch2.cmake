@@ -81,6 +81,18 @@ function(_dipole_reuse_test_pch)
   endforeach()
 endfunction()
 
+# The area programs are unity builds (docs/test-time.md, "Unity builds of the area programs"):
+# CMake compiles their sources DIPOLE_TEST_UNITY_BATCH_SIZE at a time as one translation unit
+# each, in the order they are added, so that the inline functions and template instances
+# (Eigen, Catch2, the library's) the sources share are compiled once per batch instead of once
+# per source. The sources' file-local names are therefore distinct within an area (a name
+# several files need is in tests/support/, taken with a using-declaration; test_tools' sources
+# each keep theirs in a namespace named after the file). CMake leaves out on its own a source
+# with compile definitions or options of its own; SKIP_UNITY_BUILD_INCLUSION keeps out another.
+option(DIPOLE_TEST_UNITY_BUILD "Build each area's test sources in batches (unity build)" ON)
+set(DIPOLE_TEST_UNITY_BATCH_SIZE 8 CACHE STRING
+  "Test sources per translation unit of an area program (0: the whole area in one)")
+
 # dipole_add_catch_test(name src... [AREA area] [NO_PCH]): Catch2 test sources, registered test
 # case by test case as the ctest entries "name:<test case>".
 #   Without AREA: an executable `name` of its own, built from src.
@@ -124,6 +136,10 @@ function(dipole_add_catch_test name)
       endif()
     endif()
     set_property(GLOBAL APPEND PROPERTY DIPOLE_CATCH_TEST_TARGETS ${_exe})
+    if(_arg_AREA AND DIPOLE_TEST_UNITY_BUILD)
+      set_target_properties(${_exe} PROPERTIES UNITY_BUILD ON
+        UNITY_BUILD_BATCH_SIZE ${DIPOLE_TEST_UNITY_BATCH_SIZE})
+    endif()
   else()
     target_sources(${_exe} PRIVATE ${_sources})
   endif()

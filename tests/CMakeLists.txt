@@ -11,12 +11,17 @@ target_compile_definitions(dipole_test_support INTERFACE
 # precompiled header (cmake/dipoleCatch2.cmake).
 find_package(Threads REQUIRED)
 target_link_libraries(dipole_test_support INTERFACE Threads::Threads)
+# The calibration's instances compiled once for the test programs, with their Eigen.
+dipole_add_precompiled(dipole_precompiled_tests DEFINITIONS EIGEN_RUNTIME_NO_MALLOC)
+target_link_libraries(dipole_test_support INTERFACE dipole_precompiled_tests)
 
 # The test programs are one per area (dipole_add_catch_test's AREA), each file's test cases
 # registered under its own name ("test_frames:<case>"): fewer links, and one precompiled
 # header for all (docs/test-time.md). A file that needs flags of its own has a program of its
 # own: the no-allocation tests (-UNDEBUG, and each defines the global operator new), and the
-# bit-for-bit AutoDiff and series tests (-ffp-contract=off, an area of their own).
+# bit-for-bit AutoDiff and series tests (-ffp-contract=off, an area of their own). Each area
+# program is a unity build (cmake/dipoleCatch2.cmake): its sources' file-local names are
+# distinct (docs/test-time.md, "Adding a test file").
 
 # The tilted dipole, its frames, rates and batch path (area test_core).
 foreach(_t test_reference test_unit_norm test_vector_check test_identities test_params
@@ -25,6 +30,10 @@ foreach(_t test_reference test_unit_norm test_vector_check test_identities test_
 endforeach()
 dipole_add_catch_test(test_scalar_types test_scalar_types.cpp test_scalar_types_b.cpp
   AREA test_core)
+# The second translation units of test_scalar_types and test_magnetometer (a missing `inline`
+# in a header fails the link only across two of them) stay out of the area's unity build.
+set_source_files_properties(test_scalar_types_b.cpp test_magnetometer_b.cpp PROPERTIES
+  SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Flight-software rules (docs/style.md, point 10): core headers built without exceptions, RTTI or
 # iostream, run as a test named `name` (its source includes compile_only/flight_rules_check.hpp).
@@ -130,8 +139,9 @@ dipole_add_catch_test(test_leap_second_reader test_leap_second_reader.cpp AREA t
 # The typed requests of the apps (dipole/io/csv_request.hpp, field_request.hpp) and their names.
 dipole_add_catch_test(test_requests test_requests.cpp AREA test_io)
 if(DIPOLE_NUMPY_PYTHON)
-  set_property(SOURCE test_npy_writer.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-    DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
+  # On the whole program (only test_npy_writer.cpp uses it), so that the source stays in the
+  # unity build (cmake/dipoleCatch2.cmake).
+  target_compile_definitions(test_io PRIVATE DIPOLE_NUMPY_PYTHON="${DIPOLE_NUMPY_PYTHON}")
   if(TARGET dipole-csv)
     add_test(NAME cli_npy_against_csv
       COMMAND "${DIPOLE_NUMPY_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/npy_against_csv.py"
@@ -473,9 +483,10 @@ if(_dipole_have_apps)
   dipole_add_catch_test(test_dipole_track_sensor test_dipole_track_sensor.cpp AREA test_tools)
   # dipole-calibrate end to end on dipole-track's readings, and its refusals.
   dipole_add_catch_test(test_dipole_calibrate test_dipole_calibrate.cpp AREA test_tools)
-  # Only the two sources that run it see its path (the area's other sources keep their flags).
-  set_source_files_properties(test_dipole_calibrate.cpp test_app_help.cpp PROPERTIES
-    COMPILE_DEFINITIONS "DIPOLE_CALIBRATE_EXE=\"$<TARGET_FILE:dipole-calibrate>\"")
+  # On the whole program, as the other apps' paths: a source with definitions of its own would
+  # stay out of the unity build (cmake/dipoleCatch2.cmake).
+  target_compile_definitions(test_tools PRIVATE
+    DIPOLE_CALIBRATE_EXE="$<TARGET_FILE:dipole-calibrate>")
   dipole_add_catch_test(test_dipole_track_sun test_dipole_track_sun.cpp AREA test_tools)
   # --gp: OMM KVN, CelesTrak CSV and TLEs, the selectors and refusals, against python-sgp4.
   dipole_add_catch_test(test_dipole_track_gp test_dipole_track_gp.cpp AREA test_tools)

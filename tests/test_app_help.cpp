@@ -30,6 +30,8 @@
     "DIPOLE_CSV_PATH, DIPOLE_FIELD_EXE, DIPOLE_BDOT_PATH, DIPOLE_TRACK_EXE, DIPOLE_README_PATH and DIPOLE_CLI_DOC_PATH must be set"
 #endif
 
+namespace test_app_help {
+
 using dipole::test::lines_of;
 using dipole::test::process_result;
 using dipole::test::run_process;
@@ -388,3 +390,5 @@ TEST_CASE("every relative link of the README and docs/ names a file that exists"
   }
   CHECK(links >= 50);
 }
+
+}  // namespace test_app_help

@@ -9,11 +9,11 @@
 #include "dipole/frames.hpp"
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
+#include "support/tolerance.hpp"
 
 namespace {
 
-template <class S>
-constexpr S eps = std::numeric_limits<S>::epsilon();
+using dipole::test::eps;
 
 // The largest entry of |a - b| (vectors or matrices, any expression).
 template <class A, class B>

@@ -10,10 +10,12 @@
 #include <string>
 
 #include "dipole/attitude_from_vectors.hpp"
+#include "support/attitude_error.hpp"
 #include "support/catch.hpp"
 #include "support/chi_square.hpp"
 #include "support/csv_table.hpp"
 #include "support/text_file.hpp"
+#include "support/tolerance.hpp"
 
 using dipole::Matrix3;
 using dipole::Vector3;
@@ -22,7 +24,7 @@ using Quat = Eigen::Quaternion<double>;
 
 namespace {
 
-constexpr double eps = std::numeric_limits<double>::epsilon();
+using dipole::test::eps;
 
 Quat random_quaternion(std::mt19937_64& rng) {
   std::normal_distribution<double> n;
@@ -39,13 +41,7 @@ double angle_between(const Quat& a, const Quat& b) {
   return 2.0 * std::atan2((a * b.conjugate()).vec().norm(), std::fabs((a * b.conjugate()).w()));
 }
 
-// The body error angles theta of C_true = (I - [theta x]) C_est: R(q_true q_est^-1) = I + [phi x]
-// with phi = 2 vec, so theta = -2 vec (to first order).
-Vector3<double> error_angles(const Quat& truth, const Quat& est) {
-  Quat d = truth * est.conjugate();
-  if (d.w() < 0) d.coeffs() = -d.coeffs();
-  return -2.0 * d.vec();
-}
+using dipole::test::error_angles;
 
 // b = C r with noise perpendicular to b, sigma per axis (Shuster's QUEST measurement model).
 Vector3<double> noisy_body(const Matrix3<double>& C, const Vector3<double>& r, double sigma,
@@ -108,7 +104,8 @@ TEST_CASE("TRIAD, q-method and QUEST are exact on noise-free vectors", "[attitud
     worst_q = std::max(worst_q, angle_between(q.value.q_BN, truth) * g.smallest);
     worst_quest = std::max(worst_quest, angle_between(s.value.q_BN, truth) * g.product * g.product);
     // TRIAD's anchor is reproduced: C r1 = b1 within a few ulps.
-    CHECK((t.value.dcm_BN * obs[0].r_N.normalized() - obs[0].b_B.normalized()).norm() < 16 * eps);
+    CHECK((t.value.dcm_BN * obs[0].r_N.normalized() - obs[0].b_B.normalized()).norm() <
+          16 * eps<double>);
     CHECK(t.value.loss < 1e-28);  // a residual of rounding only: (16 eps)^2
   }
   std::printf(
@@ -116,10 +113,10 @@ TEST_CASE("TRIAD, q-method and QUEST are exact on noise-free vectors", "[attitud
       worst_triad, worst_q, worst_quest);
   // Rounding of the triads: a normalised cross product of vectors sin >= 0.2 apart loses up to
   // 1 / sin = 5 times eps per product; 64 eps covers the two triads and the product.
-  CHECK(worst_triad < 64 * eps);
+  CHECK(worst_triad < 64 * eps<double>);
   // The error times its conditioning (gaps_of): a few eps.
-  CHECK(worst_q < 64 * eps);
-  CHECK(worst_quest < 64 * eps);
+  CHECK(worst_q < 64 * eps<double>);
+  CHECK(worst_quest < 64 * eps<double>);
 }
 
 TEST_CASE("q-method and QUEST against ahrs Davenport and QUEST", "[attitude_from_vectors]") {
@@ -163,8 +160,8 @@ TEST_CASE("q-method and QUEST against ahrs Davenport and QUEST", "[attitude_from
   // Both sides solve the same equations in double: each difference times its conditioning
   // (gaps_of; for ahrs's QUEST also over 1 + cond(S), its adj S = det(S) inv(S)) is a few eps.
   // (ahrs's QUEST runs Newton 11 steps at least: converged to eps.)
-  CHECK(worst_dav < 64 * eps);
-  CHECK(worst_quest < 64 * eps);
+  CHECK(worst_dav < 64 * eps<double>);
+  CHECK(worst_quest < 64 * eps<double>);
 }
 
 TEST_CASE("q-method and QUEST agree on noisy vector sets", "[attitude_from_vectors]") {
@@ -188,13 +185,14 @@ TEST_CASE("q-method and QUEST agree on noisy vector sets", "[attitude_from_vecto
     // lambda_max: Newton's root to eps over the polynomial's slope prod_j gap_j.
     worst_loss = std::max(worst_loss, std::fabs(q.value.loss - s.value.loss) * g.product);
     // The loss is Wahba's at the estimate (1 - lambda_max): the same number computed directly.
-    CHECK(std::fabs(q.value.loss - dipole::detail::wahba_loss(obs, n, q.value.dcm_BN)) < 16 * eps);
+    CHECK(std::fabs(q.value.loss - dipole::detail::wahba_loss(obs, n, q.value.dcm_BN)) <
+          16 * eps<double>);
   }
   std::printf("q-method vs QUEST, noisy: worst %.2e rad x gaps^2, loss %.2e x gaps\n", worst,
               worst_loss);
   // The difference times QUEST's conditioning (the larger of the two): a few eps.
-  CHECK(worst < 64 * eps);
-  CHECK(worst_loss < 64 * eps);
+  CHECK(worst < 64 * eps<double>);
+  CHECK(worst_loss < 64 * eps<double>);
 }
 
 TEST_CASE("QUEST's sequential rotation near a rotation by pi", "[attitude_from_vectors]") {

@@ -17,6 +17,7 @@
 
 #include "dipole/attitude_mekf.hpp"
 #include "dipole/earth_shadow.hpp"
+#include "support/attitude_error.hpp"
 #include "support/catch.hpp"
 #include "support/chi_square.hpp"
 
@@ -47,12 +48,7 @@ struct world {
   }
 };
 
-// The body error angles theta of C_true = (I - [theta x]) C_est (to first order).
-Vector3<double> error_angles(const Eigen::Quaterniond& truth, const Eigen::Quaterniond& est) {
-  Eigen::Quaterniond d = truth * est.conjugate();
-  if (d.w() < 0) d.coeffs() = -d.coeffs();
-  return -2.0 * d.vec();
-}
+using dipole::test::error_angles;
 
 double angle_of(const Eigen::Quaterniond& truth, const Eigen::Quaterniond& est) {
   const Eigen::Quaterniond d = truth * est.conjugate();

@@ -13,7 +13,7 @@
 using namespace dipole;
 
 namespace {
-using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+using AD_t = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;  // one derivative: d/dt
 
 // d/dt of eqs. (1)-(3) with u = w0 t, e = we t (report phase), chain rule by hand.
 Eigen::Vector3d analytic_rate(const orbit_params<double>& p, double t) {
@@ -37,8 +37,8 @@ TEST_CASE("AutoDiffScalar gives the analytic dH/dt", "[autodiff]") {
     p.inclination_rad = incl(rng);
     p.earth_rate_rad_s = rate(rng);
     const double t = time(rng);
-    const orbit_field_model<AD> model(p.cast<AD>());
-    const Vector3<AD> H = model.field_O(AD(t, 1, 0));  // seed d/dt = 1
+    const orbit_field_model<AD_t> model(p.cast<AD_t>());
+    const Vector3<AD_t> H = model.field_O(AD_t(t, 1, 0));  // seed d/dt = 1
     const Eigen::Vector3d H_plain = orbit_field_model<double>(p).field_O(t);
     const Eigen::Vector3d dH(H[0].derivatives()[0], H[1].derivatives()[0], H[2].derivatives()[0]);
     const Eigen::Vector3d dH_ref = analytic_rate(p, t);

@@ -14,6 +14,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/tolerance.hpp"
 
 namespace dipole {
@@ -151,9 +152,9 @@ struct columns_storage {
 };
 
 template <class S>
-orbit_params<S> random_params(std::mt19937_64& rng) {
+orbit_params<S> random_batch_params(std::mt19937_64& rng) {
   auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-  const double pi = double(constants::pi);
+  using dipole::test::numbers::pi;
   orbit_params<double> p = report_case<double>();
   p.moment_Wbm = uni(1e15, 1e16);
   p.mu_m3_s2 = uni(1e14, 1e15);
@@ -236,7 +237,7 @@ TEMPLATE_TEST_CASE("batch equals the scalar path for random orbits, phases and g
   std::mt19937_64 rng(0xBA7C4ULL);
   auto uni = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
   for (int trial = 0; trial < 200; ++trial) {
-    const orbit_params<S> p = random_params<S>(rng);
+    const orbit_params<S> p = random_batch_params<S>(rng);
     // Negative and positive t0, dt and k, up to ~1e5 s from the epoch.
     const S t0 = S(uni(-5e4, 5e4)), dt = S(uni(-20, 20));
     const auto k0 = static_cast<std::int64_t>(uni(-2000, 2000));
@@ -258,7 +259,7 @@ TEMPLATE_TEST_CASE("batch results do not depend on how the run is cut or stored"
                    double) {
   using S = TestType;
   std::mt19937_64 rng(0xC07ULL);
-  const orbit_params<S> p = random_params<S>(rng);
+  const orbit_params<S> p = random_batch_params<S>(rng);
   const orbit_field_batch<S> b(p, S(-123.25), S(0.75));
   const std::int64_t k0 = -1000;
   const std::size_t n = 3000;
@@ -356,7 +357,7 @@ TEMPLATE_TEST_CASE("batch rate against finite differences of the field", "[batch
   using L = long double;
   std::mt19937_64 rng(0xFDULL);
   for (int trial = 0; trial < 20; ++trial) {
-    const orbit_params<S> p = random_params<S>(rng);
+    const orbit_params<S> p = random_batch_params<S>(rng);
     const orbit_field_batch<S> b(p, S(0), S(3.5));
     const orbit_field_model<L> mL(p.template cast<L>());  // the same S-valued parameters
     const L K = mL.field_scale_T();

@@ -13,6 +13,7 @@
 
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/vector_reference.hpp"
@@ -21,12 +22,14 @@
 #error "DIPOLE_BDOT_PATH must name the bdot_example binary"
 #endif
 
+namespace test_bdot_flags {
+
 using dipole::test::process_result;
 using dipole::test::run_process;
 
 namespace {
-constexpr double eps = std::numeric_limits<double>::epsilon();
-const double pi = 3.14159265358979323846;
+using dipole::test::numbers::eps;
+using dipole::test::numbers::pi;
 
 // The report's orbit (n = 20), by hand: r0 = 6918.14 km, mu = 3.98601e14 m^3/s^2.
 const double r0 = 6918.14e3, mu = 3.98601e14;
@@ -216,3 +219,5 @@ TEST_CASE("bdot_example -o and --output write the bytes of standard output", "[b
   }
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+}  // namespace test_bdot_flags

@@ -28,6 +28,8 @@
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
 #endif
 
+namespace test_cli {
+
 using dipole::test::lines_of;
 using dipole::test::process_result;
 using dipole::test::run_process;
@@ -715,3 +717,5 @@ TEST_CASE("an epoch after 2030 warns and still runs", "[cli][igrf]") {
   CHECK(err[0].find("warning") != std::string::npos);
   CHECK(err[0].find("2032.5") != std::string::npos);
 }
+
+}  // namespace test_cli

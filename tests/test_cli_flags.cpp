@@ -23,6 +23,7 @@
 #include "support/catch.hpp"
 #include "support/igrf_scales.hpp"
 #include "support/igrf_tolerance.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
@@ -33,6 +34,8 @@
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
 #endif
 
+namespace test_cli_flags {
+
 using dipole::orbit_params;
 using dipole::test::process_result;
 using dipole::test::run_process;
@@ -41,12 +44,10 @@ using Eigen::Vector3d;
 
 namespace {
 const std::string csv_app = DIPOLE_CSV_PATH;
-constexpr double eps = std::numeric_limits<double>::epsilon();
+using dipole::test::numbers::eps;
 
 // Degrees to radians through a pi written here, not the library's constant.
-double rad(double deg) {
-  return double(static_cast<long double>(deg) * (3.14159265358979323846264338327950288L / 180));
-}
+using dipole::test::numbers::rad;
 
 // The report's run (README's table, n = 20), written out by hand: what the app must use for
 // every flag that is not given.
@@ -587,3 +588,5 @@ TEST_CASE("every flag in --help has its test here or in test_compare_columns.cpp
   }
   CHECK(in_help.size() >= 25);
 }
+
+}  // namespace test_cli_flags

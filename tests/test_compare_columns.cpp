@@ -20,6 +20,7 @@
 
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
@@ -29,19 +30,18 @@
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
 #endif
 
+namespace test_compare_columns {
+
 using dipole::orbit_params;
 using dipole::test::lines_of;
 using dipole::test::slurp;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double eps = std::numeric_limits<double>::epsilon();
-constexpr double pi_l = 3.14159265358979323846264338327950288;
-constexpr double deg_per_rad = 180 / pi_l;
+using dipole::test::numbers::deg_per_rad;
+using dipole::test::numbers::eps;
 
-double rad(double deg) {
-  return double(static_cast<long double>(deg) * (3.14159265358979323846264338327950288L / 180));
-}
+using dipole::test::numbers::rad;
 
 // The cells of a Markdown table row "| a | b | ... |", trimmed; "\\|" is a bar inside a cell.
 std::vector<std::string> table_cells(const std::string& line) {
@@ -371,3 +371,5 @@ TEST_CASE("dipole-csv --compare with a degree-133 model file against GeographicL
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 #endif
+
+}  // namespace test_compare_columns

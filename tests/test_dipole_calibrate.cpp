@@ -18,6 +18,7 @@
 #include "support/catch.hpp"
 #include "support/circular_orbit_csv.hpp"
 #include "support/csv_table.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
 
@@ -28,6 +29,8 @@
 #error "DIPOLE_CALIBRATE_EXE must name the dipole-calibrate binary"
 #endif
 
+namespace test_dipole_calibrate {
+
 namespace {
 
 using dipole::test::circular_orbit_csv;
@@ -35,7 +38,7 @@ using dipole::test::round_trip_decimal;
 using dipole::test::slurp;
 using dipole::test::write_text;
 
-constexpr double pi = 3.14159265358979323846;
+using dipole::test::numbers::pi;
 
 /// One row of an attitude CSV (utc,qw,qx,qy,qz), each number in round_trip_decimal's text.
 std::string quaternion_row(const char* when, const Eigen::Quaterniond& c) {
@@ -356,3 +359,5 @@ TEST_CASE("dipole-calibrate refuses bad inputs: one line, exit 2, no output", "[
     refused({"--readings", readings, "--ephemeris", s.eph(), "--oem", s.eph()}, "are exclusive");
   }
 }
+
+}  // namespace test_dipole_calibrate

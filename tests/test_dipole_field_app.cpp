@@ -31,6 +31,8 @@
 #error "DIPOLE_FIELD_EXE must name the dipole-field binary"
 #endif
 
+namespace test_dipole_field_app {
+
 using dipole::test::lines_of;
 
 namespace {
@@ -424,3 +426,5 @@ TEST_CASE("dipole-field -o FILE: SIGTERM or SIGINT while reading leaves nothing 
     CHECK(read_file(path) == "old\n");
   }
 }
+
+}  // namespace test_dipole_field_app

@@ -15,6 +15,7 @@
 #include "dipole/igrf.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_scales.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 
@@ -22,12 +23,14 @@
 #error "DIPOLE_FIELD_EXE must name the dipole-field binary"
 #endif
 
+namespace test_dipole_field_derivatives {
+
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double eps = std::numeric_limits<double>::epsilon();
-const double deg = 3.14159265358979323846 / 180;
+using dipole::test::numbers::deg;
+using dipole::test::numbers::eps;
 
 struct point {
   double year, second_km, colat_deg, lon_deg;
@@ -235,3 +238,5 @@ TEST_CASE("dipole-field --sv / --gradient: bad uses are one line and exit 2", "[
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);  // one line
   }
 }
+
+}  // namespace test_dipole_field_derivatives

@@ -11,6 +11,7 @@
 
 #include "dipole/igrf.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 
@@ -18,11 +19,13 @@
 #error "DIPOLE_FIELD_EXE must name the dipole-field binary"
 #endif
 
+namespace test_dipole_field_flags {
+
 using Eigen::Vector3d;
 
 namespace {
-constexpr double eps = std::numeric_limits<double>::epsilon();
-const double deg = 3.14159265358979323846 / 180;
+using dipole::test::numbers::deg;
+using dipole::test::numbers::eps;
 
 struct point {
   double year, r_km, colat_deg, lon_deg;
@@ -107,3 +110,5 @@ TEST_CASE("dipole-field --max-degree: the model truncated at that degree", "[app
     CHECK((three[k] - full[k]).norm() > 1);  // degrees 4-13 matter
   }
 }
+
+}  // namespace test_dipole_field_flags

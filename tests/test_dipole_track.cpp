@@ -24,15 +24,18 @@
 #include "support/catch.hpp"
 #include "support/csv_table.hpp"
 #include "support/geographiclib_wmm2025.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track {
+
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using dipole::test::numbers::pi;
 
 // ---- a Keplerian orbit, sampled at 60 s (written by the test, never committed) ---------------
 
@@ -754,3 +757,5 @@ TEST_CASE("dipole-track --ephemeris-frame teme: TEME states give the GCRF run's 
   CHECK(worst_B <= 1e-12);
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+}  // namespace test_dipole_track

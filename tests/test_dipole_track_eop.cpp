@@ -28,6 +28,8 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track_eop {
+
 namespace {
 
 const std::string finals_2000a = std::string(DIPOLE_TEST_DATA_DIR) + "/finals2000A_1992_2027.all";
@@ -336,3 +338,5 @@ TEST_CASE("dipole-track --gp --all --eop: the span is checked at each set's own 
   CHECK(early.err.find("object 69991 (DIPOLE TEST LEO), its first row: --eop " + finals_2000a +
                        ": the time 1991-12-31T23:59:00.000000Z is outside") != std::string::npos);
 }
+
+}  // namespace test_dipole_track_eop

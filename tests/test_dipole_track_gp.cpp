@@ -27,6 +27,8 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track_gp {
+
 namespace {
 
 const std::string kvn_path = DIPOLE_TEST_DATA_DIR "/gp_omm.kvn";
@@ -229,3 +231,5 @@ TEST_CASE("dipole-track --gp: XML and both JSONs against python-sgp4, their refu
                "number");
   rmdir(dir.c_str());
 }
+
+}  // namespace test_dipole_track_gp

@@ -27,6 +27,8 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track_gp_all {
+
 namespace {
 
 const std::string kvn_path = DIPOLE_TEST_DATA_DIR "/gp_omm.kvn";
@@ -135,7 +137,7 @@ TEST_CASE("dipole-track --gp --all: every row of a file against python-sgp4") {
   std::vector<std::vector<std::string>> ref;
   for (const std::string& line : lines_of(slurp(DIPOLE_TEST_DATA_DIR "/gp_all_states.csv")))
     if (!line.empty() && line[0] != '#' && line[0] != 'n')
-      ref.push_back(dipole::test::split_csv_line(line));
+      ref.push_back(dipole::test::csv_line_cells(line));
   REQUIRE(ref.size() == 4 * 13);
   REQUIRE(got.rows.size() == ref.size());
   double worst_r = 0, worst_v = 0;
@@ -213,7 +215,7 @@ TEST_CASE(
   // python-sgp4's first failing grid time and error code (tests/data/gen_gp_all.py).
   const std::vector<std::string> ref_lines =
       lines_of(slurp(DIPOLE_TEST_DATA_DIR "/gp_all_states.csv"));
-  const std::vector<std::string> fail = dipole::test::split_csv_line(ref_lines.back().substr(2));
+  const std::vector<std::string> fail = dipole::test::csv_line_cells(ref_lines.back().substr(2));
   REQUIRE(fail.size() == 3);
   const std::string named = both + ": object " + fail[0] +
                             " (DIPOLE TEST DECAYING): SGP4 fails at " + fail[1].substr(0, 19) +
@@ -296,3 +298,5 @@ TEST_CASE("dipole-track --gp --all: the options it conflicts with, exit 2, no ou
                 "2026-07-21T00:00:00Z"},
                "--start: ");
 }
+
+}  // namespace test_dipole_track_gp_all

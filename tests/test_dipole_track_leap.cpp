@@ -26,6 +26,8 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track_leap {
+
 namespace {
 
 const std::string fictitious =
@@ -185,3 +187,5 @@ TEST_CASE("dipole-track --leap-seconds: refusals (exit 2, one line, no output fi
     CHECK(stat(out_path.c_str(), &st) != 0);
   }
 }
+
+}  // namespace test_dipole_track_leap

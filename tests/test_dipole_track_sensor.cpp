@@ -17,6 +17,7 @@
 #include "support/catch.hpp"
 #include "support/circular_orbit_csv.hpp"
 #include "support/csv_table.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
 
@@ -24,14 +25,16 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track_sensor {
+
 namespace {
 
 using dipole::test::circular_orbit_csv;
 using dipole::test::round_trip_decimal;
 using dipole::test::write_text;
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double eps = 2.220446049250313e-16;
+using dipole::test::numbers::eps;
+using dipole::test::numbers::pi;
 
 /// A scratch directory with a circular GCRF orbit (a = 6878 km, i = 51.6 deg) sampled every
 /// 60 s from 2025-03-01T00:00:00Z for `minutes` minutes, as eph.csv.
@@ -475,3 +478,5 @@ TEST_CASE("dipole-track: the sensor columns are the library's magnetometer at k 
   }
   CHECK(same == 3 * 600);
 }
+
+}  // namespace test_dipole_track_sensor

@@ -19,11 +19,14 @@
 #include "support/chi_square.hpp"
 #include "support/circular_orbit_csv.hpp"
 #include "support/csv_table.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_TRACK_EXE
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
+
+namespace test_dipole_track_sun {
 
 using dipole::Vector3;
 
@@ -31,7 +34,7 @@ namespace {
 
 using dipole::test::round_trip_decimal;
 
-constexpr double pi = 3.14159265358979323846;
+using dipole::test::numbers::pi;
 
 /// A scratch directory with a circular GCRF orbit (a = 6878 km, i = 51.6 deg) every 60 s from
 /// 2025-03-01T00:00:00Z for 100 minutes (the shadow crossed), as eph.csv; positions kept.
@@ -159,3 +162,5 @@ TEST_CASE("dipole-track --sun-sensor: refusals", "[track][sun]") {
   CHECK(negative.err.find("--sun-sensor") != std::string::npos);
   CHECK(negative.out.empty());
 }
+
+}  // namespace test_dipole_track_sun

@@ -24,6 +24,7 @@
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
 #include "support/csv_table.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
 
@@ -31,9 +32,11 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_dipole_track_tle {
+
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
+using dipole::test::numbers::pi;
 const std::string sets_path = DIPOLE_TEST_DATA_DIR "/tle_track_sets.tle";
 const std::string decay_path = DIPOLE_TEST_DATA_DIR "/tle_track_decay.tle";
 
@@ -79,7 +82,7 @@ std::vector<oracle_state> oracle(const std::string& catalogue) {
   std::getline(in, line);
   std::vector<oracle_state> out;
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = dipole::test::split_csv_line(line);
+    const std::vector<std::string> f = dipole::test::csv_line_cells(line);
     REQUIRE(f.size() == 9);
     if (f[0] != catalogue) continue;
     oracle_state s{};
@@ -444,7 +447,7 @@ TEST_CASE("dipole-track --tle across the 2005-12-31 leap second: UTC days, as py
   };
   std::vector<expected> want;
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = dipole::test::split_csv_line(line);
+    const std::vector<std::string> f = dipole::test::csv_line_cells(line);
     REQUIRE(f.size() == 9);
     expected e{instant(f[0]), {}, false};
     for (int i = 0; i < 6; ++i) e.state[i] = std::strtod(f[std::size_t(3 + i)].c_str(), nullptr);
@@ -600,3 +603,5 @@ TEST_CASE("dipole-track --tle: bad files and bad flags, one line each, exit 2", 
   expect_error({"--tle", sets_path, "--stop", "2008-09-20T00:00:00Z"}, "--stop is before --start");
   expect_error({"--tle", sets_path, "--step", "0"}, "--step");
 }
+
+}  // namespace test_dipole_track_tle

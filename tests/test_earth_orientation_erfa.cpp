@@ -12,6 +12,7 @@
 #include "dipole/earth_orientation.hpp"
 #include "support/catch.hpp"
 #include "support/random_utc.hpp"
+#include "support/rotation_angle.hpp"
 
 using dipole::julian_date;
 using dipole::Matrix3;
@@ -27,10 +28,7 @@ Matrix3<double> from_erfa(const double r[3][3]) {
   return m;
 }
 
-// The angle of the rotation A B^T [rad]: ||A - B||_F = 2 sqrt(2) sin(theta / 2) for rotations.
-double rotation_angle(const Matrix3<double>& a, const Matrix3<double>& b) {
-  return 2.0 * std::asin((a - b).norm() / (2.0 * std::sqrt(2.0)));
-}
+using dipole::test::rotation_angle;
 
 double angle_difference(double a, double b) {
   return std::fabs(std::remainder(a - b, static_cast<double>(dipole::constants::two_pi)));

@@ -18,6 +18,7 @@
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
 #include "support/geographiclib_wmm2025.hpp"
+#include "support/numbers.hpp"
 
 using namespace dipole;
 
@@ -28,8 +29,8 @@ namespace {
 // the rates. The fields agree to ~1e-10 nT (tests/test_igrf_geographiclib.cpp) and the element
 // formulas add a few roundings of the 6e4 nT inputs (~1e-11 nT).
 constexpr double element_nT = 1e-6;
-constexpr double nT = 1e9;
-const double deg = double(constants::pi) / 180.0;  // rad per degree
+using dipole::test::numbers::deg;
+using dipole::test::numbers::nT;
 
 /// Compares ours with GeographicLib's elements and rates at `count` random geodetic points and
 /// years in the set's span, and reports the worst differences [nT, nT/yr].

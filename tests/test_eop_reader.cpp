@@ -36,7 +36,7 @@ struct reference_row {
   bool predicted;
 };
 
-std::vector<reference_row> reference(const std::string& name) {
+std::vector<reference_row> astropy_rows(const std::string& name) {
   std::vector<reference_row> rows;
   for (const std::string& line :
        dipole::test::lines_of(dipole::test::slurp(data_dir + "/" + name))) {
@@ -59,7 +59,8 @@ struct worst_difference {
   std::size_t leap_rows = 0;
 };
 
-worst_difference compare(const dipole::eop_series& series, const std::vector<reference_row>& rows) {
+worst_difference compare_with_astropy(const dipole::eop_series& series,
+                                      const std::vector<reference_row>& rows) {
   worst_difference w;
   for (const reference_row& r : rows) {
     dipole::tai_instant t;
@@ -99,9 +100,9 @@ TEST_CASE("eop reader: finals2000A 1992-2027 against astropy's IERS_A at 1099 ti
     }
   REQUIRE(t.predicted_from < t.entries.size());
   CHECK(t.entries[t.predicted_from].mjd == first_p);
-  const std::vector<reference_row> rows = reference("eop_astropy_finals.csv");
+  const std::vector<reference_row> rows = astropy_rows("eop_astropy_finals.csv");
   REQUIRE(rows.size() == 1099);
-  const worst_difference w = compare(t.series(), rows);
+  const worst_difference w = compare_with_astropy(t.series(), rows);
   std::printf(
       "eop vs astropy IERS_A over %zu times (%zu in leap seconds): UT1-UTC %.3g s, "
       "polar motion %.3g arcsec\n",
@@ -123,9 +124,9 @@ TEST_CASE("eop reader: EOP 20 C04 2016-2017 against astropy's IERS_B", "[eop][as
   CHECK(t.predicted_from == t.entries.size());  // final values
   CHECK(t.entries.front().mjd == 57570);
   CHECK(t.entries.back().mjd == 57935);
-  const std::vector<reference_row> rows = reference("eop_astropy_c04.csv");
+  const std::vector<reference_row> rows = astropy_rows("eop_astropy_c04.csv");
   REQUIRE(rows.size() >= 95);
-  const worst_difference w = compare(t.series(), rows);
+  const worst_difference w = compare_with_astropy(t.series(), rows);
   std::printf(
       "eop vs astropy IERS_B (C04) over %zu times: UT1-UTC %.3g s, polar motion %.3g "
       "arcsec\n",

@@ -11,6 +11,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/random_orbit.hpp"
 #include "support/tolerance.hpp"
 #include "support/vector_reference.hpp"
@@ -21,7 +22,7 @@ namespace {
 using LD = long double;
 using M3L = Matrix3<LD>;
 
-constexpr double pi = double(constants::pi);
+using dipole::test::numbers::pi;
 
 // max |R R^T - I| and |det R - 1|, evaluated in long double so that the check's own rounding
 // (2^-64 relative) does not count against the matrix's.

@@ -10,6 +10,7 @@
 
 #include "dipole/dipole.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/tolerance.hpp"
@@ -18,15 +19,15 @@
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
 #endif
 
+namespace test_general_reference {
+
 using dipole::test::csv_row;
 using Eigen::Vector3d;
 
 namespace {
-constexpr double eps = std::numeric_limits<double>::epsilon();
+using dipole::test::numbers::eps;
 
-double rad(double deg) {
-  return double(static_cast<long double>(deg) * (3.14159265358979323846264338327950288L / 180));
-}
+using dipole::test::numbers::rad;
 
 dipole::orbit_params<double> params_of(const csv_row& row) {
   dipole::orbit_params<double> p;
@@ -149,3 +150,5 @@ TEST_CASE("general phases: dipole-csv's flags reproduce all 100 50-digit rows",
   INFO("worst |H - reference| / bound = " << worst);
   CHECK(worst <= 1);
 }
+
+}  // namespace test_general_reference

@@ -20,9 +20,9 @@
 
 namespace {
 
-const std::string iss_name = "ISS (ZARYA)";
-const std::string iss1 = "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927";
-const std::string iss2 = "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
+using dipole::test::iss1;
+using dipole::test::iss2;
+using dipole::test::iss_name;
 
 using dipole::test::edited;
 

@@ -12,6 +12,7 @@
 #include "dipole/sgp4.hpp"
 #include "support/catch.hpp"
 #include "support/gp_states.hpp"
+#include "support/text_file.hpp"
 
 namespace {
 
@@ -27,7 +28,7 @@ std::vector<gp_record> read_ok(const std::string& text) {
   return sets;
 }
 
-std::string read_error(const std::string& text) {
+std::string gp_text_error(const std::string& text) {
   std::vector<gp_record> sets;
   std::string why;
   const bool ok = dipole::io::read_gp_text(text, "in", sets, why);
@@ -37,12 +38,7 @@ std::string read_error(const std::string& text) {
   return why;
 }
 
-// `text` with the first `from` replaced by `to`.
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
+using dipole::test::replaced;
 
 // gp_omm.xml's <ndm> with only its first <omm> (the LEO), lines as in the file.
 std::string first_xml() {
@@ -107,7 +103,7 @@ struct bad_case {
 void check_refusals(const std::string& good, const std::vector<bad_case>& cases) {
   for (const bad_case& c : cases) {
     INFO(c.to);
-    const std::string why = read_error(replaced(good, c.from, c.to));
+    const std::string why = gp_text_error(replaced(good, c.from, c.to));
     INFO(why);
     CHECK(why.find(c.expected) != std::string::npos);
   }
@@ -192,22 +188,22 @@ TEST_CASE("OMM XML: each mandatory field and block missing is named") {
   names.insert(names.end(), {"CENTER_NAME", "REF_FRAME", "TIME_SYSTEM", "MEAN_ELEMENT_THEORY"});
   for (const std::string& f : names) {
     INFO(f);
-    const std::string why = read_error(without_element(t, f));
+    const std::string why = gp_text_error(without_element(t, f));
     CHECK(why.find(f + " is missing") != std::string::npos);
     CHECK(why.rfind("in line 3: object ", 0) == 0);
   }
   for (const char* f : {"CREATION_DATE", "ORIGINATOR"}) {
     INFO(f);
-    CHECK(read_error(without_element(t, f)) ==
+    CHECK(gp_text_error(without_element(t, f)) ==
           "in line 4: object (unnamed) (omm 1): <header> has no <" + std::string(f) +
               ">; allowed: the OMM schema's (CCSDS 505.0-B-2)");
   }
-  CHECK(read_error(replaced(replaced(t, "<meanElements>", ""), "</meanElements>", ""))
+  CHECK(gp_text_error(replaced(replaced(t, "<meanElements>", ""), "</meanElements>", ""))
             .find("<data> has no <meanElements>") != std::string::npos);
   const std::size_t from = t.find("<tleParameters>"), to = t.find("</tleParameters>") + 16;
-  CHECK(read_error(std::string(t).erase(from, to - from)).find("EPHEMERIS_TYPE") ==
+  CHECK(gp_text_error(std::string(t).erase(from, to - from)).find("EPHEMERIS_TYPE") ==
         std::string::npos);  // optional, the standard's default
-  CHECK(read_error(std::string(t).erase(from, to - from)).find("NORAD_CAT_ID is missing") !=
+  CHECK(gp_text_error(std::string(t).erase(from, to - from)).find("NORAD_CAT_ID is missing") !=
         std::string::npos);
 }
 
@@ -270,9 +266,9 @@ TEST_CASE("OMM XML: out of range, text for a number, SGP4-XP, frames, theories, 
           {"<OBJECT_ID>2026-001A</OBJECT_ID>", "<OBJECT_ID>2026-001A</OBJECT_ID_>",
            "in line 13 (byte "},
       });
-  CHECK(read_error(replaced(replaced(first_xml(), "<ndm ", "<cdm "), "</ndm>", "</cdm>")) ==
+  CHECK(gp_text_error(replaced(replaced(first_xml(), "<ndm ", "<cdm "), "</ndm>", "</cdm>")) ==
         "in line 2: the root <cdm> is not read; allowed: <omm>, <ndm>");
-  CHECK(read_error(replaced(first_xml(), "</ndm>", "</cdm>")) ==
+  CHECK(gp_text_error(replaced(first_xml(), "</ndm>", "</cdm>")) ==
         "in line 43 (byte 1740): malformed XML: Start-end tags mismatch; allowed: a well-formed "
         "OMM XML");
 }
@@ -280,13 +276,13 @@ TEST_CASE("OMM XML: out of range, text for a number, SGP4-XP, frames, theories, 
 TEST_CASE("XML and JSON: a NUL byte refused, even after the end (found by fuzz_gp)") {
   // Both parsers would stop at it and take the text before it alone.
   const std::string xml = first_xml(), json = first_json("gp_omm_celestrak.json");
-  CHECK(read_error(xml + std::string(1, '\0') + xml) ==
+  CHECK(gp_text_error(xml + std::string(1, '\0') + xml) ==
         "in line 44 (byte " + std::to_string(xml.size()) +
             "): a NUL byte; allowed: XML text (XML 1.0 excludes U+0000)");
-  CHECK(read_error(json + std::string(1, '\0') + "[") ==
+  CHECK(gp_text_error(json + std::string(1, '\0') + "[") ==
         "in line 2 (byte " + std::to_string(json.size()) +
             "): a NUL byte; allowed: JSON text (RFC 8259 has none)");
-  CHECK(read_error(replaced(json, "DIPOLE TEST", std::string("DIPOLE\0TEST", 11)))
+  CHECK(gp_text_error(replaced(json, "DIPOLE TEST", std::string("DIPOLE\0TEST", 11)))
             .find("in line 1 (byte 23): a NUL byte") == 0);
 }
 
@@ -296,7 +292,7 @@ TEST_CASE("OMM XML: truncated anywhere, refused") {
   // (inside a field's text) a set that differs; cuts 7 bytes apart reach every element.
   for (std::size_t n = 0; n + 8 < t.size(); n += 7) {
     INFO(n);
-    read_error(t.substr(0, n));
+    gp_text_error(t.substr(0, n));
   }
 }
 
@@ -305,7 +301,7 @@ TEST_CASE("JSON: each mandatory field missing is named, in both forms") {
     const std::string t = first_json(name);
     for (const char* f : mandatory) {
       INFO(name << " " << f);
-      const std::string why = read_error(without_key(t, f));
+      const std::string why = gp_text_error(without_key(t, f));
       CHECK(why.find(std::string(f) + " is missing") != std::string::npos);
       CHECK(why.rfind("in line 1: object ", 0) == 0);
       CHECK(why.find("(array element 1)") != std::string::npos);
@@ -373,14 +369,15 @@ TEST_CASE("JSON: out of range, mixed number forms, text as number, XP, frames re
       });
   // The parser's message, at the byte it stopped on: the second '.' of 15.5.0, the second ].
   const std::string two_points = replaced(celestrak, ":15.50000000", ":15.5.0");
-  CHECK(read_error(two_points) ==
+  CHECK(gp_text_error(two_points) ==
         "in line 1 (byte " + std::to_string(two_points.find("15.5.0") + 4) +
             "): malformed JSON: syntax error while parsing object - invalid literal; last read: "
             "'15.5.'; expected '}'; allowed: an array of GP objects or one");
-  CHECK(read_error(celestrak + "]") == "in line 2 (byte " + std::to_string(celestrak.size()) +
-                                           "): malformed JSON: syntax error while parsing value - "
-                                           "unexpected ']'; expected end of input; allowed: an "
-                                           "array of GP objects or one");
+  CHECK(gp_text_error(celestrak + "]") ==
+        "in line 2 (byte " + std::to_string(celestrak.size()) +
+            "): malformed JSON: syntax error while parsing value - "
+            "unexpected ']'; expected end of input; allowed: an "
+            "array of GP objects or one");
   // Not told as JSON by read_gp_text (it opens with neither [ nor {), but read_gp_json alone:
   std::vector<gp_record> sets;
   std::string why;
@@ -419,7 +416,7 @@ TEST_CASE("JSON: truncated anywhere, refused") {
     // value's text.
     for (std::size_t n = 0; n + 2 < t.size(); n += 5) {
       INFO(name << " " << n);
-      read_error(t.substr(0, n));
+      gp_text_error(t.substr(0, n));
     }
   }
 }
@@ -429,13 +426,13 @@ TEST_CASE("XML and JSON: a duplicate catalogue number in one file is refused") {
   const std::size_t from = xml.find("<omm"), to = xml.find("</ndm>");
   std::string twice = xml;
   twice.insert(to, xml.substr(from, to - from));
-  CHECK(read_error(twice) ==
+  CHECK(gp_text_error(twice) ==
         "in line 43: object 69991: NORAD_CAT_ID 69991 also at line 3; allowed: one set per "
         "catalogue number");
   const std::string json = first_json("gp_omm_spacetrack.json");
   const std::string record = json.substr(1, json.rfind(']') - 1);
-  CHECK(read_error("[" + record + ",\n" + record + "]").find("NORAD_CAT_ID 69991 also at line 1") !=
-        std::string::npos);
+  CHECK(gp_text_error("[" + record + ",\n" + record + "]")
+            .find("NORAD_CAT_ID 69991 also at line 1") != std::string::npos);
 }
 
 TEST_CASE("30 000 XML messages and JSON records read, each set in its place") {

@@ -17,6 +17,7 @@
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
 #include "support/gp_states.hpp"
+#include "support/text_file.hpp"
 #include "support/tle_lines.hpp"
 
 namespace {
@@ -43,11 +44,7 @@ std::string read_error(const std::string& text) {
   return why;
 }
 
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const std::size_t at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
-}
+using dipole::test::replaced;
 
 // The first message of gp_omm.kvn (the LEO), alone.
 std::string first_kvn() {

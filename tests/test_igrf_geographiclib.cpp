@@ -12,6 +12,7 @@
 #include "dipole/igrf.hpp"
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
+#include "support/geographiclib_igrf14.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/random_igrf_inputs.hpp"
 
@@ -19,10 +20,7 @@ using namespace dipole;
 
 namespace {
 
-const GeographicLib::MagneticModel& geographiclib_igrf14() {
-  static const GeographicLib::MagneticModel mag("igrf14", DIPOLE_TEST_DATA_DIR "/geographiclib");
-  return mag;
-}
+using dipole::test::geographiclib_igrf14;
 
 /// A colatitude [rad]: one point in five within a micro-degree of a pole (some exactly on it).
 double test_colatitude(std::mt19937_64& rng, int k) {

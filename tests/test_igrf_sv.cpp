@@ -17,6 +17,7 @@
 #include "dipole/igrf.hpp"
 #include "dipole/params.hpp"
 #include "support/catch.hpp"
+#include "support/geographiclib_igrf14.hpp"
 #include "support/igrf_tolerance.hpp"
 #include "support/random_igrf_inputs.hpp"
 
@@ -24,10 +25,7 @@ using namespace dipole;
 
 namespace {
 
-const GeographicLib::MagneticModel& geographiclib_igrf14() {
-  static const GeographicLib::MagneticModel mag("igrf14", DIPOLE_TEST_DATA_DIR "/geographiclib");
-  return mag;
-}
+using dipole::test::geographiclib_igrf14;
 
 /// sum_n (a/r)^(n+2) (2n + 1) sum_m (|c_nm| + |d_nm|) for the coefficients c, d (the g, h or
 /// their rates): a bound on the size of the degree-n terms of B (or dB/dt) on the sphere of

@@ -16,18 +16,18 @@
 
 namespace {
 
-const std::string data_dir = DIPOLE_TEST_DATA_DIR;
+const std::string test_data_dir = DIPOLE_TEST_DATA_DIR;
 
-dipole::io::leap_second_file read(const std::string& name) {
+dipole::io::leap_second_file read_leap_file(const std::string& name) {
   dipole::io::leap_second_file f;
   std::string why;
-  const bool ok = dipole::io::read_leap_seconds_file(data_dir + "/" + name, f, why);
+  const bool ok = dipole::io::read_leap_seconds_file(test_data_dir + "/" + name, f, why);
   INFO(why);
   REQUIRE(ok);
   return f;
 }
 
-std::string refusal(const std::string& text, const std::string& name) {
+std::string leap_refusal(const std::string& text, const std::string& name) {
   dipole::io::leap_second_file f;
   std::string why;
   CHECK_FALSE(dipole::io::read_leap_seconds_text(text, name, f, why));
@@ -52,7 +52,7 @@ TEST_CASE("sha1: the FIPS 180 examples", "[leap_seconds]") {
 
 TEST_CASE("leap seconds: IERS Leap_Second.dat is the built-in table, with its expiry",
           "[leap_seconds]") {
-  const dipole::io::leap_second_file f = read("Leap_Second.dat");
+  const dipole::io::leap_second_file f = read_leap_file("Leap_Second.dat");
   CHECK(f.format == dipole::io::leap_second_format::iers_dat);
   const dipole::leap_second_table built_in = dipole::default_leap_seconds();
   REQUIRE(f.entries.size() == built_in.size);
@@ -70,7 +70,7 @@ TEST_CASE("leap seconds: IERS Leap_Second.dat is the built-in table, with its ex
 }
 
 TEST_CASE("leap seconds: NIST's leap-seconds.list of 2016, its SHA-1 verified", "[leap_seconds]") {
-  const dipole::io::leap_second_file f = read("leap-seconds_2016.list");
+  const dipole::io::leap_second_file f = read_leap_file("leap-seconds_2016.list");
   CHECK(f.format == dipole::io::leap_second_format::ietf_list);
   CHECK(f.hash_checked);
   REQUIRE(f.entries.size() == 27);  // to 2015-07-01: it expired 2016-12-28, before the 37th
@@ -81,15 +81,15 @@ TEST_CASE("leap seconds: NIST's leap-seconds.list of 2016, its SHA-1 verified", 
   CHECK(f.expires_mjd == dipole::mjd_from_date(2016, 12, 28));
   // The update time moved a day (the table still valid): the hash no longer matches, and the
   // message names the #h line (39).
-  std::string text = dipole::test::slurp(data_dir + "/leap-seconds_2016.list");
+  std::string text = dipole::test::slurp(test_data_dir + "/leap-seconds_2016.list");
   const std::size_t at = text.find("#$\t 3629404800");
   REQUIRE(at != std::string::npos);
   text.replace(at, 14, "#$\t 3629491200");
-  CHECK(refusal(text, "leap-seconds.list")
+  CHECK(leap_refusal(text, "leap-seconds.list")
             .find("leap-seconds.list line 39 column 1: the #h SHA-1 "
                   "does not match") == 0);
   // Without its #h line: read, not checked.
-  std::string no_hash = dipole::test::slurp(data_dir + "/leap-seconds_2016.list");
+  std::string no_hash = dipole::test::slurp(test_data_dir + "/leap-seconds_2016.list");
   no_hash.erase(no_hash.find("#h"));
   dipole::io::leap_second_file g;
   std::string why;
@@ -99,7 +99,7 @@ TEST_CASE("leap seconds: NIST's leap-seconds.list of 2016, its SHA-1 verified", 
 
 TEST_CASE("leap seconds: a fictitious leap second at the end of 2027-06-30, from a file",
           "[leap_seconds]") {
-  const dipole::io::leap_second_file f = read("leap-seconds_fictitious_2027.list");
+  const dipole::io::leap_second_file f = read_leap_file("leap-seconds_fictitious_2027.list");
   CHECK(f.hash_checked);  // the #h line Python's hashlib wrote
   REQUIRE(f.entries.size() == 29);
   CHECK(f.entries.back().year == 2027);
@@ -126,7 +126,7 @@ TEST_CASE("leap seconds: a fictitious leap second at the end of 2027-06-30, from
 
 TEST_CASE("leap seconds: a loaded table reaches instant_from_tai and instant_from_utc",
           "[leap_seconds]") {
-  const dipole::io::leap_second_file f = read("leap-seconds_fictitious_2027.list");
+  const dipole::io::leap_second_file f = read_leap_file("leap-seconds_fictitious_2027.list");
   dipole::earth_orientation_inputs eo;
   eo.leap_seconds = f.table();
   // 2027-06-30T23:59:60.5 UTC in the fictitious table: MJD 61586, second 86400.5 of a day of
@@ -171,7 +171,7 @@ TEST_CASE("leap seconds: a loaded table reaches instant_from_tai and instant_fro
 }
 
 TEST_CASE("leap seconds: malformed lines name the file, line and column", "[leap_seconds]") {
-  const std::string dat = dipole::test::slurp(data_dir + "/Leap_Second.dat");
+  const std::string dat = dipole::test::slurp(test_data_dir + "/Leap_Second.dat");
   const std::string name = "Leap_Second.dat";
   auto with = [&](const std::string& from, const std::string& to) {
     std::string t = dat;
@@ -181,37 +181,38 @@ TEST_CASE("leap seconds: malformed lines name the file, line and column", "[leap
     return t;
   };
   // Line 14 is the first data line, "    41317.0    1  1 1972       10".
-  CHECK(refusal(with("41317.0    1  1 1972", "41317.0    2  1 1972"), name)
+  CHECK(leap_refusal(with("41317.0    1  1 1972", "41317.0    2  1 1972"), name)
             .find(name + " line 14 column 16: the date 2 1 1972") == 0);
   // A first of a month, but not the MJD's.
-  CHECK(refusal(with("41317.0    1  1 1972", "41317.0    1  7 1972"), name)
+  CHECK(leap_refusal(with("41317.0    1  1 1972", "41317.0    1  7 1972"), name)
             .find(name + " line 14 column 16: the date 1 7 1972") == 0);
-  CHECK(refusal(with("41317.0", "41317.5"), name).find(name + " line 14 column 5: MJD '41317.5'") ==
-        0);
-  CHECK(refusal(with("1972       10", "1972       1x"), name).find("line 14 column 32: TAI-UTC") !=
-        std::string::npos);
-  CHECK(refusal(with("28 June 2027", "28 Juni 2027"), name).find("line 7 column 20: the expiry") !=
-        std::string::npos);
-  CHECK(refusal(with("#  File expires on 28 June 2027", "#"), name).find("no expiry") !=
+  CHECK(leap_refusal(with("41317.0", "41317.5"), name)
+            .find(name + " line 14 column 5: MJD '41317.5'") == 0);
+  CHECK(leap_refusal(with("1972       10", "1972       1x"), name)
+            .find("line 14 column 32: TAI-UTC") != std::string::npos);
+  CHECK(leap_refusal(with("28 June 2027", "28 Juni 2027"), name)
+            .find("line 7 column 20: the expiry") != std::string::npos);
+  CHECK(leap_refusal(with("#  File expires on 28 June 2027", "#"), name).find("no expiry") !=
         std::string::npos);
   // A step of 2 s: the core's validate refuses the table.
-  CHECK(refusal(with("1  1 1973       12", "1  1 1973       13"), name).find("+-1 s per entry") !=
-        std::string::npos);
-  CHECK(refusal(with("    41317.0    1  1 1972       10", "    41317.0    1  1 1972"), name)
+  CHECK(leap_refusal(with("1  1 1973       12", "1  1 1973       13"), name)
+            .find("+-1 s per entry") != std::string::npos);
+  CHECK(leap_refusal(with("    41317.0    1  1 1972       10", "    41317.0    1  1 1972"), name)
             .find("line 14 column 5: 4 fields") != std::string::npos);
-  const std::string list = dipole::test::slurp(data_dir + "/leap-seconds_2016.list");
+  const std::string list = dipole::test::slurp(test_data_dir + "/leap-seconds_2016.list");
   std::string t = list;
   t.replace(t.find("2287785600"), 10, "2287785601");
-  CHECK(refusal(t, "l.list").find("l.list line 12 column 1: the time '2287785601'") == 0);
+  CHECK(leap_refusal(t, "l.list").find("l.list line 12 column 1: the time '2287785601'") == 0);
   t = list;
   t.replace(t.find("2287785600"), 10, "2290377600");  // 1972-07-31: a midnight, not a month's first
-  CHECK(refusal(t, "l.list").find("line 12 column 1: the time 2290377600 (MJD 41529)") !=
+  CHECK(leap_refusal(t, "l.list").find("line 12 column 1: the time 2290377600 (MJD 41529)") !=
         std::string::npos);
   t = list;
   t.replace(t.find("#@\t3691872000"), 13, "#@\t36918720x0");
-  CHECK(refusal(t, "l.list").find("line 9 column 4: the expiry '36918720x0'") != std::string::npos);
+  CHECK(leap_refusal(t, "l.list").find("line 9 column 4: the expiry '36918720x0'") !=
+        std::string::npos);
   t = list;
   t.replace(t.find("cdd22f1"), 7, "cdd22g1");
-  CHECK(refusal(t, "l.list").find("the hash word 'cdd22g1'") != std::string::npos);
-  CHECK(refusal("", "empty").find("empty: no TAI-UTC line") == 0);
+  CHECK(leap_refusal(t, "l.list").find("the hash word 'cdd22g1'") != std::string::npos);
+  CHECK(leap_refusal("", "empty").find("empty: no TAI-UTC line") == 0);
 }

@@ -28,6 +28,7 @@
 #include "dipole/dipole.hpp"
 #include "dipole/magnetometer_calibration.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 
 namespace {
 
@@ -35,8 +36,8 @@ using V = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 using P9 = Eigen::Matrix<double, 9, 1>;
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180;
+using dipole::test::numbers::deg;
+using dipole::test::numbers::pi;
 constexpr std::size_t orbit_readings = 5496;  // ceil of the ISS's period at 1 Hz
 
 /// The field in body axes and its magnitude at 1 Hz over three orbits from 2008-09-20T13:00Z:
@@ -96,7 +97,7 @@ dipole::magnetometer_params<double> example_sensor(std::uint64_t seed, double de
   return p;
 }
 
-P9 truth_of(const dipole::magnetometer_params<double>& p) {
+P9 true_parameters(const dipole::magnetometer_params<double>& p) {
   const Eigen::JacobiSVD<M3> svd(p.matrix.inverse(), Eigen::ComputeFullU | Eigen::ComputeFullV);
   const M3 D = svd.matrixV() * svd.singularValues().asDiagonal() * svd.matrixV().transpose() -
                M3::Identity();
@@ -106,7 +107,7 @@ P9 truth_of(const dipole::magnetometer_params<double>& p) {
 }
 
 template <class S>
-struct readings {
+struct sensor_readings {
   std::vector<S> m, B;
   double sigma_T = 0;
   dipole::calibration_readings<S> view() const { return {m.data(), B.data(), B.size()}; }
@@ -114,12 +115,12 @@ struct readings {
 
 /// The first `count` readings of the sensor along the example's flight.
 template <class S>
-readings<S> read(const dipole::magnetometer_params<double>& p, std::size_t count) {
+sensor_readings<S> read_readings(const dipole::magnetometer_params<double>& p, std::size_t count) {
   const flight& f = example_flight();
   const auto mag = dipole::make_magnetometer(p);
   REQUIRE(mag.ok());
   dipole::magnetometer_run<double> run(mag.value);
-  readings<S> r;
+  sensor_readings<S> r;
   for (std::size_t k = 0; k < count; ++k) {
     const V y = run.next(f.B_B[k]);
     r.m.insert(r.m.end(), {S(y[0]), S(y[1]), S(y[2])});
@@ -130,7 +131,7 @@ readings<S> read(const dipole::magnetometer_params<double>& p, std::size_t count
 }
 
 template <class S>
-double nees(const P9& e, const Eigen::Matrix<S, 9, 9>& P) {
+double nees_in_double(const P9& e, const Eigen::Matrix<S, 9, 9>& P) {
   return e.dot(P.template cast<double>().ldlt().solve(e));
 }
 
@@ -141,12 +142,12 @@ constexpr double chi2_9_high = 33.7;
 
 TEST_CASE("TWOSTEP without a noise sigma converges on the attitude loop example's orbit") {
   const auto p = example_sensor(30, 10e-9);
-  const readings<double> r = read<double>(p, orbit_readings);
+  const sensor_readings<double> r = read_readings<double>(p, orbit_readings);
   const auto est = dipole::calibrate_twostep(r.view());
   INFO(dipole::message(est.error).text);
   REQUIRE(est.ok());
-  const P9 e = est.value.parameters() - truth_of(p);
-  CHECK(nees(e, est.value.covariance) < chi2_9_high);
+  const P9 e = est.value.parameters() - true_parameters(p);
+  CHECK(nees_in_double(e, est.value.covariance) < chi2_9_high);
   // sigma^2 from chi2 / 5487: relative sd of sigma sqrt(1 / (2 5487)) = 0.95 %; 4 sd = 3.8 %
   CHECK(std::abs(est.value.noise_sigma_T / r.sigma_T - 1) < 0.038);
   CHECK(est.value.iterations < 10);  // converged, not stopped (measured: 2)
@@ -165,7 +166,7 @@ TEST_CASE("TWOSTEP without a noise sigma converges on the attitude loop example'
     INFO("sigma given " << given << ": " << dipole::message(known.error).text);
     REQUIRE(known.ok());
     const P9 d = est.value.parameters() - known.value.parameters();
-    CHECK(nees(d, est.value.covariance) < (given == r.sigma_T ? 1e-5 : 1e-2));
+    CHECK(nees_in_double(d, est.value.covariance) < (given == r.sigma_T ? 1e-5 : 1e-2));
   }
 }
 
@@ -177,11 +178,11 @@ TEST_CASE(
   double sum = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const auto p = example_sensor(seed, 10e-9);
-    const readings<double> r = read<double>(p, orbit_readings);
+    const sensor_readings<double> r = read_readings<double>(p, orbit_readings);
     const auto est = dipole::calibrate_twostep(r.view());
     INFO("seed " << seed << ": " << dipole::message(est.error).text);
     REQUIRE(est.ok());
-    sum += nees(est.value.parameters() - truth_of(p), est.value.covariance);
+    sum += nees_in_double(est.value.parameters() - true_parameters(p), est.value.covariance);
   }
   INFO("sum of NEES over 20 seeds " << sum);
   CHECK(sum > 104);
@@ -192,14 +193,14 @@ TEST_CASE(
     "TWOSTEP in float on the example's orbit: without a sigma, and at float's rounding floor") {
   SECTION("the example's readings, sigma estimated") {
     const auto p = example_sensor(30, 10e-9);
-    const readings<float> r = read<float>(p, orbit_readings);
+    const sensor_readings<float> r = read_readings<float>(p, orbit_readings);
     const auto est = dipole::calibrate_twostep(r.view());
     INFO(dipole::message(est.error).text);
     REQUIRE(est.ok());
     // float's rounding of the readings (6e-8 relative, against a noise of 2e-4 relative) leaves
     // the estimate a draw of the same distribution
-    CHECK(nees(est.value.parameters().cast<double>() - truth_of(p), est.value.covariance) <
-          chi2_9_high);
+    CHECK(nees_in_double(est.value.parameters().cast<double>() - true_parameters(p),
+                         est.value.covariance) < chi2_9_high);
     CHECK(std::abs(double(est.value.noise_sigma_T) / r.sigma_T - 1) < 0.038);  // as in double
   }
   SECTION("three orbits of a 1 nT/sqrt(Hz) sensor") {
@@ -209,7 +210,7 @@ TEST_CASE(
     // that floor, within a five-hundredth of a sigma of the fixed point.
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       const auto p = example_sensor(seed, 1e-9);
-      const readings<float> r = read<float>(p, 3 * orbit_readings);
+      const sensor_readings<float> r = read_readings<float>(p, 3 * orbit_readings);
       for (const bool given : {true, false}) {
         dipole::twostep_options<float> opt;
         if (given) opt.noise_sigma_T = float(r.sigma_T);
@@ -217,8 +218,8 @@ TEST_CASE(
         INFO("seed " << seed << (given ? ", sigma given: " : ", sigma estimated: ")
                      << dipole::message(est.error).text);
         REQUIRE(est.ok());
-        CHECK(nees(est.value.parameters().cast<double>() - truth_of(p), est.value.covariance) <
-              chi2_9_high);
+        CHECK(nees_in_double(est.value.parameters().cast<double>() - true_parameters(p),
+                             est.value.covariance) < chi2_9_high);
         CHECK(est.value.iterations < 10);  // stopped at the floor (measured: 3 or 4)
       }
     }
@@ -232,8 +233,8 @@ TEST_CASE("TWOSTEP on noise-free readings: without a sigma in double, with one i
   // tenth of it: refused as not converged, as before issue 30's fix.) The errors put in come
   // back to far below a noisy sensor's sd (0.5 nT and 1e-4 for the example's).
   const auto p = example_sensor(30, 0.0);
-  const P9 truth = truth_of(p);
-  const readings<double> r = read<double>(p, orbit_readings);
+  const P9 truth = true_parameters(p);
+  const sensor_readings<double> r = read_readings<double>(p, orbit_readings);
   const auto est = dipole::calibrate_twostep(r.view());
   INFO(dipole::message(est.error).text);
   REQUIRE(est.ok());
@@ -243,7 +244,7 @@ TEST_CASE("TWOSTEP on noise-free readings: without a sigma in double, with one i
   // (measured 2e-21 T and 9e-16)
   CHECK(e.head<3>().cwiseAbs().maxCoeff() < 1e-19);  // T
   CHECK(e.tail<6>().cwiseAbs().maxCoeff() < 1e-14);
-  const readings<float> rf = read<float>(p, orbit_readings);
+  const sensor_readings<float> rf = read_readings<float>(p, orbit_readings);
   dipole::twostep_options<float> opt;
   opt.noise_sigma_T = 1e-9f;
   const auto estf = dipole::calibrate_twostep(rf.view(), opt);

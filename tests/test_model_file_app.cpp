@@ -14,6 +14,7 @@
 #include "dipole/params.hpp"
 #include "dipole/sh_model.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 #include "support/sh_deep_set.hpp"
 
@@ -23,6 +24,8 @@
 #ifndef DIPOLE_DATA_DIR
 #error "DIPOLE_DATA_DIR must name data/"
 #endif
+
+namespace test_model_file_app {
 
 using dipole::test::process_result;
 using dipole::test::run_process;
@@ -122,7 +125,7 @@ TEST_CASE("dipole-field --model-file WMMHR2025.COF --sv --gradient: the run-time
   dipole::sh_coefficient_table table;
   std::string why;
   REQUIRE(dipole::io::read_sh_coefficient_file(data + "/WMMHR2025.COF", table, why));
-  const double eps = std::numeric_limits<double>::epsilon();
+  using dipole::test::numbers::eps;
   std::size_t line = 1;
   std::size_t start = 0;
   while (start < in.size()) {
@@ -216,3 +219,5 @@ TEST_CASE("dipole-field --model-file refusals: exit 2, one line", "[model_file][
   expect_refused({"--model-file", bad}, "", bad + " line 3: h '2.O' is not a number");
   std::remove(bad.c_str());
 }
+
+}  // namespace test_model_file_app

@@ -14,6 +14,7 @@
 #include "dipole/sh_model.hpp"
 #include "dipole/trajectory_models.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 
 #ifndef DIPOLE_CSV_PATH
@@ -28,6 +29,8 @@
 #ifndef DIPOLE_DATA_DIR
 #error "DIPOLE_DATA_DIR must name data/"
 #endif
+
+namespace test_model_file_tools {
 
 using dipole::test::process_result;
 using dipole::test::run_process;
@@ -206,7 +209,7 @@ TEST_CASE("trajectory_sh_model: B(T_k) + (t - T_k) dB/dt is the model folded at 
         // Two syntheses of the same linear function of t (the coefficients are linear on a
         // segment), each within igrf_model's 32 eps |B| at degree 13, scaled by N / 13 for the
         // longer sums, plus the multiply-add: 2 x 32 max(1, N / 13) eps |B| + 4 eps |B|.
-        const double eps = 2.220446049250313e-16;
+        using dipole::test::numbers::eps;
         const double scale = std::fmax(1.0, set.max_degree / 13.0);
         CHECK((a - b).norm() <= (64.0 * scale + 4.0) * eps * b.norm());
       }
@@ -226,7 +229,7 @@ TEST_CASE("trajectory_sh_model's rate at degree 133 is the time derivative of it
   dipole::sh_model<double> epoch;
   REQUIRE(epoch.rebuild(set.first_year(), set).ok());
   const dipole::trajectory_sh_model<double> adapter(&epoch, set);
-  const double eps = 2.220446049250313e-16;
+  using dipole::test::numbers::eps;
   const double year0 = 2027.3;
   const double s_per_yr = dipole::detail::seconds_in_decimal_year(year0);
   const dipole::Vector3<double> r0s[] = {
@@ -266,7 +269,7 @@ TEST_CASE("the run-time model's rate at degree 13 is the built-in path's", "[mod
   std::string why;
   REQUIRE(dipole::io::read_sh_coefficient_file(data + "/igrf14coeffs.txt", igrf, why));
   const dipole::igrf_coefficient_set& set = igrf.set();
-  const double eps = 2.220446049250313e-16;
+  using dipole::test::numbers::eps;
   {
     const double year = 2026.5;
     dipole::sh_model<double> sh;
@@ -361,3 +364,5 @@ TEST_CASE("every tool: --model wmmhr is --model-file WMMHR2025.COF byte for byte
   CHECK(grad_a.out == grad_b.out);
 }
 #endif
+
+}  // namespace test_model_file_tools

@@ -10,6 +10,7 @@
 
 #include "dipole/random.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 
 namespace {
 
@@ -148,7 +149,7 @@ TEST_CASE("the standard normal is bit-identical to the independent oracle", "[ra
 TEST_CASE("the deterministic ln, cos(2 pi x) and exp are accurate", "[random]") {
   using dipole::detail::cos_2pi_of_uniform53;
   using dipole::detail::log_of_uniform53;
-  const double eps = std::numeric_limits<double>::epsilon();
+  using dipole::test::numbers::eps;
   double worst_log = 0, worst_cos = 0, worst_exp = 0;
   for (std::uint64_t i = 0; i < 20000; ++i) {
     const std::uint64_t w = spread(i);
@@ -201,7 +202,7 @@ TEST_CASE("the normals have the tail probabilities of N(0, 1)", "[random]") {
 }
 
 TEST_CASE("the deterministic expm1 is accurate, down to tiny arguments", "[random]") {
-  const double eps = std::numeric_limits<double>::epsilon();
+  using dipole::test::numbers::eps;
   double worst_uniform = 0, worst_tiny = 0;
   for (std::uint64_t i = 0; i < 20000; ++i) {
     const std::uint64_t w = spread(i);

@@ -11,6 +11,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/random_orbit.hpp"
 #include "support/tolerance.hpp"
 #include "support/tolerance_vector.hpp"
@@ -18,7 +19,7 @@
 using namespace dipole;
 
 namespace {
-constexpr double pi = double(constants::pi);
+using dipole::test::numbers::pi;
 
 using dipole::test::rng_t;
 

@@ -22,8 +22,8 @@ namespace {
 // and 1.8e-13 km/s (x86-64); the bound is that times 30 (room for a libm whose sin/cos differ by
 // an ulp), still 100x below the issue's 1e-6 km, so a wrong term or coefficient (>= 1e-6
 // relative, i.e. >= 7e-3 km) fails it while rounding does not.
-constexpr double position_tolerance_km = 1e-8;
-constexpr double velocity_tolerance_km_s = 1e-11;
+constexpr double python_sgp4_position_tolerance_km = 1e-8;
+constexpr double python_sgp4_velocity_tolerance_km_s = 1e-11;
 
 }  // namespace
 
@@ -50,8 +50,8 @@ TEST_CASE("SGP4 matches python-sgp4 on random LEO, MEO, HEO, Molniya and GEO ele
           std::fabs(r.value.position_m[j] / 1000.0 - row.number(std::string(axes[j]) + "_km"));
       const double dv = std::fabs(r.value.velocity_m_s[j] / 1000.0 -
                                   row.number(std::string("v") + axes[j] + "_km_s"));
-      CHECK(dr < position_tolerance_km);
-      CHECK(dv < velocity_tolerance_km_s);
+      CHECK(dr < python_sgp4_position_tolerance_km);
+      CHECK(dv < python_sgp4_velocity_tolerance_km_s);
       worst_r_km[cls] = std::max(worst_r_km[cls], dr);
       worst_v_km_s[cls] = std::max(worst_v_km_s[cls], dv);
     }

@@ -13,6 +13,7 @@
 #include "dipole/sh_model.hpp"
 #include "support/catch.hpp"
 #include "support/igrf_tolerance.hpp"
+#include "support/numbers.hpp"
 #include "support/sh_deep_set.hpp"
 
 using namespace dipole;
@@ -49,7 +50,7 @@ sh_model<double> deep_model(double year) {
   return std::move(built.value);
 }
 
-constexpr double eps = std::numeric_limits<double>::epsilon();
+using dipole::test::numbers::eps;
 
 }  // namespace
 

@@ -10,18 +10,18 @@
 
 #include "dipole/tle.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/tle_lines.hpp"
 
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
+using dipole::test::numbers::deg;
+using dipole::test::numbers::pi;
 constexpr double rev_per_day = 2.0 * pi / 86400.0;  // rad/s
 
-// The ISS element set used as the example of the format in many references (2008-09-20).
-const std::string iss_name = "ISS (ZARYA)";
-const std::string iss1 = "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927";
-const std::string iss2 = "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
+using dipole::test::iss1;
+using dipole::test::iss2;
+using dipole::test::iss_name;
 
 // Vanguard 1, the first set of Vallado's verification file.
 const std::string vanguard1 =

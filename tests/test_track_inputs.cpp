@@ -18,6 +18,7 @@
 
 #include "support/catch.hpp"
 #include "support/csv_table.hpp"
+#include "support/numbers.hpp"
 #include "support/run_process.hpp"
 #include "support/text_file.hpp"
 
@@ -25,10 +26,12 @@
 #error "DIPOLE_TRACK_EXE must name the dipole-track binary"
 #endif
 
+namespace test_track_inputs {
+
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double eps = 2.220446049250313e-16;
+using dipole::test::numbers::eps;
+using dipole::test::numbers::pi;
 
 using dipole::test::parse_csv;
 using dipole::test::table;
@@ -746,3 +749,5 @@ TEST_CASE("dipole-track: a flag at its open bound is refused, naming the range",
   }
   CHECK(track({"--ephemeris", csv, "--dut1", "-0.8999999"}).status == 0);
 }
+
+}  // namespace test_track_inputs

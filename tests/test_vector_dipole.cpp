@@ -12,6 +12,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/random_orbit.hpp"
 #include "support/tolerance.hpp"
 #include "support/tolerance_vector.hpp"
@@ -41,8 +42,8 @@ DIPOLE_INSTANTIATE_FRAMES(long double)
 using namespace dipole;
 
 namespace {
-constexpr double pi = double(constants::pi);
-constexpr double deg = pi / 180;
+using dipole::test::numbers::deg;
+using dipole::test::numbers::pi;
 
 // IGRF-14, 2025.0 dipole terms [nT] and the reference radius a = 6371.2 km
 // (shared/data/PROVENANCE.md "Dipole terms at 2025.0", from the IAGA release table

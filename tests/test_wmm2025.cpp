@@ -13,6 +13,7 @@
 #include "dipole/params.hpp"
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/wmm_test_values.hpp"
 
 using namespace dipole;
@@ -31,8 +32,8 @@ constexpr double angle_deg = 0.005 + 1e-9;
 // dD/dt, dI/dt are printed to 1e-6 deg/yr; 1e-5 deg/yr leaves the last printed digit.
 constexpr double angle_rate_deg_yr = 1e-5;
 
-constexpr double nT = 1e9;  // nT per T
-const double deg_per_rad = 180.0 / double(constants::pi);
+using dipole::test::numbers::deg_per_rad;
+using dipole::test::numbers::nT;
 
 /// a - b for angles in degrees, wrapped into [-180, 180] (D near +-180 deg).
 double angle_difference_deg(double a, double b) {

@@ -20,6 +20,7 @@
 #include "dipole/params.hpp"
 #include "dipole/wmm2025.hpp"
 #include "support/catch.hpp"
+#include "support/numbers.hpp"
 #include "support/reference_csv.hpp"
 #include "support/run_process.hpp"
 #include "support/wmm_test_values.hpp"
@@ -31,12 +32,14 @@
 #error "DIPOLE_CSV_PATH must name the dipole-csv binary"
 #endif
 
+namespace test_wmm_apps {
+
 using dipole::test::process_result;
 using dipole::test::run_process;
 
 namespace {
 
-const double deg_per_rad = 180.0 / 3.14159265358979323846;
+using dipole::test::numbers::deg_per_rad;
 
 std::string text_of(double v) {
   std::ostringstream s;
@@ -297,3 +300,5 @@ TEST_CASE("dipole-csv: bad --model wmm and --compare-model inputs are refused wi
   CHECK(run_process(DIPOLE_CSV_PATH, {"--model", "igrf", "--epoch", "2024.5", "--samples", "1"})
             .status == 0);
 }
+
+}  // namespace test_wmm_apps

@@ -11,8 +11,9 @@
 
 namespace dipole::test {
 
-/// The cells of one CSV line; a trailing ',' gives a last, empty cell.
-inline std::vector<std::string> split_csv_line(const std::string& line) {
+/// The cells of one CSV line; a trailing ',' gives a last, empty cell (reference_csv.hpp's
+/// split_csv_line drops it and a trailing '\r').
+inline std::vector<std::string> csv_line_cells(const std::string& line) {
   std::vector<std::string> f;
   std::stringstream ss(line);
   std::string x;
@@ -41,8 +42,8 @@ inline table parse_csv(const std::string& text) {
   table t;
   std::istringstream in(text);
   std::string line;
-  if (std::getline(in, line)) t.names = split_csv_line(line);
-  while (std::getline(in, line)) t.rows.push_back(split_csv_line(line));
+  if (std::getline(in, line)) t.names = csv_line_cells(line);
+  while (std::getline(in, line)) t.rows.push_back(csv_line_cells(line));
   return t;
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// Whole files and their lines, for tests that compare what the apps wrote.
+// Whole files and their lines, for tests that compare what the apps wrote, and edits of a text.
 
 #include <fstream>
 #include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "support/catch.hpp"
 
 namespace dipole::test {
 
@@ -27,6 +29,13 @@ inline std::vector<std::string> lines_of(const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
+}
+
+/// `text` with the first `from` replaced by `to` (which must be there).
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
 }
 
 }  // namespace dipole::test

@@ -1,12 +1,20 @@
 #pragma once
-// Building valid TLE lines after an edit, for the parser's and the element set's tests: the
-// checksum rule written here independently of the parser (dipole/tle.hpp).
+// The ISS example element set, and building valid TLE lines after an edit, for the parser's and
+// the element set's tests: the checksum rule written here independently of the parser
+// (dipole/tle.hpp).
 
 #include <cstddef>
 #include <string>
 #include <utility>
 
 namespace dipole::test {
+
+/// The ISS element set used as the example of the format in many references (2008-09-20).
+inline const std::string iss_name = "ISS (ZARYA)";
+inline const std::string iss1 =
+    "1 25544U 98067A   08264.51782528 -.00002182  00000-0 -11606-4 0  2927";
+inline const std::string iss2 =
+    "2 25544  51.6416 247.4627 0006703 130.5360 325.0288 15.72125391563537";
 
 /// The line with its column-69 checksum set: the digits of columns 1-68 summed, '-' as 1,
 /// modulo 10 (Hoots and Roehrich 1980, Spacetrack Report #3).
