@@ -77,8 +77,14 @@ if(DIPOLE_INSTALL)
   include(dipoleInstall)
 endif()
 
-if(DIPOLE_BUILD_APPS OR DIPOLE_BUILD_TESTS)
+if(DIPOLE_BUILD_APPS OR DIPOLE_BUILD_TESTS OR DIPOLE_BUILD_FUZZ)
   include(dipoleWarnings)
+  dipole_set_warnings(dipole_io)  # io/src: our own sources, under our warnings
+  # The calibration's instances, compiled once for the apps and examples that call them.
+  include(dipolePrecompiled)
+endif()
+if(DIPOLE_BUILD_APPS)
+  dipole_add_precompiled(dipole_precompiled)
 endif()
 
 if(DIPOLE_BUILD_APPS)

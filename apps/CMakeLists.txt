@@ -1,10 +1,11 @@
 # The programs: each main() parses its flags, calls the library and the io layer, and writes.
 
-# dipole_add_app(<name>): the program <name> from <name>.cpp on dipole::io, with our warnings,
+# dipole_add_app(<name>): the program <name> from <name>.cpp on dipole::io (and the calibration
+# compiled once, dipole_precompiled), with our warnings,
 # installed to the bin directory when DIPOLE_INSTALL is on.
 function(dipole_add_app name)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE dipole::io)
+  target_link_libraries(${name} PRIVATE dipole::io dipole_precompiled)
   dipole_set_warnings(${name})
   if(DIPOLE_INSTALL)
     install(TARGETS ${name} RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -793,3 +793,17 @@ class calibration_filter {
 };
 
 }  // namespace dipole
+
+// The project's own programs link dipole_precompiled (cmake/dipolePrecompiled.cmake), which
+// defines DIPOLE_PRECOMPILED_INSTANCES as `extern` for them and as nothing in its one source:
+// these instances are then compiled once per build, not again in every source that calls them
+// (under GCC -O3 TWOSTEP's 9x9 solves were 19 s of dipole-calibrate.cpp's 40 s; see
+// docs/test-time.md). A user of the headers alone defines nothing and gets them inline.
+#ifdef DIPOLE_PRECOMPILED_INSTANCES
+namespace dipole {
+// The one instance that several of the project's sources call (dipole-calibrate, the attitude
+// loop example, two test sources); the others are each called from a single source.
+DIPOLE_PRECOMPILED_INSTANCES template calibration_result<double> calibrate_twostep<double>(
+    const calibration_readings<double>&, const twostep_options<double>&) noexcept;
+}  // namespace dipole
+#endif
