@@ -622,8 +622,9 @@ TEST_CASE(
     "and long grids") {
   // Near-Earth sets (Vallado's, with the ones that decay or leave the eccentricity range within
   // hours, then random ones): 7 blocks of 8 and a tail of 5. The grid takes each time's sines
-  // of M_DF, omega, U and the node by rotating the previous time's (angle_carry), full ones
-  // every angle_carry::reseed times and where M_DF moved more than rotate_limit.
+  // of M_DF, omega and the node by rotating the previous time's (angle_carry) and starts
+  // Kepler's iteration from the last root (kepler_start), full sines every angle_carry::reseed
+  // times, where M_DF moved more than rotate_limit and before E's rotation budget runs out.
   pairs p;
   p.sats.reserve(4000);
   add_verification_set(p);
@@ -705,7 +706,7 @@ TEST_CASE(
       // The rotated sines are not the full ones the pair API takes (to the last bits): the grid
       // rotated for most of the even and long grids' times.
       if (g != 1) CHECK(not_pairs > ok / 2);
-      // docs/sgp4.md's bound with the rotations' drift (< 5.9e-8 km, < 8.9e-11 km/s), held to
+      // docs/sgp4.md's bound with the rotations' drift (< 6.5e-8 km, < 9.4e-11 km/s), held to
       // the issue's 1e-7 km and 1e-10 km/s as the other tests.
       CHECK(worst_r_km <= 1e-7);
       CHECK(worst_v_km_s <= 1e-10);
@@ -726,17 +727,27 @@ TEST_CASE("The grid's carried sines drift by at most their stated bound a rotati
   };
   f::angle_carry<N> carry{};
   double x[N], s[N], c[N], moved_far[N] = {0, 0, 0, 0};
-  // Angles as M_DF meets them (up to 3000 rad, lanes of both signs) and as U (within a turn,
-  // wrapping: Wraps reduces the step).
+  // Angles as M_DF meets them (up to 3000 rad, lanes of both signs) and as Kepler's U (within
+  // a turn, wrapping: kepler_start reduces the step; dE/dU = 1 and no curvature, so its start
+  // is U itself).
   for (const bool wraps : {false, true}) {
     INFO((wraps ? "reduced angles" : "unreduced angles"));
     for (std::size_t l = 0; l < N; ++l)
       x[l] = wraps ? uniform(-3.0, 3.0) : uniform(-3000.0, 3000.0);
     const auto sines = [&](bool rotate) {
-      if (wraps)
-        f::carried_sincos<true>(&carry, f::carried_U, rotate, x, s, c, moved_far);
-      else
-        f::carried_sincos<false>(&carry, f::carried_M, rotate, x, s, c, moved_far);
+      if (!wraps) return f::carried_sincos(&carry, f::carried_M, rotate, x, s, c, moved_far);
+      double start[N];
+      if (rotate) {
+        f::kepler_start(carry, x, start, s, c, moved_far);
+      } else {
+        for (std::size_t l = 0; l < N; ++l) lm::sincos(x[l], s[l], c[l]), start[l] = x[l];
+      }
+      for (std::size_t l = 0; l < N; ++l) {
+        REQUIRE(start[l] == x[l]);  // U + (E' - U') + (dU - dU), with E' = U': exactly U
+        carry.x[f::carried_E][l] = x[l], carry.U[l] = x[l];
+        carry.s[f::carried_E][l] = s[l], carry.c[f::carried_E][l] = c[l];
+        carry.slope[l] = 1.0, carry.curve[l] = 0.0;
+      }
     };
     sines(false);
     double worst_ratio = 0;
@@ -750,9 +761,9 @@ TEST_CASE("The grid's carried sines drift by at most their stated bound a rotati
         const double err =
             std::max(std::fabs(s[l] - std::sin(x[l])), std::fabs(c[l] - std::cos(x[l])));
         // The seed's 4 ulp (lane_math::sincos, 8.9e-16) and per rotation the step's rounding
-        // (Wraps: reduce_turn's 2 ulp of d, 5.6e-17), sincos_small's 1.2 ulp of sin d and cos d
-        // times |c|, |s| <= 1 (1.4e-16) and the rotation's two products and sum, 1.5 ulp of 1
-        // (3.3e-16): under 5.3e-16 a step; plus glibc's 1 ulp in the reference (1.1e-16).
+        // (kepler_start: reduce_turn's 2 ulp of d, 5.6e-17), sincos_small's 1.2 ulp of sin d
+        // and cos d times |c|, |s| <= 1 (1.4e-16) and the rotation's two products and sum, 1.5
+        // ulp of 1 (3.3e-16): under 5.3e-16 a step; plus glibc's 1 ulp in the reference.
         worst_ratio = std::max(worst_ratio, err / (8.9e-16 + 1.1e-16 + 5.3e-16 * k));
       }
     }
@@ -761,6 +772,80 @@ TEST_CASE("The grid's carried sines drift by at most their stated bound a rotati
     CHECK(worst_ratio > 0.0);
     for (double m : moved_far) CHECK(m == 0.0);  // no step beyond small_angle
   }
+}
+
+TEST_CASE("The grid's Kepler start from the last time's root is within its Taylor bound") {
+  // detail::sgp4_fast::kepler_start against roots of E - axn sin E + ayn cos E = U solved in
+  // long double: the last root E1 at U1, then the start for U = U1 + dU.
+  namespace f = dipole::detail::sgp4_fast;
+  namespace lm = dipole::detail::lane_math;
+  constexpr std::size_t N = 4;
+  std::uint64_t state = 1618;
+  const auto uniform = [&state](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  };
+  const auto root = [](long double axn, long double ayn, long double U) {
+    long double E = U;
+    for (int k = 0; k < 60; ++k)
+      E -= (E - axn * std::sin(E) + ayn * std::cos(E) - U) /
+           (1.0L - axn * std::cos(E) - ayn * std::sin(E));
+    return E;
+  };
+  double worst_ratio = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    f::angle_carry<N> carry{};
+    double U[N], E0[N], s[N], c[N], moved_far[N] = {0, 0, 0, 0}, want[N], bound[N];
+    for (std::size_t l = 0; l < N; ++l) {
+      const double e = uniform(0.0, 0.1), w = uniform(-3.1, 3.1);
+      const double axn = e * std::cos(w), ayn = e * std::sin(w);
+      const double U1 = uniform(-3.1, 3.1), dU = uniform(-0.1, 0.1);
+      const auto E1 = static_cast<double>(root(axn, ayn, U1));
+      const double g = 1.0 / (1.0 - axn * std::cos(E1) - ayn * std::sin(E1));
+      carry.x[f::carried_E][l] = E1, carry.U[l] = U1;
+      carry.s[f::carried_E][l] = std::sin(E1), carry.c[f::carried_E][l] = std::cos(E1);
+      carry.slope[l] = g;
+      carry.curve[l] = -0.5 * (axn * std::sin(E1) - ayn * std::cos(E1)) * g * g * g;
+      U[l] = lm::reduce_turn(U1 + dU);
+      // The root at U, in U's turn. The start misses it by the series' remainder: at most
+      // |d3E/dU3| |dU|^3 / 6 with |d3E/dU3| = |-f3 g^4 + 3 f2^2 g^5| <= e g^4 + 3 e^2 g^5
+      // (f2, f3: the derivatives of f, at most e; g = dE/dU <= 1 / (1 - e)); plus E1's and the
+      // sums' roundings, a few ulp of 4: 1e-15 rad.
+      want[l] = static_cast<double>(root(axn, ayn, U[l]));
+      const double gmax = 1.0 / (1.0 - e);
+      bound[l] = (e * std::pow(gmax, 4) + 3.0 * e * e * std::pow(gmax, 5)) *
+                     std::pow(std::fabs(dU), 3) / 6.0 +
+                 1e-15;
+    }
+    f::kepler_start(carry, U, E0, s, c, moved_far);
+    for (std::size_t l = 0; l < N; ++l) {
+      worst_ratio = std::max(worst_ratio, std::fabs(E0[l] - want[l]) / bound[l]);
+      // The rotated sine is E0's: glibc's 1 ulp in the carried sine (1.1e-16), the rotation's
+      // 5.3e-16 (the test above), E0's roundings against the rotation's angle (4 ulp of 4).
+      CHECK(std::fabs(s[l] - std::sin(E0[l])) <= 1.1e-16 + 5.3e-16 + 1.8e-15);
+      CHECK(std::fabs(c[l] - std::cos(E0[l])) <= 1.1e-16 + 5.3e-16 + 1.8e-15);
+      CHECK(moved_far[l] == 0.0);
+    }
+  }
+  INFO("worst miss over its bound " << worst_ratio);
+  CHECK(worst_ratio <= 1.0);
+  CHECK(worst_ratio > 0.01);  // the bound is not loose beyond use
+
+  // A step the series would take beyond small_angle (dE/dU = 2, as e = 0.5 at perigee) falls
+  // back to E1 + dU; a dU beyond small_angle marks the lane as moved far.
+  f::angle_carry<N> carry{};
+  double U[N] = {0.1, -0.1, 0.2, 0.0}, E0[N], s[N], c[N], moved_far[N] = {0, 0, 0, 0};
+  for (std::size_t l = 0; l < N; ++l) {
+    carry.x[f::carried_E][l] = 0.0, carry.U[l] = 0.0, carry.s[f::carried_E][l] = 0.0;
+    carry.c[f::carried_E][l] = 1.0, carry.slope[l] = 2.0, carry.curve[l] = 0.0;
+  }
+  f::kepler_start(carry, U, E0, s, c, moved_far);
+  CHECK(E0[0] == 0.1);
+  CHECK(E0[1] == -0.1);
+  CHECK(moved_far[0] == 0.0);
+  CHECK(moved_far[2] == 1.0);
+  CHECK(E0[3] == 0.0);
+  CHECK(moved_far[3] == 0.0);
 }
 
 TEST_CASE("The fast SGP4 grid's deep-space lanes share the resonance steps across their times") {

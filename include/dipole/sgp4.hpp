@@ -576,16 +576,17 @@ sgp4_result basic_sgp4<S>::propagate_minutes(double t) const noexcept {
     out.error = {sgp4_error_code::mean_motion, mean_motion / 60.0, ""};
     return out;
   }
-  const double semi_major_axis_er =
-      std::pow(k.ke_er15_per_min / mean_motion, 2.0 / 3.0) * axis_factor * axis_factor;
-  mean_motion = k.ke_er15_per_min / std::pow(semi_major_axis_er, 1.5);  // n = ke / a^(3/2)
   m.eccentricity -= eccentricity_drop;
   // Error 1: mean eccentricity out of range ([V06]; the a < 0.95 test of older versions is
-  // not applied, as in the revised code: decay is caught by code 6 below).
+  // not applied, as in the revised code: decay is caught by code 6 below). Tested before a
+  // and n, which it does not use: a decayed set's times skip the two pow calls.
   if (m.eccentricity >= 1.0 || m.eccentricity < -0.001) {
     out.error = {sgp4_error_code::mean_elements, m.eccentricity, ""};
     return out;
   }
+  const double semi_major_axis_er =
+      std::pow(k.ke_er15_per_min / mean_motion, 2.0 / 3.0) * axis_factor * axis_factor;
+  mean_motion = k.ke_er15_per_min / std::pow(semi_major_axis_er, 1.5);  // n = ke / a^(3/2)
   if (m.eccentricity < 1.0e-6) m.eccentricity = 1.0e-6;
   m.mean_anomaly += n0 * mean_longitude_drag;
   // The angles reduced to one turn, through the mean longitude M + omega + Omega.

@@ -77,22 +77,33 @@ enum field : std::size_t {
 enum carried : std::size_t {
   carried_M,     // M_DF = M0 + Mdot t
   carried_w,     // omega before its reduction to one turn
-  carried_U,     // U = E + omega's starting point, reduced
+  carried_E,     // E + omega, Kepler's solution (its start at the next time: kepler_start)
   carried_node,  // the node before its reduction, plus its short-period term
   carried_count
 };
 
 /// Every carried angle's value x and its sine s and cosine c at the last time of a grid block
 /// (the near-Earth kernel writes them at each time). When `rotate` is set, the next time takes
-/// each sine by rotating these by d = x' - x (lane_math::rotate; reduced to one turn for U)
-/// instead of a full sine. d is the difference of the two times' angles as computed, not a
-/// step times a rate, so the rotated angle does not drift from the computed x'; what does
-/// accumulate is the rotations' rounding, some 2.3 ulp of 1 a step (docs/sgp4.md), so the grid
-/// takes full sines again every `reseed` times.
+/// each sine by rotating these by d = x' - x (lane_math::rotate) instead of a full sine. d is
+/// the difference of the two times' angles as computed, not a step times a rate, so the
+/// rotated angle does not drift from the computed x'; what does accumulate is the rotations'
+/// rounding, some 2.3 ulp of 1 a step (docs/sgp4.md), so the grid takes full sines again every
+/// `reseed` times. Kepler's E + omega is carried differently: its next start is predicted from
+/// this time's root (kepler_start), and its sine rotated to that start.
 template <std::size_t N>
 struct angle_carry {
   static constexpr int reseed = 32;
   double x[carried_count][N], s[carried_count][N], c[carried_count][N];
+  /// Kepler's equation at the last time: U, and dE/dU = 1 / (1 - e cos E) and
+  /// d2E/dU2 / 2 = -(e sin E) / (2 (1 - e cos E)^3) at its root (kepler_start).
+  double U[N], slope[N], curve[N];
+  /// The roundings E + omega's carried sine took since its last full sine, in units of one
+  /// rotation's (the start counts 2, each Newton step 1); the grid takes full sines before
+  /// a time that could take it beyond kepler_budget (its bound: docs/sgp4.md).
+  int kepler_rotations = 0;
+  static constexpr int kepler_budget = 128;
+  /// The most one time adds: the start's 2 and Kepler's 10 steps.
+  static constexpr int kepler_most_a_time = 12;
   /// In: rotate from x, s, c at this time. Out: whether the kernel did (it takes full sines
   /// if a lane's M_DF moved more than rotate_limit since the last time).
   bool rotate = false;
@@ -206,14 +217,7 @@ struct sgp4_batch_access {
         live[l] = false;
       }
     }
-    for (std::size_t l = 0; l < N; ++l)
-      semi_major_axis_er[l] =
-          live[l] ? std::pow(sat[l]->gravity_.ke_er15_per_min / mean_motion[l], 2.0 / 3.0) *
-                        axis_factor[l] * axis_factor[l]
-                  : 1.0;
-    for (std::size_t l = 0; l < N; ++l)
-      if (live[l])
-        mean_motion[l] = sat[l]->gravity_.ke_er15_per_min / std::pow(semi_major_axis_er[l], 1.5);
+    // Error 1 before a and n, as the scalar path (neither enters it).
     for (std::size_t l = 0; l < N; ++l) {
       m[l].eccentricity -= eccentricity_drop[l];
       if (live[l] && (m[l].eccentricity >= 1.0 || m[l].eccentricity < -0.001)) {
@@ -224,6 +228,14 @@ struct sgp4_batch_access {
       m[l].mean_anomaly += n0[l] * mean_longitude_drag[l];
       mean_longitude[l] = m[l].mean_anomaly + m[l].arg_perigee + m[l].node;
     }
+    for (std::size_t l = 0; l < N; ++l)
+      semi_major_axis_er[l] =
+          live[l] ? std::pow(sat[l]->gravity_.ke_er15_per_min / mean_motion[l], 2.0 / 3.0) *
+                        axis_factor[l] * axis_factor[l]
+                  : 1.0;
+    for (std::size_t l = 0; l < N; ++l)
+      if (live[l])
+        mean_motion[l] = sat[l]->gravity_.ke_er15_per_min / std::pow(semi_major_axis_er[l], 1.5);
     // --- The angles reduced to one turn, through the mean longitude.
     for (std::size_t l = 0; l < N; ++l) {
       if (!live[l]) continue;
@@ -549,18 +561,17 @@ inline void sgp4_batch_access::deep_constants(const sgp4* const* sat, std::size_
 // there), and the grid's other carried angles ask for a redo (failed[l] = 2).
 namespace detail::sgp4_fast {
 /// sin x and cos x of the lanes into s, c: with `rotate`, by rotating the carried angle k's
-/// sine and cosine by d = x - (its x) (Wraps: reduced to one turn, for an angle that is
-/// itself reduced), moved_far[l] set to 1 where |d| > lane_math::small_angle; else lane_math's
-/// full sincos. With a carry, x, s and c are left in it for the next time.
-template <bool Wraps, std::size_t N>
+/// sine and cosine by d = x - (its x), moved_far[l] set to 1 where |d| >
+/// lane_math::small_angle; else lane_math's full sincos. With a carry, x, s and c are left in
+/// it for the next time.
+template <std::size_t N>
 DIPOLE_ALWAYS_INLINE inline void carried_sincos(angle_carry<N>* carry, carried k, bool rotate,
                                                 const double (&x)[N], double (&s)[N],
                                                 double (&c)[N], double (&moved_far)[N]) noexcept {
   namespace lm = lane_math;
   if (rotate) {
     for (std::size_t l = 0; l < N; ++l) {
-      double d = x[l] - carry->x[k][l];
-      if constexpr (Wraps) d = lm::reduce_turn(d);
+      const double d = x[l] - carry->x[k][l];
       moved_far[l] = std::fabs(d) > lm::small_angle ? 1.0 : moved_far[l];
       lm::rotate(carry->s[k][l], carry->c[k][l], d, s[l], c[l]);
     }
@@ -570,6 +581,28 @@ DIPOLE_ALWAYS_INLINE inline void carried_sincos(angle_carry<N>* carry, carried k
   if (carry == nullptr) return;
   for (std::size_t l = 0; l < N; ++l)
     carry->x[k][l] = x[l], carry->s[k][l] = s[l], carry->c[k][l] = c[l];
+}
+
+/// Kepler's start E0 (in U's turn) and its sine and cosine at a grid time after the carry's:
+/// the last root E' advanced by its Taylor series in dU = U - U' (reduced to one turn), E0 =
+/// E' + dU (dE/dU + dU d2E/dU2 / 2), the sine by rotating the carried one (|E0 - E'| <=
+/// small_angle; a lane whose step would exceed it takes E' + dU, and moved_far where even that
+/// does). The prediction misses the root by at most |d3E/dU3| |dU|^3 / 6 (about 1e-6 rad for
+/// e = 0.02 and a LEO's minute, dU = 0.07): Newton's first step from there meets the stop.
+template <std::size_t N>
+DIPOLE_ALWAYS_INLINE inline void kepler_start(const angle_carry<N>& carry, const double (&U)[N],
+                                              double (&E0)[N], double (&s)[N], double (&c)[N],
+                                              double (&moved_far)[N]) noexcept {
+  namespace lm = lane_math;
+  for (std::size_t l = 0; l < N; ++l) {
+    const double dU = lm::reduce_turn(U[l] - carry.U[l]);
+    const double predicted = dU * (carry.slope[l] + carry.curve[l] * dU);
+    const double d = std::fabs(predicted) <= lm::small_angle ? predicted : dU;
+    moved_far[l] = std::fabs(d) > lm::small_angle ? 1.0 : moved_far[l];
+    // E' - U' is E's offset from U within this turn: E0 in the turn of this time's U.
+    E0[l] = U[l] + ((carry.x[carried_E][l] - carry.U[l]) + (d - dU));
+    lm::rotate(carry.s[carried_E][l], carry.c[carried_E][l], d, s[l], c[l]);
+  }
 }
 }  // namespace detail::sgp4_fast
 
@@ -624,7 +657,7 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
       rotate = !lm::any_beyond(d, carry->rotate_limit);
       carry->rotate = rotate;
     }
-    f::carried_sincos<false>(carry, f::carried_M, rotate, Mdf, s_M, c_M, moved_far);
+    f::carried_sincos(carry, f::carried_M, rotate, Mdf, s_M, c_M, moved_far);
   } else {
     for (std::size_t l = 0; l < N; ++l) {
       Mdf[l] = M0[l] + Mdot[l] * t_min[l];
@@ -724,7 +757,7 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     for (std::size_t l = 0; l < N; ++l) lm::sincos(argp[l], s_w[l], c_w[l]);  // reduced above
   } else {
     // omega's sine of its value before the reduction (the same angle: within 2 ulp of it).
-    f::carried_sincos<false>(carry, f::carried_w, rotate, argp, s_w, c_w, moved_far);
+    f::carried_sincos(carry, f::carried_w, rotate, argp, s_w, c_w, moved_far);
     for (std::size_t l = 0; l < N; ++l) {
       const double mean_longitude = M[l] + argp[l] + node[l];
       node_x[l] = node[l];
@@ -742,11 +775,11 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     epw[l] = U[l];
     live[l] = 1.0;
   }
-  if constexpr (Deep) {
-    for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
-  } else {
-    f::carried_sincos<true>(carry, f::carried_U, rotate, U, s_epw, c_epw, moved_far);
+  if constexpr (!Deep) {
+    if (rotate) f::kepler_start(*carry, U, epw, s_epw, c_epw, moved_far);
   }
+  if (Deep || !rotate)
+    for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
   // Newton's error after a step d is at most q d^2 (1.03 q d^2 for q d <= 0.01), q = e / (2 (1 -
   // e)) >= max|f''| / (2 min|f'|) for f(E) = E - axn sin E + ayn cos E - U, e <= |axn| + |ayn|:
   // a lane stops once q d^2 <= 5e-13, at most 0.52e-12 rad from the root (the scalar path stops
@@ -761,7 +794,9 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     q[l] = e_bound[l] < 0.9 ? 0.5 * e_bound[l] / (1.0 - e_bound[l]) : 1e12;
   }
   const bool small_steps = !lm::any_beyond(e_bound, 0.1);
+  [[maybe_unused]] int steps = 0;  // Kepler's steps taken by the block
   for (int iteration = 0; iteration < 10; ++iteration) {
+    ++steps;
     double step[N];
     for (std::size_t l = 0; l < N; ++l) {
       const double s_e = s_epw[l], c_e = c_epw[l];
@@ -788,11 +823,15 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     }
     if (!small_steps && lm::any_beyond(step, lm::small_angle))
       for (std::size_t l = 0; l < N; ++l) lm::sincos(epw[l], s_epw[l], c_epw[l]);
-    // (A stopped lane's step is 0, which rotates exactly: the test may wait a step.)
-    if (iteration > 0 && !lm::any_beyond(live, 0.0)) break;
+    // (A grid's start from the last time's root often stops every lane at the first step.)
+    if (!lm::any_beyond(live, 0.0)) break;
   }
   // A lane still iterating after the scalar path's 10 sines has not converged: not bounded.
   for (std::size_t l = 0; l < N; ++l) bad[l] += live[l];  // bad: nonzero
+  if constexpr (!Deep) {
+    if (carry != nullptr)
+      carry->kepler_rotations = (rotate ? carry->kepler_rotations + 2 : 0) + steps;
+  }
   if constexpr (Deep) {
     deep->redo_if_deep(kepler_unsure);
     for (std::size_t l = 0; l < N; ++l) bad[l] += deep->redo[l];
@@ -802,6 +841,7 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   // and of i + di by rotating u's (sin_u, cos_u are its sine and cosine: Lyddane's identity)
   // and the epoch inclination's, unless a lane's du or di exceeds lm::small_angle.
   double s_u[N], c_u[N], du[N], di[N], node_k[N], radius_k[N], rdot_k[N], rfdot_k[N];
+  [[maybe_unused]] double slope[N], curve[N];  // dE/dU and d2E/dU2 / 2 at the root
   // Near-Earth: node_k of the node before its reduction (the same angle within 2 ulp of it).
   const double* node_base = Deep ? node : node_x;
   for (std::size_t l = 0; l < N; ++l) {
@@ -815,7 +855,8 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     const double beta_L = lm::sqrt_positive(1.0 - e_L_sq);
     const double rfdot = sqrt_a[l] * beta_L * inv_r;  // sqrt(p_L) = sqrt(a) beta_L
     const double e_sin_E_over = e_sin_E / (1.0 + beta_L);
-    const double a_over_r = a[l] * inv_r;
+    const double a_over_r = a[l] * inv_r;  // 1 / (1 - e cos E): dE/dU
+    slope[l] = a_over_r, curve[l] = -0.5 * e_sin_E * (a_over_r * a_over_r * a_over_r);
     const double sin_u = a_over_r * (s_epw[l] - ayn[l] - axn[l] * e_sin_E_over);
     const double cos_u = a_over_r * (c_epw[l] - axn[l] + ayn[l] * e_sin_E_over);
     const double sin_2u = (cos_u + cos_u) * sin_u;
@@ -836,6 +877,16 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
     bad[l] = ((bad[l] != 0.0) | !(p_L >= 0.1) | (radius_k[l] < 1.0)) ? 1.0 : 0.0;
   }
 
+  if constexpr (!Deep) {
+    if (carry != nullptr) {  // Kepler's next start (kepler_start)
+      for (std::size_t l = 0; l < N; ++l) {
+        carry->x[f::carried_E][l] = epw[l], carry->s[f::carried_E][l] = s_epw[l];
+        carry->c[f::carried_E][l] = c_epw[l], carry->U[l] = U[l];
+        carry->slope[l] = slope[l], carry->curve[l] = curve[l];
+      }
+    }
+  }
+
   // --- Unit vectors and the state in SI.
   // |du| <= 1.5 k2 / p_L^2 and |di| <= 0.75 k2 / p_L^2, with k2 = J2 / 2 < 5.5e-4 and p_L >=
   // 0.1 (else the lane is bad): at most 0.083 rad, within lm::small_angle: no test.
@@ -848,7 +899,7 @@ DIPOLE_ALWAYS_INLINE inline bool sgp4_batch_access::fast_block(
   if constexpr (Deep) {
     for (std::size_t l = 0; l < N; ++l) lm::sincos(node_k[l], s_nodes[l], c_nodes[l]);
   } else {
-    f::carried_sincos<false>(carry, f::carried_node, rotate, node_k, s_nodes, c_nodes, moved_far);
+    f::carried_sincos(carry, f::carried_node, rotate, node_k, s_nodes, c_nodes, moved_far);
   }
   for (std::size_t l = 0; l < N; ++l) {
     const double s_node = s_nodes[l], c_node = c_nodes[l];
@@ -1068,9 +1119,10 @@ DIPOLE_ALWAYS_INLINE inline bool grid_redo_asked(const double (&failed)[N]) noex
 }
 
 /// sgp4_propagate_grid_fast with L lanes: for each block of L sets, every time in order (the
-/// block's constants stay in the cache; four of each time's sines rotated from the previous
-/// time's, detail::sgp4_fast::angle_carry); the lanes the fast kernel declines through the
-/// scalar path, the blocks with a deep-space set through sgp4_grid_deep_block.
+/// block's constants stay in the cache; three of each time's sines rotated from the previous
+/// time's and Kepler's start predicted from its last root, detail::sgp4_fast::angle_carry);
+/// the lanes the fast kernel declines through the scalar path, the blocks with a deep-space
+/// set through sgp4_grid_deep_block.
 template <int L, sgp4_deep_block_fn<L> deep_block = sgp4_deep_block<L>>
 void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t times,
                                     const double* seconds_s,
@@ -1103,7 +1155,8 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
         for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
       }
       double r[3][N], v[3][N], failed[N];
-      carry.rotate = rotated != 0 && rotated < carry.reseed;
+      carry.rotate = rotated != 0 && rotated < carry.reseed &&
+                     carry.kepler_rotations + carry.kepler_most_a_time <= carry.kepler_budget;
       bool ok = sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed,
                                                  nullptr, &carry);
       if (!ok && carry.rotate && grid_redo_asked(failed)) {  // a lane's angle moved too far
