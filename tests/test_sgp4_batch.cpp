@@ -785,12 +785,14 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
     return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
   };
-  const auto root = [](long double axn, long double ayn, long double U) {
+  const auto root = [](double axn_d, double ayn_d, double U_d) {
+    const auto axn = static_cast<long double>(axn_d), ayn = static_cast<long double>(ayn_d);
+    const auto U = static_cast<long double>(U_d);
     long double E = U;
     for (int k = 0; k < 60; ++k)
       E -= (E - axn * std::sin(E) + ayn * std::cos(E) - U) /
            (1.0L - axn * std::cos(E) - ayn * std::sin(E));
-    return E;
+    return static_cast<double>(E);
   };
   double worst_ratio = 0;
   for (int trial = 0; trial < 2000; ++trial) {
@@ -800,7 +802,7 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
       const double e = uniform(0.0, 0.1), w = uniform(-3.1, 3.1);
       const double axn = e * std::cos(w), ayn = e * std::sin(w);
       const double U1 = uniform(-3.1, 3.1), dU = uniform(-0.1, 0.1);
-      const auto E1 = static_cast<double>(root(axn, ayn, U1));
+      const double E1 = root(axn, ayn, U1);
       const double g = 1.0 / (1.0 - axn * std::cos(E1) - ayn * std::sin(E1));
       carry.x[f::carried_E][l] = E1, carry.U[l] = U1;
       carry.s[f::carried_E][l] = std::sin(E1), carry.c[f::carried_E][l] = std::cos(E1);
@@ -811,7 +813,7 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
       // |d3E/dU3| |dU|^3 / 6 with |d3E/dU3| = |-f3 g^4 + 3 f2^2 g^5| <= e g^4 + 3 e^2 g^5
       // (f2, f3: the derivatives of f, at most e; g = dE/dU <= 1 / (1 - e)); plus E1's and the
       // sums' roundings, a few ulp of 4: 1e-15 rad.
-      want[l] = static_cast<double>(root(axn, ayn, U[l]));
+      want[l] = root(axn, ayn, U[l]);
       const double gmax = 1.0 / (1.0 - e);
       bound[l] = (e * std::pow(gmax, 4) + 3.0 * e * e * std::pow(gmax, 5)) *
                      std::pow(std::fabs(dU), 3) / 6.0 +
