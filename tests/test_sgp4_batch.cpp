@@ -32,6 +32,15 @@ std::uint64_t bits(double x) {
   return u;
 }
 
+/// Uniform doubles in [lo, hi) from a 64-bit LCG (Knuth's MMIX constants): reproducible draws.
+struct seeded_uniform {
+  std::uint64_t state;
+  double operator()(double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
+  }
+};
+
 struct pairs {
   std::vector<dipole::sgp4> sats;  // reserved up front: the pointers below stay valid
   std::vector<const dipole::sgp4*> sat;
@@ -720,11 +729,7 @@ TEST_CASE("The grid's carried sines drift by at most their stated bound a rotati
   namespace f = dipole::detail::sgp4_fast;
   namespace lm = dipole::detail::lane_math;
   constexpr std::size_t N = 4;
-  std::uint64_t state = 2718;
-  const auto uniform = [&state](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
-  };
+  seeded_uniform uniform{2718};
   f::angle_carry<N> carry{};
   double x[N], s[N], c[N], moved_far[N] = {0, 0, 0, 0};
   // Angles as M_DF meets them (up to 3000 rad, lanes of both signs) and as Kepler's U (within
@@ -780,11 +785,7 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
   namespace f = dipole::detail::sgp4_fast;
   namespace lm = dipole::detail::lane_math;
   constexpr std::size_t N = 4;
-  std::uint64_t state = 1618;
-  const auto uniform = [&state](double lo, double hi) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return lo + (hi - lo) * double(state >> 11) * 0x1p-53;
-  };
+  seeded_uniform uniform{1618};
   const auto root = [](double axn_d, double ayn_d, double U_d) {
     const auto axn = static_cast<long double>(axn_d), ayn = static_cast<long double>(ayn_d);
     const auto U = static_cast<long double>(U_d);
