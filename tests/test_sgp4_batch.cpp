@@ -766,10 +766,12 @@ TEST_CASE("The grid's carried sines drift by at most their stated bound a rotati
         const double err =
             std::max(std::fabs(s[l] - std::sin(x[l])), std::fabs(c[l] - std::cos(x[l])));
         // The seed's 4 ulp (lane_math::sincos, 8.9e-16) and per rotation the step's rounding
-        // (kepler_start: reduce_turn's 2 ulp of d, 5.6e-17), sincos_small's 1.2 ulp of sin d
-        // and cos d times |c|, |s| <= 1 (1.4e-16) and the rotation's two products and sum, 1.5
-        // ulp of 1 (3.3e-16): under 5.3e-16 a step; plus glibc's 1 ulp in the reference.
-        worst_ratio = std::max(worst_ratio, err / (8.9e-16 + 1.1e-16 + 5.3e-16 * k));
+        // (< 5.6e-17), sincos_small's 1.2 ulp of sin d and cos d times |c|, |s| <= 1
+        // (1.4e-16) and the rotation's two products and sum, 1.5 ulp of 1 (3.3e-16): under
+        // 5.3e-16 a step; plus glibc's 1 ulp in the reference. kepler_start's reduced steps
+        // also round U - U1, near 2 pi at a wrap (4.4e-16): docs/sgp4.md's unit, 9.7e-16.
+        const double per_step = wraps ? 9.7e-16 : 5.3e-16;
+        worst_ratio = std::max(worst_ratio, err / (8.9e-16 + 1.1e-16 + per_step * k));
       }
     }
     INFO("worst error over its bound " << worst_ratio);
@@ -824,7 +826,8 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
     for (std::size_t l = 0; l < N; ++l) {
       worst_ratio = std::max(worst_ratio, std::fabs(E0[l] - want[l]) / bound[l]);
       // The rotated sine is E0's: glibc's 1 ulp in the carried sine (1.1e-16), the rotation's
-      // 5.3e-16 (the test above), E0's roundings against the rotation's angle (4 ulp of 4).
+      // 5.3e-16 (the test above), E0's roundings against the rotation's angle (|E0| < 3.3:
+      // 4 ulp of 2, 1.8e-15).
       CHECK(std::fabs(s[l] - std::sin(E0[l])) <= 1.1e-16 + 5.3e-16 + 1.8e-15);
       CHECK(std::fabs(c[l] - std::cos(E0[l])) <= 1.1e-16 + 5.3e-16 + 1.8e-15);
       CHECK(moved_far[l] == 0.0);
@@ -845,10 +848,67 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
   f::kepler_start(carry, U, E0, s, c, moved_far);
   CHECK(E0[0] == 0.1);
   CHECK(E0[1] == -0.1);
+  // The fallback's sines are those of E1 + dU (sincos_small: 1.2 ulp, plus glibc's 1 ulp).
+  CHECK(std::fabs(s[0] - std::sin(0.1)) <= 3e-17);
+  CHECK(std::fabs(c[1] - std::cos(-0.1)) <= 3.4e-16);
   CHECK(moved_far[0] == 0.0);
   CHECK(moved_far[2] == 1.0);
   CHECK(E0[3] == 0.0);
   CHECK(moved_far[3] == 0.0);
+}
+
+TEST_CASE("The grid counts E + omega's carried roundings and reseeds before their budget") {
+  // Eight near-Earth sets with e0 in [1e-4, 0.005] a minute apart: from the second time on,
+  // the start from the last root (kepler_start) meets Kepler's stop at the first Newton step,
+  // so each rotated time adds the start's 2 units and one step's (a start at U, or a wrong
+  // slope or curvature of the series, needs two steps: 4).
+  namespace f = dipole::detail::sgp4_fast;
+  constexpr std::size_t N = 8;
+  pairs p;
+  p.sats.reserve(4000);
+  add_verification_set(p);
+  add_random_sets(p);
+  std::vector<const dipole::sgp4*> near;
+  for (const dipole::sgp4& s : p.sats)
+    if (!s.deep_space() && s.initial_error().ok()) near.push_back(&s);
+  std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(near.size()));
+  const dipole::sgp4_batch_sets all(near.data(), near.size(), storage.data());
+  std::vector<const dipole::sgp4*> chosen;
+  for (std::size_t i = 0; i < near.size() && chosen.size() < N; ++i) {
+    const double e0 = all.constants(i)[f::e0 * all.stride()];
+    const double n0 = all.constants(i)[f::n0 * all.stride()];               // rad/min
+    if (e0 >= 1e-4 && e0 <= 0.005 && n0 > 0.05) chosen.push_back(near[i]);  // LEO: < 126 min
+  }
+  REQUIRE(chosen.size() == N);
+  std::vector<double> block_storage(dipole::sgp4_batch_sets::storage_size(N));
+  const dipole::sgp4_batch_sets block(chosen.data(), N, block_storage.data());
+  f::angle_carry<N> carry{};
+  double r[3][N], v[3][N], failed[N];
+  for (int j = 0; j < 20; ++j) {
+    double t[N];
+    for (double& tl : t) tl = 10.0 + j;  // minutes since each epoch
+    carry.rotate = j > 0;
+    const int before = carry.kepler_rotations;
+    REQUIRE(dipole::sgp4_batch_access::fast_block<int(N)>(block.constants(0), block.stride(), t, r,
+                                                          v, failed, nullptr, &carry));
+    INFO("time " << j);
+    if (j == 0) {
+      CHECK(carry.kepler_rotations >= 2);  // from U: at least two steps for e0 >= 1e-4
+    } else {
+      REQUIRE(carry.rotate);  // a minute moves M_DF < rotate_limit
+      CHECK(carry.kepler_rotations == before + 3);
+    }
+  }
+  // The driver's rule: no rotation at a reseed or where a time could pass the budget.
+  f::angle_carry<N> rule{};
+  CHECK_FALSE(rule.may_rotate(0));
+  CHECK(rule.may_rotate(1));
+  CHECK(rule.may_rotate(rule.reseed - 1));
+  CHECK_FALSE(rule.may_rotate(rule.reseed));
+  rule.kepler_rotations = rule.kepler_budget - rule.kepler_most_a_time;
+  CHECK(rule.may_rotate(5));
+  rule.kepler_rotations += 1;
+  CHECK_FALSE(rule.may_rotate(5));
 }
 
 TEST_CASE("The fast SGP4 grid's deep-space lanes share the resonance steps across their times") {

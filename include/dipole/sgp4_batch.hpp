@@ -104,6 +104,12 @@ struct angle_carry {
   static constexpr int kepler_budget = 128;
   /// The most one time adds: the start's 2 and Kepler's 10 steps.
   static constexpr int kepler_most_a_time = 12;
+  /// Whether the grid's next time may rotate, `rotated` times after the last full sines: not
+  /// at a reseed, nor where E + omega's roundings could pass their budget.
+  constexpr bool may_rotate(int rotated) const noexcept {
+    return rotated != 0 && rotated < reseed &&
+           kepler_rotations + kepler_most_a_time <= kepler_budget;
+  }
   /// In: rotate from x, s, c at this time. Out: whether the kernel did (it takes full sines
   /// if a lane's M_DF moved more than rotate_limit since the last time).
   bool rotate = false;
@@ -1155,8 +1161,7 @@ void sgp4_propagate_grid_fast_lanes(const sgp4_batch_sets& sets, std::size_t tim
         for (std::size_t l = 0; l < N; ++l) t[l] = seconds_s[o + (l < rest ? l : rest - 1)] / 60.0;
       }
       double r[3][N], v[3][N], failed[N];
-      carry.rotate = rotated != 0 && rotated < carry.reseed &&
-                     carry.kepler_rotations + carry.kepler_most_a_time <= carry.kepler_budget;
+      carry.rotate = carry.may_rotate(rotated);
       bool ok = sgp4_batch_access::fast_block<L>(sets.constants(i), sets.stride(), t, r, v, failed,
                                                  nullptr, &carry);
       if (!ok && carry.rotate && grid_redo_asked(failed)) {  // a lane's angle moved too far
