@@ -88,6 +88,14 @@ void add_random_sets(pairs& p) {
   }
 }
 
+/// The first `most` near-Earth sets of p that SGP4 accepts at their epochs.
+std::vector<const dipole::sgp4*> accepted_near_earth(const pairs& p, std::size_t most) {
+  std::vector<const dipole::sgp4*> sets;
+  for (const dipole::sgp4& s : p.sats)
+    if (!s.deep_space() && s.initial_error().ok() && sets.size() < most) sets.push_back(&s);
+  return sets;
+}
+
 /// Every level the batch has; the ones this processor or build lacks are skipped with a WARN.
 constexpr dipole::simd_level all_levels[] = {dipole::simd_level::baseline, dipole::simd_level::avx2,
                                              dipole::simd_level::avx512};
@@ -638,9 +646,7 @@ TEST_CASE(
   p.sats.reserve(4000);
   add_verification_set(p);
   add_random_sets(p);
-  std::vector<const dipole::sgp4*> sets;
-  for (const dipole::sgp4& s : p.sats)
-    if (!s.deep_space() && s.initial_error().ok() && sets.size() < 61) sets.push_back(&s);
+  const std::vector<const dipole::sgp4*> sets = accepted_near_earth(p, 61);
   REQUIRE(sets.size() == 61);
   const std::size_t n = sets.size();
   // Seconds since each set's epoch: even (60 s from -30 min, 160 times: past two orbits, so U
@@ -868,9 +874,7 @@ TEST_CASE("The grid counts E + omega's carried roundings and reseeds before thei
   p.sats.reserve(4000);
   add_verification_set(p);
   add_random_sets(p);
-  std::vector<const dipole::sgp4*> near;
-  for (const dipole::sgp4& s : p.sats)
-    if (!s.deep_space() && s.initial_error().ok()) near.push_back(&s);
+  const std::vector<const dipole::sgp4*> near = accepted_near_earth(p, p.sats.size());
   std::vector<double> storage(dipole::sgp4_batch_sets::storage_size(near.size()));
   const dipole::sgp4_batch_sets all(near.data(), near.size(), storage.data());
   std::vector<const dipole::sgp4*> chosen;
