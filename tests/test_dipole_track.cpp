@@ -493,6 +493,13 @@ TEST_CASE("dipole-track: bad inputs, each refused with one line", "[track][bad]"
   SECTION("a non-increasing epoch") {
     expect_refused(with_csv(replace_line(csv, 5, L[3])), dir, {"e.csv:5:", "increasing"});
   }
+  SECTION("epochs a picosecond apart, a day after the first: one double of seconds") {
+    // 86400 s from the first epoch a double steps by 2^-36 s, so 1 ps later is the same node.
+    const std::string v = L[1].substr(L[1].find(','));
+    expect_refused(with_csv(L[0] + "\n2025-03-01T00:00:00Z" + v + "\n2025-03-02T00:00:00Z" + v +
+                            "\n2025-03-02T00:00:00.000000000001Z" + v + "\n"),
+                   dir, {"e.csv:4:", "1e-12 s after", "(86400 s)", "1.4551915228366852e-11 s"});
+  }
   SECTION("a missing column") {
     expect_refused(with_csv(replace_line(csv, 6, L[5].substr(0, L[5].rfind(',')))), dir,
                    {"e.csv:6:", "7"});

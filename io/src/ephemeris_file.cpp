@@ -85,8 +85,18 @@ bool add_state(ephemeris& eph, ephemeris_segment& seg, const tai_instant& at, co
     why = "epoch is not after the previous one; allowed: strictly increasing epochs";
     return false;
   }
+  // Interpolation works in double seconds from the first epoch; two epochs apart by less than
+  // half a step of that double would be one node twice (a division by zero in Lagrange's basis).
+  const double t = seconds_between(eph.origin, at);
+  if (!seg.t_s.empty() && !(t > seg.t_s.back())) {
+    why = "epoch is " + shortest(seconds_between(seg.epochs.back(), at)) +
+          " s after the previous one, which seconds from the first epoch (" + shortest(t) +
+          " s) cannot tell apart in a double; allowed: epochs at least " +
+          shortest(std::nextafter(t, HUGE_VAL) - t) + " s apart here";
+    return false;
+  }
   seg.epochs.push_back(at);
-  seg.t_s.push_back(seconds_between(eph.origin, at));
+  seg.t_s.push_back(t);
   seg.r_m.emplace_back(v[0] * 1000.0, v[1] * 1000.0, v[2] * 1000.0);
   seg.v_m_s.emplace_back(v[3] * 1000.0, v[4] * 1000.0, v[5] * 1000.0);
   return true;
