@@ -50,6 +50,35 @@ bool small_integer(std::string_view t, int& out) noexcept {
   return true;
 }
 
+bool first_reading(std::vector<char>& seen, int n, int m, bool is_h) {
+  const std::size_t i = 2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (is_h ? 1U : 0U);
+  if (seen.size() <= i) seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
+  if (seen[i]) return false;
+  seen[i] = 1;
+  return true;
+}
+
+bool append_values(const std::vector<std::string_view>& f, std::size_t first, int count,
+                   const std::string& where, rows& r, std::string& why) {
+  for (std::size_t c = first; c < first + static_cast<std::size_t>(count); ++c) {
+    long double v = 0;
+    if (!decimal_value(f[c], v)) {
+      why = where + "column " + std::to_string(c + 1) + " '" + printable(f[c]) +
+            "' is not a number; allowed: a decimal such as -29350.0";
+      return false;
+    }
+    r.values.push_back(v);
+  }
+  return true;
+}
+
+void add_row(rows& r, char kind, int n, int m, int line) {
+  r.kind.push_back(kind);
+  r.degree.push_back(static_cast<unsigned char>(n));
+  r.order.push_back(static_cast<unsigned char>(m));
+  r.line_of.push_back(line);
+}
+
 bool complete(const rows& r, int N, const std::string& file, int last_line, std::string& why) {
   std::vector<char> seen(2 * static_cast<std::size_t>(dipole::detail::tri(N + 1, 0)), 0);
   for (std::size_t k = 0; k < r.kind.size(); ++k)
@@ -160,7 +189,7 @@ bool read_wmm_cof_text(std::string_view text, const std::string& file, sh_coeffi
       display.push_back(header[1][c]);
   const std::string name = d::set_name_of(display);
   d::rows r;
-  std::vector<char> seen;  // by tri(n, m), grown as degrees appear
+  std::vector<char> seen;  // first_reading's marks
   int N = 0;
   bool ended = false;
   int last_line = header_line;
@@ -194,14 +223,11 @@ bool read_wmm_cof_text(std::string_view text, const std::string& file, sh_coeffi
             "'; allowed: 0 to n = " + std::to_string(n);
       return false;
     }
-    const auto i = static_cast<std::size_t>(dipole::detail::tri(n, m));
-    if (seen.size() <= i) seen.resize(static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
-    if (seen[i]) {
+    if (!d::first_reading(seen, n, m, false)) {  // a row holds both g and h of (n, m)
       why = d::at(file, line) + "n " + std::to_string(n) + ", m " + std::to_string(m) +
             " a second time; allowed: each (n, m) once";
       return false;
     }
-    seen[i] = 1;
     long double v[4];
     static const char* const what[4] = {"g", "h", "dg/dt", "dh/dt"};
     for (int c = 0; c < 4; ++c)
@@ -217,12 +243,9 @@ bool read_wmm_cof_text(std::string_view text, const std::string& file, sh_coeffi
     }
     if (n > N) N = n;
     const auto add = [&](char kind, long double value, long double rate) {
-      r.kind.push_back(kind);
-      r.degree.push_back(static_cast<unsigned char>(n));
-      r.order.push_back(static_cast<unsigned char>(m));
       r.values.push_back(value);
       r.values.push_back(rate);
-      r.line_of.push_back(line);
+      d::add_row(r, kind, n, m, line);
     };
     add('g', v[0], v[2]);
     if (m > 0) add('h', v[1], v[3]);
@@ -351,30 +374,13 @@ bool read_igrf_table_text(std::string_view text, const std::string& file, sh_coe
             "'; allowed: " + (kind == 'h' ? "1" : "0") + " to n = " + std::to_string(n);
       return false;
     }
-    const std::size_t i =
-        2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (kind == 'h' ? 1U : 0U);
-    if (seen.size() <= i)
-      seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
-    if (seen[i]) {
+    if (!d::first_reading(seen, n, m, kind == 'h')) {
       why = d::at(file, line) + kind + " n " + std::to_string(n) + ", m " + std::to_string(m) +
             " a second time; allowed: each coefficient once";
       return false;
     }
-    seen[i] = 1;
-    for (int c = 0; c < columns; ++c) {
-      long double v = 0;
-      const std::string_view t = f[std::size_t(3) + static_cast<std::size_t>(c)];
-      if (!d::decimal_value(t, v)) {
-        why = d::at(file, line) + "column " + std::to_string(4 + c) + " '" + printable(t) +
-              "' is not a number; allowed: a decimal such as -29350.0";
-        return false;
-      }
-      r.values.push_back(v);
-    }
-    r.kind.push_back(kind);
-    r.degree.push_back(static_cast<unsigned char>(n));
-    r.order.push_back(static_cast<unsigned char>(m));
-    r.line_of.push_back(line);
+    if (!d::append_values(f, 3, columns, d::at(file, line), r, why)) return false;
+    d::add_row(r, kind, n, m, line);
     if (n > N) N = n;
     last_line = line;
   }
@@ -524,35 +530,18 @@ bool read_shc_text(std::string_view text, const std::string& file, sh_coefficien
       return false;
     }
     const char kind = is_h ? 'h' : 'g';
-    const std::size_t i =
-        2 * static_cast<std::size_t>(dipole::detail::tri(n, m)) + (is_h ? 1U : 0U);
-    if (seen.size() <= i)
-      seen.resize(2 * static_cast<std::size_t>(dipole::detail::tri(n + 1, 0)), 0);
-    if (seen[i]) {
+    if (!d::first_reading(seen, n, m, is_h)) {
       why = d::at(file, line) + "n " + std::to_string(n) + ", m " + printable(f[1]) +
             " a second time; allowed: each coefficient once";
       return false;
     }
-    seen[i] = 1;
-    for (int c = 0; c < n_times; ++c) {
-      long double v = 0;
-      const std::string_view t = f[std::size_t(2) + static_cast<std::size_t>(c)];
-      if (!d::decimal_value(t, v)) {
-        why = d::at(file, line) + "column " + std::to_string(3 + c) + " '" + printable(t) +
-              "' is not a number; allowed: a decimal such as -29350.0";
-        return false;
-      }
-      r.values.push_back(v);
-    }
+    if (!d::append_values(f, 2, n_times, d::at(file, line), r, why)) return false;
     // The rate after the last time: the last segment's slope (none for one time).
     const std::size_t last = r.values.size() - 1;
     r.values.push_back(n_times > 1
                            ? (r.values[last] - r.values[last - 1]) / static_cast<long double>(step)
                            : 0.0L);
-    r.kind.push_back(kind);
-    r.degree.push_back(static_cast<unsigned char>(n));
-    r.order.push_back(static_cast<unsigned char>(m));
-    r.line_of.push_back(line);
+    d::add_row(r, kind, n, m, line);
     if (n > N) N = n;
     last_line = line;
   }

@@ -54,6 +54,18 @@ struct rows {
 };
 
 /// Every (n, m) with n <= N, m <= n, present once: flags by tri(n, m) and kind.
+/// Marks coefficient (n, m; h or g) as read, growing `seen` (indexed 2 tri(n, m) + h) to n;
+/// false when it was read before.
+bool first_reading(std::vector<char>& seen, int n, int m, bool is_h);
+
+/// Appends fields [first, first + count) of a row to r.values; a field that is not a plain
+/// decimal is refused naming its 1-based column, after `where` (the file and line).
+bool append_values(const std::vector<std::string_view>& f, std::size_t first, int count,
+                   const std::string& where, rows& r, std::string& why);
+
+/// Records a row's coefficient (its values already appended) and its file line.
+void add_row(rows& r, char kind, int n, int m, int line);
+
 bool complete(const rows& r, int N, const std::string& file, int last_line, std::string& why);
 
 bool make_table(const rows& r, igrf_coefficient_set set, const std::string& file,
