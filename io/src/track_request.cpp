@@ -21,14 +21,7 @@ request_error<track_field> track_request::validate() const {
                          check_range(f::yp, yp_rad, ranges::polar_motion(), e) &&
                          check_range(f::threads, threads, ranges::threads(), e);
   if (!in_ranges) return e;
-  if (max_degree && model_file.empty()) {  // a model file's degree: once it is read
-    // The epoch dipole has no degree to truncate; a series takes its own set's degrees.
-    if (model == model_kind::dipole)
-      return refuse(request_problem::combination, {f::max_degree, f::model},
-                    "{0} applies to igrf and wmm; allowed: with {1} igrf or {1} wmm");
-    std::string why = model_degree_error("{0}", *max_degree, set_of(model));
-    if (!why.empty()) return refuse(request_problem::model_range, {f::max_degree}, std::move(why));
-  }
+  if (max_degree) check_model_degree(*max_degree, model, model_file, f::max_degree, f::model, e);
   return e;
 }
 

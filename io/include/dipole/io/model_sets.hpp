@@ -8,6 +8,7 @@
 
 #include "dipole/igrf_coefficients.hpp"
 #include "dipole/io/named.hpp"
+#include "dipole/io/request.hpp"
 #include "dipole/io/strict_number.hpp"
 #include "dipole/wmm2025.hpp"
 #if defined(DIPOLE_HAS_WMMHR2025)
@@ -100,5 +101,23 @@ int max_degree_of_all_models() noexcept;
 /// "--epoch 2031: outside [2025, 2030], the decimal years of WMM2025".
 std::string model_year_error(const char* flag, double year, const igrf_coefficient_set& set);
 std::string model_degree_error(const char* flag, long long degree, const igrf_coefficient_set& set);
+
+/// A request's max_degree (already in its flag's range) against its built-in model: the epoch
+/// dipole has no degree to truncate, a series allows its own set's degrees. A model file's
+/// degree is known once it is read, so with one nothing is refused here. False with `e` set.
+template <class Field>
+bool check_model_degree(int max_degree, model_kind model, const std::string& model_file,
+                        Field degree_field, Field model_field, request_error<Field>& e) {
+  if (!model_file.empty()) return true;
+  if (model == model_kind::dipole) {
+    e = refuse(request_problem::combination, {degree_field, model_field},
+               "{0} applies to igrf and wmm; allowed: with {1} igrf or {1} wmm");
+    return false;
+  }
+  std::string why = model_degree_error("{0}", max_degree, set_of(model));
+  if (why.empty()) return true;
+  e = refuse(request_problem::model_range, {degree_field}, std::move(why));
+  return false;
+}
 
 }  // namespace dipole::io
