@@ -53,7 +53,6 @@ struct rows {
   std::vector<int> line_of;  ///< the file line of each row
 };
 
-/// Every (n, m) with n <= N, m <= n, present once: flags by tri(n, m) and kind.
 /// Marks coefficient (n, m; h or g) as read, growing `seen` (indexed 2 tri(n, m) + h) to n;
 /// false when it was read before.
 bool first_reading(std::vector<char>& seen, int n, int m, bool is_h);
@@ -66,6 +65,7 @@ bool append_values(const std::vector<std::string_view>& f, std::size_t first, in
 /// Records a row's coefficient (its values already appended) and its file line.
 void add_row(rows& r, char kind, int n, int m, int line);
 
+/// Every (n, m) with n <= N, m <= n, present once: flags by tri(n, m) and kind.
 bool complete(const rows& r, int N, const std::string& file, int last_line, std::string& why);
 
 bool make_table(const rows& r, igrf_coefficient_set set, const std::string& file,
