@@ -854,9 +854,11 @@ TEST_CASE("The grid's Kepler start from the last time's root is within its Taylo
   f::kepler_start(carry, U, E0, s, c, moved_far);
   CHECK(E0[0] == 0.1);
   CHECK(E0[1] == -0.1);
-  // The fallback's sines are those of E1 + dU (sincos_small: 1.2 ulp, plus glibc's 1 ulp).
-  CHECK(std::fabs(s[0] - std::sin(0.1)) <= 3e-17);
-  CHECK(std::fabs(c[1] - std::cos(-0.1)) <= 3.4e-16);
+  // The fallback's sines are those of E1 + dU: rotating (0, 1) rounds nothing, so they are
+  // sincos_small's (1.2 ulp) against glibc's (1 ulp): 2.2 ulp of sin 0.1 (ulp 2^-56) and of
+  // cos 0.1 (ulp 2^-53).
+  CHECK(std::fabs(s[0] - std::sin(0.1)) <= 2.2 * 0x1p-56);
+  CHECK(std::fabs(c[1] - std::cos(-0.1)) <= 2.2 * 0x1p-53);
   CHECK(moved_far[0] == 0.0);
   CHECK(moved_far[2] == 1.0);
   CHECK(E0[3] == 0.0);
